@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -85,14 +86,26 @@ brink::DetectResult best_of(const Frame& f, int threads, int repeats) {
 
 }  // namespace
 
+int env_int(const char* name, int fallback) {
+  const char* v = std::getenv(name);
+  return v && *v ? std::max(1, std::atoi(v)) : fallback;
+}
+
 int main(int argc, char** argv) {
-  std::vector<Frame> frames{lattice_ball(29)};
+  // BRINK_BENCH_REPEATS: runs per figure (best taken), default 3. BRINK_BENCH_FILES_ONLY=1: only the
+  // frames named on the command line.
+  const int repeats = env_int("BRINK_BENCH_REPEATS", 3);
+  const bool files_only = env_int("BRINK_BENCH_FILES_ONLY", 0) == 1;
+  std::vector<Frame> frames;
   const std::string source = BRINK_SOURCE_DIR;
-  for (const auto& [file, rho] : {std::pair{"data/sandim_vortex_frame100.dat", 0.022105},
-                                  std::pair{"data/dam_break_2d_t0.4.xyz", 0.038973316441317865},
-                                  std::pair{"data/bunny_volume_14k.ply", 0.30269443325815193}}) {
-    const std::string path = source + "/" + file;
-    if (std::filesystem::exists(path)) frames.push_back(from_file(path, rho));
+  if (!files_only) {
+    frames.push_back(lattice_ball(29));
+    for (const auto& [file, rho] : {std::pair{"data/sandim_vortex_frame100.dat", 0.022105},
+                                    std::pair{"data/dam_break_2d_t0.4.xyz", 0.038973316441317865},
+                                    std::pair{"data/bunny_volume_14k.ply", 0.30269443325815193}}) {
+      const std::string path = source + "/" + file;
+      if (std::filesystem::exists(path)) frames.push_back(from_file(path, rho));
+    }
   }
   for (int a = 1; a + 1 < argc; a += 2) frames.push_back(from_file(argv[a], std::stod(argv[a + 1])));
 
@@ -104,9 +117,9 @@ int main(int argc, char** argv) {
   for (const auto& f : frames) {
     double single = 0.0;
     for (int threads : {1, all}) {
-      const auto r = best_of(f, threads, 3);
-      const double density = seconds_of_density(f, threads, 3);
-      const double exact = seconds_of_exact(f, threads, 3);
+      const auto r = best_of(f, threads, repeats);
+      const double density = seconds_of_density(f, threads, repeats);
+      const double exact = seconds_of_exact(f, threads, repeats);
       if (threads == 1) single = r.seconds.total;
       fmt::print(
           "{:<28} {:>3} {:>9} {:>7} {:>6} {:>10} {:>9} {:>8.4f} {:>8.4f} {:>8.4f} {:>8.4f} {:>7.2f}x "

@@ -36,7 +36,17 @@ class IncrementalHull {
   bool initial_simplex(std::uint32_t s[4]);
   std::int32_t add_face(std::uint32_t a, std::uint32_t b, std::uint32_t c);
   int orient(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) const;
-  bool above(const Face& f, std::uint32_t q) const { return orient(f.v[0], f.v[1], f.v[2], q) > 0; }
+  // Sign of q against the plane of f: the stored normal decides when the height is clear of the
+  // rounding bound, the exact orientation otherwise.
+  int side(const Face& f, std::uint32_t q) const {
+    if (plane_certain_ >= 0.0) {
+      const double h = height(f, q);
+      if (h > plane_certain_) return 1;
+      if (h < -plane_certain_) return -1;
+    }
+    return orient(f.v[0], f.v[1], f.v[2], q);
+  }
+  bool above(const Face& f, std::uint32_t q) const { return side(f, q) > 0; }
   double height(const Face& f, std::uint32_t q) const {
     return f.normal[0] * (x_[q][0] - x_[f.v[0]][0]) + f.normal[1] * (x_[q][1] - x_[f.v[0]][1]) +
            f.normal[2] * (x_[q][2] - x_[f.v[0]][2]);
@@ -47,7 +57,8 @@ class IncrementalHull {
 
   std::span<const Vec<3>> x_;
   std::vector<Point> p_;
-  double certain_ = -1.0;  // |det| above this has a certain sign; < 0: always ask CGAL
+  double certain_ = -1.0;        // |det| above this has a certain sign; < 0: always ask CGAL
+  double plane_certain_ = -1.0;  // the same for height(), the determinant through a face's normal
   std::vector<Face> faces_;
   std::vector<std::int32_t> next_;  // outside-list links, per point
   std::vector<std::int32_t> visible_, horizon_face_, new_faces_, pending_, reassign_;
@@ -151,8 +162,11 @@ bool IncrementalHull::build(std::span<const Vec<3>> points) {
   for (int k = 0; k < 3; ++k) extent[k] = (hi[k] - lo[k]) * 1.01;
   const double smallest = std::min({extent[0], extent[1], extent[2]});
   const double largest = std::max({extent[0], extent[1], extent[2]});
-  certain_ =
-      smallest > 1e-97 && largest < 1e102 ? 5.1107127829973299e-15 * extent[0] * extent[1] * extent[2] : -1.0;
+  const bool in_range = smallest > 1e-97 && largest < 1e102;
+  certain_ = in_range ? 5.1107127829973299e-15 * extent[0] * extent[1] * extent[2] : -1.0;
+  // height() rounds the differences, the normal's products and the dot product: with u = 2^-53 the
+  // error is at most 46 u E_x E_y E_z (plus O(u^2)); 8e-15 > 72 u leaves room for the second order.
+  plane_certain_ = in_range ? 8e-15 * extent[0] * extent[1] * extent[2] : -1.0;
   std::uint32_t s[4];
   if (!initial_simplex(s)) return false;
   // Orient the base triangle so that the fourth point is beneath it, then close the tetrahedron.
@@ -249,7 +263,7 @@ bool IncrementalHull::coplanar_faces(const Face& f, const Face& g) const {
   for (const std::uint32_t v : g.v) {
     // A shared vertex is coplanar by construction; testing it would only force exact arithmetic.
     if (v == f.v[0] || v == f.v[1] || v == f.v[2]) continue;
-    if (orient(f.v[0], f.v[1], f.v[2], v) != 0) return false;
+    if (side(f, v) != 0) return false;
   }
   return true;
 }

@@ -24,6 +24,33 @@ std::uint64_t CellTable<D>::hash(const CellCoord<D>& cell) {
 
 template <int D>
 void CellTable<D>::build(std::span<const CellCoord<D>> cells) {
+  box_.clear();
+  keys_.clear();
+  values_.clear();
+  if (cells.empty()) return;
+  CellCoord<D> lo = cells[0], hi = cells[0];
+  for (const auto& c : cells)
+    for (int k = 0; k < D; ++k) lo[k] = std::min(lo[k], c[k]), hi[k] = std::max(hi[k], c[k]);
+  // Extents in double first: they may overflow 64 bits.
+  double volume = 1.0;
+  for (int k = 0; k < D; ++k) volume *= static_cast<double>(hi[k]) - static_cast<double>(lo[k]) + 1.0;
+  // A box of up to 8 slots per full cell costs at most as much as the hash's 2 keys and 2 values.
+  if (volume <= 8.0 * static_cast<double>(cells.size()) + 64.0) {
+    std::uint64_t stride = 1;
+    for (int k = 0; k < D; ++k) {
+      box_lo_[k] = lo[k];
+      box_extent_[k] = static_cast<std::uint64_t>(hi[k] - lo[k]) + 1;
+      box_stride_[k] = stride;
+      stride *= box_extent_[k];
+    }
+    box_.assign(stride, -1);
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      std::uint64_t slot = 0;
+      for (int k = 0; k < D; ++k) slot += static_cast<std::uint64_t>(cells[i][k] - lo[k]) * box_stride_[k];
+      box_[slot] = static_cast<std::int32_t>(i);
+    }
+    return;
+  }
   std::uint64_t capacity = 16;
   while (capacity < 2 * cells.size()) capacity *= 2;
   mask_ = capacity - 1;
@@ -38,7 +65,7 @@ void CellTable<D>::build(std::span<const CellCoord<D>> cells) {
 }
 
 template <int D>
-std::int32_t CellTable<D>::find(const CellCoord<D>& cell) const {
+std::int32_t CellTable<D>::find_hashed(const CellCoord<D>& cell) const {
   if (values_.empty()) return -1;
   std::uint64_t slot = hash(cell) & mask_;
   while (true) {

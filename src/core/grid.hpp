@@ -15,19 +15,36 @@ namespace brink {
 template <int D>
 using CellCoord = std::array<std::int64_t, D>;
 
-// Open-addressing map from cell coordinates to a dense index.
+// Map from cell coordinates to a dense index. When the full cells fill a good part of their bounding
+// box (a fluid volume), the map is an array over that box: one load per lookup. Otherwise (droplets
+// far apart, thin sheets) it is an open-addressing hash, so memory follows the number of cells.
 template <int D>
 class CellTable {
  public:
   void build(std::span<const CellCoord<D>> cells);
   // Index of the cell, or -1 when the cell holds no particle.
-  std::int32_t find(const CellCoord<D>& cell) const;
+  std::int32_t find(const CellCoord<D>& cell) const {
+    if (!box_.empty()) {
+      std::uint64_t slot = 0;
+      for (int k = 0; k < D; ++k) {
+        const auto r = static_cast<std::uint64_t>(cell[k] - box_lo_[k]);
+        if (r >= box_extent_[k]) return -1;  // also catches r < 0, wrapped around
+        slot += r * box_stride_[k];
+      }
+      return box_[slot];
+    }
+    return find_hashed(cell);
+  }
 
  private:
   static std::uint64_t hash(const CellCoord<D>& cell);
+  std::int32_t find_hashed(const CellCoord<D>& cell) const;
   std::vector<CellCoord<D>> keys_;
   std::vector<std::int32_t> values_;
   std::uint64_t mask_ = 0;
+  std::vector<std::int32_t> box_;
+  CellCoord<D> box_lo_{};
+  std::array<std::uint64_t, D> box_extent_{}, box_stride_{};
 };
 
 // Particles bucketed into cubic cells of edge `cell_size`. Cell (i, j, k) spans

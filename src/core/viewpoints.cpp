@@ -5,6 +5,8 @@
 #include <limits>
 #include <optional>
 
+#include "core/binned_block.hpp"
+
 namespace brink {
 
 template <int D>
@@ -31,16 +33,32 @@ CellCoord<D> shifted(const CellCoord<D>& c, const CellCoord<D>& offset) {
   return r;
 }
 
+// The index of each cell's 3^D - 1 neighbours (-1: empty), cell by cell: the empty-cell viewpoints,
+// the cavity candidates and the cavity blocks all read it, so each neighbour is looked up once.
+template <int D>
+std::vector<std::int32_t> neighbour_table(const SparseGrid<D>& grid, const std::vector<CellCoord<D>>& offsets,
+                                          int threads) {
+  const std::size_t per_cell = offsets.size();
+  const std::int64_t cell_count = static_cast<std::int64_t>(grid.cell_count());
+  std::vector<std::int32_t> table(grid.cell_count() * per_cell);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::int64_t c = 0; c < cell_count; ++c) {
+    const auto& cell = grid.cell(static_cast<std::size_t>(c));
+    for (std::size_t o = 0; o < per_cell; ++o)
+      table[static_cast<std::size_t>(c) * per_cell + o] = grid.find(shifted<D>(cell, offsets[o]));
+  }
+  return table;
+}
+
 // Empty cells with a full neighbour, sorted in the grid's cell order and without repeats.
 template <int D>
 std::vector<CellCoord<D>> empty_cells_next_to_full(const SparseGrid<D>& grid,
-                                                   const std::vector<CellCoord<D>>& offsets) {
+                                                   const std::vector<CellCoord<D>>& offsets,
+                                                   std::span<const std::int32_t> neighbours) {
   std::vector<CellCoord<D>> empty;
-  for (const auto& cell : grid.cells())
-    for (const auto& o : offsets) {
-      const CellCoord<D> n = shifted<D>(cell, o);
-      if (grid.find(n) < 0) empty.push_back(n);
-    }
+  for (std::size_t c = 0; c < grid.cell_count(); ++c)
+    for (std::size_t o = 0; o < offsets.size(); ++o)
+      if (neighbours[c * offsets.size() + o] < 0) empty.push_back(shifted<D>(grid.cell(c), offsets[o]));
   const auto order = [](const CellCoord<D>& a, const CellCoord<D>& b) {
     for (int k = D - 1; k >= 0; --k)
       if (a[k] != b[k]) return a[k] < b[k];
@@ -51,54 +69,59 @@ std::vector<CellCoord<D>> empty_cells_next_to_full(const SparseGrid<D>& grid,
   return empty;
 }
 
-// The particles of the 3^D cells around a cell, one array per axis so that the neighbour sums
-// below compile to vector instructions.
-template <int D>
-struct Block {
-  std::array<std::vector<double>, D> axis;
-  void clear() {
-    for (auto& a : axis) a.clear();
-  }
-  void add(const Vec<D>& p) {
-    for (int k = 0; k < D; ++k) axis[k].push_back(p[k]);
-  }
-};
+// Two lanes (one SSE2 register): each keeps its own partial sums, so the loop is branch-free without
+// reassociation, and the result does not depend on the thread count.
+using Lanes = double __attribute__((vector_size(2 * sizeof(double))));
+using LaneMask = std::int64_t __attribute__((vector_size(2 * sizeof(std::int64_t))));
 
 // Eq. 3: V_i = p_i + rho * delta_i / |delta_i|, delta_i = p_i - mean of the particles within 2 rho.
 // `block` holds every particle within 2 rho (one cell edge) of p_i, so also every particle that can be
 // within clearance * rho < rho of V_i. Returns the viewpoint when delta_i is not zero and no particle
 // is closer than clearance * rho.
 template <int D>
-std::optional<Vec<D>> cavity_viewpoint(const Vec<D>& p, const Block<D>& block, double rho, double clearance) {
-  const double reach2 = 4.0 * rho * rho;
-  const std::size_t m = block.axis[0].size();
+std::optional<Vec<D>> cavity_viewpoint(const Vec<D>& p, const BinnedBlock<D>& block, double rho,
+                                       double clearance) {
+  const double reach = 2.0 * rho;
+  const double reach2 = reach * reach;
   // Summing offsets q - p (not positions) keeps the mean exact on lattices far from the origin.
-  double sum[D] = {};
-  double count = 0.0;
-  for (std::size_t j = 0; j < m; ++j) {
-    double d[D], d2 = 0.0;
-    for (int k = 0; k < D; ++k) {
-      d[k] = block.axis[k][j] - p[k];
-      d2 += d[k] * d[k];
+  // A select rather than a branch: whether a block particle is inside the ball is a coin toss.
+  const Lanes zero = {}, one = zero + 1.0;
+  Lanes sum[D] = {}, counts = {};
+  block.for_each_row(p, reach, [&](std::uint32_t begin, std::uint32_t end) {
+    for (std::uint32_t j = begin; j < end; j += 2) {
+      // The second lane of an odd row's last pair reads the next slot (the block is padded) and is
+      // masked off.
+      const LaneMask valid = LaneMask{j, j + 1} < static_cast<std::int64_t>(end);
+      Lanes d[D], d2 = {};
+      for (int k = 0; k < D; ++k) {
+        d[k] = Lanes{block.axis(k)[j], block.axis(k)[j + 1]} - p[k];
+        d2 += d[k] * d[k];
+      }
+      const LaneMask inside = (d2 <= reach2) & valid;
+      for (int k = 0; k < D; ++k) sum[k] += inside ? d[k] : zero;
+      counts += inside ? one : zero;
     }
-    const double inside = d2 <= reach2 ? 1.0 : 0.0;
-    for (int k = 0; k < D; ++k) sum[k] += inside * d[k];
-    count += inside;
-  }
+  });
   Vec<D> delta;
-  for (int k = 0; k < D; ++k) delta[k] = -sum[k] / count;  // count >= 1: p itself
+  const double count = counts[0] + counts[1];  // >= 1: p itself
+  for (int k = 0; k < D; ++k) delta[k] = -(sum[k][0] + sum[k][1]) / count;
   const double length = std::sqrt(squared_norm<D>(delta));
   double magnitude = rho;
   for (int k = 0; k < D; ++k) magnitude = std::max(magnitude, std::abs(p[k]));
   const double noise = 64.0 * std::numeric_limits<double>::epsilon() * magnitude;
   if (!(length > std::max(cavity_delta_tolerance * rho, noise))) return std::nullopt;
   const Vec<D> v = p + (rho / length) * delta;
-  const double clear2 = clearance * rho * clearance * rho;
-  for (std::size_t j = 0; j < m; ++j) {
-    double d2 = 0.0;
-    for (int k = 0; k < D; ++k) d2 += (block.axis[k][j] - v[k]) * (block.axis[k][j] - v[k]);
-    if (d2 < clear2) return std::nullopt;
-  }
+  const double clear = clearance * rho;
+  const double clear2 = clear * clear;
+  bool empty = true;
+  block.for_each_row(v, clear, [&](std::uint32_t begin, std::uint32_t end) {
+    for (std::uint32_t j = begin; j < end && empty; ++j) {
+      double d2 = 0.0;
+      for (int k = 0; k < D; ++k) d2 += (block.axis(k)[j] - v[k]) * (block.axis(k)[j] - v[k]);
+      empty = !(d2 < clear2);
+    }
+  });
+  if (!empty) return std::nullopt;
   return v;
 }
 
@@ -109,7 +132,9 @@ void place_viewpoints(const SparseGrid<D>& grid, std::span<const std::uint8_t> d
                       const DetectOptions& options, int threads, ViewpointSet<D>& out) {
   out.clear();
   const auto offsets = neighbour_offsets<D>();
-  for (const auto& cell : empty_cells_next_to_full<D>(grid, offsets)) {
+  const std::size_t per_cell = offsets.size();
+  const auto neighbours = neighbour_table<D>(grid, offsets, threads);
+  for (const auto& cell : empty_cells_next_to_full<D>(grid, offsets, neighbours)) {
     out.local_positions.push_back(grid.centre_of(cell));
     out.kinds.push_back(ViewpointKind::empty_cell);
   }
@@ -119,30 +144,18 @@ void place_viewpoints(const SparseGrid<D>& grid, std::span<const std::uint8_t> d
   // A cell is a cavity candidate when all its neighbours are full (condition (a)); each of its
   // particles proposes one viewpoint, kept when its ball of radius clearance*rho is empty (b).
   const std::int64_t cell_count = static_cast<std::int64_t>(grid.cell_count());
-  std::vector<std::uint8_t> candidate(grid.cell_count(), 0);
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (std::int64_t c = 0; c < cell_count; ++c) {
-    const auto& cell = grid.cell(static_cast<std::size_t>(c));
-    candidate[c] = std::all_of(offsets.begin(), offsets.end(),
-                               [&](const CellCoord<D>& o) { return grid.find(shifted<D>(cell, o)) >= 0; });
-  }
   // Each thread keeps what it finds with its slot; sorting by slot afterwards gives the same list
   // for any schedule, without an array over all particles (cavity viewpoints are few).
   std::vector<std::pair<std::uint32_t, Vec<D>>> found;
 #pragma omp parallel num_threads(threads)
   {
-    Block<D> block;
+    BinnedBlock<D> block;
     std::vector<std::pair<std::uint32_t, Vec<D>>> mine;
 #pragma omp for schedule(dynamic, 64) nowait
     for (std::int64_t c = 0; c < cell_count; ++c) {
-      if (!candidate[c]) continue;
-      const auto& cell = grid.cell(static_cast<std::size_t>(c));
-      block.clear();
-      for (std::uint32_t s = grid.cell_begin(c); s < grid.cell_end(c); ++s) block.add(grid.local_point(s));
-      for (const auto& o : offsets) {
-        const std::int32_t n = grid.find(shifted<D>(cell, o));
-        for (std::uint32_t s = grid.cell_begin(n); s < grid.cell_end(n); ++s) block.add(grid.local_point(s));
-      }
+      const std::span<const std::int32_t> around(neighbours.data() + c * per_cell, per_cell);
+      if (std::any_of(around.begin(), around.end(), [](std::int32_t n) { return n < 0; })) continue;
+      block.build(grid, static_cast<std::int32_t>(c), around);
       for (std::uint32_t s = grid.cell_begin(c); s < grid.cell_end(c); ++s)
         if (!duplicate_of_previous[s])
           if (const auto v =
