@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <random>
 #include <set>
 
@@ -58,6 +59,49 @@ TEST(SparseGrid, SlotsAreSortedByCellAndKeepEveryParticle) {
   for (std::uint32_t s = 1; s < grid.point_count(); ++s)
     twins_adjacent |= grid.local_point(s) == grid.local_point(s - 1);
   EXPECT_TRUE(twins_adjacent);
+}
+
+// The table is an array over the cells' box when they fill it, a hash otherwise: both must answer
+// like a plain map, also for cells outside the box and for negative coordinates.
+template <int D>
+void expect_table_matches_map(const std::vector<CellCoord<D>>& cells, std::int64_t reach) {
+  CellTable<D> table;
+  table.build(cells);
+  std::map<CellCoord<D>, std::int32_t> expected;
+  for (std::size_t i = 0; i < cells.size(); ++i) expected[cells[i]] = static_cast<std::int32_t>(i);
+  for (const auto& [cell, index] : expected) EXPECT_EQ(table.find(cell), index);
+  std::mt19937 rng(static_cast<unsigned>(cells.size()));
+  std::uniform_int_distribution<std::int64_t> u(-reach, reach);
+  for (int q = 0; q < 20000; ++q) {
+    CellCoord<D> c;
+    for (auto& v : c) v = u(rng);
+    const auto it = expected.find(c);
+    EXPECT_EQ(table.find(c), it == expected.end() ? -1 : it->second);
+  }
+}
+
+TEST(CellTable, ArrayAndHashAnswerLikeAMap) {
+  std::vector<CellCoord<3>> compact, scattered;
+  for (std::int64_t i = -4; i < 5; ++i)
+    for (std::int64_t j = -3; j < 4; ++j)
+      for (std::int64_t k = 0; k < 6; ++k)
+        if ((i + j + k) % 5 != 0) compact.push_back({i, j, k});  // fills most of its box: array
+  std::mt19937 rng(9);
+  std::uniform_int_distribution<std::int64_t> far(-1000000, 1000000);
+  for (int n = 0; n < 300; ++n) scattered.push_back({far(rng) % 7, far(rng), far(rng)});  // hash
+  std::sort(scattered.begin(), scattered.end());
+  scattered.erase(std::unique(scattered.begin(), scattered.end()), scattered.end());
+  expect_table_matches_map<3>(compact, 8);
+  expect_table_matches_map<3>(scattered, 8);
+  for (std::size_t i = 0; i < scattered.size(); i += 10) {
+    CellTable<3> table;
+    table.build(scattered);
+    EXPECT_EQ(table.find(scattered[i]), static_cast<std::int32_t>(i));
+  }
+  std::vector<CellCoord<2>> line;
+  for (std::int64_t i = -50; i < 50; ++i) line.push_back({i, 3});
+  expect_table_matches_map<2>(line, 60);
+  expect_table_matches_map<2>({}, 3);
 }
 
 }  // namespace

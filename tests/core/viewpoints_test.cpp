@@ -92,5 +92,69 @@ TEST(Viewpoints, SphericalHoleGetsCavityViewpointsInsideIt) {
   EXPECT_EQ(place<3>(coords, rho, false).viewpoints.cavity_count, 0u);
 }
 
+// Eq. 3 by brute force over all particles: the cavity viewpoints, in slot order.
+template <int D>
+std::vector<Vec<D>> cavity_viewpoints_by_brute_force(const Placed<D>& p, double rho) {
+  std::vector<Vec<D>> out;
+  const auto offsets = neighbour_offsets<D>();
+  const auto& g = p.grid;
+  for (std::size_t c = 0; c < g.cell_count(); ++c) {
+    bool surrounded = true;
+    for (const auto& o : offsets) {
+      CellCoord<D> n;
+      for (int k = 0; k < D; ++k) n[k] = g.cell(c)[k] + o[k];
+      surrounded &= g.find(n) >= 0;
+    }
+    if (!surrounded) continue;
+    for (std::uint32_t s = g.cell_begin(c); s < g.cell_end(c); ++s) {
+      if (p.duplicate[s]) continue;
+      const Vec<D>& x = g.local_point(s);
+      Vec<D> sum{};
+      double count = 0.0;
+      for (std::uint32_t t = 0; t < g.point_count(); ++t)
+        if (squared_distance<D>(g.local_point(t), x) <= 4.0 * rho * rho) {
+          sum = sum + (g.local_point(t) - x);
+          count += 1.0;
+        }
+      const Vec<D> delta = (-1.0 / count) * sum;
+      const double length = std::sqrt(squared_norm<D>(delta));
+      if (!(length > cavity_delta_tolerance * rho)) continue;
+      const Vec<D> v = x + (rho / length) * delta;
+      bool clear = true;
+      for (std::uint32_t t = 0; t < g.point_count() && clear; ++t)
+        clear = squared_distance<D>(g.local_point(t), v) >= 0.95 * rho * 0.95 * rho;
+      if (clear) out.push_back(v);
+    }
+  }
+  return out;
+}
+
+template <int D>
+void expect_cavities_match_brute_force(const std::vector<double>& coords, double rho) {
+  const auto p = place<D>(coords, rho);
+  const auto expected = cavity_viewpoints_by_brute_force<D>(p, rho);
+  ASSERT_GT(expected.size(), 0u) << "the case must have cavities";
+  ASSERT_EQ(p.viewpoints.cavity_count, expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i)
+    for (int k = 0; k < D; ++k)
+      EXPECT_NEAR(p.viewpoints.local_positions[p.viewpoints.empty_cell_count + i][k], expected[i][k],
+                  1e-9 * rho);
+}
+
+TEST(Viewpoints, CavityViewpointsMatchABruteForceEq3) {
+  // Jittered balls with a hole: many cavity viewpoints, and many near misses of the clearance.
+  expect_cavities_match_brute_force<3>(test::lattice_ball(9.0, 1.0, 0.3, 3.2), 1.0);
+  expect_cavities_match_brute_force<3>(test::lattice_ball(9.0, 1.0, 0.45, 2.6), 1.1);
+  const auto holed_disk = [](double jitter, double hole) {
+    std::vector<double> kept;
+    const auto all = test::lattice_disk(20.0, 1.0, jitter);
+    for (std::size_t i = 0; i + 1 < all.size(); i += 2)
+      if (std::hypot(all[i] - 3.0, all[i + 1]) >= hole) kept.insert(kept.end(), {all[i], all[i + 1]});
+    return kept;
+  };
+  expect_cavities_match_brute_force<2>(holed_disk(0.3, 4.0), 1.0);
+  expect_cavities_match_brute_force<2>(holed_disk(0.45, 2.5), 0.9);
+}
+
 }  // namespace
 }  // namespace brink
