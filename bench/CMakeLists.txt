@@ -11,3 +11,8 @@ target_link_libraries(exact_bench PRIVATE brink fmt::fmt)
 add_executable(io_throughput io_throughput.cpp)
 target_compile_options(io_throughput PRIVATE -Wall -Wextra)
 target_link_libraries(io_throughput PRIVATE brink fmt::fmt)
+
+add_executable(hull_bench hull_bench.cpp)
+target_include_directories(hull_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_options(hull_bench PRIVATE -Wall -Wextra)
+target_link_libraries(hull_bench PRIVATE brink fmt::fmt)

@@ -34,8 +34,9 @@ class BinnedBlock {
 
  private:
   int bin(double x, int k) const {
-    const double b = std::floor((x - origin_[k]) * inverse_bin_);
-    return static_cast<int>(std::clamp(b, 0.0, double{bins_per_axis - 1}));
+    // Clamped first, so truncation is the floor (std::floor is a library call without SSE4.1).
+    const double b = std::clamp((x - origin_[k]) * inverse_bin_, 0.0, double{bins_per_axis - 1});
+    return static_cast<int>(b);
   }
   // Squared distance from x to bin b of axis k, shrunk by the margin.
   double gap2(double x, int b, int k) const {
@@ -98,7 +99,10 @@ void BinnedBlock<D>::build(const SparseGrid<D>& grid, std::int32_t centre,
   }
   for (std::size_t b = 0; b < bins; ++b) bin_start_[b + 1] += bin_start_[b];
   // One slot of padding, so that loops reading two slots at a time may run one past a row's end.
-  for (auto& a : axis_) a.assign(gathered_.size() + 1, 0.0);
+  for (auto& a : axis_) {
+    a.resize(gathered_.size() + 1);
+    a.back() = 0.0;
+  }
   next_.assign(bin_start_.begin(), bin_start_.end() - 1);
   for (std::size_t i = 0; i < gathered_.size(); ++i) {
     const std::uint32_t slot = next_[bin_of_[i]]++;

@@ -20,9 +20,12 @@ constexpr std::int32_t none = -1;
 
 struct Face {
   std::uint32_t v[3];
-  std::int32_t adj[3];          // adj[e]: the face across edge v[e] -> v[(e + 1) % 3]
-  Vec<3> normal;                // floating point, only to choose the farthest point
-  std::int32_t outside = none;  // head of the list of points strictly above this face
+  std::int32_t adj[3];           // adj[e]: the face across edge v[e] -> v[(e + 1) % 3]
+  Vec<3> normal;                 // floating point: (b - a) x (c - a)
+  double offset;                 // normal . a, so that height(q) = normal . q - offset
+  std::int32_t outside = none;   // head of the list of points strictly above this face
+  std::int32_t farthest = none;  // the highest of them
+  double farthest_height = 0.0;
   bool alive = true;
 };
 
@@ -36,35 +39,42 @@ class IncrementalHull {
   bool initial_simplex(std::uint32_t s[4]);
   std::int32_t add_face(std::uint32_t a, std::uint32_t b, std::uint32_t c);
   int orient(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) const;
-  // Sign of q against the plane of f: the stored normal decides when the height is clear of the
-  // rounding bound, the exact orientation otherwise.
-  int side(const Face& f, std::uint32_t q) const {
+  // Sign of q against the plane of f: the stored plane decides when the height is clear of the
+  // rounding bound, the exact orientation otherwise. `h` receives the floating-point height.
+  int side(const Face& f, std::uint32_t q, double& h) const {
+    h = height(f, q);
     if (plane_certain_ >= 0.0) {
-      const double h = height(f, q);
       if (h > plane_certain_) return 1;
       if (h < -plane_certain_) return -1;
     }
     return orient(f.v[0], f.v[1], f.v[2], q);
   }
+  int side(const Face& f, std::uint32_t q) const {
+    double h;
+    return side(f, q, h);
+  }
   bool above(const Face& f, std::uint32_t q) const { return side(f, q) > 0; }
   double height(const Face& f, std::uint32_t q) const {
-    return f.normal[0] * (x_[q][0] - x_[f.v[0]][0]) + f.normal[1] * (x_[q][1] - x_[f.v[0]][1]) +
-           f.normal[2] * (x_[q][2] - x_[f.v[0]][2]);
+    return f.normal[0] * x_[q][0] + f.normal[1] * x_[q][1] + f.normal[2] * x_[q][2] - f.offset;
   }
   void assign(std::uint32_t q, std::span<const std::int32_t> candidates);
   bool add_apex(std::int32_t face);
   bool coplanar_faces(const Face& f, const Face& g) const;
 
   std::span<const Vec<3>> x_;
-  std::vector<Point> p_;
+  Point exact(std::uint32_t i) const { return Point(x_[i][0], x_[i][1], x_[i][2]); }
+  // Set when some sign needed exact arithmetic: coplanar points may then hide non-corners among the
+  // vertices. While it stays clear, every vertex is a corner (see corners()).
+  mutable bool uncertain_ = false;
   double certain_ = -1.0;        // |det| above this has a certain sign; < 0: always ask CGAL
-  double plane_certain_ = -1.0;  // the same for height(), the determinant through a face's normal
+  double plane_certain_ = -1.0;  // the same for height(), the determinant through a face's plane
   std::vector<Face> faces_;
   std::vector<std::int32_t> next_;  // outside-list links, per point
   std::vector<std::int32_t> visible_, horizon_face_, new_faces_, pending_, reassign_;
   std::vector<std::uint32_t> horizon_from_, horizon_to_;
   std::vector<std::int32_t> face_from_vertex_;  // new face whose horizon edge starts at a vertex
   std::vector<std::uint8_t> mark_;              // per face: 1 visible, 2 checked and not visible
+  std::vector<std::uint8_t> is_vertex_;         // per point, in corners()
   std::vector<std::vector<std::int32_t>> incident_;
 };
 
@@ -79,7 +89,8 @@ int IncrementalHull::orient(std::uint32_t a, std::uint32_t b, std::uint32_t c, s
     if (det > certain_) return 1;
     if (det < -certain_) return -1;
   }
-  return orientation(p_[a], p_[b], p_[c], p_[d]);
+  uncertain_ = true;
+  return orientation(exact(a), exact(b), exact(c), exact(d));
 }
 
 std::int32_t IncrementalHull::add_face(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
@@ -90,6 +101,7 @@ std::int32_t IncrementalHull::add_face(std::uint32_t a, std::uint32_t b, std::ui
   f.adj[0] = f.adj[1] = f.adj[2] = none;
   const Vec<3> u = x_[b] - x_[a], w = x_[c] - x_[a];
   f.normal = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+  f.offset = f.normal[0] * x_[a][0] + f.normal[1] * x_[a][1] + f.normal[2] * x_[a][2];
   faces_.push_back(f);
   mark_.push_back(0);
   return static_cast<std::int32_t>(faces_.size() - 1);
@@ -111,9 +123,9 @@ bool IncrementalHull::initial_simplex(std::uint32_t s[4]) {
     const Vec<3> c{r[1] * d[2] - r[2] * d[1], r[2] * d[0] - r[0] * d[2], r[0] * d[1] - r[1] * d[0]};
     if (squared_norm<3>(c) > best) best = squared_norm<3>(c), s[2] = i;
   }
-  if (CGAL::collinear(p_[s[0]], p_[s[1]], p_[s[2]])) {
+  if (CGAL::collinear(exact(s[0]), exact(s[1]), exact(s[2]))) {
     std::uint32_t i = 0;
-    while (i < n && CGAL::collinear(p_[s[0]], p_[s[1]], p_[i])) ++i;
+    while (i < n && CGAL::collinear(exact(s[0]), exact(s[1]), exact(i))) ++i;
     if (i == n) return false;
     s[2] = i;
   }
@@ -135,12 +147,19 @@ bool IncrementalHull::initial_simplex(std::uint32_t s[4]) {
 }
 
 void IncrementalHull::assign(std::uint32_t q, std::span<const std::int32_t> candidates) {
-  for (const std::int32_t f : candidates)
-    if (above(faces_[f], q)) {
-      next_[q] = faces_[f].outside;
-      faces_[f].outside = static_cast<std::int32_t>(q);
+  for (const std::int32_t f : candidates) {
+    Face& face = faces_[f];
+    double h;
+    if (side(face, q, h) > 0) {
+      next_[q] = face.outside;
+      face.outside = static_cast<std::int32_t>(q);
+      if (face.farthest == none || h > face.farthest_height) {
+        face.farthest = static_cast<std::int32_t>(q);
+        face.farthest_height = h;
+      }
       return;
     }
+  }
   // Not above any candidate face: inside the closed hull, never a corner.
 }
 
@@ -150,23 +169,27 @@ bool IncrementalHull::build(std::span<const Vec<3>> points) {
   faces_.clear();
   mark_.clear();
   if (n < 4) return false;
-  p_.clear();
+  uncertain_ = false;
   Vec<3> lo = points[0], hi = points[0];
-  for (const auto& x : points) {
-    p_.emplace_back(x[0], x[1], x[2]);
+  for (const auto& x : points)
     for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], x[k]), hi[k] = std::max(hi[k], x[k]);
-  }
   // CGAL's bound 5.1107127829973299e-15 * maxx * maxy * maxz, with the extent standing for the largest
   // difference (1% margin for the rounding of the extent itself), within CGAL's range checks.
   double extent[3];
   for (int k = 0; k < 3; ++k) extent[k] = (hi[k] - lo[k]) * 1.01;
   const double smallest = std::min({extent[0], extent[1], extent[2]});
   const double largest = std::max({extent[0], extent[1], extent[2]});
-  const bool in_range = smallest > 1e-97 && largest < 1e102;
+  double magnitude[3];  // bounds |x_k| of every point
+  for (int k = 0; k < 3; ++k) magnitude[k] = std::max(std::abs(lo[k]), std::abs(hi[k])) * 1.01;
+  const bool in_range =
+      smallest > 1e-97 && largest < 1e102 && std::max({magnitude[0], magnitude[1], magnitude[2]}) < 1e102;
   certain_ = in_range ? 5.1107127829973299e-15 * extent[0] * extent[1] * extent[2] : -1.0;
-  // height() rounds the differences, the normal's products and the dot product: with u = 2^-53 the
-  // error is at most 46 u E_x E_y E_z (plus O(u^2)); 8e-15 > 72 u leaves room for the second order.
-  plane_certain_ = in_range ? 8e-15 * extent[0] * extent[1] * extent[2] : -1.0;
+  // height() = n . q - n . a with n = (b - a) x (c - a). With u = 2^-53, N_k = E_(k+1) E_(k+2) bounding
+  // |n_k| / 2 and M_k bounding |x_k|: each rounded n_k is off by at most 8 u N_k, each dot product by
+  // 14 u sum N_k M_k, the subtraction adds 4 u sum N_k M_k; 32 u in all, doubled for the second order.
+  const double spread = extent[1] * extent[2] * magnitude[0] + extent[2] * extent[0] * magnitude[1] +
+                        extent[0] * extent[1] * magnitude[2];
+  plane_certain_ = in_range ? 64.0 * 0x1p-53 * spread : -1.0;
   std::uint32_t s[4];
   if (!initial_simplex(s)) return false;
   // Orient the base triangle so that the fourth point is beneath it, then close the tetrahedron.
@@ -195,12 +218,7 @@ bool IncrementalHull::build(std::span<const Vec<3>> points) {
 
 // Adds the farthest point above `face`: removes the faces it sees and cones the horizon to it.
 bool IncrementalHull::add_apex(std::int32_t face) {
-  std::uint32_t apex = static_cast<std::uint32_t>(faces_[face].outside);
-  double best = -1.0;
-  for (std::int32_t q = faces_[face].outside; q != none; q = next_[q]) {
-    const double h = height(faces_[face], static_cast<std::uint32_t>(q));
-    if (h > best) best = h, apex = static_cast<std::uint32_t>(q);
-  }
+  const std::uint32_t apex = static_cast<std::uint32_t>(faces_[face].farthest);
   // Faces strictly visible from the apex form a disc; its boundary edges are the horizon.
   visible_.assign(1, face);
   mark_[face] = 1;
@@ -241,6 +259,9 @@ bool IncrementalHull::add_apex(std::int32_t face) {
     if (next_face == none) continue;
     faces_[nf].adj[1] = next_face;  // edge w -> apex meets the face of edge (w, .) along apex -> w
     faces_[next_face].adj[2] = nf;
+    // Two new faces meet along apex -> w; a certain side here means they are not coplanar (the fast
+    // path of corners() needs every pair of adjacent faces checked so).
+    if (!uncertain_) side(faces_[nf], faces_[next_face].v[1]);
   }
   for (const std::int32_t nf : new_faces_) face_from_vertex_[faces_[nf].v[0]] = none;
   for (const std::int32_t h : horizon_face_) mark_[h] = 0;
@@ -269,6 +290,17 @@ bool IncrementalHull::coplanar_faces(const Face& f, const Face& g) const {
 }
 
 void IncrementalHull::corners(std::vector<std::uint32_t>& out) {
+  if (!uncertain_) {
+    // Every pair of adjacent faces was certainly not coplanar: around each vertex, consecutive faces
+    // lie in distinct planes, and on a convex hull a plane's faces around a vertex are consecutive,
+    // so each vertex has at least three planes and is a corner.
+    is_vertex_.assign(x_.size(), 0);
+    for (const Face& f : faces_)
+      if (f.alive)
+        for (const std::uint32_t v : f.v)
+          if (!is_vertex_[v]) is_vertex_[v] = 1, out.push_back(v);
+    return;
+  }
   if (incident_.size() < x_.size()) incident_.resize(x_.size());
   std::vector<std::uint32_t>& vertices = horizon_from_;  // reuse as scratch
   vertices.clear();
