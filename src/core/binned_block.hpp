@@ -120,24 +120,30 @@ void BinnedBlock<D>::for_each_row(const Vec<D>& centre, double radius, Row&& row
     lo[k] = bin(centre[k] - reach, k);
     hi[k] = bin(centre[k] + reach, k);
   }
-  // A row: bins lo..hi along axis 0 at fixed bins of the other axes, narrowed to the ball's chord.
+  // Squared gaps from the centre to each bin in reach, per axis (0 for the centre's own bin).
+  double gap[D][bins_per_axis];
+  for (int k = 0; k < D; ++k)
+    for (int i = lo[k]; i <= hi[k]; ++i) gap[k][i] = gap2(centre[k], i, k);
+  // A row: the bins along axis 0 at fixed bins of the other axes, trimmed at both ends to those the
+  // ball reaches (a contiguous run, since the gaps grow away from the centre's bin).
   const auto emit = [&](std::array<int, D> b, double across2) {
-    if (across2 > reach2) return;
-    const double half = std::sqrt(reach2 - across2);
-    b[0] = bin(centre[0] - half, 0);
-    const std::size_t first = bin_index(b);
-    b[0] = bin(centre[0] + half, 0);
-    const std::size_t last = bin_index(b);
-    if (bin_start_[first] < bin_start_[last + 1]) row(bin_start_[first], bin_start_[last + 1]);
+    const double left = reach2 - across2;
+    if (left < 0.0) return;
+    int first = lo[0], last = hi[0];
+    while (gap[0][first] > left) ++first;
+    while (gap[0][last] > left) --last;
+    b[0] = first;
+    const std::uint32_t begin = bin_start_[bin_index(b)];
+    b[0] = last;
+    const std::uint32_t end = bin_start_[bin_index(b) + 1];
+    if (begin < end) row(begin, end);
   };
   std::array<int, D> b{};
   if constexpr (D == 2) {
-    for (b[1] = lo[1]; b[1] <= hi[1]; ++b[1]) emit(b, gap2(centre[1], b[1], 1));
+    for (b[1] = lo[1]; b[1] <= hi[1]; ++b[1]) emit(b, gap[1][b[1]]);
   } else {
-    for (b[2] = lo[2]; b[2] <= hi[2]; ++b[2]) {
-      const double g2 = gap2(centre[2], b[2], 2);
-      for (b[1] = lo[1]; b[1] <= hi[1]; ++b[1]) emit(b, g2 + gap2(centre[1], b[1], 1));
-    }
+    for (b[2] = lo[2]; b[2] <= hi[2]; ++b[2])
+      for (b[1] = lo[1]; b[1] <= hi[1]; ++b[1]) emit(b, gap[2][b[2]] + gap[1][b[1]]);
   }
 }
 

@@ -1,6 +1,7 @@
 #include "core/viewpoints.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -54,18 +55,58 @@ std::vector<std::int32_t> neighbour_table(const SparseGrid<D>& grid, const std::
 template <int D>
 std::vector<CellCoord<D>> empty_cells_next_to_full(const SparseGrid<D>& grid,
                                                    const std::vector<CellCoord<D>>& offsets,
-                                                   std::span<const std::int32_t> neighbours) {
+                                                   std::span<const std::int32_t> neighbours, int threads) {
+  const std::size_t per_cell = offsets.size();
+  const std::int64_t cell_count = static_cast<std::int64_t>(grid.cell_count());
   std::vector<CellCoord<D>> empty;
-  for (std::size_t c = 0; c < grid.cell_count(); ++c)
-    for (std::size_t o = 0; o < offsets.size(); ++o)
-      if (neighbours[c * offsets.size() + o] < 0) empty.push_back(shifted<D>(grid.cell(c), offsets[o]));
-  const auto order = [](const CellCoord<D>& a, const CellCoord<D>& b) {
-    for (int k = D - 1; k >= 0; --k)
-      if (a[k] != b[k]) return a[k] < b[k];
-    return false;
-  };
-  std::sort(empty.begin(), empty.end(), order);
-  empty.erase(std::unique(empty.begin(), empty.end()), empty.end());
+  if (cell_count == 0) return empty;
+  // Cells in the grid's order (last axis slowest) packed into one 64-bit key when they fit, with one
+  // cell of room on each side for the neighbours.
+  CellCoord<D> lo = grid.cell(0), hi = grid.cell(0);
+  for (const auto& c : grid.cells())
+    for (int k = 0; k < D; ++k) lo[k] = std::min(lo[k], c[k]), hi[k] = std::max(hi[k], c[k]);
+  int shift[D], bits = 0;
+  for (int k = 0; k < D; ++k) {
+    shift[k] = bits;
+    bits += static_cast<int>(std::bit_width(static_cast<std::uint64_t>(hi[k] - lo[k]) + 2));
+  }
+  if (bits > 64) {
+    for (std::size_t c = 0; c < grid.cell_count(); ++c)
+      for (std::size_t o = 0; o < per_cell; ++o)
+        if (neighbours[c * per_cell + o] < 0) empty.push_back(shifted<D>(grid.cell(c), offsets[o]));
+    std::sort(empty.begin(), empty.end(), [](const CellCoord<D>& a, const CellCoord<D>& b) {
+      for (int k = D - 1; k >= 0; --k)
+        if (a[k] != b[k]) return a[k] < b[k];
+      return false;
+    });
+    empty.erase(std::unique(empty.begin(), empty.end()), empty.end());
+    return empty;
+  }
+  std::vector<std::uint64_t> keys;
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<std::uint64_t> mine;
+#pragma omp for schedule(static) nowait
+    for (std::int64_t c = 0; c < cell_count; ++c)
+      for (std::size_t o = 0; o < per_cell; ++o)
+        if (neighbours[static_cast<std::size_t>(c) * per_cell + o] < 0) {
+          const CellCoord<D> e = shifted<D>(grid.cell(static_cast<std::size_t>(c)), offsets[o]);
+          std::uint64_t key = 0;
+          for (int k = 0; k < D; ++k) key |= static_cast<std::uint64_t>(e[k] - lo[k] + 1) << shift[k];
+          mine.push_back(key);
+        }
+#pragma omp critical
+    keys.insert(keys.end(), mine.begin(), mine.end());
+  }
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  empty.resize(keys.size());
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    for (int k = 0; k < D; ++k) {
+      const std::uint64_t mask =
+          (std::uint64_t{1} << (k + 1 < D ? shift[k + 1] - shift[k] : bits - shift[k])) - 1;
+      empty[i][k] = static_cast<std::int64_t>((keys[i] >> shift[k]) & mask) + lo[k] - 1;
+    }
   return empty;
 }
 
@@ -134,7 +175,7 @@ void place_viewpoints(const SparseGrid<D>& grid, std::span<const std::uint8_t> d
   const auto offsets = neighbour_offsets<D>();
   const std::size_t per_cell = offsets.size();
   const auto neighbours = neighbour_table<D>(grid, offsets, threads);
-  for (const auto& cell : empty_cells_next_to_full<D>(grid, offsets, neighbours)) {
+  for (const auto& cell : empty_cells_next_to_full<D>(grid, offsets, neighbours, threads)) {
     out.local_positions.push_back(grid.centre_of(cell));
     out.kinds.push_back(ViewpointKind::empty_cell);
   }
