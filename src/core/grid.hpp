@@ -2,8 +2,10 @@
 // number of particles and not with the bounding box (a far droplet or a tiny rho costs nothing).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <utility>
 #include <vector>
@@ -108,9 +110,29 @@ void SparseGrid<D>::for_each_within(const Vec<D>& centre, double radius, Visit&&
     hi[k] = static_cast<std::int64_t>(std::floor((centre[k] + radius) / cell_size_));
   }
   const double r2 = radius * radius;
+  // Squared gap from the centre to each cell layer of the box, per axis, so that cells beyond the
+  // radius (the box's corners, a third of it in 3D) are skipped without a lookup. The gaps are shrunk
+  // by a margin for the rounding of cell membership; boxes wider than `layers` are not pruned.
+  constexpr std::int64_t layers = 16;
+  bool prune = true;
+  for (int k = 0; k < D; ++k) prune = prune && hi[k] - lo[k] < layers;
+  double gap2[D][layers] = {};
+  if (prune)
+    for (int k = 0; k < D; ++k) {
+      const double margin =
+          1e-9 * cell_size_ + 64.0 * std::numeric_limits<double>::epsilon() * (std::abs(centre[k]) + radius);
+      for (std::int64_t i = lo[k]; i <= hi[k]; ++i) {
+        const double below = static_cast<double>(i) * cell_size_, above = below + cell_size_;
+        const double g = std::max(0.0, std::max(below - centre[k], centre[k] - above) - margin);
+        gap2[k][i - lo[k]] = g * g;
+      }
+    }
   CellCoord<D> c = lo;
   while (true) {
-    const std::int32_t id = table_.find(c);
+    double gaps = 0.0;
+    if (prune)
+      for (int k = 0; k < D; ++k) gaps += gap2[k][c[k] - lo[k]];
+    const std::int32_t id = gaps <= r2 ? table_.find(c) : -1;
     if (id >= 0)
       for (std::uint32_t s = cell_start_[id]; s < cell_start_[id + 1]; ++s) {
         const double d2 = squared_distance<D>(local_points_[s], centre);

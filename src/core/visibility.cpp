@@ -33,10 +33,8 @@ std::size_t visible_from(const SparseGrid<D>& grid, std::span<const std::uint8_t
   if (!particle_on_viewpoint) scratch.images.push_back(Vec<D>{});
   scratch.corners.clear();
   hull_corners(std::span<const Vec<D>>(scratch.images), scratch.corners);
-  const std::size_t first = visible.size();
   for (const std::uint32_t c : scratch.corners)
     if (c < n) visible.push_back(scratch.slots[c]);
-  std::sort(visible.begin() + static_cast<std::ptrdiff_t>(first), visible.end());
   return n;
 }
 

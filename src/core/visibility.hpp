@@ -19,8 +19,8 @@ struct VisibilityScratch {
   std::vector<std::uint32_t> corners;
 };
 
-// Appends to `visible` the sorted slots seen from one viewpoint (local coordinates). Slots marked in
-// `duplicate_of_previous` are left out (their twin stands for them). The viewpoint itself is never
+// Appends to `visible` the slots (in no particular order) seen from one viewpoint (local coordinates). Slots
+// marked in `duplicate_of_previous` are left out (their twin stands for them). The viewpoint itself is never
 // reported; a particle sitting exactly on it takes its place in the hull. Returns how many particles
 // went into the hull.
 template <int D>
