@@ -40,6 +40,25 @@ TEST(SparseGrid, NeighbourQueryMatchesBruteForce) {
   }
 }
 
+TEST(SparseGrid, NeighbourQueryKeepsParticlesOnTheSphereAndOnCellFaces) {
+  // An integer lattice with cell edge 2 and integer radii: many particles lie exactly on the query
+  // sphere and on cell faces, where the skipped corner cells of the box start.
+  std::vector<Vec<3>> pts;
+  for (int i = -6; i <= 6; ++i)
+    for (int j = -6; j <= 6; ++j)
+      for (int k = -6; k <= 6; ++k) pts.push_back({1e5 + i, 1e5 + j, 1e5 + k});
+  SparseGrid<3> grid;
+  const Vec<3> origin{1e5 - 7.0, 1e5 - 7.0, 1e5 - 7.0};
+  grid.build(pts, origin, 2.0);
+  for (const double r : {1.0, 2.0, 3.0, 4.0, 5.0})
+    for (const Vec<3> c : {Vec<3>{1e5, 1e5, 1e5}, Vec<3>{1e5 + 1, 1e5, 1e5 - 1}, Vec<3>{1e5 + 0.5, 1e5 + 1, 1e5}}) {
+      std::size_t expected = 0, found = 0;
+      for (const auto& p : pts) expected += squared_distance<3>(p - origin, c - origin) <= r * r;
+      grid.for_each_within(c - origin, r, [&](std::uint32_t, double) { ++found; });
+      EXPECT_EQ(found, expected) << "radius " << r;
+    }
+}
+
 TEST(SparseGrid, SlotsAreSortedByCellAndKeepEveryParticle) {
   std::mt19937 rng(6);
   std::uniform_real_distribution<double> u(-3.0, 3.0);
