@@ -27,7 +27,7 @@ std::vector<double> density(std::span<const double> coordinates, double h, int t
       lo[k] = std::min(lo[k], points[i][k]);
     }
   SparseGrid<D> grid;
-  grid.build(points, lo, 2.0 * h);
+  grid.build(points, lo, 2.0 * h, threads);
   const double norm = D == 2 ? 10.0 / (7.0 * M_PI * h * h) : 1.0 / (M_PI * h * h * h);
   const double support2 = 4.0 * h * h;
   std::vector<double> sorted(n, 0.0), out(n);

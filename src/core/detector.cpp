@@ -60,7 +60,7 @@ struct Pipeline {
     // One padding cell below the bounding box; the grid is sparse, so padding costs nothing.
     Vec<D> origin;
     for (int k = 0; k < D; ++k) origin[k] = lo[k] - cell;
-    grid.build(points, origin, cell);
+    grid.build(points, origin, cell, threads);
     duplicate_of_previous.assign(n, 0);
     for (std::uint32_t s = 1; s < n; ++s)
       duplicate_of_previous[s] = grid.local_point(s) == grid.local_point(s - 1);

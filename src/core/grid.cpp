@@ -10,6 +10,29 @@
 #include "brink/error.hpp"
 
 namespace brink {
+namespace {
+
+// Sorts by a strict total order: one piece per thread, sorted side by side, then merged pairwise.
+template <class T, class Less>
+void sort_in_parallel(std::vector<T>& items, const Less& less, int threads) {
+  const std::size_t n = items.size();
+  const std::size_t pieces = threads > 1 && n > 65536 ? static_cast<std::size_t>(threads) : 1;
+  std::vector<std::size_t> bounds(pieces + 1);
+  for (std::size_t p = 0; p <= pieces; ++p) bounds[p] = n * p / pieces;
+#pragma omp parallel for num_threads(threads) schedule(static, 1) if (pieces > 1)
+  for (std::int64_t p = 0; p < static_cast<std::int64_t>(pieces); ++p)
+    std::sort(items.begin() + bounds[p], items.begin() + bounds[p + 1], less);
+  for (std::size_t width = 1; width < pieces; width *= 2)
+#pragma omp parallel for num_threads(threads) schedule(static, 1)
+    for (std::int64_t p = 0; p < static_cast<std::int64_t>(pieces); p += 2 * width) {
+      const std::size_t mid = std::min(pieces, static_cast<std::size_t>(p) + width);
+      const std::size_t end = std::min(pieces, static_cast<std::size_t>(p) + 2 * width);
+      std::inplace_merge(items.begin() + bounds[p], items.begin() + bounds[mid], items.begin() + bounds[end],
+                         less);
+    }
+}
+
+}  // namespace
 
 template <int D>
 std::uint64_t CellTable<D>::hash(const CellCoord<D>& cell) {
@@ -93,28 +116,49 @@ Vec<D> SparseGrid<D>::centre_of(const CellCoord<D>& cell) const {
 }
 
 template <int D>
-void SparseGrid<D>::build(std::span<const Vec<D>> points, const Vec<D>& origin, double cell_size) {
+void SparseGrid<D>::build(std::span<const Vec<D>> points, const Vec<D>& origin, double cell_size,
+                          int threads) {
   origin_ = origin;
   cell_size_ = cell_size;
-  const std::size_t n = points.size();
-  point_cells_.resize(n);
+  const std::int64_t n = static_cast<std::int64_t>(points.size());
+  point_cells_.resize(points.size());
   CellCoord<D> lo, hi;
   lo.fill(std::numeric_limits<std::int64_t>::max());
   hi.fill(std::numeric_limits<std::int64_t>::min());
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec<D> local = points[i] - origin;
-    for (int k = 0; k < D; ++k)
+  std::int64_t bad = n;  // first point too far from the origin
+#pragma omp parallel num_threads(threads)
+  {
+    CellCoord<D> my_lo = lo, my_hi = hi;
+    std::int64_t my_bad = n;
+#pragma omp for schedule(static) nowait
+    for (std::int64_t i = 0; i < n; ++i) {
+      const Vec<D> local = points[i] - origin;
+      bool fits = true;
       // Cell coordinates must fit in 64-bit integers (with room for neighbour offsets).
-      if (!(std::abs(local[k]) / cell_size <= 0x1p60))
-        throw InputError(
-            fmt::format("rho is too small for the data: a coordinate extent of {} spans more than "
-                        "2^60 grid cells of edge {}",
-                        std::abs(local[k]), cell_size));
-    point_cells_[i] = cell_of_local(local);
-    for (int k = 0; k < D; ++k) {
-      lo[k] = std::min(lo[k], point_cells_[i][k]);
-      hi[k] = std::max(hi[k], point_cells_[i][k]);
+      for (int k = 0; k < D; ++k) fits = fits && std::abs(local[k]) / cell_size <= 0x1p60;
+      if (!fits) {
+        my_bad = std::min(my_bad, i);
+        continue;
+      }
+      point_cells_[i] = cell_of_local(local);
+      for (int k = 0; k < D; ++k) {
+        my_lo[k] = std::min(my_lo[k], point_cells_[i][k]);
+        my_hi[k] = std::max(my_hi[k], point_cells_[i][k]);
+      }
     }
+#pragma omp critical
+    {
+      bad = std::min(bad, my_bad);
+      for (int k = 0; k < D; ++k) lo[k] = std::min(lo[k], my_lo[k]), hi[k] = std::max(hi[k], my_hi[k]);
+    }
+  }
+  if (bad < n) {
+    double extent = 0.0;
+    for (int k = 0; k < D; ++k) extent = std::max(extent, std::abs(points[bad][k] - origin[k]));
+    throw InputError(
+        fmt::format("rho is too small for the data: a coordinate extent of {} spans more than "
+                    "2^60 grid cells of edge {}",
+                    extent, cell_size));
   }
   // Cells in lexicographic order (last axis slowest) keep neighbouring cells close in memory. When the
   // cell coordinates fit in 64 bits they are packed into one key, so the sort moves 16-byte pairs.
@@ -123,8 +167,9 @@ void SparseGrid<D>::build(std::span<const Vec<D>> points, const Vec<D>& origin, 
     shift[k] = bits;
     bits += n ? static_cast<int>(std::bit_width(static_cast<std::uint64_t>(hi[k] - lo[k]))) : 0;
   }
-  order_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  order_.resize(points.size());
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
     std::uint64_t key = 0;
     if (bits <= 64)
       for (int k = 0; k < D; ++k) key |= static_cast<std::uint64_t>(point_cells_[i][k] - lo[k]) << shift[k];
@@ -139,15 +184,17 @@ void SparseGrid<D>::build(std::span<const Vec<D>> points, const Vec<D>& origin, 
       if (ca[k] != cb[k]) return ca[k] < cb[k];
     return false;
   };
-  std::sort(order_.begin(), order_.end(), [&](const auto& a, const auto& b) {
+  // A total order (ties broken by index), so the result does not depend on how the sort is split.
+  const auto before = [&](const auto& a, const auto& b) {
     return cell_less(a, b) || (!cell_less(b, a) && a.second < b.second);
-  });
+  };
+  sort_in_parallel(order_, before, threads);
 
-  local_points_.resize(n);
-  input_index_.resize(n);
+  local_points_.resize(points.size());
+  input_index_.resize(points.size());
   cells_.clear();
   cell_start_.clear();
-  for (std::size_t s = 0; s < n; ++s) {
+  for (std::int64_t s = 0; s < n; ++s) {
     const std::uint32_t i = order_[s].second;
     if (s == 0 || point_cells_[i] != point_cells_[order_[s - 1].second]) {
       cells_.push_back(point_cells_[i]);
@@ -156,13 +203,16 @@ void SparseGrid<D>::build(std::span<const Vec<D>> points, const Vec<D>& origin, 
   }
   cell_start_.push_back(static_cast<std::uint32_t>(n));
   // Inside a cell, order by position (then input index), so exact duplicates are next to each other.
-  for (std::size_t c = 0; c + 1 < cell_start_.size(); ++c)
+  const std::int64_t cell_count = static_cast<std::int64_t>(cells_.size());
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 256)
+  for (std::int64_t c = 0; c < cell_count; ++c)
     std::sort(order_.begin() + cell_start_[c], order_.begin() + cell_start_[c + 1],
               [&](const auto& a, const auto& b) {
                 return points[a.second] < points[b.second] ||
                        (points[a.second] == points[b.second] && a.second < b.second);
               });
-  for (std::size_t s = 0; s < n; ++s) {
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::int64_t s = 0; s < n; ++s) {
     input_index_[s] = order_[s].second;
     local_points_[s] = points[order_[s].second] - origin;
   }

@@ -58,7 +58,8 @@ class SparseGrid {
  public:
   // Buckets the points. `origin` is the lower corner of cell (0, ..., 0). Throws InputError when a
   // point lies more than 2^60 cells from the origin (rho far too small for the data's extent).
-  void build(std::span<const Vec<D>> points, const Vec<D>& origin, double cell_size);
+  // The work is shared by `threads` threads; the result does not depend on their number.
+  void build(std::span<const Vec<D>> points, const Vec<D>& origin, double cell_size, int threads = 1);
 
   double cell_size() const { return cell_size_; }
   const Vec<D>& origin() const { return origin_; }

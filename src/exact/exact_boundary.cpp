@@ -56,13 +56,13 @@ std::vector<std::uint8_t> label(std::span<const double> coordinates, const Exact
     }
   // Cells of edge 2 rho: the 3^D block around a cell holds every neighbour within 2 rho.
   const double rho = options.rho, cell_size = 2.0 * rho;
+  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
   SparseGrid<D> grid;
-  grid.build(points, lo, cell_size);
+  grid.build(points, lo, cell_size, threads);
 
   const double reach = rho * (1.0 - options.tie_tolerance);
   const double reach2 = reach * reach, near2 = cell_size * cell_size;
   const auto cells = static_cast<std::int64_t>(grid.cell_count());
-  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
 
 #pragma omp parallel num_threads(threads)
   {

@@ -51,12 +51,33 @@ TEST(SparseGrid, NeighbourQueryKeepsParticlesOnTheSphereAndOnCellFaces) {
   const Vec<3> origin{1e5 - 7.0, 1e5 - 7.0, 1e5 - 7.0};
   grid.build(pts, origin, 2.0);
   for (const double r : {1.0, 2.0, 3.0, 4.0, 5.0})
-    for (const Vec<3> c : {Vec<3>{1e5, 1e5, 1e5}, Vec<3>{1e5 + 1, 1e5, 1e5 - 1}, Vec<3>{1e5 + 0.5, 1e5 + 1, 1e5}}) {
+    for (const Vec<3> c :
+         {Vec<3>{1e5, 1e5, 1e5}, Vec<3>{1e5 + 1, 1e5, 1e5 - 1}, Vec<3>{1e5 + 0.5, 1e5 + 1, 1e5}}) {
       std::size_t expected = 0, found = 0;
       for (const auto& p : pts) expected += squared_distance<3>(p - origin, c - origin) <= r * r;
       grid.for_each_within(c - origin, r, [&](std::uint32_t, double) { ++found; });
       EXPECT_EQ(found, expected) << "radius " << r;
     }
+}
+
+TEST(SparseGrid, ThreadCountDoesNotChangeTheGrid) {
+  // Enough points for the split sort, with duplicates whose order must not depend on the split.
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(0.0, 40.0);
+  std::vector<Vec<3>> pts(150000);
+  for (auto& p : pts) p = {u(rng), u(rng), u(rng)};
+  for (std::size_t i = 0; i < 5000; ++i) pts[pts.size() - 1 - i] = pts[i * 7];
+  SparseGrid<3> one, many;
+  one.build(pts, Vec<3>{}, 1.5, 1);
+  for (const int threads : {2, 3, 4}) {
+    many.build(pts, Vec<3>{}, 1.5, threads);
+    ASSERT_EQ(many.cell_count(), one.cell_count());
+    for (std::size_t c = 0; c < one.cell_count(); ++c) {
+      ASSERT_EQ(many.cell(c), one.cell(c));
+      ASSERT_EQ(many.cell_begin(c), one.cell_begin(c));
+    }
+    for (std::uint32_t s = 0; s < one.point_count(); ++s) ASSERT_EQ(many.input_index(s), one.input_index(s));
+  }
 }
 
 TEST(SparseGrid, SlotsAreSortedByCellAndKeepEveryParticle) {
