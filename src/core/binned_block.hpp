@@ -1,7 +1,9 @@
-// The particles of the 3^D grid cells around one cell, re-bucketed into bins of half a cell edge.
+// The particles of the 3^D grid cells around one cell, in bins of half a cell edge.
 // The cavity test (Eq. 3) asks, for every particle of the centre cell, for its neighbours within one
 // cell edge; walking the 3^D cells visits (6/2)^D times the volume of that ball's bounding cube, the
 // bins about 2.5 times less in 3D. Bins along axis 0 are contiguous, so a ball becomes a few rows.
+// Each grid cell is split into its 2^D half cells once (HalfCells); a block is then assembled by
+// copying whole half cells, since every bin of a block is one half cell of one grid cell.
 #pragma once
 
 #include <algorithm>
@@ -16,13 +18,71 @@
 
 namespace brink {
 
+// Every cell's particles grouped by half cell (axis 0 fastest), one array per axis, in slot order of
+// the cells.
+template <int D>
+class HalfCells {
+ public:
+  static constexpr std::size_t per_cell = std::size_t{1} << D;
+
+  void build(const SparseGrid<D>& grid, int threads);
+  std::uint32_t begin(std::size_t cell, std::size_t half) const { return start_[cell * per_cell + half]; }
+  std::uint32_t end(std::size_t cell, std::size_t half) const { return start_[cell * per_cell + half + 1]; }
+  const double* axis(int k) const { return axis_[k].data(); }
+
+ private:
+  std::array<std::vector<double>, D> axis_;
+  std::vector<std::uint32_t> start_;  // cells * per_cell + 1 entries
+};
+
+template <int D>
+void HalfCells<D>::build(const SparseGrid<D>& grid, int threads) {
+  const std::int64_t cells = static_cast<std::int64_t>(grid.cell_count());
+  const double edge = grid.cell_size(), inverse_half = 2.0 / edge;
+  for (auto& a : axis_) a.resize(grid.point_count());
+  start_.resize(grid.cell_count() * per_cell + 1);
+  start_.back() = static_cast<std::uint32_t>(grid.point_count());
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<std::uint8_t> half_of;
+#pragma omp for schedule(dynamic, 256)
+    for (std::int64_t c = 0; c < cells; ++c) {
+      const auto& cell = grid.cell(static_cast<std::size_t>(c));
+      const std::uint32_t first = grid.cell_begin(c), last = grid.cell_end(c);
+      std::uint32_t count[per_cell + 1] = {};
+      half_of.resize(last - first);
+      for (std::uint32_t s = first; s < last; ++s) {
+        std::size_t h = 0;
+        for (int k = D - 1; k >= 0; --k) {
+          // Clamped: a particle on the cell's upper face may round to the next half.
+          const double t = (grid.local_point(s)[k] - static_cast<double>(cell[k]) * edge) * inverse_half;
+          h = 2 * h + (t >= 1.0 ? 1 : 0);
+        }
+        half_of[s - first] = static_cast<std::uint8_t>(h);
+        ++count[h + 1];
+      }
+      std::uint32_t* start = start_.data() + static_cast<std::size_t>(c) * per_cell;
+      start[0] = first;
+      for (std::size_t h = 1; h < per_cell; ++h) start[h] = start[h - 1] + count[h];
+      std::uint32_t next[per_cell];
+      std::copy(start, start + per_cell, next);
+      for (std::uint32_t s = first; s < last; ++s) {
+        const std::uint32_t slot = next[half_of[s - first]]++;
+        for (int k = 0; k < D; ++k) axis_[k][slot] = grid.local_point(s)[k];
+      }
+    }
+  }
+}
+
 template <int D>
 class BinnedBlock {
  public:
   static constexpr int bins_per_axis = 6;  // 3 cells of 2 bins
 
-  // Gathers the particles of cell `centre` and of the cells `neighbours` (its full neighbours).
-  void build(const SparseGrid<D>& grid, std::int32_t centre, std::span<const std::int32_t> neighbours);
+  // Gathers the particles of cell `centre` and of its neighbours: `neighbours[i]` is the cell at
+  // `offsets[i]` from it, -1 when empty.
+  void build(const SparseGrid<D>& grid, const HalfCells<D>& halves, std::int32_t centre,
+             std::span<const std::int32_t> neighbours, std::span<const CellCoord<D>> offsets);
 
   // Coordinates of the gathered particles along axis k, in bin order, plus one padding slot.
   const double* axis(int k) const { return axis_[k].data(); }
@@ -55,14 +115,19 @@ class BinnedBlock {
   double margin_ = 0.0;  // covers rounding in the bin arithmetic, so no particle in reach is missed
   std::array<std::vector<double>, D> axis_;
   std::vector<std::uint32_t> bin_start_;
-  std::vector<Vec<D>> gathered_;
-  std::vector<std::uint16_t> bin_of_;
-  std::vector<std::uint32_t> next_;
+  std::vector<std::int32_t> source_cell_;  // per bin: the grid cell whose half cell fills it, or -1
+  std::array<std::uint8_t,
+             [] {
+               std::size_t b = 1;
+               for (int k = 0; k < D; ++k) b *= bins_per_axis;
+               return b;
+             }()>
+      source_half_{};
 };
 
 template <int D>
-void BinnedBlock<D>::build(const SparseGrid<D>& grid, std::int32_t centre,
-                           std::span<const std::int32_t> neighbours) {
+void BinnedBlock<D>::build(const SparseGrid<D>& grid, const HalfCells<D>& halves, std::int32_t centre,
+                           std::span<const std::int32_t> neighbours, std::span<const CellCoord<D>> offsets) {
   const CellCoord<D>& cell = grid.cell(static_cast<std::size_t>(centre));
   const double edge = grid.cell_size();
   bin_size_ = 0.5 * edge;
@@ -74,39 +139,43 @@ void BinnedBlock<D>::build(const SparseGrid<D>& grid, std::int32_t centre,
   }
   margin_ = 1e-9 * bin_size_ + 64.0 * std::numeric_limits<double>::epsilon() * magnitude;
 
-  gathered_.clear();
-  const auto gather = [&](std::int32_t id) {
-    if (id < 0) return;
-    for (std::uint32_t s = grid.cell_begin(id); s < grid.cell_end(id); ++s)
-      gathered_.push_back(grid.local_point(s));
-  };
-  gather(centre);
-  for (const std::int32_t n : neighbours) gather(n);
-
-  // Counting sort by bin.
+  // Which half cell fills each bin: bin b_k = 2 (o_k + 1) + h_k for half h of the cell at offset o.
   constexpr std::size_t bins = [] {
     std::size_t b = 1;
     for (int k = 0; k < D; ++k) b *= bins_per_axis;
     return b;
   }();
-  bin_start_.assign(bins + 1, 0);
-  bin_of_.resize(gathered_.size());
-  for (std::size_t i = 0; i < gathered_.size(); ++i) {
-    std::array<int, D> b;
-    for (int k = 0; k < D; ++k) b[k] = bin(gathered_[i][k], k);
-    bin_of_[i] = static_cast<std::uint16_t>(bin_index(b));
-    ++bin_start_[bin_of_[i] + 1];
+  source_cell_.assign(bins, -1);
+  const auto place = [&](std::int32_t id, const CellCoord<D>& o) {
+    if (id < 0) return;
+    for (std::size_t h = 0; h < HalfCells<D>::per_cell; ++h) {
+      std::array<int, D> b;
+      for (int k = 0; k < D; ++k) b[k] = 2 * static_cast<int>(o[k] + 1) + static_cast<int>((h >> k) & 1);
+      const std::size_t i = bin_index(b);
+      source_cell_[i] = id;
+      source_half_[i] = static_cast<std::uint8_t>(h);
+    }
+  };
+  place(centre, CellCoord<D>{});
+  for (std::size_t i = 0; i < offsets.size(); ++i) place(neighbours[i], offsets[i]);
+  bin_start_.resize(bins + 1);
+  bin_start_[0] = 0;
+  for (std::size_t i = 0; i < bins; ++i) {
+    const std::int32_t c = source_cell_[i];
+    bin_start_[i + 1] =
+        bin_start_[i] + (c < 0 ? 0 : halves.end(c, source_half_[i]) - halves.begin(c, source_half_[i]));
   }
-  for (std::size_t b = 0; b < bins; ++b) bin_start_[b + 1] += bin_start_[b];
   // One slot of padding, so that loops reading two slots at a time may run one past a row's end.
   for (auto& a : axis_) {
-    a.resize(gathered_.size() + 1);
+    a.resize(bin_start_[bins] + 1);
     a.back() = 0.0;
   }
-  next_.assign(bin_start_.begin(), bin_start_.end() - 1);
-  for (std::size_t i = 0; i < gathered_.size(); ++i) {
-    const std::uint32_t slot = next_[bin_of_[i]]++;
-    for (int k = 0; k < D; ++k) axis_[k][slot] = gathered_[i][k];
+  for (std::size_t i = 0; i < bins; ++i) {
+    const std::int32_t c = source_cell_[i];
+    if (c < 0) continue;
+    const std::uint32_t from = halves.begin(c, source_half_[i]), to = halves.end(c, source_half_[i]);
+    for (int k = 0; k < D; ++k)
+      std::copy(halves.axis(k) + from, halves.axis(k) + to, axis_[k].begin() + bin_start_[i]);
   }
 }
 

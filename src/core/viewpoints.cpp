@@ -188,6 +188,8 @@ void place_viewpoints(const SparseGrid<D>& grid, std::span<const std::uint8_t> d
   // Each thread keeps what it finds with its slot; sorting by slot afterwards gives the same list
   // for any schedule, without an array over all particles (cavity viewpoints are few).
   std::vector<std::pair<std::uint32_t, Vec<D>>> found;
+  HalfCells<D> halves;
+  halves.build(grid, threads);
 #pragma omp parallel num_threads(threads)
   {
     BinnedBlock<D> block;
@@ -196,7 +198,7 @@ void place_viewpoints(const SparseGrid<D>& grid, std::span<const std::uint8_t> d
     for (std::int64_t c = 0; c < cell_count; ++c) {
       const std::span<const std::int32_t> around(neighbours.data() + c * per_cell, per_cell);
       if (std::any_of(around.begin(), around.end(), [](std::int32_t n) { return n < 0; })) continue;
-      block.build(grid, static_cast<std::int32_t>(c), around);
+      block.build(grid, halves, static_cast<std::int32_t>(c), around, offsets);
       for (std::uint32_t s = grid.cell_begin(c); s < grid.cell_end(c); ++s)
         if (!duplicate_of_previous[s])
           if (const auto v =

@@ -22,6 +22,8 @@ void expect_rows_cover_ball(const std::vector<Vec<D>>& pts, double cell, double 
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   BinnedBlock<D> block;
+  HalfCells<D> halves;
+  halves.build(grid, 2);
   int checked = 0;
   for (std::size_t c = 0; c < grid.cell_count(); ++c) {
     std::vector<std::int32_t> around;
@@ -30,7 +32,7 @@ void expect_rows_cover_ball(const std::vector<Vec<D>>& pts, double cell, double 
       for (int k = 0; k < D; ++k) n[k] = grid.cell(c)[k] + o[k];
       around.push_back(grid.find(n));
     }
-    block.build(grid, static_cast<std::int32_t>(c), around);
+    block.build(grid, halves, static_cast<std::int32_t>(c), around, offsets);
     // The balls the cavity test asks for: radius one edge (2 rho) around a particle of the cell, and
     // radius 0.95 rho around a candidate up to rho (half an edge) outside it. Both lie in the block.
     for (int q = 0; q < 20; ++q) {
