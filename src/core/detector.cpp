@@ -45,25 +45,33 @@ struct Pipeline {
            DetectResult& result) {
     const auto start = Clock::now();
     const std::size_t n = coordinates.size() / D;
+    const std::int64_t count = static_cast<std::int64_t>(n);
     points.resize(n);
     Vec<D> lo, hi;
-    lo.fill(0.0);
-    hi.fill(0.0);
-    for (std::size_t i = 0; i < n; ++i)
-      for (int k = 0; k < D; ++k) {
-        const double x = coordinates[i * D + k];
-        points[i][k] = x;
-        lo[k] = i == 0 ? x : std::min(lo[k], x);
-        hi[k] = i == 0 ? x : std::max(hi[k], x);
-      }
+    for (int k = 0; k < D; ++k) lo[k] = hi[k] = coordinates[k];
+#pragma omp parallel num_threads(threads)
+    {
+      Vec<D> my_lo = lo, my_hi = hi;
+#pragma omp for schedule(static) nowait
+      for (std::int64_t i = 0; i < count; ++i)
+        for (int k = 0; k < D; ++k) {
+          const double x = coordinates[static_cast<std::size_t>(i) * D + k];
+          points[i][k] = x;
+          my_lo[k] = std::min(my_lo[k], x);
+          my_hi[k] = std::max(my_hi[k], x);
+        }
+#pragma omp critical
+      for (int k = 0; k < D; ++k) lo[k] = std::min(lo[k], my_lo[k]), hi[k] = std::max(hi[k], my_hi[k]);
+    }
     const double cell = 2.0 * options.rho;
     // One padding cell below the bounding box; the grid is sparse, so padding costs nothing.
     Vec<D> origin;
     for (int k = 0; k < D; ++k) origin[k] = lo[k] - cell;
     grid.build(points, origin, cell, threads);
-    duplicate_of_previous.assign(n, 0);
-    for (std::uint32_t s = 1; s < n; ++s)
-      duplicate_of_previous[s] = grid.local_point(s) == grid.local_point(s - 1);
+    duplicate_of_previous.resize(n);
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (std::int64_t s = 0; s < count; ++s)
+      duplicate_of_previous[s] = s > 0 && grid.local_point(s) == grid.local_point(s - 1);
     result.full_cell_count = grid.cell_count();
     result.seconds.grid = seconds_since(start);
 
@@ -77,11 +85,15 @@ struct Pipeline {
     result.hull_input_count =
         mark_visible<D>(grid, duplicate_of_previous, viewpoints, options, threads, slot_flags);
     // A duplicate takes the flag of the twin that stood for it (the previous slot).
-    result.is_boundary.assign(n, 0);
-    for (std::uint32_t s = 0; s < n; ++s) {
-      if (duplicate_of_previous[s]) slot_flags[s] = slot_flags[s - 1];
-      result.is_boundary[grid.input_index(s)] = slot_flags[s];
-    }
+    // Runs of twins are short and never cross a cell, so they are resolved cell by cell.
+    result.is_boundary.resize(n);
+    const std::int64_t cells = static_cast<std::int64_t>(grid.cell_count());
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (std::int64_t c = 0; c < cells; ++c)
+      for (std::uint32_t s = grid.cell_begin(c); s < grid.cell_end(c); ++s) {
+        if (duplicate_of_previous[s]) slot_flags[s] = slot_flags[s - 1];
+        result.is_boundary[grid.input_index(s)] = slot_flags[s];
+      }
     result.seconds.visibility = seconds_since(seen);
     result.boundary_count =
         static_cast<std::size_t>(std::count(result.is_boundary.begin(), result.is_boundary.end(), 1));
