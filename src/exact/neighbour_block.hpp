@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstdint>
 #include <vector>
 
@@ -56,17 +57,22 @@ class NeighbourBlock {
       count += d2[b] > 0.0 && d2[b] <= near2;
     }
     // A counting sort by distance bucket leaves an almost sorted list that a final insertion sort
-    // finishes cheaply: far fewer mispredicted branches than a comparison sort.
+    // finishes cheaply: far fewer mispredicted branches than a comparison sort. About one bucket per
+    // candidate keeps the insertion sort linear (a fixed 32 buckets made it most of the time at 270
+    // candidates, rho = 2 spacings).
     keys_.resize(count);
-    std::array<std::uint32_t, buckets + 1> start{};
-    const double scale = buckets / near2;
+    const std::size_t buckets = std::clamp<std::size_t>(std::bit_ceil(count), 32, 4096);
+    start_.assign(buckets + 1, 0);
+    std::uint32_t* start = start_.data();
+    const double scale = static_cast<double>(buckets) / near2;
+    const double last = static_cast<double>(buckets - 1);
     for (std::size_t i = 0; i < count; ++i) {
       const std::uint32_t b = kept_[i];
-      const auto bucket = static_cast<std::uint32_t>(std::min(d2[b] * scale, buckets - 1.0));
+      const auto bucket = static_cast<std::uint32_t>(std::min(d2[b] * scale, last));
       keys_[i] = {d2[b], b, bucket};
       ++start[bucket + 1];
     }
-    for (int i = 0; i < buckets; ++i) start[i + 1] += start[i];
+    for (std::size_t i = 0; i < buckets; ++i) start[i + 1] += start[i];
     sorted_.resize(count);
     for (std::size_t i = 0; i < count; ++i) sorted_[start[keys_[i].bucket]++] = keys_[i];
     for (std::size_t i = 1; i < count; ++i) {
@@ -83,7 +89,6 @@ class NeighbourBlock {
   }
 
  private:
-  static constexpr int buckets = 32;
   struct Key {
     double d2;
     std::uint32_t index;   // in gathering order
@@ -97,6 +102,7 @@ class NeighbourBlock {
   std::vector<double> d2_;
   std::vector<std::uint32_t> kept_;
   std::vector<Key> keys_, sorted_;
+  std::vector<std::uint32_t> start_;
 };
 
 }  // namespace brink::exact
