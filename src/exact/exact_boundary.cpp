@@ -68,14 +68,13 @@ std::vector<std::uint8_t> label(std::span<const double> coordinates, const Exact
   {
     // Per-thread buffers, grown once and reused for every cell.
     exact::NeighbourBlock<D> block;
-    std::vector<exact::Neighbour<D>> near;
     CellOf<D> cell;
 #pragma omp for schedule(dynamic, 8)
     for (std::int64_t c = 0; c < cells; ++c) {
       block.gather(grid, static_cast<std::size_t>(c));
       for (std::uint32_t s = grid.cell_begin(c); s < grid.cell_end(c); ++s) {
-        block.nearest_first(grid.local_point(s), near2, near);
-        flags[grid.input_index(s)] = exact::cell_reaches<D>(cell, near, rho, reach2) ? 1 : 0;
+        block.start(grid.local_point(s), near2);
+        flags[grid.input_index(s)] = exact::cell_reaches<D>(cell, block, rho, reach2) ? 1 : 0;
       }
     }
   }

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "core/grid.hpp"
@@ -35,10 +37,15 @@ class NeighbourBlock {
     }
   }
 
-  // The gathered particles within distance sqrt(near2) of p, relative to p, nearest first (equal
-  // distances in gathering order, so the order never depends on threads). Particles at p itself are
-  // left out: a twin cannot cover its twin's sphere.
-  void nearest_first(const Vec<D>& p, double near2, std::vector<Neighbour<D>>& out) {
+  // Starts the list of the gathered particles within distance sqrt(near2) of p, relative to p,
+  // nearest first (equal distances in gathering order, so the order never depends on threads).
+  // Particles at p itself are left out: a twin cannot cover its twin's sphere. Only about the nearest
+  // `sorted_first` are sorted now; extend() sorts and appends the rest. The clipping of an interior
+  // particle rarely looks past its nearest few, so most lists are never extended (with rho twice the
+  // spacing, 270 candidates of which the cell needs about 30).
+  void start(const Vec<D>& p, double near2) {
+    p_ = p;
+    near2_ = near2;
     const std::size_t m = x_[0].size();
     d2_.resize(m);
     kept_.resize(m);
@@ -56,53 +63,97 @@ class NeighbourBlock {
       kept_[count] = static_cast<std::uint32_t>(b);
       count += d2[b] > 0.0 && d2[b] <= near2;
     }
-    // A counting sort by distance bucket leaves an almost sorted list that a final insertion sort
-    // finishes cheaply: far fewer mispredicted branches than a comparison sort. About one bucket per
-    // candidate keeps the insertion sort linear (a fixed 32 buckets made it most of the time at 270
-    // candidates, rho = 2 spacings).
-    keys_.resize(count);
+    kept_.resize(count);
+    // The inner radius that holds about sorted_first of them, were they spread evenly.
+    const double share = static_cast<double>(sorted_first) / static_cast<double>(std::max<std::size_t>(count, 1));
+    const double inner2 = share < 1.0 ? near2 * std::cbrt(share * share) : near2;
+    inner_.resize(count);
+    outer_.resize(count);
+    std::size_t inner = 0, outer = 0;
+    for (const std::uint32_t b : kept_) {
+      inner_[inner] = outer_[outer] = b;
+      inner += d2[b] <= inner2;
+      outer += d2[b] > inner2;
+    }
+    inner_.resize(inner);
+    outer_.resize(outer);
+    list_.clear();
+    append_sorted(inner_, inner2);
+    covered2_ = inner2;
+    extended_ = outer == 0;
+    if (extended_) covered2_ = std::numeric_limits<double>::infinity();
+  }
+
+  // The list so far: every candidate with squared distance <= covered2() is in it.
+  std::size_t size() const { return list_.size(); }
+  const Neighbour<D>& operator[](std::size_t i) const { return list_[i]; }
+  double covered2() const { return covered2_; }
+  // Appends the remaining candidates, nearest first; false when nothing was left to append.
+  bool extend() {
+    if (extended_) return false;
+    append_sorted(outer_, near2_);
+    covered2_ = std::numeric_limits<double>::infinity();
+    extended_ = true;
+    return true;
+  }
+
+ private:
+  static constexpr std::size_t sorted_first = 40;
+  struct Key {
+    double d2;
+    std::uint32_t index;   // in gathering order
+    std::uint32_t bucket;  // floor(d2 / bound2 * buckets)
+  };
+  static bool before(const Key& a, const Key& b) {
+    return a.d2 < b.d2 || (a.d2 == b.d2 && a.index < b.index);
+  }
+
+  // Sorts the candidates (all with squared distance <= bound2) and appends them to the list. A
+  // counting sort by distance bucket leaves an almost sorted list that a final insertion sort
+  // finishes cheaply: far fewer mispredicted branches than a comparison sort. About one bucket per
+  // candidate keeps the insertion sort linear (a fixed 32 buckets made it most of the time at 270
+  // candidates).
+  void append_sorted(const std::vector<std::uint32_t>& slots, double bound2) {
+    const std::size_t count = slots.size();
     const std::size_t buckets = std::clamp<std::size_t>(std::bit_ceil(count), 32, 4096);
     start_.assign(buckets + 1, 0);
-    std::uint32_t* start = start_.data();
-    const double scale = static_cast<double>(buckets) / near2;
+    keys_.resize(count);
+    const double scale = static_cast<double>(buckets) / bound2;
     const double last = static_cast<double>(buckets - 1);
     for (std::size_t i = 0; i < count; ++i) {
-      const std::uint32_t b = kept_[i];
-      const auto bucket = static_cast<std::uint32_t>(std::min(d2[b] * scale, last));
-      keys_[i] = {d2[b], b, bucket};
-      ++start[bucket + 1];
+      const std::uint32_t b = slots[i];
+      const auto bucket = static_cast<std::uint32_t>(std::min(d2_[b] * scale, last));
+      keys_[i] = {d2_[b], b, bucket};
+      ++start_[bucket + 1];
     }
-    for (std::size_t i = 0; i < buckets; ++i) start[i + 1] += start[i];
+    for (std::size_t i = 0; i < buckets; ++i) start_[i + 1] += start_[i];
     sorted_.resize(count);
-    for (std::size_t i = 0; i < count; ++i) sorted_[start[keys_[i].bucket]++] = keys_[i];
+    for (std::size_t i = 0; i < count; ++i) sorted_[start_[keys_[i].bucket]++] = keys_[i];
     for (std::size_t i = 1; i < count; ++i) {
       const Key key = sorted_[i];
       std::size_t j = i;
       for (; j > 0 && before(key, sorted_[j - 1]); --j) sorted_[j] = sorted_[j - 1];
       sorted_[j] = key;
     }
-    out.resize(count);
+    const std::size_t first = list_.size();
+    list_.resize(first + count);
     for (std::size_t i = 0; i < count; ++i) {
-      for (int k = 0; k < D; ++k) out[i].rel[k] = x_[k][sorted_[i].index] - p[k];
-      out[i].d2 = sorted_[i].d2;
+      Neighbour<D>& nb = list_[first + i];
+      for (int k = 0; k < D; ++k) nb.rel[k] = x_[k][sorted_[i].index] - p_[k];
+      nb.d2 = sorted_[i].d2;
     }
-  }
-
- private:
-  struct Key {
-    double d2;
-    std::uint32_t index;   // in gathering order
-    std::uint32_t bucket;  // floor(d2 / near2 * buckets)
-  };
-  static bool before(const Key& a, const Key& b) {
-    return a.d2 < b.d2 || (a.d2 == b.d2 && a.index < b.index);
   }
 
   std::array<std::vector<double>, D> x_;  // gathered positions, one array per axis
   std::vector<double> d2_;
   std::vector<std::uint32_t> kept_;
+  Vec<D> p_{};
+  double near2_ = 0.0, covered2_ = 0.0;
+  bool extended_ = false;
+  std::vector<std::uint32_t> inner_, outer_;
   std::vector<Key> keys_, sorted_;
   std::vector<std::uint32_t> start_;
+  std::vector<Neighbour<D>> list_;
 };
 
 }  // namespace brink::exact
