@@ -33,6 +33,7 @@ test: build
 
 bench: build
 	scripts/bench_table1.sh $(BUILD)/bin/brink_bench
+	$(BUILD)/bin/hull_bench data/bunny_volume_14k.ply 0.30269443325815193
 
 datasets: deps
 	@scripts/install-deps.sh --with-datasets

@@ -32,6 +32,29 @@ void sort_in_parallel(std::vector<T>& items, const Less& less, int threads) {
     }
 }
 
+// Sorts (key, index) pairs by key with a stable LSD radix sort over the `bits` low bits of the key,
+// 11 bits a pass. The input is in index order, so equal keys stay in index order: the same order as
+// sorting by (key, index).
+void radix_sort_by_key(std::vector<std::pair<std::uint64_t, std::uint32_t>>& items,
+                       std::vector<std::pair<std::uint64_t, std::uint32_t>>& scratch, int bits) {
+  constexpr int digit = 11;
+  constexpr std::size_t buckets = std::size_t{1} << digit;
+  scratch.resize(items.size());
+  std::vector<std::uint32_t> count(buckets);
+  for (int shift = 0; shift < bits; shift += digit) {
+    std::fill(count.begin(), count.end(), 0);
+    for (const auto& item : items) ++count[(item.first >> shift) & (buckets - 1)];
+    std::uint32_t sum = 0;
+    for (auto& c : count) {
+      const std::uint32_t here = c;
+      c = sum;
+      sum += here;
+    }
+    for (const auto& item : items) scratch[count[(item.first >> shift) & (buckets - 1)]++] = item;
+    items.swap(scratch);
+  }
+}
+
 }  // namespace
 
 template <int D>
@@ -188,7 +211,10 @@ void SparseGrid<D>::build(std::span<const Vec<D>> points, const Vec<D>& origin, 
   const auto before = [&](const auto& a, const auto& b) {
     return cell_less(a, b) || (!cell_less(b, a) && a.second < b.second);
   };
-  sort_in_parallel(order_, before, threads);
+  if (bits <= 64)
+    radix_sort_by_key(order_, radix_scratch_, bits);
+  else
+    sort_in_parallel(order_, before, threads);
 
   local_points_.resize(points.size());
   input_index_.resize(points.size());

@@ -98,7 +98,7 @@ class SparseGrid {
   CellTable<D> table_;
   // Scratch of build(), kept so that rebuilding for the next frame does not reallocate.
   std::vector<CellCoord<D>> point_cells_;
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> order_;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> order_, radix_scratch_;
 };
 
 template <int D>
