@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <limits>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "core/grid.hpp"
@@ -86,6 +87,14 @@ class BinnedBlock {
 
   // Coordinates of the gathered particles along axis k, in bin order, plus one padding slot.
   const double* axis(int k) const { return axis_[k].data(); }
+
+  // The index range of the bin that holds x (a cheap first look before a full ball query).
+  std::pair<std::uint32_t, std::uint32_t> bin_around(const Vec<D>& x) const {
+    std::array<int, D> b;
+    for (int k = 0; k < D; ++k) b[k] = bin(x[k], k);
+    const std::size_t i = bin_index(b);
+    return {bin_start_[i], bin_start_[i + 1]};
+  }
 
   // Calls row(begin, end) for index ranges that together hold every gathered particle whose computed
   // distance to `centre` is at most `radius` (they may hold others: callers test each one).

@@ -155,13 +155,17 @@ std::optional<Vec<D>> cavity_viewpoint(const Vec<D>& p, const BinnedBlock<D>& bl
   const double clear = clearance * rho;
   const double clear2 = clear * clear;
   bool empty = true;
-  block.for_each_row(v, clear, [&](std::uint32_t begin, std::uint32_t end) {
+  const auto scan = [&](std::uint32_t begin, std::uint32_t end) {
     for (std::uint32_t j = begin; j < end && empty; ++j) {
       double d2 = 0.0;
       for (int k = 0; k < D; ++k) d2 += (block.axis(k)[j] - v[k]) * (block.axis(k)[j] - v[k]);
       empty = !(d2 < clear2);
     }
-  });
+  };
+  // The bin of V_i first: when the ball is not empty, the culprit is usually there.
+  const auto [first, last] = block.bin_around(v);
+  scan(first, last);
+  if (empty) block.for_each_row(v, clear, scan);
   if (!empty) return std::nullopt;
   return v;
 }
