@@ -65,8 +65,9 @@ class NeighbourBlock {
     }
     kept_.resize(count);
     // The inner radius that holds about sorted_first of them, were they spread evenly.
-    const double share = static_cast<double>(sorted_first) / static_cast<double>(std::max<std::size_t>(count, 1));
-    const double inner2 = share < 1.0 ? near2 * std::cbrt(share * share) : near2;
+    const double share =
+        static_cast<double>(sorted_first) / static_cast<double>(std::max<std::size_t>(count, 1));
+    const double inner2 = share < 1.0 ? near2 * (D == 3 ? std::cbrt(share * share) : share) : near2;
     inner_.resize(count);
     outer_.resize(count);
     std::size_t inner = 0, outer = 0;

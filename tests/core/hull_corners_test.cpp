@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -173,6 +174,36 @@ TEST(HullCorners, MatchesTheReferenceOnLargerDegenerateAndLatticeSets) {
     std::vector<std::uint32_t> reference;
     reference_hull_corners(std::span<const Vec<3>>(images), reference);
     EXPECT_EQ(corners_of<3>(images), std::set<std::uint32_t>(reference.begin(), reference.end())) << offset;
+  }
+}
+
+TEST(HullCorners, NearlyCoplanarSetsMatchTheReference) {
+  // Points on the faces of a cube and on a sphere, each moved by a few units in the last place: the
+  // floating-point plane tests must defer to exact arithmetic whenever their sign is in doubt.
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_int_distribution<int> ulps(-4, 4);
+  const auto nudge = [&](double x) {
+    for (int i = ulps(rng); i != 0; i += i > 0 ? -1 : 1) x = std::nextafter(x, i > 0 ? 2.0 : -2.0);
+    return x;
+  };
+  for (int t = 0; t < 150; ++t) {
+    std::vector<Vec<3>> pts;
+    const double scale = std::pow(10.0, t % 7 - 3);
+    for (int i = 0; i < 60 + t; ++i) {
+      Vec<3> p{u(rng), u(rng), u(rng)};
+      if (t % 2 == 0) {
+        p[i % 3] = i % 2 ? 1.0 : -1.0;  // on a cube face
+      } else {
+        const double r = std::sqrt(squared_norm<3>(p));
+        p = (1.0 / r) * p;  // on the unit sphere
+      }
+      for (auto& c : p) c = nudge(c) * scale;
+      pts.push_back(p);
+    }
+    std::vector<std::uint32_t> reference;
+    reference_hull_corners(std::span<const Vec<3>>(pts), reference);
+    EXPECT_EQ(corners_of<3>(pts), std::set<std::uint32_t>(reference.begin(), reference.end())) << "set " << t;
   }
 }
 
