@@ -57,31 +57,24 @@ class NeighbourBlock {
       for (int k = 0; k < D; ++k) s += (x[k][b] - p[k]) * (x[k][b] - p[k]);
       d2[b] = s;
     }
-    // Keep the candidates within reach (branch-free: they are accepted at random).
+    // The inner radius that would hold about sorted_first candidates were the block's particles spread
+    // evenly (the 2 rho ball is this share of the 3^D block). Only those are collected now
+    // (branch-free: they are accepted at random); extend() collects the rest from the same distances.
+    constexpr double ball_share = D == 3 ? 4.0 * M_PI / 3.0 / 27.0 : M_PI / 9.0;
+    const double share =
+        static_cast<double>(sorted_first) / std::max(1.0, static_cast<double>(m) * ball_share);
+    inner2_ = share < 1.0 ? near2 * (D == 3 ? std::cbrt(share * share) : share) : near2;
+    const double inner2 = inner2_;
+    kept_.resize(m);
     std::size_t count = 0;
     for (std::size_t b = 0; b < m; ++b) {
       kept_[count] = static_cast<std::uint32_t>(b);
-      count += d2[b] > 0.0 && d2[b] <= near2;
+      count += d2[b] > 0.0 && d2[b] <= inner2;
     }
-    kept_.resize(count);
-    // The inner radius that holds about sorted_first of them, were they spread evenly.
-    const double share =
-        static_cast<double>(sorted_first) / static_cast<double>(std::max<std::size_t>(count, 1));
-    const double inner2 = share < 1.0 ? near2 * (D == 3 ? std::cbrt(share * share) : share) : near2;
-    inner_.resize(count);
-    outer_.resize(count);
-    std::size_t inner = 0, outer = 0;
-    for (const std::uint32_t b : kept_) {
-      inner_[inner] = outer_[outer] = b;
-      inner += d2[b] <= inner2;
-      outer += d2[b] > inner2;
-    }
-    inner_.resize(inner);
-    outer_.resize(outer);
     list_.clear();
-    append_sorted(inner_, inner2);
+    append_sorted(kept_.data(), count, inner2);
     covered2_ = inner2;
-    extended_ = outer == 0;
+    extended_ = inner2 >= near2;
     if (extended_) covered2_ = std::numeric_limits<double>::infinity();
   }
 
@@ -92,7 +85,16 @@ class NeighbourBlock {
   // Appends the remaining candidates, nearest first; false when nothing was left to append.
   bool extend() {
     if (extended_) return false;
-    append_sorted(outer_, near2_);
+    const std::size_t m = d2_.size();
+    const double* d2 = d2_.data();
+    const double inner2 = inner2_, near2 = near2_;
+    kept_.resize(m);
+    std::size_t count = 0;
+    for (std::size_t b = 0; b < m; ++b) {
+      kept_[count] = static_cast<std::uint32_t>(b);
+      count += d2[b] > inner2 && d2[b] <= near2;
+    }
+    append_sorted(kept_.data(), count, near2_);
     covered2_ = std::numeric_limits<double>::infinity();
     extended_ = true;
     return true;
@@ -114,8 +116,7 @@ class NeighbourBlock {
   // finishes cheaply: far fewer mispredicted branches than a comparison sort. About one bucket per
   // candidate keeps the insertion sort linear (a fixed 32 buckets made it most of the time at 270
   // candidates).
-  void append_sorted(const std::vector<std::uint32_t>& slots, double bound2) {
-    const std::size_t count = slots.size();
+  void append_sorted(const std::uint32_t* slots, std::size_t count, double bound2) {
     const std::size_t buckets = std::clamp<std::size_t>(std::bit_ceil(count), 32, 4096);
     start_.assign(buckets + 1, 0);
     keys_.resize(count);
@@ -149,9 +150,8 @@ class NeighbourBlock {
   std::vector<double> d2_;
   std::vector<std::uint32_t> kept_;
   Vec<D> p_{};
-  double near2_ = 0.0, covered2_ = 0.0;
+  double near2_ = 0.0, covered2_ = 0.0, inner2_ = 0.0;
   bool extended_ = false;
-  std::vector<std::uint32_t> inner_, outer_;
   std::vector<Key> keys_, sorted_;
   std::vector<std::uint32_t> start_;
   std::vector<Neighbour<D>> list_;
