@@ -65,7 +65,6 @@ class NeighbourBlock {
         static_cast<double>(sorted_first) / std::max(1.0, static_cast<double>(m) * ball_share);
     inner2_ = share < 1.0 ? near2 * (D == 3 ? std::cbrt(share * share) : share) : near2;
     const double inner2 = inner2_;
-    kept_.resize(m);
     std::size_t count = 0;
     for (std::size_t b = 0; b < m; ++b) {
       kept_[count] = static_cast<std::uint32_t>(b);
@@ -73,9 +72,7 @@ class NeighbourBlock {
     }
     list_.clear();
     append_sorted(kept_.data(), count, inner2);
-    covered2_ = inner2;
-    extended_ = inner2 >= near2;
-    if (extended_) covered2_ = std::numeric_limits<double>::infinity();
+    covered2_ = inner2 >= near2 ? std::numeric_limits<double>::infinity() : inner2;
   }
 
   // The list so far: every candidate with squared distance <= covered2() is in it.
@@ -84,11 +81,10 @@ class NeighbourBlock {
   double covered2() const { return covered2_; }
   // Appends the remaining candidates, nearest first; false when nothing was left to append.
   bool extend() {
-    if (extended_) return false;
+    if (covered2_ == std::numeric_limits<double>::infinity()) return false;
     const std::size_t m = d2_.size();
     const double* d2 = d2_.data();
     const double inner2 = inner2_, near2 = near2_;
-    kept_.resize(m);
     std::size_t count = 0;
     for (std::size_t b = 0; b < m; ++b) {
       kept_[count] = static_cast<std::uint32_t>(b);
@@ -96,7 +92,6 @@ class NeighbourBlock {
     }
     append_sorted(kept_.data(), count, near2_);
     covered2_ = std::numeric_limits<double>::infinity();
-    extended_ = true;
     return true;
   }
 
@@ -151,7 +146,6 @@ class NeighbourBlock {
   std::vector<std::uint32_t> kept_;
   Vec<D> p_{};
   double near2_ = 0.0, covered2_ = 0.0, inner2_ = 0.0;
-  bool extended_ = false;
   std::vector<Key> keys_, sorted_;
   std::vector<std::uint32_t> start_;
   std::vector<Neighbour<D>> list_;
