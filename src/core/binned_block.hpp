@@ -10,7 +10,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <span>
 #include <utility>
 #include <vector>
@@ -79,6 +78,7 @@ template <int D>
 class BinnedBlock {
  public:
   static constexpr int bins_per_axis = 6;  // 3 cells of 2 bins
+  static constexpr std::size_t bins = bins_per_axis * bins_per_axis * (D == 3 ? bins_per_axis : 1);
 
   // Gathers the particles of cell `centre` and of its neighbours: `neighbours[i]` is the cell at
   // `offsets[i]` from it, -1 when empty.
@@ -109,9 +109,7 @@ class BinnedBlock {
   }
   // Squared distance from x to bin b of axis k, shrunk by the margin.
   double gap2(double x, int b, int k) const {
-    const double lo = origin_[k] + b * bin_size_, hi = lo + bin_size_;
-    const double g = std::max(0.0, std::max(lo - x, x - hi) - margin_);
-    return g * g;
+    return squared_gap(x, origin_[k] + b * bin_size_, bin_size_, margin_);
   }
   std::size_t bin_index(const std::array<int, D>& b) const {
     std::size_t i = 0;
@@ -124,14 +122,8 @@ class BinnedBlock {
   double margin_ = 0.0;  // covers rounding in the bin arithmetic, so no particle in reach is missed
   std::array<std::vector<double>, D> axis_;
   std::vector<std::uint32_t> bin_start_;
-  std::vector<std::int32_t> source_cell_;  // per bin: the grid cell whose half cell fills it, or -1
-  std::array<std::uint8_t,
-             [] {
-               std::size_t b = 1;
-               for (int k = 0; k < D; ++k) b *= bins_per_axis;
-               return b;
-             }()>
-      source_half_{};
+  std::array<std::int32_t, bins> source_cell_{};  // per bin: the grid cell whose half cell fills it, or -1
+  std::array<std::uint8_t, bins> source_half_{};
 };
 
 template <int D>
@@ -146,15 +138,10 @@ void BinnedBlock<D>::build(const SparseGrid<D>& grid, const HalfCells<D>& halves
     origin_[k] = static_cast<double>(cell[k] - 1) * edge;
     magnitude = std::max(magnitude, std::abs(origin_[k]) + 3.0 * edge);
   }
-  margin_ = 1e-9 * bin_size_ + 64.0 * std::numeric_limits<double>::epsilon() * magnitude;
+  margin_ = rounding_margin(bin_size_, magnitude);
 
   // Which half cell fills each bin: bin b_k = 2 (o_k + 1) + h_k for half h of the cell at offset o.
-  constexpr std::size_t bins = [] {
-    std::size_t b = 1;
-    for (int k = 0; k < D; ++k) b *= bins_per_axis;
-    return b;
-  }();
-  source_cell_.assign(bins, -1);
+  source_cell_.fill(-1);
   const auto place = [&](std::int32_t id, const CellCoord<D>& o) {
     if (id < 0) return;
     for (std::size_t h = 0; h < HalfCells<D>::per_cell; ++h) {

@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <bit>
 #include <limits>
 #include <numeric>
 
@@ -11,26 +10,6 @@
 
 namespace brink {
 namespace {
-
-// Sorts by a strict total order: one piece per thread, sorted side by side, then merged pairwise.
-template <class T, class Less>
-void sort_in_parallel(std::vector<T>& items, const Less& less, int threads) {
-  const std::size_t n = items.size();
-  const std::size_t pieces = threads > 1 && n > 65536 ? static_cast<std::size_t>(threads) : 1;
-  std::vector<std::size_t> bounds(pieces + 1);
-  for (std::size_t p = 0; p <= pieces; ++p) bounds[p] = n * p / pieces;
-#pragma omp parallel for num_threads(threads) schedule(static, 1) if (pieces > 1)
-  for (std::int64_t p = 0; p < static_cast<std::int64_t>(pieces); ++p)
-    std::sort(items.begin() + bounds[p], items.begin() + bounds[p + 1], less);
-  for (std::size_t width = 1; width < pieces; width *= 2)
-#pragma omp parallel for num_threads(threads) schedule(static, 1)
-    for (std::int64_t p = 0; p < static_cast<std::int64_t>(pieces); p += 2 * width) {
-      const std::size_t mid = std::min(pieces, static_cast<std::size_t>(p) + width);
-      const std::size_t end = std::min(pieces, static_cast<std::size_t>(p) + 2 * width);
-      std::inplace_merge(items.begin() + bounds[p], items.begin() + bounds[mid], items.begin() + bounds[end],
-                         less);
-    }
-}
 
 // Sorts (key, index) pairs by key with a stable LSD radix sort over the `bits` low bits of the key,
 // 11 bits a pass. The input is in index order, so equal keys stay in index order: the same order as
@@ -70,13 +49,20 @@ std::uint64_t CellTable<D>::hash(const CellCoord<D>& cell) {
 
 template <int D>
 void CellTable<D>::build(std::span<const CellCoord<D>> cells) {
+  CellCoord<D> lo{}, hi{};
+  if (!cells.empty()) lo = hi = cells[0];
+  for (const auto& c : cells)
+    for (int k = 0; k < D; ++k) lo[k] = std::min(lo[k], c[k]), hi[k] = std::max(hi[k], c[k]);
+  build(cells, lo, hi);
+}
+
+template <int D>
+void CellTable<D>::build(std::span<const CellCoord<D>> cells, const CellCoord<D>& lo,
+                         const CellCoord<D>& hi) {
   box_.clear();
   keys_.clear();
   values_.clear();
   if (cells.empty()) return;
-  CellCoord<D> lo = cells[0], hi = cells[0];
-  for (const auto& c : cells)
-    for (int k = 0; k < D; ++k) lo[k] = std::min(lo[k], c[k]), hi[k] = std::max(hi[k], c[k]);
   // Extents in double first: they may overflow 64 bits.
   double volume = 1.0;
   for (int k = 0; k < D; ++k) volume *= static_cast<double>(hi[k]) - static_cast<double>(lo[k]) + 1.0;
@@ -183,38 +169,24 @@ void SparseGrid<D>::build(std::span<const Vec<D>> points, const Vec<D>& origin, 
                     "2^60 grid cells of edge {}",
                     extent, cell_size));
   }
-  // Cells in lexicographic order (last axis slowest) keep neighbouring cells close in memory. When the
-  // cell coordinates fit in 64 bits they are packed into one key, so the sort moves 16-byte pairs.
-  int shift[D], bits = 0;
-  for (int k = 0; k < D; ++k) {
-    shift[k] = bits;
-    bits += n ? static_cast<int>(std::bit_width(static_cast<std::uint64_t>(hi[k] - lo[k]))) : 0;
-  }
+  cells_lo_ = lo;
+  cells_hi_ = hi;
+  // Cells in the grid's order (last axis slowest) keep neighbouring cells close in memory. When the
+  // cell coordinates fit in 64 bits they are packed into one key and radix sorted.
+  CellKeys<D> keys;
+  if (n > 0) keys = CellKeys<D>(lo, hi, 0);
   order_.resize(points.size());
 #pragma omp parallel for num_threads(threads) schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
-    std::uint64_t key = 0;
-    if (bits <= 64)
-      for (int k = 0; k < D; ++k) key |= static_cast<std::uint64_t>(point_cells_[i][k] - lo[k]) << shift[k];
-    order_[i] = {key, static_cast<std::uint32_t>(i)};
-  }
-  const auto cell_less = [&](const std::pair<std::uint64_t, std::uint32_t>& a,
-                             const std::pair<std::uint64_t, std::uint32_t>& b) {
-    if (bits <= 64) return a.first < b.first;
-    const auto& ca = point_cells_[a.second];
-    const auto& cb = point_cells_[b.second];
-    for (int k = D - 1; k >= 0; --k)
-      if (ca[k] != cb[k]) return ca[k] < cb[k];
-    return false;
-  };
-  // A total order (ties broken by index), so the result does not depend on how the sort is split.
-  const auto before = [&](const auto& a, const auto& b) {
-    return cell_less(a, b) || (!cell_less(b, a) && a.second < b.second);
-  };
-  if (bits <= 64)
-    radix_sort_by_key(order_, radix_scratch_, bits);
+  for (std::int64_t i = 0; i < n; ++i)
+    order_[i] = {keys.fits() ? keys.pack(point_cells_[i]) : 0, static_cast<std::uint32_t>(i)};
+  if (keys.fits())
+    radix_sort_by_key(order_, radix_scratch_, keys.bits());
   else
-    sort_in_parallel(order_, before, threads);
+    std::sort(order_.begin(), order_.end(), [&](const auto& a, const auto& b) {
+      const auto& ca = point_cells_[a.second];
+      const auto& cb = point_cells_[b.second];
+      return cell_before<D>(ca, cb) || (ca == cb && a.second < b.second);
+    });
 
   local_points_.resize(points.size());
   input_index_.resize(points.size());
@@ -242,7 +214,7 @@ void SparseGrid<D>::build(std::span<const Vec<D>> points, const Vec<D>& origin, 
     input_index_[s] = order_[s].second;
     local_points_[s] = points[order_[s].second] - origin;
   }
-  table_.build(cells_);
+  table_.build(cells_, lo, hi);
 }
 
 template class CellTable<2>;

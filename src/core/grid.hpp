@@ -3,6 +3,8 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -17,6 +19,63 @@ namespace brink {
 template <int D>
 using CellCoord = std::array<std::int64_t, D>;
 
+// Allowance for rounding when positions are compared with cell or bin faces computed from an origin:
+// 1e-9 of the edge plus 64 ulps of the coordinates' magnitude. Queries shrink their gaps by it, so a
+// particle assigned to a cell by floor() is never missed.
+inline double rounding_margin(double edge, double magnitude) {
+  return 1e-9 * edge + 64.0 * std::numeric_limits<double>::epsilon() * magnitude;
+}
+
+// Squared distance from x to the interval [lo, lo + width], shrunk by `margin`.
+inline double squared_gap(double x, double lo, double width, double margin) {
+  const double g = std::max(0.0, std::max(lo - x, x - (lo + width)) - margin);
+  return g * g;
+}
+
+// The grid's cell order: lexicographic with the last axis slowest.
+template <int D>
+bool cell_before(const CellCoord<D>& a, const CellCoord<D>& b) {
+  for (int k = D - 1; k >= 0; --k)
+    if (a[k] != b[k]) return a[k] < b[k];
+  return false;
+}
+
+// The cells of the box [lo - room, hi + room] packed into one 64-bit key each, so that keys compare
+// like cell_before(); usable when fits().
+template <int D>
+class CellKeys {
+ public:
+  CellKeys() = default;  // an empty box: no bits
+  CellKeys(const CellCoord<D>& lo, const CellCoord<D>& hi, std::int64_t room) {
+    bits_ = 0;
+    for (int k = 0; k < D; ++k) {
+      base_[k] = lo[k] - room;
+      shift_[k] = bits_;
+      bits_ += static_cast<int>(std::bit_width(static_cast<std::uint64_t>(hi[k] - lo[k] + 2 * room)));
+    }
+  }
+  bool fits() const { return bits_ <= 64; }
+  int bits() const { return bits_; }
+  std::uint64_t pack(const CellCoord<D>& c) const {
+    std::uint64_t key = 0;
+    for (int k = 0; k < D; ++k) key |= static_cast<std::uint64_t>(c[k] - base_[k]) << shift_[k];
+    return key;
+  }
+  CellCoord<D> unpack(std::uint64_t key) const {
+    CellCoord<D> c;
+    for (int k = 0; k < D; ++k) {
+      const int width = (k + 1 < D ? shift_[k + 1] : bits_) - shift_[k];
+      c[k] = static_cast<std::int64_t>((key >> shift_[k]) & ((std::uint64_t{1} << width) - 1)) + base_[k];
+    }
+    return c;
+  }
+
+ private:
+  CellCoord<D> base_{};
+  int shift_[D] = {};
+  int bits_ = 0;
+};
+
 // Map from cell coordinates to a dense index. When the full cells fill a good part of their bounding
 // box (a fluid volume), the map is an array over that box: one load per lookup. Otherwise (droplets
 // far apart, thin sheets) it is an open-addressing hash, so memory follows the number of cells.
@@ -24,6 +83,8 @@ template <int D>
 class CellTable {
  public:
   void build(std::span<const CellCoord<D>> cells);
+  // The same when the cells' bounds are known.
+  void build(std::span<const CellCoord<D>> cells, const CellCoord<D>& lo, const CellCoord<D>& hi);
   // Index of the cell, or -1 when the cell holds no particle.
   std::int32_t find(const CellCoord<D>& cell) const {
     if (!box_.empty()) {
@@ -66,6 +127,9 @@ class SparseGrid {
   std::size_t cell_count() const { return cells_.size(); }
   const CellCoord<D>& cell(std::size_t c) const { return cells_[c]; }
   const std::vector<CellCoord<D>>& cells() const { return cells_; }
+  // The lowest and highest cell coordinate on each axis over the full cells (meaningless when empty).
+  const CellCoord<D>& cells_lo() const { return cells_lo_; }
+  const CellCoord<D>& cells_hi() const { return cells_hi_; }
 
   // Particles of cell c are sorted slots [cell_begin(c), cell_end(c)).
   std::uint32_t cell_begin(std::size_t c) const { return cell_start_[c]; }
@@ -94,6 +158,7 @@ class SparseGrid {
   std::vector<Vec<D>> local_points_;
   std::vector<std::uint32_t> input_index_;
   std::vector<CellCoord<D>> cells_;
+  CellCoord<D> cells_lo_{}, cells_hi_{};
   std::vector<std::uint32_t> cell_start_;
   CellTable<D> table_;
   // Scratch of build(), kept so that rebuilding for the next frame does not reallocate.
@@ -120,13 +185,9 @@ void SparseGrid<D>::for_each_within(const Vec<D>& centre, double radius, Visit&&
   double gap2[D][layers] = {};
   if (prune)
     for (int k = 0; k < D; ++k) {
-      const double margin =
-          1e-9 * cell_size_ + 64.0 * std::numeric_limits<double>::epsilon() * (std::abs(centre[k]) + radius);
-      for (std::int64_t i = lo[k]; i <= hi[k]; ++i) {
-        const double below = static_cast<double>(i) * cell_size_, above = below + cell_size_;
-        const double g = std::max(0.0, std::max(below - centre[k], centre[k] - above) - margin);
-        gap2[k][i - lo[k]] = g * g;
-      }
+      const double margin = rounding_margin(cell_size_, std::abs(centre[k]) + radius);
+      for (std::int64_t i = lo[k]; i <= hi[k]; ++i)
+        gap2[k][i - lo[k]] = squared_gap(centre[k], static_cast<double>(i) * cell_size_, cell_size_, margin);
     }
   CellCoord<D> c = lo;
   while (true) {

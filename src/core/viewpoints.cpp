@@ -1,7 +1,6 @@
 #include "core/viewpoints.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -59,54 +58,31 @@ std::vector<CellCoord<D>> empty_cells_next_to_full(const SparseGrid<D>& grid,
   const std::size_t per_cell = offsets.size();
   const std::int64_t cell_count = static_cast<std::int64_t>(grid.cell_count());
   std::vector<CellCoord<D>> empty;
-  if (cell_count == 0) return empty;
-  // Cells in the grid's order (last axis slowest) packed into one 64-bit key when they fit, with one
-  // cell of room on each side for the neighbours.
-  CellCoord<D> lo = grid.cell(0), hi = grid.cell(0);
-  for (const auto& c : grid.cells())
-    for (int k = 0; k < D; ++k) lo[k] = std::min(lo[k], c[k]), hi[k] = std::max(hi[k], c[k]);
-  int shift[D], bits = 0;
-  for (int k = 0; k < D; ++k) {
-    shift[k] = bits;
-    bits += static_cast<int>(std::bit_width(static_cast<std::uint64_t>(hi[k] - lo[k]) + 2));
-  }
-  if (bits > 64) {
-    for (std::size_t c = 0; c < grid.cell_count(); ++c)
-      for (std::size_t o = 0; o < per_cell; ++o)
-        if (neighbours[c * per_cell + o] < 0) empty.push_back(shifted<D>(grid.cell(c), offsets[o]));
-    std::sort(empty.begin(), empty.end(), [](const CellCoord<D>& a, const CellCoord<D>& b) {
-      for (int k = D - 1; k >= 0; --k)
-        if (a[k] != b[k]) return a[k] < b[k];
-      return false;
-    });
-    empty.erase(std::unique(empty.begin(), empty.end()), empty.end());
-    return empty;
-  }
-  std::vector<std::uint64_t> keys;
 #pragma omp parallel num_threads(threads)
   {
-    std::vector<std::uint64_t> mine;
+    std::vector<CellCoord<D>> mine;
 #pragma omp for schedule(static) nowait
     for (std::int64_t c = 0; c < cell_count; ++c)
       for (std::size_t o = 0; o < per_cell; ++o)
-        if (neighbours[static_cast<std::size_t>(c) * per_cell + o] < 0) {
-          const CellCoord<D> e = shifted<D>(grid.cell(static_cast<std::size_t>(c)), offsets[o]);
-          std::uint64_t key = 0;
-          for (int k = 0; k < D; ++k) key |= static_cast<std::uint64_t>(e[k] - lo[k] + 1) << shift[k];
-          mine.push_back(key);
-        }
+        if (neighbours[static_cast<std::size_t>(c) * per_cell + o] < 0)
+          mine.push_back(shifted<D>(grid.cell(static_cast<std::size_t>(c)), offsets[o]));
 #pragma omp critical
-    keys.insert(keys.end(), mine.begin(), mine.end());
+    empty.insert(empty.end(), mine.begin(), mine.end());
   }
-  std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-  empty.resize(keys.size());
-  for (std::size_t i = 0; i < keys.size(); ++i)
-    for (int k = 0; k < D; ++k) {
-      const std::uint64_t mask =
-          (std::uint64_t{1} << (k + 1 < D ? shift[k + 1] - shift[k] : bits - shift[k])) - 1;
-      empty[i][k] = static_cast<std::int64_t>((keys[i] >> shift[k]) & mask) + lo[k] - 1;
-    }
+  if (empty.empty()) return empty;
+  // Sorted as packed 64-bit keys when they fit (one cell of room around the full cells' box).
+  const CellKeys<D> keys(grid.cells_lo(), grid.cells_hi(), 1);
+  if (!keys.fits()) {
+    std::sort(empty.begin(), empty.end(), cell_before<D>);
+    empty.erase(std::unique(empty.begin(), empty.end()), empty.end());
+    return empty;
+  }
+  std::vector<std::uint64_t> packed(empty.size());
+  for (std::size_t i = 0; i < empty.size(); ++i) packed[i] = keys.pack(empty[i]);
+  std::sort(packed.begin(), packed.end());
+  packed.erase(std::unique(packed.begin(), packed.end()), packed.end());
+  empty.resize(packed.size());
+  for (std::size_t i = 0; i < packed.size(); ++i) empty[i] = keys.unpack(packed[i]);
   return empty;
 }
 
