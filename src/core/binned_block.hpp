@@ -19,27 +19,31 @@
 namespace brink {
 
 // Every cell's particles grouped by half cell (axis 0 fastest), one array per axis, in slot order of
-// the cells.
+// the cells; with `keep_slots`, also each particle's grid slot.
 template <int D>
 class HalfCells {
  public:
   static constexpr std::size_t per_cell = std::size_t{1} << D;
 
-  void build(const SparseGrid<D>& grid, int threads);
+  void build(const SparseGrid<D>& grid, int threads, bool keep_slots = false);
   std::uint32_t begin(std::size_t cell, std::size_t half) const { return start_[cell * per_cell + half]; }
   std::uint32_t end(std::size_t cell, std::size_t half) const { return start_[cell * per_cell + half + 1]; }
   const double* axis(int k) const { return axis_[k].data(); }
+  bool has_slots() const { return !slots_.empty(); }
+  const std::uint32_t* slots() const { return slots_.data(); }
 
  private:
   std::array<std::vector<double>, D> axis_;
+  std::vector<std::uint32_t> slots_;  // empty unless kept
   std::vector<std::uint32_t> start_;  // cells * per_cell + 1 entries
 };
 
 template <int D>
-void HalfCells<D>::build(const SparseGrid<D>& grid, int threads) {
+void HalfCells<D>::build(const SparseGrid<D>& grid, int threads, bool keep_slots) {
   const std::int64_t cells = static_cast<std::int64_t>(grid.cell_count());
   const double edge = grid.cell_size(), inverse_half = 2.0 / edge;
   for (auto& a : axis_) a.resize(grid.point_count());
+  slots_.resize(keep_slots && grid.point_count() > 0 ? grid.point_count() : 0);
   start_.resize(grid.cell_count() * per_cell + 1);
   start_.back() = static_cast<std::uint32_t>(grid.point_count());
 #pragma omp parallel num_threads(threads)
@@ -69,6 +73,7 @@ void HalfCells<D>::build(const SparseGrid<D>& grid, int threads) {
       for (std::uint32_t s = first; s < last; ++s) {
         const std::uint32_t slot = next[half_of[s - first]]++;
         for (int k = 0; k < D; ++k) axis_[k][slot] = grid.local_point(s)[k];
+        if (keep_slots) slots_[slot] = s;
       }
     }
   }
@@ -87,6 +92,9 @@ class BinnedBlock {
 
   // Coordinates of the gathered particles along axis k, in bin order, plus one padding slot.
   const double* axis(int k) const { return axis_[k].data(); }
+  // Their grid slots, when the half cells kept them.
+  const std::uint32_t* slots() const { return slots_.data(); }
+  std::uint32_t size() const { return bin_start_.back(); }
 
   // The index range of the bin that holds x (a cheap first look before a full ball query).
   std::pair<std::uint32_t, std::uint32_t> bin_around(const Vec<D>& x) const {
@@ -121,6 +129,7 @@ class BinnedBlock {
   double bin_size_ = 1.0, inverse_bin_ = 1.0;
   double margin_ = 0.0;  // covers rounding in the bin arithmetic, so no particle in reach is missed
   std::array<std::vector<double>, D> axis_;
+  std::vector<std::uint32_t> slots_;
   std::vector<std::uint32_t> bin_start_;
   std::array<std::int32_t, bins> source_cell_{};  // per bin: the grid cell whose half cell fills it, or -1
   std::array<std::uint8_t, bins> source_half_{};
@@ -166,12 +175,14 @@ void BinnedBlock<D>::build(const SparseGrid<D>& grid, const HalfCells<D>& halves
     a.resize(bin_start_[bins] + 1);
     a.back() = 0.0;
   }
+  slots_.resize(halves.has_slots() ? bin_start_[bins] : 0);
   for (std::size_t i = 0; i < bins; ++i) {
     const std::int32_t c = source_cell_[i];
     if (c < 0) continue;
     const std::uint32_t from = halves.begin(c, source_half_[i]), to = halves.end(c, source_half_[i]);
     for (int k = 0; k < D; ++k)
       std::copy(halves.axis(k) + from, halves.axis(k) + to, axis_[k].begin() + bin_start_[i]);
+    if (halves.has_slots()) std::copy(halves.slots() + from, halves.slots() + to, slots_.begin() + bin_start_[i]);
   }
 }
 

@@ -6,49 +6,11 @@
 #include <optional>
 
 #include "core/binned_block.hpp"
+#include "core/neighbour_cells.hpp"
 
 namespace brink {
 
-template <int D>
-std::vector<CellCoord<D>> neighbour_offsets() {
-  std::vector<CellCoord<D>> offsets;
-  CellCoord<D> o;
-  o.fill(-1);
-  while (true) {
-    if (std::any_of(o.begin(), o.end(), [](std::int64_t v) { return v != 0; })) offsets.push_back(o);
-    int k = 0;
-    while (k < D && o[k] == 1) o[k++] = -1;
-    if (k == D) break;
-    ++o[k];
-  }
-  return offsets;
-}
-
 namespace {
-
-template <int D>
-CellCoord<D> shifted(const CellCoord<D>& c, const CellCoord<D>& offset) {
-  CellCoord<D> r;
-  for (int k = 0; k < D; ++k) r[k] = c[k] + offset[k];
-  return r;
-}
-
-// The index of each cell's 3^D - 1 neighbours (-1: empty), cell by cell: the empty-cell viewpoints,
-// the cavity candidates and the cavity blocks all read it, so each neighbour is looked up once.
-template <int D>
-std::vector<std::int32_t> neighbour_table(const SparseGrid<D>& grid, const std::vector<CellCoord<D>>& offsets,
-                                          int threads) {
-  const std::size_t per_cell = offsets.size();
-  const std::int64_t cell_count = static_cast<std::int64_t>(grid.cell_count());
-  std::vector<std::int32_t> table(grid.cell_count() * per_cell);
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (std::int64_t c = 0; c < cell_count; ++c) {
-    const auto& cell = grid.cell(static_cast<std::size_t>(c));
-    for (std::size_t o = 0; o < per_cell; ++o)
-      table[static_cast<std::size_t>(c) * per_cell + o] = grid.find(shifted<D>(cell, offsets[o]));
-  }
-  return table;
-}
 
 // Empty cells with a full neighbour, sorted in the grid's cell order and without repeats.
 template <int D>
@@ -196,8 +158,6 @@ void place_viewpoints(const SparseGrid<D>& grid, std::span<const std::uint8_t> d
   out.cavity_count = out.local_positions.size() - out.empty_cell_count;
 }
 
-template std::vector<CellCoord<2>> neighbour_offsets<2>();
-template std::vector<CellCoord<3>> neighbour_offsets<3>();
 template void place_viewpoints<2>(const SparseGrid<2>&, std::span<const std::uint8_t>, const DetectOptions&,
                                   int, ViewpointSet<2>&);
 template void place_viewpoints<3>(const SparseGrid<3>&, std::span<const std::uint8_t>, const DetectOptions&,

@@ -40,8 +40,4 @@ extern template void place_viewpoints<2>(const SparseGrid<2>&, std::span<const s
 extern template void place_viewpoints<3>(const SparseGrid<3>&, std::span<const std::uint8_t>,
                                          const DetectOptions&, int, ViewpointSet<3>&);
 
-// The 3^D - 1 offsets of a cell's neighbours (diagonals included).
-template <int D>
-std::vector<CellCoord<D>> neighbour_offsets();
-
 }  // namespace brink

@@ -7,7 +7,9 @@
 
 #include "brink/error.hpp"
 #include "brink/exact.hpp"
+#include "core/binned_block.hpp"
 #include "core/grid.hpp"
+#include "core/neighbour_cells.hpp"
 #include "exact/cell_polygon.hpp"
 #include "exact/cell_polyhedron.hpp"
 #include "exact/cell_reach.hpp"
@@ -63,6 +65,10 @@ std::vector<std::uint8_t> label(std::span<const double> coordinates, const Exact
   const double reach = rho * (1.0 - options.tie_tolerance);
   const double reach2 = reach * reach, near2 = cell_size * cell_size;
   const auto cells = static_cast<std::int64_t>(grid.cell_count());
+  const auto offsets = neighbour_offsets<D>();
+  const auto neighbours = neighbour_table<D>(grid, offsets, threads);
+  HalfCells<D> halves;
+  halves.build(grid, threads, /*keep_slots=*/true);
 
 #pragma omp parallel num_threads(threads)
   {
@@ -71,7 +77,8 @@ std::vector<std::uint8_t> label(std::span<const double> coordinates, const Exact
     CellOf<D> cell;
 #pragma omp for schedule(dynamic, 8)
     for (std::int64_t c = 0; c < cells; ++c) {
-      block.gather(grid, static_cast<std::size_t>(c));
+      const std::span<const std::int32_t> around(neighbours.data() + c * offsets.size(), offsets.size());
+      block.gather(grid, halves, static_cast<std::int32_t>(c), around, offsets);
       for (std::uint32_t s = grid.cell_begin(c); s < grid.cell_end(c); ++s) {
         block.start(grid.local_point(s), near2);
         flags[grid.input_index(s)] = exact::cell_reaches<D>(cell, block, rho, reach2) ? 1 : 0;

@@ -5,7 +5,7 @@
 #include <random>
 #include <set>
 
-#include "core/viewpoints.hpp"
+#include "core/neighbour_cells.hpp"
 
 namespace brink {
 namespace {

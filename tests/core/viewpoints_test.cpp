@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/neighbour_cells.hpp"
 #include "support/shapes.hpp"
 
 namespace brink {

@@ -5,6 +5,7 @@ brink_add_test(exact_tests
   cell_polyhedron_test.cpp
   delaunay_reference.cpp
   delaunay_crosscheck_test.cpp
+  neighbour_block_test.cpp
   sampling_test.cpp
   lattice_test.cpp
   exact_inputs_test.cpp

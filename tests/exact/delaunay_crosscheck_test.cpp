@@ -32,8 +32,9 @@ void expect_agrees(const Case& c) {
 
 TEST(ExactVsDelaunay, UniformDisk) {
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    // 3000 points in the unit disk: spacing about 0.032; rho of a few spacings mixes both labels.
-    for (double rho : {0.04, 0.06, 0.1}) expect_agrees({2, test::uniform_ball(2, 3000, 1.0, seed), rho});
+    // 3000 points in the unit disk: spacing about 0.032; rho of a few spacings mixes both labels, and
+    // at 0.2 the blocks are crowded enough to be read through the bins.
+    for (double rho : {0.04, 0.06, 0.1, 0.2}) expect_agrees({2, test::uniform_ball(2, 3000, 1.0, seed), rho});
   }
 }
 
