@@ -60,7 +60,7 @@ class NeighbourBlock {
   // the block was read). Particles at p itself are left out: a twin cannot cover its twin's sphere.
   // Only about the nearest `sorted_first` are collected now; extend() collects the rest. The clipping
   // of an interior particle rarely looks past its nearest few, so most lists are never extended
-  // (with rho twice the spacing, 270 candidates of which the cell needs about 30).
+  // (with rho twice the spacing, 270 candidates of which the cell clips about 11).
   void start(const Vec<D>& p, double near2) {
     p_ = p;
     near2_ = near2;
@@ -88,7 +88,9 @@ class NeighbourBlock {
   }
 
  private:
-  static constexpr std::size_t sorted_first = 40;
+  // Measured: 20-25 is 5% faster than 40 on the Enright 1.9M and the knot 801K (a scan beyond
+  // what most cells need costs more than the lists it spares from extending).
+  static constexpr std::size_t sorted_first = 25;
   static constexpr std::size_t whole_scan_limit = 500;  // measured: bunny and lattice blocks hold 200-500
   struct Key {
     double d2;
