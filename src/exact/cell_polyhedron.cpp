@@ -48,26 +48,31 @@ bool CellPolyhedron::clip(const Vec<3>& normal, double offset) {
   const auto n = static_cast<std::int32_t>(verts_.size());
   side_.resize(n);
   out_.resize(n);
+  double* side = side_.data();
+  std::int32_t* out = out_.data();
   std::int32_t cut_count = 0;
   for (std::int32_t i = 0; i < n; ++i) {
-    const double s = plane_side<3>(normal, verts_[i].x, offset);
-    side_[i] = s;
-    out_[cut_count] = i;  // branch-free append: the sign pattern is unpredictable
+    const Vertex& v = verts_[i];
+    const double s = plane_side<3>(normal, v.x, offset);
+    side[i] = s;
+    out[cut_count] = i;  // branch-free append: the sign pattern is unpredictable
     cut_count += s > 0.0;
   }
   if (cut_count == 0) return false;
 
   // One new vertex on every edge from a kept vertex u to a cut vertex w. It takes w's place in u's list,
   // so u keeps its rotation; its own list is (u, next new vertex, previous new vertex) around the cap.
-  cut_at_.resize(n);
+  // w's list entry for that edge now names the new vertex (ids >= n are new), which the cap walk below
+  // reads; w is dropped at the end, so nothing else sees the change.
+  verts_.reserve(static_cast<std::size_t>(n) + 3 * static_cast<std::size_t>(cut_count));
   cuts_.clear();
   for (std::int32_t c = 0; c < cut_count; ++c) {
-    const std::int32_t w = out_[c];
+    const std::int32_t w = out[c];
     for (int k = 0; k < 3; ++k) {
       const std::int32_t u = verts_[w].next[k];
-      if (side_[u] > 0.0) continue;
+      if (side[u] > 0.0) continue;
       // Interpolate from the kept end: t is in [0, 1) and exact when u lies on the plane.
-      const double t = side_[u] / (side_[u] - side_[w]);
+      const double t = side[u] / (side[u] - side[w]);
       Vertex x;
       for (int a = 0; a < 3; ++a) x.x[a] = verts_[u].x[a] + t * (verts_[w].x[a] - verts_[u].x[a]);
       x.r2 = squared_norm<3>(x.x);
@@ -75,22 +80,22 @@ bool CellPolyhedron::clip(const Vec<3>& normal, double offset) {
       const int ku = verts_[w].back[k];
       verts_.push_back(x);
       link(id, 0, u, ku);
-      cut_at_[w][k] = id;
+      verts_[w].next[k] = id;
       cuts_.push_back({w, static_cast<std::int8_t>(k)});
     }
   }
 
   // Close the cap: from the edge (u -> w) of each new vertex, follow the face on its side through cut
   // vertices until the face re-enters the kept part; the new vertex on that edge is the next one around
-  // the cap. Only lists of cut vertices are read, and those are untouched so far.
+  // the cap. Only lists of cut vertices are read: their entries are old cut vertices or new vertices.
   for (std::size_t c = 0; c < cuts_.size(); ++c) {
     std::int32_t w = cuts_[c].out;
     int k = cuts_[c].slot;
     while (true) {
       const int s = after[k];
       const std::int32_t nb = verts_[w].next[s];
-      if (side_[nb] <= 0.0) {
-        link(n + static_cast<std::int32_t>(c), 1, cut_at_[w][s], 2);
+      if (nb >= n) {
+        link(n + static_cast<std::int32_t>(c), 1, nb, 2);
         break;
       }
       k = verts_[w].back[s];
@@ -101,10 +106,10 @@ bool CellPolyhedron::clip(const Vec<3>& normal, double offset) {
   // Drop the cut vertices (ascending), filling each hole with the last vertex in use.
   auto end = static_cast<std::int32_t>(verts_.size());  // one past the last vertex in use
   for (std::int32_t c = 0; c < cut_count; ++c) {
-    const std::int32_t i = out_[c];
+    const std::int32_t i = out[c];
     if (i >= end) break;  // the remaining cut vertices were in the dropped tail
     do --end;
-    while (end > i && end < n && side_[end] > 0.0);
+    while (end > i && end < n && side[end] > 0.0);
     if (end == i) break;
     Vertex& v = verts_[i];
     v = verts_[end];

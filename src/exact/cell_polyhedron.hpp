@@ -54,7 +54,6 @@ class CellPolyhedron {
   std::vector<Vertex> verts_;
   std::vector<double> side_;                         // signed plane value per vertex, > 0 is cut
   std::vector<std::int32_t> out_;                    // the cut vertices, ascending
-  std::vector<std::array<std::int32_t, 3>> cut_at_;  // per vertex and slot: new vertex on that edge
   std::vector<Cut> cuts_;
   double max_r2_ = 0.0;
 };
