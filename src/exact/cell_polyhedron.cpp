@@ -6,25 +6,47 @@
 
 namespace brink::exact {
 
-void CellPolyhedron::reset_box(double half_width) {
-  // Vertex i has coordinate bits (i & 1, i & 2, i & 4). Its neighbours differ in one bit. Listing the
-  // axes as (x, y, z) turns one way around a corner of even bit parity and the other way around an odd
-  // one, so odd corners list (x, z, y) to give every vertex the same rotational sense.
+namespace {
+
+struct Corner {
+  std::array<double, 3> sign;
+  std::array<std::int32_t, 3> next;
+  std::array<std::int8_t, 3> back;
+};
+
+// The unit cube's graph, built once. Vertex i has coordinate bits (i & 1, i & 2, i & 4). Its
+// neighbours differ in one bit. Listing the axes as (x, y, z) turns one way around a corner of even bit
+// parity and the other way around an odd one, so odd corners list (x, z, y) to give every vertex the
+// same rotational sense.
+std::array<Corner, 8> make_cube() {
   static constexpr std::array<std::array<int, 3>, 2> axes = {{{0, 1, 2}, {0, 2, 1}}};
-  verts_.resize(8);
+  std::array<Corner, 8> cube{};
   for (int i = 0; i < 8; ++i) {
     const int parity = ((i & 1) + ((i >> 1) & 1) + ((i >> 2) & 1)) & 1;
-    Vertex& v = verts_[i];
-    for (int a = 0; a < 3; ++a) v.x[a] = (i >> a & 1) ? half_width : -half_width;
-    v.r2 = squared_norm<3>(v.x);
+    Corner& v = cube[i];
+    for (int a = 0; a < 3; ++a) v.sign[a] = (i >> a & 1) ? 1.0 : -1.0;
     for (int k = 0; k < 3; ++k) {
       const int axis = axes[parity][k];
-      const int j = i ^ (1 << axis);
       const int other_parity = 1 - parity;
-      v.next[k] = j;
+      v.next[k] = i ^ (1 << axis);
       v.back[k] = static_cast<std::int8_t>(
           std::find(axes[other_parity].begin(), axes[other_parity].end(), axis) - axes[other_parity].begin());
     }
+  }
+  return cube;
+}
+
+}  // namespace
+
+void CellPolyhedron::reset_box(double half_width) {
+  static const std::array<Corner, 8> cube = make_cube();
+  verts_.resize(8);
+  for (int i = 0; i < 8; ++i) {
+    Vertex& v = verts_[i];
+    for (int a = 0; a < 3; ++a) v.x[a] = cube[i].sign[a] * half_width;
+    v.r2 = squared_norm<3>(v.x);
+    v.next = cube[i].next;
+    v.back = cube[i].back;
   }
   max_r2_ = 3.0 * half_width * half_width;
 }
