@@ -182,7 +182,8 @@ void BinnedBlock<D>::build(const SparseGrid<D>& grid, const HalfCells<D>& halves
     const std::uint32_t from = halves.begin(c, source_half_[i]), to = halves.end(c, source_half_[i]);
     for (int k = 0; k < D; ++k)
       std::copy(halves.axis(k) + from, halves.axis(k) + to, axis_[k].begin() + bin_start_[i]);
-    if (halves.has_slots()) std::copy(halves.slots() + from, halves.slots() + to, slots_.begin() + bin_start_[i]);
+    if (halves.has_slots())
+      std::copy(halves.slots() + from, halves.slots() + to, slots_.begin() + bin_start_[i]);
   }
 }
 

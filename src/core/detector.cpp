@@ -10,6 +10,7 @@
 #include "brink/detect.hpp"
 #include "brink/error.hpp"
 #include "core/grid.hpp"
+#include "core/point_copy.hpp"
 #include "core/viewpoints.hpp"
 #include "core/visibility.hpp"
 
@@ -46,23 +47,7 @@ struct Pipeline {
     const auto start = Clock::now();
     const std::size_t n = coordinates.size() / D;
     const std::int64_t count = static_cast<std::int64_t>(n);
-    points.resize(n);
-    Vec<D> lo, hi;
-    for (int k = 0; k < D; ++k) lo[k] = hi[k] = coordinates[k];
-#pragma omp parallel num_threads(threads)
-    {
-      Vec<D> my_lo = lo, my_hi = hi;
-#pragma omp for schedule(static) nowait
-      for (std::int64_t i = 0; i < count; ++i)
-        for (int k = 0; k < D; ++k) {
-          const double x = coordinates[static_cast<std::size_t>(i) * D + k];
-          points[i][k] = x;
-          my_lo[k] = std::min(my_lo[k], x);
-          my_hi[k] = std::max(my_hi[k], x);
-        }
-#pragma omp critical
-      for (int k = 0; k < D; ++k) lo[k] = std::min(lo[k], my_lo[k]), hi[k] = std::max(hi[k], my_hi[k]);
-    }
+    const Vec<D> lo = copy_points<D>(coordinates, threads, points).lo;
     const double cell = 2.0 * options.rho;
     // One padding cell below the bounding box; the grid is sparse, so padding costs nothing.
     Vec<D> origin;

@@ -52,8 +52,8 @@ class CellPolyhedron {
   void link(std::int32_t a, int ka, std::int32_t b, int kb);
 
   std::vector<Vertex> verts_;
-  std::vector<double> side_;                         // signed plane value per vertex, > 0 is cut
-  std::vector<std::int32_t> out_;                    // the cut vertices, ascending
+  std::vector<double> side_;       // signed plane value per vertex, > 0 is cut
+  std::vector<std::int32_t> out_;  // the cut vertices, ascending
   std::vector<Cut> cuts_;
   double max_r2_ = 0.0;
 };

@@ -10,6 +10,7 @@
 #include "core/binned_block.hpp"
 #include "core/grid.hpp"
 #include "core/neighbour_cells.hpp"
+#include "core/point_copy.hpp"
 #include "exact/cell_polygon.hpp"
 #include "exact/cell_polyhedron.hpp"
 #include "exact/cell_reach.hpp"
@@ -46,19 +47,11 @@ std::vector<std::uint8_t> label(std::span<const double> coordinates, const Exact
   std::vector<std::uint8_t> flags(n, 0);
   if (n == 0) return flags;
 
-  std::vector<Vec<D>> points(n);
-  Vec<D> lo, hi;
-  lo.fill(std::numeric_limits<double>::infinity());
-  hi.fill(-std::numeric_limits<double>::infinity());
-  for (std::size_t i = 0; i < n; ++i)
-    for (int k = 0; k < D; ++k) {
-      points[i][k] = coordinates[i * D + k];
-      lo[k] = std::min(lo[k], points[i][k]);
-      hi[k] = std::max(hi[k], points[i][k]);
-    }
   // Cells of edge 2 rho: the 3^D block around a cell holds every neighbour within 2 rho.
   const double rho = options.rho, cell_size = 2.0 * rho;
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  std::vector<Vec<D>> points;
+  const Vec<D> lo = copy_points<D>(coordinates, threads, points).lo;
   SparseGrid<D> grid;
   grid.build(points, lo, cell_size, threads);
 

@@ -156,7 +156,8 @@ class NeighbourBlock {
     }
     for (std::size_t i = 0; i < buckets; ++i) start_[i + 1] += start_[i];
     sorted_.resize(count);
-    for (std::size_t i = 0; i < count; ++i) sorted_[start_[bucket_[i]]++] = {distance2(i), slot_[at_[i]], at_[i]};
+    for (std::size_t i = 0; i < count; ++i)
+      sorted_[start_[bucket_[i]]++] = {distance2(i), slot_[at_[i]], at_[i]};
     for (std::size_t i = 1; i < count; ++i) {
       const Key key = sorted_[i];
       std::size_t j = i;
@@ -172,10 +173,10 @@ class NeighbourBlock {
     }
   }
 
-  BinnedBlock<D> bins_;                       // a crowded block
-  std::array<std::vector<double>, D> copy_;   // or a small one, one array per axis
+  BinnedBlock<D> bins_;                      // a crowded block
+  std::array<std::vector<double>, D> copy_;  // or a small one, one array per axis
   std::vector<std::uint32_t> copy_slot_;
-  std::array<const double*, D> x_{};          // the block in use: positions and grid slots
+  std::array<const double*, D> x_{};  // the block in use: positions and grid slots
   const std::uint32_t* slot_ = nullptr;
   std::size_t count_ = 0;
   bool by_rows_ = false;

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "brink/error.hpp"
+#include "core/point_copy.hpp"
 
 namespace brink::methods {
 
@@ -25,15 +26,8 @@ void check_coordinates(std::span<const double> coordinates, int dim) {
 
 template <int D>
 ParticleSet<D>::ParticleSet(std::span<const double> coordinates, double cell_size) {
-  const std::size_t n = coordinates.size() / D;
-  std::vector<Vec<D>> points(n);
-  Vec<D> lo;
-  lo.fill(n ? std::numeric_limits<double>::infinity() : 0.0);
-  for (std::size_t i = 0; i < n; ++i)
-    for (int k = 0; k < D; ++k) {
-      points[i][k] = coordinates[i * D + k];
-      lo[k] = std::min(lo[k], points[i][k]);
-    }
+  std::vector<Vec<D>> points;
+  const Vec<D> lo = copy_points<D>(coordinates, 1, points).lo;
   // Origin at the lower corner: local coordinates stay small, which keeps precision for data far
   // from zero.
   grid_.build(points, lo, cell_size);
