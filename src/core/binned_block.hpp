@@ -180,8 +180,13 @@ void BinnedBlock<D>::build(const SparseGrid<D>& grid, const HalfCells<D>& halves
     const std::int32_t c = source_cell_[i];
     if (c < 0) continue;
     const std::uint32_t from = halves.begin(c, source_half_[i]), to = halves.end(c, source_half_[i]);
-    for (int k = 0; k < D; ++k)
-      std::copy(halves.axis(k) + from, halves.axis(k) + to, axis_[k].begin() + bin_start_[i]);
+    // One loop over the bin's particles rather than a copy per axis: a bin holds a few particles,
+    // and a library call per bin and axis cost more than the copying.
+    std::array<double*, D> into;
+    std::array<const double*, D> source;
+    for (int k = 0; k < D; ++k) into[k] = axis_[k].data() + bin_start_[i], source[k] = halves.axis(k) + from;
+    for (std::uint32_t j = 0; j < to - from; ++j)
+      for (int k = 0; k < D; ++k) into[k][j] = source[k][j];
     if (halves.has_slots())
       std::copy(halves.slots() + from, halves.slots() + to, slots_.begin() + bin_start_[i]);
   }
