@@ -128,6 +128,7 @@ int main(int argc, char** argv) {
           r.hull_input_count, r.boundary_count, r.seconds.grid, r.seconds.viewpoints, r.seconds.visibility,
           r.seconds.total, single / r.seconds.total, density, r.seconds.total / density, exact,
           exact / r.seconds.total);
+      std::fflush(stdout);  // a row at a time: the large frames take minutes
       if (all == 1) break;
     }
   }
