@@ -113,6 +113,17 @@ TEST(NeighbourBlock, ListsMatchBruteForceIn3D) {
   EXPECT_GT(crowded_cells_checked<3>(uniform_box<3>(3000, 1.0, 3), 0.1), 0);
 }
 
+TEST(NeighbourBlock, TwinsAreLeftOutInBothReadings) {
+  // Every particle twice, plus one spot stacked 600 times: a twin is never its twin's neighbour.
+  for (const double edge : {10.0, 4.0}) {
+    auto pts = uniform_box<3>(1200, edge, 6);
+    const auto copy = pts;
+    pts.insert(pts.end(), copy.begin(), copy.end());
+    pts.insert(pts.end(), 600, copy.front());
+    EXPECT_GT(crowded_cells_checked<3>(pts, 1.0), 0);  // the stack alone crowds its blocks
+  }
+}
+
 TEST(NeighbourBlock, ListsMatchBruteForceIn2D) {
   EXPECT_EQ(crowded_cells_checked<2>(uniform_box<2>(2000, 40.0, 4), 1.0), 0);
   EXPECT_GT(crowded_cells_checked<2>(uniform_box<2>(3000, 10.0, 5), 1.0), 0);
