@@ -27,6 +27,17 @@ struct Face {
   std::int32_t farthest = none;  // the highest of them
   double farthest_height = 0.0;
   bool alive = true;
+  // 1 visible from the apex being added, 2 checked and not visible. Not a byte: a store through a
+  // character type may alias anything, and would make the compiler reload every vector's pointer.
+  std::int32_t mark = 0;
+};
+
+// A horizon edge u -> w of a visible face, and the face beyond it (which keeps that edge as its edge
+// `slot`, running w -> u).
+struct HorizonEdge {
+  std::uint32_t u, w;
+  std::int32_t beyond;
+  int slot;
 };
 
 class IncrementalHull {
@@ -70,10 +81,10 @@ class IncrementalHull {
   double plane_certain_ = -1.0;  // the same for height(), the determinant through a face's plane
   std::vector<Face> faces_;
   std::vector<std::int32_t> next_;  // outside-list links, per point
-  std::vector<std::int32_t> visible_, horizon_face_, new_faces_, pending_, reassign_;
-  std::vector<std::uint32_t> horizon_from_, horizon_to_;
+  std::vector<std::int32_t> visible_, new_faces_, pending_, reassign_;
+  std::vector<HorizonEdge> horizon_;
+  std::vector<std::uint32_t> vertices_;         // scratch of corners()
   std::vector<std::int32_t> face_from_vertex_;  // new face whose horizon edge starts at a vertex
-  std::vector<std::uint8_t> mark_;              // per face: 1 visible, 2 checked and not visible
   std::vector<std::uint8_t> is_vertex_;         // per point, in corners()
   std::vector<std::vector<std::int32_t>> incident_;
 };
@@ -94,7 +105,7 @@ int IncrementalHull::orient(std::uint32_t a, std::uint32_t b, std::uint32_t c, s
 }
 
 std::int32_t IncrementalHull::add_face(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-  Face f;
+  Face& f = faces_.emplace_back();
   f.v[0] = a;
   f.v[1] = b;
   f.v[2] = c;
@@ -102,8 +113,6 @@ std::int32_t IncrementalHull::add_face(std::uint32_t a, std::uint32_t b, std::ui
   const Vec<3> u = x_[b] - x_[a], w = x_[c] - x_[a];
   f.normal = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
   f.offset = f.normal[0] * x_[a][0] + f.normal[1] * x_[a][1] + f.normal[2] * x_[a][2];
-  faces_.push_back(f);
-  mark_.push_back(0);
   return static_cast<std::int32_t>(faces_.size() - 1);
 }
 
@@ -136,7 +145,6 @@ bool IncrementalHull::initial_simplex(std::uint32_t s[4]) {
     if (h > best) best = h, s[3] = i;
   }
   faces_.clear();
-  mark_.clear();
   if (orient(s[0], s[1], s[2], s[3]) == 0) {
     std::uint32_t i = 0;
     while (i < n && orient(s[0], s[1], s[2], i) == 0) ++i;
@@ -167,7 +175,6 @@ bool IncrementalHull::build(std::span<const Vec<3>> points) {
   x_ = points;
   const std::uint32_t n = static_cast<std::uint32_t>(points.size());
   faces_.clear();
-  mark_.clear();
   if (n < 4) return false;
   uncertain_ = false;
   Vec<3> lo = points[0], hi = points[0];
@@ -221,34 +228,30 @@ bool IncrementalHull::add_apex(std::int32_t face) {
   const std::uint32_t apex = static_cast<std::uint32_t>(faces_[face].farthest);
   // Faces strictly visible from the apex form a disc; its boundary edges are the horizon.
   visible_.assign(1, face);
-  mark_[face] = 1;
-  horizon_from_.clear();
-  horizon_to_.clear();
-  horizon_face_.clear();
+  faces_[face].mark = 1;
+  horizon_.clear();
   for (std::size_t k = 0; k < visible_.size(); ++k) {
     const std::int32_t g = visible_[k];
     for (int e = 0; e < 3; ++e) {
       const std::int32_t h = faces_[g].adj[e];
-      if (mark_[h] == 0) {
-        mark_[h] = above(faces_[h], apex) ? 1 : 2;
-        if (mark_[h] == 1) visible_.push_back(h);
+      Face& beyond = faces_[h];
+      if (beyond.mark == 0) {
+        beyond.mark = above(beyond, apex) ? 1 : 2;
+        if (beyond.mark == 1) visible_.push_back(h);
       }
-      if (mark_[h] == 2) {
-        horizon_from_.push_back(faces_[g].v[e]);
-        horizon_to_.push_back(faces_[g].v[(e + 1) % 3]);
-        horizon_face_.push_back(h);
+      if (beyond.mark == 2) {
+        const int slot = beyond.adj[0] == g ? 0 : beyond.adj[1] == g ? 1 : 2;
+        horizon_.push_back({faces_[g].v[e], faces_[g].v[(e + 1) % 3], h, slot});
       }
     }
   }
   bool ok = true;
   new_faces_.clear();
-  for (std::size_t k = 0; k < horizon_from_.size(); ++k) {
-    const std::uint32_t u = horizon_from_[k], w = horizon_to_[k];
-    const std::int32_t h = horizon_face_[k];
-    const std::int32_t nf = add_face(u, w, apex);
-    faces_[nf].adj[0] = h;
-    for (int e = 0; e < 3; ++e)
-      if (faces_[h].v[e] == w && faces_[h].v[(e + 1) % 3] == u) faces_[h].adj[e] = nf;
+  for (const HorizonEdge& edge : horizon_) {
+    const std::uint32_t u = edge.u;
+    const std::int32_t nf = add_face(u, edge.w, apex);
+    faces_[nf].adj[0] = edge.beyond;
+    faces_[edge.beyond].adj[edge.slot] = nf;
     ok = ok && face_from_vertex_[u] == none;  // a horizon that is not a simple cycle
     face_from_vertex_[u] = nf;
     new_faces_.push_back(nf);
@@ -264,14 +267,14 @@ bool IncrementalHull::add_apex(std::int32_t face) {
     if (!uncertain_) side(faces_[nf], faces_[next_face].v[1]);
   }
   for (const std::int32_t nf : new_faces_) face_from_vertex_[faces_[nf].v[0]] = none;
-  for (const std::int32_t h : horizon_face_) mark_[h] = 0;
+  for (const HorizonEdge& edge : horizon_) faces_[edge.beyond].mark = 0;
   reassign_.clear();
   for (const std::int32_t g : visible_) {
     for (std::int32_t q = faces_[g].outside; q != none; q = next_[q])
       if (static_cast<std::uint32_t>(q) != apex) reassign_.push_back(q);
     faces_[g].alive = false;
     faces_[g].outside = none;
-    mark_[g] = 0;
+    faces_[g].mark = 0;
   }
   if (!ok) return false;
   for (const std::int32_t q : reassign_) assign(static_cast<std::uint32_t>(q), new_faces_);
@@ -302,7 +305,7 @@ void IncrementalHull::corners(std::vector<std::uint32_t>& out) {
     return;
   }
   if (incident_.size() < x_.size()) incident_.resize(x_.size());
-  std::vector<std::uint32_t>& vertices = horizon_from_;  // reuse as scratch
+  std::vector<std::uint32_t>& vertices = vertices_;
   vertices.clear();
   for (std::size_t f = 0; f < faces_.size(); ++f) {
     if (!faces_[f].alive) continue;
