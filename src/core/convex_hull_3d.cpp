@@ -104,7 +104,10 @@ int IncrementalHull::orient(std::uint32_t a, std::uint32_t b, std::uint32_t c, s
   return orientation(exact(a), exact(b), exact(c), exact(d));
 }
 
-std::int32_t IncrementalHull::add_face(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+// Inlined by force: as a call it made the insertion loop reload every vector's pointer after each new
+// face (5% of the instructions).
+inline __attribute__((always_inline)) std::int32_t IncrementalHull::add_face(std::uint32_t a, std::uint32_t b,
+                                                                             std::uint32_t c) {
   Face& f = faces_.emplace_back();
   f.v[0] = a;
   f.v[1] = b;
