@@ -8,6 +8,7 @@
 // planes contains a line through its apex). Sets that span no volume go to the reference routine.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/exact_orientation.hpp"
 #include "core/hull_corners.hpp"
@@ -54,10 +55,8 @@ class IncrementalHull {
   // rounding bound, the exact orientation otherwise. `h` receives the floating-point height.
   int side(const Face& f, std::uint32_t q, double& h) const {
     h = height(f, q);
-    if (plane_certain_ >= 0.0) {
-      if (h > plane_certain_) return 1;
-      if (h < -plane_certain_) return -1;
-    }
+    if (h > plane_certain_) return 1;
+    if (h < -plane_certain_) return -1;
     return orient(f.v[0], f.v[1], f.v[2], q);
   }
   int side(const Face& f, std::uint32_t q) const {
@@ -77,8 +76,10 @@ class IncrementalHull {
   // Set when some sign needed exact arithmetic: coplanar points may then hide non-corners among the
   // vertices. While it stays clear, every vertex is a corner (see corners()).
   mutable bool uncertain_ = false;
-  double certain_ = -1.0;        // |det| above this has a certain sign; < 0: always ask CGAL
-  double plane_certain_ = -1.0;  // the same for height(), the determinant through a face's plane
+  double certain_ = -1.0;  // |det| above this has a certain sign; < 0: always ask CGAL
+  // The same for height(), the determinant through a face's plane; infinite (always ask orient())
+  // when the set is out of the bound's range.
+  double plane_certain_ = std::numeric_limits<double>::infinity();
   std::vector<Face> faces_;
   std::vector<std::int32_t> next_;  // outside-list links, per point
   std::vector<std::int32_t> visible_, new_faces_, pending_, reassign_;
@@ -164,6 +165,8 @@ void IncrementalHull::assign(std::uint32_t q, std::span<const std::int32_t> cand
     if (side(face, q, h) > 0) {
       next_[q] = face.outside;
       face.outside = static_cast<std::int32_t>(q);
+      // The first point above is taken whatever its height: out of the bounds' range heights may be
+      // NaN (overflow), and the sign came from exact arithmetic anyway.
       if (face.farthest == none || h > face.farthest_height) {
         face.farthest = static_cast<std::int32_t>(q);
         face.farthest_height = h;
@@ -199,7 +202,7 @@ bool IncrementalHull::build(std::span<const Vec<3>> points) {
   // 14 u sum N_k M_k, the subtraction adds 4 u sum N_k M_k; 32 u in all, doubled for the second order.
   const double spread = extent[1] * extent[2] * magnitude[0] + extent[2] * extent[0] * magnitude[1] +
                         extent[0] * extent[1] * magnitude[2];
-  plane_certain_ = in_range ? 64.0 * 0x1p-53 * spread : -1.0;
+  plane_certain_ = in_range ? 64.0 * 0x1p-53 * spread : std::numeric_limits<double>::infinity();
   std::uint32_t s[4];
   if (!initial_simplex(s)) return false;
   // Orient the base triangle so that the fourth point is beneath it, then close the tetrahedron.

@@ -207,6 +207,33 @@ TEST(HullCorners, NearlyCoplanarSetsMatchTheReference) {
   }
 }
 
+TEST(HullCorners, ScalesBeyondTheFloatingPointBoundsMatchTheReference) {
+  // At 2^-400 or 2^400 the rounding bounds of the fast tests would underflow or overflow, so every
+  // sign must come from the exact orientation. Scaling by a power of two is exact, so the corners
+  // must also be those of the unscaled set. Every other set is snapped to a grid of 1/4 for exact
+  // coplanarities (duplicates removed: which twin is reported is arbitrary).
+  std::mt19937 rng(41);
+  for (const double scale : {0x1p-400, 0x1p400}) {
+    for (int t = 0; t < 20; ++t) {
+      auto pts = hpr_like_set<3>(rng, 30 + 10 * t);
+      if (t % 2) {
+        for (auto& p : pts)
+          for (auto& c : p) c = std::round(4.0 * c) / 4.0;
+        const std::set<Vec<3>> distinct(pts.begin(), pts.end());
+        pts.assign(distinct.begin(), distinct.end());
+      }
+      auto scaled = pts;
+      for (auto& p : scaled)
+        for (auto& c : p) c *= scale;
+      std::vector<std::uint32_t> reference;
+      reference_hull_corners(std::span<const Vec<3>>(scaled), reference);
+      const auto got = corners_of<3>(scaled);
+      EXPECT_EQ(got, std::set<std::uint32_t>(reference.begin(), reference.end())) << scale << ", set " << t;
+      EXPECT_EQ(got, corners_of<3>(pts)) << scale << ", set " << t;
+    }
+  }
+}
+
 TEST(HullCorners, CollinearAndCoplanarSetsGiveTheirLowerDimensionalCorners) {
   // Collinear in 2D: the two ends.
   std::vector<Vec<2>> line;
