@@ -233,21 +233,24 @@ bool IncrementalHull::build(std::span<const Vec<3>> points) {
 bool IncrementalHull::add_apex(std::int32_t face) {
   const std::uint32_t apex = static_cast<std::uint32_t>(faces_[face].farthest);
   // Faces strictly visible from the apex form a disc; its boundary edges are the horizon.
+  // No face is made during the search, so a plain pointer to them stays valid; unlike the vector's
+  // own, the compiler can keep it in a register across the push_backs.
+  Face* const faces = faces_.data();
   visible_.assign(1, face);
-  faces_[face].mark = 1;
+  faces[face].mark = 1;
   horizon_.clear();
   for (std::size_t k = 0; k < visible_.size(); ++k) {
     const std::int32_t g = visible_[k];
     for (int e = 0; e < 3; ++e) {
-      const std::int32_t h = faces_[g].adj[e];
-      Face& beyond = faces_[h];
+      const std::int32_t h = faces[g].adj[e];
+      Face& beyond = faces[h];
       if (beyond.mark == 0) {
         beyond.mark = above(beyond, apex) ? 1 : 2;
         if (beyond.mark == 1) visible_.push_back(h);
       }
       if (beyond.mark == 2) {
         const int slot = beyond.adj[0] == g ? 0 : beyond.adj[1] == g ? 1 : 2;
-        horizon_.push_back({faces_[g].v[e], faces_[g].v[(e + 1) % 3], h, slot});
+        horizon_.push_back({faces[g].v[e], faces[g].v[(e + 1) % 3], h, slot});
       }
     }
   }
@@ -276,11 +279,12 @@ bool IncrementalHull::add_apex(std::int32_t face) {
   for (const HorizonEdge& edge : horizon_) faces_[edge.beyond].mark = 0;
   reassign_.clear();
   for (const std::int32_t g : visible_) {
-    for (std::int32_t q = faces_[g].outside; q != none; q = next_[q])
+    Face& dead = faces_[g];
+    for (std::int32_t q = dead.outside; q != none; q = next_[q])
       if (static_cast<std::uint32_t>(q) != apex) reassign_.push_back(q);
-    faces_[g].alive = false;
-    faces_[g].outside = none;
-    faces_[g].mark = 0;
+    dead.alive = false;
+    dead.outside = none;
+    dead.mark = 0;
   }
   if (!ok) return false;
   for (const std::int32_t q : reassign_) assign(static_cast<std::uint32_t>(q), new_faces_);
