@@ -192,9 +192,14 @@ void SparseGrid<D>::build(std::span<const Vec<D>> points, const Vec<D>& origin, 
   input_index_.resize(points.size());
   cells_.clear();
   cell_start_.clear();
+  // A new cell starts where the packed key changes: the keys are read in order, where the cells
+  // themselves would be fetched at random (this loop is serial, and was 3% of a lattice frame).
+  const bool packed = keys.fits();
   for (std::int64_t s = 0; s < n; ++s) {
     const std::uint32_t i = order_[s].second;
-    if (s == 0 || point_cells_[i] != point_cells_[order_[s - 1].second]) {
+    const bool starts = s == 0 || (packed ? order_[s].first != order_[s - 1].first
+                                          : point_cells_[i] != point_cells_[order_[s - 1].second]);
+    if (starts) {
       cells_.push_back(point_cells_[i]);
       cell_start_.push_back(static_cast<std::uint32_t>(s));
     }
