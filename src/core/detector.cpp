@@ -47,7 +47,7 @@ struct Pipeline {
     const auto start = Clock::now();
     const std::size_t n = coordinates.size() / D;
     const std::int64_t count = static_cast<std::int64_t>(n);
-    const Vec<D> lo = copy_points<D>(coordinates, threads, points).lo;
+    const Vec<D> lo = copy_points<D>(coordinates, threads, points);
     const double cell = 2.0 * options.rho;
     // One padding cell below the bounding box; the grid is sparse, so padding costs nothing.
     Vec<D> origin;

@@ -51,7 +51,7 @@ std::vector<std::uint8_t> label(std::span<const double> coordinates, const Exact
   const double rho = options.rho, cell_size = 2.0 * rho;
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
   std::vector<Vec<D>> points;
-  const Vec<D> lo = copy_points<D>(coordinates, threads, points).lo;
+  const Vec<D> lo = copy_points<D>(coordinates, threads, points);
   SparseGrid<D> grid;
   grid.build(points, lo, cell_size, threads);
 

@@ -27,7 +27,7 @@ void check_coordinates(std::span<const double> coordinates, int dim) {
 template <int D>
 ParticleSet<D>::ParticleSet(std::span<const double> coordinates, double cell_size) {
   std::vector<Vec<D>> points;
-  const Vec<D> lo = copy_points<D>(coordinates, 1, points).lo;
+  const Vec<D> lo = copy_points<D>(coordinates, 1, points);
   // Origin at the lower corner: local coordinates stay small, which keeps precision for data far
   // from zero.
   grid_.build(points, lo, cell_size);
