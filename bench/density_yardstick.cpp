@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/grid.hpp"
+#include "core/point_copy.hpp"
 
 namespace brink::bench {
 namespace {
@@ -18,14 +19,8 @@ inline double cubic_spline(double r, double h, double norm) {
 template <int D>
 std::vector<double> density(std::span<const double> coordinates, double h, int threads) {
   const std::size_t n = coordinates.size() / D;
-  std::vector<Vec<D>> points(n);
-  Vec<D> lo;
-  lo.fill(INFINITY);
-  for (std::size_t i = 0; i < n; ++i)
-    for (int k = 0; k < D; ++k) {
-      points[i][k] = coordinates[i * D + k];
-      lo[k] = std::min(lo[k], points[i][k]);
-    }
+  std::vector<Vec<D>> points;
+  const Vec<D> lo = copy_points<D>(coordinates, threads, points);
   SparseGrid<D> grid;
   grid.build(points, lo, 2.0 * h, threads);
   const double norm = D == 2 ? 10.0 / (7.0 * M_PI * h * h) : 1.0 / (M_PI * h * h * h);
