@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "core/grid.hpp"
-#include "core/point_copy.hpp"
+#include "spatial/grid.hpp"
+#include "spatial/point_copy.hpp"
 
 namespace brink::bench {
 namespace {

@@ -11,9 +11,9 @@
 
 #include "brink/detect.hpp"
 #include "brink/io.hpp"
-#include "core/flip.hpp"
-#include "core/grid.hpp"
-#include "core/hull_corners.hpp"
+#include "hpr/flip.hpp"
+#include "spatial/grid.hpp"
+#include "hull/hull_corners.hpp"
 
 namespace {
 using namespace brink;  // the Vec operators

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "core/vec.hpp"
+#include "spatial/vec.hpp"
 
 namespace brink::exact {
 

@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <span>
 
-#include "core/vec.hpp"
+#include "spatial/vec.hpp"
 #include "exact/plane_side.hpp"
 
 namespace brink::exact {

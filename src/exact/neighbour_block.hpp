@@ -11,8 +11,8 @@
 #include <span>
 #include <vector>
 
-#include "core/binned_block.hpp"
-#include "core/grid.hpp"
+#include "spatial/binned_block.hpp"
+#include "spatial/grid.hpp"
 #include "exact/cell_reach.hpp"
 
 namespace brink::exact {

@@ -2,7 +2,7 @@
 // boundary test in cell_reach.hpp, so both always decide a vertex the same way.
 #pragma once
 
-#include "core/vec.hpp"
+#include "spatial/vec.hpp"
 
 namespace brink::exact {
 

@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "brink/error.hpp"
-#include "core/point_copy.hpp"
+#include "spatial/point_copy.hpp"
 
 namespace brink::methods {
 

@@ -9,8 +9,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "core/grid.hpp"
-#include "core/vec.hpp"
+#include "spatial/grid.hpp"
+#include "spatial/vec.hpp"
 #include "methods/sph_kernels.hpp"
 
 namespace brink::methods {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/vec.hpp"
+#include "spatial/vec.hpp"
 
 namespace brink::methods {
 

@@ -8,7 +8,7 @@
 #include <random>
 #include <tuple>
 
-#include "core/neighbour_cells.hpp"
+#include "spatial/neighbour_cells.hpp"
 
 namespace brink {
 namespace {

@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-#include "core/vec.hpp"
+#include "spatial/vec.hpp"
 
 namespace brink {
 

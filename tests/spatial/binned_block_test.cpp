@@ -1,11 +1,11 @@
-#include "core/binned_block.hpp"
+#include "spatial/binned_block.hpp"
 
 #include <gtest/gtest.h>
 
 #include <random>
 #include <set>
 
-#include "core/neighbour_cells.hpp"
+#include "spatial/neighbour_cells.hpp"
 
 namespace brink {
 namespace {

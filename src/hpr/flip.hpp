@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "brink/options.hpp"
-#include "core/vec.hpp"
+#include "spatial/vec.hpp"
 
 namespace brink {
 

@@ -1,4 +1,4 @@
-#include "core/grid.hpp"
+#include "spatial/grid.hpp"
 
 #include <gtest/gtest.h>
 

@@ -9,10 +9,10 @@
 
 #include "brink/detect.hpp"
 #include "brink/error.hpp"
-#include "core/grid.hpp"
-#include "core/point_copy.hpp"
-#include "core/viewpoints.hpp"
-#include "core/visibility.hpp"
+#include "spatial/grid.hpp"
+#include "spatial/point_copy.hpp"
+#include "hpr/viewpoints.hpp"
+#include "hpr/visibility.hpp"
 
 namespace brink {
 namespace {

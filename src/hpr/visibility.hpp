@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "brink/options.hpp"
-#include "core/grid.hpp"
-#include "core/viewpoints.hpp"
+#include "spatial/grid.hpp"
+#include "hpr/viewpoints.hpp"
 
 namespace brink {
 

@@ -1,4 +1,4 @@
-#include "core/point_copy.hpp"
+#include "spatial/point_copy.hpp"
 
 #include <algorithm>
 #include <cstdint>

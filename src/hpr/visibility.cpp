@@ -1,10 +1,10 @@
-#include "core/visibility.hpp"
+#include "hpr/visibility.hpp"
 
 #include <algorithm>
 #include <atomic>
 
-#include "core/flip.hpp"
-#include "core/hull_corners.hpp"
+#include "hpr/flip.hpp"
+#include "hull/hull_corners.hpp"
 
 namespace brink {
 

@@ -1,8 +1,8 @@
-#include "core/viewpoints.hpp"
+#include "hpr/viewpoints.hpp"
 
 #include <gtest/gtest.h>
 
-#include "core/neighbour_cells.hpp"
+#include "spatial/neighbour_cells.hpp"
 #include "support/shapes.hpp"
 
 namespace brink {

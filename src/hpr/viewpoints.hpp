@@ -6,7 +6,7 @@
 
 #include "brink/options.hpp"
 #include "brink/result.hpp"
-#include "core/grid.hpp"
+#include "spatial/grid.hpp"
 
 namespace brink {
 

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/grid.hpp"
+#include "spatial/grid.hpp"
 
 namespace brink {
 

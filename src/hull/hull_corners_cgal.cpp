@@ -10,7 +10,7 @@
 #include <numeric>
 
 #include "brink/error.hpp"
-#include "core/hull_corners.hpp"
+#include "hull/hull_corners.hpp"
 
 namespace brink {
 namespace {

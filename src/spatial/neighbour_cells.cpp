@@ -1,4 +1,4 @@
-#include "core/neighbour_cells.hpp"
+#include "spatial/neighbour_cells.hpp"
 
 #include <algorithm>
 

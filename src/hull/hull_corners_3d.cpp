@@ -10,8 +10,8 @@
 #include <cmath>
 #include <limits>
 
-#include "core/exact_orientation.hpp"
-#include "core/hull_corners.hpp"
+#include "hull/exact_orientation.hpp"
+#include "hull/hull_corners.hpp"
 
 namespace brink {
 namespace {

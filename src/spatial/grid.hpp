@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/vec.hpp"
+#include "spatial/vec.hpp"
 
 namespace brink {
 

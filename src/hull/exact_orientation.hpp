@@ -4,7 +4,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
-#include "core/vec.hpp"
+#include "spatial/vec.hpp"
 
 namespace brink {
 

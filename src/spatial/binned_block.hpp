@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/grid.hpp"
+#include "spatial/grid.hpp"
 
 namespace brink {
 

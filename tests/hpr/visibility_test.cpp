@@ -1,4 +1,4 @@
-#include "core/visibility.hpp"
+#include "hpr/visibility.hpp"
 
 #include <gtest/gtest.h>
 

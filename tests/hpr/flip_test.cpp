@@ -1,4 +1,4 @@
-#include "core/flip.hpp"
+#include "hpr/flip.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,12 +1,12 @@
-#include "core/viewpoints.hpp"
+#include "hpr/viewpoints.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
 
-#include "core/binned_block.hpp"
-#include "core/neighbour_cells.hpp"
+#include "spatial/binned_block.hpp"
+#include "spatial/neighbour_cells.hpp"
 
 namespace brink {
 

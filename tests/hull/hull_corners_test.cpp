@@ -1,7 +1,7 @@
 // The hull corner routine against Qhull on random sets and against an exact brute force (Caratheodory:
 // a point is not a corner iff it lies in a segment, triangle or tetrahedron of other points) on
 // degenerate sets full of collinear and coplanar points.
-#include "core/hull_corners.hpp"
+#include "hull/hull_corners.hpp"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <gtest/gtest.h>
@@ -11,7 +11,7 @@
 #include <random>
 #include <set>
 
-#include "core/flip.hpp"
+#include "hpr/flip.hpp"
 #include "support/qhull_corners.hpp"
 
 namespace brink {

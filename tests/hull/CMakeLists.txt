@@ -1,0 +1,1 @@
+brink_add_test(hull_tests hull_corners_test.cpp)
