@@ -62,7 +62,7 @@ using ParameterValue = std::variant<double, bool, std::string>;
 // (keyword arguments) use.
 struct ParameterInfo {
   enum class Kind { number, integer, flag, choice };
-  std::string name;                  // e.g. "gradient_threshold"
+  std::string name;  // e.g. "gradient_threshold"
   Kind kind = Kind::number;
   std::vector<std::string> choices;  // for Kind::choice
   std::string description;           // with its unit

@@ -5,8 +5,7 @@
 #include <string>
 
 #include "brink/error.hpp"
-#include "brink/exact.hpp"
-#include "brink/metrics.hpp"
+#include "brink/method.hpp"
 #include "cli/commands.hpp"
 #include "cli/common_options.hpp"
 
@@ -15,54 +14,48 @@ namespace {
 
 struct CompareArgs {
   std::string input;
-  std::string methods = "hpr,exact,muller,he,orthmann,marrone";
+  std::string methods;  // empty: every method
   bool json = false;
   CommonArgs common;
 };
 
-std::vector<std::string> split_methods(const std::string& list) {
-  std::vector<std::string> out;
-  std::stringstream in(list);
-  const auto known = method_names();
-  for (std::string m; std::getline(in, m, ',');) {
-    if (std::find(known.begin(), known.end(), m) == known.end())
-      throw InputError(fmt::format("--methods: unknown method '{}'", m));
-    out.push_back(m);
-  }
-  if (out.empty()) throw InputError("--methods: no method given");
-  return out;
+std::vector<MethodOptions> chosen_methods(const CompareArgs& args) {
+  std::vector<Method> methods;
+  if (args.methods.empty()) methods.assign(all_methods().begin(), all_methods().end());
+  std::stringstream in(args.methods);
+  for (std::string name; std::getline(in, name, ',');) try {
+      methods.push_back(parse_method(name));
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("--methods: {}", e.what()));
+    }
+  if (methods.empty()) throw InputError("--methods: no method given");
+  std::vector<MethodOptions> options;
+  for (Method m : methods) options.push_back(args.common.options(m));
+  return options;
 }
 
 void run_compare(const CompareArgs& args) {
-  const auto methods = split_methods(args.methods);
-  const MethodRequest base = args.common.request();
+  const std::vector<MethodOptions> methods = chosen_methods(args);
   const io::ParticleData data = read_input(args.input, args.common);
-  ExactOptions exact;
-  exact.rho = base.rho;
-  exact.threads = base.threads;
-  const std::vector<std::uint8_t> truth =
-      naming_file(args.input, [&] { return exact_boundary(data.coordinates, data.dim, exact); });
-
-  MethodRunner runner;
-  if (args.json)
-    fmt::print("[");
-  else
+  const Comparison c = naming_file(args.input, [&] {
+    return compare(data.coordinates, data.dim, {.rho = args.common.rho, .threads = args.common.threads},
+                   methods);
+  });
+  if (!args.json)
     fmt::print("{}: {} particles, rho {}, against the exact rho-boundary\n{:<10} {:>8} {:>8} {:>8} {:>9}\n",
-               args.input, data.size(), base.rho, "method", "recall", "FPR", "MC", "seconds");
-  for (std::size_t k = 0; k < methods.size(); ++k) {
-    MethodRequest request = base;
-    request.method = methods[k];
-    const MethodOutcome outcome =
-        naming_file(args.input, [&] { return runner.run(request, data.coordinates, data.dim); });
-    const ClassificationCounts c = classify(outcome.is_boundary, truth);
+               args.input, data.size(), args.common.rho, "method", "recall", "FPR", "MC", "seconds");
+  std::vector<std::string> rows;
+  for (const MethodScore& s : c.scores) {
+    const ClassificationCounts& k = s.counts;
     if (args.json)
-      fmt::print(R"({}{{"method": "{}", "recall": {:.6f}, "fpr": {:.6f}, "mc": {:.6f}, "seconds": {:.6f}}})",
-                 k ? ", " : "", methods[k], c.recall(), c.fpr(), c.mc(), outcome.seconds);
+      rows.push_back(fmt::format(
+          R"({{"method": "{}", "recall": {:.6f}, "fpr": {:.6f}, "mc": {:.6f}, "seconds": {:.6f}}})",
+          method_name(s.method), k.recall(), k.fpr(), k.mc(), s.seconds));
     else
-      fmt::print("{:<10} {:>8.4f} {:>8.4f} {:>8.4f} {:>9.4f}\n", methods[k], c.recall(), c.fpr(), c.mc(),
-                 outcome.seconds);
+      fmt::print("{:<10} {:>8.4f} {:>8.4f} {:>8.4f} {:>9.4f}\n", method_name(s.method), k.recall(), k.fpr(),
+                 k.mc(), s.seconds);
   }
-  if (args.json) fmt::print("]\n");
+  if (args.json) fmt::print("[{}]\n", fmt::join(rows, ", "));
 }
 
 }  // namespace
@@ -72,8 +65,10 @@ void register_compare(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("compare",
                                      "Run several methods on one frame and score each against the exact "
                                      "rho-boundary (the paper's Table 2)");
-  cmd->add_option("input", args->input, "Particle file (.xyz .txt .dat .csv .ply .vtk)")->required();
-  cmd->add_option("--methods", args->methods, "Comma-separated methods")->capture_default_str();
+  cmd->add_option("input", args->input, kInputHelp)->required();
+  std::string all;
+  for (Method m : all_methods()) all += (all.empty() ? "" : ",") + std::string(method_name(m));
+  cmd->add_option("--methods", args->methods, "Comma-separated methods (default: " + all + ")");
   cmd->add_flag("--json", args->json, "A JSON list of objects: method recall fpr mc seconds");
   add_common_options(cmd, args->common);
   cmd->callback([args] { run_compare(*args); });

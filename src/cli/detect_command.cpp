@@ -9,7 +9,6 @@
 #include "brink/io.hpp"
 #include "cli/commands.hpp"
 #include "cli/common_options.hpp"
-#include "cli/method_dispatch.hpp"
 #include "cli/paths.hpp"
 #include "cli/progress.hpp"
 #include "cli/viewpoint_output.hpp"
@@ -27,6 +26,7 @@ struct DetectArgs {
   std::string viewpoints;
   bool boundary_only = false;
   bool quiet = false;
+  std::string method = "hpr";
   CommonArgs common;
 };
 
@@ -45,28 +45,26 @@ void run_detect(const DetectArgs& args) {
     outputs.push_back(batch ? batch_output_path(input, args.output_dir, args.output_format)
                             : fs::path(args.output));
   check_outputs(args.inputs, outputs, args.viewpoints);
-  if (batch) fs::create_directories(args.output_dir);
+  const MethodOptions options = args.common.options(parse_method(args.method));
+  if (batch) create_output_dir(args.output_dir);
 
-  const MethodRequest request = args.common.request();
-  MethodRunner runner;
+  BoundaryFinder finder;
   Progress progress(args.inputs.size());
   for (std::size_t f = 0; f < args.inputs.size(); ++f) {
     progress.update(f, args.inputs[f]);
     const io::ParticleData data = read_input(args.inputs[f], args.common);
-    const MethodOutcome outcome =
-        naming_file(args.inputs[f], [&] { return runner.run(request, data.coordinates, data.dim); });
+    const MethodResult outcome =
+        naming_file(args.inputs[f], [&] { return finder.run(data.coordinates, data.dim, options); });
     const io::LabelColumn column{"boundary", outcome.is_boundary};
     io::WriteOptions write;
     if (args.boundary_only) write.keep = outcome.is_boundary;
     io::write_particles(outputs[f], data, std::span<const io::LabelColumn>(&column, 1), write);
     if (!args.viewpoints.empty()) write_viewpoints(args.viewpoints, outcome.viewpoints, data.dim);
 
-    std::size_t boundary = 0;
-    for (const auto flag : outcome.is_boundary) boundary += flag;
     progress.clear();
     if (!args.quiet)
       fmt::print("{}: {} particles, {} viewpoints ({} cavity), {} boundary, {:.3f} s\n", args.inputs[f],
-                 data.size(), outcome.viewpoint_count, outcome.cavity_viewpoint_count, boundary,
+                 data.size(), outcome.viewpoint_count, outcome.cavity_viewpoint_count, outcome.boundary_count,
                  outcome.seconds);
     std::fflush(stdout);
   }
@@ -77,8 +75,7 @@ void run_detect(const DetectArgs& args) {
 void register_detect(CLI::App& app) {
   auto args = std::make_shared<DetectArgs>();
   CLI::App* cmd = app.add_subcommand("detect", "Flag the boundary particles of one or more particle files");
-  cmd->add_option("inputs", args->inputs,
-                  "Particle files: .xyz .txt .dat .csv (text), .ply (ascii/binary), .vtk (legacy)")
+  cmd->add_option("inputs", args->inputs, std::string(kInputHelp) + "; several with --output-dir")
       ->required();
   cmd->add_option("-o,--output", args->output,
                   "Output file: .txt/.out (one 0/1 per line), .xyz (positions and 0/1), .ply or .vtk (every "
@@ -88,11 +85,7 @@ void register_detect(CLI::App& app) {
   cmd->add_option("--output-format", args->output_format,
                   "With --output-dir: txt, ply or vtk (default: ply/vtk like the input, txt otherwise)")
       ->check(CLI::IsMember({"txt", "ply", "vtk"}));
-  cmd->add_option(
-         "--method", args->common.method.method,
-         "Detector: hpr (the paper's), exact (the rho-boundary itself), muller, he, orthmann, marrone")
-      ->capture_default_str()
-      ->check(CLI::IsMember(method_names()));
+  add_method_option(cmd, args->method, "Detector");
   add_common_options(cmd, args->common);
   cmd->add_option(
       "--viewpoints", args->viewpoints,

@@ -7,6 +7,7 @@
 #include "brink/error.hpp"
 #include "brink/exact.hpp"
 #include "brink/io.hpp"
+#include "brink/method.hpp"
 #include "brink/metrics.hpp"
 #include "cli/commands.hpp"
 #include "cli/common_options.hpp"
@@ -21,6 +22,7 @@ struct EvalArgs {
   std::string truth;
   std::string output;
   bool json = false;
+  std::string method = "hpr";
   CommonArgs common;
 };
 
@@ -35,19 +37,16 @@ std::vector<std::uint8_t> outcome_classes(const std::vector<std::uint8_t>& predi
 
 void run_eval(const EvalArgs& args) {
   if (!args.output.empty()) check_outputs({args.input, args.truth}, {args.output}, "");
-  const MethodRequest request = args.common.request();
+  const Method method = parse_method(args.method);
+  const MethodOptions options = args.common.options(method);
   const io::ParticleData data = read_input(args.input, args.common);
   std::vector<std::uint8_t> truth;
   if (!args.truth.empty()) truth = read_labels(args.truth, data.size());
-  MethodRunner runner;
   const auto [outcome, counts] = naming_file(args.input, [&] {
-    if (truth.empty()) {
-      ExactOptions exact;
-      exact.rho = request.rho;
-      exact.threads = request.threads;
-      truth = exact_boundary(data.coordinates, data.dim, exact);
-    }
-    MethodOutcome result = runner.run(request, data.coordinates, data.dim);
+    if (truth.empty())
+      truth = exact_boundary(data.coordinates, data.dim,
+                             {.rho = args.common.rho, .threads = args.common.threads});
+    MethodResult result = find_boundary(data.coordinates, data.dim, options);
     const ClassificationCounts scores = classify(result.is_boundary, truth);
     return std::pair{std::move(result), scores};
   });
@@ -56,10 +55,10 @@ void run_eval(const EvalArgs& args) {
         R"({{"method": "{}", "particles": {}, "tp": {}, "tn": {}, "fp": {}, "fn": {}, "recall": {:.6f}, )"
         R"("fpr": {:.6f}, "mc": {:.6f}, "seconds": {:.6f}}})"
         "\n",
-        request.method, data.size(), counts.tp, counts.tn, counts.fp, counts.fn, counts.recall(),
+        method_name(method), data.size(), counts.tp, counts.tn, counts.fp, counts.fn, counts.recall(),
         counts.fpr(), counts.mc(), outcome.seconds);
   } else {
-    fmt::print("{}: {} particles, method {} against {}\n", args.input, data.size(), request.method,
+    fmt::print("{}: {} particles, method {} against {}\n", args.input, data.size(), method_name(method),
                args.truth.empty() ? "the exact rho-boundary" : args.truth);
     fmt::print("  TP {}  TN {}  FP {}  FN {}\n", counts.tp, counts.tn, counts.fp, counts.fn);
     fmt::print("  recall {:.4f}  FPR {:.4f}  MC {:.4f}  ({:.3f} s)\n", counts.recall(), counts.fpr(),
@@ -79,10 +78,8 @@ void register_eval(CLI::App& app) {
   auto args = std::make_shared<EvalArgs>();
   CLI::App* cmd =
       app.add_subcommand("eval", "Score a method against the exact rho-boundary (Recall, FPR, MC)");
-  cmd->add_option("input", args->input, "Particle file (.xyz .txt .dat .csv .ply .vtk)")->required();
-  cmd->add_option("--method", args->common.method.method, "Method to score")
-      ->capture_default_str()
-      ->check(CLI::IsMember(method_names()));
+  cmd->add_option("input", args->input, kInputHelp)->required();
+  add_method_option(cmd, args->method, "Method to score");
   cmd->add_option("--truth", args->truth,
                   "Reference labels, one 0/1 per line (default: the exact rho-boundary)");
   cmd->add_flag("--json", args->json, "One JSON object: tp tn fp fn recall fpr mc seconds");

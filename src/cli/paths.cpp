@@ -58,4 +58,12 @@ void check_outputs(const std::vector<std::string>& inputs, const std::vector<fs:
   }
 }
 
+void create_output_dir(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    throw InputError(fmt::format("{}: cannot create the output folder ({})", dir.string(),
+                                 ec ? ec.message() : "a file of that name is in the way"));
+}
+
 }  // namespace brink::cli

@@ -16,4 +16,8 @@ std::filesystem::path batch_output_path(const std::filesystem::path& input, cons
 void check_outputs(const std::vector<std::string>& inputs, const std::vector<std::filesystem::path>& outputs,
                    const std::string& extra);
 
+// Creates the --output-dir folder (and its parents). Throws InputError naming the path when it cannot
+// (a regular file in the way, no permission): that is the user's environment, not brink's fault.
+void create_output_dir(const std::filesystem::path& dir);
+
 }  // namespace brink::cli

@@ -1,42 +1,21 @@
 // exact_boundary(): validation, the neighbour grid, and the parallel loop over its cells.
-#include <fmt/format.h>
 #include <omp.h>
-
-#include <cmath>
-#include <limits>
 
 #include "brink/error.hpp"
 #include "brink/exact.hpp"
-#include "spatial/binned_block.hpp"
-#include "spatial/grid.hpp"
-#include "spatial/neighbour_cells.hpp"
-#include "spatial/point_copy.hpp"
 #include "exact/cell_polygon.hpp"
 #include "exact/cell_polyhedron.hpp"
 #include "exact/cell_reach.hpp"
 #include "exact/neighbour_block.hpp"
+#include "spatial/binned_block.hpp"
+#include "spatial/grid.hpp"
+#include "spatial/neighbour_cells.hpp"
+#include "spatial/point_copy.hpp"
+#include "validation/checks.hpp"
+#include "validation/option_ranges.hpp"
 
 namespace brink {
 namespace {
-
-void validate(std::span<const double> coordinates, int dim, const ExactOptions& options) {
-  if (dim != 2 && dim != 3)
-    throw InputError(fmt::format("exact_boundary: dimension must be 2 or 3, got {}", dim));
-  if (coordinates.size() % static_cast<std::size_t>(dim) != 0)
-    throw InputError(fmt::format("exact_boundary: {} coordinates is not a multiple of dimension {}",
-                                 coordinates.size(), dim));
-  for (std::size_t i = 0; i < coordinates.size(); ++i)
-    if (!std::isfinite(coordinates[i]))
-      throw InputError(fmt::format("exact_boundary: particle {} has a non-finite coordinate ({})", i / dim,
-                                   coordinates[i]));
-  if (!std::isfinite(options.rho) || options.rho <= 0.0)
-    throw InputError(fmt::format("exact_boundary: rho must be finite and > 0, got {}", options.rho));
-  if (!std::isfinite(options.tie_tolerance) || options.tie_tolerance < 0.0 || options.tie_tolerance >= 1.0)
-    throw InputError(
-        fmt::format("exact_boundary: tie_tolerance must be in [0, 1), got {}", options.tie_tolerance));
-  if (options.threads < 0)
-    throw InputError(fmt::format("exact_boundary: threads must be >= 0, got {}", options.threads));
-}
 
 template <int D>
 using CellOf = std::conditional_t<D == 2, exact::CellPolygon, exact::CellPolyhedron>;
@@ -85,7 +64,8 @@ std::vector<std::uint8_t> label(std::span<const double> coordinates, const Exact
 
 std::vector<std::uint8_t> exact_boundary(std::span<const double> coordinates, int dim,
                                          const ExactOptions& options) {
-  validate(coordinates, dim, options);
+  validate(options);
+  Checks{"exact"}.positions(coordinates, dim);
   return dim == 2 ? label<2>(coordinates, options) : label<3>(coordinates, options);
 }
 

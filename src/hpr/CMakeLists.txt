@@ -1,2 +1,2 @@
 # The HPR detector (Algorithm 1): options, viewpoints, visibility, and the pipeline that joins them.
-target_sources(brink PRIVATE options.cpp viewpoints.cpp visibility.cpp detector.cpp)
+target_sources(brink PRIVATE viewpoints.cpp visibility.cpp detector.cpp)

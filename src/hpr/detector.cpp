@@ -1,18 +1,17 @@
 // The pipeline of Algorithm 1: grid -> viewpoints -> visibility -> union of visible particles.
-#include <fmt/format.h>
 #include <omp.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
 
 #include "brink/detect.hpp"
 #include "brink/error.hpp"
-#include "spatial/grid.hpp"
-#include "spatial/point_copy.hpp"
 #include "hpr/viewpoints.hpp"
 #include "hpr/visibility.hpp"
+#include "spatial/grid.hpp"
+#include "spatial/point_copy.hpp"
+#include "validation/checks.hpp"
 
 namespace brink {
 namespace {
@@ -21,16 +20,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-void check_input(std::span<const double> coordinates, int dim) {
-  if (dim != 2 && dim != 3) throw InputError(fmt::format("dimension must be 2 or 3 (got {})", dim));
-  if (coordinates.size() % static_cast<std::size_t>(dim) != 0)
-    throw InputError(
-        fmt::format("{} coordinates are not a whole number of {}D points", coordinates.size(), dim));
-  for (std::size_t i = 0; i < coordinates.size(); ++i)
-    if (!std::isfinite(coordinates[i]))
-      throw InputError(fmt::format("particle {} has a non-finite coordinate ({})", i / dim, coordinates[i]));
 }
 
 // Everything one dimension needs between frames.
@@ -115,13 +104,11 @@ void Detector::set_options(const DetectOptions& options) {
 
 const DetectResult& Detector::detect(std::span<const double> coordinates, int dim) {
   validate(options_);
-  check_input(coordinates, dim);
+  Checks{"hpr"}.positions(coordinates, dim);
   const auto start = Clock::now();
   DetectResult& result = state_->result;
   result = DetectResult{};
   result.particle_count = coordinates.size() / static_cast<std::size_t>(dim);
-  if (result.particle_count > std::numeric_limits<std::uint32_t>::max() - 1)
-    throw InputError(fmt::format("{} particles exceed the supported 2^32 - 2", result.particle_count));
   const int threads = options_.threads > 0 ? options_.threads : omp_get_max_threads();
   if (result.particle_count > 0) {
     if (dim == 2)

@@ -1,33 +1,19 @@
 // Marrone et al. 2010 detector: the smallest eigenvalue of the renormalisation matrix, with the
 // normal-oriented scan region for the undecided band.
-#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "brink/error.hpp"
 #include "brink/methods.hpp"
 #include "methods/density.hpp"
 #include "methods/fields.hpp"
-#include "methods/option_checks.hpp"
 #include "methods/small_matrix.hpp"
 #include "methods/sph_kernels.hpp"
+#include "validation/checks.hpp"
+#include "validation/option_ranges.hpp"
 
 namespace brink::methods {
 namespace {
-
-void check(const MarroneOptions& o) {
-  check_positive("h", o.h);
-  check_non_negative("lambda_surface", o.lambda_surface);
-  check_non_negative("lambda_interior", o.lambda_interior);
-  if (o.lambda_interior < o.lambda_surface)
-    throw InputError(fmt::format("lambda_interior ({}) must not be below lambda_surface ({})",
-                                 o.lambda_interior, o.lambda_surface));
-  check_fraction("reference_percentile", o.reference_percentile);
-  check_non_negative("reference_density", o.reference_density);
-  check_kernel(o.kernel);
-  check_threads(o.threads);
-}
 
 // True when some neighbour lies in the scan region of the particle at the origin with outward unit
 // normal n: the cone of half-angle pi/4 about n for |r| < sqrt(2) h, the ball of radius h about h n
@@ -91,8 +77,8 @@ MarroneFields compute(std::span<const double> coordinates, const Kernel& w, cons
 }  // namespace
 
 MarroneFields marrone_fields(std::span<const double> coordinates, int dim, const MarroneOptions& options) {
-  check_coordinates(coordinates, dim);
-  check(options);
+  Checks{"marrone"}.positions(coordinates, dim);
+  validate(options);
   return with_dim_and_kernel(dim, options.kernel, options.h, [&](auto d, const auto& w) {
     return compute<decltype(d)::value>(coordinates, w, options);
   });

@@ -4,18 +4,12 @@
 #include "brink/methods.hpp"
 #include "methods/density.hpp"
 #include "methods/fields.hpp"
-#include "methods/option_checks.hpp"
 #include "methods/sph_kernels.hpp"
+#include "validation/checks.hpp"
+#include "validation/option_ranges.hpp"
 
 namespace brink::methods {
 namespace {
-
-void check(const MullerOptions& o) {
-  check_positive("h", o.h);
-  check_non_negative("gradient_threshold", o.gradient_threshold);
-  check_kernel(o.kernel);
-  check_threads(o.threads);
-}
 
 template <int D, class Kernel>
 MullerFields compute(std::span<const double> coordinates, const Kernel& w, int threads) {
@@ -42,8 +36,8 @@ MullerFields compute(std::span<const double> coordinates, const Kernel& w, int t
 }  // namespace
 
 MullerFields muller_fields(std::span<const double> coordinates, int dim, const MullerOptions& options) {
-  check_coordinates(coordinates, dim);
-  check(options);
+  Checks{"muller"}.positions(coordinates, dim);
+  validate(options);
   return with_dim_and_kernel(dim, options.kernel, options.h, [&](auto d, const auto& w) {
     return compute<decltype(d)::value>(coordinates, w, options.threads);
   });

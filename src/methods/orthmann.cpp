@@ -4,20 +4,12 @@
 #include "brink/methods.hpp"
 #include "methods/density.hpp"
 #include "methods/fields.hpp"
-#include "methods/option_checks.hpp"
 #include "methods/sph_kernels.hpp"
+#include "validation/checks.hpp"
+#include "validation/option_ranges.hpp"
 
 namespace brink::methods {
 namespace {
-
-void check(const OrthmannOptions& o) {
-  check_positive("h", o.h);
-  check_non_negative("area_threshold", o.area_threshold);
-  check_fraction("reference_percentile", o.reference_percentile);
-  check_non_negative("reference_density", o.reference_density);
-  check_kernel(o.kernel);
-  check_threads(o.threads);
-}
 
 template <int D, class Kernel>
 OrthmannFields compute(std::span<const double> coordinates, const Kernel& w, const OrthmannOptions& o) {
@@ -55,8 +47,8 @@ OrthmannFields compute(std::span<const double> coordinates, const Kernel& w, con
 }  // namespace
 
 OrthmannFields orthmann_fields(std::span<const double> coordinates, int dim, const OrthmannOptions& options) {
-  check_coordinates(coordinates, dim);
-  check(options);
+  Checks{"orthmann"}.positions(coordinates, dim);
+  validate(options);
   return with_dim_and_kernel(dim, options.kernel, options.h, [&](auto d, const auto& w) {
     return compute<decltype(d)::value>(coordinates, w, options);
   });

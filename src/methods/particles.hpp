@@ -15,10 +15,6 @@
 
 namespace brink::methods {
 
-// Throws InputError for a dimension other than 2 or 3, a count that is not a multiple of dim, a
-// non-finite coordinate (naming the particle) or more particles than a 32-bit slot can index.
-void check_coordinates(std::span<const double> coordinates, int dim);
-
 // Calls f(std::integral_constant<int, D>) for dim = D (2 or 3; checked before).
 template <class F>
 decltype(auto) with_dim(int dim, F&& f) {

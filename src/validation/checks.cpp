@@ -1,0 +1,67 @@
+#include "validation/checks.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+
+#include "brink/error.hpp"
+
+namespace brink {
+
+void Checks::positions(std::span<const double> coordinates, int dim) const {
+  if (dim != 2 && dim != 3)
+    throw InputError(fmt::format("{}: dimension must be 2 or 3 (got {})", stage, dim));
+  if (coordinates.size() % static_cast<std::size_t>(dim) != 0)
+    throw InputError(fmt::format("{}: {} coordinates are not a whole number of {}D points", stage,
+                                 coordinates.size(), dim));
+  const std::size_t count = coordinates.size() / static_cast<std::size_t>(dim);
+  if (count > std::numeric_limits<std::uint32_t>::max() - 1)
+    throw InputError(fmt::format("{}: {} particles exceed the supported 2^32 - 2", stage, count));
+  for (std::size_t i = 0; i < coordinates.size(); ++i)
+    if (!std::isfinite(coordinates[i]))
+      throw InputError(
+          fmt::format("{}: particle {} has a non-finite coordinate ({})", stage, i / dim, coordinates[i]));
+}
+
+void Checks::positive(std::string_view name, double value) const {
+  if (!std::isfinite(value) || value <= 0.0)
+    throw InputError(fmt::format("{}: {} must be a finite number > 0 (got {})", stage, name, value));
+}
+
+void Checks::non_negative(std::string_view name, double value) const {
+  if (!std::isfinite(value) || value < 0.0)
+    throw InputError(fmt::format("{}: {} must be a finite number >= 0 (got {})", stage, name, value));
+}
+
+void Checks::above(std::string_view name, double value, double bound) const {
+  if (!std::isfinite(value) || value <= bound)
+    throw InputError(fmt::format("{}: {} must be a finite number > {} (got {})", stage, name, bound, value));
+}
+
+void Checks::fraction(std::string_view name, double value) const {
+  if (!(value > 0.0 && value <= 1.0))
+    throw InputError(fmt::format("{}: {} must be in (0, 1] (got {})", stage, name, value));
+}
+
+void Checks::below_one(std::string_view name, double value) const {
+  if (!(value >= 0.0 && value < 1.0))
+    throw InputError(fmt::format("{}: {} must be in [0, 1) (got {})", stage, name, value));
+}
+
+void Checks::at_most(std::string_view name, double value, std::string_view bound_name, double bound) const {
+  if (value > bound)
+    throw InputError(
+        fmt::format("{}: {} must be <= {} (got {} > {})", stage, name, bound_name, value, bound));
+}
+
+void Checks::threads(int threads) const {
+  if (threads < 0) throw InputError(fmt::format("{}: threads must be >= 0 (got {})", stage, threads));
+}
+
+void Checks::kernel(int kernel, int kernel_count) const {
+  if (kernel < 0 || kernel >= kernel_count)
+    throw InputError(fmt::format("{}: unknown SPH kernel ({})", stage, kernel));
+}
+
+}  // namespace brink

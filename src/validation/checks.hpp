@@ -1,0 +1,29 @@
+// Input and option checks shared by every method. Each throws InputError with one wording,
+// "<stage>: <what> (got <value>)", where the stage is the method's name ("hpr", "exact", "muller" ...),
+// so a message says which stage refused what.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string_view>
+
+namespace brink {
+
+struct Checks {
+  std::string_view stage;
+
+  // Dimension 2 or 3, a whole number of points, every coordinate finite (the message gives the
+  // particle index), and at most 2^32 - 2 particles (slots are 32-bit, one value is a sentinel).
+  void positions(std::span<const double> coordinates, int dim) const;
+
+  void positive(std::string_view name, double value) const;             // finite and > 0
+  void non_negative(std::string_view name, double value) const;         // finite and >= 0
+  void above(std::string_view name, double value, double bound) const;  // finite and > bound
+  void fraction(std::string_view name, double value) const;             // in (0, 1]
+  void below_one(std::string_view name, double value) const;            // in [0, 1)
+  void at_most(std::string_view name, double value, std::string_view bound_name, double bound) const;
+  void threads(int threads) const;                  // >= 0
+  void kernel(int kernel, int kernel_count) const;  // 0 <= kernel < kernel_count
+};
+
+}  // namespace brink
