@@ -18,6 +18,7 @@ add_subdirectory(hpr)
 add_subdirectory(io)
 add_subdirectory(exact)
 add_subdirectory(methods)
+add_subdirectory(registry)
 add_subdirectory(cli)
 
 # The dataset generators' own tests (Python; cases needing gmsh, PySPH or npm skip when those are absent).

@@ -6,6 +6,7 @@
 
 #include "brink/detect.hpp"
 #include "brink/io.hpp"
+#include "brink/method.hpp"
 #include "cli/cli_support.hpp"
 #include "support/shapes.hpp"
 
@@ -155,6 +156,49 @@ TEST(DetectCli, BadInputExitsOneAndWritesNothing) {
   expect_rejected(dir, "detect ok.xyz -o nodir/out.txt --rho 1", "nodir");
   expect_rejected(dir, "detect ok.xyz -o out.txt --rho 1 --param marrone.nonsense=1 --method marrone",
                   "nonsense");
+}
+
+// The registry's names and checks reach the command line: the message names what was wrong and lists
+// what would have been right.
+TEST(DetectCli, MethodAndParameterMistakesNameTheValidChoices) {
+  test::Scratch dir;
+  dir.write("ok.xyz", xyz_text(test::lattice_ball(3.0, 0.5), 3));
+  dir.write("in_the_way", "a file where the output folder should go");
+  expect_rejected(dir, "detect ok.xyz -o out.txt --rho 1 --method hrp", "expected one of hpr, exact, muller");
+  expect_rejected(dir, "detect ok.xyz -o out.txt --rho 1 --param marrone.lamda=1",
+                  "unknown parameter 'lamda' (valid: h, lambda_surface, lambda_interior");
+  expect_rejected(dir, "detect ok.xyz -o out.txt --rho 1 --param bogus.x=1", "unknown method 'bogus'");
+  expect_rejected(dir, "detect ok.xyz -o out.txt --rho 1 --param hpr.gamma=x", "gamma expects a number");
+  expect_rejected(dir, "detect ok.xyz -o out.txt --rho 1 --method he --gamma 2",
+                  "--gamma applies to --method hpr");
+  expect_rejected(dir, "detect ok.xyz -o out.txt --rho 1 --flip sideways",
+                  "expected one of exponential, spherical");
+  expect_rejected(dir, "detect ok.xyz --output-dir in_the_way/sub --rho 1", "in_the_way");
+}
+
+TEST(DetectCli, MethodNamesIgnoreCaseAndParametersMatchTheOptionFlags) {
+  test::Scratch dir;
+  dir.write("ball.xyz", xyz_text(test::lattice_ball(4.0, 0.5, 0.3), 3));
+  ASSERT_EQ(dir.brink("detect ball.xyz -o a.txt --rho 0.5 --method Marrone").code, 0);
+  ASSERT_EQ(dir.brink("detect ball.xyz -o b.txt --rho 0.5 --method marrone").code, 0);
+  EXPECT_EQ(test::slurp(dir / "a.txt"), test::slurp(dir / "b.txt"));
+  ASSERT_EQ(dir.brink("detect ball.xyz -o c.txt --rho 0.5 --gamma 1.6 --no-cavities").code, 0);
+  ASSERT_EQ(
+      dir.brink(
+             "detect ball.xyz -o d.txt --rho 0.5 --param hpr.gamma=1.6 --param hpr.cavity_viewpoints=false")
+          .code,
+      0);
+  EXPECT_EQ(test::slurp(dir / "c.txt"), test::slurp(dir / "d.txt"));
+  const MethodOptions o = [] {
+    MethodOptions m = default_options(Method::hpr, 0.5);
+    set_parameter(m, "gamma", 1.6);
+    set_parameter(m, "cavity_viewpoints", false);
+    return m;
+  }();
+  std::string expected;
+  for (auto f : find_boundary(test::lattice_ball(4.0, 0.5, 0.3), 3, o).is_boundary)
+    expected += f ? "1\n" : "0\n";
+  EXPECT_EQ(test::slurp(dir / "c.txt"), expected) << "the CLI gives the library's flags";
 }
 
 }  // namespace
