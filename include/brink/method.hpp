@@ -111,8 +111,8 @@ struct MethodResult {
 // with the method's name.
 MethodResult find_boundary(std::span<const double> coordinates, int dim, const MethodOptions& options);
 
-// find_boundary() for the frames of a simulation: keeps the HPR detector's grid, neighbour and hull
-// buffers between calls. Not safe to share between threads (each call parallelises internally).
+// find_boundary() for the frames of a simulation: keeps an HPR Detector, and so its buffers, between
+// calls (see Detector); the other methods allocate per call. Not safe to share between threads (each call parallelises internally).
 class BoundaryFinder {
  public:
   BoundaryFinder();

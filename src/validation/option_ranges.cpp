@@ -7,10 +7,23 @@ namespace {
 
 constexpr int kKernelCount = 3;  // SphKernel's enumerators
 
-// The rest density the kernel methods take from the data, or the one given.
-void reference(const Checks& c, double percentile, double density) {
-  c.fraction("reference_percentile", percentile);
-  c.non_negative("reference_density", density);
+struct Threshold {
+  const char* name;
+  double value;
+};
+
+// What every kernel method checks: its smoothing length, its thresholds (finite, >= 0), kernel and
+// thread count, and, for the methods that use one, the rest density taken from the data or given.
+template <class Options>
+void kernel_method(const Checks& c, const Options& o, std::initializer_list<Threshold> thresholds) {
+  c.positive("h", o.h);
+  for (const Threshold& t : thresholds) c.non_negative(t.name, t.value);
+  c.kernel(static_cast<int>(o.kernel), kKernelCount);
+  c.threads(o.threads);
+  if constexpr (requires { o.reference_density; }) {
+    c.fraction("reference_percentile", o.reference_percentile);
+    c.non_negative("reference_density", o.reference_density);
+  }
 }
 
 }  // namespace
@@ -33,41 +46,22 @@ void validate(const ExactOptions& o) {
 }
 
 void validate(const MullerOptions& o) {
-  const Checks c{"muller"};
-  c.positive("h", o.h);
-  c.non_negative("gradient_threshold", o.gradient_threshold);
-  c.kernel(static_cast<int>(o.kernel), kKernelCount);
-  c.threads(o.threads);
+  kernel_method({"muller"}, o, {{"gradient_threshold", o.gradient_threshold}});
 }
 
 void validate(const HeOptions& o) {
-  const Checks c{"he"};
-  c.positive("h", o.h);
-  c.non_negative("offset_threshold", o.offset_threshold);
-  c.non_negative("density_threshold", o.density_threshold);
-  reference(c, o.reference_percentile, o.reference_density);
-  c.kernel(static_cast<int>(o.kernel), kKernelCount);
-  c.threads(o.threads);
+  kernel_method({"he"}, o,
+                {{"offset_threshold", o.offset_threshold}, {"density_threshold", o.density_threshold}});
 }
 
 void validate(const OrthmannOptions& o) {
-  const Checks c{"orthmann"};
-  c.positive("h", o.h);
-  c.non_negative("area_threshold", o.area_threshold);
-  reference(c, o.reference_percentile, o.reference_density);
-  c.kernel(static_cast<int>(o.kernel), kKernelCount);
-  c.threads(o.threads);
+  kernel_method({"orthmann"}, o, {{"area_threshold", o.area_threshold}});
 }
 
 void validate(const MarroneOptions& o) {
   const Checks c{"marrone"};
-  c.positive("h", o.h);
-  c.non_negative("lambda_surface", o.lambda_surface);
-  c.non_negative("lambda_interior", o.lambda_interior);
+  kernel_method(c, o, {{"lambda_surface", o.lambda_surface}, {"lambda_interior", o.lambda_interior}});
   c.at_most("lambda_surface", o.lambda_surface, "lambda_interior", o.lambda_interior);
-  reference(c, o.reference_percentile, o.reference_density);
-  c.kernel(static_cast<int>(o.kernel), kKernelCount);
-  c.threads(o.threads);
 }
 
 }  // namespace brink
