@@ -17,10 +17,8 @@ namespace registry {
 namespace {
 
 // One line per method, in enum order.
-const std::array<const MethodEntry* (*)(), 6> kTable = {
-    [] { return &hpr_entry(); }, [] { return &exact_entry(); },    [] { return &muller_entry(); },
-    [] { return &he_entry(); },  [] { return &orthmann_entry(); }, [] { return &marrone_entry(); },
-};
+constexpr std::array<const MethodEntry& (*)(), 6> kTable = {hpr_entry, exact_entry,    muller_entry,
+                                                            he_entry,  orthmann_entry, marrone_entry};
 static_assert(std::variant_size_v<MethodOptions> == kTable.size(), "one options type per method");
 
 constexpr std::array<Method, kTable.size()> kMethods = {Method::hpr, Method::exact,    Method::muller,
@@ -37,8 +35,7 @@ std::string valid_names() {
 const MethodEntry& entry(Method method) {
   const auto index = static_cast<std::size_t>(method);
   if (index >= kTable.size()) throw InputError(fmt::format("unknown method ({})", index));
-  const MethodEntry& e = *kTable[index]();
-  return e;
+  return kTable[index]();
 }
 
 }  // namespace registry
