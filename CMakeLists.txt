@@ -13,6 +13,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(BRINK_BUILD_CLI "Build the brink command-line tool" ON)
 option(BRINK_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 include(CTest)
+# Before add_subdirectory: the targets' install rules and INSTALL_INTERFACE paths read CMAKE_INSTALL_*.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(CGAL REQUIRED)
@@ -29,16 +32,17 @@ if(BRINK_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
-# Installation: a namespaced target that other CMake projects can find_package(brink).
-include(GNUInstallDirs)
-include(CMakePackageConfigHelpers)
-install(TARGETS brink EXPORT brinkTargets
+# Installation: a namespaced target that other CMake projects can find_package(brink), from the
+# install prefix or, through the build-tree export, with brink_DIR set to this build folder.
+install(TARGETS brink brink_hdf5 EXPORT brinkTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/brink DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT brinkTargets NAMESPACE brink:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/brink)
-configure_package_config_file(cmake/brinkConfig.cmake.in ${CMAKE_BINARY_DIR}/brinkConfig.cmake
+export(EXPORT brinkTargets NAMESPACE brink:: FILE ${PROJECT_BINARY_DIR}/brinkTargets.cmake)
+# One config file serves both trees: it finds brinkTargets.cmake beside itself.
+configure_package_config_file(cmake/brinkConfig.cmake.in ${PROJECT_BINARY_DIR}/brinkConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/brink)
-write_basic_package_version_file(${CMAKE_BINARY_DIR}/brinkConfigVersion.cmake COMPATIBILITY SameMinorVersion)
-install(FILES ${CMAKE_BINARY_DIR}/brinkConfig.cmake ${CMAKE_BINARY_DIR}/brinkConfigVersion.cmake
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/brinkConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/brinkConfig.cmake ${PROJECT_BINARY_DIR}/brinkConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/brink)

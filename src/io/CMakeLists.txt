@@ -21,6 +21,15 @@ target_sources(brink PRIVATE
 # FindHDF5 probes its C wrapper with a C compile.
 enable_language(C)
 find_package(HDF5 REQUIRED COMPONENTS C)
-# Global, so that whatever links the static brink (tests, the CLI) sees the imported target too.
+# Global, so that the tests that write HDF5 files themselves can link the imported target too.
 set_target_properties(HDF5::HDF5 PROPERTIES IMPORTED_GLOBAL TRUE)
-target_link_libraries(brink PRIVATE HDF5::HDF5)
+target_include_directories(brink SYSTEM PRIVATE $<TARGET_PROPERTY:HDF5::HDF5,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_definitions(brink PRIVATE $<TARGET_PROPERTY:HDF5::HDF5,INTERFACE_COMPILE_DEFINITIONS>)
+
+# brink is static, so whatever links it links HDF5 too, and the export must say how. Debian ships no
+# HDF5 CMake package, and FindHDF5 fails in a C++-only project, so brinkConfig.cmake cannot look HDF5
+# up again; brink::hdf5 carries the library files found here, by path, into both exports instead.
+add_library(brink_hdf5 INTERFACE)
+set_target_properties(brink_hdf5 PROPERTIES EXPORT_NAME hdf5)
+target_link_libraries(brink_hdf5 INTERFACE ${HDF5_C_LIBRARIES})
+target_link_libraries(brink PRIVATE brink_hdf5)
