@@ -3,5 +3,10 @@
 
 #include "brink/detect.hpp"
 #include "brink/error.hpp"
+#include "brink/exact.hpp"
+#include "brink/io.hpp"
+#include "brink/method.hpp"
+#include "brink/methods.hpp"
+#include "brink/metrics.hpp"
 #include "brink/options.hpp"
 #include "brink/result.hpp"
