@@ -20,6 +20,7 @@ add_subdirectory(exact)
 add_subdirectory(methods)
 add_subdirectory(registry)
 add_subdirectory(cli)
+add_subdirectory(package)
 
 # The dataset generators' own tests (Python; cases needing gmsh, PySPH or npm skip when those are absent).
 add_test(NAME datasets_pytest COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider datasets/tests

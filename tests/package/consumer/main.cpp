@@ -1,0 +1,48 @@
+// A brink user's program: reads a particle file, finds its boundary with HPR, computes the exact
+// rho-boundary and scores one against the other. Exits 0 only when the results make sense.
+// Usage: consumer FILE RHO
+#include <brink/brink.hpp>
+#include <cstdio>
+#include <cstdlib>
+
+namespace {
+
+bool check(bool ok, const char* what) {
+  if (!ok) std::fprintf(stderr, "consumer: failed: %s\n", what);
+  return ok;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 3) {
+    std::fprintf(stderr, "usage: consumer FILE RHO\n");
+    return 2;
+  }
+  try {
+    const brink::io::ParticleData data = brink::io::read_particles(argv[1]);
+    const double rho = std::strtod(argv[2], nullptr);
+    brink::DetectOptions options;
+    options.rho = rho;
+    const brink::DetectResult hpr = brink::detect_boundary(data.coordinates, data.dim, options);
+    brink::Detector detector(options);
+    const brink::DetectResult& again = detector.detect(data.coordinates, data.dim);
+    const std::vector<std::uint8_t> truth = brink::exact_boundary(data.coordinates, data.dim, {.rho = rho});
+    const brink::ClassificationCounts scores = brink::classify(hpr.is_boundary, truth);
+
+    const std::size_t n = data.size();
+    const std::size_t exact_count = scores.tp + scores.fn;
+    std::printf("%zu particles, HPR %zu boundary, exact %zu boundary, MC %.4f\n", n, hpr.boundary_count,
+                exact_count, scores.mc());
+    bool ok = check(n > 0 && hpr.is_boundary.size() == n && truth.size() == n, "one label per particle");
+    ok &= check(again.is_boundary == hpr.is_boundary, "Detector and detect_boundary agree");
+    ok &= check(hpr.boundary_count > 0 && hpr.boundary_count < n, "HPR flags some but not all particles");
+    ok &= check(exact_count > 0 && exact_count < n, "the exact boundary is neither empty nor everything");
+    // On a well-sampled set HPR is close to the exact answer (the bundled bunny: MC 0.998).
+    ok &= check(scores.mc() > 0.95, "HPR matches the exact rho-boundary (MC > 0.95)");
+    return ok ? 0 : 1;
+  } catch (const brink::Error& e) {
+    std::fprintf(stderr, "consumer: %s\n", e.what());
+    return 1;
+  }
+}

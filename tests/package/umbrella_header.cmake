@@ -1,0 +1,17 @@
+# Checks that brink/brink.hpp includes every other public header, so "one include" stays true when a
+# header is added.   cmake -DINCLUDE_DIR=<repo>/include -P umbrella_header.cmake
+file(GLOB headers RELATIVE ${INCLUDE_DIR} ${INCLUDE_DIR}/brink/*.hpp)
+list(REMOVE_ITEM headers brink/brink.hpp)
+file(READ ${INCLUDE_DIR}/brink/brink.hpp umbrella)
+set(missing "")
+foreach(header IN LISTS headers)
+  string(FIND "${umbrella}" "#include \"${header}\"" at)
+  if(at LESS 0)
+    list(APPEND missing ${header})
+  endif()
+endforeach()
+if(missing)
+  message(FATAL_ERROR "brink/brink.hpp does not include: ${missing}")
+endif()
+list(LENGTH headers count)
+message(STATUS "brink/brink.hpp includes all ${count} other public headers")
