@@ -3,14 +3,18 @@
 # Usage: scripts/install-deps.sh [--with-datasets]   (the flag adds gmsh, PySPH and plotting)
 set -euo pipefail
 
+# Each package is one the build, the tests or the scripts use (CGAL brings GMP, MPFR and Boost).
 packages=(
-  build-essential cmake pkg-config
-  libcgal-dev libgmp-dev libmpfr-dev libqhull-dev libeigen3-dev
-  libcli11-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libhdf5-dev
-  pybind11-dev python3-dev python3-numpy python3-scipy python3-pytest python3-h5py
+  build-essential cmake
+  libcgal-dev libfmt-dev libhdf5-dev libcli11-dev   # the library and the CLI
+  libgtest-dev libqhull-dev                         # the C++ tests (Qhull cross-checks the hulls)
+  python3-pytest python3-numpy python3-scipy python3-h5py   # the datasets' tests (ctest datasets_pytest)
+  pybind11-dev python3-dev python3-vtk9 python3-meshio      # the Python module and its reader tests
+  libopen3d-dev                                     # surface reconstruction
 )
 if [[ "${1:-}" == "--with-datasets" ]]; then
-  packages+=(gmsh python3-pysph python3-matplotlib npm)
+  # gmsh's Python module meshes the volumes, npm fetches the bunny, matplotlib draws docs/figures.
+  packages+=(python3-gmsh python3-pysph python3-matplotlib npm)
 fi
 
 missing=()
