@@ -21,8 +21,7 @@ from brinkdata import flows, rk4
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("folder", nargs="?", default="/work/shared/data/sandim-vortex",
-                   help="folder with pdata.1.dat ... pdata.200.dat (default: %(default)s)")
+    p.add_argument("folder", help="folder with the authors' pdata.1.dat ... pdata.200.dat")
     p.add_argument("--step", type=float, default=0.001, help="tau resolution (default: 0.001)")
     p.add_argument("--tau-max", type=float, default=2.5)
     args = p.parse_args(argv)

@@ -12,7 +12,9 @@ from brinkdata.particle_io import read_particles, read_sidecar
 from conftest import REPO
 
 COMMITTED = os.path.join(REPO, "data", "sandim_vortex_frame100.dat")
-SHARED = "/work/shared/data/sandim-vortex"
+# The authors' other frames (pdata.K.dat) are not in the repository: BRINK_VORTEX_DIR names a folder
+# holding them; without it only the committed frame 100 is compared.
+SHARED = os.environ.get("BRINK_VORTEX_DIR", "")
 
 
 def test_rings_are_the_authors_initial_disk():
@@ -20,7 +22,7 @@ def test_rings_are_the_authors_initial_disk():
     assert len(disk) == 1698
     r = np.hypot(disk[:, 0] - 0.5, disk[:, 1] - 0.75)
     assert r[-1] == 0.0 and np.isclose(r.max(), 0.15)
-    if os.path.exists(os.path.join(SHARED, "pdata.200.dat")):
+    if SHARED and os.path.exists(os.path.join(SHARED, "pdata.200.dat")):
         theirs = np.loadtxt(os.path.join(SHARED, "pdata.200.dat"))
         assert np.abs(disk - theirs).max() < 2e-6  # they print 6 digits
 
@@ -43,7 +45,7 @@ def authors_frames():
         frames[100] = COMMITTED
     for k in (1, 50, 150):
         path = os.path.join(SHARED, "pdata.%d.dat" % k)
-        if os.path.exists(path):
+        if SHARED and os.path.exists(path):
             frames[k] = path
     return frames
 

@@ -2,8 +2,12 @@
 """Regenerates the tables and figures of docs/results.md from datasets/generated/, data/ and the
 authors' vortex frames, with build/bin/brink.
 
-    /usr/bin/python3 scripts/results/make_results.py            # everything (a few minutes)
-    /usr/bin/python3 scripts/results/make_results.py --big      # also HPR on the 797K and 1.9M sets
+    /usr/bin/python3 scripts/results/make_results.py --vortex-dir DIR        # everything (minutes)
+    /usr/bin/python3 scripts/results/make_results.py --vortex-dir DIR --big  # also the 797K and 1.9M sets
+    /usr/bin/python3 scripts/results/make_results.py --figures-only          # the two method figures
+
+DIR holds the authors' 200 single-vortex frames, pdata.1.dat ... pdata.200.dat (from their
+repository, marcos-sandim/boundary-detection); only frame 100 is in data/.
 
 Tables go between the `<!-- BEGIN name -->` / `<!-- END name -->` markers of docs/results.md (the
 text around them is left alone) and are also printed; figures go to docs/figures/. Every brink
@@ -28,7 +32,6 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 BRINK = os.path.join(ROOT, "build", "bin", "brink")
 GEN = os.path.join(ROOT, "datasets", "generated")
-VORTEX_DIR = "/work/shared/data/sandim-vortex"
 VORTEX_RHO = 0.022105
 DAM_RHO = 0.038973316441317865
 DOC = os.path.join(ROOT, "docs", "results.md")
@@ -238,10 +241,10 @@ def run_big(big):
     return "\n".join(head + rows)
 
 
-def run_vortex():
+def run_vortex(folder):
     frames = []
     for k in range(1, 201):
-        path = os.path.join(VORTEX_DIR, "pdata.%d.dat" % k)
+        path = os.path.join(folder, "pdata.%d.dat" % k)
         frames.append((k, compare(path, VORTEX_RHO)))
     return frames
 
@@ -363,7 +366,15 @@ def main():
                    help="only the two method-comparison figures (seconds)")
     p.add_argument("--tmp", default="/tmp/brink_results",
                    help="scratch folder for brink's per-particle outputs (default: %(default)s)")
+    p.add_argument("--vortex-dir",
+                   help="folder with the authors' pdata.1.dat ... pdata.200.dat (required but with "
+                   "--figures-only)")
     args = p.parse_args()
+    if not args.figures_only:
+        if not args.vortex_dir:
+            p.error("--vortex-dir is required (the authors' 200 vortex frames; see --help)")
+        if not os.path.exists(os.path.join(args.vortex_dir, "pdata.200.dat")):
+            p.error("no pdata.200.dat in %s" % args.vortex_dir)
     if not os.path.exists(BRINK):
         sys.exit("build brink first: cmake --build build -j2 --target brink_cli")
     os.makedirs(args.tmp, exist_ok=True)
@@ -387,7 +398,7 @@ def main():
     blocks["table1"] = run_big(args.big)
 
     print("Authors' vortex frames:", flush=True)
-    frames = run_vortex()
+    frames = run_vortex(args.vortex_dir)
     summary, every, stats = md_vortex(frames)
     blocks["vortex_summary"] = summary
     blocks["vortex_frames"] = every
