@@ -1,5 +1,6 @@
 // A brink user's program: reads a particle file, finds its boundary with HPR, computes the exact
-// rho-boundary and scores one against the other. Exits 0 only when the results make sense.
+// rho-boundary, scores one against the other, and runs both again through the method registry.
+// Exits 0 only when the results make sense.
 // Usage: consumer FILE RHO
 #include <brink/brink.hpp>
 #include <cstdio>
@@ -29,6 +30,10 @@ int main(int argc, char** argv) {
     const brink::DetectResult& again = detector.detect(data.coordinates, data.dim);
     const std::vector<std::uint8_t> truth = brink::exact_boundary(data.coordinates, data.dim, {.rho = rho});
     const brink::ClassificationCounts scores = brink::classify(hpr.is_boundary, truth);
+    const brink::MethodResult registry_hpr =
+        brink::find_boundary(data.coordinates, data.dim, brink::default_options(brink::Method::hpr, rho));
+    const brink::MethodResult registry_exact =
+        brink::find_boundary(data.coordinates, data.dim, brink::default_options(brink::Method::exact, rho));
 
     const std::size_t n = data.size();
     const std::size_t exact_count = scores.tp + scores.fn;
@@ -36,6 +41,8 @@ int main(int argc, char** argv) {
                 exact_count, scores.mc());
     bool ok = check(n > 0 && hpr.is_boundary.size() == n && truth.size() == n, "one label per particle");
     ok &= check(again.is_boundary == hpr.is_boundary, "Detector and detect_boundary agree");
+    ok &= check(registry_hpr.is_boundary == hpr.is_boundary && registry_exact.is_boundary == truth,
+                "find_boundary and the per-method functions agree");
     ok &= check(hpr.boundary_count > 0 && hpr.boundary_count < n, "HPR flags some but not all particles");
     ok &= check(exact_count > 0 && exact_count < n, "the exact boundary is neither empty nor everything");
     // On a well-sampled set HPR is close to the exact answer (the bundled bunny: MC 0.998).
