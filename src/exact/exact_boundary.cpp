@@ -1,5 +1,9 @@
 // exact_boundary(): validation, the neighbour grid, and the parallel loop over its cells.
+#include <fmt/format.h>
 #include <omp.h>
+
+#include <algorithm>
+#include <cmath>
 
 #include "brink/error.hpp"
 #include "brink/exact.hpp"
@@ -20,19 +24,52 @@ namespace {
 template <int D>
 using CellOf = std::conditional_t<D == 2, exact::CellPolygon, exact::CellPolyhedron>;
 
+// Offsets from the lower corner below rho * 2^-200 (but not zero) are refused: the squared distances
+// and the cells' plane products of such neighbours underflow, and seven points 1e-262 apart with
+// rho = 1 came out all boundary (their bisectors all collapsed onto the particle).
+constexpr double kFinestOffset = 0x1p-200;
+
+// Moves the points to the lower corner and scales them by a power of two so that rho lies in [1, 2):
+// exact (no rounding), and the cell computation then works at the scale it was written for
+// whatever the data's unit. Returns the exponent; throws InputError for offsets it cannot resolve.
+template <int D>
+int to_rho_units(std::vector<Vec<D>>& points, const Vec<D>& lo, double rho, int threads) {
+  const int exponent = std::ilogb(rho);
+  const auto n = static_cast<std::int64_t>(points.size());
+  std::int64_t bad = n;
+#pragma omp parallel for num_threads(threads) reduction(min : bad)
+  for (std::int64_t i = 0; i < n; ++i) {
+    for (int k = 0; k < D; ++k) {
+      const double local = std::ldexp(points[i][k] - lo[k], -exponent);
+      if (local != 0.0 && local < kFinestOffset) bad = std::min(bad, i);
+      points[i][k] = local;
+    }
+  }
+  if (bad < n) {
+    double offset = 0.0;
+    for (int k = 0; k < D; ++k) offset = std::max(offset, points[bad][k]);
+    throw InputError(fmt::format(
+        "exact: particle {} lies {} from the data's lower corner, finer than rho * 2^-200 (rho = {}): "
+        "its cell would underflow; rescale the coordinates or raise rho",
+        bad, std::ldexp(offset, exponent), rho));
+  }
+  return exponent;
+}
+
 template <int D>
 std::vector<std::uint8_t> label(std::span<const double> coordinates, const ExactOptions& options) {
   const std::size_t n = coordinates.size() / D;
   std::vector<std::uint8_t> flags(n, 0);
   if (n == 0) return flags;
 
-  // Cells of edge 2 rho: the 3^D block around a cell holds every neighbour within 2 rho.
-  const double rho = options.rho, cell_size = 2.0 * rho;
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
   std::vector<Vec<D>> points;
   const Vec<D> lo = copy_points<D>(coordinates, threads, points);
+  const int exponent = to_rho_units<D>(points, lo, options.rho, threads);
+  // Cells of edge 2 rho: the 3^D block around a cell holds every neighbour within 2 rho.
+  const double rho = std::ldexp(options.rho, -exponent), cell_size = 2.0 * rho;
   SparseGrid<D> grid;
-  grid.build(points, lo, cell_size, threads);
+  grid.build(points, Vec<D>{}, cell_size, threads);
 
   const double reach = rho * (1.0 - options.tie_tolerance);
   const double reach2 = reach * reach, near2 = cell_size * cell_size;

@@ -21,13 +21,27 @@ struct Descriptor {
 
 }  // namespace
 
+void refuse_irregular(const std::filesystem::path& path, unsigned mode) {
+  if (S_ISDIR(mode)) throw_input(path, "is a directory, not a particle file");
+  if (S_ISFIFO(mode)) throw_input(path, "is a FIFO (named pipe), not a regular file");
+  if (!S_ISREG(mode)) throw_input(path, "is not a regular file (a device or socket)");
+}
+
+void require_regular_file(const std::filesystem::path& path) {
+  struct stat info {};
+  if (::stat(path.c_str(), &info) != 0) throw_input(path, "cannot open: {}", std::strerror(errno));
+  refuse_irregular(path, info.st_mode);
+}
+
 FileBytes::FileBytes(const std::filesystem::path& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer forever.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) throw_input(path, "cannot open: {}", std::strerror(errno));
   Descriptor guard{fd};
   struct stat info {};
   if (::fstat(fd, &info) != 0) throw_input(path, "cannot stat: {}", std::strerror(errno));
-  if (S_ISDIR(info.st_mode)) throw_input(path, "is a directory, not a particle file");
+  refuse_irregular(path, info.st_mode);
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
   size_ = static_cast<std::size_t>(info.st_size);
   data_ = allocate_huge(size_ + 1);
   std::size_t done = 0;

@@ -57,7 +57,10 @@ ParticleData read_particles(const std::filesystem::path& path, const ReadOptions
   if (options.dim != 0 && options.dim != 2 && options.dim != 3)
     throw_input(path, "dimension {} asked for; 0 (from the file), 2 or 3", options.dim);
   const std::string format = read_format(path, options.format);
-  if (format == "hdf5") return read_hdf5(path, options);
+  if (format == "hdf5") {
+    require_regular_file(path);
+    return read_hdf5(path, options);
+  }
   const FileBytes file(path);
   if (file.size() == 0) throw_input(path, "empty file");
   if (format == "text") return read_text(path, file.view(), options);

@@ -1,9 +1,11 @@
 // PySPH HDF5 output: /particles/<array>/arrays/{x,y,z} are the positions (floating point) and every
 // other 1-D numeric dataset of that group with one value per particle is kept as an attribute.
 #include <hdf5.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <new>
 #include <optional>
 #include <string>
 #include <vector>
@@ -110,6 +112,25 @@ std::optional<std::size_t> length_1d(hid_t dataset) {
   return static_cast<std::size_t>(dims[0]);
 }
 
+// Refuses a dataset whose declared size the file cannot back, before anything is allocated for it:
+// a sparse or never-written chunked dataset can declare 10^12 values in a few kilobytes (read, it
+// would be fill values), and brink would try to allocate terabytes. Compression is allowed for up
+// to deflate's best ratio (about 1032:1) with room to spare; and the values must fit in memory.
+void check_declared(const std::filesystem::path& path, hid_t dataset, std::size_t length, std::size_t width,
+                    const std::string& where) {
+  constexpr double kMostCompression = 1100.0;
+  constexpr double kSlack = 65536.0;
+  const double declared = static_cast<double>(length) * static_cast<double>(width);
+  const double stored = static_cast<double>(H5Dget_storage_size(dataset));
+  if (declared > kMostCompression * stored + kSlack)
+    throw_input(path, "{}: declares {} values ({} bytes) but the file stores {} bytes of them (sparse or "
+                "unwritten dataset)", where, length, declared, stored);
+  const double memory = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGESIZE));
+  if (memory > 0 && declared > memory)
+    throw_input(path, "{}: {} values need {} bytes, more than this machine's memory ({} bytes)", where,
+                length, declared, memory);
+}
+
 class PysphFile {
  public:
   PysphFile(const std::filesystem::path& path, const ReadOptions& options) : path_(path), options_(options) {}
@@ -138,6 +159,7 @@ std::vector<double> PysphFile::read_position(hid_t arrays, const std::string& na
     throw_input(path_, "{}: expected a 1-D floating-point dataset", where);
   if (expected && *length != *expected)
     throw_input(path_, "{}: {} values, but x has {}", where, *length, *expected);
+  check_declared(path_, dataset.get(), *length, sizeof(double), where);
   std::vector<double> values;
   resize_huge(values, *length);
   if (*length > 0 &&
@@ -203,6 +225,7 @@ ParticleData PysphFile::read() {
     const auto length = length_1d(dataset.get());
     if (!native || !length || *length != n)
       continue;  // strided or per-array data, not one value per particle
+    check_declared(path_, dataset.get(), n, scalar_size(native->type), dataset_path(name));
     Attribute& attribute = store->items.emplace_back();
     attribute.name = name;
     attribute.type = native->type;
@@ -217,7 +240,11 @@ ParticleData PysphFile::read() {
 }  // namespace
 
 ParticleData read_hdf5(const std::filesystem::path& path, const ReadOptions& options) {
-  return PysphFile(path, options).read();
+  try {
+    return PysphFile(path, options).read();
+  } catch (const std::bad_alloc&) {
+    throw_input(path, "not enough memory for the datasets it declares");
+  }
 }
 
 }  // namespace brink::io

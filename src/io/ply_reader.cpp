@@ -175,6 +175,9 @@ void read_binary_element(BinaryBody& body, const PlyElement& element, const Targ
 
 void read_ascii_element(const std::filesystem::path& path, AsciiTokens& tokens, const PlyElement& element,
                         const Targets& targets) {
+  // Entries without properties hold no tokens: nothing to read, however many there are (a count of
+  // 2^64 - 1 looped forever).
+  if (element.properties.empty()) return;
   const auto& columns = targets.columns;
   for (std::size_t p = 0; p < element.properties.size(); ++p)
     if (columns[p] != nullptr)

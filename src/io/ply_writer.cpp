@@ -93,10 +93,11 @@ void write_ply(AtomicFile& out, const WritePlan& plan) {
   std::size_t record = dim * sizeof(double) + plan.labels.size();
   for (const PlannedAttribute& planned : plan.attributes) record += written_bytes(*planned.attribute);
 
-  std::vector<std::byte> chunk(record * rows_per_chunk);
+  const std::size_t per_chunk = chunk_rows(record, plan.rows.size());
+  std::vector<std::byte> chunk(record * per_chunk);
   std::vector<std::byte> column;
-  for (std::size_t first = 0; first < plan.rows.size(); first += rows_per_chunk) {
-    const std::size_t count = std::min(rows_per_chunk, plan.rows.size() - first);
+  for (std::size_t first = 0; first < plan.rows.size(); first += per_chunk) {
+    const std::size_t count = std::min(per_chunk, plan.rows.size() - first);
     const std::span<const std::size_t> rows(plan.rows.data() + first, count);
     // Each column is gathered for the chunk's rows, then spread into the interleaved records.
     column.resize(count * dim * sizeof(double));

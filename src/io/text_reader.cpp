@@ -16,6 +16,8 @@ namespace brink::io {
 
 namespace {
 
+constexpr std::size_t kMaxColumns = 65536;
+
 constexpr bool is_space(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
 }
@@ -98,11 +100,19 @@ ParticleData read_text(const std::filesystem::path& path, std::string_view bytes
       for (std::string_view field : fields)
         names_only = names_only && parse_double(field, probe) == ParseStatus::not_a_number;
       if (names_only && header_line == 0) {
+        if (fields.size() > kMaxColumns)
+          throw_input(path, "line {}: a header of {} names, more than the {} columns a particle file may have",
+                      line, fields.size(), kMaxColumns);
         for (std::string_view field : fields) header.push_back(header_name(field));
         header_line = line;
         continue;
       }
       columns = fields.size();
+      // Each column becomes an attribute with its own name and array, a few hundred bytes apiece:
+      // one 12 MB line of 3M columns took 900 MB. No particle file has this many.
+      if (columns > kMaxColumns)
+        throw_input(path, "line {}: {} columns, more than the {} a particle file may have", line, columns,
+                    kMaxColumns);
       first_data_line = line;
       if (header_line != 0 && header.size() != columns)
         throw_input(path, "line {}: {} columns, but the header on line {} names {}", line, columns,

@@ -103,7 +103,8 @@ std::vector<std::byte> VtkCursor::read(const VtkType& type, std::size_t count, s
       for (std::size_t i = 0; i < count; ++i) values[i] = std::byte((packed[i / 8] >> (7 - i % 8)) & 1u);
       pos_ += count / 8 + (count % 8 != 0);
     } else {
-      std::memcpy(values.data(), bytes_.data() + pos_, count * width);
+      // No copy for zero values: an empty vector's data() may be null, which memcpy must not see.
+      if (count > 0) std::memcpy(values.data(), bytes_.data() + pos_, count * width);
       to_from_host(values.data(), count, width, ByteOrder::big);
       pos_ += count * width;
     }

@@ -39,5 +39,16 @@ void gather_rows(const Attribute& attribute, std::span<const std::size_t> rows, 
 
 // Up to this many particles are staged in memory at a time by the binary writers.
 inline constexpr std::size_t rows_per_chunk = 16384;
+// ... and at most about this many bytes of them: with 10,003 attributes a 16,384-row chunk took
+// 640 MB for a 3-particle file.
+inline constexpr std::size_t chunk_bytes = std::size_t{1} << 20;
+
+// Rows per chunk for records of `record_bytes`, never more than the `rows` there are, at least 1.
+inline std::size_t chunk_rows(std::size_t record_bytes, std::size_t rows) {
+  const std::size_t by_bytes = record_bytes == 0 ? rows_per_chunk : chunk_bytes / record_bytes;
+  const std::size_t cap = by_bytes < rows_per_chunk ? by_bytes : rows_per_chunk;
+  const std::size_t wanted = cap < rows ? cap : rows;
+  return wanted > 0 ? wanted : 1;
+}
 
 }  // namespace brink::io

@@ -55,8 +55,15 @@ void Checks::at_most(std::string_view name, double value, std::string_view bound
         fmt::format("{}: {} must be <= {} (got {} > {})", stage, name, bound_name, value, bound));
 }
 
+void Checks::length(std::string_view name, double value) const {
+  if (!(value >= kMinLength && value <= kMaxLength))
+    throw InputError(
+        fmt::format("{}: {} must be between {} and {} (got {})", stage, name, kMinLength, kMaxLength, value));
+}
+
 void Checks::threads(int threads) const {
-  if (threads < 0) throw InputError(fmt::format("{}: threads must be >= 0 (got {})", stage, threads));
+  if (threads < 0 || threads > kMaxThreads)
+    throw InputError(fmt::format("{}: threads must be 0 (all cores) to {} (got {})", stage, kMaxThreads, threads));
 }
 
 void Checks::kernel(int kernel, int kernel_count) const {

@@ -7,6 +7,12 @@ namespace {
 
 constexpr int kKernelCount = 3;  // SphKernel's enumerators
 
+// The flip's exponent and the spherical flip's radius: |q|^-gamma and 2R/|q| must stay finite for
+// the neighbours' scaled offsets |q| (which are >= 1/8 or so for any sane sampling); past these the
+// flipped points overflow to infinity and the hull's exact predicates cannot take them.
+constexpr double kMaxGamma = 100.0;
+constexpr double kMaxSphericalRadius = 1e6;
+
 struct Threshold {
   const char* name;
   double value;
@@ -16,7 +22,7 @@ struct Threshold {
 // thread count, and, for the methods that use one, the rest density taken from the data or given.
 template <class Options>
 void kernel_method(const Checks& c, const Options& o, std::initializer_list<Threshold> thresholds) {
-  c.positive("h", o.h);
+  c.length("h", o.h);
   for (const Threshold& t : thresholds) c.non_negative(t.name, t.value);
   c.kernel(static_cast<int>(o.kernel), kKernelCount);
   c.threads(o.threads);
@@ -30,17 +36,22 @@ void kernel_method(const Checks& c, const Options& o, std::initializer_list<Thre
 
 void validate(const DetectOptions& o) {
   const Checks c{"hpr"};
-  c.positive("rho", o.rho);
+  c.length("rho", o.rho);
   c.above("gamma", o.gamma, 1.0);
-  if (o.flip == FlipKind::spherical) c.above("spherical_radius", o.spherical_radius, 1.0);
+  c.at_most("gamma", o.gamma, "its maximum", kMaxGamma);
+  if (o.flip == FlipKind::spherical) {
+    c.above("spherical_radius", o.spherical_radius, 1.0);
+    c.at_most("spherical_radius", o.spherical_radius, "its maximum", kMaxSphericalRadius);
+  }
   c.positive("visibility_radius", o.visibility_radius);
+  c.length("rho * visibility_radius", o.rho * o.visibility_radius);
   c.fraction("cavity_clearance", o.cavity_clearance);
   c.threads(o.threads);
 }
 
 void validate(const ExactOptions& o) {
   const Checks c{"exact"};
-  c.positive("rho", o.rho);
+  c.length("rho", o.rho);
   c.below_one("tie_tolerance", o.tie_tolerance);
   c.threads(o.threads);
 }

@@ -9,5 +9,6 @@ brink_add_test(exact_tests
   sampling_test.cpp
   lattice_test.cpp
   exact_inputs_test.cpp
+  underflow_test.cpp
   vortex_frame_test.cpp
   metrics_test.cpp)
