@@ -76,10 +76,32 @@ struct WriteOptions {
 //    POINT_DATA with every attribute (SCALARS, VECTORS/NORMALS/TENSORS as read, else FIELD) and each
 //    label as SCALARS unsigned_char.
 // A label replaces an attribute of the same name. The file is written to a temporary name beside the
-// target and renamed, so a failure never leaves a partial file. Throws InputError for an unknown
-// format, a missing directory or label / keep sizes that do not match the data; InternalError when
-// writing fails.
+// target (".NAME.tmp-PID-N"), synced to disk and renamed, so a failure never leaves a partial file;
+// temporaries that a killed process left are removed by the next write to the same target. Throws
+// InputError naming the file for an unknown format, a missing directory, label / keep sizes that do
+// not match the data, and a failed write (disk full, quota, read-only file system).
 void write_particles(const std::filesystem::path& path, const ParticleData& data,
                      std::span<const LabelColumn> labels, const WriteOptions& options = {});
+
+class AtomicFile;
+
+// Several outputs written all or none: write() writes each completely to its temporary (synced to
+// disk); commit() renames them onto their targets only once every one was written. Destroyed without
+// commit(), it removes the temporaries and leaves every target as it was.
+class OutputSet {
+ public:
+  OutputSet();
+  ~OutputSet();
+  OutputSet(const OutputSet&) = delete;
+  OutputSet& operator=(const OutputSet&) = delete;
+
+  // As write_particles, up to the rename; throws as it does.
+  void write(const std::filesystem::path& path, const ParticleData& data, std::span<const LabelColumn> labels,
+             const WriteOptions& options = {});
+  void commit();
+
+ private:
+  std::vector<std::unique_ptr<AtomicFile>> files_;
+};
 
 }  // namespace brink::io

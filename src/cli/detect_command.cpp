@@ -58,8 +58,11 @@ void run_detect(const DetectArgs& args) {
     const io::LabelColumn column{"boundary", outcome.is_boundary};
     io::WriteOptions write;
     if (args.boundary_only) write.keep = outcome.is_boundary;
-    io::write_particles(outputs[f], data, std::span<const io::LabelColumn>(&column, 1), write);
-    if (!args.viewpoints.empty()) write_viewpoints(args.viewpoints, outcome.viewpoints, data.dim);
+    // Both outputs or neither: an unwritable --viewpoints file must not leave the particles written.
+    io::OutputSet written;
+    written.write(outputs[f], data, std::span<const io::LabelColumn>(&column, 1), write);
+    if (!args.viewpoints.empty()) write_viewpoints(written, args.viewpoints, outcome.viewpoints, data.dim);
+    written.commit();
 
     progress.clear();
     if (!args.quiet)

@@ -3,9 +3,13 @@
 
 #include <cstdio>
 #include <exception>
+#include <filesystem>
+#include <new>
+#include <string_view>
 
 #include "brink/error.hpp"
 #include "cli/commands.hpp"
+#include "io/atomic_file.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -16,6 +20,16 @@ int main(int argc, char** argv) {
   brink::cli::register_detect(app);
   brink::cli::register_eval(app);
   brink::cli::register_compare(app);
+  brink::io::remove_temporaries_on_signals();  // Ctrl-C during a write leaves no temporary behind
+  // CLI11 answers a mistyped subcommand with "A subcommand is required"; name it instead.
+  if (argc > 1 && argv[1][0] != '-') {
+    try {
+      app.get_subcommand(argv[1]);
+    } catch (const CLI::OptionNotFound&) {
+      fmt::print(stderr, "brink: error: unknown subcommand '{}' (expected detect, eval or compare)\n", argv[1]);
+      return brink::cli::exit_bad_input;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -29,6 +43,12 @@ int main(int argc, char** argv) {
     return brink::cli::exit_bad_input;
   } catch (const brink::InputError& e) {
     fmt::print(stderr, "brink: error: {}\n", e.what());
+    return brink::cli::exit_bad_input;
+  } catch (const std::filesystem::filesystem_error& e) {  // the environment: a path, a permission
+    fmt::print(stderr, "brink: error: {}\n", e.what());
+    return brink::cli::exit_bad_input;
+  } catch (const std::bad_alloc&) {
+    fmt::print(stderr, "brink: error: not enough memory for this input\n");
     return brink::cli::exit_bad_input;
   } catch (const std::exception& e) {
     fmt::print(stderr, "brink: internal error: {}\n", e.what());

@@ -49,7 +49,11 @@ void check_outputs(const std::vector<std::string>& inputs, const std::vector<fs:
     all.emplace_back(extra);
   }
   for (const auto& o : all) {
-    const fs::path key = fs::weakly_canonical(o);
+    // With an error code: a folder under a regular file ("a.txt/out.ply") threw filesystem_error,
+    // which ended as an internal error; AtomicFile reports it as a missing folder instead.
+    std::error_code ec;
+    fs::path key = fs::weakly_canonical(o, ec);
+    if (ec) key = fs::absolute(o, ec).lexically_normal();
     if (!seen.insert(key).second)
       throw InputError(fmt::format("{}: two outputs would be written to the same file", o.string()));
     for (const auto& in : inputs)

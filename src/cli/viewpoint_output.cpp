@@ -6,7 +6,7 @@
 
 namespace brink::cli {
 
-void write_viewpoints(const std::filesystem::path& path, const std::vector<Viewpoint>& viewpoints, int dim) {
+void write_viewpoints(io::OutputSet& outputs, const std::filesystem::path& path, const std::vector<Viewpoint>& viewpoints, int dim) {
   io::ParticleData points;
   points.dim = dim;
   std::vector<std::uint8_t> kind;
@@ -19,7 +19,7 @@ void write_viewpoints(const std::filesystem::path& path, const std::vector<Viewp
   const std::string ext = path.extension().string();
   // Text viewpoints carry their positions: "x y [z] kind", unlike the label-only .txt of particles.
   if (ext == ".txt" || ext == ".xyz") options.format = "xyz";
-  io::write_particles(path, points, std::span<const io::LabelColumn>(&column, 1), options);
+  outputs.write(path, points, std::span<const io::LabelColumn>(&column, 1), options);
 }
 
 }  // namespace brink::cli

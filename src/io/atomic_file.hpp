@@ -1,5 +1,7 @@
 // An output file that appears complete or not at all: bytes go to a temporary file beside the target,
-// which commit() renames over it; destroying an uncommitted AtomicFile removes the temporary.
+// which commit() syncs to disk and renames over it; destroying an uncommitted AtomicFile removes the
+// temporary. The temporary is named ".NAME.tmp-PID-SERIAL" (NAME shortened so the whole stays
+// within NAME_MAX); a new AtomicFile for the same target removes those of processes that are gone.
 #pragma once
 
 #include <cstddef>
@@ -18,11 +20,14 @@ class AtomicFile {
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
 
-  // Buffered appends; a failed write throws InternalError naming the target and the byte offset.
+  // Buffered appends; a failed write (disk full, quota, file size limit) throws InputError naming
+  // the target and the byte offset: the environment, not brink, is at fault.
   void append(const void* data, std::size_t size);
   void append(std::string_view text) { append(text.data(), text.size()); }
 
-  // Flushes, closes and renames the temporary onto the target.
+  // Flushes, fsyncs and closes the temporary, so that finish() cannot fail for want of space.
+  void finish();
+  // finish() if not done yet, then renames the temporary onto the target and fsyncs the folder.
   void commit();
 
   const std::filesystem::path& target() const { return target_; }
@@ -35,9 +40,17 @@ class AtomicFile {
   std::filesystem::path target_;
   std::filesystem::path temporary_;
   int fd_ = -1;
+  int slot_ = -1;  // in the signal handler's list of temporaries
   std::vector<char> buffer_;
   std::size_t written_ = 0;  // bytes already handed to the kernel
   bool committed_ = false;
 };
+
+// Installs SIGINT, SIGTERM and SIGHUP handlers that remove the temporaries of unfinished AtomicFiles,
+// then end the process by the same signal. For programs (the CLI); a library leaves signals alone.
+void remove_temporaries_on_signals();
+
+// The temporary's name for `target_name` written by process `pid`, the serial-th of that process.
+std::string temporary_name(std::string_view target_name, long pid, unsigned serial);
 
 }  // namespace brink::io

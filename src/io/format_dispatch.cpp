@@ -68,21 +68,37 @@ ParticleData read_particles(const std::filesystem::path& path, const ReadOptions
   return read_vtk(path, file.view(), options);
 }
 
-void write_particles(const std::filesystem::path& path, const ParticleData& data,
-                     std::span<const LabelColumn> labels, const WriteOptions& options) {
+OutputSet::OutputSet() = default;
+OutputSet::~OutputSet() = default;
+
+void OutputSet::write(const std::filesystem::path& path, const ParticleData& data,
+                      std::span<const LabelColumn> labels, const WriteOptions& options) {
   const std::string format = write_format(path, options.format);
   const WritePlan plan = make_write_plan(path, data, labels, options.keep);
-  AtomicFile out(path);
+  auto out = std::make_unique<AtomicFile>(path);
   if (format == "text") {
-    write_text(out, plan);
+    write_text(*out, plan);
   } else if (format == "xyz") {
-    write_xyz(out, plan);
+    write_xyz(*out, plan);
   } else if (format == "ply") {
-    write_ply(out, plan);
+    write_ply(*out, plan);
   } else {
-    write_vtk(out, plan);
+    write_vtk(*out, plan);
   }
-  out.commit();
+  out->finish();
+  files_.push_back(std::move(out));
+}
+
+void OutputSet::commit() {
+  for (const auto& file : files_) file->commit();
+  files_.clear();
+}
+
+void write_particles(const std::filesystem::path& path, const ParticleData& data,
+                     std::span<const LabelColumn> labels, const WriteOptions& options) {
+  OutputSet outputs;
+  outputs.write(path, data, labels, options);
+  outputs.commit();
 }
 
 }  // namespace brink::io
