@@ -21,6 +21,7 @@ add_subdirectory(methods)
 add_subdirectory(registry)
 add_subdirectory(cli)
 add_subdirectory(package)
+add_subdirectory(catalogue)
 
 # The dataset generators' own tests (Python; cases needing gmsh, PySPH or npm skip when those are absent).
 add_test(NAME datasets_pytest COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider datasets/tests

@@ -1,0 +1,189 @@
+// The catalogue of hostile inputs and flags (issue 15), run through the brink binary. Each row says
+// the exit code, the start of the first stderr line, and where it fails, that no output and no
+// temporary is left; every row is held to a peak-memory ceiling and must end by exit, never by a
+// signal or a hang. New formats add their rows here.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "catalogue/child.hpp"
+#include "catalogue/inputs.hpp"
+
+namespace brink::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Row {
+  const char* name;
+  std::vector<std::string> args;
+  int exit_code;
+  const char* first_line;  // the first stderr line starts with it ("" when exit 0)
+  long ceiling_mib = 96;   // peak RSS
+  long file_size_bytes = -1;
+};
+
+const std::vector<std::string> d(std::initializer_list<std::string> extra, const char* input = "valid.xyz") {
+  std::vector<std::string> a = {"detect", input, "-o", "out.ply", "-q"};
+  a.insert(a.end(), extra);
+  return a;
+}
+
+// clang-format off
+const std::vector<Row> kRows = {
+  // Text reader.
+  {"text empty", d({"--rho", "1"}, "empty.xyz"), 1, "brink: error: empty.xyz: empty file"},
+  {"text comments only", d({"--rho", "1"}, "comments.xyz"), 1, "brink: error: comments.xyz: no particles"},
+  {"text header only", d({"--rho", "1"}, "header_only.csv"), 1, "brink: error: header_only.csv: no particles"},
+  {"text NaN", d({"--rho", "1"}, "nan.xyz"), 1, "brink: error: nan.xyz: line 2, column 1"},
+  {"text -inf", d({"--rho", "1"}, "inf.xyz"), 1, "brink: error: inf.xyz: line 2, column 2"},
+  {"text 1e309", d({"--rho", "1"}, "e309.xyz"), 1, "brink: error: e309.xyz: line 2, column 1"},
+  {"text ragged", d({"--rho", "1"}, "ragged.xyz"), 1, "brink: error: ragged.xyz: line 2: 2 columns"},
+  {"text word", d({"--rho", "1"}, "word.xyz"), 1, "brink: error: word.xyz: line 2, column 2"},
+  {"text binary blob", d({"--rho", "1"}, "binary.xyz"), 1, "brink: error: binary.xyz: no particles"},
+  {"text 70000 columns", d({"--rho", "1"}, "wide.xyz"), 1, "brink: error: wide.xyz: line 1: 70000 columns", 64},
+  {"text 70000 names", d({"--rho", "1"}, "wide_header.xyz"), 1, "brink: error: wide_header.xyz: line 1: a header of 70000", 64},
+  {"text 5000 columns to ply", d({"--rho", "1"}, "cols5000.xyz"), 0, "", 64},
+  // Denormal, tiny, huge and far-apart coordinates against rho.
+  {"denormal rho 1e-311", d({"--rho", "1e-311"}, "denormal.xyz"), 1, "brink: error: denormal.xyz: hpr: rho must be between"},
+  {"denormal rho 1", d({"--rho", "1"}, "denormal.xyz"), 0, ""},
+  {"denormal exact", d({"--rho", "1", "--method", "exact"}, "denormal.xyz"), 1, "brink: error: denormal.xyz: exact: particle"},
+  {"tiny hpr", d({"--rho", "1"}, "tiny.xyz"), 0, ""},
+  {"tiny rho matched", d({"--rho", "1e-262"}, "tiny.xyz"), 1, "brink: error: tiny.xyz: hpr: rho must be between"},
+  {"exact octahedron 1e-262", d({"--rho", "1", "--method", "exact"}, "oct_tiny.xyz"), 1, "brink: error: oct_tiny.xyz: exact: particle 0 lies 1e-262"},
+  {"huge spacing rho 1", d({"--rho", "1"}, "huge.xyz"), 1, "brink: error: huge.xyz: rho is too small for the data"},
+  {"huge spacing exact", d({"--rho", "1", "--method", "exact"}, "huge.xyz"), 1, "brink: error: huge.xyz: rho is too small for the data"},
+  {"extent overflows", d({"--rho", "1e60"}, "span.xyz"), 1, "brink: error: span.xyz: hpr: rho * visibility_radius must be between"},
+  {"shifted 1e15", d({"--rho", "1"}, "shifted.xyz"), 0, ""},
+  {"muller tiny h", d({"--rho", "1e-70", "--method", "muller"}), 1, "brink: error: valid.xyz: muller: h must be between"},
+  {"marrone huge h", d({"--rho", "1e61", "--method", "marrone"}), 1, "brink: error: valid.xyz: marrone: h must be between"},
+  // rho, gamma, spherical radius and thread extremes.
+  {"rho 0", d({"--rho", "0"}), 1, "brink: error: valid.xyz: hpr: rho must be between"},
+  {"rho -1", d({"--rho", "-1"}), 1, "brink: error: valid.xyz: hpr: rho must be between"},
+  {"rho nan", d({"--rho", "nan"}), 1, "brink: error: valid.xyz: hpr: rho must be between"},
+  {"rho inf", d({"--rho", "inf"}), 1, "brink: error: valid.xyz: hpr: rho must be between"},
+  {"rho 1e300", d({"--rho", "1e300"}), 1, "brink: error: valid.xyz: hpr: rho must be between"},
+  {"rho text", d({"--rho", "one"}), 1, "Could not convert: --rho = one"},
+  {"gamma 1e308", d({"--rho", "1", "--gamma", "1e308"}), 1, "brink: error: valid.xyz: hpr: gamma must be <="},
+  {"gamma 1", d({"--rho", "1", "--gamma", "1"}), 1, "brink: error: valid.xyz: hpr: gamma must be a finite number > 1"},
+  {"gamma nan", d({"--rho", "1", "--gamma", "nan"}), 1, "brink: error: valid.xyz: hpr: gamma must be a finite number > 1"},
+  {"gamma 100", d({"--rho", "1", "--gamma", "100"}), 0, ""},
+  {"gamma 100 denormal", d({"--rho", "1", "--gamma", "100"}, "denormal.xyz"), 0, ""},
+  {"spherical 1e308", d({"--rho", "1", "--flip", "spherical", "--spherical-radius", "1e308"}), 1, "brink: error: valid.xyz: hpr: spherical_radius must be <="},
+  {"spherical 1e6 denormal", d({"--rho", "1", "--flip", "spherical", "--spherical-radius", "1e6"}, "denormal.xyz"), 0, ""},
+  {"threads 100000", d({"--rho", "1", "--threads", "100000"}), 1, "brink: error: valid.xyz: hpr: threads must be 0 (all cores) to 1024"},
+  {"threads 50000", d({"--rho", "1", "--threads", "50000"}), 1, "brink: error: valid.xyz: hpr: threads must be 0 (all cores) to 1024"},
+  {"threads -1", d({"--rho", "1", "--threads", "-1"}), 1, "brink: error: valid.xyz: hpr: threads must be 0 (all cores) to 1024"},
+  {"threads 2^31", d({"--rho", "1", "--threads", "2147483648"}), 1, "Could not convert: --threads = 2147483648"},
+  {"threads exact", d({"--rho", "1", "--threads", "5000", "--method", "exact"}), 1, "brink: error: valid.xyz: exact: threads must be"},
+  {"threads he", d({"--rho", "1", "--threads", "5000", "--method", "he"}), 1, "brink: error: valid.xyz: he: threads must be"},
+  {"threads 1024", d({"--rho", "1", "--threads", "1024"}), 0, "", 256},
+  {"param bogus", d({"--rho", "1", "--param", "bogus.x=1"}), 1, "brink: error: --param 'bogus.x=1'"},
+  // PLY reader.
+  {"ply no end_header", d({"--rho", "1"}, "no_end.ply"), 1, "brink: error: no_end.ply:"},
+  {"ply bad magic", d({"--rho", "1"}, "not_ply.ply"), 1, "brink: error: not_ply.ply:"},
+  {"ply no vertex", d({"--rho", "1"}, "no_vertex.ply"), 1, "brink: error: no_vertex.ply: header: no 'vertex' element"},
+  {"ply truncated", d({"--rho", "1"}, "truncated.ply"), 1, "brink: error: truncated.ply: vertex 1: unexpected end of file"},
+  {"ply count 2^64-1", d({"--rho", "1"}, "count_max.ply"), 1, "brink: error: count_max.ply: vertex 1: unexpected end of file"},
+  {"ply count 2^64", d({"--rho", "1"}, "count_over.ply"), 1, "brink: error: count_over.ply:"},
+  {"ply ascii count 2^64-1", d({"--rho", "1"}, "ascii_count_max.ply"), 1, "brink: error: ascii_count_max.ply: vertex 2: unexpected end of file"},
+  {"ply empty element 2^64-1", d({"--rho", "1"}, "empty_element.ply"), 0, ""},
+  {"ply list 2^32-1", d({"--rho", "1"}, "list_huge.ply"), 1, "brink: error: list_huge.ply: vertex 0: unexpected end of file"},
+  {"ply NaN", d({"--rho", "1"}, "nan.ply"), 1, "brink: error: nan.ply: vertex 1: x is nan"},
+  {"ply denormal", d({"--rho", "1"}, "denormal.ply"), 0, ""},
+  {"ply 10003 properties", d({"--rho", "1"}, "wide.ply"), 0, "", 64},
+  // Legacy VTK reader.
+  {"vtk truncated", d({"--rho", "1"}, "truncated.vtk"), 1, "brink: error: truncated.vtk:"},
+  {"vtk count 2^63-1", d({"--rho", "1"}, "count_huge.vtk"), 1, "brink: error: count_huge.vtk:"},
+  {"vtk zero points", d({"--rho", "1"}, "zero_points.vtk"), 1, "brink: error: zero_points.vtk:"},
+  {"vtk bad type", d({"--rho", "1"}, "bad_type.vtk"), 1, "brink: error: bad_type.vtk:"},
+  {"vtk NaN", d({"--rho", "1"}, "nan.vtk"), 1, "brink: error: nan.vtk:"},
+  {"vtk no dataset", d({"--rho", "1"}, "no_dataset.vtk"), 1, "brink: error: no_dataset.vtk:"},
+  // HDF5 reader.
+  {"hdf5 garbage", d({"--rho", "1"}, "garbage.h5"), 1, "brink: error: garbage.h5:"},
+  {"hdf5 cut in half", d({"--rho", "1"}, "cut.h5"), 1, "brink: error: cut.h5:"},
+  {"hdf5 sparse 2^40", d({"--rho", "1"}, "sparse.h5"), 1, "brink: error: sparse.h5: /particles/fluid/arrays/x: declares 1099511627776 values"},
+  {"hdf5 unwritten 2e8", d({"--rho", "1"}, "unwritten.h5"), 1, "brink: error: unwritten.h5: /particles/fluid/arrays/x: declares 200000000 values"},
+  {"hdf5 missing array", d({"--rho", "1", "--array", "solid"}, "valid.h5"), 1, "brink: error: valid.h5: /particles/solid: no such particle array"},
+  {"hdf5 valid", d({"--rho", "1"}, "valid.h5"), 0, ""},
+  // Inputs that are not regular files.
+  {"fifo", d({"--rho", "1"}, "fifo.xyz"), 1, "brink: error: fifo.xyz: is a FIFO"},
+  {"fifo as hdf5", d({"--rho", "1", "--format", "hdf5"}, "fifo.xyz"), 1, "brink: error: fifo.xyz: is a FIFO"},
+  {"folder", d({"--rho", "1"}, "folder.xyz"), 1, "brink: error: folder.xyz: is a directory"},
+  {"/dev/zero", d({"--rho", "1", "--format", "text"}, "/dev/zero"), 1, "brink: error: /dev/zero: is not a regular file"},
+  {"missing", d({"--rho", "1"}, "missing.xyz"), 1, "brink: error: missing.xyz: cannot open"},
+  // Outputs.
+  {"output folder missing", {"detect", "valid.xyz", "-o", "no/out.ply", "--rho", "1"}, 1, "brink: error: no/out.ply: cannot write: directory 'no' does not exist"},
+  {"output under a file", {"detect", "valid.xyz", "-o", "regular/out.ply", "--rho", "1"}, 1, "brink: error: regular/out.ply: cannot write: directory 'regular' is not a directory"},
+  {"output dir under a file", {"detect", "valid.xyz", "--output-dir", "regular/sub", "--rho", "1"}, 1, "brink: error: regular/sub: cannot create the output folder"},
+  {"output is a folder", {"detect", "valid.xyz", "-o", "folder.xyz", "--rho", "1"}, 1, "brink: error: folder.xyz: cannot write: it is a directory"},
+  {"viewpoints unwritable", {"detect", "valid.xyz", "-o", "out.ply", "--viewpoints", "no/v.ply", "--rho", "1"}, 1, "brink: error: no/v.ply: cannot write"},
+  {"file size limit", d({"--rho", "1"}), 1, "brink: error: out.ply: byte ", 96, 1000},
+  {"file size limit, viewpoints", {"detect", "valid.xyz", "-o", "out.txt", "--viewpoints", "v.ply", "--rho", "1"}, 1, "brink: error: v.ply: byte ", 96, 1000},
+  {"250-character name", {"detect", "valid.xyz", "-o", std::string(246, 'n') + ".ply", "--rho", "1", "-q"}, 0, ""},
+  {"overwrite input", {"detect", "valid.xyz", "-o", "valid.xyz", "--rho", "1"}, 1, "brink: error: valid.xyz: refusing to overwrite an input file"},
+  // Usage.
+  {"unknown subcommand", {"frobnicate"}, 1, "brink: error: unknown subcommand 'frobnicate'"},
+  {"no subcommand", {}, 1, "A subcommand is required"},
+};
+// clang-format on
+
+class Catalogue : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    std::random_device rd;
+    dir_ = new fs::path(fs::temp_directory_path() / ("brink-catalogue-" + std::to_string(rd())));
+    fs::create_directories(*dir_);
+    make_catalogue_inputs(*dir_);
+    for (const auto& e : fs::directory_iterator(*dir_)) inputs_->push_back(e.path().filename().string());
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*dir_);
+    delete dir_;
+  }
+  // What a row left beside the inputs: outputs and temporaries.
+  static std::vector<std::string> left_over() {
+    std::vector<std::string> extra;
+    for (const auto& e : fs::recursive_directory_iterator(*dir_)) {
+      const std::string name = e.path().lexically_relative(*dir_).string();
+      if (std::find(inputs_->begin(), inputs_->end(), name) == inputs_->end()) extra.push_back(name);
+    }
+    return extra;
+  }
+  static void clean() {
+    for (const std::string& name : left_over()) fs::remove_all(*dir_ / name);
+  }
+  static inline fs::path* dir_ = nullptr;
+  static inline std::vector<std::string>* inputs_ = new std::vector<std::string>;
+};
+
+std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
+
+TEST_F(Catalogue, EveryRowEndsAsListed) {
+  long most = 0;
+  std::string most_row;
+  for (const Row& row : kRows) {
+    SCOPED_TRACE(row.name);
+    ChildLimits limits;
+    limits.file_size_bytes = row.file_size_bytes;
+    const ChildResult r = run_child(BRINK_BIN, row.args, dir_->string(), limits);
+    EXPECT_FALSE(r.hung);
+    EXPECT_EQ(r.signal, 0);
+    EXPECT_EQ(r.exit_code, row.exit_code) << r.err;
+    EXPECT_EQ(first_line(r.err).rfind(row.first_line, 0), 0u) << "stderr: " << first_line(r.err);
+    EXPECT_LE(r.peak_rss_kib, row.ceiling_mib * 1024);
+    if (r.peak_rss_kib > most) most = r.peak_rss_kib, most_row = row.name;
+    if (row.exit_code != 0) EXPECT_EQ(left_over(), std::vector<std::string>{});  // no output, no temporary
+    if (row.exit_code == 0) EXPECT_EQ(left_over().size(), 1u);                   // just the output
+    clean();
+  }
+  std::printf("%zu rows; highest peak RSS %ld KiB (%s)\n", kRows.size(), most, most_row.c_str());
+}
+
+}  // namespace
+}  // namespace brink::test

@@ -1,0 +1,179 @@
+#include "inputs.hpp"
+
+#include <hdf5.h>
+#include <sys/stat.h>
+
+#include <cstdint>
+#include <cmath>
+#include <cstring>
+#include <iterator>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace brink::test {
+namespace {
+
+void put(const std::filesystem::path& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+template <typename T>
+std::string raw(T value) {
+  std::string s(sizeof value, '\0');
+  std::memcpy(s.data(), &value, sizeof value);
+  return s;
+}
+
+// A 5x5x5 lattice of unit spacing, scaled: a valid input at any scale.
+std::string lattice(double scale, double shift = 0.0) {
+  std::string text;
+  char line[160];
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j)
+      for (int k = 0; k < 5; ++k) {
+        std::snprintf(line, sizeof line, "%.17g %.17g %.17g\n", shift + i * scale, shift + j * scale,
+                      shift + k * scale);
+        text += line;
+      }
+  return text;
+}
+
+// PySPH layout with x, y, z datasets of `declared` values stored as an unwritten chunked dataset.
+void sparse_hdf5(const std::filesystem::path& path, hsize_t declared) {
+  const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t particles = H5Gcreate2(file, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t fluid = H5Gcreate2(particles, "fluid", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t arrays = H5Gcreate2(fluid, "arrays", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const hsize_t chunk = 1024;
+  const hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
+  H5Pset_chunk(plist, 1, &chunk);
+  const hid_t space = H5Screate_simple(1, &declared, nullptr);
+  for (const char* name : {"x", "y", "z"})
+    H5Dclose(H5Dcreate2(arrays, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, plist, H5P_DEFAULT));
+  H5Sclose(space);
+  H5Pclose(plist);
+  H5Gclose(arrays);
+  H5Gclose(fluid);
+  H5Gclose(particles);
+  H5Fclose(file);
+}
+
+void valid_hdf5(const std::filesystem::path& path) {
+  const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t particles = H5Gcreate2(file, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t fluid = H5Gcreate2(particles, "fluid", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t arrays = H5Gcreate2(fluid, "arrays", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  std::vector<double> values(1000);
+  for (std::size_t i = 0; i < values.size(); ++i) values[i] = static_cast<double>(i % 10);
+  const hsize_t n = values.size();
+  const hid_t space = H5Screate_simple(1, &n, nullptr);
+  for (const char* name : {"x", "y", "z"}) {
+    const hid_t set = H5Dcreate2(arrays, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
+    H5Dclose(set);
+  }
+  H5Sclose(space);
+  H5Gclose(arrays);
+  H5Gclose(fluid);
+  H5Gclose(particles);
+  H5Fclose(file);
+}
+
+}  // namespace
+
+void make_catalogue_inputs(const std::filesystem::path& dir) {
+  const auto at = [&](const char* name) { return dir / name; };
+  // Text.
+  put(at("valid.xyz"), lattice(1.0));
+  put(at("empty.xyz"), "");
+  put(at("comments.xyz"), "# x y z\n\n# nothing else\n");
+  put(at("header_only.csv"), "x,y,z\n");
+  put(at("nan.xyz"), "0 0 0\nnan 1 1\n");
+  put(at("inf.xyz"), "0 0 0\n1 -inf 1\n");
+  put(at("e309.xyz"), "0 0 0\n1e309 1 1\n");
+  put(at("ragged.xyz"), "0 0 0\n1 1\n");
+  put(at("word.xyz"), "0 0 0\n1 one 1\n");
+  put(at("binary.xyz"), std::string("\x7f" "ELF\x02\x01\x01\0\0\0\0\0\0\0\0\0", 16) + "\xff\xfe\x00\x01\n");
+  put(at("denormal.xyz"), lattice(1e-310));
+  put(at("tiny.xyz"), lattice(1e-262));
+  put(at("huge.xyz"), lattice(1e307));
+  put(at("span.xyz"), "-1e308 -1e308 -1e308\n1e308 1e308 1e308\n0 0 0\n");
+  put(at("shifted.xyz"), lattice(1.0, 1e15));
+  {
+    std::string wide;
+    for (int c = 0; c < 70000; ++c) wide += c == 0 ? "1" : " 1";
+    put(at("wide.xyz"), wide + "\n");
+    std::string header;
+    for (int c = 0; c < 70000; ++c) header += " h" + std::to_string(c);
+    put(at("wide_header.xyz"), header + "\n");
+    std::string cols;
+    for (int r = 0; r < 20; ++r) {
+      for (int c = 0; c < 5000; ++c) cols += std::to_string(r + c) + (c + 1 < 5000 ? " " : "\n");
+    }
+    put(at("cols5000.xyz"), cols);
+  }
+  {
+    std::string oct;  // exact's underflow case: the centre and six neighbours 1e-262 away
+    for (const char* p : {"0 0 0", "1e-262 0 0", "-1e-262 0 0", "0 1e-262 0", "0 -1e-262 0", "0 0 1e-262",
+                          "0 0 -1e-262"})
+      oct += std::string(p) + "\n";
+    put(at("oct_tiny.xyz"), oct);
+  }
+  // PLY.
+  const std::string ply_head = "ply\nformat binary_little_endian 1.0\n";
+  put(at("no_end.ply"), "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n");
+  put(at("not_ply.ply"), "plx\nformat ascii 1.0\nend_header\n");
+  put(at("no_vertex.ply"), "ply\nformat ascii 1.0\nelement face 0\nend_header\n");
+  put(at("truncated.ply"), ply_head + "element vertex 4\nproperty double x\nproperty double y\nend_header\n" +
+                               raw(1.0) + raw(2.0) + raw(3.0));
+  put(at("count_max.ply"), ply_head +
+                               "element vertex 18446744073709551615\nproperty double x\nproperty double y\n"
+                               "end_header\n" + raw(1.0) + raw(2.0));
+  put(at("count_over.ply"), ply_head + "element vertex 18446744073709551616\nproperty double x\nproperty double y\n"
+                                       "end_header\n");
+  put(at("ascii_count_max.ply"),
+      "ply\nformat ascii 1.0\nelement vertex 18446744073709551615\nproperty float x\nproperty float y\n"
+      "end_header\n0 0\n1 1\n");
+  put(at("empty_element.ply"),
+      "ply\nformat ascii 1.0\nelement junk 18446744073709551615\nelement vertex 3\nproperty float x\n"
+      "property float y\nend_header\n0 0\n1 0\n0 1\n");
+  put(at("list_huge.ply"), "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                           "property list uint int l\nend_header\n0 0 4294967295 1 2\n");
+  put(at("nan.ply"), ply_head + "element vertex 2\nproperty double x\nproperty double y\nend_header\n" +
+                         raw(1.0) + raw(2.0) + raw(std::nan("")) + raw(2.0));
+  put(at("denormal.ply"), ply_head + "element vertex 2\nproperty double x\nproperty double y\nend_header\n" +
+                              raw(5e-324) + raw(0.0) + raw(0.0) + raw(5e-324));
+  {
+    std::string wide = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty double x\n"
+                       "property double y\nproperty double z\n";
+    for (int p = 0; p < 10000; ++p) wide += "property double a" + std::to_string(p) + "\n";
+    wide += "end_header\n";
+    wide += std::string(3 * 10003 * 8, '\0');
+    put(at("wide.ply"), wide);
+  }
+  // Legacy VTK.
+  const std::string vtk_head = "# vtk DataFile Version 4.2\nbrink\n";
+  put(at("truncated.vtk"), vtk_head + "ASCII\nDATASET POLYDATA\nPOINTS 3 double\n0 0 0\n1 1 1\n");
+  put(at("count_huge.vtk"), vtk_head + "BINARY\nDATASET POLYDATA\nPOINTS 9223372036854775807 double\n");
+  put(at("zero_points.vtk"), vtk_head + "BINARY\nDATASET POLYDATA\nPOINTS 0 double\n\n");
+  put(at("bad_type.vtk"), vtk_head + "ASCII\nDATASET POLYDATA\nPOINTS 1 quaternion\n0 0 0\n");
+  put(at("nan.vtk"), vtk_head + "ASCII\nDATASET POLYDATA\nPOINTS 2 double\n0 0 0\nnan 1 1\n");
+  put(at("no_dataset.vtk"), vtk_head + "ASCII\n");
+  // HDF5.
+  put(at("garbage.h5"), std::string("\x89HDF\r\n\x1a\n", 8) + std::string(100, '\x01'));
+  sparse_hdf5(at("sparse.h5"), hsize_t{1} << 40);
+  sparse_hdf5(at("unwritten.h5"), hsize_t{200000000});
+  valid_hdf5(at("valid.h5"));
+  {
+    std::ifstream in(at("valid.h5"), std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    put(at("cut.h5"), bytes.substr(0, bytes.size() / 2));
+  }
+  // Not regular files.
+  ::mkfifo(at("fifo.xyz").c_str(), 0600);
+  std::filesystem::create_directory(at("folder.xyz"));
+  put(at("regular"), "a file where a folder is expected\n");
+}
+
+}  // namespace brink::test
