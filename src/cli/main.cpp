@@ -26,7 +26,8 @@ int main(int argc, char** argv) {
     try {
       app.get_subcommand(argv[1]);
     } catch (const CLI::OptionNotFound&) {
-      fmt::print(stderr, "brink: error: unknown subcommand '{}' (expected detect, eval or compare)\n", argv[1]);
+      fmt::print(stderr, "brink: error: unknown subcommand '{}' (expected detect, eval or compare)\n",
+                 argv[1]);
       return brink::cli::exit_bad_input;
     }
   }

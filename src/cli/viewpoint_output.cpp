@@ -6,7 +6,8 @@
 
 namespace brink::cli {
 
-void write_viewpoints(io::OutputSet& outputs, const std::filesystem::path& path, const std::vector<Viewpoint>& viewpoints, int dim) {
+void write_viewpoints(io::OutputSet& outputs, const std::filesystem::path& path,
+                      const std::vector<Viewpoint>& viewpoints, int dim) {
   io::ParticleData points;
   points.dim = dim;
   std::vector<std::uint8_t> kind;

@@ -85,8 +85,7 @@ void remove_stale_temporaries(const std::filesystem::path& directory, std::strin
       pid = pid * 10 + (c - '0');
     }
     if (!digits || pid <= 0 || pid == ::getpid()) continue;
-    if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
-      ::unlinkat(::dirfd(dir), entry->d_name, 0);
+    if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) ::unlinkat(::dirfd(dir), entry->d_name, 0);
   }
   ::closedir(dir);
 }

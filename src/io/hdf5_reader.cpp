@@ -123,9 +123,12 @@ void check_declared(const std::filesystem::path& path, hid_t dataset, std::size_
   const double declared = static_cast<double>(length) * static_cast<double>(width);
   const double stored = static_cast<double>(H5Dget_storage_size(dataset));
   if (declared > kMostCompression * stored + kSlack)
-    throw_input(path, "{}: declares {} values ({} bytes) but the file stores {} bytes of them (sparse or "
-                "unwritten dataset)", where, length, declared, stored);
-  const double memory = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGESIZE));
+    throw_input(path,
+                "{}: declares {} values ({} bytes) but the file stores {} bytes of them (sparse or "
+                "unwritten dataset)",
+                where, length, declared, stored);
+  const double memory =
+      static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGESIZE));
   if (memory > 0 && declared > memory)
     throw_input(path, "{}: {} values need {} bytes, more than this machine's memory ({} bytes)", where,
                 length, declared, memory);

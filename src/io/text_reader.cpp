@@ -101,7 +101,8 @@ ParticleData read_text(const std::filesystem::path& path, std::string_view bytes
         names_only = names_only && parse_double(field, probe) == ParseStatus::not_a_number;
       if (names_only && header_line == 0) {
         if (fields.size() > kMaxColumns)
-          throw_input(path, "line {}: a header of {} names, more than the {} columns a particle file may have",
+          throw_input(path,
+                      "line {}: a header of {} names, more than the {} columns a particle file may have",
                       line, fields.size(), kMaxColumns);
         for (std::string_view field : fields) header.push_back(header_name(field));
         header_line = line;

@@ -63,7 +63,8 @@ void Checks::length(std::string_view name, double value) const {
 
 void Checks::threads(int threads) const {
   if (threads < 0 || threads > kMaxThreads)
-    throw InputError(fmt::format("{}: threads must be 0 (all cores) to {} (got {})", stage, kMaxThreads, threads));
+    throw InputError(
+        fmt::format("{}: threads must be 0 (all cores) to {} (got {})", stage, kMaxThreads, threads));
 }
 
 void Checks::kernel(int kernel, int kernel_count) const {

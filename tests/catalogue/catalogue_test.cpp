@@ -162,7 +162,9 @@ class Catalogue : public ::testing::Test {
   static inline std::vector<std::string>* inputs_ = new std::vector<std::string>;
 };
 
-std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
+std::string first_line(const std::string& text) {
+  return text.substr(0, text.find('\n'));
+}
 
 TEST_F(Catalogue, EveryRowEndsAsListed) {
   long most = 0;

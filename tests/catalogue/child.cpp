@@ -27,7 +27,8 @@ ChildResult run_child(const std::string& binary, const std::vector<std::string>&
     ::dup2(err_fd, 2);
     if (limits.file_size_bytes >= 0) {
       ::signal(SIGXFSZ, SIG_IGN);  // inherited across exec: the write fails with EFBIG instead
-      const rlimit cap{static_cast<rlim_t>(limits.file_size_bytes), static_cast<rlim_t>(limits.file_size_bytes)};
+      const rlimit cap{static_cast<rlim_t>(limits.file_size_bytes),
+                       static_cast<rlim_t>(limits.file_size_bytes)};
       ::setrlimit(RLIMIT_FSIZE, &cap);
     }
     std::vector<char*> argv;
@@ -54,7 +55,8 @@ ChildResult run_child(const std::string& binary, const std::vector<std::string>&
   result.peak_rss_kib = usage.ru_maxrss;
   if (FILE* f = std::fopen(err_name, "rb")) {
     char buffer[4096];
-    for (std::size_t got; (got = std::fread(buffer, 1, sizeof buffer, f)) > 0;) result.err.append(buffer, got);
+    for (std::size_t got; (got = std::fread(buffer, 1, sizeof buffer, f)) > 0;)
+      result.err.append(buffer, got);
     std::fclose(f);
   }
   ::close(err_fd);

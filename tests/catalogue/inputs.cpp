@@ -3,11 +3,11 @@
 #include <hdf5.h>
 #include <sys/stat.h>
 
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
-#include <iterator>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -69,7 +69,8 @@ void valid_hdf5(const std::filesystem::path& path) {
   const hsize_t n = values.size();
   const hid_t space = H5Screate_simple(1, &n, nullptr);
   for (const char* name : {"x", "y", "z"}) {
-    const hid_t set = H5Dcreate2(arrays, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const hid_t set =
+        H5Dcreate2(arrays, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
     H5Dclose(set);
   }
@@ -94,7 +95,10 @@ void make_catalogue_inputs(const std::filesystem::path& dir) {
   put(at("e309.xyz"), "0 0 0\n1e309 1 1\n");
   put(at("ragged.xyz"), "0 0 0\n1 1\n");
   put(at("word.xyz"), "0 0 0\n1 one 1\n");
-  put(at("binary.xyz"), std::string("\x7f" "ELF\x02\x01\x01\0\0\0\0\0\0\0\0\0", 16) + "\xff\xfe\x00\x01\n");
+  put(at("binary.xyz"), std::string("\x7f"
+                                    "ELF\x02\x01\x01\0\0\0\0\0\0\0\0\0",
+                                    16) +
+                            "\xff\xfe\x00\x01\n");
   put(at("denormal.xyz"), lattice(1e-310));
   put(at("tiny.xyz"), lattice(1e-262));
   put(at("huge.xyz"), lattice(1e307));
@@ -115,8 +119,8 @@ void make_catalogue_inputs(const std::filesystem::path& dir) {
   }
   {
     std::string oct;  // exact's underflow case: the centre and six neighbours 1e-262 away
-    for (const char* p : {"0 0 0", "1e-262 0 0", "-1e-262 0 0", "0 1e-262 0", "0 -1e-262 0", "0 0 1e-262",
-                          "0 0 -1e-262"})
+    for (const char* p :
+         {"0 0 0", "1e-262 0 0", "-1e-262 0 0", "0 1e-262 0", "0 -1e-262 0", "0 0 1e-262", "0 0 -1e-262"})
       oct += std::string(p) + "\n";
     put(at("oct_tiny.xyz"), oct);
   }
@@ -129,24 +133,28 @@ void make_catalogue_inputs(const std::filesystem::path& dir) {
                                raw(1.0) + raw(2.0) + raw(3.0));
   put(at("count_max.ply"), ply_head +
                                "element vertex 18446744073709551615\nproperty double x\nproperty double y\n"
-                               "end_header\n" + raw(1.0) + raw(2.0));
-  put(at("count_over.ply"), ply_head + "element vertex 18446744073709551616\nproperty double x\nproperty double y\n"
-                                       "end_header\n");
+                               "end_header\n" +
+                               raw(1.0) + raw(2.0));
+  put(at("count_over.ply"), ply_head +
+                                "element vertex 18446744073709551616\nproperty double x\nproperty double y\n"
+                                "end_header\n");
   put(at("ascii_count_max.ply"),
       "ply\nformat ascii 1.0\nelement vertex 18446744073709551615\nproperty float x\nproperty float y\n"
       "end_header\n0 0\n1 1\n");
   put(at("empty_element.ply"),
       "ply\nformat ascii 1.0\nelement junk 18446744073709551615\nelement vertex 3\nproperty float x\n"
       "property float y\nend_header\n0 0\n1 0\n0 1\n");
-  put(at("list_huge.ply"), "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
-                           "property list uint int l\nend_header\n0 0 4294967295 1 2\n");
+  put(at("list_huge.ply"),
+      "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+      "property list uint int l\nend_header\n0 0 4294967295 1 2\n");
   put(at("nan.ply"), ply_head + "element vertex 2\nproperty double x\nproperty double y\nend_header\n" +
                          raw(1.0) + raw(2.0) + raw(std::nan("")) + raw(2.0));
   put(at("denormal.ply"), ply_head + "element vertex 2\nproperty double x\nproperty double y\nend_header\n" +
                               raw(5e-324) + raw(0.0) + raw(0.0) + raw(5e-324));
   {
-    std::string wide = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty double x\n"
-                       "property double y\nproperty double z\n";
+    std::string wide =
+        "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty double x\n"
+        "property double y\nproperty double z\n";
     for (int p = 0; p < 10000; ++p) wide += "property double a" + std::to_string(p) + "\n";
     wide += "end_header\n";
     wide += std::string(3 * 10003 * 8, '\0');

@@ -1,9 +1,8 @@
 // Regression (issue 15): seven points about 1e-262 apart with rho = 1 came out all boundary, because
 // their squared distances underflowed to zero. Offsets finer than rho * 2^-200 are now refused, and
 // offsets just above that limit give the labels exact rational arithmetic gives.
-#include <gtest/gtest.h>
-
 #include <CGAL/Exact_rational.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>

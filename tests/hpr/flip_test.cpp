@@ -45,8 +45,9 @@ TEST(SphericalFlip, MirrorsInTheSphereOfRadiusR) {
 // Regression (issue 15): gamma = 1e308 or a particle 1e-300 from the viewpoint flipped to infinity,
 // and GMP raised SIGFPE inside the hull. The image stays finite, on q's ray, at the clamp radius.
 TEST(ExponentialFlip, OverflowingImagesAreClampedAlongTheirRay) {
-  for (const auto& [q, gamma] : {std::pair{Vec<3>{1e-300, 0.0, 2e-300}, 1.3}, std::pair{Vec<3>{0.3, 0.1, 0.2}, 1e308},
-                                 std::pair{Vec<3>{5e-324, 0.0, 0.0}, 2.0}}) {
+  for (const auto& [q, gamma] :
+       {std::pair{Vec<3>{1e-300, 0.0, 2e-300}, 1.3}, std::pair{Vec<3>{0.3, 0.1, 0.2}, 1e308},
+        std::pair{Vec<3>{5e-324, 0.0, 0.0}, 2.0}}) {
     const Vec<3> f = exponential_flip<3>(q, gamma);
     for (int k = 0; k < 3; ++k) ASSERT_TRUE(std::isfinite(f[k]));
     EXPECT_NEAR(std::sqrt(squared_norm<3>(f)), kMaxFlipRadius, 1e-12 * kMaxFlipRadius);

@@ -6,6 +6,7 @@ brink_add_test(io_tests
   ply_reader_test.cpp
   ply_writer_test.cpp
   text_reader_test.cpp
+  temporaries_test.cpp
   text_writer_test.cpp
   vtk_reader_test.cpp
   vtk_reference_files_test.cpp

@@ -1,4 +1,5 @@
-// Output is all or nothing: failed writes leave neither a partial file nor a temporary behind.
+// Output is all or nothing: failed writes leave neither a partial file nor a temporary behind, and a
+// failed write (here a file size limit, as for a full disk) is the environment's InputError.
 #include <signal.h>
 #include <sys/resource.h>
 
@@ -70,7 +71,7 @@ TEST(AtomicWrite, FailureMidWriteLeavesNoFileAndKeepsTheOldOne) {
       const FileSizeLimit limit(4096);  // far below the 2.4 MB the write needs
       try {
         write_particles(dir / name, many_points(100000), {});
-      } catch (const InternalError& error) {
+      } catch (const InputError& error) {
         threw = true;
         EXPECT_NE(std::string(error.what()).find(name), std::string::npos) << error.what();
       }

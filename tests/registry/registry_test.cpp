@@ -150,7 +150,8 @@ TEST(Registry, OutOfRangeOptionsNameTheMethodAndTheOption) {
           << what;
     }
     const std::string what = error_of(m, {0, 0, 0}, 3, default_options(m, 1.0, -2));
-    EXPECT_NE(what.find(std::string(method_name(m)) + ": threads must be >= 0 (got -2)"), std::string::npos)
+    EXPECT_NE(what.find(std::string(method_name(m)) + ": threads must be 0 (all cores) to 1024 (got -2)"),
+              std::string::npos)
         << what;
   }
   MethodOptions o = default_options(Method::hpr, 1.0);
