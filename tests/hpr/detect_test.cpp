@@ -196,7 +196,9 @@ TEST(Detect, BadInputIsRejectedWithAClearMessage) {
     EXPECT_NE(message({0, 0}, 2, bad).find("rho"), std::string::npos);
   }
   DetectOptions tiny = o;
-  tiny.rho = 1e-300;
+  tiny.rho = 1e-300;  // below the range of rho itself now
+  EXPECT_NE(message({0, 0, 1e10, 1e10}, 2, tiny).find("rho must be between"), std::string::npos);
+  tiny.rho = 1e-55;  // in range, but the data spans more than 2^60 cells of 2 rho
   EXPECT_NE(message({0, 0, 1e10, 1e10}, 2, tiny).find("rho is too small"), std::string::npos);
   DetectOptions bad_gamma = o;
   bad_gamma.gamma = 1.0;

@@ -42,23 +42,29 @@ TEST(SphericalFlip, MirrorsInTheSphereOfRadiusR) {
   EXPECT_EQ((spherical_flip<3>(Vec<3>{}, R)), (Vec<3>{}));
 }
 
-// Regression (issue 15): gamma = 1e308 or a particle 1e-300 from the viewpoint flipped to infinity,
-// and GMP raised SIGFPE inside the hull. The image stays finite, on q's ray, at the clamp radius.
-TEST(ExponentialFlip, OverflowingImagesAreClampedAlongTheirRay) {
-  for (const auto& [q, gamma] :
-       {std::pair{Vec<3>{1e-300, 0.0, 2e-300}, 1.3}, std::pair{Vec<3>{0.3, 0.1, 0.2}, 1e308},
-        std::pair{Vec<3>{5e-324, 0.0, 0.0}, 2.0}}) {
-    const Vec<3> f = exponential_flip<3>(q, gamma);
+// Regression (issue 15): gamma = 1e308 flipped neighbours to infinity and GMP raised SIGFPE inside
+// the hull; |q| below 2^-511 squared to zero and the particle flipped onto the viewpoint. Every
+// image is now finite, on q's ray, at |q|^(1 - gamma) or the clamp radius, whichever is nearer.
+TEST(ExponentialFlip, ExtremeOffsetsAndExponentsStayFiniteOnTheirRay) {
+  struct Case {
+    Vec<3> q;
+    double gamma;
+    double log2_norm;  // log2 |q|, exact for these q
+  };
+  for (const Case& c : {Case{{0x1p-1000, 0.0, 0.0}, 1.3, -1000.0}, Case{{0.0, 0.0, 0x1p-1074}, 2.0, -1074.0},
+                        Case{{0.0, 0.25, 0.0}, 1e308, -2.0}, Case{{0.0, -0x1p-600, 0.0}, 1.5, -600.0},
+                        Case{{0x1p-300, 0.0, 0.0}, 2.0, -300.0}}) {
+    const Vec<3> f = exponential_flip<3>(c.q, c.gamma);
     for (int k = 0; k < 3; ++k) ASSERT_TRUE(std::isfinite(f[k]));
-    EXPECT_NEAR(std::sqrt(squared_norm<3>(f)), kMaxFlipRadius, 1e-12 * kMaxFlipRadius);
-    for (int k = 0; k < 3; ++k) EXPECT_GE(f[k] * q[k], 0.0);
+    const double expected = std::exp2(std::min(400.0, (1.0 - c.gamma) * c.log2_norm));
+    EXPECT_NEAR(std::sqrt(squared_norm<3>(f)) / expected, 1.0, 1e-9) << c.log2_norm << " " << c.gamma;
+    for (int k = 0; k < 3; ++k) EXPECT_GE(f[k] * c.q[k], 0.0);
   }
 }
 
-TEST(SphericalFlip, SubnormalOffsetsStayFinite) {
-  const Vec<2> f = spherical_flip<2>(Vec<2>{5e-324, 0.0}, 1e6);
-  EXPECT_TRUE(std::isfinite(f[0]));
-  EXPECT_NEAR(f[0], 2e6, 1e-6);
+TEST(SphericalFlip, SubnormalOffsetsMirrorToTwoR) {
+  const Vec<2> f = spherical_flip<2>(Vec<2>{0x1p-1074, 0.0}, 1e6);
+  EXPECT_EQ(f[0], 2e6);
   EXPECT_EQ(f[1], 0.0);
 }
 
