@@ -16,6 +16,8 @@ namespace brink::io {
 
 namespace {
 
+// Each column becomes an attribute with its own name and array, a few hundred bytes apiece: one
+// 12 MB line of 3M columns took 900 MB. No particle file has this many.
 constexpr std::size_t kMaxColumns = 65536;
 
 constexpr bool is_space(char c) {
@@ -47,6 +49,9 @@ void split_fields(const std::filesystem::path& path, std::size_t line, const cha
     }
     const char* start = p;
     while (p < end && !is_space(*p) && !is_delimiter(*p)) ++p;
+    // Checked while splitting: the fields of a 12 MB line of 3M columns alone took 48 MB.
+    if (fields.size() == kMaxColumns)
+      throw_input(path, "line {}: more than the {} columns a particle file may have", line, kMaxColumns);
     fields.emplace_back(start, static_cast<std::size_t>(p - start));
     delimiter_pending = false;
   }
@@ -100,20 +105,11 @@ ParticleData read_text(const std::filesystem::path& path, std::string_view bytes
       for (std::string_view field : fields)
         names_only = names_only && parse_double(field, probe) == ParseStatus::not_a_number;
       if (names_only && header_line == 0) {
-        if (fields.size() > kMaxColumns)
-          throw_input(path,
-                      "line {}: a header of {} names, more than the {} columns a particle file may have",
-                      line, fields.size(), kMaxColumns);
         for (std::string_view field : fields) header.push_back(header_name(field));
         header_line = line;
         continue;
       }
       columns = fields.size();
-      // Each column becomes an attribute with its own name and array, a few hundred bytes apiece:
-      // one 12 MB line of 3M columns took 900 MB. No particle file has this many.
-      if (columns > kMaxColumns)
-        throw_input(path, "line {}: {} columns, more than the {} a particle file may have", line, columns,
-                    kMaxColumns);
       first_data_line = line;
       if (header_line != 0 && header.size() != columns)
         throw_input(path, "line {}: {} columns, but the header on line {} names {}", line, columns,

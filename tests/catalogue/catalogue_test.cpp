@@ -46,8 +46,8 @@ const std::vector<Row> kRows = {
   {"text ragged", d({"--rho", "1"}, "ragged.xyz"), 1, "brink: error: ragged.xyz: line 2: 2 columns"},
   {"text word", d({"--rho", "1"}, "word.xyz"), 1, "brink: error: word.xyz: line 2, column 2"},
   {"text binary blob", d({"--rho", "1"}, "binary.xyz"), 1, "brink: error: binary.xyz: no particles"},
-  {"text 70000 columns", d({"--rho", "1"}, "wide.xyz"), 1, "brink: error: wide.xyz: line 1: 70000 columns", 64},
-  {"text 70000 names", d({"--rho", "1"}, "wide_header.xyz"), 1, "brink: error: wide_header.xyz: line 1: a header of 70000", 64},
+  {"text 70000 columns", d({"--rho", "1"}, "wide.xyz"), 1, "brink: error: wide.xyz: line 1: more than the 65536 columns", 32},
+  {"text 70000 names", d({"--rho", "1"}, "wide_header.xyz"), 1, "brink: error: wide_header.xyz: line 1: more than the 65536 columns", 32},
   {"text 5000 columns to ply", d({"--rho", "1"}, "cols5000.xyz"), 0, "", 64},
   // Denormal, tiny, huge and far-apart coordinates against rho.
   {"denormal rho 1e-311", d({"--rho", "1e-311"}, "denormal.xyz"), 1, "brink: error: denormal.xyz: hpr: rho must be between"},
