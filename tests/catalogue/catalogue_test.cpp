@@ -179,9 +179,15 @@ TEST_F(Catalogue, EveryRowEndsAsListed) {
     EXPECT_EQ(r.exit_code, row.exit_code) << r.err;
     EXPECT_EQ(first_line(r.err).rfind(row.first_line, 0), 0u) << "stderr: " << first_line(r.err);
     EXPECT_LE(r.peak_rss_kib, row.ceiling_mib * 1024);
-    if (r.peak_rss_kib > most) most = r.peak_rss_kib, most_row = row.name;
-    if (row.exit_code != 0) EXPECT_EQ(left_over(), std::vector<std::string>{});  // no output, no temporary
-    if (row.exit_code == 0) EXPECT_EQ(left_over().size(), 1u);                   // just the output
+    if (r.peak_rss_kib > most) {
+      most = r.peak_rss_kib;
+      most_row = row.name;
+    }
+    if (row.exit_code != 0) {
+      EXPECT_EQ(left_over(), std::vector<std::string>{});  // no output, no temporary
+    } else {
+      EXPECT_EQ(left_over().size(), 1u);  // just the output
+    }
     clean();
   }
   std::printf("%zu rows; highest peak RSS %ld KiB (%s)\n", kRows.size(), most, most_row.c_str());
