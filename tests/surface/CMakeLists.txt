@@ -1,0 +1,1 @@
+brink_add_test(surface_tests normals_test.cpp)
