@@ -16,3 +16,7 @@ add_executable(hull_bench hull_bench.cpp)
 target_include_directories(hull_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(hull_bench PRIVATE -Wall -Wextra)
 target_link_libraries(hull_bench PRIVATE brink fmt::fmt)
+
+add_executable(surface_bench surface_bench.cpp mesh_distance.cpp)
+target_compile_options(surface_bench PRIVATE -Wall -Wextra)
+target_link_libraries(surface_bench PRIVATE brink CGAL::CGAL fmt::fmt)

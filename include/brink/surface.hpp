@@ -1,0 +1,114 @@
+// Surfaces from boundary particles (Sandim et al. 2016, Sec. 5): a closed triangle mesh of the fluid's
+// free surface, reconstructed by Screened Poisson (Kazhdan & Hoppe 2013) from the boundary particles
+// and their outward normals; and, for comparison, the usual SPH way of marching cubes through a colour
+// field of all particles (the paper's Fig. 13 baseline).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "brink/normals.hpp"
+
+namespace brink {
+
+// A triangle mesh in the particles' coordinates. Triangles list three vertex indices each, counter-
+// clockwise seen from outside the fluid: the right-hand normal points out of the fluid (into a cavity
+// for a cavity's surface), so the signed volume of a closed mesh is the volume it encloses.
+struct SurfaceMesh {
+  std::vector<double> vertices;          // x y z per vertex
+  std::vector<std::uint32_t> triangles;  // 3 vertex indices per triangle
+
+  std::size_t vertex_count() const { return vertices.size() / 3; }
+  std::size_t triangle_count() const { return triangles.size() / 3; }
+};
+
+struct SurfaceOptions {
+  double rho = 0.0;  // required, > 0: the sampling radius of the detection (data length unit)
+
+  // Screened Poisson's octree depth: the finest cells are 2^-depth of the cube around the boundary
+  // particles (1.1 times their bounding box's largest side). 0 chooses the smallest depth whose
+  // finest cell is at most `cell_size` * rho; otherwise 1 to 14.
+  int depth = 0;
+  double cell_size = 0.5;  // in units of rho, > 0; the finest cell when depth = 0
+
+  // Cleanup: a component of the mesh is dropped when fewer than this many boundary particles have it
+  // as their nearest component (within rho). Screened Poisson can close off small shells where no
+  // particle is; droplets of this many boundary particles or more are kept. 0 keeps everything.
+  std::size_t min_component = 3;
+
+  int threads = 0;  // 0: OpenMP's default
+};
+
+// What reconstruct_surface() and colorfield_surface() did, for summaries and benchmarks.
+struct SurfaceStats {
+  int depth = 0;                        // the octree depth used (Poisson)
+  std::size_t input_points = 0;         // oriented points handed to the reconstruction
+  std::size_t removed_components = 0;   // dropped by the cleanup
+  std::size_t removed_triangles = 0;    // in those components, plus degenerate and doubled ones
+  std::size_t split_vertices = 0;       // vertex copies made to repair non-manifold edges and vertices
+  double reconstruction_seconds = 0.0;  // Screened Poisson, or the colour field and marching
+  double cleanup_seconds = 0.0;
+};
+
+// The free surface from the boundary particles (dim must be 3) and their normals (3 per particle, as
+// boundary_normals() gives; only boundary particles with a non-zero normal are used), by Screened
+// Poisson followed by a cleanup: degenerate and doubled triangles removed, non-manifold edges and
+// vertices repaired by giving each sheet its own vertex copies, components below min_component
+// dropped. The mesh is not trimmed by density (that opens holes): every component is closed.
+//
+// Throws InputError for a dimension other than 3, bad coordinates (as boundary_normals()), flag or
+// normal counts that do not match the particles, an option out of range, fewer than 4 oriented
+// boundary particles, boundary particles that all lie on one plane or line, or every particle being
+// a boundary particle (rho too small for the spacing: the particles do not sample a volume). Throws
+// InternalError naming the stage when the reconstruction library fails.
+SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
+                                std::span<const std::uint8_t> is_boundary, std::span<const double> normals,
+                                const SurfaceOptions& options, SurfaceStats* stats = nullptr);
+
+// Colour-field marching (the usual SPH surface, over all particles): c(x) = sum_j W(x - x_j) / n0 with
+// the cubic spline W of smoothing length h and n0 the rest number density (the 90th percentile of the
+// particles' own sums), contoured at c = iso on a grid of spacing cell_size * rho by marching
+// tetrahedra. Closed and manifold by construction.
+struct ColorFieldOptions {
+  double rho = 0.0;        // required, > 0 (data length unit)
+  double h = 0.0;          // cubic-spline smoothing length (support 2h); 0: rho
+  double iso = 0.5;        // level of the normalised colour field, in (0, 1)
+  double cell_size = 0.5;  // grid spacing in units of rho, > 0
+  int threads = 0;         // 0: OpenMP's default
+};
+
+// Throws InputError for a dimension other than 3, bad coordinates, no particles or an option out of
+// range.
+SurfaceMesh colorfield_surface(std::span<const double> coordinates, int dim, const ColorFieldOptions& options,
+                               SurfaceStats* stats = nullptr);
+
+// What a mesh is, checked on its half-edges.
+struct MeshTopology {
+  std::size_t vertices = 0;  // referenced by a triangle
+  std::size_t triangles = 0;
+  std::size_t edges = 0;
+  std::size_t boundary_edges = 0;         // on one triangle only: a hole's rim
+  std::size_t non_manifold_edges = 0;     // on three or more triangles
+  std::size_t misoriented_edges = 0;      // two triangles running along it the same way
+  std::size_t non_manifold_vertices = 0;  // whose triangles form two or more separate fans
+  std::size_t degenerate_triangles = 0;   // a vertex index repeated
+  std::size_t components = 0;             // connected through shared edges
+  long long euler_characteristic = 0;     // V - E + F: 2 per sphere-like closed component
+  double volume = 0.0;                    // signed enclosed volume (divergence theorem)
+  double area = 0.0;
+
+  bool edge_manifold() const { return non_manifold_edges == 0; }
+  // Watertight: every edge on exactly two triangles that run along it in opposite directions.
+  bool closed() const {
+    return boundary_edges == 0 && non_manifold_edges == 0 && misoriented_edges == 0 &&
+           degenerate_triangles == 0;
+  }
+  bool manifold() const { return closed() && non_manifold_vertices == 0; }
+};
+
+// Throws InputError when a triangle names a vertex that does not exist.
+MeshTopology inspect_mesh(const SurfaceMesh& mesh);
+
+}  // namespace brink

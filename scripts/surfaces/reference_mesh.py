@@ -1,0 +1,31 @@
+#!/usr/bin/python3
+"""Writes a closed surface that datasets/ reads (the npm bunny's index.js, STL, OBJ, PLY) as a
+Wavefront OBJ with duplicate vertices merged: the reference mesh of the surface benchmarks.
+
+    /usr/bin/python3 scripts/surfaces/reference_mesh.py SURFACE OUT.obj
+"""
+
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "datasets"))
+from brinkdata import surfaces  # noqa: E402
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    vertices, triangles = surfaces.read_surface(sys.argv[1])
+    vertices, triangles = surfaces.merge_duplicate_vertices(vertices, triangles)
+    with open(sys.argv[2], "w") as out:
+        out.write("# reference surface from %s\n" % os.path.basename(sys.argv[1]))
+        for v in vertices:
+            out.write("v %.17g %.17g %.17g\n" % tuple(v))
+        for t in triangles:
+            out.write("f %d %d %d\n" % tuple(int(i) + 1 for i in t))
+    print("%s: %d vertices, %d triangles, volume %.6g" % (sys.argv[2], len(vertices), len(triangles),
+                                                         surfaces.enclosed_volume(vertices, triangles)))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,40 @@
+#include "surface/component_support.hpp"
+
+#include <limits>
+
+#include "methods/particles.hpp"
+#include "spatial/grid.hpp"
+#include "spatial/point_copy.hpp"
+
+namespace brink::surface {
+
+std::vector<std::size_t> component_support(const SurfaceMesh& mesh,
+                                           const std::vector<std::uint32_t>& component, std::size_t count,
+                                           const std::vector<double>& points, double radius, int threads) {
+  std::vector<std::size_t> support(count, 0);
+  if (mesh.triangles.empty() || points.empty()) return support;
+  std::vector<std::uint32_t> vertex_component(mesh.vertex_count(), UINT32_MAX);
+  for (std::size_t c = 0; c < mesh.triangles.size(); ++c)
+    vertex_component[mesh.triangles[c]] = component[c / 3];
+
+  std::vector<Vec<3>> vertices;
+  const Vec<3> origin = copy_points<3>(mesh.vertices, threads, vertices);
+  SparseGrid<3> grid;
+  grid.build(vertices, origin, radius, threads);
+  const auto n = static_cast<std::uint32_t>(points.size() / 3);
+  std::vector<std::uint32_t> nearest(n, UINT32_MAX);
+  methods::parallel_for(n, threads, [&](std::uint32_t i) {
+    const Vec<3> local = {points[3 * i] - origin[0], points[3 * i + 1] - origin[1],
+                          points[3 * i + 2] - origin[2]};
+    double best = std::numeric_limits<double>::infinity();
+    grid.for_each_within(local, radius, [&](std::uint32_t s, double d2) {
+      const std::uint32_t c = vertex_component[grid.input_index(s)];
+      if (d2 < best && c != UINT32_MAX) best = d2, nearest[i] = c;
+    });
+  });
+  for (const std::uint32_t c : nearest)
+    if (c != UINT32_MAX) ++support[c];
+  return support;
+}
+
+}  // namespace brink::surface

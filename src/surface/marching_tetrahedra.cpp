@@ -1,0 +1,183 @@
+#include "surface/marching_tetrahedra.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <numeric>
+
+#include "brink/error.hpp"
+
+namespace brink::surface {
+namespace {
+
+constexpr int E = BlockField::edge;
+
+// The six tetrahedra of a cube, corners as bit sets (bit k: +1 along axis k), each listed with a
+// positive orientation: corner 0, then the path along axes a, b, c to corner 7 (odd permutations of
+// the axes with their middle corners swapped).
+constexpr std::array<std::array<int, 4>, 6> tetrahedra() {
+  std::array<std::array<int, 4>, 6> t{};
+  const int perms[6][3] = {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}, {0, 2, 1}, {2, 1, 0}, {1, 0, 2}};
+  for (int i = 0; i < 6; ++i) {
+    const int a = 1 << perms[i][0], ab = a | (1 << perms[i][1]);
+    t[i] = i < 3 ? std::array<int, 4>{0, a, ab, 7} : std::array<int, 4>{0, ab, a, 7};
+  }
+  return t;
+}
+constexpr auto kTetrahedra = tetrahedra();
+
+// Whether (p0 p1 p2 p3), a permutation of 0..3, is even.
+bool even(const std::array<int, 4>& p) {
+  int inversions = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) inversions += p[i] > p[j];
+  return inversions % 2 == 0;
+}
+
+// Packs grid vertices into 64-bit keys with 3 bits to spare for an edge direction.
+class VertexKeys {
+ public:
+  explicit VertexKeys(const BlockField& f) {
+    CellCoord<3> lo = f.block(0), hi = f.block(0);
+    for (std::size_t b = 0; b < f.block_count(); ++b)
+      for (int k = 0; k < 3; ++k)
+        lo[k] = std::min(lo[k], f.block(b)[k]), hi[k] = std::max(hi[k], f.block(b)[k]);
+    int bits = 0;
+    for (int k = 0; k < 3; ++k) {
+      base_[k] = E * lo[k];
+      shift_[k] = bits + 3;
+      bits += std::bit_width(static_cast<std::uint64_t>(E * (hi[k] - lo[k] + 1) + 1));
+    }
+    if (bits > 61)
+      throw InputError(
+          fmt::format("surface: the contouring grid spans 2^{} vertices; use a larger cell size", bits));
+  }
+  std::uint64_t operator()(const CellCoord<3>& v, int direction) const {
+    std::uint64_t key = static_cast<std::uint64_t>(direction);
+    for (int k = 0; k < 3; ++k) key |= static_cast<std::uint64_t>(v[k] - base_[k]) << shift_[k];
+    return key;
+  }
+
+ private:
+  std::int64_t base_[3];
+  int shift_[3];
+};
+
+// One triangle corner before the vertices are shared: the edge it lies on and its position there.
+struct Corner {
+  std::uint64_t key;
+  Vec<3> position;
+};
+
+// The values of a block's vertices and of the next layer on each upper side, (E+1)^3, axis 0 fastest.
+void gather(const BlockField& f, std::size_t b, std::vector<double>& out) {
+  constexpr int W = E + 1;
+  out.assign(W * W * W, f.outside());
+  const CellCoord<3>& c = f.block(b);
+  for (int n = 0; n < 8; ++n) {
+    const CellCoord<3> nb = {c[0] + (n & 1), c[1] + ((n >> 1) & 1), c[2] + ((n >> 2) & 1)};
+    const std::int32_t id = n == 0 ? static_cast<std::int32_t>(b) : f.find(nb);
+    if (id < 0) continue;
+    const double* v = f.values(static_cast<std::size_t>(id));
+    // The part of block nb inside the window: all of it for the block itself, one layer otherwise.
+    const int x0 = (n & 1) ? E : 0, y0 = (n & 2) ? E : 0, z0 = (n & 4) ? E : 0;
+    const int x1 = (n & 1) ? W : E, y1 = (n & 2) ? W : E, z1 = (n & 4) ? W : E;
+    for (int z = z0; z < z1; ++z)
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) out[(z * W + y) * W + x] = v[((z - z0) * E + (y - y0)) * E + (x - x0)];
+  }
+}
+
+void contour_block(const BlockField& f, std::size_t b, double level, const VertexKeys& keys,
+                   std::vector<double>& window, std::vector<Corner>& out) {
+  constexpr int W = E + 1;
+  gather(f, b, window);
+  const CellCoord<3>& c = f.block(b);
+  for (int z = 0; z < E; ++z)
+    for (int y = 0; y < E; ++y)
+      for (int x = 0; x < E; ++x) {
+        double v[8];
+        int above = 0;
+        for (int n = 0; n < 8; ++n) {
+          v[n] = window[((z + ((n >> 2) & 1)) * W + y + ((n >> 1) & 1)) * W + x + (n & 1)];
+          above += v[n] > level;
+        }
+        if (above == 0 || above == 8) continue;
+        const CellCoord<3> base = {E * c[0] + x, E * c[1] + y, E * c[2] + z};
+        auto corner_vertex = [&](int n) {
+          return CellCoord<3>{base[0] + (n & 1), base[1] + ((n >> 1) & 1), base[2] + ((n >> 2) & 1)};
+        };
+        // The point where the level crosses the edge from cube corner p (above) to q (below).
+        auto crossing = [&](int p, int q) {
+          const int lo = p & q;  // corners of a tetrahedron nest as bit sets: the edge runs lo -> lo | dir
+          const std::uint64_t key = keys(corner_vertex(lo), (p | q) ^ lo);
+          const double t = (level - v[p]) / (v[q] - v[p]);
+          const CellCoord<3> gp = corner_vertex(p), gq = corner_vertex(q);
+          const Vec<3> pp = f.position(gp[0], gp[1], gp[2]), pq = f.position(gq[0], gq[1], gq[2]);
+          return Corner{
+              key, {pp[0] + t * (pq[0] - pp[0]), pp[1] + t * (pq[1] - pp[1]), pp[2] + t * (pq[2] - pp[2])}};
+        };
+        for (const auto& tet : kTetrahedra) {
+          // Order the corners above the level first, then make the order an even permutation of the
+          // tetrahedron's (positive) one by swapping the last two when needed.
+          std::array<int, 4> order;
+          int m = 0;
+          for (int i = 0; i < 4; ++i)
+            if (v[tet[i]] > level) order[m++] = i;
+          if (m == 0 || m == 4) continue;
+          for (int i = 0, k = m; i < 4; ++i)
+            if (!(v[tet[i]] > level)) order[k++] = i;
+          if (m == 3) std::rotate(order.begin(), order.begin() + 3, order.end());  // the one below first
+          if (!even(order)) std::swap(order[2], order[3]);
+          const int a = tet[order[0]], b2 = tet[order[1]], c2 = tet[order[2]], d = tet[order[3]];
+          if (m == 1) {  // a above: (ab, ac, ad) faces away from a
+            out.push_back(crossing(a, b2)), out.push_back(crossing(a, c2)), out.push_back(crossing(a, d));
+          } else if (m == 3) {  // a below: the same triangle turned to face a
+            out.push_back(crossing(b2, a)), out.push_back(crossing(d, a)), out.push_back(crossing(c2, a));
+          } else {  // a, b above, c, d below: the quad (ac, ad, bd, bc)
+            const Corner ac = crossing(a, c2), ad = crossing(a, d), bd = crossing(b2, d),
+                         bc = crossing(b2, c2);
+            out.push_back(ac), out.push_back(ad), out.push_back(bd);
+            out.push_back(ac), out.push_back(bd), out.push_back(bc);
+          }
+        }
+      }
+}
+
+}  // namespace
+
+SurfaceMesh contour(const BlockField& field, double level, int threads) {
+  SurfaceMesh mesh;
+  if (field.block_count() == 0) return mesh;
+  const VertexKeys keys(field);
+  const auto blocks = static_cast<std::int64_t>(field.block_count());
+  std::vector<std::vector<Corner>> per_block(field.block_count());
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<double> window;
+#pragma omp for schedule(dynamic, 4)
+    for (std::int64_t b = 0; b < blocks; ++b)
+      contour_block(field, static_cast<std::size_t>(b), level, keys, window, per_block[b]);
+  }
+  std::vector<Corner> corners;
+  for (auto& c : per_block) corners.insert(corners.end(), c.begin(), c.end()), std::vector<Corner>().swap(c);
+
+  // Share the vertices of each edge: number the distinct keys in key order.
+  std::vector<std::uint32_t> order(corners.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return corners[a].key != corners[b].key ? corners[a].key < corners[b].key : a < b;
+  });
+  mesh.triangles.resize(corners.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const Corner& c = corners[order[i]];
+    if (i == 0 || c.key != corners[order[i - 1]].key)
+      mesh.vertices.insert(mesh.vertices.end(), c.position.begin(), c.position.end());
+    mesh.triangles[order[i]] = static_cast<std::uint32_t>(mesh.vertex_count() - 1);
+  }
+  return mesh;
+}
+
+}  // namespace brink::surface

@@ -1,0 +1,195 @@
+#include "surface/mesh_repair.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+
+#include "surface/edges.hpp"
+#include "surface/mesh_measures.hpp"
+#include "surface/union_find.hpp"
+
+namespace brink::surface {
+namespace {
+
+// The corner of vertex v in the triangle of half-edge e (which starts or ends at v).
+std::uint32_t corner_of(const SurfaceMesh& mesh, const HalfEdge& e, std::uint32_t v) {
+  return mesh.triangles[e.corner] == v ? e.corner : next_corner(e.corner);
+}
+
+std::array<double, 3> position(const SurfaceMesh& mesh, std::uint32_t v) {
+  const double* p = &mesh.vertices[3 * std::size_t(v)];
+  return {p[0], p[1], p[2]};
+}
+
+// Pairs the half-edges of one edge on more than two triangles; calls pair(a, b) for each pair.
+template <class Pair>
+void pair_around_edge(const SurfaceMesh& mesh, const HalfEdge* h, std::uint32_t n, Pair&& pair) {
+  const auto lo = position(mesh, h[0].lo), hi = position(mesh, h[0].hi);
+  const std::array<double, 3> axis = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
+  // Two directions across the axis: u along the axis' smallest component crossed out, w = axis x u.
+  int m = 0;
+  for (int k = 1; k < 3; ++k)
+    if (std::abs(axis[k]) < std::abs(axis[m])) m = k;
+  std::array<double, 3> e{};
+  e[m] = 1.0;
+  const auto u = cross(axis, e), w = cross(axis, u);
+  struct Wing {
+    double angle;
+    bool up;  // runs lo -> hi
+    std::uint32_t index;
+  };
+  std::vector<Wing> wings;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const auto c = position(mesh, mesh.triangles[prev_corner(h[i].corner)]);
+    const std::array<double, 3> d = {c[0] - lo[0], c[1] - lo[1], c[2] - lo[2]};
+    const double x = d[0] * u[0] + d[1] * u[1] + d[2] * u[2], y = d[0] * w[0] + d[1] * w[1] + d[2] * w[2];
+    wings.push_back({std::atan2(y, x), runs_up(mesh, h[i]), i});
+  }
+  std::sort(wings.begin(), wings.end(), [](const Wing& a, const Wing& b) {
+    return a.angle != b.angle ? a.angle < b.angle : a.index < b.index;
+  });
+  // A triangle running lo -> hi faces towards larger angles about the axis lo -> hi, so the solid lies
+  // just below it: pair it with the wing below, which should run the other way. Try both alignments
+  // of the alternation; an edge that does not alternate is paired in sorted order.
+  for (std::uint32_t start = 0; start < 2; ++start) {
+    bool alternates = n % 2 == 0;
+    for (std::uint32_t i = 0; alternates && i < n; i += 2)
+      alternates = !wings[(start + i) % n].up && wings[(start + i + 1) % n].up;
+    if (!alternates) continue;
+    for (std::uint32_t i = 0; i < n; i += 2)
+      pair(wings[(start + i) % n].index, wings[(start + i + 1) % n].index);
+    return;
+  }
+  for (std::uint32_t i = 0; i + 1 < n; i += 2) pair(wings[i].index, wings[i + 1].index);
+}
+
+}  // namespace
+
+std::size_t remove_degenerate_and_doubled(SurfaceMesh& mesh) {
+  const std::size_t nt = mesh.triangle_count();
+  struct Key {
+    std::array<std::uint32_t, 3> sorted;
+    bool even;  // a rotation of the sorted order
+    std::uint32_t t;
+  };
+  std::vector<Key> keys;
+  keys.reserve(nt);
+  for (std::uint32_t t = 0; t < nt; ++t) {
+    if (degenerate(mesh, t)) continue;
+    const std::uint32_t* v = &mesh.triangles[3 * std::size_t(t)];
+    std::array<std::uint32_t, 3> s = {v[0], v[1], v[2]};
+    std::sort(s.begin(), s.end());
+    const int r = v[0] == s[0] ? 0 : v[1] == s[0] ? 1 : 2;  // rotate the smallest to the front
+    keys.push_back({s, v[(r + 1) % 3] == s[1], t});
+  }
+  std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
+    return a.sorted != b.sorted ? a.sorted < b.sorted : a.t < b.t;
+  });
+  std::vector<std::uint8_t> keep(nt, 0);
+  for (std::size_t i = 0; i < keys.size();) {
+    std::size_t j = i;
+    std::ptrdiff_t balance = 0;
+    for (; j < keys.size() && keys[j].sorted == keys[i].sorted; ++j) balance += keys[j].even ? 1 : -1;
+    for (std::size_t k = i; k < j && balance != 0; ++k)
+      if (keys[k].even == (balance > 0)) {
+        keep[keys[k].t] = 1;
+        break;
+      }
+    i = j;
+  }
+  std::vector<std::uint32_t> out;
+  out.reserve(mesh.triangles.size());
+  for (std::size_t t = 0; t < nt; ++t)
+    if (keep[t]) out.insert(out.end(), &mesh.triangles[3 * t], &mesh.triangles[3 * t + 3]);
+  const std::size_t removed = nt - out.size() / 3;
+  mesh.triangles.swap(out);
+  return removed;
+}
+
+std::size_t split_non_manifold(SurfaceMesh& mesh) {
+  const EdgeTable table = edge_table(mesh);
+  UnionFind corners(mesh.triangles.size());
+  auto join = [&](const HalfEdge& a, const HalfEdge& b) {
+    for (const std::uint32_t v : {a.lo, a.hi}) corners.join(corner_of(mesh, a, v), corner_of(mesh, b, v));
+  };
+  for (const Edge& edge : table.edges) {
+    const HalfEdge* h = &table.half_edges[edge.begin];
+    if (edge.size() == 2)
+      join(h[0], h[1]);
+    else if (edge.size() > 2)
+      pair_around_edge(mesh, h, edge.size(), [&](std::uint32_t a, std::uint32_t b) { join(h[a], h[b]); });
+  }
+  // One vertex per (vertex, fan); the first fan of a vertex keeps its index.
+  struct Fan {
+    std::uint32_t vertex, root, corner;
+  };
+  std::vector<Fan> fans;
+  fans.reserve(mesh.triangles.size());
+  for (std::uint32_t c = 0; c < mesh.triangles.size(); ++c)
+    fans.push_back({mesh.triangles[c], corners.find(c), c});
+  std::sort(fans.begin(), fans.end(), [](const Fan& a, const Fan& b) {
+    if (a.vertex != b.vertex) return a.vertex < b.vertex;
+    return a.root != b.root ? a.root < b.root : a.corner < b.corner;
+  });
+  std::size_t copies = 0;
+  for (std::size_t i = 0; i < fans.size();) {
+    std::size_t j = i;
+    while (j < fans.size() && fans[j].vertex == fans[i].vertex) ++j;
+    std::uint32_t target = fans[i].vertex;
+    for (std::size_t k = i; k < j; ++k) {
+      if (k > i && fans[k].root != fans[k - 1].root) {
+        target = static_cast<std::uint32_t>(mesh.vertex_count());
+        const auto p = position(mesh, fans[i].vertex);
+        mesh.vertices.insert(mesh.vertices.end(), p.begin(), p.end());
+        ++copies;
+      }
+      mesh.triangles[fans[k].corner] = target;
+    }
+    i = j;
+  }
+  return copies;
+}
+
+std::vector<std::uint32_t> triangle_components(const SurfaceMesh& mesh, std::size_t& count) {
+  const EdgeTable table = edge_table(mesh);
+  const auto nt = static_cast<std::uint32_t>(mesh.triangle_count());
+  UnionFind sets(nt);
+  for (const Edge& edge : table.edges)
+    for (std::uint32_t i = edge.begin + 1; i < edge.end; ++i)
+      sets.join(table.half_edges[edge.begin].corner / 3, table.half_edges[i].corner / 3);
+  std::vector<std::uint32_t> label(nt), number(nt, UINT32_MAX);
+  count = 0;
+  for (std::uint32_t t = 0; t < nt; ++t) {
+    const std::uint32_t r = sets.find(t);
+    if (number[r] == UINT32_MAX) number[r] = static_cast<std::uint32_t>(count++);
+    label[t] = number[r];
+  }
+  return label;
+}
+
+std::size_t keep_components(SurfaceMesh& mesh, const std::vector<std::uint32_t>& component,
+                            const std::vector<std::uint8_t>& keep) {
+  std::vector<std::uint32_t> out;
+  out.reserve(mesh.triangles.size());
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t)
+    if (keep[component[t]]) out.insert(out.end(), &mesh.triangles[3 * t], &mesh.triangles[3 * t + 3]);
+  const std::size_t removed = mesh.triangle_count() - out.size() / 3;
+  mesh.triangles.swap(out);
+  return removed;
+}
+
+void remove_unused_vertices(SurfaceMesh& mesh) {
+  std::vector<std::uint32_t> index(mesh.vertex_count(), UINT32_MAX);
+  for (const std::uint32_t v : mesh.triangles) index[v] = 0;
+  std::uint32_t next = 0;
+  for (std::size_t v = 0; v < index.size(); ++v)
+    if (index[v] == 0) {
+      for (int k = 0; k < 3; ++k) mesh.vertices[3 * std::size_t(next) + k] = mesh.vertices[3 * v + k];
+      index[v] = next++;
+    }
+  mesh.vertices.resize(3 * std::size_t(next));
+  for (std::uint32_t& v : mesh.triangles) v = index[v];
+}
+
+}  // namespace brink::surface
