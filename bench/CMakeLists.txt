@@ -17,6 +17,8 @@ target_include_directories(hull_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(hull_bench PRIVATE -Wall -Wextra)
 target_link_libraries(hull_bench PRIVATE brink fmt::fmt)
 
-add_executable(surface_bench surface_bench.cpp mesh_distance.cpp)
+# The mesh distances are the surface tests' own (tests/support), so both measure the same way.
+add_executable(surface_bench surface_bench.cpp ${PROJECT_SOURCE_DIR}/tests/support/mesh_distance.cpp)
+target_include_directories(surface_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_options(surface_bench PRIVATE -Wall -Wextra)
 target_link_libraries(surface_bench PRIVATE brink CGAL::CGAL fmt::fmt)

@@ -171,14 +171,15 @@ int main(int argc, char** argv) {
       top.vertices, top.triangles, top.closed() ? "yes" : "no", top.manifold() ? "yes" : "no", top.components,
       stats.removed_components, stats.split_vertices, top.euler_characteristic, top.volume, top.area);
   if (!a.reference.empty()) {
-    const brink::SurfaceMesh ref = bench::read_obj(a.reference);
+    const brink::SurfaceMesh ref = brink::test::read_obj(a.reference);
     const brink::MeshTopology rt = brink::inspect_mesh(ref);
-    const auto there = bench::distances(mesh, ref, 400000), back = bench::distances(ref, mesh, 400000);
+    const auto there = brink::test::distances(mesh, ref, 400000),
+               back = brink::test::distances(ref, mesh, 400000);
     brink::SurfaceMesh cloud;  // the boundary particles themselves, as vertices
     for (std::size_t i = 0; i < n; ++i)
       if (flags.is_boundary[i])
         cloud.vertices.insert(cloud.vertices.end(), &data.coordinates[3 * i], &data.coordinates[3 * i + 3]);
-    const auto particles = bench::distances(cloud, ref, cloud.vertex_count());
+    const auto particles = brink::test::distances(cloud, ref, cloud.vertex_count());
     fmt::print("  boundary particles to the reference (rho units): mean {:.4f} p95 {:.4f} max {:.3f}\n",
                particles.mean / a.rho, particles.p95 / a.rho, particles.max / a.rho);
     fmt::print(

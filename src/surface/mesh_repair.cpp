@@ -107,11 +107,29 @@ std::size_t remove_degenerate_and_doubled(SurfaceMesh& mesh) {
   return removed;
 }
 
-std::size_t split_non_manifold(SurfaceMesh& mesh) {
+namespace {
+
+// Numbers the sets of a union-find over triangles from 0 in the order of their first triangles.
+std::vector<std::uint32_t> number_sets(UnionFind& sets, std::uint32_t n, std::size_t& count) {
+  std::vector<std::uint32_t> label(n), number(n, UINT32_MAX);
+  count = 0;
+  for (std::uint32_t t = 0; t < n; ++t) {
+    const std::uint32_t r = sets.find(t);
+    if (number[r] == UINT32_MAX) number[r] = static_cast<std::uint32_t>(count++);
+    label[t] = number[r];
+  }
+  return label;
+}
+
+}  // namespace
+
+SplitResult split_non_manifold(SurfaceMesh& mesh) {
   const EdgeTable table = edge_table(mesh);
-  UnionFind corners(mesh.triangles.size());
+  const auto nt = static_cast<std::uint32_t>(mesh.triangle_count());
+  UnionFind corners(mesh.triangles.size()), triangles(nt);
   auto join = [&](const HalfEdge& a, const HalfEdge& b) {
     for (const std::uint32_t v : {a.lo, a.hi}) corners.join(corner_of(mesh, a, v), corner_of(mesh, b, v));
+    triangles.join(a.corner / 3, b.corner / 3);
   };
   for (const Edge& edge : table.edges) {
     const HalfEdge* h = &table.half_edges[edge.begin];
@@ -132,7 +150,8 @@ std::size_t split_non_manifold(SurfaceMesh& mesh) {
     if (a.vertex != b.vertex) return a.vertex < b.vertex;
     return a.root != b.root ? a.root < b.root : a.corner < b.corner;
   });
-  std::size_t copies = 0;
+  SplitResult result;
+  std::size_t& copies = result.copies;
   for (std::size_t i = 0; i < fans.size();) {
     std::size_t j = i;
     while (j < fans.size() && fans[j].vertex == fans[i].vertex) ++j;
@@ -148,7 +167,8 @@ std::size_t split_non_manifold(SurfaceMesh& mesh) {
     }
     i = j;
   }
-  return copies;
+  result.component = number_sets(triangles, nt, result.components);
+  return result;
 }
 
 std::vector<std::uint32_t> triangle_components(const SurfaceMesh& mesh, std::size_t& count) {
@@ -158,14 +178,7 @@ std::vector<std::uint32_t> triangle_components(const SurfaceMesh& mesh, std::siz
   for (const Edge& edge : table.edges)
     for (std::uint32_t i = edge.begin + 1; i < edge.end; ++i)
       sets.join(table.half_edges[edge.begin].corner / 3, table.half_edges[i].corner / 3);
-  std::vector<std::uint32_t> label(nt), number(nt, UINT32_MAX);
-  count = 0;
-  for (std::uint32_t t = 0; t < nt; ++t) {
-    const std::uint32_t r = sets.find(t);
-    if (number[r] == UINT32_MAX) number[r] = static_cast<std::uint32_t>(count++);
-    label[t] = number[r];
-  }
-  return label;
+  return number_sets(sets, nt, count);
 }
 
 std::size_t keep_components(SurfaceMesh& mesh, const std::vector<std::uint32_t>& component,

@@ -15,12 +15,19 @@ namespace brink::surface {
 // number removed.
 std::size_t remove_degenerate_and_doubled(SurfaceMesh& mesh);
 
+struct SplitResult {
+  std::size_t copies = 0;  // vertex copies made
+  std::vector<std::uint32_t>
+      component;  // per triangle, as triangle_components() numbers them after the split
+  std::size_t components = 0;
+};
+
 // Makes every edge and vertex manifold without opening the surface. At an edge on 2k triangles the
 // triangles are sorted by angle around it and paired across the solid wedges between them (each
 // wedge bounded by one triangle running along the edge each way); then every vertex gets one copy per
 // fan of triangles joined through paired or two-triangle edges. Sheets that touched share positions
-// but no longer vertices. Returns the number of vertex copies made.
-std::size_t split_non_manifold(SurfaceMesh& mesh);
+// but no longer vertices. Also gives the components of the result (found on the same edges).
+SplitResult split_non_manifold(SurfaceMesh& mesh);
 
 // The component of each triangle (connected through shared edges), numbered from 0 in the order of
 // their first triangles; `count` receives the number of components.

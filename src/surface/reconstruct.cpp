@@ -126,18 +126,18 @@ SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
 
   start = std::chrono::steady_clock::now();
   s.removed_triangles = surface::remove_degenerate_and_doubled(mesh);
-  s.split_vertices = surface::split_non_manifold(mesh);
-  if (options.min_component > 0) {
-    std::size_t count = 0;
-    const std::vector<std::uint32_t> component = surface::triangle_components(mesh, count);
-    const std::vector<std::size_t> support =
-        surface::component_support(mesh, component, count, oriented.points, options.rho, options.threads);
-    std::vector<std::uint8_t> keep(count);
-    for (std::size_t c = 0; c < count; ++c) {
+  const surface::SplitResult split = surface::split_non_manifold(mesh);
+  s.split_vertices = split.copies;
+  // One component is the surface itself; with more, each must be nearest to enough particles.
+  if (options.min_component > 0 && split.components > 1) {
+    const std::vector<std::size_t> support = surface::component_support(
+        mesh, split.component, split.components, oriented.points, options.rho, options.threads);
+    std::vector<std::uint8_t> keep(split.components);
+    for (std::size_t c = 0; c < split.components; ++c) {
       keep[c] = support[c] >= options.min_component;
       s.removed_components += !keep[c];
     }
-    s.removed_triangles += surface::keep_components(mesh, component, keep);
+    s.removed_triangles += surface::keep_components(mesh, split.component, keep);
   }
   surface::remove_unused_vertices(mesh);
   s.cleanup_seconds = seconds_since(start);

@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace bench {
+namespace brink::test {
 namespace {
 
 using Kernel = CGAL::Simple_cartesian<double>;
@@ -27,10 +27,12 @@ Point vertex(const brink::SurfaceMesh& m, std::uint32_t v) {
           m.vertices[3 * std::size_t(v) + 2]};
 }
 
-std::vector<Point> sample_points(const brink::SurfaceMesh& m, std::size_t samples) {
-  std::vector<Point> points;
+}  // namespace
+
+std::vector<std::array<double, 3>> sample_points(const brink::SurfaceMesh& m, std::size_t samples) {
+  std::vector<std::array<double, 3>> points;
   for (std::size_t v = 0; v < m.vertex_count() && points.size() < samples; ++v)
-    points.push_back(vertex(m, static_cast<std::uint32_t>(v)));
+    points.push_back({m.vertices[3 * v], m.vertices[3 * v + 1], m.vertices[3 * v + 2]});
   std::vector<double> cumulative;
   double total = 0.0;
   for (std::size_t t = 0; t < m.triangle_count(); ++t) {
@@ -48,24 +50,27 @@ std::vector<Point> sample_points(const brink::SurfaceMesh& m, std::size_t sample
     if (a + b > 1) a = 1 - a, b = 1 - b;
     const Point p0 = vertex(m, m.triangles[3 * t]), p1 = vertex(m, m.triangles[3 * t + 1]),
                 p2 = vertex(m, m.triangles[3 * t + 2]);
-    points.push_back(p0 + a * (p1 - p0) + b * (p2 - p0));
+    const Point p = p0 + a * (p1 - p0) + b * (p2 - p0);
+    points.push_back({p.x(), p.y(), p.z()});
   }
   return points;
 }
 
-}  // namespace
-
 DistanceStats distances(const brink::SurfaceMesh& from, const brink::SurfaceMesh& to, std::size_t samples) {
+  return distances(sample_points(from, samples), to);
+}
+
+DistanceStats distances(const std::vector<std::array<double, 3>>& points, const brink::SurfaceMesh& to) {
   std::vector<Triangle> triangles;
   for (std::size_t t = 0; t < to.triangle_count(); ++t)
     triangles.emplace_back(vertex(to, to.triangles[3 * t]), vertex(to, to.triangles[3 * t + 1]),
                            vertex(to, to.triangles[3 * t + 2]));
   Tree tree(triangles.begin(), triangles.end());
   tree.accelerate_distance_queries();
-  const std::vector<Point> points = sample_points(from, samples);
   std::vector<double> d(points.size());
 #pragma omp parallel for schedule(dynamic, 1024)
-  for (std::size_t i = 0; i < points.size(); ++i) d[i] = std::sqrt(tree.squared_distance(points[i]));
+  for (std::size_t i = 0; i < points.size(); ++i)
+    d[i] = std::sqrt(tree.squared_distance(Point(points[i][0], points[i][1], points[i][2])));
   DistanceStats s;
   s.samples = d.size();
   if (d.empty()) return s;
@@ -101,4 +106,4 @@ brink::SurfaceMesh read_obj(const std::string& path) {
   return m;
 }
 
-}  // namespace bench
+}  // namespace brink::test

@@ -1,0 +1,125 @@
+// inspect_mesh() and the repairs on meshes whose topology is known by construction.
+#include <gtest/gtest.h>
+
+#include "brink/error.hpp"
+#include "brink/surface.hpp"
+#include "meshes.hpp"
+#include "surface/mesh_repair.hpp"
+
+namespace brink {
+namespace {
+
+TEST(MeshTopology, CubeIsClosedManifoldSphere) {
+  const MeshTopology t = inspect_mesh(test::cube());
+  EXPECT_EQ(t.vertices, 8u);
+  EXPECT_EQ(t.triangles, 12u);
+  EXPECT_EQ(t.edges, 18u);
+  EXPECT_TRUE(t.closed());
+  EXPECT_TRUE(t.manifold());
+  EXPECT_EQ(t.components, 1u);
+  EXPECT_EQ(t.euler_characteristic, 2);
+  EXPECT_NEAR(t.volume, 1.0, 1e-14);
+  EXPECT_NEAR(t.area, 6.0, 1e-14);
+}
+
+TEST(MeshTopology, HoleFlipAndDegenerateAreSeen) {
+  SurfaceMesh open = test::cube();
+  open.triangles.resize(open.triangles.size() - 3);
+  const MeshTopology a = inspect_mesh(open);
+  EXPECT_EQ(a.boundary_edges, 3u);
+  EXPECT_FALSE(a.closed());
+
+  SurfaceMesh flipped = test::cube();
+  std::swap(flipped.triangles[0], flipped.triangles[1]);
+  const MeshTopology b = inspect_mesh(flipped);
+  EXPECT_EQ(b.misoriented_edges, 3u);
+  EXPECT_EQ(b.boundary_edges, 0u);
+  EXPECT_FALSE(b.closed());
+
+  SurfaceMesh degenerate = test::cube();
+  degenerate.triangles.insert(degenerate.triangles.end(), {0, 0, 1});
+  EXPECT_EQ(inspect_mesh(degenerate).degenerate_triangles, 1u);
+  EXPECT_FALSE(inspect_mesh(degenerate).closed());
+
+  SurfaceMesh wrong = test::cube();
+  wrong.triangles[4] = 99;
+  EXPECT_THROW(inspect_mesh(wrong), InputError);
+}
+
+TEST(MeshTopology, TwoCubesOnAnEdgeAreRepaired) {
+  SurfaceMesh m;
+  test::add_cube(m, 0, 0, 0);
+  test::add_cube(m, 1, 1, 0);  // shares the edge x = y = 1, z in [0, 1]
+  test::weld(m);
+  const MeshTopology before = inspect_mesh(m);
+  EXPECT_EQ(before.non_manifold_edges, 1u);
+  EXPECT_EQ(before.components, 1u);  // joined through that edge
+  EXPECT_FALSE(before.closed());
+
+  const surface::SplitResult split = surface::split_non_manifold(m);
+  EXPECT_EQ(split.copies, 2u);  // each end of the edge gets a second vertex
+  EXPECT_EQ(split.components, 2u);
+  const MeshTopology after = inspect_mesh(m);
+  EXPECT_TRUE(after.manifold());
+  EXPECT_EQ(after.components, 2u);
+  EXPECT_EQ(after.euler_characteristic, 4);
+  EXPECT_NEAR(after.volume, 2.0, 1e-14);
+}
+
+TEST(MeshTopology, TwoCubesOnAVertexAreRepaired) {
+  SurfaceMesh m;
+  test::add_cube(m, 0, 0, 0);
+  test::add_cube(m, 1, 1, 1);
+  test::weld(m);
+  const MeshTopology before = inspect_mesh(m);
+  EXPECT_TRUE(before.closed());
+  EXPECT_EQ(before.non_manifold_vertices, 1u);
+  EXPECT_FALSE(before.manifold());
+  EXPECT_EQ(surface::split_non_manifold(m).copies, 1u);
+  EXPECT_TRUE(inspect_mesh(m).manifold());
+}
+
+// Four unit cubes in a 2 x 2 block: their shared faces cancel in pairs, and what is left is the block's
+// closed surface.
+TEST(MeshTopology, FourCubesFuseIntoOneBlock) {
+  SurfaceMesh m;
+  for (const double x : {0.0, 1.0})
+    for (const double y : {0.0, 1.0}) test::add_cube(m, x, y, 0);
+  test::weld(m);
+  EXPECT_EQ(surface::remove_degenerate_and_doubled(m), 16u);
+  EXPECT_EQ(surface::split_non_manifold(m).copies, 0u);
+  surface::remove_unused_vertices(m);
+  const MeshTopology t = inspect_mesh(m);
+  EXPECT_TRUE(t.manifold());
+  EXPECT_EQ(t.vertices, 18u);
+  EXPECT_EQ(t.euler_characteristic, 2);
+  EXPECT_NEAR(t.volume, 4.0, 1e-14);
+  EXPECT_NEAR(t.area, 16.0, 1e-14);
+}
+
+TEST(MeshTopology, DoubledTrianglesCancelOrCollapse) {
+  SurfaceMesh m = test::cube();
+  m.triangles.insert(m.triangles.end(), {0, 2, 3});           // a copy facing the same way
+  m.triangles.insert(m.triangles.end(), {4, 6, 7, 4, 7, 6});  // a fin: two facing opposite ways
+  m.triangles.insert(m.triangles.end(), {1, 1, 2});           // degenerate
+  EXPECT_EQ(surface::remove_degenerate_and_doubled(m), 4u);
+  EXPECT_TRUE(inspect_mesh(m).manifold());
+  EXPECT_EQ(m.triangle_count(), 12u);
+}
+
+TEST(MeshTopology, ComponentsKeptAndUnusedVerticesDropped) {
+  SurfaceMesh m;
+  test::add_cube(m, 0, 0, 0);
+  test::add_cube(m, 3, 0, 0);
+  std::size_t count = 0;
+  const std::vector<std::uint32_t> component = surface::triangle_components(m, count);
+  ASSERT_EQ(count, 2u);
+  EXPECT_EQ(surface::keep_components(m, component, {0, 1}), 12u);
+  surface::remove_unused_vertices(m);
+  EXPECT_EQ(m.vertex_count(), 8u);
+  EXPECT_EQ(m.vertices[0], 3.0);
+  EXPECT_TRUE(inspect_mesh(m).manifold());
+}
+
+}  // namespace
+}  // namespace brink

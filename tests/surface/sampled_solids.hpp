@@ -1,0 +1,61 @@
+// Particle volumes whose surface is known exactly, with their boundary particles flagged: balls (with
+// a spherical cavity or not) whose boundary particles lie on the spheres, and lattice boxes.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+namespace brink::test {
+
+struct Solid {
+  std::vector<double> coordinates;
+  std::vector<std::uint8_t> is_boundary;
+  void add(double x, double y, double z, bool boundary) {
+    coordinates.insert(coordinates.end(), {x, y, z});
+    is_boundary.push_back(boundary);
+  }
+};
+
+// Fibonacci points on the sphere of radius r at spacing about `spacing`, flagged.
+inline void add_sphere(Solid& s, double r, double spacing) {
+  const int n = static_cast<int>(std::round(4.0 * M_PI * r * r / (spacing * spacing)));
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < n; ++i) {
+    const double z = 1.0 - 2.0 * (i + 0.5) / n, q = std::sqrt(1.0 - z * z);
+    s.add(r * q * std::cos(golden * i), r * q * std::sin(golden * i), r * z, true);
+  }
+}
+
+// The ball of radius r (minus the ball of radius hole) filled with a unit lattice jittered by
+// +-0.25, interior particles at least half a spacing from the spheres, which carry the boundary
+// particles.
+inline Solid sampled_ball(double r, double hole = 0.0) {
+  Solid s;
+  add_sphere(s, r, 1.0);
+  if (hole > 0.0) add_sphere(s, hole, 1.0);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> jitter(-0.25, 0.25);
+  const int m = static_cast<int>(std::ceil(r));
+  for (int i = -m; i <= m; ++i)
+    for (int j = -m; j <= m; ++j)
+      for (int k = -m; k <= m; ++k) {
+        const double x = i + jitter(rng), y = j + jitter(rng), z = k + jitter(rng);
+        const double d = std::sqrt(x * x + y * y + z * z);
+        if (d < r - 0.5 && (hole <= 0.0 || d > hole + 0.5)) s.add(x, y, z, false);
+      }
+  return s;
+}
+
+// Unit lattice box [0, nx-1] x [0, ny-1] x [0, nz-1], the particles on its faces flagged.
+inline Solid lattice_box(int nx, int ny, int nz) {
+  Solid s;
+  for (int z = 0; z < nz; ++z)
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x)
+        s.add(x, y, z, x == 0 || y == 0 || z == 0 || x == nx - 1 || y == ny - 1 || z == nz - 1);
+  return s;
+}
+
+}  // namespace brink::test
