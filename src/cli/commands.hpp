@@ -13,5 +13,6 @@ inline constexpr int exit_internal = 2;
 void register_detect(CLI::App& app);
 void register_eval(CLI::App& app);
 void register_compare(CLI::App& app);
+void register_reconstruct(CLI::App& app);
 
 }  // namespace brink::cli

@@ -7,8 +7,10 @@
 
 #include "brink/error.hpp"
 #include "brink/io.hpp"
+#include "brink/normals.hpp"
 #include "cli/commands.hpp"
 #include "cli/common_options.hpp"
+#include "cli/normal_columns.hpp"
 #include "cli/paths.hpp"
 #include "cli/progress.hpp"
 #include "cli/viewpoint_output.hpp"
@@ -25,6 +27,7 @@ struct DetectArgs {
   std::string output_format;
   std::string viewpoints;
   bool boundary_only = false;
+  bool normals = false;
   bool quiet = false;
   std::string method = "hpr";
   CommonArgs common;
@@ -45,6 +48,8 @@ void run_detect(const DetectArgs& args) {
     outputs.push_back(batch ? batch_output_path(input, args.output_dir, args.output_format)
                             : fs::path(args.output));
   check_outputs(args.inputs, outputs, args.viewpoints);
+  if (args.normals)
+    for (const auto& o : outputs) check_normals_output(o);
   const MethodOptions options = args.common.options(parse_method(args.method));
   if (batch) create_output_dir(args.output_dir);
 
@@ -60,7 +65,15 @@ void run_detect(const DetectArgs& args) {
     if (args.boundary_only) write.keep = outcome.is_boundary;
     // Both outputs or neither: an unwritable --viewpoints file must not leave the particles written.
     io::OutputSet written;
-    written.write(outputs[f], data, std::span<const io::LabelColumn>(&column, 1), write);
+    if (args.normals) {
+      const std::vector<double> n = naming_file(args.inputs[f], [&] {
+        return boundary_normals(data.coordinates, data.dim, outcome.is_boundary,
+                                {.rho = args.common.rho, .threads = args.common.threads});
+      });
+      written.write(outputs[f], with_normals(data, n), std::span<const io::LabelColumn>(&column, 1), write);
+    } else {
+      written.write(outputs[f], data, std::span<const io::LabelColumn>(&column, 1), write);
+    }
     if (!args.viewpoints.empty()) write_viewpoints(written, args.viewpoints, outcome.viewpoints, data.dim);
     written.commit();
 
@@ -95,6 +108,9 @@ void register_detect(CLI::App& app) {
       "Also write the viewpoints (.txt/.xyz: x y [z] kind; .ply/.vtk: points with 'kind'); kind 0 = "
       "empty cell, 1 = cavity");
   cmd->add_flag("--boundary-only", args->boundary_only, "Write only the boundary particles (.ply/.vtk/.txt)");
+  cmd->add_flag("--normals", args->normals,
+                "Also write the outward normals of the boundary particles as attributes nx ny [nz] (zero for "
+                "interior particles; .ply/.vtk)");
   cmd->add_flag("-q,--quiet", args->quiet, "No per-frame summary");
   cmd->callback([args] { run_detect(*args); });
 }

@@ -20,13 +20,15 @@ int main(int argc, char** argv) {
   brink::cli::register_detect(app);
   brink::cli::register_eval(app);
   brink::cli::register_compare(app);
+  brink::cli::register_reconstruct(app);
   brink::io::remove_temporaries_on_signals();  // Ctrl-C during a write leaves no temporary behind
   // CLI11 answers a mistyped subcommand with "A subcommand is required"; name it instead.
   if (argc > 1 && argv[1][0] != '-') {
     try {
       app.get_subcommand(argv[1]);
     } catch (const CLI::OptionNotFound&) {
-      fmt::print(stderr, "brink: error: unknown subcommand '{}' (expected detect, eval or compare)\n",
+      fmt::print(stderr,
+                 "brink: error: unknown subcommand '{}' (expected detect, eval, compare or reconstruct)\n",
                  argv[1]);
       return brink::cli::exit_bad_input;
     }

@@ -46,8 +46,12 @@ void pair_around_edge(const SurfaceMesh& mesh, const HalfEdge* h, std::uint32_t 
     const double x = d[0] * u[0] + d[1] * u[1] + d[2] * u[2], y = d[0] * w[0] + d[1] * w[1] + d[2] * w[2];
     wings.push_back({std::atan2(y, x), runs_up(mesh, h[i]), i});
   }
+  // Wings at one angle (coincident sheets, as Screened Poisson leaves where a thin sheet's two sides
+  // meet on one octree face): the one running lo -> hi first, so that the zero-width wedge between
+  // them counts as outside and each sheet keeps its own side.
   std::sort(wings.begin(), wings.end(), [](const Wing& a, const Wing& b) {
-    return a.angle != b.angle ? a.angle < b.angle : a.index < b.index;
+    if (a.angle != b.angle) return a.angle < b.angle;
+    return a.up != b.up ? a.up : a.index < b.index;
   });
   // A triangle running lo -> hi faces towards larger angles about the axis lo -> hi, so the solid lies
   // just below it: pair it with the wing below, which should run the other way. Try both alignments
@@ -62,6 +66,63 @@ void pair_around_edge(const SurfaceMesh& mesh, const HalfEdge* h, std::uint32_t 
     return;
   }
   for (std::uint32_t i = 0; i + 1 < n; i += 2) pair(wings[i].index, wings[i + 1].index);
+}
+
+}  // namespace
+
+namespace {
+
+// Removes pairs of quads (two triangles each, on one edge) over the same four vertices facing opposite
+// ways with different diagonals: the two sides of a zero-thickness sheet triangulated differently,
+// which triangle-by-triangle cancelling cannot see. Returns the number of triangles removed.
+std::size_t remove_coincident_quads(SurfaceMesh& mesh) {
+  const EdgeTable table = edge_table(mesh);
+  struct Quad {
+    std::array<std::uint32_t, 4> cycle;  // boundary, smallest vertex first, in the smaller direction
+    bool reversed;                       // the quad runs the other way round
+    std::uint32_t t1, t2;
+  };
+  std::vector<Quad> quads;
+  for (const Edge& edge : table.edges)
+    for (std::uint32_t i = edge.begin; i < edge.end; ++i)
+      for (std::uint32_t j = i + 1; j < edge.end; ++j) {
+        const HalfEdge &a = table.half_edges[i], &b = table.half_edges[j];
+        if (runs_up(mesh, a) == runs_up(mesh, b)) continue;
+        // a runs p -> q with third vertex r; b runs q -> p with third vertex s: boundary p s q r.
+        const std::uint32_t p = mesh.triangles[a.corner], q = mesh.triangles[next_corner(a.corner)];
+        const std::uint32_t r = mesh.triangles[prev_corner(a.corner)],
+                            t = mesh.triangles[prev_corner(b.corner)];
+        if (r == t) continue;
+        std::array<std::uint32_t, 4> c = {p, t, q, r};
+        std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
+        const bool reversed = c[3] < c[1];
+        if (reversed) std::swap(c[1], c[3]);
+        quads.push_back({c, reversed, a.corner / 3, b.corner / 3});
+      }
+  std::sort(quads.begin(), quads.end(), [](const Quad& x, const Quad& y) {
+    if (x.cycle != y.cycle) return x.cycle < y.cycle;
+    return x.reversed != y.reversed ? y.reversed : std::minmax(x.t1, x.t2) < std::minmax(y.t1, y.t2);
+  });
+  std::vector<std::uint8_t> drop(mesh.triangle_count(), 0);
+  std::size_t removed = 0;
+  for (std::size_t i = 0; i < quads.size();) {
+    std::size_t j = i;
+    while (j < quads.size() && quads[j].cycle == quads[i].cycle) ++j;
+    for (std::size_t a = i; a < j; ++a)
+      for (std::size_t b = a + 1; b < j; ++b) {
+        const Quad &x = quads[a], &y = quads[b];
+        if (x.reversed == y.reversed || drop[x.t1] || drop[x.t2] || drop[y.t1] || drop[y.t2]) continue;
+        drop[x.t1] = drop[x.t2] = drop[y.t1] = drop[y.t2] = 1;
+        removed += 4;
+      }
+    i = j;
+  }
+  if (removed == 0) return 0;
+  std::vector<std::uint32_t> out;
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t)
+    if (!drop[t]) out.insert(out.end(), &mesh.triangles[3 * t], &mesh.triangles[3 * t + 3]);
+  mesh.triangles.swap(out);
+  return removed;
 }
 
 }  // namespace
@@ -104,7 +165,7 @@ std::size_t remove_degenerate_and_doubled(SurfaceMesh& mesh) {
     if (keep[t]) out.insert(out.end(), &mesh.triangles[3 * t], &mesh.triangles[3 * t + 3]);
   const std::size_t removed = nt - out.size() / 3;
   mesh.triangles.swap(out);
-  return removed;
+  return removed + remove_coincident_quads(mesh);
 }
 
 namespace {

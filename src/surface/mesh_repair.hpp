@@ -11,8 +11,9 @@
 namespace brink::surface {
 
 // Removes triangles with a repeated vertex, and triangles over the same three vertices: two facing
-// opposite ways cancel (a fin of zero thickness), copies facing the same way count once. Returns the
-// number removed.
+// opposite ways cancel (a fin of zero thickness), copies facing the same way count once. Then two
+// quads (triangle pairs) over the same four vertices facing opposite ways cancel too, whatever their
+// diagonals. Returns the number removed.
 std::size_t remove_degenerate_and_doubled(SurfaceMesh& mesh);
 
 struct SplitResult {

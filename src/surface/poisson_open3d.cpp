@@ -51,13 +51,13 @@ SurfaceMesh screened_poisson(const std::vector<double>& points, const std::vecto
   }
   // PoissonRecon runs many short parallel loops. OpenMP threads spin between them unless
   // OMP_WAIT_POLICY=PASSIVE (read only at program start), and on a machine whose cores are busy a
-  // spinning thread holds a core its partner needs: 2 threads took 71 s instead of 9 s here. With
-  // threads = 0, OpenMP's dynamic adjustment runs as many threads as there are idle cores.
-  const bool automatic = settings.threads <= 0;
-  const int threads = automatic ? omp_get_max_threads() : settings.threads;
+  // spinning thread holds a core its partner needs: 2 threads took 71 s instead of 9 s here (40K
+  // points, depth 8, load 10 on 2 cores). OpenMP's dynamic adjustment runs at most `threads` threads,
+  // fewer when the load average says cores are busy: 9 s then, and all cores on an idle machine.
+  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
   std::shared_ptr<open3d::geometry::TriangleMesh> mesh;
   try {
-    const CallSettings call(automatic);
+    const CallSettings call(true);
     mesh = std::get<0>(open3d::geometry::TriangleMesh::CreateFromPointCloudPoisson(
         cloud, static_cast<std::size_t>(settings.depth), 0.0f, static_cast<float>(settings.scale),
         settings.linear_fit, threads));

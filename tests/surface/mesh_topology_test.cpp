@@ -107,6 +107,23 @@ TEST(MeshTopology, DoubledTrianglesCancelOrCollapse) {
   EXPECT_EQ(m.triangle_count(), 12u);
 }
 
+// Two cubes stacked on a face split along different diagonals: the shared square is two quads facing
+// opposite ways that no triangle of the other matches, and they cancel as quads.
+TEST(MeshTopology, CoincidentQuadsWithOtherDiagonalsCancel) {
+  SurfaceMesh m;
+  test::add_cube(m, 0, 0, 0);
+  test::add_cube(m, 0, 0, 1, true);
+  test::weld(m);
+  EXPECT_FALSE(inspect_mesh(m).manifold());
+  EXPECT_EQ(surface::remove_degenerate_and_doubled(m), 4u);
+  surface::remove_unused_vertices(m);
+  const MeshTopology t = inspect_mesh(m);
+  EXPECT_TRUE(t.manifold());
+  EXPECT_EQ(t.vertices, 12u);
+  EXPECT_EQ(t.euler_characteristic, 2);
+  EXPECT_NEAR(t.volume, 2.0, 1e-14);
+}
+
 TEST(MeshTopology, ComponentsKeptAndUnusedVerticesDropped) {
   SurfaceMesh m;
   test::add_cube(m, 0, 0, 0);

@@ -8,8 +8,9 @@
 
 namespace brink::test {
 
-// Appends the axis-aligned cube [x, x + 1] x [y, y + 1] x [z, z + 1], 12 triangles facing out.
-inline void add_cube(SurfaceMesh& m, double x, double y, double z) {
+// Appends the axis-aligned cube [x, x + 1] x [y, y + 1] x [z, z + 1], 12 triangles facing out; each
+// square face split along one diagonal, or the other.
+inline void add_cube(SurfaceMesh& m, double x, double y, double z, bool other_diagonal = false) {
   const auto base = static_cast<std::uint32_t>(m.vertex_count());
   for (int c = 0; c < 8; ++c)
     m.vertices.insert(m.vertices.end(), {x + (c & 1), y + ((c >> 1) & 1), z + ((c >> 2) & 1)});
@@ -17,8 +18,9 @@ inline void add_cube(SurfaceMesh& m, double x, double y, double z) {
   const std::uint32_t quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
                                      {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   for (const auto& q : quads) {
-    m.triangles.insert(m.triangles.end(), {base + q[0], base + q[1], base + q[2]});
-    m.triangles.insert(m.triangles.end(), {base + q[0], base + q[2], base + q[3]});
+    const int s = other_diagonal ? 1 : 0;  // the corner the diagonal starts at
+    m.triangles.insert(m.triangles.end(), {base + q[s], base + q[s + 1], base + q[s + 2]});
+    m.triangles.insert(m.triangles.end(), {base + q[s], base + q[s + 2], base + q[(s + 3) % 4]});
   }
 }
 

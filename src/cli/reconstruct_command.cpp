@@ -1,0 +1,166 @@
+// brink reconstruct: the free surface of one frame or of a simulation's frames as a triangle mesh:
+// detect (any method) -> normals -> Screened Poisson -> cleanup; or the colour-field baseline.
+#include <fmt/format.h>
+
+#include <chrono>
+#include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "brink/error.hpp"
+#include "brink/io.hpp"
+#include "brink/mesh_io.hpp"
+#include "brink/surface.hpp"
+#include "cli/commands.hpp"
+#include "cli/common_options.hpp"
+#include "cli/paths.hpp"
+#include "cli/progress.hpp"
+
+namespace brink::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ReconstructArgs {
+  std::vector<std::string> inputs;
+  std::string output;
+  std::string output_dir;
+  std::string output_format = "ply";
+  std::string method = "hpr";
+  std::string surface = "poisson";
+  int depth = 0;
+  double cell_size = 0.5;
+  std::size_t min_component = SurfaceOptions{}.min_component;
+  double normal_h = 0.0;
+  bool quiet = false;
+  CommonArgs common;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// Output names, checked before any work: a mesh extension, no input overwritten, no two alike.
+std::vector<fs::path> output_paths(const ReconstructArgs& args) {
+  const bool batch = !args.output_dir.empty();
+  if (batch == !args.output.empty())
+    throw InputError(
+        "give exactly one of -o SURFACE (one input) and --output-dir DIR (any number of inputs)");
+  if (!batch && args.inputs.size() != 1)
+    throw InputError(
+        fmt::format("{} inputs given with -o: use --output-dir DIR for several", args.inputs.size()));
+  std::vector<fs::path> outputs;
+  std::set<fs::path> seen;
+  for (const auto& input : args.inputs) {
+    const fs::path out =
+        batch ? fs::path(args.output_dir) / (fs::path(input).stem().string() + "." + args.output_format)
+              : fs::path(args.output);
+    if (io::mesh_format_of(out).empty())
+      throw InputError(fmt::format("{}: unknown surface extension '{}' (expected .ply, .vtk, .obj or .stl)",
+                                   out.string(), out.extension().string()));
+    if (!seen.insert(fs::weakly_canonical(out)).second)
+      throw InputError(fmt::format("{}: two surfaces would be written to the same file", out.string()));
+    std::error_code ec;
+    for (const auto& in : args.inputs)
+      if (fs::exists(out, ec) && fs::equivalent(in, out, ec))
+        throw InputError(fmt::format("{}: refusing to overwrite an input file", out.string()));
+    outputs.push_back(out);
+  }
+  return outputs;
+}
+
+void run_reconstruct(const ReconstructArgs& args) {
+  const std::vector<fs::path> outputs = output_paths(args);
+  const bool colorfield = args.surface == "colorfield";
+  const MethodOptions detector = args.common.options(parse_method(args.method));
+  SurfaceOptions surface;
+  surface.rho = args.common.rho;
+  surface.depth = args.depth;
+  surface.cell_size = args.cell_size;
+  surface.min_component = args.min_component;
+  surface.threads = args.common.threads;
+  if (!args.output_dir.empty()) create_output_dir(args.output_dir);
+
+  BoundaryFinder finder;
+  Progress progress(args.inputs.size());
+  for (std::size_t f = 0; f < args.inputs.size(); ++f) {
+    progress.update(f, args.inputs[f]);
+    const io::ParticleData data = read_input(args.inputs[f], args.common);
+    const auto start = std::chrono::steady_clock::now();
+    SurfaceStats stats;
+    std::string detail;
+    const SurfaceMesh mesh = naming_file(args.inputs[f], [&] {
+      if (colorfield) {
+        SurfaceMesh m = colorfield_surface(
+            data.coordinates, data.dim,
+            {.rho = surface.rho, .cell_size = surface.cell_size, .threads = surface.threads}, &stats);
+        detail = fmt::format("colour field {:.3f} s", stats.reconstruction_seconds);
+        return m;
+      }
+      const MethodResult found = finder.run(data.coordinates, data.dim, detector);
+      const auto t = std::chrono::steady_clock::now();
+      const std::vector<double> normals =
+          boundary_normals(data.coordinates, data.dim, found.is_boundary,
+                           {.rho = surface.rho, .h = args.normal_h, .threads = surface.threads});
+      const double normal_seconds = seconds_since(t);
+      SurfaceMesh m =
+          reconstruct_surface(data.coordinates, data.dim, found.is_boundary, normals, surface, &stats);
+      detail = fmt::format(
+          "{} boundary; detect {:.3f} s, normals {:.3f} s, Poisson depth {} {:.3f} s, cleanup {:.3f} s",
+          found.boundary_count, found.seconds, normal_seconds, stats.depth, stats.reconstruction_seconds,
+          stats.cleanup_seconds);
+      return m;
+    });
+    io::write_mesh(outputs[f], mesh);
+    const MeshTopology t = inspect_mesh(mesh);
+    progress.clear();
+    if (!args.quiet)
+      fmt::print("{}: {} particles, {}; {} triangles, {}, {} component{}, volume {:.6g}; {:.3f} s -> {}\n",
+                 args.inputs[f], data.size(), detail, t.triangles,
+                 t.manifold() ? "closed manifold" : (t.closed() ? "closed" : "NOT closed"), t.components,
+                 t.components == 1 ? "" : "s", t.volume, seconds_since(start), outputs[f].string());
+    std::fflush(stdout);
+  }
+}
+
+}  // namespace
+
+void register_reconstruct(CLI::App& app) {
+  auto args = std::make_shared<ReconstructArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "reconstruct",
+      "Reconstruct the free surface of one or more 3D particle files as a closed triangle mesh");
+  cmd->add_option("inputs", args->inputs, std::string(kInputHelp) + "; several with --output-dir")
+      ->required();
+  cmd->add_option("-o,--output", args->output,
+                  "Surface mesh: .ply (binary), .vtk (legacy polydata), .obj or .stl");
+  cmd->add_option("--output-dir", args->output_dir,
+                  "Directory for one surface per input (created if missing)");
+  cmd->add_option("--output-format", args->output_format, "With --output-dir: ply, vtk, obj or stl")
+      ->check(CLI::IsMember({"ply", "vtk", "obj", "stl"}))
+      ->capture_default_str();
+  add_method_option(cmd, args->method, "Boundary detector");
+  cmd->add_option("--surface", args->surface,
+                  "poisson: Screened Poisson from the boundary particles and their normals (the paper's); "
+                  "colorfield: marching through the SPH colour field of all particles (the usual SPH way)")
+      ->check(CLI::IsMember({"poisson", "colorfield"}))
+      ->capture_default_str();
+  cmd->add_option("--depth", args->depth,
+                  "Poisson octree depth, 1-14 (0: the smallest whose finest cell is at most --cell-size rho)")
+      ->capture_default_str();
+  cmd->add_option("--cell-size", args->cell_size,
+                  "Finest cell (Poisson, depth 0) or grid spacing (colorfield), in units of rho")
+      ->capture_default_str();
+  cmd->add_option(
+         "--min-component", args->min_component,
+         "Drop mesh components that fewer than this many boundary particles are nearest to (0: keep all)")
+      ->capture_default_str();
+  cmd->add_option("--normal-h", args->normal_h, "Gaussian smoothing length of the normals (0: rho)")
+      ->capture_default_str();
+  add_common_options(cmd, args->common);
+  cmd->add_flag("-q,--quiet", args->quiet, "No per-frame summary");
+  cmd->callback([args] { run_reconstruct(*args); });
+}
+
+}  // namespace brink::cli
