@@ -1,0 +1,92 @@
+// brink reconstruct through the binary: one frame, a sequence with one summary line per frame, the
+// colour-field baseline, and bad input exiting 1 without an output file.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+#include "cli/cli_support.hpp"
+#include "support/shapes.hpp"
+
+namespace brink {
+namespace {
+
+std::string xyz(const std::vector<double>& c, double dx = 0.0) {
+  std::string s;
+  char buf[96];
+  for (std::size_t i = 0; i < c.size(); i += 3) {
+    std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g\n", c[i] + dx, c[i + 1], c[i + 2]);
+    s += buf;
+  }
+  return s;
+}
+
+std::size_t lines(const std::string& s) {
+  return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
+}
+
+TEST(ReconstructCli, OneFrameWritesAClosedSurface) {
+  test::Scratch dir;
+  dir.write("ball.xyz", xyz(test::lattice_ball(5.0, 1.0, 0.2)));
+  const test::Run r = dir.brink("reconstruct ball.xyz -o ball.ply --rho 1.5");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("closed manifold, 1 component"), std::string::npos) << r.out;
+  EXPECT_EQ(test::slurp(dir / "ball.ply").rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
+}
+
+TEST(ReconstructCli, SequenceGivesOneLinePerFrame) {
+  test::Scratch dir;
+  const auto ball = test::lattice_ball(4.0, 1.0, 0.2);
+  for (int f = 0; f < 3; ++f) dir.write("frame" + std::to_string(f) + ".xyz", xyz(ball, 3.0 * f));
+  const test::Run r = dir.brink(
+      "reconstruct frame0.xyz frame1.xyz frame2.xyz --output-dir meshes --output-format obj "
+      "--rho 1.5");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(lines(r.out), 3u) << r.out;
+  for (int f = 0; f < 3; ++f)
+    EXPECT_TRUE(std::filesystem::exists(dir / ("meshes/frame" + std::to_string(f) + ".obj")));
+}
+
+TEST(ReconstructCli, ColourFieldAndOtherDetector) {
+  test::Scratch dir;
+  dir.write("ball.xyz", xyz(test::lattice_ball(4.0, 1.0, 0.2)));
+  const test::Run a = dir.brink("reconstruct ball.xyz -o a.stl --rho 1.5 --surface colorfield");
+  ASSERT_EQ(a.code, 0) << a.err;
+  EXPECT_NE(a.out.find("colour field"), std::string::npos) << a.out;
+  const test::Run b = dir.brink("reconstruct ball.xyz -o b.vtk --rho 1.5 --method exact --depth 5");
+  ASSERT_EQ(b.code, 0) << b.err;
+  EXPECT_NE(b.out.find("Poisson depth 5"), std::string::npos) << b.out;
+}
+
+TEST(ReconstructCli, BadInputExitsOneAndWritesNothing) {
+  test::Scratch dir;
+  dir.write("ball.xyz", xyz(test::lattice_ball(4.0, 1.0, 0.2)));
+  dir.write("disk.xyz", "0 0\n1 0\n0 1\n1 1\n");
+  const auto before = dir.files();
+  struct Case {
+    std::string args, words;
+  };
+  for (const Case& c : {Case{"disk.xyz -o d.ply --rho 1", "needs 3D particles"},
+                        Case{"ball.xyz -o b.ply --rho 0.2", "are boundary particles"},
+                        Case{"ball.xyz -o b.png --rho 1.5", "unknown surface extension"},
+                        Case{"ball.xyz -o b.ply --rho 1.5 --depth 20", "depth"},
+                        Case{"ball.xyz ball.xyz -o b.ply --rho 1.5", "--output-dir"}}) {
+    const test::Run r = dir.brink("reconstruct " + c.args);
+    EXPECT_EQ(r.code, 1) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.words), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_EQ(dir.files(), before) << c.args;
+  }
+}
+
+TEST(DetectCli, NormalsNeedAnAttributeFormat) {
+  test::Scratch dir;
+  dir.write("ball.xyz", xyz(test::lattice_ball(4.0, 1.0, 0.2)));
+  const test::Run r = dir.brink("detect ball.xyz -o flags.txt --rho 1.5 --normals");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("--normals needs a .ply or .vtk output"), std::string::npos) << r.err;
+  EXPECT_EQ(dir.brink("detect ball.xyz -o flags.ply --rho 1.5 --normals").code, 0);
+}
+
+}  // namespace
+}  // namespace brink
