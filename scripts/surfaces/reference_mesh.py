@@ -12,19 +12,23 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from brinkdata import surfaces  # noqa: E402
 
 
-def main():
-    if len(sys.argv) != 3:
-        sys.exit(__doc__)
-    vertices, triangles = surfaces.read_surface(sys.argv[1])
+def write_obj(source, target):
+    vertices, triangles = surfaces.read_surface(source)
     vertices, triangles = surfaces.merge_duplicate_vertices(vertices, triangles)
-    with open(sys.argv[2], "w") as out:
-        out.write("# reference surface from %s\n" % os.path.basename(sys.argv[1]))
+    with open(target, "w") as out:
+        out.write("# reference surface from %s\n" % os.path.basename(source))
         for v in vertices:
             out.write("v %.17g %.17g %.17g\n" % tuple(v))
         for t in triangles:
             out.write("f %d %d %d\n" % tuple(int(i) + 1 for i in t))
-    print("%s: %d vertices, %d triangles, volume %.6g" % (sys.argv[2], len(vertices), len(triangles),
+    print("%s: %d vertices, %d triangles, volume %.6g" % (target, len(vertices), len(triangles),
                                                          surfaces.enclosed_volume(vertices, triangles)))
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    write_obj(sys.argv[1], sys.argv[2])
 
 
 if __name__ == "__main__":
