@@ -20,9 +20,9 @@ include(CMakePackageConfigHelpers)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(CGAL REQUIRED)
 find_package(fmt REQUIRED)
-# Screened Poisson surfaces (src/surface): Debian's libopen3d-dev exports the shared Open3D::Open3D,
-# which needs the target Eigen3::Eigen; CGAL's FindEigen3 module makes none, so Eigen's own config
-# file is read first.
+# Screened Poisson surfaces (src/surface): Debian's libopen3d-dev (which brings libeigen3-dev) exports
+# the shared Open3D::Open3D, which needs the target Eigen3::Eigen; CGAL's FindEigen3 module makes
+# none, so Eigen's own config file is read first.
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(Open3D REQUIRED)
 

@@ -1,10 +1,20 @@
 # Surfaces from the boundary particles (the paper's Sec. 5): normals, the Screened Poisson mesh and
 # its cleanup, the colour-field baseline, the mesh check and the mesh writers.
 target_sources(brink PRIVATE normals.cpp)
-target_sources(brink PRIVATE reconstruct.cpp poisson_open3d.cpp component_support.cpp edges.cpp mesh_repair.cpp
-                             mesh_topology.cpp mesh_writers.cpp colorfield.cpp
-                             block_field.cpp marching_tetrahedra.cpp)
+target_sources(brink PRIVATE reconstruct.cpp poisson_loader.cpp component_support.cpp edges.cpp mesh_repair.cpp
+                             mesh_topology.cpp mesh_writers.cpp colorfield.cpp block_field.cpp
+                             marching_tetrahedra.cpp)
 
-# Open3D (found at the top, so that its imported targets are seen wherever brink is linked): only
-# poisson_open3d.cpp includes it.
-target_link_libraries(brink PRIVATE Open3D::Open3D)
+# Screened Poisson by Open3D, in a module of its own that brink loads with dlopen on first use
+# (poisson_module.h says why). Open3D was found at the top (after Eigen's config file).
+add_library(brink_open3d MODULE poisson_open3d.cpp)
+target_include_directories(brink_open3d PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_options(brink_open3d PRIVATE -Wall -Wextra)
+target_link_libraries(brink_open3d PRIVATE Open3D::Open3D OpenMP::OpenMP_CXX)
+set_target_properties(brink_open3d PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib
+                                              CXX_VISIBILITY_PRESET hidden)
+install(TARGETS brink_open3d LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/brink)
+add_dependencies(brink brink_open3d)
+target_compile_definitions(brink PRIVATE BRINK_POISSON_BUILD_DIR="${CMAKE_BINARY_DIR}/lib"
+                                         BRINK_POISSON_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/brink")
+target_link_libraries(brink PRIVATE ${CMAKE_DL_LIBS})

@@ -1,5 +1,6 @@
 // Screened Poisson reconstruction (Kazhdan & Hoppe 2013) behind brink's own interface, so the
-// library that solves it can be swapped; poisson_open3d.cpp is the only file that sees Open3D.
+// library that solves it can be swapped. poisson_loader.cpp implements it by loading the module
+// built from poisson_open3d.cpp (the only file that sees Open3D) on first use.
 #pragma once
 
 #include <vector>
@@ -16,7 +17,8 @@ struct PoissonSettings {
 };
 
 // The zero set of the screened Poisson indicator of the oriented points (3 values per point each),
-// untrimmed. Throws InternalError naming the stage and the library's message when the library fails.
+// untrimmed. Throws InternalError naming the stage and the library's message when the library fails
+// or its module cannot be loaded.
 SurfaceMesh screened_poisson(const std::vector<double>& points, const std::vector<double>& normals,
                              const PoissonSettings& settings);
 

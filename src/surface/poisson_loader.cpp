@@ -1,0 +1,110 @@
+// screened_poisson(): loads the Screened Poisson module on first use (see poisson_module.h) and
+// calls it. Where it looks: $BRINK_POISSON_MODULE, the build tree's lib/ (a build run in place),
+// then lib/brink/ of the installation prefix and of the folder above the running program.
+#include <dlfcn.h>
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "brink/error.hpp"
+#include "surface/poisson.hpp"
+#include "surface/poisson_module.h"
+
+#ifndef BRINK_POISSON_MODULE_NAME
+#define BRINK_POISSON_MODULE_NAME "libbrink_open3d.so"
+#endif
+
+namespace brink::surface {
+namespace {
+
+struct Module {
+  brink_poisson_fn run = nullptr;
+  brink_poisson_free_fn release = nullptr;
+  brink_poisson_library_fn library = nullptr;
+  std::string error;  // why it could not be loaded
+};
+
+std::vector<std::string> candidates() {
+  std::vector<std::string> paths;
+  if (const char* given = std::getenv("BRINK_POISSON_MODULE"); given && *given) paths.emplace_back(given);
+#ifdef BRINK_POISSON_BUILD_DIR
+  paths.push_back(std::string(BRINK_POISSON_BUILD_DIR) + "/" + BRINK_POISSON_MODULE_NAME);
+#endif
+#ifdef BRINK_POISSON_INSTALL_DIR
+  paths.push_back(std::string(BRINK_POISSON_INSTALL_DIR) + "/" + BRINK_POISSON_MODULE_NAME);
+#endif
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec)
+    paths.push_back((exe.parent_path().parent_path() / "lib" / "brink" / BRINK_POISSON_MODULE_NAME).string());
+  return paths;
+}
+
+Module load() {
+  Module m;
+  std::string tried;
+  for (const std::string& path : candidates()) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) {
+      tried += "\n  " + path + " (missing)";
+      continue;
+    }
+    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) {
+      tried += "\n  " + path + " (" + dlerror() + ")";
+      continue;
+    }
+    const auto version = reinterpret_cast<brink_poisson_version_fn>(dlsym(handle, "brink_poisson_version"));
+    m.run = reinterpret_cast<brink_poisson_fn>(dlsym(handle, "brink_poisson"));
+    m.release = reinterpret_cast<brink_poisson_free_fn>(dlsym(handle, "brink_poisson_free"));
+    m.library = reinterpret_cast<brink_poisson_library_fn>(dlsym(handle, "brink_poisson_library"));
+    if (version && version() == BRINK_POISSON_MODULE_VERSION && m.run && m.release && m.library) return m;
+    tried += "\n  " + path + " (not a brink Poisson module of version " +
+             std::to_string(BRINK_POISSON_MODULE_VERSION) + ")";
+    dlclose(handle);
+    m = {};
+  }
+  m.error = "tried:" + tried;
+  return m;
+}
+
+const Module& module() {
+  static std::once_flag once;
+  static Module m;
+  std::call_once(once, [] { m = load(); });
+  return m;
+}
+
+}  // namespace
+
+const char* poisson_library() {
+  return module().library ? module().library() : "Open3D (module not loaded)";
+}
+
+SurfaceMesh screened_poisson(const std::vector<double>& points, const std::vector<double>& normals,
+                             const PoissonSettings& settings) {
+  const Module& m = module();
+  if (!m.run)
+    throw InternalError(
+        fmt::format("surface: Screened Poisson: brink's Open3D module {} was not found or not "
+                    "loaded ({}); set BRINK_POISSON_MODULE to its path",
+                    BRINK_POISSON_MODULE_NAME, m.error));
+  brink_poisson_mesh out{};
+  char error[512] = {};
+  const int failed = m.run(points.data(), normals.data(), points.size() / 3, settings.depth, settings.scale,
+                           settings.linear_fit ? 1 : 0, settings.threads, &out, error, sizeof error);
+  SurfaceMesh mesh;
+  if (!failed) {
+    mesh.vertices.assign(out.vertices, out.vertices + 3 * out.vertex_count);
+    mesh.triangles.assign(out.triangles, out.triangles + 3 * out.triangle_count);
+  }
+  m.release(&out);
+  if (failed)
+    throw InternalError(fmt::format("surface: Screened Poisson ({}) failed: {}", m.library(), error));
+  return mesh;
+}
+
+}  // namespace brink::surface
