@@ -22,9 +22,9 @@ from vtk.util.numpy_support import vtk_to_numpy
 
 def ball(path):
     rng = np.random.default_rng(5)
-    g = np.arange(-6, 7, dtype=float)
+    g = np.arange(-4, 5, dtype=float)
     p = np.stack(np.meshgrid(g, g, g), axis=-1).reshape(-1, 3)
-    p = p[np.linalg.norm(p, axis=1) <= 6.0]
+    p = p[np.linalg.norm(p, axis=1) <= 4.0]
     p += rng.uniform(-0.2, 0.2, p.shape)
     np.savetxt(path, p, fmt="%.17g")
     return len(p)
@@ -75,7 +75,7 @@ def check_meshes(brink, tmp):
     assert len(stl_tri) == len(ref_tri)
     assert np.abs(stl_points[stl_tri] - ref_points[ref_tri]).max() < 1e-5
     r = np.linalg.norm(ref_points, axis=1)
-    assert 5.2 < r.mean() < 6.2, r.mean()  # the outer lattice shell lies between 5 and 6 from the centre
+    assert 3.2 < r.mean() < 4.2, r.mean()  # the outer lattice shell lies between 3 and 4 from the centre
     print("meshes: %d triangles read alike by VTK (ply, vtk, obj, stl) and meshio (ply, obj, stl)"
           % len(ref_tri))
 
