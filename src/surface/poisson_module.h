@@ -14,9 +14,9 @@ extern "C" {
 #define BRINK_POISSON_MODULE_VERSION 1
 
 struct brink_poisson_mesh {
-  double* vertices;     /* 3 per vertex, allocated by the module */
+  double* vertices; /* 3 per vertex, allocated by the module */
   size_t vertex_count;
-  unsigned* triangles;  /* 3 per triangle, allocated by the module */
+  unsigned* triangles; /* 3 per triangle, allocated by the module */
   size_t triangle_count;
 };
 
@@ -25,9 +25,9 @@ typedef int (*brink_poisson_version_fn)(void);
 
 /* Reconstructs the surface of `count` oriented points (3 doubles each). Returns 0 and fills `out`,
  * or writes a message (at most error_size bytes, terminated) and returns non-zero. */
-typedef int (*brink_poisson_fn)(const double* points, const double* normals, size_t count, int depth, double scale,
-                                int linear_fit, int threads, struct brink_poisson_mesh* out, char* error,
-                                size_t error_size);
+typedef int (*brink_poisson_fn)(const double* points, const double* normals, size_t count, int depth,
+                                double scale, int linear_fit, int threads, struct brink_poisson_mesh* out,
+                                char* error, size_t error_size);
 
 /* Frees what brink_poisson_fn allocated in `mesh`. */
 typedef void (*brink_poisson_free_fn)(struct brink_poisson_mesh* mesh);
