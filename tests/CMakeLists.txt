@@ -14,6 +14,7 @@ endfunction()
 
 add_subdirectory(spatial)
 add_subdirectory(hull)
+add_subdirectory(curve)
 add_subdirectory(hpr)
 add_subdirectory(io)
 add_subdirectory(exact)

@@ -1,6 +1,7 @@
 // Everything brink offers, in one include.
 #pragma once
 
+#include "brink/curve.hpp"
 #include "brink/detect.hpp"
 #include "brink/error.hpp"
 #include "brink/exact.hpp"
