@@ -16,6 +16,7 @@
 #include "cli/common_options.hpp"
 #include "cli/paths.hpp"
 #include "cli/progress.hpp"
+#include "cli/reconstruct_curves_2d.hpp"
 
 namespace brink::cli {
 namespace {
@@ -35,6 +36,7 @@ struct ReconstructArgs {
   double normal_h = 0.0;
   bool quiet = false;
   CommonArgs common;
+  CurveArgs curve;  // 2D data
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
@@ -56,9 +58,10 @@ std::vector<fs::path> output_paths(const ReconstructArgs& args) {
     const fs::path out =
         batch ? fs::path(args.output_dir) / (fs::path(input).stem().string() + "." + args.output_format)
               : fs::path(args.output);
-    if (io::mesh_format_of(out).empty())
-      throw InputError(fmt::format("{}: unknown surface extension '{}' (expected .ply, .vtk, .obj or .stl)",
-                                   out.string(), out.extension().string()));
+    if (io::mesh_format_of(out).empty() && !is_curve_path(out))
+      throw InputError(fmt::format(
+          "{}: unknown surface extension '{}' (expected .ply, .vtk, .obj or .stl; 2D: .vtk, .vtp or .svg)",
+          out.string(), out.extension().string()));
     if (!seen.insert(fs::weakly_canonical(out)).second)
       throw InputError(fmt::format("{}: two surfaces would be written to the same file", out.string()));
     std::error_code ec;
@@ -88,6 +91,20 @@ void run_reconstruct(const ReconstructArgs& args) {
     progress.update(f, args.inputs[f]);
     const io::ParticleData data = read_input(args.inputs[f], args.common);
     const auto start = std::chrono::steady_clock::now();
+    if (data.dim == 2 && !colorfield) {  // curves, not a mesh
+      const std::string detail = naming_file(args.inputs[f], [&] {
+        const MethodResult found = finder.run(data.coordinates, data.dim, detector);
+        return fmt::format("{} boundary; detect {:.3f} s, ", found.boundary_count, found.seconds) +
+               reconstruct_curves_2d(data, found.is_boundary, surface.rho, args.normal_h, surface.threads,
+                                     args.curve, outputs[f]);
+      });
+      progress.clear();
+      if (!args.quiet)
+        fmt::print("{}: {} particles, {}; {:.3f} s -> {}\n", args.inputs[f], data.size(), detail,
+                   seconds_since(start), outputs[f].string());
+      std::fflush(stdout);
+      continue;
+    }
     SurfaceStats stats;
     std::string detail;
     const SurfaceMesh mesh = naming_file(args.inputs[f], [&] {
@@ -130,15 +147,17 @@ void register_reconstruct(CLI::App& app) {
   auto args = std::make_shared<ReconstructArgs>();
   CLI::App* cmd = app.add_subcommand(
       "reconstruct",
-      "Reconstruct the free surface of one or more 3D particle files as a closed triangle mesh");
+      "Reconstruct the free surface of one or more particle files: a closed triangle mesh (3D) or closed "
+      "curves (2D)");
   cmd->add_option("inputs", args->inputs, std::string(kInputHelp) + "; several with --output-dir")
       ->required();
   cmd->add_option("-o,--output", args->output,
                   "Surface mesh: .ply (binary), .vtk (legacy polydata), .obj or .stl");
   cmd->add_option("--output-dir", args->output_dir,
                   "Directory for one surface per input (created if missing)");
-  cmd->add_option("--output-format", args->output_format, "With --output-dir: ply, vtk, obj or stl")
-      ->check(CLI::IsMember({"ply", "vtk", "obj", "stl"}))
+  cmd->add_option("--output-format", args->output_format,
+                  "With --output-dir: ply, vtk, obj or stl; for 2D data vtk, vtp or svg")
+      ->check(CLI::IsMember({"ply", "vtk", "obj", "stl", "vtp", "svg"}))
       ->capture_default_str();
   add_method_option(cmd, args->method, "Boundary detector");
   cmd->add_option("--surface", args->surface,
@@ -158,6 +177,7 @@ void register_reconstruct(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--normal-h", args->normal_h, "Gaussian smoothing length of the normals (0: rho)")
       ->capture_default_str();
+  add_curve_options(cmd, args->curve);
   add_common_options(cmd, args->common);
   cmd->add_flag("-q,--quiet", args->quiet, "No per-frame summary");
   cmd->callback([args] { run_reconstruct(*args); });
