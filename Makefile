@@ -46,6 +46,7 @@ bench: build
 	scripts/bench_table1.sh $(BUILD)/bin/brink_bench
 	$(BUILD)/bin/hull_bench data/bunny_volume_14k.ply 0.30269443325815193
 	scripts/surfaces/bench.sh $(BUILD)/bin/surface_bench
+	$(BUILD)/bin/curve_bench
 
 datasets: deps
 	@scripts/install-deps.sh --with-datasets

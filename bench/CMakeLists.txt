@@ -17,8 +17,19 @@ target_include_directories(hull_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(hull_bench PRIVATE -Wall -Wextra)
 target_link_libraries(hull_bench PRIVATE brink fmt::fmt)
 
+# The 2D curves: figures for docs/surfaces_2d.md (curve_report) and the stage timings (curve_bench).
+add_executable(curve_report curve_report.cpp)
+target_include_directories(curve_report PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_options(curve_report PRIVATE -Wall -Wextra)
+target_link_libraries(curve_report PRIVATE brink fmt::fmt)
+
 # The mesh distances are the surface tests' own (tests/support), so both measure the same way.
 add_executable(surface_bench surface_bench.cpp ${PROJECT_SOURCE_DIR}/tests/support/mesh_distance.cpp)
 target_include_directories(surface_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_options(surface_bench PRIVATE -Wall -Wextra)
 target_link_libraries(surface_bench PRIVATE brink CGAL::CGAL fmt::fmt)
+
+add_executable(curve_bench curve_bench.cpp)
+target_compile_definitions(curve_bench PRIVATE BRINK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(curve_bench PRIVATE -Wall -Wextra)
+target_link_libraries(curve_bench PRIVATE brink fmt::fmt)
