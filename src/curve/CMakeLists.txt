@@ -12,6 +12,8 @@ target_sources(brink PRIVATE
   reconstruct_curves.cpp
   spacing.cpp
   symmetric_difference.cpp)
-# Eigen is header-only: needed to build brink, not by its users.
+# Eigen (header-only) is needed to build brink, not by its users: its include folder only, so that
+# neither export of brink (installed or build tree) names the Eigen3::Eigen target.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-target_link_libraries(brink PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>)
+get_target_property(brink_eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(brink SYSTEM PRIVATE ${brink_eigen_include})

@@ -67,7 +67,7 @@ TEST(ReconstructCli, BadInputExitsOneAndWritesNothing) {
   struct Case {
     std::string args, words;
   };
-  for (const Case& c : {Case{"disk.xyz -o d.ply --rho 1", "needs 3D particles"},
+  for (const Case& c : {Case{"disk.xyz -o d.ply --rho 1", "2D data gives curves"},  // a mesh format
                         Case{"ball.xyz -o b.ply --rho 0.2", "are boundary particles"},
                         Case{"ball.xyz -o b.png --rho 1.5", "unknown surface extension"},
                         Case{"ball.xyz -o b.ply --rho 1.5 --depth 20", "depth"},
