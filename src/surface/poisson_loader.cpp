@@ -1,6 +1,6 @@
 // screened_poisson(): loads the Screened Poisson module on first use (see poisson_module.h) and
-// calls it. Where it looks: $BRINK_POISSON_MODULE, the build tree's lib/ (a build run in place),
-// then lib/brink/ of the installation prefix and of the folder above the running program.
+// calls it. Where it looks: $BRINK_POISSON_MODULE when set, else the build tree's lib/ (a build run
+// in place), then lib/brink/ of the installation prefix and of the folder above the running program.
 #include <dlfcn.h>
 #include <fmt/format.h>
 
@@ -27,9 +27,10 @@ struct Module {
   std::string error;  // why it could not be loaded
 };
 
+// $BRINK_POISSON_MODULE alone when it is set (so that a wrong one is reported, not passed over).
 std::vector<std::string> candidates() {
+  if (const char* given = std::getenv("BRINK_POISSON_MODULE"); given && *given) return {given};
   std::vector<std::string> paths;
-  if (const char* given = std::getenv("BRINK_POISSON_MODULE"); given && *given) paths.emplace_back(given);
 #ifdef BRINK_POISSON_BUILD_DIR
   paths.push_back(std::string(BRINK_POISSON_BUILD_DIR) + "/" + BRINK_POISSON_MODULE_NAME);
 #endif

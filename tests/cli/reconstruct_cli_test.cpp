@@ -22,6 +22,20 @@ std::string xyz(const std::vector<double>& c, double dx = 0.0) {
   return s;
 }
 
+// Runs brink in the scratch folder with $BRINK_POISSON_MODULE set.
+test::Run with_module(const test::Scratch& dir, const std::string& module, const std::string& args) {
+  const std::string cmd = "cd '" + dir.path().string() + "' && BRINK_POISSON_MODULE='" + module + "' '" +
+                          std::string(BRINK_BIN) + "' " + args + " > .out 2> .err";
+  const int status = std::system(cmd.c_str());
+  test::Run r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = test::slurp(dir / ".out");
+  r.err = test::slurp(dir / ".err");
+  std::filesystem::remove(dir / ".out");
+  std::filesystem::remove(dir / ".err");
+  return r;
+}
+
 std::size_t lines(const std::string& s) {
   return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
 }
@@ -76,6 +90,21 @@ TEST(ReconstructCli, BadInputExitsOneAndWritesNothing) {
     EXPECT_EQ(r.code, 1) << c.args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.words), std::string::npos) << c.args << "\n" << r.err;
     EXPECT_EQ(dir.files(), before) << c.args;
+  }
+}
+
+// A reconstruction library that cannot run is brink's internal error (exit 2) naming the stage, and
+// no surface is written.
+TEST(ReconstructCli, MissingPoissonModuleIsAnInternalError) {
+  test::Scratch dir;
+  dir.write("ball.xyz", xyz(test::lattice_ball(4.0, 1.0, 0.2)));
+  dir.write("fake.so", "not a shared object\n");
+  for (const std::string module : {"missing.so", "fake.so"}) {
+    const test::Run r = with_module(dir, module, "reconstruct ball.xyz -o ball.ply --rho 1.5");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("internal error: surface: Screened Poisson"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(module), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "ball.ply"));
   }
 }
 
