@@ -26,6 +26,8 @@ run: build
 	$(BRINK) detect data/bunny_volume_14k.ply -o $(RUN_OUT)/bunny_volume_14k.ply --rho 0.30269443325815193 \
 	  --viewpoints $(RUN_OUT)/bunny_volume_14k.viewpoints.ply
 	$(BRINK) eval data/bunny_volume_14k.ply --rho 0.30269443325815193
+	$(BRINK) reconstruct data/bunny_volume_14k.ply -o $(RUN_OUT)/bunny_volume_14k.surface.ply --rho 0.30269443325815193
+	$(BRINK) reconstruct data/zalesak_turn1.xyz -o $(RUN_OUT)/zalesak_turn1.svg --rho 0.01706175593
 	@echo "Outputs in $(RUN_OUT)/"
 
 test: build
