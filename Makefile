@@ -6,7 +6,7 @@ PYTHON := /usr/bin/python3
 BRINK := $(BUILD)/bin/brink
 RUN_OUT := $(BUILD)/run
 
-.PHONY: all deps configure build run test sanitize bench datasets format clean
+.PHONY: all deps configure build run test sanitize fuzz bench datasets format clean
 
 all: build
 
@@ -41,6 +41,21 @@ sanitize: deps
 	@cmake --build build-sanitize -j$(JOBS)
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir build-sanitize --output-on-failure -j$(JOBS) -R '$(SANITIZE_TESTS)' -E datasets_pytest
+
+# libFuzzer harnesses (fuzz/, clang 14, ASan + UBSan) in build-fuzz; each runs FUZZ_SECONDS on its seeds
+# (fuzz/corpus/NAME, never written to) and a working corpus in build-fuzz/corpus/NAME. A finding stops
+# the run and is left as build-fuzz/findings/NAME-crash-... (or -leak-, -timeout-, -oom-).
+FUZZ_SECONDS ?= 60
+FUZZERS := read_text:text read_ply:ply read_vtk:vtk read_hdf5:- roundtrip:- detector:-
+fuzz:
+	@cmake -S fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 > /dev/null
+	@cmake --build build-fuzz -j$(JOBS)
+	@mkdir -p build-fuzz/findings
+	@set -e; for entry in $(FUZZERS); do name=$${entry%%:*}; dict=$${entry##*:}; \
+	  seeds=fuzz/corpus/$${name#read_}; mkdir -p build-fuzz/corpus/$$name; echo "== fuzz_$$name"; \
+	  build-fuzz/bin/fuzz_$$name -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	    -print_final_stats=1 -artifact_prefix=build-fuzz/findings/$$name- \
+	    $$( [ "$$dict" = - ] || echo -dict=fuzz/dict/$$dict.dict ) build-fuzz/corpus/$$name $$seeds; done
 
 bench: build
 	scripts/bench_table1.sh $(BUILD)/bin/brink_bench

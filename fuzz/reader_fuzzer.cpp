@@ -1,0 +1,29 @@
+// One reader through the public API, the format forced (BRINK_FUZZ_FORMAT names it at compile time):
+// any input must end in particles or a brink::InputError, never a signal, a hang or a sanitizer report.
+#include <cmath>
+#include <cstdlib>
+
+#include "brink/error.hpp"
+#include "brink/io.hpp"
+#include "fuzz_support.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  // The extension is neutral, so only the forced format decides.
+  const auto path = brink_fuzz::write_input(data, size, "input.bin");
+  brink::io::ReadOptions options;
+  options.format = BRINK_FUZZ_FORMAT;
+  // The first byte also picks a forced dimension now and then (0 = from the file).
+  if (size > 0 && (data[0] & 0xF0) == 0xA0) options.dim = 2 + (data[0] & 1);
+  try {
+    const brink::io::ParticleData particles = brink::io::read_particles(path, options);
+    // What a reader returns must be what the API promises: dim 2 or 3, whole particles, finite values.
+    if (particles.dim != 2 && particles.dim != 3) std::abort();
+    if (particles.coordinates.size() % static_cast<std::size_t>(particles.dim) != 0) std::abort();
+    if (particles.size() == 0) std::abort();
+    for (double c : particles.coordinates)
+      if (!std::isfinite(c)) std::abort();
+    (void)brink::io::describe_attributes(particles);
+  } catch (const brink::InputError&) {
+  }
+  return 0;
+}
