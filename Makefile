@@ -31,14 +31,16 @@ run: build
 test: build
 	@ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
-# ASan + UBSan, stopping at the first report, in its own folder; SANITIZE_TESTS picks a ctest -R subset.
+# ASan + UBSan, stopping at the first report, in its own folder; SANITIZE_TESTS picks a ctest -R subset,
+# SANITIZE_TARGETS the executables to build for it (all when empty).
 SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 SANITIZE_TESTS ?= .
+SANITIZE_TARGETS ?=
 sanitize: deps
 	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPython_EXECUTABLE=$(PYTHON) \
 	  -DBRINK_BUILD_BENCHMARKS=OFF -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" \
 	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" > /dev/null
-	@cmake --build build-sanitize -j$(JOBS)
+	@cmake --build build-sanitize -j$(JOBS) $(if $(SANITIZE_TARGETS),--target $(SANITIZE_TARGETS),)
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir build-sanitize --output-on-failure -j$(JOBS) -R '$(SANITIZE_TESTS)' -E datasets_pytest
 

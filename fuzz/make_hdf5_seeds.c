@@ -1,0 +1,36 @@
+// Writes the HDF5 seeds in fuzz/corpus/hdf5 (PySPH layout: /particles/fluid/arrays/{x,y,z,rho,tag}; 3D,
+// 2D float32, and chunked + deflated), since no h5py is needed for the build. Usage: make_hdf5_seeds DIR
+//   gcc make_hdf5_seeds.c -I/usr/include/hdf5/serial -L/usr/lib/x86_64-linux-gnu/hdf5/serial -lhdf5
+#include <hdf5.h>
+#include <stdio.h>
+#include <string.h>
+static void ds(hid_t g, const char* name, hid_t type, const void* v, hsize_t n, int chunked) {
+  hid_t s = H5Screate_simple(1, &n, NULL);
+  hid_t p = H5Pcreate(H5P_DATASET_CREATE);
+  if (chunked) { hsize_t c = 2; H5Pset_chunk(p, 1, &c); H5Pset_deflate(p, 1); }
+  hid_t d = H5Dcreate2(g, name, type, s, H5P_DEFAULT, p, H5P_DEFAULT);
+  H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v);
+  H5Dclose(d); H5Pclose(p); H5Sclose(s);
+}
+static void file(const char* path, int dim, int chunked, int floats) {
+  hid_t f = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  hid_t p = H5Gcreate2(f, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  hid_t fl = H5Gcreate2(p, "fluid", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  hid_t a = H5Gcreate2(fl, "arrays", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  double x[4] = {0, 1, 0, 1}, y[4] = {0, 0, 1, 1}, z[4] = {0, 0.5, 0.25, 1}, rho[4] = {1000, 1001, 999, 1000.5};
+  float xf[4] = {0, 1, 0, 1}, yf[4] = {0, 0, 1, 1};
+  int tag[4] = {0, 1, 2, -1};
+  if (floats) { ds(a, "x", H5T_NATIVE_FLOAT, xf, 4, chunked); ds(a, "y", H5T_NATIVE_FLOAT, yf, 4, chunked); }
+  else { ds(a, "x", H5T_NATIVE_DOUBLE, x, 4, chunked); ds(a, "y", H5T_NATIVE_DOUBLE, y, 4, chunked); }
+  if (dim == 3) ds(a, "z", H5T_NATIVE_DOUBLE, z, 4, chunked);
+  ds(a, "rho", H5T_NATIVE_DOUBLE, rho, 4, chunked);
+  ds(a, "tag", H5T_NATIVE_INT, tag, 4, chunked);
+  H5Gclose(a); H5Gclose(fl); H5Gclose(p); H5Fclose(f);
+}
+int main(int argc, char** argv) {
+  char path[4096];
+  snprintf(path, sizeof path, "%s/fluid3d.h5", argv[1]); file(path, 3, 0, 0);
+  snprintf(path, sizeof path, "%s/fluid2d_float.h5", argv[1]); file(path, 2, 0, 1);
+  snprintf(path, sizeof path, "%s/fluid3d_chunked.h5", argv[1]); file(path, 3, 1, 0);
+  return 0;
+}
