@@ -55,7 +55,7 @@ fuzz:
 	@mkdir -p build-fuzz/findings
 	@set -e; for entry in $(FUZZERS); do name=$${entry%%:*}; dict=$${entry##*:}; \
 	  seeds=fuzz/corpus/$${name#read_}; mkdir -p build-fuzz/corpus/$$name; echo "== fuzz_$$name"; \
-	  LSAN_OPTIONS=suppressions=fuzz/lsan.supp build-fuzz/bin/fuzz_$$name -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	  build-fuzz/bin/fuzz_$$name -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
 	    -print_final_stats=1 -artifact_prefix=build-fuzz/findings/$$name- \
 	    $$( [ "$$dict" = - ] || echo -dict=fuzz/dict/$$dict.dict ) build-fuzz/corpus/$$name $$seeds; done
 
