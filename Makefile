@@ -32,7 +32,9 @@ test: build
 	@ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
 # ASan + UBSan, stopping at the first report, in its own folder; SANITIZE_TESTS picks a ctest -R subset,
-# SANITIZE_TARGETS the executables to build for it (all when empty).
+# SANITIZE_TARGETS the executables to build for it (all when empty). allocator_may_return_null: libhdf5
+# mallocs sizes read from damaged files and handles null (tests/io/data/fuzz_hdf5_cache_size.h5);
+# operator new, which brink uses, still aborts on an oversized request.
 SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 SANITIZE_TESTS ?= .
 SANITIZE_TARGETS ?=
@@ -41,7 +43,7 @@ sanitize: deps
 	  -DBRINK_BUILD_BENCHMARKS=OFF -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" \
 	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" > /dev/null
 	@cmake --build build-sanitize -j$(JOBS) $(if $(SANITIZE_TARGETS),--target $(SANITIZE_TARGETS),)
-	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir build-sanitize --output-on-failure -j$(JOBS) -R '$(SANITIZE_TESTS)' -E datasets_pytest
 
 # libFuzzer harnesses (fuzz/, clang 14, ASan + UBSan) in build-fuzz; each runs FUZZ_SECONDS on its seeds

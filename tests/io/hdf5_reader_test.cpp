@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 
 #include "io_test_support.hpp"
 
@@ -124,6 +125,18 @@ TEST(Hdf5Reader, DamagedFilesNameTheProblem) {
   }
   expect_input_error([&] { read_particles(dir / "bare.h5"); },
                      {"bare.h5", "/particles/fluid/arrays/y", "no such dataset"});
+}
+
+// Two fuzzed files (tests/io/data/README.md): a damaged metadata size that libhdf5 tries to allocate,
+// and a damaged dataset header. Each is an InputError naming the file and the missing object.
+TEST(Hdf5Reader, FuzzedFilesAreInputErrors) {
+  const char* root = std::getenv("BRINK_SOURCE_DIR");
+  ASSERT_NE(root, nullptr) << "BRINK_SOURCE_DIR is not set";
+  const std::filesystem::path data = std::filesystem::path(root) / "tests/io/data";
+  expect_input_error([&] { read_particles(data / "fuzz_hdf5_cache_size.h5"); },
+                     {"fuzz_hdf5_cache_size.h5", "/particles: no such group"});
+  expect_input_error([&] { read_particles(data / "fuzz_hdf5_damaged_x.h5"); },
+                     {"fuzz_hdf5_damaged_x.h5", "/particles/fluid/arrays/x: no such dataset"});
 }
 
 }  // namespace
