@@ -162,6 +162,24 @@ class Catalogue : public ::testing::Test {
   static inline std::vector<std::string>* inputs_ = new std::vector<std::string>;
 };
 
+// Under AddressSanitizer (make sanitize builds brink_cli with it too) the child's runtime, shadow memory
+// and freed-memory quarantine add tens of MiB to every row: the ceilings then allow 2x + 64 MiB.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAsan = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAsan = true;
+#else
+constexpr bool kAsan = false;
+#endif
+#else
+constexpr bool kAsan = false;
+#endif
+
+long ceiling_kib(long ceiling_mib) {
+  return (kAsan ? 2 * ceiling_mib + 64 : ceiling_mib) * 1024;
+}
+
 std::string first_line(const std::string& text) {
   return text.substr(0, text.find('\n'));
 }
@@ -178,7 +196,7 @@ TEST_F(Catalogue, EveryRowEndsAsListed) {
     EXPECT_EQ(r.signal, 0);
     EXPECT_EQ(r.exit_code, row.exit_code) << r.err;
     EXPECT_EQ(first_line(r.err).rfind(row.first_line, 0), 0u) << "stderr: " << first_line(r.err);
-    EXPECT_LE(r.peak_rss_kib, row.ceiling_mib * 1024);
+    EXPECT_LE(r.peak_rss_kib, ceiling_kib(row.ceiling_mib));
     if (r.peak_rss_kib > most) {
       most = r.peak_rss_kib;
       most_row = row.name;
