@@ -35,6 +35,7 @@ test: build
 # SANITIZE_TARGETS the executables to build for it (all when empty). allocator_may_return_null: libhdf5
 # mallocs sizes read from damaged files and handles null (tests/io/data/fuzz_hdf5_cache_size.h5);
 # operator new, which brink uses, still aborts on an oversized request.
+# .ci/run runs SANITIZE_TARGETS='io_tests hpr_tests' SANITIZE_TESTS='^(io_tests|hpr_tests)\.' after make test.
 SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 SANITIZE_TESTS ?= .
 SANITIZE_TARGETS ?=
