@@ -6,7 +6,7 @@ PYTHON := /usr/bin/python3
 BRINK := $(BUILD)/bin/brink
 RUN_OUT := $(BUILD)/run
 
-.PHONY: all deps configure build run test sanitize bench datasets format clean
+.PHONY: all deps configure build run test sanitize fuzz bench datasets format clean
 
 all: build
 
@@ -33,16 +33,36 @@ run: build
 test: build
 	@ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
-# ASan + UBSan, stopping at the first report, in its own folder; SANITIZE_TESTS picks a ctest -R subset.
+# ASan + UBSan, stopping at the first report, in its own folder; SANITIZE_TESTS picks a ctest -R subset,
+# SANITIZE_TARGETS the executables to build for it (all when empty). allocator_may_return_null: libhdf5
+# mallocs sizes read from damaged files and handles null (tests/io/data/fuzz_hdf5_cache_size.h5);
+# operator new, which brink uses, still aborts on an oversized request.
+# .ci/run runs SANITIZE_TARGETS='io_tests hpr_tests' SANITIZE_TESTS='^(io_tests|hpr_tests)\.' after make test.
 SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 SANITIZE_TESTS ?= .
+SANITIZE_TARGETS ?=
 sanitize: deps
 	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPython_EXECUTABLE=$(PYTHON) \
 	  -DBRINK_BUILD_BENCHMARKS=OFF -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" \
 	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" > /dev/null
-	@cmake --build build-sanitize -j$(JOBS)
-	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	@cmake --build build-sanitize -j$(JOBS) $(if $(SANITIZE_TARGETS),--target $(SANITIZE_TARGETS),)
+	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir build-sanitize --output-on-failure -j$(JOBS) -R '$(SANITIZE_TESTS)' -E datasets_pytest
+
+# libFuzzer harnesses (fuzz/, clang 14, ASan + UBSan) in build-fuzz; each runs FUZZ_SECONDS on its seeds
+# (fuzz/corpus/NAME, never written to) and a working corpus in build-fuzz/corpus/NAME. A finding stops
+# the run and is left as build-fuzz/findings/NAME-crash-... (or -leak-, -timeout-, -oom-).
+FUZZ_SECONDS ?= 60
+FUZZERS := read_text:text read_ply:ply read_vtk:vtk read_hdf5:- roundtrip:- detector:-
+fuzz:
+	@cmake -S fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 > /dev/null
+	@cmake --build build-fuzz -j$(JOBS)
+	@mkdir -p build-fuzz/findings
+	@set -e; for entry in $(FUZZERS); do name=$${entry%%:*}; dict=$${entry##*:}; \
+	  seeds=fuzz/corpus/$${name#read_}; mkdir -p build-fuzz/corpus/$$name; echo "== fuzz_$$name"; \
+	  build-fuzz/bin/fuzz_$$name -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	    -print_final_stats=1 -artifact_prefix=build-fuzz/findings/$$name- \
+	    $$( [ "$$dict" = - ] || echo -dict=fuzz/dict/$$dict.dict ) build-fuzz/corpus/$$name $$seeds; done
 
 bench: build
 	scripts/bench_table1.sh $(BUILD)/bin/brink_bench
