@@ -51,6 +51,21 @@ struct AttributeInfo {
 };
 std::vector<AttributeInfo> describe_attributes(const ParticleData& data);
 
+// One attribute's values as stored: host byte order, particle-major (the components of particle 0,
+// then of particle 1, ...), data.size() * components values of `info.type`. For bindings (Python)
+// that hand the values on without converting them.
+struct AttributeValues {
+  AttributeInfo info;
+  std::span<const std::byte> bytes;  // read: valid while data.attributes lives
+};
+std::vector<AttributeValues> attribute_values(const ParticleData& data);
+
+// Adds attributes to `data`, copying their bytes; one with the name of an attribute already there
+// replaces it. Writers then emit them like attributes read from a file. Throws InputError for an
+// empty name, a type not among those AttributeInfo lists, components < 1, or a byte count other
+// than data.size() * components * the type's size.
+void set_attributes(ParticleData& data, std::span<const AttributeValues> attributes);
+
 // A named 8-bit per-particle column to add on output (for example "boundary").
 struct LabelColumn {
   std::string name;

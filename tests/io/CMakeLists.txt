@@ -1,5 +1,6 @@
 brink_add_test(io_tests
   atomic_write_test.cpp
+  attribute_values_test.cpp
   cross_format_test.cpp
   format_dispatch_test.cpp
   hdf5_reader_test.cpp
