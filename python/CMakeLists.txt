@@ -1,0 +1,42 @@
+# The Python module `brink`: the pybind11 extension _brink and the package around it, laid out in the
+# build tree as <build>/python/brink/, so that PYTHONPATH=<build>/python imports it without installing.
+pybind11_add_module(_brink MODULE
+  src/array_views.cpp
+  src/bench_bindings.cpp
+  src/detect_bindings.cpp
+  src/errors.cpp
+  src/io_bindings.cpp
+  src/method_bindings.cpp
+  src/method_options.cpp
+  src/module.cpp
+  src/result.cpp
+  src/score_bindings.cpp)
+target_link_libraries(_brink PRIVATE brink)
+target_compile_definitions(_brink PRIVATE BRINK_VERSION="${PROJECT_VERSION}")
+target_compile_options(_brink PRIVATE -Wall -Wextra)
+# The static library's symbols stay inside the module, so they cannot clash with another extension's
+# copies of the same libraries in one process.
+target_link_options(_brink PRIVATE -Wl,--exclude-libs,ALL)
+
+set(BRINK_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/brink)
+set_target_properties(_brink PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${BRINK_PYTHON_PACKAGE_DIR})
+set(brink_python_files __init__.py)
+foreach(file IN LISTS brink_python_files)
+  configure_file(brink/${file} ${BRINK_PYTHON_PACKAGE_DIR}/${file} COPYONLY)
+endforeach()
+
+# cmake --install puts the package where this interpreter looks under the install prefix:
+# lib/pythonX.Y/dist-packages on Debian (/usr/local/lib/python3.11/dist-packages for /usr/local),
+# site-packages elsewhere (a virtual environment, for one).
+execute_process(COMMAND ${Python_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
+                OUTPUT_VARIABLE python_platlib OUTPUT_STRIP_TRAILING_WHITESPACE)
+get_filename_component(python_site_name "${python_platlib}" NAME)
+set(BRINK_PYTHON_INSTALL_DIR "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/${python_site_name}"
+    CACHE STRING "Where cmake --install puts the Python package brink, relative to the install prefix")
+install(TARGETS _brink LIBRARY DESTINATION ${BRINK_PYTHON_INSTALL_DIR}/brink COMPONENT python)
+list(TRANSFORM brink_python_files PREPEND brink/)
+install(FILES ${brink_python_files} DESTINATION ${BRINK_PYTHON_INSTALL_DIR}/brink COMPONENT python)
+
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

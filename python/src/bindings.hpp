@@ -1,0 +1,17 @@
+// The parts of the extension module _brink, one per source file.
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+namespace brink::python {
+
+namespace py = pybind11;
+
+void register_errors(py::module_& m);   // errors.cpp: InputError, InternalError
+void register_detect(py::module_& m);   // detect_bindings.cpp: detect, find_boundary, Result, Detector
+void register_methods(py::module_& m);  // method_bindings.cpp: methods, parameters
+void register_scores(py::module_& m);   // score_bindings.cpp: exact_boundary, evaluate, compare
+void register_io(py::module_& m);       // io_bindings.cpp: read, write
+void register_bench(py::module_& m);    // bench_bindings.cpp: time_find_boundary
+
+}  // namespace brink::python

@@ -1,0 +1,107 @@
+// read() and write(): particle files to numpy arrays and back, attributes in their own types.
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <cstring>
+#include <optional>
+
+#include "array_views.hpp"
+#include "bindings.hpp"
+#include "brink/io.hpp"
+
+namespace brink::python {
+namespace {
+
+py::tuple read(const std::filesystem::path& path, const std::optional<std::string>& array,
+               const std::optional<std::string>& format, const std::optional<int>& dim) {
+  io::ReadOptions options;
+  if (array) options.array = *array;
+  if (format) options.format = *format;
+  if (dim) options.dim = *dim;
+  io::ParticleData data;
+  {
+    py::gil_scoped_release release;
+    data = io::read_particles(path, options);
+  }
+  const auto count = static_cast<py::ssize_t>(data.size());
+  py::dict attributes;
+  for (const io::AttributeValues& values : io::attribute_values(data)) {
+    std::vector<py::ssize_t> shape{count};
+    if (values.info.components > 1) shape.push_back(values.info.components);
+    py::array column(py::dtype(values.info.type), shape);
+    std::memcpy(column.mutable_data(), values.bytes.data(), values.bytes.size());
+    attributes[py::str(values.info.name)] = column;
+  }
+  py::array points = adopt(std::move(data.coordinates), py::dtype("float64"), {count, data.dim});
+  return py::make_tuple(points, attributes);
+}
+
+// A numpy array in native byte order and C order, bools as uint8, for the library to copy from.
+py::array native(py::handle values) {
+  py::module_ np = py::module_::import("numpy");
+  py::array array = np.attr("asarray")(values);
+  if (array.dtype().kind() == 'b') array = array.attr("astype")("uint8");
+  return np.attr("ascontiguousarray")(array, py::arg("dtype") = array.dtype().attr("newbyteorder")("="));
+}
+
+void write(const std::filesystem::path& path, py::handle points, const py::dict& labels,
+           const py::dict& attributes, const std::optional<std::string>& format, py::handle keep) {
+  const Points view = points_view(points);
+  io::ParticleData data;
+  data.dim = view.dim;
+  data.coordinates.assign(view.coordinates.begin(), view.coordinates.end());
+  const auto count = static_cast<py::ssize_t>(data.size());
+
+  std::vector<py::array> held;  // keeps the converted arrays alive while the library reads them
+  std::vector<io::AttributeValues> values;
+  for (const auto& [key, value] : attributes) {
+    const auto name = py::str(key).cast<std::string>();
+    py::array array = held.emplace_back(native(value));
+    if (array.ndim() < 1 || array.ndim() > 2 || array.shape(0) != count)
+      throw py::value_error("attribute '" + name + "' must be an (N,) or (N, k) array with N = " +
+                            std::to_string(count) + " (the number of points)");
+    const int components = array.ndim() == 2 ? static_cast<int>(array.shape(1)) : 1;
+    const auto type = py::str(array.dtype().attr("name")).cast<std::string>();
+    values.push_back(
+        {{name, type, components},
+         {static_cast<const std::byte*>(array.data()), static_cast<std::size_t>(array.nbytes())}});
+  }
+  io::set_attributes(data, values);
+
+  std::vector<io::LabelColumn> columns;
+  for (const auto& [key, value] : labels) {
+    const auto name = py::str(key).cast<std::string>();
+    py::array array = native(value);
+    const char kind = array.dtype().kind();
+    const bool bytes_fit = (kind == 'u' || kind == 'i') && array.ndim() == 1 &&
+                           (array.size() == 0 || (array.attr("min")().cast<long long>() >= 0 &&
+                                                  array.attr("max")().cast<long long>() <= 255));
+    if (!bytes_fit)
+      throw py::value_error("label '" + name + "' must be a 1-D array of bools or of integers 0..255");
+    using Bytes = py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>;
+    Bytes bytes = Bytes::ensure(array);
+    held.push_back(bytes);
+    columns.push_back({name, {bytes.data(), static_cast<std::size_t>(bytes.size())}});
+  }
+
+  io::WriteOptions options;
+  if (format) options.format = *format;
+  std::optional<Flags> kept;
+  if (!keep.is_none()) {
+    kept = flags_view(keep, "keep");
+    options.keep = kept->values;
+  }
+  py::gil_scoped_release release;
+  io::write_particles(path, data, columns, options);
+}
+
+}  // namespace
+
+void register_io(py::module_& m) {
+  m.def("read", &read, py::arg("path"), py::arg("array"), py::arg("format"), py::arg("dim"),
+        "Reads a particle file; see brink.read.");
+  m.def("write", &write, py::arg("path"), py::arg("points"), py::arg("labels"), py::arg("attributes"),
+        py::arg("format"), py::arg("keep"), "Writes a particle file; see brink.write.");
+}
+
+}  // namespace brink::python

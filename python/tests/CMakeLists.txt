@@ -1,0 +1,19 @@
+# The pytest suite of the Python module, as one CTest test. It compares the module with the CLI and
+# with the C++ library called directly (reference_flags), so both are built first.
+add_executable(brink_python_reference reference_flags.cpp)
+target_link_libraries(brink_python_reference PRIVATE brink)
+target_compile_options(brink_python_reference PRIVATE -Wall -Wextra)
+
+set(brink_cli_path "")
+if(TARGET brink_cli)
+  set(brink_cli_path $<TARGET_FILE:brink_cli>)
+endif()
+add_test(NAME python_pytest
+         COMMAND ${CMAKE_COMMAND} -E env
+                 PYTHONPATH=${CMAKE_BINARY_DIR}/python
+                 BRINK_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 BRINK_CLI=${brink_cli_path}
+                 BRINK_REFERENCE=$<TARGET_FILE:brink_python_reference>
+                 OMP_WAIT_POLICY=PASSIVE
+                 ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_pytest.py ${CMAKE_CURRENT_SOURCE_DIR}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

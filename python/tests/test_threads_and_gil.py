@@ -1,0 +1,69 @@
+"""The flags do not depend on the thread count, and the GIL is released while the library works."""
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import brink
+
+
+@pytest.mark.parametrize("method", ["hpr", "exact", "muller", "marrone"])
+def test_flags_do_not_depend_on_threads(method, frames):
+    _, points, rho = frames["bunny_3d"]
+    one = brink.detect(points, rho, method=method, threads=1)
+    np.testing.assert_array_equal(brink.detect(points, rho, method=method, threads=2), one)
+    np.testing.assert_array_equal(brink.detect(points, rho, method=method, threads=3), one)
+
+
+def test_exact_boundary_does_not_depend_on_threads(frames):
+    _, points, rho = frames["dam_break_2d"]
+    np.testing.assert_array_equal(brink.exact_boundary(points, rho, threads=1),
+                                  brink.exact_boundary(points, rho, threads=2))
+
+
+def test_other_python_threads_run_during_a_call():
+    points = np.random.default_rng(5).random((120_000, 3))
+    done = threading.Event()
+    seconds = []
+
+    def work():
+        start = time.perf_counter()
+        brink.detect(points, 0.02, threads=1)
+        seconds.append(time.perf_counter() - start)
+        done.set()
+
+    worker = threading.Thread(target=work)
+    ticks = []
+    worker.start()
+    while not done.is_set():
+        ticks.append(time.perf_counter())
+        time.sleep(0.001)
+    worker.join()
+    # Holding the GIL, the call would stall this loop for its whole length: one gap as long as the call.
+    largest_gap = max(np.diff(ticks)) if len(ticks) > 1 else seconds[0]
+    assert seconds[0] > 0.05, "the call is too short to tell"
+    assert largest_gap < seconds[0] / 3
+
+
+def test_detector_shared_by_threads_gives_each_its_own_frame(frames):
+    # Calls from two Python threads take turns on one Detector's buffers instead of mixing them.
+    rho = 0.03
+    detector = brink.Detector(rho=rho, threads=1)
+    names = ["dam_break_2d", "vortex_2d"]
+    expected = {name: brink.detect(frames[name][1], rho, threads=1) for name in names}
+    results = {name: [] for name in names}
+
+    def run(name):
+        for _ in range(3):
+            results[name].append(detector.detect(frames[name][1]))
+
+    threads = [threading.Thread(target=run, args=(name,)) for name in names]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for name in names:
+        assert len(results[name]) == 3
+        for flags in results[name]:
+            np.testing.assert_array_equal(flags, expected[name])
