@@ -69,6 +69,7 @@ bench: build
 	$(BUILD)/bin/hull_bench data/bunny_volume_14k.ply 0.30269443325815193
 	scripts/surfaces/bench.sh $(BUILD)/bin/surface_bench
 	$(BUILD)/bin/curve_bench
+	@if [ -d $(BUILD)/python/brink ]; then PYTHONPATH=$(BUILD)/python $(PYTHON) bench/python_overhead.py; fi
 
 datasets: deps
 	@scripts/install-deps.sh --with-datasets
