@@ -2,8 +2,11 @@
 """What the Python layer adds to a call: brink.detect on a 100K-particle frame against the same
 brink::find_boundary call timed in C++ inside the module (same process, array, options and threads).
 
-The two are timed in turn, pair after pair, so drift in the machine's load affects both alike; the
-overhead is the median of the pairs' ratios. Target (issue 12): at most 2 % of the C++ call.
+The two are timed in turn, pair after pair (in alternating order), so drift in the machine's load affects both alike; the
+overhead is the median of the pairs' ratios. On a busy machine that figure is as noisy as the call
+itself, so a second one is taken within single calls: the wall time of brink.find_boundary (which also
+copies the viewpoints out, so it costs more than brink.detect) less the seconds the library measured
+for itself in that same call. Target (issue 12): at most 2 % of the C++ call.
 
 Usage: PYTHONPATH=build/python /usr/bin/python3 bench/python_overhead.py [--repeats 15] [--threads 0]
 """
@@ -28,7 +31,7 @@ def frame(count=100_000, seed=2016):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeats", type=int, default=15)
+    parser.add_argument("--repeats", type=int, default=20)
     parser.add_argument("--threads", type=int, default=0, help="0 = all cores")
     parser.add_argument("--method", default="hpr")
     args = parser.parse_args()
@@ -37,11 +40,21 @@ def main():
     options = {"threads": args.threads}
     brink.detect(points, rho, method=args.method, **options)  # warm up: page in, start OpenMP's threads
     python_seconds, cpp_seconds = [], []
-    for _ in range(args.repeats):
+    for pair in range(args.repeats):
+        # Which goes first alternates, so neither always finds the caches or OpenMP's threads warmer.
+        if pair % 2:
+            cpp_seconds.extend(_brink.time_find_boundary(points, rho, args.method, options, 1))
         start = time.perf_counter()
         brink.detect(points, rho, method=args.method, **options)
         python_seconds.append(time.perf_counter() - start)
-        cpp_seconds.extend(_brink.time_find_boundary(points, rho, args.method, options, 1))
+        if not pair % 2:
+            cpp_seconds.extend(_brink.time_find_boundary(points, rho, args.method, options, 1))
+
+    within = []  # (Python wall seconds, the library's own seconds) of the same call
+    for _ in range(args.repeats):
+        start = time.perf_counter()
+        result = brink.find_boundary(points, rho, method=args.method, **options)
+        within.append((time.perf_counter() - start, result.seconds))
 
     ratios = [p / c for p, c in zip(python_seconds, cpp_seconds)]
     overhead = statistics.median(ratios) - 1.0
@@ -53,6 +66,11 @@ def main():
           % (1e3 * statistics.median(python_seconds), 1e3 * min(python_seconds)))
     print("Python overhead: %+.2f %% of the C++ call (median of paired ratios; min vs min %+.2f %%), target <= 2 %%"
           % (100 * overhead, 100 * (min(python_seconds) / min(cpp_seconds) - 1)))
+    extra = [wall - library for wall, library in within]
+    share = [(wall - library) / library for wall, library in within]
+    print("Within one call: brink.find_boundary adds median %.3f ms (max %.3f ms) = %+.3f %% of the library's "
+          "own time (max %+.3f %%)" % (1e3 * statistics.median(extra), 1e3 * max(extra),
+                                       100 * statistics.median(share), 100 * max(share)))
 
 
 if __name__ == "__main__":
