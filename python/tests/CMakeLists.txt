@@ -14,6 +14,8 @@ add_test(NAME python_pytest
                  BRINK_SOURCE_DIR=${PROJECT_SOURCE_DIR}
                  BRINK_CLI=${brink_cli_path}
                  BRINK_REFERENCE=$<TARGET_FILE:brink_python_reference>
+                 BRINK_BUILD_DIR=${CMAKE_BINARY_DIR}
+                 BRINK_PYTHON_INSTALL_DIR=${BRINK_PYTHON_INSTALL_DIR}
                  OMP_WAIT_POLICY=PASSIVE
                  ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_pytest.py ${CMAKE_CURRENT_SOURCE_DIR}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

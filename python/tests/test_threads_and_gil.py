@@ -25,12 +25,12 @@ def test_exact_boundary_does_not_depend_on_threads(frames):
 def test_other_python_threads_run_during_a_call():
     points = np.random.default_rng(5).random((120_000, 3))
     done = threading.Event()
-    seconds = []
+    call = []
 
     def work():
         start = time.perf_counter()
         brink.detect(points, 0.02, threads=1)
-        seconds.append(time.perf_counter() - start)
+        call.extend([start, time.perf_counter()])
         done.set()
 
     worker = threading.Thread(target=work)
@@ -40,10 +40,13 @@ def test_other_python_threads_run_during_a_call():
         ticks.append(time.perf_counter())
         time.sleep(0.001)
     worker.join()
-    # Holding the GIL, the call would stall this loop for its whole length: one gap as long as the call.
-    largest_gap = max(np.diff(ticks)) if len(ticks) > 1 else seconds[0]
-    assert seconds[0] > 0.05, "the call is too short to tell"
-    assert largest_gap < seconds[0] / 3
+    start, end = call
+    assert end - start > 0.05, "the call is too short to tell"
+    # Holding the GIL, the call would stall this loop for its whole length: no tick inside it, and one
+    # gap as long as the call.
+    inside = [t for t in ticks if start < t < end]
+    assert len(inside) >= 10
+    assert max(np.diff([start, *inside, end])) < (end - start) / 2
 
 
 def test_detector_shared_by_threads_gives_each_its_own_frame(frames):
