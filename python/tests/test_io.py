@@ -106,3 +106,23 @@ def test_write_errors(particles, tmp_path):
     with pytest.raises(ValueError):
         brink.write(tmp_path / "a.txt", points)  # text holds labels only: it needs one
     assert sorted(p.name for p in tmp_path.iterdir()) == []  # no partial or temporary file left
+
+
+def test_pysph_hdf5_array_is_read_by_name(tmp_path):
+    h5py = pytest.importorskip("h5py")
+    n = 50
+    rng = np.random.default_rng(8)
+    columns = {"x": rng.random(n), "y": rng.random(n), "z": np.zeros(n), "h": np.full(n, 0.039),
+               "tag": np.arange(n, dtype=np.int32)}
+    with h5py.File(tmp_path / "frame.hdf5", "w") as f:
+        for array, offset in [("fluid", 0.0), ("boundary", 10.0)]:
+            for name, values in columns.items():
+                f[f"particles/{array}/arrays/{name}"] = values + (offset if name == "x" else 0)
+    points, attributes = brink.read(tmp_path / "frame.hdf5")  # "fluid" by default; z all 0: 2D
+    np.testing.assert_array_equal(points, np.column_stack((columns["x"], columns["y"])))
+    np.testing.assert_array_equal(attributes["h"], columns["h"])
+    assert attributes["tag"].dtype == np.int32
+    walls, _ = brink.read(tmp_path / "frame.hdf5", array="boundary")
+    np.testing.assert_array_equal(walls[:, 0], columns["x"] + 10)
+    with pytest.raises(ValueError, match="solid"):
+        brink.read(tmp_path / "frame.hdf5", array="solid")
