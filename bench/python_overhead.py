@@ -6,7 +6,10 @@ The two are timed in turn, pair after pair (in alternating order), so drift in t
 overhead is the median of the pairs' ratios. On a busy machine that figure is as noisy as the call
 itself, so a second one is taken within single calls: the wall time of brink.find_boundary (which also
 copies the viewpoints out, so it costs more than brink.detect) less the seconds the library measured
-for itself in that same call. Target (issue 12): at most 2 % of the C++ call.
+for itself in that same call. A third figure is the layer's fixed cost per call, on a frame so small
+(100 particles) that timing noise is microseconds: nothing it does depends on the frame's size (the
+points are read in place, the flags handed over without a copy). Target (issue 12): at most 2 % of the
+C++ call.
 
 Usage: PYTHONPATH=build/python /usr/bin/python3 bench/python_overhead.py [--repeats 15] [--threads 0]
 """
@@ -56,6 +59,14 @@ def main():
         result = brink.find_boundary(points, rho, method=args.method, **options)
         within.append((time.perf_counter() - start, result.seconds))
 
+    tiny = frame(100)
+    tiny_python, tiny_cpp = [], []
+    for _ in range(1000):
+        start = time.perf_counter()
+        brink.detect(tiny, rho, method=args.method, **options)
+        tiny_python.append(time.perf_counter() - start)
+        tiny_cpp.extend(_brink.time_find_boundary(tiny, rho, args.method, options, 1))
+
     ratios = [p / c for p, c in zip(python_seconds, cpp_seconds)]
     overhead = statistics.median(ratios) - 1.0
     print("frame: %d particles (3D), %s, rho %g, threads %s, %d pairs"
@@ -71,6 +82,9 @@ def main():
     print("Within one call: brink.find_boundary adds median %.3f ms (max %.3f ms) = %+.3f %% of the library's "
           "own time (max %+.3f %%)" % (1e3 * statistics.median(extra), 1e3 * max(extra),
                                        100 * statistics.median(share), 100 * max(share)))
+    fixed = statistics.median(tiny_python) - statistics.median(tiny_cpp)
+    print("Fixed cost of the Python layer per brink.detect call (100 particles, 1000 calls): %.1f us = %.4f %% "
+          "of the 100K call's C++ median" % (1e6 * fixed, 100 * fixed / statistics.median(cpp_seconds)))
 
 
 if __name__ == "__main__":
