@@ -1,0 +1,25 @@
+"""The README's Python snippet runs as printed (from the source tree, as the README's paths assume)."""
+import os
+import re
+
+import numpy as np
+
+from conftest import SOURCE_DIR
+
+
+def test_readme_python_snippet_runs(tmp_path, capsys):
+    text = (SOURCE_DIR / "README.md").read_text()
+    section = text.split("\n## Python\n", 1)[1].split("\n## ", 1)[0]
+    blocks = re.findall(r"```python\n(.*?)```", section, re.S)
+    assert len(blocks) == 1
+    frames = [np.random.default_rng(k).random((3000, 3)) for k in range(2)]  # what the snippet loops over
+    cwd = os.getcwd()
+    os.chdir(SOURCE_DIR)
+    try:
+        code = blocks[0].replace('"out.ply"', repr(str(tmp_path / "out.ply")))
+        exec(compile(code, "README.md", "exec"), {"frames": frames})
+    finally:
+        os.chdir(cwd)
+    printed = capsys.readouterr().out.splitlines()
+    assert len(printed) == 1 + 6 + len(frames)  # the MC, a line per method, a count per frame
+    assert (tmp_path / "out.ply").stat().st_size > 0
