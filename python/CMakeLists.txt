@@ -1,5 +1,8 @@
 # The Python module `brink`: the pybind11 extension _brink and the package around it, laid out in the
 # build tree as <build>/python/brink/, so that PYTHONPATH=<build>/python imports it without installing.
+# No link-time optimisation: the bindings are thin and the library is already compiled, so it would
+# only lengthen the link (pybind11 turns it on unless this is set).
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(_brink MODULE
   src/array_views.cpp
   src/bench_bindings.cpp
