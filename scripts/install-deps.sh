@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian packages brink builds and tests with, only those that are missing.
-# Usage: scripts/install-deps.sh [--with-datasets]   (the flag adds gmsh, PySPH and plotting)
+# Usage: scripts/install-deps.sh [--with-datasets]   (the flag adds gmsh, npm and plotting)
 set -euo pipefail
 
 # Each package is one the build, the tests or the scripts use (CGAL brings GMP, MPFR and Boost).
@@ -11,11 +11,12 @@ packages=(
   libgtest-dev libqhull-dev                         # the C++ tests (Qhull cross-checks the hulls)
   python3-pytest python3-numpy python3-scipy python3-h5py   # the datasets' tests (ctest datasets_pytest)
   pybind11-dev python3-dev python3-vtk9 python3-meshio      # the Python module and its reader tests
+  python3-pysph python3-open3d                      # the Python examples (run by ctest python_pytest)
   libopen3d-dev                                     # surface reconstruction
 )
 if [[ "${1:-}" == "--with-datasets" ]]; then
   # gmsh's Python module meshes the volumes, npm fetches the bunny, matplotlib draws docs/figures.
-  packages+=(python3-gmsh python3-pysph python3-matplotlib npm)
+  packages+=(python3-gmsh python3-matplotlib npm)
 fi
 
 missing=()
