@@ -1,0 +1,43 @@
+"""Files brink.write makes are read by other tools the same: VTK's own legacy reader (ParaView's) and
+Open3D's PLY reader."""
+import numpy as np
+import pytest
+
+import brink
+
+
+@pytest.fixture
+def particles():
+    rng = np.random.default_rng(21)
+    n = 64
+    return rng.random((n, 3)), {"id": np.arange(n, dtype=np.int16), "velocity": rng.random((n, 3)).astype(np.float32),
+                                "pressure": rng.random(n)}, rng.random(n) < 0.5
+
+
+def test_vtk_reads_points_and_every_array_in_its_type(particles, tmp_path):
+    legacy = pytest.importorskip("vtkmodules.vtkIOLegacy")
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    points, attributes, flags = particles
+    brink.write(tmp_path / "p.vtk", points, labels={"boundary": flags}, attributes=attributes)
+    reader = legacy.vtkPolyDataReader()
+    reader.SetFileName(str(tmp_path / "p.vtk"))
+    for read_all in (reader.ReadAllScalarsOn, reader.ReadAllVectorsOn, reader.ReadAllFieldsOn):
+        read_all()
+    reader.Update()
+    data = reader.GetOutput()
+    np.testing.assert_array_equal(vtk_to_numpy(data.GetPoints().GetData()), points)
+    assert data.GetNumberOfVerts() == len(points)
+    arrays = data.GetPointData()
+    got = {arrays.GetArrayName(i): vtk_to_numpy(arrays.GetArray(i)) for i in range(arrays.GetNumberOfArrays())}
+    assert sorted(got) == sorted([*attributes, "boundary"])
+    for name, values in attributes.items():
+        assert got[name].dtype == values.dtype, name
+        np.testing.assert_array_equal(got[name], values)
+    np.testing.assert_array_equal(got["boundary"], flags)
+
+
+def test_open3d_reads_the_points(particles, tmp_path):
+    o3d = pytest.importorskip("open3d")
+    points, attributes, flags = particles
+    brink.write(tmp_path / "p.ply", points, labels={"boundary": flags}, attributes=attributes)
+    np.testing.assert_array_equal(np.asarray(o3d.io.read_point_cloud(str(tmp_path / "p.ply")).points), points)
