@@ -8,7 +8,7 @@ from conftest import SOURCE_DIR
 
 
 def test_readme_python_snippet_runs(tmp_path, capsys):
-    text = (SOURCE_DIR / "README.md").read_text()
+    text = (SOURCE_DIR / "README.md").read_text(encoding="utf-8")
     section = text.split("\n## Python\n", 1)[1].split("\n## ", 1)[0]
     blocks = re.findall(r"```python\n(.*?)```", section, re.S)
     assert len(blocks) == 1
