@@ -163,6 +163,8 @@ def compare(points, rho, methods=None, threads=0, parameters=None):
     Raises:
         brink.InputError (ValueError) as detect() does, and for parameters of a method not compared.
     """
+    if isinstance(methods, str):
+        methods = [methods]
     return _brink.compare(points, rho, None if methods is None else list(methods), threads,
                           parameters or {})
 

@@ -78,6 +78,9 @@ std::vector<Score> run_compare(py::handle points, double rho,
   // Per-method parameters, {"hpr": {"gamma": 1.2}, ...}; a method not compared is an error.
   for (const auto& [key, value] : parameters) {
     const Method method = parse_method(py::str(key).cast<std::string>());
+    if (!py::isinstance<py::dict>(value))
+      throw py::type_error("compare: the parameters of " + std::string(method_name(method)) +
+                           " must be a dict of name -> value");
     bool found = false;
     for (MethodOptions& options : methods)
       if (method_of(options) == method) {

@@ -48,6 +48,9 @@ def test_compare_defaults_to_every_method(frames):
 
 def test_compare_refuses_parameters_of_a_method_not_compared(frames):
     _, points, rho = frames["vortex_2d"]
+    assert [s.method for s in brink.compare(points, rho, methods="hpr")] == ["hpr"]  # one name, not letters
+    with pytest.raises(TypeError, match="parameters of hpr must be a dict"):
+        brink.compare(points, rho, methods=["hpr"], parameters={"hpr": 1.2})
     with pytest.raises(ValueError, match="muller"):
         brink.compare(points, rho, methods=["hpr"], parameters={"muller": {"gradient_threshold": 0.4}})
 
