@@ -53,6 +53,12 @@ def main():
         if not pair % 2:
             cpp_seconds.extend(_brink.time_find_boundary(points, rho, args.method, options, 1))
 
+    # The same pairing of the C++ call with itself: how far the paired figure strays by noise alone.
+    control = []
+    for pair in range(args.repeats):
+        first, second = _brink.time_find_boundary(points, rho, args.method, options, 2)
+        control.append(first / second if pair % 2 else second / first)
+
     within = []  # (Python wall seconds, the library's own seconds) of the same call
     for _ in range(args.repeats):
         start = time.perf_counter()
@@ -77,6 +83,8 @@ def main():
           % (1e3 * statistics.median(python_seconds), 1e3 * min(python_seconds)))
     print("Python overhead: %+.2f %% of the C++ call (median of paired ratios; min vs min %+.2f %%), target <= 2 %%"
           % (100 * overhead, 100 * (min(python_seconds) / min(cpp_seconds) - 1)))
+    print("Noise floor: the C++ call against itself, paired the same way: %+.2f %%"
+          % (100 * (statistics.median(control) - 1)))
     extra = [wall - library for wall, library in within]
     share = [(wall - library) / library for wall, library in within]
     print("Within one call: brink.find_boundary adds median %.3f ms (max %.3f ms) = %+.3f %% of the library's "
