@@ -13,7 +13,8 @@ pybind11_add_module(_brink MODULE
   src/method_options.cpp
   src/module.cpp
   src/result.cpp
-  src/score_bindings.cpp)
+  src/score_bindings.cpp
+  src/surface_bindings.cpp)
 target_link_libraries(_brink PRIVATE brink)
 target_compile_definitions(_brink PRIVATE BRINK_VERSION="${PROJECT_VERSION}")
 target_compile_options(_brink PRIVATE -Wall -Wextra)

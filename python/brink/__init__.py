@@ -20,6 +20,7 @@ from ._brink import (  # noqa: F401  (re-exported)
     Evaluation,
     InputError,
     InternalError,
+    Mesh,
     Result,
     Score,
     __version__,
@@ -29,7 +30,9 @@ from ._brink import (  # noqa: F401  (re-exported)
 
 __all__ = [
     "detect", "find_boundary", "Detector", "Result", "exact_boundary", "evaluate", "Evaluation", "compare",
-    "Score", "methods", "method_summary", "parameters", "read", "write", "InputError", "InternalError",
+    "Score", "methods", "method_summary", "parameters", "read", "write", "boundary_normals",
+    "reconstruct_surface", "colorfield_surface", "Mesh", "inspect_mesh", "write_mesh", "InputError",
+    "InternalError",
 ]
 
 
@@ -223,3 +226,99 @@ def write(path, points, labels=None, attributes=None, format=None, keep=None):
         >>> brink.write("out.ply", points, labels={"boundary": brink.detect(points, rho)})  # doctest: +SKIP
     """
     return _brink.write(path, points, labels or {}, attributes or {}, format, keep)
+
+
+def boundary_normals(points, is_boundary, rho, h=0.0, support=3.0, threads=0):
+    """Outward unit normals at the boundary particles (Sandim et al. 2016, Sec. 5, after Müller et al.
+    2003): the direction in which the particles' Gaussian-smoothed colour field falls fastest, away from
+    the fluid at a free surface and into the hole at a cavity.
+
+    Args:
+        points: (N, 2) or (N, 3) positions, as detect() takes them.
+        is_boundary: (N,) flags, e.g. from detect().
+        rho: the sampling radius the boundary was found with (the points' length unit).
+        h: smoothing length of the Gaussian exp(-r^2 / h^2), same unit; 0 = rho.
+        support: the kernel is cut at support * h, in [1, 10].
+        threads: 0 = all cores; the result does not depend on it.
+
+    Returns:
+        (N, dim) float64 array: unit vectors at boundary particles, zero at interior ones and where no
+        direction is defined (an isolated particle, the centre of a symmetric cluster).
+
+    Raises:
+        brink.InputError (ValueError) for bad points, a flag count other than N, an option out of range.
+    """
+    return _brink.boundary_normals(points, is_boundary, rho, h, support, threads)
+
+
+def reconstruct_surface(points, rho, is_boundary=None, normals=None, method="hpr", depth=0, cell_size=0.5,
+                        min_component=3, normal_h=0.0, threads=0):
+    """The fluid's free surface as a closed triangle mesh (the paper's Sec. 5): Screened Poisson
+    (Kazhdan & Hoppe 2013, by Open3D) from the boundary particles and their outward normals, then a
+    cleanup (degenerate and doubled triangles, non-manifold edges and vertices cut apart, components
+    with fewer than min_component boundary particles dropped). What `brink reconstruct` does.
+
+    Args:
+        points: (N, 3) positions (3D only), in any length unit.
+        rho: sampling radius, in the points' length unit.
+        is_boundary: (N,) flags; None = detect(points, rho, method, threads=threads).
+        normals: (N, 3) outward normals; None = boundary_normals(points, is_boundary, rho, normal_h).
+        depth: octree depth, 1 to 14; 0 = the smallest whose finest cell is at most cell_size * rho.
+        cell_size: the finest cell when depth = 0, in units of rho.
+        min_component: smallest component kept, in boundary particles nearest to it; 0 keeps all.
+        threads: 0 = all cores.
+
+    Returns:
+        A brink.Mesh: vertices (V, 3) float64, triangles (T, 3) uint32 counter-clockwise seen from outside
+        the fluid, stats (octree depth, removed parts, seconds).
+
+    Raises:
+        brink.InputError (ValueError) for 2D points, bad options, fewer than 4 oriented boundary particles,
+        boundary particles on one plane, or every particle being boundary (rho too small);
+        brink.InternalError (RuntimeError) when the reconstruction library fails or its module
+        (libbrink_open3d.so, found in the build tree or <prefix>/lib/brink, or at $BRINK_POISSON_MODULE)
+        cannot be loaded.
+
+    Example:
+        >>> mesh = brink.reconstruct_surface(points, rho=0.3027)
+        >>> brink.inspect_mesh(mesh)["closed"], brink.write_mesh("bunny.obj", mesh)  # doctest: +SKIP
+    """
+    if is_boundary is None:
+        is_boundary = detect(points, rho, method, threads=threads)
+    if normals is None:
+        normals = boundary_normals(points, is_boundary, rho, h=normal_h, threads=threads)
+    return _brink.reconstruct_surface(points, is_boundary, normals, rho, depth, cell_size, min_component,
+                                      threads)
+
+
+def colorfield_surface(points, rho, h=0.0, iso=0.5, cell_size=0.5, threads=0):
+    """The usual SPH surface, for comparison (the paper's Fig. 13 baseline): the normalised colour field
+    of all particles (cubic spline of smoothing length h, 0 = rho) contoured at `iso` on a grid of
+    spacing cell_size * rho by marching tetrahedra. (N, 3) points only. Returns a brink.Mesh, closed
+    and manifold by construction. Raises brink.InputError (ValueError) for bad points or options."""
+    return _brink.colorfield_surface(points, rho, h, iso, cell_size, threads)
+
+
+def _mesh_arrays(mesh, triangles):
+    if triangles is None:
+        return mesh.vertices, mesh.triangles
+    return mesh, triangles
+
+
+def inspect_mesh(mesh, triangles=None):
+    """What a triangle mesh is, checked on its half-edges: a dict of vertices, triangles, edges,
+    boundary_edges, non_manifold_edges, misoriented_edges, non_manifold_vertices, degenerate_triangles,
+    components, euler_characteristic, volume (signed, enclosed), area, closed and manifold.
+
+    Takes a brink.Mesh, or vertices (V, 3) and triangles (T, 3). Raises brink.InputError (ValueError)
+    when a triangle names a vertex that does not exist."""
+    return _brink.inspect_mesh(*_mesh_arrays(mesh, triangles))
+
+
+def write_mesh(path, mesh, triangles=None, format=None):
+    """Writes a triangle mesh (a brink.Mesh, or vertices and triangles): format None chooses by
+    extension, .ply (binary), .vtk (legacy POLYDATA), .obj (text, exact decimals) or .stl (binary,
+    float32). Written to a temporary name and renamed. Raises brink.InputError (ValueError) for an
+    unknown format or a missing directory, brink.InternalError (RuntimeError) when writing fails."""
+    vertices, triangles = _mesh_arrays(mesh, triangles)
+    _brink.write_mesh(path, vertices, triangles, format or "")

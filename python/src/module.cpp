@@ -14,5 +14,6 @@ PYBIND11_MODULE(_brink, m) {
   brink::python::register_detect(m);
   brink::python::register_scores(m);
   brink::python::register_io(m);
+  brink::python::register_surface(m);
   brink::python::register_bench(m);
 }

@@ -1,0 +1,186 @@
+// Normals at the boundary particles and surfaces from them (brink/surface.hpp, brink/normals.hpp).
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <cstring>
+
+#include "array_views.hpp"
+#include "bindings.hpp"
+#include "brink/mesh_io.hpp"
+#include "brink/normals.hpp"
+#include "brink/surface.hpp"
+
+namespace brink::python {
+namespace {
+
+// A mesh with its vertices and triangles as numpy arrays and what the reconstruction reported.
+struct Mesh {
+  py::array vertices;   // (V, 3) float64
+  py::array triangles;  // (T, 3) uint32, counter-clockwise seen from outside the fluid
+  py::dict stats;
+};
+
+py::dict stats_dict(const SurfaceStats& s) {
+  py::dict d;
+  d["depth"] = s.depth;
+  d["input_points"] = s.input_points;
+  d["removed_components"] = s.removed_components;
+  d["removed_triangles"] = s.removed_triangles;
+  d["split_vertices"] = s.split_vertices;
+  d["reconstruction_seconds"] = s.reconstruction_seconds;
+  d["cleanup_seconds"] = s.cleanup_seconds;
+  return d;
+}
+
+Mesh to_python(SurfaceMesh&& mesh, const SurfaceStats& stats) {
+  const auto vertices = static_cast<py::ssize_t>(mesh.vertex_count());
+  const auto triangles = static_cast<py::ssize_t>(mesh.triangle_count());
+  return {adopt(std::move(mesh.vertices), py::dtype("float64"), {vertices, 3}),
+          adopt(std::move(mesh.triangles), py::dtype("uint32"), {triangles, 3}), stats_dict(stats)};
+}
+
+// Per-particle normals as the library reads them: dim doubles per particle, C order.
+py::array_t<double, py::array::c_style | py::array::forcecast> normals_view(py::handle normals) {
+  auto array = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(normals);
+  if (!array) throw py::type_error("normals must be a numeric (N, dim) array");
+  return array;
+}
+
+SurfaceMesh mesh_of(py::handle vertices, py::handle triangles) {
+  const Points v = points_view(vertices);
+  if (v.dim != 3) throw py::value_error("vertices must be a (V, 3) array");
+  auto t = py::array_t<std::uint32_t, py::array::c_style | py::array::forcecast>::ensure(triangles);
+  if (!t || t.ndim() != 2 || t.shape(1) != 3)
+    throw py::value_error("triangles must be a (T, 3) integer array");
+  SurfaceMesh mesh;
+  mesh.vertices.assign(v.coordinates.begin(), v.coordinates.end());
+  mesh.triangles.assign(t.data(), t.data() + t.size());
+  return mesh;
+}
+
+}  // namespace
+
+void register_surface(py::module_& m) {
+  py::class_<Mesh>(m, "Mesh", R"doc(
+A triangle mesh in the particles' coordinates.
+
+Attributes:
+    vertices: (V, 3) float64 array.
+    triangles: (T, 3) uint32 array of vertex indices, counter-clockwise seen from outside the fluid (the
+        right-hand normal points out of the fluid, into a cavity for a cavity's surface).
+    stats: dict of what the reconstruction did: depth, input_points, removed_components,
+        removed_triangles, split_vertices, reconstruction_seconds, cleanup_seconds.
+)doc")
+      .def_readonly("vertices", &Mesh::vertices)
+      .def_readonly("triangles", &Mesh::triangles)
+      .def_readonly("stats", &Mesh::stats)
+      .def("__repr__", [](const Mesh& mesh) {
+        return "<brink.Mesh " + std::to_string(mesh.vertices.shape(0)) + " vertices, " +
+               std::to_string(mesh.triangles.shape(0)) + " triangles>";
+      });
+
+  m.def(
+      "boundary_normals",
+      [](py::handle points, py::handle flags, double rho, double h, double support, int threads) {
+        const Points view = points_view(points);
+        const Flags boundary = flags_view(flags, "is_boundary");
+        NormalOptions options;
+        options.rho = rho;
+        options.h = h;
+        options.support = support;
+        options.threads = threads;
+        std::vector<double> normals;
+        {
+          py::gil_scoped_release release;
+          normals = boundary_normals(view.coordinates, view.dim, boundary.values, options);
+        }
+        const auto count = static_cast<py::ssize_t>(view.coordinates.size() / view.dim);
+        return adopt(std::move(normals), py::dtype("float64"), {count, view.dim});
+      },
+      py::arg("points"), py::arg("is_boundary"), py::arg("rho"), py::arg("h"), py::arg("support"),
+      py::arg("threads"), "Outward normals at the boundary particles; see brink.boundary_normals.");
+
+  m.def(
+      "reconstruct_surface",
+      [](py::handle points, py::handle flags, py::handle normals, double rho, int depth, double cell_size,
+         std::size_t min_component, int threads) {
+        const Points view = points_view(points);
+        const Flags boundary = flags_view(flags, "is_boundary");
+        const auto oriented = normals_view(normals);
+        SurfaceOptions options;
+        options.rho = rho;
+        options.depth = depth;
+        options.cell_size = cell_size;
+        options.min_component = min_component;
+        options.threads = threads;
+        SurfaceStats stats;
+        SurfaceMesh mesh;
+        {
+          py::gil_scoped_release release;
+          mesh = reconstruct_surface(view.coordinates, view.dim, boundary.values,
+                                     {oriented.data(), static_cast<std::size_t>(oriented.size())}, options,
+                                     &stats);
+        }
+        return to_python(std::move(mesh), stats);
+      },
+      py::arg("points"), py::arg("is_boundary"), py::arg("normals"), py::arg("rho"), py::arg("depth"),
+      py::arg("cell_size"), py::arg("min_component"), py::arg("threads"),
+      "Screened Poisson surface from the boundary particles; see brink.reconstruct_surface.");
+
+  m.def(
+      "colorfield_surface",
+      [](py::handle points, double rho, double h, double iso, double cell_size, int threads) {
+        const Points view = points_view(points);
+        ColorFieldOptions options;
+        options.rho = rho;
+        options.h = h;
+        options.iso = iso;
+        options.cell_size = cell_size;
+        options.threads = threads;
+        SurfaceStats stats;
+        SurfaceMesh mesh;
+        {
+          py::gil_scoped_release release;
+          mesh = colorfield_surface(view.coordinates, view.dim, options, &stats);
+        }
+        return to_python(std::move(mesh), stats);
+      },
+      py::arg("points"), py::arg("rho"), py::arg("h"), py::arg("iso"), py::arg("cell_size"),
+      py::arg("threads"), "Colour-field marching surface of all particles; see brink.colorfield_surface.");
+
+  m.def(
+      "inspect_mesh",
+      [](py::handle vertices, py::handle triangles) {
+        const MeshTopology t = inspect_mesh(mesh_of(vertices, triangles));
+        py::dict d;
+        d["vertices"] = t.vertices;
+        d["triangles"] = t.triangles;
+        d["edges"] = t.edges;
+        d["boundary_edges"] = t.boundary_edges;
+        d["non_manifold_edges"] = t.non_manifold_edges;
+        d["misoriented_edges"] = t.misoriented_edges;
+        d["non_manifold_vertices"] = t.non_manifold_vertices;
+        d["degenerate_triangles"] = t.degenerate_triangles;
+        d["components"] = t.components;
+        d["euler_characteristic"] = t.euler_characteristic;
+        d["volume"] = t.volume;
+        d["area"] = t.area;
+        d["closed"] = t.closed();
+        d["manifold"] = t.manifold();
+        return d;
+      },
+      py::arg("vertices"), py::arg("triangles"), "Topology of a triangle mesh; see brink.inspect_mesh.");
+
+  m.def(
+      "write_mesh",
+      [](const std::filesystem::path& path, py::handle vertices, py::handle triangles,
+         const std::string& format) {
+        const SurfaceMesh mesh = mesh_of(vertices, triangles);
+        py::gil_scoped_release release;
+        io::write_mesh(path, mesh, format);
+      },
+      py::arg("path"), py::arg("vertices"), py::arg("triangles"), py::arg("format"),
+      "Writes a triangle mesh; see brink.write_mesh.");
+}
+
+}  // namespace brink::python
