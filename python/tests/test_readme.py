@@ -16,10 +16,13 @@ def test_readme_python_snippet_runs(tmp_path, capsys):
     cwd = os.getcwd()
     os.chdir(SOURCE_DIR)
     try:
-        code = blocks[0].replace('"out.ply"', repr(str(tmp_path / "out.ply")))
+        code = blocks[0]
+        for output in ["out.ply", "surface.obj"]:  # written to the test's folder, not the source tree
+            assert '"%s"' % output in code
+            code = code.replace('"%s"' % output, repr(str(tmp_path / output)))
         exec(compile(code, "README.md", "exec"), {"frames": frames})
     finally:
         os.chdir(cwd)
     printed = capsys.readouterr().out.splitlines()
     assert len(printed) == 1 + 6 + len(frames)  # the MC, a line per method, a count per frame
-    assert (tmp_path / "out.ply").stat().st_size > 0
+    assert (tmp_path / "out.ply").stat().st_size > 0 and (tmp_path / "surface.obj").stat().st_size > 0
