@@ -24,6 +24,7 @@ import glob
 import json
 import math
 import os
+import tempfile
 import re
 import subprocess
 import sys
@@ -364,7 +365,7 @@ def main():
                    help="also HPR on torus_knot_797k and enright3d_1904k (minutes, 2+ GB)")
     p.add_argument("--figures-only", action="store_true",
                    help="only the two method-comparison figures (seconds)")
-    p.add_argument("--tmp", default="/tmp/brink_results",
+    p.add_argument("--tmp", default=os.path.join(tempfile.gettempdir(), "brink_results"),
                    help="scratch folder for brink's per-particle outputs (default: %(default)s)")
     p.add_argument("--vortex-dir",
                    help="folder with the authors' pdata.1.dat ... pdata.200.dat (required but with "

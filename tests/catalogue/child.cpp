@@ -9,13 +9,17 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <string>
 #include <thread>
 
 namespace brink::test {
 
 ChildResult run_child(const std::string& binary, const std::vector<std::string>& args,
                       const std::string& directory, const ChildLimits& limits) {
-  char err_name[] = "/tmp/brink-catalogue-err-XXXXXX";
+  // The child's stderr goes to a temporary file in the system's temporary folder (TMPDIR honoured).
+  std::string err_template = (std::filesystem::temp_directory_path() / "brink-catalogue-err-XXXXXX").string();
+  char* err_name = err_template.data();
   const int err_fd = ::mkstemp(err_name);
   ChildResult result;
   const pid_t pid = ::fork();
