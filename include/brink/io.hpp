@@ -15,7 +15,8 @@ namespace brink::io {
 
 struct ReadOptions {
   // "" chooses by extension: .xyz .txt .dat .csv -> "text", .ply -> "ply", .vtk -> "vtk",
-  // .vtu .vtp -> "vtkxml" (VTK XML UnstructuredGrid / PolyData; "vtu" and "vtp" name it too), .h5 .hdf5 ->
+  // .vtu .vtp -> "vtkxml" (VTK XML UnstructuredGrid / PolyData; "vtu" and "vtp" name it too), .pvtu ->
+  // "pvtu" (a parallel index of .vtu pieces, read as the pieces joined in order), .h5 .hdf5 ->
   // "hdf5", .bgeo .bgeo.gz -> "bgeo", .npz -> "npz", .raw3f -> "raw3f". Naming one of these reads the
   // file as that format whatever its extension.
   //  - bgeo: Houdini's classic binary geometry as partio writes it (SPlisHSPlasH, splashsurf), plain or

@@ -25,27 +25,39 @@ std::optional<FrameRange> frame_range(const std::string& frames) {
   return parse_frame_range(frames);
 }
 
+void Batch::add_done(const FrameTally& tally, double seconds) {
+  total_.particles += tally.particles;
+  total_.boundary += tally.boundary;
+  ++done_;
+  seconds_ += seconds;
+}
+
+void Batch::add_failed(const std::string& input, const std::string& message, double seconds) {
+  fmt::print(stderr, "brink: error: {} (--keep-going: next frame)\n", message);
+  std::fflush(stderr);
+  failed_.push_back(input);
+  seconds_ += seconds;
+}
+
 void Batch::run(const std::string& input, const std::function<FrameTally()>& work) {
   const auto start = std::chrono::steady_clock::now();
-  auto failed = [&](const char* what) {
+  const auto seconds = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  auto failed = [&](const std::string& what) {
     if (!keep_going_) throw;  // inside the catch handlers below: the error as it was
-    fmt::print(stderr, "brink: error: {} (--keep-going: next frame)\n", what);
-    std::fflush(stderr);
-    failed_.push_back(input);
+    add_failed(input, what, seconds());
   };
   try {
     const FrameTally t = work();
-    total_.particles += t.particles;
-    total_.boundary += t.boundary;
-    ++done_;
+    add_done(t, seconds());
   } catch (const InputError& e) {
     failed(e.what());
   } catch (const std::filesystem::filesystem_error& e) {
     failed(e.what());
   } catch (const std::bad_alloc&) {
-    failed((input + ": not enough memory for this input").c_str());
+    failed(input + ": not enough memory for this input");
   }
-  seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 void Batch::finish() const {

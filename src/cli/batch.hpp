@@ -27,10 +27,16 @@ std::optional<FrameRange> frame_range(const std::string& frames);
 class Batch {
  public:
   Batch(std::size_t frames, bool keep_going) : frames_(frames), keep_going_(keep_going) {}
+  bool keep_going() const { return keep_going_; }
 
   // Runs one frame's work. Without --keep-going an error ends the batch (rethrown); with it, the error
   // is printed ("brink: error: ...") and the batch goes on. Internal errors always end it.
   void run(const std::string& input, const std::function<FrameTally()>& work);
+
+  // The same outcome recorded by a caller that ran the frame elsewhere (a farm's rank 0, for the frames
+  // of every rank): a frame done, or one that failed with `message` (printed as run() prints it).
+  void add_done(const FrameTally& tally, double seconds);
+  void add_failed(const std::string& input, const std::string& message, double seconds);
 
   // After the last frame: prints the total line (batches of more than one frame) and throws InputError
   // naming the failed frames, if any.

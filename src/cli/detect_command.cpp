@@ -7,10 +7,10 @@
 
 #include "brink/error.hpp"
 #include "brink/io.hpp"
-#include "brink/normals.hpp"
 #include "cli/batch.hpp"
 #include "cli/commands.hpp"
 #include "cli/common_options.hpp"
+#include "cli/frame_outputs.hpp"
 #include "cli/frame_patterns.hpp"
 #include "cli/frame_times.hpp"
 #include "cli/mpi_cli.hpp"
@@ -37,6 +37,7 @@ struct DetectArgs {
   bool label_colours = false;
   bool quiet = false;
   bool keep_going = false;
+  std::string mpi_read = "ranks";
   std::string frames;
   std::string method = "hpr";
   CommonArgs common;
@@ -47,6 +48,7 @@ struct FrameDone {
   FrameTally tally;
   std::string summary;
   double rho = 0.0;
+  std::optional<double> time;
 };
 
 void run_detect(const DetectArgs& args) {
@@ -70,11 +72,8 @@ void run_detect(const DetectArgs& args) {
         return batch_output_path(input, args.output_dir, args.output_format);
       });
   check_outputs(inputs, outputs, args.viewpoints);
-  // Under mpirun: one frame shared by the ranks, or frames handed out to them (cli/mpi_cli.hpp). A farm
-  // writes no .pvd (its frames' times are on the ranks that read them) and has no --keep-going.
+  // Under mpirun: one frame shared by the ranks, or frames handed out to them (cli/mpi_cli.hpp).
   const bool farm = mpi_ranks() > 1 && (to_dir || inputs.size() > 1);
-  if (farm && args.keep_going)
-    throw InputError("--keep-going is not available under mpirun with several ranks (docs/scaling.md)");
   CollectionOutput collection(args.output_dir, frames, to_dir ? outputs : std::vector<fs::path>{});
   if (!collection.path().empty()) check_outputs(args.inputs, {collection.path()}, "");
   if (args.normals)
@@ -91,13 +90,13 @@ void run_detect(const DetectArgs& args) {
     if (!given_times.empty()) return given_times[f];
     return frames.times[f];
   };
+  const FrameOutputOptions write{args.boundary_only, args.normals, args.compress, args.label_colours,
+                                 args.common.threads};
   if (mpi_ranks() > 1 && !farm) {
     if (!args.viewpoints.empty())
       throw InputError("--viewpoints is not available for one frame shared by several MPI ranks");
-    return detect_distributed(
-        {inputs[0], outputs[0], time_of(0), args.boundary_only, args.normals, args.compress, args.quiet,
-         args.label_colours},
-        args.common, method);
+    return detect_distributed({inputs[0], outputs[0], time_of(0), write, args.quiet, args.mpi_read == "ranks"},
+                              args.common, method);
   }
 
   BoundaryFinder finder;
@@ -109,55 +108,50 @@ void run_detect(const DetectArgs& args) {
     const MethodOptions options = args.common.options(method, rho);
     const MethodResult outcome =
         naming_file(inputs[f], [&] { return finder.run(data.coordinates, data.dim, options); });
-    const io::LabelColumn column{"boundary", outcome.is_boundary};
-    io::WriteOptions write;
-    write.compress = args.compress;
-    write.label_colours = args.label_colours;
-    if (args.boundary_only) write.keep = outcome.is_boundary;
     // Both outputs or neither: an unwritable --viewpoints file must not leave the particles written.
-    io::OutputSet written;
-    if (args.normals) {
-      const std::vector<double> n = naming_file(inputs[f], [&] {
-        return boundary_normals(data.coordinates, data.dim, outcome.is_boundary,
-                                {.rho = rho, .threads = args.common.threads});
-      });
-      written.write(outputs[f], with_normals(data, n), std::span<const io::LabelColumn>(&column, 1), write);
-    } else {
-      written.write(outputs[f], data, std::span<const io::LabelColumn>(&column, 1), write);
-    }
-    if (!args.viewpoints.empty()) write_viewpoints(written, args.viewpoints, outcome.viewpoints, data.dim);
-    written.commit();
-    collection.add(outputs[f], data.time);
+    write_frame_outputs(inputs[f], outputs[f], data, outcome.is_boundary, rho, write, [&](io::OutputSet& set) {
+      if (!args.viewpoints.empty()) write_viewpoints(set, args.viewpoints, outcome.viewpoints, data.dim);
+    });
     return FrameDone{{data.size(), outcome.boundary_count},
                      fmt::format("{}: {} particles, {} viewpoints ({} cavity), {} boundary, {:.3f} s",
                                  inputs[f], data.size(), outcome.viewpoint_count,
                                  outcome.cavity_viewpoint_count, outcome.boundary_count, outcome.seconds),
-                     rho};
+                     rho,
+                     data.time};
   };
   const auto warn = [&](std::size_t f, const FrameDone& done) {
     warn_boundary_fraction(inputs[f], done.tally.boundary, done.tally.particles, done.rho);
   };
+  // The .pvd lists the frames done, in frame order, whether run here or farmed out.
+  const auto write_collection = [&] {
+    const std::string note = collection.write();
+    if (!note.empty()) fmt::print(stderr, "{}\n", note);
+    if (!collection.path().empty() && !args.quiet)
+      fmt::print("{}: the frames as a ParaView time series\n", collection.path().string());
+  };
+  Batch batch(inputs.size(), args.keep_going);
   if (farm) {
-    if (mpi_rank() == 0 && !collection.path().empty())
-      fmt::print(stderr,
-                 "brink: note: no .pvd time series under mpirun with several ranks ({} not written)\n",
-                 collection.path().string());
-    return farm_frames(
+    const FarmDone done = farm_batch(
         inputs,
         [&](std::size_t f) {
-          const FrameDone done = process(f);
-          warn(f, done);
-          return done.summary;
+          const FrameDone frame = process(f);
+          warn(f, frame);
+          return FarmedFrame{frame.summary, frame.tally, frame.time};
         },
-        args.quiet);
+        args.quiet, batch);
+    if (mpi_rank() != 0) return;
+    for (std::size_t f = 0; f < inputs.size(); ++f)
+      if (done.done[f]) collection.add(outputs[f], done.times[f]);
+    write_collection();
+    return batch.finish();
   }
 
   Progress progress(inputs.size());
-  Batch batch(inputs.size(), args.keep_going);
   for (std::size_t f = 0; f < inputs.size(); ++f) {
     progress.update(f, inputs[f]);
     batch.run(inputs[f], [&] {
       const FrameDone done = process(f);
+      collection.add(outputs[f], done.time);
       progress.clear();
       if (!args.quiet) fmt::print("{}\n", done.summary);
       std::fflush(stdout);
@@ -166,10 +160,7 @@ void run_detect(const DetectArgs& args) {
     });
   }
   progress.clear();
-  const std::string note = collection.write();
-  if (!note.empty()) fmt::print(stderr, "{}\n", note);
-  if (!collection.path().empty() && !args.quiet)
-    fmt::print("{}: the frames as a ParaView time series\n", collection.path().string());
+  write_collection();
   batch.finish();
 }
 
@@ -187,7 +178,8 @@ void register_detect(CLI::App& app) {
       "-o,--output", args->output,
       "Output file: .txt/.out (one 0/1 per line), .xyz (x y z and 0/1; z = 0 in 2D), .ply, .vtk, .vtu, .vtp, "
       ".bgeo or .bgeo.gz (every input attribute + 'boundary'; for ParaView use .vtu or .vtk: its PLY reader "
-      "drops 'boundary', see --label-colours); with a {} placeholder, one per frame of a pattern input");
+      "drops 'boundary', see --label-colours), .pvtu (an index over .vtu pieces OUT/OUT_<rank>.vtu, one per "
+      "MPI rank, with 'input_index'); with a {} placeholder, one per frame of a pattern input");
   cmd->add_option(
       "--output-dir", args->output_dir,
       "Directory for one output per input (created if missing); with .vtu/.vtp outputs also a .pvd "
@@ -217,6 +209,11 @@ void register_detect(CLI::App& app) {
                 "Also write the outward normals of the boundary particles as attributes nx ny [nz] (zero for "
                 "interior particles; .ply/.vtk)");
   cmd->add_flag("-q,--quiet", args->quiet, "No per-frame summary");
+  cmd->add_option("--mpi-read", args->mpi_read,
+                  "Under mpirun, one frame: ranks (each rank reads its share of a binary .ply or a .pvtu; other "
+                  "formats and --rho auto are read by rank 0) or root (rank 0 reads every format and scatters it)")
+      ->check(CLI::IsMember({"ranks", "root"}))
+      ->capture_default_str();
   cmd->callback([args] { run_detect(*args); });
 }
 

@@ -10,7 +10,9 @@
 #include <vector>
 
 #include "brink/method.hpp"
+#include "cli/batch.hpp"
 #include "cli/common_options.hpp"
+#include "cli/frame_outputs.hpp"
 
 namespace brink::cli {
 
@@ -33,26 +35,46 @@ void print_error(const std::string& message);
 int mpi_rank();
 int mpi_ranks();
 
-// One frame shared by every rank: rank 0 reads the input and scatters it in equal chunks, the ranks
-// bisect the frame's cells, exchange ghosts and detect their shares; rank 0 writes the output
-// (atomically) and prints the summary with how the frame was shared. rho is the one rank 0 finds for
-// the frame (common.rho_for: --rho auto too). Collective; throws on every rank together.
+// One frame shared by every rank: each rank reads its share of a binary PLY or a .pvtu (any other
+// input, or --rho auto, is read by rank 0 and scattered in equal runs, every attribute with it), the
+// ranks bisect the frame's cells, exchange ghosts and detect their shares. A .pvtu output is written
+// as one piece per rank under an index rank 0 writes (frame_outputs.hpp: OUT/OUT_<rank>.vtu); any
+// other output is gathered on rank 0 in input order and written as one file. Either way atomically:
+// no index unless every piece was written, no piece left after a failure. Rank 0 prints the summary
+// with how the frame was shared. Collective; throws on every rank together.
 struct DistributedFrame {
   std::string input;
   std::filesystem::path output;
   std::optional<double> time;  // --times or the collection's, over the file's own
-  bool boundary_only = false;
-  bool normals = false;
-  bool compress = false;
+  FrameOutputOptions write;
   bool quiet = false;
-  bool label_colours = false;
+  bool read_per_rank = true;  // --mpi-read ranks
 };
 void detect_distributed(const DistributedFrame& frame, const CommonArgs& common, Method method);
 
+// One farmed frame's outcome on the rank that ran it.
+struct FarmedFrame {
+  std::string summary;
+  FrameTally tally;
+  std::optional<double> time;  // the frame's, for the .pvd
+};
+
 // Frames handed to the ranks as they become free (a shared counter on rank 0): work(f) runs frame f
-// on the rank that took it and returns its summary line, which rank 0 prints (unless quiet) under one
-// progress bar. A frame that fails stops the handing out; every rank then throws the error of the
-// lowest failing frame. Collective.
+// on the rank that took it; rank 0 prints the summary lines (unless quiet) under one progress bar and
+// records every outcome in `batch` (rank 0's; the other ranks' is unused). Without keep_going a frame
+// that fails stops the handing out and every rank throws the error of the lowest failing frame; with
+// it, a bad frame (not an internal error) is reported by rank 0 and the others go on, and rank 0's
+// batch.finish() then ends with exit 1. Returns on rank 0 which frames were done and their times.
+// Collective.
+struct FarmDone {
+  std::vector<std::uint8_t> done;             // per frame
+  std::vector<std::optional<double>> times;  // per frame done
+};
+FarmDone farm_batch(const std::vector<std::string>& labels,
+                                              const std::function<FarmedFrame(std::size_t)>& work, bool quiet,
+                                              Batch& batch);
+
+// farm_batch without --keep-going for commands that only print a summary line per frame.
 void farm_frames(const std::vector<std::string>& labels, const std::function<std::string(std::size_t)>& work,
                  bool quiet);
 

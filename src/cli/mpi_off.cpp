@@ -30,6 +30,11 @@ void detect_distributed(const DistributedFrame&, const CommonArgs&, Method) {
   throw InternalError("brink was built without MPI (BRINK_MPI=OFF)");
 }
 
+FarmDone farm_batch(const std::vector<std::string>&, const std::function<FarmedFrame(std::size_t)>&, bool,
+                    Batch&) {
+  throw InternalError("brink was built without MPI (BRINK_MPI=OFF)");
+}
+
 void farm_frames(const std::vector<std::string>&, const std::function<std::string(std::size_t)>&, bool) {
   throw InternalError("brink was built without MPI (BRINK_MPI=OFF)");
 }

@@ -19,6 +19,8 @@ target_sources(brink PRIVATE
   pickle_reader.cpp
   ply_header.cpp
   ply_reader.cpp
+  ply_range_reader.cpp
+  pvtu.cpp
   ply_writer.cpp
   raw3f_reader.cpp
   text_columns.cpp

@@ -29,7 +29,7 @@ std::string lower_extension(const std::filesystem::path& path) {
   return dot == std::string::npos || dot == 0 ? std::string() : name.substr(dot);
 }
 
-constexpr const char* kReadFormats[] = {"text", "ply", "vtk", "vtkxml", "hdf5", "bgeo", "npz", "raw3f"};
+constexpr const char* kReadFormats[] = {"text", "ply", "vtk", "vtkxml", "pvtu", "hdf5", "bgeo", "npz", "raw3f"};
 constexpr const char* kWriteFormats[] = {"text", "xyz", "ply", "vtk", "vtu", "vtp", "bgeo", "bgeo.gz"};
 
 template <std::size_t N>
@@ -43,7 +43,7 @@ std::string read_format(const std::filesystem::path& path, const std::string& fo
     if (listed(kReadFormats, format)) return format;
     if (format == "vtu" || format == "vtp") return "vtkxml";
     throw_input(path,
-                "unknown input format '{}' (expected text, ply, vtk, vtkxml (or vtu, vtp), hdf5, bgeo, npz or "
+                "unknown input format '{}' (expected text, ply, vtk, vtkxml (or vtu, vtp), pvtu, hdf5, bgeo, npz or "
                 "raw3f)",
                 format);
   }
@@ -52,6 +52,7 @@ std::string read_format(const std::filesystem::path& path, const std::string& fo
   if (ext == ".ply") return "ply";
   if (ext == ".vtk") return "vtk";
   if (ext == ".vtu" || ext == ".vtp") return "vtkxml";
+  if (ext == ".pvtu") return "pvtu";
   if (ext == ".h5" || ext == ".hdf5") return "hdf5";
   if (ext == ".bgeo" || ext == ".bgeo.gz") return "bgeo";
   if (ext == ".npz") return "npz";
@@ -61,7 +62,7 @@ std::string read_format(const std::filesystem::path& path, const std::string& fo
                 "a .pvd collection lists frames: read it with read_collection (the CLI takes it as inputs)");
   throw_input(
       path,
-      "unknown file extension '{}' (expected .xyz .txt .dat .csv .ply .vtk .vtu .vtp .h5 .hdf5 .bgeo .bgeo.gz "
+      "unknown file extension '{}' (expected .xyz .txt .dat .csv .ply .vtk .vtu .vtp .pvtu .h5 .hdf5 .bgeo .bgeo.gz "
       ".npz .raw3f, or name the format)",
       ext);
 }
@@ -98,6 +99,7 @@ ParticleData read_as(const std::filesystem::path& path, const std::string& forma
     require_regular_file(path);
     return read_hdf5(path, options);
   }
+  if (format == "pvtu") return read_pvtu(path, options);
   const FileBytes file(path);
   if (file.size() == 0) throw_input(path, "empty file");
   if (format == "text") return read_text(path, file.view(), options);

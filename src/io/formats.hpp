@@ -13,12 +13,17 @@ struct WritePlan;
 
 // `bytes` is the whole file (non-empty); `path` names it in error messages.
 ParticleData read_text(const std::filesystem::path& path, std::string_view bytes, const ReadOptions& options);
-ParticleData read_ply(const std::filesystem::path& path, std::string_view bytes, const ReadOptions& options);
+// first_vertex: the index in the whole file of the first vertex in `bytes`, for messages (a share of
+// a file read by ply_range_reader.cpp is a PLY of its own).
+ParticleData read_ply(const std::filesystem::path& path, std::string_view bytes, const ReadOptions& options,
+                      std::size_t first_vertex = 0);
 ParticleData read_vtk(const std::filesystem::path& path, std::string_view bytes, const ReadOptions& options);
 ParticleData read_vtk_xml(const std::filesystem::path& path, std::string_view bytes, const ReadOptions& options);
 ParticleData read_hdf5(const std::filesystem::path& path, const ReadOptions& options);
 ParticleData read_bgeo(const std::filesystem::path& path, std::string_view bytes, const ReadOptions& options);
 ParticleData read_npz(const std::filesystem::path& path, std::string_view bytes, const ReadOptions& options);
+// A .pvtu: its pieces read in order and joined (pvtu.cpp).
+ParticleData read_pvtu(const std::filesystem::path& path, const ReadOptions& options);
 ParticleData read_raw3f(const std::filesystem::path& path, std::string_view bytes,
                         const ReadOptions& options);
 

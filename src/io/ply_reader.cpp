@@ -260,7 +260,8 @@ int find_property(const PlyElement& element, std::string_view name) {
 
 }  // namespace
 
-ParticleData read_ply(const std::filesystem::path& path, std::string_view bytes, const ReadOptions& options) {
+ParticleData read_ply(const std::filesystem::path& path, std::string_view bytes, const ReadOptions& options,
+                      std::size_t first_vertex) {
   const PlyHeader header = parse_ply_header(path, bytes);
   std::size_t vertex = header.elements.size();
   for (std::size_t e = 0; e < header.elements.size(); ++e)
@@ -349,12 +350,12 @@ ParticleData read_ply(const std::filesystem::path& path, std::string_view bytes,
     const ScalarType z_type = vertices.properties[static_cast<std::size_t>(axis[2])].type;
     for (std::size_t i = 0; i < n; ++i)
       if (scalar_to_double(z_type, flat_z.data() + i * scalar_size(z_type)) != 0.0)
-        throw_input(path, "vertex {}: z is not 0 in a file marked '{}'", i, kPly2dComment);
+        throw_input(path, "vertex {}: z is not 0 in a file marked '{}'", first_vertex + i, kPly2dComment);
   }
 
   for (std::size_t i = 0; i < n * d; ++i)
     if (!std::isfinite(data.coordinates[i]))
-      throw_input(path, "vertex {}: {} is {}", i / d, "xyz"[i % d], data.coordinates[i]);
+      throw_input(path, "vertex {}: {} is {}", first_vertex + i / d, "xyz"[i % d], data.coordinates[i]);
   if (!attributes.empty()) {
     auto store = std::make_shared<AttributeStore>();
     store->items = join_components(std::move(attributes));

@@ -1,5 +1,6 @@
 #include "mpi/collective.hpp"
 
+#include <algorithm>
 #include <exception>
 #include <filesystem>
 #include <new>
@@ -18,6 +19,23 @@ int size_of(MPI_Comm comm) {
   int s = 1;
   MPI_Comm_size(comm, &s);
   return s;
+}
+
+namespace {
+constexpr std::size_t kMessageBytes = std::size_t{1} << 30;
+}
+
+void send_bytes(MPI_Comm comm, const void* data, std::size_t count, int to, int tag) {
+  const char* bytes = static_cast<const char*>(data);
+  for (std::size_t at = 0; at < count; at += kMessageBytes)
+    MPI_Send(bytes + at, static_cast<int>(std::min(kMessageBytes, count - at)), MPI_BYTE, to, tag, comm);
+}
+
+void receive_bytes(MPI_Comm comm, void* data, std::size_t count, int from, int tag) {
+  char* bytes = static_cast<char*>(data);
+  for (std::size_t at = 0; at < count; at += kMessageBytes)
+    MPI_Recv(bytes + at, static_cast<int>(std::min(kMessageBytes, count - at)), MPI_BYTE, from, tag, comm,
+             MPI_STATUS_IGNORE);
 }
 
 std::string broadcast(MPI_Comm comm, std::string text, int root) {

@@ -4,14 +4,16 @@ add_executable(mpi_cli_tests mpi_cli_test.cpp)
 target_link_libraries(mpi_cli_tests PRIVATE brink GTest::gtest_main fmt::fmt)
 target_include_directories(mpi_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
 target_compile_options(mpi_cli_tests PRIVATE -Wall -Wextra)
-target_compile_definitions(mpi_cli_tests PRIVATE BRINK_BIN="$<TARGET_FILE:brink_cli>" MPIEXEC="${MPIEXEC_EXECUTABLE}")
+target_compile_definitions(mpi_cli_tests PRIVATE BRINK_BIN="$<TARGET_FILE:brink_cli>" MPIEXEC="${MPIEXEC_EXECUTABLE}"
+                          BRINK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(mpi_cli_tests brink_cli)
-# Every P checks bit-identity; the error agreement, the dense cut and the farm each run at one of them
-# (each mpirun costs a process start per rank, which adds up on 2 cores).
-set(cases_1 "MpiDetect.EqualsTheSerialRunBitForBit")
-set(cases_2 "MpiDetect.EqualsTheSerialRunBitForBit:MpiDetect.ABadInputEndsEveryRankWithOneMessage:MpiDetect.SerialOptionsReachTheSharedFrameAndTheFarm")
-set(cases_3 "MpiDetect.EqualsTheSerialRunBitForBit:MpiDetect.ACutThroughADenseDropletChangesNothing:MpiDetect.FarmsReconstructToo")
-set(cases_4 "MpiDetect.EqualsTheSerialRunBitForBit:MpiDetect.FarmsFramesToTheRanks")
+# Every P checks bit-identity; the per-rank reads, the .pvtu pieces, the error agreement, the dense cut
+# and the farms each run at some of them (each mpirun costs a process start per rank, which adds up
+# on 2 cores). P = 1 runs the serial path, its .pvtu output included.
+set(cases_1 "MpiDetect.EqualsTheSerialRunBitForBit:MpiDetect.WritesOnePiecePerRankUnderAPvtuIndex")
+set(cases_2 "MpiDetect.EqualsTheSerialRunBitForBit:MpiDetect.ABadInputEndsEveryRankWithOneMessage:MpiDetect.SerialOptionsReachTheSharedFrameAndTheFarm:MpiDetect.EachRankReadsItsShareAndEveryAttributeComesBack:MpiDetect.ABadShareOnAnyRankEndsEveryRankWithTheSerialMessage:MpiDetect.WritesOnePiecePerRankUnderAPvtuIndex")
+set(cases_3 "MpiDetect.EqualsTheSerialRunBitForBit:MpiDetect.ACutThroughADenseDropletChangesNothing:MpiDetect.FarmsReconstructToo:MpiDetect.EachRankReadsWholePiecesOfAPvtu:MpiDetect.EachRankReadsItsShareAndEveryAttributeComesBack:MpiDetect.APieceThatCannotBeWrittenLeavesNoIndexAndNoPieces")
+set(cases_4 "MpiDetect.EqualsTheSerialRunBitForBit:MpiDetect.FarmsFramesToTheRanks:MpiDetect.EachRankReadsWholePiecesOfAPvtu:MpiDetect.EachRankReadsItsShareAndEveryAttributeComesBack:MpiDetect.WritesOnePiecePerRankUnderAPvtuIndex:MpiDetect.APieceThatCannotBeWrittenLeavesNoIndexAndNoPieces")
 foreach(np 1 2 3 4)
   add_test(NAME mpi_detect_np${np} COMMAND mpi_cli_tests --gtest_filter=${cases_${np}})
   set_tests_properties(mpi_detect_np${np} PROPERTIES LABELS mpi PROCESSORS 2 ENVIRONMENT

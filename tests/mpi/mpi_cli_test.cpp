@@ -5,10 +5,12 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
 #include <regex>
 
 #include "brink/io.hpp"
 #include "cli/cli_support.hpp"
+#include "io/partial_read.hpp"
 #include "support/share_frames.hpp"
 
 namespace brink {
@@ -38,6 +40,37 @@ void write_frame(const test::Scratch& dir, const std::string& name, const std::v
   data.dim = dim;
   data.coordinates = c;
   io::write_particles(dir / name, data, {}, {.format = "ply"});
+}
+
+// A frame with attributes of several types (one of three components) that must come back with every
+// particle: a float32 density, an int32 id that records the input order, a float64 velocity.
+io::ParticleData attributed(int dim, unsigned seed = 7) {
+  io::ParticleData data;
+  data.dim = dim;
+  data.coordinates = test::share_frame(dim, seed);
+  const std::size_t n = data.size();
+  std::vector<float> density(n);
+  std::vector<std::int32_t> id(n);
+  std::vector<double> velocity(3 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    density[i] = 1000.0f + static_cast<float>(i % 17);
+    id[i] = static_cast<std::int32_t>(i * 7 + 3);
+    for (int k = 0; k < 3; ++k) velocity[3 * i + k] = 0.001 * static_cast<double>(i) - k;
+  }
+  const std::vector<io::AttributeValues> values = {
+      {{"density", "float32", 1}, std::as_bytes(std::span<const float>(density))},
+      {{"id", "int32", 1}, std::as_bytes(std::span<const std::int32_t>(id))},
+      {{"velocity", "float64", 3}, std::as_bytes(std::span<const double>(velocity))}};
+  io::set_attributes(data, values);
+  return data;
+}
+
+// The 'boundary' labels of a serial .txt output as one string of 0s and 1s.
+std::string label_string(const std::filesystem::path& txt) {
+  std::string labels;
+  for (const char c : test::slurp(txt))
+    if (c == '0' || c == '1') labels += c;
+  return labels;
 }
 
 // A dense droplet (spacing 0.35, most of the particles) inside the cavity of the share frame: a
@@ -73,6 +106,162 @@ TEST(MpiDetect, EqualsTheSerialRunBitForBit) {
       if (ranks() > 1)
         EXPECT_NE(r.out.find(std::to_string(ranks()) + " ranks, busiest"), std::string::npos) << r.out;
     }
+}
+
+// Each rank reads its own vertex range of a binary PLY; the gathered output holds every attribute of
+// every particle in input order, byte for byte what the serial run writes. A format read on rank 0
+// gives the same.
+TEST(MpiDetect, EachRankReadsItsShareAndEveryAttributeComesBack) {
+  const test::Scratch dir;
+  io::write_particles(dir / "a3.ply", attributed(3), {});
+  io::write_particles(dir / "a2.ply", attributed(2, 11), {});
+  for (const auto& [frame, method] : {std::pair{"a3", "hpr"}, std::pair{"a2", "exact"}})
+    for (const std::string out : {"vtu", "ply"}) {
+      const std::string common = std::string(frame) + ".ply --rho 1 --threads 1 --method " + method;
+      ASSERT_EQ(dir.brink("detect " + common + " -o serial." + out).code, 0);
+      const test::Run r = mpirun(dir, "detect " + common + " -o shared." + out);
+      ASSERT_EQ(r.code, 0) << r.err;
+      EXPECT_EQ(test::slurp(dir / ("shared." + out)), test::slurp(dir / ("serial." + out))) << frame << " " << out;
+      if (ranks() > 1) {
+        EXPECT_NE(r.out.find("read by each rank"), std::string::npos) << r.out;
+      }
+    }
+  // The same particles as legacy VTK, which rank 0 reads and scatters, attributes and all.
+  io::write_particles(dir / "a3.vtk", io::read_particles(dir / "a3.ply"), {});
+  ASSERT_EQ(dir.brink("detect a3.vtk --rho 1 --threads 1 -o serial_vtk.vtu").code, 0);
+  const test::Run r = mpirun(dir, "detect a3.vtk --rho 1 --threads 1 -o shared_vtk.vtu");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(test::slurp(dir / "shared_vtk.vtu"), test::slurp(dir / "serial_vtk.vtu"));
+  if (ranks() > 1) {
+    EXPECT_NE(r.out.find("read on rank 0"), std::string::npos) << r.out;
+  }
+}
+
+// A .pvtu input of uneven pieces: each rank reads whole pieces, balanced by their bytes, and the
+// result is the serial run's on the pieces joined in order.
+TEST(MpiDetect, EachRankReadsWholePiecesOfAPvtu) {
+  const test::Scratch dir;
+  const io::ParticleData frame = attributed(3, 5);
+  const std::size_t n = frame.size();
+  std::filesystem::create_directories(dir / "in");
+  std::vector<std::filesystem::path> pieces;
+  const std::size_t cuts[] = {0, n / 10, n / 3, n / 3 + 5, 3 * n / 4, n};
+  for (std::size_t p = 0; p + 1 < std::size(cuts); ++p) {
+    std::vector<std::uint8_t> keep(n, 0);
+    std::fill(keep.begin() + cuts[p], keep.begin() + cuts[p + 1], 1);
+    pieces.push_back(dir / ("in/in_" + std::to_string(p) + ".vtu"));
+    io::write_particles(pieces.back(), frame, {}, {.keep = keep});
+  }
+  io::write_pvtu_index(dir / "in.pvtu", pieces, io::piece_arrays(pieces[0], frame, {}));
+  ASSERT_EQ(io::read_particles(dir / "in.pvtu").coordinates, frame.coordinates);
+  for (const std::string method : {"hpr", "exact"}) {
+    const std::string common = "detect in.pvtu --rho 1 --threads 1 --method " + method;
+    ASSERT_EQ(dir.brink(common + " -o serial.vtu").code, 0);
+    const test::Run r = mpirun(dir, common + " -o shared.vtu");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(test::slurp(dir / "shared.vtu"), test::slurp(dir / "serial.vtu")) << method;
+    if (ranks() > 1) {
+        EXPECT_NE(r.out.find("read by each rank"), std::string::npos) << r.out;
+      }
+  }
+}
+
+// -o OUT.pvtu: one piece per rank, OUT/OUT_<rank>.vtu, with the owned particles, every attribute,
+// 'boundary' and 'input_index'; read back by brink, by VTK's parallel reader and piece by piece by
+// meshio, the labels in input order are the serial run's.
+TEST(MpiDetect, WritesOnePiecePerRankUnderAPvtuIndex) {
+  const test::Scratch dir;
+  const io::ParticleData frame = attributed(3);
+  io::write_particles(dir / "f3.ply", frame, {});
+  ASSERT_EQ(dir.brink("detect f3.ply --rho 1 --threads 1 -o serial.txt").code, 0);
+  const std::string serial = label_string(dir / "serial.txt");
+  const test::Run r = mpirun(dir, "detect f3.ply --rho 1 --threads 1 -o out.pvtu");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::vector<std::filesystem::path> expected;
+  for (int rank = 0; rank < ranks(); ++rank)
+    expected.push_back(dir / ("out/out_" + std::to_string(rank) + ".vtu"));
+  EXPECT_EQ(io::pvtu_pieces(dir / "out.pvtu"), expected);
+
+  const io::ParticleData back = io::read_particles(dir / "out.pvtu");
+  ASSERT_EQ(back.size(), frame.size());
+  const std::vector<io::AttributeValues> values = io::attribute_values(back);
+  const auto find = [&](const std::string& name) {
+    for (const auto& v : values)
+      if (v.info.name == name) return v;
+    ADD_FAILURE() << "no attribute " << name;
+    return values.front();
+  };
+  const io::AttributeValues index = find("input_index"), boundary = find("boundary"), id = find("id");
+  ASSERT_EQ(index.info.type, "uint64");
+  std::string labels(frame.size(), '?');
+  std::vector<std::uint8_t> seen(frame.size(), 0);
+  for (std::size_t i = 0; i < back.size(); ++i) {
+    std::uint64_t at = 0;
+    std::int32_t particle_id = 0;
+    std::memcpy(&at, index.bytes.data() + 8 * i, 8);
+    std::memcpy(&particle_id, id.bytes.data() + 4 * i, 4);
+    ASSERT_LT(at, frame.size());
+    EXPECT_EQ(seen[at]++, 0);
+    labels[at] = static_cast<char>('0' + static_cast<int>(boundary.bytes[i]));
+    EXPECT_EQ(particle_id, static_cast<std::int32_t>(at * 7 + 3));  // the attribute came with its particle
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(back.coordinates[3 * i + k], frame.coordinates[3 * at + k]);
+  }
+  EXPECT_EQ(labels, serial);
+
+  const std::string readers = "cd '" + dir.path().string() + "' && /usr/bin/python3 '" BRINK_SOURCE_DIR
+                              "/tests/mpi/read_pvtu.py' out.pvtu > readers.txt 2> readers.err";
+  ASSERT_EQ(std::system(readers.c_str()), 0) << test::slurp(dir / "readers.err");
+  EXPECT_EQ(test::slurp(dir / "readers.txt"), "vtk " + serial + "\nmeshio " + serial + "\n");
+}
+
+// A piece that cannot be written (a folder is in its way) ends every rank with one message and
+// leaves neither the index nor any other rank's piece.
+TEST(MpiDetect, APieceThatCannotBeWrittenLeavesNoIndexAndNoPieces) {
+  const test::Scratch dir;
+  write_frame(dir, "f3.ply", test::share_frame(3), 3);
+  const std::string blocked = "out/out_" + std::to_string(ranks() - 1) + ".vtu";
+  std::filesystem::create_directories(dir / blocked);
+  const test::Run r = mpirun(dir, "detect f3.ply --rho 1 --threads 1 -o out.pvtu");
+  EXPECT_EQ(r.code, 1) << r.err;
+  const std::size_t first = r.err.find("brink: error:");
+  ASSERT_NE(first, std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("brink: error:", first + 1), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(blocked), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out.pvtu"));
+  std::vector<std::string> left;
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "out"))
+    left.push_back(entry.path().filename().string());
+  EXPECT_EQ(left, std::vector<std::string>{std::filesystem::path(blocked).filename().string()});
+}
+
+// A bad vertex in the last rank's share, a truncated PLY and a .pvtu with a missing piece: every
+// rank ends with one message, the serial run's, naming the file and the place.
+TEST(MpiDetect, ABadShareOnAnyRankEndsEveryRankWithTheSerialMessage) {
+  const test::Scratch dir;
+  io::ParticleData bad = attributed(3);
+  const std::size_t last = bad.size() - 3;
+  bad.coordinates[3 * last + 1] = std::nan("");
+  io::write_particles(dir / "bad.ply", bad, {});
+  io::write_particles(dir / "good.ply", attributed(3), {});
+  const std::string full = test::slurp(dir / "good.ply");
+  dir.write("short.ply", full.substr(0, full.size() - 1000));
+  std::filesystem::create_directories(dir / "gone");
+  io::write_particles(dir / "gone/gone_0.vtu", attributed(3), {});
+  io::write_pvtu_index(dir / "gone.pvtu",
+                       std::vector<std::filesystem::path>{dir / "gone/gone_0.vtu", dir / "gone/gone_1.vtu"},
+                       io::piece_arrays(dir / "gone/gone_0.vtu", attributed(3), {}));
+  for (const std::string input : {"bad.ply", "short.ply", "gone.pvtu"}) {
+    const std::string args = "detect " + input + " --rho 1 --threads 1 -o out.vtu";
+    const test::Run serial = dir.brink(args);
+    ASSERT_EQ(serial.code, 1) << serial.err;
+    const test::Run r = mpirun(dir, args);
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_EQ(r.err, serial.err) << input;
+    EXPECT_NE(r.err.find(input), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out.vtu")) << input;
+  }
+  EXPECT_NE(dir.brink("detect bad.ply --rho 1 -o out.vtu").err.find("vertex " + std::to_string(last) + ": y is nan"),
+            std::string::npos);
 }
 
 TEST(MpiDetect, ACutThroughADenseDropletChangesNothing) {
@@ -142,7 +331,9 @@ int pvd_count(const std::filesystem::path& dir) {
 }
 
 // main's detect options under mpirun: --rho auto, --times and --compress on a shared frame; a farm of
-// .vtu outputs writes the frames but no .pvd (docs/scaling.md, limits) and refuses --keep-going.
+// .vtu outputs writes the frames and the serial run's .pvd; with --keep-going a bad frame is
+// reported, the others done and listed in the .pvd, and the run ends with the serial total line and
+// exit 1.
 TEST(MpiDetect, SerialOptionsReachTheSharedFrameAndTheFarm) {
   const test::Scratch dir;
   write_frame(dir, "f3.ply", test::share_frame(3), 3);
@@ -153,20 +344,35 @@ TEST(MpiDetect, SerialOptionsReachTheSharedFrameAndTheFarm) {
   EXPECT_EQ(test::slurp(dir / "shared.vtu"), test::slurp(dir / "serial.vtu"));
 
   write_frame(dir, "f2.ply", test::share_frame(2), 2);
-  const std::string many = "detect f2.ply f3.ply --rho 1 --threads 1 --output-format vtu --output-dir ";
+  const std::string many = "detect f2.ply f3.ply --rho 1 --threads 1 --times 0.25,0.5 --output-format vtu --output-dir ";
   ASSERT_EQ(dir.brink(many + "serial").code, 0);
   ASSERT_EQ(pvd_count(dir / "serial"), 1);
   const test::Run farm = mpirun(dir, many + "farm");
   ASSERT_EQ(farm.code, 0) << farm.err;
-  for (const std::string name : {"f2.vtu", "f3.vtu"})
+  for (const std::string name : {"f2.vtu", "f3.vtu", "frames.pvd"})
     EXPECT_EQ(test::slurp(dir / ("farm/" + name)), test::slurp(dir / ("serial/" + name))) << name;
-  EXPECT_EQ(pvd_count(dir / "farm"), 0);
-  EXPECT_NE(farm.err.find("no .pvd time series under mpirun"), std::string::npos) << farm.err;
+  EXPECT_NE(test::slurp(dir / "farm/frames.pvd").find("timestep=\"0.5\""), std::string::npos);
 
-  const test::Run refused = mpirun(dir, many + "kept --keep-going");
-  EXPECT_EQ(refused.code, 1);
-  EXPECT_NE(refused.err.find("--keep-going is not available under mpirun"), std::string::npos) << refused.err;
-  EXPECT_FALSE(std::filesystem::exists(dir / "kept"));
+  dir.write("bad.xyz", "0 0 0\n1 nan 0\n2 0 0\n");
+  const std::string kept = "detect f2.ply bad.xyz f3.ply --rho 1 --threads 1 --output-format vtu --keep-going --output-dir ";
+  const test::Run serial_kept = dir.brink(kept + "serial_kept");
+  ASSERT_EQ(serial_kept.code, 1) << serial_kept.err;
+  const test::Run farm_kept = mpirun(dir, kept + "farm_kept");
+  EXPECT_EQ(farm_kept.code, 1) << farm_kept.err;
+  EXPECT_NE(farm_kept.err.find("bad.xyz: line 2"), std::string::npos) << farm_kept.err;
+  EXPECT_NE(farm_kept.err.find("(--keep-going: next frame)"), std::string::npos) << farm_kept.err;
+  EXPECT_NE(farm_kept.err.find("1 of 3 frames failed: bad.xyz"), std::string::npos) << farm_kept.err;
+  EXPECT_NE(farm_kept.out.find("total: 2 frames, "), std::string::npos) << farm_kept.out;
+  EXPECT_NE(farm_kept.out.find(", 1 failed"), std::string::npos) << farm_kept.out;
+  for (const std::string name : {"f2.vtu", "f3.vtu"})
+    EXPECT_EQ(test::slurp(dir / ("farm_kept/" + name)), test::slurp(dir / ("serial_kept/" + name))) << name;
+  EXPECT_FALSE(std::filesystem::exists(dir / "farm_kept/bad.vtu"));
+  // The serial batch too lists the frames that succeeded.
+  const std::string pvd = test::slurp(dir / "serial_kept/frames.pvd");
+  EXPECT_NE(pvd.find("f2.vtu"), std::string::npos) << pvd;
+  EXPECT_NE(pvd.find("f3.vtu"), std::string::npos) << pvd;
+  EXPECT_EQ(pvd.find("bad.vtu"), std::string::npos) << pvd;
+  EXPECT_EQ(test::slurp(dir / "farm_kept/frames.pvd"), pvd);
 }
 
 TEST(MpiDetect, ABadInputEndsEveryRankWithOneMessage) {

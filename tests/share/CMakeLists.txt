@@ -1,1 +1,2 @@
 brink_add_test(share_tests share_test.cpp)
+brink_add_test(partial_read_tests partial_read_test.cpp)

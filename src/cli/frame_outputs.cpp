@@ -1,0 +1,77 @@
+#include "cli/frame_outputs.hpp"
+
+#include <numeric>
+#include <vector>
+
+#include "brink/error.hpp"
+#include "brink/normals.hpp"
+#include "cli/common_options.hpp"
+#include "cli/normal_columns.hpp"
+#include "cli/paths.hpp"
+#include "io/partial_read.hpp"
+
+namespace brink::cli {
+
+namespace fs = std::filesystem;
+
+bool is_pvtu(const fs::path& output) {
+  std::string ext = output.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".pvtu";
+}
+
+fs::path pvtu_piece(const fs::path& index, int rank) {
+  const std::string stem = index.stem().string();
+  return index.parent_path() / stem / (stem + "_" + std::to_string(rank) + ".vtu");
+}
+
+io::ParticleData with_input_index(const io::ParticleData& data, std::span<const std::uint64_t> index) {
+  io::ParticleData out = data;
+  const io::AttributeValues values{{"input_index", "uint64", 1}, std::as_bytes(index)};
+  io::set_attributes(out, std::span<const io::AttributeValues>(&values, 1));
+  return out;
+}
+
+void write_frame_outputs(const std::string& input, const fs::path& output, const io::ParticleData& data,
+                         std::span<const std::uint8_t> is_boundary, double rho, const FrameOutputOptions& options,
+                         const std::function<void(io::OutputSet&)>& also) {
+  const io::LabelColumn column{"boundary", is_boundary};
+  const std::span<const io::LabelColumn> labels(&column, 1);
+  io::WriteOptions write;
+  write.compress = options.compress;
+  write.label_colours = options.label_colours;
+  if (options.boundary_only) write.keep = is_boundary;
+  io::OutputSet written;
+  if (is_pvtu(output)) {
+    // One piece, as one MPI rank writes it; the index only after the piece is in place.
+    std::vector<std::uint64_t> index(data.size());
+    std::iota(index.begin(), index.end(), std::uint64_t{0});
+    const io::ParticleData indexed = with_input_index(data, index);
+    const fs::path piece = pvtu_piece(output, 0);
+    create_output_dir(piece.parent_path());
+    written.write(piece, indexed, labels, write);
+    if (also) also(written);
+    written.commit();
+    try {
+      const std::vector<io::PieceArray> arrays = io::piece_arrays(piece, indexed, labels);
+      io::write_pvtu_index(output, std::span<const fs::path>(&piece, 1), arrays);
+    } catch (...) {
+      std::error_code ec;
+      fs::remove(piece, ec);
+      throw;
+    }
+    return;
+  }
+  if (options.normals) {
+    const std::vector<double> normals = naming_file(input, [&] {
+      return boundary_normals(data.coordinates, data.dim, is_boundary, {.rho = rho, .threads = options.threads});
+    });
+    written.write(output, with_normals(data, normals), labels, write);
+  } else {
+    written.write(output, data, labels, write);
+  }
+  if (also) also(written);
+  written.commit();
+}
+
+}  // namespace brink::cli

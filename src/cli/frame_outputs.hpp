@@ -1,0 +1,40 @@
+// What detect writes for one frame: the particles with every attribute and the 'boundary' labels
+// (with --normals also the normals; with --viewpoints the viewpoints beside them), all or none.
+// Shared by the serial frame loop and the MPI driver's gathered output. A .pvtu output is an index
+// over pieces in a folder beside it: OUT.pvtu lists OUT/OUT_<rank>.vtu, one per MPI rank (one piece
+// without MPI), each holding its particles plus 'input_index' (their place in the input).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <span>
+#include <string>
+
+#include "brink/io.hpp"
+
+namespace brink::cli {
+
+struct FrameOutputOptions {
+  bool boundary_only = false;
+  bool normals = false;
+  bool compress = false;
+  bool label_colours = false;
+  int threads = 0;  // for the normals
+};
+
+// Writes `output` for the particles of `input` (for messages) with their flags; `also` may add
+// further outputs (the viewpoints) to the set, which is committed only once every one was written.
+// Throws InputError naming the file.
+void write_frame_outputs(const std::string& input, const std::filesystem::path& output,
+                         const io::ParticleData& data, std::span<const std::uint8_t> is_boundary, double rho,
+                         const FrameOutputOptions& options,
+                         const std::function<void(io::OutputSet&)>& also = {});
+
+bool is_pvtu(const std::filesystem::path& output);
+// The piece of `rank` under a .pvtu index: OUT.pvtu -> OUT/OUT_<rank>.vtu.
+std::filesystem::path pvtu_piece(const std::filesystem::path& index, int rank);
+// `data` with the attribute input_index (uint64): first, first + 1, ... or the given indices.
+io::ParticleData with_input_index(const io::ParticleData& data, std::span<const std::uint64_t> index);
+
+}  // namespace brink::cli

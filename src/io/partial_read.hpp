@@ -1,0 +1,58 @@
+// Reading a share of a particle file without the rest, for readers that split one frame between them
+// (brink's MPI ranks): the vertices [begin, end) of a binary PLY by byte offsets, and the pieces of a
+// .pvtu. Each share is exactly what read_particles() gives for those particles of the whole file.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "brink/io.hpp"
+
+namespace brink::io {
+
+// The vertex count of a PLY whose vertices can be read by byte range: binary, fixed-size vertex
+// records, only fixed-size elements before the vertices, and a dimension the header decides
+// (options.dim = 2 on a file with a z that is not brink's own 2-D mark needs every particle to choose
+// what to drop). nullopt for any other PLY: it has to be read whole. Throws InputError naming the file
+// for a missing or unreadable file, a malformed header, no vertices, and a body shorter than the
+// header says.
+std::optional<std::size_t> ply_vertex_range_count(const std::filesystem::path& path, const ReadOptions& options);
+
+// The vertices [begin, end) of such a PLY (begin < end <= count), as read_particles() reads them
+// from the whole file: the same coordinates and attributes, and messages that give a vertex's index
+// in the whole file. Reads the header and those vertices' bytes only.
+ParticleData read_ply_vertex_range(const std::filesystem::path& path, std::size_t begin, std::size_t end,
+                                   const ReadOptions& options);
+
+// A .pvtu's pieces, in file order, each resolved against the .pvtu's folder. Throws InputError naming
+// the file and line for malformed XML, a VTKFile that is not a PUnstructuredGrid, a Piece without
+// Source, and no pieces.
+std::vector<std::filesystem::path> pvtu_pieces(const std::filesystem::path& path);
+
+// `piece` appended to `into` (a piece of `whole`, for messages): the same dimension and the same
+// attributes (names, types and components, in the same order) or InputError naming the piece.
+void append_piece(ParticleData& into, const ParticleData& piece, const std::filesystem::path& whole);
+
+// One PointData array of the pieces, as the .pvtu index declares it.
+struct PieceArray {
+  std::string name;
+  std::string type;  // VTK XML's name: Int8 ... Float64
+  int components = 1;
+};
+
+// The arrays a .vtu written by write_particles() holds for `data` and `labels`, as the .pvtu index
+// declares them.
+std::vector<PieceArray> piece_arrays(const std::filesystem::path& target, const ParticleData& data,
+                                     std::span<const LabelColumn> labels);
+
+// Writes a .pvtu index (atomically) over `pieces` (.vtu files; written relative to the index's folder)
+// whose point data are `arrays`. Throws InputError as write_particles does.
+void write_pvtu_index(const std::filesystem::path& path, std::span<const std::filesystem::path> pieces,
+                      std::span<const PieceArray> arrays);
+
+}  // namespace brink::io

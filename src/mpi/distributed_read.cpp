@@ -1,0 +1,222 @@
+#include "mpi/distributed_read.hpp"
+
+#include <time.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <limits>
+#include <numeric>
+
+#include "brink/error.hpp"
+#include "io/partial_read.hpp"
+#include "mpi/collective.hpp"
+
+namespace brink::mpi {
+namespace {
+
+constexpr int kScatterTag = 21;
+
+double cpu_now() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+enum class Kind : int { whole = 0, ply = 1, pvtu = 2 };
+
+Kind kind_of(const std::string& path, const io::ReadOptions& options) {
+  const std::string& f = options.format;
+  const std::string ext = lower_extension(path);
+  if (f == "ply" || (f.empty() && ext == ".ply")) return Kind::ply;
+  if (f == "pvtu" || (f.empty() && ext == ".pvtu")) return options.dim == 2 ? Kind::whole : Kind::pvtu;
+  return Kind::whole;
+}
+
+// This rank's share of `n` items: [n r / P, n (r + 1) / P).
+std::pair<std::uint64_t, std::uint64_t> equal_run(std::uint64_t n, int rank, int size) {
+  // floor(n r / P) without the overflow of n r.
+  const auto at = [&](std::uint64_t r) {
+    const std::uint64_t p = static_cast<std::uint64_t>(size);
+    return n / p * r + n % p * r / p;
+  };
+  return {at(static_cast<std::uint64_t>(rank)), at(static_cast<std::uint64_t>(rank) + 1)};
+}
+
+// The pieces of a .pvtu for this rank: consecutive pieces, each to the rank in whose equal share of
+// the bytes its middle byte lies.
+std::vector<std::filesystem::path> my_pieces(MPI_Comm comm, const std::string& path, int root) {
+  const int me = rank_of(comm), size = size_of(comm);
+  std::string names;
+  std::vector<std::uint64_t> bytes;
+  agree(comm, [&] {
+    if (me != root) return;
+    for (const auto& piece : io::pvtu_pieces(path)) {
+      // A piece that is missing counts 0 bytes here; the rank that reads it reports it as the serial
+      // reader does.
+      std::error_code ec;
+      const std::uint64_t b = std::filesystem::file_size(piece, ec);
+      names += piece.string() + '\0';
+      bytes.push_back(ec ? 0 : b);
+    }
+  });
+  names = broadcast(comm, names, root);
+  std::uint64_t count = bytes.size();
+  MPI_Bcast(&count, 1, MPI_UINT64_T, root, comm);
+  bytes.resize(count);
+  MPI_Bcast(bytes.data(), static_cast<int>(count), MPI_UINT64_T, root, comm);
+  const long double total = std::accumulate(bytes.begin(), bytes.end(), 0.0L);
+  std::vector<std::filesystem::path> mine;
+  long double before = 0;
+  std::size_t at = 0;
+  for (std::uint64_t p = 0; p < count; ++p) {
+    const std::size_t end = names.find('\0', at);
+    const long double middle = before + bytes[p] / 2.0L;
+    const int owner = total > 0 ? std::min(size - 1, static_cast<int>(middle * size / total))
+                                : static_cast<int>(p * size / count);
+    if (owner == me) mine.emplace_back(names.substr(at, end - at));
+    before += bytes[p];
+    at = end + 1;
+  }
+  return mine;
+}
+
+io::ParticleData read_pieces(const std::string& path, const std::vector<std::filesystem::path>& pieces,
+                             const io::ReadOptions& options) {
+  io::ParticleData whole;
+  io::ReadOptions piece_options = options;
+  piece_options.format = "vtkxml";
+  for (std::size_t p = 0; p < pieces.size(); ++p) {
+    io::ParticleData piece = io::read_particles(pieces[p], piece_options);
+    if (p == 0)
+      whole = std::move(piece);
+    else
+      io::append_piece(whole, piece, path);
+  }
+  return whole;
+}
+
+// The root's read of the whole file, sent out in equal runs.
+void scatter_whole(MPI_Comm comm, ReadShare& share, const std::function<io::ParticleData()>& read_whole,
+                   int root) {
+  const int me = rank_of(comm), size = size_of(comm);
+  io::ParticleData data;
+  agree(comm, [&] {
+    if (me == root) data = read_whole();
+  });
+  share.layout = agree_layout(comm, data, "");
+  share.total = data.size();
+  MPI_Bcast(&share.total, 1, MPI_UINT64_T, root, comm);
+  const int dim = share.layout.dim;
+  const std::size_t record = share.layout.bytes;
+  const auto [first, end] = equal_run(share.total, me, size);
+  share.first = first;
+  if (me == root) {
+    for (int r = 0; r < size; ++r) {
+      const auto [b, e] = equal_run(share.total, r, size);
+      std::vector<std::byte> records = pack_records(data, share.layout, b, e);
+      if (r == root) {
+        share.coordinates.assign(data.coordinates.begin() + b * dim, data.coordinates.begin() + e * dim);
+        share.records = std::move(records);
+        continue;
+      }
+      send_bytes(comm, &data.coordinates[b * dim], (e - b) * dim * sizeof(double), r, kScatterTag);
+      send_bytes(comm, records.data(), records.size(), r, kScatterTag);
+    }
+  } else {
+    share.coordinates.resize((end - first) * dim);
+    share.records.resize((end - first) * record);
+    receive_bytes(comm, share.coordinates.data(), share.coordinates.size() * sizeof(double), root, kScatterTag);
+    receive_bytes(comm, share.records.data(), share.records.size(), root, kScatterTag);
+  }
+}
+
+}  // namespace
+
+bool per_rank_readable(const std::string& path, const io::ReadOptions& options) {
+  switch (kind_of(path, options)) {
+    case Kind::ply:
+      return io::ply_vertex_range_count(path, options).has_value();
+    case Kind::pvtu:
+      return true;
+    case Kind::whole:
+      return false;
+  }
+  return false;
+}
+
+ReadShare read_shared(MPI_Comm comm, const std::string& path, const io::ReadOptions& options, bool per_rank,
+                      const std::function<io::ParticleData()>& read_whole, int root) {
+  const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = cpu_now();
+  const int me = rank_of(comm), size = size_of(comm);
+  ReadShare share;
+  // The root looks at the file first: whether it can be shared, and a PLY's vertex count.
+  int kind = static_cast<int>(Kind::whole);
+  std::uint64_t vertices = 0;
+  agree(comm, [&] {
+    if (me != root || !per_rank) return;
+    kind = static_cast<int>(kind_of(path, options));
+    if (kind == static_cast<int>(Kind::ply)) {
+      const auto count = io::ply_vertex_range_count(path, options);
+      if (count)
+        vertices = *count;
+      else
+        kind = static_cast<int>(Kind::whole);
+    }
+  });
+  MPI_Bcast(&kind, 1, MPI_INT, root, comm);
+  MPI_Bcast(&vertices, 1, MPI_UINT64_T, root, comm);
+
+  if (kind == static_cast<int>(Kind::whole)) {
+    scatter_whole(comm, share, read_whole, root);
+  } else {
+    share.per_rank = true;
+    io::ParticleData data;
+    if (kind == static_cast<int>(Kind::ply)) {
+      const auto [begin, end] = equal_run(vertices, me, size);
+      agree(comm, [&] {
+        if (begin < end) data = io::read_ply_vertex_range(path, begin, end, options);
+      });
+      share.first = begin;
+      share.total = vertices;
+    } else {
+      const std::vector<std::filesystem::path> pieces = my_pieces(comm, path, root);
+      agree(comm, [&] {
+        if (!pieces.empty()) data = read_pieces(path, pieces, options);
+      });
+      std::uint64_t n = data.size();
+      MPI_Exscan(&n, &share.first, 1, MPI_UINT64_T, MPI_SUM, comm);
+      if (me == 0) share.first = 0;
+      MPI_Allreduce(&n, &share.total, 1, MPI_UINT64_T, MPI_SUM, comm);
+      if (share.total == 0) throw InputError(path + ": no particles in any piece");
+    }
+    share.layout = agree_layout(comm, data, path);
+    share.records = pack_records(data, share.layout, 0, data.size());
+    share.coordinates = std::move(data.coordinates);
+  }
+
+  // The extent, for the planar check.
+  const int dim = share.layout.dim;
+  const double inf = std::numeric_limits<double>::infinity();
+  share.lower = {inf, inf, inf};
+  share.upper = {-inf, -inf, -inf};
+  for (std::size_t i = 0; i < share.size(); ++i)
+    for (int a = 0; a < dim; ++a) {
+      share.lower[a] = std::min(share.lower[a], share.coordinates[i * dim + a]);
+      share.upper[a] = std::max(share.upper[a], share.coordinates[i * dim + a]);
+    }
+  MPI_Allreduce(MPI_IN_PLACE, share.lower.data(), 3, MPI_DOUBLE, MPI_MIN, comm);
+  MPI_Allreduce(MPI_IN_PLACE, share.upper.data(), 3, MPI_DOUBLE, MPI_MAX, comm);
+  share.read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  share.read_cpu_seconds = cpu_now() - cpu_start;
+  return share;
+}
+
+}  // namespace brink::mpi
