@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <regex>
+#include <sstream>
 
 #include "brink/io.hpp"
 #include "cli/cli_support.hpp"
@@ -71,6 +72,22 @@ std::string label_string(const std::filesystem::path& txt) {
   for (const char c : test::slurp(txt))
     if (c == '0' || c == '1') labels += c;
   return labels;
+}
+
+// The text of the one .pvd in `dir` ("" when there is none).
+std::string pvd_text(const std::filesystem::path& dir) {
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (entry.path().extension() == ".pvd") return test::slurp(entry.path());
+  return "";
+}
+
+// The "brink:" lines of a run's stderr (mpiexec adds its own report of the exit code).
+std::string brink_lines(const std::string& err) {
+  std::string lines, line;
+  std::istringstream in(err);
+  while (std::getline(in, line))
+    if (line.rfind("brink:", 0) == 0) lines += line + "\n";
+  return lines;
 }
 
 // A dense droplet (spacing 0.35, most of the particles) inside the cavity of the share frame: a
@@ -250,14 +267,15 @@ TEST(MpiDetect, ABadShareOnAnyRankEndsEveryRankWithTheSerialMessage) {
   io::write_pvtu_index(dir / "gone.pvtu",
                        std::vector<std::filesystem::path>{dir / "gone/gone_0.vtu", dir / "gone/gone_1.vtu"},
                        io::piece_arrays(dir / "gone/gone_0.vtu", attributed(3), {}));
-  for (const std::string input : {"bad.ply", "short.ply", "gone.pvtu"}) {
-    const std::string args = "detect " + input + " --rho 1 --threads 1 -o out.vtu";
+  for (const auto& [input, named] : {std::pair{"bad.ply", "bad.ply: vertex "}, std::pair{"short.ply", "short.ply: vertex "},
+                                      std::pair{"gone.pvtu", "gone/gone_1.vtu: cannot open"}}) {
+    const std::string args = std::string("detect ") + input + " --rho 1 --threads 1 -o out.vtu";
     const test::Run serial = dir.brink(args);
     ASSERT_EQ(serial.code, 1) << serial.err;
     const test::Run r = mpirun(dir, args);
     EXPECT_EQ(r.code, 1) << r.err;
-    EXPECT_EQ(r.err, serial.err) << input;
-    EXPECT_NE(r.err.find(input), std::string::npos) << r.err;
+    EXPECT_EQ(brink_lines(r.err), serial.err) << input;
+    EXPECT_NE(r.err.find(named), std::string::npos) << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "out.vtu")) << input;
   }
   EXPECT_NE(dir.brink("detect bad.ply --rho 1 -o out.vtu").err.find("vertex " + std::to_string(last) + ": y is nan"),
@@ -349,9 +367,11 @@ TEST(MpiDetect, SerialOptionsReachTheSharedFrameAndTheFarm) {
   ASSERT_EQ(pvd_count(dir / "serial"), 1);
   const test::Run farm = mpirun(dir, many + "farm");
   ASSERT_EQ(farm.code, 0) << farm.err;
-  for (const std::string name : {"f2.vtu", "f3.vtu", "frames.pvd"})
+  for (const std::string name : {"f2.vtu", "f3.vtu"})
     EXPECT_EQ(test::slurp(dir / ("farm/" + name)), test::slurp(dir / ("serial/" + name))) << name;
-  EXPECT_NE(test::slurp(dir / "farm/frames.pvd").find("timestep=\"0.5\""), std::string::npos);
+  EXPECT_EQ(pvd_text(dir / "farm"), pvd_text(dir / "serial"));
+  EXPECT_NE(pvd_text(dir / "farm").find("timestep=\"0.5\" group=\"\" part=\"0\" file=\"f3.vtu\""), std::string::npos)
+      << pvd_text(dir / "farm");
 
   dir.write("bad.xyz", "0 0 0\n1 nan 0\n2 0 0\n");
   const std::string kept = "detect f2.ply bad.xyz f3.ply --rho 1 --threads 1 --output-format vtu --keep-going --output-dir ";
@@ -368,11 +388,11 @@ TEST(MpiDetect, SerialOptionsReachTheSharedFrameAndTheFarm) {
     EXPECT_EQ(test::slurp(dir / ("farm_kept/" + name)), test::slurp(dir / ("serial_kept/" + name))) << name;
   EXPECT_FALSE(std::filesystem::exists(dir / "farm_kept/bad.vtu"));
   // The serial batch too lists the frames that succeeded.
-  const std::string pvd = test::slurp(dir / "serial_kept/frames.pvd");
+  const std::string pvd = pvd_text(dir / "serial_kept");
   EXPECT_NE(pvd.find("f2.vtu"), std::string::npos) << pvd;
   EXPECT_NE(pvd.find("f3.vtu"), std::string::npos) << pvd;
   EXPECT_EQ(pvd.find("bad.vtu"), std::string::npos) << pvd;
-  EXPECT_EQ(test::slurp(dir / "farm_kept/frames.pvd"), pvd);
+  EXPECT_EQ(pvd_text(dir / "farm_kept"), pvd);
 }
 
 TEST(MpiDetect, ABadInputEndsEveryRankWithOneMessage) {
