@@ -25,12 +25,17 @@ fs::path pvtu_piece(const fs::path& index, int rank) {
   return index.parent_path() / stem / (stem + "_" + std::to_string(rank) + ".vtu");
 }
 
+namespace {
+
+// `data` with the attribute input_index (uint64), as the MPI ranks' pieces have it.
 io::ParticleData with_input_index(const io::ParticleData& data, std::span<const std::uint64_t> index) {
   io::ParticleData out = data;
   const io::AttributeValues values{{"input_index", "uint64", 1}, std::as_bytes(index)};
   io::set_attributes(out, std::span<const io::AttributeValues>(&values, 1));
   return out;
 }
+
+}  // namespace
 
 void write_frame_outputs(const std::string& input, const fs::path& output, const io::ParticleData& data,
                          std::span<const std::uint8_t> is_boundary, double rho, const FrameOutputOptions& options,

@@ -34,7 +34,5 @@ void write_frame_outputs(const std::string& input, const std::filesystem::path& 
 bool is_pvtu(const std::filesystem::path& output);
 // The piece of `rank` under a .pvtu index: OUT.pvtu -> OUT/OUT_<rank>.vtu.
 std::filesystem::path pvtu_piece(const std::filesystem::path& index, int rank);
-// `data` with the attribute input_index (uint64): first, first + 1, ... or the given indices.
-io::ParticleData with_input_index(const io::ParticleData& data, std::span<const std::uint64_t> index);
 
 }  // namespace brink::cli

@@ -73,7 +73,7 @@ int receive_line(std::string& line, bool wait) {
 // are renamed into place only once all were written, and rank 0 writes the index last. A failure at
 // any step removes the pieces already in place, so an index never lists a missing piece.
 void write_pieces(MPI_Comm comm, const DistributedFrame& frame, const mpi::RecordLayout& layout,
-                  const mpi::OwnedShare& owned) {
+                  mpi::OwnedShare& owned) {
   const int me = mpi::rank_of(comm), size = mpi::size_of(comm);
   const std::filesystem::path piece = pvtu_piece(frame.output, me);
   const std::filesystem::path folder = piece.parent_path();
@@ -94,8 +94,9 @@ void write_pieces(MPI_Comm comm, const DistributedFrame& frame, const mpi::Recor
   try {
     mpi::agree(comm, [&] {
       if (!mine) return;
-      io::ParticleData data = with_input_index(mpi::unpack_records(layout, owned.coordinates, owned.records),
-                                               owned.index);
+      io::ParticleData data =
+          mpi::unpack_records(layout, std::move(owned.coordinates), owned.records, &owned.index);
+      std::vector<std::byte>().swap(owned.records);
       data.source = frame.input;
       io::WriteOptions write;
       write.compress = frame.write.compress;
@@ -119,7 +120,8 @@ void write_pieces(MPI_Comm comm, const DistributedFrame& frame, const mpi::Recor
     mpi::agree(comm, [&] {
       if (me != 0) return;
       // The arrays as every piece has them: the layout's attributes, input_index and boundary.
-      const io::ParticleData empty = with_input_index(mpi::unpack_records(layout, {}, {}), {});
+      const std::vector<std::uint64_t> no_index;
+      const io::ParticleData empty = mpi::unpack_records(layout, {}, {}, &no_index);
       const io::LabelColumn none{"boundary", {}};
       std::vector<std::filesystem::path> pieces;
       for (int r = 0; r < size; ++r)

@@ -2,11 +2,13 @@
 // known place in the file, so the share is itself a PLY (the header's vertex properties over the
 // share's records) that the serial reader reads as it reads the whole file.
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
+#include <new>
 #include <string>
 
 #include "io/formats.hpp"
@@ -124,6 +126,26 @@ std::string share_header(const PlyHeader& header, const PlyElement& vertices, st
   return s + "end_header\n";
 }
 
+// The share's bytes in pages of their own (mmap): freeing a buffer this size through malloc would
+// raise glibc's mmap threshold to it, and the detection's later buffers would then come from the
+// heap and fragment it (7 MB more peak memory per rank at 1.9M particles over 2 ranks).
+class PageBuffer {
+ public:
+  explicit PageBuffer(std::size_t size) : size_(size) {
+    void* p = ::mmap(nullptr, size, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) throw std::bad_alloc();
+    data_ = static_cast<char*>(p);
+  }
+  ~PageBuffer() { ::munmap(data_, size_); }
+  PageBuffer(const PageBuffer&) = delete;
+  PageBuffer& operator=(const PageBuffer&) = delete;
+  char* data() const { return data_; }
+
+ private:
+  char* data_ = nullptr;
+  std::size_t size_ = 0;
+};
+
 }  // namespace
 
 std::optional<std::size_t> ply_vertex_range_count(const std::filesystem::path& path, const ReadOptions& options) {
@@ -142,12 +164,13 @@ ParticleData read_ply_vertex_range(const std::filesystem::path& path, std::size_
   if (begin >= end || end > vertices.count)
     throw_internal(path, "vertex range {}..{} outside the file's {} vertices", begin, end, vertices.count);
   const std::size_t record = vertices.record_bytes(), count = end - begin;
-  std::string bytes = share_header(layout->header, vertices, count);
-  const std::size_t at = bytes.size();
-  bytes.resize(at + count * record);
-  if (file.read(layout->offset + begin * record, count * record, bytes.data() + at) != count * record)
+  const std::string header = share_header(layout->header, vertices, count);
+  const std::size_t size = header.size() + count * record;
+  const PageBuffer bytes(size);
+  std::memcpy(bytes.data(), header.data(), header.size());
+  if (file.read(layout->offset + begin * record, count * record, bytes.data() + header.size()) != count * record)
     throw_input(path, "vertex {}: unexpected end of file (the file shrank while being read)", begin);
-  return read_ply(path, bytes, options, begin);
+  return read_ply(path, std::string_view(bytes.data(), size), options, begin);
 }
 
 }  // namespace brink::io

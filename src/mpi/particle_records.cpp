@@ -109,13 +109,13 @@ std::vector<std::byte> pack_records(const io::ParticleData& data, const RecordLa
 }
 
 io::ParticleData unpack_records(const RecordLayout& layout, std::vector<double> coordinates,
-                                std::span<const std::byte> records) {
+                                std::span<const std::byte> records, const std::vector<std::uint64_t>* input_index) {
   io::ParticleData data;
   data.dim = layout.dim;
   data.time = layout.time;
   data.coordinates = std::move(coordinates);
   const std::size_t n = data.size();
-  if (layout.columns.empty()) return data;
+  if (layout.columns.empty() && !input_index) return data;
   auto store = std::make_shared<io::AttributeStore>();
   std::size_t offset = 0;
   for (const io::Attribute& c : layout.columns) {
@@ -125,6 +125,13 @@ io::ParticleData unpack_records(const RecordLayout& layout, std::vector<double> 
     for (std::size_t i = 0; i < n; ++i)
       std::memcpy(a.bytes.data() + i * width, records.data() + i * layout.bytes + offset, width);
     offset += width;
+  }
+  if (input_index) {
+    io::Attribute& index = store->items.emplace_back();
+    index.name = "input_index";
+    index.type = io::ScalarType::uint64;
+    const auto bytes = std::as_bytes(std::span<const std::uint64_t>(*input_index));
+    index.bytes.assign(bytes.begin(), bytes.end());
   }
   data.attributes = std::move(store);
   return data;

@@ -6,6 +6,7 @@
 #include <mpi.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
@@ -34,8 +35,10 @@ RecordLayout agree_layout(MPI_Comm comm, const io::ParticleData& data, const std
 std::vector<std::byte> pack_records(const io::ParticleData& data, const RecordLayout& layout, std::size_t begin,
                                     std::size_t end);
 
-// Particles of `layout` from their coordinates and records (particle-major, layout.bytes each).
+// Particles of `layout` from their coordinates and records (particle-major, layout.bytes each); with
+// `input_index` (one per particle) also the attribute input_index (uint64) after the others.
 io::ParticleData unpack_records(const RecordLayout& layout, std::vector<double> coordinates,
-                                std::span<const std::byte> records);
+                                std::span<const std::byte> records,
+                                const std::vector<std::uint64_t>* input_index = nullptr);
 
 }  // namespace brink::mpi
