@@ -40,8 +40,9 @@ int main(int argc, char** argv) {
   MPI_Barrier(comm);
   const brink::mpi::ReadShare share =
       brink::mpi::read_shared(comm, path, {}, per_rank, [&] { return brink::io::read_particles(path); });
-  const double row[6] = {static_cast<double>(share.size()), share.read_seconds, share.read_cpu_seconds, before,
-                         peak_mb(), share.per_rank ? 1.0 : 0.0};
+  const double row[6] = {
+      static_cast<double>(share.size()), share.read_seconds, share.read_cpu_seconds, before, peak_mb(),
+      share.per_rank ? 1.0 : 0.0};
   std::vector<double> rows(me == 0 ? 6 * size : 0);
   MPI_Gather(row, 6, MPI_DOUBLE, rows.data(), 6, MPI_DOUBLE, 0, comm);
   if (me == 0) {

@@ -95,8 +95,9 @@ void run_detect(const DetectArgs& args) {
   if (mpi_ranks() > 1 && !farm) {
     if (!args.viewpoints.empty())
       throw InputError("--viewpoints is not available for one frame shared by several MPI ranks");
-    return detect_distributed({inputs[0], outputs[0], time_of(0), write, args.quiet, args.mpi_read == "ranks"},
-                              args.common, method);
+    return detect_distributed(
+        {inputs[0], outputs[0], time_of(0), write, args.quiet, args.mpi_read == "ranks"}, args.common,
+        method);
   }
 
   BoundaryFinder finder;
@@ -109,9 +110,11 @@ void run_detect(const DetectArgs& args) {
     const MethodResult outcome =
         naming_file(inputs[f], [&] { return finder.run(data.coordinates, data.dim, options); });
     // Both outputs or neither: an unwritable --viewpoints file must not leave the particles written.
-    write_frame_outputs(inputs[f], outputs[f], data, outcome.is_boundary, rho, write, [&](io::OutputSet& set) {
-      if (!args.viewpoints.empty()) write_viewpoints(set, args.viewpoints, outcome.viewpoints, data.dim);
-    });
+    write_frame_outputs(inputs[f], outputs[f], data, outcome.is_boundary, rho, write,
+                        [&](io::OutputSet& set) {
+                          if (!args.viewpoints.empty())
+                            write_viewpoints(set, args.viewpoints, outcome.viewpoints, data.dim);
+                        });
     return FrameDone{{data.size(), outcome.boundary_count},
                      fmt::format("{}: {} particles, {} viewpoints ({} cavity), {} boundary, {:.3f} s",
                                  inputs[f], data.size(), outcome.viewpoint_count,
@@ -209,9 +212,10 @@ void register_detect(CLI::App& app) {
                 "Also write the outward normals of the boundary particles as attributes nx ny [nz] (zero for "
                 "interior particles; .ply/.vtk)");
   cmd->add_flag("-q,--quiet", args->quiet, "No per-frame summary");
-  cmd->add_option("--mpi-read", args->mpi_read,
-                  "Under mpirun, one frame: ranks (each rank reads its share of a binary .ply or a .pvtu; other "
-                  "formats and --rho auto are read by rank 0) or root (rank 0 reads every format and scatters it)")
+  cmd->add_option(
+         "--mpi-read", args->mpi_read,
+         "Under mpirun, one frame: ranks (each rank reads its share of a binary .ply or a .pvtu; other "
+         "formats and --rho auto are read by rank 0) or root (rank 0 reads every format and scatters it)")
       ->check(CLI::IsMember({"ranks", "root"}))
       ->capture_default_str();
   cmd->callback([args] { run_detect(*args); });

@@ -38,8 +38,8 @@ io::ParticleData with_input_index(const io::ParticleData& data, std::span<const 
 }  // namespace
 
 void write_frame_outputs(const std::string& input, const fs::path& output, const io::ParticleData& data,
-                         std::span<const std::uint8_t> is_boundary, double rho, const FrameOutputOptions& options,
-                         const std::function<void(io::OutputSet&)>& also) {
+                         std::span<const std::uint8_t> is_boundary, double rho,
+                         const FrameOutputOptions& options, const std::function<void(io::OutputSet&)>& also) {
   const io::LabelColumn column{"boundary", is_boundary};
   const std::span<const io::LabelColumn> labels(&column, 1);
   io::WriteOptions write;
@@ -69,7 +69,8 @@ void write_frame_outputs(const std::string& input, const fs::path& output, const
   }
   if (options.normals) {
     const std::vector<double> normals = naming_file(input, [&] {
-      return boundary_normals(data.coordinates, data.dim, is_boundary, {.rho = rho, .threads = options.threads});
+      return boundary_normals(data.coordinates, data.dim, is_boundary,
+                              {.rho = rho, .threads = options.threads});
     });
     written.write(output, with_normals(data, normals), labels, write);
   } else {

@@ -67,12 +67,11 @@ struct FarmedFrame {
 // batch.finish() then ends with exit 1. Returns on rank 0 which frames were done and their times.
 // Collective.
 struct FarmDone {
-  std::vector<std::uint8_t> done;             // per frame
+  std::vector<std::uint8_t> done;            // per frame
   std::vector<std::optional<double>> times;  // per frame done
 };
 FarmDone farm_batch(const std::vector<std::string>& labels,
-                                              const std::function<FarmedFrame(std::size_t)>& work, bool quiet,
-                                              Batch& batch);
+                    const std::function<FarmedFrame(std::size_t)>& work, bool quiet, Batch& batch);
 
 // farm_batch without --keep-going for commands that only print a summary line per frame.
 void farm_frames(const std::vector<std::string>& labels, const std::function<std::string(std::size_t)>& work,

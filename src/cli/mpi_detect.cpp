@@ -5,9 +5,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <cstdio>
 #include <limits>
 
 #include "brink/error.hpp"
@@ -15,13 +15,13 @@
 #include "cli/frame_outputs.hpp"
 #include "cli/mpi_cli.hpp"
 #include "cli/paths.hpp"
-#include "io/partial_read.hpp"
 #include "cli/progress.hpp"
+#include "io/partial_read.hpp"
 #include "mpi/collective.hpp"
 #include "mpi/distributed.hpp"
 #include "mpi/distributed_read.hpp"
-#include "mpi/particle_records.hpp"
 #include "mpi/frame_counter.hpp"
+#include "mpi/particle_records.hpp"
 
 namespace brink::cli {
 namespace {
@@ -146,12 +146,12 @@ void detect_distributed(const DistributedFrame& frame, const CommonArgs& common,
   const int me = mpi::rank_of(comm);
   // Each rank reads its share where the format allows; --rho auto needs every particle on one rank.
   double rho = common.rho;
-  mpi::ReadShare share =
-      mpi::read_shared(comm, frame.input, common.read_options(), frame.read_per_rank && !common.rho_auto(), [&] {
-    io::ParticleData data = read_input(frame.input, common);
-    rho = common.rho_for(data, frame.input);
-    return data;
-  });
+  mpi::ReadShare share = mpi::read_shared(comm, frame.input, common.read_options(),
+                                          frame.read_per_rank && !common.rho_auto(), [&] {
+                                            io::ParticleData data = read_input(frame.input, common);
+                                            rho = common.rho_for(data, frame.input);
+                                            return data;
+                                          });
   MPI_Bcast(&rho, 1, MPI_DOUBLE, 0, comm);
   if (frame.time) share.layout.time = frame.time;
   const int dim = share.layout.dim;
@@ -160,9 +160,10 @@ void detect_distributed(const DistributedFrame& frame, const CommonArgs& common,
     if (!share.per_rank || dim != 3) return;
     for (int axis = 0; axis < 3; ++axis)
       if (share.lower[axis] == share.upper[axis])
-        throw InputError(fmt::format("{}: planar: every particle has {} = {}, and a 3-D run would flag every "
-                                     "particle; use --dim 2",
-                                     frame.input, "xyz"[axis], share.lower[axis]));
+        throw InputError(
+            fmt::format("{}: planar: every particle has {} = {}, and a 3-D run would flag every "
+                        "particle; use --dim 2",
+                        frame.input, "xyz"[axis], share.lower[axis]));
   });
   const MethodOptions options = common.options(method, rho);
 
@@ -179,7 +180,8 @@ void detect_distributed(const DistributedFrame& frame, const CommonArgs& common,
   if (is_pvtu(frame.output)) {
     write_pieces(comm, frame, share.layout, outcome.owned);
   } else {
-    mpi::InOrder all = mpi::gather_in_order(comm, outcome.owned, outcome.particle_count, dim, share.layout.bytes);
+    mpi::InOrder all =
+        mpi::gather_in_order(comm, outcome.owned, outcome.particle_count, dim, share.layout.bytes);
     outcome.owned = {};
     mpi::agree(comm, [&] {
       if (me != 0) return;
@@ -193,9 +195,9 @@ void detect_distributed(const DistributedFrame& frame, const CommonArgs& common,
   double read[2] = {share.read_seconds, share.read_cpu_seconds};
   MPI_Allreduce(MPI_IN_PLACE, read, 2, MPI_DOUBLE, MPI_MAX, comm);
   if (me == 0 && !frame.quiet) {
-    fmt::print("{}: {} particles, {} boundary, {:.3f} s; {}; read {} in {:.3f} s ({:.3f} s CPU)\n", frame.input,
-               outcome.particle_count, outcome.boundary_count, outcome.seconds, sharing(outcome.ranks),
-               share.per_rank ? "by each rank" : "on rank 0", read[0], read[1]);
+    fmt::print("{}: {} particles, {} boundary, {:.3f} s; {}; read {} in {:.3f} s ({:.3f} s CPU)\n",
+               frame.input, outcome.particle_count, outcome.boundary_count, outcome.seconds,
+               sharing(outcome.ranks), share.per_rank ? "by each rank" : "on rank 0", read[0], read[1]);
     std::fflush(stdout);
   }
   if (me == 0) warn_boundary_fraction(frame.input, outcome.boundary_count, outcome.particle_count, rho);
@@ -228,8 +230,8 @@ FrameReport parse_report(const std::string& message, std::string& text) {
 
 }  // namespace
 
-FarmDone farm_batch(const std::vector<std::string>& labels, const std::function<FarmedFrame(std::size_t)>& work,
-                    bool quiet, Batch& batch) {
+FarmDone farm_batch(const std::vector<std::string>& labels,
+                    const std::function<FarmedFrame(std::size_t)>& work, bool quiet, Batch& batch) {
   MPI_Comm comm = MPI_COMM_WORLD;
   const int me = mpi::rank_of(comm), size = mpi::size_of(comm);
   const bool keep_going = batch.keep_going();
@@ -334,7 +336,11 @@ void farm_frames(const std::vector<std::string>& labels, const std::function<std
                  bool quiet) {
   Batch batch(labels.size(), false);
   farm_batch(
-      labels, [&](std::size_t f) { return FarmedFrame{work(f), {}, std::nullopt}; }, quiet, batch);
+      labels,
+      [&](std::size_t f) {
+        return FarmedFrame{work(f), {}, std::nullopt};
+      },
+      quiet, batch);
 }
 
 }  // namespace brink::cli

@@ -97,7 +97,8 @@ void check_outputs(const std::vector<std::string>& inputs, const std::vector<fs:
   std::vector<fs::path> all = outputs;
   for (const auto& o : outputs)
     if (o.extension() != ".pvd")
-      check_extension(o, {".txt", ".out", ".xyz", ".ply", ".vtk", ".vtu", ".vtp", ".pvtu", ".bgeo", ".bgeo.gz"});
+      check_extension(o,
+                      {".txt", ".out", ".xyz", ".ply", ".vtk", ".vtu", ".vtp", ".pvtu", ".bgeo", ".bgeo.gz"});
   if (!extra.empty()) {
     check_extension(extra, {".txt", ".xyz", ".ply", ".vtk", ".bgeo", ".bgeo.gz"});
     all.emplace_back(extra);

@@ -29,7 +29,8 @@ std::string lower_extension(const std::filesystem::path& path) {
   return dot == std::string::npos || dot == 0 ? std::string() : name.substr(dot);
 }
 
-constexpr const char* kReadFormats[] = {"text", "ply", "vtk", "vtkxml", "pvtu", "hdf5", "bgeo", "npz", "raw3f"};
+constexpr const char* kReadFormats[] = {"text", "ply",  "vtk", "vtkxml", "pvtu",
+                                        "hdf5", "bgeo", "npz", "raw3f"};
 constexpr const char* kWriteFormats[] = {"text", "xyz", "ply", "vtk", "vtu", "vtp", "bgeo", "bgeo.gz"};
 
 template <std::size_t N>
@@ -42,10 +43,11 @@ std::string read_format(const std::filesystem::path& path, const std::string& fo
   if (!format.empty()) {
     if (listed(kReadFormats, format)) return format;
     if (format == "vtu" || format == "vtp") return "vtkxml";
-    throw_input(path,
-                "unknown input format '{}' (expected text, ply, vtk, vtkxml (or vtu, vtp), pvtu, hdf5, bgeo, npz or "
-                "raw3f)",
-                format);
+    throw_input(
+        path,
+        "unknown input format '{}' (expected text, ply, vtk, vtkxml (or vtu, vtp), pvtu, hdf5, bgeo, npz or "
+        "raw3f)",
+        format);
   }
   const std::string ext = lower_extension(path);
   if (ext == ".xyz" || ext == ".txt" || ext == ".dat" || ext == ".csv") return "text";
@@ -60,11 +62,10 @@ std::string read_format(const std::filesystem::path& path, const std::string& fo
   if (ext == ".pvd")
     throw_input(path,
                 "a .pvd collection lists frames: read it with read_collection (the CLI takes it as inputs)");
-  throw_input(
-      path,
-      "unknown file extension '{}' (expected .xyz .txt .dat .csv .ply .vtk .vtu .vtp .pvtu .h5 .hdf5 .bgeo .bgeo.gz "
-      ".npz .raw3f, or name the format)",
-      ext);
+  throw_input(path,
+              "unknown file extension '{}' (expected .xyz .txt .dat .csv .ply .vtk .vtu .vtp .pvtu .h5 .hdf5 "
+              ".bgeo .bgeo.gz .npz .raw3f, or name the format)",
+              ext);
 }
 
 std::string write_format(const std::filesystem::path& path, const std::string& format) {
@@ -82,11 +83,11 @@ std::string write_format(const std::filesystem::path& path, const std::string& f
   if (ext == ".vtp") return "vtp";
   if (ext == ".bgeo") return "bgeo";
   if (ext == ".bgeo.gz") return "bgeo.gz";
-  throw_input(
-      path,
-      "unknown output extension '{}' (expected .txt .out .xyz .ply .vtk .vtu .vtp .bgeo .bgeo.gz, or name the "
-      "format)",
-      ext);
+  throw_input(path,
+              "unknown output extension '{}' (expected .txt .out .xyz .ply .vtk .vtu .vtp .bgeo .bgeo.gz, or "
+              "name the "
+              "format)",
+              ext);
 }
 
 }  // namespace
@@ -146,10 +147,11 @@ ParticleData read_two_dimensional(const std::filesystem::path& path, const std::
         const std::vector<double>& c = natural.coordinates;
         std::size_t i = 1;
         while (c[3 * i + 2] == c[2]) ++i;
-        throw_input(path,
-                    "--dim 2 would drop z, which is not constant (particle 0 has z = {}, particle {} has {}), "
-                    "and neither x nor y is; pass --drop-z (drop_z) to drop it on purpose",
-                    c[2], i, c[3 * i + 2]);
+        throw_input(
+            path,
+            "--dim 2 would drop z, which is not constant (particle 0 has z = {}, particle {} has {}), "
+            "and neither x nor y is; pass --drop-z (drop_z) to drop it on purpose",
+            c[2], i, c[3 * i + 2]);
       }
     }
   }

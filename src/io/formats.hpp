@@ -18,7 +18,8 @@ ParticleData read_text(const std::filesystem::path& path, std::string_view bytes
 ParticleData read_ply(const std::filesystem::path& path, std::string_view bytes, const ReadOptions& options,
                       std::size_t first_vertex = 0);
 ParticleData read_vtk(const std::filesystem::path& path, std::string_view bytes, const ReadOptions& options);
-ParticleData read_vtk_xml(const std::filesystem::path& path, std::string_view bytes, const ReadOptions& options);
+ParticleData read_vtk_xml(const std::filesystem::path& path, std::string_view bytes,
+                          const ReadOptions& options);
 ParticleData read_hdf5(const std::filesystem::path& path, const ReadOptions& options);
 ParticleData read_bgeo(const std::filesystem::path& path, std::string_view bytes, const ReadOptions& options);
 ParticleData read_npz(const std::filesystem::path& path, std::string_view bytes, const ReadOptions& options);

@@ -21,7 +21,8 @@ namespace brink::io {
 // what to drop). nullopt for any other PLY: it has to be read whole. Throws InputError naming the file
 // for a missing or unreadable file, a malformed header, no vertices, and a body shorter than the
 // header says.
-std::optional<std::size_t> ply_vertex_range_count(const std::filesystem::path& path, const ReadOptions& options);
+std::optional<std::size_t> ply_vertex_range_count(const std::filesystem::path& path,
+                                                  const ReadOptions& options);
 
 // The vertices [begin, end) of such a PLY (begin < end <= count), as read_particles() reads them
 // from the whole file: the same coordinates and attributes, and messages that give a vertex's index

@@ -148,7 +148,8 @@ class PageBuffer {
 
 }  // namespace
 
-std::optional<std::size_t> ply_vertex_range_count(const std::filesystem::path& path, const ReadOptions& options) {
+std::optional<std::size_t> ply_vertex_range_count(const std::filesystem::path& path,
+                                                  const ReadOptions& options) {
   const OpenFile file(path);
   const auto layout = vertex_layout(path, file, options);
   if (!layout) return std::nullopt;
@@ -168,7 +169,8 @@ ParticleData read_ply_vertex_range(const std::filesystem::path& path, std::size_
   const std::size_t size = header.size() + count * record;
   const PageBuffer bytes(size);
   std::memcpy(bytes.data(), header.data(), header.size());
-  if (file.read(layout->offset + begin * record, count * record, bytes.data() + header.size()) != count * record)
+  if (file.read(layout->offset + begin * record, count * record, bytes.data() + header.size()) !=
+      count * record)
     throw_input(path, "vertex {}: unexpected end of file (the file shrank while being read)", begin);
   return read_ply(path, std::string_view(bytes.data(), size), options, begin);
 }

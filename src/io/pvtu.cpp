@@ -45,7 +45,8 @@ void append_piece(ParticleData& into, const ParticleData& piece, const std::file
   const auto& add = piece.attributes ? piece.attributes->items : std::vector<Attribute>{};
   bool same = have.size() == add.size();
   for (std::size_t a = 0; same && a < have.size(); ++a)
-    same = have[a].name == add[a].name && have[a].type == add[a].type && have[a].components == add[a].components;
+    same =
+        have[a].name == add[a].name && have[a].type == add[a].type && have[a].components == add[a].components;
   if (!same) throw_input(whole, "piece {}: its point arrays differ from the first piece's", name);
   into.coordinates.insert(into.coordinates.end(), piece.coordinates.begin(), piece.coordinates.end());
   if (add.empty()) return;

@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <numeric>
-#include <functional>
 
 #include "brink/error.hpp"
 #include "brink/share.hpp"
@@ -221,7 +221,8 @@ InOrder gather_in_order(MPI_Comm comm, const OwnedShare& owned, std::uint64_t pa
       MPI_Send(&owned.index[at], k, MPI_UINT64_T, root, kGatherTag, comm);
       MPI_Send(&owned.coordinates[at * dim], k * dim, MPI_DOUBLE, root, kGatherTag, comm);
       MPI_Send(&owned.is_boundary[at], k, MPI_UINT8_T, root, kGatherTag, comm);
-      if (record_bytes > 0) send_bytes(comm, &owned.records[at * record_bytes], k * record_bytes, root, kGatherTag);
+      if (record_bytes > 0)
+        send_bytes(comm, &owned.records[at * record_bytes], k * record_bytes, root, kGatherTag);
     }
     agree(comm, [] {});
     return all;
@@ -242,7 +243,8 @@ InOrder gather_in_order(MPI_Comm comm, const OwnedShare& owned, std::uint64_t pa
       seen[at] = 1;
       std::copy(c + i * dim, c + (i + 1) * dim, &all.coordinates[at * dim]);
       all.is_boundary[at] = f[i];
-      if (record_bytes > 0) std::copy(r + i * record_bytes, r + (i + 1) * record_bytes, &all.records[at * record_bytes]);
+      if (record_bytes > 0)
+        std::copy(r + i * record_bytes, r + (i + 1) * record_bytes, &all.records[at * record_bytes]);
     }
   };
   place(owned.index.size(), owned.index.data(), owned.coordinates.data(), owned.is_boundary.data(),
@@ -266,7 +268,8 @@ InOrder gather_in_order(MPI_Comm comm, const OwnedShare& owned, std::uint64_t pa
     std::size_t missing = 0;
     for (const std::uint8_t s : seen) missing += s == 0;
     if (overlap || missing > 0)
-      throw InternalError("mpi: the owned particles do not cover the frame once (overlapping first_index ranges)");
+      throw InternalError(
+          "mpi: the owned particles do not cover the frame once (overlapping first_index ranges)");
   });
   return all;
 }

@@ -25,7 +25,8 @@ double cpu_now() {
 
 std::string lower_extension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
 }
 
@@ -132,7 +133,8 @@ void scatter_whole(MPI_Comm comm, ReadShare& share, const std::function<io::Part
   } else {
     share.coordinates.resize((end - first) * dim);
     share.records.resize((end - first) * record);
-    receive_bytes(comm, share.coordinates.data(), share.coordinates.size() * sizeof(double), root, kScatterTag);
+    receive_bytes(comm, share.coordinates.data(), share.coordinates.size() * sizeof(double), root,
+                  kScatterTag);
     receive_bytes(comm, share.records.data(), share.records.size(), root, kScatterTag);
   }
 }

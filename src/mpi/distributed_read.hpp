@@ -28,7 +28,9 @@ struct ReadShare {
   std::array<double, 3> lower{}, upper{};
   double read_seconds = 0.0, read_cpu_seconds = 0.0;  // this rank's reading and scattering
 
-  std::size_t size() const { return layout.dim > 0 ? coordinates.size() / static_cast<std::size_t>(layout.dim) : 0; }
+  std::size_t size() const {
+    return layout.dim > 0 ? coordinates.size() / static_cast<std::size_t>(layout.dim) : 0;
+  }
 };
 
 // Whether `path` can be read a share per rank with `options` (decided from the file name and, for a

@@ -88,14 +88,15 @@ RecordLayout agree_layout(MPI_Comm comm, const io::ParticleData& data, const std
     RecordLayout a = decode(mine), b = decode(chosen);
     a.time = b.time;
     if (encode(a) != encode(b))
-      throw InputError(file + ": " + (a.dim != b.dim ? "the pieces have different dimensions"
-                                                     : "the pieces have different point arrays"));
+      throw InputError(file + ": " +
+                       (a.dim != b.dim ? "the pieces have different dimensions"
+                                       : "the pieces have different point arrays"));
   });
   return decode(chosen);
 }
 
-std::vector<std::byte> pack_records(const io::ParticleData& data, const RecordLayout& layout, std::size_t begin,
-                                    std::size_t end) {
+std::vector<std::byte> pack_records(const io::ParticleData& data, const RecordLayout& layout,
+                                    std::size_t begin, std::size_t end) {
   std::vector<std::byte> records((end - begin) * layout.bytes);
   if (layout.bytes == 0 || begin == end) return records;
   std::size_t offset = 0;
@@ -109,7 +110,8 @@ std::vector<std::byte> pack_records(const io::ParticleData& data, const RecordLa
 }
 
 io::ParticleData unpack_records(const RecordLayout& layout, std::vector<double> coordinates,
-                                std::span<const std::byte> records, const std::vector<std::uint64_t>* input_index) {
+                                std::span<const std::byte> records,
+                                const std::vector<std::uint64_t>* input_index) {
   io::ParticleData data;
   data.dim = layout.dim;
   data.time = layout.time;

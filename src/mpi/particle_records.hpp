@@ -32,8 +32,8 @@ RecordLayout layout_of(const io::ParticleData& data);
 RecordLayout agree_layout(MPI_Comm comm, const io::ParticleData& data, const std::string& file);
 
 // The records of particles [begin, end) of `data`, whose layout is `layout`.
-std::vector<std::byte> pack_records(const io::ParticleData& data, const RecordLayout& layout, std::size_t begin,
-                                    std::size_t end);
+std::vector<std::byte> pack_records(const io::ParticleData& data, const RecordLayout& layout,
+                                    std::size_t begin, std::size_t end);
 
 // Particles of `layout` from their coordinates and records (particle-major, layout.bytes each); with
 // `input_index` (one per particle) also the attribute input_index (uint64) after the others.

@@ -138,7 +138,8 @@ TEST(MpiDetect, EachRankReadsItsShareAndEveryAttributeComesBack) {
       ASSERT_EQ(dir.brink("detect " + common + " -o serial." + out).code, 0);
       const test::Run r = mpirun(dir, "detect " + common + " -o shared." + out);
       ASSERT_EQ(r.code, 0) << r.err;
-      EXPECT_EQ(test::slurp(dir / ("shared." + out)), test::slurp(dir / ("serial." + out))) << frame << " " << out;
+      EXPECT_EQ(test::slurp(dir / ("shared." + out)), test::slurp(dir / ("serial." + out)))
+          << frame << " " << out;
       if (ranks() > 1) {
         EXPECT_NE(r.out.find("read by each rank"), std::string::npos) << r.out;
       }
@@ -178,8 +179,8 @@ TEST(MpiDetect, EachRankReadsWholePiecesOfAPvtu) {
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(test::slurp(dir / "shared.vtu"), test::slurp(dir / "serial.vtu")) << method;
     if (ranks() > 1) {
-        EXPECT_NE(r.out.find("read by each rank"), std::string::npos) << r.out;
-      }
+      EXPECT_NE(r.out.find("read by each rank"), std::string::npos) << r.out;
+    }
   }
 }
 
@@ -225,7 +226,8 @@ TEST(MpiDetect, WritesOnePiecePerRankUnderAPvtuIndex) {
   }
   EXPECT_EQ(labels, serial);
 
-  const std::string readers = "cd '" + dir.path().string() + "' && /usr/bin/python3 '" BRINK_SOURCE_DIR
+  const std::string readers = "cd '" + dir.path().string() +
+                              "' && /usr/bin/python3 '" BRINK_SOURCE_DIR
                               "/tests/mpi/read_pvtu.py' out.pvtu > readers.txt 2> readers.err";
   ASSERT_EQ(std::system(readers.c_str()), 0) << test::slurp(dir / "readers.err");
   EXPECT_EQ(test::slurp(dir / "readers.txt"), "vtk " + serial + "\nmeshio " + serial + "\n");
@@ -267,8 +269,9 @@ TEST(MpiDetect, ABadShareOnAnyRankEndsEveryRankWithTheSerialMessage) {
   io::write_pvtu_index(dir / "gone.pvtu",
                        std::vector<std::filesystem::path>{dir / "gone/gone_0.vtu", dir / "gone/gone_1.vtu"},
                        io::piece_arrays(dir / "gone/gone_0.vtu", attributed(3), {}));
-  for (const auto& [input, named] : {std::pair{"bad.ply", "bad.ply: vertex "}, std::pair{"short.ply", "short.ply: vertex "},
-                                      std::pair{"gone.pvtu", "gone/gone_1.vtu: cannot open"}}) {
+  for (const auto& [input, named] :
+       {std::pair{"bad.ply", "bad.ply: vertex "}, std::pair{"short.ply", "short.ply: vertex "},
+        std::pair{"gone.pvtu", "gone/gone_1.vtu: cannot open"}}) {
     const std::string args = std::string("detect ") + input + " --rho 1 --threads 1 -o out.vtu";
     const test::Run serial = dir.brink(args);
     ASSERT_EQ(serial.code, 1) << serial.err;
@@ -278,7 +281,8 @@ TEST(MpiDetect, ABadShareOnAnyRankEndsEveryRankWithTheSerialMessage) {
     EXPECT_NE(r.err.find(named), std::string::npos) << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "out.vtu")) << input;
   }
-  EXPECT_NE(dir.brink("detect bad.ply --rho 1 -o out.vtu").err.find("vertex " + std::to_string(last) + ": y is nan"),
+  EXPECT_NE(dir.brink("detect bad.ply --rho 1 -o out.vtu")
+                .err.find("vertex " + std::to_string(last) + ": y is nan"),
             std::string::npos);
 }
 
@@ -362,7 +366,8 @@ TEST(MpiDetect, SerialOptionsReachTheSharedFrameAndTheFarm) {
   EXPECT_EQ(test::slurp(dir / "shared.vtu"), test::slurp(dir / "serial.vtu"));
 
   write_frame(dir, "f2.ply", test::share_frame(2), 2);
-  const std::string many = "detect f2.ply f3.ply --rho 1 --threads 1 --times 0.25,0.5 --output-format vtu --output-dir ";
+  const std::string many =
+      "detect f2.ply f3.ply --rho 1 --threads 1 --times 0.25,0.5 --output-format vtu --output-dir ";
   ASSERT_EQ(dir.brink(many + "serial").code, 0);
   ASSERT_EQ(pvd_count(dir / "serial"), 1);
   const test::Run farm = mpirun(dir, many + "farm");
@@ -370,11 +375,13 @@ TEST(MpiDetect, SerialOptionsReachTheSharedFrameAndTheFarm) {
   for (const std::string name : {"f2.vtu", "f3.vtu"})
     EXPECT_EQ(test::slurp(dir / ("farm/" + name)), test::slurp(dir / ("serial/" + name))) << name;
   EXPECT_EQ(pvd_text(dir / "farm"), pvd_text(dir / "serial"));
-  EXPECT_NE(pvd_text(dir / "farm").find("timestep=\"0.5\" group=\"\" part=\"0\" file=\"f3.vtu\""), std::string::npos)
+  EXPECT_NE(pvd_text(dir / "farm").find("timestep=\"0.5\" group=\"\" part=\"0\" file=\"f3.vtu\""),
+            std::string::npos)
       << pvd_text(dir / "farm");
 
   dir.write("bad.xyz", "0 0 0\n1 nan 0\n2 0 0\n");
-  const std::string kept = "detect f2.ply bad.xyz f3.ply --rho 1 --threads 1 --output-format vtu --keep-going --output-dir ";
+  const std::string kept =
+      "detect f2.ply bad.xyz f3.ply --rho 1 --threads 1 --output-format vtu --keep-going --output-dir ";
   const test::Run serial_kept = dir.brink(kept + "serial_kept");
   ASSERT_EQ(serial_kept.code, 1) << serial_kept.err;
   const test::Run farm_kept = mpirun(dir, kept + "farm_kept");

@@ -54,8 +54,8 @@ io::ParticleData particles(std::size_t n, int dim, unsigned seed) {
     tag[i] = static_cast<std::uint8_t>(rng());
     for (int k = 0; k < 3; ++k) velocity[3 * i + k] = u(rng);
   }
-  const std::vector<io::AttributeValues> all = {values("rho", "float32", 1, rho), values("id", "int32", 1, id),
-                                                values("tag", "uint8", 1, tag),
+  const std::vector<io::AttributeValues> all = {values("rho", "float32", 1, rho),
+                                                values("id", "int32", 1, id), values("tag", "uint8", 1, tag),
                                                 values("velocity", "float64", 3, velocity)};
   io::set_attributes(data, all);
   return data;
@@ -67,8 +67,10 @@ void expect_slice(const io::ParticleData& share, const io::ParticleData& whole, 
   ASSERT_EQ(share.dim, whole.dim);
   ASSERT_EQ(share.size(), end - begin);
   const std::size_t d = static_cast<std::size_t>(whole.dim);
-  EXPECT_TRUE(std::equal(share.coordinates.begin(), share.coordinates.end(), whole.coordinates.begin() + begin * d));
-  const std::vector<io::AttributeValues> mine = io::attribute_values(share), all = io::attribute_values(whole);
+  EXPECT_TRUE(
+      std::equal(share.coordinates.begin(), share.coordinates.end(), whole.coordinates.begin() + begin * d));
+  const std::vector<io::AttributeValues> mine = io::attribute_values(share),
+                                         all = io::attribute_values(whole);
   ASSERT_EQ(mine.size(), all.size());
   for (std::size_t a = 0; a < all.size(); ++a) {
     EXPECT_EQ(mine[a].info.name, all[a].info.name);
@@ -168,8 +170,9 @@ TEST(PartialRead, ABadVertexIsNamedByItsIndexInTheWholeFile) {
 
 TEST(PartialRead, PlysThatMustBeReadWholeSayNoAndBrokenOnesSayWhere) {
   const TempDir dir;
-  std::ofstream(dir / "ascii.ply") << "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float "
-                                      "y\nend_header\n0 0\n1 1\n";
+  std::ofstream(dir / "ascii.ply")
+      << "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float "
+         "y\nend_header\n0 0\n1 1\n";
   EXPECT_FALSE(io::ply_vertex_range_count(dir / "ascii.ply", {}).has_value());
   std::ofstream(dir / "list.ply", std::ios::binary)
       << "ply\nformat binary_little_endian 1.0\nelement face 1\nproperty list uchar int v\nelement vertex 1\n"
@@ -226,7 +229,8 @@ TEST(PartialRead, APvtuReadsAsItsPiecesJoinedInOrder) {
     io::read_particles(dir / "run.pvtu");
     ADD_FAILURE() << "mismatched pieces were joined";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("run_1.vtu: its point arrays differ"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("run_1.vtu: its point arrays differ"), std::string::npos)
+        << e.what();
   }
 }
 
