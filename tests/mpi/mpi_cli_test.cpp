@@ -168,7 +168,9 @@ TEST(MpiDetect, EachRankReadsWholePiecesOfAPvtu) {
     std::vector<std::uint8_t> keep(n, 0);
     std::fill(keep.begin() + cuts[p], keep.begin() + cuts[p + 1], 1);
     pieces.push_back(dir / ("in/in_" + std::to_string(p) + ".vtu"));
-    io::write_particles(pieces.back(), frame, {}, {.keep = keep});
+    io::WriteOptions only;
+    only.keep = keep;
+    io::write_particles(pieces.back(), frame, {}, only);
   }
   io::write_pvtu_index(dir / "in.pvtu", pieces, io::piece_arrays(pieces[0], frame, {}));
   ASSERT_EQ(io::read_particles(dir / "in.pvtu").coordinates, frame.coordinates);
