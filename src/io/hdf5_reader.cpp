@@ -12,10 +12,12 @@
 #include <vector>
 
 #include "io/attribute_store.hpp"
+#include "io/file_bytes.hpp"
 #include "io/formats.hpp"
 #include "io/hdf5_superblock.hpp"
 #include "io/huge_pages.hpp"
 #include "io/io_error.hpp"
+#include "io/partial_read.hpp"
 
 namespace brink::io {
 
@@ -136,9 +138,16 @@ void check_declared(const std::filesystem::path& path, hid_t dataset, std::size_
                 length, declared, memory);
 }
 
+// Particles [begin, end) of the file's, for a reader of one share (partial_read.hpp).
+struct Range {
+  std::size_t begin = 0, end = 0;
+};
+
 class PysphFile {
  public:
-  PysphFile(const std::filesystem::path& path, const ReadOptions& options) : path_(path), options_(options) {}
+  PysphFile(const std::filesystem::path& path, const ReadOptions& options, std::optional<Range> range = {},
+            Hdf5Shape* shape = nullptr)
+      : path_(path), options_(options), range_(range), shape_(shape) {}
 
   ParticleData read();
 
@@ -149,9 +158,25 @@ class PysphFile {
     return "/particles/" + options_.array + "/arrays/" + name;
   }
 
+  // Reads `count` values from `dataset` as `memory` type into `out`: all of them, or the range's.
+  bool read_values(hid_t dataset, hid_t memory, void* out) const;
+
   const std::filesystem::path& path_;
   const ReadOptions& options_;
+  std::optional<Range> range_;
+  Hdf5Shape* shape_;  // set: only the shape is wanted (the first particle is read to check the datasets)
 };
+
+bool PysphFile::read_values(hid_t dataset, hid_t memory, void* out) const {
+  if (!range_) return H5Dread(dataset, memory, H5S_ALL, H5S_ALL, H5P_DEFAULT, out) >= 0;
+  const hsize_t start[1] = {range_->begin}, count[1] = {range_->end - range_->begin};
+  const Handle file_space(H5Dget_space(dataset), H5Sclose);
+  const Handle memory_space(H5Screate_simple(1, count, nullptr), H5Sclose);
+  if (!file_space.valid() || !memory_space.valid() ||
+      H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr) < 0)
+    return false;
+  return H5Dread(dataset, memory, memory_space.get(), file_space.get(), H5P_DEFAULT, out) >= 0;
+}
 
 // PySPH's solver writes the frame's time as the attribute t of /solver_data; older files and other
 // writers put it on the root group. Absent or not a number: no time.
@@ -187,10 +212,11 @@ std::vector<double> PysphFile::read_position(hid_t arrays, const std::string& na
   if (expected && *length != *expected)
     throw_input(path_, "{}: {} values, but x has {}", where, *length, *expected);
   check_declared(path_, dataset.get(), *length, sizeof(double), where);
+  if (range_ && range_->end > *length)
+    throw_internal(path_, "{}: particles {}..{} asked of {}", where, range_->begin, range_->end, *length);
   std::vector<double> values;
-  resize_huge(values, *length);
-  if (*length > 0 &&
-      H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
+  resize_huge(values, range_ ? range_->end - range_->begin : *length);
+  if (!values.empty() && !read_values(dataset.get(), H5T_NATIVE_DOUBLE, values.data()))
     throw_input(path_, "{}: cannot read the data (damaged or truncated file)", where);
   return values;
 }
@@ -224,14 +250,23 @@ ParticleData PysphFile::read() {
   const Handle arrays(H5Gopen2(group.get(), "arrays", H5P_DEFAULT), H5Gclose);
   if (!arrays.valid()) throw_input(path_, "{}/arrays: no such group", group_path);
 
+  // The file's particle count (x's length) checks the other datasets; a range reads fewer.
+  const Handle x_set(H5Dopen2(arrays.get(), "x", H5P_DEFAULT), H5Dclose);
+  const std::optional<std::size_t> total = x_set.valid() ? length_1d(x_set.get()) : std::nullopt;
+  if (shape_ && total == 0) throw_input(path_, "{}: no particles (0 values)", dataset_path("x"));
   const std::vector<double> x = read_position(arrays.get(), "x", std::nullopt);
-  const std::vector<double> y = read_position(arrays.get(), "y", x.size());
+  const std::vector<double> y = read_position(arrays.get(), "y", total);
   const bool has_z = H5Lexists(arrays.get(), "z", H5P_DEFAULT) > 0;
   if (options_.dim == 3 && !has_z)
     throw_input(path_, "{}: no such dataset, but 3-D particles were asked for", dataset_path("z"));
   std::vector<double> z;
-  if (has_z && options_.dim != 2) z = read_position(arrays.get(), "z", x.size());
+  if (has_z && options_.dim != 2) z = read_position(arrays.get(), "z", total);
   if (x.empty()) throw_input(path_, "{}: no particles (0 values)", dataset_path("x"));
+  const std::size_t first = range_ ? range_->begin : 0;
+  if (shape_) {
+    *shape_ = {*total, has_z};
+    return {};
+  }
 
   const bool flat = std::all_of(z.begin(), z.end(), [](double v) { return v == 0.0; });
   const int dim = options_.dim != 0 ? options_.dim : (flat ? 2 : 3);
@@ -245,7 +280,7 @@ ParticleData PysphFile::read() {
     for (std::size_t i = 0; i < n; ++i) {
       const double value = (*axes[a])[i];
       if (!std::isfinite(value))
-        throw_input(path_, "{}: particle {} is {}", dataset_path(std::string(1, "xyz"[a])), i, value);
+        throw_input(path_, "{}: particle {} is {}", dataset_path(std::string(1, "xyz"[a])), first + i, value);
       data.coordinates[i * static_cast<std::size_t>(dim) + static_cast<std::size_t>(a)] = value;
     }
   }
@@ -257,14 +292,14 @@ ParticleData PysphFile::read() {
     if (!dataset.valid()) continue;  // a group or a dangling link
     const auto native = native_type(dataset.get());
     const auto length = length_1d(dataset.get());
-    if (!native || !length || *length != n)
+    if (!native || !length || *length != *total)
       continue;  // strided or per-array data, not one value per particle
-    check_declared(path_, dataset.get(), n, scalar_size(native->type), dataset_path(name));
+    check_declared(path_, dataset.get(), *total, scalar_size(native->type), dataset_path(name));
     Attribute& attribute = store->items.emplace_back();
     attribute.name = name;
     attribute.type = native->type;
     resize_huge(attribute.bytes, n * scalar_size(native->type));
-    if (H5Dread(dataset.get(), native->memory, H5S_ALL, H5S_ALL, H5P_DEFAULT, attribute.bytes.data()) < 0)
+    if (!read_values(dataset.get(), native->memory, attribute.bytes.data()))
       throw_input(path_, "{}: cannot read the data (damaged or truncated file)", dataset_path(name));
   }
   if (!store->items.empty()) data.attributes = std::move(store);
@@ -277,6 +312,23 @@ ParticleData PysphFile::read() {
 ParticleData read_hdf5(const std::filesystem::path& path, const ReadOptions& options) {
   try {
     return PysphFile(path, options).read();
+  } catch (const std::bad_alloc&) {
+    throw_input(path, "not enough memory for the datasets it declares");
+  }
+}
+
+Hdf5Shape hdf5_shape(const std::filesystem::path& path, const ReadOptions& options) {
+  Hdf5Shape shape;
+  require_regular_file(path);
+  PysphFile(path, options, Range{0, 1}, &shape).read();
+  return shape;
+}
+
+ParticleData read_hdf5_range(const std::filesystem::path& path, std::size_t begin, std::size_t end,
+                             const ReadOptions& options) {
+  if (begin >= end) throw_internal(path, "an empty range of particles {}..{}", begin, end);
+  try {
+    return PysphFile(path, options, Range{begin, end}).read();
   } catch (const std::bad_alloc&) {
     throw_input(path, "not enough memory for the datasets it declares");
   }

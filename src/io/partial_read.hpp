@@ -30,6 +30,22 @@ std::optional<std::size_t> ply_vertex_range_count(const std::filesystem::path& p
 ParticleData read_ply_vertex_range(const std::filesystem::path& path, std::size_t begin, std::size_t end,
                                    const ReadOptions& options);
 
+// A PySPH HDF5 file's particle array (ReadOptions::array): its particle count (x's length) and whether
+// it has z. Throws InputError as read_particles() does for a file that is not one, a missing array or
+// datasets of the wrong shape, and no particles.
+struct Hdf5Shape {
+  std::size_t count = 0;
+  bool has_z = false;
+};
+Hdf5Shape hdf5_shape(const std::filesystem::path& path, const ReadOptions& options);
+
+// Particles [begin, end) of such a file (begin < end <= count), read as hyperslabs of every dataset:
+// the whole-file reader's particles for that range when options.dim is 2 or 3 (with 0 the range's own
+// z decides whether it is 2-D, which only every particle's z can decide for the file; the MPI reader
+// forces 3 and drops an all-zero z over all ranks), messages naming a particle's index in the file.
+ParticleData read_hdf5_range(const std::filesystem::path& path, std::size_t begin, std::size_t end,
+                             const ReadOptions& options);
+
 // A .pvtu's pieces, in file order, each resolved against the .pvtu's folder. Throws InputError naming
 // the file and line for malformed XML, a VTKFile that is not a PUnstructuredGrid, a Piece without
 // Source, and no pieces.

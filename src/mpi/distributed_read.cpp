@@ -30,13 +30,15 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
-enum class Kind : int { whole = 0, ply = 1, pvtu = 2 };
+enum class Kind : int { whole = 0, ply = 1, pvtu = 2, hdf5 = 3 };
 
 Kind kind_of(const std::string& path, const io::ReadOptions& options) {
   const std::string& f = options.format;
   const std::string ext = lower_extension(path);
   if (f == "ply" || (f.empty() && ext == ".ply")) return Kind::ply;
   if (f == "pvtu" || (f.empty() && ext == ".pvtu")) return options.dim == 2 ? Kind::whole : Kind::pvtu;
+  if (f == "hdf5" || (f.empty() && (ext == ".h5" || ext == ".hdf5")))
+    return options.dim == 2 ? Kind::whole : Kind::hdf5;
   return Kind::whole;
 }
 
@@ -139,6 +141,22 @@ void scatter_whole(MPI_Comm comm, ReadShare& share, const std::function<io::Part
   }
 }
 
+// 3-D particles whose z is 0 on every rank become 2-D, as the whole-file HDF5 reader makes them.
+void flatten_if_zero_z(MPI_Comm comm, io::ParticleData& data) {
+  int flat = 1;
+  for (std::size_t i = 0; i < data.size() && flat; ++i) flat = data.coordinates[3 * i + 2] == 0.0;
+  MPI_Allreduce(MPI_IN_PLACE, &flat, 1, MPI_INT, MPI_LAND, comm);
+  if (!flat) return;
+  const std::size_t n = data.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    data.coordinates[2 * i] = data.coordinates[3 * i];
+    data.coordinates[2 * i + 1] = data.coordinates[3 * i + 1];
+  }
+  data.coordinates.resize(2 * n);
+  data.coordinates.shrink_to_fit();
+  data.dim = 2;
+}
+
 }  // namespace
 
 bool per_rank_readable(const std::string& path, const io::ReadOptions& options) {
@@ -146,6 +164,7 @@ bool per_rank_readable(const std::string& path, const io::ReadOptions& options) 
     case Kind::ply:
       return io::ply_vertex_range_count(path, options).has_value();
     case Kind::pvtu:
+    case Kind::hdf5:
       return true;
     case Kind::whole:
       return false;
@@ -162,6 +181,7 @@ ReadShare read_shared(MPI_Comm comm, const std::string& path, const io::ReadOpti
   // The root looks at the file first: whether it can be shared, and a PLY's vertex count.
   int kind = static_cast<int>(Kind::whole);
   std::uint64_t vertices = 0;
+  int has_z = 0;
   agree(comm, [&] {
     if (me != root || !per_rank) return;
     kind = static_cast<int>(kind_of(path, options));
@@ -171,10 +191,15 @@ ReadShare read_shared(MPI_Comm comm, const std::string& path, const io::ReadOpti
         vertices = *count;
       else
         kind = static_cast<int>(Kind::whole);
+    } else if (kind == static_cast<int>(Kind::hdf5)) {
+      const io::Hdf5Shape shape = io::hdf5_shape(path, options);
+      vertices = shape.count;
+      has_z = shape.has_z;
     }
   });
   MPI_Bcast(&kind, 1, MPI_INT, root, comm);
   MPI_Bcast(&vertices, 1, MPI_UINT64_T, root, comm);
+  MPI_Bcast(&has_z, 1, MPI_INT, root, comm);
 
   if (kind == static_cast<int>(Kind::whole)) {
     scatter_whole(comm, share, read_whole, root);
@@ -186,6 +211,17 @@ ReadShare read_shared(MPI_Comm comm, const std::string& path, const io::ReadOpti
       agree(comm, [&] {
         if (begin < end) data = io::read_ply_vertex_range(path, begin, end, options);
       });
+      share.first = begin;
+      share.total = vertices;
+    } else if (kind == static_cast<int>(Kind::hdf5)) {
+      // The file is 2-D when z is absent or zero for every particle: read z, then decide together.
+      io::ReadOptions range_options = options;
+      if (options.dim == 0 && has_z) range_options.dim = 3;
+      const auto [begin, end] = equal_run(vertices, me, size);
+      agree(comm, [&] {
+        if (begin < end) data = io::read_hdf5_range(path, begin, end, range_options);
+      });
+      if (options.dim == 0 && has_z) flatten_if_zero_z(comm, data);
       share.first = begin;
       share.total = vertices;
     } else {

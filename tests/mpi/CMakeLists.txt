@@ -1,7 +1,7 @@
 # mpirun -np 1..4 brink detect against the serial run (label "mpi"). Ranks beyond the cores and runs as
 # root are allowed through Open MPI's environment (the same as --oversubscribe --allow-run-as-root).
 add_executable(mpi_cli_tests mpi_cli_test.cpp)
-target_link_libraries(mpi_cli_tests PRIVATE brink GTest::gtest_main fmt::fmt)
+target_link_libraries(mpi_cli_tests PRIVATE brink GTest::gtest_main fmt::fmt HDF5::HDF5)  # HDF5: PySPH files
 target_include_directories(mpi_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
 target_compile_options(mpi_cli_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(mpi_cli_tests PRIVATE BRINK_BIN="$<TARGET_FILE:brink_cli>" MPIEXEC="${MPIEXEC_EXECUTABLE}"
@@ -11,8 +11,8 @@ add_dependencies(mpi_cli_tests brink_cli)
 # and the farms each run at some of them (each mpirun costs a process start per rank, which adds up
 # on 2 cores). P = 1 runs the serial path, its .pvtu output included.
 set(cases_1 "MpiDetect.EqualsTheSerialRunBitForBit:MpiDetect.WritesOnePiecePerRankUnderAPvtuIndex")
-set(cases_2 "MpiDetect.EqualsTheSerialRunBitForBit:MpiDetect.ABadInputEndsEveryRankWithOneMessage:MpiDetect.SerialOptionsReachTheSharedFrameAndTheFarm:MpiDetect.EachRankReadsItsShareAndEveryAttributeComesBack:MpiDetect.ABadShareOnAnyRankEndsEveryRankWithTheSerialMessage:MpiDetect.WritesOnePiecePerRankUnderAPvtuIndex")
-set(cases_3 "MpiDetect.EqualsTheSerialRunBitForBit:MpiDetect.ACutThroughADenseDropletChangesNothing:MpiDetect.FarmsReconstructToo:MpiDetect.EachRankReadsWholePiecesOfAPvtu:MpiDetect.EachRankReadsItsShareAndEveryAttributeComesBack:MpiDetect.APieceThatCannotBeWrittenLeavesNoIndexAndNoPieces")
+set(cases_2 "MpiDetect.EqualsTheSerialRunBitForBit:MpiDetect.ABadInputEndsEveryRankWithOneMessage:MpiDetect.SerialOptionsReachTheSharedFrameAndTheFarm:MpiDetect.EachRankReadsItsShareAndEveryAttributeComesBack:MpiDetect.ABadShareOnAnyRankEndsEveryRankWithTheSerialMessage:MpiDetect.WritesOnePiecePerRankUnderAPvtuIndex:MpiDetect.EachRankReadsAHyperslabOfAPysphHdf5File")
+set(cases_3 "MpiDetect.EqualsTheSerialRunBitForBit:MpiDetect.ACutThroughADenseDropletChangesNothing:MpiDetect.FarmsReconstructToo:MpiDetect.EachRankReadsWholePiecesOfAPvtu:MpiDetect.EachRankReadsItsShareAndEveryAttributeComesBack:MpiDetect.APieceThatCannotBeWrittenLeavesNoIndexAndNoPieces:MpiDetect.EachRankReadsAHyperslabOfAPysphHdf5File")
 set(cases_4 "MpiDetect.EqualsTheSerialRunBitForBit:MpiDetect.FarmsFramesToTheRanks:MpiDetect.EachRankReadsWholePiecesOfAPvtu:MpiDetect.EachRankReadsItsShareAndEveryAttributeComesBack:MpiDetect.WritesOnePiecePerRankUnderAPvtuIndex:MpiDetect.APieceThatCannotBeWrittenLeavesNoIndexAndNoPieces")
 foreach(np 1 2 3 4)
   add_test(NAME mpi_detect_np${np} COMMAND mpi_cli_tests --gtest_filter=${cases_${np}})

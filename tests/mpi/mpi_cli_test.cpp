@@ -2,6 +2,7 @@
 // droplets across rank boundaries, a cut through a dense region), frame farms, and one message for a
 // bad input on any rank. P comes from BRINK_MPI_NP (CMake registers one test per P, label "mpi").
 #include <gtest/gtest.h>
+#include <hdf5.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -153,6 +154,60 @@ TEST(MpiDetect, EachRankReadsItsShareAndEveryAttributeComesBack) {
   if (ranks() > 1) {
     EXPECT_NE(r.out.find("read on rank 0"), std::string::npos) << r.out;
   }
+}
+
+// A PySPH-layout HDF5 file of `c` (z = 0 for a 2-D frame: the reader makes it 2-D again) with a
+// density and a tag per particle.
+void write_pysph(const std::filesystem::path& path, const std::vector<double>& c, int dim) {
+  const std::size_t n = c.size() / dim;
+  const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t particles = H5Gcreate2(file, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t fluid = H5Gcreate2(particles, "fluid", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t arrays = H5Gcreate2(fluid, "arrays", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const auto dataset = [&](const char* name, hid_t type, const void* values) {
+    const hsize_t dims[1] = {n};
+    const hid_t space = H5Screate_simple(1, dims, nullptr);
+    const hid_t set = H5Dcreate2(arrays, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values);
+    H5Dclose(set);
+    H5Sclose(space);
+  };
+  std::vector<double> axes[3] = {std::vector<double>(n), std::vector<double>(n), std::vector<double>(n, 0.0)};
+  std::vector<double> rho(n);
+  std::vector<std::int32_t> tag(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int a = 0; a < dim; ++a) axes[a][i] = c[i * dim + a];
+    rho[i] = 1000.0 + 0.5 * static_cast<double>(i % 11);
+    tag[i] = static_cast<std::int32_t>(i);
+  }
+  dataset("x", H5T_NATIVE_DOUBLE, axes[0].data());
+  dataset("y", H5T_NATIVE_DOUBLE, axes[1].data());
+  dataset("z", H5T_NATIVE_DOUBLE, axes[2].data());
+  dataset("rho", H5T_NATIVE_DOUBLE, rho.data());
+  dataset("tag", H5T_NATIVE_INT32, tag.data());
+  H5Gclose(arrays);
+  H5Gclose(fluid);
+  H5Gclose(particles);
+  H5Fclose(file);
+}
+
+// Each rank reads hyperslabs of a PySPH HDF5 file; a 2-D frame stored with z = 0 is made 2-D over
+// all ranks, as the serial reader makes it.
+TEST(MpiDetect, EachRankReadsAHyperslabOfAPysphHdf5File) {
+  const test::Scratch dir;
+  write_pysph(dir / "f3.h5", test::share_frame(3), 3);
+  write_pysph(dir / "f2.h5", test::share_frame(2), 2);
+  for (const std::string frame : {"f3", "f2"}) {
+    const std::string common = "detect " + frame + ".h5 --rho 1 --threads 1";
+    ASSERT_EQ(dir.brink(common + " -o serial.vtu").code, 0);
+    const test::Run r = mpirun(dir, common + " -o shared.vtu");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(test::slurp(dir / "shared.vtu"), test::slurp(dir / "serial.vtu")) << frame;
+    if (ranks() > 1) {
+      EXPECT_NE(r.out.find("read by each rank"), std::string::npos) << r.out;
+    }
+  }
+  EXPECT_EQ(io::read_particles(dir / "f2.h5").dim, 2);
 }
 
 // A .pvtu input of uneven pieces: each rank reads whole pieces, balanced by their bytes, and the

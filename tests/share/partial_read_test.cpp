@@ -1,9 +1,11 @@
 // The shares an MPI rank reads on its own: every split of a binary PLY into vertex ranges gives back
 // exactly the particles (coordinates and every attribute's bytes) the whole-file reader gives, with
-// messages naming the vertex's index in the whole file; a .pvtu reads as its pieces joined in order.
+// messages naming the vertex's index in the whole file; the same for hyperslabs of a PySPH HDF5 file;
+// a .pvtu reads as its pieces joined in order.
 #include "io/partial_read.hpp"
 
 #include <gtest/gtest.h>
+#include <hdf5.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -232,6 +234,84 @@ TEST(PartialRead, APvtuReadsAsItsPiecesJoinedInOrder) {
     EXPECT_NE(std::string(e.what()).find("run_1.vtu: its point arrays differ"), std::string::npos)
         << e.what();
   }
+}
+
+}  // namespace
+}  // namespace brink
+
+namespace brink {
+namespace {
+
+// A PySPH-layout HDF5 file: /particles/fluid/arrays/{x,y,z,rho,tag} and the time on /solver_data.
+void write_pysph(const fs::path& path, std::size_t n, bool flat_z, std::size_t nan_at) {
+  const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t particles = H5Gcreate2(file, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t fluid = H5Gcreate2(particles, "fluid", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t arrays = H5Gcreate2(fluid, "arrays", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const auto dataset = [&](const char* name, hid_t type, const void* values) {
+    const hsize_t dims[1] = {n};
+    const hid_t space = H5Screate_simple(1, dims, nullptr);
+    const hid_t set = H5Dcreate2(arrays, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values);
+    H5Dclose(set);
+    H5Sclose(space);
+  };
+  std::vector<double> x(n), y(n), z(n), rho(n);
+  std::vector<std::int32_t> tag(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = 0.5 * i, y[i] = i == nan_at ? NAN : -0.25 * i, z[i] = flat_z ? 0.0 : std::sin(0.1 * i);
+    rho[i] = 1000.0 + i, tag[i] = static_cast<std::int32_t>(i % 3);
+  }
+  dataset("x", H5T_NATIVE_DOUBLE, x.data());
+  dataset("y", H5T_NATIVE_DOUBLE, y.data());
+  dataset("z", H5T_NATIVE_DOUBLE, z.data());
+  dataset("rho", H5T_NATIVE_DOUBLE, rho.data());
+  dataset("tag", H5T_NATIVE_INT32, tag.data());
+  H5Gclose(arrays);
+  H5Gclose(fluid);
+  H5Gclose(particles);
+  H5Fclose(file);
+}
+
+TEST(PartialRead, EveryRangeOfAPysphHdf5FileIsTheWholeReadersSlice) {
+  const TempDir dir;
+  write_pysph(dir / "run.h5", 500, false, 1000);
+  write_pysph(dir / "flat.h5", 300, true, 1000);
+  // --dim 2 and a file's own dimension with z all 0 are the whole frame's decisions (the MPI reader
+  // reads z, then drops it over all ranks); every range of a given dimension is the whole's slice.
+  for (const auto& [name, dim] : {std::pair{"run.h5", 0}, std::pair{"run.h5", 3}, std::pair{"flat.h5", 3}}) {
+    {
+      io::ReadOptions options;
+      options.dim = dim;
+      const io::ParticleData whole = io::read_particles(dir / name, options);
+      const io::Hdf5Shape shape = io::hdf5_shape(dir / name, options);
+      ASSERT_EQ(shape.count, whole.size());
+      EXPECT_TRUE(shape.has_z);
+      for (std::size_t parts = 1; parts <= 4; ++parts)
+        for (std::size_t r = 0; r < parts; ++r) {
+          const std::size_t begin = shape.count * r / parts, end = shape.count * (r + 1) / parts;
+          expect_slice(io::read_hdf5_range(dir / name, begin, end, options), whole, begin, end);
+        }
+    }
+  }
+  write_pysph(dir / "nan.h5", 300, false, 211);
+  std::string whole_error, share_error;
+  try {
+    io::read_particles(dir / "nan.h5");
+  } catch (const InputError& e) {
+    whole_error = e.what();
+  }
+  try {
+    io::read_hdf5_range(dir / "nan.h5", 200, 250, {});
+  } catch (const InputError& e) {
+    share_error = e.what();
+  }
+  EXPECT_NE(whole_error.find("/particles/fluid/arrays/y: particle 211 is nan"), std::string::npos)
+      << whole_error;
+  EXPECT_EQ(share_error, whole_error);
+  io::ReadOptions other;
+  other.array = "solid";
+  EXPECT_THROW(io::hdf5_shape(dir / "run.h5", other), InputError);
 }
 
 }  // namespace
