@@ -35,13 +35,14 @@ void print_error(const std::string& message);
 int mpi_rank();
 int mpi_ranks();
 
-// One frame shared by every rank: each rank reads its share of a binary PLY or a .pvtu (any other
-// input, or --rho auto, is read by rank 0 and scattered in equal runs, every attribute with it), the
-// ranks bisect the frame's cells, exchange ghosts and detect their shares. A .pvtu output is written
-// as one piece per rank under an index rank 0 writes (frame_outputs.hpp: OUT/OUT_<rank>.vtu); any
-// other output is gathered on rank 0 in input order and written as one file. Either way atomically:
-// no index unless every piece was written, no piece left after a failure. Rank 0 prints the summary
-// with how the frame was shared. Collective; throws on every rank together.
+// One frame shared by every rank: each rank reads its share of a binary PLY, a PySPH HDF5 file or a
+// .pvtu (any other input, or --rho auto, is read by rank 0 and scattered in equal runs, every
+// attribute with it), the ranks bisect the frame's cells, exchange ghosts and detect their shares.
+// A .pvtu output is written as one piece per rank under an index rank 0 writes (frame_outputs.hpp:
+// OUT/OUT_<rank>.vtu); any other output is gathered on rank 0 in input order and written as one
+// file. Either way atomically: no index unless every piece was written, no piece left after a
+// failure. Rank 0 prints the summary with how the frame was shared. Collective; throws on every rank
+// together.
 struct DistributedFrame {
   std::string input;
   std::filesystem::path output;

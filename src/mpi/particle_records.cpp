@@ -121,8 +121,12 @@ io::ParticleData unpack_records(const RecordLayout& layout, std::vector<double> 
   auto store = std::make_shared<io::AttributeStore>();
   std::size_t offset = 0;
   for (const io::Attribute& c : layout.columns) {
-    io::Attribute& a = store->items.emplace_back(c);
     const std::size_t width = c.value_bytes();
+    if (input_index && c.name == "input_index") {  // an earlier run's, replaced as set_attributes does
+      offset += width;
+      continue;
+    }
+    io::Attribute& a = store->items.emplace_back(c);
     a.bytes.resize(n * width);
     for (std::size_t i = 0; i < n; ++i)
       std::memcpy(a.bytes.data() + i * width, records.data() + i * layout.bytes + offset, width);

@@ -36,7 +36,8 @@ std::vector<std::byte> pack_records(const io::ParticleData& data, const RecordLa
                                     std::size_t begin, std::size_t end);
 
 // Particles of `layout` from their coordinates and records (particle-major, layout.bytes each); with
-// `input_index` (one per particle) also the attribute input_index (uint64) after the others.
+// `input_index` (one per particle) also the attribute input_index (uint64) after the others, in place
+// of one of that name among them.
 io::ParticleData unpack_records(const RecordLayout& layout, std::vector<double> coordinates,
                                 std::span<const std::byte> records,
                                 const std::vector<std::uint64_t>* input_index = nullptr);
