@@ -288,6 +288,19 @@ TEST(MpiDetect, WritesOnePiecePerRankUnderAPvtuIndex) {
                               "/tests/mpi/read_pvtu.py' out.pvtu > readers.txt 2> readers.err";
   ASSERT_EQ(std::system(readers.c_str()), 0) << test::slurp(dir / "readers.err");
   EXPECT_EQ(test::slurp(dir / "readers.txt"), "vtk " + serial + "\nmeshio " + serial + "\n");
+
+  // The pieces as input again: their input_index is replaced by the index into this input.
+  ASSERT_EQ(dir.brink("detect out.pvtu --rho 1 --threads 1 -o again_serial.txt").code, 0);
+  const test::Run again = mpirun(dir, "detect out.pvtu --rho 1 --threads 1 -o again.pvtu");
+  ASSERT_EQ(again.code, 0) << again.err;
+  const std::string index_text = test::slurp(dir / "again.pvtu");
+  EXPECT_EQ(index_text.find("Name=\"input_index\""), index_text.rfind("Name=\"input_index\"")) << index_text;
+  const std::string reread = "cd '" + dir.path().string() +
+                             "' && /usr/bin/python3 '" BRINK_SOURCE_DIR
+                             "/tests/mpi/read_pvtu.py' again.pvtu > again.txt 2> again.err";
+  ASSERT_EQ(std::system(reread.c_str()), 0) << test::slurp(dir / "again.err");
+  const std::string again_serial = label_string(dir / "again_serial.txt");
+  EXPECT_EQ(test::slurp(dir / "again.txt"), "vtk " + again_serial + "\nmeshio " + again_serial + "\n");
 }
 
 // A piece that cannot be written (a folder is in its way) ends every rank with one message and
