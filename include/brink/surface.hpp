@@ -72,6 +72,7 @@ struct SurfaceOptions {
 struct SurfaceStats {
   int depth = 0;                       // the octree depth used (Poisson)
   std::size_t input_points = 0;        // oriented points handed to the reconstruction
+  std::size_t sheet_points = 0;        // of those, in one-particle-thick sheets (apss, imls)
   std::size_t field_values = 0;        // grid vertices where the field was computed (apss, imls)
   std::size_t removed_components = 0;  // dropped by the cleanup
   std::size_t removed_triangles = 0;   // in those components, plus degenerate and doubled ones

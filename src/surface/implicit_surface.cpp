@@ -8,6 +8,7 @@
 #include "spatial/grid.hpp"
 #include "surface/block_field.hpp"
 #include "surface/marching_tetrahedra.hpp"
+#include "surface/sheet_field.hpp"
 
 namespace brink::surface {
 namespace {
@@ -18,9 +19,10 @@ std::int64_t floor_div(std::int64_t a, std::int64_t b) {
   return a >= 0 ? a / b : -((-a + b - 1) / b);
 }
 
-// The blocks holding a grid vertex within `band` of a point (vertex i at i * cell), sorted.
-std::vector<CellCoord<3>> band_blocks(const std::vector<Vec<3>>& points, double band, double cell) {
-  std::vector<CellCoord<3>> blocks;
+// Adds the blocks holding a grid vertex within `band` of a point (vertex i at i * cell); keeps `blocks`
+// sorted and unique.
+void add_band_blocks(std::vector<CellCoord<3>>& blocks, const std::vector<Vec<3>>& points, double band,
+                     double cell) {
   auto flush = [&] {
     std::sort(blocks.begin(), blocks.end(), cell_before<3>);
     blocks.erase(std::unique(blocks.begin(), blocks.end()), blocks.end());
@@ -37,7 +39,6 @@ std::vector<CellCoord<3>> band_blocks(const std::vector<Vec<3>>& points, double 
     if (blocks.size() > (std::size_t{1} << 22)) flush();  // keep the list short while it grows
   }
   flush();
-  return blocks;
 }
 
 // Whether a particle of `grid` (cells of edge >= radius) lies within `radius` of x.
@@ -55,22 +56,27 @@ bool any_within(const SparseGrid<3>& grid, const Vec<3>& x, double radius) {
 
 template <class Field>
 SurfaceMesh contour_field(const Field& field, const std::vector<Vec<3>>& points,
-                          const std::vector<Vec<3>>& particles, const ImplicitSettings& s,
-                          std::size_t* evaluated) {
+                          const std::vector<Vec<3>>& sheets, const std::vector<Vec<3>>& particles,
+                          const ImplicitSettings& s, std::size_t* evaluated) {
   SparseGrid<3> all;
   all.build(particles, Vec<3>{}, s.rho, s.threads);
+  const SheetField envelope(sheets, s.h, s.band, s.threads);
   // Negated, so that the fluid lies above the level and the triangles face out of it.
   // The blocks reach two cells beyond the band, so that every cube with a corner in the band has all
   // its corners sampled (the outer ones by their sign): the level set cannot run into a cube that is
   // left out, and the mesh is closed.
-  BlockField grid({0.0, 0.0, 0.0}, s.cell, band_blocks(points, s.band + 2.0 * s.cell, s.cell),
-                  std::numeric_limits<double>::quiet_NaN());
+  std::vector<CellCoord<3>> blocks;
+  add_band_blocks(blocks, points, s.band + 2.0 * s.cell, s.cell);
+  add_band_blocks(blocks, sheets, s.band + 2.0 * s.cell, s.cell);
+  BlockField grid({0.0, 0.0, 0.0}, s.cell, std::move(blocks), std::numeric_limits<double>::quiet_NaN());
   const double far = 2.0 * s.band;
   const std::size_t count = grid.fill_blocks(
       s.threads,
       [&](const Vec<3>& lo, const Vec<3>& hi) {
-        return [f = field.local(lo, hi), &all, &s, far](const Vec<3>& x) {
-          const double v = f(x);
+        return [f = field.local(lo, hi), g = envelope.local(lo, hi), &all, &s, far](const Vec<3>& x) {
+          // The union of the fitted surface's inside and the sheets' envelopes.
+          const double a = f(x), b = g(x);
+          const double v = std::isnan(a) ? b : std::isnan(b) ? a : std::min(a, b);
           if (!std::isnan(v)) return -v;
           return any_within(all, x, s.rho) ? far : -far;
         };
@@ -83,13 +89,13 @@ SurfaceMesh contour_field(const Field& field, const std::vector<Vec<3>>& points,
 }  // namespace
 
 SurfaceMesh implicit_surface(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,
-                             const std::vector<Vec<3>>& particles, const ImplicitSettings& s,
-                             std::size_t* evaluated) {
+                             const std::vector<Vec<3>>& sheets, const std::vector<Vec<3>>& particles,
+                             const ImplicitSettings& s, std::size_t* evaluated) {
   if (s.method == SurfaceMethod::imls)
     return contour_field(implicit::ImlsField<3>(points, normals, s.h, s.offset, s.band, s.threads), points,
-                         particles, s, evaluated);
+                         sheets, particles, s, evaluated);
   return contour_field(implicit::ApssField<3>(points, normals, s.h, s.offset, s.band, s.threads), points,
-                       particles, s, evaluated);
+                       sheets, particles, s, evaluated);
 }
 
 }  // namespace brink::surface

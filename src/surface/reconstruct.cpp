@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "brink/error.hpp"
 #include "brink/surface.hpp"
@@ -17,6 +18,7 @@
 #include "surface/mesh_measures.hpp"
 #include "surface/mesh_repair.hpp"
 #include "surface/poisson.hpp"
+#include "surface/sheets.hpp"
 #include "validation/checks.hpp"
 
 namespace brink {
@@ -70,17 +72,24 @@ void check(std::span<const double> coordinates, int dim, std::span<const std::ui
         o.cell_size));
 }
 
-// The boundary particles with a normal, as two interleaved arrays.
+// The boundary particles with a normal, as two interleaved arrays, and those in one-particle-thick
+// sheets, which the band methods wrap in an envelope instead (their normals lie in the sheet or
+// vanish).
 struct OrientedPoints {
-  std::vector<double> points, normals;
+  std::vector<double> points, normals, sheets;
   std::size_t size() const { return points.size() / 3; }
+  std::size_t sheet_count() const { return sheets.size() / 3; }
 };
 
 OrientedPoints oriented_points(std::span<const double> coordinates, std::span<const std::uint8_t> is_boundary,
-                               std::span<const double> normals) {
+                               std::span<const double> normals, std::span<const std::uint8_t> sheet) {
   OrientedPoints o;
   for (std::size_t i = 0; i < is_boundary.size(); ++i) {
     const double* n = &normals[3 * i];
+    if (!sheet.empty() && sheet[i]) {
+      o.sheets.insert(o.sheets.end(), &coordinates[3 * i], &coordinates[3 * i + 3]);
+      continue;
+    }
     if (!is_boundary[i] || (n[0] == 0.0 && n[1] == 0.0 && n[2] == 0.0)) continue;
     o.points.insert(o.points.end(), &coordinates[3 * i], &coordinates[3 * i + 3]);
     o.normals.insert(o.normals.end(), n, n + 3);
@@ -88,53 +97,65 @@ OrientedPoints oriented_points(std::span<const double> coordinates, std::span<co
   return o;
 }
 
-// The band's implicit surface in a frame whose origin lies below every particle by more than the band,
-// so that the grid's indices are non-negative and coordinates small.
-SurfaceMesh band_surface(std::span<const double> coordinates, const OrientedPoints& oriented,
-                         const SurfaceOptions& o, std::size_t& evaluated) {
-  surface::ImplicitSettings s;
-  s.method = o.method;
-  s.rho = o.rho;
-  s.h = o.kernel_radius > 0.0 ? o.kernel_radius : kDefaultKernel * o.rho;
-  s.band = o.band_radius > 0.0 ? o.band_radius : kDefaultBand * o.rho;
-  s.cell = o.cell_size * o.rho;
-  s.offset = o.offset;
-  s.threads = o.threads > 0 ? o.threads : omp_get_max_threads();
-  Vec<3> origin = {coordinates[0], coordinates[1], coordinates[2]};
-  for (std::size_t i = 0; i < coordinates.size(); i += 3)
-    for (int k = 0; k < 3; ++k) origin[k] = std::min(origin[k], coordinates[i + k]);
-  for (int k = 0; k < 3; ++k) origin[k] = std::floor(origin[k] / s.cell) * s.cell - (s.band + 2.0 * s.cell);
-  auto local = [&](const double* p) { return Vec<3>{p[0] - origin[0], p[1] - origin[1], p[2] - origin[2]}; };
-  std::vector<Vec<3>> particles(coordinates.size() / 3), points(oriented.size()), normals(oriented.size());
-  for (std::size_t i = 0; i < particles.size(); ++i) particles[i] = local(&coordinates[3 * i]);
+// The band methods' settings and frame: its origin lies below every particle by more than the band,
+// so that the grid's indices are non-negative and coordinates small; the particles in it.
+struct BandFrame {
+  surface::ImplicitSettings settings;
+  Vec<3> origin;
+  std::vector<Vec<3>> particles;
+
+  BandFrame(std::span<const double> coordinates, const SurfaceOptions& o) {
+    surface::ImplicitSettings& s = settings;
+    s.method = o.method;
+    s.rho = o.rho;
+    s.h = o.kernel_radius > 0.0 ? o.kernel_radius : kDefaultKernel * o.rho;
+    s.band = o.band_radius > 0.0 ? o.band_radius : kDefaultBand * o.rho;
+    s.cell = o.cell_size * o.rho;
+    s.offset = o.offset;
+    s.threads = o.threads > 0 ? o.threads : omp_get_max_threads();
+    origin = {coordinates[0], coordinates[1], coordinates[2]};
+    for (std::size_t i = 0; i < coordinates.size(); i += 3)
+      for (int k = 0; k < 3; ++k) origin[k] = std::min(origin[k], coordinates[i + k]);
+    for (int k = 0; k < 3; ++k) origin[k] = std::floor(origin[k] / s.cell) * s.cell - (s.band + 2.0 * s.cell);
+    particles.resize(coordinates.size() / 3);
+    for (std::size_t i = 0; i < particles.size(); ++i) particles[i] = local(&coordinates[3 * i]);
+  }
+  Vec<3> local(const double* p) const { return {p[0] - origin[0], p[1] - origin[1], p[2] - origin[2]}; }
+};
+
+// The band's implicit surface.
+SurfaceMesh band_surface(const BandFrame& frame, const OrientedPoints& oriented, std::size_t& evaluated) {
+  std::vector<Vec<3>> points(oriented.size()), normals(oriented.size()), sheets(oriented.sheet_count());
   for (std::size_t i = 0; i < oriented.size(); ++i) {
-    points[i] = local(&oriented.points[3 * i]);
+    points[i] = frame.local(&oriented.points[3 * i]);
     normals[i] = {oriented.normals[3 * i], oriented.normals[3 * i + 1], oriented.normals[3 * i + 2]};
   }
-  SurfaceMesh mesh = surface::implicit_surface(points, normals, particles, s, &evaluated);
+  for (std::size_t i = 0; i < sheets.size(); ++i) sheets[i] = frame.local(&oriented.sheets[3 * i]);
+  SurfaceMesh mesh =
+      surface::implicit_surface(points, normals, sheets, frame.particles, frame.settings, &evaluated);
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
-    for (int k = 0; k < 3; ++k) mesh.vertices[3 * v + k] += origin[k];
+    for (int k = 0; k < 3; ++k) mesh.vertices[3 * v + k] += frame.origin[k];
   return mesh;
 }
 
 // Throws when the points span no volume: all on one plane or line (thinner than 1e-3 rho).
 void check_spread(const OrientedPoints& o, double rho) {
+  const std::size_t n = o.size() + o.sheet_count();
+  auto at = [&](std::size_t i, int k) { return i < o.size() ? o.points[3 * i + k] : o.sheets[3 * (i - o.size()) + k]; };
   double mean[3] = {};
-  for (std::size_t i = 0; i < o.size(); ++i)
-    for (int k = 0; k < 3; ++k) mean[k] += o.points[3 * i + k] / static_cast<double>(o.size());
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) mean[k] += at(i, k) / static_cast<double>(n);
   methods::Matrix<3> c{};
-  for (std::size_t i = 0; i < o.size(); ++i)
+  for (std::size_t i = 0; i < n; ++i)
     for (int a = 0; a < 3; ++a)
-      for (int b = a; b < 3; ++b)
-        c[a][b] +=
-            (o.points[3 * i + a] - mean[a]) * (o.points[3 * i + b] - mean[b]) / static_cast<double>(o.size());
+      for (int b = a; b < 3; ++b) c[a][b] += (at(i, a) - mean[a]) * (at(i, b) - mean[b]) / static_cast<double>(n);
   const double thickness = std::sqrt(std::max(0.0, methods::smallest_eigenvalue<3>(c)));
   if (thickness < 1e-3 * rho)
     throw InputError(
         fmt::format("surface: the {} boundary particles lie on one plane or line (spread {:.3g} across it, "
                     "rho {:.6g}): they "
                     "bound no volume",
-                    o.size(), thickness, rho));
+                    n, thickness, rho));
 }
 
 // The smallest depth whose finest cell (1.1 times the points' bounding cube over 2^depth) is at most
@@ -159,19 +180,30 @@ SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
   s = {};
   check(coordinates, dim, is_boundary, normals, options);
   const std::size_t n = is_boundary.size(), boundary = std::count(is_boundary.begin(), is_boundary.end(), 1);
-  if (boundary == n && n > 0)
+  const bool band = options.method != SurfaceMethod::poisson;
+  std::optional<BandFrame> frame;
+  std::vector<std::uint8_t> sheet;
+  if (band && n > 0) {
+    frame.emplace(coordinates, options);
+    sheet = surface::sheet_particles(frame->particles, is_boundary, options.rho, frame->settings.threads);
+  }
+  const std::size_t sheets = std::count(sheet.begin(), sheet.end(), 1);
+  // Every particle on the boundary: the particles sample no volume, unless they all lie in sheets
+  // (a film), which the band methods wrap.
+  if (boundary == n && n > 0 && sheets < n)
     throw InputError(
         fmt::format("surface: all {} particles are boundary particles: at rho = {:.6g} they do not "
                     "sample a volume (is rho smaller than the particle spacing?)",
                     n, options.rho));
-  const OrientedPoints oriented = oriented_points(coordinates, is_boundary, normals);
+  const OrientedPoints oriented = oriented_points(coordinates, is_boundary, normals, sheet);
   constexpr std::size_t minimum = 8;
-  if (oriented.size() < minimum)
+  if (oriented.size() + oriented.sheet_count() < minimum)
     throw InputError(
         fmt::format("surface: too few boundary particles with a normal for a surface: {} of {} (at least {})",
-                    oriented.size(), boundary, minimum));
+                    oriented.size() + oriented.sheet_count(), boundary, minimum));
   check_spread(oriented, options.rho);
-  s.input_points = oriented.size();
+  s.input_points = oriented.size() + oriented.sheet_count();
+  s.sheet_points = oriented.sheet_count();
 
   auto start = std::chrono::steady_clock::now();
   SurfaceMesh mesh;
@@ -183,7 +215,7 @@ SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
     s.depth = poisson.depth;
     mesh = surface::screened_poisson(oriented.points, oriented.normals, poisson);
   } else {
-    mesh = band_surface(coordinates, oriented, options, s.field_values);
+    mesh = band_surface(*frame, oriented, s.field_values);
   }
   s.reconstruction_seconds = seconds_since(start);
 

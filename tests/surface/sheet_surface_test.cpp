@@ -1,0 +1,147 @@
+// One-particle-thick sheets (the thin front of a dam break) under the band surface: a sheet alone and
+// a sheet sticking out of a block must come out as one closed, manifold envelope without holes (Euler
+// characteristic 2) that holds every particle, about one spacing thick; and volumes must have no
+// sheet particle at all.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "brink/detect.hpp"
+#include "brink/surface.hpp"
+#include "mesh_distance.hpp"
+#include "sampled_solids.hpp"
+
+namespace brink {
+namespace {
+
+constexpr double kRho = 1.5;  // the spacing is 1
+
+SurfaceMesh band(const test::Solid& s, SurfaceStats* stats = nullptr, int threads = 0) {
+  const std::vector<double> n = boundary_normals(s.coordinates, 3, s.is_boundary, {.rho = kRho});
+  return reconstruct_surface(s.coordinates, 3, s.is_boundary, n, {.rho = kRho, .threads = threads}, stats);
+}
+
+// The winding number of a closed mesh around p: the triangles' solid angles (Van Oosterom & Strackee
+// 1983) over 4 pi; 1 inside, 0 outside.
+double winding_number(const SurfaceMesh& m, const double* p) {
+  double total = 0.0;
+  for (std::size_t t = 0; t < m.triangle_count(); ++t) {
+    double a[3][3], len[3];
+    for (int v = 0; v < 3; ++v) {
+      for (int k = 0; k < 3; ++k) a[v][k] = m.vertices[3 * m.triangles[3 * t + v] + k] - p[k];
+      len[v] = std::sqrt(a[v][0] * a[v][0] + a[v][1] * a[v][1] + a[v][2] * a[v][2]);
+    }
+    auto dot = [&](int i, int j) { return a[i][0] * a[j][0] + a[i][1] * a[j][1] + a[i][2] * a[j][2]; };
+    const double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
+                       a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+                       a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+    const double den = len[0] * len[1] * len[2] + dot(0, 1) * len[2] + dot(0, 2) * len[1] + dot(1, 2) * len[0];
+    total += 2.0 * std::atan2(det, den);
+  }
+  return total / (4.0 * M_PI);
+}
+
+// How many particles lie outside the mesh.
+std::size_t outside(const SurfaceMesh& m, const test::Solid& s) {
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < s.coordinates.size(); i += 3) count += winding_number(m, &s.coordinates[i]) < 0.5;
+  return count;
+}
+
+void expect_one_closed_sphere(const SurfaceMesh& mesh) {
+  const MeshTopology t = inspect_mesh(mesh);
+  EXPECT_TRUE(t.closed());
+  EXPECT_TRUE(t.manifold());
+  EXPECT_EQ(t.components, 1u);
+  EXPECT_EQ(t.euler_characteristic, 2);  // no hole through the sheet, no pocket inside it
+}
+
+// A spherical cap of radius 8 at spacing 1 (Fibonacci points), one particle thick, every particle on
+// the boundary: a film with nothing behind it.
+test::Solid cap() {
+  test::Solid sphere, cap;
+  test::add_sphere(sphere, 8.0, 1.0);
+  for (std::size_t i = 0; i < sphere.coordinates.size(); i += 3)
+    if (sphere.coordinates[i + 2] > 2.0)
+      cap.add(sphere.coordinates[i], sphere.coordinates[i + 1], sphere.coordinates[i + 2], true);
+  return cap;
+}
+
+TEST(SheetSurface, CurvedFilmIsOneClosedEnvelope) {
+  const test::Solid film = cap();
+  SurfaceStats stats;
+  const SurfaceMesh mesh = band(film, &stats);
+  expect_one_closed_sphere(mesh);
+  const std::size_t n = film.is_boundary.size();
+  EXPECT_EQ(stats.sheet_points, n);
+  EXPECT_EQ(outside(mesh, film), 0u);
+  // One spacing thick: the film's volume is about its particle count (one unit cube each).
+  const MeshTopology t = inspect_mesh(mesh);
+  std::printf("film: %zu particles, volume %.1f, area %.1f\n", n, t.volume, t.area);
+  EXPECT_NEAR(t.volume / static_cast<double>(n), 1.0, 0.2);
+  // Its two sides lie half a spacing from the particles.
+  std::vector<std::array<double, 3>> particles;
+  for (std::size_t i = 0; i < film.coordinates.size(); i += 3)
+    particles.push_back({film.coordinates[i], film.coordinates[i + 1], film.coordinates[i + 2]});
+  const test::DistanceStats d = test::distances(particles, mesh);
+  std::printf("film: particles to the envelope mean %.3f max %.3f spacings\n", d.mean, d.max);
+  EXPECT_NEAR(d.mean, 0.5, 0.1);
+  EXPECT_LT(d.max, 0.7);
+}
+
+// A jittered lattice block with a sheet one particle thick sticking out of one face, flagged by the
+// detector: the front of a dam break.
+test::Solid block_with_sheet(double jitter) {
+  test::Solid s;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-jitter, jitter);
+  for (int z = 0; z < 8; ++z)
+    for (int y = 0; y < 8; ++y)
+      for (int x = 0; x < 8; ++x) s.add(x + u(rng), y + u(rng), z + u(rng), false);
+  for (int y = 0; y < 8; ++y)
+    for (int x = 8; x < 20; ++x) s.add(x + u(rng), y + u(rng), 4.0 + u(rng), false);
+  const DetectResult flags = detect_boundary(s.coordinates, 3, {.rho = kRho});
+  s.is_boundary = flags.is_boundary;
+  return s;
+}
+
+TEST(SheetSurface, SheetOnABlockIsClosedWithoutHoles) {
+  for (double jitter : {0.0, 0.15}) {
+    SCOPED_TRACE(jitter);
+    const test::Solid s = block_with_sheet(jitter);
+    SurfaceStats stats;
+    const SurfaceMesh mesh = band(s, &stats);
+    expect_one_closed_sphere(mesh);
+    EXPECT_EQ(outside(mesh, s), 0u);
+    const MeshTopology t = inspect_mesh(mesh);
+    std::printf("block with sheet, jitter %.2f: %zu sheet particles, volume %.1f\n", jitter, stats.sheet_points,
+                t.volume);
+    // The block's surface through its outer particles (7^3) and the sheet's 12 x 8 particles.
+    EXPECT_NEAR(t.volume, 343.0 + 96.0, 40.0);
+    EXPECT_GE(stats.sheet_points, 70u);  // the sheet but its rows next to the block
+    EXPECT_LE(stats.sheet_points, 96u);  // nothing of the block
+  }
+}
+
+TEST(SheetSurface, VolumesHaveNoSheetParticles) {
+  SurfaceStats stats;
+  band(test::sampled_ball(8.0, 4.0), &stats);
+  EXPECT_EQ(stats.sheet_points, 0u);
+  band(test::lattice_box(10, 8, 6), &stats);
+  EXPECT_EQ(stats.sheet_points, 0u);
+}
+
+TEST(SheetSurface, ThreadCountChangesNoBit) {
+  const test::Solid s = block_with_sheet(0.15);
+  const SurfaceMesh one = band(s, nullptr, 1);
+  for (int threads : {2, 5}) {
+    const SurfaceMesh other = band(s, nullptr, threads);
+    EXPECT_EQ(other.vertices, one.vertices) << threads << " threads";
+    EXPECT_EQ(other.triangles, one.triangles) << threads << " threads";
+  }
+}
+
+}  // namespace
+}  // namespace brink
