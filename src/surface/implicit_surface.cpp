@@ -60,7 +60,12 @@ SurfaceMesh contour_field(const Field& field, const std::vector<Vec<3>>& points,
                           const ImplicitSettings& s, std::size_t* evaluated) {
   SparseGrid<3> all;
   all.build(particles, Vec<3>{}, s.rho, s.threads);
-  const SheetField envelope(sheets, s.h, s.band, s.threads);
+  // The sheets' envelopes at least two cells thick: a slab thinner than about a cell's diagonal
+  // (1.73 cells for a slab across it) can pass between the grid's vertices and come out with holes.
+  // Measured on 40 jittered lattice sheets at random angles and a curved one: half thicknesses of
+  // 0.8 and 0.9 cells still left holes in some, 0.95 and 1 cells none, at cells of 0.65 and 0.75
+  // spacings.
+  const SheetField envelope(sheets, s.h, s.band, s.cell, s.threads);
   // Negated, so that the fluid lies above the level and the triangles face out of it.
   // The blocks reach two cells beyond the band, so that every cube with a corner in the band has all
   // its corners sampled (the outer ones by their sign): the level set cannot run into a cube that is

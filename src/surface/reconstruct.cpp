@@ -77,6 +77,7 @@ void check(std::span<const double> coordinates, int dim, std::span<const std::ui
 // vanish).
 struct OrientedPoints {
   std::vector<double> points, normals, sheets;
+  std::vector<double> rims;  // in `points` too: boundary particles next to a sheet (sheets.hpp)
   std::size_t size() const { return points.size() / 3; }
   std::size_t sheet_count() const { return sheets.size() / 3; }
 };
@@ -86,10 +87,12 @@ OrientedPoints oriented_points(std::span<const double> coordinates, std::span<co
   OrientedPoints o;
   for (std::size_t i = 0; i < is_boundary.size(); ++i) {
     const double* n = &normals[3 * i];
-    if (!sheet.empty() && sheet[i]) {
+    if (!sheet.empty() && sheet[i] == surface::kSheet) {
       o.sheets.insert(o.sheets.end(), &coordinates[3 * i], &coordinates[3 * i + 3]);
       continue;
     }
+    if (!sheet.empty() && sheet[i] == surface::kSheetRim)
+      o.rims.insert(o.rims.end(), &coordinates[3 * i], &coordinates[3 * i + 3]);
     if (!is_boundary[i] || (n[0] == 0.0 && n[1] == 0.0 && n[2] == 0.0)) continue;
     o.points.insert(o.points.end(), &coordinates[3 * i], &coordinates[3 * i + 3]);
     o.normals.insert(o.normals.end(), n, n + 3);
@@ -125,12 +128,13 @@ struct BandFrame {
 
 // The band's implicit surface.
 SurfaceMesh band_surface(const BandFrame& frame, const OrientedPoints& oriented, std::size_t& evaluated) {
-  std::vector<Vec<3>> points(oriented.size()), normals(oriented.size()), sheets(oriented.sheet_count());
+  std::vector<Vec<3>> points(oriented.size()), normals(oriented.size()), sheets;
   for (std::size_t i = 0; i < oriented.size(); ++i) {
     points[i] = frame.local(&oriented.points[3 * i]);
     normals[i] = {oriented.normals[3 * i], oriented.normals[3 * i + 1], oriented.normals[3 * i + 2]};
   }
-  for (std::size_t i = 0; i < sheets.size(); ++i) sheets[i] = frame.local(&oriented.sheets[3 * i]);
+  for (const std::vector<double>* wrapped : {&oriented.sheets, &oriented.rims})
+    for (std::size_t i = 0; i < wrapped->size(); i += 3) sheets.push_back(frame.local(&(*wrapped)[i]));
   SurfaceMesh mesh =
       surface::implicit_surface(points, normals, sheets, frame.particles, frame.settings, &evaluated);
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
@@ -187,7 +191,7 @@ SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
     frame.emplace(coordinates, options);
     sheet = surface::sheet_particles(frame->particles, is_boundary, options.rho, frame->settings.threads);
   }
-  const std::size_t sheets = std::count(sheet.begin(), sheet.end(), 1);
+  const auto sheets = static_cast<std::size_t>(std::count(sheet.begin(), sheet.end(), surface::kSheet));
   // Every particle on the boundary: the particles sample no volume, unless they all lie in sheets
   // (a film), which the band methods wrap.
   if (boundary == n && n > 0 && sheets < n)
@@ -197,13 +201,13 @@ SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
                     n, options.rho));
   const OrientedPoints oriented = oriented_points(coordinates, is_boundary, normals, sheet);
   constexpr std::size_t minimum = 8;
-  if (oriented.size() + oriented.sheet_count() < minimum)
+  if (oriented.size() + sheets < minimum)
     throw InputError(
         fmt::format("surface: too few boundary particles with a normal for a surface: {} of {} (at least {})",
-                    oriented.size() + oriented.sheet_count(), boundary, minimum));
+                    oriented.size() + sheets, boundary, minimum));
   check_spread(oriented, options.rho);
-  s.input_points = oriented.size() + oriented.sheet_count();
-  s.sheet_points = oriented.sheet_count();
+  s.input_points = oriented.size() + sheets;
+  s.sheet_points = sheets;
 
   auto start = std::chrono::steady_clock::now();
   SurfaceMesh mesh;
@@ -230,8 +234,10 @@ SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
   }
   // One component is the surface itself; with more, each must be nearest to enough particles.
   if (options.min_component > 0 && split.components > 1) {
+    std::vector<double> supporting = oriented.points;  // a sheet's envelope lies within rho of it too
+    supporting.insert(supporting.end(), oriented.sheets.begin(), oriented.sheets.end());
     const std::vector<std::size_t> support = surface::component_support(
-        mesh, split.component, split.components, oriented.points, options.rho, options.threads);
+        mesh, split.component, split.components, supporting, options.rho, options.threads);
     std::vector<std::uint8_t> keep(split.components);
     for (std::size_t c = 0; c < split.components; ++c) {
       keep[c] = support[c] >= options.min_component;

@@ -9,8 +9,13 @@
 
 namespace brink::surface {
 
-SheetField::SheetField(const std::vector<Vec<3>>& points, double h, double band, int threads)
-    : h_(h), inv_h2_(1.0 / (h * h)), cutoff2_(9.0 * h * h), band2_(band * band), radius_(std::max(3.0 * h, band)) {
+SheetField::SheetField(const std::vector<Vec<3>>& points, double h, double band, double least_half, int threads)
+    : h_(h),
+      inv_h2_(1.0 / (h * h)),
+      cutoff2_(9.0 * h * h),
+      band2_(band * band),
+      radius_(std::max(3.0 * h, band)),
+      least_half_(least_half) {
   grid_.build(points, Vec<3>{}, 0.5 * radius_, threads);
   density_.assign(grid_.point_count(), 0.0);
   methods::parallel_for(static_cast<std::uint32_t>(grid_.point_count()), threads, [&](std::uint32_t s) {
@@ -36,7 +41,7 @@ double SheetField::value(ForEach&& for_each) const {
   const double n = weighted / sum;  // the sheet's own density N, near x
   const double distance = h_ * std::sqrt(std::max(0.0, std::log(n / sum)));
   const double half_spacing = 0.5 * h_ * std::sqrt(std::numbers::pi / n);
-  return distance - half_spacing;
+  return distance - std::max(half_spacing, least_half_);
 }
 
 double SheetField::operator()(const Vec<3>& x) const {

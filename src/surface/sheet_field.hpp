@@ -15,8 +15,8 @@ namespace brink::surface {
 class SheetField {
  public:
   // points in the grid frame (coordinates >= 0); h the Gaussian's width, cut at 3h; NaN beyond `band`
-  // of every point.
-  SheetField(const std::vector<Vec<3>>& points, double h, double band, int threads);
+  // of every point; the envelope's half thickness at least `least_half` (see implicit_surface.cpp).
+  SheetField(const std::vector<Vec<3>>& points, double h, double band, double least_half, int threads);
 
   bool empty() const { return grid_.point_count() == 0; }
 
@@ -43,7 +43,7 @@ class SheetField {
 
   SparseGrid<3> grid_;
   std::vector<double> density_;  // N at each point, by grid slot
-  double h_, inv_h2_, cutoff2_, band2_, radius_;
+  double h_, inv_h2_, cutoff2_, band2_, radius_, least_half_;
 };
 
 }  // namespace brink::surface

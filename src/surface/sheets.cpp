@@ -28,6 +28,21 @@ std::array<double, 3> eigenvalues(const double a[3][3]) {
   return {lo, 3.0 * q - hi - lo, hi};
 }
 
+// A unit eigenvector of the symmetric matrix a (upper triangle) for its eigenvalue l: the longest cross
+// product of two rows of a - l I.
+Vec<3> eigenvector(const double a[3][3], double l) {
+  const Vec<3> r[3] = {{a[0][0] - l, a[0][1], a[0][2]}, {a[0][1], a[1][1] - l, a[1][2]}, {a[0][2], a[1][2], a[2][2] - l}};
+  Vec<3> best{};
+  double longest = -1.0;
+  for (int i = 0; i < 3; ++i) {
+    const Vec<3>&u = r[i], &v = r[(i + 1) % 3];
+    const Vec<3> c = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    const double length = squared_norm<3>(c);
+    if (length > longest) longest = length, best = c;
+  }
+  return (1.0 / std::sqrt(longest)) * best;
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> sheet_particles(const std::vector<Vec<3>>& particles,
@@ -38,7 +53,7 @@ std::vector<std::uint8_t> sheet_particles(const std::vector<Vec<3>>& particles,
     for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]);
   SparseGrid<3> grid;
   grid.build(particles, lo, rho, threads);
-  constexpr double kThickness = 0.2, kSpan = 0.25;
+  constexpr double kThickness = 0.25, kSpan = 0.25;
   methods::parallel_for(static_cast<std::uint32_t>(grid.point_count()), threads, [&](std::uint32_t s) {
     const std::uint32_t i = grid.input_index(s);
     if (!is_boundary[i]) return;
@@ -54,8 +69,36 @@ std::vector<std::uint8_t> sheet_particles(const std::vector<Vec<3>>& particles,
     });
     if (count < 3) return;
     const std::array<double, 3> e = eigenvalues(m);
-    sheet[i] = e[1] >= kSpan * e[2] && e[0] <= kThickness * kThickness * rho * rho * count;
+    if (!(e[1] >= kSpan * e[2]) || !(e[0] < e[1])) return;  // on a line, or no plane stands out
+    const Vec<3> normal = eigenvector(m, e[0]);
+    // Flat within rho, and in the cylinder of radius rho and half height 2 rho across the plane either
+    // no particle off the plane or some on both sides: a particle of a surface whose next layer lies
+    // just beyond rho (a sparse sampling) has them on one side only.
+    bool flat = true, above = false, below = false;
+    const double r2 = rho * rho;
+    grid.for_each_within(x, 2.0 * rho, [&](std::uint32_t t, double d2) {
+      const Vec<3> d = grid.local_point(t) - x;
+      const double across = d[0] * normal[0] + d[1] * normal[1] + d[2] * normal[2];
+      if (d2 <= r2) flat = flat && std::abs(across) <= kThickness * rho;
+      if (d2 - across * across > r2) return;  // only straight above or below: not the sheet's own bend
+      above = above || across > 0.5 * rho;
+      below = below || across < -0.5 * rho;
+    });
+    sheet[i] = flat && above == below ? kSheet : 0;
   });
+  // The rim: boundary particles within rho of a sheet particle (where a sheet joins a volume, the
+  // particles next to the volume are not flat), so that the envelope reaches the volume.
+  std::vector<std::uint8_t> rim(particles.size(), 0);
+  methods::parallel_for(static_cast<std::uint32_t>(grid.point_count()), threads, [&](std::uint32_t s) {
+    const std::uint32_t i = grid.input_index(s);
+    if (!is_boundary[i] || sheet[i]) return;
+    bool near = false;
+    grid.for_each_within(grid.local_point(s), rho,
+                         [&](std::uint32_t t, double) { near = near || sheet[grid.input_index(t)] == kSheet; });
+    rim[i] = near;
+  });
+  for (std::size_t i = 0; i < sheet.size(); ++i)
+    if (rim[i]) sheet[i] = kSheetRim;
   return sheet;
 }
 

@@ -43,10 +43,10 @@ double winding_number(const SurfaceMesh& m, const double* p) {
   return total / (4.0 * M_PI);
 }
 
-// How many particles lie outside the mesh.
-std::size_t outside(const SurfaceMesh& m, const test::Solid& s) {
+// How many of the particles flagged `which` lie outside the mesh (the others may lie on it).
+std::size_t outside(const SurfaceMesh& m, const test::Solid& s, const std::vector<std::uint8_t>& which) {
   std::size_t count = 0;
-  for (std::size_t i = 0; i < s.coordinates.size(); i += 3) count += winding_number(m, &s.coordinates[i]) < 0.5;
+  for (std::size_t i = 0; i < which.size(); ++i) count += which[i] && winding_number(m, &s.coordinates[3 * i]) < 0.5;
   return count;
 }
 
@@ -76,53 +76,65 @@ TEST(SheetSurface, CurvedFilmIsOneClosedEnvelope) {
   expect_one_closed_sphere(mesh);
   const std::size_t n = film.is_boundary.size();
   EXPECT_EQ(stats.sheet_points, n);
-  EXPECT_EQ(outside(mesh, film), 0u);
-  // One spacing thick: the film's volume is about its particle count (one unit cube each).
+  EXPECT_EQ(outside(mesh, film, film.is_boundary), 0u);
+  // Two grid cells thick (0.75 spacings each, see implicit_surface.cpp): the film's volume is about its
+  // particle count (area one each) times 1.5.
   const MeshTopology t = inspect_mesh(mesh);
   std::printf("film: %zu particles, volume %.1f, area %.1f\n", n, t.volume, t.area);
-  EXPECT_NEAR(t.volume / static_cast<double>(n), 1.0, 0.2);
-  // Its two sides lie half a spacing from the particles.
+  EXPECT_NEAR(t.volume / static_cast<double>(n), 1.5, 0.15);
+  // Its two sides lie a cell (0.75) from the particles, less the envelope's ripple between them (the
+  // distance is to the nearest point of the envelope): measured mean 0.65, max 0.72.
   std::vector<std::array<double, 3>> particles;
   for (std::size_t i = 0; i < film.coordinates.size(); i += 3)
     particles.push_back({film.coordinates[i], film.coordinates[i + 1], film.coordinates[i + 2]});
   const test::DistanceStats d = test::distances(particles, mesh);
   std::printf("film: particles to the envelope mean %.3f max %.3f spacings\n", d.mean, d.max);
-  EXPECT_NEAR(d.mean, 0.5, 0.1);
-  EXPECT_LT(d.max, 0.7);
+  EXPECT_NEAR(d.mean, 0.7, 0.1);
+  EXPECT_LT(d.max, 0.85);
 }
 
-// A jittered lattice block with a sheet one particle thick sticking out of one face, flagged by the
-// detector: the front of a dam break.
-test::Solid block_with_sheet(double jitter) {
-  test::Solid s;
+// A jittered lattice block of 8^3 particles with a sheet of 12 x 8 particles one particle thick sticking
+// out of one face, at height z (4: the middle, 7: a lip going on from the top face), flagged by the
+// detector: the front of a dam break. `in_sheet` marks the sheet's particles.
+struct BlockWithSheet {
+  test::Solid solid;
+  std::vector<std::uint8_t> in_sheet;
+};
+
+BlockWithSheet block_with_sheet(double jitter, double z_sheet = 4.0) {
+  BlockWithSheet b;
+  test::Solid& s = b.solid;
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-jitter, jitter);
   for (int z = 0; z < 8; ++z)
     for (int y = 0; y < 8; ++y)
       for (int x = 0; x < 8; ++x) s.add(x + u(rng), y + u(rng), z + u(rng), false);
+  b.in_sheet.assign(s.is_boundary.size(), 0);
   for (int y = 0; y < 8; ++y)
-    for (int x = 8; x < 20; ++x) s.add(x + u(rng), y + u(rng), 4.0 + u(rng), false);
-  const DetectResult flags = detect_boundary(s.coordinates, 3, {.rho = kRho});
-  s.is_boundary = flags.is_boundary;
-  return s;
+    for (int x = 8; x < 20; ++x) s.add(x + u(rng), y + u(rng), z_sheet + u(rng), false);
+  b.in_sheet.resize(s.is_boundary.size(), 1);
+  s.is_boundary = detect_boundary(s.coordinates, 3, {.rho = kRho}).is_boundary;
+  return b;
 }
 
 TEST(SheetSurface, SheetOnABlockIsClosedWithoutHoles) {
-  for (double jitter : {0.0, 0.15}) {
-    SCOPED_TRACE(jitter);
-    const test::Solid s = block_with_sheet(jitter);
-    SurfaceStats stats;
-    const SurfaceMesh mesh = band(s, &stats);
-    expect_one_closed_sphere(mesh);
-    EXPECT_EQ(outside(mesh, s), 0u);
-    const MeshTopology t = inspect_mesh(mesh);
-    std::printf("block with sheet, jitter %.2f: %zu sheet particles, volume %.1f\n", jitter, stats.sheet_points,
-                t.volume);
-    // The block's surface through its outer particles (7^3) and the sheet's 12 x 8 particles.
-    EXPECT_NEAR(t.volume, 343.0 + 96.0, 40.0);
-    EXPECT_GE(stats.sheet_points, 70u);  // the sheet but its rows next to the block
-    EXPECT_LE(stats.sheet_points, 96u);  // nothing of the block
-  }
+  for (double z : {4.0, 7.0})
+    for (double jitter : {0.0, 0.15}) {
+      SCOPED_TRACE(testing::Message() << "sheet at z " << z << ", jitter " << jitter);
+      const BlockWithSheet b = block_with_sheet(jitter, z);
+      SurfaceStats stats;
+      const SurfaceMesh mesh = band(b.solid, &stats);
+      expect_one_closed_sphere(mesh);
+      EXPECT_EQ(outside(mesh, b.solid, b.in_sheet), 0u);
+      const MeshTopology t = inspect_mesh(mesh);
+      std::printf("block with a sheet at z %.0f, jitter %.2f: %zu sheet particles, volume %.1f\n", z, jitter,
+                  stats.sheet_points, t.volume);
+      // The block's surface through its outer particles (7^3) and the sheet's 12 x 8 particles, each
+      // of area 1 and two cells (1.5) thick.
+      EXPECT_NEAR(t.volume, 343.0 + 96.0 * 1.5, 40.0);
+      EXPECT_GE(stats.sheet_points, 60u);  // the sheet but its rows next to the block
+      EXPECT_LE(stats.sheet_points, 96u);  // nothing of the block
+    }
 }
 
 TEST(SheetSurface, VolumesHaveNoSheetParticles) {
@@ -134,7 +146,7 @@ TEST(SheetSurface, VolumesHaveNoSheetParticles) {
 }
 
 TEST(SheetSurface, ThreadCountChangesNoBit) {
-  const test::Solid s = block_with_sheet(0.15);
+  const test::Solid s = block_with_sheet(0.15).solid;
   const SurfaceMesh one = band(s, nullptr, 1);
   for (int threads : {2, 5}) {
     const SurfaceMesh other = band(s, nullptr, threads);
