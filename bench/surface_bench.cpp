@@ -190,7 +190,9 @@ int main(int argc, char** argv) {
       "copies), euler {}, volume {:.6g}, area {:.6g}\n",
       top.vertices, top.triangles, top.closed() ? "yes" : "no", top.manifold() ? "yes" : "no", top.components,
       stats.removed_components, stats.split_vertices, top.euler_characteristic, top.volume, top.area);
-  if (stats.field_values > 0) fmt::print("  field computed at {} grid vertices\n", stats.field_values);
+  if (stats.field_values > 0)
+    fmt::print("  field computed at {} grid vertices; {} particles in one-particle-thick sheets\n",
+               stats.field_values, stats.sheet_points);
   if (!a.reference.empty()) {
     const brink::SurfaceMesh ref = brink::test::read_obj(a.reference);
     const brink::MeshTopology rt = brink::inspect_mesh(ref);

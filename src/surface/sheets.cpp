@@ -53,38 +53,46 @@ std::vector<std::uint8_t> sheet_particles(const std::vector<Vec<3>>& particles,
     for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]);
   SparseGrid<3> grid;
   grid.build(particles, lo, rho, threads);
-  constexpr double kThickness = 0.25, kSpan = 0.25;
+  constexpr double kThickness = 0.25, kSpan = 0.25, kBalance = 0.25;
   methods::parallel_for(static_cast<std::uint32_t>(grid.point_count()), threads, [&](std::uint32_t s) {
     const std::uint32_t i = grid.input_index(s);
     if (!is_boundary[i]) return;
     const Vec<3>& x = grid.local_point(s);
     double m[3][3] = {};
     int count = 0;
+    bool all_boundary = true;  // the detector flags every particle of a one-particle-thick sheet
     grid.for_each_within(x, rho, [&](std::uint32_t t, double) {
       if (t == s) return;
+      all_boundary = all_boundary && is_boundary[grid.input_index(t)];
       const Vec<3> d = grid.local_point(t) - x;
       for (int a = 0; a < 3; ++a)
         for (int b = a; b < 3; ++b) m[a][b] += d[a] * d[b];
       ++count;
     });
-    if (count < 3) return;
+    if (count < 3 || !all_boundary) return;
     const std::array<double, 3> e = eigenvalues(m);
     if (!(e[1] >= kSpan * e[2]) || !(e[0] < e[1])) return;  // on a line, or no plane stands out
     const Vec<3> normal = eigenvector(m, e[0]);
-    // Flat within rho, and in the cylinder of radius rho and half height 2 rho across the plane either
-    // no particle off the plane or some on both sides: a particle of a surface whose next layer lies
-    // just beyond rho (a sparse sampling) has them on one side only.
-    bool flat = true, above = false, below = false;
+    // Flat within rho, and balanced across the plane within 2 rho: the mean offset across it at most a
+    // quarter of the mean distance. Half a ball of particles (a surface, whose next layer may lie
+    // just beyond rho) gives a half; a film curved to a radius of 5 rho about 0.1.
+    bool flat = true;
+    int above = 0, below = 0;
+    double across_sum = 0.0, distance_sum = 0.0;
     const double r2 = rho * rho;
     grid.for_each_within(x, 2.0 * rho, [&](std::uint32_t t, double d2) {
       const Vec<3> d = grid.local_point(t) - x;
       const double across = d[0] * normal[0] + d[1] * normal[1] + d[2] * normal[2];
       if (d2 <= r2) flat = flat && std::abs(across) <= kThickness * rho;
+      across_sum += across;
+      distance_sum += std::sqrt(d2);
       if (d2 - across * across > r2) return;  // only straight above or below: not the sheet's own bend
-      above = above || across > 0.5 * rho;
-      below = below || across < -0.5 * rho;
+      above += across > 0.5 * rho;
+      below += across < -0.5 * rho;
     });
-    sheet[i] = flat && above == below ? kSheet : 0;
+    // Fluid on both sides of a sheet (where it crosses a volume) fills both about equally.
+    const bool one_sided = std::min(above, below) < kBalance * std::max(above, below);
+    sheet[i] = flat && !one_sided && std::abs(across_sum) <= kBalance * distance_sum ? kSheet : 0;
   });
   // The rim: boundary particles within rho of a sheet particle (where a sheet joins a volume, the
   // particles next to the volume are not flat), so that the envelope reaches the volume.

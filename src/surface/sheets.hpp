@@ -12,13 +12,15 @@
 namespace brink::surface {
 
 // Whether each of `particles` is a sheet particle: a boundary particle with at least 3 neighbours
-// within rho that span a plane through it (the middle eigenvalue of their offsets' second moment at
-// least a quarter of the largest) and all lie within rho / 4 of that plane. A particle on a face of a
-// volume has the layer below it among its neighbours, about rho / 1.4 deep at the usual spacings;
-// a lattice sheet jittered by 0.15 spacings across itself stays within 0.3 spacings. And within rho
-// of its normal line and 2 rho of it, no particle lies more than rho / 2 off that plane on one side only (a surface sampled so sparsely
-// that its next layer lies beyond rho; a sheet along a volume's face, one spacing above it, is not one
-// particle thick). Deterministic; the threads share the particles.
+// within rho, all of them boundary particles, that span a plane through it (the middle eigenvalue of
+// their offsets' second moment at least a quarter of the largest) and lie within rho / 4 of it; and
+// within 2 rho, balanced across that plane: their mean offset across it at most a quarter of their
+// mean distance, and as many more than rho / 2 above it as below, within a factor of 4, counting
+// those within rho of its normal line (not the sheet's own bend). A particle on a face of a volume
+// has the layer below it among its neighbours, about rho / 1.4 deep at the usual spacings, or, where
+// that layer lies beyond rho (a surface sampled more densely than the inside, as gmsh's bunny), the
+// inside within 2 rho on one side; a lattice sheet jittered by 0.15 spacings across itself stays
+// within 0.3 spacings of its plane. Deterministic; the threads share the particles.
 // kSheet for a sheet particle; kSheetRim for a boundary particle within rho of one that is not one
 // itself (where a sheet joins a volume: it keeps its normal and also gets the envelope); 0 otherwise.
 constexpr std::uint8_t kSheet = 1, kSheetRim = 2;
