@@ -80,6 +80,7 @@ def measure(path, out_dir):
     small = sizes <= 20
     return dict(t=t, n=len(points), boundary=int(flags.sum()), rho=rho, triangles=top["triangles"],
                 closed=top["closed"], manifold=top["manifold"], components=top["components"],
+                euler=top["euler_characteristic"],
                 mean=d.mean(), p95=np.percentile(d, 95), max=d.max(), clusters=count,
                 small_clusters=int(small.sum()), kept=int(kept.sum()), small_kept=int(kept[small].sum()),
                 single=int((sizes == 1).sum()), mesh=name, points=points, flags=flags,
@@ -110,7 +111,8 @@ def figure(rows, png):
         pa.SetMapper(pm)
         pa.GetProperty().SetColor(0.8, 0.1, 0.1)
         pa.GetProperty().SetPointSize(2)
-        groups.append([actor, pa, render.label("t = %.2f s: %d components" % (r["t"], r["components"]))])
+        count = r["components"]
+        groups.append([actor, pa, render.label("t = %.2f s: %d component%s" % (r["t"], count, "" if count == 1 else "s"))])
 
     def camera(c):
         c.SetPosition(2.5, -3.0, 2.0)
@@ -132,14 +134,15 @@ def main():
         sys.exit("no frames in %s: run PySPH first (see the header)" % args.run)
     os.makedirs(args.out, exist_ok=True)
     rows = [measure(f, args.out) for f in frames]
-    lines = ["| t (s) | particles | boundary | triangles | closed, manifold | mesh components | boundary particles "
+    lines = ["| t (s) | particles | boundary | triangles | closed, manifold | mesh components | Euler characteristic "
+             "| boundary particles "
              "to the mesh, mean / p95 / max (rho) | particle clusters (of <= 20) | clusters the mesh keeps (of "
              "<= 20) | surface s |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
-        lines.append("| %.2f | %d | %d | %d | %s, %s | %d | %.3f / %.3f / %.2f | %d (%d) | %d (%d) | %.2f |" % (
+        lines.append("| %.2f | %d | %d | %d | %s, %s | %d | %d | %.3f / %.3f / %.2f | %d (%d) | %d (%d) | %.2f |" % (
             r["t"], r["n"], r["boundary"], r["triangles"], "yes" if r["closed"] else "no",
-            "yes" if r["manifold"] else "no", r["components"], r["mean"], r["p95"], r["max"], r["clusters"],
+            "yes" if r["manifold"] else "no", r["components"], r["euler"], r["mean"], r["p95"], r["max"], r["clusters"],
             r["small_clusters"], r["kept"], r["small_kept"], r["seconds"]))
     table = "\n".join(lines) + "\n"
     print(table)

@@ -56,10 +56,8 @@ bool any_within(const SparseGrid<3>& grid, const Vec<3>& x, double radius) {
 
 template <class Field>
 SurfaceMesh contour_field(const Field& field, const std::vector<Vec<3>>& points,
-                          const std::vector<Vec<3>>& sheets, const std::vector<Vec<3>>& particles,
-                          const ImplicitSettings& s, std::size_t* evaluated) {
-  SparseGrid<3> all;
-  all.build(particles, Vec<3>{}, s.rho, s.threads);
+                          const std::vector<Vec<3>>& sheets, const SparseGrid<3>& all, const ImplicitSettings& s,
+                          std::size_t* evaluated) {
   // The sheets' envelopes at least two cells thick: a slab thinner than about a cell's diagonal
   // (1.73 cells for a slab across it) can pass between the grid's vertices and come out with holes.
   // Measured on 40 jittered lattice sheets at random angles and a curved one: half thicknesses of
@@ -94,13 +92,21 @@ SurfaceMesh contour_field(const Field& field, const std::vector<Vec<3>>& points,
 }  // namespace
 
 SurfaceMesh implicit_surface(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,
-                             const std::vector<Vec<3>>& sheets, const std::vector<Vec<3>>& particles,
+                             const std::vector<Vec<3>>& sheets, const SparseGrid<3>& particles,
                              const ImplicitSettings& s, std::size_t* evaluated) {
   if (s.method == SurfaceMethod::imls)
     return contour_field(implicit::ImlsField<3>(points, normals, s.h, s.offset, s.band, s.threads), points,
                          sheets, particles, s, evaluated);
   return contour_field(implicit::ApssField<3>(points, normals, s.h, s.offset, s.band, s.threads), points,
                        sheets, particles, s, evaluated);
+}
+
+SurfaceMesh implicit_surface(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,
+                             const std::vector<Vec<3>>& sheets, const std::vector<Vec<3>>& particles,
+                             const ImplicitSettings& s, std::size_t* evaluated) {
+  SparseGrid<3> all;
+  all.build(particles, Vec<3>{}, s.rho, s.threads);
+  return implicit_surface(points, normals, sheets, all, s, evaluated);
 }
 
 }  // namespace brink::surface

@@ -12,6 +12,7 @@
 #include "brink/surface.hpp"
 #include "methods/particles.hpp"
 #include "methods/small_matrix.hpp"
+#include "spatial/grid_build.hpp"
 #include "spatial/vec.hpp"
 #include "surface/component_support.hpp"
 #include "surface/implicit_surface.hpp"
@@ -101,11 +102,12 @@ OrientedPoints oriented_points(std::span<const double> coordinates, std::span<co
 }
 
 // The band methods' settings and frame: its origin lies below every particle by more than the band,
-// so that the grid's indices are non-negative and coordinates small; the particles in it.
+// so that the grid's indices are non-negative and coordinates small; the particles in it, in a grid of
+// cells of rho (the sheets and the band's signs read it).
 struct BandFrame {
   surface::ImplicitSettings settings;
   Vec<3> origin;
-  std::vector<Vec<3>> particles;
+  SparseGrid<3> particles;
 
   BandFrame(std::span<const double> coordinates, const SurfaceOptions& o) {
     surface::ImplicitSettings& s = settings;
@@ -120,8 +122,8 @@ struct BandFrame {
     for (std::size_t i = 0; i < coordinates.size(); i += 3)
       for (int k = 0; k < 3; ++k) origin[k] = std::min(origin[k], coordinates[i + k]);
     for (int k = 0; k < 3; ++k) origin[k] = std::floor(origin[k] / s.cell) * s.cell - (s.band + 2.0 * s.cell);
-    particles.resize(coordinates.size() / 3);
-    for (std::size_t i = 0; i < particles.size(); ++i) particles[i] = local(&coordinates[3 * i]);
+    particles.build_with([&](std::size_t i) { return local(&coordinates[3 * i]); }, coordinates.size() / 3,
+                         Vec<3>{}, s.rho, s.threads);
   }
   Vec<3> local(const double* p) const { return {p[0] - origin[0], p[1] - origin[1], p[2] - origin[2]}; }
 };

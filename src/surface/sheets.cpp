@@ -45,14 +45,9 @@ Vec<3> eigenvector(const double a[3][3], double l) {
 
 }  // namespace
 
-std::vector<std::uint8_t> sheet_particles(const std::vector<Vec<3>>& particles,
-                                          std::span<const std::uint8_t> is_boundary, double rho, int threads) {
-  std::vector<std::uint8_t> sheet(particles.size(), 0);
-  Vec<3> lo = particles.empty() ? Vec<3>{} : particles[0];
-  for (const Vec<3>& p : particles)
-    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]);
-  SparseGrid<3> grid;
-  grid.build(particles, lo, rho, threads);
+std::vector<std::uint8_t> sheet_particles(const SparseGrid<3>& grid, std::span<const std::uint8_t> is_boundary,
+                                          double rho, int threads) {
+  std::vector<std::uint8_t> sheet(grid.point_count(), 0);
   constexpr double kThickness = 0.25, kSpan = 0.25, kBalance = 0.25;
   methods::parallel_for(static_cast<std::uint32_t>(grid.point_count()), threads, [&](std::uint32_t s) {
     const std::uint32_t i = grid.input_index(s);
@@ -95,18 +90,15 @@ std::vector<std::uint8_t> sheet_particles(const std::vector<Vec<3>>& particles,
     sheet[i] = flat && !one_sided && std::abs(across_sum) <= kBalance * distance_sum ? kSheet : 0;
   });
   // The rim: boundary particles within rho of a sheet particle (where a sheet joins a volume, the
-  // particles next to the volume are not flat), so that the envelope reaches the volume.
-  std::vector<std::uint8_t> rim(particles.size(), 0);
-  methods::parallel_for(static_cast<std::uint32_t>(grid.point_count()), threads, [&](std::uint32_t s) {
-    const std::uint32_t i = grid.input_index(s);
-    if (!is_boundary[i] || sheet[i]) return;
-    bool near = false;
-    grid.for_each_within(grid.local_point(s), rho,
-                         [&](std::uint32_t t, double) { near = near || sheet[grid.input_index(t)] == kSheet; });
-    rim[i] = near;
-  });
-  for (std::size_t i = 0; i < sheet.size(); ++i)
-    if (rim[i]) sheet[i] = kSheetRim;
+  // particles next to the volume are not flat), so that the envelope reaches the volume. Marked from
+  // the sheet particles, which are few.
+  for (std::uint32_t s = 0; s < grid.point_count(); ++s) {
+    if (sheet[grid.input_index(s)] != kSheet) continue;
+    grid.for_each_within(grid.local_point(s), rho, [&](std::uint32_t t, double) {
+      std::uint8_t& f = sheet[grid.input_index(t)];
+      if (is_boundary[grid.input_index(t)] && f == 0) f = kSheetRim;
+    });
+  }
   return sheet;
 }
 

@@ -7,7 +7,7 @@
 #include <span>
 #include <vector>
 
-#include "spatial/vec.hpp"
+#include "spatial/grid.hpp"
 
 namespace brink::surface {
 
@@ -24,7 +24,8 @@ namespace brink::surface {
 // kSheet for a sheet particle; kSheetRim for a boundary particle within rho of one that is not one
 // itself (where a sheet joins a volume: it keeps its normal and also gets the envelope); 0 otherwise.
 constexpr std::uint8_t kSheet = 1, kSheetRim = 2;
-std::vector<std::uint8_t> sheet_particles(const std::vector<Vec<3>>& particles,
-                                          std::span<const std::uint8_t> is_boundary, double rho, int threads);
+// `grid` holds all the particles (any cell size; rho is quickest); the flags are by input index.
+std::vector<std::uint8_t> sheet_particles(const SparseGrid<3>& grid, std::span<const std::uint8_t> is_boundary,
+                                          double rho, int threads);
 
 }  // namespace brink::surface
