@@ -86,7 +86,11 @@ struct SurfaceStats {
 // boundary_normals() gives; only boundary particles with a non-zero normal are used), by
 // options.method. apss, imls: the field of the oriented boundary particles at the grid vertices within
 // band_radius of one, the others signed by whether a particle lies within rho, contoured by marching
-// tetrahedra: closed and manifold by construction, the same to the bit for any thread count. poisson:
+// tetrahedra: closed and manifold by construction, the same to the bit for any thread count. Boundary
+// particles in a sheet one particle thick (flat within rho, all their neighbours boundary particles,
+// fluid on neither side or both; their normals lie in the sheet or vanish) are wrapped instead in an
+// envelope of their own, at least two grid cells thick, united with the fitted surface, so a thin
+// front comes out closed and without holes; a set made only of such sheets is accepted. poisson:
 // Screened Poisson followed by a cleanup: degenerate and doubled triangles removed, non-manifold edges
 // and vertices repaired by giving each sheet its own vertex copies; not trimmed by density (that opens
 // holes). Then every method drops the components below min_component.
@@ -94,7 +98,8 @@ struct SurfaceStats {
 // Throws InputError for a dimension other than 3, bad coordinates (as boundary_normals()), flag or
 // normal counts that do not match the particles, an option out of range, fewer than 8 oriented
 // boundary particles, boundary particles that all lie on one plane or line, or every particle being
-// a boundary particle (rho too small for the spacing: the particles do not sample a volume). Throws
+// a boundary particle (rho too small for the spacing: the particles do not sample a volume) unless
+// they all lie in sheets (apss, imls). Throws
 // InternalError naming the stage when Poisson's library fails.
 SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
                                 std::span<const std::uint8_t> is_boundary, std::span<const double> normals,
