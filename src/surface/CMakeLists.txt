@@ -2,9 +2,8 @@
 # its cleanup, the colour-field baseline, the mesh check and the mesh writers.
 target_sources(brink PRIVATE normals.cpp)
 target_sources(brink PRIVATE reconstruct.cpp poisson_loader.cpp component_support.cpp edges.cpp mesh_repair.cpp
-                             mesh_topology.cpp mesh_writers.cpp colorfield.cpp block_field.cpp implicit_surface.cpp sheets.cpp
-                             sheet_field.cpp
-                             marching_tetrahedra.cpp)
+                             mesh_topology.cpp mesh_writers.cpp colorfield.cpp block_field.cpp implicit_surface.cpp
+                             sheets.cpp sheet_field.cpp marching_tetrahedra.cpp)
 
 # Screened Poisson by Open3D, in a module of its own that brink loads with dlopen on first use
 # (poisson_module.h says why). Open3D was found at the top (after Eigen's config file).

@@ -56,8 +56,8 @@ bool any_within(const SparseGrid<3>& grid, const Vec<3>& x, double radius) {
 
 template <class Field>
 SurfaceMesh contour_field(const Field& field, const std::vector<Vec<3>>& points,
-                          const std::vector<Vec<3>>& sheets, const SparseGrid<3>& all, const ImplicitSettings& s,
-                          std::size_t* evaluated) {
+                          const std::vector<Vec<3>>& sheets, const SparseGrid<3>& all,
+                          const ImplicitSettings& s, std::size_t* evaluated) {
   // The sheets' envelopes at least two cells thick: a slab thinner than about a cell's diagonal
   // (1.73 cells for a slab across it) can pass between the grid's vertices and come out with holes.
   // Measured on 40 jittered lattice sheets at random angles and a curved one: half thicknesses of

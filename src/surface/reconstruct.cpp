@@ -147,14 +147,17 @@ SurfaceMesh band_surface(const BandFrame& frame, const OrientedPoints& oriented,
 // Throws when the points span no volume: all on one plane or line (thinner than 1e-3 rho).
 void check_spread(const OrientedPoints& o, double rho) {
   const std::size_t n = o.size() + o.sheet_count();
-  auto at = [&](std::size_t i, int k) { return i < o.size() ? o.points[3 * i + k] : o.sheets[3 * (i - o.size()) + k]; };
+  auto at = [&](std::size_t i, int k) {
+    return i < o.size() ? o.points[3 * i + k] : o.sheets[3 * (i - o.size()) + k];
+  };
   double mean[3] = {};
   for (std::size_t i = 0; i < n; ++i)
     for (int k = 0; k < 3; ++k) mean[k] += at(i, k) / static_cast<double>(n);
   methods::Matrix<3> c{};
   for (std::size_t i = 0; i < n; ++i)
     for (int a = 0; a < 3; ++a)
-      for (int b = a; b < 3; ++b) c[a][b] += (at(i, a) - mean[a]) * (at(i, b) - mean[b]) / static_cast<double>(n);
+      for (int b = a; b < 3; ++b)
+        c[a][b] += (at(i, a) - mean[a]) * (at(i, b) - mean[b]) / static_cast<double>(n);
   const double thickness = std::sqrt(std::max(0.0, methods::smallest_eigenvalue<3>(c)));
   if (thickness < 1e-3 * rho)
     throw InputError(

@@ -9,7 +9,8 @@
 
 namespace brink::surface {
 
-SheetField::SheetField(const std::vector<Vec<3>>& points, double h, double band, double least_half, int threads)
+SheetField::SheetField(const std::vector<Vec<3>>& points, double h, double band, double least_half,
+                       int threads)
     : h_(h),
       inv_h2_(1.0 / (h * h)),
       cutoff2_(9.0 * h * h),
@@ -20,9 +21,8 @@ SheetField::SheetField(const std::vector<Vec<3>>& points, double h, double band,
   density_.assign(grid_.point_count(), 0.0);
   methods::parallel_for(static_cast<std::uint32_t>(grid_.point_count()), threads, [&](std::uint32_t s) {
     double sum = 0.0;
-    grid_.for_each_within(grid_.local_point(s), 3.0 * h_, [&](std::uint32_t, double r2) {
-      sum += std::exp(-r2 * inv_h2_);
-    });
+    grid_.for_each_within(grid_.local_point(s), 3.0 * h_,
+                          [&](std::uint32_t, double r2) { sum += std::exp(-r2 * inv_h2_); });
     density_[s] = sum;
   });
 }

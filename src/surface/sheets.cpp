@@ -24,14 +24,16 @@ std::array<double, 3> eigenvalues(const double a[3][3]) {
   const double det =
       b00 * (b11 * b22 - b12 * b12) - b01 * (b01 * b22 - b12 * b02) + b02 * (b01 * b12 - b11 * b02);
   const double phi = std::acos(std::clamp(0.5 * det, -1.0, 1.0)) / 3.0;
-  const double hi = q + 2.0 * p * std::cos(phi), lo = q + 2.0 * p * std::cos(phi + 2.0 * std::numbers::pi / 3.0);
+  const double hi = q + 2.0 * p * std::cos(phi),
+               lo = q + 2.0 * p * std::cos(phi + 2.0 * std::numbers::pi / 3.0);
   return {lo, 3.0 * q - hi - lo, hi};
 }
 
 // A unit eigenvector of the symmetric matrix a (upper triangle) for its eigenvalue l: the longest cross
 // product of two rows of a - l I.
 Vec<3> eigenvector(const double a[3][3], double l) {
-  const Vec<3> r[3] = {{a[0][0] - l, a[0][1], a[0][2]}, {a[0][1], a[1][1] - l, a[1][2]}, {a[0][2], a[1][2], a[2][2] - l}};
+  const Vec<3> r[3] = {
+      {a[0][0] - l, a[0][1], a[0][2]}, {a[0][1], a[1][1] - l, a[1][2]}, {a[0][2], a[1][2], a[2][2] - l}};
   Vec<3> best{};
   double longest = -1.0;
   for (int i = 0; i < 3; ++i) {
@@ -45,8 +47,9 @@ Vec<3> eigenvector(const double a[3][3], double l) {
 
 }  // namespace
 
-std::vector<std::uint8_t> sheet_particles(const SparseGrid<3>& grid, std::span<const std::uint8_t> is_boundary,
-                                          double rho, int threads) {
+std::vector<std::uint8_t> sheet_particles(const SparseGrid<3>& grid,
+                                          std::span<const std::uint8_t> is_boundary, double rho,
+                                          int threads) {
   std::vector<std::uint8_t> sheet(grid.point_count(), 0);
   constexpr double kThickness = 0.25, kSpan = 0.25, kBalance = 0.25;
   methods::parallel_for(static_cast<std::uint32_t>(grid.point_count()), threads, [&](std::uint32_t s) {

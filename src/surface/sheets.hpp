@@ -25,7 +25,7 @@ namespace brink::surface {
 // itself (where a sheet joins a volume: it keeps its normal and also gets the envelope); 0 otherwise.
 constexpr std::uint8_t kSheet = 1, kSheetRim = 2;
 // `grid` holds all the particles (any cell size; rho is quickest); the flags are by input index.
-std::vector<std::uint8_t> sheet_particles(const SparseGrid<3>& grid, std::span<const std::uint8_t> is_boundary,
-                                          double rho, int threads);
+std::vector<std::uint8_t> sheet_particles(const SparseGrid<3>& grid,
+                                          std::span<const std::uint8_t> is_boundary, double rho, int threads);
 
 }  // namespace brink::surface

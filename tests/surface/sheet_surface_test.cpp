@@ -37,7 +37,8 @@ double winding_number(const SurfaceMesh& m, const double* p) {
     const double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
                        a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
                        a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
-    const double den = len[0] * len[1] * len[2] + dot(0, 1) * len[2] + dot(0, 2) * len[1] + dot(1, 2) * len[0];
+    const double den =
+        len[0] * len[1] * len[2] + dot(0, 1) * len[2] + dot(0, 2) * len[1] + dot(1, 2) * len[0];
     total += 2.0 * std::atan2(det, den);
   }
   return total / (4.0 * M_PI);
@@ -46,7 +47,8 @@ double winding_number(const SurfaceMesh& m, const double* p) {
 // How many of the particles flagged `which` lie outside the mesh (the others may lie on it).
 std::size_t outside(const SurfaceMesh& m, const test::Solid& s, const std::vector<std::uint8_t>& which) {
   std::size_t count = 0;
-  for (std::size_t i = 0; i < which.size(); ++i) count += which[i] && winding_number(m, &s.coordinates[3 * i]) < 0.5;
+  for (std::size_t i = 0; i < which.size(); ++i)
+    count += which[i] && winding_number(m, &s.coordinates[3 * i]) < 0.5;
   return count;
 }
 
