@@ -112,7 +112,8 @@ def figure(rows, png):
         pa.GetProperty().SetColor(0.8, 0.1, 0.1)
         pa.GetProperty().SetPointSize(2)
         count = r["components"]
-        groups.append([actor, pa, render.label("t = %.2f s: %d component%s" % (r["t"], count, "" if count == 1 else "s"))])
+        label = "t = %.2f s: %d component%s" % (r["t"], count, "" if count == 1 else "s")
+        groups.append([actor, pa, render.label(label)])
 
     def camera(c):
         c.SetPosition(2.5, -3.0, 2.0)
@@ -142,7 +143,8 @@ def main():
     for r in rows:
         lines.append("| %.2f | %d | %d | %d | %s, %s | %d | %d | %.3f / %.3f / %.2f | %d (%d) | %d (%d) | %.2f |" % (
             r["t"], r["n"], r["boundary"], r["triangles"], "yes" if r["closed"] else "no",
-            "yes" if r["manifold"] else "no", r["components"], r["euler"], r["mean"], r["p95"], r["max"], r["clusters"],
+            "yes" if r["manifold"] else "no", r["components"], r["euler"], r["mean"], r["p95"], r["max"],
+            r["clusters"],
             r["small_clusters"], r["kept"], r["small_kept"], r["seconds"]))
     table = "\n".join(lines) + "\n"
     print(table)
