@@ -5,6 +5,8 @@
 namespace brink::python {
 namespace {
 
+using Doubles = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
 std::string shape_text(const py::array& array) {
   std::string text = "(";
   for (py::ssize_t axis = 0; axis < array.ndim(); ++axis)
@@ -15,7 +17,6 @@ std::string shape_text(const py::array& array) {
 }  // namespace
 
 Points points_view(py::handle points) {
-  using Doubles = py::array_t<double, py::array::c_style | py::array::forcecast>;
   // ensure() returns the caller's object itself when it is already float64 and C-contiguous.
   Doubles array = Doubles::ensure(points);
   if (!array) throw py::type_error("points must be a numeric (N, 2) or (N, 3) array");
@@ -41,6 +42,15 @@ Flags flags_view(py::handle flags, const char* what) {
   Flags out;
   out.values = {bytes.data(), static_cast<std::size_t>(bytes.size())};
   out.array = std::move(bytes);
+  return out;
+}
+
+Vectors normals_view(py::handle normals, const char* shape) {
+  Doubles array = Doubles::ensure(normals);
+  if (!array) throw py::type_error(std::string("normals must be a numeric ") + shape + " array");
+  Vectors out;
+  out.values = {array.data(), static_cast<std::size_t>(array.size())};
+  out.array = std::move(array);
   return out;
 }
 

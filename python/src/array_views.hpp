@@ -35,6 +35,17 @@ struct Flags {
 // array is read in place.
 Flags flags_view(py::handle flags, const char* what);
 
+// Per-particle vectors (normals) as the library reads them: dim doubles per particle, C order.
+struct Vectors {
+  py::array array;
+  std::span<const double> values;
+};
+
+// Reads a numeric array-like of any shape (the library checks its size against the points);
+// `shape` ("(N, 2)", "(N, dim)") says in the TypeError what was expected. A float64 C-contiguous
+// array is read in place.
+Vectors normals_view(py::handle normals, const char* shape);
+
 // Hands `values` to a new numpy array of `dtype` and `shape` without copying: the array owns them.
 template <typename T>
 py::array adopt(std::vector<T>&& values, const py::dtype& dtype, std::vector<py::ssize_t> shape) {

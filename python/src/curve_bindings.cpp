@@ -98,8 +98,7 @@ Attributes:
         if (view.dim != 2)
           throw InputError("curves: 2D particles only (got dimension " + std::to_string(view.dim) + ")");
         const Flags boundary = flags_view(flags, "is_boundary");
-        auto oriented = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(normals);
-        if (!oriented) throw py::type_error("normals must be a numeric (N, 2) array");
+        const Vectors oriented = normals_view(normals, "(N, 2)");
         CurveOptions o;
         o.rho = rho;
         o.field = field_of(field);
@@ -109,8 +108,7 @@ Attributes:
         Curves out;
         {
           py::gil_scoped_release release;
-          out.set = reconstruct_curves(view.coordinates, boundary.values,
-                                       {oriented.data(), static_cast<std::size_t>(oriented.size())}, o);
+          out.set = reconstruct_curves(view.coordinates, boundary.values, oriented.values, o);
         }
         return out;
       },

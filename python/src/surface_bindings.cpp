@@ -41,11 +41,17 @@ Mesh to_python(SurfaceMesh&& mesh, const SurfaceStats& stats) {
           adopt(std::move(mesh.triangles), py::dtype("uint32"), {triangles, 3}), stats_dict(stats)};
 }
 
-// Per-particle normals as the library reads them: dim doubles per particle, C order.
-py::array_t<double, py::array::c_style | py::array::forcecast> normals_view(py::handle normals) {
-  auto array = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(normals);
-  if (!array) throw py::type_error("normals must be a numeric (N, dim) array");
-  return array;
+// Runs `reconstruct(&stats)`, a library call returning a SurfaceMesh, without the GIL, and hands
+// the mesh and the stats to Python.
+template <typename Reconstruct>
+Mesh reconstructed(Reconstruct&& reconstruct) {
+  SurfaceStats stats;
+  SurfaceMesh mesh;
+  {
+    py::gil_scoped_release release;
+    mesh = reconstruct(&stats);
+  }
+  return to_python(std::move(mesh), stats);
 }
 
 SurfaceMesh mesh_of(py::handle vertices, py::handle triangles) {
@@ -109,7 +115,7 @@ Attributes:
          int threads) {
         const Points view = points_view(points);
         const Flags boundary = flags_view(flags, "is_boundary");
-        const auto oriented = normals_view(normals);
+        const Vectors oriented = normals_view(normals, "(N, dim)");
         SurfaceOptions options;
         options.rho = rho;
         if (surface == "apss")
@@ -127,15 +133,10 @@ Attributes:
         options.offset = offset;
         options.min_component = min_component;
         options.threads = threads;
-        SurfaceStats stats;
-        SurfaceMesh mesh;
-        {
-          py::gil_scoped_release release;
-          mesh = reconstruct_surface(view.coordinates, view.dim, boundary.values,
-                                     {oriented.data(), static_cast<std::size_t>(oriented.size())}, options,
-                                     &stats);
-        }
-        return to_python(std::move(mesh), stats);
+        return reconstructed([&](SurfaceStats* stats) {
+          return reconstruct_surface(view.coordinates, view.dim, boundary.values, oriented.values, options,
+                                     stats);
+        });
       },
       py::arg("points"), py::arg("is_boundary"), py::arg("normals"), py::arg("rho"), py::arg("surface"),
       py::arg("depth"), py::arg("cell_size"), py::arg("kernel"), py::arg("band"), py::arg("offset"),
@@ -152,13 +153,9 @@ Attributes:
         options.iso = iso;
         options.cell_size = cell_size;
         options.threads = threads;
-        SurfaceStats stats;
-        SurfaceMesh mesh;
-        {
-          py::gil_scoped_release release;
-          mesh = colorfield_surface(view.coordinates, view.dim, options, &stats);
-        }
-        return to_python(std::move(mesh), stats);
+        return reconstructed([&](SurfaceStats* stats) {
+          return colorfield_surface(view.coordinates, view.dim, options, stats);
+        });
       },
       py::arg("points"), py::arg("rho"), py::arg("h"), py::arg("iso"), py::arg("cell_size"),
       py::arg("threads"), "Colour-field marching surface of all particles; see brink.colorfield_surface.");

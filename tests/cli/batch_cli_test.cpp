@@ -7,19 +7,15 @@
 
 #include "brink/detect.hpp"
 #include "cli/cli_support.hpp"
+#include "support/coordinate_rows.hpp"
 #include "support/shapes.hpp"
 
 namespace brink {
 namespace {
 
+// The text input files: x y z rows.
 std::string xyz(const std::vector<double>& c) {
-  std::string s;
-  char buf[80];
-  for (std::size_t i = 0; i < c.size(); i += 3) {
-    std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g\n", c[i], c[i + 1], c[i + 2]);
-    s += buf;
-  }
-  return s;
+  return test::coordinate_rows(c, 3);
 }
 
 std::vector<double> frame(int f) {

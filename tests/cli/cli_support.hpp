@@ -1,30 +1,16 @@
 // Runs the brink binary in a scratch directory and captures its exit code and output.
 #pragma once
 
-#include <sys/wait.h>
-
-#include <cstdlib>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "support/run_cli.hpp"
+
 namespace brink::test {
-
-struct Run {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
-
-inline std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 class Scratch {
  public:
@@ -39,18 +25,7 @@ class Scratch {
   const std::filesystem::path& path() const { return dir_; }
 
   // Runs `brink ARGS` with the scratch directory as working directory.
-  Run brink(const std::string& args) const {
-    const std::string cmd = "cd '" + dir_.string() + "' && '" + std::string(BRINK_BIN) + "' " + args +
-                            " > '" + (dir_ / ".out").string() + "' 2> '" + (dir_ / ".err").string() + "'";
-    const int status = std::system(cmd.c_str());
-    Run r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(dir_ / ".out");
-    r.err = slurp(dir_ / ".err");
-    std::filesystem::remove(dir_ / ".out");
-    std::filesystem::remove(dir_ / ".err");
-    return r;
-  }
+  Run brink(const std::string& args) const { return run_in(dir_, brink_line(args)); }
 
   void write(const std::string& name, const std::string& content) const {
     std::ofstream(dir_ / name, std::ios::binary) << content;

@@ -9,23 +9,13 @@
 #include "brink/io.hpp"
 #include "brink/method.hpp"
 #include "cli/cli_support.hpp"
+#include "support/coordinate_rows.hpp"
 #include "support/shapes.hpp"
 
 namespace brink {
 namespace {
 
 const std::string rho = "0.6";
-
-std::string xyz_text(const std::vector<double>& c, int dim, const std::string& sep = " ") {
-  std::string s;
-  char buf[64];
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    std::snprintf(buf, sizeof buf, "%.17g", c[i]);
-    s += buf;
-    s += (i % dim == static_cast<std::size_t>(dim - 1)) ? "\n" : sep;
-  }
-  return s;
-}
 
 std::vector<std::uint8_t> library_flags(const std::vector<double>& c, int dim) {
   DetectOptions o;
@@ -37,9 +27,9 @@ TEST(DetectCli, TextInputsGiveTheLibraryFlags) {
   test::Scratch dir;
   const auto ball = test::lattice_ball(4.0, 0.5, 0.2);
   const auto disk = test::lattice_disk(5.0, 0.5, 0.2);
-  dir.write("ball.xyz", "# a jittered ball\n" + xyz_text(ball, 3));
-  dir.write("disk.csv", "x,y\n" + xyz_text(disk, 2, ","));
-  dir.write("disk.dat", xyz_text(disk, 2, "\t"));
+  dir.write("ball.xyz", "# a jittered ball\n" + test::coordinate_rows(ball, 3));
+  dir.write("disk.csv", "x,y\n" + test::coordinate_rows(disk, 2, ","));
+  dir.write("disk.dat", test::coordinate_rows(disk, 2, "\t"));
   auto r = dir.brink("detect ball.xyz -o ball.txt --rho " + rho);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("ball.xyz: " + std::to_string(ball.size() / 3) + " particles"), std::string::npos)
@@ -61,7 +51,7 @@ TEST(DetectCli, TextInputsGiveTheLibraryFlags) {
 TEST(DetectCli, PlyAndVtkRoundTripsKeepAttributesAndAddBoundary) {
   test::Scratch dir;
   const auto ball = test::lattice_ball(4.0, 0.5, 0.2);
-  dir.write("ball.xyz", "x y z\n" + xyz_text(ball, 3));
+  dir.write("ball.xyz", "x y z\n" + test::coordinate_rows(ball, 3));
   const auto expected = library_flags(ball, 3);
   for (const std::string ext : {"ply", "vtk"}) {
     auto r = dir.brink("detect ball.xyz -o ball." + ext + " --rho " + rho);
@@ -87,7 +77,7 @@ TEST(DetectCli, BatchWritesOneOutputPerFrameAndASummaryLineEach) {
   test::Scratch dir;
   for (int f = 0; f < 3; ++f)
     dir.write("frame" + std::to_string(f) + ".xyz",
-              xyz_text(test::lattice_ball(3.0 + f, 0.5, 0.2, 0.0, f + 1), 3));
+              test::coordinate_rows(test::lattice_ball(3.0 + f, 0.5, 0.2, 0.0, f + 1), 3));
   const auto r = dir.brink("detect frame0.xyz frame1.xyz frame2.xyz --output-dir out --rho " + rho);
   ASSERT_EQ(r.code, 0) << r.err;
   for (int f = 0; f < 3; ++f) {
@@ -129,7 +119,7 @@ TEST(DetectCli, BgeoFramesGiveBgeoOutputsWithTheBoundaryAsAnIntAttribute) {
 
 TEST(DetectCli, ThreadCountDoesNotChangeTheOutput) {
   test::Scratch dir;
-  dir.write("ball.xyz", xyz_text(test::lattice_ball(5.0, 0.5, 0.3, 1.5), 3));
+  dir.write("ball.xyz", test::coordinate_rows(test::lattice_ball(5.0, 0.5, 0.3, 1.5), 3));
   ASSERT_EQ(dir.brink("detect ball.xyz -o one.ply --threads 1 --rho " + rho).code, 0);
   ASSERT_EQ(dir.brink("detect ball.xyz -o two.ply --threads 2 --rho " + rho).code, 0);
   EXPECT_EQ(test::slurp(dir / "one.ply"), test::slurp(dir / "two.ply"));
@@ -138,7 +128,7 @@ TEST(DetectCli, ThreadCountDoesNotChangeTheOutput) {
 TEST(DetectCli, ViewpointsFileHoldsEveryViewpoint) {
   test::Scratch dir;
   const auto ball = test::lattice_ball(4.0, 0.5, 0.2);
-  dir.write("ball.xyz", xyz_text(ball, 3));
+  dir.write("ball.xyz", test::coordinate_rows(ball, 3));
   const auto r = dir.brink("detect ball.xyz -o ball.txt --viewpoints views.ply --rho " + rho);
   ASSERT_EQ(r.code, 0) << r.err;
   DetectOptions o;
@@ -157,7 +147,7 @@ void expect_rejected(const test::Scratch& dir, const std::string& args, const st
 
 TEST(DetectCli, BadInputExitsOneAndWritesNothing) {
   test::Scratch dir;
-  dir.write("ok.xyz", xyz_text(test::lattice_ball(3.0, 0.5), 3));
+  dir.write("ok.xyz", test::coordinate_rows(test::lattice_ball(3.0, 0.5), 3));
   dir.write("empty.xyz", "");
   dir.write("nan.xyz", "0 0 0\n1 nan 0\n");
   dir.write("ragged.xyz", "0 0 0\n1 1\n");
@@ -192,7 +182,7 @@ TEST(DetectCli, BadInputExitsOneAndWritesNothing) {
 // what would have been right.
 TEST(DetectCli, MethodAndParameterMistakesNameTheValidChoices) {
   test::Scratch dir;
-  dir.write("ok.xyz", xyz_text(test::lattice_ball(3.0, 0.5), 3));
+  dir.write("ok.xyz", test::coordinate_rows(test::lattice_ball(3.0, 0.5), 3));
   dir.write("in_the_way", "a file where the output folder should go");
   expect_rejected(dir, "detect ok.xyz -o out.txt --rho 1 --method hrp", "expected one of hpr, exact, muller");
   expect_rejected(dir, "detect ok.xyz -o out.txt --rho 1 --param marrone.lamda=1",
@@ -208,7 +198,7 @@ TEST(DetectCli, MethodAndParameterMistakesNameTheValidChoices) {
 
 TEST(DetectCli, MethodNamesIgnoreCaseAndParametersMatchTheOptionFlags) {
   test::Scratch dir;
-  dir.write("ball.xyz", xyz_text(test::lattice_ball(4.0, 0.5, 0.3), 3));
+  dir.write("ball.xyz", test::coordinate_rows(test::lattice_ball(4.0, 0.5, 0.3), 3));
   ASSERT_EQ(dir.brink("detect ball.xyz -o a.txt --rho 0.5 --method Marrone").code, 0);
   ASSERT_EQ(dir.brink("detect ball.xyz -o b.txt --rho 0.5 --method marrone").code, 0);
   EXPECT_EQ(test::slurp(dir / "a.txt"), test::slurp(dir / "b.txt"));

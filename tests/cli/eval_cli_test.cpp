@@ -5,19 +5,15 @@
 #include "brink/exact.hpp"
 #include "brink/metrics.hpp"
 #include "cli/cli_support.hpp"
+#include "support/coordinate_rows.hpp"
 #include "support/shapes.hpp"
 
 namespace brink {
 namespace {
 
+// The text input files: x y z rows.
 std::string xyz(const std::vector<double>& c) {
-  std::string s;
-  char buf[64];
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    std::snprintf(buf, sizeof buf, "%.17g%c", c[i], i % 3 == 2 ? '\n' : ' ');
-    s += buf;
-  }
-  return s;
+  return test::coordinate_rows(c, 3);
 }
 
 // The number after "key": in a JSON text.

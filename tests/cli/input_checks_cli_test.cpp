@@ -9,21 +9,11 @@
 #include "brink/io.hpp"
 #include "brink/sampling.hpp"
 #include "cli/cli_support.hpp"
+#include "support/coordinate_rows.hpp"
 #include "support/shapes.hpp"
 
 namespace brink {
 namespace {
-
-std::string rows(const std::vector<double>& c, int dim, const std::string& sep = " ") {
-  std::string s;
-  char buf[64];
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    std::snprintf(buf, sizeof buf, "%.17g", c[i]);
-    s += buf;
-    s += (i % dim == static_cast<std::size_t>(dim - 1)) ? "\n" : sep;
-  }
-  return s;
-}
 
 std::vector<std::uint8_t> hpr(const std::vector<double>& c, int dim, double rho) {
   DetectOptions o;
@@ -34,7 +24,7 @@ std::vector<std::uint8_t> hpr(const std::vector<double>& c, int dim, double rho)
 TEST(InputChecksCli, RhoAutoEstimatesFromTheSamplingAndSaysSo) {
   test::Scratch dir;
   const auto ball = test::lattice_ball(4.0, 0.5, 0.2);
-  dir.write("ball.xyz", rows(ball, 3));
+  dir.write("ball.xyz", test::coordinate_rows(ball, 3));
   const auto r = dir.brink("detect ball.xyz -o out.txt --rho auto");
   ASSERT_EQ(r.code, 0) << r.err;
   const double rho = estimate_rho(ball, 3);
@@ -48,7 +38,7 @@ TEST(InputChecksCli, RhoAutoTakesTheFilesSmoothingLength) {
   const auto disk = test::lattice_disk(5.0, 0.5, 0.2);
   std::string text = "x y h\n";
   for (std::size_t i = 0; i < disk.size(); i += 2)
-    text += rows({disk[i], disk[i + 1], i % 4 == 0 ? 0.7 : 0.65}, 3);
+    text += test::coordinate_rows({disk[i], disk[i + 1], i % 4 == 0 ? 0.7 : 0.65}, 3);
   dir.write("sph.csv", text);
   const auto r = dir.brink("detect sph.csv -o out.txt --rho auto");
   ASSERT_EQ(r.code, 0) << r.err;
@@ -63,8 +53,8 @@ TEST(InputChecksCli, PlanarThreeDimensionalDataIsRefusedWithTheWayOut) {
   const auto disk = test::lattice_disk(5.0, 0.5, 0.2);
   std::string flat, side;
   for (std::size_t i = 0; i < disk.size(); i += 2) {
-    flat += rows({disk[i], disk[i + 1], 0.0}, 3);
-    side += rows({1.5, disk[i], disk[i + 1]}, 3);
+    flat += test::coordinate_rows({disk[i], disk[i + 1], 0.0}, 3);
+    side += test::coordinate_rows({1.5, disk[i], disk[i + 1]}, 3);
   }
   dir.write("flat.xyz", flat);
   dir.write("side.xyz", side);
@@ -88,7 +78,7 @@ TEST(InputChecksCli, PlanarThreeDimensionalDataIsRefusedWithTheWayOut) {
 TEST(InputChecksCli, DimTwoOnAVaryingZNeedsDropZ) {
   test::Scratch dir;
   const auto ball = test::lattice_ball(4.0, 0.5, 0.2);
-  dir.write("ball.xyz", rows(ball, 3));
+  dir.write("ball.xyz", test::coordinate_rows(ball, 3));
   auto r = dir.brink("detect ball.xyz -o out.txt --rho 0.6 --dim 2");
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("--dim 2 would drop z"), std::string::npos) << r.err;
@@ -104,7 +94,7 @@ TEST(InputChecksCli, ImplausibleBoundaryFractionsWarnButExitZero) {
   test::Scratch dir;
   const auto ball = test::lattice_ball(6.0, 0.5, 0.2);
   ASSERT_GT(ball.size() / 3, 1000u);
-  dir.write("ball.xyz", rows(ball, 3));
+  dir.write("ball.xyz", test::coordinate_rows(ball, 3));
   auto r = dir.brink("detect ball.xyz -o radius.txt --rho 0.25");  // a particle radius, not h
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("warning: ball.xyz:"), std::string::npos) << r.err;
@@ -132,7 +122,7 @@ TEST(InputChecksCli, DualSphysicsCsvIsReadByItsColumnNames) {
 
 TEST(InputChecksCli, MistypedNamesAreNamedWithTheNearestValidOne) {
   test::Scratch dir;
-  dir.write("ok.xyz", rows(test::lattice_ball(3.0, 0.5), 3));
+  dir.write("ok.xyz", test::coordinate_rows(test::lattice_ball(3.0, 0.5), 3));
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"detect ok.xyz -o out.txt --roh 1", "detect: unknown option '--roh' (did you mean --rho?)"},
       {"detect ok.xyz -o out.txt --rho 1 --thread 2", "(did you mean --threads?)"},

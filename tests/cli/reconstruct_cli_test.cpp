@@ -24,16 +24,7 @@ std::string xyz(const std::vector<double>& c, double dx = 0.0) {
 
 // Runs brink in the scratch folder with $BRINK_POISSON_MODULE set.
 test::Run with_module(const test::Scratch& dir, const std::string& module, const std::string& args) {
-  const std::string cmd = "cd '" + dir.path().string() + "' && BRINK_POISSON_MODULE='" + module + "' '" +
-                          std::string(BRINK_BIN) + "' " + args + " > .out 2> .err";
-  const int status = std::system(cmd.c_str());
-  test::Run r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = test::slurp(dir / ".out");
-  r.err = test::slurp(dir / ".err");
-  std::filesystem::remove(dir / ".out");
-  std::filesystem::remove(dir / ".err");
-  return r;
+  return test::run_in(dir.path(), "BRINK_POISSON_MODULE='" + module + "' " + test::brink_line(args));
 }
 
 std::size_t lines(const std::string& s) {

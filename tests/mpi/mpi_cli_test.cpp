@@ -21,16 +21,8 @@ int ranks() {
 
 // Runs `mpiexec -n P brink ARGS` in the scratch directory.
 test::Run mpirun(const test::Scratch& dir, const std::string& args) {
-  const std::string cmd = "cd '" + dir.path().string() + "' && " + MPIEXEC + " -n " +
-                          std::to_string(ranks()) + " '" + BRINK_BIN + "' " + args + " > .out 2> .err";
-  const int status = std::system(cmd.c_str());
-  test::Run r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = test::slurp(dir / ".out");
-  r.err = test::slurp(dir / ".err");
-  std::filesystem::remove(dir / ".out");
-  std::filesystem::remove(dir / ".err");
-  return r;
+  return test::run_in(dir.path(),
+                      std::string(MPIEXEC) + " -n " + std::to_string(ranks()) + " " + test::brink_line(args));
 }
 
 void write_frame(const test::Scratch& dir, const std::string& name, const std::vector<double>& c, int dim) {
