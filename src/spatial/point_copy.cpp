@@ -5,15 +5,18 @@
 
 namespace brink {
 
-template <int D>
-Vec<D> copy_points(std::span<const double> coordinates, int threads, std::vector<Vec<D>>& points) {
-  const std::size_t n = coordinates.size() / D;
-  const auto count = static_cast<std::int64_t>(n);
-  points.resize(n);
+namespace {
+
+// The smallest coordinate on each axis, in one pass over the data that also hands every coordinate
+// to `visit(i, k, x)` (particle i, axis k). Each thread starts its running minimum from `first`,
+// which no thread writes, rather than from `lo`, which the others update in the critical section.
+template <int D, typename Visit>
+Vec<D> lower_corner_visiting(std::span<const double> coordinates, int threads, Visit visit) {
+  const auto count = static_cast<std::int64_t>(coordinates.size() / D);
   Vec<D> lo{};
-  if (n == 0) return lo;
+  if (count == 0) return lo;
   for (int k = 0; k < D; ++k) lo[k] = coordinates[k];
-  const Vec<D> first = lo;  // threads start from this, not from `lo`, which others may be updating
+  const Vec<D> first = lo;
 #pragma omp parallel num_threads(threads)
   {
     Vec<D> mine = first;
@@ -21,7 +24,7 @@ Vec<D> copy_points(std::span<const double> coordinates, int threads, std::vector
     for (std::int64_t i = 0; i < count; ++i)
       for (int k = 0; k < D; ++k) {
         const double x = coordinates[static_cast<std::size_t>(i) * D + k];
-        points[i][k] = x;
+        visit(i, k, x);
         mine[k] = std::min(mine[k], x);
       }
 #pragma omp critical
@@ -30,24 +33,18 @@ Vec<D> copy_points(std::span<const double> coordinates, int threads, std::vector
   return lo;
 }
 
+}  // namespace
+
+template <int D>
+Vec<D> copy_points(std::span<const double> coordinates, int threads, std::vector<Vec<D>>& points) {
+  points.resize(coordinates.size() / D);
+  return lower_corner_visiting<D>(coordinates, threads,
+                                  [&](std::int64_t i, int k, double x) { points[i][k] = x; });
+}
+
 template <int D>
 Vec<D> lower_corner(std::span<const double> coordinates, int threads) {
-  const auto count = static_cast<std::int64_t>(coordinates.size() / D);
-  Vec<D> lo{};
-  if (count == 0) return lo;
-  for (int k = 0; k < D; ++k) lo[k] = coordinates[k];
-  const Vec<D> first = lo;  // threads start from this, not from `lo`, which others may be updating
-#pragma omp parallel num_threads(threads)
-  {
-    Vec<D> mine = first;
-#pragma omp for schedule(static) nowait
-    for (std::int64_t i = 0; i < count; ++i)
-      for (int k = 0; k < D; ++k)
-        mine[k] = std::min(mine[k], coordinates[static_cast<std::size_t>(i) * D + k]);
-#pragma omp critical
-    for (int k = 0; k < D; ++k) lo[k] = std::min(lo[k], mine[k]);
-  }
-  return lo;
+  return lower_corner_visiting<D>(coordinates, threads, [](std::int64_t, int, double) {});
 }
 
 template Vec<2> lower_corner<2>(std::span<const double>, int);
