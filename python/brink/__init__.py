@@ -33,7 +33,7 @@ from ._brink import (  # noqa: F401  (re-exported)
 
 __all__ = [
     "detect", "find_boundary", "Detector", "Result", "exact_boundary", "evaluate", "Evaluation", "compare",
-    "Score", "methods", "method_summary", "parameters", "read", "write", "read_collection",
+    "Score", "methods", "method_summary", "parameters", "read", "Frame", "write", "read_collection",
     "write_collection", "boundary_normals", "estimate_rho",
     "reconstruct_surface", "colorfield_surface", "Mesh", "inspect_mesh", "write_mesh", "reconstruct_curves",
     "Curves", "write_curves", "InputError", "InternalError", "detect_share", "ghost_layer",
@@ -183,6 +183,32 @@ def parameters(method):
     return _brink.parameters(method)
 
 
+class Frame(tuple):
+    """What read() returns: the pair (points, attributes), so that ``points, attributes = brink.read(p)``
+    unpacks it, with the frame's simulation time as ``time``.
+
+    Attributes:
+        points: (N, dim) float64 array (also frame[0]).
+        attributes: dict name -> array of everything else the file carried (also frame[1]).
+        time: the frame's time as a float when the file says it (PySPH HDF5's /solver_data attribute t,
+            a PySPH .npz's t, a VTK FieldData TimeValue in .vtk, .vtu or .vtp), None otherwise.
+    """
+
+    def __new__(cls, points, attributes, time=None):
+        frame = super().__new__(cls, (points, attributes))
+        frame.time = time
+        return frame
+
+    def __getnewargs__(self):  # pickle and copy rebuild the pair with its time
+        return (self[0], self[1], self.time)
+
+    points = property(lambda self: self[0])
+    attributes = property(lambda self: self[1])
+
+    def __repr__(self):
+        return (f"<brink.Frame {len(self[0])} points, {len(self[1])} attributes, time {self.time!r}>")
+
+
 def read(path, array=None, format=None, dim=None, columns=None, drop_z=False):
     """Reads a particle file: text (.xyz .txt .dat .csv), PLY (.ply, ASCII or binary), legacy VTK (.vtk),
     VTK XML (.vtu .vtp: ascii, binary, appended, zlib, either byte order), PySPH HDF5 (.h5 .hdf5),
@@ -204,8 +230,10 @@ def read(path, array=None, format=None, dim=None, columns=None, drop_z=False):
         drop_z: with dim=2, drop z even when it varies instead of refusing.
 
     Returns:
-        (points, attributes): points an (N, dim) float64 array; attributes a dict name -> array of
-        everything else the file carried, in file order, with its original dtype, shape (N,) or (N, k).
+        A brink.Frame, the tuple (points, attributes): points an (N, dim) float64 array; attributes a
+        dict name -> array of everything else the file carried, in file order, with its original dtype,
+        shape (N,) or (N, k). Its ``time`` is the frame's simulation time (PySPH HDF5 /solver_data t,
+        PySPH .npz t, VTK FieldData TimeValue), None when the file has none.
 
     Raises:
         brink.InputError (ValueError) naming the file and the place for a missing, empty, malformed or
@@ -213,7 +241,7 @@ def read(path, array=None, format=None, dim=None, columns=None, drop_z=False):
     """
     if columns is not None:
         columns = [str(c) for c in columns]
-    return _brink.read(path, array, format, dim, columns, drop_z)
+    return Frame(*_brink.read(path, array, format, dim, columns, drop_z))
 
 
 def estimate_rho(points):

@@ -37,7 +37,7 @@ py::tuple read(const std::filesystem::path& path, const std::optional<std::strin
     attributes[py::str(values.info.name)] = column;
   }
   py::array points = adopt(std::move(data.coordinates), py::dtype("float64"), {count, data.dim});
-  return py::make_tuple(points, attributes);
+  return py::make_tuple(points, attributes, data.time ? py::object(py::float_(*data.time)) : py::none());
 }
 
 // A numpy array in native byte order and C order, bools as uint8, for the library to copy from.

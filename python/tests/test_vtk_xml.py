@@ -1,6 +1,7 @@
 """VTK XML (.vtu .vtp), .pvd collections and legacy VTK against the tools users have: files written by
 VTK's own writers (every data mode, compressor, byte order and header type) and by meshio are read by
 brink array by array; brink's outputs are read back by VTK's readers and meshio."""
+import pickle
 import xml.etree.ElementTree as ET
 
 import numpy as np
@@ -201,6 +202,32 @@ def pysph_frame(path, points, t):
         arrays = f.create_group("particles/fluid/arrays")
         for axis, column in zip("xyz", points.T):
             arrays[axis] = column
+
+
+def test_read_gives_the_frames_time(tmp_path, particles):
+    points, arrays = particles
+    # VTK's own writer puts the time in FieldData TimeValue; a file without one has no time.
+    write_with_vtk(tmp_path / "timed.vtu", "vtu", "appended_raw", points, arrays, time=0.1)
+    write_with_vtk(tmp_path / "untimed.vtp", "vtp", "binary", points, arrays)
+    frame = brink.read(tmp_path / "timed.vtu")
+    assert frame.time == 0.1
+    got_points, got = frame  # still the (points, attributes) pair
+    assert_same(got_points, got, points, arrays)
+    assert frame.points is got_points and frame.attributes is got
+    assert brink.read(tmp_path / "untimed.vtp").time is None
+    # A PySPH frame: the attribute t of /solver_data; none without that group.
+    pysph_frame(tmp_path / "dam.hdf5", points, 0.375)
+    assert brink.read(tmp_path / "dam.hdf5").time == 0.375
+    import h5py
+    with h5py.File(tmp_path / "bare.hdf5", "w") as f:
+        for axis, column in zip("xyz", points.T):
+            f[f"particles/fluid/arrays/{axis}"] = column
+    assert brink.read(tmp_path / "bare.hdf5").time is None
+    # brink's own writers store it again (TimeValue in .vtk, .vtu, .vtp); the time survives a pickle.
+    for ext in ["vtk", "vtu", "vtp"]:
+        brink.write(tmp_path / f"again.{ext}", points, time=-2.5e-7)
+        assert brink.read(tmp_path / f"again.{ext}").time == -2.5e-7, ext
+    assert pickle.loads(pickle.dumps(frame)).time == 0.1
 
 
 def pvd_entries(path):
