@@ -148,6 +148,13 @@ struct WriteOptions {
 void write_particles(const std::filesystem::path& path, const ParticleData& data,
                      std::span<const LabelColumn> labels, const WriteOptions& options = {});
 
+// The format write_particles chooses by the extension of `path` (any case; ".bgeo.gz" counts as one)
+// when WriteOptions::format is empty, as WriteOptions lists them; "" for an extension it does not write.
+// For callers that check their outputs before any work starts.
+std::string output_format(const std::filesystem::path& path);
+// The extensions output_format knows, in the order of WriteOptions::format: ".txt", ".out", ".xyz" ...
+std::vector<std::string> output_extensions();
+
 // One frame of a ParaView collection (.pvd): its time and its data file.
 struct CollectionEntry {
   double time = 0.0;

@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "brink/error.hpp"
+#include "brink/io.hpp"
 
 namespace brink::cli {
 
@@ -25,10 +26,12 @@ std::string extension_of(const fs::path& path) {
 fs::path batch_output_path(const fs::path& input, const fs::path& dir, const std::string& format) {
   std::string ext = format;
   const std::string in = extension_of(input);
-  if (ext.empty())
-    ext = (in == ".ply" || in == ".vtk" || in == ".vtu" || in == ".vtp" || in == ".bgeo" || in == ".bgeo.gz")
-              ? in.substr(1)
-              : "txt";
+  if (ext.empty()) {
+    // An input that io also writes, attributes and all, stays in its format; the text formats hold
+    // labels (text) or positions and labels (xyz) only, so text-like inputs give label-only .txt.
+    const std::string same = io::output_format(input);
+    ext = same.empty() || same == "text" || same == "xyz" ? "txt" : in.substr(1);
+  }
   const std::string name = input.filename().string();
   return dir / (name.substr(0, name.size() - in.size()) + "." + ext);
 }
@@ -79,14 +82,16 @@ bool same_file(const fs::path& a, const fs::path& b) {
   return fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec);
 }
 
-void check_extension(const fs::path& output, std::initializer_list<const char*> allowed) {
+// An output whose extension io writes. The viewpoints file must keep their positions: not io's
+// label-only text, except .txt, which write_viewpoints writes with positions.
+void check_extension(const fs::path& output, bool viewpoints) {
   const std::string ext = extension_of(output);
-  for (const char* a : allowed)
-    if (ext == a) return;
-  std::string list;
-  for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-  throw InputError(
-      fmt::format("{}: unknown output extension '{}' (expected {})", output.string(), ext, list));
+  const std::string format = io::output_format(output);
+  if (!format.empty() && !(viewpoints && format == "text" && ext != ".txt")) return;
+  std::vector<std::string> allowed = io::output_extensions();
+  if (viewpoints) std::erase(allowed, ".out");
+  throw InputError(fmt::format("{}: unknown output extension '{}' (expected {})", output.string(), ext,
+                               fmt::join(allowed, ", ")));
 }
 
 }  // namespace
@@ -97,9 +102,9 @@ void check_outputs(const std::vector<std::string>& inputs, const std::vector<fs:
   std::vector<fs::path> all = outputs;
   for (const auto& o : outputs)
     if (o.extension() != ".pvd")
-      check_extension(o, {".txt", ".out", ".xyz", ".ply", ".vtk", ".vtu", ".vtp", ".bgeo", ".bgeo.gz"});
+      check_extension(o, false);
   if (!extra.empty()) {
-    check_extension(extra, {".txt", ".xyz", ".ply", ".vtk", ".bgeo", ".bgeo.gz"});
+    check_extension(extra, true);
     all.emplace_back(extra);
   }
   for (const auto& o : all) {

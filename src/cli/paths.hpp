@@ -10,8 +10,8 @@
 
 namespace brink::cli {
 
-// DIR/<input stem>.<format>; format "" keeps .ply/.vtk/.vtu/.vtp inputs in their format and writes .txt
-// otherwise.
+// DIR/<input stem>.<format>; format "" keeps an input in its format when io writes that format with
+// its attributes (.ply .vtk .vtu .vtp .bgeo .bgeo.gz: io::output_format) and writes .txt otherwise.
 std::filesystem::path batch_output_path(const std::filesystem::path& input, const std::filesystem::path& dir,
                                         const std::string& format);
 
@@ -25,7 +25,8 @@ std::vector<std::filesystem::path> output_paths(
     const std::string& format, const std::function<std::filesystem::path(const std::string&)>& in_dir);
 
 // Throws InputError when an output has an unknown extension, would overwrite an input, or two outputs
-// collide. `extra` (may be empty) is one more output to check, such as the viewpoints file.
+// collide; the extensions are those io::output_format knows. `extra` (may be empty) is the viewpoints
+// file, which must keep their positions (not .out, io's label-only text).
 void check_outputs(const std::vector<std::string>& inputs, const std::vector<std::filesystem::path>& outputs,
                    const std::string& extra);
 

@@ -32,6 +32,15 @@ std::string lower_extension(const std::filesystem::path& path) {
 constexpr const char* kReadFormats[] = {"text", "ply", "vtk", "vtkxml", "hdf5", "bgeo", "npz", "raw3f"};
 constexpr const char* kWriteFormats[] = {"text", "xyz", "ply", "vtk", "vtu", "vtp", "bgeo", "bgeo.gz"};
 
+// What write_particles writes by extension, in the order its messages list them.
+struct ExtensionFormat {
+  const char* extension;
+  const char* format;
+};
+constexpr ExtensionFormat kWriteExtensions[] = {{".txt", "text"}, {".out", "text"},  {".xyz", "xyz"},
+                                                {".ply", "ply"},  {".vtk", "vtk"},   {".vtu", "vtu"},
+                                                {".vtp", "vtp"},  {".bgeo", "bgeo"}, {".bgeo.gz", "bgeo.gz"}};
+
 template <std::size_t N>
 bool listed(const char* const (&formats)[N], const std::string& format) {
   return std::find_if(std::begin(formats), std::end(formats), [&](const char* f) { return format == f; }) !=
@@ -72,23 +81,31 @@ std::string write_format(const std::filesystem::path& path, const std::string& f
     throw_input(path, "unknown output format '{}' (expected text, xyz, ply, vtk, vtu, vtp, bgeo or bgeo.gz)",
                 format);
   }
-  const std::string ext = lower_extension(path);
-  if (ext == ".txt" || ext == ".out") return "text";
-  if (ext == ".xyz") return "xyz";
-  if (ext == ".ply") return "ply";
-  if (ext == ".vtk") return "vtk";
-  if (ext == ".vtu") return "vtu";
-  if (ext == ".vtp") return "vtp";
-  if (ext == ".bgeo") return "bgeo";
-  if (ext == ".bgeo.gz") return "bgeo.gz";
-  throw_input(
-      path,
-      "unknown output extension '{}' (expected .txt .out .xyz .ply .vtk .vtu .vtp .bgeo .bgeo.gz, or name the "
-      "format)",
-      ext);
+  std::string chosen = output_format(path);
+  if (chosen.empty()) {
+    std::string expected;
+    for (const ExtensionFormat& e : kWriteExtensions)
+      expected += std::string(expected.empty() ? "" : " ") + e.extension;
+    throw_input(path, "unknown output extension '{}' (expected {}, or name the format)",
+                lower_extension(path), expected);
+  }
+  return chosen;
 }
 
 }  // namespace
+
+std::string output_format(const std::filesystem::path& path) {
+  const std::string ext = lower_extension(path);
+  for (const ExtensionFormat& e : kWriteExtensions)
+    if (ext == e.extension) return e.format;
+  return "";
+}
+
+std::vector<std::string> output_extensions() {
+  std::vector<std::string> extensions;
+  for (const ExtensionFormat& e : kWriteExtensions) extensions.emplace_back(e.extension);
+  return extensions;
+}
 
 namespace {
 

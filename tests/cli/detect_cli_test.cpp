@@ -129,11 +129,15 @@ TEST(DetectCli, ViewpointsFileHoldsEveryViewpoint) {
   test::Scratch dir;
   const auto ball = test::lattice_ball(4.0, 0.5, 0.2);
   dir.write("ball.xyz", test::coordinate_rows(ball, 3));
-  const auto r = dir.brink("detect ball.xyz -o ball.txt --viewpoints views.ply --rho " + rho);
-  ASSERT_EQ(r.code, 0) << r.err;
   DetectOptions o;
   o.rho = std::stod(rho);
-  EXPECT_EQ(io::read_particles(dir / "views.ply").size(), detect_boundary(ball, 3, o).viewpoint_count());
+  const std::size_t expected = detect_boundary(ball, 3, o).viewpoint_count();
+  // Any particle output that keeps positions; .txt as "x y z kind" rows.
+  for (const std::string name : {"views.ply", "views.txt", "views.vtu", "views.bgeo"}) {
+    const auto r = dir.brink("detect ball.xyz -o ball.txt --viewpoints " + name + " --rho " + rho);
+    ASSERT_EQ(r.code, 0) << name << "\n" << r.err;
+    EXPECT_EQ(io::read_particles(dir / name).size(), expected) << name;
+  }
 }
 
 // Every bad call: exit code 1, a message naming the file (and the place), and no output file.
@@ -170,7 +174,12 @@ TEST(DetectCli, BadInputExitsOneAndWritesNothing) {
   expect_rejected(dir, "detect ok.xyz -o out.txt --rho 0", "rho");
   expect_rejected(dir, "detect ok.xyz -o out.txt --rho -2", "rho");
   expect_rejected(dir, "detect ok.xyz -o out.txt", "--rho");
-  expect_rejected(dir, "detect ok.xyz -o out.abc --rho 1", "out.abc");
+  expect_rejected(dir, "detect ok.xyz -o out.abc --rho 1",
+                  "out.abc: unknown output extension '.abc' (expected .txt, .out, .xyz, .ply, .vtk, .vtu, .vtp, "
+                  ".bgeo, .bgeo.gz)");
+  expect_rejected(dir, "detect ok.xyz -o out.txt --viewpoints v.out --rho 1",
+                  "v.out: unknown output extension '.out' (expected .txt, .xyz, .ply, .vtk, .vtu, .vtp, .bgeo, "
+                  ".bgeo.gz)");
   expect_rejected(dir, "detect ok.xyz -o ok.xyz --format text --rho 1", "");
   expect_rejected(dir, "detect ok.xyz ok.xyz -o out.txt --rho 1", "--output-dir");
   expect_rejected(dir, "detect ok.xyz -o nodir/out.txt --rho 1", "nodir");

@@ -1,4 +1,6 @@
 // Choosing the format: extensions, explicit names, and the errors for files that cannot be read.
+#include <cctype>
+
 #include "ply_fixtures.hpp"
 
 namespace brink::io::test {
@@ -25,6 +27,34 @@ TEST(FormatDispatch, ExplicitFormatOverridesTheExtension) {
   data.coordinates = {1, 2};
   write_particles(dir / "result.bin", data, {}, write_format_option("vtk"));
   EXPECT_TRUE(read_file(dir / "result.bin").starts_with("# vtk DataFile"));
+}
+
+// output_format, which the CLI checks its outputs with before any work, names what write_particles
+// writes by the extension: the same bytes as asking for that format by name, in any case.
+TEST(FormatDispatch, OutputFormatNamesWhatWriteParticlesWritesByExtension) {
+  ScratchDir dir;
+  ParticleData data;
+  data.dim = 3;
+  data.coordinates = {1, 2, 3, 4.5, 5, 6};
+  const std::vector<std::uint8_t> flags{0, 1};
+  const LabelColumn label{"boundary", flags};
+  const std::vector<std::string> extensions = output_extensions();
+  ASSERT_EQ(extensions.size(), 9u);
+  for (const std::string& ext : extensions) {
+    const std::string format = output_format("p" + ext);
+    ASSERT_FALSE(format.empty()) << ext;
+    std::string upper = ext;
+    for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    EXPECT_EQ(output_format("dir/P" + upper), format) << ext;
+    write_particles(dir / ("by_extension" + ext), data, {&label, 1});
+    write_particles(dir / "by_name.bin", data, {&label, 1}, write_format_option(format));
+    EXPECT_EQ(read_file(dir / ("by_extension" + ext)), read_file(dir / "by_name.bin")) << ext;
+  }
+  for (const char* name : {"p.dat", "p.h5", "p.pvd", "p.gz", "p", "p.ply.bak"}) {
+    EXPECT_EQ(output_format(name), "") << name;
+    expect_input_error([&] { write_particles(dir / name, data, {&label, 1}); },
+                       {name, "unknown output extension"});
+  }
 }
 
 TEST(FormatDispatch, UnknownExtensionsAndFormatsAreInputErrors) {
