@@ -101,8 +101,7 @@ void check_outputs(const std::vector<std::string>& inputs, const std::vector<fs:
   std::set<fs::path> seen;
   std::vector<fs::path> all = outputs;
   for (const auto& o : outputs)
-    if (o.extension() != ".pvd")
-      check_extension(o, false);
+    if (o.extension() != ".pvd") check_extension(o, false);
   if (!extra.empty()) {
     check_extension(extra, true);
     all.emplace_back(extra);
