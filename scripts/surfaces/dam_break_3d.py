@@ -3,10 +3,14 @@
 distance to the mesh, the mesh's components against the particles' own clusters, and a picture.
 Regenerates the `dam_break` block of docs/surfaces.md and docs/figures/surfaces_dam_break.png.
 
-    # a short, coarse run (dx 0.04 m: 9,360 fluid particles; about 10 min to compile, then minutes)
+    # a short, coarse run (dx 0.05 m: 5,016 fluid particles; about 10 min to compile, then minutes;
+    # PySPH also writes t = 0.4 s among the frames)
     OMP_NUM_THREADS=2 nice -n 19 /usr/bin/python3 datasets/sph/run_case.py dam_break_3d \\
-        -d datasets/generated/sph_db3d/run --dx 0.04 --tf 0.6 --openmp --pfreq 1000000
-    PYTHONPATH=build/python xvfb-run -a /usr/bin/python3 scripts/surfaces/dam_break_3d.py
+        -d datasets/generated/sph_db3d/run --dx 0.05 --tf 0.5 --openmp --pfreq 400
+    # the frames of docs/surfaces.md: t = 0.4 and 0.5 s (the first file of --run is skipped)
+    mkdir -p build/surfaces/db_sel && ln -sf $PWD/datasets/generated/sph_db3d/run/dam_break_3d_0{0000,0718,0893}.hdf5 \\
+        build/surfaces/db_sel/
+    PYTHONPATH=build/python xvfb-run -a /usr/bin/python3 scripts/surfaces/dam_break_3d.py --run build/surfaces/db_sel
 
 Reads the run's .hdf5 frames (the fluid array; rho = h = 1.3 dx, the particles' own h), reconstructs
 each with brink.reconstruct_surface (HPR, normals, APSS in the band), and measures:
