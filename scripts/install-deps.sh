@@ -19,7 +19,7 @@ packages=(
 )
 if [[ "${1:-}" == "--with-datasets" ]]; then
   # gmsh's Python module meshes the volumes, npm fetches the bunny, matplotlib draws docs/figures.
-  packages+=(python3-gmsh python3-matplotlib)
+  packages+=(python3-gmsh python3-matplotlib xvfb)   # xvfb: xvfb-run for the offscreen pictures
   # Debian's npm conflicts with a nodejs from NodeSource; any npm on PATH will do.
   command -v npm >/dev/null || packages+=(npm)
 fi

@@ -25,6 +25,7 @@ py::dict stats_dict(const SurfaceStats& s) {
   py::dict d;
   d["depth"] = s.depth;
   d["input_points"] = s.input_points;
+  d["sheet_points"] = s.sheet_points;
   d["removed_components"] = s.removed_components;
   d["removed_triangles"] = s.removed_triangles;
   d["split_vertices"] = s.split_vertices;
@@ -76,7 +77,7 @@ Attributes:
     vertices: (V, 3) float64 array.
     triangles: (T, 3) uint32 array of vertex indices, counter-clockwise seen from outside the fluid (the
         right-hand normal points out of the fluid, into a cavity for a cavity's surface).
-    stats: dict of what the reconstruction did: depth, input_points, removed_components,
+    stats: dict of what the reconstruction did: depth, input_points, sheet_points, removed_components,
         removed_triangles, split_vertices, reconstruction_seconds, cleanup_seconds.
 )doc")
       .def_readonly("vertices", &Mesh::vertices)

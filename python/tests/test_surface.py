@@ -96,3 +96,17 @@ def test_surface_errors(frames, ball, tmp_path):
         brink.inspect_mesh(np.zeros((3, 3)), np.array([[0, 1, 7]]))  # no vertex 7
     with pytest.raises(ValueError):
         brink.write_mesh(tmp_path / "m.xyz", np.zeros((3, 3)), np.array([[0, 1, 2]]))
+
+
+def test_stats_count_the_particles_of_a_one_particle_sheet(ball):
+    _, points, rho, _ = ball
+    assert brink.reconstruct_surface(points, rho).stats["sheet_points"] == 0
+    # A film one particle thick: the cap z > 2 of a sphere of radius 8 at spacing 1 (Fibonacci points).
+    n = round(4 * np.pi * 64)
+    z = 1 - 2 * (np.arange(n) + 0.5) / n
+    angle = np.pi * (3 - np.sqrt(5)) * np.arange(n)
+    sphere = 8 * np.column_stack([np.sqrt(1 - z * z) * np.cos(angle), np.sqrt(1 - z * z) * np.sin(angle), z])
+    film = sphere[sphere[:, 2] > 2]  # rho 1.5 spacings: each particle has its ring of neighbours within rho
+    mesh = brink.reconstruct_surface(film, 1.5, is_boundary=np.ones(len(film), bool))
+    assert mesh.stats["sheet_points"] == mesh.stats["input_points"] == len(film)
+    assert brink.inspect_mesh(mesh)["closed"]
