@@ -80,7 +80,7 @@ void run_detect(const DetectArgs& args) {
     for (const auto& o : outputs) check_normals_output(o);
   if (args.label_colours)
     for (const auto& o : outputs)
-      if (o.extension() != ".ply")
+      if (io::output_format(o) != "ply")
         throw InputError(fmt::format("{}: --label-colours needs a .ply output", o.string()));
   const Method method = parse_method(args.method);
   args.common.options(method);  // every flag checked before the first frame
@@ -203,10 +203,10 @@ void register_detect(CLI::App& app) {
   add_batch_options(cmd, args->frames, args->keep_going);
   add_method_option(cmd, args->method, "Detector");
   add_common_options(cmd, args->common);
-  cmd->add_option(
-      "--viewpoints", args->viewpoints,
-      "Also write the viewpoints (.txt/.xyz: x y [z] kind; .ply/.vtk: points with 'kind'); kind 0 = "
-      "empty cell, 1 = cavity");
+  cmd->add_option("--viewpoints", args->viewpoints,
+                  "Also write the viewpoints (.txt/.xyz: x y [z] kind; .ply/.vtk/.vtu/.vtp/.bgeo: points "
+                  "with 'kind'); kind 0 = "
+                  "empty cell, 1 = cavity");
   cmd->add_flag("--boundary-only", args->boundary_only, "Write only the boundary particles (.ply/.vtk/.txt)");
   cmd->add_flag("--normals", args->normals,
                 "Also write the outward normals of the boundary particles as attributes nx ny [nz] (zero for "

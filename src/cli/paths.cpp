@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cctype>
 #include <set>
 #include <system_error>
 
@@ -87,7 +89,9 @@ bool same_file(const fs::path& a, const fs::path& b) {
 void check_extension(const fs::path& output, bool viewpoints) {
   const std::string ext = extension_of(output);
   const std::string format = io::output_format(output);
-  if (!format.empty() && !(viewpoints && format == "text" && ext != ".txt")) return;
+  std::string lower = ext;
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (!format.empty() && !(viewpoints && lower == ".out")) return;
   std::vector<std::string> allowed = io::output_extensions();
   if (viewpoints) std::erase(allowed, ".out");
   throw InputError(fmt::format("{}: unknown output extension '{}' (expected {})", output.string(), ext,

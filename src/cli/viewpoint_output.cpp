@@ -17,9 +17,9 @@ void write_viewpoints(io::OutputSet& outputs, const std::filesystem::path& path,
   }
   const io::LabelColumn column{"kind", kind};
   io::WriteOptions options;
-  const std::string ext = path.extension().string();
   // Text viewpoints carry their positions: "x y [z] kind", unlike the label-only .txt of particles.
-  if (ext == ".txt" || ext == ".xyz") options.format = "xyz";
+  const std::string format = io::output_format(path);
+  if (format == "text" || format == "xyz") options.format = "xyz";
   outputs.write(path, points, std::span<const io::LabelColumn>(&column, 1), options);
 }
 

@@ -115,6 +115,9 @@ TEST(DetectCli, BgeoFramesGiveBgeoOutputsWithTheBoundaryAsAnIntAttribute) {
     EXPECT_EQ(flags, library_flags(in_floats.coordinates, 3)) << name;
   }
   EXPECT_EQ(dir.brink("detect a.bgeo -o c.vtk --label-colours --rho " + rho).code, 1);
+  // Extensions count in any case, as the writers choose formats.
+  EXPECT_EQ(dir.brink("detect a.bgeo -o C.PLY --label-colours --rho " + rho).code, 0);
+  EXPECT_EQ(io::read_particles(dir / "C.PLY").size(), in_floats.size());
 }
 
 TEST(DetectCli, ThreadCountDoesNotChangeTheOutput) {
@@ -133,7 +136,7 @@ TEST(DetectCli, ViewpointsFileHoldsEveryViewpoint) {
   o.rho = std::stod(rho);
   const std::size_t expected = detect_boundary(ball, 3, o).viewpoint_count();
   // Any particle output that keeps positions; .txt as "x y z kind" rows.
-  for (const std::string name : {"views.ply", "views.txt", "views.vtu", "views.bgeo"}) {
+  for (const std::string name : {"views.ply", "views.txt", "VIEWS.TXT", "views.vtu", "views.bgeo"}) {
     const auto r = dir.brink("detect ball.xyz -o ball.txt --viewpoints " + name + " --rho " + rho);
     ASSERT_EQ(r.code, 0) << name << "\n" << r.err;
     EXPECT_EQ(io::read_particles(dir / name).size(), expected) << name;
