@@ -16,6 +16,8 @@ from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints  # noqa: E402
 from vtkmodules.vtkCommonDataModel import vtkPolyData, vtkUnstructuredGrid  # noqa: E402
 
 N = 257  # not a multiple of anything a block size is
+VTK_TYPES = {"int8": "Int8", "uint8": "UInt8", "int16": "Int16", "uint16": "UInt16", "int32": "Int32",
+             "uint32": "UInt32", "int64": "Int64", "uint64": "UInt64", "float32": "Float32", "float64": "Float64"}
 TYPES = ["int8", "uint8", "int16", "uint16", "int32", "uint32", "int64", "uint64", "float32", "float64"]
 
 
@@ -102,6 +104,33 @@ def test_brink_reads_what_vtk_writes(tmp_path, particles, kind, mode):
     path = tmp_path / f"p.{kind}"
     write_with_vtk(path, kind, mode, points, arrays)
     got_points, got = brink.read(path)
+    assert_same(got_points, got, points, arrays)
+
+
+def test_brink_reads_a_pvtu_as_its_pieces_joined(tmp_path, particles):
+    """Three pieces written by VTK under an index that VTK's own parallel reader opens: brink.read gives
+    what that reader gives, every array in its type."""
+    points, arrays = particles
+    cuts = [0, 100, 101, N]  # one piece of a single particle
+    root = ET.Element("VTKFile", type="PUnstructuredGrid", version="1.0", byte_order="LittleEndian")
+    grid = ET.SubElement(root, "PUnstructuredGrid", GhostLevel="0")
+    ET.SubElement(ET.SubElement(grid, "PPoints"), "PDataArray", type="Float64", NumberOfComponents="3")
+    point_data = ET.SubElement(grid, "PPointData")
+    for name, values in arrays.items():
+        ET.SubElement(point_data, "PDataArray", Name=name, type=VTK_TYPES[values.dtype.name],
+                      NumberOfComponents=str(values.shape[1] if values.ndim > 1 else 1))
+    for k, (a, b) in enumerate(zip(cuts, cuts[1:])):
+        write_with_vtk(tmp_path / f"piece_{k}.vtu", "vtu", "appended_raw", points[a:b],
+                       {name: values[a:b] for name, values in arrays.items()})
+        ET.SubElement(grid, "Piece", Source=f"piece_{k}.vtu")
+    ET.ElementTree(root).write(tmp_path / "all.pvtu")
+    reader = vtk.vtkXMLPUnstructuredGridReader()
+    reader.SetFileName(str(tmp_path / "all.pvtu"))
+    reader.Update()
+    grid = reader.GetOutput()
+    expected = {name: vtk_to_numpy(grid.GetPointData().GetArray(name)) for name in arrays}
+    got_points, got = brink.read(tmp_path / "all.pvtu")
+    assert_same(got_points, got, vtk_to_numpy(grid.GetPoints().GetData()), expected)
     assert_same(got_points, got, points, arrays)
 
 
