@@ -1,5 +1,6 @@
 #include "cli/frame_outputs.hpp"
 
+#include <algorithm>
 #include <numeric>
 #include <vector>
 
@@ -23,6 +24,23 @@ bool is_pvtu(const fs::path& output) {
 fs::path pvtu_piece(const fs::path& index, int rank) {
   const std::string stem = index.stem().string();
   return index.parent_path() / stem / (stem + "_" + std::to_string(rank) + ".vtu");
+}
+
+void remove_stale_pieces(const fs::path& index, std::span<const fs::path> pieces) {
+  const std::string prefix = index.stem().string() + "_";
+  const fs::path folder = pvtu_piece(index, 0).parent_path();
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (const fs::directory_entry& e : fs::directory_iterator(folder, ec)) {
+    const std::string name = e.path().filename().string();
+    if (!name.starts_with(prefix) || !name.ends_with(".vtu")) continue;
+    const std::string number = name.substr(prefix.size(), name.size() - prefix.size() - 4);
+    if (number.empty() ||
+        !std::all_of(number.begin(), number.end(), [](char c) { return c >= '0' && c <= '9'; }))
+      continue;
+    if (std::find(pieces.begin(), pieces.end(), e.path()) == pieces.end()) stale.push_back(e.path());
+  }
+  for (const fs::path& p : stale) fs::remove(p, ec);
 }
 
 namespace {
@@ -65,6 +83,7 @@ void write_frame_outputs(const std::string& input, const fs::path& output, const
       fs::remove(piece, ec);
       throw;
     }
+    remove_stale_pieces(output, std::span<const fs::path>(&piece, 1));
     return;
   }
   if (options.normals) {

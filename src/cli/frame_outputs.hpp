@@ -34,5 +34,8 @@ void write_frame_outputs(const std::string& input, const std::filesystem::path& 
 bool is_pvtu(const std::filesystem::path& output);
 // The piece of `rank` under a .pvtu index: OUT.pvtu -> OUT/OUT_<rank>.vtu.
 std::filesystem::path pvtu_piece(const std::filesystem::path& index, int rank);
+// After `index` was written over `pieces`: removes the other OUT_<number>.vtu in its folder, pieces of
+// an earlier run at more ranks that the index no longer lists. Other files are left alone.
+void remove_stale_pieces(const std::filesystem::path& index, std::span<const std::filesystem::path> pieces);
 
 }  // namespace brink::cli

@@ -128,6 +128,7 @@ void write_pieces(MPI_Comm comm, const DistributedFrame& frame, const mpi::Recor
         if (wrote[r]) pieces.push_back(pvtu_piece(frame.output, r));
       io::write_pvtu_index(frame.output, pieces,
                            io::piece_arrays(frame.output, empty, std::span<const io::LabelColumn>(&none, 1)));
+      remove_stale_pieces(frame.output, pieces);
     });
   } catch (...) {
     std::error_code ec;

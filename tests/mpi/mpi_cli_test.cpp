@@ -242,12 +242,19 @@ TEST(MpiDetect, WritesOnePiecePerRankUnderAPvtuIndex) {
   io::write_particles(dir / "f3.ply", frame, {});
   ASSERT_EQ(dir.brink("detect f3.ply --rho 1 --threads 1 -o serial.txt").code, 0);
   const std::string serial = label_string(dir / "serial.txt");
+  // A piece of an earlier run at more ranks goes; files that are not pieces stay.
+  const std::string stale = "out/out_" + std::to_string(ranks()) + ".vtu";
+  std::filesystem::create_directory(dir / "out");
+  dir.write(stale, "stale");
+  dir.write("out/out_notes.vtu", "kept");
   const test::Run r = mpirun(dir, "detect f3.ply --rho 1 --threads 1 -o out.pvtu");
   ASSERT_EQ(r.code, 0) << r.err;
   std::vector<std::filesystem::path> expected;
   for (int rank = 0; rank < ranks(); ++rank)
     expected.push_back(dir / ("out/out_" + std::to_string(rank) + ".vtu"));
   EXPECT_EQ(io::pvtu_pieces(dir / "out.pvtu"), expected);
+  EXPECT_FALSE(std::filesystem::exists(dir / stale));
+  EXPECT_TRUE(std::filesystem::exists(dir / "out/out_notes.vtu"));
 
   const io::ParticleData back = io::read_particles(dir / "out.pvtu");
   ASSERT_EQ(back.size(), frame.size());
