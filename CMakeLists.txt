@@ -49,6 +49,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(Open3D REQUIRED)
 
 add_subdirectory(src)
+include(cmake/library_subset.cmake)
 if(BRINK_MPI)
   add_subdirectory(src/mpi)
 endif()

@@ -33,21 +33,38 @@ run: build
 test: build
 	@ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
-# ASan + UBSan, stopping at the first report, in its own folder; SANITIZE_TESTS picks a ctest -R subset,
-# SANITIZE_TARGETS the executables to build for it (all when empty). allocator_may_return_null: libhdf5
-# mallocs sizes read from damaged files and handles null (tests/io/data/fuzz_hdf5_cache_size.h5);
-# operator new, which brink uses, still aborts on an oversized request.
-# .ci/run runs SANITIZE_TARGETS='io_tests hpr_tests' SANITIZE_TESTS='^(io_tests|hpr_tests)\.' after make test.
+# ASan + UBSan, stopping at the first report, in its own folder (SANITIZE_BUILD). -O1 -g1 (line tables,
+# enough for the reports' stacks) compiles in much less time than RelWithDebInfo's -O2 -g and is what
+# ASan's own documentation suggests. SANITIZE_TESTS picks a ctest -R subset, SANITIZE_TARGETS the
+# executables to build for it (all when empty), SANITIZE_LIBRARY the src/ folders the library is built
+# from (all when empty; cmake/library_subset.cmake). allocator_may_return_null: libhdf5 mallocs sizes
+# read from damaged files and handles null (tests/io/data/fuzz_hdf5_cache_size.h5); operator new, which
+# brink uses, still aborts on an oversized request. Leaks inside third-party libraries are suppressed by
+# cmake/sanitize/lsan.supp, each line with its reason.
+# python_pytest loads the instrumented module _brink into the uninstrumented /usr/bin/python3, so it runs
+# apart, with ASan's runtime preloaded and leak checking off (the interpreter keeps its objects at exit).
+# .ci/run runs the readers' and HPR's tests only (see there).
+SANITIZE_BUILD ?= build-sanitize
 SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+SANITIZE_OPT ?= -O1 -g1
 SANITIZE_TESTS ?= .
 SANITIZE_TARGETS ?=
+SANITIZE_LIBRARY ?=
+SANITIZE_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:allocator_may_return_null=1 \
+  LSAN_OPTIONS=suppressions=$(CURDIR)/cmake/sanitize/lsan.supp:print_suppressions=0 \
+  UBSAN_OPTIONS=print_stacktrace=1
 sanitize: deps
-	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPython_EXECUTABLE=$(PYTHON) \
-	  -DBRINK_BUILD_BENCHMARKS=OFF -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" \
-	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" > /dev/null
-	@cmake --build build-sanitize -j$(JOBS) $(if $(SANITIZE_TARGETS),--target $(SANITIZE_TARGETS),)
-	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --test-dir build-sanitize --output-on-failure -j$(JOBS) -R '$(SANITIZE_TESTS)' -E datasets_pytest
+	@cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPython_EXECUTABLE=$(PYTHON) \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$(SANITIZE_OPT) -DNDEBUG" -DBRINK_BUILD_BENCHMARKS=OFF \
+	  -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" \
+	  -DBRINK_LIBRARY_FOLDERS="$(SANITIZE_LIBRARY)" > /dev/null
+	@cmake --build $(SANITIZE_BUILD) -j$(JOBS) $(if $(SANITIZE_TARGETS),--target $(SANITIZE_TARGETS),)
+	@$(SANITIZE_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j$(JOBS) -R '$(SANITIZE_TESTS)' \
+	  -E '^(datasets_pytest|python_pytest)$$'
+	@if [ -z "$(SANITIZE_TARGETS)" ] && ctest --test-dir $(SANITIZE_BUILD) -N -R '^python_pytest$$' | grep -q python_pytest; then \
+	  $(SANITIZE_ENV) ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:allocator_may_return_null=1 \
+	  LD_PRELOAD=$$($(CXX) -print-file-name=libasan.so) \
+	  ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -R '^python_pytest$$'; fi
 
 # ThreadSanitizer on the threaded stages' tests (clang 14 with libomp and LLVM's Archer, so OpenMP's own
 # synchronisation is understood): apt-get install clang-14 libomp-14-dev. Reports go to build-tsan/reports.*

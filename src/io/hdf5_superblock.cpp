@@ -56,6 +56,42 @@ std::optional<std::uintmax_t> signature_offset(FileWindow& file) {
   return std::nullopt;
 }
 
+std::uint64_t undefined_address(unsigned width) {
+  return width == 8 ? ~std::uint64_t{0} : (std::uint64_t{1} << (8 * width)) - 1;
+}
+
+void check_driver_block(const std::filesystem::path& path, FileWindow& file, std::uint64_t base,
+                        std::optional<std::uint64_t> driver, unsigned width) {
+  if (!driver || *driver == undefined_address(width)) return;
+  // The block: version (1), reserved (3), information size (4), driver name (8), then the information.
+  constexpr std::uint64_t kHeader = 16;
+  const std::uint64_t at = base + *driver;
+  if (at < base || at > file.size() || file.size() - at < kHeader)
+    throw_input(path, "HDF5 superblock: the driver information block at byte {} lies past the end of the file "
+                      "({} bytes)", at, file.size());
+  const auto declared = file.unsigned_at(at + 4, 4);
+  if (declared && *declared > file.size() - at - kHeader)
+    throw_input(path, "HDF5 superblock: the driver information block at byte {} declares {} bytes, more than "
+                      "the {} left in the file (damaged file)", at, *declared, file.size() - at - kHeader);
+}
+
+// libhdf5 1.10.8 refuses a root object header that runs past the end of the file, but its error path
+// keeps ~400 bytes of its metadata cache for good (a fuzz find: it ends in "HDF5: infinite loop closing
+// library" at exit, and grows with every such file a process reads). A version 1 object header is
+// version (1) = 1, reserved (1), message count (2), reference count (4), header size (4), padding (4),
+// then that many bytes of messages (Sec. IV.A.1.a). Version 2 headers ("OHDR") are left to libhdf5.
+void check_root_header(const std::filesystem::path& path, FileWindow& file, std::uint64_t base,
+                       std::optional<std::uint64_t> address) {
+  if (!address) return;
+  constexpr std::uint64_t kPrefix = 16;
+  const std::uint64_t at = base + *address;
+  if (at < base || file.unsigned_at(at, 1) != std::optional<std::uint64_t>{1}) return;
+  const auto declared = file.unsigned_at(at + 8, 4);
+  if (declared && (at > file.size() || file.size() - at < kPrefix || *declared > file.size() - at - kPrefix))
+    throw_input(path, "HDF5 superblock: the root group's object header at byte {} declares {} bytes, more than "
+                      "the file holds (damaged file)", at, *declared);
+}
+
 }  // namespace
 
 void check_hdf5_superblock(const std::filesystem::path& path) {
@@ -63,27 +99,17 @@ void check_hdf5_superblock(const std::filesystem::path& path) {
   const std::optional<std::uintmax_t> start = signature_offset(file);
   if (!start) return;
   const auto version = file.unsigned_at(*start + 8, 1);
-  if (!version || *version > 1) return;  // versions 2 and 3 have no driver information block
+  if (!version || *version > 1) return;  // versions 2 and 3 lay out neither field this way
   const auto offset_width = file.unsigned_at(*start + 13, 1);
   if (!offset_width || *offset_width > 8) return;
   const unsigned width = static_cast<unsigned>(*offset_width);
   // Version 0 has 24 bytes before the addresses, version 1 two more fields of 2 bytes each.
   const std::uintmax_t addresses = *start + (*version == 0 ? 24 : 28);
   const auto base = file.unsigned_at(addresses, width);
-  const auto driver = file.unsigned_at(addresses + 3 * width, width);
-  if (!base || !driver) return;
-  const std::uint64_t undefined = width == 8 ? ~std::uint64_t{0} : (std::uint64_t{1} << (8 * width)) - 1;
-  if (*driver == undefined) return;
-  // The block: version (1), reserved (3), information size (4), driver name (8), then the information.
-  constexpr std::uint64_t kHeader = 16;
-  const std::uint64_t at = *base + *driver;
-  if (at < *base || at > file.size() || file.size() - at < kHeader)
-    throw_input(path, "HDF5 superblock: the driver information block at byte {} lies past the end of the file "
-                      "({} bytes)", at, file.size());
-  const auto declared = file.unsigned_at(at + 4, 4);
-  if (declared && *declared > file.size() - at - kHeader)
-    throw_input(path, "HDF5 superblock: the driver information block at byte {} declares {} bytes, more than "
-                      "the {} left in the file (damaged file)", at, *declared, file.size() - at - kHeader);
+  if (!base) return;
+  check_driver_block(path, file, *base, file.unsigned_at(addresses + 3 * width, width), width);
+  // The root group's symbol table entry follows the four addresses: link name offset, object header.
+  check_root_header(path, file, *base, file.unsigned_at(addresses + 5 * width, width));
 }
 
 }  // namespace brink::io

@@ -14,7 +14,11 @@ target_link_libraries(brink_open3d PRIVATE Open3D::Open3D OpenMP::OpenMP_CXX)
 set_target_properties(brink_open3d PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib
                                               CXX_VISIBILITY_PRESET hidden)
 install(TARGETS brink_open3d LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/brink)
-add_dependencies(brink brink_open3d)
+# Built with the library, so that Poisson finds it; not where the library is built without surface/
+# (BRINK_LIBRARY_FOLDERS, cmake/library_subset.cmake: CI's sanitizer stage), which has no Poisson.
+if(NOT BRINK_LIBRARY_FOLDERS OR BRINK_LIBRARY_FOLDERS MATCHES "(^|[ ;])surface($|[ ;])")
+  add_dependencies(brink brink_open3d)
+endif()
 target_compile_definitions(brink PRIVATE BRINK_POISSON_BUILD_DIR="${CMAKE_BINARY_DIR}/lib"
                                          BRINK_POISSON_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/brink")
 target_link_libraries(brink PRIVATE ${CMAKE_DL_LIBS})

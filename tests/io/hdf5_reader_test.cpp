@@ -169,5 +169,38 @@ TEST(Hdf5Reader, DriverInformationBlockPastTheEndIsRefusedBeforeOpening) {
                      {"driver.h5", "driver information block at byte", "declares 2013266027 bytes"});
 }
 
+// A fuzz find's defect (the "infinite loop closing library"), rebuilt from a valid file: the
+// root group's object header declares more bytes than the file has. libhdf5 1.10.8 refuses it, but
+// its error path leaks 424 bytes of its metadata cache (LeakSanitizer reports it under make sanitize;
+// the release CLI printed "HDF5: infinite loop closing library" at exit). brink refuses it from the
+// superblock, before libhdf5 opens the file, and leaves no HDF5 object open.
+TEST(Hdf5Reader, RootObjectHeaderPastTheEndIsRefusedBeforeOpening) {
+  ScratchDir dir;
+  const std::filesystem::path path = dir / "root.h5";
+  {
+    PysphWriter file(path);
+    const hid_t arrays = file.array("fluid");
+    for (const char* name : {"x", "y"})
+      PysphWriter::dataset(arrays, name, H5T_NATIVE_DOUBLE, std::vector<double>{1, 2});
+  }
+  EXPECT_EQ(read_particles(path).size(), 2u);
+  std::string bytes = read_file(path);
+  ASSERT_EQ(bytes[8], '\0') << "libhdf5 wrote a superblock version other than 0";
+  ASSERT_EQ(bytes[13], '\x08') << "offsets are not 8 bytes";
+  // Version 0: four addresses from byte 24, then the root's symbol table entry (link name offset,
+  // object header address).
+  std::uint64_t root = 0;
+  for (int i = 7; i >= 0; --i) root = root << 8 | static_cast<unsigned char>(bytes[24 + 5 * 8 + i]);
+  ASSERT_LT(root + 16, bytes.size());
+  ASSERT_EQ(bytes[root], '\x01') << "the root object header is not version 1";
+  // Its header size (4 bytes at +8): the fuzzed file's two 0xff bytes, past the file's end.
+  bytes[root + 10] = '\xff';
+  bytes[root + 11] = '\xff';
+  write_file(path, bytes);
+  expect_input_error([&] { read_particles(path); },
+                     {"root.h5", "root group's object header at byte", "more than the file holds"});
+  EXPECT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL), 0);
+}
+
 }  // namespace
 }  // namespace brink::io::test
