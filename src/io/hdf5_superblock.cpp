@@ -6,6 +6,7 @@
 #include <cstring>
 #include <fstream>
 #include <optional>
+#include <string>
 
 #include "io/io_error.hpp"
 
@@ -75,24 +76,33 @@ void check_driver_block(const std::filesystem::path& path, FileWindow& file, std
                       "the {} left in the file (damaged file)", at, *declared, file.size() - at - kHeader);
 }
 
-// libhdf5 1.10.8 refuses a root object header that runs past the end of the file, but its error path
-// keeps ~400 bytes of its metadata cache for good (a fuzz find: it ends in "HDF5: infinite loop closing
-// library" at exit, and grows with every such file a process reads). A version 1 object header is
-// version (1) = 1, reserved (1), message count (2), reference count (4), header size (4), padding (4),
-// then that many bytes of messages (Sec. IV.A.1.a). Version 2 headers ("OHDR") are left to libhdf5.
-void check_root_header(const std::filesystem::path& path, FileWindow& file, std::uint64_t base,
-                       std::optional<std::uint64_t> address) {
-  if (!address) return;
-  constexpr std::uint64_t kPrefix = 16;
-  const std::uint64_t at = base + *address;
-  if (at < base || file.unsigned_at(at, 1) != std::optional<std::uint64_t>{1}) return;
-  const auto declared = file.unsigned_at(at + 8, 4);
-  if (declared && (at > file.size() || file.size() - at < kPrefix || *declared > file.size() - at - kPrefix))
-    throw_input(path, "HDF5 superblock: the root group's object header at byte {} declares {} bytes, more than "
-                      "the file holds (damaged file)", at, *declared);
-}
-
 }  // namespace
+
+void check_object_header(const std::filesystem::path& path, std::uint64_t at, const std::string& where) {
+  FileWindow file(path);
+  std::array<unsigned char, 4> signature{};
+  std::uint64_t prefix = 0;
+  std::optional<std::uint64_t> declared;
+  if (file.read(at, signature.data(), signature.size()) && std::memcmp(signature.data(), "OHDR", 4) == 0) {
+    // Version 2: "OHDR", version, flags, [4 times if flags bit 5], [2 attribute limits if bit 4],
+    // chunk 0's size in 1 << (flags & 3) bytes, the chunk, a 4-byte checksum (Sec. IV.A.1.b).
+    const auto flags = file.unsigned_at(at + 5, 1);
+    if (!flags) return;
+    const unsigned width = 1u << (*flags & 3);
+    prefix = 6 + ((*flags & 0x20) ? 16 : 0) + ((*flags & 0x10) ? 4 : 0);
+    declared = file.unsigned_at(at + prefix, width);
+    prefix += width + 4;
+  } else if (file.unsigned_at(at, 1) == std::optional<std::uint64_t>{1}) {
+    // Version 1: version, reserved, message count (2), reference count (4), header size (4),
+    // padding (4), then that many bytes of messages (Sec. IV.A.1.a).
+    prefix = 16;
+    declared = file.unsigned_at(at + 8, 4);
+  }
+  if (!declared) return;  // not an object header brink knows: libhdf5 judges it
+  if (at > file.size() || file.size() - at < prefix || *declared > file.size() - at - prefix)
+    throw_input(path, "{}: the object header at byte {} declares {} bytes, more than the file holds (damaged file)",
+                where, at, *declared);
+}
 
 void check_hdf5_superblock(const std::filesystem::path& path) {
   FileWindow file(path);
@@ -109,7 +119,8 @@ void check_hdf5_superblock(const std::filesystem::path& path) {
   if (!base) return;
   check_driver_block(path, file, *base, file.unsigned_at(addresses + 3 * width, width), width);
   // The root group's symbol table entry follows the four addresses: link name offset, object header.
-  check_root_header(path, file, *base, file.unsigned_at(addresses + 5 * width, width));
+  if (const auto root = file.unsigned_at(addresses + 5 * width, width); root && *base + *root >= *base)
+    check_object_header(path, *base + *root, "HDF5 superblock: the root group");
 }
 
 }  // namespace brink::io

@@ -1,7 +1,9 @@
 // Checks made on an HDF5 file's superblock before libhdf5 opens it.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <string>
 
 namespace brink::io {
 
@@ -11,5 +13,13 @@ namespace brink::io {
 // the block's offset when that block does not fit in the file; accepts everything else unchanged
 // (libhdf5 judges the rest, and bounds later reads by the stored end of file).
 void check_hdf5_superblock(const std::filesystem::path& path);
+
+// libhdf5 1.10.8 refuses an object header whose declared size runs past the end of the file, but on
+// that error path it keeps the header it had started (424 bytes) for good: every such file leaks, and
+// a process that read one prints "HDF5: infinite loop closing library" at exit (a fuzz find). So brink
+// checks the header of every object before libhdf5 opens it: throws InputError naming the file, `where`
+// and the offset when the version 1 or 2 header at byte `at` does not fit in the file; anything else is
+// left to libhdf5. The superblock check covers the root group.
+void check_object_header(const std::filesystem::path& path, std::uint64_t at, const std::string& where);
 
 }  // namespace brink::io

@@ -169,14 +169,14 @@ TEST(Hdf5Reader, DriverInformationBlockPastTheEndIsRefusedBeforeOpening) {
                      {"driver.h5", "driver information block at byte", "declares 2013266027 bytes"});
 }
 
-// A fuzz find's defect (the "infinite loop closing library"), rebuilt from a valid file: the
-// root group's object header declares more bytes than the file has. libhdf5 1.10.8 refuses it, but
-// its error path leaks 424 bytes of its metadata cache (LeakSanitizer reports it under make sanitize;
-// the release CLI printed "HDF5: infinite loop closing library" at exit). brink refuses it from the
-// superblock, before libhdf5 opens the file, and leaves no HDF5 object open.
-TEST(Hdf5Reader, RootObjectHeaderPastTheEndIsRefusedBeforeOpening) {
+// A fuzz find's defect (the "infinite loop closing library"), rebuilt from a valid file: an
+// object header declares more bytes than the file has. libhdf5 1.10.8 refuses it, but its error path
+// leaks 424 bytes for good (LeakSanitizer reports it under make sanitize; the release CLI printed
+// "HDF5: infinite loop closing library" at exit). brink checks each header before libhdf5 loads it:
+// the root group's from the superblock, the others through their links.
+TEST(Hdf5Reader, ObjectHeaderPastTheEndIsRefusedBeforeLibhdf5LoadsIt) {
   ScratchDir dir;
-  const std::filesystem::path path = dir / "root.h5";
+  const std::filesystem::path path = dir / "header.h5";
   {
     PysphWriter file(path);
     const hid_t arrays = file.array("fluid");
@@ -184,22 +184,40 @@ TEST(Hdf5Reader, RootObjectHeaderPastTheEndIsRefusedBeforeOpening) {
       PysphWriter::dataset(arrays, name, H5T_NATIVE_DOUBLE, std::vector<double>{1, 2});
   }
   EXPECT_EQ(read_particles(path).size(), 2u);
-  std::string bytes = read_file(path);
-  ASSERT_EQ(bytes[8], '\0') << "libhdf5 wrote a superblock version other than 0";
-  ASSERT_EQ(bytes[13], '\x08') << "offsets are not 8 bytes";
-  // Version 0: four addresses from byte 24, then the root's symbol table entry (link name offset,
-  // object header address).
-  std::uint64_t root = 0;
-  for (int i = 7; i >= 0; --i) root = root << 8 | static_cast<unsigned char>(bytes[24 + 5 * 8 + i]);
-  ASSERT_LT(root + 16, bytes.size());
-  ASSERT_EQ(bytes[root], '\x01') << "the root object header is not version 1";
-  // Its header size (4 bytes at +8): the fuzzed file's two 0xff bytes, past the file's end.
-  bytes[root + 10] = '\xff';
-  bytes[root + 11] = '\xff';
-  write_file(path, bytes);
-  expect_input_error([&] { read_particles(path); },
-                     {"root.h5", "root group's object header at byte", "more than the file holds"});
-  EXPECT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL), 0);
+  const std::string valid = read_file(path);
+  ASSERT_EQ(valid[8], '\0') << "libhdf5 wrote a superblock version other than 0";
+  ASSERT_EQ(valid[13], '\x08') << "offsets are not 8 bytes";
+  // Where libhdf5 put each object's header.
+  const auto header_of = [&](const char* object) {
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    H5O_info_t info;
+    const herr_t status = H5Oget_info_by_name2(file, object, &info, H5O_INFO_BASIC, H5P_DEFAULT);
+    H5Fclose(file);
+    return status < 0 ? std::uint64_t{0} : static_cast<std::uint64_t>(info.addr);
+  };
+  const std::uint64_t root = header_of("/"), x = header_of("/particles/fluid/arrays/x");
+  // Version 0 superblock: four addresses from byte 24, then the root's link name offset and header.
+  std::uint64_t root_entry = 0;
+  for (int i = 7; i >= 0; --i) root_entry = root_entry << 8 | static_cast<unsigned char>(valid[24 + 5 * 8 + i]);
+  EXPECT_EQ(root_entry, root);
+  const struct {
+    std::uint64_t at;
+    const char* message;
+  } cases[] = {{root, "HDF5 superblock: the root group: the object header at byte"},
+               {x, "/particles/fluid/arrays/x: the object header at byte"}};
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.message);
+    ASSERT_GT(c.at, 0u);
+    ASSERT_LT(c.at + 16, valid.size());
+    ASSERT_EQ(valid[c.at], '\x01') << "not a version 1 object header";
+    // Its header size (4 bytes at +8) gets the fuzzed file's two 0xff bytes: past the file's end.
+    std::string bytes = valid;
+    bytes[c.at + 10] = '\xff';
+    bytes[c.at + 11] = '\xff';
+    write_file(path, bytes);
+    expect_input_error([&] { read_particles(path); }, {"header.h5", c.message, "more than the file holds"});
+    EXPECT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL), 0);
+  }
 }
 
 }  // namespace
