@@ -67,23 +67,31 @@ std::vector<std::string> link_names(hid_t group) {
   return names;
 }
 
-// Where the file's addresses count from: after the user block (the superblock's base address).
-std::uint64_t base_address(hid_t file) {
+// Where the file's addresses count from (after the user block) and where libhdf5 holds them to end.
+struct AddressRange {
+  std::uint64_t base = 0;
+  std::uint64_t end = ~std::uint64_t{0};
+};
+
+AddressRange address_range(hid_t file) {
+  AddressRange range;
   const Handle plist(H5Fget_create_plist(file), H5Pclose);
   hsize_t user_block = 0;
-  if (plist.valid()) H5Pget_userblock(plist.get(), &user_block);
-  return user_block;
+  if (plist.valid() && H5Pget_userblock(plist.get(), &user_block) >= 0) range.base = user_block;
+  haddr_t eoa = 0;
+  if (H5Fget_eoa(file, &eoa) >= 0) range.end = range.base + eoa;
+  return range;
 }
 
 // Checks the header of the object `name` links to before libhdf5 loads it (check_object_header says
 // why). Soft links and missing names are left to the open that follows, which reports them.
-void check_link_target(const std::filesystem::path& path, hid_t location, const char* name, std::uint64_t base,
-                       const std::string& where) {
+void check_link_target(const std::filesystem::path& path, hid_t location, const char* name,
+                       const AddressRange& range, const std::string& where) {
   H5L_info_t info;
   if (H5Lexists(location, name, H5P_DEFAULT) <= 0 || H5Lget_info(location, name, &info, H5P_DEFAULT) < 0 ||
       info.type != H5L_TYPE_HARD)
     return;
-  check_object_header(path, base + info.u.address, where);
+  check_object_header(path, range.base + info.u.address, range.end, where);
 }
 
 struct Native {
@@ -171,7 +179,7 @@ class PysphFile {
 
   const std::filesystem::path& path_;
   const ReadOptions& options_;
-  std::uint64_t base_ = 0;
+  AddressRange range_;
 };
 
 // PySPH's solver writes the frame's time as the attribute t of /solver_data; older files and other
@@ -179,7 +187,7 @@ class PysphFile {
 std::optional<double> solver_time(const std::filesystem::path& path, hid_t file) {
   for (const char* group_name : {"/solver_data", "/"}) {
     if (std::string_view(group_name) != "/" && H5Lexists(file, group_name, H5P_DEFAULT) <= 0) continue;
-    if (std::string_view(group_name) != "/") check_link_target(path, file, group_name, base_address(file), group_name);
+    if (std::string_view(group_name) != "/") check_link_target(path, file, group_name, address_range(file), group_name);
     const Handle group(H5Gopen2(file, group_name, H5P_DEFAULT), H5Gclose);
     if (!group.valid() || H5Aexists(group.get(), "t") <= 0) continue;
     const Handle attribute(H5Aopen(group.get(), "t", H5P_DEFAULT), H5Aclose);
@@ -200,7 +208,7 @@ std::optional<double> solver_time(const std::filesystem::path& path, hid_t file)
 std::vector<double> PysphFile::read_position(hid_t arrays, const std::string& name,
                                              std::optional<std::size_t> expected) {
   const std::string where = dataset_path(name);
-  check_link_target(path_, arrays, name.c_str(), base_, where);
+  check_link_target(path_, arrays, name.c_str(), range_, where);
   const Handle dataset(H5Dopen2(arrays, name.c_str(), H5P_DEFAULT), H5Dclose);
   if (!dataset.valid()) throw_input(path_, "{}: no such dataset", where);
   const auto native = native_type(dataset.get());
@@ -234,12 +242,12 @@ ParticleData PysphFile::read() {
   const Handle file(H5Fopen(path_.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, access.get()), H5Fclose);
   if (!file.valid()) throw_input(path_, "cannot open as HDF5 (damaged or truncated file)");
 
-  base_ = base_address(file.get());
-  check_link_target(path_, file.get(), "/particles", base_, "/particles");
+  range_ = address_range(file.get());
+  check_link_target(path_, file.get(), "/particles", range_, "/particles");
   const Handle particles(H5Gopen2(file.get(), "/particles", H5P_DEFAULT), H5Gclose);
   if (!particles.valid()) throw_input(path_, "/particles: no such group (not a PySPH output file?)");
   const std::string group_path = "/particles/" + options_.array;
-  check_link_target(path_, particles.get(), options_.array.c_str(), base_, group_path);
+  check_link_target(path_, particles.get(), options_.array.c_str(), range_, group_path);
   const Handle group(H5Gopen2(particles.get(), options_.array.c_str(), H5P_DEFAULT), H5Gclose);
   if (!group.valid()) {
     std::string found;
@@ -247,7 +255,7 @@ ParticleData PysphFile::read() {
     throw_input(path_, "{}: no such particle array (the file has: {})", group_path,
                 found.empty() ? "none" : found);
   }
-  check_link_target(path_, group.get(), "arrays", base_, group_path + "/arrays");
+  check_link_target(path_, group.get(), "arrays", range_, group_path + "/arrays");
   const Handle arrays(H5Gopen2(group.get(), "arrays", H5P_DEFAULT), H5Gclose);
   if (!arrays.valid()) throw_input(path_, "{}/arrays: no such group", group_path);
 
@@ -280,7 +288,7 @@ ParticleData PysphFile::read() {
   auto store = std::make_shared<AttributeStore>();
   for (const std::string& name : link_names(arrays.get())) {
     if (name == "x" || name == "y" || name == "z") continue;
-    check_link_target(path_, arrays.get(), name.c_str(), base_, dataset_path(name));
+    check_link_target(path_, arrays.get(), name.c_str(), range_, dataset_path(name));
     const Handle dataset(H5Dopen2(arrays.get(), name.c_str(), H5P_DEFAULT), H5Dclose);
     if (!dataset.valid()) continue;  // a group or a dangling link
     const auto native = native_type(dataset.get());

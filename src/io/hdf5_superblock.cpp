@@ -1,6 +1,7 @@
 // The superblock layout is from the HDF5 File Format Specification (version 3.0), Sec. II.A and II.B.
 #include "io/hdf5_superblock.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstring>
@@ -78,8 +79,10 @@ void check_driver_block(const std::filesystem::path& path, FileWindow& file, std
 
 }  // namespace
 
-void check_object_header(const std::filesystem::path& path, std::uint64_t at, const std::string& where) {
+void check_object_header(const std::filesystem::path& path, std::uint64_t at, std::uint64_t end_of_address,
+                         const std::string& where) {
   FileWindow file(path);
+  const std::uint64_t end = std::min<std::uint64_t>(end_of_address, file.size());
   std::array<unsigned char, 4> signature{};
   std::uint64_t prefix = 0;
   std::optional<std::uint64_t> declared;
@@ -99,7 +102,7 @@ void check_object_header(const std::filesystem::path& path, std::uint64_t at, co
     declared = file.unsigned_at(at + 8, 4);
   }
   if (!declared) return;  // not an object header brink knows: libhdf5 judges it
-  if (at > file.size() || file.size() - at < prefix || *declared > file.size() - at - prefix)
+  if (at > end || end - at < prefix || *declared > end - at - prefix)
     throw_input(path, "{}: the object header at byte {} declares {} bytes, more than the file holds (damaged file)",
                 where, at, *declared);
 }
@@ -119,8 +122,12 @@ void check_hdf5_superblock(const std::filesystem::path& path) {
   if (!base) return;
   check_driver_block(path, file, *base, file.unsigned_at(addresses + 3 * width, width), width);
   // The root group's symbol table entry follows the four addresses: link name offset, object header.
-  if (const auto root = file.unsigned_at(addresses + 5 * width, width); root && *base + *root >= *base)
-    check_object_header(path, *base + *root, "HDF5 superblock: the root group");
+  // The root group's object header must lie within the end of file address that libhdf5 holds to.
+  const auto eoa = file.unsigned_at(addresses + 2 * width, width);
+  const auto root = file.unsigned_at(addresses + 5 * width, width);
+  if (eoa && root && *base + *root >= *base)
+    check_object_header(path, *base + *root, *base + *eoa < *base ? ~std::uint64_t{0} : *base + *eoa,
+                        "HDF5 superblock: the root group");
 }
 
 }  // namespace brink::io

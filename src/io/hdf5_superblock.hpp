@@ -18,8 +18,10 @@ void check_hdf5_superblock(const std::filesystem::path& path);
 // that error path it keeps the header it had started (424 bytes) for good: every such file leaks, and
 // a process that read one prints "HDF5: infinite loop closing library" at exit (a fuzz find). So brink
 // checks the header of every object before libhdf5 opens it: throws InputError naming the file, `where`
-// and the offset when the version 1 or 2 header at byte `at` does not fit in the file; anything else is
-// left to libhdf5. The superblock check covers the root group.
-void check_object_header(const std::filesystem::path& path, std::uint64_t at, const std::string& where);
+// and the offset when the version 1 or 2 header at byte `at` does not end before both the file's end and
+// `end_of_address` (the superblock's end of file address, which libhdf5 checks against); anything else
+// is left to libhdf5. The superblock check covers the root group.
+void check_object_header(const std::filesystem::path& path, std::uint64_t at, std::uint64_t end_of_address,
+                         const std::string& where);
 
 }  // namespace brink::io
