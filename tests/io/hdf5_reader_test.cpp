@@ -218,6 +218,17 @@ TEST(Hdf5Reader, ObjectHeaderPastTheEndIsRefusedBeforeLibhdf5LoadsIt) {
     expect_input_error([&] { read_particles(path); }, {"header.h5", c.message, "more than the file holds"});
     EXPECT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL), 0);
   }
+  // The same through the superblock's end of file address (the "EOA" libhdf5 checks headers against),
+  // cut to end inside y's header, the last object written: the file is longer, libhdf5 reads to the EOA.
+  const std::uint64_t y = header_of("/particles/fluid/arrays/y");
+  ASSERT_GT(y, x);
+  std::string bytes = valid;
+  const std::uint64_t eoa = y + 20;
+  for (int i = 0; i < 8; ++i) bytes[24 + 2 * 8 + i] = static_cast<char>(eoa >> (8 * i) & 0xff);
+  write_file(path, bytes);
+  expect_input_error([&] { read_particles(path); },
+                     {"header.h5", "/particles/fluid/arrays/y: the object header at byte", "more than the file holds"});
+  EXPECT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL), 0);
 }
 
 }  // namespace
