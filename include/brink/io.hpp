@@ -15,7 +15,8 @@ namespace brink::io {
 
 struct ReadOptions {
   // "" chooses by extension: .xyz .txt .dat .csv -> "text", .ply -> "ply", .vtk -> "vtk",
-  // .vtu .vtp -> "vtkxml" (VTK XML UnstructuredGrid / PolyData; "vtu" and "vtp" name it too), .h5 .hdf5 ->
+  // .vtu .vtp -> "vtkxml" (VTK XML UnstructuredGrid / PolyData; "vtu" and "vtp" name it too), .pvtu ->
+  // "pvtu" (a parallel index of .vtu pieces, read as the pieces joined in order), .h5 .hdf5 ->
   // "hdf5", .bgeo .bgeo.gz -> "bgeo", .npz -> "npz", .raw3f -> "raw3f". Naming one of these reads the
   // file as that format whatever its extension.
   //  - bgeo: Houdini's classic binary geometry as partio writes it (SPlisHSPlasH, splashsurf), plain or
@@ -147,6 +148,13 @@ struct WriteOptions {
 // not match the data, and a failed write (disk full, quota, read-only file system).
 void write_particles(const std::filesystem::path& path, const ParticleData& data,
                      std::span<const LabelColumn> labels, const WriteOptions& options = {});
+
+// The format write_particles chooses by the extension of `path` (any case; ".bgeo.gz" counts as one)
+// when WriteOptions::format is empty, as WriteOptions lists them; "" for an extension it does not write.
+// For callers that check their outputs before any work starts.
+std::string output_format(const std::filesystem::path& path);
+// The extensions output_format knows, in the order of WriteOptions::format: ".txt", ".out", ".xyz" ...
+std::vector<std::string> output_extensions();
 
 // One frame of a ParaView collection (.pvd): its time and its data file.
 struct CollectionEntry {

@@ -1,6 +1,7 @@
 """VTK XML (.vtu .vtp), .pvd collections and legacy VTK against the tools users have: files written by
 VTK's own writers (every data mode, compressor, byte order and header type) and by meshio are read by
 brink array by array; brink's outputs are read back by VTK's readers and meshio."""
+import pickle
 import xml.etree.ElementTree as ET
 
 import numpy as np
@@ -15,6 +16,8 @@ from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints  # noqa: E402
 from vtkmodules.vtkCommonDataModel import vtkPolyData, vtkUnstructuredGrid  # noqa: E402
 
 N = 257  # not a multiple of anything a block size is
+VTK_TYPES = {"int8": "Int8", "uint8": "UInt8", "int16": "Int16", "uint16": "UInt16", "int32": "Int32",
+             "uint32": "UInt32", "int64": "Int64", "uint64": "UInt64", "float32": "Float32", "float64": "Float64"}
 TYPES = ["int8", "uint8", "int16", "uint16", "int32", "uint32", "int64", "uint64", "float32", "float64"]
 
 
@@ -101,6 +104,33 @@ def test_brink_reads_what_vtk_writes(tmp_path, particles, kind, mode):
     path = tmp_path / f"p.{kind}"
     write_with_vtk(path, kind, mode, points, arrays)
     got_points, got = brink.read(path)
+    assert_same(got_points, got, points, arrays)
+
+
+def test_brink_reads_a_pvtu_as_its_pieces_joined(tmp_path, particles):
+    """Three pieces written by VTK under an index that VTK's own parallel reader opens: brink.read gives
+    what that reader gives, every array in its type."""
+    points, arrays = particles
+    cuts = [0, 100, 101, N]  # one piece of a single particle
+    root = ET.Element("VTKFile", type="PUnstructuredGrid", version="1.0", byte_order="LittleEndian")
+    grid = ET.SubElement(root, "PUnstructuredGrid", GhostLevel="0")
+    ET.SubElement(ET.SubElement(grid, "PPoints"), "PDataArray", type="Float64", NumberOfComponents="3")
+    point_data = ET.SubElement(grid, "PPointData")
+    for name, values in arrays.items():
+        ET.SubElement(point_data, "PDataArray", Name=name, type=VTK_TYPES[values.dtype.name],
+                      NumberOfComponents=str(values.shape[1] if values.ndim > 1 else 1))
+    for k, (a, b) in enumerate(zip(cuts, cuts[1:])):
+        write_with_vtk(tmp_path / f"piece_{k}.vtu", "vtu", "appended_raw", points[a:b],
+                       {name: values[a:b] for name, values in arrays.items()})
+        ET.SubElement(grid, "Piece", Source=f"piece_{k}.vtu")
+    ET.ElementTree(root).write(tmp_path / "all.pvtu")
+    reader = vtk.vtkXMLPUnstructuredGridReader()
+    reader.SetFileName(str(tmp_path / "all.pvtu"))
+    reader.Update()
+    grid = reader.GetOutput()
+    expected = {name: vtk_to_numpy(grid.GetPointData().GetArray(name)) for name in arrays}
+    got_points, got = brink.read(tmp_path / "all.pvtu")
+    assert_same(got_points, got, vtk_to_numpy(grid.GetPoints().GetData()), expected)
     assert_same(got_points, got, points, arrays)
 
 
@@ -201,6 +231,32 @@ def pysph_frame(path, points, t):
         arrays = f.create_group("particles/fluid/arrays")
         for axis, column in zip("xyz", points.T):
             arrays[axis] = column
+
+
+def test_read_gives_the_frames_time(tmp_path, particles):
+    points, arrays = particles
+    # VTK's own writer puts the time in FieldData TimeValue; a file without one has no time.
+    write_with_vtk(tmp_path / "timed.vtu", "vtu", "appended_raw", points, arrays, time=0.1)
+    write_with_vtk(tmp_path / "untimed.vtp", "vtp", "binary", points, arrays)
+    frame = brink.read(tmp_path / "timed.vtu")
+    assert frame.time == 0.1
+    got_points, got = frame  # still the (points, attributes) pair
+    assert_same(got_points, got, points, arrays)
+    assert frame.points is got_points and frame.attributes is got
+    assert brink.read(tmp_path / "untimed.vtp").time is None
+    # A PySPH frame: the attribute t of /solver_data; none without that group.
+    pysph_frame(tmp_path / "dam.hdf5", points, 0.375)
+    assert brink.read(tmp_path / "dam.hdf5").time == 0.375
+    import h5py
+    with h5py.File(tmp_path / "bare.hdf5", "w") as f:
+        for axis, column in zip("xyz", points.T):
+            f[f"particles/fluid/arrays/{axis}"] = column
+    assert brink.read(tmp_path / "bare.hdf5").time is None
+    # brink's own writers store it again (TimeValue in .vtk, .vtu, .vtp); the time survives a pickle.
+    for ext in ["vtk", "vtu", "vtp"]:
+        brink.write(tmp_path / f"again.{ext}", points, time=-2.5e-7)
+        assert brink.read(tmp_path / f"again.{ext}").time == -2.5e-7, ext
+    assert pickle.loads(pickle.dumps(frame)).time == 0.1
 
 
 def pvd_entries(path):

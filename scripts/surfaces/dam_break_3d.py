@@ -3,10 +3,14 @@
 distance to the mesh, the mesh's components against the particles' own clusters, and a picture.
 Regenerates the `dam_break` block of docs/surfaces.md and docs/figures/surfaces_dam_break.png.
 
-    # a short, coarse run (dx 0.04 m: 9,360 fluid particles; about 10 min to compile, then minutes)
+    # a short, coarse run (dx 0.05 m: 5,016 fluid particles; about 10 min to compile, then minutes;
+    # PySPH also writes t = 0.4 s among the frames)
     OMP_NUM_THREADS=2 nice -n 19 /usr/bin/python3 datasets/sph/run_case.py dam_break_3d \\
-        -d datasets/generated/sph_db3d/run --dx 0.04 --tf 0.6 --openmp --pfreq 1000000
-    PYTHONPATH=build/python xvfb-run -a /usr/bin/python3 scripts/surfaces/dam_break_3d.py
+        -d datasets/generated/sph_db3d/run --dx 0.05 --tf 0.5 --openmp --pfreq 400
+    # the frames of docs/surfaces.md: t = 0.4 and 0.5 s (the first file of --run is skipped)
+    mkdir -p build/surfaces/db_sel && ln -sf $PWD/datasets/generated/sph_db3d/run/dam_break_3d_0{0000,0718,0893}.hdf5 \\
+        build/surfaces/db_sel/
+    PYTHONPATH=build/python xvfb-run -a /usr/bin/python3 scripts/surfaces/dam_break_3d.py --run build/surfaces/db_sel
 
 Reads the run's .hdf5 frames (the fluid array; rho = h = 1.3 dx, the particles' own h), reconstructs
 each with brink.reconstruct_surface (HPR, normals, APSS in the band), and measures:
@@ -80,6 +84,7 @@ def measure(path, out_dir):
     small = sizes <= 20
     return dict(t=t, n=len(points), boundary=int(flags.sum()), rho=rho, triangles=top["triangles"],
                 closed=top["closed"], manifold=top["manifold"], components=top["components"],
+                euler=top["euler_characteristic"],
                 mean=d.mean(), p95=np.percentile(d, 95), max=d.max(), clusters=count,
                 small_clusters=int(small.sum()), kept=int(kept.sum()), small_kept=int(kept[small].sum()),
                 single=int((sizes == 1).sum()), mesh=name, points=points, flags=flags,
@@ -110,7 +115,9 @@ def figure(rows, png):
         pa.SetMapper(pm)
         pa.GetProperty().SetColor(0.8, 0.1, 0.1)
         pa.GetProperty().SetPointSize(2)
-        groups.append([actor, pa, render.label("t = %.2f s: %d components" % (r["t"], r["components"]))])
+        count = r["components"]
+        label = "t = %.2f s: %d component%s" % (r["t"], count, "" if count == 1 else "s")
+        groups.append([actor, pa, render.label(label)])
 
     def camera(c):
         c.SetPosition(2.5, -3.0, 2.0)
@@ -132,14 +139,16 @@ def main():
         sys.exit("no frames in %s: run PySPH first (see the header)" % args.run)
     os.makedirs(args.out, exist_ok=True)
     rows = [measure(f, args.out) for f in frames]
-    lines = ["| t (s) | particles | boundary | triangles | closed, manifold | mesh components | boundary particles "
+    lines = ["| t (s) | particles | boundary | triangles | closed, manifold | mesh components | Euler characteristic "
+             "| boundary particles "
              "to the mesh, mean / p95 / max (rho) | particle clusters (of <= 20) | clusters the mesh keeps (of "
              "<= 20) | surface s |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
-        lines.append("| %.2f | %d | %d | %d | %s, %s | %d | %.3f / %.3f / %.2f | %d (%d) | %d (%d) | %.2f |" % (
+        lines.append("| %.2f | %d | %d | %d | %s, %s | %d | %d | %.3f / %.3f / %.2f | %d (%d) | %d (%d) | %.2f |" % (
             r["t"], r["n"], r["boundary"], r["triangles"], "yes" if r["closed"] else "no",
-            "yes" if r["manifold"] else "no", r["components"], r["mean"], r["p95"], r["max"], r["clusters"],
+            "yes" if r["manifold"] else "no", r["components"], r["euler"], r["mean"], r["p95"], r["max"],
+            r["clusters"],
             r["small_clusters"], r["kept"], r["small_kept"], r["seconds"]))
     table = "\n".join(lines) + "\n"
     print(table)

@@ -29,8 +29,18 @@ std::string lower_extension(const std::filesystem::path& path) {
   return dot == std::string::npos || dot == 0 ? std::string() : name.substr(dot);
 }
 
-constexpr const char* kReadFormats[] = {"text", "ply", "vtk", "vtkxml", "hdf5", "bgeo", "npz", "raw3f"};
+constexpr const char* kReadFormats[] = {"text", "ply",  "vtk", "vtkxml", "pvtu",
+                                        "hdf5", "bgeo", "npz", "raw3f"};
 constexpr const char* kWriteFormats[] = {"text", "xyz", "ply", "vtk", "vtu", "vtp", "bgeo", "bgeo.gz"};
+
+// What write_particles writes by extension, in the order its messages list them.
+struct ExtensionFormat {
+  const char* extension;
+  const char* format;
+};
+constexpr ExtensionFormat kWriteExtensions[] = {{".txt", "text"}, {".out", "text"},  {".xyz", "xyz"},
+                                                {".ply", "ply"},  {".vtk", "vtk"},   {".vtu", "vtu"},
+                                                {".vtp", "vtp"},  {".bgeo", "bgeo"}, {".bgeo.gz", "bgeo.gz"}};
 
 template <std::size_t N>
 bool listed(const char* const (&formats)[N], const std::string& format) {
@@ -42,16 +52,18 @@ std::string read_format(const std::filesystem::path& path, const std::string& fo
   if (!format.empty()) {
     if (listed(kReadFormats, format)) return format;
     if (format == "vtu" || format == "vtp") return "vtkxml";
-    throw_input(path,
-                "unknown input format '{}' (expected text, ply, vtk, vtkxml (or vtu, vtp), hdf5, bgeo, npz or "
-                "raw3f)",
-                format);
+    throw_input(
+        path,
+        "unknown input format '{}' (expected text, ply, vtk, vtkxml (or vtu, vtp), pvtu, hdf5, bgeo, npz or "
+        "raw3f)",
+        format);
   }
   const std::string ext = lower_extension(path);
   if (ext == ".xyz" || ext == ".txt" || ext == ".dat" || ext == ".csv") return "text";
   if (ext == ".ply") return "ply";
   if (ext == ".vtk") return "vtk";
   if (ext == ".vtu" || ext == ".vtp") return "vtkxml";
+  if (ext == ".pvtu") return "pvtu";
   if (ext == ".h5" || ext == ".hdf5") return "hdf5";
   if (ext == ".bgeo" || ext == ".bgeo.gz") return "bgeo";
   if (ext == ".npz") return "npz";
@@ -59,11 +71,10 @@ std::string read_format(const std::filesystem::path& path, const std::string& fo
   if (ext == ".pvd")
     throw_input(path,
                 "a .pvd collection lists frames: read it with read_collection (the CLI takes it as inputs)");
-  throw_input(
-      path,
-      "unknown file extension '{}' (expected .xyz .txt .dat .csv .ply .vtk .vtu .vtp .h5 .hdf5 .bgeo .bgeo.gz "
-      ".npz .raw3f, or name the format)",
-      ext);
+  throw_input(path,
+              "unknown file extension '{}' (expected .xyz .txt .dat .csv .ply .vtk .vtu .vtp .pvtu .h5 .hdf5 "
+              ".bgeo .bgeo.gz .npz .raw3f, or name the format)",
+              ext);
 }
 
 std::string write_format(const std::filesystem::path& path, const std::string& format) {
@@ -72,23 +83,31 @@ std::string write_format(const std::filesystem::path& path, const std::string& f
     throw_input(path, "unknown output format '{}' (expected text, xyz, ply, vtk, vtu, vtp, bgeo or bgeo.gz)",
                 format);
   }
-  const std::string ext = lower_extension(path);
-  if (ext == ".txt" || ext == ".out") return "text";
-  if (ext == ".xyz") return "xyz";
-  if (ext == ".ply") return "ply";
-  if (ext == ".vtk") return "vtk";
-  if (ext == ".vtu") return "vtu";
-  if (ext == ".vtp") return "vtp";
-  if (ext == ".bgeo") return "bgeo";
-  if (ext == ".bgeo.gz") return "bgeo.gz";
-  throw_input(
-      path,
-      "unknown output extension '{}' (expected .txt .out .xyz .ply .vtk .vtu .vtp .bgeo .bgeo.gz, or name the "
-      "format)",
-      ext);
+  std::string chosen = output_format(path);
+  if (chosen.empty()) {
+    std::string expected;
+    for (const ExtensionFormat& e : kWriteExtensions)
+      expected += std::string(expected.empty() ? "" : " ") + e.extension;
+    throw_input(path, "unknown output extension '{}' (expected {}, or name the format)",
+                lower_extension(path), expected);
+  }
+  return chosen;
 }
 
 }  // namespace
+
+std::string output_format(const std::filesystem::path& path) {
+  const std::string ext = lower_extension(path);
+  for (const ExtensionFormat& e : kWriteExtensions)
+    if (ext == e.extension) return e.format;
+  return "";
+}
+
+std::vector<std::string> output_extensions() {
+  std::vector<std::string> extensions;
+  for (const ExtensionFormat& e : kWriteExtensions) extensions.emplace_back(e.extension);
+  return extensions;
+}
 
 namespace {
 
@@ -98,6 +117,7 @@ ParticleData read_as(const std::filesystem::path& path, const std::string& forma
     require_regular_file(path);
     return read_hdf5(path, options);
   }
+  if (format == "pvtu") return read_pvtu(path, options);
   const FileBytes file(path);
   if (file.size() == 0) throw_input(path, "empty file");
   if (format == "text") return read_text(path, file.view(), options);
@@ -144,10 +164,11 @@ ParticleData read_two_dimensional(const std::filesystem::path& path, const std::
         const std::vector<double>& c = natural.coordinates;
         std::size_t i = 1;
         while (c[3 * i + 2] == c[2]) ++i;
-        throw_input(path,
-                    "--dim 2 would drop z, which is not constant (particle 0 has z = {}, particle {} has {}), "
-                    "and neither x nor y is; pass --drop-z (drop_z) to drop it on purpose",
-                    c[2], i, c[3 * i + 2]);
+        throw_input(
+            path,
+            "--dim 2 would drop z, which is not constant (particle 0 has z = {}, particle {} has {}), "
+            "and neither x nor y is; pass --drop-z (drop_z) to drop it on purpose",
+            c[2], i, c[3 * i + 2]);
       }
     }
   }

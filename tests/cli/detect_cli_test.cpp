@@ -9,23 +9,13 @@
 #include "brink/io.hpp"
 #include "brink/method.hpp"
 #include "cli/cli_support.hpp"
+#include "support/coordinate_rows.hpp"
 #include "support/shapes.hpp"
 
 namespace brink {
 namespace {
 
 const std::string rho = "0.6";
-
-std::string xyz_text(const std::vector<double>& c, int dim, const std::string& sep = " ") {
-  std::string s;
-  char buf[64];
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    std::snprintf(buf, sizeof buf, "%.17g", c[i]);
-    s += buf;
-    s += (i % dim == static_cast<std::size_t>(dim - 1)) ? "\n" : sep;
-  }
-  return s;
-}
 
 std::vector<std::uint8_t> library_flags(const std::vector<double>& c, int dim) {
   DetectOptions o;
@@ -37,9 +27,9 @@ TEST(DetectCli, TextInputsGiveTheLibraryFlags) {
   test::Scratch dir;
   const auto ball = test::lattice_ball(4.0, 0.5, 0.2);
   const auto disk = test::lattice_disk(5.0, 0.5, 0.2);
-  dir.write("ball.xyz", "# a jittered ball\n" + xyz_text(ball, 3));
-  dir.write("disk.csv", "x,y\n" + xyz_text(disk, 2, ","));
-  dir.write("disk.dat", xyz_text(disk, 2, "\t"));
+  dir.write("ball.xyz", "# a jittered ball\n" + test::coordinate_rows(ball, 3));
+  dir.write("disk.csv", "x,y\n" + test::coordinate_rows(disk, 2, ","));
+  dir.write("disk.dat", test::coordinate_rows(disk, 2, "\t"));
   auto r = dir.brink("detect ball.xyz -o ball.txt --rho " + rho);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("ball.xyz: " + std::to_string(ball.size() / 3) + " particles"), std::string::npos)
@@ -61,7 +51,7 @@ TEST(DetectCli, TextInputsGiveTheLibraryFlags) {
 TEST(DetectCli, PlyAndVtkRoundTripsKeepAttributesAndAddBoundary) {
   test::Scratch dir;
   const auto ball = test::lattice_ball(4.0, 0.5, 0.2);
-  dir.write("ball.xyz", "x y z\n" + xyz_text(ball, 3));
+  dir.write("ball.xyz", "x y z\n" + test::coordinate_rows(ball, 3));
   const auto expected = library_flags(ball, 3);
   for (const std::string ext : {"ply", "vtk"}) {
     auto r = dir.brink("detect ball.xyz -o ball." + ext + " --rho " + rho);
@@ -87,7 +77,7 @@ TEST(DetectCli, BatchWritesOneOutputPerFrameAndASummaryLineEach) {
   test::Scratch dir;
   for (int f = 0; f < 3; ++f)
     dir.write("frame" + std::to_string(f) + ".xyz",
-              xyz_text(test::lattice_ball(3.0 + f, 0.5, 0.2, 0.0, f + 1), 3));
+              test::coordinate_rows(test::lattice_ball(3.0 + f, 0.5, 0.2, 0.0, f + 1), 3));
   const auto r = dir.brink("detect frame0.xyz frame1.xyz frame2.xyz --output-dir out --rho " + rho);
   ASSERT_EQ(r.code, 0) << r.err;
   for (int f = 0; f < 3; ++f) {
@@ -125,11 +115,14 @@ TEST(DetectCli, BgeoFramesGiveBgeoOutputsWithTheBoundaryAsAnIntAttribute) {
     EXPECT_EQ(flags, library_flags(in_floats.coordinates, 3)) << name;
   }
   EXPECT_EQ(dir.brink("detect a.bgeo -o c.vtk --label-colours --rho " + rho).code, 1);
+  // Extensions count in any case, as the writers choose formats.
+  EXPECT_EQ(dir.brink("detect a.bgeo -o C.PLY --label-colours --rho " + rho).code, 0);
+  EXPECT_EQ(io::read_particles(dir / "C.PLY").size(), in_floats.size());
 }
 
 TEST(DetectCli, ThreadCountDoesNotChangeTheOutput) {
   test::Scratch dir;
-  dir.write("ball.xyz", xyz_text(test::lattice_ball(5.0, 0.5, 0.3, 1.5), 3));
+  dir.write("ball.xyz", test::coordinate_rows(test::lattice_ball(5.0, 0.5, 0.3, 1.5), 3));
   ASSERT_EQ(dir.brink("detect ball.xyz -o one.ply --threads 1 --rho " + rho).code, 0);
   ASSERT_EQ(dir.brink("detect ball.xyz -o two.ply --threads 2 --rho " + rho).code, 0);
   EXPECT_EQ(test::slurp(dir / "one.ply"), test::slurp(dir / "two.ply"));
@@ -138,12 +131,16 @@ TEST(DetectCli, ThreadCountDoesNotChangeTheOutput) {
 TEST(DetectCli, ViewpointsFileHoldsEveryViewpoint) {
   test::Scratch dir;
   const auto ball = test::lattice_ball(4.0, 0.5, 0.2);
-  dir.write("ball.xyz", xyz_text(ball, 3));
-  const auto r = dir.brink("detect ball.xyz -o ball.txt --viewpoints views.ply --rho " + rho);
-  ASSERT_EQ(r.code, 0) << r.err;
+  dir.write("ball.xyz", test::coordinate_rows(ball, 3));
   DetectOptions o;
   o.rho = std::stod(rho);
-  EXPECT_EQ(io::read_particles(dir / "views.ply").size(), detect_boundary(ball, 3, o).viewpoint_count());
+  const std::size_t expected = detect_boundary(ball, 3, o).viewpoint_count();
+  // Any particle output that keeps positions; .txt as "x y z kind" rows.
+  for (const std::string name : {"views.ply", "views.txt", "VIEWS.TXT", "views.vtu", "views.bgeo"}) {
+    const auto r = dir.brink("detect ball.xyz -o ball.txt --viewpoints " + name + " --rho " + rho);
+    ASSERT_EQ(r.code, 0) << name << "\n" << r.err;
+    EXPECT_EQ(io::read_particles(dir / name).size(), expected) << name;
+  }
 }
 
 // Every bad call: exit code 1, a message naming the file (and the place), and no output file.
@@ -157,7 +154,7 @@ void expect_rejected(const test::Scratch& dir, const std::string& args, const st
 
 TEST(DetectCli, BadInputExitsOneAndWritesNothing) {
   test::Scratch dir;
-  dir.write("ok.xyz", xyz_text(test::lattice_ball(3.0, 0.5), 3));
+  dir.write("ok.xyz", test::coordinate_rows(test::lattice_ball(3.0, 0.5), 3));
   dir.write("empty.xyz", "");
   dir.write("nan.xyz", "0 0 0\n1 nan 0\n");
   dir.write("ragged.xyz", "0 0 0\n1 1\n");
@@ -180,7 +177,14 @@ TEST(DetectCli, BadInputExitsOneAndWritesNothing) {
   expect_rejected(dir, "detect ok.xyz -o out.txt --rho 0", "rho");
   expect_rejected(dir, "detect ok.xyz -o out.txt --rho -2", "rho");
   expect_rejected(dir, "detect ok.xyz -o out.txt", "--rho");
-  expect_rejected(dir, "detect ok.xyz -o out.abc --rho 1", "out.abc");
+  expect_rejected(
+      dir, "detect ok.xyz -o out.abc --rho 1",
+      "out.abc: unknown output extension '.abc' (expected .txt, .out, .xyz, .ply, .vtk, .vtu, .vtp, "
+      ".bgeo, .bgeo.gz)");
+  expect_rejected(
+      dir, "detect ok.xyz -o out.txt --viewpoints v.out --rho 1",
+      "v.out: unknown output extension '.out' (expected .txt, .xyz, .ply, .vtk, .vtu, .vtp, .bgeo, "
+      ".bgeo.gz)");
   expect_rejected(dir, "detect ok.xyz -o ok.xyz --format text --rho 1", "");
   expect_rejected(dir, "detect ok.xyz ok.xyz -o out.txt --rho 1", "--output-dir");
   expect_rejected(dir, "detect ok.xyz -o nodir/out.txt --rho 1", "nodir");
@@ -192,7 +196,7 @@ TEST(DetectCli, BadInputExitsOneAndWritesNothing) {
 // what would have been right.
 TEST(DetectCli, MethodAndParameterMistakesNameTheValidChoices) {
   test::Scratch dir;
-  dir.write("ok.xyz", xyz_text(test::lattice_ball(3.0, 0.5), 3));
+  dir.write("ok.xyz", test::coordinate_rows(test::lattice_ball(3.0, 0.5), 3));
   dir.write("in_the_way", "a file where the output folder should go");
   expect_rejected(dir, "detect ok.xyz -o out.txt --rho 1 --method hrp", "expected one of hpr, exact, muller");
   expect_rejected(dir, "detect ok.xyz -o out.txt --rho 1 --param marrone.lamda=1",
@@ -208,7 +212,7 @@ TEST(DetectCli, MethodAndParameterMistakesNameTheValidChoices) {
 
 TEST(DetectCli, MethodNamesIgnoreCaseAndParametersMatchTheOptionFlags) {
   test::Scratch dir;
-  dir.write("ball.xyz", xyz_text(test::lattice_ball(4.0, 0.5, 0.3), 3));
+  dir.write("ball.xyz", test::coordinate_rows(test::lattice_ball(4.0, 0.5, 0.3), 3));
   ASSERT_EQ(dir.brink("detect ball.xyz -o a.txt --rho 0.5 --method Marrone").code, 0);
   ASSERT_EQ(dir.brink("detect ball.xyz -o b.txt --rho 0.5 --method marrone").code, 0);
   EXPECT_EQ(test::slurp(dir / "a.txt"), test::slurp(dir / "b.txt"));
