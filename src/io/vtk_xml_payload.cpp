@@ -36,6 +36,7 @@ class ByteSource {
   }
 
   void take(std::byte* out, std::size_t size, std::string_view what) {
+    if (size == 0) return;  // an empty array's `out` may be null, which memcpy must not get
     if (!base64_) {
       if (size > bytes_.size() - raw_pos_)
         fail(raw_pos_, "{} needs {} bytes but the file ends {} bytes later (truncated?)", what, size,

@@ -129,6 +129,39 @@ TEST(VtkXml, WrittenFilesReadBackExactlyWithKeepMaskTimeAndCompression) {
   }
 }
 
+// A Piece of no points whose arrays are appended raw: each array is a header saying 0 bytes and no data
+// (fuzz find: the empty copy passed a null pointer to memcpy, which UBSan reports). Alone: no particles;
+// beside a piece with points: read as that piece.
+std::string empty_appended_piece(bool with_points) {
+  std::string text = R"(<VTKFile type="UnstructuredGrid" version="1.0" byte_order="LittleEndian" header_type="UInt64">
+<UnstructuredGrid>
+<Piece NumberOfPoints="0" NumberOfCells="0">
+<PointData><DataArray type="Int32" Name="id" format="appended" offset="0"/></PointData>
+<Points><DataArray type="Float64" NumberOfComponents="3" format="appended" offset="8"/></Points>
+</Piece>
+)";
+  if (with_points)
+    text += R"(<Piece NumberOfPoints="1" NumberOfCells="0">
+<PointData><DataArray type="Int32" Name="id" format="ascii">4</DataArray></PointData>
+<Points><DataArray type="Float64" NumberOfComponents="3" format="ascii">1 2 3</DataArray></Points>
+</Piece>
+)";
+  text += "</UnstructuredGrid>\n<AppendedData encoding=\"raw\">_";
+  text += std::string(16, '\0');
+  return text + "</AppendedData></VTKFile>\n";
+}
+
+TEST(VtkXml, PiecesOfNoPointsWithAppendedArrays) {
+  ScratchDir dir;
+  write_file(dir / "empty.vtu", empty_appended_piece(false));
+  expect_input_error([&] { read_particles(dir / "empty.vtu"); }, {"empty.vtu", "no particles"});
+  write_file(dir / "one.vtu", empty_appended_piece(true));
+  const ParticleData one = read_particles(dir / "one.vtu");
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one.coordinates[2], 3.0);
+  EXPECT_EQ(find_attribute(one, "id")->get<std::int32_t>(0), 4);
+}
+
 TEST(VtkXml, OtherDataSetsAndCompressorsAreNamed) {
   ScratchDir dir;
   write_file(dir / "image.vti", "<VTKFile type=\"ImageData\"><ImageData/></VTKFile>");
