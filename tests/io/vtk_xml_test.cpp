@@ -133,7 +133,8 @@ TEST(VtkXml, WrittenFilesReadBackExactlyWithKeepMaskTimeAndCompression) {
 // (fuzz find: the empty copy passed a null pointer to memcpy, which UBSan reports). Alone: no particles;
 // beside a piece with points: read as that piece.
 std::string empty_appended_piece(bool with_points) {
-  std::string text = R"(<VTKFile type="UnstructuredGrid" version="1.0" byte_order="LittleEndian" header_type="UInt64">
+  std::string text =
+      R"(<VTKFile type="UnstructuredGrid" version="1.0" byte_order="LittleEndian" header_type="UInt64">
 <UnstructuredGrid>
 <Piece NumberOfPoints="0" NumberOfCells="0">
 <PointData><DataArray type="Int32" Name="id" format="appended" offset="0"/></PointData>
