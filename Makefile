@@ -38,7 +38,8 @@ test: build
 # ASan's own documentation suggests. SANITIZE_TESTS picks a ctest -R subset, SANITIZE_TARGETS the
 # executables to build for it (all when empty), SANITIZE_LIBRARY the src/ folders the library is built
 # from (all when empty; cmake/library_subset.cmake). allocator_may_return_null: libhdf5 mallocs sizes
-# read from damaged files and handles null (tests/io/data/fuzz_hdf5_cache_size.h5); operator new, which
+# read from damaged files and handles null (as tests/io/data/fuzz_hdf5_cache_size.h5 did before brink
+# checked local heaps); operator new, which
 # brink uses, still aborts on an oversized request. Leaks inside third-party libraries are suppressed by
 # cmake/sanitize/lsan.supp, each line with its reason.
 # python_pytest loads the instrumented module _brink into the uninstrumented /usr/bin/python3, so it runs

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "io/io_error.hpp"
 
@@ -69,12 +70,109 @@ void check_driver_block(const std::filesystem::path& path, FileWindow& file, std
   constexpr std::uint64_t kHeader = 16;
   const std::uint64_t at = base + *driver;
   if (at < base || at > file.size() || file.size() - at < kHeader)
-    throw_input(path, "HDF5 superblock: the driver information block at byte {} lies past the end of the file "
-                      "({} bytes)", at, file.size());
+    throw_input(path,
+                "HDF5 superblock: the driver information block at byte {} lies past the end of the file "
+                "({} bytes)",
+                at, file.size());
   const auto declared = file.unsigned_at(at + 4, 4);
   if (declared && *declared > file.size() - at - kHeader)
-    throw_input(path, "HDF5 superblock: the driver information block at byte {} declares {} bytes, more than "
-                      "the {} left in the file (damaged file)", at, *declared, file.size() - at - kHeader);
+    throw_input(path,
+                "HDF5 superblock: the driver information block at byte {} declares {} bytes, more than "
+                "the {} left in the file (damaged file)",
+                at, *declared, file.size() - at - kHeader);
+}
+
+// What the object headers' addresses need from the superblock: the base they count from and the widths
+// of offsets and lengths. Nothing when the file has no superblock brink can read.
+struct Layout {
+  std::uint64_t base = 0;
+  unsigned offset_width = 8;
+  unsigned length_width = 8;
+};
+
+std::optional<Layout> superblock_layout(FileWindow& file) {
+  const std::optional<std::uintmax_t> start = signature_offset(file);
+  if (!start) return std::nullopt;
+  const auto version = file.unsigned_at(*start + 8, 1);
+  if (!version || *version > 3) return std::nullopt;
+  // Versions 0 and 1 give the widths at bytes 13 and 14, versions 2 and 3 at bytes 9 and 10 (Sec. II.A).
+  const std::uintmax_t widths = *start + (*version <= 1 ? 13 : 9);
+  const auto offset_width = file.unsigned_at(widths, 1), length_width = file.unsigned_at(widths + 1, 1);
+  if (!offset_width || !length_width || *offset_width == 0 || *offset_width > 8 || *length_width == 0 ||
+      *length_width > 8)
+    return std::nullopt;
+  const std::uintmax_t addresses = *start + (*version == 0 ? 24 : *version == 1 ? 28 : 12);
+  const auto base = file.unsigned_at(addresses, static_cast<unsigned>(*offset_width));
+  if (!base) return std::nullopt;
+  return Layout{*base, static_cast<unsigned>(*offset_width), static_cast<unsigned>(*length_width)};
+}
+
+// One run of header messages: bytes [begin, end) of the file.
+struct MessageChunk {
+  std::uint64_t begin;
+  std::uint64_t end;
+};
+
+constexpr unsigned kSymbolTableMessage = 0x0011;
+constexpr unsigned kContinuationMessage = 0x0010;
+constexpr int kMostChunks = 64;  // a damaged header may chain continuations in a loop
+
+// libhdf5 1.10.8 loads a group's local heap (Sec. III.D: "HEAP", version, 3 reserved bytes, the data
+// segment's size, the free list's offset, the data segment's address) and copies its data segment without
+// checking that it lies in the file; a size of 2^64 - 1 made it memcpy a size of -1 and corrupt the
+// C heap (a fuzz find). Throws when the heap at `heap` (relative to the base) declares a data segment that
+// does not end before `end`; a block without the signature is left to libhdf5, which refuses it.
+void check_local_heap(const std::filesystem::path& path, FileWindow& file, const Layout& layout,
+                      std::uint64_t heap, std::uint64_t end, const std::string& where) {
+  const std::uint64_t at = layout.base + heap;
+  if (at < layout.base) return;
+  std::array<unsigned char, 4> signature{};
+  if (!file.read(at, signature.data(), signature.size()) || std::memcmp(signature.data(), "HEAP", 4) != 0)
+    return;
+  const auto size = file.unsigned_at(at + 8, layout.length_width);
+  const auto data = file.unsigned_at(at + 8 + 2 * layout.length_width, layout.offset_width);
+  if (!size || !data) return;
+  const std::uint64_t data_at = layout.base + *data;
+  if (data_at < layout.base || data_at > end || *size > end - data_at)
+    throw_input(path,
+                "{}: the local heap at byte {} declares a data segment of {} bytes at byte {}, past the end "
+                "of the file (damaged file)",
+                where, at, *size, data_at);
+}
+
+// Walks the messages of the object header at `at` (version 1 or 2, `version_two`) and checks the local
+// heap of every symbol table message, following continuation messages.
+void check_header_messages(const std::filesystem::path& path, FileWindow& file, const Layout& layout,
+                           MessageChunk first, bool version_two, bool creation_order, std::uint64_t end,
+                           const std::string& where) {
+  std::vector<MessageChunk> chunks{first};
+  // Version 1: type (2), size (2), flags (1), reserved (3); version 2: type (1), size (2), flags (1),
+  // and a creation order (2) when the header tracks it (Sec. IV.A.1).
+  const unsigned header = version_two ? (creation_order ? 6u : 4u) : 8u;
+  for (std::size_t c = 0; c < chunks.size() && c < kMostChunks; ++c) {
+    for (std::uint64_t at = chunks[c].begin; at + header <= chunks[c].end;) {
+      const auto type = file.unsigned_at(at, version_two ? 1 : 2);
+      const auto size = file.unsigned_at(at + (version_two ? 1 : 2), 2);
+      if (!type || !size) return;
+      const std::uint64_t body = at + header;
+      if (*size > chunks[c].end - body) break;
+      if (*type == kSymbolTableMessage) {
+        const auto heap = file.unsigned_at(body + layout.offset_width, layout.offset_width);
+        if (heap) check_local_heap(path, file, layout, *heap, end, where);
+      } else if (*type == kContinuationMessage) {
+        const auto offset = file.unsigned_at(body, layout.offset_width);
+        const auto length = file.unsigned_at(body + layout.offset_width, layout.length_width);
+        if (offset && length) {
+          // A version 2 continuation block is "OCHK", the messages, then a 4-byte checksum.
+          const std::uint64_t framing = version_two ? 8 : 0;
+          const std::uint64_t start = layout.base + *offset;
+          if (start >= layout.base && start <= end && *length >= framing && *length <= end - start)
+            chunks.push_back({start + framing / 2, start + *length - framing / 2});
+        }
+      }
+      at = body + *size;
+    }
+  }
 }
 
 }  // namespace
@@ -86,10 +184,12 @@ void check_object_header(const std::filesystem::path& path, std::uint64_t at, st
   std::array<unsigned char, 4> signature{};
   std::uint64_t prefix = 0;
   std::optional<std::uint64_t> declared;
-  if (file.read(at, signature.data(), signature.size()) && std::memcmp(signature.data(), "OHDR", 4) == 0) {
+  const bool version_two =
+      file.read(at, signature.data(), signature.size()) && std::memcmp(signature.data(), "OHDR", 4) == 0;
+  const auto flags = version_two ? file.unsigned_at(at + 5, 1) : std::nullopt;
+  if (version_two) {
     // Version 2: "OHDR", version, flags, [4 times if flags bit 5], [2 attribute limits if bit 4],
     // chunk 0's size in 1 << (flags & 3) bytes, the chunk, a 4-byte checksum (Sec. IV.A.1.b).
-    const auto flags = file.unsigned_at(at + 5, 1);
     if (!flags) return;
     const unsigned width = 1u << (*flags & 3);
     prefix = 6 + ((*flags & 0x20) ? 16 : 0) + ((*flags & 0x10) ? 4 : 0);
@@ -103,8 +203,15 @@ void check_object_header(const std::filesystem::path& path, std::uint64_t at, st
   }
   if (!declared) return;  // not an object header brink knows: libhdf5 judges it
   if (at > end || end - at < prefix || *declared > end - at - prefix)
-    throw_input(path, "{}: the object header at byte {} declares {} bytes, more than the file holds (damaged file)",
+    throw_input(path,
+                "{}: the object header at byte {} declares {} bytes, more than the file holds (damaged file)",
                 where, at, *declared);
+  const std::optional<Layout> layout = superblock_layout(file);
+  if (!layout) return;
+  // Version 1's messages start at byte 16; version 2's chunk 0 follows its size field, before the checksum.
+  const std::uint64_t begin = version_two ? at + prefix - 4 : at + prefix;
+  check_header_messages(path, file, *layout, {begin, begin + *declared}, version_two,
+                        version_two && (*flags & 0x04) != 0, end, where);
 }
 
 void check_hdf5_superblock(const std::filesystem::path& path) {

@@ -67,6 +67,22 @@ void write_fluid(const std::filesystem::path& path, const std::vector<double>& z
   PysphWriter::dataset(broken, "y", H5T_NATIVE_DOUBLE, std::vector<double>{1, 2});
 }
 
+// A valid two-particle file (x and y under /particles/fluid/arrays) for the damaged-file tests, which
+// patch bytes of its version 0 superblock (libhdf5's default) with 8-byte offsets; returns its bytes.
+std::string write_two_particles(const std::filesystem::path& path) {
+  {
+    PysphWriter file(path);
+    const hid_t arrays = file.array("fluid");
+    for (const char* name : {"x", "y"})
+      PysphWriter::dataset(arrays, name, H5T_NATIVE_DOUBLE, std::vector<double>{1, 2});
+  }
+  EXPECT_EQ(read_particles(path).size(), 2u);
+  std::string bytes = read_file(path);
+  EXPECT_EQ(bytes[8], '\0') << "libhdf5 wrote a superblock version other than 0";
+  EXPECT_EQ(bytes[13], '\x08') << "offsets are not 8 bytes";
+  return bytes;
+}
+
 TEST(Hdf5Reader, ReadsPositionsAndPerParticleArrays) {
   ScratchDir dir;
   write_fluid(dir / "run_100.hdf5", {0.25, 0, 0});
@@ -128,18 +144,24 @@ TEST(Hdf5Reader, DamagedFilesNameTheProblem) {
 }
 
 // Fuzzed files (tests/io/data/README.md): a damaged metadata size that libhdf5 tries to allocate,
-// a damaged dataset header, and a damaged local heap. Each is an InputError naming the file and the missing object.
+// a damaged dataset header, and two damaged local heaps. Each is an InputError naming the file and the
+// missing object.
 TEST(Hdf5Reader, FuzzedFilesAreInputErrors) {
   const char* root = std::getenv("BRINK_SOURCE_DIR");
   ASSERT_NE(root, nullptr) << "BRINK_SOURCE_DIR is not set";
   const std::filesystem::path data = std::filesystem::path(root) / "tests/io/data";
+  // Its metadata size is the root's local heap's: now refused from the heap, before libhdf5's cache.
   expect_input_error([&] { read_particles(data / "fuzz_hdf5_cache_size.h5"); },
-                     {"fuzz_hdf5_cache_size.h5", "/particles: no such group"});
+                     {"fuzz_hdf5_cache_size.h5", "the root group: the local heap at byte 680"});
   expect_input_error([&] { read_particles(data / "fuzz_hdf5_damaged_x.h5"); },
                      {"fuzz_hdf5_damaged_x.h5", "/particles/fluid/arrays/x: no such dataset"});
   // libhdf5's metadata accumulator copied from a null buffer on this local heap (SIGSEGV).
   expect_input_error([&] { read_particles(data / "fuzz_hdf5_local_heap.h5"); },
                      {"fuzz_hdf5_local_heap.h5", "/particles: no such group"});
+  // A local heap's data segment of 2^64 - 1 bytes: libhdf5 memcpy'd a size of -1 (the CLI aborted).
+  expect_input_error(
+      [&] { read_particles(data / "fuzz_hdf5_heap_data_size.h5"); },
+      {"fuzz_hdf5_heap_data_size.h5", "the local heap at byte 1384", "past the end of the file"});
 }
 
 // A fuzzed file's defect, rebuilt from a valid file: the version 0 superblock points at a driver
@@ -148,16 +170,7 @@ TEST(Hdf5Reader, FuzzedFilesAreInputErrors) {
 TEST(Hdf5Reader, DriverInformationBlockPastTheEndIsRefusedBeforeOpening) {
   ScratchDir dir;
   const std::filesystem::path path = dir / "driver.h5";
-  {
-    PysphWriter file(path);
-    const hid_t arrays = file.array("fluid");
-    for (const char* name : {"x", "y"})
-      PysphWriter::dataset(arrays, name, H5T_NATIVE_DOUBLE, std::vector<double>{1, 2});
-  }
-  EXPECT_EQ(read_particles(path).size(), 2u);
-  std::string bytes = read_file(path);
-  ASSERT_EQ(bytes[8], '\0') << "libhdf5 wrote a superblock version other than 0";
-  ASSERT_EQ(bytes[13], '\x08') << "offsets are not 8 bytes";
+  std::string bytes = write_two_particles(path);
   // Version 0: four 8-byte addresses from byte 24; the fourth is the driver information block's.
   const std::uint64_t block = bytes.size();
   for (int i = 0; i < 8; ++i) bytes[24 + 3 * 8 + i] = static_cast<char>(block >> (8 * i) & 0xff);
@@ -177,16 +190,7 @@ TEST(Hdf5Reader, DriverInformationBlockPastTheEndIsRefusedBeforeOpening) {
 TEST(Hdf5Reader, ObjectHeaderPastTheEndIsRefusedBeforeLibhdf5LoadsIt) {
   ScratchDir dir;
   const std::filesystem::path path = dir / "header.h5";
-  {
-    PysphWriter file(path);
-    const hid_t arrays = file.array("fluid");
-    for (const char* name : {"x", "y"})
-      PysphWriter::dataset(arrays, name, H5T_NATIVE_DOUBLE, std::vector<double>{1, 2});
-  }
-  EXPECT_EQ(read_particles(path).size(), 2u);
-  const std::string valid = read_file(path);
-  ASSERT_EQ(valid[8], '\0') << "libhdf5 wrote a superblock version other than 0";
-  ASSERT_EQ(valid[13], '\x08') << "offsets are not 8 bytes";
+  const std::string valid = write_two_particles(path);
   // Where libhdf5 put each object's header.
   const auto header_of = [&](const char* object) {
     const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -198,7 +202,8 @@ TEST(Hdf5Reader, ObjectHeaderPastTheEndIsRefusedBeforeLibhdf5LoadsIt) {
   const std::uint64_t root = header_of("/"), x = header_of("/particles/fluid/arrays/x");
   // Version 0 superblock: four addresses from byte 24, then the root's link name offset and header.
   std::uint64_t root_entry = 0;
-  for (int i = 7; i >= 0; --i) root_entry = root_entry << 8 | static_cast<unsigned char>(valid[24 + 5 * 8 + i]);
+  for (int i = 7; i >= 0; --i)
+    root_entry = root_entry << 8 | static_cast<unsigned char>(valid[24 + 5 * 8 + i]);
   EXPECT_EQ(root_entry, root);
   const struct {
     std::uint64_t at;
@@ -226,9 +231,42 @@ TEST(Hdf5Reader, ObjectHeaderPastTheEndIsRefusedBeforeLibhdf5LoadsIt) {
   const std::uint64_t eoa = y + 20;
   for (int i = 0; i < 8; ++i) bytes[24 + 2 * 8 + i] = static_cast<char>(eoa >> (8 * i) & 0xff);
   write_file(path, bytes);
-  expect_input_error([&] { read_particles(path); },
-                     {"header.h5", "/particles/fluid/arrays/y: the object header at byte", "more than the file holds"});
+  expect_input_error(
+      [&] { read_particles(path); },
+      {"header.h5", "/particles/fluid/arrays/y: the object header at byte", "more than the file holds"});
   EXPECT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL), 0);
+}
+
+// A fuzz find's defect (tests/io/data/fuzz_hdf5_heap_data_size.h5), rebuilt from a valid file: a group's
+// local heap declares a data segment of 2^64 - 1 bytes, or one that starts past the end of the file.
+// libhdf5 1.10.8 copies that segment unchecked (a memcpy of size -1 that corrupted the C heap: the
+// release CLI aborted). Every group brink opens has its heap checked first, whichever it is.
+TEST(Hdf5Reader, LocalHeapPastTheEndIsRefusedBeforeLibhdf5LoadsIt) {
+  ScratchDir dir;
+  const std::filesystem::path path = dir / "heap.h5";
+  const std::string valid = write_two_particles(path);
+  // A local heap: "HEAP", version 0, 3 reserved bytes, data segment size (8), free list offset (8), data
+  // segment address (8). The root, /particles, /particles/fluid and its arrays group each have one.
+  std::vector<std::size_t> heaps;
+  for (std::size_t at = valid.find("HEAP"); at != std::string::npos; at = valid.find("HEAP", at + 1))
+    heaps.push_back(at);
+  ASSERT_EQ(heaps.size(), 4u);
+  const auto set_u64 = [](std::string& bytes, std::size_t at, std::uint64_t value) {
+    for (int i = 0; i < 8; ++i) bytes[at + i] = static_cast<char>(value >> (8 * i) & 0xff);
+  };
+  for (const std::size_t heap : heaps) {
+    SCOPED_TRACE(heap);
+    const std::string message = "the local heap at byte " + std::to_string(heap) + " declares a data segment";
+    std::string bytes = valid;
+    set_u64(bytes, heap + 8, ~std::uint64_t{0});
+    write_file(path, bytes);
+    expect_input_error([&] { read_particles(path); }, {"heap.h5", message, "past the end of the file"});
+    bytes = valid;
+    set_u64(bytes, heap + 24, valid.size());
+    write_file(path, bytes);
+    expect_input_error([&] { read_particles(path); }, {"heap.h5", message, "past the end of the file"});
+    EXPECT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL), 0);
+  }
 }
 
 }  // namespace
