@@ -20,7 +20,8 @@ void check_hdf5_superblock(const std::filesystem::path& path);
 // checks the header of every object before libhdf5 opens it: throws InputError naming the file, `where`
 // and the offset when the version 1 or 2 header at byte `at` does not end before both the file's end and
 // `end_of_address` (the superblock's end of file address, which libhdf5 checks against); anything else
-// is left to libhdf5. The superblock check covers the root group.
+// is left to libhdf5. The superblock check covers the root group. A group's header also has its local
+// heap checked (its data segment must lie in the file: libhdf5 copies it unchecked, another fuzz find).
 void check_object_header(const std::filesystem::path& path, std::uint64_t at, std::uint64_t end_of_address,
                          const std::string& where);
 
