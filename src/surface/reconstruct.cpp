@@ -78,13 +78,23 @@ void check(std::span<const double> coordinates, int dim, std::span<const std::ui
 // vanish).
 struct OrientedPoints {
   std::vector<double> points, normals, sheets;
-  std::vector<double> rims;  // in `points` too: boundary particles next to a sheet (sheets.hpp)
+  // In `points` too: boundary particles next to a sheet, and those of thin parts moved inward
+  // (sheets.hpp); both get the envelope.
+  std::vector<double> rims;
   std::size_t size() const { return points.size() / 3; }
   std::size_t sheet_count() const { return sheets.size() / 3; }
 };
 
+// The envelope of a thin part is the sheets' (at least a grid cell beyond its points, which a part
+// as sparse as a splash's front needs to come out without holes) around its particles moved half a
+// cell inward along their normals: half a cell beyond them. On the PySPH dam break (rho = 2 cells)
+// moves of 0.1 to 0.6 cells left no hole through the front, 0.7 and 0.8 did; each 0.1 cell more
+// brings the front's surface about 0.01 rho closer at the 95th percentile.
+constexpr double kThinInward = 0.5;
+
 OrientedPoints oriented_points(std::span<const double> coordinates, std::span<const std::uint8_t> is_boundary,
-                               std::span<const double> normals, std::span<const std::uint8_t> sheet) {
+                               std::span<const double> normals, std::span<const std::uint8_t> sheet,
+                               double cell) {
   OrientedPoints o;
   for (std::size_t i = 0; i < is_boundary.size(); ++i) {
     const double* n = &normals[3 * i];
@@ -94,6 +104,8 @@ OrientedPoints oriented_points(std::span<const double> coordinates, std::span<co
     }
     if (!sheet.empty() && sheet[i] == surface::kSheetRim)
       o.rims.insert(o.rims.end(), &coordinates[3 * i], &coordinates[3 * i + 3]);
+    if (!sheet.empty() && sheet[i] == surface::kThin)
+      for (int k = 0; k < 3; ++k) o.rims.push_back(coordinates[3 * i + k] - kThinInward * cell * n[k]);
     if (!is_boundary[i] || (n[0] == 0.0 && n[1] == 0.0 && n[2] == 0.0)) continue;
     o.points.insert(o.points.end(), &coordinates[3 * i], &coordinates[3 * i + 3]);
     o.normals.insert(o.normals.end(), n, n + 3);
@@ -197,14 +209,16 @@ SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
     sheet = surface::sheet_particles(frame->particles, is_boundary, options.rho, frame->settings.threads);
   }
   const auto sheets = static_cast<std::size_t>(std::count(sheet.begin(), sheet.end(), surface::kSheet));
-  // Every particle on the boundary: the particles sample no volume, unless they all lie in sheets
-  // (a film), which the band methods wrap.
-  if (boundary == n && n > 0 && sheets < n)
+  const auto thin = static_cast<std::size_t>(std::count(sheet.begin(), sheet.end(), surface::kThin));
+  // Every particle on the boundary: the particles sample no volume, unless they all lie in sheets or
+  // thin parts (a film, a slab two particles thick), which the band methods wrap.
+  if (boundary == n && n > 0 && sheets + thin < n)
     throw InputError(
         fmt::format("surface: all {} particles are boundary particles: at rho = {:.6g} they do not "
                     "sample a volume (is rho smaller than the particle spacing?)",
                     n, options.rho));
-  const OrientedPoints oriented = oriented_points(coordinates, is_boundary, normals, sheet);
+  const OrientedPoints oriented =
+      oriented_points(coordinates, is_boundary, normals, sheet, options.cell_size * options.rho);
   constexpr std::size_t minimum = 8;
   if (oriented.size() + sheets < minimum)
     throw InputError(

@@ -92,6 +92,36 @@ std::vector<std::uint8_t> sheet_particles(const SparseGrid<3>& grid,
     const bool one_sided = std::min(above, below) < kBalance * std::max(above, below);
     sheet[i] = flat && !one_sided && std::abs(across_sum) <= kBalance * distance_sum ? kSheet : 0;
   });
+  // Thin parts: no interior particle within 1.5 rho, and those particles flatter than a ball (the
+  // smallest eigenvalue of their spread at most half the largest; a slab two particles thick gives
+  // about a fifth, three thick two thirds), so that boundary flags on every particle of a volume
+  // (rho below the spacing) do not pass for one. A volume's face has its inside within about one
+  // spacing (rho / 1.3 to rho / 1.5 at the usual spacings); on the 14K bunny (gmsh's, sampled more
+  // densely at its surface) 26 of 6,009 boundary particles are thin, at the tips of its ears.
+  constexpr double kFlat = 0.5;
+  methods::parallel_for(static_cast<std::uint32_t>(grid.point_count()), threads, [&](std::uint32_t s) {
+    const std::uint32_t i = grid.input_index(s);
+    if (!is_boundary[i] || sheet[i] == kSheet) return;
+    const Vec<3>& x = grid.local_point(s);
+    bool interior = false;
+    int neighbours = 0, count = 0;
+    double sum[3] = {}, m[3][3] = {};
+    grid.for_each_within(x, 1.5 * rho, [&](std::uint32_t t, double d2) {
+      interior = interior || !is_boundary[grid.input_index(t)];
+      neighbours += t != s && d2 <= rho * rho;
+      const Vec<3> d = grid.local_point(t) - x;
+      for (int a = 0; a < 3; ++a) {
+        sum[a] += d[a];
+        for (int b = a; b < 3; ++b) m[a][b] += d[a] * d[b];
+      }
+      ++count;
+    });
+    if (interior || neighbours < 3) return;
+    for (int a = 0; a < 3; ++a)
+      for (int b = a; b < 3; ++b) m[a][b] -= sum[a] * sum[b] / count;
+    const std::array<double, 3> e = eigenvalues(m);
+    if (e[0] <= kFlat * e[2]) sheet[i] = kThin;
+  });
   // The rim: boundary particles within rho of a sheet particle (where a sheet joins a volume, the
   // particles next to the volume are not flat), so that the envelope reaches the volume. Marked from
   // the sheet particles, which are few.

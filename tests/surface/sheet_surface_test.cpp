@@ -4,9 +4,12 @@
 // sheet particle at all.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <random>
+#include <string>
 
 #include "brink/detect.hpp"
 #include "brink/surface.hpp"
@@ -139,6 +142,67 @@ TEST(SheetSurface, SheetOnABlockIsClosedWithoutHoles) {
     }
 }
 
+// A slab two particles thick (a lattice of 14 x 10 x 2, or 14 x 8 x 2 sticking out of the block of
+// block_with_sheet: in the middle of a face, z = 3 and 4, or going on from its top, z = 6 and 7),
+// jittered by `jitter`, flagged by the detector: the front of a dam break where it is two layers deep.
+// Each layer has the other within rho on one side, so neither is a sheet one particle thick; the slab's
+// particles from x = 10 on (more than 1.5 rho from the block's inside) are thin (sheets.hpp).
+test::Solid two_layer_slab(double jitter, std::optional<double> z_on_block = std::nullopt) {
+  test::Solid s;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-jitter, jitter);
+  if (z_on_block)
+    for (int z = 0; z < 8; ++z)
+      for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x) s.add(x + u(rng), y + u(rng), z + u(rng), false);
+  const double x0 = z_on_block ? 8.0 : 0.0, z0 = z_on_block.value_or(0.0);
+  for (int z = 0; z < 2; ++z)
+    for (int y = 0; y < (z_on_block ? 8 : 10); ++y)
+      for (int x = 0; x < 14; ++x) s.add(x0 + x + u(rng), y + u(rng), z0 + z + u(rng), false);
+  s.is_boundary = detect_boundary(s.coordinates, 3, {.rho = kRho}).is_boundary;
+  return s;
+}
+
+TEST(SheetSurface, TwoLayerSlabIsClosedWithoutHoles) {
+  for (std::optional<double> z :
+       {std::optional<double>{}, std::optional<double>{3.0}, std::optional<double>{6.0}})
+    for (double jitter : {0.0, 0.15}) {
+      SCOPED_TRACE(testing::Message() << "slab " << (z ? "on a block at z " + std::to_string(*z) : "alone")
+                                      << ", jitter " << jitter);
+      const test::Solid s = two_layer_slab(jitter, z);
+      const std::size_t n = s.is_boundary.size();
+      SurfaceStats stats;
+      const SurfaceMesh mesh = band(s, &stats);
+      expect_one_closed_sphere(mesh);
+      EXPECT_EQ(stats.sheet_points, 0u);
+      // The slab's particles away from the block lie inside its envelope. Next to the block the slab
+      // has the fitted surface, which passes through its boundary particles and rounds the corners
+      // where the slab's sides meet the block (as it rounds the block's own corners, whose particles
+      // lie up to 0.5 spacings outside): there they lie inside or near the mesh.
+      std::vector<std::uint8_t> away(n, 0);
+      std::vector<std::array<double, 3>> near;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double x = s.coordinates[3 * i];
+        away[i] = x >= (z ? 10.0 : -1.0);
+        if (!away[i] && x >= 7.5 && winding_number(mesh, &s.coordinates[3 * i]) < 0.5)
+          near.push_back({x, s.coordinates[3 * i + 1], s.coordinates[3 * i + 2]});
+      }
+      EXPECT_EQ(outside(mesh, s, away), 0u);
+      const double off = near.empty() ? 0.0 : test::distances(near, mesh).max;
+      EXPECT_LT(off, 0.4);
+      const MeshTopology t = inspect_mesh(mesh);
+      std::printf(
+          "two-layer slab %s, jitter %.2f: volume %.1f; %zu particles next to the block outside, "
+          "by %.2f at most\n",
+          z ? "on a block" : "alone", jitter, t.volume, near.size(), off);
+      // Alone: between the particles' box (13 x 9 x 1) and that box grown by two cells (1.5) each way.
+      if (!z) {
+        EXPECT_GT(t.volume, 13.0 * 9.0 * 1.0);
+        EXPECT_LT(t.volume, 16.0 * 12.0 * 4.0);
+      }
+    }
+}
+
 TEST(SheetSurface, VolumesHaveNoSheetParticles) {
   SurfaceStats stats;
   band(test::sampled_ball(8.0, 4.0), &stats);
@@ -148,12 +212,13 @@ TEST(SheetSurface, VolumesHaveNoSheetParticles) {
 }
 
 TEST(SheetSurface, ThreadCountChangesNoBit) {
-  const test::Solid s = block_with_sheet(0.15).solid;
-  const SurfaceMesh one = band(s, nullptr, 1);
-  for (int threads : {2, 5}) {
-    const SurfaceMesh other = band(s, nullptr, threads);
-    EXPECT_EQ(other.vertices, one.vertices) << threads << " threads";
-    EXPECT_EQ(other.triangles, one.triangles) << threads << " threads";
+  for (const test::Solid& s : {block_with_sheet(0.15).solid, two_layer_slab(0.15, 6.0)}) {
+    const SurfaceMesh one = band(s, nullptr, 1);
+    for (int threads : {2, 5}) {
+      const SurfaceMesh other = band(s, nullptr, threads);
+      EXPECT_EQ(other.vertices, one.vertices) << threads << " threads";
+      EXPECT_EQ(other.triangles, one.triangles) << threads << " threads";
+    }
   }
 }
 
