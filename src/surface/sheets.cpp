@@ -51,6 +51,8 @@ std::vector<std::uint8_t> sheet_particles(const SparseGrid<3>& grid,
                                           std::span<const std::uint8_t> is_boundary, double rho,
                                           int threads) {
   std::vector<std::uint8_t> sheet(grid.point_count(), 0);
+  // By grid slot: at least 3 neighbours within rho, all boundary particles (the thin parts' test below).
+  std::vector<std::uint8_t> may_be_thin(grid.point_count(), 0);
   constexpr double kThickness = 0.25, kSpan = 0.25, kBalance = 0.25;
   methods::parallel_for(static_cast<std::uint32_t>(grid.point_count()), threads, [&](std::uint32_t s) {
     const std::uint32_t i = grid.input_index(s);
@@ -68,6 +70,7 @@ std::vector<std::uint8_t> sheet_particles(const SparseGrid<3>& grid,
       ++count;
     });
     if (count < 3 || !all_boundary) return;
+    may_be_thin[s] = 1;
     const std::array<double, 3> e = eigenvalues(m);
     if (!(e[1] >= kSpan * e[2]) || !(e[0] < e[1])) return;  // on a line, or no plane stands out
     const Vec<3> normal = eigenvector(m, e[0]);
@@ -94,21 +97,20 @@ std::vector<std::uint8_t> sheet_particles(const SparseGrid<3>& grid,
   });
   // Thin parts: no interior particle within 1.5 rho, and those particles flatter than a ball (the
   // smallest eigenvalue of their spread at most half the largest; a slab two particles thick gives
-  // about a fifth, three thick two thirds), so that boundary flags on every particle of a volume
-  // (rho below the spacing) do not pass for one. A volume's face has its inside within about one
+  // a fifth to a quarter, three thick a half to two thirds), so that boundary flags on every particle of a
+  // volume (rho below the spacing) do not pass for one. A volume's face has its inside within about one
   // spacing (rho / 1.3 to rho / 1.5 at the usual spacings); on the 14K bunny (gmsh's, sampled more
-  // densely at its surface) 26 of 6,009 boundary particles are thin, at the tips of its ears.
+  // densely at its surface) 26 of 6,009 boundary particles are thin, at the tip of an ear.
   constexpr double kFlat = 0.5;
   methods::parallel_for(static_cast<std::uint32_t>(grid.point_count()), threads, [&](std::uint32_t s) {
     const std::uint32_t i = grid.input_index(s);
-    if (!is_boundary[i] || sheet[i] == kSheet) return;
+    if (!may_be_thin[s] || sheet[i] == kSheet) return;
     const Vec<3>& x = grid.local_point(s);
     bool interior = false;
-    int neighbours = 0, count = 0;
+    int count = 0;
     double sum[3] = {}, m[3][3] = {};
-    grid.for_each_within(x, 1.5 * rho, [&](std::uint32_t t, double d2) {
+    grid.for_each_within(x, 1.5 * rho, [&](std::uint32_t t, double) {
       interior = interior || !is_boundary[grid.input_index(t)];
-      neighbours += t != s && d2 <= rho * rho;
       const Vec<3> d = grid.local_point(t) - x;
       for (int a = 0; a < 3; ++a) {
         sum[a] += d[a];
@@ -116,7 +118,7 @@ std::vector<std::uint8_t> sheet_particles(const SparseGrid<3>& grid,
       }
       ++count;
     });
-    if (interior || neighbours < 3) return;
+    if (interior) return;
     for (int a = 0; a < 3; ++a)
       for (int b = a; b < 3; ++b) m[a][b] -= sum[a] * sum[b] / count;
     const std::array<double, 3> e = eigenvalues(m);

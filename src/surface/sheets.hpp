@@ -23,11 +23,11 @@ namespace brink::surface {
 // within 0.3 spacings of its plane. Deterministic; the threads share the particles.
 // kSheet for a sheet particle; kSheetRim for a boundary particle within rho of one that is not one
 // itself (where a sheet joins a volume: it keeps its normal and also gets the envelope); kThin for
-// any other boundary particle with at least 3 neighbours within rho and no interior particle within
-// 1.5 rho: a part about two layers thick (a splash's front, a small droplet), where the particles of
-// both sides, and those between them that the detector flags with the normals of neither, meet in
-// one fit, which leaves holes through it; it keeps its normal and also gets the envelope. 0
-// otherwise.
+// any other boundary particle with at least 3 neighbours within rho, all boundary particles, and no
+// interior particle within 1.5 rho, where the particles are flatter than a ball: a part about two
+// layers thick (a splash's front), where the particles of both sides, and those between them that
+// the detector flags with the normals of neither, meet in one fit, which leaves holes through it; it
+// keeps its normal and also gets the envelope. 0 otherwise.
 constexpr std::uint8_t kSheet = 1, kSheetRim = 2, kThin = 3;
 // `grid` holds all the particles (any cell size; rho is quickest); the flags are by input index.
 std::vector<std::uint8_t> sheet_particles(const SparseGrid<3>& grid,
