@@ -1,7 +1,8 @@
 // One-particle-thick sheets (the thin front of a dam break) under the band surface: a sheet alone and
 // a sheet sticking out of a block must come out as one closed, manifold envelope without holes (Euler
-// characteristic 2) that holds every particle, about one spacing thick; and volumes must have no
-// sheet particle at all.
+// characteristic 2) that holds every particle, about one spacing thick; so must a slab two particles
+// thick, alone or on a block (its thin parts get the envelope too); and volumes must have no sheet
+// particle at all.
 #include <gtest/gtest.h>
 
 #include <array>
