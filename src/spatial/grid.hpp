@@ -32,6 +32,20 @@ inline double squared_gap(double x, double lo, double width, double margin) {
   return g * g;
 }
 
+// Steps `c` to the next cell of the box [lo, hi] in the grid's cell order, counting on the axes from
+// `first` up (the axes below stay as they are); false once the box is done.
+template <int D>
+bool next_cell(CellCoord<D>& c, const CellCoord<D>& lo, const CellCoord<D>& hi, int first = 0) {
+  int k = first;
+  while (k < D && c[k] == hi[k]) {
+    c[k] = lo[k];
+    ++k;
+  }
+  if (k == D) return false;
+  ++c[k];
+  return true;
+}
+
 // The grid's cell order: lexicographic with the last axis slowest.
 template <int D>
 bool cell_before(const CellCoord<D>& a, const CellCoord<D>& b) {
@@ -204,13 +218,7 @@ void SparseGrid<D>::for_each_within(const Vec<D>& centre, double radius, Visit&&
         const double d2 = squared_distance<D>(local_points_[s], centre);
         if (d2 <= r2) visit(s, d2);
       }
-    int k = 0;
-    while (k < D && c[k] == hi[k]) {
-      c[k] = lo[k];
-      ++k;
-    }
-    if (k == D) return;
-    ++c[k];
+    if (!next_cell<D>(c, lo, hi)) return;
   }
 }
 

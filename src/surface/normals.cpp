@@ -75,13 +75,7 @@ void for_each_row_within(const SparseGrid<D>& grid, const Vec<D>& centre, double
       }
       if (first >= 0) row(grid.cell_begin(first), grid.cell_end(last >= 0 ? last : first));
     }
-    int k = 1;
-    while (k < D && c[k] == hi[k]) {
-      c[k] = lo[k];
-      ++k;
-    }
-    if (k == D) return;
-    ++c[k];
+    if (!next_cell<D>(c, lo, hi, 1)) return;  // axis 0 is the row
   }
 }
 
