@@ -199,8 +199,8 @@ void make_catalogue_inputs(const std::filesystem::path& dir) {
   put(at("no_coords.csv"), "a,b,c\n1,2,3\n4,5,6\n");
   put(at("x_twice.csv"), "x,X,y\n1,2,3\n");
   {
-    std::string id_xyz = "ID,X,Y,Z\n", dual = "DualSPHysics\n ;Part:;1;\nPos.x [m];Pos.y [m];Pos.z [m];Idp;\n",
-                planar;
+    std::string id_xyz = "ID,X,Y,Z\n",
+                dual = "DualSPHysics\n ;Part:;1;\nPos.x [m];Pos.y [m];Pos.z [m];Idp;\n", planar;
     const std::string rows = lattice(1.0);
     std::size_t id = 0;
     for (std::size_t at_line = 0; at_line < rows.size();) {
@@ -275,35 +275,39 @@ void make_catalogue_inputs(const std::filesystem::path& dir) {
   put(at("nan.vtk"), vtk_head + "ASCII\nDATASET POLYDATA\nPOINTS 2 double\n0 0 0\nnan 1 1\n");
   put(at("no_dataset.vtk"), vtk_head + "ASCII\n");
   // VTK XML: one Points array, given inline or by offset into an appended section.
-  auto vtu = [](const std::string& piece_attributes, const std::string& points, const std::string& appended = "",
-                const std::string& file_attributes = "") {
-    std::string s = "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" byte_order=\"LittleEndian\"" +
-                    file_attributes + ">\n<UnstructuredGrid>\n<Piece " + piece_attributes + ">\n<Points>\n" + points +
-                    "\n</Points>\n</Piece>\n</UnstructuredGrid>\n";
+  auto vtu = [](const std::string& piece_attributes, const std::string& points,
+                const std::string& appended = "", const std::string& file_attributes = "") {
+    std::string s =
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" byte_order=\"LittleEndian\"" +
+        file_attributes + ">\n<UnstructuredGrid>\n<Piece " + piece_attributes + ">\n<Points>\n" + points +
+        "\n</Points>\n</Piece>\n</UnstructuredGrid>\n";
     if (!appended.empty()) s += "<AppendedData encoding=\"raw\">\n_" + appended + "\n</AppendedData>\n";
     return s + "</VTKFile>\n";
   };
   const std::string appended_points =
       "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"appended\" offset=\"0\"/>";
   const std::string ascii_points = "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">";
-  put(at("truncated.vtu"), vtu("NumberOfPoints=\"2\"", appended_points, raw(std::uint32_t{48}) + raw(1.0) + raw(2.0)));
+  put(at("truncated.vtu"),
+      vtu("NumberOfPoints=\"2\"", appended_points, raw(std::uint32_t{48}) + raw(1.0) + raw(2.0)));
   put(at("cut_xml.vtu"), vtu("NumberOfPoints=\"1\"", ascii_points + "0 0 0</DataArray>").substr(0, 120));
   put(at("count_huge.vtu"),
       vtu("NumberOfPoints=\"6148914691236517205\"", appended_points, raw(std::uint32_t{48}) + raw(1.0)));
-  put(at("header_huge.vtu"), vtu("NumberOfPoints=\"192153584101141162\"", appended_points,
-                                 raw(std::uint64_t{4611686018427387888}) + raw(1.0), " header_type=\"UInt64\""));
-  put(at("zlib_blocks_huge.vtu"),
-      vtu("NumberOfPoints=\"1\"", appended_points,
-          raw(std::uint32_t{4000000000}) + raw(std::uint32_t{32768}) + raw(std::uint32_t{24}) + std::string(64, 'x'),
-          " compressor=\"vtkZLibDataCompressor\""));
+  put(at("header_huge.vtu"),
+      vtu("NumberOfPoints=\"192153584101141162\"", appended_points,
+          raw(std::uint64_t{4611686018427387888}) + raw(1.0), " header_type=\"UInt64\""));
+  put(at("zlib_blocks_huge.vtu"), vtu("NumberOfPoints=\"1\"", appended_points,
+                                      raw(std::uint32_t{4000000000}) + raw(std::uint32_t{32768}) +
+                                          raw(std::uint32_t{24}) + std::string(64, 'x'),
+                                      " compressor=\"vtkZLibDataCompressor\""));
   put(at("bad_zlib.vtu"), vtu("NumberOfPoints=\"1\"", appended_points,
                               raw(std::uint32_t{1}) + raw(std::uint32_t{24}) + raw(std::uint32_t{24}) +
                                   raw(std::uint32_t{12}) + "not deflated",
                               " compressor=\"vtkZLibDataCompressor\""));
-  put(at("bad_base64.vtu"),
-      vtu("NumberOfPoints=\"1\"",
-          "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"binary\">GAAAAA==AAAAAAAAAAAAAAAAAAAA$AAAAAAAAAAA</DataArray>"));
-  put(at("size_mismatch.vtu"), vtu("NumberOfPoints=\"1\"", appended_points, raw(std::uint32_t{16}) + raw(1.0) + raw(2.0)));
+  put(at("bad_base64.vtu"), vtu("NumberOfPoints=\"1\"",
+                                "<DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+                                "format=\"binary\">GAAAAA==AAAAAAAAAAAAAAAAAAAA$AAAAAAAAAAA</DataArray>"));
+  put(at("size_mismatch.vtu"),
+      vtu("NumberOfPoints=\"1\"", appended_points, raw(std::uint32_t{16}) + raw(1.0) + raw(2.0)));
   put(at("nan.vtu"), vtu("NumberOfPoints=\"2\"", ascii_points + "0 0 0 1 nan 1</DataArray>"));
   put(at("zero_points.vtu"), vtu("NumberOfPoints=\"0\"", ascii_points + "</DataArray>"));
   put(at("mismatched_tag.vtu"), vtu("NumberOfPoints=\"1\"", ascii_points + "0 0 0</DataAray>"));
@@ -319,9 +323,26 @@ void make_catalogue_inputs(const std::filesystem::path& dir) {
     put(at("laughs.vtu"), entities);
   }
   put(at("missing_frame.pvd"),
-      "<VTKFile type=\"Collection\"><Collection><DataSet timestep=\"0\" file=\"gone.vtu\"/></Collection></VTKFile>");
+      "<VTKFile type=\"Collection\"><Collection><DataSet timestep=\"0\" "
+      "file=\"gone.vtu\"/></Collection></VTKFile>");
   put(at("bad_time.pvd"),
-      "<VTKFile type=\"Collection\"><Collection><DataSet timestep=\"soon\" file=\"x.vtu\"/></Collection></VTKFile>");
+      "<VTKFile type=\"Collection\"><Collection><DataSet timestep=\"soon\" "
+      "file=\"x.vtu\"/></Collection></VTKFile>");
+  // .pvtu indexes (issue 14): a piece that is missing, one that is not a .vtu, an index without pieces,
+  // and pieces whose point arrays differ.
+  const auto pvtu = [](const std::string& pieces) {
+    return "<VTKFile type=\"PUnstructuredGrid\"><PUnstructuredGrid><PPoints><PDataArray type=\"Float64\" "
+           "NumberOfComponents=\"3\"/></PPoints>" +
+           pieces + "</PUnstructuredGrid></VTKFile>";
+  };
+  put(at("missing_piece.pvtu"), pvtu("<Piece Source=\"gone_0.vtu\"/>"));
+  put(at("garbage_piece.pvtu"), pvtu("<Piece Source=\"empty.xyz\"/>"));
+  put(at("no_pieces.pvtu"), pvtu(""));
+  put(at("piece_plain.vtu"), vtu("NumberOfPoints=\"1\"", ascii_points + "0 0 1</DataArray>"));
+  put(at("piece_rho.vtu"), vtu("NumberOfPoints=\"1\"><PointData><DataArray type=\"Float64\" Name=\"rho\" "
+                               "format=\"ascii\">1</DataArray></PointData",
+                               ascii_points + "1 0 1</DataArray>"));
+  put(at("mixed_arrays.pvtu"), pvtu("<Piece Source=\"piece_plain.vtu\"/><Piece Source=\"piece_rho.vtu\"/>"));
   // HDF5.
   put(at("garbage.h5"), std::string("\x89HDF\r\n\x1a\n", 8) + std::string(100, '\x01'));
   sparse_hdf5(at("sparse.h5"), hsize_t{1} << 40);
@@ -337,6 +358,17 @@ void make_catalogue_inputs(const std::filesystem::path& dir) {
     for (int i = 0; i < 8; ++i) driver[48 + i] = static_cast<char>(block >> (8 * i) & 0xff);
     put(at("driver_info.h5"),
         driver + std::string(4, '\0') + std::string("\x6b\x00\x00\x78", 4) + std::string(8, '\0'));
+    // Every local heap's data segment declared 2^64 - 1 bytes (a fuzz find: libhdf5 copied it unchecked).
+    std::string heaps = bytes;
+    for (std::size_t at = heaps.find("HEAP"); at != std::string::npos; at = heaps.find("HEAP", at + 1))
+      for (int i = 0; i < 8; ++i) heaps[at + 8 + i] = '\xff';
+    put(at("local_heap.h5"), heaps);
+    // The root group's object header declares more bytes than the file has (libhdf5 leaked on it).
+    std::string header = bytes;
+    std::uint64_t root = 0;
+    for (int i = 7; i >= 0; --i) root = root << 8 | static_cast<unsigned char>(header[64 + i]);
+    if (root + 12 <= header.size()) header[root + 10] = header[root + 11] = '\xff';
+    put(at("header_past_end.h5"), header);
   }
   // BGEO.
   const std::vector<float> grid = lattice_floats();
