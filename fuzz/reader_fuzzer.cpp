@@ -9,18 +9,13 @@
 #include "fuzz_support.hpp"
 
 #ifdef BRINK_FUZZ_HDF5
-// Two reports from inside libhdf5 that are not brink's, narrowed to this harness:
-//  - its metadata cache mallocs sizes read from a damaged file (H5C_protect, 0xc8... bytes); a normal
-//    malloc returns null there and libhdf5 reports an error, so let ASan's malloc do the same (operator
-//    new, which brink allocates with, still aborts on a huge size).
-//  - after a damaged file fails to open or close, libhdf5 holds allocations in its global state
-//    (error stacks, free lists, the file's ID) until H5close at exit: a single run reports no leak,
-//    libFuzzer's check after each input does. Only allocations made inside libhdf5 are suppressed.
+// libhdf5's metadata cache mallocs sizes read from a damaged file; a normal malloc returns null there
+// and libhdf5 reports an error, so let ASan's malloc do the same (operator new, which brink allocates
+// with, still aborts on a huge size). No leak is suppressed: the leaks libhdf5 1.10.8 kept after
+// refusing a damaged object header are gone since brink checks headers and local heaps first (8,209
+// inputs, 2026-12-18, none reported).
 extern "C" const char* __asan_default_options() {
   return "allocator_may_return_null=1";
-}
-extern "C" const char* __lsan_default_suppressions() {
-  return "leak:libhdf5_serial.so\n";
 }
 #endif
 
