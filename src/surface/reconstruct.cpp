@@ -81,6 +81,9 @@ struct OrientedPoints {
   // In `points` too: boundary particles next to a sheet, and those of thin parts moved inward
   // (sheets.hpp); both get the envelope.
   std::vector<double> rims;
+  // Boundary particles without a normal (no neighbour within the normals' reach: a droplet of one
+  // particle), which the band methods wrap in the envelope alone and never drop as too small.
+  std::vector<double> lone;
   std::size_t size() const { return points.size() / 3; }
   std::size_t sheet_count() const { return sheets.size() / 3; }
 };
@@ -106,7 +109,11 @@ OrientedPoints oriented_points(std::span<const double> coordinates, std::span<co
       o.rims.insert(o.rims.end(), &coordinates[3 * i], &coordinates[3 * i + 3]);
     if (!sheet.empty() && sheet[i] == surface::kThin)
       for (int k = 0; k < 3; ++k) o.rims.push_back(coordinates[3 * i + k] - kThinInward * cell * n[k]);
-    if (!is_boundary[i] || (n[0] == 0.0 && n[1] == 0.0 && n[2] == 0.0)) continue;
+    if (!is_boundary[i]) continue;
+    if (n[0] == 0.0 && n[1] == 0.0 && n[2] == 0.0) {
+      if (!sheet.empty()) o.lone.insert(o.lone.end(), &coordinates[3 * i], &coordinates[3 * i + 3]);
+      continue;
+    }
     o.points.insert(o.points.end(), &coordinates[3 * i], &coordinates[3 * i + 3]);
     o.normals.insert(o.normals.end(), n, n + 3);
   }
@@ -147,7 +154,7 @@ SurfaceMesh band_surface(const BandFrame& frame, const OrientedPoints& oriented,
     points[i] = frame.local(&oriented.points[3 * i]);
     normals[i] = {oriented.normals[3 * i], oriented.normals[3 * i + 1], oriented.normals[3 * i + 2]};
   }
-  for (const std::vector<double>* wrapped : {&oriented.sheets, &oriented.rims})
+  for (const std::vector<double>* wrapped : {&oriented.sheets, &oriented.rims, &oriented.lone})
     for (std::size_t i = 0; i < wrapped->size(); i += 3) sheets.push_back(frame.local(&(*wrapped)[i]));
   SurfaceMesh mesh =
       surface::implicit_surface(points, normals, sheets, frame.particles, frame.settings, &evaluated);
@@ -225,7 +232,7 @@ SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
         fmt::format("surface: too few boundary particles with a normal for a surface: {} of {} (at least {})",
                     oriented.size() + sheets, boundary, minimum));
   check_spread(oriented, options.rho);
-  s.input_points = oriented.size() + sheets;
+  s.input_points = oriented.size() + sheets + oriented.lone.size() / 3;
   s.sheet_points = sheets;
 
   auto start = std::chrono::steady_clock::now();
@@ -257,9 +264,12 @@ SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
     supporting.insert(supporting.end(), oriented.sheets.begin(), oriented.sheets.end());
     const std::vector<std::size_t> support = surface::component_support(
         mesh, split.component, split.components, supporting, options.rho, options.threads);
+    // A droplet of one particle is as real as a large one: its envelope stays.
+    const std::vector<std::size_t> lone = surface::component_support(
+        mesh, split.component, split.components, oriented.lone, options.rho, options.threads);
     std::vector<std::uint8_t> keep(split.components);
     for (std::size_t c = 0; c < split.components; ++c) {
-      keep[c] = support[c] >= options.min_component;
+      keep[c] = support[c] >= options.min_component || lone[c] > 0;
       s.removed_components += !keep[c];
     }
     s.removed_triangles += surface::keep_components(mesh, split.component, keep);

@@ -16,6 +16,7 @@
 #include "brink/surface.hpp"
 #include "mesh_distance.hpp"
 #include "sampled_solids.hpp"
+#include "winding_number.hpp"
 
 namespace brink {
 namespace {
@@ -27,32 +28,11 @@ SurfaceMesh band(const test::Solid& s, SurfaceStats* stats = nullptr, int thread
   return reconstruct_surface(s.coordinates, 3, s.is_boundary, n, {.rho = kRho, .threads = threads}, stats);
 }
 
-// The winding number of a closed mesh around p: the triangles' solid angles (Van Oosterom & Strackee
-// 1983) over 4 pi; 1 inside, 0 outside.
-double winding_number(const SurfaceMesh& m, const double* p) {
-  double total = 0.0;
-  for (std::size_t t = 0; t < m.triangle_count(); ++t) {
-    double a[3][3], len[3];
-    for (int v = 0; v < 3; ++v) {
-      for (int k = 0; k < 3; ++k) a[v][k] = m.vertices[3 * m.triangles[3 * t + v] + k] - p[k];
-      len[v] = std::sqrt(a[v][0] * a[v][0] + a[v][1] * a[v][1] + a[v][2] * a[v][2]);
-    }
-    auto dot = [&](int i, int j) { return a[i][0] * a[j][0] + a[i][1] * a[j][1] + a[i][2] * a[j][2]; };
-    const double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
-                       a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
-                       a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
-    const double den =
-        len[0] * len[1] * len[2] + dot(0, 1) * len[2] + dot(0, 2) * len[1] + dot(1, 2) * len[0];
-    total += 2.0 * std::atan2(det, den);
-  }
-  return total / (4.0 * M_PI);
-}
-
 // How many of the particles flagged `which` lie outside the mesh (the others may lie on it).
 std::size_t outside(const SurfaceMesh& m, const test::Solid& s, const std::vector<std::uint8_t>& which) {
   std::size_t count = 0;
   for (std::size_t i = 0; i < which.size(); ++i)
-    count += which[i] && winding_number(m, &s.coordinates[3 * i]) < 0.5;
+    count += which[i] && test::winding_number(m, &s.coordinates[3 * i]) < 0.5;
   return count;
 }
 
@@ -185,7 +165,7 @@ TEST(SheetSurface, TwoLayerSlabIsClosedWithoutHoles) {
       for (std::size_t i = 0; i < n; ++i) {
         const double x = s.coordinates[3 * i];
         away[i] = x >= (z ? 10.0 : -1.0);
-        if (!away[i] && x >= 7.5 && winding_number(mesh, &s.coordinates[3 * i]) < 0.5)
+        if (!away[i] && x >= 7.5 && test::winding_number(mesh, &s.coordinates[3 * i]) < 0.5)
           near.push_back({x, s.coordinates[3 * i + 1], s.coordinates[3 * i + 2]});
       }
       EXPECT_EQ(outside(mesh, s, away), 0u);
