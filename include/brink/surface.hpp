@@ -62,7 +62,8 @@ struct SurfaceOptions {
 
   // Cleanup: a component of the mesh is dropped when fewer than this many boundary particles have it
   // as their nearest component (within rho). Screened Poisson can close off small shells where no
-  // particle is; droplets of this many boundary particles or more are kept. 0 keeps everything.
+  // particle is; droplets of this many boundary particles or more are kept, and with apss and imls
+  // also droplets of one particle (no normal: wrapped in the sheets' envelope). 0 keeps everything.
   std::size_t min_component = 3;
 
   int threads = 0;  // 0: OpenMP's default

@@ -358,7 +358,8 @@ def reconstruct_surface(points, rho, is_boundary=None, normals=None, method="hpr
         kernel: apss, imls: width h of the Gaussian exp(-r^2/h^2) (cut at 3h), in units of rho; 0 = 0.5.
         band: apss, imls: where the field is computed, in units of rho, 1 to 3 x kernel; 0 = 1.
         offset: apss, imls: the surface lies this far outward of the fitted spheres (points' unit).
-        min_component: smallest component kept, in boundary particles nearest to it; 0 keeps all.
+        min_component: smallest component kept, in boundary particles nearest to it; 0 keeps all
+            (apss, imls: a droplet of one particle is always kept).
         threads: 0 = all cores.
 
     Returns:

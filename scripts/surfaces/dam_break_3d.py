@@ -7,9 +7,12 @@ Regenerates the `dam_break` block of docs/surfaces.md and docs/figures/surfaces_
     # PySPH also writes t = 0.4 s among the frames)
     OMP_NUM_THREADS=2 nice -n 19 /usr/bin/python3 datasets/sph/run_case.py dam_break_3d \\
         -d datasets/generated/sph_db3d/run --dx 0.05 --tf 0.5 --openmp --pfreq 400
-    # the frames of docs/surfaces.md: t = 0.4 and 0.5 s (the first file of --run is skipped)
+    # a longer one, past the obstacle to the far wall (droplets at t = 0.66 to 0.78 s; about 15 min)
+    OMP_NUM_THREADS=2 nice -n 19 /usr/bin/python3 datasets/sph/run_case.py dam_break_3d \\
+        -d datasets/generated/sph_db3d/late --dx 0.05 --tf 1.1 --openmp --pfreq 100
+    # the frames of docs/surfaces.md: t = 0.4, 0.5 and 0.72 s (the first file of --run is skipped)
     mkdir -p build/surfaces/db_sel && ln -sf $PWD/datasets/generated/sph_db3d/run/dam_break_3d_0{0000,0718,0893}.hdf5 \\
-        build/surfaces/db_sel/
+        $PWD/datasets/generated/sph_db3d/late/dam_break_3d_01300.hdf5 build/surfaces/db_sel/
     PYTHONPATH=build/python xvfb-run -a /usr/bin/python3 scripts/surfaces/dam_break_3d.py --run build/surfaces/db_sel
 
 Reads the run's .hdf5 frames (the fluid array; rho = h = 1.3 dx, the particles' own h), reconstructs
@@ -78,7 +81,8 @@ def measure(path, out_dir):
     inside = vtk.vtkSelectEnclosedPoints()
     inside.SetSurfaceData(poly)
     inside.Initialize(poly)
-    near = np.array([inside.IsInsideSurface(*p) or abs(distance.EvaluateFunction(p)) <= rho for p in points])
+    # bool: IsInsideSurface gives an int, and an int array would index particles, not select them
+    near = np.array([bool(inside.IsInsideSurface(*p)) or abs(distance.EvaluateFunction(p)) <= rho for p in points])
     kept = np.zeros(count, bool)
     kept[label[near]] = True
     small = sizes <= 20
@@ -89,6 +93,24 @@ def measure(path, out_dir):
                 small_clusters=int(small.sum()), kept=int(kept.sum()), small_kept=int(kept[small].sum()),
                 single=int((sizes == 1).sum()), mesh=name, points=points, flags=flags,
                 seconds=mesh.stats["reconstruction_seconds"])
+
+
+# The tank's box and the obstacle particles' (PySPH's dam_break_3d, in m), drawn as outlines: they give every
+# panel the same frame, so the camera fits the whole tank whichever frame comes first.
+TANK = (0.0, 3.22, -0.5, 0.5, 0.0, 0.6)
+OBSTACLE = (2.45, 2.55, -0.2, 0.2, 0.0, 0.15)
+
+
+def outline(bounds):
+    import vtk
+    box = vtk.vtkOutlineSource()
+    box.SetBounds(*bounds)
+    mapper = vtk.vtkPolyDataMapper()
+    mapper.SetInputConnection(box.GetOutputPort())
+    actor = vtk.vtkActor()
+    actor.SetMapper(mapper)
+    actor.GetProperty().SetColor(0.55, 0.55, 0.55)
+    return actor
 
 
 def figure(rows, png):
@@ -117,7 +139,7 @@ def figure(rows, png):
         pa.GetProperty().SetPointSize(2)
         count = r["components"]
         label = "t = %.2f s: %d component%s" % (r["t"], count, "" if count == 1 else "s")
-        groups.append([actor, pa, render.label(label)])
+        groups.append([actor, pa, render.label(label)] + [outline(b) for b in (TANK, OBSTACLE)])
 
     def camera(c):
         c.SetPosition(2.5, -3.0, 2.0)

@@ -127,6 +127,8 @@ def enright_table(build):
              "|---|---|---|---|---|---|---|"]
     first = None
     for line in text.strip().split("\n"):
+        if line.startswith("total:"):  # the sequence's summary line
+            continue
         t = re.search(r"_t([\d.]+)\.ply:", line).group(1)
         boundary = re.search(r"(\d+) boundary", line).group(1)
         triangles, state, comps, volume = re.search(
