@@ -9,6 +9,7 @@ target_sources(brink PRIVATE
   bgeo_writer.cpp
   collection.cpp
   file_bytes.cpp
+  file_range.cpp
   format_dispatch.cpp
   gzip.cpp
   hdf5_reader.cpp
@@ -30,7 +31,9 @@ target_sources(brink PRIVATE
   vtk_reader.cpp
   vtk_types.cpp
   vtk_writer.cpp
+  vtk_xml_head.cpp
   vtk_xml_payload.cpp
+  vtk_xml_range_reader.cpp
   vtk_xml_reader.cpp
   vtk_xml_writer.cpp
   write_plan.cpp

@@ -18,8 +18,9 @@ ParticleData read_text(const std::filesystem::path& path, std::string_view bytes
 ParticleData read_ply(const std::filesystem::path& path, std::string_view bytes, const ReadOptions& options,
                       std::size_t first_vertex = 0);
 ParticleData read_vtk(const std::filesystem::path& path, std::string_view bytes, const ReadOptions& options);
+// empty_ok: a file of no particles gives an empty set (a .pvtu piece, when another has particles).
 ParticleData read_vtk_xml(const std::filesystem::path& path, std::string_view bytes,
-                          const ReadOptions& options);
+                          const ReadOptions& options, bool empty_ok = false);
 ParticleData read_hdf5(const std::filesystem::path& path, const ReadOptions& options);
 ParticleData read_bgeo(const std::filesystem::path& path, std::string_view bytes, const ReadOptions& options);
 ParticleData read_npz(const std::filesystem::path& path, std::string_view bytes, const ReadOptions& options);

@@ -1,6 +1,7 @@
 // Reading a share of a particle file without the rest, for readers that split one frame between them
-// (brink's MPI ranks): the vertices [begin, end) of a binary PLY by byte offsets, and the pieces of a
-// .pvtu. Each share is exactly what read_particles() gives for those particles of the whole file.
+// (brink's MPI ranks): the vertices [begin, end) of a binary PLY and the points of a raw appended
+// .vtu by byte offsets, the particles of a PySPH HDF5 file by hyperslabs, and the pieces of a .pvtu. Each
+// share is exactly what read_particles() gives for those particles of the whole file.
 #pragma once
 
 #include <cstddef>
@@ -16,19 +17,32 @@
 namespace brink::io {
 
 // The vertex count of a PLY whose vertices can be read by byte range: binary, fixed-size vertex
-// records, only fixed-size elements before the vertices, and a dimension the header decides
-// (options.dim = 2 on a file with a z that is not brink's own 2-D mark needs every particle to choose
-// what to drop). nullopt for any other PLY: it has to be read whole. Throws InputError naming the file
-// for a missing or unreadable file, a malformed header, no vertices, and a body shorter than the
-// header says.
-std::optional<std::size_t> ply_vertex_range_count(const std::filesystem::path& path,
-                                                  const ReadOptions& options);
+// records, only fixed-size elements before the vertices. nullopt for any other PLY: it has to be
+// read whole. Throws InputError naming the file for a missing or unreadable file, a malformed header,
+// no vertices, and a body shorter than the header says.
+std::optional<std::size_t> ply_vertex_range_count(const std::filesystem::path& path);
 
 // The vertices [begin, end) of such a PLY (begin < end <= count), as read_particles() reads them
 // from the whole file: the same coordinates and attributes, and messages that give a vertex's index
-// in the whole file. Reads the header and those vertices' bytes only.
+// in the whole file. Reads the header and those vertices' bytes only. options.dim = 2 on a file with
+// a z reads the range as the whole-file reader reads it once it has chosen to drop z (z becomes an
+// attribute); that choice needs every particle (mpi/two_dimensional.hpp makes it over the ranks).
 ParticleData read_ply_vertex_range(const std::filesystem::path& path, std::size_t begin, std::size_t end,
                                    const ReadOptions& options);
+
+// The point count of a .vtu or .vtp whose points can be read by byte range: one Piece, whose
+// Points and every PointData array lie in an uncompressed raw <AppendedData> section, each array's
+// size header matching NumberOfPoints and its values inside the file. nullopt for any other file,
+// a broken one included: read whole, it gets the serial reader's message.
+std::optional<std::size_t> vtk_xml_point_range_count(const std::filesystem::path& path,
+                                                     const ReadOptions& options);
+
+// The points [begin, end) of such a file (begin < end <= count), as read_particles() reads them from
+// the whole file (with options.dim 2 or 0: a VTK file's points are 3-D unless 2 is asked for), with
+// messages that give a point's index in the file. Reads the XML head and those points' bytes of
+// each array only.
+ParticleData read_vtk_xml_point_range(const std::filesystem::path& path, std::size_t begin, std::size_t end,
+                                      const ReadOptions& options);
 
 // A PySPH HDF5 file's particle array (ReadOptions::array): its particle count (x's length) and whether
 // it has z. Throws InputError as read_particles() does for a file that is not one, a missing array or
@@ -50,6 +64,10 @@ ParticleData read_hdf5_range(const std::filesystem::path& path, std::size_t begi
 // the file and line for malformed XML, a VTKFile that is not a PUnstructuredGrid, a Piece without
 // Source, and no pieces.
 std::vector<std::filesystem::path> pvtu_pieces(const std::filesystem::path& path);
+
+// One piece of a .pvtu as read_particles() reads it in the .pvtu: a .vtu (or .vtp) that may hold no
+// particles (another piece must). Throws InputError naming the piece as for a .vtu.
+ParticleData read_pvtu_piece(const std::filesystem::path& piece, const ReadOptions& options);
 
 // `piece` appended to `into` (a piece of `whole`, for messages): the same dimension and the same
 // attributes (names, types and components, in the same order) or InputError naming the piece.

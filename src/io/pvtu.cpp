@@ -1,5 +1,6 @@
 // Parallel VTK XML unstructured grids (.pvtu): an index of .vtu pieces, as parallel solvers and
-// brink's MPI ranks write them. Read serially as the pieces joined in order; written as the index
+// brink's MPI ranks write them. Read serially as the pieces joined in order (a piece may hold no
+// particles, as a solver's rank may own none, as long as another piece has some); written as the index
 // over pieces that write_particles() wrote.
 #include <string>
 
@@ -56,13 +57,17 @@ void append_piece(ParticleData& into, const ParticleData& piece, const std::file
   into.attributes = std::move(store);
 }
 
+ParticleData read_pvtu_piece(const std::filesystem::path& piece, const ReadOptions& options) {
+  const FileBytes file(piece);
+  if (file.size() == 0) throw_input(piece, "empty file");
+  return read_vtk_xml(piece, file.view(), options, true);
+}
+
 ParticleData read_pvtu(const std::filesystem::path& path, const ReadOptions& options) {
   ParticleData whole;
   bool first = true;
   for (const std::filesystem::path& piece_path : pvtu_pieces(path)) {
-    const FileBytes file(piece_path);
-    if (file.size() == 0) throw_input(piece_path, "empty file");
-    ParticleData piece = read_vtk_xml(piece_path, file.view(), options);
+    ParticleData piece = read_pvtu_piece(piece_path, options);
     if (first) {
       whole = std::move(piece);
       whole.source = path;
@@ -71,6 +76,7 @@ ParticleData read_pvtu(const std::filesystem::path& path, const ReadOptions& opt
       append_piece(whole, piece, path);
     }
   }
+  if (whole.size() == 0) throw_input(path, "no particles in any piece");
   return whole;
 }
 

@@ -7,10 +7,12 @@
 #include <filesystem>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 #include "brink/error.hpp"
 #include "io/partial_read.hpp"
 #include "mpi/collective.hpp"
+#include "mpi/two_dimensional.hpp"
 
 namespace brink::mpi {
 namespace {
@@ -30,16 +32,39 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
-enum class Kind : int { whole = 0, ply = 1, pvtu = 2, hdf5 = 3 };
+enum class Kind : int { whole = 0, ply = 1, pvtu = 2, hdf5 = 3, vtk_xml = 4 };
 
 Kind kind_of(const std::string& path, const io::ReadOptions& options) {
   const std::string& f = options.format;
   const std::string ext = lower_extension(path);
   if (f == "ply" || (f.empty() && ext == ".ply")) return Kind::ply;
-  if (f == "pvtu" || (f.empty() && ext == ".pvtu")) return options.dim == 2 ? Kind::whole : Kind::pvtu;
-  if (f == "hdf5" || (f.empty() && (ext == ".h5" || ext == ".hdf5")))
-    return options.dim == 2 ? Kind::whole : Kind::hdf5;
+  if (f == "pvtu" || (f.empty() && ext == ".pvtu")) return Kind::pvtu;
+  if (f == "hdf5" || (f.empty() && (ext == ".h5" || ext == ".hdf5"))) return Kind::hdf5;
+  if (f == "vtkxml" || f == "vtu" || f == "vtp" || (f.empty() && (ext == ".vtu" || ext == ".vtp")))
+    return Kind::vtk_xml;
   return Kind::whole;
+}
+
+// The options of a first read: the file's own dimension, which --dim 2 then reduces over all ranks.
+io::ReadOptions natural(const io::ReadOptions& options) {
+  io::ReadOptions first = options;
+  if (first.dim == 2) first.dim = 0;
+  return first;
+}
+
+// The particles [begin, end) of a file read by ranges.
+io::ParticleData read_range(Kind kind, const std::string& path, std::uint64_t begin, std::uint64_t end,
+                            const io::ReadOptions& options) {
+  switch (kind) {
+    case Kind::ply:
+      return io::read_ply_vertex_range(path, begin, end, options);
+    case Kind::vtk_xml:
+      return io::read_vtk_xml_point_range(path, begin, end, options);
+    case Kind::hdf5:
+      return io::read_hdf5_range(path, begin, end, options);
+    default:
+      throw InternalError(path + ": not a file read by ranges");
+  }
 }
 
 // This rank's share of `n` items: [n r / P, n (r + 1) / P).
@@ -93,10 +118,8 @@ std::vector<std::filesystem::path> my_pieces(MPI_Comm comm, const std::string& p
 io::ParticleData read_pieces(const std::string& path, const std::vector<std::filesystem::path>& pieces,
                              const io::ReadOptions& options) {
   io::ParticleData whole;
-  io::ReadOptions piece_options = options;
-  piece_options.format = "vtkxml";
   for (std::size_t p = 0; p < pieces.size(); ++p) {
-    io::ParticleData piece = io::read_particles(pieces[p], piece_options);
+    io::ParticleData piece = io::read_pvtu_piece(pieces[p], options);
     if (p == 0)
       whole = std::move(piece);
     else
@@ -162,7 +185,9 @@ void flatten_if_zero_z(MPI_Comm comm, io::ParticleData& data) {
 bool per_rank_readable(const std::string& path, const io::ReadOptions& options) {
   switch (kind_of(path, options)) {
     case Kind::ply:
-      return io::ply_vertex_range_count(path, options).has_value();
+      return io::ply_vertex_range_count(path).has_value();
+    case Kind::vtk_xml:
+      return io::vtk_xml_point_range_count(path, natural(options)).has_value();
     case Kind::pvtu:
     case Kind::hdf5:
       return true;
@@ -178,62 +203,80 @@ ReadShare read_shared(MPI_Comm comm, const std::string& path, const io::ReadOpti
   const double cpu_start = cpu_now();
   const int me = rank_of(comm), size = size_of(comm);
   ReadShare share;
-  // The root looks at the file first: whether it can be shared, and a PLY's vertex count.
+  // The root looks at the file first: whether it can be shared, and its particle count.
   int kind = static_cast<int>(Kind::whole);
-  std::uint64_t vertices = 0;
+  std::uint64_t count = 0;
   int has_z = 0;
   agree(comm, [&] {
     if (me != root || !per_rank) return;
     kind = static_cast<int>(kind_of(path, options));
+    std::optional<std::size_t> ranges;
     if (kind == static_cast<int>(Kind::ply)) {
-      const auto count = io::ply_vertex_range_count(path, options);
-      if (count)
-        vertices = *count;
-      else
-        kind = static_cast<int>(Kind::whole);
+      ranges = io::ply_vertex_range_count(path);
+    } else if (kind == static_cast<int>(Kind::vtk_xml)) {
+      ranges = io::vtk_xml_point_range_count(path, natural(options));
     } else if (kind == static_cast<int>(Kind::hdf5)) {
       const io::Hdf5Shape shape = io::hdf5_shape(path, options);
-      vertices = shape.count;
+      ranges = shape.count;
       has_z = shape.has_z;
+    }
+    if (kind != static_cast<int>(Kind::pvtu)) {
+      if (ranges)
+        count = *ranges;
+      else
+        kind = static_cast<int>(Kind::whole);
     }
   });
   MPI_Bcast(&kind, 1, MPI_INT, root, comm);
-  MPI_Bcast(&vertices, 1, MPI_UINT64_T, root, comm);
+  MPI_Bcast(&count, 1, MPI_UINT64_T, root, comm);
   MPI_Bcast(&has_z, 1, MPI_INT, root, comm);
 
   if (kind == static_cast<int>(Kind::whole)) {
     scatter_whole(comm, share, read_whole, root);
   } else {
     share.per_rank = true;
-    io::ParticleData data;
-    if (kind == static_cast<int>(Kind::ply)) {
-      const auto [begin, end] = equal_run(vertices, me, size);
+    const Kind k = static_cast<Kind>(kind);
+    const auto [begin, end] = equal_run(count, me, size);
+    std::vector<std::filesystem::path> pieces;
+    if (k == Kind::pvtu) pieces = my_pieces(comm, path, root);
+    // This rank's share read with `with`, every rank together.
+    const auto read_mine = [&](const io::ReadOptions& with) {
+      io::ParticleData data;
       agree(comm, [&] {
-        if (begin < end) data = io::read_ply_vertex_range(path, begin, end, options);
+        if (k == Kind::pvtu) {
+          if (!pieces.empty()) data = read_pieces(path, pieces, with);
+        } else if (begin < end) {
+          data = read_range(k, path, begin, end, with);
+        }
       });
-      share.first = begin;
-      share.total = vertices;
-    } else if (kind == static_cast<int>(Kind::hdf5)) {
-      // The file is 2-D when z is absent or zero for every particle: read z, then decide together.
-      io::ReadOptions range_options = options;
-      if (options.dim == 0 && has_z) range_options.dim = 3;
-      const auto [begin, end] = equal_run(vertices, me, size);
-      agree(comm, [&] {
-        if (begin < end) data = io::read_hdf5_range(path, begin, end, range_options);
-      });
-      if (options.dim == 0 && has_z) flatten_if_zero_z(comm, data);
-      share.first = begin;
-      share.total = vertices;
-    } else {
-      const std::vector<std::filesystem::path> pieces = my_pieces(comm, path, root);
-      agree(comm, [&] {
-        if (!pieces.empty()) data = read_pieces(path, pieces, options);
-      });
+      return data;
+    };
+    // First the file's own dimension. A PySPH file is 2-D when z is absent or zero for every particle:
+    // read z, then decide together.
+    io::ReadOptions first_read = natural(options);
+    const bool flat_decides = k == Kind::hdf5 && first_read.dim == 0 && has_z;
+    if (flat_decides) first_read.dim = 3;
+    io::ParticleData data = read_mine(first_read);
+    if (flat_decides) flatten_if_zero_z(comm, data);
+    if (k == Kind::pvtu) {
       std::uint64_t n = data.size();
       MPI_Exscan(&n, &share.first, 1, MPI_UINT64_T, MPI_SUM, comm);
       if (me == 0) share.first = 0;
       MPI_Allreduce(&n, &share.total, 1, MPI_UINT64_T, MPI_SUM, comm);
       if (share.total == 0) throw InputError(path + ": no particles in any piece");
+    } else {
+      share.first = begin;
+      share.total = count;
+    }
+    // Then --dim 2, as the serial reader does it on the whole frame.
+    if (options.dim == 2) {
+      const Plane plane = choose_plane(comm, data, share.first, options, path);
+      if (plane == Plane::drop_z) {
+        data = {};
+        data = read_mine(options);
+      } else {
+        project(data, plane);
+      }
     }
     share.layout = agree_layout(comm, data, path);
     share.records = pack_records(data, share.layout, 0, data.size());

@@ -1,8 +1,9 @@
-// One frame read by the ranks together. A binary PLY is read by vertex ranges, a PySPH HDF5 file by
-// hyperslabs and a .pvtu by whole pieces, each rank reading its own share (io/partial_read.hpp); any other
-// file is read whole by the root, which sends each rank its share. Either way each rank ends with a
-// contiguous run of the frame's particles in file order, every attribute packed with it
-// (particle_records.hpp).
+// One frame read by the ranks together. A binary PLY is read by vertex ranges, a .vtu or .vtp of one
+// piece in raw uncompressed appended data by point ranges, a PySPH HDF5 file by hyperslabs and a
+// .pvtu by whole pieces, each rank reading its own share (io/partial_read.hpp), --dim 2 included
+// (two_dimensional.hpp); any other file is read whole by the root, which sends each rank its share. Either
+// way each rank ends with a contiguous run of the frame's particles in file order, every attribute packed
+// with it (particle_records.hpp).
 #pragma once
 
 #include <mpi.h>
@@ -35,12 +36,12 @@ struct ReadShare {
 };
 
 // Whether `path` can be read a share per rank with `options` (decided from the file name and, for a
-// PLY, its header; options that need the whole frame, such as --dim 2 on a 3-D .pvtu, say no).
+// PLY or a VTK XML file, its header).
 bool per_rank_readable(const std::string& path, const io::ReadOptions& options);
 
 // Collective. With per_rank and a file per_rank_readable() takes, each rank reads its share (a
-// balanced range of a PLY's vertices or an HDF5 file's particles; whole .pvtu pieces balanced by
-// their bytes); else the root runs
+// balanced range of a PLY's vertices, a VTK XML file's points or an HDF5 file's particles; whole
+// .pvtu pieces balanced by their bytes); else the root runs
 // read_whole() and sends the ranks equal runs. Throws on every rank together (collective.hpp) for a bad
 // input on any rank, the message naming the file (and the piece) and the place.
 ReadShare read_shared(MPI_Comm comm, const std::string& path, const io::ReadOptions& options, bool per_rank,

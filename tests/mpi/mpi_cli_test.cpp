@@ -2,17 +2,18 @@
 // droplets across rank boundaries, a cut through a dense region), frame farms, and one message for a
 // bad input on any rank. P comes from BRINK_MPI_NP (CMake registers one test per P, label "mpi").
 #include <gtest/gtest.h>
-#include <hdf5.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <regex>
 #include <sstream>
+#include <tuple>
 
 #include "brink/io.hpp"
 #include "cli/cli_support.hpp"
 #include "io/partial_read.hpp"
+#include "support/pysph_file.hpp"
 #include "support/share_frames.hpp"
 
 namespace brink {
@@ -148,47 +149,12 @@ TEST(MpiDetect, EachRankReadsItsShareAndEveryAttributeComesBack) {
   }
 }
 
-// A PySPH-layout HDF5 file of `c` (z = 0 for a 2-D frame: the reader makes it 2-D again) with a
-// density and a tag per particle.
-void write_pysph(const std::filesystem::path& path, const std::vector<double>& c, int dim) {
-  const std::size_t n = c.size() / dim;
-  const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  const hid_t particles = H5Gcreate2(file, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  const hid_t fluid = H5Gcreate2(particles, "fluid", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  const hid_t arrays = H5Gcreate2(fluid, "arrays", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  const auto dataset = [&](const char* name, hid_t type, const void* values) {
-    const hsize_t dims[1] = {n};
-    const hid_t space = H5Screate_simple(1, dims, nullptr);
-    const hid_t set = H5Dcreate2(arrays, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values);
-    H5Dclose(set);
-    H5Sclose(space);
-  };
-  std::vector<double> axes[3] = {std::vector<double>(n), std::vector<double>(n), std::vector<double>(n, 0.0)};
-  std::vector<double> rho(n);
-  std::vector<std::int32_t> tag(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int a = 0; a < dim; ++a) axes[a][i] = c[i * dim + a];
-    rho[i] = 1000.0 + 0.5 * static_cast<double>(i % 11);
-    tag[i] = static_cast<std::int32_t>(i);
-  }
-  dataset("x", H5T_NATIVE_DOUBLE, axes[0].data());
-  dataset("y", H5T_NATIVE_DOUBLE, axes[1].data());
-  dataset("z", H5T_NATIVE_DOUBLE, axes[2].data());
-  dataset("rho", H5T_NATIVE_DOUBLE, rho.data());
-  dataset("tag", H5T_NATIVE_INT32, tag.data());
-  H5Gclose(arrays);
-  H5Gclose(fluid);
-  H5Gclose(particles);
-  H5Fclose(file);
-}
-
 // Each rank reads hyperslabs of a PySPH HDF5 file; a 2-D frame stored with z = 0 is made 2-D over
 // all ranks, as the serial reader makes it.
 TEST(MpiDetect, EachRankReadsAHyperslabOfAPysphHdf5File) {
   const test::Scratch dir;
-  write_pysph(dir / "f3.h5", test::share_frame(3), 3);
-  write_pysph(dir / "f2.h5", test::share_frame(2), 2);
+  test::write_pysph(dir / "f3.h5", test::share_frame(3), 3);
+  test::write_pysph(dir / "f2.h5", test::share_frame(2), 2);
   for (const std::string frame : {"f3", "f2"}) {
     const std::string common = "detect " + frame + ".h5 --rho 1 --threads 1";
     ASSERT_EQ(dir.brink(common + " -o serial.vtu").code, 0);
@@ -202,15 +168,16 @@ TEST(MpiDetect, EachRankReadsAHyperslabOfAPysphHdf5File) {
   EXPECT_EQ(io::read_particles(dir / "f2.h5").dim, 2);
 }
 
-// A .pvtu input of uneven pieces: each rank reads whole pieces, balanced by their bytes, and the
-// result is the serial run's on the pieces joined in order.
+// A .pvtu input of uneven pieces, three of them empty (a solver's rank may own no particles): each
+// rank reads whole pieces, balanced by their bytes, and the result is the serial run's on the pieces
+// joined in order.
 TEST(MpiDetect, EachRankReadsWholePiecesOfAPvtu) {
   const test::Scratch dir;
   const io::ParticleData frame = attributed(3, 5);
   const std::size_t n = frame.size();
   std::filesystem::create_directories(dir / "in");
   std::vector<std::filesystem::path> pieces;
-  const std::size_t cuts[] = {0, n / 10, n / 3, n / 3 + 5, 3 * n / 4, n};
+  const std::size_t cuts[] = {0, 0, n / 10, n / 3, n / 3, n / 3 + 5, 3 * n / 4, n, n};
   for (std::size_t p = 0; p + 1 < std::size(cuts); ++p) {
     std::vector<std::uint8_t> keep(n, 0);
     std::fill(keep.begin() + cuts[p], keep.begin() + cuts[p + 1], 1);
@@ -231,6 +198,126 @@ TEST(MpiDetect, EachRankReadsWholePiecesOfAPvtu) {
       EXPECT_NE(r.out.find("read by each rank"), std::string::npos) << r.out;
     }
   }
+}
+
+// Each rank reads its point range of a .vtu (one piece, raw appended arrays, as brink writes it):
+// every attribute and the time come back, byte for byte the serial run's output, for a 3-D frame
+// and a 2-D one stored with z = 0 (--dim 2). A compressed .vtu is read on rank 0, with the same result.
+TEST(MpiDetect, EachRankReadsItsShareOfARawAppendedVtu) {
+  const test::Scratch dir;
+  io::ParticleData timed = attributed(3);
+  timed.time = 0.75;
+  io::write_particles(dir / "a3.vtu", timed, {});
+  io::write_particles(dir / "a2.vtu", attributed(2, 11), {});
+  io::WriteOptions zlib;
+  zlib.compress = true;
+  io::write_particles(dir / "z3.vtu", timed, {}, zlib);
+  for (const auto& [frame, method, out] :
+       {std::tuple{"a3.vtu", "hpr", "vtu"}, std::tuple{"a3.vtu", "exact", "ply"},
+        std::tuple{"a2.vtu --dim 2", "exact", "vtu"}, std::tuple{"z3.vtu", "hpr", "vtu"}}) {
+    const std::string common = std::string(frame) + " --rho 1 --threads 1 --method " + method;
+    ASSERT_EQ(dir.brink("detect " + common + " -o serial." + out).code, 0) << frame;
+    const test::Run r = mpirun(dir, "detect " + common + " -o shared." + out);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(test::slurp(dir / ("shared." + std::string(out))),
+              test::slurp(dir / ("serial." + std::string(out))))
+        << frame << " " << method;
+    if (ranks() > 1) {
+      const bool whole = std::string(frame) == "z3.vtu";
+      EXPECT_NE(r.out.find(whole ? "read on rank 0" : "read by each rank"), std::string::npos)
+          << frame << r.out;
+    }
+  }
+}
+
+// A .vtu that VTK's own writer wrote (raw appended, uncompressed, UInt32 or UInt64 size headers,
+// information keys in its arrays) is read by point ranges too, with the serial run's result.
+TEST(MpiDetect, EachRankReadsItsShareOfAVtuThatVtkWrote) {
+  const test::Scratch dir;
+  io::write_particles(dir / "brink.vtu", attributed(3, 13), {});
+  for (const std::string header : {"UInt32", "UInt64"}) {
+    const std::string name = "vtk_" + header + ".vtu";
+    const std::string write = "cd '" + dir.path().string() +
+                              "' && /usr/bin/python3 '" BRINK_SOURCE_DIR
+                              "/tests/mpi/write_vtk_vtu.py' brink.vtu " +
+                              name + " " + header + " 2> write.err";
+    ASSERT_EQ(std::system(write.c_str()), 0) << test::slurp(dir / "write.err");
+    const std::string text = test::slurp(dir / name);
+    ASSERT_NE(text.find("header_type=\"" + header + "\""), std::string::npos);
+    ASSERT_NE(text.find("<AppendedData encoding=\"raw\">"), std::string::npos);
+    ASSERT_EQ(text.find("compressor="), std::string::npos);
+    ASSERT_TRUE(io::vtk_xml_point_range_count(dir / name, {}).has_value()) << name;
+    EXPECT_EQ(io::read_particles(dir / name).coordinates, io::read_particles(dir / "brink.vtu").coordinates);
+    const std::string common = "detect " + name + " --rho 1 --threads 1";
+    ASSERT_EQ(dir.brink(common + " -o serial.vtu").code, 0);
+    const test::Run r = mpirun(dir, common + " -o shared.vtu");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(test::slurp(dir / "shared.vtu"), test::slurp(dir / "serial.vtu")) << name;
+    if (ranks() > 1) {
+      EXPECT_NE(r.out.find("read by each rank"), std::string::npos) << r.out;
+    }
+  }
+}
+
+// A 2-D frame stored as 3-D particles with one coordinate the same for every particle.
+std::vector<double> embedded(const std::vector<double>& plane, int fixed_axis, double value) {
+  const std::size_t n = plane.size() / 2;
+  std::vector<double> c(3 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    int k = 0;
+    for (int a = 0; a < 3; ++a) c[3 * i + a] = a == fixed_axis ? value : plane[2 * i + k++];
+  }
+  return c;
+}
+
+// --dim 2 with each rank reading its share: a constant z dropped (a PLY's z kept as an attribute, as
+// the serial reader keeps it), a constant y or x dropped instead, for PLY, HDF5, .vtu and .pvtu
+// inputs; the refusal when no coordinate is constant, and --drop-z. All as the serial run.
+TEST(MpiDetect, EachRankReadsItsShareWithDim2) {
+  const test::Scratch dir;
+  const std::vector<double> plane = test::share_frame(2);
+  write_frame(dir, "z.ply", embedded(plane, 2, 0.5), 3);
+  write_frame(dir, "y.ply", embedded(plane, 1, 0.25), 3);
+  test::write_pysph(dir / "z.h5", embedded(plane, 2, 1.0), 3);
+  io::ParticleData x_frame;
+  x_frame.coordinates = embedded(plane, 0, -2.0);
+  io::write_particles(dir / "x.vtu", x_frame, {});
+  const std::size_t n = x_frame.size();
+  std::filesystem::create_directories(dir / "x");
+  std::vector<std::filesystem::path> pieces;
+  for (const auto& [begin, end] :
+       {std::pair{std::size_t{0}, n / 3}, std::pair{n / 3, n / 2}, std::pair{n / 2, n}}) {
+    std::vector<std::uint8_t> keep(n, 0);
+    std::fill(keep.begin() + begin, keep.begin() + end, 1);
+    pieces.push_back(dir / ("x/x_" + std::to_string(pieces.size()) + ".vtu"));
+    io::WriteOptions only;
+    only.keep = keep;
+    io::write_particles(pieces.back(), x_frame, {}, only);
+  }
+  io::write_pvtu_index(dir / "x.pvtu", pieces, io::piece_arrays(pieces[0], x_frame, {}));
+  write_frame(dir, "f3.ply", test::share_frame(3), 3);
+  for (const std::string input : {"z.ply", "y.ply", "z.h5", "x.vtu", "x.pvtu", "f3.ply --drop-z"}) {
+    const std::string common = "detect " + input + " --dim 2 --rho 1 --threads 1 --method exact";
+    ASSERT_EQ(dir.brink(common + " -o serial.vtu").code, 0) << input;
+    const test::Run r = mpirun(dir, common + " -o shared.vtu");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(test::slurp(dir / "shared.vtu"), test::slurp(dir / "serial.vtu")) << input;
+    io::ReadOptions two;
+    two.dim = 2;
+    EXPECT_EQ(io::read_particles(dir / "shared.vtu", two).size(),
+              input == "f3.ply --drop-z" ? test::share_frame(3).size() / 3 : n);
+    if (ranks() > 1) {
+      EXPECT_NE(r.out.find("read by each rank"), std::string::npos) << input << r.out;
+    }
+  }
+  const std::string refused = "detect f3.ply --dim 2 --rho 1 --threads 1 -o out.vtu";
+  const test::Run serial = dir.brink(refused);
+  ASSERT_EQ(serial.code, 1) << serial.err;
+  EXPECT_NE(serial.err.find("--dim 2 would drop z"), std::string::npos) << serial.err;
+  const test::Run r = mpirun(dir, refused);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_EQ(brink_lines(r.err), serial.err);
+  EXPECT_FALSE(std::filesystem::exists(dir / "out.vtu"));
 }
 
 // -o OUT.pvtu: one piece per rank, OUT/OUT_<rank>.vtu, with the owned particles, every attribute,
