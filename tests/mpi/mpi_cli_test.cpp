@@ -409,14 +409,15 @@ TEST(MpiDetect, APieceThatCannotBeWrittenLeavesNoIndexAndNoPieces) {
   EXPECT_EQ(left, std::vector<std::string>{std::filesystem::path(blocked).filename().string()});
 }
 
-// A bad vertex in the last rank's share, a truncated PLY and a .pvtu with a missing piece: every
-// rank ends with one message, the serial run's, naming the file and the place.
+// A bad vertex (PLY) or point (.vtu) in the last rank's share, a truncated PLY and a .pvtu with a missing
+// piece: every rank ends with one message, the serial run's, naming the file and the place.
 TEST(MpiDetect, ABadShareOnAnyRankEndsEveryRankWithTheSerialMessage) {
   const test::Scratch dir;
   io::ParticleData bad = attributed(3);
   const std::size_t last = bad.size() - 3;
   bad.coordinates[3 * last + 1] = std::nan("");
   io::write_particles(dir / "bad.ply", bad, {});
+  io::write_particles(dir / "bad.vtu", bad, {});
   io::write_particles(dir / "good.ply", attributed(3), {});
   const std::string full = test::slurp(dir / "good.ply");
   dir.write("short.ply", full.substr(0, full.size() - 1000));
@@ -426,7 +427,8 @@ TEST(MpiDetect, ABadShareOnAnyRankEndsEveryRankWithTheSerialMessage) {
                        std::vector<std::filesystem::path>{dir / "gone/gone_0.vtu", dir / "gone/gone_1.vtu"},
                        io::piece_arrays(dir / "gone/gone_0.vtu", attributed(3), {}));
   for (const auto& [input, named] :
-       {std::pair{"bad.ply", "bad.ply: vertex "}, std::pair{"short.ply", "short.ply: vertex "},
+       {std::pair{"bad.ply", "bad.ply: vertex "}, std::pair{"bad.vtu", "bad.vtu: line "},
+        std::pair{"short.ply", "short.ply: vertex "},
         std::pair{"gone.pvtu", "gone/gone_1.vtu: cannot open"}}) {
     const std::string args = std::string("detect ") + input + " --rho 1 --threads 1 -o out.vtu";
     const test::Run serial = dir.brink(args);
@@ -440,6 +442,9 @@ TEST(MpiDetect, ABadShareOnAnyRankEndsEveryRankWithTheSerialMessage) {
   EXPECT_NE(dir.brink("detect bad.ply --rho 1 -o out.vtu")
                 .err.find("vertex " + std::to_string(last) + ": y is nan"),
             std::string::npos);
+  EXPECT_NE(
+      dir.brink("detect bad.vtu --rho 1 -o out.vtu").err.find("point " + std::to_string(last) + ": y is nan"),
+      std::string::npos);
 }
 
 TEST(MpiDetect, ACutThroughADenseDropletChangesNothing) {
