@@ -1,5 +1,6 @@
 // What reading one frame costs each MPI rank: `mpirun -np P mpi_read_bench FILE ranks|root`. With
-// "ranks" each rank reads its own share (a binary PLY's vertex range, a .pvtu's pieces); with
+// "ranks" each rank reads its own share (a binary PLY's vertex range, a raw appended .vtu's point
+// range, an HDF5 file's hyperslabs, a .pvtu's pieces); with
 // "root" rank 0 reads the whole file and sends each rank its run (what every other format does).
 // Prints per rank the particles it ends with, the wall and CPU seconds of reading (and sending), and
 // its peak resident memory before and after (getrusage; one mode per process, since the peak only

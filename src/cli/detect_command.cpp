@@ -214,9 +214,9 @@ void register_detect(CLI::App& app) {
   cmd->add_flag("-q,--quiet", args->quiet, "No per-frame summary");
   cmd->add_option(
          "--mpi-read", args->mpi_read,
-         "Under mpirun, one frame: ranks (each rank reads its share of a binary .ply, a PySPH .h5/.hdf5 or a "
-         ".pvtu; other "
-         "formats and --rho auto are read by rank 0) or root (rank 0 reads every format and scatters it)")
+         "Under mpirun, one frame: ranks (each rank reads its share of a binary .ply, a raw appended "
+         ".vtu/.vtp, a PySPH .h5/.hdf5 or a .pvtu; other formats and --rho auto are read by rank 0) or root "
+         "(rank 0 reads every format and scatters it)")
       ->check(CLI::IsMember({"ranks", "root"}))
       ->capture_default_str();
   cmd->callback([args] { run_detect(*args); });

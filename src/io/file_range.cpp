@@ -9,6 +9,7 @@
 #include <cstring>
 #include <new>
 
+#include "io/huge_pages.hpp"
 #include "io/io_error.hpp"
 
 namespace brink::io {
@@ -52,6 +53,7 @@ PageBuffer::PageBuffer(std::size_t size) : size_(size) {
   void* p = ::mmap(nullptr, size, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (p == MAP_FAILED) throw std::bad_alloc();
   data_ = static_cast<char*>(p);
+  if (size >= huge_page_threshold) advise_huge_pages(data_, size);
 }
 
 PageBuffer::~PageBuffer() {
