@@ -87,7 +87,7 @@ tsan:
 # (fuzz/corpus/NAME, never written to) and a working corpus in build-fuzz/corpus/NAME. A finding stops
 # the run and is left as build-fuzz/findings/NAME-crash-... (or -leak-, -timeout-, -oom-).
 FUZZ_SECONDS ?= 60
-FUZZERS := read_text:text read_ply:ply read_vtk:vtk read_vtkxml:vtkxml read_hdf5:- read_bgeo:bgeo read_npz:npz read_raw3f:- pickle:npz roundtrip:- detector:-
+FUZZERS := read_text:text read_ply:ply read_vtk:vtk read_vtkxml:vtkxml read_hdf5:- read_bgeo:bgeo read_npz:npz read_raw3f:- pickle:npz roundtrip:- detector:- vtkxml_range:vtkxml
 fuzz:
 	@cmake -S fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 > /dev/null
 	@cmake --build build-fuzz -j$(JOBS)

@@ -32,3 +32,4 @@ target_compile_definitions(fuzz_read_hdf5 PRIVATE BRINK_FUZZ_HDF5)
 brink_add_fuzzer(fuzz_pickle pickle_fuzzer.cpp)
 brink_add_fuzzer(fuzz_roundtrip roundtrip_fuzzer.cpp)
 brink_add_fuzzer(fuzz_detector detector_fuzzer.cpp)
+brink_add_fuzzer(fuzz_vtkxml_range vtkxml_range_fuzzer.cpp)  # the MPI ranks' point ranges

@@ -102,8 +102,9 @@ std::optional<Column> RawAppended::column(const DataArrayTag& tag, int component
       __builtin_mul_overflow(point_bytes, points, &bytes))
     return std::nullopt;
   const VtkXmlEncoding& encoding = head_->encoding;
-  const std::size_t at = encoding.appended_offset + tag.place.offset;
-  if (__builtin_add_overflow(at, encoding.header_bytes + bytes, &end) || end > file_.size())
+  std::size_t at = 0;
+  if (__builtin_add_overflow(encoding.appended_offset, tag.place.offset, &at) ||
+      __builtin_add_overflow(at, encoding.header_bytes + bytes, &end) || end > file_.size())
     return std::nullopt;
   if (size_header(at) != bytes) return std::nullopt;
   return Column{at, point_bytes};
