@@ -34,7 +34,9 @@ void write_frame(const test::Scratch& dir, const std::string& name, const std::v
   io::ParticleData data;
   data.dim = dim;
   data.coordinates = c;
-  io::write_particles(dir / name, data, {}, {.format = "ply"});
+  io::WriteOptions options;
+  options.format = "ply";
+  io::write_particles(dir / name, data, {}, options);
 }
 
 // A frame with attributes of several types (one of three components) that must come back with every
@@ -114,8 +116,9 @@ TEST(MpiDetect, EqualsTheSerialRunBitForBit) {
       const test::Run r = mpirun(dir, "detect " + common + " -o shared.txt");
       ASSERT_EQ(r.code, 0) << r.err;
       EXPECT_EQ(test::slurp(dir / "shared.txt"), test::slurp(dir / "serial.txt")) << method << " " << frame;
-      if (ranks() > 1)
+      if (ranks() > 1) {
         EXPECT_NE(r.out.find(std::to_string(ranks()) + " ranks, busiest"), std::string::npos) << r.out;
+      }
     }
 }
 
@@ -463,7 +466,9 @@ TEST(MpiDetect, ACutThroughADenseDropletChangesNothing) {
     ASSERT_EQ(shared.coordinates, serial.coordinates);
     EXPECT_EQ(test::slurp(dir / "shared.ply"), test::slurp(dir / "serial.ply")) << method;
     // Balanced up to a slab of cells (about a third of a share here).
-    if (ranks() > 1) EXPECT_LT(busiest_owned(r.out), n * 3 / (2 * ranks())) << r.out;
+    if (ranks() > 1) {
+      EXPECT_LT(busiest_owned(r.out), n * 3 / (2 * ranks())) << r.out;
+    }
   }
 }
 
