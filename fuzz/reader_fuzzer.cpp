@@ -17,6 +17,13 @@
 extern "C" const char* __asan_default_options() {
   return "allocator_may_return_null=1";
 }
+// brink reads HDF5 in a child process (src/io/child_process.hpp), whose coverage libFuzzer would not
+// see: read it here. libhdf5's own crashes then end the harness; `make fuzz` runs this one in libFuzzer's
+// fork mode, which records them and goes on (they are the child process's to contain: io_tests).
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  setenv("BRINK_IN_PROCESS", "1", 1);
+  return 0;
+}
 #endif
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

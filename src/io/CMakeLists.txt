@@ -5,6 +5,7 @@ target_sources(brink PRIVATE
   atomic_file.cpp
   attribute_store.cpp
   base64.cpp
+  child_process.cpp
   bgeo_reader.cpp
   bgeo_writer.cpp
   collection.cpp
@@ -17,6 +18,7 @@ target_sources(brink PRIVATE
   huge_pages.cpp
   npy_format.cpp
   npz_reader.cpp
+  particle_pipe.cpp
   pickle_reader.cpp
   ply_header.cpp
   ply_reader.cpp

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <new>
 #include <optional>
 #include <string>
@@ -13,12 +14,14 @@
 #include <vector>
 
 #include "io/attribute_store.hpp"
+#include "io/child_process.hpp"
 #include "io/file_bytes.hpp"
 #include "io/formats.hpp"
 #include "io/hdf5_superblock.hpp"
 #include "io/huge_pages.hpp"
 #include "io/io_error.hpp"
 #include "io/partial_read.hpp"
+#include "io/particle_pipe.hpp"
 
 namespace brink::io {
 
@@ -212,7 +215,8 @@ bool PysphFile::read_values(hid_t dataset, hid_t memory, void* out) const {
 std::optional<double> solver_time(const std::filesystem::path& path, hid_t file) {
   for (const char* group_name : {"/solver_data", "/"}) {
     if (std::string_view(group_name) != "/" && H5Lexists(file, group_name, H5P_DEFAULT) <= 0) continue;
-    if (std::string_view(group_name) != "/") check_link_target(path, file, group_name, address_range(file), group_name);
+    if (std::string_view(group_name) != "/")
+      check_link_target(path, file, group_name, address_range(file), group_name);
     const Handle group(H5Gopen2(file, group_name, H5P_DEFAULT), H5Gclose);
     if (!group.valid() || H5Aexists(group.get(), "t") <= 0) continue;
     const Handle attribute(H5Aopen(group.get(), "t", H5P_DEFAULT), H5Aclose);
@@ -346,29 +350,55 @@ ParticleData PysphFile::read() {
 
 }  // namespace
 
-ParticleData read_hdf5(const std::filesystem::path& path, const ReadOptions& options) {
+namespace {
+
+// libhdf5 runs in a child process (child_process.hpp says why); the errors and the particles come back.
+ParticleData read_in_child(const std::filesystem::path& path, const std::function<ParticleData()>& read) {
+  if (!child_processes_enabled()) return read();
+  ParticleData data;
+  run_in_child(
+      path, "libhdf5", [&](ChildOutput& out) { send_particles(out, read()); },
+      [&](ChildInput& in) { data = receive_particles(in); });
+  data.source = path;
+  return data;
+}
+
+ParticleData read_pysph(const std::filesystem::path& path, const ReadOptions& options,
+                        std::optional<Range> range) {
   try {
-    return PysphFile(path, options).read();
+    return PysphFile(path, options, range).read();
   } catch (const std::bad_alloc&) {
     throw_input(path, "not enough memory for the datasets it declares");
   }
 }
 
+}  // namespace
+
+ParticleData read_hdf5(const std::filesystem::path& path, const ReadOptions& options) {
+  return read_in_child(path, [&] { return read_pysph(path, options, std::nullopt); });
+}
+
 Hdf5Shape hdf5_shape(const std::filesystem::path& path, const ReadOptions& options) {
   Hdf5Shape shape;
   require_regular_file(path);
-  PysphFile(path, options, Range{0, 1}, &shape).read();
+  if (!child_processes_enabled()) {
+    PysphFile(path, options, Range{0, 1}, &shape).read();
+    return shape;
+  }
+  run_in_child(
+      path, "libhdf5",
+      [&](ChildOutput& out) {
+        PysphFile(path, options, Range{0, 1}, &shape).read();
+        out.write(&shape, sizeof shape);
+      },
+      [&](ChildInput& in) { in.read(&shape, sizeof shape); });
   return shape;
 }
 
 ParticleData read_hdf5_range(const std::filesystem::path& path, std::size_t begin, std::size_t end,
                              const ReadOptions& options) {
   if (begin >= end) throw_internal(path, "an empty range of particles {}..{}", begin, end);
-  try {
-    return PysphFile(path, options, Range{begin, end}).read();
-  } catch (const std::bad_alloc&) {
-    throw_input(path, "not enough memory for the datasets it declares");
-  }
+  return read_in_child(path, [&] { return read_pysph(path, options, Range{begin, end}); });
 }
 
 }  // namespace brink::io

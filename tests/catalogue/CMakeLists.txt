@@ -1,5 +1,6 @@
 # The catalogue of hostile inputs and flags, run through the CLI binary (issue 15).
 brink_add_test(catalogue_tests catalogue_test.cpp child.cpp inputs.cpp)
-target_compile_definitions(catalogue_tests PRIVATE BRINK_BIN="$<TARGET_FILE:brink_cli>")
+target_compile_definitions(catalogue_tests PRIVATE BRINK_BIN="$<TARGET_FILE:brink_cli>"
+                                                   BRINK_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/io/data")
 target_link_libraries(catalogue_tests PRIVATE HDF5::HDF5 ZLIB::ZLIB)
 add_dependencies(catalogue_tests brink_cli)

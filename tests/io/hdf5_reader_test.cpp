@@ -162,6 +162,12 @@ TEST(Hdf5Reader, FuzzedFilesAreInputErrors) {
   expect_input_error(
       [&] { read_particles(data / "fuzz_hdf5_heap_data_size.h5"); },
       {"fuzz_hdf5_heap_data_size.h5", "the local heap at byte 1384", "past the end of the file"});
+  // libhdf5 1.10.8 itself crashes on these (a null read in H5Dread of a damaged contiguous layout, a
+  // division by zero in H5Dopen2 for a chunk of size 0): the reader's child process takes the signal.
+  expect_input_error([&] { read_particles(data / "fuzz_hdf5_contiguous_read.h5"); },
+                     {"fuzz_hdf5_contiguous_read.h5", "libhdf5 crashed reading it", "a damaged file"});
+  expect_input_error([&] { read_particles(data / "fuzz_hdf5_chunk_divide_by_zero.h5"); },
+                     {"fuzz_hdf5_chunk_divide_by_zero.h5", "libhdf5 crashed reading it", "a damaged file"});
 }
 
 // A fuzzed file's defect, rebuilt from a valid file: the version 0 superblock points at a driver
