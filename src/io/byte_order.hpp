@@ -57,4 +57,17 @@ inline void to_from_host(std::byte* data, std::size_t count, std::size_t width, 
   if (order != host_byte_order()) reverse_each(data, count, width);
 }
 
+// An unsigned integer of 4 or 8 bytes stored in `order` (VTK XML's UInt32 / UInt64 size headers).
+inline std::uint64_t unsigned_word(std::byte word[8], std::size_t width, ByteOrder order) {
+  to_from_host(word, 1, width, order);
+  if (width == 4) {
+    std::uint32_t v;
+    std::memcpy(&v, word, 4);
+    return v;
+  }
+  std::uint64_t v;
+  std::memcpy(&v, word, 8);
+  return v;
+}
+
 }  // namespace brink::io

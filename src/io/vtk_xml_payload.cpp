@@ -71,15 +71,7 @@ class ByteSource {
   std::uint64_t header_value(ByteOrder order, std::size_t width, std::string_view what) {
     std::byte word[8] = {};
     take(word, width, what);
-    to_from_host(word, 1, width, order);
-    if (width == 4) {
-      std::uint32_t v;
-      std::memcpy(&v, word, 4);
-      return v;
-    }
-    std::uint64_t v;
-    std::memcpy(&v, word, 8);
-    return v;
+    return unsigned_word(word, width, order);
   }
 
   template <typename... Args>

@@ -81,15 +81,7 @@ std::uint64_t RawAppended::size_header(std::size_t at) const {
   std::byte word[8] = {};
   if (file_.read(at, encoding.header_bytes, reinterpret_cast<char*>(word)) != encoding.header_bytes)
     return ~std::uint64_t{0};
-  to_from_host(word, 1, encoding.header_bytes, encoding.byte_order);
-  if (encoding.header_bytes == 4) {
-    std::uint32_t v;
-    std::memcpy(&v, word, 4);
-    return v;
-  }
-  std::uint64_t v;
-  std::memcpy(&v, word, 8);
-  return v;
+  return unsigned_word(word, encoding.header_bytes, encoding.byte_order);
 }
 
 // An appended array of `points` x `components` values whose size header says so and whose values
