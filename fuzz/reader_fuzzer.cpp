@@ -11,11 +11,14 @@
 #ifdef BRINK_FUZZ_HDF5
 // libhdf5's metadata cache mallocs sizes read from a damaged file; a normal malloc returns null there
 // and libhdf5 reports an error, so let ASan's malloc do the same (operator new, which brink allocates
-// with, still aborts on a huge size). No leak is suppressed: the leaks libhdf5 1.10.8 kept after
-// refusing a damaged object header are gone since brink checks headers and local heaps first (8,209
-// inputs, 2026-12-18, none reported).
+// with, still aborts on a huge size). Leaks are suppressed only where libhdf5 allocated them: after
+// some damaged files it keeps memory in its global state (848 bytes here, 2026-12-18), which brink's
+// own reads never see, since they run in a child process that ends after each file.
 extern "C" const char* __asan_default_options() {
   return "allocator_may_return_null=1";
+}
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libhdf5_serial.so\n";
 }
 // brink reads HDF5 in a child process (src/io/child_process.hpp), whose coverage libFuzzer would not
 // see: read it here. libhdf5's own crashes then end the harness; `make fuzz` runs this one in libFuzzer's
