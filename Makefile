@@ -42,6 +42,9 @@ test: build
 # checked local heaps); operator new, which
 # brink uses, still aborts on an oversized request. Leaks inside third-party libraries are suppressed by
 # cmake/sanitize/lsan.supp, each line with its reason.
+# The MPI tests run with ASan's slow unwinder (fast_unwind_on_malloc=0): Open MPI's libraries have no
+# frame pointers, and only full stacks let lsan.supp name the leaks that are Open MPI's. The package
+# tests build programs against the instrumented library without ASan's runtime, so they do not run here.
 # python_pytest loads the instrumented module _brink into the uninstrumented /usr/bin/python3, so it runs
 # apart, with ASan's runtime preloaded and leak checking off (the interpreter keeps its objects at exit).
 # .ci/run runs the readers' and HPR's tests only (see there).
@@ -61,7 +64,9 @@ sanitize: deps
 	  -DBRINK_LIBRARY_FOLDERS="$(SANITIZE_LIBRARY)" > /dev/null
 	@cmake --build $(SANITIZE_BUILD) -j$(JOBS) $(if $(SANITIZE_TARGETS),--target $(SANITIZE_TARGETS),)
 	@$(SANITIZE_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j$(JOBS) -R '$(SANITIZE_TESTS)' \
-	  -E '^(datasets_pytest|python_pytest)$$'
+	  -E '^(datasets_pytest|python_pytest)$$' -LE '^(mpi|package)$$'
+	@$(SANITIZE_ENV) ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:allocator_may_return_null=1:fast_unwind_on_malloc=0 \
+	  ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j$(JOBS) -R '$(SANITIZE_TESTS)' -L '^mpi$$'
 	@if [ -z "$(SANITIZE_TARGETS)" ] && ctest --test-dir $(SANITIZE_BUILD) -N -R '^python_pytest$$' | grep -q python_pytest; then \
 	  $(SANITIZE_ENV) ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:allocator_may_return_null=1 \
 	  LD_PRELOAD=$$($(CXX) -print-file-name=libasan.so) \

@@ -10,6 +10,9 @@ target_sources(brink PRIVATE
   reconstruct_curves.cpp
   spacing.cpp
   symmetric_difference.cpp)
+# CGAL's arrangement iterators cast a list node to the face type that holds it (a static_cast UBSan's
+# vptr check reports under make sanitize); the cast is CGAL's own design, not brink's to change.
+set_source_files_properties(symmetric_difference.cpp TARGET_DIRECTORY brink PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 # Eigen (header-only) is needed to build brink, not by its users: its include folder only, so that
 # neither export of brink (installed or build tree) names the Eigen3::Eigen target.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
