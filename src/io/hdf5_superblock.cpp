@@ -101,10 +101,9 @@ std::optional<Layout> superblock_layout(FileWindow& file) {
   if (!offset_width || !length_width || *offset_width == 0 || *offset_width > 8 || *length_width == 0 ||
       *length_width > 8)
     return std::nullopt;
-  const std::uintmax_t addresses = *start + (*version == 0 ? 24 : *version == 1 ? 28 : 12);
-  const auto base = file.unsigned_at(addresses, static_cast<unsigned>(*offset_width));
-  if (!base) return std::nullopt;
-  return Layout{*base, static_cast<unsigned>(*offset_width), static_cast<unsigned>(*length_width)};
+  // Addresses count from the signature, whatever base address the superblock stores: libhdf5 1.10
+  // replaces a stored base that differs (a fuzzed base of 64 hid a damaged heap from these checks).
+  return Layout{*start, static_cast<unsigned>(*offset_width), static_cast<unsigned>(*length_width)};
 }
 
 // One run of header messages: bytes [begin, end) of the file.
@@ -166,8 +165,14 @@ void check_header_messages(const std::filesystem::path& path, FileWindow& file, 
           // A version 2 continuation block is "OCHK", the messages, then a 4-byte checksum.
           const std::uint64_t framing = version_two ? 8 : 0;
           const std::uint64_t start = layout.base + *offset;
-          if (start >= layout.base && start <= end && *length >= framing && *length <= end - start)
-            chunks.push_back({start + framing / 2, start + *length - framing / 2});
+          // libhdf5 reads the whole block before it checks it against the file's end: a damaged
+          // length of 2 GB cost 4.5 GB and 55 s (a fuzz find).
+          if (start < layout.base || start > end || *length > end - start)
+            throw_input(path,
+                        "{}: an object header continuation at byte {} declares {} bytes, past the end of "
+                        "the file (damaged file)",
+                        where, start, *length);
+          if (*length >= framing) chunks.push_back({start + framing / 2, start + *length - framing / 2});
         }
       }
       at = body + *size;
@@ -225,15 +230,14 @@ void check_hdf5_superblock(const std::filesystem::path& path) {
   const unsigned width = static_cast<unsigned>(*offset_width);
   // Version 0 has 24 bytes before the addresses, version 1 two more fields of 2 bytes each.
   const std::uintmax_t addresses = *start + (*version == 0 ? 24 : 28);
-  const auto base = file.unsigned_at(addresses, width);
-  if (!base) return;
-  check_driver_block(path, file, *base, file.unsigned_at(addresses + 3 * width, width), width);
+  const std::uint64_t base = *start;  // as superblock_layout() says
+  check_driver_block(path, file, base, file.unsigned_at(addresses + 3 * width, width), width);
   // The root group's symbol table entry follows the four addresses: link name offset, object header.
   // The root group's object header must lie within the end of file address that libhdf5 holds to.
   const auto eoa = file.unsigned_at(addresses + 2 * width, width);
   const auto root = file.unsigned_at(addresses + 5 * width, width);
-  if (eoa && root && *base + *root >= *base)
-    check_object_header(path, *base + *root, *base + *eoa < *base ? ~std::uint64_t{0} : *base + *eoa,
+  if (eoa && root && base + *root >= base)
+    check_object_header(path, base + *root, base + *eoa < base ? ~std::uint64_t{0} : base + *eoa,
                         "HDF5 superblock: the root group");
 }
 

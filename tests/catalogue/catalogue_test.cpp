@@ -134,6 +134,7 @@ const std::vector<Row> kRows = {
   {"hdf5 header past the end", d({"--rho", "1"}, "header_past_end.h5"), 1, "brink: error: header_past_end.h5: HDF5 superblock: the root group: the object header at byte"},
   {"hdf5 libhdf5 reads null", d({"--rho", "1"}, "fuzz_hdf5_contiguous_read.h5"), 1, "brink: error: fuzz_hdf5_contiguous_read.h5: libhdf5 crashed reading it (Segmentation fault): a damaged file"},
   {"hdf5 libhdf5 divides by 0", d({"--rho", "1"}, "fuzz_hdf5_chunk_divide_by_zero.h5"), 1, "brink: error: fuzz_hdf5_chunk_divide_by_zero.h5: libhdf5 crashed reading it (Floating point exception): a damaged file"},
+  {"hdf5 stored base, 2.3 GB heap", d({"--rho", "1"}, "fuzz_hdf5_stored_base.h5"), 1, "brink: error: fuzz_hdf5_stored_base.h5: HDF5 superblock: the root group: the local heap at byte 680"},
   {"hdf5 missing array", d({"--rho", "1", "--array", "solid"}, "valid.h5"), 1, "brink: error: valid.h5: /particles/solid: no such particle array"},
   {"hdf5 valid", d({"--rho", "1"}, "valid.h5"), 0, ""},
   // BGEO reader and writer.

@@ -370,8 +370,9 @@ void make_catalogue_inputs(const std::filesystem::path& dir) {
     if (root + 12 <= header.size()) header[root + 10] = header[root + 11] = '\xff';
     put(at("header_past_end.h5"), header);
   }
-  // Fuzzed files libhdf5 1.10.8 itself crashes on (tests/io/data/README.md): its child process takes it.
-  for (const char* name : {"fuzz_hdf5_contiguous_read.h5", "fuzz_hdf5_chunk_divide_by_zero.h5"}) {
+  // Fuzzed files libhdf5 1.10.8 itself crashes on, or spends GBs on (tests/io/data/README.md).
+  for (const char* name :
+       {"fuzz_hdf5_contiguous_read.h5", "fuzz_hdf5_chunk_divide_by_zero.h5", "fuzz_hdf5_stored_base.h5"}) {
     std::ifstream in(std::filesystem::path(BRINK_TEST_DATA) / name, std::ios::binary);
     put(at(name), std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()));
   }

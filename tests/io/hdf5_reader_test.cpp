@@ -162,6 +162,11 @@ TEST(Hdf5Reader, FuzzedFilesAreInputErrors) {
   expect_input_error(
       [&] { read_particles(data / "fuzz_hdf5_heap_data_size.h5"); },
       {"fuzz_hdf5_heap_data_size.h5", "the local heap at byte 1384", "past the end of the file"});
+  // A superblock whose stored base address (64) is not where its signature is (0): libhdf5 counts
+  // from the signature, so must brink's checks, or the root's damaged heap (a 2.3 GB data segment)
+  // passes them and libhdf5 spends 4.5 GB and 50 s on it.
+  expect_input_error([&] { read_particles(data / "fuzz_hdf5_stored_base.h5"); },
+                     {"fuzz_hdf5_stored_base.h5", "the root group: the local heap at byte 680"});
   // libhdf5 1.10.8 itself crashes on these (a null read in H5Dread of a damaged contiguous layout, a
   // division by zero in H5Dopen2 for a chunk of size 0): the reader's child process takes the signal.
   expect_input_error([&] { read_particles(data / "fuzz_hdf5_contiguous_read.h5"); },
