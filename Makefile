@@ -90,7 +90,8 @@ tsan:
 	@echo "ThreadSanitizer: no reports"
 
 # libFuzzer harnesses (fuzz/, clang 14, ASan + UBSan) in build-fuzz; each runs FUZZ_SECONDS on its seeds
-# (fuzz/corpus/NAME, never written to) and a working corpus in build-fuzz/corpus/NAME. A finding stops
+# (fuzz/corpus/NAME, never written to: hand-made seeds, and files named by their SHA-1 that are
+# earlier runs' corpora minimised with -merge=1) and a working corpus in build-fuzz/corpus/NAME. A finding stops
 # the run and is left as build-fuzz/findings/NAME-crash-... (or -leak-, -timeout-, -oom-), except for
 # read_hdf5, which reads libhdf5 in its own process (brink does so in a child) and runs in fork mode:
 # libhdf5's own crashes are left there and the run goes on; triage them by their stacks.
