@@ -65,8 +65,9 @@ sanitize: deps
 	@cmake --build $(SANITIZE_BUILD) -j$(JOBS) $(if $(SANITIZE_TARGETS),--target $(SANITIZE_TARGETS),)
 	@$(SANITIZE_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j$(JOBS) -R '$(SANITIZE_TESTS)' \
 	  -E '^(datasets_pytest|python_pytest)$$' -LE '^(mpi|package)$$'
-	@$(SANITIZE_ENV) ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:allocator_may_return_null=1:fast_unwind_on_malloc=0 \
-	  ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j$(JOBS) -R '$(SANITIZE_TESTS)' -L '^mpi$$'
+	@if ctest --test-dir $(SANITIZE_BUILD) -N -R '$(SANITIZE_TESTS)' -L '^mpi$$' | grep -q 'Total Tests: [1-9]'; then \
+	  $(SANITIZE_ENV) ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:allocator_may_return_null=1:fast_unwind_on_malloc=0 \
+	  ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j$(JOBS) -R '$(SANITIZE_TESTS)' -L '^mpi$$'; fi
 	@if [ -z "$(SANITIZE_TARGETS)" ] && ctest --test-dir $(SANITIZE_BUILD) -N -R '^python_pytest$$' | grep -q python_pytest; then \
 	  $(SANITIZE_ENV) ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:allocator_may_return_null=1 \
 	  LD_PRELOAD=$$($(CXX) -print-file-name=libasan.so) \

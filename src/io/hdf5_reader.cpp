@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <new>
 #include <optional>
 #include <string>
@@ -88,15 +89,15 @@ AddressRange address_range(hid_t file) {
   return range;
 }
 
-// Checks the header of the object `name` links to before libhdf5 loads it (check_object_header says
-// why). Soft links and missing names are left to the open that follows, which reports them.
-void check_link_target(const std::filesystem::path& path, hid_t location, const char* name,
+// Checks the header of the object `name` links to before libhdf5 loads it (Hdf5MetadataCheck's
+// object_header() says why). Soft links and missing names are left to the open that follows.
+void check_link_target(Hdf5MetadataCheck& metadata, hid_t location, const char* name,
                        const AddressRange& range, const std::string& where) {
   H5L_info_t info;
   if (H5Lexists(location, name, H5P_DEFAULT) <= 0 || H5Lget_info(location, name, &info, H5P_DEFAULT) < 0 ||
       info.type != H5L_TYPE_HARD)
     return;
-  check_object_header(path, range.base + info.u.address, range.end, where);
+  metadata.object_header(range.base + info.u.address, range.end, where);
 }
 
 struct Native {
@@ -194,6 +195,7 @@ class PysphFile {
 
   const std::filesystem::path& path_;
   const ReadOptions& options_;
+  std::unique_ptr<Hdf5MetadataCheck> metadata_;  // brink's own checks, before libhdf5 reads (read())
   AddressRange addresses_;  // where the file's object headers may lie (check_link_target)
   std::optional<Range> range_;
   Hdf5Shape* shape_;  // set: only the shape is wanted (the first particle is read to check the datasets)
@@ -212,11 +214,11 @@ bool PysphFile::read_values(hid_t dataset, hid_t memory, void* out) const {
 
 // PySPH's solver writes the frame's time as the attribute t of /solver_data; older files and other
 // writers put it on the root group. Absent or not a number: no time.
-std::optional<double> solver_time(const std::filesystem::path& path, hid_t file) {
+std::optional<double> solver_time(Hdf5MetadataCheck& metadata, hid_t file) {
   for (const char* group_name : {"/solver_data", "/"}) {
     if (std::string_view(group_name) != "/" && H5Lexists(file, group_name, H5P_DEFAULT) <= 0) continue;
     if (std::string_view(group_name) != "/")
-      check_link_target(path, file, group_name, address_range(file), group_name);
+      check_link_target(metadata, file, group_name, address_range(file), group_name);
     const Handle group(H5Gopen2(file, group_name, H5P_DEFAULT), H5Gclose);
     if (!group.valid() || H5Aexists(group.get(), "t") <= 0) continue;
     const Handle attribute(H5Aopen(group.get(), "t", H5P_DEFAULT), H5Aclose);
@@ -237,7 +239,7 @@ std::optional<double> solver_time(const std::filesystem::path& path, hid_t file)
 std::vector<double> PysphFile::read_position(hid_t arrays, const std::string& name,
                                              std::optional<std::size_t> expected) {
   const std::string where = dataset_path(name);
-  check_link_target(path_, arrays, name.c_str(), addresses_, where);
+  check_link_target(*metadata_, arrays, name.c_str(), addresses_, where);
   const Handle dataset(H5Dopen2(arrays, name.c_str(), H5P_DEFAULT), H5Dclose);
   if (!dataset.valid()) throw_input(path_, "{}: no such dataset", where);
   const auto native = native_type(dataset.get());
@@ -262,7 +264,8 @@ ParticleData PysphFile::read() {
   if (!std::filesystem::exists(path_, ec)) throw_input(path_, "cannot open: No such file or directory");
   if (std::filesystem::file_size(path_, ec) == 0 && !ec) throw_input(path_, "empty file");
   if (H5Fis_hdf5(path_.c_str()) <= 0) throw_input(path_, "not an HDF5 file (or its superblock is damaged)");
-  check_hdf5_superblock(path_);
+  metadata_ = std::make_unique<Hdf5MetadataCheck>(path_);
+  metadata_->superblock();
   // Opened as a SWMR reader because that turns libhdf5's metadata accumulator off: in libhdf5 1.10.8
   // the accumulator copies from a null buffer on some damaged local heaps (a fuzz find that ended in
   // SIGSEGV). One read attempt, as without SWMR: damaged metadata is not retried 100 times.
@@ -273,11 +276,11 @@ ParticleData PysphFile::read() {
   if (!file.valid()) throw_input(path_, "cannot open as HDF5 (damaged or truncated file)");
 
   addresses_ = address_range(file.get());
-  check_link_target(path_, file.get(), "/particles", addresses_, "/particles");
+  check_link_target(*metadata_, file.get(), "/particles", addresses_, "/particles");
   const Handle particles(H5Gopen2(file.get(), "/particles", H5P_DEFAULT), H5Gclose);
   if (!particles.valid()) throw_input(path_, "/particles: no such group (not a PySPH output file?)");
   const std::string group_path = "/particles/" + options_.array;
-  check_link_target(path_, particles.get(), options_.array.c_str(), addresses_, group_path);
+  check_link_target(*metadata_, particles.get(), options_.array.c_str(), addresses_, group_path);
   const Handle group(H5Gopen2(particles.get(), options_.array.c_str(), H5P_DEFAULT), H5Gclose);
   if (!group.valid()) {
     std::string found;
@@ -285,12 +288,12 @@ ParticleData PysphFile::read() {
     throw_input(path_, "{}: no such particle array (the file has: {})", group_path,
                 found.empty() ? "none" : found);
   }
-  check_link_target(path_, group.get(), "arrays", addresses_, group_path + "/arrays");
+  check_link_target(*metadata_, group.get(), "arrays", addresses_, group_path + "/arrays");
   const Handle arrays(H5Gopen2(group.get(), "arrays", H5P_DEFAULT), H5Gclose);
   if (!arrays.valid()) throw_input(path_, "{}/arrays: no such group", group_path);
 
   // The file's particle count (x's length) checks the other datasets; a range reads fewer.
-  check_link_target(path_, arrays.get(), "x", addresses_, dataset_path("x"));
+  check_link_target(*metadata_, arrays.get(), "x", addresses_, dataset_path("x"));
   const Handle x_set(H5Dopen2(arrays.get(), "x", H5P_DEFAULT), H5Dclose);
   const std::optional<std::size_t> total = x_set.valid() ? length_1d(x_set.get()) : std::nullopt;
   if (shape_ && total == 0) throw_input(path_, "{}: no particles (0 values)", dataset_path("x"));
@@ -328,7 +331,7 @@ ParticleData PysphFile::read() {
   auto store = std::make_shared<AttributeStore>();
   for (const std::string& name : link_names(arrays.get())) {
     if (name == "x" || name == "y" || name == "z") continue;
-    check_link_target(path_, arrays.get(), name.c_str(), addresses_, dataset_path(name));
+    check_link_target(*metadata_, arrays.get(), name.c_str(), addresses_, dataset_path(name));
     const Handle dataset(H5Dopen2(arrays.get(), name.c_str(), H5P_DEFAULT), H5Dclose);
     if (!dataset.valid()) continue;  // a group or a dangling link
     const auto native = native_type(dataset.get());
@@ -344,7 +347,7 @@ ParticleData PysphFile::read() {
       throw_input(path_, "{}: cannot read the data (damaged or truncated file)", dataset_path(name));
   }
   if (!store->items.empty()) data.attributes = std::move(store);
-  data.time = solver_time(path_, file.get());
+  data.time = solver_time(*metadata_, file.get());
   return data;
 }
 

@@ -86,6 +86,7 @@ void check_driver_block(const std::filesystem::path& path, FileWindow& file, std
 // of offsets and lengths. Nothing when the file has no superblock brink can read.
 struct Layout {
   std::uint64_t base = 0;
+  unsigned version = 0;
   unsigned offset_width = 8;
   unsigned length_width = 8;
 };
@@ -103,7 +104,8 @@ std::optional<Layout> superblock_layout(FileWindow& file) {
     return std::nullopt;
   // Addresses count from the signature, whatever base address the superblock stores: libhdf5 1.10
   // replaces a stored base that differs (a fuzzed base of 64 hid a damaged heap from these checks).
-  return Layout{*start, static_cast<unsigned>(*offset_width), static_cast<unsigned>(*length_width)};
+  return Layout{*start, static_cast<unsigned>(*version), static_cast<unsigned>(*offset_width),
+                static_cast<unsigned>(*length_width)};
 }
 
 // One run of header messages: bytes [begin, end) of the file.
@@ -182,9 +184,21 @@ void check_header_messages(const std::filesystem::path& path, FileWindow& file, 
 
 }  // namespace
 
-void check_object_header(const std::filesystem::path& path, std::uint64_t at, std::uint64_t end_of_address,
-                         const std::string& where) {
-  FileWindow file(path);
+struct Hdf5MetadataCheck::File {
+  explicit File(const std::filesystem::path& p) : path(p), window(p), layout(superblock_layout(window)) {}
+  std::filesystem::path path;
+  FileWindow window;
+  std::optional<Layout> layout;  // nothing when the file has no superblock brink can read
+};
+
+Hdf5MetadataCheck::Hdf5MetadataCheck(const std::filesystem::path& path)
+    : file_(std::make_unique<File>(path)) {}
+Hdf5MetadataCheck::~Hdf5MetadataCheck() = default;
+
+void Hdf5MetadataCheck::object_header(std::uint64_t at, std::uint64_t end_of_address,
+                                      const std::string& where) {
+  const std::filesystem::path& path = file_->path;
+  FileWindow& file = file_->window;
   const std::uint64_t end = std::min<std::uint64_t>(end_of_address, file.size());
   std::array<unsigned char, 4> signature{};
   std::uint64_t prefix = 0;
@@ -211,34 +225,29 @@ void check_object_header(const std::filesystem::path& path, std::uint64_t at, st
     throw_input(path,
                 "{}: the object header at byte {} declares {} bytes, more than the file holds (damaged file)",
                 where, at, *declared);
-  const std::optional<Layout> layout = superblock_layout(file);
-  if (!layout) return;
+  if (!file_->layout) return;
   // Version 1's messages start at byte 16; version 2's chunk 0 follows its size field, before the checksum.
   const std::uint64_t begin = version_two ? at + prefix - 4 : at + prefix;
-  check_header_messages(path, file, *layout, {begin, begin + *declared}, version_two,
+  check_header_messages(path, file, *file_->layout, {begin, begin + *declared}, version_two,
                         version_two && (*flags & 0x04) != 0, end, where);
 }
 
-void check_hdf5_superblock(const std::filesystem::path& path) {
-  FileWindow file(path);
-  const std::optional<std::uintmax_t> start = signature_offset(file);
-  if (!start) return;
-  const auto version = file.unsigned_at(*start + 8, 1);
-  if (!version || *version > 1) return;  // versions 2 and 3 lay out neither field this way
-  const auto offset_width = file.unsigned_at(*start + 13, 1);
-  if (!offset_width || *offset_width > 8) return;
-  const unsigned width = static_cast<unsigned>(*offset_width);
+void Hdf5MetadataCheck::superblock() {
+  const std::optional<Layout>& layout = file_->layout;
+  if (!layout || layout->version > 1) return;  // versions 2 and 3 lay out neither field this way
+  FileWindow& file = file_->window;
+  const unsigned width = layout->offset_width;
+  const std::uint64_t base = layout->base;
   // Version 0 has 24 bytes before the addresses, version 1 two more fields of 2 bytes each.
-  const std::uintmax_t addresses = *start + (*version == 0 ? 24 : 28);
-  const std::uint64_t base = *start;  // as superblock_layout() says
-  check_driver_block(path, file, base, file.unsigned_at(addresses + 3 * width, width), width);
+  const std::uintmax_t addresses = base + (layout->version == 0 ? 24 : 28);
+  check_driver_block(file_->path, file, base, file.unsigned_at(addresses + 3 * width, width), width);
   // The root group's symbol table entry follows the four addresses: link name offset, object header.
   // The root group's object header must lie within the end of file address that libhdf5 holds to.
   const auto eoa = file.unsigned_at(addresses + 2 * width, width);
   const auto root = file.unsigned_at(addresses + 5 * width, width);
   if (eoa && root && base + *root >= base)
-    check_object_header(path, base + *root, base + *eoa < base ? ~std::uint64_t{0} : base + *eoa,
-                        "HDF5 superblock: the root group");
+    object_header(base + *root, base + *eoa < base ? ~std::uint64_t{0} : base + *eoa,
+                  "HDF5 superblock: the root group");
 }
 
 }  // namespace brink::io
