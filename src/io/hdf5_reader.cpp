@@ -355,13 +355,21 @@ ParticleData PysphFile::read() {
 
 namespace {
 
-// libhdf5 runs in a child process (child_process.hpp says why); the errors and the particles come back.
-ParticleData read_in_child(const std::filesystem::path& path, const std::function<ParticleData()>& read) {
-  if (!child_processes_enabled()) return read();
-  ParticleData data;
+// libhdf5 runs in a child process (child_process.hpp says why): `compute` runs there, `send` writes its
+// result to the pipe and `receive` reads it back; the child's errors come back as the parent's.
+template <typename Result>
+Result in_libhdf5_process(const std::filesystem::path& path, const std::function<Result()>& compute,
+                          void (*send)(ChildOutput&, const Result&), Result (*receive)(ChildInput&)) {
+  if (!child_processes_enabled()) return compute();
+  Result result;
   run_in_child(
-      path, "libhdf5", [&](ChildOutput& out) { send_particles(out, read()); },
-      [&](ChildInput& in) { data = receive_particles(in); });
+      path, "libhdf5", [&](ChildOutput& out) { send(out, compute()); },
+      [&](ChildInput& in) { result = receive(in); });
+  return result;
+}
+
+ParticleData read_in_child(const std::filesystem::path& path, const std::function<ParticleData()>& read) {
+  ParticleData data = in_libhdf5_process<ParticleData>(path, read, send_particles, receive_particles);
   data.source = path;
   return data;
 }
@@ -382,20 +390,19 @@ ParticleData read_hdf5(const std::filesystem::path& path, const ReadOptions& opt
 }
 
 Hdf5Shape hdf5_shape(const std::filesystem::path& path, const ReadOptions& options) {
-  Hdf5Shape shape;
   require_regular_file(path);
-  if (!child_processes_enabled()) {
+  const auto compute = [&] {
+    Hdf5Shape shape;
     PysphFile(path, options, Range{0, 1}, &shape).read();
     return shape;
-  }
-  run_in_child(
-      path, "libhdf5",
-      [&](ChildOutput& out) {
-        PysphFile(path, options, Range{0, 1}, &shape).read();
-        out.write(&shape, sizeof shape);
-      },
-      [&](ChildInput& in) { in.read(&shape, sizeof shape); });
-  return shape;
+  };
+  const auto send = [](ChildOutput& out, const Hdf5Shape& shape) { out.write(&shape, sizeof shape); };
+  const auto receive = [](ChildInput& in) {
+    Hdf5Shape shape;
+    in.read(&shape, sizeof shape);
+    return shape;
+  };
+  return in_libhdf5_process<Hdf5Shape>(path, compute, send, receive);
 }
 
 ParticleData read_hdf5_range(const std::filesystem::path& path, std::size_t begin, std::size_t end,
