@@ -47,6 +47,8 @@ test: build
 # tests build programs against the instrumented library without ASan's runtime, so they do not run here.
 # python_pytest loads the instrumented module _brink into the uninstrumented /usr/bin/python3, so it runs
 # apart, with ASan's runtime preloaded and leak checking off (the interpreter keeps its objects at exit).
+# libstdc++ is preloaded with it: python3 does not link it, and ASan's __cxa_throw interceptor, set up
+# before the module loads, otherwise finds no real __cxa_throw and aborts at the first C++ exception.
 # .ci/run runs the readers' and HPR's tests only (see there).
 SANITIZE_BUILD ?= build-sanitize
 SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
@@ -70,7 +72,7 @@ sanitize: deps
 	  ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j$(JOBS) -R '$(SANITIZE_TESTS)' -L '^mpi$$'; fi
 	@if [ -z "$(SANITIZE_TARGETS)" ] && ctest --test-dir $(SANITIZE_BUILD) -N -R '^python_pytest$$' | grep -q python_pytest; then \
 	  $(SANITIZE_ENV) ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:allocator_may_return_null=1 \
-	  LD_PRELOAD=$$($(CXX) -print-file-name=libasan.so) \
+	  LD_PRELOAD="$$($(CXX) -print-file-name=libasan.so) $$($(CXX) -print-file-name=libstdc++.so.6)" \
 	  ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -R '^python_pytest$$'; fi
 
 # ThreadSanitizer on the threaded stages' tests (clang 14 with libomp and LLVM's Archer, so OpenMP's own
