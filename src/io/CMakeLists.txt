@@ -11,6 +11,7 @@ target_sources(brink PRIVATE
   collection.cpp
   file_bytes.cpp
   file_range.cpp
+  float_records.cpp
   format_dispatch.cpp
   gzip.cpp
   hdf5_reader.cpp

@@ -8,6 +8,7 @@
 #include "io/attribute_store.hpp"
 #include "io/bgeo_layout.hpp"
 #include "io/byte_order.hpp"
+#include "io/float_records.hpp"
 #include "io/formats.hpp"
 #include "io/gzip.hpp"
 #include "io/huge_pages.hpp"
@@ -164,33 +165,10 @@ ParticleData parse(const std::filesystem::path& path, std::string_view bytes, co
     throw_input(path, "{}byte {}: {} points of {} bytes cannot fit in the {} bytes left (truncated file)",
                 stream, in.offset(), n, record, in.remaining());
 
-  bool has_z = options.dim != 2;
   const std::size_t first = in.offset();
   const std::string_view body = in.take(n * record, "the points");
-  if (options.dim == 0) {
-    has_z = false;
-    for (std::size_t i = 0; i < n && !has_z; ++i) {
-      float z;
-      std::memcpy(&z, body.data() + i * record + 8, 4);
-      has_z = z != 0.0f;  // z = 0 and -0 alike: a 2-D set written with z = 0
-    }
-  }
-  const std::size_t dim = has_z ? 3 : 2;
-  ParticleData data;
-  data.dim = static_cast<int>(dim);
-  data.source = path;
-  resize_huge(data.coordinates, n * dim);
-  for (std::size_t i = 0; i < n; ++i) {
-    float xyz[3];
-    std::memcpy(xyz, body.data() + i * record, 12);
-    to_from_host(reinterpret_cast<std::byte*>(xyz), 3, 4, ByteOrder::big);
-    for (std::size_t k = 0; k < dim; ++k) {
-      if (!std::isfinite(xyz[k]))
-        throw_input(path, "{}byte {}: point {}: {} is {}", stream, first + i * record + 4 * k, i, "xyz"[k],
-                    xyz[k]);
-      data.coordinates[i * dim + k] = xyz[k];
-    }
-  }
+  ParticleData data = positions_from_float_records(path, {body.data(), n, record, ByteOrder::big},
+                                                   options.dim, {stream, first, "point"});
 
   if (!definitions.empty()) {
     auto store = std::make_shared<AttributeStore>();

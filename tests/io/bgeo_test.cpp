@@ -195,6 +195,12 @@ TEST(BgeoReader, DimensionFromTheFileOrForced) {
   write_particles(dir / "flat.bgeo", flat, {});
   EXPECT_EQ(read_particles(dir / "flat.bgeo", dim_option(3)).coordinates,
             (std::vector<double>{1, 2, 0, 3, 4, 0}));
+  // z = -0 is zero too: its big-endian bytes 80 00 00 00 are a denormal until they are swapped.
+  Bytes signed_zero = bgeo_header(2, 0, 0);
+  signed_zero.put(1.0f).put(2.0f).put(0.0f).put(1.0f).put(3.0f).put(4.0f).put(-0.0f).put(1.0f);
+  signed_zero.put(std::uint8_t{0x00}).put(std::uint8_t{0xff});
+  write_file(dir / "signed_zero.bgeo", signed_zero.str());
+  EXPECT_EQ(read_particles(dir / "signed_zero.bgeo").coordinates, (std::vector<double>{1, 2, 3, 4}));
 }
 
 TEST(BgeoReader, EveryTruncationIsAnInputErrorNamingTheFileAndByte) {
