@@ -13,15 +13,36 @@
 
 namespace brink_fuzz {
 
+// TMPDIR, else /dev/shm where there is one: on a disk's file system each input's write and read cost
+// about as much as the parse (the VTK harness: 6,700 inputs/s in /tmp on ext4, 20,000 in /dev/shm).
+inline std::filesystem::path scratch_root() {
+  const char* tmp = std::getenv("TMPDIR");
+  if (tmp && *tmp) return tmp;
+  std::error_code ec;
+  if (std::filesystem::is_directory("/dev/shm", ec)) return "/dev/shm";
+  return "/tmp";
+}
+
+// Removed when the process exits normally; libFuzzer's crash and interrupt exits skip destructors, so
+// after those a few small files stay behind.
+class ScratchDir {
+ public:
+  ScratchDir() : path_(scratch_root() / ("brink-fuzz-" + std::to_string(::getpid()))) {
+    std::filesystem::create_directories(path_);
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
 inline std::filesystem::path scratch_dir() {
-  static const std::filesystem::path dir = [] {
-    const char* tmp = std::getenv("TMPDIR");
-    std::filesystem::path d =
-        std::filesystem::path(tmp && *tmp ? tmp : "/tmp") / ("brink-fuzz-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir;
+  static const ScratchDir dir;
+  return dir.path();
 }
 
 inline std::filesystem::path write_input(const std::uint8_t* data, std::size_t size, const char* name) {
