@@ -49,7 +49,8 @@ for entry in "$@"; do
       now=$((($(own_ticks "$pid") + $(live_children_ticks "$pid")) / tick))
       [ "$now" -gt "$this_run" ] && this_run=$now
       if [ $((used + this_run)) -ge "$budget" ]; then
-        kill -INT "$pid"; sleep 5; kill -KILL "$pid" 2> /dev/null; break
+        # fork mode's job outlives a killed parent: stop the children first
+        kill -INT "$pid"; sleep 5; pkill -KILL -P "$pid"; kill -KILL "$pid" 2> /dev/null; break
       fi
     done
     wait "$pid"; status=$?
