@@ -279,7 +279,8 @@ ParticleData read_ply(const std::filesystem::path& path, std::string_view bytes,
   const int dim = options.dim == 2 || brink_2d ? 2 : (axis[2] >= 0 ? 3 : 2);
   if (options.dim == 3 && axis[2] < 0)
     throw_input(path, "header: element 'vertex' has no 'z' property, but 3-D particles were asked for");
-  for (int a = 0; a < dim; ++a)
+  // A brink 2-D file's z is read too, to check that it is 0.
+  for (int a = 0; a < (brink_2d ? 3 : dim); ++a)
     if (vertices.properties[static_cast<std::size_t>(axis[a])].is_list)
       throw_input(path, "header: vertex property '{}' is a list", "xyz"[a]);
   if (vertices.count == 0) throw_input(path, "no particles (element 'vertex' has 0 entries)");

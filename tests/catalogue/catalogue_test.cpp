@@ -94,6 +94,7 @@ const std::vector<Row> kRows = {
   {"ply ascii count 2^64-1", d({"--rho", "1"}, "ascii_count_max.ply"), 1, "brink: error: ascii_count_max.ply: vertex 2: unexpected end of file"},
   {"ply empty element 2^64-1", d({"--rho", "1"}, "empty_element.ply"), 0, ""},
   {"ply list 2^32-1", d({"--rho", "1"}, "list_huge.ply"), 1, "brink: error: list_huge.ply: vertex 0: unexpected end of file"},
+  {"ply 2-D, z a list", d({"--rho", "1"}, "list_z_2d.ply"), 1, "brink: error: list_z_2d.ply: header: vertex property 'z' is a list"},
   {"ply NaN", d({"--rho", "1"}, "nan.ply"), 1, "brink: error: nan.ply: vertex 1: x is nan"},
   {"ply denormal", d({"--rho", "1"}, "denormal.ply"), 0, ""},
   {"ply 10003 properties", d({"--rho", "1"}, "wide.ply"), 0, "", 64},

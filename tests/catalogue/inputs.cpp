@@ -247,6 +247,9 @@ void make_catalogue_inputs(const std::filesystem::path& dir) {
   put(at("list_huge.ply"),
       "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
       "property list uint int l\nend_header\n0 0 4294967295 1 2\n");
+  put(at("list_z_2d.ply"),  // a brink 2-D file whose z is a list (fuzz find)
+      "ply\nformat ascii 1.0\ncomment brink: 2-D data, z = 0\nelement vertex 2\nproperty float x\n"
+      "property float y\nproperty list uchar int z\nend_header\n0 0 1 0\n1 1 1 0\n");
   put(at("nan.ply"), ply_head + "element vertex 2\nproperty double x\nproperty double y\nend_header\n" +
                          raw(1.0) + raw(2.0) + raw(std::nan("")) + raw(2.0));
   put(at("denormal.ply"), ply_head + "element vertex 2\nproperty double x\nproperty double y\nend_header\n" +

@@ -185,6 +185,33 @@ TEST(PlyReader, MalformedHeadersNameTheLine) {
       {"fmt.ply", "header line 2", "unknown format"});
 }
 
+// Fuzz find: a brink 2-D file whose z was a list skipped the list check (only x and y were checked), so
+// the z = 0 check read z values that were never stored.
+TEST(PlyReader, ListCoordinatesAreRefused) {
+  ScratchDir dir;
+  const std::string lists = "ply\nformat ascii 1.0\ncomment brink: 2-D data, z = 0\nelement vertex 1\n";
+  expect_input_error(
+      [&] {
+        read_ply_bytes(dir, lists + "property list uchar int x\nproperty float y\nend_header\n1 0 0\n",
+                       "x.ply");
+      },
+      {"x.ply: header: vertex property 'x' is a list"});
+  for (const char* format : {"ascii", "binary_little_endian"}) {
+    std::string bytes = lists + "property float x\nproperty float y\nproperty list uchar int z\nend_header\n";
+    bytes.replace(bytes.find("ascii"), 5, format);
+    expect_input_error([&] { read_ply_bytes(dir, bytes + "0 0 1 0\n", "z.ply"); },
+                       {"z.ply: header: vertex property 'z' is a list"});
+  }
+  // Read as 3-D on request, z is a coordinate and refused the same way.
+  expect_input_error(
+      [&] {
+        read_ply_bytes(dir,
+                       lists + "property float x\nproperty float y\nproperty list uchar int z\nend_header\n",
+                       "z3.ply", dim_option(3));
+      },
+      {"z3.ply: header: vertex property 'z' is a list"});
+}
+
 TEST(PlyReader, BadAsciiValuesNameTheVertexAndLine) {
   ScratchDir dir;
   const std::string head =
