@@ -33,3 +33,7 @@ add_subdirectory(catalogue)
 # The dataset generators' own tests (Python; cases needing gmsh, PySPH or npm skip when those are absent).
 add_test(NAME datasets_pytest COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider datasets/tests
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The fresh-machine check: every Debian package that this build's compiles and links and the tests'
+# Python imports use is installed by scripts/install-deps.sh (a package installed by hand fails it).
+add_test(NAME install_list COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_install_list.py ${PROJECT_BINARY_DIR}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
