@@ -66,11 +66,25 @@ if(BRINK_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
-# Installation: a namespaced target that other CMake projects can find_package(brink), from the
-# install prefix or, through the build-tree export, with brink_DIR set to this build folder.
-install(TARGETS brink brink_hdf5 brink_zip EXPORT brinkTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# Installation: brink::brink is the shared libbrink.so, made from the static library's PIC objects
+# linked whole. CGAL, fmt, HDF5, libzip, expat, zlib and OpenMP are linked into it privately and
+# hidden (cmake/libbrink.map), so a consumer needs brink's headers (the standard library only) and
+# this file, not those packages' -dev files, and no path of the build machine is exported. The tests,
+# the CLI and the Python module keep linking the static library (the tests reach internal symbols).
+add_library(brink_shared SHARED src/shared_library.cpp)
+target_link_libraries(brink_shared PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,brink>")
+target_include_directories(brink_shared PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(brink_shared PUBLIC cxx_std_20)
+target_link_options(brink_shared PRIVATE -Wl,--version-script=${PROJECT_SOURCE_DIR}/cmake/libbrink.map
+                                         -Wl,--no-undefined)
+set_target_properties(brink_shared PROPERTIES OUTPUT_NAME brink EXPORT_NAME brink
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib
+                      LINK_DEPENDS ${PROJECT_SOURCE_DIR}/cmake/libbrink.map
+                      INSTALL_RPATH "$ORIGIN")
+install(TARGETS brink_shared EXPORT brinkTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} NAMELINK_COMPONENT Development)
 install(DIRECTORY include/brink DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT brinkTargets NAMESPACE brink:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/brink)
 export(EXPORT brinkTargets NAMESPACE brink:: FILE ${PROJECT_BINARY_DIR}/brinkTargets.cmake)

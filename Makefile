@@ -1,12 +1,13 @@
 # brink: `make run` installs what is missing, builds and runs the detector on the bundled frames;
-# `make test` builds and runs every test. Other targets: build, bench, bench-memory, datasets, format, clean.
+# `make test` builds and runs every test. Other targets: build, build-cli, bench, bench-memory, datasets,
+# format, clean.
 BUILD ?= build
 JOBS ?= $(shell nproc)
 PYTHON := /usr/bin/python3
 BRINK := $(BUILD)/bin/brink
 RUN_OUT := $(BUILD)/run
 
-.PHONY: all deps configure build run test sanitize tsan fuzz bench bench-memory datasets format clean
+.PHONY: all deps configure build build-cli run test sanitize tsan fuzz bench bench-memory datasets format clean
 
 all: build
 
@@ -19,7 +20,12 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j$(JOBS)
 
-run: build
+# Only what `make run` runs: the CLI and the Poisson plug-in the library loads (not the tests, the
+# benchmarks or the Python module), so a fresh clone gets to its first output in a fraction of the time.
+build-cli: configure
+	@cmake --build $(BUILD) -j$(JOBS) --target brink_cli
+
+run: build-cli
 	@mkdir -p $(RUN_OUT)
 	$(BRINK) detect data/sandim_vortex_frame100.dat -o $(RUN_OUT)/sandim_vortex_frame100.txt --rho 0.022105
 	$(BRINK) detect data/dam_break_2d_t0.4.xyz -o $(RUN_OUT)/dam_break_2d_t0.4.vtk --rho 0.038973316441317865

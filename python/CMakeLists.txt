@@ -42,6 +42,11 @@ set(BRINK_PYTHON_INSTALL_DIR "lib/python${Python_VERSION_MAJOR}.${Python_VERSION
 install(TARGETS _brink LIBRARY DESTINATION ${BRINK_PYTHON_INSTALL_DIR}/brink COMPONENT python)
 list(TRANSFORM brink_python_files PREPEND brink/)
 install(FILES ${brink_python_files} DESTINATION ${BRINK_PYTHON_INSTALL_DIR}/brink COMPONENT python)
+# The Poisson plug-in beside the installed module too, where the library looks first (dladdr), so an
+# installed module finds it whatever the prefix.
+if(TARGET brink_open3d)
+  install(TARGETS brink_open3d LIBRARY DESTINATION ${BRINK_PYTHON_INSTALL_DIR}/brink COMPONENT python)
+endif()
 
 if(BUILD_TESTING)
   add_subdirectory(tests)

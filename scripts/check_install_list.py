@@ -7,7 +7,8 @@ dependency of a listed package, or essential):
 - every header the compiler read (the build's .o.d dependency files) and every library the linker was
   given (link.txt), for the build folder given;
 - every third-party Python module imported by the files that `make test` and `make bench` run
-  (python/, tests/, examples/, bench/, datasets/tests/ and datasets/brinkdata/); an import that is
+  (python/, tests/, examples/, bench/, datasets/tests/, datasets/brinkdata/, and setup.py, which
+  python/tests/test_wheel.py runs through pip); an import that is
   guarded (try/except ImportError, pytest.importorskip("m"), find_spec("m")) may come from the
   --with-datasets list instead, as may every import of datasets/, scripts/ and fuzz/.
 
@@ -25,7 +26,7 @@ import sys
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 # Folders whose Python files make test / make bench run, directly or as imports of the tests.
-TESTED = ("python/", "tests/", "examples/", "bench/", "datasets/tests/", "datasets/brinkdata/")
+TESTED = ("python/", "tests/", "examples/", "bench/", "datasets/tests/", "datasets/brinkdata/", "setup.py")
 GUARD_CALLS = {"importorskip", "find_spec"}
 
 

@@ -70,6 +70,22 @@ def test_reconstruction_equals_the_clis_mesh_and_is_closed(ball, cli, tmp_path, 
     np.testing.assert_array_equal(again.triangles, mesh.triangles)
 
 
+def test_poisson_mesh_does_not_depend_on_threads(bunny, cli, tmp_path):
+    # Open3D's threaded solve changed the mesh from run to run (and crashed at 4 threads on 2 cores):
+    # brink solves on one thread, so every thread count and the CLI give the same bytes.
+    path, points, rho, flags = bunny
+    meshes = [brink.reconstruct_surface(points, rho, is_boundary=flags, surface="poisson", threads=t)
+              for t in (1, 2, 4)]
+    for mesh in meshes[1:]:
+        np.testing.assert_array_equal(mesh.vertices, meshes[0].vertices)
+        np.testing.assert_array_equal(mesh.triangles, meshes[0].triangles)
+    brink.write_mesh(tmp_path / "py.ply", meshes[0])
+    code, _, err = run_cli(cli, "reconstruct", path, "-o", tmp_path / "cli.ply", "--rho", repr(rho), "-q",
+                           "--surface", "poisson", "--threads", "3")
+    assert code == 0, err
+    assert (tmp_path / "py.ply").read_bytes() == (tmp_path / "cli.ply").read_bytes()
+
+
 def test_colour_field_surface_equals_the_clis(ball, cli, tmp_path):
     path, points, rho, _ = ball
     code, _, err = run_cli(cli, "reconstruct", path, "-o", tmp_path / "cli.obj", "--rho", repr(rho),

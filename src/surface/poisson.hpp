@@ -13,7 +13,7 @@ struct PoissonSettings {
   int depth = 8;       // octree depth
   double scale = 1.1;  // the octree's cube over the points' bounding cube
   bool linear_fit = false;
-  int threads = 0;  // 0: OpenMP's default, fewer when the machine is loaded (see the .cpp)
+  int threads = 0;  // passed to the module, which solves on one thread for the same bytes at any load
 };
 
 // The zero set of the screened Poisson indicator of the oriented points (3 values per point each),

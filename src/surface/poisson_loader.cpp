@@ -1,6 +1,8 @@
 // screened_poisson(): loads the Screened Poisson module on first use (see poisson_module.h) and
-// calls it. Where it looks: $BRINK_POISSON_MODULE when set, else the build tree's lib/ (a build run
-// in place), then lib/brink/ of the installation prefix and of the folder above the running program.
+// calls it. Where it looks: $BRINK_POISSON_MODULE when set; else beside the file that holds this code
+// (found with dladdr: the Python module _brink in a wheel or site-packages, libbrink.so, or the CLI)
+// and in its brink/ folder (lib/brink/ beside an installed libbrink.so); then the build tree's lib/
+// (a build run in place), lib/brink/ of the installation prefix and of the folder above the program.
 #include <dlfcn.h>
 #include <fmt/format.h>
 
@@ -31,6 +33,15 @@ struct Module {
 std::vector<std::string> candidates() {
   if (const char* given = std::getenv("BRINK_POISSON_MODULE"); given && *given) return {given};
   std::vector<std::string> paths;
+  Dl_info self{};
+  if (dladdr(reinterpret_cast<const void*>(&candidates), &self) && self.dli_fname && *self.dli_fname) {
+    std::error_code ec;
+    const auto here = std::filesystem::weakly_canonical(self.dli_fname, ec).parent_path();
+    if (!ec) {
+      paths.push_back((here / BRINK_POISSON_MODULE_NAME).string());
+      paths.push_back((here / "brink" / BRINK_POISSON_MODULE_NAME).string());
+    }
+  }
 #ifdef BRINK_POISSON_BUILD_DIR
   paths.push_back(std::string(BRINK_POISSON_BUILD_DIR) + "/" + BRINK_POISSON_MODULE_NAME);
 #endif
@@ -88,11 +99,15 @@ const char* poisson_library() {
 SurfaceMesh screened_poisson(const std::vector<double>& points, const std::vector<double>& normals,
                              const PoissonSettings& settings) {
   const Module& m = module();
+  // A missing or broken plug-in is the installation's fault, not brink's: an InputError (exit 1)
+  // that says what is missing and how to get it.
   if (!m.run)
-    throw InternalError(
-        fmt::format("surface: Screened Poisson: brink's Open3D module {} was not found or not "
-                    "loaded ({}); set BRINK_POISSON_MODULE to its path",
-                    BRINK_POISSON_MODULE_NAME, m.error));
+    throw InputError(fmt::format(
+        "surface: Screened Poisson needs brink's plug-in {}, which was not found or did not load ({}); "
+        "it is built with brink where libopen3d-dev is installed and installed beside the library "
+        "(lib/brink/) and the Python module: reinstall brink with it, or set BRINK_POISSON_MODULE to "
+        "its path",
+        BRINK_POISSON_MODULE_NAME, m.error));
   brink_poisson_mesh out{};
   char error[512] = {};
   const int failed = m.run(points.data(), normals.data(), points.size() / 3, settings.depth, settings.scale,

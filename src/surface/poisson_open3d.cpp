@@ -16,16 +16,19 @@
 
 namespace {
 
-// Open3D's log level and OpenMP's dynamic adjustment, changed for one call and restored after it.
+// Open3D's log level and OpenMP's team settings, changed for one call and restored after it.
 class CallSettings {
  public:
-  CallSettings() : level_(open3d::utility::GetVerbosityLevel()), dynamic_(omp_get_dynamic()) {
+  CallSettings()
+      : level_(open3d::utility::GetVerbosityLevel()), dynamic_(omp_get_dynamic()), threads_(omp_get_max_threads()) {
     open3d::utility::SetVerbosityLevel(open3d::utility::VerbosityLevel::Error);
-    omp_set_dynamic(1);
+    omp_set_dynamic(0);
+    omp_set_num_threads(1);
   }
   ~CallSettings() {
     open3d::utility::SetVerbosityLevel(level_);
     omp_set_dynamic(dynamic_);
+    omp_set_num_threads(threads_);
   }
   CallSettings(const CallSettings&) = delete;
   CallSettings& operator=(const CallSettings&) = delete;
@@ -33,6 +36,7 @@ class CallSettings {
  private:
   open3d::utility::VerbosityLevel level_;
   int dynamic_;
+  int threads_;
 };
 
 int fail(char* error, std::size_t size, const char* message) {
@@ -65,15 +69,16 @@ __attribute__((visibility("default"))) int brink_poisson(const double* points, c
       cloud.points_[i] = {points[3 * i], points[3 * i + 1], points[3 * i + 2]};
       cloud.normals_[i] = {normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]};
     }
-    // PoissonRecon runs many short parallel loops. OpenMP threads spin between them unless
-    // OMP_WAIT_POLICY=PASSIVE (read only at program start), and on a machine whose cores are busy a
-    // spinning thread holds a core its partner needs: 2 threads took 71 s instead of 9 s here (40K
-    // points, depth 8, load 10 on 2 cores). OpenMP's dynamic adjustment runs at most `threads`
-    // threads, fewer when the load average says cores are busy: 9 s then, all cores when idle.
+    // One thread, always: PoissonRecon's threaded splatting and solve add floating-point values in
+    // whatever order the threads reach them, so 2 threads gave different meshes from run to run
+    // (a 20K-point sphere at depth 7: two hashes in two runs; 1 thread: the same bytes every run, at
+    // any load), and 4 threads crashed Open3D 0.16 ("elements bigger than block-size", then
+    // SIGSEGV). The threads bought little: 14-18 s either way for 20K points at depth 8 here.
+    // `threads` is brink's count for the other stages; the solve ignores it (docs/surfaces.md).
+    (void)threads;
     const CallSettings call;
     const auto mesh = std::get<0>(open3d::geometry::TriangleMesh::CreateFromPointCloudPoisson(
-        cloud, static_cast<std::size_t>(depth), 0.0f, static_cast<float>(scale), linear_fit != 0,
-        threads > 0 ? threads : omp_get_max_threads()));
+        cloud, static_cast<std::size_t>(depth), 0.0f, static_cast<float>(scale), linear_fit != 0, 1));
     if (!mesh) return fail(error, error_size, "no mesh returned");
     out->vertex_count = mesh->vertices_.size();
     out->triangle_count = mesh->triangles_.size();

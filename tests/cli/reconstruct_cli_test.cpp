@@ -89,17 +89,19 @@ TEST(ReconstructCli, BadInputExitsOneAndWritesNothing) {
   }
 }
 
-// A reconstruction library that cannot run is brink's internal error (exit 2) naming the stage, and
-// no surface is written.
-TEST(ReconstructCli, MissingPoissonModuleIsAnInternalError) {
+// A Poisson plug-in that is missing or will not load is the installation's fault: exit 1 with what is
+// missing and how to get it, and no surface is written.
+TEST(ReconstructCli, MissingPoissonModuleSaysWhatIsMissing) {
   test::Scratch dir;
   dir.write("ball.xyz", xyz(test::lattice_ball(4.0, 1.0, 0.2)));
   dir.write("fake.so", "not a shared object\n");
   for (const std::string module : {"missing.so", "fake.so"}) {
     const test::Run r =
         with_module(dir, module, "reconstruct ball.xyz -o ball.ply --rho 1.5 --surface poisson");
-    EXPECT_EQ(r.code, 2) << r.err;
-    EXPECT_NE(r.err.find("internal error: surface: Screened Poisson"), std::string::npos) << r.err;
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_NE(r.err.find("surface: Screened Poisson needs brink's plug-in libbrink_open3d.so"),
+              std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("set BRINK_POISSON_MODULE"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(module), std::string::npos) << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "ball.ply"));
     // The band surface (the default) needs no module.

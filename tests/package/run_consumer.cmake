@@ -28,7 +28,21 @@ file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 if(MODE STREQUAL "install")
   run_step("cmake --install" ${CMAKE_COMMAND} --install ${BRINK_BUILD_DIR} --prefix ${prefix})
+  # The exported package names no file of the build machine outside the prefix (a consumer's machine
+  # has other paths, or no -dev packages at all).
+  file(GLOB exported ${prefix}/lib/cmake/brink/*.cmake)
+  foreach(file IN LISTS exported)
+    file(STRINGS ${file} absolute REGEX "[\";]/(usr|opt|home|root|work|tmp)/")
+    if(absolute)
+      message(FATAL_ERROR "${file} names paths of the build machine:\n${absolute}")
+    endif()
+  endforeach()
+  # brink's private dependencies must not be needed by its users: their lookups fail here, as on a
+  # machine without libcgal-dev, libfmt-dev, libexpat1-dev, zlib1g-dev or libhdf5-dev.
   set(locate -DCMAKE_PREFIX_PATH=${prefix})
+  foreach(private CGAL fmt EXPAT ZLIB HDF5 OpenMP Eigen3 Open3D MPI)
+    list(APPEND locate -DCMAKE_DISABLE_FIND_PACKAGE_${private}=ON)
+  endforeach()
   set(expected_dir ${prefix})
 elseif(MODE STREQUAL "build-tree")
   set(locate -Dbrink_DIR=${BRINK_BUILD_DIR})

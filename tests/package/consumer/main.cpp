@@ -5,6 +5,7 @@
 #include <brink/brink.hpp>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 namespace {
 
@@ -47,6 +48,14 @@ int main(int argc, char** argv) {
     ok &= check(exact_count > 0 && exact_count < n, "the exact boundary is neither empty nor everything");
     // On a well-sampled set HPR is close to the exact answer (the bundled bunny: MC 0.998).
     ok &= check(scores.mc() > 0.95, "HPR matches the exact rho-boundary (MC > 0.95)");
+    // brink's exceptions cross the shared library's boundary as their own types.
+    bool refused = false;
+    try {
+      brink::io::read_particles(std::string(argv[1]) + ".missing");
+    } catch (const brink::InputError&) {
+      refused = true;
+    }
+    ok &= check(refused, "a missing file throws brink::InputError");
     return ok ? 0 : 1;
   } catch (const brink::Error& e) {
     std::fprintf(stderr, "consumer: %s\n", e.what());
