@@ -9,6 +9,7 @@ pybind11_add_module(_brink MODULE
   src/curve_bindings.cpp
   src/detect_bindings.cpp
   src/errors.cpp
+  src/guards.cpp
   src/io_bindings.cpp
   src/method_bindings.cpp
   src/method_options.cpp
@@ -26,7 +27,7 @@ target_link_options(_brink PRIVATE -Wl,--exclude-libs,ALL)
 
 set(BRINK_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/brink)
 set_target_properties(_brink PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${BRINK_PYTHON_PACKAGE_DIR})
-set(brink_python_files __init__.py)
+set(brink_python_files __init__.py __init__.pyi _guards.py py.typed)
 foreach(file IN LISTS brink_python_files)
   configure_file(brink/${file} ${BRINK_PYTHON_PACKAGE_DIR}/${file} COPYONLY)
 endforeach()

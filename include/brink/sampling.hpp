@@ -6,6 +6,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 
 #include "brink/io.hpp"
 
@@ -34,7 +35,10 @@ struct RhoChoice {
 // are not positive and finite.
 std::optional<RhoChoice> rho_from_attributes(const io::ParticleData& data);
 
-// rho_from_attributes, else estimate_rho: what --rho auto uses.
+// estimate_rho with how it was found ("estimated from the sampling (...)"), for the user.
+RhoChoice rho_from_sampling(std::span<const double> coordinates, int dim);
+
+// rho_from_attributes, else rho_from_sampling: what --rho auto (Python: rho="auto") uses.
 RhoChoice choose_rho(const io::ParticleData& data);
 
 // The first axis (0 x, 1 y, 2 z) on which every particle has exactly the same coordinate, or -1; -1
@@ -42,10 +46,21 @@ RhoChoice choose_rho(const io::ParticleData& data);
 // reaches out of the plane).
 int constant_axis(std::span<const double> coordinates, int dim);
 
+// The refusal of 3-D data whose coordinate `axis` is `value` for every particle: "planar: every
+// particle has z = 0, and a 3-D run would flag every particle; " + remedy, where the caller says the
+// way out in its own terms (the CLI: "use --dim 2").
+std::string planar_message(int axis, double value, std::string_view remedy);
+
+// Throws InputError(planar_message(...)) when 3-D `coordinates` have a constant axis (constant_axis);
+// nothing for 2-D. What the CLI and the Python module run before a 3-D detection.
+void refuse_planar(std::span<const double> coordinates, int dim, std::string_view remedy);
+
 // A one-line warning when `boundary` of `total` particles is a fraction that usually means a wrong
 // rho: more than 90% (rho below the particle spacing, e.g. a particle radius given instead of h) or
 // fewer than 0.1% (rho far above it). "" otherwise, and for totals under 1000, where such fractions
-// are common with a right rho.
-std::string boundary_fraction_warning(std::size_t boundary, std::size_t total, double rho);
+// are common with a right rho. `rho_auto` is how the caller asks for the estimated rho ("--rho auto"
+// for the CLI, "rho='auto'" for Python), suggested in the warning.
+std::string boundary_fraction_warning(std::size_t boundary, std::size_t total, double rho,
+                                      std::string_view rho_auto);
 
 }  // namespace brink

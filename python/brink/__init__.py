@@ -13,11 +13,18 @@ the number of threads and equal those of the ``brink`` command line bit for bit.
 Errors: wrong input (a bad parameter, a malformed file, a NaN coordinate) raises brink.InputError, a
 ValueError; a failure inside brink (a write that failed) raises brink.InternalError, a RuntimeError. The
 message is the library's own.
+
+The command line's guards hold here too, in its words: 3-D points with one coordinate the same for
+every particle are refused (a 3-D run would flag them all); rho="auto" runs at brink's estimate of rho
+from the sampling (brink.estimate_rho; a file's own smoothing length is brink.read(...).rho), and a
+boundary fraction above 90% or below 0.1% warns with a brink.BoundaryFractionWarning.
 """
 
 import os
 
 from . import _brink
+from . import _guards
+from ._guards import BoundaryFractionWarning  # noqa: F401  (re-exported)
 from ._brink import (  # noqa: F401  (re-exported)
     Curves,
     Evaluation,
@@ -36,8 +43,17 @@ __all__ = [
     "Score", "methods", "method_summary", "parameters", "read", "Frame", "write", "read_collection",
     "write_collection", "boundary_normals", "estimate_rho",
     "reconstruct_surface", "colorfield_surface", "Mesh", "inspect_mesh", "write_mesh", "reconstruct_curves",
-    "Curves", "write_curves", "InputError", "InternalError", "detect_share", "ghost_layer",
+    "Curves", "write_curves", "InputError", "InternalError", "BoundaryFractionWarning", "detect_share",
+    "ghost_layer",
 ]
+
+
+def _flags(points, rho, method, options, above):
+    """detect() for it and for the reconstructions; the warning names the caller `above` frames up."""
+    rho = _guards.resolve_rho(points, rho)
+    flags = _brink.detect(points, rho, method, options)
+    _guards.warn_fraction(flags, rho, above + 1)
+    return flags
 
 
 def detect(points, rho, method="hpr", **options):
@@ -47,7 +63,9 @@ def detect(points, rho, method="hpr", **options):
         points: (N, 2) or (N, 3) array of positions, in any length unit. float64 C-contiguous arrays
             are read without a copy; float32, strided arrays and lists are converted once.
         rho: sampling radius rho, in the points' length unit (> 0). For SPH data the smoothing length h
-            is a good choice (paper, Sec. 4). HPR's grid cell edge is 2 rho.
+            is a good choice (paper, Sec. 4). HPR's grid cell edge is 2 rho. "auto": brink's estimate
+            from the sampling, brink.estimate_rho(points), what ``brink detect --rho auto`` takes for a
+            file without a smoothing length (for a file: brink.read(path).rho).
         method: "hpr" (the paper's hidden point removal), "exact" (the rho-boundary itself), "muller",
             "he", "orthmann" or "marrone"; brink.methods() lists them. The kernel methods take h = rho
             (Müller: h = 2 rho), the paper's comparison convention.
@@ -58,32 +76,41 @@ def detect(points, rho, method="hpr", **options):
     Returns:
         (N,) bool numpy array in input order, True = boundary.
 
+    Warns:
+        brink.BoundaryFractionWarning: more than 90% or fewer than 0.1% of 1000 or more particles are
+            boundary, which usually means a wrong rho; the text is the CLI's warning.
+
     Raises:
         brink.InputError (a ValueError): an unknown method or parameter, a value of the wrong kind or out
-            of range, rho <= 0, a NaN or infinite coordinate (the message gives the particle index), more
-            than 2^32 - 2 particles. ValueError also for points that are not (N, 2) or (N, 3).
-        TypeError: points numpy cannot turn into float64, a parameter value that is not a number, bool or
-            str.
+            of range, rho <= 0 or a string other than "auto", a NaN or infinite coordinate (the message
+            gives the particle index), 3-D points with one coordinate the same for all (planar: run
+            them as (N, 2)), more than 2^32 - 2 particles. ValueError also for points that are not
+            (N, 2) or (N, 3).
+        TypeError: points numpy cannot turn into float64, a rho that is not a number (None, say), a
+            parameter value that is not a number, bool or str.
 
     Example:
         >>> points, _ = brink.read("data/bunny_volume_14k.ply")
         >>> flags = brink.detect(points, rho=0.30269443325815193, threads=2)
         >>> int(flags.sum())  # doctest: +SKIP
     """
-    return _brink.detect(points, rho, method, options)
+    return _flags(points, rho, method, options, above=1)
 
 
 def find_boundary(points, rho, method="hpr", **options):
     """Like detect(), but returns the whole brink.Result: flags, counts, HPR's viewpoints ((V, 3) array
     and their kinds, 0 = empty cell, 1 = cavity) and per-stage wall-clock seconds.
 
-    Takes and raises what detect() does. HPR keeps its viewpoints unless keep_viewpoints=False.
+    Takes, warns and raises what detect() does. HPR keeps its viewpoints unless keep_viewpoints=False.
 
     Example:
         >>> result = brink.find_boundary(points, rho=0.3027, threads=2)
         >>> result.boundary_count, result.viewpoints.shape, result.stages  # doctest: +SKIP
     """
-    return _brink.find_boundary(points, rho, method, options)
+    rho = _guards.resolve_rho(points, rho)
+    result = _brink.find_boundary(points, rho, method, options)
+    _guards.warn_fraction(result.is_boundary, rho, above=1)
+    return result
 
 
 class Detector(_brink.Detector):
@@ -96,8 +123,13 @@ class Detector(_brink.Detector):
     frames (all or none), .parameters is a dict of every parameter's current value, .method the method's
     name. Calls from several Python threads take turns (each call runs on all cores by itself).
 
-    Raises brink.InputError (ValueError) as detect() does, from the constructor for bad options and from
-    .detect() for bad points.
+    rho="auto" runs each frame at its own estimate (brink.estimate_rho of that frame), the method's
+    defaults at it and then the options given, as ``brink detect --rho auto`` does for each frame of a
+    batch; .parameters are then the last frame's (rho, or h, None before the first) and .rho_auto is
+    True.
+
+    Warns and raises as detect() does: brink.InputError (ValueError) from the constructor for bad
+    options and from .detect() for bad points.
 
     Example:
         >>> detector = brink.Detector(rho=0.039, threads=2)
@@ -106,15 +138,30 @@ class Detector(_brink.Detector):
     """
 
     def __init__(self, rho, method="hpr", **options):
-        super().__init__(rho, method, options)
+        super().__init__(_guards.rho_number(rho), method, options)  # None: "auto"
+
+    def detect(self, points):
+        """Boundary flags of one frame: an (N,) bool array, True = boundary, as detect() gives them."""
+        flags, rho = self._detect(points)
+        _guards.warn_fraction(flags, rho, above=1)
+        return flags
+
+    def find_boundary(self, points):
+        """The full brink.Result of one frame, as find_boundary() gives it."""
+        result, rho = self._find_boundary(points)
+        _guards.warn_fraction(result.is_boundary, rho, above=1)
+        return result
 
     def set_parameters(self, **options):
         """Changes named parameters (as detect() takes them) for the next frames; a bad one changes none."""
-        super().set_parameters(options)
+        self._set_parameters(options)
 
     def __repr__(self):
+        parameters = self.parameters
+        if self.rho_auto:
+            parameters = {"rho": "auto", **{k: v for k, v in parameters.items() if k != "rho"}}
         return "brink.Detector(method=%r, %s)" % (
-            self.method, ", ".join("%s=%r" % item for item in self.parameters.items()))
+            self.method, ", ".join("%s=%r" % item for item in parameters.items()))
 
 
 def exact_boundary(points, rho, tie_tolerance=1e-9, threads=0):
@@ -124,7 +171,7 @@ def exact_boundary(points, rho, tie_tolerance=1e-9, threads=0):
 
     Args:
         points: (N, 2) or (N, 3) positions, as detect() takes them.
-        rho: sampling radius, in the points' length unit (> 0).
+        rho: sampling radius, in the points' length unit (> 0), or "auto" as detect() takes it.
         tie_tolerance: relative tolerance for ties, in [0, 1): a Voronoi vertex at distance
             >= rho * (1 - tie_tolerance) makes the particle boundary (lattices put vertices at exactly rho).
         threads: worker threads, 0 = all cores; the result does not depend on it.
@@ -132,10 +179,12 @@ def exact_boundary(points, rho, tie_tolerance=1e-9, threads=0):
     Returns:
         (N,) bool array, True = rho-boundary. Equals detect(points, rho, method="exact").
 
-    Raises:
-        brink.InputError (ValueError) as detect() does.
+    Warns and raises as detect() does.
     """
-    return _brink.exact_boundary(points, rho, tie_tolerance, threads)
+    rho = _guards.resolve_rho(points, rho)
+    flags = _brink.exact_boundary(points, rho, tie_tolerance, threads)
+    _guards.warn_fraction(flags, rho, above=1)
+    return flags
 
 
 def evaluate(labels, truth):
@@ -156,8 +205,9 @@ def compare(points, rho, methods=None, threads=0, parameters=None):
 
     Args:
         points: (N, 2) or (N, 3) positions, as detect() takes them.
-        rho: sampling radius, in the points' length unit; each method runs at its default for rho (HPR
-            and exact at rho, He, Orthmann and Marrone at h = rho, Müller at h = 2 rho).
+        rho: sampling radius, in the points' length unit, or "auto" as detect() takes it; each method
+            runs at its default for rho (HPR and exact at rho, He, Orthmann and Marrone at h = rho,
+            Müller at h = 2 rho).
         methods: names to score, in this order; None = all of brink.methods().
         threads: worker threads for every method and the truth, 0 = all cores.
         parameters: optional per-method named parameters, e.g. {"hpr": {"gamma": 1.2},
@@ -169,9 +219,11 @@ def compare(points, rho, methods=None, threads=0, parameters=None):
 
     Raises:
         brink.InputError (ValueError) as detect() does, and for parameters of a method not compared.
+        No brink.BoundaryFractionWarning, as ``brink compare`` gives none.
     """
     if isinstance(methods, str):
         methods = [methods]
+    rho = _guards.resolve_rho(points, rho)
     return _brink.compare(points, rho, None if methods is None else list(methods), threads,
                           parameters or {})
 
@@ -185,25 +237,40 @@ def parameters(method):
 
 class Frame(tuple):
     """What read() returns: the pair (points, attributes), so that ``points, attributes = brink.read(p)``
-    unpacks it, with the frame's simulation time as ``time``.
+    unpacks it, with the frame's simulation time as ``time`` and the rho ``--rho auto`` takes as ``rho``.
 
     Attributes:
         points: (N, dim) float64 array (also frame[0]).
         attributes: dict name -> array of everything else the file carried (also frame[1]).
         time: the frame's time as a float when the file says it (PySPH HDF5's /solver_data attribute t,
             a PySPH .npz's t, a VTK FieldData TimeValue in .vtk, .vtu or .vtp), None otherwise.
+        rho: the rho ``brink detect FILE --rho auto`` runs this file at: the median of a one-component
+            attribute h or smoothing_length (any case; PySPH's h), else 2 x the median of one named
+            radius or particle_radius, else brink.estimate_rho(points) (computed on first use). So
+            detect(frame.points, frame.rho) gives the CLI's --rho auto flags.
+        rho_source: where rho came from, in the words the CLI prints ("the file's smoothing length 'h'
+            (median)", ...).
     """
 
-    def __new__(cls, points, attributes, time=None):
+    def __new__(cls, points, attributes, time=None, rho=None, rho_source=None):
         frame = super().__new__(cls, (points, attributes))
         frame.time = time
+        frame._rho = None if rho is None else (float(rho), rho_source)  # None: from the sampling, later
         return frame
 
-    def __getnewargs__(self):  # pickle and copy rebuild the pair with its time
-        return (self[0], self[1], self.time)
+    def __getnewargs__(self):  # pickle and copy rebuild the pair with its time and rho
+        return (self[0], self[1], self.time, *(self._rho or ()))
 
     points = property(lambda self: self[0])
     attributes = property(lambda self: self[1])
+
+    def _rho_choice(self):
+        if self._rho is None:
+            self._rho = tuple(_brink.rho_from_sampling(self[0]))
+        return self._rho
+
+    rho = property(lambda self: self._rho_choice()[0])
+    rho_source = property(lambda self: self._rho_choice()[1])
 
     def __repr__(self):
         return (f"<brink.Frame {len(self[0])} points, {len(self[1])} attributes, time {self.time!r}>")
@@ -233,7 +300,9 @@ def read(path, array=None, format=None, dim=None, columns=None, drop_z=False):
         A brink.Frame, the tuple (points, attributes): points an (N, dim) float64 array; attributes a
         dict name -> array of everything else the file carried, in file order, with its original dtype,
         shape (N,) or (N, k). Its ``time`` is the frame's simulation time (PySPH HDF5 /solver_data t,
-        PySPH .npz t, VTK FieldData TimeValue), None when the file has none.
+        PySPH .npz t, VTK FieldData TimeValue), None when the file has none. Its ``rho`` is what
+        ``brink detect --rho auto`` takes for the file (its smoothing length h, else 2 x a particle
+        radius, else brink.estimate_rho), ``rho_source`` says which.
 
     Raises:
         brink.InputError (ValueError) naming the file and the place for a missing, empty, malformed or
@@ -241,15 +310,16 @@ def read(path, array=None, format=None, dim=None, columns=None, drop_z=False):
     """
     if columns is not None:
         columns = [str(c) for c in columns]
-    return Frame(*_brink.read(path, array, format, dim, columns, drop_z))
+    points, attributes, time, file_rho = _brink.read(path, array, format, dim, columns, drop_z)
+    return Frame(points, attributes, time, *(file_rho or ()))
 
 
 def estimate_rho(points):
     """Estimates rho from the sampling alone, in the points' length unit: 2 x the median, over the
     particles, of the distance to the (2 dim)-th nearest other particle (the 4th in 2-D, the 6th in
     3-D): 2 s on a lattice of spacing s. What ``brink detect --rho auto`` uses when a file carries no
-    smoothing length h; calibrated and its failures described in docs/choosing_rho.md. A PySPH frame
-    carries h: prefer ``numpy.median(attributes["h"])``.
+    smoothing length h, and rho="auto" everywhere; calibrated and its failures described in
+    docs/choosing_rho.md. A PySPH frame carries h: brink.read(path).rho takes it, as --rho auto does.
 
     Raises:
         brink.InputError (ValueError) for fewer than 2 dim + 1 points, non-finite coordinates, or a
@@ -317,7 +387,8 @@ def boundary_normals(points, is_boundary, rho, h=0.0, support=3.0, threads=0):
     Args:
         points: (N, 2) or (N, 3) positions, as detect() takes them.
         is_boundary: (N,) flags, e.g. from detect().
-        rho: the sampling radius the boundary was found with (the points' length unit).
+        rho: the sampling radius the boundary was found with (the points' length unit), or "auto" as
+            detect() takes it.
         h: smoothing length of the Gaussian exp(-r^2 / h^2), same unit; 0 = rho.
         support: the kernel is cut at support * h, in [1, 10].
         threads: 0 = all cores; the result does not depend on it.
@@ -329,6 +400,7 @@ def boundary_normals(points, is_boundary, rho, h=0.0, support=3.0, threads=0):
     Raises:
         brink.InputError (ValueError) for bad points, a flag count other than N, an option out of range.
     """
+    rho = _guards.resolve_rho(points, rho)
     return _brink.boundary_normals(points, is_boundary, rho, h, support, threads)
 
 
@@ -348,8 +420,10 @@ def reconstruct_surface(points, rho, is_boundary=None, normals=None, method="hpr
 
     Args:
         points: (N, 3) positions (3D only), in any length unit.
-        rho: sampling radius, in the points' length unit.
-        is_boundary: (N,) flags; None = detect(points, rho, method, threads=threads).
+        rho: sampling radius, in the points' length unit, or "auto" as detect() takes it (estimated
+            once, for the detection, the normals and the surface).
+        is_boundary: (N,) flags; None = detect(points, rho, method, threads=threads), which warns as
+            detect() does.
         normals: (N, 3) outward normals; None = boundary_normals(points, is_boundary, rho, normal_h).
         surface: "apss", "imls" or "poisson".
         depth: poisson: octree depth, 1 to 14; 0 = the smallest whose finest cell is at most
@@ -367,8 +441,9 @@ def reconstruct_surface(points, rho, is_boundary=None, normals=None, method="hpr
         the fluid, stats (octree depth, field values computed, removed parts, seconds).
 
     Raises:
-        brink.InputError (ValueError) for 2D points, bad options, fewer than 8 oriented boundary particles,
-        boundary particles on one plane, or every particle being boundary (rho too small);
+        brink.InputError (ValueError) for 2D points, planar 3-D points (as detect()), a bad rho, bad
+        options, fewer than 8 oriented boundary particles, boundary particles on one plane, or every
+        particle being boundary (rho too small);
         brink.InternalError (RuntimeError) when Poisson's library fails or its module
         (libbrink_open3d.so, found in the build tree or <prefix>/lib/brink, or at $BRINK_POISSON_MODULE)
         cannot be loaded.
@@ -377,8 +452,9 @@ def reconstruct_surface(points, rho, is_boundary=None, normals=None, method="hpr
         >>> mesh = brink.reconstruct_surface(points, rho=0.3027)
         >>> brink.inspect_mesh(mesh)["closed"], brink.write_mesh("bunny.obj", mesh)  # doctest: +SKIP
     """
+    rho = _guards.resolve_rho(points, rho)
     if is_boundary is None:
-        is_boundary = detect(points, rho, method, threads=threads)
+        is_boundary = _flags(points, rho, method, {"threads": threads}, above=1)
     if normals is None:
         normals = boundary_normals(points, is_boundary, rho, h=normal_h, threads=threads)
     return _brink.reconstruct_surface(points, is_boundary, normals, rho, surface, depth, cell_size, kernel,
@@ -388,8 +464,10 @@ def reconstruct_surface(points, rho, is_boundary=None, normals=None, method="hpr
 def colorfield_surface(points, rho, h=0.0, iso=0.5, cell_size=0.5, threads=0):
     """The usual SPH surface, for comparison (the paper's Fig. 13 baseline): the normalised colour field
     of all particles (cubic spline of smoothing length h, 0 = rho) contoured at `iso` on a grid of
-    spacing cell_size * rho by marching tetrahedra. (N, 3) points only. Returns a brink.Mesh, closed
-    and manifold by construction. Raises brink.InputError (ValueError) for bad points or options."""
+    spacing cell_size * rho by marching tetrahedra. (N, 3) points only; rho may be "auto" as detect()
+    takes it. Returns a brink.Mesh, closed and manifold by construction. Raises brink.InputError
+    (ValueError) for bad points (planar ones too, as detect()), a bad rho or bad options."""
+    rho = _guards.resolve_rho(points, rho)
     return _brink.colorfield_surface(points, rho, h, iso, cell_size, threads)
 
 
@@ -426,8 +504,10 @@ def reconstruct_curves(points, rho, is_boundary=None, normals=None, method="hpr"
 
     Args:
         points: (N, 2) positions (2D only).
-        rho: sampling radius, in the points' length unit.
-        is_boundary: (N,) flags; None = detect(points, rho, method, threads=threads).
+        rho: sampling radius, in the points' length unit, or "auto" as detect() takes it (estimated
+            once, for the detection, the normals and the curves).
+        is_boundary: (N,) flags; None = detect(points, rho, method, threads=threads), which warns as
+            detect() does.
         normals: (N, 2) outward normals; None = boundary_normals(points, is_boundary, rho, normal_h).
         field: "apss" (circles fitted locally, the default), "imls" (tangent lines averaged) or "rbf"
             (the paper's thin-plate RBF with off-surface points; at most 4000 boundary particles).
@@ -447,8 +527,9 @@ def reconstruct_curves(points, rho, is_boundary=None, normals=None, method="hpr"
         >>> curves = brink.reconstruct_curves(points, rho=0.0171)
         >>> curves.area, brink.write_curves("disk.vtk", curves)  # doctest: +SKIP
     """
+    rho = _guards.resolve_rho(points, rho)
     if is_boundary is None:
-        is_boundary = detect(points, rho, method, threads=threads)
+        is_boundary = _flags(points, rho, method, {"threads": threads}, above=1)
     if normals is None:
         normals = boundary_normals(points, is_boundary, rho, h=normal_h, threads=threads)
     return _brink.reconstruct_curves(points, is_boundary, normals, rho, field,
@@ -474,7 +555,9 @@ def detect_share(points, owned_count, frame_lower, rho, method="hpr", **options)
         frame_lower: the lower corner of the whole frame, one value per axis: the minimum over every
             process (with mpi4py: comm.allreduce(points[:owned_count].min(axis=0), op=MPI.MIN)). It
             anchors the method's grid, so it must be the same on every process.
-        rho, method, **options: as detect(); "hpr" and "exact" have a share version.
+        rho, method, **options: as detect(); "hpr" and "exact" have a share version. rho must be a
+            number, the same on every process: "auto" is refused (brink.estimate_rho on the whole
+            frame gives one).
 
     Returns:
         (owned_count,) bool numpy array, True = boundary.
@@ -487,6 +570,9 @@ def detect_share(points, owned_count, frame_lower, rho, method="hpr", **options)
         >>> layer = brink.ghost_layer(rho=1.0)   # {'cells': 5, 'cell_edge': 2.0, 'width': 12.0}
         >>> flags = brink.detect_share(np.vstack([mine, ghosts]), len(mine), lower, rho=1.0)  # doctest: +SKIP
     """
+    rho = _guards.refuse_auto(rho, "cannot be used by detect_share: an estimate from each process's "
+                              "share could differ between processes; estimate rho once over the whole "
+                              "frame (brink.estimate_rho) and pass the number")
     return _brink.detect_share(points, owned_count, list(frame_lower), rho, method, options)
 
 
@@ -494,5 +580,8 @@ def ghost_layer(rho, method="hpr", **options):
     """The ghosts a share needs, as a dict: 'cells' (layers of the method's grid cells around each
     owned particle's cell), 'cell_edge' (2 rho for HPR and exact) and 'width' ((cells + 1) * cell_edge:
     every particle within this distance, per axis, of an owned particle suffices; add 1% for rounding).
-    Raises brink.InputError for a method without a share version and for bad options."""
+    Raises brink.InputError for a method without a share version, bad options and rho="auto" (there
+    are no points to estimate it from)."""
+    rho = _guards.refuse_auto(rho, "cannot be used by ghost_layer: there are no points to estimate rho "
+                              "from; pass the number, e.g. brink.estimate_rho(points)")
     return _brink.ghost_layer(rho, method, options)

@@ -23,9 +23,11 @@ py::tuple read(const std::filesystem::path& path, const std::optional<std::strin
   if (columns) options.columns = *columns;
   options.drop_z = drop_z;
   io::ParticleData data;
+  std::optional<RhoChoice> file_rho;  // what --rho auto takes from the file, before the sampling
   {
     py::gil_scoped_release release;
     data = io::read_particles(path, options);
+    file_rho = rho_from_attributes(data);
   }
   const auto count = static_cast<py::ssize_t>(data.size());
   py::dict attributes;
@@ -37,7 +39,8 @@ py::tuple read(const std::filesystem::path& path, const std::optional<std::strin
     attributes[py::str(values.info.name)] = column;
   }
   py::array points = adopt(std::move(data.coordinates), py::dtype("float64"), {count, data.dim});
-  return py::make_tuple(points, attributes, data.time ? py::object(py::float_(*data.time)) : py::none());
+  return py::make_tuple(points, attributes, data.time ? py::object(py::float_(*data.time)) : py::none(),
+                        file_rho ? py::object(py::make_tuple(file_rho->rho, file_rho->source)) : py::none());
 }
 
 // A numpy array in native byte order and C order, bools as uint8, for the library to copy from.

@@ -45,11 +45,22 @@ py::object to_python(const ParameterValue& value, ParameterInfo::Kind kind) {
 
 }  // namespace
 
-void set_parameters(MethodOptions& options, const py::dict& parameters) {
+Assignments assignments(const py::dict& parameters) {
+  Assignments out;
   for (const auto& [key, value] : parameters) {
-    const auto name = py::str(key).cast<std::string>();
-    set_parameter(options, name, to_parameter_value(name, value));
+    auto name = py::str(key).cast<std::string>();
+    ParameterValue converted = to_parameter_value(name, value);
+    out.emplace_back(std::move(name), std::move(converted));
   }
+  return out;
+}
+
+void set_parameters(MethodOptions& options, const Assignments& parameters) {
+  for (const auto& [name, value] : parameters) set_parameter(options, name, value);
+}
+
+void set_parameters(MethodOptions& options, const py::dict& parameters) {
+  set_parameters(options, assignments(parameters));
 }
 
 MethodOptions make_options(const std::string& method, double rho, const py::dict& parameters) {

@@ -4,6 +4,8 @@
 #include <pybind11/pybind11.h>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "brink/method.hpp"
 
@@ -19,6 +21,12 @@ MethodOptions make_options(const std::string& method, double rho, const py::dict
 
 // Sets each entry of `parameters` on `options`, as make_options() does.
 void set_parameters(MethodOptions& options, const py::dict& parameters);
+
+// The entries of `parameters` as the library's values, to set later without the GIL (a Detector with
+// rho="auto" sets them again on every frame's defaults). TypeError as make_options().
+using Assignments = std::vector<std::pair<std::string, ParameterValue>>;
+Assignments assignments(const py::dict& parameters);
+void set_parameters(MethodOptions& options, const Assignments& parameters);
 
 // Every named parameter of the options' method with its current value: float, int (integer
 // parameters), bool or str.

@@ -9,6 +9,7 @@
 #include "brink/exact.hpp"
 #include "brink/method.hpp"
 #include "brink/metrics.hpp"
+#include "guards.hpp"
 #include "method_options.hpp"
 
 namespace brink::python {
@@ -95,6 +96,7 @@ std::vector<Score> run_compare(py::handle points, double rho,
   truth.rho = rho;
   truth.threads = threads;
   const Points view = points_view(points);
+  refuse_planar(view);
   Comparison comparison;
   {
     py::gil_scoped_release release;
@@ -117,6 +119,7 @@ void register_scores(py::module_& m) {
         options.tie_tolerance = tie_tolerance;
         options.threads = threads;
         const Points view = points_view(points);
+        refuse_planar(view);
         std::vector<std::uint8_t> flags;
         {
           py::gil_scoped_release release;

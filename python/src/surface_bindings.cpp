@@ -10,6 +10,7 @@
 #include "brink/mesh_io.hpp"
 #include "brink/normals.hpp"
 #include "brink/surface.hpp"
+#include "guards.hpp"
 
 namespace brink::python {
 namespace {
@@ -115,6 +116,7 @@ Attributes:
          int depth, double cell_size, double kernel, double band, double offset, std::size_t min_component,
          int threads) {
         const Points view = points_view(points);
+        refuse_planar(view);
         const Flags boundary = flags_view(flags, "is_boundary");
         const Vectors oriented = normals_view(normals, "(N, dim)");
         SurfaceOptions options;
@@ -148,6 +150,7 @@ Attributes:
       "colorfield_surface",
       [](py::handle points, double rho, double h, double iso, double cell_size, int threads) {
         const Points view = points_view(points);
+        refuse_planar(view);
         ColorFieldOptions options;
         options.rho = rho;
         options.h = h;

@@ -144,20 +144,12 @@ void add_method_option(CLI::App* cmd, std::string& method, const std::string& wh
 
 io::ParticleData read_input(const std::string& path, const CommonArgs& args) {
   io::ParticleData data = io::read_particles(path, args.read_options());
-  if (data.dim == 3) {
-    const int axis = constant_axis(data.coordinates, 3);
-    if (axis >= 0) {
-      const char name = "xyz"[axis];
-      throw InputError(fmt::format("{}: planar: every particle has {} = {}, and a 3-D run would flag every "
-                                   "particle; use --dim 2",
-                                   path, name, data.coordinates[static_cast<std::size_t>(axis)]));
-    }
-  }
+  naming_file(path, [&] { refuse_planar(data.coordinates, data.dim, kPlanarRemedy); });
   return data;
 }
 
 void warn_boundary_fraction(const std::string& path, std::size_t boundary, std::size_t total, double rho) {
-  const std::string warning = boundary_fraction_warning(boundary, total, rho);
+  const std::string warning = boundary_fraction_warning(boundary, total, rho, "--rho auto");
   if (warning.empty()) return;
   fmt::print(stderr, "brink: warning: {}: {}\n", path, warning);
   std::fflush(stderr);

@@ -59,6 +59,9 @@ void add_common_options(CLI::App* cmd, CommonArgs& args);
 // Adds --method (any registered method, case-insensitive) storing the name in `method`.
 void add_method_option(CLI::App* cmd, std::string& method, const std::string& what);
 
+// The way out of brink::refuse_planar's refusal, in the CLI's terms.
+inline constexpr const char* kPlanarRemedy = "use --dim 2";
+
 // Reads a particle file; errors name the file. 3-D data with a constant coordinate is refused (a 3-D run
 // would flag every particle), naming the coordinate and the way out (--dim 2).
 io::ParticleData read_input(const std::string& path, const CommonArgs& args);

@@ -12,6 +12,7 @@
 
 #include "brink/error.hpp"
 #include "brink/io.hpp"
+#include "brink/sampling.hpp"
 #include "cli/frame_outputs.hpp"
 #include "cli/mpi_cli.hpp"
 #include "cli/paths.hpp"
@@ -161,10 +162,7 @@ void detect_distributed(const DistributedFrame& frame, const CommonArgs& common,
     if (!share.per_rank || dim != 3) return;
     for (int axis = 0; axis < 3; ++axis)
       if (share.lower[axis] == share.upper[axis])
-        throw InputError(
-            fmt::format("{}: planar: every particle has {} = {}, and a 3-D run would flag every "
-                        "particle; use --dim 2",
-                        frame.input, "xyz"[axis], share.lower[axis]));
+        throw InputError(frame.input + ": " + planar_message(axis, share.lower[axis], kPlanarRemedy));
   });
   const MethodOptions options = common.options(method, rho);
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "brink/error.hpp"
 #include "brink/sampling.hpp"
 #include "io/attribute_store.hpp"
 
@@ -54,11 +55,15 @@ std::optional<RhoChoice> rho_from_attributes(const io::ParticleData& data) {
   return std::nullopt;
 }
 
+RhoChoice rho_from_sampling(std::span<const double> coordinates, int dim) {
+  return {estimate_rho(coordinates, dim),
+          fmt::format("estimated from the sampling (2 x the median distance to the {}th nearest particle)",
+                      2 * dim)};
+}
+
 RhoChoice choose_rho(const io::ParticleData& data) {
   if (auto from_file = rho_from_attributes(data)) return *from_file;
-  return {estimate_rho(data.coordinates, data.dim),
-          fmt::format("estimated from the sampling (2 x the median distance to the {}th nearest particle)",
-                      2 * data.dim)};
+  return rho_from_sampling(data.coordinates, data.dim);
 }
 
 int constant_axis(std::span<const double> coordinates, int dim) {
@@ -72,20 +77,31 @@ int constant_axis(std::span<const double> coordinates, int dim) {
   return -1;
 }
 
-std::string boundary_fraction_warning(std::size_t boundary, std::size_t total, double rho) {
+std::string planar_message(int axis, double value, std::string_view remedy) {
+  return fmt::format("planar: every particle has {} = {}, and a 3-D run would flag every particle; {}",
+                     "xyz"[axis], value, remedy);
+}
+
+void refuse_planar(std::span<const double> coordinates, int dim, std::string_view remedy) {
+  if (dim != 3) return;
+  if (const int axis = constant_axis(coordinates, 3); axis >= 0)
+    throw InputError(planar_message(axis, coordinates[static_cast<std::size_t>(axis)], remedy));
+}
+
+std::string boundary_fraction_warning(std::size_t boundary, std::size_t total, double rho,
+                                      std::string_view rho_auto) {
   if (total < 1000) return {};
   const double fraction = static_cast<double>(boundary) / static_cast<double>(total);
   if (fraction > 0.9)
     return fmt::format(
         "{} of {} particles ({:.1f}%) are boundary: rho = {:g} is probably below the particle spacing (a "
-        "particle radius given instead of the smoothing length h? brink's rho is h, about 2 radii; try --rho "
-        "auto)",
-        boundary, total, 100 * fraction, rho);
+        "particle radius given instead of the smoothing length h? brink's rho is h, about 2 radii; try {})",
+        boundary, total, 100 * fraction, rho, rho_auto);
   if (fraction < 0.001)
     return fmt::format(
         "only {} of {} particles ({:.2f}%) are boundary: rho = {:g} is probably far above the particle "
-        "spacing (try --rho auto)",
-        boundary, total, 100 * fraction, rho);
+        "spacing (try {})",
+        boundary, total, 100 * fraction, rho, rho_auto);
   return {};
 }
 

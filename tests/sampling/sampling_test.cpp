@@ -111,14 +111,30 @@ TEST(ConstantAxis, FindsTheFlatCoordinate) {
 }
 
 TEST(BoundaryFractionWarning, FlagsOnlyImplausibleFractions) {
-  EXPECT_NE(boundary_fraction_warning(4169, 4169, 0.0125).find("below the particle spacing"),
+  EXPECT_NE(boundary_fraction_warning(4169, 4169, 0.0125, "--rho auto").find("below the particle spacing"),
             std::string::npos);
-  EXPECT_NE(boundary_fraction_warning(901, 1000, 1).find("90.1%"), std::string::npos);
-  EXPECT_EQ(boundary_fraction_warning(900, 1000, 1), "");
-  EXPECT_EQ(boundary_fraction_warning(1, 1000, 1), "");
-  EXPECT_NE(boundary_fraction_warning(0, 1000, 1).find("far above"), std::string::npos);
-  EXPECT_NE(boundary_fraction_warning(9, 10000, 1).find("far above"), std::string::npos);
-  EXPECT_EQ(boundary_fraction_warning(999, 999, 1), "");  // small sets: no verdict
+  EXPECT_NE(boundary_fraction_warning(901, 1000, 1, "--rho auto").find("90.1%"), std::string::npos);
+  EXPECT_EQ(boundary_fraction_warning(900, 1000, 1, "--rho auto"), "");
+  EXPECT_EQ(boundary_fraction_warning(1, 1000, 1, "--rho auto"), "");
+  EXPECT_NE(boundary_fraction_warning(0, 1000, 1, "--rho auto").find("far above"), std::string::npos);
+  EXPECT_NE(boundary_fraction_warning(9, 10000, 1, "--rho auto").find("far above"), std::string::npos);
+  EXPECT_EQ(boundary_fraction_warning(999, 999, 1, "--rho auto"), "");  // small sets: no verdict
+  // The caller's own way to ask for the estimate is the one suggested.
+  EXPECT_NE(boundary_fraction_warning(0, 1000, 1, "rho='auto'").find("(try rho='auto')"), std::string::npos);
+}
+
+TEST(RefusePlanar, NamesTheAxisTheValueAndTheCallersRemedy) {
+  std::vector<double> c = lattice(4, 3, 1.0);
+  EXPECT_NO_THROW(refuse_planar(c, 3, "x"));
+  for (std::size_t i = 1; i < c.size(); i += 3) c[i] = 0.5;
+  try {
+    refuse_planar(c, 3, "use --dim 2");
+    FAIL() << "planar data accepted";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "planar: every particle has y = 0.5, and a 3-D run would flag every particle; use --dim 2");
+  }
+  EXPECT_NO_THROW(refuse_planar(std::vector<double>{0, 0, 1, 0}, 2, "x"));  // 2-D: nothing to refuse
 }
 
 }  // namespace
