@@ -63,5 +63,5 @@ def test_bad_options_fail_in_the_constructor_or_at_the_first_frame():
     with pytest.raises(ValueError):
         brink.Detector(0.1, method="nope")
     detector = brink.Detector(-1.0)
-    with pytest.raises(ValueError, match="rho"):
-        detector.detect(np.zeros((10, 3)))
+    with pytest.raises(ValueError, match="rho"):  # points off any plane: planar ones are refused first
+        detector.detect(np.random.default_rng(0).random((10, 3)))

@@ -24,3 +24,7 @@ def test_installed_package_imports_and_detects(tmp_path):
     location, count = done.stdout.split()
     assert pathlib.Path(location).is_relative_to(site)
     assert 0 < int(count) <= 500
+    # The type stubs come along, for a type checker to find.
+    source = pathlib.Path(__file__).resolve().parents[1] / "brink"
+    for name in ("__init__.pyi", "py.typed"):
+        assert (site / "brink" / name).read_bytes() == (source / name).read_bytes(), name
