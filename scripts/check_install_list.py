@@ -150,7 +150,11 @@ class Imports(ast.NodeVisitor):
     def visit_Call(self, node):
         name = getattr(node.func, "attr", getattr(node.func, "id", None))
         if name in GUARD_CALLS and node.args and isinstance(node.args[0], ast.Constant):
-            self.guarded_names.add(str(node.args[0].value).split(".")[0])
+            top = str(node.args[0].value).split(".")[0]
+            self.guarded_names.add(top)
+            if name == "importorskip":  # an import too: the test runs only where it is installed
+                line, guarded = self.found.get(top, (node.lineno, True))
+                self.found[top] = (min(line, node.lineno), guarded)
         self.generic_visit(node)
 
 

@@ -26,6 +26,7 @@ packages=(
   python3-pysph python3-open3d                      # the Python examples (run by ctest python_pytest)
   python3-matplotlib                                # python/tests/test_curves.py's point-in-polygon
   python3-venv python3-setuptools python3-wheel     # pip install . into a venv (python/tests/test_wheel.py)
+  python3-mypy                                      # a type checker reads the stubs (test_stubs.py)
   libopen3d-dev                                     # surface reconstruction
   libopenmpi-dev openmpi-bin                        # BRINK_MPI: mpirun -np P brink ... (ctest -L mpi)
   zlib1g-dev libzip-dev                             # .bgeo.gz (gzip) and .npz (zip archives) input/output
