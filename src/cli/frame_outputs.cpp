@@ -71,16 +71,28 @@ void write_frame_outputs(const std::string& input, const fs::path& output, const
     std::iota(index.begin(), index.end(), std::uint64_t{0});
     const io::ParticleData indexed = with_input_index(data, index);
     const fs::path piece = pvtu_piece(output, 0);
-    create_output_dir(piece.parent_path());
-    written.write(piece, indexed, labels, write);
-    if (also) also(written);
-    written.commit();
+    const fs::path folder = piece.parent_path();
+    std::error_code ec;
+    const bool made = !fs::exists(folder, ec);
+    create_output_dir(folder);
+    // A failed write (a full disk, `ulimit -f`) leaves no empty folder behind, as the MPI driver does.
+    const auto remove_folder = [&] {
+      if (made) fs::remove(folder, ec);  // only when empty
+    };
+    try {
+      written.write(piece, indexed, labels, write);
+      if (also) also(written);
+      written.commit();
+    } catch (...) {
+      remove_folder();
+      throw;
+    }
     try {
       const std::vector<io::PieceArray> arrays = io::piece_arrays(piece, indexed, labels);
       io::write_pvtu_index(output, std::span<const fs::path>(&piece, 1), arrays);
     } catch (...) {
-      std::error_code ec;
       fs::remove(piece, ec);
+      remove_folder();
       throw;
     }
     remove_stale_pieces(output, std::span<const fs::path>(&piece, 1));

@@ -1,5 +1,6 @@
 // brink: boundary particles of particle fluids. The commands are thin calls into the library.
 #include <fmt/format.h>
+#include <signal.h>
 
 #include <cstdio>
 #include <exception>
@@ -26,6 +27,9 @@ int run(int argc, char** argv) {
   brink::cli::register_compare(app);
   brink::cli::register_reconstruct(app);
   brink::io::remove_temporaries_on_signals();  // Ctrl-C during a write leaves no temporary behind
+  // Past `ulimit -f`, SIGXFSZ would kill brink mid-write with no message and its temporary left; ignored,
+  // the write fails with EFBIG, which AtomicFile reports naming the output, and removes the temporary.
+  ::signal(SIGXFSZ, SIG_IGN);
   // CLI11 answers a mistyped subcommand with "A subcommand is required" and a mistyped option with
   // the required option then missing: name the typo, and the nearest valid name.
   if (const auto message = brink::cli::unknown_name_message(app, argc, argv)) {

@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <limits.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <array>
@@ -90,6 +91,26 @@ void remove_stale_temporaries(const std::filesystem::path& directory, std::strin
   ::closedir(dir);
 }
 
+// What `mode` is when not a regular file ("" when it is one, or a directory: refused elsewhere).
+const char* special_kind(mode_t mode) {
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "";
+}
+
+// The rename would replace a FIFO, device or socket (or what a symlink points to is one) by a regular
+// file: a named pipe a reader waits on, or a device node, would silently become a file. Refused.
+void refuse_special_target(const std::filesystem::path& target) {
+  struct stat info {};
+  if (::lstat(target.c_str(), &info) != 0) return;  // not there yet: a new file
+  if (S_ISLNK(info.st_mode) && ::stat(target.c_str(), &info) != 0) return;  // dangling: replaced
+  const std::string_view kind = special_kind(info.st_mode);
+  if (!kind.empty())
+    throw_input(target, "not a regular file ({}): brink writes only regular files", kind);
+}
+
 }  // namespace
 
 std::string temporary_name(std::string_view target_name, long pid, unsigned serial) {
@@ -112,6 +133,7 @@ AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)
                 std::filesystem::exists(directory, ec) ? "is not a directory" : "does not exist");
   if (std::filesystem::is_directory(target_, ec)) throw_input(target_, "cannot write: it is a directory");
   if (target_.filename().empty()) throw_input(target_, "cannot write: no file name");
+  refuse_special_target(target_);
 
   const std::string filename = target_.filename().string();
   remove_stale_temporaries(directory, filename);
@@ -154,6 +176,9 @@ void AtomicFile::write_all(const char* data, std::size_t size) {
     const ssize_t put = ::write(fd_, data + done, size - done);
     if (put < 0) {
       if (errno == EINTR) continue;
+      // EFBIG: RLIMIT_FSIZE with SIGXFSZ ignored (the CLI ignores it so that this is reported).
+      if (errno == EFBIG)
+        throw_input(target_, "byte {}: write failed: file size limit exceeded (ulimit -f)", written_ + done);
       throw_input(target_, "byte {}: write failed: {}", written_ + done, std::strerror(errno));
     }
     done += static_cast<std::size_t>(put);
@@ -174,6 +199,7 @@ void AtomicFile::finish() {
 
 void AtomicFile::commit() {
   finish();
+  refuse_special_target(target_);  // again: one may have been put there while brink wrote
   if (::rename(temporary_.c_str(), target_.c_str()) != 0)
     throw_input(target_, "cannot rename the finished temporary file onto it: {}", std::strerror(errno));
   committed_ = true;

@@ -35,6 +35,7 @@ class Handle {
   ~Handle() {
     if (id_ >= 0) close_(id_);
   }
+  Handle(Handle&& other) noexcept : id_(other.id_), close_(other.close_) { other.id_ = -1; }
   Handle(const Handle&) = delete;
   Handle& operator=(const Handle&) = delete;
   hid_t get() const { return id_; }
@@ -89,15 +90,63 @@ AddressRange address_range(hid_t file) {
   return range;
 }
 
+// The file an external link names ("" when its value cannot be read).
+std::string external_file(hid_t location, const char* name, const H5L_info_t& info) {
+  std::vector<char> value(info.u.val_size + 1, '\0');
+  const char* file = nullptr;
+  const char* object = nullptr;
+  unsigned flags = 0;
+  if (H5Lget_val(location, name, value.data(), value.size(), H5P_DEFAULT) < 0 ||
+      H5Lunpack_elink_val(value.data(), info.u.val_size, &flags, &file, &object) < 0 || file == nullptr)
+    return "";
+  return file;
+}
+
 // Checks the header of the object `name` links to before libhdf5 loads it (Hdf5MetadataCheck's
-// object_header() says why). Soft links and missing names are left to the open that follows.
-void check_link_target(Hdf5MetadataCheck& metadata, hid_t location, const char* name,
-                       const AddressRange& range, const std::string& where) {
+// object_header() says why), and refuses an external link: libhdf5 would open whatever file it
+// names (a FIFO that never answers, a file not meant to be read). Soft links and missing names are
+// left to the open that follows (whose access list refuses external links on the way: link_access()).
+void check_link_target(Hdf5MetadataCheck& metadata, const std::filesystem::path& path, hid_t location,
+                       const char* name, const AddressRange& range, const std::string& where) {
   H5L_info_t info;
-  if (H5Lexists(location, name, H5P_DEFAULT) <= 0 || H5Lget_info(location, name, &info, H5P_DEFAULT) < 0 ||
-      info.type != H5L_TYPE_HARD)
+  if (H5Lexists(location, name, H5P_DEFAULT) <= 0 || H5Lget_info(location, name, &info, H5P_DEFAULT) < 0)
     return;
+  if (info.type == H5L_TYPE_EXTERNAL)
+    throw_input(path, "{}: an external link (to file '{}'): brink reads only the file it is given", where,
+                external_file(location, name, info));
+  if (info.type != H5L_TYPE_HARD) return;
   metadata.object_header(range.base + info.u.address, range.end, where);
+}
+
+// Fails the traversal of any external link, before libhdf5 opens the file it names.
+herr_t refuse_external_link(const char*, const char*, const char*, const char*, unsigned*, hid_t, void*) {
+  return -1;
+}
+
+// An access property list of `kind` (H5P_DATASET_ACCESS, H5P_GROUP_ACCESS) under which no external
+// link is followed: a soft link can lead through one that check_link_target never saw.
+hid_t link_access(const std::filesystem::path& path, hid_t kind) {
+  const hid_t list = H5Pcreate(kind);
+  if (list < 0 || H5Pset_elink_cb(list, refuse_external_link, nullptr) < 0) {
+    if (list >= 0) H5Pclose(list);
+    throw_internal(path, "cannot set up HDF5 link access");
+  }
+  return list;
+}
+
+// Refuses a dataset whose values live outside the file: external storage (raw data in other files,
+// which could be /etc/passwd, /dev/zero or a FIFO) or a virtual dataset (its values mapped from other
+// datasets, in this file or others). Checked right after the open, before anything reads the values.
+void check_storage(const std::filesystem::path& path, hid_t dataset, const std::string& where) {
+  const Handle create(H5Dget_create_plist(dataset), H5Pclose);
+  if (!create.valid()) throw_input(path, "{}: cannot read its creation properties (damaged file)", where);
+  const int external = H5Pget_external_count(create.get());
+  if (external != 0)
+    throw_input(path, "{}: its values are stored in {} external file(s) (HDF5 external storage): brink "
+                "reads only the file it is given", where, external < 0 ? 0 : external);
+  if (H5Pget_layout(create.get()) == H5D_VIRTUAL)
+    throw_input(path, "{}: a virtual dataset (its values are mapped from other datasets): brink reads "
+                "only datasets stored in the file", where);
 }
 
 struct Native {
@@ -193,10 +242,18 @@ class PysphFile {
   // Reads `count` values from `dataset` as `memory` type into `out`: all of them, or the range's.
   bool read_values(hid_t dataset, hid_t memory, void* out) const;
 
+  // Opens the dataset or group `name` of `location` after check_link_target (and, for a dataset,
+  // check_storage); `where` names it in messages. Invalid handle when it cannot be opened.
+  Handle open_dataset(hid_t location, const char* name, const std::string& where);
+  Handle open_group(hid_t location, const char* name, const std::string& where);
+  // The frame's time, from /solver_data or the root group.
+  std::optional<double> solver_time(hid_t file);
+
   const std::filesystem::path& path_;
   const ReadOptions& options_;
   std::unique_ptr<Hdf5MetadataCheck> metadata_;  // brink's own checks, before libhdf5 reads (read())
   AddressRange addresses_;  // where the file's object headers may lie (check_link_target)
+  std::unique_ptr<Handle> datasets_, groups_;  // access lists that follow no external link (link_access())
   std::optional<Range> range_;
   Hdf5Shape* shape_;  // set: only the shape is wanted (the first particle is read to check the datasets)
 };
@@ -212,14 +269,26 @@ bool PysphFile::read_values(hid_t dataset, hid_t memory, void* out) const {
   return H5Dread(dataset, memory, memory_space.get(), file_space.get(), H5P_DEFAULT, out) >= 0;
 }
 
+Handle PysphFile::open_dataset(hid_t location, const char* name, const std::string& where) {
+  check_link_target(*metadata_, path_, location, name, addresses_, where);
+  Handle dataset(H5Dopen2(location, name, datasets_->get()), H5Dclose);
+  if (dataset.valid()) check_storage(path_, dataset.get(), where);
+  return dataset;
+}
+
+Handle PysphFile::open_group(hid_t location, const char* name, const std::string& where) {
+  check_link_target(*metadata_, path_, location, name, addresses_, where);
+  return Handle(H5Gopen2(location, name, groups_->get()), H5Gclose);
+}
+
 // PySPH's solver writes the frame's time as the attribute t of /solver_data; older files and other
 // writers put it on the root group. Absent or not a number: no time.
-std::optional<double> solver_time(Hdf5MetadataCheck& metadata, hid_t file) {
+std::optional<double> PysphFile::solver_time(hid_t file) {
   for (const char* group_name : {"/solver_data", "/"}) {
     if (std::string_view(group_name) != "/" && H5Lexists(file, group_name, H5P_DEFAULT) <= 0) continue;
-    if (std::string_view(group_name) != "/")
-      check_link_target(metadata, file, group_name, address_range(file), group_name);
-    const Handle group(H5Gopen2(file, group_name, H5P_DEFAULT), H5Gclose);
+    const Handle group = std::string_view(group_name) != "/"
+                             ? open_group(file, group_name, group_name)
+                             : Handle(H5Gopen2(file, group_name, groups_->get()), H5Gclose);
     if (!group.valid() || H5Aexists(group.get(), "t") <= 0) continue;
     const Handle attribute(H5Aopen(group.get(), "t", H5P_DEFAULT), H5Aclose);
     const Handle space(H5Aget_space(attribute.get()), H5Sclose);
@@ -239,8 +308,7 @@ std::optional<double> solver_time(Hdf5MetadataCheck& metadata, hid_t file) {
 std::vector<double> PysphFile::read_position(hid_t arrays, const std::string& name,
                                              std::optional<std::size_t> expected) {
   const std::string where = dataset_path(name);
-  check_link_target(*metadata_, arrays, name.c_str(), addresses_, where);
-  const Handle dataset(H5Dopen2(arrays, name.c_str(), H5P_DEFAULT), H5Dclose);
+  const Handle dataset = open_dataset(arrays, name.c_str(), where);
   if (!dataset.valid()) throw_input(path_, "{}: no such dataset", where);
   const auto native = native_type(dataset.get());
   const auto length = length_1d(dataset.get());
@@ -276,25 +344,23 @@ ParticleData PysphFile::read() {
   if (!file.valid()) throw_input(path_, "cannot open as HDF5 (damaged or truncated file)");
 
   addresses_ = address_range(file.get());
-  check_link_target(*metadata_, file.get(), "/particles", addresses_, "/particles");
-  const Handle particles(H5Gopen2(file.get(), "/particles", H5P_DEFAULT), H5Gclose);
+  datasets_ = std::make_unique<Handle>(link_access(path_, H5P_DATASET_ACCESS), H5Pclose);
+  groups_ = std::make_unique<Handle>(link_access(path_, H5P_GROUP_ACCESS), H5Pclose);
+  const Handle particles = open_group(file.get(), "/particles", "/particles");
   if (!particles.valid()) throw_input(path_, "/particles: no such group (not a PySPH output file?)");
   const std::string group_path = "/particles/" + options_.array;
-  check_link_target(*metadata_, particles.get(), options_.array.c_str(), addresses_, group_path);
-  const Handle group(H5Gopen2(particles.get(), options_.array.c_str(), H5P_DEFAULT), H5Gclose);
+  const Handle group = open_group(particles.get(), options_.array.c_str(), group_path);
   if (!group.valid()) {
     std::string found;
     for (const std::string& name : link_names(particles.get())) found += (found.empty() ? "" : ", ") + name;
     throw_input(path_, "{}: no such particle array (the file has: {})", group_path,
                 found.empty() ? "none" : found);
   }
-  check_link_target(*metadata_, group.get(), "arrays", addresses_, group_path + "/arrays");
-  const Handle arrays(H5Gopen2(group.get(), "arrays", H5P_DEFAULT), H5Gclose);
+  const Handle arrays = open_group(group.get(), "arrays", group_path + "/arrays");
   if (!arrays.valid()) throw_input(path_, "{}/arrays: no such group", group_path);
 
   // The file's particle count (x's length) checks the other datasets; a range reads fewer.
-  check_link_target(*metadata_, arrays.get(), "x", addresses_, dataset_path("x"));
-  const Handle x_set(H5Dopen2(arrays.get(), "x", H5P_DEFAULT), H5Dclose);
+  const Handle x_set = open_dataset(arrays.get(), "x", dataset_path("x"));
   const std::optional<std::size_t> total = x_set.valid() ? length_1d(x_set.get()) : std::nullopt;
   if (shape_ && total == 0) throw_input(path_, "{}: no particles (0 values)", dataset_path("x"));
   const std::vector<double> x = read_position(arrays.get(), "x", std::nullopt);
@@ -331,8 +397,7 @@ ParticleData PysphFile::read() {
   auto store = std::make_shared<AttributeStore>();
   for (const std::string& name : link_names(arrays.get())) {
     if (name == "x" || name == "y" || name == "z") continue;
-    check_link_target(*metadata_, arrays.get(), name.c_str(), addresses_, dataset_path(name));
-    const Handle dataset(H5Dopen2(arrays.get(), name.c_str(), H5P_DEFAULT), H5Dclose);
+    const Handle dataset = open_dataset(arrays.get(), name.c_str(), dataset_path(name));
     if (!dataset.valid()) continue;  // a group or a dangling link
     const auto native = native_type(dataset.get());
     const auto length = length_1d(dataset.get());
@@ -347,7 +412,7 @@ ParticleData PysphFile::read() {
       throw_input(path_, "{}: cannot read the data (damaged or truncated file)", dataset_path(name));
   }
   if (!store->items.empty()) data.attributes = std::move(store);
-  data.time = solver_time(*metadata_, file.get());
+  data.time = solver_time(file.get());
   return data;
 }
 

@@ -137,6 +137,9 @@ const std::vector<Row> kRows = {
   {"hdf5 libhdf5 divides by 0", d({"--rho", "1"}, "fuzz_hdf5_chunk_divide_by_zero.h5"), 1, "brink: error: fuzz_hdf5_chunk_divide_by_zero.h5: libhdf5 crashed reading it (Floating point exception): a damaged file"},
   {"hdf5 stored base, 2.3 GB heap", d({"--rho", "1"}, "fuzz_hdf5_stored_base.h5"), 1, "brink: error: fuzz_hdf5_stored_base.h5: HDF5 superblock: the root group: the local heap at byte 680"},
   {"hdf5 missing array", d({"--rho", "1", "--array", "solid"}, "valid.h5"), 1, "brink: error: valid.h5: /particles/solid: no such particle array"},
+  {"hdf5 external storage on a FIFO", d({"--rho", "1"}, "external_storage.h5"), 1, "brink: error: external_storage.h5: /particles/fluid/arrays/x: its values are stored in 1 external file(s) (HDF5 external storage)"},
+  {"hdf5 external link to a FIFO", d({"--rho", "1"}, "external_link.h5"), 1, "brink: error: external_link.h5: /particles/fluid/arrays/x: an external link (to file '"},
+  {"hdf5 virtual dataset on a FIFO", d({"--rho", "1"}, "virtual.h5"), 1, "brink: error: virtual.h5: /particles/fluid/arrays/x: a virtual dataset"},
   {"hdf5 valid", d({"--rho", "1"}, "valid.h5"), 0, ""},
   // BGEO reader and writer.
   {"bgeo valid", d({"--rho", "1"}, "valid.bgeo"), 0, ""},
@@ -174,6 +177,9 @@ const std::vector<Row> kRows = {
   {"viewpoints unwritable", {"detect", "valid.xyz", "-o", "out.ply", "--viewpoints", "no/v.ply", "--rho", "1"}, 1, "brink: error: no/v.ply: cannot write"},
   {"file size limit", d({"--rho", "1"}), 1, "brink: error: out.ply: byte ", 96, 1000},
   {"file size limit, viewpoints", {"detect", "valid.xyz", "-o", "out.txt", "--viewpoints", "v.ply", "--rho", "1"}, 1, "brink: error: v.ply: byte ", 96, 1000},
+  {"file size limit, pvtu pieces", {"detect", "valid.xyz", "-o", "p.pvtu", "--rho", "1"}, 1, "brink: error: ", 96, 1000},
+  {"output is a FIFO", {"detect", "valid.xyz", "-o", "fifo.xyz", "--rho", "1"}, 1, "brink: error: fifo.xyz: not a regular file (a FIFO): brink writes only regular files"},
+  {"output is a socket", {"detect", "valid.xyz", "-o", "socket.ply", "--rho", "1"}, 1, "brink: error: socket.ply: not a regular file (a socket): brink writes only regular files"},
   {"250-character name", {"detect", "valid.xyz", "-o", std::string(246, 'n') + ".ply", "--rho", "1", "-q"}, 0, ""},
   {"overwrite input", {"detect", "valid.xyz", "-o", "valid.xyz", "--rho", "1"}, 1, "brink: error: valid.xyz: refusing to overwrite an input file"},
   // Text columns, dimensions and rho auto (issue 13).
@@ -268,6 +274,9 @@ TEST_F(Catalogue, EveryRowEndsAsListed) {
     EXPECT_EQ(r.exit_code, row.exit_code) << r.err;
     EXPECT_EQ(first_line(r.err).rfind(row.first_line, 0), 0u) << "stderr: " << first_line(r.err);
     EXPECT_LE(r.peak_rss_kib, ceiling_kib(row.ceiling_mib));
+    if (row.file_size_bytes >= 0 && row.exit_code != 0) {  // EFBIG said as the limit, not strerror's words
+      EXPECT_NE(r.err.find("file size limit exceeded (ulimit -f)"), std::string::npos) << r.err;
+    }
     if (r.peak_rss_kib > most) {
       most = r.peak_rss_kib;
       most_row = row.name;

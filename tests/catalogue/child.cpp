@@ -29,8 +29,13 @@ ChildResult run_child(const std::string& binary, const std::vector<std::string>&
     ::dup2(null_fd, 0);
     ::dup2(null_fd, 1);
     ::dup2(err_fd, 2);
+    // Default dispositions and no blocked signals, as from a shell: an ignored SIGXFSZ inherited from
+    // here once hid that brink died of it under `ulimit -f` (issue 27); brink must ignore it itself.
+    for (int signal = 1; signal < NSIG; ++signal) ::signal(signal, SIG_DFL);
+    sigset_t none;
+    sigemptyset(&none);
+    ::sigprocmask(SIG_SETMASK, &none, nullptr);
     if (limits.file_size_bytes >= 0) {
-      ::signal(SIGXFSZ, SIG_IGN);  // inherited across exec: the write fails with EFBIG instead
       const rlimit cap{static_cast<rlim_t>(limits.file_size_bytes),
                        static_cast<rlim_t>(limits.file_size_bytes)};
       ::setrlimit(RLIMIT_FSIZE, &cap);

@@ -9,7 +9,7 @@
 namespace brink::test {
 
 struct ChildLimits {
-  long file_size_bytes = -1;  // RLIMIT_FSIZE in the child (-1: unchanged); writes past it fail with EFBIG
+  long file_size_bytes = -1;  // RLIMIT_FSIZE in the child (-1: unchanged); SIGXFSZ left at its default
   int guard_seconds = 60;
 };
 
@@ -21,7 +21,8 @@ struct ChildResult {
   std::string err;        // stderr
 };
 
-// Runs `binary args...` in `directory`, stdin from /dev/null, stdout discarded.
+// Runs `binary args...` in `directory`, stdin from /dev/null, stdout discarded, every signal's
+// disposition the default.
 ChildResult run_child(const std::string& binary, const std::vector<std::string>& args,
                       const std::string& directory, const ChildLimits& limits = {});
 

@@ -1,7 +1,10 @@
 #include "inputs.hpp"
 
 #include <hdf5.h>
+#include <sys/socket.h>
 #include <sys/stat.h>
+#include <sys/un.h>
+#include <unistd.h>
 #include <zlib.h>
 
 #include <cmath>
@@ -149,6 +152,36 @@ void valid_hdf5(const std::filesystem::path& path) {
   H5Gclose(arrays);
   H5Gclose(fluid);
   H5Gclose(particles);
+  H5Fclose(file);
+}
+
+// A PySPH file whose x leads to the file `other` (a FIFO here: followed, libhdf5 would wait on it for
+// ever): by external storage, an external link or a virtual dataset's mapping.
+enum class Outside { storage, link, mapping };
+void outside_hdf5(const std::filesystem::path& path, const std::filesystem::path& other, Outside how) {
+  const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t links = H5Pcreate(H5P_LINK_CREATE);
+  H5Pset_create_intermediate_group(links, 1);
+  const hid_t arrays = H5Gcreate2(file, "/particles/fluid/arrays", links, H5P_DEFAULT, H5P_DEFAULT);
+  const std::vector<double> values = {0, 1, 2, 3};
+  const hsize_t n = values.size();
+  const hid_t space = H5Screate_simple(1, &n, nullptr);
+  for (const char* name : {"y", "z"}) {
+    const hid_t set = H5Dcreate2(arrays, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
+    H5Dclose(set);
+  }
+  const hid_t create = H5Pcreate(H5P_DATASET_CREATE);
+  if (how == Outside::storage) H5Pset_external(create, other.c_str(), 0, n * sizeof(double));
+  if (how == Outside::mapping) H5Pset_virtual(create, space, other.c_str(), "/x", space);
+  if (how == Outside::link)
+    H5Lcreate_external(other.c_str(), "/x", arrays, "x", H5P_DEFAULT, H5P_DEFAULT);
+  else
+    H5Dclose(H5Dcreate2(arrays, "x", H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, create, H5P_DEFAULT));
+  H5Pclose(create);
+  H5Sclose(space);
+  H5Gclose(arrays);
+  H5Pclose(links);
   H5Fclose(file);
 }
 
@@ -351,6 +384,9 @@ void make_catalogue_inputs(const std::filesystem::path& dir) {
   sparse_hdf5(at("sparse.h5"), hsize_t{1} << 40);
   sparse_hdf5(at("unwritten.h5"), hsize_t{200000000});
   valid_hdf5(at("valid.h5"));
+  outside_hdf5(at("external_storage.h5"), at("fifo.xyz"), Outside::storage);
+  outside_hdf5(at("external_link.h5"), at("fifo.xyz"), Outside::link);
+  outside_hdf5(at("virtual.h5"), at("fifo.xyz"), Outside::mapping);
   {
     std::ifstream in(at("valid.h5"), std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -425,6 +461,15 @@ void make_catalogue_inputs(const std::filesystem::path& dir) {
   }
   // Not regular files.
   ::mkfifo(at("fifo.xyz").c_str(), 0600);
+  {  // A socket file stays when its descriptor is closed.
+    const std::string socket_path = at("socket.ply").string();
+    sockaddr_un address{};
+    address.sun_family = AF_UNIX;
+    std::strncpy(address.sun_path, socket_path.c_str(), sizeof address.sun_path - 1);
+    const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
+    ::bind(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address);
+    ::close(fd);
+  }
   std::filesystem::create_directory(at("folder.xyz"));
   put(at("regular"), "a file where a folder is expected\n");
 }

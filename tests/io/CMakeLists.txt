@@ -5,10 +5,12 @@ brink_add_test(io_tests
   cross_format_test.cpp
   format_dispatch_test.cpp
   child_process_test.cpp
+  hdf5_outside_data_test.cpp
   hdf5_reader_test.cpp
   npz_reader_test.cpp
   ply_reader_test.cpp
   ply_writer_test.cpp
+  special_target_test.cpp
   text_columns_test.cpp
   text_reader_test.cpp
   temporaries_test.cpp

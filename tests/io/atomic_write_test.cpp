@@ -74,6 +74,9 @@ TEST(AtomicWrite, FailureMidWriteLeavesNoFileAndKeepsTheOldOne) {
       } catch (const InputError& error) {
         threw = true;
         EXPECT_NE(std::string(error.what()).find(name), std::string::npos) << error.what();
+        // EFBIG named as the limit it is (strerror's "File too large" does not say which limit).
+        EXPECT_NE(std::string(error.what()).find("file size limit exceeded (ulimit -f)"), std::string::npos)
+            << error.what();
       }
     }
     EXPECT_TRUE(threw) << name;
