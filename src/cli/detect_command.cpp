@@ -17,6 +17,7 @@
 #include "cli/normal_columns.hpp"
 #include "cli/paths.hpp"
 #include "cli/progress.hpp"
+#include "cli/read_files.hpp"
 #include "cli/viewpoint_output.hpp"
 
 namespace brink::cli {
@@ -71,11 +72,18 @@ void run_detect(const DetectArgs& args) {
       output_paths(framed, args.output, args.output_dir, args.output_format, [&](const std::string& input) {
         return batch_output_path(input, args.output_dir, args.output_format);
       });
-  check_outputs(inputs, outputs, args.viewpoints);
+  // Every file read, for the overwrite checks: the inputs (a .pvd with its frames, a .pvtu with its
+  // pieces) and a --times file (parse_times reads a regular file of that name).
+  ReadFiles reads;
+  for (const std::string& name : names) reads.add_input(name, args.common.input_format);
+  std::error_code ec;
+  if (!args.times.empty() && fs::is_regular_file(args.times, ec))
+    reads.add(args.times, fmt::format("the --times file {}", args.times));
+  check_outputs(reads, outputs, args.viewpoints);
   // Under mpirun: one frame shared by the ranks, or frames handed out to them (cli/mpi_cli.hpp).
   const bool farm = mpi_ranks() > 1 && (to_dir || inputs.size() > 1);
   CollectionOutput collection(args.output_dir, frames, to_dir ? outputs : std::vector<fs::path>{});
-  if (!collection.path().empty()) check_outputs(args.inputs, {collection.path()}, "");
+  if (!collection.path().empty()) check_outputs(reads, {collection.path()}, "");
   if (args.normals)
     for (const auto& o : outputs) check_normals_output(o);
   if (args.label_colours)

@@ -36,7 +36,12 @@ std::vector<std::uint8_t> outcome_classes(const std::vector<std::uint8_t>& predi
 }
 
 void run_eval(const EvalArgs& args) {
-  if (!args.output.empty()) check_outputs({args.input, args.truth}, {args.output}, "");
+  if (!args.output.empty()) {
+    ReadFiles reads;
+    reads.add_input(args.input, args.common.input_format);
+    if (!args.truth.empty()) reads.add(args.truth, fmt::format("the --truth file {}", args.truth));
+    check_outputs(reads, {args.output}, "");
+  }
   const Method method = parse_method(args.method);
   args.common.options(method);  // flags checked before reading
   const io::ParticleData data = read_input(args.input, args.common);

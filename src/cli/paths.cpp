@@ -9,6 +9,8 @@
 
 #include "brink/error.hpp"
 #include "brink/io.hpp"
+#include "cli/frame_outputs.hpp"
+#include "cli/mpi_cli.hpp"
 
 namespace brink::cli {
 
@@ -79,11 +81,6 @@ std::vector<fs::path> output_paths(const std::vector<InputFrame>& frames, const 
 
 namespace {
 
-bool same_file(const fs::path& a, const fs::path& b) {
-  std::error_code ec;
-  return fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec);
-}
-
 // An output whose extension io writes. The viewpoints file must keep their positions: not io's
 // label-only text, except .txt, which write_viewpoints writes with positions.
 void check_extension(const fs::path& output, bool viewpoints) {
@@ -100,13 +97,17 @@ void check_extension(const fs::path& output, bool viewpoints) {
 
 }  // namespace
 
-void check_outputs(const std::vector<std::string>& inputs, const std::vector<fs::path>& outputs,
-                   const std::string& extra) {
+void check_outputs(const ReadFiles& reads, const std::vector<fs::path>& outputs, const std::string& extra) {
   std::set<fs::path> seen;
-  std::vector<fs::path> all = outputs;
-  for (const auto& o : outputs)
-    if (o.extension() != ".pvd" && extension_of(o) != ".pvtu")
-      check_extension(o, false);  // .pvtu: the CLI's pieces
+  std::vector<fs::path> all;
+  for (const auto& o : outputs) {
+    all.push_back(o);
+    if (o.extension() != ".pvd" && !is_pvtu(o)) check_extension(o, false);
+    if (!is_pvtu(o)) continue;
+    // .pvtu: the CLI's index over pieces OUT/OUT_<rank>.vtu, written before it; other OUT_<n>.vtu
+    // there are removed after it.
+    for (int rank = 0; rank < std::max(1, mpi_ranks()); ++rank) all.push_back(pvtu_piece(o, rank));
+  }
   if (!extra.empty()) {
     check_extension(extra, true);
     all.emplace_back(extra);
@@ -119,10 +120,10 @@ void check_outputs(const std::vector<std::string>& inputs, const std::vector<fs:
     if (ec) key = fs::absolute(o, ec).lexically_normal();
     if (!seen.insert(key).second)
       throw InputError(fmt::format("{}: two outputs would be written to the same file", o.string()));
-    for (const auto& in : inputs)
-      if (same_file(in, o))
-        throw InputError(fmt::format("{}: refusing to overwrite an input file", o.string()));
+    reads.refuse_overwrite(o);
   }
+  for (const auto& o : outputs)
+    if (is_pvtu(o)) reads.refuse_removal(pvtu_piece(o, 0).parent_path(), o.stem().string() + "_", ".vtu", o);
 }
 
 void create_output_dir(const fs::path& dir) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli/frame_patterns.hpp"
+#include "cli/read_files.hpp"
 
 namespace brink::cli {
 
@@ -24,10 +25,12 @@ std::vector<std::filesystem::path> output_paths(
     const std::vector<InputFrame>& frames, const std::string& output, const std::string& output_dir,
     const std::string& format, const std::function<std::filesystem::path(const std::string&)>& in_dir);
 
-// Throws InputError when an output has an unknown extension, would overwrite an input, or two outputs
-// collide; the extensions are those io::output_format knows. `extra` (may be empty) is the viewpoints
-// file, which must keep their positions (not .out, io's label-only text).
-void check_outputs(const std::vector<std::string>& inputs, const std::vector<std::filesystem::path>& outputs,
+// Throws InputError when an output has an unknown extension, would overwrite (or, a .pvtu's stale
+// pieces, remove) a file the run reads, or two outputs collide; the extensions are those
+// io::output_format knows. A .pvtu output is checked with the pieces it writes (one per MPI rank).
+// `extra` (may be empty) is the viewpoints file, which must keep their positions (not .out, io's
+// label-only text).
+void check_outputs(const ReadFiles& reads, const std::vector<std::filesystem::path>& outputs,
                    const std::string& extra);
 
 // Creates the --output-dir folder (and its parents). Throws InputError naming the path when it cannot

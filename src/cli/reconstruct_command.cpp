@@ -61,6 +61,8 @@ std::vector<fs::path> surface_paths(const ReconstructArgs& args, const std::vect
       [&](const std::string& input) {
         return fs::path(args.output_dir) / (fs::path(input).stem().string() + "." + args.output_format);
       });
+  ReadFiles reads;  // a .pvtu input's pieces too: one may be a .vtp, a surface extension
+  for (const auto& in : frames) reads.add_input(in.path, args.common.input_format);
   std::set<fs::path> seen;
   for (const fs::path& out : outputs) {
     if (io::mesh_format_of(out).empty() && !is_curve_path(out))
@@ -69,10 +71,7 @@ std::vector<fs::path> surface_paths(const ReconstructArgs& args, const std::vect
           out.string(), out.extension().string()));
     if (!seen.insert(fs::weakly_canonical(out)).second)
       throw InputError(fmt::format("{}: two surfaces would be written to the same file", out.string()));
-    std::error_code ec;
-    for (const auto& in : frames)
-      if (fs::exists(out, ec) && fs::equivalent(in.path, out, ec))
-        throw InputError(fmt::format("{}: refusing to overwrite an input file", out.string()));
+    reads.refuse_overwrite(out);
   }
   return outputs;
 }

@@ -181,7 +181,12 @@ const std::vector<Row> kRows = {
   {"output is a FIFO", {"detect", "valid.xyz", "-o", "fifo.xyz", "--rho", "1"}, 1, "brink: error: fifo.xyz: not a regular file (a FIFO): brink writes only regular files"},
   {"output is a socket", {"detect", "valid.xyz", "-o", "socket.ply", "--rho", "1"}, 1, "brink: error: socket.ply: not a regular file (a socket): brink writes only regular files"},
   {"250-character name", {"detect", "valid.xyz", "-o", std::string(246, 'n') + ".ply", "--rho", "1", "-q"}, 0, ""},
-  {"overwrite input", {"detect", "valid.xyz", "-o", "valid.xyz", "--rho", "1"}, 1, "brink: error: valid.xyz: refusing to overwrite an input file"},
+  {"overwrite input", {"detect", "valid.xyz", "-o", "valid.xyz", "--rho", "1"}, 1, "brink: error: valid.xyz: refusing to overwrite an input file (the input valid.xyz)"},
+  {"overwrite a .pvtu's piece", {"detect", "lattice.pvtu", "-o", "lattice_0.vtu", "--rho", "1"}, 1, "brink: error: lattice_0.vtu: refusing to overwrite an input file (piece lattice_0.vtu of lattice.pvtu)"},
+  {"viewpoints over a .pvtu's piece", {"detect", "lattice.pvtu", "-o", "out.vtu", "--viewpoints", "lattice_0.vtu", "--rho", "1"}, 1, "brink: error: lattice_0.vtu: refusing to overwrite an input file (piece lattice_0.vtu of lattice.pvtu)"},
+  {"eval over a .pvtu's piece", {"eval", "lattice.pvtu", "-o", "lattice_0.vtu", "--rho", "1"}, 1, "brink: error: lattice_0.vtu: refusing to overwrite an input file (piece lattice_0.vtu of lattice.pvtu)"},
+  {"overwrite the --times file", {"detect", "valid.xyz", "--times", "valid.txt", "--output-dir", ".", "--output-format", "txt", "--rho", "1"}, 1, "brink: error: ./valid.txt: refusing to overwrite an input file (the --times file valid.txt)"},
+  {".pvtu valid", d({"--rho", "1"}, "lattice.pvtu"), 0, ""},
   // Text columns, dimensions and rho auto (issue 13).
   {"text header names no coordinates", d({"--rho", "1"}, "no_coords.csv"), 1, "brink: error: no_coords.csv: line 1: the header names no x column"},
   {"text header names x twice", d({"--rho", "1"}, "x_twice.csv"), 1, "brink: error: x_twice.csv: line 1: the header names coordinate x twice"},

@@ -379,6 +379,10 @@ void make_catalogue_inputs(const std::filesystem::path& dir) {
                                "format=\"ascii\">1</DataArray></PointData",
                                ascii_points + "1 0 1</DataArray>"));
   put(at("mixed_arrays.pvtu"), pvtu("<Piece Source=\"piece_plain.vtu\"/><Piece Source=\"piece_rho.vtu\"/>"));
+  // A valid .pvtu over one piece and a --times file, for the overwrite rows (issue 27).
+  put(at("lattice_0.vtu"), vtu("NumberOfPoints=\"125\"", ascii_points + lattice(1.0) + "</DataArray>"));
+  put(at("lattice.pvtu"), pvtu("<Piece Source=\"lattice_0.vtu\"/>"));
+  put(at("valid.txt"), "0.5\n");
   // HDF5.
   put(at("garbage.h5"), std::string("\x89HDF\r\n\x1a\n", 8) + std::string(100, '\x01'));
   sparse_hdf5(at("sparse.h5"), hsize_t{1} << 40);
