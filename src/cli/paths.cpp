@@ -11,6 +11,7 @@
 #include "brink/io.hpp"
 #include "cli/frame_outputs.hpp"
 #include "cli/mpi_cli.hpp"
+#include "io/atomic_file.hpp"
 
 namespace brink::cli {
 
@@ -121,6 +122,7 @@ void check_outputs(const ReadFiles& reads, const std::vector<fs::path>& outputs,
     if (!seen.insert(key).second)
       throw InputError(fmt::format("{}: two outputs would be written to the same file", o.string()));
     reads.refuse_overwrite(o);
+    io::refuse_special_target(o);  // as the writer would, but before any work
   }
   for (const auto& o : outputs)
     if (is_pvtu(o)) reads.refuse_removal(pvtu_piece(o, 0).parent_path(), o.stem().string() + "_", ".vtu", o);

@@ -23,6 +23,7 @@
 #include "cli/paths.hpp"
 #include "cli/progress.hpp"
 #include "cli/reconstruct_curves_2d.hpp"
+#include "io/atomic_file.hpp"
 
 namespace brink::cli {
 namespace {
@@ -72,6 +73,7 @@ std::vector<fs::path> surface_paths(const ReconstructArgs& args, const std::vect
     if (!seen.insert(fs::weakly_canonical(out)).second)
       throw InputError(fmt::format("{}: two surfaces would be written to the same file", out.string()));
     reads.refuse_overwrite(out);
+    io::refuse_special_target(out);  // as the writer would, but before any work
   }
   return outputs;
 }

@@ -100,18 +100,15 @@ const char* special_kind(mode_t mode) {
   return "";
 }
 
-// The rename would replace a FIFO, device or socket (or what a symlink points to is one) by a regular
-// file: a named pipe a reader waits on, or a device node, would silently become a file. Refused.
+}  // namespace
+
 void refuse_special_target(const std::filesystem::path& target) {
   struct stat info {};
   if (::lstat(target.c_str(), &info) != 0) return;  // not there yet: a new file
   if (S_ISLNK(info.st_mode) && ::stat(target.c_str(), &info) != 0) return;  // dangling: replaced
   const std::string_view kind = special_kind(info.st_mode);
-  if (!kind.empty())
-    throw_input(target, "not a regular file ({}): brink writes only regular files", kind);
+  if (!kind.empty()) throw_input(target, "not a regular file ({}): brink writes only regular files", kind);
 }
-
-}  // namespace
 
 std::string temporary_name(std::string_view target_name, long pid, unsigned serial) {
   return fmt::format(".{}{}{}-{}", shortened(target_name), kTag, pid, serial);

@@ -50,6 +50,11 @@ class AtomicFile {
 // then end the process by the same signal. For programs (the CLI); a library leaves signals alone.
 void remove_temporaries_on_signals();
 
+// Throws InputError naming `target` when it is a FIFO, device or socket, or a symlink to one: the
+// final rename would replace it by a regular file (a named pipe a reader waits on, a device node).
+// AtomicFile checks on creation and again before the rename; the CLI also before any work.
+void refuse_special_target(const std::filesystem::path& target);
+
 // The temporary's name for `target_name` written by process `pid`, the serial-th of that process.
 std::string temporary_name(std::string_view target_name, long pid, unsigned serial);
 

@@ -141,9 +141,15 @@ void check_storage(const std::filesystem::path& path, hid_t dataset, const std::
   const Handle create(H5Dget_create_plist(dataset), H5Pclose);
   if (!create.valid()) throw_input(path, "{}: cannot read its creation properties (damaged file)", where);
   const int external = H5Pget_external_count(create.get());
-  if (external != 0)
-    throw_input(path, "{}: its values are stored in {} external file(s) (HDF5 external storage): brink "
-                "reads only the file it is given", where, external < 0 ? 0 : external);
+  if (external != 0) {
+    char first[512] = "";
+    off_t offset = 0;
+    hsize_t size = 0;
+    if (external > 0) H5Pget_external(create.get(), 0, sizeof first, first, &offset, &size);
+    first[sizeof first - 1] = '\0';
+    throw_input(path, "{}: its values are stored in {} external file(s) (HDF5 external storage, '{}'): "
+                "brink reads only the file it is given", where, external < 0 ? 0 : external, first);
+  }
   if (H5Pget_layout(create.get()) == H5D_VIRTUAL)
     throw_input(path, "{}: a virtual dataset (its values are mapped from other datasets): brink reads "
                 "only datasets stored in the file", where);

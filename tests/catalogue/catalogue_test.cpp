@@ -137,7 +137,7 @@ const std::vector<Row> kRows = {
   {"hdf5 libhdf5 divides by 0", d({"--rho", "1"}, "fuzz_hdf5_chunk_divide_by_zero.h5"), 1, "brink: error: fuzz_hdf5_chunk_divide_by_zero.h5: libhdf5 crashed reading it (Floating point exception): a damaged file"},
   {"hdf5 stored base, 2.3 GB heap", d({"--rho", "1"}, "fuzz_hdf5_stored_base.h5"), 1, "brink: error: fuzz_hdf5_stored_base.h5: HDF5 superblock: the root group: the local heap at byte 680"},
   {"hdf5 missing array", d({"--rho", "1", "--array", "solid"}, "valid.h5"), 1, "brink: error: valid.h5: /particles/solid: no such particle array"},
-  {"hdf5 external storage on a FIFO", d({"--rho", "1"}, "external_storage.h5"), 1, "brink: error: external_storage.h5: /particles/fluid/arrays/x: its values are stored in 1 external file(s) (HDF5 external storage)"},
+  {"hdf5 external storage on a FIFO", d({"--rho", "1"}, "external_storage.h5"), 1, "brink: error: external_storage.h5: /particles/fluid/arrays/x: its values are stored in 1 external file(s) (HDF5 external storage, '"},
   {"hdf5 external link to a FIFO", d({"--rho", "1"}, "external_link.h5"), 1, "brink: error: external_link.h5: /particles/fluid/arrays/x: an external link (to file '"},
   {"hdf5 virtual dataset on a FIFO", d({"--rho", "1"}, "virtual.h5"), 1, "brink: error: virtual.h5: /particles/fluid/arrays/x: a virtual dataset"},
   {"hdf5 valid", d({"--rho", "1"}, "valid.h5"), 0, ""},

@@ -75,7 +75,8 @@ TEST(Hdf5OutsideData, ExternalStorageIsRefusedNamingTheDataset) {
     const auto path = dir / (std::string(name) + ".h5");
     write_external_storage(path, dir / "raw.bin", name);
     expect_input_error([&] { read_particles(path); },
-                       {path.string(), std::string("/particles/fluid/arrays/") + name, "external storage"});
+                       {path.string(), std::string("/particles/fluid/arrays/") + name, "external storage",
+                        (dir / "raw.bin").string()});
   }
 }
 
