@@ -58,7 +58,8 @@ void ReadFiles::add_input(const std::string& path, const std::string& format) {
         add(entry.file, fmt::format("frame {} of {}", entry.file.string(), path));
         if (lower_extension(entry.file) == ".pvtu")
           for (const fs::path& piece : io::pvtu_pieces(entry.file))
-            add(piece, fmt::format("piece {} of {}, a frame of {}", piece.string(), entry.file.string(), path));
+            add(piece,
+                fmt::format("piece {} of {}, a frame of {}", piece.string(), entry.file.string(), path));
       }
     }
   } catch (const InputError&) {
@@ -70,9 +71,11 @@ void ReadFiles::refuse_overwrite(const fs::path& output) const {
   const bool exists = ::stat(output.c_str(), &info) == 0;
   const fs::path key = normalised(output);
   for (const File& file : files_) {
-    const bool same = exists && file.exists ? file.device == info.st_dev && file.inode == info.st_ino
-                                            : file.key == key;
-    if (same) throw InputError(fmt::format("{}: refusing to overwrite an input file ({})", output.string(), file.role));
+    const bool same =
+        exists && file.exists ? file.device == info.st_dev && file.inode == info.st_ino : file.key == key;
+    if (same)
+      throw InputError(
+          fmt::format("{}: refusing to overwrite an input file ({})", output.string(), file.role));
   }
 }
 
@@ -86,8 +89,9 @@ void ReadFiles::refuse_removal(const fs::path& folder, const std::string& prefix
       continue;
     const std::string number = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
     if (std::all_of(number.begin(), number.end(), [](char c) { return c >= '0' && c <= '9'; }))
-      throw InputError(fmt::format("{}: refusing to write it: it would remove the stale piece {}, which is {}",
-                                   output.string(), file.path.string(), file.role));
+      throw InputError(
+          fmt::format("{}: refusing to write it: it would remove the stale piece {}, which is {}",
+                      output.string(), file.path.string(), file.role));
   }
 }
 

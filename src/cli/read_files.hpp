@@ -26,8 +26,8 @@ class ReadFiles {
   void refuse_overwrite(const std::filesystem::path& output) const;
   // The same for the files in `folder` named `prefix`<digits>`suffix`: the stale pieces a .pvtu
   // output removes after writing its own (remove_stale_pieces).
-  void refuse_removal(const std::filesystem::path& folder, const std::string& prefix, const std::string& suffix,
-                      const std::filesystem::path& output) const;
+  void refuse_removal(const std::filesystem::path& folder, const std::string& prefix,
+                      const std::string& suffix, const std::filesystem::path& output) const;
 
  private:
   struct File {

@@ -104,7 +104,7 @@ const char* special_kind(mode_t mode) {
 
 void refuse_special_target(const std::filesystem::path& target) {
   struct stat info {};
-  if (::lstat(target.c_str(), &info) != 0) return;  // not there yet: a new file
+  if (::lstat(target.c_str(), &info) != 0) return;                          // not there yet: a new file
   if (S_ISLNK(info.st_mode) && ::stat(target.c_str(), &info) != 0) return;  // dangling: replaced
   const std::string_view kind = special_kind(info.st_mode);
   if (!kind.empty()) throw_input(target, "not a regular file ({}): brink writes only regular files", kind);

@@ -147,12 +147,16 @@ void check_storage(const std::filesystem::path& path, hid_t dataset, const std::
     hsize_t size = 0;
     if (external > 0) H5Pget_external(create.get(), 0, sizeof first, first, &offset, &size);
     first[sizeof first - 1] = '\0';
-    throw_input(path, "{}: its values are stored in {} external file(s) (HDF5 external storage, '{}'): "
-                "brink reads only the file it is given", where, external < 0 ? 0 : external, first);
+    throw_input(path,
+                "{}: its values are stored in {} external file(s) (HDF5 external storage, '{}'): "
+                "brink reads only the file it is given",
+                where, external < 0 ? 0 : external, first);
   }
   if (H5Pget_layout(create.get()) == H5D_VIRTUAL)
-    throw_input(path, "{}: a virtual dataset (its values are mapped from other datasets): brink reads "
-                "only datasets stored in the file", where);
+    throw_input(path,
+                "{}: a virtual dataset (its values are mapped from other datasets): brink reads "
+                "only datasets stored in the file",
+                where);
 }
 
 struct Native {
@@ -258,7 +262,7 @@ class PysphFile {
   const std::filesystem::path& path_;
   const ReadOptions& options_;
   std::unique_ptr<Hdf5MetadataCheck> metadata_;  // brink's own checks, before libhdf5 reads (read())
-  AddressRange addresses_;  // where the file's object headers may lie (check_link_target)
+  AddressRange addresses_;                     // where the file's object headers may lie (check_link_target)
   std::unique_ptr<Handle> datasets_, groups_;  // access lists that follow no external link (link_access())
   std::optional<Range> range_;
   Hdf5Shape* shape_;  // set: only the shape is wanted (the first particle is read to check the datasets)

@@ -167,7 +167,8 @@ void outside_hdf5(const std::filesystem::path& path, const std::filesystem::path
   const hsize_t n = values.size();
   const hid_t space = H5Screate_simple(1, &n, nullptr);
   for (const char* name : {"y", "z"}) {
-    const hid_t set = H5Dcreate2(arrays, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const hid_t set =
+        H5Dcreate2(arrays, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
     H5Dclose(set);
   }

@@ -86,7 +86,8 @@ TEST_F(Overwrite, PieceOfAPvtuInput) {
   expect_refused("eval q.pvtu -o f.vtu --rho 1", refused);
   // Another name of the same file: compared by identity, not by name.
   std::filesystem::create_hard_link(dir_ / "f.vtu", dir_ / "g.vtu");
-  expect_refused("detect q.pvtu -o g.vtu --rho 1", "g.vtu: refusing to overwrite an input file (piece f.vtu of q.pvtu)");
+  expect_refused("detect q.pvtu -o g.vtu --rho 1",
+                 "g.vtu: refusing to overwrite an input file (piece f.vtu of q.pvtu)");
   // An output elsewhere is written as before.
   EXPECT_EQ(dir_.brink("detect q.pvtu -o o.vtu --rho 1 -q").code, 0);
 }

@@ -93,9 +93,9 @@ TEST(Hdf5OutsideData, ExternalLinkIsRefusedNamingItsFile) {
       H5Lcreate_external((dir / "other.h5").c_str(), "/particles/fluid/arrays/x", file.get(), name,
                          H5P_DEFAULT, H5P_DEFAULT);
     }
-    expect_input_error([&] { read_particles(path); },
-                       {path.string(), std::string("/particles/fluid/arrays/") + name, "external link",
-                        "other.h5"});
+    expect_input_error(
+        [&] { read_particles(path); },
+        {path.string(), std::string("/particles/fluid/arrays/") + name, "external link", "other.h5"});
   }
 }
 
