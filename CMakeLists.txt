@@ -31,26 +31,57 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
-# MPI (Debian's OpenMPI): `mpirun -np P brink detect ...` shares one frame over the ranks or hands them
-# frames (src/mpi, src/cli/mpi_*.cpp). On by default when MPI is found; without it brink is one process.
-find_package(MPI COMPONENTS CXX QUIET)
-option(BRINK_MPI "Build brink's MPI driver (mpirun -np P brink detect ...)" ${MPI_CXX_FOUND})
-if(BRINK_MPI AND NOT MPI_CXX_FOUND)
-  message(FATAL_ERROR "BRINK_MPI needs an MPI C++ library (Debian: libopenmpi-dev)")
-endif()
 find_package(CGAL REQUIRED)
 find_package(fmt REQUIRED)
 # gzip for .bgeo.gz (zlib1g-dev); the tests build gzip and zip fixtures with it too.
 find_package(ZLIB REQUIRED)
-# Screened Poisson surfaces (src/surface): Debian's libopen3d-dev (which brings libeigen3-dev) exports
-# the shared Open3D::Open3D, which needs the target Eigen3::Eigen; CGAL's FindEigen3 module makes
-# none, so Eigen's own config file is read first.
+# Eigen's own config file (libeigen3-dev; src/curve's solvers), read before Open3D's: Open3D::Open3D
+# needs the target Eigen3::Eigen, which CGAL's FindEigen3 module does not make.
 find_package(Eigen3 REQUIRED NO_MODULE)
-find_package(Open3D REQUIRED)
+
+# The optional parts: each needs one library for one feature, and is built where that library is found
+# (cmake/optional_part.cmake). A part left out is reported by brink where it is used (src/*_off.cpp
+# files), and brink --version lists them.
+include(cmake/optional_part.cmake)
+# MPI (Debian's OpenMPI): `mpirun -np P brink detect ...` shares one frame over the ranks or hands them
+# frames (src/mpi, src/cli/mpi_*.cpp); without it brink is one process. BRINK_MPI is the option's
+# former name, still taken once from a command line or an old cache.
+if(DEFINED BRINK_MPI)
+  message(DEPRECATION "brink: BRINK_MPI is now called BRINK_WITH_MPI")
+  set(BRINK_WITH_MPI ${BRINK_MPI} CACHE BOOL "Build brink's MPI driver" FORCE)
+  unset(BRINK_MPI CACHE)
+  unset(BRINK_MPI)
+endif()
+if(NOT DEFINED BRINK_WITH_MPI OR BRINK_WITH_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+endif()
+brink_optional_part(BRINK_WITH_MPI "${MPI_CXX_FOUND}" libopenmpi-dev MPI "the MPI driver (mpirun -np P brink ...)")
+# Screened Poisson surfaces (--surface poisson): Debian's libopen3d-dev exports the shared
+# Open3D::Open3D, linked only into the plug-in libbrink_open3d.so (src/surface).
+if(NOT DEFINED BRINK_WITH_OPEN3D OR BRINK_WITH_OPEN3D)
+  find_package(Open3D QUIET)
+endif()
+brink_optional_part(BRINK_WITH_OPEN3D "${Open3D_FOUND}" libopen3d-dev Open3D "--surface poisson (Screened Poisson)")
+# PySPH .h5 .hdf5 input (src/io/hdf5_*.cpp). FindHDF5 probes its C wrapper with a C compile.
+if(NOT DEFINED BRINK_WITH_HDF5 OR BRINK_WITH_HDF5)
+  enable_language(C)
+  find_package(HDF5 COMPONENTS C QUIET)
+endif()
+brink_optional_part(BRINK_WITH_HDF5 "${HDF5_FOUND}" libhdf5-dev HDF5 ".hdf5 input")
+# .npz input (src/io/npz_reader.cpp): zip archives by libzip. Debian's libzip CMake package fails to
+# load without the separate zip tools (its targets name /usr/bin/zipcmp), so it is found by path.
+if(NOT DEFINED BRINK_WITH_NPZ OR BRINK_WITH_NPZ)
+  find_library(BRINK_LIBZIP_LIBRARY NAMES zip)
+  find_path(BRINK_LIBZIP_INCLUDE_DIR zip.h)
+endif()
+if(BRINK_LIBZIP_LIBRARY AND BRINK_LIBZIP_INCLUDE_DIR)
+  set(brink_libzip_found TRUE)
+endif()
+brink_optional_part(BRINK_WITH_NPZ "${brink_libzip_found}" libzip-dev libzip ".npz input")
 
 add_subdirectory(src)
 include(cmake/library_subset.cmake)
-if(BRINK_MPI)
+if(BRINK_WITH_MPI)
   add_subdirectory(src/mpi)
 endif()
 if(BRINK_BUILD_CLI)
@@ -68,7 +99,14 @@ endif()
 
 # Installation: a namespaced target that other CMake projects can find_package(brink), from the
 # install prefix or, through the build-tree export, with brink_DIR set to this build folder.
-install(TARGETS brink brink_hdf5 brink_zip EXPORT brinkTargets
+# brink_hdf5 and brink_zip exist only with their optional parts (src/io/CMakeLists.txt).
+set(brink_export_targets brink)
+foreach(target brink_hdf5 brink_zip)
+  if(TARGET ${target})
+    list(APPEND brink_export_targets ${target})
+  endif()
+endforeach()
+install(TARGETS ${brink_export_targets} EXPORT brinkTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/brink DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,12 +1,13 @@
 # brink: `make run` installs what is missing, builds and runs the detector on the bundled frames;
-# `make test` builds and runs every test. Other targets: build, bench, bench-memory, datasets, format, clean.
+# `make test` builds and runs every test. Other targets: build, minimal (every optional part off), bench,
+# bench-memory, datasets, format, clean.
 BUILD ?= build
 JOBS ?= $(shell nproc)
 PYTHON := /usr/bin/python3
 BRINK := $(BUILD)/bin/brink
 RUN_OUT := $(BUILD)/run
 
-.PHONY: all deps configure build run test sanitize tsan fuzz bench bench-memory datasets format clean
+.PHONY: all deps configure build run test minimal sanitize tsan fuzz bench bench-memory datasets format clean
 
 all: build
 
@@ -32,6 +33,20 @@ run: build
 
 test: build
 	@ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+
+# Every optional part off (BRINK_WITH_OPEN3D, _MPI, _HDF5, _NPZ): what a machine without Open3D, MPI,
+# libhdf5 and libzip builds, in its own folder (MINIMAL_BUILD). Left-out parts must say so where they are
+# asked for (the *_off tests), and everything else must pass as before. MINIMAL_TARGETS picks the
+# executables to build (all when empty), MINIMAL_TESTS a ctest -R subset (.ci/run uses both).
+MINIMAL_BUILD ?= build-minimal
+MINIMAL_TARGETS ?=
+MINIMAL_TESTS ?= .
+minimal: deps
+	@cmake -S . -B $(MINIMAL_BUILD) -DCMAKE_BUILD_TYPE=Release -DPython_EXECUTABLE=$(PYTHON) \
+	  -DBRINK_BUILD_BENCHMARKS=OFF -DBRINK_WITH_OPEN3D=OFF -DBRINK_WITH_MPI=OFF -DBRINK_WITH_HDF5=OFF \
+	  -DBRINK_WITH_NPZ=OFF > /dev/null
+	@cmake --build $(MINIMAL_BUILD) -j$(JOBS) $(if $(MINIMAL_TARGETS),--target $(MINIMAL_TARGETS),)
+	@ctest --test-dir $(MINIMAL_BUILD) --output-on-failure -j$(JOBS) -R '$(MINIMAL_TESTS)'
 
 # ASan + UBSan, stopping at the first report, in its own folder (SANITIZE_BUILD). -O1 -g1 (line tables,
 # enough for the reports' stacks) compiles in much less time than RelWithDebInfo's -O2 -g and is what

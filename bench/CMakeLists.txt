@@ -49,7 +49,7 @@ if(PUGIXML_LIBRARY)
 endif()
 
 # Ghost traffic and load per rank under MPI (docs/scaling.md); run it with mpirun.
-if(BRINK_MPI)
+if(BRINK_WITH_MPI)
   add_executable(mpi_share_bench mpi_share_bench.cpp)
   target_compile_options(mpi_share_bench PRIVATE -Wall -Wextra)
   target_link_libraries(mpi_share_bench PRIVATE brink_mpi fmt::fmt)

@@ -9,6 +9,7 @@ pybind11_add_module(_brink MODULE
   src/curve_bindings.cpp
   src/detect_bindings.cpp
   src/errors.cpp
+  src/feature_bindings.cpp
   src/io_bindings.cpp
   src/method_bindings.cpp
   src/method_options.cpp

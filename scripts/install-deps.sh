@@ -3,19 +3,21 @@
 # Usage: scripts/install-deps.sh [--with-datasets]   (the flag adds gmsh, npm and plotting)
 set -euo pipefail
 
-# Each package is one the build, the tests or the scripts use (CGAL brings GMP, MPFR and Boost).
+# Each package is one the build, the tests or the scripts use (CGAL brings GMP, MPFR and Boost). The
+# optional parts' libraries (libhdf5-dev, libzip-dev, libopen3d-dev, libopenmpi-dev) are installed too;
+# brink builds without any of them (CMake's BRINK_WITH_* options, `make minimal`).
 packages=(
   build-essential cmake
-  libcgal-dev libfmt-dev libhdf5-dev libcli11-dev   # the library and the CLI
+  libcgal-dev libfmt-dev libhdf5-dev libcli11-dev   # the library and the CLI; BRINK_WITH_HDF5: .h5 .hdf5 input
   libeigen3-dev                                     # the 2D curves' RBF solve (header-only)
   libexpat1-dev zlib1g-dev                          # VTK XML (.vtu .vtp .pvd): XML parser, zlib blocks
   libgtest-dev libqhull-dev                         # the C++ tests (Qhull cross-checks the hulls)
   python3-pytest python3-numpy python3-scipy python3-h5py   # the datasets' tests (ctest datasets_pytest)
   pybind11-dev python3-dev python3-vtk9 python3-meshio      # the Python module and its reader tests
   python3-pysph python3-open3d                      # the Python examples (run by ctest python_pytest)
-  libopen3d-dev                                     # surface reconstruction
-  libopenmpi-dev openmpi-bin                        # BRINK_MPI: mpirun -np P brink ... (ctest -L mpi)
-  zlib1g-dev libzip-dev                             # .bgeo.gz (gzip) and .npz (zip archives) input/output
+  libopen3d-dev                                     # BRINK_WITH_OPEN3D: --surface poisson
+  libopenmpi-dev openmpi-bin                        # BRINK_WITH_MPI: mpirun -np P brink ... (ctest -L mpi)
+  zlib1g-dev libzip-dev                             # .bgeo.gz (gzip); BRINK_WITH_NPZ: .npz (zip archives) input
 )
 if [[ "${1:-}" == "--with-datasets" ]]; then
   # gmsh's Python module meshes the volumes, npm fetches the bunny, matplotlib draws docs/figures.

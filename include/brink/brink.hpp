@@ -5,6 +5,7 @@
 #include "brink/detect.hpp"
 #include "brink/error.hpp"
 #include "brink/exact.hpp"
+#include "brink/features.hpp"
 #include "brink/io.hpp"
 #include "brink/mesh_io.hpp"
 #include "brink/method.hpp"

@@ -12,7 +12,8 @@ the number of threads and equal those of the ``brink`` command line bit for bit.
 
 Errors: wrong input (a bad parameter, a malformed file, a NaN coordinate) raises brink.InputError, a
 ValueError; a failure inside brink (a write that failed) raises brink.InternalError, a RuntimeError. The
-message is the library's own.
+message is the library's own. brink.features() says which optional parts (HDF5, .npz, Open3D's Poisson,
+MPI) this build has; asking for one left out raises brink.InputError saying what to install.
 """
 
 import os
@@ -36,8 +37,22 @@ __all__ = [
     "Score", "methods", "method_summary", "parameters", "read", "Frame", "write", "read_collection",
     "write_collection", "boundary_normals", "estimate_rho",
     "reconstruct_surface", "colorfield_surface", "Mesh", "inspect_mesh", "write_mesh", "reconstruct_curves",
-    "Curves", "write_curves", "InputError", "InternalError", "detect_share", "ghost_layer",
+    "Curves", "write_curves", "InputError", "InternalError", "detect_share", "ghost_layer", "features",
 ]
+
+
+def features():
+    """The optional parts of this brink build, as a dict name -> bool (True = built): "hdf5" (PySPH
+    .h5 .hdf5 input, libhdf5), "npz" (.npz input, libzip), "open3d" (surface="poisson", Open3D) and
+    "mpi" (the brink command under mpirun; the module itself never uses MPI). A part left out raises
+    brink.InputError (a ValueError) where it is asked for, naming the file, what is missing and the
+    package to rebuild with; `brink --version` lists the same.
+
+    Example:
+        >>> brink.features()  # doctest: +SKIP
+        {'hdf5': True, 'mpi': True, 'npz': True, 'open3d': True}
+    """
+    return dict(_brink.features())
 
 
 def detect(points, rho, method="hpr", **options):
@@ -237,7 +252,8 @@ def read(path, array=None, format=None, dim=None, columns=None, drop_z=False):
 
     Raises:
         brink.InputError (ValueError) naming the file and the place for a missing, empty, malformed or
-        truncated file, one with no particles, or NaN or infinite coordinates.
+        truncated file, one with no particles, or NaN or infinite coordinates; naming the file and what
+        is missing for .h5 .hdf5 or .npz input in a build without that part (brink.features()).
     """
     if columns is not None:
         columns = [str(c) for c in columns]
@@ -369,6 +385,7 @@ def reconstruct_surface(points, rho, is_boundary=None, normals=None, method="hpr
     Raises:
         brink.InputError (ValueError) for 2D points, bad options, fewer than 8 oriented boundary particles,
         boundary particles on one plane, or every particle being boundary (rho too small);
+        surface="poisson" in a build without Open3D (brink.features()["open3d"] False);
         brink.InternalError (RuntimeError) when Poisson's library fails or its module
         (libbrink_open3d.so, found in the build tree or <prefix>/lib/brink, or at $BRINK_POISSON_MODULE)
         cannot be loaded.

@@ -18,4 +18,5 @@ PYBIND11_MODULE(_brink, m) {
   brink::python::register_curves(m);
   brink::python::register_bench(m);
   brink::python::register_share(m);
+  brink::python::register_features(m);
 }

@@ -22,6 +22,12 @@ FRAMES = {
 }
 
 
+def requires(part):
+    """Marks a test of an optional part (brink.features()): skipped, saying why, in a build without it."""
+    return pytest.mark.skipif(not brink.features()[part],
+                              reason=f"this brink was built without {part} (BRINK_WITH_{part.upper()}=OFF)")
+
+
 def _program(variable, default):
     path = os.environ.get(variable) or str(SOURCE_DIR / "build" / "bin" / default)
     return path if os.access(path, os.X_OK) else None

@@ -9,6 +9,8 @@ import pytest
 
 import brink
 
+from conftest import requires
+
 
 def read_bgeo_by_the_layout(data):
     """partio's classic BGEO, big-endian: header, point attribute definitions, x y z w + values per
@@ -36,6 +38,7 @@ def read_bgeo_by_the_layout(data):
     return positions, values
 
 
+@requires("npz")
 def test_pysph_dumps_read_as_pysph_loads_them(tmp_path):
     pytest.importorskip("pysph")
     from pysph.base.utils import get_particle_array

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import brink
-from conftest import run_cli
+from conftest import requires, run_cli
 
 
 def test_read_gives_float64_points_of_the_file_dimension(frames):
@@ -113,6 +113,7 @@ def test_write_errors(particles, tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == []  # no partial or temporary file left
 
 
+@requires("hdf5")
 def test_pysph_hdf5_array_is_read_by_name(tmp_path):
     h5py = pytest.importorskip("h5py")
     n = 50

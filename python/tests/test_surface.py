@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import brink
-from conftest import run_cli
+from conftest import requires, run_cli
 
 
 @pytest.fixture(scope="module")
@@ -48,7 +48,7 @@ def test_normals_do_not_depend_on_threads(frames):
     np.testing.assert_array_equal(brink.boundary_normals(points, flags, rho, threads=2), one)
 
 
-@pytest.mark.parametrize("surface", ["apss", "imls", "poisson"])
+@pytest.mark.parametrize("surface", ["apss", "imls", pytest.param("poisson", marks=requires("open3d"))])
 def test_reconstruction_equals_the_clis_mesh_and_is_closed(ball, cli, tmp_path, surface):
     path, points, rho, flags = ball
     code, _, err = run_cli(cli, "reconstruct", path, "-o", tmp_path / "cli.obj", "--rho", repr(rho), "-q",

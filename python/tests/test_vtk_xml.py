@@ -225,6 +225,8 @@ def test_collection_round_trip(tmp_path):
 
 
 def pysph_frame(path, points, t):
+    if not brink.features()["hdf5"]:
+        pytest.skip("this brink was built without hdf5 (BRINK_WITH_HDF5=OFF)")
     h5py = pytest.importorskip("h5py")
     with h5py.File(path, "w") as f:
         f.create_group("solver_data").attrs["t"] = t

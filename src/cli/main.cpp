@@ -5,9 +5,11 @@
 #include <exception>
 #include <filesystem>
 #include <new>
+#include <string>
 #include <string_view>
 
 #include "brink/error.hpp"
+#include "brink/features.hpp"
 #include "cli/commands.hpp"
 #include "cli/mpi_cli.hpp"
 #include "cli/suggestions.hpp"
@@ -15,12 +17,22 @@
 
 namespace {
 
+// "brink 0.1.0", then one line per optional part (brink/features.hpp), built or not, so that a user
+// can tell why a format or --surface poisson is refused and what would bring it.
+std::string version_text() {
+  std::string text = "brink 0.1.0\noptional parts:";
+  for (const brink::Feature& f : brink::features())
+    text += fmt::format("\n  {:<7}{:<4}{}{}", f.name, f.built ? "ON" : "OFF", f.serves,
+                        f.built ? "" : fmt::format(" (rebuild with {}, {}=ON)", f.package, f.option));
+  return text;
+}
+
 int run(int argc, char** argv) {
   CLI::App app{
       "brink: finds the boundary (free-surface) particles of particle fluids and volumetric point sets "
       "(Sandim et al., Eurographics 2016)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "brink 0.1.0");
+  app.set_version_flag("--version", version_text());
   brink::cli::register_detect(app);
   brink::cli::register_eval(app);
   brink::cli::register_compare(app);

@@ -1,5 +1,6 @@
 // brink under mpirun: the MPI session of the process, one distributed frame, and frame farms. Built
-// from mpi_session.cpp and mpi_detect.cpp with BRINK_MPI, from mpi_off.cpp without (one rank).
+// from mpi_session.cpp and mpi_detect.cpp with BRINK_WITH_MPI, from mpi_off.cpp without (one rank,
+// and mpirun -np P > 1 refused).
 #pragma once
 
 #include <cstddef>

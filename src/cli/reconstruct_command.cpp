@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "brink/error.hpp"
+#include "brink/features.hpp"
 #include "brink/io.hpp"
 #include "brink/mesh_io.hpp"
 #include "brink/surface.hpp"
@@ -23,6 +24,7 @@
 #include "cli/paths.hpp"
 #include "cli/progress.hpp"
 #include "cli/reconstruct_curves_2d.hpp"
+#include "not_built.hpp"
 
 namespace brink::cli {
 namespace {
@@ -120,6 +122,9 @@ FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& inp
       detail = fmt::format("colour field {:.3f} s", stats.reconstruction_seconds);
       return m;
     }
+    // Without Open3D, before the detection and normals that Poisson would then waste.
+    if (surface.method == SurfaceMethod::poisson && !has_feature("open3d"))
+      throw_not_built("open3d", "surface: Screened Poisson");
     const MethodResult found = finder.run(data.coordinates, data.dim, detector);
     boundary = found.boundary_count;
     const auto t = std::chrono::steady_clock::now();

@@ -14,11 +14,8 @@ target_sources(brink PRIVATE
   float_records.cpp
   format_dispatch.cpp
   gzip.cpp
-  hdf5_reader.cpp
-  hdf5_superblock.cpp
   huge_pages.cpp
   npy_format.cpp
-  npz_reader.cpp
   particle_pipe.cpp
   pickle_reader.cpp
   ply_header.cpp
@@ -42,33 +39,42 @@ target_sources(brink PRIVATE
   write_plan.cpp
   xml_events.cpp)
 
-# FindHDF5 probes its C wrapper with a C compile.
-enable_language(C)
-find_package(HDF5 REQUIRED COMPONENTS C)
-# Global, so that the tests that write HDF5 files themselves can link the imported target too.
-set_target_properties(HDF5::HDF5 PROPERTIES IMPORTED_GLOBAL TRUE)
-target_include_directories(brink SYSTEM PRIVATE $<TARGET_PROPERTY:HDF5::HDF5,INTERFACE_INCLUDE_DIRECTORIES>)
-target_compile_definitions(brink PRIVATE $<TARGET_PROPERTY:HDF5::HDF5,INTERFACE_COMPILE_DEFINITIONS>)
-
-# brink is static, so whatever links it links HDF5 too, and the export must say how. Debian ships no
-# HDF5 CMake package, and FindHDF5 fails in a C++-only project, so brinkConfig.cmake cannot look HDF5
-# up again; brink::hdf5 carries the library files found here, by path, into both exports instead.
-add_library(brink_hdf5 INTERFACE)
-set_target_properties(brink_hdf5 PROPERTIES EXPORT_NAME hdf5)
-target_link_libraries(brink_hdf5 INTERFACE ${HDF5_C_LIBRARIES})
-target_link_libraries(brink PRIVATE brink_hdf5)
+# PySPH HDF5 (BRINK_WITH_HDF5, found at the top): the reader and its checks of the file's metadata;
+# without it hdf5_off.cpp says so. libhdf5's headers and definitions reach the reader alone.
+if(BRINK_WITH_HDF5)
+  target_sources(brink PRIVATE hdf5_reader.cpp hdf5_superblock.cpp)
+  # -isystem: libhdf5's headers are not held to brink's warnings.
+  list(TRANSFORM HDF5_C_INCLUDE_DIRS PREPEND "-isystem" OUTPUT_VARIABLE brink_hdf5_includes)
+  set_source_files_properties(hdf5_reader.cpp PROPERTIES COMPILE_OPTIONS "${brink_hdf5_includes}"
+    COMPILE_DEFINITIONS "$<TARGET_PROPERTY:HDF5::HDF5,INTERFACE_COMPILE_DEFINITIONS>")
+  # brink is static, so whatever links it links HDF5 too, and the export must say how. Debian ships no
+  # HDF5 CMake package, and FindHDF5 fails in a C++-only project, so brinkConfig.cmake cannot look HDF5
+  # up again; brink::hdf5 carries the library files found here, by path, into both exports instead.
+  add_library(brink_hdf5 INTERFACE)
+  set_target_properties(brink_hdf5 PROPERTIES EXPORT_NAME hdf5)
+  target_link_libraries(brink_hdf5 INTERFACE ${HDF5_C_LIBRARIES})
+  target_link_libraries(brink PRIVATE brink_hdf5)
+else()
+  target_sources(brink PRIVATE hdf5_off.cpp)
+endif()
 
 # zlib (found at the top, for .bgeo.gz) is found again by brinkConfig.cmake for the static library's
-# users. Zip archives for .npz (libzip-dev): Debian's libzip CMake package fails to load without the
-# separate zip tools (its targets name /usr/bin/zipcmp), so the library is found by path and carried
-# into the exports as brink::zip, the way brink::hdf5 is.
-find_library(BRINK_LIBZIP_LIBRARY NAMES zip REQUIRED)
-find_path(BRINK_LIBZIP_INCLUDE_DIR zip.h REQUIRED)
-target_include_directories(brink SYSTEM PRIVATE ${BRINK_LIBZIP_INCLUDE_DIR})
-add_library(brink_zip INTERFACE)
-set_target_properties(brink_zip PROPERTIES EXPORT_NAME zip)
-target_link_libraries(brink_zip INTERFACE ${BRINK_LIBZIP_LIBRARY})
-target_link_libraries(brink PRIVATE ZLIB::ZLIB brink_zip)
+# users.
+target_link_libraries(brink PRIVATE ZLIB::ZLIB)
+# .npz (BRINK_WITH_NPZ): zip archives by libzip (libzip-dev, found by path at the top), carried into
+# the exports as brink::zip, the way brink::hdf5 is; without it npz_off.cpp says so.
+if(BRINK_WITH_NPZ)
+  target_sources(brink PRIVATE npz_reader.cpp)
+  if(NOT BRINK_LIBZIP_INCLUDE_DIR IN_LIST CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES)  # Debian's is /usr/include
+    set_source_files_properties(npz_reader.cpp PROPERTIES COMPILE_OPTIONS "-isystem${BRINK_LIBZIP_INCLUDE_DIR}")
+  endif()
+  add_library(brink_zip INTERFACE)
+  set_target_properties(brink_zip PROPERTIES EXPORT_NAME zip)
+  target_link_libraries(brink_zip INTERFACE ${BRINK_LIBZIP_LIBRARY})
+  target_link_libraries(brink PRIVATE brink_zip)
+else()
+  target_sources(brink PRIVATE npz_off.cpp)
+endif()
 # VTK XML: expat parses the XML head, zlib (de)compresses vtkZLibDataCompressor blocks.
 find_package(EXPAT REQUIRED)
 target_link_libraries(brink PRIVATE EXPAT::EXPAT)

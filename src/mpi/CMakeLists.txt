@@ -1,4 +1,4 @@
-# brink over MPI (BRINK_MPI): collective error agreement, the bisection of a frame's cells, the ghost
+# brink over MPI (BRINK_WITH_MPI): collective error agreement, the bisection of a frame's cells, the ghost
 # exchange around the library's share API, and the frame counter of frame farms.
 add_library(brink_mpi STATIC collective.cpp decomposition.cpp distributed.cpp distributed_read.cpp
             frame_counter.cpp particle_records.cpp two_dimensional.cpp)

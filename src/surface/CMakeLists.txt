@@ -1,12 +1,17 @@
 # Surfaces from the boundary particles (the paper's Sec. 5): normals, the Screened Poisson mesh and
 # its cleanup, the colour-field baseline, the mesh check and the mesh writers.
 target_sources(brink PRIVATE normals.cpp)
-target_sources(brink PRIVATE reconstruct.cpp poisson_loader.cpp component_support.cpp edges.cpp mesh_repair.cpp
+target_sources(brink PRIVATE reconstruct.cpp component_support.cpp edges.cpp mesh_repair.cpp
                              mesh_topology.cpp mesh_writers.cpp colorfield.cpp block_field.cpp implicit_surface.cpp
                              sheets.cpp sheet_field.cpp marching_tetrahedra.cpp)
 
-# Screened Poisson by Open3D, in a module of its own that brink loads with dlopen on first use
-# (poisson_module.h says why). Open3D was found at the top (after Eigen's config file).
+# Screened Poisson by Open3D (BRINK_WITH_OPEN3D, found at the top), in a module of its own that brink
+# loads with dlopen on first use (poisson_module.h says why); without it poisson_off.cpp says so.
+if(NOT BRINK_WITH_OPEN3D)
+  target_sources(brink PRIVATE poisson_off.cpp)
+  return()
+endif()
+target_sources(brink PRIVATE poisson_loader.cpp)
 add_library(brink_open3d MODULE poisson_open3d.cpp)
 target_include_directories(brink_open3d PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(brink_open3d PRIVATE -Wall -Wextra)
@@ -19,6 +24,8 @@ install(TARGETS brink_open3d LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/brink)
 if(NOT BRINK_LIBRARY_FOLDERS OR BRINK_LIBRARY_FOLDERS MATCHES "(^|[ ;])surface($|[ ;])")
   add_dependencies(brink brink_open3d)
 endif()
-target_compile_definitions(brink PRIVATE BRINK_POISSON_BUILD_DIR="${CMAKE_BINARY_DIR}/lib"
-                                         BRINK_POISSON_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/brink")
+# Where the loader looks: for its file alone (the build folder's path would make every other object
+# differ between two build folders).
+set_source_files_properties(poisson_loader.cpp PROPERTIES COMPILE_DEFINITIONS
+  "BRINK_POISSON_BUILD_DIR=\"${CMAKE_BINARY_DIR}/lib\";BRINK_POISSON_INSTALL_DIR=\"${CMAKE_INSTALL_FULL_LIBDIR}/brink\"")
 target_link_libraries(brink PRIVATE ${CMAKE_DL_LIBS})

@@ -1,7 +1,8 @@
 // The catalogue of hostile inputs and flags (issue 15), run through the brink binary. Each row says
 // the exit code, the start of the first stderr line, and where it fails, that no output and no
 // temporary is left; every row is held to a peak-memory ceiling and must end by exit, never by a
-// signal or a hang. New formats add their rows here.
+// signal or a hang. New formats add their rows here; an optional part's rows are kept apart, with the
+// rows that replace them when the part is left out.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "brink/features.hpp"
 #include "catalogue/child.hpp"
 #include "catalogue/inputs.hpp"
 
@@ -125,19 +127,6 @@ const std::vector<Row> kRows = {
   {"pvtu without pieces", d({"--rho", "1"}, "no_pieces.pvtu"), 1, "brink: error: no_pieces.pvtu: the index lists no Piece"},
   {"pvtu pieces' arrays differ", d({"--rho", "1"}, "mixed_arrays.pvtu"), 1, "brink: error: mixed_arrays.pvtu: piece piece_rho.vtu: its point arrays differ"},
   {"pvtu output under a file", {"detect", "valid.xyz", "-o", "regular.pvtu", "--rho", "1"}, 1, "brink: error: regular: cannot create the output folder"},
-  // HDF5 reader.
-  {"hdf5 garbage", d({"--rho", "1"}, "garbage.h5"), 1, "brink: error: garbage.h5:"},
-  {"hdf5 cut in half", d({"--rho", "1"}, "cut.h5"), 1, "brink: error: cut.h5:"},
-  {"hdf5 sparse 2^40", d({"--rho", "1"}, "sparse.h5"), 1, "brink: error: sparse.h5: /particles/fluid/arrays/x: declares 1099511627776 values"},
-  {"hdf5 unwritten 2e8", d({"--rho", "1"}, "unwritten.h5"), 1, "brink: error: unwritten.h5: /particles/fluid/arrays/x: declares 200000000 values"},
-  {"hdf5 driver block 2 GB", d({"--rho", "1"}, "driver_info.h5"), 1, "brink: error: driver_info.h5: HDF5 superblock: the driver information block at byte"},
-  {"hdf5 local heap 2^64 - 1", d({"--rho", "1"}, "local_heap.h5"), 1, "brink: error: local_heap.h5: HDF5 superblock: the root group: the local heap at byte"},
-  {"hdf5 header past the end", d({"--rho", "1"}, "header_past_end.h5"), 1, "brink: error: header_past_end.h5: HDF5 superblock: the root group: the object header at byte"},
-  {"hdf5 libhdf5 reads null", d({"--rho", "1"}, "fuzz_hdf5_contiguous_read.h5"), 1, "brink: error: fuzz_hdf5_contiguous_read.h5: libhdf5 crashed reading it (Segmentation fault): a damaged file"},
-  {"hdf5 libhdf5 divides by 0", d({"--rho", "1"}, "fuzz_hdf5_chunk_divide_by_zero.h5"), 1, "brink: error: fuzz_hdf5_chunk_divide_by_zero.h5: libhdf5 crashed reading it (Floating point exception): a damaged file"},
-  {"hdf5 stored base, 2.3 GB heap", d({"--rho", "1"}, "fuzz_hdf5_stored_base.h5"), 1, "brink: error: fuzz_hdf5_stored_base.h5: HDF5 superblock: the root group: the local heap at byte 680"},
-  {"hdf5 missing array", d({"--rho", "1", "--array", "solid"}, "valid.h5"), 1, "brink: error: valid.h5: /particles/solid: no such particle array"},
-  {"hdf5 valid", d({"--rho", "1"}, "valid.h5"), 0, ""},
   // BGEO reader and writer.
   {"bgeo valid", d({"--rho", "1"}, "valid.bgeo"), 0, ""},
   {"bgeo written gzip", {"detect", "valid.bgeo", "-o", "out.bgeo.gz", "--rho", "1", "-q"}, 0, ""},
@@ -148,14 +137,6 @@ const std::vector<Row> kRows = {
   {"bgeo JSON", d({"--rho", "1"}, "json.bgeo"), 1, "brink: error: json.bgeo: byte 0: a binary JSON geometry"},
   {"bgeo.gz truncated", d({"--rho", "1"}, "cut.bgeo.gz"), 1, "brink: error: cut.bgeo.gz: gzip stream: ends early"},
   {"bgeo.gz 32 MiB of zeros", d({"--rho", "1"}, "bomb.bgeo.gz"), 1, "brink: error: bomb.bgeo.gz: inflated byte 0: not a BGEO file", 96},
-  // npz reader.
-  {"npz valid", d({"--rho", "1"}, "valid.npz"), 0, ""},
-  {"npz junk", d({"--rho", "1"}, "junk.npz"), 1, "brink: error: junk.npz: not a readable zip archive"},
-  {"npz truncated", d({"--rho", "1"}, "cut.npz"), 1, "brink: error: cut.npz: not a readable zip archive"},
-  {"npz bad npy", d({"--rho", "1"}, "bad_npy.npz"), 1, "brink: error: bad_npy.npz: x.npy: byte 0: not a .npy array"},
-  {"npz shape 2^40", d({"--rho", "1"}, "shape.npz"), 1, "brink: error: shape.npz: x.npy: byte 128: 8 bytes of values"},
-  {"npz bad pickle", d({"--rho", "1"}, "pickle.npz"), 1, "brink: error: pickle.npz: particles.npy: pickle byte 2: opcode 0x50"},
-  {"npz no particles", d({"--rho", "1"}, "no_particles.npz"), 1, "brink: error: no_particles.npz: neither particles.npy"},
   // Raw float32 triples.
   {"raw3f valid", d({"--rho", "1"}, "valid.raw3f"), 0, ""},
   {"raw3f odd size", d({"--rho", "1"}, "odd.raw3f"), 1, "brink: error: odd.raw3f: byte 24: 29 bytes are not a whole number"},
@@ -202,7 +183,51 @@ const std::vector<Row> kRows = {
   {"unknown subcommand", {"frobnicate"}, 1, "brink: error: unknown subcommand 'frobnicate'"},
   {"no subcommand", {}, 1, "A subcommand is required"},
 };
+// The readers of the optional parts (brink/features.hpp), or with a part left out the refusal that
+// names the file.
+// HDF5 reader.
+const std::vector<Row> kHdf5Rows = {
+  {"hdf5 garbage", d({"--rho", "1"}, "garbage.h5"), 1, "brink: error: garbage.h5:"},
+  {"hdf5 cut in half", d({"--rho", "1"}, "cut.h5"), 1, "brink: error: cut.h5:"},
+  {"hdf5 sparse 2^40", d({"--rho", "1"}, "sparse.h5"), 1, "brink: error: sparse.h5: /particles/fluid/arrays/x: declares 1099511627776 values"},
+  {"hdf5 unwritten 2e8", d({"--rho", "1"}, "unwritten.h5"), 1, "brink: error: unwritten.h5: /particles/fluid/arrays/x: declares 200000000 values"},
+  {"hdf5 driver block 2 GB", d({"--rho", "1"}, "driver_info.h5"), 1, "brink: error: driver_info.h5: HDF5 superblock: the driver information block at byte"},
+  {"hdf5 local heap 2^64 - 1", d({"--rho", "1"}, "local_heap.h5"), 1, "brink: error: local_heap.h5: HDF5 superblock: the root group: the local heap at byte"},
+  {"hdf5 header past the end", d({"--rho", "1"}, "header_past_end.h5"), 1, "brink: error: header_past_end.h5: HDF5 superblock: the root group: the object header at byte"},
+  {"hdf5 libhdf5 reads null", d({"--rho", "1"}, "fuzz_hdf5_contiguous_read.h5"), 1, "brink: error: fuzz_hdf5_contiguous_read.h5: libhdf5 crashed reading it (Segmentation fault): a damaged file"},
+  {"hdf5 libhdf5 divides by 0", d({"--rho", "1"}, "fuzz_hdf5_chunk_divide_by_zero.h5"), 1, "brink: error: fuzz_hdf5_chunk_divide_by_zero.h5: libhdf5 crashed reading it (Floating point exception): a damaged file"},
+  {"hdf5 stored base, 2.3 GB heap", d({"--rho", "1"}, "fuzz_hdf5_stored_base.h5"), 1, "brink: error: fuzz_hdf5_stored_base.h5: HDF5 superblock: the root group: the local heap at byte 680"},
+  {"hdf5 missing array", d({"--rho", "1", "--array", "solid"}, "valid.h5"), 1, "brink: error: valid.h5: /particles/solid: no such particle array"},
+  {"hdf5 valid", d({"--rho", "1"}, "valid.h5"), 0, ""},
+};
+const std::vector<Row> kHdf5OffRows = {
+  {"hdf5 without HDF5", d({"--rho", "1"}, "garbage.h5"), 1, "brink: error: garbage.h5: this brink was built without HDF5 (.h5 .hdf5 input, PySPH): rebuild with libhdf5-dev installed (BRINK_WITH_HDF5=ON)"},
+  {"hdf5 by name without HDF5", d({"--rho", "1", "--format", "hdf5"}, "valid.xyz"), 1, "brink: error: valid.xyz: this brink was built without HDF5"},
+};
+// npz reader.
+const std::vector<Row> kNpzRows = {
+  {"npz valid", d({"--rho", "1"}, "valid.npz"), 0, ""},
+  {"npz junk", d({"--rho", "1"}, "junk.npz"), 1, "brink: error: junk.npz: not a readable zip archive"},
+  {"npz truncated", d({"--rho", "1"}, "cut.npz"), 1, "brink: error: cut.npz: not a readable zip archive"},
+  {"npz bad npy", d({"--rho", "1"}, "bad_npy.npz"), 1, "brink: error: bad_npy.npz: x.npy: byte 0: not a .npy array"},
+  {"npz shape 2^40", d({"--rho", "1"}, "shape.npz"), 1, "brink: error: shape.npz: x.npy: byte 128: 8 bytes of values"},
+  {"npz bad pickle", d({"--rho", "1"}, "pickle.npz"), 1, "brink: error: pickle.npz: particles.npy: pickle byte 2: opcode 0x50"},
+  {"npz no particles", d({"--rho", "1"}, "no_particles.npz"), 1, "brink: error: no_particles.npz: neither particles.npy"},
+};
+const std::vector<Row> kNpzOffRows = {
+  {"npz without libzip", d({"--rho", "1"}, "valid.npz"), 1, "brink: error: valid.npz: this brink was built without libzip (.npz input, numpy and PySPH): rebuild with libzip-dev installed (BRINK_WITH_NPZ=ON)"},
+  {"npz junk without libzip", d({"--rho", "1"}, "junk.npz"), 1, "brink: error: junk.npz: this brink was built without libzip"},
+};
 // clang-format on
+
+// Every row this build answers: the common ones, then each optional part's or its refusals.
+std::vector<Row> rows() {
+  std::vector<Row> all = kRows;
+  const auto add = [&](const std::vector<Row>& more) { all.insert(all.end(), more.begin(), more.end()); };
+  add(has_feature("hdf5") ? kHdf5Rows : kHdf5OffRows);
+  add(has_feature("npz") ? kNpzRows : kNpzOffRows);
+  return all;
+}
 
 class Catalogue : public ::testing::Test {
  protected:
@@ -258,7 +283,8 @@ std::string first_line(const std::string& text) {
 TEST_F(Catalogue, EveryRowEndsAsListed) {
   long most = 0;
   std::string most_row;
-  for (const Row& row : kRows) {
+  const std::vector<Row> all = rows();
+  for (const Row& row : all) {
     SCOPED_TRACE(row.name);
     ChildLimits limits;
     limits.file_size_bytes = row.file_size_bytes;
@@ -279,7 +305,7 @@ TEST_F(Catalogue, EveryRowEndsAsListed) {
     }
     clean();
   }
-  std::printf("%zu rows; highest peak RSS %ld KiB (%s)\n", kRows.size(), most, most_row.c_str());
+  std::printf("%zu rows; highest peak RSS %ld KiB (%s)\n", all.size(), most, most_row.c_str());
 }
 
 }  // namespace

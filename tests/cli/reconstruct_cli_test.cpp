@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "brink/features.hpp"
 #include "cli/cli_support.hpp"
 #include "support/shapes.hpp"
 
@@ -53,20 +54,26 @@ TEST(ReconstructCli, SequenceGivesOneLinePerFrame) {
     EXPECT_TRUE(std::filesystem::exists(dir / ("meshes/frame" + std::to_string(f) + ".obj")));
 }
 
-TEST(ReconstructCli, ColourFieldAndOtherDetector) {
+TEST(ReconstructCli, ColourFieldAndTheDefault) {
   test::Scratch dir;
   dir.write("ball.xyz", xyz(test::lattice_ball(4.0, 1.0, 0.2)));
   const test::Run a = dir.brink("reconstruct ball.xyz -o a.stl --rho 1.5 --surface colorfield");
   ASSERT_EQ(a.code, 0) << a.err;
   EXPECT_NE(a.out.find("colour field"), std::string::npos) << a.out;
-  const test::Run b =
-      dir.brink("reconstruct ball.xyz -o b.vtk --rho 1.5 --method exact --surface poisson --depth 5");
-  ASSERT_EQ(b.code, 0) << b.err;
-  EXPECT_NE(b.out.find("Poisson depth 5"), std::string::npos) << b.out;
   const test::Run c = dir.brink("reconstruct ball.xyz -o c.ply --rho 1.5");  // the default
   ASSERT_EQ(c.code, 0) << c.err;
   EXPECT_NE(c.out.find("apss"), std::string::npos) << c.out;
   EXPECT_NE(c.out.find("closed manifold, 1 component"), std::string::npos) << c.out;
+}
+
+TEST(ReconstructCli, PoissonWithAnotherDetector) {
+  if (!has_feature("open3d")) GTEST_SKIP() << "built without Open3D (BRINK_WITH_OPEN3D=OFF)";
+  test::Scratch dir;
+  dir.write("ball.xyz", xyz(test::lattice_ball(4.0, 1.0, 0.2)));
+  const test::Run b =
+      dir.brink("reconstruct ball.xyz -o b.vtk --rho 1.5 --method exact --surface poisson --depth 5");
+  ASSERT_EQ(b.code, 0) << b.err;
+  EXPECT_NE(b.out.find("Poisson depth 5"), std::string::npos) << b.out;
 }
 
 TEST(ReconstructCli, BadInputExitsOneAndWritesNothing) {
@@ -92,6 +99,7 @@ TEST(ReconstructCli, BadInputExitsOneAndWritesNothing) {
 // A reconstruction library that cannot run is brink's internal error (exit 2) naming the stage, and
 // no surface is written.
 TEST(ReconstructCli, MissingPoissonModuleIsAnInternalError) {
+  if (!has_feature("open3d")) GTEST_SKIP() << "built without Open3D (BRINK_WITH_OPEN3D=OFF): no module to miss";
   test::Scratch dir;
   dir.write("ball.xyz", xyz(test::lattice_ball(4.0, 1.0, 0.2)));
   dir.write("fake.so", "not a shared object\n");

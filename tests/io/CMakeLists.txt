@@ -5,10 +5,9 @@ brink_add_test(io_tests
   cross_format_test.cpp
   format_dispatch_test.cpp
   child_process_test.cpp
-  hdf5_reader_test.cpp
-  npz_reader_test.cpp
   ply_reader_test.cpp
   ply_writer_test.cpp
+  raw3f_reader_test.cpp
   text_columns_test.cpp
   text_reader_test.cpp
   temporaries_test.cpp
@@ -17,7 +16,17 @@ brink_add_test(io_tests
   vtk_reference_files_test.cpp
   vtk_writer_test.cpp
   vtk_xml_test.cpp)
-# The HDF5 test writes its own PySPH-layout files.
-target_link_libraries(io_tests PRIVATE HDF5::HDF5)
+# The readers of the optional parts, or with a part left out the message that says so.
+if(BRINK_WITH_HDF5)
+  target_sources(io_tests PRIVATE hdf5_reader_test.cpp)
+  target_link_libraries(io_tests PRIVATE HDF5::HDF5)  # writes its own PySPH-layout files
+else()
+  target_sources(io_tests PRIVATE hdf5_off_test.cpp)
+endif()
+if(BRINK_WITH_NPZ)
+  target_sources(io_tests PRIVATE npz_reader_test.cpp)
+else()
+  target_sources(io_tests PRIVATE npz_off_test.cpp)
+endif()
 # The BGEO test deflates gzip members of its own.
 target_link_libraries(io_tests PRIVATE ZLIB::ZLIB)

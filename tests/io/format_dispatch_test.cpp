@@ -1,6 +1,9 @@
 // Choosing the format: extensions, explicit names, and the errors for files that cannot be read.
 #include <cctype>
+#include <string>
+#include <vector>
 
+#include "brink/features.hpp"
 #include "ply_fixtures.hpp"
 
 namespace brink::io::test {
@@ -75,7 +78,9 @@ TEST(FormatDispatch, UnknownExtensionsAndFormatsAreInputErrors) {
 TEST(FormatDispatch, MissingEmptyAndDirectoryInputsAreInputErrors) {
   ScratchDir dir;
   expect_input_error([&] { read_particles(dir / "absent.ply"); }, {"absent.ply", "No such file"});
-  for (const char* name : {"empty.ply", "empty.vtk", "empty.xyz", "empty.h5"}) {
+  std::vector<std::string> empties = {"empty.ply", "empty.vtk", "empty.xyz"};
+  if (has_feature("hdf5")) empties.push_back("empty.h5");  // without HDF5 the build is refused first
+  for (const std::string& name : empties) {
     write_file(dir / name, "");
     expect_input_error([&] { read_particles(dir / name); }, {name, "empty file"});
   }

@@ -1,3 +1,7 @@
 brink_add_test(share_tests share_test.cpp)
 brink_add_test(partial_read_tests partial_read_test.cpp)
-target_link_libraries(partial_read_tests PRIVATE HDF5::HDF5)  # writes its own PySPH-layout files
+# PySPH HDF5 hyperslabs, with the HDF5 part (the test writes its own PySPH-layout files).
+if(BRINK_WITH_HDF5)
+  target_sources(partial_read_tests PRIVATE partial_read_hdf5_test.cpp)
+  target_link_libraries(partial_read_tests PRIVATE HDF5::HDF5)
+endif()

@@ -1,8 +1,8 @@
 // The shares an MPI rank reads on its own: every split of a binary PLY into vertex ranges gives back
 // exactly the particles (coordinates and every attribute's bytes) the whole-file reader gives, with
 // messages naming the vertex's index in the whole file; the same for point ranges of a raw appended
-// .vtu and hyperslabs of a PySPH HDF5 file; a .pvtu reads as its pieces joined in order, empty ones
-// included.
+// .vtu (hyperslabs of a PySPH HDF5 file: partial_read_hdf5_test.cpp); a .pvtu reads as its pieces
+// joined in order, empty ones included.
 #include "io/partial_read.hpp"
 
 #include <gtest/gtest.h>
@@ -15,24 +15,14 @@
 
 #include "brink/error.hpp"
 #include "io/attribute_store.hpp"
-#include "support/pysph_file.hpp"
+#include "share/share_slices.hpp"
 
 namespace brink {
 namespace {
 
+using test::expect_slice;
+using test::TempDir;
 namespace fs = std::filesystem;
-
-class TempDir {
- public:
-  TempDir() : path_(fs::temp_directory_path() / ("brink_partial_" + std::to_string(::getpid()))) {
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
 
 template <class T>
 io::AttributeValues values(const std::string& name, const std::string& type, int components,
@@ -62,28 +52,6 @@ io::ParticleData particles(std::size_t n, int dim, unsigned seed) {
                                                 values("velocity", "float64", 3, velocity)};
   io::set_attributes(data, all);
   return data;
-}
-
-// Particles [begin, end) of `whole`, as a reader of that share should give them.
-void expect_slice(const io::ParticleData& share, const io::ParticleData& whole, std::size_t begin,
-                  std::size_t end) {
-  ASSERT_EQ(share.dim, whole.dim);
-  ASSERT_EQ(share.size(), end - begin);
-  const std::size_t d = static_cast<std::size_t>(whole.dim);
-  EXPECT_TRUE(
-      std::equal(share.coordinates.begin(), share.coordinates.end(), whole.coordinates.begin() + begin * d));
-  const std::vector<io::AttributeValues> mine = io::attribute_values(share),
-                                         all = io::attribute_values(whole);
-  ASSERT_EQ(mine.size(), all.size());
-  for (std::size_t a = 0; a < all.size(); ++a) {
-    EXPECT_EQ(mine[a].info.name, all[a].info.name);
-    EXPECT_EQ(mine[a].info.type, all[a].info.type);
-    EXPECT_EQ(mine[a].info.components, all[a].info.components);
-    const std::size_t width = all[a].bytes.size() / whole.size();
-    ASSERT_EQ(mine[a].bytes.size(), (end - begin) * width);
-    EXPECT_EQ(std::memcmp(mine[a].bytes.data(), all[a].bytes.data() + begin * width, mine[a].bytes.size()), 0)
-        << all[a].info.name;
-  }
 }
 
 // Every split into P equal ranges, P = 1 .. 5, and a few ranges of one vertex.
@@ -437,64 +405,6 @@ TEST(PartialRead, APvtuWithEmptyPiecesReadsAsItsOtherPiecesJoined) {
     EXPECT_NE(std::string(e.what()).find("empty.pvtu: no particles in any piece"), std::string::npos)
         << e.what();
   }
-}
-
-}  // namespace
-}  // namespace brink
-
-namespace brink {
-namespace {
-
-// A PySPH file of n particles: x = i / 2, y = -i / 4 (NaN at nan_at), z = sin(i / 10) or 0.
-void write_pysph(const fs::path& path, std::size_t n, bool flat_z, std::size_t nan_at) {
-  std::vector<double> c(3 * n);
-  for (std::size_t i = 0; i < n; ++i) {
-    c[3 * i] = 0.5 * static_cast<double>(i);
-    c[3 * i + 1] = i == nan_at ? NAN : -0.25 * static_cast<double>(i);
-    c[3 * i + 2] = flat_z ? 0.0 : std::sin(0.1 * static_cast<double>(i));
-  }
-  test::write_pysph(path, c, 3);
-}
-
-TEST(PartialRead, EveryRangeOfAPysphHdf5FileIsTheWholeReadersSlice) {
-  const TempDir dir;
-  write_pysph(dir / "run.h5", 500, false, 1000);
-  write_pysph(dir / "flat.h5", 300, true, 1000);
-  // --dim 2 and a file's own dimension with z all 0 are the whole frame's decisions (the MPI reader
-  // reads z, then drops it over all ranks); every range of a given dimension is the whole's slice.
-  for (const auto& [name, dim] : {std::pair{"run.h5", 0}, std::pair{"run.h5", 3}, std::pair{"flat.h5", 3}}) {
-    {
-      io::ReadOptions options;
-      options.dim = dim;
-      const io::ParticleData whole = io::read_particles(dir / name, options);
-      const io::Hdf5Shape shape = io::hdf5_shape(dir / name, options);
-      ASSERT_EQ(shape.count, whole.size());
-      EXPECT_TRUE(shape.has_z);
-      for (std::size_t parts = 1; parts <= 4; ++parts)
-        for (std::size_t r = 0; r < parts; ++r) {
-          const std::size_t begin = shape.count * r / parts, end = shape.count * (r + 1) / parts;
-          expect_slice(io::read_hdf5_range(dir / name, begin, end, options), whole, begin, end);
-        }
-    }
-  }
-  write_pysph(dir / "nan.h5", 300, false, 211);
-  std::string whole_error, share_error;
-  try {
-    io::read_particles(dir / "nan.h5");
-  } catch (const InputError& e) {
-    whole_error = e.what();
-  }
-  try {
-    io::read_hdf5_range(dir / "nan.h5", 200, 250, {});
-  } catch (const InputError& e) {
-    share_error = e.what();
-  }
-  EXPECT_NE(whole_error.find("/particles/fluid/arrays/y: particle 211 is nan"), std::string::npos)
-      << whole_error;
-  EXPECT_EQ(share_error, whole_error);
-  io::ReadOptions other;
-  other.array = "solid";
-  EXPECT_THROW(io::hdf5_shape(dir / "run.h5", other), InputError);
 }
 
 }  // namespace

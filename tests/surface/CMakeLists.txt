@@ -1,8 +1,14 @@
 brink_add_test(surface_tests normals_test.cpp band_surface_test.cpp sheet_surface_test.cpp droplet_surface_test.cpp
                mesh_topology_test.cpp
-               reconstruct_test.cpp surface_errors_test.cpp colorfield_test.cpp cgal_crosscheck_test.cpp
+               surface_errors_test.cpp colorfield_test.cpp cgal_crosscheck_test.cpp
                ${PROJECT_SOURCE_DIR}/tests/support/mesh_distance.cpp)
 target_include_directories(surface_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+# Screened Poisson with the Open3D part; without it, the message that says so.
+if(BRINK_WITH_OPEN3D)
+  target_sources(surface_tests PRIVATE reconstruct_test.cpp)
+else()
+  target_sources(surface_tests PRIVATE poisson_off_test.cpp)
+endif()
 
 # The written surfaces and normals read back by VTK's readers and meshio (python3-vtk9, python3-meshio).
 add_test(NAME surface_read_back COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/read_back_test.py

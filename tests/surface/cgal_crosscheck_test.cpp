@@ -12,6 +12,7 @@
 #include <array>
 #include <vector>
 
+#include "brink/features.hpp"
 #include "brink/surface.hpp"
 #include "sampled_solids.hpp"
 
@@ -70,6 +71,7 @@ void expect_same(const SurfaceMesh& mesh) {
 }
 
 TEST(CgalCrossCheck, PoissonBall) {
+  if (!has_feature("open3d")) GTEST_SKIP() << "built without Open3D (BRINK_WITH_OPEN3D=OFF)";
   const test::Solid ball = test::sampled_ball(6.0);
   const auto n = boundary_normals(ball.coordinates, 3, ball.is_boundary, {.rho = 1.5});
   expect_same(reconstruct_surface(ball.coordinates, 3, ball.is_boundary, n,
@@ -77,6 +79,7 @@ TEST(CgalCrossCheck, PoissonBall) {
 }
 
 TEST(CgalCrossCheck, PoissonBox) {
+  if (!has_feature("open3d")) GTEST_SKIP() << "built without Open3D (BRINK_WITH_OPEN3D=OFF)";
   const test::Solid box = test::lattice_box(10, 7, 5);
   const auto n = boundary_normals(box.coordinates, 3, box.is_boundary, {.rho = 2.0});
   expect_same(reconstruct_surface(box.coordinates, 3, box.is_boundary, n,
