@@ -45,7 +45,8 @@ if(BRINK_WITH_HDF5)
   target_sources(brink PRIVATE hdf5_reader.cpp hdf5_superblock.cpp)
   # -isystem: libhdf5's headers are not held to brink's warnings.
   list(TRANSFORM HDF5_C_INCLUDE_DIRS PREPEND "-isystem" OUTPUT_VARIABLE brink_hdf5_includes)
-  set_source_files_properties(hdf5_reader.cpp PROPERTIES COMPILE_OPTIONS "${brink_hdf5_includes}"
+  set_source_files_properties(hdf5_reader.cpp TARGET_DIRECTORY brink PROPERTIES
+    COMPILE_OPTIONS "${brink_hdf5_includes}"
     COMPILE_DEFINITIONS "$<TARGET_PROPERTY:HDF5::HDF5,INTERFACE_COMPILE_DEFINITIONS>")
   # brink is static, so whatever links it links HDF5 too, and the export must say how. Debian ships no
   # HDF5 CMake package, and FindHDF5 fails in a C++-only project, so brinkConfig.cmake cannot look HDF5
@@ -66,7 +67,8 @@ target_link_libraries(brink PRIVATE ZLIB::ZLIB)
 if(BRINK_WITH_NPZ)
   target_sources(brink PRIVATE npz_reader.cpp)
   if(NOT BRINK_LIBZIP_INCLUDE_DIR IN_LIST CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES)  # Debian's is /usr/include
-    set_source_files_properties(npz_reader.cpp PROPERTIES COMPILE_OPTIONS "-isystem${BRINK_LIBZIP_INCLUDE_DIR}")
+    set_source_files_properties(npz_reader.cpp TARGET_DIRECTORY brink PROPERTIES
+      COMPILE_OPTIONS "-isystem${BRINK_LIBZIP_INCLUDE_DIR}")
   endif()
   add_library(brink_zip INTERFACE)
   set_target_properties(brink_zip PROPERTIES EXPORT_NAME zip)
