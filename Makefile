@@ -37,7 +37,8 @@ test: build
 # Every optional part off (BRINK_WITH_OPEN3D, _MPI, _HDF5, _NPZ): what a machine without Open3D, MPI,
 # libhdf5 and libzip builds, in its own folder (MINIMAL_BUILD). Left-out parts must say so where they are
 # asked for (the *_off tests), and everything else must pass as before. MINIMAL_TARGETS picks the
-# executables to build (all when empty), MINIMAL_TESTS a ctest -R subset (.ci/run uses both).
+# executables to build (all when empty), MINIMAL_TESTS a ctest -R subset (.ci/run uses both; no '$' in
+# it: make would expand it).
 MINIMAL_BUILD ?= build-minimal
 MINIMAL_TARGETS ?=
 MINIMAL_TESTS ?= .
