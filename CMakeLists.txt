@@ -55,14 +55,17 @@ endif()
 if(NOT DEFINED BRINK_WITH_MPI OR BRINK_WITH_MPI)
   find_package(MPI COMPONENTS CXX QUIET)
 endif()
-brink_optional_part(BRINK_WITH_MPI "${MPI_CXX_FOUND}" libopenmpi-dev MPI "the MPI driver (mpirun -np P brink ...)")
+brink_optional_part(BRINK_WITH_MPI "${MPI_CXX_FOUND}" libopenmpi-dev MPI
+                    "the MPI driver (mpirun -np P brink ...)")
 # Screened Poisson surfaces (--surface poisson): Debian's libopen3d-dev exports the shared
 # Open3D::Open3D, linked only into the plug-in libbrink_open3d.so (src/surface).
 if(NOT DEFINED BRINK_WITH_OPEN3D OR BRINK_WITH_OPEN3D)
   find_package(Open3D QUIET)
 endif()
-brink_optional_part(BRINK_WITH_OPEN3D "${Open3D_FOUND}" libopen3d-dev Open3D "--surface poisson (Screened Poisson)")
-# PySPH .h5 .hdf5 input (src/io/hdf5_*.cpp). FindHDF5 probes its C wrapper with a C compile.
+brink_optional_part(BRINK_WITH_OPEN3D "${Open3D_FOUND}" libopen3d-dev Open3D
+                    "--surface poisson (Screened Poisson)")
+# PySPH .h5 .hdf5 input (src/io/hdf5_*.cpp). FindHDF5 probes its C wrapper with a C compile. Found here,
+# HDF5::HDF5 is seen by the tests that write HDF5 files themselves too.
 if(NOT DEFINED BRINK_WITH_HDF5 OR BRINK_WITH_HDF5)
   enable_language(C)
   find_package(HDF5 COMPONENTS C QUIET)

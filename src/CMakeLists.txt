@@ -13,8 +13,12 @@ set_target_properties(brink PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Which optional parts were built (brink/features.hpp): the options reach this one file, so no other
 # source compiles differently with them.
 target_sources(brink PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/features.cpp)
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/features.cpp PROPERTIES COMPILE_DEFINITIONS
-  "BRINK_WITH_HDF5=$<BOOL:${BRINK_WITH_HDF5}>;BRINK_WITH_NPZ=$<BOOL:${BRINK_WITH_NPZ}>;BRINK_WITH_OPEN3D=$<BOOL:${BRINK_WITH_OPEN3D}>;BRINK_WITH_MPI=$<BOOL:${BRINK_WITH_MPI}>")
+set(brink_feature_definitions "")
+foreach(part HDF5 NPZ OPEN3D MPI)
+  list(APPEND brink_feature_definitions "BRINK_WITH_${part}=$<BOOL:${BRINK_WITH_${part}}>")
+endforeach()
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/features.cpp PROPERTIES
+  COMPILE_DEFINITIONS "${brink_feature_definitions}")
 
 add_subdirectory(validation)
 add_subdirectory(spatial)

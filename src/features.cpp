@@ -1,12 +1,13 @@
 // The optional parts and whether this build has them: BRINK_WITH_* come from CMake (src/CMakeLists.txt)
 // for this file alone, so the other sources compile the same in every configuration.
+#include "brink/features.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <string>
 
 #include "brink/error.hpp"
-#include "brink/features.hpp"
 #include "not_built.hpp"
 
 namespace brink {

@@ -16,6 +16,8 @@ void register_surface(py::module_& m);  // surface_bindings.cpp: normals, surfac
 void register_curves(py::module_& m);   // curve_bindings.cpp: 2D curves and their writer
 void register_bench(py::module_& m);    // bench_bindings.cpp: time_find_boundary
 void register_share(py::module_& m);    // share_bindings.cpp: detect_share, ghost_layer
-void register_features(py::module_& m);  // feature_bindings.cpp: features
+
+// feature_bindings.cpp: features, the optional parts of the build
+void register_features(py::module_& m);
 
 }  // namespace brink::python

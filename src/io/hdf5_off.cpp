@@ -14,7 +14,8 @@ Hdf5Shape hdf5_shape(const std::filesystem::path& path, const ReadOptions&) {
   throw_not_built("hdf5", path.string());
 }
 
-ParticleData read_hdf5_range(const std::filesystem::path& path, std::size_t, std::size_t, const ReadOptions&) {
+ParticleData read_hdf5_range(const std::filesystem::path& path, std::size_t, std::size_t,
+                             const ReadOptions&) {
   throw_not_built("hdf5", path.string());
 }
 

@@ -26,6 +26,8 @@ if(NOT BRINK_LIBRARY_FOLDERS OR BRINK_LIBRARY_FOLDERS MATCHES "(^|[ ;])surface($
 endif()
 # Where the loader looks: for its file alone (the build folder's path would make every other object
 # differ between two build folders).
-set_source_files_properties(poisson_loader.cpp TARGET_DIRECTORY brink PROPERTIES COMPILE_DEFINITIONS
-  "BRINK_POISSON_BUILD_DIR=\"${CMAKE_BINARY_DIR}/lib\";BRINK_POISSON_INSTALL_DIR=\"${CMAKE_INSTALL_FULL_LIBDIR}/brink\"")
+set(brink_poisson_dirs BRINK_POISSON_BUILD_DIR="${CMAKE_BINARY_DIR}/lib"
+                       BRINK_POISSON_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/brink")
+set_source_files_properties(poisson_loader.cpp TARGET_DIRECTORY brink PROPERTIES
+  COMPILE_DEFINITIONS "${brink_poisson_dirs}")
 target_link_libraries(brink PRIVATE ${CMAKE_DL_LIBS})

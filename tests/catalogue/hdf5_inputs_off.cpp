@@ -8,7 +8,8 @@
 namespace brink::test {
 
 void make_hdf5_inputs(const std::filesystem::path& dir) {
-  std::ofstream(dir / "garbage.h5", std::ios::binary) << std::string("\x89HDF\r\n\x1a\n", 8) + std::string(100, '\x01');
+  std::ofstream(dir / "garbage.h5", std::ios::binary)
+      << std::string("\x89HDF\r\n\x1a\n", 8) + std::string(100, '\x01');
 }
 
 }  // namespace brink::test

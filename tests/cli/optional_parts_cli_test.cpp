@@ -70,10 +70,11 @@ TEST(OptionalPartsCli, PoissonWithoutOpen3D) {
   const auto before = dir.files();
   const test::Run r = dir.brink("reconstruct ball.xyz -o ball.ply --rho 1.5 --surface poisson");
   EXPECT_EQ(r.code, 1);
-  EXPECT_EQ(r.err,
-            "brink: error: ball.xyz: surface: Screened Poisson: this brink was built without Open3D (Screened "
-            "Poisson surfaces, --surface poisson): rebuild with libopen3d-dev installed "
-            "(BRINK_WITH_OPEN3D=ON)\n");
+  EXPECT_EQ(
+      r.err,
+      "brink: error: ball.xyz: surface: Screened Poisson: this brink was built without Open3D (Screened "
+      "Poisson surfaces, --surface poisson): rebuild with libopen3d-dev installed "
+      "(BRINK_WITH_OPEN3D=ON)\n");
   EXPECT_EQ(dir.files(), before);
   // The band surface, the default, needs no Open3D.
   const test::Run band = dir.brink("reconstruct ball.xyz -o ball.ply --rho 1.5");
@@ -94,7 +95,8 @@ TEST(OptionalPartsCli, SeveralRanksWithoutMpi) {
   EXPECT_EQ(first.err,
             "brink: error: mpirun: this brink was built without MPI (mpirun -np P brink ...): rebuild with "
             "libopenmpi-dev installed (BRINK_WITH_MPI=ON); or run brink without mpirun\n");
-  const test::Run second = test::run_in(dir.path(), "OMPI_COMM_WORLD_SIZE=2 OMPI_COMM_WORLD_RANK=1 " + detect);
+  const test::Run second =
+      test::run_in(dir.path(), "OMPI_COMM_WORLD_SIZE=2 OMPI_COMM_WORLD_RANK=1 " + detect);
   EXPECT_EQ(second.code, 1);
   EXPECT_EQ(second.err, "");  // one message for the job, rank 0's
   EXPECT_EQ(dir.files(), before);

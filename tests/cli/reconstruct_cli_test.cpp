@@ -99,7 +99,8 @@ TEST(ReconstructCli, BadInputExitsOneAndWritesNothing) {
 // A reconstruction library that cannot run is brink's internal error (exit 2) naming the stage, and
 // no surface is written.
 TEST(ReconstructCli, MissingPoissonModuleIsAnInternalError) {
-  if (!has_feature("open3d")) GTEST_SKIP() << "built without Open3D (BRINK_WITH_OPEN3D=OFF): no module to miss";
+  if (!has_feature("open3d"))
+    GTEST_SKIP() << "built without Open3D (BRINK_WITH_OPEN3D=OFF): no module to miss";
   test::Scratch dir;
   dir.write("ball.xyz", xyz(test::lattice_ball(4.0, 1.0, 0.2)));
   dir.write("fake.so", "not a shared object\n");

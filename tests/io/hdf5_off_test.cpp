@@ -16,7 +16,8 @@ constexpr std::string_view kWithout =
 TEST(Hdf5Off, FeaturesSayHdf5IsOff) {
   EXPECT_FALSE(has_feature("hdf5"));
   const auto all = features();
-  const auto it = std::find_if(all.begin(), all.end(), [](const Feature& f) { return f.name == std::string("hdf5"); });
+  const auto it =
+      std::find_if(all.begin(), all.end(), [](const Feature& f) { return f.name == std::string("hdf5"); });
   ASSERT_NE(it, all.end());
   EXPECT_FALSE(it->built);
   EXPECT_STREQ(it->package, "libhdf5-dev");

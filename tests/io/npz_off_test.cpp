@@ -15,7 +15,8 @@ TEST(NpzOff, ReadingNamesTheFileAndWhatIsMissing) {
   ScratchDir dir;
   write_file(dir / "dump.npz", std::string("PK\x05\x06", 4) + std::string(18, '\0'));  // an empty zip
   write_file(dir / "dump.bin", "anything");
-  expect_input_error([&] { read_particles(dir / "dump.npz"); }, {(dir / "dump.npz").string() + std::string(kWithout)});
+  expect_input_error([&] { read_particles(dir / "dump.npz"); },
+                     {(dir / "dump.npz").string() + std::string(kWithout)});
   expect_input_error([&] { read_particles(dir / "dump.bin", format_option("npz")); },
                      {(dir / "dump.bin").string() + std::string(kWithout)});
 }

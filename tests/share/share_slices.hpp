@@ -32,7 +32,7 @@ class TempDir {
 
 // Particles [begin, end) of `whole`, as a reader of that share should give them.
 inline void expect_slice(const io::ParticleData& share, const io::ParticleData& whole, std::size_t begin,
-                  std::size_t end) {
+                         std::size_t end) {
   ASSERT_EQ(share.dim, whole.dim);
   ASSERT_EQ(share.size(), end - begin);
   const std::size_t d = static_cast<std::size_t>(whole.dim);
