@@ -14,10 +14,12 @@ for arg in "$@"; do
   esac
 done
 
-# Each package is one the build, the tests or the scripts use (CGAL brings GMP, MPFR and Boost).
+# Each package is one the build, the tests or the scripts use (CGAL brings GMP, MPFR and Boost). The
+# optional parts' libraries (libhdf5-dev, libzip-dev, libopen3d-dev, libopenmpi-dev) are installed too;
+# brink builds without any of them (CMake's BRINK_WITH_* options, `make minimal`).
 packages=(
   build-essential cmake
-  libcgal-dev libfmt-dev libhdf5-dev libcli11-dev   # the library and the CLI
+  libcgal-dev libfmt-dev libhdf5-dev libcli11-dev   # the library and the CLI; BRINK_WITH_HDF5: .h5 .hdf5 input
   libeigen3-dev                                     # the 2D curves' RBF solve (header-only)
   libexpat1-dev zlib1g-dev                          # VTK XML (.vtu .vtp .pvd): XML parser, zlib blocks
   libgtest-dev libqhull-dev                         # the C++ tests (Qhull cross-checks the hulls)
@@ -27,9 +29,9 @@ packages=(
   python3-matplotlib                                # python/tests/test_curves.py's point-in-polygon
   python3-venv python3-setuptools python3-wheel     # pip install . into a venv (python/tests/test_wheel.py)
   python3-mypy                                      # a type checker reads the stubs (test_stubs.py)
-  libopen3d-dev                                     # surface reconstruction
-  libopenmpi-dev openmpi-bin                        # BRINK_MPI: mpirun -np P brink ... (ctest -L mpi)
-  zlib1g-dev libzip-dev                             # .bgeo.gz (gzip) and .npz (zip archives) input/output
+  libopen3d-dev                                     # BRINK_WITH_OPEN3D: --surface poisson
+  libopenmpi-dev openmpi-bin                        # BRINK_WITH_MPI: mpirun -np P brink ... (ctest -L mpi)
+  zlib1g-dev libzip-dev                             # .bgeo.gz (gzip); BRINK_WITH_NPZ: .npz (zip archives) input
 )
 if [[ $with_datasets -eq 1 ]]; then
   # gmsh's Python module meshes the volumes, npm fetches the bunny.

@@ -18,6 +18,9 @@ The command line's guards hold here too, in its words: 3-D points with one coord
 every particle are refused (a 3-D run would flag them all); rho="auto" runs at brink's estimate of rho
 from the sampling (brink.estimate_rho; a file's own smoothing length is brink.read(...).rho), and a
 boundary fraction above 90% or below 0.1% warns with a brink.BoundaryFractionWarning.
+
+brink.features() says which optional parts (HDF5, .npz, Open3D's Poisson, MPI) this build has; asking
+for one left out raises brink.InputError saying what to install.
 """
 
 import os
@@ -44,7 +47,7 @@ __all__ = [
     "write_collection", "boundary_normals", "estimate_rho",
     "reconstruct_surface", "colorfield_surface", "Mesh", "inspect_mesh", "write_mesh", "reconstruct_curves",
     "Curves", "write_curves", "InputError", "InternalError", "BoundaryFractionWarning", "detect_share",
-    "ghost_layer",
+    "ghost_layer", "features",
 ]
 
 
@@ -54,6 +57,20 @@ def _flags(points, rho, method, options, above):
     flags = _brink.detect(points, rho, method, options)
     _guards.warn_fraction(flags, rho, above + 1)
     return flags
+
+
+def features():
+    """The optional parts of this brink build, as a dict name -> bool (True = built): "hdf5" (PySPH
+    .h5 .hdf5 input, libhdf5), "npz" (.npz input, libzip), "open3d" (surface="poisson", Open3D) and
+    "mpi" (the brink command under mpirun; the module itself never uses MPI). A part left out raises
+    brink.InputError (a ValueError) where it is asked for, naming the file, what is missing and the
+    package to rebuild with; `brink --version` lists the same.
+
+    Example:
+        >>> brink.features()  # doctest: +SKIP
+        {'hdf5': True, 'mpi': True, 'npz': True, 'open3d': True}
+    """
+    return dict(_brink.features())
 
 
 def detect(points, rho, method="hpr", **options):
@@ -306,7 +323,8 @@ def read(path, array=None, format=None, dim=None, columns=None, drop_z=False):
 
     Raises:
         brink.InputError (ValueError) naming the file and the place for a missing, empty, malformed or
-        truncated file, one with no particles, or NaN or infinite coordinates.
+        truncated file, one with no particles, or NaN or infinite coordinates; naming the file and what
+        is missing for .h5 .hdf5 or .npz input in a build without that part (brink.features()).
     """
     if columns is not None:
         columns = [str(c) for c in columns]
@@ -443,10 +461,11 @@ def reconstruct_surface(points, rho, is_boundary=None, normals=None, method="hpr
     Raises:
         brink.InputError (ValueError) for 2D points, planar 3-D points (as detect()), a bad rho, bad
         options, fewer than 8 oriented boundary particles, boundary particles on one plane, or every
-        particle being boundary (rho too small);
-        brink.InternalError (RuntimeError) when Poisson's library fails or its module
-        (libbrink_open3d.so, found in the build tree or <prefix>/lib/brink, or at $BRINK_POISSON_MODULE)
-        cannot be loaded.
+        particle being boundary (rho too small); surface="poisson" in a build without Open3D
+        (brink.features()["open3d"] False), or when its plug-in libbrink_open3d.so (looked for beside
+        this module, then in the build tree and <prefix>/lib/brink, or at $BRINK_POISSON_MODULE) is
+        missing or will not load (the message says how to get it);
+        brink.InternalError (RuntimeError) when Poisson's library fails.
 
     Example:
         >>> mesh = brink.reconstruct_surface(points, rho=0.3027)

@@ -18,4 +18,7 @@ void register_bench(py::module_& m);    // bench_bindings.cpp: time_find_boundar
 void register_share(py::module_& m);    // share_bindings.cpp: detect_share, ghost_layer
 void register_guards(py::module_& m);   // guards.cpp: rho_from_sampling, boundary_fraction_warning
 
+// feature_bindings.cpp: features, the optional parts of the build
+void register_features(py::module_& m);
+
 }  // namespace brink::python

@@ -19,4 +19,5 @@ PYBIND11_MODULE(_brink, m) {
   brink::python::register_bench(m);
   brink::python::register_share(m);
   brink::python::register_guards(m);
+  brink::python::register_features(m);
 }

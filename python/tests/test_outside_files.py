@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 import brink
+from conftest import requires
 
 POINTS = np.arange(30, dtype=float).reshape(10, 3)
 
@@ -63,6 +64,7 @@ def _pysph(path, make_x):
         make_x(h5py, arrays)
 
 
+@requires("hdf5")
 def test_hdf5_external_storage_is_refused(tmp_path):
     secret = tmp_path / "secret.bin"
     secret.write_bytes(np.arange(4.0).tobytes())
@@ -72,6 +74,7 @@ def test_hdf5_external_storage_is_refused(tmp_path):
         brink.read(tmp_path / "ext.h5")
 
 
+@requires("hdf5")
 def test_hdf5_external_link_is_refused(tmp_path):
     _pysph(tmp_path / "other.h5", lambda h5py, a: a.create_dataset("x", data=np.arange(4.0)))
     _pysph(tmp_path / "link.h5",

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import brink
-from conftest import DATA, run_cli
+from conftest import DATA, run_cli, requires
 
 AUTO_LINE = re.compile(r"^brink: (.+): --rho auto: rho = (\S+), (.+)$", re.M)
 
@@ -64,8 +64,9 @@ def ply_with_radius(path, points, radius):
 
 
 # A file carrying its own length: PySPH's h (HDF5, .npz) or a particle radius (any format).
-CARRIERS = [("frame.hdf5", pysph_hdf5, "the file's smoothing length 'h' (median)"),
-            ("frame.npz", savez, "the file's smoothing length 'h' (median)"),
+CARRIERS = [pytest.param("frame.hdf5", pysph_hdf5, "the file's smoothing length 'h' (median)",
+                         marks=requires("hdf5")),
+            pytest.param("frame.npz", savez, "the file's smoothing length 'h' (median)", marks=requires("npz")),
             ("frame.ply", ply_with_radius, "2 x the file's particle radius 'radius' (median)")]
 
 
@@ -83,6 +84,7 @@ def test_a_files_own_length_is_frame_rho_as_for_the_cli(cli, frames, tmp_path, f
     np.testing.assert_array_equal(brink.detect(frame.points, frame.rho), flags)
 
 
+@requires("npz")
 def test_a_pysph_dump_carries_h(cli, tmp_path):
     path = DATA.parent / "tests/io/data/pysph_dump.npz"
     printed, source, _ = cli_auto(cli, tmp_path, path)

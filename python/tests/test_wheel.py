@@ -9,6 +9,9 @@ import sys
 
 import pytest
 
+import brink
+from conftest import requires
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 BUILD_DIR = os.environ.get("BRINK_BUILD_DIR")
 
@@ -53,10 +56,12 @@ def test_module_imports_from_the_venv_with_its_type_information(venv):
                     "print(sorted(f.name for f in p.iterdir()))")
     location, names = out.split("\n")[:2]
     assert pathlib.Path(location).is_relative_to(venv.parent.parent)
-    assert "py.typed" in names and "libbrink_open3d.so" in names
+    assert "py.typed" in names
+    assert ("libbrink_open3d.so" in names) == brink.features()["open3d"]
     assert (pathlib.Path(location) / "__init__.pyi").exists() or "_brink.pyi" in names
 
 
+@requires("open3d")
 def test_poisson_loads_the_plugin_beside_the_module(venv):
     # A lattice ball; which plug-in file the process mapped shows the lookup found the wheel's own
     # (beside _brink, by dladdr), not the build tree's.
