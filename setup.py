@@ -48,6 +48,8 @@ class CMakeBuild(build_ext):
         # The plug-in goes beside the module, where the library looks for it first (dladdr).
         if with_plugin:
             shutil.copy2(build_dir / "lib" / PLUGIN, package / PLUGIN)
+        else:  # setuptools keeps its build folder between runs: no plug-in of an earlier build
+            (package / PLUGIN).unlink(missing_ok=True)
 
 
 # setuptools' own scratch (build/, brink.egg-info) in build-wheel/, clear of CMake's build/ folder.

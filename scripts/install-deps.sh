@@ -19,6 +19,7 @@ done
 # brink builds without any of them (CMake's BRINK_WITH_* options, `make minimal`).
 packages=(
   build-essential cmake
+  ccache                                            # .ci/run: the normal build reuses the minimal build's objects
   libcgal-dev libfmt-dev libhdf5-dev libcli11-dev   # the library and the CLI; BRINK_WITH_HDF5: .h5 .hdf5 input
   libeigen3-dev                                     # the 2D curves' RBF solve (header-only)
   libexpat1-dev zlib1g-dev                          # VTK XML (.vtu .vtp .pvd): XML parser, zlib blocks

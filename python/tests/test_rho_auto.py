@@ -93,6 +93,7 @@ def test_a_pysph_dump_carries_h(cli, tmp_path):
     assert "smoothing length 'h'" in source
 
 
+@requires("npz")
 def test_frame_rho_survives_pickling(tmp_path):
     import pickle
     path = tmp_path / "frame.npz"
