@@ -93,14 +93,13 @@ def test_a_pysph_dump_carries_h(cli, tmp_path):
     assert "smoothing length 'h'" in source
 
 
-@requires("npz")
 def test_frame_rho_survives_pickling(tmp_path):
     import pickle
-    path = tmp_path / "frame.npz"
+    path = tmp_path / "frame.ply"  # a radius (any build reads PLY), so rho is 2 x radius
     points = np.random.default_rng(5).random((100, 3))
-    savez(path, points, np.full(100, 0.125))
+    ply_with_radius(path, points, np.full(100, 0.0625))
     frame = pickle.loads(pickle.dumps(brink.read(path)))
-    assert (frame.rho, frame.rho_source) == (0.125, "the file's smoothing length 'h' (median)")
+    assert (frame.rho, frame.rho_source) == (0.125, "2 x the file's particle radius 'radius' (median)")
     assert brink.Frame(points, {}).rho == brink.estimate_rho(points)  # built by hand: the sampling's
 
 
