@@ -7,9 +7,11 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "brink/io.hpp"
@@ -69,9 +71,24 @@ std::vector<std::filesystem::path> pvtu_pieces(const std::filesystem::path& path
 // particles (another piece must). Throws InputError naming the piece as for a .vtu.
 ParticleData read_pvtu_piece(const std::filesystem::path& piece, const ReadOptions& options);
 
-// `piece` appended to `into` (a piece of `whole`, for messages): the same dimension and the same
-// attributes (names, types and components, in the same order) or InputError naming the piece.
-void append_piece(ParticleData& into, const ParticleData& piece, const std::filesystem::path& whole);
+// The pieces of `whole` (for messages) joined in order, in time linear in their total size: each
+// piece must have the first one's dimension and attributes (names, types and components, in the same
+// order), or InputError naming the piece. The attributes grow in a store the joiner owns: a
+// ParticleData's store is shared and const, and appending to it copied it whole for every piece
+// (1,000 pieces took 35-60 s instead of under a second).
+class PieceJoiner {
+ public:
+  explicit PieceJoiner(std::filesystem::path whole) : whole_(std::move(whole)) {}
+  void add(ParticleData piece);
+  // The joined particles (source: the first piece's, unless the caller sets it); empty when no piece.
+  ParticleData finish();
+
+ private:
+  std::filesystem::path whole_;
+  ParticleData data_;
+  std::shared_ptr<AttributeStore> store_;  // null until a piece with attributes comes
+  bool first_ = true;
+};
 
 // One PointData array of the pieces, as the .pvtu index declares it.
 struct PieceArray {

@@ -38,23 +38,33 @@ std::vector<std::filesystem::path> pvtu_pieces(const std::filesystem::path& path
   return pieces;
 }
 
-void append_piece(ParticleData& into, const ParticleData& piece, const std::filesystem::path& whole) {
+void PieceJoiner::add(ParticleData piece) {
+  if (first_) {
+    data_ = std::move(piece);
+    if (data_.attributes) store_ = std::make_shared<AttributeStore>(*data_.attributes);  // once
+    first_ = false;
+    return;
+  }
   const std::string name = piece.source.string();
-  if (piece.dim != into.dim)
-    throw_input(whole, "piece {}: {}-D particles after {}-D ones", name, piece.dim, into.dim);
-  const auto& have = into.attributes ? into.attributes->items : std::vector<Attribute>{};
-  const auto& add = piece.attributes ? piece.attributes->items : std::vector<Attribute>{};
+  if (piece.dim != data_.dim)
+    throw_input(whole_, "piece {}: {}-D particles after {}-D ones", name, piece.dim, data_.dim);
+  const std::vector<Attribute> none;
+  const auto& have = store_ ? store_->items : none;
+  const auto& add = piece.attributes ? piece.attributes->items : none;
   bool same = have.size() == add.size();
   for (std::size_t a = 0; same && a < have.size(); ++a)
     same =
         have[a].name == add[a].name && have[a].type == add[a].type && have[a].components == add[a].components;
-  if (!same) throw_input(whole, "piece {}: its point arrays differ from the first piece's", name);
-  into.coordinates.insert(into.coordinates.end(), piece.coordinates.begin(), piece.coordinates.end());
-  if (add.empty()) return;
-  auto store = std::make_shared<AttributeStore>(*into.attributes);
+  if (!same) throw_input(whole_, "piece {}: its point arrays differ from the first piece's", name);
+  data_.coordinates.insert(data_.coordinates.end(), piece.coordinates.begin(), piece.coordinates.end());
   for (std::size_t a = 0; a < add.size(); ++a)
-    store->items[a].bytes.insert(store->items[a].bytes.end(), add[a].bytes.begin(), add[a].bytes.end());
-  into.attributes = std::move(store);
+    store_->items[a].bytes.insert(store_->items[a].bytes.end(), add[a].bytes.begin(), add[a].bytes.end());
+}
+
+ParticleData PieceJoiner::finish() {
+  if (store_) data_.attributes = std::move(store_);
+  first_ = true;
+  return std::move(data_);
 }
 
 ParticleData read_pvtu_piece(const std::filesystem::path& piece, const ReadOptions& options) {
@@ -64,18 +74,11 @@ ParticleData read_pvtu_piece(const std::filesystem::path& piece, const ReadOptio
 }
 
 ParticleData read_pvtu(const std::filesystem::path& path, const ReadOptions& options) {
-  ParticleData whole;
-  bool first = true;
-  for (const std::filesystem::path& piece_path : pvtu_pieces(path)) {
-    ParticleData piece = read_pvtu_piece(piece_path, options);
-    if (first) {
-      whole = std::move(piece);
-      whole.source = path;
-      first = false;
-    } else {
-      append_piece(whole, piece, path);
-    }
-  }
+  PieceJoiner joiner(path);
+  for (const std::filesystem::path& piece_path : pvtu_pieces(path))
+    joiner.add(read_pvtu_piece(piece_path, options));
+  ParticleData whole = joiner.finish();
+  whole.source = path;
   if (whole.size() == 0) throw_input(path, "no particles in any piece");
   return whole;
 }

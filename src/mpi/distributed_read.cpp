@@ -117,15 +117,9 @@ std::vector<std::filesystem::path> my_pieces(MPI_Comm comm, const std::string& p
 
 io::ParticleData read_pieces(const std::string& path, const std::vector<std::filesystem::path>& pieces,
                              const io::ReadOptions& options) {
-  io::ParticleData whole;
-  for (std::size_t p = 0; p < pieces.size(); ++p) {
-    io::ParticleData piece = io::read_pvtu_piece(pieces[p], options);
-    if (p == 0)
-      whole = std::move(piece);
-    else
-      io::append_piece(whole, piece, path);
-  }
-  return whole;
+  io::PieceJoiner joiner(path);
+  for (const std::filesystem::path& piece : pieces) joiner.add(io::read_pvtu_piece(piece, options));
+  return joiner.finish();
 }
 
 // The root's read of the whole file, sent out in equal runs.
