@@ -33,7 +33,7 @@ void Batch::add_done(const FrameTally& tally, double seconds) {
 }
 
 void Batch::add_failed(const std::string& input, const std::string& message, double seconds) {
-  fmt::print(stderr, "brink: error: {} (--keep-going: next frame)\n", message);
+  std::fputs(fmt::format("brink: error: {} (--keep-going: next frame)\n", message).c_str(), stderr);
   std::fflush(stderr);
   failed_.push_back(input);
   seconds_ += seconds;

@@ -21,7 +21,9 @@ io::ReadOptions CommonArgs::read_options() const {
 double CommonArgs::rho_for(const io::ParticleData& data, const std::string& path) const {
   if (!rho_auto()) return rho;
   const RhoChoice choice = naming_file(path, [&] { return choose_rho(data); });
-  fmt::print(stderr, "brink: {}: --rho auto: rho = {:.6g}, {}\n", path, choice.rho, choice.source);
+  std::fputs(
+      fmt::format("brink: {}: --rho auto: rho = {:.6g}, {}\n", path, choice.rho, choice.source).c_str(),
+      stderr);
   std::fflush(stderr);
   return choice.rho;
 }
@@ -151,7 +153,7 @@ io::ParticleData read_input(const std::string& path, const CommonArgs& args) {
 void warn_boundary_fraction(const std::string& path, std::size_t boundary, std::size_t total, double rho) {
   const std::string warning = boundary_fraction_warning(boundary, total, rho, "--rho auto");
   if (warning.empty()) return;
-  fmt::print(stderr, "brink: warning: {}: {}\n", path, warning);
+  std::fputs(fmt::format("brink: warning: {}: {}\n", path, warning).c_str(), stderr);
   std::fflush(stderr);
 }
 

@@ -1,6 +1,7 @@
 // brink detect: boundary flags for one frame or a whole simulation's frames.
 #include <fmt/format.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -136,7 +137,7 @@ void run_detect(const DetectArgs& args) {
   // The .pvd lists the frames done, in frame order, whether run here or farmed out.
   const auto write_collection = [&] {
     const std::string note = collection.write();
-    if (!note.empty()) fmt::print(stderr, "{}\n", note);
+    if (!note.empty()) std::fputs(fmt::format("{}\n", note).c_str(), stderr);
     if (!collection.path().empty() && !args.quiet)
       fmt::print("{}: the frames as a ParaView time series\n", collection.path().string());
   };

@@ -1,10 +1,14 @@
 // brink: boundary particles of particle fluids. The commands are thin calls into the library.
 #include <fmt/format.h>
+#include <omp.h>
 #include <signal.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <filesystem>
+#include <iostream>
 #include <new>
 #include <string>
 #include <string_view>
@@ -15,6 +19,7 @@
 #include "cli/mpi_cli.hpp"
 #include "cli/suggestions.hpp"
 #include "io/atomic_file.hpp"
+#include "validation/checks.hpp"
 
 namespace {
 
@@ -28,7 +33,27 @@ std::string version_text() {
   return text;
 }
 
+// OMP_NUM_THREADS past the --threads limit crashed libgomp starting its team (issue 27): --threads 0
+// uses omp_get_max_threads(), which the environment sets, so the same cap applies to it.
+void cap_openmp_threads() {
+  if (omp_get_max_threads() <= brink::kMaxThreads) return;
+  omp_set_num_threads(brink::kMaxThreads);
+  brink::cli::print_error(
+      fmt::format("brink: note: OMP_NUM_THREADS asks for more than {} threads; using {}\n",
+                  brink::kMaxThreads, brink::kMaxThreads));
+}
+
+// Output that never reached stdout (a full disk, a closed pipe) is a failure, not exit 0 (issue 27).
+// The reason, "" when every write reached stdout; an earlier failed flush leaves only the error flag.
+std::string stdout_error() {
+  std::cout.flush();
+  errno = 0;
+  if (std::fflush(stdout) == 0 && !std::ferror(stdout) && !std::cout.fail()) return "";
+  return errno != 0 ? std::strerror(errno) : "a write failed";
+}
+
 int run(int argc, char** argv) {
+  cap_openmp_threads();
   CLI::App app{
       "brink: finds the boundary (free-surface) particles of particle fluids and volumetric point sets "
       "(Sandim et al., Eurographics 2016)"};
@@ -73,6 +98,10 @@ int run(int argc, char** argv) {
     brink::cli::print_error(fmt::format("brink: error: not enough memory for this input\n"));
     return brink::cli::exit_bad_input;
   } catch (const std::exception& e) {
+    if (!stdout_error().empty()) {  // fmt::print throws when stdout cannot take the output
+      brink::cli::print_error(fmt::format("brink: error: standard output: cannot write: {}\n", e.what()));
+      return brink::cli::exit_bad_input;
+    }
     brink::cli::print_error(fmt::format("brink: internal error: {}\n", e.what()));
     return brink::cli::exit_internal;
   }
@@ -84,5 +113,10 @@ int run(int argc, char** argv) {
 int main(int argc, char** argv) {
   // Under mpirun every rank runs the same command; the session prints one error message for all.
   brink::cli::MpiSession mpi(argc, argv);
-  return mpi.finish(run(argc, argv));
+  int code = run(argc, argv);
+  if (const std::string error = stdout_error(); !error.empty() && code == brink::cli::exit_ok) {
+    brink::cli::print_error(fmt::format("brink: error: standard output: cannot write: {}\n", error));
+    code = brink::cli::exit_bad_input;
+  }
+  return mpi.finish(code);
 }

@@ -44,7 +44,7 @@ int MpiSession::finish(int exit_code) {
 }
 
 void print_error(const std::string& message) {
-  fmt::print(stderr, "{}", message);
+  std::fputs(message.c_str(), stderr);  // fmt::print throws, and aborted, with stderr closed
 }
 
 int mpi_rank() {

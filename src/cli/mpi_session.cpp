@@ -55,7 +55,7 @@ int MpiSession::finish(int exit_code) {
     int met = 0;
     while (MPI_Test(&meet, &met, MPI_STATUS_IGNORE), !met) {
       if (std::chrono::steady_clock::now() - start > kMeetTimeout) {
-        fmt::print(stderr, "{}", deferred);
+        std::fputs(deferred.c_str(), stderr);  // fmt::print throws, and aborted, with stderr closed
         std::fflush(stderr);
         MPI_Abort(MPI_COMM_WORLD, exit_code);
       }
@@ -70,7 +70,7 @@ int MpiSession::finish(int exit_code) {
   int speaker = deferred.empty() ? size : rank;  // the lowest rank with a message prints it
   MPI_Allreduce(MPI_IN_PLACE, &speaker, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
   if (rank == speaker) {
-    fmt::print(stderr, "{}", deferred);
+    std::fputs(deferred.c_str(), stderr);  // fmt::print throws, and aborted, with stderr closed
     std::fflush(stderr);
   }
   MPI_Finalize();
@@ -82,7 +82,7 @@ void print_error(const std::string& message) {
   if (active)
     deferred += message;
   else
-    fmt::print(stderr, "{}", message);
+    std::fputs(message.c_str(), stderr);  // fmt::print throws, and aborted, with stderr closed
 }
 
 int mpi_rank() {

@@ -1,0 +1,86 @@
+// brink under a hostile environment (issue 27): OMP_NUM_THREADS far past the --threads limit, stderr
+// closed, stdout a full device, and --truth files that are not regular files. Device nodes are made
+// in the scratch folder with the numbers of /dev/full and /dev/zero, never the real paths.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+
+#include "cli/cli_support.hpp"
+#include "support/coordinate_rows.hpp"
+#include "support/shapes.hpp"
+
+namespace brink {
+namespace {
+
+// A small ball of particles, dir/ball.xyz.
+void write_ball(const test::Scratch& dir) {
+  dir.write("ball.xyz", test::coordinate_rows(test::lattice_ball(2.0, 0.5, 0.25), 3));
+}
+
+// A character device node dir/name with the given numbers; false where this user may not make one.
+bool make_device(const test::Scratch& dir, const std::string& name, unsigned major, unsigned minor) {
+  return ::mknod((dir / name).c_str(), S_IFCHR | 0666, makedev(major, minor)) == 0;
+}
+
+TEST(EnvironmentCli, HugeOmpNumThreadsIsCappedNotACrash) {
+  test::Scratch dir;
+  write_ball(dir);
+  const auto r = test::run_in(
+      dir.path(), "OMP_NUM_THREADS=100000 " + test::brink_line("detect ball.xyz -o o.txt --rho 0.5 -q"));
+  EXPECT_EQ(r.code, 0) << r.err;  // was 139: libgomp crashed starting 100000 threads
+  EXPECT_NE(r.err.find("OMP_NUM_THREADS"), std::string::npos) << r.err;
+  EXPECT_FALSE(test::read_flags(dir / "o.txt").empty());
+}
+
+TEST(EnvironmentCli, ErrorWithStderrClosedExitsOne) {
+  test::Scratch dir;
+  const auto r = dir.brink("detect missing.xyz -o o.txt --rho 1 2>&-");
+  EXPECT_EQ(r.code, 1);  // was 134: the message's failed write threw out of the error handler
+  EXPECT_FALSE(std::filesystem::exists(dir / "o.txt"));
+}
+
+TEST(EnvironmentCli, StdoutOnAFullDeviceIsAFailure) {
+  test::Scratch dir;
+  write_ball(dir);
+  if (!make_device(dir, "full", 1, 7)) GTEST_SKIP() << "mknod needs root";
+  for (const std::string command : {"eval", "compare"}) {
+    SCOPED_TRACE(command);
+    const auto r = dir.brink(command + " ball.xyz --rho 0.5 --json > full");
+    EXPECT_EQ(r.code, 1) << r.err;  // was 0 with the result never written
+    EXPECT_NE(r.err.find("standard output: cannot write"), std::string::npos) << r.err;
+  }
+}
+
+TEST(EnvironmentCli, TruthThatIsNotARegularFileIsRefused) {
+  test::Scratch dir;
+  write_ball(dir);
+  std::filesystem::create_directory(dir / "folder");
+  ASSERT_EQ(::mkfifo((dir / "fifo").c_str(), 0600), 0);
+  const bool device = make_device(dir, "zero", 1, 5);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"folder", "folder: is a directory"},  // was "0 labels"
+      {"fifo", "fifo: is a FIFO"},           // was a hang
+  };
+  for (const auto& [name, message] : cases) {
+    const auto r = dir.brink("eval ball.xyz --rho 0.5 --truth " + name);
+    EXPECT_EQ(r.code, 1) << name;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+  }
+  if (device) {  // was memory without bound
+    const auto r = dir.brink("eval ball.xyz --rho 0.5 --truth zero");
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.err.find("zero: is a device"), std::string::npos) << r.err;
+  }
+}
+
+TEST(EnvironmentCli, TruthWithMoreLabelsThanParticlesStopsAtTheFirstExtra) {
+  test::Scratch dir;
+  dir.write("four.xyz", "0 0 0\n1 0 0\n0 1 0\n0 0 1\n");
+  dir.write("many.txt", "1\n0\n1\n0\n1\n1\n");
+  const auto r = dir.brink("eval four.xyz --rho 1 --truth many.txt");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("many.txt: line 5: more labels than the 4 particles"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace brink
