@@ -1,6 +1,7 @@
 // PLY particle files (ascii, binary little and big endian): the vertex element's x y [z] are the
 // positions and every other scalar vertex property is kept as an attribute. Other elements and list
 // properties are parsed only to be skipped.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -58,6 +59,17 @@ class AsciiTokens {
   }
   std::size_t line() const { return line_; }
   std::size_t remaining() const { return body_.size() - pos_; }
+  // The values left on the current line after the last token, 0 at its end.
+  std::size_t left_on_line() const {
+    std::size_t left = 0;
+    for (std::size_t at = pos_; at < body_.size() && body_[at] != '\n';) {
+      while (at < body_.size() && body_[at] != '\n' && is_space(body_[at])) ++at;
+      if (at == body_.size() || body_[at] == '\n') break;
+      ++left;
+      while (at < body_.size() && !is_space(body_[at])) ++at;
+    }
+    return left;
+  }
 
  private:
   static bool is_space(char c) {
@@ -212,6 +224,15 @@ void read_ascii_element(const std::filesystem::path& path, AsciiTokens& tokens, 
       if (targets.axis[p] >= 0)
         targets.coordinates[i * targets.dim + static_cast<std::size_t>(targets.axis[p])] =
             scalar_to_double(property.type, out);
+    }
+    // One entry per line: an extra value would otherwise shift every later value into the next
+    // property, silently (issue 27).
+    if (const std::size_t extra = tokens.left_on_line(); extra > 0) {
+      if (std::none_of(element.properties.begin(), element.properties.end(),
+                       [](const PlyProperty& q) { return q.is_list; }))
+        throw_input(path, "line {}: {} values, the header declares {} ({} {})", tokens.line(),
+                    element.properties.size() + extra, element.properties.size(), element.name, i);
+      throw_input(path, "line {}: {} values past the end of {} {}", tokens.line(), extra, element.name, i);
     }
   }
 }

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <cstring>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -61,19 +62,27 @@ std::string header(const WritePlan& plan, bool colours) {
   if (data.dim == 2) text += "comment " + std::string(kPly2dComment) + "\n";
   text += "element vertex " + std::to_string(plan.rows.size()) + "\n";
   text += "property double x\nproperty double y\nproperty double z\n";
+  // Columns "a b" and "a_b" both became "a_b": two properties of one name, which readers resolve to
+  // the first (issue 27). A name already taken gets the first free suffix _1, _2 ...
+  std::set<std::string> taken = {"x", "y", "z"};
+  if (colours) taken.insert({"red", "green", "blue"});
+  const auto property = [&](const std::string& type, const std::string& wanted) {
+    std::string name = wanted;
+    for (int n = 1; !taken.insert(name).second; ++n) name = wanted + "_" + std::to_string(n);
+    text += "property " + type + " " + name + "\n";
+  };
   for (const PlannedAttribute& planned : plan.attributes) {
     if (colours && is_colour(planned.name)) continue;
     const Attribute& attribute = *planned.attribute;
     const std::string type(ply_type_name(attribute.type));
     const std::string name = ply_name(planned.name);
     if (attribute.components == 1) {
-      text += "property " + type + " " + name + "\n";
+      property(type, name);
     } else {
-      for (int c = 0; c < attribute.components; ++c)
-        text += "property " + type + " " + name + "_" + std::to_string(c) + "\n";
+      for (int c = 0; c < attribute.components; ++c) property(type, name + "_" + std::to_string(c));
     }
   }
-  for (const LabelColumn& label : plan.labels) text += "property uchar " + ply_name(label.name) + "\n";
+  for (const LabelColumn& label : plan.labels) property("uchar", ply_name(label.name));
   if (colours) text += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
   return text + "end_header\n";
 }

@@ -74,6 +74,15 @@ void split_fields(const std::filesystem::path& path, std::size_t line, const cha
   }
 }
 
+// The end of the line at p: its '\n', or a lone '\r' (old Mac line endings, which read as one line
+// of every particle before, issue 27); a "\r\n" line ends at the '\n', its '\r' is a space.
+const char* line_end(const char* p, const char* end) {
+  const char* eol = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+  if (eol == nullptr) eol = end;
+  const char* cr = static_cast<const char*>(std::memchr(p, '\r', static_cast<std::size_t>(eol - p)));
+  return cr != nullptr && cr + 1 != eol ? cr : eol;
+}
+
 // Walks the lines of the file: fields of each in `fields`, blank and comment-only lines skipped.
 class LineWalker {
  public:
@@ -83,8 +92,7 @@ class LineWalker {
   bool next(std::vector<std::string_view>& fields, std::size_t& line_bytes) {
     while (p_ < end_) {
       ++line_;
-      const char* eol = static_cast<const char*>(std::memchr(p_, '\n', static_cast<std::size_t>(end_ - p_)));
-      if (eol == nullptr) eol = end_;
+      const char* eol = line_end(p_, end_);
       const char* hash = static_cast<const char*>(std::memchr(p_, '#', static_cast<std::size_t>(eol - p_)));
       split_fields(path_, line_, p_, hash != nullptr ? hash : eol, fields);
       line_bytes = static_cast<std::size_t>(eol - p_) + 1;
@@ -95,8 +103,8 @@ class LineWalker {
   }
   // After next() threw: steps over the line it could not split.
   void skip_line() {
-    const char* eol = static_cast<const char*>(std::memchr(p_, '\n', static_cast<std::size_t>(end_ - p_)));
-    p_ = eol != nullptr ? eol + 1 : end_;
+    const char* eol = line_end(p_, end_);
+    p_ = eol < end_ ? eol + 1 : end_;
   }
   std::size_t line() const { return line_; }
   const char* position() const { return p_; }

@@ -16,7 +16,8 @@ brink_add_test(io_tests
   vtk_reader_test.cpp
   vtk_reference_files_test.cpp
   vtk_writer_test.cpp
-  vtk_xml_test.cpp)
+  vtk_xml_test.cpp
+  silent_misreads_test.cpp)
 # The readers of the optional parts, or with a part left out the message that says so.
 if(BRINK_WITH_HDF5)
   target_sources(io_tests PRIVATE hdf5_reader_test.cpp hdf5_outside_data_test.cpp)
