@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <set>
@@ -246,6 +247,8 @@ void register_reconstruct(CLI::App& app) {
   cmd->add_option(
          "--min-component", args->min_component,
          "Drop mesh components that fewer than this many boundary particles are nearest to (0: keep all)")
+      // As a size_t, -1 wrapped to 2^64 - 1; no frame has 2^32 or more particles (issue 27).
+      ->check(CLI::Range(std::int64_t{0}, std::int64_t{4294967295}))
       ->capture_default_str();
   cmd->add_option("--normal-h", args->normal_h, "Gaussian smoothing length of the normals (0: rho)")
       ->capture_default_str();

@@ -3,6 +3,10 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
+#include <exception>
+#include <stdexcept>
+#include <string>
 
 #include "brink/error.hpp"
 #include "brink/normals.hpp"
@@ -20,6 +24,23 @@ CurveField parse_field(const std::string& name) {
   return CurveField::apss;
 }
 
+// NaN stands for "not given" in these options: a NaN typed in meant the default, silently (issue 27).
+CLI::Validator finite_number() {
+  return CLI::Validator(
+      [](const std::string& text) -> std::string {
+        double value = 0.0;
+        try {
+          value = std::stod(text);
+        } catch (const std::out_of_range&) {
+          return fmt::format("'{}' is not a finite number", text);
+        } catch (const std::exception&) {
+          return "";  // not a number at all: CLI11's conversion names it
+        }
+        return std::isfinite(value) ? "" : fmt::format("'{}' is not a finite number", text);
+      },
+      "FINITE");
+}
+
 }  // namespace
 
 void add_curve_options(CLI::App* cmd, CurveArgs& args) {
@@ -33,9 +54,11 @@ void add_curve_options(CLI::App* cmd, CurveArgs& args) {
       "--offset", args.offset,
       "Distance from the boundary particles' centres out to the curve or surface, in the data's unit "
       "(2D default: half the particle spacing, estimated; 3D apss and imls: 0, through the centres, as "
-      "the paper)");
+      "the paper)")
+      ->check(finite_number());
   cmd->add_option("--curve-kernel", args.kernel_radius,
                   "2D data: width of the apss/imls Gaussian in units of rho (0: 1)")
+      ->check(finite_number())
       ->capture_default_str();
 }
 

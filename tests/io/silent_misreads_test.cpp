@@ -17,9 +17,10 @@ TEST(SilentMisreads, AsciiPlyLineWithAnExtraValueNamesTheLine) {
 
 TEST(SilentMisreads, AsciiPlyWithOneEntryPerLineStillReads) {
   ScratchDir dir;
-  write_file(dir / "ok.ply",
-             "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\n"
-             "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0 \r\n1 2 3\n3 0 1 1\n");
+  write_file(
+      dir / "ok.ply",
+      "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0 \r\n1 2 3\n3 0 1 1\n");
   const ParticleData data = read_particles(dir / "ok.ply");
   EXPECT_EQ(data.coordinates, (std::vector<double>{0, 0, 0, 1, 2, 3}));
 }
