@@ -77,6 +77,11 @@ std::vector<double> parse_times(const std::string& spec, std::size_t frames) {
     } catch (const std::exception&) {
       used = 0;
     }
+    // A file name that is not there read as "not a finite number" (issue 27).
+    if (used != word.size() && where == "--times" && word == spec) {
+      if (fs::exists(spec, ec)) throw InputError(fmt::format("--times {}: not a regular file", spec));
+      throw InputError(fmt::format("--times {}: no such file (nor a list of times)", spec));
+    }
     if (used != word.size() || !std::isfinite(value))
       throw InputError(fmt::format("{}: time {} '{}' is not a finite number", where, times.size() + 1, word));
     times.push_back(value);

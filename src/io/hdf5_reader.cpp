@@ -1,10 +1,13 @@
 // PySPH HDF5 output: /particles/<array>/arrays/{x,y,z} are the positions (floating point) and every
 // other 1-D numeric dataset of that group with one value per particle is kept as an attribute.
+#include <fcntl.h>
 #include <hdf5.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -27,6 +30,19 @@
 namespace brink::io {
 
 namespace {
+
+// libhdf5 reports only that it failed: out of file descriptors (ulimit -n) read as "damaged or
+// truncated" (issue 27). Throws naming the real cause when the file cannot be opened at all.
+void refuse_unopenable(const std::filesystem::path& path, int hdf5_errno) {
+  const auto refuse = [&](int error) {
+    const bool descriptors = error == EMFILE || error == ENFILE;
+    throw_input(path, "cannot open: {}{}", std::strerror(error), descriptors ? " (ulimit -n)" : "");
+  };
+  if (hdf5_errno == EMFILE || hdf5_errno == ENFILE) refuse(hdf5_errno);
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) refuse(errno);
+  ::close(fd);
+}
 
 // Closes an HDF5 handle on every exit path.
 class Handle {
@@ -341,7 +357,11 @@ ParticleData PysphFile::read() {
   std::error_code ec;
   if (!std::filesystem::exists(path_, ec)) throw_input(path_, "cannot open: No such file or directory");
   if (std::filesystem::file_size(path_, ec) == 0 && !ec) throw_input(path_, "empty file");
-  if (H5Fis_hdf5(path_.c_str()) <= 0) throw_input(path_, "not an HDF5 file (or its superblock is damaged)");
+  errno = 0;
+  if (H5Fis_hdf5(path_.c_str()) <= 0) {
+    refuse_unopenable(path_, errno);
+    throw_input(path_, "not an HDF5 file (or its superblock is damaged)");
+  }
   metadata_ = std::make_unique<Hdf5MetadataCheck>(path_);
   metadata_->superblock();
   // Opened as a SWMR reader because that turns libhdf5's metadata accumulator off: in libhdf5 1.10.8
@@ -350,8 +370,12 @@ ParticleData PysphFile::read() {
   const Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   if (!access.valid() || H5Pset_metadata_read_attempts(access.get(), 1) < 0)
     throw_internal(path_, "cannot set up HDF5 file access");
+  errno = 0;
   const Handle file(H5Fopen(path_.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, access.get()), H5Fclose);
-  if (!file.valid()) throw_input(path_, "cannot open as HDF5 (damaged or truncated file)");
+  if (!file.valid()) {
+    refuse_unopenable(path_, errno);
+    throw_input(path_, "cannot open as HDF5 (damaged or truncated file)");
+  }
 
   addresses_ = address_range(file.get());
   datasets_ = std::make_unique<Handle>(link_access(path_, H5P_DATASET_ACCESS), H5Pclose);
