@@ -13,11 +13,13 @@ TEST(MessagesCli, TooFewFileDescriptorsIsNamedNotADamagedFile) {
   test::Scratch dir;
   std::filesystem::copy_file(std::filesystem::path(BRINK_SOURCE_DIR) / "fuzz/corpus/hdf5/fluid3d.h5",
                              dir / "fluid.h5");
-  // 0, 1 and 2 are open: libhdf5 gets one or two descriptors, fewer than it needs.
+  // Descriptors 3 to 9 that the test runner left open are closed first, so that 0, 1 and 2 alone are
+  // open: the loader opens one library at a time, libhdf5 then gets one or two, fewer than it needs.
   for (const char* limit : {"4", "5"}) {
     SCOPED_TRACE(limit);
-    const auto r = test::run_in(dir.path(), std::string("ulimit -n ") + limit + "; " +
-                                                test::brink_line("detect fluid.h5 -o o.txt --rho 1 -q"));
+    const std::string line = std::string("exec 3>&- 4>&- 5>&- 6>&- 7>&- 8>&- 9>&-; ulimit -n ") + limit +
+                             "; " + test::brink_line("detect fluid.h5 -o o.txt --rho 1 -q");
+    const auto r = test::run_in(dir.path(), line);
     EXPECT_EQ(r.code, 1);
     EXPECT_NE(r.err.find("fluid.h5: cannot open: Too many open files (ulimit -n)"), std::string::npos)
         << r.err;
