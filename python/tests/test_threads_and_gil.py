@@ -1,4 +1,7 @@
 """The flags do not depend on the thread count, and the GIL is released while the library works."""
+import os
+import subprocess
+import sys
 import threading
 import time
 
@@ -70,3 +73,18 @@ def test_detector_shared_by_threads_gives_each_its_own_frame(frames):
         assert len(results[name]) == 3
         for flags in results[name]:
             np.testing.assert_array_equal(flags, expected[name])
+
+
+def test_huge_omp_num_threads_is_capped_in_every_thread():
+    # OMP_NUM_THREADS=100000 crashed libgomp with threads=0 (issue 27); a thread other than the main
+    # one reads the environment's value, so the cap is the library's, not one omp_set_num_threads call.
+    script = ("import threading, numpy as np, brink\n"
+              "p = np.random.default_rng(3).random((400, 3))\n"
+              "one = brink.detect(p, 0.3, threads=1)\n"
+              "out = []\n"
+              "t = threading.Thread(target=lambda: out.append(brink.detect(p, 0.3)))\n"
+              "t.start(); t.join()\n"
+              "assert (brink.detect(p, 0.3) == one).all() and (out[0] == one).all()\n")
+    env = dict(os.environ, OMP_NUM_THREADS="100000")
+    done = subprocess.run([sys.executable, "-c", script], env=env, capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr

@@ -17,6 +17,7 @@
 #include "implicit/local_points.hpp"
 #include "implicit/point_set_field.hpp"
 #include "validation/checks.hpp"
+#include "validation/team.hpp"
 
 namespace brink {
 namespace {
@@ -143,7 +144,7 @@ CurveSet reconstruct_curves(std::span<const double> coordinates, std::span<const
   const auto start = Clock::now();
   curve::OrientedPoints input = curve::gather_oriented_points(coordinates, is_boundary, normals);
   const Resolved r = resolve(options, coordinates, is_boundary);
-  const int team = options.threads > 0 ? options.threads : omp_get_max_threads();
+  const int team = team_size(options.threads);
 
   // A frame with its origin below every particle by more than the band: small local coordinates keep
   // precision for data far from zero, and the grid's indices stay positive.

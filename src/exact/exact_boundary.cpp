@@ -19,6 +19,7 @@
 #include "spatial/point_copy.hpp"
 #include "validation/checks.hpp"
 #include "validation/option_ranges.hpp"
+#include "validation/team.hpp"
 
 namespace brink {
 namespace {
@@ -78,7 +79,7 @@ std::vector<std::uint8_t> label(std::span<const double> coordinates, const Exact
   std::vector<std::uint8_t> flags(n, 0);
   if (n == 0) return flags;
 
-  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  const int threads = team_size(options.threads);
   Vec<D> lo = lower_corner<D>(coordinates, threads);
   if (frame_lower) lo = checked_frame_lower<D>("exact", *frame_lower, lo);
   const GridFrame<D> frame = exact_grid_frame<D>(lo, options.rho);

@@ -13,6 +13,7 @@
 #include "spatial/grid_frame.hpp"
 #include "spatial/point_copy.hpp"
 #include "validation/checks.hpp"
+#include "validation/team.hpp"
 
 namespace brink {
 namespace {
@@ -120,7 +121,7 @@ const DetectResult& Detector::run(std::span<const double> coordinates, int dim,
   DetectResult& result = state_->result;
   result = DetectResult{};
   result.particle_count = coordinates.size() / static_cast<std::size_t>(dim);
-  const int threads = options_.threads > 0 ? options_.threads : omp_get_max_threads();
+  const int threads = team_size(options_.threads);
   if (result.particle_count > 0) {
     if (dim == 2)
       state_->plane.run(coordinates, options_, threads, frame_lower, result);

@@ -10,6 +10,7 @@
 #include "io/base64.hpp"
 #include "io/huge_pages.hpp"
 #include "io/io_error.hpp"
+#include "validation/team.hpp"
 
 namespace brink::io {
 
@@ -157,7 +158,7 @@ std::vector<std::byte> read_compressed(ByteSource& source, const VtkXmlEncoding&
   const auto count = static_cast<long long>(blocks);
   long long failed = std::numeric_limits<long long>::max();
   int failed_code = Z_OK;
-#pragma omp parallel for schedule(dynamic, 1) if (count >= 4)
+#pragma omp parallel for num_threads(team_size(0)) schedule(dynamic, 1) if (count >= 4)
   for (long long b = 0; b < count; ++b) {
     const std::uint64_t want =
         b + 1 == count ? expected - static_cast<std::uint64_t>(b) * block_size : block_size;

@@ -13,6 +13,7 @@
 #include "io/huge_pages.hpp"
 #include "io/io_error.hpp"
 #include "io/vtk_types.hpp"
+#include "validation/team.hpp"
 
 namespace brink::io {
 
@@ -55,7 +56,7 @@ void compress(Block& block, const std::filesystem::path& target) {
   const std::size_t blocks = (total + zlib_block - 1) / zlib_block;
   std::vector<std::vector<std::byte>> packed(blocks);
   bool failed = false;
-#pragma omp parallel for schedule(dynamic, 1) if (blocks >= 4)
+#pragma omp parallel for num_threads(team_size(0)) schedule(dynamic, 1) if (blocks >= 4)
   for (long long b = 0; b < static_cast<long long>(blocks); ++b) {
     const std::size_t begin = static_cast<std::size_t>(b) * zlib_block;
     const std::size_t size = std::min(zlib_block, total - begin);

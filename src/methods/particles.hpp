@@ -12,6 +12,7 @@
 #include "spatial/grid.hpp"
 #include "spatial/vec.hpp"
 #include "methods/sph_kernels.hpp"
+#include "validation/team.hpp"
 
 namespace brink::methods {
 
@@ -72,7 +73,7 @@ extern template class ParticleSet<3>;
 // Runs f(s) for s in [0, n) on `threads` OpenMP threads (0: OpenMP's default). f must not throw.
 template <class F>
 void parallel_for(std::uint32_t n, int threads, F&& f) {
-  const int team = threads > 0 ? threads : omp_get_max_threads();
+  const int team = team_size(threads);
 #pragma omp parallel for num_threads(team) schedule(dynamic, 256)
   for (std::int64_t s = 0; s < static_cast<std::int64_t>(n); ++s) f(static_cast<std::uint32_t>(s));
 }

@@ -17,6 +17,7 @@
 #include "surface/block_field.hpp"
 #include "surface/marching_tetrahedra.hpp"
 #include "validation/checks.hpp"
+#include "validation/team.hpp"
 
 namespace brink {
 namespace {
@@ -67,7 +68,7 @@ SurfaceMesh colorfield_surface(std::span<const double> coordinates, int dim, con
   SurfaceStats& s = stats ? *stats : local;
   s = {};
   const auto start = std::chrono::steady_clock::now();
-  const int team = options.threads > 0 ? options.threads : omp_get_max_threads();
+  const int team = team_size(options.threads);
   const methods::CubicSpline<3> w(options.h > 0.0 ? options.h : options.rho);
   const double support = w.support();
 

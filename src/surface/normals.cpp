@@ -13,6 +13,7 @@
 #include "spatial/grid.hpp"
 #include "spatial/point_copy.hpp"  // lower_corner
 #include "validation/checks.hpp"
+#include "validation/team.hpp"
 
 namespace brink {
 namespace {
@@ -82,7 +83,7 @@ void for_each_row_within(const SparseGrid<D>& grid, const Vec<D>& centre, double
 template <int D>
 std::vector<double> compute(std::span<const double> coordinates, std::span<const std::uint8_t> is_boundary,
                             double h, double support, int threads) {
-  const int team = threads > 0 ? threads : omp_get_max_threads();
+  const int team = team_size(threads);
   // Cells of half the support: a search spans 5 cells per axis and skips those beyond the ball. With
   // the row-wise search and the branch-free gathering below, the 113K bunny's normals take 0.052 CPU s
   // (0.093 s cell by cell, the same bits); cells of 0.6 or 1 times the support: 0.049 s, 0.4: 0.062 s.

@@ -21,6 +21,7 @@
 #include "surface/poisson.hpp"
 #include "surface/sheets.hpp"
 #include "validation/checks.hpp"
+#include "validation/team.hpp"
 
 namespace brink {
 namespace {
@@ -136,7 +137,7 @@ struct BandFrame {
     s.band = o.band_radius > 0.0 ? o.band_radius : kDefaultBand * o.rho;
     s.cell = o.cell_size * o.rho;
     s.offset = o.offset;
-    s.threads = o.threads > 0 ? o.threads : omp_get_max_threads();
+    s.threads = team_size(o.threads);
     origin = {coordinates[0], coordinates[1], coordinates[2]};
     for (std::size_t i = 0; i < coordinates.size(); i += 3)
       for (int k = 0; k < 3; ++k) origin[k] = std::min(origin[k], coordinates[i + k]);
