@@ -2,11 +2,14 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <cmath>
 #include <cstring>
 #include <optional>
+#include <string>
 
 #include "array_views.hpp"
 #include "bindings.hpp"
+#include "brink/error.hpp"
 #include "brink/io.hpp"
 #include "brink/sampling.hpp"
 
@@ -59,6 +62,14 @@ void write(const std::filesystem::path& path, py::handle points, const py::dict&
   data.dim = view.dim;
   data.time = time;
   data.coordinates.assign(view.coordinates.begin(), view.coordinates.end());
+  // brink's readers refuse non-finite positions, so brink.write does too: it wrote NaN into files
+  // that brink then would not read back.
+  for (std::size_t i = 0; i < data.coordinates.size(); ++i)
+    if (!std::isfinite(data.coordinates[i]))
+      throw brink::InputError(path.string() + ": particle " +
+                              std::to_string(i / static_cast<std::size_t>(data.dim)) + ": coordinate " +
+                              "xyz"[i % static_cast<std::size_t>(data.dim)] + " is " +
+                              std::to_string(data.coordinates[i]) + ": brink writes only finite positions");
   const auto count = static_cast<py::ssize_t>(data.size());
 
   std::vector<py::array> held;  // keeps the converted arrays alive while the library reads them
@@ -120,8 +131,7 @@ void register_io(py::module_& m) {
       },
       py::arg("points"), "rho from the sampling; see brink.estimate_rho.");
   m.def("write", &write, py::arg("path"), py::arg("points"), py::arg("labels"), py::arg("attributes"),
-        py::arg("format"), py::arg("keep"), py::arg("compress"), py::arg("time"),
-        py::arg("label_colours"),
+        py::arg("format"), py::arg("keep"), py::arg("compress"), py::arg("time"), py::arg("label_colours"),
         "Writes a particle file; see brink.write.");
   m.def(
       "read_collection",

@@ -82,3 +82,12 @@ def test_hdf5_external_link_is_refused(tmp_path):
                                                                  "/particles/fluid/arrays/x")))
     with pytest.raises(brink.InputError, match=r"link\.h5: /particles/fluid/arrays/x: an external link"):
         brink.read(tmp_path / "link.h5")
+
+
+def test_write_refuses_what_the_readers_refuse(tmp_path):
+    # A NaN position was written, and then brink refused to read its own file.
+    points = POINTS.copy()
+    points[4, 1] = np.nan
+    with pytest.raises(brink.InputError, match=r"nan\.ply: particle 4: coordinate y is nan"):
+        brink.write(tmp_path / "nan.ply", points)
+    assert list(tmp_path.iterdir()) == []

@@ -113,6 +113,12 @@ def test_surface_errors(frames, ball, tmp_path):
         brink.inspect_mesh(np.zeros((3, 3)), np.array([[0, 1, 7]]))  # no vertex 7
     with pytest.raises(ValueError):
         brink.write_mesh(tmp_path / "m.xyz", np.zeros((3, 3)), np.array([[0, 1, 2]]))
+    # A NaN normal is refused, naming the particle (it used to reach the fit).
+    _, _, _, ball_flags = ball
+    normals = brink.boundary_normals(ball_points, ball_flags, ball_rho)
+    normals[int(np.flatnonzero(ball_flags)[3])] = np.nan
+    with pytest.raises(brink.InputError, match=r"the normal of particle \d+ has a non-finite component"):
+        brink.reconstruct_surface(ball_points, ball_rho, is_boundary=ball_flags, normals=normals)
 
 
 def test_stats_count_the_particles_of_a_one_particle_sheet(ball):

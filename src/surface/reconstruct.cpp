@@ -48,6 +48,12 @@ void check(std::span<const double> coordinates, int dim, std::span<const std::ui
   if (normals.size() != 3 * n)
     throw InputError(
         fmt::format("surface: {} normal components for {} particles (3 each)", normals.size(), n));
+  // Given normals (Python, the library) are zero where there is none, never NaN: a NaN one would
+  // poison the fit around it, and a mesh with NaN vertices is one brink's own readers refuse.
+  for (std::size_t i = 0; i < normals.size(); ++i)
+    if (!std::isfinite(normals[i]))
+      throw InputError(fmt::format("surface: the normal of particle {} has a non-finite component ({})", i / 3,
+                                   normals[i]));
   check.positive("rho", o.rho);
   if (o.depth < 0 || o.depth > 14)
     throw InputError(fmt::format("surface: depth must be 0 (automatic) or 1 to 14 (got {})", o.depth));
