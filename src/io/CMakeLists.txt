@@ -48,32 +48,23 @@ if(BRINK_WITH_HDF5)
   set_source_files_properties(hdf5_reader.cpp TARGET_DIRECTORY brink PROPERTIES
     COMPILE_OPTIONS "${brink_hdf5_includes}"
     COMPILE_DEFINITIONS "$<TARGET_PROPERTY:HDF5::HDF5,INTERFACE_COMPILE_DEFINITIONS>")
-  # brink is static, so whatever links it links HDF5 too, and the export must say how. Debian ships no
-  # HDF5 CMake package, and FindHDF5 fails in a C++-only project, so brinkConfig.cmake cannot look HDF5
-  # up again; brink::hdf5 carries the library files found here, by path, into both exports instead.
-  add_library(brink_hdf5 INTERFACE)
-  set_target_properties(brink_hdf5 PROPERTIES EXPORT_NAME hdf5)
-  target_link_libraries(brink_hdf5 INTERFACE ${HDF5_C_LIBRARIES})
-  target_link_libraries(brink PRIVATE brink_hdf5)
+  # Linked by path: it reaches users only inside libbrink.so, which the export names alone.
+  target_link_libraries(brink PRIVATE ${HDF5_C_LIBRARIES})
 else()
   target_sources(brink PRIVATE hdf5_off.cpp)
 endif()
 
-# zlib (found at the top, for .bgeo.gz) is found again by brinkConfig.cmake for the static library's
-# users.
+# zlib (found at the top) for .bgeo.gz.
 target_link_libraries(brink PRIVATE ZLIB::ZLIB)
-# .npz (BRINK_WITH_NPZ): zip archives by libzip (libzip-dev, found by path at the top), carried into
-# the exports as brink::zip, the way brink::hdf5 is; without it npz_off.cpp says so.
+# .npz (BRINK_WITH_NPZ): zip archives by libzip (libzip-dev, found by path at the top, linked into
+# libbrink.so like HDF5); without it npz_off.cpp says so.
 if(BRINK_WITH_NPZ)
   target_sources(brink PRIVATE npz_reader.cpp)
   if(NOT BRINK_LIBZIP_INCLUDE_DIR IN_LIST CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES)  # Debian's is /usr/include
     set_source_files_properties(npz_reader.cpp TARGET_DIRECTORY brink PROPERTIES
       COMPILE_OPTIONS "-isystem${BRINK_LIBZIP_INCLUDE_DIR}")
   endif()
-  add_library(brink_zip INTERFACE)
-  set_target_properties(brink_zip PROPERTIES EXPORT_NAME zip)
-  target_link_libraries(brink_zip INTERFACE ${BRINK_LIBZIP_LIBRARY})
-  target_link_libraries(brink PRIVATE brink_zip)
+  target_link_libraries(brink PRIVATE ${BRINK_LIBZIP_LIBRARY})
 else()
   target_sources(brink PRIVATE npz_off.cpp)
 endif()
