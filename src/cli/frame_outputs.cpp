@@ -7,6 +7,7 @@
 #include "brink/error.hpp"
 #include "brink/normals.hpp"
 #include "cli/common_options.hpp"
+#include "cli/extensions.hpp"
 #include "cli/normal_columns.hpp"
 #include "cli/paths.hpp"
 #include "io/partial_read.hpp"
@@ -16,9 +17,7 @@ namespace brink::cli {
 namespace fs = std::filesystem;
 
 bool is_pvtu(const fs::path& output) {
-  std::string ext = output.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".pvtu";
+  return lower_extension(output) == ".pvtu";
 }
 
 fs::path pvtu_piece(const fs::path& index, int rank) {

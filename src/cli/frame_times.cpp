@@ -9,18 +9,13 @@
 
 #include "brink/error.hpp"
 #include "brink/io.hpp"
+#include "cli/extensions.hpp"
 
 namespace brink::cli {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string lower_extension(const fs::path& path) {
-  std::string ext = path.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
 
 // "run_0010" -> "run": the name a series goes by, without its frame number.
 std::string series_name(std::string stem) {

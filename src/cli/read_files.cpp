@@ -4,11 +4,11 @@
 #include <sys/stat.h>
 
 #include <algorithm>
-#include <cctype>
 #include <system_error>
 
 #include "brink/error.hpp"
 #include "brink/io.hpp"
+#include "cli/extensions.hpp"
 #include "io/partial_read.hpp"
 
 namespace brink::cli {
@@ -16,12 +16,6 @@ namespace brink::cli {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string lower_extension(const fs::path& path) {
-  std::string ext = path.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
 
 // The absolute path with "." and ".." and the symlinks of its existing part resolved: how two names
 // of a file not yet written are compared.
