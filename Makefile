@@ -98,7 +98,7 @@ sanitize: deps
 
 # ThreadSanitizer on the threaded stages' tests (clang 14 with libomp and LLVM's Archer, so OpenMP's own
 # synchronisation is understood): apt-get install clang-14 libomp-14-dev. Reports go to build-tsan/reports.*
-TSAN_TESTS := spatial_tests hpr_tests exact_tests methods_tests surface_tests curve_tests
+TSAN_TESTS := spatial_tests hpr_tests exact_tests sph_tests methods_tests surface_tests curve_tests
 tsan:
 	@cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
 	  -DCMAKE_C_COMPILER=clang-14 -DPython_EXECUTABLE=$(PYTHON) -DBRINK_BUILD_BENCHMARKS=OFF \

@@ -1,4 +1,4 @@
-// Writing surface meshes for ParaView, Blender and mesh tools.
+// Writing surface meshes for ParaView, Blender and mesh tools (implemented in src/io/mesh_writers.cpp).
 #pragma once
 
 #include <filesystem>

@@ -1,7 +1,6 @@
 # 2D free-surface curves from the boundary particles and their normals (the paper's Sec. 5, Figs. 9-10).
 target_sources(brink PRIVATE
   band_grid.cpp
-  curve_writers.cpp
   disc_union.cpp
   empty_loops.cpp
   marching_squares.cpp

@@ -1,5 +1,5 @@
 # The I/O layer: text, PLY, legacy and XML VTK, BGEO, PySPH HDF5 and .npz, raw float32 particle files;
-# .pvd collections.
+# .pvd collections; the mesh and curve writers.
 target_sources(brink PRIVATE
   ascii_numbers.cpp
   atomic_file.cpp
@@ -9,10 +9,12 @@ target_sources(brink PRIVATE
   bgeo_reader.cpp
   bgeo_writer.cpp
   collection.cpp
+  curve_writers.cpp
   file_bytes.cpp
   file_range.cpp
   float_records.cpp
   format_dispatch.cpp
+  mesh_writers.cpp
   gzip.cpp
   huge_pages.cpp
   npy_format.cpp

@@ -1,3 +1,3 @@
-# The paper's four comparison detectors (Müller, He, Orthmann, Marrone) and their shared SPH pieces.
-target_sources(brink PRIVATE particles.cpp density.cpp number_density.cpp
+# The paper's four comparison detectors (Müller, He, Orthmann, Marrone); their SPH pieces are in sph/
+target_sources(brink PRIVATE number_density.cpp
                              muller.cpp he.cpp orthmann.cpp marrone.cpp)

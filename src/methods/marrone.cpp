@@ -5,14 +5,15 @@
 #include <cmath>
 
 #include "brink/methods.hpp"
-#include "methods/density.hpp"
+#include "sph/density.hpp"
 #include "methods/fields.hpp"
-#include "methods/small_matrix.hpp"
-#include "methods/sph_kernels.hpp"
+#include "sph/small_matrix.hpp"
+#include "sph/sph_kernels.hpp"
 #include "validation/checks.hpp"
 #include "validation/option_ranges.hpp"
 
 namespace brink::methods {
+using namespace brink::sph;  // the SPH pieces shared with src/surface (src/sph/)
 namespace {
 
 // True when some neighbour lies in the scan region of the particle at the origin with outward unit

@@ -1,9 +1,10 @@
-#include "methods/density.hpp"
+#include "sph/density.hpp"
 #include "methods/fields.hpp"
-#include "methods/sph_kernels.hpp"
+#include "sph/sph_kernels.hpp"
 #include "validation/checks.hpp"
 
 namespace brink::methods {
+using namespace brink::sph;  // the SPH pieces shared with src/surface (src/sph/)
 
 std::vector<double> sph_number_density(std::span<const double> coordinates, int dim, double h,
                                        SphKernel kernel, int threads) {

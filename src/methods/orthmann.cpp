@@ -2,13 +2,14 @@
 #include <cmath>
 
 #include "brink/methods.hpp"
-#include "methods/density.hpp"
+#include "sph/density.hpp"
 #include "methods/fields.hpp"
-#include "methods/sph_kernels.hpp"
+#include "sph/sph_kernels.hpp"
 #include "validation/checks.hpp"
 #include "validation/option_ranges.hpp"
 
 namespace brink::methods {
+using namespace brink::sph;  // the SPH pieces shared with src/surface (src/sph/)
 namespace {
 
 template <int D, class Kernel>

@@ -1,8 +1,8 @@
 # Surfaces from the boundary particles (the paper's Sec. 5): normals, the Screened Poisson mesh and
-# its cleanup, the colour-field baseline, the mesh check and the mesh writers.
+# its cleanup, the colour-field baseline and the mesh check (the mesh writers are in io/).
 target_sources(brink PRIVATE normals.cpp)
 target_sources(brink PRIVATE reconstruct.cpp component_support.cpp edges.cpp mesh_repair.cpp
-                             mesh_topology.cpp mesh_writers.cpp colorfield.cpp block_field.cpp implicit_surface.cpp
+                             mesh_topology.cpp colorfield.cpp block_field.cpp implicit_surface.cpp
                              sheets.cpp sheet_field.cpp marching_tetrahedra.cpp)
 
 # Screened Poisson by Open3D (BRINK_WITH_OPEN3D, found at the top), in a module of its own that brink

@@ -9,9 +9,9 @@
 
 #include "brink/error.hpp"
 #include "brink/surface.hpp"
-#include "methods/density.hpp"
-#include "methods/particles.hpp"
-#include "methods/sph_kernels.hpp"
+#include "sph/density.hpp"
+#include "sph/particles.hpp"
+#include "sph/sph_kernels.hpp"
 #include "spatial/grid.hpp"
 #include "spatial/point_copy.hpp"
 #include "surface/block_field.hpp"
@@ -69,7 +69,7 @@ SurfaceMesh colorfield_surface(std::span<const double> coordinates, int dim, con
   s = {};
   const auto start = std::chrono::steady_clock::now();
   const int team = team_size(options.threads);
-  const methods::CubicSpline<3> w(options.h > 0.0 ? options.h : options.rho);
+  const sph::CubicSpline<3> w(options.h > 0.0 ? options.h : options.rho);
   const double support = w.support();
 
   std::vector<Vec<3>> points;
@@ -80,12 +80,12 @@ SurfaceMesh colorfield_surface(std::span<const double> coordinates, int dim, con
 
   // The rest density n0: the 90th percentile of the particles' own kernel sums (as the detectors take it).
   std::vector<double> own(grid.point_count());
-  methods::parallel_for(static_cast<std::uint32_t>(own.size()), team, [&](std::uint32_t t) {
+  sph::parallel_for(static_cast<std::uint32_t>(own.size()), team, [&](std::uint32_t t) {
     double sum = 0.0;
     grid.for_each_within(grid.local_point(t), support, [&](std::uint32_t, double r2) { sum += w.value(r2); });
     own[t] = sum;
   });
-  const double n0 = methods::reference_density(own, 0.9, 0.0);
+  const double n0 = sph::reference_density(own, 0.9, 0.0);
 
   // Sampled in grid-local coordinates (the particles' lower corner at zero), positions shifted back below.
   const double spacing = options.cell_size * options.rho;

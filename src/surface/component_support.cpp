@@ -2,7 +2,7 @@
 
 #include <limits>
 
-#include "methods/particles.hpp"
+#include "sph/particles.hpp"
 #include "spatial/grid.hpp"
 #include "spatial/point_copy.hpp"
 
@@ -23,7 +23,7 @@ std::vector<std::size_t> component_support(const SurfaceMesh& mesh,
   grid.build(vertices, origin, radius, threads);
   const auto n = static_cast<std::uint32_t>(points.size() / 3);
   std::vector<std::uint32_t> nearest(n, UINT32_MAX);
-  methods::parallel_for(n, threads, [&](std::uint32_t i) {
+  sph::parallel_for(n, threads, [&](std::uint32_t i) {
     const Vec<3> local = {points[3 * i] - origin[0], points[3 * i + 1] - origin[1],
                           points[3 * i + 2] - origin[2]};
     double best = std::numeric_limits<double>::infinity();

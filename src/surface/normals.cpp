@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "brink/error.hpp"
-#include "methods/particles.hpp"
+#include "sph/particles.hpp"
 #include "spatial/grid.hpp"
 #include "spatial/point_copy.hpp"  // lower_corner
 #include "validation/checks.hpp"
@@ -98,7 +98,7 @@ std::vector<double> compute(std::span<const double> coordinates, std::span<const
   std::vector<double> normals(coordinates.size(), 0.0);
   const double radius = support * h, radius2 = radius * radius;
   const double inv_h2 = 1.0 / (h * h);
-  methods::parallel_for(static_cast<std::uint32_t>(slots.size()), team, [&](std::uint32_t b) {
+  sph::parallel_for(static_cast<std::uint32_t>(slots.size()), team, [&](std::uint32_t b) {
     const std::uint32_t s = slots[b];
     const Vec<D>& xs = grid.local_point(s);
     // The neighbours within the radius, in slot order, gathered without a branch (whether a particle
@@ -149,7 +149,7 @@ std::vector<double> boundary_normals(std::span<const double> coordinates, int di
                                      const NormalOptions& options) {
   check(coordinates, dim, is_boundary, options);
   const double h = options.h > 0.0 ? options.h : options.rho;
-  return methods::with_dim(dim, [&](auto d) {
+  return sph::with_dim(dim, [&](auto d) {
     return compute<decltype(d)::value>(coordinates, is_boundary, h, options.support, options.threads);
   });
 }

@@ -10,8 +10,8 @@
 
 #include "brink/error.hpp"
 #include "brink/surface.hpp"
-#include "methods/particles.hpp"
-#include "methods/small_matrix.hpp"
+#include "sph/particles.hpp"
+#include "sph/small_matrix.hpp"
 #include "spatial/grid_build.hpp"
 #include "spatial/vec.hpp"
 #include "surface/component_support.hpp"
@@ -179,12 +179,12 @@ void check_spread(const OrientedPoints& o, double rho) {
   double mean[3] = {};
   for (std::size_t i = 0; i < n; ++i)
     for (int k = 0; k < 3; ++k) mean[k] += at(i, k) / static_cast<double>(n);
-  methods::Matrix<3> c{};
+  sph::Matrix<3> c{};
   for (std::size_t i = 0; i < n; ++i)
     for (int a = 0; a < 3; ++a)
       for (int b = a; b < 3; ++b)
         c[a][b] += (at(i, a) - mean[a]) * (at(i, b) - mean[b]) / static_cast<double>(n);
-  const double thickness = std::sqrt(std::max(0.0, methods::smallest_eigenvalue<3>(c)));
+  const double thickness = std::sqrt(std::max(0.0, sph::smallest_eigenvalue<3>(c)));
   if (thickness < 1e-3 * rho)
     throw InputError(
         fmt::format("surface: the {} boundary particles lie on one plane or line (spread {:.3g} across it, "

@@ -5,7 +5,7 @@
 #include <limits>
 #include <numbers>
 
-#include "methods/particles.hpp"
+#include "sph/particles.hpp"
 
 namespace brink::surface {
 
@@ -19,7 +19,7 @@ SheetField::SheetField(const std::vector<Vec<3>>& points, double h, double band,
       least_half_(least_half) {
   grid_.build(points, Vec<3>{}, 0.5 * radius_, threads);
   density_.assign(grid_.point_count(), 0.0);
-  methods::parallel_for(static_cast<std::uint32_t>(grid_.point_count()), threads, [&](std::uint32_t s) {
+  sph::parallel_for(static_cast<std::uint32_t>(grid_.point_count()), threads, [&](std::uint32_t s) {
     double sum = 0.0;
     grid_.for_each_within(grid_.local_point(s), 3.0 * h_,
                           [&](std::uint32_t, double r2) { sum += std::exp(-r2 * inv_h2_); });

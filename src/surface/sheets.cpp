@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "methods/particles.hpp"
+#include "sph/particles.hpp"
 #include "spatial/grid.hpp"
 
 namespace brink::surface {
@@ -54,7 +54,7 @@ std::vector<std::uint8_t> sheet_particles(const SparseGrid<3>& grid,
   // By grid slot: at least 3 neighbours within rho, all boundary particles (the thin parts' test below).
   std::vector<std::uint8_t> may_be_thin(grid.point_count(), 0);
   constexpr double kThickness = 0.25, kSpan = 0.25, kBalance = 0.25;
-  methods::parallel_for(static_cast<std::uint32_t>(grid.point_count()), threads, [&](std::uint32_t s) {
+  sph::parallel_for(static_cast<std::uint32_t>(grid.point_count()), threads, [&](std::uint32_t s) {
     const std::uint32_t i = grid.input_index(s);
     if (!is_boundary[i]) return;
     const Vec<3>& x = grid.local_point(s);
@@ -102,7 +102,7 @@ std::vector<std::uint8_t> sheet_particles(const SparseGrid<3>& grid,
   // spacing (rho / 1.3 to rho / 1.5 at the usual spacings); on the 14K bunny (gmsh's, sampled more
   // densely at its surface) 26 of 6,009 boundary particles are thin, at the tip of an ear.
   constexpr double kFlat = 0.5;
-  methods::parallel_for(static_cast<std::uint32_t>(grid.point_count()), threads, [&](std::uint32_t s) {
+  sph::parallel_for(static_cast<std::uint32_t>(grid.point_count()), threads, [&](std::uint32_t s) {
     const std::uint32_t i = grid.input_index(s);
     if (!may_be_thin[s] || sheet[i] == kSheet) return;
     const Vec<3>& x = grid.local_point(s);

@@ -6,7 +6,7 @@
 #include "boundary_cases.hpp"
 #include "brink/methods.hpp"
 #include "methods/fields.hpp"
-#include "methods/sph_kernels.hpp"
+#include "sph/sph_kernels.hpp"
 
 namespace brink {
 namespace {
@@ -57,7 +57,7 @@ TEST(He, FieldsMatchDirectEvaluation) {
   const double h = 0.6;
   const std::vector<double> c = test::random_cloud(dim, 400, 8.0);
   const std::size_t n = c.size() / dim;
-  const methods::CubicSpline<2> w(h);
+  const sph::CubicSpline<2> w(h);
   HeOptions o = options(h);
   o.reference_density = 2.0;
   const methods::HeFields f = methods::he_fields(c, dim, o);

@@ -6,8 +6,8 @@
 #include "boundary_cases.hpp"
 #include "brink/methods.hpp"
 #include "methods/fields.hpp"
-#include "methods/small_matrix.hpp"
-#include "methods/sph_kernels.hpp"
+#include "sph/small_matrix.hpp"
+#include "sph/sph_kernels.hpp"
 
 namespace brink {
 namespace {
@@ -84,9 +84,9 @@ TEST(Marrone, EigenvalueMatchesDirectEvaluation) {
   MarroneOptions o = options(h);
   o.reference_density = 3.0;
   const methods::MarroneFields f = methods::marrone_fields(c, dim, o);
-  const methods::WendlandC2<3> w(h);
+  const sph::WendlandC2<3> w(h);
   for (std::size_t i = 0; i < n; ++i) {
-    methods::Matrix<3> b{};
+    sph::Matrix<3> b{};
     for (std::size_t j = 0; j < n; ++j) {
       double r[3], r2 = 0.0;
       for (int k = 0; k < 3; ++k) {
@@ -96,7 +96,7 @@ TEST(Marrone, EigenvalueMatchesDirectEvaluation) {
       for (int a = 0; a < 3; ++a)
         for (int e = 0; e < 3; ++e) b[a][e] -= w.grad_factor(r2) * r[a] * r[e] / 3.0;
     }
-    EXPECT_NEAR(f.lambda[i], methods::smallest_eigenvalue<3>(b), 1e-10) << "particle " << i;
+    EXPECT_NEAR(f.lambda[i], sph::smallest_eigenvalue<3>(b), 1e-10) << "particle " << i;
   }
 }
 

@@ -6,7 +6,7 @@
 #include "boundary_cases.hpp"
 #include "brink/methods.hpp"
 #include "methods/fields.hpp"
-#include "methods/sph_kernels.hpp"
+#include "sph/sph_kernels.hpp"
 
 namespace brink {
 namespace {
@@ -53,7 +53,7 @@ TEST(Muller, GradientMatchesDirectEvaluation) {
   const double h = 1.1;
   const std::vector<double> c = test::random_cloud(dim, 300, 5.0);
   const std::size_t n = c.size() / dim;
-  const methods::Poly6<3> w(h);
+  const sph::Poly6<3> w(h);
   std::vector<double> density(n, 0.0);
   auto r2_of = [&](std::size_t i, std::size_t j) {
     double s = 0.0;

@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "lattice.hpp"
-#include "methods/density.hpp"
+#include "sph/density.hpp"
 #include "methods/fields.hpp"
-#include "methods/sph_kernels.hpp"
+#include "sph/sph_kernels.hpp"
 
 namespace brink::methods {
 namespace {
@@ -19,7 +19,7 @@ template <int D>
 std::vector<double> brute_force_density(const std::vector<double>& c, double h, SphKernel kind) {
   const std::size_t n = c.size() / D;
   std::vector<double> out(n, 0.0);
-  with_kernel<D>(kind, h, [&](const auto& w) {
+  sph::with_kernel<D>(kind, h, [&](const auto& w) {
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j = 0; j < n; ++j) {
         double r2 = 0.0;
@@ -89,12 +89,12 @@ TEST(NumberDensity, ScalesWithLengthAndIgnoresShift) {
 
 TEST(ReferenceDensity, IsTheNearestRankPercentile) {
   const std::vector<double> v = {5, 3, 9, 1, 7, 2, 8, 4, 10, 6};
-  EXPECT_EQ(reference_density(v, 0.9, 0.0), 9.0);
-  EXPECT_EQ(reference_density(v, 1.0, 0.0), 10.0);
-  EXPECT_EQ(reference_density(v, 0.05, 0.0), 1.0);
-  EXPECT_EQ(reference_density(v, 0.5, 0.0), 5.0);
-  EXPECT_EQ(reference_density(v, 0.9, 2.5), 2.5);  // a given density wins
-  EXPECT_EQ(reference_density({}, 0.9, 0.0), 0.0);
+  EXPECT_EQ(sph::reference_density(v, 0.9, 0.0), 9.0);
+  EXPECT_EQ(sph::reference_density(v, 1.0, 0.0), 10.0);
+  EXPECT_EQ(sph::reference_density(v, 0.05, 0.0), 1.0);
+  EXPECT_EQ(sph::reference_density(v, 0.5, 0.0), 5.0);
+  EXPECT_EQ(sph::reference_density(v, 0.9, 2.5), 2.5);  // a given density wins
+  EXPECT_EQ(sph::reference_density({}, 0.9, 0.0), 0.0);
 }
 
 }  // namespace

@@ -8,7 +8,7 @@
 #include "boundary_cases.hpp"
 #include "brink/methods.hpp"
 #include "methods/fields.hpp"
-#include "methods/sph_kernels.hpp"
+#include "sph/sph_kernels.hpp"
 
 namespace brink {
 namespace {
@@ -52,7 +52,7 @@ void expect_column_identity(double h) {
   const methods::OrthmannFields f = methods::orthmann_fields(c, D, o);
   double column = 0.0;
   for (int k = layers / 2; k < layers; ++k) column += f.area[test::slab_centre(D, width, k)];
-  const methods::CubicSpline<D> w(h);
+  const sph::CubicSpline<D> w(h);
   const int m = static_cast<int>(std::ceil(w.support()));
   double moment = 0.0;
   for (int z = -m; z <= m; ++z)

@@ -1,11 +1,11 @@
 // Closed-form symmetric eigenvalues and solves against matrices with known spectra.
-#include "methods/small_matrix.hpp"
+#include "sph/small_matrix.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-namespace brink::methods {
+namespace brink::sph {
 namespace {
 
 // R diag(e) R^T for the rotation R about a unit axis by angle t (Rodrigues).
@@ -54,4 +54,4 @@ TEST(SmallMatrix, SolveInvertsTheProduct) {
 }
 
 }  // namespace
-}  // namespace brink::methods
+}  // namespace brink::sph

@@ -11,10 +11,10 @@
 
 #include "spatial/grid.hpp"
 #include "spatial/vec.hpp"
-#include "methods/sph_kernels.hpp"
+#include "sph/sph_kernels.hpp"
 #include "validation/team.hpp"
 
-namespace brink::methods {
+namespace brink::sph {
 
 // Calls f(std::integral_constant<int, D>) for dim = D (2 or 3; checked before).
 template <class F>
@@ -78,4 +78,4 @@ void parallel_for(std::uint32_t n, int threads, F&& f) {
   for (std::int64_t s = 0; s < static_cast<std::int64_t>(n); ++s) f(static_cast<std::uint32_t>(s));
 }
 
-}  // namespace brink::methods
+}  // namespace brink::sph

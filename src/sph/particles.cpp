@@ -1,11 +1,11 @@
-#include "methods/particles.hpp"
+#include "sph/particles.hpp"
 
 #include <algorithm>
 
 #include "brink/error.hpp"
 #include "spatial/point_copy.hpp"
 
-namespace brink::methods {
+namespace brink::sph {
 
 template <int D>
 ParticleSet<D>::ParticleSet(std::span<const double> coordinates, double cell_size) {
@@ -19,4 +19,4 @@ ParticleSet<D>::ParticleSet(std::span<const double> coordinates, double cell_siz
 template class ParticleSet<2>;
 template class ParticleSet<3>;
 
-}  // namespace brink::methods
+}  // namespace brink::sph

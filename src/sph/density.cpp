@@ -1,9 +1,9 @@
-#include "methods/density.hpp"
+#include "sph/density.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace brink::methods {
+namespace brink::sph {
 
 double reference_density(std::vector<double> densities, double fraction, double given) {
   if (given > 0.0) return given;
@@ -16,4 +16,4 @@ double reference_density(std::vector<double> densities, double fraction, double 
   return densities[k];
 }
 
-}  // namespace brink::methods
+}  // namespace brink::sph

@@ -5,9 +5,9 @@
 
 #include <vector>
 
-#include "methods/particles.hpp"
+#include "sph/particles.hpp"
 
-namespace brink::methods {
+namespace brink::sph {
 
 // Per-slot number density with `kernel`.
 template <int D, class Kernel>
@@ -33,4 +33,4 @@ double rest_density(const ParticleSet<D>& set, const Kernel& kernel, double frac
   return given > 0.0 ? given : reference_density(number_density(set, kernel, threads), fraction, 0.0);
 }
 
-}  // namespace brink::methods
+}  // namespace brink::sph

@@ -8,7 +8,7 @@
 
 #include "spatial/vec.hpp"
 
-namespace brink::methods {
+namespace brink::sph {
 
 template <int D>
 using Matrix = std::array<std::array<double, D>, D>;
@@ -56,4 +56,4 @@ Vec<D> solve(const Matrix<D>& a, const Vec<D>& b) {
   }
 }
 
-}  // namespace brink::methods
+}  // namespace brink::sph

@@ -8,7 +8,7 @@
 
 #include "brink/methods.hpp"
 
-namespace brink::methods {
+namespace brink::sph {
 
 // Müller et al. 2003: W = s (h^2 - r^2)^3 on r < h, s = 315 / (64 pi h^9) in 3D, 4 / (pi h^8) in 2D.
 template <int D>
@@ -105,4 +105,4 @@ decltype(auto) with_kernel(SphKernel kind, double h, F&& f) {
   return f(WendlandC2<D>(h));
 }
 
-}  // namespace brink::methods
+}  // namespace brink::sph

@@ -1,13 +1,13 @@
 // The SPH kernels: normalisation, support, gradient and the second-moment identity, each checked by
 // direct numerical integration.
-#include "methods/sph_kernels.hpp"
+#include "sph/sph_kernels.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-namespace brink::methods {
+namespace brink::sph {
 namespace {
 
 // Calls f(kernel, name) for the three kernels at smoothing length h.
@@ -142,4 +142,4 @@ TEST(SphKernels, DispatchPicksTheNamedKernel) {
 }
 
 }  // namespace
-}  // namespace brink::methods
+}  // namespace brink::sph

@@ -1,0 +1,1 @@
+brink_add_test(sph_tests sph_kernels_test.cpp small_matrix_test.cpp)
