@@ -41,3 +41,5 @@ add_test(NAME datasets_pytest COMMAND /usr/bin/python3 -m pytest -q -p no:cachep
 # Python imports use is installed by scripts/install-deps.sh (a package installed by hand fails it).
 add_test(NAME install_list COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_install_list.py ${PROJECT_BINARY_DIR}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# Every repository path that docs/*.md and README.md name exists (a move cannot leave a doc behind).
+add_test(NAME doc_paths COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_doc_paths.py ${PROJECT_SOURCE_DIR})
