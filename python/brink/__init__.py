@@ -43,7 +43,7 @@ from ._brink import (  # noqa: F401  (re-exported)
 
 __all__ = [
     "detect", "find_boundary", "Detector", "Result", "exact_boundary", "evaluate", "Evaluation", "compare",
-    "Score", "methods", "method_summary", "parameters", "read", "Frame", "write", "read_collection",
+    "Score", "methods", "method_summary", "parameters", "read", "Frame", "write", "frames", "read_collection",
     "write_collection", "boundary_normals", "estimate_rho",
     "reconstruct_surface", "colorfield_surface", "Mesh", "inspect_mesh", "write_mesh", "reconstruct_curves",
     "Curves", "write_curves", "InputError", "InternalError", "BoundaryFractionWarning", "detect_share",
@@ -379,6 +379,15 @@ def write(path, points, labels=None, attributes=None, format=None, keep=None, co
     """
     return _brink.write(path, points, labels or {}, attributes or {}, format, keep, compress, time,
                         label_colours)
+
+
+def frames(pattern, first=None, last=None):
+    """The frames of a run named by a pattern, as the CLI and splashsurf read them: a list of
+    (number, path) in the order of the numbers. `{}` in the file name matches every number, padded or
+    not (PySPH's fluid_0.hdf5, fluid_100.hdf5 ...: gaps are fine), `{:04}` only 4-digit names; first
+    and last (inclusive) bound the numbers. Raises brink.InputError (ValueError) naming the pattern and
+    folder when nothing matches, and when two files give one number (frame_7 and frame_07)."""
+    return _brink.frames(os.fspath(pattern), first, last)
 
 
 def read_collection(path):

@@ -10,6 +10,7 @@
 #include "array_views.hpp"
 #include "bindings.hpp"
 #include "brink/error.hpp"
+#include "brink/frames.hpp"
 #include "brink/io.hpp"
 #include "brink/sampling.hpp"
 
@@ -133,6 +134,15 @@ void register_io(py::module_& m) {
   m.def("write", &write, py::arg("path"), py::arg("points"), py::arg("labels"), py::arg("attributes"),
         py::arg("format"), py::arg("keep"), py::arg("compress"), py::arg("time"), py::arg("label_colours"),
         "Writes a particle file; see brink.write.");
+  m.def(
+      "frames",
+      [](const std::string& pattern, std::optional<long> first, std::optional<long> last) {
+        const io::FrameSequence s = io::expand_frames(pattern, first, last);
+        py::list frames;
+        for (const io::FrameFile& f : s.frames) frames.append(py::make_tuple(f.index, f.path));
+        return frames;
+      },
+      py::arg("pattern"), py::arg("first"), py::arg("last"), "A run's frames; see brink.frames.");
   m.def(
       "read_collection",
       [](const std::filesystem::path& path) {

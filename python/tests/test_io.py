@@ -132,3 +132,18 @@ def test_pysph_hdf5_array_is_read_by_name(tmp_path):
     np.testing.assert_array_equal(walls[:, 0], columns["x"] + 10)
     with pytest.raises(ValueError, match="solid"):
         brink.read(tmp_path / "frame.hdf5", array="solid")
+
+
+def test_frames_lists_every_numbered_file_in_number_order(tmp_path):
+    for name in ("fluid_0.hdf5", "fluid_100.hdf5", "fluid_0200.hdf5", "fluid_x.hdf5", "other_5.hdf5"):
+        (tmp_path / name).write_bytes(b"")
+    pattern = tmp_path / "fluid_{}.hdf5"
+    assert brink.frames(pattern) == [(0, str(tmp_path / "fluid_0.hdf5")), (100, str(tmp_path / "fluid_100.hdf5")),
+                                     (200, str(tmp_path / "fluid_0200.hdf5"))]
+    assert [n for n, _ in brink.frames(pattern, first=1)] == [100, 200]
+    assert [n for n, _ in brink.frames(pattern, last=100)] == [0, 100]
+    assert [n for n, _ in brink.frames(tmp_path / "fluid_{:04}.hdf5")] == [200]
+    with pytest.raises(brink.InputError, match="no file in .* matches fluid_{}.hdf5 with a frame number in 300.."):
+        brink.frames(pattern, first=300)
+    with pytest.raises(brink.InputError, match="no frame placeholder"):
+        brink.frames(tmp_path / "fluid.hdf5")

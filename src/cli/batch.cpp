@@ -12,10 +12,24 @@
 namespace brink::cli {
 
 void add_batch_options(CLI::App* cmd, std::string& frames, bool& keep_going) {
-  cmd->add_option(
+  CLI::Option* range = cmd->add_option(
       "--frames", frames,
-      "With an input pattern frame_{}.EXT: the frames FIRST..LAST (inclusive; default: from 0 or 1 "
-      "up to the first missing one)");
+      "With an input pattern frame_{}.EXT: only the frames numbered FIRST..LAST (inclusive; either side "
+      "may be left out; numbers without a file are skipped). Default: every file the pattern matches");
+  // splashsurf's -s/-e: one side of the same range each, so that both spellings mean one thing.
+  auto side = [&frames](bool first) {
+    return [&frames, first](long value) {
+      const std::size_t dots = frames.find("..");
+      const std::string low = dots == std::string::npos ? "" : frames.substr(0, dots);
+      const std::string high = dots == std::string::npos ? "" : frames.substr(dots + 2);
+      frames = first ? fmt::format("{}..{}", value, high) : fmt::format("{}..{}", low, value);
+    };
+  };
+  CLI::Option* start = cmd->add_option_function<long>("-s,--start-index", side(true),
+                                                      "The first frame number of a pattern (as --frames FIRST..)");
+  CLI::Option* end = cmd->add_option_function<long>("-e,--end-index", side(false),
+                                                    "The last frame number of a pattern (as --frames ..LAST)");
+  range->excludes(start)->excludes(end);
   cmd->add_flag("--keep-going", keep_going,
                 "In a batch, report a bad frame and go on with the others (exit 1 at the end)");
 }

@@ -1,8 +1,7 @@
-// splashsurf-style frame sequences: an input name with a {} placeholder stands for the frames of a run,
-// frame_{}.vtk for frame_1.vtk, frame_2.vtk, ... and {:04} for zero-padded indices (frame_0001.vtk).
-// Without --frames the indices run, as in splashsurf, from the first existing of 0 and 1 up to the
-// last before a missing one; --frames A..B names them (every file must exist). An output name with
-// the same placeholder gets each frame's index.
+// splashsurf-style frame sequences on the command line: an input name with a {} placeholder stands
+// for the frames of a run (brink/frames.hpp: every file whose name has a number there, padded or not,
+// in the order of the numbers; {:0N} for N-digit names), gaps skipped with one note; --frames A..B
+// (or -s/-e) bounds the numbers. An output name with the same placeholder gets each frame's number.
 #pragma once
 
 #include <optional>
@@ -12,8 +11,8 @@
 namespace brink::cli {
 
 struct FrameRange {
-  long first = 0;
-  long last = -1;  // inclusive
+  std::optional<long> first;  // inclusive; none: from the first file found
+  std::optional<long> last;   // inclusive; none: to the last
 };
 
 struct InputFrame {
@@ -28,11 +27,12 @@ bool has_placeholder(const std::string& name);
 // InputError for a malformed or repeated placeholder.
 std::string fill_placeholder(const std::string& pattern, long index);
 
-// "A..B" (inclusive, A <= B, both >= 0). Throws InputError naming --frames otherwise.
+// "A..B", "A.." or "..B" (inclusive, 0 <= A <= B). Throws InputError naming --frames otherwise.
 FrameRange parse_frame_range(const std::string& text);
 
-// The inputs with every pattern expanded to its frames, in order. Throws InputError for a pattern that
-// matches no file, a --frames frame whose file is missing, and --frames without any pattern.
+// The inputs with every pattern expanded to its frames, in order; a note on stderr for each pattern
+// whose frames have gaps. Throws InputError for a pattern that matches no file (in the range), and for
+// a range without any pattern.
 std::vector<InputFrame> expand_inputs(const std::vector<std::string>& inputs,
                                       const std::optional<FrameRange>& frames);
 

@@ -69,9 +69,10 @@ TEST(BatchCli, PatternMistakesAreRefusedBeforeAnyWork) {
   dir.write("a.xyz", xyz(frame(1)));
   const auto before = dir.files();
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"detect frame_{}.xyz --frames 1..3 -o o_{}.txt --rho 0.6",
-       "frame_2.xyz: frame 2 of --frames is missing"},
-      {"detect none_{}.xyz -o o_{}.txt --rho 0.6", "none_{}.xyz: no frame found"},
+      {"detect frame_{}.xyz --frames 2..3 -o o_{}.txt --rho 0.6",
+       "frame_{}.xyz: no file in . matches frame_{}.xyz with a frame number in 2..3"},
+      {"detect none_{}.xyz -o o_{}.txt --rho 0.6", "none_{}.xyz: no file in . matches none_{}.xyz"},
+      {"detect frame_{}.xyz -s 1 --frames 1..2 -o o_{}.txt --rho 0.6", "excludes"},
       {"detect a.xyz -o o_{}.txt --rho 0.6", "a pattern output needs pattern inputs"},
       {"detect a.xyz --frames 1..2 -o o.txt --rho 0.6", "--frames needs an input with a {} placeholder"},
       {"detect frame_{}.xyz --frames 3..1 -o o_{}.txt --rho 0.6", "--frames '3..1'"},
@@ -84,6 +85,47 @@ TEST(BatchCli, PatternMistakesAreRefusedBeforeAnyWork) {
     EXPECT_NE(r.err.find(message), std::string::npos) << args << "\n" << r.err;
     EXPECT_EQ(dir.files(), before) << args;
   }
+}
+
+// PySPH numbers its dumps by iteration (_0, _100, _200): every file the pattern matches is a frame, in
+// the order of the numbers, padded or not, and the gaps are one note, as splashsurf does it.
+TEST(BatchCli, PatternsTakeEveryNumberedFileAndSkipGaps) {
+  test::Scratch dir;
+  for (const char* name : {"d_0.xyz", "d_100.xyz", "d_0200.xyz", "d_1000.xyz"}) dir.write(name, xyz(frame(1)));
+  dir.write("d_x.xyz", xyz(frame(1)));   // no number: not a frame
+  dir.write("d_12.xyzz", xyz(frame(1)));  // another suffix
+  auto r = dir.brink("detect d_{}.xyz -o o_{}.txt --rho 0.6");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* name : {"o_0.txt", "o_100.txt", "o_200.txt", "o_1000.txt"})
+    EXPECT_EQ(test::read_flags(dir / name), flags(frame(1))) << name;
+  EXPECT_NE(r.out.find("total: 4 frames"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("d_{}.xyz: 4 frames from 0 to 1000, 997 numbers missing in 3 gaps (skipped)"),
+            std::string::npos)
+      << r.err;
+  // The frames run in the order of their numbers, not of their names (d_1000 after d_0200).
+  const std::size_t at_200 = r.out.find("d_0200.xyz:"), at_1000 = r.out.find("d_1000.xyz:");
+  ASSERT_NE(at_200, std::string::npos);
+  EXPECT_LT(at_200, at_1000) << r.out;
+  // --frames bounds the numbers without needing each to exist; -s/-e are its two sides.
+  r = dir.brink("detect d_{}.xyz --frames 50..999 -o a_{}.txt --rho 0.6 -q");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(dir.files_matching("a_"), (std::vector<std::string>{"a_100.txt", "a_200.txt"}));
+  r = dir.brink("detect d_{}.xyz -s 100 -o b_{}.txt --rho 0.6 -q");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(dir.files_matching("b_"), (std::vector<std::string>{"b_100.txt", "b_1000.txt", "b_200.txt"}));
+  r = dir.brink("detect d_{}.xyz -e 100 -o c_{}.txt --rho 0.6 -q");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(dir.files_matching("c_"), (std::vector<std::string>{"c_0.txt", "c_100.txt"}));
+  // {:04} takes only the four-digit names.
+  r = dir.brink("detect d_{:04}.xyz -o e_{}.txt --rho 0.6 -q");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(dir.files_matching("e_"), (std::vector<std::string>{"e_1000.txt", "e_200.txt"}));
+  // Two names for one number are refused, naming both.
+  dir.write("d_07.xyz", xyz(frame(1)));
+  dir.write("d_7.xyz", xyz(frame(1)));
+  r = dir.brink("detect d_{}.xyz -o f_{}.txt --rho 0.6 -q");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("d_07.xyz and d_7.xyz are both frame 7"), std::string::npos) << r.err;
 }
 
 TEST(BatchCli, KeepGoingReportsTheBadFrameWritesTheOthersAndExitsOne) {

@@ -39,6 +39,12 @@ class Scratch {
     std::sort(names.begin(), names.end());
     return names;
   }
+  // The files whose names start with `prefix`, sorted.
+  std::vector<std::string> files_matching(const std::string& prefix) const {
+    std::vector<std::string> names = files();
+    std::erase_if(names, [&](const std::string& n) { return !n.starts_with(prefix); });
+    return names;
+  }
 
  private:
   std::filesystem::path dir_;

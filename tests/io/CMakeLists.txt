@@ -4,6 +4,7 @@ brink_add_test(io_tests
   bgeo_test.cpp
   cross_format_test.cpp
   format_dispatch_test.cpp
+  frame_sequence_test.cpp
   child_process_test.cpp
   ply_reader_test.cpp
   ply_writer_test.cpp
