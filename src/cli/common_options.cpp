@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include <cstdio>
 
 #include "brink/sampling.hpp"
@@ -91,18 +93,34 @@ std::string parameter_help() {
 }  // namespace
 
 void add_common_options(CLI::App* cmd, CommonArgs& args) {
-  cmd->add_option(
+  CLI::Option* rho = cmd->add_option(
          "--rho", args.rho_text,
          "Sampling radius rho in the data's length unit (SPH: the smoothing length h, about 2 particle "
          "radii), or auto: the file's h / smoothing_length / 2 x radius, else estimated from the "
          "sampling (see the README's 'Choosing rho')")
-      ->required()
       ->each([&args](const std::string& text) {
         // Converted here as CLI11 converts a double (so 1e-311 stays a subnormal, for the validator to
         // refuse with its own message), with "auto" beside the numbers.
         if (text != "auto" && !CLI::detail::lexical_cast(text, args.rho))
           throw CLI::ConversionError("--rho", std::vector<std::string>{text});
       });
+  // splashsurf's name for the same length: a particle radius r is half the spacing, rho = 2r.
+  CLI::Option* radius =
+      cmd->add_option_function<double>(
+             "-r,--particle-radius",
+             [&args](double r) {
+               if (!(r > 0.0) || !std::isfinite(r))
+                 throw CLI::ValidationError("-r/--particle-radius", fmt::format("{} is not a radius > 0", r));
+               args.rho = 2.0 * r;
+               args.rho_text = "2r";
+             },
+             "The particles' radius r (splashsurf's -r, half the spacing): rho = 2r")
+          ->excludes(rho);
+  rho->excludes(radius);
+  // One of the two is required; checked once the subcommand's options are all read.
+  cmd->parse_complete_callback([rho, radius] {
+    if (rho->count() == 0 && radius->count() == 0) throw CLI::RequiredError("--rho (or -r/--particle-radius)");
+  });
   cmd->add_option("--threads", args.threads, "Worker threads (0 = all cores); results do not depend on it")
       ->capture_default_str();
   cmd->add_option("--dim", args.dim, "Force 2 or 3 dimensions (default: from the file)")

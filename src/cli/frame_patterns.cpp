@@ -65,7 +65,7 @@ std::vector<InputFrame> expand_inputs(const std::vector<std::string>& inputs,
     }
   }
   if (frames && !any_pattern)
-    throw InputError("--frames needs an input with a {} placeholder, e.g. frame_{}.vtk");
+    throw InputError("--frames (or -s/-e) needs an input with a {} placeholder, e.g. frame_{}.vtk");
   return out;
 }
 

@@ -58,6 +58,10 @@ int run(int argc, char** argv) {
       "brink: finds the boundary (free-surface) particles of particle fluids and volumetric point sets "
       "(Sandim et al., Eurographics 2016)"};
   app.require_subcommand(1);
+  // CLI11's own usage errors carry brink's prefix too, so scripts can grep one form.
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return fmt::format("brink: error: {}\nRun with --help for more information.\n", e.what());
+  });
   app.set_version_flag("--version", version_text());
   brink::cli::register_detect(app);
   brink::cli::register_eval(app);

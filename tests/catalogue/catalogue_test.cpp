@@ -70,7 +70,7 @@ const std::vector<Row> kRows = {
   {"rho nan", d({"--rho", "nan"}), 1, "brink: error: valid.xyz: hpr: rho must be between"},
   {"rho inf", d({"--rho", "inf"}), 1, "brink: error: valid.xyz: hpr: rho must be between"},
   {"rho 1e300", d({"--rho", "1e300"}), 1, "brink: error: valid.xyz: hpr: rho must be between"},
-  {"rho text", d({"--rho", "one"}), 1, "Could not convert: --rho = one"},
+  {"rho text", d({"--rho", "one"}), 1, "brink: error: Could not convert: --rho = one"},
   {"gamma 1e308", d({"--rho", "1", "--gamma", "1e308"}), 1, "brink: error: valid.xyz: hpr: gamma must be <="},
   {"gamma 1", d({"--rho", "1", "--gamma", "1"}), 1, "brink: error: valid.xyz: hpr: gamma must be a finite number > 1"},
   {"gamma nan", d({"--rho", "1", "--gamma", "nan"}), 1, "brink: error: valid.xyz: hpr: gamma must be a finite number > 1"},
@@ -81,16 +81,16 @@ const std::vector<Row> kRows = {
   {"threads 100000", d({"--rho", "1", "--threads", "100000"}), 1, "brink: error: valid.xyz: hpr: threads must be 0 (all cores) to 1024"},
   {"threads 50000", d({"--rho", "1", "--threads", "50000"}), 1, "brink: error: valid.xyz: hpr: threads must be 0 (all cores) to 1024"},
   {"threads -1", d({"--rho", "1", "--threads", "-1"}), 1, "brink: error: valid.xyz: hpr: threads must be 0 (all cores) to 1024"},
-  {"threads 2^31", d({"--rho", "1", "--threads", "2147483648"}), 1, "Could not convert: --threads = 2147483648"},
+  {"threads 2^31", d({"--rho", "1", "--threads", "2147483648"}), 1, "brink: error: Could not convert: --threads = 2147483648"},
   {"threads exact", d({"--rho", "1", "--threads", "5000", "--method", "exact"}), 1, "brink: error: valid.xyz: exact: threads must be"},
   {"threads he", d({"--rho", "1", "--threads", "5000", "--method", "he"}), 1, "brink: error: valid.xyz: he: threads must be"},
   {"threads 1024", d({"--rho", "1", "--threads", "1024"}), 0, "", 256},
   {"param bogus", d({"--rho", "1", "--param", "bogus.x=1"}), 1, "brink: error: --param 'bogus.x=1'"},
   // NaN meant "not given" and -1 wrapped to 2^64 - 1 (issue 27): refused, naming the option and value.
-  {"offset nan", {"reconstruct", "valid.xyz", "-o", "out.ply", "--rho", "1", "--offset", "nan"}, 1, "--offset: 'nan' is not a finite number"},
-  {"curve-kernel nan", {"reconstruct", "valid.xyz", "-o", "out.ply", "--rho", "1", "--curve-kernel", "nan"}, 1, "--curve-kernel: 'nan' is not a finite number"},
-  {"min-component -1", {"reconstruct", "valid.xyz", "-o", "out.ply", "--rho", "1", "--min-component", "-1"}, 1, "--min-component: Value -1 not in range"},
-  {"min-component 2^32", {"reconstruct", "valid.xyz", "-o", "out.ply", "--rho", "1", "--min-component", "4294967296"}, 1, "--min-component: Value 4294967296 not in range"},
+  {"offset nan", {"reconstruct", "valid.xyz", "-o", "out.ply", "--rho", "1", "--offset", "nan"}, 1, "brink: error: --offset: 'nan' is not a finite number"},
+  {"curve-kernel nan", {"reconstruct", "valid.xyz", "-o", "out.ply", "--rho", "1", "--curve-kernel", "nan"}, 1, "brink: error: --curve-kernel: 'nan' is not a finite number"},
+  {"min-component -1", {"reconstruct", "valid.xyz", "-o", "out.ply", "--rho", "1", "--min-component", "-1"}, 1, "brink: error: --min-component: Value -1 not in range"},
+  {"min-component 2^32", {"reconstruct", "valid.xyz", "-o", "out.ply", "--rho", "1", "--min-component", "4294967296"}, 1, "brink: error: --min-component: Value 4294967296 not in range"},
   // PLY reader.
   {"ply no end_header", d({"--rho", "1"}, "no_end.ply"), 1, "brink: error: no_end.ply:"},
   {"ply bad magic", d({"--rho", "1"}, "not_ply.ply"), 1, "brink: error: not_ply.ply:"},
@@ -186,7 +186,7 @@ const std::vector<Row> kRows = {
   {"rho auto, one place", d({"--rho", "auto"}, "same_place.xyz"), 1, "brink: error: same_place.xyz: estimate_rho: every particle is at the same place"},
   {"rho auto, huge spacing", d({"--rho", "auto"}, "huge.xyz"), 1, "brink: error: huge.xyz: estimate_rho: most particles have no near neighbours"},
   // Batches and names (issue 13).
-  {"pattern without frames", {"detect", "none_{}.xyz", "-o", "o_{}.ply", "--rho", "1"}, 1, "brink: error: none_{}.xyz: no frame found"},
+  {"pattern without frames", {"detect", "none_{}.xyz", "-o", "o_{}.ply", "--rho", "1"}, 1, "brink: error: none_{}.xyz: no file in . matches none_{}.xyz"},
   {"--frames malformed", {"detect", "v_{}.xyz", "--frames", "9..1", "-o", "o_{}.ply", "--rho", "1"}, 1, "brink: error: --frames '9..1'"},
   {"pattern -o, plain input", {"detect", "valid.xyz", "-o", "o_{}.ply", "--rho", "1"}, 1, "brink: error: -o o_{}.ply: a pattern output needs pattern inputs"},
   {"output format conflicts", {"detect", "valid.xyz", "-o", "out.ply", "--output-format", "vtk", "--rho", "1"}, 1, "brink: error: --output-format vtk conflicts with -o out.ply"},
@@ -194,7 +194,7 @@ const std::vector<Row> kRows = {
   // Usage.
   {"mistyped subcommand", {"detetc", "valid.xyz"}, 1, "brink: error: unknown subcommand 'detetc' (did you mean detect?)"},
   {"unknown subcommand", {"frobnicate"}, 1, "brink: error: unknown subcommand 'frobnicate'"},
-  {"no subcommand", {}, 1, "A subcommand is required"},
+  {"no subcommand", {}, 1, "brink: error: A subcommand is required"},
 };
 // The readers of the optional parts (brink/features.hpp), or with a part left out the refusal that
 // names the file.

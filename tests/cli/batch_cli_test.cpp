@@ -74,7 +74,7 @@ TEST(BatchCli, PatternMistakesAreRefusedBeforeAnyWork) {
       {"detect none_{}.xyz -o o_{}.txt --rho 0.6", "none_{}.xyz: no file in . matches none_{}.xyz"},
       {"detect frame_{}.xyz -s 1 --frames 1..2 -o o_{}.txt --rho 0.6", "excludes"},
       {"detect a.xyz -o o_{}.txt --rho 0.6", "a pattern output needs pattern inputs"},
-      {"detect a.xyz --frames 1..2 -o o.txt --rho 0.6", "--frames needs an input with a {} placeholder"},
+      {"detect a.xyz --frames 1..2 -o o.txt --rho 0.6", "--frames (or -s/-e) needs an input with a {} placeholder"},
       {"detect frame_{}.xyz --frames 3..1 -o o_{}.txt --rho 0.6", "--frames '3..1'"},
       {"detect frame_{x}.xyz -o o.txt --rho 0.6", "is no frame placeholder"},
       {"detect frame_{}.xyz -o o.txt --rho 0.6 --frames 1..1 --output-format ply", "conflicts with -o o.txt"},

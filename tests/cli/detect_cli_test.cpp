@@ -48,6 +48,31 @@ TEST(DetectCli, TextInputsGiveTheLibraryFlags) {
   EXPECT_EQ(test::read_flags(dir / "flat.txt"), library_flags(xy, 2));
 }
 
+// splashsurf's -r/--particle-radius is the same length as --rho, halved: -r r gives rho = 2r's flags.
+TEST(DetectCli, ParticleRadiusIsHalfOfRho) {
+  test::Scratch dir;
+  const std::vector<double> ball = test::lattice_ball(3.0, 0.5, 0.2);
+  dir.write("ball.xyz", test::coordinate_rows(ball, 3));
+  auto r = dir.brink("detect ball.xyz -o radius.txt -r 0.3");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(test::read_flags(dir / "radius.txt"), library_flags(ball, 3));  // library_flags: rho 0.6
+  r = dir.brink("detect ball.xyz -o long.txt --particle-radius 0.3");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(test::read_flags(dir / "long.txt"), library_flags(ball, 3));
+  const std::vector<std::pair<std::string, std::string>> refused = {
+      {"detect ball.xyz -o x.txt", "brink: error: --rho (or -r/--particle-radius) is required"},
+      {"detect ball.xyz -o x.txt -r 0.3 --rho 0.6", "brink: error: --rho excludes --particle-radius"},
+      {"detect ball.xyz -o x.txt -r -0.3", "-r/--particle-radius"},
+      {"detect ball.xyz -o x.txt -r nan", "is not a radius > 0"},
+  };
+  for (const auto& [args, message] : refused) {
+    r = dir.brink(args);
+    EXPECT_EQ(r.code, 1) << args;
+    EXPECT_NE(r.err.find(message), std::string::npos) << args << "\n" << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "x.txt")) << args;
+  }
+}
+
 TEST(DetectCli, PlyAndVtkRoundTripsKeepAttributesAndAddBoundary) {
   test::Scratch dir;
   const auto ball = test::lattice_ball(4.0, 0.5, 0.2);
