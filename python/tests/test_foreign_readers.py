@@ -41,3 +41,30 @@ def test_open3d_reads_the_points(particles, tmp_path):
     points, attributes, flags = particles
     brink.write(tmp_path / "p.ply", points, labels={"boundary": flags}, attributes=attributes)
     np.testing.assert_array_equal(np.asarray(o3d.io.read_point_cloud(str(tmp_path / "p.ply")).points), points)
+
+
+# Every attribute type a PLY can hold, as brink writes it. meshio 1.x's binary PLY reader lacks 16-bit
+# signed integers under any name (int16, short): that one type it cannot read.
+PLY_TYPES = ["int8", "uint8", "uint16", "int32", "uint32", "float32", "float64"]
+
+
+def test_meshio_reads_every_ply_attribute_in_its_type_and_sign(tmp_path):
+    meshio = pytest.importorskip("meshio")
+    n = 40
+    points = np.random.default_rng(5).random((n, 3))
+    # Values past the signed range of each unsigned type (215 as uint8) catch a reader that reads it signed.
+    attributes = {t: (np.arange(n) * (np.iinfo(t).max // n if np.dtype(t).kind in "iu" else 0.37)
+                      - (n if np.dtype(t).kind == "i" else 0)).astype(t) for t in PLY_TYPES}
+    attributes["grey"] = np.full(n, 215, np.uint8)
+    flags = np.arange(n) % 3 == 0
+    brink.write(tmp_path / "p.ply", points, labels={"boundary": flags}, attributes=attributes)
+    mesh = meshio.read(tmp_path / "p.ply")
+    np.testing.assert_array_equal(mesh.points, points)
+    for name, values in attributes.items():
+        got = mesh.point_data[name]
+        assert got.dtype == values.dtype, name
+        np.testing.assert_array_equal(got, values, err_msg=name)
+    np.testing.assert_array_equal(mesh.point_data["boundary"], flags.astype(np.uint8))
+    # What the file says: the sized names, which VTK's and Open3D's PLY readers take too.
+    header = (tmp_path / "p.ply").read_bytes().split(b"end_header")[0].decode()
+    assert "property uint8 grey" in header and "property uint8 boundary" in header

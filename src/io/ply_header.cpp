@@ -46,22 +46,24 @@ std::optional<ScalarType> ply_type_from_name(std::string_view name) {
   return std::nullopt;
 }
 
+// The sized names (PLY 1.0 has both spellings): meshio's binary reader knows only these, and reads
+// "uchar" as signed (grey 215 as -41). float64 stays "double", which it knows and "float64" it does not.
 std::string_view ply_type_name(ScalarType type) {
   switch (type) {
     case ScalarType::int8:
-      return "char";
+      return "int8";
     case ScalarType::uint8:
-      return "uchar";
+      return "uint8";
     case ScalarType::int16:
-      return "short";
+      return "int16";
     case ScalarType::uint16:
-      return "ushort";
+      return "uint16";
     case ScalarType::int32:
-      return "int";
+      return "int32";
     case ScalarType::uint32:
-      return "uint";
+      return "uint32";
     case ScalarType::float32:
-      return "float";
+      return "float32";
     case ScalarType::float64:
     case ScalarType::int64:
     case ScalarType::uint64:

@@ -1,7 +1,7 @@
 // PLY output: binary little endian, positions as double (2-D data with z = 0: vtkPLYReader, and so
 // ParaView, crashes on a vertex without z, and meshio refuses one), every attribute in its own type
 // (64-bit integers, which PLY lacks, as double), multi-component attributes as a_0 a_1 ..., labels as
-// uchar, and on request the first label as vertex colours.
+// uint8, and on request the first label as vertex colours.
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -82,8 +82,8 @@ std::string header(const WritePlan& plan, bool colours) {
       for (int c = 0; c < attribute.components; ++c) property(type, name + "_" + std::to_string(c));
     }
   }
-  for (const LabelColumn& label : plan.labels) property("uchar", ply_name(label.name));
-  if (colours) text += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  for (const LabelColumn& label : plan.labels) property("uint8", ply_name(label.name));
+  if (colours) text += "property uint8 red\nproperty uint8 green\nproperty uint8 blue\n";
   return text + "end_header\n";
 }
 

@@ -21,8 +21,8 @@ TEST(PlyWriter, HeaderListsPositionsAttributesAndLabels) {
   write_particles(dir / "out.ply", data, labels);
   EXPECT_EQ(header_of(read_file(dir / "out.ply")),
             "ply\nformat binary_little_endian 1.0\ncomment written by brink\nelement vertex 3\n"
-            "property double x\nproperty double y\nproperty double z\nproperty uchar flag\nproperty short s\n"
-            "property uint id\nproperty double rho\nproperty char c\nproperty uchar boundary\nend_header\n");
+            "property double x\nproperty double y\nproperty double z\nproperty uint8 flag\nproperty int16 s\n"
+            "property uint32 id\nproperty double rho\nproperty int8 c\nproperty uint8 boundary\nend_header\n");
   const std::size_t record = 3 * 8 + 1 + 2 + 4 + 8 + 1 + 1;
   EXPECT_EQ(read_file(dir / "out.ply").size(), header_of(read_file(dir / "out.ply")).size() + 3 * record);
 }
@@ -59,7 +59,7 @@ TEST(PlyWriter, MultiComponentAndSixtyFourBitAttributes) {
   const ParticleData data = read_particles(dir / "in.vtk");
   write_particles(dir / "out.ply", data, {});
   const std::string header = header_of(read_file(dir / "out.ply"));
-  EXPECT_NE(header.find("property float velocity_0\nproperty float velocity_1\nproperty float velocity_2\n"),
+  EXPECT_NE(header.find("property float32 velocity_0\nproperty float32 velocity_1\nproperty float32 velocity_2\n"),
             std::string::npos);
   EXPECT_NE(header.find("property double serial\n"), std::string::npos);  // PLY has no 64-bit integers
   const ParticleData back = read_particles(dir / "out.ply");
@@ -133,7 +133,7 @@ TEST(PlyWriter, LabelColoursAreTheOnePropertyVtkKeeps) {
   write_particles(dir / "out.ply", data, labels, options);
   EXPECT_NE(
       header_of(read_file(dir / "out.ply"))
-          .find("property uchar boundary\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"),
+          .find("property uint8 boundary\nproperty uint8 red\nproperty uint8 green\nproperty uint8 blue\n"),
       std::string::npos);
   const ParticleData back = read_particles(dir / "out.ply");
   const std::uint8_t expected[3][3] = {{215, 25, 28}, {190, 190, 190}, {44, 123, 182}};
