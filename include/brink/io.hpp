@@ -153,7 +153,7 @@ void write_particles(const std::filesystem::path& path, const ParticleData& data
 // when WriteOptions::format is empty, as WriteOptions lists them; "" for an extension it does not write.
 // For callers that check their outputs before any work starts.
 std::string output_format(const std::filesystem::path& path);
-// The extensions output_format knows, in the order of WriteOptions::format: ".txt", ".out", ".xyz" ...
+// The extensions output_format knows, in the format table's order (brink/formats.hpp): ".xyz", ".txt" ...
 std::vector<std::string> output_extensions();
 
 // One frame of a ParaView collection (.pvd): its time and its data file.

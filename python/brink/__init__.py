@@ -43,7 +43,8 @@ from ._brink import (  # noqa: F401  (re-exported)
 
 __all__ = [
     "detect", "find_boundary", "Detector", "Result", "exact_boundary", "evaluate", "Evaluation", "compare",
-    "Score", "methods", "method_summary", "parameters", "read", "Frame", "write", "frames", "read_collection",
+    "Score", "methods", "method_summary", "parameters", "read", "Frame", "write", "formats", "frames",
+    "read_collection",
     "write_collection", "boundary_normals", "estimate_rho",
     "reconstruct_surface", "colorfield_surface", "Mesh", "inspect_mesh", "write_mesh", "reconstruct_curves",
     "Curves", "write_curves", "InputError", "InternalError", "BoundaryFractionWarning", "detect_share",
@@ -379,6 +380,16 @@ def write(path, points, labels=None, attributes=None, format=None, keep=None, co
     """
     return _brink.write(path, points, labels or {}, attributes or {}, format, keep, compress, time,
                         label_colours)
+
+
+def formats():
+    """brink's format table, one dict per extension in the order help texts list them: `extension`
+    (lower case, ".bgeo.gz" as one); what brink.read reads it as (`reads_as`, the name `format=`
+    takes), what brink.write, write_mesh and write_curves write there (`particles_as`, `mesh_as`,
+    `curves_as`; "" for none); whether a particle file there carries normals (`normals`), can be a
+    frame of a .pvd (`in_collection`), is read in per-rank shares under MPI (`ranges`); `what` it is
+    and `alias_of` (another extension's name for the same output). Extensions match in any case."""
+    return _brink.formats()
 
 
 def frames(pattern, first=None, last=None):

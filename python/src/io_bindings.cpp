@@ -10,6 +10,7 @@
 #include "array_views.hpp"
 #include "bindings.hpp"
 #include "brink/error.hpp"
+#include "brink/formats.hpp"
 #include "brink/frames.hpp"
 #include "brink/io.hpp"
 #include "brink/sampling.hpp"
@@ -134,6 +135,27 @@ void register_io(py::module_& m) {
   m.def("write", &write, py::arg("path"), py::arg("points"), py::arg("labels"), py::arg("attributes"),
         py::arg("format"), py::arg("keep"), py::arg("compress"), py::arg("time"), py::arg("label_colours"),
         "Writes a particle file; see brink.write.");
+  m.def(
+      "formats",
+      [] {
+        py::list rows;
+        for (const io::FileFormat& f : io::file_formats()) {
+          py::dict row;
+          row["extension"] = std::string(f.extension);
+          row["reads_as"] = std::string(f.reads_as);
+          row["particles_as"] = std::string(f.particles_as);
+          row["mesh_as"] = std::string(f.mesh_as);
+          row["curves_as"] = std::string(f.curves_as);
+          row["normals"] = f.normals;
+          row["in_collection"] = f.in_collection;
+          row["ranges"] = f.ranges;
+          row["what"] = std::string(f.what);
+          row["alias_of"] = std::string(f.alias_of);
+          rows.append(row);
+        }
+        return rows;
+      },
+      "The format table; see brink.formats.");
   m.def(
       "frames",
       [](const std::string& pattern, std::optional<long> first, std::optional<long> last) {

@@ -1,11 +1,13 @@
 #include "cli/common_options.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <cmath>
-
 #include <cstdio>
 
+#include "brink/formats.hpp"
 #include "brink/sampling.hpp"
 
 namespace brink::cli {
@@ -92,6 +94,21 @@ std::string parameter_help() {
 
 }  // namespace
 
+std::string input_help() {
+  // One entry per reader: its extensions, then what the first of them is ("text: .xyz .txt ...").
+  std::string text = "Particle file:";
+  std::vector<std::string> done;
+  for (const io::FileFormat& f : io::file_formats()) {
+    if (f.reads_as.empty() || std::find(done.begin(), done.end(), f.reads_as) != done.end()) continue;
+    done.emplace_back(f.reads_as);
+    std::string extensions;
+    for (const io::FileFormat& g : io::file_formats())
+      if (g.reads_as == f.reads_as) extensions += std::string(extensions.empty() ? "" : " ") + std::string(g.extension);
+    text += fmt::format("{} {} ({})", done.size() == 1 ? "" : ",", extensions, f.what);
+  }
+  return text;
+}
+
 void add_common_options(CLI::App* cmd, CommonArgs& args) {
   CLI::Option* rho = cmd->add_option(
          "--rho", args.rho_text,
@@ -126,8 +143,9 @@ void add_common_options(CLI::App* cmd, CommonArgs& args) {
   cmd->add_option("--dim", args.dim, "Force 2 or 3 dimensions (default: from the file)")
       ->check(CLI::IsMember({2, 3}));
   cmd->add_option("--format", args.input_format,
-                  "Input format, overriding the extension: text, ply, vtk, vtkxml (.vtu .vtp), hdf5, npz, bgeo "
-                  "or raw3f");
+                  "Input format, overriding the extension: " +
+                      fmt::format("{}", fmt::join(io::format_names(&io::FileFormat::reads_as), ", ")) +
+                      " (vtu and vtp also name vtkxml)");
   cmd->add_option("--array", args.array, "PySPH .hdf5/.npz input: the particle array to read")
       ->capture_default_str();
   cmd->add_option(

@@ -46,11 +46,8 @@ struct CommonArgs {
   MethodOptions options(Method method) const { return options(method, rho_auto() ? 1.0 : rho); }
 };
 
-// Input files the readers take, for the commands' help.
-inline constexpr const char* kInputHelp =
-    "Particle file: .xyz .txt .dat .csv (text), .ply (ascii/binary), .vtk (legacy), .vtu .vtp (VTK XML), .h5 "
-    ".hdf5 .npz (PySPH; .npz also one array per property), .bgeo .bgeo.gz (Houdini/partio), .raw3f (float32 "
-    "x y z triples, splashsurf's binary .xyz)";
+// Input files the readers take, for the commands' help: from the format table (brink/formats.hpp).
+std::string input_help();
 
 // Adds --rho, --threads, --dim, --format, --array, the HPR flags (--gamma, --flip, --spherical-radius,
 // --no-cavities) and --param to a subcommand.

@@ -66,7 +66,7 @@ void register_compare(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("compare",
                                      "Run several methods on one frame and score each against the exact "
                                      "rho-boundary (the paper's Table 2)");
-  cmd->add_option("input", args->input, kInputHelp)->required();
+  cmd->add_option("input", args->input, input_help())->required();
   std::string all;
   for (Method m : all_methods()) all += (all.empty() ? "" : ",") + std::string(method_name(m));
   cmd->add_option("--methods", args->methods, "Comma-separated methods (default: " + all + ")");

@@ -1,5 +1,6 @@
 // brink detect: boundary flags for one frame or a whole simulation's frames.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -7,6 +8,7 @@
 #include <vector>
 
 #include "brink/error.hpp"
+#include "brink/formats.hpp"
 #include "brink/io.hpp"
 #include "cli/batch.hpp"
 #include "cli/commands.hpp"
@@ -176,13 +178,21 @@ void run_detect(const DetectArgs& args) {
   batch.finish();
 }
 
+// --output-format's names: the particle outputs' extensions without the dot, each name once.
+std::vector<std::string> output_format_choices() {
+  std::vector<std::string> names;
+  for (const io::FileFormat& f : io::file_formats())
+    if (!f.particles_as.empty() && f.alias_of.empty()) names.emplace_back(f.extension.substr(1));
+  return names;
+}
+
 }  // namespace
 
 void register_detect(CLI::App& app) {
   auto args = std::make_shared<DetectArgs>();
   CLI::App* cmd = app.add_subcommand("detect", "Flag the boundary particles of one or more particle files");
   cmd->add_option("inputs", args->inputs,
-                  std::string(kInputHelp) +
+                  input_help() +
                       "; several, or a .pvd collection's frames, with --output-dir; "
                       "frame_{}.vtk or frame_{:04}.vtk for a run's frames")
       ->required();
@@ -196,10 +206,12 @@ void register_detect(CLI::App& app) {
       "--output-dir", args->output_dir,
       "Directory for one output per input (created if missing); with .vtu/.vtp outputs also a .pvd "
       "time series of them");
+  const std::vector<std::string> formats = output_format_choices();
   cmd->add_option("--output-format", args->output_format,
-                  "With --output-dir: txt, ply, vtk, vtu, vtp or bgeo (default: like a ply/vtk/vtu/vtp/bgeo "
-                  "input, txt otherwise); with -o it must agree with the extension")
-      ->check(CLI::IsMember({"txt", "ply", "vtk", "vtu", "vtp", "bgeo"}));
+                  fmt::format("With --output-dir: {} (default: the input's own format where brink writes it, "
+                              "txt otherwise); with -o it must agree with the extension",
+                              fmt::join(formats, ", ")))
+      ->check(CLI::IsMember(formats));
   cmd->add_option(
       "--times", args->times,
       "The frames' times for the .pvd and the outputs' TimeValue: a list (0,0.1,0.2) or a file of "
@@ -216,7 +228,7 @@ void register_detect(CLI::App& app) {
                   "Also write the viewpoints (.txt/.xyz: x y [z] kind; .ply/.vtk/.vtu/.vtp/.bgeo: points "
                   "with 'kind'); kind 0 = "
                   "empty cell, 1 = cavity");
-  cmd->add_flag("--boundary-only", args->boundary_only, "Write only the boundary particles (.ply/.vtk/.txt)");
+  cmd->add_flag("--boundary-only", args->boundary_only, "Write only the boundary particles (any output format)");
   cmd->add_flag("--normals", args->normals,
                 "Also write the outward normals of the boundary particles as attributes nx ny [nz] (zero for "
                 "interior particles; .ply/.vtk)");

@@ -84,7 +84,7 @@ void register_eval(CLI::App& app) {
   auto args = std::make_shared<EvalArgs>();
   CLI::App* cmd =
       app.add_subcommand("eval", "Score a method against the exact rho-boundary (Recall, FPR, MC)");
-  cmd->add_option("input", args->input, kInputHelp)->required();
+  cmd->add_option("input", args->input, input_help())->required();
   add_method_option(cmd, args->method, "Method to score");
   cmd->add_option("--truth", args->truth,
                   "Reference labels, one 0/1 per line (default: the exact rho-boundary)");

@@ -1,17 +1,11 @@
-// A path's extension in lower case (".PVD" -> ".pvd"), as the CLI compares them: one copy for the
-// files that tell .pvd, .pvtu and time-series outputs apart.
+// A path's extension in lower case (".PVD" -> ".pvd"), as the CLI compares them: the format table's
+// (brink/formats.hpp), so the CLI and the library agree on case and on ".bgeo.gz".
 #pragma once
 
-#include <cctype>
-#include <filesystem>
-#include <string>
+#include "brink/formats.hpp"
 
 namespace brink::cli {
 
-inline std::string lower_extension(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
+using io::lower_extension;
 
 }  // namespace brink::cli

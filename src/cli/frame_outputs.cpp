@@ -17,12 +17,12 @@ namespace brink::cli {
 namespace fs = std::filesystem;
 
 bool is_pvtu(const fs::path& output) {
-  return lower_extension(output) == ".pvtu";
+  return io::is_pvtu_path(output);
 }
 
 fs::path pvtu_piece(const fs::path& index, int rank) {
   const std::string stem = index.stem().string();
-  return index.parent_path() / stem / (stem + "_" + std::to_string(rank) + ".vtu");
+  return index.parent_path() / stem / (stem + "_" + std::to_string(rank) + std::string(io::kPieceExtension));
 }
 
 void remove_stale_pieces(const fs::path& index, std::span<const fs::path> pieces) {
@@ -32,7 +32,7 @@ void remove_stale_pieces(const fs::path& index, std::span<const fs::path> pieces
   std::vector<fs::path> stale;
   for (const fs::directory_entry& e : fs::directory_iterator(folder, ec)) {
     const std::string name = e.path().filename().string();
-    if (!name.starts_with(prefix) || !name.ends_with(".vtu")) continue;
+    if (!name.starts_with(prefix) || !name.ends_with(io::kPieceExtension)) continue;
     const std::string number = name.substr(prefix.size(), name.size() - prefix.size() - 4);
     if (number.empty() ||
         !std::all_of(number.begin(), number.end(), [](char c) { return c >= '0' && c <= '9'; }))

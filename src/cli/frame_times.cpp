@@ -31,7 +31,7 @@ Frames expand_collections(const std::vector<std::string>& inputs) {
   Frames frames;
   std::size_t collections = 0;
   for (const std::string& input : inputs) {
-    if (lower_extension(input) != ".pvd") {
+    if (!io::is_collection_path(input)) {
       frames.files.push_back(input);
       frames.times.emplace_back();
       continue;
@@ -89,13 +89,13 @@ std::vector<double> parse_times(const std::string& spec, std::size_t frames) {
 CollectionOutput::CollectionOutput(fs::path dir, const Frames& frames, const std::vector<fs::path>& outputs) {
   if (outputs.empty()) return;
   for (const fs::path& output : outputs) {
-    const std::string ext = lower_extension(output);
-    if (ext != ".vtu" && ext != ".vtp") return;
+    const io::FileFormat* f = io::format_of(output);
+    if (!f || !f->in_collection) return;
   }
   std::string name = frames.collection_stem;
   if (name.empty()) name = series_name(outputs.front().stem().string());
   if (name.empty()) name = "frames";
-  path_ = dir / (name + ".pvd");
+  path_ = dir / (name + std::string(io::kCollectionExtension));
 }
 
 void CollectionOutput::add(const fs::path& output, std::optional<double> time) {

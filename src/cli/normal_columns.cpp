@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "brink/error.hpp"
+#include "brink/formats.hpp"
 #include "io/attribute_store.hpp"
 
 namespace brink::cli {
@@ -32,11 +33,25 @@ io::ParticleData with_normals(const io::ParticleData& data, const std::vector<do
   return out;
 }
 
+namespace {
+
+// ".ply or .vtk": the particle formats whose rows hold normals.
+std::string normal_extensions() {
+  std::vector<std::string> ext;
+  for (const io::FileFormat& f : io::file_formats())
+    if (f.normals) ext.emplace_back(f.extension);
+  std::string out;
+  for (std::size_t i = 0; i < ext.size(); ++i) out += (i == 0 ? "" : i + 1 == ext.size() ? " or " : ", ") + ext[i];
+  return out;
+}
+
+}  // namespace
+
 void check_normals_output(const std::filesystem::path& output) {
-  const std::string ext = output.extension().string();
-  if (ext != ".ply" && ext != ".vtk")
-    throw InputError(
-        fmt::format("{}: --normals needs a .ply or .vtk output (attributes nx ny nz)", output.string()));
+  const io::FileFormat* f = io::format_of(output);
+  if (!f || !f->normals)
+    throw InputError(fmt::format("{}: --normals needs a {} output (attributes nx ny nz)", output.string(),
+                                 normal_extensions()));
 }
 
 }  // namespace brink::cli

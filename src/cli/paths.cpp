@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "brink/error.hpp"
+#include "brink/formats.hpp"
 #include "brink/io.hpp"
 #include "cli/frame_outputs.hpp"
 #include "cli/mpi_cli.hpp"
@@ -19,11 +20,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The extension, with ".bgeo.gz" as one.
+// The extension as written (its case kept, for output names), ".bgeo.gz" as one.
 std::string extension_of(const fs::path& path) {
   const std::string name = path.filename().string();
-  if (name.size() > 8 && name.ends_with(".bgeo.gz")) return ".bgeo.gz";
-  return path.extension().string();
+  return name.substr(name.size() - io::lower_extension(path).size());
 }
 
 }  // namespace
@@ -54,7 +54,7 @@ std::vector<fs::path> output_paths(const std::vector<InputFrame>& frames, const 
     return outputs;
   }
   if (!format.empty()) {
-    std::string ext = fs::path(output).extension().string();
+    std::string ext = io::lower_extension(output);
     if (!ext.empty()) ext.erase(0, 1);
     if (ext != format && !(format == "txt" && ext == "out"))
       throw InputError(
@@ -87,11 +87,11 @@ namespace {
 void check_extension(const fs::path& output, bool viewpoints) {
   const std::string ext = extension_of(output);
   const std::string format = io::output_format(output);
-  std::string lower = ext;
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (!format.empty() && !(viewpoints && lower == ".out")) return;
-  std::vector<std::string> allowed = io::output_extensions();
-  if (viewpoints) std::erase(allowed, ".out");
+  const io::FileFormat* row = io::format_of(output);
+  if (!format.empty() && !(viewpoints && !row->alias_of.empty())) return;
+  std::vector<std::string> allowed;
+  for (const io::FileFormat& f : io::file_formats())
+    if (!f.particles_as.empty() && !(viewpoints && !f.alias_of.empty())) allowed.emplace_back(f.extension);
   throw InputError(fmt::format("{}: unknown output extension '{}' (expected {})", output.string(), ext,
                                fmt::join(allowed, ", ")));
 }
@@ -103,7 +103,7 @@ void check_outputs(const ReadFiles& reads, const std::vector<fs::path>& outputs,
   std::vector<fs::path> all;
   for (const auto& o : outputs) {
     all.push_back(o);
-    if (o.extension() != ".pvd" && !is_pvtu(o)) check_extension(o, false);
+    if (!io::is_collection_path(o) && !is_pvtu(o)) check_extension(o, false);
     if (!is_pvtu(o)) continue;
     // .pvtu: the CLI's index over pieces OUT/OUT_<rank>.vtu, written before it; other OUT_<n>.vtu
     // there are removed after it.
@@ -125,7 +125,7 @@ void check_outputs(const ReadFiles& reads, const std::vector<fs::path>& outputs,
     io::refuse_special_target(o);  // as the writer would, but before any work
   }
   for (const auto& o : outputs)
-    if (is_pvtu(o)) reads.refuse_removal(pvtu_piece(o, 0).parent_path(), o.stem().string() + "_", ".vtu", o);
+    if (is_pvtu(o)) reads.refuse_removal(pvtu_piece(o, 0).parent_path(), o.stem().string() + "_", std::string(io::kPieceExtension), o);
 }
 
 void create_output_dir(const fs::path& dir) {

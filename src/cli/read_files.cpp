@@ -41,16 +41,15 @@ void ReadFiles::add(const fs::path& path, std::string role) {
 
 void ReadFiles::add_input(const std::string& path, const std::string& format) {
   add(path, fmt::format("the input {}", path));
-  const std::string ext = lower_extension(path);
   // Listing them may fail as reading them will (a malformed index): then the read reports it first.
   try {
-    if (ext == ".pvtu" || format == "pvtu") {
+    if (io::is_pvtu_path(path) || format == "pvtu") {
       for (const fs::path& piece : io::pvtu_pieces(path))
         add(piece, fmt::format("piece {} of {}", piece.string(), path));
-    } else if (ext == ".pvd") {
+    } else if (io::is_collection_path(path)) {
       for (const io::CollectionEntry& entry : io::read_collection(path)) {
         add(entry.file, fmt::format("frame {} of {}", entry.file.string(), path));
-        if (lower_extension(entry.file) == ".pvtu")
+        if (io::is_pvtu_path(entry.file))
           for (const fs::path& piece : io::pvtu_pieces(entry.file))
             add(piece,
                 fmt::format("piece {} of {}, a frame of {}", piece.string(), entry.file.string(), path));

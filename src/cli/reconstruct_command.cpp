@@ -2,7 +2,9 @@
 // detect (any method) -> normals -> the narrow-band APSS surface (or IMLS, or Screened Poisson) ->
 // cleanup; or the colour-field baseline.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -14,6 +16,7 @@
 
 #include "brink/error.hpp"
 #include "brink/features.hpp"
+#include "brink/formats.hpp"
 #include "brink/io.hpp"
 #include "brink/mesh_io.hpp"
 #include "brink/surface.hpp"
@@ -205,7 +208,7 @@ void register_reconstruct(CLI::App& app) {
       "Reconstruct the free surface of one or more particle files: a closed triangle mesh (3D) or closed "
       "curves (2D)");
   cmd->add_option("inputs", args->inputs,
-                  std::string(kInputHelp) +
+                  input_help() +
                       "; several with --output-dir; frame_{}.vtk or frame_{:04}.vtk for "
                       "a run's frames")
       ->required();
@@ -215,11 +218,15 @@ void register_reconstruct(CLI::App& app) {
       "per frame of a pattern input");
   cmd->add_option("--output-dir", args->output_dir,
                   "Directory for one surface per input (created if missing)");
-  cmd->add_option(
-         "--output-format", args->output_format,
-         "With --output-dir: ply, vtk, obj or stl; for 2D data vtk, vtp or svg; with -o it must agree "
-         "with the extension")
-      ->check(CLI::IsMember({"ply", "vtk", "obj", "stl", "vtp", "svg"}))
+  const std::vector<std::string> meshes = io::format_names(&io::FileFormat::mesh_as);
+  const std::vector<std::string> curves = io::format_names(&io::FileFormat::curves_as);
+  std::vector<std::string> either = meshes;
+  for (const std::string& c : curves)
+    if (std::find(either.begin(), either.end(), c) == either.end()) either.push_back(c);
+  cmd->add_option("--output-format", args->output_format,
+                  fmt::format("With --output-dir: {}; for 2D data {}; with -o it must agree with the extension",
+                              fmt::join(meshes, ", "), fmt::join(curves, ", ")))
+      ->check(CLI::IsMember(either))
       ->capture_default_str()
       ->each([args](const std::string&) { args->output_format_given = true; });
   add_batch_options(cmd, args->frames, args->keep_going);

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "brink/error.hpp"
+#include "brink/formats.hpp"
 #include "brink/normals.hpp"
 
 namespace brink::cli {
@@ -63,8 +64,8 @@ void add_curve_options(CLI::App* cmd, CurveArgs& args) {
 }
 
 bool is_curve_path(const std::filesystem::path& path) {
-  const std::string ext = path.extension().string();
-  return ext == ".vtk" || ext == ".vtp" || ext == ".svg";
+  const io::FileFormat* f = io::format_of(path);
+  return f && !f->curves_as.empty();
 }
 
 std::string reconstruct_curves_2d(const io::ParticleData& data, std::span<const std::uint8_t> is_boundary,

@@ -14,6 +14,7 @@ target_sources(brink PRIVATE
   file_range.cpp
   float_records.cpp
   format_dispatch.cpp
+  format_table.cpp
   frame_sequence.cpp
   mesh_writers.cpp
   gzip.cpp

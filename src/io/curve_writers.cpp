@@ -7,6 +7,7 @@
 
 #include "brink/curve.hpp"
 #include "brink/error.hpp"
+#include "brink/formats.hpp"
 #include "io/atomic_file.hpp"
 
 namespace brink {
@@ -130,11 +131,13 @@ void write_curves_svg(const CurveSet& set, const std::filesystem::path& path, co
 }
 
 void write_curves(const CurveSet& set, const std::filesystem::path& path, const SvgOptions& svg) {
-  const std::string ext = path.extension().string();
-  if (ext == ".vtk") return write_curves_vtk(set, path);
-  if (ext == ".vtp") return write_curves_vtp(set, path);
-  if (ext == ".svg") return write_curves_svg(set, path, svg);
-  throw InputError(fmt::format("{}: unknown curve format '{}' (use .vtk, .vtp or .svg)", path.string(), ext));
+  const io::FileFormat* f = io::format_of(path);
+  const std::string_view format = f ? f->curves_as : std::string_view();
+  if (format == "vtk") return write_curves_vtk(set, path);
+  if (format == "vtp") return write_curves_vtp(set, path);
+  if (format == "svg") return write_curves_svg(set, path, svg);
+  throw InputError(fmt::format("{}: unknown curve format '{}' (use {})", path.string(), io::lower_extension(path),
+                               io::extensions_for(&io::FileFormat::curves_as, ", ")));
 }
 
 }  // namespace brink

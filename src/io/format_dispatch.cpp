@@ -3,6 +3,7 @@
 #include <cctype>
 #include <string>
 
+#include "brink/formats.hpp"
 #include "brink/io.hpp"
 #include "io/atomic_file.hpp"
 #include "io/file_bytes.hpp"
@@ -14,98 +15,64 @@ namespace brink::io {
 
 namespace {
 
-std::string lower_name(const std::filesystem::path& path) {
-  std::string name = path.filename().string();
-  std::transform(name.begin(), name.end(), name.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return name;
+// Names a caller may give for a format beyond the table's own (vtu, vtp: VTK XML is one reader).
+bool reads_by_name(const std::string& format) {
+  const std::vector<std::string> names = format_names(&FileFormat::reads_as);
+  return std::find(names.begin(), names.end(), format) != names.end();
 }
 
-// The extension, lower case; ".bgeo.gz" counts as one.
-std::string lower_extension(const std::filesystem::path& path) {
-  const std::string name = lower_name(path);
-  if (name.ends_with(".bgeo.gz") && name.size() > 8) return ".bgeo.gz";
-  const std::size_t dot = name.rfind('.');
-  return dot == std::string::npos || dot == 0 ? std::string() : name.substr(dot);
+bool writes_by_name(const std::string& format) {
+  const std::vector<std::string> names = format_names(&FileFormat::particles_as);
+  return std::find(names.begin(), names.end(), format) != names.end();
 }
 
-constexpr const char* kReadFormats[] = {"text", "ply",  "vtk", "vtkxml", "pvtu",
-                                        "hdf5", "bgeo", "npz", "raw3f"};
-constexpr const char* kWriteFormats[] = {"text", "xyz", "ply", "vtk", "vtu", "vtp", "bgeo", "bgeo.gz"};
-
-// What write_particles writes by extension, in the order its messages list them.
-struct ExtensionFormat {
-  const char* extension;
-  const char* format;
-};
-constexpr ExtensionFormat kWriteExtensions[] = {{".txt", "text"}, {".out", "text"},  {".xyz", "xyz"},
-                                                {".ply", "ply"},  {".vtk", "vtk"},   {".vtu", "vtu"},
-                                                {".vtp", "vtp"},  {".bgeo", "bgeo"}, {".bgeo.gz", "bgeo.gz"}};
-
-template <std::size_t N>
-bool listed(const char* const (&formats)[N], const std::string& format) {
-  return std::find_if(std::begin(formats), std::end(formats), [&](const char* f) { return format == f; }) !=
-         std::end(formats);
+std::string listed_names(std::string_view FileFormat::*role) {
+  const std::vector<std::string> names = format_names(role);
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  return out;
 }
 
 std::string read_format(const std::filesystem::path& path, const std::string& format) {
   if (!format.empty()) {
-    if (listed(kReadFormats, format)) return format;
+    if (reads_by_name(format)) return format;
     if (format == "vtu" || format == "vtp") return "vtkxml";
-    throw_input(
-        path,
-        "unknown input format '{}' (expected text, ply, vtk, vtkxml (or vtu, vtp), pvtu, hdf5, bgeo, npz or "
-        "raw3f)",
-        format);
+    throw_input(path, "unknown input format '{}' (expected {}; vtu and vtp name vtkxml)", format,
+                listed_names(&FileFormat::reads_as));
   }
-  const std::string ext = lower_extension(path);
-  if (ext == ".xyz" || ext == ".txt" || ext == ".dat" || ext == ".csv") return "text";
-  if (ext == ".ply") return "ply";
-  if (ext == ".vtk") return "vtk";
-  if (ext == ".vtu" || ext == ".vtp") return "vtkxml";
-  if (ext == ".pvtu") return "pvtu";
-  if (ext == ".h5" || ext == ".hdf5") return "hdf5";
-  if (ext == ".bgeo" || ext == ".bgeo.gz") return "bgeo";
-  if (ext == ".npz") return "npz";
-  if (ext == ".raw3f") return "raw3f";
-  if (ext == ".pvd")
+  const FileFormat* f = format_of(path);
+  if (f && !f->reads_as.empty()) return std::string(f->reads_as);
+  if (is_collection_path(path))
     throw_input(path,
                 "a .pvd collection lists frames: read it with read_collection (the CLI takes it as inputs)");
-  throw_input(path,
-              "unknown file extension '{}' (expected .xyz .txt .dat .csv .ply .vtk .vtu .vtp .pvtu .h5 .hdf5 "
-              ".bgeo .bgeo.gz .npz .raw3f, or name the format)",
-              ext);
+  throw_input(path, "unknown file extension '{}' (expected {}, or name the format)", lower_extension(path),
+              extensions_for(&FileFormat::reads_as));
 }
 
 std::string write_format(const std::filesystem::path& path, const std::string& format) {
   if (!format.empty()) {
-    if (listed(kWriteFormats, format)) return format;
-    throw_input(path, "unknown output format '{}' (expected text, xyz, ply, vtk, vtu, vtp, bgeo or bgeo.gz)",
-                format);
+    if (writes_by_name(format)) return format;
+    throw_input(path, "unknown output format '{}' (expected {})", format, listed_names(&FileFormat::particles_as));
   }
   std::string chosen = output_format(path);
-  if (chosen.empty()) {
-    std::string expected;
-    for (const ExtensionFormat& e : kWriteExtensions)
-      expected += std::string(expected.empty() ? "" : " ") + e.extension;
-    throw_input(path, "unknown output extension '{}' (expected {}, or name the format)",
-                lower_extension(path), expected);
-  }
+  if (chosen.empty())
+    throw_input(path, "unknown output extension '{}' (expected {}, or name the format)", lower_extension(path),
+                extensions_for(&FileFormat::particles_as));
   return chosen;
 }
 
 }  // namespace
 
 std::string output_format(const std::filesystem::path& path) {
-  const std::string ext = lower_extension(path);
-  for (const ExtensionFormat& e : kWriteExtensions)
-    if (ext == e.extension) return e.format;
-  return "";
+  const FileFormat* f = format_of(path);
+  return f ? std::string(f->particles_as) : std::string();
 }
 
 std::vector<std::string> output_extensions() {
   std::vector<std::string> extensions;
-  for (const ExtensionFormat& e : kWriteExtensions) extensions.emplace_back(e.extension);
+  for (const FileFormat& f : file_formats())
+    if (!f.particles_as.empty()) extensions.emplace_back(f.extension);
   return extensions;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "brink/error.hpp"
+#include "brink/formats.hpp"
 #include "brink/mesh_io.hpp"
 #include "io/atomic_file.hpp"
 #include "io/byte_order.hpp"
@@ -107,18 +108,17 @@ void write_stl(AtomicFile& out, const SurfaceMesh& mesh) {
 }  // namespace
 
 std::string mesh_format_of(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  for (const char* f : {"ply", "vtk", "obj", "stl"})
-    if (ext == std::string(".") + f) return f;
-  return "";
+  const FileFormat* f = format_of(path);
+  return f ? std::string(f->mesh_as) : std::string();
 }
 
 void write_mesh(const std::filesystem::path& path, const SurfaceMesh& mesh, std::string_view format) {
   const std::string chosen = format.empty() ? mesh_format_of(path) : std::string(format);
-  if (chosen != "ply" && chosen != "vtk" && chosen != "obj" && chosen != "stl")
-    throw InputError(fmt::format("{}: unknown mesh format '{}' (ply, vtk, obj or stl)", path.string(),
-                                 format.empty() ? path.extension().string() : std::string(format)));
+  const std::vector<std::string> known = format_names(&FileFormat::mesh_as);
+  if (std::find(known.begin(), known.end(), chosen) == known.end())
+    throw InputError(fmt::format("{}: unknown mesh format '{}' (expected {})", path.string(),
+                                 format.empty() ? lower_extension(path) : std::string(format),
+                                 extensions_for(&FileFormat::mesh_as, ", ")));
   for (const std::uint32_t v : mesh.triangles)
     if (v >= mesh.vertex_count())
       throw InputError(

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "brink/error.hpp"
+#include "brink/formats.hpp"
 #include "io/partial_read.hpp"
 #include "mpi/collective.hpp"
 #include "mpi/two_dimensional.hpp"
@@ -25,23 +26,17 @@ double cpu_now() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-std::string lower_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-
 enum class Kind : int { whole = 0, ply = 1, pvtu = 2, hdf5 = 3, vtk_xml = 4 };
 
+// By the format named, else the extension's row (brink/formats.hpp): only formats with ranges there.
 Kind kind_of(const std::string& path, const io::ReadOptions& options) {
-  const std::string& f = options.format;
-  const std::string ext = lower_extension(path);
-  if (f == "ply" || (f.empty() && ext == ".ply")) return Kind::ply;
-  if (f == "pvtu" || (f.empty() && ext == ".pvtu")) return Kind::pvtu;
-  if (f == "hdf5" || (f.empty() && (ext == ".h5" || ext == ".hdf5"))) return Kind::hdf5;
-  if (f == "vtkxml" || f == "vtu" || f == "vtp" || (f.empty() && (ext == ".vtu" || ext == ".vtp")))
-    return Kind::vtk_xml;
+  const io::FileFormat* row = io::format_of(path);
+  std::string f = options.format;
+  if (f.empty() && row && row->ranges) f = row->reads_as;
+  if (f == "ply") return Kind::ply;
+  if (f == "pvtu") return Kind::pvtu;
+  if (f == "hdf5") return Kind::hdf5;
+  if (f == "vtkxml" || f == "vtu" || f == "vtp") return Kind::vtk_xml;
   return Kind::whole;
 }
 
