@@ -68,3 +68,35 @@ def test_meshio_reads_every_ply_attribute_in_its_type_and_sign(tmp_path):
     # What the file says: the sized names, which VTK's and Open3D's PLY readers take too.
     header = (tmp_path / "p.ply").read_bytes().split(b"end_header")[0].decode()
     assert "property uint8 grey" in header and "property uint8 boundary" in header
+
+
+def test_cli_normals_are_one_normals_array_that_vtk_meshio_and_open3d_read(cli, tmp_path):
+    from conftest import run_cli
+    meshio = pytest.importorskip("meshio")
+    xml = pytest.importorskip("vtkmodules.vtkIOXML")
+    legacy = pytest.importorskip("vtkmodules.vtkIOLegacy")
+    o3d = pytest.importorskip("open3d")
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    grid = np.stack(np.meshgrid(*[np.arange(8.0)] * 3, indexing="ij"), -1).reshape(-1, 3)
+    np.savetxt(tmp_path / "cube.xyz", grid)
+    flags = brink.detect(grid, 1.5)
+    expected = brink.boundary_normals(grid, flags, 1.5)
+    for ext in ("vtu", "vtp", "vtk", "ply"):
+        code, _, err = run_cli(cli, "detect", tmp_path / "cube.xyz", "-o", tmp_path / f"n.{ext}", "--rho", "1.5",
+                               "--normals", "-q")
+        assert code == 0, err
+    for ext, reader in (("vtu", xml.vtkXMLUnstructuredGridReader()), ("vtp", xml.vtkXMLPolyDataReader())):
+        reader.SetFileName(str(tmp_path / f"n.{ext}"))
+        reader.Update()
+        normals = reader.GetOutput().GetPointData().GetNormals()  # the active normals
+        assert normals is not None and normals.GetName() == "Normals", ext
+        np.testing.assert_array_equal(vtk_to_numpy(normals), expected, err_msg=ext)
+    reader = legacy.vtkUnstructuredGridReader()
+    reader.SetFileName(str(tmp_path / "n.vtk"))
+    reader.Update()
+    vectors = reader.GetOutput().GetPointData().GetVectors()  # ParaView's Glyph orients by these
+    np.testing.assert_array_equal(vtk_to_numpy(vectors), expected)
+    for ext in ("vtu", "vtk"):  # meshio reads both (it refuses a NORMALS section, so brink writes none)
+        np.testing.assert_array_equal(meshio.read(tmp_path / f"n.{ext}").point_data["Normals"], expected)
+    cloud = o3d.io.read_point_cloud(str(tmp_path / "n.ply"))
+    np.testing.assert_array_equal(np.asarray(cloud.normals), expected)

@@ -230,8 +230,8 @@ void register_detect(CLI::App& app) {
                   "empty cell, 1 = cavity");
   cmd->add_flag("--boundary-only", args->boundary_only, "Write only the boundary particles (any output format)");
   cmd->add_flag("--normals", args->normals,
-                "Also write the outward normals of the boundary particles as attributes nx ny [nz] (zero for "
-                "interior particles; .ply/.vtk)");
+                "Also write the outward normals of the boundary particles (zero for interior particles): "
+                "nx ny [nz] in .ply, a 3-component 'Normals' array in .vtk (VECTORS), .vtu and .vtp");
   cmd->add_flag("-q,--quiet", args->quiet, "No per-frame summary");
   cmd->add_option(
          "--mpi-read", args->mpi_read,

@@ -102,7 +102,7 @@ void write_frame_outputs(const std::string& input, const fs::path& output, const
       return boundary_normals(data.coordinates, data.dim, is_boundary,
                               {.rho = rho, .threads = options.threads});
     });
-    written.write(output, with_normals(data, normals), labels, write);
+    written.write(output, with_normals(data, normals, output), labels, write);
   } else {
     written.write(output, data, labels, write);
   }

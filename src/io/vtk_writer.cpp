@@ -112,10 +112,11 @@ class BlockWriter {
 std::string array_line(const Attribute& attribute, const std::string& name) {
   const std::string type(vtk_type_name(attribute.type));
   if (attribute.components == 1) return "SCALARS " + name + " " + type + " 1\nLOOKUP_TABLE default\n";
-  if (attribute.components == 3 && attribute.role == AttributeRole::vectors)
+  // Normals as VECTORS too: meshio reads no NORMALS section (it refuses the whole file), and
+  // ParaView's Glyph orients by the active vectors, so they are what a user wants there anyway.
+  if (attribute.components == 3 &&
+      (attribute.role == AttributeRole::vectors || attribute.role == AttributeRole::normals))
     return "VECTORS " + name + " " + type + "\n";
-  if (attribute.components == 3 && attribute.role == AttributeRole::normals)
-    return "NORMALS " + name + " " + type + "\n";
   if (attribute.components == 9 && attribute.role == AttributeRole::tensors)
     return "TENSORS " + name + " " + type + "\n";
   return "";

@@ -52,8 +52,13 @@ TEST(VtkWriter, RoundTripIsBitExactForEveryInputKind) {
     write_particles(dir / "out.vtk", data, {});
     const ParticleData back = read_particles(dir / "out.vtk");
     expect_same_particles(back, data);
-    for (std::size_t i = 0; i < store_of(data).items.size(); ++i)
-      EXPECT_EQ(store_of(back).items[i].role, store_of(data).items[i].role) << store_of(data).items[i].name;
+    // Roles survive, except that NORMALS come back as VECTORS: brink writes no NORMALS section, which
+    // meshio refuses (ParaView's Glyph orients by the vectors).
+    for (std::size_t i = 0; i < store_of(data).items.size(); ++i) {
+      const AttributeRole role = store_of(data).items[i].role;
+      EXPECT_EQ(store_of(back).items[i].role, role == AttributeRole::normals ? AttributeRole::vectors : role)
+          << store_of(data).items[i].name;
+    }
     write_particles(dir / "again.vtk", back, {});
     // Apart from the title, writing what was read back reproduces the file byte for byte.
     const std::string again = read_file(dir / "again.vtk");

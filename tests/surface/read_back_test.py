@@ -86,6 +86,7 @@ def vtk_particles(path):
     if path.endswith(".vtk"):
         reader = vtk.vtkUnstructuredGridReader()  # brink writes particles as vertex cells of a grid
         reader.ReadAllScalarsOn()
+        reader.ReadAllVectorsOn()
     else:
         reader = vtk.vtkPLYReader()
     reader.SetFileName(path)
@@ -110,14 +111,14 @@ def check_normals(brink, tmp):
             assert np.allclose(np.asarray(arrays["Normals"], float), n, rtol=0, atol=1e-6), "VTK and meshio differ"
             flags = np.asarray(m.point_data["boundary"]).ravel()
         else:
-            n = np.stack([np.asarray(arrays[k], float).ravel() for k in ("nx", "ny", "nz")], axis=1)
+            n = np.asarray(arrays["Normals"], float)  # one 3-component array (VECTORS)
             flags = np.asarray(arrays["boundary"]).ravel()
         length = np.linalg.norm(n, axis=1)
         assert flags.sum() > 0
         assert np.allclose(length[flags == 1], 1.0), ext
         assert (length[flags == 0] == 0).all(), ext
         assert ((n * points).sum(axis=1)[flags == 1] > 0).all(), ext + ": a normal points inward"
-    print("normals: nx ny nz read back from ply (VTK's Normals, meshio) and vtk (VTK), unit and outward "
+    print("normals: read back from ply (VTK's Normals, meshio's nx ny nz) and vtk (VTK's Normals), unit and outward "
           "at %d boundary particles" % int(flags.sum()))
 
 
