@@ -16,32 +16,6 @@ namespace brink::cli {
 
 namespace fs = std::filesystem;
 
-bool is_pvtu(const fs::path& output) {
-  return lower_extension(output) == ".pvtu";
-}
-
-fs::path pvtu_piece(const fs::path& index, int rank) {
-  const std::string stem = index.stem().string();
-  return index.parent_path() / stem / (stem + "_" + std::to_string(rank) + ".vtu");
-}
-
-void remove_stale_pieces(const fs::path& index, std::span<const fs::path> pieces) {
-  const std::string prefix = index.stem().string() + "_";
-  const fs::path folder = pvtu_piece(index, 0).parent_path();
-  std::error_code ec;
-  std::vector<fs::path> stale;
-  for (const fs::directory_entry& e : fs::directory_iterator(folder, ec)) {
-    const std::string name = e.path().filename().string();
-    if (!name.starts_with(prefix) || !name.ends_with(".vtu")) continue;
-    const std::string number = name.substr(prefix.size(), name.size() - prefix.size() - 4);
-    if (number.empty() ||
-        !std::all_of(number.begin(), number.end(), [](char c) { return c >= '0' && c <= '9'; }))
-      continue;
-    if (std::find(pieces.begin(), pieces.end(), e.path()) == pieces.end()) stale.push_back(e.path());
-  }
-  for (const fs::path& p : stale) fs::remove(p, ec);
-}
-
 namespace {
 
 // `data` with the attribute input_index (uint64), as the MPI ranks' pieces have it.
@@ -65,11 +39,12 @@ void write_frame_outputs(const std::string& input, const fs::path& output, const
   if (options.boundary_only) write.keep = is_boundary;
   io::OutputSet written;
   if (is_pvtu(output)) {
-    // One piece, as one MPI rank writes it; the index only after the piece is in place.
+    // One piece, as one MPI rank writes it, under a new name; the index only after the piece is in
+    // place, the earlier run's pieces removed only after the index.
     std::vector<std::uint64_t> index(data.size());
     std::iota(index.begin(), index.end(), std::uint64_t{0});
     const io::ParticleData indexed = with_input_index(data, index);
-    const fs::path piece = pvtu_piece(output, 0);
+    const fs::path piece = pvtu_piece(output, 0, next_piece_generation(output));
     const fs::path folder = piece.parent_path();
     std::error_code ec;
     const bool made = !fs::exists(folder, ec);
@@ -86,6 +61,7 @@ void write_frame_outputs(const std::string& input, const fs::path& output, const
       remove_folder();
       throw;
     }
+    test_kill_point("pvtu-pieces-written");
     try {
       const std::vector<io::PieceArray> arrays = io::piece_arrays(piece, indexed, labels);
       io::write_pvtu_index(output, std::span<const fs::path>(&piece, 1), arrays);
@@ -94,6 +70,7 @@ void write_frame_outputs(const std::string& input, const fs::path& output, const
       remove_folder();
       throw;
     }
+    test_kill_point("pvtu-index-written");
     remove_stale_pieces(output, std::span<const fs::path>(&piece, 1));
     return;
   }

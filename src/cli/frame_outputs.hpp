@@ -1,8 +1,8 @@
 // What detect writes for one frame: the particles with every attribute and the 'boundary' labels
 // (with --normals also the normals; with --viewpoints the viewpoints beside them), all or none.
 // Shared by the serial frame loop and the MPI driver's gathered output. A .pvtu output is an index
-// over pieces in a folder beside it: OUT.pvtu lists OUT/OUT_<rank>.vtu, one per MPI rank (one piece
-// without MPI), each holding its particles plus 'input_index' (their place in the input).
+// over pieces in a folder beside it: OUT.pvtu lists OUT/OUT_<rank>_g<N>.vtu, one per MPI rank (one
+// piece without MPI; cli/pvtu_output.hpp), each holding its particles plus 'input_index' (their place in the input).
 #pragma once
 
 #include <cstdint>
@@ -12,6 +12,7 @@
 #include <string>
 
 #include "brink/io.hpp"
+#include "cli/pvtu_output.hpp"
 
 namespace brink::cli {
 
@@ -30,12 +31,5 @@ void write_frame_outputs(const std::string& input, const std::filesystem::path& 
                          const io::ParticleData& data, std::span<const std::uint8_t> is_boundary, double rho,
                          const FrameOutputOptions& options,
                          const std::function<void(io::OutputSet&)>& also = {});
-
-bool is_pvtu(const std::filesystem::path& output);
-// The piece of `rank` under a .pvtu index: OUT.pvtu -> OUT/OUT_<rank>.vtu.
-std::filesystem::path pvtu_piece(const std::filesystem::path& index, int rank);
-// After `index` was written over `pieces`: removes the other OUT_<number>.vtu in its folder, pieces of
-// an earlier run at more ranks that the index no longer lists. Other files are left alone.
-void remove_stale_pieces(const std::filesystem::path& index, std::span<const std::filesystem::path> pieces);
 
 }  // namespace brink::cli

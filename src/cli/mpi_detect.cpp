@@ -70,20 +70,24 @@ int receive_line(std::string& line, bool wait) {
   return status.MPI_TAG;
 }
 
-// The .pvtu output: every rank with owned particles writes its piece (to a temporary), the pieces
-// are renamed into place only once all were written, and rank 0 writes the index last. A failure at
-// any step removes the pieces already in place, so an index never lists a missing piece.
+// The .pvtu output: every rank with owned particles writes its piece (to a temporary) under the new
+// generation's name, the pieces are renamed into place only once all were written, rank 0 renames the
+// index over the earlier one last and only then removes the earlier pieces (cli/pvtu_output.hpp). A
+// failure at any step removes the new pieces already in place, so an index never lists a missing piece.
 void write_pieces(MPI_Comm comm, const DistributedFrame& frame, const mpi::RecordLayout& layout,
                   mpi::OwnedShare& owned) {
   const int me = mpi::rank_of(comm), size = mpi::size_of(comm);
-  const std::filesystem::path piece = pvtu_piece(frame.output, me);
-  const std::filesystem::path folder = piece.parent_path();
+  const std::filesystem::path folder = pvtu_piece(frame.output, me).parent_path();
   int made = 0;  // rank 0 created the folder
+  unsigned generation = 0;
   mpi::agree(comm, [&] {
     if (me != 0) return;
     made = !std::filesystem::exists(folder);
     create_output_dir(folder);
+    generation = next_piece_generation(frame.output);
   });
+  MPI_Bcast(&generation, 1, MPI_UNSIGNED, 0, comm);
+  const std::filesystem::path piece = pvtu_piece(frame.output, me, generation);
   const auto remove_folder = [&] {
     std::error_code ec;
     if (me == 0 && made) std::filesystem::remove(folder, ec);  // only when empty
@@ -126,9 +130,11 @@ void write_pieces(MPI_Comm comm, const DistributedFrame& frame, const mpi::Recor
       const io::LabelColumn none{"boundary", {}};
       std::vector<std::filesystem::path> pieces;
       for (int r = 0; r < size; ++r)
-        if (wrote[r]) pieces.push_back(pvtu_piece(frame.output, r));
+        if (wrote[r]) pieces.push_back(pvtu_piece(frame.output, r, generation));
+      test_kill_point("pvtu-pieces-written");
       io::write_pvtu_index(frame.output, pieces,
                            io::piece_arrays(frame.output, empty, std::span<const io::LabelColumn>(&none, 1)));
+      test_kill_point("pvtu-index-written");
       remove_stale_pieces(frame.output, pieces);
     });
   } catch (...) {

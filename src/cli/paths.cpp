@@ -105,8 +105,9 @@ void check_outputs(const ReadFiles& reads, const std::vector<fs::path>& outputs,
     all.push_back(o);
     if (o.extension() != ".pvd" && !is_pvtu(o)) check_extension(o, false);
     if (!is_pvtu(o)) continue;
-    // .pvtu: the CLI's index over pieces OUT/OUT_<rank>.vtu, written before it; other OUT_<n>.vtu
-    // there are removed after it.
+    // .pvtu: the CLI's index over pieces OUT/OUT_<rank>_g<N>.vtu, written before it under names no
+    // file has; the other piece names there are removed after it (refuse_removal below), the plain
+    // OUT_<rank>.vtu among them.
     for (int rank = 0; rank < std::max(1, mpi_ranks()); ++rank) all.push_back(pvtu_piece(o, rank));
   }
   if (!extra.empty()) {
@@ -125,7 +126,9 @@ void check_outputs(const ReadFiles& reads, const std::vector<fs::path>& outputs,
     io::refuse_special_target(o);  // as the writer would, but before any work
   }
   for (const auto& o : outputs)
-    if (is_pvtu(o)) reads.refuse_removal(pvtu_piece(o, 0).parent_path(), o.stem().string() + "_", ".vtu", o);
+    if (is_pvtu(o))
+      reads.refuse_removal(
+          pvtu_piece(o, 0).parent_path(), [&](std::string_view name) { return is_piece_name(o, name); }, o);
 }
 
 void create_output_dir(const fs::path& dir) {

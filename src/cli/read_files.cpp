@@ -73,20 +73,14 @@ void ReadFiles::refuse_overwrite(const fs::path& output) const {
   }
 }
 
-void ReadFiles::refuse_removal(const fs::path& folder, const std::string& prefix, const std::string& suffix,
+void ReadFiles::refuse_removal(const fs::path& folder, const std::function<bool(std::string_view)>& removed,
                                const fs::path& output) const {
   const fs::path where = normalised(folder);
-  for (const File& file : files_) {
-    const std::string name = file.key.filename().string();
-    if (file.key.parent_path() != where || name.size() <= prefix.size() + suffix.size() ||
-        !name.starts_with(prefix) || !name.ends_with(suffix))
-      continue;
-    const std::string number = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
-    if (std::all_of(number.begin(), number.end(), [](char c) { return c >= '0' && c <= '9'; }))
+  for (const File& file : files_)
+    if (file.key.parent_path() == where && removed(file.key.filename().string()))
       throw InputError(
           fmt::format("{}: refusing to write it: it would remove the stale piece {}, which is {}",
                       output.string(), file.path.string(), file.role));
-  }
 }
 
 }  // namespace brink::cli

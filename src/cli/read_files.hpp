@@ -7,7 +7,9 @@
 #include <sys/types.h>
 
 #include <filesystem>
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace brink::cli {
@@ -24,10 +26,11 @@ class ReadFiles {
   // Throws InputError "OUTPUT: refusing to overwrite an input file (ROLE)" when `output` is one of
   // the files read: the same file (device and inode) when both exist, else the same normalised path.
   void refuse_overwrite(const std::filesystem::path& output) const;
-  // The same for the files in `folder` named `prefix`<digits>`suffix`: the stale pieces a .pvtu
+  // The same for the files in `folder` whose names `removed` accepts: the stale pieces a .pvtu
   // output removes after writing its own (remove_stale_pieces).
-  void refuse_removal(const std::filesystem::path& folder, const std::string& prefix,
-                      const std::string& suffix, const std::filesystem::path& output) const;
+  void refuse_removal(const std::filesystem::path& folder,
+                      const std::function<bool(std::string_view)>& removed,
+                      const std::filesystem::path& output) const;
 
  private:
   struct File {

@@ -24,8 +24,11 @@ class Scratch {
   std::filesystem::path operator/(const std::string& name) const { return dir_ / name; }
   const std::filesystem::path& path() const { return dir_; }
 
-  // Runs `brink ARGS` with the scratch directory as working directory.
-  Run brink(const std::string& args) const { return run_in(dir_, brink_line(args)); }
+  // Runs `brink ARGS` with the scratch directory as working directory, `env` ("NAME=VALUE ...")
+  // before it on the command line.
+  Run brink(const std::string& args, const std::string& env = "") const {
+    return run_in(dir_, env.empty() ? brink_line(args) : env + " " + brink_line(args));
+  }
 
   void write(const std::string& name, const std::string& content) const {
     std::ofstream(dir_ / name, std::ios::binary) << content;

@@ -323,7 +323,7 @@ TEST(MpiDetect, EachRankReadsItsShareWithDim2) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out.vtu"));
 }
 
-// -o OUT.pvtu: one piece per rank, OUT/OUT_<rank>.vtu, with the owned particles, every attribute,
+// -o OUT.pvtu: one piece per rank, OUT/OUT_<rank>_g<N>.vtu (a new generation N each run), with the owned particles, every attribute,
 // 'boundary' and 'input_index'; read back by brink, by VTK's parallel reader and piece by piece by
 // meshio, the labels in input order are the serial run's.
 TEST(MpiDetect, WritesOnePiecePerRankUnderAPvtuIndex) {
@@ -341,7 +341,7 @@ TEST(MpiDetect, WritesOnePiecePerRankUnderAPvtuIndex) {
   ASSERT_EQ(r.code, 0) << r.err;
   std::vector<std::filesystem::path> expected;
   for (int rank = 0; rank < ranks(); ++rank)
-    expected.push_back(dir / ("out/out_" + std::to_string(rank) + ".vtu"));
+    expected.push_back(dir / ("out/out_" + std::to_string(rank) + "_g1.vtu"));
   EXPECT_EQ(io::pvtu_pieces(dir / "out.pvtu"), expected);
   EXPECT_FALSE(std::filesystem::exists(dir / stale));
   EXPECT_TRUE(std::filesystem::exists(dir / "out/out_notes.vtu"));
@@ -397,7 +397,7 @@ TEST(MpiDetect, WritesOnePiecePerRankUnderAPvtuIndex) {
 TEST(MpiDetect, APieceThatCannotBeWrittenLeavesNoIndexAndNoPieces) {
   const test::Scratch dir;
   write_frame(dir, "f3.ply", test::share_frame(3), 3);
-  const std::string blocked = "out/out_" + std::to_string(ranks() - 1) + ".vtu";
+  const std::string blocked = "out/out_" + std::to_string(ranks() - 1) + "_g1.vtu";
   std::filesystem::create_directories(dir / blocked);
   const test::Run r = mpirun(dir, "detect f3.ply --rho 1 --threads 1 -o out.pvtu");
   EXPECT_EQ(r.code, 1) << r.err;

@@ -1,0 +1,96 @@
+// A .pvtu output replaces an earlier one as one commit (issue 27 #8): the run is killed (SIGKILL, as
+// a power cut: nothing cleaned up) between its steps, through the BRINK_TEST_KILL_AT points, and the
+// earlier output must still read back whole, or the new one whole. Ctrl-C after a piece was renamed
+// once left the earlier index over a new piece whose arrays did not match it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "brink/io.hpp"
+#include "cli/cli_support.hpp"
+
+namespace brink {
+namespace {
+
+namespace fs = std::filesystem;
+
+// n lattice points, 5 per row and layer: `n` decides the particle count of a run.
+std::string lattice(int n) {
+  std::string text;
+  for (int i = 0; i < n; ++i) {
+    char line[48];
+    std::snprintf(line, sizeof line, "%d %d %d\n", i % 5, (i / 5) % 5, i / 25);
+    text += line;
+  }
+  return text;
+}
+
+std::vector<std::string> pieces_in(const fs::path& folder) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(folder)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// The particles of `index` with every attribute, as brink reads them (throws when a piece is missing
+// or its arrays differ from the index).
+struct Whole {
+  std::vector<double> coordinates;
+  std::vector<std::pair<std::string, std::vector<std::byte>>> attributes;  // name, bytes
+};
+Whole read_whole(const fs::path& index) {
+  const io::ParticleData data = io::read_particles(index);
+  Whole whole{data.coordinates, {}};
+  for (const io::AttributeValues& a : io::attribute_values(data))
+    whole.attributes.emplace_back(a.info.name, std::vector<std::byte>(a.bytes.begin(), a.bytes.end()));
+  return whole;
+}
+
+class PvtuCommit : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_.write("big.xyz", lattice(125));
+    dir_.write("small.xyz", lattice(75));
+    const auto r = dir_.brink("detect big.xyz -o out.pvtu --rho 1 -q");
+    ASSERT_EQ(r.code, 0) << r.err;
+    before_ = read_whole(dir_ / "out.pvtu");
+    ASSERT_EQ(before_.coordinates.size(), 3u * 125);
+    ASSERT_FALSE(before_.attributes.empty());
+  }
+  // Runs detect on small.xyz into out.pvtu, killed at `point`.
+  test::Run killed_at(const std::string& point) {
+    return dir_.brink("detect small.xyz -o out.pvtu --rho 1 -q", "BRINK_TEST_KILL_AT=" + point);
+  }
+
+  test::Scratch dir_;
+  Whole before_;
+};
+
+TEST_F(PvtuCommit, KilledAfterThePiecesTheEarlierOutputReadsBackWhole) {
+  const test::Run r = killed_at("pvtu-pieces-written");
+  EXPECT_EQ(r.code, 128 + 9) << "not killed at the point: " << r.err;
+  const auto after = read_whole(dir_ / "out.pvtu");
+  EXPECT_EQ(after.coordinates, before_.coordinates);
+  EXPECT_TRUE(after.attributes == before_.attributes);
+  // The interrupted run's piece is an orphan no index lists; the next run removes it and the
+  // earlier piece, and leaves one piece, its own.
+  EXPECT_EQ(pieces_in(dir_ / "out").size(), 2u);
+  ASSERT_EQ(dir_.brink("detect small.xyz -o out.pvtu --rho 1 -q").code, 0);
+  EXPECT_EQ(read_whole(dir_ / "out.pvtu").coordinates.size(), 3u * 75);
+  EXPECT_EQ(pieces_in(dir_ / "out").size(), 1u);
+}
+
+TEST_F(PvtuCommit, KilledAfterTheIndexTheNewOutputReadsBackWhole) {
+  const test::Run r = killed_at("pvtu-index-written");
+  EXPECT_EQ(r.code, 128 + 9) << "not killed at the point: " << r.err;
+  EXPECT_EQ(read_whole(dir_ / "out.pvtu").coordinates.size(), 3u * 75);
+  const std::vector<std::string> left = pieces_in(dir_ / "out");
+  EXPECT_EQ(left.size(), 2u);  // the earlier piece is still there, unlisted
+  ASSERT_EQ(dir_.brink("detect big.xyz -o out.pvtu --rho 1 -q").code, 0);
+  EXPECT_EQ(read_whole(dir_ / "out.pvtu").coordinates, before_.coordinates);
+  EXPECT_EQ(pieces_in(dir_ / "out").size(), 1u);
+}
+
+}  // namespace
+}  // namespace brink
