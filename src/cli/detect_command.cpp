@@ -153,7 +153,7 @@ void run_detect(const DetectArgs& args) {
         args.quiet, batch);
     if (mpi_rank() != 0) return;
     for (std::size_t f = 0; f < inputs.size(); ++f)
-      if (done.done[f]) collection.add(outputs[f], done.times[f]);
+      if (done.done[f]) collection.add(f, outputs[f], done.times[f]);
     write_collection();
     return batch.finish();
   }
@@ -163,7 +163,7 @@ void run_detect(const DetectArgs& args) {
     progress.update(f, inputs[f]);
     batch.run(inputs[f], [&] {
       const FrameDone done = process(f);
-      collection.add(outputs[f], done.time);
+      collection.add(f, outputs[f], done.time);
       progress.clear();
       if (!args.quiet) fmt::print("{}\n", done.summary);
       std::fflush(stdout);

@@ -10,6 +10,7 @@
 #include "brink/error.hpp"
 #include "brink/io.hpp"
 #include "cli/extensions.hpp"
+#include "io/index_names.hpp"
 
 namespace brink::cli {
 
@@ -96,9 +97,12 @@ CollectionOutput::CollectionOutput(fs::path dir, const Frames& frames, const std
   if (name.empty()) name = series_name(outputs.front().stem().string());
   if (name.empty()) name = "frames";
   path_ = dir / (name + ".pvd");
+  for (const fs::path& output : outputs)
+    io::refuse_unlistable_name(path_, output.filename());  // before any work
 }
 
-void CollectionOutput::add(const fs::path& output, std::optional<double> time) {
+void CollectionOutput::add(std::size_t frame, const fs::path& output, std::optional<double> time) {
+  frames_.push_back(frame);
   files_.push_back(output);
   times_.push_back(time);
 }
@@ -109,13 +113,13 @@ std::string CollectionOutput::write() const {
   for (const auto& t : times_) all_timed = all_timed && t.has_value();
   std::vector<io::CollectionEntry> entries;
   for (std::size_t f = 0; f < files_.size(); ++f)
-    entries.push_back({all_timed ? *times_[f] : static_cast<double>(f), files_[f]});
+    entries.push_back({all_timed ? *times_[f] : static_cast<double>(frames_[f]), files_[f]});
   io::write_collection(path_, entries);
   if (all_timed) return "";
   return fmt::format(
       "note: {}: not every frame carries a time (PySPH t, a VTK TimeValue, a .pvd input or --times), so the "
-      "collection numbers the frames 0 to {}",
-      path_.string(), files_.size() - 1);
+      "collection numbers the frames by their place in the input (0 to {})",
+      path_.string(), frames_.back());
 }
 
 }  // namespace brink::cli

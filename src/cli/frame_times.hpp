@@ -24,7 +24,8 @@ Frames expand_collections(const std::vector<std::string>& inputs);
 std::vector<double> parse_times(const std::string& spec, std::size_t frames);
 
 // Collects each written frame's output and time, then writes DIR/NAME.pvd for .vtu/.vtp outputs
-// (ParaView's collection reader takes only XML data sets); frames without a time get their index.
+// (ParaView's collection reader takes only XML data sets); frames without a time get their index among
+// the input frames (with --keep-going a failed frame leaves a gap, not a renumbering).
 class CollectionOutput {
  public:
   CollectionOutput(std::filesystem::path dir, const Frames& frames,
@@ -32,7 +33,8 @@ class CollectionOutput {
 
   // The .pvd to write, or empty when the outputs are not .vtu/.vtp.
   const std::filesystem::path& path() const { return path_; }
-  void add(const std::filesystem::path& output, std::optional<double> time);
+  // The output of input frame `frame` (0-based), with its time if it has one.
+  void add(std::size_t frame, const std::filesystem::path& output, std::optional<double> time);
   // Writes the collection; returns a note for stderr when some frame had no time ("" otherwise).
   std::string write() const;
 
@@ -40,6 +42,7 @@ class CollectionOutput {
   std::filesystem::path path_;
   std::vector<std::filesystem::path> files_;
   std::vector<std::optional<double>> times_;
+  std::vector<std::size_t> frames_;
 };
 
 }  // namespace brink::cli

@@ -12,6 +12,7 @@
 #include "cli/frame_outputs.hpp"
 #include "cli/mpi_cli.hpp"
 #include "io/atomic_file.hpp"
+#include "io/index_names.hpp"
 
 namespace brink::cli {
 
@@ -105,6 +106,7 @@ void check_outputs(const ReadFiles& reads, const std::vector<fs::path>& outputs,
     all.push_back(o);
     if (o.extension() != ".pvd" && !is_pvtu(o)) check_extension(o, false);
     if (!is_pvtu(o)) continue;
+    io::refuse_unlistable_name(o, pvtu_piece(o.filename(), 0));  // as the index writer would, before any work
     // .pvtu: the CLI's index over pieces OUT/OUT_<rank>_g<N>.vtu, written before it under names no
     // file has; the other piece names there are removed after it (refuse_removal below), the plain
     // OUT_<rank>.vtu among them.

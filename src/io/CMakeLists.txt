@@ -9,6 +9,7 @@ target_sources(brink PRIVATE
   bgeo_reader.cpp
   bgeo_writer.cpp
   collection.cpp
+  index_names.cpp
   curve_writers.cpp
   file_bytes.cpp
   file_range.cpp

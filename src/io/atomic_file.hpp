@@ -46,8 +46,10 @@ class AtomicFile {
   bool committed_ = false;
 };
 
-// Installs SIGINT, SIGTERM and SIGHUP handlers that remove the temporaries of unfinished AtomicFiles,
-// then end the process by the same signal. For programs (the CLI); a library leaves signals alone.
+// Installs handlers for the signals that end a process by default (SIGINT, SIGTERM, SIGHUP, SIGQUIT,
+// SIGUSR1, SIGUSR2, SIGALRM, SIGPIPE, SIGXCPU, SIGVTALRM, SIGPROF; those not ignored already) that
+// remove the temporaries of unfinished AtomicFiles, then end the process by the same signal. For
+// programs (the CLI); a library leaves signals alone.
 void remove_temporaries_on_signals();
 
 // Throws InputError naming `target` when it is a FIFO, device or socket, or a symlink to one: the

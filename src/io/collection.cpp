@@ -8,6 +8,7 @@
 #include "io/ascii_numbers.hpp"
 #include "io/atomic_file.hpp"
 #include "io/file_bytes.hpp"
+#include "io/index_names.hpp"
 #include "io/io_error.hpp"
 #include "io/vtk_xml_writer.hpp"
 #include "io/xml_events.hpp"
@@ -59,6 +60,7 @@ void write_collection(const std::filesystem::path& path, std::span<const Collect
     const std::filesystem::path file = std::filesystem::absolute(entry.file).lexically_normal();
     const std::filesystem::path relative = file.lexically_relative(folder);
     const bool inside = !relative.empty() && *relative.begin() != "..";
+    refuse_unlistable_name(path, inside ? relative : file);
     s += fmt::format("    <DataSet timestep=\"{}\" group=\"\" part=\"0\" file=\"{}\"/>\n", entry.time,
                      xml_escape((inside ? relative : file).generic_string()));
   }

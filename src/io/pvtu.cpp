@@ -8,6 +8,7 @@
 #include "io/attribute_store.hpp"
 #include "io/file_bytes.hpp"
 #include "io/formats.hpp"
+#include "io/index_names.hpp"
 #include "io/io_error.hpp"
 #include "io/partial_read.hpp"
 #include "io/vtk_types.hpp"
@@ -110,6 +111,7 @@ void write_pvtu_index(const std::filesystem::path& path, std::span<const std::fi
     const std::filesystem::path file = std::filesystem::absolute(piece).lexically_normal();
     const std::filesystem::path relative = file.lexically_relative(folder);
     const bool inside = !relative.empty() && *relative.begin() != "..";
+    refuse_unlistable_name(path, inside ? relative : file);
     s += fmt::format("    <Piece Source=\"{}\"/>\n", xml_escape((inside ? relative : file).generic_string()));
   }
   s += "  </PUnstructuredGrid>\n</VTKFile>\n";

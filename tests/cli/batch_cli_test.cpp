@@ -6,6 +6,7 @@
 #include <regex>
 
 #include "brink/detect.hpp"
+#include "brink/io.hpp"
 #include "cli/cli_support.hpp"
 #include "support/coordinate_rows.hpp"
 #include "support/shapes.hpp"
@@ -108,6 +109,25 @@ TEST(BatchCli, KeepGoingReportsTheBadFrameWritesTheOthersAndExitsOne) {
   EXPECT_EQ(r.code, 1);
   EXPECT_TRUE(std::filesystem::exists(dir / "stop/f_0.txt"));
   EXPECT_FALSE(std::filesystem::exists(dir / "stop/f_2.txt"));
+}
+
+// With --keep-going a bad frame leaves a gap in the .pvd: frames without a time are numbered by their
+// place in the input (issue 27 #15: frame 3 of 0-4 bad gave the last file, index 4, time step 3).
+TEST(BatchCli, KeepGoingLeavesAGapInTheCollectionSteps) {
+  test::Scratch dir;
+  for (int f = 0; f < 5; ++f)
+    dir.write("f_" + std::to_string(f) + ".xyz", f == 3 ? "0 0 0\n1 nan 0\n" : xyz(frame(f)));
+  const auto r = dir.brink("detect f_{}.xyz --output-dir out --output-format vtu --keep-going --rho 0.6 -q");
+  EXPECT_EQ(r.code, 1) << r.err;
+  const std::vector<io::CollectionEntry> entries = io::read_collection(dir / "out/f.pvd");
+  std::vector<double> times;
+  std::vector<std::string> files;
+  for (const auto& e : entries) {
+    times.push_back(e.time);
+    files.push_back(e.file.filename().string());
+  }
+  EXPECT_EQ(times, (std::vector<double>{0, 1, 2, 4}));
+  EXPECT_EQ(files, (std::vector<std::string>{"f_0.vtu", "f_1.vtu", "f_2.vtu", "f_4.vtu"}));
 }
 
 TEST(BatchCli, ReconstructTakesPatternsAndKeepsGoing) {

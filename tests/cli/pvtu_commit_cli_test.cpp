@@ -92,5 +92,30 @@ TEST_F(PvtuCommit, KilledAfterTheIndexTheNewOutputReadsBackWhole) {
   EXPECT_EQ(pieces_in(dir_ / "out").size(), 1u);
 }
 
+// A control character in a name an index would list (issue 27 #15: a newline was written as %0A, so
+// brink could not read its own output): refused before any work, naming the index and the name,
+// with nothing written.
+TEST(IndexNames, AControlCharacterInAListedNameIsRefusedBeforeAnyWork) {
+  const test::Scratch dir;
+  dir.write("in.xyz", lattice(125));
+  fs::create_directory(dir / "frames");
+  dir.write("frames/f\n1.xyz", lattice(125));
+  dir.write("frames/f2.xyz", lattice(125));
+  const std::vector<std::string> before = pieces_in(dir.path());
+  for (const std::string& args :
+       {std::string(R"x(detect in.xyz -o "$(printf 'n\nl.pvtu')" --rho 1 -q)x"),
+        std::string("detect frames/*.xyz --output-dir out --output-format vtu --rho 1 -q")}) {
+    const test::Run r = dir.brink(args);
+    EXPECT_EQ(r.code, 1) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find("cannot list"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("\\x0A"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+    EXPECT_EQ(pieces_in(dir.path()), before) << args;
+  }
+  // A name without one is listed and reads back.
+  ASSERT_EQ(dir.brink("detect in.xyz -o 'a b&c.pvtu' --rho 1 -q").code, 0);
+  EXPECT_EQ(io::read_particles(dir / "a b&c.pvtu").size(), 125u);
+}
+
 }  // namespace
 }  // namespace brink

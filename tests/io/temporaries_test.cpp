@@ -1,6 +1,7 @@
 // Regressions (issue 15) for the temporaries beside an output: a 250-character name, SIGINT and
 // SIGTERM during a write, temporaries of killed processes, and the binary writers' chunk size.
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -29,13 +30,19 @@ TEST(Temporaries, NameOf250CharactersIsWritten) {
             static_cast<std::size_t>(NAME_MAX));
 }
 
-// A child opens an output, then is stopped by `signal` before it commits.
-TEST(Temporaries, SigintAndSigtermRemoveTheTemporary) {
-  for (const int signal : {SIGINT, SIGTERM}) {
+// A child opens an output, then is stopped by `signal` before it commits (SIGQUIT and SIGUSR1 once
+// left the temporary, issue 27 #15).
+TEST(Temporaries, EverySignalThatEndsTheProcessRemovesTheTemporary) {
+  for (const int signal : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2, SIGALRM, SIGPIPE}) {
     ScratchDir dir;
     write_file(dir / "out.ply", "earlier output");
     const pid_t pid = ::fork();
     if (pid == 0) {
+      ::signal(signal, SIG_DFL);  // whatever the test runner left
+      if (signal == SIGQUIT) {
+        const rlimit no_core{0, 0};
+        ::setrlimit(RLIMIT_CORE, &no_core);
+      }
       remove_temporaries_on_signals();
       AtomicFile file(dir / "out.ply");
       file.append("partial");
@@ -49,6 +56,26 @@ TEST(Temporaries, SigintAndSigtermRemoveTheTemporary) {
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"out.ply"});
     EXPECT_EQ(read_file(dir / "out.ply"), "earlier output");
   }
+}
+
+// A signal the caller ignores (nohup's SIGHUP) stays ignored: the write goes on and commits.
+TEST(Temporaries, AnIgnoredSignalStaysIgnored) {
+  ScratchDir dir;
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::signal(SIGHUP, SIG_IGN);
+    remove_temporaries_on_signals();
+    AtomicFile file(dir / "out.ply");
+    file.append("whole");
+    ::raise(SIGHUP);
+    file.commit();
+    ::_exit(0);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"out.ply"});
+  EXPECT_EQ(read_file(dir / "out.ply"), "whole");
 }
 
 TEST(Temporaries, TheNextWriteRemovesThoseOfDeadProcessesOnly) {
