@@ -164,8 +164,9 @@ void detect_distributed(const DistributedFrame& frame, const CommonArgs& common,
   if (frame.time) share.layout.time = frame.time;
   const int dim = share.layout.dim;
   mpi::agree(comm, [&] {
-    // read_input's check, over the whole frame.
-    if (!share.per_rank || dim != 3) return;
+    // read_input's check, over the whole frame: one particle is no plane (sampling::constant_axis),
+    // so a 1-vertex file runs as it does serially.
+    if (!share.per_rank || dim != 3 || share.total < 2) return;
     for (int axis = 0; axis < 3; ++axis)
       if (share.lower[axis] == share.upper[axis])
         throw InputError(frame.input + ": " + planar_message(axis, share.lower[axis], kPlanarRemedy));

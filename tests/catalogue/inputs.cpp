@@ -118,6 +118,7 @@ void make_catalogue_inputs(const std::filesystem::path& dir) {
   const auto at = [&](const char* name) { return dir / name; };
   // Text.
   put(at("valid.xyz"), lattice(1.0));
+  put(at("nl\n0.xyz"), lattice(1.0));  // a frame name a .pvd cannot list (issue 27 #15)
   put(at("empty.xyz"), "");
   put(at("comments.xyz"), "# x y z\n\n# nothing else\n");
   put(at("header_only.csv"), "x,y,z\n");
@@ -210,6 +211,10 @@ void make_catalogue_inputs(const std::filesystem::path& dir) {
   put(at("list_z_2d.ply"),  // a brink 2-D file whose z is a list (fuzz find)
       "ply\nformat ascii 1.0\ncomment brink: 2-D data, z = 0\nelement vertex 2\nproperty float x\n"
       "property float y\nproperty list uchar int z\nend_header\n0 0 1 0\n1 1 1 0\n");
+  // One vertex (issue 27 #15: exit 0 serially, "planar" under mpirun -np 2; the catalogue runs it serially).
+  put(at("one_vertex.ply"),
+      ply_head + "element vertex 1\nproperty double x\nproperty double y\nproperty double z\nend_header\n" +
+          raw(1.0) + raw(2.0) + raw(3.0));
   put(at("nan.ply"), ply_head + "element vertex 2\nproperty double x\nproperty double y\nend_header\n" +
                          raw(1.0) + raw(2.0) + raw(std::nan("")) + raw(2.0));
   put(at("denormal.ply"), ply_head + "element vertex 2\nproperty double x\nproperty double y\nend_header\n" +

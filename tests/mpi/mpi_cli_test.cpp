@@ -323,9 +323,25 @@ TEST(MpiDetect, EachRankReadsItsShareWithDim2) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out.vtu"));
 }
 
-// -o OUT.pvtu: one piece per rank, OUT/OUT_<rank>_g<N>.vtu (a new generation N each run), with the owned particles, every attribute,
-// 'boundary' and 'input_index'; read back by brink, by VTK's parallel reader and piece by piece by
-// meshio, the labels in input order are the serial run's.
+// One particle in a binary PLY read a share per rank: no plane (issue 27 #15: exit 0 serially, exit 1
+// "planar" under mpirun -np 2), the serial run's labels, HPR and exact.
+TEST(MpiDetect, OneParticleRunsAsSerially) {
+  const test::Scratch dir;
+  write_frame(dir, "one.ply", {1.0, 2.0, 3.0}, 3);
+  ASSERT_NE(test::slurp(dir / "one.ply").find("binary_little_endian"), std::string::npos);
+  for (const std::string method : {"hpr", "exact"}) {
+    const std::string common = "detect one.ply --rho 1 --threads 1 --method " + method;
+    const test::Run serial = dir.brink(common + " -o serial.txt");
+    ASSERT_EQ(serial.code, 0) << serial.err;
+    const test::Run r = mpirun(dir, common + " -o shared.txt");
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(test::slurp(dir / "shared.txt"), test::slurp(dir / "serial.txt")) << method;
+  }
+}
+
+// -o OUT.pvtu: one piece per rank, OUT/OUT_<rank>_g<N>.vtu (a new generation N each run), with the owned
+// particles, every attribute, 'boundary' and 'input_index'; read back by brink, by VTK's parallel reader and
+// piece by piece by meshio, the labels in input order are the serial run's.
 TEST(MpiDetect, WritesOnePiecePerRankUnderAPvtuIndex) {
   const test::Scratch dir;
   const io::ParticleData frame = attributed(3);
