@@ -130,10 +130,9 @@ void check_rest(const std::filesystem::path& path, Cursor& in, std::int32_t poin
     throw_input(path, "{}byte {}: expected the end marker 00 ff", in.stream(), at);
 }
 
-ParticleData parse(const std::filesystem::path& path, std::string_view bytes, const char* stream,
-                   const ReadOptions& options) {
-  Cursor in(path, bytes, stream);
-  const std::string_view magic = in.take(4, "the header");
+// The 4-byte magic: checked on the first inflated bytes of a .bgeo.gz before the rest is inflated (a
+// 1 MB file of zeros inflated whole to 1 GiB before this check failed).
+void check_magic(const std::filesystem::path& path, std::string_view magic, const char* stream) {
   if (std::memcmp(magic.data(), bgeo::kJsonMagic, 4) == 0)
     throw_input(path,
                 "{}byte 0: a binary JSON geometry (Houdini 12 and later), not classic BGEO; save it as "
@@ -141,6 +140,12 @@ ParticleData parse(const std::filesystem::path& path, std::string_view bytes, co
                 stream);
   if (std::memcmp(magic.data(), bgeo::kMagic, 4) != 0)
     throw_input(path, "{}byte 0: not a BGEO file (no 'Bgeo' magic)", stream);
+}
+
+ParticleData parse(const std::filesystem::path& path, std::string_view bytes, const char* stream,
+                   const ReadOptions& options) {
+  Cursor in(path, bytes, stream);
+  check_magic(path, in.take(4, "the header"), stream);
   const char version_char = in.take(1, "the header")[0];
   const auto version = in.get<std::int32_t>("the header");
   if (version_char != bgeo::kVersionChar || version != bgeo::kVersion)
@@ -203,7 +208,8 @@ ParticleData parse(const std::filesystem::path& path, std::string_view bytes, co
 ParticleData read_bgeo(const std::filesystem::path& path, std::string_view bytes,
                        const ReadOptions& options) {
   if (!is_gzip(bytes)) return parse(path, bytes, "", options);
-  const Inflated inflated = gunzip(path, bytes);
+  const Inflated inflated =
+      gunzip(path, bytes, 4, [&](std::string_view head) { check_magic(path, head, "inflated "); });
   return parse(path, inflated.view(), "inflated ", options);
 }
 

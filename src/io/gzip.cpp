@@ -38,7 +38,8 @@ bool is_gzip(std::string_view bytes) {
          static_cast<unsigned char>(bytes[1]) == 0x8b;
 }
 
-Inflated gunzip(const std::filesystem::path& path, std::string_view bytes) {
+Inflated gunzip(const std::filesystem::path& path, std::string_view bytes, std::size_t head_bytes,
+                const std::function<void(std::string_view)>& check_head) {
   Inflater inflater;
   z_stream& z = inflater.stream;
   // The first guess is the size the (last) member's trailer gives, bounded by deflate's best ratio
@@ -46,6 +47,7 @@ Inflated gunzip(const std::filesystem::path& path, std::string_view bytes) {
   // Pages of the buffer not yet written cost no memory.
   constexpr double kMostCompression = 1100.0;
   std::size_t capacity = 65536;
+  bool head_checked = !check_head || head_bytes == 0;
   if (bytes.size() >= 18) {
     std::uint32_t trailer = 0;
     for (int b = 0; b < 4; ++b)
@@ -72,7 +74,8 @@ Inflated gunzip(const std::filesystem::path& path, std::string_view bytes) {
       out.data_ = std::move(larger);
       capacity *= 2;
     }
-    const std::size_t out_left = capacity - produced;
+    // Until the head is checked, inflate no further than it (the buffer is still the first 64 KiB).
+    const std::size_t out_left = head_checked ? capacity - produced : head_bytes - produced;
     z.next_out = reinterpret_cast<Bytef*>(out.data_.get() + produced);
     z.avail_out = static_cast<uInt>(std::min(out_left, kMostPerCall));
     const uInt avail_in = z.avail_in;
@@ -80,6 +83,10 @@ Inflated gunzip(const std::filesystem::path& path, std::string_view bytes) {
     const int status = inflate(&z, Z_NO_FLUSH);
     consumed += avail_in - z.avail_in;
     produced += avail_out - z.avail_out;
+    if (!head_checked && produced == head_bytes) {
+      check_head(std::string_view(out.data_.get(), produced));
+      head_checked = true;
+    }
     if (status == Z_STREAM_END) {
       // Another member may follow (cat a.gz b.gz); anything else after the first is an error.
       if (consumed == bytes.size()) break;

@@ -16,8 +16,7 @@ namespace brink::io {
 
 namespace {
 
-// zlib cannot inflate to more than about 1032 times its input; a header claiming more is lying.
-constexpr std::size_t zlib_max_ratio = 1032;
+constexpr std::size_t zlib_max_ratio = kZlibMaxRatio;
 
 // Where the binary bytes of one array come from: raw file bytes or base64 text.
 class ByteSource {

@@ -14,6 +14,9 @@
 
 namespace brink::io {
 
+// zlib cannot inflate to more than about 1032 times its input; a header claiming more is lying.
+inline constexpr std::size_t kZlibMaxRatio = 1032;
+
 struct VtkXmlEncoding {
   ByteOrder byte_order = ByteOrder::little;
   std::size_t header_bytes = 4;  // UInt32 (VTK's default) or UInt64 headers
@@ -21,6 +24,7 @@ struct VtkXmlEncoding {
   std::string_view appended;  // the appended section after its '_', empty when the file has none
   bool appended_base64 = false;
   std::size_t appended_offset = 0;  // byte offset of `appended` in the file, for messages
+  std::size_t file_size = 0;        // the whole file's bytes (0: not known), bounding its arrays together
 };
 
 struct DataArrayPlace {

@@ -33,6 +33,7 @@ class XmlReader {
   void read_positions(const PieceTag& piece, std::vector<double>& coordinates) const;
   std::vector<std::byte> read_values(const PieceTag& piece, const DataArrayTag& array, ScalarType type) const;
   void read_point_data(const PieceTag& piece, bool first, std::vector<Attribute>& out) const;
+  void check_declared_total() const;
 
   const std::filesystem::path& path_;
   const VtkXmlHead& head_;
@@ -107,8 +108,37 @@ void XmlReader::read_point_data(const PieceTag& piece, bool first, std::vector<A
   }
 }
 
+// Each compressed array is checked against its own blocks, but arrays may point at one block: 400
+// arrays at offset 0 of one block of a 60 KB file declared 9.6 GB. Together the binary arrays cannot
+// declare more than zlib can inflate from the whole file.
+void XmlReader::check_declared_total() const {
+  const VtkXmlEncoding& encoding = head_.encoding;
+  if (!encoding.zlib || encoding.file_size == 0) return;
+  double total = 0.0;
+  std::size_t arrays = 0;
+  const auto add = [&](const DataArrayTag& array, std::size_t tuples, int components) {
+    const auto type = vtk_xml_type_from_name(array.type);
+    if (!type || array.place.format == "ascii") return;
+    total += static_cast<double>(tuples) * components * static_cast<double>(scalar_size(*type));
+    ++arrays;
+  };
+  for (const PieceTag& piece : head_.pieces) {
+    if (piece.positions) add(*piece.positions, piece.points, 3);
+    for (const DataArrayTag& array : piece.point_data) add(array, piece.points, array.components);
+  }
+  if (head_.time_value) add(*head_.time_value, 1, 1);
+  const double most =
+      static_cast<double>(kZlibMaxRatio) * (static_cast<double>(encoding.file_size) + 64.0 * arrays);
+  if (total > most)
+    throw_input(path_,
+                "its {} compressed arrays declare {:.0f} bytes in all, more than zlib can inflate from the "
+                "file's {} bytes (about {}:1); arrays sharing compressed blocks?",
+                arrays, total, encoding.file_size, kZlibMaxRatio);
+}
+
 ParticleData XmlReader::run(bool empty_ok) {
   if (head_.pieces.empty()) throw_input(path_, "no Piece element");
+  check_declared_total();
   ParticleData data;
   data.dim = options_.dim == 2 ? 2 : 3;
   data.source = path_;
@@ -143,6 +173,7 @@ ParticleData read_vtk_xml(const std::filesystem::path& path, std::string_view by
                           const ReadOptions& options, bool empty_ok) {
   VtkXmlHead head(path, bytes);
   head.parse();
+  head.encoding.file_size = bytes.size();
   return read_vtk_xml_head(path, head, options, 0, empty_ok);
 }
 

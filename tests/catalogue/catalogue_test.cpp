@@ -142,6 +142,8 @@ const std::vector<Row> kRows = {
   {"bgeo JSON", d({"--rho", "1"}, "json.bgeo"), 1, "brink: error: json.bgeo: byte 0: a binary JSON geometry"},
   {"bgeo.gz truncated", d({"--rho", "1"}, "cut.bgeo.gz"), 1, "brink: error: cut.bgeo.gz: gzip stream: ends early"},
   {"bgeo.gz 32 MiB of zeros", d({"--rho", "1"}, "bomb.bgeo.gz"), 1, "brink: error: bomb.bgeo.gz: inflated byte 0: not a BGEO file", 96},
+  {"vtu 400 arrays in one zlib block", d({"--rho", "1"}, "shared_block.vtu"), 1, "brink: error: shared_block.vtu: its 401 compressed arrays declare"},
+  {"bgeo.gz 1 GiB of zeros", d({"--rho", "1"}, "bomb_1g.bgeo.gz"), 1, "brink: error: bomb_1g.bgeo.gz: inflated byte 0: not a BGEO file", 32},
   // Raw float32 triples.
   {"raw3f valid", d({"--rho", "1"}, "valid.raw3f"), 0, ""},
   {"raw3f odd size", d({"--rho", "1"}, "odd.raw3f"), 1, "brink: error: odd.raw3f: byte 24: 29 bytes are not a whole number"},

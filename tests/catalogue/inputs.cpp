@@ -82,6 +82,37 @@ std::string gzipped(const std::string& bytes) {
   return out;
 }
 
+// `size` zero bytes gzipped (zlib's own format with window_bits 15), deflated a mebibyte at a time
+// (a 1 GiB string would be 1 GiB here).
+std::string gzipped_zeros(std::size_t size, int window_bits = 16 + MAX_WBITS) {
+  const std::string chunk(std::size_t{1} << 20, '\0');
+  std::string out;
+  std::string buffer(std::size_t{1} << 16, '\0');
+  z_stream z{};
+  deflateInit2(&z, 9, Z_DEFLATED, window_bits, 9, Z_DEFAULT_STRATEGY);
+  for (std::size_t done = 0; done < size || z.avail_in > 0;) {
+    if (z.avail_in == 0) {
+      const std::size_t now = std::min(chunk.size(), size - done);
+      z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(chunk.data()));
+      z.avail_in = static_cast<uInt>(now);
+      done += now;
+    }
+    z.next_out = reinterpret_cast<Bytef*>(buffer.data());
+    z.avail_out = static_cast<uInt>(buffer.size());
+    deflate(&z, Z_NO_FLUSH);
+    out.append(buffer.data(), buffer.size() - z.avail_out);
+  }
+  int status = Z_OK;
+  while (status != Z_STREAM_END) {
+    z.next_out = reinterpret_cast<Bytef*>(buffer.data());
+    z.avail_out = static_cast<uInt>(buffer.size());
+    status = deflate(&z, Z_FINISH);
+    out.append(buffer.data(), buffer.size() - z.avail_out);
+  }
+  deflateEnd(&z);
+  return out;
+}
+
 // A .npy of `descr` and `shape` (Python tuple text) holding `data`.
 std::string npy(const std::string& descr, const std::string& shape, const std::string& data) {
   std::string header = "{'descr': '" + descr + "', 'fortran_order': False, 'shape': " + shape + ", }";
@@ -267,6 +298,33 @@ void make_catalogue_inputs(const std::filesystem::path& dir) {
                                       raw(std::uint32_t{4000000000}) + raw(std::uint32_t{32768}) +
                                           raw(std::uint32_t{24}) + std::string(64, 'x'),
                                       " compressor=\"vtkZLibDataCompressor\""));
+  {
+    // 400 point arrays at offset 0 of one zlib block (issue 27 #9): each passes the 1032:1 check of
+    // its own block, together they declare 800 MiB from 60 KB.
+    constexpr std::size_t points = std::size_t{1} << 18;
+    const std::string positions = gzipped_zeros(points * 24, MAX_WBITS),
+                      values = gzipped_zeros(points * 8, MAX_WBITS);
+    const auto block = [](std::size_t size, const std::string& packed) {
+      return raw(std::uint64_t{1}) + raw(std::uint64_t{size}) + raw(std::uint64_t{size}) +
+             raw(std::uint64_t{packed.size()}) + packed;
+    };
+    const std::string appended = block(points * 8, values) + block(points * 24, positions);
+    std::string arrays;
+    for (int a = 0; a < 400; ++a)
+      arrays += "<DataArray type=\"Float64\" Name=\"a" + std::to_string(a) +
+                "\" format=\"appended\" offset=\"0\"/>\n";
+    put(at("shared_block.vtu"),
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" byte_order=\"LittleEndian\" "
+        "header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\">\n<UnstructuredGrid>\n<Piece "
+        "NumberOfPoints=\"" +
+            std::to_string(points) + "\">\n<PointData>\n" + arrays +
+            "</PointData>\n<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+            "format=\"appended\" "
+            "offset=\"" +
+            std::to_string(block(points * 8, values).size()) +
+            "\"/>\n</Points>\n</Piece>\n</UnstructuredGrid>\n<AppendedData encoding=\"raw\">\n_" + appended +
+            "\n</AppendedData>\n</VTKFile>\n");
+  }
   put(at("bad_zlib.vtu"), vtu("NumberOfPoints=\"1\"", appended_points,
                               raw(std::uint32_t{1}) + raw(std::uint32_t{24}) + raw(std::uint32_t{24}) +
                                   raw(std::uint32_t{12}) + "not deflated",
@@ -335,6 +393,8 @@ void make_catalogue_inputs(const std::filesystem::path& dir) {
     put(at("cut.bgeo.gz"), gz.substr(0, gz.size() / 2));
   }
   put(at("bomb.bgeo.gz"), gzipped(std::string(std::size_t{32} << 20, '\0')));
+  // 1 GiB of zeros from about 1 MB (issue 27 #9: inflated whole, 1.07 GB, before the magic check).
+  put(at("bomb_1g.bgeo.gz"), gzipped_zeros(std::size_t{1} << 30));
   // npz.
   std::string xs, ys, zs;
   for (std::size_t i = 0; i < grid.size(); i += 3) {
