@@ -15,6 +15,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "io/ascii_numbers.hpp"
@@ -295,17 +296,30 @@ ParticleData read_pysph(const std::filesystem::path& path, const Archive& archiv
     arrays = *found;
     properties.where += "['arrays']";
     if (const auto described = p.find(*set, "properties"))
-      for (std::string_view name : p.keys(*described)) {
-        const auto info = p.find(*p.find(*described, name), "stride");
+      for (const auto& [name, description] : p.entries(*described)) {
+        const auto info = p.find(description, "stride");
         const auto stride = info ? p.number(*info) : std::nullopt;
         if (stride && *stride >= 1 && *stride <= 65536)
           properties.strides[std::string(name)] = static_cast<std::size_t>(*stride);
       }
   }
   if (p[arrays].kind != pickle::Kind::dict) throw_input(path, "{}: is not a dict", properties.where);
-  for (std::string_view name : p.keys(arrays))
-    if (const auto array = p.array(*p.find(arrays, name)))
-      properties.arrays.emplace_back(std::string(name), *array);
+  // Keys aliasing one array (the pickle's memo lets 4,000 keys name one 1 MB array) are refused: each
+  // would become a copy of its own, 4 GB from a 1 MB file.
+  std::unordered_map<const char*, std::string_view> owner;  // first byte of an array's values -> its key
+  for (const auto& [name, value] : p.entries(arrays)) {
+    const auto array = p.array(value);
+    if (!array) continue;
+    if (!array->data.empty()) {
+      const auto [first, fresh] = owner.emplace(array->data.data(), name);
+      if (!fresh)
+        throw_input(path,
+                    "{}: '{}' is the same array as '{}' (aliased keys in the pickle; each property needs "
+                    "values of its own)",
+                    properties.where, name, first->second);
+    }
+    properties.arrays.emplace_back(std::string(name), *array);
+  }
   ParticleData data = assemble(path, properties, options);
   data.time = pysph_time(path, archive);
   return data;

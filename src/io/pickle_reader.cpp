@@ -2,6 +2,8 @@
 
 #include <cstring>
 #include <unordered_map>
+#include <unordered_set>
+#include <vector>
 
 #include "io/ascii_numbers.hpp"
 #include "io/io_error.hpp"
@@ -413,6 +415,18 @@ std::vector<std::string_view> Pickle::keys(Ref dict) const {
   for (std::size_t i = 0; i + 1 < d.items.size(); i += 2)
     if (is_string(values_[d.items[i]])) names.push_back(values_[d.items[i]].text);
   return names;
+}
+
+std::vector<std::pair<std::string_view, Ref>> Pickle::entries(Ref dict) const {
+  std::vector<std::pair<std::string_view, Ref>> out;
+  const Value& d = values_[dict];
+  if (d.kind != Kind::dict) return out;
+  std::unordered_set<std::string_view> seen;
+  for (std::size_t i = 0; i + 1 < d.items.size(); i += 2) {
+    const Value& key = values_[d.items[i]];
+    if (is_string(key) && seen.insert(key.text).second) out.emplace_back(key.text, d.items[i + 1]);
+  }
+  return out;
 }
 
 std::optional<NumpyArray> Pickle::array(Ref ref) const {

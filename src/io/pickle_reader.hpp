@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "io/npy_format.hpp"
@@ -62,6 +63,9 @@ class Pickle {
   std::optional<Ref> find(Ref dict, std::string_view key) const;
   // The keys of a dict that are strings, in insertion order.
   std::vector<std::string_view> keys(Ref dict) const;
+  // The string keys of a dict with their values, in insertion order, each key once (its first value,
+  // as find() gives): one pass, where find() per key of keys() took time quadratic in the keys.
+  std::vector<std::pair<std::string_view, Ref>> entries(Ref dict) const;
   // A numeric ndarray's values; nullopt for object arrays, other dtypes and non-arrays. Throws when the
   // array's bytes do not match its shape.
   std::optional<NumpyArray> array(Ref ref) const;
