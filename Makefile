@@ -138,6 +138,7 @@ bench: build
 	scripts/surfaces/bench.sh $(BUILD)/bin/surface_bench
 	$(BUILD)/bin/curve_bench
 	$(PYTHON) bench/pvtu_pieces.py $(BRINK)
+	$(PYTHON) bench/linear_in_size.py $(BRINK)
 	@if [ -d $(BUILD)/python/brink ]; then PYTHONPATH=$(BUILD)/python $(PYTHON) bench/python_overhead.py; fi
 
 # Peak memory and time per particle of brink detect at 1.9M and 20M particles (HPR and exact), and the

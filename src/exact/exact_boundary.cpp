@@ -108,6 +108,13 @@ std::vector<std::uint8_t> label(std::span<const double> coordinates, const Exact
       const std::span<const std::int32_t> around(neighbours.data() + c * offsets.size(), offsets.size());
       block.gather(grid, halves, static_cast<std::int32_t>(c), around, offsets);
       for (std::uint32_t s = grid.cell_begin(c); s < grid.cell_end(c); ++s) {
+        // A twin (exact duplicate, the previous slot: the grid orders a cell by position) has its
+        // twin's neighbours and so its cell: it takes its flag, as in HPR. k copies of each site
+        // once cost k times the cells, each clipped by k copies of every neighbour.
+        if (s > grid.cell_begin(c) && grid.local_point(s) == grid.local_point(s - 1)) {
+          flags[grid.input_index(s)] = flags[grid.input_index(s - 1)];
+          continue;
+        }
         block.start(grid.local_point(s), near2);
         flags[grid.input_index(s)] = exact::cell_reaches<D>(cell, block, rho, reach2) ? 1 : 0;
       }

@@ -11,9 +11,9 @@
 #include <span>
 #include <vector>
 
+#include "exact/cell_reach.hpp"
 #include "spatial/binned_block.hpp"
 #include "spatial/grid.hpp"
-#include "exact/cell_reach.hpp"
 
 namespace brink::exact {
 
@@ -58,6 +58,7 @@ class NeighbourBlock {
   // Starts the list of the gathered particles within distance sqrt(near2) of p, relative to p,
   // nearest first (equal distances in slot order, so the order never depends on threads or on how
   // the block was read). Particles at p itself are left out: a twin cannot cover its twin's sphere.
+  // Twins among the candidates are listed once: their bisectors are one plane.
   // Only about the nearest `sorted_first` are collected now; extend() collects the rest. The clipping
   // of an interior particle rarely looks past its nearest few, so most lists are never extended
   // (with rho twice the spacing, 270 candidates of which the cell clips about 11).
@@ -164,13 +165,22 @@ class NeighbourBlock {
       for (; j > 0 && before(key, sorted_[j - 1]); --j) sorted_[j] = sorted_[j - 1];
       sorted_[j] = key;
     }
+    // Twins have consecutive grid slots and one distance, so they are next to each other here.
+    const auto twins = [&](std::uint32_t a, std::uint32_t b) {
+      for (int k = 0; k < D; ++k)
+        if (x_[k][a] != x_[k][b]) return false;
+      return true;
+    };
     const std::size_t first = list_.size();
     list_.resize(first + count);
+    std::size_t kept = first;
     for (std::size_t i = 0; i < count; ++i) {
-      Neighbour<D>& nb = list_[first + i];
+      if (i > 0 && sorted_[i].d2 == sorted_[i - 1].d2 && twins(sorted_[i].at, sorted_[i - 1].at)) continue;
+      Neighbour<D>& nb = list_[kept++];
       for (int k = 0; k < D; ++k) nb.rel[k] = x_[k][sorted_[i].at] - p_[k];
       nb.d2 = sorted_[i].d2;
     }
+    list_.resize(kept);
   }
 
   BinnedBlock<D> bins_;                      // a crowded block

@@ -176,6 +176,7 @@ const std::vector<Row> kRows = {
   {"newline in a .pvtu output name", {"detect", "valid.xyz", "-o", "n\nl.pvtu", "--rho", "1"}, 1, "brink: error: n\\x0Al.pvtu: cannot list 'n\\x0Al/n\\x0Al_0.vtu' in the index"},
   {"newline in a .pvd frame name", {"detect", "nl\n0.xyz", "--output-dir", "series", "--output-format", "vtu", "--rho", "1"}, 1, "brink: error: series/nl\\x0A.pvd: cannot list 'nl\\x0A0.vtu' in the index"},
   {"1-vertex binary PLY", d({"--rho", "1"}, "one_vertex.ply"), 0, ""},
+  {"exact, 125 sites x 500 copies", d({"--rho", "1", "--method", "exact"}, "sites_x500.xyz"), 0, ""},
   // Text columns, dimensions and rho auto (issue 13).
   {"text header names no coordinates", d({"--rho", "1"}, "no_coords.csv"), 1, "brink: error: no_coords.csv: line 1: the header names no x column"},
   {"text header names x twice", d({"--rho", "1"}, "x_twice.csv"), 1, "brink: error: x_twice.csv: line 1: the header names coordinate x twice"},

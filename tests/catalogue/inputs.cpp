@@ -149,7 +149,14 @@ void make_catalogue_inputs(const std::filesystem::path& dir) {
   const auto at = [&](const char* name) { return dir / name; };
   // Text.
   put(at("valid.xyz"), lattice(1.0));
-  put(at("nl\n0.xyz"), lattice(1.0));  // a frame name a .pvd cannot list (issue 27 #15)
+  put(at("nl\n0.xyz"), lattice(1.0));
+  {
+    // The 125 sites, each 500 times (issue 27 #10: the exact method grew as k^3, > 117 s here).
+    std::string copies;
+    const std::string sites = lattice(1.0);
+    for (int k = 0; k < 500; ++k) copies += sites;
+    put(at("sites_x500.xyz"), copies);
+  }  // a frame name a .pvd cannot list (issue 27 #15)
   put(at("empty.xyz"), "");
   put(at("comments.xyz"), "# x y z\n\n# nothing else\n");
   put(at("header_only.csv"), "x,y,z\n");

@@ -1,5 +1,6 @@
 // The exact test's neighbour lists against a brute-force search: every particle within 2 rho, nearest
-// first, ties in slot order, in small blocks (read whole) and crowded ones (read through the bins).
+// first, ties in slot order, twins once, in small blocks (read whole) and crowded ones (read through the
+// bins).
 #include "exact/neighbour_block.hpp"
 
 #include <gtest/gtest.h>
@@ -53,6 +54,12 @@ void expect_lists_match_brute_force(const std::vector<Vec<D>>& pts, double rho, 
       }
       std::sort(want.begin(), want.end(),
                 [](const auto& a, const auto& b) { return std::tie(a.d2, a.slot) < std::tie(b.d2, b.slot); });
+      // Twins are listed once (one bisector): the first slot of each position.
+      std::vector<Expected<D>> distinct;
+      for (const auto& w : want)
+        if (distinct.empty() || grid.local_point(distinct.back().slot) != grid.local_point(w.slot))
+          distinct.push_back(w);
+      want = std::move(distinct);
       block.start(p, near2);
       // The first part holds every candidate up to covered2(), and only those.
       const std::size_t first = block.size();
@@ -113,8 +120,9 @@ TEST(NeighbourBlock, ListsMatchBruteForceIn3D) {
   EXPECT_GT(crowded_cells_checked<3>(uniform_box<3>(3000, 1.0, 3), 0.1), 0);
 }
 
-TEST(NeighbourBlock, TwinsAreLeftOutInBothReadings) {
-  // Every particle twice, plus one spot stacked 600 times: a twin is never its twin's neighbour.
+TEST(NeighbourBlock, TwinsAreLeftOutAndNeighbourTwinsListedOnce) {
+  // Every particle twice, plus one spot stacked 600 times: a twin is never its twin's neighbour, and
+  // a neighbour's twins are listed once (issue 27 #10: k copies of each site grew as k^3).
   for (const double edge : {10.0, 4.0}) {
     auto pts = uniform_box<3>(1200, edge, 6);
     const auto copy = pts;
