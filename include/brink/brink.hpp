@@ -6,6 +6,7 @@
 #include "brink/error.hpp"
 #include "brink/exact.hpp"
 #include "brink/features.hpp"
+#include "brink/interrupt.hpp"
 #include "brink/io.hpp"
 #include "brink/mesh_io.hpp"
 #include "brink/method.hpp"

@@ -9,6 +9,7 @@
 #include "bindings.hpp"
 #include "brink/sampling.hpp"
 #include "guards.hpp"
+#include "interrupts.hpp"
 #include "method_options.hpp"
 #include "result.hpp"
 
@@ -17,6 +18,7 @@ namespace {
 
 MethodResult run_once(const Points& points, const MethodOptions& options) {
   refuse_planar(points);
+  const InterruptOnSignals interrupt;
   py::gil_scoped_release release;
   return find_boundary(points.coordinates, points.dim, options);
 }
@@ -40,6 +42,7 @@ class Detector {
   // One frame's result and the rho it ran at.
   std::pair<MethodResult, double> run(const Points& points) {
     refuse_planar(points);
+    const InterruptOnSignals interrupt;
     py::gil_scoped_release release;
     const std::lock_guard lock(mutex_);
     double rho = rho_.value_or(0.0);

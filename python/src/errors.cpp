@@ -2,6 +2,7 @@
 // error) a RuntimeError; the message is the library's, unchanged.
 #include "bindings.hpp"
 #include "brink/error.hpp"
+#include "brink/interrupt.hpp"
 
 namespace brink::python {
 
@@ -16,6 +17,15 @@ void register_errors(py::module_& m) {
   });
   py::register_exception<brink::InternalError>(m, "InternalError", PyExc_RuntimeError);
   py::register_exception<brink::InputError>(m, "InputError", PyExc_ValueError);
+  // A call stopped by Ctrl-C (interrupts.hpp): the KeyboardInterrupt that PyErr_CheckSignals raised
+  // is already set; it is what Python sees.
+  py::register_exception_translator([](std::exception_ptr error) {
+    try {
+      if (error) std::rethrow_exception(error);
+    } catch (const brink::Interrupted&) {
+      if (PyErr_Occurred() == nullptr) PyErr_SetNone(PyExc_KeyboardInterrupt);
+    }
+  });
   m.attr("InputError").attr("__doc__") =
       "The input is wrong: a bad parameter, a malformed file, a NaN coordinate. A ValueError.";
   m.attr("InternalError").attr("__doc__") =

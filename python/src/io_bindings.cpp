@@ -2,6 +2,7 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <optional>
@@ -113,6 +114,14 @@ void write(const std::filesystem::path& path, py::handle points, const py::dict&
     kept = flags_view(keep, "keep");
     options.keep = kept->values;
   }
+  // brink's readers refuse a file of no particles, so brink.write does too (issue 27 #13).
+  const std::size_t written =
+      kept ? static_cast<std::size_t>(std::count_if(kept->values.begin(), kept->values.end(),
+                                                    [](std::uint8_t v) { return v != 0; }))
+           : data.size();
+  if (written == 0)
+    throw brink::InputError(path.string() + ": no particles to write" + (kept ? " (keep selects none)" : "") +
+                            ": brink's readers refuse a file of none");
   py::gil_scoped_release release;
   io::write_particles(path, data, columns, options);
 }

@@ -10,6 +10,7 @@
 #include "brink/method.hpp"
 #include "brink/metrics.hpp"
 #include "guards.hpp"
+#include "interrupts.hpp"
 #include "method_options.hpp"
 
 namespace brink::python {
@@ -99,6 +100,7 @@ std::vector<Score> run_compare(py::handle points, double rho,
   refuse_planar(view);
   Comparison comparison;
   {
+    const InterruptOnSignals interrupt;
     py::gil_scoped_release release;
     comparison = compare(view.coordinates, view.dim, truth, methods);
   }
@@ -122,6 +124,7 @@ void register_scores(py::module_& m) {
         refuse_planar(view);
         std::vector<std::uint8_t> flags;
         {
+          const InterruptOnSignals interrupt;
           py::gil_scoped_release release;
           flags = exact_boundary(view.coordinates, view.dim, options);
         }

@@ -6,6 +6,7 @@
 #include "bindings.hpp"
 #include "brink/error.hpp"
 #include "brink/share.hpp"
+#include "interrupts.hpp"
 #include "method_options.hpp"
 
 namespace brink::python {
@@ -24,6 +25,7 @@ void register_share(py::module_& m) {
         std::copy(frame_lower.begin(), frame_lower.end(), lower.begin());
         MethodResult r;
         {
+          const InterruptOnSignals interrupt;
           py::gil_scoped_release release;
           r = find_boundary_share(view.coordinates, owned_count, view.dim, lower, options);
         }

@@ -2,6 +2,7 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <cmath>
 #include <cstring>
 
 #include "array_views.hpp"
@@ -192,6 +193,12 @@ Attributes:
       [](const std::filesystem::path& path, py::handle vertices, py::handle triangles,
          const std::string& format) {
         const SurfaceMesh mesh = mesh_of(vertices, triangles);
+        // brink's readers refuse non-finite positions, so a mesh of them is not written (issue 27 #13).
+        for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
+          if (!std::isfinite(mesh.vertices[i]))
+            throw InputError(path.string() + ": vertex " + std::to_string(i / 3) + ": coordinate " +
+                             "xyz"[i % 3] + " is " + std::to_string(mesh.vertices[i]) +
+                             ": brink writes only finite vertices");
         py::gil_scoped_release release;
         io::write_mesh(path, mesh, format);
       },

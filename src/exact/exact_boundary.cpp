@@ -18,6 +18,7 @@
 #include "spatial/neighbour_cells.hpp"
 #include "spatial/point_copy.hpp"
 #include "validation/checks.hpp"
+#include "validation/interrupt.hpp"
 #include "validation/option_ranges.hpp"
 #include "validation/team.hpp"
 
@@ -98,6 +99,7 @@ std::vector<std::uint8_t> label(std::span<const double> coordinates, const Exact
   HalfCells<D> halves;
   halves.build(grid, threads, /*keep_slots=*/true);
 
+  InterruptCheck stop;  // Ctrl-C from Python: the rest of the cells are skipped
 #pragma omp parallel num_threads(threads)
   {
     // Per-thread buffers, grown once and reused for every cell.
@@ -105,6 +107,7 @@ std::vector<std::uint8_t> label(std::span<const double> coordinates, const Exact
     CellOf<D> cell;
 #pragma omp for schedule(dynamic, 8)
     for (std::int64_t c = 0; c < cells; ++c) {
+      if (stop.requested()) continue;
       const std::span<const std::int32_t> around(neighbours.data() + c * offsets.size(), offsets.size());
       block.gather(grid, halves, static_cast<std::int32_t>(c), around, offsets);
       for (std::uint32_t s = grid.cell_begin(c); s < grid.cell_end(c); ++s) {
@@ -120,6 +123,7 @@ std::vector<std::uint8_t> label(std::span<const double> coordinates, const Exact
       }
     }
   }
+  stop.throw_if_requested("exact");
   return flags;
 }
 

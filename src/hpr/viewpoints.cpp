@@ -7,6 +7,7 @@
 
 #include "spatial/binned_block.hpp"
 #include "spatial/neighbour_cells.hpp"
+#include "validation/interrupt.hpp"
 
 namespace brink {
 
@@ -132,12 +133,14 @@ void place_viewpoints(const SparseGrid<D>& grid, std::span<const std::uint8_t> d
   std::vector<std::pair<std::uint32_t, Vec<D>>> found;
   HalfCells<D> halves;
   halves.build(grid, threads);
+  InterruptCheck stop;
 #pragma omp parallel num_threads(threads)
   {
     BinnedBlock<D> block;
     std::vector<std::pair<std::uint32_t, Vec<D>>> mine;
 #pragma omp for schedule(dynamic, 64) nowait
     for (std::int64_t c = 0; c < cell_count; ++c) {
+      if (stop.requested()) continue;
       const std::span<const std::int32_t> around(neighbours.data() + c * per_cell, per_cell);
       if (std::any_of(around.begin(), around.end(), [](std::int32_t n) { return n < 0; })) continue;
       block.build(grid, halves, static_cast<std::int32_t>(c), around, offsets);
@@ -150,6 +153,7 @@ void place_viewpoints(const SparseGrid<D>& grid, std::span<const std::uint8_t> d
 #pragma omp critical
     found.insert(found.end(), mine.begin(), mine.end());
   }
+  stop.throw_if_requested("hpr");
   std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& [slot, v] : found) {
     out.local_positions.push_back(v);

@@ -5,6 +5,7 @@
 
 #include "hpr/flip.hpp"
 #include "hull/hull_corners.hpp"
+#include "validation/interrupt.hpp"
 
 namespace brink {
 
@@ -45,6 +46,7 @@ std::size_t mark_visible(const SparseGrid<D>& grid, std::span<const std::uint8_t
   slot_flags.assign(grid.point_count(), 0);
   const std::int64_t count = static_cast<std::int64_t>(viewpoints.local_positions.size());
   std::size_t hull_inputs = 0;
+  InterruptCheck stop;  // Ctrl-C from Python: the rest of the viewpoints are skipped
 #pragma omp parallel num_threads(threads) reduction(+ : hull_inputs)
   {
     // Per thread and kept between frames (OpenMP reuses its threads), like the hull's own buffers.
@@ -53,6 +55,7 @@ std::size_t mark_visible(const SparseGrid<D>& grid, std::span<const std::uint8_t
     // Hull sizes vary by an order of magnitude between viewpoints: hand them out in small chunks.
 #pragma omp for schedule(dynamic, 16)
     for (std::int64_t v = 0; v < count; ++v) {
+      if (stop.requested()) continue;
       visible.clear();
       hull_inputs += visible_from<D>(grid, duplicate_of_previous, viewpoints.local_positions[v], options,
                                      scratch, visible);
@@ -60,6 +63,7 @@ std::size_t mark_visible(const SparseGrid<D>& grid, std::span<const std::uint8_t
         std::atomic_ref<std::uint8_t>(slot_flags[s]).store(1, std::memory_order_relaxed);
     }
   }
+  stop.throw_if_requested("hpr");
   return hull_inputs;
 }
 
