@@ -372,7 +372,8 @@ def write(path, points, labels=None, attributes=None, format=None, keep=None, co
 
     Raises:
         brink.InputError (ValueError) for an unknown format, a missing directory, sizes that do not match
-        the points or an unsupported dtype; brink.InternalError (RuntimeError) when writing fails.
+        the points, an unsupported dtype, a non-finite position or no particles to write (brink's
+        readers refuse both); brink.InternalError (RuntimeError) when writing fails.
 
     Example:
         >>> brink.write("out.ply", points, labels={"boundary": brink.detect(points, rho)})  # doctest: +SKIP
@@ -510,7 +511,8 @@ def write_mesh(path, mesh, triangles=None, format=None):
     """Writes a triangle mesh (a brink.Mesh, or vertices and triangles): format None chooses by
     extension, .ply (binary), .vtk (legacy POLYDATA), .obj (text, exact decimals) or .stl (binary,
     float32). Written to a temporary name and renamed. Raises brink.InputError (ValueError) for an
-    unknown format or a missing directory, brink.InternalError (RuntimeError) when writing fails."""
+    unknown format, a missing directory or a non-finite vertex (brink's readers refuse one),
+    brink.InternalError (RuntimeError) when writing fails."""
     vertices, triangles = _mesh_arrays(mesh, triangles)
     _brink.write_mesh(path, vertices, triangles, format or "")
 
