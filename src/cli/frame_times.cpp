@@ -118,7 +118,7 @@ std::string CollectionOutput::write() const {
   if (all_timed) return "";
   return fmt::format(
       "note: {}: not every frame carries a time (PySPH t, a VTK TimeValue, a .pvd input or --times), so the "
-      "collection numbers the frames by their place in the input (0 to {})",
+      "collection numbers the frames 0 to {} by their place in the input",
       path_.string(), frames_.back());
 }
 

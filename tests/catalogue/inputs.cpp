@@ -113,6 +113,74 @@ std::string gzipped_zeros(std::size_t size, int window_bits = 16 + MAX_WBITS) {
   return out;
 }
 
+// A PySPH dump's particles.npy pickle (protocol 3) as brink's restricted reader takes it: one set
+// 'fluid' with the lattice as float64 arrays x, y, z, `aliases` more keys that name the array x again
+// through the pickle's memo, and `properties` keys of {'stride': 1}.
+std::string pysph_pickle(int aliases, int properties) {
+  std::string p = "\x80\x03";
+  const auto text = [&](const std::string& s) { p += 'X' + raw(static_cast<std::uint32_t>(s.size())) + s; };
+  const auto small = [&](int v) { p += 'K' + std::string(1, static_cast<char>(v)); };
+  const auto global = [&](const std::string& module, const std::string& name) {
+    p += 'c' + module + '\n' + name + '\n';
+  };
+  const auto float64_array = [&](int axis) {
+    std::string values;
+    for (int i = 0; i < 125; ++i)
+      values += raw(static_cast<double>(axis == 0 ? i / 25 : axis == 1 ? (i / 5) % 5 : i % 5));
+    global("numpy.core.multiarray", "_reconstruct");
+    p += '(';
+    global("numpy", "ndarray");
+    p += '(';
+    small(0);
+    p += "tC\x01"
+         "btR(";
+    small(1);
+    p += '(';
+    small(125);
+    p += 't';
+    global("numpy", "dtype");
+    p += '(';
+    text("f8");
+    small(0);
+    small(1);
+    p += "tR(";
+    small(3);
+    text("<");
+    p += "NNNJ" + raw(std::int32_t{-1}) + "J" + raw(std::int32_t{-1});
+    small(0);
+    p += std::string(
+             "tb\x89"
+             "B") +
+         raw(static_cast<std::uint32_t>(values.size())) + values + "tb";
+  };
+  p += "}(";
+  text("fluid");
+  p += "}(";
+  text("arrays");
+  p += "}(";
+  for (int axis = 0; axis < 3; ++axis) {
+    text(std::string(1, "xyz"[axis]));
+    float64_array(axis);
+    if (axis == 0) p += std::string("q\0", 2);  // BINPUT 0: the memo entry the aliases name
+  }
+  for (int a = 0; a < aliases; ++a) {
+    text("alias" + std::to_string(a));
+    p += std::string("h\0", 2);  // BINGET 0
+  }
+  p += "u";
+  text("properties");
+  p += "}(";
+  for (int k = 0; k < properties; ++k) {
+    text("p" + std::to_string(k));
+    p += "}";
+    text("stride");
+    small(1);
+    p += "s";
+  }
+  p += "uuu.";
+  return p;
+}
+
 // A .npy of `descr` and `shape` (Python tuple text) holding `data`.
 std::string npy(const std::string& descr, const std::string& shape, const std::string& data) {
   std::string header = "{'descr': '" + descr + "', 'fortran_order': False, 'shape': " + shape + ", }";
@@ -418,6 +486,9 @@ void make_catalogue_inputs(const std::filesystem::path& dir) {
   put(at("bad_npy.npz"), stored_zip({{"x.npy", "not an array"}, {"y.npy", npy("<f8", "(1,)", raw(1.0))}}));
   put(at("shape.npz"), stored_zip({{"x.npy", npy("<f8", "(1099511627776,)", raw(1.0))}}));
   put(at("pickle.npz"), stored_zip({{"particles.npy", npy("|O", "()", "\x80\x03P0\n.")}}));
+  // Issue 27 #9 and #10: 4,000 keys naming one array; 300,000 'properties' keys (> 120 s once).
+  put(at("aliased.npz"), stored_zip({{"particles.npy", npy("|O", "()", pysph_pickle(4000, 0))}}));
+  put(at("many_keys.npz"), stored_zip({{"particles.npy", npy("|O", "()", pysph_pickle(0, 300000))}}));
   put(at("no_particles.npz"), stored_zip({{"readme.npy", npy("<i4", "()", raw(std::int32_t{1}))}}));
   // raw3f.
   {
