@@ -8,6 +8,7 @@
 #include "brink/features.hpp"
 #include "brink/formats.hpp"
 #include "brink/frames.hpp"
+#include "brink/interrupt.hpp"
 #include "brink/io.hpp"
 #include "brink/mesh_io.hpp"
 #include "brink/method.hpp"

@@ -155,7 +155,7 @@ void run_detect(const DetectArgs& args) {
         args.quiet, batch);
     if (mpi_rank() != 0) return;
     for (std::size_t f = 0; f < inputs.size(); ++f)
-      if (done.done[f]) collection.add(outputs[f], done.times[f]);
+      if (done.done[f]) collection.add(f, outputs[f], done.times[f]);
     write_collection();
     return batch.finish();
   }
@@ -165,7 +165,7 @@ void run_detect(const DetectArgs& args) {
     progress.update(f, inputs[f]);
     batch.run(inputs[f], [&] {
       const FrameDone done = process(f);
-      collection.add(outputs[f], done.time);
+      collection.add(f, outputs[f], done.time);
       progress.clear();
       if (!args.quiet) fmt::print("{}\n", done.summary);
       std::fflush(stdout);
@@ -200,7 +200,7 @@ void register_detect(CLI::App& app) {
       "-o,--output", args->output,
       "Output file: .txt/.out (one 0/1 per line), .xyz (x y z and 0/1; z = 0 in 2D), .ply, .vtk, .vtu, .vtp, "
       ".bgeo or .bgeo.gz (every input attribute + 'boundary'; for ParaView use .vtu or .vtk: its PLY reader "
-      "drops 'boundary', see --label-colours), .pvtu (an index over .vtu pieces OUT/OUT_<rank>.vtu, one per "
+      "drops 'boundary', see --label-colours), .pvtu (an index over .vtu pieces OUT/OUT_<rank>_g<N>.vtu, one per "
       "MPI rank, with 'input_index'); with a {} placeholder, one per frame of a pattern input");
   cmd->add_option(
       "--output-dir", args->output_dir,

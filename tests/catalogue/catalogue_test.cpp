@@ -142,6 +142,8 @@ const std::vector<Row> kRows = {
   {"bgeo JSON", d({"--rho", "1"}, "json.bgeo"), 1, "brink: error: json.bgeo: byte 0: a binary JSON geometry"},
   {"bgeo.gz truncated", d({"--rho", "1"}, "cut.bgeo.gz"), 1, "brink: error: cut.bgeo.gz: gzip stream: ends early"},
   {"bgeo.gz 32 MiB of zeros", d({"--rho", "1"}, "bomb.bgeo.gz"), 1, "brink: error: bomb.bgeo.gz: inflated byte 0: not a BGEO file", 96},
+  {"vtu 400 arrays in one zlib block", d({"--rho", "1"}, "shared_block.vtu"), 1, "brink: error: shared_block.vtu: its 401 compressed arrays declare"},
+  {"bgeo.gz 1 GiB of zeros", d({"--rho", "1"}, "bomb_1g.bgeo.gz"), 1, "brink: error: bomb_1g.bgeo.gz: inflated byte 0: not a BGEO file", 32},
   // Raw float32 triples.
   {"raw3f valid", d({"--rho", "1"}, "valid.raw3f"), 0, ""},
   {"raw3f odd size", d({"--rho", "1"}, "odd.raw3f"), 1, "brink: error: odd.raw3f: byte 24: 29 bytes are not a whole number"},
@@ -170,6 +172,11 @@ const std::vector<Row> kRows = {
   {"eval over a .pvtu's piece", {"eval", "lattice.pvtu", "-o", "lattice_0.vtu", "--rho", "1"}, 1, "brink: error: lattice_0.vtu: refusing to overwrite an input file (piece lattice_0.vtu of lattice.pvtu)"},
   {"overwrite the --times file", {"detect", "valid.xyz", "--times", "valid.txt", "--output-dir", ".", "--output-format", "txt", "--rho", "1"}, 1, "brink: error: ./valid.txt: refusing to overwrite an input file (the --times file valid.txt)"},
   {".pvtu valid", d({"--rho", "1"}, "lattice.pvtu"), 0, ""},
+  // Names an index lists and a lone particle (issue 27 #15).
+  {"newline in a .pvtu output name", {"detect", "valid.xyz", "-o", "n\nl.pvtu", "--rho", "1"}, 1, "brink: error: n\\x0Al.pvtu: cannot list 'n\\x0Al/n\\x0Al_0.vtu' in the index"},
+  {"newline in a .pvd frame name", {"detect", "nl\n0.xyz", "--output-dir", "series", "--output-format", "vtu", "--rho", "1"}, 1, "brink: error: series/nl\\x0A.pvd: cannot list 'nl\\x0A0.vtu' in the index"},
+  {"1-vertex binary PLY", d({"--rho", "1"}, "one_vertex.ply"), 0, ""},
+  {"exact, 125 sites x 500 copies", d({"--rho", "1", "--method", "exact"}, "sites_x500.xyz"), 0, ""},
   // Text columns, dimensions and rho auto (issue 13).
   {"text header names no coordinates", d({"--rho", "1"}, "no_coords.csv"), 1, "brink: error: no_coords.csv: line 1: the header names no x column"},
   {"text header names x twice", d({"--rho", "1"}, "x_twice.csv"), 1, "brink: error: x_twice.csv: line 1: the header names coordinate x twice"},
@@ -229,6 +236,10 @@ const std::vector<Row> kNpzRows = {
   {"npz shape 2^40", d({"--rho", "1"}, "shape.npz"), 1, "brink: error: shape.npz: x.npy: byte 128: 8 bytes of values"},
   {"npz bad pickle", d({"--rho", "1"}, "pickle.npz"), 1, "brink: error: pickle.npz: particles.npy: pickle byte 2: opcode 0x50"},
   {"npz no particles", d({"--rho", "1"}, "no_particles.npz"), 1, "brink: error: no_particles.npz: neither particles.npy"},
+  {"npz 4000 keys aliasing one array", d({"--rho", "1"}, "aliased.npz"), 1, "brink: error: aliased.npz: particles.npy['fluid']['arrays']: 'alias0' is the same array as 'x'"},
+  // Time is linear now; memory is not yet bounded by the input (270 MB for this 8 MB file: the
+  // pickle reader's values, issue 27's memory item), hence the ceiling.
+  {"npz 300000 properties keys", d({"--rho", "1.5"}, "many_keys.npz"), 0, "", 320},
 };
 const std::vector<Row> kNpzOffRows = {
   {"npz without libzip", d({"--rho", "1"}, "valid.npz"), 1, "brink: error: valid.npz: this brink was built without libzip (.npz input, numpy and PySPH): rebuild with libzip-dev installed (BRINK_WITH_NPZ=ON)"},

@@ -82,6 +82,105 @@ std::string gzipped(const std::string& bytes) {
   return out;
 }
 
+// `size` zero bytes gzipped (zlib's own format with window_bits 15), deflated a mebibyte at a time
+// (a 1 GiB string would be 1 GiB here).
+std::string gzipped_zeros(std::size_t size, int window_bits = 16 + MAX_WBITS) {
+  const std::string chunk(std::size_t{1} << 20, '\0');
+  std::string out;
+  std::string buffer(std::size_t{1} << 16, '\0');
+  z_stream z{};
+  deflateInit2(&z, 9, Z_DEFLATED, window_bits, 9, Z_DEFAULT_STRATEGY);
+  for (std::size_t done = 0; done < size || z.avail_in > 0;) {
+    if (z.avail_in == 0) {
+      const std::size_t now = std::min(chunk.size(), size - done);
+      z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(chunk.data()));
+      z.avail_in = static_cast<uInt>(now);
+      done += now;
+    }
+    z.next_out = reinterpret_cast<Bytef*>(buffer.data());
+    z.avail_out = static_cast<uInt>(buffer.size());
+    deflate(&z, Z_NO_FLUSH);
+    out.append(buffer.data(), buffer.size() - z.avail_out);
+  }
+  int status = Z_OK;
+  while (status != Z_STREAM_END) {
+    z.next_out = reinterpret_cast<Bytef*>(buffer.data());
+    z.avail_out = static_cast<uInt>(buffer.size());
+    status = deflate(&z, Z_FINISH);
+    out.append(buffer.data(), buffer.size() - z.avail_out);
+  }
+  deflateEnd(&z);
+  return out;
+}
+
+// A PySPH dump's particles.npy pickle (protocol 3) as brink's restricted reader takes it: one set
+// 'fluid' with the lattice as float64 arrays x, y, z, `aliases` more keys that name the array x again
+// through the pickle's memo, and `properties` keys of {'stride': 1}.
+std::string pysph_pickle(int aliases, int properties) {
+  std::string p = "\x80\x03";
+  const auto text = [&](const std::string& s) { p += 'X' + raw(static_cast<std::uint32_t>(s.size())) + s; };
+  const auto small = [&](int v) { p += 'K' + std::string(1, static_cast<char>(v)); };
+  const auto global = [&](const std::string& module, const std::string& name) {
+    p += 'c' + module + '\n' + name + '\n';
+  };
+  const auto float64_array = [&](int axis) {
+    std::string values;
+    for (int i = 0; i < 125; ++i)
+      values += raw(static_cast<double>(axis == 0 ? i / 25 : axis == 1 ? (i / 5) % 5 : i % 5));
+    global("numpy.core.multiarray", "_reconstruct");
+    p += '(';
+    global("numpy", "ndarray");
+    p += '(';
+    small(0);
+    p += "tC\x01"
+         "btR(";
+    small(1);
+    p += '(';
+    small(125);
+    p += 't';
+    global("numpy", "dtype");
+    p += '(';
+    text("f8");
+    small(0);
+    small(1);
+    p += "tR(";
+    small(3);
+    text("<");
+    p += "NNNJ" + raw(std::int32_t{-1}) + "J" + raw(std::int32_t{-1});
+    small(0);
+    p += std::string(
+             "tb\x89"
+             "B") +
+         raw(static_cast<std::uint32_t>(values.size())) + values + "tb";
+  };
+  p += "}(";
+  text("fluid");
+  p += "}(";
+  text("arrays");
+  p += "}(";
+  for (int axis = 0; axis < 3; ++axis) {
+    text(std::string(1, "xyz"[axis]));
+    float64_array(axis);
+    if (axis == 0) p += std::string("q\0", 2);  // BINPUT 0: the memo entry the aliases name
+  }
+  for (int a = 0; a < aliases; ++a) {
+    text("alias" + std::to_string(a));
+    p += std::string("h\0", 2);  // BINGET 0
+  }
+  p += "u";
+  text("properties");
+  p += "}(";
+  for (int k = 0; k < properties; ++k) {
+    text("p" + std::to_string(k));
+    p += "}";
+    text("stride");
+    small(1);
+    p += "s";
+  }
+  p += "uuu.";
+  return p;
+}
+
 // A .npy of `descr` and `shape` (Python tuple text) holding `data`.
 std::string npy(const std::string& descr, const std::string& shape, const std::string& data) {
   std::string header = "{'descr': '" + descr + "', 'fortran_order': False, 'shape': " + shape + ", }";
@@ -118,6 +217,14 @@ void make_catalogue_inputs(const std::filesystem::path& dir) {
   const auto at = [&](const char* name) { return dir / name; };
   // Text.
   put(at("valid.xyz"), lattice(1.0));
+  put(at("nl\n0.xyz"), lattice(1.0));
+  {
+    // The 125 sites, each 500 times (issue 27 #10: the exact method grew as k^3, > 117 s here).
+    std::string copies;
+    const std::string sites = lattice(1.0);
+    for (int k = 0; k < 500; ++k) copies += sites;
+    put(at("sites_x500.xyz"), copies);
+  }  // a frame name a .pvd cannot list (issue 27 #15)
   put(at("empty.xyz"), "");
   put(at("comments.xyz"), "# x y z\n\n# nothing else\n");
   put(at("header_only.csv"), "x,y,z\n");
@@ -210,6 +317,10 @@ void make_catalogue_inputs(const std::filesystem::path& dir) {
   put(at("list_z_2d.ply"),  // a brink 2-D file whose z is a list (fuzz find)
       "ply\nformat ascii 1.0\ncomment brink: 2-D data, z = 0\nelement vertex 2\nproperty float x\n"
       "property float y\nproperty list uchar int z\nend_header\n0 0 1 0\n1 1 1 0\n");
+  // One vertex (issue 27 #15: exit 0 serially, "planar" under mpirun -np 2; the catalogue runs it serially).
+  put(at("one_vertex.ply"),
+      ply_head + "element vertex 1\nproperty double x\nproperty double y\nproperty double z\nend_header\n" +
+          raw(1.0) + raw(2.0) + raw(3.0));
   put(at("nan.ply"), ply_head + "element vertex 2\nproperty double x\nproperty double y\nend_header\n" +
                          raw(1.0) + raw(2.0) + raw(std::nan("")) + raw(2.0));
   put(at("denormal.ply"), ply_head + "element vertex 2\nproperty double x\nproperty double y\nend_header\n" +
@@ -262,6 +373,33 @@ void make_catalogue_inputs(const std::filesystem::path& dir) {
                                       raw(std::uint32_t{4000000000}) + raw(std::uint32_t{32768}) +
                                           raw(std::uint32_t{24}) + std::string(64, 'x'),
                                       " compressor=\"vtkZLibDataCompressor\""));
+  {
+    // 400 point arrays at offset 0 of one zlib block (issue 27 #9): each passes the 1032:1 check of
+    // its own block, together they declare 800 MiB from 60 KB.
+    constexpr std::size_t points = std::size_t{1} << 18;
+    const std::string positions = gzipped_zeros(points * 24, MAX_WBITS),
+                      values = gzipped_zeros(points * 8, MAX_WBITS);
+    const auto block = [](std::size_t size, const std::string& packed) {
+      return raw(std::uint64_t{1}) + raw(std::uint64_t{size}) + raw(std::uint64_t{size}) +
+             raw(std::uint64_t{packed.size()}) + packed;
+    };
+    const std::string appended = block(points * 8, values) + block(points * 24, positions);
+    std::string arrays;
+    for (int a = 0; a < 400; ++a)
+      arrays += "<DataArray type=\"Float64\" Name=\"a" + std::to_string(a) +
+                "\" format=\"appended\" offset=\"0\"/>\n";
+    put(at("shared_block.vtu"),
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" byte_order=\"LittleEndian\" "
+        "header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\">\n<UnstructuredGrid>\n<Piece "
+        "NumberOfPoints=\"" +
+            std::to_string(points) + "\">\n<PointData>\n" + arrays +
+            "</PointData>\n<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+            "format=\"appended\" "
+            "offset=\"" +
+            std::to_string(block(points * 8, values).size()) +
+            "\"/>\n</Points>\n</Piece>\n</UnstructuredGrid>\n<AppendedData encoding=\"raw\">\n_" + appended +
+            "\n</AppendedData>\n</VTKFile>\n");
+  }
   put(at("bad_zlib.vtu"), vtu("NumberOfPoints=\"1\"", appended_points,
                               raw(std::uint32_t{1}) + raw(std::uint32_t{24}) + raw(std::uint32_t{24}) +
                                   raw(std::uint32_t{12}) + "not deflated",
@@ -330,6 +468,8 @@ void make_catalogue_inputs(const std::filesystem::path& dir) {
     put(at("cut.bgeo.gz"), gz.substr(0, gz.size() / 2));
   }
   put(at("bomb.bgeo.gz"), gzipped(std::string(std::size_t{32} << 20, '\0')));
+  // 1 GiB of zeros from about 1 MB (issue 27 #9: inflated whole, 1.07 GB, before the magic check).
+  put(at("bomb_1g.bgeo.gz"), gzipped_zeros(std::size_t{1} << 30));
   // npz.
   std::string xs, ys, zs;
   for (std::size_t i = 0; i < grid.size(); i += 3) {
@@ -346,6 +486,9 @@ void make_catalogue_inputs(const std::filesystem::path& dir) {
   put(at("bad_npy.npz"), stored_zip({{"x.npy", "not an array"}, {"y.npy", npy("<f8", "(1,)", raw(1.0))}}));
   put(at("shape.npz"), stored_zip({{"x.npy", npy("<f8", "(1099511627776,)", raw(1.0))}}));
   put(at("pickle.npz"), stored_zip({{"particles.npy", npy("|O", "()", "\x80\x03P0\n.")}}));
+  // Issue 27 #9 and #10: 4,000 keys naming one array; 300,000 'properties' keys (> 120 s once).
+  put(at("aliased.npz"), stored_zip({{"particles.npy", npy("|O", "()", pysph_pickle(4000, 0))}}));
+  put(at("many_keys.npz"), stored_zip({{"particles.npy", npy("|O", "()", pysph_pickle(0, 300000))}}));
   put(at("no_particles.npz"), stored_zip({{"readme.npy", npy("<i4", "()", raw(std::int32_t{1}))}}));
   // raw3f.
   {
