@@ -86,6 +86,9 @@ void run_detect(const DetectArgs& args) {
   // Under mpirun: one frame shared by the ranks, or frames handed out to them (cli/mpi_cli.hpp).
   const bool farm = mpi_ranks() > 1 && (to_dir || inputs.size() > 1);
   CollectionOutput collection(args.output_dir, frames, to_dir ? outputs : std::vector<fs::path>{});
+  std::vector<std::optional<long>> numbers;
+  for (const InputFrame& f : framed) numbers.push_back(f.index);
+  collection.number_frames(numbers);
   if (!collection.path().empty()) check_outputs(reads, {collection.path()}, "");
   if (args.normals)
     for (const auto& o : outputs) check_normals_output(o);

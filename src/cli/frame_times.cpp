@@ -107,15 +107,30 @@ void CollectionOutput::add(std::size_t frame, const fs::path& output, std::optio
   times_.push_back(time);
 }
 
+void CollectionOutput::number_frames(const std::vector<std::optional<long>>& numbers) {
+  numbers_.clear();
+  for (const std::optional<long>& n : numbers) {
+    if (!n) return numbers_.clear();
+    numbers_.push_back(*n);
+  }
+}
+
 std::string CollectionOutput::write() const {
   if (path_.empty() || files_.empty()) return "";
   bool all_timed = true;
   for (const auto& t : times_) all_timed = all_timed && t.has_value();
   std::vector<io::CollectionEntry> entries;
-  for (std::size_t f = 0; f < files_.size(); ++f)
-    entries.push_back({all_timed ? *times_[f] : static_cast<double>(frames_[f]), files_[f]});
+  const auto step = [&](std::size_t f) {
+    return static_cast<double>(numbers_.empty() ? static_cast<long>(frames_[f]) : numbers_[frames_[f]]);
+  };
+  for (std::size_t f = 0; f < files_.size(); ++f) entries.push_back({all_timed ? *times_[f] : step(f), files_[f]});
   io::write_collection(path_, entries);
   if (all_timed) return "";
+  if (!numbers_.empty())
+    return fmt::format(
+        "note: {}: not every frame carries a time (PySPH t, a VTK TimeValue, a .pvd input or --times), so the "
+        "collection numbers the frames by the numbers in their names ({} to {})",
+        path_.string(), numbers_[frames_.front()], numbers_[frames_.back()]);
   return fmt::format(
       "note: {}: not every frame carries a time (PySPH t, a VTK TimeValue, a .pvd input or --times), so the "
       "collection numbers the frames 0 to {} by their place in the input",

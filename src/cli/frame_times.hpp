@@ -35,6 +35,9 @@ class CollectionOutput {
   const std::filesystem::path& path() const { return path_; }
   // The output of input frame `frame` (0-based), with its time if it has one.
   void add(std::size_t frame, const std::filesystem::path& output, std::optional<double> time);
+  // Untimed frames of a pattern input (frame_{}.vtk) take the numbers in their names as steps
+  // (fluid_0, fluid_100 ... -> 0, 100 ...): one per input frame, all set, or the place in the input.
+  void number_frames(const std::vector<std::optional<long>>& numbers);
   // Writes the collection; returns a note for stderr when some frame had no time ("" otherwise).
   std::string write() const;
 
@@ -43,6 +46,7 @@ class CollectionOutput {
   std::vector<std::filesystem::path> files_;
   std::vector<std::optional<double>> times_;
   std::vector<std::size_t> frames_;
+  std::vector<long> numbers_;  // by input frame; empty: the place in the input
 };
 
 }  // namespace brink::cli

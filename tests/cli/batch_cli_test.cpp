@@ -121,6 +121,13 @@ TEST(BatchCli, PatternsTakeEveryNumberedFileAndSkipGaps) {
   r = dir.brink("detect d_{:04}.xyz -o e_{}.txt --rho 0.6 -q");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(dir.files_matching("e_"), (std::vector<std::string>{"e_1000.txt", "e_200.txt"}));
+  // Untimed frames are numbered in the .pvd by their names' numbers, gaps and all.
+  r = dir.brink("detect d_{}.xyz --output-dir series --output-format vtu --rho 0.6 -q");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string pvd = test::slurp(dir / "series/d.pvd");
+  for (const char* step : {"timestep=\"0\"", "timestep=\"100\"", "timestep=\"200\"", "timestep=\"1000\""})
+    EXPECT_NE(pvd.find(step), std::string::npos) << step << "\n" << pvd;
+  EXPECT_NE(r.err.find("by the numbers in their names (0 to 1000)"), std::string::npos) << r.err;
   // Two names for one number are refused, naming both.
   dir.write("d_07.xyz", xyz(frame(1)));
   dir.write("d_7.xyz", xyz(frame(1)));
