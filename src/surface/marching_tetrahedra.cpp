@@ -10,11 +10,15 @@
 
 #include "brink/error.hpp"
 #include "spatial/radix_sort.hpp"
+#include "surface/sliver_removal.hpp"
 
 namespace brink::surface {
 namespace {
 
 constexpr int E = BlockField::edge;
+// Edges shorter than this (in cells) are collapsed: the crossings that the level makes near one grid
+// vertex, which give slivers.
+constexpr double kShortEdge = 0.2;
 
 // The six tetrahedra of a cube, corners as bit sets (bit k: +1 along axis k), each listed with a
 // positive orientation: corner 0, then the path along axes a, b, c to corner 7 (odd permutations of
@@ -224,6 +228,7 @@ SurfaceMesh contour(const BlockField& field, double level, int threads) {
     const Vec<3> p = crossing_point(field, keys, unique[v], level);
     for (int k = 0; k < 3; ++k) mesh.vertices[3 * v + k] = p[k];
   }
+  remove_slivers(mesh, kShortEdge * field.spacing());
   return mesh;
 }
 

@@ -1,0 +1,343 @@
+#include "surface/sliver_removal.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <vector>
+
+#include "surface/mesh_measures.hpp"
+#include "surface/mesh_repair.hpp"
+
+namespace brink::surface {
+namespace {
+
+using P3 = std::array<double, 3>;
+
+P3 minus(const P3& a, const P3& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+double dot(const P3& a, const P3& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+double length(const P3& a) {
+  return std::sqrt(dot(a, a));
+}
+// Twice the area, along the right-hand normal.
+P3 normal(const P3& a, const P3& b, const P3& c) {
+  return cross(minus(b, a), minus(c, a));
+}
+// The smallest angle of triangle abc, in radians (0 for a degenerate one).
+double smallest_angle(const P3& a, const P3& b, const P3& c) {
+  const P3 n = normal(a, b, c);
+  const double area2 = length(n);
+  const P3 e[3] = {minus(b, a), minus(c, b), minus(a, c)};
+  double least = M_PI;
+  for (int k = 0; k < 3; ++k) {  // the corner between e[k] and -e[k - 1]
+    const P3& out = e[k];
+    const P3& in = e[(k + 2) % 3];
+    least = std::min(least, std::atan2(area2, -dot(out, in)));
+  }
+  return least;
+}
+
+// Normals of the new triangles must stay within this of the region's mean normal, and a flip's two
+// new triangles within kFlipPlanar of each other (both as cosines): the surface keeps its shape.
+constexpr double kCollapseFacing = 0.34;  // 70 degrees
+constexpr double kFlipPlanar = 0.94;      // 20 degrees
+// Flips are tried on triangles whose smallest angle is below this (radians).
+constexpr double kFlipBelow = 15.0 * M_PI / 180.0;
+constexpr int kRounds = 8;
+
+// A triangle mesh being edited: triangles die or change their vertices, and each vertex's list of
+// triangles is a superset (filtered when read): the initial lists in one array, and a list of its own
+// for a vertex once it gains a triangle.
+class EditMesh {
+ public:
+  explicit EditMesh(SurfaceMesh& mesh) : m_(mesh), alive_(mesh.triangle_count(), 1) {
+    const std::size_t nv = mesh.vertex_count();
+    begin_.assign(nv + 1, 0);
+    for (const std::uint32_t v : mesh.triangles) ++begin_[v + 1];
+    std::partial_sum(begin_.begin(), begin_.end(), begin_.begin());
+    incident_.resize(mesh.triangles.size());
+    std::vector<std::uint32_t> next(begin_.begin(), begin_.end() - 1);
+    for (std::uint32_t c = 0; c < mesh.triangles.size(); ++c) incident_[next[mesh.triangles[c]]++] = c / 3;
+    own_.assign(nv, kNone);
+  }
+
+  std::uint32_t* triangle(std::uint32_t t) { return &m_.triangles[3 * std::size_t(t)]; }
+  bool alive(std::uint32_t t) const { return alive_[t] != 0; }
+  void kill(std::uint32_t t) { alive_[t] = 0; }
+  P3 position(std::uint32_t v) const {
+    const double* p = &m_.vertices[3 * std::size_t(v)];
+    return {p[0], p[1], p[2]};
+  }
+  void move(std::uint32_t v, const P3& p) {
+    for (int k = 0; k < 3; ++k) m_.vertices[3 * std::size_t(v) + k] = p[k];
+  }
+  bool has(std::uint32_t t, std::uint32_t v) const {
+    const std::uint32_t* x = &m_.triangles[3 * std::size_t(t)];
+    return x[0] == v || x[1] == v || x[2] == v;
+  }
+  // The live triangles on v.
+  void triangles_of(std::uint32_t v, std::vector<std::uint32_t>& out) const {
+    out.clear();
+    auto add = [&](std::uint32_t t) {
+      if (alive_[t] && has(t, v)) out.push_back(t);
+    };
+    if (own_[v] == kNone)
+      for (std::uint32_t i = begin_[v]; i < begin_[v + 1]; ++i) add(incident_[i]);
+    else
+      for (const std::uint32_t t : lists_[own_[v]]) add(t);
+  }
+  void set_triangles(std::uint32_t v, const std::vector<std::uint32_t>& list) {
+    if (own_[v] == kNone) {
+      own_[v] = static_cast<std::uint32_t>(lists_.size());
+      lists_.emplace_back();
+    }
+    lists_[own_[v]] = list;
+  }
+  void add_triangle(std::uint32_t v, std::uint32_t t) {
+    std::vector<std::uint32_t> list;
+    triangles_of(v, list);
+    list.push_back(t);
+    set_triangles(v, list);
+  }
+  // The vertices joined to v by an edge, sorted.
+  void neighbours(std::uint32_t v, const std::vector<std::uint32_t>& around, std::vector<std::uint32_t>& out) {
+    out.clear();
+    for (const std::uint32_t t : around)
+      for (int k = 0; k < 3; ++k)
+        if (triangle(t)[k] != v) out.push_back(triangle(t)[k]);
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+  }
+  // The positions of t's corners with vertices a and b at p.
+  std::array<P3, 3> corners_with(std::uint32_t t, std::uint32_t a, std::uint32_t b, const P3& p) {
+    std::array<P3, 3> c;
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t v = triangle(t)[k];
+      c[k] = v == a || v == b ? p : position(v);
+    }
+    return c;
+  }
+  std::size_t triangle_count() const { return alive_.size(); }
+
+  // Drops the dead triangles.
+  void compact() {
+    std::vector<std::uint32_t> out;
+    out.reserve(m_.triangles.size());
+    for (std::uint32_t t = 0; t < alive_.size(); ++t)
+      if (alive_[t]) out.insert(out.end(), triangle(t), triangle(t) + 3);
+    m_.triangles.swap(out);
+  }
+
+ private:
+  static constexpr std::uint32_t kNone = UINT32_MAX;
+  SurfaceMesh& m_;
+  std::vector<std::uint8_t> alive_;
+  std::vector<std::uint32_t> begin_, incident_, own_;
+  std::vector<std::vector<std::uint32_t>> lists_;
+};
+
+class Remover {
+ public:
+  explicit Remover(SurfaceMesh& mesh) : e_(mesh) {}
+
+  // Collapses edge uv at its midpoint when that keeps the surface a closed manifold facing the same way.
+  bool collapse(std::uint32_t u, std::uint32_t v) {
+    e_.triangles_of(u, tu_);
+    e_.triangles_of(v, tv_);
+    std::uint32_t shared[2], count = 0;
+    for (const std::uint32_t t : tu_)
+      if (e_.has(t, v)) {
+        if (count == 2) return false;
+        shared[count++] = t;
+      }
+    if (count != 2) return false;
+    const std::uint32_t a = third(shared[0], u, v), b = third(shared[1], u, v);
+    if (a == b) return false;
+    // The link condition: u and v have no common neighbour but a and b (else a handle or a fin closes).
+    e_.neighbours(u, tu_, nu_);
+    e_.neighbours(v, tv_, nv_);
+    std::size_t common = 0;
+    for (std::size_t i = 0, j = 0; i < nu_.size() && j < nv_.size();) {
+      if (nu_[i] == nv_[j])
+        ++common, ++i, ++j;
+      else if (nu_[i] < nv_[j])
+        ++i;
+      else
+        ++j;
+    }
+    if (common != 2 || nu_.size() + nv_.size() < 7) return false;  // the merged vertex keeps 3 neighbours
+    for (const std::uint32_t apex : {a, b}) {                        // each apex loses one
+      e_.triangles_of(apex, ta_);
+      if (ta_.size() < 4) return false;
+    }
+    const P3 pu = e_.position(u), pv = e_.position(v);
+    const P3 p = {(pu[0] + pv[0]) / 2, (pu[1] + pv[1]) / 2, (pu[2] + pv[2]) / 2};
+    // The star's mean normal (area weighted), then every remaining triangle's new one against it.
+    P3 mean = {0, 0, 0};
+    merged_.clear();
+    for (const std::vector<std::uint32_t>* list : {&tu_, &tv_})
+      for (const std::uint32_t t : *list) {
+        if (list == &tv_ && e_.has(t, u)) continue;  // counted with u's
+        const P3 n = normal(e_.position(e_.triangle(t)[0]), e_.position(e_.triangle(t)[1]),
+                            e_.position(e_.triangle(t)[2]));
+        for (int k = 0; k < 3; ++k) mean[k] += n[k];
+        if (t != shared[0] && t != shared[1]) merged_.push_back(t);
+      }
+    const double mean_length = length(mean);
+    for (const std::uint32_t t : merged_) {
+      const auto c = e_.corners_with(t, u, v, p);
+      const P3 n = normal(c[0], c[1], c[2]);
+      const double l = length(n);
+      if (!(l > 0.0) || dot(n, mean) <= kCollapseFacing * l * mean_length) return false;
+      if (smallest_angle(c[0], c[1], c[2]) <= 0.0) return false;
+    }
+    e_.move(u, p);
+    for (const std::uint32_t t : tv_)
+      for (int k = 0; k < 3; ++k)
+        if (e_.triangle(t)[k] == v) e_.triangle(t)[k] = u;
+    e_.kill(shared[0]);
+    e_.kill(shared[1]);
+    e_.set_triangles(u, merged_);
+    return true;
+  }
+
+  // Flips the edge from corner k of triangle t1 to the next corner when that raises the pair's
+  // smallest angle and keeps them facing the same way, nearly in one plane.
+  bool flip(std::uint32_t t1, int k) {
+    const std::uint32_t u = e_.triangle(t1)[k], v = e_.triangle(t1)[(k + 1) % 3], a = e_.triangle(t1)[(k + 2) % 3];
+    e_.triangles_of(u, tu_);
+    std::uint32_t t2 = UINT32_MAX;
+    for (const std::uint32_t t : tu_)
+      if (t != t1 && e_.has(t, v)) {
+        if (t2 != UINT32_MAX) return false;
+        t2 = t;
+      }
+    if (t2 == UINT32_MAX) return false;
+    const std::uint32_t b = third(t2, u, v);
+    if (a == b || tu_.size() < 4) return false;
+    e_.triangles_of(v, tv_);
+    if (tv_.size() < 4) return false;
+    e_.triangles_of(a, ta_);
+    e_.neighbours(a, ta_, nu_);
+    if (std::binary_search(nu_.begin(), nu_.end(), b)) return false;  // the new edge exists already
+    const P3 pu = e_.position(u), pv = e_.position(v), pa = e_.position(a), pb = e_.position(b);
+    const double before = std::min(smallest_angle(pu, pv, pa), smallest_angle(pv, pu, pb));
+    const double after = std::min(smallest_angle(pa, pu, pb), smallest_angle(pb, pv, pa));
+    if (!(after > before)) return false;
+    const P3 n1 = normal(pa, pu, pb), n2 = normal(pb, pv, pa);
+    const P3 o1 = normal(pu, pv, pa), o2 = normal(pv, pu, pb);
+    const P3 mean = {o1[0] + o2[0], o1[1] + o2[1], o1[2] + o2[2]};
+    const double l1 = length(n1), l2 = length(n2);
+    if (dot(n1, mean) <= 0.0 || dot(n2, mean) <= 0.0 || dot(n1, n2) < kFlipPlanar * l1 * l2) return false;
+    std::uint32_t* x = e_.triangle(t1);
+    x[0] = a, x[1] = u, x[2] = b;
+    std::uint32_t* y = e_.triangle(t2);
+    y[0] = b, y[1] = v, y[2] = a;
+    e_.add_triangle(a, t2);
+    e_.add_triangle(b, t1);
+    return true;
+  }
+
+  std::size_t collapse_short(double short_edge) {
+    std::size_t total = 0;
+    const double limit = short_edge * short_edge;
+    struct Candidate {
+      double length2;
+      std::uint32_t u, v;
+    };
+    std::vector<Candidate> candidates;
+    for (int round = 0; round < kRounds; ++round) {
+      candidates.clear();
+      for (std::uint32_t t = 0; t < e_.triangle_count(); ++t) {
+        if (!e_.alive(t)) continue;
+        for (int k = 0; k < 3; ++k) {
+          const std::uint32_t u = e_.triangle(t)[k], v = e_.triangle(t)[(k + 1) % 3];
+          if (u > v) continue;  // each edge once: its other half runs v -> u
+          const P3 d = minus(e_.position(u), e_.position(v));
+          if (dot(d, d) < limit) candidates.push_back({dot(d, d), u, v});
+        }
+      }
+      std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+        return a.length2 != b.length2 ? a.length2 < b.length2 : std::pair(a.u, a.v) < std::pair(b.u, b.v);
+      });
+      std::size_t done = 0;
+      for (const Candidate& c : candidates) {
+        const P3 d = minus(e_.position(c.u), e_.position(c.v));
+        if (dot(d, d) < limit && collapse(c.u, c.v)) ++done;
+      }
+      total += done;
+      if (done == 0) break;
+    }
+    return total;
+  }
+
+  std::size_t flip_caps() {
+    std::size_t total = 0;
+    struct Candidate {
+      double angle;
+      std::uint32_t t;
+    };
+    std::vector<Candidate> candidates;
+    for (int round = 0; round < kRounds; ++round) {
+      candidates.clear();
+      for (std::uint32_t t = 0; t < e_.triangle_count(); ++t) {
+        if (!e_.alive(t)) continue;
+        const std::uint32_t* x = e_.triangle(t);
+        const double angle = smallest_angle(e_.position(x[0]), e_.position(x[1]), e_.position(x[2]));
+        if (angle < kFlipBelow) candidates.push_back({angle, t});
+      }
+      std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+        return a.angle != b.angle ? a.angle < b.angle : a.t < b.t;
+      });
+      std::size_t done = 0;
+      for (const Candidate& c : candidates) {
+        if (!e_.alive(c.t)) continue;
+        // The longest edge (opposite the largest angle), then the others.
+        const std::uint32_t* x = e_.triangle(c.t);
+        std::array<int, 3> order = {0, 1, 2};
+        std::array<double, 3> len;
+        for (int k = 0; k < 3; ++k) len[k] = length(minus(e_.position(x[k]), e_.position(x[(k + 1) % 3])));
+        std::sort(order.begin(), order.end(), [&](int a, int b) { return len[a] > len[b]; });
+        for (const int k : order)
+          if (flip(c.t, k)) {
+            ++done;
+            break;
+          }
+      }
+      total += done;
+      if (done == 0) break;
+    }
+    return total;
+  }
+
+  void finish() { e_.compact(); }
+
+ private:
+  std::uint32_t third(std::uint32_t t, std::uint32_t u, std::uint32_t v) {
+    const std::uint32_t* x = e_.triangle(t);
+    return x[0] != u && x[0] != v ? x[0] : x[1] != u && x[1] != v ? x[1] : x[2];
+  }
+
+  EditMesh e_;
+  std::vector<std::uint32_t> tu_, tv_, ta_, nu_, nv_, merged_;
+};
+
+}  // namespace
+
+SliverStats remove_slivers(SurfaceMesh& mesh, double short_edge) {
+  SliverStats stats;
+  if (mesh.triangles.empty()) return stats;
+  Remover remover(mesh);
+  stats.collapsed = remover.collapse_short(short_edge);
+  stats.flipped = remover.flip_caps();
+  remover.finish();
+  remove_unused_vertices(mesh);
+  return stats;
+}
+
+}  // namespace brink::surface
