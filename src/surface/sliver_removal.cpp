@@ -21,6 +21,10 @@ P3 minus(const P3& a, const P3& b) {
 double dot(const P3& a, const P3& b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
+double squared(const P3& a, const P3& b) {
+  const P3 d = minus(a, b);
+  return dot(d, d);
+}
 double length(const P3& a) {
   return std::sqrt(dot(a, a));
 }
@@ -28,26 +32,30 @@ double length(const P3& a) {
 P3 normal(const P3& a, const P3& b, const P3& c) {
   return cross(minus(b, a), minus(c, a));
 }
-// The smallest angle of triangle abc, in radians (0 for a degenerate one).
-double smallest_angle(const P3& a, const P3& b, const P3& c) {
+// The smallest and largest angles of triangle abc, in radians (0 and pi for a degenerate one).
+std::pair<double, double> extreme_angles(const P3& a, const P3& b, const P3& c) {
   const P3 n = normal(a, b, c);
   const double area2 = length(n);
   const P3 e[3] = {minus(b, a), minus(c, b), minus(a, c)};
-  double least = M_PI;
+  double least = M_PI, most = 0.0;
   for (int k = 0; k < 3; ++k) {  // the corner between e[k] and -e[k - 1]
-    const P3& out = e[k];
-    const P3& in = e[(k + 2) % 3];
-    least = std::min(least, std::atan2(area2, -dot(out, in)));
+    const double angle = std::atan2(area2, -dot(e[k], e[(k + 2) % 3]));
+    least = std::min(least, angle), most = std::max(most, angle);
   }
-  return least;
+  return {least, most};
+}
+double smallest_angle(const P3& a, const P3& b, const P3& c) {
+  return extreme_angles(a, b, c).first;
 }
 
 // Normals of the new triangles must stay within this of the region's mean normal, and a flip's two
 // new triangles within kFlipPlanar of each other (both as cosines): the surface keeps its shape.
 constexpr double kCollapseFacing = 0.34;  // 70 degrees
-constexpr double kFlipPlanar = 0.94;      // 20 degrees
-// Flips are tried on triangles whose smallest angle is below this (radians).
-constexpr double kFlipBelow = 15.0 * M_PI / 180.0;
+constexpr double kCollapseTurn = 0.5;     // or turned by less than 60 degrees
+constexpr double kFlipPlanar = 0.766;      // 40 degrees
+// Flips are tried on triangles whose smallest angle is below kFlipBelow or whose largest is above
+// kFlipAbove (radians): slivers, and the caps that would turn over when a neighbouring edge collapses.
+constexpr double kFlipBelow = 15.0 * M_PI / 180.0, kFlipAbove = 120.0 * M_PI / 180.0;
 constexpr int kRounds = 8;
 
 // A triangle mesh being edited: triangles die or change their vertices, and each vertex's list of
@@ -175,8 +183,6 @@ class Remover {
       e_.triangles_of(apex, ta_);
       if (ta_.size() < 4) return false;
     }
-    const P3 pu = e_.position(u), pv = e_.position(v);
-    const P3 p = {(pu[0] + pv[0]) / 2, (pu[1] + pv[1]) / 2, (pu[2] + pv[2]) / 2};
     // The star's mean normal (area weighted), then every remaining triangle's new one against it.
     P3 mean = {0, 0, 0};
     merged_.clear();
@@ -189,12 +195,36 @@ class Remover {
         if (t != shared[0] && t != shared[1]) merged_.push_back(t);
       }
     const double mean_length = length(mean);
-    for (const std::uint32_t t : merged_) {
-      const auto c = e_.corners_with(t, u, v, p);
-      const P3 n = normal(c[0], c[1], c[2]);
-      const double l = length(n);
-      if (!(l > 0.0) || dot(n, mean) <= kCollapseFacing * l * mean_length) return false;
-      if (smallest_angle(c[0], c[1], c[2]) <= 0.0) return false;
+    auto keeps_facing = [&](const P3& p) {
+      for (const std::uint32_t t : merged_) {
+        const auto c = e_.corners_with(t, u, v, p);
+        const P3 n = normal(c[0], c[1], c[2]);
+        const double l = length(n);
+        // A triangle that is itself a sliver (an edge to collapse next) has no direction to keep.
+        const bool sliver = std::min({squared(c[0], c[1]), squared(c[1], c[2]), squared(c[2], c[0])}) < limit_;
+        if (sliver) continue;
+        if (!(l > 0.0)) return false;
+        // Facing the star's way, or at least not less than before (a crease's steep triangle) and
+        // not turned over, or turned little.
+        const std::uint32_t* x = e_.triangle(t);
+        const P3 before = normal(e_.position(x[0]), e_.position(x[1]), e_.position(x[2]));
+        const double facing = dot(n, mean) / (l * mean_length);
+        const double was = dot(before, mean) / (length(before) * mean_length);
+        const bool kept = dot(n, before) > kCollapseTurn * l * length(before);
+        if (!(facing > kCollapseFacing || (facing >= was && dot(n, before) > 0.0) || kept)) return false;
+      }
+      return true;
+    };
+    // The midpoint, else either end: a vertex of a sliver's fan may have to stay where it is.
+    const P3 pu = e_.position(u), pv = e_.position(v);
+    P3 p = {(pu[0] + pv[0]) / 2, (pu[1] + pv[1]) / 2, (pu[2] + pv[2]) / 2};
+    if (!keeps_facing(p)) {
+      if (keeps_facing(pu))
+        p = pu;
+      else if (keeps_facing(pv))
+        p = pv;
+      else
+        return false;
     }
     e_.move(u, p);
     for (const std::uint32_t t : tv_)
@@ -246,6 +276,7 @@ class Remover {
   std::size_t collapse_short(double short_edge) {
     std::size_t total = 0;
     const double limit = short_edge * short_edge;
+    limit_ = limit;
     struct Candidate {
       double length2;
       std::uint32_t u, v;
@@ -288,8 +319,8 @@ class Remover {
       for (std::uint32_t t = 0; t < e_.triangle_count(); ++t) {
         if (!e_.alive(t)) continue;
         const std::uint32_t* x = e_.triangle(t);
-        const double angle = smallest_angle(e_.position(x[0]), e_.position(x[1]), e_.position(x[2]));
-        if (angle < kFlipBelow) candidates.push_back({angle, t});
+        const auto [angle, largest] = extreme_angles(e_.position(x[0]), e_.position(x[1]), e_.position(x[2]));
+        if (angle < kFlipBelow || largest > kFlipAbove) candidates.push_back({angle, t});
       }
       std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
         return a.angle != b.angle ? a.angle < b.angle : a.t < b.t;
@@ -324,6 +355,7 @@ class Remover {
   }
 
   EditMesh e_;
+  double limit_ = 0.0;  // squared length of the edges to collapse
   std::vector<std::uint32_t> tu_, tv_, ta_, nu_, nv_, merged_;
 };
 
@@ -333,8 +365,12 @@ SliverStats remove_slivers(SurfaceMesh& mesh, double short_edge) {
   SliverStats stats;
   if (mesh.triangles.empty()) return stats;
   Remover remover(mesh);
-  stats.collapsed = remover.collapse_short(short_edge);
-  stats.flipped = remover.flip_caps();
+  // Flips can free a collapse that would have turned a triangle over, and the reverse.
+  for (int pass = 0; pass < 3; ++pass) {
+    const std::size_t collapsed = remover.collapse_short(short_edge), flipped = remover.flip_caps();
+    stats.collapsed += collapsed, stats.flipped += flipped;
+    if (collapsed == 0 || flipped == 0) break;
+  }
   remover.finish();
   remove_unused_vertices(mesh);
   return stats;
