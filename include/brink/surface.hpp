@@ -137,6 +137,19 @@ struct MeshTopology {
   long long euler_characteristic = 0;     // V - E + F: 2 per sphere-like closed component
   double volume = 0.0;                    // signed enclosed volume (divergence theorem)
   double area = 0.0;
+  // Triangle quality, over the triangles without a repeated vertex (0 and 0 for a mesh without any):
+  double min_angle_degrees = 0.0;    // the smallest angle of any triangle
+  double shortest_edge_ratio = 0.0;  // the shortest edge over the median edge
+  // Three distinct vertices on one line (CGAL's exact test): no normal; CGAL's and Open3D's queries
+  // (distances, rays, self-intersection) fail or misreport on them.
+  std::size_t zero_area_triangles = 0;
+  // Smallest angle under 1 degree: slivers, which Open3D's inexact test takes for intersections.
+  std::size_t near_degenerate_triangles = 0;
+  // Pairs of triangles that meet other than in their shared vertices or edge (CGAL's exact
+  // self_intersections, zero-area triangles left out); -1: not checked (InspectOptions, or triangles
+  // that do not form a polygon mesh CGAL can build: an edge on more than two triangles, a non-manifold
+  // vertex).
+  long long self_intersecting_pairs = -1;
 
   bool edge_manifold() const { return non_manifold_edges == 0; }
   // Watertight: every edge on exactly two triangles that run along it in opposite directions.
@@ -145,9 +158,21 @@ struct MeshTopology {
            degenerate_triangles == 0;
   }
   bool manifold() const { return closed() && non_manifold_vertices == 0; }
+  // What Open3D's is_watertight() and CGAL's checks accept: manifold, no zero-area triangle, no
+  // self-intersection (checked and none found).
+  bool watertight() const {
+    return manifold() && zero_area_triangles == 0 && self_intersecting_pairs == 0;
+  }
 };
 
-// Throws InputError when a triangle names a vertex that does not exist.
-MeshTopology inspect_mesh(const SurfaceMesh& mesh);
+struct InspectOptions {
+  // Run CGAL's exact self-intersection test (MeshTopology::self_intersecting_pairs): about 9 us per
+  // triangle on this 2-core machine, longer than the band surface itself takes.
+  bool self_intersections = true;
+};
+
+// The topology, volume, area and triangle quality of a mesh. Throws InputError when a triangle names
+// a vertex that does not exist.
+MeshTopology inspect_mesh(const SurfaceMesh& mesh, const InspectOptions& options = {});
 
 }  // namespace brink

@@ -496,14 +496,20 @@ def _mesh_arrays(mesh, triangles):
     return mesh, triangles
 
 
-def inspect_mesh(mesh, triangles=None):
+def inspect_mesh(mesh, triangles=None, self_intersections=True):
     """What a triangle mesh is, checked on its half-edges: a dict of vertices, triangles, edges,
-    boundary_edges, non_manifold_edges, misoriented_edges, non_manifold_vertices, degenerate_triangles,
-    components, euler_characteristic, volume (signed, enclosed), area, closed and manifold.
+    boundary_edges, non_manifold_edges, misoriented_edges, non_manifold_vertices, degenerate_triangles
+    (a repeated vertex), components, euler_characteristic, volume (signed, enclosed), area, closed and
+    manifold; and what Open3D's and CGAL's checks would flag: min_angle_degrees, shortest_edge_ratio
+    (shortest over median edge), zero_area_triangles (three distinct vertices on one line, CGAL's exact
+    test), near_degenerate_triangles (smallest angle under 1 degree), self_intersecting_pairs (CGAL's
+    exact test, about 9 us per triangle; None with self_intersections=False or when the triangles do
+    not form a manifold mesh CGAL can build) and watertight (manifold, no zero-area triangle, no
+    self-intersection found: what Open3D's is_watertight() asks).
 
     Takes a brink.Mesh, or vertices (V, 3) and triangles (T, 3). Raises brink.InputError (ValueError)
     when a triangle names a vertex that does not exist."""
-    return _brink.inspect_mesh(*_mesh_arrays(mesh, triangles))
+    return _brink.inspect_mesh(*_mesh_arrays(mesh, triangles), bool(self_intersections))
 
 
 def write_mesh(path, mesh, triangles=None, format=None):

@@ -166,8 +166,9 @@ Attributes:
 
   m.def(
       "inspect_mesh",
-      [](py::handle vertices, py::handle triangles) {
-        const MeshTopology t = inspect_mesh(mesh_of(vertices, triangles));
+      [](py::handle vertices, py::handle triangles, bool self_intersections) {
+        const MeshTopology t =
+            inspect_mesh(mesh_of(vertices, triangles), {.self_intersections = self_intersections});
         py::dict d;
         d["vertices"] = t.vertices;
         d["triangles"] = t.triangles;
@@ -183,9 +184,19 @@ Attributes:
         d["area"] = t.area;
         d["closed"] = t.closed();
         d["manifold"] = t.manifold();
+        d["min_angle_degrees"] = t.min_angle_degrees;
+        d["shortest_edge_ratio"] = t.shortest_edge_ratio;
+        d["zero_area_triangles"] = t.zero_area_triangles;
+        d["near_degenerate_triangles"] = t.near_degenerate_triangles;
+        if (t.self_intersecting_pairs >= 0)
+          d["self_intersecting_pairs"] = t.self_intersecting_pairs;
+        else
+          d["self_intersecting_pairs"] = py::none();  // not asked for, or not a polygon mesh
+        d["watertight"] = t.watertight();
         return d;
       },
-      py::arg("vertices"), py::arg("triangles"), "Topology of a triangle mesh; see brink.inspect_mesh.");
+      py::arg("vertices"), py::arg("triangles"), py::arg("self_intersections"),
+      "Topology of a triangle mesh; see brink.inspect_mesh.");
 
   m.def(
       "write_mesh",

@@ -21,6 +21,7 @@
 #include "cli/commands.hpp"
 #include "cli/common_options.hpp"
 #include "cli/frame_patterns.hpp"
+#include "cli/mesh_quality_summary.hpp"
 #include "cli/mpi_cli.hpp"
 #include "cli/paths.hpp"
 #include "cli/progress.hpp"
@@ -48,6 +49,7 @@ struct ReconstructArgs {
   double band = 0.0;    // units of rho; 0: SurfaceOptions' default
   bool quiet = false;
   bool keep_going = false;
+  bool check_mesh = false;
   bool output_format_given = false;
   std::string frames;
   CommonArgs common;
@@ -145,11 +147,12 @@ FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& inp
     return m;
   });
   io::write_mesh(output, mesh);
-  const MeshTopology t = inspect_mesh(mesh);
-  show(fmt::format("{}: {} particles, {}; {} triangles, {}, {} component{}, volume {:.6g}; {:.3f} s -> {}",
+  const MeshTopology t = inspect_mesh(mesh, {.self_intersections = args.check_mesh});
+  show(fmt::format("{}: {} particles, {}; {} triangles, {}, {} component{}, volume {:.6g}; {}; {:.3f} s -> {}",
                    input, data.size(), detail, t.triangles,
                    t.manifold() ? "closed manifold" : (t.closed() ? "closed" : "NOT closed"), t.components,
-                   t.components == 1 ? "" : "s", t.volume, seconds_since(start), output.string()));
+                   t.components == 1 ? "" : "s", t.volume, triangle_quality(t), seconds_since(start),
+                   output.string()));
   if (!colorfield) warn_boundary_fraction(input, boundary, data.size(), surface.rho);
   return {data.size(), boundary};
 }
@@ -255,6 +258,8 @@ void register_reconstruct(CLI::App& app) {
   add_curve_options(cmd, args->curve);
   add_common_options(cmd, args->common);
   cmd->add_flag("-q,--quiet", args->quiet, "No per-frame summary");
+  cmd->add_flag("--check-mesh", args->check_mesh,
+                "Also count self-intersecting triangle pairs in the summary (CGAL's exact test; slower)");
   cmd->callback([args] { run_reconstruct(*args); });
 }
 

@@ -1,4 +1,5 @@
-// inspect_mesh(): the half-edge check of a triangle mesh (closed, manifold, components, volume).
+// inspect_mesh(): the half-edge check of a triangle mesh (closed, manifold, components, volume), and
+// its triangles' quality (triangle_quality.hpp).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 #include "brink/surface.hpp"
 #include "surface/edges.hpp"
 #include "surface/mesh_measures.hpp"
+#include "surface/triangle_quality.hpp"
 #include "surface/union_find.hpp"
 
 namespace brink {
@@ -16,7 +18,7 @@ using surface::EdgeTable;
 using surface::HalfEdge;
 using surface::UnionFind;
 
-MeshTopology inspect_mesh(const SurfaceMesh& mesh) {
+MeshTopology inspect_mesh(const SurfaceMesh& mesh, const InspectOptions& options) {
   const std::size_t nv = mesh.vertex_count();
   if (mesh.triangles.size() % 3 != 0)
     throw InputError(
@@ -73,6 +75,8 @@ MeshTopology inspect_mesh(const SurfaceMesh& mesh) {
                              static_cast<long long>(nt - top.degenerate_triangles);
   top.volume = surface::signed_volume(mesh);
   top.area = surface::area(mesh);
+  surface::measure_triangles(mesh, top);
+  if (options.self_intersections) top.self_intersecting_pairs = surface::self_intersecting_pairs(mesh);
   return top;
 }
 
