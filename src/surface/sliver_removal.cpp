@@ -56,6 +56,9 @@ constexpr double kFlipPlanar = 0.766;      // 40 degrees
 // Flips are tried on triangles whose smallest angle is below kFlipBelow or whose largest is above
 // kFlipAbove (radians): slivers, and the caps that would turn over when a neighbouring edge collapses.
 constexpr double kFlipBelow = 15.0 * M_PI / 180.0, kFlipAbove = 120.0 * M_PI / 180.0;
+// A needle: a triangle whose smallest angle is below this (radians); its shortest edge is collapsed
+// up to remove_slivers' needle_edge.
+constexpr double kNeedle = 6.0 * M_PI / 180.0;
 constexpr int kRounds = 8;
 
 // A triangle mesh being edited: triangles die or change their vertices, and each vertex's list of
@@ -151,7 +154,7 @@ class EditMesh {
 
 class Remover {
  public:
-  explicit Remover(SurfaceMesh& mesh) : e_(mesh) {}
+  Remover(SurfaceMesh& mesh, const SliverOptions& options) : e_(mesh), options_(options) {}
 
   // Collapses edge uv at its midpoint when that keeps the surface a closed manifold facing the same way.
   bool collapse(std::uint32_t u, std::uint32_t v) {
@@ -195,7 +198,9 @@ class Remover {
         if (t != shared[0] && t != shared[1]) merged_.push_back(t);
       }
     const double mean_length = length(mean);
-    auto keeps_facing = [&](const P3& p) {
+    const P3 pu = e_.position(u), pv = e_.position(v);
+    const bool needle = squared(pu, pv) >= limit_;
+    auto acceptable = [&](const P3& p) {
       for (const std::uint32_t t : merged_) {
         const auto c = e_.corners_with(t, u, v, p);
         const P3 n = normal(c[0], c[1], c[2]);
@@ -212,17 +217,21 @@ class Remover {
         const double was = dot(before, mean) / (length(before) * mean_length);
         const bool kept = dot(n, before) > kCollapseTurn * l * length(before);
         if (!(facing > kCollapseFacing || (facing >= was && dot(n, before) > 0.0) || kept)) return false;
+        // A needle's edge: the surface stays within max_offset of where both ends were. (A short
+        // edge moves it by less than its length.)
+        if (needle)
+          for (const P3& q : {pu, pv})
+            if (std::abs(dot(minus(q, p), n)) > options_.max_offset * l) return false;
       }
       return true;
     };
-    // The midpoint, else either end: a vertex of a sliver's fan may have to stay where it is.
-    const P3 pu = e_.position(u), pv = e_.position(v);
-    P3 p = {(pu[0] + pv[0]) / 2, (pu[1] + pv[1]) / 2, (pu[2] + pv[2]) / 2};
-    if (!keeps_facing(p)) {
-      if (keeps_facing(pu))
-        p = pu;
-      else if (keeps_facing(pv))
+    // One end, else the other, else the midpoint: the ends lie on the contoured surface.
+    P3 p = pu;
+    if (!acceptable(p)) {
+      if (acceptable(pv))
         p = pv;
+      else if (acceptable(P3{(pu[0] + pv[0]) / 2, (pu[1] + pv[1]) / 2, (pu[2] + pv[2]) / 2}))
+        p = {(pu[0] + pv[0]) / 2, (pu[1] + pv[1]) / 2, (pu[2] + pv[2]) / 2};
       else
         return false;
     }
@@ -273,34 +282,41 @@ class Remover {
     return true;
   }
 
-  std::size_t collapse_short(double short_edge) {
+  // Collapses the edges shorter than short_edge, and the shortest edge of each needle (smallest angle
+  // under kNeedle) when shorter than needle_edge, shortest first.
+  std::size_t collapse_short(double short_edge, double needle_edge) {
     std::size_t total = 0;
-    const double limit = short_edge * short_edge;
+    const double limit = short_edge * short_edge, needle = needle_edge * needle_edge;
     limit_ = limit;
     struct Candidate {
       double length2;
       std::uint32_t u, v;
+      bool operator<(const Candidate& o) const {
+        return length2 != o.length2 ? length2 < o.length2 : std::pair(u, v) < std::pair(o.u, o.v);
+      }
+      bool operator==(const Candidate& o) const { return u == o.u && v == o.v; }
     };
     std::vector<Candidate> candidates;
     for (int round = 0; round < kRounds; ++round) {
       candidates.clear();
       for (std::uint32_t t = 0; t < e_.triangle_count(); ++t) {
         if (!e_.alive(t)) continue;
+        const std::uint32_t* x = e_.triangle(t);
+        std::array<double, 3> l2;
         for (int k = 0; k < 3; ++k) {
-          const std::uint32_t u = e_.triangle(t)[k], v = e_.triangle(t)[(k + 1) % 3];
-          if (u > v) continue;  // each edge once: its other half runs v -> u
-          const P3 d = minus(e_.position(u), e_.position(v));
-          if (dot(d, d) < limit) candidates.push_back({dot(d, d), u, v});
+          l2[k] = squared(e_.position(x[k]), e_.position(x[(k + 1) % 3]));
+          if (x[k] < x[(k + 1) % 3] && l2[k] < limit) candidates.push_back({l2[k], x[k], x[(k + 1) % 3]});
         }
+        const int k = static_cast<int>(std::min_element(l2.begin(), l2.end()) - l2.begin());
+        if (l2[k] >= limit && l2[k] < needle &&
+            smallest_angle(e_.position(x[0]), e_.position(x[1]), e_.position(x[2])) < kNeedle)
+          candidates.push_back({l2[k], std::min(x[k], x[(k + 1) % 3]), std::max(x[k], x[(k + 1) % 3])});
       }
-      std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
-        return a.length2 != b.length2 ? a.length2 < b.length2 : std::pair(a.u, a.v) < std::pair(b.u, b.v);
-      });
+      std::sort(candidates.begin(), candidates.end());
+      candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
       std::size_t done = 0;
-      for (const Candidate& c : candidates) {
-        const P3 d = minus(e_.position(c.u), e_.position(c.v));
-        if (dot(d, d) < limit && collapse(c.u, c.v)) ++done;
-      }
+      for (const Candidate& c : candidates)
+        if (squared(e_.position(c.u), e_.position(c.v)) < needle && collapse(c.u, c.v)) ++done;
       total += done;
       if (done == 0) break;
     }
@@ -355,19 +371,20 @@ class Remover {
   }
 
   EditMesh e_;
+  SliverOptions options_;
   double limit_ = 0.0;  // squared length of the edges to collapse
   std::vector<std::uint32_t> tu_, tv_, ta_, nu_, nv_, merged_;
 };
 
 }  // namespace
 
-SliverStats remove_slivers(SurfaceMesh& mesh, double short_edge) {
+SliverStats remove_slivers(SurfaceMesh& mesh, const SliverOptions& options) {
   SliverStats stats;
   if (mesh.triangles.empty()) return stats;
-  Remover remover(mesh);
+  Remover remover(mesh, options);
   // Flips can free a collapse that would have turned a triangle over, and the reverse.
   for (int pass = 0; pass < 3; ++pass) {
-    const std::size_t collapsed = remover.collapse_short(short_edge), flipped = remover.flip_caps();
+    const std::size_t collapsed = remover.collapse_short(options.short_edge, std::max(options.short_edge, options.needle_edge)), flipped = remover.flip_caps();
     stats.collapsed += collapsed, stats.flipped += flipped;
     if (collapsed == 0 || flipped == 0) break;
   }

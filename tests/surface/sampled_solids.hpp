@@ -1,5 +1,5 @@
 // Particle volumes whose surface is known exactly, with their boundary particles flagged: balls (with
-// a spherical cavity or not) whose boundary particles lie on the spheres, and lattice boxes.
+// a spherical cavity or not) whose boundary particles lie on the spheres, a torus, and lattice boxes.
 #pragma once
 
 #include <cmath>
@@ -44,6 +44,33 @@ inline Solid sampled_ball(double r, double hole = 0.0) {
         const double x = i + jitter(rng), y = j + jitter(rng), z = k + jitter(rng);
         const double d = std::sqrt(x * x + y * y + z * z);
         if (d < r - 0.5 && (hole <= 0.0 || d > hole + 0.5)) s.add(x, y, z, false);
+      }
+  return s;
+}
+
+// The solid torus of tube radius r around the circle of radius big in the xy plane: boundary
+// particles on its surface at spacing about 1 (rings of the tube; closer on the inner side), interior a unit lattice jittered
+// by +-0.25 at least half a spacing inside.
+inline Solid sampled_torus(double big, double r) {
+  Solid s;
+  const int around = static_cast<int>(std::round(2.0 * M_PI * big));
+  const int rings = static_cast<int>(std::round(2.0 * M_PI * r));
+  for (int i = 0; i < around; ++i)
+    for (int j = 0; j < rings; ++j) {
+      // Each ring turned by half a step from the last, so that the points do not line up.
+      const double u = 2.0 * M_PI * i / around, v = 2.0 * M_PI * (j + 0.5 * (i % 2)) / rings;
+      const double radial = big + r * std::cos(v);  // closer on the inner side
+      s.add(radial * std::cos(u), radial * std::sin(u), r * std::sin(v), true);
+    }
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> jitter(-0.25, 0.25);
+  const int m = static_cast<int>(std::ceil(big + r));
+  for (int i = -m; i <= m; ++i)
+    for (int j = -m; j <= m; ++j)
+      for (int k = -m; k <= m; ++k) {
+        const double x = i + jitter(rng), y = j + jitter(rng), z = k + jitter(rng);
+        const double tube = std::hypot(std::hypot(x, y) - big, z);
+        if (tube < r - 0.5) s.add(x, y, z, false);
       }
   return s;
 }
