@@ -16,14 +16,6 @@ namespace brink::surface {
 namespace {
 
 constexpr int E = BlockField::edge;
-// Edges shorter than kShortEdge (in cells) are collapsed: the crossings that the level makes near one
-// grid vertex, which give slivers; and a needle's shortest edge up to kNeedleEdge. Collapsing all
-// edges up to 0.2 cells took the bunny's smallest angle from 0.02 to 5.2 degrees but moved the mesh
-// off the particles more (a two-layer slab's particle ended outside, the ball's mean distance grew
-// by 6%); 0.1 alone left angles of 4.3 degrees.
-constexpr double kShortEdge = 0.1, kNeedleEdge = 0.25;
-// No collapse moves the surface by more than this (in cells) off where the edge's ends were.
-constexpr double kMaxOffset = 0.04;
 
 // The six tetrahedra of a cube, corners as bit sets (bit k: +1 along axis k), each listed with a
 // positive orientation: corner 0, then the path along axes a, b, c to corner 7 (odd permutations of
@@ -234,8 +226,8 @@ SurfaceMesh contour(const BlockField& field, double level, int threads) {
     for (int k = 0; k < 3; ++k) mesh.vertices[3 * v + k] = p[k];
   }
   const double cell = field.spacing();
-  remove_slivers(mesh, {.short_edge = kShortEdge * cell, .needle_edge = kNeedleEdge * cell,
-                        .max_offset = kMaxOffset * cell});
+  remove_slivers(mesh, {.short_edge = kContourShortEdge * cell, .needle_edge = kContourNeedleEdge * cell,
+                        .max_offset = kContourMaxOffset * cell});
   return mesh;
 }
 

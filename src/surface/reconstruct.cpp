@@ -20,6 +20,7 @@
 #include "surface/mesh_repair.hpp"
 #include "surface/poisson.hpp"
 #include "surface/sheets.hpp"
+#include "surface/sliver_removal.hpp"
 #include "validation/checks.hpp"
 #include "validation/team.hpp"
 
@@ -262,6 +263,10 @@ SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
     s.removed_triangles = surface::remove_degenerate_and_doubled(mesh);
     split = surface::split_non_manifold(mesh);
     s.split_vertices = split.copies;
+    // Its marching cubes leaves slivers too; the triangles change, so their components are found again.
+    const surface::SliverStats slivers =
+        surface::remove_octree_slivers(mesh, oriented.points, s.depth, surface::PoissonSettings{}.scale);
+    if (slivers.collapsed + slivers.flipped > 0) split.component = surface::triangle_components(mesh, split.components);
   } else {  // marching tetrahedra: closed and manifold already, no repeated vertex
     split.component = surface::manifold_components(mesh, split.components);
   }

@@ -393,4 +393,15 @@ SliverStats remove_slivers(SurfaceMesh& mesh, const SliverOptions& options) {
   return stats;
 }
 
+SliverStats remove_octree_slivers(SurfaceMesh& mesh, std::span<const double> points, int depth, double scale) {
+  if (points.size() < 3 || !inspect_mesh(mesh, {.self_intersections = false}).manifold()) return {};
+  double lo[3], hi[3];
+  for (int k = 0; k < 3; ++k) lo[k] = hi[k] = points[k];
+  for (std::size_t i = 0; i < points.size(); i += 3)
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], points[i + k]), hi[k] = std::max(hi[k], points[i + k]);
+  const double cell = scale * std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}) / std::ldexp(1.0, depth);
+  return remove_slivers(mesh, {.short_edge = kContourShortEdge * cell, .needle_edge = kContourNeedleEdge * cell,
+                               .max_offset = kContourMaxOffset * cell});
+}
+
 }  // namespace brink::surface

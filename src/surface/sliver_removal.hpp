@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <span>
 
 #include "brink/surface.hpp"
 
@@ -15,6 +16,16 @@ struct SliverStats {
   std::size_t collapsed = 0;  // edges collapsed
   std::size_t flipped = 0;    // edges flipped
 };
+
+// The lengths for a mesh contoured on a grid, in cells. Edges shorter than kContourShortEdge are
+// collapsed: the crossings that the level makes near one grid vertex, which give slivers; and a
+// needle's shortest edge up to kContourNeedleEdge where the surface moves by less than
+// kContourMaxOffset. Collapsing every edge up to 0.2 cells took the bunny's smallest angle from 0.02
+// to 5.2 degrees but moved the mesh off the particles more (a two-layer slab's corner particle ended
+// outside, the ball's mean distance grew by 6%); 0.1 alone left angles of 4.3 degrees; needles
+// without the offset bound put the slab's particle outside again, and a bound of 0.005 or 0.02 cells
+// left angles of 0.6 and 2 degrees on the bunny.
+constexpr double kContourShortEdge = 0.1, kContourNeedleEdge = 0.25, kContourMaxOffset = 0.04;
 
 // In the mesh's units.
 struct SliverOptions {
@@ -33,5 +44,10 @@ struct SliverOptions {
 // stays closed, manifold and oriented. Sequential, in an order fixed by the mesh alone: the same
 // result for any thread count.
 SliverStats remove_slivers(SurfaceMesh& mesh, const SliverOptions& options);
+
+// The same on Screened Poisson's mesh (its marching cubes makes slivers too), with the lengths that
+// marching tetrahedra uses in units of the finest octree cell: `scale` times the points' bounding
+// cube over 2^depth. Leaves a mesh that is not closed and manifold as it is.
+SliverStats remove_octree_slivers(SurfaceMesh& mesh, std::span<const double> points, int depth, double scale);
 
 }  // namespace brink::surface
