@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numeric>
+#include <span>
 #include <vector>
 
 #include "surface/mesh_measures.hpp"
@@ -154,7 +155,10 @@ class EditMesh {
 
 class Remover {
  public:
-  Remover(SurfaceMesh& mesh, const SliverOptions& options) : e_(mesh), options_(options) {}
+  Remover(SurfaceMesh& mesh, const SliverOptions& options)
+      : e_(mesh), options_(options), in_collapse_(mesh.triangle_count(), 0), in_flip_(mesh.triangle_count(), 0) {
+    for (std::uint32_t t = 0; t < mesh.triangle_count(); ++t) changed(t);
+  }
 
   // Collapses edge uv at its midpoint when that keeps the surface a closed manifold facing the same way.
   bool collapse(std::uint32_t u, std::uint32_t v) {
@@ -242,6 +246,7 @@ class Remover {
     e_.kill(shared[0]);
     e_.kill(shared[1]);
     e_.set_triangles(u, merged_);
+    changed_around(merged_);
     return true;
   }
 
@@ -279,14 +284,18 @@ class Remover {
     y[0] = b, y[1] = v, y[2] = a;
     e_.add_triangle(a, t2);
     e_.add_triangle(b, t1);
+    const std::uint32_t pair[2] = {t1, t2};
+    changed_around(pair);
     return true;
   }
 
   // Collapses the edges shorter than short_edge, and the shortest edge of each needle (smallest angle
-  // under kNeedle) when shorter than needle_edge, shortest first.
+  // under kNeedle) when shorter than needle_edge, shortest first; the triangles a collapse changes
+  // are looked at again in the next round.
   std::size_t collapse_short(double short_edge, double needle_edge) {
     std::size_t total = 0;
     const double limit = short_edge * short_edge, needle = needle_edge * needle_edge;
+    const double needle_sine = std::sin(kNeedle);
     limit_ = limit;
     struct Candidate {
       double length2;
@@ -297,20 +306,21 @@ class Remover {
       bool operator==(const Candidate& o) const { return u == o.u && v == o.v; }
     };
     std::vector<Candidate> candidates;
-    for (int round = 0; round < kRounds; ++round) {
+    std::vector<std::uint32_t> look;
+    for (int round = 0; round < kRounds && !to_collapse_.empty(); ++round) {
+      take(to_collapse_, in_collapse_, look);
       candidates.clear();
-      for (std::uint32_t t = 0; t < e_.triangle_count(); ++t) {
+      for (const std::uint32_t t : look) {
         if (!e_.alive(t)) continue;
         const std::uint32_t* x = e_.triangle(t);
-        std::array<double, 3> l2;
-        for (int k = 0; k < 3; ++k) {
-          l2[k] = squared(e_.position(x[k]), e_.position(x[(k + 1) % 3]));
-          if (x[k] < x[(k + 1) % 3] && l2[k] < limit) candidates.push_back({l2[k], x[k], x[(k + 1) % 3]});
-        }
-        const int k = static_cast<int>(std::min_element(l2.begin(), l2.end()) - l2.begin());
-        if (l2[k] >= limit && l2[k] < needle &&
-            smallest_angle(e_.position(x[0]), e_.position(x[1]), e_.position(x[2])) < kNeedle)
-          candidates.push_back({l2[k], std::min(x[k], x[(k + 1) % 3]), std::max(x[k], x[(k + 1) % 3])});
+        const Shape sh = shape(t);
+        for (int k = 0; k < 3; ++k)
+          if (x[k] < x[(k + 1) % 3] && sh.length2[k] < limit)
+            candidates.push_back({sh.length2[k], x[k], x[(k + 1) % 3]});
+        const int k = sh.shortest;
+        if (sh.length2[k] >= limit && sh.length2[k] < needle && sh.sine_smallest < needle_sine)
+          candidates.push_back(
+              {sh.length2[k], std::min(x[k], x[(k + 1) % 3]), std::max(x[k], x[(k + 1) % 3])});
       }
       std::sort(candidates.begin(), candidates.end());
       candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
@@ -318,38 +328,39 @@ class Remover {
       for (const Candidate& c : candidates)
         if (squared(e_.position(c.u), e_.position(c.v)) < needle && collapse(c.u, c.v)) ++done;
       total += done;
-      if (done == 0) break;
     }
     return total;
   }
 
+  // Flips an edge of each triangle with a small smallest angle or a large largest angle, the worst
+  // first; the triangles a flip changes are looked at again in the next round.
   std::size_t flip_caps() {
     std::size_t total = 0;
+    const double below_sine = std::sin(kFlipBelow);
     struct Candidate {
-      double angle;
+      double sine;
       std::uint32_t t;
     };
     std::vector<Candidate> candidates;
-    for (int round = 0; round < kRounds; ++round) {
+    std::vector<std::uint32_t> look;
+    for (int round = 0; round < kRounds && !to_flip_.empty(); ++round) {
+      take(to_flip_, in_flip_, look);
       candidates.clear();
-      for (std::uint32_t t = 0; t < e_.triangle_count(); ++t) {
+      for (const std::uint32_t t : look) {
         if (!e_.alive(t)) continue;
-        const std::uint32_t* x = e_.triangle(t);
-        const auto [angle, largest] = extreme_angles(e_.position(x[0]), e_.position(x[1]), e_.position(x[2]));
-        if (angle < kFlipBelow || largest > kFlipAbove) candidates.push_back({angle, t});
+        const Shape sh = shape(t);
+        if (sh.sine_smallest < below_sine || sh.cap) candidates.push_back({sh.sine_smallest, t});
       }
       std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
-        return a.angle != b.angle ? a.angle < b.angle : a.t < b.t;
+        return a.sine != b.sine ? a.sine < b.sine : a.t < b.t;
       });
       std::size_t done = 0;
       for (const Candidate& c : candidates) {
         if (!e_.alive(c.t)) continue;
         // The longest edge (opposite the largest angle), then the others.
-        const std::uint32_t* x = e_.triangle(c.t);
+        const Shape sh = shape(c.t);
         std::array<int, 3> order = {0, 1, 2};
-        std::array<double, 3> len;
-        for (int k = 0; k < 3; ++k) len[k] = length(minus(e_.position(x[k]), e_.position(x[(k + 1) % 3])));
-        std::sort(order.begin(), order.end(), [&](int a, int b) { return len[a] > len[b]; });
+        std::sort(order.begin(), order.end(), [&](int a, int b) { return sh.length2[a] > sh.length2[b]; });
         for (const int k : order)
           if (flip(c.t, k)) {
             ++done;
@@ -357,10 +368,11 @@ class Remover {
           }
       }
       total += done;
-      if (done == 0) break;
     }
     return total;
   }
+
+  bool idle() const { return to_collapse_.empty() && to_flip_.empty(); }
 
   void finish() { e_.compact(); }
 
@@ -370,10 +382,58 @@ class Remover {
     return x[0] != u && x[0] != v ? x[0] : x[1] != u && x[1] != v ? x[1] : x[2];
   }
 
+  // A triangle's squared edges (edge k from corner k to the next), which is the shortest, the sine of
+  // its smallest angle (opposite the shortest edge) and whether its largest is above kFlipAbove.
+  struct Shape {
+    std::array<double, 3> length2;
+    int shortest;
+    double sine_smallest;
+    bool cap;
+  };
+  Shape shape(std::uint32_t t) {
+    const std::uint32_t* x = e_.triangle(t);
+    const P3 p[3] = {e_.position(x[0]), e_.position(x[1]), e_.position(x[2])};
+    Shape sh;
+    for (int k = 0; k < 3; ++k) sh.length2[k] = squared(p[k], p[(k + 1) % 3]);
+    sh.shortest = static_cast<int>(std::min_element(sh.length2.begin(), sh.length2.end()) - sh.length2.begin());
+    const int longest = static_cast<int>(std::max_element(sh.length2.begin(), sh.length2.end()) - sh.length2.begin());
+    const double area2 = length(normal(p[0], p[1], p[2]));
+    const double b2 = sh.length2[(sh.shortest + 1) % 3], c2 = sh.length2[(sh.shortest + 2) % 3];
+    sh.sine_smallest = b2 * c2 > 0.0 ? area2 / std::sqrt(b2 * c2) : 0.0;
+    const double x2 = sh.length2[(longest + 1) % 3], y2 = sh.length2[(longest + 2) % 3];
+    sh.cap = x2 + y2 - sh.length2[longest] < 2.0 * std::cos(kFlipAbove) * std::sqrt(x2 * y2);
+    return sh;
+  }
+  // Marks a changed triangle for both kinds of edit.
+  void changed(std::uint32_t t) {
+    if (!in_collapse_[t]) in_collapse_[t] = 1, to_collapse_.push_back(t);
+    if (!in_flip_[t]) in_flip_[t] = 1, to_flip_.push_back(t);
+  }
+  // Marks the triangles around every vertex of `triangles`: whether an edge there can be collapsed or
+  // flipped depends on the triangles around its ends.
+  void changed_around(std::span<const std::uint32_t> triangles) {
+    around_.clear();
+    for (const std::uint32_t t : triangles)
+      for (int k = 0; k < 3; ++k) around_.push_back(e_.triangle(t)[k]);
+    std::sort(around_.begin(), around_.end());
+    around_.erase(std::unique(around_.begin(), around_.end()), around_.end());
+    for (const std::uint32_t v : around_) {
+      e_.triangles_of(v, ring_);
+      for (const std::uint32_t t : ring_) changed(t);
+    }
+  }
+  static void take(std::vector<std::uint32_t>& list, std::vector<std::uint8_t>& in, std::vector<std::uint32_t>& out) {
+    out.swap(list);
+    list.clear();
+    for (const std::uint32_t t : out) in[t] = 0;
+  }
+
   EditMesh e_;
   SliverOptions options_;
+  std::vector<std::uint32_t> to_collapse_, to_flip_;  // triangles to look at, first all
+  std::vector<std::uint8_t> in_collapse_, in_flip_;
   double limit_ = 0.0;  // squared length of the edges to collapse
-  std::vector<std::uint32_t> tu_, tv_, ta_, nu_, nv_, merged_;
+  std::vector<std::uint32_t> tu_, tv_, ta_, nu_, nv_, merged_, around_, ring_;
 };
 
 }  // namespace
@@ -383,10 +443,9 @@ SliverStats remove_slivers(SurfaceMesh& mesh, const SliverOptions& options) {
   if (mesh.triangles.empty()) return stats;
   Remover remover(mesh, options);
   // Flips can free a collapse that would have turned a triangle over, and the reverse.
-  for (int pass = 0; pass < 3; ++pass) {
-    const std::size_t collapsed = remover.collapse_short(options.short_edge, std::max(options.short_edge, options.needle_edge)), flipped = remover.flip_caps();
-    stats.collapsed += collapsed, stats.flipped += flipped;
-    if (collapsed == 0 || flipped == 0) break;
+  for (int pass = 0; pass < 3 && !remover.idle(); ++pass) {
+    stats.collapsed += remover.collapse_short(options.short_edge, std::max(options.short_edge, options.needle_edge));
+    stats.flipped += remover.flip_caps();
   }
   remover.finish();
   remove_unused_vertices(mesh);
