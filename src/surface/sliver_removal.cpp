@@ -33,20 +33,12 @@ double length(const P3& a) {
 P3 normal(const P3& a, const P3& b, const P3& c) {
   return cross(minus(b, a), minus(c, a));
 }
-// The smallest and largest angles of triangle abc, in radians (0 and pi for a degenerate one).
-std::pair<double, double> extreme_angles(const P3& a, const P3& b, const P3& c) {
-  const P3 n = normal(a, b, c);
-  const double area2 = length(n);
-  const P3 e[3] = {minus(b, a), minus(c, b), minus(a, c)};
-  double least = M_PI, most = 0.0;
-  for (int k = 0; k < 3; ++k) {  // the corner between e[k] and -e[k - 1]
-    const double angle = std::atan2(area2, -dot(e[k], e[(k + 2) % 3]));
-    least = std::min(least, angle), most = std::max(most, angle);
-  }
-  return {least, most};
-}
-double smallest_angle(const P3& a, const P3& b, const P3& c) {
-  return extreme_angles(a, b, c).first;
+// The sine of the smallest angle of triangle abc (0 for a degenerate one): twice the area over the
+// two edges beside it, the longer two.
+double smallest_sine(const P3& a, const P3& b, const P3& c) {
+  std::array<double, 3> l2 = {squared(a, b), squared(b, c), squared(c, a)};
+  std::sort(l2.begin(), l2.end());
+  return l2[1] * l2[2] > 0.0 ? length(normal(a, b, c)) / std::sqrt(l2[1] * l2[2]) : 0.0;
 }
 
 // Normals of the new triangles must stay within this of the region's mean normal, and a flip's two
@@ -270,8 +262,9 @@ class Remover {
     e_.neighbours(a, ta_, nu_);
     if (std::binary_search(nu_.begin(), nu_.end(), b)) return false;  // the new edge exists already
     const P3 pu = e_.position(u), pv = e_.position(v), pa = e_.position(a), pb = e_.position(b);
-    const double before = std::min(smallest_angle(pu, pv, pa), smallest_angle(pv, pu, pb));
-    const double after = std::min(smallest_angle(pa, pu, pb), smallest_angle(pb, pv, pa));
+    // Sines of the smallest angles (at most 60 degrees, so in their order).
+    const double before = std::min(smallest_sine(pu, pv, pa), smallest_sine(pv, pu, pb));
+    const double after = std::min(smallest_sine(pa, pu, pb), smallest_sine(pb, pv, pa));
     if (!(after > before)) return false;
     const P3 n1 = normal(pa, pu, pb), n2 = normal(pb, pv, pa);
     const P3 o1 = normal(pu, pv, pa), o2 = normal(pv, pu, pb);
