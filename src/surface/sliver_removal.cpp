@@ -48,7 +48,7 @@ constexpr double kCollapseTurn = 0.5;     // or turned by less than 60 degrees
 constexpr double kFlipPlanar = 0.766;      // 40 degrees
 // Flips are tried on triangles whose smallest angle is below kFlipBelow or whose largest is above
 // kFlipAbove (radians): slivers, and the caps that would turn over when a neighbouring edge collapses.
-constexpr double kFlipBelow = 15.0 * M_PI / 180.0, kFlipAbove = 120.0 * M_PI / 180.0;
+constexpr double kFlipBelow = 10.0 * M_PI / 180.0, kFlipAbove = 120.0 * M_PI / 180.0;
 // A needle: a triangle whose smallest angle is below this (radians); its shortest edge is collapsed
 // up to remove_slivers' needle_edge.
 constexpr double kNeedle = 6.0 * M_PI / 180.0;
@@ -103,10 +103,9 @@ class EditMesh {
     lists_[own_[v]] = list;
   }
   void add_triangle(std::uint32_t v, std::uint32_t t) {
-    std::vector<std::uint32_t> list;
-    triangles_of(v, list);
-    list.push_back(t);
-    set_triangles(v, list);
+    triangles_of(v, scratch_);
+    scratch_.push_back(t);
+    set_triangles(v, scratch_);
   }
   // The vertices joined to v by an edge, sorted.
   void neighbours(std::uint32_t v, const std::vector<std::uint32_t>& around, std::vector<std::uint32_t>& out) {
@@ -143,6 +142,7 @@ class EditMesh {
   std::vector<std::uint8_t> alive_;
   std::vector<std::uint32_t> begin_, incident_, own_;
   std::vector<std::vector<std::uint32_t>> lists_;
+  std::vector<std::uint32_t> scratch_;
 };
 
 class Remover {
