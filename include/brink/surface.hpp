@@ -160,9 +160,7 @@ struct MeshTopology {
   bool manifold() const { return closed() && non_manifold_vertices == 0; }
   // What Open3D's is_watertight() and CGAL's checks accept: manifold, no zero-area triangle, no
   // self-intersection (checked and none found).
-  bool watertight() const {
-    return manifold() && zero_area_triangles == 0 && self_intersecting_pairs == 0;
-  }
+  bool watertight() const { return manifold() && zero_area_triangles == 0 && self_intersecting_pairs == 0; }
 };
 
 struct InspectOptions {

@@ -148,11 +148,11 @@ FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& inp
   });
   io::write_mesh(output, mesh);
   const MeshTopology t = inspect_mesh(mesh, {.self_intersections = args.check_mesh});
-  show(fmt::format("{}: {} particles, {}; {} triangles, {}, {} component{}, volume {:.6g}; {}; {:.3f} s -> {}",
-                   input, data.size(), detail, t.triangles,
-                   t.manifold() ? "closed manifold" : (t.closed() ? "closed" : "NOT closed"), t.components,
-                   t.components == 1 ? "" : "s", t.volume, triangle_quality(t), seconds_since(start),
-                   output.string()));
+  show(fmt::format(
+      "{}: {} particles, {}; {} triangles, {}, {} component{}, volume {:.6g}; {}; {:.3f} s -> {}", input,
+      data.size(), detail, t.triangles,
+      t.manifold() ? "closed manifold" : (t.closed() ? "closed" : "NOT closed"), t.components,
+      t.components == 1 ? "" : "s", t.volume, triangle_quality(t), seconds_since(start), output.string()));
   if (!colorfield) warn_boundary_fraction(input, boundary, data.size(), surface.rho);
   return {data.size(), boundary};
 }

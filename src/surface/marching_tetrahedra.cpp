@@ -226,7 +226,8 @@ SurfaceMesh contour(const BlockField& field, double level, int threads) {
     for (int k = 0; k < 3; ++k) mesh.vertices[3 * v + k] = p[k];
   }
   const double cell = field.spacing();
-  remove_slivers(mesh, {.short_edge = kContourShortEdge * cell, .needle_edge = kContourNeedleEdge * cell,
+  remove_slivers(mesh, {.short_edge = kContourShortEdge * cell,
+                        .needle_edge = kContourNeedleEdge * cell,
                         .max_offset = kContourMaxOffset * cell});
   return mesh;
 }

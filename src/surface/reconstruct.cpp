@@ -266,7 +266,8 @@ SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
     // Its marching cubes leaves slivers too; the triangles change, so their components are found again.
     const surface::SliverStats slivers =
         surface::remove_octree_slivers(mesh, oriented.points, s.depth, surface::PoissonSettings{}.scale);
-    if (slivers.collapsed + slivers.flipped > 0) split.component = surface::triangle_components(mesh, split.components);
+    if (slivers.collapsed + slivers.flipped > 0)
+      split.component = surface::triangle_components(mesh, split.components);
   } else {  // marching tetrahedra: closed and manifold already, no repeated vertex
     split.component = surface::manifold_components(mesh, split.components);
   }

@@ -26,7 +26,8 @@ long long self_intersecting_pairs(const SurfaceMesh& mesh) {
   std::vector<std::array<std::size_t, 3>> faces;
   faces.reserve(mesh.triangle_count());
   for (std::uint32_t t = 0; t < mesh.triangle_count(); ++t)
-    if (!degenerate(mesh, t)) faces.push_back({mesh.triangles[3 * t], mesh.triangles[3 * t + 1], mesh.triangles[3 * t + 2]});
+    if (!degenerate(mesh, t))
+      faces.push_back({mesh.triangles[3 * t], mesh.triangles[3 * t + 1], mesh.triangles[3 * t + 2]});
   if (faces.empty()) return 0;
   if (!PMP::is_polygon_soup_a_polygon_mesh(faces)) return -1;
   Mesh m;

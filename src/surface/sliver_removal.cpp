@@ -45,7 +45,7 @@ double smallest_sine(const P3& a, const P3& b, const P3& c) {
 // new triangles within kFlipPlanar of each other (both as cosines): the surface keeps its shape.
 constexpr double kCollapseFacing = 0.34;  // 70 degrees
 constexpr double kCollapseTurn = 0.5;     // or turned by less than 60 degrees
-constexpr double kFlipPlanar = 0.766;      // 40 degrees
+constexpr double kFlipPlanar = 0.766;     // 40 degrees
 // Flips are tried on triangles whose smallest angle is below kFlipBelow or whose largest is above
 // kFlipAbove (radians): slivers, and the caps that would turn over when a neighbouring edge collapses.
 constexpr double kFlipBelow = 10.0 * M_PI / 180.0, kFlipAbove = 120.0 * M_PI / 180.0;
@@ -108,7 +108,8 @@ class EditMesh {
     set_triangles(v, scratch_);
   }
   // The vertices joined to v by an edge, sorted.
-  void neighbours(std::uint32_t v, const std::vector<std::uint32_t>& around, std::vector<std::uint32_t>& out) {
+  void neighbours(std::uint32_t v, const std::vector<std::uint32_t>& around,
+                  std::vector<std::uint32_t>& out) {
     out.clear();
     for (const std::uint32_t t : around)
       for (int k = 0; k < 3; ++k)
@@ -148,7 +149,10 @@ class EditMesh {
 class Remover {
  public:
   Remover(SurfaceMesh& mesh, const SliverOptions& options)
-      : e_(mesh), options_(options), in_collapse_(mesh.triangle_count(), 0), in_flip_(mesh.triangle_count(), 0) {
+      : e_(mesh),
+        options_(options),
+        in_collapse_(mesh.triangle_count(), 0),
+        in_flip_(mesh.triangle_count(), 0) {
     for (std::uint32_t t = 0; t < mesh.triangle_count(); ++t) changed(t);
   }
 
@@ -178,7 +182,7 @@ class Remover {
         ++j;
     }
     if (common != 2 || nu_.size() + nv_.size() < 7) return false;  // the merged vertex keeps 3 neighbours
-    for (const std::uint32_t apex : {a, b}) {                        // each apex loses one
+    for (const std::uint32_t apex : {a, b}) {                      // each apex loses one
       e_.triangles_of(apex, ta_);
       if (ta_.size() < 4) return false;
     }
@@ -202,7 +206,8 @@ class Remover {
         const P3 n = normal(c[0], c[1], c[2]);
         const double l = length(n);
         // A triangle that is itself a sliver (an edge to collapse next) has no direction to keep.
-        const bool sliver = std::min({squared(c[0], c[1]), squared(c[1], c[2]), squared(c[2], c[0])}) < limit_;
+        const bool sliver =
+            std::min({squared(c[0], c[1]), squared(c[1], c[2]), squared(c[2], c[0])}) < limit_;
         if (sliver) continue;
         if (!(l > 0.0)) return false;
         // Facing the star's way, or at least not less than before (a crease's steep triangle) and
@@ -245,7 +250,8 @@ class Remover {
   // Flips the edge from corner k of triangle t1 to the next corner when that raises the pair's
   // smallest angle and keeps them facing the same way, nearly in one plane.
   bool flip(std::uint32_t t1, int k) {
-    const std::uint32_t u = e_.triangle(t1)[k], v = e_.triangle(t1)[(k + 1) % 3], a = e_.triangle(t1)[(k + 2) % 3];
+    const std::uint32_t u = e_.triangle(t1)[k], v = e_.triangle(t1)[(k + 1) % 3],
+                        a = e_.triangle(t1)[(k + 2) % 3];
     e_.triangles_of(u, tu_);
     std::uint32_t t2 = UINT32_MAX;
     for (const std::uint32_t t : tu_)
@@ -388,8 +394,10 @@ class Remover {
     const P3 p[3] = {e_.position(x[0]), e_.position(x[1]), e_.position(x[2])};
     Shape sh;
     for (int k = 0; k < 3; ++k) sh.length2[k] = squared(p[k], p[(k + 1) % 3]);
-    sh.shortest = static_cast<int>(std::min_element(sh.length2.begin(), sh.length2.end()) - sh.length2.begin());
-    const int longest = static_cast<int>(std::max_element(sh.length2.begin(), sh.length2.end()) - sh.length2.begin());
+    sh.shortest =
+        static_cast<int>(std::min_element(sh.length2.begin(), sh.length2.end()) - sh.length2.begin());
+    const int longest =
+        static_cast<int>(std::max_element(sh.length2.begin(), sh.length2.end()) - sh.length2.begin());
     const double area2 = length(normal(p[0], p[1], p[2]));
     const double b2 = sh.length2[(sh.shortest + 1) % 3], c2 = sh.length2[(sh.shortest + 2) % 3];
     sh.sine_smallest = b2 * c2 > 0.0 ? area2 / std::sqrt(b2 * c2) : 0.0;
@@ -415,7 +423,8 @@ class Remover {
       for (const std::uint32_t t : ring_) changed(t);
     }
   }
-  static void take(std::vector<std::uint32_t>& list, std::vector<std::uint8_t>& in, std::vector<std::uint32_t>& out) {
+  static void take(std::vector<std::uint32_t>& list, std::vector<std::uint8_t>& in,
+                   std::vector<std::uint32_t>& out) {
     out.swap(list);
     list.clear();
     for (const std::uint32_t t : out) in[t] = 0;
@@ -437,7 +446,8 @@ SliverStats remove_slivers(SurfaceMesh& mesh, const SliverOptions& options) {
   Remover remover(mesh, options);
   // Flips can free a collapse that would have turned a triangle over, and the reverse.
   for (int pass = 0; pass < 3 && !remover.idle(); ++pass) {
-    stats.collapsed += remover.collapse_short(options.short_edge, std::max(options.short_edge, options.needle_edge));
+    stats.collapsed +=
+        remover.collapse_short(options.short_edge, std::max(options.short_edge, options.needle_edge));
     stats.flipped += remover.flip_caps();
   }
   remover.finish();
@@ -445,14 +455,18 @@ SliverStats remove_slivers(SurfaceMesh& mesh, const SliverOptions& options) {
   return stats;
 }
 
-SliverStats remove_octree_slivers(SurfaceMesh& mesh, std::span<const double> points, int depth, double scale) {
+SliverStats remove_octree_slivers(SurfaceMesh& mesh, std::span<const double> points, int depth,
+                                  double scale) {
   if (points.size() < 3 || !inspect_mesh(mesh, {.self_intersections = false}).manifold()) return {};
   double lo[3], hi[3];
   for (int k = 0; k < 3; ++k) lo[k] = hi[k] = points[k];
   for (std::size_t i = 0; i < points.size(); i += 3)
-    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], points[i + k]), hi[k] = std::max(hi[k], points[i + k]);
-  const double cell = scale * std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}) / std::ldexp(1.0, depth);
-  return remove_slivers(mesh, {.short_edge = kContourShortEdge * cell, .needle_edge = kContourNeedleEdge * cell,
+    for (int k = 0; k < 3; ++k)
+      lo[k] = std::min(lo[k], points[i + k]), hi[k] = std::max(hi[k], points[i + k]);
+  const double cell =
+      scale * std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}) / std::ldexp(1.0, depth);
+  return remove_slivers(mesh, {.short_edge = kContourShortEdge * cell,
+                               .needle_edge = kContourNeedleEdge * cell,
                                .max_offset = kContourMaxOffset * cell});
 }
 

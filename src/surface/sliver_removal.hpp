@@ -37,8 +37,8 @@ struct SliverOptions {
 };
 
 // On a closed, manifold, oriented mesh: collapses the edges that `options` names where that keeps the
-// topology (the link condition), turns no triangle over and (a needle's) moves the surface less than max_offset,
-// the two vertices merged at one of them (else at the midpoint); then flips the edges whose two
+// topology (the link condition), turns no triangle over and (a needle's) moves the surface less than
+// max_offset, the two vertices merged at one of them (else at the midpoint); then flips the edges whose two
 // triangles get a larger smallest angle from it, where the flip keeps them facing the same way and
 // nearly in one plane (a cap's longest edge); both again while either changes something. The mesh
 // stays closed, manifold and oriented. Sequential, in an order fixed by the mesh alone: the same

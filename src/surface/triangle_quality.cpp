@@ -24,7 +24,8 @@ void measure_triangles(const SurfaceMesh& mesh, MeshTopology& top) {
     std::array<std::array<double, 3>, 3> p;
     for (int k = 0; k < 3; ++k)
       for (int i = 0; i < 3; ++i) p[k][i] = mesh.vertices[3 * std::size_t(mesh.triangles[3 * t + k]) + i];
-    if (CGAL::collinear(Kernel::Point_3(p[0][0], p[0][1], p[0][2]), Kernel::Point_3(p[1][0], p[1][1], p[1][2]),
+    if (CGAL::collinear(Kernel::Point_3(p[0][0], p[0][1], p[0][2]),
+                        Kernel::Point_3(p[1][0], p[1][1], p[1][2]),
                         Kernel::Point_3(p[2][0], p[2][1], p[2][2])))
       ++top.zero_area_triangles;
     std::array<std::array<double, 3>, 3> e;  // e[k]: from corner k to the next

@@ -54,11 +54,13 @@ double smallest_angle(const SurfaceMesh& m) {
     for (int k = 0; k < 3; ++k) {
       const double* a = &m.vertices[3 * std::size_t(m.triangles[3 * t + k])];
       const double* b = &m.vertices[3 * std::size_t(m.triangles[3 * t + (k + 1) % 3])];
-      len[k] = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+      len[k] = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                         (a[2] - b[2]) * (a[2] - b[2]));
     }
     for (int k = 0; k < 3; ++k) {  // the angle opposite len[k]
       const double a = len[(k + 1) % 3], b = len[(k + 2) % 3], c = len[k];
-      least = std::min(least, std::acos(std::clamp((a * a + b * b - c * c) / (2 * a * b), -1.0, 1.0)) * 180 / M_PI);
+      least = std::min(least,
+                       std::acos(std::clamp((a * a + b * b - c * c) / (2 * a * b), -1.0, 1.0)) * 180 / M_PI);
     }
   }
   return least;
@@ -67,10 +69,11 @@ double smallest_angle(const SurfaceMesh& m) {
 void expect_accepted(const SurfaceMesh& mesh, const std::string& what, long long euler) {
   SCOPED_TRACE(what);
   const MeshTopology t = inspect_mesh(mesh);
-  std::printf("%s: %zu triangles, min angle %.2f deg, shortest / median edge %.3f, %zu zero-area, %lld "
-              "self-intersecting\n",
-              what.c_str(), t.triangles, t.min_angle_degrees, t.shortest_edge_ratio, t.zero_area_triangles,
-              t.self_intersecting_pairs);
+  std::printf(
+      "%s: %zu triangles, min angle %.2f deg, shortest / median edge %.3f, %zu zero-area, %lld "
+      "self-intersecting\n",
+      what.c_str(), t.triangles, t.min_angle_degrees, t.shortest_edge_ratio, t.zero_area_triangles,
+      t.self_intersecting_pairs);
   EXPECT_TRUE(t.manifold());
   EXPECT_EQ(t.euler_characteristic, euler);
   EXPECT_EQ(t.zero_area_triangles, 0u);
@@ -82,7 +85,8 @@ void expect_accepted(const SurfaceMesh& mesh, const std::string& what, long long
   EXPECT_FALSE(cgal_self_intersects(mesh));
 }
 
-SurfaceMesh default_surface(const std::vector<double>& xyz, const std::vector<std::uint8_t>& flags, double rho) {
+SurfaceMesh default_surface(const std::vector<double>& xyz, const std::vector<std::uint8_t>& flags,
+                            double rho) {
   const std::vector<double> n = boundary_normals(xyz, 3, flags, {.rho = rho});
   return reconstruct_surface(xyz, 3, flags, n, {.rho = rho});
 }
@@ -111,7 +115,8 @@ TEST(MeshQuality, LatticeAlignedGridIsAccepted) {
 
 TEST(MeshQuality, BundledBunnyIsAccepted) {
   const char* root = std::getenv("BRINK_SOURCE_DIR");
-  const auto data = io::read_particles(std::filesystem::path(root ? root : ".") / "data/bunny_volume_14k.ply");
+  const auto data =
+      io::read_particles(std::filesystem::path(root ? root : ".") / "data/bunny_volume_14k.ply");
   // The bunny's mesh has two handles at the default cell size (issue 26): Euler characteristic -2.
   expect_accepted(detected_surface(data.coordinates, 0.30269443325815193), "bunny 14k", -2);
 }

@@ -49,8 +49,8 @@ inline Solid sampled_ball(double r, double hole = 0.0) {
 }
 
 // The solid torus of tube radius r around the circle of radius big in the xy plane: boundary
-// particles on its surface at spacing about 1 (rings of the tube; closer on the inner side), interior a unit lattice jittered
-// by +-0.25 at least half a spacing inside.
+// particles on its surface at spacing about 1 (rings of the tube; closer on the inner side), interior a unit
+// lattice jittered by +-0.25 at least half a spacing inside.
 inline Solid sampled_torus(double big, double r) {
   Solid s;
   const int around = static_cast<int>(std::round(2.0 * M_PI * big));
