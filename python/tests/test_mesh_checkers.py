@@ -1,11 +1,14 @@
 """The meshes that the checkers users run accept (issue 26, item 2): Open3D's is_watertight() (edge and
 vertex manifold, no self-intersecting pair), CGAL's exact test, no zero-area or near-degenerate
 triangle, min angle >= 5 degrees; and inspect_mesh's quality figures against numpy's."""
+import re
+
 import numpy as np
 import pytest
 
 import brink
-from conftest import requires
+
+from conftest import requires, run_cli
 
 o3d_checks = pytest.importorskip("open3d_checks")
 
@@ -109,3 +112,16 @@ def test_open3d_pieces_find_what_the_whole_call_finds(bunny):
              np.asarray(o3d_checks.legacy_mesh(moved, part).get_self_intersecting_triangles())}
     assert whole  # the test needs some
     assert o3d_checks.self_intersecting_pairs(moved, part, per_piece=300) == whole
+
+
+def test_cli_summary_reports_the_quality(bunny, cli, tmp_path):
+    path, points, rho, flags = bunny
+    top = brink.inspect_mesh(brink.reconstruct_surface(points, rho, is_boundary=flags))
+    code, out, err = run_cli(cli, "reconstruct", path, "-o", tmp_path / "m.ply", "--rho", repr(rho))
+    assert code == 0, err
+    angle = float(re.search(r"min angle ([0-9.]+) deg", out).group(1))
+    assert angle == pytest.approx(top["min_angle_degrees"], rel=1e-2)
+    assert "0 zero-area" in out and "self-intersections not checked" in out
+    code, out, err = run_cli(cli, "reconstruct", path, "-o", tmp_path / "m.ply", "--rho", repr(rho), "--check-mesh")
+    assert code == 0, err
+    assert "0 self-intersecting" in out
