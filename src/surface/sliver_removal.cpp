@@ -55,19 +55,22 @@ constexpr double kNeedle = 6.0 * M_PI / 180.0;
 constexpr int kRounds = 8;
 
 // A triangle mesh being edited: triangles die or change their vertices, and each vertex's list of
-// triangles is a superset (filtered when read): the initial lists in one array, and a list of its own
-// for a vertex once it gains a triangle.
+// triangles is a superset (filtered when read): at first the lists of the mesh, one after another in
+// one array; a list that outgrows its room moves to the array's end with room to spare.
 class EditMesh {
  public:
   explicit EditMesh(SurfaceMesh& mesh) : m_(mesh), alive_(mesh.triangle_count(), 1) {
     const std::size_t nv = mesh.vertex_count();
-    begin_.assign(nv + 1, 0);
-    for (const std::uint32_t v : mesh.triangles) ++begin_[v + 1];
-    std::partial_sum(begin_.begin(), begin_.end(), begin_.begin());
-    incident_.resize(mesh.triangles.size());
-    std::vector<std::uint32_t> next(begin_.begin(), begin_.end() - 1);
-    for (std::uint32_t c = 0; c < mesh.triangles.size(); ++c) incident_[next[mesh.triangles[c]]++] = c / 3;
-    own_.assign(nv, kNone);
+    start_.assign(nv + 1, 0);
+    for (const std::uint32_t v : mesh.triangles) ++start_[v + 1];
+    std::partial_sum(start_.begin(), start_.end(), start_.begin());
+    size_.resize(nv);
+    room_.resize(nv);
+    for (std::size_t v = 0; v < nv; ++v) size_[v] = room_[v] = start_[v + 1] - start_[v];
+    start_.pop_back();
+    slots_.resize(mesh.triangles.size());
+    std::vector<std::uint32_t> next(start_);
+    for (std::uint32_t c = 0; c < mesh.triangles.size(); ++c) slots_[next[mesh.triangles[c]]++] = c / 3;
   }
 
   std::uint32_t* triangle(std::uint32_t t) { return &m_.triangles[3 * std::size_t(t)]; }
@@ -87,20 +90,20 @@ class EditMesh {
   // The live triangles on v.
   void triangles_of(std::uint32_t v, std::vector<std::uint32_t>& out) const {
     out.clear();
-    auto add = [&](std::uint32_t t) {
+    for (std::uint32_t i = start_[v]; i < start_[v] + size_[v]; ++i) {
+      const std::uint32_t t = slots_[i];
       if (alive_[t] && has(t, v)) out.push_back(t);
-    };
-    if (own_[v] == kNone)
-      for (std::uint32_t i = begin_[v]; i < begin_[v + 1]; ++i) add(incident_[i]);
-    else
-      for (const std::uint32_t t : lists_[own_[v]]) add(t);
+    }
   }
   void set_triangles(std::uint32_t v, const std::vector<std::uint32_t>& list) {
-    if (own_[v] == kNone) {
-      own_[v] = static_cast<std::uint32_t>(lists_.size());
-      lists_.emplace_back();
+    const auto n = static_cast<std::uint32_t>(list.size());
+    if (n > room_[v]) {
+      start_[v] = static_cast<std::uint32_t>(slots_.size());
+      room_[v] = n + 4;
+      slots_.resize(slots_.size() + room_[v]);
     }
-    lists_[own_[v]] = list;
+    std::copy(list.begin(), list.end(), slots_.begin() + start_[v]);
+    size_[v] = n;
   }
   void add_triangle(std::uint32_t v, std::uint32_t t) {
     triangles_of(v, scratch_);
@@ -138,11 +141,10 @@ class EditMesh {
   }
 
  private:
-  static constexpr std::uint32_t kNone = UINT32_MAX;
   SurfaceMesh& m_;
   std::vector<std::uint8_t> alive_;
-  std::vector<std::uint32_t> begin_, incident_, own_;
-  std::vector<std::vector<std::uint32_t>> lists_;
+  std::vector<std::uint32_t> start_, size_, room_;  // per vertex, in slots_
+  std::vector<std::uint32_t> slots_;
   std::vector<std::uint32_t> scratch_;
 };
 
