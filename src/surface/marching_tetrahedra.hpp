@@ -12,7 +12,8 @@ namespace brink::surface {
 
 // The surface {value = level}, facing from values above the level to values below (a value equal to
 // the level counts as below). Cubes with a NaN corner are left out. Vertices are shared between the triangles
-// that meet on one edge of the triangulation. Deterministic for any thread count.
+// that meet on one edge of the triangulation; then the slivers that crossings close to a grid vertex
+// make are collapsed and flipped away (sliver_removal.hpp). Deterministic for any thread count.
 SurfaceMesh contour(const BlockField& field, double level, int threads);
 
 }  // namespace brink::surface
