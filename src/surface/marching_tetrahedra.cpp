@@ -10,6 +10,7 @@
 
 #include "brink/error.hpp"
 #include "spatial/radix_sort.hpp"
+#include "surface/sliver_removal.hpp"
 
 namespace brink::surface {
 namespace {
@@ -224,6 +225,10 @@ SurfaceMesh contour(const BlockField& field, double level, int threads) {
     const Vec<3> p = crossing_point(field, keys, unique[v], level);
     for (int k = 0; k < 3; ++k) mesh.vertices[3 * v + k] = p[k];
   }
+  const double cell = field.spacing();
+  remove_slivers(mesh, {.short_edge = kContourShortEdge * cell,
+                        .needle_edge = kContourNeedleEdge * cell,
+                        .max_offset = kContourMaxOffset * cell});
   return mesh;
 }
 

@@ -1,0 +1,53 @@
+// Removing the slivers that marching tetrahedra makes where the surface passes close to a grid vertex
+// (several crossings within a small fraction of a cell of one another: edges 1e-4 of the median,
+// triangles with angles of hundredths of a degree, which Open3D's inexact tests take for
+// self-intersections), and the zero-area triangles of a surface through grid vertices.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <span>
+
+#include "brink/surface.hpp"
+
+namespace brink::surface {
+
+struct SliverStats {
+  std::size_t collapsed = 0;  // edges collapsed
+  std::size_t flipped = 0;    // edges flipped
+};
+
+// The lengths for a mesh contoured on a grid, in cells. Edges shorter than kContourShortEdge are
+// collapsed: the crossings that the level makes near one grid vertex, which give slivers; and a
+// needle's shortest edge up to kContourNeedleEdge where the surface moves by less than
+// kContourMaxOffset. Collapsing every edge up to 0.2 cells took the bunny's smallest angle from 0.02
+// to 5.2 degrees but moved the mesh off the particles more (a two-layer slab's corner particle ended
+// outside, the ball's mean distance grew by 6%); 0.1 alone left angles of 4.3 degrees; needles
+// without the offset bound put the slab's particle outside again, and a bound of 0.005 or 0.02 cells
+// left angles of 0.6 and 2 degrees on the bunny.
+constexpr double kContourShortEdge = 0.1, kContourNeedleEdge = 0.25, kContourMaxOffset = 0.04;
+
+// In the mesh's units.
+struct SliverOptions {
+  double short_edge = 0.0;   // every edge shorter than this is collapsed where it can be
+  double needle_edge = 0.0;  // and a needle's (an angle under 6 degrees) shortest edge up to this
+  // A needle's collapse must leave both ends of the edge within this of the planes of the triangles
+  // made.
+  double max_offset = INFINITY;
+};
+
+// On a closed, manifold, oriented mesh: collapses the edges that `options` names where that keeps the
+// topology (the link condition), turns no triangle over and (a needle's) moves the surface less than
+// max_offset, the two vertices merged at one of them (else at the midpoint); then flips the edges whose two
+// triangles get a larger smallest angle from it, where the flip keeps them facing the same way and
+// nearly in one plane (a cap's longest edge); both again while either changes something. The mesh
+// stays closed, manifold and oriented. Sequential, in an order fixed by the mesh alone: the same
+// result for any thread count.
+SliverStats remove_slivers(SurfaceMesh& mesh, const SliverOptions& options);
+
+// The same on Screened Poisson's mesh (its marching cubes makes slivers too), with the lengths that
+// marching tetrahedra uses in units of the finest octree cell: `scale` times the points' bounding
+// cube over 2^depth. Leaves a mesh that is not closed and manifold as it is.
+SliverStats remove_octree_slivers(SurfaceMesh& mesh, std::span<const double> points, int depth, double scale);
+
+}  // namespace brink::surface
