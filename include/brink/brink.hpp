@@ -7,6 +7,7 @@
 #include "brink/exact.hpp"
 #include "brink/features.hpp"
 #include "brink/io.hpp"
+#include "brink/mesh_attributes.hpp"
 #include "brink/mesh_io.hpp"
 #include "brink/method.hpp"
 #include "brink/methods.hpp"

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "brink/normals.hpp"
@@ -17,9 +18,22 @@ namespace brink {
 // A triangle mesh in the particles' coordinates. Triangles list three vertex indices each, counter-
 // clockwise seen from outside the fluid: the right-hand normal points out of the fluid (into a cavity
 // for a cavity's surface), so the signed volume of a closed mesh is the volume it encloses.
+// A per-vertex array a mesh carries to its writers (particle attributes interpolated onto the vertices,
+// brink/mesh_attributes.hpp): `components` values per vertex, vertex-major. float32: written as 32-bit
+// floats (the particles' attribute was float32), else as float64.
+struct MeshAttribute {
+  std::string name;
+  int components = 1;
+  bool float32 = false;
+  std::vector<double> values;
+};
+
 struct SurfaceMesh {
   std::vector<double> vertices;          // x y z per vertex
   std::vector<std::uint32_t> triangles;  // 3 vertex indices per triangle
+  // Empty, or x y z per vertex: unit outward vertex normals (SurfaceOptions::vertex_normals).
+  std::vector<double> normals;
+  std::vector<MeshAttribute> attributes;  // each with components values per vertex
 
   std::size_t vertex_count() const { return vertices.size() / 3; }
   std::size_t triangle_count() const { return triangles.size() / 3; }
@@ -66,6 +80,12 @@ struct SurfaceOptions {
   // also droplets of one particle (no normal: wrapped in the sheets' envelope). 0 keeps everything.
   std::size_t min_component = 3;
 
+  // Unit outward normals at the final vertices (SurfaceMesh::normals), computed after every cleanup:
+  // apss and imls, the gradient of the fitted sphere (APSS) or of the averaged planes (IMLS) at the
+  // vertex; where the vertex lies on no fit (a sheet's envelope) or the gradient disagrees with the
+  // triangles, and for Poisson, the area-weighted normal of the triangles around it.
+  bool vertex_normals = false;
+
   int threads = 0;  // 0: OpenMP's default
 };
 
@@ -81,6 +101,8 @@ struct SurfaceStats {
   double reconstruction_seconds =
       0.0;  // Screened Poisson, the band's field and marching, or the colour field
   double cleanup_seconds = 0.0;
+  std::size_t face_normal_vertices = 0;  // vertex normals taken from the triangles, not the field
+  double normal_seconds = 0.0;           // the vertex normals
 };
 
 // The free surface from the boundary particles (dim must be 3) and their normals (3 per particle, as
@@ -116,6 +138,9 @@ struct ColorFieldOptions {
   double iso = 0.5;        // level of the normalised colour field, in (0, 1)
   double cell_size = 0.5;  // grid spacing in units of rho, > 0
   int threads = 0;         // 0: OpenMP's default
+  // Unit outward normals at the vertices: minus the colour field's gradient there (the triangles'
+  // area-weighted normal where it vanishes or disagrees with them).
+  bool vertex_normals = false;
 };
 
 // Throws InputError for a dimension other than 3, bad coordinates, no particles or an option out of

@@ -14,6 +14,9 @@ target_sources(brink PRIVATE
   file_range.cpp
   float_records.cpp
   format_dispatch.cpp
+  mesh_arrays.cpp
+  mesh_attribute_input.cpp
+  mesh_vtp_writer.cpp
   mesh_writers.cpp
   gzip.cpp
   huge_pages.cpp

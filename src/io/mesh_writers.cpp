@@ -1,4 +1,5 @@
-// write_mesh(): PLY, legacy VTK, OBJ and STL through an AtomicFile.
+// write_mesh(): PLY, legacy VTK, VTK XML PolyData, OBJ and STL through an AtomicFile, with the
+// vertex normals and attributes where the format holds them.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -11,31 +12,65 @@
 #include "brink/mesh_io.hpp"
 #include "io/atomic_file.hpp"
 #include "io/byte_order.hpp"
+#include "io/mesh_arrays.hpp"
 
 namespace brink::io {
 namespace {
 
-// Appends `count` values of type T in the given byte order.
-template <class T>
-void append_values(AtomicFile& out, const T* values, std::size_t count, ByteOrder order) {
-  constexpr std::size_t chunk = 1 << 14;
-  std::vector<std::byte> buffer;
-  for (std::size_t i = 0; i < count; i += chunk) {
-    const std::size_t n = std::min(chunk, count - i);
-    buffer.resize(n * sizeof(T));
-    std::memcpy(buffer.data(), values + i, n * sizeof(T));
-    to_from_host(buffer.data(), n, sizeof(T), order);
-    out.append(buffer.data(), buffer.size());
-  }
+// PLY and legacy VTK names are single words.
+std::string word(std::string_view name) {
+  std::string out(name);
+  for (char& c : out)
+    if (static_cast<unsigned char>(c) <= ' ' || c == 127) c = '_';
+  return out;
+}
+
+// One property per component: "a" for one, "a_0" ... "a_{k-1}" for k (brink's reader joins them).
+std::string ply_properties(const SurfaceMesh& mesh) {
+  std::string s;
+  if (!mesh.normals.empty()) s += "property double nx\nproperty double ny\nproperty double nz\n";
+  for (const MeshAttribute& a : mesh.attributes)
+    for (int k = 0; k < a.components; ++k)
+      s += fmt::format("property {} {}\n", a.float32 ? "float" : "double",
+                       a.components == 1 ? word(a.name) : fmt::format("{}_{}", word(a.name), k));
+  return s;
 }
 
 void write_ply(AtomicFile& out, const SurfaceMesh& mesh) {
-  out.append(
-      fmt::format("ply\nformat binary_little_endian 1.0\ncomment written by brink\nelement vertex {}\n"
-                  "property double x\nproperty double y\nproperty double z\nelement face {}\n"
-                  "property list uchar int vertex_indices\nend_header\n",
-                  mesh.vertex_count(), mesh.triangle_count()));
-  append_values(out, mesh.vertices.data(), mesh.vertices.size(), ByteOrder::little);
+  out.append(fmt::format(
+      "ply\nformat binary_little_endian 1.0\ncomment written by brink\nelement vertex {}\n"
+      "property double x\nproperty double y\nproperty double z\n{}element face {}\n"
+      "property list uchar int vertex_indices\nend_header\n",
+      mesh.vertex_count(), ply_properties(mesh), mesh.triangle_count()));
+  // Vertex records, interleaved: position, normal, each attribute's components.
+  std::size_t record_bytes = 24 + (mesh.normals.empty() ? 0 : 24);
+  for (const MeshAttribute& a : mesh.attributes) record_bytes += (a.float32 ? 4 : 8) * std::size_t(a.components);
+  std::vector<std::byte> records;
+  const auto put = [&](std::byte*& at, auto value) {
+    std::memcpy(at, &value, sizeof value);
+    to_from_host(at, 1, sizeof value, ByteOrder::little);
+    at += sizeof value;
+  };
+  constexpr std::size_t chunk = 4096;
+  for (std::size_t first = 0; first < mesh.vertex_count(); first += chunk) {
+    const std::size_t count = std::min(chunk, mesh.vertex_count() - first);
+    records.resize(count * record_bytes);
+    std::byte* at = records.data();
+    for (std::size_t v = first; v < first + count; ++v) {
+      for (int k = 0; k < 3; ++k) put(at, mesh.vertices[3 * v + k]);
+      if (!mesh.normals.empty())
+        for (int k = 0; k < 3; ++k) put(at, mesh.normals[3 * v + k]);
+      for (const MeshAttribute& a : mesh.attributes)
+        for (std::size_t k = 0; k < std::size_t(a.components); ++k) {
+          const double value = a.values[v * std::size_t(a.components) + k];
+          if (a.float32)
+            put(at, static_cast<float>(value));
+          else
+            put(at, value);
+        }
+    }
+    out.append(records.data(), records.size());
+  }
   std::vector<std::byte> record(13);
   for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
     record[0] = std::byte{3};
@@ -47,12 +82,53 @@ void write_ply(AtomicFile& out, const SurfaceMesh& mesh) {
   }
 }
 
+// POINT_DATA: the normals as NORMALS, the first one-component attribute as SCALARS and the first
+// three-component one as VECTORS (a reader keeps only the first of each kind unless told to read
+// all), every other attribute in one FIELD.
+void write_vtk_point_data(AtomicFile& out, const SurfaceMesh& mesh) {
+  if (mesh.normals.empty() && mesh.attributes.empty()) return;
+  out.append(fmt::format("POINT_DATA {}\n", mesh.vertex_count()));
+  if (!mesh.normals.empty()) {
+    out.append("NORMALS Normals double\n");
+    append_doubles(out, mesh.normals.data(), mesh.normals.size(), ByteOrder::big);
+    out.append("\n");
+  }
+  const MeshAttribute *scalars = nullptr, *vectors = nullptr;
+  std::vector<const MeshAttribute*> field;
+  for (const MeshAttribute& a : mesh.attributes) {
+    if (a.components == 1 && !scalars)
+      scalars = &a;
+    else if (a.components == 3 && !vectors)
+      vectors = &a;
+    else
+      field.push_back(&a);
+  }
+  const auto type = [](const MeshAttribute& a) { return a.float32 ? "float" : "double"; };
+  if (scalars) {
+    out.append(fmt::format("SCALARS {} {} 1\nLOOKUP_TABLE default\n", word(scalars->name), type(*scalars)));
+    append_attribute(out, *scalars, ByteOrder::big);
+    out.append("\n");
+  }
+  if (vectors) {
+    out.append(fmt::format("VECTORS {} {}\n", word(vectors->name), type(*vectors)));
+    append_attribute(out, *vectors, ByteOrder::big);
+    out.append("\n");
+  }
+  if (field.empty()) return;
+  out.append(fmt::format("FIELD FieldData {}\n", field.size()));
+  for (const MeshAttribute* a : field) {
+    out.append(fmt::format("{} {} {} {}\n", word(a->name), a->components, mesh.vertex_count(), type(*a)));
+    append_attribute(out, *a, ByteOrder::big);
+    out.append("\n");
+  }
+}
+
 void write_vtk(AtomicFile& out, const SurfaceMesh& mesh) {
   out.append(
       fmt::format("# vtk DataFile Version 3.0\nsurface written by brink\nBINARY\nDATASET POLYDATA\n"
                   "POINTS {} double\n",
                   mesh.vertex_count()));
-  append_values(out, mesh.vertices.data(), mesh.vertices.size(), ByteOrder::big);
+  append_doubles(out, mesh.vertices.data(), mesh.vertices.size(), ByteOrder::big);
   out.append(fmt::format("\nPOLYGONS {} {}\n", mesh.triangle_count(), 4 * mesh.triangle_count()));
   std::vector<std::int32_t> cells;
   cells.reserve(4 * mesh.triangle_count());
@@ -60,21 +136,30 @@ void write_vtk(AtomicFile& out, const SurfaceMesh& mesh) {
     cells.push_back(3);
     for (int k = 0; k < 3; ++k) cells.push_back(static_cast<std::int32_t>(mesh.triangles[3 * t + k]));
   }
-  append_values(out, cells.data(), cells.size(), ByteOrder::big);
+  append_int32(out, cells.data(), cells.size(), ByteOrder::big);
   out.append("\n");
+  write_vtk_point_data(out, mesh);
 }
 
+// Normals as "vn" lines, one per vertex, and faces "f a//a b//b c//c"; OBJ has no place for other
+// per-vertex arrays.
 void write_obj(AtomicFile& out, const SurfaceMesh& mesh) {
   out.append("# written by brink\n");
+  const bool normals = !mesh.normals.empty();
   std::string text;
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
     text +=
         fmt::format("v {} {} {}\n", mesh.vertices[3 * v], mesh.vertices[3 * v + 1], mesh.vertices[3 * v + 2]);
     if (text.size() > (1 << 16)) out.append(text), text.clear();
   }
+  for (std::size_t v = 0; normals && v < mesh.vertex_count(); ++v) {
+    text += fmt::format("vn {} {} {}\n", mesh.normals[3 * v], mesh.normals[3 * v + 1], mesh.normals[3 * v + 2]);
+    if (text.size() > (1 << 16)) out.append(text), text.clear();
+  }
   for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
-    text += fmt::format("f {} {} {}\n", mesh.triangles[3 * t] + 1, mesh.triangles[3 * t + 1] + 1,
-                        mesh.triangles[3 * t + 2] + 1);
+    const std::uint32_t a = mesh.triangles[3 * t] + 1, b = mesh.triangles[3 * t + 1] + 1,
+                        c = mesh.triangles[3 * t + 2] + 1;
+    text += normals ? fmt::format("f {0}//{0} {1}//{1} {2}//{2}\n", a, b, c) : fmt::format("f {} {} {}\n", a, b, c);
     if (text.size() > (1 << 16)) out.append(text), text.clear();
   }
   out.append(text);
@@ -84,8 +169,9 @@ void write_stl(AtomicFile& out, const SurfaceMesh& mesh) {
   char header[80] = {};
   std::snprintf(header, sizeof header, "binary STL written by brink");
   out.append(header, sizeof header);
-  const auto count = static_cast<std::uint32_t>(mesh.triangle_count());
-  append_values(out, &count, 1, ByteOrder::little);
+  std::uint32_t count = static_cast<std::uint32_t>(mesh.triangle_count());
+  to_from_host(reinterpret_cast<std::byte*>(&count), 1, 4, ByteOrder::little);
+  out.append(&count, sizeof count);
   std::vector<std::byte> record(50);
   for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
     const double* p[3];
@@ -109,23 +195,33 @@ void write_stl(AtomicFile& out, const SurfaceMesh& mesh) {
 std::string mesh_format_of(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  for (const char* f : {"ply", "vtk", "obj", "stl"})
+  for (const char* f : {"ply", "vtk", "vtp", "obj", "stl"})
     if (ext == std::string(".") + f) return f;
   return "";
 }
 
+bool mesh_format_holds(std::string_view format, MeshData data) {
+  if (data == MeshData::normals) return format == "ply" || format == "vtk" || format == "vtp" || format == "obj";
+  return format == "ply" || format == "vtk" || format == "vtp";
+}
+
 void write_mesh(const std::filesystem::path& path, const SurfaceMesh& mesh, std::string_view format) {
   const std::string chosen = format.empty() ? mesh_format_of(path) : std::string(format);
-  if (chosen != "ply" && chosen != "vtk" && chosen != "obj" && chosen != "stl")
-    throw InputError(fmt::format("{}: unknown mesh format '{}' (ply, vtk, obj or stl)", path.string(),
+  if (chosen != "ply" && chosen != "vtk" && chosen != "vtp" && chosen != "obj" && chosen != "stl")
+    throw InputError(fmt::format("{}: unknown mesh format '{}' (ply, vtk, vtp, obj or stl)", path.string(),
                                  format.empty() ? path.extension().string() : std::string(format)));
   for (const std::uint32_t v : mesh.triangles)
     if (v >= mesh.vertex_count())
       throw InputError(
           fmt::format("{}: a triangle names vertex {} of {}", path.string(), v, mesh.vertex_count()));
+  check_mesh_arrays(path, mesh);
+  if (!mesh.attributes.empty() && !mesh_format_holds(chosen, MeshData::attributes))
+    throw InputError(fmt::format("{}: {} cannot hold vertex attributes ('{}'): write .vtp, .vtk or .ply",
+                                 path.string(), chosen == "obj" ? "OBJ" : "STL", mesh.attributes.front().name));
   AtomicFile out(path);
   if (chosen == "ply") write_ply(out, mesh);
   if (chosen == "vtk") write_vtk(out, mesh);
+  if (chosen == "vtp") write_mesh_vtp(out, mesh);
   if (chosen == "obj") write_obj(out, mesh);
   if (chosen == "stl") write_stl(out, mesh);
   out.commit();

@@ -16,6 +16,7 @@
 #include "spatial/point_copy.hpp"
 #include "surface/block_field.hpp"
 #include "surface/marching_tetrahedra.hpp"
+#include "surface/vertex_normals.hpp"
 #include "validation/checks.hpp"
 #include "validation/team.hpp"
 
@@ -102,6 +103,13 @@ SurfaceMesh colorfield_surface(std::span<const double> coordinates, int dim, con
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
     for (int k = 0; k < 3; ++k) mesh.vertices[3 * v + k] += lo[k];
   s.reconstruction_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (options.vertex_normals) {
+    const auto t = std::chrono::steady_clock::now();
+    surface::VertexNormals v = surface::colorfield_vertex_normals(mesh, coordinates, w.h, team);
+    mesh.normals = std::move(v.normals);
+    s.face_normal_vertices = v.from_faces;
+    s.normal_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  }
   return mesh;
 }
 

@@ -20,6 +20,7 @@
 #include "surface/mesh_repair.hpp"
 #include "surface/poisson.hpp"
 #include "surface/sheets.hpp"
+#include "surface/vertex_normals.hpp"
 #include "validation/checks.hpp"
 #include "validation/team.hpp"
 
@@ -283,6 +284,17 @@ SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
   }
   surface::remove_unused_vertices(mesh);
   s.cleanup_seconds = seconds_since(start);
+  if (options.vertex_normals) {  // last: from the final vertices, after every cleanup
+    start = std::chrono::steady_clock::now();
+    surface::VertexNormals v =
+        band ? surface::band_vertex_normals(mesh, oriented.points, oriented.normals, options.method,
+                                            frame->settings.h, options.offset, 0.25 * frame->settings.cell,
+                                            options.threads)
+             : surface::face_vertex_normals(mesh);
+    mesh.normals = std::move(v.normals);
+    s.face_normal_vertices = v.from_faces;
+    s.normal_seconds = seconds_since(start);
+  }
   return mesh;
 }
 
