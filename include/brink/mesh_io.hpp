@@ -43,8 +43,8 @@ bool mesh_format_holds(std::string_view format, MeshData data);
 
 // Interpolates the particle attributes `names` of `data` (any type and component count, converted to
 // double; float32 ones stay float32 on output) onto the mesh's vertices, as
-// brink::interpolate_attributes() (brink/mesh_attributes.hpp) does. Throws InputError naming the
-// file for a name the data does not have (the message lists those it has), and as
+// brink::interpolate_attributes() (brink/mesh_attributes.hpp) does. Throws InputError for a
+// name the data does not have (the message lists those it has), and as
 // interpolate_attributes() does.
 InterpolationStats interpolate_attributes(SurfaceMesh& mesh, const ParticleData& data,
                                           std::span<const std::string> names,

@@ -81,8 +81,9 @@ struct SurfaceOptions {
   std::size_t min_component = 3;
 
   // Unit outward normals at the final vertices (SurfaceMesh::normals), computed after every cleanup:
-  // apss and imls, the gradient of the fitted sphere (APSS) or of the averaged planes (IMLS) at the
-  // vertex; where the vertex lies on no fit (a sheet's envelope) or the gradient disagrees with the
+  // apss and imls, the gradient of the band's field (by finite differences of 1e-3 kernel_radius) at
+  // the vertex, the normal of the zero set the mesh was contoured from; where the vertex lies on no
+  // fit (a sheet's envelope: |field| above a quarter cell) or the gradient disagrees with the
   // triangles, and for Poisson, the area-weighted normal of the triangles around it.
   bool vertex_normals = false;
 

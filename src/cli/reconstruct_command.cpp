@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -21,6 +22,7 @@
 #include "cli/commands.hpp"
 #include "cli/common_options.hpp"
 #include "cli/frame_patterns.hpp"
+#include "cli/frame_times.hpp"
 #include "cli/mpi_cli.hpp"
 #include "cli/paths.hpp"
 #include "cli/progress.hpp"
@@ -46,6 +48,9 @@ struct ReconstructArgs {
   double normal_h = 0.0;
   double kernel = 0.0;  // units of rho; 0: SurfaceOptions' default
   double band = 0.0;    // units of rho; 0: SurfaceOptions' default
+  bool vertex_normals = false;
+  std::vector<std::string> attributes;  // to interpolate onto the vertices
+  double attribute_h = 0.0;             // units of rho; 0: 1
   bool quiet = false;
   bool keep_going = false;
   bool output_format_given = false;
@@ -58,8 +63,23 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-// Output names, checked before any work: a mesh extension, no input overwritten, no two alike.
-std::vector<fs::path> surface_paths(const ReconstructArgs& args, const std::vector<InputFrame>& frames) {
+// Whether an output can hold what --normals and --interpolate-attributes add (before any work).
+void check_vertex_data(const ReconstructArgs& args, const fs::path& out) {
+  const std::string format = io::mesh_format_of(out);
+  if (format.empty()) return;  // a 2D curve output: refused once the data is read as 2D
+  if (args.vertex_normals && !io::mesh_format_holds(format, io::MeshData::normals))
+    throw InputError(fmt::format("{}: --normals: STL holds facet normals only; write .vtp, .vtk, .ply or .obj",
+                                 out.string()));
+  if (!args.attributes.empty() && !io::mesh_format_holds(format, io::MeshData::attributes))
+    throw InputError(fmt::format("{}: --interpolate-attributes: {} cannot hold vertex attributes; write .vtp, "
+                                 ".vtk or .ply",
+                                 out.string(), format == "obj" ? "OBJ" : "STL"));
+}
+
+// Output names, checked before any work: a mesh extension, no input overwritten, no two alike; the
+// .pvd of a .vtp series too.
+std::vector<fs::path> surface_paths(const ReconstructArgs& args, const std::vector<InputFrame>& frames,
+                                    const std::function<fs::path(const std::vector<fs::path>&)>& collection) {
   const std::vector<fs::path> outputs = output_paths(
       frames, args.output, args.output_dir, args.output_format_given ? args.output_format : "",
       [&](const std::string& input) {
@@ -71,12 +91,20 @@ std::vector<fs::path> surface_paths(const ReconstructArgs& args, const std::vect
   for (const fs::path& out : outputs) {
     if (io::mesh_format_of(out).empty() && !is_curve_path(out))
       throw InputError(fmt::format(
-          "{}: unknown surface extension '{}' (expected .ply, .vtk, .obj or .stl; 2D: .vtk, .vtp or .svg)",
+          "{}: unknown surface extension '{}' (expected .ply, .vtk, .vtp, .obj or .stl; 2D: .vtk, .vtp or "
+          ".svg)",
           out.string(), out.extension().string()));
     if (!seen.insert(fs::weakly_canonical(out)).second)
       throw InputError(fmt::format("{}: two surfaces would be written to the same file", out.string()));
     reads.refuse_overwrite(out);
     io::refuse_special_target(out);  // as the writer would, but before any work
+    check_vertex_data(args, out);
+  }
+  if (const fs::path pvd = collection(outputs); !pvd.empty()) {
+    if (seen.count(fs::weakly_canonical(pvd)))
+      throw InputError(fmt::format("{}: a surface would be written over the series' .pvd", pvd.string()));
+    reads.refuse_overwrite(pvd);
+    io::refuse_special_target(pvd);
   }
   return outputs;
 }
@@ -84,8 +112,13 @@ std::vector<fs::path> surface_paths(const ReconstructArgs& args, const std::vect
 // One frame: detect, then curves (2D) or a mesh (3D), written to `output`.
 FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& input, const fs::path& output,
                              bool colorfield, Method method, BoundaryFinder& finder,
-                             const std::function<void(const std::string&)>& show) {
+                             const std::function<void(const std::string&)>& show, std::optional<double>& time) {
   const io::ParticleData data = read_input(input, args.common);
+  time = data.time;
+  if (data.dim == 2 && !colorfield && (args.vertex_normals || !args.attributes.empty()))
+    throw InputError(fmt::format("{}: --normals and --interpolate-attributes are for 3D meshes; this file is 2D "
+                                 "(closed curves)",
+                                 input));
   const auto start = std::chrono::steady_clock::now();
   SurfaceOptions surface;
   surface.rho = args.common.rho_for(data, input);
@@ -99,6 +132,7 @@ FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& inp
   surface.cell_size = args.cell_size;
   surface.min_component = args.min_component;
   surface.threads = args.common.threads;
+  surface.vertex_normals = args.vertex_normals;
   const MethodOptions detector = args.common.options(method, surface.rho);
   std::size_t boundary = 0;
   if (data.dim == 2 && !colorfield) {  // curves, not a mesh
@@ -116,11 +150,15 @@ FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& inp
   }
   SurfaceStats stats;
   std::string detail;
-  const SurfaceMesh mesh = naming_file(input, [&] {
+  SurfaceMesh mesh = naming_file(input, [&] {
     if (colorfield) {
       SurfaceMesh m = colorfield_surface(
           data.coordinates, data.dim,
-          {.rho = surface.rho, .cell_size = surface.cell_size, .threads = surface.threads}, &stats);
+          {.rho = surface.rho,
+           .cell_size = surface.cell_size,
+           .threads = surface.threads,
+           .vertex_normals = surface.vertex_normals},
+          &stats);
       detail = fmt::format("colour field {:.3f} s", stats.reconstruction_seconds);
       return m;
     }
@@ -144,6 +182,20 @@ FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& inp
                          stats.reconstruction_seconds, stats.cleanup_seconds);
     return m;
   });
+  if (args.vertex_normals)
+    detail += fmt::format(", vertex normals {:.3f} s ({} from the triangles)", stats.normal_seconds,
+                          stats.face_normal_vertices);
+  if (!args.attributes.empty()) {
+    const InterpolationStats interpolated = naming_file(input, [&] {
+      return io::interpolate_attributes(
+          mesh, data, args.attributes,
+          {.rho = surface.rho, .h = args.attribute_h * surface.rho, .threads = surface.threads});
+    });
+    detail += fmt::format(", attributes {:.3f} s", interpolated.seconds);
+    if (interpolated.vertices_without_support > 0)
+      detail += fmt::format(" ({} vertices without a particle within 2h took the nearest's)",
+                            interpolated.vertices_without_support);
+  }
   io::write_mesh(output, mesh);
   const MeshTopology t = inspect_mesh(mesh);
   show(fmt::format("{}: {} particles, {}; {} triangles, {}, {} component{}, volume {:.6g}; {:.3f} s -> {}",
@@ -156,7 +208,20 @@ FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& inp
 
 void run_reconstruct(const ReconstructArgs& args) {
   const std::vector<InputFrame> frames = expand_inputs(args.inputs, frame_range(args.frames));
-  const std::vector<fs::path> outputs = surface_paths(args, frames);
+  // With --output-dir and .vtp outputs: a .pvd of the frames (ParaView's time series).
+  Frames named;
+  for (const auto& frame : frames) named.files.push_back(frame.path);
+  std::optional<CollectionOutput> collection;
+  const std::vector<fs::path> outputs = surface_paths(args, frames, [&](const std::vector<fs::path>& paths) {
+    collection.emplace(args.output_dir, named, args.output_dir.empty() ? std::vector<fs::path>{} : paths);
+    return collection->path();
+  });
+  const auto write_collection = [&] {
+    const std::string note = collection->write();
+    if (!note.empty()) std::fputs(fmt::format("{}\n", note).c_str(), stderr);
+    if (!collection->path().empty() && !args.quiet)
+      fmt::print("{}: the surfaces as a ParaView time series\n", collection->path().string());
+  };
   const bool colorfield = args.surface == "colorfield";
   const Method method = parse_method(args.method);
   args.common.options(method);  // every flag checked before the first frame
@@ -169,15 +234,21 @@ void run_reconstruct(const ReconstructArgs& args) {
       throw InputError("--keep-going is not available under mpirun with several ranks (docs/scaling.md)");
     std::vector<std::string> labels;
     for (const auto& frame : frames) labels.push_back(frame.path);
-    return farm_frames(
+    Batch batch(frames.size(), false);
+    const FarmDone done = farm_batch(
         labels,
         [&](std::size_t f) {
-          std::string summary;
-          reconstruct_frame(args, labels[f], outputs[f], colorfield, method, finder,
-                            [&](const std::string& line) { summary = line; });
-          return summary;
+          FarmedFrame farmed;
+          farmed.tally = reconstruct_frame(args, labels[f], outputs[f], colorfield, method, finder,
+                                           [&](const std::string& line) { farmed.summary = line; }, farmed.time);
+          return farmed;
         },
-        args.quiet);
+        args.quiet, batch);
+    if (mpi_rank() != 0) return;
+    for (std::size_t f = 0; f < frames.size(); ++f)
+      if (done.done[f]) collection->add(outputs[f], done.times[f]);
+    write_collection();
+    return batch.finish();
   }
   Progress progress(frames.size());
   const auto show = [&](const std::string& line) {
@@ -189,10 +260,15 @@ void run_reconstruct(const ReconstructArgs& args) {
   for (std::size_t f = 0; f < frames.size(); ++f) {
     const std::string& input = frames[f].path;
     progress.update(f, input);
-    batch.run(input,
-              [&] { return reconstruct_frame(args, input, outputs[f], colorfield, method, finder, show); });
+    batch.run(input, [&] {
+      std::optional<double> time;
+      const FrameTally tally = reconstruct_frame(args, input, outputs[f], colorfield, method, finder, show, time);
+      collection->add(outputs[f], time);
+      return tally;
+    });
   }
   progress.clear();
+  write_collection();
   batch.finish();
 }
 
@@ -211,15 +287,16 @@ void register_reconstruct(CLI::App& app) {
       ->required();
   cmd->add_option(
       "-o,--output", args->output,
-      "Surface mesh: .ply (binary), .vtk (legacy polydata), .obj or .stl; with a {} placeholder, one "
-      "per frame of a pattern input");
+      "Surface mesh: .vtp (VTK XML PolyData, for ParaView), .ply (binary), .vtk (legacy polydata), .obj or "
+      ".stl; with a {} placeholder, one per frame of a pattern input");
   cmd->add_option("--output-dir", args->output_dir,
-                  "Directory for one surface per input (created if missing)");
+                  "Directory for one surface per input (created if missing); with .vtp outputs also a .pvd "
+                  "time series of them");
   cmd->add_option(
          "--output-format", args->output_format,
-         "With --output-dir: ply, vtk, obj or stl; for 2D data vtk, vtp or svg; with -o it must agree "
+         "With --output-dir: vtp, ply, vtk, obj or stl; for 2D data vtk, vtp or svg; with -o it must agree "
          "with the extension")
-      ->check(CLI::IsMember({"ply", "vtk", "obj", "stl", "vtp", "svg"}))
+      ->check(CLI::IsMember({"vtp", "ply", "vtk", "obj", "stl", "svg"}))
       ->capture_default_str()
       ->each([args](const std::string&) { args->output_format_given = true; });
   add_batch_options(cmd, args->frames, args->keep_going);
@@ -251,6 +328,20 @@ void register_reconstruct(CLI::App& app) {
       ->check(CLI::Range(std::int64_t{0}, std::int64_t{4294967295}))
       ->capture_default_str();
   cmd->add_option("--normal-h", args->normal_h, "Gaussian smoothing length of the normals (0: rho)")
+      ->capture_default_str();
+  cmd->add_flag("--normals", args->vertex_normals,
+                "Unit outward normals at the mesh vertices, from the field's gradient (apss, imls, colorfield; "
+                "Poisson: the triangles' area-weighted normals), after every cleanup; in .vtp/.vtk "
+                "(Normals), .ply (nx ny nz) and .obj (vn); not .stl");
+  cmd->add_option("--interpolate-attributes", args->attributes,
+                  "Particle attributes (velocity, pressure, ... as the input names them; several, or "
+                  "comma-separated) interpolated onto the mesh vertices: Shepard-normalised cubic-spline SPH "
+                  "sum over the particles within 2h (h: --attribute-h); in .vtp, .vtk and .ply outputs "
+                  "(OBJ and STL have no place for them)")
+      ->delimiter(',');
+  cmd->add_option("--attribute-h", args->attribute_h,
+                  "Smoothing length h of --interpolate-attributes, in units of rho (0: 1; the support is 2h)")
+      ->check(CLI::Range(0.0, 100.0))
       ->capture_default_str();
   add_curve_options(cmd, args->curve);
   add_common_options(cmd, args->common);

@@ -22,8 +22,8 @@ InterpolationStats interpolate_attributes(SurfaceMesh& mesh, const ParticleData&
       std::string have;
       if (data.attributes)
         for (const Attribute& a : data.attributes->items) have += (have.empty() ? "" : ", ") + a.name;
-      throw InputError(fmt::format("{}: no particle attribute '{}' to interpolate ({})", data.source.string(),
-                                   name, have.empty() ? "the file has none" : "it has " + have));
+      throw InputError(fmt::format("attributes: no particle attribute '{}' to interpolate ({})", name,
+                                   have.empty() ? "the particles have none" : "they have " + have));
     }
     std::vector<double>& v = values.emplace_back(n * static_cast<std::size_t>(found->components));
     for (std::size_t i = 0; i < n; ++i)

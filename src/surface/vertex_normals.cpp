@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "brink/mesh_attributes.hpp"
-#include "implicit/fits.hpp"
+#include "implicit/point_set_field.hpp"
 #include "sph/particles.hpp"
 #include "sph/sph_kernels.hpp"
 #include "spatial/grid.hpp"
@@ -75,36 +75,32 @@ VertexNormals band_vertex_normals(const SurfaceMesh& mesh, std::span<const doubl
   out.normals.assign(faces.size(), 0.0);
   std::vector<std::uint8_t> from_faces(mesh.vertex_count(), 0);
   const int team = team_size(threads);
-  std::vector<Vec<3>> local;
-  const Vec<3> lo = copy_points<3>(points, team, local);
-  const double radius = 3.0 * h, inv_h2 = 1.0 / (h * h);
-  SparseGrid<3> grid;
-  grid.build(local, lo, radius, team);
-  const auto normal_of = [&](std::uint32_t s) {
-    const double* n = &normals[3 * std::size_t(grid.input_index(s))];
-    return Vec<3>{n[0], n[1], n[2]};
+  std::vector<Vec<3>> local, unit(normals.size() / 3);
+  Vec<3> lo = copy_points<3>(points, team, local);
+  for (int k = 0; k < 3; ++k) lo[k] -= 4.0 * h;  // the field's frame: coordinates >= 0 near the points
+  for (auto& p : local) p = p - lo;
+  for (std::size_t i = 0; i < unit.size(); ++i) unit[i] = {normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]};
+  // The gradient of the very field the mesh was contoured from, by finite differences: the normal
+  // of its zero set, which the fitted sphere's own gradient is not where the fit turns with x.
+  const double step = 1e-3 * h;
+  const auto run = [&](const auto& field) {
+    sph::parallel_for(static_cast<std::uint32_t>(mesh.vertex_count()), team, [&](std::uint32_t v) {
+      const Vec<3> x = vertex_at(mesh, v, lo);
+      const auto near = field.local(x, x + Vec<3>{step, step, step});
+      const double at = near(x);
+      Vec<3> g;
+      for (int k = 0; k < 3; ++k) {  // forward differences: their O(step) error is ~1e-3 h / R
+        Vec<3> a = x;
+        a[k] += step;
+        g[k] = near(a) - at;
+      }
+      from_faces[v] = choose(out, v, g, std::abs(at) <= tolerance, faces);
+    });
   };
-  sph::parallel_for(static_cast<std::uint32_t>(mesh.vertex_count()), team, [&](std::uint32_t v) {
-    const Vec<3> x = vertex_at(mesh, v, lo);
-    double distance = NAN;
-    Vec<3> g{};
-    if (method == SurfaceMethod::apss) {
-      implicit::ApssFit<3> fit;
-      grid.for_each_within(x, radius, [&](std::uint32_t s, double r2) {
-        fit.add(std::exp(-r2 * inv_h2), grid.local_point(s) - x, normal_of(s), r2);
-      });
-      distance = fit.distance();
-      g = fit.gradient();
-    } else {
-      ImlsGradient fit;
-      grid.for_each_within(x, radius, [&](std::uint32_t s, double r2) {
-        fit.add(std::exp(-r2 * inv_h2), grid.local_point(s) - x, normal_of(s));
-      });
-      distance = fit.distance();
-      if (fit.sw > 0.0) g = fit.gradient(inv_h2);
-    }
-    from_faces[v] = choose(out, v, g, std::abs(distance - offset) <= tolerance, faces);
-  });
+  if (method == SurfaceMethod::apss)
+    run(implicit::ApssField<3>(local, unit, h, offset, 3.0 * h, team));
+  else
+    run(implicit::ImlsField<3>(local, unit, h, offset, 3.0 * h, team));
   out.from_faces = count(from_faces);
   return out;
 }

@@ -15,10 +15,10 @@ struct VertexNormals {
   std::size_t from_faces = 0;   // vertices that took the triangles' normal
 };
 
-// apss / imls: the fit of the oriented `points` (interleaved x y z) and unit `normals` with the
-// Gaussian exp(-r^2 / h^2) cut at 3h, at each vertex; its gradient is the normal where the fit's
-// signed distance minus `offset` is within `tolerance` of zero (the vertex lies on that fit's zero
-// set, not on a sheet's envelope) and points to the side the triangles face.
+// apss / imls: the band's field of the oriented `points` (interleaved x y z) and unit `normals`
+// (Gaussian exp(-r^2 / h^2) cut at 3h, zero set `offset` outward), differentiated at each vertex; its
+// gradient is the normal where the field is within `tolerance` of zero (the vertex lies on that
+// field's zero set, not on a sheet's envelope) and points to the side the triangles face.
 VertexNormals band_vertex_normals(const SurfaceMesh& mesh, std::span<const double> points,
                                   std::span<const double> normals, SurfaceMethod method, double h, double offset,
                                   double tolerance, int threads);
