@@ -45,7 +45,8 @@ __all__ = [
     "detect", "find_boundary", "Detector", "Result", "exact_boundary", "evaluate", "Evaluation", "compare",
     "Score", "methods", "method_summary", "parameters", "read", "Frame", "write", "read_collection",
     "write_collection", "boundary_normals", "estimate_rho",
-    "reconstruct_surface", "colorfield_surface", "Mesh", "inspect_mesh", "write_mesh", "reconstruct_curves",
+    "reconstruct_surface", "colorfield_surface", "Mesh", "inspect_mesh", "write_mesh", "interpolate_attributes",
+    "reconstruct_curves",
     "Curves", "write_curves", "InputError", "InternalError", "BoundaryFractionWarning", "detect_share",
     "ghost_layer", "features",
 ]
@@ -424,7 +425,7 @@ def boundary_normals(points, is_boundary, rho, h=0.0, support=3.0, threads=0):
 
 def reconstruct_surface(points, rho, is_boundary=None, normals=None, method="hpr", surface="apss", depth=0,
                         cell_size=0.5, kernel=0.0, band=0.0, offset=0.0, min_component=3, normal_h=0.0,
-                        threads=0):
+                        threads=0, vertex_normals=False, interpolate_attributes=None, attribute_h=0.0):
     """The fluid's free surface as a closed triangle mesh (the paper's Sec. 5) from the boundary
     particles and their outward normals. What `brink reconstruct` does.
 
@@ -453,10 +454,17 @@ def reconstruct_surface(points, rho, is_boundary=None, normals=None, method="hpr
         min_component: smallest component kept, in boundary particles nearest to it; 0 keeps all
             (apss, imls: a droplet of one particle is always kept).
         threads: 0 = all cores.
+        vertex_normals: also unit outward normals at the final vertices (mesh.normals, (V, 3)): apss,
+            imls the gradient of the band's field there; poisson the triangles' area-weighted normals.
+        interpolate_attributes: dict name -> (N,) or (N, k) per-particle array (a brink.read() frame's
+            attributes, velocity, pressure ...), interpolated onto the vertices (mesh.attributes) by the
+            Shepard-normalised cubic-spline SPH sum over the particles within 2h.
+        attribute_h: the interpolation's smoothing length h in units of rho; 0 = 1.
 
     Returns:
         A brink.Mesh: vertices (V, 3) float64, triangles (T, 3) uint32 counter-clockwise seen from outside
-        the fluid, stats (octree depth, field values computed, removed parts, seconds).
+        the fluid, stats (octree depth, field values computed, removed parts, seconds), normals ((V, 3) or
+        None), attributes (dict, float32 where the particles' array was).
 
     Raises:
         brink.InputError (ValueError) for 2D points, planar 3-D points (as detect()), a bad rho, bad
@@ -477,23 +485,52 @@ def reconstruct_surface(points, rho, is_boundary=None, normals=None, method="hpr
     if normals is None:
         normals = boundary_normals(points, is_boundary, rho, h=normal_h, threads=threads)
     return _brink.reconstruct_surface(points, is_boundary, normals, rho, surface, depth, cell_size, kernel,
-                                      band, offset, min_component, threads)
+                                      band, offset, min_component, threads, vertex_normals,
+                                      interpolate_attributes, attribute_h)
 
 
-def colorfield_surface(points, rho, h=0.0, iso=0.5, cell_size=0.5, threads=0):
+def colorfield_surface(points, rho, h=0.0, iso=0.5, cell_size=0.5, threads=0, vertex_normals=False,
+                       interpolate_attributes=None, attribute_h=0.0):
     """The usual SPH surface, for comparison (the paper's Fig. 13 baseline): the normalised colour field
     of all particles (cubic spline of smoothing length h, 0 = rho) contoured at `iso` on a grid of
     spacing cell_size * rho by marching tetrahedra. (N, 3) points only; rho may be "auto" as detect()
-    takes it. Returns a brink.Mesh, closed and manifold by construction. Raises brink.InputError
-    (ValueError) for bad points (planar ones too, as detect()), a bad rho or bad options."""
+    takes it. vertex_normals: minus the colour field's gradient at each vertex (mesh.normals);
+    interpolate_attributes, attribute_h: as reconstruct_surface. Returns a brink.Mesh, closed and
+    manifold by construction. Raises brink.InputError (ValueError) for bad points (planar ones too, as
+    detect()), a bad rho or bad options."""
     rho = _guards.resolve_rho(points, rho)
-    return _brink.colorfield_surface(points, rho, h, iso, cell_size, threads)
+    return _brink.colorfield_surface(points, rho, h, iso, cell_size, threads, vertex_normals,
+                                     interpolate_attributes, attribute_h)
 
 
 def _mesh_arrays(mesh, triangles):
     if triangles is None:
         return mesh.vertices, mesh.triangles
     return mesh, triangles
+
+
+def interpolate_attributes(mesh, points, attributes, rho, h=0.0, threads=0):
+    """Per-particle attributes interpolated onto mesh vertices, as splashsurf's
+    --interpolate-attributes: A(x) = sum_j W(x - x_j) A_j / sum_j W(x - x_j) over the particles within
+    2h, W the cubic spline (h = rho when 0). Constants come out exactly; a field linear in x comes out
+    at the neighbours' weighted mean position, which at a free surface lies inside the fluid. A vertex
+    with no particle within 2h takes the nearest particle's values.
+
+    Args:
+        mesh: a brink.Mesh or (V, 3) vertices.
+        points: (N, 3) particle positions.
+        attributes: dict name -> (N,) or (N, k) array.
+        rho: the particles' sampling radius (a float).
+        h: smoothing length in the points' unit; 0 = rho.
+
+    Returns:
+        dict name -> (V,) or (V, k) array (float32 where the input was float32, else float64).
+
+    Raises:
+        brink.InputError (ValueError) for 2D points, arrays whose rows are not the particles, non-finite
+        values or a bad rho or h."""
+    vertices = mesh.vertices if isinstance(mesh, Mesh) else mesh
+    return _brink.interpolate_attributes(vertices, points, dict(attributes), rho, h, threads)
 
 
 def inspect_mesh(mesh, triangles=None):
@@ -506,13 +543,21 @@ def inspect_mesh(mesh, triangles=None):
     return _brink.inspect_mesh(*_mesh_arrays(mesh, triangles))
 
 
-def write_mesh(path, mesh, triangles=None, format=None):
-    """Writes a triangle mesh (a brink.Mesh, or vertices and triangles): format None chooses by
-    extension, .ply (binary), .vtk (legacy POLYDATA), .obj (text, exact decimals) or .stl (binary,
-    float32). Written to a temporary name and renamed. Raises brink.InputError (ValueError) for an
-    unknown format or a missing directory, brink.InternalError (RuntimeError) when writing fails."""
+def write_mesh(path, mesh, triangles=None, format=None, normals=None, attributes=None):
+    """Writes a triangle mesh (a brink.Mesh, or vertices and triangles) with its vertex normals and
+    attributes (a Mesh's own, or `normals` (V, 3) and `attributes` dict name -> (V,) or (V, k)): format
+    None chooses by extension, .vtp (VTK XML PolyData: Normals as the active normals, every attribute),
+    .ply (binary; nx ny nz, attributes as properties a or a_0 ... a_k-1), .vtk (legacy POLYDATA; NORMALS,
+    SCALARS, VECTORS, FIELD), .obj (text, exact decimals; vn lines, no attributes) or .stl (binary,
+    float32; neither). Written to a temporary name and renamed. Raises brink.InputError (ValueError)
+    for an unknown format, a missing directory, arrays of the wrong size or attributes for .obj/.stl,
+    brink.InternalError (RuntimeError) when writing fails."""
+    if triangles is None and isinstance(mesh, Mesh):
+        normals = mesh.normals if normals is None else normals
+        attributes = mesh.attributes if attributes is None else attributes
     vertices, triangles = _mesh_arrays(mesh, triangles)
-    _brink.write_mesh(path, vertices, triangles, format or "")
+    _brink.write_mesh(path, vertices, triangles, format or "", normals,
+                      None if attributes is None else dict(attributes))
 
 
 def reconstruct_curves(points, rho, is_boundary=None, normals=None, method="hpr", field="apss", offset=None,

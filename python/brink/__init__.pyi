@@ -60,6 +60,8 @@ class Mesh:
     vertices: _FloatArray
     triangles: npt.NDArray[np.uint32]
     stats: dict[str, Any]
+    normals: _FloatArray | None
+    attributes: dict[str, np.ndarray]
 
 class Curves:
     curves: list[_FloatArray]
@@ -116,12 +118,20 @@ def reconstruct_surface(points: _Points, rho: _Rho, is_boundary: _Flags | None =
                         normals: npt.ArrayLike | None = None, method: str = "hpr",
                         surface: Literal["apss", "imls", "poisson"] = "apss", depth: int = 0,
                         cell_size: float = 0.5, kernel: float = 0.0, band: float = 0.0, offset: float = 0.0,
-                        min_component: int = 3, normal_h: float = 0.0, threads: int = 0) -> Mesh: ...
+                        min_component: int = 3, normal_h: float = 0.0, threads: int = 0,
+                        vertex_normals: bool = False,
+                        interpolate_attributes: Mapping[str, npt.ArrayLike] | None = None,
+                        attribute_h: float = 0.0) -> Mesh: ...
 def colorfield_surface(points: _Points, rho: _Rho, h: float = 0.0, iso: float = 0.5, cell_size: float = 0.5,
-                       threads: int = 0) -> Mesh: ...
+                       threads: int = 0, vertex_normals: bool = False,
+                       interpolate_attributes: Mapping[str, npt.ArrayLike] | None = None,
+                       attribute_h: float = 0.0) -> Mesh: ...
 def inspect_mesh(mesh: Mesh | npt.ArrayLike, triangles: npt.ArrayLike | None = None) -> dict[str, Any]: ...
 def write_mesh(path: _Path, mesh: Mesh | npt.ArrayLike, triangles: npt.ArrayLike | None = None,
-               format: str | None = None) -> None: ...
+               format: str | None = None, normals: npt.ArrayLike | None = None,
+               attributes: Mapping[str, npt.ArrayLike] | None = None) -> None: ...
+def interpolate_attributes(mesh: Mesh | npt.ArrayLike, points: _Points, attributes: Mapping[str, npt.ArrayLike],
+                           rho: float, h: float = 0.0, threads: int = 0) -> dict[str, np.ndarray]: ...
 def reconstruct_curves(points: _Points, rho: _Rho, is_boundary: _Flags | None = None,
                        normals: npt.ArrayLike | None = None, method: str = "hpr",
                        field: Literal["apss", "imls", "rbf"] = "apss", offset: float | None = None,

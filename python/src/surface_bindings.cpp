@@ -7,6 +7,7 @@
 #include "array_views.hpp"
 #include "bindings.hpp"
 #include "brink/error.hpp"
+#include "brink/mesh_attributes.hpp"
 #include "brink/mesh_io.hpp"
 #include "brink/normals.hpp"
 #include "brink/surface.hpp"
@@ -20,7 +21,68 @@ struct Mesh {
   py::array vertices;   // (V, 3) float64
   py::array triangles;  // (T, 3) uint32, counter-clockwise seen from outside the fluid
   py::dict stats;
+  py::object normals = py::none();  // (V, 3) float64, or None
+  py::dict attributes;              // name -> (V,) or (V, k), float32 or float64
 };
+
+// Per-particle arrays from Python ((N,) or (N, k), any numeric dtype) as the library's attributes;
+// `keep` holds the float64 copies the spans view.
+struct AttributeArrays {
+  std::vector<py::array_t<double, py::array::c_style | py::array::forcecast>> keep;
+  std::vector<ParticleAttribute> list;
+};
+
+AttributeArrays particle_attributes(py::handle mapping, std::size_t n, const char* what) {
+  AttributeArrays out;
+  if (mapping.is_none()) return out;
+  if (!py::isinstance<py::dict>(mapping))
+    throw py::type_error(std::string(what) + " must be a dict of name -> (N,) or (N, k) arrays");
+  for (const auto& [key, value] : py::reinterpret_borrow<py::dict>(mapping)) {
+    const std::string name = py::str(key);
+    const py::array original = py::array::ensure(value);
+    if (!original || (original.ndim() != 1 && original.ndim() != 2))
+      throw InputError("attributes: '" + name + "' must be a (N,) or (N, k) numeric array");
+    if (static_cast<std::size_t>(original.shape(0)) != n)
+      throw InputError("attributes: '" + name + "' has " + std::to_string(original.shape(0)) + " rows for " +
+                       std::to_string(n) + " particles");
+    const bool float32 = original.dtype().is(py::dtype::of<float>());
+    auto& values = out.keep.emplace_back(
+        py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(original));
+    if (!values) throw InputError("attributes: '" + name + "' is not numeric");
+    const int components = original.ndim() == 2 ? static_cast<int>(original.shape(1)) : 1;
+    out.list.push_back({name, components, float32,
+                        std::span<const double>(values.data(), static_cast<std::size_t>(values.size()))});
+  }
+  return out;
+}
+
+py::dict attribute_dict(std::vector<MeshAttribute>&& attributes, std::size_t vertices) {
+  py::dict d;
+  for (MeshAttribute& a : attributes) {
+    std::vector<py::ssize_t> shape = {static_cast<py::ssize_t>(vertices)};
+    if (a.components != 1) shape.push_back(a.components);
+    if (a.float32) {
+      std::vector<float> narrow(a.values.begin(), a.values.end());
+      d[py::str(a.name)] = adopt(std::move(narrow), py::dtype("float32"), shape);
+    } else {
+      d[py::str(a.name)] = adopt(std::move(a.values), py::dtype("float64"), shape);
+    }
+  }
+  return d;
+}
+
+// The mesh arrays a Python call hands to write_mesh: normals (V, 3) or None, attributes as above.
+void add_vertex_data(SurfaceMesh& mesh, py::handle normals, py::handle attributes) {
+  if (!normals.is_none()) {
+    const Points n = points_view(normals);
+    if (n.dim != 3 || n.coordinates.size() != mesh.vertices.size())
+      throw InputError("mesh: normals must be a (V, 3) array, one row per vertex");
+    mesh.normals.assign(n.coordinates.begin(), n.coordinates.end());
+  }
+  const AttributeArrays a = particle_attributes(attributes, mesh.vertex_count(), "attributes");
+  for (const ParticleAttribute& p : a.list)
+    mesh.attributes.push_back({p.name, p.components, p.float32, std::vector<double>(p.values.begin(), p.values.end())});
+}
 
 py::dict stats_dict(const SurfaceStats& s) {
   py::dict d;
@@ -33,25 +95,37 @@ py::dict stats_dict(const SurfaceStats& s) {
   d["field_values"] = s.field_values;
   d["reconstruction_seconds"] = s.reconstruction_seconds;
   d["cleanup_seconds"] = s.cleanup_seconds;
+  d["face_normal_vertices"] = s.face_normal_vertices;
+  d["normal_seconds"] = s.normal_seconds;
   return d;
 }
 
 Mesh to_python(SurfaceMesh&& mesh, const SurfaceStats& stats) {
   const auto vertices = static_cast<py::ssize_t>(mesh.vertex_count());
   const auto triangles = static_cast<py::ssize_t>(mesh.triangle_count());
-  return {adopt(std::move(mesh.vertices), py::dtype("float64"), {vertices, 3}),
-          adopt(std::move(mesh.triangles), py::dtype("uint32"), {triangles, 3}), stats_dict(stats)};
+  Mesh m{adopt(std::move(mesh.vertices), py::dtype("float64"), {vertices, 3}),
+         adopt(std::move(mesh.triangles), py::dtype("uint32"), {triangles, 3}), stats_dict(stats)};
+  if (!mesh.normals.empty()) m.normals = adopt(std::move(mesh.normals), py::dtype("float64"), {vertices, 3});
+  m.attributes = attribute_dict(std::move(mesh.attributes), static_cast<std::size_t>(vertices));
+  return m;
 }
 
 // Runs `reconstruct(&stats)`, a library call returning a SurfaceMesh, without the GIL, and hands
 // the mesh and the stats to Python.
+// The attributes, when given, are interpolated from the points onto the mesh (h in units of rho).
 template <typename Reconstruct>
-Mesh reconstructed(Reconstruct&& reconstruct) {
+Mesh reconstructed(Reconstruct&& reconstruct, const Points& points, py::handle attributes, double rho,
+                   double attribute_h, int threads) {
+  const AttributeArrays particle = particle_attributes(attributes, points.coordinates.size() / 3,
+                                                       "interpolate_attributes");
   SurfaceStats stats;
   SurfaceMesh mesh;
   {
     py::gil_scoped_release release;
     mesh = reconstruct(&stats);
+    if (!particle.list.empty())
+      interpolate_attributes(mesh, points.coordinates, points.dim, particle.list,
+                             {.rho = rho, .h = attribute_h * rho, .threads = threads});
   }
   return to_python(std::move(mesh), stats);
 }
@@ -79,11 +153,17 @@ Attributes:
     triangles: (T, 3) uint32 array of vertex indices, counter-clockwise seen from outside the fluid (the
         right-hand normal points out of the fluid, into a cavity for a cavity's surface).
     stats: dict of what the reconstruction did: depth, input_points, sheet_points, removed_components,
-        removed_triangles, split_vertices, reconstruction_seconds, cleanup_seconds.
+        removed_triangles, split_vertices, reconstruction_seconds, cleanup_seconds, face_normal_vertices,
+        normal_seconds.
+    normals: (V, 3) float64 unit outward vertex normals (vertex_normals=True), else None.
+    attributes: dict of the particle attributes interpolated onto the vertices (interpolate_attributes=),
+        name -> (V,) or (V, k) array, float32 where the particles' array was float32, else float64.
 )doc")
       .def_readonly("vertices", &Mesh::vertices)
       .def_readonly("triangles", &Mesh::triangles)
       .def_readonly("stats", &Mesh::stats)
+      .def_readonly("normals", &Mesh::normals)
+      .def_readonly("attributes", &Mesh::attributes)
       .def("__repr__", [](const Mesh& mesh) {
         return "<brink.Mesh " + std::to_string(mesh.vertices.shape(0)) + " vertices, " +
                std::to_string(mesh.triangles.shape(0)) + " triangles>";
@@ -114,7 +194,7 @@ Attributes:
       "reconstruct_surface",
       [](py::handle points, py::handle flags, py::handle normals, double rho, const std::string& surface,
          int depth, double cell_size, double kernel, double band, double offset, std::size_t min_component,
-         int threads) {
+         int threads, bool vertex_normals, py::handle attributes, double attribute_h) {
         const Points view = points_view(points);
         refuse_planar(view);
         const Flags boundary = flags_view(flags, "is_boundary");
@@ -136,19 +216,24 @@ Attributes:
         options.offset = offset;
         options.min_component = min_component;
         options.threads = threads;
-        return reconstructed([&](SurfaceStats* stats) {
-          return reconstruct_surface(view.coordinates, view.dim, boundary.values, oriented.values, options,
-                                     stats);
-        });
+        options.vertex_normals = vertex_normals;
+        return reconstructed(
+            [&](SurfaceStats* stats) {
+              return reconstruct_surface(view.coordinates, view.dim, boundary.values, oriented.values, options,
+                                         stats);
+            },
+            view, attributes, rho, attribute_h, threads);
       },
       py::arg("points"), py::arg("is_boundary"), py::arg("normals"), py::arg("rho"), py::arg("surface"),
       py::arg("depth"), py::arg("cell_size"), py::arg("kernel"), py::arg("band"), py::arg("offset"),
-      py::arg("min_component"), py::arg("threads"),
+      py::arg("min_component"), py::arg("threads"), py::arg("vertex_normals"), py::arg("attributes"),
+      py::arg("attribute_h"),
       "Surface from the boundary particles and their normals; see brink.reconstruct_surface.");
 
   m.def(
       "colorfield_surface",
-      [](py::handle points, double rho, double h, double iso, double cell_size, int threads) {
+      [](py::handle points, double rho, double h, double iso, double cell_size, int threads, bool vertex_normals,
+         py::handle attributes, double attribute_h) {
         const Points view = points_view(points);
         refuse_planar(view);
         ColorFieldOptions options;
@@ -157,12 +242,13 @@ Attributes:
         options.iso = iso;
         options.cell_size = cell_size;
         options.threads = threads;
-        return reconstructed([&](SurfaceStats* stats) {
-          return colorfield_surface(view.coordinates, view.dim, options, stats);
-        });
+        options.vertex_normals = vertex_normals;
+        return reconstructed(
+            [&](SurfaceStats* stats) { return colorfield_surface(view.coordinates, view.dim, options, stats); },
+            view, attributes, rho, attribute_h, threads);
       },
       py::arg("points"), py::arg("rho"), py::arg("h"), py::arg("iso"), py::arg("cell_size"),
-      py::arg("threads"), "Colour-field marching surface of all particles; see brink.colorfield_surface.");
+      py::arg("threads"), py::arg("vertex_normals"), py::arg("attributes"), py::arg("attribute_h"), "Colour-field marching surface of all particles; see brink.colorfield_surface.");
 
   m.def(
       "inspect_mesh",
@@ -189,14 +275,33 @@ Attributes:
 
   m.def(
       "write_mesh",
-      [](const std::filesystem::path& path, py::handle vertices, py::handle triangles,
-         const std::string& format) {
-        const SurfaceMesh mesh = mesh_of(vertices, triangles);
+      [](const std::filesystem::path& path, py::handle vertices, py::handle triangles, const std::string& format,
+         py::handle normals, py::handle attributes) {
+        SurfaceMesh mesh = mesh_of(vertices, triangles);
+        add_vertex_data(mesh, normals, attributes);
         py::gil_scoped_release release;
         io::write_mesh(path, mesh, format);
       },
-      py::arg("path"), py::arg("vertices"), py::arg("triangles"), py::arg("format"),
+      py::arg("path"), py::arg("vertices"), py::arg("triangles"), py::arg("format"), py::arg("normals"),
+      py::arg("attributes"),
       "Writes a triangle mesh; see brink.write_mesh.");
+
+  m.def(
+      "interpolate_attributes",
+      [](py::handle vertices, py::handle points, py::handle attributes, double rho, double h, int threads) {
+        SurfaceMesh mesh = mesh_of(vertices, py::array_t<std::uint32_t>(std::vector<py::ssize_t>{0, 3}));
+        const Points view = points_view(points);
+        const AttributeArrays particle =
+            particle_attributes(attributes, view.coordinates.size() / view.dim, "attributes");
+        {
+          py::gil_scoped_release release;
+          interpolate_attributes(mesh, view.coordinates, view.dim, particle.list,
+                                 {.rho = rho, .h = h, .threads = threads});
+        }
+        return attribute_dict(std::move(mesh.attributes), mesh.vertex_count());
+      },
+      py::arg("vertices"), py::arg("points"), py::arg("attributes"), py::arg("rho"), py::arg("h"),
+      py::arg("threads"), "Particle attributes interpolated onto vertices; see brink.interpolate_attributes.");
 }
 
 }  // namespace brink::python
