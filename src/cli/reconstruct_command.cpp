@@ -220,7 +220,7 @@ void run_reconstruct(const ReconstructArgs& args) {
     const std::string note = collection->write();
     if (!note.empty()) std::fputs(fmt::format("{}\n", note).c_str(), stderr);
     if (!collection->path().empty() && !args.quiet)
-      fmt::print("{}: the surfaces as a ParaView time series\n", collection->path().string());
+      fmt::print("{}: the frames as a ParaView time series\n", collection->path().string());
   };
   const bool colorfield = args.surface == "colorfield";
   const Method method = parse_method(args.method);

@@ -32,9 +32,12 @@ TEST(Reconstruct2dCli, SequenceAsSvgAndVtp) {
         dir.brink("reconstruct '" + kZalesak + "' '" + kVortex + "' --output-dir curves --output-format " +
                   format + " --rho 0.02 --threads 2");
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 3) << r.out;  // one per frame and the total
+    // One line per frame and the total; .vtp curves also make a .pvd time series, which says so.
+    const bool series = std::string(format) == "vtp";
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), series ? 4 : 3) << r.out;
     EXPECT_TRUE(std::filesystem::exists(dir / (std::string("curves/zalesak_turn1.") + format)));
     EXPECT_TRUE(std::filesystem::exists(dir / (std::string("curves/sandim_vortex_frame100.") + format)));
+    EXPECT_EQ(std::filesystem::exists(dir / "curves/zalesak_turn.pvd"), series);
   }
 }
 

@@ -54,6 +54,30 @@ TEST(ReconstructCli, SequenceGivesOneLinePerFrame) {
     EXPECT_TRUE(std::filesystem::exists(dir / ("meshes/frame" + std::to_string(f) + ".obj")));
 }
 
+// --normals and a .vtp series: the meshes carry the active Normals array, the folder a .pvd listing
+// every frame; each surface method gives them.
+TEST(ReconstructCli, NormalsOnVtpMeshesAndTheirSeries) {
+  test::Scratch dir;
+  const auto ball = test::lattice_ball(4.0, 1.0, 0.2);
+  for (int f = 0; f < 2; ++f) dir.write("frame" + std::to_string(f) + ".xyz", xyz(ball, 3.0 * f));
+  const test::Run r = dir.brink(
+      "reconstruct frame0.xyz frame1.xyz --output-dir meshes --output-format vtp --rho 1.5 --normals");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("vertex normals"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("meshes/frame.pvd: the frames as a ParaView time series"), std::string::npos) << r.out;
+  const std::string pvd = test::slurp(dir / "meshes/frame.pvd");
+  EXPECT_NE(pvd.find("file=\"frame0.vtp\""), std::string::npos) << pvd;
+  EXPECT_NE(pvd.find("file=\"frame1.vtp\""), std::string::npos) << pvd;
+  for (const char* how : {"apss", "imls", "colorfield"}) {
+    const test::Run m =
+        dir.brink(std::string("reconstruct frame0.xyz -o m.vtp --rho 1.5 --normals --surface ") + how);
+    ASSERT_EQ(m.code, 0) << how << "\n" << m.err;
+    const std::string vtp = test::slurp(dir / "m.vtp");
+    EXPECT_NE(vtp.find("<PointData Normals=\"Normals\">"), std::string::npos) << how;
+    EXPECT_NE(vtp.find("NumberOfPolys="), std::string::npos) << how;
+  }
+}
+
 TEST(ReconstructCli, ColourFieldAndTheDefault) {
   test::Scratch dir;
   dir.write("ball.xyz", xyz(test::lattice_ball(4.0, 1.0, 0.2)));
@@ -88,7 +112,13 @@ TEST(ReconstructCli, BadInputExitsOneAndWritesNothing) {
                         Case{"ball.xyz -o b.ply --rho 0.2", "are boundary particles"},
                         Case{"ball.xyz -o b.png --rho 1.5", "unknown surface extension"},
                         Case{"ball.xyz -o b.ply --rho 1.5 --depth 20", "depth"},
-                        Case{"ball.xyz ball.xyz -o b.ply --rho 1.5", "--output-dir"}}) {
+                        Case{"ball.xyz ball.xyz -o b.ply --rho 1.5", "--output-dir"},
+                        Case{"ball.xyz -o b.stl --rho 1.5 --normals", "STL holds facet normals only"},
+                        Case{"ball.xyz -o b.stl --rho 1.5 --interpolate-attributes a", "STL cannot hold"},
+                        Case{"ball.xyz -o b.obj --rho 1.5 --interpolate-attributes a", "OBJ cannot hold"},
+                        Case{"ball.xyz -o b.vtp --rho 1.5 --interpolate-attributes a",
+                             "no particle attribute 'a'"},
+                        Case{"disk.xyz -o d.svg --rho 1 --normals", "are for 3D meshes"}}) {
     const test::Run r = dir.brink("reconstruct " + c.args);
     EXPECT_EQ(r.code, 1) << c.args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.words), std::string::npos) << c.args << "\n" << r.err;
