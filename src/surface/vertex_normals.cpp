@@ -1,10 +1,11 @@
 // Vertex normals from the fields' gradients (surface/vertex_normals.hpp).
 #include "surface/vertex_normals.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "brink/mesh_attributes.hpp"
-#include "implicit/point_set_field.hpp"
+#include "implicit/fits.hpp"
 #include "sph/particles.hpp"
 #include "sph/sph_kernels.hpp"
 #include "spatial/grid.hpp"
@@ -13,23 +14,6 @@
 
 namespace brink::surface {
 namespace {
-
-// The exact gradient of the IMLS field f = sum w d / sum w, d = (x - q) . n, w = exp(-|x - q|^2 / h^2):
-// grad f = (sum w n + sum d grad w) / sum w - f sum grad w / sum w, grad w = 2 w (q - x) / h^2.
-struct ImlsGradient {
-  double sw = 0.0, swd = 0.0;
-  Vec<3> swn{}, swpd{}, swp{};
-  void add(double w, const Vec<3>& p, const Vec<3>& n) {
-    const double d = -(p[0] * n[0] + p[1] * n[1] + p[2] * n[2]);
-    sw += w, swd += w * d;
-    swn = swn + w * n, swpd = swpd + (w * d) * p, swp = swp + w * p;
-  }
-  double distance() const { return sw > 0.0 ? swd / sw : NAN; }
-  Vec<3> gradient(double inv_h2) const {
-    const double f = swd / sw;
-    return (1.0 / sw) * (swn + (2.0 * inv_h2) * swpd) - (2.0 * inv_h2 * f / sw) * swp;
-  }
-};
 
 double dot(const Vec<3>& a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
@@ -67,6 +51,39 @@ VertexNormals face_vertex_normals(const SurfaceMesh& mesh) {
   return out;
 }
 
+namespace {
+
+// The band's field (PointSetField's: the fit at x of the points within 3h, Gaussian weights, NaN
+// beyond `band` of every point) at x and at x + step along each axis, in one pass over the points:
+// the shifted weights are w exp(e) with e = (2 step p_k - step^2) / h^2, |e| < 1e-2, from a cubic
+// Taylor polynomial (relative error e^4 / 24 < 1e-9) instead of three more exponentials.
+template <class Fit>
+std::array<double, 4> field_and_steps(const SparseGrid<3>& grid, std::span<const double> normals, const Vec<3>& x,
+                                      double h, double band, double step) {
+  const double inv_h2 = 1.0 / (h * h), cutoff2 = 9.0 * h * h;
+  std::array<Fit, 4> fits;
+  double nearest = INFINITY;
+  grid.for_each_within(x, 3.0 * h + step, [&](std::uint32_t s, double r2) {
+    const double* m = &normals[3 * std::size_t(grid.input_index(s))];
+    const Vec<3> n = {m[0], m[1], m[2]}, p = grid.local_point(s) - x;
+    nearest = std::min(nearest, r2);
+    const double w = std::exp(-r2 * inv_h2);
+    if (r2 <= cutoff2) fits[0].add(w, p, n, r2);
+    for (int k = 0; k < 3; ++k) {
+      Vec<3> q = p;
+      q[k] -= step;
+      const double r2k = r2 - 2.0 * step * p[k] + step * step;
+      if (r2k > cutoff2) continue;
+      const double e = (2.0 * step * p[k] - step * step) * inv_h2;
+      fits[k + 1].add(w * (1.0 + e * (1.0 + e * (0.5 + e / 6.0))), q, n, r2k);
+    }
+  });
+  if (nearest > band * band) return {NAN, NAN, NAN, NAN};
+  return {fits[0].distance(), fits[1].distance(), fits[2].distance(), fits[3].distance()};
+}
+
+}  // namespace
+
 VertexNormals band_vertex_normals(const SurfaceMesh& mesh, std::span<const double> points,
                                   std::span<const double> normals, SurfaceMethod method, double h, double offset,
                                   double tolerance, int threads) {
@@ -75,32 +92,22 @@ VertexNormals band_vertex_normals(const SurfaceMesh& mesh, std::span<const doubl
   out.normals.assign(faces.size(), 0.0);
   std::vector<std::uint8_t> from_faces(mesh.vertex_count(), 0);
   const int team = team_size(threads);
-  std::vector<Vec<3>> local, unit(normals.size() / 3);
-  Vec<3> lo = copy_points<3>(points, team, local);
-  for (int k = 0; k < 3; ++k) lo[k] -= 4.0 * h;  // the field's frame: coordinates >= 0 near the points
-  for (auto& p : local) p = p - lo;
-  for (std::size_t i = 0; i < unit.size(); ++i) unit[i] = {normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]};
-  // The gradient of the very field the mesh was contoured from, by finite differences: the normal
-  // of its zero set, which the fitted sphere's own gradient is not where the fit turns with x.
-  const double step = 1e-3 * h;
-  const auto run = [&](const auto& field) {
-    sph::parallel_for(static_cast<std::uint32_t>(mesh.vertex_count()), team, [&](std::uint32_t v) {
-      const Vec<3> x = vertex_at(mesh, v, lo);
-      const auto near = field.local(x, x + Vec<3>{step, step, step});
-      const double at = near(x);
-      Vec<3> g;
-      for (int k = 0; k < 3; ++k) {  // forward differences: their O(step) error is ~1e-3 h / R
-        Vec<3> a = x;
-        a[k] += step;
-        g[k] = near(a) - at;
-      }
-      from_faces[v] = choose(out, v, g, std::abs(at) <= tolerance, faces);
-    });
-  };
-  if (method == SurfaceMethod::apss)
-    run(implicit::ApssField<3>(local, unit, h, offset, 3.0 * h, team));
-  else
-    run(implicit::ImlsField<3>(local, unit, h, offset, 3.0 * h, team));
+  std::vector<Vec<3>> local;
+  const Vec<3> lo = copy_points<3>(points, team, local);
+  SparseGrid<3> grid;
+  grid.build(local, lo, 1.5 * h, team);  // 5^3 cells a search, as the band's field
+  // The gradient of the very field the mesh was contoured from, by forward differences (their
+  // O(step) error is ~1e-3 h / R): the normal of its zero set, which the fitted sphere's own gradient
+  // is not where the fit turns with x.
+  const double step = 1e-3 * h, band = 3.0 * h;
+  sph::parallel_for(static_cast<std::uint32_t>(mesh.vertex_count()), team, [&](std::uint32_t v) {
+    const Vec<3> x = vertex_at(mesh, v, lo);
+    const std::array<double, 4> f = method == SurfaceMethod::apss
+                                        ? field_and_steps<implicit::ApssFit<3>>(grid, normals, x, h, band, step)
+                                        : field_and_steps<implicit::ImlsFit<3>>(grid, normals, x, h, band, step);
+    const Vec<3> g = {f[1] - f[0], f[2] - f[0], f[3] - f[0]};
+    from_faces[v] = choose(out, v, g, std::abs(f[0] - offset) <= tolerance, faces);
+  });
   out.from_faces = count(from_faces);
   return out;
 }
