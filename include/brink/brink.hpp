@@ -9,6 +9,7 @@
 #include "brink/io.hpp"
 #include "brink/mesh_attributes.hpp"
 #include "brink/mesh_io.hpp"
+#include "brink/mesh_smoothing.hpp"
 #include "brink/method.hpp"
 #include "brink/methods.hpp"
 #include "brink/metrics.hpp"

@@ -86,6 +86,9 @@ struct SurfaceOptions {
   // fit (a sheet's envelope: |field| above a quarter cell) or the gradient disagrees with the
   // triangles, and for Poisson, the area-weighted normal of the triangles around it.
   bool vertex_normals = false;
+  // Taubin smoothing iterations with a volume correction (brink/mesh_smoothing.hpp), 0 to 1000, after
+  // the cleanup and before the vertex normals; 0: none.
+  int smoothing = 0;
 
   int threads = 0;  // 0: OpenMP's default
 };
@@ -104,6 +107,11 @@ struct SurfaceStats {
   double cleanup_seconds = 0.0;
   std::size_t face_normal_vertices = 0;  // vertex normals taken from the triangles, not the field
   double normal_seconds = 0.0;           // the vertex normals
+  // smoothing: the relative volume change of the Taubin steps alone and after the volume correction,
+  // and the farthest a vertex moved (data length unit).
+  double taubin_volume_change = 0.0;
+  double smoothed_volume_change = 0.0;
+  double smoothing_largest_move = 0.0;
 };
 
 // The free surface from the boundary particles (dim must be 3) and their normals (3 per particle, as
@@ -142,6 +150,7 @@ struct ColorFieldOptions {
   // Unit outward normals at the vertices: minus the colour field's gradient there (the triangles'
   // area-weighted normal where it vanishes or disagrees with them).
   bool vertex_normals = false;
+  int smoothing = 0;  // as SurfaceOptions::smoothing
 };
 
 // Throws InputError for a dimension other than 3, bad coordinates, no particles or an option out of

@@ -425,7 +425,8 @@ def boundary_normals(points, is_boundary, rho, h=0.0, support=3.0, threads=0):
 
 def reconstruct_surface(points, rho, is_boundary=None, normals=None, method="hpr", surface="apss", depth=0,
                         cell_size=0.5, kernel=0.0, band=0.0, offset=0.0, min_component=3, normal_h=0.0,
-                        threads=0, vertex_normals=False, interpolate_attributes=None, attribute_h=0.0):
+                        threads=0, vertex_normals=False, interpolate_attributes=None, attribute_h=0.0,
+                        smooth=0):
     """The fluid's free surface as a closed triangle mesh (the paper's Sec. 5) from the boundary
     particles and their outward normals. What `brink reconstruct` does.
 
@@ -460,6 +461,9 @@ def reconstruct_surface(points, rho, is_boundary=None, normals=None, method="hpr
             attributes, velocity, pressure ...), interpolated onto the vertices (mesh.attributes) by the
             Shepard-normalised cubic-spline SPH sum over the particles within 2h.
         attribute_h: the interpolation's smoothing length h in units of rho; 0 = 1.
+        smooth: Taubin lambda/mu smoothing iterations (0 = none, at most 1000), after the cleanup and
+            before the normals; each component is then moved along its normals back to its volume
+            (stats: taubin_volume_change, smoothed_volume_change, smoothing_largest_move).
 
     Returns:
         A brink.Mesh: vertices (V, 3) float64, triangles (T, 3) uint32 counter-clockwise seen from outside
@@ -486,21 +490,21 @@ def reconstruct_surface(points, rho, is_boundary=None, normals=None, method="hpr
         normals = boundary_normals(points, is_boundary, rho, h=normal_h, threads=threads)
     return _brink.reconstruct_surface(points, is_boundary, normals, rho, surface, depth, cell_size, kernel,
                                       band, offset, min_component, threads, vertex_normals,
-                                      interpolate_attributes, attribute_h)
+                                      interpolate_attributes, attribute_h, smooth)
 
 
 def colorfield_surface(points, rho, h=0.0, iso=0.5, cell_size=0.5, threads=0, vertex_normals=False,
-                       interpolate_attributes=None, attribute_h=0.0):
+                       interpolate_attributes=None, attribute_h=0.0, smooth=0):
     """The usual SPH surface, for comparison (the paper's Fig. 13 baseline): the normalised colour field
     of all particles (cubic spline of smoothing length h, 0 = rho) contoured at `iso` on a grid of
     spacing cell_size * rho by marching tetrahedra. (N, 3) points only; rho may be "auto" as detect()
     takes it. vertex_normals: minus the colour field's gradient at each vertex (mesh.normals);
-    interpolate_attributes, attribute_h: as reconstruct_surface. Returns a brink.Mesh, closed and
+    interpolate_attributes, attribute_h, smooth: as reconstruct_surface. Returns a brink.Mesh, closed and
     manifold by construction. Raises brink.InputError (ValueError) for bad points (planar ones too, as
     detect()), a bad rho or bad options."""
     rho = _guards.resolve_rho(points, rho)
     return _brink.colorfield_surface(points, rho, h, iso, cell_size, threads, vertex_normals,
-                                     interpolate_attributes, attribute_h)
+                                     interpolate_attributes, attribute_h, smooth)
 
 
 def _mesh_arrays(mesh, triangles):

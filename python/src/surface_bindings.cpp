@@ -97,14 +97,19 @@ py::dict stats_dict(const SurfaceStats& s) {
   d["cleanup_seconds"] = s.cleanup_seconds;
   d["face_normal_vertices"] = s.face_normal_vertices;
   d["normal_seconds"] = s.normal_seconds;
+  d["taubin_volume_change"] = s.taubin_volume_change;
+  d["smoothed_volume_change"] = s.smoothed_volume_change;
+  d["smoothing_largest_move"] = s.smoothing_largest_move;
   return d;
 }
 
 Mesh to_python(SurfaceMesh&& mesh, const SurfaceStats& stats) {
   const auto vertices = static_cast<py::ssize_t>(mesh.vertex_count());
   const auto triangles = static_cast<py::ssize_t>(mesh.triangle_count());
-  Mesh m{adopt(std::move(mesh.vertices), py::dtype("float64"), {vertices, 3}),
-         adopt(std::move(mesh.triangles), py::dtype("uint32"), {triangles, 3}), stats_dict(stats)};
+  Mesh m;
+  m.vertices = adopt(std::move(mesh.vertices), py::dtype("float64"), {vertices, 3});
+  m.triangles = adopt(std::move(mesh.triangles), py::dtype("uint32"), {triangles, 3});
+  m.stats = stats_dict(stats);
   if (!mesh.normals.empty()) m.normals = adopt(std::move(mesh.normals), py::dtype("float64"), {vertices, 3});
   m.attributes = attribute_dict(std::move(mesh.attributes), static_cast<std::size_t>(vertices));
   return m;
@@ -154,7 +159,7 @@ Attributes:
         right-hand normal points out of the fluid, into a cavity for a cavity's surface).
     stats: dict of what the reconstruction did: depth, input_points, sheet_points, removed_components,
         removed_triangles, split_vertices, reconstruction_seconds, cleanup_seconds, face_normal_vertices,
-        normal_seconds.
+        normal_seconds, taubin_volume_change, smoothed_volume_change (relative), smoothing_largest_move.
     normals: (V, 3) float64 unit outward vertex normals (vertex_normals=True), else None.
     attributes: dict of the particle attributes interpolated onto the vertices (interpolate_attributes=),
         name -> (V,) or (V, k) array, float32 where the particles' array was float32, else float64.
@@ -194,7 +199,7 @@ Attributes:
       "reconstruct_surface",
       [](py::handle points, py::handle flags, py::handle normals, double rho, const std::string& surface,
          int depth, double cell_size, double kernel, double band, double offset, std::size_t min_component,
-         int threads, bool vertex_normals, py::handle attributes, double attribute_h) {
+         int threads, bool vertex_normals, py::handle attributes, double attribute_h, int smooth) {
         const Points view = points_view(points);
         refuse_planar(view);
         const Flags boundary = flags_view(flags, "is_boundary");
@@ -217,6 +222,7 @@ Attributes:
         options.min_component = min_component;
         options.threads = threads;
         options.vertex_normals = vertex_normals;
+        options.smoothing = smooth;
         return reconstructed(
             [&](SurfaceStats* stats) {
               return reconstruct_surface(view.coordinates, view.dim, boundary.values, oriented.values, options,
@@ -227,13 +233,13 @@ Attributes:
       py::arg("points"), py::arg("is_boundary"), py::arg("normals"), py::arg("rho"), py::arg("surface"),
       py::arg("depth"), py::arg("cell_size"), py::arg("kernel"), py::arg("band"), py::arg("offset"),
       py::arg("min_component"), py::arg("threads"), py::arg("vertex_normals"), py::arg("attributes"),
-      py::arg("attribute_h"),
+      py::arg("attribute_h"), py::arg("smooth"),
       "Surface from the boundary particles and their normals; see brink.reconstruct_surface.");
 
   m.def(
       "colorfield_surface",
       [](py::handle points, double rho, double h, double iso, double cell_size, int threads, bool vertex_normals,
-         py::handle attributes, double attribute_h) {
+         py::handle attributes, double attribute_h, int smooth) {
         const Points view = points_view(points);
         refuse_planar(view);
         ColorFieldOptions options;
@@ -243,12 +249,14 @@ Attributes:
         options.cell_size = cell_size;
         options.threads = threads;
         options.vertex_normals = vertex_normals;
+        options.smoothing = smooth;
         return reconstructed(
             [&](SurfaceStats* stats) { return colorfield_surface(view.coordinates, view.dim, options, stats); },
             view, attributes, rho, attribute_h, threads);
       },
       py::arg("points"), py::arg("rho"), py::arg("h"), py::arg("iso"), py::arg("cell_size"),
-      py::arg("threads"), py::arg("vertex_normals"), py::arg("attributes"), py::arg("attribute_h"), "Colour-field marching surface of all particles; see brink.colorfield_surface.");
+      py::arg("threads"), py::arg("vertex_normals"), py::arg("attributes"), py::arg("attribute_h"),
+      py::arg("smooth"), "Colour-field marching surface of all particles; see brink.colorfield_surface.");
 
   m.def(
       "inspect_mesh",

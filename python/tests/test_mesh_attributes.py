@@ -213,3 +213,18 @@ def test_cli_normals_attributes_and_series(cli, tmp_path):
                              capture_output=True, text=True)
     assert missing.returncode == 1 and "no particle attribute 'pressure'" in missing.stderr
     assert "velocity" in missing.stderr and not (tmp_path / "s.vtp").exists()
+
+
+def test_smoothing_keeps_the_volume(surface):
+    points, _, mesh = surface
+    _, flags = sampled_ball()
+    smoothed = brink.reconstruct_surface(points, RHO, is_boundary=flags, vertex_normals=True, smooth=10, threads=2)
+    np.testing.assert_array_equal(smoothed.triangles, mesh.triangles)  # only the vertices move
+    assert not np.array_equal(smoothed.vertices, mesh.vertices)
+    before, after = brink.inspect_mesh(mesh)["volume"], brink.inspect_mesh(smoothed)["volume"]
+    assert abs(after - before) < 1e-12 * before
+    assert abs(smoothed.stats["smoothed_volume_change"]) < 1e-12
+    assert smoothed.stats["taubin_volume_change"] != 0 and smoothed.stats["smoothing_largest_move"] > 0
+    np.testing.assert_allclose(np.linalg.norm(smoothed.normals, axis=1), 1, atol=1e-12)
+    with pytest.raises(brink.InputError, match="smoothing"):
+        brink.reconstruct_surface(points, RHO, is_boundary=flags, smooth=-1)

@@ -49,6 +49,7 @@ struct ReconstructArgs {
   double kernel = 0.0;  // units of rho; 0: SurfaceOptions' default
   double band = 0.0;    // units of rho; 0: SurfaceOptions' default
   bool vertex_normals = false;
+  int smoothing = 0;
   std::vector<std::string> attributes;  // to interpolate onto the vertices
   double attribute_h = 0.0;             // units of rho; 0: 1
   bool quiet = false;
@@ -133,6 +134,7 @@ FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& inp
   surface.min_component = args.min_component;
   surface.threads = args.common.threads;
   surface.vertex_normals = args.vertex_normals;
+  surface.smoothing = args.smoothing;
   const MethodOptions detector = args.common.options(method, surface.rho);
   std::size_t boundary = 0;
   if (data.dim == 2 && !colorfield) {  // curves, not a mesh
@@ -157,7 +159,8 @@ FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& inp
           {.rho = surface.rho,
            .cell_size = surface.cell_size,
            .threads = surface.threads,
-           .vertex_normals = surface.vertex_normals},
+           .vertex_normals = surface.vertex_normals,
+           .smoothing = surface.smoothing},
           &stats);
       detail = fmt::format("colour field {:.3f} s", stats.reconstruction_seconds);
       return m;
@@ -182,6 +185,10 @@ FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& inp
                          stats.reconstruction_seconds, stats.cleanup_seconds);
     return m;
   });
+  if (args.smoothing > 0)
+    detail += fmt::format(", smoothed x{} (volume {:+.2e} by Taubin, {:+.1e} corrected; moves up to {:.3g})",
+                          args.smoothing, stats.taubin_volume_change, stats.smoothed_volume_change,
+                          stats.smoothing_largest_move);
   if (args.vertex_normals)
     detail += fmt::format(", vertex normals {:.3f} s ({} from the triangles)", stats.normal_seconds,
                           stats.face_normal_vertices);
@@ -333,6 +340,11 @@ void register_reconstruct(CLI::App& app) {
                 "Unit outward normals at the mesh vertices, from the field's gradient (apss, imls, colorfield; "
                 "Poisson: the triangles' area-weighted normals), after every cleanup; in .vtp/.vtk "
                 "(Normals), .ply (nx ny nz) and .obj (vn); not .stl");
+  cmd->add_option("--smooth", args->smoothing,
+                  "Taubin lambda/mu smoothing iterations (0: none), each component then moved along its normals "
+                  "to its volume before the smoothing")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
   cmd->add_option("--interpolate-attributes", args->attributes,
                   "Particle attributes (velocity, pressure, ... as the input names them; several, or "
                   "comma-separated) interpolated onto the mesh vertices: Shepard-normalised cubic-spline SPH "

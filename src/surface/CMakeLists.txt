@@ -5,7 +5,7 @@ target_sources(brink PRIVATE reconstruct.cpp component_support.cpp edges.cpp mes
                              mesh_topology.cpp colorfield.cpp block_field.cpp implicit_surface.cpp
                              sheets.cpp sheet_field.cpp marching_tetrahedra.cpp)
 # Per-vertex data on the finished mesh: normals from the fields, particle attributes interpolated.
-target_sources(brink PRIVATE vertex_normals.cpp mesh_attributes.cpp)
+target_sources(brink PRIVATE vertex_normals.cpp mesh_attributes.cpp mesh_smoothing.cpp)
 
 # Screened Poisson by Open3D (BRINK_WITH_OPEN3D, found at the top), in a module of its own that brink
 # loads with dlopen on first use (poisson_module.h says why); without it poisson_off.cpp says so.

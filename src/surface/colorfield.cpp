@@ -35,6 +35,8 @@ void check(std::span<const double> coordinates, int dim, const ColorFieldOptions
     throw InputError(fmt::format("colorfield: iso must be in (0, 1) (got {})", o.iso));
   check.positive("cell_size", o.cell_size);
   check.threads(o.threads);
+  if (o.smoothing < 0 || o.smoothing > 1000)
+    throw InputError(fmt::format("colorfield: smoothing must be 0 to 1000 iterations (got {})", o.smoothing));
 }
 
 // The blocks whose vertices lie within `reach` of a particle, and their neighbours: outside them the
@@ -103,6 +105,7 @@ SurfaceMesh colorfield_surface(std::span<const double> coordinates, int dim, con
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
     for (int k = 0; k < 3; ++k) mesh.vertices[3 * v + k] += lo[k];
   s.reconstruction_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  surface::smooth(mesh, options.smoothing, s);
   if (options.vertex_normals) {
     const auto t = std::chrono::steady_clock::now();
     surface::VertexNormals v = surface::colorfield_vertex_normals(mesh, coordinates, w.h, team);

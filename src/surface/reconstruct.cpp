@@ -60,6 +60,8 @@ void check(std::span<const double> coordinates, int dim, std::span<const std::ui
     throw InputError(fmt::format("surface: depth must be 0 (automatic) or 1 to 14 (got {})", o.depth));
   check.positive("cell_size", o.cell_size);
   check.threads(o.threads);
+  if (o.smoothing < 0 || o.smoothing > 1000)
+    throw InputError(fmt::format("surface: smoothing must be 0 to 1000 iterations (got {})", o.smoothing));
   if (o.method != SurfaceMethod::poisson && o.method != SurfaceMethod::apss &&
       o.method != SurfaceMethod::imls)
     throw InputError(fmt::format("surface: unknown surface method ({})", static_cast<int>(o.method)));
@@ -284,6 +286,7 @@ SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
   }
   surface::remove_unused_vertices(mesh);
   s.cleanup_seconds = seconds_since(start);
+  surface::smooth(mesh, options.smoothing, s);
   if (options.vertex_normals) {  // last: from the final vertices, after every cleanup
     start = std::chrono::steady_clock::now();
     surface::VertexNormals v =

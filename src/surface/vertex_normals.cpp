@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "brink/mesh_attributes.hpp"
+#include "brink/mesh_smoothing.hpp"
 #include "implicit/fits.hpp"
 #include "sph/particles.hpp"
 #include "sph/sph_kernels.hpp"
@@ -43,6 +44,15 @@ Vec<3> vertex_at(const SurfaceMesh& mesh, std::size_t v, const Vec<3>& lo) {
 }
 
 }  // namespace
+
+void smooth(SurfaceMesh& mesh, int iterations, SurfaceStats& stats) {
+  if (iterations == 0) return;
+  const SmoothingStats s = smooth_mesh(mesh, iterations);
+  const double before = std::abs(s.volume_before) > 0.0 ? std::abs(s.volume_before) : 1.0;
+  stats.taubin_volume_change = (s.volume_taubin - s.volume_before) / before;
+  stats.smoothed_volume_change = (s.volume_after - s.volume_before) / before;
+  stats.smoothing_largest_move = s.largest_move;
+}
 
 VertexNormals face_vertex_normals(const SurfaceMesh& mesh) {
   VertexNormals out;

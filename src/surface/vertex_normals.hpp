@@ -1,4 +1,5 @@
-// Unit outward normals at a finished mesh's vertices from the field it was contoured from: the
+// The passes over a finished mesh's vertices: the optional smoothing, then unit outward normals from
+// the field the mesh was contoured from: the
 // gradient of the band's fit (APSS sphere, IMLS planes) or of the colour field; the triangles'
 // area-weighted normal where the vertex lies on no fit or the gradient disagrees with the triangles.
 #pragma once
@@ -30,5 +31,8 @@ VertexNormals colorfield_vertex_normals(const SurfaceMesh& mesh, std::span<const
 
 // The triangles' area-weighted normals for every vertex (Screened Poisson's meshes).
 VertexNormals face_vertex_normals(const SurfaceMesh& mesh);
+
+// `iterations` of smooth_mesh() (none for 0), its volume changes recorded in `stats`.
+void smooth(SurfaceMesh& mesh, int iterations, SurfaceStats& stats);
 
 }  // namespace brink::surface
