@@ -81,7 +81,8 @@ void add_vertex_data(SurfaceMesh& mesh, py::handle normals, py::handle attribute
   }
   const AttributeArrays a = particle_attributes(attributes, mesh.vertex_count(), "attributes");
   for (const ParticleAttribute& p : a.list)
-    mesh.attributes.push_back({p.name, p.components, p.float32, std::vector<double>(p.values.begin(), p.values.end())});
+    mesh.attributes.push_back(
+        {p.name, p.components, p.float32, std::vector<double>(p.values.begin(), p.values.end())});
 }
 
 py::dict stats_dict(const SurfaceStats& s) {
@@ -121,8 +122,8 @@ Mesh to_python(SurfaceMesh&& mesh, const SurfaceStats& stats) {
 template <typename Reconstruct>
 Mesh reconstructed(Reconstruct&& reconstruct, const Points& points, py::handle attributes, double rho,
                    double attribute_h, int threads) {
-  const AttributeArrays particle = particle_attributes(attributes, points.coordinates.size() / 3,
-                                                       "interpolate_attributes");
+  const AttributeArrays particle =
+      particle_attributes(attributes, points.coordinates.size() / 3, "interpolate_attributes");
   SurfaceStats stats;
   SurfaceMesh mesh;
   {
@@ -225,8 +226,8 @@ Attributes:
         options.smoothing = smooth;
         return reconstructed(
             [&](SurfaceStats* stats) {
-              return reconstruct_surface(view.coordinates, view.dim, boundary.values, oriented.values, options,
-                                         stats);
+              return reconstruct_surface(view.coordinates, view.dim, boundary.values, oriented.values,
+                                         options, stats);
             },
             view, attributes, rho, attribute_h, threads);
       },
@@ -238,8 +239,8 @@ Attributes:
 
   m.def(
       "colorfield_surface",
-      [](py::handle points, double rho, double h, double iso, double cell_size, int threads, bool vertex_normals,
-         py::handle attributes, double attribute_h, int smooth) {
+      [](py::handle points, double rho, double h, double iso, double cell_size, int threads,
+         bool vertex_normals, py::handle attributes, double attribute_h, int smooth) {
         const Points view = points_view(points);
         refuse_planar(view);
         ColorFieldOptions options;
@@ -251,7 +252,9 @@ Attributes:
         options.vertex_normals = vertex_normals;
         options.smoothing = smooth;
         return reconstructed(
-            [&](SurfaceStats* stats) { return colorfield_surface(view.coordinates, view.dim, options, stats); },
+            [&](SurfaceStats* stats) {
+              return colorfield_surface(view.coordinates, view.dim, options, stats);
+            },
             view, attributes, rho, attribute_h, threads);
       },
       py::arg("points"), py::arg("rho"), py::arg("h"), py::arg("iso"), py::arg("cell_size"),
@@ -283,16 +286,15 @@ Attributes:
 
   m.def(
       "write_mesh",
-      [](const std::filesystem::path& path, py::handle vertices, py::handle triangles, const std::string& format,
-         py::handle normals, py::handle attributes) {
+      [](const std::filesystem::path& path, py::handle vertices, py::handle triangles,
+         const std::string& format, py::handle normals, py::handle attributes) {
         SurfaceMesh mesh = mesh_of(vertices, triangles);
         add_vertex_data(mesh, normals, attributes);
         py::gil_scoped_release release;
         io::write_mesh(path, mesh, format);
       },
       py::arg("path"), py::arg("vertices"), py::arg("triangles"), py::arg("format"), py::arg("normals"),
-      py::arg("attributes"),
-      "Writes a triangle mesh; see brink.write_mesh.");
+      py::arg("attributes"), "Writes a triangle mesh; see brink.write_mesh.");
 
   m.def(
       "interpolate_attributes",
@@ -309,7 +311,8 @@ Attributes:
         return attribute_dict(std::move(mesh.attributes), mesh.vertex_count());
       },
       py::arg("vertices"), py::arg("points"), py::arg("attributes"), py::arg("rho"), py::arg("h"),
-      py::arg("threads"), "Particle attributes interpolated onto vertices; see brink.interpolate_attributes.");
+      py::arg("threads"),
+      "Particle attributes interpolated onto vertices; see brink.interpolate_attributes.");
 }
 
 }  // namespace brink::python

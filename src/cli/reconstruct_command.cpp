@@ -69,12 +69,13 @@ void check_vertex_data(const ReconstructArgs& args, const fs::path& out) {
   const std::string format = io::mesh_format_of(out);
   if (format.empty()) return;  // a 2D curve output: refused once the data is read as 2D
   if (args.vertex_normals && !io::mesh_format_holds(format, io::MeshData::normals))
-    throw InputError(fmt::format("{}: --normals: STL holds facet normals only; write .vtp, .vtk, .ply or .obj",
-                                 out.string()));
+    throw InputError(fmt::format(
+        "{}: --normals: STL holds facet normals only; write .vtp, .vtk, .ply or .obj", out.string()));
   if (!args.attributes.empty() && !io::mesh_format_holds(format, io::MeshData::attributes))
-    throw InputError(fmt::format("{}: --interpolate-attributes: {} cannot hold vertex attributes; write .vtp, "
-                                 ".vtk or .ply",
-                                 out.string(), format == "obj" ? "OBJ" : "STL"));
+    throw InputError(
+        fmt::format("{}: --interpolate-attributes: {} cannot hold vertex attributes; write .vtp, "
+                    ".vtk or .ply",
+                    out.string(), format == "obj" ? "OBJ" : "STL"));
 }
 
 // Output names, checked before any work: a mesh extension, no input overwritten, no two alike; the
@@ -113,13 +114,15 @@ std::vector<fs::path> surface_paths(const ReconstructArgs& args, const std::vect
 // One frame: detect, then curves (2D) or a mesh (3D), written to `output`.
 FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& input, const fs::path& output,
                              bool colorfield, Method method, BoundaryFinder& finder,
-                             const std::function<void(const std::string&)>& show, std::optional<double>& time) {
+                             const std::function<void(const std::string&)>& show,
+                             std::optional<double>& time) {
   const io::ParticleData data = read_input(input, args.common);
   time = data.time;
   if (data.dim == 2 && !colorfield && (args.vertex_normals || !args.attributes.empty()))
-    throw InputError(fmt::format("{}: --normals and --interpolate-attributes are for 3D meshes; this file is 2D "
-                                 "(closed curves)",
-                                 input));
+    throw InputError(
+        fmt::format("{}: --normals and --interpolate-attributes are for 3D meshes; this file is 2D "
+                    "(closed curves)",
+                    input));
   const auto start = std::chrono::steady_clock::now();
   SurfaceOptions surface;
   surface.rho = args.common.rho_for(data, input);
@@ -154,14 +157,13 @@ FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& inp
   std::string detail;
   SurfaceMesh mesh = naming_file(input, [&] {
     if (colorfield) {
-      SurfaceMesh m = colorfield_surface(
-          data.coordinates, data.dim,
-          {.rho = surface.rho,
-           .cell_size = surface.cell_size,
-           .threads = surface.threads,
-           .vertex_normals = surface.vertex_normals,
-           .smoothing = surface.smoothing},
-          &stats);
+      SurfaceMesh m = colorfield_surface(data.coordinates, data.dim,
+                                         {.rho = surface.rho,
+                                          .cell_size = surface.cell_size,
+                                          .threads = surface.threads,
+                                          .vertex_normals = surface.vertex_normals,
+                                          .smoothing = surface.smoothing},
+                                         &stats);
       detail = fmt::format("colour field {:.3f} s", stats.reconstruction_seconds);
       return m;
     }
@@ -246,8 +248,9 @@ void run_reconstruct(const ReconstructArgs& args) {
         labels,
         [&](std::size_t f) {
           FarmedFrame farmed;
-          farmed.tally = reconstruct_frame(args, labels[f], outputs[f], colorfield, method, finder,
-                                           [&](const std::string& line) { farmed.summary = line; }, farmed.time);
+          farmed.tally = reconstruct_frame(
+              args, labels[f], outputs[f], colorfield, method, finder,
+              [&](const std::string& line) { farmed.summary = line; }, farmed.time);
           return farmed;
         },
         args.quiet, batch);
@@ -269,7 +272,8 @@ void run_reconstruct(const ReconstructArgs& args) {
     progress.update(f, input);
     batch.run(input, [&] {
       std::optional<double> time;
-      const FrameTally tally = reconstruct_frame(args, input, outputs[f], colorfield, method, finder, show, time);
+      const FrameTally tally =
+          reconstruct_frame(args, input, outputs[f], colorfield, method, finder, show, time);
       collection->add(outputs[f], time);
       return tally;
     });
@@ -336,13 +340,15 @@ void register_reconstruct(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--normal-h", args->normal_h, "Gaussian smoothing length of the normals (0: rho)")
       ->capture_default_str();
-  cmd->add_flag("--normals", args->vertex_normals,
-                "Unit outward normals at the mesh vertices, from the field's gradient (apss, imls, colorfield; "
-                "Poisson: the triangles' area-weighted normals), after every cleanup; in .vtp/.vtk "
-                "(Normals), .ply (nx ny nz) and .obj (vn); not .stl");
-  cmd->add_option("--smooth", args->smoothing,
-                  "Taubin lambda/mu smoothing iterations (0: none), each component then moved along its normals "
-                  "to its volume before the smoothing")
+  cmd->add_flag(
+      "--normals", args->vertex_normals,
+      "Unit outward normals at the mesh vertices, from the field's gradient (apss, imls, colorfield; "
+      "Poisson: the triangles' area-weighted normals), after every cleanup; in .vtp/.vtk "
+      "(Normals), .ply (nx ny nz) and .obj (vn); not .stl");
+  cmd->add_option(
+         "--smooth", args->smoothing,
+         "Taubin lambda/mu smoothing iterations (0: none), each component then moved along its normals "
+         "to its volume before the smoothing")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
   cmd->add_option("--interpolate-attributes", args->attributes,

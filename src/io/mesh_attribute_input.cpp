@@ -28,7 +28,8 @@ InterpolationStats interpolate_attributes(SurfaceMesh& mesh, const ParticleData&
     std::vector<double>& v = values.emplace_back(n * static_cast<std::size_t>(found->components));
     for (std::size_t i = 0; i < n; ++i)
       for (int k = 0; k < found->components; ++k)
-        v[i * static_cast<std::size_t>(found->components) + static_cast<std::size_t>(k)] = found->as_double(i, k);
+        v[i * static_cast<std::size_t>(found->components) + static_cast<std::size_t>(k)] =
+            found->as_double(i, k);
   }
   for (std::size_t a = 0; a < names.size(); ++a) {
     const Attribute* found = nullptr;

@@ -27,7 +27,8 @@ void write_mesh_vtp(AtomicFile& out, const SurfaceMesh& mesh) {
   head += mesh.normals.empty() ? "<PointData>\n" : "<PointData Normals=\"Normals\">\n";
   if (!mesh.normals.empty()) head += tag("Float64", "Normals", 3, 8 * 3 * v);
   for (const MeshAttribute& a : mesh.attributes)
-    head += tag(a.float32 ? "Float32" : "Float64", a.name, a.components, (a.float32 ? 4 : 8) * a.values.size());
+    head +=
+        tag(a.float32 ? "Float32" : "Float64", a.name, a.components, (a.float32 ? 4 : 8) * a.values.size());
   head += "</PointData>\n<Points>\n" + tag("Float64", "Points", 3, 8 * 3 * v) + "</Points>\n<Polys>\n";
   head += tag("Int64", "connectivity", 1, 8 * 3 * t);
   head += tag("Int64", "offsets", 1, 8 * t);

@@ -37,14 +37,15 @@ std::string ply_properties(const SurfaceMesh& mesh) {
 }
 
 void write_ply(AtomicFile& out, const SurfaceMesh& mesh) {
-  out.append(fmt::format(
-      "ply\nformat binary_little_endian 1.0\ncomment written by brink\nelement vertex {}\n"
-      "property double x\nproperty double y\nproperty double z\n{}element face {}\n"
-      "property list uchar int vertex_indices\nend_header\n",
-      mesh.vertex_count(), ply_properties(mesh), mesh.triangle_count()));
+  out.append(
+      fmt::format("ply\nformat binary_little_endian 1.0\ncomment written by brink\nelement vertex {}\n"
+                  "property double x\nproperty double y\nproperty double z\n{}element face {}\n"
+                  "property list uchar int vertex_indices\nend_header\n",
+                  mesh.vertex_count(), ply_properties(mesh), mesh.triangle_count()));
   // Vertex records, interleaved: position, normal, each attribute's components.
   std::size_t record_bytes = 24 + (mesh.normals.empty() ? 0 : 24);
-  for (const MeshAttribute& a : mesh.attributes) record_bytes += (a.float32 ? 4 : 8) * std::size_t(a.components);
+  for (const MeshAttribute& a : mesh.attributes)
+    record_bytes += (a.float32 ? 4 : 8) * std::size_t(a.components);
   std::vector<std::byte> records;
   const auto put = [&](std::byte*& at, auto value) {
     std::memcpy(at, &value, sizeof value);
@@ -153,13 +154,15 @@ void write_obj(AtomicFile& out, const SurfaceMesh& mesh) {
     if (text.size() > (1 << 16)) out.append(text), text.clear();
   }
   for (std::size_t v = 0; normals && v < mesh.vertex_count(); ++v) {
-    text += fmt::format("vn {} {} {}\n", mesh.normals[3 * v], mesh.normals[3 * v + 1], mesh.normals[3 * v + 2]);
+    text +=
+        fmt::format("vn {} {} {}\n", mesh.normals[3 * v], mesh.normals[3 * v + 1], mesh.normals[3 * v + 2]);
     if (text.size() > (1 << 16)) out.append(text), text.clear();
   }
   for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
     const std::uint32_t a = mesh.triangles[3 * t] + 1, b = mesh.triangles[3 * t + 1] + 1,
                         c = mesh.triangles[3 * t + 2] + 1;
-    text += normals ? fmt::format("f {0}//{0} {1}//{1} {2}//{2}\n", a, b, c) : fmt::format("f {} {} {}\n", a, b, c);
+    text += normals ? fmt::format("f {0}//{0} {1}//{1} {2}//{2}\n", a, b, c)
+                    : fmt::format("f {} {} {}\n", a, b, c);
     if (text.size() > (1 << 16)) out.append(text), text.clear();
   }
   out.append(text);
@@ -201,7 +204,8 @@ std::string mesh_format_of(const std::filesystem::path& path) {
 }
 
 bool mesh_format_holds(std::string_view format, MeshData data) {
-  if (data == MeshData::normals) return format == "ply" || format == "vtk" || format == "vtp" || format == "obj";
+  if (data == MeshData::normals)
+    return format == "ply" || format == "vtk" || format == "vtp" || format == "obj";
   return format == "ply" || format == "vtk" || format == "vtp";
 }
 
@@ -217,7 +221,8 @@ void write_mesh(const std::filesystem::path& path, const SurfaceMesh& mesh, std:
   check_mesh_arrays(path, mesh);
   if (!mesh.attributes.empty() && !mesh_format_holds(chosen, MeshData::attributes))
     throw InputError(fmt::format("{}: {} cannot hold vertex attributes ('{}'): write .vtp, .vtk or .ply",
-                                 path.string(), chosen == "obj" ? "OBJ" : "STL", mesh.attributes.front().name));
+                                 path.string(), chosen == "obj" ? "OBJ" : "STL",
+                                 mesh.attributes.front().name));
   AtomicFile out(path);
   if (chosen == "ply") write_ply(out, mesh);
   if (chosen == "vtk") write_vtk(out, mesh);

@@ -9,10 +9,10 @@
 #include <set>
 
 #include "brink/error.hpp"
-#include "sph/particles.hpp"
-#include "sph/sph_kernels.hpp"
 #include "spatial/grid.hpp"
 #include "spatial/point_copy.hpp"
+#include "sph/particles.hpp"
+#include "sph/sph_kernels.hpp"
 #include "validation/checks.hpp"
 #include "validation/team.hpp"
 
@@ -49,8 +49,8 @@ void check(const SurfaceMesh& mesh, std::span<const double> coordinates, int dim
            std::span<const ParticleAttribute> attributes, const AttributeInterpolation& o) {
   const Checks check{"attributes"};
   if (dim != 3)
-    throw InputError(fmt::format("attributes: interpolation onto a mesh needs 3D particles (got dimension {})",
-                                 dim));
+    throw InputError(
+        fmt::format("attributes: interpolation onto a mesh needs 3D particles (got dimension {})", dim));
   check.positions(coordinates, dim);
   const std::size_t n = coordinates.size() / 3;
   if (n == 0 && !attributes.empty()) throw InputError("attributes: no particles to interpolate from");
@@ -109,7 +109,8 @@ InterpolationStats interpolate_attributes(SurfaceMesh& mesh, std::span<const dou
       const std::size_t j = grid.input_index(s);
       for (std::size_t a = 0; a < attributes.size(); ++a) {
         const auto c = static_cast<std::size_t>(attributes[a].components);
-        for (std::size_t k = 0; k < c; ++k) added[a].values[v * c + k] += weight * attributes[a].values[j * c + k];
+        for (std::size_t k = 0; k < c; ++k)
+          added[a].values[v * c + k] += weight * attributes[a].values[j * c + k];
       }
     });
     std::size_t nearest = 0;
@@ -125,12 +126,14 @@ InterpolationStats interpolate_attributes(SurfaceMesh& mesh, std::span<const dou
     unsupported[v] = 1;
     double best = INFINITY;
     const auto closer = [&](std::uint32_t s, double r2) {
-      if (r2 < best || (r2 == best && grid.input_index(s) < nearest)) best = r2, nearest = grid.input_index(s);
+      if (r2 < best || (r2 == best && grid.input_index(s) < nearest))
+        best = r2, nearest = grid.input_index(s);
     };
     for (double radius = 2.0 * support; radius <= 4.0 * support && !(best < INFINITY); radius *= 2.0)
       grid.for_each_within(x, radius, closer);
     if (best == INFINITY)
-      for (std::uint32_t s = 0; s < grid.point_count(); ++s) closer(s, squared_distance<3>(grid.local_point(s), x));
+      for (std::uint32_t s = 0; s < grid.point_count(); ++s)
+        closer(s, squared_distance<3>(grid.local_point(s), x));
     for (std::size_t a = 0; a < attributes.size(); ++a) {
       const auto c = static_cast<std::size_t>(attributes[a].components);
       for (std::size_t k = 0; k < c; ++k) added[a].values[v * c + k] = attributes[a].values[nearest * c + k];

@@ -48,7 +48,8 @@ void umbrella_step(std::vector<double>& x, const Neighbours& nb, double factor, 
     double mean[3] = {};
     for (std::size_t i = nb.first[v]; i < nb.first[v + 1]; ++i)
       for (int k = 0; k < 3; ++k) mean[k] += x[3 * std::size_t(nb.list[i]) + k];
-    for (int k = 0; k < 3; ++k) next[3 * v + k] += factor * (mean[k] / static_cast<double>(count) - x[3 * v + k]);
+    for (int k = 0; k < 3; ++k)
+      next[3 * v + k] += factor * (mean[k] / static_cast<double>(count) - x[3 * v + k]);
   }
   x.swap(next);
 }
@@ -90,7 +91,8 @@ void measure(const SurfaceMesh& mesh, const std::vector<std::uint32_t>& label, s
     const auto d = surface::corner_position(mesh, c[2], origin[comp]);
     const auto n = surface::cross(b, d);
     volume[comp] += (a[0] * n[0] + a[1] * n[1] + a[2] * n[2]) / 6.0;
-    const std::array<double, 3> u = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+    const std::array<double, 3> u = {b[0] - a[0], b[1] - a[1], b[2] - a[2]},
+                                w = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
     const auto x = surface::cross(u, w);
     area[comp] += 0.5 * std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
   }

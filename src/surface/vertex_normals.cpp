@@ -7,21 +7,24 @@
 #include "brink/mesh_attributes.hpp"
 #include "brink/mesh_smoothing.hpp"
 #include "implicit/fits.hpp"
-#include "sph/particles.hpp"
-#include "sph/sph_kernels.hpp"
 #include "spatial/grid.hpp"
 #include "spatial/point_copy.hpp"
+#include "sph/particles.hpp"
+#include "sph/sph_kernels.hpp"
 #include "validation/team.hpp"
 
 namespace brink::surface {
 namespace {
 
-double dot(const Vec<3>& a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double dot(const Vec<3>& a, const double* b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 
 // Keeps `g` (normalised) at vertex v when it is finite, non-zero and faces the triangles' side;
 // otherwise the faces' normal.
 // Returns whether it took the faces' normal.
-bool choose(VertexNormals& out, std::size_t v, const Vec<3>& g, bool usable, const std::vector<double>& faces) {
+bool choose(VertexNormals& out, std::size_t v, const Vec<3>& g, bool usable,
+            const std::vector<double>& faces) {
   const double length = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
   double* n = &out.normals[3 * v];
   const double* f = &faces[3 * v];
@@ -68,8 +71,8 @@ namespace {
 // the shifted weights are w exp(e) with e = (2 step p_k - step^2) / h^2, |e| < 1e-2, from a cubic
 // Taylor polynomial (relative error e^4 / 24 < 1e-9) instead of three more exponentials.
 template <class Fit>
-std::array<double, 4> field_and_steps(const SparseGrid<3>& grid, std::span<const double> normals, const Vec<3>& x,
-                                      double h, double band, double step) {
+std::array<double, 4> field_and_steps(const SparseGrid<3>& grid, std::span<const double> normals,
+                                      const Vec<3>& x, double h, double band, double step) {
   const double inv_h2 = 1.0 / (h * h), cutoff2 = 9.0 * h * h;
   std::array<Fit, 4> fits;
   double nearest = INFINITY;
@@ -95,8 +98,8 @@ std::array<double, 4> field_and_steps(const SparseGrid<3>& grid, std::span<const
 }  // namespace
 
 VertexNormals band_vertex_normals(const SurfaceMesh& mesh, std::span<const double> points,
-                                  std::span<const double> normals, SurfaceMethod method, double h, double offset,
-                                  double tolerance, int threads) {
+                                  std::span<const double> normals, SurfaceMethod method, double h,
+                                  double offset, double tolerance, int threads) {
   const std::vector<double> faces = face_weighted_normals(mesh);
   VertexNormals out;
   out.normals.assign(faces.size(), 0.0);
@@ -112,9 +115,10 @@ VertexNormals band_vertex_normals(const SurfaceMesh& mesh, std::span<const doubl
   const double step = 1e-3 * h, band = 3.0 * h;
   sph::parallel_for(static_cast<std::uint32_t>(mesh.vertex_count()), team, [&](std::uint32_t v) {
     const Vec<3> x = vertex_at(mesh, v, lo);
-    const std::array<double, 4> f = method == SurfaceMethod::apss
-                                        ? field_and_steps<implicit::ApssFit<3>>(grid, normals, x, h, band, step)
-                                        : field_and_steps<implicit::ImlsFit<3>>(grid, normals, x, h, band, step);
+    const std::array<double, 4> f =
+        method == SurfaceMethod::apss
+            ? field_and_steps<implicit::ApssFit<3>>(grid, normals, x, h, band, step)
+            : field_and_steps<implicit::ImlsFit<3>>(grid, normals, x, h, band, step);
     const Vec<3> g = {f[1] - f[0], f[2] - f[0], f[3] - f[0]};
     from_faces[v] = choose(out, v, g, std::abs(f[0] - offset) <= tolerance, faces);
   });

@@ -21,8 +21,8 @@ struct VertexNormals {
 // gradient is the normal where the field is within `tolerance` of zero (the vertex lies on that
 // field's zero set, not on a sheet's envelope) and points to the side the triangles face.
 VertexNormals band_vertex_normals(const SurfaceMesh& mesh, std::span<const double> points,
-                                  std::span<const double> normals, SurfaceMethod method, double h, double offset,
-                                  double tolerance, int threads);
+                                  std::span<const double> normals, SurfaceMethod method, double h,
+                                  double offset, double tolerance, int threads);
 
 // Minus the gradient of the colour field sum_j W(x - x_j) (cubic spline of smoothing length h) of the
 // particles (interleaved x y z).

@@ -108,17 +108,17 @@ TEST(ReconstructCli, BadInputExitsOneAndWritesNothing) {
   struct Case {
     std::string args, words;
   };
-  for (const Case& c : {Case{"disk.xyz -o d.ply --rho 1", "2D data gives curves"},  // a mesh format
-                        Case{"ball.xyz -o b.ply --rho 0.2", "are boundary particles"},
-                        Case{"ball.xyz -o b.png --rho 1.5", "unknown surface extension"},
-                        Case{"ball.xyz -o b.ply --rho 1.5 --depth 20", "depth"},
-                        Case{"ball.xyz ball.xyz -o b.ply --rho 1.5", "--output-dir"},
-                        Case{"ball.xyz -o b.stl --rho 1.5 --normals", "STL holds facet normals only"},
-                        Case{"ball.xyz -o b.stl --rho 1.5 --interpolate-attributes a", "STL cannot hold"},
-                        Case{"ball.xyz -o b.obj --rho 1.5 --interpolate-attributes a", "OBJ cannot hold"},
-                        Case{"ball.xyz -o b.vtp --rho 1.5 --interpolate-attributes a",
-                             "no particle attribute 'a'"},
-                        Case{"disk.xyz -o d.svg --rho 1 --normals", "are for 3D meshes"}}) {
+  for (const Case& c :
+       {Case{"disk.xyz -o d.ply --rho 1", "2D data gives curves"},  // a mesh format
+        Case{"ball.xyz -o b.ply --rho 0.2", "are boundary particles"},
+        Case{"ball.xyz -o b.png --rho 1.5", "unknown surface extension"},
+        Case{"ball.xyz -o b.ply --rho 1.5 --depth 20", "depth"},
+        Case{"ball.xyz ball.xyz -o b.ply --rho 1.5", "--output-dir"},
+        Case{"ball.xyz -o b.stl --rho 1.5 --normals", "STL holds facet normals only"},
+        Case{"ball.xyz -o b.stl --rho 1.5 --interpolate-attributes a", "STL cannot hold"},
+        Case{"ball.xyz -o b.obj --rho 1.5 --interpolate-attributes a", "OBJ cannot hold"},
+        Case{"ball.xyz -o b.vtp --rho 1.5 --interpolate-attributes a", "no particle attribute 'a'"},
+        Case{"disk.xyz -o d.svg --rho 1 --normals", "are for 3D meshes"}}) {
     const test::Run r = dir.brink("reconstruct " + c.args);
     EXPECT_EQ(r.code, 1) << c.args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.words), std::string::npos) << c.args << "\n" << r.err;

@@ -1,6 +1,8 @@
 // Particle attributes interpolated onto mesh vertices: against a brute-force Shepard sum over every
 // particle, constants reproduced exactly, a linear field reproduced at the neighbours' weighted mean
 // position (to round-off) and how far that lies from the vertex's own value; bad input refused.
+#include "brink/mesh_attributes.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +10,6 @@
 #include <random>
 
 #include "brink/error.hpp"
-#include "brink/mesh_attributes.hpp"
 #include "brink/surface.hpp"
 #include "sampled_solids.hpp"
 
@@ -44,7 +45,8 @@ struct Fixture {
 
 TEST(MeshAttributes, MatchesBruteForceShepardSum) {
   Fixture f;
-  const ParticleAttribute attributes[] = {{"velocity", 3, true, f.velocity}, {"pressure", 1, false, f.pressure}};
+  const ParticleAttribute attributes[] = {{"velocity", 3, true, f.velocity},
+                                          {"pressure", 1, false, f.pressure}};
   const double h = 1.2;
   const InterpolationStats stats =
       interpolate_attributes(f.mesh, f.ball.coordinates, 3, attributes, {.rho = kRho, .h = h});
@@ -100,9 +102,10 @@ TEST(MeshAttributes, ConstantsExactLinearAtTheWeightedMean) {
     at_vertex_mean += e / static_cast<double>(f.mesh.vertex_count());
     at_vertex_max = std::max(at_vertex_max, e);
   }
-  std::printf("linear field on the sphere's mesh (h = rho): |interpolated - field(vertex)| mean %.4f max %.4f "
-              "|a| rho; at the weighted mean position %.2g\n",
-              at_vertex_mean, at_vertex_max, at_mean);
+  std::printf(
+      "linear field on the sphere's mesh (h = rho): |interpolated - field(vertex)| mean %.4f max %.4f "
+      "|a| rho; at the weighted mean position %.2g\n",
+      at_vertex_mean, at_vertex_max, at_mean);
   EXPECT_LT(constant_error, 1e-12);
   EXPECT_LT(at_mean, 1e-11);
   // At a free surface the neighbours lie on one side: the interpolant is the field some way inside,

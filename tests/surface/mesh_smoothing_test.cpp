@@ -1,12 +1,13 @@
 // Taubin smoothing with the volume correction: each component keeps its volume to round-off, the
 // surface of the analytic sphere comes no farther from it, vertex normals follow the smoothed mesh.
+#include "brink/mesh_smoothing.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 
 #include "brink/error.hpp"
-#include "brink/mesh_smoothing.hpp"
 #include "brink/surface.hpp"
 #include "sampled_solids.hpp"
 
@@ -19,7 +20,8 @@ constexpr double kRho = 1.5;
 std::pair<double, double> radial_error(const SurfaceMesh& m, double r) {
   double mean = 0.0, max = 0.0;
   for (std::size_t v = 0; v < m.vertex_count(); ++v) {
-    const double e = std::abs(std::hypot(m.vertices[3 * v], m.vertices[3 * v + 1], m.vertices[3 * v + 2]) - r) / kRho;
+    const double e =
+        std::abs(std::hypot(m.vertices[3 * v], m.vertices[3 * v + 1], m.vertices[3 * v + 2]) - r) / kRho;
     mean += e / static_cast<double>(m.vertex_count());
     max = std::max(max, e);
   }
@@ -32,8 +34,8 @@ TEST(MeshSmoothing, KeepsEachComponentsVolume) {
   const std::vector<double> n = boundary_normals(s.coordinates, 3, s.is_boundary, {.rho = kRho});
   const SurfaceMesh raw = reconstruct_surface(s.coordinates, 3, s.is_boundary, n, {.rho = kRho});
   SurfaceStats stats;
-  const SurfaceMesh smoothed = reconstruct_surface(s.coordinates, 3, s.is_boundary, n,
-                                                   {.rho = kRho, .vertex_normals = true, .smoothing = 10}, &stats);
+  const SurfaceMesh smoothed = reconstruct_surface(
+      s.coordinates, 3, s.is_boundary, n, {.rho = kRho, .vertex_normals = true, .smoothing = 10}, &stats);
   const MeshTopology a = inspect_mesh(raw), b = inspect_mesh(smoothed);
   ASSERT_EQ(a.components, 2u);
   EXPECT_EQ(b.components, 2u);

@@ -60,9 +60,10 @@ TEST(VertexNormals, ApssSphereIsRadial) {
     m.normals = face_weighted_normals(mesh);
     return stats_of(m);
   }();
-  std::printf("apss sphere: vertex normals %.3f mean / %.3f max degrees from radial (the triangles' own: %.3f / "
-              "%.3f); %zu of %zu from the triangles\n",
-              s.mean, s.max, faces.mean, faces.max, stats.face_normal_vertices, mesh.vertex_count());
+  std::printf(
+      "apss sphere: vertex normals %.3f mean / %.3f max degrees from radial (the triangles' own: %.3f / "
+      "%.3f); %zu of %zu from the triangles\n",
+      s.mean, s.max, faces.mean, faces.max, stats.face_normal_vertices, mesh.vertex_count());
   // Measured 0.80 / 3.5 degrees (the triangles' own normals 1.8 / 5.5).
   EXPECT_LT(s.mean, 1.2);
   EXPECT_LT(s.max, 5.0);
@@ -76,8 +77,9 @@ TEST(VertexNormals, ImlsSphereIsRadial) {
   SurfaceStats stats;
   const SurfaceMesh mesh = band(test::sampled_ball(8.0), SurfaceMethod::imls, &stats);
   const AngleStats s = stats_of(mesh);
-  std::printf("imls sphere: vertex normals %.3f mean / %.3f max degrees from radial; %zu from the triangles\n",
-              s.mean, s.max, stats.face_normal_vertices);
+  std::printf(
+      "imls sphere: vertex normals %.3f mean / %.3f max degrees from radial; %zu from the triangles\n",
+      s.mean, s.max, stats.face_normal_vertices);
   // Measured 1.67 / 6.6 degrees: the averaged planes are the coarser field (they bulge by h^2 / 4R).
   EXPECT_LT(s.mean, 2.5);
   EXPECT_LT(s.max, 10.0);
@@ -108,9 +110,10 @@ TEST(VertexNormals, ColourFieldSphereIsRadial) {
   const SurfaceMesh mesh =
       colorfield_surface(ball.coordinates, 3, {.rho = kRho, .vertex_normals = true}, &stats);
   const AngleStats s = stats_of(mesh);
-  std::printf("colour-field sphere: vertex normals %.3f mean / %.3f max degrees from radial; %zu from the "
-              "triangles\n",
-              s.mean, s.max, stats.face_normal_vertices);
+  std::printf(
+      "colour-field sphere: vertex normals %.3f mean / %.3f max degrees from radial; %zu from the "
+      "triangles\n",
+      s.mean, s.max, stats.face_normal_vertices);
   // Measured 3.2 / 9.7 degrees: the colour field of a jittered lattice is bumpy, and so is its surface
   // (the gradient is that surface's normal, not the sphere's).
   EXPECT_LT(s.mean, 4.5);
