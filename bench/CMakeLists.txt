@@ -56,3 +56,8 @@ if(BRINK_WITH_MPI)
   add_executable(mpi_read_bench mpi_read_bench.cpp)
   target_link_libraries(mpi_read_bench PRIVATE brink_mpi fmt::fmt)
 endif()
+
+# What vertex normals, attribute interpolation and smoothing add to a reconstruction (docs/surfaces.md).
+add_executable(vertex_data_bench vertex_data_bench.cpp)
+target_compile_options(vertex_data_bench PRIVATE -Wall -Wextra)
+target_link_libraries(vertex_data_bench PRIVATE brink fmt::fmt)

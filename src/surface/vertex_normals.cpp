@@ -108,7 +108,7 @@ VertexNormals band_vertex_normals(const SurfaceMesh& mesh, std::span<const doubl
   std::vector<Vec<3>> local;
   const Vec<3> lo = copy_points<3>(points, team, local);
   SparseGrid<3> grid;
-  grid.build(local, lo, 1.5 * h, team);  // 5^3 cells a search, as the band's field
+  grid.build(local, lo, 3.0 * h, team);  // 3^3 cells a search: ~15 points within 3h, lookups cost more
   // The gradient of the very field the mesh was contoured from, by forward differences (their
   // O(step) error is ~1e-3 h / R): the normal of its zero set, which the fitted sphere's own gradient
   // is not where the fit turns with x.
