@@ -57,19 +57,6 @@ struct ApssFit {
     const double k = std::min(1.0, 4.0 * u0 * u4 / g2);
     return 2.0 * u0 / (std::sqrt(g2) * (1.0 + std::sqrt(1.0 - k)));
   }
-
-  // The fitted sphere's gradient at x, u (outward: the normals' side); NaN when no point had weight.
-  Vec<D> gradient() const {
-    Vec<D> u;
-    u.fill(std::numeric_limits<double>::quiet_NaN());
-    if (!(sw > 0.0)) return u;
-    const Vec<D> p = (1.0 / sw) * mp, n = (1.0 / sw) * mn;
-    double pdotn = 0.0;
-    for (int k = 0; k < D; ++k) pdotn += p[k] * n[k];
-    const double mpp = pp / sw, spread = mpp - squared_norm<D>(p);
-    const double u4 = spread > 1e-12 * mpp ? 0.5 * (pn / sw - pdotn) / spread : 0.0;
-    return n - (2.0 * u4) * p;
-  }
 };
 
 // Implicit moving least squares (Kolluri 2005; Shen et al. 2004): the weighted mean of the signed
