@@ -6,6 +6,8 @@
 #include "brink/error.hpp"
 #include "brink/exact.hpp"
 #include "brink/features.hpp"
+#include "brink/formats.hpp"
+#include "brink/frames.hpp"
 #include "brink/io.hpp"
 #include "brink/mesh_attributes.hpp"
 #include "brink/mesh_io.hpp"

@@ -43,7 +43,8 @@ from ._brink import (  # noqa: F401  (re-exported)
 
 __all__ = [
     "detect", "find_boundary", "Detector", "Result", "exact_boundary", "evaluate", "Evaluation", "compare",
-    "Score", "methods", "method_summary", "parameters", "read", "Frame", "write", "read_collection",
+    "Score", "methods", "method_summary", "parameters", "read", "Frame", "write", "formats", "frames",
+    "read_collection",
     "write_collection", "boundary_normals", "estimate_rho",
     "reconstruct_surface", "colorfield_surface", "Mesh", "inspect_mesh", "write_mesh", "interpolate_attributes",
     "reconstruct_curves",
@@ -380,6 +381,25 @@ def write(path, points, labels=None, attributes=None, format=None, keep=None, co
     """
     return _brink.write(path, points, labels or {}, attributes or {}, format, keep, compress, time,
                         label_colours)
+
+
+def formats():
+    """brink's format table, one dict per extension in the order help texts list them: `extension`
+    (lower case, ".bgeo.gz" as one); what brink.read reads it as (`reads_as`, the name `format=`
+    takes), what brink.write, write_mesh and write_curves write there (`particles_as`, `mesh_as`,
+    `curves_as`; "" for none); whether a particle file there carries normals (`normals`), can be a
+    frame of a .pvd (`in_collection`), is read in per-rank shares under MPI (`ranges`); `what` it is
+    and `alias_of` (another extension's name for the same output). Extensions match in any case."""
+    return _brink.formats()
+
+
+def frames(pattern, first=None, last=None):
+    """The frames of a run named by a pattern, as the CLI and splashsurf read them: a list of
+    (number, path) in the order of the numbers. `{}` in the file name matches every number, padded or
+    not (PySPH's fluid_0.hdf5, fluid_100.hdf5 ...: gaps are fine), `{:04}` only 4-digit names; first
+    and last (inclusive) bound the numbers. Raises brink.InputError (ValueError) naming the pattern and
+    folder when nothing matches, and when two files give one number (frame_7 and frame_07)."""
+    return _brink.frames(os.fspath(pattern), first, last)
 
 
 def read_collection(path):

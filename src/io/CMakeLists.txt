@@ -14,6 +14,8 @@ target_sources(brink PRIVATE
   file_range.cpp
   float_records.cpp
   format_dispatch.cpp
+  format_table.cpp
+  frame_sequence.cpp
   mesh_arrays.cpp
   mesh_attribute_input.cpp
   mesh_vtp_writer.cpp
