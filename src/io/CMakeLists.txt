@@ -17,6 +17,9 @@ target_sources(brink PRIVATE
   format_dispatch.cpp
   format_table.cpp
   frame_sequence.cpp
+  mesh_arrays.cpp
+  mesh_attribute_input.cpp
+  mesh_vtp_writer.cpp
   mesh_writers.cpp
   gzip.cpp
   huge_pages.cpp

@@ -19,7 +19,7 @@ constexpr FileFormat kFormats[] = {
     {".ply", "ply", "ply", "ply", "", true, false, true, "PLY, ascii or binary", ""},
     {".vtk", "vtk", "vtk", "vtk", "vtk", true, false, false, "legacy VTK", ""},
     {".vtu", "vtkxml", "vtu", "", "", true, true, true, "VTK XML", ""},
-    {".vtp", "vtkxml", "vtp", "", "vtp", true, true, true, "VTK XML PolyData", ""},
+    {".vtp", "vtkxml", "vtp", "vtp", "vtp", true, true, true, "VTK XML PolyData", ""},
     {".pvtu", "pvtu", "", "", "", false, false, true, "an index of .vtu pieces", ""},
     {".pvd", "", "", "", "", false, false, false, "ParaView collection (a time series of frames)", ""},
     {".h5", "hdf5", "", "", "", false, false, true, "PySPH", ""},

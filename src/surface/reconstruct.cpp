@@ -21,6 +21,7 @@
 #include "surface/poisson.hpp"
 #include "surface/sheets.hpp"
 #include "surface/sliver_removal.hpp"
+#include "surface/vertex_normals.hpp"
 #include "validation/checks.hpp"
 #include "validation/team.hpp"
 
@@ -60,6 +61,8 @@ void check(std::span<const double> coordinates, int dim, std::span<const std::ui
     throw InputError(fmt::format("surface: depth must be 0 (automatic) or 1 to 14 (got {})", o.depth));
   check.positive("cell_size", o.cell_size);
   check.threads(o.threads);
+  if (o.smoothing < 0 || o.smoothing > 1000)
+    throw InputError(fmt::format("surface: smoothing must be 0 to 1000 iterations (got {})", o.smoothing));
   if (o.method != SurfaceMethod::poisson && o.method != SurfaceMethod::apss &&
       o.method != SurfaceMethod::imls)
     throw InputError(fmt::format("surface: unknown surface method ({})", static_cast<int>(o.method)));
@@ -289,6 +292,18 @@ SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
   }
   surface::remove_unused_vertices(mesh);
   s.cleanup_seconds = seconds_since(start);
+  surface::smooth(mesh, options.smoothing, s);
+  if (options.vertex_normals) {  // last: from the final vertices, after every cleanup
+    start = std::chrono::steady_clock::now();
+    surface::VertexNormals v =
+        band ? surface::band_vertex_normals(mesh, oriented.points, oriented.normals, options.method,
+                                            frame->settings.h, options.offset, 0.25 * frame->settings.cell,
+                                            options.threads)
+             : surface::face_vertex_normals(mesh);
+    mesh.normals = std::move(v.normals);
+    s.face_normal_vertices = v.from_faces;
+    s.normal_seconds = seconds_since(start);
+  }
   return mesh;
 }
 
