@@ -3,7 +3,7 @@
 target_sources(brink PRIVATE normals.cpp)
 target_sources(brink PRIVATE reconstruct.cpp component_support.cpp edges.cpp mesh_repair.cpp
                              mesh_topology.cpp colorfield.cpp block_field.cpp implicit_surface.cpp
-                             sheets.cpp sheet_field.cpp marching_tetrahedra.cpp)
+                             sheets.cpp sheet_field.cpp droplets.cpp marching_tetrahedra.cpp)
 
 # Screened Poisson by Open3D (BRINK_WITH_OPEN3D, found at the top), in a module of its own that brink
 # loads with dlopen on first use (poisson_module.h says why); without it poisson_off.cpp says so.

@@ -7,6 +7,7 @@
 #include "implicit/point_set_field.hpp"
 #include "spatial/grid.hpp"
 #include "surface/block_field.hpp"
+#include "surface/droplets.hpp"
 #include "surface/marching_tetrahedra.hpp"
 #include "surface/sheet_field.hpp"
 
@@ -19,26 +20,32 @@ std::int64_t floor_div(std::int64_t a, std::int64_t b) {
   return a >= 0 ? a / b : -((-a + b - 1) / b);
 }
 
-// Adds the blocks holding a grid vertex within `band` of a point (vertex i at i * cell); keeps `blocks`
-// sorted and unique.
+// Adds the blocks holding a grid vertex within `margin` of the box [lo, hi] (vertex i at i * cell).
+void add_box_blocks(std::vector<CellCoord<3>>& blocks, const Vec<3>& lo, const Vec<3>& hi, double margin,
+                    double cell) {
+  CellCoord<3> first, last;
+  for (int k = 0; k < 3; ++k) {
+    first[k] = floor_div(static_cast<std::int64_t>(std::ceil((lo[k] - margin) / cell)), E);
+    last[k] = floor_div(static_cast<std::int64_t>(std::floor((hi[k] + margin) / cell)), E);
+  }
+  for (std::int64_t z = first[2]; z <= last[2]; ++z)
+    for (std::int64_t y = first[1]; y <= last[1]; ++y)
+      for (std::int64_t x = first[0]; x <= last[0]; ++x) blocks.push_back({x, y, z});
+}
+
+void sort_unique(std::vector<CellCoord<3>>& blocks) {
+  std::sort(blocks.begin(), blocks.end(), cell_before<3>);
+  blocks.erase(std::unique(blocks.begin(), blocks.end()), blocks.end());
+}
+
+// Adds the blocks holding a grid vertex within `band` of a point; keeps `blocks` sorted and unique.
 void add_band_blocks(std::vector<CellCoord<3>>& blocks, const std::vector<Vec<3>>& points, double band,
                      double cell) {
-  auto flush = [&] {
-    std::sort(blocks.begin(), blocks.end(), cell_before<3>);
-    blocks.erase(std::unique(blocks.begin(), blocks.end()), blocks.end());
-  };
   for (const Vec<3>& p : points) {
-    CellCoord<3> lo, hi;
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = floor_div(static_cast<std::int64_t>(std::ceil((p[k] - band) / cell)), E);
-      hi[k] = floor_div(static_cast<std::int64_t>(std::floor((p[k] + band) / cell)), E);
-    }
-    for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
-      for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
-        for (std::int64_t x = lo[0]; x <= hi[0]; ++x) blocks.push_back({x, y, z});
-    if (blocks.size() > (std::size_t{1} << 22)) flush();  // keep the list short while it grows
+    add_box_blocks(blocks, p, p, band, cell);
+    if (blocks.size() > (std::size_t{1} << 22)) sort_unique(blocks);  // keep the list short while it grows
   }
-  flush();
+  sort_unique(blocks);
 }
 
 // Whether a particle of `grid` (cells of edge >= radius) lies within `radius` of x.
@@ -56,14 +63,17 @@ bool any_within(const SparseGrid<3>& grid, const Vec<3>& x, double radius) {
 
 template <class Field>
 SurfaceMesh contour_field(const Field& field, const std::vector<Vec<3>>& points,
-                          const std::vector<Vec<3>>& sheets, const SparseGrid<3>& all,
-                          const ImplicitSettings& s, std::size_t* evaluated) {
+                          const std::vector<Vec<3>>& sheets, const std::vector<std::vector<Vec<3>>>& droplets,
+                          const SparseGrid<3>& all, const ImplicitSettings& s, std::size_t* evaluated) {
   // The sheets' envelopes at least two cells thick: a slab thinner than about a cell's diagonal
   // (1.73 cells for a slab across it) can pass between the grid's vertices and come out with holes.
   // Measured on 40 jittered lattice sheets at random angles and a curved one: half thicknesses of
   // 0.8 and 0.9 cells still left holes in some, 0.95 and 1 cells none, at cells of 0.65 and 0.75
   // spacings.
   const SheetField envelope(sheets, s.h, s.band, s.cell, s.threads);
+  // A droplet's hull grown by half a rho (at least a cell, as the sheets): a one-particle droplet is a
+  // ball of about its own volume at the usual spacings (rho = 1.3 to 1.5 spacings).
+  const DropletField drops(droplets, std::max(0.5 * s.rho, s.cell), s.band);
   // Negated, so that the fluid lies above the level and the triangles face out of it.
   // The blocks reach two cells beyond the band, so that every cube with a corner in the band has all
   // its corners sampled (the outer ones by their sign): the level set cannot run into a cube that is
@@ -71,15 +81,20 @@ SurfaceMesh contour_field(const Field& field, const std::vector<Vec<3>>& points,
   std::vector<CellCoord<3>> blocks;
   add_band_blocks(blocks, points, s.band + 2.0 * s.cell, s.cell);
   add_band_blocks(blocks, sheets, s.band + 2.0 * s.cell, s.cell);
+  std::vector<Vec<3>> lo, hi;  // a hull's inside may lie farther than the band from its particles
+  drops.boxes(lo, hi);
+  for (std::size_t d = 0; d < lo.size(); ++d) add_box_blocks(blocks, lo[d], hi[d], 2.0 * s.cell, s.cell);
+  sort_unique(blocks);
   BlockField grid({0.0, 0.0, 0.0}, s.cell, std::move(blocks), std::numeric_limits<double>::quiet_NaN());
   const double far = 2.0 * s.band;
   const std::size_t count = grid.fill_blocks(
       s.threads,
       [&](const Vec<3>& lo, const Vec<3>& hi) {
-        return [f = field.local(lo, hi), g = envelope.local(lo, hi), &all, &s, far](const Vec<3>& x) {
-          // The union of the fitted surface's inside and the sheets' envelopes.
-          const double a = f(x), b = g(x);
-          const double v = std::isnan(a) ? b : std::isnan(b) ? a : std::min(a, b);
+        return [f = field.local(lo, hi), g = envelope.local(lo, hi), d = drops.local(lo, hi), &all, &s,
+                far](const Vec<3>& x) {
+          // The union of the fitted surface's inside, the sheets' envelopes and the droplets.
+          auto unite = [](double a, double b) { return std::isnan(a) ? b : std::isnan(b) ? a : std::min(a, b); };
+          const double v = unite(unite(f(x), g(x)), d(x));
           if (!std::isnan(v)) return -v;
           return any_within(all, x, s.rho) ? far : -far;
         };
@@ -92,21 +107,23 @@ SurfaceMesh contour_field(const Field& field, const std::vector<Vec<3>>& points,
 }  // namespace
 
 SurfaceMesh implicit_surface(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,
-                             const std::vector<Vec<3>>& sheets, const SparseGrid<3>& particles,
+                             const std::vector<Vec<3>>& sheets,
+                             const std::vector<std::vector<Vec<3>>>& droplets, const SparseGrid<3>& particles,
                              const ImplicitSettings& s, std::size_t* evaluated) {
   if (s.method == SurfaceMethod::imls)
     return contour_field(implicit::ImlsField<3>(points, normals, s.h, s.offset, s.band, s.threads), points,
-                         sheets, particles, s, evaluated);
+                         sheets, droplets, particles, s, evaluated);
   return contour_field(implicit::ApssField<3>(points, normals, s.h, s.offset, s.band, s.threads), points,
-                       sheets, particles, s, evaluated);
+                       sheets, droplets, particles, s, evaluated);
 }
 
 SurfaceMesh implicit_surface(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,
-                             const std::vector<Vec<3>>& sheets, const std::vector<Vec<3>>& particles,
+                             const std::vector<Vec<3>>& sheets,
+                             const std::vector<std::vector<Vec<3>>>& droplets, const std::vector<Vec<3>>& particles,
                              const ImplicitSettings& s, std::size_t* evaluated) {
   SparseGrid<3> all;
   all.build(particles, Vec<3>{}, s.rho, s.threads);
-  return implicit_surface(points, normals, sheets, all, s, evaluated);
+  return implicit_surface(points, normals, sheets, droplets, all, s, evaluated);
 }
 
 }  // namespace brink::surface

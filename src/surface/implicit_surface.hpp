@@ -24,17 +24,20 @@ struct ImplicitSettings {
 };
 
 // The surface {f = 0} of the field of `points` (the oriented boundary particles) and `normals`
-// (unit, outward), united with the envelope of the `sheets` particles (sheet_field.hpp), over a grid
+// (unit, outward), united with the envelope of the `sheets` particles (sheet_field.hpp) and the grown
+// hulls of the `droplets` (each a list of its particles; droplets.hpp), over a grid
 // whose vertices farther than `band` from every point get a sign instead of a value: inside when one
 // of `particles` (all of them) lies within rho, outside otherwise. Closed and manifold by
 // construction, facing out of the fluid; vertices in the particles' coordinates. Deterministic for
 // any thread count. Also reports the vertices computed.
 SurfaceMesh implicit_surface(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,
-                             const std::vector<Vec<3>>& sheets, const std::vector<Vec<3>>& particles,
+                             const std::vector<Vec<3>>& sheets,
+                             const std::vector<std::vector<Vec<3>>>& droplets, const std::vector<Vec<3>>& particles,
                              const ImplicitSettings& settings, std::size_t* evaluated = nullptr);
 // The same with the particles already in a grid (origin (0, 0, 0), cells of rho).
 SurfaceMesh implicit_surface(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,
-                             const std::vector<Vec<3>>& sheets, const SparseGrid<3>& particles,
+                             const std::vector<Vec<3>>& sheets,
+                             const std::vector<std::vector<Vec<3>>>& droplets, const SparseGrid<3>& particles,
                              const ImplicitSettings& settings, std::size_t* evaluated = nullptr);
 
 }  // namespace brink::surface

@@ -15,6 +15,7 @@
 #include "spatial/grid_build.hpp"
 #include "spatial/vec.hpp"
 #include "surface/component_support.hpp"
+#include "surface/droplets.hpp"
 #include "surface/implicit_surface.hpp"
 #include "surface/mesh_measures.hpp"
 #include "surface/mesh_repair.hpp"
@@ -91,6 +92,14 @@ struct OrientedPoints {
   // Boundary particles without a normal (no neighbour within the normals' reach: a droplet of one
   // particle), which the band methods wrap in the envelope alone and never drop as too small.
   std::vector<double> lone;
+  // Droplets (droplets.hpp), each its particles' coordinates: their hulls instead of fits, never
+  // dropped; their particles are in none of the lists above.
+  std::vector<std::vector<double>> droplets;
+  std::size_t droplet_particles() const {
+    std::size_t n = 0;
+    for (const std::vector<double>& d : droplets) n += d.size() / 3;
+    return n;
+  }
   std::size_t size() const { return points.size() / 3; }
   std::size_t sheet_count() const { return sheets.size() / 3; }
 };
@@ -104,10 +113,19 @@ constexpr double kThinInward = 0.5;
 
 OrientedPoints oriented_points(std::span<const double> coordinates, std::span<const std::uint8_t> is_boundary,
                                std::span<const double> normals, std::span<const std::uint8_t> sheet,
-                               double cell) {
+                               const std::vector<std::vector<std::uint32_t>>& droplets, double cell) {
   OrientedPoints o;
+  std::vector<std::uint8_t> in_droplet(is_boundary.size(), 0);
+  for (const std::vector<std::uint32_t>& d : droplets) {
+    std::vector<double>& xyz = o.droplets.emplace_back();
+    for (const std::uint32_t i : d) {
+      in_droplet[i] = 1;
+      xyz.insert(xyz.end(), &coordinates[3 * i], &coordinates[3 * i + 3]);
+    }
+  }
   for (std::size_t i = 0; i < is_boundary.size(); ++i) {
     const double* n = &normals[3 * i];
+    if (in_droplet[i]) continue;
     if (!sheet.empty() && sheet[i] == surface::kSheet) {
       o.sheets.insert(o.sheets.end(), &coordinates[3 * i], &coordinates[3 * i + 3]);
       continue;
@@ -163,8 +181,13 @@ SurfaceMesh band_surface(const BandFrame& frame, const OrientedPoints& oriented,
   }
   for (const std::vector<double>* wrapped : {&oriented.sheets, &oriented.rims, &oriented.lone})
     for (std::size_t i = 0; i < wrapped->size(); i += 3) sheets.push_back(frame.local(&(*wrapped)[i]));
-  SurfaceMesh mesh =
-      surface::implicit_surface(points, normals, sheets, frame.particles, frame.settings, &evaluated);
+  std::vector<std::vector<Vec<3>>> droplets;
+  for (const std::vector<double>& d : oriented.droplets) {
+    std::vector<Vec<3>>& local = droplets.emplace_back();
+    for (std::size_t i = 0; i < d.size(); i += 3) local.push_back(frame.local(&d[i]));
+  }
+  SurfaceMesh mesh = surface::implicit_surface(points, normals, sheets, droplets, frame.particles,
+                                               frame.settings, &evaluated);
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
     for (int k = 0; k < 3; ++k) mesh.vertices[3 * v + k] += frame.origin[k];
   return mesh;
@@ -218,9 +241,11 @@ SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
   const bool band = options.method != SurfaceMethod::poisson;
   std::optional<BandFrame> frame;
   std::vector<std::uint8_t> sheet;
+  std::vector<std::vector<std::uint32_t>> droplets;
   if (band && n > 0) {
     frame.emplace(coordinates, options);
     sheet = surface::sheet_particles(frame->particles, is_boundary, options.rho, frame->settings.threads);
+    droplets = surface::find_droplets(frame->particles, is_boundary, options.rho);
   }
   const auto sheets = static_cast<std::size_t>(std::count(sheet.begin(), sheet.end(), surface::kSheet));
   const auto thin = static_cast<std::size_t>(std::count(sheet.begin(), sheet.end(), surface::kThin));
@@ -232,14 +257,14 @@ SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
                     "sample a volume (is rho smaller than the particle spacing?)",
                     n, options.rho));
   const OrientedPoints oriented =
-      oriented_points(coordinates, is_boundary, normals, sheet, options.cell_size * options.rho);
+      oriented_points(coordinates, is_boundary, normals, sheet, droplets, options.cell_size * options.rho);
   constexpr std::size_t minimum = 8;
-  if (oriented.size() + sheets < minimum)
+  if (oriented.size() + sheets < minimum && droplets.empty())
     throw InputError(
         fmt::format("surface: too few boundary particles with a normal for a surface: {} of {} (at least {})",
                     oriented.size() + sheets, boundary, minimum));
-  check_spread(oriented, options.rho);
-  s.input_points = oriented.size() + sheets + oriented.lone.size() / 3;
+  if (oriented.size() + sheets > 0) check_spread(oriented, options.rho);
+  s.input_points = oriented.size() + sheets + oriented.lone.size() / 3 + oriented.droplet_particles();
   s.sheet_points = sheets;
 
   auto start = std::chrono::steady_clock::now();
@@ -271,9 +296,12 @@ SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
     supporting.insert(supporting.end(), oriented.sheets.begin(), oriented.sheets.end());
     const std::vector<std::size_t> support = surface::component_support(
         mesh, split.component, split.components, supporting, options.rho, options.threads);
-    // A droplet of one particle is as real as a large one: its envelope stays.
+    // A droplet is as real as a large volume, however few its particles: its hull stays, as does the
+    // envelope of a boundary particle without a normal.
+    std::vector<double> small = oriented.lone;
+    for (const std::vector<double>& d : oriented.droplets) small.insert(small.end(), d.begin(), d.end());
     const std::vector<std::size_t> lone = surface::component_support(
-        mesh, split.component, split.components, oriented.lone, options.rho, options.threads);
+        mesh, split.component, split.components, small, options.rho, options.threads);
     std::vector<std::uint8_t> keep(split.components);
     for (std::size_t c = 0; c < split.components; ++c) {
       keep[c] = support[c] >= options.min_component || lone[c] > 0;

@@ -186,9 +186,9 @@ TEST(BandSurface, CoarseSkipChangesNoTriangle) {
   }
   surface::ImplicitSettings s{.rho = kRho, .h = 0.75, .band = kRho, .cell = 0.75, .threads = 2};
   std::size_t skipping = 0, every = 0;
-  const SurfaceMesh fast = surface::implicit_surface(points, normals, {}, particles, s, &skipping);
+  const SurfaceMesh fast = surface::implicit_surface(points, normals, {}, {}, particles, s, &skipping);
   s.lipschitz = 0.0;
-  const SurfaceMesh full = surface::implicit_surface(points, normals, {}, particles, s, &every);
+  const SurfaceMesh full = surface::implicit_surface(points, normals, {}, {}, particles, s, &every);
   EXPECT_EQ(fast.vertices, full.vertices);
   EXPECT_EQ(fast.triangles, full.triangles);
   std::printf("coarse skip: %zu of %zu values computed\n", skipping, every);

@@ -1,0 +1,181 @@
+#include "surface/droplets.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace brink::surface {
+namespace {
+
+double dot(const Vec<3>& a, const Vec<3>& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Vec<3> cross(const Vec<3>& a, const Vec<3>& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+// Squared distance from p to the triangle abc: the closest point by the triangle's Voronoi regions
+// (Ericson, Real-Time Collision Detection, 5.1.5).
+double triangle_distance2(const Vec<3>& p, const Vec<3>& a, const Vec<3>& b, const Vec<3>& c) {
+  const Vec<3> ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
+  if (d1 <= 0.0 && d2 <= 0.0) return squared_norm<3>(ap);
+  const Vec<3> bp = p - b;
+  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
+  if (d3 >= 0.0 && d4 <= d3) return squared_norm<3>(bp);
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return squared_distance<3>(p, a + (d1 / (d1 - d3)) * ab);
+  const Vec<3> cp = p - c;
+  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
+  if (d6 >= 0.0 && d5 <= d6) return squared_norm<3>(cp);
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return squared_distance<3>(p, a + (d2 / (d2 - d6)) * ac);
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0)
+    return squared_distance<3>(p, b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b));
+  const double denom = 1.0 / (va + vb + vc);
+  return squared_distance<3>(p, a + (vb * denom) * ab + (vc * denom) * ac);
+}
+
+double segment_distance2(const Vec<3>& p, const Vec<3>& a, const Vec<3>& b) {
+  const Vec<3> ab = b - a;
+  const double l2 = squared_norm<3>(ab);
+  const double t = l2 > 0.0 ? std::clamp(dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
+  return squared_distance<3>(p, a + t * ab);
+}
+
+}  // namespace
+
+std::vector<std::vector<std::uint32_t>> find_droplets(const SparseGrid<3>& grid,
+                                                      std::span<const std::uint8_t> is_boundary, double rho) {
+  // By grid slot: 0 not reached, 1 in the cluster being grown, 2 in a cluster too large.
+  const std::size_t n = grid.point_count();
+  std::vector<std::uint8_t> state(n, 0);
+  std::vector<std::vector<std::uint32_t>> droplets;
+  std::vector<std::uint32_t> cluster;
+  const double link = 2.0 * rho;
+  for (std::uint32_t seed = 0; seed < n; ++seed) {
+    if (state[seed] != 0 || !is_boundary[grid.input_index(seed)]) continue;
+    // Breadth first from the seed, given up as soon as it grows past a droplet or meets a large cluster.
+    cluster.assign(1, seed);
+    state[seed] = 1;
+    bool large = false;
+    for (std::size_t next = 0; next < cluster.size() && !large; ++next)
+      grid.for_each_within(grid.local_point(cluster[next]), link, [&](std::uint32_t t, double) {
+        if (large || state[t] == 1) return;
+        if (state[t] == 2 || cluster.size() == kDropletMaxParticles) {
+          large = true;
+          return;
+        }
+        state[t] = 1;
+        cluster.push_back(t);
+      });
+    for (const std::uint32_t s : cluster) state[s] = large ? 2 : 3;
+    if (large) continue;
+    std::vector<std::uint32_t>& d = droplets.emplace_back();
+    for (const std::uint32_t s : cluster) d.push_back(grid.input_index(s));
+    std::sort(d.begin(), d.end());
+  }
+  std::sort(droplets.begin(), droplets.end());
+  return droplets;
+}
+
+DropletField::DropletField(const std::vector<std::vector<Vec<3>>>& droplets, double half, double band)
+    : half_(half), band_(band) {
+  for (const std::vector<Vec<3>>& points : droplets) {
+    Hull& h = hulls_.emplace_back();
+    h.points = points;
+    h.lo = h.hi = points.front();
+    for (const Vec<3>& p : points)
+      for (int k = 0; k < 3; ++k) h.lo[k] = std::min(h.lo[k], p[k]), h.hi[k] = std::max(h.hi[k], p[k]);
+    // The hull's facets by brute force (at most 20 points): the triangles with every point on one side,
+    // oriented outward. Coplanar points make every triangle of them a facet, which together cover their
+    // polygon.
+    const double scale = std::max(1e-300, squared_distance<3>(h.lo, h.hi));
+    const auto m = static_cast<std::uint32_t>(points.size());
+    for (std::uint32_t i = 0; i < m; ++i)
+      for (std::uint32_t j = i + 1; j < m; ++j)
+        for (std::uint32_t k = j + 1; k < m; ++k) {
+          Vec<3> normal = cross(points[j] - points[i], points[k] - points[i]);
+          const double length2 = squared_norm<3>(normal);
+          if (length2 <= 1e-18 * scale * scale) continue;  // three points on a line
+          const double tolerance = 1e-9 * std::sqrt(length2 * scale);
+          int above = 0, below = 0;
+          for (std::uint32_t q = 0; q < m; ++q) {
+            const double side = dot(points[q] - points[i], normal);
+            above += side > tolerance;
+            below += side < -tolerance;
+          }
+          if (above > 0 && below > 0) continue;
+          if (above > 0)
+            h.facets.insert(h.facets.end(), {i, k, j});  // the others below the facet
+          else
+            h.facets.insert(h.facets.end(), {i, j, k});
+          h.solid = h.solid || above + below > 0;
+        }
+  }
+}
+
+double DropletField::distance(const Hull& h, const Vec<3>& x) const {
+  const std::vector<Vec<3>>& p = h.points;
+  double best = std::numeric_limits<double>::infinity();
+  if (h.facets.empty()) {  // one point, or points on a line
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      best = std::min(best, squared_distance<3>(x, p[i]));
+      for (std::size_t j = i + 1; j < p.size(); ++j) best = std::min(best, segment_distance2(x, p[i], p[j]));
+    }
+    return std::sqrt(best);
+  }
+  bool inside = h.solid;
+  for (std::size_t f = 0; f < h.facets.size(); f += 3) {
+    const Vec<3>&a = p[h.facets[f]], &b = p[h.facets[f + 1]], &c = p[h.facets[f + 2]];
+    inside = inside && dot(x - a, cross(b - a, c - a)) <= 0.0;
+    best = std::min(best, triangle_distance2(x, a, b, c));
+  }
+  return inside ? 0.0 : std::sqrt(best);
+}
+
+double DropletField::value(const std::uint32_t* first, const std::uint32_t* last, const Vec<3>& x) const {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const std::uint32_t* h = first; h != last; ++h) {
+    const Hull& hull = hulls_[*h];
+    double gap2 = 0.0;  // to the hull's box: a lower bound, to skip far hulls
+    for (int k = 0; k < 3; ++k) {
+      const double g = std::max({hull.lo[k] - x[k], x[k] - hull.hi[k], 0.0});
+      gap2 += g * g;
+    }
+    if (gap2 > nearest * nearest || gap2 > band_ * band_) continue;
+    nearest = std::min(nearest, distance(hull, x));
+  }
+  return nearest > band_ ? std::numeric_limits<double>::quiet_NaN() : nearest - half_;
+}
+
+double DropletField::operator()(const Vec<3>& x) const {
+  std::vector<std::uint32_t> all(hulls_.size());
+  for (std::uint32_t h = 0; h < all.size(); ++h) all[h] = h;
+  return value(all.data(), all.data() + all.size(), x);
+}
+
+DropletField::Local DropletField::local(const Vec<3>& lo, const Vec<3>& hi) const {
+  Local l;
+  l.field_ = this;
+  for (std::uint32_t h = 0; h < hulls_.size(); ++h) {
+    bool near = true;
+    for (int k = 0; k < 3; ++k)
+      near = near && hulls_[h].lo[k] - band_ <= hi[k] && lo[k] <= hulls_[h].hi[k] + band_;
+    if (near) l.hulls_.push_back(h);
+  }
+  return l;
+}
+
+double DropletField::Local::operator()(const Vec<3>& x) const {
+  if (hulls_.empty()) return std::numeric_limits<double>::quiet_NaN();
+  return field_->value(hulls_.data(), hulls_.data() + hulls_.size(), x);
+}
+
+void DropletField::boxes(std::vector<Vec<3>>& lo, std::vector<Vec<3>>& hi) const {
+  for (const Hull& h : hulls_) {
+    lo.push_back(h.lo - Vec<3>{band_, band_, band_});
+    hi.push_back(h.hi + Vec<3>{band_, band_, band_});
+  }
+}
+
+}  // namespace brink::surface
