@@ -63,7 +63,8 @@ struct SurfaceOptions {
   // Cleanup: a component of the mesh is dropped when fewer than this many boundary particles have it
   // as their nearest component (within rho). Screened Poisson can close off small shells where no
   // particle is; droplets of this many boundary particles or more are kept, and with apss and imls
-  // also droplets of one particle (no normal: wrapped in the sheets' envelope). 0 keeps everything.
+  // every droplet (a cluster of at most 20 particles linked within 2 rho: wrapped in its grown convex
+  // hull) and every boundary particle without a normal. 0 keeps everything.
   std::size_t min_component = 3;
 
   int threads = 0;  // 0: OpenMP's default

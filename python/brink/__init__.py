@@ -451,7 +451,7 @@ def reconstruct_surface(points, rho, is_boundary=None, normals=None, method="hpr
         band: apss, imls: where the field is computed, in units of rho, 1 to 3 x kernel; 0 = 1.
         offset: apss, imls: the surface lies this far outward of the fitted spheres (points' unit).
         min_component: smallest component kept, in boundary particles nearest to it; 0 keeps all
-            (apss, imls: a droplet of one particle is always kept).
+            (apss, imls: a droplet, at most 20 particles linked within 2 rho, is always kept).
         threads: 0 = all cores.
 
     Returns:
