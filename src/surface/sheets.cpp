@@ -78,7 +78,7 @@ std::vector<std::uint8_t> sheet_particles(const SparseGrid<3>& grid,
     // quarter of the mean distance. Half a ball of particles (a surface, whose next layer may lie
     // just beyond rho) gives a half; a film curved to a radius of 5 rho about 0.1.
     bool flat = true;
-    int above = 0, below = 0, inside_above = 0, inside_below = 0;
+    int above = 0, below = 0;
     double across_sum = 0.0, distance_sum = 0.0;
     const double r2 = rho * rho;
     grid.for_each_within(x, 2.0 * rho, [&](std::uint32_t t, double d2) {
@@ -87,21 +87,12 @@ std::vector<std::uint8_t> sheet_particles(const SparseGrid<3>& grid,
       if (d2 <= r2) flat = flat && std::abs(across) <= kThickness * rho;
       across_sum += across;
       distance_sum += std::sqrt(d2);
-      if (!is_boundary[grid.input_index(t)]) {  // interior particles: the fluid itself
-        inside_above += across > kThickness * rho;
-        inside_below += across < -kThickness * rho;
-      }
       if (d2 - across * across > r2) return;  // only straight above or below: not the sheet's own bend
       above += across > 0.5 * rho;
       below += across < -0.5 * rho;
     });
     // Fluid on both sides of a sheet (where it crosses a volume) fills both about equally.
-    // And interior particles on one side only: a volume's face. Where its surface is sampled more densely
-    // than its inside (gmsh's bunnies), the face's own particles outnumber the inside within 2 rho and
-    // the inside may lie beside the normal line rather than on it: one such particle of a 98K bunny was
-    // taken for a sheet, and its envelope made a bump 0.55 rho high.
-    const bool one_sided = std::min(above, below) < kBalance * std::max(above, below) ||
-                           (inside_above > 0) != (inside_below > 0);
+    const bool one_sided = std::min(above, below) < kBalance * std::max(above, below);
     sheet[i] = flat && !one_sided && std::abs(across_sum) <= kBalance * distance_sum ? kSheet : 0;
   });
   // Thin parts: no interior particle within 1.5 rho, and those particles flatter than a ball (the

@@ -16,8 +16,7 @@ namespace brink::surface {
 // their offsets' second moment at least a quarter of the largest) and lie within rho / 4 of it; and
 // within 2 rho, balanced across that plane: their mean offset across it at most a quarter of their
 // mean distance, and as many more than rho / 2 above it as below, within a factor of 4, counting
-// those within rho of its normal line (not the sheet's own bend), and no interior particle within 2 rho
-// more than rho / 4 off the plane on one side only (a volume's face). A particle on a face of a volume
+// those within rho of its normal line (not the sheet's own bend). A particle on a face of a volume
 // has the layer below it among its neighbours, about rho / 1.4 deep at the usual spacings, or, where
 // that layer lies beyond rho (a surface sampled more densely than the inside, as gmsh's bunny), the
 // inside within 2 rho on one side; a lattice sheet jittered by 0.15 spacings across itself stays

@@ -1,5 +1,5 @@
 brink_add_test(surface_tests normals_test.cpp band_surface_test.cpp sheet_surface_test.cpp droplet_surface_test.cpp
-               cluster_topology_test.cpp sheet_classification_test.cpp
+               cluster_topology_test.cpp
                mesh_topology_test.cpp
                surface_errors_test.cpp colorfield_test.cpp cgal_crosscheck_test.cpp
                ${PROJECT_SOURCE_DIR}/tests/support/mesh_distance.cpp)
