@@ -51,8 +51,8 @@ def mesh_components(vertices, triangles):
     label = vertex_label[triangles[:, 0]]
     edges = np.unique(np.sort(np.stack([a, b], axis=1), axis=1), axis=0)
     used = np.unique(triangles)
-    chi = (np.bincount(vertex_label[used], minlength=count) - np.bincount(vertex_label[edges[:, 0]], minlength=count)
-           + np.bincount(label, minlength=count))
+    chi = (np.bincount(vertex_label[used], minlength=count)
+           - np.bincount(vertex_label[edges[:, 0]], minlength=count) + np.bincount(label, minlength=count))
     present = np.unique(label)  # labels of vertices no triangle uses are no component
     remap = -np.ones(count, int)
     remap[present] = np.arange(len(present))
@@ -96,7 +96,8 @@ def census(path, rho, cell_size, threads):
     cluster_count, cluster = clusters(points, rho)
     label, chi = mesh_components(vertices, triangles)
     scene = o3d.t.geometry.RaycastingScene()
-    scene.add_triangles(o3d.core.Tensor(vertices.astype(np.float32)), o3d.core.Tensor(triangles.astype(np.uint32)))
+    scene.add_triangles(o3d.core.Tensor(vertices.astype(np.float32)),
+                        o3d.core.Tensor(triangles.astype(np.uint32)))
     query = o3d.core.Tensor(points.astype(np.float32))
     inside = enclosed(vertices, triangles, points)
     distance = scene.compute_distance(query).numpy() / rho
@@ -144,8 +145,8 @@ def main():
         if a.markdown:
             print("| %s | %d | %d | %d | %s | %d / %d / %d / %d | %d / %d | %.3f / %.3f / %.3f |" % (
                 c["frame"], c["particles"], c["clusters"], c["components"], euler_text(c["euler"]), c["lost"],
-                c["split"], c["merged"], c["spurious"], c["interior_outside"], c["boundary_outside"], c["mean"],
-                c["p95"], c["max"]))
+                c["split"], c["merged"], c["spurious"], c["interior_outside"], c["boundary_outside"],
+                c["mean"], c["p95"], c["max"]))
         else:
             print(c)
         sys.stdout.flush()

@@ -93,7 +93,9 @@ SurfaceMesh contour_field(const Field& field, const std::vector<Vec<3>>& points,
         return [f = field.local(lo, hi), g = envelope.local(lo, hi), d = drops.local(lo, hi), &all, &s,
                 far](const Vec<3>& x) {
           // The union of the fitted surface's inside, the sheets' envelopes and the droplets.
-          auto unite = [](double a, double b) { return std::isnan(a) ? b : std::isnan(b) ? a : std::min(a, b); };
+          auto unite = [](double a, double b) {
+            return std::isnan(a) ? b : std::isnan(b) ? a : std::min(a, b);
+          };
           const double v = unite(unite(f(x), g(x)), d(x));
           if (!std::isnan(v)) return -v;
           return any_within(all, x, s.rho) ? far : -far;
@@ -119,8 +121,9 @@ SurfaceMesh implicit_surface(const std::vector<Vec<3>>& points, const std::vecto
 
 SurfaceMesh implicit_surface(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,
                              const std::vector<Vec<3>>& sheets,
-                             const std::vector<std::vector<Vec<3>>>& droplets, const std::vector<Vec<3>>& particles,
-                             const ImplicitSettings& s, std::size_t* evaluated) {
+                             const std::vector<std::vector<Vec<3>>>& droplets,
+                             const std::vector<Vec<3>>& particles, const ImplicitSettings& s,
+                             std::size_t* evaluated) {
   SparseGrid<3> all;
   all.build(particles, Vec<3>{}, s.rho, s.threads);
   return implicit_surface(points, normals, sheets, droplets, all, s, evaluated);

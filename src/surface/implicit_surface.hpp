@@ -32,8 +32,9 @@ struct ImplicitSettings {
 // any thread count. Also reports the vertices computed.
 SurfaceMesh implicit_surface(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,
                              const std::vector<Vec<3>>& sheets,
-                             const std::vector<std::vector<Vec<3>>>& droplets, const std::vector<Vec<3>>& particles,
-                             const ImplicitSettings& settings, std::size_t* evaluated = nullptr);
+                             const std::vector<std::vector<Vec<3>>>& droplets,
+                             const std::vector<Vec<3>>& particles, const ImplicitSettings& settings,
+                             std::size_t* evaluated = nullptr);
 // The same with the particles already in a grid (origin (0, 0, 0), cells of rho).
 SurfaceMesh implicit_surface(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,
                              const std::vector<Vec<3>>& sheets,

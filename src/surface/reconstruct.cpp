@@ -10,10 +10,10 @@
 
 #include "brink/error.hpp"
 #include "brink/surface.hpp"
-#include "sph/particles.hpp"
-#include "sph/small_matrix.hpp"
 #include "spatial/grid_build.hpp"
 #include "spatial/vec.hpp"
+#include "sph/particles.hpp"
+#include "sph/small_matrix.hpp"
 #include "surface/component_support.hpp"
 #include "surface/droplets.hpp"
 #include "surface/implicit_surface.hpp"
@@ -53,8 +53,8 @@ void check(std::span<const double> coordinates, int dim, std::span<const std::ui
   // poison the fit around it, and a mesh with NaN vertices is one brink's own readers refuse.
   for (std::size_t i = 0; i < normals.size(); ++i)
     if (!std::isfinite(normals[i]))
-      throw InputError(fmt::format("surface: the normal of particle {} has a non-finite component ({})", i / 3,
-                                   normals[i]));
+      throw InputError(fmt::format("surface: the normal of particle {} has a non-finite component ({})",
+                                   i / 3, normals[i]));
   check.positive("rho", o.rho);
   if (o.depth < 0 || o.depth > 14)
     throw InputError(fmt::format("surface: depth must be 0 (automatic) or 1 to 14 (got {})", o.depth));
@@ -300,8 +300,8 @@ SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
     // envelope of a boundary particle without a normal.
     std::vector<double> small = oriented.lone;
     for (const std::vector<double>& d : oriented.droplets) small.insert(small.end(), d.begin(), d.end());
-    const std::vector<std::size_t> lone = surface::component_support(
-        mesh, split.component, split.components, small, options.rho, options.threads);
+    const std::vector<std::size_t> lone = surface::component_support(mesh, split.component, split.components,
+                                                                     small, options.rho, options.threads);
     std::vector<std::uint8_t> keep(split.components);
     for (std::size_t c = 0; c < split.components; ++c) {
       keep[c] = support[c] >= options.min_component || lone[c] > 0;

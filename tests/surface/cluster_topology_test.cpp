@@ -39,7 +39,8 @@ std::vector<std::uint32_t> brute_force_clusters(const std::vector<double>& xyz, 
   return label;
 }
 
-SurfaceMesh component_mesh(const SurfaceMesh& mesh, const std::vector<std::uint32_t>& component, std::size_t c) {
+SurfaceMesh component_mesh(const SurfaceMesh& mesh, const std::vector<std::uint32_t>& component,
+                           std::size_t c) {
   SurfaceMesh part = mesh;
   part.triangles.clear();
   for (std::size_t t = 0; t < mesh.triangle_count(); ++t)
@@ -68,7 +69,8 @@ void expect_one_sphere_per_cluster(const test::Solid& s, double rho) {
     EXPECT_EQ(t.euler_characteristic, 2) << "component " << c;  // a sphere: no handle, no cavity
     for (std::size_t i = 0; i < s.is_boundary.size(); ++i) {
       if (test::winding_number(part, &s.coordinates[3 * i]) < 0.5) continue;
-      EXPECT_TRUE(held[c] == UINT32_MAX || held[c] == cluster[i]) << "component " << c << " holds two clusters";
+      EXPECT_TRUE(held[c] == UINT32_MAX || held[c] == cluster[i])
+          << "component " << c << " holds two clusters";
       EXPECT_TRUE(holder[cluster[i]] == UINT32_MAX || holder[cluster[i]] == c)
           << "cluster " << cluster[i] << " in two components";
       held[c] = cluster[i];
@@ -132,7 +134,8 @@ TEST(ClusterTopology, SplashOfDropletsOfOneToTwentyParticles) {
     std::normal_distribution<double> gauss;
     for (int placed = 0; placed < 30;) {
       const int size = 1 + static_cast<int>(unit(rng) * 20.0) % 20;
-      std::vector<std::array<double, 3>> d{{-4.0 + 18.0 * unit(rng), -4.0 + 18.0 * unit(rng), 12.0 + 14.0 * unit(rng)}};
+      std::vector<std::array<double, 3>> d{
+          {-4.0 + 18.0 * unit(rng), -4.0 + 18.0 * unit(rng), 12.0 + 14.0 * unit(rng)}};
       while (static_cast<int>(d.size()) < size) {
         const std::array<double, 3> from = d[static_cast<std::size_t>(unit(rng) * d.size()) % d.size()];
         std::array<double, 3> step{gauss(rng), gauss(rng), gauss(rng)};
