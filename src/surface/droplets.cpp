@@ -48,34 +48,48 @@ double segment_distance2(const Vec<3>& p, const Vec<3>& a, const Vec<3>& b) {
 
 std::vector<std::vector<std::uint32_t>> find_droplets(const SparseGrid<3>& grid,
                                                       std::span<const std::uint8_t> is_boundary, double rho) {
-  // By grid slot: 0 not reached, 1 in the cluster being grown, 2 in a cluster too large.
+  // By grid slot: 0 not reached, 1 in the cluster being grown, 2 in a cluster too large, 3 in a droplet.
   const std::size_t n = grid.point_count();
   std::vector<std::uint8_t> state(n, 0);
   std::vector<std::vector<std::uint32_t>> droplets;
   std::vector<std::uint32_t> cluster;
   const double link = 2.0 * rho;
-  for (std::uint32_t seed = 0; seed < n; ++seed) {
-    if (state[seed] != 0 || !is_boundary[grid.input_index(seed)]) continue;
-    // Breadth first from the seed, given up as soon as it grows past a droplet or meets a large cluster.
-    cluster.assign(1, seed);
-    state[seed] = 1;
-    bool large = false;
-    for (std::size_t next = 0; next < cluster.size() && !large; ++next)
-      grid.for_each_within(grid.local_point(cluster[next]), link, [&](std::uint32_t t, double) {
-        if (large || state[t] == 1) return;
-        if (state[t] == 2 || cluster.size() == kDropletMaxParticles) {
-          large = true;
-          return;
-        }
-        state[t] = 1;
-        cluster.push_back(t);
-      });
-    for (const std::uint32_t s : cluster) state[s] = large ? 2 : 3;
-    if (large) continue;
-    std::vector<std::uint32_t>& d = droplets.emplace_back();
-    for (const std::uint32_t s : cluster) d.push_back(grid.input_index(s));
-    std::sort(d.begin(), d.end());
-  }
+  // Any two particles of one cell lie within its diagonal: with cells of at most 2 rho / sqrt 3 (the
+  // band's are rho), a seed in a cell where a large cluster was met is in it too, found with no search.
+  const bool shortcut = grid.cell_size() * std::sqrt(3.0) <= link;
+  std::vector<std::uint8_t> large_cell(grid.cell_count(), 0);
+  auto cell_of = [&](std::uint32_t s) { return grid.find(grid.cell_of_local(grid.local_point(s))); };
+  for (std::size_t c = 0; c < grid.cell_count(); ++c)
+    for (std::uint32_t seed = grid.cell_begin(c); seed < grid.cell_end(c); ++seed) {
+      if (state[seed] != 0 || !is_boundary[grid.input_index(seed)]) continue;
+      if (shortcut && large_cell[c]) {
+        state[seed] = 2;
+        continue;
+      }
+      // Breadth first from the seed, given up as soon as it grows past a droplet or meets a large
+      // cluster.
+      cluster.assign(1, seed);
+      state[seed] = 1;
+      bool large = false;
+      for (std::size_t next = 0; next < cluster.size() && !large; ++next)
+        grid.for_each_within(grid.local_point(cluster[next]), link, [&](std::uint32_t t, double) {
+          if (large || state[t] == 1) return;
+          if (state[t] == 2 || cluster.size() == kDropletMaxParticles) {
+            large = true;
+            return;
+          }
+          state[t] = 1;
+          cluster.push_back(t);
+        });
+      for (const std::uint32_t s : cluster) {
+        state[s] = large ? 2 : 3;
+        if (large && shortcut) large_cell[static_cast<std::size_t>(cell_of(s))] = 1;
+      }
+      if (large) continue;
+      std::vector<std::uint32_t>& d = droplets.emplace_back();
+      for (const std::uint32_t s : cluster) d.push_back(grid.input_index(s));
+      std::sort(d.begin(), d.end());
+    }
   std::sort(droplets.begin(), droplets.end());
   return droplets;
 }
