@@ -128,6 +128,12 @@ DropletField::DropletField(const std::vector<std::vector<Vec<3>>>& droplets, dou
           h.solid = h.solid || above + below > 0;
         }
   }
+  std::vector<Vec<3>> centres;
+  for (const Hull& h : hulls_) {
+    centres.push_back(0.5 * (h.lo + h.hi));
+    reach_ = std::max(reach_, 0.5 * std::sqrt(squared_distance<3>(h.lo, h.hi)));
+  }
+  centres_.build(centres, Vec<3>{}, std::max(band_, reach_) + 1e-9, 1);
 }
 
 double DropletField::distance(const Hull& h, const Vec<3>& x) const {
@@ -173,12 +179,17 @@ double DropletField::operator()(const Vec<3>& x) const {
 DropletField::Local DropletField::local(const Vec<3>& lo, const Vec<3>& hi) const {
   Local l;
   l.field_ = this;
-  for (std::uint32_t h = 0; h < hulls_.size(); ++h) {
+  if (hulls_.empty()) return l;
+  const Vec<3> centre = 0.5 * (lo + hi);
+  const double radius = 0.5 * std::sqrt(squared_distance<3>(lo, hi)) + reach_ + band_;
+  centres_.for_each_within(centre, radius, [&](std::uint32_t s, double) {
+    const std::uint32_t h = centres_.input_index(s);
     bool near = true;
     for (int k = 0; k < 3; ++k)
       near = near && hulls_[h].lo[k] - band_ <= hi[k] && lo[k] <= hulls_[h].hi[k] + band_;
     if (near) l.hulls_.push_back(h);
-  }
+  });
+  std::sort(l.hulls_.begin(), l.hulls_.end());  // the same order as a scan of every hull
   return l;
 }
 

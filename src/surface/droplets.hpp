@@ -59,6 +59,10 @@ class DropletField {
   double value(const std::uint32_t* first, const std::uint32_t* last, const Vec<3>& x) const;
 
   std::vector<Hull> hulls_;
+  // The hulls' box centres, so that a block finds the hulls near it without visiting every one (a
+  // large splash has tens of thousands); the largest half diagonal of a box.
+  SparseGrid<3> centres_;
+  double reach_ = 0.0;
   double half_, band_;
 };
 
