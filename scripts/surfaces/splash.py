@@ -47,11 +47,12 @@ def main():
     # The droplets' region grows upward with their number: 300 fit in 32 x 32 x 22 spacings, 1,000 not
     # in 3.3 times that height (870 did).
     region_lo = np.array([-4.0, -4.0, 8.0])
-    region_hi = np.array([28.0, 28.0, 8.0 + 22.0 * max(1.0, 1.5 * a.droplets / 300.0 if a.droplets > 300 else 1.0)])
+    height = 22.0 * (1.5 * a.droplets / 300.0 if a.droplets > 300 else 1.0)
+    region_hi = np.array([28.0, 28.0, 8.0 + height])
     count, tries = 0, 0
     while count < a.droplets:
         tries += 1
-        if tries > 1000 * a.droplets:
+        if tries > 100000 * a.droplets:
             sys.exit("splash.py: no room for %d droplets (placed %d)" % (a.droplets, count))
         d = droplet(rng, int(rng.integers(1, 21))) + rng.uniform(region_lo, region_hi)
         if placed.query(d, distance_upper_bound=2.5 * RHO)[0].min() < np.inf:
