@@ -13,6 +13,7 @@
 #include "brink/normals.hpp"
 #include "brink/surface.hpp"
 #include "guards.hpp"
+#include "interrupts.hpp"
 
 namespace brink::python {
 namespace {
@@ -128,6 +129,7 @@ Mesh reconstructed(Reconstruct&& reconstruct, const Points& points, py::handle a
   SurfaceStats stats;
   SurfaceMesh mesh;
   {
+    const InterruptOnSignals interrupt;  // Ctrl-C stops the field and the contouring
     py::gil_scoped_release release;
     mesh = reconstruct(&stats);
     if (!particle.list.empty())
@@ -188,6 +190,7 @@ Attributes:
         options.threads = threads;
         std::vector<double> normals;
         {
+          const InterruptOnSignals interrupt;
           py::gil_scoped_release release;
           normals = boundary_normals(view.coordinates, view.dim, boundary.values, options);
         }

@@ -1,6 +1,6 @@
 """Ctrl-C during a long call (issue 27 #13): the library polls Python's signal handlers between chunks of
-work, so KeyboardInterrupt stops detect(), find_boundary(), exact_boundary(), compare() and a
-Detector's frame while they run; it once took effect only when the call returned (signal at 1 s,
+work, so KeyboardInterrupt stops detect(), find_boundary(), exact_boundary(), compare(), a Detector's
+frame, boundary_normals() and the surface's field and contouring while they run; it once took effect only when the call returned (signal at 1 s,
 KeyboardInterrupt at 8.5 s). The calls of a few seconds below check that the interrupt comes out as
 KeyboardInterrupt with no result; the call of minutes in a child is the one a brink without the polls
 cannot pass. By hand the interrupt arrives 0.05-0.13 s after the signal (1.5M points, HPR and exact)."""
@@ -93,3 +93,18 @@ def test_writers_refuse_what_readers_refuse(tmp_path):
         assert not (tmp_path / name).exists()
     brink.write_mesh(tmp_path / "fine.ply", vertices[:3], triangles[:1])
     assert brink.read(tmp_path / "fine.ply")[0].shape == (3, 3)
+
+
+def test_ctrl_c_stops_the_surface_stages():
+    # A ball of 300K particles with its flags and normals made first: what the signal meets is the
+    # normals' loop (a wide kernel: seconds), then the band field on a fine grid (30 s uninterrupted).
+    # By hand: normals stop 0.01 s after the signal; the surface 0.06 s after it once the field is being
+    # filled (the band's blocks are allocated first, 1.3 s at this cell size, without polls).
+    rng = np.random.default_rng(1)
+    points = rng.normal(size=(300_000, 3))
+    points = points / np.linalg.norm(points, axis=1)[:, None] * rng.random((300_000, 1)) ** (1 / 3) * 60
+    flags = brink.detect(points, 2.0)
+    assert interrupted_during(lambda: brink.boundary_normals(points, flags, 2.0, h=6.0, support=10.0))
+    normals = brink.boundary_normals(points, flags, 2.0)
+    assert interrupted_during(lambda: brink.reconstruct_surface(points, 2.0, is_boundary=flags, normals=normals,
+                                                                cell_size=0.1))

@@ -10,6 +10,7 @@
 
 #include "spatial/grid.hpp"
 #include "spatial/vec.hpp"
+#include "validation/interrupt.hpp"
 
 namespace brink::surface {
 
@@ -63,8 +64,10 @@ class BlockField {
 template <class F>
 void BlockField::fill(int threads, F&& value) {
   const auto n = static_cast<std::int64_t>(blocks_.size());
+  InterruptCheck stop;  // Ctrl-C from Python: the rest of the blocks are skipped
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 4)
   for (std::int64_t b = 0; b < n; ++b) {
+    if (stop.requested()) continue;
     const CellCoord<3>& c = blocks_[b];
     double* out = &values_[static_cast<std::size_t>(b) * per_block];
     for (int z = 0; z < edge; ++z)
@@ -72,6 +75,7 @@ void BlockField::fill(int threads, F&& value) {
         for (int x = 0; x < edge; ++x)
           *out++ = value(position(edge * c[0] + x, edge * c[1] + y, edge * c[2] + z));
   }
+  stop.throw_if_requested("surface");
 }
 
 template <class Make>
@@ -80,8 +84,10 @@ std::size_t BlockField::fill_blocks(int threads, Make&& make, double lipschitz) 
   const auto n = static_cast<std::int64_t>(blocks_.size());
   const double reach = lipschitz * kStep * spacing_ * std::sqrt(3.0);
   std::size_t computed = 0;
+  InterruptCheck stop;  // Ctrl-C from Python: the rest of the blocks are skipped
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 2) reduction(+ : computed)
   for (std::int64_t b = 0; b < n; ++b) {
+    if (stop.requested()) continue;
     const CellCoord<3> first = {edge * blocks_[b][0], edge * blocks_[b][1], edge * blocks_[b][2]};
     double* out = &values_[static_cast<std::size_t>(b) * per_block];
     const auto f = make(position(first[0], first[1], first[2]),
@@ -123,6 +129,7 @@ std::size_t BlockField::fill_blocks(int threads, Make&& make, double lipschitz) 
               }
         }
   }
+  stop.throw_if_requested("surface");
   return computed;
 }
 

@@ -11,6 +11,7 @@
 #include "brink/error.hpp"
 #include "spatial/radix_sort.hpp"
 #include "surface/sliver_removal.hpp"
+#include "validation/interrupt.hpp"
 
 namespace brink::surface {
 namespace {
@@ -189,13 +190,15 @@ SurfaceMesh contour(const BlockField& field, double level, int threads) {
   const VertexKeys keys(field);
   const auto blocks = static_cast<std::int64_t>(field.block_count());
   std::vector<std::vector<std::uint64_t>> per_block(field.block_count());
+  InterruptCheck stop;  // Ctrl-C from Python: the rest of the blocks are skipped
 #pragma omp parallel num_threads(threads)
   {
     std::vector<double> window;
 #pragma omp for schedule(dynamic, 4)
     for (std::int64_t b = 0; b < blocks; ++b)
-      contour_block(field, static_cast<std::size_t>(b), level, keys, window, per_block[b]);
+      if (!stop.requested()) contour_block(field, static_cast<std::size_t>(b), level, keys, window, per_block[b]);
   }
+  stop.throw_if_requested("surface");
   // Share the vertices of each edge: number the distinct keys in key order (radix sorted, stable, so
   // ties keep the corners' order and the mesh does not depend on the thread count).
   std::vector<std::size_t> first(per_block.size() + 1, 0);

@@ -13,6 +13,7 @@
 #include "spatial/grid.hpp"
 #include "spatial/point_copy.hpp"  // lower_corner
 #include "validation/checks.hpp"
+#include "validation/interrupt.hpp"
 #include "validation/team.hpp"
 
 namespace brink {
@@ -98,7 +99,9 @@ std::vector<double> compute(std::span<const double> coordinates, std::span<const
   std::vector<double> normals(coordinates.size(), 0.0);
   const double radius = support * h, radius2 = radius * radius;
   const double inv_h2 = 1.0 / (h * h);
+  InterruptCheck stop;  // Ctrl-C from Python: the rest of the particles are skipped
   sph::parallel_for(static_cast<std::uint32_t>(slots.size()), team, [&](std::uint32_t b) {
+    if (stop.requested()) return;
     const std::uint32_t s = slots[b];
     const Vec<D>& xs = grid.local_point(s);
     // The neighbours within the radius, in slot order, gathered without a branch (whether a particle
@@ -139,6 +142,7 @@ std::vector<double> compute(std::span<const double> coordinates, std::span<const
     double* out = &normals[std::size_t(grid.input_index(s)) * D];
     for (int k = 0; k < D; ++k) out[k] = n[k] / length;
   });
+  stop.throw_if_requested("normals");
   return normals;
 }
 

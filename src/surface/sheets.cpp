@@ -7,6 +7,7 @@
 
 #include "sph/particles.hpp"
 #include "spatial/grid.hpp"
+#include "validation/interrupt.hpp"
 
 namespace brink::surface {
 namespace {
@@ -54,7 +55,9 @@ std::vector<std::uint8_t> sheet_particles(const SparseGrid<3>& grid,
   // By grid slot: at least 3 neighbours within rho, all boundary particles (the thin parts' test below).
   std::vector<std::uint8_t> may_be_thin(grid.point_count(), 0);
   constexpr double kThickness = 0.25, kSpan = 0.25, kBalance = 0.25;
+  InterruptCheck stop;  // Ctrl-C from Python: the rest of the particles are skipped
   sph::parallel_for(static_cast<std::uint32_t>(grid.point_count()), threads, [&](std::uint32_t s) {
+    if (stop.requested()) return;
     const std::uint32_t i = grid.input_index(s);
     if (!is_boundary[i]) return;
     const Vec<3>& x = grid.local_point(s);
@@ -102,7 +105,9 @@ std::vector<std::uint8_t> sheet_particles(const SparseGrid<3>& grid,
   // spacing (rho / 1.3 to rho / 1.5 at the usual spacings); on the 14K bunny (gmsh's, sampled more
   // densely at its surface) 26 of 6,009 boundary particles are thin, at the tip of an ear.
   constexpr double kFlat = 0.5;
+  stop.throw_if_requested("surface");
   sph::parallel_for(static_cast<std::uint32_t>(grid.point_count()), threads, [&](std::uint32_t s) {
+    if (stop.requested()) return;
     const std::uint32_t i = grid.input_index(s);
     if (!may_be_thin[s] || sheet[i] == kSheet) return;
     const Vec<3>& x = grid.local_point(s);
@@ -124,6 +129,7 @@ std::vector<std::uint8_t> sheet_particles(const SparseGrid<3>& grid,
     const std::array<double, 3> e = eigenvalues(m);
     if (e[0] <= kFlat * e[2]) sheet[i] = kThin;
   });
+  stop.throw_if_requested("surface");
   // The rim: boundary particles within rho of a sheet particle (where a sheet joins a volume, the
   // particles next to the volume are not flat), so that the envelope reaches the volume. Marked from
   // the sheet particles, which are few.
