@@ -22,6 +22,9 @@ struct FileFormat {
   bool normals = false;     // --normals' nx ny nz beside the flags
   bool in_collection = false;  // an --output-dir run of these also writes a .pvd time series
   bool ranges = false;      // read in per-rank shares under mpirun (binary/raw layouts of it)
+  // What a mesh written there (mesh_as set) carries besides its triangles.
+  bool mesh_normals = false;     // vertex normals
+  bool mesh_attributes = false;  // per-vertex attributes
   std::string_view what;    // for help texts and docs: "PLY, ascii or binary"
   // Set where the extension is a second name for another's output ("txt" for .out, the authors' name
   // for label files): listed once in choices, and not a file of positions (--viewpoints refuses it).
@@ -46,6 +49,10 @@ const FileFormat* format_of(const std::filesystem::path& path);
 std::string extensions_for(std::string_view FileFormat::*role, std::string_view separator = " ");
 // The distinct names `role` gives, in table order ("text ply vtk vtkxml ...").
 std::vector<std::string> format_names(std::string_view FileFormat::*role);
+// The extensions whose `holds` flag (&FileFormat::normals, ::mesh_normals, ::mesh_attributes) is set.
+std::vector<std::string> extensions_holding(bool FileFormat::*holds);
+// "a, b or c": a list of alternatives for a message.
+std::string alternatives(const std::vector<std::string>& items);
 
 // The two container formats the CLI expands itself.
 bool is_collection_path(const std::filesystem::path& path);  // .pvd

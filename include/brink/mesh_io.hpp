@@ -37,7 +37,8 @@ void write_mesh(const std::filesystem::path& path, const SurfaceMesh& mesh, std:
 // fits.
 std::string mesh_format_of(const std::filesystem::path& path);
 
-// Whether a mesh format ("ply" ...) holds vertex normals (all but stl) or attributes (ply, vtk, vtp).
+// Whether a mesh format ("ply" ...) holds vertex normals or attributes (the format table's
+// mesh_normals and mesh_attributes columns, brink/formats.hpp).
 enum class MeshData { normals, attributes };
 bool mesh_format_holds(std::string_view format, MeshData data);
 

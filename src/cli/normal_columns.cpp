@@ -67,24 +67,10 @@ io::ParticleData with_normals(const io::ParticleData& data, const std::vector<do
   return f && f->particles_as == "ply" ? with_normal_columns(data, normals) : with_normals_array(data, normals);
 }
 
-namespace {
-
-// ".ply or .vtk": the particle formats whose rows hold normals.
-std::string normal_extensions() {
-  std::vector<std::string> ext;
-  for (const io::FileFormat& f : io::file_formats())
-    if (f.normals) ext.emplace_back(f.extension);
-  std::string out;
-  for (std::size_t i = 0; i < ext.size(); ++i) out += (i == 0 ? "" : i + 1 == ext.size() ? " or " : ", ") + ext[i];
-  return out;
-}
-
-}  // namespace
-
 void check_normals_output(const std::filesystem::path& output) {
   const io::FileFormat* f = io::format_of(output);
   if (!f || !f->normals)
-    throw InputError(fmt::format("{}: --normals needs a {} output", output.string(), normal_extensions()));
+    throw InputError(fmt::format("{}: --normals needs a {} output", output.string(), io::alternatives(io::extensions_holding(&io::FileFormat::normals))));
 }
 
 }  // namespace brink::cli

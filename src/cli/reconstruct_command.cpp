@@ -74,13 +74,13 @@ void check_vertex_data(const ReconstructArgs& args, const fs::path& out) {
   const std::string format = io::mesh_format_of(out);
   if (format.empty()) return;  // a 2D curve output: refused once the data is read as 2D
   if (args.vertex_normals && !io::mesh_format_holds(format, io::MeshData::normals))
-    throw InputError(fmt::format(
-        "{}: --normals: STL holds facet normals only; write .vtp, .vtk, .ply or .obj", out.string()));
+    throw InputError(fmt::format("{}: --normals: STL holds facet normals only; write {}", out.string(),
+                                 io::alternatives(io::extensions_holding(&io::FileFormat::mesh_normals))));
   if (!args.attributes.empty() && !io::mesh_format_holds(format, io::MeshData::attributes))
     throw InputError(
-        fmt::format("{}: --interpolate-attributes: {} cannot hold vertex attributes; write .vtp, "
-                    ".vtk or .ply",
-                    out.string(), format == "obj" ? "OBJ" : "STL"));
+        fmt::format("{}: --interpolate-attributes: {} cannot hold vertex attributes; write {}", out.string(),
+                    format == "obj" ? "OBJ" : "STL",
+                    io::alternatives(io::extensions_holding(&io::FileFormat::mesh_attributes))));
 }
 
 // Output names, checked before any work: a mesh extension, no input overwritten, no two alike; the

@@ -27,11 +27,7 @@ bool writes_by_name(const std::string& format) {
 }
 
 std::string listed_names(std::string_view FileFormat::*role) {
-  const std::vector<std::string> names = format_names(role);
-  std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i)
-    out += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
-  return out;
+  return alternatives(format_names(role));
 }
 
 std::string read_format(const std::filesystem::path& path, const std::string& format) {

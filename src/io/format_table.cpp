@@ -10,27 +10,28 @@ namespace {
 // One row per extension. Reading chooses by content where an extension is shared (.vtu/.vtp: VTK XML,
 // .bgeo/.bgeo.gz: plain or gzip by the first bytes); writing has one format per extension.
 constexpr FileFormat kFormats[] = {
-    // extension, reads as, particles as, mesh as, curves as, normals, in a collection, ranges, what, alias of
-    {".xyz", "text", "xyz", "", "", false, false, false, "text", ""},
-    {".txt", "text", "text", "", "", false, false, false, "text", ""},
-    {".dat", "text", "", "", "", false, false, false, "text", ""},
-    {".csv", "text", "", "", "", false, false, false, "text", ""},
-    {".out", "", "text", "", "", false, false, false, "text, one label per line", "txt"},
-    {".ply", "ply", "ply", "ply", "", true, false, true, "PLY, ascii or binary", ""},
-    {".vtk", "vtk", "vtk", "vtk", "vtk", true, false, false, "legacy VTK", ""},
-    {".vtu", "vtkxml", "vtu", "", "", true, true, true, "VTK XML", ""},
-    {".vtp", "vtkxml", "vtp", "vtp", "vtp", true, true, true, "VTK XML PolyData", ""},
-    {".pvtu", "pvtu", "", "", "", false, false, true, "an index of .vtu pieces", ""},
-    {".pvd", "", "", "", "", false, false, false, "ParaView collection (a time series of frames)", ""},
-    {".h5", "hdf5", "", "", "", false, false, true, "PySPH", ""},
-    {".hdf5", "hdf5", "", "", "", false, false, true, "PySPH", ""},
-    {".npz", "npz", "", "", "", false, false, false, "PySPH, or one array per property", ""},
-    {".bgeo", "bgeo", "bgeo", "", "", false, false, false, "Houdini/partio", ""},
-    {".bgeo.gz", "bgeo", "bgeo.gz", "", "", false, false, false, "Houdini/partio, gzip", ""},
-    {".raw3f", "raw3f", "", "", "", false, false, false, "float32 x y z triples, splashsurf's binary .xyz", ""},
-    {".obj", "", "", "obj", "", false, false, false, "Wavefront OBJ", ""},
-    {".stl", "", "", "stl", "", false, false, false, "binary STL", ""},
-    {".svg", "", "", "", "svg", false, false, false, "SVG drawing", ""},
+    // extension, reads as, particles as, mesh as, curves as, normals, in a collection, ranges,
+    // mesh normals, mesh attributes, what, alias of
+    {".xyz", "text", "xyz", "", "", false, false, false, false, false, "text", ""},
+    {".txt", "text", "text", "", "", false, false, false, false, false, "text", ""},
+    {".dat", "text", "", "", "", false, false, false, false, false, "text", ""},
+    {".csv", "text", "", "", "", false, false, false, false, false, "text", ""},
+    {".out", "", "text", "", "", false, false, false, false, false, "text, one label per line", "txt"},
+    {".ply", "ply", "ply", "ply", "", true, false, true, true, true, "PLY, ascii or binary", ""},
+    {".vtk", "vtk", "vtk", "vtk", "vtk", true, false, false, true, true, "legacy VTK", ""},
+    {".vtu", "vtkxml", "vtu", "", "", true, true, true, false, false, "VTK XML", ""},
+    {".vtp", "vtkxml", "vtp", "vtp", "vtp", true, true, true, true, true, "VTK XML PolyData", ""},
+    {".pvtu", "pvtu", "", "", "", false, false, true, false, false, "an index of .vtu pieces", ""},
+    {".pvd", "", "", "", "", false, false, false, false, false, "ParaView collection (a time series of frames)", ""},
+    {".h5", "hdf5", "", "", "", false, false, true, false, false, "PySPH", ""},
+    {".hdf5", "hdf5", "", "", "", false, false, true, false, false, "PySPH", ""},
+    {".npz", "npz", "", "", "", false, false, false, false, false, "PySPH, or one array per property", ""},
+    {".bgeo", "bgeo", "bgeo", "", "", false, false, false, false, false, "Houdini/partio", ""},
+    {".bgeo.gz", "bgeo", "bgeo.gz", "", "", false, false, false, false, false, "Houdini/partio, gzip", ""},
+    {".raw3f", "raw3f", "", "", "", false, false, false, false, false, "float32 x y z triples, splashsurf's binary .xyz", ""},
+    {".obj", "", "", "obj", "", false, false, false, true, false, "Wavefront OBJ", ""},
+    {".stl", "", "", "stl", "", false, false, false, false, false, "binary STL", ""},
+    {".svg", "", "", "", "svg", false, false, false, false, false, "SVG drawing", ""},
 };
 
 std::string lower(std::string text) {
@@ -75,6 +76,20 @@ std::vector<std::string> format_names(std::string_view FileFormat::*role) {
     if (!(f.*role).empty() && std::find(names.begin(), names.end(), f.*role) == names.end())
       names.emplace_back(f.*role);
   return names;
+}
+
+std::vector<std::string> extensions_holding(bool FileFormat::*holds) {
+  std::vector<std::string> out;
+  for (const FileFormat& f : kFormats)
+    if (f.*holds) out.emplace_back(f.extension);
+  return out;
+}
+
+std::string alternatives(const std::vector<std::string>& items) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == items.size() ? " or " : ", ") + items[i];
+  return out;
 }
 
 bool is_collection_path(const std::filesystem::path& path) {

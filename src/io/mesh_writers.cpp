@@ -202,9 +202,9 @@ std::string mesh_format_of(const std::filesystem::path& path) {
 }
 
 bool mesh_format_holds(std::string_view format, MeshData data) {
-  if (data == MeshData::normals)
-    return format == "ply" || format == "vtk" || format == "vtp" || format == "obj";
-  return format == "ply" || format == "vtk" || format == "vtp";
+  for (const FileFormat& f : file_formats())
+    if (f.mesh_as == format) return data == MeshData::normals ? f.mesh_normals : f.mesh_attributes;
+  return false;
 }
 
 void write_mesh(const std::filesystem::path& path, const SurfaceMesh& mesh, std::string_view format) {
@@ -220,9 +220,9 @@ void write_mesh(const std::filesystem::path& path, const SurfaceMesh& mesh, std:
           fmt::format("{}: a triangle names vertex {} of {}", path.string(), v, mesh.vertex_count()));
   check_mesh_arrays(path, mesh);
   if (!mesh.attributes.empty() && !mesh_format_holds(chosen, MeshData::attributes))
-    throw InputError(fmt::format("{}: {} cannot hold vertex attributes ('{}'): write .vtp, .vtk or .ply",
-                                 path.string(), chosen == "obj" ? "OBJ" : "STL",
-                                 mesh.attributes.front().name));
+    throw InputError(fmt::format("{}: {} cannot hold vertex attributes ('{}'): write {}", path.string(),
+                                 chosen == "obj" ? "OBJ" : "STL", mesh.attributes.front().name,
+                                 alternatives(extensions_holding(&FileFormat::mesh_attributes))));
   AtomicFile out(path);
   if (chosen == "ply") write_ply(out, mesh);
   if (chosen == "vtk") write_vtk(out, mesh);
