@@ -7,6 +7,7 @@ pybind11_add_module(_brink MODULE
   src/array_views.cpp
   src/bench_bindings.cpp
   src/curve_bindings.cpp
+  src/reconstruct_bindings.cpp
   src/detect_bindings.cpp
   src/errors.cpp
   src/feature_bindings.cpp

@@ -18,6 +18,7 @@
 #include "brink/metrics.hpp"
 #include "brink/normals.hpp"
 #include "brink/options.hpp"
+#include "brink/reconstruct.hpp"
 #include "brink/result.hpp"
 #include "brink/sampling.hpp"
 #include "brink/share.hpp"

@@ -42,6 +42,15 @@ std::string mesh_format_of(const std::filesystem::path& path);
 enum class MeshData { normals, attributes };
 bool mesh_format_holds(std::string_view format, MeshData data);
 
+// The particle attributes `names` of `data` as brink::interpolate_attributes() takes them: each
+// converted to double (float32 ones marked to stay float32 on output), `attributes` viewing `values`.
+// Throws InputError for a name the data does not have (the message lists those it has).
+struct NamedAttributes {
+  std::vector<std::vector<double>> values;
+  std::vector<ParticleAttribute> attributes;
+};
+NamedAttributes particle_attributes(const ParticleData& data, std::span<const std::string> names);
+
 // Interpolates the particle attributes `names` of `data` (any type and component count, converted to
 // double; float32 ones stay float32 on output) onto the mesh's vertices, as
 // brink::interpolate_attributes() (brink/mesh_attributes.hpp) does. Throws InputError for a

@@ -46,7 +46,7 @@ __all__ = [
     "Score", "methods", "method_summary", "parameters", "read", "Frame", "write", "formats", "frames",
     "read_collection",
     "write_collection", "boundary_normals", "estimate_rho",
-    "reconstruct_surface", "colorfield_surface", "Mesh", "inspect_mesh", "write_mesh", "interpolate_attributes",
+    "reconstruct", "reconstruct_parameters", "reconstruct_surface", "colorfield_surface", "Mesh", "inspect_mesh", "write_mesh", "interpolate_attributes",
     "reconstruct_curves",
     "Curves", "write_curves", "InputError", "InternalError", "BoundaryFractionWarning", "detect_share",
     "ghost_layer", "features",
@@ -444,12 +444,75 @@ def boundary_normals(points, is_boundary, rho, h=0.0, support=3.0, threads=0):
     return _brink.boundary_normals(points, is_boundary, rho, h, support, threads)
 
 
-def reconstruct_surface(points, rho, is_boundary=None, normals=None, method="hpr", surface="apss", depth=0,
-                        cell_size=0.5, kernel=0.0, band=0.0, offset=0.0, min_component=3, normal_h=0.0,
-                        threads=0, vertex_normals=False, interpolate_attributes=None, attribute_h=0.0,
-                        smooth=0):
+def _options_doc(dim):
+    """The named options of brink.reconstruct for `dim` (0: both), from the library's table."""
+    lines = []
+    for row in _brink.reconstruct_parameters():
+        if row["name"] == "threads" or dim and row["dim"] not in (0, dim):
+            continue
+        unit = {"rho": ", in units of rho", "length": ", in the points' unit"}.get(row["unit"], "")
+        default = "" if row["kind"] == "flag" else f"; default {row['default']}"
+        lines.append(f"        {row['name']} ({row['kind']}{unit}{default}): {row['help']}")
+    return "\n".join(lines)
+
+
+def reconstruct(points, rho, is_boundary=None, normals=None, method=None, method_parameters=None,
+                interpolate_attributes=None, **options):
+    """The paper's Sec. 5 chain on one frame, as `brink reconstruct` runs it: detect -> outward normals ->
+    a closed triangle mesh (3D) or closed curves (2D), or the colour-field baseline (surface="colorfield").
+
+    Args:
+        points: (N, 2) or (N, 3) positions, in any length unit.
+        rho: sampling radius, in the points' length unit, or "auto" as detect() takes it (estimated
+            once, for every stage).
+        is_boundary: (N,) flags; None = detect with `method` (warns as detect() does).
+        normals: (N, dim) outward normals; None = boundary_normals(points, is_boundary, rho, normal_h).
+        method: the detector, any of brink.methods(); None = hpr. method_parameters: its named
+            parameters (brink.parameters(method)), as detect()'s keyword arguments.
+        interpolate_attributes: 3D: dict name -> (N,) or (N, k) per-particle array, interpolated onto
+            the mesh vertices (mesh.attributes) by the Shepard-normalised cubic-spline SPH sum within 2h.
+        threads: 0 = all cores; no result depends on it.
+        **options: the named options below (brink.reconstruct_parameters() lists them with their
+            ranges); an option left out or None takes its default, one that does not apply to the
+            points' dimension or the surface is refused.
+OPTIONS0
+
+    Returns:
+        dict: is_boundary ((N,) bool, or None when given), boundary_count, normals ((N, dim) or None for
+        colorfield), mesh (brink.Mesh, 3D) or curves (brink.Curves, 2D), stages (list of (name,
+        seconds) in order), seconds.
+
+    Raises:
+        brink.InputError (ValueError) for bad points (planar 3-D ones too, as detect()), a bad rho, an
+        unknown option, a value of the wrong kind or out of range, an option that does not apply, and
+        as each stage does (fewer than 8 oriented boundary particles in 3D, 3 in 2D, ...);
+        surface="poisson" in a build without Open3D (brink.features()["open3d"] False) or without its
+        plug-in libbrink_open3d.so (looked for beside this module, then in the build tree and
+        <prefix>/lib/brink, or at $BRINK_POISSON_MODULE); brink.InternalError (RuntimeError) when
+        Poisson's library fails.
+
+    Example:
+        >>> result = brink.reconstruct(points, rho=0.3027, vertex_normals=True)
+        >>> brink.write_mesh("bunny.vtp", result["mesh"])  # doctest: +SKIP
+    """
+    return _reconstructed(points, rho, is_boundary, normals, method, method_parameters, interpolate_attributes,
+                          options, 0, "reconstruct")
+
+
+def _reconstructed(points, rho, is_boundary, normals, method, method_parameters, attributes, options, dim,
+                   caller):
+    rho = _guards.resolve_rho(points, rho)
+    result = _brink.reconstruct(points, rho, is_boundary, normals, method, dict(method_parameters or {}),
+                                attributes, dict(options), dim, caller)
+    if result["is_boundary"] is not None:
+        _guards.warn_fraction(result["is_boundary"], rho, 2)
+    return result
+
+
+def reconstruct_surface(points, rho, is_boundary=None, normals=None, method=None, interpolate_attributes=None,
+                        **options):
     """The fluid's free surface as a closed triangle mesh (the paper's Sec. 5) from the boundary
-    particles and their outward normals. What `brink reconstruct` does.
+    particles and their outward normals: brink.reconstruct for (N, 3) points, returning the mesh.
 
     surface="apss" (the default): at the grid vertices within `band` of a boundary particle, the
     signed distance to the sphere fitted by Gaussian-weighted least squares to the nearby boundary
@@ -461,30 +524,10 @@ def reconstruct_surface(points, rho, is_boundary=None, normals=None, method="hpr
 
     Args:
         points: (N, 3) positions (3D only), in any length unit.
-        rho: sampling radius, in the points' length unit, or "auto" as detect() takes it (estimated
-            once, for the detection, the normals and the surface).
-        is_boundary: (N,) flags; None = detect(points, rho, method, threads=threads), which warns as
-            detect() does.
-        normals: (N, 3) outward normals; None = boundary_normals(points, is_boundary, rho, normal_h).
-        surface: "apss", "imls" or "poisson".
-        depth: poisson: octree depth, 1 to 14; 0 = the smallest whose finest cell is at most
-            cell_size * rho.
-        cell_size: apss, imls: the grid spacing; poisson: the finest cell when depth = 0; in units of rho.
-        kernel: apss, imls: width h of the Gaussian exp(-r^2/h^2) (cut at 3h), in units of rho; 0 = 0.5.
-        band: apss, imls: where the field is computed, in units of rho, 1 to 3 x kernel; 0 = 1.
-        offset: apss, imls: the surface lies this far outward of the fitted spheres (points' unit).
-        min_component: smallest component kept, in boundary particles nearest to it; 0 keeps all
-            (apss, imls: a droplet, at most 20 particles linked within 2 rho, is always kept).
+        rho, is_boundary, normals, method, interpolate_attributes: as brink.reconstruct.
         threads: 0 = all cores.
-        vertex_normals: also unit outward normals at the final vertices (mesh.normals, (V, 3)): apss,
-            imls the gradient of the band's field there; poisson the triangles' area-weighted normals.
-        interpolate_attributes: dict name -> (N,) or (N, k) per-particle array (a brink.read() frame's
-            attributes, velocity, pressure ...), interpolated onto the vertices (mesh.attributes) by the
-            Shepard-normalised cubic-spline SPH sum over the particles within 2h.
-        attribute_h: the interpolation's smoothing length h in units of rho; 0 = 1.
-        smooth: Taubin lambda/mu smoothing iterations (0 = none, at most 1000), after the cleanup and
-            before the normals; each component is then moved along its normals back to its volume
-            (stats: taubin_volume_change, smoothed_volume_change, smoothing_largest_move).
+        **options (left out or None: the default):
+OPTIONS3
 
     Returns:
         A brink.Mesh: vertices (V, 3) float64, triangles (T, 3) uint32 counter-clockwise seen from outside
@@ -492,40 +535,38 @@ def reconstruct_surface(points, rho, is_boundary=None, normals=None, method="hpr
         None), attributes (dict, float32 where the particles' array was).
 
     Raises:
-        brink.InputError (ValueError) for 2D points, planar 3-D points (as detect()), a bad rho, bad
-        options, fewer than 8 oriented boundary particles, boundary particles on one plane, or every
-        particle being boundary (rho too small); surface="poisson" in a build without Open3D
-        (brink.features()["open3d"] False), or when its plug-in libbrink_open3d.so (looked for beside
-        this module, then in the build tree and <prefix>/lib/brink, or at $BRINK_POISSON_MODULE) is
-        missing or will not load (the message says how to get it);
-        brink.InternalError (RuntimeError) when Poisson's library fails.
+        brink.InputError (ValueError) for 2D points, and as brink.reconstruct.
 
     Example:
         >>> mesh = brink.reconstruct_surface(points, rho=0.3027)
         >>> brink.inspect_mesh(mesh)["closed"], brink.write_mesh("bunny.obj", mesh)  # doctest: +SKIP
     """
-    rho = _guards.resolve_rho(points, rho)
-    if is_boundary is None:
-        is_boundary = _flags(points, rho, method, {"threads": threads}, above=1)
-    if normals is None:
-        normals = boundary_normals(points, is_boundary, rho, h=normal_h, threads=threads)
-    return _brink.reconstruct_surface(points, is_boundary, normals, rho, surface, depth, cell_size, kernel,
-                                      band, offset, min_component, threads, vertex_normals,
-                                      interpolate_attributes, attribute_h, smooth)
+    return _reconstructed(points, rho, is_boundary, normals, method, None, interpolate_attributes, options, 3,
+                          "reconstruct_surface")["mesh"]
 
 
-def colorfield_surface(points, rho, h=0.0, iso=0.5, cell_size=0.5, threads=0, vertex_normals=False,
-                       interpolate_attributes=None, attribute_h=0.0, smooth=0):
+def colorfield_surface(points, rho, h=None, interpolate_attributes=None, **options):
     """The usual SPH surface, for comparison (the paper's Fig. 13 baseline): the normalised colour field
-    of all particles (cubic spline of smoothing length h, 0 = rho) contoured at `iso` on a grid of
-    spacing cell_size * rho by marching tetrahedra. (N, 3) points only; rho may be "auto" as detect()
-    takes it. vertex_normals: minus the colour field's gradient at each vertex (mesh.normals);
-    interpolate_attributes, attribute_h, smooth: as reconstruct_surface. Returns a brink.Mesh, closed and
-    manifold by construction. Raises brink.InputError (ValueError) for bad points (planar ones too, as
-    detect()), a bad rho or bad options."""
-    rho = _guards.resolve_rho(points, rho)
-    return _brink.colorfield_surface(points, rho, h, iso, cell_size, threads, vertex_normals,
-                                     interpolate_attributes, attribute_h, smooth)
+    of all particles (cubic spline of smoothing length h in the points' unit, None = rho) contoured at
+    `iso` on a grid of spacing cell_size * rho by marching tetrahedra: brink.reconstruct with
+    surface="colorfield". (N, 3) points only; rho may be "auto" as detect() takes it. Options: iso,
+    cell_size, vertex_normals (minus the colour field's gradient at each vertex), smooth, attribute_h,
+    threads, as brink.reconstruct takes them. Returns a brink.Mesh, closed and manifold by construction.
+    Raises brink.InputError (ValueError) for bad points (planar ones too, as detect()), a bad rho or bad
+    options."""
+    options = dict(options, surface="colorfield", colorfield_h=h)
+    return _reconstructed(points, rho, None, None, None, None, interpolate_attributes, options, 3,
+                          "colorfield_surface")["mesh"]
+
+
+def reconstruct_parameters():
+    """brink.reconstruct's named options, as the CLI's reconstruct flags are made from them: a list of
+    dicts with name, flag (the CLI's), kind, choices, unit ("rho": given in units of rho, "length": in
+    the points' unit, "" for counts, flags and words), default (what leaving it out means), range,
+    dim (2 or 3: only for that dimension; 0: both) and help."""
+    return _brink.reconstruct_parameters()
+
+
 
 
 def _mesh_arrays(mesh, triangles):
@@ -592,44 +633,34 @@ def write_mesh(path, mesh, triangles=None, format=None, normals=None, attributes
                       None if attributes is None else dict(attributes))
 
 
-def reconstruct_curves(points, rho, is_boundary=None, normals=None, method="hpr", field="apss", offset=None,
-                       kernel=0.0, normal_h=0.0, threads=0):
+def reconstruct_curves(points, rho, is_boundary=None, normals=None, method=None, field=None, **options):
     """The free surface of a 2D fluid as closed curves (the paper's Sec. 5, Figs. 9-10): an implicit
     function of the boundary particles and their normals, negative inside, contoured by marching
-    squares; one curve per droplet, a clockwise one per hole. What `brink reconstruct` does for 2D data.
+    squares; one curve per droplet, a clockwise one per hole: brink.reconstruct for (N, 2) points,
+    returning the curves.
 
     Args:
         points: (N, 2) positions (2D only).
-        rho: sampling radius, in the points' length unit, or "auto" as detect() takes it (estimated
-            once, for the detection, the normals and the curves).
-        is_boundary: (N,) flags; None = detect(points, rho, method, threads=threads), which warns as
-            detect() does.
-        normals: (N, 2) outward normals; None = boundary_normals(points, is_boundary, rho, normal_h).
-        field: "apss" (circles fitted locally, the default), "imls" (tangent lines averaged) or "rbf"
-            (the paper's thin-plate RBF with off-surface points; at most 4000 boundary particles).
-        offset: distance from the boundary particles' centres out to the curve (points' unit); None =
-            half the particle spacing, estimated from the interior particles; 0 = through the centres.
-        kernel: apss, imls: width of the Gaussian in units of rho; 0 = 1.
+        rho, is_boundary, normals, method: as brink.reconstruct.
+        field: the curve_field option below ("apss", "imls" or "rbf").
         threads: 0 = all cores. The curves do not depend on it.
+        **options (left out or None: the default):
+OPTIONS2
 
     Returns:
         A brink.Curves: curves (list of (K, 2) arrays), areas, holes, area, stats.
 
     Raises:
-        brink.InputError (ValueError) for 3D points, bad options, fewer than 3 oriented boundary
-        particles, boundary particles on one line, or every particle being boundary.
+        brink.InputError (ValueError) for 3D points, and as brink.reconstruct (fewer than 3 oriented
+        boundary particles, boundary particles on one line, every particle being boundary).
 
     Example:
         >>> curves = brink.reconstruct_curves(points, rho=0.0171)
         >>> curves.area, brink.write_curves("disk.vtk", curves)  # doctest: +SKIP
     """
-    rho = _guards.resolve_rho(points, rho)
-    if is_boundary is None:
-        is_boundary = _flags(points, rho, method, {"threads": threads}, above=1)
-    if normals is None:
-        normals = boundary_normals(points, is_boundary, rho, h=normal_h, threads=threads)
-    return _brink.reconstruct_curves(points, is_boundary, normals, rho, field,
-                                     float("nan") if offset is None else offset, kernel, threads)
+    options = dict(options, curve_field=field)
+    return _reconstructed(points, rho, is_boundary, normals, method, None, None, options, 2,
+                          "reconstruct_curves")["curves"]
 
 
 def write_curves(path, curves, points=None, is_boundary=None):
@@ -681,3 +712,9 @@ def ghost_layer(rho, method="hpr", **options):
     rho = _guards.refuse_auto(rho, "cannot be used by ghost_layer: there are no points to estimate rho "
                               "from; pass the number, e.g. brink.estimate_rho(points)")
     return _brink.ghost_layer(rho, method, options)
+
+
+# The options of the docstrings, from the library's table (brink.reconstruct_parameters()).
+for _function, _dim in ((reconstruct, 0), (reconstruct_surface, 3), (reconstruct_curves, 2)):
+    if _function.__doc__:  # python -OO drops docstrings
+        _function.__doc__ = _function.__doc__.replace("OPTIONS%d" % _dim, _options_doc(_dim))

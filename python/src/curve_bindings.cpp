@@ -8,21 +8,10 @@
 #include "bindings.hpp"
 #include "brink/curve.hpp"
 #include "brink/error.hpp"
+#include "surface_types.hpp"
 
 namespace brink::python {
 namespace {
-
-// The library's CurveSet, kept whole so that write_curves writes what the CLI writes.
-struct Curves {
-  CurveSet set;
-};
-
-CurveField field_of(const std::string& name) {
-  if (name == "apss") return CurveField::apss;
-  if (name == "imls") return CurveField::imls;
-  if (name == "rbf") return CurveField::rbf;
-  throw InputError("curves: unknown curve field '" + name + "' (expected apss, imls or rbf)");
-}
 
 py::dict stats_dict(const CurveSet& s) {
   py::dict d;
@@ -89,32 +78,6 @@ Attributes:
         return "<brink.Curves " + std::to_string(c.set.curves.size()) + " curves, " +
                std::to_string(c.set.point_count()) + " points>";
       });
-
-  m.def(
-      "reconstruct_curves",
-      [](py::handle points, py::handle flags, py::handle normals, double rho, const std::string& field,
-         double offset, double kernel, int threads) {
-        const Points view = points_view(points);
-        if (view.dim != 2)
-          throw InputError("curves: 2D particles only (got dimension " + std::to_string(view.dim) + ")");
-        const Flags boundary = flags_view(flags, "is_boundary");
-        const Vectors oriented = normals_view(normals, "(N, 2)");
-        CurveOptions o;
-        o.rho = rho;
-        o.field = field_of(field);
-        o.offset = offset;
-        if (kernel > 0.0) o.kernel_radius = kernel * rho;
-        o.threads = threads;
-        Curves out;
-        {
-          py::gil_scoped_release release;
-          out.set = reconstruct_curves(view.coordinates, boundary.values, oriented.values, o);
-        }
-        return out;
-      },
-      py::arg("points"), py::arg("is_boundary"), py::arg("normals"), py::arg("rho"), py::arg("field"),
-      py::arg("offset"), py::arg("kernel"), py::arg("threads"),
-      "Closed curves from the boundary particles; see brink.reconstruct_curves.");
 
   m.def(
       "write_curves",

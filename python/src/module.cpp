@@ -16,6 +16,7 @@ PYBIND11_MODULE(_brink, m) {
   brink::python::register_io(m);
   brink::python::register_surface(m);
   brink::python::register_curves(m);
+  brink::python::register_reconstruct(m);
   brink::python::register_bench(m);
   brink::python::register_share(m);
   brink::python::register_guards(m);

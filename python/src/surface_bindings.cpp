@@ -13,26 +13,10 @@
 #include "brink/normals.hpp"
 #include "brink/surface.hpp"
 #include "guards.hpp"
+#include "surface_types.hpp"
 #include "interrupts.hpp"
 
 namespace brink::python {
-namespace {
-
-// A mesh with its vertices and triangles as numpy arrays and what the reconstruction reported.
-struct Mesh {
-  py::array vertices;   // (V, 3) float64
-  py::array triangles;  // (T, 3) uint32, counter-clockwise seen from outside the fluid
-  py::dict stats;
-  py::object normals = py::none();  // (V, 3) float64, or None
-  py::dict attributes;              // name -> (V,) or (V, k), float32 or float64
-};
-
-// Per-particle arrays from Python ((N,) or (N, k), any numeric dtype) as the library's attributes;
-// `keep` holds the float64 copies the spans view.
-struct AttributeArrays {
-  std::vector<py::array_t<double, py::array::c_style | py::array::forcecast>> keep;
-  std::vector<ParticleAttribute> list;
-};
 
 AttributeArrays particle_attributes(py::handle mapping, std::size_t n, const char* what) {
   AttributeArrays out;
@@ -57,6 +41,8 @@ AttributeArrays particle_attributes(py::handle mapping, std::size_t n, const cha
   }
   return out;
 }
+
+namespace {
 
 py::dict attribute_dict(std::vector<MeshAttribute>&& attributes, std::size_t vertices) {
   py::dict d;
@@ -106,6 +92,8 @@ py::dict stats_dict(const SurfaceStats& s) {
   return d;
 }
 
+}  // namespace
+
 Mesh to_python(SurfaceMesh&& mesh, const SurfaceStats& stats) {
   const auto vertices = static_cast<py::ssize_t>(mesh.vertex_count());
   const auto triangles = static_cast<py::ssize_t>(mesh.triangle_count());
@@ -118,26 +106,7 @@ Mesh to_python(SurfaceMesh&& mesh, const SurfaceStats& stats) {
   return m;
 }
 
-// Runs `reconstruct(&stats)`, a library call returning a SurfaceMesh, without the GIL, and hands
-// the mesh and the stats to Python.
-// The attributes, when given, are interpolated from the points onto the mesh (h in units of rho).
-template <typename Reconstruct>
-Mesh reconstructed(Reconstruct&& reconstruct, const Points& points, py::handle attributes, double rho,
-                   double attribute_h, int threads) {
-  const AttributeArrays particle =
-      particle_attributes(attributes, points.coordinates.size() / 3, "interpolate_attributes");
-  SurfaceStats stats;
-  SurfaceMesh mesh;
-  {
-    const InterruptOnSignals interrupt;  // Ctrl-C stops the field and the contouring
-    py::gil_scoped_release release;
-    mesh = reconstruct(&stats);
-    if (!particle.list.empty())
-      interpolate_attributes(mesh, points.coordinates, points.dim, particle.list,
-                             {.rho = rho, .h = attribute_h * rho, .threads = threads});
-  }
-  return to_python(std::move(mesh), stats);
-}
+namespace {
 
 SurfaceMesh mesh_of(py::handle vertices, py::handle triangles) {
   const Points v = points_view(vertices);
@@ -199,71 +168,6 @@ Attributes:
       },
       py::arg("points"), py::arg("is_boundary"), py::arg("rho"), py::arg("h"), py::arg("support"),
       py::arg("threads"), "Outward normals at the boundary particles; see brink.boundary_normals.");
-
-  m.def(
-      "reconstruct_surface",
-      [](py::handle points, py::handle flags, py::handle normals, double rho, const std::string& surface,
-         int depth, double cell_size, double kernel, double band, double offset, std::size_t min_component,
-         int threads, bool vertex_normals, py::handle attributes, double attribute_h, int smooth) {
-        const Points view = points_view(points);
-        refuse_planar(view);
-        const Flags boundary = flags_view(flags, "is_boundary");
-        const Vectors oriented = normals_view(normals, "(N, dim)");
-        SurfaceOptions options;
-        options.rho = rho;
-        if (surface == "apss")
-          options.method = SurfaceMethod::apss;
-        else if (surface == "imls")
-          options.method = SurfaceMethod::imls;
-        else if (surface == "poisson")
-          options.method = SurfaceMethod::poisson;
-        else
-          throw InputError("surface: unknown surface '" + surface + "' (expected apss, imls or poisson)");
-        options.depth = depth;
-        options.cell_size = cell_size;
-        options.kernel_radius = kernel * rho;
-        options.band_radius = band * rho;
-        options.offset = offset;
-        options.min_component = min_component;
-        options.threads = threads;
-        options.vertex_normals = vertex_normals;
-        options.smoothing = smooth;
-        return reconstructed(
-            [&](SurfaceStats* stats) {
-              return reconstruct_surface(view.coordinates, view.dim, boundary.values, oriented.values,
-                                         options, stats);
-            },
-            view, attributes, rho, attribute_h, threads);
-      },
-      py::arg("points"), py::arg("is_boundary"), py::arg("normals"), py::arg("rho"), py::arg("surface"),
-      py::arg("depth"), py::arg("cell_size"), py::arg("kernel"), py::arg("band"), py::arg("offset"),
-      py::arg("min_component"), py::arg("threads"), py::arg("vertex_normals"), py::arg("attributes"),
-      py::arg("attribute_h"), py::arg("smooth"),
-      "Surface from the boundary particles and their normals; see brink.reconstruct_surface.");
-
-  m.def(
-      "colorfield_surface",
-      [](py::handle points, double rho, double h, double iso, double cell_size, int threads,
-         bool vertex_normals, py::handle attributes, double attribute_h, int smooth) {
-        const Points view = points_view(points);
-        refuse_planar(view);
-        ColorFieldOptions options;
-        options.rho = rho;
-        options.h = h;
-        options.iso = iso;
-        options.cell_size = cell_size;
-        options.threads = threads;
-        options.vertex_normals = vertex_normals;
-        options.smoothing = smooth;
-        return reconstructed(
-            [&](SurfaceStats* stats) {
-              return colorfield_surface(view.coordinates, view.dim, options, stats);
-            },
-            view, attributes, rho, attribute_h, threads);
-      },
-      py::arg("points"), py::arg("rho"), py::arg("h"), py::arg("iso"), py::arg("cell_size"),
-      py::arg("threads"), py::arg("vertex_normals"), py::arg("attributes"), py::arg("attribute_h"),
-      py::arg("smooth"), "Colour-field marching surface of all particles; see brink.colorfield_surface.");
 
   m.def(
       "inspect_mesh",

@@ -60,7 +60,7 @@ def test_curve_errors(frames, tmp_path):
     _, bunny, bunny_rho = frames["bunny_3d"]
     with pytest.raises(ValueError, match="2D"):
         brink.reconstruct_curves(bunny, bunny_rho)
-    with pytest.raises(ValueError, match="unknown curve field"):
+    with pytest.raises(ValueError, match="curve_field: unknown value .spline."):
         brink.reconstruct_curves(points, rho, field="spline")
     with pytest.raises(ValueError, match="offset"):
         brink.reconstruct_curves(points, rho, offset=2 * rho)

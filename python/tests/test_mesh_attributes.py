@@ -226,5 +226,5 @@ def test_smoothing_keeps_the_volume(surface):
     assert abs(smoothed.stats["smoothed_volume_change"]) < 1e-12
     assert smoothed.stats["taubin_volume_change"] != 0 and smoothed.stats["smoothing_largest_move"] > 0
     np.testing.assert_allclose(np.linalg.norm(smoothed.normals, axis=1), 1, atol=1e-12)
-    with pytest.raises(brink.InputError, match="smoothing"):
+    with pytest.raises(brink.InputError, match="smooth must be in"):
         brink.reconstruct_surface(points, RHO, is_boundary=flags, smooth=-1)

@@ -105,7 +105,7 @@ def test_surface_errors(frames, ball, tmp_path):
     with pytest.raises(ValueError):
         brink.boundary_normals(points, np.zeros(3, bool), rho)  # flag count
     _, ball_points, ball_rho, _ = ball
-    with pytest.raises(ValueError, match="unknown surface"):
+    with pytest.raises(ValueError, match="surface: unknown value .marching."):
         brink.reconstruct_surface(ball_points, ball_rho, surface="marching")
     with pytest.raises(ValueError, match="band_radius"):
         brink.reconstruct_surface(ball_points, ball_rho, band=0.5)

@@ -20,6 +20,7 @@
 #include "brink/formats.hpp"
 #include "brink/io.hpp"
 #include "brink/mesh_io.hpp"
+#include "brink/reconstruct.hpp"
 #include "brink/surface.hpp"
 #include "cli/batch.hpp"
 #include "cli/commands.hpp"
@@ -30,7 +31,7 @@
 #include "cli/mpi_cli.hpp"
 #include "cli/paths.hpp"
 #include "cli/progress.hpp"
-#include "cli/reconstruct_curves_2d.hpp"
+#include "cli/reconstruct_options.hpp"
 #include "io/atomic_file.hpp"
 #include "not_built.hpp"
 
@@ -45,25 +46,29 @@ struct ReconstructArgs {
   std::string output_dir;
   std::string output_format = "ply";
   std::string method = "hpr";
-  std::string surface = "apss";
-  int depth = 0;
-  double cell_size = 0.5;
-  std::size_t min_component = SurfaceOptions{}.min_component;
-  double normal_h = 0.0;
-  double kernel = 0.0;  // units of rho; 0: SurfaceOptions' default
-  double band = 0.0;    // units of rho; 0: SurfaceOptions' default
-  bool vertex_normals = false;
-  int smoothing = 0;
   std::vector<std::string> attributes;  // to interpolate onto the vertices
-  double attribute_h = 0.0;             // units of rho; 0: 1
   bool quiet = false;
   bool keep_going = false;
   bool check_mesh = false;
   bool output_format_given = false;
   std::string frames;
   CommonArgs common;
-  CurveArgs curve;  // 2D data
+  ReconstructFlags flags;  // the library's named options (brink/reconstruct.hpp)
+
+  bool given(const std::string& name) const {
+    return flags.values.count(name) != 0 || flags.switches.count(name) != 0;
+  }
+  std::string word(const std::string& name, const char* unset) const {
+    const auto it = flags.values.find(name);
+    return it == flags.values.end() ? unset : it->second;
+  }
 };
+
+// .vtk, .vtp and .svg take curves; .vtk takes meshes too.
+bool is_curve_path(const fs::path& path) {
+  const io::FileFormat* f = io::format_of(path);
+  return f && !f->curves_as.empty();
+}
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
@@ -73,7 +78,7 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 void check_vertex_data(const ReconstructArgs& args, const fs::path& out) {
   const std::string format = io::mesh_format_of(out);
   if (format.empty()) return;  // a 2D curve output: refused once the data is read as 2D
-  if (args.vertex_normals && !io::mesh_format_holds(format, io::MeshData::normals))
+  if (args.given("vertex_normals") && !io::mesh_format_holds(format, io::MeshData::normals))
     throw InputError(fmt::format("{}: --normals: STL holds facet normals only; write {}", out.string(),
                                  io::alternatives(io::extensions_holding(&io::FileFormat::mesh_normals))));
   if (!args.attributes.empty() && !io::mesh_format_holds(format, io::MeshData::attributes))
@@ -115,109 +120,92 @@ std::vector<fs::path> surface_paths(const ReconstructArgs& args, const std::vect
   return outputs;
 }
 
-// One frame: detect, then curves (2D) or a mesh (3D), written to `output`.
-FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& input, const fs::path& output,
-                             bool colorfield, Method method, BoundaryFinder& finder,
-                             const std::function<void(const std::string&)>& show,
-                             std::optional<double>& time) {
-  const io::ParticleData data = read_input(input, args.common);
-  time = data.time;
-  if (data.dim == 2 && !colorfield && (args.vertex_normals || !args.attributes.empty()))
-    throw InputError(
-        fmt::format("{}: --normals and --interpolate-attributes are for 3D meshes; this file is 2D "
-                    "(closed curves)",
-                    input));
-  const auto start = std::chrono::steady_clock::now();
-  SurfaceOptions surface;
-  surface.rho = args.common.rho_for(data, input);
-  surface.method = args.surface == "poisson" ? SurfaceMethod::poisson
-                   : args.surface == "imls"  ? SurfaceMethod::imls
-                                             : SurfaceMethod::apss;
-  surface.kernel_radius = args.kernel * surface.rho;
-  surface.band_radius = args.band * surface.rho;
-  if (!std::isnan(args.curve.offset)) surface.offset = args.curve.offset;
-  surface.depth = args.depth;
-  surface.cell_size = args.cell_size;
-  surface.min_component = args.min_component;
-  surface.threads = args.common.threads;
-  surface.vertex_normals = args.vertex_normals;
-  surface.smoothing = args.smoothing;
-  const MethodOptions detector = args.common.options(method, surface.rho);
-  std::size_t boundary = 0;
-  if (data.dim == 2 && !colorfield) {  // curves, not a mesh
-    const std::string detail = naming_file(input, [&] {
-      const MethodResult found = finder.run(data.coordinates, data.dim, detector);
-      boundary = found.boundary_count;
-      return fmt::format("{} boundary; detect {:.3f} s, ", found.boundary_count, found.seconds) +
-             reconstruct_curves_2d(data, found.is_boundary, surface.rho, args.normal_h, surface.threads,
-                                   args.curve, output);
-    });
-    show(fmt::format("{}: {} particles, {}; {:.3f} s -> {}", input, data.size(), detail, seconds_since(start),
-                     output.string()));
-    warn_boundary_fraction(input, boundary, data.size(), surface.rho);
-    return {data.size(), boundary};
-  }
-  SurfaceStats stats;
+double stage_seconds(const Reconstruction& r, std::string_view name) {
+  for (const StageTime& s : r.stages)
+    if (s.name == name) return s.seconds;
+  return 0.0;
+}
+
+// "B boundary; detect ... s, normals ... s, apss ... s, cleanup ... s[, smoothed ...]" and the rest of a
+// mesh's summary before its topology.
+std::string mesh_summary(const ReconstructArgs& args, const Reconstruction& r) {
+  const SurfaceStats& stats = r.surface_stats;
+  const std::string surface = args.word("surface", "apss");
   std::string detail;
-  SurfaceMesh mesh = naming_file(input, [&] {
-    if (colorfield) {
-      SurfaceMesh m = colorfield_surface(data.coordinates, data.dim,
-                                         {.rho = surface.rho,
-                                          .cell_size = surface.cell_size,
-                                          .threads = surface.threads,
-                                          .vertex_normals = surface.vertex_normals,
-                                          .smoothing = surface.smoothing},
-                                         &stats);
-      detail = fmt::format("colour field {:.3f} s", stats.reconstruction_seconds);
-      return m;
-    }
-    // Without Open3D, before the detection and normals that Poisson would then waste.
-    if (surface.method == SurfaceMethod::poisson && !has_feature("open3d"))
-      throw_not_built("open3d", "surface: Screened Poisson");
-    const MethodResult found = finder.run(data.coordinates, data.dim, detector);
-    boundary = found.boundary_count;
-    const auto t = std::chrono::steady_clock::now();
-    const std::vector<double> normals =
-        boundary_normals(data.coordinates, data.dim, found.is_boundary,
-                         {.rho = surface.rho, .h = args.normal_h, .threads = surface.threads});
-    const double normal_seconds = seconds_since(t);
-    SurfaceMesh m =
-        reconstruct_surface(data.coordinates, data.dim, found.is_boundary, normals, surface, &stats);
-    const std::string how = surface.method == SurfaceMethod::poisson
-                                ? fmt::format("Poisson depth {}", stats.depth)
-                                : args.surface;
+  if (surface == "colorfield") {
+    detail = fmt::format("colour field {:.3f} s", stats.reconstruction_seconds);
+  } else {
+    const std::string how = surface == "poisson" ? fmt::format("Poisson depth {}", stats.depth) : surface;
     detail = fmt::format("{} boundary; detect {:.3f} s, normals {:.3f} s, {} {:.3f} s, cleanup {:.3f} s",
-                         found.boundary_count, found.seconds, normal_seconds, how,
+                         r.boundary_count, stage_seconds(r, "detect"), stage_seconds(r, "normals"), how,
                          stats.reconstruction_seconds, stats.cleanup_seconds);
-    return m;
-  });
-  if (args.smoothing > 0)
+  }
+  if (args.given("smooth") && std::stoi(args.word("smooth", "0")) > 0)
     detail += fmt::format(", smoothed x{} (volume {:+.2e} by Taubin, {:+.1e} corrected; moves up to {:.3g})",
-                          args.smoothing, stats.taubin_volume_change, stats.smoothed_volume_change,
+                          args.word("smooth", "0"), stats.taubin_volume_change, stats.smoothed_volume_change,
                           stats.smoothing_largest_move);
-  if (args.vertex_normals)
+  if (args.given("vertex_normals"))
     detail += fmt::format(", vertex normals {:.3f} s ({} from the triangles)", stats.normal_seconds,
                           stats.face_normal_vertices);
   if (!args.attributes.empty()) {
-    const InterpolationStats interpolated = naming_file(input, [&] {
-      return io::interpolate_attributes(
-          mesh, data, args.attributes,
-          {.rho = surface.rho, .h = args.attribute_h * surface.rho, .threads = surface.threads});
-    });
-    detail += fmt::format(", attributes {:.3f} s", interpolated.seconds);
-    if (interpolated.vertices_without_support > 0)
+    detail += fmt::format(", attributes {:.3f} s", r.interpolation.seconds);
+    if (r.interpolation.vertices_without_support > 0)
       detail += fmt::format(" ({} vertices without a particle within 2h took the nearest's)",
-                            interpolated.vertices_without_support);
+                            r.interpolation.vertices_without_support);
   }
-  io::write_mesh(output, mesh);
-  const MeshTopology t = inspect_mesh(mesh, {.self_intersections = args.check_mesh});
-  show(fmt::format(
-      "{}: {} particles, {}; {} triangles, {}, {} component{}, volume {:.6g}; {}; {:.3f} s -> {}", input,
-      data.size(), detail, t.triangles,
-      t.manifold() ? "closed manifold" : (t.closed() ? "closed" : "NOT closed"), t.components,
-      t.components == 1 ? "" : "s", t.volume, triangle_quality(t), seconds_since(start), output.string()));
-  if (!colorfield) warn_boundary_fraction(input, boundary, data.size(), surface.rho);
-  return {data.size(), boundary};
+  return detail;
+}
+
+std::string curves_summary(const ReconstructArgs& args, const Reconstruction& r) {
+  const CurveSet& set = r.curves;
+  std::size_t holes = 0;
+  for (const Curve& c : set.curves) holes += c.is_hole();
+  return fmt::format(
+      "{} boundary; detect {:.3f} s, normals {:.3f} s, {} curves {:.3f} s; {} curve{} ({} hole{}), area {:.6g}, "
+      "offset {:.4g}",
+      r.boundary_count, stage_seconds(r, "detect"), stage_seconds(r, "normals"), args.word("curve_field", "apss"),
+      stage_seconds(r, "curves"), set.curves.size(), set.curves.size() == 1 ? "" : "s", holes, holes == 1 ? "" : "s",
+      set.area(), set.offset);
+}
+
+// One frame: the library's chain (brink::reconstruct), then the mesh or curve file and its summary.
+FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& input, const fs::path& output,
+                             Method method, BoundaryFinder& finder,
+                             const std::function<void(const std::string&)>& show, std::optional<double>& time) {
+  const io::ParticleData data = read_input(input, args.common);
+  time = data.time;
+  const auto start = std::chrono::steady_clock::now();
+  const double rho = args.common.rho_for(data, input);
+  ReconstructOptions options = reconstruct_options(args.flags, rho, args.common.threads, args.common.options(method, rho));
+  const io::NamedAttributes attributes = naming_file(input, [&] { return io::particle_attributes(data, args.attributes); });
+  options.attributes = attributes.attributes;
+  if (data.dim == 2 && !is_curve_path(output))
+    throw InputError(fmt::format("{}: 2D data gives curves: write {} (not '{}')", output.string(),
+                                 io::extensions_for(&io::FileFormat::curves_as, ", "),
+                                 output.extension().string()));
+  const Reconstruction r = naming_file(input, [&] {
+    try {
+      return reconstruct(data.coordinates, data.dim, options, &finder);
+    } catch (const InputError& e) {
+      throw InputError(in_flag_terms(e.what()));
+    }
+  });
+  std::string detail;
+  if (data.dim == 2) {
+    write_curves(r.curves, output, {.coordinates = data.coordinates, .is_boundary = r.detection->is_boundary});
+    detail = curves_summary(args, r) + fmt::format("; {:.3f} s -> {}", seconds_since(start), output.string());
+  } else {
+    io::write_mesh(output, r.mesh);
+    const MeshTopology t = inspect_mesh(r.mesh, {.self_intersections = args.check_mesh});
+    detail = fmt::format("{}; {} triangles, {}, {} component{}, volume {:.6g}; {}; {:.3f} s -> {}",
+                         mesh_summary(args, r), t.triangles,
+                         t.manifold() ? "closed manifold" : (t.closed() ? "closed" : "NOT closed"), t.components,
+                         t.components == 1 ? "" : "s", t.volume, triangle_quality(t), seconds_since(start),
+                         output.string());
+  }
+  show(fmt::format("{}: {} particles, {}", input, data.size(), detail));
+  if (r.detection) warn_boundary_fraction(input, r.boundary_count, data.size(), rho);
+  return {data.size(), r.boundary_count};
 }
 
 void run_reconstruct(const ReconstructArgs& args) {
@@ -239,7 +227,6 @@ void run_reconstruct(const ReconstructArgs& args) {
     if (!collection->path().empty() && !args.quiet)
       fmt::print("{}: the frames as a ParaView time series\n", collection->path().string());
   };
-  const bool colorfield = args.surface == "colorfield";
   const Method method = parse_method(args.method);
   args.common.options(method);  // every flag checked before the first frame
   if (!args.output_dir.empty()) create_output_dir(args.output_dir);
@@ -257,7 +244,7 @@ void run_reconstruct(const ReconstructArgs& args) {
         [&](std::size_t f) {
           FarmedFrame farmed;
           farmed.tally = reconstruct_frame(
-              args, labels[f], outputs[f], colorfield, method, finder,
+              args, labels[f], outputs[f], method, finder,
               [&](const std::string& line) { farmed.summary = line; }, farmed.time);
           return farmed;
         },
@@ -281,7 +268,7 @@ void run_reconstruct(const ReconstructArgs& args) {
     batch.run(input, [&] {
       std::optional<double> time;
       const FrameTally tally =
-          reconstruct_frame(args, input, outputs[f], colorfield, method, finder, show, time);
+          reconstruct_frame(args, input, outputs[f], method, finder, show, time);
       collection->add(f, outputs[f], time);
       return tally;
     });
@@ -324,56 +311,13 @@ void register_reconstruct(CLI::App& app) {
       ->each([args](const std::string&) { args->output_format_given = true; });
   add_batch_options(cmd, args->frames, args->keep_going);
   add_method_option(cmd, args->method, "Boundary detector");
-  cmd->add_option("--surface", args->surface,
-                  "apss: spheres fitted to the boundary particles and their normals, evaluated in a narrow "
-                  "band around them, marching tetrahedra; imls: the same band with tangent planes averaged; "
-                  "poisson: Screened Poisson from the boundary particles and their normals; colorfield: "
-                  "marching through the SPH colour field of all particles (the usual SPH way)")
-      ->check(CLI::IsMember({"apss", "imls", "poisson", "colorfield"}))
-      ->capture_default_str();
-  cmd->add_option("--depth", args->depth,
-                  "Poisson octree depth, 1-14 (0: the smallest whose finest cell is at most --cell-size rho)")
-      ->capture_default_str();
-  cmd->add_option("--cell-size", args->cell_size,
-                  "Grid spacing (apss, imls, colorfield) or finest cell (Poisson, depth 0), in units of rho")
-      ->capture_default_str();
-  cmd->add_option("--surface-kernel", args->kernel,
-                  "apss, imls: width h of the Gaussian exp(-r^2/h^2), cut at 3h, in units of rho (0: 0.5)")
-      ->capture_default_str();
-  cmd->add_option("--band", args->band,
-                  "apss, imls: the field is computed within this distance of a boundary particle, in units "
-                  "of rho, 1 to 3 x the kernel (0: 1)")
-      ->capture_default_str();
-  cmd->add_option(
-         "--min-component", args->min_component,
-         "Drop mesh components that fewer than this many boundary particles are nearest to (0: keep all)")
-      // As a size_t, -1 wrapped to 2^64 - 1; no frame has 2^32 or more particles (issue 27).
-      ->check(CLI::Range(std::int64_t{0}, std::int64_t{4294967295}))
-      ->capture_default_str();
-  cmd->add_option("--normal-h", args->normal_h, "Gaussian smoothing length of the normals (0: rho)")
-      ->capture_default_str();
-  cmd->add_flag(
-      "--normals", args->vertex_normals,
-      "Unit outward normals at the mesh vertices, from the field's gradient (apss, imls, colorfield; "
-      "Poisson: the triangles' area-weighted normals), after every cleanup; in .vtp/.vtk "
-      "(Normals), .ply (nx ny nz) and .obj (vn); not .stl");
-  cmd->add_option(
-         "--smooth", args->smoothing,
-         "Taubin lambda/mu smoothing iterations (0: none), each component then moved along its normals "
-         "to its volume before the smoothing")
-      ->check(CLI::Range(0, 1000))
-      ->capture_default_str();
+  add_reconstruct_flags(cmd, args->flags);
   cmd->add_option("--interpolate-attributes", args->attributes,
                   "Particle attributes (velocity, pressure, ... as the input names them; several, or "
                   "comma-separated) interpolated onto the mesh vertices: Shepard-normalised cubic-spline SPH "
                   "sum over the particles within 2h (h: --attribute-h); in .vtp, .vtk and .ply outputs "
                   "(OBJ and STL have no place for them)")
       ->delimiter(',');
-  cmd->add_option("--attribute-h", args->attribute_h,
-                  "Smoothing length h of --interpolate-attributes, in units of rho (0: 1; the support is 2h)")
-      ->check(CLI::Range(0.0, 100.0))
-      ->capture_default_str();
-  add_curve_options(cmd, args->curve);
   add_common_options(cmd, args->common);
   cmd->add_flag("-q,--quiet", args->quiet, "No per-frame summary");
   cmd->add_flag("--check-mesh", args->check_mesh,

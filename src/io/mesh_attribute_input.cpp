@@ -1,4 +1,4 @@
-// io::interpolate_attributes(): a file's particle attributes, by name, onto a mesh.
+// A file's particle attributes, by name, as brink::interpolate_attributes() takes them.
 #include <fmt/format.h>
 
 #include "brink/error.hpp"
@@ -7,11 +7,9 @@
 
 namespace brink::io {
 
-InterpolationStats interpolate_attributes(SurfaceMesh& mesh, const ParticleData& data,
-                                          std::span<const std::string> names,
-                                          const AttributeInterpolation& options) {
-  std::vector<std::vector<double>> values;
-  std::vector<ParticleAttribute> attributes;
+NamedAttributes particle_attributes(const ParticleData& data, std::span<const std::string> names) {
+  NamedAttributes out;
+  out.values.reserve(names.size());
   const std::size_t n = data.size();
   for (const std::string& name : names) {
     const Attribute* found = nullptr;
@@ -25,19 +23,21 @@ InterpolationStats interpolate_attributes(SurfaceMesh& mesh, const ParticleData&
       throw InputError(fmt::format("attributes: no particle attribute '{}' to interpolate ({})", name,
                                    have.empty() ? "the particles have none" : "they have " + have));
     }
-    std::vector<double>& v = values.emplace_back(n * static_cast<std::size_t>(found->components));
+    std::vector<double>& v = out.values.emplace_back(n * static_cast<std::size_t>(found->components));
     for (std::size_t i = 0; i < n; ++i)
       for (int k = 0; k < found->components; ++k)
         v[i * static_cast<std::size_t>(found->components) + static_cast<std::size_t>(k)] =
             found->as_double(i, k);
+    out.attributes.push_back({name, found->components, found->type == ScalarType::float32, v});
   }
-  for (std::size_t a = 0; a < names.size(); ++a) {
-    const Attribute* found = nullptr;
-    for (const Attribute& item : data.attributes->items)
-      if (item.name == names[a]) found = &item;
-    attributes.push_back({names[a], found->components, found->type == ScalarType::float32, values[a]});
-  }
-  return brink::interpolate_attributes(mesh, data.coordinates, data.dim, attributes, options);
+  return out;
+}
+
+InterpolationStats interpolate_attributes(SurfaceMesh& mesh, const ParticleData& data,
+                                          std::span<const std::string> names,
+                                          const AttributeInterpolation& options) {
+  const NamedAttributes named = particle_attributes(data, names);
+  return brink::interpolate_attributes(mesh, data.coordinates, data.dim, named.attributes, options);
 }
 
 }  // namespace brink::io
