@@ -24,6 +24,7 @@ for one left out raises brink.InputError saying what to install.
 """
 
 import os
+import textwrap
 
 from . import _brink
 from . import _guards
@@ -452,7 +453,8 @@ def _options_doc(dim):
             continue
         unit = {"rho": ", in units of rho", "length": ", in the points' unit"}.get(row["unit"], "")
         default = "" if row["kind"] == "flag" else f"; default {row['default']}"
-        lines.append(f"        {row['name']} ({row['kind']}{unit}{default}): {row['help']}")
+        lines.append(textwrap.fill(f"{row['name']} ({row['kind']}{unit}{default}): {row['help']}", 104,
+                                   initial_indent=" " * 12, subsequent_indent=" " * 16))
     return "\n".join(lines)
 
 

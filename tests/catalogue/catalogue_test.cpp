@@ -88,9 +88,9 @@ const std::vector<Row> kRows = {
   {"param bogus", d({"--rho", "1", "--param", "bogus.x=1"}), 1, "brink: error: --param 'bogus.x=1'"},
   // NaN meant "not given" and -1 wrapped to 2^64 - 1 (issue 27): refused, naming the option and value.
   {"offset nan", {"reconstruct", "valid.xyz", "-o", "out.ply", "--rho", "1", "--offset", "nan"}, 1, "brink: error: --offset: 'nan' is not a finite number"},
-  {"curve-kernel nan", {"reconstruct", "valid.xyz", "-o", "out.ply", "--rho", "1", "--curve-kernel", "nan"}, 1, "brink: error: --curve-kernel: 'nan' is not a finite number"},
-  {"min-component -1", {"reconstruct", "valid.xyz", "-o", "out.ply", "--rho", "1", "--min-component", "-1"}, 1, "brink: error: --min-component: Value -1 not in range"},
-  {"min-component 2^32", {"reconstruct", "valid.xyz", "-o", "out.ply", "--rho", "1", "--min-component", "4294967296"}, 1, "brink: error: --min-component: Value 4294967296 not in range"},
+  {"curve-kernel nan", {"reconstruct", "valid.xyz", "-o", "out.ply", "--rho", "1", "--curve-kernel", "nan"}, 1, "brink: error: --kernel: 'nan' is not a finite number"},
+  {"min-component -1", {"reconstruct", "valid.xyz", "-o", "out.ply", "--rho", "1", "--min-component", "-1"}, 1, "brink: error: --min-component: -1 is outside [0, 4294967295]"},
+  {"min-component 2^32", {"reconstruct", "valid.xyz", "-o", "out.ply", "--rho", "1", "--min-component", "4294967296"}, 1, "brink: error: --min-component: 4294967296 is outside [0, 4294967295]"},
   // PLY reader.
   {"ply no end_header", d({"--rho", "1"}, "no_end.ply"), 1, "brink: error: no_end.ply:"},
   {"ply bad magic", d({"--rho", "1"}, "not_ply.ply"), 1, "brink: error: not_ply.ply:"},

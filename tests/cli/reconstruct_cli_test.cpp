@@ -118,7 +118,7 @@ TEST(ReconstructCli, BadInputExitsOneAndWritesNothing) {
         Case{"ball.xyz -o b.stl --rho 1.5 --interpolate-attributes a", "STL cannot hold"},
         Case{"ball.xyz -o b.obj --rho 1.5 --interpolate-attributes a", "OBJ cannot hold"},
         Case{"ball.xyz -o b.vtp --rho 1.5 --interpolate-attributes a", "no particle attribute 'a'"},
-        Case{"disk.xyz -o d.svg --rho 1 --normals", "are for 3D meshes"}}) {
+        Case{"disk.xyz -o d.svg --rho 1 --normals", "--normals is for 3D meshes"}}) {
     const test::Run r = dir.brink("reconstruct " + c.args);
     EXPECT_EQ(r.code, 1) << c.args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.words), std::string::npos) << c.args << "\n" << r.err;

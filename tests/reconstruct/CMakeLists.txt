@@ -1,0 +1,1 @@
+brink_add_test(reconstruct_tests reconstruct_test.cpp parameters_test.cpp)
