@@ -1,3 +1,4 @@
+// Implemented in this header alone (it includes the others).
 // Everything brink offers, in one include.
 #pragma once
 

@@ -1,3 +1,4 @@
+// Implemented in src/hpr/ (detector.cpp).
 // Boundary-particle detection by hidden point removal (Sandim et al., Eurographics 2016).
 #pragma once
 

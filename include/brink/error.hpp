@@ -1,3 +1,4 @@
+// Implemented in this header alone.
 // Exceptions thrown by brink. Every failure the library reports is a brink::Error; the subclass tells
 // a caller (such as the CLI) whether the input was at fault or brink itself.
 #pragma once

@@ -1,3 +1,4 @@
+// Implemented in src/features.cpp.
 // The optional parts of brink: each needs one library and serves one feature, and is built when CMake
 // finds that library (BRINK_WITH_* options). A part left out says so where it is used: an InputError
 // naming the file or the option, what is missing and how to get it.

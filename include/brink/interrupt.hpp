@@ -1,3 +1,4 @@
+// Implemented in src/validation/ (interrupt.cpp).
 // Stopping a long call from outside (Ctrl-C in Python). The caller installs a poll for its thread;
 // the library's long loops (HPR's viewpoints and visibility, the exact method's cells) call it from
 // that thread about every 50 ms between chunks of work, and stop with brink::Interrupted, leaving no

@@ -1,3 +1,4 @@
+// Implemented in src/surface/ (mesh_attributes.cpp, vertex_normals.cpp).
 // Per-vertex data on a surface mesh beyond its positions: normals from its triangles, and particle
 // attributes (velocity, pressure, ...) interpolated onto its vertices, as splashsurf's
 // --interpolate-attributes does. The writers of brink/mesh_io.hpp carry both.

@@ -1,3 +1,4 @@
+// Implemented in src/surface/ (mesh_smoothing.cpp).
 // Volume-preserving smoothing of a closed surface mesh, for the staircase a grid contour leaves on
 // flat and gently curved parts (splashsurf offers weighted Laplacian smoothing for the same).
 #pragma once

@@ -1,3 +1,4 @@
+// Implemented in src/registry/.
 // One entry point for every boundary detector brink has: a Method enum, one options type per method,
 // named parameters (for command lines and Python keyword arguments), a common result, and compare(),
 // the paper's Table 2 as a library call.

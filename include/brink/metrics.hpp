@@ -1,3 +1,4 @@
+// Implemented in src/exact/ (metrics.cpp).
 // Accuracy of a boundary classification against a reference (Sandim et al. 2016, Sec. 4): recall, false
 // positive rate and their combination MC.
 #pragma once

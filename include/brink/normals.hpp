@@ -1,3 +1,4 @@
+// Implemented in src/surface/ (normals.cpp).
 // Outward normals at the boundary particles (Sandim et al. 2016, Sec. 5, after Müller et al. 2003):
 // the direction in which the particles' Gaussian-smoothed colour field falls fastest. They orient the
 // point set that a surface reconstruction (brink/surface.hpp) is built from.

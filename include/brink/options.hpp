@@ -1,3 +1,4 @@
+// Implemented in this header alone (types; checked in src/validation/option_ranges.cpp).
 // Parameters of the HPR boundary detector (Sandim et al. 2016, Sections 3.1-3.2).
 #pragma once
 

@@ -1,3 +1,4 @@
+// Implemented in this header alone (types).
 // What detect_boundary() returns.
 #pragma once
 

@@ -1,3 +1,4 @@
+// Implemented in src/registry/ (share.cpp).
 // A rank's share of a frame: boundary flags for the particles a process owns, computed from those
 // particles and a layer of ghosts around them, and equal bit for bit to what the whole frame gives
 // them. This is what brink's MPI driver runs on each rank, and what an SPH solver with its own domain

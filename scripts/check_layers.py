@@ -1,0 +1,96 @@
+#!/usr/bin/python3
+"""The layering of src/, checked: a folder includes the internal headers of its own folder and of
+folders in lower layers only (so no cycle between folders), and every public header brink/X.hpp is
+implemented in src/X/ or names where in its first two lines ("Implemented in src/F/", "this header
+alone"). Prints each breach and exits 1.
+
+    /usr/bin/python3 scripts/check_layers.py [SOURCE_DIR]
+"""
+import os
+import re
+import sys
+
+# Lowest first. A folder may include what its own layer's folder has and what lower layers have.
+LAYERS = [
+    ["."],                                     # src/*.hpp: what a left-out part says (not_built.hpp)
+    ["validation"],                            # positions and option ranges, interrupts
+    ["spatial"],                               # grids, neighbour cells
+    ["hull", "implicit", "sph"],               # convex hulls; fields of oriented points; SPH kernels
+    ["hpr", "exact", "methods", "curve", "io"],  # the detectors; 2D curves; readers and writers
+    ["registry", "sampling", "surface", "mpi"],  # every method by name; rho; 3D surfaces; MPI pieces
+    ["reconstruct"],                           # the Sec. 5 chain
+    ["cli"],                                   # the command line
+]
+LAYER_OF = {folder: level for level, folders in enumerate(LAYERS) for folder in folders}
+INCLUDE = re.compile(r'\s*#\s*include\s+"([^"]+)"')
+
+
+def folder_of(source_root, path):
+    relative = os.path.relpath(os.path.dirname(path), source_root)
+    return relative.split(os.sep)[0]
+
+
+def include_breaches(root):
+    src = os.path.join(root, "src")
+    breaches = []
+    for directory, _, files in os.walk(src):
+        for name in sorted(files):
+            if not name.endswith((".cpp", ".hpp", ".h", ".c")):
+                continue
+            path = os.path.join(directory, name)
+            folder = folder_of(src, path)
+            if folder not in LAYER_OF:
+                breaches.append(f"{os.path.relpath(path, root)}: folder src/{folder}/ has no layer in {__file__}")
+                continue
+            with open(path, errors="replace") as text:
+                for number, line in enumerate(text, 1):
+                    match = INCLUDE.match(line)
+                    if not match or match.group(1).startswith("brink/"):
+                        continue
+                    included = match.group(1)
+                    target = included.split("/")[0] if "/" in included else "."
+                    if not os.path.exists(os.path.join(src, included)):
+                        continue  # a header beside the file, by its own name
+                    if target == folder:
+                        continue
+                    if target not in LAYER_OF or LAYER_OF[target] >= LAYER_OF[folder]:
+                        breaches.append(f"{os.path.relpath(path, root)}:{number}: src/{folder}/ (layer "
+                                        f"{LAYER_OF[folder]}) includes {included} (src/{target}/, layer "
+                                        f"{LAYER_OF.get(target, '?')}): only lower layers")
+    return breaches
+
+
+def header_breaches(root):
+    breaches = []
+    include = os.path.join(root, "include", "brink")
+    for name in sorted(os.listdir(include)):
+        if not name.endswith(".hpp"):
+            continue
+        with open(os.path.join(include, name)) as text:
+            head = text.readline() + text.readline()
+        stem = name[:-4]
+        named = re.findall(r"src/([a-z_]+)(/|\.cpp)", head)
+        if named:
+            for folder, end in named:
+                where = os.path.join(root, "src", folder + (".cpp" if end == ".cpp" else ""))
+                if not os.path.exists(where):
+                    breaches.append(f"include/brink/{name}: names src/{folder}{end}, which does not exist")
+        elif "this header alone" not in head and not os.path.isdir(os.path.join(root, "src", stem)):
+            breaches.append(f"include/brink/{name}: no src/{stem}/, and its first two lines name no "
+                            "'src/FOLDER/' it is implemented in (nor 'this header alone')")
+    return breaches
+
+
+def main():
+    root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+    breaches = include_breaches(root) + header_breaches(root)
+    for breach in breaches:
+        print(breach)
+    if breaches:
+        sys.exit(1)
+    print(f"src/: {sum(len(l) for l in LAYERS)} folders in {len(LAYERS)} layers, no include upward; "
+          "every public header's implementation named")
+
+
+if __name__ == "__main__":
+    main()
