@@ -1,6 +1,7 @@
 """brink.reconstruct is what `brink reconstruct` runs: one library call whose named options come from
 one table, so the CLI's flags, Python's keywords and their help cannot drift apart."""
 import inspect
+import subprocess
 
 import pytest
 
@@ -50,8 +51,9 @@ def test_the_wrappers_are_the_pipeline(frames):
 
 
 def test_every_option_is_a_flag_and_a_documented_keyword(cli):
-    code, help_text, _ = run_cli(cli, "reconstruct", "--help")
-    assert code == 0
+    done = subprocess.run([cli, "reconstruct", "--help"], capture_output=True, encoding="utf-8")
+    assert done.returncode == 0
+    help_text = done.stdout
     doc = inspect.getdoc(brink.reconstruct)
     for row in brink.reconstruct_parameters():
         if row["name"] != "threads":

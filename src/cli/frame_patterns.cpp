@@ -7,6 +7,7 @@
 
 #include "brink/error.hpp"
 #include "brink/frames.hpp"
+#include "cli/mpi_cli.hpp"
 
 namespace brink::cli {
 
@@ -54,7 +55,7 @@ std::vector<InputFrame> expand_inputs(const std::vector<std::string>& inputs,
     const io::FrameSequence s =
         io::expand_frames(input, frames ? frames->first : std::nullopt, frames ? frames->last : std::nullopt);
     for (const io::FrameFile& f : s.frames) out.push_back({f.path, f.index});
-    if (s.gaps > 0) {
+    if (s.gaps > 0 && mpi_rank() == 0) {  // every rank expands the pattern; one says so
       std::fputs(fmt::format("brink: note: {}: {} frames from {} to {}, {} numbers missing in {} gap{} "
                              "(skipped)\n",
                              input, s.frames.size(), s.frames.front().index, s.frames.back().index,

@@ -527,6 +527,19 @@ TEST(MpiDetect, FarmsReconstructToo) {
   }
 }
 
+// Every rank expands a pattern with gaps; the note saying so is printed once, not once per rank.
+TEST(MpiDetect, TheGapNoteIsPrintedOnce) {
+  const test::Scratch dir;
+  for (const int f : {0, 100, 200})
+    write_frame(dir, "step_" + std::to_string(f) + ".ply", test::share_frame(3, 30 + f / 100), 3);
+  const test::Run r = mpirun(dir, "detect 'step_{}.ply' --rho 1 --threads 1 --output-dir out --output-format txt");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string note = "numbers missing in 2 gaps (skipped)";
+  const std::size_t first = r.err.find(note);
+  ASSERT_NE(first, std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find(note, first + 1), std::string::npos) << r.err;
+}
+
 int pvd_count(const std::filesystem::path& dir) {
   int count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir))
