@@ -28,7 +28,7 @@ target_link_options(_brink PRIVATE -Wl,--exclude-libs,ALL)
 
 set(BRINK_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/brink)
 set_target_properties(_brink PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${BRINK_PYTHON_PACKAGE_DIR})
-set(brink_python_files __init__.py __init__.pyi _guards.py py.typed)
+set(brink_python_files __init__.py __init__.pyi _guards.py paraview_support.py py.typed)
 foreach(file IN LISTS brink_python_files)
   configure_file(brink/${file} ${BRINK_PYTHON_PACKAGE_DIR}/${file} COPYONLY)
 endforeach()
@@ -49,6 +49,13 @@ install(FILES ${brink_python_files} DESTINATION ${BRINK_PYTHON_INSTALL_DIR}/brin
 if(TARGET brink_open3d)
   install(TARGETS brink_open3d LIBRARY DESTINATION ${BRINK_PYTHON_INSTALL_DIR}/brink COMPONENT python)
 endif()
+
+# The ParaView plugin (one Python file, docs/paraview.md): beside the package in the build tree
+# (<build>/paraview, which finds <build>/python), in share/brink/paraview when installed.
+configure_file(${PROJECT_SOURCE_DIR}/paraview/brink_paraview.py ${CMAKE_BINARY_DIR}/paraview/brink_paraview.py
+               COPYONLY)
+install(FILES ${PROJECT_SOURCE_DIR}/paraview/brink_paraview.py DESTINATION share/brink/paraview
+        COMPONENT python)
 
 if(BUILD_TESTING)
   add_subdirectory(tests)
