@@ -2,8 +2,8 @@
 
 Load it from Tools > Manage Plugins > Load New (this file), or put its folder on PV_PLUGIN_PATH; in
 pvpython/pvbatch, paraview.simple.LoadPlugin(path, ns=globals()). It calls the Python module brink,
-which must be importable by ParaView's Python: installed (cmake --install), on PYTHONPATH, or found from
-here (the build tree's python/, or the install prefix's lib/pythonX.Y/{dist,site}-packages).
+the one installed with this file (cmake --install: the prefix's lib/pythonX.Y/{dist,site}-packages;
+in the build tree: build/python) or else any ParaView's Python imports (PYTHONPATH).
 
 The work is brink.paraview_support's, so that it is tested without ParaView; this file only declares
 the properties (brink's option names, their help from brink's own tables and docstrings) and hands
@@ -21,25 +21,27 @@ from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkPointSet, vtkPolyDat
 
 
 def _import_brink():
-    """brink.paraview_support, from where ParaView's Python finds it, else from the build tree or the
-    install prefix beside this file."""
-    try:
-        from brink import paraview_support
-        return paraview_support
-    except ImportError:
-        pass
+    """brink.paraview_support from the brink installed with this file (the build tree's python/, or the
+    install prefix's lib/pythonX.Y/{dist,site}-packages), so that the plugin and the module agree; else
+    from wherever ParaView's Python finds brink (PYTHONPATH, a pip install)."""
     here = os.path.dirname(os.path.abspath(__file__))
     version = f"python{sys.version_info[0]}.{sys.version_info[1]}"
     candidates = [os.path.join(here, "..", "python")]  # build tree: <build>/paraview, <build>/python
     prefix = os.path.join(here, "..", "..", "..")      # installed: <prefix>/share/brink/paraview
-    candidates += glob.glob(os.path.join(prefix, "lib*", version, "*-packages"))
+    candidates += sorted(glob.glob(os.path.join(prefix, "lib*", version, "*-packages")))
     for path in candidates:
-        if os.path.isfile(os.path.join(path, "brink", "__init__.py")):
-            sys.path.insert(0, os.path.abspath(path))
-            from brink import paraview_support
-            return paraview_support
-    raise ImportError("brink ParaView plugin: ParaView's Python cannot import brink; install it "
-                      "(cmake --install) or put its folder on PYTHONPATH (the build tree's build/python)")
+        if os.path.isfile(os.path.join(path, "brink", "paraview_support.py")):
+            path = os.path.abspath(path)
+            if path not in sys.path:
+                sys.path.insert(0, path)
+            break
+    try:
+        from brink import paraview_support
+    except ImportError as error:
+        raise ImportError("brink ParaView plugin: ParaView's Python cannot import brink.paraview_support "
+                          f"({error}); install brink (cmake --install) or put its folder on PYTHONPATH "
+                          "(the build tree's build/python)") from error
+    return paraview_support
 
 
 support = _import_brink()

@@ -122,24 +122,16 @@ def run_coordinates(points, dim="auto"):
 
 def choose_rho(text, coordinates, arrays):
     """(rho, where it came from) for the 'rho' property: a number, or "auto" as ``--rho auto`` takes
-    it (brink::choose_rho): a point array named h or smoothing_length (any case), its median; else one
-    named radius, 2 x its median; else brink's estimate from the sampling."""
+    it (brink::choose_rho, the library's rule): a point array named h or smoothing_length (any case),
+    its median; else one named radius, 2 x its median; else brink's estimate from the sampling."""
     text = str(text).strip()
     if text.lower() != "auto":
         try:
-            rho = float(text)
+            return float(text), "given"
         except ValueError:
             raise brink.InputError(f"rho: expected a number (the sampling radius, > 0) or 'auto', got '{text}'")
-        return rho, "given"
-    by_lower = {name.lower(): (name, values) for name, values in arrays.items()}
-    for key, factor, how in (("h", 1.0, ""), ("smoothing_length", 1.0, ""), ("radius", 2.0, "2 x ")):
-        if key in by_lower:
-            name, values = by_lower[key]
-            values = np.asarray(values, dtype=np.float64)
-            if values.ndim == 1 and values.size and np.all(np.isfinite(values)) and np.all(values > 0):
-                return factor * float(np.median(values)), f"{how}attribute '{name}' (median)"
-    rho, source = brink._brink.rho_from_sampling(coordinates)
-    return rho, source
+    from_arrays = brink._brink.rho_from_attributes(coordinates, arrays)
+    return tuple(from_arrays) if from_arrays is not None else tuple(brink._brink.rho_from_sampling(coordinates))
 
 
 def boundary(points, arrays, method="hpr", rho="auto", dim="auto", parameters="", normals=False, threads=0):
