@@ -1,13 +1,14 @@
 # brink: `make run` installs what is missing, builds and runs the detector on the bundled frames;
 # `make test` builds and runs every test. Other targets: build, build-cli, minimal (every optional part
-# off), bench, bench-memory, datasets, format, clean.
+# off), bench, bench-memory, datasets, format, clean, paraview-test (the ParaView plugin, docs/paraview.md).
 BUILD ?= build
 JOBS ?= $(shell nproc)
 PYTHON := /usr/bin/python3
 BRINK := $(BUILD)/bin/brink
 RUN_OUT := $(BUILD)/run
 
-.PHONY: all deps configure build build-cli run test minimal sanitize tsan fuzz bench bench-memory datasets format clean
+.PHONY: all deps configure build build-cli run test minimal sanitize tsan fuzz bench bench-memory datasets format clean \
+        paraview-test
 
 all: build
 
@@ -38,6 +39,13 @@ run: build-cli
 
 test: build
 	@ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+
+# The ParaView plugin in Debian's ParaView 5.11, unpacked into a private prefix (python3-paraview
+# conflicts with python3-vtk9, which the other tests need): scripts/paraview/run_tests.sh installs it,
+# checks the plugin against the CLI in pvbatch, and skips only when the packages cannot be fetched.
+paraview-test: configure
+	@cmake --build $(BUILD) -j$(JOBS) --target brink_cli _brink
+	@scripts/paraview/run_tests.sh $(BUILD)
 
 # Every optional part off (BRINK_WITH_OPEN3D, _MPI, _HDF5, _NPZ): what a machine without Open3D, MPI,
 # libhdf5 and libzip builds, in its own folder (MINIMAL_BUILD). Left-out parts must say so where they are

@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# The ParaView plugin's tests (make paraview-test; CI's own stage): builds the private ParaView
+# (sandbox.sh), has the CLI write the reference files, then runs paraview/tests/plugin_checks.py in
+# pvbatch, the installed plugin from PV_PLUGIN_PATH, and a bad value's message. Skips (exit 0, saying
+# so) only when the ParaView packages cannot be fetched.
+# Usage: scripts/paraview/run_tests.sh [BUILD_DIR]   (default build; needs brink_cli and _brink built)
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+build=$(realpath "${1:-build}")
+python=/usr/bin/python3
+prefix=${BRINK_PARAVIEW_PREFIX:-/opt/brink-paraview}
+
+code=0
+scripts/paraview/sandbox.sh "$prefix" || code=$?
+if [[ $code -eq 77 ]]; then
+  echo "paraview-test: SKIPPED: the ParaView packages cannot be fetched (see above); nothing was tested"
+  exit 0
+fi
+[[ $code -eq 0 ]] || { echo "paraview-test: the ParaView sandbox failed (exit $code)" >&2; exit "$code"; }
+[[ -x "$build/bin/brink" && -f "$build/paraview/brink_paraview.py" ]] \
+  || { echo "paraview-test: $build has no brink CLI or plugin: build brink_cli and _brink first" >&2; exit 1; }
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+brink="$build/bin/brink"
+bunny=data/bunny_volume_14k.ply rho=0.30269443325815193
+mkdir -p "$work/references/frames"
+"$brink" detect "$bunny" -o "$work/references/bunny.vtu" --rho "$rho" -q
+"$brink" reconstruct "$bunny" -o "$work/references/bunny_surface.vtp" --rho "$rho" --normals -q
+"$brink" reconstruct data/zalesak_turn1.xyz -o "$work/references/zalesak.vtp" --rho 0.01706175593 -q
+# Four frames that differ (the bunny scaled, rho kept), with times, and the CLI's flags for each.
+PYTHONPATH="$build/python" "$python" - "$bunny" "$work" <<'EOF'
+import sys, brink
+points, _ = brink.read(sys.argv[1])
+entries = []
+for k, scale in enumerate((1.0, 1.05, 1.1, 1.15)):
+    path = f"{sys.argv[2]}/run_{k:04d}.vtu"
+    brink.write(path, points * scale)
+    entries.append((0.25 * k, path))
+brink.write_collection(f"{sys.argv[2]}/run.pvd", entries)
+EOF
+"$brink" detect "$work/run.pvd" --output-dir "$work/references/frames" --rho "$rho" -q
+
+export OMP_WAIT_POLICY=PASSIVE
+log="$work/pvbatch.log"
+PYTHONPATH="$build/python" "$prefix/bin/pvbatch" paraview/tests/plugin_checks.py \
+  "$build/paraview/brink_paraview.py" "$work/references" "$work" 2>&1 | tee "$log"
+grep -q "plugin checks: all passed" "$log" || { echo "paraview-test: FAILED (plugin_checks.py)" >&2; exit 1; }
+# The bad rho of plugin_checks.py: one line naming the filter and brink's words.
+grep -q "Boundary Particles: rho: expected a number (the sampling radius, > 0) or 'auto', got '0,3'" "$log" \
+  || { echo "paraview-test: FAILED: no message for the bad rho" >&2; exit 1; }
+
+# Installed: cmake --install puts the plugin in share/brink/paraview; from PV_PLUGIN_PATH alone (no
+# LoadPlugin, no PYTHONPATH) it finds the module installed beside it.
+cmake --install "$build" --prefix "$work/install" --component python > /dev/null
+cat > "$work/installed.py" <<'EOF'
+import sys
+from paraview import simple
+import brink
+assert brink.__file__.startswith(sys.argv[1]), brink.__file__
+print("installed plugin:", simple.BoundaryParticles.__doc__ is not None, brink.__file__)
+EOF
+env -u PYTHONPATH PV_PLUGIN_PATH="$work/install/share/brink/paraview" \
+  "$prefix/bin/pvbatch" "$work/installed.py" "$work/install" 2>&1 | tee "$log"
+grep -q "^installed plugin: True" "$log" || { echo "paraview-test: FAILED (installed plugin)" >&2; exit 1; }
+echo "paraview-test: all passed"
