@@ -37,13 +37,13 @@ def method_help():
 
 
 def parameters_help():
-    """Every method's named parameters as brink.parameters lists them (rho, h and threads are
-    properties of their own), for the 'parameters' property."""
+    """Every method's named parameters as brink.parameters lists them (rho and threads are properties
+    of their own; a kernel method's h, default None, follows rho), for the 'parameters' property."""
     lines = []
     for method in METHODS:
         entries = []
         for p in brink.parameters(method):
-            if p["name"] in ("rho", "h", "threads"):
+            if p["name"] in ("rho", "threads"):
                 continue
             choices = f" ({'|'.join(p['choices'])})" if p["choices"] else ""
             entries.append(f"{p['name']}{choices}: {p['description']} [default {p['default']}]")

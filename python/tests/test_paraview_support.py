@@ -40,7 +40,7 @@ def test_help_texts_are_brinks_own():
     for method in brink.methods():
         assert brink.method_summary(method) in support.method_help()
         for p in brink.parameters(method):
-            if p["name"] not in ("rho", "h", "threads"):
+            if p["name"] not in ("rho", "threads"):
                 assert f"{p['name']}" in text and p["description"] in text, (method, p["name"])
     # Args sections, joined onto one line.
     cell = support.argument_help("reconstruct_surface", "cell_size")
