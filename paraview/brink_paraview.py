@@ -220,7 +220,7 @@ class SurfaceFromParticles(_BrinkFilter):
         self._set("_cell_size", value)
 
     @smproperty.doublevector(name="kernel", default_values=0.0)
-    @_doc("kernel: 3-D " + support.argument_help("reconstruct_surface", "kernel") + "; 2-D " +
+    @_doc("kernel: 3-D " + support.argument_help("reconstruct_surface", "kernel").rstrip(".") + "; 2-D " +
           support.argument_help("reconstruct_curves", "kernel") + " (CLI --surface-kernel, --curve-kernel)")
     def SetA06Kernel(self, value):
         self._set("_kernel", value)
