@@ -90,8 +90,12 @@ def point_arrays(dataset):
     arrays = {}
     for i in range(data.GetNumberOfArrays()):
         array = data.GetArray(i)  # None for a string or other non-numeric array
-        if array is not None and array.GetName():
+        if array is None or not array.GetName():
+            continue
+        try:
             arrays[array.GetName()] = numpy_support.vtk_to_numpy(array)
+        except (TypeError, ValueError, AssertionError):  # a bit array: nothing brink could use
+            continue
     return arrays
 
 

@@ -177,3 +177,16 @@ def test_interpolated_attributes_and_missing_names():
                                   brink.interpolate_attributes(mesh, points, arrays, rho)["x"])
     with pytest.raises(brink.InputError, match="no point array 'velocity'"):
         support.surface(points, arrays, rho=str(rho), interpolate="x, velocity")
+
+
+def test_point_arrays_keep_numbers_and_skip_bit_arrays():
+    from vtkmodules.vtkCommonCore import vtkBitArray
+    points = np.random.default_rng(3).random((50, 3))
+    grid = _grid(points, {"h": np.full(50, 0.2, dtype=np.float32), "v": points.astype(np.float32)})
+    bits = vtkBitArray()
+    bits.SetName("mask")
+    bits.SetNumberOfValues(50)
+    grid.GetPointData().AddArray(bits)
+    arrays = support.point_arrays(grid)
+    assert sorted(arrays) == ["h", "v"] and arrays["v"].shape == (50, 3) and arrays["h"].dtype == np.float32
+    assert support.choose_rho("auto", support.point_coordinates(grid), arrays)[0] == np.float32(0.2)
