@@ -8,7 +8,9 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=$(realpath "${1:-build}")
 python=/usr/bin/python3
-prefix=${BRINK_PARAVIEW_PREFIX:-/opt/brink-paraview}
+default_prefix=/opt/brink-paraview   # as sandbox.sh chooses it
+[[ $(id -u) -eq 0 ]] || default_prefix="${XDG_CACHE_HOME:-$HOME/.cache}/brink-paraview"
+prefix=${BRINK_PARAVIEW_PREFIX:-$default_prefix}
 
 code=0
 scripts/paraview/sandbox.sh "$prefix" || code=$?

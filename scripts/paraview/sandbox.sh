@@ -4,11 +4,14 @@
 # dependencies are installed (only those missing, none of which conflicts), the two packages are
 # downloaded and unpacked with dpkg -x into PREFIX, and PREFIX/bin gets pvpython and pvbatch wrappers
 # that point PYTHONPATH and LD_LIBRARY_PATH there and run under xvfb-run when there is no display.
-# Usage: scripts/paraview/sandbox.sh [PREFIX]   (default: $BRINK_PARAVIEW_PREFIX or /opt/brink-paraview)
+# Usage: scripts/paraview/sandbox.sh [PREFIX]   (default: $BRINK_PARAVIEW_PREFIX, else
+# /opt/brink-paraview as root and ~/.cache/brink-paraview otherwise)
 # Exit codes: 0 ready (also when it already was), 77 the packages cannot be fetched (no network, no
 # apt source: the tests skip), 1 anything else.
 set -euo pipefail
-prefix=${1:-${BRINK_PARAVIEW_PREFIX:-/opt/brink-paraview}}
+default_prefix=/opt/brink-paraview
+[[ $(id -u) -eq 0 ]] || default_prefix="${XDG_CACHE_HOME:-$HOME/.cache}/brink-paraview"
+prefix=${1:-${BRINK_PARAVIEW_PREFIX:-$default_prefix}}
 stamp="$prefix/.brink-sandbox-5.11"
 [[ -f "$stamp" && -x "$prefix/bin/pvbatch" ]] && exit 0
 
@@ -71,7 +74,7 @@ for tool in pvpython pvbatch; do
 #!/usr/bin/env bash
 root="\$(cd "\$(dirname "\$0")/.." && pwd)"
 export PYTHONPATH="\$root/usr/lib/python3/dist-packages\${PYTHONPATH:+:\$PYTHONPATH}"
-export LD_LIBRARY_PATH="\\$root/usr/lib/x86_64-linux-gnu\${LD_LIBRARY_PATH:+:\$LD_LIBRARY_PATH}"
+export LD_LIBRARY_PATH="\$root/usr/lib/x86_64-linux-gnu\${LD_LIBRARY_PATH:+:\$LD_LIBRARY_PATH}"
 export OMP_WAIT_POLICY=\${OMP_WAIT_POLICY:-PASSIVE}
 if [[ -z "\${DISPLAY:-}" ]]; then
   exec xvfb-run -a -s "-screen 0 1280x1024x24" "\$root/usr/bin/$tool" "\$@"
