@@ -12,7 +12,8 @@ set -euo pipefail
 default_prefix=/opt/brink-paraview
 [[ $(id -u) -eq 0 ]] || default_prefix="${XDG_CACHE_HOME:-$HOME/.cache}/brink-paraview"
 prefix=${1:-${BRINK_PARAVIEW_PREFIX:-$default_prefix}}
-stamp="$prefix/.brink-sandbox-5.11"
+# The stamp names this script's revision too: a prefix an older one made is made again.
+stamp="$prefix/.brink-sandbox-5.11-r2"
 [[ -f "$stamp" && -x "$prefix/bin/pvbatch" ]] && exit 0
 
 # What `apt-cache depends paraview python3-paraview` lists (Debian 12), plus xvfb and xauth for
@@ -83,7 +84,7 @@ exec "\$root/usr/bin/$tool" "\$@"
 WRAP
   chmod +x "$prefix.new/bin/$tool"
 done
-touch "$prefix.new/.brink-sandbox-5.11"
+touch "$prefix.new/.brink-sandbox-5.11-r2"
 rm -rf "$prefix"
 mv "$prefix.new" "$prefix"
 echo "paraview sandbox: $prefix/bin/pvpython, $prefix/bin/pvbatch" >&2
