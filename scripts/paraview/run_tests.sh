@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The ParaView plugin's tests (make paraview-test; CI's own stage): builds the private ParaView
 # (sandbox.sh), has the CLI write the reference files, then runs paraview/tests/plugin_checks.py in
-# pvbatch, the installed plugin from PV_PLUGIN_PATH, and a bad value's message. Skips (exit 0, saying
+# pvbatch, a bad value's message, and the installed plugin from PV_PLUGIN_PATH in pvbatch and in the
+# GUI (on a virtual display). Skips (exit 0, saying
 # so) only when the ParaView packages cannot be fetched.
 # Usage: scripts/paraview/run_tests.sh [BUILD_DIR]   (default build; needs brink_cli and _brink built)
 set -euo pipefail
@@ -65,4 +66,18 @@ EOF
 env -u PYTHONPATH PV_PLUGIN_PATH="$work/install/share/brink/paraview" \
   "$prefix/bin/pvbatch" "$work/installed.py" "$work/install" 2>&1 | tee "$log"
 grep -q "^installed plugin: True" "$log" || { echo "paraview-test: FAILED (installed plugin)" >&2; exit 1; }
+# The GUI (paraview, on a virtual display) loads it from PV_PLUGIN_PATH too and runs a filter.
+cat > "$work/gui.py" <<EOF
+from paraview import simple
+import brink
+flagged = simple.BoundaryParticles(Input=simple.Sphere(), rho="0.1")
+flagged.UpdatePipeline()
+points = flagged.GetDataInformation().GetNumberOfPoints()
+open("$work/gui.txt", "w").write(f"gui: {points} points, brink from {brink.__file__}\n")
+EOF
+env -u PYTHONPATH PV_PLUGIN_PATH="$work/install/share/brink/paraview" timeout 300 \
+  "$prefix/bin/paraview" --script="$work/gui.py" --exit > "$log" 2>&1 || true
+grep -q "^gui: 50 points, brink from $work/install" "$work/gui.txt" 2>/dev/null \
+  || { cat "$log" >&2; echo "paraview-test: FAILED (the GUI did not run the plugin)" >&2; exit 1; }
+cat "$work/gui.txt"
 echo "paraview-test: all passed"

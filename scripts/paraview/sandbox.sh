@@ -3,7 +3,8 @@
 # python3-vtk9, which brink's own tests need, so it is never installed with apt. Instead its
 # dependencies are installed (only those missing, none of which conflicts), the two packages are
 # downloaded and unpacked with dpkg -x into PREFIX, and PREFIX/bin gets pvpython and pvbatch wrappers
-# that point PYTHONPATH and LD_LIBRARY_PATH there and run under xvfb-run when there is no display.
+# (and paraview, the GUI) that point PYTHONPATH and LD_LIBRARY_PATH there and run under xvfb-run when
+# there is no display.
 # Usage: scripts/paraview/sandbox.sh [PREFIX]   (default: $BRINK_PARAVIEW_PREFIX, else
 # /opt/brink-paraview as root and ~/.cache/brink-paraview otherwise)
 # Exit codes: 0 ready (also when it already was), 77 the packages cannot be fetched (no network, no
@@ -13,7 +14,7 @@ default_prefix=/opt/brink-paraview
 [[ $(id -u) -eq 0 ]] || default_prefix="${XDG_CACHE_HOME:-$HOME/.cache}/brink-paraview"
 prefix=${1:-${BRINK_PARAVIEW_PREFIX:-$default_prefix}}
 # The stamp names this script's revision too: a prefix an older one made is made again.
-stamp="$prefix/.brink-sandbox-5.11-r2"
+stamp="$prefix/.brink-sandbox-5.11-r3"
 [[ -f "$stamp" && -x "$prefix/bin/pvbatch" ]] && exit 0
 
 # What `apt-cache depends paraview python3-paraview` lists (Debian 12), plus xvfb and xauth for
@@ -70,7 +71,7 @@ grep -q 'getfullargspec as getargspec' "$algorithm" \
 
 # The wrappers: the unpacked tree's Python packages before the system's (its vtkmodules shadows
 # python3-vtk9's), its libraries before the system's, and a virtual display when none is set.
-for tool in pvpython pvbatch; do
+for tool in pvpython pvbatch paraview; do
   cat > "$prefix.new/bin/$tool" <<WRAP
 #!/usr/bin/env bash
 root="\$(cd "\$(dirname "\$0")/.." && pwd)"
@@ -84,7 +85,7 @@ exec "\$root/usr/bin/$tool" "\$@"
 WRAP
   chmod +x "$prefix.new/bin/$tool"
 done
-touch "$prefix.new/.brink-sandbox-5.11-r2"
+touch "$prefix.new/.brink-sandbox-5.11-r3"
 rm -rf "$prefix"
 mv "$prefix.new" "$prefix"
-echo "paraview sandbox: $prefix/bin/pvpython, $prefix/bin/pvbatch" >&2
+echo "paraview sandbox: $prefix/bin/pvpython, $prefix/bin/pvbatch, $prefix/bin/paraview" >&2
