@@ -144,7 +144,13 @@ def check_time_series():
         same(got.GetPointData().GetArray("boundary"), want.GetPointData().GetArray("boundary"), f"step {k}")
         counts.append(int(vtk_to_numpy(got.GetPointData().GetArray("boundary")).sum()))
     assert len(set(counts)) == len(counts), counts  # the frames differ, so each step was its own
-    print(f"run.pvd: {len(times)} time steps {times}, boundary per step equals brink detect's ({counts})")
+    # The surface follows the step too: step 2's mesh is brink.reconstruct_surface of frame 2.
+    mesh = output(surface, times[2])
+    frame, _ = brink.read(os.path.join(work, "run_0002.vtu"))
+    want = brink.reconstruct_surface(frame, BUNNY_RHO)
+    assert vtk_to_numpy(mesh.GetPoints().GetData()).tobytes() == want.vertices.tobytes()
+    print(f"run.pvd: {len(times)} time steps {times}, boundary per step equals brink detect's ({counts}), "
+          f"the surface at step 2 frame 2's")
 
 
 check_bunny_surface(check_bunny_boundary())
