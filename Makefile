@@ -1,6 +1,7 @@
 # brink: `make run` installs what is missing, builds and runs the detector on the bundled frames;
 # `make test` builds and runs every test. Other targets: build, build-cli, minimal (every optional part
-# off), bench, bench-memory, datasets, format, clean, paraview-test (the ParaView plugin, docs/paraview.md).
+# off), bench, bench-memory, datasets, format, clean, paraview-test (the ParaView plugin in a private
+# ParaView, docs/paraview.md).
 BUILD ?= build
 JOBS ?= $(shell nproc)
 PYTHON := /usr/bin/python3
