@@ -1,6 +1,6 @@
 """Vertex normals and interpolated attributes on meshes: the values against a brute-force SPH sum
 (scipy's KD-tree), and every writer's arrays read back by VTK (vtkXMLPolyDataReader,
-vtkPolyDataReader), meshio and Open3D with their values and types; the CLI's --normals,
+vtkUnstructuredGridReader), meshio and Open3D with their values and types; the CLI's --normals,
 --interpolate-attributes and the .pvd of a .vtp series."""
 import os
 import subprocess
@@ -107,9 +107,11 @@ def vtk_arrays(reader, path):
 
 def check_vtk(path, mesh, reader, types):
     data, point_data, arrays = vtk_arrays(reader, path)
-    assert data.GetNumberOfPoints() == len(mesh.vertices) and data.GetNumberOfPolys() == len(mesh.triangles)
-    assert point_data.GetNormals() is not None and point_data.GetNormals().GetName() == "Normals"
-    np.testing.assert_array_equal(vtk_to_numpy(point_data.GetNormals()), mesh.normals)
+    assert data.GetNumberOfPoints() == len(mesh.vertices) and data.GetNumberOfCells() == len(mesh.triangles)
+    # .vtp: the active normals; legacy .vtk: the active vectors (meshio refuses a NORMALS section).
+    normals = point_data.GetNormals() if path.suffix == ".vtp" else point_data.GetVectors()
+    assert normals is not None and normals.GetName() == "Normals"
+    np.testing.assert_array_equal(vtk_to_numpy(normals), mesh.normals)
     for name, values in mesh.attributes.items():
         array = arrays[name]
         assert array.GetDataTypeAsString() == types[values.dtype], name
@@ -125,10 +127,10 @@ def test_writers_read_back(surface, tmp_path):
         brink.write_mesh(path, mesh)
     types = {np.dtype(np.float32): "float", np.dtype(np.float64): "double"}
     matrix["vtk vtp"] = check_vtk(vtp, mesh, vtk.vtkXMLPolyDataReader(), types)
-    matrix["vtk legacy"] = check_vtk(legacy, mesh, vtk.vtkPolyDataReader(), types)
+    matrix["vtk legacy"] = check_vtk(legacy, mesh, vtk.vtkUnstructuredGridReader(), types)
 
-    # meshio reads neither .vtp (of VTK's XML kinds only .vtu) nor legacy POLYDATA: the .ply it is.
-    for path in (ply,):
+    # meshio reads no .vtp (of VTK's XML kinds only .vtu); the legacy .vtk is a grid of triangles it reads.
+    for path in (ply, legacy):
         m = meshio.read(path)
         np.testing.assert_array_equal(m.points, mesh.vertices)
         np.testing.assert_array_equal(m.cells_dict["triangle"], mesh.triangles)

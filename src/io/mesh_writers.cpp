@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 #include "brink/error.hpp"
@@ -84,14 +85,15 @@ void write_ply(AtomicFile& out, const SurfaceMesh& mesh) {
   }
 }
 
-// POINT_DATA: the normals as NORMALS, the first one-component attribute as SCALARS and the first
-// three-component one as VECTORS (a reader keeps only the first of each kind unless told to read
-// all), every other attribute in one FIELD.
+// POINT_DATA: the normals as VECTORS "Normals" (meshio 5 refuses a NORMALS section and the whole file
+// with it; ParaView's Glyph orients by the active vectors), the first one-component attribute as
+// SCALARS and, without normals, the first three-component one as VECTORS (a reader keeps only the
+// first of each kind unless told to read all), every other attribute in one FIELD.
 void write_vtk_point_data(AtomicFile& out, const SurfaceMesh& mesh) {
   if (mesh.normals.empty() && mesh.attributes.empty()) return;
   out.append(fmt::format("POINT_DATA {}\n", mesh.vertex_count()));
   if (!mesh.normals.empty()) {
-    out.append("NORMALS Normals double\n");
+    out.append("VECTORS Normals double\n");
     append_doubles(out, mesh.normals.data(), mesh.normals.size(), ByteOrder::big);
     out.append("\n");
   }
@@ -100,7 +102,7 @@ void write_vtk_point_data(AtomicFile& out, const SurfaceMesh& mesh) {
   for (const MeshAttribute& a : mesh.attributes) {
     if (a.components == 1 && !scalars)
       scalars = &a;
-    else if (a.components == 3 && !vectors)
+    else if (a.components == 3 && !vectors && mesh.normals.empty())
       vectors = &a;
     else
       field.push_back(&a);
@@ -125,20 +127,29 @@ void write_vtk_point_data(AtomicFile& out, const SurfaceMesh& mesh) {
   }
 }
 
+// UNSTRUCTURED_GRID of triangle cells (VTK_TRIANGLE = 5), not POLYDATA: meshio reads no other legacy
+// data set (POLYDATA is refused as a whole), while VTK and ParaView read both.
 void write_vtk(AtomicFile& out, const SurfaceMesh& mesh) {
+  const std::size_t t = mesh.triangle_count();
+  if (t > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max() / 4))
+    throw InputError(fmt::format("{}: {} triangles are too many for legacy VTK's 32-bit cell arrays",
+                                 out.target().string(), t));
   out.append(
-      fmt::format("# vtk DataFile Version 3.0\nsurface written by brink\nBINARY\nDATASET POLYDATA\n"
+      fmt::format("# vtk DataFile Version 3.0\nsurface written by brink\nBINARY\nDATASET UNSTRUCTURED_GRID\n"
                   "POINTS {} double\n",
                   mesh.vertex_count()));
   append_doubles(out, mesh.vertices.data(), mesh.vertices.size(), ByteOrder::big);
-  out.append(fmt::format("\nPOLYGONS {} {}\n", mesh.triangle_count(), 4 * mesh.triangle_count()));
+  out.append(fmt::format("\nCELLS {} {}\n", t, 4 * t));
   std::vector<std::int32_t> cells;
-  cells.reserve(4 * mesh.triangle_count());
-  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+  cells.reserve(4 * t);
+  for (std::size_t i = 0; i < t; ++i) {
     cells.push_back(3);
-    for (int k = 0; k < 3; ++k) cells.push_back(static_cast<std::int32_t>(mesh.triangles[3 * t + k]));
+    for (int k = 0; k < 3; ++k) cells.push_back(static_cast<std::int32_t>(mesh.triangles[3 * i + k]));
   }
   append_int32(out, cells.data(), cells.size(), ByteOrder::big);
+  out.append(fmt::format("\nCELL_TYPES {}\n", t));
+  const std::vector<std::int32_t> types(t, 5);
+  append_int32(out, types.data(), types.size(), ByteOrder::big);
   out.append("\n");
   write_vtk_point_data(out, mesh);
 }

@@ -22,7 +22,8 @@ TEST(Reconstruct2dCli, ZalesakGivesOneClosedCurve) {
   EXPECT_NE(r.out.find("1 curve (0 holes)"), std::string::npos) << r.out;
   const std::string vtk = test::slurp(dir / "disk.vtk");
   EXPECT_EQ(vtk.rfind("# vtk DataFile Version", 0), 0u);
-  EXPECT_NE(vtk.find("LINES 1 "), std::string::npos);
+  EXPECT_NE(vtk.find("DATASET UNSTRUCTURED_GRID\n"), std::string::npos);  // what meshio reads
+  EXPECT_NE(vtk.find("CELL_TYPES "), std::string::npos);
 }
 
 TEST(Reconstruct2dCli, SequenceAsSvgAndVtp) {

@@ -5,8 +5,8 @@
 
 Writes a ball's surface as PLY, VTK, OBJ and STL with `brink reconstruct`, and the particles with
 normals with `brink detect --normals` (PLY and VTK); every reader must see the same closed mesh
-(each edge on two triangles) and unit normals at the boundary particles. meshio 7 reads no legacy
-VTK POLYDATA (the format brink writes, as ParaView and VTK read it), so .vtk goes through VTK only.
+(each edge on two triangles) and unit normals at the boundary particles. brink's mesh .vtk is an
+UNSTRUCTURED_GRID of triangles, the one legacy data set meshio, VTK and ParaView all read.
 """
 
 import os
@@ -31,13 +31,17 @@ def ball(path):
 
 
 def vtk_mesh(path):
-    reader = {".ply": vtk.vtkPLYReader, ".vtk": vtk.vtkPolyDataReader, ".obj": vtk.vtkOBJReader,
+    reader = {".ply": vtk.vtkPLYReader, ".vtk": vtk.vtkUnstructuredGridReader, ".obj": vtk.vtkOBJReader,
               ".stl": vtk.vtkSTLReader}[os.path.splitext(path)[1]]()
     reader.SetFileName(path)
     reader.Update()
-    poly = reader.GetOutput()
-    points = vtk_to_numpy(poly.GetPoints().GetData()).astype(float)
-    cells = vtk_to_numpy(poly.GetPolys().GetData()).reshape(-1, 4)
+    data = reader.GetOutput()
+    points = vtk_to_numpy(data.GetPoints().GetData()).astype(float)
+    if path.endswith(".vtk"):
+        assert (vtk_to_numpy(data.GetCellTypesArray()) == vtk.VTK_TRIANGLE).all(), path
+        cells = vtk_to_numpy(data.GetCells().GetData()).reshape(-1, 4)
+    else:
+        cells = vtk_to_numpy(data.GetPolys().GetData()).reshape(-1, 4)
     assert (cells[:, 0] == 3).all(), path
     return points, cells[:, 1:]
 
@@ -58,8 +62,6 @@ def check_meshes(brink, tmp):
         meshes[ext] = vtk_mesh(out)
         if ext != "stl":  # STL has no shared vertices: every reader welds them its own way
             assert edges_twice(meshes[ext][1]), ext + ": not closed as VTK reads it"
-        if ext == "vtk":
-            continue
         m = meshio.read(out)
         tri = m.cells_dict["triangle"]
         assert len(tri) == len(meshes[ext][1]), (ext, len(tri), len(meshes[ext][1]))
@@ -77,7 +79,7 @@ def check_meshes(brink, tmp):
     assert np.abs(stl_points[stl_tri] - ref_points[ref_tri]).max() < 1e-5
     r = np.linalg.norm(ref_points, axis=1)
     assert 3.2 < r.mean() < 4.2, r.mean()  # the outer lattice shell lies between 3 and 4 from the centre
-    print("meshes: %d triangles read alike by VTK (ply, vtk, obj, stl) and meshio (ply, obj, stl)"
+    print("meshes: %d triangles read alike by VTK and meshio (ply, vtk, obj, stl)"
           % len(ref_tri))
 
 
