@@ -31,8 +31,9 @@ struct ReadOptions {
   std::string format;
   // 0 takes the dimension from the file; 2 or 3 forces it. From the file means: text, 3 when the lines
   // have 3 or more columns; PLY, 3 when there is a z property (except a 2-D file brink wrote, whose
-  // z = 0 it marks in a header comment); VTK (legacy and XML), always 3 (its points are 3D); HDF5, npz,
-  // BGEO and raw3f, 2 when z is absent or all zero. Forcing 2 keeps a text third column or a PLY z as
+  // z = 0 it marks in a header comment); VTK XML, 3 (its points are 3D) except a 2-D .vtu/.vtp brink
+  // wrote, marked by a FieldData array brink_dimension = 2 (a .pvtu: by its pieces); legacy VTK,
+  // always 3; HDF5, npz, BGEO and raw3f, 2 when z is absent or all zero. Forcing 2 keeps a text third column or a PLY z as
   // an attribute, and ignores VTK, HDF5, npz, BGEO and raw3f z.
   int dim = 0;
   // HDF5 and npz PySPH dumps: the particle array to read (/particles/<array>/arrays/{x,y,z,...}).

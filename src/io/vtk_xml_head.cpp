@@ -121,6 +121,9 @@ XmlNext VtkXmlHead::start(const XmlTag& tag) {
     } else if (up == "FieldData" && stack_.size() == 4 && tag.attribute("Name") == "TimeValue") {
       time_value = data_array(tag);
       open_array_ = &*time_value;
+    } else if (up == "FieldData" && stack_.size() == 4 && tag.attribute("Name") == kVtkXmlDimension) {
+      dimension = data_array(tag);
+      open_array_ = &*dimension;
     }
   }
   return XmlNext::go_on;

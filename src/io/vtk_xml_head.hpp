@@ -18,6 +18,11 @@
 
 namespace brink::io {
 
+// The FieldData array by which brink marks a .vtu/.vtp of 2-D particles (its value 2): VTK points have
+// three coordinates, so without it a 2-D file reads back as 3-D with z = 0 (as a 2-D .ply would
+// without its header comment). A file without the array reads as before.
+inline constexpr std::string_view kVtkXmlDimension = "brink_dimension";
+
 struct DataArrayTag {
   std::string name;
   std::string type;
@@ -55,6 +60,7 @@ class VtkXmlHead {
   VtkXmlEncoding encoding;
   std::vector<PieceTag> pieces;
   std::optional<DataArrayTag> time_value;
+  std::optional<DataArrayTag> dimension;  // FieldData kVtkXmlDimension: brink's mark of 2-D data
 
  private:
   XmlNext start(const XmlTag& tag);

@@ -123,6 +123,8 @@ bool RawAppended::open() {
     point_data_.push_back(column(array, array.components, piece.points));
     if (!point_data_.back()) return false;
   }
+  // brink writes its 2-D mark as text in the head: one elsewhere is read whole.
+  if (head_->dimension && head_->dimension->place.format != "ascii") return false;
   // The time: inline text in the head, or one appended value.
   if (head_->time_value && head_->time_value->place.format == "appended") {
     time_ = column(*head_->time_value, 1, 1);

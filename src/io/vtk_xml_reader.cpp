@@ -1,6 +1,6 @@
 // VTK XML particle files: UnstructuredGrid (.vtu) and PolyData (.vtp). Each Piece's Points are the
 // positions and its PointData arrays the attributes (pieces are joined in file order); a FieldData
-// array "TimeValue" is the frame's time. Cells, verts and cell data are not decoded. expat parses the
+// array "TimeValue" is the frame's time, one "brink_dimension" = 2 marks brink's 2-D data. Cells, verts and cell data are not decoded. expat parses the
 // XML up to <AppendedData> (vtk_xml_head.cpp), whose raw bytes are then read by offset, so a large
 // appended file costs one pass over its short XML head.
 #include <cmath>
@@ -30,6 +30,7 @@ class XmlReader {
 
  private:
   ScalarType type_of(const DataArrayTag& array) const;
+  std::size_t file_dimension() const;
   void read_positions(const PieceTag& piece, std::vector<double>& coordinates) const;
   std::vector<std::byte> read_values(const PieceTag& piece, const DataArrayTag& array, ScalarType type) const;
   void read_point_data(const PieceTag& piece, bool first, std::vector<Attribute>& out) const;
@@ -39,12 +40,26 @@ class XmlReader {
   const VtkXmlHead& head_;
   const ReadOptions& options_;
   std::size_t first_point_;
+  std::size_t dim_ = 3;          // of the particles read
+  bool marked_2d_ = false;       // by brink's FieldData mark: z must be 0
 };
 
 ScalarType XmlReader::type_of(const DataArrayTag& array) const {
   const auto type = vtk_xml_type_from_name(array.type);
   if (!type) throw_input(path_, "{}: unsupported type \"{}\"", array.place.where, array.type);
   return *type;
+}
+
+// 2 for a file brink marked as 2-D (FieldData kVtkXmlDimension = 2), else 3 (VTK points are 3-D).
+std::size_t XmlReader::file_dimension() const {
+  if (!head_.dimension) return 3;
+  const DataArrayTag& mark = *head_.dimension;
+  const ScalarType type = type_of(mark);
+  const std::vector<std::byte> value = read_data_array(path_, head_.encoding, mark.place, type, 1);
+  const double d = scalar_to_double(type, value.data());
+  if (d != 2.0 && d != 3.0)
+    throw_input(path_, "{}: the dimension is {} (expected 2 or 3)", mark.place.where, d);
+  return static_cast<std::size_t>(d);
 }
 
 void XmlReader::read_positions(const PieceTag& piece, std::vector<double>& coordinates) const {
@@ -56,7 +71,7 @@ void XmlReader::read_positions(const PieceTag& piece, std::vector<double>& coord
   const ScalarType type = type_of(points);
   const std::vector<std::byte> raw =
       read_data_array(path_, head_.encoding, points.place, type, piece.points * 3);
-  const std::size_t dim = options_.dim == 2 ? 2 : 3;
+  const std::size_t dim = dim_;
   const std::size_t width = scalar_size(type);
   const std::size_t first = coordinates.size() / dim;
   resize_huge(coordinates, (first + piece.points) * dim);
@@ -66,6 +81,12 @@ void XmlReader::read_positions(const PieceTag& piece, std::vector<double>& coord
       if (!std::isfinite(value))
         throw_input(path_, "{}: point {}: {} is {}", points.place.where, first_point_ + i, "xyz"[a], value);
       coordinates[(first + i) * dim + a] = value;
+    }
+    if (marked_2d_) {
+      const double z = scalar_to_double(type, raw.data() + (3 * i + 2) * width);
+      if (z != 0.0)
+        throw_input(path_, "{}: point {}: z is {} in a file marked 2-D (FieldData {} = 2)", points.place.where,
+                    first_point_ + i, z, kVtkXmlDimension);
     }
   }
 }
@@ -140,7 +161,10 @@ ParticleData XmlReader::run(bool empty_ok) {
   if (head_.pieces.empty()) throw_input(path_, "no Piece element");
   check_declared_total();
   ParticleData data;
-  data.dim = options_.dim == 2 ? 2 : 3;
+  // Forced by options, else the file's mark; a 2-D file read as 3-D keeps its z = 0.
+  dim_ = options_.dim == 2 ? 2 : options_.dim == 3 ? 3 : file_dimension();
+  marked_2d_ = options_.dim == 0 && dim_ == 2;
+  data.dim = static_cast<int>(dim_);
   data.source = path_;
   std::vector<Attribute> attributes;
   for (std::size_t p = 0; p < head_.pieces.size(); ++p) {

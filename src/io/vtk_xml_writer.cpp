@@ -13,6 +13,7 @@
 #include "io/huge_pages.hpp"
 #include "io/io_error.hpp"
 #include "io/vtk_types.hpp"
+#include "io/vtk_xml_head.hpp"
 #include "validation/team.hpp"
 
 namespace brink::io {
@@ -218,11 +219,19 @@ void write_vtk_xml(AtomicFile& out, const WritePlan& plan, VtkXmlKind kind, bool
       "  <{}>\n",
       type, host_byte_order() == ByteOrder::little ? "LittleEndian" : "BigEndian",
       zlib ? " compressor=\"vtkZLibDataCompressor\"" : "", type);
-  if (data.time)
-    s += fmt::format(
-        "    <FieldData>\n      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
-        "format=\"ascii\">{}</DataArray>\n    </FieldData>\n",
-        *data.time);
+  if (data.time || data.dim == 2) {
+    s += "    <FieldData>\n";
+    if (data.time)
+      s += fmt::format(
+          "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
+          "format=\"ascii\">{}</DataArray>\n",
+          *data.time);
+    if (data.dim == 2)  // read back as 2-D (vtk_xml_head.hpp)
+      s += fmt::format(
+          "      <DataArray type=\"UInt8\" Name=\"{}\" NumberOfTuples=\"1\" format=\"ascii\">2</DataArray>\n",
+          kVtkXmlDimension);
+    s += "    </FieldData>\n";
+  }
   s += grid ? fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", n, n)
             : fmt::format(
                   "    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\" NumberOfLines=\"0\" "

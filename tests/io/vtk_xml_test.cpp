@@ -1,6 +1,7 @@
 // VTK XML pieces that VTK's Python writers do not make on demand (their tests are in
 // python/tests/test_vtk_xml.py): base64 runs padded one after another, several Pieces, InformationKey
-// children, and brink's own round trip with a keep mask and a time.
+// children, brink's own round trip with a keep mask and a time, and its 2-D mark (FieldData
+// brink_dimension) read back as 2-D from a .vtu, .vtp, .pvtu and a share of a file.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -9,6 +10,7 @@
 
 #include "io/base64.hpp"
 #include "io/io_test_support.hpp"
+#include "io/partial_read.hpp"
 
 namespace brink::io::test {
 namespace {
@@ -170,6 +172,78 @@ TEST(VtkXml, OtherDataSetsAndCompressorsAreNamed) {
                      {"image.vti", "line 1", "ImageData", "not supported"});
   write_file(dir / "lz4.vtu", "<VTKFile type=\"UnstructuredGrid\" compressor=\"vtkLZ4DataCompressor\"/>");
   expect_input_error([&] { read_particles(dir / "lz4.vtu"); }, {"lz4.vtu", "vtkLZ4DataCompressor", "zlib"});
+}
+
+ParticleData planar(std::size_t n) {
+  ParticleData data;
+  data.dim = 2;
+  for (std::size_t i = 0; i < n; ++i) {
+    data.coordinates.push_back(0.25 * static_cast<double>(i));
+    data.coordinates.push_back(-1.5 + static_cast<double>(i * i));
+  }
+  return data;
+}
+
+TEST(VtkXml, TwoDimensionalFilesAreMarkedAndReadBackAs2d) {
+  ScratchDir dir;
+  const ParticleData data = planar(5);
+  for (const char* name : {"flat.vtu", "flat.vtp"}) {
+    for (const bool compress : {false, true}) {
+      WriteOptions options;
+      options.compress = compress;
+      write_particles(dir / name, data, {}, options);
+      EXPECT_NE(read_file(dir / name).find("Name=\"brink_dimension\""), std::string::npos);
+      const ParticleData back = read_particles(dir / name);
+      EXPECT_EQ(back.dim, 2) << name;
+      EXPECT_EQ(back.coordinates, data.coordinates) << name;
+      // Forced 3-D: the file's points, z = 0.
+      const ParticleData three = read_particles(dir / name, dim_option(3));
+      ASSERT_EQ(three.dim, 3);
+      EXPECT_EQ(three.coordinates[3], data.coordinates[2]);
+      EXPECT_EQ(three.coordinates[5], 0.0);
+    }
+  }
+  // A 3-D frame carries no mark; a file without one (every file before it) reads as 3-D.
+  ParticleData solid;
+  solid.coordinates = {1, 2, 3, 4, 5, 6};
+  write_particles(dir / "solid.vtu", solid, {});
+  EXPECT_EQ(read_file(dir / "solid.vtu").find("brink_dimension"), std::string::npos);
+  EXPECT_EQ(read_particles(dir / "solid.vtu").dim, 3);
+}
+
+TEST(VtkXml, TwoDimensionalPiecesAndSharesReadAs2d) {
+  ScratchDir dir;
+  const ParticleData data = planar(6);
+  ParticleData first = data, second = data;
+  first.coordinates.resize(6);
+  second.coordinates.erase(second.coordinates.begin(), second.coordinates.begin() + 6);
+  const std::vector<std::filesystem::path> pieces = {dir / "p0.vtu", dir / "p1.vtu"};
+  write_particles(pieces[0], first, {});
+  write_particles(pieces[1], second, {});
+  write_pvtu_index(dir / "run.pvtu", pieces, piece_arrays(pieces[0], first, {}));
+  const ParticleData whole = read_particles(dir / "run.pvtu");
+  EXPECT_EQ(whole.dim, 2);
+  EXPECT_EQ(whole.coordinates, data.coordinates);
+  // A rank's share of a raw appended file keeps the mark.
+  write_particles(dir / "all.vtu", data, {});
+  ASSERT_EQ(vtk_xml_point_range_count(dir / "all.vtu", {}), std::optional<std::size_t>(6));
+  const ParticleData share = read_vtk_xml_point_range(dir / "all.vtu", 2, 5, {});
+  EXPECT_EQ(share.dim, 2);
+  EXPECT_EQ(share.coordinates, std::vector<double>(data.coordinates.begin() + 4, data.coordinates.begin() + 10));
+}
+
+TEST(VtkXml, AMarked2dFileWithAZOrABadDimensionIsRefused) {
+  ScratchDir dir;
+  const std::string head =
+      R"(<VTKFile type="PolyData" version="1.0"><PolyData><FieldData>
+<DataArray type="UInt8" Name="brink_dimension" NumberOfTuples="1" format="ascii">)";
+  const std::string piece = R"(</DataArray></FieldData><Piece NumberOfPoints="2">
+<Points><DataArray type="Float64" NumberOfComponents="3" format="ascii">0 0 0 1 1 )";
+  write_file(dir / "z.vtp", head + "2" + piece + "0.5</DataArray></Points></Piece></PolyData></VTKFile>\n");
+  expect_input_error([&] { read_particles(dir / "z.vtp"); }, {"z.vtp", "point 1", "z is 0.5", "marked 2-D"});
+  EXPECT_EQ(read_particles(dir / "z.vtp", dim_option(3)).coordinates[5], 0.5);  // forced: as any file
+  write_file(dir / "four.vtp", head + "4" + piece + "0</DataArray></Points></Piece></PolyData></VTKFile>\n");
+  expect_input_error([&] { read_particles(dir / "four.vtp"); }, {"four.vtp", "brink_dimension", "is 4"});
 }
 
 }  // namespace
