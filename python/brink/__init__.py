@@ -578,8 +578,8 @@ def write_mesh(path, mesh, triangles=None, format=None, normals=None, attributes
     """Writes a triangle mesh (a brink.Mesh, or vertices and triangles) with its vertex normals and
     attributes (a Mesh's own, or `normals` (V, 3) and `attributes` dict name -> (V,) or (V, k)): format
     None chooses by extension, .vtp (VTK XML PolyData: Normals as the active normals, every attribute),
-    .ply (binary; nx ny nz, attributes as properties a or a_0 ... a_k-1), .vtk (legacy POLYDATA; NORMALS,
-    SCALARS, VECTORS, FIELD), .obj (text, exact decimals; vn lines, no attributes) or .stl (binary,
+    .ply (binary; nx ny nz, attributes as properties a or a_0 ... a_k-1), .vtk (legacy UNSTRUCTURED_GRID of
+    triangles, which meshio reads too; Normals as VECTORS, SCALARS, VECTORS, FIELD), .obj (text, exact decimals; vn lines, no attributes) or .stl (binary,
     float32; neither). Written to a temporary name and renamed. Raises brink.InputError (ValueError)
     for an unknown format, a missing directory, a non-finite vertex (brink's readers refuse one), arrays
     of the wrong size or attributes for .obj/.stl,
@@ -633,8 +633,8 @@ def reconstruct_curves(points, rho, is_boundary=None, normals=None, method="hpr"
 
 
 def write_curves(path, curves, points=None, is_boundary=None):
-    """Writes a brink.Curves by extension: .vtk (legacy POLYDATA, one closed LINES cell per curve, cell
-    data area and hole), .vtp (VTK XML PolyData) or .svg (a quick look, drawn over `points` with the
+    """Writes a brink.Curves by extension: .vtk (legacy UNSTRUCTURED_GRID, one LINE cell per segment, cell
+    data curve, area and hole: what meshio reads too), .vtp (VTK XML PolyData) or .svg (a quick look, drawn over `points` with the
     boundary particles red when they are given). Written to a temporary name and renamed. Raises
     brink.InputError (ValueError) for another extension or a missing directory."""
     _brink.write_curves(path, curves, points, is_boundary)
