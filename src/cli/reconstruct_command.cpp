@@ -105,6 +105,10 @@ std::vector<fs::path> surface_paths(const ReconstructArgs& args, const std::vect
     reads.refuse_overwrite(out);
     io::refuse_special_target(out);  // as the writer would, but before any work
     check_vertex_data(args, out);
+    if (!args.output_dir.empty() && !args.output_format_given) {  // where a 2D frame's curves go
+      reads.refuse_overwrite(default_curve_output(out));
+      io::refuse_special_target(default_curve_output(out));
+    }
   }
   if (const fs::path pvd = collection(outputs); !pvd.empty()) {
     if (seen.count(fs::weakly_canonical(pvd)))
@@ -145,15 +149,18 @@ FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& inp
   const MethodOptions detector = args.common.options(method, surface.rho);
   std::size_t boundary = 0;
   if (data.dim == 2 && !colorfield) {  // curves, not a mesh
+    // --output-dir without --output-format: the default follows the data (curves: .vtk).
+    const fs::path curves =
+        args.output_dir.empty() || args.output_format_given ? output : default_curve_output(output);
     const std::string detail = naming_file(input, [&] {
       const MethodResult found = finder.run(data.coordinates, data.dim, detector);
       boundary = found.boundary_count;
       return fmt::format("{} boundary; detect {:.3f} s, ", found.boundary_count, found.seconds) +
              reconstruct_curves_2d(data, found.is_boundary, surface.rho, args.normal_h, surface.threads,
-                                   args.curve, output);
+                                   args.curve, curves);
     });
     show(fmt::format("{}: {} particles, {}; {:.3f} s -> {}", input, data.size(), detail, seconds_since(start),
-                     output.string()));
+                     curves.string()));
     warn_boundary_fraction(input, boundary, data.size(), surface.rho);
     return {data.size(), boundary};
   }
@@ -306,7 +313,7 @@ void register_reconstruct(CLI::App& app) {
       ->required();
   cmd->add_option(
       "-o,--output", args->output,
-      "Surface mesh: .vtp (VTK XML PolyData, for ParaView), .ply (binary), .vtk (legacy polydata), .obj or "
+      "Surface mesh: .vtp (VTK XML PolyData, for ParaView), .ply (binary), .vtk (legacy), .obj or "
       ".stl; with a {} placeholder, one per frame of a pattern input");
   cmd->add_option("--output-dir", args->output_dir,
                   "Directory for one surface per input (created if missing); with .vtp outputs also a .pvd "
@@ -317,7 +324,8 @@ void register_reconstruct(CLI::App& app) {
   for (const std::string& c : curves)
     if (std::find(either.begin(), either.end(), c) == either.end()) either.push_back(c);
   cmd->add_option("--output-format", args->output_format,
-                  fmt::format("With --output-dir: {}; for 2D data {}; with -o it must agree with the extension",
+                  fmt::format("With --output-dir: {}; for 2D data {} (without this option: vtk); with -o "
+                              "it must agree with the extension",
                               fmt::join(meshes, ", "), fmt::join(curves, ", ")))
       ->check(CLI::IsMember(either))
       ->capture_default_str()

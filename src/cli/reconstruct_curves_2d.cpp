@@ -68,6 +68,10 @@ bool is_curve_path(const std::filesystem::path& path) {
   return f && !f->curves_as.empty();
 }
 
+std::filesystem::path default_curve_output(const std::filesystem::path& mesh_output) {
+  return std::filesystem::path(mesh_output).replace_extension(".vtk");
+}
+
 std::string reconstruct_curves_2d(const io::ParticleData& data, std::span<const std::uint8_t> is_boundary,
                                   double rho, double normal_h, int threads, const CurveArgs& args,
                                   const std::filesystem::path& output) {

@@ -24,6 +24,11 @@ void add_curve_options(CLI::App* cmd, CurveArgs& args);
 // .vtk, .vtp and .svg take curves; .vtk takes meshes too.
 bool is_curve_path(const std::filesystem::path& path);
 
+// What a 2D frame writes under --output-dir without --output-format: `mesh_output` (the 3D
+// default's name) as a legacy .vtk, the one curve format that VTK, ParaView and meshio all read
+// (meshio reads no .vtp; ParaView groups numbered .vtk files into a time series itself).
+std::filesystem::path default_curve_output(const std::filesystem::path& mesh_output);
+
 // Normals, curves and the curve file of one 2D frame whose boundary is known. Returns the summary's
 // middle part ("B boundary; normals ... s, curves ... s; C curves, ..."). Throws InputError when the
 // output's extension takes no curves.

@@ -42,6 +42,34 @@ TEST(Reconstruct2dCli, SequenceAsSvgAndVtp) {
   }
 }
 
+// Without --output-format the default follows the data: 2D frames give .vtk curves (the 3D default,
+// .ply, holds no curves), and an input of that name is never written over.
+TEST(Reconstruct2dCli, OutputDirWithoutAFormatWritesVtkCurves) {
+  test::Scratch dir;
+  const test::Run r = dir.brink("reconstruct '" + kZalesak + "' '" + kVortex +
+                                "' --output-dir curves --rho 0.02 --threads 2 --curve-kernel 1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* name : {"curves/zalesak_turn1.vtk", "curves/sandim_vortex_frame100.vtk"}) {
+    const std::string vtk = test::slurp(dir / name);
+    EXPECT_NE(vtk.find("DATASET UNSTRUCTURED_GRID\n"), std::string::npos) << name;
+    EXPECT_NE(r.out.find("-> " + std::string(name)), std::string::npos) << r.out;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "curves/zalesak_turn1.ply"));
+
+  std::filesystem::copy_file(kZalesak, dir / "disk.xyz");
+  const test::Run again = dir.brink("reconstruct disk.xyz --output-dir . --rho 0.02");  // fine: disk.vtk
+  ASSERT_EQ(again.code, 0) << again.err;
+  std::filesystem::rename(dir / "disk.xyz", dir / "disk.txt");
+  std::filesystem::rename(dir / "disk.vtk", dir / "disk.vtk.bak");
+  test::Run converted = dir.brink("detect disk.txt -o disk.vtk --rho 0.02 -q");
+  ASSERT_EQ(converted.code, 0) << converted.err;
+  const std::string before = test::slurp(dir / "disk.vtk");
+  const test::Run over = dir.brink("reconstruct disk.vtk --output-dir . --rho 0.02");
+  EXPECT_EQ(over.code, 1);
+  EXPECT_NE(over.err.find("disk.vtk"), std::string::npos) << over.err;
+  EXPECT_EQ(test::slurp(dir / "disk.vtk"), before);
+}
+
 TEST(Reconstruct2dCli, PaperFieldThroughTheCentres) {
   test::Scratch dir;
   const test::Run r =
