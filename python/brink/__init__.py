@@ -362,10 +362,12 @@ def write(path, points, labels=None, attributes=None, format=None, keep=None, co
             uint8), written in its own type where the format allows; a label of the same name wins.
         format: "" or None chooses by extension: .txt .out -> "text" (one line per particle with the
             label values only, the authors' .out format; needs a label), .xyz -> "xyz" ("x y z" and
-            the labels, z = 0 for 2-D points), .ply -> "ply" (binary; z = 0 for 2-D points), .vtk ->
-            "vtk" (legacy binary UNSTRUCTURED_GRID), .vtu -> "vtu", .vtp -> "vtp" (VTK XML, raw appended
-            arrays; the ones to open in ParaView), .bgeo / .bgeo.gz -> "bgeo" / "bgeo.gz" (classic BGEO,
-            32-bit values, labels as int attributes). ParaView's PLY reader drops labels.
+            the labels, z = 0 for 2-D points; ParaView opens .xyz as PLOT3D), .ply -> "ply" (binary;
+            z = 0 for 2-D points), .vtk -> "vtk" (legacy binary UNSTRUCTURED_GRID), .vtu -> "vtu", .vtp
+            -> "vtp" (VTK XML, raw appended arrays, 2-D points marked so brink reads them back as 2-D;
+            the ones to open in ParaView), .bgeo / .bgeo.gz -> "bgeo" / "bgeo.gz" (classic BGEO,
+            32-bit values, labels as int attributes). ParaView's PLY reader drops labels, and a .ply
+            point cloud has no cells: only ParaView's Point Gaussian representation shows it.
         keep: optional (N,) flags; only the particles whose flag is set are written.
         compress: .vtu/.vtp only, zlib-compress the arrays.
         time: .vtu/.vtp/.vtk only, the frame's time, stored as FieldData TimeValue.
