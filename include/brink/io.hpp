@@ -33,8 +33,8 @@ struct ReadOptions {
   // have 3 or more columns; PLY, 3 when there is a z property (except a 2-D file brink wrote, whose
   // z = 0 it marks in a header comment); VTK XML, 3 (its points are 3D) except a 2-D .vtu/.vtp brink
   // wrote, marked by a FieldData array brink_dimension = 2 (a .pvtu: by its pieces); legacy VTK,
-  // always 3; HDF5, npz, BGEO and raw3f, 2 when z is absent or all zero. Forcing 2 keeps a text third column or a PLY z as
-  // an attribute, and ignores VTK, HDF5, npz, BGEO and raw3f z.
+  // always 3; HDF5, npz, BGEO and raw3f, 2 when z is absent or all zero. Forcing 2 keeps a text third column
+  // or a PLY z as an attribute, and ignores VTK, HDF5, npz, BGEO and raw3f z.
   int dim = 0;
   // HDF5 and npz PySPH dumps: the particle array to read (/particles/<array>/arrays/{x,y,z,...}).
   std::string array = "fluid";

@@ -202,10 +202,11 @@ void register_detect(CLI::App& app) {
   cmd->add_option(
       "-o,--output", args->output,
       "Output file: .txt/.out (one 0/1 per line), .xyz (x y z and 0/1; z = 0 in 2D; ParaView opens .xyz as "
-      "PLOT3D), .ply, .vtk, .vtu, .vtp, .bgeo or .bgeo.gz (every input attribute + 'boundary'; for ParaView use "
-      ".vtu or .vtk: a .ply point cloud has no cells, so only its Point Gaussian representation shows it, and "
-      "its PLY reader drops 'boundary', see --label-colours), .pvtu (an index over .vtu pieces OUT/OUT_<rank>_g<N>.vtu, one per "
-      "MPI rank, with 'input_index'); with a {} placeholder, one per frame of a pattern input");
+      "PLOT3D), .ply, .vtk, .vtu, .vtp, .bgeo or .bgeo.gz (every input attribute + 'boundary'; for ParaView "
+      "use .vtu or .vtk: a .ply point cloud has no cells, so only its Point Gaussian representation shows "
+      "it, and its PLY reader drops 'boundary', see --label-colours), .pvtu (an index over .vtu pieces "
+      "OUT/OUT_<rank>_g<N>.vtu, one per MPI rank, with 'input_index'); with a {} placeholder, one per frame "
+      "of a pattern input");
   cmd->add_option(
       "--output-dir", args->output_dir,
       "Directory for one output per input (created if missing); with .vtu/.vtp outputs also a .pvd "

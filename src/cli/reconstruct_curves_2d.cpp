@@ -70,7 +70,8 @@ bool is_curve_path(const std::filesystem::path& path) {
 
 std::filesystem::path default_curve_output(const std::filesystem::path& mesh_output) {
   for (const io::FileFormat& f : io::file_formats())
-    if (f.curves_as == "vtk") return std::filesystem::path(mesh_output).replace_extension(std::string(f.extension));
+    if (f.curves_as == "vtk")
+      return std::filesystem::path(mesh_output).replace_extension(std::string(f.extension));
   return mesh_output;  // not reached: the table has the legacy .vtk row
 }
 

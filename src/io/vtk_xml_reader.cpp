@@ -1,8 +1,8 @@
 // VTK XML particle files: UnstructuredGrid (.vtu) and PolyData (.vtp). Each Piece's Points are the
 // positions and its PointData arrays the attributes (pieces are joined in file order); a FieldData
-// array "TimeValue" is the frame's time, one "brink_dimension" = 2 marks brink's 2-D data. Cells, verts and cell data are not decoded. expat parses the
-// XML up to <AppendedData> (vtk_xml_head.cpp), whose raw bytes are then read by offset, so a large
-// appended file costs one pass over its short XML head.
+// array "TimeValue" is the frame's time, one "brink_dimension" = 2 marks brink's 2-D data. Cells, verts and
+// cell data are not decoded. expat parses the XML up to <AppendedData> (vtk_xml_head.cpp), whose raw bytes
+// are then read by offset, so a large appended file costs one pass over its short XML head.
 #include <cmath>
 #include <string>
 #include <vector>
@@ -40,8 +40,8 @@ class XmlReader {
   const VtkXmlHead& head_;
   const ReadOptions& options_;
   std::size_t first_point_;
-  std::size_t dim_ = 3;          // of the particles read
-  bool marked_2d_ = false;       // by brink's FieldData mark: z must be 0
+  std::size_t dim_ = 3;     // of the particles read
+  bool marked_2d_ = false;  // by brink's FieldData mark: z must be 0
 };
 
 ScalarType XmlReader::type_of(const DataArrayTag& array) const {
@@ -85,8 +85,8 @@ void XmlReader::read_positions(const PieceTag& piece, std::vector<double>& coord
     if (marked_2d_) {
       const double z = scalar_to_double(type, raw.data() + (3 * i + 2) * width);
       if (z != 0.0)
-        throw_input(path_, "{}: point {}: z is {} in a file marked 2-D (FieldData {} = 2)", points.place.where,
-                    first_point_ + i, z, kVtkXmlDimension);
+        throw_input(path_, "{}: point {}: z is {} in a file marked 2-D (FieldData {} = 2)",
+                    points.place.where, first_point_ + i, z, kVtkXmlDimension);
     }
   }
 }

@@ -229,7 +229,8 @@ TEST(VtkXml, TwoDimensionalPiecesAndSharesReadAs2d) {
   ASSERT_EQ(vtk_xml_point_range_count(dir / "all.vtu", {}), std::optional<std::size_t>(6));
   const ParticleData share = read_vtk_xml_point_range(dir / "all.vtu", 2, 5, {});
   EXPECT_EQ(share.dim, 2);
-  EXPECT_EQ(share.coordinates, std::vector<double>(data.coordinates.begin() + 4, data.coordinates.begin() + 10));
+  EXPECT_EQ(share.coordinates,
+            std::vector<double>(data.coordinates.begin() + 4, data.coordinates.begin() + 10));
 }
 
 TEST(VtkXml, AMarked2dFileWithAZOrABadDimensionIsRefused) {
