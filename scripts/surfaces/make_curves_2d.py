@@ -110,17 +110,18 @@ def bench_block(build):
 def read_curves(path):
     import vtk
     from vtk.util.numpy_support import vtk_to_numpy
-    reader = vtk.vtkPolyDataReader()
+    reader = vtk.vtkUnstructuredGridReader()  # one LINE cell per segment, cell data 'curve' says whose
     reader.SetFileName(path)
+    reader.ReadAllFieldsOn()
     reader.Update()
     data = reader.GetOutput()
     points = vtk_to_numpy(data.GetPoints().GetData())[:, :2]
-    lines, ids = data.GetLines(), vtk.vtkIdList()
-    lines.InitTraversal()
-    curves = []
-    while lines.GetNextCell(ids):
-        curves.append(points[[ids.GetId(k) for k in range(ids.GetNumberOfIds())]])
-    return curves
+    owner = vtk_to_numpy(data.GetCellData().GetArray("curve"))
+    ids, curves = vtk.vtkIdList(), {}
+    for c in range(data.GetNumberOfCells()):
+        data.GetCellPoints(c, ids)
+        curves.setdefault(int(owner[c]), []).append(ids.GetId(0))
+    return [points[first + [first[0]]] for first in curves.values()]  # each closed by its first point
 
 
 def particles(path, name):

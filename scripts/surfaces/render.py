@@ -11,9 +11,14 @@ import vtk
 
 def read(path):
     reader = {".ply": vtk.vtkPLYReader, ".obj": vtk.vtkOBJReader, ".stl": vtk.vtkSTLReader,
-              ".vtk": vtk.vtkPolyDataReader}[os.path.splitext(path)[1]]()
+              ".vtk": vtk.vtkUnstructuredGridReader}[os.path.splitext(path)[1]]()
     reader.SetFileName(path)
     reader.Update()
+    if path.endswith(".vtk"):  # brink's mesh .vtk is a grid of triangles: as polydata for the filters
+        surface = vtk.vtkGeometryFilter()
+        surface.SetInputConnection(reader.GetOutputPort())
+        surface.Update()
+        return surface.GetOutput()
     return reader.GetOutput()
 
 
