@@ -5,6 +5,7 @@
     xvfb-run pvpython scripts/reader_matrix.py --reader paraview                  # ParaView's own readers
     scripts/reader_matrix.py --docs ROWS.jsonl ...    # merge rows into docs/reader_matrix.json, write
     scripts/reader_matrix.py --docs --check           #   docs/readers.md; --check: exit 1 if stale
+    ... --reader paraview --check-docs                # exit 1 if a cell the docs mark ✓ is not (CI)
 
 It writes, on the bundled frames (data/), the particle outputs of `brink detect` (the bunny with an
 input attribute of every numeric type, a float32 vector, the boundary flags and --normals where the
@@ -579,6 +580,19 @@ def docs(paths, check_only):
     return 0
 
 
+def broken_cells(rows):
+    """The cells docs/reader_matrix.json marks ✓ for the readers of `rows` that `rows` do not."""
+    fresh = {(row["reader"], row["format"]): row for row in rows}
+    readers = {row["reader"] for row in rows}
+    broken = []
+    for row in json.loads(DOCS_JSON.read_text(encoding="utf-8")):
+        if row["reader"] in readers and row["status"] == "✓":
+            now = fresh.get((row["reader"], row["format"]))
+            if now is None or now["status"] != "✓":
+                broken.append(f"{row['reader']} / {row['format']}: {now['why'] if now else 'no longer written'}")
+    return broken
+
+
 def written_files(work):
     """Writes the outputs with this interpreter's brink, or with BRINK_PYTHON's where it has none."""
     try:
@@ -600,6 +614,8 @@ def main(argv):
     parser.add_argument("--docs", nargs="*", metavar="ROWS.jsonl",
                         help="merge these rows into docs/reader_matrix.json and write docs/readers.md")
     parser.add_argument("--check", action="store_true", help="with --docs: exit 1 when docs/readers.md is stale")
+    parser.add_argument("--check-docs", action="store_true",
+                        help="with --reader: exit 1 naming each cell docs/readers.md marks ✓ that is not")
     args = parser.parse_args(argv)
     if args.write_only:
         write_all(args.write_only)
@@ -612,10 +628,15 @@ def main(argv):
         work = pathlib.Path(args.work or scratch)
         work.mkdir(parents=True, exist_ok=True)
         written = written_files(work)
+        rows = []
         for reader in args.reader:
             for entry in matrix_rows(reader, written):
                 print(json.dumps(entry, ensure_ascii=False), flush=True)
-    return 0
+                rows.append(entry)
+    broken = broken_cells(rows) if args.check_docs else []
+    for cell in broken:
+        print(f"reader_matrix: docs/readers.md says ✓, but {cell}", file=sys.stderr)
+    return 1 if broken else 0
 
 
 if __name__ == "__main__":

@@ -148,7 +148,8 @@ def test_writers_read_back(surface, tmp_path):
             np.testing.assert_array_equal(data.pop("Normals"), mesh.normals)
             for name, values in mesh.attributes.items():
                 got = data.pop(name)
-                assert got.dtype == values.dtype, (path.suffix, name)
+                # legacy .vtk is big-endian: meshio keeps the file's byte order
+                assert got.dtype.newbyteorder("=") == values.dtype, (path.suffix, name)
                 np.testing.assert_array_equal(got.reshape(values.shape), values, err_msg=name)
         assert not data, data  # nothing else
         matrix[f"meshio {path.suffix}"] = sorted(m.point_data)

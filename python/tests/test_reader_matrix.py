@@ -41,11 +41,7 @@ def test_every_cell_the_docs_mark_read_still_reads(fresh):
     documented = json.loads((SOURCE_DIR / "docs" / "reader_matrix.json").read_text(encoding="utf-8"))
     promised = [row for row in documented if row["reader"] in READERS and row["status"] == "✓"]
     assert len(promised) >= 18, "docs/reader_matrix.json promises fewer cells than it did (18)"
-    broken = []
-    for row in promised:
-        now = fresh.get((row["reader"], row["format"]))
-        if now is None or now["status"] != "✓":
-            broken.append(f"{row['reader']} / {row['format']}: {now['why'] if now else 'no longer written'}")
+    broken = matrix_module().broken_cells(list(fresh.values()))
     assert not broken, "docs/readers.md says ✓, but:\n" + "\n".join(broken)
     # The legacy .vtk outputs are the ones meshio, VTK and ParaView all read (issue 24): pinned here.
     for form in ("particles .vtk", "mesh .vtk", "curves .vtk", matrix_module().SECTIONS):

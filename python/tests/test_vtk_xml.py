@@ -345,3 +345,23 @@ def test_broken_files_exit_1_naming_file_and_place(cli, tmp_path, particles):
         assert not out.exists(), name
         with pytest.raises(brink.InputError):
             brink.read(path)
+
+
+def test_a_2d_vtu_reads_back_as_2d_and_gives_curves(cli, tmp_path, frames):
+    """brink marks its 2D .vtu/.vtp (FieldData brink_dimension = 2), as its 2D .ply's header comment:
+    read back without --dim they are 2D, so reconstruct draws curves; an unmarked file stays 3D."""
+    source, points, rho = frames["dam_break_2d"]
+    for ext in ("vtu", "vtp"):
+        code, _, err = run_cli(cli, "detect", source, "-o", tmp_path / f"d.{ext}", "--rho", repr(rho), "-q")
+        assert code == 0, err
+        back, attributes = brink.read(tmp_path / f"d.{ext}")
+        np.testing.assert_array_equal(back, points)
+        np.testing.assert_array_equal(attributes["boundary"], brink.detect(points, rho).astype(np.uint8))
+        code, out, err = run_cli(cli, "reconstruct", tmp_path / f"d.{ext}", "-o", tmp_path / f"c_{ext}.svg",
+                                 "--rho", repr(rho))
+        assert code == 0 and "curve" in out, err
+    # VTK sees the mark as field data and the points at z = 0; without it the same points are 3D.
+    data, _, _ = read_with_vtk(tmp_path / "d.vtu")
+    assert data.GetFieldData().GetArray("brink_dimension").GetValue(0) == 2
+    brink.write(tmp_path / "solid.vtu", np.column_stack([points, np.zeros(len(points))]))
+    assert brink.read(tmp_path / "solid.vtu").points.shape == (len(points), 3)
