@@ -607,6 +607,8 @@ def written_files(work):
 
 
 def main(argv):
+    for stream in (sys.stdout, sys.stderr):  # ✓ and — whatever the locale (CTest's is ASCII)
+        stream.reconfigure(encoding="utf-8")
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--reader", nargs="+", choices=READERS)
     parser.add_argument("--work", help="folder for the files (default: a temporary one)")

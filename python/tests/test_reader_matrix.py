@@ -31,7 +31,7 @@ def fresh(cli, tmp_path_factory):
     work = tmp_path_factory.mktemp("reader_matrix")
     env = {**os.environ, "BRINK_CLI": cli, "OMP_WAIT_POLICY": "PASSIVE", "OMP_NUM_THREADS": "2"}
     result = subprocess.run([sys.executable, str(SCRIPT), "--reader", *READERS, "--work", str(work)],
-                            capture_output=True, text=True, env=env)
+                            capture_output=True, text=True, encoding="utf-8", env=env)
     assert result.returncode == 0, result.stderr
     rows = [json.loads(line) for line in result.stdout.splitlines()]
     return {(row["reader"], row["format"]): row for row in rows}
@@ -50,7 +50,8 @@ def test_every_cell_the_docs_mark_read_still_reads(fresh):
 
 
 def test_docs_table_is_the_json():
-    result = subprocess.run([sys.executable, str(SCRIPT), "--docs", "--check"], capture_output=True, text=True)
+    result = subprocess.run([sys.executable, str(SCRIPT), "--docs", "--check"], capture_output=True, text=True,
+                            encoding="utf-8")
     assert result.returncode == 0, result.stdout + result.stderr
 
 
