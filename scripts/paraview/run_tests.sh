@@ -80,4 +80,8 @@ env -u PYTHONPATH PV_PLUGIN_PATH="$work/install/share/brink/paraview" timeout 30
 grep -q "^gui: 50 points, brink from $work/install" "$work/gui.txt" 2>/dev/null \
   || { cat "$log" >&2; echo "paraview-test: FAILED (the GUI did not run the plugin)" >&2; exit 1; }
 cat "$work/gui.txt"
+# The reader matrix's ParaView column (docs/readers.md): every brink output read back by ParaView's
+# readers, with the cells the docs mark as read checked.
+PYTHONPATH="$build/python" BRINK_CLI="$brink" "$prefix/bin/pvpython" scripts/reader_matrix.py --reader paraview \
+  --check-docs || { echo "paraview-test: FAILED (the reader matrix's ParaView column)" >&2; exit 1; }
 echo "paraview-test: all passed"
