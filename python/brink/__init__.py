@@ -363,10 +363,12 @@ def write(path, points, labels=None, attributes=None, format=None, keep=None, co
             uint8), written in its own type where the format allows; a label of the same name wins.
         format: "" or None chooses by extension: .txt .out -> "text" (one line per particle with the
             label values only, the authors' .out format; needs a label), .xyz -> "xyz" ("x y z" and
-            the labels, z = 0 for 2-D points), .ply -> "ply" (binary; z = 0 for 2-D points), .vtk ->
-            "vtk" (legacy binary UNSTRUCTURED_GRID), .vtu -> "vtu", .vtp -> "vtp" (VTK XML, raw appended
-            arrays; the ones to open in ParaView), .bgeo / .bgeo.gz -> "bgeo" / "bgeo.gz" (classic BGEO,
-            32-bit values, labels as int attributes). ParaView's PLY reader drops labels.
+            the labels, z = 0 for 2-D points; ParaView opens .xyz as PLOT3D), .ply -> "ply" (binary;
+            z = 0 for 2-D points), .vtk -> "vtk" (legacy binary UNSTRUCTURED_GRID), .vtu -> "vtu", .vtp
+            -> "vtp" (VTK XML, raw appended arrays, 2-D points marked so brink reads them back as 2-D;
+            the ones to open in ParaView), .bgeo / .bgeo.gz -> "bgeo" / "bgeo.gz" (classic BGEO,
+            32-bit values, labels as int attributes). ParaView's PLY reader drops labels, and a .ply
+            point cloud has no cells: only ParaView's Point Gaussian representation shows it.
         keep: optional (N,) flags; only the particles whose flag is set are written.
         compress: .vtu/.vtp only, zlib-compress the arrays.
         time: .vtu/.vtp/.vtk only, the frame's time, stored as FieldData TimeValue.
@@ -621,8 +623,8 @@ def write_mesh(path, mesh, triangles=None, format=None, normals=None, attributes
     """Writes a triangle mesh (a brink.Mesh, or vertices and triangles) with its vertex normals and
     attributes (a Mesh's own, or `normals` (V, 3) and `attributes` dict name -> (V,) or (V, k)): format
     None chooses by extension, .vtp (VTK XML PolyData: Normals as the active normals, every attribute),
-    .ply (binary; nx ny nz, attributes as properties a or a_0 ... a_k-1), .vtk (legacy POLYDATA; NORMALS,
-    SCALARS, VECTORS, FIELD), .obj (text, exact decimals; vn lines, no attributes) or .stl (binary,
+    .ply (binary; nx ny nz, attributes as properties a or a_0 ... a_k-1), .vtk (legacy UNSTRUCTURED_GRID of
+    triangles, which meshio reads too; Normals as VECTORS, SCALARS, VECTORS, FIELD), .obj (text, exact decimals; vn lines, no attributes) or .stl (binary,
     float32; neither). Written to a temporary name and renamed. Raises brink.InputError (ValueError)
     for an unknown format, a missing directory, a non-finite vertex (brink's readers refuse one), arrays
     of the wrong size or attributes for .obj/.stl,
@@ -666,8 +668,8 @@ OPTIONS2
 
 
 def write_curves(path, curves, points=None, is_boundary=None):
-    """Writes a brink.Curves by extension: .vtk (legacy POLYDATA, one closed LINES cell per curve, cell
-    data area and hole), .vtp (VTK XML PolyData) or .svg (a quick look, drawn over `points` with the
+    """Writes a brink.Curves by extension: .vtk (legacy UNSTRUCTURED_GRID, one LINE cell per segment, cell
+    data curve, area and hole: what meshio reads too), .vtp (VTK XML PolyData) or .svg (a quick look, drawn over `points` with the
     boundary particles red when they are given). Written to a temporary name and renamed. Raises
     brink.InputError (ValueError) for another extension or a missing directory."""
     _brink.write_curves(path, curves, points, is_boundary)

@@ -70,6 +70,15 @@ bool is_curve_path(const fs::path& path) {
   return f && !f->curves_as.empty();
 }
 
+// What a 2D frame writes under --output-dir without --output-format: `mesh_output` (the 3D
+// default's name) as a legacy .vtk, the one curve format that VTK, ParaView and meshio all read
+// (meshio reads no .vtp; ParaView groups numbered .vtk files into a time series itself).
+fs::path default_curve_output(const fs::path& mesh_output) {
+  for (const io::FileFormat& f : io::file_formats())
+    if (f.curves_as == "vtk") return fs::path(mesh_output).replace_extension(std::string(f.extension));
+  return mesh_output;  // not reached: the table has the legacy .vtk row
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
@@ -110,6 +119,10 @@ std::vector<fs::path> surface_paths(const ReconstructArgs& args, const std::vect
     reads.refuse_overwrite(out);
     io::refuse_special_target(out);  // as the writer would, but before any work
     check_vertex_data(args, out);
+    if (!args.output_dir.empty() && !args.output_format_given) {  // where a 2D frame's curves go
+      reads.refuse_overwrite(default_curve_output(out));
+      io::refuse_special_target(default_curve_output(out));
+    }
   }
   if (const fs::path pvd = collection(outputs); !pvd.empty()) {
     if (seen.count(fs::weakly_canonical(pvd)))
@@ -179,10 +192,14 @@ FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& inp
   ReconstructOptions options = reconstruct_options(args.flags, rho, args.common.threads, args.common.options(method, rho));
   const io::NamedAttributes attributes = naming_file(input, [&] { return io::particle_attributes(data, args.attributes); });
   options.attributes = attributes.attributes;
-  if (data.dim == 2 && !is_curve_path(output))
-    throw InputError(fmt::format("{}: 2D data gives curves: write {} (not '{}')", output.string(),
+  // --output-dir without --output-format: the default follows the data (curves: .vtk).
+  const fs::path written = data.dim == 2 && !args.output_dir.empty() && !args.output_format_given
+                               ? default_curve_output(output)
+                               : output;
+  if (data.dim == 2 && !is_curve_path(written))
+    throw InputError(fmt::format("{}: 2D data gives curves: write {} (not '{}')", written.string(),
                                  io::extensions_for(&io::FileFormat::curves_as, ", "),
-                                 output.extension().string()));
+                                 written.extension().string()));
   const Reconstruction r = naming_file(input, [&] {
     try {
       return reconstruct(data.coordinates, data.dim, options, &finder);
@@ -192,8 +209,8 @@ FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& inp
   });
   std::string detail;
   if (data.dim == 2) {
-    write_curves(r.curves, output, {.coordinates = data.coordinates, .is_boundary = r.detection->is_boundary});
-    detail = curves_summary(args, r) + fmt::format("; {:.3f} s -> {}", seconds_since(start), output.string());
+    write_curves(r.curves, written, {.coordinates = data.coordinates, .is_boundary = r.detection->is_boundary});
+    detail = curves_summary(args, r) + fmt::format("; {:.3f} s -> {}", seconds_since(start), written.string());
   } else {
     io::write_mesh(output, r.mesh);
     const MeshTopology t = inspect_mesh(r.mesh, {.self_intersections = args.check_mesh});
@@ -293,7 +310,7 @@ void register_reconstruct(CLI::App& app) {
       ->required();
   cmd->add_option(
       "-o,--output", args->output,
-      "Surface mesh: .vtp (VTK XML PolyData, for ParaView), .ply (binary), .vtk (legacy polydata), .obj or "
+      "Surface mesh: .vtp (VTK XML PolyData, for ParaView), .ply (binary), .vtk (legacy), .obj or "
       ".stl; with a {} placeholder, one per frame of a pattern input");
   cmd->add_option("--output-dir", args->output_dir,
                   "Directory for one surface per input (created if missing); with .vtp outputs also a .pvd "
@@ -304,7 +321,8 @@ void register_reconstruct(CLI::App& app) {
   for (const std::string& c : curves)
     if (std::find(either.begin(), either.end(), c) == either.end()) either.push_back(c);
   cmd->add_option("--output-format", args->output_format,
-                  fmt::format("With --output-dir: {}; for 2D data {}; with -o it must agree with the extension",
+                  fmt::format("With --output-dir: {}; for 2D data {} (without this option: vtk); with -o "
+                              "it must agree with the extension",
                               fmt::join(meshes, ", "), fmt::join(curves, ", ")))
       ->check(CLI::IsMember(either))
       ->capture_default_str()
