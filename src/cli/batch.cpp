@@ -8,6 +8,7 @@
 #include <new>
 
 #include "brink/error.hpp"
+#include "cli/json_summary.hpp"
 
 namespace brink::cli {
 
@@ -47,6 +48,10 @@ void Batch::add_done(const FrameTally& tally, double seconds) {
 }
 
 void Batch::add_failed(const std::string& input, const std::string& message, double seconds) {
+  if (json_) {
+    fmt::print("{}\n", error_json(input, message));
+    std::fflush(stdout);
+  }
   std::fputs(fmt::format("brink: error: {} (--keep-going: next frame)\n", message).c_str(), stderr);
   std::fflush(stderr);
   failed_.push_back(input);
@@ -59,7 +64,13 @@ void Batch::run(const std::string& input, const std::function<FrameTally()>& wor
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   auto failed = [&](const std::string& what) {
-    if (!keep_going_) throw;  // inside the catch handlers below: the error as it was
+    if (!keep_going_) {
+      if (json_) {
+        fmt::print("{}\n", error_json(input, what));
+        std::fflush(stdout);
+      }
+      throw;  // inside the catch handlers below: the error as it was
+    }
     add_failed(input, what, seconds());
   };
   try {
@@ -75,7 +86,10 @@ void Batch::run(const std::string& input, const std::function<FrameTally()>& wor
 }
 
 void Batch::finish() const {
-  if (frames_ > 1) {
+  if (json_) {
+    fmt::print("{}\n", total_json(done_, failed_.size(), total_.particles, total_.boundary, seconds_));
+    std::fflush(stdout);
+  } else if (frames_ > 1) {
     fmt::print("total: {} frame{}, {} particles, {} boundary, {:.3f} s{}\n", done_, done_ == 1 ? "" : "s",
                total_.particles, total_.boundary, seconds_,
                failed_.empty() ? "" : fmt::format(", {} failed", failed_.size()));

@@ -28,9 +28,13 @@ class Batch {
  public:
   Batch(std::size_t frames, bool keep_going) : frames_(frames), keep_going_(keep_going) {}
   bool keep_going() const { return keep_going_; }
+  // --json: a failed frame also gives an error object on stdout, and finish() the total object
+  // (every batch, one frame too) in place of the total line (cli/json_summary.hpp).
+  void set_json(bool json) { json_ = json; }
 
-  // Runs one frame's work. Without --keep-going an error ends the batch (rethrown); with it, the error
-  // is printed ("brink: error: ...") and the batch goes on. Internal errors always end it.
+  // Runs one frame's work. Without --keep-going an error ends the batch (rethrown; with --json after its
+  // error object); with it, the error is printed ("brink: error: ...") and the batch goes on. Internal
+  // errors always end it.
   void run(const std::string& input, const std::function<FrameTally()>& work);
 
   // The same outcome recorded by a caller that ran the frame elsewhere (a farm's rank 0, for the frames
@@ -45,6 +49,7 @@ class Batch {
  private:
   std::size_t frames_;
   bool keep_going_;
+  bool json_ = false;
   std::size_t done_ = 0;
   FrameTally total_;
   std::vector<std::string> failed_;

@@ -16,6 +16,7 @@
 #include "cli/frame_outputs.hpp"
 #include "cli/frame_patterns.hpp"
 #include "cli/frame_times.hpp"
+#include "cli/json_summary.hpp"
 #include "cli/mpi_cli.hpp"
 #include "cli/normal_columns.hpp"
 #include "cli/paths.hpp"
@@ -41,6 +42,7 @@ struct DetectArgs {
   bool label_colours = false;
   bool quiet = false;
   bool keep_going = false;
+  bool json = false;  // JSON lines on stdout instead of the summary lines
   std::string mpi_read = "ranks";
   std::string frames;
   std::string method = "hpr";
@@ -130,7 +132,8 @@ void run_detect(const DetectArgs& args) {
                             write_viewpoints(set, args.viewpoints, outcome.viewpoints, data.dim);
                         });
     return FrameDone{{data.size(), outcome.boundary_count},
-                     fmt::format("{}: {} particles, {} viewpoints ({} cavity), {} boundary, {:.3f} s",
+                     args.json ? detect_frame_json(inputs[f], outcome, rho, outputs[f].string()).str()
+                               : fmt::format("{}: {} particles, {} viewpoints ({} cavity), {} boundary, {:.3f} s",
                                  inputs[f], data.size(), outcome.viewpoint_count,
                                  outcome.cavity_viewpoint_count, outcome.boundary_count, outcome.seconds),
                      rho,
@@ -143,10 +146,11 @@ void run_detect(const DetectArgs& args) {
   const auto write_collection = [&] {
     const std::string note = collection.write();
     if (!note.empty()) std::fputs(fmt::format("{}\n", note).c_str(), stderr);
-    if (!collection.path().empty() && !args.quiet)
+    if (!collection.path().empty() && !args.quiet && !args.json)
       fmt::print("{}: the frames as a ParaView time series\n", collection.path().string());
   };
   Batch batch(inputs.size(), args.keep_going);
+  batch.set_json(args.json);
   if (farm) {
     const FarmDone done = farm_batch(
         inputs,
@@ -155,7 +159,7 @@ void run_detect(const DetectArgs& args) {
           warn(f, frame);
           return FarmedFrame{frame.summary, frame.tally, frame.time};
         },
-        args.quiet, batch);
+        args.quiet && !args.json, batch);
     if (mpi_rank() != 0) return;
     for (std::size_t f = 0; f < inputs.size(); ++f)
       if (done.done[f]) collection.add(f, outputs[f], done.times[f]);
@@ -170,7 +174,7 @@ void run_detect(const DetectArgs& args) {
       const FrameDone done = process(f);
       collection.add(f, outputs[f], done.time);
       progress.clear();
-      if (!args.quiet) fmt::print("{}\n", done.summary);
+      if (!args.quiet || args.json) fmt::print("{}\n", done.summary);
       std::fflush(stdout);
       warn(f, done);
       return done.tally;
@@ -236,6 +240,10 @@ void register_detect(CLI::App& app) {
                 "Also write the outward normals of the boundary particles (zero for interior particles): "
                 "nx ny [nz] in .ply, a 3-component 'Normals' array in .vtk (VECTORS), .vtu and .vtp");
   cmd->add_flag("-q,--quiet", args->quiet, "No per-frame summary");
+  cmd->add_flag("--json", args->json,
+                "JSON lines on stdout instead of the summaries: one object per frame (kind, file, particles, "
+                "boundary, rho, method, viewpoints, seconds, stages, output), an error object per failed "
+                "frame (kind, file, error) and a total (kind, frames, failed, particles, boundary, seconds)");
   cmd->add_option(
          "--mpi-read", args->mpi_read,
          "Under mpirun, one frame: ranks (each rank reads its share of a binary .ply, a raw appended "

@@ -26,6 +26,7 @@
 #include "cli/common_options.hpp"
 #include "cli/frame_patterns.hpp"
 #include "cli/frame_times.hpp"
+#include "cli/json_summary.hpp"
 #include "cli/mesh_quality_summary.hpp"
 #include "cli/mpi_cli.hpp"
 #include "cli/paths.hpp"
@@ -58,6 +59,7 @@ struct ReconstructArgs {
   double attribute_h = 0.0;             // units of rho; 0: 1
   bool quiet = false;
   bool keep_going = false;
+  bool json = false;  // JSON lines on stdout instead of the summary lines
   bool check_mesh = false;
   bool output_format_given = false;
   std::string frames;
@@ -145,20 +147,32 @@ FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& inp
   const MethodOptions detector = args.common.options(method, surface.rho);
   std::size_t boundary = 0;
   if (data.dim == 2 && !colorfield) {  // curves, not a mesh
+    CurveSummary curves;
+    double detect_seconds = 0.0;
     const std::string detail = naming_file(input, [&] {
       const MethodResult found = finder.run(data.coordinates, data.dim, detector);
       boundary = found.boundary_count;
+      detect_seconds = found.seconds;
       return fmt::format("{} boundary; detect {:.3f} s, ", found.boundary_count, found.seconds) +
              reconstruct_curves_2d(data, found.is_boundary, surface.rho, args.normal_h, surface.threads,
-                                   args.curve, output);
+                                   args.curve, output, &curves);
     });
-    show(fmt::format("{}: {} particles, {}; {:.3f} s -> {}", input, data.size(), detail, seconds_since(start),
-                     output.string()));
+    show(args.json ? surface_frame_json(input, data.size(), boundary, surface.rho, method_name(method),
+                                        seconds_since(start), output.string())
+                         .add("stages", JsonObject()
+                                            .add("detect", detect_seconds)
+                                            .add("normals", curves.normal_seconds)
+                                            .add("curves", curves.curve_seconds))
+                         .add("curves", curves_json(curves))
+                         .str()
+                   : fmt::format("{}: {} particles, {}; {:.3f} s -> {}", input, data.size(), detail,
+                                 seconds_since(start), output.string()));
     warn_boundary_fraction(input, boundary, data.size(), surface.rho);
     return {data.size(), boundary};
   }
   SurfaceStats stats;
   std::string detail;
+  JsonObject stages;  // --json: each stage's seconds
   SurfaceMesh mesh = naming_file(input, [&] {
     if (colorfield) {
       SurfaceMesh m = colorfield_surface(data.coordinates, data.dim,
@@ -169,6 +183,7 @@ FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& inp
                                           .smoothing = surface.smoothing},
                                          &stats);
       detail = fmt::format("colour field {:.3f} s", stats.reconstruction_seconds);
+      stages.add("colorfield", stats.reconstruction_seconds).add("cleanup", stats.cleanup_seconds);
       return m;
     }
     // Without Open3D, before the detection and normals that Poisson would then waste.
@@ -189,6 +204,10 @@ FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& inp
     detail = fmt::format("{} boundary; detect {:.3f} s, normals {:.3f} s, {} {:.3f} s, cleanup {:.3f} s",
                          found.boundary_count, found.seconds, normal_seconds, how,
                          stats.reconstruction_seconds, stats.cleanup_seconds);
+    stages.add("detect", found.seconds)
+        .add("normals", normal_seconds)
+        .add(args.surface, stats.reconstruction_seconds)
+        .add("cleanup", stats.cleanup_seconds);
     return m;
   });
   if (args.smoothing > 0)
@@ -211,11 +230,19 @@ FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& inp
   }
   io::write_mesh(output, mesh);
   const MeshTopology t = inspect_mesh(mesh, {.self_intersections = args.check_mesh});
-  show(fmt::format(
-      "{}: {} particles, {}; {} triangles, {}, {} component{}, volume {:.6g}; {}; {:.3f} s -> {}", input,
-      data.size(), detail, t.triangles,
-      t.manifold() ? "closed manifold" : (t.closed() ? "closed" : "NOT closed"), t.components,
-      t.components == 1 ? "" : "s", t.volume, triangle_quality(t), seconds_since(start), output.string()));
+  if (args.json) {
+    show(surface_frame_json(input, data.size(), boundary, surface.rho,
+                            colorfield ? "colorfield" : method_name(method), seconds_since(start), output.string())
+             .add("stages", stages)
+             .add("mesh", mesh_json(t))
+             .str());
+  } else {
+    show(fmt::format(
+        "{}: {} particles, {}; {} triangles, {}, {} component{}, volume {:.6g}; {}; {:.3f} s -> {}", input,
+        data.size(), detail, t.triangles,
+        t.manifold() ? "closed manifold" : (t.closed() ? "closed" : "NOT closed"), t.components,
+        t.components == 1 ? "" : "s", t.volume, triangle_quality(t), seconds_since(start), output.string()));
+  }
   if (!colorfield) warn_boundary_fraction(input, boundary, data.size(), surface.rho);
   return {data.size(), boundary};
 }
@@ -236,7 +263,7 @@ void run_reconstruct(const ReconstructArgs& args) {
   const auto write_collection = [&] {
     const std::string note = collection->write();
     if (!note.empty()) std::fputs(fmt::format("{}\n", note).c_str(), stderr);
-    if (!collection->path().empty() && !args.quiet)
+    if (!collection->path().empty() && !args.quiet && !args.json)
       fmt::print("{}: the frames as a ParaView time series\n", collection->path().string());
   };
   const bool colorfield = args.surface == "colorfield";
@@ -252,6 +279,7 @@ void run_reconstruct(const ReconstructArgs& args) {
     std::vector<std::string> labels;
     for (const auto& frame : frames) labels.push_back(frame.path);
     Batch batch(frames.size(), false);
+    batch.set_json(args.json);
     const FarmDone done = farm_batch(
         labels,
         [&](std::size_t f) {
@@ -261,7 +289,7 @@ void run_reconstruct(const ReconstructArgs& args) {
               [&](const std::string& line) { farmed.summary = line; }, farmed.time);
           return farmed;
         },
-        args.quiet, batch);
+        args.quiet && !args.json, batch);
     if (mpi_rank() != 0) return;
     for (std::size_t f = 0; f < frames.size(); ++f)
       if (done.done[f]) collection->add(f, outputs[f], done.times[f]);
@@ -271,10 +299,11 @@ void run_reconstruct(const ReconstructArgs& args) {
   Progress progress(frames.size());
   const auto show = [&](const std::string& line) {
     progress.clear();
-    if (!args.quiet) fmt::print("{}\n", line);
+    if (!args.quiet || args.json) fmt::print("{}\n", line);
     std::fflush(stdout);
   };
   Batch batch(frames.size(), args.keep_going);
+  batch.set_json(args.json);
   for (std::size_t f = 0; f < frames.size(); ++f) {
     const std::string& input = frames[f].path;
     progress.update(f, input);
@@ -376,6 +405,11 @@ void register_reconstruct(CLI::App& app) {
   add_curve_options(cmd, args->curve);
   add_common_options(cmd, args->common);
   cmd->add_flag("-q,--quiet", args->quiet, "No per-frame summary");
+  cmd->add_flag("--json", args->json,
+                "JSON lines on stdout instead of the summaries: one object per frame (kind, file, particles, "
+                "boundary, rho, method, seconds, output, stages, and mesh: triangles, components, volume, "
+                "closed, manifold, quality; or curves: count, holes, area), an error object per failed frame "
+                "(kind, file, error) and a total (kind, frames, failed, particles, boundary, seconds)");
   cmd->add_flag("--check-mesh", args->check_mesh,
                 "Also count self-intersecting triangle pairs in the summary (CGAL's exact test; slower)");
   cmd->callback([args] { run_reconstruct(*args); });

@@ -70,7 +70,7 @@ bool is_curve_path(const std::filesystem::path& path) {
 
 std::string reconstruct_curves_2d(const io::ParticleData& data, std::span<const std::uint8_t> is_boundary,
                                   double rho, double normal_h, int threads, const CurveArgs& args,
-                                  const std::filesystem::path& output) {
+                                  const std::filesystem::path& output, CurveSummary* summary) {
   if (!is_curve_path(output))
     throw InputError(fmt::format("{}: 2D data gives curves: write .vtk, .vtp or .svg (not '{}')",
                                  output.string(), output.extension().string()));
@@ -93,6 +93,7 @@ std::string reconstruct_curves_2d(const io::ParticleData& data, std::span<const 
   write_curves(set, output, svg);
   std::size_t holes = 0;
   for (const Curve& c : set.curves) holes += c.is_hole();
+  if (summary) *summary = {set.curves.size(), holes, set.area(), set.offset, normal_seconds, curve_seconds};
   return fmt::format(
       "normals {:.3f} s, {} curves {:.3f} s; {} curve{} ({} hole{}), area {:.6g}, offset {:.4g}",
       normal_seconds, args.field, curve_seconds, set.curves.size(), set.curves.size() == 1 ? "" : "s", holes,

@@ -1,0 +1,146 @@
+#include "cli/json_summary.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace brink::cli {
+
+std::string json_string(std::string_view text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (u < 0x20) {
+      out += fmt::format("\\u{:04x}", u);
+    } else {
+      out += c;  // UTF-8 passes through: JSON text is UTF-8
+    }
+  }
+  return out + "\"";
+}
+
+void JsonObject::key(std::string_view name) {
+  if (!body_.empty()) body_ += ", ";
+  body_ += json_string(name) + ": ";
+}
+
+JsonObject& JsonObject::add(std::string_view name, std::string_view value) {
+  key(name);
+  body_ += json_string(value);
+  return *this;
+}
+
+JsonObject& JsonObject::add(std::string_view name, double value) {
+  key(name);
+  // Shortest round-trip form; JSON has no NaN or infinity.
+  body_ += std::isfinite(value) ? fmt::format("{}", value) : "null";
+  return *this;
+}
+
+JsonObject& JsonObject::add(std::string_view name, std::size_t value) {
+  key(name);
+  body_ += fmt::format("{}", value);
+  return *this;
+}
+
+JsonObject& JsonObject::add(std::string_view name, long long value) {
+  key(name);
+  body_ += fmt::format("{}", value);
+  return *this;
+}
+
+JsonObject& JsonObject::add(std::string_view name, bool value) {
+  key(name);
+  body_ += value ? "true" : "false";
+  return *this;
+}
+
+JsonObject& JsonObject::add(std::string_view name, const JsonObject& value) {
+  key(name);
+  body_ += value.str();
+  return *this;
+}
+
+JsonObject detect_frame_json(const std::string& file, const MethodResult& result, double rho,
+                             const std::string& output) {
+  JsonObject stages;
+  for (const StageTime& s : result.stages) stages.add(s.name, s.seconds);
+  JsonObject o;
+  o.add("kind", "frame")
+      .add("file", file)
+      .add("particles", result.particle_count)
+      .add("boundary", result.boundary_count)
+      .add("rho", rho)
+      .add("method", method_name(result.method))
+      .add("viewpoints", result.viewpoint_count)
+      .add("cavity_viewpoints", result.cavity_viewpoint_count)
+      .add("seconds", result.seconds)
+      .add("stages", stages)
+      .add("output", output);
+  return o;
+}
+
+JsonObject mesh_json(const MeshTopology& t) {
+  JsonObject o;
+  o.add("triangles", t.triangles)
+      .add("vertices", t.vertices)
+      .add("components", t.components)
+      .add("volume", t.volume)
+      .add("area", t.area)
+      .add("closed", t.closed())
+      .add("manifold", t.manifold())
+      .add("min_angle_degrees", t.min_angle_degrees)
+      .add("shortest_edge_ratio", t.shortest_edge_ratio)
+      .add("zero_area_triangles", t.zero_area_triangles)
+      .add("near_degenerate_triangles", t.near_degenerate_triangles);
+  if (t.self_intersecting_pairs >= 0)
+    o.add("self_intersecting_pairs", t.self_intersecting_pairs);
+  else
+    o.add("self_intersecting_pairs", std::nan(""));  // null: not checked
+  return o;
+}
+
+JsonObject surface_frame_json(const std::string& file, std::size_t particles, std::size_t boundary, double rho,
+                              std::string_view method, double seconds, const std::string& output) {
+  JsonObject o;
+  o.add("kind", "frame")
+      .add("file", file)
+      .add("particles", particles)
+      .add("boundary", boundary)
+      .add("rho", rho)
+      .add("method", method)
+      .add("seconds", seconds)
+      .add("output", output);
+  return o;
+}
+
+JsonObject curves_json(const CurveSummary& c) {
+  JsonObject o;
+  o.add("count", c.curves).add("holes", c.holes).add("area", c.area).add("offset", c.offset);
+  return o;
+}
+
+std::string error_json(const std::string& file, const std::string& message) {
+  return JsonObject().add("kind", "error").add("file", file).add("error", message).str();
+}
+
+std::string total_json(std::size_t frames, std::size_t failed, std::size_t particles, std::size_t boundary,
+                       double seconds) {
+  return JsonObject()
+      .add("kind", "total")
+      .add("frames", frames)
+      .add("failed", failed)
+      .add("particles", particles)
+      .add("boundary", boundary)
+      .add("seconds", seconds)
+      .str();
+}
+
+}  // namespace brink::cli
