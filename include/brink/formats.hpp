@@ -29,11 +29,16 @@ struct FileFormat {
   // Set where the extension is a second name for another's output ("txt" for .out, the authors' name
   // for label files): listed once in choices, and not a file of positions (--viewpoints refuses it).
   std::string_view alias_of;
+  // Also read gzip-compressed, as NAME.EXT.gz (kGzipSuffix): the formats read from one file's bytes.
+  bool gzip = false;
 };
 
 // The names the CLI gives files itself: a .pvtu output's pieces, and a .pvd time series.
 inline constexpr std::string_view kPieceExtension = ".vtu";
 inline constexpr std::string_view kCollectionExtension = ".pvd";
+
+// The suffix of a gzip-compressed input of a format whose row says `gzip` ("frame.vtk.gz").
+inline constexpr std::string_view kGzipSuffix = ".gz";
 
 // The table, in the order help texts list it.
 std::span<const FileFormat> file_formats();
@@ -43,6 +48,13 @@ std::string lower_extension(const std::filesystem::path& path);
 
 // The row for a path's extension (any case), or nullptr when brink knows none.
 const FileFormat* format_of(const std::filesystem::path& path);
+
+// The row a gzip-compressed name stands for: "f.csv.gz" -> the .csv row when that row says `gzip`;
+// nullptr for any other name (".bgeo.gz" has a row of its own: format_of gives it).
+const FileFormat* gzip_format_of(const std::filesystem::path& path);
+
+// The gzip-compressed names the readers take, in table order (".xyz.gz", ".csv.gz" ...).
+std::vector<std::string> gzip_extensions();
 
 // The extensions whose `role` (&FileFormat::reads_as, ::particles_as, ::mesh_as, ::curves_as) is set,
 // in table order, joined by `separator`: for messages and help.

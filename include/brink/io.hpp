@@ -70,7 +70,16 @@ struct ParticleData {
 // Reads a particle file. Throws InputError naming the file and the line / element / section / byte
 // offset for a missing, empty, malformed or truncated file, a file with no particles, and NaN or
 // infinite coordinates.
+// gzip-compressed files are read too, named NAME.EXT.gz for the formats brink/formats.hpp marks `gzip`
+// (text, PLY, VTK, VTK XML, raw3f), bounded against bombs (a damaged, truncated or bomb stream is an
+// InputError naming the file).
 ParticleData read_particles(const std::filesystem::path& path, const ReadOptions& options = {});
+
+// The same from bytes already in memory (standard input): options.format must name the format (text,
+// ply, vtk, vtkxml, bgeo, npz, raw3f; not hdf5 or pvtu, which read files); gzip's magic at the start
+// of a text-headed format inflates them first. `name` stands for the file in messages.
+ParticleData read_particles_from(std::string_view bytes, const std::filesystem::path& name,
+                                 const ReadOptions& options);
 
 // What a file carried besides positions, in file order.
 struct AttributeInfo {

@@ -1,5 +1,5 @@
 find_package(CLI11 REQUIRED)
-add_executable(brink_cli main.cpp detect_command.cpp paths.cpp batch.cpp json_summary.cpp frame_patterns.cpp suggestions.cpp progress.cpp viewpoint_output.cpp common_options.cpp labels.cpp eval_command.cpp compare_command.cpp
+add_executable(brink_cli main.cpp detect_command.cpp paths.cpp batch.cpp json_summary.cpp standard_streams.cpp frame_patterns.cpp suggestions.cpp progress.cpp viewpoint_output.cpp common_options.cpp labels.cpp eval_command.cpp compare_command.cpp
                reconstruct_command.cpp normal_columns.cpp frame_outputs.cpp pvtu_output.cpp
                mesh_quality_summary.cpp
                reconstruct_curves_2d.cpp frame_times.cpp read_files.cpp)

@@ -9,6 +9,7 @@
 
 #include "brink/formats.hpp"
 #include "brink/sampling.hpp"
+#include "cli/standard_streams.hpp"
 
 namespace brink::cli {
 
@@ -106,6 +107,9 @@ std::string input_help() {
       if (g.reads_as == f.reads_as) extensions += std::string(extensions.empty() ? "" : " ") + std::string(g.extension);
     text += fmt::format("{} {} ({})", done.size() == 1 ? "" : ",", extensions, f.what);
   }
+  text += fmt::format("; gzip-compressed: {} (bombs and truncations refused); - reads standard input "
+                      "(with --format)",
+                      fmt::join(io::gzip_extensions(), " "));
   return text;
 }
 
@@ -181,7 +185,10 @@ void add_method_option(CLI::App* cmd, std::string& method, const std::string& wh
 }
 
 io::ParticleData read_input(const std::string& path, const CommonArgs& args) {
-  io::ParticleData data = io::read_particles(path, args.read_options());
+  io::ParticleData data =
+      path == kStandardStream
+          ? io::read_particles_from(standard_input_bytes(), std::string(kStandardInputName), args.read_options())
+          : io::read_particles(path, args.read_options());
   naming_file(path, [&] { refuse_planar(data.coordinates, data.dim, kPlanarRemedy); });
   return data;
 }

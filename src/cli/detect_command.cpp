@@ -22,6 +22,7 @@
 #include "cli/paths.hpp"
 #include "cli/progress.hpp"
 #include "cli/read_files.hpp"
+#include "cli/standard_streams.hpp"
 #include "cli/viewpoint_output.hpp"
 
 namespace brink::cli {
@@ -58,6 +59,8 @@ struct FrameDone {
 };
 
 void run_detect(const DetectArgs& args) {
+  check_standard_input(args.inputs, args.common.input_format, args.output_dir);
+  StandardOutput to_stdout(args.output, args.output_format, args.json);  // -o -
   const bool to_dir = !args.output_dir.empty();
   const std::vector<InputFrame> patterned = expand_inputs(args.inputs, frame_range(args.frames));
   std::vector<std::string> names;
@@ -74,7 +77,7 @@ void run_detect(const DetectArgs& args) {
   const std::vector<double> given_times =
       args.times.empty() ? std::vector<double>{} : parse_times(args.times, inputs.size());
   const std::vector<fs::path> outputs =
-      output_paths(framed, args.output, args.output_dir, args.output_format, [&](const std::string& input) {
+      output_paths(framed, to_stdout.path_for(args.output), args.output_dir, args.output_format, [&](const std::string& input) {
         return batch_output_path(input, args.output_dir, args.output_format);
       });
   // Every file read, for the overwrite checks: the inputs (a .pvd with its frames, a .pvtu with its
@@ -131,6 +134,7 @@ void run_detect(const DetectArgs& args) {
                           if (!args.viewpoints.empty())
                             write_viewpoints(set, args.viewpoints, outcome.viewpoints, data.dim);
                         });
+    if (to_stdout) to_stdout.send();
     return FrameDone{{data.size(), outcome.boundary_count},
                      args.json ? detect_frame_json(inputs[f], outcome, rho, outputs[f].string()).str()
                                : fmt::format("{}: {} particles, {} viewpoints ({} cavity), {} boundary, {:.3f} s",
@@ -174,7 +178,7 @@ void run_detect(const DetectArgs& args) {
       const FrameDone done = process(f);
       collection.add(f, outputs[f], done.time);
       progress.clear();
-      if (!args.quiet || args.json) fmt::print("{}\n", done.summary);
+      if (!args.quiet || args.json) fmt::print(to_stdout ? stderr : stdout, "{}\n", done.summary);
       std::fflush(stdout);
       warn(f, done);
       return done.tally;
@@ -205,10 +209,12 @@ void register_detect(CLI::App& app) {
       ->required();
   cmd->add_option(
       "-o,--output", args->output,
-      "Output file: .txt/.out (one 0/1 per line), .xyz (x y z and 0/1; z = 0 in 2D), .ply, .vtk, .vtu, .vtp, "
+      "Output file: .txt/.out (one 0/1 per line), .xyz (x y z and 0/1; z = 0 in 2D), .csv (a header x,y,z,"
+      "...,boundary: ParaView's CSV reader, spreadsheets), .ply, .vtk, .vtu, .vtp, "
       ".bgeo or .bgeo.gz (every input attribute + 'boundary'; for ParaView use .vtu or .vtk: its PLY reader "
       "drops 'boundary', see --label-colours), .pvtu (an index over .vtu pieces OUT/OUT_<rank>_g<N>.vtu, one per "
-      "MPI rank, with 'input_index'); with a {} placeholder, one per frame of a pattern input");
+      "MPI rank, with 'input_index'); with a {} placeholder, one per frame of a pattern input; - for standard "
+      "output (with --output-format; the summary goes to stderr)");
   cmd->add_option(
       "--output-dir", args->output_dir,
       "Directory for one output per input (created if missing); with .vtu/.vtp outputs also a .pvd "

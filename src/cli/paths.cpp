@@ -29,7 +29,12 @@ std::string extension_of(const fs::path& path) {
 
 }  // namespace
 
-fs::path batch_output_path(const fs::path& input, const fs::path& dir, const std::string& format) {
+fs::path batch_output_path(const fs::path& given, const fs::path& dir, const std::string& format) {
+  // NAME.EXT.gz is named as NAME.EXT would be: the output is not compressed.
+  const std::string given_name = given.filename().string();
+  const fs::path input = io::gzip_format_of(given)
+                             ? fs::path(given_name.substr(0, given_name.size() - io::kGzipSuffix.size()))
+                             : given.filename();
   std::string ext = format;
   const std::string in = extension_of(input);
   if (ext.empty()) {

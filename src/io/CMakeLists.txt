@@ -15,6 +15,7 @@ target_sources(brink PRIVATE
   file_range.cpp
   float_records.cpp
   format_dispatch.cpp
+  compressed_input.cpp
   format_table.cpp
   frame_sequence.cpp
   mesh_arrays.cpp

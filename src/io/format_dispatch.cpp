@@ -6,6 +6,7 @@
 #include "brink/formats.hpp"
 #include "brink/io.hpp"
 #include "io/atomic_file.hpp"
+#include "io/compressed_input.hpp"
 #include "io/file_bytes.hpp"
 #include "io/formats.hpp"
 #include "io/io_error.hpp"
@@ -39,11 +40,12 @@ std::string read_format(const std::filesystem::path& path, const std::string& fo
   }
   const FileFormat* f = format_of(path);
   if (f && !f->reads_as.empty()) return std::string(f->reads_as);
+  if (const FileFormat* packed = gzip_format_of(path)) return std::string(packed->reads_as);
   if (is_collection_path(path))
     throw_input(path,
                 "a .pvd collection lists frames: read it with read_collection (the CLI takes it as inputs)");
-  throw_input(path, "unknown file extension '{}' (expected {}, or name the format)", lower_extension(path),
-              extensions_for(&FileFormat::reads_as));
+  throw_input(path, "unknown file extension '{}' (expected {}; gzip-compressed {}; or name the format)",
+              lower_extension(path), extensions_for(&FileFormat::reads_as), alternatives(gzip_extensions()));
 }
 
 std::string write_format(const std::filesystem::path& path, const std::string& format) {
@@ -74,22 +76,38 @@ std::vector<std::string> output_extensions() {
 
 namespace {
 
-ParticleData read_as(const std::filesystem::path& path, const std::string& format,
-                     const ReadOptions& options) {
+// The readers of one buffer: a file's bytes, or standard input's (`given`), inflated first when they
+// are gzip-compressed.
+ParticleData read_bytes(const std::filesystem::path& path, const std::string& format, std::string_view given,
+                        const ReadOptions& options) {
+  if (given.empty()) throw_input(path, "empty file");
+  const std::optional<Inflated> inflated = inflate_input(path, format, given);
+  const std::string_view bytes = inflated ? inflated->view() : given;
+  if (bytes.empty()) throw_input(path, "empty file (once inflated)");
+  if (format == "text") return read_text(path, bytes, options);
+  if (format == "ply") return read_ply(path, bytes, options);
+  if (format == "bgeo") return read_bgeo(path, bytes, options);
+  if (format == "npz") return read_npz(path, bytes, options);
+  if (format == "raw3f") return read_raw3f(path, bytes, options);
+  if (format == "vtkxml") return read_vtk_xml(path, bytes, options);
+  return read_vtk(path, bytes, options);
+}
+
+// `bytes`: standard input's, or nullptr to read the file at `path`.
+ParticleData read_as(const std::filesystem::path& path, const std::string& format, const ReadOptions& options,
+                     const std::string_view* bytes = nullptr) {
+  if (bytes) {
+    if (format == "hdf5" || format == "pvtu")
+      throw_input(path, "{} input is read from a file, not from standard input", format);
+    return read_bytes(path, format, *bytes, options);
+  }
   if (format == "hdf5") {
     require_regular_file(path);
     return read_hdf5(path, options);
   }
   if (format == "pvtu") return read_pvtu(path, options);
   const FileBytes file(path);
-  if (file.size() == 0) throw_input(path, "empty file");
-  if (format == "text") return read_text(path, file.view(), options);
-  if (format == "ply") return read_ply(path, file.view(), options);
-  if (format == "bgeo") return read_bgeo(path, file.view(), options);
-  if (format == "npz") return read_npz(path, file.view(), options);
-  if (format == "raw3f") return read_raw3f(path, file.view(), options);
-  if (format == "vtkxml") return read_vtk_xml(path, file.view(), options);
-  return read_vtk(path, file.view(), options);
+  return read_bytes(path, format, file.view(), options);
 }
 
 bool axis_is_constant(const ParticleData& data, int axis) {
@@ -104,11 +122,11 @@ bool axis_is_constant(const ParticleData& data, int axis) {
 // in the x-z plane); else z is dropped only with drop_z, and refused otherwise: a 2-D run would
 // silently flatten the data.
 ParticleData read_two_dimensional(const std::filesystem::path& path, const std::string& format,
-                                  const ReadOptions& options) {
+                                  const ReadOptions& options, const std::string_view* bytes) {
   ReadOptions natural_options = options;
   natural_options.dim = 0;
   {
-    ParticleData natural = read_as(path, format, natural_options);
+    ParticleData natural = read_as(path, format, natural_options, bytes);
     if (natural.dim == 2) return natural;
     if (!axis_is_constant(natural, 2)) {
       for (int flat = 0; flat < 2 && !options.drop_z; ++flat) {
@@ -135,19 +153,32 @@ ParticleData read_two_dimensional(const std::filesystem::path& path, const std::
       }
     }
   }
-  return read_as(path, format, options);
+  return read_as(path, format, options, bytes);
 }
 
-}  // namespace
-
-ParticleData read_particles(const std::filesystem::path& path, const ReadOptions& options) {
+ParticleData read_any(const std::filesystem::path& path, const ReadOptions& options,
+                      const std::string_view* bytes) {
   if (options.dim != 0 && options.dim != 2 && options.dim != 3)
     throw_input(path, "dimension {} asked for; 0 (from the file), 2 or 3", options.dim);
   const std::string format = read_format(path, options.format);
   if (!options.columns.empty() && format != "text")
     throw_input(path, "--columns applies to text files only (this is read as {})", format);
-  if (options.dim == 2 && options.columns.empty()) return read_two_dimensional(path, format, options);
-  return read_as(path, format, options);
+  if (options.dim == 2 && options.columns.empty()) return read_two_dimensional(path, format, options, bytes);
+  return read_as(path, format, options, bytes);
+}
+
+}  // namespace
+
+ParticleData read_particles(const std::filesystem::path& path, const ReadOptions& options) {
+  return read_any(path, options, nullptr);
+}
+
+ParticleData read_particles_from(std::string_view bytes, const std::filesystem::path& name,
+                                 const ReadOptions& options) {
+  if (options.format.empty())
+    throw_input(name, "the format must be named to read from standard input (--format {})",
+                alternatives(format_names(&FileFormat::reads_as)));
+  return read_any(name, options, &bytes);
 }
 
 OutputSet::OutputSet() = default;

@@ -11,16 +11,16 @@ namespace {
 // .bgeo/.bgeo.gz: plain or gzip by the first bytes); writing has one format per extension.
 constexpr FileFormat kFormats[] = {
     // extension, reads as, particles as, mesh as, curves as, normals, in a collection, ranges,
-    // mesh normals, mesh attributes, what, alias of
-    {".xyz", "text", "xyz", "", "", false, false, false, false, false, "text", ""},
-    {".txt", "text", "text", "", "", false, false, false, false, false, "text", ""},
-    {".dat", "text", "", "", "", false, false, false, false, false, "text", ""},
-    {".csv", "text", "", "", "", false, false, false, false, false, "text", ""},
+    // mesh normals, mesh attributes, what, alias of, also read as EXT.gz
+    {".xyz", "text", "xyz", "", "", false, false, false, false, false, "text", "", true},
+    {".txt", "text", "text", "", "", false, false, false, false, false, "text", "", true},
+    {".dat", "text", "", "", "", false, false, false, false, false, "text", "", true},
+    {".csv", "text", "", "", "", false, false, false, false, false, "text", "", true},
     {".out", "", "text", "", "", false, false, false, false, false, "text, one label per line", "txt"},
-    {".ply", "ply", "ply", "ply", "", true, false, true, true, true, "PLY, ascii or binary", ""},
-    {".vtk", "vtk", "vtk", "vtk", "vtk", true, false, false, true, true, "legacy VTK", ""},
-    {".vtu", "vtkxml", "vtu", "", "", true, true, true, false, false, "VTK XML", ""},
-    {".vtp", "vtkxml", "vtp", "vtp", "vtp", true, true, true, true, true, "VTK XML PolyData", ""},
+    {".ply", "ply", "ply", "ply", "", true, false, true, true, true, "PLY, ascii or binary", "", true},
+    {".vtk", "vtk", "vtk", "vtk", "vtk", true, false, false, true, true, "legacy VTK", "", true},
+    {".vtu", "vtkxml", "vtu", "", "", true, true, true, false, false, "VTK XML", "", true},
+    {".vtp", "vtkxml", "vtp", "vtp", "vtp", true, true, true, true, true, "VTK XML PolyData", "", true},
     {".pvtu", "pvtu", "", "", "", false, false, true, false, false, "an index of .vtu pieces", ""},
     {".pvd", "", "", "", "", false, false, false, false, false, "ParaView collection (a time series of frames)", ""},
     {".h5", "hdf5", "", "", "", false, false, true, false, false, "PySPH", ""},
@@ -28,7 +28,7 @@ constexpr FileFormat kFormats[] = {
     {".npz", "npz", "", "", "", false, false, false, false, false, "PySPH, or one array per property", ""},
     {".bgeo", "bgeo", "bgeo", "", "", false, false, false, false, false, "Houdini/partio", ""},
     {".bgeo.gz", "bgeo", "bgeo.gz", "", "", false, false, false, false, false, "Houdini/partio, gzip", ""},
-    {".raw3f", "raw3f", "", "", "", false, false, false, false, false, "float32 x y z triples, splashsurf's binary .xyz", ""},
+    {".raw3f", "raw3f", "", "", "", false, false, false, false, false, "float32 x y z triples, splashsurf's binary .xyz", "", true},
     {".obj", "", "", "obj", "", false, false, false, true, false, "Wavefront OBJ", ""},
     {".stl", "", "", "stl", "", false, false, false, false, false, "binary STL", ""},
     {".svg", "", "", "", "svg", false, false, false, false, false, "SVG drawing", ""},
@@ -58,6 +58,20 @@ const FileFormat* format_of(const std::filesystem::path& path) {
   for (const FileFormat& f : kFormats)
     if (f.extension == ext) return &f;
   return nullptr;
+}
+
+const FileFormat* gzip_format_of(const std::filesystem::path& path) {
+  const std::string name = lower(path.filename().string());
+  if (!name.ends_with(kGzipSuffix)) return nullptr;
+  const FileFormat* f = format_of(name.substr(0, name.size() - kGzipSuffix.size()));
+  return f && f->gzip ? f : nullptr;
+}
+
+std::vector<std::string> gzip_extensions() {
+  std::vector<std::string> out;
+  for (const FileFormat& f : kFormats)
+    if (f.gzip) out.push_back(std::string(f.extension) + std::string(kGzipSuffix));
+  return out;
 }
 
 std::string extensions_for(std::string_view FileFormat::*role, std::string_view separator) {

@@ -102,6 +102,13 @@ Inflated gunzip(const std::filesystem::path& path, std::string_view bytes, std::
     if (status == Z_BUF_ERROR && consumed == bytes.size() && z.avail_out > 0)
       throw_input(path, "gzip stream: ends early at compressed byte {} (truncated file)", consumed);
   }
+  // One NUL past the end, as FileBytes leaves one: the text parsers may look one byte beyond.
+  if (produced == capacity) {
+    HugeBuffer larger = allocate_huge(capacity + 1);
+    std::memcpy(larger.get(), out.data_.get(), produced);
+    out.data_ = std::move(larger);
+  }
+  out.data_[produced] = '\0';
   out.size_ = produced;
   return out;
 }

@@ -18,7 +18,7 @@ class AtomicFile;
 // True when `bytes` start with the gzip magic 1f 8b.
 bool is_gzip(std::string_view bytes);
 
-// Inflated bytes, in a buffer that only the written part of occupies memory.
+// Inflated bytes, in a buffer that only the written part of occupies memory, with a NUL after them.
 class Inflated {
  public:
   std::string_view view() const { return {data_.get(), size_}; }
