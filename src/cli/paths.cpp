@@ -41,7 +41,8 @@ fs::path batch_output_path(const fs::path& given, const fs::path& dir, const std
     // An input that io also writes, attributes and all, stays in its format; the text formats hold
     // labels (text) or positions and labels (xyz) only, so text-like inputs give label-only .txt.
     const std::string same = io::output_format(input);
-    ext = same.empty() || same == "text" || same == "xyz" ? "txt" : in.substr(1);
+    // (.csv inputs too, as before CSV output existed: --output-format csv asks for it.)
+    ext = same.empty() || same == "text" || same == "xyz" || same == "csv" ? "txt" : in.substr(1);
   }
   const std::string name = input.filename().string();
   return dir / (name.substr(0, name.size() - in.size()) + "." + ext);

@@ -16,6 +16,7 @@ target_sources(brink PRIVATE
   float_records.cpp
   format_dispatch.cpp
   compressed_input.cpp
+  csv_writer.cpp
   format_table.cpp
   frame_sequence.cpp
   mesh_arrays.cpp

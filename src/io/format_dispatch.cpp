@@ -193,6 +193,8 @@ void OutputSet::write(const std::filesystem::path& path, const ParticleData& dat
     write_text(*out, plan);
   } else if (format == "xyz") {
     write_xyz(*out, plan);
+  } else if (format == "csv") {
+    write_csv(*out, plan);
   } else if (format == "ply") {
     write_ply(*out, plan, options.label_colours);
   } else if (format == "vtu") {

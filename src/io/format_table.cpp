@@ -15,7 +15,7 @@ constexpr FileFormat kFormats[] = {
     {".xyz", "text", "xyz", "", "", false, false, false, false, false, "text", "", true},
     {".txt", "text", "text", "", "", false, false, false, false, false, "text", "", true},
     {".dat", "text", "", "", "", false, false, false, false, false, "text", "", true},
-    {".csv", "text", "", "", "", false, false, false, false, false, "text", "", true},
+    {".csv", "text", "csv", "", "", true, false, false, false, false, "text; written with a header x,y,z,...", "", true},
     {".out", "", "text", "", "", false, false, false, false, false, "text, one label per line", "txt"},
     {".ply", "ply", "ply", "ply", "", true, false, true, true, true, "PLY, ascii or binary", "", true},
     {".vtk", "vtk", "vtk", "vtk", "vtk", true, false, false, true, true, "legacy VTK", "", true},

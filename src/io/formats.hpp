@@ -31,6 +31,7 @@ ParticleData read_raw3f(const std::filesystem::path& path, std::string_view byte
 
 void write_text(AtomicFile& out, const WritePlan& plan);
 void write_xyz(AtomicFile& out, const WritePlan& plan);
+void write_csv(AtomicFile& out, const WritePlan& plan);
 void write_ply(AtomicFile& out, const WritePlan& plan, bool label_colours);
 void write_vtk(AtomicFile& out, const WritePlan& plan);
 void write_bgeo(AtomicFile& out, const WritePlan& plan, bool compressed);

@@ -22,6 +22,10 @@ TEST(FormatTableCli, HelpNamesEveryExtensionAndFormatTheTableHas) {
         EXPECT_NE(r.out.find(std::string(f.reads_as)), std::string::npos) << command << " --format " << f.reads_as;
       }
     }
+    // Every gzip-compressed name the readers take, and standard input.
+    for (const std::string& gz : io::gzip_extensions())
+      EXPECT_NE(r.out.find(gz + " "), std::string::npos) << command << " " << gz;
+    EXPECT_NE(r.out.find("- reads standard input"), std::string::npos) << command;
   }
   const auto detect = dir.brink("detect --help");
   const auto reconstruct = dir.brink("reconstruct --help");
