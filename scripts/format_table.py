@@ -15,13 +15,13 @@ def mark(value):
 
 
 def table():
-    rows = ["| extension | read as | particles written as | mesh | curves | normals | .pvd frame | MPI shares | what |",
-            "|---|---|---|---|---|---|---|---|---|"]
+    rows = ["| extension | read as | particles written as | mesh | curves | normals | .pvd frame | MPI shares | also read as .gz | what |",
+            "|---|---|---|---|---|---|---|---|---|---|"]
     for f in brink.formats():
         written = f["particles_as"] + (f" (as .{f['alias_of']})" if f["alias_of"] else "")
-        rows.append("| `{}` | {} | {} | {} | {} | {} | {} | {} | {} |".format(
+        rows.append("| `{}` | {} | {} | {} | {} | {} | {} | {} | {} | {} |".format(
             f["extension"], f["reads_as"], written, f["mesh_as"], f["curves_as"], mark(f["normals"]),
-            mark(f["in_collection"]), mark(f["ranges"]), f["what"]))
+            mark(f["in_collection"]), mark(f["ranges"]), mark(f["gzip"]), f["what"]))
     return "\n".join(rows)
 
 

@@ -33,6 +33,7 @@ packages=(
   libopen3d-dev                                     # BRINK_WITH_OPEN3D: --surface poisson
   libopenmpi-dev openmpi-bin                        # BRINK_WITH_MPI: mpirun -np P brink ... (ctest -L mpi)
   zlib1g-dev libzip-dev                             # .bgeo.gz (gzip); BRINK_WITH_NPZ: .npz (zip archives) input
+  help2man zsh                                      # brink's man page (from --help); zsh -n checks its completion
 )
 if [[ $with_datasets -eq 1 ]]; then
   # gmsh's Python module meshes the volumes, npm fetches the bunny.

@@ -299,7 +299,8 @@ def read(path, array=None, format=None, dim=None, columns=None, drop_z=False):
     """Reads a particle file: text (.xyz .txt .dat .csv), PLY (.ply, ASCII or binary), legacy VTK (.vtk),
     VTK XML (.vtu .vtp: ascii, binary, appended, zlib, either byte order), PySPH HDF5 (.h5 .hdf5),
     numpy/PySPH .npz, BGEO (.bgeo .bgeo.gz, Houdini/partio) or raw float32 x y z triples (.raw3f,
-    splashsurf's binary .xyz).
+    splashsurf's binary .xyz); the text, PLY, VTK, VTK XML and raw3f files also gzip-compressed as
+    NAME.EXT.gz (brink.formats()' `gzip`; bombs and truncated streams raise brink.InputError).
 
     Args:
         path: the file (str or os.PathLike).
@@ -362,7 +363,9 @@ def write(path, points, labels=None, attributes=None, format=None, keep=None, co
             uint8), written in its own type where the format allows; a label of the same name wins.
         format: "" or None chooses by extension: .txt .out -> "text" (one line per particle with the
             label values only, the authors' .out format; needs a label), .xyz -> "xyz" ("x y z" and
-            the labels, z = 0 for 2-D points), .ply -> "ply" (binary; z = 0 for 2-D points), .vtk ->
+            the labels, z = 0 for 2-D points), .csv -> "csv" (a header x,y[,z], then the attributes,
+            k-component ones as NAME:0 ... NAME:k-1, and the labels: ParaView's CSV reader and
+            brink.read take it), .ply -> "ply" (binary; z = 0 for 2-D points), .vtk ->
             "vtk" (legacy binary UNSTRUCTURED_GRID), .vtu -> "vtu", .vtp -> "vtp" (VTK XML, raw appended
             arrays; the ones to open in ParaView), .bgeo / .bgeo.gz -> "bgeo" / "bgeo.gz" (classic BGEO,
             32-bit values, labels as int attributes). ParaView's PLY reader drops labels.
@@ -389,8 +392,9 @@ def formats():
     (lower case, ".bgeo.gz" as one); what brink.read reads it as (`reads_as`, the name `format=`
     takes), what brink.write, write_mesh and write_curves write there (`particles_as`, `mesh_as`,
     `curves_as`; "" for none); whether a particle file there carries normals (`normals`), can be a
-    frame of a .pvd (`in_collection`), is read in per-rank shares under MPI (`ranges`); `what` it is
-    and `alias_of` (another extension's name for the same output). Extensions match in any case."""
+    frame of a .pvd (`in_collection`), is read in per-rank shares under MPI (`ranges`), is also read
+    gzip-compressed as NAME.EXT.gz (`gzip`); `what` it is and `alias_of` (another extension's name for
+    the same output). Extensions match in any case."""
     return _brink.formats()
 
 

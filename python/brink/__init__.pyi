@@ -32,6 +32,7 @@ class Result:
     cavity_viewpoint_count: int
     stages: dict[str, float]
     seconds: float
+    def as_dict(self) -> dict[str, Any]: ...
 
 class Evaluation:
     tp: int

@@ -160,6 +160,7 @@ void register_io(py::module_& m) {
           row["ranges"] = f.ranges;
           row["what"] = std::string(f.what);
           row["alias_of"] = std::string(f.alias_of);
+          row["gzip"] = f.gzip;
           rows.append(row);
         }
         return rows;

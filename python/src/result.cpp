@@ -46,6 +46,10 @@ Attributes:
     stages: dict stage name -> wall-clock seconds, in pipeline order ("grid", "viewpoints",
         "visibility" for HPR; "total" for one-stage methods).
     seconds: wall-clock seconds of the whole library call.
+
+as_dict() gives the counts, seconds and stages (not the arrays) as a JSON-ready dict with the keys of
+``brink detect --json``'s frame objects: method, particles, boundary, viewpoints, cavity_viewpoints,
+seconds, stages.
 )doc")
       .def_readonly("method", &Result::method)
       .def_readonly("is_boundary", &Result::is_boundary)
@@ -57,6 +61,18 @@ Attributes:
       .def_readonly("cavity_viewpoint_count", &Result::cavity_viewpoint_count)
       .def_readonly("stages", &Result::stages)
       .def_readonly("seconds", &Result::seconds)
+      .def("as_dict",
+           [](const Result& r) {
+             py::dict d;
+             d["method"] = r.method;
+             d["particles"] = r.particle_count;
+             d["boundary"] = r.boundary_count;
+             d["viewpoints"] = r.viewpoint_count;
+             d["cavity_viewpoints"] = r.cavity_viewpoint_count;
+             d["seconds"] = r.seconds;
+             d["stages"] = py::dict(r.stages);  // a copy: the caller may change it
+             return d;
+           })
       .def("__repr__", [](const Result& r) {
         return "<brink.Result " + r.method + ": " + std::to_string(r.boundary_count) + " of " +
                std::to_string(r.particle_count) + " particles boundary, " +

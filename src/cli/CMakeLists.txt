@@ -1,5 +1,5 @@
 find_package(CLI11 REQUIRED)
-add_executable(brink_cli main.cpp detect_command.cpp paths.cpp batch.cpp json_summary.cpp standard_streams.cpp frame_patterns.cpp suggestions.cpp progress.cpp viewpoint_output.cpp common_options.cpp labels.cpp eval_command.cpp compare_command.cpp
+add_executable(brink_cli main.cpp detect_command.cpp paths.cpp batch.cpp json_summary.cpp standard_streams.cpp shell_completion.cpp frame_patterns.cpp suggestions.cpp progress.cpp viewpoint_output.cpp common_options.cpp labels.cpp eval_command.cpp compare_command.cpp
                reconstruct_command.cpp normal_columns.cpp frame_outputs.cpp pvtu_output.cpp
                mesh_quality_summary.cpp
                reconstruct_curves_2d.cpp frame_times.cpp read_files.cpp)
@@ -15,3 +15,47 @@ else()
   target_sources(brink_cli PRIVATE mpi_off.cpp)
 endif()
 install(TARGETS brink_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Shell completion (bash, zsh) and the man page, written by the brink just built from its own options
+# (brink --generate, cli/shell_completion.hpp), so they cannot drift; installed by `cmake --install`.
+# The man page needs help2man (scripts/install-deps.sh installs it); without it the build says so and
+# goes on.
+set(brink_share ${PROJECT_BINARY_DIR}/share)
+set(brink_writer ${PROJECT_SOURCE_DIR}/cmake/write_command_output.cmake)
+set(brink_bash_completion ${brink_share}/bash-completion/completions/brink)
+set(brink_zsh_completion ${brink_share}/zsh/site-functions/_brink)
+set(brink_man_sections ${brink_share}/man/brink-commands.h2m)
+set(brink_shell_files ${brink_bash_completion} ${brink_zsh_completion} ${brink_man_sections})
+add_custom_command(
+  OUTPUT ${brink_shell_files}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${brink_share}/bash-completion/completions
+          ${brink_share}/zsh/site-functions ${brink_share}/man
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:brink_cli> "-DARGUMENTS=--generate bash"
+          -DOUTPUT=${brink_bash_completion} -P ${brink_writer}
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:brink_cli> "-DARGUMENTS=--generate zsh"
+          -DOUTPUT=${brink_zsh_completion} -P ${brink_writer}
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:brink_cli> "-DARGUMENTS=--generate man-sections"
+          -DOUTPUT=${brink_man_sections} -P ${brink_writer}
+  DEPENDS brink_cli ${brink_writer}
+  COMMENT "Writing brink's shell completion from its options"
+  VERBATIM)
+find_program(BRINK_HELP2MAN help2man)
+if(BRINK_HELP2MAN)
+  set(brink_man_page ${brink_share}/man/man1/brink.1)
+  add_custom_command(
+    OUTPUT ${brink_man_page}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${brink_share}/man/man1
+    COMMAND ${BRINK_HELP2MAN} --no-info --version-string=${PROJECT_VERSION}
+            --name=${PROJECT_DESCRIPTION} --include=${brink_man_sections} --output=${brink_man_page}
+            $<TARGET_FILE:brink_cli>
+    DEPENDS brink_cli ${brink_man_sections}
+    COMMENT "Writing brink's man page (help2man)"
+    VERBATIM)
+  list(APPEND brink_shell_files ${brink_man_page})
+  install(FILES ${brink_man_page} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+else()
+  message(STATUS "help2man not found: no man page (install help2man for it)")
+endif()
+add_custom_target(brink_shell_files ALL DEPENDS ${brink_shell_files})
+install(FILES ${brink_bash_completion} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
+install(FILES ${brink_zsh_completion} DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/site-functions)

@@ -17,6 +17,7 @@
 #include "brink/features.hpp"
 #include "cli/commands.hpp"
 #include "cli/mpi_cli.hpp"
+#include "cli/shell_completion.hpp"
 #include "cli/suggestions.hpp"
 #include "io/atomic_file.hpp"
 #include "validation/checks.hpp"
@@ -67,6 +68,7 @@ int run(int argc, char** argv) {
   brink::cli::register_eval(app);
   brink::cli::register_compare(app);
   brink::cli::register_reconstruct(app);
+  brink::cli::add_generate_option(app);  // the completion scripts and man page sections, for the build
   brink::io::remove_temporaries_on_signals();  // Ctrl-C during a write leaves no temporary behind
   // Past `ulimit -f`, SIGXFSZ would kill brink mid-write with no message and its temporary left; ignored,
   // the write fails with EFBIG, which AtomicFile reports naming the output, and removes the temporary.
@@ -88,6 +90,8 @@ int run(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return answer(e);
   } catch (const CLI::CallForVersion& e) {
+    return answer(e);
+  } catch (const CLI::Success& e) {  // --generate printed its text
     return answer(e);
   } catch (const CLI::ParseError& e) {
     answer(e);

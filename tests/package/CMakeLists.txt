@@ -23,3 +23,15 @@ add_test(NAME package.umbrella_header
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/umbrella_header.cmake)
 set_tests_properties(package.install_consumer package.build_tree_consumer package.readme_snippet
                      package.umbrella_header PROPERTIES LABELS package TIMEOUT 300)
+if(TARGET brink_cli)
+  set(man OFF)
+  if(BRINK_HELP2MAN)
+    set(man ON)
+  endif()
+  add_test(NAME package.installed_shell_files
+           COMMAND ${CMAKE_COMMAND} -DBRINK_BUILD_DIR=${PROJECT_BINARY_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/installed_shell_files -DCLI=$<TARGET_FILE:brink_cli>
+                   -DMAN=${man} -DDATADIR=${CMAKE_INSTALL_DATADIR} -DMANDIR=${CMAKE_INSTALL_MANDIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/installed_shell_files.cmake)
+  set_tests_properties(package.installed_shell_files PROPERTIES LABELS package TIMEOUT 300)
+endif()
