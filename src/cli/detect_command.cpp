@@ -244,7 +244,8 @@ void register_detect(CLI::App& app) {
   cmd->add_flag("--boundary-only", args->boundary_only, "Write only the boundary particles (any output format)");
   cmd->add_flag("--normals", args->normals,
                 "Also write the outward normals of the boundary particles (zero for interior particles): "
-                "nx ny [nz] in .ply, a 3-component 'Normals' array in .vtk (VECTORS), .vtu and .vtp");
+                "nx ny [nz] in .ply, a 3-component 'Normals' array in .vtk (VECTORS), .vtu and .vtp, "
+                "Normals:0..2 columns in .csv");
   cmd->add_flag("-q,--quiet", args->quiet, "No per-frame summary");
   cmd->add_flag("--json", args->json,
                 "JSON lines on stdout instead of the summaries: one object per frame (kind, file, particles, "
