@@ -32,6 +32,7 @@
 #include "cli/paths.hpp"
 #include "cli/progress.hpp"
 #include "cli/reconstruct_curves_2d.hpp"
+#include "cli/standard_streams.hpp"
 #include "io/atomic_file.hpp"
 #include "not_built.hpp"
 
@@ -88,9 +89,10 @@ void check_vertex_data(const ReconstructArgs& args, const fs::path& out) {
 // Output names, checked before any work: a mesh extension, no input overwritten, no two alike; the
 // .pvd of a .vtp series too.
 std::vector<fs::path> surface_paths(const ReconstructArgs& args, const std::vector<InputFrame>& frames,
-                                    const std::function<fs::path(const std::vector<fs::path>&)>& collection) {
+                                    const std::function<fs::path(const std::vector<fs::path>&)>& collection,
+                                    const std::string& output) {
   const std::vector<fs::path> outputs = output_paths(
-      frames, args.output, args.output_dir, args.output_format_given ? args.output_format : "",
+      frames, output, args.output_dir, args.output_format_given ? args.output_format : "",
       [&](const std::string& input) {
         return fs::path(args.output_dir) / (fs::path(input).stem().string() + "." + args.output_format);
       });
@@ -248,6 +250,7 @@ FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& inp
 }
 
 void run_reconstruct(const ReconstructArgs& args) {
+  StandardOutput to_stdout(args.output, args.output_format_given ? args.output_format : "", args.json);  // -o -
   const std::vector<InputFrame> frames = expand_inputs(args.inputs, frame_range(args.frames));
   // With --output-dir and .vtp outputs: a .pvd of the frames (ParaView's time series).
   Frames named;
@@ -259,7 +262,7 @@ void run_reconstruct(const ReconstructArgs& args) {
     for (const InputFrame& f : frames) numbers.push_back(f.index);
     collection->number_frames(numbers);
     return collection->path();
-  });
+  }, to_stdout.path_for(args.output));
   const auto write_collection = [&] {
     const std::string note = collection->write();
     if (!note.empty()) std::fputs(fmt::format("{}\n", note).c_str(), stderr);
@@ -299,7 +302,7 @@ void run_reconstruct(const ReconstructArgs& args) {
   Progress progress(frames.size());
   const auto show = [&](const std::string& line) {
     progress.clear();
-    if (!args.quiet || args.json) fmt::print("{}\n", line);
+    if (!args.quiet || args.json) fmt::print(to_stdout ? stderr : stdout, "{}\n", line);
     std::fflush(stdout);
   };
   Batch batch(frames.size(), args.keep_going);
@@ -311,6 +314,7 @@ void run_reconstruct(const ReconstructArgs& args) {
       std::optional<double> time;
       const FrameTally tally =
           reconstruct_frame(args, input, outputs[f], colorfield, method, finder, show, time);
+      if (to_stdout) to_stdout.send();
       collection->add(f, outputs[f], time);
       return tally;
     });
@@ -336,7 +340,8 @@ void register_reconstruct(CLI::App& app) {
   cmd->add_option(
       "-o,--output", args->output,
       "Surface mesh: .vtp (VTK XML PolyData, for ParaView), .ply (binary), .vtk (legacy polydata), .obj or "
-      ".stl; with a {} placeholder, one per frame of a pattern input");
+      ".stl; with a {} placeholder, one per frame of a pattern input; - for standard output (with "
+      "--output-format; the summary goes to stderr)");
   cmd->add_option("--output-dir", args->output_dir,
                   "Directory for one surface per input (created if missing); with .vtp outputs also a .pvd "
                   "time series of them");

@@ -54,7 +54,7 @@ StandardOutput::StandardOutput(const std::string& output, const std::string& for
   if (json) throw InputError("-o - and --json would both write to standard output: give one of them");
   const std::string extension = "." + format;
   const io::FileFormat* row = io::format_of("x" + extension);
-  if (!row || row->particles_as.empty())
+  if (!row || (row->particles_as.empty() && row->mesh_as.empty() && row->curves_as.empty()))
     throw InputError(fmt::format("--output-format {} cannot go to standard output", format));
   stand_in_ = fs::temp_directory_path() / fmt::format("brink-stdout-{}{}", ::getpid(), extension);
 }

@@ -204,11 +204,11 @@ TEST(DetectCli, BadInputExitsOneAndWritesNothing) {
   expect_rejected(dir, "detect ok.xyz -o out.txt", "--rho");
   expect_rejected(
       dir, "detect ok.xyz -o out.abc --rho 1",
-      "out.abc: unknown output extension '.abc' (expected .xyz, .txt, .out, .ply, .vtk, .vtu, .vtp, "
+      "out.abc: unknown output extension '.abc' (expected .xyz, .txt, .csv, .out, .ply, .vtk, .vtu, .vtp, "
       ".bgeo, .bgeo.gz)");
   expect_rejected(
       dir, "detect ok.xyz -o out.txt --viewpoints v.out --rho 1",
-      "v.out: unknown output extension '.out' (expected .xyz, .txt, .ply, .vtk, .vtu, .vtp, .bgeo, "
+      "v.out: unknown output extension '.out' (expected .xyz, .txt, .csv, .ply, .vtk, .vtu, .vtp, .bgeo, "
       ".bgeo.gz)");
   expect_rejected(dir, "detect ok.xyz -o ok.xyz --format text --rho 1", "");
   expect_rejected(dir, "detect ok.xyz ok.xyz -o out.txt --rho 1", "--output-dir");

@@ -112,6 +112,19 @@ TEST(StandardStreams, StdinAndStdoutGiveTheFilesBytes) {
     EXPECT_EQ(e.path().filename().string().find("brink-stdout-"), std::string::npos) << e.path();
 }
 
+TEST(StandardStreams, ReconstructWritesTheMeshToStdout) {
+  test::Scratch dir;
+  write_ball(dir, "ball.ply");
+  ASSERT_EQ(dir.brink("reconstruct ball.ply -o file.obj --rho 0.6 -q").code, 0);
+  const auto r = test::run_in(
+      dir.path(), "cat ball.ply | " + test::brink_line("reconstruct - --format ply -o - --output-format obj "
+                                                       "--rho 0.6 > piped.obj"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("triangles"), std::string::npos) << "the summary goes to stderr";
+  EXPECT_GT(test::slurp(dir / "piped.obj").size(), 1000u);
+  EXPECT_EQ(test::slurp(dir / "piped.obj"), test::slurp(dir / "file.obj"));
+}
+
 TEST(StandardStreams, DashWithoutAFormatAndOtherMisuseAreRefused) {
   test::Scratch dir;
   write_ball(dir, "ball.ply");
