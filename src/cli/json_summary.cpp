@@ -107,8 +107,9 @@ JsonObject mesh_json(const MeshTopology& t) {
   return o;
 }
 
-JsonObject surface_frame_json(const std::string& file, std::size_t particles, std::size_t boundary, double rho,
-                              std::string_view method, double seconds, const std::string& output) {
+JsonObject surface_frame_json(const std::string& file, std::size_t particles, std::size_t boundary,
+                              double rho, std::string_view method, double seconds,
+                              const std::string& output) {
   JsonObject o;
   o.add("kind", "frame")
       .add("file", file)

@@ -47,8 +47,8 @@ JsonObject mesh_json(const MeshTopology& t);
 
 // A reconstructed frame's head: kind, file, particles, boundary, rho, method (the detector, or
 // "colorfield"), seconds, output; the caller adds "stages" and "mesh" or "curves".
-JsonObject surface_frame_json(const std::string& file, std::size_t particles, std::size_t boundary, double rho,
-                              std::string_view method, double seconds, const std::string& output);
+JsonObject surface_frame_json(const std::string& file, std::size_t particles, std::size_t boundary,
+                              double rho, std::string_view method, double seconds, const std::string& output);
 
 // 2-D curves: count, holes, area, offset, as "curves".
 JsonObject curves_json(const CurveSummary& c);

@@ -20,8 +20,7 @@ void check_standard_input(const std::vector<std::string>& inputs, const std::str
                           const std::string& output_dir) {
   const auto uses = std::count(inputs.begin(), inputs.end(), std::string(kStandardStream));
   if (uses == 0) return;
-  if (inputs.size() > 1)
-    throw InputError("- (standard input) must be the only input: it holds one frame");
+  if (inputs.size() > 1) throw InputError("- (standard input) must be the only input: it holds one frame");
   if (!output_dir.empty())
     throw InputError("- (standard input) has no name to give its output in --output-dir: use -o OUTPUT");
   if (format.empty())

@@ -24,8 +24,8 @@ void check_standard_input(const std::vector<std::string>& inputs, const std::str
 // error.
 std::string_view standard_input_bytes();
 
-// detect -o -, reconstruct -o -: a stand-in file in the temporary folder that the writers write as any output, and send()
-// copies to standard output, then removes. Inactive (and free) for any other -o.
+// detect -o -, reconstruct -o -: a stand-in file in the temporary folder that the writers write as any
+// output, and send() copies to standard output, then removes. Inactive (and free) for any other -o.
 class StandardOutput {
  public:
   // Throws InputError for -o - without an --output-format, or with a format standard output cannot

@@ -12,11 +12,11 @@ namespace {
 
 // How many inflated bytes each reader's head check looks at.
 std::size_t head_size(const std::string& format) {
-  if (format == "ply") return 4;       // "ply" and its line end
-  if (format == "vtk") return 22;      // "# vtk DataFile Version"
-  if (format == "vtkxml") return 64;   // an optional BOM and blanks, then '<'
-  if (format == "text") return 4096;   // a line or two
-  return 0;                            // raw3f: any bytes are floats
+  if (format == "ply") return 4;      // "ply" and its line end
+  if (format == "vtk") return 22;     // "# vtk DataFile Version"
+  if (format == "vtkxml") return 64;  // an optional BOM and blanks, then '<'
+  if (format == "text") return 4096;  // a line or two
+  return 0;                           // raw3f: any bytes are floats
 }
 
 void check_head(const std::filesystem::path& path, const std::string& format, std::string_view head) {

@@ -27,22 +27,35 @@ std::string cell(const std::string& name) {
 }
 
 // One value in its own type, shortest round-trip form for floats.
-void append_value(std::string& out, const Attribute& a, std::size_t index) {
+template <typename T>
+void append_as(std::string& out, const Attribute& a, std::size_t index) {
   char number[40];
-  char* end = number;
+  out.append(number, std::to_chars(number, number + sizeof number, a.get<T>(index)).ptr);
+}
+
+void append_value(std::string& out, const Attribute& a, std::size_t index) {
   switch (a.type) {
-    case ScalarType::int8: end = std::to_chars(number, number + 40, a.get<std::int8_t>(index)).ptr; break;
-    case ScalarType::uint8: end = std::to_chars(number, number + 40, a.get<std::uint8_t>(index)).ptr; break;
-    case ScalarType::int16: end = std::to_chars(number, number + 40, a.get<std::int16_t>(index)).ptr; break;
-    case ScalarType::uint16: end = std::to_chars(number, number + 40, a.get<std::uint16_t>(index)).ptr; break;
-    case ScalarType::int32: end = std::to_chars(number, number + 40, a.get<std::int32_t>(index)).ptr; break;
-    case ScalarType::uint32: end = std::to_chars(number, number + 40, a.get<std::uint32_t>(index)).ptr; break;
-    case ScalarType::int64: end = std::to_chars(number, number + 40, a.get<std::int64_t>(index)).ptr; break;
-    case ScalarType::uint64: end = std::to_chars(number, number + 40, a.get<std::uint64_t>(index)).ptr; break;
-    case ScalarType::float32: end = std::to_chars(number, number + 40, a.get<float>(index)).ptr; break;
-    case ScalarType::float64: end = std::to_chars(number, number + 40, a.get<double>(index)).ptr; break;
+    case ScalarType::int8:
+      return append_as<std::int8_t>(out, a, index);
+    case ScalarType::uint8:
+      return append_as<std::uint8_t>(out, a, index);
+    case ScalarType::int16:
+      return append_as<std::int16_t>(out, a, index);
+    case ScalarType::uint16:
+      return append_as<std::uint16_t>(out, a, index);
+    case ScalarType::int32:
+      return append_as<std::int32_t>(out, a, index);
+    case ScalarType::uint32:
+      return append_as<std::uint32_t>(out, a, index);
+    case ScalarType::int64:
+      return append_as<std::int64_t>(out, a, index);
+    case ScalarType::uint64:
+      return append_as<std::uint64_t>(out, a, index);
+    case ScalarType::float32:
+      return append_as<float>(out, a, index);
+    case ScalarType::float64:
+      return append_as<double>(out, a, index);
   }
-  out.append(number, end);
 }
 
 }  // namespace
@@ -68,7 +81,8 @@ void write_csv(AtomicFile& out, const WritePlan& plan) {
   for (const std::size_t row : plan.rows) {
     for (std::size_t k = 0; k < dim; ++k) {
       if (k != 0) chunk.push_back(',');
-      chunk.append(number, std::to_chars(number, number + sizeof number, data.coordinates[row * dim + k]).ptr);
+      chunk.append(number,
+                   std::to_chars(number, number + sizeof number, data.coordinates[row * dim + k]).ptr);
     }
     for (const PlannedAttribute& p : plan.attributes) {
       const auto components = static_cast<std::size_t>(p.attribute->components);

@@ -153,7 +153,7 @@ TEST(DetectCli, NormalsNeedAnAttributeFormat) {
   dir.write("ball.xyz", xyz(test::lattice_ball(4.0, 1.0, 0.2)));
   const test::Run r = dir.brink("detect ball.xyz -o flags.txt --rho 1.5 --normals");
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find("--normals needs a .ply, .vtk, .vtu or .vtp output"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--normals needs a .csv, .ply, .vtk, .vtu or .vtp output"), std::string::npos) << r.err;
   EXPECT_EQ(dir.brink("detect ball.xyz -o flags.ply --rho 1.5 --normals").code, 0);
 }
 

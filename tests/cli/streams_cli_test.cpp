@@ -32,7 +32,8 @@ void write_ball(const test::Scratch& dir, const std::string& name) {
   }
   dir.write("ball_rows.xyz", test::coordinate_rows(ball, 3));
   if (io::format_of(name)->reads_as == "text") {
-    dir.write(name, (ext == ".csv" ? "x,y,z\n" : "") + test::coordinate_rows(ball, 3, ext == ".csv" ? "," : " "));
+    dir.write(name,
+              (ext == ".csv" ? "x,y,z\n" : "") + test::coordinate_rows(ball, 3, ext == ".csv" ? "," : " "));
     return;
   }
   const auto r = dir.brink("detect ball_rows.xyz -o '" + name + "' --rho 0.6 -q");
@@ -66,7 +67,10 @@ TEST(GzipInputs, EveryCompressedExtensionGivesThePlainFilesFlags) {
 TEST(GzipInputs, TruncatedBombAndFakeGzipAreExitOneNamingTheFile) {
   test::Scratch dir;
   write_ball(dir, "ball.ply");
-  ASSERT_EQ(test::run_in(dir.path(), "gzip -c ball.ply > full.ply.gz && head -c 2000 full.ply.gz > cut.ply.gz").code, 0);
+  ASSERT_EQ(
+      test::run_in(dir.path(), "gzip -c ball.ply > full.ply.gz && head -c 2000 full.ply.gz > cut.ply.gz")
+          .code,
+      0);
   auto r = dir.brink("detect cut.ply.gz -o out.txt --rho 0.6");
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("brink: error: cut.ply.gz: gzip stream: ends early"), std::string::npos) << r.err;
@@ -100,9 +104,10 @@ TEST(StandardStreams, StdinAndStdoutGiveTheFilesBytes) {
   ASSERT_EQ(dir.brink("detect ball.ply -o file.vtu --rho 0.6 -q").code, 0);
   for (const char* input : {"ball.ply", "ball.ply.gz"}) {
     ASSERT_EQ(test::run_in(dir.path(), "gzip -c ball.ply > ball.ply.gz").code, 0);
-    const auto r = test::run_in(dir.path(), std::string("cat ") + input + " | " +
-                                                test::brink_line("detect - --format ply -o - --output-format vtu "
-                                                                 "--rho 0.6 > piped.vtu"));
+    const auto r =
+        test::run_in(dir.path(), std::string("cat ") + input + " | " +
+                                     test::brink_line("detect - --format ply -o - --output-format vtu "
+                                                      "--rho 0.6 > piped.vtu"));
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.err.find("particles"), std::string::npos) << "the summary goes to stderr";
     EXPECT_EQ(test::slurp(dir / "piped.vtu"), test::slurp(dir / "file.vtu")) << input;
@@ -145,8 +150,9 @@ TEST(StandardStreams, DashWithoutAFormatAndOtherMisuseAreRefused) {
     EXPECT_TRUE(r.out.empty()) << c.command;
   }
   // A bad frame on stdin sends nothing to stdout.
-  const auto r = test::run_in(dir.path(), "echo garbage | " + test::brink_line("detect - --format text -o - "
-                                                                                "--output-format txt --rho 1"));
+  const auto r =
+      test::run_in(dir.path(), "echo garbage | " + test::brink_line("detect - --format text -o - "
+                                                                    "--output-format txt --rho 1"));
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("standard input: no particles"), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty());

@@ -42,7 +42,7 @@ TEST(FormatDispatch, OutputFormatNamesWhatWriteParticlesWritesByExtension) {
   const std::vector<std::uint8_t> flags{0, 1};
   const LabelColumn label{"boundary", flags};
   const std::vector<std::string> extensions = output_extensions();
-  ASSERT_EQ(extensions.size(), 9u);
+  ASSERT_EQ(extensions.size(), 10u);  // .csv among them
   for (const std::string& ext : extensions) {
     const std::string format = output_format("p" + ext);
     ASSERT_FALSE(format.empty()) << ext;
