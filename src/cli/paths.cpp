@@ -29,6 +29,12 @@ std::string extension_of(const fs::path& path) {
 
 }  // namespace
 
+std::string output_stem(const fs::path& input) {
+  const std::string name = input.filename().string();
+  if (!io::gzip_format_of(input)) return input.stem().string();
+  return fs::path(name.substr(0, name.size() - io::kGzipSuffix.size())).stem().string();
+}
+
 fs::path batch_output_path(const fs::path& given, const fs::path& dir, const std::string& format) {
   // NAME.EXT.gz is named as NAME.EXT would be: the output is not compressed.
   const std::string given_name = given.filename().string();

@@ -16,6 +16,10 @@ namespace brink::cli {
 std::filesystem::path batch_output_path(const std::filesystem::path& input, const std::filesystem::path& dir,
                                         const std::string& format);
 
+// The name an output in --output-dir takes from its input: the file name without its extension, and
+// without .EXT.gz for a gzip-compressed input ("frame.vtk.gz" -> "frame").
+std::string output_stem(const std::filesystem::path& input);
+
 // The output of each frame: -o OUTPUT (a single frame; or, with a {} placeholder, each frame of a
 // pattern input with its index) or --output-dir DIR (`in_dir` names each frame's output there).
 // `format` is --output-format when given ("" otherwise). Throws InputError for both or neither of -o

@@ -94,7 +94,7 @@ std::vector<fs::path> surface_paths(const ReconstructArgs& args, const std::vect
   const std::vector<fs::path> outputs = output_paths(
       frames, output, args.output_dir, args.output_format_given ? args.output_format : "",
       [&](const std::string& input) {
-        return fs::path(args.output_dir) / (fs::path(input).stem().string() + "." + args.output_format);
+        return fs::path(args.output_dir) / (output_stem(input) + "." + args.output_format);
       });
   ReadFiles reads;  // a .pvtu input's pieces too: one may be a .vtp, a surface extension
   for (const auto& in : frames) reads.add_input(in.path, args.common.input_format);
