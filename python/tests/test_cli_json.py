@@ -2,6 +2,7 @@
 figures agree with the outputs written and with brink.read, and a failing frame gives an error object
 with the exit code of a run without --json."""
 import json
+import os
 import shutil
 
 import numpy as np
@@ -113,3 +114,13 @@ def test_python_results_are_json_ready_with_the_clis_keys(cli, tmp_path):
     scores = brink.compare(points, rho, methods=["hpr", "exact"], threads=2)
     json.dumps([s.as_dict() for s in scores])
     json.dumps(brink.evaluate(result.is_boundary, brink.exact_boundary(points, rho)).as_dict())
+
+
+def test_file_names_that_are_not_utf8_still_give_valid_json(cli, tmp_path):
+    path, rho = FRAMES["dam_break_2d"]
+    odd = tmp_path / os.fsdecode(b"dam_\xff_\xc3\xa9.xyz")  # one stray byte, one UTF-8 e-acute
+    shutil.copy(path, odd)
+    code, out, err = run_cli(cli, "detect", odd, "-o", tmp_path / "f.txt", "--rho", repr(rho), "--json")
+    assert code == 0, err
+    frame = json_lines(out)[0]
+    assert frame["file"].endswith("dam_\ufffd_\u00e9.xyz")

@@ -6,9 +6,27 @@
 
 namespace brink::cli {
 
+namespace {
+
+// The length of the well-formed UTF-8 sequence at `text[at]` (a byte >= 0x80), 0 when it is not one.
+std::size_t utf8_length(std::string_view text, std::size_t at) {
+  const auto u = static_cast<unsigned char>(text[at]);
+  const std::size_t n = u >= 0xC2 && u <= 0xDF   ? 2
+                        : u >= 0xE0 && u <= 0xEF ? 3
+                        : u >= 0xF0 && u <= 0xF4 ? 4
+                                                 : 0;
+  if (n == 0 || at + n > text.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if ((static_cast<unsigned char>(text[at + k]) & 0xC0) != 0x80) return 0;
+  return n;
+}
+
+}  // namespace
+
 std::string json_string(std::string_view text) {
   std::string out = "\"";
-  for (const char c : text) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
     const auto u = static_cast<unsigned char>(c);
     if (c == '"' || c == '\\') {
       out += '\\';
@@ -19,8 +37,13 @@ std::string json_string(std::string_view text) {
       out += "\\t";
     } else if (u < 0x20) {
       out += fmt::format("\\u{:04x}", u);
+    } else if (u < 0x80) {
+      out += c;
+    } else if (const std::size_t n = utf8_length(text, i); n > 0) {
+      out.append(text.substr(i, n));  // JSON text is UTF-8
+      i += n - 1;
     } else {
-      out += c;  // UTF-8 passes through: JSON text is UTF-8
+      out += "\\ufffd";  // a byte of a file name that is not UTF-8: JSON cannot carry it
     }
   }
   return out + "\"";
