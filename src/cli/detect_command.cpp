@@ -16,11 +16,13 @@
 #include "cli/frame_outputs.hpp"
 #include "cli/frame_patterns.hpp"
 #include "cli/frame_times.hpp"
+#include "cli/json_summary.hpp"
 #include "cli/mpi_cli.hpp"
 #include "cli/normal_columns.hpp"
 #include "cli/paths.hpp"
 #include "cli/progress.hpp"
 #include "cli/read_files.hpp"
+#include "cli/standard_streams.hpp"
 #include "cli/viewpoint_output.hpp"
 
 namespace brink::cli {
@@ -41,6 +43,7 @@ struct DetectArgs {
   bool label_colours = false;
   bool quiet = false;
   bool keep_going = false;
+  bool json = false;  // JSON lines on stdout instead of the summary lines
   std::string mpi_read = "ranks";
   std::string frames;
   std::string method = "hpr";
@@ -56,6 +59,8 @@ struct FrameDone {
 };
 
 void run_detect(const DetectArgs& args) {
+  check_standard_input(args.inputs, args.common.input_format, args.output_dir);
+  StandardOutput to_stdout(args.output, args.output_format, args.json);  // -o -
   const bool to_dir = !args.output_dir.empty();
   const std::vector<InputFrame> patterned = expand_inputs(args.inputs, frame_range(args.frames));
   std::vector<std::string> names;
@@ -72,7 +77,7 @@ void run_detect(const DetectArgs& args) {
   const std::vector<double> given_times =
       args.times.empty() ? std::vector<double>{} : parse_times(args.times, inputs.size());
   const std::vector<fs::path> outputs =
-      output_paths(framed, args.output, args.output_dir, args.output_format, [&](const std::string& input) {
+      output_paths(framed, to_stdout.path_for(args.output), args.output_dir, args.output_format, [&](const std::string& input) {
         return batch_output_path(input, args.output_dir, args.output_format);
       });
   // Every file read, for the overwrite checks: the inputs (a .pvd with its frames, a .pvtu with its
@@ -129,8 +134,10 @@ void run_detect(const DetectArgs& args) {
                           if (!args.viewpoints.empty())
                             write_viewpoints(set, args.viewpoints, outcome.viewpoints, data.dim);
                         });
+    if (to_stdout) to_stdout.send();
     return FrameDone{{data.size(), outcome.boundary_count},
-                     fmt::format("{}: {} particles, {} viewpoints ({} cavity), {} boundary, {:.3f} s",
+                     args.json ? detect_frame_json(inputs[f], outcome, rho, outputs[f].string()).str()
+                               : fmt::format("{}: {} particles, {} viewpoints ({} cavity), {} boundary, {:.3f} s",
                                  inputs[f], data.size(), outcome.viewpoint_count,
                                  outcome.cavity_viewpoint_count, outcome.boundary_count, outcome.seconds),
                      rho,
@@ -143,10 +150,11 @@ void run_detect(const DetectArgs& args) {
   const auto write_collection = [&] {
     const std::string note = collection.write();
     if (!note.empty()) std::fputs(fmt::format("{}\n", note).c_str(), stderr);
-    if (!collection.path().empty() && !args.quiet)
+    if (!collection.path().empty() && !args.quiet && !args.json)
       fmt::print("{}: the frames as a ParaView time series\n", collection.path().string());
   };
   Batch batch(inputs.size(), args.keep_going);
+  batch.set_json(args.json);
   if (farm) {
     const FarmDone done = farm_batch(
         inputs,
@@ -155,7 +163,7 @@ void run_detect(const DetectArgs& args) {
           warn(f, frame);
           return FarmedFrame{frame.summary, frame.tally, frame.time};
         },
-        args.quiet, batch);
+        args.quiet && !args.json, batch);
     if (mpi_rank() != 0) return;
     for (std::size_t f = 0; f < inputs.size(); ++f)
       if (done.done[f]) collection.add(f, outputs[f], done.times[f]);
@@ -170,7 +178,7 @@ void run_detect(const DetectArgs& args) {
       const FrameDone done = process(f);
       collection.add(f, outputs[f], done.time);
       progress.clear();
-      if (!args.quiet) fmt::print("{}\n", done.summary);
+      if (!args.quiet || args.json) fmt::print(to_stdout ? stderr : stdout, "{}\n", done.summary);
       std::fflush(stdout);
       warn(f, done);
       return done.tally;
@@ -202,11 +210,12 @@ void register_detect(CLI::App& app) {
   cmd->add_option(
       "-o,--output", args->output,
       "Output file: .txt/.out (one 0/1 per line), .xyz (x y z and 0/1; z = 0 in 2D; ParaView opens .xyz as "
-      "PLOT3D), .ply, .vtk, .vtu, .vtp, .bgeo or .bgeo.gz (every input attribute + 'boundary'; for ParaView "
-      "use .vtu or .vtk: a .ply point cloud has no cells, so only its Point Gaussian representation shows "
-      "it, and its PLY reader drops 'boundary', see --label-colours), .pvtu (an index over .vtu pieces "
-      "OUT/OUT_<rank>_g<N>.vtu, one per MPI rank, with 'input_index'); with a {} placeholder, one per frame "
-      "of a pattern input");
+      "PLOT3D), .csv (a header x,y,z,...,boundary: ParaView's CSV reader, spreadsheets), .ply, .vtk, .vtu, .vtp, "
+      ".bgeo or .bgeo.gz (every input attribute + 'boundary'; for ParaView use .vtu or .vtk: a .ply point cloud "
+      "has no cells, so only its Point Gaussian representation shows it, and its PLY reader drops 'boundary', see "
+      "--label-colours), .pvtu (an index over .vtu pieces OUT/OUT_<rank>_g<N>.vtu, one per MPI rank, with "
+      "'input_index'); with a {} placeholder, one per frame of a pattern input; - for standard output (with "
+      "--output-format; the summary goes to stderr)");
   cmd->add_option(
       "--output-dir", args->output_dir,
       "Directory for one output per input (created if missing); with .vtu/.vtp outputs also a .pvd "
@@ -236,8 +245,13 @@ void register_detect(CLI::App& app) {
   cmd->add_flag("--boundary-only", args->boundary_only, "Write only the boundary particles (any output format)");
   cmd->add_flag("--normals", args->normals,
                 "Also write the outward normals of the boundary particles (zero for interior particles): "
-                "nx ny [nz] in .ply, a 3-component 'Normals' array in .vtk (VECTORS), .vtu and .vtp");
+                "nx ny [nz] in .ply, a 3-component 'Normals' array in .vtk (VECTORS), .vtu and .vtp, "
+                "Normals:0..2 columns in .csv");
   cmd->add_flag("-q,--quiet", args->quiet, "No per-frame summary");
+  cmd->add_flag("--json", args->json,
+                "JSON lines on stdout instead of the summaries: one object per frame (kind, file, particles, "
+                "boundary, rho, method, viewpoints, seconds, stages, output), an error object per failed "
+                "frame (kind, file, error) and a total (kind, frames, failed, particles, boundary, seconds)");
   cmd->add_option(
          "--mpi-read", args->mpi_read,
          "Under mpirun, one frame: ranks (each rank reads its share of a binary .ply, a raw appended "

@@ -29,14 +29,26 @@ std::string extension_of(const fs::path& path) {
 
 }  // namespace
 
-fs::path batch_output_path(const fs::path& input, const fs::path& dir, const std::string& format) {
+std::string output_stem(const fs::path& input) {
+  const std::string name = input.filename().string();
+  if (!io::gzip_format_of(input)) return input.stem().string();
+  return fs::path(name.substr(0, name.size() - io::kGzipSuffix.size())).stem().string();
+}
+
+fs::path batch_output_path(const fs::path& given, const fs::path& dir, const std::string& format) {
+  // NAME.EXT.gz is named as NAME.EXT would be: the output is not compressed.
+  const std::string given_name = given.filename().string();
+  const fs::path input = io::gzip_format_of(given)
+                             ? fs::path(given_name.substr(0, given_name.size() - io::kGzipSuffix.size()))
+                             : given.filename();
   std::string ext = format;
   const std::string in = extension_of(input);
   if (ext.empty()) {
     // An input that io also writes, attributes and all, stays in its format; the text formats hold
     // labels (text) or positions and labels (xyz) only, so text-like inputs give label-only .txt.
     const std::string same = io::output_format(input);
-    ext = same.empty() || same == "text" || same == "xyz" ? "txt" : in.substr(1);
+    // (.csv inputs too, as before CSV output existed: --output-format csv asks for it.)
+    ext = same.empty() || same == "text" || same == "xyz" || same == "csv" ? "txt" : in.substr(1);
   }
   const std::string name = input.filename().string();
   return dir / (name.substr(0, name.size() - in.size()) + "." + ext);

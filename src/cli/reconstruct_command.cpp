@@ -27,11 +27,13 @@
 #include "cli/common_options.hpp"
 #include "cli/frame_patterns.hpp"
 #include "cli/frame_times.hpp"
+#include "cli/json_summary.hpp"
 #include "cli/mesh_quality_summary.hpp"
 #include "cli/mpi_cli.hpp"
 #include "cli/paths.hpp"
 #include "cli/progress.hpp"
 #include "cli/reconstruct_options.hpp"
+#include "cli/standard_streams.hpp"
 #include "io/atomic_file.hpp"
 #include "not_built.hpp"
 
@@ -51,6 +53,7 @@ struct ReconstructArgs {
   bool keep_going = false;
   bool check_mesh = false;
   bool output_format_given = false;
+  bool json = false;  // JSON lines on stdout instead of the summary lines
   std::string frames;
   CommonArgs common;
   ReconstructFlags flags;  // the library's named options (brink/reconstruct.hpp)
@@ -100,11 +103,12 @@ void check_vertex_data(const ReconstructArgs& args, const fs::path& out) {
 // Output names, checked before any work: a mesh extension, no input overwritten, no two alike; the
 // .pvd of a .vtp series too.
 std::vector<fs::path> surface_paths(const ReconstructArgs& args, const std::vector<InputFrame>& frames,
-                                    const std::function<fs::path(const std::vector<fs::path>&)>& collection) {
+                                    const std::function<fs::path(const std::vector<fs::path>&)>& collection,
+                                    const std::string& output) {
   const std::vector<fs::path> outputs = output_paths(
-      frames, args.output, args.output_dir, args.output_format_given ? args.output_format : "",
+      frames, output, args.output_dir, args.output_format_given ? args.output_format : "",
       [&](const std::string& input) {
-        return fs::path(args.output_dir) / (fs::path(input).stem().string() + "." + args.output_format);
+        return fs::path(args.output_dir) / (output_stem(input) + "." + args.output_format);
       });
   ReadFiles reads;  // a .pvtu input's pieces too: one may be a .vtp, a surface extension
   for (const auto& in : frames) reads.add_input(in.path, args.common.input_format);
@@ -207,20 +211,32 @@ FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& inp
       throw InputError(in_flag_terms(e.what()));
     }
   });
+  JsonObject made;  // --json: "mesh" or "curves"
   std::string detail;
   if (data.dim == 2) {
     write_curves(r.curves, written, {.coordinates = data.coordinates, .is_boundary = r.detection->is_boundary});
+    made = curves_json(r.curves);
     detail = curves_summary(args, r) + fmt::format("; {:.3f} s -> {}", seconds_since(start), written.string());
   } else {
     io::write_mesh(output, r.mesh);
     const MeshTopology t = inspect_mesh(r.mesh, {.self_intersections = args.check_mesh});
+    made = mesh_json(t);
     detail = fmt::format("{}; {} triangles, {}, {} component{}, volume {:.6g}; {}; {:.3f} s -> {}",
                          mesh_summary(args, r), t.triangles,
                          t.manifold() ? "closed manifold" : (t.closed() ? "closed" : "NOT closed"), t.components,
                          t.components == 1 ? "" : "s", t.volume, triangle_quality(t), seconds_since(start),
                          output.string());
   }
-  show(fmt::format("{}: {} particles, {}", input, data.size(), detail));
+  if (args.json) {
+    const bool colorfield = args.word("surface", "") == "colorfield";
+    show(surface_frame_json(input, data.size(), r.boundary_count, rho, colorfield ? "colorfield" : method_name(method),
+                            seconds_since(start), written.string())
+             .add("stages", stages_json(r.stages))
+             .add(data.dim == 2 ? "curves" : "mesh", made)
+             .str());
+  } else {
+    show(fmt::format("{}: {} particles, {}", input, data.size(), detail));
+  }
   if (r.detection) warn_boundary_fraction(input, r.boundary_count, data.size(), rho);
   return {data.size(), r.boundary_count};
 }
@@ -231,17 +247,18 @@ void run_reconstruct(const ReconstructArgs& args) {
   Frames named;
   for (const auto& frame : frames) named.files.push_back(frame.path);
   std::optional<CollectionOutput> collection;
+  StandardOutput to_stdout(args.output, args.output_format_given ? args.output_format : "", args.json);  // -o -
   const std::vector<fs::path> outputs = surface_paths(args, frames, [&](const std::vector<fs::path>& paths) {
     collection.emplace(args.output_dir, named, args.output_dir.empty() ? std::vector<fs::path>{} : paths);
     std::vector<std::optional<long>> numbers;
     for (const InputFrame& f : frames) numbers.push_back(f.index);
     collection->number_frames(numbers);
     return collection->path();
-  });
+  }, to_stdout.path_for(args.output));
   const auto write_collection = [&] {
     const std::string note = collection->write();
     if (!note.empty()) std::fputs(fmt::format("{}\n", note).c_str(), stderr);
-    if (!collection->path().empty() && !args.quiet)
+    if (!collection->path().empty() && !args.quiet && !args.json)
       fmt::print("{}: the frames as a ParaView time series\n", collection->path().string());
   };
   const Method method = parse_method(args.method);
@@ -256,6 +273,7 @@ void run_reconstruct(const ReconstructArgs& args) {
     std::vector<std::string> labels;
     for (const auto& frame : frames) labels.push_back(frame.path);
     Batch batch(frames.size(), false);
+    batch.set_json(args.json);
     const FarmDone done = farm_batch(
         labels,
         [&](std::size_t f) {
@@ -265,7 +283,7 @@ void run_reconstruct(const ReconstructArgs& args) {
               [&](const std::string& line) { farmed.summary = line; }, farmed.time);
           return farmed;
         },
-        args.quiet, batch);
+        args.quiet && !args.json, batch);
     if (mpi_rank() != 0) return;
     for (std::size_t f = 0; f < frames.size(); ++f)
       if (done.done[f]) collection->add(f, outputs[f], done.times[f]);
@@ -275,10 +293,11 @@ void run_reconstruct(const ReconstructArgs& args) {
   Progress progress(frames.size());
   const auto show = [&](const std::string& line) {
     progress.clear();
-    if (!args.quiet) fmt::print("{}\n", line);
+    if (!args.quiet || args.json) fmt::print(to_stdout ? stderr : stdout, "{}\n", line);
     std::fflush(stdout);
   };
   Batch batch(frames.size(), args.keep_going);
+  batch.set_json(args.json);
   for (std::size_t f = 0; f < frames.size(); ++f) {
     const std::string& input = frames[f].path;
     progress.update(f, input);
@@ -286,6 +305,7 @@ void run_reconstruct(const ReconstructArgs& args) {
       std::optional<double> time;
       const FrameTally tally =
           reconstruct_frame(args, input, outputs[f], method, finder, show, time);
+      if (to_stdout) to_stdout.send();
       collection->add(f, outputs[f], time);
       return tally;
     });
@@ -311,7 +331,8 @@ void register_reconstruct(CLI::App& app) {
   cmd->add_option(
       "-o,--output", args->output,
       "Surface mesh: .vtp (VTK XML PolyData, for ParaView), .ply (binary), .vtk (legacy), .obj or "
-      ".stl; with a {} placeholder, one per frame of a pattern input");
+      ".stl; with a {} placeholder, one per frame of a pattern input; - for standard output (with "
+      "--output-format; the summary goes to stderr)");
   cmd->add_option("--output-dir", args->output_dir,
                   "Directory for one surface per input (created if missing); with .vtp outputs also a .pvd "
                   "time series of them");
@@ -338,6 +359,11 @@ void register_reconstruct(CLI::App& app) {
       ->delimiter(',');
   add_common_options(cmd, args->common);
   cmd->add_flag("-q,--quiet", args->quiet, "No per-frame summary");
+  cmd->add_flag("--json", args->json,
+                "JSON lines on stdout instead of the summaries: one object per frame (kind, file, particles, "
+                "boundary, rho, method, seconds, output, stages, and mesh: triangles, components, volume, "
+                "closed, manifold, quality; or curves: count, holes, area), an error object per failed frame "
+                "(kind, file, error) and a total (kind, frames, failed, particles, boundary, seconds)");
   cmd->add_flag("--check-mesh", args->check_mesh,
                 "Also count self-intersecting triangle pairs in the summary (CGAL's exact test; slower)");
   cmd->callback([args] { run_reconstruct(*args); });

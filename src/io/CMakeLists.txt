@@ -15,6 +15,8 @@ target_sources(brink PRIVATE
   file_range.cpp
   float_records.cpp
   format_dispatch.cpp
+  compressed_input.cpp
+  csv_writer.cpp
   format_table.cpp
   frame_sequence.cpp
   mesh_arrays.cpp
