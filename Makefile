@@ -117,10 +117,10 @@ tsan:
 # (fuzz/corpus/NAME, never written to: hand-made seeds, and files named by their SHA-1 that are
 # earlier runs' corpora minimised with -merge=1) and a working corpus in build-fuzz/corpus/NAME. A finding stops
 # the run and is left as build-fuzz/findings/NAME-crash-... (or -leak-, -timeout-, -oom-), except for
-# read_hdf5, which reads libhdf5 in its own process (brink does so in a child) and runs in fork mode:
-# libhdf5's own crashes are left there and the run goes on; triage them by their stacks.
+# read_hdf5 and hdf5_outside, which read libhdf5 in their own process (brink does so in a child) and run
+# in fork mode: libhdf5's own crashes are left there and the run goes on; triage them by their stacks.
 FUZZ_SECONDS ?= 60
-FUZZERS := read_text:text read_ply:ply read_vtk:vtk read_vtkxml:vtkxml read_hdf5:- read_bgeo:bgeo read_npz:npz read_raw3f:- pickle:npz roundtrip:- detector:- vtkxml_range:vtkxml
+FUZZERS := read_text:text read_ply:ply read_vtk:vtk read_vtkxml:vtkxml read_hdf5:- read_bgeo:bgeo read_npz:npz read_raw3f:- pickle:npz roundtrip:- detector:- vtkxml_range:vtkxml collection:collection hdf5_outside:-
 fuzz:
 	@cmake -S fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 > /dev/null
 	@cmake --build build-fuzz -j$(JOBS)
@@ -129,7 +129,7 @@ fuzz:
 	  seeds=fuzz/corpus/$${name#read_}; mkdir -p build-fuzz/corpus/$$name; echo "== fuzz_$$name"; \
 	  build-fuzz/bin/fuzz_$$name -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
 	    -print_final_stats=1 -artifact_prefix=build-fuzz/findings/$$name- \
-	    $$( [ "$$name" = read_hdf5 ] && echo -fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1 ) \
+	    $$( case $$name in read_hdf5 | hdf5_outside) echo -fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1 ;; esac ) \
 	    $$( [ "$$dict" = - ] || echo -dict=fuzz/dict/$$dict.dict ) build-fuzz/corpus/$$name $$seeds; done
 
 bench: build

@@ -33,3 +33,9 @@ brink_add_fuzzer(fuzz_pickle pickle_fuzzer.cpp)
 brink_add_fuzzer(fuzz_roundtrip roundtrip_fuzzer.cpp)
 brink_add_fuzzer(fuzz_detector detector_fuzzer.cpp)
 brink_add_fuzzer(fuzz_vtkxml_range vtkxml_range_fuzzer.cpp)  # the MPI ranks' point ranges
+brink_add_fuzzer(fuzz_collection collection_fuzzer.cpp)  # .pvtu and .pvd indexes with their members
+find_package(HDF5 COMPONENTS C QUIET)
+if(HDF5_FOUND)  # external links, external storage and virtual datasets refused
+  brink_add_fuzzer(fuzz_hdf5_outside hdf5_outside_fuzzer.cpp)
+  target_link_libraries(fuzz_hdf5_outside PRIVATE HDF5::HDF5)
+endif()

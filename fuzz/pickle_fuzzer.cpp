@@ -18,7 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const brink::io::pickle::Pickle pickle(path, "particles.npy", bytes);
     // Every value reachable in two steps from the root, as dict, array and number.
     std::vector<brink::io::pickle::Ref> refs = {pickle.root()};
-    for (const brink::io::pickle::Ref item : pickle[pickle.root()].items) refs.push_back(item);
+    for (const brink::io::pickle::Ref item : pickle.items(pickle.root())) refs.push_back(item);
     for (const brink::io::pickle::Ref ref : refs) {
       for (const std::string_view key : pickle.keys(ref)) (void)pickle.find(ref, key);
       try {

@@ -3,7 +3,7 @@
 # machine is: scripts/fuzz_cpu_budget.sh read_vtk:3600 pickle:3600 ...  (names as in the Makefile's
 # FUZZERS; build them first with `make fuzz FUZZ_SECONDS=1` or cmake on fuzz/). `make fuzz` counts wall
 # seconds, which say little when the fuzzers share two cores with builds; this counts the fuzzer's own
-# CPU time, its reaped children's (read_hdf5 runs in fork mode) and its live children's, from /proc.
+# CPU time, its reaped children's (read_hdf5 and hdf5_outside run in fork mode) and its live children's, from /proc.
 # A harness that stops early (a find: see build-fuzz/findings) is restarted on its grown corpus, at
 # most 10 times. Runs at nice 10 so that builds and tests beside it keep their speed. Logs and one
 # summary line per harness: build-fuzz/logs/.
@@ -14,7 +14,7 @@ logs=build-fuzz/logs
 mkdir -p "$logs" build-fuzz/findings
 dictionary() {
   case $1 in
-    read_hdf5 | read_raw3f | roundtrip | detector) echo - ;;
+    read_hdf5 | hdf5_outside | read_raw3f | roundtrip | detector) echo - ;;
     pickle) echo npz ;;
     vtkxml_range) echo vtkxml ;;
     *) echo "${1#read_}" ;;
@@ -36,7 +36,7 @@ for entry in "$@"; do
   mkdir -p "$corpus"
   flags=(-max_total_time=1000000 -timeout=60 -rss_limit_mb=2048 -print_final_stats=1
          "-artifact_prefix=build-fuzz/findings/$name-")
-  [ "$name" = read_hdf5 ] && flags+=(-fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1)
+  case $name in read_hdf5 | hdf5_outside) flags+=(-fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1) ;; esac
   dict=$(dictionary "$name")
   [ "$dict" = - ] || flags+=("-dict=fuzz/dict/$dict.dict")
   used=0 runs=0 early=0
