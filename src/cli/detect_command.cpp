@@ -168,7 +168,7 @@ void run_detect(const DetectArgs& args) {
     progress.update(f, inputs[f]);
     batch.run(inputs[f], [&] {
       const FrameDone done = process(f);
-      collection.add(f, outputs[f], done.time);
+      collection.commit(f, outputs[f], done.time);
       progress.clear();
       if (!args.quiet) fmt::print("{}\n", done.summary);
       std::fflush(stdout);

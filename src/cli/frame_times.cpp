@@ -10,6 +10,7 @@
 #include "brink/error.hpp"
 #include "brink/io.hpp"
 #include "cli/extensions.hpp"
+#include "cli/pvtu_output.hpp"
 #include "io/index_names.hpp"
 
 namespace brink::cli {
@@ -108,6 +109,7 @@ void CollectionOutput::add(std::size_t frame, const fs::path& output, std::optio
 }
 
 void CollectionOutput::number_frames(const std::vector<std::optional<long>>& numbers) {
+  listed_ = 0;  // the steps may change
   numbers_.clear();
   for (const std::optional<long>& n : numbers) {
     if (!n) return numbers_.clear();
@@ -115,17 +117,35 @@ void CollectionOutput::number_frames(const std::vector<std::optional<long>>& num
   }
 }
 
-std::string CollectionOutput::write() const {
-  if (path_.empty() || files_.empty()) return "";
-  bool all_timed = true;
-  for (const auto& t : times_) all_timed = all_timed && t.has_value();
+void CollectionOutput::commit(std::size_t frame, const fs::path& output, std::optional<double> time) {
+  add(frame, output, time);
+  if (path_.empty()) return;
+  test_kill_point(fmt::format("pvd-frame-{}-written", frame));
+  write_index();
+  test_kill_point(fmt::format("pvd-frame-{}-listed", frame));
+}
+
+bool CollectionOutput::all_timed() const {
+  for (const auto& t : times_)
+    if (!t) return false;
+  return true;
+}
+
+void CollectionOutput::write_index() {
+  const bool timed = all_timed();
   std::vector<io::CollectionEntry> entries;
   const auto step = [&](std::size_t f) {
     return static_cast<double>(numbers_.empty() ? static_cast<long>(frames_[f]) : numbers_[frames_[f]]);
   };
-  for (std::size_t f = 0; f < files_.size(); ++f) entries.push_back({all_timed ? *times_[f] : step(f), files_[f]});
+  for (std::size_t f = 0; f < files_.size(); ++f) entries.push_back({timed ? *times_[f] : step(f), files_[f]});
   io::write_collection(path_, entries);
-  if (all_timed) return "";
+  listed_ = files_.size();
+}
+
+std::string CollectionOutput::write() {
+  if (path_.empty() || files_.empty()) return "";
+  if (listed_ != files_.size()) write_index();
+  if (all_timed()) return "";
   if (!numbers_.empty())
     return fmt::format(
         "note: {}: not every frame carries a time (PySPH t, a VTK TimeValue, a .pvd input or --times), so the "

@@ -26,6 +26,12 @@ std::vector<double> parse_times(const std::string& spec, std::size_t frames);
 // Collects each written frame's output and time, then writes DIR/NAME.pvd for .vtu/.vtp outputs
 // (ParaView's collection reader takes only XML data sets); frames without a time get their index among
 // the input frames (with --keep-going a failed frame leaves a gap, not a renumbering).
+// A series run frame by frame commits frame by frame (issue 27): after each frame's output is renamed
+// into place, the .pvd is replaced atomically by one that lists every frame of this run done so far,
+// and none that is not. So the .pvd on disk is always a whole file whose members all exist and are
+// whole: the earlier series' index until this run's first frame is done, then this run's. (Frame
+// files keep the names the user asked for, so the earlier index still lists a frame this run has just
+// replaced between that frame's rename and the index's, the first frame only: one rename apart.)
 class CollectionOutput {
  public:
   CollectionOutput(std::filesystem::path dir, const Frames& frames,
@@ -35,11 +41,14 @@ class CollectionOutput {
   const std::filesystem::path& path() const { return path_; }
   // The output of input frame `frame` (0-based), with its time if it has one.
   void add(std::size_t frame, const std::filesystem::path& output, std::optional<double> time);
+  // add(), then the .pvd rewritten at once: for frames written one by one, each output already in place.
+  void commit(std::size_t frame, const std::filesystem::path& output, std::optional<double> time);
   // Untimed frames of a pattern input (frame_{}.vtk) take the numbers in their names as steps
   // (fluid_0, fluid_100 ... -> 0, 100 ...): one per input frame, all set, or the place in the input.
   void number_frames(const std::vector<std::optional<long>>& numbers);
-  // Writes the collection; returns a note for stderr when some frame had no time ("" otherwise).
-  std::string write() const;
+  // Writes the collection (unless commit() wrote it with every frame already); returns a note for
+  // stderr when some frame had no time ("" otherwise).
+  std::string write();
 
  private:
   std::filesystem::path path_;
@@ -47,6 +56,10 @@ class CollectionOutput {
   std::vector<std::optional<double>> times_;
   std::vector<std::size_t> frames_;
   std::vector<long> numbers_;  // by input frame; empty: the place in the input
+  std::size_t listed_ = 0;     // how many of files_ the .pvd on disk lists
+
+  bool all_timed() const;
+  void write_index();
 };
 
 }  // namespace brink::cli

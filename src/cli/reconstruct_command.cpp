@@ -282,7 +282,7 @@ void run_reconstruct(const ReconstructArgs& args) {
       std::optional<double> time;
       const FrameTally tally =
           reconstruct_frame(args, input, outputs[f], colorfield, method, finder, show, time);
-      collection->add(f, outputs[f], time);
+      collection->commit(f, outputs[f], time);
       return tally;
     });
   }
