@@ -246,10 +246,30 @@ ParticleData assemble(const std::filesystem::path& path, const Properties& prope
   return data;
 }
 
+// The strides of the arrays found, from PySPH's 'properties' dict (a key's first entry, as find()
+// takes it). Only the arrays' names are kept: a dict of 300K property keys, all kept, cost 24 MB.
+void add_strides(const pickle::Pickle& p, pickle::Ref described, Properties& properties) {
+  if (p[described].kind != pickle::Kind::dict) return;
+  std::unordered_map<std::string_view, bool> seen;  // an array's name -> whether its key was met
+  for (const auto& [name, array] : properties.arrays) seen.emplace(name, false);
+  const std::span<const pickle::Ref> items = p.items(described);
+  for (std::size_t i = 0; i + 1 < items.size(); i += 2) {
+    const pickle::Value& key = p[items[i]];
+    if (key.kind != pickle::Kind::text && key.kind != pickle::Kind::bytes) continue;
+    const auto wanted = seen.find(key.text);
+    if (wanted == seen.end() || wanted->second) continue;
+    wanted->second = true;
+    const auto info = p.find(items[i + 1], "stride");
+    const auto stride = info ? p.number(*info) : std::nullopt;
+    if (stride && *stride >= 1 && *stride <= 65536)
+      properties.strides[std::string(key.text)] = static_cast<std::size_t>(*stride);
+  }
+}
+
 // A pickled 0-d object array holds its one object; other pickles are the object itself.
 pickle::Ref unwrap(const pickle::Pickle& p, pickle::Ref ref) {
   const pickle::Value& v = p[ref];
-  if (v.kind == pickle::Kind::ndarray && v.items.size() == 1) return v.items[0];
+  if (v.kind == pickle::Kind::ndarray && p.items(ref).size() == 1) return p.items(ref)[0];
   return ref;
 }
 
@@ -289,19 +309,14 @@ ParticleData read_pysph(const std::filesystem::path& path, const Archive& archiv
   // Version 2 (particles.npy): {'arrays': {...}, 'properties': {name: {'stride': k, ...}}, ...}; version 1
   // (arrays.npy): the property dict itself.
   pickle::Ref arrays = *set;
+  std::optional<pickle::Ref> described;  // PySPH's 'properties', with the strides
   properties.where = entry + "['" + options.array + "']";
   if (entry == "particles.npy") {
     const std::optional<pickle::Ref> found = p.find(*set, "arrays");
     if (!found) throw_input(path, "{}: no 'arrays'", properties.where);
     arrays = *found;
     properties.where += "['arrays']";
-    if (const auto described = p.find(*set, "properties"))
-      for (const auto& [name, description] : p.entries(*described)) {
-        const auto info = p.find(description, "stride");
-        const auto stride = info ? p.number(*info) : std::nullopt;
-        if (stride && *stride >= 1 && *stride <= 65536)
-          properties.strides[std::string(name)] = static_cast<std::size_t>(*stride);
-      }
+    described = p.find(*set, "properties");
   }
   if (p[arrays].kind != pickle::Kind::dict) throw_input(path, "{}: is not a dict", properties.where);
   // Keys aliasing one array (the pickle's memo lets 4,000 keys name one 1 MB array) are refused: each
@@ -320,6 +335,7 @@ ParticleData read_pysph(const std::filesystem::path& path, const Archive& archiv
     }
     properties.arrays.emplace_back(std::string(name), *array);
   }
+  if (described) add_strides(p, *described, properties);
   ParticleData data = assemble(path, properties, options);
   data.time = pysph_time(path, archive);
   return data;

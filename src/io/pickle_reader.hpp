@@ -5,8 +5,10 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -33,19 +35,25 @@ enum class Kind : std::uint8_t {
 };
 
 using Ref = std::uint32_t;
+inline constexpr Ref kNoList = ~Ref{0};
 
+// 40 bytes: a pickle of many small values (a PySPH dict of 300K property keys makes 900K of them) is
+// held in memory a few times its own size. What few values have (a container's items, an array's shape,
+// a global's name) lies in the Pickle's side tables, reached by index (Pickle::items(), shape(), name()).
 struct Value {
   Kind kind = Kind::none;
-  std::int64_t integer = 0;  // boolean, integer
-  double real = 0;
-  std::string_view text;   // text, bytes; a global's module; an ndarray's raw values; a dtype's descr
-  std::string_view name;   // a global's name
-  std::vector<Ref> items;  // tuple, list, dict (key, value, key, value ...); an object ndarray's items
-  std::vector<std::size_t> shape;  // ndarray
-  Ref dtype = 0;                   // ndarray: its dtype value
-  bool fortran_order = false;      // ndarray
-  bool built = false;              // ndarray: its state was set
-  char order = '|';                // dtype: '<', '>', '|' or '='
+  char order = '|';            // dtype: '<', '>', '|' or '='
+  bool fortran_order = false;  // ndarray
+  bool built = false;          // ndarray: its state was set
+  Ref dtype = 0;               // ndarray: its dtype value
+  union {
+    std::int64_t integer = 0;  // boolean, integer
+    double real;
+    Ref inline_items[2];  // tuple, list, dict of up to two items, while `list` is kNoList
+  };
+  std::string_view text;  // text, bytes; a global's module; an ndarray's raw values; a dtype's descr
+  Ref list = kNoList;     // tuple, list, dict (key, value, key, value ...), an object ndarray: its items
+  Ref extra = kNoList;    // ndarray: its shape; global: its name; tuple, list, dict: inline_items' count
 };
 
 class Pickle {
@@ -57,6 +65,10 @@ class Pickle {
 
   Ref root() const { return root_; }
   const Value& operator[](Ref ref) const { return values_[ref]; }
+  // A tuple's, list's or dict's items (a dict's keys and values alternate), an object array's objects.
+  std::span<const Ref> items(Ref ref) const;
+  std::span<const std::size_t> shape(Ref ref) const;  // an ndarray's
+  std::string_view name(Ref ref) const;                // a global's
 
   // The value under a string key of a dict (text or bytes keys alike); nullopt when absent or when
   // `dict` is not a dict.
@@ -75,7 +87,11 @@ class Pickle {
  private:
   const std::filesystem::path& path_;
   std::string entry_;
-  std::vector<Value> values_;
+  // Deques: they grow without copying what they hold, so a large pickle never needs twice its values.
+  std::deque<Value> values_;
+  std::deque<std::vector<Ref>> lists_;
+  std::deque<std::vector<std::size_t>> shapes_;
+  std::deque<std::string_view> names_;
   Ref root_ = 0;
 };
 

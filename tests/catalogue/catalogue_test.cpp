@@ -237,9 +237,10 @@ const std::vector<Row> kNpzRows = {
   {"npz bad pickle", d({"--rho", "1"}, "pickle.npz"), 1, "brink: error: pickle.npz: particles.npy: pickle byte 2: opcode 0x50"},
   {"npz no particles", d({"--rho", "1"}, "no_particles.npz"), 1, "brink: error: no_particles.npz: neither particles.npy"},
   {"npz 4000 keys aliasing one array", d({"--rho", "1"}, "aliased.npz"), 1, "brink: error: aliased.npz: particles.npy['fluid']['arrays']: 'alias0' is the same array as 'x'"},
-  // Time is linear now; memory is not yet bounded by the input (270 MB for this 8 MB file: the
-  // pickle reader's values, issue 27's memory item), hence the ceiling.
-  {"npz 300000 properties keys", d({"--rho", "1.5"}, "many_keys.npz"), 0, "", 320},
+  // Time is linear, and memory within the README's .npz ceiling (this 8 MB file, 900K pickle values,
+  // peaked at 270 MB, 73 MiB now: the values are 40 bytes each, small integers made once, only the
+  // arrays' strides kept).
+  {"npz 300000 properties keys", d({"--rho", "1.5"}, "many_keys.npz"), 0, "", 80},
 };
 const std::vector<Row> kNpzOffRows = {
   {"npz without libzip", d({"--rho", "1"}, "valid.npz"), 1, "brink: error: valid.npz: this brink was built without libzip (.npz input, numpy and PySPH): rebuild with libzip-dev installed (BRINK_WITH_NPZ=ON)"},
