@@ -8,6 +8,7 @@
 #include "bindings.hpp"
 #include "brink/curve.hpp"
 #include "brink/error.hpp"
+#include "interrupts.hpp"
 
 namespace brink::python {
 namespace {
@@ -107,6 +108,7 @@ Attributes:
         o.threads = threads;
         Curves out;
         {
+          const InterruptOnSignals interrupt;  // Ctrl-C stops the field, the contouring, the loops' test
           py::gil_scoped_release release;
           out.set = reconstruct_curves(view.coordinates, boundary.values, oriented.values, o);
         }

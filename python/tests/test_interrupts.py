@@ -1,6 +1,7 @@
 """Ctrl-C during a long call (issue 27 #13): the library polls Python's signal handlers between chunks of
 work, so KeyboardInterrupt stops detect(), find_boundary(), exact_boundary(), compare(), a Detector's
-frame, boundary_normals() and the surface's field and contouring while they run; it once took effect only when the call returned (signal at 1 s,
+frame, boundary_normals(), the surface's band allocation, field and contouring, the wait for a Poisson
+solve and the 2D curves while they run; it once took effect only when the call returned (signal at 1 s,
 KeyboardInterrupt at 8.5 s). The calls of a few seconds below check that the interrupt comes out as
 KeyboardInterrupt with no result; the call of minutes in a child is the one a brink without the polls
 cannot pass. By hand the interrupt arrives 0.05-0.13 s after the signal (1.5M points, HPR and exact)."""
@@ -9,11 +10,13 @@ import signal
 import subprocess
 import sys
 import threading
+import time
 
 import numpy as np
 import pytest
 
 import brink
+from conftest import requires
 
 NOT_RETURNED = object()
 
@@ -95,16 +98,65 @@ def test_writers_refuse_what_readers_refuse(tmp_path):
     assert brink.read(tmp_path / "fine.ply")[0].shape == (3, 3)
 
 
-def test_ctrl_c_stops_the_surface_stages():
-    # A ball of 300K particles with its flags and normals made first: what the signal meets is the
-    # normals' loop (a wide kernel: seconds), then the band field on a fine grid (30 s uninterrupted).
-    # By hand: normals stop 0.01 s after the signal; the surface 0.06 s after it once the field is being
-    # filled (the band's blocks are allocated first, 1.3 s at this cell size, without polls).
+def seconds_to_stop(call, at=0.2):
+    """Runs call() with a SIGINT `at` s in; the seconds from the signal to the KeyboardInterrupt, or
+    None when the call returned its result."""
+    sent = []
+    timer = threading.Timer(at, lambda: (sent.append(time.perf_counter()), os.kill(os.getpid(), signal.SIGINT)))
+    timer.start()
+    try:
+        call()
+        return None
+    except KeyboardInterrupt:
+        return time.perf_counter() - sent[0]
+    finally:
+        timer.join()
+
+
+@pytest.fixture(scope="module")
+def ball():
+    """A ball of 300K particles with its flags and normals."""
     rng = np.random.default_rng(1)
     points = rng.normal(size=(300_000, 3))
     points = points / np.linalg.norm(points, axis=1)[:, None] * rng.random((300_000, 1)) ** (1 / 3) * 60
     flags = brink.detect(points, 2.0)
+    return points, flags, brink.boundary_normals(points, flags, 2.0)
+
+
+def test_ctrl_c_stops_the_surface_stages(ball):
+    # What the signal meets is the normals' loop (a wide kernel: seconds), then the band's blocks being
+    # allocated (1.3 s at this cell size, polled since issue 27) and the band field on a fine grid (30 s
+    # uninterrupted). By hand (bench/interrupt_latency.py) each stops within 0.1 s of the signal.
+    points, flags, normals = ball
     assert interrupted_during(lambda: brink.boundary_normals(points, flags, 2.0, h=6.0, support=10.0))
-    normals = brink.boundary_normals(points, flags, 2.0)
     assert interrupted_during(lambda: brink.reconstruct_surface(points, 2.0, is_boundary=flags, normals=normals,
                                                                 cell_size=0.1))
+
+
+# The two below bound the seconds from the signal to the KeyboardInterrupt by 3 s: a guard far above
+# the 0.1 s they take, far below the 10-20 s the unpolled calls ran on (the interrupt then came when
+# they returned).
+@requires("open3d")
+def test_ctrl_c_stops_waiting_for_the_poisson_solve(ball):
+    # Open3D's solve (depth 9 on the ball: 12.7 s) cannot be stopped; under Ctrl-C the call stops
+    # waiting for it and the solve ends in the background.
+    points, flags, normals = ball
+    after = seconds_to_stop(lambda: brink.reconstruct_surface(points, 2.0, is_boundary=flags, normals=normals,
+                                                              surface="poisson", depth=9))
+    assert after is not None and after < 3.0
+    # The next solve waits for the abandoned one and gives its whole answer.
+    few = points[:3000] / 6
+    assert len(brink.reconstruct_surface(few, 2.0, surface="poisson", depth=6).triangles) > 0
+
+
+def test_ctrl_c_stops_the_curves():
+    # A disk of 2.4M particles (flags and normals made first): the curves' field and contouring took
+    # 10.4 s unpolled.
+    rng = np.random.default_rng(2)
+    points = rng.random((3_000_000, 2)) * 1000
+    points = points[np.linalg.norm(points - 500, axis=1) < 500]
+    flags = brink.detect(points, 1.2)
+    normals = brink.boundary_normals(points, flags, 1.2)
+    after = seconds_to_stop(lambda: brink.reconstruct_curves(points, 1.2, is_boundary=flags, normals=normals,
+                                                             offset=0.3), at=0.5)
+    assert after is not None and after < 3.0

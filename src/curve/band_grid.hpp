@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "spatial/vec.hpp"
+#include "validation/interrupt.hpp"
 
 namespace brink::curve {
 
@@ -71,8 +72,10 @@ void BandGrid::evaluate_tiles(Make&& make, int threads, double lipschitz) {
   constexpr int kStep = 2, kCoarse = kTile / kStep + 1;
   const auto tiles = static_cast<std::int64_t>(keys_.size());
   const double reach = lipschitz * kStep * cell_ * std::sqrt(2.0);
+  InterruptCheck stop;  // Ctrl-C from Python: the rest of the tiles are skipped
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 4)
   for (std::int64_t t = 0; t < tiles; ++t) {
+    if (stop.requested()) continue;
     const std::int64_t i0 = keys_[t].i * kTile, j0 = keys_[t].j * kTile;
     double* v = &values_[t * kTile * kTile];
     const auto f = make(position(i0, j0), position(i0 + kTile, j0 + kTile));
@@ -104,6 +107,7 @@ void BandGrid::evaluate_tiles(Make&& make, int threads, double lipschitz) {
           }
       }
   }
+  stop.throw_if_requested("curves");
 }
 
 }  // namespace brink::curve

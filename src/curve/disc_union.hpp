@@ -8,6 +8,7 @@
 
 #include "implicit/local_points.hpp"
 #include "spatial/grid.hpp"
+#include "validation/interrupt.hpp"
 
 namespace brink::curve {
 
@@ -48,8 +49,11 @@ std::vector<Vec<2>> outside_particles(const std::vector<Vec<2>>& points,
                                       int threads) {
   std::vector<char> outside(points.size(), 0);
   const auto n = static_cast<std::int64_t>(points.size());
+  InterruptCheck stop;  // Ctrl-C from Python
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 256)
-  for (std::int64_t i = 0; i < n; ++i) outside[i] = field(points[i]) >= 0.0;  // NaN: not near the surface
+  for (std::int64_t i = 0; i < n; ++i)
+    if (!stop.requested()) outside[i] = field(points[i]) >= 0.0;  // NaN: not near the surface
+  stop.throw_if_requested("curves");
   std::vector<Vec<2>> out;
   for (std::size_t i = 0; i < points.size(); ++i)
     if (outside[i]) out.push_back(points[i]);

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "spatial/grid.hpp"
+#include "validation/interrupt.hpp"
 
 namespace brink::curve {
 namespace {
@@ -28,9 +29,10 @@ std::vector<char> empty_outer_loops(const std::vector<std::vector<Vec<2>>>& loop
   grid.build(particles, Vec<2>{0.0, 0.0}, cell, threads);
   std::vector<char> empty(loops.size(), 0);
   const auto n = static_cast<std::int64_t>(loops.size());
+  InterruptCheck stop;  // Ctrl-C from Python
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
   for (std::int64_t l = 0; l < n; ++l) {
-    if (!(areas[l] > 0.0)) continue;
+    if (!(areas[l] > 0.0) || stop.requested()) continue;
     const auto& loop = loops[l];
     Vec<2> lo = loop[0], hi = loop[0];
     for (const auto& q : loop)
@@ -44,6 +46,7 @@ std::vector<char> empty_outer_loops(const std::vector<std::vector<Vec<2>>>& loop
     });
     empty[l] = !found;
   }
+  stop.throw_if_requested("curves");
   return empty;
 }
 

@@ -4,6 +4,8 @@
 #include <array>
 #include <tuple>
 
+#include "validation/interrupt.hpp"
+
 namespace brink::curve {
 namespace {
 
@@ -77,8 +79,10 @@ void cell_segments(const BandGrid& grid, std::int64_t i, std::int64_t j, const s
 Loops contour(const BandGrid& grid, int threads) {
   const auto tiles = static_cast<std::int64_t>(grid.tile_count());
   std::vector<std::vector<Segment>> per_tile(grid.tile_count());
+  InterruptCheck stop;  // Ctrl-C from Python
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 4)
   for (std::int64_t t = 0; t < tiles; ++t) {
+    if (stop.requested()) continue;
     const TileKey key = grid.tile(static_cast<std::size_t>(t));
     auto node = [&](int a, int b) {
       if (a < kTile && b < kTile) return grid.value(static_cast<std::size_t>(t), a, b);
@@ -89,6 +93,7 @@ Loops contour(const BandGrid& grid, int threads) {
         cell_segments(grid, key.i * kTile + a, key.j * kTile + b,
                       {node(a, b), node(a + 1, b), node(a + 1, b + 1), node(a, b + 1)}, per_tile[t]);
   }
+  stop.throw_if_requested("curves");
   std::vector<Segment> segments;
   for (auto& s : per_tile) segments.insert(segments.end(), s.begin(), s.end());
   // Every crossing is the start of one segment (the cell where the walk leaves the negative region)

@@ -41,10 +41,12 @@ void sort_unique(std::vector<CellCoord<3>>& blocks) {
 // Adds the blocks holding a grid vertex within `band` of a point; keeps `blocks` sorted and unique.
 void add_band_blocks(std::vector<CellCoord<3>>& blocks, const std::vector<Vec<3>>& points, double band,
                      double cell) {
-  for (const Vec<3>& p : points) {
-    add_box_blocks(blocks, p, p, band, cell);
+  InterruptCheck stop;  // Ctrl-C from Python: on a fine grid this takes seconds
+  for (std::size_t i = 0; i < points.size() && !((i & 255) == 0 && stop.requested()); ++i) {
+    add_box_blocks(blocks, points[i], points[i], band, cell);
     if (blocks.size() > (std::size_t{1} << 22)) sort_unique(blocks);  // keep the list short while it grows
   }
+  stop.throw_if_requested("surface");
   sort_unique(blocks);
 }
 

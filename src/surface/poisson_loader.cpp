@@ -6,14 +6,18 @@
 #include <dlfcn.h>
 #include <fmt/format.h>
 
+#include <condition_variable>
 #include <filesystem>
+#include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "brink/error.hpp"
 #include "surface/poisson.hpp"
 #include "surface/poisson_module.h"
+#include "validation/interrupt.hpp"
 
 #ifndef BRINK_POISSON_MODULE_NAME
 #define BRINK_POISSON_MODULE_NAME "libbrink_open3d.so"
@@ -96,6 +100,72 @@ const char* poisson_library() {
   return module().library ? module().library() : "Open3D (module not loaded)";
 }
 
+namespace {
+
+// One solve, shared by the caller and the thread that runs it: whichever is last frees the result.
+struct Solve {
+  std::vector<double> points, normals;  // the thread's own copies: the caller may be gone
+  PoissonSettings settings;
+  brink_poisson_mesh out{};
+  char error[512] = {};
+  int failed = 0;
+  std::mutex lock;
+  std::condition_variable finished;
+  bool done = false, abandoned = false;
+};
+
+// One solve at a time in the process, an abandoned one included (Open3D's solver was not made to
+// run twice at once).
+std::mutex& solver() {
+  static std::mutex m;
+  return m;
+}
+
+void run_solve(const Module& m, Solve& s, const std::vector<double>& points, const std::vector<double>& normals) {
+  const std::lock_guard<std::mutex> one(solver());
+  s.failed = m.run(points.data(), normals.data(), points.size() / 3, s.settings.depth, s.settings.scale,
+                   s.settings.linear_fit ? 1 : 0, s.settings.threads, &s.out, s.error, sizeof s.error);
+}
+
+// Under a caller's interrupt poll (Python's Ctrl-C) Open3D's solve, which has no way to be stopped,
+// runs on a thread of its own while the caller polls every 50 ms; on an interrupt the caller stops
+// waiting and throws Interrupted at once, and the abandoned solve runs on to its end in the
+// background (its CPU time is the price) and frees its own result. Without a poll it runs here.
+std::shared_ptr<Solve> solve(const Module& m, const std::vector<double>& points,
+                             const std::vector<double>& normals, const PoissonSettings& settings) {
+  auto s = std::make_shared<Solve>();
+  s->settings = settings;
+  InterruptCheck stop;
+  if (!stop.polled()) {
+    run_solve(m, *s, points, normals);
+    return s;
+  }
+  s->points = points;
+  s->normals = normals;
+  std::thread([&m, s] {
+    run_solve(m, *s, s->points, s->normals);
+    const std::lock_guard<std::mutex> guard(s->lock);
+    s->done = true;
+    if (s->abandoned) m.release(&s->out);
+    s->finished.notify_all();
+  }).detach();
+  std::unique_lock<std::mutex> guard(s->lock);
+  while (!s->done) {
+    s->finished.wait_for(guard, std::chrono::milliseconds(50));
+    if (s->done) break;
+    guard.unlock();
+    const bool interrupted = stop.requested();
+    guard.lock();
+    if (interrupted && !s->done) {
+      s->abandoned = true;
+      stop.throw_if_requested("surface: Screened Poisson");
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
 SurfaceMesh screened_poisson(const std::vector<double>& points, const std::vector<double>& normals,
                              const PoissonSettings& settings) {
   const Module& m = module();
@@ -108,18 +178,15 @@ SurfaceMesh screened_poisson(const std::vector<double>& points, const std::vecto
         "(lib/brink/) and the Python module: reinstall brink with it, or set BRINK_POISSON_MODULE to "
         "its path",
         BRINK_POISSON_MODULE_NAME, m.error));
-  brink_poisson_mesh out{};
-  char error[512] = {};
-  const int failed = m.run(points.data(), normals.data(), points.size() / 3, settings.depth, settings.scale,
-                           settings.linear_fit ? 1 : 0, settings.threads, &out, error, sizeof error);
+  const std::shared_ptr<Solve> s = solve(m, points, normals, settings);
   SurfaceMesh mesh;
-  if (!failed) {
-    mesh.vertices.assign(out.vertices, out.vertices + 3 * out.vertex_count);
-    mesh.triangles.assign(out.triangles, out.triangles + 3 * out.triangle_count);
+  if (!s->failed) {
+    mesh.vertices.assign(s->out.vertices, s->out.vertices + 3 * s->out.vertex_count);
+    mesh.triangles.assign(s->out.triangles, s->out.triangles + 3 * s->out.triangle_count);
   }
-  m.release(&out);
-  if (failed)
-    throw InternalError(fmt::format("surface: Screened Poisson ({}) failed: {}", m.library(), error));
+  m.release(&s->out);
+  if (s->failed)
+    throw InternalError(fmt::format("surface: Screened Poisson ({}) failed: {}", m.library(), s->error));
   return mesh;
 }
 

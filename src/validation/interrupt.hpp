@@ -22,6 +22,8 @@ class InterruptCheck {
     if (poll_ != nullptr && std::this_thread::get_id() == owner_) poll_now();
     return stop_.load(std::memory_order_relaxed);
   }
+  // Whether the caller installed a poll at all (Python does; the CLI stops by its signal handlers).
+  bool polled() const { return poll_ != nullptr; }
   // Throws Interrupted("STAGE: interrupted") when requested() said so.
   void throw_if_requested(std::string_view stage) const;
 
