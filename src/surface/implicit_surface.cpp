@@ -34,7 +34,13 @@ void add_box_blocks(std::vector<CellCoord<3>>& blocks, const Vec<3>& lo, const V
 }
 
 void sort_unique(std::vector<CellCoord<3>>& blocks) {
-  std::sort(blocks.begin(), blocks.end(), cell_before<3>);
+  // Ctrl-C from Python is asked every 2^16 comparisons: millions of blocks take most of a second.
+  InterruptCheck stop;
+  std::size_t compared = 0;
+  std::sort(blocks.begin(), blocks.end(), [&](const CellCoord<3>& a, const CellCoord<3>& b) {
+    if ((++compared & 0xFFFF) == 0 && stop.requested()) stop.throw_if_requested("surface");
+    return cell_before<3>(a, b);
+  });
   blocks.erase(std::unique(blocks.begin(), blocks.end()), blocks.end());
 }
 
