@@ -41,6 +41,8 @@ def report(name, call, moments):
 
 
 def main():
+    # A shell's background job starts with SIGINT ignored, and Python then installs no handler.
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     rng = np.random.default_rng(1)
     points = rng.normal(size=(300_000, 3))
     points = points / np.linalg.norm(points, axis=1)[:, None] * rng.random((300_000, 1)) ** (1 / 3) * 60
