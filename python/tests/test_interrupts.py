@@ -21,6 +21,15 @@ from conftest import requires
 NOT_RETURNED = object()
 
 
+@pytest.fixture(autouse=True)
+def python_handles_sigint():
+    # A shell's background job starts with SIGINT ignored, and Python then installs no handler: the
+    # signals below would be lost.
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, previous)
+
+
 @pytest.fixture(scope="module")
 def many_points():
     # Seconds of work for any method at rho = 1, far more than the 0.2 s before the signal.
