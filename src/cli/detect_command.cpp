@@ -176,7 +176,7 @@ void run_detect(const DetectArgs& args) {
     progress.update(f, inputs[f]);
     batch.run(inputs[f], [&] {
       const FrameDone done = process(f);
-      collection.add(f, outputs[f], done.time);
+      collection.commit(f, outputs[f], done.time);
       progress.clear();
       if (!args.quiet || args.json) fmt::print(to_stdout ? stderr : stdout, "{}\n", done.summary);
       std::fflush(stdout);

@@ -306,7 +306,7 @@ void run_reconstruct(const ReconstructArgs& args) {
       const FrameTally tally =
           reconstruct_frame(args, input, outputs[f], method, finder, show, time);
       if (to_stdout) to_stdout.send();
-      collection->add(f, outputs[f], time);
+      collection->commit(f, outputs[f], time);
       return tally;
     });
   }

@@ -34,17 +34,25 @@ void add_box_blocks(std::vector<CellCoord<3>>& blocks, const Vec<3>& lo, const V
 }
 
 void sort_unique(std::vector<CellCoord<3>>& blocks) {
-  std::sort(blocks.begin(), blocks.end(), cell_before<3>);
+  // Ctrl-C from Python is asked every 2^16 comparisons: millions of blocks take most of a second.
+  InterruptCheck stop;
+  std::size_t compared = 0;
+  std::sort(blocks.begin(), blocks.end(), [&](const CellCoord<3>& a, const CellCoord<3>& b) {
+    if ((++compared & 0xFFFF) == 0 && stop.requested()) stop.throw_if_requested("surface");
+    return cell_before<3>(a, b);
+  });
   blocks.erase(std::unique(blocks.begin(), blocks.end()), blocks.end());
 }
 
 // Adds the blocks holding a grid vertex within `band` of a point; keeps `blocks` sorted and unique.
 void add_band_blocks(std::vector<CellCoord<3>>& blocks, const std::vector<Vec<3>>& points, double band,
                      double cell) {
-  for (const Vec<3>& p : points) {
-    add_box_blocks(blocks, p, p, band, cell);
+  InterruptCheck stop;  // Ctrl-C from Python: on a fine grid this takes seconds
+  for (std::size_t i = 0; i < points.size() && !((i & 255) == 0 && stop.requested()); ++i) {
+    add_box_blocks(blocks, points[i], points[i], band, cell);
     if (blocks.size() > (std::size_t{1} << 22)) sort_unique(blocks);  // keep the list short while it grows
   }
+  stop.throw_if_requested("surface");
   sort_unique(blocks);
 }
 
