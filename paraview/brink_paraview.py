@@ -209,62 +209,57 @@ class SurfaceFromParticles(_BrinkFilter):
 
     @smproperty.intvector(name="surface", default_values=0)
     @_enumeration(support.SURFACES)
-    @_doc("surface (3-D): " + support.argument_help("reconstruct_surface", "surface") +
-          " colorfield: brink.colorfield_surface, the whole-volume SPH colour field. (CLI --surface)")
+    @_doc("surface: " + support.option_help("surface"))
     def SetA04Surface(self, value):
         self._set("_surface", value)
 
     @smproperty.doublevector(name="cell_size", default_values=0.5)
-    @_doc("cell_size (3-D): " + support.argument_help("reconstruct_surface", "cell_size") + " (CLI --cell-size)")
+    @_doc("cell_size (3-D): " + support.option_help("cell_size"))
     def SetA05CellSize(self, value):
         self._set("_cell_size", value)
 
     @smproperty.doublevector(name="kernel", default_values=0.0)
-    @_doc("kernel: 3-D " + support.argument_help("reconstruct_surface", "kernel").rstrip(".") + "; 2-D " +
-          support.argument_help("reconstruct_curves", "kernel") + " (CLI --surface-kernel, --curve-kernel)")
+    @_doc("kernel: " + support.option_help("kernel") + " 0 here: the default.")
     def SetA06Kernel(self, value):
         self._set("_kernel", value)
 
     @smproperty.doublevector(name="band", default_values=0.0)
-    @_doc("band (3-D): " + support.argument_help("reconstruct_surface", "band") + " (CLI --band)")
+    @_doc("band (3-D): " + support.option_help("band") + " 0 here: the default.")
     def SetA07Band(self, value):
         self._set("_band", value)
 
     @smproperty.intvector(name="min_component", default_values=3)
-    @_doc("min_component (3-D): " + support.argument_help("reconstruct_surface", "min_component") +
-          " (CLI --min-component)")
+    @_doc("min_component: " + support.option_help("min_component"))
     def SetA08MinComponent(self, value):
         self._set("_min_component", value)
 
     @smproperty.intvector(name="smooth", default_values=0)
-    @_doc("smooth (3-D): " + support.argument_help("reconstruct_surface", "smooth") + " (CLI --smooth)")
+    @_doc("smooth: " + support.option_help("smooth"))
     def SetA09Smooth(self, value):
         self._set("_smooth", value)
 
     @smproperty.intvector(name="vertex_normals", default_values=0)
     @smdomain.xml('<BooleanDomain name="bool"/>')
-    @_doc("vertex_normals (3-D): " + support.argument_help("reconstruct_surface", "vertex_normals") +
-          " As the point array 'Normals'. (CLI --normals)")
+    @_doc("vertex_normals: " + support.option_help("vertex_normals") + " As the point array 'Normals'.")
     def SetA10VertexNormals(self, value):
         self._set("_vertex_normals", value)
 
     @smproperty.stringvector(name="interpolate_attributes", default_values="")
     @_doc("interpolate_attributes (3-D): names of the input's point arrays, separated by commas, to "
           "carry onto the mesh's vertices: " +
-          support.argument_help("reconstruct_surface", "interpolate_attributes") +
+          support.argument_help("reconstruct", "interpolate_attributes") +
           " (CLI --interpolate-attributes)")
     def SetA11Interpolate(self, value):
         self._set("_interpolate", value)
 
     @smproperty.intvector(name="field", default_values=0)
     @_enumeration(support.CURVE_FIELDS)
-    @_doc("field (2-D): " + support.argument_help("reconstruct_curves", "field") + " (CLI --curve-field)")
+    @_doc("field: " + support.option_help("curve_field"))
     def SetA12Field(self, value):
         self._set("_field", value)
 
     @smproperty.stringvector(name="offset", default_values="auto")
-    @_doc("offset (2-D): " + support.argument_help("reconstruct_curves", "offset") +
-          " 'auto' for None. (CLI --offset)")
+    @_doc("offset (2-D): " + support.option_help("offset") + " 'auto' here: the default.")
     def SetA13Offset(self, value):
         self._set("_offset", value)
 

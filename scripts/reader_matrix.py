@@ -47,7 +47,7 @@ MESHES = ["ply", "vtk", "vtp", "obj", "stl"]
 CURVES = ["vtk", "vtp", "svg"]
 SECTIONS = "particles .vtk (legacy input with NORMALS, TENSORS, COLOR_SCALARS, TEXTURE_COORDINATES, FIELD)"
 # Formats another branch adds, listed so that the table says so.
-NOT_YET = {"particles .csv": "CSV output is not in this build yet"}
+NOT_YET = {"particles .csv": "brink writes CSV (x,y,z,...,boundary; VTK's vtkDelimitedTextReader reads it, tests/cli/streams_cli_test.cpp), but this matrix has no CSV column yet"}
 
 
 class Unsupported(Exception):
@@ -608,7 +608,8 @@ def written_files(work):
 
 def main(argv):
     for stream in (sys.stdout, sys.stderr):  # ✓ and — whatever the locale (CTest's is ASCII)
-        stream.reconfigure(encoding="utf-8")
+        if hasattr(stream, "reconfigure"):  # pvpython's streams are VTK's, which write UTF-8 as is
+            stream.reconfigure(encoding="utf-8")
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--reader", nargs="+", choices=READERS)
     parser.add_argument("--work", help="folder for the files (default: a temporary one)")

@@ -1,8 +1,8 @@
 """What brink's ParaView plugin (share/brink/paraview/brink_paraview.py) runs, kept out of the plugin so
 that it is tested without ParaView: VTK datasets in, the plugin's arrays and meshes out, and the help
-texts of its properties, taken from brink's own tables and docstrings (brink.parameters,
-brink.method_summary, the Args sections of brink.detect and brink.reconstruct_surface) so that they
-never drift from the module's.
+texts of its properties, taken from brink's own tables and docstrings (brink.reconstruct_parameters,
+brink.parameters, brink.method_summary, the Args sections of brink.detect and brink.reconstruct) so
+that they never drift from the module's.
 
 Every function takes ParaView's objects as VTK ones (vtkmodules, ParaView's or python3-vtk9's): the
 input's points become an (N, 3) float64 array (ParaView's points are 3-D; a coordinate that is the same
@@ -29,6 +29,15 @@ def argument_help(function, name):
     if not match:
         raise KeyError(f"brink.{function} documents no argument '{name}'")
     return " ".join(match.group(2).split())
+
+
+def option_help(name):
+    """What brink.reconstruct_parameters() says of option `name`: its help, unit, default and CLI flag."""
+    for row in brink.reconstruct_parameters():
+        if row["name"] == name:
+            default = "" if row["kind"] == "flag" else f" Default: {row['default']}."
+            return f"{row['help']}.{default} (CLI {row['flag']})"
+    raise KeyError(f"brink.reconstruct has no option '{name}'")
 
 
 def method_help():
@@ -166,7 +175,7 @@ def surface(points, arrays, method="hpr", rho="auto", dim="auto", surface="apss"
     if axis >= 0:
         offset = None if str(offset).strip().lower() == "auto" else float(offset)
         curves = brink.reconstruct_curves(coordinates, rho, method=method, field=field, offset=offset,
-                                          kernel=kernel, threads=threads)
+                                          kernel=kernel or None, threads=threads)
         return curves, axis, float(points[0, axis]), rho, source
     names = [n.strip() for n in str(interpolate or "").split(",") if n.strip()]
     missing = [n for n in names if n not in arrays]
@@ -179,8 +188,9 @@ def surface(points, arrays, method="hpr", rho="auto", dim="auto", surface="apss"
     if surface == "colorfield":
         mesh = brink.colorfield_surface(coordinates, rho, cell_size=cell_size, **common)
     else:
+        # 0 in a kernel or band property: the library's default (an option left out).
         mesh = brink.reconstruct_surface(coordinates, rho, method=method, surface=surface,
-                                         cell_size=cell_size, kernel=kernel, band=band,
+                                         cell_size=cell_size, kernel=kernel or None, band=band or None,
                                          min_component=int(min_component), **common)
     return mesh, -1, 0.0, rho, source
 

@@ -43,11 +43,17 @@ def test_help_texts_are_brinks_own():
             if p["name"] not in ("rho", "threads"):
                 assert f"{p['name']}" in text and p["description"] in text, (method, p["name"])
     # Args sections, joined onto one line.
-    cell = support.argument_help("reconstruct_surface", "cell_size")
-    assert cell.startswith("apss, imls: the grid spacing") and "\n" not in cell
-    assert " ".join(brink.reconstruct_surface.__doc__.split()).count(cell) == 1
+    attributes = support.argument_help("reconstruct", "interpolate_attributes")
+    assert attributes.startswith("3D: dict name ->") and "\n" not in attributes
+    assert " ".join(brink.reconstruct.__doc__.split()).count(attributes) == 1
     with pytest.raises(KeyError):
         support.argument_help("reconstruct_surface", "no_such_argument")
+    # reconstruct's options: the library's table, with its default and the CLI's flag.
+    for row in brink.reconstruct_parameters():
+        text = support.option_help(row["name"])
+        assert row["help"] in text and row["flag"] in text, row["name"]
+    with pytest.raises(KeyError):
+        support.option_help("no_such_option")
 
 
 def test_parse_parameters_types():

@@ -54,7 +54,7 @@ def test_every_option_is_a_flag_and_a_documented_keyword(cli):
     done = subprocess.run([cli, "reconstruct", "--help"], capture_output=True, encoding="utf-8")
     assert done.returncode == 0
     help_text = done.stdout
-    doc = inspect.getdoc(brink.reconstruct)
+    doc = " ".join(inspect.getdoc(brink.reconstruct).split())
     for row in brink.reconstruct_parameters():
         if row["name"] != "threads":
             assert row["flag"] + " " in help_text or row["flag"] + "," in help_text, row["flag"]
