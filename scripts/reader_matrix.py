@@ -41,13 +41,12 @@ DOCS_JSON, DOCS_MD = SOURCE / "docs" / "reader_matrix.json", SOURCE / "docs" / "
 BEGIN, END = "<!-- reader-matrix begin -->", "<!-- reader-matrix end -->"
 READERS = ["vtk", "meshio", "open3d", "paraview"]
 NUMERIC = ["int8", "uint8", "int16", "uint16", "int32", "uint32", "int64", "uint64", "float32", "float64"]
-PARTICLES = ["txt", "xyz", "ply", "vtk", "vtu", "vtp", "bgeo", "bgeo.gz"]
+PARTICLES = ["txt", "xyz", "csv", "ply", "vtk", "vtu", "vtp", "bgeo", "bgeo.gz"]
 NORMALS = {"ply", "vtk", "vtu", "vtp"}  # detect --normals writes there
 MESHES = ["ply", "vtk", "vtp", "obj", "stl"]
 CURVES = ["vtk", "vtp", "svg"]
 SECTIONS = "particles .vtk (legacy input with NORMALS, TENSORS, COLOR_SCALARS, TEXTURE_COORDINATES, FIELD)"
-# Formats another branch adds, listed so that the table says so.
-NOT_YET = {"particles .csv": "brink writes CSV (x,y,z,...,boundary; VTK's vtkDelimitedTextReader reads it, tests/cli/streams_cli_test.cpp), but this matrix has no CSV column yet"}
+NOT_YET = {}  # formats brink writes that the matrix does not read yet: row -> why
 
 
 class Unsupported(Exception):
@@ -272,6 +271,17 @@ def from_vtk_data(data):
                 arrays(data.GetCellData()))
 
 
+def table_as_points(columns, note):
+    """A CSV's columns as points (x, y, z) and arrays. CSV holds text, so a reader's column type
+    (integers where every value is one) says nothing of brink's: every column is compared as float64."""
+    numeric = {name: np.asarray(values, np.float64) for name, values in columns.items()
+               if np.asarray(values).dtype.kind in "iuf"}
+    if not all(c in numeric for c in "xyz"):
+        raise ValueError(f"no x, y, z columns (got {', '.join(columns)})")
+    points = np.column_stack([numeric.pop(c) for c in "xyz"])
+    return Read(points, numeric, note=note)
+
+
 def read_vtk(row):
     import vtkmodules.vtkIOGeometry as geometry
     import vtkmodules.vtkIOLegacy as legacy
@@ -279,6 +289,15 @@ def read_vtk(row):
     import vtkmodules.vtkIOXML as xml
     path = row["file"]
     ext = extension(path)
+    if ext == ".csv":  # ParaView's CSV reader is this one
+        import vtkmodules.vtkIOInfovis as infovis
+        reader = infovis.vtkDelimitedTextReader()
+        reader.SetFileName(path)
+        reader.SetHaveHeaders(True)
+        reader.SetDetectNumericColumns(True)
+        reader.SetFieldDelimiterCharacters(",")
+        reader.Update()
+        return table_as_points(from_vtk_data(reader.GetOutput()).arrays, "vtkDelimitedTextReader, columns as numbers")
     if ext == ".vtk":
         reader = legacy.vtkUnstructuredGridReader()
         reader.ReadAllScalarsOn(), reader.ReadAllVectorsOn(), reader.ReadAllNormalsOn()
@@ -355,6 +374,8 @@ def read_paraview(row):
             reader.GetProperty(prop).SetData(1)
     reader.UpdatePipeline()
     got = from_vtk_data(servermanager.Fetch(reader))
+    if ext == ".csv":  # a table; Table To Points makes it points, with x, y, z as here
+        got = table_as_points(got.arrays, "")
     got.note = f"opened with ParaView's {reader.GetXMLName()}"
     simple.Delete(reader)
     return got
