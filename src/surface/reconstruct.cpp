@@ -19,6 +19,7 @@
 #include "surface/implicit_surface.hpp"
 #include "surface/mesh_measures.hpp"
 #include "surface/mesh_repair.hpp"
+#include "surface/plane_normals.hpp"
 #include "surface/poisson.hpp"
 #include "surface/sheets.hpp"
 #include "surface/sliver_removal.hpp"
@@ -149,6 +150,21 @@ OrientedPoints oriented_points(std::span<const double> coordinates, std::span<co
   return o;
 }
 
+// The band's fits take the normals of the planes through the boundary particles within rho
+// (plane_normals.hpp): on the 113K bunny the mean distance to the reference fell from 0.020 to 0.011 rho
+// (1.5 rho: 0.013; the reference mesh's own normals: 0.0086), and the 14K bunny's two
+// handles went (Euler characteristic -2 -> 2).
+constexpr double kPlaneRadius = 1.0;
+
+void fit_plane_normals(OrientedPoints& o, double rho, int threads) {
+  std::vector<Vec<3>> points(o.size()), normals(o.size());
+  for (std::size_t i = 0; i < o.size(); ++i)
+    for (int k = 0; k < 3; ++k) points[i][k] = o.points[3 * i + k], normals[i][k] = o.normals[3 * i + k];
+  normals = surface::plane_normals(points, normals, kPlaneRadius * rho, threads);
+  for (std::size_t i = 0; i < o.size(); ++i)
+    for (int k = 0; k < 3; ++k) o.normals[3 * i + k] = normals[i][k];
+}
+
 // The band methods' settings and frame: its origin lies below every particle by more than the band,
 // so that the grid's indices are non-negative and coordinates small; the particles in it, in a grid of
 // cells of rho (the sheets and the band's signs read it).
@@ -260,8 +276,9 @@ SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
         fmt::format("surface: all {} particles are boundary particles: at rho = {:.6g} they do not "
                     "sample a volume (is rho smaller than the particle spacing?)",
                     n, options.rho));
-  const OrientedPoints oriented =
+  OrientedPoints oriented =
       oriented_points(coordinates, is_boundary, normals, sheet, droplets, options.cell_size * options.rho);
+  if (band) fit_plane_normals(oriented, options.rho, frame->settings.threads);
   constexpr std::size_t minimum = 8;
   if (oriented.size() + sheets < minimum && droplets.empty())
     throw InputError(

@@ -1,0 +1,52 @@
+#include "surface/plane_normals.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include "sph/particles.hpp"
+#include "spatial/grid.hpp"
+#include "validation/interrupt.hpp"
+
+namespace brink::surface {
+
+std::vector<Vec<3>> plane_normals(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,
+                                  double radius, int threads) {
+  std::vector<Vec<3>> out = normals;
+  if (points.empty()) return out;
+  SparseGrid<3> grid;
+  Vec<3> lo = points[0];
+  for (const Vec<3>& p : points)
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]);
+  grid.build(points, lo, radius, threads);
+  constexpr int kMinimum = 5;
+  constexpr double kFlat = 0.5;
+  InterruptCheck stop;  // Ctrl-C from Python: the rest keep their normals
+  sph::parallel_for(static_cast<std::uint32_t>(points.size()), threads, [&](std::uint32_t i) {
+    if (stop.requested()) return;
+    const Vec<3> centre = points[i] - lo;
+    // Offsets from the particle itself, so that the sums stay small; then centred on their mean.
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+    int count = 0;
+    grid.for_each_within(centre, radius, [&](std::uint32_t s, double) {
+      const Vec<3> d = grid.local_point(s) - centre;
+      const Eigen::Vector3d e(d[0], d[1], d[2]);
+      sum += e;
+      second += e * e.transpose();
+      ++count;
+    });
+    if (count < kMinimum) return;
+    const Eigen::Vector3d mean = sum / count;
+    const Eigen::Matrix3d spread = second / count - mean * mean.transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+    eigen.computeDirect(spread);
+    const Eigen::Vector3d& l = eigen.eigenvalues();  // ascending
+    if (!(l[0] <= kFlat * l[1])) return;
+    Eigen::Vector3d n = eigen.eigenvectors().col(0).normalized();
+    const Vec<3>& given = normals[i];
+    if (n[0] * given[0] + n[1] * given[1] + n[2] * given[2] < 0.0) n = -n;
+    out[i] = {n[0], n[1], n[2]};
+  });
+  return out;
+}
+
+}  // namespace brink::surface

@@ -1,0 +1,24 @@
+// The normals the band's fits use: the plane through each boundary particle's boundary neighbours,
+// oriented as its colour-field normal. The boundary particles lie on the surface, so the plane
+// through them is its tangent plane up to the curvature's symmetric part, where the summed kernel
+// gradient of the paper leans towards wherever the interior is denser (on the 113K bunny 12.5
+// degrees off the reference on average, the planes 4.3; the fits' distances follow the normals).
+#pragma once
+
+#include <vector>
+
+#include "spatial/vec.hpp"
+
+namespace brink::surface {
+
+// For each of `points` (with the unit `normals` of the colour field, in the same order): the unit
+// normal of the least-squares plane through the points within `radius` of it (itself included),
+// turned to the side of its own normal. Its own normal is kept where that plane says nothing about the
+// surface: fewer than 5 points, or points not flatter than a disc (the smallest spread over half the
+// middle one: a corner, a blob). A plane far from the given normal is taken too: on the 14K bunny,
+// keeping the colour-field normal where the two differ by more than 60 degrees brought a handle
+// back. Deterministic for any thread count.
+std::vector<Vec<3>> plane_normals(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,
+                                  double radius, int threads);
+
+}  // namespace brink::surface
