@@ -9,7 +9,8 @@
 namespace brink::surface {
 
 std::vector<Vec<3>> plane_normals(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,
-                                  double radius, int threads) {
+                                  double radius, int threads, const SparseGrid<3>* particles,
+                                  std::span<const std::uint8_t> is_boundary, const Vec<3>& origin) {
   std::vector<Vec<3>> out = normals;
   if (points.empty()) return out;
   SparseGrid<3> grid;
@@ -45,6 +46,22 @@ std::vector<Vec<3>> plane_normals(const std::vector<Vec<3>>& points, const std::
     const Vec<3>& given = normals[i];
     if (n[0] * given[0] + n[1] * given[1] + n[2] * given[2] < 0.0) n = -n;
     out[i] = {n[0], n[1], n[2]};
+  });
+  if (!particles) return out;
+  constexpr int kInteriorMinimum = 3;
+  sph::parallel_for(static_cast<std::uint32_t>(points.size()), threads, [&](std::uint32_t i) {
+    if (stop.requested()) return;
+    const Vec<3> centre = points[i] - origin;
+    Vec<3>& n = out[i];
+    double along = 0.0;
+    int count = 0;
+    particles->for_each_within(centre, 2.0 * radius, [&](std::uint32_t s, double) {
+      if (is_boundary[particles->input_index(s)]) return;
+      const Vec<3> d = particles->local_point(s) - centre;
+      along += d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
+      ++count;
+    });
+    if (count >= kInteriorMinimum && along > 0.0) n = -1.0 * n;
   });
   return out;
 }

@@ -5,8 +5,11 @@
 // degrees off the reference on average, the planes 4.3; the fits' distances follow the normals).
 #pragma once
 
+#include <cstdint>
+#include <span>
 #include <vector>
 
+#include "spatial/grid.hpp"
 #include "spatial/vec.hpp"
 
 namespace brink::surface {
@@ -18,7 +21,14 @@ namespace brink::surface {
 // middle one: a corner, a blob). A plane far from the given normal is taken too: on the 14K bunny,
 // keeping the colour-field normal where the two differ by more than 60 degrees brought a handle
 // back. Deterministic for any thread count.
+//
+// With `particles` (all of them, in a grid whose local frame is the points' minus `origin`) and their
+// `is_boundary` flags (by input index), each normal, kept or not, is then turned away from the interior
+// particles within 2 `radius` (at least 3; the sum of their offsets along it): where the colour
+// field's normal points into the fluid (2 of 22,804 on the 98K bunny, each a pocket 1 rho deep), the
+// plane's took its side.
 std::vector<Vec<3>> plane_normals(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,
-                                  double radius, int threads);
+                                  double radius, int threads, const SparseGrid<3>* particles = nullptr,
+                                  std::span<const std::uint8_t> is_boundary = {}, const Vec<3>& origin = {});
 
 }  // namespace brink::surface

@@ -156,11 +156,12 @@ OrientedPoints oriented_points(std::span<const double> coordinates, std::span<co
 // handles went (Euler characteristic -2 -> 2).
 constexpr double kPlaneRadius = 1.0;
 
-void fit_plane_normals(OrientedPoints& o, double rho, int threads) {
+void fit_plane_normals(OrientedPoints& o, double rho, int threads, const SparseGrid<3>& particles,
+                       std::span<const std::uint8_t> is_boundary, const Vec<3>& origin) {
   std::vector<Vec<3>> points(o.size()), normals(o.size());
   for (std::size_t i = 0; i < o.size(); ++i)
     for (int k = 0; k < 3; ++k) points[i][k] = o.points[3 * i + k], normals[i][k] = o.normals[3 * i + k];
-  normals = surface::plane_normals(points, normals, kPlaneRadius * rho, threads);
+  normals = surface::plane_normals(points, normals, kPlaneRadius * rho, threads, &particles, is_boundary, origin);
   for (std::size_t i = 0; i < o.size(); ++i)
     for (int k = 0; k < 3; ++k) o.normals[3 * i + k] = normals[i][k];
 }
@@ -278,7 +279,8 @@ SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
                     n, options.rho));
   OrientedPoints oriented =
       oriented_points(coordinates, is_boundary, normals, sheet, droplets, options.cell_size * options.rho);
-  if (band) fit_plane_normals(oriented, options.rho, frame->settings.threads);
+  if (band) fit_plane_normals(oriented, options.rho, frame->settings.threads, frame->particles, is_boundary,
+                      frame->origin);
   constexpr std::size_t minimum = 8;
   if (oriented.size() + sheets < minimum && droplets.empty())
     throw InputError(

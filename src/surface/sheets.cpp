@@ -98,6 +98,20 @@ std::vector<std::uint8_t> sheet_particles(const SparseGrid<3>& grid,
     const bool one_sided = std::min(above, below) < kBalance * std::max(above, below);
     sheet[i] = flat && !one_sided && std::abs(across_sum) <= kBalance * distance_sum ? kSheet : 0;
   });
+  // A sheet particle with no other within rho is a surface particle that passed by chance (on the 98K
+  // bunny, one on a flat stretch whose next layer lies just beyond rho): a sheet of one particle has no
+  // area to wrap, and its envelope stood 0.9 rho off the surface there. It keeps its normal. Found
+  // before any is cleared, so that the order does not matter.
+  std::vector<std::uint32_t> lone;
+  for (std::uint32_t s = 0; s < grid.point_count(); ++s) {
+    if (sheet[grid.input_index(s)] != kSheet) continue;
+    bool alone = true;
+    grid.for_each_within(grid.local_point(s), rho, [&](std::uint32_t t, double) {
+      alone = alone && (t == s || sheet[grid.input_index(t)] != kSheet);
+    });
+    if (alone) lone.push_back(grid.input_index(s));
+  }
+  for (const std::uint32_t i : lone) sheet[i] = 0;
   // Thin parts: no interior particle within 1.5 rho, and those particles flatter than a ball (the
   // smallest eigenvalue of their spread at most half the largest; a slab two particles thick gives
   // a fifth to a quarter, three thick a half to two thirds), so that boundary flags on every particle of a

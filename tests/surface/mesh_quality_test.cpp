@@ -117,8 +117,9 @@ TEST(MeshQuality, BundledBunnyIsAccepted) {
   const char* root = std::getenv("BRINK_SOURCE_DIR");
   const auto data =
       io::read_particles(std::filesystem::path(root ? root : ".") / "data/bunny_volume_14k.ply");
-  // The bunny's mesh has two handles at the default cell size (issue 26): Euler characteristic -2.
-  expect_accepted(detected_surface(data.coordinates, 0.30269443325815193), "bunny 14k", -2);
+  // No handle: the sphere of genus 0 (Euler characteristic 2). With the colour-field normals in the
+  // fits it had two at the default cell size (issue 26: -2); the planes' normals closed them.
+  expect_accepted(detected_surface(data.coordinates, 0.30269443325815193), "bunny 14k", 2);
 }
 
 // A cube with one diagonal split next to a corner: a vertex 1e-4 from the corner, four slivers.
