@@ -19,7 +19,10 @@ std::vector<Vec<3>> plane_normals(const std::vector<Vec<3>>& points, const std::
     for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]);
   grid.build(points, lo, radius, threads);
   constexpr int kMinimum = 5;
-  constexpr double kFlat = 0.5;
+  // Flatter than a quarter: the points of a gmsh surface give hundredths; an SPH fluid's rough
+  // surface (PySPH's dam break at rho = 1.3 spacings) more, and there its planes (kept at up to a
+  // half) made a handle at t = 0.6 that the colour field's normals did not.
+  constexpr double kFlat = 0.25;
   InterruptCheck stop;  // Ctrl-C from Python: the rest keep their normals
   sph::parallel_for(static_cast<std::uint32_t>(points.size()), threads, [&](std::uint32_t i) {
     if (stop.requested()) return;
@@ -61,7 +64,10 @@ std::vector<Vec<3>> plane_normals(const std::vector<Vec<3>>& points, const std::
       along += d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
       ++count;
     });
-    if (count >= kInteriorMinimum && along > 0.0) n = -1.0 * n;
+    if (count < kInteriorMinimum)
+      n = normals[i];
+    else if (along > 0.0)
+      n = -1.0 * n;
   });
   return out;
 }

@@ -17,16 +17,17 @@ namespace brink::surface {
 // For each of `points` (with the unit `normals` of the colour field, in the same order): the unit
 // normal of the least-squares plane through the points within `radius` of it (itself included),
 // turned to the side of its own normal. Its own normal is kept where that plane says nothing about the
-// surface: fewer than 5 points, or points not flatter than a disc (the smallest spread over half the
-// middle one: a corner, a blob). A plane far from the given normal is taken too: on the 14K bunny,
+// surface: fewer than 5 points, or points not flat (the smallest spread over a quarter of the middle
+// one: a corner, a blob, a rough fluid surface). A plane far from the given normal is taken too: on the 14K bunny,
 // keeping the colour-field normal where the two differ by more than 60 degrees brought a handle
 // back. Deterministic for any thread count.
 //
 // With `particles` (all of them, in a grid whose local frame is the points' minus `origin`) and their
 // `is_boundary` flags (by input index), each normal, kept or not, is then turned away from the interior
-// particles within 2 `radius` (at least 3; the sum of their offsets along it): where the colour
-// field's normal points into the fluid (2 of 22,804 on the 98K bunny, each a pocket 1 rho deep), the
-// plane's took its side.
+// particles within 2 `radius` (the sum of their offsets along it): where the colour field's normal
+// points into the fluid (2 of 22,804 on the 98K bunny, each a pocket 1 rho deep), the plane's took
+// its side. Where fewer than 3 interior particles lie within 2 `radius` (a thin part, a sheet's
+// rim, a splash's front: the plane may lie across the part) the colour field's normal is kept.
 std::vector<Vec<3>> plane_normals(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,
                                   double radius, int threads, const SparseGrid<3>* particles = nullptr,
                                   std::span<const std::uint8_t> is_boundary = {}, const Vec<3>& origin = {});
