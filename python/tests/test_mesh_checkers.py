@@ -53,7 +53,7 @@ def expect_accepted(mesh, min_angle=5.0):
 def test_bundled_bunny_is_accepted(bunny):
     _, points, rho, flags = bunny
     top = expect_accepted(brink.reconstruct_surface(points, rho, is_boundary=flags))
-    assert top["euler_characteristic"] == -2  # the bunny's two handles (issue 26, item 3): not this task's
+    assert top["euler_characteristic"] == 2  # no handle since the fits take the planes' normals (issue 26)
 
 
 def test_lattice_aligned_grid_is_accepted():

@@ -50,6 +50,7 @@ std::vector<Vec<3>> plane_normals(const std::vector<Vec<3>>& points, const std::
     if (n[0] * given[0] + n[1] * given[1] + n[2] * given[2] < 0.0) n = -n;
     out[i] = {n[0], n[1], n[2]};
   });
+  stop.throw_if_requested("surface");  // the signal was taken here: later stages would not see it
   if (!particles) return out;
   constexpr int kInteriorMinimum = 3;
   sph::parallel_for(static_cast<std::uint32_t>(points.size()), threads, [&](std::uint32_t i) {
@@ -69,6 +70,7 @@ std::vector<Vec<3>> plane_normals(const std::vector<Vec<3>>& points, const std::
     else if (along > 0.0)
       n = -1.0 * n;
   });
+  stop.throw_if_requested("surface");
   return out;
 }
 
