@@ -25,9 +25,10 @@ set(brink_writer ${PROJECT_SOURCE_DIR}/cmake/write_command_output.cmake)
 set(brink_bash_completion ${brink_share}/bash-completion/completions/brink)
 set(brink_zsh_completion ${brink_share}/zsh/site-functions/_brink)
 set(brink_man_sections ${brink_share}/man/brink-commands.h2m)
-set(brink_shell_files ${brink_bash_completion} ${brink_zsh_completion} ${brink_man_sections})
+# Written after each link of brink_cli (not by a target of their own), so that any build that makes the
+# CLI, a subset of targets too (make minimal), has them for `cmake --install`.
 add_custom_command(
-  OUTPUT ${brink_shell_files}
+  TARGET brink_cli POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E make_directory ${brink_share}/bash-completion/completions
           ${brink_share}/zsh/site-functions ${brink_share}/man
   COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:brink_cli> "-DARGUMENTS=--generate bash"
@@ -36,26 +37,22 @@ add_custom_command(
           -DOUTPUT=${brink_zsh_completion} -P ${brink_writer}
   COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:brink_cli> "-DARGUMENTS=--generate man-sections"
           -DOUTPUT=${brink_man_sections} -P ${brink_writer}
-  DEPENDS brink_cli ${brink_writer}
   COMMENT "Writing brink's shell completion from its options"
   VERBATIM)
 find_program(BRINK_HELP2MAN help2man)
 if(BRINK_HELP2MAN)
   set(brink_man_page ${brink_share}/man/man1/brink.1)
   add_custom_command(
-    OUTPUT ${brink_man_page}
+    TARGET brink_cli POST_BUILD
     COMMAND ${CMAKE_COMMAND} -E make_directory ${brink_share}/man/man1
     COMMAND ${BRINK_HELP2MAN} --no-info --version-string=${PROJECT_VERSION}
             --name=${PROJECT_DESCRIPTION} --include=${brink_man_sections} --output=${brink_man_page}
             $<TARGET_FILE:brink_cli>
-    DEPENDS brink_cli ${brink_man_sections}
     COMMENT "Writing brink's man page (help2man)"
     VERBATIM)
-  list(APPEND brink_shell_files ${brink_man_page})
   install(FILES ${brink_man_page} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 else()
   message(STATUS "help2man not found: no man page (install help2man for it)")
 endif()
-add_custom_target(brink_shell_files ALL DEPENDS ${brink_shell_files})
 install(FILES ${brink_bash_completion} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
 install(FILES ${brink_zsh_completion} DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/site-functions)
