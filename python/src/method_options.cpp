@@ -21,6 +21,17 @@ ParameterValue to_parameter_value(const std::string& name, py::handle value) {
                        py::str(value.get_type().attr("__name__")).cast<std::string>());
 }
 
+
+py::object to_python(const ParameterValue& value, ParameterInfo::Kind kind) {
+  if (const auto* number = std::get_if<double>(&value))
+    return kind == ParameterInfo::Kind::integer ? py::object(py::int_(static_cast<long long>(*number)))
+                                                : py::object(py::float_(*number));
+  if (const auto* flag = std::get_if<bool>(&value)) return py::bool_(*flag);
+  return py::str(std::get<std::string>(value));
+}
+
+}  // namespace
+
 const char* kind_name(ParameterInfo::Kind kind) {
   switch (kind) {
     case ParameterInfo::Kind::number:
@@ -34,17 +45,6 @@ const char* kind_name(ParameterInfo::Kind kind) {
   }
   return "?";
 }
-
-py::object to_python(const ParameterValue& value, ParameterInfo::Kind kind) {
-  if (const auto* number = std::get_if<double>(&value))
-    return kind == ParameterInfo::Kind::integer ? py::object(py::int_(static_cast<long long>(*number)))
-                                                : py::object(py::float_(*number));
-  if (const auto* flag = std::get_if<bool>(&value)) return py::bool_(*flag);
-  return py::str(std::get<std::string>(value));
-}
-
-}  // namespace
-
 Assignments assignments(const py::dict& parameters) {
   Assignments out;
   for (const auto& [key, value] : parameters) {

@@ -32,6 +32,9 @@ void set_parameters(MethodOptions& options, const Assignments& parameters);
 // parameters), bool or str.
 py::dict parameter_values(const MethodOptions& options);
 
+// A parameter kind as Python's tables spell it: "number", "integer", "flag" or "choice".
+const char* kind_name(ParameterInfo::Kind kind);
+
 // One method's parameters for discovery: dicts with name, kind, choices, description and default
 // (None for the lengths rho and h, which follow the rho given to the call).
 py::list parameter_table(const std::string& method);

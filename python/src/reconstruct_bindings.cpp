@@ -16,16 +16,6 @@
 namespace brink::python {
 namespace {
 
-const char* kind_word(ParameterInfo::Kind kind) {
-  switch (kind) {
-    case ParameterInfo::Kind::number: return "number";
-    case ParameterInfo::Kind::integer: return "integer";
-    case ParameterInfo::Kind::flag: return "flag";
-    case ParameterInfo::Kind::choice: return "choice";
-  }
-  return "?";
-}
-
 const char* unit_word(ReconstructParameter::Unit unit) {
   switch (unit) {
     case ReconstructParameter::Unit::none: return "";
@@ -35,25 +25,14 @@ const char* unit_word(ReconstructParameter::Unit unit) {
   return "?";
 }
 
-ParameterValue value_of(const std::string& name, py::handle value) {
-  if (py::isinstance<py::bool_>(value)) return value.cast<bool>();
-  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
-  try {
-    return value.cast<double>();  // ints and numpy scalars too
-  } catch (const py::cast_error&) {
-    throw py::type_error(name + ": expected a number, a bool or a str");
-  }
-}
-
 // Each keyword set by name, so names, kinds, ranges and units are the table's; None leaves one unset.
 ReconstructOptions options_of(double rho, const py::dict& keywords) {
   ReconstructOptions o;
   o.rho = rho;
-  for (const auto& [key, value] : keywords) {
-    if (value.is_none()) continue;
-    const std::string name = py::str(key);
-    set_reconstruct_parameter(o, name, value_of(name, value));
-  }
+  py::dict given;
+  for (const auto& [key, value] : keywords)
+    if (!value.is_none()) given[key] = value;
+  for (const auto& [name, value] : assignments(given)) set_reconstruct_parameter(o, name, value);
   return o;
 }
 
@@ -118,7 +97,7 @@ void register_reconstruct(py::module_& m) {
           py::dict row;
           row["name"] = p.name;
           row["flag"] = "--" + p.flag.substr(0, p.flag.find(','));
-          row["kind"] = kind_word(p.kind);
+          row["kind"] = kind_name(p.kind);
           row["choices"] = p.choices;
           row["unit"] = unit_word(p.unit);
           row["default"] = p.default_text;
