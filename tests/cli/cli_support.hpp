@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -52,6 +53,17 @@ class Scratch {
  private:
   std::filesystem::path dir_;
 };
+
+// n lattice points as .xyz text, 5 per row and layer: `n` decides the particle count of a run.
+inline std::string lattice_xyz(int n) {
+  std::string text;
+  for (int i = 0; i < n; ++i) {
+    char line[48];
+    std::snprintf(line, sizeof line, "%d %d %d\n", i % 5, (i / 5) % 5, i / 25);
+    text += line;
+  }
+  return text;
+}
 
 // 0/1 flags from a label-only text output.
 inline std::vector<std::uint8_t> read_flags(const std::filesystem::path& p) {

@@ -5,7 +5,6 @@
 // so a run killed after two frames left the earlier series' index over two frames of the new run.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -16,16 +15,6 @@ namespace brink {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string lattice(int n) {
-  std::string text;
-  for (int i = 0; i < n; ++i) {
-    char line[48];
-    std::snprintf(line, sizeof line, "%d %d %d\n", i % 5, (i / 5) % 5, i / 25);
-    text += line;
-  }
-  return text;
-}
 
 std::string bytes_of(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -56,7 +45,7 @@ Listed read_series(const fs::path& index) {
 class PvdCommit : public ::testing::Test {
  protected:
   void SetUp() override {
-    for (int f = 0; f < 3; ++f) dir_.write("f" + std::to_string(f) + ".xyz", lattice(125 - 25 * f));
+    for (int f = 0; f < 3; ++f) dir_.write("f" + std::to_string(f) + ".xyz", test::lattice_xyz(125 - 25 * f));
     const auto r = dir_.brink(run_line("0,1,2"));
     ASSERT_EQ(r.code, 0) << r.err;
     before_ = bytes_of(index());

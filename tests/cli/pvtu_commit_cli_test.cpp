@@ -15,17 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// n lattice points, 5 per row and layer: `n` decides the particle count of a run.
-std::string lattice(int n) {
-  std::string text;
-  for (int i = 0; i < n; ++i) {
-    char line[48];
-    std::snprintf(line, sizeof line, "%d %d %d\n", i % 5, (i / 5) % 5, i / 25);
-    text += line;
-  }
-  return text;
-}
-
 std::vector<std::string> pieces_in(const fs::path& folder) {
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(folder)) names.push_back(e.path().filename().string());
@@ -50,8 +39,8 @@ Whole read_whole(const fs::path& index) {
 class PvtuCommit : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_.write("big.xyz", lattice(125));
-    dir_.write("small.xyz", lattice(75));
+    dir_.write("big.xyz", test::lattice_xyz(125));
+    dir_.write("small.xyz", test::lattice_xyz(75));
     const auto r = dir_.brink("detect big.xyz -o out.pvtu --rho 1 -q");
     ASSERT_EQ(r.code, 0) << r.err;
     before_ = read_whole(dir_ / "out.pvtu");
@@ -97,10 +86,10 @@ TEST_F(PvtuCommit, KilledAfterTheIndexTheNewOutputReadsBackWhole) {
 // with nothing written.
 TEST(IndexNames, AControlCharacterInAListedNameIsRefusedBeforeAnyWork) {
   const test::Scratch dir;
-  dir.write("in.xyz", lattice(125));
+  dir.write("in.xyz", test::lattice_xyz(125));
   fs::create_directory(dir / "frames");
-  dir.write("frames/f\n1.xyz", lattice(125));
-  dir.write("frames/f2.xyz", lattice(125));
+  dir.write("frames/f\n1.xyz", test::lattice_xyz(125));
+  dir.write("frames/f2.xyz", test::lattice_xyz(125));
   const std::vector<std::string> before = pieces_in(dir.path());
   for (const std::string& args :
        {std::string(R"x(detect in.xyz -o "$(printf 'n\nl.pvtu')" --rho 1 -q)x"),
