@@ -12,8 +12,8 @@
 #include "brink/detect.hpp"
 #include "brink/io.hpp"
 #include "hpr/flip.hpp"
-#include "spatial/grid.hpp"
 #include "hull/hull_corners.hpp"
+#include "spatial/grid.hpp"
 
 namespace {
 using namespace brink;  // the Vec operators

@@ -35,7 +35,9 @@ void check_particles(const brink::io::ParticleData& particles) {
     if (particles.size() == 0 ? !a.bytes.empty() : a.bytes.size() % particles.size() != 0) std::abort();
 }
 
-fs::path same_file(const fs::path& p) { return fs::absolute(p).lexically_normal(); }
+fs::path same_file(const fs::path& p) {
+  return fs::absolute(p).lexically_normal();
+}
 
 void check_pvtu(const fs::path& index) {
   std::vector<fs::path> pieces;
@@ -98,7 +100,8 @@ void check_pvd(const fs::path& index) {
     const auto back = brink::io::read_collection(again);
     if (back.size() != frames.size()) std::abort();
     for (std::size_t i = 0; i < back.size(); ++i)
-      if (same_file(back[i].file) != same_file(frames[i].file) || back[i].time != frames[i].time) std::abort();
+      if (same_file(back[i].file) != same_file(frames[i].file) || back[i].time != frames[i].time)
+        std::abort();
   } catch (const brink::InputError&) {
   }
   fs::remove(again);

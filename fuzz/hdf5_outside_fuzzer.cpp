@@ -100,7 +100,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   // The watch's own check: BRINK_FUZZ_WATCH_TEST=1 opens target.h5 here, as a read following an
   // external link would, and every input must then abort.
-  if (std::getenv("BRINK_FUZZ_WATCH_TEST")) std::fclose(std::fopen((brink_fuzz::scratch_dir() / "target.h5").c_str(), "rb"));
+  if (std::getenv("BRINK_FUZZ_WATCH_TEST"))
+    std::fclose(std::fopen((brink_fuzz::scratch_dir() / "target.h5").c_str(), "rb"));
   const std::string others = other_opens();
   if (!others.empty()) {
     std::fprintf(stderr, "hdf5_outside: reading the input opened%s\n", others.c_str());

@@ -2,5 +2,7 @@
 // static library's position-independent objects, linked whole (see the top CMakeLists.txt); this file
 // only gives the target a source of its own.
 namespace brink::detail {
-int shared_library_marker() { return 1; }
+int shared_library_marker() {
+  return 1;
+}
 }  // namespace brink::detail

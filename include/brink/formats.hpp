@@ -19,13 +19,13 @@ struct FileFormat {
   std::string_view mesh_as;       // write_mesh
   std::string_view curves_as;     // write_curves
   // What a particle file of this kind carries, as brink writes it.
-  bool normals = false;     // --normals' nx ny nz beside the flags
+  bool normals = false;        // --normals' nx ny nz beside the flags
   bool in_collection = false;  // an --output-dir run of these also writes a .pvd time series
-  bool ranges = false;      // read in per-rank shares under mpirun (binary/raw layouts of it)
+  bool ranges = false;         // read in per-rank shares under mpirun (binary/raw layouts of it)
   // What a mesh written there (mesh_as set) carries besides its triangles.
   bool mesh_normals = false;     // vertex normals
   bool mesh_attributes = false;  // per-vertex attributes
-  std::string_view what;    // for help texts and docs: "PLY, ascii or binary"
+  std::string_view what;         // for help texts and docs: "PLY, ascii or binary"
   // Set where the extension is a second name for another's output ("txt" for .out, the authors' name
   // for label files): listed once in choices, and not a file of positions (--viewpoints refuses it).
   std::string_view alias_of;

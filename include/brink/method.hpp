@@ -113,7 +113,8 @@ struct MethodResult {
 MethodResult find_boundary(std::span<const double> coordinates, int dim, const MethodOptions& options);
 
 // find_boundary() for the frames of a simulation: keeps an HPR Detector, and so its buffers, between
-// calls (see Detector); the other methods allocate per call. Not safe to share between threads (each call parallelises internally).
+// calls (see Detector); the other methods allocate per call. Not safe to share between threads (each call
+// parallelises internally).
 class BoundaryFinder {
  public:
   BoundaryFinder();

@@ -100,7 +100,7 @@ struct ReconstructParameter {
   ParameterInfo::Kind kind = ParameterInfo::Kind::number;
   std::vector<std::string> choices;  // Kind::choice
   Unit unit = Unit::none;
-  std::string default_text;  // what an unset value means, for help texts and docstrings
+  std::string default_text;     // what an unset value means, for help texts and docstrings
   double min = 0.0, max = 0.0;  // inclusive, for numbers and integers (in the given unit)
   int dim = 0;                  // 2 or 3: only for that dimension; 0: both
   std::string help;
@@ -112,6 +112,7 @@ std::span<const ReconstructParameter> reconstruct_parameters();
 // Sets one named option, converting from its unit (Unit::rho: times options.rho, which must be set
 // first) and checking its range. Throws InputError for an unknown name (listing the names), a value
 // of the wrong kind or out of range, naming the parameter.
-void set_reconstruct_parameter(ReconstructOptions& options, std::string_view name, const ParameterValue& value);
+void set_reconstruct_parameter(ReconstructOptions& options, std::string_view name,
+                               const ParameterValue& value);
 
 }  // namespace brink

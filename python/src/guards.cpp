@@ -48,9 +48,9 @@ void register_guards(py::module_& m) {
             continue;
           }
           held.push_back(array);
-          values.push_back({{py::str(key).cast<std::string>(), "float64", 1},
-                            {reinterpret_cast<const std::byte*>(array.data()),
-                             static_cast<std::size_t>(array.nbytes())}});
+          values.push_back(
+              {{py::str(key).cast<std::string>(), "float64", 1},
+               {reinterpret_cast<const std::byte*>(array.data()), static_cast<std::size_t>(array.nbytes())}});
         }
         io::set_attributes(data, values);
         const auto choice = brink::rho_from_attributes(data);

@@ -21,7 +21,6 @@ ParameterValue to_parameter_value(const std::string& name, py::handle value) {
                        py::str(value.get_type().attr("__name__")).cast<std::string>());
 }
 
-
 py::object to_python(const ParameterValue& value, ParameterInfo::Kind kind) {
   if (const auto* number = std::get_if<double>(&value))
     return kind == ParameterInfo::Kind::integer ? py::object(py::int_(static_cast<long long>(*number)))

@@ -18,9 +18,12 @@ namespace {
 
 const char* unit_word(ReconstructParameter::Unit unit) {
   switch (unit) {
-    case ReconstructParameter::Unit::none: return "";
-    case ReconstructParameter::Unit::rho: return "rho";
-    case ReconstructParameter::Unit::length: return "length";
+    case ReconstructParameter::Unit::none:
+      return "";
+    case ReconstructParameter::Unit::rho:
+      return "rho";
+    case ReconstructParameter::Unit::length:
+      return "length";
   }
   return "?";
 }
@@ -55,7 +58,8 @@ void register_reconstruct(py::module_& m) {
         if (!method.is_none() || !detector_parameters.empty()) {
           py::dict parameters(detector_parameters);
           if (!parameters.contains("threads")) parameters["threads"] = options.threads;
-          options.detector = make_options(method.is_none() ? "hpr" : method.cast<std::string>(), rho, parameters);
+          options.detector =
+              make_options(method.is_none() ? "hpr" : method.cast<std::string>(), rho, parameters);
         }
         Flags boundary;
         if (!flags.is_none()) options.is_boundary = (boundary = flags_view(flags, "is_boundary")).values;
@@ -72,10 +76,12 @@ void register_reconstruct(py::module_& m) {
         }
         py::dict out;
         const auto n = static_cast<py::ssize_t>(view.coordinates.size() / view.dim);
-        out["is_boundary"] = r.detection ? py::object(bool_array(std::move(r.detection->is_boundary))) : py::object(py::none());
+        out["is_boundary"] = r.detection ? py::object(bool_array(std::move(r.detection->is_boundary)))
+                                         : py::object(py::none());
         out["boundary_count"] = r.boundary_count;
-        out["normals"] = r.normals.empty() ? py::object(py::none())
-                                           : py::object(adopt(std::move(r.normals), py::dtype("float64"), {n, view.dim}));
+        out["normals"] = r.normals.empty()
+                             ? py::object(py::none())
+                             : py::object(adopt(std::move(r.normals), py::dtype("float64"), {n, view.dim}));
         out["mesh"] = view.dim == 3 ? py::cast(to_python(std::move(r.mesh), r.surface_stats)) : py::none();
         out["curves"] = view.dim == 2 ? py::cast(Curves{std::move(r.curves)}) : py::none();
         py::list stages;
@@ -86,8 +92,7 @@ void register_reconstruct(py::module_& m) {
       },
       py::arg("points"), py::arg("rho"), py::arg("is_boundary"), py::arg("normals"), py::arg("method"),
       py::arg("detector_parameters"), py::arg("attributes"), py::arg("options"), py::arg("dim"),
-      py::arg("caller"),
-      "The Sec. 5 chain on one frame; see brink.reconstruct.");
+      py::arg("caller"), "The Sec. 5 chain on one frame; see brink.reconstruct.");
 
   m.def(
       "reconstruct_parameters",

@@ -13,8 +13,8 @@
 #include "brink/normals.hpp"
 #include "brink/surface.hpp"
 #include "guards.hpp"
-#include "surface_types.hpp"
 #include "interrupts.hpp"
+#include "surface_types.hpp"
 
 namespace brink::python {
 

@@ -26,10 +26,10 @@ void add_batch_options(CLI::App* cmd, std::string& frames, bool& keep_going) {
       frames = first ? fmt::format("{}..{}", value, high) : fmt::format("{}..{}", low, value);
     };
   };
-  CLI::Option* start = cmd->add_option_function<long>("-s,--start-index", side(true),
-                                                      "The first frame number of a pattern (as --frames FIRST..)");
-  CLI::Option* end = cmd->add_option_function<long>("-e,--end-index", side(false),
-                                                    "The last frame number of a pattern (as --frames ..LAST)");
+  CLI::Option* start = cmd->add_option_function<long>(
+      "-s,--start-index", side(true), "The first frame number of a pattern (as --frames FIRST..)");
+  CLI::Option* end = cmd->add_option_function<long>(
+      "-e,--end-index", side(false), "The last frame number of a pattern (as --frames ..LAST)");
   range->excludes(start)->excludes(end);
   cmd->add_flag("--keep-going", keep_going,
                 "In a batch, report a bad frame and go on with the others (exit 1 at the end)");

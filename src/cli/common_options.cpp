@@ -104,27 +104,30 @@ std::string input_help() {
     done.emplace_back(f.reads_as);
     std::string extensions;
     for (const io::FileFormat& g : io::file_formats())
-      if (g.reads_as == f.reads_as) extensions += std::string(extensions.empty() ? "" : " ") + std::string(g.extension);
+      if (g.reads_as == f.reads_as)
+        extensions += std::string(extensions.empty() ? "" : " ") + std::string(g.extension);
     text += fmt::format("{} {} ({})", done.size() == 1 ? "" : ",", extensions, f.what);
   }
-  text += fmt::format("; gzip-compressed: {} (bombs and truncations refused); - reads standard input "
-                      "(with --format)",
-                      fmt::join(io::gzip_extensions(), " "));
+  text += fmt::format(
+      "; gzip-compressed: {} (bombs and truncations refused); - reads standard input "
+      "(with --format)",
+      fmt::join(io::gzip_extensions(), " "));
   return text;
 }
 
 void add_common_options(CLI::App* cmd, CommonArgs& args) {
-  CLI::Option* rho = cmd->add_option(
-         "--rho", args.rho_text,
-         "Sampling radius rho in the data's length unit (SPH: the smoothing length h, about 2 particle "
-         "radii), or auto: the file's h / smoothing_length / 2 x radius, else estimated from the "
-         "sampling (see the README's 'Choosing rho')")
-      ->each([&args](const std::string& text) {
-        // Converted here as CLI11 converts a double (so 1e-311 stays a subnormal, for the validator to
-        // refuse with its own message), with "auto" beside the numbers.
-        if (text != "auto" && !CLI::detail::lexical_cast(text, args.rho))
-          throw CLI::ConversionError("--rho", std::vector<std::string>{text});
-      });
+  CLI::Option* rho =
+      cmd->add_option(
+             "--rho", args.rho_text,
+             "Sampling radius rho in the data's length unit (SPH: the smoothing length h, about 2 particle "
+             "radii), or auto: the file's h / smoothing_length / 2 x radius, else estimated from the "
+             "sampling (see the README's 'Choosing rho')")
+          ->each([&args](const std::string& text) {
+            // Converted here as CLI11 converts a double (so 1e-311 stays a subnormal, for the validator to
+            // refuse with its own message), with "auto" beside the numbers.
+            if (text != "auto" && !CLI::detail::lexical_cast(text, args.rho))
+              throw CLI::ConversionError("--rho", std::vector<std::string>{text});
+          });
   // splashsurf's name for the same length: a particle radius r is half the spacing, rho = 2r.
   CLI::Option* radius =
       cmd->add_option_function<double>(
@@ -140,7 +143,8 @@ void add_common_options(CLI::App* cmd, CommonArgs& args) {
   rho->excludes(radius);
   // One of the two is required; checked once the subcommand's options are all read.
   cmd->parse_complete_callback([rho, radius] {
-    if (rho->count() == 0 && radius->count() == 0) throw CLI::RequiredError("--rho (or -r/--particle-radius)");
+    if (rho->count() == 0 && radius->count() == 0)
+      throw CLI::RequiredError("--rho (or -r/--particle-radius)");
   });
   cmd->add_option("--threads", args.threads, "Worker threads (0 = all cores); results do not depend on it")
       ->capture_default_str();
@@ -157,9 +161,10 @@ void add_common_options(CLI::App* cmd, CommonArgs& args) {
          "Text input: the coordinate columns, x,y[,z], as header names (Pos.x or 'Pos.x [m]') or column "
          "numbers from 1 (default: the header's x/X/Pos.x/Points:0 columns, or the first 2-3)")
       ->delimiter(',');
-  cmd->add_flag("--drop-z", args.drop_z,
-                "With --dim 2: drop z even when it varies (by default --dim 2 drops only a coordinate that is the "
-                "same for every particle, z, x or y)");
+  cmd->add_flag(
+      "--drop-z", args.drop_z,
+      "With --dim 2: drop z even when it varies (by default --dim 2 drops only a coordinate that is the "
+      "same for every particle, z, x or y)");
   cmd->add_option("--gamma", args.gamma, "HPR: exponent of the exponential flip (> 1; default 1.3)");
   cmd->add_option("--flip", args.flip,
                   "HPR: inversion, exponential (the paper's, default) or spherical (Katz et al.)");
@@ -185,10 +190,10 @@ void add_method_option(CLI::App* cmd, std::string& method, const std::string& wh
 }
 
 io::ParticleData read_input(const std::string& path, const CommonArgs& args) {
-  io::ParticleData data =
-      path == kStandardStream
-          ? io::read_particles_from(standard_input_bytes(), std::string(kStandardInputName), args.read_options())
-          : io::read_particles(path, args.read_options());
+  io::ParticleData data = path == kStandardStream
+                              ? io::read_particles_from(standard_input_bytes(),
+                                                        std::string(kStandardInputName), args.read_options())
+                              : io::read_particles(path, args.read_options());
   naming_file(path, [&] { refuse_planar(data.coordinates, data.dim, kPlanarRemedy); });
   return data;
 }

@@ -77,9 +77,10 @@ void run_detect(const DetectArgs& args) {
   const std::vector<double> given_times =
       args.times.empty() ? std::vector<double>{} : parse_times(args.times, inputs.size());
   const std::vector<fs::path> outputs =
-      output_paths(framed, to_stdout.path_for(args.output), args.output_dir, args.output_format, [&](const std::string& input) {
-        return batch_output_path(input, args.output_dir, args.output_format);
-      });
+      output_paths(framed, to_stdout.path_for(args.output), args.output_dir, args.output_format,
+                   [&](const std::string& input) {
+                     return batch_output_path(input, args.output_dir, args.output_format);
+                   });
   // Every file read, for the overwrite checks: the inputs (a .pvd with its frames, a .pvtu with its
   // pieces) and a --times file (parse_times reads a regular file of that name).
   ReadFiles reads;
@@ -135,13 +136,14 @@ void run_detect(const DetectArgs& args) {
                             write_viewpoints(set, args.viewpoints, outcome.viewpoints, data.dim);
                         });
     if (to_stdout) to_stdout.send();
-    return FrameDone{{data.size(), outcome.boundary_count},
-                     args.json ? detect_frame_json(inputs[f], outcome, rho, outputs[f].string()).str()
-                               : fmt::format("{}: {} particles, {} viewpoints ({} cavity), {} boundary, {:.3f} s",
-                                 inputs[f], data.size(), outcome.viewpoint_count,
-                                 outcome.cavity_viewpoint_count, outcome.boundary_count, outcome.seconds),
-                     rho,
-                     data.time};
+    return FrameDone{
+        {data.size(), outcome.boundary_count},
+        args.json ? detect_frame_json(inputs[f], outcome, rho, outputs[f].string()).str()
+                  : fmt::format("{}: {} particles, {} viewpoints ({} cavity), {} boundary, {:.3f} s",
+                                inputs[f], data.size(), outcome.viewpoint_count,
+                                outcome.cavity_viewpoint_count, outcome.boundary_count, outcome.seconds),
+        rho,
+        data.time};
   };
   const auto warn = [&](std::size_t f, const FrameDone& done) {
     warn_boundary_fraction(inputs[f], done.tally.boundary, done.tally.particles, done.rho);
@@ -210,9 +212,12 @@ void register_detect(CLI::App& app) {
   cmd->add_option(
       "-o,--output", args->output,
       "Output file: .txt/.out (one 0/1 per line), .xyz (x y z and 0/1; z = 0 in 2D; ParaView opens .xyz as "
-      "PLOT3D), .csv (a header x,y,z,...,boundary: ParaView's CSV reader, spreadsheets), .ply, .vtk, .vtu, .vtp, "
-      ".bgeo or .bgeo.gz (every input attribute + 'boundary'; for ParaView use .vtu or .vtk: a .ply point cloud "
-      "has no cells, so only its Point Gaussian representation shows it, and its PLY reader drops 'boundary', see "
+      "PLOT3D), .csv (a header x,y,z,...,boundary: ParaView's CSV reader, spreadsheets), .ply, .vtk, .vtu, "
+      ".vtp, "
+      ".bgeo or .bgeo.gz (every input attribute + 'boundary'; for ParaView use .vtu or .vtk: a .ply point "
+      "cloud "
+      "has no cells, so only its Point Gaussian representation shows it, and its PLY reader drops "
+      "'boundary', see "
       "--label-colours), .pvtu (an index over .vtu pieces OUT/OUT_<rank>_g<N>.vtu, one per MPI rank, with "
       "'input_index'); with a {} placeholder, one per frame of a pattern input; - for standard output (with "
       "--output-format; the summary goes to stderr)");
@@ -242,7 +247,8 @@ void register_detect(CLI::App& app) {
                   "Also write the viewpoints (.txt/.xyz: x y [z] kind; .ply/.vtk/.vtu/.vtp/.bgeo: points "
                   "with 'kind'); kind 0 = "
                   "empty cell, 1 = cavity");
-  cmd->add_flag("--boundary-only", args->boundary_only, "Write only the boundary particles (any output format)");
+  cmd->add_flag("--boundary-only", args->boundary_only,
+                "Write only the boundary particles (any output format)");
   cmd->add_flag("--normals", args->normals,
                 "Also write the outward normals of the boundary particles (zero for interior particles): "
                 "nx ny [nz] in .ply, a 3-component 'Normals' array in .vtk (VECTORS), .vtu and .vtp, "

@@ -2,7 +2,8 @@
 // (with --normals also the normals; with --viewpoints the viewpoints beside them), all or none.
 // Shared by the serial frame loop and the MPI driver's gathered output. A .pvtu output is an index
 // over pieces in a folder beside it: OUT.pvtu lists OUT/OUT_<rank>_g<N>.vtu, one per MPI rank (one
-// piece without MPI; cli/pvtu_output.hpp), each holding its particles plus 'input_index' (their place in the input).
+// piece without MPI; cli/pvtu_output.hpp), each holding its particles plus 'input_index' (their place in the
+// input).
 #pragma once
 
 #include <cstdint>

@@ -137,7 +137,8 @@ void CollectionOutput::write_index() {
   const auto step = [&](std::size_t f) {
     return static_cast<double>(numbers_.empty() ? static_cast<long>(frames_[f]) : numbers_[frames_[f]]);
   };
-  for (std::size_t f = 0; f < files_.size(); ++f) entries.push_back({timed ? *times_[f] : step(f), files_[f]});
+  for (std::size_t f = 0; f < files_.size(); ++f)
+    entries.push_back({timed ? *times_[f] : step(f), files_[f]});
   io::write_collection(path_, entries);
   listed_ = files_.size();
 }
@@ -148,7 +149,8 @@ std::string CollectionOutput::write() {
   if (all_timed()) return "";
   if (!numbers_.empty())
     return fmt::format(
-        "note: {}: not every frame carries a time (PySPH t, a VTK TimeValue, a .pvd input or --times), so the "
+        "note: {}: not every frame carries a time (PySPH t, a VTK TimeValue, a .pvd input or --times), so "
+        "the "
         "collection numbers the frames by the numbers in their names ({} to {})",
         path_.string(), numbers_[frames_.front()], numbers_[frames_.back()]);
   return fmt::format(

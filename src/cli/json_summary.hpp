@@ -9,9 +9,9 @@
 #include <string>
 #include <string_view>
 
+#include "brink/curve.hpp"
 #include "brink/method.hpp"
 #include "brink/surface.hpp"
-#include "brink/curve.hpp"
 
 namespace brink::cli {
 

@@ -68,7 +68,7 @@ int run(int argc, char** argv) {
   brink::cli::register_eval(app);
   brink::cli::register_compare(app);
   brink::cli::register_reconstruct(app);
-  brink::cli::add_generate_option(app);  // the completion scripts and man page sections, for the build
+  brink::cli::add_generate_option(app);        // the completion scripts and man page sections, for the build
   brink::io::remove_temporaries_on_signals();  // Ctrl-C during a write leaves no temporary behind
   // Past `ulimit -f`, SIGXFSZ would kill brink mid-write with no message and its temporary left; ignored,
   // the write fails with EFBIG, which AtomicFile reports naming the output, and removes the temporary.

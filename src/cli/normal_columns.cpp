@@ -64,13 +64,15 @@ io::ParticleData with_normals_array(const io::ParticleData& data, const std::vec
 io::ParticleData with_normals(const io::ParticleData& data, const std::vector<double>& normals,
                               const std::filesystem::path& output) {
   const io::FileFormat* f = io::format_of(output);
-  return f && f->particles_as == "ply" ? with_normal_columns(data, normals) : with_normals_array(data, normals);
+  return f && f->particles_as == "ply" ? with_normal_columns(data, normals)
+                                       : with_normals_array(data, normals);
 }
 
 void check_normals_output(const std::filesystem::path& output) {
   const io::FileFormat* f = io::format_of(output);
   if (!f || !f->normals)
-    throw InputError(fmt::format("{}: --normals needs a {} output", output.string(), io::alternatives(io::extensions_holding(&io::FileFormat::normals))));
+    throw InputError(fmt::format("{}: --normals needs a {} output", output.string(),
+                                 io::alternatives(io::extensions_holding(&io::FileFormat::normals))));
 }
 
 }  // namespace brink::cli

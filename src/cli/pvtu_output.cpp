@@ -24,7 +24,8 @@ bool all_digits(std::string_view s) {
 // The generation of a piece name (0: OUT_<rank>.vtu), or -1 when `filename` is none of `index`'s.
 long generation_of(const fs::path& index, std::string_view filename) {
   const std::string prefix = index.stem().string() + "_";
-  if (filename.size() <= prefix.size() + 4 || !filename.starts_with(prefix) || !filename.ends_with(io::kPieceExtension))
+  if (filename.size() <= prefix.size() + 4 || !filename.starts_with(prefix) ||
+      !filename.ends_with(io::kPieceExtension))
     return -1;
   const std::string_view middle = filename.substr(prefix.size(), filename.size() - prefix.size() - 4);
   const std::size_t g = middle.find("_g");

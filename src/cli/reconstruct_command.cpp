@@ -94,10 +94,9 @@ void check_vertex_data(const ReconstructArgs& args, const fs::path& out) {
     throw InputError(fmt::format("{}: --normals: STL holds facet normals only; write {}", out.string(),
                                  io::alternatives(io::extensions_holding(&io::FileFormat::mesh_normals))));
   if (!args.attributes.empty() && !io::mesh_format_holds(format, io::MeshData::attributes))
-    throw InputError(
-        fmt::format("{}: --interpolate-attributes: {} cannot hold vertex attributes; write {}", out.string(),
-                    format == "obj" ? "OBJ" : "STL",
-                    io::alternatives(io::extensions_holding(&io::FileFormat::mesh_attributes))));
+    throw InputError(fmt::format("{}: --interpolate-attributes: {} cannot hold vertex attributes; write {}",
+                                 out.string(), format == "obj" ? "OBJ" : "STL",
+                                 io::alternatives(io::extensions_holding(&io::FileFormat::mesh_attributes))));
 }
 
 // Output names, checked before any work: a mesh extension, no input overwritten, no two alike; the
@@ -105,18 +104,19 @@ void check_vertex_data(const ReconstructArgs& args, const fs::path& out) {
 std::vector<fs::path> surface_paths(const ReconstructArgs& args, const std::vector<InputFrame>& frames,
                                     const std::function<fs::path(const std::vector<fs::path>&)>& collection,
                                     const std::string& output) {
-  const std::vector<fs::path> outputs = output_paths(
-      frames, output, args.output_dir, args.output_format_given ? args.output_format : "",
-      [&](const std::string& input) {
-        return fs::path(args.output_dir) / (output_stem(input) + "." + args.output_format);
-      });
+  const std::vector<fs::path> outputs =
+      output_paths(frames, output, args.output_dir, args.output_format_given ? args.output_format : "",
+                   [&](const std::string& input) {
+                     return fs::path(args.output_dir) / (output_stem(input) + "." + args.output_format);
+                   });
   ReadFiles reads;  // a .pvtu input's pieces too: one may be a .vtp, a surface extension
   for (const auto& in : frames) reads.add_input(in.path, args.common.input_format);
   std::set<fs::path> seen;
   for (const fs::path& out : outputs) {
     if (io::mesh_format_of(out).empty() && !is_curve_path(out))
       throw InputError(fmt::format("{}: unknown surface extension '{}' (expected {}; 2D: {})", out.string(),
-                                   out.extension().string(), io::extensions_for(&io::FileFormat::mesh_as, ", "),
+                                   out.extension().string(),
+                                   io::extensions_for(&io::FileFormat::mesh_as, ", "),
                                    io::extensions_for(&io::FileFormat::curves_as, ", ")));
     if (!seen.insert(fs::weakly_canonical(out)).second)
       throw InputError(fmt::format("{}: two surfaces would be written to the same file", out.string()));
@@ -178,23 +178,27 @@ std::string curves_summary(const ReconstructArgs& args, const Reconstruction& r)
   std::size_t holes = 0;
   for (const Curve& c : set.curves) holes += c.is_hole();
   return fmt::format(
-      "{} boundary; detect {:.3f} s, normals {:.3f} s, {} curves {:.3f} s; {} curve{} ({} hole{}), area {:.6g}, "
+      "{} boundary; detect {:.3f} s, normals {:.3f} s, {} curves {:.3f} s; {} curve{} ({} hole{}), area "
+      "{:.6g}, "
       "offset {:.4g}",
-      r.boundary_count, stage_seconds(r, "detect"), stage_seconds(r, "normals"), args.word("curve_field", "apss"),
-      stage_seconds(r, "curves"), set.curves.size(), set.curves.size() == 1 ? "" : "s", holes, holes == 1 ? "" : "s",
-      set.area(), set.offset);
+      r.boundary_count, stage_seconds(r, "detect"), stage_seconds(r, "normals"),
+      args.word("curve_field", "apss"), stage_seconds(r, "curves"), set.curves.size(),
+      set.curves.size() == 1 ? "" : "s", holes, holes == 1 ? "" : "s", set.area(), set.offset);
 }
 
 // One frame: the library's chain (brink::reconstruct), then the mesh or curve file and its summary.
 FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& input, const fs::path& output,
                              Method method, BoundaryFinder& finder,
-                             const std::function<void(const std::string&)>& show, std::optional<double>& time) {
+                             const std::function<void(const std::string&)>& show,
+                             std::optional<double>& time) {
   const io::ParticleData data = read_input(input, args.common);
   time = data.time;
   const auto start = std::chrono::steady_clock::now();
   const double rho = args.common.rho_for(data, input);
-  ReconstructOptions options = reconstruct_options(args.flags, rho, args.common.threads, args.common.options(method, rho));
-  const io::NamedAttributes attributes = naming_file(input, [&] { return io::particle_attributes(data, args.attributes); });
+  ReconstructOptions options =
+      reconstruct_options(args.flags, rho, args.common.threads, args.common.options(method, rho));
+  const io::NamedAttributes attributes =
+      naming_file(input, [&] { return io::particle_attributes(data, args.attributes); });
   options.attributes = attributes.attributes;
   // --output-dir without --output-format: the default follows the data (curves: .vtk).
   const fs::path written = data.dim == 2 && !args.output_dir.empty() && !args.output_format_given
@@ -214,23 +218,25 @@ FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& inp
   JsonObject made;  // --json: "mesh" or "curves"
   std::string detail;
   if (data.dim == 2) {
-    write_curves(r.curves, written, {.coordinates = data.coordinates, .is_boundary = r.detection->is_boundary});
+    write_curves(r.curves, written,
+                 {.coordinates = data.coordinates, .is_boundary = r.detection->is_boundary});
     made = curves_json(r.curves);
-    detail = curves_summary(args, r) + fmt::format("; {:.3f} s -> {}", seconds_since(start), written.string());
+    detail =
+        curves_summary(args, r) + fmt::format("; {:.3f} s -> {}", seconds_since(start), written.string());
   } else {
     io::write_mesh(output, r.mesh);
     const MeshTopology t = inspect_mesh(r.mesh, {.self_intersections = args.check_mesh});
     made = mesh_json(t);
-    detail = fmt::format("{}; {} triangles, {}, {} component{}, volume {:.6g}; {}; {:.3f} s -> {}",
-                         mesh_summary(args, r), t.triangles,
-                         t.manifold() ? "closed manifold" : (t.closed() ? "closed" : "NOT closed"), t.components,
-                         t.components == 1 ? "" : "s", t.volume, triangle_quality(t), seconds_since(start),
-                         output.string());
+    detail = fmt::format(
+        "{}; {} triangles, {}, {} component{}, volume {:.6g}; {}; {:.3f} s -> {}", mesh_summary(args, r),
+        t.triangles, t.manifold() ? "closed manifold" : (t.closed() ? "closed" : "NOT closed"), t.components,
+        t.components == 1 ? "" : "s", t.volume, triangle_quality(t), seconds_since(start), output.string());
   }
   if (args.json) {
     const bool colorfield = args.word("surface", "") == "colorfield";
-    show(surface_frame_json(input, data.size(), r.boundary_count, rho, colorfield ? "colorfield" : method_name(method),
-                            seconds_since(start), written.string())
+    show(surface_frame_json(input, data.size(), r.boundary_count, rho,
+                            colorfield ? "colorfield" : method_name(method), seconds_since(start),
+                            written.string())
              .add("stages", stages_json(r.stages))
              .add(data.dim == 2 ? "curves" : "mesh", made)
              .str());
@@ -247,14 +253,18 @@ void run_reconstruct(const ReconstructArgs& args) {
   Frames named;
   for (const auto& frame : frames) named.files.push_back(frame.path);
   std::optional<CollectionOutput> collection;
-  StandardOutput to_stdout(args.output, args.output_format_given ? args.output_format : "", args.json);  // -o -
-  const std::vector<fs::path> outputs = surface_paths(args, frames, [&](const std::vector<fs::path>& paths) {
-    collection.emplace(args.output_dir, named, args.output_dir.empty() ? std::vector<fs::path>{} : paths);
-    std::vector<std::optional<long>> numbers;
-    for (const InputFrame& f : frames) numbers.push_back(f.index);
-    collection->number_frames(numbers);
-    return collection->path();
-  }, to_stdout.path_for(args.output));
+  StandardOutput to_stdout(args.output, args.output_format_given ? args.output_format : "",
+                           args.json);  // -o -
+  const std::vector<fs::path> outputs = surface_paths(
+      args, frames,
+      [&](const std::vector<fs::path>& paths) {
+        collection.emplace(args.output_dir, named, args.output_dir.empty() ? std::vector<fs::path>{} : paths);
+        std::vector<std::optional<long>> numbers;
+        for (const InputFrame& f : frames) numbers.push_back(f.index);
+        collection->number_frames(numbers);
+        return collection->path();
+      },
+      to_stdout.path_for(args.output));
   const auto write_collection = [&] {
     const std::string note = collection->write();
     if (!note.empty()) std::fputs(fmt::format("{}\n", note).c_str(), stderr);
@@ -303,8 +313,7 @@ void run_reconstruct(const ReconstructArgs& args) {
     progress.update(f, input);
     batch.run(input, [&] {
       std::optional<double> time;
-      const FrameTally tally =
-          reconstruct_frame(args, input, outputs[f], method, finder, show, time);
+      const FrameTally tally = reconstruct_frame(args, input, outputs[f], method, finder, show, time);
       if (to_stdout) to_stdout.send();
       collection->commit(f, outputs[f], time);
       return tally;

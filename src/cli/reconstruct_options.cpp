@@ -30,8 +30,7 @@ CLI::Validator number_in(const ReconstructParameter& p) {
         if (!std::isfinite(value)) return fmt::format("'{}' is not a finite number", text);
         if (p.kind == Kind::integer && value != std::floor(value))
           return fmt::format("'{}' is not an integer", text);
-        if (value < p.min || value > p.max)
-          return fmt::format("{} is outside [{}, {}]", text, p.min, p.max);
+        if (value < p.min || value > p.max) return fmt::format("{} is outside [{}, {}]", text, p.min, p.max);
         return "";
       },
       p.kind == Kind::integer ? "INT" : "NUMBER");
@@ -60,12 +59,12 @@ void add_reconstruct_flags(CLI::App* cmd, ReconstructFlags& flags) {
     if (p.name == "threads") continue;
     const std::string names = long_names(p.flag);
     if (p.kind == Kind::flag) {
-      cmd->add_flag_callback(names, [&flags, name = p.name] { flags.switches[name] = true; }, help_of(p));
+      cmd->add_flag_callback(
+          names, [&flags, name = p.name] { flags.switches[name] = true; }, help_of(p));
       continue;
     }
-    CLI::Option* option =
-        cmd->add_option_function<std::string>(
-               names, [&flags, name = p.name](const std::string& text) { flags.values[name] = text; }, help_of(p));
+    CLI::Option* option = cmd->add_option_function<std::string>(
+        names, [&flags, name = p.name](const std::string& text) { flags.values[name] = text; }, help_of(p));
     if (p.kind == Kind::choice)
       option->check(CLI::IsMember(p.choices));
     else
@@ -100,7 +99,8 @@ std::string in_flag_terms(const std::string& message) {
       return message.substr(0, at) + flag_of(p.name) + " " + message.substr(at + named.size());
   }
   if (message.compare(at, 27, "reconstruct: interpolate_at") == 0)
-    return message.substr(0, at) + "--interpolate-attributes" + message.substr(message.find(' ', at + prefix.size()));
+    return message.substr(0, at) + "--interpolate-attributes" +
+           message.substr(message.find(' ', at + prefix.size()));
   return message;
 }
 

@@ -4,8 +4,8 @@
 #include <cstddef>
 #include <span>
 
-#include "spatial/vec.hpp"
 #include "exact/plane_side.hpp"
+#include "spatial/vec.hpp"
 
 namespace brink::exact {
 

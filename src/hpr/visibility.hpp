@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "brink/options.hpp"
-#include "spatial/grid.hpp"
 #include "hpr/viewpoints.hpp"
+#include "spatial/grid.hpp"
 
 namespace brink {
 

@@ -150,7 +150,8 @@ void write_curves(const CurveSet& set, const std::filesystem::path& path, const 
   if (format == "vtk") return write_curves_vtk(set, path);
   if (format == "vtp") return write_curves_vtp(set, path);
   if (format == "svg") return write_curves_svg(set, path, svg);
-  throw InputError(fmt::format("{}: unknown curve format '{}' (use {})", path.string(), io::lower_extension(path),
+  throw InputError(fmt::format("{}: unknown curve format '{}' (use {})", path.string(),
+                               io::lower_extension(path),
                                io::extensions_for(&io::FileFormat::curves_as, ", ")));
 }
 

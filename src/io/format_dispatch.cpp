@@ -51,12 +51,13 @@ std::string read_format(const std::filesystem::path& path, const std::string& fo
 std::string write_format(const std::filesystem::path& path, const std::string& format) {
   if (!format.empty()) {
     if (writes_by_name(format)) return format;
-    throw_input(path, "unknown output format '{}' (expected {})", format, listed_names(&FileFormat::particles_as));
+    throw_input(path, "unknown output format '{}' (expected {})", format,
+                listed_names(&FileFormat::particles_as));
   }
   std::string chosen = output_format(path);
   if (chosen.empty())
-    throw_input(path, "unknown output extension '{}' (expected {}, or name the format)", lower_extension(path),
-                extensions_for(&FileFormat::particles_as));
+    throw_input(path, "unknown output extension '{}' (expected {}, or name the format)",
+                lower_extension(path), extensions_for(&FileFormat::particles_as));
   return chosen;
 }
 

@@ -1,7 +1,7 @@
-#include "brink/formats.hpp"
-
 #include <algorithm>
 #include <cctype>
+
+#include "brink/formats.hpp"
 
 namespace brink::io {
 
@@ -15,20 +15,23 @@ constexpr FileFormat kFormats[] = {
     {".xyz", "text", "xyz", "", "", false, false, false, false, false, "text", "", true},
     {".txt", "text", "text", "", "", false, false, false, false, false, "text", "", true},
     {".dat", "text", "", "", "", false, false, false, false, false, "text", "", true},
-    {".csv", "text", "csv", "", "", true, false, false, false, false, "text; written with a header x,y,z,...", "", true},
+    {".csv", "text", "csv", "", "", true, false, false, false, false, "text; written with a header x,y,z,...",
+     "", true},
     {".out", "", "text", "", "", false, false, false, false, false, "text, one label per line", "txt"},
     {".ply", "ply", "ply", "ply", "", true, false, true, true, true, "PLY, ascii or binary", "", true},
     {".vtk", "vtk", "vtk", "vtk", "vtk", true, false, false, true, true, "legacy VTK", "", true},
     {".vtu", "vtkxml", "vtu", "", "", true, true, true, false, false, "VTK XML", "", true},
     {".vtp", "vtkxml", "vtp", "vtp", "vtp", true, true, true, true, true, "VTK XML PolyData", "", true},
     {".pvtu", "pvtu", "", "", "", false, false, true, false, false, "an index of .vtu pieces", ""},
-    {".pvd", "", "", "", "", false, false, false, false, false, "ParaView collection (a time series of frames)", ""},
+    {".pvd", "", "", "", "", false, false, false, false, false,
+     "ParaView collection (a time series of frames)", ""},
     {".h5", "hdf5", "", "", "", false, false, true, false, false, "PySPH", ""},
     {".hdf5", "hdf5", "", "", "", false, false, true, false, false, "PySPH", ""},
     {".npz", "npz", "", "", "", false, false, false, false, false, "PySPH, or one array per property", ""},
     {".bgeo", "bgeo", "bgeo", "", "", false, false, false, false, false, "Houdini/partio", ""},
     {".bgeo.gz", "bgeo", "bgeo.gz", "", "", false, false, false, false, false, "Houdini/partio, gzip", ""},
-    {".raw3f", "raw3f", "", "", "", false, false, false, false, false, "float32 x y z triples, splashsurf's binary .xyz", "", true},
+    {".raw3f", "raw3f", "", "", "", false, false, false, false, false,
+     "float32 x y z triples, splashsurf's binary .xyz", "", true},
     {".obj", "", "", "obj", "", false, false, false, true, false, "Wavefront OBJ", ""},
     {".stl", "", "", "stl", "", false, false, false, false, false, "binary STL", ""},
     {".svg", "", "", "", "svg", false, false, false, false, false, "SVG drawing", ""},

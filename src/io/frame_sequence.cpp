@@ -1,5 +1,3 @@
-#include "brink/frames.hpp"
-
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -8,6 +6,7 @@
 #include <system_error>
 
 #include "brink/error.hpp"
+#include "brink/frames.hpp"
 
 namespace brink::io {
 
@@ -57,7 +56,8 @@ std::optional<long> index_in(const std::string& file, const std::string& prefix,
   if (!std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
     return std::nullopt;
   long index = 0;
-  if (std::from_chars(digits.data(), digits.data() + digits.size(), index).ptr != digits.data() + digits.size())
+  if (std::from_chars(digits.data(), digits.data() + digits.size(), index).ptr !=
+      digits.data() + digits.size())
     return std::nullopt;  // more digits than a long holds
   // {:0N} names exactly what fill_frame_pattern writes: N digits, more only without a leading zero.
   if (width > 0 && digits != fmt::format("{:0{}}", index, width)) return std::nullopt;
@@ -83,7 +83,8 @@ FrameSequence expand_frames(const std::string& pattern, std::optional<long> firs
   const fs::path whole(pattern);
   const std::string file_pattern = whole.filename().string();
   if (!has_frame_placeholder(file_pattern))
-    throw InputError(fmt::format("{}: the frame placeholder must be in the file name, not a folder", pattern));
+    throw InputError(
+        fmt::format("{}: the frame placeholder must be in the file name, not a folder", pattern));
   const Placeholder in_file = find_placeholder(file_pattern);
   const std::string prefix = file_pattern.substr(0, in_file.at);
   const std::string suffix = file_pattern.substr(in_file.at + in_file.length);
@@ -91,7 +92,9 @@ FrameSequence expand_frames(const std::string& pattern, std::optional<long> firs
 
   std::error_code ec;
   fs::directory_iterator it(folder, ec);
-  if (ec) throw InputError(fmt::format("{}: cannot list the folder {}: {}", pattern, folder.string(), ec.message()));
+  if (ec)
+    throw InputError(
+        fmt::format("{}: cannot list the folder {}: {}", pattern, folder.string(), ec.message()));
   FrameSequence s;
   for (const fs::directory_entry& entry : it) {
     const std::string name = entry.path().filename().string();
@@ -118,7 +121,8 @@ FrameSequence expand_frames(const std::string& pattern, std::optional<long> firs
         first || last ? fmt::format(" with a frame number in {}..{}", first ? fmt::format("{}", *first) : "",
                                     last ? fmt::format("{}", *last) : "")
                       : "";
-    throw InputError(fmt::format("{}: no file in {} matches {}{}", pattern, folder.string(), file_pattern, range));
+    throw InputError(
+        fmt::format("{}: no file in {} matches {}{}", pattern, folder.string(), file_pattern, range));
   }
   return s;
 }

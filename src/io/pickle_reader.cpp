@@ -20,8 +20,7 @@ constexpr std::size_t kMostValues = std::size_t{1} << 21;
 // A container's items: in the value itself (up to two, counted by `extra`) or in the side table.
 std::span<const Ref> items_of(const Value& v, const std::deque<std::vector<Ref>>& lists) {
   if (v.list != kNoList) return lists[v.list];
-  if (v.kind == Kind::tuple || v.kind == Kind::list || v.kind == Kind::dict)
-    return {v.inline_items, v.extra};
+  if (v.kind == Kind::tuple || v.kind == Kind::list || v.kind == Kind::dict) return {v.inline_items, v.extra};
   return {};
 }
 
@@ -36,7 +35,8 @@ bool is_string(const Value& v) {
 }
 
 bool is_numpy_global(const Value& v, const std::deque<std::string_view>& names, std::string_view name) {
-  return v.kind == Kind::global && v.extra != kNoList && names[v.extra] == name && v.text.substr(0, 5) == "numpy";
+  return v.kind == Kind::global && v.extra != kNoList && names[v.extra] == name &&
+         v.text.substr(0, 5) == "numpy";
 }
 
 class Machine {
@@ -44,7 +44,12 @@ class Machine {
   Machine(const std::filesystem::path& path, std::string_view entry, std::string_view bytes,
           std::deque<Value>& values, std::deque<std::vector<Ref>>& lists,
           std::deque<std::vector<std::size_t>>& shapes, std::deque<std::string_view>& names)
-      : path_(path), entry_(entry), bytes_(bytes), values_(values), lists_(lists), shapes_(shapes),
+      : path_(path),
+        entry_(entry),
+        bytes_(bytes),
+        values_(values),
+        lists_(lists),
+        shapes_(shapes),
         names_(names) {}
 
   Ref run();

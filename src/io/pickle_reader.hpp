@@ -68,7 +68,7 @@ class Pickle {
   // A tuple's, list's or dict's items (a dict's keys and values alternate), an object array's objects.
   std::span<const Ref> items(Ref ref) const;
   std::span<const std::size_t> shape(Ref ref) const;  // an ndarray's
-  std::string_view name(Ref ref) const;                // a global's
+  std::string_view name(Ref ref) const;               // a global's
 
   // The value under a string key of a dict (text or bytes keys alike); nullopt when absent or when
   // `dict` is not a dict.

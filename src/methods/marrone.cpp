@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "brink/methods.hpp"
-#include "sph/density.hpp"
 #include "methods/fields.hpp"
+#include "sph/density.hpp"
 #include "sph/small_matrix.hpp"
 #include "sph/sph_kernels.hpp"
 #include "validation/checks.hpp"

@@ -2,8 +2,8 @@
 #include <cmath>
 
 #include "brink/methods.hpp"
-#include "sph/density.hpp"
 #include "methods/fields.hpp"
+#include "sph/density.hpp"
 #include "sph/sph_kernels.hpp"
 #include "validation/checks.hpp"
 #include "validation/option_ranges.hpp"

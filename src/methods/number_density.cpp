@@ -1,5 +1,5 @@
-#include "sph/density.hpp"
 #include "methods/fields.hpp"
+#include "sph/density.hpp"
 #include "sph/sph_kernels.hpp"
 #include "validation/checks.hpp"
 

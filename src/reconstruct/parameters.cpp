@@ -1,5 +1,7 @@
 // reconstruct()'s options by name: the one table the CLI's flags, Python's keywords and their help
 // texts come from, and the one place where a value given in units of rho becomes a length.
+#include "registry/parameters.hpp"
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -12,7 +14,6 @@
 
 #include "brink/error.hpp"
 #include "brink/reconstruct.hpp"
-#include "registry/parameters.hpp"
 
 namespace brink {
 namespace {
@@ -44,9 +45,9 @@ Setter store_word(std::optional<Enum> ReconstructOptions::*field,
 }
 
 const std::vector<std::pair<std::string, SurfaceKind>> kSurfaces = {{"apss", SurfaceKind::apss},
-                                                                     {"imls", SurfaceKind::imls},
-                                                                     {"poisson", SurfaceKind::poisson},
-                                                                     {"colorfield", SurfaceKind::colorfield}};
+                                                                    {"imls", SurfaceKind::imls},
+                                                                    {"poisson", SurfaceKind::poisson},
+                                                                    {"colorfield", SurfaceKind::colorfield}};
 const std::vector<std::pair<std::string, CurveField>> kCurveFields = {
     {"apss", CurveField::apss}, {"imls", CurveField::imls}, {"rbf", CurveField::rbf}};
 
@@ -73,51 +74,153 @@ const std::vector<Row>& rows() {
          "2D: the implicit function whose zero level set is the curve: apss (circles fitted locally), imls "
          "(tangent lines averaged) or rbf (the paper's global RBF, at most 4000 boundary particles)"},
         store_word(&ReconstructOptions::curve_field, kCurveFields));
-    add({"cell_size", "cell-size", Kind::number, {}, Unit::rho, "0.5 (3D), 0.25 (2D)", 1e-3, 10, 0,
+    add({"cell_size",
+         "cell-size",
+         Kind::number,
+         {},
+         Unit::rho,
+         "0.5 (3D), 0.25 (2D)",
+         1e-3,
+         10,
+         0,
          "Grid spacing (apss, imls, colorfield, 2D curves) or finest cell (poisson without depth), in units "
          "of rho"},
         store(&ReconstructOptions::cell_size));
-    add({"depth", "depth", Kind::integer, {}, Unit::none, "the smallest whose finest cell is at most cell_size",
-         1, 14, 3, "poisson: octree depth"},
+    add({"depth",
+         "depth",
+         Kind::integer,
+         {},
+         Unit::none,
+         "the smallest whose finest cell is at most cell_size",
+         1,
+         14,
+         3,
+         "poisson: octree depth"},
         store(&ReconstructOptions::depth));
-    add({"kernel", "kernel,surface-kernel,curve-kernel", Kind::number, {}, Unit::rho, "0.5 (3D), 1 (2D)", 1e-3,
-         100, 0, "apss, imls, 2D curves: width h of the Gaussian exp(-r^2/h^2), cut at 3h, in units of rho"},
+    add({"kernel",
+         "kernel,surface-kernel,curve-kernel",
+         Kind::number,
+         {},
+         Unit::rho,
+         "0.5 (3D), 1 (2D)",
+         1e-3,
+         100,
+         0,
+         "apss, imls, 2D curves: width h of the Gaussian exp(-r^2/h^2), cut at 3h, in units of rho"},
         store(&ReconstructOptions::kernel));
-    add({"band", "band", Kind::number, {}, Unit::rho, "1 (3D), 2 (2D)", 1e-3, 100, 0,
+    add({"band",
+         "band",
+         Kind::number,
+         {},
+         Unit::rho,
+         "1 (3D), 2 (2D)",
+         1e-3,
+         100,
+         0,
          "apss, imls, 2D curves: the field is computed within this distance of a boundary particle, in units "
          "of rho (3D: 1 to 3 x the kernel)"},
         store(&ReconstructOptions::band));
-    add({"offset", "offset", Kind::number, {}, Unit::length,
-         "0 in 3D (through the centres, as the paper), half the particle spacing (estimated) in 2D", -kHuge,
-         kHuge, 0,
+    add({"offset",
+         "offset",
+         Kind::number,
+         {},
+         Unit::length,
+         "0 in 3D (through the centres, as the paper), half the particle spacing (estimated) in 2D",
+         -kHuge,
+         kHuge,
+         0,
          "Distance from the boundary particles' centres out to the curve or surface, in the data's unit "
          "(apss, imls, 2D curves; |offset| below rho)"},
         store(&ReconstructOptions::offset));
-    add({"min_component", "min-component", Kind::integer, {}, Unit::none, "3", 0, 4294967295.0, 3,
+    add({"min_component",
+         "min-component",
+         Kind::integer,
+         {},
+         Unit::none,
+         "3",
+         0,
+         4294967295.0,
+         3,
          "Drop mesh components that fewer than this many boundary particles are nearest to (0: keep all; "
          "apss and imls always keep a droplet of at most 20 particles)"},
         store(&ReconstructOptions::min_component));
-    add({"normal_h", "normal-h", Kind::number, {}, Unit::length, "rho", 1e-300, kHuge, 0,
+    add({"normal_h",
+         "normal-h",
+         Kind::number,
+         {},
+         Unit::length,
+         "rho",
+         1e-300,
+         kHuge,
+         0,
          "Gaussian smoothing length of the boundary particles' normals, in the data's unit"},
         store(&ReconstructOptions::normal_h));
-    add({"colorfield_h", "colorfield-h", Kind::number, {}, Unit::length, "rho", 1e-300, kHuge, 3,
+    add({"colorfield_h",
+         "colorfield-h",
+         Kind::number,
+         {},
+         Unit::length,
+         "rho",
+         1e-300,
+         kHuge,
+         3,
          "colorfield: the cubic spline's smoothing length (support 2h), in the data's unit"},
         store(&ReconstructOptions::colorfield_h));
-    add({"iso", "iso", Kind::number, {}, Unit::none, "0.5", 1e-9, 1 - 1e-9, 3,
+    add({"iso",
+         "iso",
+         Kind::number,
+         {},
+         Unit::none,
+         "0.5",
+         1e-9,
+         1 - 1e-9,
+         3,
          "colorfield: the level of the normalised colour field, in (0, 1)"},
         store(&ReconstructOptions::iso));
-    add({"vertex_normals", "normals", Kind::flag, {}, Unit::none, "false", 0, 0, 3,
+    add({"vertex_normals",
+         "normals",
+         Kind::flag,
+         {},
+         Unit::none,
+         "false",
+         0,
+         0,
+         3,
          "3D: unit outward normals at the mesh vertices, from the field's gradient (apss, imls, colorfield; "
          "poisson: the triangles' area-weighted normals), after every cleanup"},
         [](ReconstructOptions& o, const ParameterValue& v, double) { o.vertex_normals = std::get<bool>(v); });
-    add({"smooth", "smooth", Kind::integer, {}, Unit::none, "0", 0, 1000, 3,
+    add({"smooth",
+         "smooth",
+         Kind::integer,
+         {},
+         Unit::none,
+         "0",
+         0,
+         1000,
+         3,
          "3D: Taubin lambda/mu smoothing iterations (0: none), each component then moved along its normals "
          "to its volume before the smoothing"},
         [](ReconstructOptions& o, const ParameterValue&, double n) { o.smoothing = static_cast<int>(n); });
-    add({"attribute_h", "attribute-h", Kind::number, {}, Unit::rho, "1", 1e-3, 100, 3,
+    add({"attribute_h",
+         "attribute-h",
+         Kind::number,
+         {},
+         Unit::rho,
+         "1",
+         1e-3,
+         100,
+         3,
          "3D: smoothing length h of the attribute interpolation, in units of rho (the support is 2h)"},
         store(&ReconstructOptions::attribute_h));
-    add({"threads", "threads", Kind::integer, {}, Unit::none, "0 (all cores)", 0, 1024, 0,
+    add({"threads",
+         "threads",
+         Kind::integer,
+         {},
+         Unit::none,
+         "0 (all cores)",
+         0,
+         1024,
+         0,
          "Worker threads; no result depends on it"},
         [](ReconstructOptions& o, const ParameterValue&, double n) { o.threads = static_cast<int>(n); });
     return t;
@@ -138,7 +241,8 @@ std::span<const ReconstructParameter> reconstruct_parameters() {
   return table;
 }
 
-void set_reconstruct_parameter(ReconstructOptions& options, std::string_view name, const ParameterValue& value) {
+void set_reconstruct_parameter(ReconstructOptions& options, std::string_view name,
+                               const ParameterValue& value) {
   for (const Row& row : rows()) {
     const ReconstructParameter& p = row.parameter;
     if (p.name != name) continue;
@@ -169,8 +273,8 @@ void set_reconstruct_parameter(ReconstructOptions& options, std::string_view nam
   }
   std::vector<std::string> names;
   for (const Row& r : rows()) names.push_back(r.parameter.name);
-  throw InputError(fmt::format("reconstruct: unknown option '{}' (expected one of {})", name,
-                               fmt::join(names, ", ")));
+  throw InputError(
+      fmt::format("reconstruct: unknown option '{}' (expected one of {})", name, fmt::join(names, ", ")));
 }
 
 }  // namespace brink

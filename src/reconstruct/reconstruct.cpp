@@ -41,7 +41,9 @@ void refuse_what_does_not_apply(int dim, const ReconstructOptions& o) {
   if (o.curve_field) refuse("curve_field", "is for 2D curves; 3D data gives a mesh");
   const SurfaceKind kind = o.surface.value_or(SurfaceKind::apss);
   const bool band = kind == SurfaceKind::apss || kind == SurfaceKind::imls;
-  const char* surface = kind == SurfaceKind::poisson ? "poisson" : kind == SurfaceKind::colorfield ? "colorfield" : "";
+  const char* surface = kind == SurfaceKind::poisson      ? "poisson"
+                        : kind == SurfaceKind::colorfield ? "colorfield"
+                                                          : "";
   if (!band) {
     if (o.kernel) refuse("kernel", fmt::format("is for the apss and imls surfaces, not {}", surface));
     if (o.band) refuse("band", fmt::format("is for the apss and imls surfaces, not {}", surface));
@@ -50,7 +52,8 @@ void refuse_what_does_not_apply(int dim, const ReconstructOptions& o) {
   if (kind != SurfaceKind::poisson && o.depth) refuse("depth", "is for the poisson surface");
   if (kind == SurfaceKind::colorfield) {
     if (!o.is_boundary.empty() || !o.normals.empty() || o.normal_h)
-      refuse(o.normal_h ? "normal_h" : "is_boundary", "is not used by the colorfield surface (it marches over all particles)");
+      refuse(o.normal_h ? "normal_h" : "is_boundary",
+             "is not used by the colorfield surface (it marches over all particles)");
     if (o.min_component) refuse("min_component", "is not used by the colorfield surface");
   } else if (o.colorfield_h || o.iso) {
     refuse(o.iso ? "iso" : "colorfield_h", "is for the colorfield surface");
@@ -104,7 +107,8 @@ ColorFieldOptions colorfield_options(const ReconstructOptions& o) {
 void add_mesh_stages(Reconstruction& r, const char* surface) {
   r.stages.push_back({surface, r.surface_stats.reconstruction_seconds});
   if (r.surface_stats.cleanup_seconds > 0.0) r.stages.push_back({"cleanup", r.surface_stats.cleanup_seconds});
-  if (r.surface_stats.normal_seconds > 0.0) r.stages.push_back({"vertex normals", r.surface_stats.normal_seconds});
+  if (r.surface_stats.normal_seconds > 0.0)
+    r.stages.push_back({"vertex normals", r.surface_stats.normal_seconds});
 }
 
 }  // namespace
@@ -128,7 +132,8 @@ Reconstruction reconstruct(std::span<const double> coordinates, int dim, const R
       throw_not_built("open3d", "surface: Screened Poisson");
     std::span<const std::uint8_t> is_boundary = options.is_boundary;
     if (is_boundary.empty()) {
-      const MethodOptions detector = options.detector.value_or(default_options(Method::hpr, options.rho, options.threads));
+      const MethodOptions detector =
+          options.detector.value_or(default_options(Method::hpr, options.rho, options.threads));
       BoundaryFinder own;
       r.detection = (finder ? *finder : own).run(coordinates, dim, detector);
       r.stages.push_back({"detect", r.detection->seconds});
@@ -138,8 +143,9 @@ Reconstruction reconstruct(std::span<const double> coordinates, int dim, const R
     std::span<const double> normals = options.normals;
     if (normals.empty()) {
       const auto t = std::chrono::steady_clock::now();
-      r.normals = boundary_normals(coordinates, dim, is_boundary,
-                                   {.rho = options.rho, .h = options.normal_h.value_or(0.0), .threads = options.threads});
+      r.normals = boundary_normals(
+          coordinates, dim, is_boundary,
+          {.rho = options.rho, .h = options.normal_h.value_or(0.0), .threads = options.threads});
       r.stages.push_back({"normals", seconds_since(t)});
       normals = r.normals;
     } else {
@@ -150,8 +156,11 @@ Reconstruction reconstruct(std::span<const double> coordinates, int dim, const R
       r.curves = reconstruct_curves(coordinates, is_boundary, normals, curve_options(options));
       r.stages.push_back({"curves", seconds_since(t)});
     } else {
-      r.mesh = reconstruct_surface(coordinates, dim, is_boundary, normals, surface_options(options), &r.surface_stats);
-      add_mesh_stages(r, kind == SurfaceKind::poisson ? "poisson" : kind == SurfaceKind::imls ? "imls" : "apss");
+      r.mesh = reconstruct_surface(coordinates, dim, is_boundary, normals, surface_options(options),
+                                   &r.surface_stats);
+      add_mesh_stages(r, kind == SurfaceKind::poisson ? "poisson"
+                         : kind == SurfaceKind::imls  ? "imls"
+                                                      : "apss");
     }
   }
   if (!options.attributes.empty()) {

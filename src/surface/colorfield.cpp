@@ -9,11 +9,11 @@
 
 #include "brink/error.hpp"
 #include "brink/surface.hpp"
+#include "spatial/grid.hpp"
+#include "spatial/point_copy.hpp"
 #include "sph/density.hpp"
 #include "sph/particles.hpp"
 #include "sph/sph_kernels.hpp"
-#include "spatial/grid.hpp"
-#include "spatial/point_copy.hpp"
 #include "surface/block_field.hpp"
 #include "surface/marching_tetrahedra.hpp"
 #include "surface/vertex_normals.hpp"

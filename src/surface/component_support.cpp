@@ -2,9 +2,9 @@
 
 #include <limits>
 
-#include "sph/particles.hpp"
 #include "spatial/grid.hpp"
 #include "spatial/point_copy.hpp"
+#include "sph/particles.hpp"
 
 namespace brink::surface {
 

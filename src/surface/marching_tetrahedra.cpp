@@ -196,7 +196,8 @@ SurfaceMesh contour(const BlockField& field, double level, int threads) {
     std::vector<double> window;
 #pragma omp for schedule(dynamic, 4)
     for (std::int64_t b = 0; b < blocks; ++b)
-      if (!stop.requested()) contour_block(field, static_cast<std::size_t>(b), level, keys, window, per_block[b]);
+      if (!stop.requested())
+        contour_block(field, static_cast<std::size_t>(b), level, keys, window, per_block[b]);
   }
   stop.throw_if_requested("surface");
   // Share the vertices of each edge: number the distinct keys in key order (radix sorted, stable, so

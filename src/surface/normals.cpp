@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "brink/error.hpp"
-#include "sph/particles.hpp"
 #include "spatial/grid.hpp"
 #include "spatial/point_copy.hpp"  // lower_corner
+#include "sph/particles.hpp"
 #include "validation/checks.hpp"
 #include "validation/interrupt.hpp"
 #include "validation/team.hpp"

@@ -2,8 +2,8 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "sph/particles.hpp"
 #include "spatial/grid.hpp"
+#include "sph/particles.hpp"
 #include "validation/interrupt.hpp"
 
 namespace brink::surface {

@@ -18,9 +18,9 @@ namespace brink::surface {
 // normal of the least-squares plane through the points within `radius` of it (itself included),
 // turned to the side of its own normal. Its own normal is kept where that plane says nothing about the
 // surface: fewer than 5 points, or points not flat (the smallest spread over a quarter of the middle
-// one: a corner, a blob, a rough fluid surface). A plane far from the given normal is taken too: on the 14K bunny,
-// keeping the colour-field normal where the two differ by more than 60 degrees brought a handle
-// back. Deterministic for any thread count.
+// one: a corner, a blob, a rough fluid surface). A plane far from the given normal is taken too: on the 14K
+// bunny, keeping the colour-field normal where the two differ by more than 60 degrees brought a handle back.
+// Deterministic for any thread count.
 //
 // With `particles` (all of them, in a grid whose local frame is the points' minus `origin`) and their
 // `is_boundary` flags (by input index), each normal, kept or not, is then turned away from the interior

@@ -121,7 +121,8 @@ std::mutex& solver() {
   return m;
 }
 
-void run_solve(const Module& m, Solve& s, const std::vector<double>& points, const std::vector<double>& normals) {
+void run_solve(const Module& m, Solve& s, const std::vector<double>& points,
+               const std::vector<double>& normals) {
   const std::lock_guard<std::mutex> one(solver());
   s.failed = m.run(points.data(), normals.data(), points.size() / 3, s.settings.depth, s.settings.scale,
                    s.settings.linear_fit ? 1 : 0, s.settings.threads, &s.out, s.error, sizeof s.error);

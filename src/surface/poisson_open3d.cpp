@@ -20,7 +20,9 @@ namespace {
 class CallSettings {
  public:
   CallSettings()
-      : level_(open3d::utility::GetVerbosityLevel()), dynamic_(omp_get_dynamic()), threads_(omp_get_max_threads()) {
+      : level_(open3d::utility::GetVerbosityLevel()),
+        dynamic_(omp_get_dynamic()),
+        threads_(omp_get_max_threads()) {
     open3d::utility::SetVerbosityLevel(open3d::utility::VerbosityLevel::Error);
     omp_set_dynamic(0);
     omp_set_num_threads(1);

@@ -161,7 +161,8 @@ void fit_plane_normals(OrientedPoints& o, double rho, int threads, const SparseG
   std::vector<Vec<3>> points(o.size()), normals(o.size());
   for (std::size_t i = 0; i < o.size(); ++i)
     for (int k = 0; k < 3; ++k) points[i][k] = o.points[3 * i + k], normals[i][k] = o.normals[3 * i + k];
-  normals = surface::plane_normals(points, normals, kPlaneRadius * rho, threads, &particles, is_boundary, origin);
+  normals =
+      surface::plane_normals(points, normals, kPlaneRadius * rho, threads, &particles, is_boundary, origin);
   for (std::size_t i = 0; i < o.size(); ++i)
     for (int k = 0; k < 3; ++k) o.normals[3 * i + k] = normals[i][k];
 }
@@ -279,7 +280,8 @@ SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
                     n, options.rho));
   OrientedPoints oriented =
       oriented_points(coordinates, is_boundary, normals, sheet, droplets, options.cell_size * options.rho);
-  if (band) fit_plane_normals(oriented, options.rho, frame->settings.threads, frame->particles, is_boundary,
+  if (band)
+    fit_plane_normals(oriented, options.rho, frame->settings.threads, frame->particles, is_boundary,
                       frame->origin);
   constexpr std::size_t minimum = 8;
   if (oriented.size() + sheets < minimum && droplets.empty())

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "sph/particles.hpp"
 #include "spatial/grid.hpp"
+#include "sph/particles.hpp"
 #include "validation/interrupt.hpp"
 
 namespace brink::surface {

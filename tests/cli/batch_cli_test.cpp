@@ -75,7 +75,8 @@ TEST(BatchCli, PatternMistakesAreRefusedBeforeAnyWork) {
       {"detect none_{}.xyz -o o_{}.txt --rho 0.6", "none_{}.xyz: no file in . matches none_{}.xyz"},
       {"detect frame_{}.xyz -s 1 --frames 1..2 -o o_{}.txt --rho 0.6", "excludes"},
       {"detect a.xyz -o o_{}.txt --rho 0.6", "a pattern output needs pattern inputs"},
-      {"detect a.xyz --frames 1..2 -o o.txt --rho 0.6", "--frames (or -s/-e) needs an input with a {} placeholder"},
+      {"detect a.xyz --frames 1..2 -o o.txt --rho 0.6",
+       "--frames (or -s/-e) needs an input with a {} placeholder"},
       {"detect frame_{}.xyz --frames 3..1 -o o_{}.txt --rho 0.6", "--frames '3..1'"},
       {"detect frame_{x}.xyz -o o.txt --rho 0.6", "is no frame placeholder"},
       {"detect frame_{}.xyz -o o.txt --rho 0.6 --frames 1..1 --output-format ply", "conflicts with -o o.txt"},
@@ -92,8 +93,9 @@ TEST(BatchCli, PatternMistakesAreRefusedBeforeAnyWork) {
 // the order of the numbers, padded or not, and the gaps are one note, as splashsurf does it.
 TEST(BatchCli, PatternsTakeEveryNumberedFileAndSkipGaps) {
   test::Scratch dir;
-  for (const char* name : {"d_0.xyz", "d_100.xyz", "d_0200.xyz", "d_1000.xyz"}) dir.write(name, xyz(frame(1)));
-  dir.write("d_x.xyz", xyz(frame(1)));   // no number: not a frame
+  for (const char* name : {"d_0.xyz", "d_100.xyz", "d_0200.xyz", "d_1000.xyz"})
+    dir.write(name, xyz(frame(1)));
+  dir.write("d_x.xyz", xyz(frame(1)));    // no number: not a frame
   dir.write("d_12.xyzz", xyz(frame(1)));  // another suffix
   auto r = dir.brink("detect d_{}.xyz -o o_{}.txt --rho 0.6");
   ASSERT_EQ(r.code, 0) << r.err;

@@ -18,8 +18,10 @@ TEST(FormatTableCli, HelpNamesEveryExtensionAndFormatTheTableHas) {
     ASSERT_EQ(r.code, 0) << command;
     for (const io::FileFormat& f : io::file_formats()) {
       if (!f.reads_as.empty()) {
-        EXPECT_NE(r.out.find(std::string(f.extension) + " "), std::string::npos) << command << " " << f.extension;
-        EXPECT_NE(r.out.find(std::string(f.reads_as)), std::string::npos) << command << " --format " << f.reads_as;
+        EXPECT_NE(r.out.find(std::string(f.extension) + " "), std::string::npos)
+            << command << " " << f.extension;
+        EXPECT_NE(r.out.find(std::string(f.reads_as)), std::string::npos)
+            << command << " --format " << f.reads_as;
       }
     }
     // Every gzip-compressed name the readers take, and standard input.

@@ -139,7 +139,8 @@ TEST(ReconstructCli, MissingPoissonModuleSaysWhatIsMissing) {
         with_module(dir, module, "reconstruct ball.xyz -o ball.ply --rho 1.5 --surface poisson");
     EXPECT_EQ(r.code, 1) << r.err;
     EXPECT_NE(r.err.find("surface: Screened Poisson needs brink's plug-in libbrink_open3d.so"),
-              std::string::npos) << r.err;
+              std::string::npos)
+        << r.err;
     EXPECT_NE(r.err.find("set BRINK_POISSON_MODULE"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(module), std::string::npos) << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "ball.ply"));
@@ -153,7 +154,8 @@ TEST(DetectCli, NormalsNeedAnAttributeFormat) {
   dir.write("ball.xyz", xyz(test::lattice_ball(4.0, 1.0, 0.2)));
   const test::Run r = dir.brink("detect ball.xyz -o flags.txt --rho 1.5 --normals");
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find("--normals needs a .csv, .ply, .vtk, .vtu or .vtp output"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--normals needs a .csv, .ply, .vtk, .vtu or .vtp output"), std::string::npos)
+      << r.err;
   EXPECT_EQ(dir.brink("detect ball.xyz -o flags.ply --rho 1.5 --normals").code, 0);
 }
 

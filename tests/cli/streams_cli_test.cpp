@@ -130,7 +130,8 @@ TEST(StandardStreams, ReconstructWritesTheMeshToStdout) {
   EXPECT_EQ(test::slurp(dir / "piped.obj"), test::slurp(dir / "file.obj"));
   // A compressed input's output in --output-dir is named as the plain file's would be.
   ASSERT_EQ(test::run_in(dir.path(), "gzip -c ball.ply > ball.ply.gz").code, 0);
-  ASSERT_EQ(dir.brink("reconstruct ball.ply.gz --output-dir meshes --output-format obj --rho 0.6 -q").code, 0);
+  ASSERT_EQ(dir.brink("reconstruct ball.ply.gz --output-dir meshes --output-format obj --rho 0.6 -q").code,
+            0);
   EXPECT_EQ(test::slurp(dir / "meshes" / "ball.obj"), test::slurp(dir / "file.obj"));
   ASSERT_EQ(dir.brink("detect ball.ply.gz --output-dir flags --rho 0.6 -q").code, 0);
   EXPECT_TRUE(fs::exists(dir / "flags" / "ball.ply"));

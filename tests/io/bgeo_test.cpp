@@ -188,7 +188,8 @@ TEST(BgeoReader, DimensionFromTheFileOrForced) {
             (std::vector<double>{0.5, 0, 1.5, 2}));
   ReadOptions dropped = dim_option(2);
   dropped.drop_z = true;
-  EXPECT_EQ(read_particles(dir / "hand.bgeo", dropped).coordinates, (std::vector<double>{0.5, -1.25, 1.5, -1.25}));
+  EXPECT_EQ(read_particles(dir / "hand.bgeo", dropped).coordinates,
+            (std::vector<double>{0.5, -1.25, 1.5, -1.25}));
   ParticleData flat;
   flat.dim = 2;
   flat.coordinates = {1, 2, 3, 4};

@@ -55,8 +55,11 @@ TEST(FormatDispatch, OutputFormatNamesWhatWriteParticlesWritesByExtension) {
   }
   for (const char* name : {"p.dat", "p.h5", "p.pvd", "p.gz", "p", "p.ply.bak"}) {
     EXPECT_EQ(output_format(name), "") << name;
-    expect_input_error([&] { write_particles(dir / name, data, {&label, 1}); },
-                       {name, "unknown output extension"});
+    expect_input_error(
+        [&] {
+          write_particles(dir / name, data, {&label, 1});
+        },
+        {name, "unknown output extension"});
   }
 }
 

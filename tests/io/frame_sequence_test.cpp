@@ -22,7 +22,8 @@ std::vector<long> indices(const FrameSequence& s) {
 
 TEST(FrameSequence, EveryNumberPaddedOrNotInNumberOrderWithGapsCounted) {
   ScratchDir dir;
-  for (const char* name : {"f_3.vtk", "f_0010.vtk", "f_200.vtk", "f_.vtk", "f_1x.vtk", "g_4.vtk", "f_5.vtk.bak"})
+  for (const char* name :
+       {"f_3.vtk", "f_0010.vtk", "f_200.vtk", "f_.vtk", "f_1x.vtk", "g_4.vtk", "f_5.vtk.bak"})
     touch(dir, name);
   std::filesystem::create_directory(dir / "f_7.vtk");  // a folder is no frame
   const FrameSequence s = expand_frames((dir / "f_{}.vtk").string());
@@ -46,8 +47,10 @@ TEST(FrameSequence, RefusalsNameThePatternAndTheFolder) {
                      {"no file in " + dir.path().string() + " matches h_{}.vtk"});
   expect_input_error([&] { expand_frames((dir / "{}" / "a.vtk").string()); },
                      {"must be in the file name, not a folder"});
-  expect_input_error([&] { expand_frames((dir / "nowhere" / "a_{}.vtk").string()); }, {"cannot list the folder"});
-  expect_input_error([&] { expand_frames((dir / "a_{}_{}.vtk").string()); }, {"more than one frame placeholder"});
+  expect_input_error([&] { expand_frames((dir / "nowhere" / "a_{}.vtk").string()); },
+                     {"cannot list the folder"});
+  expect_input_error([&] { expand_frames((dir / "a_{}_{}.vtk").string()); },
+                     {"more than one frame placeholder"});
 }
 
 }  // namespace

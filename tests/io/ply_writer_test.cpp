@@ -19,10 +19,11 @@ TEST(PlyWriter, HeaderListsPositionsAttributesAndLabels) {
   const std::array<std::uint8_t, 3> boundary = {1, 0, 1};
   const LabelColumn labels[] = {{"boundary", boundary}};
   write_particles(dir / "out.ply", data, labels);
-  EXPECT_EQ(header_of(read_file(dir / "out.ply")),
-            "ply\nformat binary_little_endian 1.0\ncomment written by brink\nelement vertex 3\n"
-            "property double x\nproperty double y\nproperty double z\nproperty uint8 flag\nproperty int16 s\n"
-            "property uint32 id\nproperty double rho\nproperty int8 c\nproperty uint8 boundary\nend_header\n");
+  EXPECT_EQ(
+      header_of(read_file(dir / "out.ply")),
+      "ply\nformat binary_little_endian 1.0\ncomment written by brink\nelement vertex 3\n"
+      "property double x\nproperty double y\nproperty double z\nproperty uint8 flag\nproperty int16 s\n"
+      "property uint32 id\nproperty double rho\nproperty int8 c\nproperty uint8 boundary\nend_header\n");
   const std::size_t record = 3 * 8 + 1 + 2 + 4 + 8 + 1 + 1;
   EXPECT_EQ(read_file(dir / "out.ply").size(), header_of(read_file(dir / "out.ply")).size() + 3 * record);
 }
@@ -59,8 +60,9 @@ TEST(PlyWriter, MultiComponentAndSixtyFourBitAttributes) {
   const ParticleData data = read_particles(dir / "in.vtk");
   write_particles(dir / "out.ply", data, {});
   const std::string header = header_of(read_file(dir / "out.ply"));
-  EXPECT_NE(header.find("property float32 velocity_0\nproperty float32 velocity_1\nproperty float32 velocity_2\n"),
-            std::string::npos);
+  EXPECT_NE(
+      header.find("property float32 velocity_0\nproperty float32 velocity_1\nproperty float32 velocity_2\n"),
+      std::string::npos);
   EXPECT_NE(header.find("property double serial\n"), std::string::npos);  // PLY has no 64-bit integers
   const ParticleData back = read_particles(dir / "out.ply");
   EXPECT_EQ(find_attribute(back, "velocity")->components, 3);

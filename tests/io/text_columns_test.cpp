@@ -203,9 +203,11 @@ TEST(DimensionTwo, RefusesAVaryingZUnlessDropped) {
   EXPECT_EQ(find_attribute(flat, "column_3")->as_double(2, 0), 2.0);
   // A constant y (DualSPHysics' 2-D runs are in the x-z plane) or x is dropped instead of a varying z.
   write_file(dir / "xz.xyz", "0 7 0\n1 7 0.5\n0 7 1\n");
-  EXPECT_EQ(read_particles(dir / "xz.xyz", dim_option(2)).coordinates, (std::vector<double>{0, 0, 1, 0.5, 0, 1}));
+  EXPECT_EQ(read_particles(dir / "xz.xyz", dim_option(2)).coordinates,
+            (std::vector<double>{0, 0, 1, 0.5, 0, 1}));
   write_file(dir / "yz.xyz", "3 0 0\n3 1 0.5\n3 0 1\n");
-  EXPECT_EQ(read_particles(dir / "yz.xyz", dim_option(2)).coordinates, (std::vector<double>{0, 0, 1, 0.5, 0, 1}));
+  EXPECT_EQ(read_particles(dir / "yz.xyz", dim_option(2)).coordinates,
+            (std::vector<double>{0, 0, 1, 0.5, 0, 1}));
   // The same rule for binary formats: a PLY written by brink with a varying z.
   ParticleData ball = read_particles(dir / "ball.xyz");
   write_particles(dir / "ball.ply", ball, {});

@@ -14,9 +14,9 @@ TEST(VtkWriter, LayoutIsAnUnstructuredGridOfVertexCellsWithDoublePointsAndLabelS
   const LabelColumn labels[] = {{"boundary", boundary}};
   write_particles(dir / "out.vtk", data, labels);
   const std::string bytes = read_file(dir / "out.vtk");
-  EXPECT_TRUE(
-      bytes.starts_with("# vtk DataFile Version 3.0\nbrink particles from in.vtk\nBINARY\nDATASET UNSTRUCTURED_GRID\n"
-                        "POINTS 4 double\n"));
+  EXPECT_TRUE(bytes.starts_with(
+      "# vtk DataFile Version 3.0\nbrink particles from in.vtk\nBINARY\nDATASET UNSTRUCTURED_GRID\n"
+      "POINTS 4 double\n"));
   // Big-endian doubles: particle 1's x is 0.5.
   const std::size_t points = bytes.find("POINTS 4 double\n") + 16;
   Bytes half(true);

@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "lattice.hpp"
-#include "sph/density.hpp"
 #include "methods/fields.hpp"
+#include "sph/density.hpp"
 #include "sph/sph_kernels.hpp"
 
 namespace brink::methods {

@@ -532,7 +532,8 @@ TEST(MpiDetect, TheGapNoteIsPrintedOnce) {
   const test::Scratch dir;
   for (const int f : {0, 100, 200})
     write_frame(dir, "step_" + std::to_string(f) + ".ply", test::share_frame(3, 30 + f / 100), 3);
-  const test::Run r = mpirun(dir, "detect 'step_{}.ply' --rho 1 --threads 1 --output-dir out --output-format txt");
+  const test::Run r =
+      mpirun(dir, "detect 'step_{}.ply' --rho 1 --threads 1 --output-dir out --output-format txt");
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string note = "numbers missing in 2 gaps (skipped)";
   const std::size_t first = r.err.find(note);

@@ -1,11 +1,12 @@
 // brink::reconstruct is the stages it names, called one after the other: the same mesh and curves to
 // the bit as detect -> boundary_normals -> reconstruct_surface / reconstruct_curves by hand.
+#include "brink/reconstruct.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "brink/error.hpp"
-#include "brink/reconstruct.hpp"
 #include "support/shapes.hpp"
 
 namespace brink {

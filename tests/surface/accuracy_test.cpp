@@ -86,8 +86,9 @@ TEST(BandSurface, TorusWithinTheGridsChordError) {
     }
   const test::DistanceStats from = test::distances(exact, mesh);
   const double volume = t.volume / (2.0 * M_PI * M_PI * kBig * kTube * kTube) - 1.0;
-  std::printf("apss torus: mesh->exact mean %.4f max %.3f rho, exact->mesh mean %.4f max %.3f rho, volume %+.3f%%\n",
-              to_mean, to_max, from.mean / kRho, from.max / kRho, 100.0 * volume);
+  std::printf(
+      "apss torus: mesh->exact mean %.4f max %.3f rho, exact->mesh mean %.4f max %.3f rho, volume %+.3f%%\n",
+      to_mean, to_max, from.mean / kRho, from.max / kRho, 100.0 * volume);
   // Measured 0.0111 / 0.043 and 0.0107 / 0.042 rho, volume -1.1% (the grid's chords over a tube of
   // 2 rho); with the colour field's normals in the fits 0.0142 / 0.054, 0.0135 / 0.053, -1.3%.
   EXPECT_LT(to_mean, 0.013);
