@@ -1,6 +1,6 @@
 # brink: `make run` installs what is missing, builds and runs the detector on the bundled frames;
 # `make test` builds and runs every test. Other targets: build, build-cli, minimal (every optional part
-# off), bench, bench-memory, datasets, format, clean, paraview-test (the ParaView plugin in a private
+# off), bench, bench-memory, datasets, format, lint, clean, paraview-test (the ParaView plugin in a private
 # ParaView, docs/paraview.md).
 BUILD ?= build
 JOBS ?= $(shell nproc)
@@ -8,7 +8,7 @@ PYTHON := /usr/bin/python3
 BRINK := $(BUILD)/bin/brink
 RUN_OUT := $(BUILD)/run
 
-.PHONY: all deps configure build build-cli run test minimal sanitize tsan fuzz bench bench-memory datasets format clean \
+.PHONY: all deps configure build build-cli run test minimal sanitize tsan fuzz bench bench-memory datasets format lint clean \
         paraview-test
 
 all: build
@@ -161,7 +161,16 @@ datasets: deps
 	datasets/make_datasets.sh $(if $(WITH_SPH),--with-sph,)
 
 format:
-	@clang-format -i $$(git ls-files '*.cpp' '*.hpp')
+	@clang-format-14 -i $$(git ls-files '*.cpp' '*.hpp' '*.h')
+
+# The habits CI holds the code to: every file as clang-format writes it, and clang-tidy's small check
+# set (.clang-tidy: bugs a compiler does not warn of; warnings are errors) over src/, the library and
+# the CLI, from the build's compile_commands.json. Its log: $(BUILD)/clang-tidy.log.
+lint: configure
+	@scripts/check_format.sh
+	@run-clang-tidy-14 -p $(BUILD) -j$(JOBS) -quiet '$(CURDIR)/src/' > $(BUILD)/clang-tidy.log 2>&1 || \
+	  { sed 's/\x1b\[[0-9;]*m//g' $(BUILD)/clang-tidy.log | grep -E -A4 '(error|warning): '; echo "clang-tidy: findings above ($(BUILD)/clang-tidy.log)"; exit 1; }
+	@echo "clang-tidy: $$(grep -c '^clang-tidy' $(BUILD)/clang-tidy.log) files of src/, no findings (.clang-tidy)"
 
 clean:
 	rm -rf $(BUILD)

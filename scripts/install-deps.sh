@@ -34,6 +34,7 @@ packages=(
   libopenmpi-dev openmpi-bin                        # BRINK_WITH_MPI: mpirun -np P brink ... (ctest -L mpi)
   zlib1g-dev libzip-dev                             # .bgeo.gz (gzip); BRINK_WITH_NPZ: .npz (zip archives) input
   help2man zsh                                      # brink's man page (from --help); zsh -n checks its completion
+  clang-format-14 clang-tidy-14                     # ctest clang_format; make lint (.clang-tidy's checks)
 )
 if [[ $with_datasets -eq 1 ]]; then
   # gmsh's Python module meshes the volumes, npm fetches the bunny.

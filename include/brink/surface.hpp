@@ -200,8 +200,8 @@ struct MeshTopology {
 };
 
 struct InspectOptions {
-  // Run CGAL's exact self-intersection test (MeshTopology::self_intersecting_pairs): about 9 us per
-  // triangle on this 2-core machine, longer than the band surface itself takes.
+  // Run CGAL's exact self-intersection test (MeshTopology::self_intersecting_pairs). It takes longer
+  // than the band surface itself (docs/performance.md, "Measured choices").
   bool self_intersections = true;
 };
 

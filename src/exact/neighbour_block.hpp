@@ -89,10 +89,10 @@ class NeighbourBlock {
   }
 
  private:
-  // Measured: 20-25 is 5% faster than 40 on the Enright 1.9M and the knot 801K (a scan beyond
-  // what most cells need costs more than the lists it spares from extending).
+  // A scan beyond what most cells need costs more than the lists it spares from extending
+  // (docs/performance.md, "Measured choices").
   static constexpr std::size_t sorted_first = 25;
-  static constexpr std::size_t whole_scan_limit = 500;  // measured: bunny and lattice blocks hold 200-500
+  static constexpr std::size_t whole_scan_limit = 500;  // what bunny and lattice blocks hold, at most
   struct Key {
     double d2;
     std::uint32_t slot;  // grid slot: the tie-break

@@ -15,9 +15,10 @@ namespace brink {
 // Appends to `corners` the indices (into `points`) of the corners, in no particular order. Exact
 // duplicates count once: one index of a duplicated corner is reported. Throws InternalError when the
 // hull library fails.
-// 2D: CGAL's convex_hull_2 (measured 1.3-3x faster than a monotone chain of our own on these sets).
+// 2D: CGAL's convex_hull_2 (faster than a monotone chain of our own on these sets).
 // 3D: an incremental hull specialised for the small sets of the visibility test, on CGAL's exact
-// predicates, measured 3-5x faster than CGAL's extreme_points_3 and Qhull.
+// predicates, faster than CGAL's extreme_points_3 and Qhull (figures: docs/performance.md,
+// "Measured choices").
 void hull_corners(std::span<const Vec<2>> points, std::vector<std::uint32_t>& corners);
 void hull_corners(std::span<const Vec<3>> points, std::vector<std::uint32_t>& corners);
 

@@ -11,7 +11,7 @@
 namespace brink::io {
 
 // Where the child writes its result: a memory file (memfd) the parent reads once the child has ended,
-// so the two never wait on each other (a pipe moved 160 MB at 0.36 GB/s here; this at several GB/s).
+// so the two never wait on each other, and faster than a pipe (docs/performance.md, "Measured choices").
 class ChildOutput {
  public:
   explicit ChildOutput(int fd) : fd_(fd) {}

@@ -28,7 +28,7 @@ class RangeFile {
 
 // A share's bytes in pages of their own (mmap): freeing a buffer this size through malloc would
 // raise glibc's mmap threshold to it, and the detection's later buffers would then come from the
-// heap and fragment it (7 MB more peak memory per rank at 1.9M particles over 2 ranks). Advised for
+// heap and fragment it (docs/performance.md, "Measured choices"). Advised for
 // huge pages, as the whole-file reader's buffer is (huge_pages.hpp).
 class PageBuffer {
  public:

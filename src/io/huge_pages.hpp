@@ -1,6 +1,6 @@
 // Large buffers backed by transparent huge pages where the kernel allows it. First touching a fresh
-// 4 KiB page costs a fault, and on some virtual machines those faults dominated reading a 1.9M-particle
-// file (0.8 s of 0.9 s); with 2 MiB pages the same buffers cost a few milliseconds. Only a hint:
+// 4 KiB page costs a fault, and on some virtual machines those faults dominated reading a large file;
+// with 2 MiB pages they all but vanish (docs/performance.md, "Measured choices"). Only a hint:
 // without THP everything works as before.
 #pragma once
 

@@ -75,7 +75,7 @@ ParticleData read_pvtu_piece(const std::filesystem::path& piece, const ReadOptio
 // piece must have the first one's dimension and attributes (names, types and components, in the same
 // order), or InputError naming the piece. The attributes grow in a store the joiner owns: a
 // ParticleData's store is shared and const, and appending to it copied it whole for every piece
-// (1,000 pieces took 35-60 s instead of under a second).
+// (quadratic in the piece count).
 class PieceJoiner {
  public:
   explicit PieceJoiner(std::filesystem::path whole) : whole_(std::move(whole)) {}
