@@ -177,6 +177,12 @@ class Machine {
     if (n > 0 && n < 8 && (v >> (8 * n - 1)) != 0) v |= ~std::uint64_t{0} << (8 * n);  // sign-extend
     return integer(static_cast<std::int64_t>(v));
   }
+  // The opcodes by kind, each run on the stack.
+  bool structure_op(unsigned char op);
+  bool value_op(unsigned char op);
+  bool container_op(unsigned char op);
+  bool object_op(unsigned char op);
+  bool memo_op(unsigned char op);
   Ref reduce(Ref callable, Ref arguments);
   void build(Ref object, Ref state);
 
@@ -273,199 +279,242 @@ void Machine::build(Ref object, Ref state) {
   array.built = true;
 }
 
+// PROTO, FRAME and MARK: the stream's structure. False when `op` is not one of them.
+bool Machine::structure_op(unsigned char op) {
+  switch (op) {
+    case 0x80:  // PROTO
+      if (const auto protocol = little(1); protocol > 5) fail("pickle protocol {} is not known", protocol);
+      break;
+    case 0x95:  // FRAME: only a hint for buffered readers
+      little(8);
+      break;
+    case '(':  // MARK
+      marks_.push_back(stack_.size());
+      break;
+    default:
+      return false;
+  }
+  return true;
+}
+
+// None, booleans, integers, floats and strings: a value pushed. False when `op` is not one of them.
+bool Machine::value_op(unsigned char op) {
+  switch (op) {
+    case 'N':
+      push(make(Kind::none));
+      break;
+    case 0x88:
+    case 0x89: {  // NEWTRUE, NEWFALSE
+      const Ref ref = make(Kind::boolean);
+      values_[ref].integer = op == 0x88;
+      push(ref);
+      break;
+    }
+    case 'J':
+      push(integer(static_cast<std::int32_t>(little(4))));
+      break;
+    case 'K':
+      push(integer(static_cast<std::int64_t>(little(1))));
+      break;
+    case 'M':
+      push(integer(static_cast<std::int64_t>(little(2))));
+      break;
+    case 0x8a:
+      push(long_integer(little(1)));
+      break;
+    case 0x8b:
+      push(long_integer(little(4)));
+      break;
+    case 'G': {  // BINFLOAT, big-endian
+      std::uint64_t bits = 0;
+      for (const char c : take(8)) bits = bits << 8 | static_cast<unsigned char>(c);
+      const Ref ref = make(Kind::real);
+      std::memcpy(&values_[ref].real, &bits, 8);
+      push(ref);
+      break;
+    }
+    case 'C':
+      push(string(Kind::bytes, little(1)));
+      break;
+    case 'B':
+      push(string(Kind::bytes, little(4)));
+      break;
+    case 0x8e:
+      push(string(Kind::bytes, little(8)));
+      break;
+    case 'U':  // SHORT_BINSTRING, BINSTRING: Python 2 str
+      push(string(Kind::bytes, little(1)));
+      break;
+    case 'T': {
+      const auto length = static_cast<std::int32_t>(little(4));
+      if (length < 0) fail("negative string length");
+      push(string(Kind::bytes, static_cast<std::size_t>(length)));
+      break;
+    }
+    case 0x8c:
+      push(string(Kind::text, little(1)));
+      break;
+    case 'X':
+      push(string(Kind::text, little(4)));
+      break;
+    case 0x8d:
+      push(string(Kind::text, little(8)));
+      break;
+    default:
+      return false;
+  }
+  return true;
+}
+
+// Tuples, lists and dicts: made, or items added to the one on top. False when `op` is not one of them.
+bool Machine::container_op(unsigned char op) {
+  switch (op) {
+    case ')':
+      push(container(Kind::tuple, {}));
+      break;
+    case 't':
+      push(container(Kind::tuple, pop_mark()));
+      break;
+    case 0x85:
+    case 0x86:
+    case 0x87: {  // TUPLE1..3
+      std::vector<Ref> items(op - 0x84);
+      for (std::size_t i = items.size(); i-- > 0;) items[i] = pop();
+      push(container(Kind::tuple, std::move(items)));
+      break;
+    }
+    case ']':
+      push(container(Kind::list, {}));
+      break;
+    case 'l':
+      push(container(Kind::list, pop_mark()));
+      break;
+    case 'a': {
+      const Ref item = pop();
+      expect(top(), Kind::list, "APPEND");
+      append(top(), {&item, 1});
+      break;
+    }
+    case 'e': {
+      std::vector<Ref> items = pop_mark();
+      expect(top(), Kind::list, "APPENDS");
+      append(top(), items);
+      break;
+    }
+    case '}':
+      push(container(Kind::dict, {}));
+      break;
+    case 'd': {
+      std::vector<Ref> items = pop_mark();
+      if (items.size() % 2 != 0) fail("DICT with an odd number of items");
+      push(container(Kind::dict, std::move(items)));
+      break;
+    }
+    case 's': {
+      const Ref value = pop();
+      const Ref key = pop();
+      expect(top(), Kind::dict, "SETITEM");
+      const Ref pair[2] = {key, value};
+      append(top(), pair);
+      break;
+    }
+    case 'u': {
+      std::vector<Ref> items = pop_mark();
+      if (items.size() % 2 != 0) fail("SETITEMS with an odd number of items");
+      expect(top(), Kind::dict, "SETITEMS");
+      append(top(), items);
+      break;
+    }
+    default:
+      return false;
+  }
+  return true;
+}
+
+// Globals and what is made from them: numpy's arrays and dtypes (reduce, build). False when `op` is not one
+// of them.
+bool Machine::object_op(unsigned char op) {
+  switch (op) {
+    case 'c': {  // GLOBAL "module\nname\n"
+      const std::string_view module = line();
+      const std::string_view name = line();
+      const Ref ref = make(Kind::global);
+      values_[ref].text = module;
+      values_[ref].extra = static_cast<Ref>(names_.size());
+      names_.push_back(name);
+      push(ref);
+      break;
+    }
+    case 0x93: {  // STACK_GLOBAL
+      const Ref name = pop();
+      const Ref module = pop();
+      if (!is_string(values_[name]) || !is_string(values_[module])) fail("STACK_GLOBAL of non-strings");
+      const Ref ref = make(Kind::global);
+      values_[ref].text = values_[module].text;
+      values_[ref].extra = static_cast<Ref>(names_.size());
+      names_.push_back(values_[name].text);
+      push(ref);
+      break;
+    }
+    case 'R': {
+      const Ref arguments = pop();
+      const Ref callable = pop();
+      push(reduce(callable, arguments));
+      break;
+    }
+    case 0x81: {  // NEWOBJ: cls.__new__(cls, *args)
+      pop();
+      pop();
+      push(make(Kind::other));
+      break;
+    }
+    case 0x92: {  // NEWOBJ_EX
+      pop();
+      pop();
+      pop();
+      push(make(Kind::other));
+      break;
+    }
+    case 'b': {
+      const Ref state = pop();
+      build(top(), state);
+      break;
+    }
+    default:
+      return false;
+  }
+  return true;
+}
+
+// The memo: values stored and fetched again. False when `op` is not one of them.
+bool Machine::memo_op(unsigned char op) {
+  switch (op) {
+    case 'q':
+      memo_put(little(1), top());
+      break;
+    case 'r':
+      memo_put(little(4), top());
+      break;
+    case 0x94:  // MEMOIZE
+      memo_put(memo_size_, top());
+      break;
+    case 'h':
+    case 'j':
+      push(memo_get(little(op == 'h' ? 1 : 4)));
+      break;
+    default:
+      return false;
+  }
+  return true;
+}
+
 Ref Machine::run() {
   while (true) {
     op_at_ = at_;
     const auto op = static_cast<unsigned char>(take(1)[0]);
-    switch (op) {
-      case 0x80:  // PROTO
-        if (const auto protocol = little(1); protocol > 5) fail("pickle protocol {} is not known", protocol);
-        break;
-      case 0x95:  // FRAME: only a hint for buffered readers
-        little(8);
-        break;
-      case '(':  // MARK
-        marks_.push_back(stack_.size());
-        break;
-      case '.':  // STOP
-        return pop();
-      case 'N':
-        push(make(Kind::none));
-        break;
-      case 0x88:
-      case 0x89: {  // NEWTRUE, NEWFALSE
-        const Ref ref = make(Kind::boolean);
-        values_[ref].integer = op == 0x88;
-        push(ref);
-        break;
-      }
-      case 'J':
-        push(integer(static_cast<std::int32_t>(little(4))));
-        break;
-      case 'K':
-        push(integer(static_cast<std::int64_t>(little(1))));
-        break;
-      case 'M':
-        push(integer(static_cast<std::int64_t>(little(2))));
-        break;
-      case 0x8a:
-        push(long_integer(little(1)));
-        break;
-      case 0x8b:
-        push(long_integer(little(4)));
-        break;
-      case 'G': {  // BINFLOAT, big-endian
-        std::uint64_t bits = 0;
-        for (const char c : take(8)) bits = bits << 8 | static_cast<unsigned char>(c);
-        const Ref ref = make(Kind::real);
-        std::memcpy(&values_[ref].real, &bits, 8);
-        push(ref);
-        break;
-      }
-      case 'C':
-        push(string(Kind::bytes, little(1)));
-        break;
-      case 'B':
-        push(string(Kind::bytes, little(4)));
-        break;
-      case 0x8e:
-        push(string(Kind::bytes, little(8)));
-        break;
-      case 'U':  // SHORT_BINSTRING, BINSTRING: Python 2 str
-        push(string(Kind::bytes, little(1)));
-        break;
-      case 'T': {
-        const auto length = static_cast<std::int32_t>(little(4));
-        if (length < 0) fail("negative string length");
-        push(string(Kind::bytes, static_cast<std::size_t>(length)));
-        break;
-      }
-      case 0x8c:
-        push(string(Kind::text, little(1)));
-        break;
-      case 'X':
-        push(string(Kind::text, little(4)));
-        break;
-      case 0x8d:
-        push(string(Kind::text, little(8)));
-        break;
-      case ')':
-        push(container(Kind::tuple, {}));
-        break;
-      case 't':
-        push(container(Kind::tuple, pop_mark()));
-        break;
-      case 0x85:
-      case 0x86:
-      case 0x87: {  // TUPLE1..3
-        std::vector<Ref> items(op - 0x84);
-        for (std::size_t i = items.size(); i-- > 0;) items[i] = pop();
-        push(container(Kind::tuple, std::move(items)));
-        break;
-      }
-      case ']':
-        push(container(Kind::list, {}));
-        break;
-      case 'l':
-        push(container(Kind::list, pop_mark()));
-        break;
-      case 'a': {
-        const Ref item = pop();
-        expect(top(), Kind::list, "APPEND");
-        append(top(), {&item, 1});
-        break;
-      }
-      case 'e': {
-        std::vector<Ref> items = pop_mark();
-        expect(top(), Kind::list, "APPENDS");
-        append(top(), items);
-        break;
-      }
-      case '}':
-        push(container(Kind::dict, {}));
-        break;
-      case 'd': {
-        std::vector<Ref> items = pop_mark();
-        if (items.size() % 2 != 0) fail("DICT with an odd number of items");
-        push(container(Kind::dict, std::move(items)));
-        break;
-      }
-      case 's': {
-        const Ref value = pop();
-        const Ref key = pop();
-        expect(top(), Kind::dict, "SETITEM");
-        const Ref pair[2] = {key, value};
-        append(top(), pair);
-        break;
-      }
-      case 'u': {
-        std::vector<Ref> items = pop_mark();
-        if (items.size() % 2 != 0) fail("SETITEMS with an odd number of items");
-        expect(top(), Kind::dict, "SETITEMS");
-        append(top(), items);
-        break;
-      }
-      case 'c': {  // GLOBAL "module\nname\n"
-        const std::string_view module = line();
-        const std::string_view name = line();
-        const Ref ref = make(Kind::global);
-        values_[ref].text = module;
-        values_[ref].extra = static_cast<Ref>(names_.size());
-        names_.push_back(name);
-        push(ref);
-        break;
-      }
-      case 0x93: {  // STACK_GLOBAL
-        const Ref name = pop();
-        const Ref module = pop();
-        if (!is_string(values_[name]) || !is_string(values_[module])) fail("STACK_GLOBAL of non-strings");
-        const Ref ref = make(Kind::global);
-        values_[ref].text = values_[module].text;
-        values_[ref].extra = static_cast<Ref>(names_.size());
-        names_.push_back(values_[name].text);
-        push(ref);
-        break;
-      }
-      case 'R': {
-        const Ref arguments = pop();
-        const Ref callable = pop();
-        push(reduce(callable, arguments));
-        break;
-      }
-      case 0x81: {  // NEWOBJ: cls.__new__(cls, *args)
-        pop();
-        pop();
-        push(make(Kind::other));
-        break;
-      }
-      case 0x92: {  // NEWOBJ_EX
-        pop();
-        pop();
-        pop();
-        push(make(Kind::other));
-        break;
-      }
-      case 'b': {
-        const Ref state = pop();
-        build(top(), state);
-        break;
-      }
-      case 'q':
-        memo_put(little(1), top());
-        break;
-      case 'r':
-        memo_put(little(4), top());
-        break;
-      case 0x94:  // MEMOIZE
-        memo_put(memo_size_, top());
-        break;
-      case 'h':
-      case 'j':
-        push(memo_get(little(op == 'h' ? 1 : 4)));
-        break;
-      default:
-        fail("opcode 0x{:02x} is not supported (not a numpy/PySPH pickle)", op);
-    }
+    if (op == '.') return pop();  // STOP
+    if (!structure_op(op) && !value_op(op) && !container_op(op) && !object_op(op) && !memo_op(op))
+      fail("opcode 0x{:02x} is not supported (not a numpy/PySPH pickle)", op);
   }
 }
 
