@@ -48,6 +48,12 @@ struct ReadOptions {
   // cases in the x-z plane). When none is constant, read_particles throws (a 2-D run would silently
   // flatten the data), unless drop_z: then z is dropped whatever it holds.
   bool drop_z = false;
+  // HDF5 only: where libhdf5 runs. child_process (the default) reads in a process forked for the read,
+  // so that a crash inside libhdf5 on a damaged file becomes an InputError naming the file; in_process
+  // reads in the caller's own (no fork, but such a file then takes the caller down). Set in the
+  // environment, BRINK_IN_PROCESS makes the default in_process (the fuzz harnesses, debugging).
+  enum class Isolation { child_process, in_process };
+  Isolation hdf5_isolation = Isolation::child_process;
 };
 
 // Opaque record of every attribute a file came with (names, original types, components), so a writer

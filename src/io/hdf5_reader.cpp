@@ -252,13 +252,29 @@ struct Range {
 
 class PysphFile {
  public:
-  PysphFile(const std::filesystem::path& path, const ReadOptions& options, std::optional<Range> range = {},
-            Hdf5Shape* shape = nullptr)
-      : path_(path), options_(options), range_(range), shape_(shape) {}
+  PysphFile(const std::filesystem::path& path, const ReadOptions& options, std::optional<Range> range = {})
+      : path_(path), options_(options), range_(range) {}
 
+  // The particles (of the range, if one was given).
   ParticleData read();
+  // Only the particle count and whether there is z; the first particle is read to check the datasets.
+  Hdf5Shape shape();
 
  private:
+  // The positions as read: x, y and z (z empty when absent or not wanted) and x's length in the file.
+  struct Positions {
+    std::vector<double> x, y, z;
+    std::size_t total = 0;
+    bool has_z = false;
+  };
+  // Opens the file after brink's own checks of its superblock (metadata_), or throws.
+  Handle open_file();
+  // /particles/<array>/arrays, or throws naming what is missing.
+  Handle open_arrays(hid_t file);
+  // probing: for shape(), whose range {0, 1} an empty file cannot give.
+  Positions read_positions(hid_t arrays, bool probing);
+  // Every other 1-D dataset with one value per particle, as attributes (null when there are none).
+  std::shared_ptr<AttributeStore> read_attributes(hid_t arrays, std::size_t total, std::size_t n);
   std::vector<double> read_position(hid_t arrays, const std::string& name,
                                     std::optional<std::size_t> expected);
   std::string dataset_path(const std::string& name) const {
@@ -277,11 +293,10 @@ class PysphFile {
 
   const std::filesystem::path& path_;
   const ReadOptions& options_;
-  std::unique_ptr<Hdf5MetadataCheck> metadata_;  // brink's own checks, before libhdf5 reads (read())
+  std::unique_ptr<Hdf5MetadataCheck> metadata_;  // brink's own checks, before libhdf5 reads (open_file())
   AddressRange addresses_;                     // where the file's object headers may lie (check_link_target)
   std::unique_ptr<Handle> datasets_, groups_;  // access lists that follow no external link (link_access())
   std::optional<Range> range_;
-  Hdf5Shape* shape_;  // set: only the shape is wanted (the first particle is read to check the datasets)
 };
 
 bool PysphFile::read_values(hid_t dataset, hid_t memory, void* out) const {
@@ -352,8 +367,7 @@ std::vector<double> PysphFile::read_position(hid_t arrays, const std::string& na
   return values;
 }
 
-ParticleData PysphFile::read() {
-  const QuietErrors quiet;
+Handle PysphFile::open_file() {
   std::error_code ec;
   if (!std::filesystem::exists(path_, ec)) throw_input(path_, "cannot open: No such file or directory");
   if (std::filesystem::file_size(path_, ec) == 0 && !ec) throw_input(path_, "empty file");
@@ -371,16 +385,19 @@ ParticleData PysphFile::read() {
   if (!access.valid() || H5Pset_metadata_read_attempts(access.get(), 1) < 0)
     throw_internal(path_, "cannot set up HDF5 file access");
   errno = 0;
-  const Handle file(H5Fopen(path_.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, access.get()), H5Fclose);
+  Handle file(H5Fopen(path_.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, access.get()), H5Fclose);
   if (!file.valid()) {
     refuse_unopenable(path_, errno);
     throw_input(path_, "cannot open as HDF5 (damaged or truncated file)");
   }
-
   addresses_ = address_range(file.get());
   datasets_ = std::make_unique<Handle>(link_access(path_, H5P_DATASET_ACCESS), H5Pclose);
   groups_ = std::make_unique<Handle>(link_access(path_, H5P_GROUP_ACCESS), H5Pclose);
-  const Handle particles = open_group(file.get(), "/particles", "/particles");
+  return file;
+}
+
+Handle PysphFile::open_arrays(hid_t file) {
+  const Handle particles = open_group(file, "/particles", "/particles");
   if (!particles.valid()) throw_input(path_, "/particles: no such group (not a PySPH output file?)");
   const std::string group_path = "/particles/" + options_.array;
   const Handle group = open_group(particles.get(), options_.array.c_str(), group_path);
@@ -390,31 +407,66 @@ ParticleData PysphFile::read() {
     throw_input(path_, "{}: no such particle array (the file has: {})", group_path,
                 found.empty() ? "none" : found);
   }
-  const Handle arrays = open_group(group.get(), "arrays", group_path + "/arrays");
+  Handle arrays = open_group(group.get(), "arrays", group_path + "/arrays");
   if (!arrays.valid()) throw_input(path_, "{}/arrays: no such group", group_path);
+  return arrays;
+}
 
+PysphFile::Positions PysphFile::read_positions(hid_t arrays, bool probing) {
   // The file's particle count (x's length) checks the other datasets; a range reads fewer.
-  const Handle x_set = open_dataset(arrays.get(), "x", dataset_path("x"));
+  Positions p;
+  const Handle x_set = open_dataset(arrays, "x", dataset_path("x"));
   const std::optional<std::size_t> total = x_set.valid() ? length_1d(x_set.get()) : std::nullopt;
-  if (shape_ && total == 0) throw_input(path_, "{}: no particles (0 values)", dataset_path("x"));
-  const std::vector<double> x = read_position(arrays.get(), "x", std::nullopt);
-  const std::vector<double> y = read_position(arrays.get(), "y", total);
-  const bool has_z = H5Lexists(arrays.get(), "z", H5P_DEFAULT) > 0;
-  if (options_.dim == 3 && !has_z)
+  if (probing && total == 0) throw_input(path_, "{}: no particles (0 values)", dataset_path("x"));
+  p.x = read_position(arrays, "x", std::nullopt);
+  p.total = *total;
+  p.y = read_position(arrays, "y", total);
+  p.has_z = H5Lexists(arrays, "z", H5P_DEFAULT) > 0;
+  if (options_.dim == 3 && !p.has_z)
     throw_input(path_, "{}: no such dataset, but 3-D particles were asked for", dataset_path("z"));
-  std::vector<double> z;
-  if (has_z && options_.dim != 2) z = read_position(arrays.get(), "z", total);
-  if (x.empty()) throw_input(path_, "{}: no particles (0 values)", dataset_path("x"));
-  const std::size_t first = range_ ? range_->begin : 0;
-  if (shape_) {
-    *shape_ = {*total, has_z};
-    return {};
-  }
+  if (p.has_z && options_.dim != 2) p.z = read_position(arrays, "z", total);
+  if (p.x.empty()) throw_input(path_, "{}: no particles (0 values)", dataset_path("x"));
+  return p;
+}
 
-  const bool flat = std::all_of(z.begin(), z.end(), [](double v) { return v == 0.0; });
+std::shared_ptr<AttributeStore> PysphFile::read_attributes(hid_t arrays, std::size_t total, std::size_t n) {
+  auto store = std::make_shared<AttributeStore>();
+  for (const std::string& name : link_names(arrays)) {
+    if (name == "x" || name == "y" || name == "z") continue;
+    const Handle dataset = open_dataset(arrays, name.c_str(), dataset_path(name));
+    if (!dataset.valid()) continue;  // a group or a dangling link
+    const auto native = native_type(dataset.get());
+    const auto length = length_1d(dataset.get());
+    if (!native || !length || *length != total)
+      continue;  // strided or per-array data, not one value per particle
+    check_declared(path_, dataset.get(), total, scalar_size(native->type), dataset_path(name));
+    Attribute& attribute = store->items.emplace_back();
+    attribute.name = name;
+    attribute.type = native->type;
+    resize_huge(attribute.bytes, n * scalar_size(native->type));
+    if (!read_values(dataset.get(), native->memory, attribute.bytes.data()))
+      throw_input(path_, "{}: cannot read the data (damaged or truncated file)", dataset_path(name));
+  }
+  return store->items.empty() ? nullptr : store;
+}
+
+Hdf5Shape PysphFile::shape() {
+  const QuietErrors quiet;
+  const Handle file = open_file();
+  const Handle arrays = open_arrays(file.get());
+  const Positions p = read_positions(arrays.get(), true);
+  return {p.total, p.has_z};
+}
+
+ParticleData PysphFile::read() {
+  const QuietErrors quiet;
+  const Handle file = open_file();
+  const Handle arrays = open_arrays(file.get());
+  const Positions p = read_positions(arrays.get(), false);
+  const bool flat = std::all_of(p.z.begin(), p.z.end(), [](double v) { return v == 0.0; });
   const int dim = options_.dim != 0 ? options_.dim : (flat ? 2 : 3);
-  const std::size_t n = x.size();
-  const std::vector<double>* axes[3] = {&x, &y, &z};
+  const std::size_t n = p.x.size(), first = range_ ? range_->begin : 0;
+  const std::vector<double>* axes[3] = {&p.x, &p.y, &p.z};
   ParticleData data;
   data.dim = dim;
   data.source = path_;
@@ -427,25 +479,7 @@ ParticleData PysphFile::read() {
       data.coordinates[i * static_cast<std::size_t>(dim) + static_cast<std::size_t>(a)] = value;
     }
   }
-
-  auto store = std::make_shared<AttributeStore>();
-  for (const std::string& name : link_names(arrays.get())) {
-    if (name == "x" || name == "y" || name == "z") continue;
-    const Handle dataset = open_dataset(arrays.get(), name.c_str(), dataset_path(name));
-    if (!dataset.valid()) continue;  // a group or a dangling link
-    const auto native = native_type(dataset.get());
-    const auto length = length_1d(dataset.get());
-    if (!native || !length || *length != *total)
-      continue;  // strided or per-array data, not one value per particle
-    check_declared(path_, dataset.get(), *total, scalar_size(native->type), dataset_path(name));
-    Attribute& attribute = store->items.emplace_back();
-    attribute.name = name;
-    attribute.type = native->type;
-    resize_huge(attribute.bytes, n * scalar_size(native->type));
-    if (!read_values(dataset.get(), native->memory, attribute.bytes.data()))
-      throw_input(path_, "{}: cannot read the data (damaged or truncated file)", dataset_path(name));
-  }
-  if (!store->items.empty()) data.attributes = std::move(store);
+  data.attributes = read_attributes(arrays.get(), p.total, n);
   data.time = solver_time(file.get());
   return data;
 }
@@ -454,12 +488,15 @@ ParticleData PysphFile::read() {
 
 namespace {
 
-// libhdf5 runs in a child process (child_process.hpp says why): `compute` runs there, `send` writes its
-// result to the pipe and `receive` reads it back; the child's errors come back as the parent's.
+// libhdf5 runs in a child process (child_process.hpp says why) unless the options say otherwise:
+// `compute` runs there, `send` writes its result to the pipe and `receive` reads it back; the child's
+// errors come back as the parent's.
 template <typename Result>
-Result in_libhdf5_process(const std::filesystem::path& path, const std::function<Result()>& compute,
-                          void (*send)(ChildOutput&, const Result&), Result (*receive)(ChildInput&)) {
-  if (!child_processes_enabled()) return compute();
+Result in_libhdf5_process(const std::filesystem::path& path, const ReadOptions& options,
+                          const std::function<Result()>& compute, void (*send)(ChildOutput&, const Result&),
+                          Result (*receive)(ChildInput&)) {
+  if (options.hdf5_isolation == ReadOptions::Isolation::in_process || !child_processes_enabled())
+    return compute();
   Result result;
   run_in_child(
       path, "libhdf5", [&](ChildOutput& out) { send(out, compute()); },
@@ -467,8 +504,10 @@ Result in_libhdf5_process(const std::filesystem::path& path, const std::function
   return result;
 }
 
-ParticleData read_in_child(const std::filesystem::path& path, const std::function<ParticleData()>& read) {
-  ParticleData data = in_libhdf5_process<ParticleData>(path, read, send_particles, receive_particles);
+ParticleData read_in_child(const std::filesystem::path& path, const ReadOptions& options,
+                           const std::function<ParticleData()>& read) {
+  ParticleData data =
+      in_libhdf5_process<ParticleData>(path, options, read, send_particles, receive_particles);
   data.source = path;
   return data;
 }
@@ -485,29 +524,25 @@ ParticleData read_pysph(const std::filesystem::path& path, const ReadOptions& op
 }  // namespace
 
 ParticleData read_hdf5(const std::filesystem::path& path, const ReadOptions& options) {
-  return read_in_child(path, [&] { return read_pysph(path, options, std::nullopt); });
+  return read_in_child(path, options, [&] { return read_pysph(path, options, std::nullopt); });
 }
 
 Hdf5Shape hdf5_shape(const std::filesystem::path& path, const ReadOptions& options) {
   require_regular_file(path);
-  const auto compute = [&] {
-    Hdf5Shape shape;
-    PysphFile(path, options, Range{0, 1}, &shape).read();
-    return shape;
-  };
+  const auto compute = [&] { return PysphFile(path, options, Range{0, 1}).shape(); };
   const auto send = [](ChildOutput& out, const Hdf5Shape& shape) { out.write(&shape, sizeof shape); };
   const auto receive = [](ChildInput& in) {
     Hdf5Shape shape;
     in.read(&shape, sizeof shape);
     return shape;
   };
-  return in_libhdf5_process<Hdf5Shape>(path, compute, send, receive);
+  return in_libhdf5_process<Hdf5Shape>(path, options, compute, send, receive);
 }
 
 ParticleData read_hdf5_range(const std::filesystem::path& path, std::size_t begin, std::size_t end,
                              const ReadOptions& options) {
   if (begin >= end) throw_internal(path, "an empty range of particles {}..{}", begin, end);
-  return read_in_child(path, [&] { return read_pysph(path, options, Range{begin, end}); });
+  return read_in_child(path, options, [&] { return read_pysph(path, options, Range{begin, end}); });
 }
 
 }  // namespace brink::io

@@ -175,6 +175,30 @@ TEST(Hdf5Reader, FuzzedFilesAreInputErrors) {
                      {"fuzz_hdf5_chunk_divide_by_zero.h5", "libhdf5 crashed reading it", "a damaged file"});
 }
 
+// The isolation is the reader's option: in the caller's process the same particles come back, and
+// the file libhdf5 crashes on takes the caller down instead of becoming an InputError (which shows
+// that no child process ran).
+TEST(Hdf5Reader, IsolationIsAnOptionOfTheReader) {
+  ScratchDir dir;
+  write_fluid(dir / "run_100.hdf5", {0.25, 0, 0});
+  ReadOptions in_process;
+  in_process.hdf5_isolation = ReadOptions::Isolation::in_process;
+  const ParticleData isolated = read_particles(dir / "run_100.hdf5");
+  const ParticleData direct = read_particles(dir / "run_100.hdf5", in_process);
+  EXPECT_EQ(direct.coordinates, isolated.coordinates);
+  EXPECT_EQ(describe_attributes(direct).size(), describe_attributes(isolated).size());
+  EXPECT_EQ(find_attribute(direct, "gid")->get<std::uint32_t>(2), 4000000000u);
+
+  const char* root = std::getenv("BRINK_SOURCE_DIR");
+  ASSERT_NE(root, nullptr) << "BRINK_SOURCE_DIR is not set";
+  const std::filesystem::path crash =
+      std::filesystem::path(root) / "tests/io/data/fuzz_hdf5_contiguous_read.h5";
+  if (std::getenv("BRINK_IN_PROCESS")) GTEST_SKIP() << "BRINK_IN_PROCESS is set: every read is in process";
+  expect_input_error([&] { read_particles(crash); }, {"libhdf5 crashed reading it"});
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_DEATH(read_particles(crash, in_process), "");
+}
+
 // A fuzzed file's defect, rebuilt from a valid file: the version 0 superblock points at a driver
 // information block whose declared size (2 GB) runs past the end. libhdf5 would zero-fill a buffer of
 // that size before any check; brink refuses from the superblock alone.
