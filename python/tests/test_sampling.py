@@ -44,5 +44,6 @@ def test_text_columns_by_name_and_number():
     np.testing.assert_array_equal(swapped, rows[:, [2, 0]])
     numbered, _ = brink.read(path, columns=[2, 3])
     np.testing.assert_array_equal(numbered, rows[:, [1, 2]])
-    with pytest.raises(brink.InputError, match="no column named 'Q'"):
+    # The message names the keyword as Python spells it, not the CLI's --columns.
+    with pytest.raises(brink.InputError, match="`columns`: no column named 'Q'"):
         brink.read(path, columns=["Q", "Pos.x"])

@@ -8,6 +8,7 @@
 #include <new>
 
 #include "brink/error.hpp"
+#include "cli/flag_terms.hpp"
 #include "cli/json_summary.hpp"
 
 namespace brink::cli {
@@ -77,7 +78,7 @@ void Batch::run(const std::string& input, const std::function<FrameTally()>& wor
     const FrameTally t = work();
     add_done(t, seconds());
   } catch (const InputError& e) {
-    failed(e.what());
+    failed(in_flag_terms(e.what()));
   } catch (const std::filesystem::filesystem_error& e) {
     failed(e.what());
   } catch (const std::bad_alloc&) {

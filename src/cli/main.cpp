@@ -16,6 +16,7 @@
 #include "brink/error.hpp"
 #include "brink/features.hpp"
 #include "cli/commands.hpp"
+#include "cli/flag_terms.hpp"
 #include "cli/mpi_cli.hpp"
 #include "cli/shell_completion.hpp"
 #include "cli/suggestions.hpp"
@@ -97,7 +98,7 @@ int run(int argc, char** argv) {
     answer(e);
     return brink::cli::exit_bad_input;
   } catch (const brink::InputError& e) {
-    brink::cli::print_error(fmt::format("brink: error: {}\n", e.what()));
+    brink::cli::print_error(fmt::format("brink: error: {}\n", brink::cli::in_flag_terms(e.what())));
     return brink::cli::exit_bad_input;
   } catch (const std::filesystem::filesystem_error& e) {  // the environment: a path, a permission
     brink::cli::print_error(fmt::format("brink: error: {}\n", e.what()));

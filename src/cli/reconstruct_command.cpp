@@ -25,6 +25,7 @@
 #include "cli/batch.hpp"
 #include "cli/commands.hpp"
 #include "cli/common_options.hpp"
+#include "cli/flag_terms.hpp"
 #include "cli/frame_patterns.hpp"
 #include "cli/frame_times.hpp"
 #include "cli/json_summary.hpp"

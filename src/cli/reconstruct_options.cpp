@@ -89,19 +89,4 @@ std::string flag_of(const std::string& name) {
   return name;
 }
 
-std::string in_flag_terms(const std::string& message) {
-  const std::string prefix = "reconstruct: ";
-  const std::size_t at = message.find(prefix);
-  if (at == std::string::npos) return message;
-  for (const ReconstructParameter& p : reconstruct_parameters()) {
-    const std::string named = prefix + p.name + " ";
-    if (message.compare(at, named.size(), named) == 0)
-      return message.substr(0, at) + flag_of(p.name) + " " + message.substr(at + named.size());
-  }
-  if (message.compare(at, 27, "reconstruct: interpolate_at") == 0)
-    return message.substr(0, at) + "--interpolate-attributes" +
-           message.substr(message.find(' ', at + prefix.size()));
-  return message;
-}
-
 }  // namespace brink::cli

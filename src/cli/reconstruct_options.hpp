@@ -26,8 +26,4 @@ ReconstructOptions reconstruct_options(const ReconstructFlags& flags, double rho
 // --normals or --curve-field ...: the flag a table parameter is given by, for messages.
 std::string flag_of(const std::string& name);
 
-// A library message about an option ("reconstruct: vertex_normals is for 3D meshes ...") in the
-// CLI's terms ("--normals is for 3D meshes ..."); other messages as they are.
-std::string in_flag_terms(const std::string& message);
-
 }  // namespace brink::cli

@@ -148,8 +148,8 @@ ParticleData read_two_dimensional(const std::filesystem::path& path, const std::
         while (c[3 * i + 2] == c[2]) ++i;
         throw_input(
             path,
-            "--dim 2 would drop z, which is not constant (particle 0 has z = {}, particle {} has {}), "
-            "and neither x nor y is; pass --drop-z (drop_z) to drop it on purpose",
+            "`dim` 2 would drop z, which is not constant (particle 0 has z = {}, particle {} has {}), "
+            "and neither x nor y is; pass `drop_z` to drop it on purpose",
             c[2], i, c[3 * i + 2]);
       }
     }
@@ -163,7 +163,7 @@ ParticleData read_any(const std::filesystem::path& path, const ReadOptions& opti
     throw_input(path, "dimension {} asked for; 0 (from the file), 2 or 3", options.dim);
   const std::string format = read_format(path, options.format);
   if (!options.columns.empty() && format != "text")
-    throw_input(path, "--columns applies to text files only (this is read as {})", format);
+    throw_input(path, "`columns` applies to text files only (this is read as {})", format);
   if (options.dim == 2 && options.columns.empty()) return read_two_dimensional(path, format, options, bytes);
   return read_as(path, format, options, bytes);
 }
@@ -177,7 +177,7 @@ ParticleData read_particles(const std::filesystem::path& path, const ReadOptions
 ParticleData read_particles_from(std::string_view bytes, const std::filesystem::path& name,
                                  const ReadOptions& options) {
   if (options.format.empty())
-    throw_input(name, "the format must be named to read from standard input (--format {})",
+    throw_input(name, "the format must be named to read from standard input (`format` {})",
                 alternatives(format_names(&FileFormat::reads_as)));
   return read_any(name, options, &bytes);
 }

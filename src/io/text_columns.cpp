@@ -51,28 +51,28 @@ ColumnChoice from_columns_option(const std::filesystem::path& path, const std::v
                                  std::size_t header_line, std::size_t columns, const ReadOptions& options) {
   const std::vector<std::string>& items = options.columns;
   if (items.size() != 2 && items.size() != 3)
-    throw_input(path, "--columns names {} column{}; give 2 (x,y) or 3 (x,y,z)", items.size(),
+    throw_input(path, "`columns` names {} column{}; give 2 (x,y) or 3 (x,y,z)", items.size(),
                 items.size() == 1 ? "" : "s");
   if (options.dim != 0 && static_cast<std::size_t>(options.dim) != items.size())
-    throw_input(path, "--columns names {} coordinates but --dim is {}", items.size(), options.dim);
+    throw_input(path, "`columns` names {} coordinates but `dim` is {}", items.size(), options.dim);
   ColumnChoice choice;
   choice.dim = static_cast<int>(items.size());
   for (const std::string& item : items) {
     std::size_t c = column_number(item);
     if (c != 0) {
-      if (c > columns) throw_input(path, "--columns: column {} asked for, but the lines have {}", c, columns);
+      if (c > columns) throw_input(path, "`columns`: column {} asked for, but the lines have {}", c, columns);
       --c;
     } else if (header.empty()) {
-      throw_input(path, "--columns: '{}' is a name, but the file has no header line (give column numbers)",
+      throw_input(path, "`columns`: '{}' is a name, but the file has no header line (give column numbers)",
                   item);
     } else {
       c = find_named(header, item);
       if (c == header.size())
-        throw_input(path, "--columns: no column named '{}' (the header on line {} names {})", item,
+        throw_input(path, "`columns`: no column named '{}' (the header on line {} names {})", item,
                     header_line, joined(header));
     }
     if (std::find(choice.coordinate.begin(), choice.coordinate.end(), c) != choice.coordinate.end())
-      throw_input(path, "--columns: column {} given twice", c + 1);
+      throw_input(path, "`columns`: column {} given twice", c + 1);
     choice.coordinate.push_back(c);
   }
   return choice;
@@ -146,7 +146,7 @@ ColumnChoice choose_columns(const std::filesystem::path& path, const std::vector
     std::size_t& slot = at[static_cast<std::size_t>(axis)];
     if (slot != columns)
       throw_input(path,
-                  "line {}: the header names coordinate {} twice ('{}' and '{}'); choose with --columns",
+                  "line {}: the header names coordinate {} twice ('{}' and '{}'); choose with `columns`",
                   header_line, "xyz"[axis], header[slot], header[c]);
     slot = c;
   }
@@ -154,11 +154,11 @@ ColumnChoice choose_columns(const std::filesystem::path& path, const std::vector
     throw_input(
         path,
         "line {}: the header names no {} column (it names {}); brink knows x, X, Pos.x, Points:0 and the "
-        "like, with or without a [unit]: name the coordinate columns with --columns",
+        "like, with or without a [unit]: name the coordinate columns with `columns`",
         header_line, at[0] == columns ? "x" : "y", joined(header));
   const bool has_z = at[2] != columns;
   if (options.dim == 3 && !has_z)
-    throw_input(path, "line {}: --dim 3, but the header names no z column", header_line);
+    throw_input(path, "line {}: `dim` 3, but the header names no z column", header_line);
   choice.dim = options.dim != 0 ? options.dim : (has_z ? 3 : 2);
   for (int a = 0; a < choice.dim; ++a) choice.coordinate.push_back(at[static_cast<std::size_t>(a)]);
   return choice;

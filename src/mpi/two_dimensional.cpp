@@ -36,8 +36,8 @@ std::string refusal(MPI_Comm comm, const io::ParticleData& data, std::uint64_t f
   double z = mine ? c[3 * (other - first) + 2] : 0.0;
   MPI_Bcast(&z, 1, MPI_DOUBLE, first_holder(comm, mine), comm);
   return fmt::format(
-      "{}: --dim 2 would drop z, which is not constant (particle 0 has z = {}, particle {} has {}), "
-      "and neither x nor y is; pass --drop-z (drop_z) to drop it on purpose",
+      "{}: `dim` 2 would drop z, which is not constant (particle 0 has z = {}, particle {} has {}), "
+      "and neither x nor y is; pass `drop_z` to drop it on purpose",
       path, z0, other, z);
 }
 

@@ -132,7 +132,7 @@ double estimate_rho(std::span<const double> coordinates, int dim) {
   const std::size_t k = 2 * static_cast<std::size_t>(dim);
   if (n < k + 1)
     throw InputError(
-        fmt::format("estimate_rho: {} particles; estimating rho needs at least {} (give --rho)", n, k + 1));
+        fmt::format("estimate_rho: {} particles; estimating rho needs at least {} (give `rho`)", n, k + 1));
   if (n > std::numeric_limits<std::uint32_t>::max())
     throw InputError("estimate_rho: more than 2^32 - 1 particles");
   for (std::size_t i = 0; i < coordinates.size(); ++i)
@@ -163,11 +163,11 @@ double estimate_rho(std::span<const double> coordinates, int dim) {
   const double median = median_kth_distance(CellGrid(coordinates, dim, cell), n, k, kMeasured);
   if (!(median > 0))
     throw InputError(
-        "estimate_rho: the median distance to the nearest particles is 0 (duplicates?); give --rho");
+        "estimate_rho: the median distance to the nearest particles is 0 (duplicates?); give `rho`");
   if (!std::isfinite(2 * median))
     throw InputError(
         "estimate_rho: most particles have no near neighbours (or their distances overflow): the sampling is "
-        "too sparse or uneven to estimate rho; give --rho");
+        "too sparse or uneven to estimate rho; give `rho`");
   return kFactor * median;
 }
 

@@ -118,6 +118,9 @@ TEST(InputChecksCli, DualSphysicsCsvIsReadByItsColumnNames) {
   const auto bad = dir.brink("detect '" + fixture + "' -o o.txt --rho 0.012 --columns Pos.x,Pos.q");
   EXPECT_EQ(bad.code, 1);
   EXPECT_NE(bad.err.find("no column named 'Pos.q'"), std::string::npos) << bad.err;
+  // The library names the option as Python does (`columns`); the CLI says the flag that was typed.
+  EXPECT_NE(bad.err.find("--columns: no column named"), std::string::npos) << bad.err;
+  EXPECT_EQ(bad.err.find('`'), std::string::npos) << bad.err;
 }
 
 TEST(InputChecksCli, MistypedNamesAreNamedWithTheNearestValidOne) {

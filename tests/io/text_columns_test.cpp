@@ -124,7 +124,7 @@ TEST(TextColumns, PreambleRuleFindsTheCoordinateHeaderInTheFirst64Lines) {
 TEST(TextColumns, HeaderWithoutCoordinatesIsAnErrorNotAGuess) {
   ScratchDir dir;
   expect_input_error([&] { read_text(dir, "a,b,c\n1,2,3\n", {}, "abc.csv"); },
-                     {"abc.csv", "line 1", "names no x column", "a, b, c", "--columns"});
+                     {"abc.csv", "line 1", "names no x column", "a, b, c", "`columns`"});
   expect_input_error([&] { read_text(dir, "x,q,r\n1,2,3\n", {}, "xonly.csv"); },
                      {"xonly.csv", "names no y column"});
   expect_input_error([&] { read_text(dir, "x,X,y\n1,2,3\n", {}, "twice.csv"); },
@@ -192,7 +192,7 @@ TEST(DimensionTwo, RefusesAVaryingZUnlessDropped) {
   ScratchDir dir;
   write_file(dir / "ball.xyz", "0 0 0\n1 0 0.5\n0 1 0\n");
   expect_input_error([&] { read_particles(dir / "ball.xyz", dim_option(2)); },
-                     {"ball.xyz", "--dim 2 would drop z", "particle 1 has 0.5", "--drop-z"});
+                     {"ball.xyz", "`dim` 2 would drop z", "particle 1 has 0.5", "`drop_z`"});
   ReadOptions drop = dim_option(2);
   drop.drop_z = true;
   EXPECT_EQ(read_particles(dir / "ball.xyz", drop).coordinates, (std::vector<double>{0, 0, 1, 0, 0, 1}));
