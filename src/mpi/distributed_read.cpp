@@ -225,7 +225,9 @@ ReadShare read_shared(MPI_Comm comm, const std::string& path, const io::ReadOpti
   } else {
     share.per_rank = true;
     const Kind k = static_cast<Kind>(kind);
-    const auto [begin, end] = equal_run(count, me, size);
+    // Named variables, not a structured binding: the lambdas below capture them (clang 14 cannot).
+    const auto run = equal_run(count, me, size);
+    const std::uint64_t begin = run.first, end = run.second;
     std::vector<std::filesystem::path> pieces;
     if (k == Kind::pvtu) pieces = my_pieces(comm, path, root);
     // This rank's share read with `with`, every rank together.
