@@ -46,6 +46,9 @@ add_test(NAME install_list COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/script
 add_test(NAME doc_paths COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_doc_paths.py ${PROJECT_SOURCE_DIR})
 # The layers of src/ (no include upward) and where each public header is implemented.
 add_test(NAME include_layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
+# Every subcommand's outputs on the bundled data byte for byte as recorded (tests/golden/outputs.sha256;
+# --update records a meant change, which review then sees in that file's diff).
+add_test(NAME golden_outputs COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/golden/golden_outputs.py $<TARGET_FILE:brink_cli>)
 # Every tracked C++ file as clang-format 14 writes it (make format rewrites them).
 add_test(NAME clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh ${PROJECT_SOURCE_DIR})
 # Format knowledge in one table: no source outside src/io/format_table.cpp names a file extension.
