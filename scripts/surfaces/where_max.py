@@ -1,0 +1,102 @@
+#!/usr/bin/python3
+"""Where a mesh departs most from a reference mesh, both ways, and what lies there: the places of the
+largest distances (the mesh's vertices and 400,000 random points of each mesh, Open3D's sampler and
+raycasting scene; places at least 3 rho apart), each with the side it lies on, the nearest boundary
+particle and how far that particle lies from the mesh, the interior particles within 1.5 rho (none:
+a thin part, which the band surface also wraps in an envelope) and the widest angle between the
+reference's face normals within rho (a crease that a smooth fit rounds off). The diagnosis behind
+docs/surfaces.md's "Where the largest distances are".
+
+    PYTHONPATH=build/python /usr/bin/python3 scripts/surfaces/where_max.py MESH REFERENCE PARTICLES RHO [--top N]
+"""
+
+import argparse
+import os
+import sys
+
+os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
+import numpy as np  # noqa: E402
+import open3d as o3d  # noqa: E402
+from scipy.spatial import cKDTree  # noqa: E402
+
+import brink  # noqa: E402
+
+o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
+
+
+def load(path):
+    m = o3d.io.read_triangle_mesh(path)
+    if len(m.triangles) == 0:
+        sys.exit(f"where_max: {path}: no triangles read")
+    m.compute_triangle_normals()
+    return m
+
+
+def scene(mesh):
+    s = o3d.t.geometry.RaycastingScene()
+    s.add_triangles(o3d.core.Tensor(np.asarray(mesh.vertices).astype(np.float32)),
+                    o3d.core.Tensor(np.asarray(mesh.triangles).astype(np.uint32)))
+    return s
+
+
+def tensor(points):
+    return o3d.core.Tensor(np.atleast_2d(points).astype(np.float32))
+
+
+def crease_angle(ref, ref_scene, centres, radius):
+    """The widest angle (degrees) between the reference's face normals within `radius` of the point."""
+    normals = np.asarray(ref.triangle_normals)
+    tri_centres = np.asarray(ref.vertices)[np.asarray(ref.triangles)].mean(axis=1)
+    tree = cKDTree(tri_centres)
+    out = []
+    for c in centres:
+        ids = tree.query_ball_point(c, radius)
+        closest = ref_scene.compute_closest_points(tensor(c))["primitive_ids"].numpy()[0]
+        ids = set(ids) | {int(closest)}
+        n = normals[list(ids)]
+        out.append(np.degrees(np.arccos(np.clip((n @ n.T).min(), -1.0, 1.0))))
+    return out
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("mesh")
+    parser.add_argument("reference")
+    parser.add_argument("particles")
+    parser.add_argument("rho", type=float)
+    parser.add_argument("--top", type=int, default=8)
+    parser.add_argument("--threads", type=int, default=2)
+    a = parser.parse_args()
+    mesh, ref = load(a.mesh), load(a.reference)
+    points = np.asarray(brink.read(a.particles).points)
+    is_boundary = np.asarray(brink.detect(points, a.rho, threads=a.threads)).astype(bool)
+    boundary = np.where(is_boundary)[0]
+    mesh_scene, ref_scene = scene(mesh), scene(ref)
+    to_mesh = mesh_scene.compute_distance(tensor(points[boundary])).numpy() / a.rho
+    boundary_tree, interior_tree = cKDTree(points[boundary]), cKDTree(points[~is_boundary])
+    print("boundary particles -> mesh: mean %.4f p95 %.4f max %.3f rho" % (
+        to_mesh.mean(), np.percentile(to_mesh, 95), to_mesh.max()))
+    o3d.utility.random.seed(1)
+    for name, source, other in (("mesh -> reference", mesh, ref_scene), ("reference -> mesh", ref, mesh_scene)):
+        pts = np.vstack([np.asarray(source.vertices), np.asarray(source.sample_points_uniformly(400000).points)])
+        d = other.compute_distance(tensor(pts)).numpy() / a.rho
+        inside = other.compute_occupancy(tensor(pts)).numpy() > 0.5
+        places = []
+        for i in np.argsort(-d):
+            if len(places) == a.top:
+                break
+            if all(np.linalg.norm(pts[i] - pts[j]) >= 3.0 * a.rho for j in places):
+                places.append(i)
+        creases = crease_angle(ref, ref_scene, pts[places], a.rho)
+        print("%s: max %.3f rho" % (name, d.max()))
+        for i, crease in zip(places, creases):
+            gap, k = boundary_tree.query(pts[i])
+            interior = len(interior_tree.query_ball_point(pts[i], 1.5 * a.rho))
+            print("  %.3f rho at (%.3f, %.3f, %.3f), %s the other; nearest boundary particle %d at %.2f rho, "
+                  "itself %.3f rho from the mesh; %d interior particles within 1.5 rho; crease %.0f deg"
+                  % (d[i], *pts[i], "inside" if inside[i] else "outside", boundary[k], gap / a.rho, to_mesh[k],
+                     interior, crease))
+
+
+if __name__ == "__main__":
+    main()
