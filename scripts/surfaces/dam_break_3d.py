@@ -14,6 +14,8 @@ Regenerates the `dam_break` block of docs/surfaces.md and docs/figures/surfaces_
     mkdir -p build/surfaces/db_sel && ln -sf $PWD/datasets/generated/sph_db3d/run/dam_break_3d_0{0000,0718,0893}.hdf5 \\
         $PWD/datasets/generated/sph_db3d/late/dam_break_3d_01300.hdf5 build/surfaces/db_sel/
     PYTHONPATH=build/python xvfb-run -a /usr/bin/python3 scripts/surfaces/dam_break_3d.py --run build/surfaces/db_sel
+    # the block in docs/surfaces.md now: one run at --dx 0.04 --tf 0.6, frames 00000 (skipped), 00891 (t = 0.4 s)
+    # and 01348 (t = 0.6 s) linked into build/surfaces/db_sel
 
 Reads the run's .hdf5 frames (the fluid array; rho = h = 1.3 dx, the particles' own h), reconstructs
 each with brink.reconstruct_surface (HPR, normals, APSS in the band), and measures:
@@ -57,7 +59,8 @@ def measure(path, out_dir):
         t = float(f.attrs["t"]) if "t" in f.attrs else float(f["solver_data"].attrs["t"])
     rho = h
     flags = brink.detect(points, rho, threads=2)
-    mesh = brink.reconstruct_surface(points, rho, is_boundary=flags, threads=2)
+    # With the field's vertex normals, so that the picture is smooth-shaded as a user's renderer would show it.
+    mesh = brink.reconstruct_surface(points, rho, is_boundary=flags, threads=2, vertex_normals=True)
     top = brink.inspect_mesh(mesh)
     name = os.path.join(out_dir, "dam_break_3d_t%.2f.ply" % t)
     brink.write_mesh(name, mesh)
@@ -124,6 +127,7 @@ def figure(rows, png):
         actor = vtk.vtkActor()
         actor.SetMapper(mapper)
         actor.GetProperty().SetColor(0.35, 0.6, 0.9)
+        actor.GetProperty().SetInterpolationToPhong()  # smooth shading from the mesh's vertex normals
         pts = vtk.vtkPoints()
         for p in r["points"][r["flags"]]:
             pts.InsertNextPoint(p)
