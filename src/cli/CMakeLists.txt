@@ -9,7 +9,7 @@ target_compile_options(brink_cli PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(brink_cli PRIVATE brink CLI11::CLI11 fmt::fmt)
 # Under mpirun: the MPI session, one frame over the ranks, frame farms; one rank without BRINK_WITH_MPI.
 if(BRINK_WITH_MPI)
-  target_sources(brink_cli PRIVATE mpi_session.cpp mpi_detect.cpp)
+  target_sources(brink_cli PRIVATE mpi_session.cpp mpi_detect.cpp mpi_reconstruct.cpp)
   target_link_libraries(brink_cli PRIVATE brink_mpi)
 else()
   target_sources(brink_cli PRIVATE mpi_off.cpp)

@@ -1,5 +1,5 @@
 // brink under mpirun: the MPI session of the process, one distributed frame, and frame farms. Built
-// from mpi_session.cpp and mpi_detect.cpp with BRINK_WITH_MPI, from mpi_off.cpp without (one rank,
+// from mpi_session.cpp, mpi_detect.cpp and mpi_reconstruct.cpp with BRINK_WITH_MPI, from mpi_off.cpp without (one rank,
 // and mpirun -np P > 1 refused).
 #pragma once
 
@@ -7,10 +7,13 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "brink/io.hpp"
 #include "brink/method.hpp"
+#include "brink/reconstruct.hpp"
 #include "cli/batch.hpp"
 #include "cli/common_options.hpp"
 #include "cli/frame_outputs.hpp"
@@ -53,6 +56,16 @@ struct DistributedFrame {
   bool read_per_rank = true;  // --mpi-read ranks
 };
 void detect_distributed(const DistributedFrame& frame, const CommonArgs& common, Method method);
+
+// One frame of reconstruct shared by every rank: read as detect_distributed reads it, detected by the
+// ranks, gathered on rank 0 in input order, where on_root(data, rho, run) makes the surface: run is
+// brink::reconstruct on that frame with the flags the ranks found (its "detect" stage) and the band
+// surface shared by the ranks (mpi/distributed_reconstruct.hpp). Collective; throws on every rank
+// together.
+using SharedRun = std::function<Reconstruction(std::span<const double> coordinates, int dim,
+                                               ReconstructOptions options)>;
+void reconstruct_distributed(const DistributedFrame& frame, const CommonArgs& common, Method method,
+                             const std::function<void(io::ParticleData& data, double rho, const SharedRun& run)>& on_root);
 
 // One farmed frame's outcome on the rank that ran it.
 struct FarmedFrame {

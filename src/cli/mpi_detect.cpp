@@ -15,6 +15,7 @@
 #include "brink/sampling.hpp"
 #include "cli/frame_outputs.hpp"
 #include "cli/mpi_cli.hpp"
+#include "cli/mpi_read.hpp"
 #include "cli/paths.hpp"
 #include "cli/progress.hpp"
 #include "io/partial_read.hpp"
@@ -149,11 +150,10 @@ void write_pieces(MPI_Comm comm, const DistributedFrame& frame, const mpi::Recor
 
 }  // namespace
 
-void detect_distributed(const DistributedFrame& frame, const CommonArgs& common, Method method) {
-  MPI_Comm comm = MPI_COMM_WORLD;
-  const int me = mpi::rank_of(comm);
-  // Each rank reads its share where the format allows; --rho auto needs every particle on one rank.
-  double rho = common.rho;
+// Each rank reads its share where the format allows; --rho auto needs every particle on one rank.
+mpi::ReadShare read_distributed(MPI_Comm comm, const DistributedFrame& frame, const CommonArgs& common,
+                                double& rho) {
+  rho = common.rho;
   mpi::ReadShare share = mpi::read_shared(comm, frame.input, common.read_options(),
                                           frame.read_per_rank && !common.rho_auto(), [&] {
                                             io::ParticleData data = read_input(frame.input, common);
@@ -171,6 +171,15 @@ void detect_distributed(const DistributedFrame& frame, const CommonArgs& common,
       if (share.lower[axis] == share.upper[axis])
         throw InputError(frame.input + ": " + planar_message(axis, share.lower[axis], kPlanarRemedy));
   });
+  return share;
+}
+
+void detect_distributed(const DistributedFrame& frame, const CommonArgs& common, Method method) {
+  MPI_Comm comm = MPI_COMM_WORLD;
+  const int me = mpi::rank_of(comm);
+  double rho = 0.0;
+  mpi::ReadShare share = read_distributed(comm, frame, common, rho);
+  const int dim = share.layout.dim;
   const MethodOptions options = common.options(method, rho);
 
   const mpi::Travelling travelling{share.records, share.layout.bytes, [&] {

@@ -59,6 +59,11 @@ void detect_distributed(const DistributedFrame&, const CommonArgs&, Method) {
   throw InternalError("brink was built without MPI (BRINK_WITH_MPI=OFF)");
 }
 
+void reconstruct_distributed(const DistributedFrame&, const CommonArgs&, Method,
+                             const std::function<void(io::ParticleData&, double, const SharedRun&)>&) {
+  throw InternalError("brink was built without MPI (BRINK_WITH_MPI=OFF)");
+}
+
 FarmDone farm_batch(const std::vector<std::string>&, const std::function<FarmedFrame(std::size_t)>&, bool,
                     Batch&) {
   throw InternalError("brink was built without MPI (BRINK_WITH_MPI=OFF)");

@@ -186,15 +186,12 @@ std::string curves_summary(const ReconstructArgs& args, const Reconstruction& r)
       set.curves.size() == 1 ? "" : "s", holes, holes == 1 ? "" : "s", set.area(), set.offset);
 }
 
-// One frame: the library's chain (brink::reconstruct), then the mesh or curve file and its summary.
-FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& input, const fs::path& output,
-                             Method method, BoundaryFinder& finder,
-                             const std::function<void(const std::string&)>& show,
-                             std::optional<double>& time) {
-  const io::ParticleData data = read_input(input, args.common);
-  time = data.time;
+// One frame read: the library's chain (`run`: brink::reconstruct, or the same shared by MPI ranks), then
+// the mesh or curve file and its summary.
+FrameTally reconstruct_particles(const ReconstructArgs& args, const std::string& input,
+                                 const io::ParticleData& data, double rho, const fs::path& output, Method method,
+                                 const SharedRun& run, const std::function<void(const std::string&)>& show) {
   const auto start = std::chrono::steady_clock::now();
-  const double rho = args.common.rho_for(data, input);
   ReconstructOptions options =
       reconstruct_options(args.flags, rho, args.common.threads, args.common.options(method, rho));
   const io::NamedAttributes attributes =
@@ -210,7 +207,7 @@ FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& inp
                                  written.extension().string()));
   const Reconstruction r = naming_file(input, [&] {
     try {
-      return reconstruct(data.coordinates, data.dim, options, &finder);
+      return run(data.coordinates, data.dim, options);
     } catch (const InputError& e) {
       throw InputError(in_flag_terms(e.what()));
     }
@@ -247,6 +244,22 @@ FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& inp
   return {data.size(), r.boundary_count};
 }
 
+// One frame of a serial run (or of a farm's rank): read, then reconstruct_particles.
+FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& input, const fs::path& output,
+                             Method method, BoundaryFinder& finder,
+                             const std::function<void(const std::string&)>& show,
+                             std::optional<double>& time) {
+  const io::ParticleData data = read_input(input, args.common);
+  time = data.time;
+  const double rho = args.common.rho_for(data, input);
+  return reconstruct_particles(
+      args, input, data, rho, output, method,
+      [&](std::span<const double> coordinates, int dim, const ReconstructOptions& options) {
+        return reconstruct(coordinates, dim, options, &finder);
+      },
+      show);
+}
+
 void run_reconstruct(const ReconstructArgs& args) {
   const std::vector<InputFrame> frames = expand_inputs(args.inputs, frame_range(args.frames));
   // With --output-dir and .vtp outputs: a .pvd of the frames (ParaView's time series).
@@ -276,10 +289,23 @@ void run_reconstruct(const ReconstructArgs& args) {
   if (!args.output_dir.empty()) create_output_dir(args.output_dir);
 
   BoundaryFinder finder;
-  // Under mpirun the frames are handed out to the ranks (cli/mpi_cli.hpp); a surface is not shared.
+  if (mpi_ranks() > 1 && args.keep_going)
+    throw InputError("--keep-going is not available under mpirun with several ranks (docs/scaling.md)");
+  // Under mpirun one frame is shared by the ranks, its surface too; several are handed out to them
+  // (cli/mpi_cli.hpp).
+  if (mpi_ranks() > 1 && args.output_dir.empty() && frames.size() == 1) {
+    const std::string& input = frames[0].path;
+    return reconstruct_distributed(
+        {input, outputs[0], std::nullopt, {}, args.quiet, true}, args.common, method,
+        [&](io::ParticleData& data, double rho, const SharedRun& run) {
+          reconstruct_particles(args, input, data, rho, outputs[0], method, run, [&](const std::string& line) {
+            if (!args.quiet || args.json) fmt::print(to_stdout ? stderr : stdout, "{}\n", line);
+            std::fflush(stdout);
+          });
+          if (to_stdout) to_stdout.send();
+        });
+  }
   if (mpi_ranks() > 1) {
-    if (args.keep_going)
-      throw InputError("--keep-going is not available under mpirun with several ranks (docs/scaling.md)");
     std::vector<std::string> labels;
     for (const auto& frame : frames) labels.push_back(frame.path);
     Batch batch(frames.size(), false);

@@ -11,6 +11,8 @@
 #include "brink/features.hpp"
 #include "brink/normals.hpp"
 #include "not_built.hpp"
+#include "reconstruct/reconstruct_with.hpp"
+#include "surface/reconstruct_with.hpp"
 
 namespace brink {
 namespace {
@@ -115,6 +117,11 @@ void add_mesh_stages(Reconstruction& r, const char* surface) {
 
 Reconstruction reconstruct(std::span<const double> coordinates, int dim, const ReconstructOptions& options,
                            BoundaryFinder* finder) {
+  return reconstruct_with(coordinates, dim, options, finder, {});
+}
+
+Reconstruction reconstruct_with(std::span<const double> coordinates, int dim, const ReconstructOptions& options,
+                                BoundaryFinder* finder, const surface::ImplicitContour& contour) {
   const auto start = std::chrono::steady_clock::now();
   if (dim != 2 && dim != 3) throw InputError(fmt::format("reconstruct: dim must be 2 or 3 (got {})", dim));
   if (!(options.rho > 0.0 && std::isfinite(options.rho)))
@@ -156,8 +163,8 @@ Reconstruction reconstruct(std::span<const double> coordinates, int dim, const R
       r.curves = reconstruct_curves(coordinates, is_boundary, normals, curve_options(options));
       r.stages.push_back({"curves", seconds_since(t)});
     } else {
-      r.mesh = reconstruct_surface(coordinates, dim, is_boundary, normals, surface_options(options),
-                                   &r.surface_stats);
+      r.mesh = surface::reconstruct_surface_with(coordinates, dim, is_boundary, normals,
+                                                 surface_options(options), &r.surface_stats, contour);
       add_mesh_stages(r, kind == SurfaceKind::poisson ? "poisson"
                          : kind == SurfaceKind::imls  ? "imls"
                                                       : "apss");

@@ -69,32 +69,30 @@ bool any_within(const SparseGrid<3>& grid, const Vec<3>& x, double radius) {
   return false;
 }
 
+// Sheets' and droplets' fields as implicit_surface makes them.
+// The sheets' envelopes at least two cells thick: a slab thinner than about a cell's diagonal
+// (1.73 cells for a slab across it) can pass between the grid's vertices and come out with holes.
+// Measured on 40 jittered lattice sheets at random angles and a curved one: half thicknesses of
+// 0.8 and 0.9 cells still left holes in some, 0.95 and 1 cells none, at cells of 0.65 and 0.75
+// spacings.
+SheetField sheet_envelope(const std::vector<Vec<3>>& sheets, const ImplicitSettings& s) {
+  return SheetField(sheets, s.h, s.band, s.cell, s.threads);
+}
+// A droplet's hull grown by half a rho (at least a cell, as the sheets): a one-particle droplet is a
+// ball of about its own volume at the usual spacings (rho = 1.3 to 1.5 spacings).
+DropletField droplet_field(const std::vector<std::vector<Vec<3>>>& droplets, const ImplicitSettings& s) {
+  return DropletField(droplets, std::max(0.5 * s.rho, s.cell), s.band);
+}
+
 template <class Field>
-SurfaceMesh contour_field(const Field& field, const std::vector<Vec<3>>& points,
-                          const std::vector<Vec<3>>& sheets, const std::vector<std::vector<Vec<3>>>& droplets,
-                          const SparseGrid<3>& all, const ImplicitSettings& s, std::size_t* evaluated) {
-  // The sheets' envelopes at least two cells thick: a slab thinner than about a cell's diagonal
-  // (1.73 cells for a slab across it) can pass between the grid's vertices and come out with holes.
-  // Measured on 40 jittered lattice sheets at random angles and a curved one: half thicknesses of
-  // 0.8 and 0.9 cells still left holes in some, 0.95 and 1 cells none, at cells of 0.65 and 0.75
-  // spacings.
-  const SheetField envelope(sheets, s.h, s.band, s.cell, s.threads);
-  // A droplet's hull grown by half a rho (at least a cell, as the sheets): a one-particle droplet is a
-  // ball of about its own volume at the usual spacings (rho = 1.3 to 1.5 spacings).
-  const DropletField drops(droplets, std::max(0.5 * s.rho, s.cell), s.band);
-  // Negated, so that the fluid lies above the level and the triangles face out of it.
-  // The blocks reach two cells beyond the band, so that every cube with a corner in the band has all
-  // its corners sampled (the outer ones by their sign): the level set cannot run into a cube that is
-  // left out, and the mesh is closed.
-  std::vector<CellCoord<3>> blocks;
-  add_band_blocks(blocks, points, s.band + 2.0 * s.cell, s.cell);
-  add_band_blocks(blocks, sheets, s.band + 2.0 * s.cell, s.cell);
-  std::vector<Vec<3>> lo, hi;  // a hull's inside may lie farther than the band from its particles
-  drops.boxes(lo, hi);
-  for (std::size_t d = 0; d < lo.size(); ++d) add_box_blocks(blocks, lo[d], hi[d], 2.0 * s.cell, s.cell);
-  sort_unique(blocks);
+BlockField fill_field(const Field& field, const std::vector<Vec<3>>& sheets,
+                      const std::vector<std::vector<Vec<3>>>& droplets, const SparseGrid<3>& all,
+                      const ImplicitSettings& s, std::vector<CellCoord<3>> blocks, std::size_t* evaluated) {
+  const SheetField envelope = sheet_envelope(sheets, s);
+  const DropletField drops = droplet_field(droplets, s);
   BlockField grid({0.0, 0.0, 0.0}, s.cell, std::move(blocks), std::numeric_limits<double>::quiet_NaN());
   const double far = 2.0 * s.band;
+  // Negated, so that the fluid lies above the level and the triangles face out of it.
   const std::size_t count = grid.fill_blocks(
       s.threads,
       [&](const Vec<3>& lo, const Vec<3>& hi) {
@@ -111,20 +109,45 @@ SurfaceMesh contour_field(const Field& field, const std::vector<Vec<3>>& points,
       },
       s.lipschitz);
   if (evaluated) *evaluated = count;
-  return contour(grid, 0.0, s.threads);
+  return grid;
 }
 
 }  // namespace
+
+std::vector<CellCoord<3>> band_blocks(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& sheets,
+                                      const std::vector<std::vector<Vec<3>>>& droplets,
+                                      const ImplicitSettings& s) {
+  // The blocks reach two cells beyond the band, so that every cube with a corner in the band has all
+  // its corners sampled (the outer ones by their sign): the level set cannot run into a cube that is
+  // left out, and the mesh is closed.
+  std::vector<CellCoord<3>> blocks;
+  add_band_blocks(blocks, points, s.band + 2.0 * s.cell, s.cell);
+  add_band_blocks(blocks, sheets, s.band + 2.0 * s.cell, s.cell);
+  std::vector<Vec<3>> lo, hi;  // a hull's inside may lie farther than the band from its particles
+  droplet_field(droplets, s).boxes(lo, hi);
+  for (std::size_t d = 0; d < lo.size(); ++d) add_box_blocks(blocks, lo[d], hi[d], 2.0 * s.cell, s.cell);
+  sort_unique(blocks);
+  return blocks;
+}
+
+BlockField band_field(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,
+                      const std::vector<Vec<3>>& sheets, const std::vector<std::vector<Vec<3>>>& droplets,
+                      const SparseGrid<3>& particles, const ImplicitSettings& s,
+                      std::vector<CellCoord<3>> blocks, std::size_t* evaluated) {
+  if (s.method == SurfaceMethod::imls)
+    return fill_field(implicit::ImlsField<3>(points, normals, s.h, s.offset, s.band, s.threads), sheets,
+                      droplets, particles, s, std::move(blocks), evaluated);
+  return fill_field(implicit::ApssField<3>(points, normals, s.h, s.offset, s.band, s.threads), sheets, droplets,
+                    particles, s, std::move(blocks), evaluated);
+}
 
 SurfaceMesh implicit_surface(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,
                              const std::vector<Vec<3>>& sheets,
                              const std::vector<std::vector<Vec<3>>>& droplets, const SparseGrid<3>& particles,
                              const ImplicitSettings& s, std::size_t* evaluated) {
-  if (s.method == SurfaceMethod::imls)
-    return contour_field(implicit::ImlsField<3>(points, normals, s.h, s.offset, s.band, s.threads), points,
-                         sheets, droplets, particles, s, evaluated);
-  return contour_field(implicit::ApssField<3>(points, normals, s.h, s.offset, s.band, s.threads), points,
-                       sheets, droplets, particles, s, evaluated);
+  const BlockField grid = band_field(points, normals, sheets, droplets, particles, s,
+                                     band_blocks(points, sheets, droplets, s), evaluated);
+  return contour(grid, 0.0, s.threads);
 }
 
 SurfaceMesh implicit_surface(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,

@@ -3,10 +3,14 @@
 // by marching tetrahedra.
 #pragma once
 
+#include <algorithm>
+#include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "brink/surface.hpp"
 #include "spatial/grid.hpp"
+#include "surface/block_field.hpp"
 #include "spatial/vec.hpp"
 
 namespace brink::surface {
@@ -40,5 +44,28 @@ SurfaceMesh implicit_surface(const std::vector<Vec<3>>& points, const std::vecto
                              const std::vector<Vec<3>>& sheets,
                              const std::vector<std::vector<Vec<3>>>& droplets, const SparseGrid<3>& particles,
                              const ImplicitSettings& settings, std::size_t* evaluated = nullptr);
+
+// implicit_surface in its two parts, for a grid shared by MPI ranks (mpi/distributed_surface.hpp): the
+// blocks it samples (sorted, unique), and its field on any sorted, unique list of blocks, each value
+// as implicit_surface computes it wherever the inputs hold every point, sheet particle, droplet and
+// particle within implicit_reach() of the blocks (in the same frame, in any order).
+std::vector<CellCoord<3>> band_blocks(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& sheets,
+                                      const std::vector<std::vector<Vec<3>>>& droplets,
+                                      const ImplicitSettings& settings);
+BlockField band_field(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,
+                      const std::vector<Vec<3>>& sheets, const std::vector<std::vector<Vec<3>>>& droplets,
+                      const SparseGrid<3>& particles, const ImplicitSettings& settings,
+                      std::vector<CellCoord<3>> blocks, std::size_t* evaluated = nullptr);
+// The distance from a block beyond which no input changes its values: the fits' and the sheets'
+// reach (3h or the band; the sheets' densities another 3h), the droplets' band and rho for the signs.
+inline double implicit_reach(const ImplicitSettings& s) {
+  return std::max(3.0 * s.h, s.band) + 3.0 * s.h + s.band + s.rho;
+}
+
+// What may stand in for implicit_surface (its second form) inside reconstruct_surface.
+using ImplicitContour = std::function<SurfaceMesh(
+    const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals, const std::vector<Vec<3>>& sheets,
+    const std::vector<std::vector<Vec<3>>>& droplets, const SparseGrid<3>& particles,
+    const ImplicitSettings& settings, std::size_t* evaluated)>;
 
 }  // namespace brink::surface

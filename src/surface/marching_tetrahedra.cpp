@@ -43,16 +43,12 @@ bool even(const std::array<int, 4>& p) {
 // Packs grid vertices into 64-bit keys with 3 bits to spare for an edge direction.
 class VertexKeys {
  public:
-  explicit VertexKeys(const BlockField& f) {
-    CellCoord<3> lo = f.block(0), hi = f.block(0);
-    for (std::size_t b = 0; b < f.block_count(); ++b)
-      for (int k = 0; k < 3; ++k)
-        lo[k] = std::min(lo[k], f.block(b)[k]), hi[k] = std::max(hi[k], f.block(b)[k]);
+  explicit VertexKeys(const BlockBounds& b) {
     int bits = 0;
     for (int k = 0; k < 3; ++k) {
-      base_[k] = E * lo[k];
+      base_[k] = E * b.lo[k];
       shift_[k] = bits + 3;
-      bits += std::bit_width(static_cast<std::uint64_t>(E * (hi[k] - lo[k] + 1) + 1));
+      bits += std::bit_width(static_cast<std::uint64_t>(E * (b.hi[k] - b.lo[k] + 1) + 1));
     }
     bits_ = bits + 3;
     if (bits > 61)
@@ -182,14 +178,12 @@ Vec<3> crossing_point(const BlockField& f, const VertexKeys& keys, std::uint64_t
   return {pp[0] + t * (pq[0] - pp[0]), pp[1] + t * (pq[1] - pp[1]), pp[2] + t * (pq[2] - pp[2])};
 }
 
-}  // namespace
-
-SurfaceMesh contour(const BlockField& field, double level, int threads) {
-  SurfaceMesh mesh;
-  if (field.block_count() == 0) return mesh;
-  const VertexKeys keys(field);
-  const auto blocks = static_cast<std::int64_t>(field.block_count());
-  std::vector<std::vector<std::uint64_t>> per_block(field.block_count());
+// The triangles of blocks [first, last) as corner keys, one list per block.
+std::vector<std::vector<std::uint64_t>> block_corners(const BlockField& field, std::size_t first,
+                                                      std::size_t last, double level, const VertexKeys& keys,
+                                                      int threads) {
+  std::vector<std::vector<std::uint64_t>> per_block(last - first);
+  const auto blocks = static_cast<std::int64_t>(last - first);
   InterruptCheck stop;  // Ctrl-C from Python: the rest of the blocks are skipped
 #pragma omp parallel num_threads(threads)
   {
@@ -197,42 +191,117 @@ SurfaceMesh contour(const BlockField& field, double level, int threads) {
 #pragma omp for schedule(dynamic, 4)
     for (std::int64_t b = 0; b < blocks; ++b)
       if (!stop.requested())
-        contour_block(field, static_cast<std::size_t>(b), level, keys, window, per_block[b]);
+        contour_block(field, first + static_cast<std::size_t>(b), level, keys, window, per_block[b]);
   }
   stop.throw_if_requested("surface");
-  // Share the vertices of each edge: number the distinct keys in key order (radix sorted, stable, so
-  // ties keep the corners' order and the mesh does not depend on the thread count).
-  std::vector<std::size_t> first(per_block.size() + 1, 0);
-  for (std::size_t b = 0; b < per_block.size(); ++b) first[b + 1] = first[b] + per_block[b].size();
+  return per_block;
+}
+
+// Shares the vertices of each edge: numbers the distinct keys of the lists (freed on the way), taken
+// one after another, in key order (radix sorted, stable, so ties keep the corners' order and the mesh
+// does not depend on the thread count). `unique`: the keys in that order.
+void number_corners(std::vector<std::vector<std::uint64_t>>& lists, int bits, int threads,
+                    std::vector<std::uint32_t>& triangles, std::vector<std::uint64_t>& unique) {
+  std::vector<std::size_t> first(lists.size() + 1, 0);
+  for (std::size_t b = 0; b < lists.size(); ++b) first[b + 1] = first[b] + lists[b].size();
   const std::size_t corners = first.back();
   if (corners > UINT32_MAX)
     throw InputError("surface: more than 2^32 triangle corners; use a larger cell size");
   std::vector<std::pair<std::uint64_t, std::uint32_t>> order(corners), scratch;
+  const auto count = static_cast<std::int64_t>(lists.size());
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 16)
-  for (std::int64_t b = 0; b < blocks; ++b) {
-    for (std::size_t i = 0; i < per_block[b].size(); ++i)
-      order[first[b] + i] = {per_block[b][i], static_cast<std::uint32_t>(first[b] + i)};
-    std::vector<std::uint64_t>().swap(per_block[b]);
+  for (std::int64_t b = 0; b < count; ++b) {
+    for (std::size_t i = 0; i < lists[b].size(); ++i)
+      order[first[b] + i] = {lists[b][i], static_cast<std::uint32_t>(first[b] + i)};
+    std::vector<std::uint64_t>().swap(lists[b]);
   }
-  radix_sort_by_key(order, scratch, keys.bits());
+  radix_sort_by_key(order, scratch, bits);
   std::vector<std::pair<std::uint64_t, std::uint32_t>>().swap(scratch);
-  mesh.triangles.resize(corners);
-  std::vector<std::uint64_t> unique;
+  triangles.resize(corners);
+  unique.clear();
   for (std::size_t i = 0; i < order.size(); ++i) {
     if (i == 0 || order[i].first != order[i - 1].first) unique.push_back(order[i].first);
-    mesh.triangles[order[i].second] = static_cast<std::uint32_t>(unique.size() - 1);
+    triangles[order[i].second] = static_cast<std::uint32_t>(unique.size() - 1);
   }
-  mesh.vertices.resize(3 * unique.size());
+}
+
+// The crossing point of each key's edge, 3 values each.
+std::vector<double> place(const BlockField& field, const VertexKeys& keys, const std::vector<std::uint64_t>& unique,
+                          double level, int threads) {
+  std::vector<double> points(3 * unique.size());
   const auto vertices = static_cast<std::int64_t>(unique.size());
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::int64_t v = 0; v < vertices; ++v) {
     const Vec<3> p = crossing_point(field, keys, unique[v], level);
-    for (int k = 0; k < 3; ++k) mesh.vertices[3 * v + k] = p[k];
+    for (int k = 0; k < 3; ++k) points[3 * v + k] = p[k];
   }
-  const double cell = field.spacing();
+  return points;
+}
+
+void remove_contour_slivers(SurfaceMesh& mesh, double cell) {
   remove_slivers(mesh, {.short_edge = kContourShortEdge * cell,
                         .needle_edge = kContourNeedleEdge * cell,
                         .max_offset = kContourMaxOffset * cell});
+}
+
+}  // namespace
+
+BlockBounds block_bounds(const BlockField& f) {
+  BlockBounds b;
+  if (f.block_count() == 0) return b;
+  b.lo = b.hi = f.block(0);
+  for (std::size_t i = 0; i < f.block_count(); ++i)
+    for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], f.block(i)[k]), b.hi[k] = std::max(b.hi[k], f.block(i)[k]);
+  return b;
+}
+
+SurfaceMesh contour(const BlockField& field, double level, int threads) {
+  SurfaceMesh mesh;
+  if (field.block_count() == 0) return mesh;
+  const VertexKeys keys(block_bounds(field));
+  std::vector<std::vector<std::uint64_t>> per_block =
+      block_corners(field, 0, field.block_count(), level, keys, threads);
+  std::vector<std::uint64_t> unique;
+  number_corners(per_block, keys.bits(), threads, mesh.triangles, unique);
+  mesh.vertices = place(field, keys, unique, level, threads);
+  remove_contour_slivers(mesh, field.spacing());
+  return mesh;
+}
+
+ContourPiece contour_piece(const BlockField& field, std::size_t first, std::size_t last,
+                           const BlockBounds& bounds, double level, int threads) {
+  ContourPiece piece;
+  const VertexKeys keys(bounds);
+  std::vector<std::vector<std::uint64_t>> per_block = block_corners(field, first, last, level, keys, threads);
+  std::size_t corners = 0;
+  for (const auto& b : per_block) corners += b.size();
+  piece.corners.reserve(corners);
+  for (const auto& b : per_block) piece.corners.insert(piece.corners.end(), b.begin(), b.end());
+  std::vector<std::uint32_t> triangles;
+  number_corners(per_block, keys.bits(), threads, triangles, piece.keys);
+  piece.points = place(field, keys, piece.keys, level, threads);
+  return piece;
+}
+
+SurfaceMesh join_pieces(std::vector<ContourPiece>& pieces, const BlockBounds& bounds, double spacing,
+                        int threads) {
+  SurfaceMesh mesh;
+  const VertexKeys keys(bounds);
+  std::vector<std::vector<std::uint64_t>> lists(pieces.size());
+  for (std::size_t p = 0; p < pieces.size(); ++p) lists[p] = std::move(pieces[p].corners);
+  std::vector<std::uint64_t> unique;
+  number_corners(lists, keys.bits(), threads, mesh.triangles, unique);
+  // A key on the edge between two pieces has the same crossing in both (from the same two values).
+  mesh.vertices.assign(3 * unique.size(), 0.0);
+  for (const ContourPiece& piece : pieces)
+    for (std::size_t i = 0; i < piece.keys.size(); ++i) {
+      const auto at = std::lower_bound(unique.begin(), unique.end(), piece.keys[i]);
+      if (at == unique.end() || *at != piece.keys[i])
+        throw InternalError("surface: a piece's crossing is on no triangle of the joined mesh");
+      const auto v = static_cast<std::size_t>(at - unique.begin());
+      for (int k = 0; k < 3; ++k) mesh.vertices[3 * v + k] = piece.points[3 * i + k];
+    }
+  remove_contour_slivers(mesh, spacing);
   return mesh;
 }
 

@@ -16,4 +16,24 @@ namespace brink::surface {
 // make are collapsed and flipped away (sliver_removal.hpp). Deterministic for any thread count.
 SurfaceMesh contour(const BlockField& field, double level, int threads);
 
+// contour() in two steps, for a grid shared by MPI ranks (mpi/distributed_surface.hpp): the triangles of
+// blocks [first, last) of a field as the keys of the triangulation edges they cross, numbered over the
+// blocks' bounds (the same for every rank: the whole grid's), with each key's crossing point; then
+// the mesh of the pieces joined in block order, equal to contour() over all their blocks. A piece's
+// blocks must have their upper neighbours (the blocks at +0/+1 on each axis) in `field`.
+struct BlockBounds {
+  CellCoord<3> lo{}, hi{};  // the lowest and highest block on each axis
+};
+BlockBounds block_bounds(const BlockField& field);
+struct ContourPiece {
+  std::vector<std::uint64_t> corners;  // 3 per triangle, in block order
+  std::vector<std::uint64_t> keys;     // the distinct corners, ascending
+  std::vector<double> points;          // 3 per key: where the level crosses its edge
+};
+ContourPiece contour_piece(const BlockField& field, std::size_t first, std::size_t last,
+                           const BlockBounds& bounds, double level, int threads);
+// Consumes the pieces' corners.
+SurfaceMesh join_pieces(std::vector<ContourPiece>& pieces, const BlockBounds& bounds, double spacing,
+                        int threads);
+
 }  // namespace brink::surface

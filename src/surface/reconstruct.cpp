@@ -21,6 +21,7 @@
 #include "surface/mesh_repair.hpp"
 #include "surface/plane_normals.hpp"
 #include "surface/poisson.hpp"
+#include "surface/reconstruct_with.hpp"
 #include "surface/sheets.hpp"
 #include "surface/sliver_removal.hpp"
 #include "surface/vertex_normals.hpp"
@@ -195,7 +196,8 @@ struct BandFrame {
 };
 
 // The band's implicit surface.
-SurfaceMesh band_surface(const BandFrame& frame, const OrientedPoints& oriented, std::size_t& evaluated) {
+SurfaceMesh band_surface(const BandFrame& frame, const OrientedPoints& oriented, std::size_t& evaluated,
+                         const surface::ImplicitContour& contour) {
   std::vector<Vec<3>> points(oriented.size()), normals(oriented.size()), sheets;
   for (std::size_t i = 0; i < oriented.size(); ++i) {
     points[i] = frame.local(&oriented.points[3 * i]);
@@ -208,8 +210,10 @@ SurfaceMesh band_surface(const BandFrame& frame, const OrientedPoints& oriented,
     std::vector<Vec<3>>& local = droplets.emplace_back();
     for (std::size_t i = 0; i < d.size(); i += 3) local.push_back(frame.local(&d[i]));
   }
-  SurfaceMesh mesh = surface::implicit_surface(points, normals, sheets, droplets, frame.particles,
-                                               frame.settings, &evaluated);
+  SurfaceMesh mesh =
+      contour ? contour(points, normals, sheets, droplets, frame.particles, frame.settings, &evaluated)
+              : surface::implicit_surface(points, normals, sheets, droplets, frame.particles, frame.settings,
+                                          &evaluated);
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
     for (int k = 0; k < 3; ++k) mesh.vertices[3 * v + k] += frame.origin[k];
   return mesh;
@@ -255,6 +259,13 @@ int automatic_depth(const OrientedPoints& o, double cell) {
 SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
                                 std::span<const std::uint8_t> is_boundary, std::span<const double> normals,
                                 const SurfaceOptions& options, SurfaceStats* stats) {
+  return surface::reconstruct_surface_with(coordinates, dim, is_boundary, normals, options, stats, {});
+}
+
+SurfaceMesh surface::reconstruct_surface_with(std::span<const double> coordinates, int dim,
+                                              std::span<const std::uint8_t> is_boundary,
+                                              std::span<const double> normals, const SurfaceOptions& options,
+                                              SurfaceStats* stats, const ImplicitContour& contour) {
   SurfaceStats local;
   SurfaceStats& s = stats ? *stats : local;
   s = {};
@@ -302,7 +313,7 @@ SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
     s.depth = poisson.depth;
     mesh = surface::screened_poisson(oriented.points, oriented.normals, poisson);
   } else {
-    mesh = band_surface(*frame, oriented, s.field_values);
+    mesh = band_surface(*frame, oriented, s.field_values, contour);
   }
   s.reconstruction_seconds = seconds_since(start);
 

@@ -1,0 +1,19 @@
+// reconstruct_surface with the band's contouring (implicit_surface) done by another, for a frame
+// whose band grid is shared by MPI ranks (mpi/distributed_surface.hpp). An empty `contour`: the
+// serial implicit_surface, as reconstruct_surface.
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include "brink/surface.hpp"
+#include "surface/implicit_surface.hpp"
+
+namespace brink::surface {
+
+SurfaceMesh reconstruct_surface_with(std::span<const double> coordinates, int dim,
+                                     std::span<const std::uint8_t> is_boundary, std::span<const double> normals,
+                                     const SurfaceOptions& options, SurfaceStats* stats,
+                                     const ImplicitContour& contour);
+
+}  // namespace brink::surface
