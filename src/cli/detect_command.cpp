@@ -58,29 +58,66 @@ struct FrameDone {
   std::optional<double> time;
 };
 
-void run_detect(const DetectArgs& args) {
-  check_standard_input(args.inputs, args.common.input_format, args.output_dir);
-  StandardOutput to_stdout(args.output, args.output_format, args.json);  // -o -
-  const bool to_dir = !args.output_dir.empty();
-  const std::vector<InputFrame> patterned = expand_inputs(args.inputs, frame_range(args.frames));
+// What every mode of a detect run shares: the frames, their outputs and times, the checks done
+// before the first frame.
+struct DetectRun {
+  const DetectArgs& args;
+  StandardOutput to_stdout;  // -o -
+  std::vector<std::string> names;  // the inputs as expanded from patterns, before collections
+  Frames frames;
+  std::vector<InputFrame> framed;
+  std::vector<double> given_times;
+  std::vector<fs::path> outputs;
+  CollectionOutput collection;
+  Method method = Method::hpr;
+  FrameOutputOptions write;
+
+  explicit DetectRun(const DetectArgs& a);
+  const std::vector<std::string>& inputs() const { return frames.files; }
+  // The time a user gives wins over a collection's, which wins over the file's own.
+  std::optional<double> time_of(std::size_t f) const {
+    if (!given_times.empty()) return given_times[f];
+    return frames.times[f];
+  }
+  FrameDone process(std::size_t f, BoundaryFinder& finder);
+  void warn(std::size_t f, const FrameDone& done) const {
+    warn_boundary_fraction(inputs()[f], done.tally.boundary, done.tally.particles, done.rho);
+  }
+  // The .pvd lists the frames done, in frame order, whether run here or farmed out.
+  void write_collection();
+};
+
+// -o, once standard input is known to be used as it may be.
+const std::string& checked_output(const DetectArgs& a) {
+  check_standard_input(a.inputs, a.common.input_format, a.output_dir);
+  return a.output;
+}
+
+std::vector<std::string> pattern_paths(const std::vector<InputFrame>& patterned) {
   std::vector<std::string> names;
   for (const auto& f : patterned) names.push_back(f.path);
-  const Frames frames = expand_collections(names);
-  const std::vector<std::string>& inputs = frames.files;
+  return names;
+}
+
+DetectRun::DetectRun(const DetectArgs& a)
+    : args(a),
+      to_stdout(checked_output(a), a.output_format, a.json),
+      framed(expand_inputs(a.inputs, frame_range(a.frames))),
+      collection("", {}, {}) {
+  names = pattern_paths(framed);
+  frames = expand_collections(names);
+  const bool to_dir = !args.output_dir.empty();
   // A .pvd collection expands to its own files: those frames have no pattern index.
-  std::vector<InputFrame> framed = patterned;
-  if (inputs != names) {
+  if (inputs() != names) {
     framed.clear();
-    for (const auto& file : inputs) framed.push_back({file, std::nullopt});
+    for (const auto& file : inputs()) framed.push_back({file, std::nullopt});
   }
-  if (!args.viewpoints.empty() && inputs.size() != 1) throw InputError("--viewpoints needs a single input");
-  const std::vector<double> given_times =
-      args.times.empty() ? std::vector<double>{} : parse_times(args.times, inputs.size());
-  const std::vector<fs::path> outputs =
-      output_paths(framed, to_stdout.path_for(args.output), args.output_dir, args.output_format,
-                   [&](const std::string& input) {
-                     return batch_output_path(input, args.output_dir, args.output_format);
-                   });
+  if (!args.viewpoints.empty() && inputs().size() != 1) throw InputError("--viewpoints needs a single input");
+  if (!args.times.empty()) given_times = parse_times(args.times, inputs().size());
+  outputs = output_paths(framed, to_stdout.path_for(args.output), args.output_dir, args.output_format,
+                         [&](const std::string& input) {
+                           return batch_output_path(input, args.output_dir, args.output_format);
+                         });
   // Every file read, for the overwrite checks: the inputs (a .pvd with its frames, a .pvtu with its
   // pieces) and a --times file (parse_times reads a regular file of that name).
   ReadFiles reads;
@@ -89,9 +126,7 @@ void run_detect(const DetectArgs& args) {
   if (!args.times.empty() && fs::is_regular_file(args.times, ec))
     reads.add(args.times, fmt::format("the --times file {}", args.times));
   check_outputs(reads, outputs, args.viewpoints);
-  // Under mpirun: one frame shared by the ranks, or frames handed out to them (cli/mpi_cli.hpp).
-  const bool farm = mpi_ranks() > 1 && (to_dir || inputs.size() > 1);
-  CollectionOutput collection(args.output_dir, frames, to_dir ? outputs : std::vector<fs::path>{});
+  collection = CollectionOutput(args.output_dir, frames, to_dir ? outputs : std::vector<fs::path>{});
   std::vector<std::optional<long>> numbers;
   for (const InputFrame& f : framed) numbers.push_back(f.index);
   collection.number_frames(numbers);
@@ -102,93 +137,99 @@ void run_detect(const DetectArgs& args) {
     for (const auto& o : outputs)
       if (io::output_format(o) != "ply")
         throw InputError(fmt::format("{}: --label-colours needs a .ply output", o.string()));
-  const Method method = parse_method(args.method);
+  method = parse_method(args.method);
   args.common.options(method);  // every flag checked before the first frame
   if (!args.output_dir.empty()) create_output_dir(args.output_dir);
-  // The time a user gives wins over a collection's, which wins over the file's own.
-  const auto time_of = [&](std::size_t f) -> std::optional<double> {
-    if (!given_times.empty()) return given_times[f];
-    return frames.times[f];
-  };
-  const FrameOutputOptions write{args.boundary_only, args.normals, args.compress, args.label_colours,
-                                 args.common.threads};
-  if (mpi_ranks() > 1 && !farm) {
-    if (!args.viewpoints.empty())
-      throw InputError("--viewpoints is not available for one frame shared by several MPI ranks");
-    return detect_distributed(
-        {inputs[0], outputs[0], time_of(0), write, args.quiet, args.mpi_read == "ranks"}, args.common,
-        method);
-  }
+  write = {args.boundary_only, args.normals, args.compress, args.label_colours, args.common.threads};
+}
 
+// One frame: read, detect, write.
+FrameDone DetectRun::process(std::size_t f, BoundaryFinder& finder) {
+  const std::string& input = inputs()[f];
+  io::ParticleData data = read_input(input, args.common);
+  if (const auto time = time_of(f)) data.time = time;
+  const double rho = args.common.rho_for(data, input);
+  const MethodOptions options = args.common.options(method, rho);
+  const MethodResult outcome = naming_file(input, [&] { return finder.run(data.coordinates, data.dim, options); });
+  // Both outputs or neither: an unwritable --viewpoints file must not leave the particles written.
+  write_frame_outputs(input, outputs[f], data, outcome.is_boundary, rho, write, [&](io::OutputSet& set) {
+    if (!args.viewpoints.empty()) write_viewpoints(set, args.viewpoints, outcome.viewpoints, data.dim);
+  });
+  if (to_stdout) to_stdout.send();
+  return FrameDone{{data.size(), outcome.boundary_count},
+                   args.json ? detect_frame_json(input, outcome, rho, outputs[f].string()).str()
+                             : fmt::format("{}: {} particles, {} viewpoints ({} cavity), {} boundary, {:.3f} s",
+                                           input, data.size(), outcome.viewpoint_count,
+                                           outcome.cavity_viewpoint_count, outcome.boundary_count, outcome.seconds),
+                   rho,
+                   data.time};
+}
+
+void DetectRun::write_collection() {
+  const std::string note = collection.write();
+  if (!note.empty()) std::fputs(fmt::format("{}\n", note).c_str(), stderr);
+  if (!collection.path().empty() && !args.quiet && !args.json)
+    fmt::print("{}: the frames as a ParaView time series\n", collection.path().string());
+}
+
+// Under mpirun, one frame shared by the ranks (cli/mpi_cli.hpp).
+void detect_shared_frame(const DetectRun& run) {
+  if (!run.args.viewpoints.empty())
+    throw InputError("--viewpoints is not available for one frame shared by several MPI ranks");
+  detect_distributed({run.inputs()[0], run.outputs[0], run.time_of(0), run.write, run.args.quiet,
+                      run.args.mpi_read == "ranks"},
+                     run.args.common, run.method);
+}
+
+// Under mpirun, frames handed out to the ranks as they become free.
+void detect_farmed(DetectRun& run) {
   BoundaryFinder finder;
-  // One frame: read, detect, write.
-  const auto process = [&](std::size_t f) {
-    io::ParticleData data = read_input(inputs[f], args.common);
-    if (const auto time = time_of(f)) data.time = time;
-    const double rho = args.common.rho_for(data, inputs[f]);
-    const MethodOptions options = args.common.options(method, rho);
-    const MethodResult outcome =
-        naming_file(inputs[f], [&] { return finder.run(data.coordinates, data.dim, options); });
-    // Both outputs or neither: an unwritable --viewpoints file must not leave the particles written.
-    write_frame_outputs(inputs[f], outputs[f], data, outcome.is_boundary, rho, write,
-                        [&](io::OutputSet& set) {
-                          if (!args.viewpoints.empty())
-                            write_viewpoints(set, args.viewpoints, outcome.viewpoints, data.dim);
-                        });
-    if (to_stdout) to_stdout.send();
-    return FrameDone{
-        {data.size(), outcome.boundary_count},
-        args.json ? detect_frame_json(inputs[f], outcome, rho, outputs[f].string()).str()
-                  : fmt::format("{}: {} particles, {} viewpoints ({} cavity), {} boundary, {:.3f} s",
-                                inputs[f], data.size(), outcome.viewpoint_count,
-                                outcome.cavity_viewpoint_count, outcome.boundary_count, outcome.seconds),
-        rho,
-        data.time};
-  };
-  const auto warn = [&](std::size_t f, const FrameDone& done) {
-    warn_boundary_fraction(inputs[f], done.tally.boundary, done.tally.particles, done.rho);
-  };
-  // The .pvd lists the frames done, in frame order, whether run here or farmed out.
-  const auto write_collection = [&] {
-    const std::string note = collection.write();
-    if (!note.empty()) std::fputs(fmt::format("{}\n", note).c_str(), stderr);
-    if (!collection.path().empty() && !args.quiet && !args.json)
-      fmt::print("{}: the frames as a ParaView time series\n", collection.path().string());
-  };
-  Batch batch(inputs.size(), args.keep_going);
-  batch.set_json(args.json);
-  if (farm) {
-    const FarmDone done = farm_batch(
-        inputs,
-        [&](std::size_t f) {
-          const FrameDone frame = process(f);
-          warn(f, frame);
-          return FarmedFrame{frame.summary, frame.tally, frame.time};
-        },
-        args.quiet && !args.json, batch);
-    if (mpi_rank() != 0) return;
-    for (std::size_t f = 0; f < inputs.size(); ++f)
-      if (done.done[f]) collection.add(f, outputs[f], done.times[f]);
-    write_collection();
-    return batch.finish();
-  }
+  Batch batch(run.inputs().size(), run.args.keep_going);
+  batch.set_json(run.args.json);
+  const FarmDone done = farm_batch(
+      run.inputs(),
+      [&](std::size_t f) {
+        const FrameDone frame = run.process(f, finder);
+        run.warn(f, frame);
+        return FarmedFrame{frame.summary, frame.tally, frame.time};
+      },
+      run.args.quiet && !run.args.json, batch);
+  if (mpi_rank() != 0) return;
+  for (std::size_t f = 0; f < run.inputs().size(); ++f)
+    if (done.done[f]) run.collection.add(f, run.outputs[f], done.times[f]);
+  run.write_collection();
+  batch.finish();
+}
 
+// One process, the frames one after another.
+void detect_serially(DetectRun& run) {
+  BoundaryFinder finder;
+  const std::vector<std::string>& inputs = run.inputs();
+  Batch batch(inputs.size(), run.args.keep_going);
+  batch.set_json(run.args.json);
   Progress progress(inputs.size());
   for (std::size_t f = 0; f < inputs.size(); ++f) {
     progress.update(f, inputs[f]);
     batch.run(inputs[f], [&] {
-      const FrameDone done = process(f);
-      collection.commit(f, outputs[f], done.time);
+      const FrameDone done = run.process(f, finder);
+      run.collection.commit(f, run.outputs[f], done.time);
       progress.clear();
-      if (!args.quiet || args.json) fmt::print(to_stdout ? stderr : stdout, "{}\n", done.summary);
+      if (!run.args.quiet || run.args.json) fmt::print(run.to_stdout ? stderr : stdout, "{}\n", done.summary);
       std::fflush(stdout);
-      warn(f, done);
+      run.warn(f, done);
       return done.tally;
     });
   }
   progress.clear();
-  write_collection();
+  run.write_collection();
   batch.finish();
+}
+
+void run_detect(const DetectArgs& args) {
+  DetectRun run(args);
+  const bool several = !args.output_dir.empty() || run.inputs().size() > 1;
+  if (mpi_ranks() > 1) return several ? detect_farmed(run) : detect_shared_frame(run);
+  detect_serially(run);
 }
 
 // --output-format's names: the particle outputs' extensions without the dot, each name once.

@@ -22,7 +22,8 @@
 #include "mpi/collective.hpp"
 #include "mpi/distributed.hpp"
 #include "mpi/distributed_read.hpp"
-#include "mpi/frame_counter.hpp"
+#include "mpi/frame_farm.hpp"
+#include "mpi/piece_commit.hpp"
 #include "mpi/particle_records.hpp"
 
 namespace brink::cli {
@@ -47,105 +48,63 @@ std::string sharing(const std::vector<mpi::ShareStats>& ranks) {
                      grouped(busiest->ghosts));
 }
 
-constexpr int kSummaryTag = 1;  // a frame's summary line, to rank 0
-constexpr int kDoneTag = 2;     // a rank takes no more frames
-
-void send_line(const std::string& line, int tag) {
-  MPI_Send(line.data(), static_cast<int>(line.size()), MPI_CHAR, 0, tag, MPI_COMM_WORLD);
-}
-
-// Receives one message from any rank; returns its tag.
-int receive_line(std::string& line, bool wait) {
-  MPI_Status status;
-  int ready = 1;
-  if (wait)
-    MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
-  else
-    MPI_Iprobe(MPI_ANY_SOURCE, kSummaryTag, MPI_COMM_WORLD, &ready, &status);
-  if (!ready) return 0;
-  int length = 0;
-  MPI_Get_count(&status, MPI_CHAR, &length);
-  line.resize(static_cast<std::size_t>(length));
-  MPI_Recv(line.data(), length, MPI_CHAR, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD,
-           MPI_STATUS_IGNORE);
-  return status.MPI_TAG;
-}
-
-// The .pvtu output: every rank with owned particles writes its piece (to a temporary) under the new
-// generation's name, the pieces are renamed into place only once all were written, rank 0 renames the
-// index over the earlier one last and only then removes the earlier pieces (cli/pvtu_output.hpp). A
-// failure at any step removes the new pieces already in place, so an index never lists a missing piece.
+// The .pvtu output: every rank with owned particles writes its piece under the new generation's name
+// (cli/pvtu_output.hpp), committed over the ranks by mpi::commit_pieces: no index lists a missing piece.
 void write_pieces(MPI_Comm comm, const DistributedFrame& frame, const mpi::RecordLayout& layout,
                   mpi::OwnedShare& owned) {
-  const int me = mpi::rank_of(comm), size = mpi::size_of(comm);
+  const int me = mpi::rank_of(comm);
   const std::filesystem::path folder = pvtu_piece(frame.output, me).parent_path();
-  int made = 0;  // rank 0 created the folder
-  unsigned generation = 0;
-  mpi::agree(comm, [&] {
-    if (me != 0) return;
+  bool made = false;  // rank 0 created the folder
+  std::filesystem::path piece;
+  bool in_place = false;
+  const io::LabelColumn column{"boundary", owned.is_boundary};
+  auto written = std::make_unique<io::OutputSet>();
+  mpi::PieceSteps steps;
+  steps.prepare = [&] {
     made = !std::filesystem::exists(folder);
     create_output_dir(folder);
-    generation = next_piece_generation(frame.output);
-  });
-  MPI_Bcast(&generation, 1, MPI_UNSIGNED, 0, comm);
-  const std::filesystem::path piece = pvtu_piece(frame.output, me, generation);
-  const auto remove_folder = [&] {
-    std::error_code ec;
-    if (me == 0 && made) std::filesystem::remove(folder, ec);  // only when empty
+    return next_piece_generation(frame.output);
   };
-  const io::LabelColumn column{"boundary", owned.is_boundary};
-  const std::span<const io::LabelColumn> labels(&column, 1);
-  auto written = std::make_unique<io::OutputSet>();
-  const int mine = owned.index.empty() ? 0 : 1;
-  try {
-    mpi::agree(comm, [&] {
-      if (!mine) return;
-      io::ParticleData data =
-          mpi::unpack_records(layout, std::move(owned.coordinates), owned.records, &owned.index);
-      std::vector<std::byte>().swap(owned.records);
-      data.source = frame.input;
-      io::WriteOptions write;
-      write.compress = frame.write.compress;
-      if (frame.write.boundary_only) write.keep = owned.is_boundary;
-      written->write(piece, data, labels, write);
-    });
-  } catch (...) {
-    written.reset();
-    mpi::agree(comm, [] {});  // every rank's temporary is gone before rank 0 removes the folder
-    remove_folder();
-    throw;
-  }
-  std::vector<int> wrote(me == 0 ? size : 0);
-  MPI_Gather(&mine, 1, MPI_INT, wrote.data(), 1, MPI_INT, 0, comm);
-  bool in_place = false;
-  try {
-    mpi::agree(comm, [&] {
-      written->commit();
-      in_place = mine;
-    });
-    mpi::agree(comm, [&] {
-      if (me != 0) return;
-      // The arrays as every piece has them: the layout's attributes, input_index and boundary.
-      const std::vector<std::uint64_t> no_index;
-      const io::ParticleData empty = mpi::unpack_records(layout, {}, {}, &no_index);
-      const io::LabelColumn none{"boundary", {}};
-      std::vector<std::filesystem::path> pieces;
-      for (int r = 0; r < size; ++r)
-        if (wrote[r]) pieces.push_back(pvtu_piece(frame.output, r, generation));
-      test_kill_point("pvtu-pieces-written");
-      io::write_pvtu_index(frame.output, pieces,
-                           io::piece_arrays(frame.output, empty, std::span<const io::LabelColumn>(&none, 1)));
-      test_kill_point("pvtu-index-written");
-      remove_stale_pieces(frame.output, pieces);
-    });
-  } catch (...) {
+  steps.write = [&](unsigned generation) {
+    piece = pvtu_piece(frame.output, me, generation);
+    if (owned.index.empty()) return false;
+    io::ParticleData data =
+        mpi::unpack_records(layout, std::move(owned.coordinates), owned.records, &owned.index);
+    std::vector<std::byte>().swap(owned.records);
+    data.source = frame.input;
+    io::WriteOptions write;
+    write.compress = frame.write.compress;
+    if (frame.write.boundary_only) write.keep = owned.is_boundary;
+    written->write(piece, data, std::span<const io::LabelColumn>(&column, 1), write);
+    return true;
+  };
+  steps.commit = [&] {
+    written->commit();
+    in_place = true;
+  };
+  steps.index = [&](const std::vector<int>& ranks, unsigned generation) {
+    // The arrays as every piece has them: the layout's attributes, input_index and boundary.
+    const std::vector<std::uint64_t> no_index;
+    const io::ParticleData empty = mpi::unpack_records(layout, {}, {}, &no_index);
+    const io::LabelColumn none{"boundary", {}};
+    std::vector<std::filesystem::path> pieces;
+    for (const int r : ranks) pieces.push_back(pvtu_piece(frame.output, r, generation));
+    test_kill_point("pvtu-pieces-written");
+    io::write_pvtu_index(frame.output, pieces,
+                         io::piece_arrays(frame.output, empty, std::span<const io::LabelColumn>(&none, 1)));
+    test_kill_point("pvtu-index-written");
+    remove_stale_pieces(frame.output, pieces);
+  };
+  steps.discard = [&] {
     std::error_code ec;
     if (in_place) std::filesystem::remove(piece, ec);
-    written.reset();
-    mpi::agree(comm, [] {});
-    remove_folder();
-    throw;
-  }
+    written.reset();  // a piece not yet committed: its temporary
+  };
+  steps.undo_prepare = [&] {
+    std::error_code ec;
+    if (made) std::filesystem::remove(folder, ec);  // only when empty
+  };
+  mpi::commit_pieces(comm, steps);
 }
 
 }  // namespace
@@ -218,133 +177,50 @@ void detect_distributed(const DistributedFrame& frame, const CommonArgs& common,
   if (me == 0) warn_boundary_fraction(frame.input, outcome.boundary_count, outcome.particle_count, rho);
 }
 
-namespace {
-
-// What a rank tells rank 0 about a frame it ran: a fixed head, then the summary line or the error.
-struct FrameReport {
-  std::uint64_t frame = 0;
-  std::uint8_t failed = 0;
-  std::uint8_t has_time = 0;
-  double time = 0.0;
-  std::uint64_t particles = 0, boundary = 0;
-  double seconds = 0.0;
-};
-
-void send_report(const FrameReport& head, const std::string& text) {
-  std::string message(sizeof head, '\0');
-  std::memcpy(message.data(), &head, sizeof head);
-  send_line(message + text, kSummaryTag);
-}
-
-FrameReport parse_report(const std::string& message, std::string& text) {
-  FrameReport head;
-  std::memcpy(&head, message.data(), sizeof head);
-  text = message.substr(sizeof head);
-  return head;
-}
-
-}  // namespace
-
 FarmDone farm_batch(const std::vector<std::string>& labels,
                     const std::function<FarmedFrame(std::size_t)>& work, bool quiet, Batch& batch) {
-  MPI_Comm comm = MPI_COMM_WORLD;
-  const int me = mpi::rank_of(comm), size = mpi::size_of(comm);
-  const bool keep_going = batch.keep_going();
-  const std::uint64_t none = std::numeric_limits<std::uint64_t>::max();
-  std::uint64_t failed = none;  // the frame this rank failed on (and stopped at)
-  int kind = 0;                 // 1 bad input, 2 internal
-  std::string message;
+  const bool root = mpi::rank_of(MPI_COMM_WORLD) == 0;
   std::unique_ptr<Progress> progress;
   FarmDone outcome;
   std::size_t finished_frames = 0;
-  if (me == 0) {
+  if (root) {
     progress = std::make_unique<Progress>(labels.size());
     outcome.done.assign(labels.size(), 0);
     outcome.times.assign(labels.size(), std::nullopt);
   }
-  // Rank 0's record of one frame, its own or another rank's.
-  const auto record = [&](const FrameReport& head, const std::string& text) {
+  mpi::FarmCalls calls;
+  calls.work = [&](std::size_t f) {
+    const FarmedFrame done = work(f);
+    mpi::FarmReport report;
+    report.text = done.summary;
+    report.particles = done.tally.particles;
+    report.boundary = done.tally.boundary;
+    report.time = done.time;
+    return report;
+  };
+  calls.record = [&](std::size_t f, const mpi::FarmReport& r) {  // rank 0's record of one frame
     ++finished_frames;
     progress->clear();
-    if (head.failed) {
-      batch.add_failed(labels[head.frame], text, head.seconds);
-    } else {
-      if (!quiet) fmt::print("{}\n", text);
-      std::fflush(stdout);
-      batch.add_done({head.particles, head.boundary}, head.seconds);
-      outcome.done[head.frame] = 1;
-      if (head.has_time) outcome.times[head.frame] = head.time;
+    if (r.failed) {
+      batch.add_failed(labels[f], r.text, r.seconds);
+      return;
     }
+    if (!quiet) fmt::print("{}\n", r.text);
+    std::fflush(stdout);
+    batch.add_done({r.particles, r.boundary}, r.seconds);
+    outcome.done[f] = 1;
+    outcome.times[f] = r.time;
   };
-  const auto handle = [&](const std::string& line) {
-    std::string text;
-    const FrameReport head = parse_report(line, text);
-    record(head, text);
-  };
-  {
-    mpi::FrameCounter counter(comm, labels.size());
-    while (const auto f = counter.next()) {
-      if (me == 0) {
-        std::string line;
-        while (receive_line(line, false) == kSummaryTag) handle(line);
-        progress->update(finished_frames, labels[*f]);
-      }
-      const auto start = std::chrono::steady_clock::now();
-      FrameReport head;
-      head.frame = *f;
-      std::string text;
-      int frame_kind = 0;
-      try {
-        const FarmedFrame done = work(*f);
-        text = done.summary;
-        head.particles = done.tally.particles;
-        head.boundary = done.tally.boundary;
-        head.has_time = done.time.has_value();
-        head.time = done.time.value_or(0.0);
-      } catch (const InputError& e) {
-        frame_kind = 1, text = e.what();
-      } catch (const std::filesystem::filesystem_error& e) {
-        frame_kind = 1, text = e.what();
-      } catch (const std::bad_alloc&) {
-        frame_kind = 1, text = labels[*f] + ": not enough memory for this input";
-      } catch (const std::exception& e) {
-        frame_kind = 2, text = e.what();
-      }
-      head.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (frame_kind == 2 || (frame_kind == 1 && !keep_going)) {
-        failed = *f, kind = frame_kind, message = text;
-        counter.stop();
-        break;
-      }
-      head.failed = frame_kind != 0;
-      if (me == 0)
-        record(head, text);
-      else
-        send_report(head, text);
-    }
-    if (me != 0) {
-      send_line("", kDoneTag);
-    } else {
-      for (int finished = 1; finished < size;) {
-        std::string line;
-        if (receive_line(line, true) == kDoneTag)
-          ++finished;
-        else
-          handle(line);
-      }
-      progress->clear();
-    }
-  }  // the counter's window is freed here, on every rank
-  // The lowest failing frame's error, on every rank.
-  std::uint64_t first = failed;
-  MPI_Allreduce(MPI_IN_PLACE, &first, 1, MPI_UINT64_T, MPI_MIN, comm);
-  if (first == none) return outcome;
-  int speaker = failed == first ? me : size;
-  MPI_Allreduce(MPI_IN_PLACE, &speaker, 1, MPI_INT, MPI_MIN, comm);
-  MPI_Bcast(&kind, 1, MPI_INT, speaker, comm);
-  message = mpi::broadcast(comm, message, speaker);
-  if (kind == 1) throw InputError(message);
-  throw InternalError(message);
+  calls.before = [&](std::size_t f) { progress->update(finished_frames, labels[f]); };
+  calls.out_of_memory = [&](std::size_t f) { return labels[f] + ": not enough memory for this input"; };
+  try {
+    mpi::farm(MPI_COMM_WORLD, labels.size(), batch.keep_going(), calls);
+  } catch (...) {
+    if (progress) progress->clear();
+    throw;
+  }
+  if (progress) progress->clear();
+  return outcome;
 }
 
 void farm_frames(const std::vector<std::string>& labels, const std::function<std::string(std::size_t)>& work,

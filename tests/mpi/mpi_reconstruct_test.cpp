@@ -40,7 +40,13 @@ void expect_serial_mesh(const std::string& args, const std::string& name) {
   ASSERT_GT(expected.size(), 1000u);
   EXPECT_TRUE(test::slurp(dir / ("shared_" + name)) == expected) << "the shared mesh differs from the serial one";
   // One summary line, rank 0's, with the serial one's counts.
-  const auto counts = [](const std::string& line) { return line.substr(line.find(" triangles") - 12, 60); };
+  // "71110 triangles, closed manifold, 1 component, volume 194.004; min angle ...", timings left out.
+  const auto counts = [](const std::string& line) {
+    const std::size_t triangles = line.find(" triangles, ");
+    const std::size_t from = line.rfind("; ", triangles) + 2;
+    return line.substr(from, line.rfind("; ", line.find(" s -> ", from)) - from);
+  };
+  ASSERT_NE(shared.out.find(" triangles, "), std::string::npos) << shared.out;
   EXPECT_EQ(shared.out.find('\n'), shared.out.size() - 1) << shared.out;
   EXPECT_NE(serial.out.find(counts(shared.out)), std::string::npos) << serial.out << shared.out;
 }
