@@ -17,8 +17,9 @@ LAYERS = [
     ["spatial"],                               # grids, neighbour cells
     ["hull", "implicit", "sph"],               # convex hulls; fields of oriented points; SPH kernels
     ["hpr", "exact", "methods", "curve", "io"],  # the detectors; 2D curves; readers and writers
-    ["registry", "sampling", "surface", "mpi"],  # every method by name; rho; 3D surfaces; MPI pieces
+    ["registry", "sampling", "surface"],       # every method by name; rho; 3D surfaces
     ["reconstruct"],                           # the Sec. 5 chain
+    ["mpi"],                                   # MPI: shares, farms, pieces, the shared band surface
     ["cli"],                                   # the command line
 ]
 LAYER_OF = {folder: level for level, folders in enumerate(LAYERS) for folder in folders}

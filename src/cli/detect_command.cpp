@@ -62,7 +62,7 @@ struct FrameDone {
 // before the first frame.
 struct DetectRun {
   const DetectArgs& args;
-  StandardOutput to_stdout;  // -o -
+  StandardOutput to_stdout;        // -o -
   std::vector<std::string> names;  // the inputs as expanded from patterns, before collections
   Frames frames;
   std::vector<InputFrame> framed;
@@ -150,17 +150,19 @@ FrameDone DetectRun::process(std::size_t f, BoundaryFinder& finder) {
   if (const auto time = time_of(f)) data.time = time;
   const double rho = args.common.rho_for(data, input);
   const MethodOptions options = args.common.options(method, rho);
-  const MethodResult outcome = naming_file(input, [&] { return finder.run(data.coordinates, data.dim, options); });
+  const MethodResult outcome =
+      naming_file(input, [&] { return finder.run(data.coordinates, data.dim, options); });
   // Both outputs or neither: an unwritable --viewpoints file must not leave the particles written.
   write_frame_outputs(input, outputs[f], data, outcome.is_boundary, rho, write, [&](io::OutputSet& set) {
     if (!args.viewpoints.empty()) write_viewpoints(set, args.viewpoints, outcome.viewpoints, data.dim);
   });
   if (to_stdout) to_stdout.send();
   return FrameDone{{data.size(), outcome.boundary_count},
-                   args.json ? detect_frame_json(input, outcome, rho, outputs[f].string()).str()
-                             : fmt::format("{}: {} particles, {} viewpoints ({} cavity), {} boundary, {:.3f} s",
-                                           input, data.size(), outcome.viewpoint_count,
-                                           outcome.cavity_viewpoint_count, outcome.boundary_count, outcome.seconds),
+                   args.json
+                       ? detect_frame_json(input, outcome, rho, outputs[f].string()).str()
+                       : fmt::format("{}: {} particles, {} viewpoints ({} cavity), {} boundary, {:.3f} s",
+                                     input, data.size(), outcome.viewpoint_count,
+                                     outcome.cavity_viewpoint_count, outcome.boundary_count, outcome.seconds),
                    rho,
                    data.time};
 }

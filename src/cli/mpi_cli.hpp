@@ -1,6 +1,6 @@
 // brink under mpirun: the MPI session of the process, one distributed frame, and frame farms. Built
-// from mpi_session.cpp, mpi_detect.cpp and mpi_reconstruct.cpp with BRINK_WITH_MPI, from mpi_off.cpp without (one rank,
-// and mpirun -np P > 1 refused).
+// from mpi_session.cpp, mpi_detect.cpp and mpi_reconstruct.cpp with BRINK_WITH_MPI, from mpi_off.cpp without
+// (one rank, and mpirun -np P > 1 refused).
 #pragma once
 
 #include <cstddef>
@@ -62,10 +62,11 @@ void detect_distributed(const DistributedFrame& frame, const CommonArgs& common,
 // brink::reconstruct on that frame with the flags the ranks found (its "detect" stage) and the band
 // surface shared by the ranks (mpi/distributed_reconstruct.hpp). Collective; throws on every rank
 // together.
-using SharedRun = std::function<Reconstruction(std::span<const double> coordinates, int dim,
-                                               ReconstructOptions options)>;
-void reconstruct_distributed(const DistributedFrame& frame, const CommonArgs& common, Method method,
-                             const std::function<void(io::ParticleData& data, double rho, const SharedRun& run)>& on_root);
+using SharedRun =
+    std::function<Reconstruction(std::span<const double> coordinates, int dim, ReconstructOptions options)>;
+void reconstruct_distributed(
+    const DistributedFrame& frame, const CommonArgs& common, Method method,
+    const std::function<void(io::ParticleData& data, double rho, const SharedRun& run)>& on_root);
 
 // One farmed frame's outcome on the rank that ran it.
 struct FarmedFrame {

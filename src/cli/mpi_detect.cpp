@@ -23,8 +23,8 @@
 #include "mpi/distributed.hpp"
 #include "mpi/distributed_read.hpp"
 #include "mpi/frame_farm.hpp"
-#include "mpi/piece_commit.hpp"
 #include "mpi/particle_records.hpp"
+#include "mpi/piece_commit.hpp"
 
 namespace brink::cli {
 namespace {

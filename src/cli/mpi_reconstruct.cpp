@@ -32,7 +32,8 @@ void reconstruct_distributed(
   } catch (const InputError& e) {
     throw InputError(frame.input + ": " + e.what());
   }
-  mpi::InOrder all = mpi::gather_in_order(comm, outcome.owned, outcome.particle_count, dim, share.layout.bytes);
+  mpi::InOrder all =
+      mpi::gather_in_order(comm, outcome.owned, outcome.particle_count, dim, share.layout.bytes);
   outcome.owned = {};
   mpi::run_sharing_surfaces(comm, [&](const mpi::ReconstructCall& call) {
     io::ParticleData data = mpi::unpack_records(share.layout, std::move(all.coordinates), all.records);

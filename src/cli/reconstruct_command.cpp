@@ -189,8 +189,9 @@ std::string curves_summary(const ReconstructArgs& args, const Reconstruction& r)
 // One frame read: the library's chain (`run`: brink::reconstruct, or the same shared by MPI ranks), then
 // the mesh or curve file and its summary.
 FrameTally reconstruct_particles(const ReconstructArgs& args, const std::string& input,
-                                 const io::ParticleData& data, double rho, const fs::path& output, Method method,
-                                 const SharedRun& run, const std::function<void(const std::string&)>& show) {
+                                 const io::ParticleData& data, double rho, const fs::path& output,
+                                 Method method, const SharedRun& run,
+                                 const std::function<void(const std::string&)>& show) {
   const auto start = std::chrono::steady_clock::now();
   ReconstructOptions options =
       reconstruct_options(args.flags, rho, args.common.threads, args.common.options(method, rho));
@@ -295,15 +296,17 @@ void run_reconstruct(const ReconstructArgs& args) {
   // (cli/mpi_cli.hpp).
   if (mpi_ranks() > 1 && args.output_dir.empty() && frames.size() == 1) {
     const std::string& input = frames[0].path;
-    return reconstruct_distributed(
-        {input, outputs[0], std::nullopt, {}, args.quiet, true}, args.common, method,
-        [&](io::ParticleData& data, double rho, const SharedRun& run) {
-          reconstruct_particles(args, input, data, rho, outputs[0], method, run, [&](const std::string& line) {
-            if (!args.quiet || args.json) fmt::print(to_stdout ? stderr : stdout, "{}\n", line);
-            std::fflush(stdout);
-          });
-          if (to_stdout) to_stdout.send();
-        });
+    return reconstruct_distributed({input, outputs[0], std::nullopt, {}, args.quiet, true}, args.common,
+                                   method, [&](io::ParticleData& data, double rho, const SharedRun& run) {
+                                     reconstruct_particles(args, input, data, rho, outputs[0], method, run,
+                                                           [&](const std::string& line) {
+                                                             if (!args.quiet || args.json)
+                                                               fmt::print(to_stdout ? stderr : stdout, "{}\n",
+                                                                          line);
+                                                             std::fflush(stdout);
+                                                           });
+                                     if (to_stdout) to_stdout.send();
+                                   });
   }
   if (mpi_ranks() > 1) {
     std::vector<std::string> labels;

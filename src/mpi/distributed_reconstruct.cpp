@@ -6,13 +6,15 @@
 
 namespace brink::mpi {
 
-void run_sharing_surfaces(MPI_Comm comm, const std::function<void(const ReconstructCall&)>& on_root, int root) {
+void run_sharing_surfaces(MPI_Comm comm, const std::function<void(const ReconstructCall&)>& on_root,
+                          int root) {
   agree(comm, [&] {
     if (rank_of(comm) != root) return serve_contours(comm, root);
     const SharedContour shared(comm, root);  // its end lets the other ranks go
     const surface::ImplicitContour contour = shared.contour();
-    on_root([&](std::span<const double> coordinates, int dim, const ReconstructOptions& options,
-                BoundaryFinder* finder) { return reconstruct_with(coordinates, dim, options, finder, contour); });
+    on_root(
+        [&](std::span<const double> coordinates, int dim, const ReconstructOptions& options,
+            BoundaryFinder* finder) { return reconstruct_with(coordinates, dim, options, finder, contour); });
   });
 }
 

@@ -16,8 +16,8 @@
 namespace brink::mpi {
 
 // brink::reconstruct's signature, as run_sharing_surfaces hands it to the root.
-using ReconstructCall = std::function<Reconstruction(std::span<const double> coordinates, int dim,
-                                                     const ReconstructOptions& options, BoundaryFinder* finder)>;
+using ReconstructCall = std::function<Reconstruction(
+    std::span<const double> coordinates, int dim, const ReconstructOptions& options, BoundaryFinder* finder)>;
 
 // Collective: runs on_root(call) on the root, where call is brink::reconstruct with the band surface
 // shared by the ranks (any number of calls), while the other ranks serve them. What on_root throws,

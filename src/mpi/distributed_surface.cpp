@@ -126,13 +126,15 @@ Package package(const Inputs& in, const std::vector<CellCoord<3>>& all, const su
   p.bounds = bounds;
   p.own = last - first;
   if (first == last) return p;
-  p.blocks.assign(all.begin() + static_cast<std::ptrdiff_t>(first), all.begin() + static_cast<std::ptrdiff_t>(last));
+  p.blocks.assign(all.begin() + static_cast<std::ptrdiff_t>(first),
+                  all.begin() + static_cast<std::ptrdiff_t>(last));
   // A block's upper neighbours follow it in the sorted order: those outside the run lie after it.
   std::vector<CellCoord<3>> above;
   for (std::size_t b = first; b < last; ++b)
     for (int n = 1; n < 8; ++n) {
       const CellCoord<3> c = {all[b][0] + (n & 1), all[b][1] + ((n >> 1) & 1), all[b][2] + ((n >> 2) & 1)};
-      const auto at = std::lower_bound(all.begin() + static_cast<std::ptrdiff_t>(last), all.end(), c, cell_before<3>);
+      const auto at =
+          std::lower_bound(all.begin() + static_cast<std::ptrdiff_t>(last), all.end(), c, cell_before<3>);
       if (at != all.end() && *at == c) above.push_back(c);
     }
   std::sort(above.begin(), above.end(), cell_before<3>);
@@ -226,7 +228,8 @@ SurfaceMesh contour_shared(MPI_Comm comm, int root, const Inputs& in, std::size_
   surface::BlockBounds bounds;
   bounds.lo = bounds.hi = blocks.front();
   for (const CellCoord<3>& b : blocks)
-    for (int k = 0; k < 3; ++k) bounds.lo[k] = std::min(bounds.lo[k], b[k]), bounds.hi[k] = std::max(bounds.hi[k], b[k]);
+    for (int k = 0; k < 3; ++k)
+      bounds.lo[k] = std::min(bounds.lo[k], b[k]), bounds.hi[k] = std::max(bounds.hi[k], b[k]);
   int go = 1;
   MPI_Bcast(&go, 1, MPI_INT, root, comm);
   const int ranks = size_of(comm);
@@ -237,7 +240,8 @@ SurfaceMesh contour_shared(MPI_Comm comm, int root, const Inputs& in, std::size_
   for (int r = 0; r < ranks; ++r) {
     if (r == root) continue;
     std::vector<std::byte> bytes;
-    if (status == 0) status = guarded([&] { bytes = pack(package(in, blocks, bounds, first(r), first(r + 1))); }, failed);
+    if (status == 0)
+      status = guarded([&] { bytes = pack(package(in, blocks, bounds, first(r), first(r + 1))); }, failed);
     send_message(comm, status == 0 ? bytes : std::vector<std::byte>{}, r, kPackageTag);
   }
   std::vector<surface::ContourPiece> pieces(static_cast<std::size_t>(ranks));
@@ -286,8 +290,8 @@ surface::ImplicitContour SharedContour::contour() const {
   return [comm = comm_, root = root_](const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,
                                       const std::vector<Vec<3>>& sheets,
                                       const std::vector<std::vector<Vec<3>>>& droplets,
-                                      const SparseGrid<3>& particles, const surface::ImplicitSettings& settings,
-                                      std::size_t* evaluated) {
+                                      const SparseGrid<3>& particles,
+                                      const surface::ImplicitSettings& settings, std::size_t* evaluated) {
     return contour_shared(comm, root, {points, normals, sheets, droplets, particles, settings}, evaluated);
   };
 }
@@ -301,10 +305,13 @@ void serve_contours(MPI_Comm comm, int root) {
     surface::ContourPiece piece;
     std::uint64_t evaluated = 0;
     std::string message;
-    const int status = bytes.empty() ? 3 : guarded([&] {
-      Package p = unpack(bytes);
-      piece = run(p, evaluated);
-    }, message);
+    const int status = bytes.empty() ? 3
+                                     : guarded(
+                                           [&] {
+                                             Package p = unpack(bytes);
+                                             piece = run(p, evaluated);
+                                           },
+                                           message);
     send_message(comm, reply(status, message, piece, evaluated), root, kPieceTag);
   }
 }

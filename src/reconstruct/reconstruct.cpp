@@ -120,8 +120,9 @@ Reconstruction reconstruct(std::span<const double> coordinates, int dim, const R
   return reconstruct_with(coordinates, dim, options, finder, {});
 }
 
-Reconstruction reconstruct_with(std::span<const double> coordinates, int dim, const ReconstructOptions& options,
-                                BoundaryFinder* finder, const surface::ImplicitContour& contour) {
+Reconstruction reconstruct_with(std::span<const double> coordinates, int dim,
+                                const ReconstructOptions& options, BoundaryFinder* finder,
+                                const surface::ImplicitContour& contour) {
   const auto start = std::chrono::steady_clock::now();
   if (dim != 2 && dim != 3) throw InputError(fmt::format("reconstruct: dim must be 2 or 3 (got {})", dim));
   if (!(options.rho > 0.0 && std::isfinite(options.rho)))

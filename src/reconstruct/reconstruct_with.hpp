@@ -10,7 +10,8 @@
 
 namespace brink {
 
-Reconstruction reconstruct_with(std::span<const double> coordinates, int dim, const ReconstructOptions& options,
-                                BoundaryFinder* finder, const surface::ImplicitContour& contour);
+Reconstruction reconstruct_with(std::span<const double> coordinates, int dim,
+                                const ReconstructOptions& options, BoundaryFinder* finder,
+                                const surface::ImplicitContour& contour);
 
 }  // namespace brink

@@ -137,8 +137,8 @@ BlockField band_field(const std::vector<Vec<3>>& points, const std::vector<Vec<3
   if (s.method == SurfaceMethod::imls)
     return fill_field(implicit::ImlsField<3>(points, normals, s.h, s.offset, s.band, s.threads), sheets,
                       droplets, particles, s, std::move(blocks), evaluated);
-  return fill_field(implicit::ApssField<3>(points, normals, s.h, s.offset, s.band, s.threads), sheets, droplets,
-                    particles, s, std::move(blocks), evaluated);
+  return fill_field(implicit::ApssField<3>(points, normals, s.h, s.offset, s.band, s.threads), sheets,
+                    droplets, particles, s, std::move(blocks), evaluated);
 }
 
 SurfaceMesh implicit_surface(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,

@@ -10,8 +10,8 @@
 
 #include "brink/surface.hpp"
 #include "spatial/grid.hpp"
-#include "surface/block_field.hpp"
 #include "spatial/vec.hpp"
+#include "surface/block_field.hpp"
 
 namespace brink::surface {
 

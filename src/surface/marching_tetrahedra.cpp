@@ -226,8 +226,8 @@ void number_corners(std::vector<std::vector<std::uint64_t>>& lists, int bits, in
 }
 
 // The crossing point of each key's edge, 3 values each.
-std::vector<double> place(const BlockField& field, const VertexKeys& keys, const std::vector<std::uint64_t>& unique,
-                          double level, int threads) {
+std::vector<double> place(const BlockField& field, const VertexKeys& keys,
+                          const std::vector<std::uint64_t>& unique, double level, int threads) {
   std::vector<double> points(3 * unique.size());
   const auto vertices = static_cast<std::int64_t>(unique.size());
 #pragma omp parallel for num_threads(threads) schedule(static)
@@ -251,7 +251,8 @@ BlockBounds block_bounds(const BlockField& f) {
   if (f.block_count() == 0) return b;
   b.lo = b.hi = f.block(0);
   for (std::size_t i = 0; i < f.block_count(); ++i)
-    for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], f.block(i)[k]), b.hi[k] = std::max(b.hi[k], f.block(i)[k]);
+    for (int k = 0; k < 3; ++k)
+      b.lo[k] = std::min(b.lo[k], f.block(i)[k]), b.hi[k] = std::max(b.hi[k], f.block(i)[k]);
   return b;
 }
 

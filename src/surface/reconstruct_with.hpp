@@ -12,8 +12,8 @@
 namespace brink::surface {
 
 SurfaceMesh reconstruct_surface_with(std::span<const double> coordinates, int dim,
-                                     std::span<const std::uint8_t> is_boundary, std::span<const double> normals,
-                                     const SurfaceOptions& options, SurfaceStats* stats,
-                                     const ImplicitContour& contour);
+                                     std::span<const std::uint8_t> is_boundary,
+                                     std::span<const double> normals, const SurfaceOptions& options,
+                                     SurfaceStats* stats, const ImplicitContour& contour);
 
 }  // namespace brink::surface

@@ -38,7 +38,8 @@ void expect_serial_mesh(const std::string& args, const std::string& name) {
   ASSERT_EQ(shared.code, 0) << shared.err;
   const std::string expected = test::slurp(dir / ("serial_" + name));
   ASSERT_GT(expected.size(), 1000u);
-  EXPECT_TRUE(test::slurp(dir / ("shared_" + name)) == expected) << "the shared mesh differs from the serial one";
+  EXPECT_TRUE(test::slurp(dir / ("shared_" + name)) == expected)
+      << "the shared mesh differs from the serial one";
   // One summary line, rank 0's, with the serial one's counts.
   // "71110 triangles, closed manifold, 1 component, volume 194.004; min angle ...", timings left out.
   const auto counts = [](const std::string& line) {
