@@ -11,6 +11,7 @@ Ranks beyond the cores run oversubscribed (their times then say so, not how it s
 import argparse
 import filecmp
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -24,6 +25,15 @@ def run(command, env):
     if done.returncode != 0:
         sys.exit("failed (%d): %s\n%s" % (done.returncode, " ".join(command), done.stderr))
     return seconds, done.stdout.strip()
+
+
+STAGES = re.compile(r"detect [0-9.]+ s, normals [0-9.]+ s, \w+ [0-9.]+ s, cleanup [0-9.]+ s")
+
+
+def stages(summary):
+    """The summary line's stage times (rank 0's, wall clock)."""
+    found = STAGES.search(summary)
+    return found.group(0) if found else ""
 
 
 def main():
@@ -45,16 +55,16 @@ def main():
         serial = os.path.join(out, "serial.ply")
         seconds, summary = run([brink] + common + ["-o", serial], env)
         print("%s (%d cores here)" % (args.frame, cores))
-        print("serial: %.2f s  %s" % (seconds, summary.split("; ")[-3] if summary else ""))
-        print("%4s %9s %7s  %s" % ("np", "wall s", "speedup", "mesh"))
+        print("serial: %.2f s  %s; %s" % (seconds, summary.split("; ")[-3] if summary else "", stages(summary)))
+        print("%4s %9s %7s  %s" % ("np", "wall s", "speedup", "mesh; stages"))
         for np_ in args.np:
             mesh = os.path.join(out, "np%d.ply" % np_)
-            t, _ = run([args.mpiexec, "-n", str(np_), brink] + common + ["-o", mesh], env)
+            t, line = run([args.mpiexec, "-n", str(np_), brink] + common + ["-o", mesh], env)
             same = filecmp.cmp(serial, mesh, shallow=False)
             note = " (oversubscribed)" if np_ * args.threads > cores else ""
-            print("%4d %9.2f %7.2f  %s%s" % (np_, t, seconds / t,
-                                             "equals the serial mesh byte for byte" if same else "DIFFERS",
-                                             note))
+            print("%4d %9.2f %7.2f  %s%s; %s" % (np_, t, seconds / t,
+                                                 "equals the serial mesh byte for byte" if same else "DIFFERS",
+                                                 note, stages(line)))
             if not same:
                 return 1
     return 0

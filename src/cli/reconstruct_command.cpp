@@ -261,6 +261,28 @@ FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& inp
       show);
 }
 
+// Under mpirun, one frame shared by the ranks, its surface too (cli/mpi_cli.hpp); rank 0 reports it as
+// the serial batch of one frame does (--json: the frame, then the total).
+void reconstruct_shared_frame(const ReconstructArgs& args, const std::string& input, const fs::path& output,
+                              Method method, StandardOutput& to_stdout) {
+  const auto show = [&](const std::string& line) {
+    if (!args.quiet || args.json) fmt::print(to_stdout ? stderr : stdout, "{}\n", line);
+    std::fflush(stdout);
+  };
+  reconstruct_distributed({input, output, std::nullopt, {}, args.quiet, true}, args.common, method,
+                          [&](io::ParticleData& data, double rho, const SharedRun& run) {
+                            Batch batch(1, false);
+                            batch.set_json(args.json);
+                            batch.run(input, [&] {
+                              const FrameTally tally =
+                                  reconstruct_particles(args, input, data, rho, output, method, run, show);
+                              if (to_stdout) to_stdout.send();
+                              return tally;
+                            });
+                            batch.finish();
+                          });
+}
+
 void run_reconstruct(const ReconstructArgs& args) {
   const std::vector<InputFrame> frames = expand_inputs(args.inputs, frame_range(args.frames));
   // With --output-dir and .vtp outputs: a .pvd of the frames (ParaView's time series).
@@ -294,20 +316,8 @@ void run_reconstruct(const ReconstructArgs& args) {
     throw InputError("--keep-going is not available under mpirun with several ranks (docs/scaling.md)");
   // Under mpirun one frame is shared by the ranks, its surface too; several are handed out to them
   // (cli/mpi_cli.hpp).
-  if (mpi_ranks() > 1 && args.output_dir.empty() && frames.size() == 1) {
-    const std::string& input = frames[0].path;
-    return reconstruct_distributed({input, outputs[0], std::nullopt, {}, args.quiet, true}, args.common,
-                                   method, [&](io::ParticleData& data, double rho, const SharedRun& run) {
-                                     reconstruct_particles(args, input, data, rho, outputs[0], method, run,
-                                                           [&](const std::string& line) {
-                                                             if (!args.quiet || args.json)
-                                                               fmt::print(to_stdout ? stderr : stdout, "{}\n",
-                                                                          line);
-                                                             std::fflush(stdout);
-                                                           });
-                                     if (to_stdout) to_stdout.send();
-                                   });
-  }
+  if (mpi_ranks() > 1 && args.output_dir.empty() && frames.size() == 1)
+    return reconstruct_shared_frame(args, frames[0].path, outputs[0], method, to_stdout);
   if (mpi_ranks() > 1) {
     std::vector<std::string> labels;
     for (const auto& frame : frames) labels.push_back(frame.path);

@@ -1,10 +1,12 @@
 #include "mpi/distributed_surface.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <exception>
 #include <new>
 #include <string>
+#include <thread>
 #include <type_traits>
 #include <vector>
 
@@ -204,6 +206,31 @@ std::vector<std::byte> receive_message(MPI_Comm comm, int from, int tag) {
   return bytes;
 }
 
+// The root's word to the other ranks: 1, a contour request follows; 0, no more. Non-blocking on every
+// rank (the two kinds of collective do not match), and the other ranks wait for it asleep between
+// tests: they wait through rank 0's serial stages, and Open MPI's blocking wait would spin a core
+// that rank 0's threads could use.
+void announce(MPI_Comm comm, int root, int& go) {
+  MPI_Request request;
+  MPI_Ibcast(&go, 1, MPI_INT, root, comm, &request);
+  int done = 0;
+  MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+  while (!done) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+  }
+}
+
+// Returns once a message from `from` with `tag` is waiting, asleep between probes (as announce()).
+void await_message(MPI_Comm comm, int from, int tag) {
+  int ready = 0;
+  MPI_Iprobe(from, tag, comm, &ready, MPI_STATUS_IGNORE);
+  while (!ready) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    MPI_Iprobe(from, tag, comm, &ready, MPI_STATUS_IGNORE);
+  }
+}
+
 // Runs `work`, turning what it throws into a reply status and message.
 template <class Work>
 int guarded(Work&& work, std::string& message) {
@@ -231,7 +258,7 @@ SurfaceMesh contour_shared(MPI_Comm comm, int root, const Inputs& in, std::size_
     for (int k = 0; k < 3; ++k)
       bounds.lo[k] = std::min(bounds.lo[k], b[k]), bounds.hi[k] = std::max(bounds.hi[k], b[k]);
   int go = 1;
-  MPI_Bcast(&go, 1, MPI_INT, root, comm);
+  announce(comm, root, go);
   const int ranks = size_of(comm);
   const std::size_t n = blocks.size();
   const auto first = [&](int r) { return n * static_cast<std::size_t>(r) / static_cast<std::size_t>(ranks); };
@@ -258,6 +285,7 @@ SurfaceMesh contour_shared(MPI_Comm comm, int root, const Inputs& in, std::size_
   std::vector<CellCoord<3>>().swap(blocks);
   for (int r = 0; r < ranks; ++r) {  // every answer is taken, failed or not, so no rank is left waiting
     if (r == root) continue;
+    await_message(comm, r, kPieceTag);
     const std::vector<std::byte> bytes = receive_message(comm, r, kPieceTag);
     Reader answer(bytes);
     const int their = answer.value<int>();
@@ -283,7 +311,7 @@ SharedContour::SharedContour(MPI_Comm comm, int root) : comm_(comm), root_(root)
 
 SharedContour::~SharedContour() {
   int go = 0;
-  MPI_Bcast(&go, 1, MPI_INT, root_, comm_);
+  announce(comm_, root_, go);
 }
 
 surface::ImplicitContour SharedContour::contour() const {
@@ -299,7 +327,7 @@ surface::ImplicitContour SharedContour::contour() const {
 void serve_contours(MPI_Comm comm, int root) {
   while (true) {
     int go = 0;
-    MPI_Bcast(&go, 1, MPI_INT, root, comm);
+    announce(comm, root, go);
     if (!go) return;
     const std::vector<std::byte> bytes = receive_message(comm, root, kPackageTag);
     surface::ContourPiece piece;

@@ -18,7 +18,7 @@ set(cases_4 "MpiDetect.EqualsTheSerialRunBitForBit:MpiDetect.FarmsFramesToTheRan
 set(reconstruct_1 "MpiReconstruct.TheBundledBunnyGivesTheSerialMesh:MpiReconstruct.CavityDropletsLoneParticlesAndTwinsGiveTheSerialMesh")
 set(reconstruct_2 "MpiReconstruct.*")
 set(reconstruct_3 "MpiReconstruct.TheBundledBunnyGivesTheSerialMesh:MpiReconstruct.CavityDropletsLoneParticlesAndTwinsGiveTheSerialMesh:MpiReconstruct.TheOptionsReachTheSharedRun")
-set(reconstruct_4 "MpiReconstruct.TheBundledBunnyGivesTheSerialMesh:MpiReconstruct.CavityDropletsLoneParticlesAndTwinsGiveTheSerialMesh:MpiReconstruct.ABadOptionEndsEveryRankWithOneMessageAndNoFile")
+set(reconstruct_4 "MpiReconstruct.TheBundledBunnyGivesTheSerialMesh:MpiReconstruct.CavityDropletsLoneParticlesAndTwinsGiveTheSerialMesh:MpiReconstruct.ABadOptionEndsEveryRankWithOneMessageAndNoFile:MpiReconstruct.JsonGivesTheFrameAndTheTotalOnce")
 foreach(np 1 2 3 4)
   add_test(NAME mpi_reconstruct_np${np} COMMAND mpi_cli_tests --gtest_filter=${reconstruct_${np}})
   set_tests_properties(mpi_reconstruct_np${np} PROPERTIES LABELS mpi PROCESSORS 2 ENVIRONMENT

@@ -77,6 +77,21 @@ TEST(MpiReconstruct, TheColourFieldRunsOnRankZeroAsSerially) {
   expect_serial_mesh(kBunny + kBunnyRho + " --threads 1 --surface colorfield", "bunny_cf.ply");
 }
 
+// --json: the frame's object and the total, once (rank 0's), with the serial counts.
+TEST(MpiReconstruct, JsonGivesTheFrameAndTheTotalOnce) {
+  const test::Scratch dir;
+  const test::Run r = mpirun(dir, "reconstruct " + kBunny + kBunnyRho + " --threads 1 --json -o out.ply");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::size_t frame = r.out.find("{\"kind\": \"frame\"");
+  const std::size_t total =
+      r.out.find("{\"kind\": \"total\", \"frames\": 1, \"failed\": 0, \"particles\": 14354");
+  ASSERT_NE(frame, std::string::npos) << r.out;
+  ASSERT_NE(total, std::string::npos) << r.out;
+  EXPECT_LT(frame, total);
+  EXPECT_EQ(r.out.find("{\"kind\"", frame + 1), total) << r.out;
+  EXPECT_EQ(r.out.find("{\"kind\"", total + 1), std::string::npos) << r.out;
+}
+
 TEST(MpiReconstruct, ABadOptionEndsEveryRankWithOneMessageAndNoFile) {
   const test::Scratch dir;
   const test::Run r = mpirun(dir, "reconstruct " + kBunny + kBunnyRho + " --threads 1 --band 0.1 -o out.ply");
