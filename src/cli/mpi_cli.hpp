@@ -60,13 +60,17 @@ void detect_distributed(const DistributedFrame& frame, const CommonArgs& common,
 // One frame of reconstruct shared by every rank: read as detect_distributed reads it, detected by the
 // ranks, gathered on rank 0 in input order, where on_root(data, rho, run) makes the surface: run is
 // brink::reconstruct on that frame with the flags the ranks found (its "detect" stage) and the band
-// surface shared by the ranks (mpi/distributed_reconstruct.hpp). Collective; throws on every rank
-// together.
+// surface shared by the ranks (mpi/distributed_reconstruct.hpp). Without share_detection (a method
+// without a share version, the colour field) rank 0 reads the frame and run detects as serially.
+// Collective; throws on every rank together.
 using SharedRun =
     std::function<Reconstruction(std::span<const double> coordinates, int dim, ReconstructOptions options)>;
+// `sharing()` says how the band surface was shared, once run has returned ("" when it was not).
+using SharingNote = std::function<std::string()>;
 void reconstruct_distributed(
-    const DistributedFrame& frame, const CommonArgs& common, Method method,
-    const std::function<void(io::ParticleData& data, double rho, const SharedRun& run)>& on_root);
+    const DistributedFrame& frame, const CommonArgs& common, Method method, bool share_detection,
+    const std::function<void(io::ParticleData& data, double rho, const SharedRun& run,
+                             const SharingNote& sharing)>& on_root);
 
 // One farmed frame's outcome on the rank that ran it.
 struct FarmedFrame {

@@ -59,8 +59,9 @@ void detect_distributed(const DistributedFrame&, const CommonArgs&, Method) {
   throw InternalError("brink was built without MPI (BRINK_WITH_MPI=OFF)");
 }
 
-void reconstruct_distributed(const DistributedFrame&, const CommonArgs&, Method,
-                             const std::function<void(io::ParticleData&, double, const SharedRun&)>&) {
+void reconstruct_distributed(
+    const DistributedFrame&, const CommonArgs&, Method, bool,
+    const std::function<void(io::ParticleData&, double, const SharedRun&, const SharingNote&)>&) {
   throw InternalError("brink was built without MPI (BRINK_WITH_MPI=OFF)");
 }
 

@@ -21,6 +21,7 @@
 #include "brink/io.hpp"
 #include "brink/mesh_io.hpp"
 #include "brink/reconstruct.hpp"
+#include "brink/share.hpp"
 #include "brink/surface.hpp"
 #include "cli/batch.hpp"
 #include "cli/commands.hpp"
@@ -265,22 +266,31 @@ FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& inp
 // the serial batch of one frame does (--json: the frame, then the total).
 void reconstruct_shared_frame(const ReconstructArgs& args, const std::string& input, const fs::path& output,
                               Method method, StandardOutput& to_stdout) {
-  const auto show = [&](const std::string& line) {
-    if (!args.quiet || args.json) fmt::print(to_stdout ? stderr : stdout, "{}\n", line);
-    std::fflush(stdout);
-  };
-  reconstruct_distributed({input, output, std::nullopt, {}, args.quiet, true}, args.common, method,
-                          [&](io::ParticleData& data, double rho, const SharedRun& run) {
-                            Batch batch(1, false);
-                            batch.set_json(args.json);
-                            batch.run(input, [&] {
-                              const FrameTally tally =
-                                  reconstruct_particles(args, input, data, rho, output, method, run, show);
-                              if (to_stdout) to_stdout.send();
-                              return tally;
-                            });
-                            batch.finish();
-                          });
+  // Detection is shared where the method has a share version and the surface needs it.
+  bool share_detection = args.word("surface", "") != "colorfield";
+  try {
+    ghost_layer(args.common.options(method));
+  } catch (const InputError&) {
+    share_detection = false;
+  }
+  reconstruct_distributed(
+      {input, output, std::nullopt, {}, args.quiet, true}, args.common, method, share_detection,
+      [&](io::ParticleData& data, double rho, const SharedRun& run, const SharingNote& sharing) {
+        const auto show = [&](const std::string& line) {  // the summary says how the band was shared
+          const std::string note = args.json ? "" : sharing();
+          if (!args.quiet || args.json)
+            fmt::print(to_stdout ? stderr : stdout, "{}{}\n", line, note.empty() ? "" : "; " + note);
+          std::fflush(stdout);
+        };
+        Batch batch(1, false);
+        batch.set_json(args.json);
+        batch.run(input, [&] {
+          const FrameTally tally = reconstruct_particles(args, input, data, rho, output, method, run, show);
+          if (to_stdout) to_stdout.send();
+          return tally;
+        });
+        batch.finish();
+      });
 }
 
 void run_reconstruct(const ReconstructArgs& args) {

@@ -6,7 +6,8 @@
 
 namespace brink::mpi {
 
-void run_sharing_surfaces(MPI_Comm comm, const std::function<void(const ReconstructCall&)>& on_root,
+void run_sharing_surfaces(MPI_Comm comm,
+                          const std::function<void(const ReconstructCall&, const BandShare&)>& on_root,
                           int root) {
   agree(comm, [&] {
     if (rank_of(comm) != root) return serve_contours(comm, root);
@@ -14,7 +15,8 @@ void run_sharing_surfaces(MPI_Comm comm, const std::function<void(const Reconstr
     const surface::ImplicitContour contour = shared.contour();
     on_root(
         [&](std::span<const double> coordinates, int dim, const ReconstructOptions& options,
-            BoundaryFinder* finder) { return reconstruct_with(coordinates, dim, options, finder, contour); });
+            BoundaryFinder* finder) { return reconstruct_with(coordinates, dim, options, finder, contour); },
+        shared.last());
   });
 }
 

@@ -12,6 +12,7 @@
 #include <span>
 
 #include "brink/reconstruct.hpp"
+#include "mpi/distributed_surface.hpp"
 
 namespace brink::mpi {
 
@@ -19,10 +20,12 @@ namespace brink::mpi {
 using ReconstructCall = std::function<Reconstruction(
     std::span<const double> coordinates, int dim, const ReconstructOptions& options, BoundaryFinder* finder)>;
 
-// Collective: runs on_root(call) on the root, where call is brink::reconstruct with the band surface
-// shared by the ranks (any number of calls), while the other ranks serve them. What on_root throws,
+// Collective: runs on_root(call, share) on the root, where call is brink::reconstruct with the band
+// surface shared by the ranks (any number of calls; `share`: how the last one was shared), while the
+// other ranks serve them. What on_root throws,
 // or a rank's share, is thrown on every rank together (collective.hpp's agree).
-void run_sharing_surfaces(MPI_Comm comm, const std::function<void(const ReconstructCall&)>& on_root,
+void run_sharing_surfaces(MPI_Comm comm,
+                          const std::function<void(const ReconstructCall&, const BandShare&)>& on_root,
                           int root = 0);
 
 }  // namespace brink::mpi

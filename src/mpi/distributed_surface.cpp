@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <ctime>
 #include <exception>
 #include <new>
 #include <string>
@@ -26,19 +27,22 @@ class Writer {
   template <class T>
   void value(const T& v) {
     static_assert(std::is_trivially_copyable_v<T>);
-    const auto* p = reinterpret_cast<const std::byte*>(&v);
-    bytes_.insert(bytes_.end(), p, p + sizeof v);
+    put(&v, sizeof v);
   }
   template <class T>
   void list(const std::vector<T>& v) {
     static_assert(std::is_trivially_copyable_v<T>);
     value(static_cast<std::uint64_t>(v.size()));
-    const auto* p = reinterpret_cast<const std::byte*>(v.data());
-    bytes_.insert(bytes_.end(), p, p + v.size() * sizeof(T));
+    put(v.data(), v.size() * sizeof(T));
   }
   std::vector<std::byte>& bytes() { return bytes_; }
 
  private:
+  void put(const void* data, std::size_t n) {
+    const std::size_t at = bytes_.size();
+    bytes_.resize(at + n);
+    if (n > 0) std::memcpy(bytes_.data() + at, data, n);
+  }
   std::vector<std::byte> bytes_;
 };
 
@@ -164,6 +168,12 @@ Package package(const Inputs& in, const std::vector<CellCoord<3>>& all, const su
   return p;
 }
 
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 // A rank's piece: its blocks filled and its run contoured.
 surface::ContourPiece run(Package& p, std::uint64_t& evaluated) {
   if (p.own == 0) return {};
@@ -178,7 +188,7 @@ surface::ContourPiece run(Package& p, std::uint64_t& evaluated) {
 
 // A reply: 0 and the piece, or 1 (bad input), 2 (internal) and the message, or 3 (no package came).
 std::vector<std::byte> reply(int status, const std::string& message, const surface::ContourPiece& piece,
-                             std::uint64_t evaluated) {
+                             std::uint64_t evaluated, double cpu) {
   Writer w;
   w.value(status);
   if (status != 0) {
@@ -186,6 +196,7 @@ std::vector<std::byte> reply(int status, const std::string& message, const surfa
     return std::move(w.bytes());
   }
   w.value(evaluated);
+  w.value(cpu);
   w.list(piece.corners);
   w.list(piece.keys);
   w.list(piece.points);
@@ -249,7 +260,8 @@ int guarded(Work&& work, std::string& message) {
   }
 }
 
-SurfaceMesh contour_shared(MPI_Comm comm, int root, const Inputs& in, std::size_t* evaluated) {
+SurfaceMesh contour_shared(MPI_Comm comm, int root, const Inputs& in, std::size_t* evaluated,
+                           BandShare& share) {
   std::vector<CellCoord<3>> blocks = surface::band_blocks(in.points, in.sheets, in.droplets, in.settings);
   if (blocks.empty()) return {};  // as contour() of no blocks: no rank is asked
   surface::BlockBounds bounds;
@@ -272,13 +284,18 @@ SurfaceMesh contour_shared(MPI_Comm comm, int root, const Inputs& in, std::size_
     send_message(comm, status == 0 ? bytes : std::vector<std::byte>{}, r, kPackageTag);
   }
   std::vector<surface::ContourPiece> pieces(static_cast<std::size_t>(ranks));
+  share.blocks.assign(static_cast<std::size_t>(ranks), 0);
+  share.cpu_seconds.assign(static_cast<std::size_t>(ranks), 0.0);
+  for (int r = 0; r < ranks; ++r) share.blocks[r] = first(r + 1) - first(r);
   std::uint64_t total = 0;
   if (status == 0)
     status = guarded(
         [&] {
           Package own = package(in, blocks, bounds, first(root), first(root + 1));
           std::uint64_t count = 0;
+          const double cpu = cpu_seconds();
           pieces[root] = run(own, count);
+          share.cpu_seconds[root] = cpu_seconds() - cpu;
           total += count;
         },
         failed);
@@ -295,6 +312,7 @@ SurfaceMesh contour_shared(MPI_Comm comm, int root, const Inputs& in, std::size_
       continue;
     }
     total += answer.value<std::uint64_t>();
+    share.cpu_seconds[r] = answer.value<double>();
     pieces[r].corners = answer.list<std::uint64_t>();
     pieces[r].keys = answer.list<std::uint64_t>();
     pieces[r].points = answer.list<double>();
@@ -315,13 +333,14 @@ SharedContour::~SharedContour() {
 }
 
 surface::ImplicitContour SharedContour::contour() const {
-  return [comm = comm_, root = root_](const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,
-                                      const std::vector<Vec<3>>& sheets,
-                                      const std::vector<std::vector<Vec<3>>>& droplets,
-                                      const SparseGrid<3>& particles,
-                                      const surface::ImplicitSettings& settings, std::size_t* evaluated) {
-    return contour_shared(comm, root, {points, normals, sheets, droplets, particles, settings}, evaluated);
-  };
+  return
+      [comm = comm_, root = root_, last = last_](
+          const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,
+          const std::vector<Vec<3>>& sheets, const std::vector<std::vector<Vec<3>>>& droplets,
+          const SparseGrid<3>& particles, const surface::ImplicitSettings& settings, std::size_t* evaluated) {
+        return contour_shared(comm, root, {points, normals, sheets, droplets, particles, settings}, evaluated,
+                              *last);
+      };
 }
 
 void serve_contours(MPI_Comm comm, int root) {
@@ -333,6 +352,7 @@ void serve_contours(MPI_Comm comm, int root) {
     surface::ContourPiece piece;
     std::uint64_t evaluated = 0;
     std::string message;
+    const double cpu = cpu_seconds();
     const int status = bytes.empty() ? 3
                                      : guarded(
                                            [&] {
@@ -340,7 +360,7 @@ void serve_contours(MPI_Comm comm, int root) {
                                              piece = run(p, evaluated);
                                            },
                                            message);
-    send_message(comm, reply(status, message, piece, evaluated), root, kPieceTag);
+    send_message(comm, reply(status, message, piece, evaluated, cpu_seconds() - cpu), root, kPieceTag);
   }
 }
 

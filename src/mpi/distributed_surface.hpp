@@ -9,9 +9,20 @@
 
 #include <mpi.h>
 
+#include <cstdint>
+#include <memory>
+#include <vector>
+
 #include "surface/implicit_surface.hpp"
 
 namespace brink::mpi {
+
+// How the last shared contour went, by rank: the blocks of its run and the CPU seconds of filling and
+// contouring them (its process's CPU clock, every thread).
+struct BandShare {
+  std::vector<std::uint64_t> blocks;
+  std::vector<double> cpu_seconds;
+};
 
 // On the root: what reconstruct_surface calls instead of implicit_surface while it lives; its end
 // (the destructor, on success or while an exception unwinds) lets serve_contours() return on the
@@ -23,10 +34,12 @@ class SharedContour {
   SharedContour(const SharedContour&) = delete;
   SharedContour& operator=(const SharedContour&) = delete;
   surface::ImplicitContour contour() const;
+  const BandShare& last() const { return *last_; }
 
  private:
   MPI_Comm comm_;
   int root_;
+  std::shared_ptr<BandShare> last_ = std::make_shared<BandShare>();
 };
 
 // On every rank but the root: contours the root's requests until its SharedContour ends.

@@ -17,7 +17,7 @@ set(cases_4 "MpiDetect.EqualsTheSerialRunBitForBit:MpiDetect.FarmsFramesToTheRan
 # reconstruct on one frame: the mesh byte for byte the serial one, at every P (the bunny's at each).
 set(reconstruct_1 "MpiReconstruct.TheBundledBunnyGivesTheSerialMesh:MpiReconstruct.CavityDropletsLoneParticlesAndTwinsGiveTheSerialMesh")
 set(reconstruct_2 "MpiReconstruct.*")
-set(reconstruct_3 "MpiReconstruct.TheBundledBunnyGivesTheSerialMesh:MpiReconstruct.CavityDropletsLoneParticlesAndTwinsGiveTheSerialMesh:MpiReconstruct.TheOptionsReachTheSharedRun")
+set(reconstruct_3 "MpiReconstruct.TheBundledBunnyGivesTheSerialMesh:MpiReconstruct.CavityDropletsLoneParticlesAndTwinsGiveTheSerialMesh:MpiReconstruct.TheOptionsReachTheSharedRun:MpiReconstruct.AMethodWithoutAShareVersionDetectsOnRankZero")
 set(reconstruct_4 "MpiReconstruct.TheBundledBunnyGivesTheSerialMesh:MpiReconstruct.CavityDropletsLoneParticlesAndTwinsGiveTheSerialMesh:MpiReconstruct.ABadOptionEndsEveryRankWithOneMessageAndNoFile:MpiReconstruct.JsonGivesTheFrameAndTheTotalOnce")
 foreach(np 1 2 3 4)
   add_test(NAME mpi_reconstruct_np${np} COMMAND mpi_cli_tests --gtest_filter=${reconstruct_${np}})

@@ -77,6 +77,11 @@ TEST(MpiReconstruct, TheColourFieldRunsOnRankZeroAsSerially) {
   expect_serial_mesh(kBunny + kBunnyRho + " --threads 1 --surface colorfield", "bunny_cf.ply");
 }
 
+// A detector without a share version runs on rank 0, as serially; the band surface is still shared.
+TEST(MpiReconstruct, AMethodWithoutAShareVersionDetectsOnRankZero) {
+  expect_serial_mesh(kBunny + kBunnyRho + " --threads 1 --method muller", "bunny_muller.ply");
+}
+
 // --json: the frame's object and the total, once (rank 0's), with the serial counts.
 TEST(MpiReconstruct, JsonGivesTheFrameAndTheTotalOnce) {
   const test::Scratch dir;
