@@ -21,6 +21,7 @@
 #include "brink/io.hpp"
 #include "brink/mesh_io.hpp"
 #include "brink/reconstruct.hpp"
+#include "brink/share.hpp"
 #include "brink/surface.hpp"
 #include "cli/batch.hpp"
 #include "cli/commands.hpp"
@@ -187,15 +188,13 @@ std::string curves_summary(const ReconstructArgs& args, const Reconstruction& r)
       set.curves.size() == 1 ? "" : "s", holes, holes == 1 ? "" : "s", set.area(), set.offset);
 }
 
-// One frame: the library's chain (brink::reconstruct), then the mesh or curve file and its summary.
-FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& input, const fs::path& output,
-                             Method method, BoundaryFinder& finder,
-                             const std::function<void(const std::string&)>& show,
-                             std::optional<double>& time) {
-  const io::ParticleData data = read_input(input, args.common);
-  time = data.time;
+// One frame read: the library's chain (`run`: brink::reconstruct, or the same shared by MPI ranks), then
+// the mesh or curve file and its summary.
+FrameTally reconstruct_particles(const ReconstructArgs& args, const std::string& input,
+                                 const io::ParticleData& data, double rho, const fs::path& output,
+                                 Method method, const SharedRun& run,
+                                 const std::function<void(const std::string&)>& show) {
   const auto start = std::chrono::steady_clock::now();
-  const double rho = args.common.rho_for(data, input);
   ReconstructOptions options =
       reconstruct_options(args.flags, rho, args.common.threads, args.common.options(method, rho));
   const io::NamedAttributes attributes =
@@ -211,7 +210,7 @@ FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& inp
                                  written.extension().string()));
   const Reconstruction r = naming_file(input, [&] {
     try {
-      return reconstruct(data.coordinates, data.dim, options, &finder);
+      return run(data.coordinates, data.dim, options);
     } catch (const InputError& e) {
       throw InputError(in_flag_terms(e.what()));
     }
@@ -248,6 +247,53 @@ FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& inp
   return {data.size(), r.boundary_count};
 }
 
+// One frame of a serial run (or of a farm's rank): read, then reconstruct_particles.
+FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& input, const fs::path& output,
+                             Method method, BoundaryFinder& finder,
+                             const std::function<void(const std::string&)>& show,
+                             std::optional<double>& time) {
+  const io::ParticleData data = read_input(input, args.common);
+  time = data.time;
+  const double rho = args.common.rho_for(data, input);
+  return reconstruct_particles(
+      args, input, data, rho, output, method,
+      [&](std::span<const double> coordinates, int dim, const ReconstructOptions& options) {
+        return reconstruct(coordinates, dim, options, &finder);
+      },
+      show);
+}
+
+// Under mpirun, one frame shared by the ranks, its surface too (cli/mpi_cli.hpp); rank 0 reports it as
+// the serial batch of one frame does (--json: the frame, then the total).
+void reconstruct_shared_frame(const ReconstructArgs& args, const std::string& input, const fs::path& output,
+                              Method method, StandardOutput& to_stdout) {
+  // Detection is shared where the method has a share version and the surface needs it.
+  bool share_detection = args.word("surface", "") != "colorfield";
+  try {
+    ghost_layer(args.common.options(method));
+  } catch (const InputError&) {
+    share_detection = false;
+  }
+  reconstruct_distributed(
+      {input, output, std::nullopt, {}, args.quiet, true}, args.common, method, share_detection,
+      [&](io::ParticleData& data, double rho, const SharedRun& run, const SharingNote& sharing) {
+        const auto show = [&](const std::string& line) {  // the summary says how the band was shared
+          const std::string note = args.json ? "" : sharing();
+          if (!args.quiet || args.json)
+            fmt::print(to_stdout ? stderr : stdout, "{}{}\n", line, note.empty() ? "" : "; " + note);
+          std::fflush(stdout);
+        };
+        Batch batch(1, false);
+        batch.set_json(args.json);
+        batch.run(input, [&] {
+          const FrameTally tally = reconstruct_particles(args, input, data, rho, output, method, run, show);
+          if (to_stdout) to_stdout.send();
+          return tally;
+        });
+        batch.finish();
+      });
+}
+
 void run_reconstruct(const ReconstructArgs& args) {
   const std::vector<InputFrame> frames = expand_inputs(args.inputs, frame_range(args.frames));
   // With --output-dir and .vtp outputs: a .pvd of the frames (ParaView's time series).
@@ -277,10 +323,13 @@ void run_reconstruct(const ReconstructArgs& args) {
   if (!args.output_dir.empty()) create_output_dir(args.output_dir);
 
   BoundaryFinder finder;
-  // Under mpirun the frames are handed out to the ranks (cli/mpi_cli.hpp); a surface is not shared.
+  if (mpi_ranks() > 1 && args.keep_going)
+    throw InputError("--keep-going is not available under mpirun with several ranks (docs/scaling.md)");
+  // Under mpirun one frame is shared by the ranks, its surface too; several are handed out to them
+  // (cli/mpi_cli.hpp).
+  if (mpi_ranks() > 1 && args.output_dir.empty() && frames.size() == 1)
+    return reconstruct_shared_frame(args, frames[0].path, outputs[0], method, to_stdout);
   if (mpi_ranks() > 1) {
-    if (args.keep_going)
-      throw InputError("--keep-going is not available under mpirun with several ranks (docs/scaling.md)");
     std::vector<std::string> labels;
     for (const auto& frame : frames) labels.push_back(frame.path);
     Batch batch(frames.size(), false);
