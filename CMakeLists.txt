@@ -82,8 +82,9 @@ if(BRINK_LIBZIP_LIBRARY AND BRINK_LIBZIP_INCLUDE_DIR)
 endif()
 brink_optional_part(BRINK_WITH_NPZ "${brink_libzip_found}" libzip-dev libzip ".npz input")
 
+# One object library per folder of src/, each naming the folders it uses (cmake/folder_library.cmake).
+include(cmake/folder_library.cmake)
 add_subdirectory(src)
-include(cmake/library_subset.cmake)
 if(BRINK_WITH_MPI)
   add_subdirectory(src/mpi)
 endif()

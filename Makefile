@@ -66,9 +66,9 @@ minimal: deps
 # ASan + UBSan, stopping at the first report, in its own folder (SANITIZE_BUILD). -O1 -g1 (line tables,
 # enough for the reports' stacks) compiles in much less time than RelWithDebInfo's -O2 -g and is what
 # ASan's own documentation suggests. SANITIZE_TESTS picks a ctest -R subset, SANITIZE_TARGETS the
-# executables to build for it (all when empty), SANITIZE_LIBRARY the src/ folders the library is built
-# from (all when empty; cmake/library_subset.cmake). allocator_may_return_null: libhdf5 mallocs sizes
-# read from damaged files and handles null (as tests/io/data/fuzz_hdf5_cache_size.h5 did before brink
+# executables to build for it (all when empty; each test program links the folder libraries it needs
+# only, cmake/folder_library.cmake, so a subset compiles just those folders).
+# allocator_may_return_null: libhdf5 mallocs sizes read from damaged files and handles null (as tests/io/data/fuzz_hdf5_cache_size.h5 did before brink
 # checked local heaps); operator new, which
 # brink uses, still aborts on an oversized request. Leaks inside third-party libraries are suppressed by
 # cmake/sanitize/lsan.supp, each line with its reason.
@@ -85,15 +85,13 @@ SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-om
 SANITIZE_OPT ?= -O1 -g1
 SANITIZE_TESTS ?= .
 SANITIZE_TARGETS ?=
-SANITIZE_LIBRARY ?=
 SANITIZE_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:allocator_may_return_null=1 \
   LSAN_OPTIONS=suppressions=$(CURDIR)/cmake/sanitize/lsan.supp:print_suppressions=0 \
   UBSAN_OPTIONS=print_stacktrace=1
 sanitize: deps
 	@cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPython_EXECUTABLE=$(PYTHON) \
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$(SANITIZE_OPT) -DNDEBUG" -DBRINK_BUILD_BENCHMARKS=OFF \
-	  -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" \
-	  -DBRINK_LIBRARY_FOLDERS="$(SANITIZE_LIBRARY)" > /dev/null
+	  -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" > /dev/null
 	@cmake --build $(SANITIZE_BUILD) -j$(JOBS) $(if $(SANITIZE_TARGETS),--target $(SANITIZE_TARGETS),)
 	@$(SANITIZE_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j$(JOBS) -R '$(SANITIZE_TESTS)' \
 	  -E '^(datasets_pytest|python_pytest)$$' -LE '^(mpi|package)$$'

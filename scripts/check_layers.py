@@ -1,8 +1,10 @@
 #!/usr/bin/python3
 """The layering of src/, checked: a folder includes the internal headers of its own folder and of
-folders in lower layers only (so no cycle between folders), and every public header brink/X.hpp is
-implemented in src/X/ or names where in its first two lines ("Implemented in src/F/", "this header
-alone"). Prints each breach and exits 1.
+folders in lower layers only (so no cycle between folders); the folder libraries of CMake
+(brink_folder_library(NAME USES ...) in src/**/CMakeLists.txt, cmake/folder_library.cmake) use lower
+layers only, so the build enforces the same rule for includes and symbols; and every public header
+brink/X.hpp is implemented in src/X/ or names where in its first two lines ("Implemented in src/F/",
+"this header alone"). Prints each breach and exits 1.
 
     /usr/bin/python3 scripts/check_layers.py [SOURCE_DIR]
 """
@@ -17,7 +19,8 @@ LAYERS = [
     ["spatial"],                               # grids, neighbour cells
     ["hull", "implicit", "sph"],               # convex hulls; fields of oriented points; SPH kernels
     ["hpr", "exact", "methods", "curve", "io"],  # the detectors; 2D curves; readers and writers
-    ["registry", "sampling", "surface", "mpi"],  # every method by name; rho; 3D surfaces; MPI pieces
+    ["registry", "sampling", "surface"],       # every method by name; rho; 3D surfaces
+    ["mpi"],                                   # MPI pieces, on the share API (src/registry/share.cpp)
     ["reconstruct"],                           # the Sec. 5 chain
     ["cli"],                                   # the command line
 ]
@@ -60,6 +63,37 @@ def include_breaches(root):
     return breaches
 
 
+FOLDER_LIBRARY = re.compile(r"brink_folder_library\((\w+)([^)]*)\)")
+# Folder libraries named otherwise than their folder: features is src/features.cpp (layer ".").
+LIBRARY_FOLDER = {"features": "."}
+
+
+def cmake_breaches(root):
+    """Each brink_folder_library(NAME USES A B ...) of src/: every used library in a lower layer."""
+    breaches = []
+    src = os.path.join(root, "src")
+    for directory, _, files in os.walk(src):
+        if "CMakeLists.txt" not in files:
+            continue
+        path = os.path.join(directory, "CMakeLists.txt")
+        with open(path) as text:
+            for match in FOLDER_LIBRARY.finditer(text.read()):
+                name, arguments = match.group(1), match.group(2).split()
+                uses = arguments[arguments.index("USES") + 1:] if "USES" in arguments else []
+                uses = uses[:next((i for i, w in enumerate(uses) if w.isupper()), len(uses))]
+                folder = LIBRARY_FOLDER.get(name, name)
+                where = os.path.relpath(path, root)
+                if folder not in LAYER_OF:
+                    breaches.append(f"{where}: folder library {name} has no layer in {__file__}")
+                    continue
+                for used in uses:
+                    target = LIBRARY_FOLDER.get(used, used)
+                    if target not in LAYER_OF or LAYER_OF[target] >= LAYER_OF[folder]:
+                        breaches.append(f"{where}: {name} (layer {LAYER_OF[folder]}) uses {used} (layer "
+                                        f"{LAYER_OF.get(target, '?')}): only lower layers")
+    return breaches
+
+
 def header_breaches(root):
     breaches = []
     include = os.path.join(root, "include", "brink")
@@ -83,13 +117,13 @@ def header_breaches(root):
 
 def main():
     root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
-    breaches = include_breaches(root) + header_breaches(root)
+    breaches = include_breaches(root) + cmake_breaches(root) + header_breaches(root)
     for breach in breaches:
         print(breach)
     if breaches:
         sys.exit(1)
     print(f"src/: {sum(len(l) for l in LAYERS)} folders in {len(LAYERS)} layers, no include upward; "
-          "every public header's implementation named")
+          "no folder library using its own or a higher layer; every public header's implementation named")
 
 
 if __name__ == "__main__":

@@ -2,10 +2,16 @@ find_package(GTest REQUIRED)
 find_package(Qhull REQUIRED)
 include(GoogleTest)
 
-# brink_add_test(NAME source...): one GoogleTest executable, its cases registered with CTest.
+# brink_add_test(NAME [LINKS library... SOURCES] source...): one GoogleTest executable, its cases registered
+# with CTest. LINKS names the folder libraries of src/ it tests (brink_io ..., cmake/folder_library.cmake;
+# brink, the whole library, when empty), so building one test program compiles only those folders.
 function(brink_add_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE brink GTest::gtest_main CGAL::CGAL Qhull::qhull_r fmt::fmt)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "LINKS;SOURCES")
+  if(NOT arg_LINKS)
+    set(arg_LINKS brink)
+  endif()
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE ${arg_LINKS} GTest::gtest_main CGAL::CGAL Qhull::qhull_r fmt::fmt)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   gtest_discover_tests(${name} TEST_PREFIX "${name}." WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60

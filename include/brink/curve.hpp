@@ -103,7 +103,13 @@ struct CurveSet {
 
   // Area enclosed: the sum of signed areas (holes subtract).
   double area() const;
-  std::size_t point_count() const;
+  // Points of all curves together (inline: the writers in src/io/ count them without calling into
+  // src/curve/, a folder of the same layer).
+  std::size_t point_count() const {
+    std::size_t n = 0;
+    for (const Curve& c : curves) n += c.points.size();
+    return n;
+  }
 };
 
 // Reconstructs the curves. `coordinates` holds every particle, x0 y0 x1 y1 ... (2D only);

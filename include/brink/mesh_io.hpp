@@ -1,4 +1,5 @@
-// Writing surface meshes for ParaView, Blender and mesh tools (implemented in src/io/mesh_writers.cpp).
+// Writing surface meshes for ParaView, Blender and mesh tools (implemented in src/io/mesh_writers.cpp;
+// particle attributes onto a mesh in src/surface/mesh_attribute_input.cpp).
 #pragma once
 
 #include <filesystem>

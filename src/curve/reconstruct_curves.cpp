@@ -215,10 +215,4 @@ double CurveSet::area() const {
   return a;
 }
 
-std::size_t CurveSet::point_count() const {
-  std::size_t n = 0;
-  for (const Curve& c : curves) n += c.points.size();
-  return n;
-}
-
 }  // namespace brink

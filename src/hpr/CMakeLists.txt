@@ -1,2 +1,3 @@
 # The HPR detector (Algorithm 1): options, viewpoints, visibility, and the pipeline that joins them.
-target_sources(brink PRIVATE viewpoints.cpp visibility.cpp detector.cpp)
+brink_folder_library(hpr USES hull spatial validation)
+target_sources(brink_hpr_objects PRIVATE viewpoints.cpp visibility.cpp detector.cpp)

@@ -1,3 +1,4 @@
 # The paper's four comparison detectors (Müller, He, Orthmann, Marrone); their SPH pieces are in sph/
-target_sources(brink PRIVATE number_density.cpp
+brink_folder_library(methods USES sph validation)
+target_sources(brink_methods_objects PRIVATE number_density.cpp
                              muller.cpp he.cpp orthmann.cpp marrone.cpp)

@@ -1,7 +1,7 @@
 # brink over MPI (BRINK_WITH_MPI): collective error agreement, the bisection of a frame's cells, the ghost
-# exchange around the library's share API, and the frame counter of frame farms.
-add_library(brink_mpi STATIC collective.cpp decomposition.cpp distributed.cpp distributed_read.cpp
-            frame_counter.cpp particle_records.cpp two_dimensional.cpp)
-target_include_directories(brink_mpi PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_compile_options(brink_mpi PRIVATE -Wall -Wextra -Wpedantic)
-target_link_libraries(brink_mpi PUBLIC brink MPI::MPI_CXX PRIVATE fmt::fmt)
+# exchange around the library's share API, and the frame counter of frame farms. Above registry/ (the
+# share API) and io/ (the ranks' partial reads); brink_mpi is what the CLI and the MPI tests link.
+brink_folder_library(mpi USES registry io COMPILES_WITH fmt::fmt)
+target_sources(brink_mpi_objects PRIVATE collective.cpp decomposition.cpp distributed.cpp distributed_read.cpp
+               frame_counter.cpp particle_records.cpp two_dimensional.cpp)
+target_link_libraries(brink_mpi_objects PUBLIC MPI::MPI_CXX)

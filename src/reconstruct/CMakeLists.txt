@@ -1,2 +1,3 @@
 # brink/reconstruct.hpp: the Sec. 5 chain as one call, and its table of named options.
-target_sources(brink PRIVATE reconstruct.cpp parameters.cpp)
+brink_folder_library(reconstruct USES registry surface curve features)
+target_sources(brink_reconstruct_objects PRIVATE reconstruct.cpp parameters.cpp)

@@ -1,20 +1,22 @@
 # Surfaces from the boundary particles (the paper's Sec. 5): normals, the Screened Poisson mesh and
 # its cleanup, the colour-field baseline and the mesh check (the mesh writers are in io/).
-target_sources(brink PRIVATE normals.cpp)
-target_sources(brink PRIVATE reconstruct.cpp component_support.cpp edges.cpp mesh_repair.cpp
+brink_folder_library(surface USES implicit sph spatial validation io features)
+target_sources(brink_surface_objects PRIVATE normals.cpp)
+target_sources(brink_surface_objects PRIVATE reconstruct.cpp component_support.cpp edges.cpp mesh_repair.cpp
                              mesh_topology.cpp colorfield.cpp block_field.cpp implicit_surface.cpp
                              sheets.cpp sheet_field.cpp plane_normals.cpp droplets.cpp marching_tetrahedra.cpp sliver_removal.cpp
                              triangle_quality.cpp self_intersections.cpp)
 # Per-vertex data on the finished mesh: normals from the fields, particle attributes interpolated.
-target_sources(brink PRIVATE vertex_normals.cpp mesh_attributes.cpp mesh_smoothing.cpp)
+target_sources(brink_surface_objects PRIVATE vertex_normals.cpp mesh_attributes.cpp mesh_attribute_input.cpp
+                                             mesh_smoothing.cpp)
 
 # Screened Poisson by Open3D (BRINK_WITH_OPEN3D, found at the top), in a module of its own that brink
 # loads with dlopen on first use (poisson_module.h says why); without it poisson_off.cpp says so.
 if(NOT BRINK_WITH_OPEN3D)
-  target_sources(brink PRIVATE poisson_off.cpp)
+  target_sources(brink_surface_objects PRIVATE poisson_off.cpp)
   return()
 endif()
-target_sources(brink PRIVATE poisson_loader.cpp)
+target_sources(brink_surface_objects PRIVATE poisson_loader.cpp)
 add_library(brink_open3d MODULE poisson_open3d.cpp)
 target_include_directories(brink_open3d PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(brink_open3d PRIVATE -Wall -Wextra)
@@ -22,15 +24,12 @@ target_link_libraries(brink_open3d PRIVATE Open3D::Open3D OpenMP::OpenMP_CXX)
 set_target_properties(brink_open3d PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib
                                               CXX_VISIBILITY_PRESET hidden)
 install(TARGETS brink_open3d LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/brink)
-# Built with the library, so that Poisson finds it; not where the library is built without surface/
-# (BRINK_LIBRARY_FOLDERS, cmake/library_subset.cmake: CI's sanitizer stage), which has no Poisson.
-if(NOT BRINK_LIBRARY_FOLDERS OR BRINK_LIBRARY_FOLDERS MATCHES "(^|[ ;])surface($|[ ;])")
-  add_dependencies(brink brink_open3d)
-endif()
+# Built with this folder, so that Poisson finds it wherever surface/ is linked.
+add_dependencies(brink_surface_objects brink_open3d)
 # Where the loader looks: for its file alone (the build folder's path would make every other object
 # differ between two build folders).
 set(brink_poisson_dirs BRINK_POISSON_BUILD_DIR="${CMAKE_BINARY_DIR}/lib"
                        BRINK_POISSON_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/brink")
-set_source_files_properties(poisson_loader.cpp TARGET_DIRECTORY brink PROPERTIES
+set_source_files_properties(poisson_loader.cpp TARGET_DIRECTORY brink_surface_objects PROPERTIES
   COMPILE_DEFINITIONS "${brink_poisson_dirs}")
-target_link_libraries(brink PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(brink_surface_objects PRIVATE ${CMAKE_DL_LIBS})

@@ -1,2 +1,3 @@
 #One validator for every method's input and options, so every message has the same wording.
-target_sources(brink PRIVATE checks.cpp option_ranges.cpp interrupt.cpp)
+brink_folder_library(validation)
+target_sources(brink_validation_objects PRIVATE checks.cpp option_ranges.cpp interrupt.cpp)

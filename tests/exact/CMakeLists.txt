@@ -1,6 +1,6 @@
 # The exact rho-boundary: clippers, cross-checks against CGAL's Delaunay triangulation and against sphere
 # sampling, analytic lattices, edge cases, and the accuracy metrics.
-brink_add_test(exact_tests
+brink_add_test(exact_tests LINKS brink_exact brink_io SOURCES
   cell_polygon_test.cpp
   cell_polyhedron_test.cpp
   delaunay_reference.cpp

@@ -1,1 +1,1 @@
-brink_add_test(hull_tests hull_corners_test.cpp)
+brink_add_test(hull_tests LINKS brink_hull SOURCES hull_corners_test.cpp)

@@ -1,4 +1,4 @@
-brink_add_test(io_tests
+brink_add_test(io_tests LINKS brink_io SOURCES
   atomic_write_test.cpp
   attribute_values_test.cpp
   bgeo_test.cpp

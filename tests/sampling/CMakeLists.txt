@@ -1,1 +1,1 @@
-brink_add_test(sampling_tests sampling_test.cpp)
+brink_add_test(sampling_tests LINKS brink_sampling SOURCES sampling_test.cpp)
