@@ -64,15 +64,15 @@ if(NOT DEFINED BRINK_WITH_OPEN3D OR BRINK_WITH_OPEN3D)
 endif()
 brink_optional_part(BRINK_WITH_OPEN3D "${Open3D_FOUND}" libopen3d-dev Open3D
                     "--surface poisson (Screened Poisson)")
-# PySPH .h5 .hdf5 input (src/io/hdf5_*.cpp). FindHDF5 probes its C wrapper with a C compile. Found here,
+# PySPH .h5 .hdf5 input (src/io/formats/hdf5/). FindHDF5 probes its C wrapper with a C compile. Found here,
 # HDF5::HDF5 is seen by the tests that write HDF5 files themselves too.
 if(NOT DEFINED BRINK_WITH_HDF5 OR BRINK_WITH_HDF5)
   enable_language(C)
   find_package(HDF5 COMPONENTS C QUIET)
 endif()
 brink_optional_part(BRINK_WITH_HDF5 "${HDF5_FOUND}" libhdf5-dev HDF5 ".hdf5 input")
-# .npz input (src/io/npz_reader.cpp): zip archives by libzip. Debian's libzip CMake package fails to
-# load without the separate zip tools (its targets name /usr/bin/zipcmp), so it is found by path.
+# .npz input (src/io/formats/npz/npz_reader.cpp): zip archives by libzip. Debian's libzip CMake
+# package fails to load without the separate zip tools (its targets name /usr/bin/zipcmp), so it is found by path.
 if(NOT DEFINED BRINK_WITH_NPZ OR BRINK_WITH_NPZ)
   find_library(BRINK_LIBZIP_LIBRARY NAMES zip)
   find_path(BRINK_LIBZIP_INCLUDE_DIR zip.h)

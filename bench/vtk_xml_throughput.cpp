@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "brink/io.hpp"
-#include "io/file_bytes.hpp"
-#include "io/xml_events.hpp"
+#include "io/core/file_bytes.hpp"
+#include "io/core/xml_events.hpp"
 
 namespace {
 

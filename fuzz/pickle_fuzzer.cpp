@@ -4,8 +4,8 @@
 #include <string_view>
 
 #include "brink/error.hpp"
-#include "io/npy_format.hpp"
-#include "io/pickle_reader.hpp"
+#include "io/formats/npz/npy_format.hpp"
+#include "io/formats/npz/pickle_reader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);

@@ -20,7 +20,7 @@ extern "C" const char* __asan_default_options() {
 extern "C" const char* __lsan_default_suppressions() {
   return "leak:libhdf5_serial.so\n";
 }
-// brink reads HDF5 in a child process (src/io/child_process.hpp), whose coverage libFuzzer would not
+// brink reads HDF5 in a child process (src/io/core/child_process.hpp), whose coverage libFuzzer would not
 // see: read it here. libhdf5's own crashes then end the harness; `make fuzz` runs this one in libFuzzer's
 // fork mode, which records them and goes on (they are the child process's to contain: io_tests).
 extern "C" int LLVMFuzzerInitialize(int*, char***) {

@@ -16,7 +16,7 @@
 #include "brink/error.hpp"
 #include "brink/io.hpp"
 #include "fuzz_support.hpp"
-#include "io/attribute_store.hpp"
+#include "io/core/attribute_store.hpp"
 
 namespace {
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Format knowledge lives in one table (src/io/format_table.cpp, include/brink/formats.hpp): no other
-source file compares or lists a file extension as a string literal. Comments are not code and are
+"""Format knowledge lives in one table (src/io/core/format_table.cpp, include/brink/formats.hpp): no
+other source file compares or lists a file extension as a string literal. Comments are not code and are
 skipped; tests may name extensions freely. Exit 1 naming each file:line."""
 import pathlib
 import re
@@ -8,7 +8,7 @@ import sys
 
 EXTENSIONS = ("xyz|txt|dat|csv|ply|vtk|vtu|vtp|pvtu|pvd|h5|hdf5|bgeo|bgeo\\.gz|gz|npz|raw3f|obj|stl|svg|out")
 LITERAL = re.compile(r'"\.(%s)"' % EXTENSIONS, re.IGNORECASE)
-TABLE = {"src/io/format_table.cpp", "include/brink/formats.hpp"}
+TABLE = {"src/io/core/format_table.cpp", "include/brink/formats.hpp"}
 FOLDERS = ("src", "include", "python/src", "python/brink")
 
 

@@ -17,8 +17,9 @@ LAYERS = [
     ["."],                                     # src/*.hpp: what a left-out part says (not_built.hpp)
     ["validation"],                            # positions and option ranges, interrupts
     ["spatial"],                               # grids, neighbour cells
-    ["hull", "implicit", "sph"],               # convex hulls; fields of oriented points; SPH kernels
-    ["hpr", "exact", "methods", "curve", "io"],  # the detectors; 2D curves; readers and writers
+    ["hull", "implicit", "sph", "io/core"],    # convex hulls; fields of oriented points; SPH kernels;
+                                               # what the formats are made of (files, bytes, the table)
+    ["hpr", "exact", "methods", "curve", "io"],  # the detectors; 2D curves; the formats (io/formats/)
     ["registry", "sampling", "surface"],       # every method by name; rho; 3D surfaces
     ["mpi"],                                   # MPI pieces, on the share API (src/registry/share.cpp)
     ["reconstruct"],                           # the Sec. 5 chain
@@ -28,9 +29,21 @@ LAYER_OF = {folder: level for level, folders in enumerate(LAYERS) for folder in 
 INCLUDE = re.compile(r'\s*#\s*include\s+"([^"]+)"')
 
 
+# Subfolders that are layers of their own (and folder libraries: brink_io_core); the rest of a folder,
+# its other subfolders included (io/formats/), is the folder's layer.
+SUBFOLDER_LAYERS = ("io/core",)
+
+
+def layer_folder(relative):
+    """The layer's folder name of a path relative to src/ ("io/core/gzip.hpp" -> "io/core")."""
+    for sub in SUBFOLDER_LAYERS:
+        if relative == sub or relative.startswith(sub + "/"):
+            return sub
+    return relative.split("/")[0]
+
+
 def folder_of(source_root, path):
-    relative = os.path.relpath(os.path.dirname(path), source_root)
-    return relative.split(os.sep)[0]
+    return layer_folder(os.path.relpath(os.path.dirname(path), source_root).replace(os.sep, "/"))
 
 
 def include_breaches(root):
@@ -51,7 +64,7 @@ def include_breaches(root):
                     if not match or match.group(1).startswith("brink/"):
                         continue
                     included = match.group(1)
-                    target = included.split("/")[0] if "/" in included else "."
+                    target = layer_folder(included) if "/" in included else "."
                     if not os.path.exists(os.path.join(src, included)):
                         continue  # a header beside the file, by its own name
                     if target == folder:
@@ -64,8 +77,9 @@ def include_breaches(root):
 
 
 FOLDER_LIBRARY = re.compile(r"brink_folder_library\((\w+)([^)]*)\)")
-# Folder libraries named otherwise than their folder: features is src/features.cpp (layer ".").
-LIBRARY_FOLDER = {"features": "."}
+# Folder libraries named otherwise than their folder: features is src/features.cpp (layer "."), io_core
+# is src/io/core/.
+LIBRARY_FOLDER = {"features": ".", "io_core": "io/core"}
 
 
 def cmake_breaches(root):

@@ -48,7 +48,7 @@ add_subdirectory(reconstruct)
 # made from (the top CMakeLists.txt): every folder's objects in one archive. Linked privately, the
 # object libraries add their objects and their own dependencies (zlib, expat, libhdf5 ...), not their
 # include views.
-set(brink_library_folders features validation spatial hull implicit sph hpr exact methods curve io registry
+set(brink_library_folders features validation spatial hull implicit sph io_core hpr exact methods curve io registry
                           sampling surface reconstruct)
 add_library(brink STATIC)
 add_library(brink::brink ALIAS brink)

@@ -52,5 +52,5 @@ add_test(NAME install_list COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/script
 add_test(NAME doc_paths COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_doc_paths.py ${PROJECT_SOURCE_DIR})
 # The layers of src/ (no include upward) and where each public header is implemented.
 add_test(NAME include_layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
-# Format knowledge in one table: no source outside src/io/format_table.cpp names a file extension.
+# Format knowledge in one table: no source outside src/io/core/format_table.cpp names a file extension.
 add_test(NAME format_literals COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_format_literals.py ${PROJECT_SOURCE_DIR})

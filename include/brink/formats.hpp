@@ -1,4 +1,4 @@
-// Every file format brink knows, in one table (implemented in src/io/format_table.cpp): by extension,
+// Every file format brink knows, in one table (implemented in src/io/core/format_table.cpp): by extension,
 // what it is read as, what brink writes there (particles, a mesh, curves) and what the file can hold.
 // Every extension check, format list in a message or help text, and the docs' format table ask it.
 #pragma once

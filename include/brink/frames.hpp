@@ -1,5 +1,5 @@
 // The frames of a simulation run named by one pattern, as splashsurf names them (implemented in
-// src/io/frame_sequence.cpp): frame_{}.vtk stands for every file frame_<digits>.vtk in that folder,
+// src/io/core/frame_sequence.cpp): frame_{}.vtk stands for every file frame_<digits>.vtk in that folder,
 // padded or not (frame_7.vtk, frame_0100.vtk), in the order of their numbers; {:0N} for exactly the
 // N-digit zero-padded names (frame_{:04}.vtk: frame_0007.vtk).
 #pragma once

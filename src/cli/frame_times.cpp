@@ -11,7 +11,7 @@
 #include "brink/io.hpp"
 #include "cli/extensions.hpp"
 #include "cli/pvtu_output.hpp"
-#include "io/index_names.hpp"
+#include "io/core/index_names.hpp"
 
 namespace brink::cli {
 

@@ -19,7 +19,7 @@
 #include "cli/mpi_cli.hpp"
 #include "cli/shell_completion.hpp"
 #include "cli/suggestions.hpp"
-#include "io/atomic_file.hpp"
+#include "io/core/atomic_file.hpp"
 #include "validation/checks.hpp"
 
 namespace {

@@ -8,7 +8,7 @@
 
 #include "brink/error.hpp"
 #include "brink/formats.hpp"
-#include "io/attribute_store.hpp"
+#include "io/core/attribute_store.hpp"
 
 namespace brink::cli {
 

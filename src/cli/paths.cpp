@@ -12,8 +12,8 @@
 #include "brink/io.hpp"
 #include "cli/frame_outputs.hpp"
 #include "cli/mpi_cli.hpp"
-#include "io/atomic_file.hpp"
-#include "io/index_names.hpp"
+#include "io/core/atomic_file.hpp"
+#include "io/core/index_names.hpp"
 
 namespace brink::cli {
 

@@ -34,7 +34,7 @@
 #include "cli/progress.hpp"
 #include "cli/reconstruct_options.hpp"
 #include "cli/standard_streams.hpp"
-#include "io/atomic_file.hpp"
+#include "io/core/atomic_file.hpp"
 #include "not_built.hpp"
 
 namespace brink::cli {

@@ -5,12 +5,12 @@
 
 #include "brink/formats.hpp"
 #include "brink/io.hpp"
-#include "io/atomic_file.hpp"
-#include "io/compressed_input.hpp"
-#include "io/file_bytes.hpp"
+#include "io/core/atomic_file.hpp"
+#include "io/core/compressed_input.hpp"
+#include "io/core/file_bytes.hpp"
+#include "io/core/io_error.hpp"
+#include "io/core/write_plan.hpp"
 #include "io/formats.hpp"
-#include "io/io_error.hpp"
-#include "io/write_plan.hpp"
 
 namespace brink::io {
 

@@ -1,10 +1,15 @@
-// The per-format readers and writers behind read_particles() / write_particles().
+// The per-format readers and writers (src/io/formats/FORMAT/) behind read_particles() /
+// write_particles() (format_dispatch.cpp) and write_mesh() (mesh_writers.cpp).
 #pragma once
 
 #include <filesystem>
 #include <string_view>
 
 #include "brink/io.hpp"
+
+namespace brink {
+struct SurfaceMesh;
+}
 
 namespace brink::io {
 
@@ -37,5 +42,15 @@ void write_vtk(AtomicFile& out, const WritePlan& plan);
 void write_bgeo(AtomicFile& out, const WritePlan& plan, bool compressed);
 void write_vtu(AtomicFile& out, const WritePlan& plan, bool zlib);
 void write_vtp(AtomicFile& out, const WritePlan& plan, bool zlib);
+
+// Meshes whose arrays check_mesh_arrays() (core/mesh_arrays.hpp) has passed, each with the normals and
+// attributes its format holds.
+void write_mesh_ply(AtomicFile& out, const SurfaceMesh& mesh);  // binary little endian
+void write_mesh_vtk(AtomicFile& out, const SurfaceMesh& mesh);  // binary, an unstructured grid
+// VTK XML PolyData: Points Float64, Polys, PointData with "Normals" (set as the active normals) and
+// every attribute, raw appended, little endian.
+void write_mesh_vtp(AtomicFile& out, const SurfaceMesh& mesh);
+void write_mesh_obj(AtomicFile& out, const SurfaceMesh& mesh);  // positions and normals only
+void write_mesh_stl(AtomicFile& out, const SurfaceMesh& mesh);  // binary, positions only
 
 }  // namespace brink::io

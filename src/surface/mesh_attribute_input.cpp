@@ -3,7 +3,7 @@
 
 #include "brink/error.hpp"
 #include "brink/mesh_io.hpp"
-#include "io/attribute_store.hpp"
+#include "io/core/attribute_store.hpp"
 
 namespace brink::io {
 

@@ -1,6 +1,6 @@
 // run_in_child(): what the child sends arrives whole, its errors come back as they were thrown, and a
 // child that crashes is an InputError naming the file and the library.
-#include "io/child_process.hpp"
+#include "io/core/child_process.hpp"
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "brink/error.hpp"
-#include "io/particle_pipe.hpp"
+#include "io/core/particle_pipe.hpp"
 #include "io_test_support.hpp"
 
 namespace brink::io::test {

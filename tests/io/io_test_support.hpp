@@ -20,7 +20,7 @@
 
 #include "brink/error.hpp"
 #include "brink/io.hpp"
-#include "io/attribute_store.hpp"
+#include "io/core/attribute_store.hpp"
 
 namespace brink::io::test {
 

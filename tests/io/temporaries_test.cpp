@@ -7,8 +7,8 @@
 
 #include <climits>
 
-#include "io/atomic_file.hpp"
-#include "io/write_plan.hpp"
+#include "io/core/atomic_file.hpp"
+#include "io/core/write_plan.hpp"
 #include "io_test_support.hpp"
 
 namespace brink::io::test {

@@ -1,7 +1,7 @@
 // Text input whose header says where the coordinates are: named columns in any order, units in
 // brackets, ParaView's and DualSPHysics' CSVs, --columns, the preamble rule, and the refusals (a
 // header that names no coordinates; --dim 2 on a varying z).
-#include "io/text_columns.hpp"
+#include "io/core/text_columns.hpp"
 
 #include <cstdlib>
 #include <fstream>

@@ -8,7 +8,7 @@
 #include <random>
 #include <string>
 
-#include "io/base64.hpp"
+#include "io/core/base64.hpp"
 #include "io/io_test_support.hpp"
 #include "io/partial_read.hpp"
 

@@ -14,7 +14,7 @@
 #include <random>
 
 #include "brink/error.hpp"
-#include "io/attribute_store.hpp"
+#include "io/core/attribute_store.hpp"
 #include "share/share_slices.hpp"
 
 namespace brink {

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "brink/io.hpp"
-#include "io/attribute_store.hpp"
+#include "io/core/attribute_store.hpp"
 
 namespace brink::test {
 
