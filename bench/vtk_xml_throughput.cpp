@@ -60,9 +60,9 @@ brink::io::ParticleData particles() {
     return std::span<const std::byte>(reinterpret_cast<const std::byte*>(v.data()), v.size() * sizeof(v[0]));
   };
   const brink::io::AttributeValues attributes[] = {
-      {{"velocity", "float32", 3}, bytes(velocity)},
-      {{"rho", "float64", 1}, bytes(density)},
-      {{"id", "int64", 1}, bytes(id)},
+      {{"velocity", brink::io::AttributeType::float32, 3}, bytes(velocity)},
+      {{"rho", brink::io::AttributeType::float64, 1}, bytes(density)},
+      {{"id", brink::io::AttributeType::int64, 1}, bytes(id)},
   };
   brink::io::set_attributes(data, attributes);
   data.time = 1.25;

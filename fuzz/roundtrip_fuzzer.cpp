@@ -22,8 +22,8 @@ namespace {
 
 using brink::io::Attribute;
 using brink::io::AttributeStore;
+using brink::io::AttributeType;
 using brink::io::ParticleData;
-using brink::io::ScalarType;
 
 // Consumes the fuzz input front to back; past its end every read is 0.
 struct Bytes {
@@ -136,7 +136,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* input, std::size_t siz
   const int attribute_count = (shape >> 1) % 4;
   for (int a = 0; a < attribute_count; ++a) {
     Attribute attribute;
-    attribute.type = static_cast<ScalarType>(in.byte() % 10);
+    attribute.type = static_cast<AttributeType>(in.byte() % 10);
     static constexpr int component_choices[] = {1, 1, 2, 3, 9};
     attribute.components = component_choices[in.byte() % 5];
     attribute.role = attribute.components == 3 && (in.byte() & 1)

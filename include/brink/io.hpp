@@ -9,6 +9,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace brink::io {
@@ -82,10 +83,32 @@ ParticleData read_particles(const std::filesystem::path& path, const ReadOptions
 ParticleData read_particles_from(std::string_view bytes, const std::filesystem::path& name,
                                  const ReadOptions& options);
 
+// The type of an attribute's values, as the file stored them (readers keep it, writers reproduce it).
+enum class AttributeType : std::uint8_t {
+  int8,
+  uint8,
+  int16,
+  uint16,
+  int32,
+  uint32,
+  int64,
+  uint64,
+  float32,
+  float64
+};
+// "int8" "uint8" "int16" "uint16" "int32" "uint32" "int64" "uint64" "float32" "float64" (numpy's
+// dtype names); "?" for a value outside the enum.
+std::string_view attribute_type_name(AttributeType type);
+// Bytes per value (1, 2, 4 or 8; 0 for a value outside the enum).
+std::size_t attribute_type_size(AttributeType type);
+// The type of that name (attribute_type_name()'s, for bindings that hold types by name, as Python's
+// dtypes). Throws InputError naming `attribute` for any other name.
+AttributeType parse_attribute_type(std::string_view name, std::string_view attribute);
+
 // What a file carried besides positions, in file order.
 struct AttributeInfo {
   std::string name;
-  std::string type;  // "int8" "uint8" "int16" "uint16" "int32" "uint32" "int64" "uint64" "float32" "float64"
+  AttributeType type = AttributeType::float64;
   int components = 1;  // values per particle
 };
 std::vector<AttributeInfo> describe_attributes(const ParticleData& data);
@@ -101,8 +124,8 @@ std::vector<AttributeValues> attribute_values(const ParticleData& data);
 
 // Adds attributes to `data`, copying their bytes; one with the name of an attribute already there
 // replaces it. Writers then emit them like attributes read from a file. Throws InputError for an
-// empty name, a type not among those AttributeInfo lists, components < 1, or a byte count other
-// than data.size() * components * the type's size.
+// empty name, a type outside AttributeType, components < 1, or a byte count other than data.size() *
+// components * the type's size.
 void set_attributes(ParticleData& data, std::span<const AttributeValues> attributes);
 
 // A named 8-bit per-particle column to add on output (for example "boundary").

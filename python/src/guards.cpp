@@ -49,7 +49,7 @@ void register_guards(py::module_& m) {
           }
           held.push_back(array);
           values.push_back(
-              {{py::str(key).cast<std::string>(), "float64", 1},
+              {{py::str(key).cast<std::string>(), io::AttributeType::float64, 1},
                {reinterpret_cast<const std::byte*>(array.data()), static_cast<std::size_t>(array.nbytes())}});
         }
         io::set_attributes(data, values);

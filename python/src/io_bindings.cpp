@@ -40,7 +40,7 @@ py::tuple read(const std::filesystem::path& path, const std::optional<std::strin
   for (const io::AttributeValues& values : io::attribute_values(data)) {
     std::vector<py::ssize_t> shape{count};
     if (values.info.components > 1) shape.push_back(values.info.components);
-    py::array column(py::dtype(values.info.type), shape);
+    py::array column(py::dtype(std::string(io::attribute_type_name(values.info.type))), shape);
     std::memcpy(column.mutable_data(), values.bytes.data(), values.bytes.size());
     attributes[py::str(values.info.name)] = column;
   }
@@ -84,7 +84,8 @@ void write(const std::filesystem::path& path, py::handle points, const py::dict&
       throw py::value_error("attribute '" + name + "' must be an (N,) or (N, k) array with N = " +
                             std::to_string(count) + " (the number of points)");
     const int components = array.ndim() == 2 ? static_cast<int>(array.shape(1)) : 1;
-    const auto type = py::str(array.dtype().attr("name")).cast<std::string>();
+    const io::AttributeType type =
+        io::parse_attribute_type(py::str(array.dtype().attr("name")).cast<std::string>(), name);
     values.push_back(
         {{name, type, components},
          {static_cast<const std::byte*>(array.data()), static_cast<std::size_t>(array.nbytes())}});

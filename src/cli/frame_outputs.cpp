@@ -21,7 +21,7 @@ namespace {
 // `data` with the attribute input_index (uint64), as the MPI ranks' pieces have it.
 io::ParticleData with_input_index(const io::ParticleData& data, std::span<const std::uint64_t> index) {
   io::ParticleData out = data;
-  const io::AttributeValues values{{"input_index", "uint64", 1}, std::as_bytes(index)};
+  const io::AttributeValues values{{"input_index", io::AttributeType::uint64, 1}, std::as_bytes(index)};
   io::set_attributes(out, std::span<const io::AttributeValues>(&values, 1));
   return out;
 }

@@ -135,7 +135,7 @@ io::ParticleData unpack_records(const RecordLayout& layout, std::vector<double> 
   if (input_index) {
     io::Attribute& index = store->items.emplace_back();
     index.name = "input_index";
-    index.type = io::ScalarType::uint64;
+    index.type = io::AttributeType::uint64;
     const auto bytes = std::as_bytes(std::span<const std::uint64_t>(*input_index));
     index.bytes.assign(bytes.begin(), bytes.end());
   }

@@ -28,7 +28,7 @@ NamedAttributes particle_attributes(const ParticleData& data, std::span<const st
       for (int k = 0; k < found->components; ++k)
         v[i * static_cast<std::size_t>(found->components) + static_cast<std::size_t>(k)] =
             found->as_double(i, k);
-    out.attributes.push_back({name, found->components, found->type == ScalarType::float32, v});
+    out.attributes.push_back({name, found->components, found->type == AttributeType::float32, v});
   }
   return out;
 }

@@ -130,7 +130,7 @@ TEST(DetectCli, BgeoFramesGiveBgeoOutputsWithTheBoundaryAsAnIntAttribute) {
     const auto attributes = io::attribute_values(back);
     ASSERT_EQ(attributes.size(), 1u) << name;
     EXPECT_EQ(attributes[0].info.name, "boundary");
-    EXPECT_EQ(attributes[0].info.type, "int32");
+    EXPECT_EQ(attributes[0].info.type, brink::io::AttributeType::int32);
     std::vector<std::uint8_t> flags(back.size());
     for (std::size_t i = 0; i < flags.size(); ++i) {
       std::int32_t v;

@@ -25,15 +25,15 @@ TEST(AttributeValues, SetAttributesRoundTripsThroughPlyAndVtk) {
   const std::vector<std::int16_t> ids{-7, 300, 12};
   const std::vector<float> velocity{1.5f, -2, 3, 4, 5, 6, 7, 8, 9.25f};
   const std::vector<std::uint64_t> tags{1, 2, (std::uint64_t{1} << 40)};
-  const std::vector<AttributeValues> added{{{"id", "int16", 1}, bytes_of(ids)},
-                                           {{"velocity", "float32", 3}, bytes_of(velocity)},
-                                           {{"tag", "uint64", 1}, bytes_of(tags)}};
+  const std::vector<AttributeValues> added{{{"id", AttributeType::int16, 1}, bytes_of(ids)},
+                                           {{"velocity", AttributeType::float32, 3}, bytes_of(velocity)},
+                                           {{"tag", AttributeType::uint64, 1}, bytes_of(tags)}};
   set_attributes(data, added);
 
   const auto values = attribute_values(data);
   ASSERT_EQ(values.size(), 3u);
   EXPECT_EQ(values[1].info.name, "velocity");
-  EXPECT_EQ(values[1].info.type, "float32");
+  EXPECT_EQ(values[1].info.type, AttributeType::float32);
   EXPECT_EQ(values[1].info.components, 3);
   EXPECT_EQ(std::memcmp(values[1].bytes.data(), velocity.data(), values[1].bytes.size()), 0);
 
@@ -51,12 +51,12 @@ TEST(AttributeValues, SameNameReplacesAndCopiesLeaveTheOriginalAlone) {
   ParticleData data = three_particles();
   const std::vector<double> first{1, 2, 3};
   const std::vector<std::uint8_t> second{4, 5, 6};
-  set_attributes(data, std::vector<AttributeValues>{{{"a", "float64", 1}, bytes_of(first)}});
+  set_attributes(data, std::vector<AttributeValues>{{{"a", AttributeType::float64, 1}, bytes_of(first)}});
   const ParticleData copy = data;
-  set_attributes(data, std::vector<AttributeValues>{{{"a", "uint8", 1}, bytes_of(second)}});
+  set_attributes(data, std::vector<AttributeValues>{{{"a", AttributeType::uint8, 1}, bytes_of(second)}});
   ASSERT_EQ(attribute_values(data).size(), 1u);
-  EXPECT_EQ(find_attribute(data, "a")->type, ScalarType::uint8);
-  EXPECT_EQ(find_attribute(copy, "a")->type, ScalarType::float64);  // the store is shared, not changed
+  EXPECT_EQ(find_attribute(data, "a")->type, AttributeType::uint8);
+  EXPECT_EQ(find_attribute(copy, "a")->type, AttributeType::float64);  // the store is shared, not changed
 }
 
 TEST(AttributeValues, BadAttributesAreRefusedAndNothingChanges) {
@@ -64,21 +64,44 @@ TEST(AttributeValues, BadAttributesAreRefusedAndNothingChanges) {
   const std::vector<double> three{1, 2, 3};
   const std::vector<double> two{1, 2};
   const auto set = [&](AttributeValues values) {
-    set_attributes(data, std::vector<AttributeValues>{{{"ok", "float64", 1}, bytes_of(three)}, values});
+    set_attributes(
+        data, std::vector<AttributeValues>{{{"ok", AttributeType::float64, 1}, bytes_of(three)}, values});
   };
-  expect_input_error([&] { set({{"", "float64", 1}, bytes_of(three)}); }, {"empty name"});
-  expect_input_error([&] { set({{"b", "float16", 1}, bytes_of(three)}); }, {"'b'", "unknown type 'float16'"});
+  expect_input_error([&] { set({{"", AttributeType::float64, 1}, bytes_of(three)}); }, {"empty name"});
   expect_input_error(
       [&] {
-        set({{"b", "float64", 0}, bytes_of(three)});
+        set({{"b", static_cast<AttributeType>(10), 1}, bytes_of(three)});
+      },
+      {"'b'", "unknown type 10"});
+  expect_input_error(
+      [&] {
+        set({{"b", AttributeType::float64, 0}, bytes_of(three)});
       },
       {"'b'", "components must be >= 1"});
   expect_input_error(
       [&] {
-        set({{"b", "float64", 1}, bytes_of(two)});
+        set({{"b", AttributeType::float64, 1}, bytes_of(two)});
       },
       {"'b'", "16 bytes given", "need 24"});
   EXPECT_TRUE(attribute_values(data).empty());
+}
+
+// The names are numpy's dtype names and the sizes those of the C++ types, every one both ways; a name
+// outside them is refused with the attribute named (what Python's write says for a float16 array).
+TEST(AttributeValues, TypeNamesAndSizesRoundTrip) {
+  const std::pair<AttributeType, std::size_t> sizes[] = {
+      {AttributeType::int8, sizeof(std::int8_t)},   {AttributeType::uint8, sizeof(std::uint8_t)},
+      {AttributeType::int16, sizeof(std::int16_t)}, {AttributeType::uint16, sizeof(std::uint16_t)},
+      {AttributeType::int32, sizeof(std::int32_t)}, {AttributeType::uint32, sizeof(std::uint32_t)},
+      {AttributeType::int64, sizeof(std::int64_t)}, {AttributeType::uint64, sizeof(std::uint64_t)},
+      {AttributeType::float32, sizeof(float)},      {AttributeType::float64, sizeof(double)}};
+  for (const auto& [type, size] : sizes) {
+    EXPECT_EQ(attribute_type_size(type), size);
+    EXPECT_EQ(parse_attribute_type(attribute_type_name(type), "a"), type);
+  }
+  EXPECT_EQ(attribute_type_name(AttributeType::uint64), "uint64");
+  EXPECT_EQ(attribute_type_size(static_cast<AttributeType>(10)), 0u);
+  expect_input_error([] { parse_attribute_type("float16", "b"); }, {"'b'", "unknown type 'float16'"});
 }
 
 }  // namespace

@@ -61,12 +61,12 @@ TEST(BgeoReader, HandMadeFileFromThePublishedLayout) {
   EXPECT_EQ(data.coordinates, (std::vector<double>{0.5, -1.25, 0.0, 1.5, -1.25, 2.0}));
   const Attribute* v = find_attribute(data, "v");
   ASSERT_NE(v, nullptr);
-  EXPECT_EQ(v->type, ScalarType::float32);
+  EXPECT_EQ(v->type, AttributeType::float32);
   EXPECT_EQ(v->components, 3);
   EXPECT_EQ(v->role, AttributeRole::vectors);
   EXPECT_EQ(v->get<float>(3), 0.1f);
   EXPECT_EQ(v->get<float>(5), -7.0f);
-  EXPECT_EQ(find_attribute(data, "id")->type, ScalarType::int32);
+  EXPECT_EQ(find_attribute(data, "id")->type, AttributeType::int32);
   EXPECT_EQ(find_attribute(data, "id")->get<std::int32_t>(1), 101);
   EXPECT_EQ(find_attribute(data, "kind")->get<std::int32_t>(1), 1);  // the index of "wall"
   EXPECT_EQ(describe_attributes(data).size(), 3u);
@@ -99,7 +99,7 @@ ParticleData mixed_particles() {
   data.dim = 3;
   data.coordinates = {0.1, 0.2, 0.3, -4.0, 5.5, 1e-20, 3e38, -3e38, 7.0};
   auto store = std::make_shared<AttributeStore>();
-  auto add = [&](std::string name, ScalarType type, int components, AttributeRole role, auto values) {
+  auto add = [&](std::string name, AttributeType type, int components, AttributeRole role, auto values) {
     Attribute& a = store->items.emplace_back();
     a.name = std::move(name);
     a.type = type;
@@ -108,13 +108,13 @@ ParticleData mixed_particles() {
     a.bytes.resize(values.size() * sizeof(values[0]));
     std::memcpy(a.bytes.data(), values.data(), a.bytes.size());
   };
-  add("vel", ScalarType::float32, 3, AttributeRole::vectors,
+  add("vel", AttributeType::float32, 3, AttributeRole::vectors,
       std::vector<float>{1, 2, 3, 4, 5, 6, 7, 8, std::numeric_limits<float>::quiet_NaN()});
-  add("rho", ScalarType::float64, 1, AttributeRole::scalars, std::vector<double>{1000.125, 999.0, 0.1});
-  add("tag", ScalarType::int8, 1, AttributeRole::scalars, std::vector<std::int8_t>{-3, 0, 127});
-  add("gid", ScalarType::uint32, 1, AttributeRole::scalars, std::vector<std::uint32_t>{0, 7, 2147483647});
-  add("big", ScalarType::uint32, 1, AttributeRole::scalars, std::vector<std::uint32_t>{0, 1, 4294967295u});
-  add("i64", ScalarType::int64, 2, AttributeRole::field, std::vector<std::int64_t>{-1, 2, -3, 4, -5, 6});
+  add("rho", AttributeType::float64, 1, AttributeRole::scalars, std::vector<double>{1000.125, 999.0, 0.1});
+  add("tag", AttributeType::int8, 1, AttributeRole::scalars, std::vector<std::int8_t>{-3, 0, 127});
+  add("gid", AttributeType::uint32, 1, AttributeRole::scalars, std::vector<std::uint32_t>{0, 7, 2147483647});
+  add("big", AttributeType::uint32, 1, AttributeRole::scalars, std::vector<std::uint32_t>{0, 1, 4294967295u});
+  add("i64", AttributeType::int64, 2, AttributeRole::field, std::vector<std::int64_t>{-1, 2, -3, 4, -5, 6});
   data.attributes = std::move(store);
   return data;
 }
@@ -135,12 +135,12 @@ TEST(BgeoWriter, EveryAttributeComesBackAs32BitValues) {
     EXPECT_EQ(vel->role, AttributeRole::vectors);
     EXPECT_EQ(vel->bytes, find_attribute(data, "vel")->bytes);  // NaN included, bit for bit
     EXPECT_EQ(find_attribute(back, "rho")->get<float>(0), 1000.125f);
-    EXPECT_EQ(find_attribute(back, "rho")->type, ScalarType::float32);
-    EXPECT_EQ(find_attribute(back, "tag")->type, ScalarType::int32);
+    EXPECT_EQ(find_attribute(back, "rho")->type, AttributeType::float32);
+    EXPECT_EQ(find_attribute(back, "tag")->type, AttributeType::int32);
     EXPECT_EQ(find_attribute(back, "tag")->get<std::int32_t>(0), -3);
-    EXPECT_EQ(find_attribute(back, "gid")->type, ScalarType::int32);  // every value fits
+    EXPECT_EQ(find_attribute(back, "gid")->type, AttributeType::int32);  // every value fits
     EXPECT_EQ(find_attribute(back, "gid")->get<std::int32_t>(2), 2147483647);
-    EXPECT_EQ(find_attribute(back, "big")->type, ScalarType::float32);  // 2^32 - 1 does not
+    EXPECT_EQ(find_attribute(back, "big")->type, AttributeType::float32);  // 2^32 - 1 does not
     EXPECT_EQ(find_attribute(back, "big")->get<float>(2), 4294967296.0f);
     EXPECT_EQ(find_attribute(back, "i64")->components, 2);
     EXPECT_EQ(find_attribute(back, "i64")->get<std::int32_t>(4), -5);

@@ -82,11 +82,11 @@ TEST(ChildProcess, ParticlesCrossByteForByte) {
   auto store = std::make_shared<AttributeStore>();
   Attribute& rho = store->items.emplace_back();
   rho.name = "rho";
-  rho.type = ScalarType::float32;
+  rho.type = AttributeType::float32;
   rho.bytes.resize(3 * 4, std::byte{0x41});
   Attribute& id = store->items.emplace_back();
   id.name = "id";
-  id.type = ScalarType::uint16;
+  id.type = AttributeType::uint16;
   id.components = 2;
   id.role = AttributeRole::field;
   id.bytes.resize(3 * 2 * 2, std::byte{0x07});

@@ -35,7 +35,7 @@ TEST(CrossFormat, VtkToPlyToVtkKeepsMultiComponentArrays) {
   const ParticleData back = read_particles(dir / "out.vtk");
   EXPECT_EQ(back.coordinates, vtk.coordinates);
   EXPECT_EQ(find_attribute(back, "nrm")->bytes, find_attribute(vtk, "nrm")->bytes);
-  EXPECT_EQ(find_attribute(back, "id")->type, ScalarType::int32);
+  EXPECT_EQ(find_attribute(back, "id")->type, AttributeType::int32);
 }
 
 TEST(CrossFormat, TextColumnsBecomeNamedAttributes) {

@@ -92,10 +92,10 @@ TEST(Hdf5Reader, ReadsPositionsAndPerParticleArrays) {
   const auto info = describe_attributes(data);
   ASSERT_EQ(info.size(), 3u);  // alphabetical; the 2-D and short datasets are left out
   EXPECT_EQ(info[0].name, "gid");
-  EXPECT_EQ(info[0].type, "uint32");
+  EXPECT_EQ(info[0].type, brink::io::AttributeType::uint32);
   EXPECT_EQ(info[1].name, "rho");
   EXPECT_EQ(info[2].name, "tag");
-  EXPECT_EQ(info[2].type, "int32");
+  EXPECT_EQ(info[2].type, brink::io::AttributeType::int32);
   EXPECT_EQ(find_attribute(data, "gid")->get<std::uint32_t>(2), 4000000000u);
   EXPECT_EQ(find_attribute(data, "rho")->get<double>(2), 999.25);
   EXPECT_EQ(find_attribute(data, "tag")->get<std::int32_t>(1), -1);

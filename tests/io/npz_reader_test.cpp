@@ -29,7 +29,7 @@ TEST(NpzReader, PysphDumpsPlainAndCompressed) {
     ASSERT_NE(gradv, nullptr);
     EXPECT_EQ(gradv->components, 9);
     EXPECT_EQ(gradv->get<double>(53), 53.0);
-    EXPECT_EQ(find_attribute(fluid, "tag")->type, ScalarType::int32);
+    EXPECT_EQ(find_attribute(fluid, "tag")->type, AttributeType::int32);
     EXPECT_EQ(find_attribute(fluid, "z"), nullptr);  // a coordinate, not an attribute
     ASSERT_TRUE(fluid.time.has_value());
     EXPECT_EQ(*fluid.time, 0.125);
@@ -49,7 +49,7 @@ TEST(NpzReader, OneArrayPerPropertyAsNumpySavezWritesThem) {
   const ParticleData data = read_particles(fixture("numpy_savez.npz"));
   EXPECT_EQ(data.dim, 3);
   EXPECT_EQ(data.coordinates, (std::vector<double>{0, 0, -1, 1, 2, 0, 2, 4, 1, 3, 6, 2}));
-  EXPECT_EQ(find_attribute(data, "rho")->type, ScalarType::int16);
+  EXPECT_EQ(find_attribute(data, "rho")->type, AttributeType::int16);
   EXPECT_EQ(find_attribute(data, "rho")->get<std::int16_t>(3), 4);
   const Attribute* vel = find_attribute(data, "vel");
   ASSERT_NE(vel, nullptr);

@@ -18,12 +18,12 @@ void expect_fixture_values(const ParticleData& data) {
   const auto info = describe_attributes(data);
   ASSERT_EQ(info.size(), 5u);
   EXPECT_EQ(info[0].name, "flag");
-  EXPECT_EQ(info[0].type, "uint8");
-  EXPECT_EQ(info[1].type, "int16");
-  EXPECT_EQ(info[2].type, "uint32");
-  EXPECT_EQ(info[3].type, "float64");
+  EXPECT_EQ(info[0].type, brink::io::AttributeType::uint8);
+  EXPECT_EQ(info[1].type, brink::io::AttributeType::int16);
+  EXPECT_EQ(info[2].type, brink::io::AttributeType::uint32);
+  EXPECT_EQ(info[3].type, brink::io::AttributeType::float64);
   EXPECT_EQ(info[4].name, "c");
-  EXPECT_EQ(info[4].type, "int8");
+  EXPECT_EQ(info[4].type, brink::io::AttributeType::int8);
   for (std::size_t i = 0; i < 3; ++i) {
     const PlyVertex& v = ply_vertices[i];
     EXPECT_EQ(data.coordinates[3 * i + 0], static_cast<double>(v.x));
@@ -94,7 +94,7 @@ TEST(PlyReader, ReadsEveryScalarTypeName) {
   EXPECT_EQ(find_attribute(data, "p_float")->get<float>(0), 0.25f);
   EXPECT_EQ(find_attribute(data, "p_double")->get<double>(0), -0.5);
   EXPECT_EQ(find_attribute(data, "p_int32")->get<std::int32_t>(0), 2147483647);
-  EXPECT_EQ(find_attribute(data, "p_float32")->type, ScalarType::float32);
+  EXPECT_EQ(find_attribute(data, "p_float32")->type, AttributeType::float32);
   EXPECT_EQ(find_attribute(data, "p_float64")->get<double>(0), 2.5);
 }
 

@@ -32,7 +32,7 @@ TEST(TextReader, ExtraColumnsBecomeNumberedAttributes) {
   ASSERT_EQ(info.size(), 2u);
   EXPECT_EQ(info[0].name, "column_4");
   EXPECT_EQ(info[1].name, "column_5");
-  EXPECT_EQ(info[0].type, "float64");
+  EXPECT_EQ(info[0].type, brink::io::AttributeType::float64);
   EXPECT_EQ(find_attribute(data, "column_4")->as_double(1, 0), 9.0);
   EXPECT_EQ(find_attribute(data, "column_5")->as_double(0, 0), 5.0);
 }

@@ -25,7 +25,7 @@ TEST(VtkReader, AsciiPolydataKeepsEveryPointArray) {
   const int components[] = {1, 1, 3, 3, 1, 2, 1};
   for (std::size_t i = 0; i < info.size(); ++i) {
     EXPECT_EQ(info[i].name, names[i]);
-    EXPECT_EQ(info[i].type, types[i]);
+    EXPECT_EQ(attribute_type_name(info[i].type), types[i]);
     EXPECT_EQ(info[i].components, components[i]);
   }
   EXPECT_EQ(find_attribute(data, "rho")->get<double>(1), 1001.5);

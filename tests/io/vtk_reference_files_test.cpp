@@ -28,7 +28,7 @@ TEST(VtkReferenceFiles, EveryVersionAndEncodingReadsTheSame) {
   const int components[] = {1, 3, 3, 1, 2, 1, 1};
   for (std::size_t a = 0; a < info.size(); ++a) {
     EXPECT_EQ(info[a].name, names[a]);
-    EXPECT_EQ(info[a].type, types[a]);
+    EXPECT_EQ(attribute_type_name(info[a].type), types[a]);
     EXPECT_EQ(info[a].components, components[a]);
   }
   EXPECT_EQ(find_attribute(reference, "id")->get<std::int32_t>(4), 2147483647);

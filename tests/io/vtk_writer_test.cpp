@@ -82,7 +82,7 @@ TEST(VtkWriter, KeepMaskAndLabels) {
   EXPECT_EQ(find_attribute(back, "serial")->get<std::int64_t>(2), -9000000000000000000LL + 4);
   const Attribute* label = find_attribute(back, "boundary");
   ASSERT_NE(label, nullptr);
-  EXPECT_EQ(label->type, ScalarType::uint8);
+  EXPECT_EQ(label->type, AttributeType::uint8);
   EXPECT_EQ(label->bytes, (std::vector<std::byte>(3, std::byte{1})));
 }
 

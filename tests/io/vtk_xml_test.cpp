@@ -91,7 +91,7 @@ TEST(VtkXml, PiecesAreJoinedInFileOrderAndTheTimeIsRead) {
   EXPECT_EQ(*data.time, 2.5);
   const Attribute* id = find_attribute(data, "id");
   ASSERT_NE(id, nullptr);
-  EXPECT_EQ(id->type, ScalarType::int16);
+  EXPECT_EQ(id->type, AttributeType::int16);
   EXPECT_EQ(id->get<std::int16_t>(1), -8);
   EXPECT_EQ(id->get<std::int16_t>(2), 9);
   const Attribute* v = find_attribute(data, "v");

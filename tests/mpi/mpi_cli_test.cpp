@@ -55,9 +55,9 @@ io::ParticleData attributed(int dim, unsigned seed = 7) {
     for (int k = 0; k < 3; ++k) velocity[3 * i + k] = 0.001 * static_cast<double>(i) - k;
   }
   const std::vector<io::AttributeValues> values = {
-      {{"density", "float32", 1}, std::as_bytes(std::span<const float>(density))},
-      {{"id", "int32", 1}, std::as_bytes(std::span<const std::int32_t>(id))},
-      {{"velocity", "float64", 3}, std::as_bytes(std::span<const double>(velocity))}};
+      {{"density", brink::io::AttributeType::float32, 1}, std::as_bytes(std::span<const float>(density))},
+      {{"id", brink::io::AttributeType::int32, 1}, std::as_bytes(std::span<const std::int32_t>(id))},
+      {{"velocity", brink::io::AttributeType::float64, 3}, std::as_bytes(std::span<const double>(velocity))}};
   io::set_attributes(data, values);
   return data;
 }
@@ -372,7 +372,7 @@ TEST(MpiDetect, WritesOnePiecePerRankUnderAPvtuIndex) {
     return values.front();
   };
   const io::AttributeValues index = find("input_index"), boundary = find("boundary"), id = find("id");
-  ASSERT_EQ(index.info.type, "uint64");
+  ASSERT_EQ(index.info.type, brink::io::AttributeType::uint64);
   std::string labels(frame.size(), '?');
   std::vector<std::uint8_t> seen(frame.size(), 0);
   for (std::size_t i = 0; i < back.size(); ++i) {

@@ -79,7 +79,7 @@ io::ParticleData with_attribute(const std::string& name, const std::vector<doubl
   data.dim = 3;
   data.coordinates = lattice(20, 3, 0.5);
   const io::AttributeValues a{
-      {name, "float64", 1},
+      {name, brink::io::AttributeType::float64, 1},
       {reinterpret_cast<const std::byte*>(values.data()), values.size() * sizeof(double)}};
   io::set_attributes(data, std::span<const io::AttributeValues>(&a, 1));
   return data;

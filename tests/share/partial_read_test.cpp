@@ -25,7 +25,7 @@ using test::TempDir;
 namespace fs = std::filesystem;
 
 template <class T>
-io::AttributeValues values(const std::string& name, const std::string& type, int components,
+io::AttributeValues values(const std::string& name, io::AttributeType type, int components,
                            const std::vector<T>& v) {
   return {{name, type, components}, std::as_bytes(std::span<const T>(v))};
 }
@@ -47,9 +47,11 @@ io::ParticleData particles(std::size_t n, int dim, unsigned seed) {
     tag[i] = static_cast<std::uint8_t>(rng());
     for (int k = 0; k < 3; ++k) velocity[3 * i + k] = u(rng);
   }
-  const std::vector<io::AttributeValues> all = {values("rho", "float32", 1, rho),
-                                                values("id", "int32", 1, id), values("tag", "uint8", 1, tag),
-                                                values("velocity", "float64", 3, velocity)};
+  const std::vector<io::AttributeValues> all = {
+      values("rho", brink::io::AttributeType::float32, 1, rho),
+      values("id", brink::io::AttributeType::int32, 1, id),
+      values("tag", brink::io::AttributeType::uint8, 1, tag),
+      values("velocity", brink::io::AttributeType::float64, 3, velocity)};
   io::set_attributes(data, all);
   return data;
 }

@@ -62,26 +62,26 @@ ParseStatus parse_double(std::string_view token, double& value) {
   return ParseStatus::ok;
 }
 
-ParseStatus parse_scalar(std::string_view token, ScalarType type, std::byte* out) {
+ParseStatus parse_scalar(std::string_view token, AttributeType type, std::byte* out) {
   token = without_plus(token);
   switch (type) {
-    case ScalarType::int8:
+    case AttributeType::int8:
       return parse_integer<std::int8_t>(token, out);
-    case ScalarType::uint8:
+    case AttributeType::uint8:
       return parse_integer<std::uint8_t>(token, out);
-    case ScalarType::int16:
+    case AttributeType::int16:
       return parse_integer<std::int16_t>(token, out);
-    case ScalarType::uint16:
+    case AttributeType::uint16:
       return parse_integer<std::uint16_t>(token, out);
-    case ScalarType::int32:
+    case AttributeType::int32:
       return parse_integer<std::int32_t>(token, out);
-    case ScalarType::uint32:
+    case AttributeType::uint32:
       return parse_integer<std::uint32_t>(token, out);
-    case ScalarType::int64:
+    case AttributeType::int64:
       return parse_integer<std::int64_t>(token, out);
-    case ScalarType::uint64:
+    case AttributeType::uint64:
       return parse_integer<std::uint64_t>(token, out);
-    case ScalarType::float32: {
+    case AttributeType::float32: {
       float v = 0;
       const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), v);
       if (ec == std::errc::invalid_argument || end != token.data() + token.size())
@@ -96,7 +96,7 @@ ParseStatus parse_scalar(std::string_view token, ScalarType type, std::byte* out
       std::memcpy(out, &v, sizeof v);
       return ParseStatus::ok;
     }
-    case ScalarType::float64: {
+    case AttributeType::float64: {
       double v = 0;
       const ParseStatus status = parse_double(token, v);
       if (status == ParseStatus::ok) std::memcpy(out, &v, sizeof v);
@@ -106,27 +106,27 @@ ParseStatus parse_scalar(std::string_view token, ScalarType type, std::byte* out
   return ParseStatus::not_a_number;
 }
 
-double scalar_to_double(ScalarType type, const std::byte* value) {
+double scalar_to_double(AttributeType type, const std::byte* value) {
   switch (type) {
-    case ScalarType::int8:
+    case AttributeType::int8:
       return load<std::int8_t>(value);
-    case ScalarType::uint8:
+    case AttributeType::uint8:
       return load<std::uint8_t>(value);
-    case ScalarType::int16:
+    case AttributeType::int16:
       return load<std::int16_t>(value);
-    case ScalarType::uint16:
+    case AttributeType::uint16:
       return load<std::uint16_t>(value);
-    case ScalarType::int32:
+    case AttributeType::int32:
       return load<std::int32_t>(value);
-    case ScalarType::uint32:
+    case AttributeType::uint32:
       return load<std::uint32_t>(value);
-    case ScalarType::int64:
+    case AttributeType::int64:
       return static_cast<double>(load<std::int64_t>(value));
-    case ScalarType::uint64:
+    case AttributeType::uint64:
       return static_cast<double>(load<std::uint64_t>(value));
-    case ScalarType::float32:
+    case AttributeType::float32:
       return load<float>(value);
-    case ScalarType::float64:
+    case AttributeType::float64:
       return load<double>(value);
   }
   return 0.0;

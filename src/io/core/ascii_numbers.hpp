@@ -16,10 +16,10 @@ ParseStatus parse_double(std::string_view token, double& value);
 
 // Parses the whole of `token` as a value of `type` and stores it, in host byte order, at `out`.
 // Integer types take integers only, within their range.
-ParseStatus parse_scalar(std::string_view token, ScalarType type, std::byte* out);
+ParseStatus parse_scalar(std::string_view token, AttributeType type, std::byte* out);
 
 // The value of `type` at `value` (host byte order), as a double.
-double scalar_to_double(ScalarType type, const std::byte* value);
+double scalar_to_double(AttributeType type, const std::byte* value);
 
 // "not a number" / "out of range for int16" ...: the problem, for an error message.
 std::string_view describe(ParseStatus status);

@@ -13,37 +13,25 @@
 namespace brink::io {
 namespace {
 
-constexpr std::array all_scalar_types{
-    ScalarType::int8,   ScalarType::uint8, ScalarType::int16,  ScalarType::uint16,  ScalarType::int32,
-    ScalarType::uint32, ScalarType::int64, ScalarType::uint64, ScalarType::float32, ScalarType::float64};
-
-std::optional<ScalarType> scalar_type_from_name(std::string_view name) {
-  for (const ScalarType type : all_scalar_types)
-    if (scalar_type_name(type) == name) return type;
-  return std::nullopt;
-}
-
 // Checks one attribute handed to set_attributes() and copies it into the store's form.
 Attribute make_attribute(const ParticleData& data, const AttributeValues& values) {
   const AttributeInfo& info = values.info;
   if (info.name.empty()) throw InputError("attribute with an empty name");
-  const std::optional<ScalarType> type = scalar_type_from_name(info.type);
-  if (!type)
-    throw InputError(
-        fmt::format("attribute '{}': unknown type '{}' (expected int8, uint8, int16, uint16, "
-                    "int32, uint32, int64, uint64, float32 or float64)",
-                    info.name, info.type));
+  if (scalar_size(info.type) == 0)
+    throw InputError(fmt::format("attribute '{}': unknown type {} (not an AttributeType)", info.name,
+                                 static_cast<int>(info.type)));
+  const AttributeType type = info.type;
   if (info.components < 1)
     throw InputError(
         fmt::format("attribute '{}': components must be >= 1 (got {})", info.name, info.components));
-  const std::size_t expected = data.size() * static_cast<std::size_t>(info.components) * scalar_size(*type);
+  const std::size_t expected = data.size() * static_cast<std::size_t>(info.components) * scalar_size(type);
   if (values.bytes.size() != expected)
     throw InputError(fmt::format(
         "attribute '{}': {} bytes given, {} particles x {} components x {} bytes need {}", info.name,
-        values.bytes.size(), data.size(), info.components, scalar_size(*type), expected));
+        values.bytes.size(), data.size(), info.components, scalar_size(type), expected));
   Attribute attribute;
   attribute.name = info.name;
-  attribute.type = *type;
+  attribute.type = type;
   attribute.components = info.components;
   attribute.role = default_role(info.components);
   attribute.bytes.assign(values.bytes.begin(), values.bytes.end());
@@ -51,6 +39,23 @@ Attribute make_attribute(const ParticleData& data, const AttributeValues& values
 }
 
 }  // namespace
+
+std::string_view attribute_type_name(AttributeType type) {
+  return scalar_type_name(type);
+}
+
+std::size_t attribute_type_size(AttributeType type) {
+  return scalar_size(type);
+}
+
+AttributeType parse_attribute_type(std::string_view name, std::string_view attribute) {
+  for (int t = 0; t <= static_cast<int>(AttributeType::float64); ++t)
+    if (scalar_type_name(static_cast<AttributeType>(t)) == name) return static_cast<AttributeType>(t);
+  throw InputError(
+      fmt::format("attribute '{}': unknown type '{}' (expected int8, uint8, int16, uint16, "
+                  "int32, uint32, int64, uint64, float32 or float64)",
+                  attribute, name));
+}
 
 double Attribute::as_double(std::size_t particle, int component) const {
   const std::size_t index =
@@ -62,7 +67,7 @@ std::vector<AttributeInfo> describe_attributes(const ParticleData& data) {
   std::vector<AttributeInfo> info;
   if (!data.attributes) return info;
   for (const Attribute& attribute : data.attributes->items)
-    info.push_back({attribute.name, std::string(scalar_type_name(attribute.type)), attribute.components});
+    info.push_back({attribute.name, attribute.type, attribute.components});
   return info;
 }
 
@@ -70,7 +75,7 @@ std::vector<AttributeValues> attribute_values(const ParticleData& data) {
   std::vector<AttributeValues> values;
   if (!data.attributes) return values;
   for (const Attribute& attribute : data.attributes->items)
-    values.push_back({{attribute.name, std::string(scalar_type_name(attribute.type)), attribute.components},
+    values.push_back({{attribute.name, attribute.type, attribute.components},
                       std::span<const std::byte>(attribute.bytes)});
   return values;
 }

@@ -9,67 +9,56 @@
 #include <string_view>
 #include <vector>
 
+#include "brink/io.hpp"
+
 namespace brink::io {
 
-enum class ScalarType : std::uint8_t {
-  int8,
-  uint8,
-  int16,
-  uint16,
-  int32,
-  uint32,
-  int64,
-  uint64,
-  float32,
-  float64
-};
-
-constexpr std::size_t scalar_size(ScalarType type) {
+constexpr std::size_t scalar_size(AttributeType type) {
   switch (type) {
-    case ScalarType::int8:
-    case ScalarType::uint8:
+    case AttributeType::int8:
+    case AttributeType::uint8:
       return 1;
-    case ScalarType::int16:
-    case ScalarType::uint16:
+    case AttributeType::int16:
+    case AttributeType::uint16:
       return 2;
-    case ScalarType::int32:
-    case ScalarType::uint32:
-    case ScalarType::float32:
+    case AttributeType::int32:
+    case AttributeType::uint32:
+    case AttributeType::float32:
       return 4;
-    case ScalarType::int64:
-    case ScalarType::uint64:
-    case ScalarType::float64:
+    case AttributeType::int64:
+    case AttributeType::uint64:
+    case AttributeType::float64:
       return 8;
   }
   return 0;
 }
 
-constexpr bool is_floating(ScalarType type) {
-  return type == ScalarType::float32 || type == ScalarType::float64;
+constexpr bool is_floating(AttributeType type) {
+  return type == AttributeType::float32 || type == AttributeType::float64;
 }
 
-// Portable names ("int8" ... "float64"), as describe_attributes() reports them.
-constexpr std::string_view scalar_type_name(ScalarType type) {
+// Portable names ("int8" ... "float64", numpy's), as attribute_type_name() gives them.
+constexpr std::string_view scalar_type_name(AttributeType type) {
   switch (type) {
-    case ScalarType::int8:
+    case AttributeType::int8:
       return "int8";
-    case ScalarType::uint8:
+    case AttributeType::uint8:
       return "uint8";
-    case ScalarType::int16:
+    case AttributeType::int16:
       return "int16";
-    case ScalarType::uint16:
+    case AttributeType::uint16:
       return "uint16";
-    case ScalarType::int32:
+    case AttributeType::int32:
       return "int32";
-    case ScalarType::uint32:
+    case AttributeType::uint32:
       return "uint32";
-    case ScalarType::int64:
+    case AttributeType::int64:
       return "int64";
-    case ScalarType::uint64:
+    case AttributeType::uint64:
       return "uint64";
-    case ScalarType::float32:
+    case AttributeType::float32:
       return "float32";
-    case ScalarType::float64:
+    case AttributeType::float64:
       return "float64";
   }
   return "?";
@@ -81,7 +70,7 @@ enum class AttributeRole : std::uint8_t { scalars, vectors, normals, tensors, fi
 
 struct Attribute {
   std::string name;
-  ScalarType type = ScalarType::float64;
+  AttributeType type = AttributeType::float64;
   int components = 1;
   AttributeRole role = AttributeRole::scalars;
   // Host byte order, particle-major: the components of particle 0, then of particle 1, ...

@@ -64,7 +64,7 @@ ParticleData receive_particles(ChildInput& in) {
   for (Attribute& a : store->items) {
     a.name.resize(receive_value<std::uint64_t>(in));
     in.read(a.name.data(), a.name.size());
-    a.type = receive_value<ScalarType>(in);
+    a.type = receive_value<AttributeType>(in);
     a.components = receive_value<std::int32_t>(in);
     a.role = receive_value<AttributeRole>(in);
     resize_huge(a.bytes, receive_value<std::uint64_t>(in));

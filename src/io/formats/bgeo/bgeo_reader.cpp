@@ -183,7 +183,7 @@ ParticleData parse(const std::filesystem::path& path, std::string_view bytes, co
       attribute.name = d.name;
       // Index attributes keep their per-point indices; the string table is not kept.
       attribute.type =
-          d.type == bgeo::kFloat || d.type == bgeo::kVector ? ScalarType::float32 : ScalarType::int32;
+          d.type == bgeo::kFloat || d.type == bgeo::kVector ? AttributeType::float32 : AttributeType::int32;
       attribute.components = static_cast<int>(d.size);
       attribute.role = d.type == bgeo::kVector && d.size == 3 ? AttributeRole::vectors
                                                               : default_role(attribute.components);

@@ -42,19 +42,19 @@ bool fits_int32(const Attribute& attribute) {
 
 std::int32_t houdini_type(const Attribute& attribute) {
   switch (attribute.type) {
-    case ScalarType::int8:
-    case ScalarType::uint8:
-    case ScalarType::int16:
-    case ScalarType::uint16:
-    case ScalarType::int32:
+    case AttributeType::int8:
+    case AttributeType::uint8:
+    case AttributeType::int16:
+    case AttributeType::uint16:
+    case AttributeType::int32:
       return bgeo::kInt;
-    case ScalarType::uint32:
-    case ScalarType::int64:
-    case ScalarType::uint64:
+    case AttributeType::uint32:
+    case AttributeType::int64:
+    case AttributeType::uint64:
       // Exact as int while every value fits; else as float, the nearest value BGEO can hold.
       return fits_int32(attribute) ? bgeo::kInt : bgeo::kFloat;
-    case ScalarType::float32:
-    case ScalarType::float64:
+    case AttributeType::float32:
+    case AttributeType::float64:
       break;
   }
   const bool vector = attribute.components == 3 &&
@@ -146,7 +146,7 @@ void write_records(Sink& sink, const std::filesystem::path& target, const WriteP
             continue;
           }
           const Attribute& a = *column.attribute;
-          if (a.type == ScalarType::float32) {
+          if (a.type == AttributeType::float32) {
             std::memcpy(&out[at], a.bytes.data() + (row * column.size + k) * 4, 4);
           } else if (column.type == bgeo::kInt) {
             const auto v = static_cast<std::int32_t>(a.as_double(row, static_cast<int>(k)));

@@ -176,7 +176,7 @@ void check_storage(const std::filesystem::path& path, hid_t dataset, const std::
 }
 
 struct Native {
-  ScalarType type;
+  AttributeType type;
   hid_t memory;
 };
 
@@ -187,24 +187,24 @@ std::optional<Native> native_type(hid_t dataset) {
   const std::size_t size = H5Tget_size(type.get());
   switch (H5Tget_class(type.get())) {
     case H5T_FLOAT:
-      if (size == 4) return Native{ScalarType::float32, H5T_NATIVE_FLOAT};
-      if (size == 8) return Native{ScalarType::float64, H5T_NATIVE_DOUBLE};
+      if (size == 4) return Native{AttributeType::float32, H5T_NATIVE_FLOAT};
+      if (size == 8) return Native{AttributeType::float64, H5T_NATIVE_DOUBLE};
       return std::nullopt;
     case H5T_INTEGER: {
       const bool is_signed = H5Tget_sign(type.get()) == H5T_SGN_2;
       switch (size) {
         case 1:
-          return is_signed ? Native{ScalarType::int8, H5T_NATIVE_INT8}
-                           : Native{ScalarType::uint8, H5T_NATIVE_UINT8};
+          return is_signed ? Native{AttributeType::int8, H5T_NATIVE_INT8}
+                           : Native{AttributeType::uint8, H5T_NATIVE_UINT8};
         case 2:
-          return is_signed ? Native{ScalarType::int16, H5T_NATIVE_INT16}
-                           : Native{ScalarType::uint16, H5T_NATIVE_UINT16};
+          return is_signed ? Native{AttributeType::int16, H5T_NATIVE_INT16}
+                           : Native{AttributeType::uint16, H5T_NATIVE_UINT16};
         case 4:
-          return is_signed ? Native{ScalarType::int32, H5T_NATIVE_INT32}
-                           : Native{ScalarType::uint32, H5T_NATIVE_UINT32};
+          return is_signed ? Native{AttributeType::int32, H5T_NATIVE_INT32}
+                           : Native{AttributeType::uint32, H5T_NATIVE_UINT32};
         case 8:
-          return is_signed ? Native{ScalarType::int64, H5T_NATIVE_INT64}
-                           : Native{ScalarType::uint64, H5T_NATIVE_UINT64};
+          return is_signed ? Native{AttributeType::int64, H5T_NATIVE_INT64}
+                           : Native{AttributeType::uint64, H5T_NATIVE_UINT64};
         default:
           return std::nullopt;
       }

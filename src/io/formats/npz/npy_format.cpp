@@ -16,26 +16,26 @@ std::optional<NumpyType> numpy_type(std::string_view descr) {
   if (descr.size() != 2) return std::nullopt;
   const char kind = descr[0];
   const char size = descr[1];
-  auto pick = [&](ScalarType type) { return std::optional<NumpyType>(NumpyType{type, order}); };
+  auto pick = [&](AttributeType type) { return std::optional<NumpyType>(NumpyType{type, order}); };
   switch (kind) {
     case 'f':
-      if (size == '4') return pick(ScalarType::float32);
-      if (size == '8') return pick(ScalarType::float64);
+      if (size == '4') return pick(AttributeType::float32);
+      if (size == '8') return pick(AttributeType::float64);
       return std::nullopt;
     case 'i':
-      if (size == '1') return pick(ScalarType::int8);
-      if (size == '2') return pick(ScalarType::int16);
-      if (size == '4') return pick(ScalarType::int32);
-      if (size == '8') return pick(ScalarType::int64);
+      if (size == '1') return pick(AttributeType::int8);
+      if (size == '2') return pick(AttributeType::int16);
+      if (size == '4') return pick(AttributeType::int32);
+      if (size == '8') return pick(AttributeType::int64);
       return std::nullopt;
     case 'u':
-      if (size == '1') return pick(ScalarType::uint8);
-      if (size == '2') return pick(ScalarType::uint16);
-      if (size == '4') return pick(ScalarType::uint32);
-      if (size == '8') return pick(ScalarType::uint64);
+      if (size == '1') return pick(AttributeType::uint8);
+      if (size == '2') return pick(AttributeType::uint16);
+      if (size == '4') return pick(AttributeType::uint32);
+      if (size == '8') return pick(AttributeType::uint64);
       return std::nullopt;
     case 'b':
-      if (size == '1') return pick(ScalarType::uint8);
+      if (size == '1') return pick(AttributeType::uint8);
       return std::nullopt;
     default:
       return std::nullopt;

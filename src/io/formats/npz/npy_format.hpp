@@ -17,14 +17,14 @@ namespace brink::io {
 // A dtype string such as "<f8", "|u1", ">i4" or "b1": a numeric type brink keeps (bool as uint8) and
 // its byte order; nullopt for objects, strings, complex, dates and structured types.
 struct NumpyType {
-  ScalarType type;
+  AttributeType type;
   ByteOrder order;
 };
 std::optional<NumpyType> numpy_type(std::string_view descr);
 
 // An array's values as stored: `data` is exactly product(shape) values of `type`.
 struct NumpyArray {
-  NumpyType type{ScalarType::float64, ByteOrder::little};
+  NumpyType type{AttributeType::float64, ByteOrder::little};
   std::vector<std::size_t> shape;
   bool fortran_order = false;
   std::string_view data;

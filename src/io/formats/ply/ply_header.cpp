@@ -34,39 +34,39 @@ std::size_t PlyElement::record_bytes() const {
   return bytes;
 }
 
-std::optional<ScalarType> ply_type_from_name(std::string_view name) {
-  if (name == "char" || name == "int8") return ScalarType::int8;
-  if (name == "uchar" || name == "uint8") return ScalarType::uint8;
-  if (name == "short" || name == "int16") return ScalarType::int16;
-  if (name == "ushort" || name == "uint16") return ScalarType::uint16;
-  if (name == "int" || name == "int32") return ScalarType::int32;
-  if (name == "uint" || name == "uint32") return ScalarType::uint32;
-  if (name == "float" || name == "float32") return ScalarType::float32;
-  if (name == "double" || name == "float64") return ScalarType::float64;
+std::optional<AttributeType> ply_type_from_name(std::string_view name) {
+  if (name == "char" || name == "int8") return AttributeType::int8;
+  if (name == "uchar" || name == "uint8") return AttributeType::uint8;
+  if (name == "short" || name == "int16") return AttributeType::int16;
+  if (name == "ushort" || name == "uint16") return AttributeType::uint16;
+  if (name == "int" || name == "int32") return AttributeType::int32;
+  if (name == "uint" || name == "uint32") return AttributeType::uint32;
+  if (name == "float" || name == "float32") return AttributeType::float32;
+  if (name == "double" || name == "float64") return AttributeType::float64;
   return std::nullopt;
 }
 
 // The sized names (PLY 1.0 has both spellings): meshio's binary reader knows only these, and reads
 // "uchar" as signed (grey 215 as -41). float64 stays "double", which it knows and "float64" it does not.
-std::string_view ply_type_name(ScalarType type) {
+std::string_view ply_type_name(AttributeType type) {
   switch (type) {
-    case ScalarType::int8:
+    case AttributeType::int8:
       return "int8";
-    case ScalarType::uint8:
+    case AttributeType::uint8:
       return "uint8";
-    case ScalarType::int16:
+    case AttributeType::int16:
       return "int16";
-    case ScalarType::uint16:
+    case AttributeType::uint16:
       return "uint16";
-    case ScalarType::int32:
+    case AttributeType::int32:
       return "int32";
-    case ScalarType::uint32:
+    case AttributeType::uint32:
       return "uint32";
-    case ScalarType::float32:
+    case AttributeType::float32:
       return "float32";
-    case ScalarType::float64:
-    case ScalarType::int64:
-    case ScalarType::uint64:
+    case AttributeType::float64:
+    case AttributeType::int64:
+    case AttributeType::uint64:
       return "double";
   }
   return "double";
@@ -134,7 +134,7 @@ PlyHeader parse_ply_header(const std::filesystem::path& path, std::string_view b
       } else if (words.size() == 3) {
         const auto type = ply_type_from_name(words[1]);
         if (!type) throw_input(path, "header line {}: unknown property type '{}'", line_number, words[1]);
-        property = {std::string(words[2]), *type, false, ScalarType::uint8};
+        property = {std::string(words[2]), *type, false, AttributeType::uint8};
       } else {
         throw_input(
             path,

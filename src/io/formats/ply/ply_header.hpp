@@ -15,9 +15,9 @@ namespace brink::io {
 
 struct PlyProperty {
   std::string name;
-  ScalarType type = ScalarType::float32;  // of the items, for a list
+  AttributeType type = AttributeType::float32;  // of the items, for a list
   bool is_list = false;
-  ScalarType count_type = ScalarType::uint8;  // lists only
+  AttributeType count_type = AttributeType::uint8;  // lists only
 };
 
 struct PlyElement {
@@ -45,9 +45,9 @@ struct PlyHeader {
 PlyHeader parse_ply_header(const std::filesystem::path& path, std::string_view bytes);
 
 // PLY type names, both spellings ("uchar" and "uint8"). Unknown names give nullopt.
-std::optional<ScalarType> ply_type_from_name(std::string_view name);
+std::optional<AttributeType> ply_type_from_name(std::string_view name);
 // The classic spelling ("char" "uchar" "short" "ushort" "int" "uint" "float" "double"); 64-bit integers
 // have none (PLY lacks them).
-std::string_view ply_type_name(ScalarType type);
+std::string_view ply_type_name(AttributeType type);
 
 }  // namespace brink::io

@@ -29,7 +29,7 @@ struct Targets {
   explicit Targets(std::size_t properties) : columns(properties, nullptr), axis(properties, -1) {}
 };
 
-double to_double(ScalarType type, const std::byte* value, ByteOrder order) {
+double to_double(AttributeType type, const std::byte* value, ByteOrder order) {
   std::byte host[8];
   std::memcpy(host, value, scalar_size(type));
   to_from_host(host, 1, scalar_size(type), order);
@@ -146,7 +146,7 @@ void read_binary_element(BinaryBody& body, const PlyElement& element, const Targ
     std::size_t offset = 0;
     for (std::size_t p = 0; p < element.properties.size(); ++p) {
       const std::size_t width = scalar_size(element.properties[p].type);
-      const ScalarType type = element.properties[p].type;
+      const AttributeType type = element.properties[p].type;
       if (columns[p] != nullptr) {
         resize_huge(*columns[p], element.count * width);
         copy_column(records + offset, record, element.count, width, columns[p]->data());
@@ -369,7 +369,7 @@ ParticleData read_ply(const std::filesystem::path& path, std::string_view bytes,
   }
   read_element(vertices, vertex_targets);
   if (brink_2d) {
-    const ScalarType z_type = vertices.properties[static_cast<std::size_t>(axis[2])].type;
+    const AttributeType z_type = vertices.properties[static_cast<std::size_t>(axis[2])].type;
     for (std::size_t i = 0; i < n; ++i)
       if (scalar_to_double(z_type, flat_z.data() + i * scalar_size(z_type)) != 0.0)
         throw_input(path, "vertex {}: z is not 0 in a file marked '{}'", first_vertex + i, kPly2dComment);

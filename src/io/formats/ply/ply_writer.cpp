@@ -29,8 +29,8 @@ std::string ply_name(std::string_view name) {
   return out;
 }
 
-bool widened(ScalarType type) {
-  return type == ScalarType::int64 || type == ScalarType::uint64;
+bool widened(AttributeType type) {
+  return type == AttributeType::int64 || type == AttributeType::uint64;
 }
 
 std::size_t written_bytes(const Attribute& attribute) {
@@ -88,12 +88,12 @@ std::string header(const WritePlan& plan, bool colours) {
 }
 
 // The values of a 64-bit integer column as doubles, in place of the integers.
-void widen_to_double(ScalarType type, std::vector<std::byte>& column) {
+void widen_to_double(AttributeType type, std::vector<std::byte>& column) {
   const std::size_t n = column.size() / 8;
   for (std::size_t i = 0; i < n; ++i) {
     std::byte* at = column.data() + i * 8;
     double value;
-    if (type == ScalarType::int64) {
+    if (type == AttributeType::int64) {
       std::int64_t v;
       std::memcpy(&v, at, 8);
       value = static_cast<double>(v);

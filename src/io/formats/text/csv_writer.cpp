@@ -35,25 +35,25 @@ void append_as(std::string& out, const Attribute& a, std::size_t index) {
 
 void append_value(std::string& out, const Attribute& a, std::size_t index) {
   switch (a.type) {
-    case ScalarType::int8:
+    case AttributeType::int8:
       return append_as<std::int8_t>(out, a, index);
-    case ScalarType::uint8:
+    case AttributeType::uint8:
       return append_as<std::uint8_t>(out, a, index);
-    case ScalarType::int16:
+    case AttributeType::int16:
       return append_as<std::int16_t>(out, a, index);
-    case ScalarType::uint16:
+    case AttributeType::uint16:
       return append_as<std::uint16_t>(out, a, index);
-    case ScalarType::int32:
+    case AttributeType::int32:
       return append_as<std::int32_t>(out, a, index);
-    case ScalarType::uint32:
+    case AttributeType::uint32:
       return append_as<std::uint32_t>(out, a, index);
-    case ScalarType::int64:
+    case AttributeType::int64:
       return append_as<std::int64_t>(out, a, index);
-    case ScalarType::uint64:
+    case AttributeType::uint64:
       return append_as<std::uint64_t>(out, a, index);
-    case ScalarType::float32:
+    case AttributeType::float32:
       return append_as<float>(out, a, index);
-    case ScalarType::float64:
+    case AttributeType::float64:
       return append_as<double>(out, a, index);
   }
 }

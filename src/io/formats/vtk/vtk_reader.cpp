@@ -155,7 +155,7 @@ void VtkReader::skip_cells(std::string_view keyword) {
   const bool types_only = lower(keyword) == "cell_types";
   expect_words(types_only ? 2 : 3, types_only ? "CELL_TYPES n" : "<cells> n size");
   const std::size_t first = count(1, "count");
-  const VtkType int32{ScalarType::int32};
+  const VtkType int32{AttributeType::int32};
   if (types_only) return cursor_.skip(int32, first, "CELL_TYPES");
   const std::size_t size = count(2, "size");
   const std::string place(keyword);
@@ -208,7 +208,7 @@ void VtkReader::read_array(const std::string& keyword) {
   if (keyword == "lookup_table") {  // a colour table of its own, not per point
     expect_words(3, "LOOKUP_TABLE name size");
     const std::size_t entries = count(2, "size");
-    const VtkType entry = cursor_.binary() ? VtkType{ScalarType::uint8} : VtkType{ScalarType::float32};
+    const VtkType entry = cursor_.binary() ? VtkType{AttributeType::uint8} : VtkType{AttributeType::float32};
     return cursor_.skip(entry, product(entries, 4), "LOOKUP_TABLE");
   }
   expect_words(3, keyword == "scalars" ? "SCALARS name type [components]" : "<ARRAY> name type");
@@ -224,7 +224,8 @@ void VtkReader::read_array(const std::string& keyword) {
   }
   if (keyword == "color_scalars") {  // unsigned bytes in BINARY files, floats in 0..1 in ASCII ones
     const int components = this->components(2, "component count");
-    const VtkType value_type = cursor_.binary() ? VtkType{ScalarType::uint8} : VtkType{ScalarType::float32};
+    const VtkType value_type =
+        cursor_.binary() ? VtkType{AttributeType::uint8} : VtkType{AttributeType::float32};
     return keep_or_skip(std::move(name), value_type, components, default_role(components), tuples, place);
   }
   if (keyword == "texture_coordinates") {

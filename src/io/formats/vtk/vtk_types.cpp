@@ -12,61 +12,61 @@ std::optional<VtkType> vtk_type_from_name(std::string_view name) {
   for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   // The C names of the legacy format, the fixed-width names VTK 9 writes ("vtktypeint32", and
   // meshio's 5.1 files), and vtkIdType.
-  static constexpr std::array<std::pair<std::string_view, ScalarType>, 25> names = {{
-      {"unsigned_char", ScalarType::uint8},
-      {"char", ScalarType::int8},
-      {"signed_char", ScalarType::int8},
-      {"unsigned_short", ScalarType::uint16},
-      {"short", ScalarType::int16},
-      {"unsigned_int", ScalarType::uint32},
-      {"int", ScalarType::int32},
-      {"vtkidtype", ScalarType::int32},
-      {"unsigned_long", ScalarType::uint64},
-      {"long", ScalarType::int64},
-      {"unsigned_long_long", ScalarType::uint64},
-      {"long_long", ScalarType::int64},
-      {"vtktypeint8", ScalarType::int8},
-      {"vtktypeuint8", ScalarType::uint8},
-      {"vtktypeint16", ScalarType::int16},
-      {"vtktypeuint16", ScalarType::uint16},
-      {"vtktypeint32", ScalarType::int32},
-      {"vtktypeuint32", ScalarType::uint32},
-      {"vtktypeuint64", ScalarType::uint64},
-      {"vtktypeint64", ScalarType::int64},
-      {"vtktypefloat32", ScalarType::float32},
-      {"vtktypefloat64", ScalarType::float64},
-      {"float", ScalarType::float32},
-      {"double", ScalarType::float64},
-      {"bit", ScalarType::uint8},
+  static constexpr std::array<std::pair<std::string_view, AttributeType>, 25> names = {{
+      {"unsigned_char", AttributeType::uint8},
+      {"char", AttributeType::int8},
+      {"signed_char", AttributeType::int8},
+      {"unsigned_short", AttributeType::uint16},
+      {"short", AttributeType::int16},
+      {"unsigned_int", AttributeType::uint32},
+      {"int", AttributeType::int32},
+      {"vtkidtype", AttributeType::int32},
+      {"unsigned_long", AttributeType::uint64},
+      {"long", AttributeType::int64},
+      {"unsigned_long_long", AttributeType::uint64},
+      {"long_long", AttributeType::int64},
+      {"vtktypeint8", AttributeType::int8},
+      {"vtktypeuint8", AttributeType::uint8},
+      {"vtktypeint16", AttributeType::int16},
+      {"vtktypeuint16", AttributeType::uint16},
+      {"vtktypeint32", AttributeType::int32},
+      {"vtktypeuint32", AttributeType::uint32},
+      {"vtktypeuint64", AttributeType::uint64},
+      {"vtktypeint64", AttributeType::int64},
+      {"vtktypefloat32", AttributeType::float32},
+      {"vtktypefloat64", AttributeType::float64},
+      {"float", AttributeType::float32},
+      {"double", AttributeType::float64},
+      {"bit", AttributeType::uint8},
   }};
   for (const auto& [known, type] : names)
     if (lower == known) return VtkType{type, known == "bit"};
   return std::nullopt;
 }
 
-std::string_view vtk_type_name(ScalarType type) {
+std::string_view vtk_type_name(AttributeType type) {
   switch (type) {
-    case ScalarType::int8:
+    case AttributeType::int8:
       return "char";
-    case ScalarType::uint8:
+    case AttributeType::uint8:
       return "unsigned_char";
-    case ScalarType::int16:
+    case AttributeType::int16:
       return "short";
-    case ScalarType::uint16:
+    case AttributeType::uint16:
       return "unsigned_short";
-    case ScalarType::int32:
+    case AttributeType::int32:
       return "int";
-    case ScalarType::uint32:
+    case AttributeType::uint32:
       return "unsigned_int";
     // "long": meshio's reader knows no other 64-bit name in files before version 5.1, and VTK reads
     // it as 64 bits where long is (Linux, macOS).
-    case ScalarType::int64:
+    case AttributeType::int64:
       return "long";
-    case ScalarType::uint64:
+    case AttributeType::uint64:
       return "unsigned_long";
-    case ScalarType::float32:
+    case AttributeType::float32:
       return "float";
-    case ScalarType::float64:
+    case AttributeType::float64:
       return "double";
   }
   return "double";
@@ -78,30 +78,30 @@ namespace brink::io {
 
 namespace {
 
-constexpr std::array<std::pair<std::string_view, ScalarType>, 10> xml_names = {{
-    {"Int8", ScalarType::int8},
-    {"UInt8", ScalarType::uint8},
-    {"Int16", ScalarType::int16},
-    {"UInt16", ScalarType::uint16},
-    {"Int32", ScalarType::int32},
-    {"UInt32", ScalarType::uint32},
-    {"Int64", ScalarType::int64},
-    {"UInt64", ScalarType::uint64},
-    {"Float32", ScalarType::float32},
-    {"Float64", ScalarType::float64},
+constexpr std::array<std::pair<std::string_view, AttributeType>, 10> xml_names = {{
+    {"Int8", AttributeType::int8},
+    {"UInt8", AttributeType::uint8},
+    {"Int16", AttributeType::int16},
+    {"UInt16", AttributeType::uint16},
+    {"Int32", AttributeType::int32},
+    {"UInt32", AttributeType::uint32},
+    {"Int64", AttributeType::int64},
+    {"UInt64", AttributeType::uint64},
+    {"Float32", AttributeType::float32},
+    {"Float64", AttributeType::float64},
 }};
 
 }  // namespace
 
-std::optional<ScalarType> vtk_xml_type_from_name(std::string_view name) {
+std::optional<AttributeType> vtk_xml_type_from_name(std::string_view name) {
   for (const auto& [known, type] : xml_names)
     if (name == known) return type;
   // Files of VTK 4 and older wrote C type names.
-  if (name == "Char") return ScalarType::int8;
+  if (name == "Char") return AttributeType::int8;
   return std::nullopt;
 }
 
-std::string_view vtk_xml_type_name(ScalarType type) {
+std::string_view vtk_xml_type_name(AttributeType type) {
   for (const auto& [known, t] : xml_names)
     if (t == type) return known;
   return "Float64";

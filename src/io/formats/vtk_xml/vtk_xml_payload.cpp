@@ -180,7 +180,7 @@ std::vector<std::byte> read_compressed(ByteSource& source, const VtkXmlEncoding&
 }
 
 std::vector<std::byte> read_ascii(const std::filesystem::path& path, const DataArrayPlace& place,
-                                  ScalarType type, std::size_t values) {
+                                  AttributeType type, std::size_t values) {
   const std::string_view text = place.text;
   // Every value takes at least one character and a separator.
   if (values > text.size() / 2 + 1)
@@ -215,7 +215,7 @@ std::vector<std::byte> read_ascii(const std::filesystem::path& path, const DataA
 }  // namespace
 
 std::vector<std::byte> read_data_array(const std::filesystem::path& path, const VtkXmlEncoding& encoding,
-                                       const DataArrayPlace& place, ScalarType type, std::size_t values) {
+                                       const DataArrayPlace& place, AttributeType type, std::size_t values) {
   std::size_t expected = 0;
   if (__builtin_mul_overflow(values, scalar_size(type), &expected))
     throw_input(path, "{}: {} values are more than any file holds", place.where, values);

@@ -39,6 +39,6 @@ struct DataArrayPlace {
 // array and the byte offset for a bad number or base64 character, a corrupt zlib block, a size in a
 // header that does not match `values`, and data that ends early.
 std::vector<std::byte> read_data_array(const std::filesystem::path& path, const VtkXmlEncoding& encoding,
-                                       const DataArrayPlace& place, ScalarType type, std::size_t values);
+                                       const DataArrayPlace& place, AttributeType type, std::size_t values);
 
 }  // namespace brink::io

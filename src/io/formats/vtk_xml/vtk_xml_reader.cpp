@@ -29,10 +29,11 @@ class XmlReader {
   ParticleData run(bool empty_ok);
 
  private:
-  ScalarType type_of(const DataArrayTag& array) const;
+  AttributeType type_of(const DataArrayTag& array) const;
   std::size_t file_dimension() const;
   void read_positions(const PieceTag& piece, std::vector<double>& coordinates) const;
-  std::vector<std::byte> read_values(const PieceTag& piece, const DataArrayTag& array, ScalarType type) const;
+  std::vector<std::byte> read_values(const PieceTag& piece, const DataArrayTag& array,
+                                     AttributeType type) const;
   void read_point_data(const PieceTag& piece, bool first, std::vector<Attribute>& out) const;
   void check_declared_total() const;
 
@@ -44,7 +45,7 @@ class XmlReader {
   bool marked_2d_ = false;  // by brink's FieldData mark: z must be 0
 };
 
-ScalarType XmlReader::type_of(const DataArrayTag& array) const {
+AttributeType XmlReader::type_of(const DataArrayTag& array) const {
   const auto type = vtk_xml_type_from_name(array.type);
   if (!type) throw_input(path_, "{}: unsupported type \"{}\"", array.place.where, array.type);
   return *type;
@@ -54,7 +55,7 @@ ScalarType XmlReader::type_of(const DataArrayTag& array) const {
 std::size_t XmlReader::file_dimension() const {
   if (!head_.dimension) return 3;
   const DataArrayTag& mark = *head_.dimension;
-  const ScalarType type = type_of(mark);
+  const AttributeType type = type_of(mark);
   const std::vector<std::byte> value = read_data_array(path_, head_.encoding, mark.place, type, 1);
   const double d = scalar_to_double(type, value.data());
   if (d != 2.0 && d != 3.0)
@@ -68,7 +69,7 @@ void XmlReader::read_positions(const PieceTag& piece, std::vector<double>& coord
   if (points.components != 3)
     throw_input(path_, "{}: Points with {} components (VTK points have 3)", points.place.where,
                 points.components);
-  const ScalarType type = type_of(points);
+  const AttributeType type = type_of(points);
   const std::vector<std::byte> raw =
       read_data_array(path_, head_.encoding, points.place, type, piece.points * 3);
   const std::size_t dim = dim_;
@@ -92,7 +93,7 @@ void XmlReader::read_positions(const PieceTag& piece, std::vector<double>& coord
 }
 
 std::vector<std::byte> XmlReader::read_values(const PieceTag& piece, const DataArrayTag& array,
-                                              ScalarType type) const {
+                                              AttributeType type) const {
   std::size_t values = 0;
   if (__builtin_mul_overflow(piece.points, static_cast<std::size_t>(array.components), &values))
     throw_input(path_, "{}: {} x {} values are more than any file holds", array.place.where, piece.points,
@@ -179,7 +180,7 @@ ParticleData XmlReader::run(bool empty_ok) {
   }
   if (head_.time_value) {
     const DataArrayTag& time = *head_.time_value;
-    const ScalarType type = type_of(time);
+    const AttributeType type = type_of(time);
     const std::vector<std::byte> value = read_data_array(path_, head_.encoding, time.place, type, 1);
     data.time = scalar_to_double(type, value.data());
   }

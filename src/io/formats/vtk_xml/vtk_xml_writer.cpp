@@ -38,7 +38,7 @@ struct Block {
   }
 };
 
-std::string array_attributes(ScalarType type, std::string_view name, int components) {
+std::string array_attributes(AttributeType type, std::string_view name, int components) {
   std::string s = fmt::format("type=\"{}\" Name=\"{}\"", vtk_xml_type_name(type), xml_escape(name));
   if (components != 1) s += fmt::format(" NumberOfComponents=\"{}\"", components);
   return s;
@@ -140,7 +140,7 @@ std::vector<VtkXmlArray> vtk_xml_point_arrays(const WritePlan& plan) {
   std::vector<VtkXmlArray> arrays;
   for (const PlannedAttribute& a : plan.attributes)
     arrays.push_back({a.name, a.attribute->type, a.attribute->components});
-  for (const LabelColumn& label : plan.labels) arrays.push_back({label.name, ScalarType::uint8, 1});
+  for (const LabelColumn& label : plan.labels) arrays.push_back({label.name, AttributeType::uint8, 1});
   return arrays;
 }
 
@@ -167,7 +167,7 @@ void write_vtk_xml(AtomicFile& out, const WritePlan& plan, VtkXmlKind kind, bool
                       {}});
   }
   for (const LabelColumn& label : plan.labels)
-    blocks.push_back({array_attributes(ScalarType::uint8, label.name, 1),
+    blocks.push_back({array_attributes(AttributeType::uint8, label.name, 1),
                       1,
                       n,
                       [&label, &rows](std::size_t first, std::size_t count, std::byte* to) {

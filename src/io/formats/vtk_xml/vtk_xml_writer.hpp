@@ -24,7 +24,7 @@ void write_vtk_xml(AtomicFile& out, const WritePlan& plan, VtkXmlKind kind, bool
 // One PointData array as write_vtk_xml writes it.
 struct VtkXmlArray {
   std::string name;  // as written (unique)
-  ScalarType type;
+  AttributeType type;
   int components;
 };
 std::vector<VtkXmlArray> vtk_xml_point_arrays(const WritePlan& plan);
