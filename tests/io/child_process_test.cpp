@@ -1,6 +1,6 @@
 // run_in_child(): what the child sends arrives whole, its errors come back as they were thrown, and a
 // child that crashes is an InputError naming the file and the library.
-#include "io/child_process.hpp"
+#include "io/core/child_process.hpp"
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "brink/error.hpp"
-#include "io/particle_pipe.hpp"
+#include "io/core/particle_pipe.hpp"
 #include "io_test_support.hpp"
 
 namespace brink::io::test {
@@ -82,11 +82,11 @@ TEST(ChildProcess, ParticlesCrossByteForByte) {
   auto store = std::make_shared<AttributeStore>();
   Attribute& rho = store->items.emplace_back();
   rho.name = "rho";
-  rho.type = ScalarType::float32;
+  rho.type = AttributeType::float32;
   rho.bytes.resize(3 * 4, std::byte{0x41});
   Attribute& id = store->items.emplace_back();
   id.name = "id";
-  id.type = ScalarType::uint16;
+  id.type = AttributeType::uint16;
   id.components = 2;
   id.role = AttributeRole::field;
   id.bytes.resize(3 * 2 * 2, std::byte{0x07});
