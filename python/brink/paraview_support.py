@@ -15,10 +15,18 @@ import numpy as np
 
 import brink
 
-# ParaView's enumerations are integers: these lists fix the order of the choices in the plugin.
+
+
+def _choices(option):
+    """The words brink.reconstruct takes for `option`, in the table's order."""
+    return tuple(next(row["choices"] for row in brink.reconstruct_parameters() if row["name"] == option))
+
+
+# ParaView's enumerations are integers: these lists fix the order of the choices in the plugin (taken
+# from brink's tables, so a new method or surface reaches the plugin without an edit here).
 METHODS = tuple(brink.methods())
-SURFACES = ("apss", "imls", "poisson", "colorfield")
-CURVE_FIELDS = ("apss", "imls", "rbf")
+SURFACES = _choices("surface")
+CURVE_FIELDS = _choices("curve_field")
 DIMENSIONS = ("auto", "2", "3")
 
 
