@@ -49,6 +49,7 @@ struct ReconstructOptions {
   // the boundary particles, as the paper), half the particle spacing (estimated) in 2D.
   std::optional<double> offset;
   std::optional<std::size_t> min_component;  // 3D: SurfaceOptions::min_component; nullopt: 3
+  double particle_vertices = 0.0;  // apss, imls: SurfaceOptions::particle_vertices (units of rho); 0: off
 
   // colorfield: the cubic spline's smoothing length (nullopt: rho) and the level (nullopt: 0.5).
   std::optional<double> colorfield_h;

@@ -81,6 +81,13 @@ struct SurfaceOptions {
   // hull) and every boundary particle without a normal. 0 keeps everything.
   std::size_t min_component = 3;
 
+  // apss, imls, in units of rho, 0 to 1: boundary particles farther than this from the contoured mesh
+  // are inserted into it as vertices (the grid chamfers creases the particles sample; boundary
+  // particles lie on the surface), each insertion undone where it would leave a triangle under 5.5
+  // degrees, turn one by over 85 degrees or make triangles cross (surface/particle_insertion.hpp).
+  // 0: off.
+  double particle_vertices = 0.0;
+
   // Unit outward normals at the final vertices (SurfaceMesh::normals), computed after every cleanup:
   // apss and imls, the gradient of the band's field (by finite differences of 1e-3 kernel_radius) at
   // the vertex, the normal of the zero set the mesh was contoured from; where the vertex lies on no
@@ -103,6 +110,7 @@ struct SurfaceStats {
   std::size_t removed_components = 0;  // dropped by the cleanup
   std::size_t removed_triangles = 0;   // in those components, plus degenerate and doubled ones
   std::size_t split_vertices = 0;      // vertex copies made to repair non-manifold edges and vertices
+  std::size_t inserted_vertices = 0;   // boundary particles made vertices (particle_vertices)
   double reconstruction_seconds =
       0.0;  // Screened Poisson, the band's field and marching, or the colour field
   double cleanup_seconds = 0.0;

@@ -144,6 +144,19 @@ const std::vector<Row>& rows() {
          "Drop mesh components that fewer than this many boundary particles are nearest to (0: keep all; "
          "apss and imls always keep a droplet of at most 20 particles)"},
         store(&ReconstructOptions::min_component));
+    add({"particle_vertices",
+         "particle-vertices",
+         Kind::number,
+         {},
+         Unit::none,
+         "0 (off)",
+         0,
+         0.99,
+         3,
+         "apss, imls: boundary particles farther than this from the mesh (in units of rho) are inserted "
+         "into it as vertices, where the grid chamfers a crease (each insertion kept only where no "
+         "triangle gets sharper than 5.5 degrees or crosses another)"},
+        [](ReconstructOptions& o, const ParameterValue&, double x) { o.particle_vertices = x; });
     add({"normal_h",
          "normal-h",
          Kind::number,

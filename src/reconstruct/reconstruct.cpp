@@ -34,6 +34,7 @@ void refuse_what_does_not_apply(int dim, const ReconstructOptions& o) {
     if (o.iso) refuse("iso", why);
     if (o.vertex_normals) refuse("vertex_normals", why);
     if (o.smoothing != 0) refuse("smooth", why);
+    if (o.particle_vertices > 0.0) refuse("particle_vertices", why);
     if (!o.attributes.empty()) refuse("interpolate_attributes", why);
     if (o.attribute_h) refuse("attribute_h", why);
     return;
@@ -48,6 +49,8 @@ void refuse_what_does_not_apply(int dim, const ReconstructOptions& o) {
     if (o.kernel) refuse("kernel", fmt::format("is for the apss and imls surfaces, not {}", surface));
     if (o.band) refuse("band", fmt::format("is for the apss and imls surfaces, not {}", surface));
     if (o.offset) refuse("offset", fmt::format("is for the apss and imls surfaces, not {}", surface));
+    if (o.particle_vertices > 0.0)
+      refuse("particle_vertices", fmt::format("is for the apss and imls surfaces, not {}", surface));
   }
   if (kind != SurfaceKind::poisson && o.depth) refuse("depth", "is for the poisson surface");
   if (kind == SurfaceKind::colorfield) {
@@ -87,6 +90,7 @@ SurfaceOptions surface_options(const ReconstructOptions& o) {
   if (o.min_component) s.min_component = *o.min_component;
   s.vertex_normals = o.vertex_normals;
   s.smoothing = o.smoothing;
+  s.particle_vertices = o.particle_vertices;
   s.threads = o.threads;
   return s;
 }

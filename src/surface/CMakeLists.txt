@@ -3,7 +3,7 @@
 target_sources(brink PRIVATE normals.cpp)
 target_sources(brink PRIVATE reconstruct.cpp component_support.cpp edges.cpp mesh_repair.cpp
                              mesh_topology.cpp colorfield.cpp block_field.cpp implicit_surface.cpp
-                             sheets.cpp sheet_field.cpp plane_normals.cpp droplets.cpp marching_tetrahedra.cpp sliver_removal.cpp
+                             sheets.cpp sheet_field.cpp plane_normals.cpp droplets.cpp marching_tetrahedra.cpp sliver_removal.cpp particle_insertion.cpp
                              triangle_quality.cpp self_intersections.cpp)
 # Per-vertex data on the finished mesh: normals from the fields, particle attributes interpolated.
 target_sources(brink PRIVATE vertex_normals.cpp mesh_attributes.cpp mesh_smoothing.cpp)

@@ -19,6 +19,7 @@
 #include "surface/implicit_surface.hpp"
 #include "surface/mesh_measures.hpp"
 #include "surface/mesh_repair.hpp"
+#include "surface/particle_insertion.hpp"
 #include "surface/plane_normals.hpp"
 #include "surface/poisson.hpp"
 #include "surface/sheets.hpp"
@@ -70,6 +71,9 @@ void check(std::span<const double> coordinates, int dim, std::span<const std::ui
     throw InputError(fmt::format("surface: unknown surface method ({})", static_cast<int>(o.method)));
   check.non_negative("kernel_radius", o.kernel_radius);
   check.non_negative("band_radius", o.band_radius);
+  if (!(o.particle_vertices >= 0.0 && o.particle_vertices < 1.0))
+    throw InputError(fmt::format("surface: particle_vertices must lie in [0, 1) (units of rho; got {})",
+                                 o.particle_vertices));
   if (!std::isfinite(o.offset) || std::abs(o.offset) >= o.rho)
     throw InputError(fmt::format("surface: |offset| must be below rho = {} (got {})", o.rho, o.offset));
   if (o.method == SurfaceMethod::poisson) return;
@@ -340,6 +344,7 @@ SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
     s.removed_triangles += surface::keep_components(mesh, split.component, keep);
   }
   surface::remove_unused_vertices(mesh);
+  if (band && options.particle_vertices > 0.0) s.inserted_vertices = surface::insert_particle_vertices(mesh, oriented.points, {.distance = options.particle_vertices * options.rho, .reach = options.rho}, options.threads).inserted;
   s.cleanup_seconds = seconds_since(start);
   surface::smooth(mesh, options.smoothing, s);
   if (options.vertex_normals) {  // last: from the final vertices, after every cleanup

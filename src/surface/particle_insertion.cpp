@@ -1,0 +1,418 @@
+#include "surface/particle_insertion.hpp"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/intersections.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "surface/mesh_measures.hpp"
+
+namespace brink::surface {
+namespace {
+
+using P3 = std::array<double, 3>;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+
+P3 minus(const P3& a, const P3& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+double dot(const P3& a, const P3& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+P3 unit(const P3& a) {
+  const double l = std::sqrt(dot(a, a));
+  return l > 0.0 ? P3{a[0] / l, a[1] / l, a[2] / l} : P3{0.0, 0.0, 0.0};
+}
+P3 normal(const P3& a, const P3& b, const P3& c) {
+  return cross(minus(b, a), minus(c, a));
+}
+// The sine of the smallest angle (opposite the shortest edge: between the two longer ones).
+double smallest_sine(const P3& a, const P3& b, const P3& c) {
+  std::array<double, 3> l2 = {dot(minus(a, b), minus(a, b)), dot(minus(b, c), minus(b, c)),
+                              dot(minus(c, a), minus(c, a))};
+  std::sort(l2.begin(), l2.end());
+  const double n = std::sqrt(dot(normal(a, b, c), normal(a, b, c)));
+  return l2[1] * l2[2] > 0.0 ? n / std::sqrt(l2[1] * l2[2]) : 0.0;
+}
+
+// The point of triangle abc nearest to p, with its barycentric coordinates (Ericson, Real-Time
+// Collision Detection, 5.1.5).
+struct Nearest {
+  double d2 = std::numeric_limits<double>::infinity();
+  std::uint32_t triangle = kNone;
+  std::array<double, 3> bary{};
+};
+std::array<double, 3> nearest_on_triangle(const P3& p, const P3& a, const P3& b, const P3& c) {
+  const P3 ab = minus(b, a), ac = minus(c, a), ap = minus(p, a);
+  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
+  if (d1 <= 0.0 && d2 <= 0.0) return {1, 0, 0};
+  const P3 bp = minus(p, b);
+  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
+  if (d3 >= 0.0 && d4 <= d3) return {0, 1, 0};
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {
+    const double v = d1 / (d1 - d3);
+    return {1 - v, v, 0};
+  }
+  const P3 cp = minus(p, c);
+  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
+  if (d6 >= 0.0 && d5 <= d6) return {0, 0, 1};
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {
+    const double w = d2 / (d2 - d6);
+    return {1 - w, 0, w};
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0) {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return {0, 1 - w, w};
+  }
+  const double sum = va + vb + vc;
+  if (!(sum > 0.0)) return {1, 0, 0};  // a degenerate triangle: its first corner
+  const double v = vb / sum, w = vc / sum;
+  return {1 - v - w, v, w};
+}
+
+// A split lands on an edge where the nearest point's barycentric coordinate across it is below this:
+// a sliver of the triangle would be left otherwise.
+constexpr double kOnEdge = 0.15;
+constexpr int kMaxFlips = 64;
+
+class Inserter {
+ public:
+  Inserter(SurfaceMesh& mesh, const ParticleInsertionOptions& o) : m_(mesh), o_(o) {
+    lo_ = {mesh.vertices[0], mesh.vertices[1], mesh.vertices[2]};
+    P3 hi = lo_;
+    for (std::size_t i = 0; i < mesh.vertices.size(); i += 3)
+      for (int k = 0; k < 3; ++k)
+        lo_[k] = std::min(lo_[k], mesh.vertices[i + k]), hi[k] = std::max(hi[k], mesh.vertices[i + k]);
+    cell_ = 0.5 * o.reach;
+    for (;;) {  // at most 2^26 cells: a grid for the mesh's bounding box, not the particles'
+      for (int k = 0; k < 3; ++k)
+        dims_[k] = static_cast<std::size_t>((hi[k] - lo_[k]) / cell_) + 1;
+      if (dims_[0] * dims_[1] * dims_[2] <= (std::size_t(1) << 26)) break;
+      cell_ *= 2.0;
+    }
+    // The triangles of each cell their bounding box touches, by counting sort.
+    start_.assign(dims_[0] * dims_[1] * dims_[2] + 1, 0);
+    for (int pass = 0; pass < 2; ++pass) {
+      if (pass == 1) {
+        for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+        cells_.resize(start_.back());
+      }
+      for (std::uint32_t t = 0; t < mesh.triangle_count(); ++t)
+        for_cells(box(t), [&](std::size_t c) {
+          if (pass == 0)
+            ++start_[c + 1];
+          else
+            cells_[start_[c]++] = t;
+        });
+      if (pass == 1)
+        for (std::size_t c = start_.size() - 1; c > 0; --c) start_[c] = start_[c - 1];
+    }
+    start_[0] = 0;
+  }
+
+  // The nearest triangle within `radius` of p (or none).
+  Nearest nearest(const P3& p, double radius) const {
+    Nearest best;
+    const double r2 = radius * radius;
+    auto consider = [&](std::uint32_t t) {
+      const std::uint32_t* v = tri(t);
+      const P3 a = position(v[0]), b = position(v[1]), c = position(v[2]);
+      const std::array<double, 3> w = nearest_on_triangle(p, a, b, c);
+      P3 q;
+      for (int k = 0; k < 3; ++k) q[k] = w[0] * a[k] + w[1] * b[k] + w[2] * c[k];
+      const double d2 = dot(minus(p, q), minus(p, q));
+      if (d2 <= r2 && (d2 < best.d2 || (d2 == best.d2 && t < best.triangle))) best = {d2, t, w};
+    };
+    for_cells({P3{p[0] - radius, p[1] - radius, p[2] - radius}, P3{p[0] + radius, p[1] + radius, p[2] + radius}},
+              [&](std::size_t c) {
+                for (std::size_t i = start_[c]; i < start_[c + 1]; ++i) consider(cells_[i]);
+                if (const auto it = extra_.find(c); it != extra_.end())
+                  for (const std::uint32_t t : it->second) consider(t);
+              });
+    return best;
+  }
+
+  void build_adjacency() {
+    around_.assign(m_.vertex_count(), {});
+    for (std::uint32_t t = 0; t < m_.triangle_count(); ++t)
+      for (int k = 0; k < 3; ++k) around_[tri(t)[k]].push_back(t);
+  }
+
+  // Makes p a vertex; false (and the mesh as it was) where it is near enough already or a guard fails.
+  enum class Outcome { near, inserted, refused };
+  Outcome insert(const P3& p, ParticleInsertionStats& stats) {
+    const Nearest n = nearest(p, o_.reach);
+    if (n.triangle == kNone || n.d2 <= o_.distance * o_.distance) return Outcome::near;
+    triangles0_ = m_.triangle_count();
+    vertices0_ = m_.vertex_count();
+    saved_.clear();
+    region_.clear();
+    const auto nv = static_cast<std::uint32_t>(vertices0_);
+    m_.vertices.insert(m_.vertices.end(), p.begin(), p.end());
+    around_.emplace_back();
+    const std::uint32_t t = n.triangle;
+    const std::array<std::uint32_t, 3> v = {tri(t)[0], tri(t)[1], tri(t)[2]};
+    P3 reference = normal(position(v[0]), position(v[1]), position(v[2]));
+    int small = 0, k = 0;
+    for (int i = 0; i < 3; ++i)
+      if (n.bary[i] < kOnEdge) ++small, k = i;
+    if (small == 1) {  // on the edge e0 e1 opposite corner k: its two triangles become four
+      const std::uint32_t x = v[k], e0 = v[(k + 1) % 3], e1 = v[(k + 2) % 3];
+      const std::uint32_t t2 = across(t, e0, e1);
+      if (t2 == kNone) return undo(), Outcome::refused;
+      const std::uint32_t y = third(t2, e0, e1);
+      const P3 n2 = normal(position(tri(t2)[0]), position(tri(t2)[1]), position(tri(t2)[2]));
+      for (int i = 0; i < 3; ++i) reference[i] += n2[i];
+      set(t, x, e0, nv);
+      add(x, nv, e1);
+      set(t2, y, e1, nv);
+      add(y, nv, e0);
+    } else {  // inside the triangle (or near a corner, where the flips make room)
+      set(t, v[0], v[1], nv);
+      add(v[1], v[2], nv);
+      add(v[2], v[0], nv);
+    }
+    flip_around(nv, stats);
+    if (!acceptable(unit(reference))) return undo(), ++stats.refused, Outcome::refused;
+    for (const std::uint32_t r : region_) {  // the nearest-triangle grid learns the new shapes
+      for_cells(box(r), [&](std::size_t c) { extra_[c].push_back(r); });
+    }
+    return Outcome::inserted;
+  }
+
+ private:
+  const std::uint32_t* tri(std::uint32_t t) const { return &m_.triangles[3 * std::size_t(t)]; }
+  P3 position(std::uint32_t v) const {
+    const double* p = &m_.vertices[3 * std::size_t(v)];
+    return {p[0], p[1], p[2]};
+  }
+  bool has(std::uint32_t t, std::uint32_t v) const {
+    const std::uint32_t* x = tri(t);
+    return x[0] == v || x[1] == v || x[2] == v;
+  }
+  std::uint32_t third(std::uint32_t t, std::uint32_t a, std::uint32_t b) const {
+    for (int k = 0; k < 3; ++k)
+      if (tri(t)[k] != a && tri(t)[k] != b) return tri(t)[k];
+    return kNone;
+  }
+  // The live triangles on v (its list is a superset: triangles change and undos leave entries behind).
+  std::vector<std::uint32_t> triangles_of(std::uint32_t v) const {
+    std::vector<std::uint32_t> out;
+    for (const std::uint32_t t : around_[v])
+      if (t < m_.triangle_count() && has(t, v)) out.push_back(t);
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+  // The other triangle on edge ab.
+  std::uint32_t across(std::uint32_t t, std::uint32_t a, std::uint32_t b) const {
+    for (const std::uint32_t u : triangles_of(a))
+      if (u != t && has(u, b)) return u;
+    return kNone;
+  }
+  void note(std::uint32_t t) {
+    region_.push_back(t);
+    for (int k = 0; k < 3; ++k) around_[tri(t)[k]].push_back(t);
+  }
+  void set(std::uint32_t t, std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    if (t < triangles0_ &&
+        std::find_if(saved_.begin(), saved_.end(), [&](const auto& s) { return s.first == t; }) == saved_.end())
+      saved_.push_back({t, {tri(t)[0], tri(t)[1], tri(t)[2]}});
+    std::uint32_t* x = &m_.triangles[3 * std::size_t(t)];
+    x[0] = a, x[1] = b, x[2] = c;
+    note(t);
+  }
+  void add(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    m_.triangles.insert(m_.triangles.end(), {a, b, c});
+    note(static_cast<std::uint32_t>(m_.triangle_count() - 1));
+  }
+  void undo() {
+    for (const auto& [t, v] : saved_) std::copy(v.begin(), v.end(), &m_.triangles[3 * std::size_t(t)]);
+    m_.triangles.resize(3 * triangles0_);
+    m_.vertices.resize(3 * vertices0_);
+    around_.resize(vertices0_);
+  }
+  double min_sine(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
+    return smallest_sine(position(a), position(b), position(c));
+  }
+
+  // Lawson's flips of the edges opposite nv, where a flip raises the pair's smallest angle and keeps
+  // both triangles within 60 degrees of the pair's normal (no fold).
+  void flip_around(std::uint32_t nv, ParticleInsertionStats& stats) {
+    std::vector<std::uint32_t> stack = triangles_of(nv);
+    for (int flips = 0; !stack.empty() && flips < kMaxFlips;) {
+      const std::uint32_t t = stack.back();
+      stack.pop_back();
+      if (!has(t, nv)) continue;
+      int k = 0;
+      while (tri(t)[k] != nv) ++k;
+      const std::uint32_t a = tri(t)[(k + 1) % 3], b = tri(t)[(k + 2) % 3];
+      const std::uint32_t t2 = across(t, a, b);
+      if (t2 == kNone) continue;
+      const std::uint32_t y = third(t2, a, b);
+      if (y == nv || y == kNone) continue;
+      bool joined = false;
+      for (const std::uint32_t u : triangles_of(nv)) joined = joined || has(u, y);
+      if (joined) continue;
+      const double before = std::min(min_sine(nv, a, b), min_sine(b, a, y));
+      const double after = std::min(min_sine(nv, a, y), min_sine(y, b, nv));
+      if (!(after > before * (1.0 + 1e-9))) continue;
+      const P3 pn = position(nv), pa = position(a), pb = position(b), py = position(y);
+      P3 mean = normal(pn, pa, pb);
+      const P3 n2 = normal(pb, pa, py);
+      for (int i = 0; i < 3; ++i) mean[i] += n2[i];
+      mean = unit(mean);
+      if (dot(unit(normal(pn, pa, py)), mean) < 0.5 || dot(unit(normal(py, pb, pn)), mean) < 0.5) continue;
+      set(t, nv, a, y);
+      set(t2, y, b, nv);
+      stack.push_back(t);
+      stack.push_back(t2);
+      ++flips, ++stats.flips;
+    }
+  }
+
+  // The region's triangles: none too sharp, none turned too far from `reference`, none crossing a
+  // triangle nearby.
+  bool acceptable(const P3& reference) {
+    std::sort(region_.begin(), region_.end());
+    region_.erase(std::unique(region_.begin(), region_.end()), region_.end());
+    const double sine = std::sin(o_.min_angle_degrees * M_PI / 180.0);
+    const double turn = std::cos(o_.max_turn_degrees * M_PI / 180.0);
+    std::array<P3, 2> bounds = {position(tri(region_[0])[0]), position(tri(region_[0])[0])};
+    for (const std::uint32_t t : region_) {
+      const std::uint32_t* v = tri(t);
+      if (min_sine(v[0], v[1], v[2]) < sine) return false;
+      if (dot(unit(normal(position(v[0]), position(v[1]), position(v[2]))), reference) < turn) return false;
+      for (int k = 0; k < 3; ++k)
+        for (int i = 0; i < 3; ++i)
+          bounds[0][i] = std::min(bounds[0][i], position(v[k])[i]),
+          bounds[1][i] = std::max(bounds[1][i], position(v[k])[i]);
+    }
+    std::vector<std::uint32_t> nearby = region_;
+    for_cells(bounds, [&](std::size_t c) {
+      for (std::size_t i = start_[c]; i < start_[c + 1]; ++i) nearby.push_back(cells_[i]);
+      if (const auto it = extra_.find(c); it != extra_.end())
+        nearby.insert(nearby.end(), it->second.begin(), it->second.end());
+    });
+    std::sort(nearby.begin(), nearby.end());
+    nearby.erase(std::unique(nearby.begin(), nearby.end()), nearby.end());
+    for (const std::uint32_t t : region_)
+      for (const std::uint32_t u : nearby)
+        if (u != t && crossing(t, u)) return false;
+    return true;
+  }
+
+  Kernel::Point_3 point(std::uint32_t v) const {
+    const P3 p = position(v);
+    return {p[0], p[1], p[2]};
+  }
+  // Whether triangles t and u meet other than in their shared corners (exact predicates). Two that
+  // share an edge are left to the turn guard (they can only overlap folded onto one plane).
+  bool crossing(std::uint32_t t, std::uint32_t u) const {
+    const std::uint32_t *a = tri(t), *b = tri(u);
+    const Kernel::Triangle_3 ta(point(a[0]), point(a[1]), point(a[2])), tb(point(b[0]), point(b[1]), point(b[2]));
+    if (tb.is_degenerate()) return false;  // no plane: no query answers for it (inspect_mesh counts them)
+    int shared = 0, sa = -1, sb = -1;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        if (a[i] == b[j]) ++shared, sa = i, sb = j;
+    if (shared == 3) return true;  // a doubled triangle
+    if (shared == 2) return false;
+    if (shared == 0) return CGAL::do_intersect(ta, tb);
+    // One corner shared: they cross iff the edge opposite it in one meets the other triangle.
+    const Kernel::Segment_3 ea(point(a[(sa + 1) % 3]), point(a[(sa + 2) % 3]));
+    const Kernel::Segment_3 eb(point(b[(sb + 1) % 3]), point(b[(sb + 2) % 3]));
+    return CGAL::do_intersect(ea, tb) || CGAL::do_intersect(eb, ta);
+  }
+
+  std::array<P3, 2> box(std::uint32_t t) const {
+    std::array<P3, 2> b = {position(tri(t)[0]), position(tri(t)[0])};
+    for (int k = 1; k < 3; ++k)
+      for (int i = 0; i < 3; ++i)
+        b[0][i] = std::min(b[0][i], position(tri(t)[k])[i]), b[1][i] = std::max(b[1][i], position(tri(t)[k])[i]);
+    return b;
+  }
+  template <class F>
+  void for_cells(const std::array<P3, 2>& b, F&& f) const {
+    std::array<std::size_t, 3> from, to;
+    for (int k = 0; k < 3; ++k) {
+      const double l = std::floor((b[0][k] - lo_[k]) / cell_), h = std::floor((b[1][k] - lo_[k]) / cell_);
+      const double top = static_cast<double>(dims_[k] - 1);
+      if (h < 0.0 || l > top) return;
+      from[k] = static_cast<std::size_t>(std::max(l, 0.0));
+      to[k] = static_cast<std::size_t>(std::min(h, top));
+    }
+    for (std::size_t z = from[2]; z <= to[2]; ++z)
+      for (std::size_t y = from[1]; y <= to[1]; ++y)
+        for (std::size_t x = from[0]; x <= to[0]; ++x) f((z * dims_[1] + y) * dims_[0] + x);
+  }
+
+  SurfaceMesh& m_;
+  const ParticleInsertionOptions& o_;
+  P3 lo_{};
+  double cell_ = 1.0;
+  std::array<std::size_t, 3> dims_{};
+  std::vector<std::size_t> start_;
+  std::vector<std::uint32_t> cells_;
+  std::unordered_map<std::size_t, std::vector<std::uint32_t>> extra_;  // triangles changed since
+  std::vector<std::vector<std::uint32_t>> around_;                      // per vertex, a superset
+  // The insertion under way: the counts before it, the triangles it changed (as they were) and touched.
+  std::size_t triangles0_ = 0, vertices0_ = 0;
+  std::vector<std::pair<std::uint32_t, std::array<std::uint32_t, 3>>> saved_;
+  std::vector<std::uint32_t> region_;
+};
+
+}  // namespace
+
+ParticleInsertionStats insert_particle_vertices(SurfaceMesh& mesh, std::span<const double> points,
+                                                const ParticleInsertionOptions& options, int threads) {
+  ParticleInsertionStats stats;
+  if (mesh.triangle_count() == 0 || points.empty() || !(options.distance > 0.0) ||
+      !(options.reach > options.distance))
+    return stats;
+  Inserter inserter(mesh, options);
+  // Which points are too far, in parallel (reads only); then farthest first, by index on ties.
+  const std::size_t n = points.size() / 3;
+  std::vector<double> far(n, 0.0);
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads > 0 ? threads : omp_get_max_threads())
+  for (std::size_t i = 0; i < n; ++i) {
+    const P3 p = {points[3 * i], points[3 * i + 1], points[3 * i + 2]};
+    if (inserter.nearest(p, options.distance).triangle != kNone) continue;
+    const Nearest m = inserter.nearest(p, options.reach);
+    if (m.triangle != kNone) far[i] = std::sqrt(m.d2);
+  }
+  std::vector<std::uint32_t> order;
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (far[i] > 0.0) order.push_back(i);
+  stats.candidates = order.size();
+  if (order.empty()) return stats;
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return far[a] > far[b]; });
+  inserter.build_adjacency();
+  for (int round = 0; round < options.rounds && !order.empty(); ++round) {
+    std::vector<std::uint32_t> left;
+    const std::size_t before = stats.inserted;
+    for (const std::uint32_t i : order) {
+      const P3 p = {points[3 * i], points[3 * i + 1], points[3 * i + 2]};
+      const auto outcome = inserter.insert(p, stats);
+      if (outcome == Inserter::Outcome::inserted) ++stats.inserted;
+      if (outcome == Inserter::Outcome::refused) left.push_back(i);
+    }
+    if (stats.inserted == before) break;
+    order.swap(left);
+  }
+  return stats;
+}
+
+}  // namespace brink::surface
