@@ -189,10 +189,51 @@ class Inserter {
     for (const std::uint32_t r : region_) {  // the nearest-triangle grid learns the new shapes
       for_cells(box(r), [&](std::size_t c) { extra_[c].push_back(r); });
     }
+    inserted_.push_back(nv);
     return Outcome::inserted;
   }
 
+ // Joins inserted vertices that face each other across an edge (two particles on one crease, the
+  // chamfer's vertices between them): the edge is flipped to run between them where that passes the
+  // guards, so the mesh follows the crease from particle to particle instead of sagging between.
+  std::size_t join_ridges() {
+    std::size_t joined = 0;
+    std::sort(inserted_.begin(), inserted_.end());
+    for (const std::uint32_t x : inserted_)
+      for (const std::uint32_t t : triangles_of(x)) {
+        if (!has(t, x)) continue;
+        int k = 0;
+        while (tri(t)[k] != x) ++k;
+        const std::uint32_t a = tri(t)[(k + 1) % 3], b = tri(t)[(k + 2) % 3];
+        const std::uint32_t t2 = across(t, a, b);
+        if (t2 == kNone) continue;
+        const std::uint32_t y = third(t2, a, b);
+        if (y == kNone || y == x || !std::binary_search(inserted_.begin(), inserted_.end(), y)) continue;
+        bool linked = false;
+        for (const std::uint32_t u : triangles_of(x)) linked = linked || has(u, y);
+        if (linked) continue;
+        P3 reference = normal(position(x), position(a), position(b));
+        const P3 n2 = normal(position(b), position(a), position(y));
+        for (int i = 0; i < 3; ++i) reference[i] += n2[i];
+        triangles0_ = m_.triangle_count();
+        vertices0_ = m_.vertex_count();
+        saved_.clear();
+        region_.clear();
+        set(t, x, a, y);
+        set(t2, y, b, x);
+        if (!acceptable(unit(reference))) {
+          undo();
+          continue;
+        }
+        for (const std::uint32_t r : region_) for_cells(box(r), [&](std::size_t c) { extra_[c].push_back(r); });
+        ++joined;
+      }
+    return joined;
+  }
+
  private:
+  std::vector<std::uint32_t> inserted_;
+
   const std::uint32_t* tri(std::uint32_t t) const { return &m_.triangles[3 * std::size_t(t)]; }
   P3 position(std::uint32_t v) const {
     const double* p = &m_.vertices[3 * std::size_t(v)];
@@ -412,6 +453,7 @@ ParticleInsertionStats insert_particle_vertices(SurfaceMesh& mesh, std::span<con
     if (stats.inserted == before) break;
     order.swap(left);
   }
+  stats.flips += inserter.join_ridges();
   return stats;
 }
 

@@ -1,0 +1,160 @@
+// SurfaceOptions::particle_vertices on solids with sharp edges, whose edges carry boundary particles:
+// a lattice box and a cylinder (the rims of its caps). The grid (rho / 2) chamfers the edges; with the
+// particles inserted the mesh must come closer to the exact edges and to the particles, and stay a
+// mesh every checker accepts (closed, manifold, Euler 2, no angle under 5 degrees, no crossing by
+// CGAL's exact test), the same for any thread count. Then the bundled bunny, as `brink reconstruct`
+// makes it.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "brink/io.hpp"
+#include "brink/method.hpp"
+#include "brink/normals.hpp"
+#include "brink/surface.hpp"
+#include "mesh_distance.hpp"
+#include "sampled_solids.hpp"
+
+namespace brink {
+namespace {
+
+using Points = std::vector<std::array<double, 3>>;
+
+// The solid cylinder of radius r around the z axis, 0 <= z <= h: boundary particles in rings of
+// spacing about 1 on the side (a ring on each rim) and on the caps (rings of radius r - 1, r - 2, ...,
+// and the centre), the interior a unit lattice jittered by +-0.25 at least half a spacing inside.
+test::Solid sampled_cylinder(double r, double h) {
+  test::Solid s;
+  const int around = static_cast<int>(std::round(2.0 * M_PI * r));
+  for (int z = 0; z <= static_cast<int>(h); ++z)
+    for (int i = 0; i < around; ++i) {
+      const double a = 2.0 * M_PI * (i + 0.5 * (z % 2)) / around;
+      s.add(r * std::cos(a), r * std::sin(a), z, true);
+    }
+  for (const double z : {0.0, h}) {
+    s.add(0.0, 0.0, z, true);
+    for (double q = r - 1.0; q > 0.5; q -= 1.0) {
+      const int n = static_cast<int>(std::round(2.0 * M_PI * q));
+      for (int i = 0; i < n; ++i) {
+        const double a = 2.0 * M_PI * (i + 0.5) / n;
+        s.add(q * std::cos(a), q * std::sin(a), z, true);
+      }
+    }
+  }
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> jitter(-0.25, 0.25);
+  const int m = static_cast<int>(std::ceil(r));
+  for (int i = -m; i <= m; ++i)
+    for (int j = -m; j <= m; ++j)
+      for (int k = 0; k <= static_cast<int>(h); ++k) {
+        const double x = i + jitter(rng), y = j + jitter(rng), z = k + jitter(rng);
+        if (std::hypot(x, y) < r - 0.5 && z > 0.5 && z < h - 0.5) s.add(x, y, z, false);
+      }
+  return s;
+}
+
+Points boundary_points(const test::Solid& s) {
+  Points out;
+  for (std::size_t i = 0; i < s.is_boundary.size(); ++i)
+    if (s.is_boundary[i]) out.push_back({s.coordinates[3 * i], s.coordinates[3 * i + 1], s.coordinates[3 * i + 2]});
+  return out;
+}
+
+SurfaceMesh surface(const test::Solid& s, double rho, double particle_vertices, int threads = 2) {
+  const std::vector<double> n = boundary_normals(s.coordinates, 3, s.is_boundary, {.rho = rho});
+  return reconstruct_surface(s.coordinates, 3, s.is_boundary, n,
+                             {.rho = rho, .particle_vertices = particle_vertices, .threads = threads});
+}
+
+void expect_accepted(const SurfaceMesh& mesh) {
+  const MeshTopology t = inspect_mesh(mesh);
+  EXPECT_TRUE(t.manifold());
+  EXPECT_EQ(t.components, 1u);
+  EXPECT_EQ(t.euler_characteristic, 2);
+  EXPECT_EQ(t.zero_area_triangles, 0u);
+  EXPECT_EQ(t.self_intersecting_pairs, 0);
+  EXPECT_GE(t.min_angle_degrees, 5.0);
+}
+
+struct Gain {
+  double edge_off, edge_on, particle_off, particle_on;  // max distances, in rho
+};
+
+// The solid's surface with and without the particles inserted: the largest distances of the exact
+// edge points and of the boundary particles to each.
+Gain measure(const char* what, const test::Solid& s, const Points& edges, double rho) {
+  const SurfaceMesh off = surface(s, rho, 0.0), on = surface(s, rho, 0.1);
+  expect_accepted(on);
+  EXPECT_EQ(surface(s, rho, 0.1, 1).vertices, on.vertices);  // any thread count: the same mesh
+  EXPECT_EQ(surface(s, rho, 0.1, 3).triangles, on.triangles);
+  const Points particles = boundary_points(s);
+  const Gain g = {test::distances(edges, off).max / rho, test::distances(edges, on).max / rho,
+                  test::distances(particles, off).max / rho, test::distances(particles, on).max / rho};
+  const double volume_off = inspect_mesh(off, {.self_intersections = false}).volume;
+  const double volume_on = inspect_mesh(on, {.self_intersections = false}).volume;
+  std::printf("%s: edges -> mesh max %.3f -> %.3f rho, boundary particles -> mesh max %.3f -> %.3f rho, "
+              "%zu -> %zu vertices, volume %+.3f%%, min angle %.2f deg\n",
+              what, g.edge_off, g.edge_on, g.particle_off, g.particle_on, off.vertex_count(), on.vertex_count(),
+              100.0 * (volume_on / volume_off - 1.0), inspect_mesh(on, {.self_intersections = false}).min_angle_degrees);
+  return g;
+}
+
+constexpr double kRho = 1.5;
+
+TEST(ParticleVertices, BoxEdgesComeCloser) {
+  const test::Solid box = test::lattice_box(12, 10, 8);
+  Points edges;  // the box's 12 edges, every 0.05
+  const std::array<double, 3> size = {11, 9, 7};
+  for (int axis = 0; axis < 3; ++axis)
+    for (int corner = 0; corner < 4; ++corner)
+      for (double t = 0.0; t <= size[axis] + 1e-9; t += 0.05) {
+        std::array<double, 3> p;
+        p[axis] = t;
+        p[(axis + 1) % 3] = (corner & 1) ? size[(axis + 1) % 3] : 0.0;
+        p[(axis + 2) % 3] = (corner & 2) ? size[(axis + 2) % 3] : 0.0;
+        edges.push_back(p);
+      }
+  const Gain g = measure("box", box, edges, kRho);
+  EXPECT_LT(g.particle_on, g.particle_off);
+  EXPECT_LT(g.edge_on, g.edge_off);
+}
+
+TEST(ParticleVertices, CylinderRimsComeCloser) {
+  constexpr double r = 5.0, h = 8.0;
+  const test::Solid cylinder = sampled_cylinder(r, h);
+  Points rims;
+  for (int i = 0; i < 2000; ++i) {
+    const double a = 2.0 * M_PI * i / 2000;
+    rims.push_back({r * std::cos(a), r * std::sin(a), 0.0});
+    rims.push_back({r * std::cos(a), r * std::sin(a), h});
+  }
+  const Gain g = measure("cylinder", cylinder, rims, kRho);
+  EXPECT_LT(g.particle_on, g.particle_off);
+  EXPECT_LT(g.edge_on, g.edge_off);
+}
+
+TEST(ParticleVertices, BundledBunnyStaysAccepted) {
+  const char* root = std::getenv("BRINK_SOURCE_DIR");
+  const auto data = io::read_particles(std::filesystem::path(root ? root : ".") / "data/bunny_volume_14k.ply");
+  constexpr double rho = 0.30269443325815193;
+  const std::vector<std::uint8_t> flags =
+      find_boundary(data.coordinates, 3, default_options(Method::hpr, rho)).is_boundary;
+  test::Solid s{data.coordinates, flags};
+  const SurfaceMesh off = surface(s, rho, 0.0), on = surface(s, rho, 0.1);
+  expect_accepted(on);
+  const Points particles = boundary_points(s);
+  const double before = test::distances(particles, off).max / rho, after = test::distances(particles, on).max / rho;
+  std::printf("bunny 14k: boundary particles -> mesh max %.3f -> %.3f rho, %zu -> %zu vertices\n", before, after,
+              off.vertex_count(), on.vertex_count());
+  EXPECT_LE(after, before);
+}
+
+}  // namespace
+}  // namespace brink
