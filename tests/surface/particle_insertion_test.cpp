@@ -122,8 +122,10 @@ TEST(ParticleVertices, BoxEdgesComeCloser) {
         edges.push_back(p);
       }
   const Gain g = measure("box", box, edges, kRho);
+  // Measured: edges 0.389 -> 0.299 rho (the particles on them the same), 77 vertices inserted.
   EXPECT_LT(g.particle_on, g.particle_off);
   EXPECT_LT(g.edge_on, g.edge_off);
+  EXPECT_LT(g.edge_on, 0.32);
 }
 
 TEST(ParticleVertices, CylinderRimsComeCloser) {
@@ -136,8 +138,11 @@ TEST(ParticleVertices, CylinderRimsComeCloser) {
     rims.push_back({r * std::cos(a), r * std::sin(a), h});
   }
   const Gain g = measure("cylinder", cylinder, rims, kRho);
+  // Measured: rims 0.303 -> 0.264 rho, the boundary particles 0.284 -> 0.159 rho.
   EXPECT_LT(g.particle_on, g.particle_off);
   EXPECT_LT(g.edge_on, g.edge_off);
+  EXPECT_LT(g.edge_on, 0.28);
+  EXPECT_LT(g.particle_on, 0.2);
 }
 
 TEST(ParticleVertices, BundledBunnyStaysAccepted) {
@@ -153,7 +158,9 @@ TEST(ParticleVertices, BundledBunnyStaysAccepted) {
   const double before = test::distances(particles, off).max / rho, after = test::distances(particles, on).max / rho;
   std::printf("bunny 14k: boundary particles -> mesh max %.3f -> %.3f rho, %zu -> %zu vertices\n", before, after,
               off.vertex_count(), on.vertex_count());
-  EXPECT_LE(after, before);
+  // Measured 0.353 -> 0.267 rho.
+  EXPECT_LT(after, before);
+  EXPECT_LT(after, 0.3);
 }
 
 }  // namespace
