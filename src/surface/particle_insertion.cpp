@@ -97,8 +97,7 @@ class Inserter {
         lo_[k] = std::min(lo_[k], mesh.vertices[i + k]), hi[k] = std::max(hi[k], mesh.vertices[i + k]);
     cell_ = 0.5 * o.reach;
     for (;;) {  // at most 2^26 cells: a grid for the mesh's bounding box, not the particles'
-      for (int k = 0; k < 3; ++k)
-        dims_[k] = static_cast<std::size_t>((hi[k] - lo_[k]) / cell_) + 1;
+      for (int k = 0; k < 3; ++k) dims_[k] = static_cast<std::size_t>((hi[k] - lo_[k]) / cell_) + 1;
       if (dims_[0] * dims_[1] * dims_[2] <= (std::size_t(1) << 26)) break;
       cell_ *= 2.0;
     }
@@ -135,12 +134,13 @@ class Inserter {
       const double d2 = dot(minus(p, q), minus(p, q));
       if (d2 <= r2 && (d2 < best.d2 || (d2 == best.d2 && t < best.triangle))) best = {d2, t, w};
     };
-    for_cells({P3{p[0] - radius, p[1] - radius, p[2] - radius}, P3{p[0] + radius, p[1] + radius, p[2] + radius}},
-              [&](std::size_t c) {
-                for (std::size_t i = start_[c]; i < start_[c + 1]; ++i) consider(cells_[i]);
-                if (const auto it = extra_.find(c); it != extra_.end())
-                  for (const std::uint32_t t : it->second) consider(t);
-              });
+    for_cells(
+        {P3{p[0] - radius, p[1] - radius, p[2] - radius}, P3{p[0] + radius, p[1] + radius, p[2] + radius}},
+        [&](std::size_t c) {
+          for (std::size_t i = start_[c]; i < start_[c + 1]; ++i) consider(cells_[i]);
+          if (const auto it = extra_.find(c); it != extra_.end())
+            for (const std::uint32_t t : it->second) consider(t);
+        });
     return best;
   }
 
@@ -193,7 +193,7 @@ class Inserter {
     return Outcome::inserted;
   }
 
- // Joins inserted vertices that face each other across an edge (two particles on one crease, the
+  // Joins inserted vertices that face each other across an edge (two particles on one crease, the
   // chamfer's vertices between them): the edge is flipped to run between them where that passes the
   // guards, so the mesh follows the crease from particle to particle instead of sagging between.
   std::size_t join_ridges() {
@@ -225,7 +225,8 @@ class Inserter {
           undo();
           continue;
         }
-        for (const std::uint32_t r : region_) for_cells(box(r), [&](std::size_t c) { extra_[c].push_back(r); });
+        for (const std::uint32_t r : region_)
+          for_cells(box(r), [&](std::size_t c) { extra_[c].push_back(r); });
         ++joined;
       }
     return joined;
@@ -268,8 +269,8 @@ class Inserter {
     for (int k = 0; k < 3; ++k) around_[tri(t)[k]].push_back(t);
   }
   void set(std::uint32_t t, std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-    if (t < triangles0_ &&
-        std::find_if(saved_.begin(), saved_.end(), [&](const auto& s) { return s.first == t; }) == saved_.end())
+    if (t < triangles0_ && std::find_if(saved_.begin(), saved_.end(),
+                                        [&](const auto& s) { return s.first == t; }) == saved_.end())
       saved_.push_back({t, {tri(t)[0], tri(t)[1], tri(t)[2]}});
     std::uint32_t* x = &m_.triangles[3 * std::size_t(t)];
     x[0] = a, x[1] = b, x[2] = c;
@@ -363,7 +364,8 @@ class Inserter {
   // share an edge are left to the turn guard (they can only overlap folded onto one plane).
   bool crossing(std::uint32_t t, std::uint32_t u) const {
     const std::uint32_t *a = tri(t), *b = tri(u);
-    const Kernel::Triangle_3 ta(point(a[0]), point(a[1]), point(a[2])), tb(point(b[0]), point(b[1]), point(b[2]));
+    const Kernel::Triangle_3 ta(point(a[0]), point(a[1]), point(a[2])),
+        tb(point(b[0]), point(b[1]), point(b[2]));
     if (tb.is_degenerate()) return false;  // no plane: no query answers for it (inspect_mesh counts them)
     int shared = 0, sa = -1, sb = -1;
     for (int i = 0; i < 3; ++i)
@@ -382,7 +384,8 @@ class Inserter {
     std::array<P3, 2> b = {position(tri(t)[0]), position(tri(t)[0])};
     for (int k = 1; k < 3; ++k)
       for (int i = 0; i < 3; ++i)
-        b[0][i] = std::min(b[0][i], position(tri(t)[k])[i]), b[1][i] = std::max(b[1][i], position(tri(t)[k])[i]);
+        b[0][i] = std::min(b[0][i], position(tri(t)[k])[i]),
+        b[1][i] = std::max(b[1][i], position(tri(t)[k])[i]);
     return b;
   }
   template <class F>
@@ -408,7 +411,7 @@ class Inserter {
   std::vector<std::size_t> start_;
   std::vector<std::uint32_t> cells_;
   std::unordered_map<std::size_t, std::vector<std::uint32_t>> extra_;  // triangles changed since
-  std::vector<std::vector<std::uint32_t>> around_;                      // per vertex, a superset
+  std::vector<std::vector<std::uint32_t>> around_;                     // per vertex, a superset
   // The insertion under way: the counts before it, the triangles it changed (as they were) and touched.
   std::size_t triangles0_ = 0, vertices0_ = 0;
   std::vector<std::pair<std::uint32_t, std::array<std::uint32_t, 3>>> saved_;
@@ -439,7 +442,8 @@ ParticleInsertionStats insert_particle_vertices(SurfaceMesh& mesh, std::span<con
     if (far[i] > 0.0) order.push_back(i);
   stats.candidates = order.size();
   if (order.empty()) return stats;
-  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return far[a] > far[b]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return far[a] > far[b]; });
   inserter.build_adjacency();
   for (int round = 0; round < options.rounds && !order.empty(); ++round) {
     std::vector<std::uint32_t> left;
@@ -455,6 +459,15 @@ ParticleInsertionStats insert_particle_vertices(SurfaceMesh& mesh, std::span<con
   }
   stats.flips += inserter.join_ridges();
   return stats;
+}
+
+std::size_t insert_particle_vertices(SurfaceMesh& mesh, std::span<const double> points,
+                                     const SurfaceOptions& options) {
+  if (!(options.particle_vertices > 0.0)) return 0;
+  return insert_particle_vertices(mesh, points,
+                                  {.distance = options.particle_vertices * options.rho, .reach = options.rho},
+                                  options.threads)
+      .inserted;
 }
 
 }  // namespace brink::surface

@@ -12,13 +12,13 @@ namespace brink::surface {
 
 // In the mesh's units.
 struct ParticleInsertionOptions {
-  double distance = 0.0;  // particles farther than this from the mesh become vertices (> 0)
-  double reach = 0.0;     // particles farther than this are not the mesh's (a dropped component)
+  double distance = 0.0;           // particles farther than this from the mesh become vertices (> 0)
+  double reach = 0.0;              // particles farther than this are not the mesh's (a dropped component)
   double min_angle_degrees = 5.5;  // no triangle of an insertion's region ends up sharper than this
   // nor turned by more than this from the triangle it replaces: on the 114K bunny 75 refused 90 of
   // 187 insertions, 85 refused 48 (ref -> mesh max 0.39 -> 0.33 rho), 95 refused 18 (no better).
   double max_turn_degrees = 85.0;
-  int rounds = 3;                  // passes over the particles still too far after the last one
+  int rounds = 3;  // passes over the particles still too far after the last one
 };
 
 struct ParticleInsertionStats {
@@ -38,5 +38,10 @@ struct ParticleInsertionStats {
 // mesh stays closed, manifold and oriented; new vertices are appended.
 ParticleInsertionStats insert_particle_vertices(SurfaceMesh& mesh, std::span<const double> points,
                                                 const ParticleInsertionOptions& options, int threads);
+
+// The pass as reconstruct_surface() runs it: options.particle_vertices (in rho; 0: nothing runs) as
+// the distance, rho as the reach. Returns the vertices inserted.
+std::size_t insert_particle_vertices(SurfaceMesh& mesh, std::span<const double> points,
+                                     const SurfaceOptions& options);
 
 }  // namespace brink::surface

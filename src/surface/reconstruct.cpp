@@ -344,7 +344,7 @@ SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
     s.removed_triangles += surface::keep_components(mesh, split.component, keep);
   }
   surface::remove_unused_vertices(mesh);
-  if (band && options.particle_vertices > 0.0) s.inserted_vertices = surface::insert_particle_vertices(mesh, oriented.points, {.distance = options.particle_vertices * options.rho, .reach = options.rho}, options.threads).inserted;
+  if (band) s.inserted_vertices = surface::insert_particle_vertices(mesh, oriented.points, options);
   s.cleanup_seconds = seconds_since(start);
   surface::smooth(mesh, options.smoothing, s);
   if (options.vertex_normals) {  // last: from the final vertices, after every cleanup

@@ -63,7 +63,8 @@ test::Solid sampled_cylinder(double r, double h) {
 Points boundary_points(const test::Solid& s) {
   Points out;
   for (std::size_t i = 0; i < s.is_boundary.size(); ++i)
-    if (s.is_boundary[i]) out.push_back({s.coordinates[3 * i], s.coordinates[3 * i + 1], s.coordinates[3 * i + 2]});
+    if (s.is_boundary[i])
+      out.push_back({s.coordinates[3 * i], s.coordinates[3 * i + 1], s.coordinates[3 * i + 2]});
   return out;
 }
 
@@ -99,10 +100,12 @@ Gain measure(const char* what, const test::Solid& s, const Points& edges, double
                   test::distances(particles, off).max / rho, test::distances(particles, on).max / rho};
   const double volume_off = inspect_mesh(off, {.self_intersections = false}).volume;
   const double volume_on = inspect_mesh(on, {.self_intersections = false}).volume;
-  std::printf("%s: edges -> mesh max %.3f -> %.3f rho, boundary particles -> mesh max %.3f -> %.3f rho, "
-              "%zu -> %zu vertices, volume %+.3f%%, min angle %.2f deg\n",
-              what, g.edge_off, g.edge_on, g.particle_off, g.particle_on, off.vertex_count(), on.vertex_count(),
-              100.0 * (volume_on / volume_off - 1.0), inspect_mesh(on, {.self_intersections = false}).min_angle_degrees);
+  std::printf(
+      "%s: edges -> mesh max %.3f -> %.3f rho, boundary particles -> mesh max %.3f -> %.3f rho, "
+      "%zu -> %zu vertices, volume %+.3f%%, min angle %.2f deg\n",
+      what, g.edge_off, g.edge_on, g.particle_off, g.particle_on, off.vertex_count(), on.vertex_count(),
+      100.0 * (volume_on / volume_off - 1.0),
+      inspect_mesh(on, {.self_intersections = false}).min_angle_degrees);
   return g;
 }
 
@@ -147,7 +150,8 @@ TEST(ParticleVertices, CylinderRimsComeCloser) {
 
 TEST(ParticleVertices, BundledBunnyStaysAccepted) {
   const char* root = std::getenv("BRINK_SOURCE_DIR");
-  const auto data = io::read_particles(std::filesystem::path(root ? root : ".") / "data/bunny_volume_14k.ply");
+  const auto data =
+      io::read_particles(std::filesystem::path(root ? root : ".") / "data/bunny_volume_14k.ply");
   constexpr double rho = 0.30269443325815193;
   const std::vector<std::uint8_t> flags =
       find_boundary(data.coordinates, 3, default_options(Method::hpr, rho)).is_boundary;
@@ -155,9 +159,10 @@ TEST(ParticleVertices, BundledBunnyStaysAccepted) {
   const SurfaceMesh off = surface(s, rho, 0.0), on = surface(s, rho, 0.1);
   expect_accepted(on);
   const Points particles = boundary_points(s);
-  const double before = test::distances(particles, off).max / rho, after = test::distances(particles, on).max / rho;
-  std::printf("bunny 14k: boundary particles -> mesh max %.3f -> %.3f rho, %zu -> %zu vertices\n", before, after,
-              off.vertex_count(), on.vertex_count());
+  const double before = test::distances(particles, off).max / rho,
+               after = test::distances(particles, on).max / rho;
+  std::printf("bunny 14k: boundary particles -> mesh max %.3f -> %.3f rho, %zu -> %zu vertices\n", before,
+              after, off.vertex_count(), on.vertex_count());
   // Measured 0.353 -> 0.267 rho.
   EXPECT_LT(after, before);
   EXPECT_LT(after, 0.3);
