@@ -19,6 +19,7 @@
 #include "surface/implicit_surface.hpp"
 #include "surface/mesh_measures.hpp"
 #include "surface/mesh_repair.hpp"
+#include "surface/particle_insertion.hpp"
 #include "surface/plane_normals.hpp"
 #include "surface/poisson.hpp"
 #include "surface/reconstruct_with.hpp"
@@ -71,6 +72,9 @@ void check(std::span<const double> coordinates, int dim, std::span<const std::ui
     throw InputError(fmt::format("surface: unknown surface method ({})", static_cast<int>(o.method)));
   check.non_negative("kernel_radius", o.kernel_radius);
   check.non_negative("band_radius", o.band_radius);
+  if (!(o.particle_vertices >= 0.0 && o.particle_vertices < 1.0))
+    throw InputError(fmt::format("surface: particle_vertices must lie in [0, 1) (units of rho; got {})",
+                                 o.particle_vertices));
   if (!std::isfinite(o.offset) || std::abs(o.offset) >= o.rho)
     throw InputError(fmt::format("surface: |offset| must be below rho = {} (got {})", o.rho, o.offset));
   if (o.method == SurfaceMethod::poisson) return;
@@ -351,6 +355,7 @@ SurfaceMesh surface::reconstruct_surface_with(std::span<const double> coordinate
     s.removed_triangles += surface::keep_components(mesh, split.component, keep);
   }
   surface::remove_unused_vertices(mesh);
+  if (band) s.inserted_vertices = surface::insert_particle_vertices(mesh, oriented.points, options);
   s.cleanup_seconds = seconds_since(start);
   surface::smooth(mesh, options.smoothing, s);
   if (options.vertex_normals) {  // last: from the final vertices, after every cleanup
