@@ -26,8 +26,20 @@ def expand_braces(path: str):
 GENERATED = ("datasets/generated", "datasets/sph/generated", "docs/figures/generated")
 
 
+def example_files(root: pathlib.Path):
+    """Files the route examples (tests/examples/*.patch) create: the docs name them as the example's."""
+    made = set()
+    for patch in (root / "tests" / "examples").glob("*.patch"):
+        lines = patch.read_text(encoding="utf-8").splitlines()
+        for before, after in zip(lines, lines[1:]):
+            if before == "--- /dev/null" and after.startswith("+++ b/"):
+                made.add(after[len("+++ b/"):])
+    return made
+
+
 def missing_paths(root: pathlib.Path):
     docs = sorted((root / "docs").glob("*.md")) + [root / "README.md"]
+    made = example_files(root)
     for doc in docs:
         for number, line in enumerate(doc.read_text(encoding="utf-8").splitlines(), 1):
             for match in PATH.finditer(line):
@@ -37,7 +49,7 @@ def missing_paths(root: pathlib.Path):
                 if PLACEHOLDER.search(path):
                     path = PLACEHOLDER.sub(lambda m: m.group(1) + "*" + m.group(2), path)
                 for one in expand_braces(path):
-                    if not glob.glob(str(root / one)):
+                    if one not in made and not glob.glob(str(root / one)):
                         yield doc, number, one
 
 

@@ -55,6 +55,9 @@ add_test(NAME include_layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scri
 # Every subcommand's outputs on the bundled data byte for byte as recorded (tests/golden/outputs.sha256;
 # --update records a meant change, which review then sees in that file's diff).
 add_test(NAME golden_outputs COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/golden/golden_outputs.py $<TARGET_FILE:brink_cli>)
+# The routes of docs/architecture.md done once (tests/examples/*.patch): each still applies and touches
+# the files its route lists.
+add_test(NAME route_examples COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_route_examples.py ${PROJECT_SOURCE_DIR})
 # Every tracked C++ file as clang-format 14 writes it (make format rewrites them).
 add_test(NAME clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh ${PROJECT_SOURCE_DIR})
 # Format knowledge in one table: no source outside src/io/core/format_table.cpp names a file extension.
