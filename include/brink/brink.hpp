@@ -3,6 +3,7 @@
 #pragma once
 
 #include "brink/curve.hpp"
+#include "brink/decimate.hpp"
 #include "brink/detect.hpp"
 #include "brink/error.hpp"
 #include "brink/exact.hpp"

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "brink/curve.hpp"
+#include "brink/decimate.hpp"
 #include "brink/mesh_attributes.hpp"
 #include "brink/method.hpp"
 #include "brink/surface.hpp"
@@ -60,13 +61,17 @@ struct ReconstructOptions {
   int smoothing = 0;
   std::vector<ParticleAttribute> attributes;
   std::optional<double> attribute_h;
+  // 3D meshes: decimate_mesh() after the surface (and its smoothing and vertex normals), before the
+  // attributes, with this max_error (data length unit: every point of the result within it of the
+  // undecimated mesh); nullopt: no decimation.
+  std::optional<double> decimate;
 
   int threads = 0;  // 0: OpenMP's default; no result depends on it
 };
 
 // What reconstruct() made. `stages` in order: "detect" (absent when is_boundary was given), "normals"
 // (absent when given; for colorfield), then "surface" / "curves" / "colorfield", "cleanup" (3D),
-// "vertex normals", "attributes" when asked for.
+// "vertex normals", "decimate", "attributes" when asked for.
 struct Reconstruction {
   int dim = 3;
   std::optional<MethodResult> detection;  // when reconstruct() ran the detector
@@ -74,6 +79,7 @@ struct Reconstruction {
   SurfaceMesh mesh;                       // 3D
   SurfaceStats surface_stats;             // 3D
   InterpolationStats interpolation;       // when attributes were interpolated
+  DecimateStats decimation;               // when the mesh was decimated
   CurveSet curves;                        // 2D
   std::vector<StageTime> stages;
   std::size_t boundary_count = 0;  // boundary particles (0 for colorfield)

@@ -212,6 +212,18 @@ const std::vector<Row>& rows() {
          3,
          "3D: smoothing length h of the attribute interpolation, in units of rho (the support is 2h)"},
         store(&ReconstructOptions::attribute_h));
+    add({"decimate",
+         "decimate",
+         Kind::number,
+         {},
+         Unit::rho,
+         "no decimation",
+         1e-6,
+         10,
+         3,
+         "3D: decimate the mesh (edge collapses onto kept vertices) so that every point of the result lies "
+         "within this distance of the undecimated mesh, in units of rho (e.g. 0.05)"},
+        store(&ReconstructOptions::decimate));
     add({"threads",
          "threads",
          Kind::integer,

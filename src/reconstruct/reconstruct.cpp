@@ -36,6 +36,7 @@ void refuse_what_does_not_apply(int dim, const ReconstructOptions& o) {
     if (o.smoothing != 0) refuse("smooth", why);
     if (!o.attributes.empty()) refuse("interpolate_attributes", why);
     if (o.attribute_h) refuse("attribute_h", why);
+    if (o.decimate) refuse("decimate", why);
     return;
   }
   if (o.curve_field) refuse("curve_field", "is for 2D curves; 3D data gives a mesh");
@@ -162,6 +163,10 @@ Reconstruction reconstruct(std::span<const double> coordinates, int dim, const R
                          : kind == SurfaceKind::imls  ? "imls"
                                                       : "apss");
     }
+  }
+  if (dim == 3 && options.decimate) {
+    r.mesh = decimate_mesh(r.mesh, {.max_error = *options.decimate}, &r.decimation);
+    r.stages.push_back({"decimate", r.decimation.seconds});
   }
   if (!options.attributes.empty()) {
     r.interpolation = interpolate_attributes(

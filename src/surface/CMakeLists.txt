@@ -6,7 +6,7 @@ target_sources(brink PRIVATE reconstruct.cpp component_support.cpp edges.cpp mes
                              sheets.cpp sheet_field.cpp plane_normals.cpp droplets.cpp marching_tetrahedra.cpp sliver_removal.cpp
                              triangle_quality.cpp self_intersections.cpp)
 # Per-vertex data on the finished mesh: normals from the fields, particle attributes interpolated.
-target_sources(brink PRIVATE vertex_normals.cpp mesh_attributes.cpp mesh_smoothing.cpp)
+target_sources(brink PRIVATE vertex_normals.cpp mesh_attributes.cpp mesh_smoothing.cpp decimate.cpp)
 
 # Screened Poisson by Open3D (BRINK_WITH_OPEN3D, found at the top), in a module of its own that brink
 # loads with dlopen on first use (poisson_module.h says why); without it poisson_off.cpp says so.

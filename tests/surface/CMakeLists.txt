@@ -1,4 +1,4 @@
-brink_add_test(surface_tests normals_test.cpp band_surface_test.cpp sheet_surface_test.cpp droplet_surface_test.cpp
+brink_add_test(surface_tests decimate_test.cpp normals_test.cpp band_surface_test.cpp sheet_surface_test.cpp droplet_surface_test.cpp
                cluster_topology_test.cpp
                mesh_topology_test.cpp mesh_quality_test.cpp vertex_normals_test.cpp mesh_attributes_test.cpp
                mesh_smoothing_test.cpp accuracy_test.cpp

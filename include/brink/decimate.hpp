@@ -1,0 +1,51 @@
+// Implemented in src/surface/decimate.cpp.
+// Decimation of a closed surface mesh with a stated error bound (splashsurf offers decimation too):
+// edge collapses, each one kept only when the triangles it makes lie within max_error of the input
+// mesh, so a flat or gently curved surface keeps far fewer triangles and every point of the result
+// stays within max_error of the input.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "brink/surface.hpp"
+
+namespace brink {
+
+struct DecimateOptions {
+  // Required, > 0 (data length unit): every point of the decimated mesh lies within this distance of
+  // the input mesh (CGAL's polyhedral envelope, which lies inside the max_error offset, tested with
+  // exact predicates on each new triangle).
+  double max_error = 0.0;
+  // In (0, 1]: stop once the triangle count is at most this fraction of the input's; 0: go on while
+  // any collapse keeps the bound.
+  double target_fraction = 0.0;
+  // Degrees, 0 to 30: refuse a collapse that makes a triangle with an angle below this one, unless
+  // the triangles it replaces already had a smaller one (so slivers may still be collapsed away).
+  double min_angle_degrees = 5.0;
+};
+
+struct DecimateStats {
+  std::size_t triangles_before = 0, triangles_after = 0;
+  std::size_t vertices_before = 0, vertices_after = 0;
+  double volume_before = 0.0, volume_after = 0.0;  // signed enclosed volumes
+  double min_angle_before = 0.0, min_angle_after = 0.0;  // degrees (inspect_mesh's)
+  // For each vertex of the result, the input vertex it is (every kept vertex is an input vertex).
+  std::vector<std::uint32_t> kept_vertices;
+  double seconds = 0.0;
+};
+
+// Half-edge collapses (CGAL's Surface_mesh_simplification): each edge collapses onto the one of its
+// endpoints with the smaller sum of squared distances to the planes of the triangles around the edge,
+// cheapest first, so every vertex of the result is an input vertex at its input position, and its
+// normal and attributes are the input's, copied by index. A collapse is refused when a new triangle
+// leaves the envelope (Polyhedral_envelope_filter), turns a triangle's normal over
+// (Bounded_normal_change_filter) or has an angle below min_angle_degrees; edge_collapse itself keeps
+// the link condition, so each component stays closed and manifold with its Euler characteristic.
+// Deterministic; not threaded. Throws InputError for options out of range, a triangle naming a missing
+// vertex, or a mesh that is not a closed, manifold, consistently oriented polygon mesh.
+SurfaceMesh decimate_mesh(const SurfaceMesh& mesh, const DecimateOptions& options,
+                          DecimateStats* stats = nullptr);
+
+}  // namespace brink
