@@ -47,7 +47,7 @@ __all__ = [
     "Score", "methods", "method_summary", "parameters", "read", "Frame", "write", "formats", "frames",
     "read_collection",
     "write_collection", "boundary_normals", "estimate_rho",
-    "reconstruct", "reconstruct_parameters", "reconstruct_surface", "colorfield_surface", "Mesh", "inspect_mesh", "write_mesh", "interpolate_attributes",
+    "reconstruct", "reconstruct_parameters", "reconstruct_surface", "colorfield_surface", "Mesh", "inspect_mesh", "decimate_mesh", "write_mesh", "interpolate_attributes",
     "reconstruct_curves",
     "Curves", "write_curves", "InputError", "InternalError", "BoundaryFractionWarning", "detect_share",
     "ghost_layer", "features",
@@ -621,6 +621,28 @@ def inspect_mesh(mesh, triangles=None, self_intersections=True):
     Takes a brink.Mesh, or vertices (V, 3) and triangles (T, 3). Raises brink.InputError (ValueError)
     when a triangle names a vertex that does not exist."""
     return _brink.inspect_mesh(*_mesh_arrays(mesh, triangles), bool(self_intersections))
+
+
+def decimate_mesh(mesh, max_error, triangles=None, target_fraction=0.0, min_angle_degrees=5.0):
+    """A closed, manifold mesh decimated by half-edge collapses (CGAL's Surface_mesh_simplification)
+    so that every point of the result lies within `max_error` (data length unit) of the input (CGAL's
+    polyhedral envelope); no collapse turns a triangle over, makes a triangle with an angle below
+    `min_angle_degrees` (unless the ones it replaces had a smaller one) or changes the topology.
+    Every vertex of the result is an input vertex: its position, normal and attributes are the
+    input's, and stats["kept_vertices"] gives its input index. `target_fraction` in (0, 1): stop at
+    that share of the triangles; 0: collapse while the bound allows. Deterministic.
+
+    Takes a brink.Mesh (its normals and attributes carried over), or vertices (V, 3) and triangles
+    (T, 3). Returns a brink.Mesh whose stats are triangles_before/after, vertices_before/after,
+    volume_before/after, min_angle_before/after (degrees), seconds and kept_vertices. Raises
+    brink.InputError (ValueError) for max_error <= 0, options out of range, or a mesh that is not
+    closed and manifold."""
+    normals = attributes = None
+    if triangles is None and isinstance(mesh, Mesh):
+        normals, attributes = mesh.normals, dict(mesh.attributes)
+    vertices, triangles = _mesh_arrays(mesh, triangles)
+    return _brink.decimate_mesh(vertices, triangles, normals, attributes, float(max_error),
+                                float(target_fraction), float(min_angle_degrees))
 
 
 def write_mesh(path, mesh, triangles=None, format=None, normals=None, attributes=None):

@@ -7,6 +7,7 @@
 
 #include "array_views.hpp"
 #include "bindings.hpp"
+#include "brink/decimate.hpp"
 #include "brink/error.hpp"
 #include "brink/mesh_attributes.hpp"
 #include "brink/mesh_io.hpp"
@@ -220,6 +221,39 @@ Attributes:
       },
       py::arg("path"), py::arg("vertices"), py::arg("triangles"), py::arg("format"), py::arg("normals"),
       py::arg("attributes"), "Writes a triangle mesh; see brink.write_mesh.");
+
+  m.def(
+      "decimate_mesh",
+      [](py::handle vertices, py::handle triangles, py::handle normals, py::handle attributes, double max_error,
+         double target_fraction, double min_angle_degrees) {
+        SurfaceMesh mesh = mesh_of(vertices, triangles);
+        add_vertex_data(mesh, normals, attributes);
+        DecimateStats st;
+        SurfaceMesh out;
+        {
+          py::gil_scoped_release release;
+          out = decimate_mesh(
+              mesh, {.max_error = max_error, .target_fraction = target_fraction, .min_angle_degrees = min_angle_degrees},
+              &st);
+        }
+        Mesh m = to_python(std::move(out), SurfaceStats{});
+        py::dict d;
+        d["triangles_before"] = st.triangles_before;
+        d["triangles_after"] = st.triangles_after;
+        d["vertices_before"] = st.vertices_before;
+        d["vertices_after"] = st.vertices_after;
+        d["volume_before"] = st.volume_before;
+        d["volume_after"] = st.volume_after;
+        d["min_angle_before"] = st.min_angle_before;
+        d["min_angle_after"] = st.min_angle_after;
+        d["seconds"] = st.seconds;
+        const auto kept = static_cast<py::ssize_t>(st.kept_vertices.size());
+        d["kept_vertices"] = adopt(std::move(st.kept_vertices), py::dtype("uint32"), {kept});
+        m.stats = d;
+        return m;
+      },
+      py::arg("vertices"), py::arg("triangles"), py::arg("normals"), py::arg("attributes"), py::arg("max_error"),
+      py::arg("target_fraction"), py::arg("min_angle_degrees"), "A decimated mesh; see brink.decimate_mesh.");
 
   m.def(
       "interpolate_attributes",
