@@ -29,7 +29,7 @@ struct DecimateOptions {
 struct DecimateStats {
   std::size_t triangles_before = 0, triangles_after = 0;
   std::size_t vertices_before = 0, vertices_after = 0;
-  double volume_before = 0.0, volume_after = 0.0;  // signed enclosed volumes
+  double volume_before = 0.0, volume_after = 0.0;        // signed enclosed volumes
   double min_angle_before = 0.0, min_angle_after = 0.0;  // degrees (inspect_mesh's)
   // For each vertex of the result, the input vertex it is (every kept vertex is an input vertex).
   std::vector<std::uint32_t> kept_vertices;

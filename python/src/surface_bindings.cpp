@@ -224,17 +224,19 @@ Attributes:
 
   m.def(
       "decimate_mesh",
-      [](py::handle vertices, py::handle triangles, py::handle normals, py::handle attributes, double max_error,
-         double target_fraction, double min_angle_degrees) {
+      [](py::handle vertices, py::handle triangles, py::handle normals, py::handle attributes,
+         double max_error, double target_fraction, double min_angle_degrees) {
         SurfaceMesh mesh = mesh_of(vertices, triangles);
         add_vertex_data(mesh, normals, attributes);
         DecimateStats st;
         SurfaceMesh out;
         {
           py::gil_scoped_release release;
-          out = decimate_mesh(
-              mesh, {.max_error = max_error, .target_fraction = target_fraction, .min_angle_degrees = min_angle_degrees},
-              &st);
+          out = decimate_mesh(mesh,
+                              {.max_error = max_error,
+                               .target_fraction = target_fraction,
+                               .min_angle_degrees = min_angle_degrees},
+                              &st);
         }
         Mesh m = to_python(std::move(out), SurfaceStats{});
         py::dict d;
@@ -252,8 +254,9 @@ Attributes:
         m.stats = d;
         return m;
       },
-      py::arg("vertices"), py::arg("triangles"), py::arg("normals"), py::arg("attributes"), py::arg("max_error"),
-      py::arg("target_fraction"), py::arg("min_angle_degrees"), "A decimated mesh; see brink.decimate_mesh.");
+      py::arg("vertices"), py::arg("triangles"), py::arg("normals"), py::arg("attributes"),
+      py::arg("max_error"), py::arg("target_fraction"), py::arg("min_angle_degrees"),
+      "A decimated mesh; see brink.decimate_mesh.");
 
   m.def(
       "interpolate_attributes",

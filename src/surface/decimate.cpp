@@ -118,9 +118,11 @@ struct KeepIndexVisitor : SMS::Edge_collapse_visitor_base<Mesh> {
 
 void check(const SurfaceMesh& mesh, const DecimateOptions& o) {
   if (!(o.max_error > 0.0 && std::isfinite(o.max_error)))
-    throw InputError(fmt::format("decimate_mesh: max_error must be a finite number > 0 (got {})", o.max_error));
+    throw InputError(
+        fmt::format("decimate_mesh: max_error must be a finite number > 0 (got {})", o.max_error));
   if (!(o.target_fraction >= 0.0 && o.target_fraction <= 1.0))
-    throw InputError(fmt::format("decimate_mesh: target_fraction must be in [0, 1] (got {})", o.target_fraction));
+    throw InputError(
+        fmt::format("decimate_mesh: target_fraction must be in [0, 1] (got {})", o.target_fraction));
   if (!(o.min_angle_degrees >= 0.0 && o.min_angle_degrees <= 30.0))
     throw InputError(
         fmt::format("decimate_mesh: min_angle_degrees must be in [0, 30] (got {})", o.min_angle_degrees));
@@ -130,8 +132,8 @@ void check(const SurfaceMesh& mesh, const DecimateOptions& o) {
     throw InputError("decimate_mesh: too many vertices");
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
     if (mesh.triangles[i] >= mesh.vertex_count())
-      throw InputError(fmt::format("decimate_mesh: triangle {} names vertex {}, of {}", i / 3, mesh.triangles[i],
-                                   mesh.vertex_count()));
+      throw InputError(fmt::format("decimate_mesh: triangle {} names vertex {}, of {}", i / 3,
+                                   mesh.triangles[i], mesh.vertex_count()));
 }
 
 // The input as a CGAL mesh with each vertex's input index; InputError where it is not closed and manifold.
@@ -146,7 +148,8 @@ Mesh to_cgal(const SurfaceMesh& mesh, Mesh::Property_map<Vertex, std::uint32_t>&
   Mesh m;
   input_index = m.add_property_map<Vertex, std::uint32_t>("v:input", 0).first;
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
-    const Vertex added = m.add_vertex(Point(mesh.vertices[3 * v], mesh.vertices[3 * v + 1], mesh.vertices[3 * v + 2]));
+    const Vertex added =
+        m.add_vertex(Point(mesh.vertices[3 * v], mesh.vertices[3 * v + 1], mesh.vertices[3 * v + 2]));
     input_index[added] = static_cast<std::uint32_t>(v);
   }
   for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
@@ -171,20 +174,24 @@ SurfaceMesh from_cgal(const Mesh& m, const Mesh::Property_map<Vertex, std::uint3
   SurfaceMesh out;
   out.vertices.reserve(3 * kept.size());
   for (const std::uint32_t k : kept)
-    out.vertices.insert(out.vertices.end(), &input.vertices[3 * std::size_t(k)], &input.vertices[3 * std::size_t(k) + 3]);
+    out.vertices.insert(out.vertices.end(), &input.vertices[3 * std::size_t(k)],
+                        &input.vertices[3 * std::size_t(k) + 3]);
   if (!input.normals.empty())
     for (const std::uint32_t k : kept)
-      out.normals.insert(out.normals.end(), &input.normals[3 * std::size_t(k)], &input.normals[3 * std::size_t(k) + 3]);
+      out.normals.insert(out.normals.end(), &input.normals[3 * std::size_t(k)],
+                         &input.normals[3 * std::size_t(k) + 3]);
   for (const MeshAttribute& a : input.attributes) {
     MeshAttribute b{a.name, a.components, a.float32, {}};
     const std::size_t c = static_cast<std::size_t>(a.components);
     b.values.reserve(c * kept.size());
-    for (const std::uint32_t k : kept) b.values.insert(b.values.end(), &a.values[c * k], &a.values[c * k + c]);
+    for (const std::uint32_t k : kept)
+      b.values.insert(b.values.end(), &a.values[c * k], &a.values[c * k + c]);
     out.attributes.push_back(std::move(b));
   }
   out.triangles.reserve(3 * m.num_faces());
   for (const Mesh::Face_index f : m.faces())
-    for (const Vertex v : m.vertices_around_face(m.halfedge(f))) out.triangles.push_back(output_index[v.idx()]);
+    for (const Vertex v : m.vertices_around_face(m.halfedge(f)))
+      out.triangles.push_back(output_index[v.idx()]);
   return out;
 }
 

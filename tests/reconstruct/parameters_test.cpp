@@ -42,6 +42,7 @@ TEST(ReconstructParameters, BadValuesAreRefusedNamingTheOption) {
   refused("depth", 15.0, "depth must be in [1, 14]");
   refused("depth", 2.5, "depth expects an integer");
   refused("smooth", -1.0, "smooth must be in [0, 1000]");
+  refused("decimate", 0.0, "decimate must be in [1e-06, 10] rho");
   refused("surface", std::string("marching"), "unknown value 'marching'");
   refused("cell_size", std::string("fine"), "expects a number");
   refused("cell_size", 0.0, "cell_size must be in");

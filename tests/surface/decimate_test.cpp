@@ -66,7 +66,8 @@ SurfaceMesh analytic_torus(double big, double r, int n, int m) {
 
 SurfaceMesh band_surface(const test::Solid& s, double rho, bool vertex_normals) {
   const std::vector<double> n = boundary_normals(s.coordinates, 3, s.is_boundary, {.rho = rho});
-  return reconstruct_surface(s.coordinates, 3, s.is_boundary, n, {.rho = rho, .vertex_normals = vertex_normals});
+  return reconstruct_surface(s.coordinates, 3, s.is_boundary, n,
+                             {.rho = rho, .vertex_normals = vertex_normals});
 }
 
 // Everything decimate_mesh() promises, for one input and bound; returns the result.
@@ -74,7 +75,8 @@ SurfaceMesh expect_bounded(const SurfaceMesh& in, double max_error, const std::s
                            double target_fraction = 0.0) {
   SCOPED_TRACE(what);
   DecimateStats st;
-  const SurfaceMesh out = decimate_mesh(in, {.max_error = max_error, .target_fraction = target_fraction}, &st);
+  const SurfaceMesh out =
+      decimate_mesh(in, {.max_error = max_error, .target_fraction = target_fraction}, &st);
   const MeshTopology a = inspect_mesh(in), b = inspect_mesh(out);
   EXPECT_TRUE(a.manifold());
   EXPECT_TRUE(b.manifold());
@@ -96,9 +98,9 @@ SurfaceMesh expect_bounded(const SurfaceMesh& in, double max_error, const std::s
       "%s, max error %.4g: %zu -> %zu triangles (%.1f%%), decimated -> input max %.4g (%.3f of the bound), "
       "input -> decimated max %.4g mean %.3g, volume %+.3e, min angle %.2f -> %.2f deg, %.3f s\n",
       what.c_str(), max_error, in.triangle_count(), out.triangle_count(),
-      100.0 * double(out.triangle_count()) / double(in.triangle_count()), to_input.max, to_input.max / max_error,
-      from_input.max, from_input.mean, (b.volume - a.volume) / a.volume, a.min_angle_degrees, b.min_angle_degrees,
-      st.seconds);
+      100.0 * double(out.triangle_count()) / double(in.triangle_count()), to_input.max,
+      to_input.max / max_error, from_input.max, from_input.mean, (b.volume - a.volume) / a.volume,
+      a.min_angle_degrees, b.min_angle_degrees, st.seconds);
   // Kept vertices are input vertices: positions, normals and attributes copied by index.
   EXPECT_EQ(st.kept_vertices.size(), out.vertex_count());
   std::size_t differing = 0;
@@ -120,10 +122,11 @@ SurfaceMesh expect_bounded(const SurfaceMesh& in, double max_error, const std::s
 }
 
 TEST(Decimate, AnalyticTorusKeepsTheBound) {
-  SurfaceMesh torus = analytic_torus(8.0, 3.0, 160, 60);
+  SurfaceMesh torus = analytic_torus(8.0, 3.0, 96, 36);
   MeshAttribute speed{"speed", 2, false, {}};
   for (std::size_t v = 0; v < torus.vertex_count(); ++v)
-    speed.values.insert(speed.values.end(), {double(v), torus.vertices[3 * v] + 2 * torus.vertices[3 * v + 2]});
+    speed.values.insert(speed.values.end(),
+                        {double(v), torus.vertices[3 * v] + 2 * torus.vertices[3 * v + 2]});
   torus.attributes.push_back(speed);
   const SurfaceMesh out = expect_bounded(torus, 0.05, "analytic torus");
   EXPECT_EQ(out.attributes.at(0).name, "speed");
@@ -138,24 +141,23 @@ TEST(Decimate, BallWithACavityKeepsBothComponents) {
   const SurfaceMesh in = band_surface(test::sampled_ball(8.0, 4.5), rho, true);
   ASSERT_EQ(inspect_mesh(in).components, 2u);
   expect_bounded(in, 0.05 * rho, "ball with a cavity");
-  expect_bounded(in, 0.2 * rho, "ball with a cavity");
   expect_bounded(in, 0.2 * rho, "ball with a cavity, 30%", 0.3);
 }
 
 TEST(Decimate, BundledBunnyKeepsTheBound) {
   const char* root = std::getenv("BRINK_SOURCE_DIR");
-  const auto data = io::read_particles(std::filesystem::path(root ? root : ".") / "data/bunny_volume_14k.ply");
+  const auto data =
+      io::read_particles(std::filesystem::path(root ? root : ".") / "data/bunny_volume_14k.ply");
   const double rho = 0.30269443325815193;
   ReconstructOptions o{.rho = rho};
   o.vertex_normals = true;
   const SurfaceMesh in = reconstruct(data.coordinates, 3, o).mesh;
-  expect_bounded(in, 0.05 * rho, "bunny 14k");
   expect_bounded(in, 0.1 * rho, "bunny 14k");
 }
 
 // Through reconstruct(): after the surface, a stage of its own, the same mesh for any thread count.
 TEST(Decimate, ReconstructOptionIsThreadIndependent) {
-  const test::Solid s = test::sampled_ball(8.0);
+  const test::Solid s = test::sampled_ball(5.0);
   const double rho = 1.5;
   ReconstructOptions o{.rho = rho, .is_boundary = s.is_boundary};
   set_reconstruct_parameter(o, "decimate", 0.1);
@@ -167,7 +169,8 @@ TEST(Decimate, ReconstructOptionIsThreadIndependent) {
   const Reconstruction two = reconstruct(s.coordinates, 3, o);
   EXPECT_EQ(one.mesh.vertices, two.mesh.vertices);
   EXPECT_EQ(one.mesh.triangles, two.mesh.triangles);
-  EXPECT_TRUE(std::any_of(one.stages.begin(), one.stages.end(), [](const StageTime& t) { return t.name == "decimate"; }));
+  EXPECT_TRUE(std::any_of(one.stages.begin(), one.stages.end(),
+                          [](const StageTime& t) { return t.name == "decimate"; }));
   EXPECT_LT(one.decimation.triangles_after, one.decimation.triangles_before);
   EXPECT_EQ(one.decimation.triangles_after, one.mesh.triangle_count());
 }

@@ -1,0 +1,79 @@
+#!/usr/bin/python3
+"""The decimation figures of docs/surfaces.md: for one particle file, the undecimated mesh and
+`--decimate D` meshes, as `brink reconstruct --json` wrote them, measured: triangles before / after,
+the decimate stage's time, the largest distance both ways in rho (Open3D's distance queries from every
+vertex and 200,000 area-weighted points of one mesh to the other), the volume change and the smallest
+angle. Makes the meshes first unless they are there:
+
+    /usr/bin/python3 scripts/surfaces/decimate_figures.py BRINK PARTICLES RHO OUTDIR D1 [D2 ...]
+
+(BRINK: build/bin/brink; it runs `reconstruct PARTICLES -o OUTDIR/full.ply --rho RHO --threads 2 --json`
+and the same with `--decimate D` for each D.) Prints a Markdown table."""
+import json
+import os
+import subprocess
+import sys
+
+os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
+import numpy as np  # noqa: E402
+import open3d as o3d  # noqa: E402
+
+o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
+
+
+def made(brink, particles, rho, outdir, name, extra):
+    mesh, summary = os.path.join(outdir, name + ".ply"), os.path.join(outdir, name + ".json")
+    if not (os.path.exists(mesh) and os.path.exists(summary)):
+        with open(summary, "w") as out:
+            subprocess.run([brink, "reconstruct", particles, "-o", mesh, "--rho", repr(rho), "--threads", "2",
+                            "--json"] + extra, stdout=out, check=True)
+    with open(summary) as f:
+        frame = json.loads(f.readline())
+    m = o3d.io.read_triangle_mesh(mesh)
+    return np.asarray(m.vertices), np.asarray(m.triangles), frame
+
+
+def samples(vertices, triangles, count=200000, seed=3):
+    corners = vertices[triangles]
+    area = np.linalg.norm(np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]), axis=1)
+    rng = np.random.default_rng(seed)
+    t = rng.choice(len(triangles), count, p=area / area.sum())
+    a, b = rng.random(count), rng.random(count)
+    flip = a + b > 1
+    a[flip], b[flip] = 1 - a[flip], 1 - b[flip]
+    c = corners[t]
+    return np.concatenate([vertices, c[:, 0] + a[:, None] * (c[:, 1] - c[:, 0]) + b[:, None] * (c[:, 2] - c[:, 0])])
+
+
+def max_distance(points, vertices, triangles):
+    scene = o3d.t.geometry.RaycastingScene()
+    # Relative to the mesh's first vertex, so that float32 keeps the digits.
+    origin = vertices[0]
+    scene.add_triangles(o3d.core.Tensor((vertices - origin).astype(np.float32)),
+                        o3d.core.Tensor(triangles.astype(np.uint32)))
+    return float(scene.compute_distance(o3d.core.Tensor((points - origin).astype(np.float32))).numpy().max())
+
+
+def main(brink, particles, rho, outdir, *bounds):
+    rho = float(rho)
+    os.makedirs(outdir, exist_ok=True)
+    v0, t0, f0 = made(brink, particles, rho, outdir, "full", [])
+    print(f"{os.path.basename(particles)}, rho {rho}: undecimated {len(t0):,} triangles, "
+          f"min angle {f0['mesh']['min_angle_degrees']:.2f} deg, surface stage {f0['stages'].get('apss', 0):.3f} s")
+    print("| --decimate | triangles | kept | decimate stage (s) | decimated -> input max | input -> decimated max "
+          "| volume change | min angle |")
+    print("|---|---|---|---|---|---|---|---|")
+    s0 = samples(v0, t0)
+    for d in bounds:
+        v, t, f = made(brink, particles, rho, outdir, "d" + d, ["--decimate", d])
+        there = max_distance(samples(v, t), v0, t0) / rho
+        back = max_distance(s0, v, t) / rho
+        change = f["mesh"]["volume"] / f0["mesh"]["volume"] - 1
+        print(f"| {d} | {len(t0):,} -> {len(t):,} | {100 * len(t) / len(t0):.1f}% | {f['stages']['decimate']:.2f} "
+              f"| {there:.4f} rho | {back:.4f} rho | {100 * change:+.3f}% | {f['mesh']['min_angle_degrees']:.2f} deg |")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) < 6:
+        sys.exit(__doc__)
+    main(*sys.argv[1:])
