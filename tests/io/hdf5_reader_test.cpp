@@ -173,6 +173,10 @@ TEST(Hdf5Reader, FuzzedFilesAreInputErrors) {
                      {"fuzz_hdf5_contiguous_read.h5", "libhdf5 crashed reading it", "a damaged file"});
   expect_input_error([&] { read_particles(data / "fuzz_hdf5_chunk_divide_by_zero.h5"); },
                      {"fuzz_hdf5_chunk_divide_by_zero.h5", "libhdf5 crashed reading it", "a damaged file"});
+  // fuzz_hdf5_outside's find: a dataset's layout message read from a damaged global heap (a memcpy
+  // from a bad address inside H5HG_read, under H5Dopen2).
+  expect_input_error([&] { read_particles(data / "fuzz_hdf5_global_heap_read.h5"); },
+                     {"fuzz_hdf5_global_heap_read.h5", "libhdf5 crashed reading it", "a damaged file"});
 }
 
 // The isolation is the reader's option: in the caller's process the same particles come back, and
