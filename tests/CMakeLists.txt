@@ -13,7 +13,9 @@ function(brink_add_test name)
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS} ${arg_SOURCES})
   target_link_libraries(${name} PRIVATE ${arg_LINKS} GTest::gtest_main CGAL::CGAL Qhull::qhull_r fmt::fmt)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
-  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  # Tests set options by designated initializers ({.rho = 2}): GCC 12's -Wextra warns of every member
+  # left to its default there, which is the point of the syntax (GCC bug 96868).
+  target_compile_options(${name} PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
   gtest_discover_tests(${name} TEST_PREFIX "${name}." WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                        PROPERTIES ENVIRONMENT "BRINK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
