@@ -12,7 +12,8 @@ import subprocess
 import sys
 
 # The example, and the heading of the section of docs/architecture.md that gives its route.
-EXAMPLES = {"tests/examples/add_format.patch": "## Adding a file format"}
+EXAMPLES = {"tests/examples/add_format.patch": "## Adding a file format",
+            "tests/examples/add_surface_method.patch": "**Adding a surface method**"}
 
 
 def touched(patch_text):
