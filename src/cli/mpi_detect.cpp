@@ -133,24 +133,32 @@ mpi::ReadShare read_distributed(MPI_Comm comm, const DistributedFrame& frame, co
   return share;
 }
 
-void detect_distributed(const DistributedFrame& frame, const CommonArgs& common, Method method) {
-  MPI_Comm comm = MPI_COMM_WORLD;
-  const int me = mpi::rank_of(comm);
-  double rho = 0.0;
-  mpi::ReadShare share = read_distributed(comm, frame, common, rho);
-  const int dim = share.layout.dim;
-  const MethodOptions options = common.options(method, rho);
-
+DetectedShare read_and_detect(MPI_Comm comm, const DistributedFrame& frame, const CommonArgs& common,
+                              Method method) {
+  DetectedShare d;
+  d.share = read_distributed(comm, frame, common, d.rho);
+  mpi::ReadShare& share = d.share;
   const mpi::Travelling travelling{share.records, share.layout.bytes, [&] {
                                      std::vector<double>().swap(share.coordinates);
                                      std::vector<std::byte>().swap(share.records);
                                    }};
-  mpi::ShareOutcome outcome;
   try {
-    outcome = mpi::detect_owned(comm, share.coordinates, share.first, dim, options, travelling);
+    d.outcome = mpi::detect_owned(comm, share.coordinates, share.first, share.layout.dim,
+                                  common.options(method, d.rho), travelling);
   } catch (const InputError& e) {
     throw InputError(frame.input + ": " + e.what());
   }
+  return d;
+}
+
+void detect_distributed(const DistributedFrame& frame, const CommonArgs& common, Method method) {
+  MPI_Comm comm = MPI_COMM_WORLD;
+  const int me = mpi::rank_of(comm);
+  DetectedShare detected = read_and_detect(comm, frame, common, method);
+  const mpi::ReadShare& share = detected.share;
+  mpi::ShareOutcome& outcome = detected.outcome;
+  const double rho = detected.rho;
+  const int dim = share.layout.dim;
   if (is_pvtu(frame.output)) {
     write_pieces(comm, frame, share.layout, outcome.owned);
   } else {

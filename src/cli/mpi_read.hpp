@@ -7,11 +7,22 @@
 
 #include "cli/common_options.hpp"
 #include "cli/mpi_cli.hpp"
+#include "mpi/distributed.hpp"
 #include "mpi/distributed_read.hpp"
 
 namespace brink::cli {
 
 mpi::ReadShare read_distributed(MPI_Comm comm, const DistributedFrame& frame, const CommonArgs& common,
                                 double& rho);
+
+// read_distributed, then each rank's detection of the particles it owns (mpi::detect_owned), the
+// share's buffers given up to the detection as it needs their memory; an error names the frame.
+struct DetectedShare {
+  mpi::ReadShare share;
+  mpi::ShareOutcome outcome;
+  double rho = 0.0;
+};
+DetectedShare read_and_detect(MPI_Comm comm, const DistributedFrame& frame, const CommonArgs& common,
+                              Method method);
 
 }  // namespace brink::cli

@@ -46,20 +46,11 @@ void reconstruct_distributed(
           [&] { return band_note(band); });
     });
   }
-  double rho = 0.0;
-  mpi::ReadShare share = read_distributed(comm, frame, common, rho);
+  DetectedShare detected = read_and_detect(comm, frame, common, method);
+  const mpi::ReadShare& share = detected.share;
+  mpi::ShareOutcome& outcome = detected.outcome;
+  const double rho = detected.rho;
   const int dim = share.layout.dim;
-  const MethodOptions options = common.options(method, rho);
-  const mpi::Travelling travelling{share.records, share.layout.bytes, [&] {
-                                     std::vector<double>().swap(share.coordinates);
-                                     std::vector<std::byte>().swap(share.records);
-                                   }};
-  mpi::ShareOutcome outcome;
-  try {
-    outcome = mpi::detect_owned(comm, share.coordinates, share.first, dim, options, travelling);
-  } catch (const InputError& e) {
-    throw InputError(frame.input + ": " + e.what());
-  }
   mpi::InOrder all =
       mpi::gather_in_order(comm, outcome.owned, outcome.particle_count, dim, share.layout.bytes);
   outcome.owned = {};
