@@ -172,7 +172,7 @@ def boundary(points, arrays, method="hpr", rho="auto", dim="auto", parameters=""
 
 def surface(points, arrays, method="hpr", rho="auto", dim="auto", surface="apss", field="apss",
             cell_size=0.5, kernel=0.0, band=0.0, min_component=3, smooth=0, vertex_normals=False,
-            interpolate="", offset="auto", threads=0):
+            interpolate="", offset="auto", threads=0, decimate=0.0):
     """The 'Surface from Particles' filter: a brink.Mesh (3-D) or brink.Curves (2-D) with the axis the
     curves lie across (-1 for a mesh) and its constant value, the rho used and its source. The mesh and
     the curves are brink.reconstruct_surface's / colorfield_surface's / reconstruct_curves', which equal
@@ -191,8 +191,9 @@ def surface(points, arrays, method="hpr", rho="auto", dim="auto", surface="apss"
         raise brink.InputError(f"interpolate_attributes: no point array {', '.join(map(repr, missing))} "
                                f"(the input has {', '.join(map(repr, arrays)) or 'none'})")
     attributes = {n: arrays[n] for n in names} or None
+    # 0 in the decimate property: no decimation (the option left out).
     common = dict(threads=threads, vertex_normals=bool(vertex_normals), interpolate_attributes=attributes,
-                  smooth=int(smooth))
+                  smooth=int(smooth), decimate=float(decimate) or None)
     if surface == "colorfield":
         mesh = brink.colorfield_surface(coordinates, rho, cell_size=cell_size, **common)
     else:

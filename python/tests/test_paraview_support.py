@@ -196,3 +196,15 @@ def test_point_arrays_keep_numbers_and_skip_bit_arrays():
     arrays = support.point_arrays(grid)
     assert sorted(arrays) == ["h", "v"] and arrays["v"].shape == (50, 3) and arrays["h"].dtype == np.float32
     assert support.choose_rho("auto", support.point_coordinates(grid), arrays)[0] == np.float32(0.2)
+
+
+def test_decimate_reaches_the_surface():
+    # A small lattice ball, so the decimation (about 2 ms a collapse) stays short.
+    g = np.mgrid[-4:5, -4:5, -4:5].reshape(3, -1).T.astype(float)
+    points = g[np.linalg.norm(g, axis=1) <= 4.0]
+    mesh, _, _, _, _ = support.surface(points, {}, rho="1.5", decimate=0.2)
+    whole, _, _, _, _ = support.surface(points, {}, rho="1.5")
+    direct = brink.reconstruct_surface(points, 1.5, decimate=0.2)
+    np.testing.assert_array_equal(mesh.triangles, direct.triangles)
+    np.testing.assert_array_equal(mesh.vertices, direct.vertices)
+    assert len(mesh.triangles) < len(whole.triangles)
