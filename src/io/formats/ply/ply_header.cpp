@@ -50,26 +50,13 @@ std::optional<AttributeType> ply_type_from_name(std::string_view name) {
 // "uchar" as signed (grey 215 as -41). float64 stays "double", which it knows and "float64" it does not.
 std::string_view ply_type_name(AttributeType type) {
   switch (type) {
-    case AttributeType::int8:
-      return "int8";
-    case AttributeType::uint8:
-      return "uint8";
-    case AttributeType::int16:
-      return "int16";
-    case AttributeType::uint16:
-      return "uint16";
-    case AttributeType::int32:
-      return "int32";
-    case AttributeType::uint32:
-      return "uint32";
-    case AttributeType::float32:
-      return "float32";
     case AttributeType::float64:
     case AttributeType::int64:
     case AttributeType::uint64:
       return "double";
+    default:
+      return attribute_type_name(type);  // the sized names are the portable ones
   }
-  return "double";
 }
 
 PlyHeader parse_ply_header(const std::filesystem::path& path, std::string_view bytes) {
