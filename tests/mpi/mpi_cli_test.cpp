@@ -13,22 +13,15 @@
 #include "brink/io.hpp"
 #include "cli/cli_support.hpp"
 #include "io/partial_read.hpp"
+#include "mpi/mpi_run.hpp"
 #include "support/pysph_file.hpp"
 #include "support/share_frames.hpp"
 
 namespace brink {
 namespace {
 
-int ranks() {
-  const char* np = std::getenv("BRINK_MPI_NP");
-  return np ? std::atoi(np) : 2;
-}
-
-// Runs `mpiexec -n P brink ARGS` in the scratch directory.
-test::Run mpirun(const test::Scratch& dir, const std::string& args) {
-  return test::run_in(dir.path(),
-                      std::string(MPIEXEC) + " -n " + std::to_string(ranks()) + " " + test::brink_line(args));
-}
+using test::mpirun;
+using test::ranks;
 
 void write_frame(const test::Scratch& dir, const std::string& name, const std::vector<double>& c, int dim) {
   io::ParticleData data;

@@ -10,20 +10,14 @@
 
 #include "brink/io.hpp"
 #include "cli/cli_support.hpp"
+#include "mpi/mpi_run.hpp"
 #include "support/share_frames.hpp"
 
 namespace brink {
 namespace {
 
-int ranks() {
-  const char* np = std::getenv("BRINK_MPI_NP");
-  return np ? std::atoi(np) : 2;
-}
-
-test::Run mpirun(const test::Scratch& dir, const std::string& args) {
-  return test::run_in(dir.path(),
-                      std::string(MPIEXEC) + " -n " + std::to_string(ranks()) + " " + test::brink_line(args));
-}
+using test::mpirun;
+using test::ranks;
 
 const std::string kBunny = std::string(BRINK_SOURCE_DIR) + "/data/bunny_volume_14k.ply";
 const std::string kBunnyRho = " --rho 0.30269443325815193";
