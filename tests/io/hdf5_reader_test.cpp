@@ -179,9 +179,7 @@ TEST(Hdf5Reader, FuzzedFilesAreInputErrors) {
                      {"fuzz_hdf5_global_heap_read.h5", "libhdf5 crashed reading it", "a damaged file"});
 }
 
-// The isolation is the reader's option: in the caller's process the same particles come back, and
-// the file libhdf5 crashes on takes the caller down instead of becoming an InputError (which shows
-// that no child process ran).
+// The isolation is the reader's option: in the caller's process the same particles come back.
 TEST(Hdf5Reader, IsolationIsAnOptionOfTheReader) {
   ScratchDir dir;
   write_fluid(dir / "run_100.hdf5", {0.25, 0, 0});
@@ -192,7 +190,14 @@ TEST(Hdf5Reader, IsolationIsAnOptionOfTheReader) {
   EXPECT_EQ(direct.coordinates, isolated.coordinates);
   EXPECT_EQ(describe_attributes(direct).size(), describe_attributes(isolated).size());
   EXPECT_EQ(find_attribute(direct, "gid")->get<std::uint32_t>(2), 4000000000u);
+}
 
+// In process, the file libhdf5 crashes on takes the caller down instead of becoming an InputError,
+// which shows that no child process ran. No scratch folder here: the death test's child reruns the
+// test from its start and dies, so it would leave one behind in /tmp on every run.
+TEST(Hdf5Reader, InProcessReadRunsNoChild) {
+  ReadOptions in_process;
+  in_process.hdf5_isolation = ReadOptions::Isolation::in_process;
   const char* root = std::getenv("BRINK_SOURCE_DIR");
   ASSERT_NE(root, nullptr) << "BRINK_SOURCE_DIR is not set";
   const std::filesystem::path crash =
