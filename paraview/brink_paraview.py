@@ -187,7 +187,7 @@ class SurfaceFromParticles(_BrinkFilter):
         _BrinkFilter.__init__(self, "vtkPolyData")
         self._surface, self._field, self._cell_size, self._kernel, self._band = 0, 0, 0.5, 0.0, 0.0
         self._min_component, self._smooth, self._vertex_normals = 3, 0, 0
-        self._interpolate, self._offset, self._decimate = "", "auto", 0.0
+        self._interpolate, self._offset, self._decimate, self._particle_vertices = "", "auto", 0.0, 0.0
 
     @smproperty.intvector(name="method", default_values=0)
     @_enumeration(support.METHODS)
@@ -273,6 +273,11 @@ class SurfaceFromParticles(_BrinkFilter):
     def SetA15Decimate(self, value):
         self._set("_decimate", value)
 
+    @smproperty.doublevector(name="particle_vertices", default_values=0.0)
+    @_doc("particle_vertices (3-D): " + support.option_help("particle_vertices") + " 0 here: off.")
+    def SetA16ParticleVertices(self, value):
+        self._set("_particle_vertices", value)
+
     def RequestData(self, request, inInfo, outInfo):
         try:
             _, points, arrays = self._inputs(inInfo)
@@ -282,7 +287,8 @@ class SurfaceFromParticles(_BrinkFilter):
                 field=support.CURVE_FIELDS[self._field], cell_size=self._cell_size, kernel=self._kernel,
                 band=self._band, min_component=self._min_component, smooth=self._smooth,
                 vertex_normals=bool(self._vertex_normals), interpolate=self._interpolate,
-                offset=self._offset, threads=self._threads, decimate=self._decimate)
+                offset=self._offset, threads=self._threads, decimate=self._decimate,
+                particle_vertices=self._particle_vertices)
         except (ValueError, TypeError, RuntimeError) as error:
             return _report("Surface from Particles", error)
         output = vtkPolyData.GetData(outInfo)

@@ -208,3 +208,14 @@ def test_decimate_reaches_the_surface():
     np.testing.assert_array_equal(mesh.triangles, direct.triangles)
     np.testing.assert_array_equal(mesh.vertices, direct.vertices)
     assert len(mesh.triangles) < len(whole.triangles)
+
+
+def test_particle_vertices_reach_the_surface():
+    # A lattice cube: its edges are creases the grid chamfers, so some boundary particles get inserted.
+    g = np.mgrid[0:8, 0:8, 0:8].reshape(3, -1).T.astype(float)
+    mesh, _, _, _, _ = support.surface(g, {}, rho="1.5", particle_vertices=0.05)
+    plain, _, _, _, _ = support.surface(g, {}, rho="1.5")
+    direct = brink.reconstruct_surface(g, 1.5, particle_vertices=0.05)
+    np.testing.assert_array_equal(mesh.triangles, direct.triangles)
+    np.testing.assert_array_equal(mesh.vertices, direct.vertices)
+    assert len(mesh.vertices) > len(plain.vertices)

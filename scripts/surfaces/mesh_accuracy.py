@@ -20,7 +20,7 @@ o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
 def load(path):
     m = o3d.io.read_triangle_mesh(path)
     if len(m.triangles) == 0:
-        sys.exit(f"mesh_accuracy: {path}: no triangles read")
+        sys.exit(f"{os.path.basename(sys.argv[0])}: {path}: no triangles read")
     return m, np.asarray(m.vertices), np.asarray(m.triangles)
 
 

@@ -20,23 +20,9 @@ import open3d as o3d  # noqa: E402
 from scipy.spatial import cKDTree  # noqa: E402
 
 import brink  # noqa: E402
+from mesh_accuracy import load, scene  # noqa: E402  (the same mesh loading and distance scene)
 
 o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
-
-
-def load(path):
-    m = o3d.io.read_triangle_mesh(path)
-    if len(m.triangles) == 0:
-        sys.exit(f"where_max: {path}: no triangles read")
-    m.compute_triangle_normals()
-    return m
-
-
-def scene(mesh):
-    s = o3d.t.geometry.RaycastingScene()
-    s.add_triangles(o3d.core.Tensor(np.asarray(mesh.vertices).astype(np.float32)),
-                    o3d.core.Tensor(np.asarray(mesh.triangles).astype(np.uint32)))
-    return s
 
 
 def tensor(points):
@@ -67,11 +53,13 @@ def main():
     parser.add_argument("--top", type=int, default=8)
     parser.add_argument("--threads", type=int, default=2)
     a = parser.parse_args()
-    mesh, ref = load(a.mesh), load(a.reference)
+    (mesh, _, _), (ref, _, _) = load(a.mesh), load(a.reference)
+    ref.compute_triangle_normals()
     points = np.asarray(brink.read(a.particles).points)
     is_boundary = np.asarray(brink.detect(points, a.rho, threads=a.threads)).astype(bool)
     boundary = np.where(is_boundary)[0]
-    mesh_scene, ref_scene = scene(mesh), scene(ref)
+    mesh_scene = scene(np.asarray(mesh.vertices), np.asarray(mesh.triangles))
+    ref_scene = scene(np.asarray(ref.vertices), np.asarray(ref.triangles))
     to_mesh = mesh_scene.compute_distance(tensor(points[boundary])).numpy() / a.rho
     boundary_tree, interior_tree = cKDTree(points[boundary]), cKDTree(points[~is_boundary])
     print("boundary particles -> mesh: mean %.4f p95 %.4f max %.3f rho" % (

@@ -26,7 +26,6 @@
 #include "cli/batch.hpp"
 #include "cli/commands.hpp"
 #include "cli/common_options.hpp"
-#include "cli/flag_terms.hpp"
 #include "cli/frame_patterns.hpp"
 #include "cli/frame_times.hpp"
 #include "cli/json_summary.hpp"
@@ -208,13 +207,8 @@ FrameTally reconstruct_particles(const ReconstructArgs& args, const std::string&
     throw InputError(fmt::format("{}: 2D data gives curves: write {} (not '{}')", written.string(),
                                  io::extensions_for(&io::FileFormat::curves_as, ", "),
                                  written.extension().string()));
-  const Reconstruction r = naming_file(input, [&] {
-    try {
-      return run(data.coordinates, data.dim, options);
-    } catch (const InputError& e) {
-      throw InputError(in_flag_terms(e.what()));
-    }
-  });
+  // Its messages name options as the library does; main's error exit and --keep-going say the flags.
+  const Reconstruction r = naming_file(input, [&] { return run(data.coordinates, data.dim, options); });
   JsonObject made;  // --json: "mesh" or "curves"
   std::string detail;
   if (data.dim == 2) {

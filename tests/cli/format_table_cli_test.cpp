@@ -33,10 +33,12 @@ TEST(FormatTableCli, HelpNamesEveryExtensionAndFormatTheTableHas) {
   const auto reconstruct = dir.brink("reconstruct --help");
   for (const io::FileFormat& f : io::file_formats()) {
     const std::string name(f.extension.substr(1));
-    if (!f.particles_as.empty() && f.alias_of.empty())
+    if (!f.particles_as.empty() && f.alias_of.empty()) {
       EXPECT_NE(detect.out.find(name), std::string::npos) << "detect --output-format " << name;
-    if (!f.mesh_as.empty() || !f.curves_as.empty())
+    }
+    if (!f.mesh_as.empty() || !f.curves_as.empty()) {
       EXPECT_NE(reconstruct.out.find(name), std::string::npos) << "reconstruct --output-format " << name;
+    }
   }
 }
 
