@@ -4,11 +4,13 @@
 // it back: the coordinates by their x/y/z names, every other column an attribute.
 #include <charconv>
 #include <string>
+#include <utility>
 
 #include "io/core/atomic_file.hpp"
 #include "io/core/io_error.hpp"
 #include "io/core/write_plan.hpp"
 #include "io/formats.hpp"
+#include "io/formats/text/text_rows.hpp"
 
 namespace brink::io {
 
@@ -77,31 +79,17 @@ void write_csv(AtomicFile& out, const WritePlan& plan) {
   }
   for (const auto& label : plan.labels) column(std::string(label.name));
   chunk += '\n';
-  char number[32];
-  for (const std::size_t row : plan.rows) {
-    for (std::size_t k = 0; k < dim; ++k) {
-      if (k != 0) chunk.push_back(',');
-      chunk.append(number,
-                   std::to_chars(number, number + sizeof number, data.coordinates[row * dim + k]).ptr);
-    }
+  write_lines(out, plan, 64, std::move(chunk), [&](std::string& line, std::size_t row) {
+    append_coordinates(line, data, row, ',');
     for (const PlannedAttribute& p : plan.attributes) {
       const auto components = static_cast<std::size_t>(p.attribute->components);
       for (std::size_t k = 0; k < components; ++k) {
-        chunk.push_back(',');
-        append_value(chunk, *p.attribute, row * components + k);
+        line.push_back(',');
+        append_value(line, *p.attribute, row * components + k);
       }
     }
-    for (const auto& label : plan.labels) {
-      chunk.push_back(',');
-      chunk += std::to_string(static_cast<unsigned>(label.values[row]));
-    }
-    chunk.push_back('\n');
-    if (chunk.size() >= rows_per_chunk * 64) {
-      out.append(chunk);
-      chunk.clear();
-    }
-  }
-  out.append(chunk);
+    append_labels(line, plan, row, ',');
+  });
 }
 
 }  // namespace brink::io
