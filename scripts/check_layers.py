@@ -17,7 +17,8 @@ LAYERS = [
     ["."],                                     # src/*.hpp: what a left-out part says (not_built.hpp)
     ["validation"],                            # positions and option ranges, interrupts
     ["spatial"],                               # grids, neighbour cells
-    ["hull", "implicit", "sph", "io/core"],    # convex hulls; fields of oriented points; SPH kernels;
+    ["hull", "implicit", "band", "sph", "io/core"],  # convex hulls; fields of oriented points; the band's
+                                               # grid (2D and 3D); SPH kernels;
                                                # what the formats are made of (files, bytes, the table)
     ["hpr", "exact", "methods", "curve", "io"],  # the detectors; 2D curves; the formats (io/formats/)
     ["registry", "sampling", "surface"],       # every method by name; rho; 3D surfaces

@@ -33,6 +33,7 @@ add_subdirectory(validation)
 add_subdirectory(spatial)
 add_subdirectory(hull)
 add_subdirectory(implicit)
+add_subdirectory(band)
 add_subdirectory(sph)
 add_subdirectory(hpr)
 add_subdirectory(exact)
@@ -48,7 +49,7 @@ add_subdirectory(reconstruct)
 # made from (the top CMakeLists.txt): every folder's objects in one archive. Linked privately, the
 # object libraries add their objects and their own dependencies (zlib, expat, libhdf5 ...), not their
 # include views.
-set(brink_library_folders features validation spatial hull implicit sph io_core hpr exact methods curve io registry
+set(brink_library_folders features validation spatial hull implicit band sph io_core hpr exact methods curve io registry
                           sampling surface reconstruct)
 add_library(brink STATIC)
 add_library(brink::brink ALIAS brink)

@@ -21,6 +21,7 @@ function(brink_add_test name)
 endfunction()
 
 add_subdirectory(spatial)
+add_subdirectory(band)
 add_subdirectory(hull)
 add_subdirectory(curve)
 add_subdirectory(hpr)

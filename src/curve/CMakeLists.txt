@@ -1,5 +1,5 @@
 # 2D free-surface curves from the boundary particles and their normals (the paper's Sec. 5, Figs. 9-10).
-brink_folder_library(curve USES implicit spatial validation)
+brink_folder_library(curve USES band implicit spatial validation)
 target_sources(brink_curve_objects PRIVATE
   band_grid.cpp
   disc_union.cpp

@@ -28,7 +28,7 @@ struct Segment {
 Vec<2> crossing(const BandGrid& grid, const EdgeKey& e, double v0, double v1) {
   const double t = std::clamp(v0 / (v0 - v1), 1e-6, 1.0 - 1e-6);
   Vec<2> p = grid.position(e.i, e.j);
-  p[e.vertical] += t * grid.cell();
+  p[e.vertical] += t * grid.spacing();
   return p;
 }
 
@@ -77,20 +77,21 @@ void cell_segments(const BandGrid& grid, std::int64_t i, std::int64_t j, const s
 }  // namespace
 
 Loops contour(const BandGrid& grid, int threads) {
-  const auto tiles = static_cast<std::int64_t>(grid.tile_count());
-  std::vector<std::vector<Segment>> per_tile(grid.tile_count());
+  const auto tiles = static_cast<std::int64_t>(grid.block_count());
+  std::vector<std::vector<Segment>> per_tile(grid.block_count());
   InterruptCheck stop;  // Ctrl-C from Python
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 4)
   for (std::int64_t t = 0; t < tiles; ++t) {
     if (stop.requested()) continue;
-    const TileKey key = grid.tile(static_cast<std::size_t>(t));
+    const CellCoord<2>& key = grid.block(static_cast<std::size_t>(t));
+    const double* values = grid.values(static_cast<std::size_t>(t));
     auto node = [&](int a, int b) {
-      if (a < kTile && b < kTile) return grid.value(static_cast<std::size_t>(t), a, b);
-      return grid.value_at(key.i * kTile + a, key.j * kTile + b);
+      if (a < kTile && b < kTile) return values[b * kTile + a];
+      return grid.value_at({key[0] * kTile + a, key[1] * kTile + b});
     };
     for (int b = 0; b < kTile; ++b)
       for (int a = 0; a < kTile; ++a)
-        cell_segments(grid, key.i * kTile + a, key.j * kTile + b,
+        cell_segments(grid, key[0] * kTile + a, key[1] * kTile + b,
                       {node(a, b), node(a + 1, b), node(a + 1, b + 1), node(a, b + 1)}, per_tile[t]);
   }
   stop.throw_if_requested("curves");

@@ -104,8 +104,8 @@ curve::BandGrid evaluate(const Field& field, curve::OrientedPoints& input,
   out.disks = centres.size();
   std::vector<Vec<2>> reach = input.points;
   reach.insert(reach.end(), centres.begin(), centres.end());
-  curve::BandGrid grid(reach, r.band, r.cell);
-  out.nodes_evaluated = grid.tile_count() * curve::kTile * curve::kTile;
+  curve::BandGrid grid = curve::band_grid(reach, r.band, r.cell);
+  out.nodes_evaluated = grid.block_count() * curve::BandGrid::per_block;
   // At least a cell wide, so that the grid sees every disk: a smaller one could fall between nodes. The
   // distance is exact out to beyond the blocks that the grid may skip (kSkipReach cells from zero).
   const double radius = std::max(r.offset, r.cell);
@@ -116,7 +116,8 @@ curve::BandGrid evaluate(const Field& field, curve::OrientedPoints& input,
   SparseGrid<2> deep;
   deep.build(interior, Vec<2>{0.0, 0.0}, r.rho, team);
   const double rho2 = r.rho * r.rho;
-  grid.evaluate_tiles(
+  grid.fill_blocks(
+      team,
       [&](const Vec<2>& lo, const Vec<2>& hi) {
         implicit::LocalPoints<2> inside;
         inside.gather(deep, {}, lo, hi, r.rho);
@@ -133,7 +134,7 @@ curve::BandGrid evaluate(const Field& field, curve::OrientedPoints& input,
           return 2.0 * r.band;  // beyond the band: far from zero either way
         };
       },
-      team, lipschitz);
+      lipschitz);
   return grid;
 }
 

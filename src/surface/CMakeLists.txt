@@ -1,9 +1,9 @@
 # Surfaces from the boundary particles (the paper's Sec. 5): normals, the Screened Poisson mesh and
 # its cleanup, the colour-field baseline and the mesh check (the mesh writers are in io/).
-brink_folder_library(surface USES implicit sph spatial validation io features)
+brink_folder_library(surface USES band implicit sph spatial validation io features)
 target_sources(brink_surface_objects PRIVATE normals.cpp)
 target_sources(brink_surface_objects PRIVATE reconstruct.cpp component_support.cpp edges.cpp mesh_repair.cpp
-                             mesh_topology.cpp colorfield.cpp block_field.cpp implicit_surface.cpp
+                             mesh_topology.cpp colorfield.cpp implicit_surface.cpp
                              sheets.cpp sheet_field.cpp plane_normals.cpp droplets.cpp marching_tetrahedra.cpp sliver_removal.cpp particle_insertion.cpp
                              triangle_quality.cpp self_intersections.cpp)
 # Per-vertex data on the finished mesh: normals from the fields, particle attributes interpolated.

@@ -28,7 +28,7 @@ BandGrid circle_band() {
   std::vector<Vec<2>> ring;
   for (int k = 0; k < 400; ++k)
     ring.push_back({5.0 + 2.0 * std::cos(k * 0.0157), 5.0 + 2.0 * std::sin(k * 0.0157)});
-  return BandGrid(ring, 1.0, 0.05);
+  return band_grid(ring, 1.0, 0.05);
 }
 
 double circle(const Vec<2>& x) {
@@ -37,7 +37,7 @@ double circle(const Vec<2>& x) {
 
 TEST(BandGrid, CircleIsOneCounterClockwiseLoop) {
   BandGrid grid = circle_band();
-  grid.evaluate(circle, 1);
+  grid.fill(1, circle);
   const Loops loops = contour(grid, 1);
   ASSERT_EQ(loops.loops.size(), 1u);
   EXPECT_EQ(loops.open, 0u);
@@ -48,7 +48,7 @@ TEST(BandGrid, CircleIsOneCounterClockwiseLoop) {
 
 TEST(BandGrid, PositiveInsideIsClockwise) {
   BandGrid grid = circle_band();
-  grid.evaluate([](const Vec<2>& x) { return -circle(x); }, 1);
+  grid.fill(1, [](const Vec<2>& x) { return -circle(x); });
   const Loops loops = contour(grid, 1);
   ASSERT_EQ(loops.loops.size(), 1u);
   EXPECT_LT(shoelace(loops.loops[0]), 0.0);
@@ -59,14 +59,12 @@ TEST(BandGrid, PositiveInsideIsClockwise) {
 TEST(BandGrid, SaddleFollowsTheCentre) {
   for (double gap : {-0.01, 0.01}) {
     std::vector<Vec<2>> centres = {{3.0, 3.0}, {5.0 + gap, 3.0}};
-    BandGrid grid(centres, 2.0, 0.1);
+    BandGrid grid = band_grid(centres, 2.0, 0.1);
     // min of the two distances, with the touching point between nodes (centre x = 4.0 + gap / 2).
-    grid.evaluate(
-        [&](const Vec<2>& x) {
-          return std::min(std::hypot(x[0] - 3.0, x[1] - 3.05) - 1.0,
-                          std::hypot(x[0] - 5.0 - gap, x[1] - 3.05) - 1.0);
-        },
-        1);
+    grid.fill(1, [&](const Vec<2>& x) {
+      return std::min(std::hypot(x[0] - 3.0, x[1] - 3.05) - 1.0,
+                      std::hypot(x[0] - 5.0 - gap, x[1] - 3.05) - 1.0);
+    });
     const Loops loops = contour(grid, 1);
     EXPECT_EQ(loops.loops.size(), gap < 0 ? 1u : 2u) << "gap " << gap;
     for (const auto& loop : loops.loops) EXPECT_GT(shoelace(loop), 0.0);
@@ -75,8 +73,8 @@ TEST(BandGrid, SaddleFollowsTheCentre) {
 
 TEST(BandGrid, ChainsIntoMissingValuesAreOpen) {
   BandGrid grid = circle_band();
-  grid.evaluate(
-      [](const Vec<2>& x) { return x[0] > 6.5 ? std::numeric_limits<double>::quiet_NaN() : circle(x); }, 1);
+  grid.fill(
+      1, [](const Vec<2>& x) { return x[0] > 6.5 ? std::numeric_limits<double>::quiet_NaN() : circle(x); });
   const Loops loops = contour(grid, 1);
   EXPECT_TRUE(loops.loops.empty());
   EXPECT_EQ(loops.open, 1u);
@@ -84,16 +82,17 @@ TEST(BandGrid, ChainsIntoMissingValuesAreOpen) {
 
 TEST(BandGrid, SkippedBlocksChangeNoLoop) {
   BandGrid full = circle_band(), skipped = circle_band();
-  full.evaluate(circle, 2);
+  full.fill(2, circle);
   long calls = 0;
-  skipped.evaluate(
+  skipped.fill(
+      2,
       [&](const Vec<2>& x) {
 #pragma omp atomic
         ++calls;
         return circle(x);
       },
-      2, 1.5);
-  const long nodes = static_cast<long>(full.tile_count()) * kTile * kTile;
+      1.5);
+  const long nodes = static_cast<long>(full.block_count()) * kTile * kTile;
   EXPECT_LT(calls, nodes);  // some blocks were skipped
   EXPECT_EQ(contour(full, 1).loops, contour(skipped, 1).loops);
 }

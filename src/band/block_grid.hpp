@@ -1,0 +1,187 @@
+// A scalar field sampled at the vertices of a uniform grid in 2D or 3D, only in the blocks of vertices
+// where it can reach the contour level (the band around the boundary particles); everywhere else it
+// holds a constant `outside` value (NaN: unknown, no cell touching it is contoured). What marching
+// squares (2D, curve/) and marching tetrahedra (3D, surface/) contour.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "spatial/grid.hpp"
+#include "spatial/vec.hpp"
+#include "validation/interrupt.hpp"
+
+namespace brink::band {
+
+template <int D, int Edge>
+class BlockGrid {
+ public:
+  static constexpr int dim = D;
+  static constexpr int edge = Edge;  // vertices per block and axis
+  static constexpr int per_block = [] {
+    int n = 1;
+    for (int k = 0; k < D; ++k) n *= Edge;
+    return n;
+  }();
+
+  // Vertex v of the grid lies at origin + spacing * v; block b holds the vertices edge * b + (0..edge-1)
+  // on each axis, axis 0 fastest. `blocks` must be sorted (cell_before) and unique.
+  BlockGrid(const Vec<D>& origin, double spacing, std::vector<CellCoord<D>> blocks, double outside);
+
+  // Fills every block's values: value(position) for each vertex, blocks shared by `threads` threads
+  // (`lipschitz` as below).
+  template <class F>
+  void fill(int threads, F&& value, double lipschitz = 0.0) {
+    fill_blocks(
+        threads, [&](const Vec<D>&, const Vec<D>&) { return [&](const Vec<D>& x) { return value(x); }; },
+        lipschitz);
+  }
+
+  // The same with make(lo, hi) giving each block its own value function for the vertices in the box
+  // [lo, hi] (a field gathers the points near the block once). With `lipschitz` > 0 the value is
+  // taken to change by at most that much per unit length (a distance: 1), and is first computed on
+  // every other vertex: a cell of 2 x ... x 2 grid cells whose corners share a sign and lie farther
+  // from zero than lipschitz x its diagonal cannot hold the zero level set, and its vertices get the
+  // corners' sign and least magnitude instead of their own values. Every vertex of an edge that the
+  // level 0 crosses keeps its computed value. Deterministic for any thread count. Returns the number
+  // of values computed.
+  template <class Make>
+  std::size_t fill_blocks(int threads, Make&& make, double lipschitz = 0.0);
+
+  const Vec<D>& origin() const { return origin_; }
+  double spacing() const { return spacing_; }
+  double outside() const { return outside_; }
+  std::size_t block_count() const { return blocks_.size(); }
+  const CellCoord<D>& block(std::size_t b) const { return blocks_[b]; }
+  // Index of a block, or -1 where the field is not sampled.
+  std::int32_t find(const CellCoord<D>& block) const { return table_.find(block); }
+  const double* values(std::size_t b) const { return &values_[b * per_block]; }
+  // The value at grid vertex v; outside() where no block holds it.
+  double value_at(const CellCoord<D>& v) const;
+  Vec<D> position(const CellCoord<D>& v) const {
+    Vec<D> p;
+    for (int k = 0; k < D; ++k) p[k] = origin_[k] + spacing_ * static_cast<double>(v[k]);
+    return p;
+  }
+  template <class... I>
+  requires(sizeof...(I) == D) Vec<D> position(I... v)
+  const { return position(CellCoord<D>{static_cast<std::int64_t>(v)...}); }
+
+ private:
+  // What an interrupted fill says: the stage of each dimension's stack.
+  static constexpr const char* kStage = D == 2 ? "curves" : "surface";
+  // Blocks per OpenMP chunk, as each stack had it: a 2D block is a quarter of a 3D one's work.
+  static constexpr int kChunk = D == 2 ? 4 : 2;
+
+  Vec<D> origin_;
+  double spacing_;
+  std::vector<CellCoord<D>> blocks_;
+  CellTable<D> table_;
+  std::vector<double> values_;
+  double outside_;
+};
+
+template <int D, int Edge>
+template <class Make>
+std::size_t BlockGrid<D, Edge>::fill_blocks(int threads, Make&& make, double lipschitz) {
+  constexpr int kStep = 2, kCoarse = Edge / kStep + 1, kCells = Edge / kStep;
+  constexpr int kCorners = 1 << D;
+  constexpr int kCoarseCount = [] {
+    int n = 1;
+    for (int k = 0; k < D; ++k) n *= kCoarse;
+    return n;
+  }();
+  constexpr int kCellCount = [] {
+    int n = 1;
+    for (int k = 0; k < D; ++k) n *= kCells;
+    return n;
+  }();
+  static_assert(kStep == 2 && Edge % kStep == 0, "a coarse cell's vertices are the bits of its index");
+  constexpr int kInCell = 1 << D;  // kStep^D vertices of the fine grid per coarse cell
+  const auto n = static_cast<std::int64_t>(blocks_.size());
+  const double reach = lipschitz * kStep * spacing_ * std::sqrt(static_cast<double>(D));
+  std::size_t computed = 0;
+  InterruptCheck stop;  // Ctrl-C from Python: the rest of the blocks are skipped
+#pragma omp parallel for num_threads(threads) schedule(dynamic, kChunk) reduction(+ : computed)
+  for (std::int64_t b = 0; b < n; ++b) {
+    if (stop.requested()) continue;
+    CellCoord<D> first;
+    CellCoord<D> last;
+    for (int k = 0; k < D; ++k) first[k] = Edge * blocks_[b][k], last[k] = first[k] + Edge;
+    double* out = &values_[static_cast<std::size_t>(b) * per_block];
+    const auto f = make(position(first), position(last));
+    auto at = [&](const std::array<int, D>& x) {
+      ++computed;
+      CellCoord<D> v;
+      for (int k = 0; k < D; ++k) v[k] = first[k] + x[k];
+      return f(position(v));
+    };
+    // Vertex x of the block in its array, axis 0 fastest.
+    auto node = [&](const std::array<int, D>& x) -> double& {
+      int i = 0;
+      for (int k = D - 1; k >= 0; --k) i = i * Edge + x[k];
+      return out[i];
+    };
+    // The digits of i in base `base`, axis 0 first.
+    auto digits = [](int i, int base) {
+      std::array<int, D> x;
+      for (int k = 0; k < D; ++k) x[k] = i % base, i /= base;
+      return x;
+    };
+    if (!(lipschitz > 0.0)) {
+      for (int i = 0; i < per_block; ++i) {
+        const std::array<int, D> x = digits(i, Edge);
+        node(x) = at(x);
+      }
+      continue;
+    }
+    // Axis 0 fastest; the last layer on each axis lies on the next block's first vertices.
+    double coarse[kCoarseCount];
+    for (int i = 0; i < kCoarseCount; ++i) {
+      std::array<int, D> x = digits(i, kCoarse);
+      for (int k = 0; k < D; ++k) x[k] *= kStep;
+      coarse[i] = at(x);
+    }
+    auto coarse_at = [&](const std::array<int, D>& c) -> double {
+      int i = 0;
+      for (int k = D - 1; k >= 0; --k) i = i * kCoarse + c[k];
+      return coarse[i];
+    };
+    for (int cell = 0; cell < kCellCount; ++cell) {
+      const std::array<int, D> c = digits(cell, kCells);
+      double least = INFINITY;
+      const bool negative = coarse_at(c) < 0.0;
+      bool far = true;
+      for (int corner = 0; corner < kCorners; ++corner) {
+        std::array<int, D> q = c;
+        for (int k = 0; k < D; ++k) q[k] += (corner >> k) & 1;
+        const double v = coarse_at(q);
+        far = far && std::isfinite(v) && (v < 0.0) == negative && std::abs(v) > reach;
+        least = std::min(least, std::abs(v));
+      }
+      for (int in = 0; in < kInCell; ++in) {
+        std::array<int, D> x;
+        bool on_coarse = true;
+        for (int k = 0; k < D; ++k) {
+          const int d = (in >> k) & 1;
+          x[k] = kStep * c[k] + d;
+          on_coarse = on_coarse && d == 0;
+        }
+        if (on_coarse)
+          node(x) = coarse_at(c);
+        else
+          node(x) = far ? (negative ? -least : least) : at(x);
+      }
+    }
+  }
+  stop.throw_if_requested(kStage);
+  return computed;
+}
+
+extern template class BlockGrid<2, 16>;
+extern template class BlockGrid<3, 8>;
+
+}  // namespace brink::band
