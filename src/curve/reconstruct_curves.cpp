@@ -6,6 +6,7 @@
 #include <cmath>
 #include <type_traits>
 
+#include "band/band_frame.hpp"
 #include "brink/curve.hpp"
 #include "brink/error.hpp"
 #include "curve/band_grid.hpp"
@@ -147,15 +148,11 @@ CurveSet reconstruct_curves(std::span<const double> coordinates, std::span<const
   const Resolved r = resolve(options, coordinates, is_boundary);
   const int team = team_size(options.threads);
 
-  // A frame with its origin below every particle by more than the band: small local coordinates keep
-  // precision for data far from zero, and the grid's indices stay positive.
+  // The band's frame (band_frame.hpp), as for the surfaces.
+  const Vec<2> origin = band::band_origin<2>(coordinates, r.cell, r.band, team);
   std::vector<Vec<2>> particles(coordinates.size() / 2);
   for (std::size_t i = 0; i < particles.size(); ++i)
     particles[i] = {coordinates[2 * i], coordinates[2 * i + 1]};
-  Vec<2> origin = particles[0];
-  for (const auto& p : particles)
-    for (int k = 0; k < 2; ++k) origin[k] = std::min(origin[k], p[k]);
-  for (int k = 0; k < 2; ++k) origin[k] = std::floor(origin[k] / r.cell) * r.cell - (r.band + 2.0 * r.cell);
   for (auto* set : {&particles, &input.points, &input.unoriented})
     for (auto& p : *set) p = p - origin;
 

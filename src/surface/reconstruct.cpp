@@ -8,6 +8,7 @@
 #include <cmath>
 #include <optional>
 
+#include "band/band_frame.hpp"
 #include "brink/error.hpp"
 #include "brink/surface.hpp"
 #include "spatial/grid_build.hpp"
@@ -189,10 +190,7 @@ struct BandFrame {
     s.cell = o.cell_size * o.rho;
     s.offset = o.offset;
     s.threads = team_size(o.threads);
-    origin = {coordinates[0], coordinates[1], coordinates[2]};
-    for (std::size_t i = 0; i < coordinates.size(); i += 3)
-      for (int k = 0; k < 3; ++k) origin[k] = std::min(origin[k], coordinates[i + k]);
-    for (int k = 0; k < 3; ++k) origin[k] = std::floor(origin[k] / s.cell) * s.cell - (s.band + 2.0 * s.cell);
+    origin = band::band_origin<3>(coordinates, s.cell, s.band, s.threads);
     particles.build_with([&](std::size_t i) { return local(&coordinates[3 * i]); }, coordinates.size() / 3,
                          Vec<3>{}, s.rho, s.threads);
   }
