@@ -6,6 +6,7 @@
 #include <cmath>
 #include <type_traits>
 
+#include "band/band_frame.hpp"
 #include "brink/curve.hpp"
 #include "brink/error.hpp"
 #include "curve/band_grid.hpp"
@@ -104,8 +105,8 @@ curve::BandGrid evaluate(const Field& field, curve::OrientedPoints& input,
   out.disks = centres.size();
   std::vector<Vec<2>> reach = input.points;
   reach.insert(reach.end(), centres.begin(), centres.end());
-  curve::BandGrid grid(reach, r.band, r.cell);
-  out.nodes_evaluated = grid.tile_count() * curve::kTile * curve::kTile;
+  curve::BandGrid grid = curve::band_grid(reach, r.band, r.cell);
+  out.nodes_evaluated = grid.block_count() * curve::BandGrid::per_block;
   // At least a cell wide, so that the grid sees every disk: a smaller one could fall between nodes. The
   // distance is exact out to beyond the blocks that the grid may skip (kSkipReach cells from zero).
   const double radius = std::max(r.offset, r.cell);
@@ -116,7 +117,8 @@ curve::BandGrid evaluate(const Field& field, curve::OrientedPoints& input,
   SparseGrid<2> deep;
   deep.build(interior, Vec<2>{0.0, 0.0}, r.rho, team);
   const double rho2 = r.rho * r.rho;
-  grid.evaluate_tiles(
+  grid.fill_blocks(
+      team,
       [&](const Vec<2>& lo, const Vec<2>& hi) {
         implicit::LocalPoints<2> inside;
         inside.gather(deep, {}, lo, hi, r.rho);
@@ -133,7 +135,7 @@ curve::BandGrid evaluate(const Field& field, curve::OrientedPoints& input,
           return 2.0 * r.band;  // beyond the band: far from zero either way
         };
       },
-      team, lipschitz);
+      lipschitz);
   return grid;
 }
 
@@ -146,15 +148,11 @@ CurveSet reconstruct_curves(std::span<const double> coordinates, std::span<const
   const Resolved r = resolve(options, coordinates, is_boundary);
   const int team = team_size(options.threads);
 
-  // A frame with its origin below every particle by more than the band: small local coordinates keep
-  // precision for data far from zero, and the grid's indices stay positive.
+  // The band's frame (band_frame.hpp), as for the surfaces.
+  const Vec<2> origin = band::band_origin<2>(coordinates, r.cell, r.band, team);
   std::vector<Vec<2>> particles(coordinates.size() / 2);
   for (std::size_t i = 0; i < particles.size(); ++i)
     particles[i] = {coordinates[2 * i], coordinates[2 * i + 1]};
-  Vec<2> origin = particles[0];
-  for (const auto& p : particles)
-    for (int k = 0; k < 2; ++k) origin[k] = std::min(origin[k], p[k]);
-  for (int k = 0; k < 2; ++k) origin[k] = std::floor(origin[k] / r.cell) * r.cell - (r.band + 2.0 * r.cell);
   for (auto* set : {&particles, &input.points, &input.unoriented})
     for (auto& p : *set) p = p - origin;
 
