@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "brink/error.hpp"
+#include "validation/team.hpp"
 
 namespace brink::curve {
 namespace {
@@ -55,6 +56,7 @@ RbfField::RbfField(const std::vector<Vec<2>>& points, const std::vector<Vec<2>>&
     a(r, N + 1) = a(N + 1, r) = centres_[r][0];
     a(r, N + 2) = a(N + 2, r) = centres_[r][1];
   }
+  const ThreadLimit limit(threads);  // Eigen's blocked LU runs a team of omp_get_max_threads() otherwise
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu(a);
   const double rcond = lu.rcond();
   if (!(rcond > 1e-15))

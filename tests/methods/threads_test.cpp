@@ -1,11 +1,14 @@
 // The four detectors give the same flags, and the same per-particle values, on 1 and 2 threads.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
+#include <thread>
 
 #include "brink/methods.hpp"
 #include "lattice.hpp"
 #include "methods/fields.hpp"
+#include "validation/team.hpp"
 
 namespace brink {
 namespace {
@@ -30,6 +33,33 @@ void expect_thread_independent(Options o, Run run) {
   const std::vector<std::uint8_t> two = run(ball(), 3, o);
   EXPECT_EQ(one, two);
   expect_mixed(one);
+}
+
+// What Eigen's own teams read: one thread inside the scope, the caller's value after it, and another
+// thread's value untouched meanwhile (the setting is per thread, so concurrent calls do not mix).
+TEST(Threads, ThreadLimitSetsTheCallersTeamForItsScope) {
+  const int before = omp_get_max_threads();
+  int fresh = 0;  // what a new thread starts with (OMP_NUM_THREADS, or the cores)
+  std::thread([&] { fresh = omp_get_max_threads(); }).join();
+  omp_set_num_threads(3);
+  {
+    const ThreadLimit limit(1);
+    EXPECT_EQ(omp_get_max_threads(), 1);
+    int other = 0;
+    std::thread([&] { other = omp_get_max_threads(); }).join();
+    EXPECT_EQ(other, fresh);
+    int team = 0;
+#pragma omp parallel
+#pragma omp single
+    team = omp_get_num_threads();
+    EXPECT_EQ(team, 1);
+  }
+  EXPECT_EQ(omp_get_max_threads(), 3);
+  {
+    const ThreadLimit limit(0);  // 0: the caller's default
+    EXPECT_EQ(omp_get_max_threads(), 3);
+  }
+  omp_set_num_threads(before);
 }
 
 TEST(Threads, FlagsDoNotDependOnThreadCount) {
