@@ -1,8 +1,8 @@
 // Implemented in src/surface/decimate.cpp.
 // Decimation of a closed surface mesh with a stated error bound (splashsurf offers decimation too):
-// edge collapses, each one kept only when the triangles it makes lie within max_error of the input
-// mesh, so a flat or gently curved surface keeps far fewer triangles and every point of the result
-// stays within max_error of the input.
+// edge collapses, each one kept only when every input vertex stays within max_error of the result and
+// the new triangles lie within max_error of the input at their test points, so a flat or gently curved
+// surface keeps far fewer triangles.
 #pragma once
 
 #include <cstddef>
@@ -14,9 +14,10 @@
 namespace brink {
 
 struct DecimateOptions {
-  // Required, > 0 (data length unit): every point of the decimated mesh lies within this distance of
-  // the input mesh (CGAL's polyhedral envelope, which lies inside the max_error offset, tested with
-  // exact predicates on each new triangle).
+  // Required, > 0 (data length unit): every vertex of the input mesh lies within this distance of the
+  // decimated mesh (each removed vertex is tracked to a face of the mesh through every collapse), every
+  // vertex of the result is an input vertex, and each new triangle's edge midpoints, centroid and the
+  // points halfway from it to the corners lie within this distance of the input mesh.
   double max_error = 0.0;
   // In (0, 1]: stop once the triangle count is at most this fraction of the input's; 0: go on while
   // any collapse keeps the bound.
@@ -24,6 +25,10 @@ struct DecimateOptions {
   // Degrees, 0 to 30: refuse a collapse that makes a triangle with an angle below this one, unless
   // the triangles it replaces already had a smaller one (so slivers may still be collapsed away).
   double min_angle_degrees = 5.0;
+  // Also CGAL's Polyhedral_envelope_filter with max_error on each new triangle (exact predicates): then
+  // every point of the result lies within max_error of the input, proven, at about 2 ms a collapse
+  // (a minute for a 70,000-triangle mesh) instead of microseconds.
+  bool exact_envelope = false;
 };
 
 struct DecimateStats {
@@ -33,15 +38,22 @@ struct DecimateStats {
   double min_angle_before = 0.0, min_angle_after = 0.0;  // degrees (inspect_mesh's)
   // For each vertex of the result, the input vertex it is (every kept vertex is an input vertex).
   std::vector<std::uint32_t> kept_vertices;
+  std::size_t collapses = 0;
+  // The largest distance from a removed input vertex to the face of the result it is tracked to (at
+  // most max_error; an upper bound on its distance to the result).
+  double input_vertex_error = 0.0;
   double seconds = 0.0;
 };
 
 // Half-edge collapses (CGAL's Surface_mesh_simplification): each edge collapses onto the one of its
 // endpoints with the smaller sum of squared distances to the planes of the triangles around the edge,
 // cheapest first, so every vertex of the result is an input vertex at its input position, and its
-// normal and attributes are the input's, copied by index. A collapse is refused when a new triangle
-// leaves the envelope (Polyhedral_envelope_filter), turns a triangle's normal over
-// (Bounded_normal_change_filter) or has an angle below min_angle_degrees; edge_collapse itself keeps
+// normal and attributes are the input's, copied by index. A collapse is refused when it would take an
+// input vertex (the removed one, or one that a removed face answered for) farther than max_error from
+// every face around the kept vertex, when a new triangle's test points lie farther than max_error from
+// the input triangles around them, when it turns a triangle's normal over
+// (Bounded_normal_change_filter) or makes an angle below min_angle_degrees, and with exact_envelope
+// when a new triangle leaves the envelope (Polyhedral_envelope_filter); edge_collapse itself keeps
 // the link condition, so each component stays closed and manifold with its Euler characteristic.
 // Deterministic; not threaded. Throws InputError for options out of range, a triangle naming a missing
 // vertex, or a mesh that is not a closed, manifold, consistently oriented polygon mesh.

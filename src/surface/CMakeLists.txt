@@ -8,7 +8,7 @@ target_sources(brink_surface_objects PRIVATE reconstruct.cpp component_support.c
                              triangle_quality.cpp self_intersections.cpp)
 # Per-vertex data on the finished mesh: normals from the fields, particle attributes interpolated.
 target_sources(brink_surface_objects PRIVATE vertex_normals.cpp mesh_attributes.cpp mesh_attribute_input.cpp
-                                             mesh_smoothing.cpp decimate.cpp)
+                                             mesh_smoothing.cpp decimate.cpp decimate_bound.cpp)
 
 # Screened Poisson by Open3D (BRINK_WITH_OPEN3D, found at the top), in a module of its own that brink
 # loads with dlopen on first use (poisson_module.h says why); without it poisson_off.cpp says so.

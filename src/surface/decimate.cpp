@@ -1,9 +1,7 @@
-// decimate_mesh(): half-edge collapses by CGAL's Surface_mesh_simplification, bounded by the input
-// mesh's polyhedral envelope.
+// decimate_mesh(): half-edge collapses by CGAL's Surface_mesh_simplification, bounded by CollapseBound
+// (and, when asked, by the input mesh's polyhedral envelope as well).
 #include "brink/decimate.hpp"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_simplification/Edge_collapse_visitor_base.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Bounded_normal_change_filter.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_ratio_stop_predicate.h>
@@ -20,14 +18,15 @@
 #include <numbers>
 
 #include "brink/error.hpp"
+#include "surface/decimate_bound.hpp"
 
 namespace brink {
 namespace {
 
 namespace SMS = CGAL::Surface_mesh_simplification;
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Point = Kernel::Point_3;
-using Mesh = CGAL::Surface_mesh<Point>;
+using Kernel = surface::DecimateKernel;
+using Point = surface::DecimatePoint;
+using Mesh = surface::DecimateMesh;
 using Vertex = Mesh::Vertex_index;
 using Profile = SMS::Edge_profile<Mesh>;
 
@@ -106,15 +105,47 @@ struct MinAngleFilter {
   }
 };
 
-// Carries the input vertex index over to the vertex a collapse leaves.
+// Refuses a collapse that CollapseBound refuses, after the base filter's tests.
+template <class Base>
+struct TrackedBoundFilter {
+  surface::CollapseBound* bound = nullptr;
+  Base base;
+  boost::optional<Point> operator()(const Profile& profile, boost::optional<Point> op) const {
+    op = base(profile, op);
+    if (!op) return op;
+    const bool keep0 = kept_endpoint(profile) == 0;
+    return bound->allows(profile.surface_mesh(), keep0 ? profile.v1() : profile.v0(),
+                         keep0 ? profile.v0() : profile.v1())
+               ? op
+               : boost::none;
+  }
+};
+
+// Carries the input vertex index over to the vertex a collapse leaves, and the bound's assignments.
 struct KeepIndexVisitor : SMS::Edge_collapse_visitor_base<Mesh> {
   Mesh::Property_map<Vertex, std::uint32_t> input_index;
-  std::uint32_t* pending = nullptr;
+  surface::CollapseBound* bound = nullptr;
+  std::uint32_t* pending = nullptr;  // a pointer: edge_collapse works on a copy of the visitor
   void OnCollapsing(const Profile& profile, const boost::optional<Point>&) {
     *pending = input_index[kept_endpoint(profile) == 0 ? profile.v0() : profile.v1()];
   }
-  void OnCollapsed(const Profile&, const Vertex& v) { input_index[v] = *pending; }
+  void OnCollapsed(const Profile& profile, const Vertex& v) {
+    input_index[v] = *pending;
+    bound->commit(profile.surface_mesh(), v);
+  }
 };
+
+template <class Filter>
+void collapse(Mesh& m, const DecimateOptions& options, const Filter& filter, const KeepIndexVisitor& visitor) {
+  const auto parameters = CGAL::parameters::get_cost(PlaneErrorCost())
+                              .get_placement(HalfEdgePlacement())
+                              .filter(filter)
+                              .visitor(visitor);
+  if (options.target_fraction > 0.0 && options.target_fraction < 1.0)
+    SMS::edge_collapse(m, SMS::Count_ratio_stop_predicate<Mesh>(options.target_fraction), parameters);
+  else if (options.target_fraction == 0.0)
+    SMS::edge_collapse(m, SMS::Count_stop_predicate<Mesh>(0), parameters);
+}
 
 void check(const SurfaceMesh& mesh, const DecimateOptions& o) {
   if (!(o.max_error > 0.0 && std::isfinite(o.max_error)))
@@ -209,22 +240,22 @@ SurfaceMesh decimate_mesh(const SurfaceMesh& mesh, const DecimateOptions& option
   Mesh::Property_map<Vertex, std::uint32_t> input_index;
   Mesh m = to_cgal(mesh, input_index);
 
-  // Innermost first: the cheap angle and normal tests, then the envelope's exact ones.
-  using NormalFilter = SMS::Bounded_normal_change_filter<MinAngleFilter>;
-  const SMS::Polyhedral_envelope_filter<Kernel, NormalFilter> filter(
-      options.max_error, NormalFilter(MinAngleFilter{options.min_angle_degrees}));
+  // Innermost first: the cheap angle and normal tests, the tracked bound, then (when asked) the
+  // envelope's exact ones.
+  surface::CollapseBound bound(mesh, m, input_index, options.max_error);
   std::uint32_t pending = 0;
   KeepIndexVisitor visitor;
   visitor.input_index = input_index;
+  visitor.bound = &bound;
   visitor.pending = &pending;
-  const auto parameters = CGAL::parameters::get_cost(PlaneErrorCost())
-                              .get_placement(HalfEdgePlacement())
-                              .filter(filter)
-                              .visitor(visitor);
-  if (options.target_fraction > 0.0 && options.target_fraction < 1.0)
-    SMS::edge_collapse(m, SMS::Count_ratio_stop_predicate<Mesh>(options.target_fraction), parameters);
-  else if (options.target_fraction == 0.0)
-    SMS::edge_collapse(m, SMS::Count_stop_predicate<Mesh>(0), parameters);
+  using NormalFilter = SMS::Bounded_normal_change_filter<MinAngleFilter>;
+  const TrackedBoundFilter<NormalFilter> tracked{&bound, NormalFilter(MinAngleFilter{options.min_angle_degrees})};
+  if (options.exact_envelope)
+    collapse(m, options,
+             SMS::Polyhedral_envelope_filter<Kernel, TrackedBoundFilter<NormalFilter>>(options.max_error, tracked),
+             visitor);
+  else
+    collapse(m, options, tracked, visitor);
 
   std::vector<std::uint32_t> kept;
   SurfaceMesh out = from_cgal(m, input_index, mesh, kept);
@@ -240,6 +271,8 @@ SurfaceMesh decimate_mesh(const SurfaceMesh& mesh, const DecimateOptions& option
     stats->min_angle_before = before.min_angle_degrees;
     stats->min_angle_after = after.min_angle_degrees;
     stats->kept_vertices = std::move(kept);
+    stats->collapses = bound.collapses();
+    stats->input_vertex_error = bound.largest_vertex_error(m);
     stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   return out;
