@@ -59,24 +59,44 @@ std::array<double, 2> plane_errors(const Profile& profile) {
   return sum;
 }
 
+// The plane errors of the last edge asked for: the cost, the placement, the filter and the visitor
+// ask for them one after the other for the same edge, with no collapse between (a collapse changes
+// the count that stamps the entry).
+struct PlaneErrorCache {
+  const surface::CollapseBound* bound = nullptr;
+  Mesh::Halfedge_index edge;
+  std::size_t stamp = std::numeric_limits<std::size_t>::max();
+  std::array<double, 2> errors{};
+  const std::array<double, 2>& operator()(const Profile& profile) {
+    if (profile.v0_v1() != edge || bound->collapses() != stamp) {
+      errors = plane_errors(profile);
+      edge = profile.v0_v1();
+      stamp = bound->collapses();
+    }
+    return errors;
+  }
+};
+
 // 0: keep v0, 1: keep v1 (ties to v0, so that the choice is the same each time it is asked).
-int kept_endpoint(const Profile& profile) {
-  const auto e = plane_errors(profile);
+int kept_endpoint(const Profile& profile, PlaneErrorCache& cache) {
+  const auto& e = cache(profile);
   return e[1] < e[0] ? 1 : 0;
 }
 
 struct HalfEdgePlacement {
+  PlaneErrorCache* cache = nullptr;
   boost::optional<Point> operator()(const Profile& profile) const {
-    return kept_endpoint(profile) == 0 ? profile.p0() : profile.p1();
+    return kept_endpoint(profile, *cache) == 0 ? profile.p0() : profile.p1();
   }
 };
 
 // The kept endpoint's plane error; a small share of the squared length orders the collapses where the
 // surface is flat (all plane errors 0), shortest edges first.
 struct PlaneErrorCost {
+  PlaneErrorCache* cache = nullptr;
   boost::optional<double> operator()(const Profile& profile, const boost::optional<Point>& placement) const {
     if (!placement) return boost::none;
-    const auto e = plane_errors(profile);
+    const auto& e = (*cache)(profile);
     return std::min(e[0], e[1]) + 1e-3 * CGAL::to_double(CGAL::squared_distance(profile.p0(), profile.p1()));
   }
 };
@@ -109,11 +129,12 @@ struct MinAngleFilter {
 template <class Base>
 struct TrackedBoundFilter {
   surface::CollapseBound* bound = nullptr;
+  PlaneErrorCache* cache = nullptr;
   Base base;
   boost::optional<Point> operator()(const Profile& profile, boost::optional<Point> op) const {
     op = base(profile, op);
     if (!op) return op;
-    const bool keep0 = kept_endpoint(profile) == 0;
+    const bool keep0 = kept_endpoint(profile, *cache) == 0;
     return bound->allows(profile.surface_mesh(), keep0 ? profile.v1() : profile.v0(),
                          keep0 ? profile.v0() : profile.v1())
                ? op
@@ -125,9 +146,10 @@ struct TrackedBoundFilter {
 struct KeepIndexVisitor : SMS::Edge_collapse_visitor_base<Mesh> {
   Mesh::Property_map<Vertex, std::uint32_t> input_index;
   surface::CollapseBound* bound = nullptr;
+  PlaneErrorCache* cache = nullptr;
   std::uint32_t* pending = nullptr;  // a pointer: edge_collapse works on a copy of the visitor
   void OnCollapsing(const Profile& profile, const boost::optional<Point>&) {
-    *pending = input_index[kept_endpoint(profile) == 0 ? profile.v0() : profile.v1()];
+    *pending = input_index[kept_endpoint(profile, *cache) == 0 ? profile.v0() : profile.v1()];
   }
   void OnCollapsed(const Profile& profile, const Vertex& v) {
     input_index[v] = *pending;
@@ -136,9 +158,10 @@ struct KeepIndexVisitor : SMS::Edge_collapse_visitor_base<Mesh> {
 };
 
 template <class Filter>
-void collapse(Mesh& m, const DecimateOptions& options, const Filter& filter, const KeepIndexVisitor& visitor) {
-  const auto parameters = CGAL::parameters::get_cost(PlaneErrorCost())
-                              .get_placement(HalfEdgePlacement())
+void collapse(Mesh& m, const DecimateOptions& options, const Filter& filter,
+              const KeepIndexVisitor& visitor) {
+  const auto parameters = CGAL::parameters::get_cost(PlaneErrorCost{visitor.cache})
+                              .get_placement(HalfEdgePlacement{visitor.cache})
                               .filter(filter)
                               .visitor(visitor);
   if (options.target_fraction > 0.0 && options.target_fraction < 1.0)
@@ -167,9 +190,11 @@ void check(const SurfaceMesh& mesh, const DecimateOptions& o) {
                                    mesh.triangles[i], mesh.vertex_count()));
 }
 
-// The input as a CGAL mesh with each vertex's input index; InputError where it is not closed and manifold.
-Mesh to_cgal(const SurfaceMesh& mesh, Mesh::Property_map<Vertex, std::uint32_t>& input_index) {
-  const MeshTopology top = inspect_mesh(mesh, {.self_intersections = false});
+// The input as a CGAL mesh with each vertex's input index, and its topology; InputError where it is
+// not closed and manifold.
+Mesh to_cgal(const SurfaceMesh& mesh, Mesh::Property_map<Vertex, std::uint32_t>& input_index,
+             MeshTopology& top) {
+  top = inspect_mesh(mesh, {.self_intersections = false});
   if (!top.manifold())
     throw InputError(fmt::format(
         "decimate_mesh: the mesh must be closed and manifold ({} boundary, {} non-manifold, {} misoriented "
@@ -238,7 +263,8 @@ SurfaceMesh decimate_mesh(const SurfaceMesh& mesh, const DecimateOptions& option
   if (!mesh.normals.empty() && mesh.normals.size() != mesh.vertices.size())
     throw InputError("decimate_mesh: normals must be empty or 3 per vertex");
   Mesh::Property_map<Vertex, std::uint32_t> input_index;
-  Mesh m = to_cgal(mesh, input_index);
+  MeshTopology before;
+  Mesh m = to_cgal(mesh, input_index, before);
 
   // Innermost first: the cheap angle and normal tests, the tracked bound, then (when asked) the
   // envelope's exact ones.
@@ -248,19 +274,22 @@ SurfaceMesh decimate_mesh(const SurfaceMesh& mesh, const DecimateOptions& option
   visitor.input_index = input_index;
   visitor.bound = &bound;
   visitor.pending = &pending;
+  PlaneErrorCache cache{&bound, {}, std::numeric_limits<std::size_t>::max(), {}};
+  visitor.cache = &cache;
   using NormalFilter = SMS::Bounded_normal_change_filter<MinAngleFilter>;
-  const TrackedBoundFilter<NormalFilter> tracked{&bound, NormalFilter(MinAngleFilter{options.min_angle_degrees})};
+  const TrackedBoundFilter<NormalFilter> tracked{&bound, &cache,
+                                                 NormalFilter(MinAngleFilter{options.min_angle_degrees})};
   if (options.exact_envelope)
-    collapse(m, options,
-             SMS::Polyhedral_envelope_filter<Kernel, TrackedBoundFilter<NormalFilter>>(options.max_error, tracked),
-             visitor);
+    collapse(
+        m, options,
+        SMS::Polyhedral_envelope_filter<Kernel, TrackedBoundFilter<NormalFilter>>(options.max_error, tracked),
+        visitor);
   else
     collapse(m, options, tracked, visitor);
 
   std::vector<std::uint32_t> kept;
   SurfaceMesh out = from_cgal(m, input_index, mesh, kept);
   if (stats) {
-    const MeshTopology before = inspect_mesh(mesh, {.self_intersections = false});
     const MeshTopology after = inspect_mesh(out, {.self_intersections = false});
     stats->triangles_before = mesh.triangle_count();
     stats->triangles_after = out.triangle_count();

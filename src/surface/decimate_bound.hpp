@@ -2,9 +2,10 @@
 // a collapse is tested in microseconds (CGAL's polyhedral envelope took about 2 ms a collapse):
 // every removed input vertex stays assigned to a face of the current mesh within max_error of it, and
 // a collapse is refused when a point of the removed vertex's faces, or the removed vertex itself,
-// would end farther than max_error from every face around the kept vertex, or when a new triangle's
-// test points (edge midpoints, centroid, the points halfway from it to the corners) lie farther than
-// max_error from the input triangles around them.
+// would end farther than max_error from every face around the kept vertex, or when a test point of a
+// new triangle (along its new edges at most 2 max_error apart, inside on a grid one median input edge
+// apart) lies farther than max_error from the input triangles around it. Between test points the
+// result is not bounded; measured, it stays within max_error.
 #pragma once
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -46,15 +47,36 @@ class CollapseBound {
  private:
   using P = std::array<double, 3>;
   P input_point(std::uint32_t v) const { return {xyz_[3 * v], xyz_[3 * v + 1], xyz_[3 * v + 2]}; }
-  // Whether x lies within the bound of an input triangle around one of the seed input vertices.
-  bool near_input(const P& x, const std::vector<std::uint32_t>& seeds) const;
+  // Whether x lies within the bound of the input triangle that held the last point, one around its
+  // corners, or one around a seed input vertex.
+  bool near_input(const P& x, const std::vector<std::uint32_t>& seeds);
+  // Whether the test points on the segment, edge_spacing_ apart, all lie near_input() of the seeds.
+  bool segment_near_input(const P& from, const P& to);
+  // Whether the test points inside the triangle, a barycentric grid spacing_ apart, all lie near_input().
+  bool interior_near_input(const std::array<P, 3>& t);
+  // The test points along a new edge lie at most this many max_error apart (and at most one median
+  // input edge): the new edges are where the result folds, and where it strays farthest between test
+  // points (on the bundled bunny at 0.05 rho: 1.4 max_error with only each edge's midpoint tested,
+  // 1.2 with points one input edge apart, within max_error at 2 max_error apart).
+  static constexpr double kEdgeSpacing = 2.0;
+  // Test points must lie within this share of max_error, so that the result between them stays within
+  // max_error (at 1, 1.05 max_error on the bundled bunny at 0.1 rho).
+  static constexpr double kTestPointShare = 0.9;
+  // At most this many test steps along a new edge, and along an edge of the grid inside a triangle
+  // (so at most 253 test points inside).
+  static constexpr int kMaxEdgeSteps = 64, kMaxSteps = 24;
+  // At most this many steps of near_input()'s walk before it asks the seeds.
+  static constexpr int kWalkSteps = 8;
 
   const std::vector<double>& xyz_;
   std::vector<std::uint32_t> triangles_;  // the input's, 3 a triangle
   // The input triangles around each input vertex (CSR).
   std::vector<std::uint32_t> around_start_, around_;
   DecimateMesh::Property_map<Vertex, std::uint32_t> input_index_;
-  double bound2_;
+  double bound2_, test_point2_;  // squared: max_error, and kTestPointShare of it
+  double spacing_ = 0.0;         // the test points' spacing inside a triangle: the input's median edge
+  double edge_spacing_ = 0.0;    // their spacing along its edges
+  std::uint32_t last_near_ = 0;
   // The removed input vertices each face answers for.
   std::vector<std::vector<std::uint32_t>> assigned_;
   // allows()'s, for commit(): the removed vertex's faces, the points to place, the seeds.

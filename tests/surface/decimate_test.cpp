@@ -1,6 +1,8 @@
-// Decimation with a stated bound: every point of the result within max_error of the input (CGAL's AABB
-// distance from dense samples), each component closed and manifold with its Euler characteristic, no
-// zero-area or self-intersecting triangle (CGAL's exact test), kept vertices' values copied exactly.
+// Decimation with a stated bound: every input vertex within max_error of the result and the result
+// within max_error of the input (CGAL's AABB distances from every vertex and dense samples, an
+// independent check of the tracked bound), each component closed and manifold with its Euler
+// characteristic, no zero-area or self-intersecting triangle (CGAL's exact test), kept vertices' values
+// copied exactly; and the tracked bound beside CGAL's polyhedral envelope on small meshes.
 #include "brink/decimate.hpp"
 
 #include <gtest/gtest.h>
@@ -12,6 +14,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "brink/error.hpp"
@@ -72,11 +75,12 @@ SurfaceMesh band_surface(const test::Solid& s, double rho, bool vertex_normals) 
 
 // Everything decimate_mesh() promises, for one input and bound; returns the result.
 SurfaceMesh expect_bounded(const SurfaceMesh& in, double max_error, const std::string& what,
-                           double target_fraction = 0.0) {
+                           double target_fraction = 0.0, bool exact_envelope = false) {
   SCOPED_TRACE(what);
   DecimateStats st;
-  const SurfaceMesh out =
-      decimate_mesh(in, {.max_error = max_error, .target_fraction = target_fraction}, &st);
+  const SurfaceMesh out = decimate_mesh(
+      in, {.max_error = max_error, .target_fraction = target_fraction, .exact_envelope = exact_envelope},
+      &st);
   const MeshTopology a = inspect_mesh(in), b = inspect_mesh(out);
   EXPECT_TRUE(a.manifold());
   EXPECT_TRUE(b.manifold());
@@ -90,17 +94,24 @@ SurfaceMesh expect_bounded(const SurfaceMesh& in, double max_error, const std::s
   if (target_fraction > 0.0) {
     EXPECT_LE(double(out.triangle_count()), target_fraction * double(in.triangle_count()) + 2.0);
   }
-  // Every point of the result within the bound: its vertices and 200,000 points on its triangles.
+  // Every input vertex within the bound of the result, as tracked (st.input_vertex_error, an upper
+  // bound on each one's distance) and as measured.
+  const test::DistanceStats vertices_to_result = test::distances(in, out, in.vertex_count());
+  EXPECT_LE(vertices_to_result.max, max_error * (1 + 1e-9));
+  EXPECT_LE(st.input_vertex_error, max_error * (1 + 1e-9));
+  EXPECT_LE(vertices_to_result.max, st.input_vertex_error + 1e-9 * max_error);
+  // The result within the bound of the input: its vertices and 200,000 points on its triangles.
   const test::DistanceStats to_input = test::distances(out, in, 200000);
   EXPECT_LE(to_input.max, max_error * (1 + 1e-9));
   const test::DistanceStats from_input = test::distances(in, out, 200000);
   std::printf(
       "%s, max error %.4g: %zu -> %zu triangles (%.1f%%), decimated -> input max %.4g (%.3f of the bound), "
-      "input -> decimated max %.4g mean %.3g, volume %+.3e, min angle %.2f -> %.2f deg, %.3f s\n",
+      "input -> decimated max %.4g (vertices %.4g) mean %.3g, volume %+.3e, min angle %.2f -> %.2f deg, "
+      "%.3f s\n",
       what.c_str(), max_error, in.triangle_count(), out.triangle_count(),
       100.0 * double(out.triangle_count()) / double(in.triangle_count()), to_input.max,
-      to_input.max / max_error, from_input.max, from_input.mean, (b.volume - a.volume) / a.volume,
-      a.min_angle_degrees, b.min_angle_degrees, st.seconds);
+      to_input.max / max_error, from_input.max, vertices_to_result.max, from_input.mean,
+      (b.volume - a.volume) / a.volume, a.min_angle_degrees, b.min_angle_degrees, st.seconds);
   // Kept vertices are input vertices: positions, normals and attributes copied by index.
   EXPECT_EQ(st.kept_vertices.size(), out.vertex_count());
   std::size_t differing = 0;
@@ -134,6 +145,22 @@ TEST(Decimate, AnalyticTorusKeepsTheBound) {
   // Halving the bound keeps more triangles.
   const SurfaceMesh finer = decimate_mesh(torus, {.max_error = 0.0125});
   EXPECT_GT(finer.triangle_count(), out.triangle_count());
+}
+
+// The tracked bound beside CGAL's polyhedral envelope (exact predicates on every new triangle), on meshes
+// small enough for the envelope's 2 ms a collapse: both keep every bound, and the tracked one alone
+// removes at least about as many triangles as with the envelope on top.
+TEST(Decimate, TrackedBoundBesideTheExactEnvelope) {
+  const SurfaceMesh torus = analytic_torus(8.0, 3.0, 48, 18);
+  const double rho = 1.5;
+  const SurfaceMesh ball = band_surface(test::sampled_ball(5.0), rho, false);
+  for (const auto& [mesh, bound, name] :
+       {std::tuple{&torus, 0.05, "torus"}, std::tuple{&ball, 0.05 * rho, "ball"}}) {
+    const SurfaceMesh tracked = expect_bounded(*mesh, bound, std::string(name) + ", tracked");
+    const SurfaceMesh exact =
+        expect_bounded(*mesh, bound, std::string(name) + ", exact envelope too", 0.0, true);
+    EXPECT_LE(double(tracked.triangle_count()), 1.1 * double(exact.triangle_count())) << name;
+  }
 }
 
 TEST(Decimate, BallWithACavityKeepsBothComponents) {
