@@ -84,6 +84,7 @@ CollapseBound::CollapseBound(const SurfaceMesh& input, const DecimateMesh& mesh,
     : xyz_(input.vertices),
       triangles_(input.triangles),
       input_index_(input_index),
+      max_error_(max_error),
       bound2_(max_error * max_error),
       test_point2_(kTestPointShare * kTestPointShare * max_error * max_error),
       assigned_(mesh.number_of_faces() + mesh.number_of_removed_faces()) {
@@ -103,59 +104,62 @@ CollapseBound::CollapseBound(const SurfaceMesh& input, const DecimateMesh& mesh,
     spacing_ = std::sqrt(lengths[lengths.size() / 2]);
   }
   if (!(spacing_ > 0.0)) spacing_ = max_error;
-  edge_spacing_ = std::min(spacing_, kEdgeSpacing * max_error);
   around_.resize(triangles_.size());
   std::vector<std::uint32_t> next(around_start_.begin(), around_start_.end() - 1);
   for (std::size_t i = 0; i < triangles_.size(); ++i)
     around_[next[triangles_[i]]++] = static_cast<std::uint32_t>(i / 3);
 }
 
-bool CollapseBound::near_input(const P& x, const std::vector<std::uint32_t>& seeds) {
-  if (triangles_.empty()) return false;
+double CollapseBound::near_input(const P& x, double within2) {
+  constexpr double kFar = std::numeric_limits<double>::infinity();
+  if (triangles_.empty()) return kFar;
   Feature closest = kInside;
   const auto distance = [&](std::uint32_t t) {
     const std::uint32_t* c = &triangles_[3 * std::size_t(t)];
     return squared_distance(x, input_point(c[0]), input_point(c[1]), input_point(c[2]), closest);
   };
   // Test points come in rows: walk from the input triangle that held the last one towards x, across
-  // the edge closest to x or around the corner closest to it, for a few steps.
-  std::uint32_t t = last_near_, previous = t;
-  for (int step = 0; step < kWalkSteps; ++step) {
-    if (distance(t) <= test_point2_) return last_near_ = t, true;
-    if (closest == kInside) break;
+  // the edge closest to x or around the corner closest to it, while that comes nearer (a tighter
+  // bound for segment_near_input's cone), for a few steps.
+  std::uint32_t t = last_near_;
+  double d = distance(t);
+  for (int step = 0; step < kWalkSteps && closest != kInside; ++step) {
     const std::uint32_t* c = &triangles_[3 * std::size_t(t)];
     const std::uint32_t u = c[closest == kCornerB || closest == kEdgeBC ? 1 : closest == kCornerC ? 2 : 0];
     const std::uint32_t w = closest == kEdgeAB ? c[1] : closest == kEdgeAC || closest == kEdgeBC ? c[2] : u;
     std::uint32_t next = t;
-    double nearest = std::numeric_limits<double>::infinity();
+    double nearest = d;
+    Feature next_closest = closest;
     for (std::uint32_t i = around_start_[u]; i < around_start_[u + 1]; ++i) {
       const std::uint32_t o = around_[i];
       if (o == t) continue;
       const std::uint32_t* oc = &triangles_[3 * std::size_t(o)];
       if (w != u && oc[0] != w && oc[1] != w && oc[2] != w) continue;  // across the edge uw only
-      const double d = distance(o);
-      if (d <= test_point2_) return last_near_ = o, true;
-      if (d < nearest) nearest = d, next = o;
+      if (const double e = distance(o); e < nearest) nearest = e, next = o, next_closest = closest;
     }
-    if (next == t || next == previous) break;
-    previous = t;
-    t = next;
+    if (next == t) break;
+    t = next, d = nearest, closest = next_closest;
   }
-  const auto near = [&](std::uint32_t o) { return distance(o) <= test_point2_; };
-  for (const std::uint32_t s : seeds)
+  if (d <= within2) return last_near_ = t, d;
+  for (const std::uint32_t s : seeds_)
     for (std::uint32_t i = around_start_[s]; i < around_start_[s + 1]; ++i)
-      if (near(around_[i])) return last_near_ = around_[i], true;
-  return false;
+      if (const double d = distance(around_[i]); d <= within2) return last_near_ = around_[i], d;
+  return kFar;
 }
 
-bool CollapseBound::segment_near_input(const P& from, const P& to) {
+bool CollapseBound::segment_near_input(const P& from, double d_from, const P& to, double d_to, int depth) {
+  // The distance to the input is 1-Lipschitz, so between two points it stays below the cone over
+  // them: at most (d_from + d_to + length) / 2.
   const P e = sub(to, from);
-  const int n =
-      std::clamp(static_cast<int>(std::ceil(std::sqrt(dot(e, e)) / edge_spacing_)), 2, kMaxEdgeSteps);
-  for (int i = 1; i < n; ++i) {
-    if (!near_input(lerp(from, to, double(i) / n), seeds_)) return false;
-  }
-  return true;
+  const double length = std::sqrt(dot(e, e));
+  if (d_from + d_to + length <= 2 * max_error_) return true;
+  if (depth == kMaxEdgeDepth) return false;
+  const P middle = lerp(from, to, 0.5);
+  const double d2 = near_input(middle, bound2_);
+  if (!(d2 <= bound2_)) return false;
+  const double d = std::sqrt(d2);
+  return segment_near_input(from, d_from, middle, d, depth + 1) &&
+         segment_near_input(middle, d, to, d_to, depth + 1);
 }
 
 bool CollapseBound::interior_near_input(const std::array<P, 3>& t) {
@@ -170,7 +174,7 @@ bool CollapseBound::interior_near_input(const std::array<P, 3>& t) {
       const double a = double(i) / n, b = double(j) / n, c = 1.0 - a - b;
       const P x = {a * t[0][0] + b * t[1][0] + c * t[2][0], a * t[0][1] + b * t[1][1] + c * t[2][1],
                    a * t[0][2] + b * t[1][2] + c * t[2][2]};
-      if (!near_input(x, seeds_)) return false;
+      if (!(near_input(x, test_point2_) <= test_point2_)) return false;
     }
   return true;
 }
@@ -215,7 +219,7 @@ bool CollapseBound::allows(const DecimateMesh& m, Vertex removed, Vertex kept) {
   // triangle's corners, the removed vertex and the points its faces answered for.
   seeds_.insert(seeds_.end(), pending_.begin() + 1, pending_.end());
   for (const auto& t : created)
-    if (!segment_near_input(t[1], t[0]) || !interior_near_input(t)) return false;
+    if (!segment_near_input(t[1], 0.0, t[0], 0.0, 0) || !interior_near_input(t)) return false;
   return true;
 }
 

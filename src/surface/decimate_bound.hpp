@@ -47,24 +47,24 @@ class CollapseBound {
  private:
   using P = std::array<double, 3>;
   P input_point(std::uint32_t v) const { return {xyz_[3 * v], xyz_[3 * v + 1], xyz_[3 * v + 2]}; }
-  // Whether x lies within the bound of the input triangle that held the last point, one around its
-  // corners, or one around a seed input vertex.
-  bool near_input(const P& x, const std::vector<std::uint32_t>& seeds);
-  // Whether the test points on the segment, edge_spacing_ apart, all lie near_input() of the seeds.
-  bool segment_near_input(const P& from, const P& to);
+  // The squared distance from x to an input triangle within sqrt(within2) of it: the one that held the
+  // last point, one a short walk from it, or one around a seed input vertex; infinity for none.
+  double near_input(const P& x, double within2);
+  // Whether every point of the segment lies within max_error of the input, given upper bounds on the
+  // distances of its ends: proven by the distance's Lipschitz cone, halving the segment up to
+  // kMaxEdgeDepth times (refused where it cannot be).
+  bool segment_near_input(const P& from, double d_from, const P& to, double d_to, int depth);
   // Whether the test points inside the triangle, a barycentric grid spacing_ apart, all lie near_input().
   bool interior_near_input(const std::array<P, 3>& t);
-  // The test points along a new edge lie at most this many max_error apart (and at most one median
-  // input edge): the new edges are where the result folds, and where it strays farthest between test
-  // points (on the bundled bunny at 0.05 rho: 1.4 max_error with only each edge's midpoint tested,
-  // 1.2 with points one input edge apart, within max_error at 2 max_error apart).
-  static constexpr double kEdgeSpacing = 2.0;
-  // Test points must lie within this share of max_error, so that the result between them stays within
-  // max_error (at 1, 1.05 max_error on the bundled bunny at 0.1 rho).
+  // The new edges are where the result folds and strays farthest from the input (on the bundled bunny
+  // at 0.05 rho: 1.4 max_error with only each edge's midpoint tested, 1.2 with points one input edge
+  // apart), so they are proven; halving a new edge at most this many times (pieces of 1/256).
+  static constexpr int kMaxEdgeDepth = 8;
+  // Test points inside a triangle must lie within this share of max_error, so that the result between
+  // them stays within max_error (at 1, 1.05 max_error on the bundled bunny at 0.1 rho).
   static constexpr double kTestPointShare = 0.9;
-  // At most this many test steps along a new edge, and along an edge of the grid inside a triangle
-  // (so at most 253 test points inside).
-  static constexpr int kMaxEdgeSteps = 64, kMaxSteps = 24;
+  // At most this many test steps along an edge of the grid inside a triangle (253 test points inside).
+  static constexpr int kMaxSteps = 24;
   // At most this many steps of near_input()'s walk before it asks the seeds.
   static constexpr int kWalkSteps = 8;
 
@@ -73,9 +73,8 @@ class CollapseBound {
   // The input triangles around each input vertex (CSR).
   std::vector<std::uint32_t> around_start_, around_;
   DecimateMesh::Property_map<Vertex, std::uint32_t> input_index_;
-  double bound2_, test_point2_;  // squared: max_error, and kTestPointShare of it
-  double spacing_ = 0.0;         // the test points' spacing inside a triangle: the input's median edge
-  double edge_spacing_ = 0.0;    // their spacing along its edges
+  double max_error_, bound2_, test_point2_;  // squared: max_error, and kTestPointShare of it
+  double spacing_ = 0.0;  // the test points' spacing inside a triangle: the input's median edge
   std::uint32_t last_near_ = 0;
   // The removed input vertices each face answers for.
   std::vector<std::vector<std::uint32_t>> assigned_;
