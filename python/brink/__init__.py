@@ -623,10 +623,14 @@ def inspect_mesh(mesh, triangles=None, self_intersections=True):
     return _brink.inspect_mesh(*_mesh_arrays(mesh, triangles), bool(self_intersections))
 
 
-def decimate_mesh(mesh, max_error, triangles=None, target_fraction=0.0, min_angle_degrees=5.0):
+def decimate_mesh(mesh, max_error, triangles=None, target_fraction=0.0, min_angle_degrees=5.0,
+                  exact_envelope=False):
     """A closed, manifold mesh decimated by half-edge collapses (CGAL's Surface_mesh_simplification)
-    so that every point of the result lies within `max_error` (data length unit) of the input (CGAL's
-    polyhedral envelope); no collapse turns a triangle over, makes a triangle with an angle below
+    so that every input vertex lies within `max_error` (data length unit) of the result (tracked
+    through every collapse) and the result within `max_error` of the input (proven along every new
+    edge, tested inside the triangles; with `exact_envelope` also CGAL's polyhedral envelope on every
+    new triangle, proven everywhere but about 2 ms a collapse); no collapse turns a triangle over,
+    makes a triangle with an angle below
     `min_angle_degrees` (unless the ones it replaces had a smaller one) or changes the topology.
     Every vertex of the result is an input vertex: its position, normal and attributes are the
     input's, and stats["kept_vertices"] gives its input index. `target_fraction` in (0, 1): stop at
@@ -634,7 +638,8 @@ def decimate_mesh(mesh, max_error, triangles=None, target_fraction=0.0, min_angl
 
     Takes a brink.Mesh (its normals and attributes carried over), or vertices (V, 3) and triangles
     (T, 3). Returns a brink.Mesh whose stats are triangles_before/after, vertices_before/after,
-    volume_before/after, min_angle_before/after (degrees), seconds and kept_vertices. Raises
+    volume_before/after, min_angle_before/after (degrees), collapses, input_vertex_error (the largest
+    tracked distance from an input vertex to the result), seconds and kept_vertices. Raises
     brink.InputError (ValueError) for max_error <= 0, options out of range, or a mesh that is not
     closed and manifold."""
     normals = attributes = None
@@ -642,7 +647,7 @@ def decimate_mesh(mesh, max_error, triangles=None, target_fraction=0.0, min_angl
         normals, attributes = mesh.normals, dict(mesh.attributes)
     vertices, triangles = _mesh_arrays(mesh, triangles)
     return _brink.decimate_mesh(vertices, triangles, normals, attributes, float(max_error),
-                                float(target_fraction), float(min_angle_degrees))
+                                float(target_fraction), float(min_angle_degrees), bool(exact_envelope))
 
 
 def write_mesh(path, mesh, triangles=None, format=None, normals=None, attributes=None):

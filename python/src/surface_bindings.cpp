@@ -225,7 +225,7 @@ Attributes:
   m.def(
       "decimate_mesh",
       [](py::handle vertices, py::handle triangles, py::handle normals, py::handle attributes,
-         double max_error, double target_fraction, double min_angle_degrees) {
+         double max_error, double target_fraction, double min_angle_degrees, bool exact_envelope) {
         SurfaceMesh mesh = mesh_of(vertices, triangles);
         add_vertex_data(mesh, normals, attributes);
         DecimateStats st;
@@ -235,7 +235,8 @@ Attributes:
           out = decimate_mesh(mesh,
                               {.max_error = max_error,
                                .target_fraction = target_fraction,
-                               .min_angle_degrees = min_angle_degrees},
+                               .min_angle_degrees = min_angle_degrees,
+                               .exact_envelope = exact_envelope},
                               &st);
         }
         Mesh m = to_python(std::move(out), SurfaceStats{});
@@ -248,6 +249,8 @@ Attributes:
         d["volume_after"] = st.volume_after;
         d["min_angle_before"] = st.min_angle_before;
         d["min_angle_after"] = st.min_angle_after;
+        d["collapses"] = st.collapses;
+        d["input_vertex_error"] = st.input_vertex_error;
         d["seconds"] = st.seconds;
         const auto kept = static_cast<py::ssize_t>(st.kept_vertices.size());
         d["kept_vertices"] = adopt(std::move(st.kept_vertices), py::dtype("uint32"), {kept});
@@ -256,7 +259,7 @@ Attributes:
       },
       py::arg("vertices"), py::arg("triangles"), py::arg("normals"), py::arg("attributes"),
       py::arg("max_error"), py::arg("target_fraction"), py::arg("min_angle_degrees"),
-      "A decimated mesh; see brink.decimate_mesh.");
+      py::arg("exact_envelope"), "A decimated mesh; see brink.decimate_mesh.");
 
   m.def(
       "interpolate_attributes",

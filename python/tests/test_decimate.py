@@ -1,7 +1,7 @@
 """Decimation with a stated bound from Python: brink.decimate_mesh and reconstruct's decimate keyword.
-The result stays within max_error of the input (Open3D's distance queries, independent of CGAL's
-envelope), Open3D finds it watertight and not self-intersecting, and kept vertices carry the input's
-normals and attributes exactly."""
+Every input vertex stays within max_error of the result and the result within max_error of the input
+(Open3D's distance queries, independent of brink's tracking and of CGAL), Open3D finds it watertight and
+not self-intersecting, and kept vertices carry the input's normals and attributes exactly."""
 import numpy as np
 import pytest
 
@@ -50,6 +50,8 @@ def test_torus_within_the_bound_and_watertight():
     # float32 distances: a margin of float32's rounding at |x| ~ 11.
     d = distance_to(vertices, triangles, surface_samples(out.vertices, out.triangles))
     assert d.max() <= max_error + 1e-5
+    back = distance_to(out.vertices, out.triangles, vertices)
+    assert back.max() <= max_error + 1e-5 and out.stats["input_vertex_error"] <= max_error
     assert o3d_checks.open3d_verdict(out.vertices, out.triangles) == {
         "edge_manifold": True, "vertex_manifold": True, "self_intersecting_pairs": 0, "watertight": True}
     top = brink.inspect_mesh(out)
@@ -81,6 +83,17 @@ def test_normals_and_attributes_carried_over_through_reconstruct():
     d = distance_to(full.vertices, full.triangles, surface_samples(mesh.vertices, mesh.triangles))
     assert d.max() <= 0.1 * rho + 1e-5
     assert o3d_checks.open3d_verdict(mesh.vertices, mesh.triangles)["watertight"]
+
+
+def test_exact_envelope_keeps_both_bounds():
+    vertices, triangles = torus(n=48, m=18)
+    max_error = 0.05
+    fast = brink.decimate_mesh(vertices, max_error, triangles)
+    exact = brink.decimate_mesh(vertices, max_error, triangles, exact_envelope=True)
+    for out in (fast, exact):
+        assert len(out.triangles) < len(triangles)
+        assert distance_to(vertices, triangles, surface_samples(out.vertices, out.triangles)).max() <= max_error + 1e-5
+        assert distance_to(out.vertices, out.triangles, vertices).max() <= max_error + 1e-5
 
 
 def test_bad_input_is_refused():
