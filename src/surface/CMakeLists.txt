@@ -2,13 +2,15 @@
 # its cleanup, the colour-field baseline and the mesh check (the mesh writers are in io/).
 brink_folder_library(surface USES implicit sph spatial validation io features)
 target_sources(brink_surface_objects PRIVATE normals.cpp)
+# The error bound that decimate.cpp keeps through its collapses.
+target_sources(brink_surface_objects PRIVATE decimate_bound.cpp)
 target_sources(brink_surface_objects PRIVATE reconstruct.cpp component_support.cpp edges.cpp mesh_repair.cpp
                              mesh_topology.cpp colorfield.cpp block_field.cpp implicit_surface.cpp
                              sheets.cpp sheet_field.cpp plane_normals.cpp droplets.cpp marching_tetrahedra.cpp sliver_removal.cpp particle_insertion.cpp
                              triangle_quality.cpp self_intersections.cpp)
 # Per-vertex data on the finished mesh: normals from the fields, particle attributes interpolated.
 target_sources(brink_surface_objects PRIVATE vertex_normals.cpp mesh_attributes.cpp mesh_attribute_input.cpp
-                                             mesh_smoothing.cpp decimate.cpp decimate_bound.cpp)
+                                             mesh_smoothing.cpp decimate.cpp)
 
 # Screened Poisson by Open3D (BRINK_WITH_OPEN3D, found at the top), in a module of its own that brink
 # loads with dlopen on first use (poisson_module.h says why); without it poisson_off.cpp says so.
