@@ -1,8 +1,8 @@
-// Implemented in src/surface/decimate.cpp.
+// Implemented in src/surface/decimate.cpp (its bound in decimate_bound.*).
 // Decimation of a closed surface mesh with a stated error bound (splashsurf offers decimation too):
 // edge collapses, each one kept only when every input vertex stays within max_error of the result and
-// the new triangles lie within max_error of the input at their test points, so a flat or gently curved
-// surface keeps far fewer triangles.
+// the new triangles stay within max_error of the input, so a flat or gently curved surface keeps far
+// fewer triangles.
 #pragma once
 
 #include <cstddef>
@@ -16,8 +16,9 @@ namespace brink {
 struct DecimateOptions {
   // Required, > 0 (data length unit): every vertex of the input mesh lies within this distance of the
   // decimated mesh (each removed vertex is tracked to a face of the mesh through every collapse), every
-  // vertex of the result is an input vertex, and each new triangle's edge midpoints, centroid and the
-  // points halfway from it to the corners lie within this distance of the input mesh.
+  // vertex of the result is an input vertex, every point of every new edge lies within this distance
+  // of the input mesh (proven by the distance's Lipschitz cone), and so do test points inside each new
+  // triangle, one median input edge apart, within 0.9 of it (between them it is measured, not proven).
   double max_error = 0.0;
   // In (0, 1]: stop once the triangle count is at most this fraction of the input's; 0: go on while
   // any collapse keeps the bound.

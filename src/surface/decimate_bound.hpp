@@ -2,10 +2,11 @@
 // a collapse is tested in microseconds (CGAL's polyhedral envelope took about 2 ms a collapse):
 // every removed input vertex stays assigned to a face of the current mesh within max_error of it, and
 // a collapse is refused when a point of the removed vertex's faces, or the removed vertex itself,
-// would end farther than max_error from every face around the kept vertex, or when a test point of a
-// new triangle (along its new edges at most 2 max_error apart, inside on a grid one median input edge
-// apart) lies farther than max_error from the input triangles around it. Between test points the
-// result is not bounded; measured, it stays within max_error.
+// would end farther than max_error from every face around the kept vertex, when a point of a new edge
+// may lie farther than max_error from the input (the distance's Lipschitz cone over halved pieces), or
+// when a test point inside a new triangle (a grid one median input edge apart) lies farther than 0.9
+// max_error from it. Between those inside points the result is not proven; measured, it stays within
+// max_error.
 #pragma once
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
