@@ -2,6 +2,8 @@
 # its cleanup, the colour-field baseline and the mesh check (the mesh writers are in io/).
 brink_folder_library(surface USES band implicit sph spatial validation io features)
 target_sources(brink_surface_objects PRIVATE normals.cpp)
+# The error bound that decimate.cpp keeps through its collapses.
+target_sources(brink_surface_objects PRIVATE decimate_bound.cpp)
 target_sources(brink_surface_objects PRIVATE reconstruct.cpp component_support.cpp edges.cpp mesh_repair.cpp
                              mesh_topology.cpp colorfield.cpp implicit_surface.cpp
                              sheets.cpp sheet_field.cpp plane_normals.cpp droplets.cpp marching_tetrahedra.cpp sliver_removal.cpp particle_insertion.cpp
