@@ -234,8 +234,9 @@ const std::vector<Row>& rows() {
          1e-6,
          10,
          3,
-         "3D: decimate the mesh (edge collapses onto kept vertices) so that every point of the result lies "
-         "within this distance of the undecimated mesh, in units of rho (e.g. 0.05)"},
+         "3D: decimate the mesh (edge collapses onto kept vertices) so that every vertex of the undecimated "
+         "mesh and every edge of the result lie within this distance of the other mesh, in units of rho "
+         "(e.g. 0.05)"},
         store(&ReconstructOptions::decimate));
     add({"threads",
          "threads",
