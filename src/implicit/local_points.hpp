@@ -20,9 +20,9 @@ struct LocalPoints {
   // of `by_slot` when it is not empty.
   void gather(const SparseGrid<D>& grid, const std::vector<Vec<D>>& by_slot, const Vec<D>& lo,
               const Vec<D>& hi, double radius) {
-    const Vec<D> centre = 0.5 * (lo + hi);
-    const double reach = radius + 0.5 * std::sqrt(squared_distance<D>(lo, hi));
-    grid.for_each_within(centre, reach, [&](std::uint32_t s, double) {
+    // The cells near the box itself, not those within its circumscribed ball: a block's box with the
+    // fits' reach around it is about half of that ball.
+    grid.for_each_near_box(lo, hi, radius, [&](std::uint32_t s) {
       const Vec<D>& p = grid.local_point(s);
       double gap2 = 0.0;
       for (int k = 0; k < D; ++k) {

@@ -48,14 +48,58 @@ typename PointSetField<D, Fit>::Local PointSetField<D, Fit>::local(const Vec<D>&
   Local l;
   l.field_ = this;
   l.near_.gather(grid_, normals_, lo, hi, radius_);
+  l.lo_ = lo;
+  for (int k = 0; k < D; ++k) l.step_[k] = (hi[k] - lo[k]) / Local::kSplit;
+  l.count_.fill(Local::kNotMade);
   return l;
+}
+
+template <int D, class Fit>
+int PointSetField<D, Fit>::Local::part_of(const Vec<D>& x) const {
+  int part = 0;
+  for (int k = D - 1; k >= 0; --k) {
+    if (!(step_[k] > 0.0)) return -1;
+    const double t = (x[k] - lo_[k]) / step_[k];
+    if (!(t >= -1e-9 && t <= kSplit + 1e-9)) return -1;
+    part = part * kSplit + std::clamp(static_cast<int>(std::floor(t)), 0, kSplit - 1);
+  }
+  return part;
+}
+
+template <int D, class Fit>
+void PointSetField<D, Fit>::Local::make_part(int part) const {
+  // The part's box, grown by a millionth of a part against the rounding of part_of(): every point
+  // within the radius of a position in the part lies within the radius of the grown box.
+  Vec<D> lo, hi;
+  for (int k = 0, rest = part; k < D; ++k, rest /= kSplit) {
+    const double grow = 1e-6 * step_[k];
+    lo[k] = lo_[k] + (rest % kSplit) * step_[k] - grow;
+    hi[k] = lo_[k] + (rest % kSplit + 1) * step_[k] + grow;
+  }
+  const double r2max = field_->radius_ * field_->radius_ * (1.0 + 1e-12);
+  first_[part] = static_cast<std::uint32_t>(members_.size());
+  for (std::size_t i = 0; i < near_.points.size(); ++i) {
+    double gap2 = 0.0;
+    for (int k = 0; k < D; ++k) {
+      const double g = std::max({lo[k] - near_.points[i][k], near_.points[i][k] - hi[k], 0.0});
+      gap2 += g * g;
+    }
+    if (gap2 <= r2max) members_.push_back(static_cast<std::uint32_t>(i));
+  }
+  count_[part] = static_cast<std::uint32_t>(members_.size()) - first_[part];
 }
 
 template <int D, class Fit>
 double PointSetField<D, Fit>::Local::operator()(const Vec<D>& x) const {
   const double r2max = field_->radius_ * field_->radius_;
+  // Short lists are scanned whole: a part's list would cost more than it saves.
+  const int part = near_.points.size() > 32 ? part_of(x) : -1;
+  if (part >= 0 && count_[part] == kNotMade) make_part(part);
+  const std::uint32_t* index = part >= 0 ? members_.data() + first_[part] : nullptr;
+  const std::size_t n = part >= 0 ? count_[part] : near_.points.size();
   return field_->value(x, [&](auto&& visit) {
-    for (std::size_t k = 0; k < near_.points.size(); ++k) {
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::size_t k = index ? index[j] : j;
       const double r2 = squared_distance<D>(near_.points[k], x);
       if (r2 <= r2max) visit(near_.points[k], near_.normals[k], r2);
     }

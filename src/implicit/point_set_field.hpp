@@ -3,6 +3,8 @@
 // nearby, minus an offset. One grid search for both dimensions and every fit.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <vector>
 
 #include "implicit/fits.hpp"
@@ -22,15 +24,27 @@ class PointSetField {
 
   double operator()(const Vec<D>& x) const;
 
-  // The same field near one box: its points gathered once (see local_points.hpp).
+  // The same field near one box: its points gathered once (see local_points.hpp), and for the box's
+  // parts (kSplit of them per axis) the indices of those near each part, made when a value in the part
+  // is first asked: a value then scans about half the points (on the band's blocks a third to a half),
+  // in the same order, so the sums and their bits are those of the whole list.
   class Local {
    public:
     double operator()(const Vec<D>& x) const;
 
    private:
     friend class PointSetField;
+    static constexpr int kSplit = 4;
+    static constexpr int kParts = D == 2 ? kSplit * kSplit : kSplit * kSplit * kSplit;
+    static constexpr std::uint32_t kNotMade = UINT32_MAX;
+    // The part holding x, or -1 when x lies outside the box.
+    int part_of(const Vec<D>& x) const;
+    void make_part(int part) const;
     const PointSetField* field_ = nullptr;
     LocalPoints<D> near_;
+    Vec<D> lo_{}, step_{};
+    mutable std::vector<std::uint32_t> members_;
+    mutable std::array<std::uint32_t, kParts> first_{}, count_{};
   };
   Local local(const Vec<D>& lo, const Vec<D>& hi) const;
 

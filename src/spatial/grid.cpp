@@ -124,6 +124,28 @@ void SparseGrid<D>::build(std::span<const double> coordinates, const Vec<D>& ori
   build_with(point, coordinates.size() / D, origin, cell_size, threads);
 }
 
+template <int D>
+void SparseGrid<D>::build_rows() {
+  rows_ = {};
+  row_first_.clear();
+  if (table_.dense() || cells_.empty()) return;  // a lookup per cell is one load already
+  constexpr int R = D > 1 ? D - 1 : 1;
+  std::vector<CellCoord<R>> rows;
+  auto row_of = [](const CellCoord<D>& c) {
+    CellCoord<R> r{};
+    for (int k = 1; k < D; ++k) r[k - 1] = c[k];
+    return r;
+  };
+  for (std::uint32_t i = 0; i < cells_.size(); ++i)
+    if (i == 0 || row_of(cells_[i]) != row_of(cells_[i - 1])) {
+      rows.push_back(row_of(cells_[i]));
+      row_first_.push_back(i);
+    }
+  row_first_.push_back(static_cast<std::uint32_t>(cells_.size()));
+  rows_.build(rows);
+}
+
+template class CellTable<1>;
 template class CellTable<2>;
 template class CellTable<3>;
 template class SparseGrid<2>;

@@ -112,6 +112,8 @@ class CellTable {
     }
     return find_hashed(cell);
   }
+  // Whether find() is one load (the array over the box) rather than a hash probe.
+  bool dense() const { return !box_.empty(); }
 
  private:
   static std::uint64_t hash(const CellCoord<D>& cell);
@@ -172,8 +174,27 @@ class SparseGrid {
   // position `centre`.
   template <class Visit>
   void for_each_within(const Vec<D>& centre, double radius, Visit&& visit) const;
+  // Calls visit(slot) for every particle of the cells within `radius` of the box [lo, hi] (local
+  // positions), in slot order: every particle within `radius` of the box and some beyond it, which the
+  // caller sorts out.
+  template <class Visit>
+  void for_each_near_box(const Vec<D>& lo, const Vec<D>& hi, double radius, Visit&& visit) const;
 
  private:
+  static constexpr std::int64_t kLayers = 16;  // boxes of cells wider than this are walked unpruned
+  // Calls run(first, end) for the slots of the cells c of the box [lo, hi] with
+  // sum_k gap2[k][c[k] - lo[k]] <= r2 (each gap2[k] falling then rising along its axis), in slot order:
+  // the full cells of a row (the same coordinates but on axis 0) hold consecutive slots, so with a hashed
+  // table a row costs one lookup of the row instead of one per cell.
+  template <class Run>
+  void for_each_run(const CellCoord<D>& lo, const CellCoord<D>& hi, const double (*gap2)[kLayers], double r2,
+                    Run&& run) const;
+  // Rows of full cells, built when the cell table is hashed: row coordinates (axes 1 to D - 1) -> row,
+  // and the first cell of each row (then the cell count).
+  CellTable<(D > 1 ? D - 1 : 1)> rows_;
+  std::vector<std::uint32_t> row_first_;
+  void build_rows();
+
   Vec<D> origin_{};
   double cell_size_ = 1.0;
   std::vector<Vec<D>> local_points_;
@@ -185,6 +206,49 @@ class SparseGrid {
 };
 
 template <int D>
+template <class Run>
+void SparseGrid<D>::for_each_run(const CellCoord<D>& lo, const CellCoord<D>& hi,
+                                 const double (*gap2)[kLayers], double r2, Run&& run) const {
+  CellCoord<D> c = lo;
+  if (!table_.dense() && !row_first_.empty()) {
+    constexpr int R = D > 1 ? D - 1 : 1;
+    while (true) {
+      double across = 0.0;  // the gap on the row's other axes
+      for (int k = 1; k < D; ++k) across += gap2[k][c[k] - lo[k]];
+      // The cells within reach form one run on axis 0 (the gaps fall, then rise); the same cells as a
+      // walk cell by cell would read.
+      std::int64_t a = lo[0], b = hi[0];
+      while (a <= b && gap2[0][a - lo[0]] + across > r2) ++a;
+      while (b >= a && gap2[0][b - lo[0]] + across > r2) --b;
+      CellCoord<R> key{};
+      for (int k = 1; k < D; ++k) key[k - 1] = c[k];
+      const std::int32_t row = a <= b ? rows_.find(key) : -1;
+      if (row >= 0) {
+        std::uint32_t first = row_first_[row], end = row_first_[row + 1];
+        if (end - first > 8)  // a long row: by bisection
+          first = static_cast<std::uint32_t>(
+              std::partition_point(cells_.begin() + first, cells_.begin() + end,
+                                   [&](const CellCoord<D>& x) { return x[0] < a; }) -
+              cells_.begin());
+        else
+          while (first < end && cells_[first][0] < a) ++first;
+        std::uint32_t last = first;
+        while (last < end && cells_[last][0] <= b) ++last;
+        if (last > first) run(cell_start_[first], cell_start_[last]);
+      }
+      if (!next_cell<D>(c, lo, hi, 1)) return;
+    }
+  }
+  while (true) {
+    double gaps = 0.0;
+    for (int k = 0; k < D; ++k) gaps += gap2[k][c[k] - lo[k]];
+    const std::int32_t id = gaps <= r2 ? table_.find(c) : -1;
+    if (id >= 0) run(cell_start_[id], cell_start_[id + 1]);
+    if (!next_cell<D>(c, lo, hi)) return;
+  }
+}
+
+template <int D>
 template <class Visit>
 void SparseGrid<D>::for_each_within(const Vec<D>& centre, double radius, Visit&& visit) const {
   // Walk the full cells of the axis-aligned box centre +- radius.
@@ -194,36 +258,73 @@ void SparseGrid<D>::for_each_within(const Vec<D>& centre, double radius, Visit&&
     hi[k] = static_cast<std::int64_t>(std::floor((centre[k] + radius) / cell_size_));
   }
   const double r2 = radius * radius;
+  auto visit_run = [&](std::uint32_t first, std::uint32_t end) {
+    for (std::uint32_t s = first; s < end; ++s) {
+      const double d2 = squared_distance<D>(local_points_[s], centre);
+      if (d2 <= r2) visit(s, d2);
+    }
+  };
+  bool prune = true;
+  for (int k = 0; k < D; ++k) prune = prune && hi[k] - lo[k] < kLayers;
+  if (!prune) {  // every full cell of the box
+    CellCoord<D> c = lo;
+    while (true) {
+      const std::int32_t id = table_.find(c);
+      if (id >= 0) visit_run(cell_start_[id], cell_start_[id + 1]);
+      if (!next_cell<D>(c, lo, hi)) return;
+    }
+  }
   // Squared gap from the centre to each cell layer of the box, per axis, so that cells beyond the
   // radius (the box's corners, a third of it in 3D) are skipped without a lookup. The gaps are shrunk
-  // by a margin for the rounding of cell membership; boxes wider than `layers` are not pruned.
-  constexpr std::int64_t layers = 16;
-  bool prune = true;
-  for (int k = 0; k < D; ++k) prune = prune && hi[k] - lo[k] < layers;
-  double gap2[D][layers] = {};
-  if (prune)
-    for (int k = 0; k < D; ++k) {
-      const double margin = rounding_margin(cell_size_, std::abs(centre[k]) + radius);
-      for (std::int64_t i = lo[k]; i <= hi[k]; ++i)
-        gap2[k][i - lo[k]] = squared_gap(centre[k], static_cast<double>(i) * cell_size_, cell_size_, margin);
-    }
-  CellCoord<D> c = lo;
-  while (true) {
-    double gaps = 0.0;
-    if (prune)
-      for (int k = 0; k < D; ++k) gaps += gap2[k][c[k] - lo[k]];
-    const std::int32_t id = gaps <= r2 ? table_.find(c) : -1;
-    if (id >= 0)
-      for (std::uint32_t s = cell_start_[id]; s < cell_start_[id + 1]; ++s) {
-        const double d2 = squared_distance<D>(local_points_[s], centre);
-        if (d2 <= r2) visit(s, d2);
-      }
-    if (!next_cell<D>(c, lo, hi)) return;
+  // by a margin for the rounding of cell membership.
+  double gap2[D][kLayers];
+  for (int k = 0; k < D; ++k) {
+    const double margin = rounding_margin(cell_size_, std::abs(centre[k]) + radius);
+    for (std::int64_t i = lo[k]; i <= hi[k]; ++i)
+      gap2[k][i - lo[k]] = squared_gap(centre[k], static_cast<double>(i) * cell_size_, cell_size_, margin);
   }
+  for_each_run(lo, hi, gap2, r2, visit_run);
+}
+
+template <int D>
+template <class Visit>
+void SparseGrid<D>::for_each_near_box(const Vec<D>& box_lo, const Vec<D>& box_hi, double radius,
+                                      Visit&& visit) const {
+  CellCoord<D> lo, hi;
+  bool prune = true;
+  for (int k = 0; k < D; ++k) {
+    lo[k] = static_cast<std::int64_t>(std::floor((box_lo[k] - radius) / cell_size_));
+    hi[k] = static_cast<std::int64_t>(std::floor((box_hi[k] + radius) / cell_size_));
+    prune = prune && hi[k] - lo[k] < kLayers;
+  }
+  auto visit_run = [&](std::uint32_t first, std::uint32_t end) {
+    for (std::uint32_t s = first; s < end; ++s) visit(s);
+  };
+  if (!prune) {
+    CellCoord<D> c = lo;
+    while (true) {
+      const std::int32_t id = table_.find(c);
+      if (id >= 0) visit_run(cell_start_[id], cell_start_[id + 1]);
+      if (!next_cell<D>(c, lo, hi)) return;
+    }
+  }
+  // The squared gap between each cell layer and the box's extent on that axis, shrunk by the margin.
+  double gap2[D][kLayers];
+  for (int k = 0; k < D; ++k) {
+    const double margin =
+        rounding_margin(cell_size_, std::max(std::abs(box_lo[k]), std::abs(box_hi[k])) + radius);
+    for (std::int64_t i = lo[k]; i <= hi[k]; ++i) {
+      const double face = static_cast<double>(i) * cell_size_;
+      const double g = std::max(0.0, std::max(face - box_hi[k], box_lo[k] - (face + cell_size_)) - margin);
+      gap2[k][i - lo[k]] = g * g;
+    }
+  }
+  for_each_run(lo, hi, gap2, radius * radius, visit_run);
 }
 
 extern template class SparseGrid<2>;
 extern template class SparseGrid<3>;
+extern template class CellTable<1>;
 extern template class CellTable<2>;
 extern template class CellTable<3>;
 

@@ -138,6 +138,7 @@ void SparseGrid<D>::build_with(PointAt point, std::size_t count, const Vec<D>& o
     }
   }
   table_.build(cells_, lo, hi);
+  build_rows();
 }
 
 }  // namespace brink

@@ -32,4 +32,24 @@ inline void radix_sort_by_key(std::vector<std::pair<std::uint64_t, std::uint32_t
   }
 }
 
+// Sorts keys over their `bits` low bits, 11 bits a pass (the keys alone: nothing to keep stable).
+inline void radix_sort_keys(std::vector<std::uint64_t>& keys, int bits) {
+  constexpr int digit = 11;
+  constexpr std::size_t buckets = std::size_t{1} << digit;
+  std::vector<std::uint64_t> scratch(keys.size());
+  std::vector<std::uint32_t> count(buckets);
+  for (int shift = 0; shift < bits; shift += digit) {
+    std::fill(count.begin(), count.end(), 0);
+    for (const std::uint64_t key : keys) ++count[(key >> shift) & (buckets - 1)];
+    std::uint32_t sum = 0;
+    for (auto& c : count) {
+      const std::uint32_t here = c;
+      c = sum;
+      sum += here;
+    }
+    for (const std::uint64_t key : keys) scratch[count[(key >> shift) & (buckets - 1)]++] = key;
+    keys.swap(scratch);
+  }
+}
+
 }  // namespace brink

@@ -4,8 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include "brink/error.hpp"
 #include "implicit/point_set_field.hpp"
 #include "spatial/grid.hpp"
+#include "spatial/radix_sort.hpp"
 #include "surface/block_field.hpp"
 #include "surface/droplets.hpp"
 #include "surface/marching_tetrahedra.hpp"
@@ -20,47 +22,76 @@ std::int64_t floor_div(std::int64_t a, std::int64_t b) {
   return a >= 0 ? a / b : -((-a + b - 1) / b);
 }
 
-// Adds the blocks holding a grid vertex within `margin` of the box [lo, hi] (vertex i at i * cell).
-void add_box_blocks(std::vector<CellCoord<3>>& blocks, const Vec<3>& lo, const Vec<3>& hi, double margin,
-                    double cell) {
-  CellCoord<3> first, last;
+// The blocks holding a grid vertex within `margin` of the box [lo, hi] (vertex i at i * cell): from
+// `first` to `last` on each axis.
+void box_block_range(const Vec<3>& lo, const Vec<3>& hi, double margin, double cell, CellCoord<3>& first,
+                     CellCoord<3>& last) {
   for (int k = 0; k < 3; ++k) {
     first[k] = floor_div(static_cast<std::int64_t>(std::ceil((lo[k] - margin) / cell)), E);
     last[k] = floor_div(static_cast<std::int64_t>(std::floor((hi[k] + margin) / cell)), E);
   }
-  for (std::int64_t z = first[2]; z <= last[2]; ++z)
-    for (std::int64_t y = first[1]; y <= last[1]; ++y)
-      for (std::int64_t x = first[0]; x <= last[0]; ++x) blocks.push_back({x, y, z});
 }
 
-void sort_unique(std::vector<CellCoord<3>>& blocks) {
-  // Ctrl-C from Python is asked every 2^16 comparisons: millions of blocks take most of a second.
-  InterruptCheck stop;
-  std::size_t compared = 0;
-  std::sort(blocks.begin(), blocks.end(), [&](const CellCoord<3>& a, const CellCoord<3>& b) {
-    if ((++compared & 0xFFFF) == 0 && stop.requested()) stop.throw_if_requested("surface");
-    return cell_before<3>(a, b);
-  });
-  blocks.erase(std::unique(blocks.begin(), blocks.end()), blocks.end());
-}
+// A list of boxes, each grown by its margin: the band's points (band + 2 cells) and the droplets' hulls.
+struct Boxes {
+  std::vector<Vec<3>> lo, hi;
+  std::vector<double> margin;
+  void add(const Vec<3>& l, const Vec<3>& h, double m) {
+    lo.push_back(l), hi.push_back(h), margin.push_back(m);
+  }
+};
 
-// Adds the blocks holding a grid vertex within `band` of a point; keeps `blocks` sorted and unique.
-void add_band_blocks(std::vector<CellCoord<3>>& blocks, const std::vector<Vec<3>>& points, double band,
-                     double cell) {
+// The blocks holding a grid vertex within a box's margin of it, sorted (cell_before) and unique: each
+// block packed into one 64-bit key and radix sorted (std::sort of the coordinates was 2 % of the 113K
+// bunny's reconstruct), the keys made by `threads` threads. The same list for any thread count.
+std::vector<CellCoord<3>> box_blocks(const Boxes& boxes, double cell, int threads) {
+  const auto n = static_cast<std::int64_t>(boxes.lo.size());
+  if (n == 0) return {};
+  std::vector<std::uint64_t> offset(boxes.lo.size() + 1, 0);
+  CellCoord<3> lo, hi;
+  lo.fill(std::numeric_limits<std::int64_t>::max());
+  hi.fill(std::numeric_limits<std::int64_t>::min());
+  for (std::int64_t i = 0; i < n; ++i) {
+    CellCoord<3> first, last;
+    box_block_range(boxes.lo[i], boxes.hi[i], boxes.margin[i], cell, first, last);
+    std::uint64_t count = 1;
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], first[k]), hi[k] = std::max(hi[k], last[k]);
+      count *= static_cast<std::uint64_t>(std::max<std::int64_t>(0, last[k] - first[k] + 1));
+    }
+    offset[i + 1] = offset[i] + count;
+  }
+  const CellKeys<3> keys(lo, hi, 0);
+  if (!keys.fits())
+    throw InputError("surface: the band's blocks span more than 2^64 blocks; use a larger cell size");
+  std::vector<std::uint64_t> packed(offset.back());
   InterruptCheck stop;  // Ctrl-C from Python: on a fine grid this takes seconds
-  for (std::size_t i = 0; i < points.size() && !((i & 255) == 0 && stop.requested()); ++i) {
-    add_box_blocks(blocks, points[i], points[i], band, cell);
-    if (blocks.size() > (std::size_t{1} << 22)) sort_unique(blocks);  // keep the list short while it grows
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1024)
+  for (std::int64_t i = 0; i < n; ++i) {
+    if ((i & 255) == 0 && stop.requested()) continue;
+    CellCoord<3> first, last;
+    box_block_range(boxes.lo[i], boxes.hi[i], boxes.margin[i], cell, first, last);
+    std::uint64_t at = offset[i];
+    for (std::int64_t z = first[2]; z <= last[2]; ++z)
+      for (std::int64_t y = first[1]; y <= last[1]; ++y)
+        for (std::int64_t x = first[0]; x <= last[0]; ++x) packed[at++] = keys.pack({x, y, z});
   }
   stop.throw_if_requested("surface");
-  sort_unique(blocks);
+  radix_sort_keys(packed, keys.bits());
+  packed.erase(std::unique(packed.begin(), packed.end()), packed.end());
+  std::vector<CellCoord<3>> blocks(packed.size());
+  for (std::size_t b = 0; b < packed.size(); ++b) blocks[b] = keys.unpack(packed[b]);
+  return blocks;
 }
 
 // Whether a particle of `grid` (cells of edge >= radius) lies within `radius` of x.
 bool any_within(const SparseGrid<3>& grid, const Vec<3>& x, double radius) {
   const CellCoord<3> c = grid.cell_of_local(x);
   const double r2 = radius * radius;
-  for (int n = 0; n < 27; ++n) {
+  // x's own cell first (13 is the middle of the 3 x 3 x 3): where a particle lies near, it mostly lies
+  // there, and the answer does not depend on the order.
+  for (int m = 0; m < 27; ++m) {
+    const int n = m == 0 ? 13 : m == 13 ? 0 : m;
     const std::int32_t id = grid.find({c[0] + n % 3 - 1, c[1] + (n / 3) % 3 - 1, c[2] + n / 9 - 1});
     if (id < 0) continue;
     for (std::uint32_t s = grid.cell_begin(id); s < grid.cell_end(id); ++s)
@@ -120,14 +151,13 @@ std::vector<CellCoord<3>> band_blocks(const std::vector<Vec<3>>& points, const s
   // The blocks reach two cells beyond the band, so that every cube with a corner in the band has all
   // its corners sampled (the outer ones by their sign): the level set cannot run into a cube that is
   // left out, and the mesh is closed.
-  std::vector<CellCoord<3>> blocks;
-  add_band_blocks(blocks, points, s.band + 2.0 * s.cell, s.cell);
-  add_band_blocks(blocks, sheets, s.band + 2.0 * s.cell, s.cell);
+  Boxes boxes;
+  for (const std::vector<Vec<3>>* set : {&points, &sheets})
+    for (const Vec<3>& p : *set) boxes.add(p, p, s.band + 2.0 * s.cell);
   std::vector<Vec<3>> lo, hi;  // a hull's inside may lie farther than the band from its particles
   droplet_field(droplets, s).boxes(lo, hi);
-  for (std::size_t d = 0; d < lo.size(); ++d) add_box_blocks(blocks, lo[d], hi[d], 2.0 * s.cell, s.cell);
-  sort_unique(blocks);
-  return blocks;
+  for (std::size_t d = 0; d < lo.size(); ++d) boxes.add(lo[d], hi[d], 2.0 * s.cell);
+  return box_blocks(boxes, s.cell, s.threads);
 }
 
 BlockField band_field(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,

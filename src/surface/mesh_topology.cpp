@@ -57,15 +57,21 @@ MeshTopology inspect_mesh(const SurfaceMesh& mesh, const InspectOptions& options
     }
   }
 
-  // A vertex is manifold when its corners form one fan.
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> fans;  // (vertex, fan representative)
-  for (std::uint32_t c = 0; c < mesh.triangles.size(); ++c)
-    if (!surface::degenerate(mesh, c / 3)) fans.emplace_back(mesh.triangles[c], corners.find(c));
-  std::sort(fans.begin(), fans.end());
-  fans.erase(std::unique(fans.begin(), fans.end()), fans.end());
-  for (std::size_t i = 1; i < fans.size(); ++i)
-    if (fans[i].first == fans[i - 1].first && (i < 2 || fans[i - 2].first != fans[i].first))
+  // A vertex is manifold when its corners form one fan: each vertex keeps the first fan met, and is
+  // counted once when a corner of another fan turns up (one pass, no sort of every corner).
+  constexpr std::uint32_t kNone = UINT32_MAX, kCounted = UINT32_MAX - 1;
+  std::vector<std::uint32_t> fan(nv, kNone);
+  for (std::uint32_t c = 0; c < mesh.triangles.size(); ++c) {
+    if (surface::degenerate(mesh, c / 3)) continue;
+    std::uint32_t& first = fan[mesh.triangles[c]];
+    const std::uint32_t here = corners.find(c);
+    if (first == kNone) {
+      first = here;
+    } else if (first != here && first != kCounted) {
+      first = kCounted;
       ++top.non_manifold_vertices;
+    }
+  }
 
   std::vector<std::uint8_t> root(nt, 0);
   for (std::uint32_t t = 0; t < nt; ++t)

@@ -64,6 +64,86 @@ TEST(SparseGrid, NeighbourQueryKeepsParticlesOnTheSphereAndOnCellFaces) {
     }
 }
 
+// Points on a sphere's surface and a far droplet: the cells fill a small part of their box, so the
+// grid's table is hashed and its queries walk rows of cells.
+std::vector<Vec<3>> shell_points(std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  std::vector<Vec<3>> pts;
+  for (int i = 0; i < 4000; ++i) {
+    Vec<3> d{g(rng), g(rng), g(rng)};
+    const double r = std::sqrt(squared_norm<3>(d));
+    pts.push_back((5.0 + u(rng)) / r * d + Vec<3>{10.0, 10.0, 10.0});
+  }
+  for (int i = 0; i < 50; ++i) pts.push_back({40.0 + u(rng), 40.0 + u(rng), 10.0 + u(rng)});
+  return pts;
+}
+
+TEST(SparseGrid, RowWalksOfAHashedTableMatchBruteForceInSlotOrder) {
+  const std::vector<Vec<3>> pts = shell_points(11);
+  SparseGrid<3> grid;
+  grid.build(pts, Vec<3>{}, 0.4);
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> u(3.0, 17.0), radius(0.05, 2.5);
+  for (int q = 0; q < 300; ++q) {
+    // Centres near the shell (most rows of the box hold no cell) and anywhere in its box.
+    const Vec<3> c = q % 2 ? Vec<3>{u(rng), u(rng), u(rng)} : pts[(q * 37) % pts.size()];
+    const double r = radius(rng);
+    std::vector<std::uint32_t> expected, found;
+    for (std::uint32_t s = 0; s < grid.point_count(); ++s)
+      if (squared_distance<3>(grid.local_point(s), c) <= r * r) expected.push_back(s);
+    grid.for_each_within(c, r, [&](std::uint32_t s, double d2) {
+      EXPECT_EQ(d2, squared_distance<3>(grid.local_point(s), c));
+      found.push_back(s);
+    });
+    EXPECT_EQ(found, expected) << "query " << q;  // the same particles, in slot order
+  }
+}
+
+TEST(SparseGrid, BoxQueryVisitsTheCellsNearTheBoxInSlotOrder) {
+  for (const bool hashed : {true, false}) {
+    std::vector<Vec<3>> pts = shell_points(13);
+    if (!hashed) {  // a filled ball: an array table
+      std::mt19937 rng(14);
+      std::uniform_real_distribution<double> u(5.0, 15.0);
+      pts.assign(6000, Vec<3>{});
+      for (auto& p : pts) p = {u(rng), u(rng), u(rng)};
+    }
+    SparseGrid<3> grid;
+    grid.build(pts, Vec<3>{}, 0.4);
+    std::mt19937 rng(15);
+    std::uniform_real_distribution<double> u(4.0, 16.0), side(0.0, 3.0), radius(0.0, 1.5);
+    for (int q = 0; q < 200; ++q) {
+      const Vec<3> lo{u(rng), u(rng), u(rng)};
+      const Vec<3> hi = lo + Vec<3>{side(rng), side(rng), side(rng)};
+      const double r = radius(rng);
+      std::vector<std::uint32_t> found;
+      grid.for_each_near_box(lo, hi, r, [&](std::uint32_t s) { found.push_back(s); });
+      EXPECT_TRUE(std::is_sorted(found.begin(), found.end()));
+      EXPECT_EQ(std::adjacent_find(found.begin(), found.end()), found.end()) << "a particle twice";
+      std::size_t within = 0, beyond = 0;  // every particle within r of the box is visited
+      for (std::uint32_t s = 0; s < grid.point_count(); ++s) {
+        double gap2 = 0.0;
+        for (int k = 0; k < 3; ++k) {
+          const double g = std::max({lo[k] - grid.local_point(s)[k], grid.local_point(s)[k] - hi[k], 0.0});
+          gap2 += g * g;
+        }
+        const bool visited = std::binary_search(found.begin(), found.end(), s);
+        if (gap2 <= r * r) {
+          ++within;
+          EXPECT_TRUE(visited) << "query " << q << " slot " << s;
+        } else {
+          beyond += visited;
+          // Those beyond lie in cells that reach within r of the box: no farther than a cell diagonal.
+          if (visited) EXPECT_LE(std::sqrt(gap2), r + 0.4 * std::sqrt(3.0) + 1e-9);
+        }
+      }
+      EXPECT_EQ(found.size(), within + beyond);
+    }
+  }
+}
+
 TEST(SparseGrid, ThreadCountDoesNotChangeTheGrid) {
   // Enough points for the split sort, with duplicates whose order must not depend on the split.
   std::mt19937 rng(8);

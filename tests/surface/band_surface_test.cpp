@@ -9,6 +9,7 @@
 
 #include "brink/error.hpp"
 #include "brink/surface.hpp"
+#include "implicit/point_set_field.hpp"
 #include "mesh_distance.hpp"
 #include "sampled_solids.hpp"
 #include "surface/implicit_surface.hpp"
@@ -212,6 +213,50 @@ TEST(BandSurface, OptionErrors) {
   expect({.rho = kRho, .cell_size = 0.01}, "cell_size");
   expect({.rho = kRho, .offset = 2.0}, "offset");
   expect({.rho = kRho, .method = static_cast<SurfaceMethod>(7)}, "unknown surface method");
+}
+
+}  // namespace
+}  // namespace brink
+
+namespace brink {
+namespace {
+
+// A field's value near a box (Local, which scans the points near the part of the box holding x)
+// against its value searched in the whole grid: the same points in the same order, so the same bits,
+// inside the box and on its faces (where a block's grid vertices lie).
+template <class Field>
+void expect_local_values_match(const Field& field, double spacing) {
+  std::size_t compared = 0;
+  for (int b = 0; b < 40; ++b) {
+    const Vec<3> lo{6.0 + 1.7 * (b % 5) - 0.3 * b, 2.0 + 0.9 * (b % 7), 6.0 + 0.25 * b};
+    const Vec<3> hi = lo + Vec<3>{8.0 * spacing, 8.0 * spacing, 8.0 * spacing};
+    const auto local = field.local(lo, hi);
+    for (int z = 0; z <= 8; ++z)
+      for (int y = 0; y <= 8; ++y)
+        for (int x = 0; x <= 8; ++x) {
+          const Vec<3> p = lo + Vec<3>{spacing * x, spacing * y, spacing * z};
+          const double a = local(p), e = field(p);
+          if (std::isnan(e)) {
+            EXPECT_TRUE(std::isnan(a));
+          } else {
+            EXPECT_EQ(a, e) << "block " << b << " at " << x << " " << y << " " << z;
+            ++compared;
+          }
+        }
+  }
+  EXPECT_GT(compared, 1000u);
+}
+
+TEST(BandField, ValuesNearABoxAreTheFieldsToTheBit) {
+  // Points on a sphere of radius 6 around (12, 12, 12), outward normals.
+  std::vector<Vec<3>> points, normals;
+  for (const auto& p : sphere_points(6.0)) {
+    const double r = radius(p);
+    normals.push_back({p[0] / r, p[1] / r, p[2] / r});
+    points.push_back({p[0] + 12.0, p[1] + 12.0, p[2] + 12.0});
+  }
+  expect_local_values_match(implicit::ApssField<3>(points, normals, 0.75, 0.0, 1.5, 1), 0.75);
+  expect_local_values_match(implicit::ImlsField<3>(points, normals, 0.75, 0.1, 1.5, 2), 0.75);
 }
 
 }  // namespace
