@@ -24,17 +24,18 @@ class PointSetField {
 
   double operator()(const Vec<D>& x) const;
 
-  // The same field near one box: its points gathered once (see local_points.hpp), and for the box's
-  // parts (kSplit of them per axis) the indices of those near each part, made when a value in the part
-  // is first asked: a value then scans about half the points (on the band's blocks a third to a half),
-  // in the same order, so the sums and their bits are those of the whole list.
+  // The same field near one box: its points gathered once (see local_points.hpp), and for each of the
+  // box's 2^D halves (kSplit parts per axis) the indices of those near it, made when a value in it is
+  // first asked. A value then scans about half of the box's points, in the same order, so its sums and
+  // their bits are those of the whole list. (Quarters scanned fewer but cost more to make: the 113K
+  // bunny's reconstruct took 3 % more CPU.)
   class Local {
    public:
     double operator()(const Vec<D>& x) const;
 
    private:
     friend class PointSetField;
-    static constexpr int kSplit = 4;
+    static constexpr int kSplit = 2;
     static constexpr int kParts = D == 2 ? kSplit * kSplit : kSplit * kSplit * kSplit;
     static constexpr std::uint32_t kNotMade = UINT32_MAX;
     // The part holding x, or -1 when x lies outside the box.

@@ -274,6 +274,9 @@ SurfaceMesh surface::reconstruct_surface_with(std::span<const double> coordinate
   SurfaceStats& s = stats ? *stats : local;
   s = {};
   check(coordinates, dim, is_boundary, normals, options);
+  // The band methods' stage counts what only they need: the particles' grid, the sheets, the
+  // droplets and the planes' normals (a fifth of the stage on the 113K bunny), not only the field.
+  const auto begin = std::chrono::steady_clock::now();
   const std::size_t n = is_boundary.size(), boundary = std::count(is_boundary.begin(), is_boundary.end(), 1);
   const bool band = options.method != SurfaceMethod::poisson;
   std::optional<BandFrame> frame;
@@ -319,7 +322,7 @@ SurfaceMesh surface::reconstruct_surface_with(std::span<const double> coordinate
   } else {
     mesh = band_surface(*frame, oriented, s.field_values, contour);
   }
-  s.reconstruction_seconds = seconds_since(start);
+  s.reconstruction_seconds = seconds_since(band ? begin : start);
 
   start = std::chrono::steady_clock::now();
   surface::SplitResult split;
