@@ -143,6 +143,7 @@ bench: build
 	scripts/bench_table1.sh $(BUILD)/bin/brink_bench
 	$(BUILD)/bin/hull_bench data/bunny_volume_14k.ply 0.30269443325815193
 	scripts/surfaces/bench.sh $(BUILD)/bin/surface_bench
+	$(PYTHON) bench/reconstruct_speed.py --brink $(BRINK) $(RECONSTRUCT_FRAMES)
 	$(BUILD)/bin/vertex_data_bench data/bunny_volume_14k.ply 0.30269443325815193 --threads 1 --repeat 7
 	$(BUILD)/bin/curve_bench
 	$(PYTHON) bench/pvtu_pieces.py $(BRINK)
