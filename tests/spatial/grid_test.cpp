@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <numeric>
 #include <random>
@@ -98,6 +99,30 @@ TEST(SparseGrid, RowWalksOfAHashedTableMatchBruteForceInSlotOrder) {
       found.push_back(s);
     });
     EXPECT_EQ(found, expected) << "query " << q;  // the same particles, in slot order
+  }
+}
+
+TEST(SparseGrid, RowWalksOfAHashedTableMatchBruteForceIn2D) {
+  // A ring and a far droplet: rows are single cells of axis 1, looked up in a one-axis table.
+  std::mt19937 rng(16);
+  std::uniform_real_distribution<double> angle(0.0, 6.283185307179586), u(-0.05, 0.05);
+  std::vector<Vec<2>> pts;
+  for (int i = 0; i < 3000; ++i) {
+    const double a = angle(rng), r = 6.0 + u(rng);
+    pts.push_back({10.0 + r * std::cos(a), 10.0 + r * std::sin(a)});
+  }
+  pts.push_back({300.0, 10.0});
+  SparseGrid<2> grid;
+  grid.build(pts, Vec<2>{}, 0.3);
+  std::uniform_real_distribution<double> c(3.0, 17.0), radius(0.05, 2.0);
+  for (int q = 0; q < 300; ++q) {
+    const Vec<2> x{c(rng), c(rng)};
+    const double r = radius(rng);
+    std::vector<std::uint32_t> expected, found;
+    for (std::uint32_t s = 0; s < grid.point_count(); ++s)
+      if (squared_distance<2>(grid.local_point(s), x) <= r * r) expected.push_back(s);
+    grid.for_each_within(x, r, [&](std::uint32_t s, double) { found.push_back(s); });
+    EXPECT_EQ(found, expected) << "query " << q;
   }
 }
 
