@@ -111,8 +111,9 @@ struct SurfaceStats {
   std::size_t removed_triangles = 0;   // in those components, plus degenerate and doubled ones
   std::size_t split_vertices = 0;      // vertex copies made to repair non-manifold edges and vertices
   std::size_t inserted_vertices = 0;   // boundary particles made vertices (particle_vertices)
-  double reconstruction_seconds =
-      0.0;  // Screened Poisson, the band's field and marching, or the colour field
+  // Screened Poisson, or the colour field, or for apss and imls everything they alone need: the
+  // particles' grid, sheets, droplets, planes' normals, the band's field and the contouring.
+  double reconstruction_seconds = 0.0;
   double cleanup_seconds = 0.0;
   std::size_t face_normal_vertices = 0;  // vertex normals taken from the triangles, not the field
   double normal_seconds = 0.0;           // the vertex normals
