@@ -61,3 +61,9 @@ endif()
 add_executable(vertex_data_bench vertex_data_bench.cpp)
 target_compile_options(vertex_data_bench PRIVATE -Wall -Wextra)
 target_link_libraries(vertex_data_bench PRIVATE brink fmt::fmt)
+
+# The sliver removal alone on marching tetrahedra's mesh of a frame, per thread count.
+add_executable(sliver_bench sliver_bench.cpp)
+target_include_directories(sliver_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_options(sliver_bench PRIVATE -Wall -Wextra)
+target_link_libraries(sliver_bench PRIVATE brink fmt::fmt)

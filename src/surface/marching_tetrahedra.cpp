@@ -238,13 +238,15 @@ std::vector<double> place(const BlockField& field, const VertexKeys& keys,
   return points;
 }
 
-void remove_contour_slivers(SurfaceMesh& mesh, double cell) {
+}  // namespace
+
+void remove_contour_slivers(SurfaceMesh& mesh, double cell, int threads) {
   remove_slivers(mesh, {.short_edge = kContourShortEdge * cell,
                         .needle_edge = kContourNeedleEdge * cell,
-                        .max_offset = kContourMaxOffset * cell});
+                        .max_offset = kContourMaxOffset * cell,
+                        .tunnel_perimeter = kContourTunnelPerimeter * cell,
+                        .threads = threads});
 }
-
-}  // namespace
 
 BlockBounds block_bounds(const BlockField& f) {
   BlockBounds b;
@@ -257,6 +259,12 @@ BlockBounds block_bounds(const BlockField& f) {
 }
 
 SurfaceMesh contour(const BlockField& field, double level, int threads) {
+  SurfaceMesh mesh = contour_unrefined(field, level, threads);
+  remove_contour_slivers(mesh, field.spacing(), threads);
+  return mesh;
+}
+
+SurfaceMesh contour_unrefined(const BlockField& field, double level, int threads) {
   SurfaceMesh mesh;
   if (field.block_count() == 0) return mesh;
   const VertexKeys keys(block_bounds(field));
@@ -265,7 +273,6 @@ SurfaceMesh contour(const BlockField& field, double level, int threads) {
   std::vector<std::uint64_t> unique;
   number_corners(per_block, keys.bits(), threads, mesh.triangles, unique);
   mesh.vertices = place(field, keys, unique, level, threads);
-  remove_contour_slivers(mesh, field.spacing());
   return mesh;
 }
 
@@ -302,7 +309,7 @@ SurfaceMesh join_pieces(std::vector<ContourPiece>& pieces, const BlockBounds& bo
       const auto v = static_cast<std::size_t>(at - unique.begin());
       for (int k = 0; k < 3; ++k) mesh.vertices[3 * v + k] = piece.points[3 * i + k];
     }
-  remove_contour_slivers(mesh, spacing);
+  remove_contour_slivers(mesh, spacing, threads);
   return mesh;
 }
 

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <numeric>
 #include <span>
 #include <vector>
@@ -53,6 +54,9 @@ constexpr double kFlipBelow = 10.0 * M_PI / 180.0, kFlipAbove = 120.0 * M_PI / 1
 // up to remove_slivers' needle_edge.
 constexpr double kNeedle = 6.0 * M_PI / 180.0;
 constexpr int kRounds = 8;
+// A side of a short cycle with at most this many triangles is a bump to flatten, not a tunnel's or a
+// neck's side to close.
+constexpr std::size_t kSmallSide = 20;
 
 // A triangle mesh being edited: triangles die or change their vertices, and each vertex's list of
 // triangles is a superset (filtered when read): at first the lists of the mesh, one after another in
@@ -130,6 +134,31 @@ class EditMesh {
     return c;
   }
   std::size_t triangle_count() const { return alive_.size(); }
+  std::size_t vertex_count() const { return size_.size(); }
+
+  // A new vertex at p, on no triangle yet.
+  std::uint32_t add_vertex(const P3& p) {
+    m_.vertices.insert(m_.vertices.end(), p.begin(), p.end());
+    start_.push_back(static_cast<std::uint32_t>(slots_.size()));
+    size_.push_back(0);
+    room_.push_back(0);
+    return static_cast<std::uint32_t>(size_.size() - 1);
+  }
+  // A new triangle abc, added to its vertices' lists.
+  std::uint32_t new_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    const auto t = static_cast<std::uint32_t>(alive_.size());
+    m_.triangles.insert(m_.triangles.end(), {a, b, c});
+    alive_.push_back(1);
+    for (const std::uint32_t v : {a, b, c}) add_triangle(v, t);
+    return t;
+  }
+  // The triangle of `around` (the live triangles on x) with the half-edge x -> y, or UINT32_MAX.
+  std::uint32_t with_half_edge(std::uint32_t x, std::uint32_t y, const std::vector<std::uint32_t>& around) {
+    for (const std::uint32_t t : around)
+      for (int k = 0; k < 3; ++k)
+        if (triangle(t)[k] == x && triangle(t)[(k + 1) % 3] == y) return t;
+    return UINT32_MAX;
+  }
 
   // Drops the dead triangles.
   void compact() {
@@ -183,9 +212,25 @@ class Remover {
       else
         ++j;
     }
+    if (common > 2 && options_.tunnel_perimeter > 0.0) {
+      // A third common neighbour w: the cycle u v w runs round a tunnel or a neck too thin for the
+      // grid; cut it there (the edge is tried again once the triangles around are looked at anew).
+      std::vector<std::uint32_t> others;
+      std::set_intersection(nu_.begin(), nu_.end(), nv_.begin(), nv_.end(), std::back_inserter(others));
+      for (const std::uint32_t w : others)
+        if (w != a && w != b && cut_cycle(u, v, w)) break;
+      return false;
+    }
     if (common != 2 || nu_.size() + nv_.size() < 7) return false;  // the merged vertex keeps 3 neighbours
     for (const std::uint32_t apex : {a, b}) {                      // each apex loses one
       e_.triangles_of(apex, ta_);
+      if (ta_.size() == 3 && options_.tunnel_perimeter > 0.0) {
+        // An apex on three triangles: its ring u v x is a cycle that is no triangle (else the mesh
+        // is a tetrahedron); cut_cycle replaces the apex's three triangles by one.
+        e_.neighbours(apex, ta_, na_);
+        if (na_.size() == 3) cut_cycle(na_[0], na_[1], na_[2]);
+        return false;
+      }
       if (ta_.size() < 4) return false;
     }
     // The star's mean normal (area weighted), then every remaining triangle's new one against it.
@@ -375,6 +420,74 @@ class Remover {
 
   bool idle() const { return to_collapse_.empty() && to_flip_.empty(); }
 
+  // Cuts the surface along the cycle u v w of edges that bounds no triangle, where it is shorter than
+  // tunnel_perimeter: a tunnel or a neck a few grid edges round, narrower than the particles resolve
+  // (the link condition keeps an edge of it from collapsing, and its slivers stay). When one side of
+  // the cycle is a small disk (at most kSmallSide triangles: a bump, or a vertex on three triangles),
+  // that disk is replaced by the triangle u v w; otherwise each side gets its own copy of u, v and w
+  // and is closed by a triangle over them, and the two are moved apart (each a third of the way to
+  // its side's next ring of vertices) so that they do not touch. A tunnel then closes and a neck
+  // parts; the mesh stays closed, manifold and oriented. Returns whether it cut.
+  bool cut_cycle(std::uint32_t u, std::uint32_t v, std::uint32_t w) {
+    const std::array<std::uint32_t, 3> loop = {u, v, w};
+    const P3 pu = e_.position(u), pv = e_.position(v), pw = e_.position(w);
+    if (std::sqrt(squared(pu, pv)) + std::sqrt(squared(pv, pw)) + std::sqrt(squared(pw, pu)) >=
+        options_.tunnel_perimeter)
+      return false;
+    // The fan of each loop vertex on the left of u -> v -> w -> u (the triangles with the half-edges
+    // u -> v, v -> w and w -> u), from the half-edge to the next loop vertex round to the previous
+    // one, and the rest of its triangles, on the right.
+    std::array<std::vector<std::uint32_t>, 3> left, right;
+    for (int i = 0; i < 3; ++i) {
+      const std::uint32_t x = loop[i], next = loop[(i + 1) % 3], prev = loop[(i + 2) % 3];
+      e_.triangles_of(x, fan_);
+      std::uint32_t t = e_.with_half_edge(x, next, fan_);
+      bool closed = false;
+      for (std::size_t step = 0; t != UINT32_MAX && step < fan_.size() && !closed; ++step) {
+        left[i].push_back(t);
+        const std::uint32_t* y = e_.triangle(t);
+        const std::uint32_t z = y[0] == x ? y[2] : y[1] == x ? y[0] : y[1];  // the corner before x
+        closed = z == prev;
+        t = e_.with_half_edge(x, z, fan_);
+      }
+      if (!closed || left[i].size() >= fan_.size()) return false;
+      for (const std::uint32_t f : fan_)
+        if (std::find(left[i].begin(), left[i].end(), f) == left[i].end()) right[i].push_back(f);
+    }
+    for (const auto& l : left)  // the sides agree (a manifold, oriented mesh)
+      for (const std::uint32_t t : l)
+        for (const auto& r : right)
+          if (std::find(r.begin(), r.end(), t) != r.end()) return false;
+    const bool left_small = small_side(left, right, loop, left_region_);
+    const bool right_small = small_side(right, left, loop, right_region_);
+    if (left_small && right_small) return false;  // a small component of its own: left as it is
+    if (left_small || right_small) {
+      for (const std::uint32_t t : left_small ? left_region_ : right_region_) e_.kill(t);
+      const auto& kept = left_small ? right : left;
+      for (int i = 0; i < 3; ++i) e_.set_triangles(loop[i], kept[i]);
+      const std::uint32_t cap = left_small ? e_.new_triangle(u, v, w) : e_.new_triangle(u, w, v);
+      grow();
+      const std::uint32_t one[1] = {cap};
+      changed_around(one);
+      return true;
+    }
+    std::array<std::uint32_t, 3> copy;
+    for (int i = 0; i < 3; ++i) {
+      copy[i] = e_.add_vertex(e_.position(loop[i]));
+      for (const std::uint32_t t : left[i])
+        for (int k = 0; k < 3; ++k)
+          if (e_.triangle(t)[k] == loop[i]) e_.triangle(t)[k] = copy[i];
+      e_.set_triangles(copy[i], left[i]);
+      e_.set_triangles(loop[i], right[i]);
+    }
+    const std::uint32_t caps[2] = {e_.new_triangle(copy[0], copy[2], copy[1]), e_.new_triangle(u, v, w)};
+    grow();
+    separate(left, copy);
+    separate(right, loop);
+    changed_around(caps);
+    return true;
+  }
+
   void finish() { e_.compact(); }
 
  private:
@@ -407,6 +520,64 @@ class Remover {
     sh.cap = x2 + y2 - sh.length2[longest] < 2.0 * std::cos(kFlipAbove) * std::sqrt(x2 * y2);
     return sh;
   }
+  // Whether the triangles reached from `fans` without crossing an edge of the loop are at most
+  // kSmallSide and none of `other` (the other side's fans); `region` receives them.
+  bool small_side(const std::array<std::vector<std::uint32_t>, 3>& fans,
+                  const std::array<std::vector<std::uint32_t>, 3>& other, const std::array<std::uint32_t, 3>& loop,
+                  std::vector<std::uint32_t>& region) {
+    region.clear();
+    auto seen = [&](std::uint32_t t) { return std::find(region.begin(), region.end(), t) != region.end(); };
+    for (const auto& f : fans)
+      for (const std::uint32_t t : f)
+        if (!seen(t)) region.push_back(t);
+    auto on_loop = [&](std::uint32_t x) { return x == loop[0] || x == loop[1] || x == loop[2]; };
+    for (std::size_t i = 0; i < region.size(); ++i) {
+      if (region.size() > kSmallSide) return false;
+      const std::uint32_t t = region[i];
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = e_.triangle(t)[k], b = e_.triangle(t)[(k + 1) % 3];
+        if (on_loop(a) && on_loop(b)) continue;
+        e_.triangles_of(a, fan_);
+        for (const std::uint32_t n : fan_)
+          if (n != t && e_.has(n, b) && !seen(n)) {
+            for (const auto& o : other)
+              if (std::find(o.begin(), o.end(), n) != o.end()) return false;
+            region.push_back(n);
+          }
+      }
+    }
+    return region.size() <= kSmallSide;
+  }
+  // Moves the loop's vertices `ends` (on the triangles `fans`) a third of the way from the loop's
+  // centre to the centre of the fans' other vertices.
+  void separate(const std::array<std::vector<std::uint32_t>, 3>& fans, const std::array<std::uint32_t, 3>& ends) {
+    P3 ring = {0, 0, 0}, centre = {0, 0, 0};
+    std::size_t count = 0;
+    for (const auto& f : fans)
+      for (const std::uint32_t t : f)
+        for (int k = 0; k < 3; ++k) {
+          const std::uint32_t x = e_.triangle(t)[k];
+          if (x == ends[0] || x == ends[1] || x == ends[2]) continue;
+          const P3 p = e_.position(x);
+          for (int d = 0; d < 3; ++d) ring[d] += p[d];
+          ++count;
+        }
+    if (count == 0) return;
+    for (const std::uint32_t x : ends) {
+      const P3 p = e_.position(x);
+      for (int d = 0; d < 3; ++d) centre[d] += p[d] / 3.0;
+    }
+    for (const std::uint32_t x : ends) {
+      P3 p = e_.position(x);
+      for (int d = 0; d < 3; ++d) p[d] += (ring[d] / static_cast<double>(count) - centre[d]) / 3.0;
+      e_.move(x, p);
+    }
+  }
+  // The marks' room for triangles added since.
+  void grow() {
+    in_collapse_.resize(e_.triangle_count(), 0);
+    in_flip_.resize(e_.triangle_count(), 0);
+  }
   // Marks a changed triangle for both kinds of edit.
   void changed(std::uint32_t t) {
     if (!in_collapse_[t]) in_collapse_[t] = 1, to_collapse_.push_back(t);
@@ -437,7 +608,8 @@ class Remover {
   std::vector<std::uint32_t> to_collapse_, to_flip_;  // triangles to look at, first all
   std::vector<std::uint8_t> in_collapse_, in_flip_;
   double limit_ = 0.0;  // squared length of the edges to collapse
-  std::vector<std::uint32_t> tu_, tv_, ta_, nu_, nv_, merged_, around_, ring_;
+  std::vector<std::uint32_t> tu_, tv_, ta_, nu_, nv_, na_, merged_, around_, ring_, fan_;
+  std::vector<std::uint32_t> left_region_, right_region_;
 };
 
 }  // namespace

@@ -26,6 +26,10 @@ struct SliverStats {
 // without the offset bound put the slab's particle outside again, and a bound of 0.005 or 0.02 cells
 // left angles of 0.6 and 2 degrees on the bunny.
 constexpr double kContourShortEdge = 0.1, kContourNeedleEdge = 0.25, kContourMaxOffset = 0.04;
+// A cycle of three edges round a tunnel or a neck is at most a few cells long (each edge lies within
+// a cube or two): 4.5 cells, 2.25 rho at the default cell of rho / 2, a circle 0.7 rho across, which
+// the particles do not resolve. The dam break and Enright's had cycles of up to 3.4 cells.
+constexpr double kContourTunnelPerimeter = 4.5;
 
 // In the mesh's units.
 struct SliverOptions {
@@ -34,6 +38,10 @@ struct SliverOptions {
   // A needle's collapse must leave both ends of the edge within this of the planes of the triangles
   // made.
   double max_offset = INFINITY;
+  // A cycle of three edges that bounds no triangle and is shorter than this, where it keeps an edge
+  // to collapse from collapsing, is cut (remove_slivers); 0: never.
+  double tunnel_perimeter = 0.0;
+  int threads = 1;  // the result does not depend on it
 };
 
 // On a closed, manifold, oriented mesh: collapses the edges that `options` names where that keeps the
