@@ -245,6 +245,7 @@ void remove_contour_slivers(SurfaceMesh& mesh, double cell, int threads) {
                         .needle_edge = kContourNeedleEdge * cell,
                         .max_offset = kContourMaxOffset * cell,
                         .tunnel_perimeter = kContourTunnelPerimeter * cell,
+                        .block = kContourBlock * cell,
                         .threads = threads});
 }
 

@@ -1,5 +1,7 @@
 #include "surface/sliver_removal.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -57,27 +59,37 @@ constexpr int kRounds = 8;
 // A side of a short cycle with at most this many triangles is a bump to flatten, not a tunnel's or a
 // neck's side to close.
 constexpr std::size_t kSmallSide = 20;
+// The edits run block by block (cubes of SliverOptions::block), in parallel: an edit goes ahead in
+// its block's pass only when every vertex it reads or writes belongs to that block (by the vertex's
+// first position), else it waits for the sequential pass after all blocks. A block's edits see only
+// its own vertices, which no other block changes, so the mesh does not depend on the thread count.
+enum class Edit { done, refused, deferred };
 
 // A triangle mesh being edited: triangles die or change their vertices, and each vertex's list of
-// triangles is a superset (filtered when read): at first the lists of the mesh, one after another in
-// one array; a list that outgrows its room moves to the array's end with room to spare.
+// live triangles is exact up to dead ones (filtered when read). The lists are at first the mesh's,
+// one after another in arena 0; a list that outgrows its room moves to the end of the arena of the
+// block that edits it (arena 0 in the sequential pass), so that blocks never write the same array.
 class EditMesh {
  public:
-  explicit EditMesh(SurfaceMesh& mesh) : m_(mesh), alive_(mesh.triangle_count(), 1) {
+  EditMesh(SurfaceMesh& mesh, std::size_t blocks)
+      : m_(mesh), alive_(mesh.triangle_count(), 1), arenas_(blocks + 1) {
     const std::size_t nv = mesh.vertex_count();
     start_.assign(nv + 1, 0);
     for (const std::uint32_t v : mesh.triangles) ++start_[v + 1];
     std::partial_sum(start_.begin(), start_.end(), start_.begin());
     size_.resize(nv);
     room_.resize(nv);
+    arena_.assign(nv, 0);
     for (std::size_t v = 0; v < nv; ++v) size_[v] = room_[v] = start_[v + 1] - start_[v];
     start_.pop_back();
-    slots_.resize(mesh.triangles.size());
+    std::vector<std::uint32_t>& slots = arenas_[0];
+    slots.resize(mesh.triangles.size());
     std::vector<std::uint32_t> next(start_);
-    for (std::uint32_t c = 0; c < mesh.triangles.size(); ++c) slots_[next[mesh.triangles[c]]++] = c / 3;
+    for (std::uint32_t c = 0; c < mesh.triangles.size(); ++c) slots[next[mesh.triangles[c]]++] = c / 3;
   }
 
   std::uint32_t* triangle(std::uint32_t t) { return &m_.triangles[3 * std::size_t(t)]; }
+  const std::uint32_t* triangle(std::uint32_t t) const { return &m_.triangles[3 * std::size_t(t)]; }
   bool alive(std::uint32_t t) const { return alive_[t] != 0; }
   void kill(std::uint32_t t) { alive_[t] = 0; }
   P3 position(std::uint32_t v) const {
@@ -88,35 +100,44 @@ class EditMesh {
     for (int k = 0; k < 3; ++k) m_.vertices[3 * std::size_t(v) + k] = p[k];
   }
   bool has(std::uint32_t t, std::uint32_t v) const {
-    const std::uint32_t* x = &m_.triangles[3 * std::size_t(t)];
+    const std::uint32_t* x = triangle(t);
     return x[0] == v || x[1] == v || x[2] == v;
   }
   // The live triangles on v.
   void triangles_of(std::uint32_t v, std::vector<std::uint32_t>& out) const {
     out.clear();
-    for (std::uint32_t i = start_[v]; i < start_[v] + size_[v]; ++i) {
-      const std::uint32_t t = slots_[i];
-      if (alive_[t] && has(t, v)) out.push_back(t);
-    }
+    const std::uint32_t* slots = arenas_[arena_[v]].data() + start_[v];
+    for (std::uint32_t i = 0; i < size_[v]; ++i)
+      if (alive_[slots[i]]) out.push_back(slots[i]);
   }
-  void set_triangles(std::uint32_t v, const std::vector<std::uint32_t>& list) {
+  void set_triangles(std::uint32_t v, const std::vector<std::uint32_t>& list, std::uint32_t arena) {
     const auto n = static_cast<std::uint32_t>(list.size());
     if (n > room_[v]) {
-      start_[v] = static_cast<std::uint32_t>(slots_.size());
+      std::vector<std::uint32_t>& slots = arenas_[arena];
+      arena_[v] = arena;
+      start_[v] = static_cast<std::uint32_t>(slots.size());
       room_[v] = n + 4;
-      slots_.resize(slots_.size() + room_[v]);
+      slots.resize(slots.size() + room_[v]);
     }
-    std::copy(list.begin(), list.end(), slots_.begin() + start_[v]);
+    std::copy(list.begin(), list.end(), arenas_[arena_[v]].begin() + start_[v]);
     size_[v] = n;
   }
-  void add_triangle(std::uint32_t v, std::uint32_t t) {
-    triangles_of(v, scratch_);
-    scratch_.push_back(t);
-    set_triangles(v, scratch_);
+  void clear_triangles(std::uint32_t v) { size_[v] = 0; }
+  void add_triangle(std::uint32_t v, std::uint32_t t, std::uint32_t arena,
+                    std::vector<std::uint32_t>& scratch) {
+    triangles_of(v, scratch);
+    scratch.push_back(t);
+    set_triangles(v, scratch, arena);
+  }
+  void drop_triangle(std::uint32_t v, std::uint32_t t, std::uint32_t arena,
+                     std::vector<std::uint32_t>& scratch) {
+    triangles_of(v, scratch);
+    scratch.erase(std::remove(scratch.begin(), scratch.end(), t), scratch.end());
+    set_triangles(v, scratch, arena);
   }
   // The vertices joined to v by an edge, sorted.
   void neighbours(std::uint32_t v, const std::vector<std::uint32_t>& around,
-                  std::vector<std::uint32_t>& out) {
+                  std::vector<std::uint32_t>& out) const {
     out.clear();
     for (const std::uint32_t t : around)
       for (int k = 0; k < 3; ++k)
@@ -125,7 +146,7 @@ class EditMesh {
     out.erase(std::unique(out.begin(), out.end()), out.end());
   }
   // The positions of t's corners with vertices a and b at p.
-  std::array<P3, 3> corners_with(std::uint32_t t, std::uint32_t a, std::uint32_t b, const P3& p) {
+  std::array<P3, 3> corners_with(std::uint32_t t, std::uint32_t a, std::uint32_t b, const P3& p) const {
     std::array<P3, 3> c;
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t v = triangle(t)[k];
@@ -136,24 +157,26 @@ class EditMesh {
   std::size_t triangle_count() const { return alive_.size(); }
   std::size_t vertex_count() const { return size_.size(); }
 
-  // A new vertex at p, on no triangle yet.
+  // Only in the sequential pass: a new vertex at p, on no triangle yet, and a new triangle abc.
   std::uint32_t add_vertex(const P3& p) {
     m_.vertices.insert(m_.vertices.end(), p.begin(), p.end());
-    start_.push_back(static_cast<std::uint32_t>(slots_.size()));
+    start_.push_back(0);
     size_.push_back(0);
     room_.push_back(0);
+    arena_.push_back(0);
     return static_cast<std::uint32_t>(size_.size() - 1);
   }
-  // A new triangle abc, added to its vertices' lists.
-  std::uint32_t new_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+  std::uint32_t new_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c,
+                             std::vector<std::uint32_t>& scratch) {
     const auto t = static_cast<std::uint32_t>(alive_.size());
     m_.triangles.insert(m_.triangles.end(), {a, b, c});
     alive_.push_back(1);
-    for (const std::uint32_t v : {a, b, c}) add_triangle(v, t);
+    for (const std::uint32_t v : {a, b, c}) add_triangle(v, t, 0, scratch);
     return t;
   }
   // The triangle of `around` (the live triangles on x) with the half-edge x -> y, or UINT32_MAX.
-  std::uint32_t with_half_edge(std::uint32_t x, std::uint32_t y, const std::vector<std::uint32_t>& around) {
+  std::uint32_t with_half_edge(std::uint32_t x, std::uint32_t y,
+                               const std::vector<std::uint32_t>& around) const {
     for (const std::uint32_t t : around)
       for (int k = 0; k < 3; ++k)
         if (triangle(t)[k] == x && triangle(t)[(k + 1) % 3] == y) return t;
@@ -172,83 +195,101 @@ class EditMesh {
  private:
   SurfaceMesh& m_;
   std::vector<std::uint8_t> alive_;
-  std::vector<std::uint32_t> start_, size_, room_;  // per vertex, in slots_
-  std::vector<std::uint32_t> slots_;
-  std::vector<std::uint32_t> scratch_;
+  std::vector<std::uint32_t> start_, size_, room_, arena_;  // per vertex: where its list is
+  std::vector<std::vector<std::uint32_t>> arenas_;
+};
+
+// What one thread works with: the block whose edits it makes (kSequential: the pass after the
+// blocks, which may touch any vertex), its buffers, and the triangles its edits changed.
+constexpr std::uint32_t kSequential = UINT32_MAX;
+struct Work {
+  std::uint32_t block = kSequential;
+  std::vector<std::uint32_t> tu, tv, ta, nu, nv, na, merged, around, ring, fan, list, left_region,
+      right_region;
+  std::vector<std::uint32_t> changed;  // in a block's pass: to mark once the blocks are done
+  std::uint32_t arena() const { return block == kSequential ? 0 : block + 1; }
 };
 
 class Remover {
  public:
   Remover(SurfaceMesh& mesh, const SliverOptions& options)
-      : e_(mesh),
+      : owner_(owners(mesh, options.block, blocks_)),
+        e_(mesh, blocks_),
         options_(options),
         in_collapse_(mesh.triangle_count(), 0),
-        in_flip_(mesh.triangle_count(), 0) {
+        in_flip_(mesh.triangle_count(), 0),
+        work_(static_cast<std::size_t>(std::max(1, options.threads))) {
     for (std::uint32_t t = 0; t < mesh.triangle_count(); ++t) changed(t);
   }
 
-  // Collapses edge uv at its midpoint when that keeps the surface a closed manifold facing the same way.
-  bool collapse(std::uint32_t u, std::uint32_t v) {
-    e_.triangles_of(u, tu_);
-    e_.triangles_of(v, tv_);
+  // Collapses edge uv at one end (else its midpoint) when that keeps the surface a closed manifold
+  // facing the same way.
+  Edit collapse(Work& w, std::uint32_t u, std::uint32_t v, double needle) {
+    if (!mine(w, u) || !mine(w, v)) return Edit::deferred;
+    e_.triangles_of(u, w.tu);
+    e_.triangles_of(v, w.tv);
+    if (!mine(w, w.tu) || !mine(w, w.tv)) return Edit::deferred;
+    const P3 pu = e_.position(u), pv = e_.position(v);
+    if (!(squared(pu, pv) < needle)) return Edit::refused;
     std::uint32_t shared[2], count = 0;
-    for (const std::uint32_t t : tu_)
+    for (const std::uint32_t t : w.tu)
       if (e_.has(t, v)) {
-        if (count == 2) return false;
+        if (count == 2) return Edit::refused;
         shared[count++] = t;
       }
-    if (count != 2) return false;
+    if (count != 2) return Edit::refused;
     const std::uint32_t a = third(shared[0], u, v), b = third(shared[1], u, v);
-    if (a == b) return false;
+    if (a == b) return Edit::refused;
     // The link condition: u and v have no common neighbour but a and b (else a handle or a fin closes).
-    e_.neighbours(u, tu_, nu_);
-    e_.neighbours(v, tv_, nv_);
+    e_.neighbours(u, w.tu, w.nu);
+    e_.neighbours(v, w.tv, w.nv);
     std::size_t common = 0;
-    for (std::size_t i = 0, j = 0; i < nu_.size() && j < nv_.size();) {
-      if (nu_[i] == nv_[j])
+    for (std::size_t i = 0, j = 0; i < w.nu.size() && j < w.nv.size();) {
+      if (w.nu[i] == w.nv[j])
         ++common, ++i, ++j;
-      else if (nu_[i] < nv_[j])
+      else if (w.nu[i] < w.nv[j])
         ++i;
       else
         ++j;
     }
     if (common > 2 && options_.tunnel_perimeter > 0.0) {
-      // A third common neighbour w: the cycle u v w runs round a tunnel or a neck too thin for the
+      // A third common neighbour x: the cycle u v x runs round a tunnel or a neck too thin for the
       // grid; cut it there (the edge is tried again once the triangles around are looked at anew).
+      if (w.block != kSequential) return Edit::deferred;
       std::vector<std::uint32_t> others;
-      std::set_intersection(nu_.begin(), nu_.end(), nv_.begin(), nv_.end(), std::back_inserter(others));
-      for (const std::uint32_t w : others)
-        if (w != a && w != b && cut_cycle(u, v, w)) break;
-      return false;
+      std::set_intersection(w.nu.begin(), w.nu.end(), w.nv.begin(), w.nv.end(), std::back_inserter(others));
+      for (const std::uint32_t x : others)
+        if (x != a && x != b && cut_cycle(w, u, v, x)) break;
+      return Edit::refused;
     }
-    if (common != 2 || nu_.size() + nv_.size() < 7) return false;  // the merged vertex keeps 3 neighbours
-    for (const std::uint32_t apex : {a, b}) {                      // each apex loses one
-      e_.triangles_of(apex, ta_);
-      if (ta_.size() == 3 && options_.tunnel_perimeter > 0.0) {
-        // An apex on three triangles: its ring u v x is a cycle that is no triangle (else the mesh
-        // is a tetrahedron); cut_cycle replaces the apex's three triangles by one.
-        e_.neighbours(apex, ta_, na_);
-        if (na_.size() == 3) cut_cycle(na_[0], na_[1], na_[2]);
-        return false;
+    if (common != 2 || w.nu.size() + w.nv.size() < 7) return Edit::refused;  // the merged vertex keeps 3
+    for (const std::uint32_t apex : {a, b}) {                                // each apex loses one
+      e_.triangles_of(apex, w.ta);
+      if (w.ta.size() == 3 && options_.tunnel_perimeter > 0.0) {
+        // An apex on three triangles: its ring is a cycle that is no triangle (else the mesh is a
+        // tetrahedron); cut_cycle replaces the apex's three triangles by one.
+        if (w.block != kSequential) return Edit::deferred;
+        e_.neighbours(apex, w.ta, w.na);
+        if (w.na.size() == 3) cut_cycle(w, w.na[0], w.na[1], w.na[2]);
+        return Edit::refused;
       }
-      if (ta_.size() < 4) return false;
+      if (w.ta.size() < 4) return Edit::refused;
     }
     // The star's mean normal (area weighted), then every remaining triangle's new one against it.
     P3 mean = {0, 0, 0};
-    merged_.clear();
-    for (const std::vector<std::uint32_t>* list : {&tu_, &tv_})
+    w.merged.clear();
+    for (const std::vector<std::uint32_t>* list : {&w.tu, &w.tv})
       for (const std::uint32_t t : *list) {
-        if (list == &tv_ && e_.has(t, u)) continue;  // counted with u's
+        if (list == &w.tv && e_.has(t, u)) continue;  // counted with u's
         const P3 n = normal(e_.position(e_.triangle(t)[0]), e_.position(e_.triangle(t)[1]),
                             e_.position(e_.triangle(t)[2]));
         for (int k = 0; k < 3; ++k) mean[k] += n[k];
-        if (t != shared[0] && t != shared[1]) merged_.push_back(t);
+        if (t != shared[0] && t != shared[1]) w.merged.push_back(t);
       }
     const double mean_length = length(mean);
-    const P3 pu = e_.position(u), pv = e_.position(v);
-    const bool needle = squared(pu, pv) >= limit_;
+    const bool is_needle = squared(pu, pv) >= limit_;
     auto acceptable = [&](const P3& p) {
-      for (const std::uint32_t t : merged_) {
+      for (const std::uint32_t t : w.merged) {
         const auto c = e_.corners_with(t, u, v, p);
         const P3 n = normal(c[0], c[1], c[2]);
         const double l = length(n);
@@ -267,7 +308,7 @@ class Remover {
         if (!(facing > kCollapseFacing || (facing >= was && dot(n, before) > 0.0) || kept)) return false;
         // A needle's edge: the surface stays within max_offset of where both ends were. (A short
         // edge moves it by less than its length.)
-        if (needle)
+        if (is_needle)
           for (const P3& q : {pu, pv})
             if (std::abs(dot(minus(q, p), n)) > options_.max_offset * l) return false;
       }
@@ -281,217 +322,386 @@ class Remover {
       else if (acceptable(P3{(pu[0] + pv[0]) / 2, (pu[1] + pv[1]) / 2, (pu[2] + pv[2]) / 2}))
         p = {(pu[0] + pv[0]) / 2, (pu[1] + pv[1]) / 2, (pu[2] + pv[2]) / 2};
       else
-        return false;
+        return Edit::refused;
     }
     e_.move(u, p);
-    for (const std::uint32_t t : tv_)
+    for (const std::uint32_t t : w.tv)
       for (int k = 0; k < 3; ++k)
         if (e_.triangle(t)[k] == v) e_.triangle(t)[k] = u;
     e_.kill(shared[0]);
     e_.kill(shared[1]);
-    e_.set_triangles(u, merged_);
-    changed_around(merged_);
-    return true;
+    e_.set_triangles(u, w.merged, w.arena());
+    e_.clear_triangles(v);
+    changed_around(w, w.merged);
+    return Edit::done;
   }
 
   // Flips the edge from corner k of triangle t1 to the next corner when that raises the pair's
   // smallest angle and keeps them facing the same way, nearly in one plane.
-  bool flip(std::uint32_t t1, int k) {
+  Edit flip(Work& w, std::uint32_t t1, int k) {
     const std::uint32_t u = e_.triangle(t1)[k], v = e_.triangle(t1)[(k + 1) % 3],
                         a = e_.triangle(t1)[(k + 2) % 3];
-    e_.triangles_of(u, tu_);
+    if (!mine(w, u) || !mine(w, v) || !mine(w, a)) return Edit::deferred;
+    e_.triangles_of(u, w.tu);
     std::uint32_t t2 = UINT32_MAX;
-    for (const std::uint32_t t : tu_)
+    for (const std::uint32_t t : w.tu)
       if (t != t1 && e_.has(t, v)) {
-        if (t2 != UINT32_MAX) return false;
+        if (t2 != UINT32_MAX) return Edit::refused;
         t2 = t;
       }
-    if (t2 == UINT32_MAX) return false;
+    if (t2 == UINT32_MAX) return Edit::refused;
     const std::uint32_t b = third(t2, u, v);
-    if (a == b || tu_.size() < 4) return false;
-    e_.triangles_of(v, tv_);
-    if (tv_.size() < 4) return false;
-    e_.triangles_of(a, ta_);
-    e_.neighbours(a, ta_, nu_);
-    if (std::binary_search(nu_.begin(), nu_.end(), b)) return false;  // the new edge exists already
+    if (!mine(w, b)) return Edit::deferred;
+    if (a == b || w.tu.size() < 4) return Edit::refused;
+    e_.triangles_of(v, w.tv);
+    if (w.tv.size() < 4) return Edit::refused;
+    e_.triangles_of(a, w.ta);
+    e_.neighbours(a, w.ta, w.nu);
+    if (std::binary_search(w.nu.begin(), w.nu.end(), b)) return Edit::refused;  // the new edge exists
     const P3 pu = e_.position(u), pv = e_.position(v), pa = e_.position(a), pb = e_.position(b);
     // Sines of the smallest angles (at most 60 degrees, so in their order).
     const double before = std::min(smallest_sine(pu, pv, pa), smallest_sine(pv, pu, pb));
     const double after = std::min(smallest_sine(pa, pu, pb), smallest_sine(pb, pv, pa));
-    if (!(after > before)) return false;
+    if (!(after > before)) return Edit::refused;
     const P3 n1 = normal(pa, pu, pb), n2 = normal(pb, pv, pa);
     const P3 o1 = normal(pu, pv, pa), o2 = normal(pv, pu, pb);
     const P3 mean = {o1[0] + o2[0], o1[1] + o2[1], o1[2] + o2[2]};
     const double l1 = length(n1), l2 = length(n2);
-    if (dot(n1, mean) <= 0.0 || dot(n2, mean) <= 0.0 || dot(n1, n2) < kFlipPlanar * l1 * l2) return false;
+    if (dot(n1, mean) <= 0.0 || dot(n2, mean) <= 0.0 || dot(n1, n2) < kFlipPlanar * l1 * l2)
+      return Edit::refused;
     std::uint32_t* x = e_.triangle(t1);
     x[0] = a, x[1] = u, x[2] = b;
     std::uint32_t* y = e_.triangle(t2);
     y[0] = b, y[1] = v, y[2] = a;
-    e_.add_triangle(a, t2);
-    e_.add_triangle(b, t1);
+    e_.drop_triangle(u, t2, w.arena(), w.list);
+    e_.drop_triangle(v, t1, w.arena(), w.list);
+    e_.add_triangle(a, t2, w.arena(), w.list);
+    e_.add_triangle(b, t1, w.arena(), w.list);
     const std::uint32_t pair[2] = {t1, t2};
-    changed_around(pair);
-    return true;
+    changed_around(w, pair);
+    return Edit::done;
   }
 
   // Collapses the edges shorter than short_edge, and the shortest edge of each needle (smallest angle
-  // under kNeedle) when shorter than needle_edge, shortest first; the triangles a collapse changes
-  // are looked at again in the next round.
+  // under kNeedle) when shorter than needle_edge, shortest first in each block; the triangles a
+  // collapse changes are looked at again in the next round.
   std::size_t collapse_short(double short_edge, double needle_edge) {
-    std::size_t total = 0;
     const double limit = short_edge * short_edge, needle = needle_edge * needle_edge;
     const double needle_sine = std::sin(kNeedle);
     limit_ = limit;
     struct Candidate {
+      std::uint32_t block;
       double length2;
       std::uint32_t u, v;
       bool operator<(const Candidate& o) const {
+        if (block != o.block) return block < o.block;
         return length2 != o.length2 ? length2 < o.length2 : std::pair(u, v) < std::pair(o.u, o.v);
       }
       bool operator==(const Candidate& o) const { return u == o.u && v == o.v; }
     };
     std::vector<Candidate> candidates;
     std::vector<std::uint32_t> look;
+    std::size_t total = 0;
     for (int round = 0; round < kRounds && !to_collapse_.empty(); ++round) {
       take(to_collapse_, in_collapse_, look);
-      candidates.clear();
-      for (const std::uint32_t t : look) {
-        if (!e_.alive(t)) continue;
+      gather(look, candidates, [&](std::uint32_t t, std::vector<Candidate>& out) {
+        if (!e_.alive(t)) return;
         const std::uint32_t* x = e_.triangle(t);
         const Shape sh = shape(t);
         for (int k = 0; k < 3; ++k)
           if (x[k] < x[(k + 1) % 3] && sh.length2[k] < limit)
-            candidates.push_back({sh.length2[k], x[k], x[(k + 1) % 3]});
+            out.push_back({owner(x[k]), sh.length2[k], x[k], x[(k + 1) % 3]});
         const int k = sh.shortest;
-        if (sh.length2[k] >= limit && sh.length2[k] < needle && sh.sine_smallest < needle_sine)
-          candidates.push_back(
-              {sh.length2[k], std::min(x[k], x[(k + 1) % 3]), std::max(x[k], x[(k + 1) % 3])});
-      }
-      std::sort(candidates.begin(), candidates.end());
+        if (sh.length2[k] >= limit && sh.length2[k] < needle && sh.sine_smallest < needle_sine) {
+          const std::uint32_t lo = std::min(x[k], x[(k + 1) % 3]), hi = std::max(x[k], x[(k + 1) % 3]);
+          out.push_back({owner(lo), sh.length2[k], lo, hi});
+        }
+      });
       candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
-      std::size_t done = 0;
-      for (const Candidate& c : candidates)
-        if (squared(e_.position(c.u), e_.position(c.v)) < needle && collapse(c.u, c.v)) ++done;
-      total += done;
+      total += run(candidates, [&](Work& w, const Candidate& c) { return collapse(w, c.u, c.v, needle); });
     }
     return total;
   }
 
   // Flips an edge of each triangle with a small smallest angle or a large largest angle, the worst
-  // first; the triangles a flip changes are looked at again in the next round.
+  // first in each block; the triangles a flip changes are looked at again in the next round.
   std::size_t flip_caps() {
-    std::size_t total = 0;
     const double below_sine = std::sin(kFlipBelow);
     struct Candidate {
+      std::uint32_t block;
       double sine;
       std::uint32_t t;
+      bool operator<(const Candidate& o) const {
+        if (block != o.block) return block < o.block;
+        return sine != o.sine ? sine < o.sine : t < o.t;
+      }
     };
     std::vector<Candidate> candidates;
     std::vector<std::uint32_t> look;
+    std::size_t total = 0;
     for (int round = 0; round < kRounds && !to_flip_.empty(); ++round) {
       take(to_flip_, in_flip_, look);
-      candidates.clear();
-      for (const std::uint32_t t : look) {
-        if (!e_.alive(t)) continue;
+      gather(look, candidates, [&](std::uint32_t t, std::vector<Candidate>& out) {
+        if (!e_.alive(t)) return;
         const Shape sh = shape(t);
-        if (sh.sine_smallest < below_sine || sh.cap) candidates.push_back({sh.sine_smallest, t});
-      }
-      std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
-        return a.sine != b.sine ? a.sine < b.sine : a.t < b.t;
+        if (sh.sine_smallest < below_sine || sh.cap)
+          out.push_back({owner(e_.triangle(t)[0]), sh.sine_smallest, t});
       });
-      std::size_t done = 0;
-      for (const Candidate& c : candidates) {
-        if (!e_.alive(c.t)) continue;
+      total += run(candidates, [&](Work& w, const Candidate& c) {
+        if (!e_.alive(c.t)) return Edit::refused;
+        for (int k = 0; k < 3; ++k)
+          if (!mine(w, e_.triangle(c.t)[k])) return Edit::deferred;
         // The longest edge (opposite the largest angle), then the others.
         const Shape sh = shape(c.t);
         std::array<int, 3> order = {0, 1, 2};
         std::sort(order.begin(), order.end(), [&](int a, int b) { return sh.length2[a] > sh.length2[b]; });
-        for (const int k : order)
-          if (flip(c.t, k)) {
-            ++done;
-            break;
-          }
-      }
-      total += done;
+        for (const int k : order) {
+          const Edit e = flip(w, c.t, k);
+          if (e != Edit::refused) return e;
+        }
+        return Edit::refused;
+      });
     }
     return total;
   }
 
   bool idle() const { return to_collapse_.empty() && to_flip_.empty(); }
+  std::size_t cuts() const { return cuts_; }
+  std::size_t deferred() const { return deferred_; }
 
-  // Cuts the surface along the cycle u v w of edges that bounds no triangle, where it is shorter than
+  void finish() { e_.compact(); }
+
+ private:
+  // The candidates that `find` gives for the triangles of `look`, sorted (their order is total, so it
+  // does not depend on the threads that found them).
+  template <class Candidate, class Find>
+  void gather(const std::vector<std::uint32_t>& look, std::vector<Candidate>& candidates, Find&& find) {
+    const int threads = look.size() > 4096 ? static_cast<int>(work_.size()) : 1;
+    std::vector<std::vector<Candidate>> found(static_cast<std::size_t>(threads));
+    const auto n = static_cast<std::int64_t>(look.size());
+#pragma omp parallel num_threads(threads)
+    {
+      std::vector<Candidate>& out = found[static_cast<std::size_t>(omp_get_thread_num())];
+#pragma omp for schedule(static)
+      for (std::int64_t i = 0; i < n; ++i) find(look[static_cast<std::size_t>(i)], out);
+    }
+    candidates.clear();
+    for (const auto& f : found) candidates.insert(candidates.end(), f.begin(), f.end());
+    std::sort(candidates.begin(), candidates.end());
+  }
+
+  // Runs `edit` on the candidates (sorted by block): each block's in parallel, then those deferred
+  // in their order with access to every vertex. Returns the edits done.
+  template <class Candidate, class Try>
+  std::size_t run(const std::vector<Candidate>& candidates, Try&& edit) {
+    std::vector<std::size_t> first;  // where each block's candidates begin
+    for (std::size_t i = 0; i < candidates.size(); ++i)
+      if (i == 0 || candidates[i].block != candidates[i - 1].block) first.push_back(i);
+    first.push_back(candidates.size());
+    const auto blocks = static_cast<std::int64_t>(first.size() - 1);
+    std::vector<std::vector<std::uint32_t>> deferred(first.size() - 1);  // candidate indices
+    std::vector<std::size_t> done(first.size() - 1, 0);
+    const int threads = blocks_ > 1 ? static_cast<int>(work_.size()) : 1;
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+    for (std::int64_t b = 0; b < blocks; ++b) {
+      Work& w = work_[static_cast<std::size_t>(omp_get_thread_num())];
+      for (std::size_t i = first[b]; i < first[b + 1]; ++i) {
+        w.block = blocks_ > 1 ? candidates[i].block : kSequential;
+        const Edit e = edit(w, candidates[i]);
+        if (e == Edit::done) ++done[b];
+        if (e == Edit::deferred) deferred[b].push_back(static_cast<std::uint32_t>(i));
+      }
+    }
+    std::size_t total = 0;
+    for (const std::size_t d : done) total += d;
+    for (Work& w : work_) {  // the marks of the blocks' edits, in a fixed order: the lists are sets
+      for (const std::uint32_t t : w.changed) changed(t);
+      w.changed.clear();
+    }
+    Work& w = work_[0];
+    w.block = kSequential;
+    for (const auto& list : deferred) {
+      deferred_ += list.size();
+      for (const std::uint32_t i : list) total += edit(w, candidates[i]) == Edit::done;
+    }
+    return total;
+  }
+
+  // The block of each vertex: the cube of side `side` its position lies in (0 for all when side is
+  // 0), numbered from 0 in the order of their first vertices; `count` receives the number of blocks.
+  static std::vector<std::uint32_t> owners(const SurfaceMesh& mesh, double side, std::size_t& count) {
+    const std::size_t nv = mesh.vertex_count();
+    std::vector<std::uint32_t> owner(nv, 0);
+    count = 1;
+    if (!(side > 0.0) || nv == 0) return owner;
+    struct Key {
+      std::array<std::int64_t, 3> cell;
+      std::uint32_t v;
+    };
+    std::vector<Key> keys(nv);
+    for (std::uint32_t v = 0; v < nv; ++v) {
+      keys[v].v = v;
+      for (int k = 0; k < 3; ++k)
+        keys[v].cell[k] = static_cast<std::int64_t>(std::floor(mesh.vertices[3 * std::size_t(v) + k] / side));
+    }
+    std::sort(keys.begin(), keys.end(),
+              [](const Key& a, const Key& b) { return a.cell != b.cell ? a.cell < b.cell : a.v < b.v; });
+    count = 0;
+    for (std::size_t i = 0; i < nv; ++i) {
+      if (i > 0 && keys[i].cell != keys[i - 1].cell) ++count;
+      owner[keys[i].v] = static_cast<std::uint32_t>(count);
+    }
+    ++count;
+    return owner;
+  }
+  std::uint32_t owner(std::uint32_t v) const {
+    return owner_[v];
+  }
+  bool mine(const Work& w, std::uint32_t v) const {
+    return w.block == kSequential || owner_[v] == w.block;
+  }
+  bool mine(const Work& w, const std::vector<std::uint32_t>& triangles) const {
+    if (w.block == kSequential) return true;
+    for (const std::uint32_t t : triangles)
+      for (int k = 0; k < 3; ++k)
+        if (owner_[e_.triangle(t)[k]] != w.block) return false;
+    return true;
+  }
+
+  // Cuts the surface along the cycle u v x of edges that bounds no triangle, where it is shorter than
   // tunnel_perimeter: a tunnel or a neck a few grid edges round, narrower than the particles resolve
   // (the link condition keeps an edge of it from collapsing, and its slivers stay). When one side of
   // the cycle is a small disk (at most kSmallSide triangles: a bump, or a vertex on three triangles),
-  // that disk is replaced by the triangle u v w; otherwise each side gets its own copy of u, v and w
+  // that disk is replaced by the triangle u v x; otherwise each side gets its own copy of u, v and x
   // and is closed by a triangle over them, and the two are moved apart (each a third of the way to
   // its side's next ring of vertices) so that they do not touch. A tunnel then closes and a neck
-  // parts; the mesh stays closed, manifold and oriented. Returns whether it cut.
-  bool cut_cycle(std::uint32_t u, std::uint32_t v, std::uint32_t w) {
-    const std::array<std::uint32_t, 3> loop = {u, v, w};
-    const P3 pu = e_.position(u), pv = e_.position(v), pw = e_.position(w);
-    if (std::sqrt(squared(pu, pv)) + std::sqrt(squared(pv, pw)) + std::sqrt(squared(pw, pu)) >=
+  // parts; the mesh stays closed, manifold and oriented. Only in the sequential pass. Returns
+  // whether it cut.
+  bool cut_cycle(Work& w, std::uint32_t u, std::uint32_t v, std::uint32_t x) {
+    const std::array<std::uint32_t, 3> loop = {u, v, x};
+    const P3 pu = e_.position(u), pv = e_.position(v), px = e_.position(x);
+    if (std::sqrt(squared(pu, pv)) + std::sqrt(squared(pv, px)) + std::sqrt(squared(px, pu)) >=
         options_.tunnel_perimeter)
       return false;
-    // The fan of each loop vertex on the left of u -> v -> w -> u (the triangles with the half-edges
-    // u -> v, v -> w and w -> u), from the half-edge to the next loop vertex round to the previous
+    // The fan of each loop vertex on the left of u -> v -> x -> u (the triangles with the half-edges
+    // u -> v, v -> x and x -> u), from the half-edge to the next loop vertex round to the previous
     // one, and the rest of its triangles, on the right.
     std::array<std::vector<std::uint32_t>, 3> left, right;
     for (int i = 0; i < 3; ++i) {
-      const std::uint32_t x = loop[i], next = loop[(i + 1) % 3], prev = loop[(i + 2) % 3];
-      e_.triangles_of(x, fan_);
-      std::uint32_t t = e_.with_half_edge(x, next, fan_);
+      const std::uint32_t y = loop[i], next = loop[(i + 1) % 3], prev = loop[(i + 2) % 3];
+      e_.triangles_of(y, w.fan);
+      std::uint32_t t = e_.with_half_edge(y, next, w.fan);
       bool closed = false;
-      for (std::size_t step = 0; t != UINT32_MAX && step < fan_.size() && !closed; ++step) {
+      for (std::size_t step = 0; t != UINT32_MAX && step < w.fan.size() && !closed; ++step) {
         left[i].push_back(t);
-        const std::uint32_t* y = e_.triangle(t);
-        const std::uint32_t z = y[0] == x ? y[2] : y[1] == x ? y[0] : y[1];  // the corner before x
+        const std::uint32_t* c = e_.triangle(t);
+        const std::uint32_t z = c[0] == y ? c[2] : c[1] == y ? c[0] : c[1];  // the corner before y
         closed = z == prev;
-        t = e_.with_half_edge(x, z, fan_);
+        t = e_.with_half_edge(y, z, w.fan);
       }
-      if (!closed || left[i].size() >= fan_.size()) return false;
-      for (const std::uint32_t f : fan_)
+      if (!closed || left[i].size() >= w.fan.size()) return false;
+      for (const std::uint32_t f : w.fan)
         if (std::find(left[i].begin(), left[i].end(), f) == left[i].end()) right[i].push_back(f);
     }
     for (const auto& l : left)  // the sides agree (a manifold, oriented mesh)
       for (const std::uint32_t t : l)
         for (const auto& r : right)
           if (std::find(r.begin(), r.end(), t) != r.end()) return false;
-    const bool left_small = small_side(left, right, loop, left_region_);
-    const bool right_small = small_side(right, left, loop, right_region_);
+    const bool left_small = small_side(w, left, right, loop, w.left_region);
+    const bool right_small = small_side(w, right, left, loop, w.right_region);
     if (left_small && right_small) return false;  // a small component of its own: left as it is
     if (left_small || right_small) {
-      for (const std::uint32_t t : left_small ? left_region_ : right_region_) e_.kill(t);
+      for (const std::uint32_t t : left_small ? w.left_region : w.right_region) e_.kill(t);
       const auto& kept = left_small ? right : left;
-      for (int i = 0; i < 3; ++i) e_.set_triangles(loop[i], kept[i]);
-      const std::uint32_t cap = left_small ? e_.new_triangle(u, v, w) : e_.new_triangle(u, w, v);
+      for (int i = 0; i < 3; ++i) e_.set_triangles(loop[i], kept[i], 0);
+      const std::uint32_t cap =
+          left_small ? e_.new_triangle(u, v, x, w.list) : e_.new_triangle(u, x, v, w.list);
       grow();
       const std::uint32_t one[1] = {cap};
-      changed_around(one);
+      changed_around(w, one);
+      ++cuts_;
       return true;
     }
     std::array<std::uint32_t, 3> copy;
     for (int i = 0; i < 3; ++i) {
       copy[i] = e_.add_vertex(e_.position(loop[i]));
+      owner_.push_back(owner_[loop[i]]);
       for (const std::uint32_t t : left[i])
         for (int k = 0; k < 3; ++k)
           if (e_.triangle(t)[k] == loop[i]) e_.triangle(t)[k] = copy[i];
-      e_.set_triangles(copy[i], left[i]);
-      e_.set_triangles(loop[i], right[i]);
+      e_.set_triangles(copy[i], left[i], 0);
+      e_.set_triangles(loop[i], right[i], 0);
     }
-    const std::uint32_t caps[2] = {e_.new_triangle(copy[0], copy[2], copy[1]), e_.new_triangle(u, v, w)};
+    const std::uint32_t caps[2] = {e_.new_triangle(copy[0], copy[2], copy[1], w.list),
+                                   e_.new_triangle(u, v, x, w.list)};
     grow();
     separate(left, copy);
     separate(right, loop);
-    changed_around(caps);
+    changed_around(w, caps);
+    ++cuts_;
     return true;
   }
+  // Whether the triangles reached from `fans` without crossing an edge of the loop are at most
+  // kSmallSide and none of `other` (the other side's fans); `region` receives them.
+  bool small_side(Work& w, const std::array<std::vector<std::uint32_t>, 3>& fans,
+                  const std::array<std::vector<std::uint32_t>, 3>& other,
+                  const std::array<std::uint32_t, 3>& loop, std::vector<std::uint32_t>& region) {
+    region.clear();
+    auto seen = [&](std::uint32_t t) { return std::find(region.begin(), region.end(), t) != region.end(); };
+    for (const auto& f : fans)
+      for (const std::uint32_t t : f)
+        if (!seen(t)) region.push_back(t);
+    auto on_loop = [&](std::uint32_t y) { return y == loop[0] || y == loop[1] || y == loop[2]; };
+    for (std::size_t i = 0; i < region.size(); ++i) {
+      if (region.size() > kSmallSide) return false;
+      const std::uint32_t t = region[i];
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = e_.triangle(t)[k], b = e_.triangle(t)[(k + 1) % 3];
+        if (on_loop(a) && on_loop(b)) continue;
+        e_.triangles_of(a, w.fan);
+        for (const std::uint32_t n : w.fan)
+          if (n != t && e_.has(n, b) && !seen(n)) {
+            for (const auto& o : other)
+              if (std::find(o.begin(), o.end(), n) != o.end()) return false;
+            region.push_back(n);
+          }
+      }
+    }
+    return region.size() <= kSmallSide;
+  }
+  // Moves the loop's vertices `ends` (on the triangles `fans`) a third of the way from the loop's
+  // centre to the centre of the fans' other vertices.
+  void separate(const std::array<std::vector<std::uint32_t>, 3>& fans,
+                const std::array<std::uint32_t, 3>& ends) {
+    P3 ring = {0, 0, 0}, centre = {0, 0, 0};
+    std::size_t count = 0;
+    for (const auto& f : fans)
+      for (const std::uint32_t t : f)
+        for (int k = 0; k < 3; ++k) {
+          const std::uint32_t y = e_.triangle(t)[k];
+          if (y == ends[0] || y == ends[1] || y == ends[2]) continue;
+          const P3 p = e_.position(y);
+          for (int d = 0; d < 3; ++d) ring[d] += p[d];
+          ++count;
+        }
+    if (count == 0) return;
+    for (const std::uint32_t y : ends) {
+      const P3 p = e_.position(y);
+      for (int d = 0; d < 3; ++d) centre[d] += p[d] / 3.0;
+    }
+    for (const std::uint32_t y : ends) {
+      P3 p = e_.position(y);
+      for (int d = 0; d < 3; ++d) p[d] += (ring[d] / static_cast<double>(count) - centre[d]) / 3.0;
+      e_.move(y, p);
+    }
+  }
+  // The marks' room for triangles added since.
+  void grow() {
+    in_collapse_.resize(e_.triangle_count(), 0);
+    in_flip_.resize(e_.triangle_count(), 0);
+  }
 
-  void finish() { e_.compact(); }
-
- private:
-  std::uint32_t third(std::uint32_t t, std::uint32_t u, std::uint32_t v) {
+  std::uint32_t third(std::uint32_t t, std::uint32_t u, std::uint32_t v) const {
     const std::uint32_t* x = e_.triangle(t);
     return x[0] != u && x[0] != v ? x[0] : x[1] != u && x[1] != v ? x[1] : x[2];
   }
@@ -504,7 +714,7 @@ class Remover {
     double sine_smallest;
     bool cap;
   };
-  Shape shape(std::uint32_t t) {
+  Shape shape(std::uint32_t t) const {
     const std::uint32_t* x = e_.triangle(t);
     const P3 p[3] = {e_.position(x[0]), e_.position(x[1]), e_.position(x[2])};
     Shape sh;
@@ -517,83 +727,29 @@ class Remover {
     const double b2 = sh.length2[(sh.shortest + 1) % 3], c2 = sh.length2[(sh.shortest + 2) % 3];
     sh.sine_smallest = b2 * c2 > 0.0 ? area2 / std::sqrt(b2 * c2) : 0.0;
     const double x2 = sh.length2[(longest + 1) % 3], y2 = sh.length2[(longest + 2) % 3];
-    sh.cap = x2 + y2 - sh.length2[longest] < 2.0 * std::cos(kFlipAbove) * std::sqrt(x2 * y2);
+    sh.cap = x2 + y2 - sh.length2[longest] < 2.0 * cos_flip_above_ * std::sqrt(x2 * y2);
     return sh;
-  }
-  // Whether the triangles reached from `fans` without crossing an edge of the loop are at most
-  // kSmallSide and none of `other` (the other side's fans); `region` receives them.
-  bool small_side(const std::array<std::vector<std::uint32_t>, 3>& fans,
-                  const std::array<std::vector<std::uint32_t>, 3>& other, const std::array<std::uint32_t, 3>& loop,
-                  std::vector<std::uint32_t>& region) {
-    region.clear();
-    auto seen = [&](std::uint32_t t) { return std::find(region.begin(), region.end(), t) != region.end(); };
-    for (const auto& f : fans)
-      for (const std::uint32_t t : f)
-        if (!seen(t)) region.push_back(t);
-    auto on_loop = [&](std::uint32_t x) { return x == loop[0] || x == loop[1] || x == loop[2]; };
-    for (std::size_t i = 0; i < region.size(); ++i) {
-      if (region.size() > kSmallSide) return false;
-      const std::uint32_t t = region[i];
-      for (int k = 0; k < 3; ++k) {
-        const std::uint32_t a = e_.triangle(t)[k], b = e_.triangle(t)[(k + 1) % 3];
-        if (on_loop(a) && on_loop(b)) continue;
-        e_.triangles_of(a, fan_);
-        for (const std::uint32_t n : fan_)
-          if (n != t && e_.has(n, b) && !seen(n)) {
-            for (const auto& o : other)
-              if (std::find(o.begin(), o.end(), n) != o.end()) return false;
-            region.push_back(n);
-          }
-      }
-    }
-    return region.size() <= kSmallSide;
-  }
-  // Moves the loop's vertices `ends` (on the triangles `fans`) a third of the way from the loop's
-  // centre to the centre of the fans' other vertices.
-  void separate(const std::array<std::vector<std::uint32_t>, 3>& fans, const std::array<std::uint32_t, 3>& ends) {
-    P3 ring = {0, 0, 0}, centre = {0, 0, 0};
-    std::size_t count = 0;
-    for (const auto& f : fans)
-      for (const std::uint32_t t : f)
-        for (int k = 0; k < 3; ++k) {
-          const std::uint32_t x = e_.triangle(t)[k];
-          if (x == ends[0] || x == ends[1] || x == ends[2]) continue;
-          const P3 p = e_.position(x);
-          for (int d = 0; d < 3; ++d) ring[d] += p[d];
-          ++count;
-        }
-    if (count == 0) return;
-    for (const std::uint32_t x : ends) {
-      const P3 p = e_.position(x);
-      for (int d = 0; d < 3; ++d) centre[d] += p[d] / 3.0;
-    }
-    for (const std::uint32_t x : ends) {
-      P3 p = e_.position(x);
-      for (int d = 0; d < 3; ++d) p[d] += (ring[d] / static_cast<double>(count) - centre[d]) / 3.0;
-      e_.move(x, p);
-    }
-  }
-  // The marks' room for triangles added since.
-  void grow() {
-    in_collapse_.resize(e_.triangle_count(), 0);
-    in_flip_.resize(e_.triangle_count(), 0);
   }
   // Marks a changed triangle for both kinds of edit.
   void changed(std::uint32_t t) {
     if (!in_collapse_[t]) in_collapse_[t] = 1, to_collapse_.push_back(t);
     if (!in_flip_[t]) in_flip_[t] = 1, to_flip_.push_back(t);
   }
-  // Marks the triangles around every vertex of `triangles`: whether an edge there can be collapsed or
-  // flipped depends on the triangles around its ends.
-  void changed_around(std::span<const std::uint32_t> triangles) {
-    around_.clear();
+  // Marks the triangles around every vertex of `triangles` (in a block's pass, once the blocks are
+  // done): whether an edge there can be collapsed or flipped depends on the triangles around its ends.
+  void changed_around(Work& w, std::span<const std::uint32_t> triangles) {
+    w.around.clear();
     for (const std::uint32_t t : triangles)
-      for (int k = 0; k < 3; ++k) around_.push_back(e_.triangle(t)[k]);
-    std::sort(around_.begin(), around_.end());
-    around_.erase(std::unique(around_.begin(), around_.end()), around_.end());
-    for (const std::uint32_t v : around_) {
-      e_.triangles_of(v, ring_);
-      for (const std::uint32_t t : ring_) changed(t);
+      for (int k = 0; k < 3; ++k) w.around.push_back(e_.triangle(t)[k]);
+    std::sort(w.around.begin(), w.around.end());
+    w.around.erase(std::unique(w.around.begin(), w.around.end()), w.around.end());
+    for (const std::uint32_t v : w.around) {
+      e_.triangles_of(v, w.ring);
+      for (const std::uint32_t t : w.ring)
+        if (w.block == kSequential)
+          changed(t);
+        else
+          w.changed.push_back(t);
     }
   }
   static void take(std::vector<std::uint32_t>& list, std::vector<std::uint8_t>& in,
@@ -603,13 +759,16 @@ class Remover {
     for (const std::uint32_t t : out) in[t] = 0;
   }
 
+  std::size_t blocks_ = 1;
+  std::vector<std::uint32_t> owner_;  // the block of each vertex
   EditMesh e_;
   SliverOptions options_;
   std::vector<std::uint32_t> to_collapse_, to_flip_;  // triangles to look at, first all
   std::vector<std::uint8_t> in_collapse_, in_flip_;
   double limit_ = 0.0;  // squared length of the edges to collapse
-  std::vector<std::uint32_t> tu_, tv_, ta_, nu_, nv_, na_, merged_, around_, ring_, fan_;
-  std::vector<std::uint32_t> left_region_, right_region_;
+  const double cos_flip_above_ = std::cos(kFlipAbove);
+  std::vector<Work> work_;  // one per thread
+  std::size_t cuts_ = 0, deferred_ = 0;
 };
 
 }  // namespace
@@ -624,6 +783,8 @@ SliverStats remove_slivers(SurfaceMesh& mesh, const SliverOptions& options) {
         remover.collapse_short(options.short_edge, std::max(options.short_edge, options.needle_edge));
     stats.flipped += remover.flip_caps();
   }
+  stats.cut = remover.cuts();
+  stats.deferred = remover.deferred();
   remover.finish();
   remove_unused_vertices(mesh);
   return stats;

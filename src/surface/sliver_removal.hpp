@@ -15,6 +15,8 @@ namespace brink::surface {
 struct SliverStats {
   std::size_t collapsed = 0;  // edges collapsed
   std::size_t flipped = 0;    // edges flipped
+  std::size_t cut = 0;        // short cycles cut (cut_cycle)
+  std::size_t deferred = 0;   // candidates left from their block's pass to the sequential one
 };
 
 // The lengths for a mesh contoured on a grid, in cells. Edges shorter than kContourShortEdge are
@@ -30,6 +32,8 @@ constexpr double kContourShortEdge = 0.1, kContourNeedleEdge = 0.25, kContourMax
 // a cube or two): 4.5 cells, 2.25 rho at the default cell of rho / 2, a circle 0.7 rho across, which
 // the particles do not resolve. The dam break and Enright's had cycles of up to 3.4 cells.
 constexpr double kContourTunnelPerimeter = 4.5;
+// The cubes the removal runs in parallel in: 32 cells.
+constexpr double kContourBlock = 32.0;
 
 // In the mesh's units.
 struct SliverOptions {
@@ -41,7 +45,11 @@ struct SliverOptions {
   // A cycle of three edges that bounds no triangle and is shorter than this, where it keeps an edge
   // to collapse from collapsing, is cut (remove_slivers); 0: never.
   double tunnel_perimeter = 0.0;
-  int threads = 1;  // the result does not depend on it
+  // The edits run in cubes of this side in parallel, each on the vertices in it, then the edits that
+  // reach across cubes one after another; 0: all one after another. Either way the result depends
+  // on the mesh and this side only, not on `threads`.
+  double block = 0.0;
+  int threads = 1;
 };
 
 // On a closed, manifold, oriented mesh: collapses the edges that `options` names where that keeps the

@@ -1,0 +1,164 @@
+// remove_slivers on marching tetrahedra's own meshes of analytic fields: the mesh does not depend on
+// the thread count when it runs in blocks, and cycles of three edges round a tunnel or a neck thinner
+// than the grid are cut, so that the slivers in them go and the components are balls.
+#include "surface/sliver_removal.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <vector>
+
+#include "brink/surface.hpp"
+#include "surface/block_field.hpp"
+#include "surface/marching_tetrahedra.hpp"
+#include "surface/mesh_repair.hpp"
+
+namespace brink {
+namespace {
+
+using Field = std::function<double(const Vec<3>&)>;
+
+// Marching tetrahedra's mesh of {f = 0} (f a signed distance, negative inside) over the blocks of
+// [-24, 24)^3 cells of `cell`, before the removal. The contouring faces from values above the level
+// to those below, so it gets -f.
+SurfaceMesh raw_contour(const Field& f, double cell) {
+  std::vector<CellCoord<3>> blocks;
+  for (std::int64_t z = -3; z < 3; ++z)
+    for (std::int64_t y = -3; y < 3; ++y)
+      for (std::int64_t x = -3; x < 3; ++x) blocks.push_back({x, y, z});
+  surface::BlockField field(Vec<3>{0.0, 0.0, 0.0}, cell, std::move(blocks), -1.0);
+  field.fill(1, [&](const Vec<3>& p) { return -f(p); });
+  return surface::contour_unrefined(field, 0.0, 1);
+}
+
+surface::SliverOptions contour_options(double cell, double block, int threads) {
+  return {.short_edge = surface::kContourShortEdge * cell,
+          .needle_edge = surface::kContourNeedleEdge * cell,
+          .max_offset = surface::kContourMaxOffset * cell,
+          .tunnel_perimeter = surface::kContourTunnelPerimeter * cell,
+          .block = block,
+          .threads = threads};
+}
+
+double length(const Vec<3>& p) {
+  return std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+}
+
+// A ball of radius 15 with ripples, at a cell of 1.03 so that the level passes near grid vertices
+// everywhere: thousands of slivers.
+double rippled_ball(const Vec<3>& p) {
+  return length(p) - 15.0 - 0.8 * std::sin(0.7 * p[0]) * std::sin(0.6 * p[1]) * std::sin(0.5 * p[2]);
+}
+
+// The Euler characteristic of each component (through shared vertices: the mesh is manifold).
+std::vector<long long> component_euler(const SurfaceMesh& m) {
+  std::size_t count = 0;
+  const std::vector<std::uint32_t> component = surface::manifold_components(m, count);
+  std::vector<long long> v(count, 0), e(count, 0), f(count, 0);
+  std::vector<std::uint32_t> of_vertex(m.vertex_count(), UINT32_MAX);
+  for (std::size_t t = 0; t < m.triangle_count(); ++t) {
+    f[component[t]] += 1;
+    for (int k = 0; k < 3; ++k) of_vertex[m.triangles[3 * t + k]] = component[t];
+  }
+  for (const std::uint32_t c : of_vertex)
+    if (c != UINT32_MAX) ++v[c];
+  for (std::size_t c = 0; c < count; ++c) e[c] = 3 * f[c] / 2;  // closed: each edge on two triangles
+  std::vector<long long> euler(count);
+  for (std::size_t c = 0; c < count; ++c) euler[c] = v[c] - e[c] + f[c];
+  return euler;
+}
+
+TEST(SliverRemoval, ThreadCountDoesNotChangeTheMesh) {
+  const double cell = 1.03;
+  const SurfaceMesh raw = raw_contour(rippled_ball, cell);
+  ASSERT_GT(raw.triangle_count(), 10000u);
+  ASSERT_LT(inspect_mesh(raw, {.self_intersections = false}).min_angle_degrees, 1.0);
+  // Blocks of 8 cells: the ball spans about 4 on each axis, and edits reach across their faces.
+  SurfaceMesh one = raw;
+  const surface::SliverStats stats = surface::remove_slivers(one, contour_options(cell, 8.0 * cell, 1));
+  EXPECT_GT(stats.collapsed, 1000u);
+  EXPECT_GT(stats.deferred, 0u);  // the sequential pass after the blocks had work
+  const MeshTopology t = inspect_mesh(one);
+  EXPECT_TRUE(t.watertight());
+  EXPECT_EQ(t.euler_characteristic, 2);
+  EXPECT_GE(t.min_angle_degrees, 5.0);
+  for (const int threads : {2, 3, 7}) {
+    SurfaceMesh m = raw;
+    const surface::SliverStats s = surface::remove_slivers(m, contour_options(cell, 8.0 * cell, threads));
+    EXPECT_EQ(m.triangles, one.triangles) << threads << " threads";
+    EXPECT_EQ(m.vertices, one.vertices) << threads << " threads";
+    EXPECT_EQ(s.collapsed, stats.collapsed);
+    EXPECT_EQ(s.flipped, stats.flipped);
+  }
+  // In one block (all edits one after another) the same checks hold; the mesh may differ.
+  SurfaceMesh sequential = raw;
+  surface::remove_slivers(sequential, contour_options(cell, 0.0, 2));
+  const MeshTopology q = inspect_mesh(sequential);
+  EXPECT_TRUE(q.watertight());
+  EXPECT_EQ(q.euler_characteristic, 2);
+  EXPECT_GE(q.min_angle_degrees, 5.0);
+}
+
+// A ball of radius 12 drilled through along z by a hole of radius `hole` (in cells of 1) round a
+// column of grid vertices: at a few hundredths of a cell the hole's rings of crossings are edges to
+// collapse, which leave three-edge cycles (the mesh has a handle) that the link condition keeps, and
+// slivers in them; cutting them closes the hole, and the ball has Euler characteristic 2.
+double drilled_ball(const Vec<3>& p, double hole) {
+  return std::max(length(p) - 12.0, hole - std::sqrt(p[0] * p[0] + p[1] * p[1]));
+}
+
+TEST(SliverRemoval, TunnelThinnerThanTheGridCloses) {
+  const double cell = 1.0;
+  for (const double hole : {0.03, 0.05}) {
+    SCOPED_TRACE(hole);
+    const SurfaceMesh raw = raw_contour([&](const Vec<3>& p) { return drilled_ball(p, hole); }, cell);
+    ASSERT_EQ(inspect_mesh(raw, {.self_intersections = false}).euler_characteristic, 0);  // a handle
+    SurfaceMesh kept = raw, cut = raw;
+    surface::SliverOptions no_cut = contour_options(cell, 0.0, 1);
+    no_cut.tunnel_perimeter = 0.0;
+    surface::remove_slivers(kept, no_cut);
+    EXPECT_EQ(inspect_mesh(kept, {.self_intersections = false}).euler_characteristic, 0);
+    const surface::SliverStats stats = surface::remove_slivers(cut, contour_options(cell, 0.0, 1));
+    EXPECT_GT(stats.cut, 0u);
+    const MeshTopology t = inspect_mesh(cut);
+    EXPECT_TRUE(t.watertight());
+    EXPECT_EQ(t.components, 1u);
+    EXPECT_EQ(t.euler_characteristic, 2);
+    EXPECT_GE(t.min_angle_degrees, 5.0);
+    EXPECT_NEAR(t.volume, 4.0 / 3.0 * M_PI * 12.0 * 12.0 * 12.0, 0.02 * 7238.0);
+  }
+}
+
+// Two balls of radius 8 joined by a neck of radius `neck` cells along a column of grid vertices (x):
+// at a few hundredths of a cell it is a tube of edges to collapse, down to three-edge cycles; cutting
+// them parts it into two balls.
+double necked_balls(const Vec<3>& p, double neck) {
+  const double a = length({p[0] - 9.0, p[1], p[2]}) - 8.0, b = length({p[0] + 9.0, p[1], p[2]}) - 8.0;
+  const double bar = std::sqrt(p[1] * p[1] + p[2] * p[2]) - neck;
+  return std::min({a, b, std::max(bar, std::abs(p[0]) - 9.0)});
+}
+
+TEST(SliverRemoval, NeckThinnerThanTheGridParts) {
+  const double cell = 1.0;
+  for (const double neck : {0.03, 0.05}) {
+    SCOPED_TRACE(neck);
+    const SurfaceMesh raw = raw_contour([&](const Vec<3>& p) { return necked_balls(p, neck); }, cell);
+    const MeshTopology before = inspect_mesh(raw, {.self_intersections = false});
+    ASSERT_EQ(before.components, 1u);
+    ASSERT_EQ(before.euler_characteristic, 2);
+    SurfaceMesh cut = raw;
+    const surface::SliverStats stats = surface::remove_slivers(cut, contour_options(cell, 0.0, 1));
+    EXPECT_GT(stats.cut, 0u);
+    const MeshTopology t = inspect_mesh(cut);
+    EXPECT_TRUE(t.watertight());
+    EXPECT_GE(t.min_angle_degrees, 5.0);
+    // Each ball its own component of genus 0; small pieces of the neck may be left as balls too.
+    EXPECT_GE(t.components, 2u);
+    for (const long long euler : component_euler(cut)) EXPECT_EQ(euler, 2);
+  }
+}
+
+}  // namespace
+}  // namespace brink
