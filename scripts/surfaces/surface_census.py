@@ -1,14 +1,16 @@
-#!/usr/bin/python3
+#!/ usr / bin / python3
 """Topology census of brink's default surface (apss) on particle frames: per frame the particle
 clusters (particles linked within 2 rho), the mesh components and their Euler characteristics, how
 clusters and components match (lost: a cluster no component holds; split: a cluster held by several;
 merged: a component holding several; spurious: a component holding no particle), the particles
 outside the mesh (interior particles outside, by VTK's vtkSelectEnclosedPoints; boundary particles
 more than rho / 4 outside), and the boundary particles' distance to the surface (mean, p95,
-max, in rho). The tables in docs/surfaces.md ("Topology census") come from it.
+max, in rho); with --checkers also what the checkers users run say (Open3D's is_watertight and its
+self-intersecting pairs, python/tests/open3d_checks.py, and CGAL's exact pairs) and the smallest
+triangle angle (brink.inspect_mesh). The tables in docs/surfaces.md ("Topology census") come from it.
 
     PYTHONPATH=build/python /usr/bin/python3 scripts/surfaces/surface_census.py \\
-        FRAME.ply:RHO [FRAME.ply:RHO ...] [--cell-size 0.5] [--threads 1] [--markdown]
+        FRAME.ply:RHO [FRAME.ply:RHO ...] [--cell-size 0.5] [--threads 1] [--markdown] [--checkers]
 
 A component "holds" a particle when the particle lies inside it or within rho / 4 of it (nearest
 component by the closest triangle).
@@ -29,6 +31,9 @@ from scipy.spatial import cKDTree  # noqa: E402
 from vtk.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray, vtk_to_numpy  # noqa: E402
 
 import brink  # noqa: E402
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python", "tests"))
+from open3d_checks import open3d_verdict  # noqa: E402
 
 o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
 LINK = 2.0  # clusters: particles within 2 rho of each other (SPH's kernel support at rho = h)
@@ -85,7 +90,7 @@ def enclosed(vertices, triangles, points):
     return vtk_to_numpy(select.GetOutput().GetPointData().GetArray("SelectedPoints")).astype(bool)
 
 
-def census(path, rho, cell_size, threads):
+def census(path, rho, cell_size, threads, checkers=False):
     points = np.asarray(brink.read(path).points, dtype=float)
     start = time.perf_counter()
     is_boundary = np.asarray(brink.detect(points, rho, threads=threads), dtype=np.uint8)
@@ -104,13 +109,22 @@ def census(path, rho, cell_size, threads):
     nearest = scene.compute_closest_points(query)["primitive_ids"].numpy().astype(np.int64)
     held = inside | (distance <= NEAR)
     component_of = np.where(held, label[nearest], -1)
-    # Which clusters each component holds, and the reverse.
+#Which clusters each component holds, and the reverse.
     pairs = np.unique(np.stack([cluster[held], component_of[held]], axis=1), axis=0)
     per_cluster = np.bincount(pairs[:, 0], minlength=cluster_count)
     per_component = np.bincount(pairs[:, 1], minlength=len(chi))
     boundary = is_boundary.astype(bool)
     on = distance[boundary]
-    return {
+    checks = {}
+    if checkers:
+        verdict = open3d_verdict(vertices, triangles)
+        top = brink.inspect_mesh(mesh)
+        checks = {
+  "open3d_watertight" : verdict["watertight"],
+                        "open3d_pairs" : verdict["self_intersecting_pairs"],
+                                         "cgal_pairs" : top["self_intersecting_pairs"],
+                                                        "min_angle" : top["min_angle_degrees"]}
+    return checks | {
         "frame": os.path.basename(path), "particles": len(points), "boundary": int(boundary.sum()),
         "clusters": cluster_count, "components": len(chi),
         "euler": {int(k): int(v) for k, v in zip(*np.unique(chi, return_counts=True))},
@@ -133,20 +147,27 @@ def main():
     p.add_argument("--cell-size", type=float, default=0.5)
     p.add_argument("--threads", type=int, default=1)
     p.add_argument("--markdown", action="store_true", help="one table row per frame")
+    p.add_argument("--checkers", action="store_true",
+                   help="also Open3D's and CGAL's verdicts and the smallest angle (seconds per 100K triangles)")
     a = p.parse_args()
     o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
     if a.markdown:
+        extra = " Open3D watertight / pairs | CGAL pairs | min angle (deg) |" if a.checkers else ""
         print("| frame | particles | clusters | components | Euler (value x count) | lost / split / merged / "
-              "spurious | interior / boundary outside | boundary to surface mean / p95 / max (rho) |")
-        print("|---|---|---|---|---|---|---|---|")
+              "spurious | interior / boundary outside | boundary to surface mean / p95 / max (rho) |" + extra)
+        print("|---|---|---|---|---|---|---|---|" + ("---|---|---|" if a.checkers else ""))
     for frame in a.frames:
         path, rho = frame.rsplit(":", 1)
-        c = census(path, float(rho), a.cell_size, a.threads)
+        c = census(path, float(rho), a.cell_size, a.threads, a.checkers)
         if a.markdown:
-            print("| %s | %d | %d | %d | %s | %d / %d / %d / %d | %d / %d | %.3f / %.3f / %.3f |" % (
+            extra = ""
+            if a.checkers:
+                extra = " %s / %d | %d | %.2f |" % ("yes" if c["open3d_watertight"] else "no", c["open3d_pairs"],
+                                                   c["cgal_pairs"], c["min_angle"])
+            print("| %s | %d | %d | %d | %s | %d / %d / %d / %d | %d / %d | %.3f / %.3f / %.3f |%s" % (
                 c["frame"], c["particles"], c["clusters"], c["components"], euler_text(c["euler"]), c["lost"],
                 c["split"], c["merged"], c["spurious"], c["interior_outside"], c["boundary_outside"],
-                c["mean"], c["p95"], c["max"]))
+                c["mean"], c["p95"], c["max"], extra))
         else:
             print(c)
         sys.stdout.flush()

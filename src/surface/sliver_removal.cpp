@@ -527,31 +527,29 @@ class Remover {
     return total;
   }
 
-  // The block of each vertex: the cube of side `side` its position lies in (0 for all when side is
-  // 0), numbered from 0 in the order of their first vertices; `count` receives the number of blocks.
+  // The block of each vertex: the cube of side `side` its position lies in, numbered over the box of
+  // the mesh's cubes (0 for all when side is 0); `count` receives the number of numbers.
   static std::vector<std::uint32_t> owners(const SurfaceMesh& mesh, double side, std::size_t& count) {
     const std::size_t nv = mesh.vertex_count();
     std::vector<std::uint32_t> owner(nv, 0);
     count = 1;
     if (!(side > 0.0) || nv == 0) return owner;
-    struct Key {
-      std::array<std::int64_t, 3> cell;
-      std::uint32_t v;
-    };
-    std::vector<Key> keys(nv);
-    for (std::uint32_t v = 0; v < nv; ++v) {
-      keys[v].v = v;
+    std::array<double, 3> lo, hi;
+    for (int k = 0; k < 3; ++k) lo[k] = hi[k] = mesh.vertices[k];
+    for (std::size_t v = 0; v < nv; ++v)
       for (int k = 0; k < 3; ++k)
-        keys[v].cell[k] = static_cast<std::int64_t>(std::floor(mesh.vertices[3 * std::size_t(v) + k] / side));
+        lo[k] = std::min(lo[k], mesh.vertices[3 * v + k]), hi[k] = std::max(hi[k], mesh.vertices[3 * v + k]);
+    std::array<std::size_t, 3> n;
+    for (int k = 0; k < 3; ++k) n[k] = static_cast<std::size_t>((hi[k] - lo[k]) / side) + 1;
+    if (n[0] * n[1] * n[2] > (std::size_t{1} << 16)) return owner;  // cubes too small to be worth it
+    for (std::size_t v = 0; v < nv; ++v) {
+      std::size_t id = 0;
+      for (int k = 2; k >= 0; --k)
+        id = id * n[k] +
+             std::min(n[k] - 1, static_cast<std::size_t>((mesh.vertices[3 * v + k] - lo[k]) / side));
+      owner[v] = static_cast<std::uint32_t>(id);
     }
-    std::sort(keys.begin(), keys.end(),
-              [](const Key& a, const Key& b) { return a.cell != b.cell ? a.cell < b.cell : a.v < b.v; });
-    count = 0;
-    for (std::size_t i = 0; i < nv; ++i) {
-      if (i > 0 && keys[i].cell != keys[i - 1].cell) ++count;
-      owner[keys[i].v] = static_cast<std::uint32_t>(count);
-    }
-    ++count;
+    count = n[0] * n[1] * n[2];
     return owner;
   }
   std::uint32_t owner(std::uint32_t v) const {
