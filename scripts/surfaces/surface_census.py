@@ -1,4 +1,4 @@
-#!/ usr / bin / python3
+#!/usr/bin/python3
 """Topology census of brink's default surface (apss) on particle frames: per frame the particle
 clusters (particles linked within 2 rho), the mesh components and their Euler characteristics, how
 clusters and components match (lost: a cluster no component holds; split: a cluster held by several;
@@ -109,7 +109,7 @@ def census(path, rho, cell_size, threads, checkers=False):
     nearest = scene.compute_closest_points(query)["primitive_ids"].numpy().astype(np.int64)
     held = inside | (distance <= NEAR)
     component_of = np.where(held, label[nearest], -1)
-#Which clusters each component holds, and the reverse.
+    # Which clusters each component holds, and the reverse.
     pairs = np.unique(np.stack([cluster[held], component_of[held]], axis=1), axis=0)
     per_cluster = np.bincount(pairs[:, 0], minlength=cluster_count)
     per_component = np.bincount(pairs[:, 1], minlength=len(chi))
@@ -119,11 +119,8 @@ def census(path, rho, cell_size, threads, checkers=False):
     if checkers:
         verdict = open3d_verdict(vertices, triangles)
         top = brink.inspect_mesh(mesh)
-        checks = {
-  "open3d_watertight" : verdict["watertight"],
-                        "open3d_pairs" : verdict["self_intersecting_pairs"],
-                                         "cgal_pairs" : top["self_intersecting_pairs"],
-                                                        "min_angle" : top["min_angle_degrees"]}
+        checks = {"open3d_watertight": verdict["watertight"], "open3d_pairs": verdict["self_intersecting_pairs"],
+                  "cgal_pairs": top["self_intersecting_pairs"], "min_angle": top["min_angle_degrees"]}
     return checks | {
         "frame": os.path.basename(path), "particles": len(points), "boundary": int(boundary.sum()),
         "clusters": cluster_count, "components": len(chi),
