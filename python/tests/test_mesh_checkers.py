@@ -100,14 +100,15 @@ def test_quality_of_a_sliver_and_of_crossing_cubes():
 
 def test_open3d_pieces_find_what_the_whole_call_finds(bunny):
     # The quadratic whole-mesh call on a piece of the bunny's mesh with its slivers made worse: every
-    # vertex moved by up to a tenth of the median edge, so that triangles cross.
+    # vertex moved by up to a fifth of the median edge, so that triangles cross (a tenth left none
+    # once the sliver removal ran cube by cube: the shortest edge is 0.17 of the median).
     _, points, rho, flags = bunny
     mesh = brink.reconstruct_surface(points, rho, is_boundary=flags)
     vertices, triangles = np.asarray(mesh.vertices), np.asarray(mesh.triangles)
     keep = vertices[triangles].mean(axis=1)[:, 2] < np.percentile(vertices[:, 2], 15)
     part = triangles[keep]
     _, lengths = angles_and_edges(vertices, part)
-    moved = vertices + np.random.default_rng(1).uniform(-0.1, 0.1, vertices.shape) * np.median(lengths)
+    moved = vertices + np.random.default_rng(1).uniform(-0.2, 0.2, vertices.shape) * np.median(lengths)
     whole = {tuple(sorted(map(int, p))) for p in
              np.asarray(o3d_checks.legacy_mesh(moved, part).get_self_intersecting_triangles())}
     assert whole  # the test needs some
