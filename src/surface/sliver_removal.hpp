@@ -56,9 +56,10 @@ struct SliverOptions {
 // topology (the link condition), turns no triangle over and (a needle's) moves the surface less than
 // max_offset, the two vertices merged at one of them (else at the midpoint); then flips the edges whose two
 // triangles get a larger smallest angle from it, where the flip keeps them facing the same way and
-// nearly in one plane (a cap's longest edge); both again while either changes something. The mesh
-// stays closed, manifold and oriented. Sequential, in an order fixed by the mesh alone: the same
-// result for any thread count.
+// nearly in one plane (a cap's longest edge); both again while either changes something. Where the
+// link condition refuses a collapse on a cycle shorter than tunnel_perimeter, the mesh is cut along
+// it. The mesh stays closed, manifold and oriented. In cubes of `block` in parallel, then the rest in
+// an order fixed by the mesh: the same result for any thread count.
 SliverStats remove_slivers(SurfaceMesh& mesh, const SliverOptions& options);
 
 // The same on Screened Poisson's mesh (its marching cubes makes slivers too), with the lengths that
