@@ -15,6 +15,8 @@ namespace brink::surface {
 struct SliverStats {
   std::size_t collapsed = 0;  // edges collapsed
   std::size_t flipped = 0;    // edges flipped
+  std::size_t cut = 0;        // short cycles cut (cut_cycle)
+  std::size_t deferred = 0;   // candidates left from their block's pass to the sequential one
 };
 
 // The lengths for a mesh contoured on a grid, in cells. Edges shorter than kContourShortEdge are
@@ -26,6 +28,12 @@ struct SliverStats {
 // without the offset bound put the slab's particle outside again, and a bound of 0.005 or 0.02 cells
 // left angles of 0.6 and 2 degrees on the bunny.
 constexpr double kContourShortEdge = 0.1, kContourNeedleEdge = 0.25, kContourMaxOffset = 0.04;
+// A cycle of three edges round a tunnel or a neck is at most a few cells long (each edge lies within
+// a cube or two): 4.5 cells, 2.25 rho at the default cell of rho / 2, a circle 0.7 rho across, which
+// the particles do not resolve. The dam break and Enright's had cycles of up to 3.4 cells.
+constexpr double kContourTunnelPerimeter = 4.5;
+// The cubes the removal runs in parallel in: 32 cells.
+constexpr double kContourBlock = 32.0;
 
 // In the mesh's units.
 struct SliverOptions {
@@ -34,15 +42,24 @@ struct SliverOptions {
   // A needle's collapse must leave both ends of the edge within this of the planes of the triangles
   // made.
   double max_offset = INFINITY;
+  // A cycle of three edges that bounds no triangle and is shorter than this, where it keeps an edge
+  // to collapse from collapsing, is cut (remove_slivers); 0: never.
+  double tunnel_perimeter = 0.0;
+  // The edits run in cubes of this side in parallel, each on the vertices in it, then the edits that
+  // reach across cubes one after another; 0: all one after another. Either way the result depends
+  // on the mesh and this side only, not on `threads`.
+  double block = 0.0;
+  int threads = 1;
 };
 
 // On a closed, manifold, oriented mesh: collapses the edges that `options` names where that keeps the
 // topology (the link condition), turns no triangle over and (a needle's) moves the surface less than
 // max_offset, the two vertices merged at one of them (else at the midpoint); then flips the edges whose two
 // triangles get a larger smallest angle from it, where the flip keeps them facing the same way and
-// nearly in one plane (a cap's longest edge); both again while either changes something. The mesh
-// stays closed, manifold and oriented. Sequential, in an order fixed by the mesh alone: the same
-// result for any thread count.
+// nearly in one plane (a cap's longest edge); both again while either changes something. Where the
+// link condition refuses a collapse on a cycle shorter than tunnel_perimeter, the mesh is cut along
+// it. The mesh stays closed, manifold and oriented. In cubes of `block` in parallel, then the rest in
+// an order fixed by the mesh: the same result for any thread count.
 SliverStats remove_slivers(SurfaceMesh& mesh, const SliverOptions& options);
 
 // The same on Screened Poisson's mesh (its marching cubes makes slivers too), with the lengths that
