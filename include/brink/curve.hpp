@@ -11,6 +11,8 @@
 #include <span>
 #include <vector>
 
+#include "brink/points.hpp"
+
 namespace brink {
 
 // Which implicit function the curve is the zero level set of. Both are negative inside the fluid.
@@ -131,10 +133,17 @@ struct CurveSet {
 CurveSet reconstruct_curves(std::span<const double> coordinates, std::span<const std::uint8_t> is_boundary,
                             std::span<const double> normals, const CurveOptions& options);
 
+// The same for positions checked once by check_points() (brink/points.hpp): not checked again. Throws
+// InputError, besides the above, for 3D points.
+CurveSet reconstruct_curves(const ValidatedPoints& particles, std::span<const std::uint8_t> is_boundary,
+                            std::span<const double> normals, const CurveOptions& options);
+
 // The particle spacing that CurveOptions::spacing defaults to: sqrt(2 x the mean area) of the Delaunay
 // triangles whose corners are interior particles and whose edges are at most 2 rho (a triangulation
 // has about two triangles per point). Throws InputError when no triangle qualifies.
 double estimate_spacing(std::span<const double> coordinates, std::span<const std::uint8_t> is_boundary,
+                        double rho);
+double estimate_spacing(const ValidatedPoints& particles, std::span<const std::uint8_t> is_boundary,
                         double rho);
 
 // Area of the region inside exactly one of the two sets (each set's region is what its curves enclose,

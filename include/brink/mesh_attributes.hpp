@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "brink/points.hpp"
 #include "brink/surface.hpp"
 
 namespace brink {
@@ -49,6 +50,11 @@ struct InterpolationStats {
 // mesh.attributes), components < 1, a value count other than particles x components, a non-finite
 // value, no particles, or rho / h out of range.
 InterpolationStats interpolate_attributes(SurfaceMesh& mesh, std::span<const double> coordinates, int dim,
+                                          std::span<const ParticleAttribute> attributes,
+                                          const AttributeInterpolation& options);
+
+// The same for positions checked once by check_points() (brink/points.hpp): not checked again.
+InterpolationStats interpolate_attributes(SurfaceMesh& mesh, const ValidatedPoints& particles,
                                           std::span<const ParticleAttribute> attributes,
                                           const AttributeInterpolation& options);
 

@@ -17,6 +17,7 @@
 #include "brink/methods.hpp"
 #include "brink/metrics.hpp"
 #include "brink/options.hpp"
+#include "brink/points.hpp"
 #include "brink/result.hpp"
 
 namespace brink {
@@ -112,6 +113,10 @@ struct MethodResult {
 // with the method's name.
 MethodResult find_boundary(std::span<const double> coordinates, int dim, const MethodOptions& options);
 
+// The same for positions checked once by check_points() (brink/points.hpp), e.g. by a caller that
+// runs more stages on the same frame: they are not checked again; the options are.
+MethodResult find_boundary(const ValidatedPoints& points, const MethodOptions& options);
+
 // find_boundary() for the frames of a simulation: keeps an HPR Detector, and so its buffers, between
 // calls (see Detector); the other methods allocate per call. Not safe to share between threads (each call
 // parallelises internally).
@@ -123,6 +128,7 @@ class BoundaryFinder {
   BoundaryFinder& operator=(BoundaryFinder&&) noexcept;
 
   MethodResult run(std::span<const double> coordinates, int dim, const MethodOptions& options);
+  MethodResult run(const ValidatedPoints& points, const MethodOptions& options);
 
  private:
   struct State;

@@ -8,6 +8,8 @@
 #include <span>
 #include <vector>
 
+#include "brink/points.hpp"
+
 namespace brink {
 
 struct NormalOptions {
@@ -33,5 +35,9 @@ struct NormalOptions {
 // particle count, or an option out of range (naming it).
 std::vector<double> boundary_normals(std::span<const double> coordinates, int dim,
                                      std::span<const std::uint8_t> is_boundary, const NormalOptions& options);
+
+// The same for positions checked once by check_points() (brink/points.hpp): not checked again.
+std::vector<double> boundary_normals(const ValidatedPoints& points, std::span<const std::uint8_t> is_boundary,
+                                     const NormalOptions& options);
 
 }  // namespace brink

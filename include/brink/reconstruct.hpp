@@ -95,6 +95,12 @@ struct Reconstruction {
 Reconstruction reconstruct(std::span<const double> coordinates, int dim, const ReconstructOptions& options,
                            BoundaryFinder* finder = nullptr);
 
+// The same for positions checked once by check_points() (brink/points.hpp): no stage checks them again.
+// (The overload above checks them once, reporting a problem under the first stage's name, as that
+// stage alone would.)
+Reconstruction reconstruct(const ValidatedPoints& points, const ReconstructOptions& options,
+                           BoundaryFinder* finder = nullptr);
+
 // One named option of reconstruct(), for command lines (--flag) and Python keyword arguments (name).
 struct ReconstructParameter {
   enum class Unit {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "brink/normals.hpp"
+#include "brink/points.hpp"
 
 namespace brink {
 
@@ -146,6 +147,11 @@ SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
                                 std::span<const std::uint8_t> is_boundary, std::span<const double> normals,
                                 const SurfaceOptions& options, SurfaceStats* stats = nullptr);
 
+// The same for positions checked once by check_points() (brink/points.hpp): not checked again.
+SurfaceMesh reconstruct_surface(const ValidatedPoints& points, std::span<const std::uint8_t> is_boundary,
+                                std::span<const double> normals, const SurfaceOptions& options,
+                                SurfaceStats* stats = nullptr);
+
 // Colour-field marching (the usual SPH surface, over all particles): c(x) = sum_j W(x - x_j) / n0 with
 // the cubic spline W of smoothing length h and n0 the rest number density (the 90th percentile of the
 // particles' own sums), contoured at c = iso on a grid of spacing cell_size * rho by marching
@@ -165,6 +171,10 @@ struct ColorFieldOptions {
 // Throws InputError for a dimension other than 3, bad coordinates, no particles or an option out of
 // range.
 SurfaceMesh colorfield_surface(std::span<const double> coordinates, int dim, const ColorFieldOptions& options,
+                               SurfaceStats* stats = nullptr);
+
+// The same for positions checked once by check_points() (brink/points.hpp): not checked again.
+SurfaceMesh colorfield_surface(const ValidatedPoints& points, const ColorFieldOptions& options,
                                SurfaceStats* stats = nullptr);
 
 // What a mesh is, checked on its half-edges.

@@ -6,7 +6,6 @@
 #include <cmath>
 
 #include "brink/error.hpp"
-#include "validation/checks.hpp"
 
 namespace brink::curve {
 namespace {
@@ -35,11 +34,17 @@ void check_not_collinear(const std::vector<Vec<2>>& p) {
 
 }  // namespace
 
-OrientedPoints gather_oriented_points(std::span<const double> coordinates,
+void check_two_dimensional(std::string_view stage, const ValidatedPoints& particles) {
+  if (particles.dim() != 2)
+    throw InputError(
+        fmt::format("{}: closed curves need 2D particles (got dimension {})", stage, particles.dim()));
+}
+
+OrientedPoints gather_oriented_points(const ValidatedPoints& particles,
                                       std::span<const std::uint8_t> is_boundary,
                                       std::span<const double> normals) {
-  Checks{"curves"}.positions(coordinates, 2);
-  const std::size_t n = coordinates.size() / 2;
+  const std::span<const double> coordinates = particles.coordinates();
+  const std::size_t n = particles.size();
   if (is_boundary.size() != n)
     throw InputError(fmt::format("curves: {} boundary flags for {} particles", is_boundary.size(), n));
   const std::size_t boundary = static_cast<std::size_t>(

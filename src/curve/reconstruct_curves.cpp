@@ -36,7 +36,7 @@ struct Resolved {
   double rho, offset, spacing, h, epsilon, cell, band;
 };
 
-Resolved resolve(const CurveOptions& o, std::span<const double> coordinates,
+Resolved resolve(const CurveOptions& o, const ValidatedPoints& particles,
                  std::span<const std::uint8_t> flags) {
   const Checks check{"curves"};
   check.length("rho", o.rho);
@@ -61,7 +61,7 @@ Resolved resolve(const CurveOptions& o, std::span<const double> coordinates,
         fmt::format("curves: cell_size must be at least rho / 1000 = {} (got {})", 1e-3 * o.rho, r.cell));
   r.spacing = std::numeric_limits<double>::quiet_NaN();
   if (std::isnan(o.offset)) {
-    r.spacing = std::isnan(o.spacing) ? estimate_spacing(coordinates, flags, o.rho) : o.spacing;
+    r.spacing = std::isnan(o.spacing) ? estimate_spacing(particles, flags, o.rho) : o.spacing;
     check.positive("spacing", r.spacing);
     r.offset = 0.5 * r.spacing;
   } else {
@@ -141,9 +141,16 @@ curve::BandGrid evaluate(const Field& field, curve::OrientedPoints& input,
 
 CurveSet reconstruct_curves(std::span<const double> coordinates, std::span<const std::uint8_t> is_boundary,
                             std::span<const double> normals, const CurveOptions& options) {
+  return reconstruct_curves(check_points(coordinates, 2, "curves"), is_boundary, normals, options);
+}
+
+CurveSet reconstruct_curves(const ValidatedPoints& points, std::span<const std::uint8_t> is_boundary,
+                            std::span<const double> normals, const CurveOptions& options) {
   const auto start = Clock::now();
-  curve::OrientedPoints input = curve::gather_oriented_points(coordinates, is_boundary, normals);
-  const Resolved r = resolve(options, coordinates, is_boundary);
+  curve::check_two_dimensional("curves", points);
+  const std::span<const double> coordinates = points.coordinates();
+  curve::OrientedPoints input = curve::gather_oriented_points(points, is_boundary, normals);
+  const Resolved r = resolve(options, points, is_boundary);
   const int team = team_size(options.threads);
 
   // A frame with its origin below every particle by more than the band: small local coordinates keep

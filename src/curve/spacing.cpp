@@ -8,6 +8,7 @@
 
 #include "brink/curve.hpp"
 #include "brink/error.hpp"
+#include "curve/oriented_points.hpp"
 #include "validation/checks.hpp"
 
 namespace brink {
@@ -19,12 +20,18 @@ namespace brink {
 // count, and none with an edge over 2 rho, which would span a gap rather than the fluid.
 double estimate_spacing(std::span<const double> coordinates, std::span<const std::uint8_t> is_boundary,
                         double rho) {
+  return estimate_spacing(check_points(coordinates, 2, "spacing"), is_boundary, rho);
+}
+
+double estimate_spacing(const ValidatedPoints& particles, std::span<const std::uint8_t> is_boundary,
+                        double rho) {
   using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
   using Triangulation = CGAL::Delaunay_triangulation_2<Kernel>;
   const Checks check{"spacing"};
-  check.positions(coordinates, 2);
+  curve::check_two_dimensional("spacing", particles);
   check.length("rho", rho);
-  const std::size_t n = coordinates.size() / 2;
+  const std::span<const double> coordinates = particles.coordinates();
+  const std::size_t n = particles.size();
   if (is_boundary.size() != n)
     throw InputError(fmt::format("spacing: {} boundary flags for {} particles", is_boundary.size(), n));
   std::vector<Kernel::Point_2> interior;

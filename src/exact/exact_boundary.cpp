@@ -7,6 +7,7 @@
 
 #include "brink/error.hpp"
 #include "brink/exact.hpp"
+#include "exact/boundary_flags.hpp"
 #include "exact/cell_polygon.hpp"
 #include "exact/cell_polyhedron.hpp"
 #include "exact/cell_reach.hpp"
@@ -16,8 +17,6 @@
 #include "spatial/grid_build.hpp"
 #include "spatial/grid_frame.hpp"
 #include "spatial/neighbour_cells.hpp"
-#include "spatial/point_copy.hpp"
-#include "validation/checks.hpp"
 #include "validation/interrupt.hpp"
 #include "validation/option_ranges.hpp"
 #include "validation/team.hpp"
@@ -74,17 +73,17 @@ void check_offsets(const RhoUnits<D>& units, double rho, int threads) {
 
 // `frame_lower`: the lower corner of the frame these particles are a share of (null: their own).
 template <int D>
-std::vector<std::uint8_t> label(std::span<const double> coordinates, const ExactOptions& options,
+std::vector<std::uint8_t> label(const ValidatedPoints& points, const ExactOptions& options,
                                 const std::array<double, 3>* frame_lower) {
-  const std::size_t n = coordinates.size() / D;
+  const std::size_t n = points.size();
   std::vector<std::uint8_t> flags(n, 0);
   if (n == 0) return flags;
 
   const int threads = team_size(options.threads);
-  Vec<D> lo = lower_corner<D>(coordinates, threads);
+  Vec<D> lo = points.lower<D>();
   if (frame_lower) lo = checked_frame_lower<D>("exact", *frame_lower, lo);
   const GridFrame<D> frame = exact_grid_frame<D>(lo, options.rho);
-  const RhoUnits<D> units{coordinates, frame.origin, frame.exponent};
+  const RhoUnits<D> units{points.coordinates(), frame.origin, frame.exponent};
   check_offsets<D>(units, options.rho, threads);
   // Cells of edge 2 rho: the 3^D block around a cell holds every neighbour within 2 rho.
   const double rho = std::ldexp(options.rho, -units.exponent), cell_size = frame.cell;
@@ -129,20 +128,27 @@ std::vector<std::uint8_t> label(std::span<const double> coordinates, const Exact
 
 }  // namespace
 
+std::vector<std::uint8_t> exact::boundary_flags(const ValidatedPoints& points, const ExactOptions& options) {
+  return points.dim() == 2 ? label<2>(points, options, nullptr) : label<3>(points, options, nullptr);
+}
+
+std::vector<std::uint8_t> exact::boundary_flags(const ValidatedPoints& points, const ExactOptions& options,
+                                                const std::array<double, 3>& frame_lower) {
+  return points.dim() == 2 ? label<2>(points, options, &frame_lower)
+                           : label<3>(points, options, &frame_lower);
+}
+
 std::vector<std::uint8_t> exact_boundary(std::span<const double> coordinates, int dim,
                                          const ExactOptions& options) {
   validate(options);
-  Checks{"exact"}.positions(coordinates, dim);
-  return dim == 2 ? label<2>(coordinates, options, nullptr) : label<3>(coordinates, options, nullptr);
+  return exact::boundary_flags(check_points(coordinates, dim, "exact"), options);
 }
 
 std::vector<std::uint8_t> exact_boundary(std::span<const double> coordinates, int dim,
                                          const ExactOptions& options,
                                          const std::array<double, 3>& frame_lower) {
   validate(options);
-  Checks{"exact"}.positions(coordinates, dim);
-  return dim == 2 ? label<2>(coordinates, options, &frame_lower)
-                  : label<3>(coordinates, options, &frame_lower);
+  return exact::boundary_flags(check_points(coordinates, dim, "exact"), options, frame_lower);
 }
 
 }  // namespace brink

@@ -7,12 +7,11 @@
 
 #include "brink/detect.hpp"
 #include "brink/error.hpp"
+#include "hpr/detector_core.hpp"
 #include "hpr/viewpoints.hpp"
 #include "hpr/visibility.hpp"
 #include "spatial/grid.hpp"
 #include "spatial/grid_frame.hpp"
-#include "spatial/point_copy.hpp"
-#include "validation/checks.hpp"
 #include "validation/team.hpp"
 
 namespace brink {
@@ -33,17 +32,17 @@ struct Pipeline {
   std::vector<std::uint8_t> slot_flags;
 
   // `frame_lower`: the lower corner of the frame these particles are a share of (null: their own).
-  void run(std::span<const double> coordinates, const DetectOptions& options, int threads,
+  void run(const ValidatedPoints& points, const DetectOptions& options, int threads,
            const std::array<double, 3>* frame_lower, DetectResult& result) {
     const auto start = Clock::now();
-    const std::size_t n = coordinates.size() / D;
+    const std::size_t n = points.size();
     const std::int64_t count = static_cast<std::int64_t>(n);
-    Vec<D> lo = lower_corner<D>(coordinates, threads);
+    Vec<D> lo = points.lower<D>();
     if (frame_lower) lo = checked_frame_lower<D>("hpr", *frame_lower, lo);
     // One padding cell below the bounding box; the grid is sparse, so padding costs nothing.
     const GridFrame<D> frame = hpr_grid_frame<D>(lo, options.rho);
     const Vec<D>& origin = frame.origin;
-    grid.build(coordinates, origin, frame.cell, threads);
+    grid.build(points.coordinates(), origin, frame.cell, threads);
     duplicate_of_previous.resize(n);
 #pragma omp parallel for num_threads(threads) schedule(static)
     for (std::int64_t s = 0; s < count; ++s)
@@ -89,10 +88,40 @@ struct Pipeline {
 
 }  // namespace
 
-struct Detector::State {
+namespace hpr {
+
+struct DetectorCore::Buffers {
   Pipeline<2> plane;
   Pipeline<3> space;
   DetectResult result;
+};
+
+DetectorCore::DetectorCore() : buffers_(std::make_unique<Buffers>()) {}
+DetectorCore::~DetectorCore() = default;
+DetectorCore::DetectorCore(DetectorCore&&) noexcept = default;
+DetectorCore& DetectorCore::operator=(DetectorCore&&) noexcept = default;
+
+const DetectResult& DetectorCore::detect(const ValidatedPoints& points, const DetectOptions& options,
+                                         const std::array<double, 3>* frame_lower) {
+  const auto start = Clock::now();
+  DetectResult& result = buffers_->result;
+  result = DetectResult{};
+  result.particle_count = points.size();
+  const int threads = team_size(options.threads);
+  if (result.particle_count > 0) {
+    if (points.dim() == 2)
+      buffers_->plane.run(points, options, threads, frame_lower, result);
+    else
+      buffers_->space.run(points, options, threads, frame_lower, result);
+  }
+  result.seconds.total = seconds_since(start);
+  return result;
+}
+
+}  // namespace hpr
+
+struct Detector::State {
+  hpr::DetectorCore core;
 };
 
 Detector::Detector(DetectOptions options) : options_(options), state_(std::make_unique<State>()) {}
@@ -116,20 +145,7 @@ const DetectResult& Detector::detect(std::span<const double> coordinates, int di
 const DetectResult& Detector::run(std::span<const double> coordinates, int dim,
                                   const std::array<double, 3>* frame_lower) {
   validate(options_);
-  Checks{"hpr"}.positions(coordinates, dim);
-  const auto start = Clock::now();
-  DetectResult& result = state_->result;
-  result = DetectResult{};
-  result.particle_count = coordinates.size() / static_cast<std::size_t>(dim);
-  const int threads = team_size(options_.threads);
-  if (result.particle_count > 0) {
-    if (dim == 2)
-      state_->plane.run(coordinates, options_, threads, frame_lower, result);
-    else
-      state_->space.run(coordinates, options_, threads, frame_lower, result);
-  }
-  result.seconds.total = seconds_since(start);
-  return result;
+  return state_->core.detect(check_points(coordinates, dim, "hpr"), options_, frame_lower);
 }
 
 DetectResult detect_boundary(std::span<const double> coordinates, int dim, const DetectOptions& options) {

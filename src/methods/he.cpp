@@ -5,7 +5,6 @@
 #include "methods/fields.hpp"
 #include "sph/density.hpp"
 #include "sph/sph_kernels.hpp"
-#include "validation/checks.hpp"
 #include "validation/option_ranges.hpp"
 
 namespace brink::methods {
@@ -46,27 +45,37 @@ HeFields compute(std::span<const double> coordinates, const Kernel& w, const HeO
 
 }  // namespace
 
-HeFields he_fields(std::span<const double> coordinates, int dim, const HeOptions& options) {
-  Checks{"he"}.positions(coordinates, dim);
-  validate(options);
-  return with_dim_and_kernel(dim, options.kernel, options.h, [&](auto d, const auto& w) {
-    return compute<decltype(d)::value>(coordinates, w, options);
+HeFields he_fields(const ValidatedPoints& points, const HeOptions& options) {
+  return with_dim_and_kernel(points.dim(), options.kernel, options.h, [&](auto d, const auto& w) {
+    return compute<decltype(d)::value>(points.coordinates(), w, options);
   });
+}
+
+HeFields he_fields(std::span<const double> coordinates, int dim, const HeOptions& options) {
+  const ValidatedPoints points = check_points(coordinates, dim, "he");
+  validate(options);
+  return he_fields(points, options);
 }
 
 }  // namespace brink::methods
 
 namespace brink {
 
-std::vector<std::uint8_t> he_boundary(std::span<const double> coordinates, int dim,
-                                      const HeOptions& options) {
-  const methods::HeFields f = methods::he_fields(coordinates, dim, options);
+std::vector<std::uint8_t> methods::he_boundary(const ValidatedPoints& points, const HeOptions& options) {
+  const HeFields f = he_fields(points, options);
   std::vector<std::uint8_t> flag(f.offset_h.size());
   // A particle with no neighbour has no centre of mass to compare with: it is a boundary particle.
   for (std::size_t i = 0; i < flag.size(); ++i)
     flag[i] = f.neighbours[i] == 0 || f.offset_h[i] > options.offset_threshold ||
               f.density_ratio[i] < options.density_threshold;
   return flag;
+}
+
+std::vector<std::uint8_t> he_boundary(std::span<const double> coordinates, int dim,
+                                      const HeOptions& options) {
+  const ValidatedPoints points = check_points(coordinates, dim, "he");
+  validate(options);
+  return methods::he_boundary(points, options);
 }
 
 }  // namespace brink

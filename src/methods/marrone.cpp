@@ -9,7 +9,6 @@
 #include "sph/density.hpp"
 #include "sph/small_matrix.hpp"
 #include "sph/sph_kernels.hpp"
-#include "validation/checks.hpp"
 #include "validation/option_ranges.hpp"
 
 namespace brink::methods {
@@ -77,21 +76,32 @@ MarroneFields compute(std::span<const double> coordinates, const Kernel& w, cons
 
 }  // namespace
 
-MarroneFields marrone_fields(std::span<const double> coordinates, int dim, const MarroneOptions& options) {
-  Checks{"marrone"}.positions(coordinates, dim);
-  validate(options);
-  return with_dim_and_kernel(dim, options.kernel, options.h, [&](auto d, const auto& w) {
-    return compute<decltype(d)::value>(coordinates, w, options);
+MarroneFields marrone_fields(const ValidatedPoints& points, const MarroneOptions& options) {
+  return with_dim_and_kernel(points.dim(), options.kernel, options.h, [&](auto d, const auto& w) {
+    return compute<decltype(d)::value>(points.coordinates(), w, options);
   });
+}
+
+MarroneFields marrone_fields(std::span<const double> coordinates, int dim, const MarroneOptions& options) {
+  const ValidatedPoints points = check_points(coordinates, dim, "marrone");
+  validate(options);
+  return marrone_fields(points, options);
 }
 
 }  // namespace brink::methods
 
 namespace brink {
 
+std::vector<std::uint8_t> methods::marrone_boundary(const ValidatedPoints& points,
+                                                    const MarroneOptions& options) {
+  return marrone_fields(points, options).flag;
+}
+
 std::vector<std::uint8_t> marrone_boundary(std::span<const double> coordinates, int dim,
                                            const MarroneOptions& options) {
-  return methods::marrone_fields(coordinates, dim, options).flag;
+  const ValidatedPoints points = check_points(coordinates, dim, "marrone");
+  validate(options);
+  return methods::marrone_boundary(points, options);
 }
 
 }  // namespace brink

@@ -5,7 +5,6 @@
 #include "methods/fields.hpp"
 #include "sph/density.hpp"
 #include "sph/sph_kernels.hpp"
-#include "validation/checks.hpp"
 #include "validation/option_ranges.hpp"
 
 namespace brink::methods {
@@ -36,26 +35,37 @@ MullerFields compute(std::span<const double> coordinates, const Kernel& w, int t
 
 }  // namespace
 
-MullerFields muller_fields(std::span<const double> coordinates, int dim, const MullerOptions& options) {
-  Checks{"muller"}.positions(coordinates, dim);
-  validate(options);
-  return with_dim_and_kernel(dim, options.kernel, options.h, [&](auto d, const auto& w) {
-    return compute<decltype(d)::value>(coordinates, w, options.threads);
+MullerFields muller_fields(const ValidatedPoints& points, const MullerOptions& options) {
+  return with_dim_and_kernel(points.dim(), options.kernel, options.h, [&](auto d, const auto& w) {
+    return compute<decltype(d)::value>(points.coordinates(), w, options.threads);
   });
+}
+
+MullerFields muller_fields(std::span<const double> coordinates, int dim, const MullerOptions& options) {
+  const ValidatedPoints points = check_points(coordinates, dim, "muller");
+  validate(options);
+  return muller_fields(points, options);
 }
 
 }  // namespace brink::methods
 
 namespace brink {
 
-std::vector<std::uint8_t> muller_boundary(std::span<const double> coordinates, int dim,
-                                          const MullerOptions& options) {
-  const methods::MullerFields f = methods::muller_fields(coordinates, dim, options);
+std::vector<std::uint8_t> methods::muller_boundary(const ValidatedPoints& points,
+                                                   const MullerOptions& options) {
+  const MullerFields f = muller_fields(points, options);
   std::vector<std::uint8_t> flag(f.gradient_h.size());
   for (std::size_t i = 0; i < flag.size(); ++i)
     flag[i] = f.gradient_h[i] > options.gradient_threshold ||
               (options.isolated_is_boundary && f.neighbours[i] == 0);
   return flag;
+}
+
+std::vector<std::uint8_t> muller_boundary(std::span<const double> coordinates, int dim,
+                                          const MullerOptions& options) {
+  const ValidatedPoints points = check_points(coordinates, dim, "muller");
+  validate(options);
+  return methods::muller_boundary(points, options);
 }
 
 }  // namespace brink

@@ -5,7 +5,6 @@
 #include "methods/fields.hpp"
 #include "sph/density.hpp"
 #include "sph/sph_kernels.hpp"
-#include "validation/checks.hpp"
 #include "validation/option_ranges.hpp"
 
 namespace brink::methods {
@@ -47,26 +46,37 @@ OrthmannFields compute(std::span<const double> coordinates, const Kernel& w, con
 
 }  // namespace
 
-OrthmannFields orthmann_fields(std::span<const double> coordinates, int dim, const OrthmannOptions& options) {
-  Checks{"orthmann"}.positions(coordinates, dim);
-  validate(options);
-  return with_dim_and_kernel(dim, options.kernel, options.h, [&](auto d, const auto& w) {
-    return compute<decltype(d)::value>(coordinates, w, options);
+OrthmannFields orthmann_fields(const ValidatedPoints& points, const OrthmannOptions& options) {
+  return with_dim_and_kernel(points.dim(), options.kernel, options.h, [&](auto d, const auto& w) {
+    return compute<decltype(d)::value>(points.coordinates(), w, options);
   });
+}
+
+OrthmannFields orthmann_fields(std::span<const double> coordinates, int dim, const OrthmannOptions& options) {
+  const ValidatedPoints points = check_points(coordinates, dim, "orthmann");
+  validate(options);
+  return orthmann_fields(points, options);
 }
 
 }  // namespace brink::methods
 
 namespace brink {
 
-std::vector<std::uint8_t> orthmann_boundary(std::span<const double> coordinates, int dim,
-                                            const OrthmannOptions& options) {
-  const methods::OrthmannFields f = methods::orthmann_fields(coordinates, dim, options);
+std::vector<std::uint8_t> methods::orthmann_boundary(const ValidatedPoints& points,
+                                                     const OrthmannOptions& options) {
+  const OrthmannFields f = orthmann_fields(points, options);
   std::vector<std::uint8_t> flag(f.area.size());
   for (std::size_t i = 0; i < flag.size(); ++i)
     flag[i] =
         f.area_ratio[i] > options.area_threshold || (options.isolated_is_boundary && f.neighbours[i] == 0);
   return flag;
+}
+
+std::vector<std::uint8_t> orthmann_boundary(std::span<const double> coordinates, int dim,
+                                            const OrthmannOptions& options) {
+  const ValidatedPoints points = check_points(coordinates, dim, "orthmann");
+  validate(options);
+  return methods::orthmann_boundary(points, options);
 }
 
 }  // namespace brink

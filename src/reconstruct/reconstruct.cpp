@@ -118,37 +118,45 @@ void add_mesh_stages(Reconstruction& r, const char* surface) {
     r.stages.push_back({"vertex normals", r.surface_stats.normal_seconds});
 }
 
-}  // namespace
-
-Reconstruction reconstruct(std::span<const double> coordinates, int dim, const ReconstructOptions& options,
-                           BoundaryFinder* finder) {
-  return reconstruct_with(coordinates, dim, options, finder, {});
-}
-
-Reconstruction reconstruct_with(std::span<const double> coordinates, int dim,
-                                const ReconstructOptions& options, BoundaryFinder* finder,
-                                const surface::ImplicitContour& contour) {
-  const auto start = std::chrono::steady_clock::now();
+// reconstruct's own checks, before any stage: the dimension, rho, the options that do not apply, and
+// Poisson without Open3D (before the detection and normals that it would then waste).
+void check_frame(int dim, const ReconstructOptions& options) {
   if (dim != 2 && dim != 3) throw InputError(fmt::format("reconstruct: dim must be 2 or 3 (got {})", dim));
   if (!(options.rho > 0.0 && std::isfinite(options.rho)))
     throw InputError(fmt::format("reconstruct: rho must be a finite number > 0 (got {})", options.rho));
   refuse_what_does_not_apply(dim, options);
+  if (dim == 3 && options.surface == SurfaceKind::poisson && !has_feature("open3d"))
+    throw_not_built("open3d", "surface: Screened Poisson");
+}
+
+// The first stage that reads the positions: a problem with them is reported under its name, as when
+// that stage is called alone.
+std::string_view first_stage(int dim, const ReconstructOptions& options) {
+  if (dim == 3 && options.surface == SurfaceKind::colorfield) return "colorfield";
+  if (options.is_boundary.empty())
+    return options.detector ? method_name(method_of(*options.detector)) : method_name(Method::hpr);
+  if (options.normals.empty()) return "normals";
+  return dim == 2 ? "curves" : "surface";
+}
+
+// The chain on positions checked once: no stage checks them again.
+Reconstruction run_chain(const ValidatedPoints& points, const ReconstructOptions& options,
+                         BoundaryFinder* finder, const surface::ImplicitContour& contour,
+                         std::chrono::steady_clock::time_point start) {
+  const int dim = points.dim();
   Reconstruction r;
   r.dim = dim;
   const SurfaceKind kind = options.surface.value_or(SurfaceKind::apss);
   if (dim == 3 && kind == SurfaceKind::colorfield) {
-    r.mesh = colorfield_surface(coordinates, dim, colorfield_options(options), &r.surface_stats);
+    r.mesh = colorfield_surface(points, colorfield_options(options), &r.surface_stats);
     add_mesh_stages(r, "colorfield");
   } else {
-    // Without Open3D, before the detection and normals that Poisson would then waste.
-    if (dim == 3 && kind == SurfaceKind::poisson && !has_feature("open3d"))
-      throw_not_built("open3d", "surface: Screened Poisson");
     std::span<const std::uint8_t> is_boundary = options.is_boundary;
     if (is_boundary.empty()) {
       const MethodOptions detector =
           options.detector.value_or(default_options(Method::hpr, options.rho, options.threads));
       BoundaryFinder own;
-      r.detection = (finder ? *finder : own).run(coordinates, dim, detector);
+      r.detection = (finder ? *finder : own).run(points, detector);
       r.stages.push_back({"detect", r.detection->seconds});
       is_boundary = r.detection->is_boundary;
     }
@@ -157,7 +165,7 @@ Reconstruction reconstruct_with(std::span<const double> coordinates, int dim,
     if (normals.empty()) {
       const auto t = std::chrono::steady_clock::now();
       r.normals = boundary_normals(
-          coordinates, dim, is_boundary,
+          points, is_boundary,
           {.rho = options.rho, .h = options.normal_h.value_or(0.0), .threads = options.threads});
       r.stages.push_back({"normals", seconds_since(t)});
       normals = r.normals;
@@ -166,11 +174,11 @@ Reconstruction reconstruct_with(std::span<const double> coordinates, int dim,
     }
     if (dim == 2) {
       const auto t = std::chrono::steady_clock::now();
-      r.curves = reconstruct_curves(coordinates, is_boundary, normals, curve_options(options));
+      r.curves = reconstruct_curves(points, is_boundary, normals, curve_options(options));
       r.stages.push_back({"curves", seconds_since(t)});
     } else {
-      r.mesh = surface::reconstruct_surface_with(coordinates, dim, is_boundary, normals,
-                                                 surface_options(options), &r.surface_stats, contour);
+      r.mesh = surface::reconstruct_surface_with(points, is_boundary, normals, surface_options(options),
+                                                 &r.surface_stats, contour);
       add_mesh_stages(r, kind == SurfaceKind::poisson ? "poisson"
                          : kind == SurfaceKind::imls  ? "imls"
                                                       : "apss");
@@ -182,12 +190,35 @@ Reconstruction reconstruct_with(std::span<const double> coordinates, int dim,
   }
   if (!options.attributes.empty()) {
     r.interpolation = interpolate_attributes(
-        r.mesh, coordinates, dim, options.attributes,
+        r.mesh, points, options.attributes,
         {.rho = options.rho, .h = options.attribute_h.value_or(0.0), .threads = options.threads});
     r.stages.push_back({"attributes", r.interpolation.seconds});
   }
   r.seconds = seconds_since(start);
   return r;
+}
+
+}  // namespace
+
+Reconstruction reconstruct(std::span<const double> coordinates, int dim, const ReconstructOptions& options,
+                           BoundaryFinder* finder) {
+  return reconstruct_with(coordinates, dim, options, finder, {});
+}
+
+Reconstruction reconstruct(const ValidatedPoints& points, const ReconstructOptions& options,
+                           BoundaryFinder* finder) {
+  const auto start = std::chrono::steady_clock::now();
+  check_frame(points.dim(), options);
+  return run_chain(points, options, finder, {}, start);
+}
+
+Reconstruction reconstruct_with(std::span<const double> coordinates, int dim,
+                                const ReconstructOptions& options, BoundaryFinder* finder,
+                                const surface::ImplicitContour& contour) {
+  const auto start = std::chrono::steady_clock::now();
+  check_frame(dim, options);
+  return run_chain(check_points(coordinates, dim, first_stage(dim, options)), options, finder, contour,
+                   start);
 }
 
 }  // namespace brink

@@ -7,15 +7,16 @@
 #include <string_view>
 #include <vector>
 
-#include "brink/detect.hpp"
 #include "brink/method.hpp"
+#include "brink/points.hpp"
+#include "hpr/detector_core.hpp"
 #include "registry/parameters.hpp"
 
 namespace brink::registry {
 
 // Buffers kept between the frames of a run (BoundaryFinder's state).
 struct RunState {
-  Detector hpr;
+  hpr::DetectorCore hpr;
 };
 
 struct MethodEntry {
@@ -24,8 +25,9 @@ struct MethodEntry {
   std::string_view summary;
   MethodOptions (*defaults)(double rho, int threads);
   std::vector<Parameter> parameters;
-  // Fills is_boundary, the viewpoint fields and stages of `result`; options are validated before.
-  void (*run)(std::span<const double> coordinates, int dim, const MethodOptions& options, RunState& state,
+  // Fills is_boundary, the viewpoint fields and stages of `result`. The positions are checked and the
+  // options validated before (once for the frame), so the method checks neither again.
+  void (*run)(const ValidatedPoints& points, const MethodOptions& options, RunState& state,
               MethodResult& result);
 };
 
@@ -39,6 +41,10 @@ const MethodEntry& marrone_entry();
 // The entry of a method (every Method has one).
 const MethodEntry& entry(Method method);
 
+// One method's run on positions checked and options validated by the caller (BoundaryFinder,
+// compare): the entry's run, timed, with the counts.
+MethodResult run_method(RunState& state, const ValidatedPoints& points, const MethodOptions& options);
+
 // The parameter every method has: its worker thread count.
 template <class Options>
 Parameter threads_parameter() {
@@ -46,11 +52,10 @@ Parameter threads_parameter() {
                           "worker threads, 0 = all cores; never changes the result");
 }
 
-// run() of a method whose library call returns the flags only, e.g. exact_boundary.
-template <class Options, std::vector<std::uint8_t> (*boundary)(std::span<const double>, int, const Options&)>
-void run_flags(std::span<const double> coordinates, int dim, const MethodOptions& options, RunState&,
-               MethodResult& result) {
-  result.is_boundary = boundary(coordinates, dim, std::get<Options>(options));
+// run() of a method whose call returns the flags only, e.g. exact::boundary_flags.
+template <class Options, std::vector<std::uint8_t> (*boundary)(const ValidatedPoints&, const Options&)>
+void run_flags(const ValidatedPoints& points, const MethodOptions& options, RunState&, MethodResult& result) {
+  result.is_boundary = boundary(points, std::get<Options>(options));
 }
 
 // The parameters the kernel methods share around their own: h first, then the rest density (for

@@ -1,4 +1,5 @@
 // The registry's entry for the exact rho-boundary, the ground truth (Voronoi cells reaching rho).
+#include "exact/boundary_flags.hpp"
 #include "registry/entry.hpp"
 
 namespace brink::registry {
@@ -14,7 +15,7 @@ const MethodEntry& exact_entry() {
            "tie_tolerance", &O::tie_tolerance,
            "relative tolerance: a Voronoi vertex at rho (1 - tie_tolerance) or beyond counts, in [0, 1)"),
        threads_parameter<O>()},
-      run_flags<O, exact_boundary>};
+      run_flags<O, exact::boundary_flags>};
   return entry;
 }
 

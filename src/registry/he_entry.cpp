@@ -1,4 +1,5 @@
 // The registry's entry for He et al. 2012: offset from the neighbours' centre of mass, or low density.
+#include "methods/fields.hpp"
 #include "registry/entry.hpp"
 
 namespace brink::registry {
@@ -15,7 +16,7 @@ const MethodEntry& he_entry() {
                      "surface when |x - xbar| exceeds this times h"),
            number<O>("density_threshold", &O::density_threshold,
                      "surface when the density is below this times the rest density")}),
-      run_flags<O, he_boundary>};
+      run_flags<O, methods::he_boundary>};
   return entry;
 }
 

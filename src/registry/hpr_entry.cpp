@@ -4,10 +4,8 @@
 namespace brink::registry {
 namespace {
 
-void run(std::span<const double> coordinates, int dim, const MethodOptions& options, RunState& state,
-         MethodResult& result) {
-  state.hpr.set_options(std::get<DetectOptions>(options));
-  const DetectResult& r = state.hpr.detect(coordinates, dim);
+void run(const ValidatedPoints& points, const MethodOptions& options, RunState& state, MethodResult& result) {
+  const DetectResult& r = state.hpr.detect(points, std::get<DetectOptions>(options));
   result.is_boundary = r.is_boundary;
   result.viewpoints = r.viewpoints;
   result.viewpoint_count = r.viewpoint_count();

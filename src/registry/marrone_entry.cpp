@@ -1,4 +1,5 @@
 // The registry's entry for Marrone et al. 2010: the renormalisation matrix's eigenvalue, then a scan.
+#include "methods/fields.hpp"
 #include "registry/entry.hpp"
 
 namespace brink::registry {
@@ -15,7 +16,7 @@ const MethodEntry& marrone_entry() {
           {number<O>("lambda_surface", &O::lambda_surface, "at or below: free surface"),
            number<O>("lambda_interior", &O::lambda_interior,
                      "above: interior; in between the scan decides")}),
-      run_flags<O, marrone_boundary>};
+      run_flags<O, methods::marrone_boundary>};
   return entry;
 }
 

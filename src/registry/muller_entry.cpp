@@ -1,4 +1,5 @@
 // The registry's entry for Müller et al. 2003: the colour field's gradient above a threshold.
+#include "methods/fields.hpp"
 #include "registry/entry.hpp"
 
 namespace brink::registry {
@@ -13,7 +14,7 @@ const MethodEntry& muller_entry() {
           {number<O>("gradient_threshold", &O::gradient_threshold,
                      "threshold on the dimensionless |grad c| h"),
            flag<O>("isolated_is_boundary", &O::isolated_is_boundary, "flag particles with no neighbour")}),
-      run_flags<O, muller_boundary>};
+      run_flags<O, methods::muller_boundary>};
   return entry;
 }
 

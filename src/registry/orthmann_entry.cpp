@@ -1,4 +1,5 @@
 // The registry's entry for Orthmann et al. 2013: each particle's SPH estimate of surface area.
+#include "methods/fields.hpp"
 #include "registry/entry.hpp"
 
 namespace brink::registry {
@@ -13,7 +14,7 @@ const MethodEntry& orthmann_entry() {
       kernel_method_parameters<O>(
           {number<O>("area_threshold", &O::area_threshold, "in units of one particle's cross-section"),
            flag<O>("isolated_is_boundary", &O::isolated_is_boundary, "flag particles with no neighbour")}),
-      run_flags<O, orthmann_boundary>};
+      run_flags<O, methods::orthmann_boundary>};
   return entry;
 }
 

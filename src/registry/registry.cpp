@@ -120,12 +120,12 @@ BoundaryFinder::~BoundaryFinder() = default;
 BoundaryFinder::BoundaryFinder(BoundaryFinder&&) noexcept = default;
 BoundaryFinder& BoundaryFinder::operator=(BoundaryFinder&&) noexcept = default;
 
-MethodResult BoundaryFinder::run(std::span<const double> coordinates, int dim, const MethodOptions& options) {
+MethodResult registry::run_method(RunState& state, const ValidatedPoints& points,
+                                  const MethodOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  validate(options);
   MethodResult result;
   result.method = method_of(options);
-  registry::entry(result.method).run(coordinates, dim, options, state_->run, result);
+  entry(result.method).run(points, options, state, result);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (result.stages.empty()) result.stages = {{"total", result.seconds}};
   result.particle_count = result.is_boundary.size();
@@ -134,8 +134,23 @@ MethodResult BoundaryFinder::run(std::span<const double> coordinates, int dim, c
   return result;
 }
 
+MethodResult BoundaryFinder::run(std::span<const double> coordinates, int dim, const MethodOptions& options) {
+  validate(options);
+  const Method method = method_of(options);
+  return registry::run_method(state_->run, check_points(coordinates, dim, method_name(method)), options);
+}
+
+MethodResult BoundaryFinder::run(const ValidatedPoints& points, const MethodOptions& options) {
+  validate(options);
+  return registry::run_method(state_->run, points, options);
+}
+
 MethodResult find_boundary(std::span<const double> coordinates, int dim, const MethodOptions& options) {
   return BoundaryFinder().run(coordinates, dim, options);
+}
+
+MethodResult find_boundary(const ValidatedPoints& points, const MethodOptions& options) {
+  return BoundaryFinder().run(points, options);
 }
 
 }  // namespace brink

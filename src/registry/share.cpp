@@ -8,9 +8,9 @@
 #include <chrono>
 #include <cmath>
 
-#include "brink/detect.hpp"
 #include "brink/error.hpp"
-#include "brink/exact.hpp"
+#include "exact/boundary_flags.hpp"
+#include "hpr/detector_core.hpp"
 #include "spatial/grid_frame.hpp"
 
 namespace brink {
@@ -98,7 +98,7 @@ std::array<std::int64_t, 3> ShareGrid::cell_of(const double* position) const {
 }
 
 struct ShareFinder::State {
-  Detector hpr;
+  hpr::DetectorCore hpr;
 };
 
 ShareFinder::ShareFinder() : state_(std::make_unique<State>()) {}
@@ -115,11 +115,11 @@ MethodResult ShareFinder::run(std::span<const double> coordinates, std::size_t o
   if (owned_count > total)
     throw InputError(fmt::format("{}: {} owned particles but only {} particles in the share",
                                  method_name(method), owned_count, total));
+  const ValidatedPoints points = check_points(coordinates, dim, method_name(method));
   MethodResult result;
   result.method = method;
   if (method == Method::hpr) {
-    state_->hpr.set_options(std::get<DetectOptions>(options));
-    const DetectResult& r = state_->hpr.detect(coordinates, dim, frame_lower);
+    const DetectResult& r = state_->hpr.detect(points, std::get<DetectOptions>(options), &frame_lower);
     result.is_boundary.assign(r.is_boundary.begin(),
                               r.is_boundary.begin() + static_cast<std::ptrdiff_t>(owned_count));
     result.viewpoints = r.viewpoints;
@@ -128,7 +128,7 @@ MethodResult ShareFinder::run(std::span<const double> coordinates, std::size_t o
     result.stages = {
         {"grid", r.seconds.grid}, {"viewpoints", r.seconds.viewpoints}, {"visibility", r.seconds.visibility}};
   } else {
-    result.is_boundary = exact_boundary(coordinates, dim, std::get<ExactOptions>(options), frame_lower);
+    result.is_boundary = exact::boundary_flags(points, std::get<ExactOptions>(options), frame_lower);
     result.is_boundary.resize(owned_count);
   }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -23,12 +23,15 @@
 namespace brink {
 namespace {
 
-void check(std::span<const double> coordinates, int dim, const ColorFieldOptions& o) {
-  const Checks check{"colorfield"};
+void check_dimension(int dim) {
   if (dim != 3)
     throw InputError(fmt::format("colorfield: a surface mesh needs 3D particles (got dimension {})", dim));
-  check.positions(coordinates, dim);
-  if (coordinates.empty()) throw InputError("colorfield: no particles");
+}
+
+void check(const ValidatedPoints& particles, const ColorFieldOptions& o) {
+  const Checks check{"colorfield"};
+  check_dimension(particles.dim());
+  if (particles.empty()) throw InputError("colorfield: no particles");
   check.positive("rho", o.rho);
   check.non_negative("h", o.h);
   if (!(o.iso > 0.0 && o.iso < 1.0))
@@ -66,7 +69,14 @@ std::vector<CellCoord<3>> touched_blocks(const std::vector<Vec<3>>& points, doub
 
 SurfaceMesh colorfield_surface(std::span<const double> coordinates, int dim, const ColorFieldOptions& options,
                                SurfaceStats* stats) {
-  check(coordinates, dim, options);
+  check_dimension(dim);
+  return colorfield_surface(check_points(coordinates, dim, "colorfield"), options, stats);
+}
+
+SurfaceMesh colorfield_surface(const ValidatedPoints& particles, const ColorFieldOptions& options,
+                               SurfaceStats* stats) {
+  check(particles, options);
+  const std::span<const double> coordinates = particles.coordinates();
   SurfaceStats local;
   SurfaceStats& s = stats ? *stats : local;
   s = {};

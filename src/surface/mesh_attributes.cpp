@@ -45,14 +45,17 @@ std::vector<double> face_weighted_normals(const SurfaceMesh& mesh) {
 
 namespace {
 
-void check(const SurfaceMesh& mesh, std::span<const double> coordinates, int dim,
-           std::span<const ParticleAttribute> attributes, const AttributeInterpolation& o) {
-  const Checks check{"attributes"};
+void check_dimension(int dim) {
   if (dim != 3)
     throw InputError(
         fmt::format("attributes: interpolation onto a mesh needs 3D particles (got dimension {})", dim));
-  check.positions(coordinates, dim);
-  const std::size_t n = coordinates.size() / 3;
+}
+
+void check(const SurfaceMesh& mesh, const ValidatedPoints& particles,
+           std::span<const ParticleAttribute> attributes, const AttributeInterpolation& o) {
+  const Checks check{"attributes"};
+  check_dimension(particles.dim());
+  const std::size_t n = particles.size();
   if (n == 0 && !attributes.empty()) throw InputError("attributes: no particles to interpolate from");
   check.length("rho", o.rho);
   if (o.h != 0.0) check.length("h", o.h);
@@ -80,8 +83,16 @@ void check(const SurfaceMesh& mesh, std::span<const double> coordinates, int dim
 InterpolationStats interpolate_attributes(SurfaceMesh& mesh, std::span<const double> coordinates, int dim,
                                           std::span<const ParticleAttribute> attributes,
                                           const AttributeInterpolation& options) {
+  check_dimension(dim);
+  return interpolate_attributes(mesh, check_points(coordinates, dim, "attributes"), attributes, options);
+}
+
+InterpolationStats interpolate_attributes(SurfaceMesh& mesh, const ValidatedPoints& particles,
+                                          std::span<const ParticleAttribute> attributes,
+                                          const AttributeInterpolation& options) {
   const auto start = std::chrono::steady_clock::now();
-  check(mesh, coordinates, dim, attributes, options);
+  check(mesh, particles, attributes, options);
+  const std::span<const double> coordinates = particles.coordinates();
   InterpolationStats stats;
   if (attributes.empty()) return stats;
   const int team = team_size(options.threads);

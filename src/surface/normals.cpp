@@ -10,7 +10,6 @@
 
 #include "brink/error.hpp"
 #include "spatial/grid.hpp"
-#include "spatial/point_copy.hpp"  // lower_corner
 #include "sph/particles.hpp"
 #include "validation/checks.hpp"
 #include "validation/interrupt.hpp"
@@ -19,13 +18,11 @@
 namespace brink {
 namespace {
 
-void check(std::span<const double> coordinates, int dim, std::span<const std::uint8_t> is_boundary,
-           const NormalOptions& o) {
+void check(const ValidatedPoints& points, std::span<const std::uint8_t> is_boundary, const NormalOptions& o) {
   const Checks check{"normals"};
-  check.positions(coordinates, dim);
-  if (is_boundary.size() != coordinates.size() / dim)
-    throw InputError(fmt::format("normals: {} boundary flags for {} particles", is_boundary.size(),
-                                 coordinates.size() / dim));
+  if (is_boundary.size() != points.size())
+    throw InputError(
+        fmt::format("normals: {} boundary flags for {} particles", is_boundary.size(), points.size()));
   check.positive("rho", o.rho);
   check.non_negative("h", o.h);
   if (!(o.support >= 1.0 && o.support <= 10.0))
@@ -82,15 +79,16 @@ void for_each_row_within(const SparseGrid<D>& grid, const Vec<D>& centre, double
 }
 
 template <int D>
-std::vector<double> compute(std::span<const double> coordinates, std::span<const std::uint8_t> is_boundary,
-                            double h, double support, int threads) {
+std::vector<double> compute(std::span<const double> coordinates, const Vec<D>& lower,
+                            std::span<const std::uint8_t> is_boundary, double h, double support,
+                            int threads) {
   const int team = team_size(threads);
   // Cells of half the support: a search spans 5 cells per axis and skips those beyond the ball. With
   // the row-wise search and the branch-free gathering below, the 113K bunny's normals take 0.052 CPU s
   // (0.093 s cell by cell, the same bits); cells of 0.6 or 1 times the support: 0.049 s, 0.4: 0.062 s.
   // The grid reads the coordinates in place.
   SparseGrid<D> grid;
-  grid.build(coordinates, lower_corner<D>(coordinates, team), 0.5 * support * h, team);
+  grid.build(coordinates, lower, 0.5 * support * h, team);
 
   std::vector<std::uint32_t> slots;  // boundary particles in slot order, which keeps neighbours close
   for (std::uint32_t s = 0; s < grid.point_count(); ++s)
@@ -151,10 +149,17 @@ std::vector<double> compute(std::span<const double> coordinates, std::span<const
 std::vector<double> boundary_normals(std::span<const double> coordinates, int dim,
                                      std::span<const std::uint8_t> is_boundary,
                                      const NormalOptions& options) {
-  check(coordinates, dim, is_boundary, options);
+  return boundary_normals(check_points(coordinates, dim, "normals"), is_boundary, options);
+}
+
+std::vector<double> boundary_normals(const ValidatedPoints& points, std::span<const std::uint8_t> is_boundary,
+                                     const NormalOptions& options) {
+  check(points, is_boundary, options);
   const double h = options.h > 0.0 ? options.h : options.rho;
-  return sph::with_dim(dim, [&](auto d) {
-    return compute<decltype(d)::value>(coordinates, is_boundary, h, options.support, options.threads);
+  return sph::with_dim(points.dim(), [&](auto d) {
+    constexpr int D = decltype(d)::value;
+    return compute<D>(points.coordinates(), points.lower<D>(), is_boundary, h, options.support,
+                      options.threads);
   });
 }
 

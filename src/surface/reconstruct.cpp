@@ -42,13 +42,16 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-void check(std::span<const double> coordinates, int dim, std::span<const std::uint8_t> is_boundary,
-           std::span<const double> normals, const SurfaceOptions& o) {
-  const Checks check{"surface"};
+void check_dimension(int dim) {
   if (dim != 3)
     throw InputError(fmt::format("surface: a surface mesh needs 3D particles (got dimension {})", dim));
-  check.positions(coordinates, dim);
-  const std::size_t n = coordinates.size() / 3;
+}
+
+void check(const ValidatedPoints& points, std::span<const std::uint8_t> is_boundary,
+           std::span<const double> normals, const SurfaceOptions& o) {
+  const Checks check{"surface"};
+  check_dimension(points.dim());
+  const std::size_t n = points.size();
   if (is_boundary.size() != n)
     throw InputError(fmt::format("surface: {} boundary flags for {} particles", is_boundary.size(), n));
   if (normals.size() != 3 * n)
@@ -180,7 +183,8 @@ struct BandFrame {
   Vec<3> origin;
   SparseGrid<3> particles;
 
-  BandFrame(std::span<const double> coordinates, const SurfaceOptions& o) {
+  BandFrame(const ValidatedPoints& points, const SurfaceOptions& o) {
+    const std::span<const double> coordinates = points.coordinates();
     surface::ImplicitSettings& s = settings;
     s.method = o.method;
     s.rho = o.rho;
@@ -189,9 +193,7 @@ struct BandFrame {
     s.cell = o.cell_size * o.rho;
     s.offset = o.offset;
     s.threads = team_size(o.threads);
-    origin = {coordinates[0], coordinates[1], coordinates[2]};
-    for (std::size_t i = 0; i < coordinates.size(); i += 3)
-      for (int k = 0; k < 3; ++k) origin[k] = std::min(origin[k], coordinates[i + k]);
+    origin = points.lower<3>();
     for (int k = 0; k < 3; ++k) origin[k] = std::floor(origin[k] / s.cell) * s.cell - (s.band + 2.0 * s.cell);
     particles.build_with([&](std::size_t i) { return local(&coordinates[3 * i]); }, coordinates.size() / 3,
                          Vec<3>{}, s.rho, s.threads);
@@ -263,24 +265,32 @@ int automatic_depth(const OrientedPoints& o, double cell) {
 SurfaceMesh reconstruct_surface(std::span<const double> coordinates, int dim,
                                 std::span<const std::uint8_t> is_boundary, std::span<const double> normals,
                                 const SurfaceOptions& options, SurfaceStats* stats) {
-  return surface::reconstruct_surface_with(coordinates, dim, is_boundary, normals, options, stats, {});
+  check_dimension(dim);
+  return reconstruct_surface(check_points(coordinates, dim, "surface"), is_boundary, normals, options, stats);
 }
 
-SurfaceMesh surface::reconstruct_surface_with(std::span<const double> coordinates, int dim,
+SurfaceMesh reconstruct_surface(const ValidatedPoints& points, std::span<const std::uint8_t> is_boundary,
+                                std::span<const double> normals, const SurfaceOptions& options,
+                                SurfaceStats* stats) {
+  return surface::reconstruct_surface_with(points, is_boundary, normals, options, stats, {});
+}
+
+SurfaceMesh surface::reconstruct_surface_with(const ValidatedPoints& points,
                                               std::span<const std::uint8_t> is_boundary,
                                               std::span<const double> normals, const SurfaceOptions& options,
                                               SurfaceStats* stats, const ImplicitContour& contour) {
   SurfaceStats local;
   SurfaceStats& s = stats ? *stats : local;
   s = {};
-  check(coordinates, dim, is_boundary, normals, options);
+  check(points, is_boundary, normals, options);
+  const std::span<const double> coordinates = points.coordinates();
   const std::size_t n = is_boundary.size(), boundary = std::count(is_boundary.begin(), is_boundary.end(), 1);
   const bool band = options.method != SurfaceMethod::poisson;
   std::optional<BandFrame> frame;
   std::vector<std::uint8_t> sheet;
   std::vector<std::vector<std::uint32_t>> droplets;
   if (band && n > 0) {
-    frame.emplace(coordinates, options);
+    frame.emplace(points, options);
     sheet = surface::sheet_particles(frame->particles, is_boundary, options.rho, frame->settings.threads);
     droplets = surface::find_droplets(frame->particles, is_boundary, options.rho);
   }

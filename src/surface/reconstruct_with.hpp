@@ -6,13 +6,13 @@
 #include <cstdint>
 #include <span>
 
+#include "brink/points.hpp"
 #include "brink/surface.hpp"
 #include "surface/implicit_surface.hpp"
 
 namespace brink::surface {
 
-SurfaceMesh reconstruct_surface_with(std::span<const double> coordinates, int dim,
-                                     std::span<const std::uint8_t> is_boundary,
+SurfaceMesh reconstruct_surface_with(const ValidatedPoints& points, std::span<const std::uint8_t> is_boundary,
                                      std::span<const double> normals, const SurfaceOptions& options,
                                      SurfaceStats* stats, const ImplicitContour& contour);
 

@@ -9,21 +9,6 @@
 
 namespace brink {
 
-void Checks::positions(std::span<const double> coordinates, int dim) const {
-  if (dim != 2 && dim != 3)
-    throw InputError(fmt::format("{}: dimension must be 2 or 3 (got {})", stage, dim));
-  if (coordinates.size() % static_cast<std::size_t>(dim) != 0)
-    throw InputError(fmt::format("{}: {} coordinates are not a whole number of {}D points", stage,
-                                 coordinates.size(), dim));
-  const std::size_t count = coordinates.size() / static_cast<std::size_t>(dim);
-  if (count > std::numeric_limits<std::uint32_t>::max() - 1)
-    throw InputError(fmt::format("{}: {} particles exceed the supported 2^32 - 2", stage, count));
-  for (std::size_t i = 0; i < coordinates.size(); ++i)
-    if (!std::isfinite(coordinates[i]))
-      throw InputError(
-          fmt::format("{}: particle {} has a non-finite coordinate ({})", stage, i / dim, coordinates[i]));
-}
-
 void Checks::positive(std::string_view name, double value) const {
   if (!std::isfinite(value) || value <= 0.0)
     throw InputError(fmt::format("{}: {} must be a finite number > 0 (got {})", stage, name, value));

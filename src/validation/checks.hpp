@@ -19,9 +19,7 @@ inline constexpr double kMaxLength = 1e60;
 struct Checks {
   std::string_view stage;
 
-  // Dimension 2 or 3, a whole number of points, every coordinate finite (the message gives the
-  // particle index), and at most 2^32 - 2 particles (slots are 32-bit, one value is a sentinel).
-  void positions(std::span<const double> coordinates, int dim) const;
+  // Positions are checked once per frame by check_points() (brink/points.hpp), not here.
 
   void positive(std::string_view name, double value) const;             // finite and > 0
   void non_negative(std::string_view name, double value) const;         // finite and >= 0

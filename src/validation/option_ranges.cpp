@@ -1,5 +1,6 @@
 #include "validation/option_ranges.hpp"
 
+#include "validation/check_count.hpp"
 #include "validation/checks.hpp"
 
 namespace brink {
@@ -35,6 +36,7 @@ void kernel_method(const Checks& c, const Options& o, std::initializer_list<Thre
 }  // namespace
 
 void validate(const DetectOptions& o) {
+  count_option_check();
   const Checks c{"hpr"};
   c.length("rho", o.rho);
   c.above("gamma", o.gamma, 1.0);
@@ -50,6 +52,7 @@ void validate(const DetectOptions& o) {
 }
 
 void validate(const ExactOptions& o) {
+  count_option_check();
   const Checks c{"exact"};
   c.length("rho", o.rho);
   c.below_one("tie_tolerance", o.tie_tolerance);
@@ -57,19 +60,23 @@ void validate(const ExactOptions& o) {
 }
 
 void validate(const MullerOptions& o) {
+  count_option_check();
   kernel_method({"muller"}, o, {{"gradient_threshold", o.gradient_threshold}});
 }
 
 void validate(const HeOptions& o) {
+  count_option_check();
   kernel_method({"he"}, o,
                 {{"offset_threshold", o.offset_threshold}, {"density_threshold", o.density_threshold}});
 }
 
 void validate(const OrthmannOptions& o) {
+  count_option_check();
   kernel_method({"orthmann"}, o, {{"area_threshold", o.area_threshold}});
 }
 
 void validate(const MarroneOptions& o) {
+  count_option_check();
   const Checks c{"marrone"};
   kernel_method(c, o, {{"lambda_surface", o.lambda_surface}, {"lambda_interior", o.lambda_interior}});
   c.at_most("lambda_surface", o.lambda_surface, "lambda_interior", o.lambda_interior);
