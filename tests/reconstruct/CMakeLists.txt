@@ -1,1 +1,1 @@
-brink_add_test(reconstruct_tests LINKS brink_reconstruct SOURCES reconstruct_test.cpp parameters_test.cpp)
+brink_add_test(reconstruct_tests LINKS brink_reconstruct SOURCES reconstruct_test.cpp parameters_test.cpp check_once_test.cpp)
