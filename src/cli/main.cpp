@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <filesystem>
@@ -21,6 +22,7 @@
 #include "cli/shell_completion.hpp"
 #include "cli/suggestions.hpp"
 #include "io/core/atomic_file.hpp"
+#include "validation/check_count.hpp"
 #include "validation/checks.hpp"
 
 namespace {
@@ -52,6 +54,14 @@ std::string stdout_error() {
   errno = 0;
   if (std::fflush(stdout) == 0 && !std::ferror(stdout) && !std::cout.fail()) return "";
   return errno != 0 ? std::strerror(errno) : "a write failed";
+}
+
+// A test hook (tests/cli/check_once_cli_test.cpp): with BRINK_TEST_COUNT_CHECKS set, how many times
+// this run checked positions and validated a method's options.
+void report_checks() {
+  if (std::getenv("BRINK_TEST_COUNT_CHECKS") == nullptr) return;
+  brink::cli::print_error(fmt::format("brink: test: {} position checks, {} option checks\n",
+                                      brink::position_checks_made(), brink::option_checks_made()));
 }
 
 int run(int argc, char** argv) {
@@ -123,6 +133,7 @@ int main(int argc, char** argv) {
   // Under mpirun every rank runs the same command; the session prints one error message for all.
   brink::cli::MpiSession mpi(argc, argv);
   int code = run(argc, argv);
+  report_checks();
   if (const std::string error = stdout_error(); !error.empty() && code == brink::cli::exit_ok) {
     brink::cli::print_error(fmt::format("brink: error: standard output: cannot write: {}\n", error));
     code = brink::cli::exit_bad_input;
