@@ -61,3 +61,10 @@ endif()
 add_executable(vertex_data_bench vertex_data_bench.cpp)
 target_compile_options(vertex_data_bench PRIVATE -Wall -Wextra)
 target_link_libraries(vertex_data_bench PRIVATE brink fmt::fmt)
+
+# What checking a frame's positions once saves (issue 25 #5): one check's and one lower corner's pass.
+add_executable(check_once_bench check_once_bench.cpp)
+target_include_directories(check_once_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(check_once_bench PRIVATE BRINK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(check_once_bench PRIVATE -Wall -Wextra)
+target_link_libraries(check_once_bench PRIVATE brink fmt::fmt)
