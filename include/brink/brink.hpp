@@ -20,6 +20,7 @@
 #include "brink/metrics.hpp"
 #include "brink/normals.hpp"
 #include "brink/options.hpp"
+#include "brink/points.hpp"
 #include "brink/reconstruct.hpp"
 #include "brink/result.hpp"
 #include "brink/sampling.hpp"
