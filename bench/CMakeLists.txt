@@ -67,3 +67,10 @@ add_executable(sliver_bench sliver_bench.cpp)
 target_include_directories(sliver_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(sliver_bench PRIVATE -Wall -Wextra)
 target_link_libraries(sliver_bench PRIVATE brink fmt::fmt)
+
+# What checking a frame's positions once saves (issue 25 #5): one check's and one lower corner's pass.
+add_executable(check_once_bench check_once_bench.cpp)
+target_include_directories(check_once_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(check_once_bench PRIVATE BRINK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(check_once_bench PRIVATE -Wall -Wextra)
+target_link_libraries(check_once_bench PRIVATE brink fmt::fmt)

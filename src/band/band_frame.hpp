@@ -3,18 +3,16 @@
 // non-negative indices and the local coordinates stay small (precision for data far from zero).
 #pragma once
 
-#include <span>
-
 #include "spatial/vec.hpp"
 
 namespace brink::band {
 
-// The origin for `coordinates` (D interleaved per particle, finite, at least one particle), a grid of
-// spacing `cell` and a band of `band` (data units).
+// The origin for particles whose lower corner is `lower` (ValidatedPoints::lower, found by the check),
+// a grid of spacing `cell` and a band of `band` (data units).
 template <int D>
-Vec<D> band_origin(std::span<const double> coordinates, double cell, double band, int threads);
+Vec<D> band_origin(const Vec<D>& lower, double cell, double band);
 
-extern template Vec<2> band_origin<2>(std::span<const double>, double, double, int);
-extern template Vec<3> band_origin<3>(std::span<const double>, double, double, int);
+extern template Vec<2> band_origin<2>(const Vec<2>&, double, double);
+extern template Vec<3> band_origin<3>(const Vec<3>&, double, double);
 
 }  // namespace brink::band
