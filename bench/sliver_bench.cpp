@@ -14,6 +14,7 @@
 
 #include "brink/detect.hpp"
 #include "brink/io.hpp"
+#include "brink/points.hpp"
 #include "brink/surface.hpp"
 #include "surface/marching_tetrahedra.hpp"
 #include "surface/reconstruct_with.hpp"
@@ -78,8 +79,8 @@ int main(int argc, char** argv) {
   brink::SurfaceOptions options;
   options.rho = rho;
   options.method = brink::SurfaceMethod::apss;
-  brink::surface::reconstruct_surface_with(data.coordinates, 3, flags.is_boundary, normals, options, nullptr,
-                                           keep_raw);
+  brink::surface::reconstruct_surface_with(brink::check_points(data.coordinates, 3, "surface"),
+                                           flags.is_boundary, normals, options, nullptr, keep_raw);
   fmt::print("{}: {} particles, marching tetrahedra's mesh {} triangles, cell {:.6g}, blocks of {} cells\n",
              file, data.size(), raw.triangle_count(), cell, block);
   brink::SurfaceMesh first;

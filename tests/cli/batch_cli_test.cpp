@@ -14,10 +14,7 @@
 namespace brink {
 namespace {
 
-// The text input files: x y z rows.
-std::string xyz(const std::vector<double>& c) {
-  return test::coordinate_rows(c, 3);
-}
+using test::xyz;  // the text input files: x y z rows
 
 std::vector<double> frame(int f) {
   return test::lattice_ball(3.0 + 0.5 * f, 0.5, 0.2, 0.0, static_cast<unsigned>(f + 1));

@@ -10,17 +10,9 @@
 namespace brink {
 namespace {
 
-const std::string kCount = "BRINK_TEST_COUNT_CHECKS=1";
+using test::xyz;
 
-std::string xyz(const std::vector<double>& c, double dx) {
-  std::string s;
-  char buf[96];
-  for (std::size_t i = 0; i < c.size(); i += 3) {
-    std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g\n", c[i] + dx, c[i + 1], c[i + 2]);
-    s += buf;
-  }
-  return s;
-}
+const std::string kCount = "BRINK_TEST_COUNT_CHECKS=1";
 
 // The count line the run printed ("" when none).
 std::string counts(const test::Run& r) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "support/coordinate_rows.hpp"
 #include "support/run_cli.hpp"
 
 namespace brink::test {
@@ -53,6 +54,12 @@ class Scratch {
  private:
   std::filesystem::path dir_;
 };
+
+// Coordinates (3 per particle) as .xyz text, moved by dx along x.
+inline std::string xyz(std::vector<double> c, double dx = 0.0) {
+  for (std::size_t i = 0; i < c.size(); i += 3) c[i] += dx;
+  return test::coordinate_rows(c, 3);
+}
 
 // n lattice points as .xyz text, 5 per row and layer: `n` decides the particle count of a run.
 inline std::string lattice_xyz(int n) {

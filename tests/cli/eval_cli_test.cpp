@@ -11,10 +11,7 @@
 namespace brink {
 namespace {
 
-// The text input files: x y z rows.
-std::string xyz(const std::vector<double>& c) {
-  return test::coordinate_rows(c, 3);
-}
+using test::xyz;
 
 // The number after "key": in a JSON text.
 double json_number(const std::string& json, const std::string& key, std::size_t from = 0) {

@@ -13,15 +13,7 @@
 namespace brink {
 namespace {
 
-std::string xyz(const std::vector<double>& c, double dx = 0.0) {
-  std::string s;
-  char buf[96];
-  for (std::size_t i = 0; i < c.size(); i += 3) {
-    std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g\n", c[i] + dx, c[i + 1], c[i + 2]);
-    s += buf;
-  }
-  return s;
-}
+using test::xyz;
 
 // Runs brink in the scratch folder with $BRINK_POISSON_MODULE set.
 test::Run with_module(const test::Scratch& dir, const std::string& module, const std::string& args) {
