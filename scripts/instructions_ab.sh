@@ -2,7 +2,8 @@
 # A/B of two brink binaries by the instructions they execute (valgrind's I refs, one thread) on the
 # bundled frames' reconstruct and detect, and whether their outputs are the same bytes. Unlike a
 # timing, the count does not move with the machine's load, so a refactor can be checked against the
-# 3 % rule on a shared machine. Prints figures; asserts nothing. About 2 minutes.
+# 3 % rule on a shared machine. Prints figures; asserts nothing. About 2 minutes. (Its profile goes to
+# the scratch folder, never to a device path: as root a write there can replace the device.)
 #
 #   scripts/instructions_ab.sh OLD_BRINK NEW_BRINK
 set -euo pipefail
@@ -29,7 +30,7 @@ instructions() {  # binary output arguments...
   local bin=$1 file=$2
   shift 2
   # shellcheck disable=SC2068
-  valgrind --tool=cachegrind --cache-sim=no --cachegrind-out-file=/dev/null "$bin" $@ --threads 1 -o "$file" \
+  valgrind --tool=cachegrind --cache-sim=no --cachegrind-out-file="$out/cachegrind.out" "$bin" $@ --threads 1 -o "$file" \
     2>&1 >/dev/null | grep -oP 'I\s+refs:\s+\K[\d,]+' | tr -d ,
 }
 printf '%-22s %15s %15s %8s  %s\n' case old new change outputs
