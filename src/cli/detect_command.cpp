@@ -10,6 +10,7 @@
 #include "brink/error.hpp"
 #include "brink/formats.hpp"
 #include "brink/io.hpp"
+#include "brink/points.hpp"
 #include "cli/batch.hpp"
 #include "cli/commands.hpp"
 #include "cli/common_options.hpp"
@@ -150,12 +151,17 @@ FrameDone DetectRun::process(std::size_t f, BoundaryFinder& finder) {
   if (const auto time = time_of(f)) data.time = time;
   const double rho = args.common.rho_for(data, input);
   const MethodOptions options = args.common.options(method, rho);
-  const MethodResult outcome =
-      naming_file(input, [&] { return finder.run(data.coordinates, data.dim, options); });
+  // The positions checked once, for the detector and the normals (named as the detector's check).
+  const ValidatedPoints points =
+      naming_file(input, [&] { return check_points(data.coordinates, data.dim, method_name(method)); });
+  const MethodResult outcome = naming_file(input, [&] { return finder.run(points, options); });
   // Both outputs or neither: an unwritable --viewpoints file must not leave the particles written.
-  write_frame_outputs(input, outputs[f], data, outcome.is_boundary, rho, write, [&](io::OutputSet& set) {
-    if (!args.viewpoints.empty()) write_viewpoints(set, args.viewpoints, outcome.viewpoints, data.dim);
-  });
+  write_frame_outputs(
+      input, outputs[f], data, outcome.is_boundary, rho, write,
+      [&](io::OutputSet& set) {
+        if (!args.viewpoints.empty()) write_viewpoints(set, args.viewpoints, outcome.viewpoints, data.dim);
+      },
+      &points);
   if (to_stdout) to_stdout.send();
   return FrameDone{{data.size(), outcome.boundary_count},
                    args.json

@@ -30,7 +30,8 @@ io::ParticleData with_input_index(const io::ParticleData& data, std::span<const 
 
 void write_frame_outputs(const std::string& input, const fs::path& output, const io::ParticleData& data,
                          std::span<const std::uint8_t> is_boundary, double rho,
-                         const FrameOutputOptions& options, const std::function<void(io::OutputSet&)>& also) {
+                         const FrameOutputOptions& options, const std::function<void(io::OutputSet&)>& also,
+                         const ValidatedPoints* points) {
   const io::LabelColumn column{"boundary", is_boundary};
   const std::span<const io::LabelColumn> labels(&column, 1);
   io::WriteOptions write;
@@ -75,9 +76,10 @@ void write_frame_outputs(const std::string& input, const fs::path& output, const
     return;
   }
   if (options.normals) {
+    const NormalOptions normal_options{.rho = rho, .threads = options.threads};
     const std::vector<double> normals = naming_file(input, [&] {
-      return boundary_normals(data.coordinates, data.dim, is_boundary,
-                              {.rho = rho, .threads = options.threads});
+      return points ? boundary_normals(*points, is_boundary, normal_options)
+                    : boundary_normals(data.coordinates, data.dim, is_boundary, normal_options);
     });
     written.write(output, with_normals(data, normals, output), labels, write);
   } else {

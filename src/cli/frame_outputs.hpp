@@ -13,6 +13,7 @@
 #include <string>
 
 #include "brink/io.hpp"
+#include "brink/points.hpp"
 #include "cli/pvtu_output.hpp"
 
 namespace brink::cli {
@@ -27,10 +28,12 @@ struct FrameOutputOptions {
 
 // Writes `output` for the particles of `input` (for messages) with their flags; `also` may add
 // further outputs (the viewpoints) to the set, which is committed only once every one was written.
+// `points`, when given, are the frame's positions already checked (the normals do not check again).
 // Throws InputError naming the file.
 void write_frame_outputs(const std::string& input, const std::filesystem::path& output,
                          const io::ParticleData& data, std::span<const std::uint8_t> is_boundary, double rho,
                          const FrameOutputOptions& options,
-                         const std::function<void(io::OutputSet&)>& also = {});
+                         const std::function<void(io::OutputSet&)>& also = {},
+                         const ValidatedPoints* points = nullptr);
 
 }  // namespace brink::cli

@@ -40,6 +40,15 @@ TEST(CheckOnceCli, EachReconstructFrameIsCheckedOnce) {
   EXPECT_EQ(counts(r), "");
 }
 
+// detect with --normals: the detector and the normals share the frame's one check.
+TEST(CheckOnceCli, EachDetectFrameWithNormalsIsCheckedOnce) {
+  test::Scratch dir;
+  dir.write("frame.xyz", xyz(test::lattice_ball(4.0, 1.0, 0.2)));
+  test::Run r = dir.brink("detect frame.xyz -o flags.vtu --normals --rho 1.5", kCount);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(counts(r), "brink: test: 1 position checks, 1 option checks") << r.err;
+}
+
 TEST(CheckOnceCli, A2dFrameIsCheckedOnce) {
   test::Scratch dir;
   const test::Run r = dir.brink("reconstruct '" + std::string(BRINK_SOURCE_DIR) +
