@@ -189,6 +189,17 @@ class SparseGrid {
   template <class Run>
   void for_each_run(const CellCoord<D>& lo, const CellCoord<D>& hi, const double (*gap2)[kLayers], double r2,
                     Run&& run) const;
+  // Calls run(first, end) for every full cell of the box [lo, hi], one lookup per cell: boxes too wide
+  // for the gaps' layers.
+  template <class Run>
+  void for_each_cell_of_box(const CellCoord<D>& lo, const CellCoord<D>& hi, Run&& run) const {
+    CellCoord<D> c = lo;
+    while (true) {
+      const std::int32_t id = table_.find(c);
+      if (id >= 0) run(cell_start_[id], cell_start_[id + 1]);
+      if (!next_cell<D>(c, lo, hi)) return;
+    }
+  }
   // Rows of full cells, built when the cell table is hashed: row coordinates (axes 1 to D - 1) -> row,
   // and the first cell of each row (then the cell count).
   CellTable<(D > 1 ? D - 1 : 1)> rows_;
@@ -266,14 +277,7 @@ void SparseGrid<D>::for_each_within(const Vec<D>& centre, double radius, Visit&&
   };
   bool prune = true;
   for (int k = 0; k < D; ++k) prune = prune && hi[k] - lo[k] < kLayers;
-  if (!prune) {  // every full cell of the box
-    CellCoord<D> c = lo;
-    while (true) {
-      const std::int32_t id = table_.find(c);
-      if (id >= 0) visit_run(cell_start_[id], cell_start_[id + 1]);
-      if (!next_cell<D>(c, lo, hi)) return;
-    }
-  }
+  if (!prune) return for_each_cell_of_box(lo, hi, visit_run);
   // Squared gap from the centre to each cell layer of the box, per axis, so that cells beyond the
   // radius (the box's corners, a third of it in 3D) are skipped without a lookup. The gaps are shrunk
   // by a margin for the rounding of cell membership.
@@ -300,14 +304,7 @@ void SparseGrid<D>::for_each_near_box(const Vec<D>& box_lo, const Vec<D>& box_hi
   auto visit_run = [&](std::uint32_t first, std::uint32_t end) {
     for (std::uint32_t s = first; s < end; ++s) visit(s);
   };
-  if (!prune) {
-    CellCoord<D> c = lo;
-    while (true) {
-      const std::int32_t id = table_.find(c);
-      if (id >= 0) visit_run(cell_start_[id], cell_start_[id + 1]);
-      if (!next_cell<D>(c, lo, hi)) return;
-    }
-  }
+  if (!prune) return for_each_cell_of_box(lo, hi, visit_run);
   // The squared gap between each cell layer and the box's extent on that axis, shrunk by the margin.
   double gap2[D][kLayers];
   for (int k = 0; k < D; ++k) {
