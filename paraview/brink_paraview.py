@@ -82,12 +82,53 @@ _DIM_HELP = ("dim: auto runs 2-D when one coordinate is the same for every parti
 _THREADS_HELP = "threads: worker threads, 0 = all cores; the result does not depend on it. (CLI --threads)"
 
 
+def _setter(order, kind, name, default, doc, domain=None):
+    """The setter of ParaView property NAME, stored in attribute _NAME (its default: the property's).
+    ParaView reads only a class's own methods and lists them by name, so each filter declares its own
+    (SetA01..., in panel order); this builds them, so that a property both filters have is written once."""
+
+    def setter(self, value):
+        self._set("_" + name, value)
+
+    setter.__name__ = f"SetA{order:02d}" + name.title().replace("_", "")
+    setter.brink_default = (name, default[0] if isinstance(default, list) else default)
+    decorated = _doc(doc)(setter)
+    if domain is not None:
+        decorated = domain(decorated)
+    return getattr(smproperty, kind)(name=name, default_values=default)(decorated)
+
+
+_BOOLEAN = smdomain.xml('<BooleanDomain name="bool"/>')
+
+
+def _method(order, doc):
+    return _setter(order, "intvector", "method", 0, doc, _enumeration(support.METHODS))
+
+
+def _rho(order):
+    return _setter(order, "stringvector", "rho", "auto", _RHO_HELP)
+
+
+def _dim(order):
+    return _setter(order, "intvector", "dim", 0, _DIM_HELP, _enumeration(support.DIMENSIONS))
+
+
+def _threads(order):
+    return _setter(order, "intvector", "threads", 0, _THREADS_HELP)
+
+
 class _BrinkFilter(VTKPythonAlgorithmBase):
-    """The properties both filters share; ParaView lists them in the order of the method names."""
+    """What both filters share: one input port of point sets, and every property's attribute at its default."""
 
     def __init__(self, output_type):
         VTKPythonAlgorithmBase.__init__(self, nInputPorts=1, nOutputPorts=1, outputType=output_type)
-        self._method, self._rho, self._dim, self._threads = 0, "auto", 0, 0
+        for key, member in type(self).__dict__.items():
+            original = getattr(member, "_pv_original_func", None)
+            if hasattr(original, "brink_default"):
+                # ParaView sorts by the key but calls the function's name: they must be one.
+                assert original.__name__ == key, f"{key} declares {original.__name__}"
+                name, default = original.brink_default
+                setattr(self, "_" + name, default)
 
     def FillInputPortInformation(self, port, info):
         info.Set(self.INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet")
@@ -113,7 +154,6 @@ class BoundaryParticles(_BrinkFilter):
 
     def __init__(self):
         _BrinkFilter.__init__(self, "vtkPointSet")
-        self._parameters, self._normals = "", 0
 
     def RequestDataObject(self, request, inInfo, outInfo):
         # The output is the input's type (an unstructured grid stays one, polydata stays polydata).
@@ -123,41 +163,19 @@ class BoundaryParticles(_BrinkFilter):
             outInfo.GetInformationObject(0).Set(vtkDataObject.DATA_OBJECT(), data.NewInstance())
         return 1
 
-    @smproperty.intvector(name="method", default_values=0)
-    @_enumeration(support.METHODS)
-    @_doc("method: the detector. " + support.method_help() + " (CLI --method)")
-    def SetA01Method(self, value):
-        self._set("_method", value)
-
-    @smproperty.stringvector(name="rho", default_values="auto")
-    @_doc(_RHO_HELP)
-    def SetA02Rho(self, value):
-        self._set("_rho", value)
-
-    @smproperty.intvector(name="dim", default_values=0)
-    @_enumeration(support.DIMENSIONS)
-    @_doc(_DIM_HELP)
-    def SetA03Dim(self, value):
-        self._set("_dim", value)
-
-    @smproperty.intvector(name="normals", default_values=0)
-    @smdomain.xml('<BooleanDomain name="bool"/>')
-    @_doc("normals: also 'Normals', outward unit normals at the boundary particles (zero at interior "
-          "ones), by brink.boundary_normals. (CLI --normals)")
-    def SetA04Normals(self, value):
-        self._set("_normals", value)
-
-    @smproperty.stringvector(name="parameters", default_values="")
-    @_doc("parameters: the method's named parameters, NAME=VALUE separated by commas, e.g. gamma=1.3, "
-          "flip=spherical (CLI --param METHOD.NAME=VALUE). Each method's, from brink.parameters:\n" +
-          support.parameters_help())
-    def SetA05Parameters(self, value):
-        self._set("_parameters", value)
-
-    @smproperty.intvector(name="threads", default_values=0)
-    @_doc(_THREADS_HELP)
-    def SetA06Threads(self, value):
-        self._set("_threads", value)
+    SetA01Method = _method(1, "method: the detector. " + support.method_help() + " (CLI --method)")
+    SetA02Rho = _rho(2)
+    SetA03Dim = _dim(3)
+    SetA04Normals = _setter(
+        4, "intvector", "normals", 0,
+        "normals: also 'Normals', outward unit normals at the boundary particles (zero at interior "
+        "ones), by brink.boundary_normals. (CLI --normals)", _BOOLEAN)
+    SetA05Parameters = _setter(
+        5, "stringvector", "parameters", "",
+        "parameters: the method's named parameters, NAME=VALUE separated by commas, e.g. gamma=1.3, "
+        "flip=spherical (CLI --param METHOD.NAME=VALUE). Each method's, from brink.parameters:\n" +
+        support.parameters_help())
+    SetA06Threads = _threads(6)
 
     def RequestData(self, request, inInfo, outInfo):
         try:
@@ -185,98 +203,40 @@ class SurfaceFromParticles(_BrinkFilter):
 
     def __init__(self):
         _BrinkFilter.__init__(self, "vtkPolyData")
-        self._surface, self._field, self._cell_size, self._kernel, self._band = 0, 0, 0.5, 0.0, 0.0
-        self._min_component, self._smooth, self._vertex_normals = 3, 0, 0
-        self._interpolate, self._offset, self._decimate, self._particle_vertices = "", "auto", 0.0, 0.0
 
-    @smproperty.intvector(name="method", default_values=0)
-    @_enumeration(support.METHODS)
-    @_doc("method: the detector that finds the boundary particles the surface is fitted to. " +
-          support.method_help() + " (CLI --method)")
-    def SetA01Method(self, value):
-        self._set("_method", value)
-
-    @smproperty.stringvector(name="rho", default_values="auto")
-    @_doc(_RHO_HELP)
-    def SetA02Rho(self, value):
-        self._set("_rho", value)
-
-    @smproperty.intvector(name="dim", default_values=0)
-    @_enumeration(support.DIMENSIONS)
-    @_doc(_DIM_HELP)
-    def SetA03Dim(self, value):
-        self._set("_dim", value)
-
-    @smproperty.intvector(name="surface", default_values=0)
-    @_enumeration(support.SURFACES)
-    @_doc("surface: " + support.option_help("surface"))
-    def SetA04Surface(self, value):
-        self._set("_surface", value)
-
-    @smproperty.doublevector(name="cell_size", default_values=0.5)
-    @_doc("cell_size (3-D): " + support.option_help("cell_size"))
-    def SetA05CellSize(self, value):
-        self._set("_cell_size", value)
-
-    @smproperty.doublevector(name="kernel", default_values=0.0)
-    @_doc("kernel: " + support.option_help("kernel") + " 0 here: the default.")
-    def SetA06Kernel(self, value):
-        self._set("_kernel", value)
-
-    @smproperty.doublevector(name="band", default_values=0.0)
-    @_doc("band (3-D): " + support.option_help("band") + " 0 here: the default.")
-    def SetA07Band(self, value):
-        self._set("_band", value)
-
-    @smproperty.intvector(name="min_component", default_values=3)
-    @_doc("min_component: " + support.option_help("min_component"))
-    def SetA08MinComponent(self, value):
-        self._set("_min_component", value)
-
-    @smproperty.intvector(name="smooth", default_values=0)
-    @_doc("smooth: " + support.option_help("smooth"))
-    def SetA09Smooth(self, value):
-        self._set("_smooth", value)
-
-    @smproperty.intvector(name="vertex_normals", default_values=0)
-    @smdomain.xml('<BooleanDomain name="bool"/>')
-    @_doc("vertex_normals: " + support.option_help("vertex_normals") + " As the point array 'Normals'.")
-    def SetA10VertexNormals(self, value):
-        self._set("_vertex_normals", value)
-
-    @smproperty.stringvector(name="interpolate_attributes", default_values="")
-    @_doc("interpolate_attributes (3-D): names of the input's point arrays, separated by commas, to "
-          "carry onto the mesh's vertices: " +
-          support.argument_help("reconstruct", "interpolate_attributes") +
-          " (CLI --interpolate-attributes)")
-    def SetA11Interpolate(self, value):
-        self._set("_interpolate", value)
-
-    @smproperty.intvector(name="field", default_values=0)
-    @_enumeration(support.CURVE_FIELDS)
-    @_doc("field: " + support.option_help("curve_field"))
-    def SetA12Field(self, value):
-        self._set("_field", value)
-
-    @smproperty.stringvector(name="offset", default_values="auto")
-    @_doc("offset (2-D): " + support.option_help("offset") + " 'auto' here: the default.")
-    def SetA13Offset(self, value):
-        self._set("_offset", value)
-
-    @smproperty.intvector(name="threads", default_values=0)
-    @_doc(_THREADS_HELP)
-    def SetA14Threads(self, value):
-        self._set("_threads", value)
-
-    @smproperty.doublevector(name="decimate", default_values=0.0)
-    @_doc("decimate (3-D): " + support.option_help("decimate") + " 0 here: no decimation.")
-    def SetA15Decimate(self, value):
-        self._set("_decimate", value)
-
-    @smproperty.doublevector(name="particle_vertices", default_values=0.0)
-    @_doc("particle_vertices (3-D): " + support.option_help("particle_vertices") + " 0 here: off.")
-    def SetA16ParticleVertices(self, value):
-        self._set("_particle_vertices", value)
+    SetA01Method = _method(1, "method: the detector that finds the boundary particles the surface is fitted "
+                           "to. " + support.method_help() + " (CLI --method)")
+    SetA02Rho = _rho(2)
+    SetA03Dim = _dim(3)
+    SetA04Surface = _setter(4, "intvector", "surface", 0, "surface: " + support.option_help("surface"),
+                            _enumeration(support.SURFACES))
+    SetA05CellSize = _setter(5, "doublevector", "cell_size", 0.5,
+                             "cell_size (3-D): " + support.option_help("cell_size"))
+    SetA06Kernel = _setter(6, "doublevector", "kernel", 0.0,
+                           "kernel: " + support.option_help("kernel") + " 0 here: the default.")
+    SetA07Band = _setter(7, "doublevector", "band", 0.0,
+                         "band (3-D): " + support.option_help("band") + " 0 here: the default.")
+    SetA08MinComponent = _setter(8, "intvector", "min_component", 3,
+                                 "min_component: " + support.option_help("min_component"))
+    SetA09Smooth = _setter(9, "intvector", "smooth", 0, "smooth: " + support.option_help("smooth"))
+    SetA10VertexNormals = _setter(
+        10, "intvector", "vertex_normals", 0,
+        "vertex_normals: " + support.option_help("vertex_normals") + " As the point array 'Normals'.", _BOOLEAN)
+    SetA11InterpolateAttributes = _setter(
+        11, "stringvector", "interpolate_attributes", "",
+        "interpolate_attributes (3-D): names of the input's point arrays, separated by commas, to carry onto "
+        "the mesh's vertices: " + support.argument_help("reconstruct", "interpolate_attributes") +
+        " (CLI --interpolate-attributes)")
+    SetA12Field = _setter(12, "intvector", "field", 0, "field: " + support.option_help("curve_field"),
+                          _enumeration(support.CURVE_FIELDS))
+    SetA13Offset = _setter(13, "stringvector", "offset", "auto",
+                           "offset (2-D): " + support.option_help("offset") + " 'auto' here: the default.")
+    SetA14Threads = _threads(14)
+    SetA15Decimate = _setter(15, "doublevector", "decimate", 0.0,
+                             "decimate (3-D): " + support.option_help("decimate") + " 0 here: no decimation.")
+    SetA16ParticleVertices = _setter(
+        16, "doublevector", "particle_vertices", 0.0,
+        "particle_vertices (3-D): " + support.option_help("particle_vertices") + " 0 here: off.")
 
     def RequestData(self, request, inInfo, outInfo):
         try:
@@ -286,7 +246,7 @@ class SurfaceFromParticles(_BrinkFilter):
                 dim=support.DIMENSIONS[self._dim], surface=support.SURFACES[self._surface],
                 field=support.CURVE_FIELDS[self._field], cell_size=self._cell_size, kernel=self._kernel,
                 band=self._band, min_component=self._min_component, smooth=self._smooth,
-                vertex_normals=bool(self._vertex_normals), interpolate=self._interpolate,
+                vertex_normals=bool(self._vertex_normals), interpolate=self._interpolate_attributes,
                 offset=self._offset, threads=self._threads, decimate=self._decimate,
                 particle_vertices=self._particle_vertices)
         except (ValueError, TypeError, RuntimeError) as error:
