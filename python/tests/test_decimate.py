@@ -9,6 +9,8 @@ import brink
 
 o3d_checks = pytest.importorskip("open3d_checks")
 o3d = o3d_checks.o3d
+mesh_samples = pytest.importorskip("mesh_samples")
+distance_to = mesh_samples.distances_to
 
 
 def torus(big=8.0, r=3.0, n=120, m=45):
@@ -22,24 +24,8 @@ def torus(big=8.0, r=3.0, n=120, m=45):
     return vertices, triangles.astype(np.uint32)
 
 
-def distance_to(vertices, triangles, points):
-    scene = o3d.t.geometry.RaycastingScene()
-    scene.add_triangles(o3d.core.Tensor(np.asarray(vertices, np.float32)),
-                        o3d.core.Tensor(np.asarray(triangles, np.uint32)))
-    return scene.compute_distance(o3d.core.Tensor(np.asarray(points, np.float32))).numpy()
-
-
-def surface_samples(vertices, triangles, count=50000, seed=5):
-    corners = np.asarray(vertices)[np.asarray(triangles)]
-    area = np.linalg.norm(np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]), axis=1)
-    rng = np.random.default_rng(seed)
-    t = rng.choice(len(triangles), count, p=area / area.sum())
-    a, b = rng.random(count), rng.random(count)
-    flip = a + b > 1
-    a[flip], b[flip] = 1 - a[flip], 1 - b[flip]
-    c = corners[t]
-    return np.concatenate([np.asarray(vertices), c[:, 0] + a[:, None] * (c[:, 1] - c[:, 0]) +
-                           b[:, None] * (c[:, 2] - c[:, 0])])
+def surface_samples(vertices, triangles):
+    return mesh_samples.surface_samples(vertices, triangles, count=50000, seed=5)
 
 
 def test_torus_within_the_bound_and_watertight():

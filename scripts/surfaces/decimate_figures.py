@@ -21,6 +21,8 @@ import numpy as np  # noqa: E402
 import open3d as o3d  # noqa: E402
 
 o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python", "tests"))
+from mesh_samples import distances_to, surface_samples  # noqa: E402
 
 
 def made(brink, particles, rho, outdir, name, extra):
@@ -41,26 +43,13 @@ def made(brink, particles, rho, outdir, name, extra):
     return np.asarray(m.vertices), np.asarray(m.triangles), frame
 
 
-def samples(vertices, triangles, count=200000, seed=3):
-    corners = vertices[triangles]
-    area = np.linalg.norm(np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]), axis=1)
-    rng = np.random.default_rng(seed)
-    t = rng.choice(len(triangles), count, p=area / area.sum())
-    a, b = rng.random(count), rng.random(count)
-    flip = a + b > 1
-    a[flip], b[flip] = 1 - a[flip], 1 - b[flip]
-    c = corners[t]
-    return np.concatenate([vertices, c[:, 0] + a[:, None] * (c[:, 1] - c[:, 0]) + b[:, None] * (c[:, 2] - c[:, 0])])
+def samples(vertices, triangles):
+    return surface_samples(vertices, triangles, count=200000, seed=3)
 
 
 def max_distance(points, vertices, triangles):
-    """The largest distance from the points to the mesh (float32, relative to its first vertex)."""
-    scene = o3d.t.geometry.RaycastingScene()
-    # Relative to the mesh's first vertex, so that float32 keeps the digits.
-    origin = vertices[0]
-    scene.add_triangles(o3d.core.Tensor((vertices - origin).astype(np.float32)),
-                        o3d.core.Tensor(triangles.astype(np.uint32)))
-    return float(scene.compute_distance(o3d.core.Tensor((points - origin).astype(np.float32))).numpy().max())
+    """The largest distance from the points to the mesh."""
+    return float(distances_to(vertices, triangles, points).max())
 
 
 def main(brink, particles, rho, outdir, *bounds):
