@@ -16,7 +16,7 @@ import sys
 import numpy as np
 
 from brinkdata import flows, rk4, sampling
-from brinkdata.cli import add_output_args, output_path, write_dataset
+from brinkdata.cli import add_advection_args, add_output_args, add_sampling_args, output_path, write_dataset
 
 CENTER, RADIUS = (0.35, 0.35, 0.35), 0.15
 # The sheet at t = T/2 thins the particle layers in one direction and spreads them in the others;
@@ -27,12 +27,8 @@ RHO_PER_SPACING = 2.0
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--count", type=int, default=20000,
-                   help="about this many particles (default: %(default)s; the paper: 1904000)")
-    p.add_argument("--jitter", type=float, default=0.5, help="jitter, fraction of the spacing")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--period", type=float, default=3.0, help="T of cos(pi t/T) (default: 3)")
-    p.add_argument("--dt", type=float, default=0.01, help="RK4 step (default: %(default)s)")
+    add_sampling_args(p, 20000, "about this many particles (default: %(default)s; the paper: 1904000)")
+    add_advection_args(p, 3.0, "T of cos(pi t/T) (default: 3)", 0.01)
     p.add_argument("--times", type=float, nargs="+", default=[0.0, 0.75, 1.5, 2.25, 3.0],
                    help="times to write, in [0, T] (default: %(default)s)")
     p.add_argument("--rho", type=float,

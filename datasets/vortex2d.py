@@ -14,7 +14,7 @@ import sys
 import numpy as np
 
 from brinkdata import flows, rk4, sampling
-from brinkdata.cli import add_output_args, output_path, write_dataset
+from brinkdata.cli import add_advection_args, add_output_args, add_sampling_args, output_path, write_dataset
 
 CENTER, RADIUS = (0.5, 0.75), 0.15
 # The authors' rho relative to the mean spacing of their disk, sqrt(area / 1698); their value,
@@ -58,11 +58,8 @@ def main(argv=None):
     p.add_argument("--sampling", choices=("jittered", "rings"), default="jittered",
                    help="jittered square lattice of about --count particles, or the authors' "
                         "1698-particle concentric rings (default: %(default)s)")
-    p.add_argument("--count", type=int, default=1698, help="particles for --sampling jittered")
-    p.add_argument("--jitter", type=float, default=0.5, help="jitter, fraction of the spacing")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--period", type=float, default=8.0, help="T of cos(pi t/T) (default: 8)")
-    p.add_argument("--dt", type=float, default=0.01, help="RK4 step (default: %(default)s)")
+    add_sampling_args(p, 1698, "particles for --sampling jittered")
+    add_advection_args(p, 8.0, "T of cos(pi t/T) (default: 8)", 0.01)
     p.add_argument("--sense", choices=("enright", "authors"),
                    help="enright: counter-clockwise as in the formula; authors: clockwise, as in "
                         "the authors' frames (the mirror image x -> 1 - x)")

@@ -13,7 +13,7 @@ import sys
 import numpy as np
 
 from brinkdata import flows, rk4, sampling
-from brinkdata.cli import add_output_args, output_path, write_dataset
+from brinkdata.cli import add_advection_args, add_output_args, add_sampling_args, output_path, write_dataset
 
 CENTER, RADIUS, SLOT_WIDTH, SLOT_DEPTH = (0.5, 0.75), 0.15, 0.05, 0.25
 # Rigid motion keeps the spacing, so rho only needs to cover the jittered lattice's holes
@@ -33,12 +33,8 @@ def initial_disk(count, jitter, seed):
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--count", type=int, default=800,
-                   help="about this many particles (default: 800, the paper's Fig. 10)")
-    p.add_argument("--jitter", type=float, default=0.5, help="jitter, fraction of the spacing")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--period", type=float, default=628.0, help="time of one turn (default: 628)")
-    p.add_argument("--dt", type=float, default=1.0, help="RK4 step (default: %(default)s)")
+    add_sampling_args(p, 800, "about this many particles (default: 800, the paper's Fig. 10)")
+    add_advection_args(p, 628.0, "time of one turn (default: 628)", 1.0)
     p.add_argument("--turns", type=float, nargs="+", default=[0.0, 0.25, 0.5, 0.75, 1.0],
                    help="fractions of a turn to write (default: %(default)s)")
     p.add_argument("--rho", type=float,

@@ -19,6 +19,19 @@ def add_output_args(parser, name, fmt="xyz"):
                              "(default: %(default)s)")
 
 
+def add_sampling_args(parser, count, count_help):
+    """--count, --jitter, --seed: the jittered lattice every generator starts from."""
+    parser.add_argument("--count", type=int, default=count, help=count_help)
+    parser.add_argument("--jitter", type=float, default=0.5, help="jitter, fraction of the spacing")
+    parser.add_argument("--seed", type=int, default=0)
+
+
+def add_advection_args(parser, period, period_help, dt):
+    """--period, --dt: the velocity field's period and the RK4 step that carries the particles."""
+    parser.add_argument("--period", type=float, default=period, help=period_help)
+    parser.add_argument("--dt", type=float, default=dt, help="RK4 step (default: %(default)s)")
+
+
 def output_path(args, suffix=""):
     return os.path.join(args.out_dir, "%s%s.%s" % (args.name, suffix, args.format))
 
