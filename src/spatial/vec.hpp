@@ -45,4 +45,15 @@ inline double squared_distance(const Vec<D>& a, const Vec<D>& b) {
   return squared_norm<D>(a - b);
 }
 
+template <std::size_t D>
+inline double dot(const std::array<double, D>& a, const std::array<double, D>& b) {
+  double s = 0.0;
+  for (std::size_t k = 0; k < D; ++k) s += a[k] * b[k];
+  return s;
+}
+
+inline Vec<3> cross(const Vec<3>& a, const Vec<3>& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
 }  // namespace brink

@@ -5,65 +5,15 @@
 #include <cmath>
 #include <limits>
 
+#include "spatial/triangle_nearest.hpp"
+
 namespace brink::surface {
 namespace {
 
 using P = std::array<double, 3>;
 
-P sub(const P& a, const P& b) {
-  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-}
-double dot(const P& a, const P& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
 P lerp(const P& a, const P& b, double t) {
   return {a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])};
-}
-
-// The part of a triangle closest to a point: a corner, an edge or the inside.
-enum Feature : int { kCornerA, kCornerB, kCornerC, kEdgeAB, kEdgeAC, kEdgeBC, kInside };
-
-// Squared distance from p to the triangle abc, and the part of it closest to p: the Voronoi regions
-// of its corners and edges (Ericson, Real-Time Collision Detection, 5.1.5).
-double squared_distance(const P& p, const P& a, const P& b, const P& c, Feature& closest) {
-  const P ab = sub(b, a), ac = sub(c, a), ap = sub(p, a);
-  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
-  const auto to = [&](const P& q, Feature f) {
-    closest = f;
-    const P d = sub(p, q);
-    return dot(d, d);
-  };
-  if (d1 <= 0 && d2 <= 0) return to(a, kCornerA);
-  const P bp = sub(p, b);
-  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
-  if (d3 >= 0 && d4 <= d3) return to(b, kCornerB);
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return to(lerp(a, b, d1 / (d1 - d3)), kEdgeAB);
-  const P cp = sub(p, c);
-  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
-  if (d6 >= 0 && d5 <= d6) return to(c, kCornerC);
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return to(lerp(a, c, d2 / (d2 - d6)), kEdgeAC);
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-    return to(lerp(b, c, (d4 - d3) / ((d4 - d3) + (d5 - d6))), kEdgeBC);
-  const double denominator = va + vb + vc;
-  if (!(denominator > 0)) {  // a zero-area triangle: the nearest of its edges
-    const P bc = sub(c, b);
-    const auto along = [](const P& e, const P& from) {
-      return std::clamp(dot(e, from) / std::max(dot(e, e), 1e-300), 0.0, 1.0);
-    };
-    return std::min({to(lerp(a, b, along(ab, ap)), kInside), to(lerp(a, c, along(ac, ap)), kInside),
-                     to(lerp(b, c, along(bc, bp)), kInside)});
-  }
-  const double v = vb / denominator, w = vc / denominator;
-  return to({a[0] + ab[0] * v + ac[0] * w, a[1] + ab[1] * v + ac[1] * w, a[2] + ab[2] * v + ac[2] * w},
-            kInside);
-}
-
-double squared_distance(const P& p, const P& a, const P& b, const P& c) {
-  Feature unused;
-  return squared_distance(p, a, b, c, unused);
 }
 
 P point_of(const DecimateMesh& m, CollapseBound::Vertex v) {
@@ -96,7 +46,7 @@ CollapseBound::CollapseBound(const SurfaceMesh& input, const DecimateMesh& mesh,
   lengths.reserve(triangles_.size());
   for (std::size_t t = 0; t < triangles_.size(); t += 3)
     for (int c = 0; c < 3; ++c) {
-      const P e = sub(input_point(triangles_[t + c]), input_point(triangles_[t + (c + 1) % 3]));
+      const P e = input_point(triangles_[t + c]) - input_point(triangles_[t + (c + 1) % 3]);
       lengths.push_back(dot(e, e));
     }
   if (!lengths.empty()) {
@@ -113,23 +63,30 @@ CollapseBound::CollapseBound(const SurfaceMesh& input, const DecimateMesh& mesh,
 double CollapseBound::near_input(const P& x, double within2) {
   constexpr double kFar = std::numeric_limits<double>::infinity();
   if (triangles_.empty()) return kFar;
-  Feature closest = kInside;
+  using F = TriangleFeature;
+  F closest = F::kInside;
   const auto distance = [&](std::uint32_t t) {
     const std::uint32_t* c = &triangles_[3 * std::size_t(t)];
-    return squared_distance(x, input_point(c[0]), input_point(c[1]), input_point(c[2]), closest);
+    const TriangleNearest n = nearest_on_triangle(x, input_point(c[0]), input_point(c[1]), input_point(c[2]));
+    closest = n.feature;
+    return squared_distance<3>(x, n.point);
   };
   // Test points come in rows: walk from the input triangle that held the last one towards x, across
   // the edge closest to x or around the corner closest to it, while that comes nearer (a tighter
   // bound for segment_near_input's cone), for a few steps.
   std::uint32_t t = last_near_;
   double d = distance(t);
-  for (int step = 0; step < kWalkSteps && closest != kInside; ++step) {
+  for (int step = 0; step < kWalkSteps && closest != F::kInside; ++step) {
     const std::uint32_t* c = &triangles_[3 * std::size_t(t)];
-    const std::uint32_t u = c[closest == kCornerB || closest == kEdgeBC ? 1 : closest == kCornerC ? 2 : 0];
-    const std::uint32_t w = closest == kEdgeAB ? c[1] : closest == kEdgeAC || closest == kEdgeBC ? c[2] : u;
+    const std::uint32_t u = c[closest == F::kCornerB || closest == F::kEdgeBC ? 1
+                              : closest == F::kCornerC                        ? 2
+                                                                              : 0];
+    const std::uint32_t w = closest == F::kEdgeAB                            ? c[1]
+                            : closest == F::kEdgeAC || closest == F::kEdgeBC ? c[2]
+                                                                             : u;
     std::uint32_t next = t;
     double nearest = d;
-    Feature next_closest = closest;
+    F next_closest = closest;
     for (std::uint32_t i = around_start_[u]; i < around_start_[u + 1]; ++i) {
       const std::uint32_t o = around_[i];
       if (o == t) continue;
@@ -150,7 +107,7 @@ double CollapseBound::near_input(const P& x, double within2) {
 bool CollapseBound::segment_near_input(const P& from, double d_from, const P& to, double d_to, int depth) {
   // The distance to the input is 1-Lipschitz, so between two points it stays below the cone over
   // them: at most (d_from + d_to + length) / 2.
-  const P e = sub(to, from);
+  const P e = (to - from);
   const double length = std::sqrt(dot(e, e));
   if (d_from + d_to + length <= 2 * max_error_) return true;
   if (depth == kMaxEdgeDepth) return false;
@@ -165,7 +122,7 @@ bool CollapseBound::segment_near_input(const P& from, double d_from, const P& to
 bool CollapseBound::interior_near_input(const std::array<P, 3>& t) {
   double longest = 0.0;
   for (int c = 0; c < 3; ++c) {
-    const P e = sub(t[(c + 1) % 3], t[c]);
+    const P e = t[(c + 1) % 3] - t[c];
     longest = std::max(longest, dot(e, e));
   }
   const int n = std::clamp(static_cast<int>(std::ceil(std::sqrt(longest) / spacing_)), 3, kMaxSteps);
@@ -203,7 +160,7 @@ bool CollapseBound::allows(const DecimateMesh& m, Vertex removed, Vertex kept) {
   for (const std::uint32_t q : pending_) {
     const P x = input_point(q);
     const auto near = [&](const std::array<P, 3>& t) {
-      return squared_distance(x, t[0], t[1], t[2]) <= bound2_;
+      return squared_distance_to_triangle(x, t[0], t[1], t[2]) <= bound2_;
     };
     if (std::any_of(created.begin(), created.end(), near)) continue;
     if (!staying_listed) {
@@ -234,7 +191,7 @@ void CollapseBound::commit(const DecimateMesh& m, Vertex kept) {
     double best = std::numeric_limits<double>::infinity();
     Face nearest;
     for (const auto& [f, t] : around) {
-      const double d = squared_distance(x, t[0], t[1], t[2]);
+      const double d = squared_distance_to_triangle(x, t[0], t[1], t[2]);
       if (d < best) best = d, nearest = f;
     }
     assigned_[nearest.idx()].push_back(q);
@@ -246,7 +203,7 @@ double CollapseBound::largest_vertex_error(const DecimateMesh& m) const {
   for (const Face f : m.faces()) {
     const auto t = corners(m, f);
     for (const std::uint32_t q : assigned_[f.idx()])
-      largest = std::max(largest, squared_distance(input_point(q), t[0], t[1], t[2]));
+      largest = std::max(largest, squared_distance_to_triangle(input_point(q), t[0], t[1], t[2]));
   }
   return std::sqrt(largest);
 }

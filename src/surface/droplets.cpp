@@ -4,38 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include "spatial/triangle_nearest.hpp"
+
 namespace brink::surface {
 namespace {
-
-double dot(const Vec<3>& a, const Vec<3>& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-Vec<3> cross(const Vec<3>& a, const Vec<3>& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-
-// Squared distance from p to the triangle abc: the closest point by the triangle's Voronoi regions
-// (Ericson, Real-Time Collision Detection, 5.1.5).
-double triangle_distance2(const Vec<3>& p, const Vec<3>& a, const Vec<3>& b, const Vec<3>& c) {
-  const Vec<3> ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
-  if (d1 <= 0.0 && d2 <= 0.0) return squared_norm<3>(ap);
-  const Vec<3> bp = p - b;
-  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
-  if (d3 >= 0.0 && d4 <= d3) return squared_norm<3>(bp);
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return squared_distance<3>(p, a + (d1 / (d1 - d3)) * ab);
-  const Vec<3> cp = p - c;
-  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
-  if (d6 >= 0.0 && d5 <= d6) return squared_norm<3>(cp);
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return squared_distance<3>(p, a + (d2 / (d2 - d6)) * ac);
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0)
-    return squared_distance<3>(p, b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b));
-  const double denom = 1.0 / (va + vb + vc);
-  return squared_distance<3>(p, a + (vb * denom) * ab + (vc * denom) * ac);
-}
 
 double segment_distance2(const Vec<3>& p, const Vec<3>& a, const Vec<3>& b) {
   const Vec<3> ab = b - a;
@@ -150,7 +122,7 @@ double DropletField::distance(const Hull& h, const Vec<3>& x) const {
   for (std::size_t f = 0; f < h.facets.size(); f += 3) {
     const Vec<3>&a = p[h.facets[f]], &b = p[h.facets[f + 1]], &c = p[h.facets[f + 2]];
     inside = inside && dot(x - a, cross(b - a, c - a)) <= 0.0;
-    best = std::min(best, triangle_distance2(x, a, b, c));
+    best = std::min(best, squared_distance_to_triangle(x, a, b, c));
   }
   return inside ? 0.0 : std::sqrt(best);
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "brink/surface.hpp"
+#include "spatial/vec.hpp"
 
 namespace brink::surface {
 
@@ -13,10 +14,6 @@ inline std::array<double, 3> corner_position(const SurfaceMesh& mesh, std::uint3
                                              const std::array<double, 3>& origin) {
   const double* p = &mesh.vertices[3 * std::size_t(v)];
   return {p[0] - origin[0], p[1] - origin[1], p[2] - origin[2]};
-}
-
-inline std::array<double, 3> cross(const std::array<double, 3>& a, const std::array<double, 3>& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
 // Calls f(p0, p1, p2) with each triangle's corners relative to the mesh's first vertex.

@@ -89,11 +89,11 @@ void measure(const SurfaceMesh& mesh, const std::vector<std::uint32_t>& label, s
     const auto a = surface::corner_position(mesh, c[0], origin[comp]);
     const auto b = surface::corner_position(mesh, c[1], origin[comp]);
     const auto d = surface::corner_position(mesh, c[2], origin[comp]);
-    const auto n = surface::cross(b, d);
+    const auto n = brink::cross(b, d);
     volume[comp] += (a[0] * n[0] + a[1] * n[1] + a[2] * n[2]) / 6.0;
     const std::array<double, 3> u = {b[0] - a[0], b[1] - a[1], b[2] - a[2]},
                                 w = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-    const auto x = surface::cross(u, w);
+    const auto x = brink::cross(u, w);
     area[comp] += 0.5 * std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
   }
 }
@@ -134,7 +134,7 @@ SmoothingStats smooth_mesh(SurfaceMesh& mesh, int iterations) {
       const std::uint32_t* c = &mesh.triangles[3 * t];
       const auto a = surface::corner_position(mesh, c[0], {0.0, 0.0, 0.0});
       const auto b = surface::corner_position(mesh, c[1], a), d = surface::corner_position(mesh, c[2], a);
-      const auto x = surface::cross(b, d);
+      const auto x = brink::cross(b, d);
       for (int k = 0; k < 3; ++k)
         for (int j = 0; j < 3; ++j) around[3 * std::size_t(c[k]) + j] += 0.5 * x[j];
     }

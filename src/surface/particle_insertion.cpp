@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "spatial/triangle_nearest.hpp"
 #include "surface/mesh_measures.hpp"
 
 namespace brink::surface {
@@ -44,44 +45,12 @@ double smallest_sine(const P3& a, const P3& b, const P3& c) {
   return l2[1] * l2[2] > 0.0 ? n / std::sqrt(l2[1] * l2[2]) : 0.0;
 }
 
-// The point of triangle abc nearest to p, with its barycentric coordinates (Ericson, Real-Time
-// Collision Detection, 5.1.5).
+// The nearest triangle to a point, and the barycentric coordinates of the nearest point on it.
 struct Nearest {
   double d2 = std::numeric_limits<double>::infinity();
   std::uint32_t triangle = kNone;
   std::array<double, 3> bary{};
 };
-std::array<double, 3> nearest_on_triangle(const P3& p, const P3& a, const P3& b, const P3& c) {
-  const P3 ab = minus(b, a), ac = minus(c, a), ap = minus(p, a);
-  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
-  if (d1 <= 0.0 && d2 <= 0.0) return {1, 0, 0};
-  const P3 bp = minus(p, b);
-  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
-  if (d3 >= 0.0 && d4 <= d3) return {0, 1, 0};
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {
-    const double v = d1 / (d1 - d3);
-    return {1 - v, v, 0};
-  }
-  const P3 cp = minus(p, c);
-  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
-  if (d6 >= 0.0 && d5 <= d6) return {0, 0, 1};
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {
-    const double w = d2 / (d2 - d6);
-    return {1 - w, 0, w};
-  }
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0) {
-    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    return {0, 1 - w, w};
-  }
-  const double sum = va + vb + vc;
-  if (!(sum > 0.0)) return {1, 0, 0};  // a degenerate triangle: its first corner
-  const double v = vb / sum, w = vc / sum;
-  return {1 - v - w, v, w};
-}
-
 // A split lands on an edge where the nearest point's barycentric coordinate across it is below this:
 // a sliver of the triangle would be left otherwise.
 constexpr double kOnEdge = 0.15;
@@ -128,7 +97,7 @@ class Inserter {
     auto consider = [&](std::uint32_t t) {
       const std::uint32_t* v = tri(t);
       const P3 a = position(v[0]), b = position(v[1]), c = position(v[2]);
-      const std::array<double, 3> w = nearest_on_triangle(p, a, b, c);
+      const std::array<double, 3> w = nearest_on_triangle(p, a, b, c).weights;
       P3 q;
       for (int k = 0; k < 3; ++k) q[k] = w[0] * a[k] + w[1] * b[k] + w[2] * c[k];
       const double d2 = dot(minus(p, q), minus(p, q));
