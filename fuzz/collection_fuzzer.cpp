@@ -26,15 +26,6 @@ constexpr std::size_t kFramesRead = 8;  // of a .pvd: each may be the .pvtu, so 
 
 namespace fs = std::filesystem;
 
-void check_particles(const brink::io::ParticleData& particles) {
-  if (particles.dim != 2 && particles.dim != 3) std::abort();
-  if (particles.coordinates.size() % static_cast<std::size_t>(particles.dim) != 0) std::abort();
-  for (double c : particles.coordinates)
-    if (!std::isfinite(c)) std::abort();
-  for (const auto& a : brink::io::attribute_values(particles))
-    if (particles.size() == 0 ? !a.bytes.empty() : a.bytes.size() % particles.size() != 0) std::abort();
-}
-
 fs::path same_file(const fs::path& p) {
   return fs::absolute(p).lexically_normal();
 }
@@ -68,7 +59,7 @@ void check_pvtu(const fs::path& index) {
   for (const fs::path& piece : pieces) {
     try {
       const brink::io::ParticleData one = brink::io::read_pvtu_piece(piece, options);
-      check_particles(one);
+      brink_fuzz::check_read(one, true);
       count += one.size();
     } catch (const brink::InputError& e) {
       first_error = e.what();
@@ -77,7 +68,7 @@ void check_pvtu(const fs::path& index) {
   }
   try {
     const brink::io::ParticleData whole = brink::io::read_particles(index);
-    check_particles(whole);
+    brink_fuzz::check_read(whole, true);
     if (whole.size() == 0 || !first_error.empty() || whole.size() != count) std::abort();
   } catch (const brink::InputError&) {
     // Fails when a piece fails, when the pieces disagree or hold no particles.
@@ -107,7 +98,7 @@ void check_pvd(const fs::path& index) {
   fs::remove(again);
   for (std::size_t i = 0; i < frames.size() && i < kFramesRead; ++i) {
     try {
-      check_particles(brink::io::read_particles(frames[i].file));
+      brink_fuzz::check_read(brink::io::read_particles(frames[i].file), true);
     } catch (const brink::InputError&) {
     }
   }

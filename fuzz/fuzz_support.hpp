@@ -4,12 +4,15 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+
+#include "brink/io.hpp"
 
 namespace brink_fuzz {
 
@@ -52,6 +55,19 @@ inline std::filesystem::path write_input(const std::uint8_t* data, std::size_t s
   if (size && std::fwrite(data, 1, size, f) != size) std::abort();
   std::fclose(f);
   return path;
+}
+
+// What a reader returns must be what the API promises: dim 2 or 3, whole particles, finite values,
+// each attribute a whole value per particle; and at least one particle unless `may_be_empty` (a
+// collection's frame may hold none).
+inline void check_read(const brink::io::ParticleData& particles, bool may_be_empty = false) {
+  if (particles.dim != 2 && particles.dim != 3) std::abort();
+  if (particles.coordinates.size() % static_cast<std::size_t>(particles.dim) != 0) std::abort();
+  if (!may_be_empty && particles.size() == 0) std::abort();
+  for (double c : particles.coordinates)
+    if (!std::isfinite(c)) std::abort();
+  for (const auto& a : brink::io::attribute_values(particles))
+    if (particles.size() == 0 ? !a.bytes.empty() : a.bytes.size() % particles.size() != 0) std::abort();
 }
 
 }  // namespace brink_fuzz

@@ -91,11 +91,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   options.format = "hdf5";
   try {
     const brink::io::ParticleData particles = brink::io::read_particles(path, options);
-    if (particles.dim != 2 && particles.dim != 3) std::abort();
-    if (particles.coordinates.size() % static_cast<std::size_t>(particles.dim) != 0) std::abort();
-    if (particles.size() == 0) std::abort();
-    for (double c : particles.coordinates)
-      if (!std::isfinite(c)) std::abort();
+    brink_fuzz::check_read(particles);
   } catch (const brink::InputError&) {
   }
   // The watch's own check: BRINK_FUZZ_WATCH_TEST=1 opens target.h5 here, as a read following an

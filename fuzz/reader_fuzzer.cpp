@@ -47,12 +47,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     const brink::io::ParticleData particles = brink::io::read_particles(path, options);
-    // What a reader returns must be what the API promises: dim 2 or 3, whole particles, finite values.
-    if (particles.dim != 2 && particles.dim != 3) std::abort();
-    if (particles.coordinates.size() % static_cast<std::size_t>(particles.dim) != 0) std::abort();
-    if (particles.size() == 0) std::abort();
-    for (double c : particles.coordinates)
-      if (!std::isfinite(c)) std::abort();
+    brink_fuzz::check_read(particles);
     (void)brink::io::describe_attributes(particles);
   } catch (const brink::InputError&) {
   }
