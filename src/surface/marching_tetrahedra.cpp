@@ -1,15 +1,16 @@
 #include "surface/marching_tetrahedra.hpp"
 
 #include <fmt/format.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
 #include <numeric>
+#include <utility>
 
 #include "brink/error.hpp"
-#include "spatial/radix_sort.hpp"
 #include "surface/sliver_removal.hpp"
 #include "validation/interrupt.hpp"
 
@@ -50,12 +51,17 @@ class VertexKeys {
       shift_[k] = bits + 3;
       bits += std::bit_width(static_cast<std::uint64_t>(E * (b.hi[k] - b.lo[k] + 1) + 1));
     }
+    layers_ = static_cast<std::size_t>(E * (b.hi[2] - b.lo[2] + 1) + 1);
     bits_ = bits + 3;
     if (bits > 61)
       throw InputError(
           fmt::format("surface: the contouring grid spans 2^{} vertices; use a larger cell size", bits));
   }
-  int bits() const { return bits_; }
+  // The z coordinate of a key's vertex, from 0 (the keys' highest field: the keys of one z are one
+  // range), the number of them, and the bits below it.
+  std::size_t layer(std::uint64_t key) const { return static_cast<std::size_t>(key >> shift_[2]); }
+  std::size_t layers() const { return layers_; }
+  int layer_shift() const { return shift_[2]; }
   std::uint64_t operator()(const CellCoord<3>& v, int direction) const {
     std::uint64_t key = static_cast<std::uint64_t>(direction);
     for (int k = 0; k < 3; ++k) key |= static_cast<std::uint64_t>(v[k] - base_[k]) << shift_[k];
@@ -76,6 +82,7 @@ class VertexKeys {
   std::int64_t base_[3];
   int shift_[3];
   int bits_ = 0;  // of a key, the direction's 3 included
+  std::size_t layers_ = 0;
 };
 
 // The values of a block's vertices and of the next layer on each upper side, (E+1)^3, axis 0 fastest.
@@ -197,31 +204,106 @@ std::vector<std::vector<std::uint64_t>> block_corners(const BlockField& field, s
   return per_block;
 }
 
-// Shares the vertices of each edge: numbers the distinct keys of the lists (freed on the way), taken
-// one after another, in key order (radix sorted, stable, so ties keep the corners' order and the mesh
-// does not depend on the thread count). `unique`: the keys in that order.
-void number_corners(std::vector<std::vector<std::uint64_t>>& lists, int bits, int threads,
+// Sorts pairs [begin, end) by the low `bits` bits of their key (LSD radix, 11 bits a pass, through
+// `scratch`); ties in any order.
+void sort_pairs(std::pair<std::uint64_t, std::uint32_t>* begin, std::pair<std::uint64_t, std::uint32_t>* end,
+                int bits, std::vector<std::pair<std::uint64_t, std::uint32_t>>& scratch,
+                std::vector<std::uint32_t>& count) {
+  constexpr int digit = 11;
+  constexpr std::uint64_t mask = (std::uint64_t{1} << digit) - 1;
+  const auto n = static_cast<std::size_t>(end - begin);
+  if (n < 64) {  // a few corners: a comparison sort is quicker than the passes' counters
+    std::sort(begin, end, [](const auto& a, const auto& b) { return a.first < b.first; });
+    return;
+  }
+  scratch.resize(n);
+  count.resize(mask + 1);
+  std::pair<std::uint64_t, std::uint32_t>*from = begin, *to = scratch.data();
+  for (int shift = 0; shift < bits; shift += digit) {
+    std::fill(count.begin(), count.end(), 0);
+    for (std::size_t i = 0; i < n; ++i) ++count[(from[i].first >> shift) & mask];
+    std::uint32_t sum = 0;
+    for (std::uint32_t& c : count) sum += std::exchange(c, sum);
+    for (std::size_t i = 0; i < n; ++i) to[count[(from[i].first >> shift) & mask]++] = from[i];
+    std::swap(from, to);
+  }
+  if (from != begin) std::copy(from, from + n, begin);
+}
+
+// Shares the vertices of each edge: numbers the distinct keys of the lists (freed on the way) in key
+// order. The numbers depend only on the set of keys, so the mesh is the same for any thread count.
+// In parallel: the corners are first spread over the grid's z layers (the keys' highest field, so
+// each layer is one range of keys), then each layer is sorted on its own, in cache.
+// `unique`: the keys in that order.
+void number_corners(std::vector<std::vector<std::uint64_t>>& lists, const VertexKeys& keys, int threads,
                     std::vector<std::uint32_t>& triangles, std::vector<std::uint64_t>& unique) {
   std::vector<std::size_t> first(lists.size() + 1, 0);
   for (std::size_t b = 0; b < lists.size(); ++b) first[b + 1] = first[b] + lists[b].size();
   const std::size_t corners = first.back();
   if (corners > UINT32_MAX)
     throw InputError("surface: more than 2^32 triangle corners; use a larger cell size");
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> order(corners), scratch;
-  const auto count = static_cast<std::int64_t>(lists.size());
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 16)
-  for (std::int64_t b = 0; b < count; ++b) {
-    for (std::size_t i = 0; i < lists[b].size(); ++i)
-      order[first[b] + i] = {lists[b][i], static_cast<std::uint32_t>(first[b] + i)};
-    std::vector<std::uint64_t>().swap(lists[b]);
+  const std::size_t layers = keys.layers();
+  const int team = std::max(1, std::min<int>(threads, static_cast<int>(lists.size())));
+  // Thread t's share of the lists: [chunk[t], chunk[t + 1]), by corners; counts[t][z] of its corners in layer
+  // z.
+  std::vector<std::size_t> chunk(team + 1, lists.size());
+  for (int t = 0; t < team; ++t)
+    chunk[t] = static_cast<std::size_t>(std::lower_bound(first.begin(), first.end(), corners / team * t) -
+                                        first.begin());
+  chunk[0] = 0;
+  std::vector<std::vector<std::size_t>> counts(team, std::vector<std::size_t>(layers + 1, 0));
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> order(corners);
+  std::vector<std::size_t> layer_first(layers + 1, 0);
+#pragma omp parallel num_threads(team)
+  {
+    const int t = omp_get_thread_num();
+    std::vector<std::size_t>& count = counts[t];
+    for (std::size_t b = chunk[t]; b < chunk[t + 1]; ++b)
+      for (const std::uint64_t key : lists[b]) ++count[keys.layer(key)];
+#pragma omp barrier
+#pragma omp single
+    {
+      std::size_t at = 0;
+      for (std::size_t z = 0; z < layers; ++z) {
+        layer_first[z] = at;
+        for (int u = 0; u < team; ++u) at += std::exchange(counts[u][z], at);
+      }
+      layer_first[layers] = at;
+    }
+    for (std::size_t b = chunk[t]; b < chunk[t + 1]; ++b) {
+      for (std::size_t i = 0; i < lists[b].size(); ++i)
+        order[count[keys.layer(lists[b][i])]++] = {lists[b][i], static_cast<std::uint32_t>(first[b] + i)};
+      std::vector<std::uint64_t>().swap(lists[b]);
+    }
   }
-  radix_sort_by_key(order, scratch, bits);
-  std::vector<std::pair<std::uint64_t, std::uint32_t>>().swap(scratch);
+  // Each layer sorted, and its distinct keys counted; then numbered after the layers below it.
+  std::vector<std::size_t> distinct(layers + 1, 0);
+  const auto layer_count = static_cast<std::int64_t>(layers);
+#pragma omp parallel num_threads(team)
+  {
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> scratch;
+    std::vector<std::uint32_t> count;
+#pragma omp for schedule(dynamic, 4)
+    for (std::int64_t z = 0; z < layer_count; ++z) {
+      auto* begin = order.data() + layer_first[z];
+      auto* end = order.data() + layer_first[z + 1];
+      sort_pairs(begin, end, keys.layer_shift(), scratch, count);
+      std::size_t d = 0;
+      for (auto* p = begin; p != end; ++p) d += p == begin || p->first != p[-1].first;
+      distinct[z + 1] = d;
+    }
+  }
+  for (std::size_t z = 0; z < layers; ++z) distinct[z + 1] += distinct[z];
   triangles.resize(corners);
-  unique.clear();
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    if (i == 0 || order[i].first != order[i - 1].first) unique.push_back(order[i].first);
-    triangles[order[i].second] = static_cast<std::uint32_t>(unique.size() - 1);
+  unique.resize(distinct[layers]);
+#pragma omp parallel for num_threads(team) schedule(dynamic, 4)
+  for (std::int64_t z = 0; z < layer_count; ++z) {
+    std::size_t v = distinct[z];
+    for (std::size_t i = layer_first[z]; i < layer_first[z + 1]; ++i) {
+      if (i != layer_first[z] && order[i].first != order[i - 1].first) ++v;
+      unique[v] = order[i].first;
+      triangles[order[i].second] = static_cast<std::uint32_t>(v);
+    }
   }
 }
 
@@ -272,7 +354,7 @@ SurfaceMesh contour_unrefined(const BlockField& field, double level, int threads
   std::vector<std::vector<std::uint64_t>> per_block =
       block_corners(field, 0, field.block_count(), level, keys, threads);
   std::vector<std::uint64_t> unique;
-  number_corners(per_block, keys.bits(), threads, mesh.triangles, unique);
+  number_corners(per_block, keys, threads, mesh.triangles, unique);
   mesh.vertices = place(field, keys, unique, level, threads);
   return mesh;
 }
@@ -287,7 +369,7 @@ ContourPiece contour_piece(const BlockField& field, std::size_t first, std::size
   piece.corners.reserve(corners);
   for (const auto& b : per_block) piece.corners.insert(piece.corners.end(), b.begin(), b.end());
   std::vector<std::uint32_t> triangles;
-  number_corners(per_block, keys.bits(), threads, triangles, piece.keys);
+  number_corners(per_block, keys, threads, triangles, piece.keys);
   piece.points = place(field, keys, piece.keys, level, threads);
   return piece;
 }
@@ -299,7 +381,7 @@ SurfaceMesh join_pieces(std::vector<ContourPiece>& pieces, const BlockBounds& bo
   std::vector<std::vector<std::uint64_t>> lists(pieces.size());
   for (std::size_t p = 0; p < pieces.size(); ++p) lists[p] = std::move(pieces[p].corners);
   std::vector<std::uint64_t> unique;
-  number_corners(lists, keys.bits(), threads, mesh.triangles, unique);
+  number_corners(lists, keys, threads, mesh.triangles, unique);
   // A key on the edge between two pieces has the same crossing in both (from the same two values).
   mesh.vertices.assign(3 * unique.size(), 0.0);
   for (const ContourPiece& piece : pieces)
