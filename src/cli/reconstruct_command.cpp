@@ -4,12 +4,17 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <set>
 #include <string>
@@ -288,7 +293,20 @@ void reconstruct_shared_frame(const ReconstructArgs& args, const std::string& in
       });
 }
 
+// The chain allocates and frees buffers of tens of MB per stage (the band's blocks, the contour's
+// corners, the sliver removal's meshes). glibc gives each one above its mmap threshold back to the
+// system when freed, and the next stage's buffer is faulted in again page by page: on the 113K bunny
+// a fifth of the faults and about a tenth of the CPU. Kept in the heap instead, for this process only
+// (the library leaves the allocator alone); a freed block is reused, never returned early.
+void reuse_freed_memory() {
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+#endif
+}
+
 void run_reconstruct(const ReconstructArgs& args) {
+  reuse_freed_memory();
   const std::vector<InputFrame> frames = expand_inputs(args.inputs, frame_range(args.frames));
   // With --output-dir and .vtp outputs: a .pvd of the frames (ParaView's time series).
   Frames named;
