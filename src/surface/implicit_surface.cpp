@@ -84,21 +84,63 @@ std::vector<CellCoord<3>> box_blocks(const Boxes& boxes, double cell, int thread
   return blocks;
 }
 
-// Whether a particle of `grid` (cells of edge >= radius) lies within `radius` of x.
-bool any_within(const SparseGrid<3>& grid, const Vec<3>& x, double radius) {
-  const CellCoord<3> c = grid.cell_of_local(x);
-  const double r2 = radius * radius;
-  // x's own cell first (13 is the middle of the 3 x 3 x 3): where a particle lies near, it mostly lies
-  // there, and the answer does not depend on the order.
-  for (int m = 0; m < 27; ++m) {
-    const int n = m == 0 ? 13 : m == 13 ? 0 : m;
-    const std::int32_t id = grid.find({c[0] + n % 3 - 1, c[1] + (n / 3) % 3 - 1, c[2] + n / 9 - 1});
-    if (id < 0) continue;
-    for (std::uint32_t s = grid.cell_begin(id); s < grid.cell_end(id); ++s)
-      if (squared_distance<3>(grid.local_point(s), x) <= r2) return true;
+// Whether a particle of `grid` (cells of edge >= radius) lies within `radius` of a vertex, for the
+// vertices of one block's box: the ids of the grid's cells around the box are looked up on the first
+// question only (most blocks never ask), then each answer reads them from an array. The 27 lookups per
+// vertex were 5 % of the 1.9M Enright frame's reconstruct, its hashed cell table's probes most of it.
+class ParticlesNear {
+ public:
+  ParticlesNear(const SparseGrid<3>& grid, const Vec<3>& lo, const Vec<3>& hi, double radius)
+      : grid_(grid), r2_(radius * radius) {
+    first_ = grid.cell_of_local(lo);
+    const CellCoord<3> last = grid.cell_of_local(hi);
+    for (int k = 0; k < 3; ++k) {
+      first_[k] -= 1;
+      extent_[k] = last[k] + 1 - first_[k] + 1;
+    }
   }
-  return false;
-}
+
+  bool operator()(const Vec<3>& x) const {
+    if (ids_.empty()) look_up_cells();
+    const CellCoord<3> c = grid_.cell_of_local(x);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const CellCoord<3> n = {c[0] + dx, c[1] + dy, c[2] + dz};
+          const std::int32_t id = cell_id(n);
+          if (id < 0) continue;
+          for (std::uint32_t s = grid_.cell_begin(id); s < grid_.cell_end(id); ++s)
+            if (squared_distance<3>(grid_.local_point(s), x) <= r2_) return true;
+        }
+    return false;
+  }
+
+ private:
+  void look_up_cells() const {
+    ids_.resize(static_cast<std::size_t>(extent_[0] * extent_[1] * extent_[2]));
+    std::size_t i = 0;
+    for (std::int64_t z = 0; z < extent_[2]; ++z)
+      for (std::int64_t y = 0; y < extent_[1]; ++y)
+        for (std::int64_t x = 0; x < extent_[0]; ++x)
+          ids_[i++] = grid_.find({first_[0] + x, first_[1] + y, first_[2] + z});
+  }
+  // A cell's id, from the array inside the box's cells (every vertex of the box asks only those).
+  std::int32_t cell_id(const CellCoord<3>& c) const {
+    std::int64_t i = 0;
+    for (int k = 2; k >= 0; --k) {
+      const std::int64_t r = c[k] - first_[k];
+      if (r < 0 || r >= extent_[k]) return grid_.find(c);
+      i = i * extent_[k] + r;
+    }
+    return ids_[static_cast<std::size_t>(i)];
+  }
+
+  const SparseGrid<3>& grid_;
+  double r2_;
+  CellCoord<3> first_;
+  std::int64_t extent_[3];
+  mutable std::vector<std::int32_t> ids_;  // filled on the first question (one block, one thread)
+};
 
 // Sheets' and droplets' fields as implicit_surface makes them.
 // The sheets' envelopes at least two cells thick: a slab thinner than about a cell's diagonal
@@ -127,15 +169,15 @@ BlockField fill_field(const Field& field, const std::vector<Vec<3>>& sheets,
   const std::size_t count = grid.fill_blocks(
       s.threads,
       [&](const Vec<3>& lo, const Vec<3>& hi) {
-        return [f = field.local(lo, hi), g = envelope.local(lo, hi), d = drops.local(lo, hi), &all, &s,
-                far](const Vec<3>& x) {
+        return [f = field.local(lo, hi), g = envelope.local(lo, hi), d = drops.local(lo, hi),
+                near = ParticlesNear(all, lo, hi, s.rho), far](const Vec<3>& x) {
           // The union of the fitted surface's inside, the sheets' envelopes and the droplets.
           auto unite = [](double a, double b) {
             return std::isnan(a) ? b : std::isnan(b) ? a : std::min(a, b);
           };
           const double v = unite(unite(f(x), g(x)), d(x));
           if (!std::isnan(v)) return -v;
-          return any_within(all, x, s.rho) ? far : -far;
+          return near(x) ? far : -far;
         };
       },
       s.lipschitz);
