@@ -7,6 +7,7 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <utility>
 
@@ -204,27 +205,53 @@ std::vector<std::vector<std::uint64_t>> block_corners(const BlockField& field, s
   return per_block;
 }
 
-// Sorts pairs [begin, end) by the low `bits` bits of their key (LSD radix, 11 bits a pass, through
-// `scratch`); ties in any order.
-void sort_pairs(std::pair<std::uint64_t, std::uint32_t>* begin, std::pair<std::uint64_t, std::uint32_t>* end,
-                int bits, std::vector<std::pair<std::uint64_t, std::uint32_t>>& scratch,
+// A corner in its z layer's list: its key and its index. Packed into 64 bits when the key's bits
+// below the layer fit in 32 (a sort then moves half the bytes, and the list of every corner, the
+// contouring's largest buffer, is half as large), else a pair. sort_key() >> sort_shift() orders by
+// key within a layer.
+struct PackedCorner {
+  std::uint64_t bits;  // key below the layer << 32 | corner index; no initializer: arrays of them are
+                       // written before they are read
+  static constexpr int sort_shift = 32;
+  static PackedCorner make(std::uint64_t key, std::uint32_t index, std::uint64_t below_layer) {
+    return {(key & below_layer) << 32 | index};
+  }
+  std::uint64_t sort_key() const { return bits; }
+  std::uint64_t key_in_layer() const { return bits >> 32; }
+  std::uint32_t index() const { return static_cast<std::uint32_t>(bits); }
+};
+struct PairCorner {
+  std::uint64_t key;
+  std::uint32_t corner;
+  static constexpr int sort_shift = 0;
+  static PairCorner make(std::uint64_t key, std::uint32_t index, std::uint64_t) { return {key, index}; }
+  std::uint64_t sort_key() const { return key; }
+  std::uint64_t key_in_layer() const { return key; }  // the layer's bits are the same for all
+  std::uint32_t index() const { return corner; }
+};
+
+// Sorts corners [begin, end) of one layer by their key (LSD radix over its `bits` bits below the
+// layer, 11 a pass, through `scratch`); ties in any order.
+template <class Corner>
+void sort_layer(Corner* begin, Corner* end, int bits, std::vector<Corner>& scratch,
                 std::vector<std::uint32_t>& count) {
   constexpr int digit = 11;
   constexpr std::uint64_t mask = (std::uint64_t{1} << digit) - 1;
   const auto n = static_cast<std::size_t>(end - begin);
   if (n < 64) {  // a few corners: a comparison sort is quicker than the passes' counters
-    std::sort(begin, end, [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::sort(begin, end,
+              [](const Corner& a, const Corner& b) { return a.key_in_layer() < b.key_in_layer(); });
     return;
   }
   scratch.resize(n);
   count.resize(mask + 1);
-  std::pair<std::uint64_t, std::uint32_t>*from = begin, *to = scratch.data();
-  for (int shift = 0; shift < bits; shift += digit) {
+  Corner *from = begin, *to = scratch.data();
+  for (int shift = Corner::sort_shift; shift < Corner::sort_shift + bits; shift += digit) {
     std::fill(count.begin(), count.end(), 0);
-    for (std::size_t i = 0; i < n; ++i) ++count[(from[i].first >> shift) & mask];
+    for (std::size_t i = 0; i < n; ++i) ++count[(from[i].sort_key() >> shift) & mask];
     std::uint32_t sum = 0;
     for (std::uint32_t& c : count) sum += std::exchange(c, sum);
-    for (std::size_t i = 0; i < n; ++i) to[count[(from[i].first >> shift) & mask]++] = from[i];
+    for (std::size_t i = 0; i < n; ++i) to[count[(from[i].sort_key() >> shift) & mask]++] = from[i];
     std::swap(from, to);
   }
   if (from != begin) std::copy(from, from + n, begin);
@@ -235,24 +262,25 @@ void sort_pairs(std::pair<std::uint64_t, std::uint32_t>* begin, std::pair<std::u
 // In parallel: the corners are first spread over the grid's z layers (the keys' highest field, so
 // each layer is one range of keys), then each layer is sorted on its own, in cache.
 // `unique`: the keys in that order.
-void number_corners(std::vector<std::vector<std::uint64_t>>& lists, const VertexKeys& keys, int threads,
-                    std::vector<std::uint32_t>& triangles, std::vector<std::uint64_t>& unique) {
+template <class Corner>
+void number_corners_as(std::vector<std::vector<std::uint64_t>>& lists, const VertexKeys& keys, int threads,
+                       std::vector<std::uint32_t>& triangles, std::vector<std::uint64_t>& unique) {
   std::vector<std::size_t> first(lists.size() + 1, 0);
   for (std::size_t b = 0; b < lists.size(); ++b) first[b + 1] = first[b] + lists[b].size();
   const std::size_t corners = first.back();
-  if (corners > UINT32_MAX)
-    throw InputError("surface: more than 2^32 triangle corners; use a larger cell size");
   const std::size_t layers = keys.layers();
+  const int shift = keys.layer_shift();
+  const std::uint64_t below_layer = (std::uint64_t{1} << shift) - 1;
   const int team = std::max(1, std::min<int>(threads, static_cast<int>(lists.size())));
-  // Thread t's share of the lists: [chunk[t], chunk[t + 1]), by corners; counts[t][z] of its corners in layer
-  // z.
+  // Thread t's share of the lists: [chunk[t], chunk[t + 1]), by corners; counts[t][z] of its corners
+  // in layer z.
   std::vector<std::size_t> chunk(team + 1, lists.size());
   for (int t = 0; t < team; ++t)
     chunk[t] = static_cast<std::size_t>(std::lower_bound(first.begin(), first.end(), corners / team * t) -
                                         first.begin());
   chunk[0] = 0;
   std::vector<std::vector<std::size_t>> counts(team, std::vector<std::size_t>(layers + 1, 0));
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> order(corners);
+  const std::unique_ptr<Corner[]> order(new Corner[corners]);  // not zeroed: the spread writes each
   std::vector<std::size_t> layer_first(layers + 1, 0);
 #pragma omp parallel num_threads(team)
   {
@@ -272,7 +300,8 @@ void number_corners(std::vector<std::vector<std::uint64_t>>& lists, const Vertex
     }
     for (std::size_t b = chunk[t]; b < chunk[t + 1]; ++b) {
       for (std::size_t i = 0; i < lists[b].size(); ++i)
-        order[count[keys.layer(lists[b][i])]++] = {lists[b][i], static_cast<std::uint32_t>(first[b] + i)};
+        order[count[keys.layer(lists[b][i])]++] =
+            Corner::make(lists[b][i], static_cast<std::uint32_t>(first[b] + i), below_layer);
       std::vector<std::uint64_t>().swap(lists[b]);
     }
   }
@@ -281,15 +310,16 @@ void number_corners(std::vector<std::vector<std::uint64_t>>& lists, const Vertex
   const auto layer_count = static_cast<std::int64_t>(layers);
 #pragma omp parallel num_threads(team)
   {
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> scratch;
+    std::vector<Corner> scratch;
     std::vector<std::uint32_t> count;
 #pragma omp for schedule(dynamic, 4)
     for (std::int64_t z = 0; z < layer_count; ++z) {
-      auto* begin = order.data() + layer_first[z];
-      auto* end = order.data() + layer_first[z + 1];
-      sort_pairs(begin, end, keys.layer_shift(), scratch, count);
+      Corner* begin = order.get() + layer_first[z];
+      Corner* end = order.get() + layer_first[z + 1];
+      sort_layer(begin, end, shift, scratch, count);
       std::size_t d = 0;
-      for (auto* p = begin; p != end; ++p) d += p == begin || p->first != p[-1].first;
+      for (const Corner* c = begin; c != end; ++c)
+        d += c == begin || c->key_in_layer() != c[-1].key_in_layer();
       distinct[z + 1] = d;
     }
   }
@@ -299,12 +329,25 @@ void number_corners(std::vector<std::vector<std::uint64_t>>& lists, const Vertex
 #pragma omp parallel for num_threads(team) schedule(dynamic, 4)
   for (std::int64_t z = 0; z < layer_count; ++z) {
     std::size_t v = distinct[z];
+    const std::uint64_t layer_bits = static_cast<std::uint64_t>(z) << shift;
     for (std::size_t i = layer_first[z]; i < layer_first[z + 1]; ++i) {
-      if (i != layer_first[z] && order[i].first != order[i - 1].first) ++v;
-      unique[v] = order[i].first;
-      triangles[order[i].second] = static_cast<std::uint32_t>(v);
+      if (i != layer_first[z] && order[i].key_in_layer() != order[i - 1].key_in_layer()) ++v;
+      unique[v] = layer_bits | (order[i].key_in_layer() & below_layer);
+      triangles[order[i].index()] = static_cast<std::uint32_t>(v);
     }
   }
+}
+
+void number_corners(std::vector<std::vector<std::uint64_t>>& lists, const VertexKeys& keys, int threads,
+                    std::vector<std::uint32_t>& triangles, std::vector<std::uint64_t>& unique) {
+  std::size_t corners = 0;
+  for (const std::vector<std::uint64_t>& list : lists) corners += list.size();
+  if (corners > UINT32_MAX)
+    throw InputError("surface: more than 2^32 triangle corners; use a larger cell size");
+  if (keys.layer_shift() <= 32)
+    number_corners_as<PackedCorner>(lists, keys, threads, triangles, unique);
+  else
+    number_corners_as<PairCorner>(lists, keys, threads, triangles, unique);
 }
 
 // The crossing point of each key's edge, 3 values each.
