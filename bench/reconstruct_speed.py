@@ -6,12 +6,16 @@ to `brink detect` of the same frame (also the whole process), the stages' wall s
 program's own 20 to 30 MB, which dominate small frames); with 1 and 2 threads.
 
     bench/reconstruct_speed.py [--brink build/bin/brink] [--threads 1 2] [--repeats 3]
-                               [--frame FILE RHO]...
+                               [--frame FILE RHO]... [--block-frame COUNT]... [--no-colorfield]
 
 Frames: the bundled 14K bunny, and the 113K bunny and the 1.9M Enright frame of datasets/manifest.tsv
 when `make datasets` made them (or --frame FILE RHO, any format brink reads). CPU seconds are user +
 system of the child (getrusage), so they count every core's work and stay comparable on a shared
 machine where wall seconds do not; each figure is the median of --repeats runs, OMP_WAIT_POLICY=passive.
+The colour-field baseline (`--surface colorfield`, marching over every particle) runs on the same frame
+and threads, its CPU seconds beside brink's. --block-frame COUNT writes a dam-break-like frame of about
+COUNT particles (bench/block_frame.py, rho 2) to a temporary folder first: 20000000 is the issue's 20M
+frame (480 MB, about 5 GB of memory per run; not in `make bench`).
 Targets (issue 26): whole reconstruct <= 3x detect, <= 3.5 us per particle and core. Prints figures;
 asserts nothing.
 """
@@ -69,6 +73,8 @@ def main(argv=None):
     p.add_argument("--threads", type=int, nargs="+", default=[1, 2])
     p.add_argument("--repeats", type=int, default=3)
     p.add_argument("--frame", nargs=2, action="append", default=[], metavar=("FILE", "RHO"))
+    p.add_argument("--block-frame", type=int, action="append", default=[], metavar="COUNT")
+    p.add_argument("--no-colorfield", action="store_true", help="leave out the colour-field baseline")
     args = p.parse_args(argv)
     frames = [(os.path.join(ROOT, BUNDLED[0]), BUNDLED[1])] + manifest_frames() + [tuple(f) for f in args.frame]
     env = dict(os.environ, OMP_WAIT_POLICY="passive")
@@ -76,11 +82,16 @@ def main(argv=None):
     if skipped:
         print("skipping %s (make datasets, or --frame FILE RHO)" % ", ".join(skipped))
     header = ("| frame | particles | threads | reconstruct CPU s | detect CPU s | ratio | us per particle and core "
-              "| peak MB (B/particle) | stages, wall s |")
+              "| peak MB (B/particle) | colorfield CPU s | stages, wall s |")
     print(header)
     print("|---" * (header.count("|") - 1) + "|")
     with tempfile.TemporaryDirectory(prefix="brink-reconstruct-speed-") as work:
         mesh, flags = os.path.join(work, "mesh.ply"), os.path.join(work, "flags.ply")
+        for count in args.block_frame:
+            path = os.path.join(work, "block_%d.ply" % count)
+            subprocess.run([sys.executable, os.path.join(ROOT, "bench/block_frame.py"), path, "--count", str(count)],
+                           check=True, stdout=subprocess.DEVNULL)
+            frames.append((path, "2"))
         for frame, rho in frames:
             for threads in args.threads:
                 common = ["--rho", rho, "--threads", str(threads), "--json"]
@@ -88,17 +99,20 @@ def main(argv=None):
                 for _ in range(args.repeats):  # interleaved, so both see the same load
                     rec.append(run_measured([args.brink, "reconstruct", frame, "-o", mesh] + common, env))
                     det.append(run_measured([args.brink, "detect", frame, "-o", flags] + common, env))
+                colorfield = "" if args.no_colorfield else "%.3f" % statistics.median(
+                    run_measured([args.brink, "reconstruct", frame, "-o", mesh, "--surface", "colorfield"] + common,
+                                 env)[1] for _ in range(args.repeats))
                 record = particles_of(rec[-1][3])
                 n = record["particles"]
                 cpu = statistics.median(r[1] for r in rec)
                 detect_cpu = statistics.median(r[1] for r in det)
                 peak = max(r[2] for r in rec)
                 stages = ", ".join("%s %.3f" % (k, v) for k, v in record["stages"].items())
-                print("| %s | %d | %d | %.3f | %.3f | %.2fx | %.2f | %.1f (%.0f) | %s |" %
+                print("| %s | %d | %d | %.3f | %.3f | %.2fx | %.2f | %.1f (%.0f) | %s | %s |" %
                       (os.path.basename(frame), n, threads, cpu, detect_cpu, cpu / detect_cpu, 1e6 * cpu / n,
-                       peak / 1e6, peak / n, stages))
+                       peak / 1e6, peak / n, colorfield, stages))
                 sys.stdout.flush()
-    print("targets (issue 26): ratio <= 3x (bunny, 2 threads); <= 3.5 us per particle and core (1.9M)")
+    print("targets (issue 26): ratio <= 3x (bunny, 2 threads); <= 3.5 us per particle and core (1.9M, 20M)")
     return 0
 
 
