@@ -217,8 +217,8 @@ SurfaceMesh implicit_surface(const std::vector<Vec<3>>& points, const std::vecto
                              const std::vector<Vec<3>>& sheets,
                              const std::vector<std::vector<Vec<3>>>& droplets, const SparseGrid<3>& particles,
                              const ImplicitSettings& s, std::size_t* evaluated) {
-  // contour() in its two steps, so that the field's values (a third of the peak memory on the 1.9M
-  // Enright frame) are freed before the sliver removal builds its own copy of the mesh.
+  // contour() in its two steps, so that the field's values are freed before the sliver removal builds
+  // its own copy of the mesh, which can then reuse them (1.9M Enright frame: peak 795 -> 779 MB).
   SurfaceMesh mesh = contour_unrefined(band_field(points, normals, sheets, droplets, particles, s,
                                                   band_blocks(points, sheets, droplets, s), evaluated),
                                        0.0, s.threads);
