@@ -296,8 +296,9 @@ void reconstruct_shared_frame(const ReconstructArgs& args, const std::string& in
 // The chain allocates and frees buffers of tens of MB per stage (the band's blocks, the contour's
 // corners, the sliver removal's meshes). glibc gives each one above its mmap threshold back to the
 // system when freed, and the next stage's buffer is faulted in again page by page: on the 113K bunny
-// a fifth of the faults and about a tenth of the CPU. Kept in the heap instead, for this process only
-// (the library leaves the allocator alone); a freed block is reused, never returned early.
+// a third of the faults (29.8K -> 19.9K) and about a tenth of the CPU. Kept in the heap instead, for
+// this process only (the library leaves the allocator alone), at the cost of some peak memory where a
+// freed block does not fit the next request (+5 % at 1.9M, +8 to 13 % at 20M; docs/performance.md).
 void reuse_freed_memory() {
 #if defined(__GLIBC__)
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
