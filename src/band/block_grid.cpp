@@ -1,5 +1,7 @@
 #include "band/block_grid.hpp"
 
+#include "spatial/huge_pages.hpp"
+
 namespace brink::band {
 namespace {
 
@@ -18,6 +20,7 @@ BlockGrid<D, Edge>::BlockGrid(const Vec<D>& origin, double spacing, std::vector<
   InterruptCheck stop;
   const std::size_t total = blocks_.size() * per_block, step = std::size_t{1} << 22;
   values_.reserve(total);
+  advise_huge_pages(values_.data(), total * sizeof(double));
   while (values_.size() < total && !stop.requested())
     values_.insert(values_.end(), std::min(step, total - values_.size()), outside);
   stop.throw_if_requested(kStage);

@@ -11,6 +11,7 @@
 
 #include "brink/error.hpp"
 #include "spatial/grid.hpp"
+#include "spatial/huge_pages.hpp"
 
 namespace brink {
 
@@ -83,7 +84,10 @@ void SparseGrid<D>::build_with(PointAt point, std::size_t count, const Vec<D>& o
   CellKeys<D> keys;
   if (n > 0) keys = CellKeys<D>(lo, hi, 0);
   const bool packed = keys.fits();
-  std::vector<grid_detail::KeyedIndex> order(count);
+  std::vector<grid_detail::KeyedIndex> order;
+  order.reserve(count);
+  advise_huge_pages(order.data(), count * sizeof(grid_detail::KeyedIndex));
+  order.resize(count);
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     const auto at = static_cast<std::size_t>(i);
@@ -119,6 +123,8 @@ void SparseGrid<D>::build_with(PointAt point, std::size_t count, const Vec<D>& o
   cell_start_.push_back(static_cast<std::uint32_t>(n));
   // Inside a cell, order by position (then input index), so exact duplicates are next to each other.
   // Each cell's points are gathered once and sorted where they lie, then copied to their slots.
+  local_points_.reserve(count);
+  advise_huge_pages(local_points_.data(), count * sizeof(Vec<D>));
   local_points_.resize(count);
   input_index_.resize(count);
   const std::int64_t cell_count = static_cast<std::int64_t>(cells_.size());

@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "spatial/huge_pages.hpp"
+
 namespace brink {
 
 // Sorts (key, index) pairs by key over the `bits` low bits of the key, 11 bits a pass. Stable: when
@@ -16,6 +18,8 @@ inline void radix_sort_by_key(std::vector<std::pair<std::uint64_t, std::uint32_t
                               std::vector<std::pair<std::uint64_t, std::uint32_t>>& scratch, int bits) {
   constexpr int digit = 11;
   constexpr std::size_t buckets = std::size_t{1} << digit;
+  scratch.reserve(items.size());
+  advise_huge_pages(scratch.data(), items.size() * sizeof(items[0]));
   scratch.resize(items.size());
   std::vector<std::uint32_t> count(buckets);
   for (int shift = 0; shift < bits; shift += digit) {

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "brink/error.hpp"
+#include "spatial/huge_pages.hpp"
 #include "surface/sliver_removal.hpp"
 #include "validation/interrupt.hpp"
 
@@ -281,6 +282,7 @@ void number_corners_as(std::vector<std::vector<std::uint64_t>>& lists, const Ver
   chunk[0] = 0;
   std::vector<std::vector<std::size_t>> counts(team, std::vector<std::size_t>(layers + 1, 0));
   const std::unique_ptr<Corner[]> order(new Corner[corners]);  // not zeroed: the spread writes each
+  advise_huge_pages(order.get(), corners * sizeof(Corner));
   std::vector<std::size_t> layer_first(layers + 1, 0);
 #pragma omp parallel num_threads(team)
   {
