@@ -1,15 +1,18 @@
 #include "surface/marching_tetrahedra.hpp"
 
 #include <fmt/format.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
+#include <memory>
 #include <numeric>
+#include <utility>
 
 #include "brink/error.hpp"
-#include "spatial/radix_sort.hpp"
+#include "spatial/huge_pages.hpp"
 #include "surface/sliver_removal.hpp"
 #include "validation/interrupt.hpp"
 
@@ -50,12 +53,17 @@ class VertexKeys {
       shift_[k] = bits + 3;
       bits += std::bit_width(static_cast<std::uint64_t>(E * (b.hi[k] - b.lo[k] + 1) + 1));
     }
+    layers_ = static_cast<std::size_t>(E * (b.hi[2] - b.lo[2] + 1) + 1);
     bits_ = bits + 3;
     if (bits > 61)
       throw InputError(
           fmt::format("surface: the contouring grid spans 2^{} vertices; use a larger cell size", bits));
   }
-  int bits() const { return bits_; }
+  // The z coordinate of a key's vertex, from 0 (the keys' highest field: the keys of one z are one
+  // range), the number of them, and the bits below it.
+  std::size_t layer(std::uint64_t key) const { return static_cast<std::size_t>(key >> shift_[2]); }
+  std::size_t layers() const { return layers_; }
+  int layer_shift() const { return shift_[2]; }
   std::uint64_t operator()(const CellCoord<3>& v, int direction) const {
     std::uint64_t key = static_cast<std::uint64_t>(direction);
     for (int k = 0; k < 3; ++k) key |= static_cast<std::uint64_t>(v[k] - base_[k]) << shift_[k];
@@ -76,6 +84,7 @@ class VertexKeys {
   std::int64_t base_[3];
   int shift_[3];
   int bits_ = 0;  // of a key, the direction's 3 included
+  std::size_t layers_ = 0;
 };
 
 // The values of a block's vertices and of the next layer on each upper side, (E+1)^3, axis 0 fastest.
@@ -197,32 +206,150 @@ std::vector<std::vector<std::uint64_t>> block_corners(const BlockField& field, s
   return per_block;
 }
 
-// Shares the vertices of each edge: numbers the distinct keys of the lists (freed on the way), taken
-// one after another, in key order (radix sorted, stable, so ties keep the corners' order and the mesh
-// does not depend on the thread count). `unique`: the keys in that order.
-void number_corners(std::vector<std::vector<std::uint64_t>>& lists, int bits, int threads,
-                    std::vector<std::uint32_t>& triangles, std::vector<std::uint64_t>& unique) {
+// A corner in its z layer's list: its key and its index. Packed into 64 bits when the key's bits
+// below the layer fit in 32 (a sort then moves half the bytes, and the list of every corner, the
+// contouring's largest buffer, is half as large), else a pair. sort_key() >> sort_shift() orders by
+// key within a layer.
+struct PackedCorner {
+  std::uint64_t bits;  // key below the layer << 32 | corner index; no initializer: arrays of them are
+                       // written before they are read
+  static constexpr int sort_shift = 32;
+  static PackedCorner make(std::uint64_t key, std::uint32_t index, std::uint64_t below_layer) {
+    return {(key & below_layer) << 32 | index};
+  }
+  std::uint64_t sort_key() const { return bits; }
+  std::uint64_t key_in_layer() const { return bits >> 32; }
+  std::uint32_t index() const { return static_cast<std::uint32_t>(bits); }
+};
+struct PairCorner {
+  std::uint64_t key;
+  std::uint32_t corner;
+  static constexpr int sort_shift = 0;
+  static PairCorner make(std::uint64_t key, std::uint32_t index, std::uint64_t) { return {key, index}; }
+  std::uint64_t sort_key() const { return key; }
+  std::uint64_t key_in_layer() const { return key; }  // the layer's bits are the same for all
+  std::uint32_t index() const { return corner; }
+};
+
+// Sorts corners [begin, end) of one layer by their key (LSD radix over its `bits` bits below the
+// layer, 11 a pass, through `scratch`); ties in any order.
+template <class Corner>
+void sort_layer(Corner* begin, Corner* end, int bits, std::vector<Corner>& scratch,
+                std::vector<std::uint32_t>& count) {
+  constexpr int digit = 11;
+  constexpr std::uint64_t mask = (std::uint64_t{1} << digit) - 1;
+  const auto n = static_cast<std::size_t>(end - begin);
+  if (n < 64) {  // a few corners: a comparison sort is quicker than the passes' counters
+    std::sort(begin, end,
+              [](const Corner& a, const Corner& b) { return a.key_in_layer() < b.key_in_layer(); });
+    return;
+  }
+  scratch.resize(n);
+  count.resize(mask + 1);
+  Corner *from = begin, *to = scratch.data();
+  for (int shift = Corner::sort_shift; shift < Corner::sort_shift + bits; shift += digit) {
+    std::fill(count.begin(), count.end(), 0);
+    for (std::size_t i = 0; i < n; ++i) ++count[(from[i].sort_key() >> shift) & mask];
+    std::uint32_t sum = 0;
+    for (std::uint32_t& c : count) sum += std::exchange(c, sum);
+    for (std::size_t i = 0; i < n; ++i) to[count[(from[i].sort_key() >> shift) & mask]++] = from[i];
+    std::swap(from, to);
+  }
+  if (from != begin) std::copy(from, from + n, begin);
+}
+
+// Shares the vertices of each edge: numbers the distinct keys of the lists (freed on the way) in key
+// order. The numbers depend only on the set of keys, so the mesh is the same for any thread count.
+// In parallel: the corners are first spread over the grid's z layers (the keys' highest field, so
+// each layer is one range of keys), then each layer is sorted on its own, in cache.
+// `unique`: the keys in that order.
+template <class Corner>
+void number_corners_as(std::vector<std::vector<std::uint64_t>>& lists, const VertexKeys& keys, int threads,
+                       std::vector<std::uint32_t>& triangles, std::vector<std::uint64_t>& unique) {
   std::vector<std::size_t> first(lists.size() + 1, 0);
   for (std::size_t b = 0; b < lists.size(); ++b) first[b + 1] = first[b] + lists[b].size();
   const std::size_t corners = first.back();
+  const std::size_t layers = keys.layers();
+  const int shift = keys.layer_shift();
+  const std::uint64_t below_layer = (std::uint64_t{1} << shift) - 1;
+  const int team = std::max(1, std::min<int>(threads, static_cast<int>(lists.size())));
+  // Thread t's share of the lists: [chunk[t], chunk[t + 1]), by corners; counts[t][z] of its corners
+  // in layer z.
+  std::vector<std::size_t> chunk(team + 1, lists.size());
+  for (int t = 0; t < team; ++t)
+    chunk[t] = static_cast<std::size_t>(std::lower_bound(first.begin(), first.end(), corners / team * t) -
+                                        first.begin());
+  chunk[0] = 0;
+  std::vector<std::vector<std::size_t>> counts(team, std::vector<std::size_t>(layers + 1, 0));
+  const std::unique_ptr<Corner[]> order(new Corner[corners]);  // not zeroed: the spread writes each
+  advise_huge_pages(order.get(), corners * sizeof(Corner));
+  std::vector<std::size_t> layer_first(layers + 1, 0);
+#pragma omp parallel num_threads(team)
+  {
+    const int t = omp_get_thread_num();
+    std::vector<std::size_t>& count = counts[t];
+    for (std::size_t b = chunk[t]; b < chunk[t + 1]; ++b)
+      for (const std::uint64_t key : lists[b]) ++count[keys.layer(key)];
+#pragma omp barrier
+#pragma omp single
+    {
+      std::size_t at = 0;
+      for (std::size_t z = 0; z < layers; ++z) {
+        layer_first[z] = at;
+        for (int u = 0; u < team; ++u) at += std::exchange(counts[u][z], at);
+      }
+      layer_first[layers] = at;
+    }
+    for (std::size_t b = chunk[t]; b < chunk[t + 1]; ++b) {
+      for (std::size_t i = 0; i < lists[b].size(); ++i)
+        order[count[keys.layer(lists[b][i])]++] =
+            Corner::make(lists[b][i], static_cast<std::uint32_t>(first[b] + i), below_layer);
+      std::vector<std::uint64_t>().swap(lists[b]);
+    }
+  }
+  // Each layer sorted, and its distinct keys counted; then numbered after the layers below it.
+  std::vector<std::size_t> distinct(layers + 1, 0);
+  const auto layer_count = static_cast<std::int64_t>(layers);
+#pragma omp parallel num_threads(team)
+  {
+    std::vector<Corner> scratch;
+    std::vector<std::uint32_t> count;
+#pragma omp for schedule(dynamic, 4)
+    for (std::int64_t z = 0; z < layer_count; ++z) {
+      Corner* begin = order.get() + layer_first[z];
+      Corner* end = order.get() + layer_first[z + 1];
+      sort_layer(begin, end, shift, scratch, count);
+      std::size_t d = 0;
+      for (const Corner* c = begin; c != end; ++c)
+        d += c == begin || c->key_in_layer() != c[-1].key_in_layer();
+      distinct[z + 1] = d;
+    }
+  }
+  for (std::size_t z = 0; z < layers; ++z) distinct[z + 1] += distinct[z];
+  triangles.resize(corners);
+  unique.resize(distinct[layers]);
+#pragma omp parallel for num_threads(team) schedule(dynamic, 4)
+  for (std::int64_t z = 0; z < layer_count; ++z) {
+    std::size_t v = distinct[z];
+    const std::uint64_t layer_bits = static_cast<std::uint64_t>(z) << shift;
+    for (std::size_t i = layer_first[z]; i < layer_first[z + 1]; ++i) {
+      if (i != layer_first[z] && order[i].key_in_layer() != order[i - 1].key_in_layer()) ++v;
+      unique[v] = layer_bits | (order[i].key_in_layer() & below_layer);
+      triangles[order[i].index()] = static_cast<std::uint32_t>(v);
+    }
+  }
+}
+
+void number_corners(std::vector<std::vector<std::uint64_t>>& lists, const VertexKeys& keys, int threads,
+                    std::vector<std::uint32_t>& triangles, std::vector<std::uint64_t>& unique) {
+  std::size_t corners = 0;
+  for (const std::vector<std::uint64_t>& list : lists) corners += list.size();
   if (corners > UINT32_MAX)
     throw InputError("surface: more than 2^32 triangle corners; use a larger cell size");
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> order(corners), scratch;
-  const auto count = static_cast<std::int64_t>(lists.size());
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 16)
-  for (std::int64_t b = 0; b < count; ++b) {
-    for (std::size_t i = 0; i < lists[b].size(); ++i)
-      order[first[b] + i] = {lists[b][i], static_cast<std::uint32_t>(first[b] + i)};
-    std::vector<std::uint64_t>().swap(lists[b]);
-  }
-  radix_sort_by_key(order, scratch, bits);
-  std::vector<std::pair<std::uint64_t, std::uint32_t>>().swap(scratch);
-  triangles.resize(corners);
-  unique.clear();
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    if (i == 0 || order[i].first != order[i - 1].first) unique.push_back(order[i].first);
-    triangles[order[i].second] = static_cast<std::uint32_t>(unique.size() - 1);
-  }
+  if (keys.layer_shift() <= 32)
+    number_corners_as<PackedCorner>(lists, keys, threads, triangles, unique);
+  else
+    number_corners_as<PairCorner>(lists, keys, threads, triangles, unique);
 }
 
 // The crossing point of each key's edge, 3 values each.
@@ -272,7 +399,7 @@ SurfaceMesh contour_unrefined(const BlockField& field, double level, int threads
   std::vector<std::vector<std::uint64_t>> per_block =
       block_corners(field, 0, field.block_count(), level, keys, threads);
   std::vector<std::uint64_t> unique;
-  number_corners(per_block, keys.bits(), threads, mesh.triangles, unique);
+  number_corners(per_block, keys, threads, mesh.triangles, unique);
   mesh.vertices = place(field, keys, unique, level, threads);
   return mesh;
 }
@@ -287,7 +414,7 @@ ContourPiece contour_piece(const BlockField& field, std::size_t first, std::size
   piece.corners.reserve(corners);
   for (const auto& b : per_block) piece.corners.insert(piece.corners.end(), b.begin(), b.end());
   std::vector<std::uint32_t> triangles;
-  number_corners(per_block, keys.bits(), threads, triangles, piece.keys);
+  number_corners(per_block, keys, threads, triangles, piece.keys);
   piece.points = place(field, keys, piece.keys, level, threads);
   return piece;
 }
@@ -299,7 +426,7 @@ SurfaceMesh join_pieces(std::vector<ContourPiece>& pieces, const BlockBounds& bo
   std::vector<std::vector<std::uint64_t>> lists(pieces.size());
   for (std::size_t p = 0; p < pieces.size(); ++p) lists[p] = std::move(pieces[p].corners);
   std::vector<std::uint64_t> unique;
-  number_corners(lists, keys.bits(), threads, mesh.triangles, unique);
+  number_corners(lists, keys, threads, mesh.triangles, unique);
   // A key on the edge between two pieces has the same crossing in both (from the same two values).
   mesh.vertices.assign(3 * unique.size(), 0.0);
   for (const ContourPiece& piece : pieces)
