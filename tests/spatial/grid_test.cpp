@@ -161,7 +161,9 @@ TEST(SparseGrid, BoxQueryVisitsTheCellsNearTheBoxInSlotOrder) {
         } else {
           beyond += visited;
           // Those beyond lie in cells that reach within r of the box: no farther than a cell diagonal.
-          if (visited) EXPECT_LE(std::sqrt(gap2), r + 0.4 * std::sqrt(3.0) + 1e-9);
+          if (visited) {
+            EXPECT_LE(std::sqrt(gap2), r + 0.4 * std::sqrt(3.0) + 1e-9);
+          }
         }
       }
       EXPECT_EQ(found.size(), within + beyond);
