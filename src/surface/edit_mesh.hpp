@@ -43,6 +43,7 @@ class EditMesh {
   const std::uint32_t* triangle(std::uint32_t t) const { return &m_.triangles[3 * std::size_t(t)]; }
   bool alive(std::uint32_t t) const { return alive_[t] != 0; }
   void kill(std::uint32_t t) { alive_[t] = 0; }
+  void revive(std::uint32_t t) { alive_[t] = 1; }  // undoing a kill (the lists are the caller's)
   P3 position(std::uint32_t v) const {
     const double* p = &m_.vertices[3 * std::size_t(v)];
     return {p[0], p[1], p[2]};

@@ -11,9 +11,12 @@
 #include <span>
 #include <vector>
 
+#include "surface/crossing_guard.hpp"
+#include "surface/cycle_cut.hpp"
 #include "surface/edit_mesh.hpp"
 #include "surface/mesh_measures.hpp"
 #include "surface/mesh_repair.hpp"
+#include "surface/union_find.hpp"
 
 namespace brink::surface {
 namespace {
@@ -56,10 +59,16 @@ constexpr double kFlipBelow = 10.0 * M_PI / 180.0, kFlipAbove = 120.0 * M_PI / 1
 // A needle: a triangle whose smallest angle is below this (radians); its shortest edge is collapsed
 // up to remove_slivers' needle_edge.
 constexpr double kNeedle = 6.0 * M_PI / 180.0;
+// A needle under kSevereNeedle (radians) may move the surface by kSevereOffset times max_offset: at a
+// crease no end of its short edge keeps it within max_offset, and the flip's two triangles are too far
+// from one plane. 2.5 took the dam break (t = 0.4) from 4.37 to 6.0 degrees and the splash from 4.21
+// to 5.25 (1 left both at 4.37 and 4.21).
+constexpr double kSevereNeedle = 5.2 * M_PI / 180.0, kSevereOffset = 2.5;
 constexpr int kRounds = 8;
-// A side of a short cycle with at most this many triangles is a bump to flatten, not a tunnel's or a
-// neck's side to close.
-constexpr std::size_t kSmallSide = 20;
+// The cycles round a tunnel or a handle that the search beyond three edges cuts are up to this many
+// times tunnel_perimeter (7.2 cells, 1.15 rho across at the default cell): the dam break's two
+// handles (at t = 0.4) closed at 1.5, not at 1.2.
+constexpr double kHandleOverTunnel = 1.6;
 // The edits run block by block (cubes of SliverOptions::block), in parallel: an edit goes ahead in
 // its block's pass only when every vertex it reads or writes belongs to that block (by the vertex's
 // first position), else it waits for the sequential pass after all blocks. A block's edits see only
@@ -71,8 +80,7 @@ enum class Edit { done, refused, deferred };
 constexpr std::uint32_t kSequential = UINT32_MAX;
 struct Work {
   std::uint32_t block = kSequential;
-  std::vector<std::uint32_t> tu, tv, ta, nu, nv, na, merged, around, ring, fan, list, left_region,
-      right_region;
+  std::vector<std::uint32_t> tu, tv, ta, nu, nv, na, merged, around, ring, list;
   std::vector<std::uint32_t> changed;  // in a block's pass: to mark once the blocks are done
   std::uint32_t arena() const { return block == kSequential ? 0 : block + 1; }
 };
@@ -82,6 +90,8 @@ class Remover {
   Remover(SurfaceMesh& mesh, const SliverOptions& options)
       : owner_(owners(mesh, options.block, blocks_)),
         e_(mesh, blocks_),
+        guard_(e_, options.tunnel_perimeter / kContourTunnelPerimeter),
+        cutter_(e_, owner_, guard_),
         options_(options),
         in_collapse_(mesh.triangle_count(), 0),
         in_flip_(mesh.triangle_count(), 0),
@@ -92,7 +102,7 @@ class Remover {
   // Collapses edge uv at one end (else its midpoint) when that keeps the surface a closed manifold
   // facing the same way.
   Edit collapse(Work& w, std::uint32_t u, std::uint32_t v, double needle) {
-    if (!mine(w, u) || !mine(w, v)) return Edit::deferred;
+    if (!mine(w, u) || !mine(w, v) || (guarded_ && w.block != kSequential)) return Edit::deferred;
     e_.triangles_of(u, w.tu);
     e_.triangles_of(v, w.tv);
     if (!mine(w, w.tu) || !mine(w, w.tv)) return Edit::deferred;
@@ -155,6 +165,15 @@ class Remover {
       }
     const double mean_length = length(mean);
     const bool is_needle = squared(pu, pv) >= limit_;
+    // A needle under kSevereNeedle may move the surface by kSevereOffset times as much: the checkers'
+    // 5 degrees outweigh a few hundredths of a cell.
+    double offset = options_.max_offset;
+    if (is_needle)
+      for (const std::uint32_t t : shared) {
+        const std::uint32_t* x = e_.triangle(t);
+        if (smallest_sine(e_.position(x[0]), e_.position(x[1]), e_.position(x[2])) < severe_sine_)
+          offset = kSevereOffset * options_.max_offset;
+      }
     auto acceptable = [&](const P3& p) {
       for (const std::uint32_t t : w.merged) {
         const auto c = e_.corners_with(t, u, v, p);
@@ -177,7 +196,7 @@ class Remover {
         // edge moves it by less than its length.)
         if (is_needle)
           for (const P3& q : {pu, pv})
-            if (std::abs(dot(minus(q, p), n)) > options_.max_offset * l) return false;
+            if (std::abs(dot(minus(q, p), n)) > offset * l) return false;
       }
       return true;
     };
@@ -191,6 +210,8 @@ class Remover {
       else
         return Edit::refused;
     }
+    std::array<std::uint32_t, 6> was;  // the shared triangles' corners, to undo
+    for (int k = 0; k < 3; ++k) was[k] = e_.triangle(shared[0])[k], was[3 + k] = e_.triangle(shared[1])[k];
     e_.move(u, p);
     for (const std::uint32_t t : w.tv)
       for (int k = 0; k < 3; ++k)
@@ -199,6 +220,22 @@ class Remover {
     e_.kill(shared[1]);
     e_.set_triangles(u, w.merged, w.arena());
     e_.clear_triangles(v);
+    if (guarded_) {
+      if (guard_.crosses(w.merged)) {  // undone: v's triangles get v back
+        e_.move(u, pu);
+        for (const std::uint32_t t : w.tv)
+          for (int k = 0; k < 3; ++k)
+            if (e_.triangle(t)[k] == u) e_.triangle(t)[k] = v;
+        for (int k = 0; k < 3; ++k)
+          e_.triangle(shared[0])[k] = was[k], e_.triangle(shared[1])[k] = was[3 + k];
+        e_.revive(shared[0]);
+        e_.revive(shared[1]);
+        e_.set_triangles(u, w.tu, w.arena());
+        e_.set_triangles(v, w.tv, w.arena());
+        return Edit::refused;
+      }
+      guard_.insert(w.merged);
+    }
     changed_around(w, w.merged);
     return Edit::done;
   }
@@ -208,7 +245,8 @@ class Remover {
   Edit flip(Work& w, std::uint32_t t1, int k) {
     const std::uint32_t u = e_.triangle(t1)[k], v = e_.triangle(t1)[(k + 1) % 3],
                         a = e_.triangle(t1)[(k + 2) % 3];
-    if (!mine(w, u) || !mine(w, v) || !mine(w, a)) return Edit::deferred;
+    if (!mine(w, u) || !mine(w, v) || !mine(w, a) || (guarded_ && w.block != kSequential))
+      return Edit::deferred;
     e_.triangles_of(u, w.tu);
     std::uint32_t t2 = UINT32_MAX;
     for (const std::uint32_t t : w.tu)
@@ -237,14 +275,20 @@ class Remover {
     if (dot(n1, mean) <= 0.0 || dot(n2, mean) <= 0.0 || dot(n1, n2) < kFlipPlanar * l1 * l2)
       return Edit::refused;
     std::uint32_t* x = e_.triangle(t1);
-    x[0] = a, x[1] = u, x[2] = b;
     std::uint32_t* y = e_.triangle(t2);
+    const std::array<std::uint32_t, 6> was = {x[0], x[1], x[2], y[0], y[1], y[2]};
+    x[0] = a, x[1] = u, x[2] = b;
     y[0] = b, y[1] = v, y[2] = a;
+    const std::uint32_t pair[2] = {t1, t2};
+    if (guarded_ && guard_.crosses(pair)) {
+      for (int k = 0; k < 3; ++k) x[k] = was[k], y[k] = was[3 + k];
+      return Edit::refused;
+    }
+    if (guarded_) guard_.insert(pair);
     e_.drop_triangle(u, t2, w.arena(), w.list);
     e_.drop_triangle(v, t1, w.arena(), w.list);
     e_.add_triangle(a, t2, w.arena(), w.list);
     e_.add_triangle(b, t1, w.arena(), w.list);
-    const std::uint32_t pair[2] = {t1, t2};
     changed_around(w, pair);
     return Edit::done;
   }
@@ -332,8 +376,46 @@ class Remover {
     return total;
   }
 
+  // Cuts the short cycles of more than three edges round the tunnels and handles of the components
+  // whose Euler characteristic is below 2 (cycle_cut.hpp), in vertex order; returns the cuts.
+  std::size_t cut_tunnels() {
+    UnionFind sets(e_.vertex_count());
+    for (std::uint32_t t = 0; t < e_.triangle_count(); ++t)
+      if (e_.alive(t)) {
+        const std::uint32_t* x = e_.triangle(t);
+        sets.join(x[0], x[1]);
+        sets.join(x[0], x[2]);
+      }
+    // Per root: V - E + F, with E = 3F / 2 on a closed mesh.
+    std::vector<long long> vertices(e_.vertex_count(), 0), faces(e_.vertex_count(), 0);
+    std::vector<std::uint8_t> used(e_.vertex_count(), 0);
+    for (std::uint32_t t = 0; t < e_.triangle_count(); ++t)
+      if (e_.alive(t)) {
+        const std::uint32_t* x = e_.triangle(t);
+        ++faces[sets.find(x[0])];
+        for (int k = 0; k < 3; ++k)
+          if (!used[x[k]]) used[x[k]] = 1, ++vertices[sets.find(x[k])];
+      }
+    std::vector<long long> euler(e_.vertex_count(), 2);
+    for (std::uint32_t r = 0; r < e_.vertex_count(); ++r)
+      if (faces[r] > 0) euler[r] = vertices[r] - faces[r] / 2;
+    std::vector<std::uint32_t> sources, component;
+    for (std::uint32_t v = 0; v < e_.vertex_count(); ++v)
+      if (used[v] && euler[sets.find(v)] < 2) sources.push_back(v), component.push_back(sets.find(v));
+    if (sources.empty()) return 0;
+    std::vector<std::uint32_t> caps;
+    const std::size_t cuts =
+        cutter_.cut_tunnels(sources, component, euler, kHandleOverTunnel * options_.tunnel_perimeter, caps);
+    grow();
+    changed_around(work_[0], caps);
+    cuts_ += cuts;
+    guarded_ = guarded_ || cuts > 0;
+    return cuts;
+  }
+
   bool idle() const { return to_collapse_.empty() && to_flip_.empty(); }
   std::size_t cuts() const { return cuts_; }
+  std::size_t widened() const { return widened_; }
   std::size_t deferred() const { return deferred_; }
 
   void finish() { e_.compact(); }
@@ -434,131 +516,21 @@ class Remover {
   }
 
   // Cuts the surface along the cycle u v x of edges that bounds no triangle, where it is shorter than
-  // tunnel_perimeter: a tunnel or a neck a few grid edges round, narrower than the particles resolve
-  // (the link condition keeps an edge of it from collapsing, and its slivers stay). When one side of
-  // the cycle is a small disk (at most kSmallSide triangles: a bump, or a vertex on three triangles),
-  // that disk is replaced by the triangle u v x; otherwise each side gets its own copy of u, v and x
-  // and is closed by a triangle over them, and the two are moved apart (each a third of the way to
-  // its side's next ring of vertices) so that they do not touch. A tunnel then closes and a neck
-  // parts; the mesh stays closed, manifold and oriented. Only in the sequential pass. Returns
-  // whether it cut.
+  // tunnel_perimeter: a tunnel or a handle a few grid edges round, narrower than the particles resolve
+  // (the link condition keeps an edge of it from collapsing, and its slivers stay). A side that is a
+  // small disk (a bump, or a vertex on three triangles) is replaced by the triangle u v x; otherwise
+  // the cut is made only where it parts nothing (cycle_cut.hpp). Only in the sequential pass.
+  // Returns whether it cut.
   bool cut_cycle(Work& w, std::uint32_t u, std::uint32_t v, std::uint32_t x) {
-    const std::array<std::uint32_t, 3> loop = {u, v, x};
-    const P3 pu = e_.position(u), pv = e_.position(v), px = e_.position(x);
-    if (std::sqrt(squared(pu, pv)) + std::sqrt(squared(pv, px)) + std::sqrt(squared(px, pu)) >=
-        options_.tunnel_perimeter)
-      return false;
-    // The fan of each loop vertex on the left of u -> v -> x -> u (the triangles with the half-edges
-    // u -> v, v -> x and x -> u), from the half-edge to the next loop vertex round to the previous
-    // one, and the rest of its triangles, on the right.
-    std::array<std::vector<std::uint32_t>, 3> left, right;
-    for (int i = 0; i < 3; ++i) {
-      const std::uint32_t y = loop[i], next = loop[(i + 1) % 3], prev = loop[(i + 2) % 3];
-      e_.triangles_of(y, w.fan);
-      std::uint32_t t = e_.with_half_edge(y, next, w.fan);
-      bool closed = false;
-      for (std::size_t step = 0; t != UINT32_MAX && step < w.fan.size() && !closed; ++step) {
-        left[i].push_back(t);
-        const std::uint32_t* c = e_.triangle(t);
-        const std::uint32_t z = c[0] == y ? c[2] : c[1] == y ? c[0] : c[1];  // the corner before y
-        closed = z == prev;
-        t = e_.with_half_edge(y, z, w.fan);
-      }
-      if (!closed || left[i].size() >= w.fan.size()) return false;
-      for (const std::uint32_t f : w.fan)
-        if (std::find(left[i].begin(), left[i].end(), f) == left[i].end()) right[i].push_back(f);
-    }
-    for (const auto& l : left)  // the sides agree (a manifold, oriented mesh)
-      for (const std::uint32_t t : l)
-        for (const auto& r : right)
-          if (std::find(r.begin(), r.end(), t) != r.end()) return false;
-    const bool left_small = small_side(w, left, right, loop, w.left_region);
-    const bool right_small = small_side(w, right, left, loop, w.right_region);
-    if (left_small && right_small) return false;  // a small component of its own: left as it is
-    if (left_small || right_small) {
-      for (const std::uint32_t t : left_small ? w.left_region : w.right_region) e_.kill(t);
-      const auto& kept = left_small ? right : left;
-      for (int i = 0; i < 3; ++i) e_.set_triangles(loop[i], kept[i], 0);
-      const std::uint32_t cap =
-          left_small ? e_.new_triangle(u, v, x, w.list) : e_.new_triangle(u, x, v, w.list);
-      grow();
-      const std::uint32_t one[1] = {cap};
-      changed_around(w, one);
-      ++cuts_;
-      return true;
-    }
-    std::array<std::uint32_t, 3> copy;
-    for (int i = 0; i < 3; ++i) {
-      copy[i] = e_.add_vertex(e_.position(loop[i]));
-      owner_.push_back(owner_[loop[i]]);
-      for (const std::uint32_t t : left[i])
-        for (int k = 0; k < 3; ++k)
-          if (e_.triangle(t)[k] == loop[i]) e_.triangle(t)[k] = copy[i];
-      e_.set_triangles(copy[i], left[i], 0);
-      e_.set_triangles(loop[i], right[i], 0);
-    }
-    const std::uint32_t caps[2] = {e_.new_triangle(copy[0], copy[2], copy[1], w.list),
-                                   e_.new_triangle(u, v, x, w.list)};
+    const std::uint32_t loop[3] = {u, v, x};
+    w.list.clear();
+    std::vector<std::uint32_t> caps;
+    const Cut done = cutter_.cut(loop, CutSides::flatten_or_tunnel, options_.tunnel_perimeter, caps);
+    if (done == Cut::none) return false;
     grow();
-    separate(left, copy);
-    separate(right, loop);
     changed_around(w, caps);
-    ++cuts_;
+    ++(done == Cut::cut ? cuts_ : widened_);
     return true;
-  }
-  // Whether the triangles reached from `fans` without crossing an edge of the loop are at most
-  // kSmallSide and none of `other` (the other side's fans); `region` receives them.
-  bool small_side(Work& w, const std::array<std::vector<std::uint32_t>, 3>& fans,
-                  const std::array<std::vector<std::uint32_t>, 3>& other,
-                  const std::array<std::uint32_t, 3>& loop, std::vector<std::uint32_t>& region) {
-    region.clear();
-    auto seen = [&](std::uint32_t t) { return std::find(region.begin(), region.end(), t) != region.end(); };
-    for (const auto& f : fans)
-      for (const std::uint32_t t : f)
-        if (!seen(t)) region.push_back(t);
-    auto on_loop = [&](std::uint32_t y) { return y == loop[0] || y == loop[1] || y == loop[2]; };
-    for (std::size_t i = 0; i < region.size(); ++i) {
-      if (region.size() > kSmallSide) return false;
-      const std::uint32_t t = region[i];
-      for (int k = 0; k < 3; ++k) {
-        const std::uint32_t a = e_.triangle(t)[k], b = e_.triangle(t)[(k + 1) % 3];
-        if (on_loop(a) && on_loop(b)) continue;
-        e_.triangles_of(a, w.fan);
-        for (const std::uint32_t n : w.fan)
-          if (n != t && e_.has(n, b) && !seen(n)) {
-            for (const auto& o : other)
-              if (std::find(o.begin(), o.end(), n) != o.end()) return false;
-            region.push_back(n);
-          }
-      }
-    }
-    return region.size() <= kSmallSide;
-  }
-  // Moves the loop's vertices `ends` (on the triangles `fans`) a third of the way from the loop's
-  // centre to the centre of the fans' other vertices.
-  void separate(const std::array<std::vector<std::uint32_t>, 3>& fans,
-                const std::array<std::uint32_t, 3>& ends) {
-    P3 ring = {0, 0, 0}, centre = {0, 0, 0};
-    std::size_t count = 0;
-    for (const auto& f : fans)
-      for (const std::uint32_t t : f)
-        for (int k = 0; k < 3; ++k) {
-          const std::uint32_t y = e_.triangle(t)[k];
-          if (y == ends[0] || y == ends[1] || y == ends[2]) continue;
-          const P3 p = e_.position(y);
-          for (int d = 0; d < 3; ++d) ring[d] += p[d];
-          ++count;
-        }
-    if (count == 0) return;
-    for (const std::uint32_t y : ends) {
-      const P3 p = e_.position(y);
-      for (int d = 0; d < 3; ++d) centre[d] += p[d] / 3.0;
-    }
-    for (const std::uint32_t y : ends) {
-      P3 p = e_.position(y);
-      for (int d = 0; d < 3; ++d) p[d] += (ring[d] / static_cast<double>(count) - centre[d]) / 3.0;
-      e_.move(y, p);
-    }
   }
   // The marks' room for triangles added since.
   void grow() {
@@ -627,13 +599,19 @@ class Remover {
   std::size_t blocks_ = 1;
   std::vector<std::uint32_t> owner_;  // the block of each vertex
   EditMesh e_;
+  CrossingGuard guard_;
+  CycleCutter cutter_;
+  // After the cuts of longer cycles: every edit checked against crossing the triangles nearby (the
+  // caps lie in thin parts), so all in the sequential pass.
+  bool guarded_ = false;
   SliverOptions options_;
   std::vector<std::uint32_t> to_collapse_, to_flip_;  // triangles to look at, first all
   std::vector<std::uint8_t> in_collapse_, in_flip_;
   double limit_ = 0.0;  // squared length of the edges to collapse
   const double cos_flip_above_ = std::cos(kFlipAbove);
+  const double severe_sine_ = std::sin(kSevereNeedle);
   std::vector<Work> work_;  // one per thread
-  std::size_t cuts_ = 0, deferred_ = 0;
+  std::size_t cuts_ = 0, widened_ = 0, deferred_ = 0;
 };
 
 }  // namespace
@@ -642,13 +620,19 @@ SliverStats remove_slivers(SurfaceMesh& mesh, const SliverOptions& options) {
   SliverStats stats;
   if (mesh.triangles.empty()) return stats;
   Remover remover(mesh, options);
-  // Flips can free a collapse that would have turned a triangle over, and the reverse.
-  for (int pass = 0; pass < 3 && !remover.idle(); ++pass) {
-    stats.collapsed +=
-        remover.collapse_short(options.short_edge, std::max(options.short_edge, options.needle_edge));
-    stats.flipped += remover.flip_caps();
-  }
+  // Flips can free a collapse that would have turned a triangle over, and the reverse; the cuts of
+  // longer cycles leave caps to clean the same way.
+  auto passes = [&] {
+    for (int pass = 0; pass < 3 && !remover.idle(); ++pass) {
+      stats.collapsed +=
+          remover.collapse_short(options.short_edge, std::max(options.short_edge, options.needle_edge));
+      stats.flipped += remover.flip_caps();
+    }
+  };
+  passes();
+  if (options.tunnel_perimeter > 0.0 && remover.cut_tunnels() > 0) passes();
   stats.cut = remover.cuts();
+  stats.widened = remover.widened();
   stats.deferred = remover.deferred();
   remover.finish();
   remove_unused_vertices(mesh);

@@ -15,7 +15,8 @@ namespace brink::surface {
 struct SliverStats {
   std::size_t collapsed = 0;  // edges collapsed
   std::size_t flipped = 0;    // edges flipped
-  std::size_t cut = 0;        // short cycles cut (cut_cycle)
+  std::size_t cut = 0;        // short cycles cut (cycle_cut.hpp)
+  std::size_t widened = 0;    // necks' three-edge cycles widened instead of parted
   std::size_t deferred = 0;   // candidates left from their block's pass to the sequential one
 };
 
@@ -43,7 +44,8 @@ struct SliverOptions {
   // made.
   double max_offset = INFINITY;
   // A cycle of three edges that bounds no triangle and is shorter than this, where it keeps an edge
-  // to collapse from collapsing, is cut (remove_slivers); 0: never.
+  // to collapse from collapsing, is cut, and longer cycles up to 1.6 times this round a handle
+  // (remove_slivers); 0: never.
   double tunnel_perimeter = 0.0;
   // The edits run in cubes of this side in parallel, each on the vertices in it, then the edits that
   // reach across cubes one after another; 0: all one after another. Either way the result depends
@@ -54,12 +56,16 @@ struct SliverOptions {
 
 // On a closed, manifold, oriented mesh: collapses the edges that `options` names where that keeps the
 // topology (the link condition), turns no triangle over and (a needle's) moves the surface less than
-// max_offset, the two vertices merged at one of them (else at the midpoint); then flips the edges whose two
-// triangles get a larger smallest angle from it, where the flip keeps them facing the same way and
-// nearly in one plane (a cap's longest edge); both again while either changes something. Where the
-// link condition refuses a collapse on a cycle shorter than tunnel_perimeter, the mesh is cut along
-// it. The mesh stays closed, manifold and oriented. In cubes of `block` in parallel, then the rest in
-// an order fixed by the mesh: the same result for any thread count.
+// max_offset (a needle under 5.2 degrees: 2.5 times that), the two vertices merged at one of them (else
+// at the midpoint); then flips the edges whose two triangles get a larger smallest angle from it, where
+// the flip keeps them facing the same way and nearly in one plane (a cap's longest edge); both again
+// while either changes something. Where the link condition refuses a collapse on a cycle shorter than
+// tunnel_perimeter, the mesh is cut along it if that parts nothing (a tunnel closes, a handle parts; a
+// neck's cycle is widened instead, so that a body keeps one surface). Then, in the components whose
+// Euler characteristic is below 2, cycles of any length up to 1.6 times tunnel_perimeter that part
+// nothing are searched for and cut (cycle_cut.hpp), with every later edit checked against crossing
+// the triangles nearby. The mesh stays closed, manifold and oriented. In cubes of `block` in parallel,
+// then the rest in an order fixed by the mesh: the same result for any thread count.
 SliverStats remove_slivers(SurfaceMesh& mesh, const SliverOptions& options);
 
 // The same on Screened Poisson's mesh (its marching cubes makes slivers too), with the lengths that

@@ -52,24 +52,6 @@ double rippled_ball(const Vec<3>& p) {
   return length(p) - 15.0 - 0.8 * std::sin(0.7 * p[0]) * std::sin(0.6 * p[1]) * std::sin(0.5 * p[2]);
 }
 
-// The Euler characteristic of each component (through shared vertices: the mesh is manifold).
-std::vector<long long> component_euler(const SurfaceMesh& m) {
-  std::size_t count = 0;
-  const std::vector<std::uint32_t> component = surface::manifold_components(m, count);
-  std::vector<long long> v(count, 0), e(count, 0), f(count, 0);
-  std::vector<std::uint32_t> of_vertex(m.vertex_count(), UINT32_MAX);
-  for (std::size_t t = 0; t < m.triangle_count(); ++t) {
-    f[component[t]] += 1;
-    for (int k = 0; k < 3; ++k) of_vertex[m.triangles[3 * t + k]] = component[t];
-  }
-  for (const std::uint32_t c : of_vertex)
-    if (c != UINT32_MAX) ++v[c];
-  for (std::size_t c = 0; c < count; ++c) e[c] = 3 * f[c] / 2;  // closed: each edge on two triangles
-  std::vector<long long> euler(count);
-  for (std::size_t c = 0; c < count; ++c) euler[c] = v[c] - e[c] + f[c];
-  return euler;
-}
-
 TEST(SliverRemoval, ThreadCountDoesNotChangeTheMesh) {
   const double cell = 1.03;
   const SurfaceMesh raw = raw_contour(rippled_ball, cell);
@@ -132,15 +114,16 @@ TEST(SliverRemoval, TunnelThinnerThanTheGridCloses) {
 }
 
 // Two balls of radius 8 joined by a neck of radius `neck` cells along a column of grid vertices (x):
-// at a few hundredths of a cell it is a tube of edges to collapse, down to three-edge cycles; cutting
-// them parts it into two balls.
+// at a few hundredths of a cell it is a tube of edges to collapse, down to three-edge cycles. Parting
+// it would give the one body two surfaces (a particle cluster must keep one), so the cycles are widened
+// across the neck instead: one component of genus 0, its slivers gone.
 double necked_balls(const Vec<3>& p, double neck) {
   const double a = length({p[0] - 9.0, p[1], p[2]}) - 8.0, b = length({p[0] + 9.0, p[1], p[2]}) - 8.0;
   const double bar = std::sqrt(p[1] * p[1] + p[2] * p[2]) - neck;
   return std::min({a, b, std::max(bar, std::abs(p[0]) - 9.0)});
 }
 
-TEST(SliverRemoval, NeckThinnerThanTheGridParts) {
+TEST(SliverRemoval, NeckThinnerThanTheGridStaysOneComponent) {
   const double cell = 1.0;
   for (const double neck : {0.03, 0.05}) {
     SCOPED_TRACE(neck);
@@ -150,13 +133,42 @@ TEST(SliverRemoval, NeckThinnerThanTheGridParts) {
     ASSERT_EQ(before.euler_characteristic, 2);
     SurfaceMesh cut = raw;
     const surface::SliverStats stats = surface::remove_slivers(cut, contour_options(cell, 0.0, 1));
-    EXPECT_GT(stats.cut, 0u);
+    EXPECT_GT(stats.widened, 0u);
     const MeshTopology t = inspect_mesh(cut);
     EXPECT_TRUE(t.watertight());
+    EXPECT_EQ(t.self_intersecting_pairs, 0);
     EXPECT_GE(t.min_angle_degrees, 5.0);
-    // Each ball its own component of genus 0; small pieces of the neck may be left as balls too.
-    EXPECT_GE(t.components, 2u);
-    for (const long long euler : component_euler(cut)) EXPECT_EQ(euler, 2);
+    EXPECT_EQ(t.components, 1u);
+    EXPECT_EQ(t.euler_characteristic, 2);
+  }
+}
+
+// A tunnel a few edges round (more than three): a hole of radius 0.6 to 0.75 cells through the ball,
+// off the grid's vertices, is about 4 cells round after the collapses; the search for short cycles
+// beyond three edges finds it and closes it (Euler 0 -> 2). A hole of 1.4 cells is more than 7.2
+// cells round, resolved by the grid: it stays.
+TEST(SliverRemoval, TunnelOfSeveralEdgesCloses) {
+  const double cell = 1.0;
+  for (const double hole : {0.6, 0.75, 1.4}) {
+    SCOPED_TRACE(hole);
+    const auto f = [&](const Vec<3>& p) { return drilled_ball({p[0] - 0.37, p[1] - 0.21, p[2]}, hole); };
+    const SurfaceMesh raw = raw_contour(f, cell);
+    ASSERT_EQ(inspect_mesh(raw, {.self_intersections = false}).euler_characteristic, 0);
+    SurfaceMesh cut = raw;
+    const surface::SliverStats stats = surface::remove_slivers(cut, contour_options(cell, 0.0, 1));
+    const MeshTopology t = inspect_mesh(cut);
+    EXPECT_TRUE(t.watertight());
+    EXPECT_EQ(t.components, 1u);
+    EXPECT_EQ(t.self_intersecting_pairs, 0);
+    EXPECT_GE(t.min_angle_degrees, 5.0);
+    if (hole < 1.0) {
+      EXPECT_GT(stats.cut, 0u);
+      EXPECT_EQ(t.euler_characteristic, 2);
+      EXPECT_NEAR(t.volume, 4.0 / 3.0 * M_PI * 12.0 * 12.0 * 12.0, 0.02 * 7238.0);
+    } else {
+      EXPECT_EQ(stats.cut, 0u);
+      EXPECT_EQ(t.euler_characteristic, 0);
+    }
   }
 }
 

@@ -1,0 +1,420 @@
+#include "surface/cycle_cut.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <utility>
+
+namespace brink::surface {
+namespace {
+
+using P3 = EditMesh::P3;
+
+double distance(const P3& a, const P3& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                   (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+}  // namespace
+
+bool CycleCutter::loop_edge(std::span<const std::uint32_t> loop, std::uint32_t a, std::uint32_t b) const {
+  const std::size_t n = loop.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t x = loop[i], y = loop[(i + 1) % n];
+    if ((x == a && y == b) || (x == b && y == a)) return true;
+  }
+  return false;
+}
+
+// The fan of each loop vertex on the left of the loop (from the triangle with the half-edge to the
+// next loop vertex round to the previous one) and the rest of its triangles, on the right; false
+// where the loop is not a cycle of the mesh's edges with two sides.
+bool CycleCutter::fans_of(std::span<const std::uint32_t> loop) {
+  const std::size_t n = loop.size();
+  left_.assign(n, {});
+  right_.assign(n, {});
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t y = loop[i], next = loop[(i + 1) % n], prev = loop[(i + n - 1) % n];
+    e_.triangles_of(y, fan_);
+    std::uint32_t t = e_.with_half_edge(y, next, fan_);
+    bool closed = false;
+    for (std::size_t step = 0; t != UINT32_MAX && step < fan_.size() && !closed; ++step) {
+      left_[i].push_back(t);
+      const std::uint32_t* c = e_.triangle(t);
+      const std::uint32_t z = c[0] == y ? c[2] : c[1] == y ? c[0] : c[1];  // the corner before y
+      closed = z == prev;
+      t = e_.with_half_edge(y, z, fan_);
+    }
+    if (!closed || left_[i].size() >= fan_.size()) return false;
+    for (const std::uint32_t f : fan_)
+      if (std::find(left_[i].begin(), left_[i].end(), f) == left_[i].end()) right_[i].push_back(f);
+  }
+  for (const auto& l : left_)  // the sides agree (a manifold, oriented mesh)
+    for (const std::uint32_t t : l)
+      for (const auto& r : right_)
+        if (std::find(r.begin(), r.end(), t) != r.end()) return false;
+  return true;
+}
+
+// Whether the triangles reached from `fans` without crossing an edge of the loop are at most
+// kSmallCutSide and none of `other` (the other side's fans); `region` receives them.
+bool CycleCutter::small_side(const Fans& fans, const Fans& other, std::span<const std::uint32_t> loop,
+                             std::vector<std::uint32_t>& region) {
+  region.clear();
+  auto seen = [&](std::uint32_t t) { return std::find(region.begin(), region.end(), t) != region.end(); };
+  for (const auto& f : fans)
+    for (const std::uint32_t t : f)
+      if (!seen(t)) region.push_back(t);
+  for (std::size_t i = 0; i < region.size(); ++i) {
+    if (region.size() > kSmallCutSide) return false;
+    const std::uint32_t t = region[i];
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = e_.triangle(t)[k], b = e_.triangle(t)[(k + 1) % 3];
+      if (loop_edge(loop, a, b)) continue;
+      e_.triangles_of(a, fan_);
+      for (const std::uint32_t n : fan_)
+        if (n != t && e_.has(n, b) && !seen(n)) {
+          for (const auto& o : other)
+            if (std::find(o.begin(), o.end(), n) != o.end()) return false;
+          region.push_back(n);
+        }
+    }
+  }
+  return region.size() <= kSmallCutSide;
+}
+
+// Whether cutting along the loop would part its component: two searches over the triangles, one from
+// each side's fans, never crossing a loop edge, a step each in turn; they meet (false) or one runs out
+// (true), so a small side costs little.
+bool CycleCutter::separating(std::span<const std::uint32_t> loop) {
+  side_of_.resize(e_.triangle_count(), 0);
+  side_stamp_.resize(e_.triangle_count(), 0);
+  ++stamp_;
+  std::size_t head[2] = {0, 0};
+  for (int s = 0; s < 2; ++s) {
+    queue_[s].clear();
+    for (const auto& f : s == 0 ? left_ : right_)
+      for (const std::uint32_t t : f)
+        if (side_stamp_[t] != stamp_) side_stamp_[t] = stamp_, side_of_[t] = s, queue_[s].push_back(t);
+  }
+  for (;;) {
+    for (std::uint32_t s = 0; s < 2; ++s) {
+      if (head[s] == queue_[s].size()) return true;
+      const std::uint32_t t = queue_[s][head[s]++];
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = e_.triangle(t)[k], b = e_.triangle(t)[(k + 1) % 3];
+        if (loop_edge(loop, a, b)) continue;
+        e_.triangles_of(a, scratch_);
+        for (const std::uint32_t n : scratch_) {
+          if (n == t || !e_.has(n, b)) continue;
+          if (side_stamp_[n] != stamp_)
+            side_stamp_[n] = stamp_, side_of_[n] = s, queue_[s].push_back(n);
+          else if (side_of_[n] != s)
+            return false;
+        }
+      }
+    }
+  }
+}
+
+// The mean of the fans' vertices other than `ends` (NAN where there is none).
+P3 CycleCutter::ring_centre(const Fans& fans, std::span<const std::uint32_t> ends) const {
+  P3 ring = {0, 0, 0};
+  std::size_t count = 0;
+  auto is_end = [&](std::uint32_t y) { return std::find(ends.begin(), ends.end(), y) != ends.end(); };
+  for (const auto& f : fans)
+    for (const std::uint32_t t : f)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t y = e_.triangle(t)[k];
+        if (is_end(y)) continue;
+        const P3 p = e_.position(y);
+        for (int d = 0; d < 3; ++d) ring[d] += p[d];
+        ++count;
+      }
+  if (count == 0) return {NAN, NAN, NAN};
+  for (double& r : ring) r /= static_cast<double>(count);
+  return ring;
+}
+
+// Moves the loop's vertices `ends` (on the triangles `fans`) a third of the way from the loop's
+// centre to the centre of the fans' other vertices.
+void CycleCutter::separate(const Fans& fans, std::span<const std::uint32_t> ends) {
+  const P3 ring = ring_centre(fans, ends);
+  if (std::isnan(ring[0])) return;
+  P3 centre = {0, 0, 0};
+  const auto n = static_cast<double>(ends.size());
+  for (const std::uint32_t y : ends) {
+    const P3 p = e_.position(y);
+    for (int d = 0; d < 3; ++d) centre[d] += p[d] / n;
+  }
+  for (const std::uint32_t y : ends) {
+    P3 p = e_.position(y);
+    for (int d = 0; d < 3; ++d) p[d] += (ring[d] - centre[d]) / 3.0;
+    e_.move(y, p);
+  }
+}
+
+// Scales the loop across the neck's axis (from the left side's next ring to the right side's) about
+// its centre until its shortest edge is `length`; refused where it is that long already, where the
+// axis is not defined, or where a triangle would cross another.
+bool CycleCutter::widen(std::span<const std::uint32_t> loop, double length,
+                        std::vector<std::uint32_t>& moved) {
+  const P3 a = ring_centre(left_, loop), b = ring_centre(right_, loop);
+  if (std::isnan(a[0]) || std::isnan(b[0])) return false;
+  P3 axis = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const double norm = distance(a, b);
+  if (!(norm > 0.0)) return false;
+  for (double& x : axis) x /= norm;
+  const std::size_t n = loop.size();
+  P3 centre = {0, 0, 0};
+  for (const std::uint32_t y : loop)
+    for (int d = 0; d < 3; ++d) centre[d] += e_.position(y)[d] / static_cast<double>(n);
+  std::vector<P3> across(n);  // each vertex off the centre, across the axis
+  for (std::size_t i = 0; i < n; ++i) {
+    const P3 p = e_.position(loop[i]);
+    P3 r = {p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]};
+    const double along = r[0] * axis[0] + r[1] * axis[1] + r[2] * axis[2];
+    for (int d = 0; d < 3; ++d) r[d] -= along * axis[d];
+    across[i] = r;
+  }
+  double shortest = INFINITY;
+  for (std::size_t i = 0; i < n; ++i) shortest = std::min(shortest, distance(across[i], across[(i + 1) % n]));
+  if (!(shortest > 0.0) || shortest >= length) return false;
+  const double scale = length / shortest;
+  saved_positions_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    saved_positions_[i] = e_.position(loop[i]);
+    P3 p = saved_positions_[i];
+    for (int d = 0; d < 3; ++d) p[d] += (scale - 1.0) * across[i][d];
+    e_.move(loop[i], p);
+  }
+  const std::size_t before = moved.size();
+  for (const auto& fans : {&left_, &right_})
+    for (const auto& f : *fans) moved.insert(moved.end(), f.begin(), f.end());
+  if (guard_.crosses(std::span<const std::uint32_t>(moved).subspan(before))) {
+    for (std::size_t i = 0; i < n; ++i) e_.move(loop[i], saved_positions_[i]);
+    moved.resize(before);
+    return false;
+  }
+  guard_.insert(std::span<const std::uint32_t>(moved).subspan(before));
+  return true;
+}
+
+std::uint32_t CycleCutter::new_vertex(const P3& p, std::uint32_t like) {
+  const std::uint32_t v = e_.add_vertex(p);
+  owner_.push_back(owner_[like]);
+  return v;
+}
+
+// A cap over `ends` facing along the loop's order (reversed: against it): one triangle over three,
+// else a fan round their mean.
+void CycleCutter::cap(std::span<const std::uint32_t> ends, bool reversed, std::vector<std::uint32_t>& caps) {
+  const std::size_t n = ends.size();
+  if (n == 3) {
+    caps.push_back(reversed ? e_.new_triangle(ends[0], ends[2], ends[1], scratch_)
+                            : e_.new_triangle(ends[0], ends[1], ends[2], scratch_));
+    return;
+  }
+  P3 mean = {0, 0, 0};
+  for (const std::uint32_t y : ends) {
+    const P3 p = e_.position(y);
+    for (int d = 0; d < 3; ++d) mean[d] += p[d] / static_cast<double>(n);
+  }
+  const std::uint32_t c = new_vertex(mean, ends[0]);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t a = ends[i], b = ends[(i + 1) % n];
+    caps.push_back(reversed ? e_.new_triangle(c, b, a, scratch_) : e_.new_triangle(c, a, b, scratch_));
+  }
+}
+
+// Undoes a cut from the loop's saved triangles and positions: the caps die, the triangles of the
+// left fans get the loop's vertices back (copies and centres are left on no triangle).
+void CycleCutter::restore(std::span<const std::uint32_t> loop, std::size_t caps_before,
+                          std::vector<std::uint32_t>& caps) {
+  for (std::size_t c = caps_before; c < caps.size(); ++c) {
+    for (int k = 0; k < 3; ++k) e_.clear_triangles(e_.triangle(caps[c])[k]);
+    e_.kill(caps[c]);
+  }
+  caps.resize(caps_before);
+  for (const std::uint32_t t : killed_) e_.revive(t);
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    e_.move(loop[i], saved_positions_[i]);
+    e_.set_triangles(loop[i], saved_fans_[i], 0);
+    for (const std::uint32_t t : saved_fans_[i])
+      for (int k = 0; k < 3; ++k)
+        for (std::size_t j = 0; j < copy_.size(); ++j)
+          if (e_.triangle(t)[k] == copy_[j]) e_.triangle(t)[k] = loop[j];
+  }
+}
+
+Cut CycleCutter::cut(std::span<const std::uint32_t> loop, CutSides sides, double max_perimeter,
+                     std::vector<std::uint32_t>& caps) {
+  const std::size_t n = loop.size();
+  if (n < 3) return Cut::none;
+  double perimeter = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    perimeter += distance(e_.position(loop[i]), e_.position(loop[(i + 1) % n]));
+  if (!(perimeter < max_perimeter) || !fans_of(loop)) return Cut::none;
+  const bool left_small = small_side(left_, right_, loop, region_);
+  std::vector<std::uint32_t> right_region;
+  const bool right_small = small_side(right_, left_, loop, right_region);
+  if ((left_small || right_small) && (sides == CutSides::tunnel_only || (left_small && right_small)))
+    return Cut::none;
+  if (!left_small && !right_small && separating(loop)) {  // a neck: parting it would split the component
+    if (sides == CutSides::tunnel_only || n != 3) return Cut::none;
+    return widen(loop, max_perimeter / 15.0, caps) ? Cut::widened : Cut::none;
+  }
+  saved_fans_.assign(n, {});
+  saved_positions_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    saved_positions_[i] = e_.position(loop[i]);
+    e_.triangles_of(loop[i], saved_fans_[i]);
+  }
+  const std::size_t caps_before = caps.size();
+  edited_.clear();
+  killed_.clear();
+  copy_.clear();
+  if (left_small || right_small) {
+    killed_ = left_small ? region_ : right_region;
+    for (const std::uint32_t t : killed_) e_.kill(t);
+    const Fans& kept = left_small ? right_ : left_;
+    for (std::size_t i = 0; i < n; ++i) e_.set_triangles(loop[i], kept[i], 0);
+    cap(loop, !left_small, caps);
+  } else {
+    copy_.resize(n);
+    std::vector<std::uint32_t>& copy = copy_;
+    for (std::size_t i = 0; i < n; ++i) {
+      copy[i] = new_vertex(e_.position(loop[i]), loop[i]);
+      for (const std::uint32_t t : left_[i])
+        for (int k = 0; k < 3; ++k)
+          if (e_.triangle(t)[k] == loop[i]) e_.triangle(t)[k] = copy[i];
+      e_.set_triangles(copy[i], left_[i], 0);
+      e_.set_triangles(loop[i], right_[i], 0);
+    }
+    separate(left_, copy);
+    separate(right_, loop);
+    cap(copy, true, caps);
+    cap(loop, false, caps);
+    for (const auto& fans : {&left_, &right_})
+      for (const auto& f : *fans) edited_.insert(edited_.end(), f.begin(), f.end());
+  }
+  edited_.insert(edited_.end(), caps.begin() + static_cast<std::ptrdiff_t>(caps_before), caps.end());
+  if (guard_.crosses(edited_)) {
+    restore(loop, caps_before, caps);
+    return Cut::none;
+  }
+  guard_.insert(edited_);
+  return Cut::cut;
+}
+
+// The vertices joined to v in their order round it (empty where its triangles are not one fan).
+void CycleCutter::ordered_ring(std::uint32_t v, std::vector<std::uint32_t>& ring) {
+  ring.clear();
+  e_.triangles_of(v, fan_);
+  if (fan_.empty()) return;
+  auto after = [&](std::uint32_t t, int offset) {
+    const std::uint32_t* x = e_.triangle(t);
+    const int k = x[0] == v ? 0 : x[1] == v ? 1 : 2;
+    return x[(k + offset) % 3];
+  };
+  const std::uint32_t first = after(fan_[0], 1);
+  std::uint32_t y = first;
+  for (std::size_t step = 0; step < fan_.size(); ++step) {
+    ring.push_back(y);
+    const std::uint32_t t = e_.with_half_edge(v, y, fan_);
+    if (t == UINT32_MAX) return ring.clear();
+    y = after(t, 2);
+  }
+  if (y != first) ring.clear();
+}
+
+std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
+                                     std::span<const std::uint32_t> component, std::vector<long long>& euler,
+                                     double max_perimeter, std::vector<std::uint32_t>& caps) {
+  const double radius = max_perimeter / 2.0;
+  std::size_t cuts = 0;
+  using Entry = std::pair<double, std::uint32_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
+  std::vector<std::uint32_t> loop, other;
+  for (std::size_t i = 0; i < sources.size(); ++i) {
+    const std::uint32_t s = sources[i];
+    if (euler[component[i]] >= 2) continue;
+    const std::size_t nv = e_.vertex_count();
+    dist_.resize(nv, 0.0);
+    parent_.resize(nv, 0);
+    reached_.resize(nv, 0);
+    added_.resize(nv, 0);
+    ancestor_.resize(nv, 0);
+    ++search_;
+    heap = {};
+    dist_[s] = 0.0, parent_[s] = s, reached_[s] = search_;
+    heap.push({0.0, s});
+    bool done = false;
+    while (!heap.empty() && !done) {
+      const auto [d_dist, d] = heap.top();
+      heap.pop();
+      if (added_[d] == search_ || d_dist > dist_[d]) continue;
+      added_[d] = search_;
+      ordered_ring(d, ring_);
+      if (ring_.empty()) continue;
+      // The runs of ring vertices already in the disk: two or more, and the front has met itself.
+      const std::size_t m = ring_.size();
+      std::uint32_t arcs = 0;
+      for (std::size_t j = 0; j < m; ++j)
+        if (added_[ring_[j]] == search_ && added_[ring_[(j + m - 1) % m]] != search_) ++arcs;
+      if (d != s && arcs >= 2) {
+        // The vertex of each run nearest the source.
+        std::vector<std::uint32_t> nearest;
+        std::size_t start = 0;
+        while (!(added_[ring_[start]] == search_ && added_[ring_[(start + m - 1) % m]] != search_)) ++start;
+        for (std::size_t j = 0; j < m; ++j) {
+          const std::uint32_t y = ring_[(start + j) % m];
+          if (added_[y] != search_) continue;
+          const bool opens = added_[ring_[(start + j + m - 1) % m]] != search_;
+          if (opens)
+            nearest.push_back(y);
+          else if (dist_[y] < dist_[nearest.back()])
+            nearest.back() = y;
+        }
+        for (std::size_t p = 0; p < nearest.size() && !done; ++p)
+          for (std::size_t q = p + 1; q < nearest.size() && !done; ++q) {
+            const std::uint32_t a = nearest[p], b = nearest[q];
+            for (std::uint32_t x = a;; x = parent_[x]) {
+              ancestor_[x] = search_;
+              if (x == s) break;
+            }
+            other.clear();
+            std::uint32_t lca = b;
+            while (ancestor_[lca] != search_) other.push_back(lca), lca = parent_[lca];
+            loop.assign(1, d);
+            for (std::uint32_t x = a;; x = parent_[x]) {
+              loop.push_back(x);
+              if (x == lca) break;
+            }
+            loop.insert(loop.end(), other.rbegin(), other.rend());
+            for (std::uint32_t x = a;; x = parent_[x]) {  // unmark for the next pair
+              ancestor_[x] = 0;
+              if (x == s) break;
+            }
+            if (loop.size() >= 3 && cut(loop, CutSides::tunnel_only, max_perimeter, caps) == Cut::cut) {
+              ++cuts;
+              euler[component[i]] += 2;
+              done = true;
+            }
+          }
+        if (done) break;
+      }
+      for (const std::uint32_t y : ring_) {
+        const double nd = d_dist + distance(e_.position(d), e_.position(y));
+        if (nd > radius || added_[y] == search_) continue;
+        if (reached_[y] != search_ || nd < dist_[y]) {
+          reached_[y] = search_, dist_[y] = nd, parent_[y] = d;
+          heap.push({nd, y});
+        }
+      }
+    }
+  }
+  return cuts;
+}
+
+}  // namespace brink::surface
