@@ -283,4 +283,43 @@ void remove_unused_vertices(SurfaceMesh& mesh) {
   for (std::uint32_t& v : mesh.triangles) v = index[v];
 }
 
+bool closed_manifold(const SurfaceMesh& mesh) {
+  // Each half-edge u -> v as (u, v) with the triangle's third corner w: the next half-edge out of u
+  // round the fan is u -> w.
+  struct Half {
+    std::uint32_t u, v, w;
+  };
+  std::vector<Half> halves;
+  halves.reserve(mesh.triangles.size());
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+    const std::uint32_t* x = &mesh.triangles[3 * t];
+    if (x[0] == x[1] || x[1] == x[2] || x[2] == x[0]) return false;
+    for (int k = 0; k < 3; ++k) halves.push_back({x[k], x[(k + 1) % 3], x[(k + 2) % 3]});
+  }
+  auto before = [](const Half& a, const Half& b) { return a.u != b.u ? a.u < b.u : a.v < b.v; };
+  std::sort(halves.begin(), halves.end(), before);
+  auto find = [&](std::uint32_t u, std::uint32_t v) -> const Half* {
+    const auto it = std::lower_bound(halves.begin(), halves.end(), Half{u, v, 0}, before);
+    return it != halves.end() && it->u == u && it->v == v ? &*it : nullptr;
+  };
+  for (std::size_t i = 0; i < halves.size(); ++i) {
+    if (i > 0 && halves[i].u == halves[i - 1].u && halves[i].v == halves[i - 1].v) return false;  // doubled
+    if (!find(halves[i].v, halves[i].u)) return false;  // no opposite: open or misoriented
+  }
+  // One fan per vertex: the walk u -> v, u -> w, ... from its first half-edge meets all of them.
+  for (std::size_t first = 0; first < halves.size();) {
+    std::size_t end = first;
+    while (end < halves.size() && halves[end].u == halves[first].u) ++end;
+    std::size_t steps = 0;
+    const Half* h = &halves[first];
+    do {
+      h = find(h->u, h->w);
+      ++steps;
+    } while (h != &halves[first] && steps <= end - first);
+    if (steps != end - first) return false;
+    first = end;
+  }
+  return true;
+}
+
 }  // namespace brink::surface

@@ -42,6 +42,11 @@ std::vector<std::uint32_t> manifold_components(const SurfaceMesh& mesh, std::siz
 std::size_t keep_components(SurfaceMesh& mesh, const std::vector<std::uint32_t>& component,
                             const std::vector<std::uint8_t>& keep);
 
+// Whether the mesh is what inspect_mesh() calls manifold (MeshTopology::manifold(): every edge on two
+// triangles running along it in opposite directions, no repeated vertex in a triangle, each vertex's
+// triangles one fan), from its half-edges alone: a sort, without the measures inspect_mesh() takes.
+bool closed_manifold(const SurfaceMesh& mesh);
+
 // Drops vertices no triangle uses, keeping the others' order.
 void remove_unused_vertices(SurfaceMesh& mesh);
 

@@ -641,7 +641,7 @@ SliverStats remove_slivers(SurfaceMesh& mesh, const SliverOptions& options) {
 
 SliverStats remove_octree_slivers(SurfaceMesh& mesh, std::span<const double> points, int depth,
                                   double scale) {
-  if (points.size() < 3 || !inspect_mesh(mesh, {.self_intersections = false}).manifold()) return {};
+  if (points.size() < 3 || !closed_manifold(mesh)) return {};
   double lo[3], hi[3];
   for (int k = 0; k < 3; ++k) lo[k] = hi[k] = points[k];
   for (std::size_t i = 0; i < points.size(); i += 3)

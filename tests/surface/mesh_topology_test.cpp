@@ -1,6 +1,8 @@
 // inspect_mesh() and the repairs on meshes whose topology is known by construction.
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include "brink/error.hpp"
 #include "brink/surface.hpp"
 #include "meshes.hpp"
@@ -95,6 +97,40 @@ TEST(MeshTopology, FourCubesFuseIntoOneBlock) {
   EXPECT_EQ(t.euler_characteristic, 2);
   EXPECT_NEAR(t.volume, 4.0, 1e-14);
   EXPECT_NEAR(t.area, 16.0, 1e-14);
+}
+
+// closed_manifold() (half-edges alone) agrees with inspect_mesh()'s manifold() on each kind of defect.
+TEST(MeshTopology, ClosedManifoldAgreesWithInspectMesh) {
+  std::vector<SurfaceMesh> meshes;
+  meshes.push_back(test::cube());
+  SurfaceMesh open = test::cube();
+  open.triangles.resize(open.triangles.size() - 3);
+  meshes.push_back(open);
+  SurfaceMesh flipped = test::cube();
+  std::swap(flipped.triangles[0], flipped.triangles[1]);
+  meshes.push_back(flipped);
+  SurfaceMesh degenerate = test::cube();
+  degenerate.triangles.insert(degenerate.triangles.end(), {0, 0, 1});
+  meshes.push_back(degenerate);
+  SurfaceMesh on_edge, on_vertex, apart;
+  test::add_cube(on_edge, 0, 0, 0);
+  test::add_cube(on_edge, 1, 1, 0);
+  test::weld(on_edge);
+  meshes.push_back(on_edge);
+  test::add_cube(on_vertex, 0, 0, 0);
+  test::add_cube(on_vertex, 1, 1, 1);
+  test::weld(on_vertex);
+  meshes.push_back(on_vertex);
+  test::add_cube(apart, 0, 0, 0);
+  test::add_cube(apart, 3, 0, 0);
+  meshes.push_back(apart);
+  std::size_t manifold = 0;
+  for (std::size_t i = 0; i < meshes.size(); ++i) {
+    const bool expected = inspect_mesh(meshes[i], {.self_intersections = false}).manifold();
+    EXPECT_EQ(surface::closed_manifold(meshes[i]), expected) << "mesh " << i;
+    manifold += expected;
+  }
+  EXPECT_EQ(manifold, 2u);  // the cube and the two cubes apart
 }
 
 TEST(MeshTopology, DoubledTrianglesCancelOrCollapse) {
