@@ -1,5 +1,6 @@
 // Whether an edit of sliver removal makes triangles cross others nearby (exact predicates): a cut's
-// caps and moved fans in a thin part must not pass through the sheet beside them.
+// caps, a neck's widening and a needle's collapse at a crease must not pass through the sheet beside
+// them. Built on first use, so that a mesh without such edits pays nothing.
 #pragma once
 
 #include <cstdint>
@@ -11,9 +12,9 @@
 
 namespace brink::surface {
 
-// A hash of the triangles by the cubes of side `cube` their bounding boxes meet, built on first use
-// from the live triangles and kept up to date by insert(); entries of triangles that died or moved
-// since are filtered (dead) or found through the margin of the query (moved by less than a cube).
+// The live triangles by the cube of side `cube` their centroid lies in (a counting sort over the
+// mesh's box, on first use), the triangles edited since in a hash beside it. A triangle moved since
+// it was filed is found through the margin of the query (the largest triangle seen, plus a cube).
 class CrossingGuard {
  public:
   CrossingGuard(const EditMesh& mesh, double cube) : e_(mesh), cube_(cube) {}
@@ -21,19 +22,24 @@ class CrossingGuard {
   // Whether any triangle of `edited` (live, at its corners' current positions) crosses another live
   // triangle, other than in the corners and the edge they share (CGAL's exact predicates).
   bool crosses(std::span<const std::uint32_t> edited);
-  // Registers the triangles at their current positions (after an edit that moved or made them).
+  // Files the triangles at their current positions (after an edit that moved or made them).
   void insert(std::span<const std::uint32_t> triangles);
 
  private:
+  using P3 = EditMesh::P3;
   void build();
-  template <class Visit>
-  void cubes_of(std::uint32_t t, double margin, Visit&& visit) const;
+  P3 centroid(std::uint32_t t) const;
+  std::uint64_t key(const P3& p) const;
   bool crossing(std::uint32_t t, std::uint32_t u) const;
 
   const EditMesh& e_;
   double cube_;
   bool built_ = false;
-  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cubes_;
+  P3 lo_ = {0, 0, 0};
+  std::int64_t n_[3] = {0, 0, 0};
+  double reach_ = 0.0;                        // the largest distance of a corner from its triangle's centroid
+  std::vector<std::uint32_t> start_, filed_;  // per cube (x fastest): where its triangles begin
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> extra_;  // filed since, by key
   std::vector<std::uint32_t> seen_, candidates_;
   std::uint32_t stamp_ = 0;
 };

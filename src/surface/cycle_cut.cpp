@@ -8,6 +8,8 @@
 namespace brink::surface {
 namespace {
 
+constexpr double kCover = 0.1;  // of the perimeter, the spacing of the disk searches' sources
+
 using P3 = EditMesh::P3;
 
 double distance(const P3& a, const P3& b) {
@@ -254,12 +256,14 @@ Cut CycleCutter::cut(std::span<const std::uint32_t> loop, CutSides sides, double
   double perimeter = 0.0;
   for (std::size_t i = 0; i < n; ++i)
     perimeter += distance(e_.position(loop[i]), e_.position(loop[(i + 1) % n]));
+  tested_ = false;
   if (!(perimeter < max_perimeter) || !fans_of(loop)) return Cut::none;
   const bool left_small = small_side(left_, right_, loop, region_);
   std::vector<std::uint32_t> right_region;
   const bool right_small = small_side(right_, left_, loop, right_region);
   if ((left_small || right_small) && (sides == CutSides::tunnel_only || (left_small && right_small)))
     return Cut::none;
+  tested_ = !left_small && !right_small;
   if (!left_small && !right_small && separating(loop)) {  // a neck: parting it would split the component
     if (sides == CutSides::tunnel_only || n != 3) return Cut::none;
     return widen(loop, max_perimeter / 15.0, caps) ? Cut::widened : Cut::none;
@@ -331,14 +335,18 @@ void CycleCutter::ordered_ring(std::uint32_t v, std::vector<std::uint32_t>& ring
 std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
                                      std::span<const std::uint32_t> component, std::vector<long long>& euler,
                                      double max_perimeter, std::vector<std::uint32_t>& caps) {
-  const double radius = max_perimeter / 2.0;
+  // Sources are kept kCover apart: a disk grown kCover further than half the perimeter from one meets
+  // itself round every loop that passes within kCover of it and is shorter than the perimeter less
+  // 2 kCover (its paths to the source lengthen it by up to that).
+  const double cover = kCover * max_perimeter, radius = max_perimeter / 2.0 + cover;
+  covered_.resize(e_.vertex_count(), 0);
   std::size_t cuts = 0;
   using Entry = std::pair<double, std::uint32_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
   std::vector<std::uint32_t> loop, other;
   for (std::size_t i = 0; i < sources.size(); ++i) {
     const std::uint32_t s = sources[i];
-    if (euler[component[i]] >= 2) continue;
+    if (euler[component[i]] >= 2 || covered_[s] || (s < tried_.size() && tried_[s])) continue;
     const std::size_t nv = e_.vertex_count();
     dist_.resize(nv, 0.0);
     parent_.resize(nv, 0);
@@ -355,6 +363,7 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
       heap.pop();
       if (added_[d] == search_ || d_dist > dist_[d]) continue;
       added_[d] = search_;
+      if (d_dist < cover && d < covered_.size()) covered_[d] = 1;
       ordered_ring(d, ring_);
       if (ring_.empty()) continue;
       // The runs of ring vertices already in the disk: two or more, and the front has met itself.
@@ -396,10 +405,17 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
               ancestor_[x] = 0;
               if (x == s) break;
             }
-            if (loop.size() >= 3 && cut(loop, CutSides::tunnel_only, max_perimeter, caps) == Cut::cut) {
+            // A loop mostly on the vertices of one tried before is that one again (from another source).
+            std::size_t known = 0;
+            for (const std::uint32_t x : loop) known += x < tried_.size() && tried_[x];
+            if (loop.size() < 3 || 2 * known > loop.size()) continue;
+            if (cut(loop, CutSides::tunnel_only, max_perimeter, caps) == Cut::cut) {
               ++cuts;
               euler[component[i]] += 2;
               done = true;
+            } else if (tested_) {
+              tried_.resize(e_.vertex_count(), 0);
+              for (const std::uint32_t x : loop) tried_[x] = 1;
             }
           }
         if (done) break;

@@ -86,6 +86,11 @@ class CycleCutter {
   std::vector<double> dist_;
   std::vector<std::uint32_t> parent_, reached_, added_, ancestor_;
   std::uint32_t search_ = 0;
+  // The vertices of the loops whose cut a search tried and did not make (parting or crossing), and
+  // whether the last cut() got as far as the separation test: a loop found again from another
+  // source is not tried again.
+  std::vector<std::uint8_t> tried_, covered_;  // covered: within kCover of a source searched
+  bool tested_ = false;
 };
 
 }  // namespace brink::surface

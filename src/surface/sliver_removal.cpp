@@ -4,13 +4,16 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <iterator>
 #include <numeric>
 #include <span>
 #include <vector>
 
+#include "surface/crease_point.hpp"
 #include "surface/crossing_guard.hpp"
 #include "surface/cycle_cut.hpp"
 #include "surface/edit_mesh.hpp"
@@ -59,16 +62,15 @@ constexpr double kFlipBelow = 10.0 * M_PI / 180.0, kFlipAbove = 120.0 * M_PI / 1
 // A needle: a triangle whose smallest angle is below this (radians); its shortest edge is collapsed
 // up to remove_slivers' needle_edge.
 constexpr double kNeedle = 6.0 * M_PI / 180.0;
-// A needle under kSevereNeedle (radians) may move the surface by kSevereOffset times max_offset: at a
-// crease no end of its short edge keeps it within max_offset, and the flip's two triangles are too far
-// from one plane. 2.5 took the dam break (t = 0.4) from 4.37 to 6.0 degrees and the splash from 4.21
-// to 5.25 (1 left both at 4.37 and 4.21).
-constexpr double kSevereNeedle = 5.2 * M_PI / 180.0, kSevereOffset = 2.5;
 constexpr int kRounds = 8;
 // The cycles round a tunnel or a handle that the search beyond three edges cuts are up to this many
 // times tunnel_perimeter (7.2 cells, 1.15 rho across at the default cell): the dam break's two
 // handles (at t = 0.4) closed at 1.5, not at 1.2.
 constexpr double kHandleOverTunnel = 1.6;
+// Only components with at most this many handles are searched: a ball-like body with a few tunnels
+// the grid made, not a perforated sheet (Enright's at t = 1.5 has 155; its search took 2.3 s of a 20K
+// frame).
+constexpr long long kMostHandles = 16;
 // The edits run block by block (cubes of SliverOptions::block), in parallel: an edit goes ahead in
 // its block's pass only when every vertex it reads or writes belongs to that block (by the vertex's
 // first position), else it waits for the sequential pass after all blocks. A block's edits see only
@@ -81,7 +83,8 @@ constexpr std::uint32_t kSequential = UINT32_MAX;
 struct Work {
   std::uint32_t block = kSequential;
   std::vector<std::uint32_t> tu, tv, ta, nu, nv, na, merged, around, ring, list;
-  std::vector<std::uint32_t> changed;  // in a block's pass: to mark once the blocks are done
+  std::vector<std::array<P3, 3>> star;  // a crease's collapse: the star's triangles before it
+  std::vector<std::uint32_t> changed;   // in a block's pass: to mark once the blocks are done
   std::uint32_t arena() const { return block == kSequential ? 0 : block + 1; }
 };
 
@@ -165,15 +168,7 @@ class Remover {
       }
     const double mean_length = length(mean);
     const bool is_needle = squared(pu, pv) >= limit_;
-    // A needle under kSevereNeedle may move the surface by kSevereOffset times as much: the checkers'
-    // 5 degrees outweigh a few hundredths of a cell.
-    double offset = options_.max_offset;
-    if (is_needle)
-      for (const std::uint32_t t : shared) {
-        const std::uint32_t* x = e_.triangle(t);
-        if (smallest_sine(e_.position(x[0]), e_.position(x[1]), e_.position(x[2])) < severe_sine_)
-          offset = kSevereOffset * options_.max_offset;
-      }
+    bool plane_offsets = true;  // false: the turn checks only (a crease's collapse measures otherwise)
     auto acceptable = [&](const P3& p) {
       for (const std::uint32_t t : w.merged) {
         const auto c = e_.corners_with(t, u, v, p);
@@ -194,22 +189,54 @@ class Remover {
         if (!(facing > kCollapseFacing || (facing >= was && dot(n, before) > 0.0) || kept)) return false;
         // A needle's edge: the surface stays within max_offset of where both ends were. (A short
         // edge moves it by less than its length.)
-        if (is_needle)
+        if (is_needle && plane_offsets)
           for (const P3& q : {pu, pv})
-            if (std::abs(dot(minus(q, p), n)) > offset * l) return false;
+            if (std::abs(dot(minus(q, p), n)) > options_.max_offset * l) return false;
       }
       return true;
     };
     // One end, else the other, else the midpoint: the ends lie on the contoured surface.
+    const P3 mid = {(pu[0] + pv[0]) / 2, (pu[1] + pv[1]) / 2, (pu[2] + pv[2]) / 2};
     P3 p = pu;
-    if (!acceptable(p)) {
-      if (acceptable(pv))
-        p = pv;
-      else if (acceptable(P3{(pu[0] + pv[0]) / 2, (pu[1] + pv[1]) / 2, (pu[2] + pv[2]) / 2}))
-        p = {(pu[0] + pv[0]) / 2, (pu[1] + pv[1]) / 2, (pu[2] + pv[2]) / 2};
-      else
-        return Edit::refused;
+    bool placed = acceptable(pu) || (p = pv, acceptable(pv)) || (p = mid, acceptable(mid));
+    // A needle across a crease: no end keeps every new triangle's plane within
+    // max_offset of both ends, yet the surface may stay there, the crease kept. There the merged vertex
+    // may go to the point nearest the star's planes (on the crease) too, and the test is the
+    // distance itself: each end within max_offset of the new triangles, the new vertex within
+    // max_offset of the old ones; checked against crossing what lies nearby, in the sequential pass.
+    bool relaxed = false;
+    if (!placed && is_needle && any_needle(shared)) {
+      if (w.block != kSequential) return Edit::deferred;
+      w.star.clear();
+      for (const std::vector<std::uint32_t>* list : {&w.tu, &w.tv})
+        for (const std::uint32_t t : *list)
+          if (list == &w.tu || !e_.has(t, u)) {
+            const std::uint32_t* x = e_.triangle(t);
+            w.star.push_back({e_.position(x[0]), e_.position(x[1]), e_.position(x[2])});
+          }
+      const double bound = options_.max_offset * options_.max_offset;
+      plane_offsets = false;
+      auto stays = [&](const P3& q) {
+        if (!acceptable(q)) return false;
+        for (const P3& end : {pu, pv}) {
+          double nearest = INFINITY;
+          for (const std::uint32_t t : w.merged) {
+            const auto c = e_.corners_with(t, u, v, q);
+            nearest = std::min(nearest, crease::squared_distance(end, c[0], c[1], c[2]));
+          }
+          if (!(nearest <= bound)) return false;
+        }
+        double nearest = INFINITY;
+        for (const auto& c : w.star)
+          nearest = std::min(nearest, crease::squared_distance(q, c[0], c[1], c[2]));
+        return nearest <= bound;
+      };
+      const P3 on_crease = crease::quadric_point(w.star, mid);
+      p = on_crease;
+      placed = stays(on_crease) || (p = pu, stays(pu)) || (p = pv, stays(pv)) || (p = mid, stays(mid));
+      relaxed = true;
     }
+    if (!placed) return Edit::refused;
     std::array<std::uint32_t, 6> was;  // the shared triangles' corners, to undo
     for (int k = 0; k < 3; ++k) was[k] = e_.triangle(shared[0])[k], was[3 + k] = e_.triangle(shared[1])[k];
     e_.move(u, p);
@@ -220,7 +247,7 @@ class Remover {
     e_.kill(shared[1]);
     e_.set_triangles(u, w.merged, w.arena());
     e_.clear_triangles(v);
-    if (guarded_) {
+    if (guarded_ || relaxed) {
       if (guard_.crosses(w.merged)) {  // undone: v's triangles get v back
         e_.move(u, pu);
         for (const std::uint32_t t : w.tv)
@@ -238,6 +265,15 @@ class Remover {
     }
     changed_around(w, w.merged);
     return Edit::done;
+  }
+
+  // Whether either triangle is a needle (under kNeedle).
+  bool any_needle(const std::uint32_t (&shared)[2]) const {
+    for (const std::uint32_t t : shared) {
+      const std::uint32_t* x = e_.triangle(t);
+      if (smallest_sine(e_.position(x[0]), e_.position(x[1]), e_.position(x[2])) < needle_sine_) return true;
+    }
+    return false;
   }
 
   // Flips the edge from corner k of triangle t1 to the next corner when that raises the pair's
@@ -400,8 +436,11 @@ class Remover {
     for (std::uint32_t r = 0; r < e_.vertex_count(); ++r)
       if (faces[r] > 0) euler[r] = vertices[r] - faces[r] / 2;
     std::vector<std::uint32_t> sources, component;
-    for (std::uint32_t v = 0; v < e_.vertex_count(); ++v)
-      if (used[v] && euler[sets.find(v)] < 2) sources.push_back(v), component.push_back(sets.find(v));
+    for (std::uint32_t v = 0; v < e_.vertex_count(); ++v) {
+      const long long chi = euler[sets.find(v)];
+      if (used[v] && chi < 2 && chi >= 2 - 2 * kMostHandles)
+        sources.push_back(v), component.push_back(sets.find(v));
+    }
     if (sources.empty()) return 0;
     std::vector<std::uint32_t> caps;
     const std::size_t cuts =
@@ -609,7 +648,7 @@ class Remover {
   std::vector<std::uint8_t> in_collapse_, in_flip_;
   double limit_ = 0.0;  // squared length of the edges to collapse
   const double cos_flip_above_ = std::cos(kFlipAbove);
-  const double severe_sine_ = std::sin(kSevereNeedle);
+  const double needle_sine_ = std::sin(kNeedle);
   std::vector<Work> work_;  // one per thread
   std::size_t cuts_ = 0, widened_ = 0, deferred_ = 0;
 };

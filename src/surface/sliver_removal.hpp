@@ -56,16 +56,17 @@ struct SliverOptions {
 
 // On a closed, manifold, oriented mesh: collapses the edges that `options` names where that keeps the
 // topology (the link condition), turns no triangle over and (a needle's) moves the surface less than
-// max_offset (a needle under 5.2 degrees: 2.5 times that), the two vertices merged at one of them (else
-// at the midpoint); then flips the edges whose two triangles get a larger smallest angle from it, where
-// the flip keeps them facing the same way and nearly in one plane (a cap's longest edge); both again
-// while either changes something. Where the link condition refuses a collapse on a cycle shorter than
-// tunnel_perimeter, the mesh is cut along it if that parts nothing (a tunnel closes, a handle parts; a
-// neck's cycle is widened instead, so that a body keeps one surface). Then, in the components whose
-// Euler characteristic is below 2, cycles of any length up to 1.6 times tunnel_perimeter that part
-// nothing are searched for and cut (cycle_cut.hpp), with every later edit checked against crossing
-// the triangles nearby. The mesh stays closed, manifold and oriented. In cubes of `block` in parallel,
-// then the rest in an order fixed by the mesh: the same result for any thread count.
+// max_offset, the two vertices merged at one of them (else at the midpoint; a needle across a crease
+// also at the point nearest its star's planes, if every end stays within max_offset of the new
+// triangles and no triangle crosses another); then flips the edges whose two triangles get a larger smallest
+// angle from it, where the flip keeps them facing the same way and nearly in one plane (a cap's longest
+// edge); both again while either changes something. Where the link condition refuses a collapse on a cycle
+// shorter than tunnel_perimeter, the mesh is cut along it if that parts nothing (a tunnel closes, a handle
+// parts; a neck's cycle is widened instead, so that a body keeps one surface). Then, in the components with 1
+// to 16 handles (Euler characteristic 0 to -30), cycles of any length up to 1.6 times tunnel_perimeter that
+// part nothing are searched for and cut (cycle_cut.hpp), with every later edit checked against crossing the
+// triangles nearby. The mesh stays closed, manifold and oriented. In cubes of `block` in parallel, then the
+// rest in an order fixed by the mesh: the same result for any thread count.
 SliverStats remove_slivers(SurfaceMesh& mesh, const SliverOptions& options);
 
 // The same on Screened Poisson's mesh (its marching cubes makes slivers too), with the lengths that
