@@ -264,6 +264,7 @@ class Remover {
       guard_.insert(w.merged);
     }
     changed_around(w, w.merged);
+    creased_ += relaxed;
     return Edit::done;
   }
 
@@ -455,6 +456,7 @@ class Remover {
   bool idle() const { return to_collapse_.empty() && to_flip_.empty(); }
   std::size_t cuts() const { return cuts_; }
   std::size_t widened() const { return widened_; }
+  std::size_t creased() const { return creased_; }
   std::size_t deferred() const { return deferred_; }
 
   void finish() { e_.compact(); }
@@ -650,7 +652,7 @@ class Remover {
   const double cos_flip_above_ = std::cos(kFlipAbove);
   const double needle_sine_ = std::sin(kNeedle);
   std::vector<Work> work_;  // one per thread
-  std::size_t cuts_ = 0, widened_ = 0, deferred_ = 0;
+  std::size_t cuts_ = 0, widened_ = 0, creased_ = 0, deferred_ = 0;
 };
 
 }  // namespace
@@ -672,6 +674,7 @@ SliverStats remove_slivers(SurfaceMesh& mesh, const SliverOptions& options) {
   if (options.tunnel_perimeter > 0.0 && remover.cut_tunnels() > 0) passes();
   stats.cut = remover.cuts();
   stats.widened = remover.widened();
+  stats.creased = remover.creased();
   stats.deferred = remover.deferred();
   remover.finish();
   remove_unused_vertices(mesh);

@@ -14,6 +14,7 @@ namespace brink::surface {
 
 struct SliverStats {
   std::size_t collapsed = 0;  // edges collapsed
+  std::size_t creased = 0;    // of them, needles across a crease (measured by distance, not planes)
   std::size_t flipped = 0;    // edges flipped
   std::size_t cut = 0;        // short cycles cut (cycle_cut.hpp)
   std::size_t widened = 0;    // necks' three-edge cycles widened instead of parted

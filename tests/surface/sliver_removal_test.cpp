@@ -172,5 +172,39 @@ TEST(SliverRemoval, TunnelOfSeveralEdgesCloses) {
   }
 }
 
+// A box with sharp edges, turned against the grid: marching tetrahedra leaves needles whose short
+// edge crosses an edge of the box, where collapsing to either end or the midpoint moves a new
+// triangle's plane by more than max_offset. They go (every angle 5 degrees or more), and the crease
+// stays: every vertex within max_offset (0.04 cells) of the box plus what the contour itself is off.
+double turned_box(const Vec<3>& p, double turn) {
+  const double c = std::cos(turn), s = std::sin(turn);
+  const double x = c * p[0] - s * p[1], y = s * p[0] + c * p[1], z = c * p[2] - s * y * 0.3;
+  return std::max({std::abs(x) - 9.3, std::abs(y) - 7.1, std::abs(z) - 5.7});
+}
+
+TEST(SliverRemoval, NeedleAtACreaseGoes) {
+  const double cell = 1.0;
+  for (const double turn : {0.31, 0.52, 0.77}) {
+    SCOPED_TRACE(turn);
+    const auto f = [&](const Vec<3>& p) { return turned_box(p, turn); };
+    const SurfaceMesh raw = raw_contour(f, cell);
+    double raw_off = 0.0;
+    for (std::size_t v = 0; v < raw.vertex_count(); ++v)
+      raw_off = std::max(
+          raw_off, std::abs(f({raw.vertices[3 * v], raw.vertices[3 * v + 1], raw.vertices[3 * v + 2]})));
+    SurfaceMesh m = raw;
+    const surface::SliverStats stats = surface::remove_slivers(m, contour_options(cell, 8.0, 1));
+    EXPECT_GT(stats.creased, 0u);
+    const MeshTopology t = inspect_mesh(m);
+    EXPECT_TRUE(t.watertight());
+    EXPECT_EQ(t.euler_characteristic, 2);
+    EXPECT_GE(t.min_angle_degrees, 5.0);
+    double off = 0.0;
+    for (std::size_t v = 0; v < m.vertex_count(); ++v)
+      off = std::max(off, std::abs(f({m.vertices[3 * v], m.vertices[3 * v + 1], m.vertices[3 * v + 2]})));
+    EXPECT_LE(off, raw_off + surface::kContourMaxOffset * cell + 1e-9);
+  }
+}
+
 }  // namespace
 }  // namespace brink
