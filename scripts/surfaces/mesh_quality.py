@@ -3,6 +3,7 @@
 
     /usr/bin/python3 scripts/surfaces/mesh_quality.py PARTICLES RHO [--surface apss|poisson|colorfield]
         [--mesh M.ply]  # check a mesh already made instead of reconstructing one
+        [--row]  # one markdown row instead: frame | triangles | Euler | min angle | Open3D | CGAL pairs
 
 Reconstructs PARTICLES with brink's Python module (the defaults) unless --mesh is given, then prints one
 line: Open3D's is_watertight / is_edge_manifold / is_vertex_manifold and its self-intersecting pairs,
@@ -54,6 +55,9 @@ def main():
     ap.add_argument("--surface", default="apss")
     ap.add_argument("--mesh", help="a mesh to check instead of reconstructing one")
     ap.add_argument("--write", help="write the reconstructed mesh here")
+    ap.add_argument("--row", action="store_true",
+                    help="one row of docs/surfaces.md's checker tables (frame, triangles, Euler, min angle, Open3D "
+                         "watertight and pairs, CGAL's pairs)")
     a = ap.parse_args()
     o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
 
@@ -67,7 +71,7 @@ def main():
         if a.surface == "colorfield":
             mesh = brink.colorfield_surface(points, a.rho)
         else:
-            mesh = brink.reconstruct_surface(points, a.rho, method=a.surface)
+            mesh = brink.reconstruct_surface(points, a.rho, is_boundary=flags, surface=a.surface)
         vertices, triangles = np.asarray(mesh.vertices), np.asarray(mesh.triangles)
         if a.write:
             brink.write_mesh(a.write, mesh)
@@ -80,6 +84,11 @@ def main():
     to_mesh = scene.compute_distance(o3d.core.Tensor(boundary.astype(np.float32))).numpy()
     centres = vertices[triangles].mean(axis=1)
     to_particles, _ = cKDTree(boundary).query(np.vstack([vertices, centres]))
+    if a.row:
+        print(f"| {os.path.basename(a.particles)} | {len(triangles):,} | {top['euler_characteristic']} | "
+              f"{angles.min():.2f} | {'yes' if verdict['watertight'] else 'no'} "
+              f"({verdict['self_intersecting_pairs']}) | {top['self_intersecting_pairs']} |")
+        return
     print(f"{a.particles} ({a.mesh or a.surface}): {len(triangles)} triangles, euler {top['euler_characteristic']}; "
           f"open3d watertight {verdict['watertight']}, edge manifold {verdict['edge_manifold']}, "
           f"vertex manifold {verdict['vertex_manifold']}, self-intersecting pairs {verdict['self_intersecting_pairs']}; "

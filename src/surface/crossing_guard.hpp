@@ -3,6 +3,7 @@
 // them. Built on first use, so that a mesh without such edits pays nothing.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <unordered_map>
@@ -12,9 +13,14 @@
 
 namespace brink::surface {
 
+// A triangle moved since it was filed is found through the margin of the query: the largest triangle
+// seen, plus kDrift cubes (the collapses made in the blocks since, a quarter of a grid cell each, are
+// not filed again).
+constexpr double kDrift = 0.5;
+
 // The live triangles by the cube of side `cube` their centroid lies in (a counting sort over the
-// mesh's box, on first use), the triangles edited since in a hash beside it. A triangle moved since
-// it was filed is found through the margin of the query (the largest triangle seen, plus a cube).
+// mesh's box, on first use; larger cubes where there would be more cubes than triangles), the
+// triangles edited since in a hash beside it.
 class CrossingGuard {
  public:
   CrossingGuard(const EditMesh& mesh, double cube) : e_(mesh), cube_(cube) {}
@@ -29,7 +35,9 @@ class CrossingGuard {
   using P3 = EditMesh::P3;
   void build();
   P3 centroid(std::uint32_t t) const;
+  std::int64_t cube_of(double x, int d) const;
   std::uint64_t key(const P3& p) const;
+  double reach2(std::uint32_t t, const P3& c) const;
   bool crossing(std::uint32_t t, std::uint32_t u) const;
 
   const EditMesh& e_;
@@ -41,6 +49,7 @@ class CrossingGuard {
   std::vector<std::uint32_t> start_, filed_;  // per cube (x fastest): where its triangles begin
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> extra_;  // filed since, by key
   std::vector<std::uint32_t> seen_, candidates_;
+  std::vector<std::array<P3, 2>> boxes_;  // of the edited triangles in a query
   std::uint32_t stamp_ = 0;
 };
 
