@@ -308,6 +308,9 @@ Cut CycleCutter::cut(std::span<const std::uint32_t> loop, CutSides sides, double
     return Cut::none;
   }
   guard_.insert(edited_);
+  for (const std::uint32_t t : edited_)  // the rings the disk searches keep change round the cut
+    for (int k = 0; k < 3; ++k)
+      if (const std::uint32_t y = e_.triangle(t)[k]; y < ring_known_.size()) ring_known_[y] = 0;
   return Cut::cut;
 }
 
@@ -340,6 +343,8 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
   // 2 kCover (its paths to the source lengthen it by up to that).
   const double cover = kCover * max_perimeter, radius = max_perimeter / 2.0 + cover;
   covered_.resize(e_.vertex_count(), 0);
+  rings_.clear();
+  ring_known_.assign(e_.vertex_count(), 0);
   std::size_t cuts = 0;
   using Entry = std::pair<double, std::uint32_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
@@ -364,7 +369,9 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
       if (added_[d] == search_ || d_dist > dist_[d]) continue;
       added_[d] = search_;
       if (d_dist < cover && d < covered_.size()) covered_[d] = 1;
-      ordered_ring(d, ring_);
+      if (d >= rings_.size()) rings_.resize(d + 1), ring_known_.resize(d + 1, 0);
+      if (!ring_known_[d]) ordered_ring(d, rings_[d]), ring_known_[d] = 1;
+      ring_ = rings_[d];
       if (ring_.empty()) continue;
       // The runs of ring vertices already in the disk: two or more, and the front has met itself.
       const std::size_t m = ring_.size();

@@ -89,7 +89,9 @@ class CycleCutter {
   // The vertices of the loops whose cut a search tried and did not make (parting or crossing), and
   // whether the last cut() got as far as the separation test: a loop found again from another
   // source is not tried again.
-  std::vector<std::uint8_t> tried_, covered_;  // covered: within kCover of a source searched
+  std::vector<std::uint8_t> tried_, covered_;      // covered: within kCover of a source searched
+  std::vector<std::vector<std::uint32_t>> rings_;  // per vertex its ordered ring, while ring_known_
+  std::vector<std::uint8_t> ring_known_;
   bool tested_ = false;
 };
 

@@ -199,14 +199,13 @@ class Remover {
     const P3 mid = {(pu[0] + pv[0]) / 2, (pu[1] + pv[1]) / 2, (pu[2] + pv[2]) / 2};
     P3 p = pu;
     bool placed = acceptable(pu) || (p = pv, acceptable(pv)) || (p = mid, acceptable(mid));
-    // A needle across a crease: no end keeps every new triangle's plane within
-    // max_offset of both ends, yet the surface may stay there, the crease kept. There the merged vertex
-    // may go to the point nearest the star's planes (on the crease) too, and the test is the
-    // distance itself: each end within max_offset of the new triangles, the new vertex within
-    // max_offset of the old ones; checked against crossing what lies nearby, in the sequential pass.
+    // A needle across a crease: no end keeps every new triangle's plane within max_offset of both
+    // ends, yet the surface may stay there, the crease kept. There the merged vertex may go to the
+    // point nearest the star's planes (on the crease) too, and the test is the distance itself: each
+    // end within max_offset of the new triangles, the new vertex within max_offset of the old ones (so
+    // the surface moves less than under a short edge's collapse: no crossing test either).
     bool relaxed = false;
     if (!placed && is_needle && any_needle(shared)) {
-      if (w.block != kSequential) return Edit::deferred;
       w.star.clear();
       for (const std::vector<std::uint32_t>* list : {&w.tu, &w.tv})
         for (const std::uint32_t t : *list)
@@ -247,7 +246,7 @@ class Remover {
     e_.kill(shared[1]);
     e_.set_triangles(u, w.merged, w.arena());
     e_.clear_triangles(v);
-    if (guarded_ || relaxed) {
+    if (guarded_) {
       if (guard_.crosses(w.merged)) {  // undone: v's triangles get v back
         e_.move(u, pu);
         for (const std::uint32_t t : w.tv)
