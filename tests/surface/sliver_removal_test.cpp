@@ -52,6 +52,19 @@ double rippled_ball(const Vec<3>& p) {
   return length(p) - 15.0 - 0.8 * std::sin(0.7 * p[0]) * std::sin(0.6 * p[1]) * std::sin(0.5 * p[2]);
 }
 
+// In cubes of 8 cells, 1, 2, 3 and 7 threads give the same mesh (also where the handle search, the
+// crossing test and the crease's collapses run, which are sequential).
+void expect_same_mesh_for_any_thread_count(const SurfaceMesh& raw, double cell) {
+  SurfaceMesh one = raw;
+  surface::remove_slivers(one, contour_options(cell, 8.0 * cell, 1));
+  for (const int threads : {2, 3, 7}) {
+    SurfaceMesh m = raw;
+    surface::remove_slivers(m, contour_options(cell, 8.0 * cell, threads));
+    EXPECT_EQ(m.triangles, one.triangles) << threads << " threads";
+    EXPECT_EQ(m.vertices, one.vertices) << threads << " threads";
+  }
+}
+
 TEST(SliverRemoval, ThreadCountDoesNotChangeTheMesh) {
   const double cell = 1.03;
   const SurfaceMesh raw = raw_contour(rippled_ball, cell);
@@ -161,6 +174,7 @@ TEST(SliverRemoval, TunnelOfSeveralEdgesCloses) {
     EXPECT_EQ(t.components, 1u);
     EXPECT_EQ(t.self_intersecting_pairs, 0);
     EXPECT_GE(t.min_angle_degrees, 5.0);
+    expect_same_mesh_for_any_thread_count(raw, cell);
     if (hole < 1.0) {
       EXPECT_GT(stats.cut, 0u);
       EXPECT_EQ(t.euler_characteristic, 2);
@@ -203,6 +217,7 @@ TEST(SliverRemoval, NeedleAtACreaseGoes) {
     for (std::size_t v = 0; v < m.vertex_count(); ++v)
       off = std::max(off, std::abs(f({m.vertices[3 * v], m.vertices[3 * v + 1], m.vertices[3 * v + 2]})));
     EXPECT_LE(off, raw_off + surface::kContourMaxOffset * cell + 1e-9);
+    expect_same_mesh_for_any_thread_count(raw, cell);
   }
 }
 
