@@ -64,14 +64,25 @@ void CrossingGuard::build() {
   std::vector<std::uint32_t> keys(e_.triangle_count(), UINT32_MAX);
   start_.assign(static_cast<std::size_t>(n_[0] * n_[1] * n_[2]) + 1, 0);
   double reach = 0.0;
+  const double inverse = 1.0 / cube_;
   for (std::uint32_t t = 0; t < e_.triangle_count(); ++t) {
     if (!e_.alive(t)) continue;
-    const P3 c = centroid(t);
-    reach = std::max(reach, reach2(t, c));
-    keys[t] = static_cast<std::uint32_t>(key(c));
+    const std::uint32_t* x = e_.triangle(t);
+    const P3 p[3] = {e_.position(x[0]), e_.position(x[1]), e_.position(x[2])};
+    std::int64_t id = 0;
+    for (int d = 2; d >= 0; --d) {
+      const double c = (p[0][d] + p[1][d] + p[2][d]) * (1.0 / 3.0);
+      double r = 0.0;
+      for (int k = 0; k < 3; ++k) r = std::max(r, std::abs(p[k][d] - c));
+      reach = std::max(reach, r);
+      const double i = (c - lo_[d]) * inverse;  // inside the box: >= 0
+      id = id * n_[d] + std::min(n_[d] - 1, static_cast<std::int64_t>(i));
+    }
+    keys[t] = static_cast<std::uint32_t>(id);
     ++start_[keys[t] + 1];
   }
-  reach_ = std::max(reach_, std::sqrt(reach));
+  reach *= std::sqrt(3.0);  // from the largest offset along an axis to a distance
+  reach_ = std::max(reach_, reach);
   for (std::size_t i = 1; i < start_.size(); ++i) start_[i] += start_[i - 1];
   filed_.resize(start_.back());
   std::vector<std::uint32_t> next(start_.begin(), start_.end() - 1);
