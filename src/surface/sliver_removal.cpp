@@ -4,10 +4,9 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
+#include <initializer_list>
 #include <iterator>
 #include <numeric>
 #include <span>
@@ -198,13 +197,18 @@ class Remover {
     // One end, else the other, else the midpoint: the ends lie on the contoured surface.
     const P3 mid = {(pu[0] + pv[0]) / 2, (pu[1] + pv[1]) / 2, (pu[2] + pv[2]) / 2};
     P3 p = pu;
-    bool placed = acceptable(pu) || (p = pv, acceptable(pv)) || (p = mid, acceptable(mid));
+    auto place = [&](std::initializer_list<P3> where, auto&& ok) {  // p: the first of `where` ok takes
+      for (const P3& q : where)
+        if (ok(q)) return p = q, true;
+      return false;
+    };
+    bool placed = place({pu, pv, mid}, acceptable);
     // A needle across a crease: no end keeps every new triangle's plane within max_offset of both
     // ends, yet the surface may stay there, the crease kept. There the merged vertex may go to the
     // point nearest the star's planes (on the crease) too, and the test is the distance itself: each
     // end within max_offset of the new triangles, the new vertex within max_offset of the old ones (so
     // the surface moves less than under a short edge's collapse: no crossing test either).
-    bool relaxed = false;
+    bool creased = false;
     if (!placed && is_needle && any_needle(shared)) {
       w.star.clear();
       for (const std::vector<std::uint32_t>* list : {&w.tu, &w.tv})
@@ -230,10 +234,7 @@ class Remover {
           nearest = std::min(nearest, crease::squared_distance(q, c[0], c[1], c[2]));
         return nearest <= bound;
       };
-      const P3 on_crease = crease::quadric_point(w.star, mid);
-      p = on_crease;
-      placed = stays(on_crease) || (p = pu, stays(pu)) || (p = pv, stays(pv)) || (p = mid, stays(mid));
-      relaxed = true;
+      placed = creased = place({crease::quadric_point(w.star, mid), pu, pv, mid}, stays);
     }
     if (!placed) return Edit::refused;
     std::array<std::uint32_t, 6> was;  // the shared triangles' corners, to undo
@@ -263,7 +264,7 @@ class Remover {
       guard_.insert(w.merged);
     }
     changed_around(w, w.merged);
-    creased_ += relaxed;
+    creased_ += creased;
     return Edit::done;
   }
 
