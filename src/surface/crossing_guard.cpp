@@ -55,6 +55,8 @@ void CrossingGuard::build() {
     const P3 p = e_.position(v);
     for (int d = 0; d < 3; ++d) lo_[d] = std::min(lo_[d], p[d]), hi[d] = std::max(hi[d], p[d]);
   }
+  if (!(cube_ > 0.0) || !std::isfinite(cube_))  // no grid cell given: a 64th of the box
+    cube_ = std::max({hi[0] - lo_[0], hi[1] - lo_[1], hi[2] - lo_[2], 1e-300}) / 64.0;
   const auto most = static_cast<std::int64_t>(std::max<std::size_t>(1024, e_.triangle_count()));
   for (;; cube_ *= 1.26) {  // memory in proportion to the mesh, not to its box
     for (int d = 0; d < 3; ++d)

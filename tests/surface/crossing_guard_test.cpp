@@ -24,7 +24,8 @@ TEST(CrossingGuard, AgreesWithCgalOnAThinGap) {
   surface::EditMesh e(m, 1);
   // Cubes of a quarter: the triangles (unit right triangles) meet several each.
   surface::CrossingGuard guard(e, 0.25);
-  const std::uint32_t corner = 1;  // (1, 0, 0), on the first cube's face towards the second
+  surface::CrossingGuard unsized(e, 0.0);  // no cell given: cubes from the mesh's box
+  const std::uint32_t corner = 1;          // (1, 0, 0), on the first cube's face towards the second
   std::vector<std::uint32_t> around;
   e.triangles_of(corner, around);
   const surface::EditMesh::P3 home = e.position(corner);
@@ -35,6 +36,7 @@ TEST(CrossingGuard, AgreesWithCgalOnAThinGap) {
     e.move(corner, {home[0] + dx(rng), home[1] + dyz(rng), home[2] + dyz(rng)});
     const bool cgal = inspect_mesh(m).self_intersecting_pairs > 0;
     EXPECT_EQ(guard.crosses(around), cgal) << "trial " << trial;
+    EXPECT_EQ(unsized.crosses(around), cgal) << "trial " << trial;
     (cgal ? crossing : apart) += 1;
   }
   EXPECT_GT(crossing, 30);  // both kinds of move were tried
