@@ -413,34 +413,45 @@ class Remover {
     return total;
   }
 
-  // Cuts the short cycles of more than three edges round the tunnels and handles of the components
-  // whose Euler characteristic is below 2 (cycle_cut.hpp), in vertex order; returns the cuts.
-  std::size_t cut_tunnels() {
-    UnionFind sets(e_.vertex_count());
+  // Each vertex's component (its root in `sets`), and per root its Euler characteristic (2 where none).
+  struct Components {
+    UnionFind sets;
+    std::vector<long long> euler;
+    std::vector<std::uint8_t> used;  // vertices on a live triangle
+  };
+  Components components() {
+    Components c{UnionFind(e_.vertex_count()), std::vector<long long>(e_.vertex_count(), 2),
+                 std::vector<std::uint8_t>(e_.vertex_count(), 0)};
     for (std::uint32_t t = 0; t < e_.triangle_count(); ++t)
       if (e_.alive(t)) {
         const std::uint32_t* x = e_.triangle(t);
-        sets.join(x[0], x[1]);
-        sets.join(x[0], x[2]);
+        c.sets.join(x[0], x[1]);
+        c.sets.join(x[0], x[2]);
       }
     // Per root: V - E + F, with E = 3F / 2 on a closed mesh.
     std::vector<long long> vertices(e_.vertex_count(), 0), faces(e_.vertex_count(), 0);
-    std::vector<std::uint8_t> used(e_.vertex_count(), 0);
     for (std::uint32_t t = 0; t < e_.triangle_count(); ++t)
       if (e_.alive(t)) {
         const std::uint32_t* x = e_.triangle(t);
-        ++faces[sets.find(x[0])];
+        ++faces[c.sets.find(x[0])];
         for (int k = 0; k < 3; ++k)
-          if (!used[x[k]]) used[x[k]] = 1, ++vertices[sets.find(x[k])];
+          if (!c.used[x[k]]) c.used[x[k]] = 1, ++vertices[c.sets.find(x[k])];
       }
-    std::vector<long long> euler(e_.vertex_count(), 2);
     for (std::uint32_t r = 0; r < e_.vertex_count(); ++r)
-      if (faces[r] > 0) euler[r] = vertices[r] - faces[r] / 2;
+      if (faces[r] > 0) c.euler[r] = vertices[r] - faces[r] / 2;
+    return c;
+  }
+
+  // Cuts the short cycles of more than three edges round the tunnels and handles of the components
+  // whose Euler characteristic is below 2 (cycle_cut.hpp), in vertex order; returns the cuts.
+  std::size_t cut_tunnels() {
+    Components c = components();
+    std::vector<long long>& euler = c.euler;
     std::vector<std::uint32_t> sources, component;
     for (std::uint32_t v = 0; v < e_.vertex_count(); ++v) {
-      const long long chi = euler[sets.find(v)];
-      if (used[v] && chi < 2 && chi >= 2 - 2 * kMostHandles)
-        sources.push_back(v), component.push_back(sets.find(v));
+      const long long chi = euler[c.sets.find(v)];
+      if (c.used[v] && chi < 2 && chi >= 2 - 2 * kMostHandles)
+        sources.push_back(v), component.push_back(c.sets.find(v));
     }
     if (sources.empty()) return 0;
     std::vector<std::uint32_t> caps;
