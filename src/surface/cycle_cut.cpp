@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <queue>
+#include <functional>
 #include <utility>
 
 namespace brink::surface {
@@ -347,8 +347,8 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
   ring_known_.assign(e_.vertex_count(), 0);
   std::size_t cuts = 0;
   using Entry = std::pair<double, std::uint32_t>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
-  std::vector<std::uint32_t> loop, other;
+  std::vector<Entry> heap;  // a min-heap (std::greater) kept in one buffer for every search
+  std::vector<std::uint32_t> loop, other, nearest;
   for (std::size_t i = 0; i < sources.size(); ++i) {
     const std::uint32_t s = sources[i];
     if (euler[component[i]] >= 2 || covered_[s] || (s < tried_.size() && tried_[s])) continue;
@@ -359,13 +359,13 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
     added_.resize(nv, 0);
     ancestor_.resize(nv, 0);
     ++search_;
-    heap = {};
+    heap.assign(1, {0.0, s});
     dist_[s] = 0.0, parent_[s] = s, reached_[s] = search_;
-    heap.push({0.0, s});
     bool done = false;
     while (!heap.empty() && !done) {
-      const auto [d_dist, d] = heap.top();
-      heap.pop();
+      std::pop_heap(heap.begin(), heap.end(), std::greater<>());
+      const auto [d_dist, d] = heap.back();
+      heap.pop_back();
       if (added_[d] == search_ || d_dist > dist_[d]) continue;
       added_[d] = search_;
       if (d_dist < cover && d < covered_.size()) covered_[d] = 1;
@@ -380,7 +380,7 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
         if (added_[ring_[j]] == search_ && added_[ring_[(j + m - 1) % m]] != search_) ++arcs;
       if (d != s && arcs >= 2) {
         // The vertex of each run nearest the source.
-        std::vector<std::uint32_t> nearest;
+        nearest.clear();
         std::size_t start = 0;
         while (!(added_[ring_[start]] == search_ && added_[ring_[(start + m - 1) % m]] != search_)) ++start;
         for (std::size_t j = 0; j < m; ++j) {
@@ -432,7 +432,8 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
         if (nd > radius || added_[y] == search_) continue;
         if (reached_[y] != search_ || nd < dist_[y]) {
           reached_[y] = search_, dist_[y] = nd, parent_[y] = d;
-          heap.push({nd, y});
+          heap.emplace_back(nd, y);
+          std::push_heap(heap.begin(), heap.end(), std::greater<>());
         }
       }
     }
