@@ -52,22 +52,17 @@ double rippled_ball(const Vec<3>& p) {
   return length(p) - 15.0 - 0.8 * std::sin(0.7 * p[0]) * std::sin(0.6 * p[1]) * std::sin(0.5 * p[2]);
 }
 
-// The Euler characteristic of each component (through shared vertices: the mesh is manifold).
-std::vector<long long> component_euler(const SurfaceMesh& m) {
-  std::size_t count = 0;
-  const std::vector<std::uint32_t> component = surface::manifold_components(m, count);
-  std::vector<long long> v(count, 0), e(count, 0), f(count, 0);
-  std::vector<std::uint32_t> of_vertex(m.vertex_count(), UINT32_MAX);
-  for (std::size_t t = 0; t < m.triangle_count(); ++t) {
-    f[component[t]] += 1;
-    for (int k = 0; k < 3; ++k) of_vertex[m.triangles[3 * t + k]] = component[t];
+// In cubes of 8 cells, 1, 2, 3 and 7 threads give the same mesh (also where the handle search, the
+// crossing test and the crease's collapses run, which are sequential).
+void expect_same_mesh_for_any_thread_count(const SurfaceMesh& raw, double cell) {
+  SurfaceMesh one = raw;
+  surface::remove_slivers(one, contour_options(cell, 8.0 * cell, 1));
+  for (const int threads : {2, 3, 7}) {
+    SurfaceMesh m = raw;
+    surface::remove_slivers(m, contour_options(cell, 8.0 * cell, threads));
+    EXPECT_EQ(m.triangles, one.triangles) << threads << " threads";
+    EXPECT_EQ(m.vertices, one.vertices) << threads << " threads";
   }
-  for (const std::uint32_t c : of_vertex)
-    if (c != UINT32_MAX) ++v[c];
-  for (std::size_t c = 0; c < count; ++c) e[c] = 3 * f[c] / 2;  // closed: each edge on two triangles
-  std::vector<long long> euler(count);
-  for (std::size_t c = 0; c < count; ++c) euler[c] = v[c] - e[c] + f[c];
-  return euler;
 }
 
 TEST(SliverRemoval, ThreadCountDoesNotChangeTheMesh) {
@@ -132,15 +127,16 @@ TEST(SliverRemoval, TunnelThinnerThanTheGridCloses) {
 }
 
 // Two balls of radius 8 joined by a neck of radius `neck` cells along a column of grid vertices (x):
-// at a few hundredths of a cell it is a tube of edges to collapse, down to three-edge cycles; cutting
-// them parts it into two balls.
+// at a few hundredths of a cell it is a tube of edges to collapse, down to three-edge cycles. Parting
+// it would give the one body two surfaces (a particle cluster must keep one), so the cycles are widened
+// across the neck instead: one component of genus 0, its slivers gone.
 double necked_balls(const Vec<3>& p, double neck) {
   const double a = length({p[0] - 9.0, p[1], p[2]}) - 8.0, b = length({p[0] + 9.0, p[1], p[2]}) - 8.0;
   const double bar = std::sqrt(p[1] * p[1] + p[2] * p[2]) - neck;
   return std::min({a, b, std::max(bar, std::abs(p[0]) - 9.0)});
 }
 
-TEST(SliverRemoval, NeckThinnerThanTheGridParts) {
+TEST(SliverRemoval, NeckThinnerThanTheGridStaysOneComponent) {
   const double cell = 1.0;
   for (const double neck : {0.03, 0.05}) {
     SCOPED_TRACE(neck);
@@ -150,13 +146,78 @@ TEST(SliverRemoval, NeckThinnerThanTheGridParts) {
     ASSERT_EQ(before.euler_characteristic, 2);
     SurfaceMesh cut = raw;
     const surface::SliverStats stats = surface::remove_slivers(cut, contour_options(cell, 0.0, 1));
-    EXPECT_GT(stats.cut, 0u);
+    EXPECT_GT(stats.widened, 0u);
     const MeshTopology t = inspect_mesh(cut);
     EXPECT_TRUE(t.watertight());
+    EXPECT_EQ(t.self_intersecting_pairs, 0);
     EXPECT_GE(t.min_angle_degrees, 5.0);
-    // Each ball its own component of genus 0; small pieces of the neck may be left as balls too.
-    EXPECT_GE(t.components, 2u);
-    for (const long long euler : component_euler(cut)) EXPECT_EQ(euler, 2);
+    EXPECT_EQ(t.components, 1u);
+    EXPECT_EQ(t.euler_characteristic, 2);
+  }
+}
+
+// A tunnel a few edges round (more than three): a hole of radius 0.6 to 0.75 cells through the ball,
+// off the grid's vertices, is about 4 cells round after the collapses; the search for short cycles
+// beyond three edges finds it and closes it (Euler 0 -> 2). A hole of 1.4 cells is more than 7.2
+// cells round, resolved by the grid: it stays.
+TEST(SliverRemoval, TunnelOfSeveralEdgesCloses) {
+  const double cell = 1.0;
+  for (const double hole : {0.6, 0.75, 1.4}) {
+    SCOPED_TRACE(hole);
+    const auto f = [&](const Vec<3>& p) { return drilled_ball({p[0] - 0.37, p[1] - 0.21, p[2]}, hole); };
+    const SurfaceMesh raw = raw_contour(f, cell);
+    ASSERT_EQ(inspect_mesh(raw, {.self_intersections = false}).euler_characteristic, 0);
+    SurfaceMesh cut = raw;
+    const surface::SliverStats stats = surface::remove_slivers(cut, contour_options(cell, 0.0, 1));
+    const MeshTopology t = inspect_mesh(cut);
+    EXPECT_TRUE(t.watertight());
+    EXPECT_EQ(t.components, 1u);
+    EXPECT_EQ(t.self_intersecting_pairs, 0);
+    EXPECT_GE(t.min_angle_degrees, 5.0);
+    expect_same_mesh_for_any_thread_count(raw, cell);
+    if (hole < 1.0) {
+      EXPECT_GT(stats.cut, 0u);
+      EXPECT_EQ(t.euler_characteristic, 2);
+      EXPECT_NEAR(t.volume, 4.0 / 3.0 * M_PI * 12.0 * 12.0 * 12.0, 0.02 * 7238.0);
+    } else {
+      EXPECT_EQ(stats.cut, 0u);
+      EXPECT_EQ(t.euler_characteristic, 0);
+    }
+  }
+}
+
+// A box with sharp edges, turned against the grid: marching tetrahedra leaves needles whose short
+// edge crosses an edge of the box, where collapsing to either end or the midpoint moves a new
+// triangle's plane by more than max_offset. They go (every angle 5 degrees or more), and the crease
+// stays: every vertex within max_offset (0.04 cells) of the box plus what the contour itself is off.
+double turned_box(const Vec<3>& p, double turn) {
+  const double c = std::cos(turn), s = std::sin(turn);
+  const double x = c * p[0] - s * p[1], y = s * p[0] + c * p[1], z = c * p[2] - s * y * 0.3;
+  return std::max({std::abs(x) - 9.3, std::abs(y) - 7.1, std::abs(z) - 5.7});
+}
+
+TEST(SliverRemoval, NeedleAtACreaseGoes) {
+  const double cell = 1.0;
+  for (const double turn : {0.31, 0.52, 0.77}) {
+    SCOPED_TRACE(turn);
+    const auto f = [&](const Vec<3>& p) { return turned_box(p, turn); };
+    const SurfaceMesh raw = raw_contour(f, cell);
+    double raw_off = 0.0;
+    for (std::size_t v = 0; v < raw.vertex_count(); ++v)
+      raw_off = std::max(
+          raw_off, std::abs(f({raw.vertices[3 * v], raw.vertices[3 * v + 1], raw.vertices[3 * v + 2]})));
+    SurfaceMesh m = raw;
+    const surface::SliverStats stats = surface::remove_slivers(m, contour_options(cell, 8.0, 1));
+    EXPECT_GT(stats.creased, 0u);
+    const MeshTopology t = inspect_mesh(m);
+    EXPECT_TRUE(t.watertight());
+    EXPECT_EQ(t.euler_characteristic, 2);
+    EXPECT_GE(t.min_angle_degrees, 5.0);
+    double off = 0.0;
+    for (std::size_t v = 0; v < m.vertex_count(); ++v)
+      off = std::max(off, std::abs(f({m.vertices[3 * v], m.vertices[3 * v + 1], m.vertices[3 * v + 2]})));
+    EXPECT_LE(off, raw_off + surface::kContourMaxOffset * cell + 1e-9);
+    expect_same_mesh_for_any_thread_count(raw, cell);
   }
 }
 
