@@ -43,7 +43,7 @@ TEST(Share, SharesWithTheirGhostLayerEqualTheSerialRun) {
     const std::vector<std::uint8_t> serial = find_boundary(frame, c.dim, options).is_boundary;
     const auto corner = lower_corner(frame, c.dim);
     const ShareGrid grid(options, c.dim, corner);
-    for (const auto [parts, axis] : {std::pair{2, 0}, std::pair{3, 1}, std::pair{4, c.dim - 1}}) {
+    for (const auto& [parts, axis] : {std::pair{2, 0}, std::pair{3, 1}, std::pair{4, c.dim - 1}}) {
       std::size_t ghosts = 0;
       const auto shares = test::split_by_cells(frame, c.dim, grid, parts, axis, grid.ghost().cells);
       EXPECT_EQ(joined(shares, n, c.dim, corner, options, &ghosts), serial)
