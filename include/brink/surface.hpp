@@ -88,6 +88,12 @@ struct SurfaceOptions {
   // degrees, turn one by over 85 degrees or make triangles cross (surface/particle_insertion.hpp).
   // 0: off.
   double particle_vertices = 0.0;
+  // apss, imls: the contoured mesh pulled onto the boundary particles (surface/particle_pull.hpp):
+  // each particle's offset from its nearest point on the mesh spread over the vertices near that point
+  // (Gaussian of 0.35 rho), 3 rounds, a vertex's move shortened where a triangle would turn by more
+  // than 45 degrees or get sharper than 5; not the particles of sheets, thin parts or droplets, whose
+  // envelopes and hulls lie beyond them on purpose. Before particle_vertices.
+  bool particle_pull = false;
 
   // Unit outward normals at the final vertices (SurfaceMesh::normals), computed after every cleanup:
   // apss and imls, the gradient of the band's field (by finite differences of 1e-3 kernel_radius) at
@@ -112,6 +118,7 @@ struct SurfaceStats {
   std::size_t removed_triangles = 0;   // in those components, plus degenerate and doubled ones
   std::size_t split_vertices = 0;      // vertex copies made to repair non-manifold edges and vertices
   std::size_t inserted_vertices = 0;   // boundary particles made vertices (particle_vertices)
+  std::size_t pulled_vertices = 0;     // vertices moved by particle_pull
   // Screened Poisson, or the colour field, or for apss and imls everything they alone need: the
   // particles' grid, sheets, droplets, planes' normals, the band's field and the contouring.
   double reconstruction_seconds = 0.0;

@@ -157,6 +157,19 @@ const std::vector<Row>& rows() {
          "into it as vertices, where the grid chamfers a crease (each insertion kept only where no "
          "triangle gets sharper than 5.5 degrees or crosses another)"},
         [](ReconstructOptions& o, const ParameterValue&, double x) { o.particle_vertices = x; });
+    add({"particle_pull",
+         "pull-to-particles",
+         Kind::flag,
+         {},
+         Unit::none,
+         "false",
+         0,
+         0,
+         3,
+         "apss, imls: pull the mesh onto the boundary particles (each one's offset from the mesh spread "
+         "over the vertices near it, 3 rounds; a move shortened where a triangle would turn by over 45 "
+         "degrees or get sharper than 5): creases the fits round off, thin parts' envelopes"},
+        [](ReconstructOptions& o, const ParameterValue& v, double) { o.particle_pull = std::get<bool>(v); });
     add({"normal_h",
          "normal-h",
          Kind::number,

@@ -37,6 +37,7 @@ void refuse_what_does_not_apply(int dim, const ReconstructOptions& o) {
     if (o.vertex_normals) refuse("vertex_normals", why);
     if (o.smoothing != 0) refuse("smooth", why);
     if (o.particle_vertices > 0.0) refuse("particle_vertices", why);
+    if (o.particle_pull) refuse("particle_pull", why);
     if (!o.attributes.empty()) refuse("interpolate_attributes", why);
     if (o.attribute_h) refuse("attribute_h", why);
     if (o.decimate) refuse("decimate", why);
@@ -54,6 +55,8 @@ void refuse_what_does_not_apply(int dim, const ReconstructOptions& o) {
     if (o.offset) refuse("offset", fmt::format("is for the apss and imls surfaces, not {}", surface));
     if (o.particle_vertices > 0.0)
       refuse("particle_vertices", fmt::format("is for the apss and imls surfaces, not {}", surface));
+    if (o.particle_pull)
+      refuse("particle_pull", fmt::format("is for the apss and imls surfaces, not {}", surface));
   }
   if (kind != SurfaceKind::poisson && o.depth) refuse("depth", "is for the poisson surface");
   if (kind == SurfaceKind::colorfield) {
@@ -94,6 +97,7 @@ SurfaceOptions surface_options(const ReconstructOptions& o) {
   s.vertex_normals = o.vertex_normals;
   s.smoothing = o.smoothing;
   s.particle_vertices = o.particle_vertices;
+  s.particle_pull = o.particle_pull;
   s.threads = o.threads;
   return s;
 }

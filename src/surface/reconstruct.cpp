@@ -21,6 +21,7 @@
 #include "surface/mesh_measures.hpp"
 #include "surface/mesh_repair.hpp"
 #include "surface/particle_insertion.hpp"
+#include "surface/particle_pull.hpp"
 #include "surface/plane_normals.hpp"
 #include "surface/poisson.hpp"
 #include "surface/reconstruct_with.hpp"
@@ -368,6 +369,9 @@ SurfaceMesh surface::reconstruct_surface_with(const ValidatedPoints& points,
     s.removed_triangles += surface::keep_components(mesh, split.component, keep);
   }
   surface::remove_unused_vertices(mesh);
+  if (band)
+    s.pulled_vertices =
+        surface::pull_to_particles(mesh, coordinates, is_boundary, sheet, droplets, options).moved;
   if (band) s.inserted_vertices = surface::insert_particle_vertices(mesh, oriented.points, options);
   s.cleanup_seconds = seconds_since(start);
   surface::smooth(mesh, options.smoothing, s);

@@ -1,0 +1,355 @@
+#include "surface/particle_pull.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "spatial/grid.hpp"
+#include "surface/mesh_measures.hpp"
+#include "surface/sheets.hpp"
+
+namespace brink::surface {
+namespace {
+
+using P3 = std::array<double, 3>;
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+// Feet that pull by less than this many widths move no vertex of their own (see round()).
+constexpr double kStill = 0.05;
+
+double dot(const P3& a, const P3& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+P3 sub(const P3& a, const P3& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+P3 unit(const P3& a) {
+  const double l = std::sqrt(dot(a, a));
+  return l > 0.0 ? P3{a[0] / l, a[1] / l, a[2] / l} : P3{0.0, 0.0, 0.0};
+}
+
+// The point of triangle abc nearest to p (Ericson, Real-Time Collision Detection, 5.1.5).
+P3 nearest_on_triangle(const P3& p, const P3& a, const P3& b, const P3& c) {
+  const P3 ab = sub(b, a), ac = sub(c, a), ap = sub(p, a);
+  auto at = [&](double v, double w) {
+    return P3{a[0] + v * ab[0] + w * ac[0], a[1] + v * ab[1] + w * ac[1], a[2] + v * ab[2] + w * ac[2]};
+  };
+  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
+  if (d1 <= 0.0 && d2 <= 0.0) return a;
+  const P3 bp = sub(p, b);
+  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
+  if (d3 >= 0.0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return at(d1 / (d1 - d3), 0.0);
+  const P3 cp = sub(p, c);
+  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
+  if (d6 >= 0.0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return at(0.0, d2 / (d2 - d6));
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0) {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return {b[0] + w * (c[0] - b[0]), b[1] + w * (c[1] - b[1]), b[2] + w * (c[2] - b[2])};
+  }
+  const double sum = va + vb + vc;
+  if (!(sum > 0.0)) return a;  // a degenerate triangle: its first corner
+  return at(vb / sum, vc / sum);
+}
+
+double smallest_sine(const P3& a, const P3& b, const P3& c) {
+  std::array<double, 3> l2 = {dot(sub(a, b), sub(a, b)), dot(sub(b, c), sub(b, c)),
+                              dot(sub(c, a), sub(c, a))};
+  std::sort(l2.begin(), l2.end());
+  const P3 n = cross(sub(b, a), sub(c, a));
+  return l2[1] * l2[2] > 0.0 ? std::sqrt(dot(n, n) / (l2[1] * l2[2])) : 0.0;
+}
+
+class Puller {
+ public:
+  Puller(SurfaceMesh& mesh, const ParticlePullOptions& o, int threads) : m_(mesh), o_(o), threads_(threads) {
+    const std::size_t nv = mesh.vertex_count();
+    // Each vertex's triangles (CSR, by counting sort): a foot is the nearest point on the triangles
+    // of the particle's nearest vertex.
+    first_.assign(nv + 1, 0);
+    for (const std::uint32_t v : mesh.triangles) ++first_[v + 1];
+    for (std::size_t v = 0; v < nv; ++v) first_[v + 1] += first_[v];
+    ring_.resize(mesh.triangles.size());
+    std::vector<std::uint32_t> at(first_.begin(), first_.end() - 1);
+    for (std::uint32_t t = 0; t < mesh.triangle_count(); ++t)
+      for (int k = 0; k < 3; ++k) ring_[at[mesh.triangles[3 * t + k]]++] = t;
+    origin_ = position(0);
+    for (std::size_t v = 0; v < nv; ++v)
+      for (int k = 0; k < 3; ++k) origin_[k] = std::min(origin_[k], mesh.vertices[3 * v + k]);
+  }
+
+  // One round; false when nothing moved.
+  bool round(std::span<const double> points, std::size_t first_near, ParticlePullStats& stats,
+             std::vector<P3>& start_normals, std::vector<double>& start_sines) {
+    const std::size_t nv = m_.vertex_count(), nt = m_.triangle_count();
+    if (start_normals.empty()) {
+      start_normals.resize(nt), start_sines.resize(nt);
+      for (std::size_t t = 0; t < nt; ++t)
+        start_normals[t] = unit(face_normal(t)), start_sines[t] = sine_of(t);
+    }
+    SparseGrid<3> vertices;
+    vertices.build(std::span<const double>(m_.vertices), origin_, o_.reach, threads_);
+    // Feet, in the points' order: where on the mesh each point's offset applies.
+    const std::size_t n = points.size() / 3;
+    std::vector<P3> foot(n), offset(n), normal(n);
+    std::vector<std::uint8_t> used(n, 0);
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads_)
+    for (std::size_t i = 0; i < n; ++i) {
+      const P3 p = {points[3 * i], points[3 * i + 1], points[3 * i + 2]};
+      const double reach = i < first_near ? o_.reach : o_.near_reach;
+      double best = reach * reach;
+      std::uint32_t nearest = std::numeric_limits<std::uint32_t>::max();
+      vertices.for_each_within(sub(p, origin_), reach, [&](std::uint32_t s, double d2) {
+        const std::uint32_t v = vertices.input_index(s);
+        if (d2 < best || (d2 == best && v < nearest)) best = d2, nearest = v;
+      });
+      if (nearest == std::numeric_limits<std::uint32_t>::max()) continue;
+      double d2 = std::numeric_limits<double>::infinity();
+      for (std::uint32_t r = first_[nearest]; r < first_[nearest + 1]; ++r) {
+        const std::uint32_t t = ring_[r];
+        const std::uint32_t* c = &m_.triangles[3 * std::size_t(t)];
+        const P3 q = nearest_on_triangle(p, position(c[0]), position(c[1]), position(c[2]));
+        const double e2 = dot(sub(p, q), sub(p, q));
+        if (e2 < d2) d2 = e2, foot[i] = q, normal[i] = unit(face_normal(t));
+      }
+      if (!(d2 <= reach * reach)) continue;
+      offset[i] = sub(p, foot[i]);
+      used[i] = 1;
+    }
+    std::vector<P3> feet;
+    std::vector<std::uint32_t> of;
+    for (std::uint32_t i = 0; i < n; ++i)
+      if (used[i]) feet.push_back(sub(foot[i], origin_)), of.push_back(i);
+    if (feet.empty()) return false;
+    SparseGrid<3> grid;
+    grid.build(std::span<const Vec<3>>(feet), Vec<3>{}, 3.0 * o_.width, threads_);
+    // An inward offset (height below the foot's plane) is cut to the median height of the feet near
+    // it: a lone particle below the surface leaves it, an envelope beyond a whole part moves in.
+    const std::size_t nf = feet.size();
+    std::vector<P3> pull(nf);
+    for (std::size_t f = 0; f < nf; ++f) pull[f] = offset[of[f]];
+    std::vector<double> height(nf);
+    for (std::size_t f = 0; f < nf; ++f) height[f] = dot(offset[of[f]], normal[of[f]]);
+    SparseGrid<3> near;
+    near.build(std::span<const Vec<3>>(feet), Vec<3>{}, o_.median_radius, threads_);
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads_)
+    for (std::size_t f = 0; f < nf; ++f) {
+      if (!(height[f] < 0.0)) continue;
+      std::vector<double> h;
+      near.for_each_within(feet[f], o_.median_radius,
+                           [&](std::uint32_t s, double) { h.push_back(height[near.input_index(s)]); });
+      std::nth_element(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(h.size() / 2), h.end());
+      const double kept = std::max(height[f], std::min(0.0, h[h.size() / 2]));
+      const double scale = kept / height[f];
+      for (int k = 0; k < 3; ++k) pull[f][k] *= scale;
+    }
+    // Each vertex's move: the Gaussian-weighted mean of the offsets of the feet near it that face its
+    // way (a thin part's other side does not pull it).
+    // Only vertices near a foot that pulls by more than kStill widths move: elsewhere the mean is
+    // smaller than that (on the 113K bunny, most feet are within a hundredth of rho of the particle).
+    std::vector<std::uint8_t> near_active(nv, 0);
+    for (std::size_t f = 0; f < nf; ++f)  // few pull: their vertices are found from them
+      if (dot(pull[f], pull[f]) > kStill * kStill * o_.width * o_.width)
+        vertices.for_each_within(feet[f], 3.0 * o_.width,
+                                 [&](std::uint32_t s, double) { near_active[vertices.input_index(s)] = 1; });
+    std::vector<std::uint32_t> candidates;
+    for (std::uint32_t v = 0; v < nv; ++v)
+      if (near_active[v]) candidates.push_back(v);
+    if (candidates.empty()) return false;
+    const std::vector<P3> vnormal = vertex_normals();
+    std::vector<P3> move(nv, P3{0.0, 0.0, 0.0});
+    const double inv_w2 = 1.0 / (o_.width * o_.width);
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads_)
+    for (std::size_t c = 0; c < candidates.size(); ++c) {
+      const std::uint32_t v = candidates[c];
+      double sw = 0.0;
+      P3 sum = {0.0, 0.0, 0.0};
+      grid.for_each_within(sub(position(v), origin_), 3.0 * o_.width, [&](std::uint32_t s, double d2) {
+        const std::uint32_t f = grid.input_index(s);
+        if (dot(normal[of[f]], vnormal[v]) < 0.5) return;
+        const double w = std::exp(-d2 * inv_w2);
+        sw += w;
+        for (int k = 0; k < 3; ++k) sum[k] += w * pull[f][k];
+      });
+      if (sw > 0.0) move[v] = {sum[0] / sw, sum[1] / sw, sum[2] / sw};
+    }
+    return apply(candidates, move, stats, start_normals, start_sines);
+  }
+
+ private:
+  P3 position(std::uint32_t v) const {
+    const double* p = &m_.vertices[3 * std::size_t(v)];
+    return {p[0], p[1], p[2]};
+  }
+  P3 face_normal(std::size_t t) const {
+    const std::uint32_t* c = &m_.triangles[3 * t];
+    const P3 a = position(c[0]);
+    return cross(sub(position(c[1]), a), sub(position(c[2]), a));
+  }
+  double sine_of(std::size_t t) const {
+    const std::uint32_t* c = &m_.triangles[3 * t];
+    return smallest_sine(position(c[0]), position(c[1]), position(c[2]));
+  }
+  std::vector<P3> vertex_normals() const {
+    std::vector<P3> out(m_.vertex_count(), P3{0.0, 0.0, 0.0});
+    for (std::size_t t = 0; t < m_.triangle_count(); ++t) {
+      const P3 n = face_normal(t);
+      for (int k = 0; k < 3; ++k)
+        for (int i = 0; i < 3; ++i) out[m_.triangles[3 * t + k]][i] += n[i];
+    }
+    for (P3& n : out) n = unit(n);
+    return out;
+  }
+
+  // Moves every vertex by its share of `move`, halving the share of the vertices of a triangle that a
+  // guard refuses (8 times, then none).
+  bool apply(const std::vector<std::uint32_t>& moving, const std::vector<P3>& move, ParticlePullStats& stats,
+             const std::vector<P3>& start_normals, const std::vector<double>& start_sines) {
+    std::vector<double> share(moving.size(), 1.0);
+    std::vector<P3> from(moving.size());
+    for (std::size_t i = 0; i < moving.size(); ++i) from[i] = position(moving[i]);
+    std::vector<std::uint32_t> index(m_.vertex_count(), kNone);  // vertex -> its place in `moving`
+    for (std::size_t i = 0; i < moving.size(); ++i) index[moving[i]] = static_cast<std::uint32_t>(i);
+    std::vector<std::uint32_t> live;  // the triangles on a moving vertex
+    for (const std::uint32_t v : moving)
+      for (std::uint32_t r = first_[v]; r < first_[v + 1]; ++r) live.push_back(ring_[r]);
+    std::sort(live.begin(), live.end());
+    live.erase(std::unique(live.begin(), live.end()), live.end());
+    std::vector<std::uint8_t> held(moving.size(), 0);
+    const double turn = std::cos(o_.max_turn_degrees * M_PI / 180.0);
+    const double sine = std::sin(o_.min_angle_degrees * M_PI / 180.0);
+    for (int attempt = 0; attempt <= 9; ++attempt) {
+      for (std::size_t i = 0; i < moving.size(); ++i)
+        for (int k = 0; k < 3; ++k)
+          m_.vertices[3 * std::size_t(moving[i]) + k] = from[i][k] + share[i] * move[moving[i]][k];
+      std::vector<std::uint8_t> bad(live.size(), 0);
+#pragma omp parallel for schedule(static) num_threads(threads_)
+      for (std::size_t i = 0; i < live.size(); ++i) {
+        const std::uint32_t t = live[i];
+        const double s = sine_of(t);
+        bad[i] = dot(unit(face_normal(t)), start_normals[t]) < turn || (s < sine && s < start_sines[t]);
+      }
+      bool any = false;
+      for (std::size_t i = 0; i < live.size(); ++i) {
+        if (!bad[i]) continue;
+        any = true;
+        for (int k = 0; k < 3; ++k) {
+          const std::uint32_t j = index[m_.triangles[3 * std::size_t(live[i]) + k]];
+          if (j == kNone) continue;
+          share[j] = attempt >= 8 ? 0.0 : 0.5 * share[j];
+          held[j] = 1;
+        }
+      }
+      if (!any) break;
+      if (attempt == 9) {  // still refused: this round moves nothing
+        for (std::size_t i = 0; i < moving.size(); ++i)
+          for (int k = 0; k < 3; ++k) m_.vertices[3 * std::size_t(moving[i]) + k] = from[i][k];
+        return false;
+      }
+    }
+    bool moved = false;
+    for (std::size_t i = 0; i < moving.size(); ++i) {
+      moved = moved || (share[i] > 0.0 && dot(move[moving[i]], move[moving[i]]) > 0.0);
+      stats.held += held[i];
+    }
+    return moved;
+  }
+
+  SurfaceMesh& m_;
+  const ParticlePullOptions& o_;
+  int threads_;
+  std::vector<std::uint32_t> first_, ring_;
+  P3 origin_{};
+};
+
+}  // namespace
+
+PullPoints pull_points(std::span<const double> coordinates, std::span<const std::uint8_t> is_boundary,
+                       std::span<const std::uint8_t> sheet,
+                       const std::vector<std::vector<std::uint32_t>>& droplets, double clearance,
+                       int threads) {
+  PullPoints out;
+  const std::size_t n = is_boundary.size();
+  std::vector<std::uint8_t> skip(n, 0);
+  for (const std::vector<std::uint32_t>& d : droplets)
+    for (const std::uint32_t i : d) skip[i] = 1;
+  std::vector<Vec<3>> boundary;
+  Vec<3> lo = {coordinates[0], coordinates[1], coordinates[2]};
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], coordinates[3 * i + k]);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!is_boundary[i]) continue;
+    boundary.push_back(
+        {coordinates[3 * i] - lo[0], coordinates[3 * i + 1] - lo[1], coordinates[3 * i + 2] - lo[2]});
+    if (skip[i] || (!sheet.empty() && (sheet[i] == kSheet || sheet[i] == kSheetRim))) continue;
+    out.surface.insert(out.surface.end(), &coordinates[3 * i], &coordinates[3 * i + 3]);
+  }
+  if (boundary.empty()) return out;
+  SparseGrid<3> grid;
+  grid.build(std::span<const Vec<3>>(boundary), Vec<3>{}, clearance, threads);
+  std::vector<std::uint8_t> lonely(n, 0);
+#pragma omp parallel for schedule(dynamic, 1024) num_threads(threads > 0 ? threads : omp_get_max_threads())
+  for (std::size_t i = 0; i < n; ++i) {
+    if (is_boundary[i]) continue;
+    bool any = false;
+    grid.for_each_within(
+        {coordinates[3 * i] - lo[0], coordinates[3 * i + 1] - lo[1], coordinates[3 * i + 2] - lo[2]},
+        clearance, [&](std::uint32_t, double) { any = true; });
+    lonely[i] = !any;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (lonely[i]) out.near.insert(out.near.end(), &coordinates[3 * i], &coordinates[3 * i + 3]);
+  return out;
+}
+
+ParticlePullStats pull_to_particles(SurfaceMesh& mesh, const PullPoints& pulling,
+                                    const ParticlePullOptions& options, int threads) {
+  ParticlePullStats stats;
+  if (mesh.triangle_count() == 0 || pulling.surface.empty() || !(options.width > 0.0) ||
+      !(options.reach > options.width / 3.0) || !(options.median_radius > 0.0))
+    return stats;
+  std::vector<double> points = pulling.surface;
+  points.insert(points.end(), pulling.near.begin(), pulling.near.end());
+  const std::size_t first_near = pulling.surface.size() / 3;
+  const int team = threads > 0 ? threads : omp_get_max_threads();
+  const std::vector<double> start = mesh.vertices;
+  Puller puller(mesh, options, team);
+  std::vector<P3> start_normals;
+  std::vector<double> start_sines;
+  for (int r = 0; r < options.rounds; ++r)
+    if (!puller.round(points, first_near, stats, start_normals, start_sines)) break;
+  stats.largest_move = 0.0;
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+    double d2 = 0.0;
+    for (int k = 0; k < 3; ++k)
+      d2 += (mesh.vertices[3 * v + k] - start[3 * v + k]) * (mesh.vertices[3 * v + k] - start[3 * v + k]);
+    if (d2 > 0.0) ++stats.moved, stats.largest_move = std::max(stats.largest_move, std::sqrt(d2));
+  }
+  return stats;
+}
+
+ParticlePullStats pull_to_particles(SurfaceMesh& mesh, std::span<const double> coordinates,
+                                    std::span<const std::uint8_t> is_boundary,
+                                    std::span<const std::uint8_t> sheet,
+                                    const std::vector<std::vector<std::uint32_t>>& droplets,
+                                    const SurfaceOptions& options) {
+  if (!options.particle_pull || is_boundary.empty()) return {};
+  const PullPoints pulling =
+      pull_points(coordinates, is_boundary, sheet, droplets, 0.5 * options.rho, options.threads);
+  return pull_to_particles(mesh, pulling,
+                           {.width = 0.35 * options.rho,
+                            .reach = 0.6 * options.rho,
+                            .near_reach = 0.4 * options.rho,
+                            .median_radius = 0.8 * options.rho},
+                           options.threads);
+}
+
+}  // namespace brink::surface

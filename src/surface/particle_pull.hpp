@@ -1,0 +1,69 @@
+// The contoured mesh pulled onto the boundary particles: they lie on the surface, but the band's fits
+// round its creases off (the mesh passes inside them) and the thin parts' envelope lies beyond them.
+// Each particle's offset from its nearest point on the mesh (its foot) is spread over the mesh's
+// vertices near that foot (a Gaussian-weighted mean, Shepard's), and the vertices move by it; a few
+// rounds, each from the feet the last one left.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "brink/surface.hpp"
+
+namespace brink::surface {
+
+// In the mesh's units (except the angles and the counts).
+struct ParticlePullOptions {
+  double width = 0.0;       // the Gaussian's width over the feet, cut at 3 widths (> 0)
+  double reach = 0.0;       // surface particles farther than this from the mesh are not its own (> width / 3)
+  double near_reach = 0.0;  // the same for the near ones (PullPoints)
+  // A particle inside the mesh pulls it inward only as far as the median of the particles whose feet
+  // lie within this of its own: one flagged particle below the surface (a detector's false positive,
+  // up to 0.4 rho inside on the bunnies) would dent the mesh, where an envelope that lies beyond
+  // every particle of a thin part moves in.
+  double median_radius = 0.0;
+  int rounds = 3;
+  // A vertex's move is halved (up to 8 times, then dropped) while a triangle on it would turn by more
+  // than this from where it was before the pull, or get a smallest angle under min_angle_degrees (or
+  // under its own, where it was sharper already).
+  double max_turn_degrees = 45.0;
+  double min_angle_degrees = 5.0;
+};
+
+struct ParticlePullStats {
+  std::size_t moved = 0;      // vertices moved, in any round
+  double largest_move = 0.0;  // the farthest one vertex moved in all (mesh units)
+  std::size_t held = 0;       // vertices whose move a guard shortened or dropped, in any round
+};
+
+// The particles that pull (x y z each): `surface`, the boundary particles outside sheets, their rims,
+// thin parts (whose envelope holds them together: pulled onto their particles, a thin front's two
+// sides could meet) and droplets (a hull grown beyond its particles); `near`, the other particles
+// with no boundary particle within `clearance`: where a detector leaves a patch of the surface
+// unflagged, its particles there pull when they lie within near_reach of the mesh.
+struct PullPoints {
+  std::vector<double> surface, near;
+};
+PullPoints pull_points(std::span<const double> coordinates, std::span<const std::uint8_t> is_boundary,
+                       std::span<const std::uint8_t> sheet,
+                       const std::vector<std::vector<std::uint32_t>>& droplets, double clearance,
+                       int threads);
+
+// On a closed, oriented mesh: pulls it onto the points, as above. Deterministic: the same
+// mesh for any thread count (each vertex's sum runs over the feet in a fixed order). Topology and
+// triangles stay; only vertex positions change.
+ParticlePullStats pull_to_particles(SurfaceMesh& mesh, const PullPoints& points,
+                                    const ParticlePullOptions& options, int threads);
+
+// The pass as reconstruct_surface() runs it when options.particle_pull is set (sheet: the labels of
+// sheets.hpp, or empty): width 0.35 rho, reach 0.6 rho, near ones within 0.4 rho of the mesh and
+// 0.5 rho of no boundary particle, median radius 0.8 rho, 3 rounds.
+ParticlePullStats pull_to_particles(SurfaceMesh& mesh, std::span<const double> coordinates,
+                                    std::span<const std::uint8_t> is_boundary,
+                                    std::span<const std::uint8_t> sheet,
+                                    const std::vector<std::vector<std::uint32_t>>& droplets,
+                                    const SurfaceOptions& options);
+
+}  // namespace brink::surface
