@@ -91,8 +91,8 @@ struct SurfaceOptions {
   // apss, imls: the contoured mesh pulled onto the boundary particles (surface/particle_pull.hpp):
   // each particle's offset from its nearest point on the mesh spread over the vertices near that point
   // (Gaussian of 0.35 rho), 3 rounds, a vertex's move shortened where a triangle would turn by more
-  // than 45 degrees or get sharper than 5; not the particles of sheets, thin parts or droplets, whose
-  // envelopes and hulls lie beyond them on purpose. Before particle_vertices.
+  // than 45 degrees or get sharper than 5; not the particles of sheets and droplets, whose envelopes
+  // and hulls lie beyond them on purpose. Before particle_vertices.
   bool particle_pull = false;
 
   // Unit outward normals at the final vertices (SurfaceMesh::normals), computed after every cleanup:

@@ -10,7 +10,8 @@ self-intersecting pairs, python/tests/open3d_checks.py, and CGAL's exact pairs) 
 triangle angle (brink.inspect_mesh). The tables in docs/surfaces.md ("Topology census") come from it.
 
     PYTHONPATH=build/python /usr/bin/python3 scripts/surfaces/surface_census.py \\
-        FRAME.ply:RHO [FRAME.ply:RHO ...] [--cell-size 0.5] [--threads 1] [--markdown] [--checkers]
+        FRAME.ply:RHO [FRAME.ply:RHO ...] [--cell-size 0.5] [--threads 1] [--markdown] [--checkers] \\
+        [--option NAME=VALUE ...]
 
 A component "holds" a particle when the particle lies inside it or within rho / 4 of it (nearest
 component by the closest triangle).
@@ -90,12 +91,12 @@ def enclosed(vertices, triangles, points):
     return vtk_to_numpy(select.GetOutput().GetPointData().GetArray("SelectedPoints")).astype(bool)
 
 
-def census(path, rho, cell_size, threads, checkers=False):
+def census(path, rho, cell_size, threads, checkers=False, options=None):
     points = np.asarray(brink.read(path).points, dtype=float)
     start = time.perf_counter()
     is_boundary = np.asarray(brink.detect(points, rho, threads=threads), dtype=np.uint8)
     mesh = brink.reconstruct_surface(points, rho, is_boundary=is_boundary, cell_size=cell_size,
-                                     threads=threads)
+                                     threads=threads, **(options or {}))
     seconds = time.perf_counter() - start
     vertices, triangles = np.asarray(mesh.vertices), np.asarray(mesh.triangles, dtype=np.int64)
     cluster_count, cluster = clusters(points, rho)
@@ -146,7 +147,15 @@ def main():
     p.add_argument("--markdown", action="store_true", help="one table row per frame")
     p.add_argument("--checkers", action="store_true",
                    help="also Open3D's and CGAL's verdicts and the smallest angle (seconds per 100K triangles)")
+    p.add_argument("--option", action="append", default=[], metavar="NAME=VALUE",
+                   help="a reconstruct_surface option besides the defaults, e.g. particle_pull=true (repeatable)")
     a = p.parse_args()
+    options = {}
+    for o in a.option:
+        name, value = o.split("=", 1)
+        options[name] = {"true": True, "false": False}.get(value.lower(), value)
+        if isinstance(options[name], str):
+            options[name] = float(value)
     o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
     if a.markdown:
         extra = " Open3D watertight / pairs | CGAL pairs | min angle (deg) |" if a.checkers else ""
@@ -155,7 +164,7 @@ def main():
         print("|---|---|---|---|---|---|---|---|" + ("---|---|---|" if a.checkers else ""))
     for frame in a.frames:
         path, rho = frame.rsplit(":", 1)
-        c = census(path, float(rho), a.cell_size, a.threads, a.checkers)
+        c = census(path, float(rho), a.cell_size, a.threads, a.checkers, options)
         if a.markdown:
             extra = ""
             if a.checkers:

@@ -20,6 +20,10 @@ using P3 = std::array<double, 3>;
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 // Feet that pull by less than this many widths move no vertex of their own (see round()).
 constexpr double kStill = 0.05;
+// A foot pulls a vertex only where their normals lie within 60 degrees: a thin part's other side does
+// not. (On the test box, its edges come within 0.08 rho of the mesh; with 37 degrees, 0.22 rho: the
+// edges' particles then pull the chamfer's vertices only.)
+constexpr double kFacing = 0.5;
 
 double dot(const P3& a, const P3& b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -174,7 +178,7 @@ class Puller {
       P3 sum = {0.0, 0.0, 0.0};
       grid.for_each_within(sub(position(v), origin_), 3.0 * o_.width, [&](std::uint32_t s, double d2) {
         const std::uint32_t f = grid.input_index(s);
-        if (dot(normal[of[f]], vnormal[v]) < 0.5) return;
+        if (dot(normal[of[f]], vnormal[v]) < kFacing) return;
         const double w = std::exp(-d2 * inv_w2);
         sw += w;
         for (int k = 0; k < 3; ++k) sum[k] += w * pull[f][k];
@@ -226,7 +230,9 @@ class Puller {
     std::vector<std::uint8_t> held(moving.size(), 0);
     const double turn = std::cos(o_.max_turn_degrees * M_PI / 180.0);
     const double sine = std::sin(o_.min_angle_degrees * M_PI / 180.0);
-    for (int attempt = 0; attempt <= 9; ++attempt) {
+    // Halved 8 times, then dropped; dropping one vertex's move can bend a triangle next to it, so the
+    // drops go on until none is refused (each pass drops at least one more: at the end, none moves).
+    for (int attempt = 0;; ++attempt) {
       for (std::size_t i = 0; i < moving.size(); ++i)
         for (int k = 0; k < 3; ++k)
           m_.vertices[3 * std::size_t(moving[i]) + k] = from[i][k] + share[i] * move[moving[i]][k];
@@ -240,20 +246,15 @@ class Puller {
       bool any = false;
       for (std::size_t i = 0; i < live.size(); ++i) {
         if (!bad[i]) continue;
-        any = true;
         for (int k = 0; k < 3; ++k) {
           const std::uint32_t j = index[m_.triangles[3 * std::size_t(live[i]) + k]];
-          if (j == kNone) continue;
+          if (j == kNone || share[j] == 0.0) continue;
           share[j] = attempt >= 8 ? 0.0 : 0.5 * share[j];
           held[j] = 1;
+          any = true;
         }
       }
       if (!any) break;
-      if (attempt == 9) {  // still refused: this round moves nothing
-        for (std::size_t i = 0; i < moving.size(); ++i)
-          for (int k = 0; k < 3; ++k) m_.vertices[3 * std::size_t(moving[i]) + k] = from[i][k];
-        return false;
-      }
     }
     bool moved = false;
     for (std::size_t i = 0; i < moving.size(); ++i) {
@@ -344,12 +345,11 @@ ParticlePullStats pull_to_particles(SurfaceMesh& mesh, std::span<const double> c
   if (!options.particle_pull || is_boundary.empty()) return {};
   const PullPoints pulling =
       pull_points(coordinates, is_boundary, sheet, droplets, 0.5 * options.rho, options.threads);
-  return pull_to_particles(mesh, pulling,
-                           {.width = 0.35 * options.rho,
-                            .reach = 0.6 * options.rho,
-                            .near_reach = 0.4 * options.rho,
-                            .median_radius = 0.8 * options.rho},
-                           options.threads);
+  const ParticlePullOptions o{.width = 0.35 * options.rho,
+                              .reach = 0.6 * options.rho,
+                              .near_reach = 0.5 * options.rho,
+                              .median_radius = 0.8 * options.rho};
+  return pull_to_particles(mesh, pulling, o, options.threads);
 }
 
 }  // namespace brink::surface

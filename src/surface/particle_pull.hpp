@@ -38,11 +38,11 @@ struct ParticlePullStats {
   std::size_t held = 0;       // vertices whose move a guard shortened or dropped, in any round
 };
 
-// The particles that pull (x y z each): `surface`, the boundary particles outside sheets, their rims,
-// thin parts (whose envelope holds them together: pulled onto their particles, a thin front's two
-// sides could meet) and droplets (a hull grown beyond its particles); `near`, the other particles
-// with no boundary particle within `clearance`: where a detector leaves a patch of the surface
-// unflagged, its particles there pull when they lie within near_reach of the mesh.
+// The particles that pull (x y z each): `surface`, the boundary particles outside sheets, their rims
+// and droplets (an envelope or a hull that lies beyond its particles on purpose: a sheet one particle
+// thick has no side to pull onto); `near`, the other particles with no boundary particle within
+// `clearance`: where a detector leaves a patch of the surface unflagged, its particles there pull when
+// they lie within near_reach of the mesh.
 struct PullPoints {
   std::vector<double> surface, near;
 };
@@ -58,7 +58,7 @@ ParticlePullStats pull_to_particles(SurfaceMesh& mesh, const PullPoints& points,
                                     const ParticlePullOptions& options, int threads);
 
 // The pass as reconstruct_surface() runs it when options.particle_pull is set (sheet: the labels of
-// sheets.hpp, or empty): width 0.35 rho, reach 0.6 rho, near ones within 0.4 rho of the mesh and
+// sheets.hpp, or empty): width 0.35 rho, reach 0.6 rho, near ones within 0.5 rho of the mesh and
 // 0.5 rho of no boundary particle, median radius 0.8 rho, 3 rounds.
 ParticlePullStats pull_to_particles(SurfaceMesh& mesh, std::span<const double> coordinates,
                                     std::span<const std::uint8_t> is_boundary,

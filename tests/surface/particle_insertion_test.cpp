@@ -27,39 +27,6 @@ namespace {
 
 using Points = std::vector<std::array<double, 3>>;
 
-// The solid cylinder of radius r around the z axis, 0 <= z <= h: boundary particles in rings of
-// spacing about 1 on the side (a ring on each rim) and on the caps (rings of radius r - 1, r - 2, ...,
-// and the centre), the interior a unit lattice jittered by +-0.25 at least half a spacing inside.
-test::Solid sampled_cylinder(double r, double h) {
-  test::Solid s;
-  const int around = static_cast<int>(std::round(2.0 * M_PI * r));
-  for (int z = 0; z <= static_cast<int>(h); ++z)
-    for (int i = 0; i < around; ++i) {
-      const double a = 2.0 * M_PI * (i + 0.5 * (z % 2)) / around;
-      s.add(r * std::cos(a), r * std::sin(a), z, true);
-    }
-  for (const double z : {0.0, h}) {
-    s.add(0.0, 0.0, z, true);
-    for (double q = r - 1.0; q > 0.5; q -= 1.0) {
-      const int n = static_cast<int>(std::round(2.0 * M_PI * q));
-      for (int i = 0; i < n; ++i) {
-        const double a = 2.0 * M_PI * (i + 0.5) / n;
-        s.add(q * std::cos(a), q * std::sin(a), z, true);
-      }
-    }
-  }
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> jitter(-0.25, 0.25);
-  const int m = static_cast<int>(std::ceil(r));
-  for (int i = -m; i <= m; ++i)
-    for (int j = -m; j <= m; ++j)
-      for (int k = 0; k <= static_cast<int>(h); ++k) {
-        const double x = i + jitter(rng), y = j + jitter(rng), z = k + jitter(rng);
-        if (std::hypot(x, y) < r - 0.5 && z > 0.5 && z < h - 0.5) s.add(x, y, z, false);
-      }
-  return s;
-}
-
 Points boundary_points(const test::Solid& s) {
   Points out;
   for (std::size_t i = 0; i < s.is_boundary.size(); ++i)
@@ -133,7 +100,7 @@ TEST(ParticleVertices, BoxEdgesComeCloser) {
 
 TEST(ParticleVertices, CylinderRimsComeCloser) {
   constexpr double r = 5.0, h = 8.0;
-  const test::Solid cylinder = sampled_cylinder(r, h);
+  const test::Solid cylinder = test::sampled_cylinder(r, h);
   Points rims;
   for (int i = 0; i < 2000; ++i) {
     const double a = 2.0 * M_PI * i / 2000;

@@ -1,0 +1,184 @@
+// SurfaceOptions::particle_pull on solids whose surface is known exactly and has sharp edges (a
+// lattice box, a cylinder: the fits round their edges off, the mesh passes inside the particles on
+// them): pulled onto the boundary particles, the mesh must come closer to the exact edges and to the
+// particles, stay a mesh every checker accepts, and be the same for any thread count. A flagged
+// particle below a face (a detector's false positive) must not dent it. Then the bundled bunny.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <limits>
+#include <vector>
+
+#include "brink/io.hpp"
+#include "brink/method.hpp"
+#include "brink/normals.hpp"
+#include "brink/surface.hpp"
+#include "mesh_distance.hpp"
+#include "sampled_solids.hpp"
+
+namespace brink {
+namespace {
+
+using Points = std::vector<std::array<double, 3>>;
+constexpr double kRho = 1.5;
+
+SurfaceMesh surface(const test::Solid& s, double rho, bool pull, int threads = 2) {
+  const std::vector<double> n = boundary_normals(s.coordinates, 3, s.is_boundary, {.rho = rho});
+  return reconstruct_surface(s.coordinates, 3, s.is_boundary, n,
+                             {.rho = rho, .particle_pull = pull, .threads = threads});
+}
+
+Points boundary_points(const test::Solid& s) {
+  Points out;
+  for (std::size_t i = 0; i < s.is_boundary.size(); ++i)
+    if (s.is_boundary[i])
+      out.push_back({s.coordinates[3 * i], s.coordinates[3 * i + 1], s.coordinates[3 * i + 2]});
+  return out;
+}
+
+// Closed, manifold, one component of genus 0, no zero-area triangle, no crossing (CGAL's exact test),
+// no angle under 5 degrees.
+void expect_accepted(const SurfaceMesh& mesh) {
+  const MeshTopology t = inspect_mesh(mesh);
+  EXPECT_TRUE(t.manifold());
+  EXPECT_EQ(t.components, 1u);
+  EXPECT_EQ(t.euler_characteristic, 2);
+  EXPECT_EQ(t.zero_area_triangles, 0u);
+  EXPECT_EQ(t.self_intersecting_pairs, 0);
+  EXPECT_GE(t.min_angle_degrees, 5.0);
+}
+
+struct Gain {
+  double edge_off, edge_on, particle_off, particle_on;  // max distances, in rho
+};
+
+// The largest distances of the exact edge points and of the boundary particles to the mesh, without
+// and with the pull; the pulled mesh accepted by the checkers and the same at 1, 2 and 3 threads.
+Gain measure(const char* what, const test::Solid& s, const Points& edges) {
+  const SurfaceMesh off = surface(s, kRho, false), on = surface(s, kRho, true);
+  expect_accepted(on);
+  EXPECT_EQ(surface(s, kRho, true, 1).vertices, on.vertices);
+  EXPECT_EQ(surface(s, kRho, true, 3).vertices, on.vertices);
+  EXPECT_EQ(on.triangles, off.triangles);  // only the vertices move
+  const Points particles = boundary_points(s);
+  const Gain g = {test::distances(edges, off).max / kRho, test::distances(edges, on).max / kRho,
+                  test::distances(particles, off).max / kRho, test::distances(particles, on).max / kRho};
+  const double volume_off = inspect_mesh(off, {.self_intersections = false}).volume;
+  const double volume_on = inspect_mesh(on, {.self_intersections = false}).volume;
+  std::printf(
+      "%s: edges -> mesh max %.3f -> %.3f rho, boundary particles -> mesh max %.3f -> %.3f rho, "
+      "volume %+.3f%%, min angle %.2f deg\n",
+      what, g.edge_off, g.edge_on, g.particle_off, g.particle_on, 100.0 * (volume_on / volume_off - 1.0),
+      inspect_mesh(on, {.self_intersections = false}).min_angle_degrees);
+  return g;
+}
+
+Points box_edges(const std::array<double, 3>& size) {
+  Points edges;  // the box's 12 edges, every 0.05
+  for (int axis = 0; axis < 3; ++axis)
+    for (int corner = 0; corner < 4; ++corner)
+      for (double t = 0.0; t <= size[axis] + 1e-9; t += 0.05) {
+        std::array<double, 3> p;
+        p[axis] = t;
+        p[(axis + 1) % 3] = (corner & 1) ? size[(axis + 1) % 3] : 0.0;
+        p[(axis + 2) % 3] = (corner & 2) ? size[(axis + 2) % 3] : 0.0;
+        edges.push_back(p);
+      }
+  return edges;
+}
+
+// The distance from a point to the surface of the box [0, a] x [0, b] x [0, c].
+double to_box(const double* p, const std::array<double, 3>& size) {
+  double outside = 0.0, inside = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) {
+    const double below = -p[k], above = p[k] - size[k];
+    const double d = std::max(below, above);
+    if (d > 0.0) outside += d * d;
+    inside = std::min(inside, -d);
+  }
+  return outside > 0.0 ? std::sqrt(outside) : inside;
+}
+
+double largest_to_box(const SurfaceMesh& mesh, const std::array<double, 3>& size) {
+  double m = 0.0;
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) m = std::max(m, to_box(&mesh.vertices[3 * v], size));
+  return m;
+}
+
+TEST(ParticlePull, BoxEdgesComeCloser) {
+  const test::Solid box = test::lattice_box(12, 10, 8);
+  const std::array<double, 3> size = {11, 9, 7};
+  const Gain g = measure("box", box, box_edges(size));
+  // Measured: edges 0.389 -> 0.082 rho, the particles 0.389 -> 0.064 rho.
+  EXPECT_LT(g.edge_on, g.edge_off);
+  EXPECT_LT(g.edge_on, 0.15);
+  EXPECT_LT(g.particle_on, 0.12);
+  // The faces next to an edge lean out a little (its particles' pull reaches them): measured, the
+  // vertices 0.197 -> 0.210 rho from the exact box at most, the volume +1.6 % of the box's.
+  const double off = largest_to_box(surface(box, kRho, false), size) / kRho;
+  const double on = largest_to_box(surface(box, kRho, true), size) / kRho;
+  const double volume = inspect_mesh(surface(box, kRho, true), {.self_intersections = false}).volume;
+  std::printf("box: mesh vertices -> exact box max %.3f -> %.3f rho, volume %+.3f%% of the box's\n", off, on,
+              100.0 * (volume / (size[0] * size[1] * size[2]) - 1.0));
+  EXPECT_LT(on, off + 0.03);
+}
+
+TEST(ParticlePull, CylinderRimsComeCloser) {
+  constexpr double r = 5.0, h = 8.0;
+  Points rims;
+  for (int i = 0; i < 2000; ++i) {
+    const double a = 2.0 * M_PI * i / 2000;
+    rims.push_back({r * std::cos(a), r * std::sin(a), 0.0});
+    rims.push_back({r * std::cos(a), r * std::sin(a), h});
+  }
+  const Gain g = measure("cylinder", test::sampled_cylinder(r, h), rims);
+  // Measured: rims 0.303 -> 0.192 rho, the particles 0.284 -> 0.056 rho.
+  EXPECT_LT(g.edge_on, g.edge_off);
+  EXPECT_LT(g.edge_on, 0.23);
+  EXPECT_LT(g.particle_on, 0.1);
+}
+
+// One interior particle of a lattice box, a spacing below its top face (0.67 rho), flagged: the fits
+// give it little weight, but pulled onto every flagged particle the face would dent by 0.67 rho
+// there. The median of the feet near it holds the face: the exact face within a few hundredths of rho
+// of the mesh, as without the pull.
+TEST(ParticlePull, AFalsePositiveDoesNotDentTheFace) {
+  test::Solid box = test::lattice_box(12, 12, 8);
+  const std::size_t below = (6 * 12 + 6) * 12 + 5;  // (5, 6, 6): z = 6, under the top face z = 7
+  ASSERT_EQ(box.coordinates[3 * below + 2], 6.0);
+  box.is_boundary[below] = 1;
+  Points face;
+  for (double x = 3.0; x <= 8.0; x += 0.1)
+    for (double y = 3.0; y <= 9.0; y += 0.1) face.push_back({x, y, 7.0});
+  const double off = test::distances(face, surface(box, kRho, false)).max / kRho;
+  const double on = test::distances(face, surface(box, kRho, true)).max / kRho;
+  std::printf("box with a flagged particle below its top face: face -> mesh max %.3f -> %.3f rho\n", off, on);
+  EXPECT_LT(on, std::max(0.05, 1.5 * off));
+}
+
+TEST(ParticlePull, BundledBunnyStaysAccepted) {
+  const char* root = std::getenv("BRINK_SOURCE_DIR");
+  const auto data =
+      io::read_particles(std::filesystem::path(root ? root : ".") / "data/bunny_volume_14k.ply");
+  constexpr double rho = 0.30269443325815193;
+  const std::vector<std::uint8_t> flags =
+      find_boundary(data.coordinates, 3, default_options(Method::hpr, rho)).is_boundary;
+  const test::Solid s{data.coordinates, flags};
+  const SurfaceMesh off = surface(s, rho, false), on = surface(s, rho, true);
+  expect_accepted(on);
+  const Points particles = boundary_points(s);
+  const test::DistanceStats before = test::distances(particles, off), after = test::distances(particles, on);
+  std::printf("bunny 14k: boundary particles -> mesh mean %.4f -> %.4f, max %.3f -> %.3f rho\n",
+              before.mean / rho, after.mean / rho, before.max / rho, after.max / rho);
+  // Measured: mean 0.0181 -> 0.0089, max 0.353 -> 0.156 rho.
+  EXPECT_LT(after.mean, 0.7 * before.mean);
+  EXPECT_LT(after.max, 0.2);
+}
+
+}  // namespace
+}  // namespace brink
