@@ -1,5 +1,9 @@
 #include "surface/particle_pull.hpp"
 
+#include <CGAL/Bbox_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/box_intersection_d.h>
+#include <CGAL/intersections.h>
 #include <omp.h>
 
 #include <algorithm>
@@ -7,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <unordered_set>
 #include <vector>
 
 #include "spatial/grid.hpp"
@@ -70,6 +75,32 @@ double smallest_sine(const P3& a, const P3& b, const P3& c) {
   std::sort(l2.begin(), l2.end());
   const P3 n = cross(sub(b, a), sub(c, a));
   return l2[1] * l2[2] > 0.0 ? std::sqrt(dot(n, n) / (l2[1] * l2[2])) : 0.0;
+}
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint32_t>;
+
+// Whether triangles a and b (corner indices) meet other than in their shared corners, by exact
+// predicates. Two that share an edge are left to the turn guard (they can only overlap folded onto
+// one plane).
+bool crossing(const SurfaceMesh& m, const std::uint32_t* a, const std::uint32_t* b) {
+  auto point = [&](std::uint32_t v) {
+    const double* p = &m.vertices[3 * std::size_t(v)];
+    return Kernel::Point_3(p[0], p[1], p[2]);
+  };
+  const Kernel::Triangle_3 ta(point(a[0]), point(a[1]), point(a[2])),
+      tb(point(b[0]), point(b[1]), point(b[2]));
+  if (ta.is_degenerate() || tb.is_degenerate()) return false;
+  int shared = 0, sa = -1, sb = -1;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (a[i] == b[j]) ++shared, sa = i, sb = j;
+  if (shared >= 2) return false;
+  if (shared == 0) return CGAL::do_intersect(ta, tb);
+  // One corner shared: they cross iff the edge opposite it in one meets the other triangle.
+  const Kernel::Segment_3 ea(point(a[(sa + 1) % 3]), point(a[(sa + 2) % 3]));
+  const Kernel::Segment_3 eb(point(b[(sb + 1) % 3]), point(b[(sb + 2) % 3]));
+  return CGAL::do_intersect(ea, tb) || CGAL::do_intersect(eb, ta);
 }
 
 class Puller {
@@ -228,6 +259,7 @@ class Puller {
     std::sort(live.begin(), live.end());
     live.erase(std::unique(live.begin(), live.end()), live.end());
     std::vector<std::uint8_t> held(moving.size(), 0);
+    std::vector<double> tested(moving.size(), 0.0);  // each vertex's share at the last crossing test
     const double turn = std::cos(o_.max_turn_degrees * M_PI / 180.0);
     const double sine = std::sin(o_.min_angle_degrees * M_PI / 180.0);
     // Halved 8 times, then dropped; dropping one vertex's move can bend a triangle next to it, so the
@@ -243,13 +275,26 @@ class Puller {
         const double s = sine_of(t);
         bad[i] = dot(unit(face_normal(t)), start_normals[t]) < turn || (s < sine && s < start_sines[t]);
       }
+      // Crossings once the shapes pass: a crossing drops its triangles' moves at once.
+      // After the first, only the triangles whose corners moved since the last test are tested.
+      const bool shapes = std::find(bad.begin(), bad.end(), 1) != bad.end();
+      if (!shapes) {
+        std::vector<std::uint8_t> check(live.size(), 0);
+        for (std::size_t i = 0; i < live.size(); ++i)
+          for (int k = 0; k < 3; ++k) {
+            const std::uint32_t j = index[m_.triangles[3 * std::size_t(live[i]) + k]];
+            check[i] = check[i] || (j != kNone && tested[j] != share[j]);
+          }
+        for (std::size_t j = 0; j < moving.size(); ++j) tested[j] = share[j];
+        crossings(live, check, bad);
+      }
       bool any = false;
       for (std::size_t i = 0; i < live.size(); ++i) {
         if (!bad[i]) continue;
         for (int k = 0; k < 3; ++k) {
           const std::uint32_t j = index[m_.triangles[3 * std::size_t(live[i]) + k]];
           if (j == kNone || share[j] == 0.0) continue;
-          share[j] = attempt >= 8 ? 0.0 : 0.5 * share[j];
+          share[j] = attempt >= 8 || !shapes ? 0.0 : 0.5 * share[j];
           held[j] = 1;
           any = true;
         }
@@ -262,6 +307,70 @@ class Puller {
       stats.held += held[i];
     }
     return moved;
+  }
+
+  // Marks the live triangles that cross another triangle (a thin part's two sides pulled through each
+  // other): CGAL's box intersection finds the pairs whose boxes meet, its exact predicates decide.
+  // Only the live triangles marked in `check` are tested (against every triangle).
+  void crossings(const std::vector<std::uint32_t>& live, const std::vector<std::uint8_t>& check,
+                 std::vector<std::uint8_t>& bad) const {
+    auto box_of = [&](std::uint32_t t) {
+      const std::uint32_t* c = &m_.triangles[3 * std::size_t(t)];
+      CGAL::Bbox_3 b;
+      for (int k = 0; k < 3; ++k) {
+        const P3 p = position(c[k]);
+        b += CGAL::Bbox_3(p[0], p[1], p[2], p[0], p[1], p[2]);
+      }
+      return Box(b, t);
+    };
+    std::vector<Box> moved, all;
+    moved.reserve(live.size());
+    for (std::size_t i = 0; i < live.size(); ++i)
+      if (check[i]) moved.push_back(Box(box_of(live[i]).bbox(), static_cast<std::uint32_t>(i)));
+    if (moved.empty()) return;
+    // The others: the triangles whose box meets a cell (of edge `reach`) that a tested one meets.
+    const double cell = o_.reach;
+    auto for_cells = [&](const CGAL::Bbox_3& b, auto&& f) {
+      std::array<std::int64_t, 3> lo, hi;
+      for (int k = 0; k < 3; ++k)
+        lo[k] = static_cast<std::int64_t>(std::floor((b.min(k) - origin_[k]) / cell)),
+        hi[k] = static_cast<std::int64_t>(std::floor((b.max(k) - origin_[k]) / cell));
+      for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
+        for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
+          for (std::int64_t x = lo[0]; x <= hi[0]; ++x)
+            if (f((static_cast<std::uint64_t>(z & 0x1fffff) << 42) |
+                  (static_cast<std::uint64_t>(y & 0x1fffff) << 21) |
+                  static_cast<std::uint64_t>(x & 0x1fffff)))
+              return;
+    };
+    std::unordered_set<std::uint64_t> occupied;
+    for (const Box& b : moved)
+      for_cells(b.bbox(), [&](std::uint64_t key) { return occupied.insert(key), false; });
+    for (std::uint32_t t = 0; t < m_.triangle_count(); ++t) {
+      const Box b = box_of(t);
+      bool near = false;
+      for_cells(b.bbox(), [&](std::uint64_t key) { return near = occupied.count(key) > 0; });
+      if (near) all.push_back(b);
+    }
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;  // (place in live, triangle)
+    // Triangles with a corner in common are left to the turn guard: folding one over the other turns
+    // it by far more than 45 degrees, and testing them took most of the time (each has about a dozen).
+    auto apart = [&](const Box& a, const Box& b) {
+      const std::uint32_t* x = &m_.triangles[3 * std::size_t(live[a.info()])];
+      const std::uint32_t* y = &m_.triangles[3 * std::size_t(b.info())];
+      for (int i = 0; i < 3; ++i)
+        if (x[i] == y[0] || x[i] == y[1] || x[i] == y[2]) return;
+      pairs.push_back({a.info(), b.info()});
+    };
+    CGAL::box_intersection_d(moved.begin(), moved.end(), all.begin(), all.end(), apart);
+    std::sort(pairs.begin(), pairs.end());  // the callbacks' order is CGAL's; the outcome is not
+    std::vector<std::uint8_t> cross(pairs.size(), 0);
+#pragma omp parallel for schedule(dynamic, 64) num_threads(threads_)
+    for (std::size_t i = 0; i < pairs.size(); ++i)
+      cross[i] = crossing(m_, &m_.triangles[3 * std::size_t(live[pairs[i].first])],
+                          &m_.triangles[3 * std::size_t(pairs[i].second)]);
+    for (std::size_t i = 0; i < pairs.size(); ++i)
+      if (cross[i]) bad[pairs[i].first] = 1;
   }
 
   SurfaceMesh& m_;
