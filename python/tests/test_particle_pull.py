@@ -1,0 +1,36 @@
+"""particle_pull (--pull-to-particles): the same mesh from Python and the CLI, the same triangles as
+without it, the vertices moved onto the boundary particles; refused where it has no meaning."""
+import numpy as np
+import pytest
+from scipy.spatial import cKDTree
+
+import brink
+from conftest import run_cli
+
+
+def test_pull_equals_the_clis_mesh_and_moves_only_vertices(frames, cli, tmp_path):
+    path, points, rho = frames["bunny_3d"]
+    code, _, err = run_cli(cli, "reconstruct", path, "-o", tmp_path / "cli.obj", "--rho", repr(rho), "-q",
+                           "--pull-to-particles")
+    assert code == 0, err
+    pulled = brink.reconstruct_surface(points, rho, particle_pull=True)
+    brink.write_mesh(tmp_path / "py.obj", pulled)
+    assert (tmp_path / "py.obj").read_bytes() == (tmp_path / "cli.obj").read_bytes()
+    plain = brink.reconstruct_surface(points, rho)
+    np.testing.assert_array_equal(pulled.triangles, plain.triangles)
+    assert not np.array_equal(pulled.vertices, plain.vertices)
+    topology = brink.inspect_mesh(pulled)
+    assert topology["closed"] and topology["components"] == 1 and topology["self_intersecting_pairs"] == 0
+    # The boundary particles closer to the mesh (by its vertices, within a spacing: a lower bound of
+    # the distance's improvement would need the triangles; the vertices' nearest is an upper bound).
+    boundary = points[brink.detect(points, rho)]
+    before = cKDTree(plain.vertices).query(boundary)[0]
+    after = cKDTree(pulled.vertices).query(boundary)[0]
+    assert after.mean() < before.mean()
+
+
+@pytest.mark.parametrize("surface", ["poisson", "colorfield"])
+def test_pull_is_refused_off_the_band_surfaces(frames, surface):
+    _, points, rho = frames["bunny_3d"]
+    with pytest.raises(ValueError, match="particle_pull"):
+        brink.reconstruct_surface(points, rho, surface=surface, particle_pull=True)
