@@ -1,8 +1,6 @@
 #include "surface/particle_pull.hpp"
 
-#include <CGAL/Bbox_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/box_intersection_d.h>
 #include <CGAL/intersections.h>
 #include <omp.h>
 
@@ -78,7 +76,6 @@ double smallest_sine(const P3& a, const P3& b, const P3& c) {
 }
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint32_t>;
 
 // Whether triangles a and b (corner indices) meet other than in their shared corners, by exact
 // predicates. Two that share an edge are left to the turn guard (they can only overlap folded onto
@@ -310,67 +307,77 @@ class Puller {
   }
 
   // Marks the live triangles that cross another triangle (a thin part's two sides pulled through each
-  // other): CGAL's box intersection finds the pairs whose boxes meet, its exact predicates decide.
-  // Only the live triangles marked in `check` are tested (against every triangle).
+  // other): the triangles whose boxes meet, found in a grid of cells of edge `reach` (CGAL's box
+  // intersection took 0.4 s a call on the 113K bunny), decided by CGAL's exact predicates. Only the
+  // live triangles marked in `check` are tested (against every triangle near them).
   void crossings(const std::vector<std::uint32_t>& live, const std::vector<std::uint8_t>& check,
                  std::vector<std::uint8_t>& bad) const {
+    std::vector<std::uint32_t> tested;
+    for (std::size_t i = 0; i < live.size(); ++i)
+      if (check[i]) tested.push_back(static_cast<std::uint32_t>(i));
+    if (tested.empty()) return;
+    const double cell = o_.reach;
     auto box_of = [&](std::uint32_t t) {
       const std::uint32_t* c = &m_.triangles[3 * std::size_t(t)];
-      CGAL::Bbox_3 b;
-      for (int k = 0; k < 3; ++k) {
+      std::array<P3, 2> b = {position(c[0]), position(c[0])};
+      for (int k = 1; k < 3; ++k) {
         const P3 p = position(c[k]);
-        b += CGAL::Bbox_3(p[0], p[1], p[2], p[0], p[1], p[2]);
+        for (int i = 0; i < 3; ++i) b[0][i] = std::min(b[0][i], p[i]), b[1][i] = std::max(b[1][i], p[i]);
       }
-      return Box(b, t);
+      return b;
     };
-    std::vector<Box> moved, all;
-    moved.reserve(live.size());
-    for (std::size_t i = 0; i < live.size(); ++i)
-      if (check[i]) moved.push_back(Box(box_of(live[i]).bbox(), static_cast<std::uint32_t>(i)));
-    if (moved.empty()) return;
-    // The others: the triangles whose box meets a cell (of edge `reach`) that a tested one meets.
-    const double cell = o_.reach;
-    auto for_cells = [&](const CGAL::Bbox_3& b, auto&& f) {
+    auto for_cells = [&](const std::array<P3, 2>& b, auto&& f) {
       std::array<std::int64_t, 3> lo, hi;
       for (int k = 0; k < 3; ++k)
-        lo[k] = static_cast<std::int64_t>(std::floor((b.min(k) - origin_[k]) / cell)),
-        hi[k] = static_cast<std::int64_t>(std::floor((b.max(k) - origin_[k]) / cell));
+        lo[k] = static_cast<std::int64_t>(std::floor((b[0][k] - origin_[k]) / cell)),
+        hi[k] = static_cast<std::int64_t>(std::floor((b[1][k] - origin_[k]) / cell));
       for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
         for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
           for (std::int64_t x = lo[0]; x <= hi[0]; ++x)
-            if (f((static_cast<std::uint64_t>(z & 0x1fffff) << 42) |
-                  (static_cast<std::uint64_t>(y & 0x1fffff) << 21) |
-                  static_cast<std::uint64_t>(x & 0x1fffff)))
-              return;
+            f((static_cast<std::uint64_t>(z & 0x1fffff) << 42) |
+              (static_cast<std::uint64_t>(y & 0x1fffff) << 21) | static_cast<std::uint64_t>(x & 0x1fffff));
     };
     std::unordered_set<std::uint64_t> occupied;
-    for (const Box& b : moved)
-      for_cells(b.bbox(), [&](std::uint64_t key) { return occupied.insert(key), false; });
-    for (std::uint32_t t = 0; t < m_.triangle_count(); ++t) {
-      const Box b = box_of(t);
-      bool near = false;
-      for_cells(b.bbox(), [&](std::uint64_t key) { return near = occupied.count(key) > 0; });
-      if (near) all.push_back(b);
-    }
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;  // (place in live, triangle)
-    // Triangles with a corner in common are left to the turn guard: folding one over the other turns
-    // it by far more than 45 degrees, and testing them took most of the time (each has about a dozen).
-    auto apart = [&](const Box& a, const Box& b) {
-      const std::uint32_t* x = &m_.triangles[3 * std::size_t(live[a.info()])];
-      const std::uint32_t* y = &m_.triangles[3 * std::size_t(b.info())];
-      for (int i = 0; i < 3; ++i)
-        if (x[i] == y[0] || x[i] == y[1] || x[i] == y[2]) return;
-      pairs.push_back({a.info(), b.info()});
+    for (const std::uint32_t i : tested)
+      for_cells(box_of(live[i]), [&](std::uint64_t key) { occupied.insert(key); });
+    // (cell, triangle) for every triangle in an occupied cell, sorted: each cell's triangles in a run.
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> entries;
+    for (std::uint32_t t = 0; t < m_.triangle_count(); ++t)
+      for_cells(box_of(t), [&](std::uint64_t key) {
+        if (occupied.count(key)) entries.push_back({key, t});
+      });
+    std::sort(entries.begin(), entries.end());
+    auto overlap = [](const std::array<P3, 2>& a, const std::array<P3, 2>& b) {
+      for (int k = 0; k < 3; ++k)
+        if (a[1][k] < b[0][k] || b[1][k] < a[0][k]) return false;
+      return true;
     };
-    CGAL::box_intersection_d(moved.begin(), moved.end(), all.begin(), all.end(), apart);
-    std::sort(pairs.begin(), pairs.end());  // the callbacks' order is CGAL's; the outcome is not
-    std::vector<std::uint8_t> cross(pairs.size(), 0);
-#pragma omp parallel for schedule(dynamic, 64) num_threads(threads_)
-    for (std::size_t i = 0; i < pairs.size(); ++i)
-      cross[i] = crossing(m_, &m_.triangles[3 * std::size_t(live[pairs[i].first])],
-                          &m_.triangles[3 * std::size_t(pairs[i].second)]);
-    for (std::size_t i = 0; i < pairs.size(); ++i)
-      if (cross[i]) bad[pairs[i].first] = 1;
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads_)
+    for (std::size_t n = 0; n < tested.size(); ++n) {
+      const std::uint32_t t = live[tested[n]];
+      const std::uint32_t* x = &m_.triangles[3 * std::size_t(t)];
+      const std::array<P3, 2> bt = box_of(t);
+      std::vector<std::uint32_t> others;
+      for_cells(bt, [&](std::uint64_t key) {
+        auto it =
+            std::lower_bound(entries.begin(), entries.end(), std::pair<std::uint64_t, std::uint32_t>{key, 0});
+        for (; it != entries.end() && it->first == key; ++it) others.push_back(it->second);
+      });
+      std::sort(others.begin(), others.end());
+      others.erase(std::unique(others.begin(), others.end()), others.end());
+      for (const std::uint32_t u : others) {
+        const std::uint32_t* y = &m_.triangles[3 * std::size_t(u)];
+        // Triangles with a corner in common are left to the turn guard: folding one over the other
+        // turns it by far more than 45 degrees.
+        if (x[0] == y[0] || x[0] == y[1] || x[0] == y[2] || x[1] == y[0] || x[1] == y[1] || x[1] == y[2] ||
+            x[2] == y[0] || x[2] == y[1] || x[2] == y[2] || !overlap(bt, box_of(u)))
+          continue;
+        if (crossing(m_, x, y)) {
+          bad[tested[n]] = 1;
+          break;
+        }
+      }
+    }
   }
 
   SurfaceMesh& m_;
