@@ -13,7 +13,8 @@
 #include <vector>
 
 #include "spatial/grid.hpp"
-#include "surface/mesh_measures.hpp"
+#include "spatial/triangle_nearest.hpp"
+#include "spatial/vec.hpp"
 #include "surface/sheets.hpp"
 
 namespace brink::surface {
@@ -28,50 +29,15 @@ constexpr double kStill = 0.05;
 // edges' particles then pull the chamfer's vertices only.)
 constexpr double kFacing = 0.5;
 
-double dot(const P3& a, const P3& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-P3 sub(const P3& a, const P3& b) {
-  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-}
 P3 unit(const P3& a) {
   const double l = std::sqrt(dot(a, a));
   return l > 0.0 ? P3{a[0] / l, a[1] / l, a[2] / l} : P3{0.0, 0.0, 0.0};
 }
 
-// The point of triangle abc nearest to p (Ericson, Real-Time Collision Detection, 5.1.5).
-P3 nearest_on_triangle(const P3& p, const P3& a, const P3& b, const P3& c) {
-  const P3 ab = sub(b, a), ac = sub(c, a), ap = sub(p, a);
-  auto at = [&](double v, double w) {
-    return P3{a[0] + v * ab[0] + w * ac[0], a[1] + v * ab[1] + w * ac[1], a[2] + v * ab[2] + w * ac[2]};
-  };
-  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
-  if (d1 <= 0.0 && d2 <= 0.0) return a;
-  const P3 bp = sub(p, b);
-  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
-  if (d3 >= 0.0 && d4 <= d3) return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return at(d1 / (d1 - d3), 0.0);
-  const P3 cp = sub(p, c);
-  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
-  if (d6 >= 0.0 && d5 <= d6) return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return at(0.0, d2 / (d2 - d6));
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0) {
-    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    return {b[0] + w * (c[0] - b[0]), b[1] + w * (c[1] - b[1]), b[2] + w * (c[2] - b[2])};
-  }
-  const double sum = va + vb + vc;
-  if (!(sum > 0.0)) return a;  // a degenerate triangle: its first corner
-  return at(vb / sum, vc / sum);
-}
-
 double smallest_sine(const P3& a, const P3& b, const P3& c) {
-  std::array<double, 3> l2 = {dot(sub(a, b), sub(a, b)), dot(sub(b, c), sub(b, c)),
-                              dot(sub(c, a), sub(c, a))};
+  std::array<double, 3> l2 = {dot(a - b, a - b), dot(b - c, b - c), dot(c - a, c - a)};
   std::sort(l2.begin(), l2.end());
-  const P3 n = cross(sub(b, a), sub(c, a));
+  const P3 n = cross(b - a, c - a);
   return l2[1] * l2[2] > 0.0 ? std::sqrt(dot(n, n) / (l2[1] * l2[2])) : 0.0;
 }
 
@@ -139,7 +105,7 @@ class Puller {
       const double reach = i < first_near ? o_.reach : o_.near_reach;
       double best = reach * reach;
       std::uint32_t nearest = std::numeric_limits<std::uint32_t>::max();
-      vertices.for_each_within(sub(p, origin_), reach, [&](std::uint32_t s, double d2) {
+      vertices.for_each_within(p - origin_, reach, [&](std::uint32_t s, double d2) {
         const std::uint32_t v = vertices.input_index(s);
         if (d2 < best || (d2 == best && v < nearest)) best = d2, nearest = v;
       });
@@ -148,18 +114,18 @@ class Puller {
       for (std::uint32_t r = first_[nearest]; r < first_[nearest + 1]; ++r) {
         const std::uint32_t t = ring_[r];
         const std::uint32_t* c = &m_.triangles[3 * std::size_t(t)];
-        const P3 q = nearest_on_triangle(p, position(c[0]), position(c[1]), position(c[2]));
-        const double e2 = dot(sub(p, q), sub(p, q));
+        const P3 q = nearest_on_triangle(p, position(c[0]), position(c[1]), position(c[2])).point;
+        const double e2 = dot(p - q, p - q);
         if (e2 < d2) d2 = e2, foot[i] = q, normal[i] = unit(face_normal(t));
       }
       if (!(d2 <= reach * reach)) continue;
-      offset[i] = sub(p, foot[i]);
+      offset[i] = p - foot[i];
       used[i] = 1;
     }
     std::vector<P3> feet;
     std::vector<std::uint32_t> of;
     for (std::uint32_t i = 0; i < n; ++i)
-      if (used[i]) feet.push_back(sub(foot[i], origin_)), of.push_back(i);
+      if (used[i]) feet.push_back(foot[i] - origin_), of.push_back(i);
     if (feet.empty()) return false;
     SparseGrid<3> grid;
     grid.build(std::span<const Vec<3>>(feet), Vec<3>{}, 3.0 * o_.width, threads_);
@@ -204,7 +170,7 @@ class Puller {
       const std::uint32_t v = candidates[c];
       double sw = 0.0;
       P3 sum = {0.0, 0.0, 0.0};
-      grid.for_each_within(sub(position(v), origin_), 3.0 * o_.width, [&](std::uint32_t s, double d2) {
+      grid.for_each_within(position(v) - origin_, 3.0 * o_.width, [&](std::uint32_t s, double d2) {
         const std::uint32_t f = grid.input_index(s);
         if (dot(normal[of[f]], vnormal[v]) < kFacing) return;
         const double w = std::exp(-d2 * inv_w2);
@@ -224,7 +190,7 @@ class Puller {
   P3 face_normal(std::size_t t) const {
     const std::uint32_t* c = &m_.triangles[3 * t];
     const P3 a = position(c[0]);
-    return cross(sub(position(c[1]), a), sub(position(c[2]), a));
+    return cross(position(c[1]) - a, position(c[2]) - a);
   }
   double sine_of(std::size_t t) const {
     const std::uint32_t* c = &m_.triangles[3 * t];
