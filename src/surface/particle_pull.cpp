@@ -1,0 +1,437 @@
+#include "surface/particle_pull.hpp"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/intersections.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <unordered_set>
+#include <vector>
+
+#include "spatial/grid.hpp"
+#include "spatial/triangle_nearest.hpp"
+#include "spatial/vec.hpp"
+#include "surface/sheets.hpp"
+
+namespace brink::surface {
+namespace {
+
+using P3 = std::array<double, 3>;
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+// Feet that pull by less than this many widths move no vertex of their own (see round()).
+constexpr double kStill = 0.05;
+// A foot pulls a vertex only where their normals lie within 60 degrees: a thin part's other side does
+// not. (On the test box, its edges come within 0.08 rho of the mesh; with 37 degrees, 0.22 rho: the
+// edges' particles then pull the chamfer's vertices only.)
+constexpr double kFacing = 0.5;
+
+P3 unit(const P3& a) {
+  const double l = std::sqrt(dot(a, a));
+  return l > 0.0 ? P3{a[0] / l, a[1] / l, a[2] / l} : P3{0.0, 0.0, 0.0};
+}
+
+double smallest_sine(const P3& a, const P3& b, const P3& c) {
+  std::array<double, 3> l2 = {dot(a - b, a - b), dot(b - c, b - c), dot(c - a, c - a)};
+  std::sort(l2.begin(), l2.end());
+  const P3 n = cross(b - a, c - a);
+  return l2[1] * l2[2] > 0.0 ? std::sqrt(dot(n, n) / (l2[1] * l2[2])) : 0.0;
+}
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+// Whether triangles a and b (corner indices) meet other than in their shared corners, by exact
+// predicates. Two that share an edge are left to the turn guard (they can only overlap folded onto
+// one plane).
+bool crossing(const SurfaceMesh& m, const std::uint32_t* a, const std::uint32_t* b) {
+  auto point = [&](std::uint32_t v) {
+    const double* p = &m.vertices[3 * std::size_t(v)];
+    return Kernel::Point_3(p[0], p[1], p[2]);
+  };
+  const Kernel::Triangle_3 ta(point(a[0]), point(a[1]), point(a[2])),
+      tb(point(b[0]), point(b[1]), point(b[2]));
+  if (ta.is_degenerate() || tb.is_degenerate()) return false;
+  int shared = 0, sa = -1, sb = -1;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (a[i] == b[j]) ++shared, sa = i, sb = j;
+  if (shared >= 2) return false;
+  if (shared == 0) return CGAL::do_intersect(ta, tb);
+  // One corner shared: they cross iff the edge opposite it in one meets the other triangle.
+  const Kernel::Segment_3 ea(point(a[(sa + 1) % 3]), point(a[(sa + 2) % 3]));
+  const Kernel::Segment_3 eb(point(b[(sb + 1) % 3]), point(b[(sb + 2) % 3]));
+  return CGAL::do_intersect(ea, tb) || CGAL::do_intersect(eb, ta);
+}
+
+class Puller {
+ public:
+  Puller(SurfaceMesh& mesh, const ParticlePullOptions& o, int threads) : m_(mesh), o_(o), threads_(threads) {
+    const std::size_t nv = mesh.vertex_count();
+    // Each vertex's triangles (CSR, by counting sort): a foot is the nearest point on the triangles
+    // of the particle's nearest vertex.
+    first_.assign(nv + 1, 0);
+    for (const std::uint32_t v : mesh.triangles) ++first_[v + 1];
+    for (std::size_t v = 0; v < nv; ++v) first_[v + 1] += first_[v];
+    ring_.resize(mesh.triangles.size());
+    std::vector<std::uint32_t> at(first_.begin(), first_.end() - 1);
+    for (std::uint32_t t = 0; t < mesh.triangle_count(); ++t)
+      for (int k = 0; k < 3; ++k) ring_[at[mesh.triangles[3 * t + k]]++] = t;
+    origin_ = position(0);
+    for (std::size_t v = 0; v < nv; ++v)
+      for (int k = 0; k < 3; ++k) origin_[k] = std::min(origin_[k], mesh.vertices[3 * v + k]);
+  }
+
+  // One round; false when nothing moved.
+  bool round(std::span<const double> points, std::size_t first_near, ParticlePullStats& stats,
+             std::vector<P3>& start_normals, std::vector<double>& start_sines) {
+    const std::size_t nv = m_.vertex_count(), nt = m_.triangle_count();
+    if (start_normals.empty()) {
+      start_normals.resize(nt), start_sines.resize(nt);
+      for (std::size_t t = 0; t < nt; ++t)
+        start_normals[t] = unit(face_normal(t)), start_sines[t] = sine_of(t);
+    }
+    SparseGrid<3> vertices;
+    vertices.build(std::span<const double>(m_.vertices), origin_, o_.reach, threads_);
+    // Feet, in the points' order: where on the mesh each point's offset applies.
+    const std::size_t n = points.size() / 3;
+    std::vector<P3> foot(n), offset(n), normal(n);
+    std::vector<std::uint8_t> used(n, 0);
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads_)
+    for (std::size_t i = 0; i < n; ++i) {
+      const P3 p = {points[3 * i], points[3 * i + 1], points[3 * i + 2]};
+      const double reach = i < first_near ? o_.reach : o_.near_reach;
+      double best = reach * reach;
+      std::uint32_t nearest = std::numeric_limits<std::uint32_t>::max();
+      vertices.for_each_within(p - origin_, reach, [&](std::uint32_t s, double d2) {
+        const std::uint32_t v = vertices.input_index(s);
+        if (d2 < best || (d2 == best && v < nearest)) best = d2, nearest = v;
+      });
+      if (nearest == std::numeric_limits<std::uint32_t>::max()) continue;
+      double d2 = std::numeric_limits<double>::infinity();
+      for (std::uint32_t r = first_[nearest]; r < first_[nearest + 1]; ++r) {
+        const std::uint32_t t = ring_[r];
+        const std::uint32_t* c = &m_.triangles[3 * std::size_t(t)];
+        const P3 q = nearest_on_triangle(p, position(c[0]), position(c[1]), position(c[2])).point;
+        const double e2 = dot(p - q, p - q);
+        if (e2 < d2) d2 = e2, foot[i] = q, normal[i] = unit(face_normal(t));
+      }
+      if (!(d2 <= reach * reach)) continue;
+      offset[i] = p - foot[i];
+      used[i] = 1;
+    }
+    std::vector<P3> feet;
+    std::vector<std::uint32_t> of;
+    for (std::uint32_t i = 0; i < n; ++i)
+      if (used[i]) feet.push_back(foot[i] - origin_), of.push_back(i);
+    if (feet.empty()) return false;
+    SparseGrid<3> grid;
+    grid.build(std::span<const Vec<3>>(feet), Vec<3>{}, 3.0 * o_.width, threads_);
+    // An inward offset (height below the foot's plane) is cut to the median height of the feet near
+    // it: a lone particle below the surface leaves it, an envelope beyond a whole part moves in.
+    const std::size_t nf = feet.size();
+    std::vector<P3> pull(nf);
+    for (std::size_t f = 0; f < nf; ++f) pull[f] = offset[of[f]];
+    std::vector<double> height(nf);
+    for (std::size_t f = 0; f < nf; ++f) height[f] = dot(offset[of[f]], normal[of[f]]);
+    SparseGrid<3> near;
+    near.build(std::span<const Vec<3>>(feet), Vec<3>{}, o_.median_radius, threads_);
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads_)
+    for (std::size_t f = 0; f < nf; ++f) {
+      if (!(height[f] < 0.0)) continue;
+      std::vector<double> h;
+      near.for_each_within(feet[f], o_.median_radius,
+                           [&](std::uint32_t s, double) { h.push_back(height[near.input_index(s)]); });
+      std::nth_element(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(h.size() / 2), h.end());
+      const double kept = std::max(height[f], std::min(0.0, h[h.size() / 2]));
+      const double scale = kept / height[f];
+      for (int k = 0; k < 3; ++k) pull[f][k] *= scale;
+    }
+    // Each vertex's move: the Gaussian-weighted mean of the offsets of the feet near it that face its
+    // way (a thin part's other side does not pull it).
+    // Only vertices near a foot that pulls by more than kStill widths move: elsewhere the mean is
+    // smaller than that (on the 113K bunny, most feet are within a hundredth of rho of the particle).
+    std::vector<std::uint8_t> near_active(nv, 0);
+    for (std::size_t f = 0; f < nf; ++f)  // few pull: their vertices are found from them
+      if (dot(pull[f], pull[f]) > kStill * kStill * o_.width * o_.width)
+        vertices.for_each_within(feet[f], 3.0 * o_.width,
+                                 [&](std::uint32_t s, double) { near_active[vertices.input_index(s)] = 1; });
+    std::vector<std::uint32_t> candidates;
+    for (std::uint32_t v = 0; v < nv; ++v)
+      if (near_active[v]) candidates.push_back(v);
+    if (candidates.empty()) return false;
+    const std::vector<P3> vnormal = vertex_normals();
+    std::vector<P3> move(nv, P3{0.0, 0.0, 0.0});
+    const double inv_w2 = 1.0 / (o_.width * o_.width);
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads_)
+    for (std::size_t c = 0; c < candidates.size(); ++c) {
+      const std::uint32_t v = candidates[c];
+      double sw = 0.0;
+      P3 sum = {0.0, 0.0, 0.0};
+      grid.for_each_within(position(v) - origin_, 3.0 * o_.width, [&](std::uint32_t s, double d2) {
+        const std::uint32_t f = grid.input_index(s);
+        if (dot(normal[of[f]], vnormal[v]) < kFacing) return;
+        const double w = std::exp(-d2 * inv_w2);
+        sw += w;
+        for (int k = 0; k < 3; ++k) sum[k] += w * pull[f][k];
+      });
+      if (sw > 0.0) move[v] = {sum[0] / sw, sum[1] / sw, sum[2] / sw};
+    }
+    return apply(candidates, move, stats, start_normals, start_sines);
+  }
+
+ private:
+  P3 position(std::uint32_t v) const {
+    const double* p = &m_.vertices[3 * std::size_t(v)];
+    return {p[0], p[1], p[2]};
+  }
+  P3 face_normal(std::size_t t) const {
+    const std::uint32_t* c = &m_.triangles[3 * t];
+    const P3 a = position(c[0]);
+    return cross(position(c[1]) - a, position(c[2]) - a);
+  }
+  double sine_of(std::size_t t) const {
+    const std::uint32_t* c = &m_.triangles[3 * t];
+    return smallest_sine(position(c[0]), position(c[1]), position(c[2]));
+  }
+  std::vector<P3> vertex_normals() const {
+    std::vector<P3> out(m_.vertex_count(), P3{0.0, 0.0, 0.0});
+    for (std::size_t t = 0; t < m_.triangle_count(); ++t) {
+      const P3 n = face_normal(t);
+      for (int k = 0; k < 3; ++k)
+        for (int i = 0; i < 3; ++i) out[m_.triangles[3 * t + k]][i] += n[i];
+    }
+    for (P3& n : out) n = unit(n);
+    return out;
+  }
+
+  // Moves every vertex by its share of `move`, halving the share of the vertices of a triangle that a
+  // guard refuses (8 times, then none).
+  bool apply(const std::vector<std::uint32_t>& moving, const std::vector<P3>& move, ParticlePullStats& stats,
+             const std::vector<P3>& start_normals, const std::vector<double>& start_sines) {
+    std::vector<double> share(moving.size(), 1.0);
+    std::vector<P3> from(moving.size());
+    for (std::size_t i = 0; i < moving.size(); ++i) from[i] = position(moving[i]);
+    std::vector<std::uint32_t> index(m_.vertex_count(), kNone);  // vertex -> its place in `moving`
+    for (std::size_t i = 0; i < moving.size(); ++i) index[moving[i]] = static_cast<std::uint32_t>(i);
+    std::vector<std::uint32_t> live;  // the triangles on a moving vertex
+    for (const std::uint32_t v : moving)
+      for (std::uint32_t r = first_[v]; r < first_[v + 1]; ++r) live.push_back(ring_[r]);
+    std::sort(live.begin(), live.end());
+    live.erase(std::unique(live.begin(), live.end()), live.end());
+    std::vector<std::uint8_t> held(moving.size(), 0);
+    std::vector<double> tested(moving.size(), 0.0);  // each vertex's share at the last crossing test
+    const double turn = std::cos(o_.max_turn_degrees * M_PI / 180.0);
+    const double sine = std::sin(o_.min_angle_degrees * M_PI / 180.0);
+    // Halved 8 times, then dropped; dropping one vertex's move can bend a triangle next to it, so the
+    // drops go on until none is refused (each pass drops at least one more: at the end, none moves).
+    for (int attempt = 0;; ++attempt) {
+      for (std::size_t i = 0; i < moving.size(); ++i)
+        for (int k = 0; k < 3; ++k)
+          m_.vertices[3 * std::size_t(moving[i]) + k] = from[i][k] + share[i] * move[moving[i]][k];
+      std::vector<std::uint8_t> bad(live.size(), 0);
+#pragma omp parallel for schedule(static) num_threads(threads_)
+      for (std::size_t i = 0; i < live.size(); ++i) {
+        const std::uint32_t t = live[i];
+        const double s = sine_of(t);
+        bad[i] = dot(unit(face_normal(t)), start_normals[t]) < turn || (s < sine && s < start_sines[t]);
+      }
+      // Crossings once the shapes pass: a crossing drops its triangles' moves at once.
+      // After the first, only the triangles whose corners moved since the last test are tested.
+      const bool shapes = std::find(bad.begin(), bad.end(), 1) != bad.end();
+      if (!shapes) {
+        std::vector<std::uint8_t> check(live.size(), 0);
+        for (std::size_t i = 0; i < live.size(); ++i)
+          for (int k = 0; k < 3; ++k) {
+            const std::uint32_t j = index[m_.triangles[3 * std::size_t(live[i]) + k]];
+            check[i] = check[i] || (j != kNone && tested[j] != share[j]);
+          }
+        for (std::size_t j = 0; j < moving.size(); ++j) tested[j] = share[j];
+        crossings(live, check, bad);
+      }
+      bool any = false;
+      for (std::size_t i = 0; i < live.size(); ++i) {
+        if (!bad[i]) continue;
+        for (int k = 0; k < 3; ++k) {
+          const std::uint32_t j = index[m_.triangles[3 * std::size_t(live[i]) + k]];
+          if (j == kNone || share[j] == 0.0) continue;
+          share[j] = attempt >= 8 || !shapes ? 0.0 : 0.5 * share[j];
+          held[j] = 1;
+          any = true;
+        }
+      }
+      if (!any) break;
+    }
+    bool moved = false;
+    for (std::size_t i = 0; i < moving.size(); ++i) {
+      moved = moved || (share[i] > 0.0 && dot(move[moving[i]], move[moving[i]]) > 0.0);
+      stats.held += held[i];
+    }
+    return moved;
+  }
+
+  // Marks the live triangles that cross another triangle (a thin part's two sides pulled through each
+  // other): the triangles whose boxes meet, found in a grid of cells of edge `reach` (CGAL's box
+  // intersection took 0.4 s a call on the 113K bunny), decided by CGAL's exact predicates. Only the
+  // live triangles marked in `check` are tested (against every triangle near them).
+  void crossings(const std::vector<std::uint32_t>& live, const std::vector<std::uint8_t>& check,
+                 std::vector<std::uint8_t>& bad) const {
+    std::vector<std::uint32_t> tested;
+    for (std::size_t i = 0; i < live.size(); ++i)
+      if (check[i]) tested.push_back(static_cast<std::uint32_t>(i));
+    if (tested.empty()) return;
+    const double cell = o_.reach;
+    auto box_of = [&](std::uint32_t t) {
+      const std::uint32_t* c = &m_.triangles[3 * std::size_t(t)];
+      std::array<P3, 2> b = {position(c[0]), position(c[0])};
+      for (int k = 1; k < 3; ++k) {
+        const P3 p = position(c[k]);
+        for (int i = 0; i < 3; ++i) b[0][i] = std::min(b[0][i], p[i]), b[1][i] = std::max(b[1][i], p[i]);
+      }
+      return b;
+    };
+    auto for_cells = [&](const std::array<P3, 2>& b, auto&& f) {
+      std::array<std::int64_t, 3> lo, hi;
+      for (int k = 0; k < 3; ++k)
+        lo[k] = static_cast<std::int64_t>(std::floor((b[0][k] - origin_[k]) / cell)),
+        hi[k] = static_cast<std::int64_t>(std::floor((b[1][k] - origin_[k]) / cell));
+      for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
+        for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
+          for (std::int64_t x = lo[0]; x <= hi[0]; ++x)
+            f((static_cast<std::uint64_t>(z & 0x1fffff) << 42) |
+              (static_cast<std::uint64_t>(y & 0x1fffff) << 21) | static_cast<std::uint64_t>(x & 0x1fffff));
+    };
+    std::unordered_set<std::uint64_t> occupied;
+    for (const std::uint32_t i : tested)
+      for_cells(box_of(live[i]), [&](std::uint64_t key) { occupied.insert(key); });
+    // (cell, triangle) for every triangle in an occupied cell, sorted: each cell's triangles in a run.
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> entries;
+    for (std::uint32_t t = 0; t < m_.triangle_count(); ++t)
+      for_cells(box_of(t), [&](std::uint64_t key) {
+        if (occupied.count(key)) entries.push_back({key, t});
+      });
+    std::sort(entries.begin(), entries.end());
+    auto overlap = [](const std::array<P3, 2>& a, const std::array<P3, 2>& b) {
+      for (int k = 0; k < 3; ++k)
+        if (a[1][k] < b[0][k] || b[1][k] < a[0][k]) return false;
+      return true;
+    };
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads_)
+    for (std::size_t n = 0; n < tested.size(); ++n) {
+      const std::uint32_t t = live[tested[n]];
+      const std::uint32_t* x = &m_.triangles[3 * std::size_t(t)];
+      const std::array<P3, 2> bt = box_of(t);
+      std::vector<std::uint32_t> others;
+      for_cells(bt, [&](std::uint64_t key) {
+        auto it =
+            std::lower_bound(entries.begin(), entries.end(), std::pair<std::uint64_t, std::uint32_t>{key, 0});
+        for (; it != entries.end() && it->first == key; ++it) others.push_back(it->second);
+      });
+      std::sort(others.begin(), others.end());
+      others.erase(std::unique(others.begin(), others.end()), others.end());
+      for (const std::uint32_t u : others) {
+        const std::uint32_t* y = &m_.triangles[3 * std::size_t(u)];
+        // Triangles with a corner in common are left to the turn guard: folding one over the other
+        // turns it by far more than 45 degrees.
+        if (x[0] == y[0] || x[0] == y[1] || x[0] == y[2] || x[1] == y[0] || x[1] == y[1] || x[1] == y[2] ||
+            x[2] == y[0] || x[2] == y[1] || x[2] == y[2] || !overlap(bt, box_of(u)))
+          continue;
+        if (crossing(m_, x, y)) {
+          bad[tested[n]] = 1;
+          break;
+        }
+      }
+    }
+  }
+
+  SurfaceMesh& m_;
+  const ParticlePullOptions& o_;
+  int threads_;
+  std::vector<std::uint32_t> first_, ring_;
+  P3 origin_{};
+};
+
+}  // namespace
+
+PullPoints pull_points(std::span<const double> coordinates, std::span<const std::uint8_t> is_boundary,
+                       std::span<const std::uint8_t> sheet,
+                       const std::vector<std::vector<std::uint32_t>>& droplets, double clearance,
+                       int threads) {
+  PullPoints out;
+  const std::size_t n = is_boundary.size();
+  std::vector<std::uint8_t> skip(n, 0);
+  for (const std::vector<std::uint32_t>& d : droplets)
+    for (const std::uint32_t i : d) skip[i] = 1;
+  std::vector<Vec<3>> boundary;
+  Vec<3> lo = {coordinates[0], coordinates[1], coordinates[2]};
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], coordinates[3 * i + k]);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!is_boundary[i]) continue;
+    boundary.push_back(
+        {coordinates[3 * i] - lo[0], coordinates[3 * i + 1] - lo[1], coordinates[3 * i + 2] - lo[2]});
+    if (skip[i] || (!sheet.empty() && (sheet[i] == kSheet || sheet[i] == kSheetRim))) continue;
+    out.surface.insert(out.surface.end(), &coordinates[3 * i], &coordinates[3 * i + 3]);
+  }
+  if (boundary.empty()) return out;
+  SparseGrid<3> grid;
+  grid.build(std::span<const Vec<3>>(boundary), Vec<3>{}, clearance, threads);
+  std::vector<std::uint8_t> lonely(n, 0);
+#pragma omp parallel for schedule(dynamic, 1024) num_threads(threads > 0 ? threads : omp_get_max_threads())
+  for (std::size_t i = 0; i < n; ++i) {
+    if (is_boundary[i]) continue;
+    bool any = false;
+    grid.for_each_within(
+        {coordinates[3 * i] - lo[0], coordinates[3 * i + 1] - lo[1], coordinates[3 * i + 2] - lo[2]},
+        clearance, [&](std::uint32_t, double) { any = true; });
+    lonely[i] = !any;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (lonely[i]) out.near.insert(out.near.end(), &coordinates[3 * i], &coordinates[3 * i + 3]);
+  return out;
+}
+
+ParticlePullStats pull_to_particles(SurfaceMesh& mesh, const PullPoints& pulling,
+                                    const ParticlePullOptions& options, int threads) {
+  ParticlePullStats stats;
+  if (mesh.triangle_count() == 0 || pulling.surface.empty() || !(options.width > 0.0) ||
+      !(options.reach > options.width / 3.0) || !(options.median_radius > 0.0))
+    return stats;
+  std::vector<double> points = pulling.surface;
+  points.insert(points.end(), pulling.near.begin(), pulling.near.end());
+  const std::size_t first_near = pulling.surface.size() / 3;
+  const int team = threads > 0 ? threads : omp_get_max_threads();
+  const std::vector<double> start = mesh.vertices;
+  Puller puller(mesh, options, team);
+  std::vector<P3> start_normals;
+  std::vector<double> start_sines;
+  for (int r = 0; r < options.rounds; ++r)
+    if (!puller.round(points, first_near, stats, start_normals, start_sines)) break;
+  stats.largest_move = 0.0;
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+    double d2 = 0.0;
+    for (int k = 0; k < 3; ++k)
+      d2 += (mesh.vertices[3 * v + k] - start[3 * v + k]) * (mesh.vertices[3 * v + k] - start[3 * v + k]);
+    if (d2 > 0.0) ++stats.moved, stats.largest_move = std::max(stats.largest_move, std::sqrt(d2));
+  }
+  return stats;
+}
+
+ParticlePullStats pull_to_particles(SurfaceMesh& mesh, std::span<const double> coordinates,
+                                    std::span<const std::uint8_t> is_boundary,
+                                    std::span<const std::uint8_t> sheet,
+                                    const std::vector<std::vector<std::uint32_t>>& droplets,
+                                    const SurfaceOptions& options) {
+  if (!options.particle_pull || is_boundary.empty()) return {};
+  const PullPoints pulling =
+      pull_points(coordinates, is_boundary, sheet, droplets, 0.5 * options.rho, options.threads);
+  const ParticlePullOptions o{.width = 0.35 * options.rho,
+                              .reach = 0.6 * options.rho,
+                              .near_reach = 0.5 * options.rho,
+                              .median_radius = 0.8 * options.rho};
+  return pull_to_particles(mesh, pulling, o, options.threads);
+}
+
+}  // namespace brink::surface
