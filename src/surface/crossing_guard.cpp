@@ -1,21 +1,11 @@
 #include "surface/crossing_guard.hpp"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/intersections.h>
-
 #include <algorithm>
 #include <cmath>
 
+#include "surface/triangle_crossing.hpp"
+
 namespace brink::surface {
-namespace {
-
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-
-Kernel::Point_3 point(const EditMesh::P3& p) {
-  return {p[0], p[1], p[2]};
-}
-
-}  // namespace
 
 EditMesh::P3 CrossingGuard::centroid(std::uint32_t t) const {
   const std::uint32_t* x = e_.triangle(t);
@@ -102,24 +92,8 @@ void CrossingGuard::insert(std::span<const std::uint32_t> triangles) {
   }
 }
 
-// Whether t and u meet other than in their shared corners. Two that share an edge are left to the
-// collapse's and the flip's turn guards (they can only overlap folded onto one plane).
 bool CrossingGuard::crossing(std::uint32_t t, std::uint32_t u) const {
-  const std::uint32_t *a = e_.triangle(t), *b = e_.triangle(u);
-  const Kernel::Triangle_3 ta(point(e_.position(a[0])), point(e_.position(a[1])), point(e_.position(a[2])));
-  const Kernel::Triangle_3 tb(point(e_.position(b[0])), point(e_.position(b[1])), point(e_.position(b[2])));
-  if (ta.is_degenerate() || tb.is_degenerate()) return false;  // no plane: inspect_mesh counts them
-  int shared = 0, sa = -1, sb = -1;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      if (a[i] == b[j]) ++shared, sa = i, sb = j;
-  if (shared == 3) return true;
-  if (shared == 2) return false;
-  if (shared == 0) return CGAL::do_intersect(ta, tb);
-  // One corner shared: they cross iff the edge opposite it in one meets the other triangle.
-  const Kernel::Segment_3 ea(point(e_.position(a[(sa + 1) % 3])), point(e_.position(a[(sa + 2) % 3])));
-  const Kernel::Segment_3 eb(point(e_.position(b[(sb + 1) % 3])), point(e_.position(b[(sb + 2) % 3])));
-  return CGAL::do_intersect(ea, tb) || CGAL::do_intersect(eb, ta);
+  return triangles_cross(e_.triangle(t), e_.triangle(u), [&](std::uint32_t v) { return e_.position(v); });
 }
 
 bool CrossingGuard::crosses(std::span<const std::uint32_t> edited) {

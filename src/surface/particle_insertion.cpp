@@ -1,7 +1,5 @@
 #include "surface/particle_insertion.hpp"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/intersections.h>
 #include <omp.h>
 
 #include <algorithm>
@@ -15,12 +13,12 @@
 
 #include "spatial/triangle_nearest.hpp"
 #include "surface/mesh_measures.hpp"
+#include "surface/triangle_crossing.hpp"
 
 namespace brink::surface {
 namespace {
 
 using P3 = std::array<double, 3>;
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 
 P3 minus(const P3& a, const P3& b) {
@@ -325,28 +323,8 @@ class Inserter {
     return true;
   }
 
-  Kernel::Point_3 point(std::uint32_t v) const {
-    const P3 p = position(v);
-    return {p[0], p[1], p[2]};
-  }
-  // Whether triangles t and u meet other than in their shared corners (exact predicates). Two that
-  // share an edge are left to the turn guard (they can only overlap folded onto one plane).
   bool crossing(std::uint32_t t, std::uint32_t u) const {
-    const std::uint32_t *a = tri(t), *b = tri(u);
-    const Kernel::Triangle_3 ta(point(a[0]), point(a[1]), point(a[2])),
-        tb(point(b[0]), point(b[1]), point(b[2]));
-    if (tb.is_degenerate()) return false;  // no plane: no query answers for it (inspect_mesh counts them)
-    int shared = 0, sa = -1, sb = -1;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        if (a[i] == b[j]) ++shared, sa = i, sb = j;
-    if (shared == 3) return true;  // a doubled triangle
-    if (shared == 2) return false;
-    if (shared == 0) return CGAL::do_intersect(ta, tb);
-    // One corner shared: they cross iff the edge opposite it in one meets the other triangle.
-    const Kernel::Segment_3 ea(point(a[(sa + 1) % 3]), point(a[(sa + 2) % 3]));
-    const Kernel::Segment_3 eb(point(b[(sb + 1) % 3]), point(b[(sb + 2) % 3]));
-    return CGAL::do_intersect(ea, tb) || CGAL::do_intersect(eb, ta);
+    return triangles_cross(tri(t), tri(u), [&](std::uint32_t v) { return position(v); });
   }
 
   std::array<P3, 2> box(std::uint32_t t) const {

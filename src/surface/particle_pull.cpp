@@ -1,7 +1,5 @@
 #include "surface/particle_pull.hpp"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/intersections.h>
 #include <omp.h>
 
 #include <algorithm>
@@ -16,6 +14,7 @@
 #include "spatial/triangle_nearest.hpp"
 #include "spatial/vec.hpp"
 #include "surface/sheets.hpp"
+#include "surface/triangle_crossing.hpp"
 
 namespace brink::surface {
 namespace {
@@ -39,31 +38,6 @@ double smallest_sine(const P3& a, const P3& b, const P3& c) {
   std::sort(l2.begin(), l2.end());
   const P3 n = cross(b - a, c - a);
   return l2[1] * l2[2] > 0.0 ? std::sqrt(dot(n, n) / (l2[1] * l2[2])) : 0.0;
-}
-
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-
-// Whether triangles a and b (corner indices) meet other than in their shared corners, by exact
-// predicates. Two that share an edge are left to the turn guard (they can only overlap folded onto
-// one plane).
-bool crossing(const SurfaceMesh& m, const std::uint32_t* a, const std::uint32_t* b) {
-  auto point = [&](std::uint32_t v) {
-    const double* p = &m.vertices[3 * std::size_t(v)];
-    return Kernel::Point_3(p[0], p[1], p[2]);
-  };
-  const Kernel::Triangle_3 ta(point(a[0]), point(a[1]), point(a[2])),
-      tb(point(b[0]), point(b[1]), point(b[2]));
-  if (ta.is_degenerate() || tb.is_degenerate()) return false;
-  int shared = 0, sa = -1, sb = -1;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      if (a[i] == b[j]) ++shared, sa = i, sb = j;
-  if (shared >= 2) return false;
-  if (shared == 0) return CGAL::do_intersect(ta, tb);
-  // One corner shared: they cross iff the edge opposite it in one meets the other triangle.
-  const Kernel::Segment_3 ea(point(a[(sa + 1) % 3]), point(a[(sa + 2) % 3]));
-  const Kernel::Segment_3 eb(point(b[(sb + 1) % 3]), point(b[(sb + 2) % 3]));
-  return CGAL::do_intersect(ea, tb) || CGAL::do_intersect(eb, ta);
 }
 
 class Puller {
@@ -338,7 +312,7 @@ class Puller {
         if (x[0] == y[0] || x[0] == y[1] || x[0] == y[2] || x[1] == y[0] || x[1] == y[1] || x[1] == y[2] ||
             x[2] == y[0] || x[2] == y[1] || x[2] == y[2] || !overlap(bt, box_of(u)))
           continue;
-        if (crossing(m_, x, y)) {
+        if (triangles_cross(x, y, [&](std::uint32_t v) { return position(v); })) {
           bad[tested[n]] = 1;
           break;
         }
