@@ -219,3 +219,15 @@ def test_particle_vertices_reach_the_surface():
     np.testing.assert_array_equal(mesh.triangles, direct.triangles)
     np.testing.assert_array_equal(mesh.vertices, direct.vertices)
     assert len(mesh.vertices) > len(plain.vertices)
+
+
+def test_particle_pull_reaches_the_surface():
+    # The lattice cube's chamfered edges: the pull moves vertices onto the boundary particles, no more.
+    g = np.mgrid[0:8, 0:8, 0:8].reshape(3, -1).T.astype(float)
+    mesh, _, _, _, _ = support.surface(g, {}, rho="1.5", particle_pull=True)
+    plain, _, _, _, _ = support.surface(g, {}, rho="1.5")
+    direct = brink.reconstruct_surface(g, 1.5, particle_pull=True)
+    np.testing.assert_array_equal(mesh.triangles, direct.triangles)
+    np.testing.assert_array_equal(mesh.vertices, direct.vertices)
+    np.testing.assert_array_equal(mesh.triangles, plain.triangles)
+    assert not np.array_equal(mesh.vertices, plain.vertices)
