@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -183,6 +184,86 @@ TEST(TriangleQuality, ZeroAreaAndNeedleAreCounted) {
   EXPECT_EQ(q.near_degenerate_triangles, 2u);  // the zero-area one has angles 0 too
   EXPECT_NEAR(q.min_angle_degrees, 0.0, 1e-12);
   EXPECT_FALSE(q.watertight());
+}
+
+// The quality figures by their definition, corner by corner and triangle edge by triangle edge: the
+// min over every corner's atan2 angle, the corners under 1 degree, and the median of the list of each
+// non-degenerate triangle's three edges (an interior edge twice) by a full sort.
+struct Figures {
+  double min_angle = 180.0, ratio = 0.0;
+  std::size_t near_degenerate = 0;
+};
+Figures figures_by_definition(const SurfaceMesh& m) {
+  Figures f;
+  std::vector<double> lengths;
+  for (std::size_t t = 0; t < m.triangle_count(); ++t) {
+    const std::uint32_t* v = &m.triangles[3 * t];
+    if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2]) continue;
+    std::array<std::array<double, 3>, 3> e;
+    for (int k = 0; k < 3; ++k)
+      for (int i = 0; i < 3; ++i)
+        e[k][i] = m.vertices[3 * std::size_t(v[(k + 1) % 3]) + i] - m.vertices[3 * std::size_t(v[k]) + i];
+    const double n[3] = {e[0][1] * e[1][2] - e[0][2] * e[1][1], e[0][2] * e[1][0] - e[0][0] * e[1][2],
+                         e[0][0] * e[1][1] - e[0][1] * e[1][0]};
+    const double area2 = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    double smallest = 180.0;
+    for (int k = 0; k < 3; ++k) {
+      const auto &out = e[k], &in = e[(k + 2) % 3];
+      const double d = out[0] * in[0] + out[1] * in[1] + out[2] * in[2];
+      smallest = std::min(smallest, std::atan2(area2, -d) * 180.0 / M_PI);
+      lengths.push_back(std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2]));
+    }
+    f.min_angle = std::min(f.min_angle, smallest);
+    f.near_degenerate += smallest < 1.0;
+  }
+  std::sort(lengths.begin(), lengths.end());
+  const double median = lengths[lengths.size() / 2];
+  f.ratio = median > 0.0 ? lengths.front() / median : 0.0;
+  return f;
+}
+
+void expect_figures_by_definition(const SurfaceMesh& m, const std::string& what) {
+  SCOPED_TRACE(what);
+  const MeshTopology t = inspect_mesh(m, {.self_intersections = false});
+  const Figures f = figures_by_definition(m);
+  EXPECT_EQ(t.min_angle_degrees, f.min_angle);  // to the bit
+  EXPECT_EQ(t.shortest_edge_ratio, f.ratio);
+  EXPECT_EQ(t.near_degenerate_triangles, f.near_degenerate);
+}
+
+// measure_triangles() takes one atan2 per triangle where the others' angles are clearly wider, and on a
+// closed, oriented mesh selects the median over each edge once: the same bits as the definition on a
+// closed surface, on it opened, with a triangle turned over, and on triangles near and at isosceles.
+TEST(TriangleQuality, FiguresAreThoseOfEveryCornerAndEveryEdgeUse) {
+  const test::Solid ball = test::sampled_ball(8.0);
+  const SurfaceMesh closed = default_surface(ball.coordinates, ball.is_boundary, 1.5);
+  ASSERT_TRUE(inspect_mesh(closed, {.self_intersections = false}).manifold());
+  expect_figures_by_definition(closed, "closed ball");
+  for (const std::size_t drop : {1, 2, 7}) {  // odd and even edge-use counts
+    SurfaceMesh open = closed;
+    open.triangles.resize(open.triangles.size() - 3 * drop);
+    expect_figures_by_definition(open, "ball less " + std::to_string(drop) + " triangles");
+  }
+  SurfaceMesh turned = closed;
+  std::swap(turned.triangles[0], turned.triangles[1]);
+  expect_figures_by_definition(turned, "ball with a triangle turned over");
+
+  // Isosceles triangles (two equal angles), ones off it by an ulp or two, right and flat ones, and
+  // coincident corners, each on its own.
+  SurfaceMesh fan;
+  const double base[][3] = {{0, 0, 0}, {2, 0, 0}, {1, 0.3, 0}};
+  for (int i = 0; i < 40; ++i) {
+    const double nudge = i < 20 ? i * std::numeric_limits<double>::epsilon() : std::ldexp(1.0, -i);
+    const double apex[][3] = {{1 + nudge, 0.3, 0}, {1, 1e-9 * nudge, 0}, {0, 0.5 + nudge, 0}, {0, nudge, 0}};
+    for (const auto& a : apex) {
+      const auto first = static_cast<std::uint32_t>(fan.vertex_count());
+      fan.vertices.insert(fan.vertices.end(), {base[0][0], base[0][1], base[0][2], base[1][0], base[1][1],
+                                               base[1][2], a[0] + 3.0 * i, a[1], a[2]});
+      for (int k = 0; k < 2; ++k) fan.vertices[3 * first + 3 * k] += 3.0 * i;
+      fan.triangles.insert(fan.triangles.end(), {first, first + 1, first + 2});
+    }
+  }
+  expect_figures_by_definition(fan, "near-isosceles triangles");
 }
 
 TEST(TriangleQuality, OverlappingCubesIntersect) {
