@@ -7,7 +7,8 @@
 namespace brink::surface {
 
 // Fills min_angle_degrees, shortest_edge_ratio, zero_area_triangles and near_degenerate_triangles,
-// over the triangles without a repeated vertex.
+// over the triangles without a repeated vertex. Reads boundary_edges, non_manifold_edges and
+// misoriented_edges, which inspect_mesh() fills first (a closed, oriented mesh has each edge twice).
 void measure_triangles(const SurfaceMesh& mesh, MeshTopology& top);
 
 // The pairs of triangles that intersect other than in their shared vertices or edge, by CGAL's exact
