@@ -19,41 +19,23 @@
 #include "brink/method.hpp"
 #include "brink/normals.hpp"
 #include "brink/surface.hpp"
+#include "crease_checks.hpp"
 #include "mesh_distance.hpp"
 #include "sampled_solids.hpp"
 
 namespace brink {
 namespace {
 
-using Points = std::vector<std::array<double, 3>>;
-
-Points boundary_points(const test::Solid& s) {
-  Points out;
-  for (std::size_t i = 0; i < s.is_boundary.size(); ++i)
-    if (s.is_boundary[i])
-      out.push_back({s.coordinates[3 * i], s.coordinates[3 * i + 1], s.coordinates[3 * i + 2]});
-  return out;
-}
+using test::boundary_points;
+using test::expect_accepted;
+using test::Gain;
+using test::Points;
 
 SurfaceMesh surface(const test::Solid& s, double rho, double particle_vertices, int threads = 2) {
   const std::vector<double> n = boundary_normals(s.coordinates, 3, s.is_boundary, {.rho = rho});
   return reconstruct_surface(s.coordinates, 3, s.is_boundary, n,
                              {.rho = rho, .particle_vertices = particle_vertices, .threads = threads});
 }
-
-void expect_accepted(const SurfaceMesh& mesh) {
-  const MeshTopology t = inspect_mesh(mesh);
-  EXPECT_TRUE(t.manifold());
-  EXPECT_EQ(t.components, 1u);
-  EXPECT_EQ(t.euler_characteristic, 2);
-  EXPECT_EQ(t.zero_area_triangles, 0u);
-  EXPECT_EQ(t.self_intersecting_pairs, 0);
-  EXPECT_GE(t.min_angle_degrees, 5.0);
-}
-
-struct Gain {
-  double edge_off, edge_on, particle_off, particle_on;  // max distances, in rho
-};
 
 // The solid's surface with and without the particles inserted: the largest distances of the exact
 // edge points and of the boundary particles to each.
@@ -80,18 +62,8 @@ constexpr double kRho = 1.5;
 
 TEST(ParticleVertices, BoxEdgesComeCloser) {
   const test::Solid box = test::lattice_box(12, 10, 8);
-  Points edges;  // the box's 12 edges, every 0.05
   const std::array<double, 3> size = {11, 9, 7};
-  for (int axis = 0; axis < 3; ++axis)
-    for (int corner = 0; corner < 4; ++corner)
-      for (double t = 0.0; t <= size[axis] + 1e-9; t += 0.05) {
-        std::array<double, 3> p;
-        p[axis] = t;
-        p[(axis + 1) % 3] = (corner & 1) ? size[(axis + 1) % 3] : 0.0;
-        p[(axis + 2) % 3] = (corner & 2) ? size[(axis + 2) % 3] : 0.0;
-        edges.push_back(p);
-      }
-  const Gain g = measure("box", box, edges, kRho);
+  const Gain g = measure("box", box, test::box_edges(size), kRho);
   // Measured: edges 0.389 -> 0.299 rho (the particles on them the same), 77 vertices inserted.
   EXPECT_LT(g.particle_on, g.particle_off);
   EXPECT_LT(g.edge_on, g.edge_off);
@@ -101,13 +73,7 @@ TEST(ParticleVertices, BoxEdgesComeCloser) {
 TEST(ParticleVertices, CylinderRimsComeCloser) {
   constexpr double r = 5.0, h = 8.0;
   const test::Solid cylinder = test::sampled_cylinder(r, h);
-  Points rims;
-  for (int i = 0; i < 2000; ++i) {
-    const double a = 2.0 * M_PI * i / 2000;
-    rims.push_back({r * std::cos(a), r * std::sin(a), 0.0});
-    rims.push_back({r * std::cos(a), r * std::sin(a), h});
-  }
-  const Gain g = measure("cylinder", cylinder, rims, kRho);
+  const Gain g = measure("cylinder", cylinder, test::cylinder_rims(r, h), kRho);
   // Measured: rims 0.303 -> 0.264 rho, the boundary particles 0.284 -> 0.159 rho.
   EXPECT_LT(g.particle_on, g.particle_off);
   EXPECT_LT(g.edge_on, g.edge_off);

@@ -18,13 +18,17 @@
 #include "brink/method.hpp"
 #include "brink/normals.hpp"
 #include "brink/surface.hpp"
+#include "crease_checks.hpp"
 #include "mesh_distance.hpp"
 #include "sampled_solids.hpp"
 
 namespace brink {
 namespace {
 
-using Points = std::vector<std::array<double, 3>>;
+using test::boundary_points;
+using test::expect_accepted;
+using test::Gain;
+using test::Points;
 constexpr double kRho = 1.5;
 
 SurfaceMesh surface(const test::Solid& s, double rho, bool pull, int threads = 2) {
@@ -32,30 +36,6 @@ SurfaceMesh surface(const test::Solid& s, double rho, bool pull, int threads = 2
   return reconstruct_surface(s.coordinates, 3, s.is_boundary, n,
                              {.rho = rho, .particle_pull = pull, .threads = threads});
 }
-
-Points boundary_points(const test::Solid& s) {
-  Points out;
-  for (std::size_t i = 0; i < s.is_boundary.size(); ++i)
-    if (s.is_boundary[i])
-      out.push_back({s.coordinates[3 * i], s.coordinates[3 * i + 1], s.coordinates[3 * i + 2]});
-  return out;
-}
-
-// Closed, manifold, one component of genus 0, no zero-area triangle, no crossing (CGAL's exact test),
-// no angle under 5 degrees.
-void expect_accepted(const SurfaceMesh& mesh) {
-  const MeshTopology t = inspect_mesh(mesh);
-  EXPECT_TRUE(t.manifold());
-  EXPECT_EQ(t.components, 1u);
-  EXPECT_EQ(t.euler_characteristic, 2);
-  EXPECT_EQ(t.zero_area_triangles, 0u);
-  EXPECT_EQ(t.self_intersecting_pairs, 0);
-  EXPECT_GE(t.min_angle_degrees, 5.0);
-}
-
-struct Gain {
-  double edge_off, edge_on, particle_off, particle_on;  // max distances, in rho
-};
 
 // The largest distances of the exact edge points and of the boundary particles to the mesh, without
 // and with the pull; the pulled mesh accepted by the checkers and the same at 1, 2 and 3 threads.
@@ -76,20 +56,6 @@ Gain measure(const char* what, const test::Solid& s, const Points& edges) {
       what, g.edge_off, g.edge_on, g.particle_off, g.particle_on, 100.0 * (volume_on / volume_off - 1.0),
       inspect_mesh(on, {.self_intersections = false}).min_angle_degrees);
   return g;
-}
-
-Points box_edges(const std::array<double, 3>& size) {
-  Points edges;  // the box's 12 edges, every 0.05
-  for (int axis = 0; axis < 3; ++axis)
-    for (int corner = 0; corner < 4; ++corner)
-      for (double t = 0.0; t <= size[axis] + 1e-9; t += 0.05) {
-        std::array<double, 3> p;
-        p[axis] = t;
-        p[(axis + 1) % 3] = (corner & 1) ? size[(axis + 1) % 3] : 0.0;
-        p[(axis + 2) % 3] = (corner & 2) ? size[(axis + 2) % 3] : 0.0;
-        edges.push_back(p);
-      }
-  return edges;
 }
 
 // The distance from a point to the surface of the box [0, a] x [0, b] x [0, c].
@@ -113,7 +79,7 @@ double largest_to_box(const SurfaceMesh& mesh, const std::array<double, 3>& size
 TEST(ParticlePull, BoxEdgesComeCloser) {
   const test::Solid box = test::lattice_box(12, 10, 8);
   const std::array<double, 3> size = {11, 9, 7};
-  const Gain g = measure("box", box, box_edges(size));
+  const Gain g = measure("box", box, test::box_edges(size));
   // Measured: edges 0.389 -> 0.082 rho, the particles 0.389 -> 0.064 rho.
   EXPECT_LT(g.edge_on, g.edge_off);
   EXPECT_LT(g.edge_on, 0.15);
@@ -130,13 +96,7 @@ TEST(ParticlePull, BoxEdgesComeCloser) {
 
 TEST(ParticlePull, CylinderRimsComeCloser) {
   constexpr double r = 5.0, h = 8.0;
-  Points rims;
-  for (int i = 0; i < 2000; ++i) {
-    const double a = 2.0 * M_PI * i / 2000;
-    rims.push_back({r * std::cos(a), r * std::sin(a), 0.0});
-    rims.push_back({r * std::cos(a), r * std::sin(a), h});
-  }
-  const Gain g = measure("cylinder", test::sampled_cylinder(r, h), rims);
+  const Gain g = measure("cylinder", test::sampled_cylinder(r, h), test::cylinder_rims(r, h));
   // Measured: rims 0.303 -> 0.192 rho, the particles 0.284 -> 0.056 rho.
   EXPECT_LT(g.edge_on, g.edge_off);
   EXPECT_LT(g.edge_on, 0.23);
