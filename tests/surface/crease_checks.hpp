@@ -7,9 +7,11 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "brink/surface.hpp"
+#include "mesh_distance.hpp"
 #include "sampled_solids.hpp"
 
 namespace brink::test {
@@ -54,6 +56,23 @@ inline Points cylinder_rims(double r, double h) {
     rims.push_back({r * std::cos(a), r * std::sin(a), h});
   }
   return rims;
+}
+
+// The gain of a pass on solid s (`off` without it, `on` with it), printed with the volume change and
+// the smallest angle.
+inline Gain crease_gain(const char* what, const Solid& s, const Points& creases, const SurfaceMesh& off,
+                        const SurfaceMesh& on, double rho) {
+  const Points particles = boundary_points(s);
+  const Gain g = {distances(creases, off).max / rho, distances(creases, on).max / rho,
+                  distances(particles, off).max / rho, distances(particles, on).max / rho};
+  const MeshTopology t_off = inspect_mesh(off, {.self_intersections = false});
+  const MeshTopology t_on = inspect_mesh(on, {.self_intersections = false});
+  std::printf(
+      "%s: edges -> mesh max %.3f -> %.3f rho, boundary particles -> mesh max %.3f -> %.3f rho, "
+      "%zu -> %zu vertices, volume %+.3f%%, min angle %.2f deg\n",
+      what, g.edge_off, g.edge_on, g.particle_off, g.particle_on, off.vertex_count(), on.vertex_count(),
+      100.0 * (t_on.volume / t_off.volume - 1.0), t_on.min_angle_degrees);
+  return g;
 }
 
 // Closed, manifold, one component of genus 0, no zero-area triangle, no crossing (CGAL's exact test),

@@ -44,18 +44,7 @@ Gain measure(const char* what, const test::Solid& s, const Points& edges, double
   expect_accepted(on);
   EXPECT_EQ(surface(s, rho, 0.1, 1).vertices, on.vertices);  // any thread count: the same mesh
   EXPECT_EQ(surface(s, rho, 0.1, 3).triangles, on.triangles);
-  const Points particles = boundary_points(s);
-  const Gain g = {test::distances(edges, off).max / rho, test::distances(edges, on).max / rho,
-                  test::distances(particles, off).max / rho, test::distances(particles, on).max / rho};
-  const double volume_off = inspect_mesh(off, {.self_intersections = false}).volume;
-  const double volume_on = inspect_mesh(on, {.self_intersections = false}).volume;
-  std::printf(
-      "%s: edges -> mesh max %.3f -> %.3f rho, boundary particles -> mesh max %.3f -> %.3f rho, "
-      "%zu -> %zu vertices, volume %+.3f%%, min angle %.2f deg\n",
-      what, g.edge_off, g.edge_on, g.particle_off, g.particle_on, off.vertex_count(), on.vertex_count(),
-      100.0 * (volume_on / volume_off - 1.0),
-      inspect_mesh(on, {.self_intersections = false}).min_angle_degrees);
-  return g;
+  return test::crease_gain(what, s, edges, off, on, rho);
 }
 
 constexpr double kRho = 1.5;

@@ -45,17 +45,7 @@ Gain measure(const char* what, const test::Solid& s, const Points& edges) {
   EXPECT_EQ(surface(s, kRho, true, 1).vertices, on.vertices);
   EXPECT_EQ(surface(s, kRho, true, 3).vertices, on.vertices);
   EXPECT_EQ(on.triangles, off.triangles);  // only the vertices move
-  const Points particles = boundary_points(s);
-  const Gain g = {test::distances(edges, off).max / kRho, test::distances(edges, on).max / kRho,
-                  test::distances(particles, off).max / kRho, test::distances(particles, on).max / kRho};
-  const double volume_off = inspect_mesh(off, {.self_intersections = false}).volume;
-  const double volume_on = inspect_mesh(on, {.self_intersections = false}).volume;
-  std::printf(
-      "%s: edges -> mesh max %.3f -> %.3f rho, boundary particles -> mesh max %.3f -> %.3f rho, "
-      "volume %+.3f%%, min angle %.2f deg\n",
-      what, g.edge_off, g.edge_on, g.particle_off, g.particle_on, 100.0 * (volume_on / volume_off - 1.0),
-      inspect_mesh(on, {.self_intersections = false}).min_angle_degrees);
-  return g;
+  return test::crease_gain(what, s, edges, off, on, kRho);
 }
 
 // The distance from a point to the surface of the box [0, a] x [0, b] x [0, c].
