@@ -56,4 +56,10 @@ inline Vec<3> cross(const Vec<3>& a, const Vec<3>& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
+// a scaled to length 1; zero stays zero.
+inline Vec<3> unit(const Vec<3>& a) {
+  const double l = std::sqrt(dot(a, a));
+  return l > 0.0 ? Vec<3>{a[0] / l, a[1] / l, a[2] / l} : Vec<3>{0.0, 0.0, 0.0};
+}
+
 }  // namespace brink

@@ -2,6 +2,7 @@
 // origin keep their precision.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -14,6 +15,15 @@ inline std::array<double, 3> corner_position(const SurfaceMesh& mesh, std::uint3
                                              const std::array<double, 3>& origin) {
   const double* p = &mesh.vertices[3 * std::size_t(v)];
   return {p[0] - origin[0], p[1] - origin[1], p[2] - origin[2]};
+}
+
+// The sine of the triangle's smallest angle (opposite the shortest edge: between the two longer ones);
+// 0 for one with a zero-length edge.
+inline double smallest_sine(const Vec<3>& a, const Vec<3>& b, const Vec<3>& c) {
+  std::array<double, 3> l2 = {squared_norm<3>(a - b), squared_norm<3>(b - c), squared_norm<3>(c - a)};
+  std::sort(l2.begin(), l2.end());
+  const Vec<3> n = cross(b - a, c - a);
+  return l2[1] * l2[2] > 0.0 ? std::sqrt(dot(n, n)) / std::sqrt(l2[1] * l2[2]) : 0.0;
 }
 
 // Calls f(p0, p1, p2) with each triangle's corners relative to the mesh's first vertex.

@@ -27,22 +27,9 @@ P3 minus(const P3& a, const P3& b) {
 double dot(const P3& a, const P3& b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
-P3 unit(const P3& a) {
-  const double l = std::sqrt(dot(a, a));
-  return l > 0.0 ? P3{a[0] / l, a[1] / l, a[2] / l} : P3{0.0, 0.0, 0.0};
-}
 P3 normal(const P3& a, const P3& b, const P3& c) {
   return cross(minus(b, a), minus(c, a));
 }
-// The sine of the smallest angle (opposite the shortest edge: between the two longer ones).
-double smallest_sine(const P3& a, const P3& b, const P3& c) {
-  std::array<double, 3> l2 = {dot(minus(a, b), minus(a, b)), dot(minus(b, c), minus(b, c)),
-                              dot(minus(c, a), minus(c, a))};
-  std::sort(l2.begin(), l2.end());
-  const double n = std::sqrt(dot(normal(a, b, c), normal(a, b, c)));
-  return l2[1] * l2[2] > 0.0 ? n / std::sqrt(l2[1] * l2[2]) : 0.0;
-}
-
 // The nearest triangle to a point, and the barycentric coordinates of the nearest point on it.
 struct Nearest {
   double d2 = std::numeric_limits<double>::infinity();

@@ -13,6 +13,7 @@
 #include "spatial/grid.hpp"
 #include "spatial/triangle_nearest.hpp"
 #include "spatial/vec.hpp"
+#include "surface/mesh_measures.hpp"
 #include "surface/sheets.hpp"
 #include "surface/triangle_crossing.hpp"
 
@@ -27,18 +28,6 @@ constexpr double kStill = 0.05;
 // not. (On the test box, its edges come within 0.08 rho of the mesh; with 37 degrees, 0.22 rho: the
 // edges' particles then pull the chamfer's vertices only.)
 constexpr double kFacing = 0.5;
-
-P3 unit(const P3& a) {
-  const double l = std::sqrt(dot(a, a));
-  return l > 0.0 ? P3{a[0] / l, a[1] / l, a[2] / l} : P3{0.0, 0.0, 0.0};
-}
-
-double smallest_sine(const P3& a, const P3& b, const P3& c) {
-  std::array<double, 3> l2 = {dot(a - b, a - b), dot(b - c, b - c), dot(c - a, c - a)};
-  std::sort(l2.begin(), l2.end());
-  const P3 n = cross(b - a, c - a);
-  return l2[1] * l2[2] > 0.0 ? std::sqrt(dot(n, n) / (l2[1] * l2[2])) : 0.0;
-}
 
 class Puller {
  public:
