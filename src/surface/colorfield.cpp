@@ -85,11 +85,10 @@ SurfaceMesh colorfield_surface(const ValidatedPoints& particles, const ColorFiel
   const sph::CubicSpline<3> w(options.h > 0.0 ? options.h : options.rho);
   const double support = w.support();
 
-  std::vector<Vec<3>> points;
-  const Vec<3> lo = copy_points<3>(coordinates, team, points);
+  const Vec<3> lo = lower_corner<3>(coordinates, team);
   SparseGrid<3> grid;
-  grid.build(points, lo, support, team);
-  s.input_points = points.size();
+  grid.build(coordinates, lo, support, team);
+  s.input_points = grid.point_count();
 
   // The rest density n0: the 90th percentile of the particles' own kernel sums (as the detectors take it).
   std::vector<double> own(grid.point_count());

@@ -98,10 +98,9 @@ InterpolationStats interpolate_attributes(SurfaceMesh& mesh, const ValidatedPoin
   const int team = team_size(options.threads);
   const sph::CubicSpline<3> w(options.h > 0.0 ? options.h : options.rho);
   const double support = w.support();
-  std::vector<Vec<3>> points;
-  const Vec<3> lo = copy_points<3>(coordinates, team, points);
+  const Vec<3> lo = lower_corner<3>(coordinates, team);
   SparseGrid<3> grid;
-  grid.build(points, lo, support, team);
+  grid.build(coordinates, lo, support, team);
 
   const std::size_t vertices = mesh.vertex_count();
   std::vector<MeshAttribute> added;

@@ -105,10 +105,9 @@ VertexNormals band_vertex_normals(const SurfaceMesh& mesh, std::span<const doubl
   out.normals.assign(faces.size(), 0.0);
   std::vector<std::uint8_t> from_faces(mesh.vertex_count(), 0);
   const int team = team_size(threads);
-  std::vector<Vec<3>> local;
-  const Vec<3> lo = copy_points<3>(points, team, local);
+  const Vec<3> lo = lower_corner<3>(points, team);
   SparseGrid<3> grid;
-  grid.build(local, lo, 3.0 * h, team);  // 3^3 cells a search: ~15 points within 3h, lookups cost more
+  grid.build(points, lo, 3.0 * h, team);  // 3^3 cells a search: ~15 points within 3h, lookups cost more
   // The gradient of the very field the mesh was contoured from, by forward differences (their
   // O(step) error is ~1e-3 h / R): the normal of its zero set, which the fitted sphere's own gradient
   // is not where the fit turns with x.
@@ -134,10 +133,9 @@ VertexNormals colorfield_vertex_normals(const SurfaceMesh& mesh, std::span<const
   std::vector<std::uint8_t> from_faces(mesh.vertex_count(), 0);
   const int team = team_size(threads);
   const sph::CubicSpline<3> w(h);
-  std::vector<Vec<3>> local;
-  const Vec<3> lo = copy_points<3>(particles, team, local);
+  const Vec<3> lo = lower_corner<3>(particles, team);
   SparseGrid<3> grid;
-  grid.build(local, lo, w.support(), team);
+  grid.build(particles, lo, w.support(), team);
   sph::parallel_for(static_cast<std::uint32_t>(mesh.vertex_count()), team, [&](std::uint32_t v) {
     const Vec<3> x = vertex_at(mesh, v, lo);
     Vec<3> g{};  // minus the gradient: the field falls outward
