@@ -21,16 +21,7 @@ namespace fs = std::filesystem;
 
 // A disk with a hole and a second droplet: three curves, one a hole.
 CurveSet sample() {
-  test::Oriented2d d;
-  const double step = 0.05;
-  for (int i = 10; i <= 20; ++i) {
-    const double r = step * i;
-    const int n = static_cast<int>(std::round(2.0 * M_PI * r / step));
-    for (int k = 0; k < n; ++k) {
-      const double t = 2.0 * M_PI * k / n, sign = i == 20 ? 1.0 : -1.0;
-      d.add(r * std::cos(t), r * std::sin(t), i == 10 || i == 20, sign * std::cos(t), sign * std::sin(t));
-    }
-  }
+  test::Oriented2d d = test::ring_annulus(0.5, 1.0, 10);
   const test::Oriented2d e = test::ring_disk(2.5, 0.0, 0.5, 10);
   d.xy.insert(d.xy.end(), e.xy.begin(), e.xy.end());
   d.boundary.insert(d.boundary.end(), e.boundary.begin(), e.boundary.end());

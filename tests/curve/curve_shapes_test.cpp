@@ -154,17 +154,7 @@ TEST(CurveShapes, OneCurvePerDroplet) {
 
 // An annulus (radii 0.5 and 1): an outer counter-clockwise curve and a clockwise hole.
 TEST(CurveShapes, AnnulusHasAClockwiseHole) {
-  test::Oriented2d d;
-  const double step = 0.05;
-  for (int i = 10; i <= 20; ++i) {
-    const double r = step * i;
-    const int n = static_cast<int>(std::round(2.0 * M_PI * r / step));
-    for (int k = 0; k < n; ++k) {
-      const double t = 2.0 * M_PI * k / n;
-      const double sign = i == 20 ? 1.0 : -1.0;  // the inner ring's normals point into the hole
-      d.add(r * std::cos(t), r * std::sin(t), i == 10 || i == 20, sign * std::cos(t), sign * std::sin(t));
-    }
-  }
+  const test::Oriented2d d = test::ring_annulus(0.5, 1.0, 10);
   const CurveSet set = reconstruct_curves(d.xy, d.boundary, d.normals, options(0.1, CurveField::apss, 0.0));
   ASSERT_EQ(set.curves.size(), 2u);
   expect_simple_closed(set);

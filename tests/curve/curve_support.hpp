@@ -43,6 +43,24 @@ inline Oriented2d ring_disk(double cx, double cy, double r, int rings) {
   return d;
 }
 
+// An annulus between radii inner and outer: `rings` + 1 concentric rings at even radial steps, each
+// with particles about one radial step apart. Both edge rings are the boundary; the outer ring's
+// normals point outward, the inner ring's into the hole.
+inline Oriented2d ring_annulus(double inner, double outer, int rings) {
+  Oriented2d d;
+  const double step = (outer - inner) / rings;
+  for (int i = 0; i <= rings; ++i) {
+    const double r = inner + step * i;
+    const int n = static_cast<int>(std::round(2.0 * M_PI * r / step));
+    const double sign = i == rings ? 1.0 : -1.0;
+    for (int k = 0; k < n; ++k) {
+      const double t = 2.0 * M_PI * k / n;
+      d.add(r * std::cos(t), r * std::sin(t), i == 0 || i == rings, sign * std::cos(t), sign * std::sin(t));
+    }
+  }
+  return d;
+}
+
 // The lattice {0, s, ..., (m-1) s}^2: the outer rows are the boundary, normals along the outward axis
 // (diagonal at the corners). The fluid it stands for is the square [-s/2, (m - 1/2) s]^2.
 inline Oriented2d lattice_square(int m, double s) {

@@ -14,6 +14,7 @@
 
 #include "brink/features.hpp"
 #include "brink/surface.hpp"
+#include "cgal_soup.hpp"
 #include "sampled_solids.hpp"
 
 namespace brink {
@@ -30,17 +31,12 @@ struct CgalView {
 };
 
 CgalView cgal_view(const SurfaceMesh& m) {
-  std::vector<Kernel::Point_3> points;
-  for (std::size_t v = 0; v < m.vertex_count(); ++v)
-    points.emplace_back(m.vertices[3 * v], m.vertices[3 * v + 1], m.vertices[3 * v + 2]);
-  std::vector<std::array<std::size_t, 3>> faces;
-  for (std::size_t t = 0; t < m.triangle_count(); ++t)
-    faces.push_back({m.triangles[3 * t], m.triangles[3 * t + 1], m.triangles[3 * t + 2]});
+  const test::Soup<Kernel::Point_3> soup = test::cgal_soup<Kernel::Point_3>(m);
   CgalView view;
-  view.is_mesh = PMP::is_polygon_soup_a_polygon_mesh(faces);
+  view.is_mesh = PMP::is_polygon_soup_a_polygon_mesh(soup.faces);
   if (!view.is_mesh) return view;
   Mesh mesh;
-  PMP::polygon_soup_to_polygon_mesh(points, faces, mesh);
+  PMP::polygon_soup_to_polygon_mesh(soup.points, soup.faces, mesh);
   view.closed = CGAL::is_closed(mesh);
   auto component = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:c").first;
   view.components = PMP::connected_components(mesh, component);

@@ -22,6 +22,7 @@
 #include "brink/io.hpp"
 #include "brink/method.hpp"
 #include "brink/surface.hpp"
+#include "cgal_soup.hpp"
 #include "meshes.hpp"
 #include "sampled_solids.hpp"
 #include "surface/sliver_removal.hpp"
@@ -35,15 +36,10 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 
 // CGAL's exact verdict on its own half-edge mesh of the triangles.
 bool cgal_self_intersects(const SurfaceMesh& m) {
-  std::vector<Kernel::Point_3> points;
-  for (std::size_t v = 0; v < m.vertex_count(); ++v)
-    points.emplace_back(m.vertices[3 * v], m.vertices[3 * v + 1], m.vertices[3 * v + 2]);
-  std::vector<std::array<std::size_t, 3>> faces;
-  for (std::size_t t = 0; t < m.triangle_count(); ++t)
-    faces.push_back({m.triangles[3 * t], m.triangles[3 * t + 1], m.triangles[3 * t + 2]});
-  EXPECT_TRUE(PMP::is_polygon_soup_a_polygon_mesh(faces));
+  const test::Soup<Kernel::Point_3> soup = test::cgal_soup<Kernel::Point_3>(m);
+  EXPECT_TRUE(PMP::is_polygon_soup_a_polygon_mesh(soup.faces));
   CgalMesh mesh;
-  PMP::polygon_soup_to_polygon_mesh(points, faces, mesh);
+  PMP::polygon_soup_to_polygon_mesh(soup.points, soup.faces, mesh);
   return PMP::does_self_intersect(mesh);
 }
 
