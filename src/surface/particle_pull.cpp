@@ -48,8 +48,8 @@ class Puller {
   }
 
   // One round; false when nothing moved.
-  bool round(std::span<const double> points, std::size_t first_near, ParticlePullStats& stats,
-             std::vector<P3>& start_normals, std::vector<double>& start_sines) {
+  bool round(std::span<const double> points, std::size_t first_near, const SparseGrid<3>& all,
+             ParticlePullStats& stats, std::vector<P3>& start_normals, std::vector<double>& start_sines) {
     const std::size_t nv = m_.vertex_count(), nt = m_.triangle_count();
     if (start_normals.empty()) {
       start_normals.resize(nt), start_sines.resize(nt);
@@ -104,6 +104,11 @@ class Puller {
 #pragma omp parallel for schedule(dynamic, 256) num_threads(threads_)
     for (std::size_t f = 0; f < nf; ++f) {
       if (!(height[f] < 0.0)) continue;
+      const std::uint32_t i = of[f];
+      const P3 p = {points[3 * i] - origin_[0], points[3 * i + 1] - origin_[1],
+                    points[3 * i + 2] - origin_[2]};
+      if (o_.exposure_reach > 0.0 && exposed(all, p, normal[i], o_.exposure_reach))
+        continue;  // on the surface
       std::vector<double> h;
       near.for_each_within(feet[f], o_.median_radius,
                            [&](std::uint32_t s, double) { h.push_back(height[near.input_index(s)]); });
@@ -143,6 +148,10 @@ class Puller {
       if (sw > 0.0) move[v] = {sum[0] / sw, sum[1] / sw, sum[2] / sw};
     }
     return apply(candidates, move, stats, start_normals, start_sines);
+  }
+
+  const P3& origin() const {
+    return origin_;
   }
 
  private:
@@ -318,44 +327,6 @@ class Puller {
 
 }  // namespace
 
-PullPoints pull_points(std::span<const double> coordinates, std::span<const std::uint8_t> is_boundary,
-                       std::span<const std::uint8_t> sheet,
-                       const std::vector<std::vector<std::uint32_t>>& droplets, double clearance,
-                       int threads) {
-  PullPoints out;
-  const std::size_t n = is_boundary.size();
-  std::vector<std::uint8_t> skip(n, 0);
-  for (const std::vector<std::uint32_t>& d : droplets)
-    for (const std::uint32_t i : d) skip[i] = 1;
-  std::vector<Vec<3>> boundary;
-  Vec<3> lo = {coordinates[0], coordinates[1], coordinates[2]};
-  for (std::size_t i = 0; i < n; ++i)
-    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], coordinates[3 * i + k]);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!is_boundary[i]) continue;
-    boundary.push_back(
-        {coordinates[3 * i] - lo[0], coordinates[3 * i + 1] - lo[1], coordinates[3 * i + 2] - lo[2]});
-    if (skip[i] || (!sheet.empty() && (sheet[i] == kSheet || sheet[i] == kSheetRim))) continue;
-    out.surface.insert(out.surface.end(), &coordinates[3 * i], &coordinates[3 * i + 3]);
-  }
-  if (boundary.empty()) return out;
-  SparseGrid<3> grid;
-  grid.build(std::span<const Vec<3>>(boundary), Vec<3>{}, clearance, threads);
-  std::vector<std::uint8_t> lonely(n, 0);
-#pragma omp parallel for schedule(dynamic, 1024) num_threads(threads > 0 ? threads : omp_get_max_threads())
-  for (std::size_t i = 0; i < n; ++i) {
-    if (is_boundary[i]) continue;
-    bool any = false;
-    grid.for_each_within(
-        {coordinates[3 * i] - lo[0], coordinates[3 * i + 1] - lo[1], coordinates[3 * i + 2] - lo[2]},
-        clearance, [&](std::uint32_t, double) { any = true; });
-    lonely[i] = !any;
-  }
-  for (std::size_t i = 0; i < n; ++i)
-    if (lonely[i]) out.near.insert(out.near.end(), &coordinates[3 * i], &coordinates[3 * i + 3]);
-  return out;
-}
-
 ParticlePullStats pull_to_particles(SurfaceMesh& mesh, const PullPoints& pulling,
                                     const ParticlePullOptions& options, int threads) {
   ParticlePullStats stats;
@@ -368,10 +339,12 @@ ParticlePullStats pull_to_particles(SurfaceMesh& mesh, const PullPoints& pulling
   const int team = threads > 0 ? threads : omp_get_max_threads();
   const std::vector<double> start = mesh.vertices;
   Puller puller(mesh, options, team);
+  SparseGrid<3> all;  // every particle, for the exposure test
+  if (options.exposure_reach > 0.0) all.build(pulling.all, puller.origin(), options.exposure_reach, team);
   std::vector<P3> start_normals;
   std::vector<double> start_sines;
   for (int r = 0; r < options.rounds; ++r)
-    if (!puller.round(points, first_near, stats, start_normals, start_sines)) break;
+    if (!puller.round(points, first_near, all, stats, start_normals, start_sines)) break;
   stats.largest_move = 0.0;
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
     double d2 = 0.0;
@@ -393,7 +366,8 @@ ParticlePullStats pull_to_particles(SurfaceMesh& mesh, std::span<const double> c
   const ParticlePullOptions o{.width = 0.35 * options.rho,
                               .reach = 0.6 * options.rho,
                               .near_reach = 0.5 * options.rho,
-                              .median_radius = 0.8 * options.rho};
+                              .median_radius = 0.8 * options.rho,
+                              .exposure_reach = 1.0 * options.rho};
   return pull_to_particles(mesh, pulling, o, options.threads);
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "brink/surface.hpp"
+#include "surface/pull_points.hpp"
 
 namespace brink::surface {
 
@@ -24,6 +25,10 @@ struct ParticlePullOptions {
   // up to 0.4 rho inside on the bunnies) would dent the mesh, where an envelope that lies beyond
   // every particle of a thin part moves in.
   double median_radius = 0.0;
+  // ... unless no particle lies within this of it on its outward side (the foot's normal; pull_points.hpp's
+  // exposed()): a surface particle the detector left unflagged, or one in a hollow the mesh bridges (0:
+  // none).
+  double exposure_reach = 0.0;
   int rounds = 3;
   // A vertex's move is halved (up to 8 times, then dropped) while a triangle on it would turn by more
   // than this from where it was before the pull, or get a smallest angle under min_angle_degrees (or
@@ -37,19 +42,6 @@ struct ParticlePullStats {
   double largest_move = 0.0;  // the farthest one vertex moved in all (mesh units)
   std::size_t held = 0;       // vertices whose move a guard shortened or dropped, in any round
 };
-
-// The particles that pull (x y z each): `surface`, the boundary particles outside sheets, their rims
-// and droplets (an envelope or a hull that lies beyond its particles on purpose: a sheet one particle
-// thick has no side to pull onto); `near`, the other particles with no boundary particle within
-// `clearance`: where a detector leaves a patch of the surface unflagged, its particles there pull when
-// they lie within near_reach of the mesh.
-struct PullPoints {
-  std::vector<double> surface, near;
-};
-PullPoints pull_points(std::span<const double> coordinates, std::span<const std::uint8_t> is_boundary,
-                       std::span<const std::uint8_t> sheet,
-                       const std::vector<std::vector<std::uint32_t>>& droplets, double clearance,
-                       int threads);
 
 // On a closed, oriented mesh: pulls it onto the points, as above. Deterministic: the same
 // mesh for any thread count (each vertex's sum runs over the feet in a fixed order). Topology and
