@@ -7,15 +7,14 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <unordered_set>
 #include <vector>
 
 #include "spatial/grid.hpp"
 #include "spatial/triangle_nearest.hpp"
 #include "spatial/vec.hpp"
+#include "surface/crossing_triangles.hpp"
 #include "surface/mesh_measures.hpp"
 #include "surface/sheets.hpp"
-#include "surface/triangle_crossing.hpp"
 
 namespace brink::surface {
 namespace {
@@ -221,7 +220,12 @@ class Puller {
             check[i] = check[i] || (j != kNone && tested[j] != share[j]);
           }
         for (std::size_t j = 0; j < moving.size(); ++j) tested[j] = share[j];
-        crossings(live, check, bad);
+        std::vector<std::uint32_t> tested_triangles, at;
+        for (std::size_t i = 0; i < live.size(); ++i)
+          if (check[i]) tested_triangles.push_back(live[i]), at.push_back(static_cast<std::uint32_t>(i));
+        std::vector<std::uint8_t> crossing(tested_triangles.size(), 0);
+        mark_crossing_triangles(m_, tested_triangles, crossing, threads_);
+        for (std::size_t k = 0; k < at.size(); ++k) bad[at[k]] = bad[at[k]] || crossing[k];
       }
       bool any = false;
       for (std::size_t i = 0; i < live.size(); ++i) {
@@ -242,80 +246,6 @@ class Puller {
       stats.held += held[i];
     }
     return moved;
-  }
-
-  // Marks the live triangles that cross another triangle (a thin part's two sides pulled through each
-  // other): the triangles whose boxes meet, found in a grid of cells of edge `reach` (CGAL's box
-  // intersection took 0.4 s a call on the 113K bunny), decided by CGAL's exact predicates. Only the
-  // live triangles marked in `check` are tested (against every triangle near them).
-  void crossings(const std::vector<std::uint32_t>& live, const std::vector<std::uint8_t>& check,
-                 std::vector<std::uint8_t>& bad) const {
-    std::vector<std::uint32_t> tested;
-    for (std::size_t i = 0; i < live.size(); ++i)
-      if (check[i]) tested.push_back(static_cast<std::uint32_t>(i));
-    if (tested.empty()) return;
-    const double cell = o_.reach;
-    auto box_of = [&](std::uint32_t t) {
-      const std::uint32_t* c = &m_.triangles[3 * std::size_t(t)];
-      std::array<P3, 2> b = {position(c[0]), position(c[0])};
-      for (int k = 1; k < 3; ++k) {
-        const P3 p = position(c[k]);
-        for (int i = 0; i < 3; ++i) b[0][i] = std::min(b[0][i], p[i]), b[1][i] = std::max(b[1][i], p[i]);
-      }
-      return b;
-    };
-    auto for_cells = [&](const std::array<P3, 2>& b, auto&& f) {
-      std::array<std::int64_t, 3> lo, hi;
-      for (int k = 0; k < 3; ++k)
-        lo[k] = static_cast<std::int64_t>(std::floor((b[0][k] - origin_[k]) / cell)),
-        hi[k] = static_cast<std::int64_t>(std::floor((b[1][k] - origin_[k]) / cell));
-      for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
-        for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
-          for (std::int64_t x = lo[0]; x <= hi[0]; ++x)
-            f((static_cast<std::uint64_t>(z & 0x1fffff) << 42) |
-              (static_cast<std::uint64_t>(y & 0x1fffff) << 21) | static_cast<std::uint64_t>(x & 0x1fffff));
-    };
-    std::unordered_set<std::uint64_t> occupied;
-    for (const std::uint32_t i : tested)
-      for_cells(box_of(live[i]), [&](std::uint64_t key) { occupied.insert(key); });
-    // (cell, triangle) for every triangle in an occupied cell, sorted: each cell's triangles in a run.
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> entries;
-    for (std::uint32_t t = 0; t < m_.triangle_count(); ++t)
-      for_cells(box_of(t), [&](std::uint64_t key) {
-        if (occupied.count(key)) entries.push_back({key, t});
-      });
-    std::sort(entries.begin(), entries.end());
-    auto overlap = [](const std::array<P3, 2>& a, const std::array<P3, 2>& b) {
-      for (int k = 0; k < 3; ++k)
-        if (a[1][k] < b[0][k] || b[1][k] < a[0][k]) return false;
-      return true;
-    };
-#pragma omp parallel for schedule(dynamic, 256) num_threads(threads_)
-    for (std::size_t n = 0; n < tested.size(); ++n) {
-      const std::uint32_t t = live[tested[n]];
-      const std::uint32_t* x = &m_.triangles[3 * std::size_t(t)];
-      const std::array<P3, 2> bt = box_of(t);
-      std::vector<std::uint32_t> others;
-      for_cells(bt, [&](std::uint64_t key) {
-        auto it =
-            std::lower_bound(entries.begin(), entries.end(), std::pair<std::uint64_t, std::uint32_t>{key, 0});
-        for (; it != entries.end() && it->first == key; ++it) others.push_back(it->second);
-      });
-      std::sort(others.begin(), others.end());
-      others.erase(std::unique(others.begin(), others.end()), others.end());
-      for (const std::uint32_t u : others) {
-        const std::uint32_t* y = &m_.triangles[3 * std::size_t(u)];
-        // Triangles with a corner in common are left to the turn guard: folding one over the other
-        // turns it by far more than 45 degrees.
-        if (x[0] == y[0] || x[0] == y[1] || x[0] == y[2] || x[1] == y[0] || x[1] == y[1] || x[1] == y[2] ||
-            x[2] == y[0] || x[2] == y[1] || x[2] == y[2] || !overlap(bt, box_of(u)))
-          continue;
-        if (triangles_cross(x, y, [&](std::uint32_t v) { return position(v); })) {
-          bad[tested[n]] = 1;
-          break;
-        }
-      }
-    }
   }
 
   SurfaceMesh& m_;

@@ -1,0 +1,123 @@
+#include "surface/crossing_triangles.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "spatial/grid.hpp"
+#include "spatial/vec.hpp"
+#include "surface/triangle_crossing.hpp"
+
+namespace brink::surface {
+namespace {
+
+using P3 = std::array<double, 3>;
+using Box = std::array<P3, 2>;
+
+bool overlap(const Box& a, const Box& b) {
+  for (int k = 0; k < 3; ++k)
+    if (a[1][k] < b[0][k] || b[1][k] < a[0][k]) return false;
+  return true;
+}
+
+bool share_corner(const std::uint32_t* x, const std::uint32_t* y) {
+  for (int i = 0; i < 3; ++i)
+    if (x[i] == y[0] || x[i] == y[1] || x[i] == y[2]) return true;
+  return false;
+}
+
+// Whether the corners of b lie strictly on one side of a's plane, beyond any rounding (a sound filter
+// before the exact test: such triangles cannot meet). `scale`: the coordinates' largest magnitude.
+bool off_plane(const std::array<P3, 3>& a, const std::array<P3, 3>& b, double scale) {
+  const P3 e1 = a[1] - a[0], e2 = a[2] - a[0];
+  const P3 n = cross(e1, e2);
+  const double edges = std::sqrt(dot(e1, e1) * dot(e2, e2)), length = std::sqrt(dot(n, n));
+  double d[3], far = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const P3 r = b[i] - a[0];
+    d[i] = dot(n, r), far = std::max(far, std::sqrt(dot(r, r)));
+  }
+  // The normal's error is a few ulps of |e1| |e2|, each difference's a few ulps of the coordinates:
+  // 1e-12 of both is thousands of times the worst rounding.
+  const double bound = 1e-12 * (edges * far + length * scale);
+  return (d[0] > bound && d[1] > bound && d[2] > bound) || (d[0] < -bound && d[1] < -bound && d[2] < -bound);
+}
+
+}  // namespace
+
+void mark_crossing_triangles(const SurfaceMesh& mesh, std::span<const std::uint32_t> tested,
+                             std::span<std::uint8_t> crossing, int threads) {
+  const std::size_t nt = mesh.triangle_count();
+  if (tested.empty() || nt == 0) return;
+  const int team = threads > 0 ? threads : omp_get_max_threads();
+  const auto position = [&](std::uint32_t v) {
+    const double* p = &mesh.vertices[3 * std::size_t(v)];
+    return P3{p[0], p[1], p[2]};
+  };
+  // Each triangle's box, its centre (relative to the mesh's lowest corner) and half diagonal.
+  std::vector<Box> box(nt);
+  std::vector<Vec<3>> centre(nt);
+  std::vector<double> radius(nt);
+  P3 lo = position(0);
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], mesh.vertices[3 * v + k]);
+  double largest = 0.0, sum = 0.0, scale = 0.0;
+  for (const double c : mesh.vertices) scale = std::max(scale, std::abs(c));
+#pragma omp parallel for schedule(static) num_threads(team) reduction(max : largest) reduction(+ : sum)
+  for (std::size_t t = 0; t < nt; ++t) {
+    const std::uint32_t* c = &mesh.triangles[3 * t];
+    Box b = {position(c[0]), position(c[0])};
+    for (int k = 1; k < 3; ++k) {
+      const P3 p = position(c[k]);
+      for (int i = 0; i < 3; ++i) b[0][i] = std::min(b[0][i], p[i]), b[1][i] = std::max(b[1][i], p[i]);
+    }
+    double d2 = 0.0;
+    for (int i = 0; i < 3; ++i)
+      centre[t][i] = 0.5 * (b[0][i] + b[1][i]) - lo[i], d2 += (b[1][i] - b[0][i]) * (b[1][i] - b[0][i]);
+    box[t] = b, radius[t] = 0.5 * std::sqrt(d2);
+    largest = std::max(largest, radius[t]), sum += radius[t];
+  }
+  if (!(largest > 0.0)) return;
+  // A query reaches its own radius plus the largest one: cells of the mean reach, so that a query
+  // looks up 2 to 3 cells a side (with cells of twice the mean radius, 4 to 5: twice the time).
+  SparseGrid<3> grid;
+  grid.build(std::span<const Vec<3>>(centre), Vec<3>{}, sum / double(nt) + largest, team);
+  // The radii and boxes in the grid's order: a query reads them in runs, not at random.
+  std::vector<double> slot_radius(nt);
+  std::vector<Box> slot_box(nt);
+  std::vector<std::uint32_t> slot_of(nt);
+  for (std::uint32_t k = 0; k < nt; ++k) {
+    const std::uint32_t t = grid.input_index(k);
+    slot_radius[k] = radius[t], slot_box[k] = box[t], slot_of[t] = k;
+  }
+  // The tested triangles in the grid's order too: neighbouring queries look up the same cells.
+  std::vector<std::uint32_t> order(tested.size());
+  for (std::uint32_t n = 0; n < tested.size(); ++n) order[n] = n;
+  std::sort(order.begin(), order.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return slot_of[tested[a]] < slot_of[tested[b]]; });
+#pragma omp parallel for schedule(dynamic, 256) num_threads(team)
+  for (std::size_t o = 0; o < tested.size(); ++o) {
+    const std::uint32_t n = order[o], t = tested[n];
+    const std::uint32_t* x = &mesh.triangles[3 * std::size_t(t)];
+    bool found = false;
+    grid.for_each_within(centre[t], radius[t] + largest, [&](std::uint32_t s, double d2) {
+      if (found || d2 > (radius[t] + slot_radius[s]) * (radius[t] + slot_radius[s])) return;
+      const std::uint32_t u = grid.input_index(s);
+      if (u == t) return;
+      const std::uint32_t* y = &mesh.triangles[3 * std::size_t(u)];
+      // Triangles with a corner in common are left to the edits' turn guards: folding one over the
+      // other turns it by far more than they allow.
+      if (share_corner(x, y) || !overlap(box[t], slot_box[s])) return;
+      const std::array<P3, 3> a = {position(x[0]), position(x[1]), position(x[2])};
+      const std::array<P3, 3> b = {position(y[0]), position(y[1]), position(y[2])};
+      if (off_plane(a, b, scale) || off_plane(b, a, scale)) return;
+      found = triangles_cross(x, y, position);
+    });
+    if (found) crossing[n] = 1;
+  }
+}
+
+}  // namespace brink::surface
