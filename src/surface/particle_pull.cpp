@@ -187,11 +187,14 @@ class Puller {
     for (std::size_t i = 0; i < moving.size(); ++i) from[i] = position(moving[i]);
     std::vector<std::uint32_t> index(m_.vertex_count(), kNone);  // vertex -> its place in `moving`
     for (std::size_t i = 0; i < moving.size(); ++i) index[moving[i]] = static_cast<std::uint32_t>(i);
-    std::vector<std::uint32_t> live;  // the triangles on a moving vertex
-    for (const std::uint32_t v : moving)
-      for (std::uint32_t r = first_[v]; r < first_[v + 1]; ++r) live.push_back(ring_[r]);
-    std::sort(live.begin(), live.end());
-    live.erase(std::unique(live.begin(), live.end()), live.end());
+    std::vector<std::uint32_t> live;  // the triangles on a moving vertex, in order (marked, not sorted)
+    {
+      std::vector<std::uint8_t> on(m_.triangle_count(), 0);
+      for (const std::uint32_t v : moving)
+        for (std::uint32_t r = first_[v]; r < first_[v + 1]; ++r) on[ring_[r]] = 1;
+      for (std::uint32_t t = 0; t < m_.triangle_count(); ++t)
+        if (on[t]) live.push_back(t);
+    }
     std::vector<std::uint8_t> held(moving.size(), 0);
     std::vector<double> tested(moving.size(), 0.0);  // each vertex's share at the last crossing test
     const double turn = std::cos(o_.max_turn_degrees * M_PI / 180.0);
