@@ -17,10 +17,6 @@ namespace {
 using P3 = std::array<double, 3>;
 using Box = std::array<P3, 2>;
 
-double norm1(const P3& a) {
-  return std::abs(a[0]) + std::abs(a[1]) + std::abs(a[2]);
-}
-
 bool overlap(const Box& a, const Box& b) {
   for (int k = 0; k < 3; ++k)
     if (a[1][k] < b[0][k] || b[1][k] < a[0][k]) return false;
@@ -33,22 +29,21 @@ bool share_corner(const std::uint32_t* x, const std::uint32_t* y) {
   return false;
 }
 
-// A triangle's plane, n . x = offset, and how far a corner's n . x - offset may be off by rounding.
-struct Plane {
-  P3 n;
-  double offset, slack;
-};
-
-// Whether the corners of triangle y lie strictly on one side of plane p, beyond any rounding (a sound
-// filter before the exact test: such triangles cannot meet).
-bool off_plane(const Plane& p, const std::uint32_t* y, const std::vector<double>& v) {
-  double s[3];
+// Whether the corners of b lie strictly on one side of a's plane, beyond any rounding (a sound filter
+// before the exact test: such triangles cannot meet). `scale`: the coordinates' largest magnitude.
+bool off_plane(const std::array<P3, 3>& a, const std::array<P3, 3>& b, double scale) {
+  const P3 e1 = a[1] - a[0], e2 = a[2] - a[0];
+  const P3 n = cross(e1, e2);
+  const double edges = std::sqrt(dot(e1, e1) * dot(e2, e2)), length = std::sqrt(dot(n, n));
+  double d[3], far = 0.0;
   for (int i = 0; i < 3; ++i) {
-    const double* q = &v[3 * std::size_t(y[i])];
-    s[i] = p.n[0] * q[0] + p.n[1] * q[1] + p.n[2] * q[2] - p.offset;
+    const P3 r = b[i] - a[0];
+    d[i] = dot(n, r), far = std::max(far, std::sqrt(dot(r, r)));
   }
-  return (s[0] > p.slack && s[1] > p.slack && s[2] > p.slack) ||
-         (s[0] < -p.slack && s[1] < -p.slack && s[2] < -p.slack);
+  // The normal's error is a few ulps of |e1| |e2|, each difference's a few ulps of the coordinates:
+  // 1e-12 of both is thousands of times the worst rounding.
+  const double bound = 1e-12 * (edges * far + length * scale);
+  return (d[0] > bound && d[1] > bound && d[2] > bound) || (d[0] < -bound && d[1] < -bound && d[2] < -bound);
 }
 
 }  // namespace
@@ -66,7 +61,6 @@ void mark_crossing_triangles(const SurfaceMesh& mesh, std::span<const std::uint3
   std::vector<Box> box(nt);
   std::vector<Vec<3>> centre(nt);
   std::vector<double> radius(nt);
-  std::vector<Plane> plane(nt);
   P3 lo = position(0);
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
     for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], mesh.vertices[3 * v + k]);
@@ -84,22 +78,9 @@ void mark_crossing_triangles(const SurfaceMesh& mesh, std::span<const std::uint3
     for (int i = 0; i < 3; ++i)
       centre[t][i] = 0.5 * (b[0][i] + b[1][i]) - lo[i], d2 += (b[1][i] - b[0][i]) * (b[1][i] - b[0][i]);
     box[t] = b, radius[t] = 0.5 * std::sqrt(d2);
-    const P3 a = position(c[0]), e1 = position(c[1]) - a, e2 = position(c[2]) - a, n = cross(e1, e2);
-    plane[t].n = n, plane[t].offset = dot(n, a);
-    // The slack bounds the rounding, in 1-norms (over the 2-norms): the normal's error (a few ulps
-    // of |e1| |e2| and of the coordinates times the edges) over a corner at most 4 largest radii
-    // away, plus the two dot products' (a few ulps of |n| times the coordinates); 1e-12 is thousands
-    // of times those ulps. Set below, once the largest radius is known.
-    plane[t].slack = norm1(e1) + norm1(e2);
     largest = std::max(largest, radius[t]), sum += radius[t];
   }
   if (!(largest > 0.0)) return;
-  for (std::size_t t = 0; t < nt; ++t) {
-    const std::uint32_t* c = &mesh.triangles[3 * t];
-    const double edges = plane[t].slack, e1 = norm1(position(c[1]) - position(c[0]));
-    plane[t].slack =
-        1e-12 * (4.0 * largest * (scale * edges + e1 * (edges - e1)) + norm1(plane[t].n) * scale);
-  }
   // A query reaches its own radius plus the largest one: cells of the mean reach, so that a query
   // looks up 2 to 3 cells a side (with cells of twice the mean radius, 4 to 5: twice the time).
   SparseGrid<3> grid;
@@ -132,7 +113,9 @@ void mark_crossing_triangles(const SurfaceMesh& mesh, std::span<const std::uint3
       // Triangles with a corner in common are left to the edits' turn guards: folding one over the
       // other turns it by far more than they allow.
       if (share_corner(x, y) || !overlap(box[t], slot_box[s])) return;
-      if (off_plane(plane[t], y, mesh.vertices) || off_plane(plane[u], x, mesh.vertices)) return;
+      const std::array<P3, 3> a = {position(x[0]), position(x[1]), position(x[2])};
+      const std::array<P3, 3> b = {position(y[0]), position(y[1]), position(y[2])};
+      if (off_plane(a, b, scale) || off_plane(b, a, scale)) return;
       found = triangles_cross(x, y, position);
     });
     if (found) crossing[n] = 1;
