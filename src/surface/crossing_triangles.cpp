@@ -23,15 +23,19 @@ bool overlap(const Box& a, const Box& b) {
   return true;
 }
 
-bool share_corner(const std::uint32_t* x, const std::uint32_t* y) {
+// The corners y shares with x, and (when it is one) its place in y.
+int shared_corners(const std::uint32_t* x, const std::uint32_t* y, int& at) {
+  int count = 0;
   for (int i = 0; i < 3; ++i)
-    if (x[i] == y[0] || x[i] == y[1] || x[i] == y[2]) return true;
-  return false;
+    for (int j = 0; j < 3; ++j)
+      if (x[i] == y[j]) ++count, at = j;
+  return count;
 }
 
-// Whether the corners of b lie strictly on one side of a's plane, beyond any rounding (a sound filter
-// before the exact test: such triangles cannot meet). `scale`: the coordinates' largest magnitude.
-bool off_plane(const std::array<P3, 3>& a, const std::array<P3, 3>& b, double scale) {
+// Whether the corners of b but `skip` (its corner shared with a, or -1) lie strictly on one side of
+// a's plane, beyond any rounding: a sound filter before the exact test, as such triangles meet at most
+// in that corner. `scale`: the coordinates' largest magnitude.
+bool off_plane(const std::array<P3, 3>& a, const std::array<P3, 3>& b, int skip, double scale) {
   const P3 e1 = a[1] - a[0], e2 = a[2] - a[0];
   const P3 n = cross(e1, e2);
   const double edges = std::sqrt(dot(e1, e1) * dot(e2, e2)), length = std::sqrt(dot(n, n));
@@ -43,13 +47,17 @@ bool off_plane(const std::array<P3, 3>& a, const std::array<P3, 3>& b, double sc
   // The normal's error is a few ulps of |e1| |e2|, each difference's a few ulps of the coordinates:
   // 1e-12 of both is thousands of times the worst rounding.
   const double bound = 1e-12 * (edges * far + length * scale);
-  return (d[0] > bound && d[1] > bound && d[2] > bound) || (d[0] < -bound && d[1] < -bound && d[2] < -bound);
+  bool above = true, below = true;
+  for (int i = 0; i < 3; ++i)
+    if (i != skip) above = above && d[i] > bound, below = below && d[i] < -bound;
+  return above || below;
 }
 
 }  // namespace
 
 void mark_crossing_triangles(const SurfaceMesh& mesh, std::span<const std::uint32_t> tested,
-                             std::span<std::uint8_t> crossing, int threads) {
+                             std::span<std::uint8_t> crossing, int threads,
+                             std::span<std::uint32_t> partner) {
   const std::size_t nt = mesh.triangle_count();
   if (tested.empty() || nt == 0) return;
   const int team = threads > 0 ? threads : omp_get_max_threads();
@@ -105,20 +113,27 @@ void mark_crossing_triangles(const SurfaceMesh& mesh, std::span<const std::uint3
     const std::uint32_t n = order[o], t = tested[n];
     const std::uint32_t* x = &mesh.triangles[3 * std::size_t(t)];
     bool found = false;
+    std::uint32_t with = 0;
     grid.for_each_within(centre[t], radius[t] + largest, [&](std::uint32_t s, double d2) {
       if (found || d2 > (radius[t] + slot_radius[s]) * (radius[t] + slot_radius[s])) return;
       const std::uint32_t u = grid.input_index(s);
       if (u == t) return;
       const std::uint32_t* y = &mesh.triangles[3 * std::size_t(u)];
-      // Triangles with a corner in common are left to the edits' turn guards: folding one over the
-      // other turns it by far more than they allow.
-      if (share_corner(x, y) || !overlap(box[t], slot_box[s])) return;
+      // Triangles with an edge in common are left to the edits' turn guards (as triangles_cross
+      // does); those with one corner in common cross where the edge opposite it meets the other (a
+      // thin part's two sides pulled through each other next to a vertex they share).
+      int in_y = -1, in_x = -1;
+      const int shared = shared_corners(x, y, in_y);
+      if (shared == 2 || !overlap(box[t], slot_box[s])) return;
+      if (shared == 1) shared_corners(y, x, in_x);
       const std::array<P3, 3> a = {position(x[0]), position(x[1]), position(x[2])};
       const std::array<P3, 3> b = {position(y[0]), position(y[1]), position(y[2])};
-      if (off_plane(a, b, scale) || off_plane(b, a, scale)) return;
+      if (shared < 3 && (off_plane(a, b, in_y, scale) || off_plane(b, a, in_x, scale))) return;
       found = triangles_cross(x, y, position);
+      with = u;
     });
     if (found) crossing[n] = 1;
+    if (found && !partner.empty()) partner[n] = with;
   }
 }
 

@@ -227,8 +227,16 @@ class Puller {
         for (std::size_t i = 0; i < live.size(); ++i)
           if (check[i]) tested_triangles.push_back(live[i]), at.push_back(static_cast<std::uint32_t>(i));
         std::vector<std::uint8_t> crossing(tested_triangles.size(), 0);
-        mark_crossing_triangles(m_, tested_triangles, crossing, threads_);
-        for (std::size_t k = 0; k < at.size(); ++k) bad[at[k]] = bad[at[k]] || crossing[k];
+        std::vector<std::uint32_t> partner(tested_triangles.size(), kNone);
+        mark_crossing_triangles(m_, tested_triangles, crossing, threads_, partner);
+        // Both of a crossing pair: the one tested may be back where it started already, its partner
+        // (not tested: its corners had not moved since) the one whose move made the crossing.
+        for (std::size_t k = 0; k < at.size(); ++k) {
+          bad[at[k]] = bad[at[k]] || crossing[k];
+          if (partner[k] == kNone) continue;
+          const auto it = std::lower_bound(live.begin(), live.end(), partner[k]);
+          if (it != live.end() && *it == partner[k]) bad[static_cast<std::size_t>(it - live.begin())] = 1;
+        }
       }
       bool any = false;
       for (std::size_t i = 0; i < live.size(); ++i) {

@@ -17,7 +17,7 @@
 namespace brink {
 namespace {
 
-// Every triangle that crosses another it shares no corner with, over all pairs.
+// Every triangle that crosses another (triangles_cross), over all pairs.
 std::vector<std::uint8_t> brute_force_crossings(const SurfaceMesh& m) {
   const auto position = [&](std::uint32_t v) {
     return std::array<double, 3>{m.vertices[3 * v], m.vertices[3 * v + 1], m.vertices[3 * v + 2]};
@@ -25,10 +25,7 @@ std::vector<std::uint8_t> brute_force_crossings(const SurfaceMesh& m) {
   std::vector<std::uint8_t> out(m.triangle_count(), 0);
   for (std::uint32_t a = 0; a < m.triangle_count(); ++a)
     for (std::uint32_t b = a + 1; b < m.triangle_count(); ++b) {
-      const std::uint32_t *x = &m.triangles[3 * a], *y = &m.triangles[3 * b];
-      bool shared = false;
-      for (int i = 0; i < 3; ++i) shared = shared || x[i] == y[0] || x[i] == y[1] || x[i] == y[2];
-      if (!shared && surface::triangles_cross(x, y, position)) out[a] = out[b] = 1;
+      if (surface::triangles_cross(&m.triangles[3 * a], &m.triangles[3 * b], position)) out[a] = out[b] = 1;
     }
   return out;
 }
