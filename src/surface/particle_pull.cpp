@@ -106,7 +106,7 @@ class Puller {
       const std::uint32_t i = of[f];
       const P3 p = {points[3 * i] - origin_[0], points[3 * i + 1] - origin_[1],
                     points[3 * i + 2] - origin_[2]};
-      if (o_.exposure_reach > 0.0 && exposed(all, p, normal[i], o_.exposure_reach))
+      if (i < first_near && o_.exposure_reach > 0.0 && exposed(all, p, normal[i], o_.exposure_reach))
         continue;  // on the surface
       std::vector<double> h;
       near.for_each_within(feet[f], o_.median_radius,

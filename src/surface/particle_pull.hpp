@@ -25,9 +25,11 @@ struct ParticlePullOptions {
   // up to 0.4 rho inside on the bunnies) would dent the mesh, where an envelope that lies beyond
   // every particle of a thin part moves in.
   double median_radius = 0.0;
-  // ... unless no particle lies within this of it on its outward side (the foot's normal; pull_points.hpp's
-  // exposed()): a surface particle the detector left unflagged, or one in a hollow the mesh bridges (0:
-  // none).
+  // ... unless it is one of the `surface` points (flagged) and no particle lies within this of it on
+  // its outward side (the foot's normal; pull_points.hpp's exposed()): on the surface, wherever the
+  // mesh lies (on the 114K bunny, the rims of the ears, where the fits leave the mesh up to 0.3 rho out).
+  // 0: none. (The `near` ones keep the cut: with it lifted, Enright t = 1.5 had 1 more interior
+  // particle outside the mesh and the dam break t = 0.6 3 more, for no gain on the bunnies.)
   double exposure_reach = 0.0;
   int rounds = 3;
   // A vertex's move is halved (up to 8 times, then dropped) while a triangle on it would turn by more
