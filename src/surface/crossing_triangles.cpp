@@ -32,24 +32,36 @@ int shared_corners(const std::uint32_t* x, const std::uint32_t* y, int& at) {
   return count;
 }
 
+// A triangle's plane through its first corner, for off_plane().
+struct Plane {
+  P3 a0, n;
+  double edges2;  // |e1|^2 |e2|^2
+};
+
+Plane plane_of(const std::array<P3, 3>& a) {
+  const P3 e1 = a[1] - a[0], e2 = a[2] - a[0];
+  return {a[0], cross(e1, e2), dot(e1, e1) * dot(e2, e2)};
+}
+
 // Whether the corners of b but `skip` (its corner shared with a, or -1) lie strictly on one side of
 // a's plane, beyond any rounding: a sound filter before the exact test, as such triangles meet at most
-// in that corner. `scale`: the coordinates' largest magnitude.
-bool off_plane(const std::array<P3, 3>& a, const std::array<P3, 3>& b, int skip, double scale) {
-  const P3 e1 = a[1] - a[0], e2 = a[2] - a[0];
-  const P3 n = cross(e1, e2);
-  const double edges = std::sqrt(dot(e1, e1) * dot(e2, e2)), length = std::sqrt(dot(n, n));
-  double d[3], far = 0.0;
+// in that corner. `scale2`: the square of the coordinates' largest magnitude.
+bool off_plane(const Plane& a, const std::array<P3, 3>& b, int skip, double scale2) {
+  double d[3], far2 = 0.0;
   for (int i = 0; i < 3; ++i) {
-    const P3 r = b[i] - a[0];
-    d[i] = dot(n, r), far = std::max(far, std::sqrt(dot(r, r)));
+    const P3 r = b[i] - a.a0;
+    d[i] = dot(a.n, r), far2 = std::max(far2, dot(r, r));
   }
   // The normal's error is a few ulps of |e1| |e2|, each difference's a few ulps of the coordinates:
-  // 1e-12 of both is thousands of times the worst rounding.
-  const double bound = 1e-12 * (edges * far + length * scale);
+  // 1e-12 of both (|e1| |e2| |r| + |n| scale) is thousands of times the worst rounding; its square is
+  // bounded by twice the sum of the squares, so that no square root is taken.
+  const double bound2 = 2e-24 * (a.edges2 * far2 + dot(a.n, a.n) * scale2);
   bool above = true, below = true;
   for (int i = 0; i < 3; ++i)
-    if (i != skip) above = above && d[i] > bound, below = below && d[i] < -bound;
+    if (i != skip) {
+      const bool clear = d[i] * d[i] > bound2;
+      above = above && clear && d[i] > 0.0, below = below && clear && d[i] < 0.0;
+    }
   return above || below;
 }
 
@@ -74,6 +86,7 @@ void mark_crossing_triangles(const SurfaceMesh& mesh, std::span<const std::uint3
     for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], mesh.vertices[3 * v + k]);
   double largest = 0.0, sum = 0.0, scale = 0.0;
   for (const double c : mesh.vertices) scale = std::max(scale, std::abs(c));
+  const double scale2 = scale * scale;
 #pragma omp parallel for schedule(static) num_threads(team) reduction(max : largest) reduction(+ : sum)
   for (std::size_t t = 0; t < nt; ++t) {
     const std::uint32_t* c = &mesh.triangles[3 * t];
@@ -112,6 +125,8 @@ void mark_crossing_triangles(const SurfaceMesh& mesh, std::span<const std::uint3
   for (std::size_t o = 0; o < order.size(); ++o) {
     const std::uint32_t n = order[o], t = tested[n];
     const std::uint32_t* x = &mesh.triangles[3 * std::size_t(t)];
+    const std::array<P3, 3> a = {position(x[0]), position(x[1]), position(x[2])};
+    const Plane pa = plane_of(a);
     bool found = false;
     std::uint32_t with = 0;
     grid.for_each_within(centre[t], radius[t] + largest, [&](std::uint32_t s, double d2) {
@@ -126,9 +141,8 @@ void mark_crossing_triangles(const SurfaceMesh& mesh, std::span<const std::uint3
       const int shared = shared_corners(x, y, in_y);
       if (shared == 2 || !overlap(box[t], slot_box[s])) return;
       if (shared == 1) shared_corners(y, x, in_x);
-      const std::array<P3, 3> a = {position(x[0]), position(x[1]), position(x[2])};
       const std::array<P3, 3> b = {position(y[0]), position(y[1]), position(y[2])};
-      if (shared < 3 && (off_plane(a, b, in_y, scale) || off_plane(b, a, in_x, scale))) return;
+      if (shared < 3 && (off_plane(pa, b, in_y, scale2) || off_plane(plane_of(b), a, in_x, scale2))) return;
       found = triangles_cross(x, y, position);
       with = u;
     });
