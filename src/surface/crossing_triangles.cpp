@@ -102,25 +102,50 @@ void mark_crossing_triangles(const SurfaceMesh& mesh, std::span<const std::uint3
     largest = std::max(largest, radius[t]), sum += radius[t];
   }
   if (!(largest > 0.0)) return;
-  // A query reaches its own radius plus the largest one: cells of the mean reach, so that a query
-  // looks up 2 to 3 cells a side (with cells of twice the mean radius, 4 to 5: twice the time).
-  SparseGrid<3> grid;
-  grid.build(std::span<const Vec<3>>(centre), Vec<3>{}, sum / double(nt) + largest, team);
-  // The radii and boxes in the grid's order: a query reads them in runs, not at random.
-  std::vector<double> slot_radius(nt);
-  std::vector<Box> slot_box(nt);
-  std::vector<std::uint32_t> slot_of(nt);
-  for (std::uint32_t k = 0; k < nt; ++k) {
-    const std::uint32_t t = grid.input_index(k);
-    slot_radius[k] = radius[t], slot_box[k] = box[t], slot_of[t] = k;
+  // Two tiers by radius: the query of a pair's two spheres reaches the sum of their radii, so the few
+  // triangles over 1.5 times the mean radius (the largest about 2.5 times it on the bunnies) get a
+  // grid of their own, and the others' queries reach only their own radius plus 1.5 means.
+  const double mean = sum / double(nt), cut = 1.5 * mean;
+  struct Tier {
+    std::vector<std::uint32_t> triangle;  // by slot of the grid
+    std::vector<double> radius;
+    std::vector<Box> box;
+    double largest = 0.0;
+    SparseGrid<3> grid;
+  };
+  std::array<Tier, 2> tiers;
+  std::vector<std::uint32_t> slot_of(nt);  // in the small triangles' grid; nt for a large triangle
+  for (int k = 0; k < 2; ++k) {
+    Tier& tier = tiers[k];
+    std::vector<std::uint32_t> members;
+    std::vector<Vec<3>> centres;
+    for (std::uint32_t t = 0; t < nt; ++t)
+      if ((radius[t] > cut) == (k == 1)) members.push_back(t), centres.push_back(centre[t]);
+    if (members.empty()) continue;
+    for (const std::uint32_t t : members) tier.largest = std::max(tier.largest, radius[t]);
+    // Cells of the mean reach: a query looks up 2 to 3 cells a side.
+    tier.grid.build(std::span<const Vec<3>>(centres), Vec<3>{}, mean + tier.largest, team);
+    // The radii and boxes in the grid's order: a query reads them in runs, not at random.
+    tier.triangle.resize(members.size()), tier.radius.resize(members.size()), tier.box.resize(members.size());
+    for (std::uint32_t q = 0; q < members.size(); ++q) {
+      const std::uint32_t t = members[tier.grid.input_index(q)];
+      tier.triangle[q] = t, tier.radius[q] = radius[t], tier.box[q] = box[t];
+      slot_of[t] = k == 0 ? q : static_cast<std::uint32_t>(nt);
+    }
   }
   // The tested triangles in the grid's order too, neighbouring queries looking up the same cells
-  // (by a pass over the slots: a sort of them cost as much as the queries).
-  std::vector<std::uint32_t> at_slot(nt, 0), order;
-  for (std::uint32_t n = 0; n < tested.size(); ++n) at_slot[slot_of[tested[n]]] = n + 1;
+  // (by a pass over the slots: a sort of them cost as much as the queries); the large ones last.
+  std::vector<std::uint32_t> at_slot(nt + 1, 0), order, large;
+  for (std::uint32_t n = 0; n < tested.size(); ++n) {
+    if (slot_of[tested[n]] == nt)
+      large.push_back(n);
+    else
+      at_slot[slot_of[tested[n]]] = n + 1;
+  }
   order.reserve(tested.size());
   for (const std::uint32_t a : at_slot)
     if (a > 0) order.push_back(a - 1);
+  order.insert(order.end(), large.begin(), large.end());
 #pragma omp parallel for schedule(dynamic, 256) num_threads(team)
   for (std::size_t o = 0; o < order.size(); ++o) {
     const std::uint32_t n = order[o], t = tested[n];
@@ -129,23 +154,26 @@ void mark_crossing_triangles(const SurfaceMesh& mesh, std::span<const std::uint3
     const Plane pa = plane_of(a);
     bool found = false;
     std::uint32_t with = 0;
-    grid.for_each_within(centre[t], radius[t] + largest, [&](std::uint32_t s, double d2) {
-      if (found || d2 > (radius[t] + slot_radius[s]) * (radius[t] + slot_radius[s])) return;
-      const std::uint32_t u = grid.input_index(s);
-      if (u == t) return;
-      const std::uint32_t* y = &mesh.triangles[3 * std::size_t(u)];
-      // Triangles with an edge in common are left to the edits' turn guards (as triangles_cross
-      // does); those with one corner in common cross where the edge opposite it meets the other (a
-      // thin part's two sides pulled through each other next to a vertex they share).
-      int in_y = -1, in_x = -1;
-      const int shared = shared_corners(x, y, in_y);
-      if (shared == 2 || !overlap(box[t], slot_box[s])) return;
-      if (shared == 1) shared_corners(y, x, in_x);
-      const std::array<P3, 3> b = {position(y[0]), position(y[1]), position(y[2])};
-      if (shared < 3 && (off_plane(pa, b, in_y, scale2) || off_plane(plane_of(b), a, in_x, scale2))) return;
-      found = triangles_cross(x, y, position);
-      with = u;
-    });
+    for (const Tier& tier : tiers) {
+      if (found || tier.triangle.empty()) continue;
+      tier.grid.for_each_within(centre[t], radius[t] + tier.largest, [&](std::uint32_t s, double d2) {
+        if (found || d2 > (radius[t] + tier.radius[s]) * (radius[t] + tier.radius[s])) return;
+        const std::uint32_t u = tier.triangle[s];
+        if (u == t) return;
+        const std::uint32_t* y = &mesh.triangles[3 * std::size_t(u)];
+        // Triangles with an edge in common are left to the edits' turn guards (as triangles_cross
+        // does); those with one corner in common cross where the edge opposite it meets the other (a
+        // thin part's two sides pulled through each other next to a vertex they share).
+        int in_y = -1, in_x = -1;
+        const int shared = shared_corners(x, y, in_y);
+        if (shared == 2 || !overlap(box[t], tier.box[s])) return;
+        if (shared == 1) shared_corners(y, x, in_x);
+        const std::array<P3, 3> b = {position(y[0]), position(y[1]), position(y[2])};
+        if (shared < 3 && (off_plane(pa, b, in_y, scale2) || off_plane(plane_of(b), a, in_x, scale2))) return;
+        found = triangles_cross(x, y, position);
+        with = u;
+      });
+    }
     if (found) crossing[n] = 1;
     if (found && !partner.empty()) partner[n] = with;
   }
