@@ -7,15 +7,14 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <unordered_set>
 #include <vector>
 
 #include "spatial/grid.hpp"
 #include "spatial/triangle_nearest.hpp"
 #include "spatial/vec.hpp"
+#include "surface/crossing_triangles.hpp"
 #include "surface/mesh_measures.hpp"
 #include "surface/sheets.hpp"
-#include "surface/triangle_crossing.hpp"
 
 namespace brink::surface {
 namespace {
@@ -48,8 +47,8 @@ class Puller {
   }
 
   // One round; false when nothing moved.
-  bool round(std::span<const double> points, std::size_t first_near, ParticlePullStats& stats,
-             std::vector<P3>& start_normals, std::vector<double>& start_sines) {
+  bool round(std::span<const double> points, std::size_t first_near, const SparseGrid<3>& all,
+             ParticlePullStats& stats, std::vector<P3>& start_normals, std::vector<double>& start_sines) {
     const std::size_t nv = m_.vertex_count(), nt = m_.triangle_count();
     if (start_normals.empty()) {
       start_normals.resize(nt), start_sines.resize(nt);
@@ -104,6 +103,11 @@ class Puller {
 #pragma omp parallel for schedule(dynamic, 256) num_threads(threads_)
     for (std::size_t f = 0; f < nf; ++f) {
       if (!(height[f] < 0.0)) continue;
+      const std::uint32_t i = of[f];
+      const P3 p = {points[3 * i] - origin_[0], points[3 * i + 1] - origin_[1],
+                    points[3 * i + 2] - origin_[2]};
+      if (i < first_near && o_.exposure_reach > 0.0 && exposed(all, p, normal[i], o_.exposure_reach))
+        continue;  // on the surface
       std::vector<double> h;
       near.for_each_within(feet[f], o_.median_radius,
                            [&](std::uint32_t s, double) { h.push_back(height[near.input_index(s)]); });
@@ -145,6 +149,10 @@ class Puller {
     return apply(candidates, move, stats, start_normals, start_sines);
   }
 
+  const P3& origin() const {
+    return origin_;
+  }
+
  private:
   P3 position(std::uint32_t v) const {
     const double* p = &m_.vertices[3 * std::size_t(v)];
@@ -179,11 +187,14 @@ class Puller {
     for (std::size_t i = 0; i < moving.size(); ++i) from[i] = position(moving[i]);
     std::vector<std::uint32_t> index(m_.vertex_count(), kNone);  // vertex -> its place in `moving`
     for (std::size_t i = 0; i < moving.size(); ++i) index[moving[i]] = static_cast<std::uint32_t>(i);
-    std::vector<std::uint32_t> live;  // the triangles on a moving vertex
-    for (const std::uint32_t v : moving)
-      for (std::uint32_t r = first_[v]; r < first_[v + 1]; ++r) live.push_back(ring_[r]);
-    std::sort(live.begin(), live.end());
-    live.erase(std::unique(live.begin(), live.end()), live.end());
+    std::vector<std::uint32_t> live;  // the triangles on a moving vertex, in order (marked, not sorted)
+    {
+      std::vector<std::uint8_t> on(m_.triangle_count(), 0);
+      for (const std::uint32_t v : moving)
+        for (std::uint32_t r = first_[v]; r < first_[v + 1]; ++r) on[ring_[r]] = 1;
+      for (std::uint32_t t = 0; t < m_.triangle_count(); ++t)
+        if (on[t]) live.push_back(t);
+    }
     std::vector<std::uint8_t> held(moving.size(), 0);
     std::vector<double> tested(moving.size(), 0.0);  // each vertex's share at the last crossing test
     const double turn = std::cos(o_.max_turn_degrees * M_PI / 180.0);
@@ -212,7 +223,20 @@ class Puller {
             check[i] = check[i] || (j != kNone && tested[j] != share[j]);
           }
         for (std::size_t j = 0; j < moving.size(); ++j) tested[j] = share[j];
-        crossings(live, check, bad);
+        std::vector<std::uint32_t> tested_triangles, at;
+        for (std::size_t i = 0; i < live.size(); ++i)
+          if (check[i]) tested_triangles.push_back(live[i]), at.push_back(static_cast<std::uint32_t>(i));
+        std::vector<std::uint8_t> crossing(tested_triangles.size(), 0);
+        std::vector<std::uint32_t> partner(tested_triangles.size(), kNone);
+        mark_crossing_triangles(m_, tested_triangles, crossing, threads_, partner);
+        // Both of a crossing pair: the one tested may be back where it started already, its partner
+        // (not tested: its corners had not moved since) the one whose move made the crossing.
+        for (std::size_t k = 0; k < at.size(); ++k) {
+          bad[at[k]] = bad[at[k]] || crossing[k];
+          if (partner[k] == kNone) continue;
+          const auto it = std::lower_bound(live.begin(), live.end(), partner[k]);
+          if (it != live.end() && *it == partner[k]) bad[static_cast<std::size_t>(it - live.begin())] = 1;
+        }
       }
       bool any = false;
       for (std::size_t i = 0; i < live.size(); ++i) {
@@ -235,80 +259,6 @@ class Puller {
     return moved;
   }
 
-  // Marks the live triangles that cross another triangle (a thin part's two sides pulled through each
-  // other): the triangles whose boxes meet, found in a grid of cells of edge `reach` (CGAL's box
-  // intersection took 0.4 s a call on the 113K bunny), decided by CGAL's exact predicates. Only the
-  // live triangles marked in `check` are tested (against every triangle near them).
-  void crossings(const std::vector<std::uint32_t>& live, const std::vector<std::uint8_t>& check,
-                 std::vector<std::uint8_t>& bad) const {
-    std::vector<std::uint32_t> tested;
-    for (std::size_t i = 0; i < live.size(); ++i)
-      if (check[i]) tested.push_back(static_cast<std::uint32_t>(i));
-    if (tested.empty()) return;
-    const double cell = o_.reach;
-    auto box_of = [&](std::uint32_t t) {
-      const std::uint32_t* c = &m_.triangles[3 * std::size_t(t)];
-      std::array<P3, 2> b = {position(c[0]), position(c[0])};
-      for (int k = 1; k < 3; ++k) {
-        const P3 p = position(c[k]);
-        for (int i = 0; i < 3; ++i) b[0][i] = std::min(b[0][i], p[i]), b[1][i] = std::max(b[1][i], p[i]);
-      }
-      return b;
-    };
-    auto for_cells = [&](const std::array<P3, 2>& b, auto&& f) {
-      std::array<std::int64_t, 3> lo, hi;
-      for (int k = 0; k < 3; ++k)
-        lo[k] = static_cast<std::int64_t>(std::floor((b[0][k] - origin_[k]) / cell)),
-        hi[k] = static_cast<std::int64_t>(std::floor((b[1][k] - origin_[k]) / cell));
-      for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
-        for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
-          for (std::int64_t x = lo[0]; x <= hi[0]; ++x)
-            f((static_cast<std::uint64_t>(z & 0x1fffff) << 42) |
-              (static_cast<std::uint64_t>(y & 0x1fffff) << 21) | static_cast<std::uint64_t>(x & 0x1fffff));
-    };
-    std::unordered_set<std::uint64_t> occupied;
-    for (const std::uint32_t i : tested)
-      for_cells(box_of(live[i]), [&](std::uint64_t key) { occupied.insert(key); });
-    // (cell, triangle) for every triangle in an occupied cell, sorted: each cell's triangles in a run.
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> entries;
-    for (std::uint32_t t = 0; t < m_.triangle_count(); ++t)
-      for_cells(box_of(t), [&](std::uint64_t key) {
-        if (occupied.count(key)) entries.push_back({key, t});
-      });
-    std::sort(entries.begin(), entries.end());
-    auto overlap = [](const std::array<P3, 2>& a, const std::array<P3, 2>& b) {
-      for (int k = 0; k < 3; ++k)
-        if (a[1][k] < b[0][k] || b[1][k] < a[0][k]) return false;
-      return true;
-    };
-#pragma omp parallel for schedule(dynamic, 256) num_threads(threads_)
-    for (std::size_t n = 0; n < tested.size(); ++n) {
-      const std::uint32_t t = live[tested[n]];
-      const std::uint32_t* x = &m_.triangles[3 * std::size_t(t)];
-      const std::array<P3, 2> bt = box_of(t);
-      std::vector<std::uint32_t> others;
-      for_cells(bt, [&](std::uint64_t key) {
-        auto it =
-            std::lower_bound(entries.begin(), entries.end(), std::pair<std::uint64_t, std::uint32_t>{key, 0});
-        for (; it != entries.end() && it->first == key; ++it) others.push_back(it->second);
-      });
-      std::sort(others.begin(), others.end());
-      others.erase(std::unique(others.begin(), others.end()), others.end());
-      for (const std::uint32_t u : others) {
-        const std::uint32_t* y = &m_.triangles[3 * std::size_t(u)];
-        // Triangles with a corner in common are left to the turn guard: folding one over the other
-        // turns it by far more than 45 degrees.
-        if (x[0] == y[0] || x[0] == y[1] || x[0] == y[2] || x[1] == y[0] || x[1] == y[1] || x[1] == y[2] ||
-            x[2] == y[0] || x[2] == y[1] || x[2] == y[2] || !overlap(bt, box_of(u)))
-          continue;
-        if (triangles_cross(x, y, [&](std::uint32_t v) { return position(v); })) {
-          bad[tested[n]] = 1;
-          break;
-        }
-      }
-    }
-  }
-
   SurfaceMesh& m_;
   const ParticlePullOptions& o_;
   int threads_;
@@ -317,44 +267,6 @@ class Puller {
 };
 
 }  // namespace
-
-PullPoints pull_points(std::span<const double> coordinates, std::span<const std::uint8_t> is_boundary,
-                       std::span<const std::uint8_t> sheet,
-                       const std::vector<std::vector<std::uint32_t>>& droplets, double clearance,
-                       int threads) {
-  PullPoints out;
-  const std::size_t n = is_boundary.size();
-  std::vector<std::uint8_t> skip(n, 0);
-  for (const std::vector<std::uint32_t>& d : droplets)
-    for (const std::uint32_t i : d) skip[i] = 1;
-  std::vector<Vec<3>> boundary;
-  Vec<3> lo = {coordinates[0], coordinates[1], coordinates[2]};
-  for (std::size_t i = 0; i < n; ++i)
-    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], coordinates[3 * i + k]);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!is_boundary[i]) continue;
-    boundary.push_back(
-        {coordinates[3 * i] - lo[0], coordinates[3 * i + 1] - lo[1], coordinates[3 * i + 2] - lo[2]});
-    if (skip[i] || (!sheet.empty() && (sheet[i] == kSheet || sheet[i] == kSheetRim))) continue;
-    out.surface.insert(out.surface.end(), &coordinates[3 * i], &coordinates[3 * i + 3]);
-  }
-  if (boundary.empty()) return out;
-  SparseGrid<3> grid;
-  grid.build(std::span<const Vec<3>>(boundary), Vec<3>{}, clearance, threads);
-  std::vector<std::uint8_t> lonely(n, 0);
-#pragma omp parallel for schedule(dynamic, 1024) num_threads(threads > 0 ? threads : omp_get_max_threads())
-  for (std::size_t i = 0; i < n; ++i) {
-    if (is_boundary[i]) continue;
-    bool any = false;
-    grid.for_each_within(
-        {coordinates[3 * i] - lo[0], coordinates[3 * i + 1] - lo[1], coordinates[3 * i + 2] - lo[2]},
-        clearance, [&](std::uint32_t, double) { any = true; });
-    lonely[i] = !any;
-  }
-  for (std::size_t i = 0; i < n; ++i)
-    if (lonely[i]) out.near.insert(out.near.end(), &coordinates[3 * i], &coordinates[3 * i + 3]);
-  return out;
-}
 
 ParticlePullStats pull_to_particles(SurfaceMesh& mesh, const PullPoints& pulling,
                                     const ParticlePullOptions& options, int threads) {
@@ -368,10 +280,12 @@ ParticlePullStats pull_to_particles(SurfaceMesh& mesh, const PullPoints& pulling
   const int team = threads > 0 ? threads : omp_get_max_threads();
   const std::vector<double> start = mesh.vertices;
   Puller puller(mesh, options, team);
+  SparseGrid<3> all;  // every particle, for the exposure test
+  if (options.exposure_reach > 0.0) all.build(pulling.all, puller.origin(), options.exposure_reach, team);
   std::vector<P3> start_normals;
   std::vector<double> start_sines;
   for (int r = 0; r < options.rounds; ++r)
-    if (!puller.round(points, first_near, stats, start_normals, start_sines)) break;
+    if (!puller.round(points, first_near, all, stats, start_normals, start_sines)) break;
   stats.largest_move = 0.0;
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
     double d2 = 0.0;
@@ -393,7 +307,8 @@ ParticlePullStats pull_to_particles(SurfaceMesh& mesh, std::span<const double> c
   const ParticlePullOptions o{.width = 0.35 * options.rho,
                               .reach = 0.6 * options.rho,
                               .near_reach = 0.5 * options.rho,
-                              .median_radius = 0.8 * options.rho};
+                              .median_radius = 0.8 * options.rho,
+                              .exposure_reach = 1.0 * options.rho};
   return pull_to_particles(mesh, pulling, o, options.threads);
 }
 
