@@ -91,19 +91,35 @@ void PointSetField<D, Fit>::Local::make_part(int part) const {
 
 template <int D, class Fit>
 double PointSetField<D, Fit>::Local::operator()(const Vec<D>& x) const {
-  const double r2max = field_->radius_ * field_->radius_;
+  const PointSetField& f = *field_;
+  const double r2max = f.radius_ * f.radius_;
   // Short lists are scanned whole: a part's list would cost more than it saves.
   const int part = near_.points.size() > 32 ? part_of(x) : -1;
   if (part >= 0 && count_[part] == kNotMade) make_part(part);
   const std::uint32_t* index = part >= 0 ? members_.data() + first_[part] : nullptr;
   const std::size_t n = part >= 0 ? count_[part] : near_.points.size();
-  return field_->value(x, [&](auto&& visit) {
-    for (std::size_t j = 0; j < n; ++j) {
-      const std::size_t k = index ? index[j] : j;
-      const double r2 = squared_distance<D>(near_.points[k], x);
-      if (r2 <= r2max) visit(near_.points[k], near_.normals[k], r2);
-    }
-  });
+  // Two passes: the distances first, those within reach kept without a branch (whether a point lies
+  // within is a coin flip for the branch predictor), and only then the weights, so that a position
+  // beyond the band (NaN) costs no exp. The fit adds the same points in the same order as value(),
+  // so its bits are the same.
+  if (within_.size() < n) within_.resize(n);
+  double nearest = std::numeric_limits<double>::infinity();
+  std::size_t count = 0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const std::uint32_t k = index ? index[j] : static_cast<std::uint32_t>(j);
+    const double r2 = squared_distance<D>(near_.points[k], x);
+    within_[count] = {k, r2};
+    count += r2 <= r2max;
+    nearest = std::min(nearest, r2);  // the band (<= the reach) decides on the nearest within reach
+  }
+  if (nearest > f.band2_) return std::numeric_limits<double>::quiet_NaN();
+  Fit fit;
+  for (std::size_t j = 0; j < count; ++j) {
+    const auto [k, r2] = within_[j];
+    if (r2 > f.cutoff2_) continue;
+    fit.add(std::exp(-r2 * f.inv_h2_), near_.points[k] - x, near_.normals[k], r2);
+  }
+  return fit.distance() - f.offset_;
 }
 
 template class PointSetField<2, ApssFit<2>>;

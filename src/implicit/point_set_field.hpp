@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "implicit/fits.hpp"
@@ -46,6 +47,8 @@ class PointSetField {
     Vec<D> lo_{}, step_{};
     mutable std::vector<std::uint32_t> members_;
     mutable std::array<std::uint32_t, kParts> first_{}, count_{};
+    // A value's points within reach (index in near_, squared distance): one block, one thread.
+    mutable std::vector<std::pair<std::uint32_t, double>> within_;
   };
   Local local(const Vec<D>& lo, const Vec<D>& hi) const;
 
