@@ -174,6 +174,11 @@ class SparseGrid {
   // position `centre`.
   template <class Visit>
   void for_each_within(const Vec<D>& centre, double radius, Visit&& visit) const;
+  // Calls run(first, end) for runs of consecutive slots, in slot order, that hold every particle
+  // within `radius` of `centre` and some beyond it: the slots for_each_within() tests, in its order,
+  // for a caller that tests them itself (without a branch, several at a time).
+  template <class Run>
+  void for_each_run_within(const Vec<D>& centre, double radius, Run&& run) const;
   // Calls visit(slot) for every particle of the cells within `radius` of the box [lo, hi] (local
   // positions), in slot order: every particle within `radius` of the box and some beyond it, which the
   // caller sorts out.
@@ -250,34 +255,52 @@ void SparseGrid<D>::for_each_run(const CellCoord<D>& lo, const CellCoord<D>& hi,
       if (!next_cell<D>(c, lo, hi, 1)) return;
     }
   }
+  // An array table: each row's cells within reach trimmed from its ends (the same sums, in the same
+  // order, as a test of each cell), and their slots handed over as one run from its first full cell
+  // to its last: the full cells of a row are consecutive in the cell order. One run a row instead of
+  // one a cell: the 113K bunny's cells hold 2 particles on average.
+  auto gaps = [&](const CellCoord<D>& x) {
+    double g = 0.0;
+    for (int k = 0; k < D; ++k) g += gap2[k][x[k] - lo[k]];
+    return g;
+  };
   while (true) {
-    double gaps = 0.0;
-    for (int k = 0; k < D; ++k) gaps += gap2[k][c[k] - lo[k]];
-    const std::int32_t id = gaps <= r2 ? table_.find(c) : -1;
-    if (id >= 0) run(cell_start_[id], cell_start_[id + 1]);
-    if (!next_cell<D>(c, lo, hi)) return;
+    CellCoord<D> a = c, b = c;
+    b[0] = hi[0];
+    while (a[0] <= b[0] && gaps(a) > r2) ++a[0];
+    while (b[0] >= a[0] && gaps(b) > r2) --b[0];
+    std::int32_t first = -1, last = -1;
+    for (; a[0] <= b[0] && first < 0; ++a[0]) first = table_.find(a);
+    for (; b[0] >= a[0] && last < 0; --b[0]) last = table_.find(b);
+    if (first >= 0) run(cell_start_[first], cell_start_[(last >= 0 ? last : first) + 1]);
+    if (!next_cell<D>(c, lo, hi, 1)) return;
   }
 }
 
 template <int D>
 template <class Visit>
 void SparseGrid<D>::for_each_within(const Vec<D>& centre, double radius, Visit&& visit) const {
+  const double r2 = radius * radius;
+  for_each_run_within(centre, radius, [&](std::uint32_t first, std::uint32_t end) {
+    for (std::uint32_t s = first; s < end; ++s) {
+      const double d2 = squared_distance<D>(local_points_[s], centre);
+      if (d2 <= r2) visit(s, d2);
+    }
+  });
+}
+
+template <int D>
+template <class Run>
+void SparseGrid<D>::for_each_run_within(const Vec<D>& centre, double radius, Run&& run) const {
   // Walk the full cells of the axis-aligned box centre +- radius.
   CellCoord<D> lo, hi;
   for (int k = 0; k < D; ++k) {
     lo[k] = static_cast<std::int64_t>(std::floor((centre[k] - radius) / cell_size_));
     hi[k] = static_cast<std::int64_t>(std::floor((centre[k] + radius) / cell_size_));
   }
-  const double r2 = radius * radius;
-  auto visit_run = [&](std::uint32_t first, std::uint32_t end) {
-    for (std::uint32_t s = first; s < end; ++s) {
-      const double d2 = squared_distance<D>(local_points_[s], centre);
-      if (d2 <= r2) visit(s, d2);
-    }
-  };
   bool prune = true;
   for (int k = 0; k < D; ++k) prune = prune && hi[k] - lo[k] < kLayers;
-  if (!prune) return for_each_cell_of_box(lo, hi, visit_run);
+  if (!prune) return for_each_cell_of_box(lo, hi, run);
   // Squared gap from the centre to each cell layer of the box, per axis, so that cells beyond the
   // radius (the box's corners, a third of it in 3D) are skipped without a lookup. The gaps are shrunk
   // by a margin for the rounding of cell membership.
@@ -287,7 +310,7 @@ void SparseGrid<D>::for_each_within(const Vec<D>& centre, double radius, Visit&&
     for (std::int64_t i = lo[k]; i <= hi[k]; ++i)
       gap2[k][i - lo[k]] = squared_gap(centre[k], static_cast<double>(i) * cell_size_, cell_size_, margin);
   }
-  for_each_run(lo, hi, gap2, r2, visit_run);
+  for_each_run(lo, hi, gap2, radius * radius, run);
 }
 
 template <int D>

@@ -1,12 +1,67 @@
 #include "surface/plane_normals.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <cmath>
 
 #include "spatial/grid.hpp"
 #include "sph/particles.hpp"
 #include "validation/interrupt.hpp"
 
 namespace brink::surface {
+
+namespace {
+
+// The interior particles within `reach` of `centre` (local positions of `grid`, `interior` by slot):
+// how many, and whether the sum of their offsets along n, taken one by one in slot order, is positive.
+struct InteriorSide {
+  int count = 0;
+  bool positive = false;
+};
+
+InteriorSide interior_side(const SparseGrid<3>& grid, const std::vector<std::uint8_t>& interior,
+                           const Vec<3>& centre, double reach, const Vec<3>& n) {
+  const double reach2 = reach * reach;
+  InteriorSide side;
+  // Whether a particle counts, without a branch (inside the ball or not is a coin flip), and its term.
+  auto term = [&](std::uint32_t s) {
+    const Vec<3> d = grid.local_point(s) - centre;
+    const bool counted = (interior[s] != 0) & (squared_norm<3>(d) <= reach2);
+    side.count += counted;
+    return counted ? d[0] * n[0] + d[1] * n[1] + d[2] * n[2] : 0.0;
+  };
+  // Summed in four lanes, with the terms' magnitudes: one serial chain of additions was most of the
+  // time this took (5.5 % of the 113K bunny's reconstruct). Both that serial sum and the lanes' lie
+  // within (count + 2) u |terms| of the exact one (Higham, Sec. 4.2), so where the lanes' sum is
+  // farther from 0 than twice that (with room) the serial sum has its sign; otherwise it is taken.
+  double lane[4] = {}, size[4] = {};
+  grid.for_each_run_within(centre, reach, [&](std::uint32_t first, std::uint32_t end) {
+    std::uint32_t s = first;
+    for (; s + 4 <= end; s += 4) {
+      const double t[4] = {term(s), term(s + 1), term(s + 2), term(s + 3)};
+      for (int l = 0; l < 4; ++l) lane[l] += t[l], size[l] += std::abs(t[l]);
+    }
+    for (; s < end; ++s) {
+      const double t = term(s);
+      lane[0] += t, size[0] += std::abs(t);
+    }
+  });
+  const double sum = (lane[0] + lane[1]) + (lane[2] + lane[3]);
+  const double magnitude = (size[0] + size[1]) + (size[2] + size[3]);
+  if (std::abs(sum) > 1e-15 * (side.count + 4) * magnitude) {
+    side.positive = sum > 0.0;
+    return side;
+  }
+  double along = 0.0;  // too close to call: the serial sum itself
+  grid.for_each_within(centre, reach, [&](std::uint32_t s, double) {
+    if (!interior[s]) return;
+    const Vec<3> d = grid.local_point(s) - centre;
+    along += d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
+  });
+  side.positive = along > 0.0;
+  return side;
+}
+
+}  // namespace
 
 std::vector<Vec<3>> plane_normals(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,
                                   double radius, int threads, const SparseGrid<3>* particles,
@@ -24,8 +79,12 @@ std::vector<Vec<3>> plane_normals(const std::vector<Vec<3>>& points, const std::
   // half) made a handle at t = 0.6 that the colour field's normals did not.
   constexpr double kFlat = 0.25;
   InterruptCheck stop;  // Ctrl-C from Python: the rest keep their normals
-  sph::parallel_for(static_cast<std::uint32_t>(points.size()), threads, [&](std::uint32_t i) {
+  // Both loops take the points in the grid's slot order, so that neighbouring points read the same
+  // cells while they are in cache (in the input's order the loads missed it: the second loop took a
+  // fifth longer on the 113K bunny). Each point's result is its own: the order changes no bits.
+  sph::parallel_for(static_cast<std::uint32_t>(points.size()), threads, [&](std::uint32_t slot) {
     if (stop.requested()) return;
+    const std::uint32_t i = grid.input_index(slot);
     const Vec<3> centre = points[i] - lo;
     // Offsets from the particle itself, so that the sums stay small; then centred on their mean.
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -53,21 +112,20 @@ std::vector<Vec<3>> plane_normals(const std::vector<Vec<3>>& points, const std::
   stop.throw_if_requested("surface");  // the signal was taken here: later stages would not see it
   if (!particles) return out;
   constexpr int kInteriorMinimum = 3;
-  sph::parallel_for(static_cast<std::uint32_t>(points.size()), threads, [&](std::uint32_t i) {
+  // The flags in the grid's slot order, read next to the positions: by input index each was a cache
+  // miss.
+  std::vector<std::uint8_t> interior(particles->point_count());
+  for (std::uint32_t s = 0; s < interior.size(); ++s) interior[s] = !is_boundary[particles->input_index(s)];
+  const double reach = 2.0 * radius;
+  sph::parallel_for(static_cast<std::uint32_t>(points.size()), threads, [&](std::uint32_t slot) {
     if (stop.requested()) return;
+    const std::uint32_t i = grid.input_index(slot);
     const Vec<3> centre = points[i] - origin;
     Vec<3>& n = out[i];
-    double along = 0.0;
-    int count = 0;
-    particles->for_each_within(centre, 2.0 * radius, [&](std::uint32_t s, double) {
-      if (is_boundary[particles->input_index(s)]) return;
-      const Vec<3> d = particles->local_point(s) - centre;
-      along += d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
-      ++count;
-    });
-    if (count < kInteriorMinimum)
+    const InteriorSide side = interior_side(*particles, interior, centre, reach, n);
+    if (side.count < kInteriorMinimum)
       n = normals[i];
-    else if (along > 0.0)
+    else if (side.positive)
       n = -1.0 * n;
   });
   stop.throw_if_requested("surface");
