@@ -171,6 +171,44 @@ TEST(SparseGrid, BoxQueryVisitsTheCellsNearTheBoxInSlotOrder) {
   }
 }
 
+// A filled ball (an array table: one run a row of cells) or the shell (hashed): for_each_within and
+// the runs of for_each_run_within give the particles within the radius in slot order, as brute force.
+TEST(SparseGrid, RunsWithinHoldEveryParticleWithinInSlotOrder) {
+  for (const bool hashed : {true, false}) {
+    std::vector<Vec<3>> pts = shell_points(17);
+    if (!hashed) {
+      std::mt19937 rng(18);
+      std::uniform_real_distribution<double> u(5.0, 15.0);
+      pts.assign(6000, Vec<3>{});
+      for (auto& p : pts) p = {u(rng), u(rng), u(rng)};
+    }
+    SparseGrid<3> grid;
+    grid.build(pts, Vec<3>{}, 0.4);
+    std::mt19937 rng(19);
+    std::uniform_real_distribution<double> u(3.0, 17.0), radius(0.05, 2.5);
+    for (int q = 0; q < 300; ++q) {
+      // Centres on particles (a ball's rows start and end on full cells) and anywhere in the box;
+      // a few radii on the cells' faces.
+      const Vec<3> c = q % 2 ? Vec<3>{u(rng), u(rng), u(rng)} : pts[(q * 37) % pts.size()];
+      const double r = q % 10 == 0 ? 0.4 * (1 + q % 4) : radius(rng);
+      std::vector<std::uint32_t> expected, within, from_runs;
+      for (std::uint32_t s = 0; s < grid.point_count(); ++s)
+        if (squared_distance<3>(grid.local_point(s), c) <= r * r) expected.push_back(s);
+      grid.for_each_within(c, r, [&](std::uint32_t s, double) { within.push_back(s); });
+      std::uint32_t previous_end = 0;
+      grid.for_each_run_within(c, r, [&](std::uint32_t first, std::uint32_t end) {
+        EXPECT_LT(first, end) << "an empty run";
+        EXPECT_LE(previous_end, first) << "runs out of slot order or overlapping";
+        previous_end = end;
+        for (std::uint32_t s = first; s < end; ++s)
+          if (squared_distance<3>(grid.local_point(s), c) <= r * r) from_runs.push_back(s);
+      });
+      EXPECT_EQ(within, expected) << (hashed ? "hashed" : "array") << " query " << q;
+      EXPECT_EQ(from_runs, expected) << (hashed ? "hashed" : "array") << " query " << q;
+    }
+  }
+}
+
 TEST(SparseGrid, ThreadCountDoesNotChangeTheGrid) {
   // Enough points for the split sort, with duplicates whose order must not depend on the split.
   std::mt19937 rng(8);
