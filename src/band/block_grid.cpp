@@ -27,6 +27,17 @@ BlockGrid<D, Edge>::BlockGrid(const Vec<D>& origin, double spacing, std::vector<
 }
 
 template <int D, int Edge>
+BlockGrid<D, Edge>::BlockGrid(const Vec<D>& origin, double spacing, std::vector<CellCoord<D>> blocks,
+                              double outside, Unfilled)
+    : origin_(origin), spacing_(spacing), blocks_(std::move(blocks)), outside_(outside) {
+  table_.build(blocks_);
+  const std::size_t total = blocks_.size() * per_block;
+  values_.reserve(total);
+  advise_huge_pages(values_.data(), total * sizeof(double));
+  values_.resize(total);  // unwritten: no page is touched here
+}
+
+template <int D, int Edge>
 double BlockGrid<D, Edge>::value_at(const CellCoord<D>& v) const {
   CellCoord<D> block;
   for (int k = 0; k < D; ++k) block[k] = floor_div(v[k], Edge);

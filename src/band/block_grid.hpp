@@ -8,6 +8,9 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <memory>
+#include <new>
+#include <utility>
 #include <vector>
 
 #include "spatial/grid.hpp"
@@ -30,6 +33,11 @@ class BlockGrid {
   // Vertex v of the grid lies at origin + spacing * v; block b holds the vertices edge * b + (0..edge-1)
   // on each axis, axis 0 fastest. `blocks` must be sorted (cell_before) and unique.
   BlockGrid(const Vec<D>& origin, double spacing, std::vector<CellCoord<D>> blocks, double outside);
+  // The same with the blocks' values left unwritten, for a caller that fills them next (fill_blocks
+  // writes every vertex): the values' first write is then the fill's, shared by its threads, with no
+  // pass of `outside` over them first.
+  struct Unfilled {};
+  BlockGrid(const Vec<D>& origin, double spacing, std::vector<CellCoord<D>> blocks, double outside, Unfilled);
 
   // Fills every block's values: value(position) for each vertex, blocks shared by `threads` threads
   // (`lipschitz` as below).
@@ -80,7 +88,24 @@ class BlockGrid {
   double spacing_;
   std::vector<CellCoord<D>> blocks_;
   CellTable<D> table_;
-  std::vector<double> values_;
+  // Like std::allocator, but resize() leaves a double as it was (unwritten) instead of zeroing it.
+  template <class T>
+  struct Uninitialised : std::allocator<T> {
+    template <class U>
+    struct rebind {
+      using other = Uninitialised<U>;
+    };
+    using std::allocator<T>::allocator;
+    template <class U>
+    void construct(U* p) noexcept {
+      ::new (static_cast<void*>(p)) U;
+    }
+    template <class U, class... A>
+    void construct(U* p, A&&... a) {
+      ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
+    }
+  };
+  std::vector<double, Uninitialised<double>> values_;
   double outside_;
 };
 

@@ -56,11 +56,13 @@ typename PointSetField<D, Fit>::Local PointSetField<D, Fit>::local(const Vec<D>&
 
 template <int D, class Fit>
 int PointSetField<D, Fit>::Local::part_of(const Vec<D>& x) const {
+  // Short lists are scanned whole: a part's list would cost more than it saves.
+  if (near_.points.size() <= 32) return kWhole;
   int part = 0;
   for (int k = D - 1; k >= 0; --k) {
-    if (!(step_[k] > 0.0)) return -1;
+    if (!(step_[k] > 0.0)) return kWhole;
     const double t = (x[k] - lo_[k]) / step_[k];
-    if (!(t >= -1e-9 && t <= kSplit + 1e-9)) return -1;
+    if (!(t >= -1e-9 && t <= kSplit + 1e-9)) return kWhole;
     part = part * kSplit + std::clamp(static_cast<int>(std::floor(t)), 0, kSplit - 1);
   }
   return part;
@@ -68,23 +70,31 @@ int PointSetField<D, Fit>::Local::part_of(const Vec<D>& x) const {
 
 template <int D, class Fit>
 void PointSetField<D, Fit>::Local::make_part(int part) const {
-  // The part's box, grown by a millionth of a part against the rounding of part_of(): every point
-  // within the radius of a position in the part lies within the radius of the grown box.
-  Vec<D> lo, hi;
-  for (int k = 0, rest = part; k < D; ++k, rest /= kSplit) {
-    const double grow = 1e-6 * step_[k];
-    lo[k] = lo_[k] + (rest % kSplit) * step_[k] - grow;
-    hi[k] = lo_[k] + (rest % kSplit + 1) * step_[k] + grow;
-  }
-  const double r2max = field_->radius_ * field_->radius_ * (1.0 + 1e-12);
   first_[part] = static_cast<std::uint32_t>(members_.size());
-  for (std::size_t i = 0; i < near_.points.size(); ++i) {
-    double gap2 = 0.0;
-    for (int k = 0; k < D; ++k) {
-      const double g = std::max({lo[k] - near_.points[i][k], near_.points[i][k] - hi[k], 0.0});
-      gap2 += g * g;
+  auto add = [&](std::size_t i) {
+    members_.push_back(static_cast<std::uint32_t>(i));
+    for (int k = 0; k < D; ++k) member_axis_[k].push_back(near_.points[i][k]);
+  };
+  if (part == kWhole) {
+    for (std::size_t i = 0; i < near_.points.size(); ++i) add(i);
+  } else {
+    // The part's box, grown by a millionth of a part against the rounding of part_of(): every point
+    // within the radius of a position in the part lies within the radius of the grown box.
+    Vec<D> lo, hi;
+    for (int k = 0, rest = part; k < D; ++k, rest /= kSplit) {
+      const double grow = 1e-6 * step_[k];
+      lo[k] = lo_[k] + (rest % kSplit) * step_[k] - grow;
+      hi[k] = lo_[k] + (rest % kSplit + 1) * step_[k] + grow;
     }
-    if (gap2 <= r2max) members_.push_back(static_cast<std::uint32_t>(i));
+    const double r2max = field_->radius_ * field_->radius_ * (1.0 + 1e-12);
+    for (std::size_t i = 0; i < near_.points.size(); ++i) {
+      double gap2 = 0.0;
+      for (int k = 0; k < D; ++k) {
+        const double g = std::max({lo[k] - near_.points[i][k], near_.points[i][k] - hi[k], 0.0});
+        gap2 += g * g;
+      }
+      if (gap2 <= r2max) add(i);
+    }
   }
   count_[part] = static_cast<std::uint32_t>(members_.size()) - first_[part];
 }
@@ -93,31 +103,38 @@ template <int D, class Fit>
 double PointSetField<D, Fit>::Local::operator()(const Vec<D>& x) const {
   const PointSetField& f = *field_;
   const double r2max = f.radius_ * f.radius_;
-  // Short lists are scanned whole: a part's list would cost more than it saves.
-  const int part = near_.points.size() > 32 ? part_of(x) : -1;
-  if (part >= 0 && count_[part] == kNotMade) make_part(part);
-  const std::uint32_t* index = part >= 0 ? members_.data() + first_[part] : nullptr;
-  const std::size_t n = part >= 0 ? count_[part] : near_.points.size();
-  // Two passes: the distances first, those within reach kept without a branch (whether a point lies
-  // within is a coin flip for the branch predictor), and only then the weights, so that a position
-  // beyond the band (NaN) costs no exp. The fit adds the same points in the same order as value(),
-  // so its bits are the same.
-  if (within_.size() < n) within_.resize(n);
+  const int part = part_of(x);
+  if (count_[part] == kNotMade) make_part(part);
+  const std::size_t first = first_[part], n = count_[part];
+  // Three passes: the squared distances (the same sums as squared_distance(), axis by axis), those
+  // within reach kept without a branch (whether a point lies within is a coin flip for the branch
+  // predictor), and only then the weights, so that a position beyond the band (NaN) costs no exp.
+  // The fit adds the same points in the same order as value(), so its bits are the same.
+  if (r2_.size() < n) r2_.resize(n), within_.resize(n);
+  double* r2 = r2_.data();
+  for (std::size_t j = 0; j < n; ++j) r2[j] = 0.0;
+  for (int k = 0; k < D; ++k) {
+    const double* axis = member_axis_[k].data() + first;
+    for (std::size_t j = 0; j < n; ++j) {
+      const double d = axis[j] - x[k];
+      r2[j] += d * d;
+    }
+  }
   double nearest = std::numeric_limits<double>::infinity();
   std::size_t count = 0;
   for (std::size_t j = 0; j < n; ++j) {
-    const std::uint32_t k = index ? index[j] : static_cast<std::uint32_t>(j);
-    const double r2 = squared_distance<D>(near_.points[k], x);
-    within_[count] = {k, r2};
-    count += r2 <= r2max;
-    nearest = std::min(nearest, r2);  // the band (<= the reach) decides on the nearest within reach
+    within_[count] = {static_cast<std::uint32_t>(j), r2[j]};
+    count += r2[j] <= r2max;
+    nearest = std::min(nearest, r2[j]);  // the band (<= the reach) decides on the nearest within reach
   }
   if (nearest > f.band2_) return std::numeric_limits<double>::quiet_NaN();
+  const std::uint32_t* index = members_.data() + first;
   Fit fit;
   for (std::size_t j = 0; j < count; ++j) {
-    const auto [k, r2] = within_[j];
-    if (r2 > f.cutoff2_) continue;
-    fit.add(std::exp(-r2 * f.inv_h2_), near_.points[k] - x, near_.normals[k], r2);
+    const auto [m, d2] = within_[j];
+    if (d2 > f.cutoff2_) continue;
+    const std::uint32_t k = index[m];
+    fit.add(std::exp(-d2 * f.inv_h2_), near_.points[k] - x, near_.normals[k], d2);
   }
   return fit.distance() - f.offset_;
 }

@@ -39,15 +39,21 @@ class PointSetField {
     static constexpr int kSplit = 2;
     static constexpr int kParts = D == 2 ? kSplit * kSplit : kSplit * kSplit * kSplit;
     static constexpr std::uint32_t kNotMade = UINT32_MAX;
-    // The part holding x, or -1 when x lies outside the box.
+    static constexpr int kWhole = kParts;  // the pseudo-part of all the points
+    // The part holding x, or kWhole when x lies outside the box or the list is short.
     int part_of(const Vec<D>& x) const;
     void make_part(int part) const;
     const PointSetField* field_ = nullptr;
     LocalPoints<D> near_;
     Vec<D> lo_{}, step_{};
+    // The parts' members: their indices in near_, and their coordinates, one array per axis, so that
+    // the distances of a part are one loop over consecutive values (which the compiler vectorises).
     mutable std::vector<std::uint32_t> members_;
-    mutable std::array<std::uint32_t, kParts> first_{}, count_{};
-    // A value's points within reach (index in near_, squared distance): one block, one thread.
+    mutable std::array<std::vector<double>, D> member_axis_;
+    mutable std::array<std::uint32_t, kParts + 1> first_{}, count_{};
+    // A value's squared distances, then its points within reach (position in the part, squared
+    // distance): one block, one thread.
+    mutable std::vector<double> r2_;
     mutable std::vector<std::pair<std::uint32_t, double>> within_;
   };
   Local local(const Vec<D>& lo, const Vec<D>& hi) const;

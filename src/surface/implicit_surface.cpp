@@ -163,7 +163,8 @@ BlockField fill_field(const Field& field, const std::vector<Vec<3>>& sheets,
                       const ImplicitSettings& s, std::vector<CellCoord<3>> blocks, std::size_t* evaluated) {
   const SheetField envelope = sheet_envelope(sheets, s);
   const DropletField drops = droplet_field(droplets, s);
-  BlockField grid({0.0, 0.0, 0.0}, s.cell, std::move(blocks), std::numeric_limits<double>::quiet_NaN());
+  BlockField grid({0.0, 0.0, 0.0}, s.cell, std::move(blocks), std::numeric_limits<double>::quiet_NaN(),
+                  BlockField::Unfilled{});
   const double far = 2.0 * s.band;
   // Negated, so that the fluid lies above the level and the triangles face out of it.
   const std::size_t count = grid.fill_blocks(

@@ -113,18 +113,35 @@ void contour_block(const BlockField& f, std::size_t b, double level, const Verte
   constexpr int W = E + 1;
   gather(f, b, window);
   const CellCoord<3>& c = f.block(b);
+  // Each row of the window (fixed y, z) as two bit sets over x: vertices above the level and NaN
+  // ones. A cube's corners lie in four rows at bits x and x + 1, so the rows say at once which cubes
+  // the level crosses (corners on both sides, none unknown), and only those are read: most cubes of
+  // a block are on one side.
+  static_assert(W <= 32, "a row's vertices are the bits of a word");
+  std::uint32_t above_row[W * W], nan_row[W * W];
+  for (int r = 0; r < W * W; ++r) {
+    std::uint32_t a = 0, n = 0;
+    for (int x = 0; x < W; ++x) {
+      const double v = window[r * W + x];
+      a |= static_cast<std::uint32_t>(v > level) << x;
+      n |= static_cast<std::uint32_t>(std::isnan(v)) << x;
+    }
+    above_row[r] = a, nan_row[r] = n;
+  }
   for (int z = 0; z < E; ++z)
-    for (int y = 0; y < E; ++y)
-      for (int x = 0; x < E; ++x) {
+    for (int y = 0; y < E; ++y) {
+      const int r[4] = {z * W + y, z * W + y + 1, (z + 1) * W + y, (z + 1) * W + y + 1};
+      const std::uint32_t all = above_row[r[0]] & above_row[r[1]] & above_row[r[2]] & above_row[r[3]];
+      const std::uint32_t any = above_row[r[0]] | above_row[r[1]] | above_row[r[2]] | above_row[r[3]];
+      const std::uint32_t unknown = nan_row[r[0]] | nan_row[r[1]] | nan_row[r[2]] | nan_row[r[3]];
+      // Bit x: cube x has a corner above, has all above, has a NaN corner.
+      std::uint32_t crossed =
+          (any | any >> 1) & ~(all & all >> 1) & ~(unknown | unknown >> 1) & ((std::uint32_t{1} << E) - 1);
+      for (; crossed != 0; crossed &= crossed - 1) {
+        const int x = std::countr_zero(crossed);
         double v[8];
-        int above = 0;
-        bool unknown = false;  // a NaN corner: the field is not known there
-        for (int n = 0; n < 8; ++n) {
+        for (int n = 0; n < 8; ++n)
           v[n] = window[((z + ((n >> 2) & 1)) * W + y + ((n >> 1) & 1)) * W + x + (n & 1)];
-          above += v[n] > level;
-          unknown = unknown || std::isnan(v[n]);
-        }
-        if (above == 0 || above == 8 || unknown) continue;
         const CellCoord<3> base = {E * c[0] + x, E * c[1] + y, E * c[2] + z};
         auto corner_vertex = [&](int n) {
           return CellCoord<3>{base[0] + (n & 1), base[1] + ((n >> 1) & 1), base[2] + ((n >> 2) & 1)};
@@ -159,6 +176,7 @@ void contour_block(const BlockField& f, std::size_t b, double level, const Verte
           }
         }
       }
+    }
 }
 
 // The field's value at grid vertex v (outside() where no block is sampled).
