@@ -79,6 +79,30 @@ TYPED_TEST(BlockGridTest, SkippedCellsKeepEveryCrossing) {
   EXPECT_GT(crossings, 100u);
 }
 
+// A grid made Unfilled holds, once fill_blocks is done, the values of one filled with `outside`
+// first, to the bit, with and without the coarse skip: the fill writes every vertex. Its memory is
+// dirtied first (a freed grid's values), so a vertex left unwritten would show.
+TYPED_TEST(BlockGridTest, UnfilledGridGetsEveryValueFromTheFill) {
+  constexpr int D = TypeParam::dim;
+  using Grid = TypeParam;
+  for (const double lipschitz : {0.0, 1.0}) {
+    const Grid reference = sphere_band<D, Grid::edge>(0.05);
+    std::vector<CellCoord<D>> blocks;
+    for (std::size_t b = 0; b < reference.block_count(); ++b) blocks.push_back(reference.block(b));
+    Grid filled(Vec<D>{}, 0.05, blocks, std::numeric_limits<double>::quiet_NaN());
+    { Grid dirty(Vec<D>{}, 0.05, blocks, 123.0); }  // freed: its memory may come back below
+    Grid unfilled(Vec<D>{}, 0.05, blocks, std::numeric_limits<double>::quiet_NaN(),
+                  typename Grid::Unfilled{});
+    const auto make = [](const Vec<D>&, const Vec<D>&) { return sphere<D>; };
+    EXPECT_EQ(filled.fill_blocks(2, make, lipschitz), unfilled.fill_blocks(3, make, lipschitz));
+    for (std::size_t b = 0; b < filled.block_count(); ++b)
+      for (int i = 0; i < Grid::per_block; ++i) {
+        const double a = filled.values(b)[i], u = unfilled.values(b)[i];
+        ASSERT_TRUE(a == u || (std::isnan(a) && std::isnan(u))) << "block " << b << " vertex " << i;
+      }
+  }
+}
+
 // value_at reads the block's array (axis 0 fastest) and gives outside() beyond the blocks.
 TYPED_TEST(BlockGridTest, ValueAtReadsTheBlocks) {
   constexpr int D = TypeParam::dim;
