@@ -106,32 +106,31 @@ double PointSetField<D, Fit>::Local::operator()(const Vec<D>& x) const {
   const int part = part_of(x);
   if (count_[part] == kNotMade) make_part(part);
   const std::size_t first = first_[part], n = count_[part];
-  // Three passes: the squared distances (the same sums as squared_distance(), axis by axis), those
-  // within reach kept without a branch (whether a point lies within is a coin flip for the branch
-  // predictor), and only then the weights, so that a position beyond the band (NaN) costs no exp.
-  // The fit adds the same points in the same order as value(), so its bits are the same.
-  if (r2_.size() < n) r2_.resize(n), within_.resize(n);
-  double* r2 = r2_.data();
-  for (std::size_t j = 0; j < n; ++j) r2[j] = 0.0;
-  for (int k = 0; k < D; ++k) {
-    const double* axis = member_axis_[k].data() + first;
-    for (std::size_t j = 0; j < n; ++j) {
-      const double d = axis[j] - x[k];
-      r2[j] += d * d;
-    }
-  }
+  // Two passes: the squared distances (the same sums as squared_distance()), those within reach kept
+  // without a branch (whether a point lies within is a coin flip for the branch predictor), and only
+  // then the weights, so that a position beyond the band (NaN) costs no exp. The fit adds the same
+  // points in the same order as value(), so its bits are the same.
+  if (within_.size() < n) within_.resize(n);
+  std::pair<std::uint32_t, double>* within = within_.data();
+  const double* axis[D];
+  for (int k = 0; k < D; ++k) axis[k] = member_axis_[k].data() + first;
   double nearest = std::numeric_limits<double>::infinity();
   std::size_t count = 0;
   for (std::size_t j = 0; j < n; ++j) {
-    within_[count] = {static_cast<std::uint32_t>(j), r2[j]};
-    count += r2[j] <= r2max;
-    nearest = std::min(nearest, r2[j]);  // the band (<= the reach) decides on the nearest within reach
+    double r2 = 0.0;
+    for (int k = 0; k < D; ++k) {
+      const double d = axis[k][j] - x[k];
+      r2 += d * d;
+    }
+    within[count] = {static_cast<std::uint32_t>(j), r2};
+    count += r2 <= r2max;
+    nearest = std::min(nearest, r2);  // the band (<= the reach) decides on the nearest within reach
   }
   if (nearest > f.band2_) return std::numeric_limits<double>::quiet_NaN();
   const std::uint32_t* index = members_.data() + first;
   Fit fit;
   for (std::size_t j = 0; j < count; ++j) {
-    const auto [m, d2] = within_[j];
+    const auto [m, d2] = within[j];
     if (d2 > f.cutoff2_) continue;
     const std::uint32_t k = index[m];
     fit.add(std::exp(-d2 * f.inv_h2_), near_.points[k] - x, near_.normals[k], d2);
