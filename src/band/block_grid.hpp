@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -130,8 +131,15 @@ std::size_t BlockGrid<D, Edge>::fill_blocks(int threads, Make&& make, double lip
   const double reach = lipschitz * kStep * spacing_ * std::sqrt(static_cast<double>(D));
   std::size_t computed = 0;
   InterruptCheck stop;  // Ctrl-C from Python: the rest of the blocks are skipped
+  // Blocks from the last: a block's upper faces are its upper neighbours' first layers, whose coarse
+  // values those blocks (earlier in this order) have usually written by then; such a value is read,
+  // not computed again (the same position, the same bits: every field here gives a position the same
+  // value from any block around it). Counted as computed, so the count does not depend on the
+  // schedule. `done[b]`: block b's values are all written.
+  std::vector<std::atomic<std::uint8_t>> done(lipschitz > 0.0 ? blocks_.size() : 0);
 #pragma omp parallel for num_threads(threads) schedule(dynamic, kChunk) reduction(+ : computed)
-  for (std::int64_t b = 0; b < n; ++b) {
+  for (std::int64_t i = 0; i < n; ++i) {
+    const std::int64_t b = n - 1 - i;
     if (stop.requested()) continue;
     CellCoord<D> first;
     CellCoord<D> last;
@@ -164,11 +172,30 @@ std::size_t BlockGrid<D, Edge>::fill_blocks(int threads, Make&& make, double lip
       continue;
     }
     // Axis 0 fastest; the last layer on each axis lies on the next block's first vertices.
+    // The blocks above this one: offset o (bit k: +1 on axis k) -> its index, or -1.
+    std::int32_t above[kCorners];
+    above[0] = -1;
+    for (int o = 1; o < kCorners; ++o) {
+      CellCoord<D> c = blocks_[b];
+      for (int k = 0; k < D; ++k) c[k] += (o >> k) & 1;
+      above[o] = table_.find(c);
+    }
     double coarse[kCoarseCount];
     for (int i = 0; i < kCoarseCount; ++i) {
       std::array<int, D> x = digits(i, kCoarse);
-      for (int k = 0; k < D; ++k) x[k] *= kStep;
-      coarse[i] = at(x);
+      int o = 0, in = 0;  // the block that holds vertex x, and x's index in it
+      for (int k = D - 1; k >= 0; --k) {
+        x[k] *= kStep;
+        o |= (x[k] == Edge) << k;
+        in = in * Edge + (x[k] == Edge ? 0 : x[k]);
+      }
+      const std::int32_t owner = above[o];
+      if (owner >= 0 && done[static_cast<std::size_t>(owner)].load(std::memory_order_acquire)) {
+        ++computed;
+        coarse[i] = values_[static_cast<std::size_t>(owner) * per_block + static_cast<std::size_t>(in)];
+      } else {
+        coarse[i] = at(x);
+      }
     }
     auto coarse_at = [&](const std::array<int, D>& c) -> double {
       int i = 0;
@@ -201,6 +228,7 @@ std::size_t BlockGrid<D, Edge>::fill_blocks(int threads, Make&& make, double lip
           node(x) = far ? (negative ? -least : least) : at(x);
       }
     }
+    done[static_cast<std::size_t>(b)].store(1, std::memory_order_release);
   }
   stop.throw_if_requested(kStage);
   return computed;
