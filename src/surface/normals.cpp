@@ -30,6 +30,54 @@ void check(const ValidatedPoints& points, std::span<const std::uint8_t> is_bound
   check.threads(o.threads);
 }
 
+// Calls row(begin, end) for the slots of the cells that SparseGrid::for_each_within() reads for a ball
+// of `radius` around `centre`, in its order, one row of cells (the same coordinates but on axis 0) at
+// a time: the full cells of a row hold consecutive slots, so a row costs a lookup at each end of its
+// cells within reach instead of a lookup per cell. `row_all(s)` is called instead for each slot when
+// the ball spans more than 16 cells.
+template <int D, class Row, class Slot>
+void for_each_row_within(const SparseGrid<D>& grid, const Vec<D>& centre, double radius, Row&& row,
+                         Slot&& row_all) {
+  const double cell = grid.cell_size(), r2 = radius * radius;
+  constexpr int kMaxLayers = 16;
+  CellCoord<D> lo, hi;
+  double gap2[D][kMaxLayers];
+  for (int k = 0; k < D; ++k) {
+    lo[k] = static_cast<std::int64_t>(std::floor((centre[k] - radius) / cell));
+    hi[k] = static_cast<std::int64_t>(std::floor((centre[k] + radius) / cell));
+    if (hi[k] - lo[k] >= kMaxLayers) {  // a radius of many cells: not this file's grids
+      grid.for_each_within(centre, radius, [&](std::uint32_t s, double) { row_all(s); });
+      return;
+    }
+    // The same gaps as for_each_within(), so that the same cells are read.
+    const double margin = rounding_margin(cell, std::abs(centre[k]) + radius);
+    for (std::int64_t i = lo[k]; i <= hi[k]; ++i)
+      gap2[k][i - lo[k]] = squared_gap(centre[k], static_cast<double>(i) * cell, cell, margin);
+  }
+  CellCoord<D> c = lo;
+  while (true) {
+    double across = 0.0;  // the gap on the row's other axes
+    for (int k = 1; k < D; ++k) across += gap2[k][c[k] - lo[k]];
+    if (across <= r2) {
+      // The cells within reach form one run on axis 0 around the centre; its first and last full ones.
+      std::int64_t a = lo[0], b = hi[0];
+      while (a <= b && gap2[0][a - lo[0]] + across > r2) ++a;
+      while (b >= a && gap2[0][b - lo[0]] + across > r2) --b;
+      std::int32_t first = -1, last = -1;
+      for (; a <= b && first < 0; ++a) {
+        c[0] = a;
+        first = grid.find(c);
+      }
+      for (; b >= a && last < 0; --b) {
+        c[0] = b;
+        last = grid.find(c);
+      }
+      if (first >= 0) row(grid.cell_begin(first), grid.cell_end(last >= 0 ? last : first));
+    }
+    if (!next_cell<D>(c, lo, hi, 1)) return;  // axis 0 is the row
+  }
+}
+
 template <int D>
 std::vector<double> compute(std::span<const double> coordinates, const Vec<D>& lower,
                             std::span<const std::uint8_t> is_boundary, double h, double support,
@@ -63,12 +111,16 @@ std::vector<double> compute(std::span<const double> coordinates, const Vec<D>& l
       near[count] = {t, d2};
       count += d2 <= radius2;
     };
-    // The grid's runs of slots near the ball: one a row of cells (a hashed table's row is one
-    // lookup, where this file's own walk looked up each row's end cells, one probe each).
-    grid.for_each_run_within(xs, radius, [&](std::uint32_t begin, std::uint32_t end) {
-      if (near.size() < count + (end - begin)) near.resize(2 * (count + (end - begin)));
-      for (std::uint32_t t = begin; t < end; ++t) add(t);
-    });
+    for_each_row_within<D>(
+        grid, xs, radius,
+        [&](std::uint32_t begin, std::uint32_t end) {
+          if (near.size() < count + (end - begin)) near.resize(2 * (count + (end - begin)));
+          for (std::uint32_t t = begin; t < end; ++t) add(t);
+        },
+        [&](std::uint32_t t) {
+          if (near.size() < count + 1) near.resize(2 * (count + 1));
+          add(t);
+        });
     // -grad W(p_i - p_j) is proportional to exp(-r^2 / h^2) (p_i - p_j): the constant factor 2 / h^2 and
     // the normalisation of W drop out of the direction.
     Vec<D> n{};
