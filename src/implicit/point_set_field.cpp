@@ -106,25 +106,30 @@ double PointSetField<D, Fit>::Local::operator()(const Vec<D>& x) const {
   const int part = part_of(x);
   if (count_[part] == kNotMade) make_part(part);
   const std::size_t first = first_[part], n = count_[part];
-  // Two passes: the squared distances (the same sums as squared_distance()), those within reach kept
-  // without a branch (whether a point lies within is a coin flip for the branch predictor), and only
-  // then the weights, so that a position beyond the band (NaN) costs no exp. The fit adds the same
-  // points in the same order as value(), so its bits are the same.
-  if (within_.size() < n) within_.resize(n);
-  std::pair<std::uint32_t, double>* within = within_.data();
-  const double* axis[D];
+  // The squared distances first (the same sums as squared_distance(), one loop the compiler
+  // vectorises), then those within reach kept without a branch (whether a point lies within is a coin
+  // flip for the branch predictor), and only then the weights, so that a position beyond the band
+  // (NaN) costs no exp. The fit adds the same points in the same order as value(), so its bits are
+  // the same.
+  if (within_.size() < n) within_.resize(n), r2_.resize(n);
+  double* __restrict r2 = r2_.data();
+  const double* __restrict axis[D];
   for (int k = 0; k < D; ++k) axis[k] = member_axis_[k].data() + first;
+  for (std::size_t j = 0; j < n; ++j) {  // vectorised: no branch, no store but r2[j]
+    double s = 0.0;
+    for (int k = 0; k < D; ++k) {
+      const double d = axis[k][j] - x[k];
+      s += d * d;
+    }
+    r2[j] = s;
+  }
+  std::pair<std::uint32_t, double>* within = within_.data();
   double nearest = std::numeric_limits<double>::infinity();
   std::size_t count = 0;
   for (std::size_t j = 0; j < n; ++j) {
-    double r2 = 0.0;
-    for (int k = 0; k < D; ++k) {
-      const double d = axis[k][j] - x[k];
-      r2 += d * d;
-    }
-    within[count] = {static_cast<std::uint32_t>(j), r2};
-    count += r2 <= r2max;
-    nearest = std::min(nearest, r2);  // the band (<= the reach) decides on the nearest within reach
+    within[count] = {static_cast<std::uint32_t>(j), r2[j]};
+    count += r2[j] <= r2max;
+    nearest = std::min(nearest, r2[j]);  // the band (<= the reach) decides on the nearest within reach
   }
   if (nearest > f.band2_) return std::numeric_limits<double>::quiet_NaN();
   const std::uint32_t* index = members_.data() + first;

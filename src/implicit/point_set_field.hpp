@@ -51,7 +51,9 @@ class PointSetField {
     mutable std::vector<std::uint32_t> members_;
     mutable std::array<std::vector<double>, D> member_axis_;
     mutable std::array<std::uint32_t, kParts + 1> first_{}, count_{};
-    // A value's points within reach (position in the part, squared distance): one block, one thread.
+    // A value's squared distances, then its points within reach (position in the part, squared
+    // distance): one block, one thread.
+    mutable std::vector<double> r2_;
     mutable std::vector<std::pair<std::uint32_t, double>> within_;
   };
   Local local(const Vec<D>& lo, const Vec<D>& hi) const;
