@@ -6,8 +6,12 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <memory>
+#include <new>
+#include <utility>
 #include <vector>
 
 #include "spatial/grid.hpp"
@@ -30,6 +34,11 @@ class BlockGrid {
   // Vertex v of the grid lies at origin + spacing * v; block b holds the vertices edge * b + (0..edge-1)
   // on each axis, axis 0 fastest. `blocks` must be sorted (cell_before) and unique.
   BlockGrid(const Vec<D>& origin, double spacing, std::vector<CellCoord<D>> blocks, double outside);
+  // The same with the blocks' values left unwritten, for a caller that fills them next (fill_blocks
+  // writes every vertex): the values' first write is then the fill's, shared by its threads, with no
+  // pass of `outside` over them first.
+  struct Unfilled {};
+  BlockGrid(const Vec<D>& origin, double spacing, std::vector<CellCoord<D>> blocks, double outside, Unfilled);
 
   // Fills every block's values: value(position) for each vertex, blocks shared by `threads` threads
   // (`lipschitz` as below).
@@ -80,7 +89,24 @@ class BlockGrid {
   double spacing_;
   std::vector<CellCoord<D>> blocks_;
   CellTable<D> table_;
-  std::vector<double> values_;
+  // Like std::allocator, but resize() leaves a double as it was (unwritten) instead of zeroing it.
+  template <class T>
+  struct Uninitialised : std::allocator<T> {
+    template <class U>
+    struct rebind {
+      using other = Uninitialised<U>;
+    };
+    using std::allocator<T>::allocator;
+    template <class U>
+    void construct(U* p) noexcept {
+      ::new (static_cast<void*>(p)) U;
+    }
+    template <class U, class... A>
+    void construct(U* p, A&&... a) {
+      ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
+    }
+  };
+  std::vector<double, Uninitialised<double>> values_;
   double outside_;
 };
 
@@ -105,8 +131,15 @@ std::size_t BlockGrid<D, Edge>::fill_blocks(int threads, Make&& make, double lip
   const double reach = lipschitz * kStep * spacing_ * std::sqrt(static_cast<double>(D));
   std::size_t computed = 0;
   InterruptCheck stop;  // Ctrl-C from Python: the rest of the blocks are skipped
+  // Blocks from the last: a block's upper faces are its upper neighbours' first layers, whose coarse
+  // values those blocks (earlier in this order) have usually written by then; such a value is read,
+  // not computed again (the same position, the same bits: every field here gives a position the same
+  // value from any block around it). Counted as computed, so the count does not depend on the
+  // schedule. `done[b]`: block b's values are all written.
+  std::vector<std::atomic<std::uint8_t>> done(lipschitz > 0.0 ? blocks_.size() : 0);
 #pragma omp parallel for num_threads(threads) schedule(dynamic, kChunk) reduction(+ : computed)
-  for (std::int64_t b = 0; b < n; ++b) {
+  for (std::int64_t i = 0; i < n; ++i) {
+    const std::int64_t b = n - 1 - i;
     if (stop.requested()) continue;
     CellCoord<D> first;
     CellCoord<D> last;
@@ -139,11 +172,30 @@ std::size_t BlockGrid<D, Edge>::fill_blocks(int threads, Make&& make, double lip
       continue;
     }
     // Axis 0 fastest; the last layer on each axis lies on the next block's first vertices.
+    // The blocks above this one: offset o (bit k: +1 on axis k) -> its index, or -1.
+    std::int32_t above[kCorners];
+    above[0] = -1;
+    for (int o = 1; o < kCorners; ++o) {
+      CellCoord<D> c = blocks_[b];
+      for (int k = 0; k < D; ++k) c[k] += (o >> k) & 1;
+      above[o] = table_.find(c);
+    }
     double coarse[kCoarseCount];
     for (int i = 0; i < kCoarseCount; ++i) {
       std::array<int, D> x = digits(i, kCoarse);
-      for (int k = 0; k < D; ++k) x[k] *= kStep;
-      coarse[i] = at(x);
+      int o = 0, in = 0;  // the block that holds vertex x, and x's index in it
+      for (int k = D - 1; k >= 0; --k) {
+        x[k] *= kStep;
+        o |= (x[k] == Edge) << k;
+        in = in * Edge + (x[k] == Edge ? 0 : x[k]);
+      }
+      const std::int32_t owner = above[o];
+      if (owner >= 0 && done[static_cast<std::size_t>(owner)].load(std::memory_order_acquire)) {
+        ++computed;
+        coarse[i] = values_[static_cast<std::size_t>(owner) * per_block + static_cast<std::size_t>(in)];
+      } else {
+        coarse[i] = at(x);
+      }
     }
     auto coarse_at = [&](const std::array<int, D>& c) -> double {
       int i = 0;
@@ -176,6 +228,7 @@ std::size_t BlockGrid<D, Edge>::fill_blocks(int threads, Make&& make, double lip
           node(x) = far ? (negative ? -least : least) : at(x);
       }
     }
+    done[static_cast<std::size_t>(b)].store(1, std::memory_order_release);
   }
   stop.throw_if_requested(kStage);
   return computed;
