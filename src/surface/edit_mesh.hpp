@@ -57,10 +57,15 @@ class EditMesh {
   }
   // The live triangles on v.
   void triangles_of(std::uint32_t v, std::vector<std::uint32_t>& out) const {
-    out.clear();
     const std::uint32_t* slots = arenas_[arena_[v]].data() + start_[v];
-    for (std::uint32_t i = 0; i < size_[v]; ++i)
-      if (alive_[slots[i]]) out.push_back(slots[i]);
+    const std::uint32_t n = size_[v];
+    out.resize(n);  // room for all, then only the live kept (no check of capacity per triangle)
+    std::uint32_t kept = 0;
+    for (std::uint32_t i = 0; i < n; ++i) {
+      out[kept] = slots[i];
+      kept += alive_[slots[i]] != 0;
+    }
+    out.resize(kept);
   }
   void set_triangles(std::uint32_t v, const std::vector<std::uint32_t>& list, std::uint32_t arena) {
     const auto n = static_cast<std::uint32_t>(list.size());
@@ -94,7 +99,13 @@ class EditMesh {
     for (const std::uint32_t t : around)
       for (int k = 0; k < 3; ++k)
         if (triangle(t)[k] != v) out.push_back(triangle(t)[k]);
-    std::sort(out.begin(), out.end());
+    // Insertion sort: about a dozen, each twice on a closed mesh; std::sort's set-up costs more.
+    for (std::size_t i = 1; i < out.size(); ++i) {
+      const std::uint32_t x = out[i];
+      std::size_t j = i;
+      for (; j > 0 && out[j - 1] > x; --j) out[j] = out[j - 1];
+      out[j] = x;
+    }
     out.erase(std::unique(out.begin(), out.end()), out.end());
   }
   // The positions of t's corners with vertices a and b at p.

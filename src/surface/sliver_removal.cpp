@@ -10,6 +10,7 @@
 #include <iterator>
 #include <numeric>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "surface/crease_point.hpp"
@@ -83,6 +84,7 @@ struct Work {
   std::uint32_t block = kSequential;
   std::vector<std::uint32_t> tu, tv, ta, nu, nv, na, merged, around, ring, list;
   std::vector<std::array<P3, 3>> star;  // a crease's collapse: the star's triangles before it
+  std::vector<std::pair<P3, double>> before;  // a collapse: each merged triangle's normal and its length
   std::vector<std::uint32_t> changed;   // in a block's pass: to mark once the blocks are done
   std::uint32_t arena() const { return block == kSequential ? 0 : block + 1; }
 };
@@ -157,20 +159,21 @@ class Remover {
     // The star's mean normal (area weighted), then every remaining triangle's new one against it.
     P3 mean = {0, 0, 0};
     w.merged.clear();
+    w.before.clear();  // each merged triangle's normal, which every placement below compares with
     for (const std::vector<std::uint32_t>* list : {&w.tu, &w.tv})
       for (const std::uint32_t t : *list) {
         if (list == &w.tv && e_.has(t, u)) continue;  // counted with u's
         const P3 n = normal(e_.position(e_.triangle(t)[0]), e_.position(e_.triangle(t)[1]),
                             e_.position(e_.triangle(t)[2]));
         for (int k = 0; k < 3; ++k) mean[k] += n[k];
-        if (t != shared[0] && t != shared[1]) w.merged.push_back(t);
+        if (t != shared[0] && t != shared[1]) w.merged.push_back(t), w.before.push_back({n, length(n)});
       }
     const double mean_length = length(mean);
     const bool is_needle = squared(pu, pv) >= limit_;
     bool plane_offsets = true;  // false: the turn checks only (a crease's collapse measures otherwise)
     auto acceptable = [&](const P3& p) {
-      for (const std::uint32_t t : w.merged) {
-        const auto c = e_.corners_with(t, u, v, p);
+      for (std::size_t i = 0; i < w.merged.size(); ++i) {
+        const auto c = e_.corners_with(w.merged[i], u, v, p);
         const P3 n = normal(c[0], c[1], c[2]);
         const double l = length(n);
         // A triangle that is itself a sliver (an edge to collapse next) has no direction to keep.
@@ -180,11 +183,10 @@ class Remover {
         if (!(l > 0.0)) return false;
         // Facing the star's way, or at least not less than before (a crease's steep triangle) and
         // not turned over, or turned little.
-        const std::uint32_t* x = e_.triangle(t);
-        const P3 before = normal(e_.position(x[0]), e_.position(x[1]), e_.position(x[2]));
+        const auto& [before, before_length] = w.before[i];
         const double facing = dot(n, mean) / (l * mean_length);
-        const double was = dot(before, mean) / (length(before) * mean_length);
-        const bool kept = dot(n, before) > kCollapseTurn * l * length(before);
+        const double was = dot(before, mean) / (before_length * mean_length);
+        const bool kept = dot(n, before) > kCollapseTurn * l * before_length;
         if (!(facing > kCollapseFacing || (facing >= was && dot(n, before) > 0.0) || kept)) return false;
         // A needle's edge: the surface stays within max_offset of where both ends were. (A short
         // edge moves it by less than its length.)
@@ -355,14 +357,15 @@ class Remover {
       gather(look, candidates, [&](std::uint32_t t, std::vector<Candidate>& out) {
         if (!e_.alive(t)) return;
         const std::uint32_t* x = e_.triangle(t);
-        const Shape sh = shape(t);
+        // The edges first: the angle only where the shortest edge could be a needle's (most are not).
+        const Edges ed = edges(t);
         for (int k = 0; k < 3; ++k)
-          if (x[k] < x[(k + 1) % 3] && sh.length2[k] < limit)
-            out.push_back({owner(x[k]), sh.length2[k], x[k], x[(k + 1) % 3]});
-        const int k = sh.shortest;
-        if (sh.length2[k] >= limit && sh.length2[k] < needle && sh.sine_smallest < needle_sine) {
+          if (x[k] < x[(k + 1) % 3] && ed.length2[k] < limit)
+            out.push_back({owner(x[k]), ed.length2[k], x[k], x[(k + 1) % 3]});
+        const int k = ed.shortest;
+        if (ed.length2[k] >= limit && ed.length2[k] < needle && shape(t).sine_smallest < needle_sine) {
           const std::uint32_t lo = std::min(x[k], x[(k + 1) % 3]), hi = std::max(x[k], x[(k + 1) % 3]);
-          out.push_back({owner(lo), sh.length2[k], lo, hi});
+          out.push_back({owner(lo), ed.length2[k], lo, hi});
         }
       });
       candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
@@ -390,7 +393,7 @@ class Remover {
     for (int round = 0; round < kRounds && !to_flip_.empty(); ++round) {
       take(to_flip_, in_flip_, look);
       gather(look, candidates, [&](std::uint32_t t, std::vector<Candidate>& out) {
-        if (!e_.alive(t)) return;
+        if (!e_.alive(t) || !maybe_flip(t, below_sine)) return;
         const Shape sh = shape(t);
         if (sh.sine_smallest < below_sine || sh.cap)
           out.push_back({owner(e_.triangle(t)[0]), sh.sine_smallest, t});
@@ -603,6 +606,38 @@ class Remover {
     double sine_smallest;
     bool cap;
   };
+  // The squared edges alone, and which is the shortest (the same as shape's).
+  struct Edges {
+    std::array<double, 3> length2;
+    int shortest;
+  };
+  Edges edges(std::uint32_t t) const {
+    const std::uint32_t* x = e_.triangle(t);
+    const P3 p[3] = {e_.position(x[0]), e_.position(x[1]), e_.position(x[2])};
+    Edges ed;
+    for (int k = 0; k < 3; ++k) ed.length2[k] = squared(p[k], p[(k + 1) % 3]);
+    ed.shortest =
+        static_cast<int>(std::min_element(ed.length2.begin(), ed.length2.end()) - ed.length2.begin());
+    return ed;
+  }
+  // False only where shape(t) is surely no flip's candidate (smallest sine at least `below`, largest
+  // angle not obtuse), without a square root: most triangles, in the flips' first round. Squared,
+  // with a margin far above the rounding of either form; NaN, a zero edge or extreme lengths: true.
+  bool maybe_flip(std::uint32_t t, double below) const {
+    const std::uint32_t* x = e_.triangle(t);
+    const P3 p[3] = {e_.position(x[0]), e_.position(x[1]), e_.position(x[2])};
+    std::array<double, 3> l2;
+    for (int k = 0; k < 3; ++k) l2[k] = squared(p[k], p[(k + 1) % 3]);
+    const int shortest = static_cast<int>(std::min_element(l2.begin(), l2.end()) - l2.begin());
+    const int longest = static_cast<int>(std::max_element(l2.begin(), l2.end()) - l2.begin());
+    // A cap needs x2 + y2 - l2 below a negative bound (shape's `cap`).
+    if (!(l2[(longest + 1) % 3] + l2[(longest + 2) % 3] - l2[longest] >= 0.0)) return true;
+    const P3 n = normal(p[0], p[1], p[2]);
+    const double b2 = l2[(shortest + 1) % 3], c2 = l2[(shortest + 2) % 3];
+    const double bc = b2 * c2;
+    if (!(bc > 1e-280 && bc < 1e280)) return true;  // far from underflow and overflow
+    return !(dot(n, n) >= 1.0001 * below * below * bc);
+  }
   Shape shape(std::uint32_t t) const {
     const std::uint32_t* x = e_.triangle(t);
     const P3 p[3] = {e_.position(x[0]), e_.position(x[1]), e_.position(x[2])};
