@@ -371,22 +371,22 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
       if (d_dist < cover && d < covered_.size()) covered_[d] = 1;
       if (d >= rings_.size()) rings_.resize(d + 1), ring_known_.resize(d + 1, 0);
       if (!ring_known_[d]) ordered_ring(d, rings_[d]), ring_known_[d] = 1;
-      ring_ = rings_[d];
-      if (ring_.empty()) continue;
+      const std::vector<std::uint32_t>& ring = rings_[d];  // no copy: nothing below changes rings_
+      if (ring.empty()) continue;
       // The runs of ring vertices already in the disk: two or more, and the front has met itself.
-      const std::size_t m = ring_.size();
+      const std::size_t m = ring.size();
       std::uint32_t arcs = 0;
       for (std::size_t j = 0; j < m; ++j)
-        if (added_[ring_[j]] == search_ && added_[ring_[(j + m - 1) % m]] != search_) ++arcs;
+        if (added_[ring[j]] == search_ && added_[ring[(j + m - 1) % m]] != search_) ++arcs;
       if (d != s && arcs >= 2) {
         // The vertex of each run nearest the source.
         nearest.clear();
         std::size_t start = 0;
-        while (!(added_[ring_[start]] == search_ && added_[ring_[(start + m - 1) % m]] != search_)) ++start;
+        while (!(added_[ring[start]] == search_ && added_[ring[(start + m - 1) % m]] != search_)) ++start;
         for (std::size_t j = 0; j < m; ++j) {
-          const std::uint32_t y = ring_[(start + j) % m];
+          const std::uint32_t y = ring[(start + j) % m];
           if (added_[y] != search_) continue;
-          const bool opens = added_[ring_[(start + j + m - 1) % m]] != search_;
+          const bool opens = added_[ring[(start + j + m - 1) % m]] != search_;
           if (opens)
             nearest.push_back(y);
           else if (dist_[y] < dist_[nearest.back()])
@@ -427,7 +427,7 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
           }
         if (done) break;
       }
-      for (const std::uint32_t y : ring_) {
+      for (const std::uint32_t y : ring) {
         const double nd = d_dist + distance(e_.position(d), e_.position(y));
         if (nd > radius || added_[y] == search_) continue;
         if (reached_[y] != search_ || nd < dist_[y]) {

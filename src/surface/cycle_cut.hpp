@@ -76,7 +76,7 @@ class CycleCutter {
   std::vector<std::uint32_t>& owner_;
   CrossingGuard& guard_;
   Fans left_, right_;
-  std::vector<std::uint32_t> fan_, scratch_, region_, queue_[2], ring_, edited_;
+  std::vector<std::uint32_t> fan_, scratch_, region_, queue_[2], edited_;
   Fans saved_fans_;  // per loop vertex before the cut: its triangles and position, to undo it
   std::vector<EditMesh::P3> saved_positions_;
   std::vector<std::uint32_t> side_of_, side_stamp_;  // per triangle: which search reached it, and when

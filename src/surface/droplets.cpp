@@ -45,9 +45,13 @@ std::vector<std::vector<std::uint32_t>> find_droplets(const SparseGrid<3>& grid,
       bool large = false;
       for (std::size_t next = 0; next < cluster.size() && !large; ++next)
         grid.for_each_within(grid.local_point(cluster[next]), link, [&](std::uint32_t t, double) {
+          // Once the cluster is large, the rest within the link of it are in it too: marked so that no
+          // later seed searches them again.
+          if (large && state[t] == 0) state[t] = 2;
           if (large || state[t] == 1) return;
           if (state[t] == 2 || cluster.size() == kDropletMaxParticles) {
             large = true;
+            if (state[t] == 0) state[t] = 2;
             return;
           }
           state[t] = 1;

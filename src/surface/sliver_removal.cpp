@@ -83,9 +83,9 @@ constexpr std::uint32_t kSequential = UINT32_MAX;
 struct Work {
   std::uint32_t block = kSequential;
   std::vector<std::uint32_t> tu, tv, ta, nu, nv, na, merged, around, ring, list;
-  std::vector<std::array<P3, 3>> star;  // a crease's collapse: the star's triangles before it
+  std::vector<std::array<P3, 3>> star;        // a crease's collapse: the star's triangles before it
   std::vector<std::pair<P3, double>> before;  // a collapse: each merged triangle's normal and its length
-  std::vector<std::uint32_t> changed;   // in a block's pass: to mark once the blocks are done
+  std::vector<std::uint32_t> changed;         // in a block's pass: to mark once the blocks are done
   std::uint32_t arena() const { return block == kSequential ? 0 : block + 1; }
 };
 
