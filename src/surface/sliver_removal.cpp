@@ -85,7 +85,7 @@ struct Work {
   std::vector<std::uint32_t> tu, tv, ta, nu, nv, na, merged, around, ring, list;
   std::vector<std::array<P3, 3>> star;        // a crease's collapse: the star's triangles before it
   std::vector<std::pair<P3, double>> before;  // a collapse: each merged triangle's normal and its length
-  std::vector<std::uint32_t> changed;         // in a block's pass: to mark once the blocks are done
+  std::vector<std::uint32_t> changed;  // in a block's pass: the vertices round whose edits to mark after
   std::uint32_t arena() const { return block == kSequential ? 0 : block + 1; }
 };
 
@@ -99,7 +99,8 @@ class Remover {
         options_(options),
         in_collapse_(mesh.triangle_count(), 0),
         in_flip_(mesh.triangle_count(), 0),
-        work_(static_cast<std::size_t>(std::max(1, options.threads))) {
+        work_(static_cast<std::size_t>(std::max(1, options.threads))),
+        dirty_(mesh.vertex_count(), 0) {
     for (std::uint32_t t = 0; t < mesh.triangle_count(); ++t) changed(t);
   }
 
@@ -506,6 +507,7 @@ class Remover {
     std::vector<std::vector<std::uint32_t>> deferred(first.size() - 1);  // candidate indices
     std::vector<std::size_t> done(first.size() - 1, 0);
     const int threads = blocks_ > 1 ? static_cast<int>(work_.size()) : 1;
+    dirty_.resize(e_.vertex_count(), 0);  // the cuts of the sequential passes add vertices
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
     for (std::int64_t b = 0; b < blocks; ++b) {
       Work& w = work_[static_cast<std::size_t>(omp_get_thread_num())];
@@ -518,8 +520,12 @@ class Remover {
     }
     std::size_t total = 0;
     for (const std::size_t d : done) total += d;
-    for (Work& w : work_) {  // the marks of the blocks' edits, in a fixed order: the lists are sets
-      for (const std::uint32_t t : w.changed) changed(t);
+    for (Work& w : work_) {  // the marks of the blocks' edits (the order does not matter: sets)
+      for (const std::uint32_t v : w.changed) {
+        dirty_[v] = 0;
+        e_.triangles_of(v, w.ring);
+        for (const std::uint32_t t : w.ring) changed(t);
+      }
       w.changed.clear();
     }
     Work& w = work_[0];
@@ -662,6 +668,15 @@ class Remover {
   // Marks the triangles around every vertex of `triangles` (in a block's pass, once the blocks are
   // done): whether an edge there can be collapsed or flipped depends on the triangles around its ends.
   void changed_around(Work& w, std::span<const std::uint32_t> triangles) {
+    if (w.block != kSequential) {
+      // Only the vertices now, each once, their triangles marked once the blocks are done: the same
+      // triangles, as an edit moves triangles only among its own vertices, which it marks. (All are
+      // the block's, so no other thread writes their flags.)
+      for (const std::uint32_t t : triangles)
+        for (int k = 0; k < 3; ++k)
+          if (const std::uint32_t v = e_.triangle(t)[k]; !dirty_[v]) dirty_[v] = 1, w.changed.push_back(v);
+      return;
+    }
     w.around.clear();
     for (const std::uint32_t t : triangles)
       for (int k = 0; k < 3; ++k) w.around.push_back(e_.triangle(t)[k]);
@@ -669,15 +684,21 @@ class Remover {
     w.around.erase(std::unique(w.around.begin(), w.around.end()), w.around.end());
     for (const std::uint32_t v : w.around) {
       e_.triangles_of(v, w.ring);
-      for (const std::uint32_t t : w.ring)
-        if (w.block == kSequential)
-          changed(t);
-        else
-          w.changed.push_back(t);
+      for (const std::uint32_t t : w.ring) changed(t);
     }
   }
+  // The marked triangles, unmarked. A long list comes in triangle order (a scan of the marks), so that
+  // the gather reads the mesh in its order; the order does not matter otherwise (the candidates are
+  // sorted by a total order).
   static void take(std::vector<std::uint32_t>& list, std::vector<std::uint8_t>& in,
                    std::vector<std::uint32_t>& out) {
+    if (list.size() > in.size() / 32) {
+      out.clear();
+      for (std::uint32_t t = 0; t < in.size(); ++t)
+        if (in[t]) out.push_back(t), in[t] = 0;
+      list.clear();
+      return;
+    }
     out.swap(list);
     list.clear();
     for (const std::uint32_t t : out) in[t] = 0;
@@ -697,7 +718,8 @@ class Remover {
   double limit_ = 0.0;  // squared length of the edges to collapse
   const double cos_flip_above_ = std::cos(kFlipAbove);
   const double needle_sine_ = std::sin(kNeedle);
-  std::vector<Work> work_;  // one per thread
+  std::vector<Work> work_;           // one per thread
+  std::vector<std::uint8_t> dirty_;  // per vertex: in a Work's `changed`
   std::size_t cuts_ = 0, widened_ = 0, creased_ = 0, deferred_ = 0;
 };
 
