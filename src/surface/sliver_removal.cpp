@@ -123,29 +123,21 @@ class Remover {
     const std::uint32_t a = third(shared[0], u, v), b = third(shared[1], u, v);
     if (a == b) return Edit::refused;
     // The link condition: u and v have no common neighbour but a and b (else a handle or a fin closes).
-    e_.neighbours(u, w.tu, w.nu);
-    e_.neighbours(v, w.tv, w.nv);
-    std::size_t common = 0;
-    for (std::size_t i = 0, j = 0; i < w.nu.size() && j < w.nv.size();) {
-      if (w.nu[i] == w.nv[j])
-        ++common, ++i, ++j;
-      else if (w.nu[i] < w.nv[j])
-        ++i;
-      else
-        ++j;
-    }
-    if (common > 2 && options_.tunnel_perimeter > 0.0) {
+    const Link link = link_of(w, u, v);
+    if (link.common > 2 && options_.tunnel_perimeter > 0.0) {
       // A third common neighbour x: the cycle u v x runs round a tunnel or a neck too thin for the
       // grid; cut it there (the edge is tried again once the triangles around are looked at anew).
       if (w.block != kSequential) return Edit::deferred;
+      e_.neighbours(u, w.tu, w.nu);  // sorted: the cycles are tried in vertex order
+      e_.neighbours(v, w.tv, w.nv);
       std::vector<std::uint32_t> others;
       std::set_intersection(w.nu.begin(), w.nu.end(), w.nv.begin(), w.nv.end(), std::back_inserter(others));
       for (const std::uint32_t x : others)
         if (x != a && x != b && cut_cycle(w, u, v, x)) break;
       return Edit::refused;
     }
-    if (common != 2 || w.nu.size() + w.nv.size() < 7) return Edit::refused;  // the merged vertex keeps 3
-    for (const std::uint32_t apex : {a, b}) {                                // each apex loses one
+    if (link.common != 2 || link.degrees < 7) return Edit::refused;  // the merged vertex keeps 3
+    for (const std::uint32_t apex : {a, b}) {                        // each apex loses one
       e_.triangles_of(apex, w.ta);
       if (w.ta.size() == 3 && options_.tunnel_perimeter > 0.0) {
         // An apex on three triangles: its ring is a cycle that is no triangle (else the mesh is a
@@ -271,6 +263,34 @@ class Remover {
     return Edit::done;
   }
 
+  // The common neighbours of u and v (on the triangles w.tu and w.tv), and u's neighbours and v's
+  // (u and v among them) counted each, by marks per vertex, cleared after: the vertices are all the
+  // block's (its edits are checked to be first), so no other thread marks them.
+  struct Link {
+    std::size_t common = 0, degrees = 0;  // degrees: u's neighbours and v's, both counted
+  };
+  Link link_of(Work& w, std::uint32_t u, std::uint32_t v) {
+    if (mark_.size() < e_.vertex_count()) mark_.resize(e_.vertex_count(), 0);  // a cut's new vertices
+    Link link;
+    w.nu.clear();
+    for (const std::uint32_t t : w.tu)
+      for (int k = 0; k < 3; ++k)
+        if (const std::uint32_t x = e_.triangle(t)[k]; x != u && mark_[x] == 0)
+          mark_[x] = 1, w.nu.push_back(x);
+    link.degrees = w.nu.size();
+    for (const std::uint32_t t : w.tv)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t x = e_.triangle(t)[k];
+        if (x == v || mark_[x] >= 2) continue;  // v itself, or met already from v
+        link.common += mark_[x] == 1;
+        ++link.degrees;
+        mark_[x] = mark_[x] == 1 ? 3 : 2;
+        if (mark_[x] == 2) w.nu.push_back(x);
+      }
+    for (const std::uint32_t x : w.nu) mark_[x] = 0;
+    return link;
+  }
+
   // Whether either triangle is a needle (under kNeedle).
   bool any_needle(const std::uint32_t (&shared)[2]) const {
     for (const std::uint32_t t : shared) {
@@ -301,8 +321,8 @@ class Remover {
     e_.triangles_of(v, w.tv);
     if (w.tv.size() < 4) return Edit::refused;
     e_.triangles_of(a, w.ta);
-    e_.neighbours(a, w.ta, w.nu);
-    if (std::binary_search(w.nu.begin(), w.nu.end(), b)) return Edit::refused;  // the new edge exists
+    for (const std::uint32_t t : w.ta)
+      if (e_.has(t, b)) return Edit::refused;  // the new edge exists
     const P3 pu = e_.position(u), pv = e_.position(v), pa = e_.position(a), pb = e_.position(b);
     // Sines of the smallest angles (at most 60 degrees, so in their order).
     const double before = std::min(smallest_sine(pu, pv, pa), smallest_sine(pv, pu, pb));
@@ -508,6 +528,7 @@ class Remover {
     std::vector<std::size_t> done(first.size() - 1, 0);
     const int threads = blocks_ > 1 ? static_cast<int>(work_.size()) : 1;
     dirty_.resize(e_.vertex_count(), 0);  // the cuts of the sequential passes add vertices
+    mark_.resize(e_.vertex_count(), 0);
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
     for (std::int64_t b = 0; b < blocks; ++b) {
       Work& w = work_[static_cast<std::size_t>(omp_get_thread_num())];
@@ -720,6 +741,7 @@ class Remover {
   const double needle_sine_ = std::sin(kNeedle);
   std::vector<Work> work_;           // one per thread
   std::vector<std::uint8_t> dirty_;  // per vertex: in a Work's `changed`
+  std::vector<std::uint8_t> mark_;   // per vertex: link_of's, 0 between calls
   std::size_t cuts_ = 0, widened_ = 0, creased_ = 0, deferred_ = 0;
 };
 
