@@ -343,73 +343,87 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
   // 2 kCover (its paths to the source lengthen it by up to that).
   const double cover = kCover * max_perimeter, radius = max_perimeter / 2.0 + cover;
   covered_.resize(e_.vertex_count(), 0);
-  rings_.clear();
+  ring_first_.assign(e_.vertex_count(), 0);
+  ring_count_.assign(e_.vertex_count(), 0);
+  ring_vertex_.clear();
+  ring_length_.clear();
   ring_known_.assign(e_.vertex_count(), 0);
   std::size_t cuts = 0;
   using Entry = std::pair<double, std::uint32_t>;
   std::vector<Entry> heap;  // a min-heap (std::greater) kept in one buffer for every search
-  std::vector<std::uint32_t> loop, other, nearest;
+  std::vector<std::uint32_t> loop, other, nearest, fresh;
   for (std::size_t i = 0; i < sources.size(); ++i) {
     const std::uint32_t s = sources[i];
     if (euler[component[i]] >= 2 || covered_[s] || (s < tried_.size() && tried_[s])) continue;
     const std::size_t nv = e_.vertex_count();
-    dist_.resize(nv, 0.0);
-    parent_.resize(nv, 0);
-    reached_.resize(nv, 0);
-    added_.resize(nv, 0);
-    ancestor_.resize(nv, 0);
+    node_.resize(nv);
     ++search_;
     heap.assign(1, {0.0, s});
-    dist_[s] = 0.0, parent_[s] = s, reached_[s] = search_;
+    node_[s].dist = 0.0, node_[s].parent = s, node_[s].reached = search_;
     bool done = false;
     while (!heap.empty() && !done) {
       std::pop_heap(heap.begin(), heap.end(), std::greater<>());
       const auto [d_dist, d] = heap.back();
       heap.pop_back();
-      if (added_[d] == search_ || d_dist > dist_[d]) continue;
-      added_[d] = search_;
+      if (node_[d].added == search_ || d_dist > node_[d].dist) continue;
+      node_[d].added = search_;
       if (d_dist < cover && d < covered_.size()) covered_[d] = 1;
-      if (d >= rings_.size()) rings_.resize(d + 1), ring_known_.resize(d + 1, 0);
-      if (!ring_known_[d]) ordered_ring(d, rings_[d]), ring_known_[d] = 1;
-      const std::vector<std::uint32_t>& ring = rings_[d];  // no copy: nothing below changes rings_
+      if (d >= ring_known_.size())  // a cut's new vertex
+        ring_first_.resize(d + 1, 0), ring_count_.resize(d + 1, 0), ring_known_.resize(d + 1, 0);
+      if (!ring_known_[d]) {  // appended: a ring made again after a cut leaves its old one unused
+        ordered_ring(d, fresh);
+        ring_first_[d] = static_cast<std::uint32_t>(ring_vertex_.size());
+        ring_count_[d] = static_cast<std::uint32_t>(fresh.size());
+        for (const std::uint32_t y : fresh)
+          ring_vertex_.push_back(y), ring_length_.push_back(distance(e_.position(d), e_.position(y)));
+        ring_known_[d] = 1;
+      }
+      // Nothing below adds to the arrays (a cut only clears ring_known_).
+      const std::span<const std::uint32_t> ring(ring_vertex_.data() + ring_first_[d], ring_count_[d]);
+      const double* length = ring_length_.data() + ring_first_[d];
       if (ring.empty()) continue;
       // The runs of ring vertices already in the disk: two or more, and the front has met itself.
       const std::size_t m = ring.size();
       std::uint32_t arcs = 0;
-      for (std::size_t j = 0; j < m; ++j)
-        if (added_[ring[j]] == search_ && added_[ring[(j + m - 1) % m]] != search_) ++arcs;
+      bool before = node_[ring[m - 1]].added == search_;
+      for (std::size_t j = 0; j < m; ++j) {  // no modulo
+        const bool in = node_[ring[j]].added == search_;
+        arcs += in && !before;
+        before = in;
+      }
       if (d != s && arcs >= 2) {
         // The vertex of each run nearest the source.
         nearest.clear();
         std::size_t start = 0;
-        while (!(added_[ring[start]] == search_ && added_[ring[(start + m - 1) % m]] != search_)) ++start;
+        while (!(node_[ring[start]].added == search_ && node_[ring[(start + m - 1) % m]].added != search_))
+          ++start;
         for (std::size_t j = 0; j < m; ++j) {
           const std::uint32_t y = ring[(start + j) % m];
-          if (added_[y] != search_) continue;
-          const bool opens = added_[ring[(start + j + m - 1) % m]] != search_;
+          if (node_[y].added != search_) continue;
+          const bool opens = node_[ring[(start + j + m - 1) % m]].added != search_;
           if (opens)
             nearest.push_back(y);
-          else if (dist_[y] < dist_[nearest.back()])
+          else if (node_[y].dist < node_[nearest.back()].dist)
             nearest.back() = y;
         }
         for (std::size_t p = 0; p < nearest.size() && !done; ++p)
           for (std::size_t q = p + 1; q < nearest.size() && !done; ++q) {
             const std::uint32_t a = nearest[p], b = nearest[q];
-            for (std::uint32_t x = a;; x = parent_[x]) {
-              ancestor_[x] = search_;
+            for (std::uint32_t x = a;; x = node_[x].parent) {
+              node_[x].ancestor = search_;
               if (x == s) break;
             }
             other.clear();
             std::uint32_t lca = b;
-            while (ancestor_[lca] != search_) other.push_back(lca), lca = parent_[lca];
+            while (node_[lca].ancestor != search_) other.push_back(lca), lca = node_[lca].parent;
             loop.assign(1, d);
-            for (std::uint32_t x = a;; x = parent_[x]) {
+            for (std::uint32_t x = a;; x = node_[x].parent) {
               loop.push_back(x);
               if (x == lca) break;
             }
             loop.insert(loop.end(), other.rbegin(), other.rend());
-            for (std::uint32_t x = a;; x = parent_[x]) {  // unmark for the next pair
-              ancestor_[x] = 0;
+            for (std::uint32_t x = a;; x = node_[x].parent) {  // unmark for the next pair
+              node_[x].ancestor = 0;
               if (x == s) break;
             }
             // A loop mostly on the vertices of one tried before is that one again (from another source).
@@ -427,11 +441,13 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
           }
         if (done) break;
       }
-      for (const std::uint32_t y : ring) {
-        const double nd = d_dist + distance(e_.position(d), e_.position(y));
-        if (nd > radius || added_[y] == search_) continue;
-        if (reached_[y] != search_ || nd < dist_[y]) {
-          reached_[y] = search_, dist_[y] = nd, parent_[y] = d;
+      for (std::size_t j = 0; j < m; ++j) {
+        const std::uint32_t y = ring[j];
+        if (node_[y].added == search_) continue;
+        const double nd = d_dist + length[j];  // distance(d, y), kept with the ring
+        if (nd > radius) continue;
+        if (node_[y].reached != search_ || nd < node_[y].dist) {
+          node_[y].reached = search_, node_[y].dist = nd, node_[y].parent = d;
           heap.emplace_back(nd, y);
           std::push_heap(heap.begin(), heap.end(), std::greater<>());
         }

@@ -83,14 +83,19 @@ class CycleCutter {
   std::uint32_t stamp_ = 0;
   std::vector<std::uint32_t> killed_, copy_;  // the cut being made: the side it removed, or the copies
   // The disk searches: per vertex its distance, parent and the search that reached / added it.
-  std::vector<double> dist_;
-  std::vector<std::uint32_t> parent_, reached_, added_, ancestor_;
+  struct Node {  // one record, so that a step reads one cache line per vertex
+    double dist = 0.0;
+    std::uint32_t parent = 0, reached = 0, added = 0, ancestor = 0;
+  };
+  std::vector<Node> node_;
   std::uint32_t search_ = 0;
   // The vertices of the loops whose cut a search tried and did not make (parting or crossing), and
   // whether the last cut() got as far as the separation test: a loop found again from another
   // source is not tried again.
-  std::vector<std::uint8_t> tried_, covered_;      // covered: within kCover of a source searched
-  std::vector<std::vector<std::uint32_t>> rings_;  // per vertex its ordered ring, while ring_known_
+  std::vector<std::uint8_t> tried_, covered_;  // covered: within kCover of a source searched
+  // Per vertex its ordered ring and the lengths of the edges to it (while ring_known_), in flat arrays.
+  std::vector<std::uint32_t> ring_first_, ring_count_, ring_vertex_;
+  std::vector<double> ring_length_;
   std::vector<std::uint8_t> ring_known_;
   bool tested_ = false;
 };
