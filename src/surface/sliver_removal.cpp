@@ -647,8 +647,8 @@ class Remover {
         static_cast<int>(std::min_element(ed.length2.begin(), ed.length2.end()) - ed.length2.begin());
     return ed;
   }
-  // False only where shape(t) is surely no flip's candidate (smallest sine at least `below`, largest
-  // angle not obtuse), without a square root: most triangles, in the flips' first round. Squared,
+  // False only where shape(t) is surely no flip's candidate (smallest sine at least `below`, no
+  // cap), without a square root: most triangles, in the flips' first round. Squared,
   // with a margin far above the rounding of either form; NaN, a zero edge or extreme lengths: true.
   bool maybe_flip(std::uint32_t t, double below) const {
     const std::uint32_t* x = e_.triangle(t);
@@ -657,12 +657,15 @@ class Remover {
     for (int k = 0; k < 3; ++k) l2[k] = squared(p[k], p[(k + 1) % 3]);
     const int shortest = static_cast<int>(std::min_element(l2.begin(), l2.end()) - l2.begin());
     const int longest = static_cast<int>(std::max_element(l2.begin(), l2.end()) - l2.begin());
-    // A cap needs x2 + y2 - l2 below a negative bound (shape's `cap`).
-    if (!(l2[(longest + 1) % 3] + l2[(longest + 2) % 3] - l2[longest] >= 0.0)) return true;
-    const P3 n = normal(p[0], p[1], p[2]);
     const double b2 = l2[(shortest + 1) % 3], c2 = l2[(shortest + 2) % 3];
     const double bc = b2 * c2;
     if (!(bc > 1e-280 && bc < 1e280)) return true;  // far from underflow and overflow
+    // A cap: x2 + y2 - l2 < 2 cos(kFlipAbove) sqrt(x2 y2) (shape's `cap`), a negative bound; squared
+    // where the left side is negative too, surely not a cap when short of it by the margin.
+    const double x2 = l2[(longest + 1) % 3], y2 = l2[(longest + 2) % 3];
+    const double gap = x2 + y2 - l2[longest], k = 2.0 * cos_flip_above_;
+    if (!(gap >= 0.0 || gap * gap < 0.9999 * (k * k) * (x2 * y2))) return true;
+    const P3 n = normal(p[0], p[1], p[2]);
     return !(dot(n, n) >= 1.0001 * below * below * bc);
   }
   Shape shape(std::uint32_t t) const {

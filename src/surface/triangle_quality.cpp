@@ -38,6 +38,20 @@ double smallest_angle(double area2, const std::array<double, 3>& dot) {
   return smallest;
 }
 
+// Whether CGAL::collinear(p0, p1, p2) is surely false from the double cross product of e0 = p1 - p0 and
+// e1 = p2 - p1: a component larger than 1e-12 of the sum of its two products' magnitudes, far beyond
+// the few units in the last place that rounding the differences and products can move it, so the
+// exact one is not zero. Tiny, huge or NaN values answer false (CGAL decides).
+bool surely_not_collinear(const std::array<double, 3>& e0, const std::array<double, 3>& e1) {
+  for (int k = 0; k < 3; ++k) {
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    const double a = e0[i] * e1[j], b = e0[j] * e1[i];
+    const double scale = std::abs(a) + std::abs(b);
+    if (scale > 1e-200 && scale < 1e200 && std::abs(a - b) > 1e-12 * scale) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 void measure_triangles(const SurfaceMesh& mesh, MeshTopology& top) {
@@ -52,18 +66,23 @@ void measure_triangles(const SurfaceMesh& mesh, MeshTopology& top) {
   lengths.reserve(each_edge_twice ? mesh.triangles.size() / 2 + 3 : mesh.triangles.size());
   std::size_t edge_uses = 0;
   double least = 180.0;
+  // A triangle whose smallest angle is surely above both the least so far and kNearDegenerate changes
+  // neither: its angle at the largest dot is above psi (radians) where dot < area2 cot(psi), with psi
+  // 1e-9 above the larger of the two, far beyond atan2's error; no atan2 then. cot_psi is 0 (never
+  // true for a finite, positive area) until the least falls under 60 degrees.
+  double bound_for = 180.0, cot_psi = 0.0;
   for (std::uint32_t t = 0; t < mesh.triangle_count(); ++t) {
     if (degenerate(mesh, t)) continue;
     std::array<std::array<double, 3>, 3> p;
     for (int k = 0; k < 3; ++k)
       for (int i = 0; i < 3; ++i) p[k][i] = mesh.vertices[3 * std::size_t(mesh.triangles[3 * t + k]) + i];
-    if (CGAL::collinear(Kernel::Point_3(p[0][0], p[0][1], p[0][2]),
-                        Kernel::Point_3(p[1][0], p[1][1], p[1][2]),
-                        Kernel::Point_3(p[2][0], p[2][1], p[2][2])))
-      ++top.zero_area_triangles;
     std::array<std::array<double, 3>, 3> e;  // e[k]: from corner k to the next
     for (int k = 0; k < 3; ++k)
       for (int i = 0; i < 3; ++i) e[k][i] = p[(k + 1) % 3][i] - p[k][i];
+    if (!surely_not_collinear(e[0], e[1]) && CGAL::collinear(Kernel::Point_3(p[0][0], p[0][1], p[0][2]),
+                                                             Kernel::Point_3(p[1][0], p[1][1], p[1][2]),
+                                                             Kernel::Point_3(p[2][0], p[2][1], p[2][2])))
+      ++top.zero_area_triangles;
     const auto n = cross(e[0], e[1]);
     const double area2 = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     std::array<double, 3> dot;  // at corner k, between its outgoing edge and the reversed incoming one
@@ -75,8 +94,14 @@ void measure_triangles(const SurfaceMesh& mesh, MeshTopology& top) {
       if (!each_edge_twice || mesh.triangles[3 * t + k] < mesh.triangles[3 * t + (k + 1) % 3])
         lengths.push_back(std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2]));
     }
+    const double largest_dot = std::max({dot[0], dot[1], dot[2]});
+    if (area2 > 0.0 && largest_dot < area2 * cot_psi) continue;  // surely wider: changes nothing
     const double smallest = smallest_angle(area2, dot);
     least = std::min(least, smallest);
+    if (const double above = std::max(least, kNearDegenerate); above < 60.0 && above != bound_for) {
+      bound_for = above;
+      cot_psi = 1.0 / std::tan(above * (1.0 + 1e-9) * M_PI / 180.0);
+    }
     top.near_degenerate_triangles += smallest < kNearDegenerate;
   }
   if (lengths.empty()) return;
