@@ -63,6 +63,8 @@ constexpr double kFlipBelow = 10.0 * M_PI / 180.0, kFlipAbove = 120.0 * M_PI / 1
 // up to remove_slivers' needle_edge.
 constexpr double kNeedle = 6.0 * M_PI / 180.0;
 constexpr int kRounds = 8;
+// The fewest candidate edits that run() spreads over the threads.
+constexpr std::size_t kParallelEdits = 2048;
 // The cycles round a tunnel or a handle that the search beyond three edges cuts are up to this many
 // times tunnel_perimeter (7.2 cells, 1.15 rho across at the default cell): the dam break's two
 // handles (at t = 0.4) closed at 1.5, not at 1.2.
@@ -526,7 +528,11 @@ class Remover {
     const auto blocks = static_cast<std::int64_t>(first.size() - 1);
     std::vector<std::vector<std::uint32_t>> deferred(first.size() - 1);  // candidate indices
     std::vector<std::size_t> done(first.size() - 1, 0);
-    const int threads = blocks_ > 1 ? static_cast<int>(work_.size()) : 1;
+    // A short list in one thread: a team's start, its idle threads' spinning and the wait for the
+    // slowest block cost more CPU than its share of a few hundred edits (the blocks, not the threads,
+    // decide the result).
+    const int threads =
+        blocks_ > 1 && candidates.size() >= kParallelEdits ? static_cast<int>(work_.size()) : 1;
     dirty_.resize(e_.vertex_count(), 0);  // the cuts of the sequential passes add vertices
     mark_.resize(e_.vertex_count(), 0);
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
