@@ -349,8 +349,37 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
   ring_length_.clear();
   ring_known_.assign(e_.vertex_count(), 0);
   std::size_t cuts = 0;
-  using Entry = std::pair<double, std::uint32_t>;
-  std::vector<Entry> heap;  // a min-heap (std::greater) kept in one buffer for every search
+  // The disk's front: a binary min-heap of vertices by (distance, index), each once, its place kept in
+  // its record, so that a shorter path moves it up instead of adding an entry. (dist, index) is a total
+  // order, so the vertices leave it in the order the heap of (distance, vertex) pairs gave them.
+  std::vector<std::uint32_t>& heap = front_;
+  auto before = [&](std::uint32_t a, std::uint32_t b) {
+    return node_[a].dist < node_[b].dist || (node_[a].dist == node_[b].dist && a < b);
+  };
+  auto place = [&](std::size_t i, std::uint32_t v) {
+    heap[i] = v, node_[v].slot = static_cast<std::uint32_t>(i);
+  };
+  auto up = [&](std::size_t i) {
+    const std::uint32_t v = heap[i];
+    for (; i > 0 && before(v, heap[(i - 1) / 2]); i = (i - 1) / 2) place(i, heap[(i - 1) / 2]);
+    place(i, v);
+  };
+  auto pop = [&] {
+    const std::uint32_t top = heap[0], last = heap.back();
+    heap.pop_back();
+    if (heap.empty()) return top;
+    std::size_t i = 0;
+    for (;;) {
+      std::size_t c = 2 * i + 1;
+      if (c >= heap.size()) break;
+      if (c + 1 < heap.size() && before(heap[c + 1], heap[c])) ++c;
+      if (!before(heap[c], last)) break;
+      place(i, heap[c]);
+      i = c;
+    }
+    place(i, last);
+    return top;
+  };
   std::vector<std::uint32_t> loop, other, nearest, fresh;
   for (std::size_t i = 0; i < sources.size(); ++i) {
     const std::uint32_t s = sources[i];
@@ -358,14 +387,13 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
     const std::size_t nv = e_.vertex_count();
     node_.resize(nv);
     ++search_;
-    heap.assign(1, {0.0, s});
+    heap.clear();
     node_[s].dist = 0.0, node_[s].parent = s, node_[s].reached = search_;
+    heap.push_back(s), node_[s].slot = 0;
     bool done = false;
     while (!heap.empty() && !done) {
-      std::pop_heap(heap.begin(), heap.end(), std::greater<>());
-      const auto [d_dist, d] = heap.back();
-      heap.pop_back();
-      if (node_[d].added == search_ || d_dist > node_[d].dist) continue;
+      const std::uint32_t d = pop();
+      const double d_dist = node_[d].dist;
       node_[d].added = search_;
       if (d_dist < cover && d < covered_.size()) covered_[d] = 1;
       if (d >= ring_known_.size())  // a cut's new vertex
@@ -446,10 +474,13 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
         if (node_[y].added == search_) continue;
         const double nd = d_dist + length[j];  // distance(d, y), kept with the ring
         if (nd > radius) continue;
-        if (node_[y].reached != search_ || nd < node_[y].dist) {
+        if (node_[y].reached != search_) {
           node_[y].reached = search_, node_[y].dist = nd, node_[y].parent = d;
-          heap.emplace_back(nd, y);
-          std::push_heap(heap.begin(), heap.end(), std::greater<>());
+          heap.push_back(y);
+          up(heap.size() - 1);
+        } else if (nd < node_[y].dist) {
+          node_[y].dist = nd, node_[y].parent = d;
+          up(node_[y].slot);
         }
       }
     }

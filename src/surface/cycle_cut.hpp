@@ -86,8 +86,10 @@ class CycleCutter {
   struct Node {  // one record, so that a step reads one cache line per vertex
     double dist = 0.0;
     std::uint32_t parent = 0, reached = 0, added = 0, ancestor = 0;
+    std::uint32_t slot = 0;  // its place in the front, while reached and not added
   };
   std::vector<Node> node_;
+  std::vector<std::uint32_t> front_;
   std::uint32_t search_ = 0;
   // The vertices of the loops whose cut a search tried and did not make (parting or crossing), and
   // whether the last cut() got as far as the separation test: a loop found again from another
