@@ -87,7 +87,8 @@ struct Work {
   std::vector<std::uint32_t> tu, tv, ta, nu, nv, na, merged, around, ring, list;
   std::vector<std::array<P3, 3>> star;        // a crease's collapse: the star's triangles before it
   std::vector<std::pair<P3, double>> before;  // a collapse: each merged triangle's normal and its length
-  std::vector<std::uint32_t> changed;  // in a block's pass: the vertices round whose edits to mark after
+  std::vector<std::uint32_t> changed;   // in a block's pass: the vertices round whose edits to mark after
+  std::vector<std::uint32_t> expanded;  // and then their triangles
   std::uint32_t arena() const { return block == kSequential ? 0 : block + 1; }
 };
 
@@ -535,25 +536,33 @@ class Remover {
         blocks_ > 1 && candidates.size() >= kParallelEdits ? static_cast<int>(work_.size()) : 1;
     dirty_.resize(e_.vertex_count(), 0);  // the cuts of the sequential passes add vertices
     mark_.resize(e_.vertex_count(), 0);
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
-    for (std::int64_t b = 0; b < blocks; ++b) {
+#pragma omp parallel num_threads(threads)
+    {
       Work& w = work_[static_cast<std::size_t>(omp_get_thread_num())];
-      for (std::size_t i = first[b]; i < first[b + 1]; ++i) {
-        w.block = blocks_ > 1 ? candidates[i].block : kSequential;
-        const Edit e = edit(w, candidates[i]);
-        if (e == Edit::done) ++done[b];
-        if (e == Edit::deferred) deferred[b].push_back(static_cast<std::uint32_t>(i));
+#pragma omp for schedule(dynamic, 1)
+      for (std::int64_t b = 0; b < blocks; ++b) {
+        for (std::size_t i = first[b]; i < first[b + 1]; ++i) {
+          w.block = blocks_ > 1 ? candidates[i].block : kSequential;
+          const Edit e = edit(w, candidates[i]);
+          if (e == Edit::done) ++done[b];
+          if (e == Edit::deferred) deferred[b].push_back(static_cast<std::uint32_t>(i));
+        }
       }
+      // Once every block is done (the barrier above), each thread lists the triangles round the
+      // vertices its blocks' edits noted: only those blocks change them.
+      w.expanded.clear();
+      for (const std::uint32_t v : w.changed) {
+        dirty_[v] = 0;
+        e_.triangles_of(v, w.ring);
+        w.expanded.insert(w.expanded.end(), w.ring.begin(), w.ring.end());
+      }
+      w.changed.clear();
     }
     std::size_t total = 0;
     for (const std::size_t d : done) total += d;
     for (Work& w : work_) {  // the marks of the blocks' edits (the order does not matter: sets)
-      for (const std::uint32_t v : w.changed) {
-        dirty_[v] = 0;
-        e_.triangles_of(v, w.ring);
-        for (const std::uint32_t t : w.ring) changed(t);
-      }
-      w.changed.clear();
+      for (const std::uint32_t t : w.expanded) changed(t);
+      w.expanded.clear();
     }
     Work& w = work_[0];
     w.block = kSequential;
