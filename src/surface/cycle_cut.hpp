@@ -76,21 +76,28 @@ class CycleCutter {
   std::vector<std::uint32_t>& owner_;
   CrossingGuard& guard_;
   Fans left_, right_;
-  std::vector<std::uint32_t> fan_, scratch_, region_, queue_[2], ring_, edited_;
+  std::vector<std::uint32_t> fan_, scratch_, region_, queue_[2], edited_;
   Fans saved_fans_;  // per loop vertex before the cut: its triangles and position, to undo it
   std::vector<EditMesh::P3> saved_positions_;
   std::vector<std::uint32_t> side_of_, side_stamp_;  // per triangle: which search reached it, and when
   std::uint32_t stamp_ = 0;
   std::vector<std::uint32_t> killed_, copy_;  // the cut being made: the side it removed, or the copies
   // The disk searches: per vertex its distance, parent and the search that reached / added it.
-  std::vector<double> dist_;
-  std::vector<std::uint32_t> parent_, reached_, added_, ancestor_;
+  struct Node {  // one record, so that a step reads one cache line per vertex
+    double dist = 0.0;
+    std::uint32_t parent = 0, reached = 0, added = 0, ancestor = 0;
+    std::uint32_t slot = 0;  // its place in the front, while reached and not added
+  };
+  std::vector<Node> node_;
+  std::vector<std::uint32_t> front_;
   std::uint32_t search_ = 0;
   // The vertices of the loops whose cut a search tried and did not make (parting or crossing), and
   // whether the last cut() got as far as the separation test: a loop found again from another
   // source is not tried again.
-  std::vector<std::uint8_t> tried_, covered_;      // covered: within kCover of a source searched
-  std::vector<std::vector<std::uint32_t>> rings_;  // per vertex its ordered ring, while ring_known_
+  std::vector<std::uint8_t> tried_, covered_;  // covered: within kCover of a source searched
+  // Per vertex its ordered ring and the lengths of the edges to it (while ring_known_), in flat arrays.
+  std::vector<std::uint32_t> ring_first_, ring_count_, ring_vertex_;
+  std::vector<double> ring_length_;
   std::vector<std::uint8_t> ring_known_;
   bool tested_ = false;
 };

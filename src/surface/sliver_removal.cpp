@@ -10,6 +10,7 @@
 #include <iterator>
 #include <numeric>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "surface/crease_point.hpp"
@@ -62,6 +63,8 @@ constexpr double kFlipBelow = 10.0 * M_PI / 180.0, kFlipAbove = 120.0 * M_PI / 1
 // up to remove_slivers' needle_edge.
 constexpr double kNeedle = 6.0 * M_PI / 180.0;
 constexpr int kRounds = 8;
+// The fewest candidate edits that run() spreads over the threads.
+constexpr std::size_t kParallelEdits = 2048;
 // The cycles round a tunnel or a handle that the search beyond three edges cuts are up to this many
 // times tunnel_perimeter (7.2 cells, 1.15 rho across at the default cell): the dam break's two
 // handles (at t = 0.4) closed at 1.5, not at 1.2.
@@ -82,8 +85,10 @@ constexpr std::uint32_t kSequential = UINT32_MAX;
 struct Work {
   std::uint32_t block = kSequential;
   std::vector<std::uint32_t> tu, tv, ta, nu, nv, na, merged, around, ring, list;
-  std::vector<std::array<P3, 3>> star;  // a crease's collapse: the star's triangles before it
-  std::vector<std::uint32_t> changed;   // in a block's pass: to mark once the blocks are done
+  std::vector<std::array<P3, 3>> star;        // a crease's collapse: the star's triangles before it
+  std::vector<std::pair<P3, double>> before;  // a collapse: each merged triangle's normal and its length
+  std::vector<std::uint32_t> changed;   // in a block's pass: the vertices round whose edits to mark after
+  std::vector<std::uint32_t> expanded;  // and then their triangles
   std::uint32_t arena() const { return block == kSequential ? 0 : block + 1; }
 };
 
@@ -97,7 +102,8 @@ class Remover {
         options_(options),
         in_collapse_(mesh.triangle_count(), 0),
         in_flip_(mesh.triangle_count(), 0),
-        work_(static_cast<std::size_t>(std::max(1, options.threads))) {
+        work_(static_cast<std::size_t>(std::max(1, options.threads))),
+        dirty_(mesh.vertex_count(), 0) {
     for (std::uint32_t t = 0; t < mesh.triangle_count(); ++t) changed(t);
   }
 
@@ -120,29 +126,21 @@ class Remover {
     const std::uint32_t a = third(shared[0], u, v), b = third(shared[1], u, v);
     if (a == b) return Edit::refused;
     // The link condition: u and v have no common neighbour but a and b (else a handle or a fin closes).
-    e_.neighbours(u, w.tu, w.nu);
-    e_.neighbours(v, w.tv, w.nv);
-    std::size_t common = 0;
-    for (std::size_t i = 0, j = 0; i < w.nu.size() && j < w.nv.size();) {
-      if (w.nu[i] == w.nv[j])
-        ++common, ++i, ++j;
-      else if (w.nu[i] < w.nv[j])
-        ++i;
-      else
-        ++j;
-    }
-    if (common > 2 && options_.tunnel_perimeter > 0.0) {
+    const Link link = link_of(w, u, v);
+    if (link.common > 2 && options_.tunnel_perimeter > 0.0) {
       // A third common neighbour x: the cycle u v x runs round a tunnel or a neck too thin for the
       // grid; cut it there (the edge is tried again once the triangles around are looked at anew).
       if (w.block != kSequential) return Edit::deferred;
+      e_.neighbours(u, w.tu, w.nu);  // sorted: the cycles are tried in vertex order
+      e_.neighbours(v, w.tv, w.nv);
       std::vector<std::uint32_t> others;
       std::set_intersection(w.nu.begin(), w.nu.end(), w.nv.begin(), w.nv.end(), std::back_inserter(others));
       for (const std::uint32_t x : others)
         if (x != a && x != b && cut_cycle(w, u, v, x)) break;
       return Edit::refused;
     }
-    if (common != 2 || w.nu.size() + w.nv.size() < 7) return Edit::refused;  // the merged vertex keeps 3
-    for (const std::uint32_t apex : {a, b}) {                                // each apex loses one
+    if (link.common != 2 || link.degrees < 7) return Edit::refused;  // the merged vertex keeps 3
+    for (const std::uint32_t apex : {a, b}) {                        // each apex loses one
       e_.triangles_of(apex, w.ta);
       if (w.ta.size() == 3 && options_.tunnel_perimeter > 0.0) {
         // An apex on three triangles: its ring is a cycle that is no triangle (else the mesh is a
@@ -157,20 +155,21 @@ class Remover {
     // The star's mean normal (area weighted), then every remaining triangle's new one against it.
     P3 mean = {0, 0, 0};
     w.merged.clear();
+    w.before.clear();  // each merged triangle's normal, which every placement below compares with
     for (const std::vector<std::uint32_t>* list : {&w.tu, &w.tv})
       for (const std::uint32_t t : *list) {
         if (list == &w.tv && e_.has(t, u)) continue;  // counted with u's
         const P3 n = normal(e_.position(e_.triangle(t)[0]), e_.position(e_.triangle(t)[1]),
                             e_.position(e_.triangle(t)[2]));
         for (int k = 0; k < 3; ++k) mean[k] += n[k];
-        if (t != shared[0] && t != shared[1]) w.merged.push_back(t);
+        if (t != shared[0] && t != shared[1]) w.merged.push_back(t), w.before.push_back({n, length(n)});
       }
     const double mean_length = length(mean);
     const bool is_needle = squared(pu, pv) >= limit_;
     bool plane_offsets = true;  // false: the turn checks only (a crease's collapse measures otherwise)
     auto acceptable = [&](const P3& p) {
-      for (const std::uint32_t t : w.merged) {
-        const auto c = e_.corners_with(t, u, v, p);
+      for (std::size_t i = 0; i < w.merged.size(); ++i) {
+        const auto c = e_.corners_with(w.merged[i], u, v, p);
         const P3 n = normal(c[0], c[1], c[2]);
         const double l = length(n);
         // A triangle that is itself a sliver (an edge to collapse next) has no direction to keep.
@@ -180,11 +179,10 @@ class Remover {
         if (!(l > 0.0)) return false;
         // Facing the star's way, or at least not less than before (a crease's steep triangle) and
         // not turned over, or turned little.
-        const std::uint32_t* x = e_.triangle(t);
-        const P3 before = normal(e_.position(x[0]), e_.position(x[1]), e_.position(x[2]));
+        const auto& [before, before_length] = w.before[i];
         const double facing = dot(n, mean) / (l * mean_length);
-        const double was = dot(before, mean) / (length(before) * mean_length);
-        const bool kept = dot(n, before) > kCollapseTurn * l * length(before);
+        const double was = dot(before, mean) / (before_length * mean_length);
+        const bool kept = dot(n, before) > kCollapseTurn * l * before_length;
         if (!(facing > kCollapseFacing || (facing >= was && dot(n, before) > 0.0) || kept)) return false;
         // A needle's edge: the surface stays within max_offset of where both ends were. (A short
         // edge moves it by less than its length.)
@@ -268,6 +266,34 @@ class Remover {
     return Edit::done;
   }
 
+  // The common neighbours of u and v (on the triangles w.tu and w.tv), and u's neighbours and v's
+  // (u and v among them) counted each, by marks per vertex, cleared after: the vertices are all the
+  // block's (its edits are checked to be first), so no other thread marks them.
+  struct Link {
+    std::size_t common = 0, degrees = 0;  // degrees: u's neighbours and v's, both counted
+  };
+  Link link_of(Work& w, std::uint32_t u, std::uint32_t v) {
+    if (mark_.size() < e_.vertex_count()) mark_.resize(e_.vertex_count(), 0);  // a cut's new vertices
+    Link link;
+    w.nu.clear();
+    for (const std::uint32_t t : w.tu)
+      for (int k = 0; k < 3; ++k)
+        if (const std::uint32_t x = e_.triangle(t)[k]; x != u && mark_[x] == 0)
+          mark_[x] = 1, w.nu.push_back(x);
+    link.degrees = w.nu.size();
+    for (const std::uint32_t t : w.tv)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t x = e_.triangle(t)[k];
+        if (x == v || mark_[x] >= 2) continue;  // v itself, or met already from v
+        link.common += mark_[x] == 1;
+        ++link.degrees;
+        mark_[x] = mark_[x] == 1 ? 3 : 2;
+        if (mark_[x] == 2) w.nu.push_back(x);
+      }
+    for (const std::uint32_t x : w.nu) mark_[x] = 0;
+    return link;
+  }
+
   // Whether either triangle is a needle (under kNeedle).
   bool any_needle(const std::uint32_t (&shared)[2]) const {
     for (const std::uint32_t t : shared) {
@@ -298,8 +324,8 @@ class Remover {
     e_.triangles_of(v, w.tv);
     if (w.tv.size() < 4) return Edit::refused;
     e_.triangles_of(a, w.ta);
-    e_.neighbours(a, w.ta, w.nu);
-    if (std::binary_search(w.nu.begin(), w.nu.end(), b)) return Edit::refused;  // the new edge exists
+    for (const std::uint32_t t : w.ta)
+      if (e_.has(t, b)) return Edit::refused;  // the new edge exists
     const P3 pu = e_.position(u), pv = e_.position(v), pa = e_.position(a), pb = e_.position(b);
     // Sines of the smallest angles (at most 60 degrees, so in their order).
     const double before = std::min(smallest_sine(pu, pv, pa), smallest_sine(pv, pu, pb));
@@ -355,14 +381,15 @@ class Remover {
       gather(look, candidates, [&](std::uint32_t t, std::vector<Candidate>& out) {
         if (!e_.alive(t)) return;
         const std::uint32_t* x = e_.triangle(t);
-        const Shape sh = shape(t);
+        // The edges first: the angle only where the shortest edge could be a needle's (most are not).
+        const Edges ed = edges(t);
         for (int k = 0; k < 3; ++k)
-          if (x[k] < x[(k + 1) % 3] && sh.length2[k] < limit)
-            out.push_back({owner(x[k]), sh.length2[k], x[k], x[(k + 1) % 3]});
-        const int k = sh.shortest;
-        if (sh.length2[k] >= limit && sh.length2[k] < needle && sh.sine_smallest < needle_sine) {
+          if (x[k] < x[(k + 1) % 3] && ed.length2[k] < limit)
+            out.push_back({owner(x[k]), ed.length2[k], x[k], x[(k + 1) % 3]});
+        const int k = ed.shortest;
+        if (ed.length2[k] >= limit && ed.length2[k] < needle && shape(t).sine_smallest < needle_sine) {
           const std::uint32_t lo = std::min(x[k], x[(k + 1) % 3]), hi = std::max(x[k], x[(k + 1) % 3]);
-          out.push_back({owner(lo), sh.length2[k], lo, hi});
+          out.push_back({owner(lo), ed.length2[k], lo, hi});
         }
       });
       candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
@@ -390,7 +417,7 @@ class Remover {
     for (int round = 0; round < kRounds && !to_flip_.empty(); ++round) {
       take(to_flip_, in_flip_, look);
       gather(look, candidates, [&](std::uint32_t t, std::vector<Candidate>& out) {
-        if (!e_.alive(t)) return;
+        if (!e_.alive(t) || !maybe_flip(t, below_sine)) return;
         const Shape sh = shape(t);
         if (sh.sine_smallest < below_sine || sh.cap)
           out.push_back({owner(e_.triangle(t)[0]), sh.sine_smallest, t});
@@ -502,22 +529,40 @@ class Remover {
     const auto blocks = static_cast<std::int64_t>(first.size() - 1);
     std::vector<std::vector<std::uint32_t>> deferred(first.size() - 1);  // candidate indices
     std::vector<std::size_t> done(first.size() - 1, 0);
-    const int threads = blocks_ > 1 ? static_cast<int>(work_.size()) : 1;
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
-    for (std::int64_t b = 0; b < blocks; ++b) {
+    // A short list in one thread: a team's start, its idle threads' spinning and the wait for the
+    // slowest block cost more CPU than its share of a few hundred edits (the blocks, not the threads,
+    // decide the result).
+    const int threads =
+        blocks_ > 1 && candidates.size() >= kParallelEdits ? static_cast<int>(work_.size()) : 1;
+    dirty_.resize(e_.vertex_count(), 0);  // the cuts of the sequential passes add vertices
+    mark_.resize(e_.vertex_count(), 0);
+#pragma omp parallel num_threads(threads)
+    {
       Work& w = work_[static_cast<std::size_t>(omp_get_thread_num())];
-      for (std::size_t i = first[b]; i < first[b + 1]; ++i) {
-        w.block = blocks_ > 1 ? candidates[i].block : kSequential;
-        const Edit e = edit(w, candidates[i]);
-        if (e == Edit::done) ++done[b];
-        if (e == Edit::deferred) deferred[b].push_back(static_cast<std::uint32_t>(i));
+#pragma omp for schedule(dynamic, 1)
+      for (std::int64_t b = 0; b < blocks; ++b) {
+        for (std::size_t i = first[b]; i < first[b + 1]; ++i) {
+          w.block = blocks_ > 1 ? candidates[i].block : kSequential;
+          const Edit e = edit(w, candidates[i]);
+          if (e == Edit::done) ++done[b];
+          if (e == Edit::deferred) deferred[b].push_back(static_cast<std::uint32_t>(i));
+        }
       }
+      // Once every block is done (the barrier above), each thread lists the triangles round the
+      // vertices its blocks' edits noted: only those blocks change them.
+      w.expanded.clear();
+      for (const std::uint32_t v : w.changed) {
+        dirty_[v] = 0;
+        e_.triangles_of(v, w.ring);
+        w.expanded.insert(w.expanded.end(), w.ring.begin(), w.ring.end());
+      }
+      w.changed.clear();
     }
     std::size_t total = 0;
     for (const std::size_t d : done) total += d;
-    for (Work& w : work_) {  // the marks of the blocks' edits, in a fixed order: the lists are sets
-      for (const std::uint32_t t : w.changed) changed(t);
-      w.changed.clear();
+    for (Work& w : work_) {  // the marks of the blocks' edits (the order does not matter: sets)
+      for (const std::uint32_t t : w.expanded) changed(t);
+      w.expanded.clear();
     }
     Work& w = work_[0];
     w.block = kSequential;
@@ -603,6 +648,41 @@ class Remover {
     double sine_smallest;
     bool cap;
   };
+  // The squared edges alone, and which is the shortest (the same as shape's).
+  struct Edges {
+    std::array<double, 3> length2;
+    int shortest;
+  };
+  Edges edges(std::uint32_t t) const {
+    const std::uint32_t* x = e_.triangle(t);
+    const P3 p[3] = {e_.position(x[0]), e_.position(x[1]), e_.position(x[2])};
+    Edges ed;
+    for (int k = 0; k < 3; ++k) ed.length2[k] = squared(p[k], p[(k + 1) % 3]);
+    ed.shortest =
+        static_cast<int>(std::min_element(ed.length2.begin(), ed.length2.end()) - ed.length2.begin());
+    return ed;
+  }
+  // False only where shape(t) is surely no flip's candidate (smallest sine at least `below`, no
+  // cap), without a square root: most triangles, in the flips' first round. Squared,
+  // with a margin far above the rounding of either form; NaN, a zero edge or extreme lengths: true.
+  bool maybe_flip(std::uint32_t t, double below) const {
+    const std::uint32_t* x = e_.triangle(t);
+    const P3 p[3] = {e_.position(x[0]), e_.position(x[1]), e_.position(x[2])};
+    std::array<double, 3> l2;
+    for (int k = 0; k < 3; ++k) l2[k] = squared(p[k], p[(k + 1) % 3]);
+    const int shortest = static_cast<int>(std::min_element(l2.begin(), l2.end()) - l2.begin());
+    const int longest = static_cast<int>(std::max_element(l2.begin(), l2.end()) - l2.begin());
+    const double b2 = l2[(shortest + 1) % 3], c2 = l2[(shortest + 2) % 3];
+    const double bc = b2 * c2;
+    if (!(bc > 1e-280 && bc < 1e280)) return true;  // far from underflow and overflow
+    // A cap: x2 + y2 - l2 < 2 cos(kFlipAbove) sqrt(x2 y2) (shape's `cap`), a negative bound; squared
+    // where the left side is negative too, surely not a cap when short of it by the margin.
+    const double x2 = l2[(longest + 1) % 3], y2 = l2[(longest + 2) % 3];
+    const double gap = x2 + y2 - l2[longest], k = 2.0 * cos_flip_above_;
+    if (!(gap >= 0.0 || gap * gap < 0.9999 * (k * k) * (x2 * y2))) return true;
+    const P3 n = normal(p[0], p[1], p[2]);
+    return !(dot(n, n) >= 1.0001 * below * below * bc);
+  }
   Shape shape(std::uint32_t t) const {
     const std::uint32_t* x = e_.triangle(t);
     const P3 p[3] = {e_.position(x[0]), e_.position(x[1]), e_.position(x[2])};
@@ -627,6 +707,15 @@ class Remover {
   // Marks the triangles around every vertex of `triangles` (in a block's pass, once the blocks are
   // done): whether an edge there can be collapsed or flipped depends on the triangles around its ends.
   void changed_around(Work& w, std::span<const std::uint32_t> triangles) {
+    if (w.block != kSequential) {
+      // Only the vertices now, each once, their triangles marked once the blocks are done: the same
+      // triangles, as an edit moves triangles only among its own vertices, which it marks. (All are
+      // the block's, so no other thread writes their flags.)
+      for (const std::uint32_t t : triangles)
+        for (int k = 0; k < 3; ++k)
+          if (const std::uint32_t v = e_.triangle(t)[k]; !dirty_[v]) dirty_[v] = 1, w.changed.push_back(v);
+      return;
+    }
     w.around.clear();
     for (const std::uint32_t t : triangles)
       for (int k = 0; k < 3; ++k) w.around.push_back(e_.triangle(t)[k]);
@@ -634,15 +723,21 @@ class Remover {
     w.around.erase(std::unique(w.around.begin(), w.around.end()), w.around.end());
     for (const std::uint32_t v : w.around) {
       e_.triangles_of(v, w.ring);
-      for (const std::uint32_t t : w.ring)
-        if (w.block == kSequential)
-          changed(t);
-        else
-          w.changed.push_back(t);
+      for (const std::uint32_t t : w.ring) changed(t);
     }
   }
+  // The marked triangles, unmarked. A long list comes in triangle order (a scan of the marks), so that
+  // the gather reads the mesh in its order; the order does not matter otherwise (the candidates are
+  // sorted by a total order).
   static void take(std::vector<std::uint32_t>& list, std::vector<std::uint8_t>& in,
                    std::vector<std::uint32_t>& out) {
+    if (list.size() > in.size() / 32) {
+      out.clear();
+      for (std::uint32_t t = 0; t < in.size(); ++t)
+        if (in[t]) out.push_back(t), in[t] = 0;
+      list.clear();
+      return;
+    }
     out.swap(list);
     list.clear();
     for (const std::uint32_t t : out) in[t] = 0;
@@ -662,7 +757,9 @@ class Remover {
   double limit_ = 0.0;  // squared length of the edges to collapse
   const double cos_flip_above_ = std::cos(kFlipAbove);
   const double needle_sine_ = std::sin(kNeedle);
-  std::vector<Work> work_;  // one per thread
+  std::vector<Work> work_;           // one per thread
+  std::vector<std::uint8_t> dirty_;  // per vertex: in a Work's `changed`
+  std::vector<std::uint8_t> mark_;   // per vertex: link_of's, 0 between calls
   std::size_t cuts_ = 0, widened_ = 0, creased_ = 0, deferred_ = 0;
 };
 
