@@ -17,6 +17,7 @@
 #include "surface/crossing_guard.hpp"
 #include "surface/cycle_cut.hpp"
 #include "surface/edit_mesh.hpp"
+#include "surface/handle_sources.hpp"
 #include "surface/mesh_measures.hpp"
 #include "surface/mesh_repair.hpp"
 #include "surface/union_find.hpp"
@@ -73,6 +74,11 @@ constexpr double kHandleOverTunnel = 1.6;
 // the grid made, not a perforated sheet (Enright's at t = 1.5 has 155; its search took 2.3 s of a 20K
 // frame).
 constexpr long long kMostHandles = 16;
+// The handle search starts only near where some vertex's triangles turn by more than this (radians;
+// handle_sources.hpp): on the 1.9M Enright frame at t = 1.5 that is 26 % of the vertices, the whole
+// reconstruct 17.4 -> 12.4 CPU s with the same mesh; the PySPH dam breaks' handles (tubes up to 1.7
+// cells across) were found alike at 30 to 90 degrees.
+constexpr double kHandleBend = 30.0 * M_PI / 180.0;
 // The edits run block by block (cubes of SliverOptions::block), in parallel: an edit goes ahead in
 // its block's pass only when every vertex it reads or writes belongs to that block (by the vertex's
 // first position), else it waits for the sequential pass after all blocks. A block's edits see only
@@ -481,9 +487,14 @@ class Remover {
         sources.push_back(v), component.push_back(c.sets.find(v));
     }
     if (sources.empty()) return 0;
+    const double perimeter = kHandleOverTunnel * options_.tunnel_perimeter;
+    const std::vector<std::uint8_t> near = near_bends(e_, perimeter, kHandleBend);
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < sources.size(); ++i)
+      if (near[sources[i]]) sources[kept] = sources[i], component[kept] = component[i], ++kept;
+    sources.resize(kept), component.resize(kept);
     std::vector<std::uint32_t> caps;
-    const std::size_t cuts =
-        cutter_.cut_tunnels(sources, component, euler, kHandleOverTunnel * options_.tunnel_perimeter, caps);
+    const std::size_t cuts = cutter_.cut_tunnels(sources, component, euler, perimeter, caps);
     grow();
     changed_around(work_[0], caps);
     cuts_ += cuts;

@@ -65,9 +65,10 @@ struct SliverOptions {
 // shorter than tunnel_perimeter, the mesh is cut along it if that parts nothing (a tunnel closes, a handle
 // parts; a neck's cycle is widened instead, so that a body keeps one surface). Then, in the components with 1
 // to 16 handles (Euler characteristic 0 to -30), cycles of any length up to 1.6 times tunnel_perimeter that
-// part nothing are searched for and cut (cycle_cut.hpp), with every later edit checked against crossing the
-// triangles nearby. The mesh stays closed, manifold and oriented. In cubes of `block` in parallel, then the
-// rest in an order fixed by the mesh: the same result for any thread count.
+// part nothing are searched for, from the vertices near a bend of the surface (handle_sources.hpp), and cut
+// (cycle_cut.hpp), with every later edit checked against crossing the triangles nearby. The mesh stays
+// closed, manifold and oriented. In cubes of `block` in parallel, then the rest in an order fixed by the
+// mesh: the same result for any thread count.
 SliverStats remove_slivers(SurfaceMesh& mesh, const SliverOptions& options);
 
 // The same on Screened Poisson's mesh (its marching cubes makes slivers too), with the lengths that
