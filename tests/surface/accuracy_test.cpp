@@ -64,8 +64,7 @@ TEST(PlaneNormals, TorusNormalsCloserThanTheColourFields) {
 
 TEST(BandSurface, TorusWithinTheGridsChordError) {
   const test::Solid s = test::sampled_torus(kBig, kTube);
-  const std::vector<double> n = boundary_normals(s.coordinates, 3, s.is_boundary, {.rho = kRho});
-  const SurfaceMesh mesh = reconstruct_surface(s.coordinates, 3, s.is_boundary, n, {.rho = kRho});
+  const SurfaceMesh mesh = test::solid_surface(s, {.rho = kRho});
   const MeshTopology t = inspect_mesh(mesh);
   EXPECT_TRUE(t.closed() && t.manifold());
   EXPECT_EQ(t.components, 1u);

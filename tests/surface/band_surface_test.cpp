@@ -20,8 +20,7 @@ namespace {
 constexpr double kRho = 1.5;  // the balls' spacing is 1
 
 SurfaceMesh band(const test::Solid& s, SurfaceOptions o = {.rho = kRho}) {
-  const std::vector<double> n = boundary_normals(s.coordinates, 3, s.is_boundary, {.rho = o.rho});
-  return reconstruct_surface(s.coordinates, 3, s.is_boundary, n, o);
+  return test::solid_surface(s, o);
 }
 
 double radius(const std::array<double, 3>& p) {

@@ -68,9 +68,7 @@ SurfaceMesh analytic_torus(double big, double r, int n, int m) {
 }
 
 SurfaceMesh band_surface(const test::Solid& s, double rho, bool vertex_normals) {
-  const std::vector<double> n = boundary_normals(s.coordinates, 3, s.is_boundary, {.rho = rho});
-  return reconstruct_surface(s.coordinates, 3, s.is_boundary, n,
-                             {.rho = rho, .vertex_normals = vertex_normals});
+  return test::solid_surface(s, {.rho = rho, .vertex_normals = vertex_normals});
 }
 
 // Everything decimate_mesh() promises, for one input and bound; returns the result.

@@ -56,9 +56,7 @@ TEST(DropletSurface, EachDropletIsAClosedSphereOfItsOwn) {
       SCOPED_TRACE(testing::Message() << "jitter " << jitter << ", min_component " << min_component);
       const BlockAndDrops b = block_and_drops(jitter);
       const test::Solid& s = b.solid;
-      const std::vector<double> n = boundary_normals(s.coordinates, 3, s.is_boundary, {.rho = kRho});
-      const SurfaceMesh mesh = reconstruct_surface(s.coordinates, 3, s.is_boundary, n,
-                                                   {.rho = kRho, .min_component = min_component});
+      const SurfaceMesh mesh = test::solid_surface(s, {.rho = kRho, .min_component = min_component});
       const MeshTopology whole = inspect_mesh(mesh);
       EXPECT_TRUE(whole.closed());
       EXPECT_TRUE(whole.manifold());

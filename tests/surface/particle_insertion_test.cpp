@@ -32,9 +32,7 @@ using test::Gain;
 using test::Points;
 
 SurfaceMesh surface(const test::Solid& s, double rho, double particle_vertices, int threads = 2) {
-  const std::vector<double> n = boundary_normals(s.coordinates, 3, s.is_boundary, {.rho = rho});
-  return reconstruct_surface(s.coordinates, 3, s.is_boundary, n,
-                             {.rho = rho, .particle_vertices = particle_vertices, .threads = threads});
+  return test::solid_surface(s, {.rho = rho, .particle_vertices = particle_vertices, .threads = threads});
 }
 
 // The solid's surface with and without the particles inserted: the largest distances of the exact

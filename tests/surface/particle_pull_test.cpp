@@ -32,9 +32,7 @@ using test::Points;
 constexpr double kRho = 1.5;
 
 SurfaceMesh surface(const test::Solid& s, double rho, bool pull, int threads = 2) {
-  const std::vector<double> n = boundary_normals(s.coordinates, 3, s.is_boundary, {.rho = rho});
-  return reconstruct_surface(s.coordinates, 3, s.is_boundary, n,
-                             {.rho = rho, .particle_pull = pull, .threads = threads});
+  return test::solid_surface(s, {.rho = rho, .particle_pull = pull, .threads = threads});
 }
 
 // The largest distances of the exact edge points and of the boundary particles to the mesh, without
@@ -48,21 +46,10 @@ Gain measure(const char* what, const test::Solid& s, const Points& edges) {
   return test::crease_gain(what, s, edges, off, on, kRho);
 }
 
-// The distance from a point to the surface of the box [0, a] x [0, b] x [0, c].
-double to_box(const double* p, const std::array<double, 3>& size) {
-  double outside = 0.0, inside = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < 3; ++k) {
-    const double below = -p[k], above = p[k] - size[k];
-    const double d = std::max(below, above);
-    if (d > 0.0) outside += d * d;
-    inside = std::min(inside, -d);
-  }
-  return outside > 0.0 ? std::sqrt(outside) : inside;
-}
-
 double largest_to_box(const SurfaceMesh& mesh, const std::array<double, 3>& size) {
   double m = 0.0;
-  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) m = std::max(m, to_box(&mesh.vertices[3 * v], size));
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
+    m = std::max(m, test::box_distance(&mesh.vertices[3 * v], size));
   return m;
 }
 
@@ -76,9 +63,10 @@ TEST(ParticlePull, BoxEdgesComeCloser) {
   EXPECT_LT(g.particle_on, 0.12);
   // The faces next to an edge lean out a little (its particles' pull reaches them): measured, the
   // vertices 0.197 -> 0.210 rho from the exact box at most, the volume +1.6 % of the box's.
+  const SurfaceMesh pulled = surface(box, kRho, true);
   const double off = largest_to_box(surface(box, kRho, false), size) / kRho;
-  const double on = largest_to_box(surface(box, kRho, true), size) / kRho;
-  const double volume = inspect_mesh(surface(box, kRho, true), {.self_intersections = false}).volume;
+  const double on = largest_to_box(pulled, size) / kRho;
+  const double volume = inspect_mesh(pulled, {.self_intersections = false}).volume;
   std::printf("box: mesh vertices -> exact box max %.3f -> %.3f rho, volume %+.3f%% of the box's\n", off, on,
               100.0 * (volume / (size[0] * size[1] * size[2]) - 1.0));
   EXPECT_LT(on, off + 0.03);

@@ -98,22 +98,10 @@ TEST(Reconstruct, CavityIsItsOwnInwardComponent) {
   EXPECT_LT(e.max, 0.12);   // measured 0.068
 }
 
-// Distance from p to the surface of the box [0, a] x [0, b] x [0, c].
-double box_distance(const std::array<double, 3>& p, const double size[3]) {
-  double outside = 0.0, inside = 1e300;
-  for (int k = 0; k < 3; ++k) {
-    const double below = -p[k], above = p[k] - size[k];
-    const double g = std::max(below, above);
-    if (g > 0) outside += g * g;
-    inside = std::min(inside, -g);
-  }
-  return outside > 0 ? std::sqrt(outside) : inside;
-}
-
 // A lattice box: flat faces are met closely; Screened Poisson rounds the edges and corners, so the
 // maximum is larger there.
 TEST(Reconstruct, BoxFacesAndRoundedCorners) {
-  const double size[3] = {15, 11, 9};
+  const std::array<double, 3> size = {15, 11, 9};
   const SurfaceMesh mesh =
       reconstruct(test::lattice_box(16, 12, 10), nullptr, {.rho = 2.0, .method = SurfaceMethod::poisson});
   const MeshTopology t = inspect_mesh(mesh);
@@ -123,7 +111,7 @@ TEST(Reconstruct, BoxFacesAndRoundedCorners) {
   Errors all, faces;
   std::size_t on_faces = 0;
   for (const auto& p : points) {
-    const double d = box_distance(p, size) / 2.0;
+    const double d = test::box_distance(p.data(), size) / 2.0;
     all.mean += d / static_cast<double>(points.size());
     all.max = std::max(all.max, d);
     // Farther than 2 rho from every edge: on a face.

@@ -1,12 +1,18 @@
 // Particle volumes whose surface is known exactly, with their boundary particles flagged: balls (with
 // a spherical cavity or not) whose boundary particles lie on the spheres, a torus, lattice boxes and a
-// cylinder.
+// cylinder; and the surface brink reconstructs from them.
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <vector>
+
+#include "brink/normals.hpp"
+#include "brink/surface.hpp"
 
 namespace brink::test {
 
@@ -86,6 +92,17 @@ inline Solid lattice_box(int nx, int ny, int nz) {
   return s;
 }
 
+// The distance from p to the surface of the box [0, a] x [0, b] x [0, c] (inside or out).
+inline double box_distance(const double* p, const std::array<double, 3>& size) {
+  double outside = 0.0, inside = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) {
+    const double d = std::max(-p[k], p[k] - size[k]);
+    if (d > 0.0) outside += d * d;
+    inside = std::min(inside, -d);
+  }
+  return outside > 0.0 ? std::sqrt(outside) : inside;
+}
+
 // The solid cylinder of radius r around the z axis, 0 <= z <= h: boundary particles in rings of
 // spacing about 1 on the side (a ring on each rim) and on the caps (rings of radius r - 1, r - 2, ...,
 // and the centre), the interior a unit lattice jittered by +-0.25 at least half a spacing inside.
@@ -117,6 +134,14 @@ inline Solid sampled_cylinder(double r, double h) {
         if (std::hypot(x, y) < r - 0.5 && z > 0.5 && z < h - 0.5) s.add(x, y, z, false);
       }
   return s;
+}
+
+// The solid's surface as reconstruct_surface makes it from the boundary flags and their normals
+// (boundary_normals at the options' rho).
+inline SurfaceMesh solid_surface(const Solid& s, const SurfaceOptions& options,
+                                 SurfaceStats* stats = nullptr) {
+  const std::vector<double> n = boundary_normals(s.coordinates, 3, s.is_boundary, {.rho = options.rho});
+  return reconstruct_surface(s.coordinates, 3, s.is_boundary, n, options, stats);
 }
 
 }  // namespace brink::test

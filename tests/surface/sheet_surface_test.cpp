@@ -24,8 +24,7 @@ namespace {
 constexpr double kRho = 1.5;  // the spacing is 1
 
 SurfaceMesh band(const test::Solid& s, SurfaceStats* stats = nullptr, int threads = 0) {
-  const std::vector<double> n = boundary_normals(s.coordinates, 3, s.is_boundary, {.rho = kRho});
-  return reconstruct_surface(s.coordinates, 3, s.is_boundary, n, {.rho = kRho, .threads = threads}, stats);
+  return test::solid_surface(s, {.rho = kRho, .threads = threads}, stats);
 }
 
 // How many of the particles flagged `which` lie outside the mesh (the others may lie on it).
