@@ -57,12 +57,12 @@ TEST(ParticlePull, BoxEdgesComeCloser) {
   const test::Solid box = test::lattice_box(12, 10, 8);
   const std::array<double, 3> size = {11, 9, 7};
   const Gain g = measure("box", box, test::box_edges(size));
-  // Measured: edges 0.389 -> 0.082 rho, the particles 0.389 -> 0.064 rho.
+  // Measured: edges 0.389 -> 0.082 rho, the particles 0.389 -> 0.019 rho.
   EXPECT_LT(g.edge_on, g.edge_off);
   EXPECT_LT(g.edge_on, 0.15);
   EXPECT_LT(g.particle_on, 0.12);
   // The faces next to an edge lean out a little (its particles' pull reaches them): measured, the
-  // vertices 0.197 -> 0.210 rho from the exact box at most, the volume +1.6 % of the box's.
+  // vertices 0.197 -> 0.198 rho from the exact box at most, the volume +1.3 % of the box's.
   const SurfaceMesh pulled = surface(box, kRho, true);
   const double off = largest_to_box(surface(box, kRho, false), size) / kRho;
   const double on = largest_to_box(pulled, size) / kRho;
@@ -75,7 +75,7 @@ TEST(ParticlePull, BoxEdgesComeCloser) {
 TEST(ParticlePull, CylinderRimsComeCloser) {
   constexpr double r = 5.0, h = 8.0;
   const Gain g = measure("cylinder", test::sampled_cylinder(r, h), test::cylinder_rims(r, h));
-  // Measured: rims 0.303 -> 0.192 rho, the particles 0.284 -> 0.056 rho.
+  // Measured: rims 0.305 -> 0.199 rho, the particles 0.284 -> 0.064 rho.
   EXPECT_LT(g.edge_on, g.edge_off);
   EXPECT_LT(g.edge_on, 0.23);
   EXPECT_LT(g.particle_on, 0.1);
@@ -113,7 +113,7 @@ TEST(ParticlePull, BundledBunnyStaysAccepted) {
   const test::DistanceStats before = test::distances(particles, off), after = test::distances(particles, on);
   std::printf("bunny 14k: boundary particles -> mesh mean %.4f -> %.4f, max %.3f -> %.3f rho\n",
               before.mean / rho, after.mean / rho, before.max / rho, after.max / rho);
-  // Measured: mean 0.0181 -> 0.0089, max 0.353 -> 0.156 rho.
+  // Measured: mean 0.0181 -> 0.0052, max 0.354 -> 0.144 rho.
   EXPECT_LT(after.mean, 0.7 * before.mean);
   EXPECT_LT(after.max, 0.2);
 }
