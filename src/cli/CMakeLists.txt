@@ -2,7 +2,7 @@ find_package(CLI11 REQUIRED)
 add_executable(brink_cli main.cpp detect_command.cpp paths.cpp batch.cpp json_summary.cpp standard_streams.cpp shell_completion.cpp frame_patterns.cpp suggestions.cpp progress.cpp viewpoint_output.cpp common_options.cpp labels.cpp eval_command.cpp compare_command.cpp
                reconstruct_command.cpp normal_columns.cpp frame_outputs.cpp pvtu_output.cpp
                mesh_quality_summary.cpp
-               reconstruct_options.cpp flag_terms.cpp frame_times.cpp read_files.cpp)
+               reconstruct_options.cpp flag_terms.cpp frame_times.cpp read_files.cpp runtime_settings.cpp)
 set_target_properties(brink_cli PROPERTIES OUTPUT_NAME brink)
 target_include_directories(brink_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(brink_cli PRIVATE -Wall -Wextra -Wpedantic)

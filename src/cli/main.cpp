@@ -19,6 +19,7 @@
 #include "cli/commands.hpp"
 #include "cli/flag_terms.hpp"
 #include "cli/mpi_cli.hpp"
+#include "cli/runtime_settings.hpp"
 #include "cli/shell_completion.hpp"
 #include "cli/suggestions.hpp"
 #include "io/core/atomic_file.hpp"
@@ -130,6 +131,9 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // libgomp and malloc read their settings before main: a run without them set starts again with them.
+  brink::cli::reexec_with_runtime_settings(argv);
+  brink::cli::report_runtime_settings();
   // Under mpirun every rank runs the same command; the session prints one error message for all.
   brink::cli::MpiSession mpi(argc, argv);
   int code = run(argc, argv);

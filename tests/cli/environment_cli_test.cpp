@@ -32,6 +32,74 @@ TEST(EnvironmentCli, HugeOmpNumThreadsIsCappedNotACrash) {
   EXPECT_FALSE(test::read_flags(dir / "o.txt").empty());
 }
 
+// libgomp's own view of its wait policy (OMP_DISPLAY_ENV=verbose prints a block at start-up, one per
+// process image): the spin count of the last block, "" when none was printed.
+std::string last_spin_count(const std::string& err) {
+  const std::string key = "GOMP_SPINCOUNT = '";
+  const std::size_t at = err.rfind(key);
+  return at == std::string::npos
+             ? ""
+             : err.substr(at + key.size(), err.find('\'', at + key.size()) - at - key.size());
+}
+
+std::size_t display_blocks(const std::string& err) {
+  std::size_t n = 0;
+  for (std::size_t at = err.find("DISPLAY ENVIRONMENT BEGIN"); at != std::string::npos;
+       at = err.find("DISPLAY ENVIRONMENT BEGIN", at + 1))
+    ++n;
+  return n;
+}
+
+// Without OMP_WAIT_POLICY the CLI runs again with it passive (spin count 0; libgomp's default spins
+// 300000 times), and adds malloc's huge pages to GLIBC_TUNABLES; once only.
+TEST(EnvironmentCli, UnsetWaitPolicyReexecutesOncePassive) {
+  test::Scratch dir;
+  const std::string clean = "env -u OMP_WAIT_POLICY -u GLIBC_TUNABLES -u BRINK_REEXECUTED ";
+  auto r = dir.brink("--version", clean + "OMP_DISPLAY_ENV=verbose BRINK_TEST_RUNTIME_SETTINGS=1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(display_blocks(r.err), 2u) << r.err;
+  EXPECT_EQ(last_spin_count(r.err), "0") << r.err;
+  EXPECT_NE(r.err.find("OMP_WAIT_POLICY=passive GLIBC_TUNABLES=glibc.malloc.hugetlb=1 re-executed=yes"),
+            std::string::npos)
+      << r.err;
+
+  // The user's policy and tunables are kept (the tunable added after theirs).
+  r = dir.brink("--version", clean +
+                                 "OMP_WAIT_POLICY=active GLIBC_TUNABLES=glibc.malloc.arena_max=2 "
+                                 "OMP_DISPLAY_ENV=verbose BRINK_TEST_RUNTIME_SETTINGS=1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(last_spin_count(r.err), "30000000000") << r.err;
+  EXPECT_NE(
+      r.err.find("OMP_WAIT_POLICY=active GLIBC_TUNABLES=glibc.malloc.arena_max=2:glibc.malloc.hugetlb=1"),
+      std::string::npos)
+      << r.err;
+
+  // Both already set: no second start.
+  r = dir.brink("--version", clean +
+                                 "OMP_WAIT_POLICY=passive GLIBC_TUNABLES=glibc.malloc.hugetlb=0 "
+                                 "OMP_DISPLAY_ENV=verbose BRINK_TEST_RUNTIME_SETTINGS=1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(display_blocks(r.err), 1u) << r.err;
+  EXPECT_NE(r.err.find("re-executed=no"), std::string::npos) << r.err;
+
+  // The guard set (as in the re-executed process): never again, whatever is unset.
+  r = dir.brink("--version", clean + "BRINK_REEXECUTED=1 OMP_DISPLAY_ENV=verbose");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(display_blocks(r.err), 1u) << r.err;
+  EXPECT_EQ(last_spin_count(r.err), "300000") << r.err;
+}
+
+// A real run behaves the same through the re-exec: the arguments reach the second process whole.
+TEST(EnvironmentCli, ReexecutedRunKeepsItsArguments) {
+  test::Scratch dir;
+  write_ball(dir);
+  const auto r = dir.brink("detect ball.xyz -o 'o u t.txt' --rho 0.5 -q",
+                           "env -u OMP_WAIT_POLICY -u BRINK_REEXECUTED BRINK_TEST_RUNTIME_SETTINGS=1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("re-executed=yes"), std::string::npos) << r.err;
+  EXPECT_FALSE(test::read_flags(dir / "o u t.txt").empty());
+}
+
 TEST(EnvironmentCli, ErrorWithStderrClosedExitsOne) {
   test::Scratch dir;
   const auto r = dir.brink("detect missing.xyz -o o.txt --rho 1 2>&-");
