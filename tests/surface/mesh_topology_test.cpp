@@ -81,6 +81,28 @@ TEST(MeshTopology, TwoCubesOnAVertexAreRepaired) {
   EXPECT_TRUE(inspect_mesh(m).manifold());
 }
 
+// A chain of cubes, each touching the next at one corner: closed, consistently oriented, with one
+// pinched vertex (two fans) per contact; the count is the same with a triangle taken off the first
+// cube's far corner (open: the check that needs no orientation).
+TEST(MeshTopology, PinchedVerticesAreCountedOnceWithOrWithoutAHole) {
+  for (int cubes = 1; cubes <= 5; ++cubes) {
+    SCOPED_TRACE(cubes);
+    SurfaceMesh chain;
+    for (int i = 0; i < cubes; ++i) test::add_cube(chain, i, i, i);
+    test::weld(chain);
+    const MeshTopology closed = inspect_mesh(chain);
+    EXPECT_TRUE(closed.closed());
+    EXPECT_EQ(closed.non_manifold_vertices, static_cast<std::size_t>(cubes - 1));
+    EXPECT_EQ(closed.components, static_cast<std::size_t>(cubes));  // triangles join through edges only
+
+    SurfaceMesh open = chain;
+    open.triangles.erase(open.triangles.begin(), open.triangles.begin() + 3);  // a face at x = 0
+    const MeshTopology holed = inspect_mesh(open);
+    EXPECT_FALSE(holed.closed());
+    EXPECT_EQ(holed.non_manifold_vertices, static_cast<std::size_t>(cubes - 1));
+  }
+}
+
 // Four unit cubes in a 2 x 2 block: their shared faces cancel in pairs, and what is left is the block's
 // closed surface.
 TEST(MeshTopology, FourCubesFuseIntoOneBlock) {
