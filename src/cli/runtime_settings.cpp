@@ -18,6 +18,22 @@ std::optional<std::string> variable(const char* name) {
   return value ? std::optional<std::string>(value) : std::nullopt;
 }
 
+// Under valgrind (its preload library in LD_PRELOAD) an exec would leave the tool, which would then
+// measure the first process's start-up only: there the run goes on with the defaults.
+bool under_valgrind() {
+  const char* preload = std::getenv("LD_PRELOAD");
+  return preload != nullptr && std::string(preload).find("vgpreload") != std::string::npos;
+}
+
+// The executable's own path: /proc/self/exe resolved (under a tool that runs the program in its own
+// process, the link names the tool).
+std::optional<std::string> own_path() {
+  char path[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", path, sizeof path);
+  if (n <= 0 || static_cast<std::size_t>(n) >= sizeof path) return std::nullopt;
+  return std::string(path, static_cast<std::size_t>(n));
+}
+
 void restore(const char* name, const std::optional<std::string>& value) {
   if (value)
     ::setenv(name, value->c_str(), 1);
@@ -28,20 +44,24 @@ void restore(const char* name, const std::optional<std::string>& value) {
 }  // namespace
 
 void reexec_with_runtime_settings(char** argv) {
-  if (std::getenv(kReexecGuard) != nullptr || argv == nullptr || argv[0] == nullptr) return;
+  if (std::getenv(kReexecGuard) != nullptr || argv == nullptr || argv[0] == nullptr || under_valgrind())
+    return;
   const std::optional<std::string> policy = variable("OMP_WAIT_POLICY"),
                                    tunables = variable("GLIBC_TUNABLES");
   const bool set_policy = !policy;  // any value the user gave is theirs, "active" included
   const bool set_tunables = !tunables || tunables->find(kHugePages) == std::string::npos;
   if (!set_policy && !set_tunables) return;
+  const std::optional<std::string> path = own_path();
+  if (!path) return;
   if (set_policy) ::setenv("OMP_WAIT_POLICY", "passive", 1);
   if (set_tunables) {
     const std::string added = std::string(kHugePages) + "=1";
     ::setenv("GLIBC_TUNABLES", (tunables && !tunables->empty() ? *tunables + ":" + added : added).c_str(), 1);
   }
   ::setenv(kReexecGuard, "1", 1);
-  ::execv("/proc/self/exe", argv);
-  // No /proc, or no permission: this process runs on, with libgomp's and malloc's defaults.
+  ::execv(path->c_str(), argv);
+  // No permission, or the file replaced by one that cannot run: this process runs on, with libgomp's and
+  // malloc's defaults.
   restore("OMP_WAIT_POLICY", policy);
   restore("GLIBC_TUNABLES", tunables);
   ::unsetenv(kReexecGuard);
