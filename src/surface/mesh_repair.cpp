@@ -273,6 +273,8 @@ std::size_t keep_components(SurfaceMesh& mesh, const std::vector<std::uint32_t>&
 void remove_unused_vertices(SurfaceMesh& mesh) {
   std::vector<std::uint32_t> index(mesh.vertex_count(), UINT32_MAX);
   for (const std::uint32_t v : mesh.triangles) index[v] = 0;
+  // Every vertex used (a second call, after a cleanup that removed nothing): nothing would move.
+  if (std::find(index.begin(), index.end(), UINT32_MAX) == index.end()) return;
   std::uint32_t next = 0;
   for (std::size_t v = 0; v < index.size(); ++v)
     if (index[v] == 0) {

@@ -103,6 +103,26 @@ TEST(MeshTopology, PinchedVerticesAreCountedOnceWithOrWithoutAHole) {
   }
 }
 
+// remove_unused_vertices keeps a mesh whose every vertex is used as it is, and otherwise keeps the used
+// ones in their order, each triangle at the same positions.
+TEST(MeshTopology, UnusedVerticesGoAndUsedOnesKeepTheirOrder) {
+  const SurfaceMesh cube = test::cube();
+  SurfaceMesh same = cube;
+  surface::remove_unused_vertices(same);
+  EXPECT_EQ(same.vertices, cube.vertices);
+  EXPECT_EQ(same.triangles, cube.triangles);
+
+  SurfaceMesh spread;  // the cube's vertices with an unused one before each
+  for (std::size_t v = 0; v < cube.vertex_count(); ++v) {
+    spread.vertices.insert(spread.vertices.end(), {-1.0, -2.0, double(v)});
+    spread.vertices.insert(spread.vertices.end(), &cube.vertices[3 * v], &cube.vertices[3 * v + 3]);
+  }
+  for (const std::uint32_t v : cube.triangles) spread.triangles.push_back(2 * v + 1);
+  surface::remove_unused_vertices(spread);
+  EXPECT_EQ(spread.vertices, cube.vertices);
+  EXPECT_EQ(spread.triangles, cube.triangles);
+}
+
 // Four unit cubes in a 2 x 2 block: their shared faces cancel in pairs, and what is left is the block's
 // closed surface.
 TEST(MeshTopology, FourCubesFuseIntoOneBlock) {
