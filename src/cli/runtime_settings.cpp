@@ -28,6 +28,8 @@ bool under_valgrind() {
 // The executable's own path: /proc/self/exe resolved (under a tool that runs the program in its own
 // process, the link names the tool).
 std::optional<std::string> own_path() {
+  // A test hook (tests/cli/environment_cli_test.cpp): a path to exec instead, to see a failed exec.
+  if (const char* path = std::getenv("BRINK_TEST_REEXEC_PATH")) return std::string(path);
   char path[4096];
   const ssize_t n = ::readlink("/proc/self/exe", path, sizeof path);
   if (n <= 0 || static_cast<std::size_t>(n) >= sizeof path) return std::nullopt;

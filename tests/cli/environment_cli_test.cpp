@@ -89,6 +89,23 @@ TEST(EnvironmentCli, UnsetWaitPolicyReexecutesOncePassive) {
   EXPECT_EQ(last_spin_count(r.err), "300000") << r.err;
 }
 
+// An exec that fails (here a path that does not exist) leaves the run going on, its environment as
+// the user gave it and libgomp's default spin count.
+TEST(EnvironmentCli, FailedReexecRunsOnWithTheDefaults) {
+  test::Scratch dir;
+  const auto r =
+      dir.brink("--version",
+                "env -u OMP_WAIT_POLICY -u GLIBC_TUNABLES -u BRINK_REEXECUTED OMP_DISPLAY_ENV=verbose "
+                "BRINK_TEST_RUNTIME_SETTINGS=1 BRINK_TEST_REEXEC_PATH=" +
+                    (dir / "no-such-brink").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("brink 0.1.0"), std::string::npos) << r.out;
+  EXPECT_EQ(display_blocks(r.err), 1u) << r.err;
+  EXPECT_EQ(last_spin_count(r.err), "300000") << r.err;
+  EXPECT_NE(r.err.find("OMP_WAIT_POLICY=(unset) GLIBC_TUNABLES=(unset) re-executed=no"), std::string::npos)
+      << r.err;
+}
+
 // A real run behaves the same through the re-exec: the arguments reach the second process whole.
 TEST(EnvironmentCli, ReexecutedRunKeepsItsArguments) {
   test::Scratch dir;
