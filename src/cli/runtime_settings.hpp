@@ -7,13 +7,13 @@ namespace brink::cli {
 // Set in the environment of the re-executed process, so that it never re-executes itself again.
 inline constexpr const char* kReexecGuard = "BRINK_REEXECUTED";
 
-// When OMP_WAIT_POLICY is unset (idle OpenMP threads then spin, which costs about a third of the CPU of
-// a 2-thread reconstruct) or GLIBC_TUNABLES names no glibc.malloc.hugetlb (malloc's large blocks then
-// fault in 4 KiB pages, about a tenth of a reconstruct), sets OMP_WAIT_POLICY=passive and adds
-// glibc.malloc.hugetlb=1 (transparent huge pages where the system grants them on request) and
-// re-executes itself (/proc/self/exe) with the same arguments; not under valgrind. Call first in main, before
-// MPI_Init. Returns only when nothing was to change, the guard is set, or the exec failed (the environment is
-// then restored and the run goes on with the settings it has).
+// When OMP_WAIT_POLICY is unset (idle OpenMP threads then spin: a fifth of the CPU of a 2-thread
+// reconstruct on the 113K bunny, more on a loaded machine) or GLIBC_TUNABLES names no glibc.malloc.hugetlb
+// (malloc's large blocks then fault in 4 KiB pages: about a seventh of a reconstruct), sets
+// OMP_WAIT_POLICY=passive and adds glibc.malloc.hugetlb=1 (transparent huge pages where the system grants
+// them on request) and re-executes itself (/proc/self/exe) with the same arguments; not under valgrind. Call
+// first in main, before MPI_Init. Returns only when nothing was to change, the guard is set, or the exec
+// failed (the environment is then restored and the run goes on with the settings it has).
 void reexec_with_runtime_settings(char** argv);
 
 // A test hook (tests/cli/environment_cli_test.cpp): with BRINK_TEST_RUNTIME_SETTINGS set, prints the
