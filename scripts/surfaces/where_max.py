@@ -3,8 +3,11 @@
 largest distances (the mesh's vertices and 400,000 random points of each mesh, Open3D's sampler and
 raycasting scene; places at least 3 rho apart), each with the side it lies on, the nearest boundary
 particle and how far that particle lies from the mesh, the interior particles within 1.5 rho (none:
-a thin part, which the band surface also wraps in an envelope) and the widest angle between the
-reference's face normals within rho (a crease that a smooth fit rounds off). The diagnosis behind
+a thin part, which the band surface also wraps in an envelope), the widest angle between the
+reference's face normals within rho (a crease that a smooth fit rounds off) and how far the place lies
+beyond the convex hull of the boundary particles within 1.5 rho (on a reference point: how near any
+surface can come that stays within its particles there, interpolating them, without extrapolating
+planes past them; on a mesh point: how far the mesh overshoots them). The diagnosis behind
 docs/surfaces.md's "Where the largest distances are".
 
     PYTHONPATH=build/python /usr/bin/python3 scripts/surfaces/where_max.py MESH REFERENCE PARTICLES RHO [--top N]
@@ -17,7 +20,7 @@ import sys
 os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 import numpy as np  # noqa: E402
 import open3d as o3d  # noqa: E402
-from scipy.spatial import cKDTree  # noqa: E402
+from scipy.spatial import ConvexHull, QhullError, cKDTree  # noqa: E402
 
 import brink  # noqa: E402
 from mesh_accuracy import load, scene  # noqa: E402  (the same mesh loading and distance scene)
@@ -42,6 +45,20 @@ def crease_angle(ref, ref_scene, centres, radius):
         n = normals[list(ids)]
         out.append(np.degrees(np.arccos(np.clip((n @ n.T).min(), -1.0, 1.0))))
     return out
+
+
+def beyond_hull(point, particles, tree, radius):
+    """How far `point` lies outside the convex hull of the particles within `radius` (0 inside it)."""
+    local = particles[tree.query_ball_point(point, radius)]
+    if len(local) < 4:
+        return float("nan")
+    try:
+        hull = ConvexHull(local)
+    except QhullError:  # flat or too few: no volume
+        return float("nan")
+    if (hull.equations[:, :3] @ point + hull.equations[:, 3]).max() <= 0.0:
+        return 0.0
+    return float(scene(local, hull.simplices).compute_distance(tensor(point)).numpy()[0])
 
 
 def main():
@@ -80,10 +97,12 @@ def main():
         for i, crease in zip(places, creases):
             gap, k = boundary_tree.query(pts[i])
             interior = len(interior_tree.query_ball_point(pts[i], 1.5 * a.rho))
+            hull = beyond_hull(pts[i], points[boundary], boundary_tree, 1.5 * a.rho) / a.rho
             print("  %.3f rho at (%.3f, %.3f, %.3f), %s the other; nearest boundary particle %d at %.2f rho, "
-                  "itself %.3f rho from the mesh; %d interior particles within 1.5 rho; crease %.0f deg"
+                  "itself %.3f rho from the mesh; %d interior particles within 1.5 rho; crease %.0f deg; "
+                  "%.3f rho beyond the boundary particles' hull"
                   % (d[i], *pts[i], "inside" if inside[i] else "outside", boundary[k], gap / a.rho, to_mesh[k],
-                     interior, crease))
+                     interior, crease, hull))
 
 
 if __name__ == "__main__":
