@@ -149,6 +149,30 @@ class Puller {
     return apply(candidates, move, stats, start_normals, start_sines);
   }
 
+  // Notes the particles of `inside` that lie inside the mesh within `reach` of a vertex, each with its
+  // nearest vertex: apply() refuses a move that leaves one outside.
+  void watch(std::span<const double> inside, double reach) {
+    SparseGrid<3> vertices;
+    vertices.build(std::span<const double>(m_.vertices), origin_, reach, threads_);
+    const std::size_t n = inside.size() / 3;
+    std::vector<std::uint32_t> nearest(n, kNone);
+#pragma omp parallel for schedule(dynamic, 1024) num_threads(threads_)
+    for (std::size_t i = 0; i < n; ++i) {
+      const P3 p = {inside[3 * i], inside[3 * i + 1], inside[3 * i + 2]};
+      double best = reach * reach;
+      std::uint32_t v = kNone;
+      vertices.for_each_within(p - origin_, reach, [&](std::uint32_t s, double d2) {
+        const std::uint32_t u = vertices.input_index(s);
+        if (d2 < best || (d2 == best && u < v)) best = d2, v = u;
+      });
+      if (v != kNone && side(p, v) < 0.0) nearest[i] = v;
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      if (nearest[i] != kNone)
+        watched_.push_back({inside[3 * i], inside[3 * i + 1], inside[3 * i + 2]}),
+            watched_vertex_.push_back(nearest[i]);
+  }
+
   const P3& origin() const {
     return origin_;
   }
@@ -166,6 +190,18 @@ class Puller {
   double sine_of(std::size_t t) const {
     const std::uint32_t* c = &m_.triangles[3 * t];
     return smallest_sine(position(c[0]), position(c[1]), position(c[2]));
+  }
+  // The height of p over the mesh at its nearest point on the triangles round vertex v (along that
+  // triangle's normal): negative inside.
+  double side(const P3& p, std::uint32_t v) const {
+    double d2 = std::numeric_limits<double>::infinity(), height = 0.0;
+    for (std::uint32_t r = first_[v]; r < first_[v + 1]; ++r) {
+      const std::uint32_t* c = &m_.triangles[3 * std::size_t(ring_[r])];
+      const P3 q = nearest_on_triangle(p, position(c[0]), position(c[1]), position(c[2])).point;
+      const double e2 = dot(p - q, p - q);
+      if (e2 < d2) d2 = e2, height = dot(p - q, unit(face_normal(ring_[r])));
+    }
+    return height;
   }
   std::vector<P3> vertex_normals() const {
     std::vector<P3> out(m_.vertex_count(), P3{0.0, 0.0, 0.0});
@@ -237,6 +273,26 @@ class Puller {
           const auto it = std::lower_bound(live.begin(), live.end(), partner[k]);
           if (it != live.end() && *it == partner[k]) bad[static_cast<std::size_t>(it - live.begin())] = 1;
         }
+        // The watched particles left outside: the moves round their nearest vertex are dropped.
+        std::vector<std::uint8_t> out(watched_.size(), 0);
+#pragma omp parallel for schedule(dynamic, 1024) num_threads(threads_)
+        for (std::size_t w = 0; w < watched_.size(); ++w) {
+          const std::uint32_t v = watched_vertex_[w];
+          bool touched = false;
+          for (std::uint32_t r = first_[v]; r < first_[v + 1] && !touched; ++r)
+            for (int k = 0; k < 3; ++k)
+              touched = touched || index[m_.triangles[3 * std::size_t(ring_[r]) + k]] != kNone;
+          out[w] = touched && side(watched_[w], v) > 0.0;
+        }
+        for (std::size_t w = 0; w < watched_.size(); ++w) {
+          if (!out[w]) continue;
+          const std::uint32_t v = watched_vertex_[w];
+          for (std::uint32_t r = first_[v]; r < first_[v + 1]; ++r) {
+            const auto it = std::lower_bound(live.begin(), live.end(), ring_[r]);
+            if (it != live.end() && *it == ring_[r]) bad[static_cast<std::size_t>(it - live.begin())] = 1;
+          }
+          ++stats.kept_inside;
+        }
       }
       bool any = false;
       for (std::size_t i = 0; i < live.size(); ++i) {
@@ -263,6 +319,8 @@ class Puller {
   const ParticlePullOptions& o_;
   int threads_;
   std::vector<std::uint32_t> first_, ring_;
+  std::vector<P3> watched_;  // inside particles that must stay inside (watch()), and their nearest vertices
+  std::vector<std::uint32_t> watched_vertex_;
   P3 origin_{};
 };
 
@@ -282,6 +340,7 @@ ParticlePullStats pull_to_particles(SurfaceMesh& mesh, const PullPoints& pulling
   Puller puller(mesh, options, team);
   SparseGrid<3> all;  // every particle, for the exposure test
   if (options.exposure_reach > 0.0) all.build(pulling.all, puller.origin(), options.exposure_reach, team);
+  if (options.inside_reach > 0.0) puller.watch(pulling.inside, options.inside_reach);
   std::vector<P3> start_normals;
   std::vector<double> start_sines;
   for (int r = 0; r < options.rounds; ++r)
@@ -308,7 +367,8 @@ ParticlePullStats pull_to_particles(SurfaceMesh& mesh, std::span<const double> c
                               .reach = 0.6 * options.rho,
                               .near_reach = 0.5 * options.rho,
                               .median_radius = 0.8 * options.rho,
-                              .exposure_reach = 1.0 * options.rho};
+                              .exposure_reach = 1.0 * options.rho,
+                              .inside_reach = 0.6 * options.rho};
   return pull_to_particles(mesh, pulling, o, options.threads);
 }
 

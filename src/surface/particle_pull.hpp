@@ -31,6 +31,9 @@ struct ParticlePullOptions {
   // 0: none. (The `near` ones keep the cut: with it lifted, Enright t = 1.5 had 1 more interior
   // particle outside the mesh and the dam break t = 0.6 3 more, for no gain on the bunnies.)
   double exposure_reach = 0.0;
+  // The `inside` points within this of a vertex that lie inside the mesh before the pull stay inside:
+  // a move that leaves one outside is dropped, as a crossing's is. 0: none.
+  double inside_reach = 0.0;
   int rounds = 3;
   // A vertex's move is halved (up to 8 times, then dropped) while a triangle on it would turn by more
   // than this from where it was before the pull, or get a smallest angle under min_angle_degrees (or
@@ -40,9 +43,10 @@ struct ParticlePullOptions {
 };
 
 struct ParticlePullStats {
-  std::size_t moved = 0;      // vertices moved, in any round
-  double largest_move = 0.0;  // the farthest one vertex moved in all (mesh units)
-  std::size_t held = 0;       // vertices whose move a guard shortened or dropped, in any round
+  std::size_t moved = 0;        // vertices moved, in any round
+  double largest_move = 0.0;    // the farthest one vertex moved in all (mesh units)
+  std::size_t held = 0;         // vertices whose move a guard shortened or dropped, in any round
+  std::size_t kept_inside = 0;  // times an inside point would have been left outside, in any round
 };
 
 // On a closed, oriented mesh: pulls it onto the points, as above. Deterministic: the same

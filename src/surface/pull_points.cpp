@@ -50,7 +50,10 @@ PullPoints pull_points(std::span<const double> coordinates, std::span<const std:
     lonely[i] = !any;
   }
   for (std::uint32_t i = 0; i < n; ++i)
-    if (lonely[i]) out.near.insert(out.near.end(), &coordinates[3 * i], &coordinates[3 * i + 3]);
+    if (!is_boundary[i])
+      (lonely[i] ? out.near : out.inside)
+          .insert(lonely[i] ? out.near.end() : out.inside.end(), &coordinates[3 * i],
+                  &coordinates[3 * i + 3]);
   return out;
 }
 

@@ -3,6 +3,8 @@
 // them): pulled onto the boundary particles, the mesh must come closer to the exact edges and to the
 // particles, stay a mesh every checker accepts, and be the same for any thread count. A flagged
 // particle below a face (a detector's false positive) must not dent it. Then the bundled bunny.
+#include "surface/particle_pull.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -21,6 +23,7 @@
 #include "crease_checks.hpp"
 #include "mesh_distance.hpp"
 #include "sampled_solids.hpp"
+#include "winding_number.hpp"
 
 namespace brink {
 namespace {
@@ -97,6 +100,59 @@ TEST(ParticlePull, AFalsePositiveDoesNotDentTheFace) {
   const double on = test::distances(face, surface(box, kRho, true)).max / kRho;
   std::printf("box with a flagged particle below its top face: face -> mesh max %.3f -> %.3f rho\n", off, on);
   EXPECT_LT(on, std::max(0.05, 1.5 * off));
+}
+
+// The pull leaves the unflagged particles inside that were inside (ParticlePullOptions::inside_reach).
+// A lattice box's top face, and one point that pulls it with nothing to cut its pull (the median of
+// its own foot alone, no exposure test), half a spacing under the face between four of its particles:
+// the face dents towards it, past a point a fifth of a spacing under the face above it. Without the
+// guard that point ends outside (the case must provoke it); with it, inside, and the dent elsewhere
+// stays (other vertices still move); at 1 and 3 threads the same mesh.
+TEST(ParticlePull, InsideParticlesStayInside) {
+  const test::Solid box = test::lattice_box(12, 12, 8);
+  const SurfaceMesh contoured = surface(box, kRho, false);
+  surface::PullPoints points;
+  for (std::size_t i = 0; i < box.is_boundary.size(); ++i)
+    if (box.is_boundary[i])
+      points.surface.insert(points.surface.end(), &box.coordinates[3 * i], &box.coordinates[3 * i + 3]);
+  points.surface.insert(points.surface.end(), {5.5, 5.5, 6.5});
+  const double kept[3] = {5.5, 5.5, 6.8};
+  points.inside.assign(kept, kept + 3);
+  surface::ParticlePullOptions o{.width = 0.35 * kRho,
+                                 .reach = 0.6 * kRho,
+                                 .near_reach = 0.5 * kRho,
+                                 .median_radius = 1e-9,
+                                 .exposure_reach = 0.0};
+  SurfaceMesh free = contoured;
+  surface::pull_to_particles(free, points, o, 2);
+  o.inside_reach = 0.6 * kRho;
+  SurfaceMesh guarded = contoured;
+  const surface::ParticlePullStats stats = surface::pull_to_particles(guarded, points, o, 2);
+  const double depth =
+      [&] {  // how far the guarded face dents: its lowest vertex over the top face's inner part
+        double lowest = 7.0;
+        for (std::size_t v = 0; v < guarded.vertex_count(); ++v) {
+          const double* p = &guarded.vertices[3 * v];
+          if (p[2] > 6.0 && std::abs(p[0] - 5.5) < 3.0 && std::abs(p[1] - 5.5) < 3.0)
+            lowest = std::min(lowest, p[2]);
+        }
+        return (7.0 - lowest) / kRho;
+      }();
+  std::printf(
+      "pulled under the top face: the point 0.13 rho under it: winding %.2f without the guard, %.2f with "
+      "it (%zu refusals); the face dents by %.3f rho\n",
+      test::winding_number(free, kept), test::winding_number(guarded, kept), stats.kept_inside, depth);
+  ASSERT_GT(test::winding_number(contoured, kept), 0.5);  // inside before the pull
+  EXPECT_LT(test::winding_number(free, kept), 0.5);
+  EXPECT_GT(test::winding_number(guarded, kept), 0.5);
+  EXPECT_GT(stats.kept_inside, 0u);
+  EXPECT_GT(depth, 0.05);
+  expect_accepted(guarded);
+  for (const int threads : {1, 3}) {
+    SurfaceMesh again = contoured;
+    surface::pull_to_particles(again, points, o, threads);
+    EXPECT_EQ(again.vertices, guarded.vertices) << threads << " threads";
+  }
 }
 
 TEST(ParticlePull, BundledBunnyStaysAccepted) {
