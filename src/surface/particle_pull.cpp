@@ -340,7 +340,9 @@ ParticlePullStats pull_to_particles(SurfaceMesh& mesh, const PullPoints& pulling
   Puller puller(mesh, options, team);
   SparseGrid<3> all;  // every particle, for the exposure test
   if (options.exposure_reach > 0.0) all.build(pulling.all, puller.origin(), options.exposure_reach, team);
-  if (options.inside_reach > 0.0) puller.watch(pulling.inside, options.inside_reach);
+  if (options.inside_reach > 0.0)  // every unflagged particle: inside before the pull, inside after
+    for (const std::vector<double>* unflagged : {&pulling.near, &pulling.inside})
+      puller.watch(*unflagged, options.inside_reach);
   std::vector<P3> start_normals;
   std::vector<double> start_sines;
   for (int r = 0; r < options.rounds; ++r)

@@ -31,8 +31,10 @@ struct ParticlePullOptions {
   // 0: none. (The `near` ones keep the cut: with it lifted, Enright t = 1.5 had 1 more interior
   // particle outside the mesh and the dam break t = 0.6 3 more, for no gain on the bunnies.)
   double exposure_reach = 0.0;
-  // The `inside` points within this of a vertex that lie inside the mesh before the pull stay inside:
-  // a move that leaves one outside is dropped, as a crossing's is. 0: none.
+  // The unflagged points (PullPoints' `near` and `inside`) within this of a vertex that lie inside the
+  // mesh before the pull stay inside: a move that leaves one outside is dropped, as a crossing's is
+  // (with --pull-to-particles, interior particles outside: Enright t = 1.5 54 -> 23, the dam break at
+  // t = 0.4 5 -> 1). 0: none.
   double inside_reach = 0.0;
   int rounds = 3;
   // A vertex's move is halved (up to 8 times, then dropped) while a triangle on it would turn by more
@@ -57,7 +59,8 @@ ParticlePullStats pull_to_particles(SurfaceMesh& mesh, const PullPoints& points,
 
 // The pass as reconstruct_surface() runs it when options.particle_pull is set (sheet: the labels of
 // sheets.hpp, or empty): width 0.35 rho, reach 0.6 rho, near ones within 0.5 rho of the mesh and
-// 0.5 rho of no boundary particle, median radius 0.8 rho, 3 rounds.
+// 0.5 rho of no boundary particle, median radius 0.8 rho, exposure within rho, the unflagged particles
+// within 0.6 rho of a vertex kept inside, 3 rounds.
 ParticlePullStats pull_to_particles(SurfaceMesh& mesh, std::span<const double> coordinates,
                                     std::span<const std::uint8_t> is_boundary,
                                     std::span<const std::uint8_t> sheet,

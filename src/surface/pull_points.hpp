@@ -16,9 +16,9 @@ namespace brink::surface {
 // and droplets (an envelope or a hull that lies beyond its particles on purpose: a sheet one particle
 // thick has no side to pull onto); `near`, the other particles with no boundary particle within
 // `clearance`: where a detector leaves a patch of the surface unflagged, its particles there pull when
-// they lie within near_reach of the mesh. `inside`: the other unflagged particles, which the pull must
-// leave inside the mesh (particle_pull.hpp). `all`: every particle (not owned: the caller's
-// coordinates), for exposed().
+// they lie within near_reach of the mesh. `inside`: the other unflagged particles. The pull leaves both
+// kinds inside the mesh where they were inside (ParticlePullOptions::inside_reach). `all`: every particle
+// (not owned: the caller's coordinates), for exposed().
 struct PullPoints {
   std::vector<double> surface, near, inside;
   std::span<const double> all;
