@@ -115,6 +115,7 @@ struct SurfaceStats {
   std::size_t sheet_points = 0;        // of those, in one-particle-thick sheets (apss, imls)
   std::size_t field_values = 0;        // grid vertices where the field was computed (apss, imls)
   std::size_t removed_components = 0;  // dropped by the cleanup
+  std::size_t bridged_components = 0;  // joined to a component they nearly touched (apss, imls)
   std::size_t removed_triangles = 0;   // in those components, plus degenerate and doubled ones
   std::size_t split_vertices = 0;      // vertex copies made to repair non-manifold edges and vertices
   std::size_t inserted_vertices = 0;   // boundary particles made vertices (particle_vertices)
@@ -143,7 +144,8 @@ struct SurfaceStats {
 // front comes out closed and without holes; a set made only of such sheets is accepted. poisson:
 // Screened Poisson followed by a cleanup: degenerate and doubled triangles removed, non-manifold edges
 // and vertices repaired by giving each sheet its own vertex copies; not trimmed by density (that opens
-// holes). Then every method drops the components below min_component.
+// holes). Then every method drops the components below min_component, and apss and imls join the
+// components that come within 0.15 rho of each other by a short tube (component_bridge.hpp).
 //
 // Throws InputError for a dimension other than 3, bad coordinates (as boundary_normals()), flag or
 // normal counts that do not match the particles, an option out of range, fewer than 8 oriented

@@ -4,7 +4,7 @@ brink_folder_library(surface USES band implicit sph spatial validation io featur
 target_sources(brink_surface_objects PRIVATE normals.cpp)
 # The error bound that decimate.cpp keeps through its collapses.
 target_sources(brink_surface_objects PRIVATE decimate_bound.cpp)
-target_sources(brink_surface_objects PRIVATE reconstruct.cpp component_support.cpp edges.cpp mesh_repair.cpp
+target_sources(brink_surface_objects PRIVATE reconstruct.cpp component_support.cpp edges.cpp mesh_repair.cpp component_bridge.cpp
                              mesh_topology.cpp colorfield.cpp implicit_surface.cpp
                              sheets.cpp sheet_field.cpp plane_normals.cpp droplets.cpp marching_tetrahedra.cpp sliver_removal.cpp cycle_cut.cpp handle_sources.cpp crossing_guard.cpp
                              particle_insertion.cpp particle_pull.cpp pull_points.cpp crossing_triangles.cpp

@@ -19,6 +19,7 @@
 #include "surface/droplets.hpp"
 #include "surface/implicit_surface.hpp"
 #include "surface/mesh_measures.hpp"
+#include "surface/component_bridge.hpp"
 #include "surface/mesh_repair.hpp"
 #include "surface/particle_insertion.hpp"
 #include "surface/particle_pull.hpp"
@@ -39,6 +40,10 @@ namespace {
 // and a band of rho keeps the fits out of the interior, where points of both sides of a thin part
 // (the ears) meet and a fit can turn positive (a band of 2 rho left a pocket 2 rho deep).
 constexpr double kDefaultKernel = 0.5, kDefaultBand = 1.0;
+// Two components nearer than this (in rho, a fifth of the particle spacing at rho = 1.3 to 1.5
+// spacings) are one body that the grid parted: Enright's film at t = 1.5 left two pieces 0.02 and
+// 0.07 rho off its sheet.
+constexpr double kBridgeGap = 0.15;
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -368,6 +373,9 @@ SurfaceMesh surface::reconstruct_surface_with(const ValidatedPoints& points,
     }
     s.removed_triangles += surface::keep_components(mesh, split.component, keep);
   }
+  // Components closer than the particles resolve are one body (a stretched film's two sheets).
+  if (band && split.components > 1)
+    s.bridged_components = surface::bridge_touching_components(mesh, kBridgeGap * options.rho, 5.5).bridges;
   surface::remove_unused_vertices(mesh);
   if (band)
     s.pulled_vertices =

@@ -1,0 +1,308 @@
+#include "surface/component_bridge.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <tuple>
+#include <vector>
+
+#include "spatial/vec.hpp"
+#include "surface/loop_tube.hpp"
+#include "surface/mesh_measures.hpp"
+#include "surface/mesh_repair.hpp"
+#include "surface/triangle_crossing.hpp"
+#include "surface/union_find.hpp"
+
+namespace brink::surface {
+namespace {
+
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+// Near pairs tried per pair of components before it is left apart.
+constexpr int kTries = 8;
+
+struct Box {
+  Vec<3> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+  void add(const Vec<3>& p) {
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  }
+  bool overlaps(const Box& o) const {
+    for (int k = 0; k < 3; ++k)
+      if (o.hi[k] < lo[k] || hi[k] < o.lo[k]) return false;
+    return true;
+  }
+};
+
+class Bridger {
+ public:
+  Bridger(SurfaceMesh& mesh, double min_angle_degrees)
+      : m_(mesh), min_sine_(std::sin(min_angle_degrees * M_PI / 180.0)) {
+    const std::size_t nv = m_.vertex_count(), nt = m_.triangle_count();
+    first_.assign(nv + 1, 0);
+    for (const std::uint32_t v : m_.triangles) ++first_[v + 1];
+    std::partial_sum(first_.begin(), first_.end(), first_.begin());
+    star_.resize(m_.triangles.size());
+    std::vector<std::uint32_t> at(first_.begin(), first_.end() - 1);
+    for (std::size_t t = 0; t < nt; ++t)
+      for (int k = 0; k < 3; ++k) star_[at[m_.triangles[3 * t + k]]++] = static_cast<std::uint32_t>(t);
+    dead_.assign(nt, 0);
+    touched_.assign(nv, 0);
+  }
+
+  Vec<3> position(std::uint32_t v) const {
+    return {m_.vertices[3 * v], m_.vertices[3 * v + 1], m_.vertices[3 * v + 2]};
+  }
+  bool touched(std::uint32_t v) const { return touched_[v] != 0; }
+
+  // Joins the components of a and b by a tube between two holes, one on each side: the star round
+  // the vertex, else the one triangle of it nearest the other vertex (surfaces so close that the
+  // rings' tube would cross them; Enright's film needed a star on one side, a triangle on the other).
+  // False, with nothing changed, where no pair of holes fits.
+  bool bridge(std::uint32_t a, std::uint32_t b) {
+    // Each side's hole: the star round its vertex, or the one triangle of it nearest the other side.
+    struct Hole {
+      std::vector<std::uint32_t> loop, removed;
+    };
+    auto holes = [&](std::uint32_t v, std::uint32_t other) {
+      std::vector<Hole> h(1);
+      if (ring(v, h[0].loop))
+        h[0].removed.assign(star_.begin() + first_[v], star_.begin() + first_[v + 1]);
+      else
+        h.clear();
+      const std::uint32_t t = nearest_triangle(v, position(other));
+      const std::uint32_t* c = &m_.triangles[3 * std::size_t(t)];
+      if (!touched(c[0]) && !touched(c[1]) && !touched(c[2])) h.push_back({{c[0], c[1], c[2]}, {t}});
+      return h;
+    };
+    for (const Hole& ha : holes(a, b))
+      for (const Hole& hb : holes(b, a))
+        if (join(ha.loop, ha.removed, hb.loop, hb.removed)) {
+          touched_[a] = touched_[b] = 1;
+          return true;
+        }
+    return false;
+  }
+
+  // Drops the removed stars, appends the tubes.
+  void finish() {
+    std::size_t out = 0;
+    for (std::size_t t = 0; t < dead_.size(); ++t)
+      if (!dead_[t])
+        for (int k = 0; k < 3; ++k) m_.triangles[out++] = m_.triangles[3 * t + k];
+    m_.triangles.resize(out);
+    m_.triangles.insert(m_.triangles.end(), added_.begin(), added_.end());
+  }
+
+ private:
+  // The tube between loops ra and rb (loop_tube.hpp), kept where it is sharp nowhere and crosses
+  // nothing.
+  bool join(const std::vector<std::uint32_t>& ra, const std::vector<std::uint32_t>& removed_a,
+            const std::vector<std::uint32_t>& rb, const std::vector<std::uint32_t>& removed_b) {
+    const std::vector<std::uint32_t> tube = loop_tube(ra, rb, [&](std::uint32_t v) { return position(v); });
+    for (std::size_t t = 0; t < tube.size(); t += 3)
+      if (!(smallest_sine(position(tube[t]), position(tube[t + 1]), position(tube[t + 2])) >= min_sine_))
+        return false;
+    for (const std::uint32_t t : removed_a) dead_[t] = 2;  // 2: removed by this try, for crosses()
+    for (const std::uint32_t t : removed_b) dead_[t] = 2;
+    const bool cross = crosses(tube);
+    for (const std::vector<std::uint32_t>* removed : {&removed_a, &removed_b})
+      for (const std::uint32_t t : *removed) dead_[t] = cross ? 0 : 1;
+    if (cross) return false;
+    for (const std::vector<std::uint32_t>* r : {&ra, &rb})
+      for (const std::uint32_t v : *r) touched_[v] = 1;
+    added_.insert(added_.end(), tube.begin(), tube.end());
+    return true;
+  }
+
+  // Of v's triangles, the one nearest p (by its centre).
+  std::uint32_t nearest_triangle(std::uint32_t v, const Vec<3>& p) const {
+    std::uint32_t best = kNone;
+    double best_d2 = INFINITY;
+    for (std::uint32_t s = first_[v]; s < first_[v + 1]; ++s) {
+      const std::uint32_t* t = &m_.triangles[3 * std::size_t(star_[s])];
+      const Vec<3> centre = (1.0 / 3.0) * (position(t[0]) + position(t[1]) + position(t[2]));
+      const double d2 = squared_distance<3>(centre, p);
+      if (d2 < best_d2) best_d2 = d2, best = star_[s];
+    }
+    return best;
+  }
+
+  // The vertices round v in the order of its triangles (each (v, x, y) runs x -> y).
+  bool ring(std::uint32_t v, std::vector<std::uint32_t>& out) const {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> next;
+    for (std::uint32_t s = first_[v]; s < first_[v + 1]; ++s) {
+      const std::uint32_t* t = &m_.triangles[3 * std::size_t(star_[s])];
+      const int i = t[0] == v ? 0 : t[1] == v ? 1 : 2;
+      next.emplace_back(t[(i + 1) % 3], t[(i + 2) % 3]);
+    }
+    if (next.size() < 3) return false;
+    std::sort(next.begin(), next.end());
+    out.clear();
+    std::uint32_t x = next[0].first;
+    for (std::size_t step = 0; step < next.size(); ++step) {
+      if (touched(x)) return false;
+      out.push_back(x);
+      const auto it = std::lower_bound(next.begin(), next.end(), std::make_pair(x, std::uint32_t{0}));
+      if (it == next.end() || it->first != x) return false;
+      x = it->second;
+    }
+    return x == out[0] && std::adjacent_find(next.begin(), next.end(), [](const auto& p, const auto& q) {
+                            return p.first == q.first;
+                          }) == next.end();
+  }
+
+  // Whether a tube triangle crosses another tube triangle or a live triangle of the mesh near it.
+  bool crosses(const std::vector<std::uint32_t>& tube) const {
+    const auto at = [&](std::uint32_t v) { return position(v); };
+    Box reach;
+    for (const std::uint32_t v : tube) reach.add(position(v));
+    for (std::size_t t = 0; t < tube.size(); t += 3)
+      for (std::size_t u = t + 3; u < tube.size(); u += 3)
+        if (triangles_cross(&tube[t], &tube[u], at)) return true;
+    for (std::size_t s = 0; s < dead_.size(); ++s) {
+      if (dead_[s]) continue;
+      const std::uint32_t* tri = &m_.triangles[3 * s];
+      Box box;
+      for (int k = 0; k < 3; ++k) box.add(position(tri[k]));
+      if (!box.overlaps(reach)) continue;
+      for (std::size_t t = 0; t < tube.size(); t += 3)
+        if (triangles_cross(&tube[t], tri, at)) return true;
+    }
+    for (std::size_t t = 0; t < added_.size(); t += 3)
+      for (std::size_t u = 0; u < tube.size(); u += 3)
+        if (triangles_cross(&added_[t], &tube[u], at)) return true;
+    return false;
+  }
+
+  SurfaceMesh& m_;
+  double min_sine_;
+  std::vector<std::uint32_t> first_, star_;  // each vertex's triangles
+  std::vector<std::uint8_t> dead_, touched_;
+  std::vector<std::uint32_t> added_;
+};
+
+// A vertex pair of two components within the gap.
+struct NearPair {
+  double d2;
+  std::uint32_t a, b;
+};
+
+}  // namespace
+
+BridgeStats bridge_touching_components(SurfaceMesh& mesh, double gap, double min_angle_degrees) {
+  BridgeStats stats;
+  std::size_t count = 0;
+  const std::vector<std::uint32_t> component = manifold_components(mesh, count);
+  if (count < 2 || !(gap > 0.0)) return stats;
+  const std::size_t nv = mesh.vertex_count();
+  std::vector<std::uint32_t> of(nv, kNone);
+  std::vector<std::size_t> size(count, 0);
+  for (std::size_t t = 0; t < component.size(); ++t) {
+    ++size[component[t]];
+    for (int k = 0; k < 3; ++k) of[mesh.triangles[3 * t + k]] = component[t];
+  }
+  const auto largest = static_cast<std::uint32_t>(std::max_element(size.begin(), size.end()) - size.begin());
+  const auto at = [&](std::size_t v) {
+    return Vec<3>{mesh.vertices[3 * v], mesh.vertices[3 * v + 1], mesh.vertices[3 * v + 2]};
+  };
+  // The other components' boxes, grown by the gap: only the largest one's vertices in them can be
+  // near another component, so the largest (most of a fluid frame) is mostly skipped.
+  std::vector<Box> boxes(count);
+  for (std::size_t v = 0; v < nv; ++v)
+    if (of[v] != kNone && of[v] != largest) boxes[of[v]].add(at(v));
+  Box mesh_box;
+  for (std::size_t v = 0; v < nv; ++v)
+    if (of[v] != kNone) mesh_box.add(at(v));
+  // A coarse occupancy grid of those boxes, at least a gap per cell, at most 128 cells per axis.
+  std::array<std::int64_t, 3> cells{};
+  double side = gap;
+  for (int k = 0; k < 3; ++k) side = std::max(side, (mesh_box.hi[k] - mesh_box.lo[k]) / 128.0);
+  for (int k = 0; k < 3; ++k)
+    cells[k] = static_cast<std::int64_t>((mesh_box.hi[k] - mesh_box.lo[k]) / side) + 1;
+  const auto cell_of = [&](double x, int k) {
+    return std::clamp(static_cast<std::int64_t>((x - mesh_box.lo[k]) / side), std::int64_t{0}, cells[k] - 1);
+  };
+  std::vector<std::uint8_t> marked(static_cast<std::size_t>(cells[0] * cells[1] * cells[2]), 0);
+  for (std::size_t c = 0; c < count; ++c) {
+    if (c == largest) continue;
+    std::array<std::int64_t, 3> lo, hi;
+    for (int k = 0; k < 3; ++k)
+      lo[k] = cell_of(boxes[c].lo[k] - gap, k), hi[k] = cell_of(boxes[c].hi[k] + gap, k);
+    for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
+      for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
+        for (std::int64_t x = lo[0]; x <= hi[0]; ++x)
+          marked[static_cast<std::size_t>((z * cells[1] + y) * cells[0] + x)] = 1;
+  }
+  // The candidates, hashed by cells of one gap, and every pair of two components within it.
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
+  const auto key = [&](const std::array<std::int64_t, 3>& c) {
+    return (static_cast<std::uint64_t>(c[2] & 0x1fffff) << 42) |
+           (static_cast<std::uint64_t>(c[1] & 0x1fffff) << 21) | static_cast<std::uint64_t>(c[0] & 0x1fffff);
+  };
+  const auto fine = [&](const Vec<3>& p) {
+    std::array<std::int64_t, 3> c;
+    for (int k = 0; k < 3; ++k) c[k] = static_cast<std::int64_t>(std::floor((p[k] - mesh_box.lo[k]) / gap));
+    return c;
+  };
+  for (std::size_t v = 0; v < nv; ++v) {
+    if (of[v] == kNone) continue;
+    const Vec<3> p = at(v);
+    if (of[v] == largest &&
+        !marked[static_cast<std::size_t>((cell_of(p[2], 2) * cells[1] + cell_of(p[1], 1)) * cells[0] +
+                                         cell_of(p[0], 0))])
+      continue;
+    keyed.emplace_back(key(fine(p)), static_cast<std::uint32_t>(v));
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<NearPair> pairs;
+  for (const auto& [unused, v] : keyed) {
+    const Vec<3> p = at(v);
+    const std::array<std::int64_t, 3> c = fine(p);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const std::uint64_t q = key({c[0] + dx, c[1] + dy, c[2] + dz});
+          for (auto it = std::lower_bound(keyed.begin(), keyed.end(), std::make_pair(q, std::uint32_t{0}));
+               it != keyed.end() && it->first == q; ++it) {
+            const std::uint32_t w = it->second;
+            if (w <= v || of[w] == of[v]) continue;
+            const double d2 = squared_distance<3>(p, at(w));
+            if (d2 < gap * gap) pairs.push_back({d2, v, w});
+          }
+        }
+  }
+  if (pairs.empty()) return stats;
+  std::sort(pairs.begin(), pairs.end(), [](const NearPair& x, const NearPair& y) {
+    return std::tie(x.d2, x.a, x.b) < std::tie(y.d2, y.a, y.b);
+  });
+  // Nearest pairs first; a pair of components joined once, so that the join makes no handle.
+  Bridger bridger(mesh, min_angle_degrees);
+  UnionFind joined(count);
+  std::vector<std::pair<std::uint64_t, int>> tries;  // per unordered component pair
+  const auto pair_key = [&](std::uint32_t x, std::uint32_t y) {
+    return (static_cast<std::uint64_t>(std::min(x, y)) << 32) | std::max(x, y);
+  };
+  for (const NearPair& p : pairs) {
+    const std::uint32_t ca = of[p.a], cb = of[p.b];
+    if (joined.find(ca) == joined.find(cb) || bridger.touched(p.a) || bridger.touched(p.b)) continue;
+    const std::uint64_t k = pair_key(ca, cb);
+    auto it = std::lower_bound(tries.begin(), tries.end(), std::make_pair(k, 0));
+    if (it == tries.end() || it->first != k) it = tries.insert(it, {k, 0});
+    if (it->second >= kTries) continue;
+    ++it->second;
+    if (bridger.bridge(p.a, p.b)) {
+      joined.join(ca, cb);
+      ++stats.bridges;
+    }
+  }
+  for (const auto& [k, n] : tries) {
+    const auto ca = static_cast<std::uint32_t>(k >> 32), cb = static_cast<std::uint32_t>(k & 0xffffffffu);
+    stats.refused += joined.find(ca) != joined.find(cb) && n > 0;
+  }
+  bridger.finish();
+  return stats;
+}
+
+}  // namespace brink::surface
