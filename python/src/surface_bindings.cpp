@@ -80,6 +80,7 @@ py::dict stats_dict(const SurfaceStats& s) {
   d["input_points"] = s.input_points;
   d["sheet_points"] = s.sheet_points;
   d["removed_components"] = s.removed_components;
+  d["bridged_components"] = s.bridged_components;
   d["removed_triangles"] = s.removed_triangles;
   d["split_vertices"] = s.split_vertices;
   d["field_values"] = s.field_values;
@@ -132,8 +133,9 @@ Attributes:
     triangles: (T, 3) uint32 array of vertex indices, counter-clockwise seen from outside the fluid (the
         right-hand normal points out of the fluid, into a cavity for a cavity's surface).
     stats: dict of what the reconstruction did: depth, input_points, sheet_points, removed_components,
-        removed_triangles, split_vertices, reconstruction_seconds, cleanup_seconds, face_normal_vertices,
-        normal_seconds, taubin_volume_change, smoothed_volume_change (relative), smoothing_largest_move.
+        bridged_components (joined to a component they nearly touched), removed_triangles, split_vertices,
+        reconstruction_seconds, cleanup_seconds, face_normal_vertices, normal_seconds, taubin_volume_change,
+        smoothed_volume_change (relative), smoothing_largest_move.
     normals: (V, 3) float64 unit outward vertex normals (vertex_normals=True), else None.
     attributes: dict of the particle attributes interpolated onto the vertices (interpolate_attributes=),
         name -> (V,) or (V, k) array, float32 where the particles' array was float32, else float64.

@@ -192,9 +192,14 @@ struct NearPair {
 }  // namespace
 
 BridgeStats bridge_touching_components(SurfaceMesh& mesh, double gap, double min_angle_degrees) {
-  BridgeStats stats;
   std::size_t count = 0;
   const std::vector<std::uint32_t> component = manifold_components(mesh, count);
+  return bridge_touching_components(mesh, component, count, gap, min_angle_degrees);
+}
+
+BridgeStats bridge_touching_components(SurfaceMesh& mesh, std::span<const std::uint32_t> component,
+                                       std::size_t count, double gap, double min_angle_degrees) {
+  BridgeStats stats;
   if (count < 2 || !(gap > 0.0)) return stats;
   const std::size_t nv = mesh.vertex_count();
   std::vector<std::uint32_t> of(nv, kNone);

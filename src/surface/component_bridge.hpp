@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <span>
 
 #include "brink/surface.hpp"
 
@@ -23,5 +25,9 @@ struct BridgeStats {
 // exact predicates); each pair of components is joined at most once, so no handle is made. A
 // tube's end vertices may be left unused. Sequential: the same mesh for any thread count.
 BridgeStats bridge_touching_components(SurfaceMesh& mesh, double gap, double min_angle_degrees);
+// The same with each triangle's component given (manifold_components' numbering, `count` of them;
+// a number may have no triangle).
+BridgeStats bridge_touching_components(SurfaceMesh& mesh, std::span<const std::uint32_t> component,
+                                       std::size_t count, double gap, double min_angle_degrees);
 
 }  // namespace brink::surface

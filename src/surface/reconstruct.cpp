@@ -15,11 +15,11 @@
 #include "spatial/vec.hpp"
 #include "sph/particles.hpp"
 #include "sph/small_matrix.hpp"
+#include "surface/component_bridge.hpp"
 #include "surface/component_support.hpp"
 #include "surface/droplets.hpp"
 #include "surface/implicit_surface.hpp"
 #include "surface/mesh_measures.hpp"
-#include "surface/component_bridge.hpp"
 #include "surface/mesh_repair.hpp"
 #include "surface/particle_insertion.hpp"
 #include "surface/particle_pull.hpp"
@@ -372,10 +372,13 @@ SurfaceMesh surface::reconstruct_surface_with(const ValidatedPoints& points,
       s.removed_components += !keep[c];
     }
     s.removed_triangles += surface::keep_components(mesh, split.component, keep);
+    std::erase_if(split.component, [&](std::uint32_t c) { return !keep[c]; });
   }
   // Components closer than the particles resolve are one body (a stretched film's two sheets).
-  if (band && split.components > 1)
-    s.bridged_components = surface::bridge_touching_components(mesh, kBridgeGap * options.rho, 5.5).bridges;
+  if (band && split.components - s.removed_components > 1)
+    s.bridged_components = surface::bridge_touching_components(mesh, split.component, split.components,
+                                                               kBridgeGap * options.rho, 5.5)
+                               .bridges;
   surface::remove_unused_vertices(mesh);
   if (band)
     s.pulled_vertices =
