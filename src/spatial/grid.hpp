@@ -164,6 +164,9 @@ class SparseGrid {
   std::size_t point_count() const { return local_points_.size(); }
 
   std::int32_t find(const CellCoord<D>& cell) const { return table_.find(cell); }
+  // Whether find() is one load (an array over the cells' box) rather than a hash probe: a caller with a
+  // walk of its own for array tables takes for_each_run_within() on hashed ones (one probe a row).
+  bool dense_table() const { return table_.dense(); }
 
   // Cell that contains a local position.
   CellCoord<D> cell_of_local(const Vec<D>& local) const;

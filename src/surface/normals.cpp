@@ -111,16 +111,19 @@ std::vector<double> compute(std::span<const double> coordinates, const Vec<D>& l
       near[count] = {t, d2};
       count += d2 <= radius2;
     };
-    for_each_row_within<D>(
-        grid, xs, radius,
-        [&](std::uint32_t begin, std::uint32_t end) {
-          if (near.size() < count + (end - begin)) near.resize(2 * (count + (end - begin)));
-          for (std::uint32_t t = begin; t < end; ++t) add(t);
-        },
-        [&](std::uint32_t t) {
-          if (near.size() < count + 1) near.resize(2 * (count + 1));
-          add(t);
-        });
+    auto row = [&](std::uint32_t begin, std::uint32_t end) {
+      if (near.size() < count + (end - begin)) near.resize(2 * (count + (end - begin)));
+      for (std::uint32_t t = begin; t < end; ++t) add(t);
+    };
+    // A hashed table (a large sparse frame): the grid's own runs, one probe a row instead of one at
+    // each end of it; the same slots in the same order, so the same bits.
+    if (!grid.dense_table())
+      grid.for_each_run_within(xs, radius, row);
+    else
+      for_each_row_within<D>(grid, xs, radius, row, [&](std::uint32_t t) {
+        if (near.size() < count + 1) near.resize(2 * (count + 1));
+        add(t);
+      });
     // -grad W(p_i - p_j) is proportional to exp(-r^2 / h^2) (p_i - p_j): the constant factor 2 / h^2 and
     // the normalisation of W drop out of the direction.
     Vec<D> n{};
