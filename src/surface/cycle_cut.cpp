@@ -343,29 +343,27 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
   // 2 kCover (its paths to the source lengthen it by up to that).
   const double cover = kCover * max_perimeter, radius = max_perimeter / 2.0 + cover;
   covered_.resize(e_.vertex_count(), 0);
-  ring_first_.assign(e_.vertex_count(), 0);
-  ring_count_.assign(e_.vertex_count(), 0);
-  ring_vertex_.clear();
-  ring_length_.clear();
+  ring_.clear();
   ring_known_.assign(e_.vertex_count(), 0);
   std::size_t cuts = 0;
   // The disk's front: a binary min-heap of vertices by (distance, index), each once, its place kept in
   // its record, so that a shorter path moves it up instead of adding an entry. (dist, index) is a total
   // order, so the vertices leave it in the order the heap of (distance, vertex) pairs gave them.
-  std::vector<std::uint32_t>& heap = front_;
-  auto before = [&](std::uint32_t a, std::uint32_t b) {
-    return node_[a].dist < node_[b].dist || (node_[a].dist == node_[b].dist && a < b);
+  std::vector<FrontEntry>& heap = front_;
+  auto before = [](const FrontEntry& a, const FrontEntry& b) {
+    return a.dist < b.dist || (a.dist == b.dist && a.vertex < b.vertex);
   };
-  auto place = [&](std::size_t i, std::uint32_t v) {
-    heap[i] = v, node_[v].slot = static_cast<std::uint32_t>(i);
+  auto place = [&](std::size_t i, const FrontEntry& x) {
+    heap[i] = x, node_[x.vertex].slot = static_cast<std::uint32_t>(i);
   };
   auto up = [&](std::size_t i) {
-    const std::uint32_t v = heap[i];
-    for (; i > 0 && before(v, heap[(i - 1) / 2]); i = (i - 1) / 2) place(i, heap[(i - 1) / 2]);
-    place(i, v);
+    const FrontEntry x = heap[i];
+    for (; i > 0 && before(x, heap[(i - 1) / 2]); i = (i - 1) / 2) place(i, heap[(i - 1) / 2]);
+    place(i, x);
   };
   auto pop = [&] {
-    const std::uint32_t top = heap[0], last = heap.back();
+    const std::uint32_t top = heap[0].vertex;
+    const FrontEntry last = heap.back();
     heap.pop_back();
     if (heap.empty()) return top;
     std::size_t i = 0;
@@ -386,50 +384,48 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
     if (euler[component[i]] >= 2 || covered_[s] || (s < tried_.size() && tried_[s])) continue;
     const std::size_t nv = e_.vertex_count();
     node_.resize(nv);
+    ancestor_.resize(nv, 0);
+    if (ring_known_.size() < nv) ring_known_.resize(nv, 0);  // the new vertices of a cut
     ++search_;
     heap.clear();
     node_[s].dist = 0.0, node_[s].parent = s, node_[s].reached = search_;
-    heap.push_back(s), node_[s].slot = 0;
+    heap.push_back({0.0, s}), node_[s].slot = 0;
     bool done = false;
     while (!heap.empty() && !done) {
       const std::uint32_t d = pop();
-      const double d_dist = node_[d].dist;
-      node_[d].added = search_;
+      Node& dn = node_[d];
+      const double d_dist = dn.dist;
+      dn.added = search_;
       if (d_dist < cover && d < covered_.size()) covered_[d] = 1;
-      if (d >= ring_known_.size())  // a cut's new vertex
-        ring_first_.resize(d + 1, 0), ring_count_.resize(d + 1, 0), ring_known_.resize(d + 1, 0);
       if (!ring_known_[d]) {  // appended: a ring made again after a cut leaves its old one unused
         ordered_ring(d, fresh);
-        ring_first_[d] = static_cast<std::uint32_t>(ring_vertex_.size());
-        ring_count_[d] = static_cast<std::uint32_t>(fresh.size());
-        for (const std::uint32_t y : fresh)
-          ring_vertex_.push_back(y), ring_length_.push_back(distance(e_.position(d), e_.position(y)));
+        dn.ring_first = static_cast<std::uint32_t>(ring_.size());
+        dn.ring_count = static_cast<std::uint32_t>(fresh.size());
+        for (const std::uint32_t y : fresh) ring_.push_back({y, distance(e_.position(d), e_.position(y))});
         ring_known_[d] = 1;
       }
       // Nothing below adds to the arrays (a cut only clears ring_known_).
-      const std::span<const std::uint32_t> ring(ring_vertex_.data() + ring_first_[d], ring_count_[d]);
-      const double* length = ring_length_.data() + ring_first_[d];
-      if (ring.empty()) continue;
+      const RingEntry* ring = ring_.data() + dn.ring_first;
+      const std::size_t m = dn.ring_count;
+      if (m == 0) continue;
       // The runs of ring vertices already in the disk: two or more, and the front has met itself.
-      const std::size_t m = ring.size();
       std::uint32_t arcs = 0;
-      bool before = node_[ring[m - 1]].added == search_;
+      bool before = node_[ring[m - 1].vertex].added == search_;
       for (std::size_t j = 0; j < m; ++j) {  // no modulo
-        const bool in = node_[ring[j]].added == search_;
+        const bool in = node_[ring[j].vertex].added == search_;
         arcs += in && !before;
         before = in;
       }
       if (d != s && arcs >= 2) {
+        auto in_disk = [&](std::size_t j) { return node_[ring[j % m].vertex].added == search_; };
         // The vertex of each run nearest the source.
         nearest.clear();
         std::size_t start = 0;
-        while (!(node_[ring[start]].added == search_ && node_[ring[(start + m - 1) % m]].added != search_))
-          ++start;
+        while (!(in_disk(start) && !in_disk(start + m - 1))) ++start;
         for (std::size_t j = 0; j < m; ++j) {
-          const std::uint32_t y = ring[(start + j) % m];
+          const std::uint32_t y = ring[(start + j) % m].vertex;
           if (node_[y].added != search_) continue;
-          const bool opens = node_[ring[(start + j + m - 1) % m]].added != search_;
-          if (opens)
+          if (!in_disk(start + j + m - 1))  // it opens a run
             nearest.push_back(y);
           else if (node_[y].dist < node_[nearest.back()].dist)
             nearest.back() = y;
@@ -438,12 +434,12 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
           for (std::size_t q = p + 1; q < nearest.size() && !done; ++q) {
             const std::uint32_t a = nearest[p], b = nearest[q];
             for (std::uint32_t x = a;; x = node_[x].parent) {
-              node_[x].ancestor = search_;
+              ancestor_[x] = search_;
               if (x == s) break;
             }
             other.clear();
             std::uint32_t lca = b;
-            while (node_[lca].ancestor != search_) other.push_back(lca), lca = node_[lca].parent;
+            while (ancestor_[lca] != search_) other.push_back(lca), lca = node_[lca].parent;
             loop.assign(1, d);
             for (std::uint32_t x = a;; x = node_[x].parent) {
               loop.push_back(x);
@@ -451,7 +447,7 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
             }
             loop.insert(loop.end(), other.rbegin(), other.rend());
             for (std::uint32_t x = a;; x = node_[x].parent) {  // unmark for the next pair
-              node_[x].ancestor = 0;
+              ancestor_[x] = 0;
               if (x == s) break;
             }
             // A loop mostly on the vertices of one tried before is that one again (from another source).
@@ -470,17 +466,19 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
         if (done) break;
       }
       for (std::size_t j = 0; j < m; ++j) {
-        const std::uint32_t y = ring[j];
-        if (node_[y].added == search_) continue;
-        const double nd = d_dist + length[j];  // distance(d, y), kept with the ring
+        const std::uint32_t y = ring[j].vertex;
+        Node& ny = node_[y];
+        if (ny.added == search_) continue;
+        const double nd = d_dist + ring[j].length;  // distance(d, y), kept with the ring
         if (nd > radius) continue;
-        if (node_[y].reached != search_) {
-          node_[y].reached = search_, node_[y].dist = nd, node_[y].parent = d;
-          heap.push_back(y);
+        if (ny.reached != search_) {
+          ny.reached = search_, ny.dist = nd, ny.parent = d;
+          heap.push_back({nd, y});
           up(heap.size() - 1);
-        } else if (nd < node_[y].dist) {
-          node_[y].dist = nd, node_[y].parent = d;
-          up(node_[y].slot);
+        } else if (nd < ny.dist) {
+          ny.dist = nd, ny.parent = d;
+          heap[ny.slot].dist = nd;
+          up(ny.slot);
         }
       }
     }

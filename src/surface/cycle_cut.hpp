@@ -82,22 +82,34 @@ class CycleCutter {
   std::vector<std::uint32_t> side_of_, side_stamp_;  // per triangle: which search reached it, and when
   std::uint32_t stamp_ = 0;
   std::vector<std::uint32_t> killed_, copy_;  // the cut being made: the side it removed, or the copies
-  // The disk searches: per vertex its distance, parent and the search that reached / added it.
-  struct Node {  // one record, so that a step reads one cache line per vertex
+  // The disk searches: per vertex its distance, parent and the search that reached / added it, and
+  // where its ring lies in the flat arrays below (while ring_known_).
+  struct Node {  // one record of 32 bytes, so that a step reads one cache line per vertex
     double dist = 0.0;
-    std::uint32_t parent = 0, reached = 0, added = 0, ancestor = 0;
+    std::uint32_t parent = 0, reached = 0, added = 0;
     std::uint32_t slot = 0;  // its place in the front, while reached and not added
+    std::uint32_t ring_first = 0, ring_count = 0;
   };
   std::vector<Node> node_;
-  std::vector<std::uint32_t> front_;
+  std::vector<std::uint32_t> ancestor_;  // per vertex: the search whose loop's first path holds it
+  // The front: a binary min-heap by (distance, vertex), the distance kept in the entry so that a
+  // comparison reads no vertex's record.
+  struct FrontEntry {
+    double dist;
+    std::uint32_t vertex;
+  };
+  std::vector<FrontEntry> front_;
   std::uint32_t search_ = 0;
   // The vertices of the loops whose cut a search tried and did not make (parting or crossing), and
   // whether the last cut() got as far as the separation test: a loop found again from another
   // source is not tried again.
   std::vector<std::uint8_t> tried_, covered_;  // covered: within kCover of a source searched
-  // Per vertex its ordered ring and the lengths of the edges to it (while ring_known_), in flat arrays.
-  std::vector<std::uint32_t> ring_first_, ring_count_, ring_vertex_;
-  std::vector<double> ring_length_;
+  // The vertices' ordered rings and the lengths of the edges to them, in flat arrays (Node::ring_first).
+  struct RingEntry {
+    std::uint32_t vertex;
+    double length;
+  };
+  std::vector<RingEntry> ring_;
   std::vector<std::uint8_t> ring_known_;
   bool tested_ = false;
 };
