@@ -8,6 +8,7 @@
 
 #include "brink/error.hpp"
 #include "normal_stats.hpp"
+#include "spatial/grid.hpp"
 #include "support/shapes.hpp"
 
 namespace brink {
@@ -179,6 +180,37 @@ TEST(Normals, ThreadCountChangesNoBit) {
 
 // h is the Gaussian's width: a wider kernel averages over more of the sphere, a narrower one over less;
 // both still point out.
+// A far copy of the ball (1,000 units up each axis) turns the cell table from an array into a hash,
+// and the normals' search from its own row walk into the grid's runs: the first ball's neighbours are
+// the same particles in the same order, so its normals must not move by a bit. (The copy's own differ
+// in the last bits: its offsets are rounded at 1,000.)
+TEST(Normals, HashedCellTableChangesNoBit) {
+  const std::vector<double> c = test::lattice_ball(10.0, 1.0, 0.3);
+  const std::vector<std::uint8_t> flag = test::shell_flags(c, 3, 9.0);
+  std::vector<double> both = c;
+  for (const double x : c) both.push_back(x + 1000.0);
+  std::vector<std::uint8_t> both_flags = flag;
+  both_flags.insert(both_flags.end(), flag.begin(), flag.end());
+  // The cells the normals use (half the support, 3 h, with h = rho = 2): an array for the ball, a hash
+  // for the two.
+  const auto table_is_dense = [](const std::vector<double>& points) {
+    SparseGrid<3> grid;
+    grid.build(points, Vec<3>{-11.0, -11.0, -11.0}, 3.0);
+    return grid.dense_table();
+  };
+  ASSERT_TRUE(table_is_dense(c));
+  ASSERT_FALSE(table_is_dense(both));
+  const std::vector<double> alone = boundary_normals(c, 3, flag, {.rho = 2.0});
+  const std::vector<double> with_copy = boundary_normals(both, 3, both_flags, {.rho = 2.0});
+  ASSERT_EQ(with_copy.size(), 2 * alone.size());
+  std::size_t unit = 0;
+  for (std::size_t i = 0; i < alone.size(); ++i) {
+    ASSERT_EQ(alone[i], with_copy[i]) << "value " << i;
+    unit += alone[i] != 0.0;
+  }
+  EXPECT_GT(unit, 1000u);
+}
+
 TEST(Normals, SmoothingLengthAndSupport) {
   const std::vector<double> c = test::lattice_ball(10.0, 1.0, 0.3);
   const std::vector<std::uint8_t> flag = test::shell_flags(c, 3, 9.0);
