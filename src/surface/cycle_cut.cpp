@@ -19,8 +19,25 @@ double distance(const P3& a, const P3& b) {
 
 }  // namespace
 
+void CycleCutter::mark_loop(std::span<const std::uint32_t> loop) {
+  if (loop_place_.size() < e_.vertex_count()) loop_place_.resize(e_.vertex_count(), {0, 0});
+  ++loop_stamp_;
+  marked_ = true;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    LoopPlace& p = loop_place_[loop[i]];
+    marked_ = marked_ && p.stamp != loop_stamp_;  // a vertex twice: loop_edge() scans the loop
+    p = {loop_stamp_, static_cast<std::uint32_t>(i)};
+  }
+}
+
 bool CycleCutter::loop_edge(std::span<const std::uint32_t> loop, std::uint32_t a, std::uint32_t b) const {
   const std::size_t n = loop.size();
+  if (marked_) {
+    if (a >= loop_place_.size() || b >= loop_place_.size()) return false;
+    const LoopPlace x = loop_place_[a], y = loop_place_[b];
+    if (x.stamp != loop_stamp_ || y.stamp != loop_stamp_) return false;
+    return (x.place + 1) % n == y.place || (y.place + 1) % n == x.place;
+  }
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t x = loop[i], y = loop[(i + 1) % n];
     if ((x == a && y == b) || (x == b && y == a)) return true;
@@ -258,6 +275,7 @@ Cut CycleCutter::cut(std::span<const std::uint32_t> loop, CutSides sides, double
     perimeter += distance(e_.position(loop[i]), e_.position(loop[(i + 1) % n]));
   tested_ = false;
   if (!(perimeter < max_perimeter) || !fans_of(loop)) return Cut::none;
+  mark_loop(loop);  // for the side searches' loop_edge()
   const bool left_small = small_side(left_, right_, loop, region_);
   std::vector<std::uint32_t> right_region;
   const bool right_small = small_side(right_, left_, loop, right_region);

@@ -69,7 +69,9 @@ class CycleCutter {
                std::vector<std::uint32_t>& caps);
   void cap(std::span<const std::uint32_t> ends, bool reversed, std::vector<std::uint32_t>& caps);
   std::uint32_t new_vertex(const EditMesh::P3& p, std::uint32_t like);
+  // Whether ab is an edge of the loop: by the places mark_loop() gave its vertices (one loop at a time).
   bool loop_edge(std::span<const std::uint32_t> loop, std::uint32_t a, std::uint32_t b) const;
+  void mark_loop(std::span<const std::uint32_t> loop);
   void ordered_ring(std::uint32_t v, std::vector<std::uint32_t>& ring);
 
   EditMesh& e_;
@@ -111,6 +113,12 @@ class CycleCutter {
   };
   std::vector<RingEntry> ring_;
   std::vector<std::uint8_t> ring_known_;
+  struct LoopPlace {
+    std::uint32_t stamp, place;  // the loop_stamp_ of the loop that holds the vertex, its place there
+  };
+  std::vector<LoopPlace> loop_place_;
+  std::uint32_t loop_stamp_ = 0;
+  bool marked_ = false;  // loop_place_ holds the loop being cut (no vertex twice)
   bool tested_ = false;
 };
 
