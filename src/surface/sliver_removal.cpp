@@ -75,10 +75,12 @@ constexpr double kHandleOverTunnel = 1.6;
 // frame).
 constexpr long long kMostHandles = 16;
 // The handle search starts only near where some vertex's triangles turn by more than this (radians;
-// handle_sources.hpp): on the 1.9M Enright frame at t = 1.5 that is 26 % of the vertices, the whole
-// reconstruct 17.4 -> 12.4 CPU s with the same mesh; the PySPH dam breaks' handles (tubes up to 1.7
-// cells across) were found alike at 30 to 90 degrees.
-constexpr double kHandleBend = 30.0 * M_PI / 180.0;
+// handle_sources.hpp). On the 1.9M Enright frame at t = 1.5, 45 degrees leaves 88K sources of 1.24M
+// vertices (30: 323K; the disks' heap pops 24.2M -> 6.7M) and a mesh as good by every figure (the same
+// counts, Euler and minimum angle); the PySPH dam breaks' handles (tubes up to 1.7 cells across) were
+// found alike at 30 to 90 degrees, and every other frame checked kept its mesh to the byte but one
+// (dam break t = 1.0: 4 triangles more, the same Euler 2 and minimum angle).
+constexpr double kHandleBend = 45.0 * M_PI / 180.0;
 // The edits run block by block (cubes of SliverOptions::block), in parallel: an edit goes ahead in
 // its block's pass only when every vertex it reads or writes belongs to that block (by the vertex's
 // first position), else it waits for the sequential pass after all blocks. A block's edits see only
