@@ -20,13 +20,16 @@ double distance(const P3& a, const P3& b) {
 }  // namespace
 
 void CycleCutter::mark_loop(std::span<const std::uint32_t> loop) {
-  if (loop_place_.size() < e_.vertex_count()) loop_place_.resize(e_.vertex_count(), {0, 0});
-  ++loop_stamp_;
-  marked_ = true;
+  marked_ = loop.size() < kLoopPlaces;  // else loop_edge() scans the loop
+  if (!marked_) return;
+  if (loop_place_.size() < e_.vertex_count()) loop_place_.resize(e_.vertex_count(), 0);
+  if (++loop_stamp_ == UINT32_MAX / kLoopPlaces)
+    std::fill(loop_place_.begin(), loop_place_.end(), 0), loop_stamp_ = 1;
+  const std::uint32_t base = loop_stamp_ * kLoopPlaces;
   for (std::size_t i = 0; i < loop.size(); ++i) {
-    LoopPlace& p = loop_place_[loop[i]];
-    marked_ = marked_ && p.stamp != loop_stamp_;  // a vertex twice: loop_edge() scans the loop
-    p = {loop_stamp_, static_cast<std::uint32_t>(i)};
+    std::uint32_t& p = loop_place_[loop[i]];
+    marked_ = marked_ && p / kLoopPlaces != loop_stamp_;  // a vertex twice: the scan
+    p = base + static_cast<std::uint32_t>(i);
   }
 }
 
@@ -34,9 +37,10 @@ bool CycleCutter::loop_edge(std::span<const std::uint32_t> loop, std::uint32_t a
   const std::size_t n = loop.size();
   if (marked_) {
     if (a >= loop_place_.size() || b >= loop_place_.size()) return false;
-    const LoopPlace x = loop_place_[a], y = loop_place_[b];
-    if (x.stamp != loop_stamp_ || y.stamp != loop_stamp_) return false;
-    return (x.place + 1) % n == y.place || (y.place + 1) % n == x.place;
+    const std::uint32_t x = loop_place_[a], y = loop_place_[b];
+    if (x / kLoopPlaces != loop_stamp_ || y / kLoopPlaces != loop_stamp_) return false;
+    const std::uint32_t i = x % kLoopPlaces, j = y % kLoopPlaces;
+    return (i + 1) % n == j || (j + 1) % n == i;
   }
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t x = loop[i], y = loop[(i + 1) % n];
@@ -361,7 +365,8 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
   // 2 kCover (its paths to the source lengthen it by up to that).
   const double cover = kCover * max_perimeter, radius = max_perimeter / 2.0 + cover;
   covered_.resize(e_.vertex_count(), 0);
-  ring_.clear();
+  ring_vertex_.clear();
+  ring_length_.clear();
   ring_known_.assign(e_.vertex_count(), 0);
   std::size_t cuts = 0;
   // The disk's front: a binary min-heap of vertices by (distance, index), each once, its place kept in
@@ -417,31 +422,33 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
       if (d_dist < cover && d < covered_.size()) covered_[d] = 1;
       if (!ring_known_[d]) {  // appended: a ring made again after a cut leaves its old one unused
         ordered_ring(d, fresh);
-        dn.ring_first = static_cast<std::uint32_t>(ring_.size());
+        dn.ring_first = static_cast<std::uint32_t>(ring_vertex_.size());
         dn.ring_count = static_cast<std::uint32_t>(fresh.size());
-        for (const std::uint32_t y : fresh) ring_.push_back({y, distance(e_.position(d), e_.position(y))});
+        for (const std::uint32_t y : fresh)
+          ring_vertex_.push_back(y), ring_length_.push_back(distance(e_.position(d), e_.position(y)));
         ring_known_[d] = 1;
       }
       // Nothing below adds to the arrays (a cut only clears ring_known_).
-      const RingEntry* ring = ring_.data() + dn.ring_first;
+      const std::uint32_t* ring = ring_vertex_.data() + dn.ring_first;
+      const double* length = ring_length_.data() + dn.ring_first;
       const std::size_t m = dn.ring_count;
       if (m == 0) continue;
       // The runs of ring vertices already in the disk: two or more, and the front has met itself.
       std::uint32_t arcs = 0;
-      bool before = node_[ring[m - 1].vertex].added == search_;
+      bool before = node_[ring[m - 1]].added == search_;
       for (std::size_t j = 0; j < m; ++j) {  // no modulo
-        const bool in = node_[ring[j].vertex].added == search_;
+        const bool in = node_[ring[j]].added == search_;
         arcs += in && !before;
         before = in;
       }
       if (d != s && arcs >= 2) {
-        auto in_disk = [&](std::size_t j) { return node_[ring[j % m].vertex].added == search_; };
+        auto in_disk = [&](std::size_t j) { return node_[ring[j % m]].added == search_; };
         // The vertex of each run nearest the source.
         nearest.clear();
         std::size_t start = 0;
         while (!(in_disk(start) && !in_disk(start + m - 1))) ++start;
         for (std::size_t j = 0; j < m; ++j) {
-          const std::uint32_t y = ring[(start + j) % m].vertex;
+          const std::uint32_t y = ring[(start + j) % m];
           if (node_[y].added != search_) continue;
           if (!in_disk(start + j + m - 1))  // it opens a run
             nearest.push_back(y);
@@ -484,10 +491,10 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
         if (done) break;
       }
       for (std::size_t j = 0; j < m; ++j) {
-        const std::uint32_t y = ring[j].vertex;
+        const std::uint32_t y = ring[j];
         Node& ny = node_[y];
         if (ny.added == search_) continue;
-        const double nd = d_dist + ring[j].length;  // distance(d, y), kept with the ring
+        const double nd = d_dist + length[j];  // distance(d, y), kept with the ring
         if (nd > radius) continue;
         if (ny.reached != search_) {
           ny.reached = search_, ny.dist = nd, ny.parent = d;

@@ -106,19 +106,16 @@ class CycleCutter {
   // whether the last cut() got as far as the separation test: a loop found again from another
   // source is not tried again.
   std::vector<std::uint8_t> tried_, covered_;  // covered: within kCover of a source searched
-  // The vertices' ordered rings and the lengths of the edges to them, in flat arrays (Node::ring_first).
-  struct RingEntry {
-    std::uint32_t vertex;
-    double length;
-  };
-  std::vector<RingEntry> ring_;
+  // The vertices' ordered rings and the lengths of the edges to them, in flat arrays (Node::ring_first);
+  // two arrays, not one of pairs: 12 bytes an entry instead of 16 (most of a 20M frame's vertices).
+  std::vector<std::uint32_t> ring_vertex_;
+  std::vector<double> ring_length_;
   std::vector<std::uint8_t> ring_known_;
-  struct LoopPlace {
-    std::uint32_t stamp, place;  // the loop_stamp_ of the loop that holds the vertex, its place there
-  };
-  std::vector<LoopPlace> loop_place_;
+  // Per vertex (kLoopPlaces * the loop_stamp_ of the loop that holds it) + its place there.
+  static constexpr std::uint32_t kLoopPlaces = 256;
+  std::vector<std::uint32_t> loop_place_;
   std::uint32_t loop_stamp_ = 0;
-  bool marked_ = false;  // loop_place_ holds the loop being cut (no vertex twice)
+  bool marked_ = false;  // loop_place_ holds the loop being cut (under kLoopPlaces, no vertex twice)
   bool tested_ = false;
 };
 
