@@ -9,6 +9,7 @@
 #include <tuple>
 #include <vector>
 
+#include "spatial/triangle_nearest.hpp"
 #include "spatial/vec.hpp"
 #include "surface/loop_tube.hpp"
 #include "surface/mesh_measures.hpp"
@@ -55,6 +56,16 @@ class Bridger {
     return {m_.vertices[3 * v], m_.vertices[3 * v + 1], m_.vertices[3 * v + 2]};
   }
   bool touched(std::uint32_t v) const { return touched_[v] != 0; }
+  // The squared distance from p to the nearest triangle round v.
+  double squared_distance_to_star(const Vec<3>& p, std::uint32_t v) const {
+    double least = INFINITY;
+    for (std::uint32_t s = first_[v]; s < first_[v + 1]; ++s) {
+      const std::uint32_t* t = &m_.triangles[3 * std::size_t(star_[s])];
+      least =
+          std::min(least, squared_distance_to_triangle(p, position(t[0]), position(t[1]), position(t[2])));
+    }
+    return least;
+  }
 
   // Joins the components of a and b by a tube between two holes, one on each side: the star round
   // the vertex, else the one triangle of it nearest the other vertex (surfaces so close that the
@@ -183,7 +194,7 @@ class Bridger {
   std::vector<std::uint32_t> added_;
 };
 
-// A vertex pair of two components within the gap.
+// A vertex pair of two components whose surfaces come within the gap there.
 struct NearPair {
   double d2;
   std::uint32_t a, b;
@@ -212,7 +223,15 @@ BridgeStats bridge_touching_components(SurfaceMesh& mesh, std::span<const std::u
   const auto at = [&](std::size_t v) {
     return Vec<3>{mesh.vertices[3 * v], mesh.vertices[3 * v + 1], mesh.vertices[3 * v + 2]};
   };
-  // The other components' boxes, grown by the gap: only the largest one's vertices in them can be
+  // A vertex within the gap of the other surface lies within gap + an edge of one of its vertices: the
+  // vertex pairs are searched to that reach, then measured to the triangles round the other vertex.
+  double longest = 0.0;
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t)
+    for (int k = 0; k < 3; ++k)
+      longest = std::max(longest, squared_distance<3>(at(mesh.triangles[3 * t + k]),
+                                                      at(mesh.triangles[3 * t + (k + 1) % 3])));
+  const double reach = gap + std::sqrt(longest);
+  // The other components' boxes, grown by the reach: only the largest one's vertices in them can be
   // near another component, so the largest (most of a fluid frame) is mostly skipped.
   std::vector<Box> boxes(count);
   for (std::size_t v = 0; v < nv; ++v)
@@ -220,9 +239,9 @@ BridgeStats bridge_touching_components(SurfaceMesh& mesh, std::span<const std::u
   Box mesh_box;
   for (std::size_t v = 0; v < nv; ++v)
     if (of[v] != kNone) mesh_box.add(at(v));
-  // A coarse occupancy grid of those boxes, at least a gap per cell, at most 128 cells per axis.
+  // A coarse occupancy grid of those boxes, at least a reach per cell, at most 128 cells per axis.
   std::array<std::int64_t, 3> cells{};
-  double side = gap;
+  double side = reach;
   for (int k = 0; k < 3; ++k) side = std::max(side, (mesh_box.hi[k] - mesh_box.lo[k]) / 128.0);
   for (int k = 0; k < 3; ++k)
     cells[k] = static_cast<std::int64_t>((mesh_box.hi[k] - mesh_box.lo[k]) / side) + 1;
@@ -234,13 +253,14 @@ BridgeStats bridge_touching_components(SurfaceMesh& mesh, std::span<const std::u
     if (c == largest) continue;
     std::array<std::int64_t, 3> lo, hi;
     for (int k = 0; k < 3; ++k)
-      lo[k] = cell_of(boxes[c].lo[k] - gap, k), hi[k] = cell_of(boxes[c].hi[k] + gap, k);
+      lo[k] = cell_of(boxes[c].lo[k] - reach, k), hi[k] = cell_of(boxes[c].hi[k] + reach, k);
     for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
       for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
         for (std::int64_t x = lo[0]; x <= hi[0]; ++x)
           marked[static_cast<std::size_t>((z * cells[1] + y) * cells[0] + x)] = 1;
   }
-  // The candidates, hashed by cells of one gap, and every pair of two components within it.
+  // The candidates, hashed by cells of one reach, and every pair of two components within the gap of
+  // each other's surface.
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
   const auto key = [&](const std::array<std::int64_t, 3>& c) {
     return (static_cast<std::uint64_t>(c[2] & 0x1fffff) << 42) |
@@ -248,7 +268,7 @@ BridgeStats bridge_touching_components(SurfaceMesh& mesh, std::span<const std::u
   };
   const auto fine = [&](const Vec<3>& p) {
     std::array<std::int64_t, 3> c;
-    for (int k = 0; k < 3; ++k) c[k] = static_cast<std::int64_t>(std::floor((p[k] - mesh_box.lo[k]) / gap));
+    for (int k = 0; k < 3; ++k) c[k] = static_cast<std::int64_t>(std::floor((p[k] - mesh_box.lo[k]) / reach));
     return c;
   };
   for (std::size_t v = 0; v < nv; ++v) {
@@ -260,7 +280,11 @@ BridgeStats bridge_touching_components(SurfaceMesh& mesh, std::span<const std::u
       continue;
     keyed.emplace_back(key(fine(p)), static_cast<std::uint32_t>(v));
   }
+  if (keyed.empty()) return stats;
   std::sort(keyed.begin(), keyed.end());
+  // Each vertex's nearest vertex of each other component within the reach, measured to the triangles
+  // round it (and the other way): the pair's distance between the two surfaces there.
+  Bridger bridger(mesh, min_angle_degrees);
   std::vector<NearPair> pairs;
   for (const auto& [unused, v] : keyed) {
     const Vec<3> p = at(v);
@@ -272,8 +296,9 @@ BridgeStats bridge_touching_components(SurfaceMesh& mesh, std::span<const std::u
           for (auto it = std::lower_bound(keyed.begin(), keyed.end(), std::make_pair(q, std::uint32_t{0}));
                it != keyed.end() && it->first == q; ++it) {
             const std::uint32_t w = it->second;
-            if (w <= v || of[w] == of[v]) continue;
-            const double d2 = squared_distance<3>(p, at(w));
+            if (w <= v || of[w] == of[v] || squared_distance<3>(p, at(w)) >= reach * reach) continue;
+            const double d2 =
+                std::min(bridger.squared_distance_to_star(p, w), bridger.squared_distance_to_star(at(w), v));
             if (d2 < gap * gap) pairs.push_back({d2, v, w});
           }
         }
@@ -283,7 +308,6 @@ BridgeStats bridge_touching_components(SurfaceMesh& mesh, std::span<const std::u
     return std::tie(x.d2, x.a, x.b) < std::tie(y.d2, y.a, y.b);
   });
   // Nearest pairs first; a pair of components joined once, so that the join makes no handle.
-  Bridger bridger(mesh, min_angle_degrees);
   UnionFind joined(count);
   std::vector<std::pair<std::uint64_t, int>> tries;  // per unordered component pair
   const auto pair_key = [&](std::uint32_t x, std::uint32_t y) {

@@ -72,7 +72,7 @@ MeshTopology checked(SurfaceMesh& m) {
 TEST(ComponentBridge, TwoBallsAHairApartBecomeOneBall) {
   SurfaceMesh m;
   add_sphere(m, 0.0, 0.0, 0.0);
-  add_sphere(m, 2.01, 0.0, 0.0);  // vertices (1, 0, 0) and (1.01, 0, 0)
+  add_sphere(m, 2.01, 0.0, 0.0, M_PI / 24);  // (1, 0, 0) 0.01 from its surface, its nearest vertex 0.13
   const double before = inspect_mesh(m).volume;
   const surface::BridgeStats stats = surface::bridge_touching_components(m, 0.1, 5.0);
   EXPECT_EQ(stats.bridges, 1u);
