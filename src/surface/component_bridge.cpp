@@ -36,10 +36,32 @@ struct Box {
   }
 };
 
+// A uniform grid over the mesh's box, at least `side` per cell and at most 128 cells per axis.
+struct CoarseGrid {
+  Vec<3> lo{};
+  double side = 0.0;
+  std::array<std::int64_t, 3> cells{};
+  CoarseGrid(const Box& box, double least) : lo(box.lo), side(least) {
+    for (int k = 0; k < 3; ++k) side = std::max(side, (box.hi[k] - box.lo[k]) / 128.0);
+    for (int k = 0; k < 3; ++k) cells[k] = static_cast<std::int64_t>((box.hi[k] - box.lo[k]) / side) + 1;
+  }
+  std::size_t size() const { return static_cast<std::size_t>(cells[0] * cells[1] * cells[2]); }
+  std::int64_t cell(double x, int k) const {
+    return std::clamp(static_cast<std::int64_t>(std::floor((x - lo[k]) / side)), std::int64_t{0},
+                      cells[k] - 1);
+  }
+  std::size_t index(const std::array<std::int64_t, 3>& c) const {
+    return static_cast<std::size_t>((c[2] * cells[1] + c[1]) * cells[0] + c[0]);
+  }
+  std::size_t index_of(const Vec<3>& p) const { return index({cell(p[0], 0), cell(p[1], 1), cell(p[2], 2)}); }
+};
+
 class Bridger {
  public:
-  Bridger(SurfaceMesh& mesh, double min_angle_degrees)
-      : m_(mesh), min_sine_(std::sin(min_angle_degrees * M_PI / 180.0)) {
+  // `grid`: the cells the triangles are listed in by their centres, for the crossing test; `longest`:
+  // the longest edge (a triangle with a point in a box has its centre within that of the box).
+  Bridger(SurfaceMesh& mesh, double min_angle_degrees, const CoarseGrid& grid, double longest)
+      : m_(mesh), min_sine_(std::sin(min_angle_degrees * M_PI / 180.0)), grid_(grid), longest_(longest) {
     const std::size_t nv = m_.vertex_count(), nt = m_.triangle_count();
     first_.assign(nv + 1, 0);
     for (const std::uint32_t v : m_.triangles) ++first_[v + 1];
@@ -50,6 +72,18 @@ class Bridger {
       for (int k = 0; k < 3; ++k) star_[at[m_.triangles[3 * t + k]]++] = static_cast<std::uint32_t>(t);
     dead_.assign(nt, 0);
     touched_.assign(nv, 0);
+    cell_first_.assign(grid_.size() + 1, 0);
+    std::vector<std::uint32_t> cell(nt);
+    for (std::size_t t = 0; t < nt; ++t) {
+      const std::uint32_t* c = &m_.triangles[3 * t];
+      cell[t] = static_cast<std::uint32_t>(
+          grid_.index_of((1.0 / 3.0) * (position(c[0]) + position(c[1]) + position(c[2]))));
+      ++cell_first_[cell[t] + 1];
+    }
+    std::partial_sum(cell_first_.begin(), cell_first_.end(), cell_first_.begin());
+    in_cell_.resize(nt);
+    std::vector<std::uint32_t> next(cell_first_.begin(), cell_first_.end() - 1);
+    for (std::size_t t = 0; t < nt; ++t) in_cell_[next[cell[t]]++] = static_cast<std::uint32_t>(t);
   }
 
   Vec<3> position(std::uint32_t v) const {
@@ -172,15 +206,24 @@ class Bridger {
     for (std::size_t t = 0; t < tube.size(); t += 3)
       for (std::size_t u = t + 3; u < tube.size(); u += 3)
         if (triangles_cross(&tube[t], &tube[u], at)) return true;
-    for (std::size_t s = 0; s < dead_.size(); ++s) {
-      if (dead_[s]) continue;
-      const std::uint32_t* tri = &m_.triangles[3 * s];
-      Box box;
-      for (int k = 0; k < 3; ++k) box.add(position(tri[k]));
-      if (!box.overlaps(reach)) continue;
-      for (std::size_t t = 0; t < tube.size(); t += 3)
-        if (triangles_cross(&tube[t], tri, at)) return true;
-    }
+    std::array<std::int64_t, 3> lo, hi;
+    for (int k = 0; k < 3; ++k)
+      lo[k] = grid_.cell(reach.lo[k] - longest_, k), hi[k] = grid_.cell(reach.hi[k] + longest_, k);
+    for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
+      for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
+        for (std::int64_t x = lo[0]; x <= hi[0]; ++x) {
+          const std::size_t c = grid_.index({x, y, z});
+          for (std::uint32_t i = cell_first_[c]; i < cell_first_[c + 1]; ++i) {
+            const std::uint32_t s = in_cell_[i];
+            if (dead_[s]) continue;
+            const std::uint32_t* tri = &m_.triangles[3 * std::size_t(s)];
+            Box box;
+            for (int k = 0; k < 3; ++k) box.add(position(tri[k]));
+            if (!box.overlaps(reach)) continue;
+            for (std::size_t t = 0; t < tube.size(); t += 3)
+              if (triangles_cross(&tube[t], tri, at)) return true;
+          }
+        }
     for (std::size_t t = 0; t < added_.size(); t += 3)
       for (std::size_t u = 0; u < tube.size(); u += 3)
         if (triangles_cross(&added_[t], &tube[u], at)) return true;
@@ -189,7 +232,10 @@ class Bridger {
 
   SurfaceMesh& m_;
   double min_sine_;
-  std::vector<std::uint32_t> first_, star_;  // each vertex's triangles
+  const CoarseGrid& grid_;
+  double longest_;
+  std::vector<std::uint32_t> cell_first_, in_cell_;  // the triangles by the cell of their centre
+  std::vector<std::uint32_t> first_, star_;          // each vertex's triangles
   std::vector<std::uint8_t> dead_, touched_;
   std::vector<std::uint32_t> added_;
 };
@@ -239,25 +285,17 @@ BridgeStats bridge_touching_components(SurfaceMesh& mesh, std::span<const std::u
   Box mesh_box;
   for (std::size_t v = 0; v < nv; ++v)
     if (of[v] != kNone) mesh_box.add(at(v));
-  // A coarse occupancy grid of those boxes, at least a reach per cell, at most 128 cells per axis.
-  std::array<std::int64_t, 3> cells{};
-  double side = reach;
-  for (int k = 0; k < 3; ++k) side = std::max(side, (mesh_box.hi[k] - mesh_box.lo[k]) / 128.0);
-  for (int k = 0; k < 3; ++k)
-    cells[k] = static_cast<std::int64_t>((mesh_box.hi[k] - mesh_box.lo[k]) / side) + 1;
-  const auto cell_of = [&](double x, int k) {
-    return std::clamp(static_cast<std::int64_t>((x - mesh_box.lo[k]) / side), std::int64_t{0}, cells[k] - 1);
-  };
-  std::vector<std::uint8_t> marked(static_cast<std::size_t>(cells[0] * cells[1] * cells[2]), 0);
+  // A coarse occupancy grid of those boxes.
+  const CoarseGrid coarse(mesh_box, reach);
+  std::vector<std::uint8_t> marked(coarse.size(), 0);
   for (std::size_t c = 0; c < count; ++c) {
     if (c == largest) continue;
     std::array<std::int64_t, 3> lo, hi;
     for (int k = 0; k < 3; ++k)
-      lo[k] = cell_of(boxes[c].lo[k] - reach, k), hi[k] = cell_of(boxes[c].hi[k] + reach, k);
+      lo[k] = coarse.cell(boxes[c].lo[k] - reach, k), hi[k] = coarse.cell(boxes[c].hi[k] + reach, k);
     for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
       for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
-        for (std::int64_t x = lo[0]; x <= hi[0]; ++x)
-          marked[static_cast<std::size_t>((z * cells[1] + y) * cells[0] + x)] = 1;
+        for (std::int64_t x = lo[0]; x <= hi[0]; ++x) marked[coarse.index({x, y, z})] = 1;
   }
   // The candidates, hashed by cells of one reach, and every pair of two components within the gap of
   // each other's surface.
@@ -274,17 +312,14 @@ BridgeStats bridge_touching_components(SurfaceMesh& mesh, std::span<const std::u
   for (std::size_t v = 0; v < nv; ++v) {
     if (of[v] == kNone) continue;
     const Vec<3> p = at(v);
-    if (of[v] == largest &&
-        !marked[static_cast<std::size_t>((cell_of(p[2], 2) * cells[1] + cell_of(p[1], 1)) * cells[0] +
-                                         cell_of(p[0], 0))])
-      continue;
+    if (of[v] == largest && !marked[coarse.index_of(p)]) continue;
     keyed.emplace_back(key(fine(p)), static_cast<std::uint32_t>(v));
   }
   if (keyed.empty()) return stats;
   std::sort(keyed.begin(), keyed.end());
   // Each vertex's nearest vertex of each other component within the reach, measured to the triangles
   // round it (and the other way): the pair's distance between the two surfaces there.
-  Bridger bridger(mesh, min_angle_degrees);
+  Bridger bridger(mesh, min_angle_degrees, coarse, std::sqrt(longest));
   std::vector<NearPair> pairs;
   for (const auto& [unused, v] : keyed) {
     const Vec<3> p = at(v);

@@ -124,6 +124,32 @@ TEST(ComponentBridge, AskewRingsJoinIntoOneBall) {
   EXPECT_GE(joined, tried / 2);  // a join may be refused (too sharp, crossing), but not most
 }
 
+// Twelve small balls round a large one, each 0.01 from it (a splash's droplets at a body): twelve
+// joins in one pass, each checked against the mesh and the tubes made before it.
+TEST(ComponentBridge, ManyDropletsJoinTheBody) {
+  SurfaceMesh m;
+  add_sphere(m, 0.0, 0.0, 0.0, 0.0, 40, 20);
+  const double r = 0.2;
+  for (int i = 0; i < 12; ++i) {
+    const double polar = M_PI * (0.5 + i / 2) / 6.0, azimuth = M_PI * (i % 2) + 0.4 * i;
+    const double d = 1.0 + r + 0.01;  // the small ball's centre, from the large one's
+    const std::size_t first = m.vertex_count();
+    add_sphere(m, 0.0, 0.0, 0.0, 0.2 * i, 12, 6);
+    for (std::size_t k = 3 * first; k < m.vertices.size(); ++k) m.vertices[k] *= r;
+    const double c[3] = {d * std::sin(polar) * std::cos(azimuth), d * std::sin(polar) * std::sin(azimuth),
+                         d * std::cos(polar)};
+    for (std::size_t v = first; v < m.vertex_count(); ++v)
+      for (int k = 0; k < 3; ++k) m.vertices[3 * v + k] += c[k];
+  }
+  ASSERT_EQ(inspect_mesh(m).components, 13u);
+  const surface::BridgeStats stats = surface::bridge_touching_components(m, 0.05, 5.0);
+  const MeshTopology t = checked(m);
+  EXPECT_EQ(t.components, 13u - stats.bridges);
+  EXPECT_EQ(t.euler_characteristic, 2 * static_cast<long long>(t.components));
+  std::printf("droplets at a body: %zu of 12 joined\n", stats.bridges);
+  EXPECT_GE(stats.bridges, 10u);  // a join may be refused, not most
+}
+
 TEST(ComponentBridge, BallsFartherThanTheGapStayApart) {
   SurfaceMesh m;
   add_sphere(m, 0.0, 0.0, 0.0);
