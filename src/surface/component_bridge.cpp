@@ -9,6 +9,8 @@
 #include <tuple>
 #include <vector>
 
+#include "spatial/grid.hpp"
+#include "spatial/grid_build.hpp"
 #include "spatial/triangle_nearest.hpp"
 #include "spatial/vec.hpp"
 #include "surface/loop_tube.hpp"
@@ -75,9 +77,7 @@ class Bridger {
     cell_first_.assign(grid_.size() + 1, 0);
     std::vector<std::uint32_t> cell(nt);
     for (std::size_t t = 0; t < nt; ++t) {
-      const std::uint32_t* c = &m_.triangles[3 * t];
-      cell[t] = static_cast<std::uint32_t>(
-          grid_.index_of((1.0 / 3.0) * (position(c[0]) + position(c[1]) + position(c[2]))));
+      cell[t] = static_cast<std::uint32_t>(grid_.index_of(centre(static_cast<std::uint32_t>(t))));
       ++cell_first_[cell[t] + 1];
     }
     std::partial_sum(cell_first_.begin(), cell_first_.end(), cell_first_.begin());
@@ -88,6 +88,10 @@ class Bridger {
 
   Vec<3> position(std::uint32_t v) const {
     return {m_.vertices[3 * v], m_.vertices[3 * v + 1], m_.vertices[3 * v + 2]};
+  }
+  Vec<3> centre(std::uint32_t t) const {
+    const std::uint32_t* c = &m_.triangles[3 * std::size_t(t)];
+    return (1.0 / 3.0) * (position(c[0]) + position(c[1]) + position(c[2]));
   }
   bool touched(std::uint32_t v) const { return touched_[v] != 0; }
   // The squared distance from p to the nearest triangle round v.
@@ -166,9 +170,7 @@ class Bridger {
     std::uint32_t best = kNone;
     double best_d2 = INFINITY;
     for (std::uint32_t s = first_[v]; s < first_[v + 1]; ++s) {
-      const std::uint32_t* t = &m_.triangles[3 * std::size_t(star_[s])];
-      const Vec<3> centre = (1.0 / 3.0) * (position(t[0]) + position(t[1]) + position(t[2]));
-      const double d2 = squared_distance<3>(centre, p);
+      const double d2 = squared_distance<3>(centre(star_[s]), p);
       if (d2 < best_d2) best_d2 = d2, best = star_[s];
     }
     return best;
@@ -297,46 +299,30 @@ BridgeStats bridge_touching_components(SurfaceMesh& mesh, std::span<const std::u
       for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
         for (std::int64_t x = lo[0]; x <= hi[0]; ++x) marked[coarse.index({x, y, z})] = 1;
   }
-  // The candidates, hashed by cells of one reach, and every pair of two components within the gap of
-  // each other's surface.
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
-  const auto key = [&](const std::array<std::int64_t, 3>& c) {
-    return (static_cast<std::uint64_t>(c[2] & 0x1fffff) << 42) |
-           (static_cast<std::uint64_t>(c[1] & 0x1fffff) << 21) | static_cast<std::uint64_t>(c[0] & 0x1fffff);
-  };
-  const auto fine = [&](const Vec<3>& p) {
-    std::array<std::int64_t, 3> c;
-    for (int k = 0; k < 3; ++k) c[k] = static_cast<std::int64_t>(std::floor((p[k] - mesh_box.lo[k]) / reach));
-    return c;
-  };
-  for (std::size_t v = 0; v < nv; ++v) {
-    if (of[v] == kNone) continue;
-    const Vec<3> p = at(v);
-    if (of[v] == largest && !marked[coarse.index_of(p)]) continue;
-    keyed.emplace_back(key(fine(p)), static_cast<std::uint32_t>(v));
-  }
-  if (keyed.empty()) return stats;
-  std::sort(keyed.begin(), keyed.end());
-  // Each vertex's nearest vertex of each other component within the reach, measured to the triangles
-  // round it (and the other way): the pair's distance between the two surfaces there.
+  // The candidates, in a grid of cells of one reach, and every pair of two components within the gap
+  // of each other's surface.
+  std::vector<std::uint32_t> candidates;
+  for (std::size_t v = 0; v < nv; ++v)
+    if (of[v] != kNone && (of[v] != largest || marked[coarse.index_of(at(v))]))
+      candidates.push_back(static_cast<std::uint32_t>(v));
+  if (candidates.empty()) return stats;
+  SparseGrid<3> grid;
+  grid.build_with([&](std::size_t i) { return at(candidates[i]) - mesh_box.lo; }, candidates.size(), Vec<3>{},
+                  reach, 1);
+  // Each vertex's vertices of other components within the reach, measured to the triangles round
+  // them (and the other way): the distance between the two surfaces there.
   Bridger bridger(mesh, min_angle_degrees, coarse, std::sqrt(longest));
   std::vector<NearPair> pairs;
-  for (const auto& [unused, v] : keyed) {
+  for (const std::uint32_t v : candidates) {
     const Vec<3> p = at(v);
-    const std::array<std::int64_t, 3> c = fine(p);
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const std::uint64_t q = key({c[0] + dx, c[1] + dy, c[2] + dz});
-          for (auto it = std::lower_bound(keyed.begin(), keyed.end(), std::make_pair(q, std::uint32_t{0}));
-               it != keyed.end() && it->first == q; ++it) {
-            const std::uint32_t w = it->second;
-            if (w <= v || of[w] == of[v] || squared_distance<3>(p, at(w)) >= reach * reach) continue;
-            const double d2 =
-                std::min(bridger.squared_distance_to_star(p, w), bridger.squared_distance_to_star(at(w), v));
-            if (d2 < gap * gap) pairs.push_back({d2, v, w});
-          }
-        }
+    // A hair wider than the reach: the grid measures in its own coordinates, the test below in the mesh's.
+    grid.for_each_within(p - mesh_box.lo, reach * (1.0 + 1e-9), [&](std::uint32_t slot, double) {
+      const std::uint32_t w = candidates[grid.input_index(slot)];
+      if (w <= v || of[w] == of[v] || squared_distance<3>(p, at(w)) >= reach * reach) return;
+      const double d2 =
+          std::min(bridger.squared_distance_to_star(p, w), bridger.squared_distance_to_star(at(w), v));
+      if (d2 < gap * gap) pairs.push_back({d2, v, w});
+    });
   }
   if (pairs.empty()) return stats;
   std::sort(pairs.begin(), pairs.end(), [](const NearPair& x, const NearPair& y) {
