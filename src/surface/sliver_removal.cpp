@@ -666,14 +666,17 @@ class Remover {
     std::array<double, 3> length2;
     int shortest;
   };
-  Edges edges(std::uint32_t t) const {
-    const std::uint32_t* x = e_.triangle(t);
-    const P3 p[3] = {e_.position(x[0]), e_.position(x[1]), e_.position(x[2])};
+  static Edges edges_of(const P3 (&p)[3]) {
     Edges ed;
     for (int k = 0; k < 3; ++k) ed.length2[k] = squared(p[k], p[(k + 1) % 3]);
     ed.shortest =
         static_cast<int>(std::min_element(ed.length2.begin(), ed.length2.end()) - ed.length2.begin());
     return ed;
+  }
+  Edges edges(std::uint32_t t) const {
+    const std::uint32_t* x = e_.triangle(t);
+    const P3 p[3] = {e_.position(x[0]), e_.position(x[1]), e_.position(x[2])};
+    return edges_of(p);
   }
   // False only where shape(t) is surely no flip's candidate (smallest sine at least `below`, no
   // cap), without a square root: most triangles, in the flips' first round. Squared,
@@ -700,9 +703,9 @@ class Remover {
     const std::uint32_t* x = e_.triangle(t);
     const P3 p[3] = {e_.position(x[0]), e_.position(x[1]), e_.position(x[2])};
     Shape sh;
-    for (int k = 0; k < 3; ++k) sh.length2[k] = squared(p[k], p[(k + 1) % 3]);
-    sh.shortest =
-        static_cast<int>(std::min_element(sh.length2.begin(), sh.length2.end()) - sh.length2.begin());
+    const Edges ed = edges_of(p);
+    sh.length2 = ed.length2;
+    sh.shortest = ed.shortest;
     const int longest =
         static_cast<int>(std::max_element(sh.length2.begin(), sh.length2.end()) - sh.length2.begin());
     const double area2 = length(normal(p[0], p[1], p[2]));
