@@ -220,10 +220,11 @@ SurfaceMesh implicit_surface(const std::vector<Vec<3>>& points, const std::vecto
                              const ImplicitSettings& s, std::size_t* evaluated) {
   // contour() in its two steps, so that the field's values are freed before the sliver removal builds
   // its own copy of the mesh, which can then reuse them (1.9M Enright frame: peak 795 -> 779 MB).
+  std::vector<std::uint8_t> close;
   SurfaceMesh mesh = contour_unrefined(band_field(points, normals, sheets, droplets, particles, s,
                                                   band_blocks(points, sheets, droplets, s), evaluated),
-                                       0.0, s.threads);
-  remove_contour_slivers(mesh, s.cell, s.threads);
+                                       0.0, s.threads, &close);
+  remove_contour_slivers(mesh, s.cell, s.threads, close);
   return mesh;
 }
 

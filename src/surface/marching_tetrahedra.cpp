@@ -79,6 +79,13 @@ class VertexKeys {
     return v;
   }
   static int direction(std::uint64_t key) { return static_cast<int>(key & 7); }
+  // What a key gains when its vertex moves one step along `direction` (the same bits as an edge's):
+  // no field overflows, as an edge's upper vertex is a grid vertex too.
+  std::uint64_t step(int direction) const {
+    std::uint64_t s = 0;
+    for (int k = 0; k < 3; ++k) s += static_cast<std::uint64_t>((direction >> k) & 1) << shift_[k];
+    return s;
+  }
 
  private:
   std::int64_t base_[3];
@@ -383,15 +390,42 @@ std::vector<double> place(const BlockField& field, const VertexKeys& keys,
   return points;
 }
 
+// Per key: 1 where the level crosses the next edge along the same line too (the two edges meet at a
+// grid vertex), less than kCloseSheets cells away: the two sides of a film or of a gap that near.
+// `unique` ascending, so that for each direction the keys one step on come in order too.
+std::vector<std::uint8_t> close_sheets(const VertexKeys& keys, const std::vector<std::uint64_t>& unique,
+                                       const std::vector<double>& points, double spacing) {
+  std::vector<std::uint8_t> close(unique.size(), 0);
+  const double limit = kCloseSheets * spacing * kCloseSheets * spacing;
+  for (int d = 1; d < 8; ++d) {
+    const std::uint64_t step = keys.step(d);
+    std::size_t j = 0;
+    for (std::size_t i = 0; i < unique.size(); ++i) {
+      if (VertexKeys::direction(unique[i]) != d) continue;
+      const std::uint64_t next = unique[i] + step;
+      while (j < unique.size() && unique[j] < next) ++j;
+      if (j == unique.size()) break;
+      if (unique[j] != next) continue;
+      double d2 = 0.0;
+      for (int k = 0; k < 3; ++k)
+        d2 += (points[3 * i + k] - points[3 * j + k]) * (points[3 * i + k] - points[3 * j + k]);
+      if (d2 < limit) close[i] = close[j] = 1;
+    }
+  }
+  return close;
+}
+
 }  // namespace
 
-void remove_contour_slivers(SurfaceMesh& mesh, double cell, int threads) {
+void remove_contour_slivers(SurfaceMesh& mesh, double cell, int threads,
+                            std::span<const std::uint8_t> close) {
   remove_slivers(mesh, {.short_edge = kContourShortEdge * cell,
                         .needle_edge = kContourNeedleEdge * cell,
                         .max_offset = kContourMaxOffset * cell,
                         .tunnel_perimeter = kContourTunnelPerimeter * cell,
                         .block = kContourBlock * cell,
-                        .threads = threads});
+                        .threads = threads,
+                        .close_sheets = close});
 }
 
 BlockBounds block_bounds(const BlockField& f) {
@@ -405,13 +439,16 @@ BlockBounds block_bounds(const BlockField& f) {
 }
 
 SurfaceMesh contour(const BlockField& field, double level, int threads) {
-  SurfaceMesh mesh = contour_unrefined(field, level, threads);
-  remove_contour_slivers(mesh, field.spacing(), threads);
+  std::vector<std::uint8_t> close;
+  SurfaceMesh mesh = contour_unrefined(field, level, threads, &close);
+  remove_contour_slivers(mesh, field.spacing(), threads, close);
   return mesh;
 }
 
-SurfaceMesh contour_unrefined(const BlockField& field, double level, int threads) {
+SurfaceMesh contour_unrefined(const BlockField& field, double level, int threads,
+                              std::vector<std::uint8_t>* close) {
   SurfaceMesh mesh;
+  if (close) close->clear();
   if (field.block_count() == 0) return mesh;
   const VertexKeys keys(block_bounds(field));
   std::vector<std::vector<std::uint64_t>> per_block =
@@ -419,6 +456,7 @@ SurfaceMesh contour_unrefined(const BlockField& field, double level, int threads
   std::vector<std::uint64_t> unique;
   number_corners(per_block, keys, threads, mesh.triangles, unique);
   mesh.vertices = place(field, keys, unique, level, threads);
+  if (close) *close = close_sheets(keys, unique, mesh.vertices, field.spacing());
   return mesh;
 }
 
@@ -455,7 +493,7 @@ SurfaceMesh join_pieces(std::vector<ContourPiece>& pieces, const BlockBounds& bo
       const auto v = static_cast<std::size_t>(at - unique.begin());
       for (int k = 0; k < 3; ++k) mesh.vertices[3 * v + k] = piece.points[3 * i + k];
     }
-  remove_contour_slivers(mesh, spacing, threads);
+  remove_contour_slivers(mesh, spacing, threads, close_sheets(keys, unique, mesh.vertices, spacing));
   return mesh;
 }
 

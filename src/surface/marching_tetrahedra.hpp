@@ -5,6 +5,10 @@
 // level stays inside the sampled blocks.
 #pragma once
 
+#include <cstdint>
+#include <span>
+#include <vector>
+
 #include "brink/surface.hpp"
 #include "surface/block_field.hpp"
 
@@ -15,10 +19,15 @@ namespace brink::surface {
 // that meet on one edge of the triangulation; then the slivers that crossings close to a grid vertex
 // make are collapsed and flipped away (sliver_removal.hpp). Deterministic for any thread count.
 SurfaceMesh contour(const BlockField& field, double level, int threads);
-// contour() in its two steps (for the sliver benchmark): the mesh as marching tetrahedra makes it, and
-// the sliver removal with the lengths for a grid of spacing `cell`.
-SurfaceMesh contour_unrefined(const BlockField& field, double level, int threads);
-void remove_contour_slivers(SurfaceMesh& mesh, double cell, int threads);
+// contour() in its two steps (for the sliver benchmark): the mesh as marching tetrahedra makes it (and,
+// where `close` is given, per vertex whether another sheet is near: the level crosses the next edge of
+// its line too, less than kCloseSheets cells away), and the sliver removal with the lengths for a grid
+// of spacing `cell`, which checks the edits near such vertices against crossing.
+constexpr double kCloseSheets = 1.0;
+SurfaceMesh contour_unrefined(const BlockField& field, double level, int threads,
+                              std::vector<std::uint8_t>* close = nullptr);
+void remove_contour_slivers(SurfaceMesh& mesh, double cell, int threads,
+                            std::span<const std::uint8_t> close = {});
 
 // contour() in two steps, for a grid shared by MPI ranks (mpi/distributed_surface.hpp): the triangles of
 // blocks [first, last) of a field as the keys of the triangulation edges they cross, numbered over the

@@ -9,17 +9,21 @@
 #include <initializer_list>
 #include <iterator>
 #include <numeric>
+#include <optional>
 #include <span>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "surface/crease_point.hpp"
 #include "surface/crossing_guard.hpp"
+#include "surface/crossing_triangles.hpp"
 #include "surface/cycle_cut.hpp"
 #include "surface/edit_mesh.hpp"
 #include "surface/handle_sources.hpp"
 #include "surface/mesh_measures.hpp"
 #include "surface/mesh_repair.hpp"
+#include "surface/triangle_crossing.hpp"
 #include "surface/union_find.hpp"
 
 namespace brink::surface {
@@ -102,12 +106,15 @@ struct Work {
 
 class Remover {
  public:
-  Remover(SurfaceMesh& mesh, const SliverOptions& options)
+  Remover(SurfaceMesh& mesh, const SliverOptions& options, bool strict)
       : owner_(owners(mesh, options.block, blocks_)),
         e_(mesh, blocks_),
         guard_(e_, options.tunnel_perimeter / kContourTunnelPerimeter),
         cutter_(e_, owner_, guard_),
         options_(options),
+        close_(options.close_sheets),
+        strict_(strict),
+        edited_(mesh.triangle_count(), 0),
         in_collapse_(mesh.triangle_count(), 0),
         in_flip_(mesh.triangle_count(), 0),
         work_(static_cast<std::size_t>(std::max(1, options.threads))),
@@ -173,6 +180,9 @@ class Remover {
         if (t != shared[0] && t != shared[1]) w.merged.push_back(t), w.before.push_back({n, length(n)});
       }
     const double mean_length = length(mean);
+    // Starting again in a checked region, a sliver keeps its direction too: one turned over there
+    // stays folded where its own collapse is refused.
+    const bool checked_star = near_sheet(w.tu) || near_sheet(w.tv);
     const bool is_needle = squared(pu, pv) >= limit_;
     bool plane_offsets = true;  // false: the turn checks only (a crease's collapse measures otherwise)
     auto acceptable = [&](const P3& p) {
@@ -183,7 +193,7 @@ class Remover {
         // A triangle that is itself a sliver (an edge to collapse next) has no direction to keep.
         const bool sliver =
             std::min({squared(c[0], c[1]), squared(c[1], c[2]), squared(c[2], c[0])}) < limit_;
-        if (sliver) continue;
+        if (sliver && !(strict_ && checked_star)) continue;
         if (!(l > 0.0)) return false;
         // Facing the star's way, or at least not less than before (a crease's steep triangle) and
         // not turned over, or turned little.
@@ -243,6 +253,8 @@ class Remover {
       placed = creased = place({crease::quadric_point(w.star, mid), pu, pv, mid}, stays);
     }
     if (!placed) return Edit::refused;
+    const bool checked = guarded_ || checked_star;
+    if (checked && w.block != kSequential) return Edit::deferred;
     std::array<std::uint32_t, 6> was;  // the shared triangles' corners, to undo
     for (int k = 0; k < 3; ++k) was[k] = e_.triangle(shared[0])[k], was[3 + k] = e_.triangle(shared[1])[k];
     e_.move(u, p);
@@ -253,7 +265,7 @@ class Remover {
     e_.kill(shared[1]);
     e_.set_triangles(u, w.merged, w.arena());
     e_.clear_triangles(v);
-    if (guarded_) {
+    if (checked) {
       if (guard_.crosses(w.merged)) {  // undone: v's triangles get v back
         e_.move(u, pu);
         for (const std::uint32_t t : w.tv)
@@ -269,6 +281,7 @@ class Remover {
       }
       guard_.insert(w.merged);
     }
+    for (const std::uint32_t t : w.merged) edited_[t] = 1;
     changed_around(w, w.merged);
     creased_ += creased;
     return Edit::done;
@@ -345,21 +358,24 @@ class Remover {
     const double l1 = length(n1), l2 = length(n2);
     if (dot(n1, mean) <= 0.0 || dot(n2, mean) <= 0.0 || dot(n1, n2) < kFlipPlanar * l1 * l2)
       return Edit::refused;
+    const bool checked = guarded_ || near_sheet(u) || near_sheet(v) || near_sheet(a) || near_sheet(b);
+    if (checked && w.block != kSequential) return Edit::deferred;
     std::uint32_t* x = e_.triangle(t1);
     std::uint32_t* y = e_.triangle(t2);
     const std::array<std::uint32_t, 6> was = {x[0], x[1], x[2], y[0], y[1], y[2]};
     x[0] = a, x[1] = u, x[2] = b;
     y[0] = b, y[1] = v, y[2] = a;
     const std::uint32_t pair[2] = {t1, t2};
-    if (guarded_ && guard_.crosses(pair)) {
+    if (checked && guard_.crosses(pair)) {
       for (int k = 0; k < 3; ++k) x[k] = was[k], y[k] = was[3 + k];
       return Edit::refused;
     }
-    if (guarded_) guard_.insert(pair);
+    if (checked) guard_.insert(pair);
     e_.drop_triangle(u, t2, w.arena(), w.list);
     e_.drop_triangle(v, t1, w.arena(), w.list);
     e_.add_triangle(a, t2, w.arena(), w.list);
     e_.add_triangle(b, t1, w.arena(), w.list);
+    edited_[t1] = edited_[t2] = 1;
     changed_around(w, pair);
     return Edit::done;
   }
@@ -510,7 +526,91 @@ class Remover {
   std::size_t creased() const { return creased_; }
   std::size_t deferred() const { return deferred_; }
 
-  void finish() { e_.compact(); }
+  // The corners round the vertices where an edited triangle faces away from the mean of the
+  // triangles round a corner of it (as at a film's rim too) and crosses another triangle round that
+  // corner that shares only it (CGAL's exact test): a fold. Marching tetrahedra makes none.
+  std::vector<std::uint32_t> folded(int threads) const {
+    const std::size_t nt = e_.triangle_count();
+    std::vector<P3> mean(e_.vertex_count(), P3{0, 0, 0});
+    std::vector<std::uint32_t> suspects;
+    for (std::uint32_t t = 0; t < nt; ++t) {
+      if (!e_.alive(t)) continue;
+      const std::uint32_t* x = e_.triangle(t);
+      const P3 n = normal(e_.position(x[0]), e_.position(x[1]), e_.position(x[2]));
+      for (int k = 0; k < 3; ++k)
+        for (int d = 0; d < 3; ++d) mean[x[k]][d] += n[d];
+    }
+    for (std::uint32_t t = 0; t < nt; ++t) {
+      if (!e_.alive(t) || !edited_[t]) continue;
+      const std::uint32_t* x = e_.triangle(t);
+      const P3 n = normal(e_.position(x[0]), e_.position(x[1]), e_.position(x[2]));
+      for (int k = 0; k < 3; ++k)
+        if (dot(n, mean[x[k]]) < 0.0) suspects.push_back(x[k]);
+    }
+    std::sort(suspects.begin(), suspects.end());
+    suspects.erase(std::unique(suspects.begin(), suspects.end()), suspects.end());
+    const auto count = static_cast<std::int64_t>(suspects.size());
+    std::vector<std::vector<std::uint32_t>> found(static_cast<std::size_t>(std::max(1, threads)));
+#pragma omp parallel num_threads(std::max(1, threads)) if (count > 256)
+    {
+      std::vector<std::uint32_t> star;
+      std::vector<std::uint32_t>& out = found[static_cast<std::size_t>(omp_get_thread_num())];
+#pragma omp for schedule(static)
+      for (std::int64_t i = 0; i < count; ++i) {
+        e_.triangles_of(suspects[static_cast<std::size_t>(i)], star);
+        bool crossed = false;
+        for (std::size_t a = 0; a < star.size() && !crossed; ++a)
+          for (std::size_t b = a + 1; b < star.size() && !crossed; ++b) {
+            const std::uint32_t *x = e_.triangle(star[a]), *y = e_.triangle(star[b]);
+            int shared = 0;
+            for (int k = 0; k < 3; ++k) shared += e_.has(star[b], x[k]);
+            crossed = shared == 1 && triangles_cross(x, y, [&](std::uint32_t u) { return e_.position(u); });
+          }
+        if (crossed)  // the star's corners (a cut's new vertex has no place to mark)
+          for (const std::uint32_t t : star) out.insert(out.end(), e_.triangle(t), e_.triangle(t) + 3);
+      }
+    }
+    std::vector<std::uint32_t> all;
+    for (const auto& f : found) all.insert(all.end(), f.begin(), f.end());
+    return all;
+  }
+
+  // The corners of folds (folded()) and of the triangles with a corner near another sheet that cross
+  // another such triangle: where an edit pushed one sheet through the other, both sides are marked
+  // (close_sheets marks the crossings of both). Only those triangles are tested, among themselves,
+  // so a mesh with few pays little.
+  std::vector<std::uint32_t> places(std::span<const std::uint8_t> close, int threads) const {
+    std::vector<std::uint32_t> where = folded(threads);
+    SurfaceMesh part;
+    std::vector<std::uint32_t> index(e_.vertex_count(), UINT32_MAX), vertex;  // vertex: part's to ours
+    std::vector<std::uint32_t> tested;                                        // the part's edited triangles
+    for (std::uint32_t t = 0; t < e_.triangle_count(); ++t) {
+      const std::uint32_t* x = e_.triangle(t);
+      if (!e_.alive(t) ||
+          std::none_of(x, x + 3, [&](std::uint32_t v) { return v < close.size() && close[v]; }))
+        continue;
+      if (edited_[t]) tested.push_back(static_cast<std::uint32_t>(part.triangle_count()));
+      for (int k = 0; k < 3; ++k) {
+        if (index[x[k]] == UINT32_MAX) {
+          index[x[k]] = static_cast<std::uint32_t>(vertex.size());
+          vertex.push_back(x[k]);
+          const P3 p = e_.position(x[k]);
+          part.vertices.insert(part.vertices.end(), p.begin(), p.end());
+        }
+        part.triangles.push_back(index[x[k]]);
+      }
+    }
+    std::vector<std::uint8_t> crossing(tested.size(), 0);
+    mark_crossing_triangles(part, tested, crossing, threads);
+    for (std::size_t i = 0; i < tested.size(); ++i)
+      if (crossing[i])
+        for (int k = 0; k < 3; ++k) where.push_back(vertex[part.triangles[3 * std::size_t(tested[i]) + k]]);
+    return where;
+  }
+
+  void finish() {
+    e_.compact();
+  }
 
  private:
   // The candidates that `find` gives for the triangles of `look`, sorted (their order is total, so it
@@ -644,8 +744,21 @@ class Remover {
   }
   // The marks' room for triangles added since.
   void grow() {
+    edited_.resize(e_.triangle_count(), 1);  // a cut's caps
     in_collapse_.resize(e_.triangle_count(), 0);
     in_flip_.resize(e_.triangle_count(), 0);
+  }
+
+  // Whether another sheet is near v, or near a corner of `triangles` (options.close_sheets; the
+  // vertices that cuts add are not marked).
+  bool near_sheet(std::uint32_t v) const {
+    return v < close_.size() && close_[v];
+  }
+  bool near_sheet(const std::vector<std::uint32_t>& triangles) const {
+    for (const std::uint32_t t : triangles)
+      for (int k = 0; k < 3; ++k)
+        if (near_sheet(e_.triangle(t)[k])) return true;
+    return false;
   }
 
   std::uint32_t third(std::uint32_t t, std::uint32_t u, std::uint32_t v) const {
@@ -768,6 +881,9 @@ class Remover {
   // caps lie in thin parts), so all in the sequential pass.
   bool guarded_ = false;
   SliverOptions options_;
+  std::span<const std::uint8_t> close_;               // options.close_sheets
+  bool strict_ = false;                               // starting again: a checked sliver keeps its direction
+  std::vector<std::uint8_t> edited_;                  // per triangle: moved or made by an edit
   std::vector<std::uint32_t> to_collapse_, to_flip_;  // triangles to look at, first all
   std::vector<std::uint8_t> in_collapse_, in_flip_;
   double limit_ = 0.0;  // squared length of the edges to collapse
@@ -781,26 +897,89 @@ class Remover {
 
 }  // namespace
 
+namespace {
+
+// Marks the vertices within kCheckedReach cells of one of `where` in `checked` (at the positions of the
+// contoured mesh: the edits move its vertices by tenths of a cell); returns whether that marked a
+// vertex not marked before.
+bool mark_checked(const SurfaceMesh& contoured, const std::vector<std::uint32_t>& where, double cell,
+                  std::vector<std::uint8_t>& checked) {
+  const double reach = kCheckedReach * cell;
+  auto position = [&](std::size_t v) {
+    return P3{contoured.vertices[3 * v], contoured.vertices[3 * v + 1], contoured.vertices[3 * v + 2]};
+  };
+  auto cube = [&](const P3& p, int dx, int dy, int dz) {
+    const auto c = [&](int k, int d) { return static_cast<std::int64_t>(std::floor(p[k] / reach)) + d; };
+    return (static_cast<std::uint64_t>(c(0, dx)) * 73856093u) ^
+           (static_cast<std::uint64_t>(c(1, dy)) * 19349663u) ^
+           (static_cast<std::uint64_t>(c(2, dz)) * 83492791u);
+  };
+  std::unordered_map<std::uint64_t, std::vector<P3>> near;  // each centre in the cubes round its own
+  for (const std::uint32_t v : where)
+    if (v < contoured.vertex_count())  // not a cut's new vertex
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) near[cube(position(v), dx, dy, dz)].push_back(position(v));
+  bool grew = false;
+  for (std::size_t v = 0; v < contoured.vertex_count(); ++v) {
+    if (checked[v]) continue;
+    const P3 p = position(v);
+    const auto it = near.find(cube(p, 0, 0, 0));
+    if (it == near.end()) continue;
+    for (const P3& c : it->second)
+      if (squared(p, c) < reach * reach) {
+        checked[v] = 1, grew = true;
+        break;
+      }
+  }
+  return grew;
+}
+
+}  // namespace
+
 SliverStats remove_slivers(SurfaceMesh& mesh, const SliverOptions& options) {
   SliverStats stats;
   if (mesh.triangles.empty()) return stats;
-  Remover remover(mesh, options);
+  const bool checks = options.recheck && options.tunnel_perimeter > 0.0;  // a cell to measure by
+  SurfaceMesh contoured;
+  if (checks) contoured = mesh;
+  SliverOptions run = options;
+  run.close_sheets = {};
+  std::optional<Remover> remover(std::in_place, mesh, run, false);
   // Flips can free a collapse that would have turned a triangle over, and the reverse; the cuts of
   // longer cycles leave caps to clean the same way.
   auto passes = [&] {
-    for (int pass = 0; pass < 3 && !remover.idle(); ++pass) {
+    for (int pass = 0; pass < 3 && !remover->idle(); ++pass) {
       stats.collapsed +=
-          remover.collapse_short(options.short_edge, std::max(options.short_edge, options.needle_edge));
-      stats.flipped += remover.flip_caps();
+          remover->collapse_short(options.short_edge, std::max(options.short_edge, options.needle_edge));
+      stats.flipped += remover->flip_caps();
     }
   };
   passes();
-  if (options.tunnel_perimeter > 0.0 && remover.cut_tunnels() > 0) passes();
-  stats.cut = remover.cuts();
-  stats.widened = remover.widened();
-  stats.creased = remover.creased();
-  stats.deferred = remover.deferred();
-  remover.finish();
+  // These edits are not checked against crossing (each check costs tens of microseconds; after the
+  // cuts below every edit is): where they made close sheets cross or folded the surface, they start
+  // again from the contoured mesh with the edits within kCheckedReach cells of there checked, until
+  // no new place appears.
+  if (checks) {
+    std::vector<std::uint8_t> checked(mesh.vertex_count(), 0);
+    const double cell = options.tunnel_perimeter / kContourTunnelPerimeter;
+    for (int again = 0; again < kMostChecked; ++again) {
+      const std::vector<std::uint32_t> where = remover->places(options.close_sheets, options.threads);
+      if (where.empty() || !mark_checked(contoured, where, cell, checked)) break;
+      remover.reset();
+      mesh = contoured;
+      run.close_sheets = checked;
+      remover.emplace(mesh, run, true);
+      stats = {.checked = true};
+      passes();
+    }
+  }
+  if (options.tunnel_perimeter > 0.0 && remover->cut_tunnels() > 0) passes();
+  stats.cut = remover->cuts();
+  stats.widened = remover->widened();
+  stats.creased = remover->creased();
+  stats.deferred = remover->deferred();
+  remover->finish();
   remove_unused_vertices(mesh);
   return stats;
 }

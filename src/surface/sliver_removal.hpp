@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <span>
 
 #include "brink/surface.hpp"
@@ -19,6 +20,7 @@ struct SliverStats {
   std::size_t cut = 0;        // short cycles cut (cycle_cut.hpp)
   std::size_t widened = 0;    // necks' three-edge cycles widened instead of parted
   std::size_t deferred = 0;   // candidates left from their block's pass to the sequential one
+  bool checked = false;       // started again with the edits near a crossing or fold checked (recheck)
 };
 
 // The lengths for a mesh contoured on a grid, in cells. Edges shorter than kContourShortEdge are
@@ -36,6 +38,12 @@ constexpr double kContourShortEdge = 0.1, kContourNeedleEdge = 0.25, kContourMax
 constexpr double kContourTunnelPerimeter = 4.5;
 // The cubes the removal runs in parallel in: 32 cells.
 constexpr double kContourBlock = 32.0;
+// Where the unchecked edits made sheets cross or folded the surface, the edits within this many cells
+// of the place are checked when the removal starts again (a collapse's star spans about a cell; the
+// places found on Enright's film and the splash lay within a cell or two of the edit that made them),
+// at most kMostChecked times.
+constexpr double kCheckedReach = 3.0;
+constexpr int kMostChecked = 3;
 
 // In the mesh's units.
 struct SliverOptions {
@@ -53,6 +61,17 @@ struct SliverOptions {
   // on the mesh and this side only, not on `threads`.
   double block = 0.0;
   int threads = 1;
+  // Empty, or per vertex: 1 where another sheet is near (contour_unrefined's `close`): where the
+  // collapses of short edges, which are not checked against crossing (they move the surface less than
+  // a tenth of a cell, and a check costs tens of microseconds), can push one sheet through the other.
+  std::span<const std::uint8_t> close_sheets{};
+  // After the collapses and flips that come before the cuts: where a triangle near close_sheets that
+  // an edit moved crosses another such triangle, or two triangles round a vertex cross (a fold), start
+  // again from the mesh given, with every edit within kCheckedReach cells of those places checked
+  // against crossing (and a sliver there kept from turning over), until no new place appears. Only
+  // with a tunnel_perimeter (its cell measures). Meshes without such places come out the same either
+  // way.
+  bool recheck = true;
 };
 
 // On a closed, manifold, oriented mesh: collapses the edges that `options` names where that keeps the
@@ -66,7 +85,8 @@ struct SliverOptions {
 // parts; a neck's cycle is widened instead, so that a body keeps one surface). Then, in the components with 1
 // to 16 handles (Euler characteristic 0 to -30), cycles of any length up to 1.6 times tunnel_perimeter that
 // part nothing are searched for, from the vertices near a bend of the surface (handle_sources.hpp), and cut
-// (cycle_cut.hpp), with every later edit checked against crossing the triangles nearby. The mesh stays
+// (cycle_cut.hpp), with every later edit checked against crossing the triangles nearby (the earlier
+// ones where `recheck` finds a crossing or a fold, starting again). The mesh stays
 // closed, manifold and oriented. In cubes of `block` in parallel, then the rest in an order fixed by the
 // mesh: the same result for any thread count.
 SliverStats remove_slivers(SurfaceMesh& mesh, const SliverOptions& options);

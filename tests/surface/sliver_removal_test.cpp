@@ -14,6 +14,7 @@
 #include "surface/block_field.hpp"
 #include "surface/marching_tetrahedra.hpp"
 #include "surface/mesh_repair.hpp"
+#include "surface/triangle_quality.hpp"
 
 namespace brink {
 namespace {
@@ -23,14 +24,14 @@ using Field = std::function<double(const Vec<3>&)>;
 // Marching tetrahedra's mesh of {f = 0} (f a signed distance, negative inside) over the blocks of
 // [-24, 24)^3 cells of `cell`, before the removal. The contouring faces from values above the level
 // to those below, so it gets -f.
-SurfaceMesh raw_contour(const Field& f, double cell) {
+SurfaceMesh raw_contour(const Field& f, double cell, std::vector<std::uint8_t>* close = nullptr) {
   std::vector<CellCoord<3>> blocks;
   for (std::int64_t z = -3; z < 3; ++z)
     for (std::int64_t y = -3; y < 3; ++y)
       for (std::int64_t x = -3; x < 3; ++x) blocks.push_back({x, y, z});
   surface::BlockField field(Vec<3>{0.0, 0.0, 0.0}, cell, std::move(blocks), -1.0);
   field.fill(1, [&](const Vec<3>& p) { return -f(p); });
-  return surface::contour_unrefined(field, 0.0, 1);
+  return surface::contour_unrefined(field, 0.0, 1, close);
 }
 
 surface::SliverOptions contour_options(double cell, double block, int threads) {
@@ -219,6 +220,91 @@ TEST(SliverRemoval, NeedleAtACreaseGoes) {
     EXPECT_LE(off, raw_off + surface::kContourMaxOffset * cell + 1e-9);
     expect_same_mesh_for_any_thread_count(raw, cell);
   }
+}
+
+// A film a few tenths of a cell thick (a lens in a disk of radius 19, rippled and tilted against the
+// grid): its two sheets lie closer than the collapses move the surface, so edits done unchecked push
+// one through the other or fold it (CGAL counts the pairs). The removal finds those places and starts
+// again with the edits there checked: no pair, closed and manifold, the same for any thread count.
+// (Slivers stay either way: the film is thinner than the grid resolves.)
+double film(const Vec<3>& p, double thickness, double cell) {
+  const double r2 = p[0] * p[0] + p[1] * p[1];
+  const double mid = 0.3 * p[0] + 0.2 * p[1] + 1.5 * std::sin(0.3 * p[0]) * std::sin(0.25 * p[1]);
+  return std::max(std::abs(p[2] - mid) - thickness * cell * (1.0 - r2 / 400.0) - 0.02, std::sqrt(r2) - 19.0);
+}
+
+TEST(SliverRemoval, FilmsSheetsDoNotCrossOnceRechecked) {
+  long long unchecked_pairs = 0;
+  for (const double cell : {1.0, 1.03, 1.11})
+    for (const double thickness : {0.15, 0.3}) {
+      SCOPED_TRACE(testing::Message() << "cell " << cell << ", thickness " << thickness);
+      std::vector<std::uint8_t> close;
+      const SurfaceMesh raw =
+          raw_contour([&](const Vec<3>& p) { return film(p, thickness, cell); }, cell, &close);
+      ASSERT_EQ(close.size(), raw.vertex_count());
+      ASSERT_EQ(surface::self_intersecting_pairs(raw), 0);
+      surface::SliverOptions options = contour_options(cell, 8.0 * cell, 1);
+      options.close_sheets = close;
+      options.recheck = false;
+      SurfaceMesh unchecked = raw;
+      surface::remove_slivers(unchecked, options);
+      const long long before = surface::self_intersecting_pairs(unchecked);
+      unchecked_pairs += before;
+      options.recheck = true;
+      SurfaceMesh m = raw;
+      const surface::SliverStats stats = surface::remove_slivers(m, options);
+      EXPECT_EQ(stats.checked, before > 0);
+      EXPECT_EQ(surface::self_intersecting_pairs(m), 0);
+      EXPECT_TRUE(surface::closed_manifold(m));
+
+      for (const int threads : {2, 3}) {
+        SurfaceMesh t = raw;
+        options.threads = threads;
+        surface::remove_slivers(t, options);
+        EXPECT_EQ(t.triangles, m.triangles) << threads << " threads";
+        EXPECT_EQ(t.vertices, m.vertices) << threads << " threads";
+      }
+    }
+  EXPECT_GT(unchecked_pairs, 20);  // the case the checks are for: without them the sheets cross
+}
+
+// The marks: two crossings on consecutive edges of one line, so each marked vertex has a marked one
+// within kCloseSheets cells (along a line up to sqrt 3 cells long); on the film nearly all across its
+// middle (the other sheet), on a ball 30 cells across only where a line grazes it (under 1 %).
+TEST(SliverRemoval, CloseSheetsMarksAFilmNotABall) {
+  const double cell = 1.03;
+  auto partners = [&](const SurfaceMesh& raw, const std::vector<std::uint8_t>& close, const Field& side) {
+    std::vector<std::size_t> marked;
+    for (std::size_t v = 0; v < close.size(); ++v)
+      if (close[v]) marked.push_back(v);
+    const auto at = [&](std::size_t v) {
+      return Vec<3>{raw.vertices[3 * v], raw.vertices[3 * v + 1], raw.vertices[3 * v + 2]};
+    };
+    std::size_t near = 0, across = 0;
+    for (const std::size_t v : marked) {
+      bool found = false, other_side = false;
+      for (const std::size_t u : marked) {
+        const Vec<3> p = at(v), q = at(u), d = {q[0] - p[0], q[1] - p[1], q[2] - p[2]};
+        if (u == v || !(length(d) < surface::kCloseSheets * cell * 2.0)) continue;
+        found = true;
+        other_side = other_side || side(p) * side(q) < 0.0;
+      }
+      near += found, across += other_side;
+    }
+    return std::array<std::size_t, 3>{marked.size(), near, across};
+  };
+  std::vector<std::uint8_t> close;
+  const SurfaceMesh ball = raw_contour(rippled_ball, cell, &close);
+  const auto b = partners(ball, close, [](const Vec<3>&) { return 1.0; });
+  EXPECT_LT(b[0], ball.vertex_count() / 100);
+  EXPECT_EQ(b[1], b[0]);
+  const SurfaceMesh raw = raw_contour([&](const Vec<3>& p) { return film(p, 0.3, cell); }, cell, &close);
+  const auto f = partners(raw, close, [](const Vec<3>& p) {  // which side of the film's middle
+    return p[2] - (0.3 * p[0] + 0.2 * p[1] + 1.5 * std::sin(0.3 * p[0]) * std::sin(0.25 * p[1]));
+  });
+  EXPECT_GT(f[0], raw.vertex_count() / 10);
+  EXPECT_EQ(f[1], f[0]);
+  EXPECT_GT(f[2], f[0] * 9 / 10);
 }
 
 }  // namespace
