@@ -608,6 +608,13 @@ class Remover {
     return where;
   }
 
+  // Per triangle slot: whether it is live.
+  std::vector<std::uint8_t> live() const {
+    std::vector<std::uint8_t> out(e_.triangle_count());
+    for (std::uint32_t t = 0; t < out.size(); ++t) out[t] = e_.alive(t);
+    return out;
+  }
+
   void finish() {
     e_.compact();
   }
@@ -935,6 +942,42 @@ bool mark_checked(const SurfaceMesh& contoured, const std::vector<std::uint32_t>
   return grew;
 }
 
+// The removal's mesh so far (`done`, its live slots `live`) with the components of the contoured mesh
+// that hold a vertex of `places` as they were contoured: the edits never join components, so the
+// others stay as done and need no edit again. Nothing where a cut's triangle has no vertex of the
+// contoured mesh to place it by.
+std::optional<SurfaceMesh> restore_components(const SurfaceMesh& contoured, const SurfaceMesh& done,
+                                              const std::vector<std::uint8_t>& live,
+                                              const std::vector<std::uint32_t>& places) {
+  const std::size_t nt = contoured.triangle_count(), nv = contoured.vertex_count();
+  UnionFind sets(nv);
+  for (std::size_t t = 0; t < nt; ++t) {
+    const std::uint32_t* x = &contoured.triangles[3 * t];
+    sets.join(x[0], x[1]);
+    sets.join(x[0], x[2]);
+  }
+  std::vector<std::uint8_t> again(nv, 0);  // per root: its component is contoured again
+  for (const std::uint32_t v : places)
+    if (v < nv) again[sets.find(v)] = 1;
+  SurfaceMesh out;
+  out.vertices = done.vertices;
+  for (std::uint32_t v = 0; v < nv; ++v)
+    if (again[sets.find(v)])
+      std::copy(&contoured.vertices[3 * v], &contoured.vertices[3 * v] + 3, &out.vertices[3 * v]);
+  out.triangles.reserve(done.triangles.size());
+  for (std::size_t t = 0; t < nt; ++t)
+    if (again[sets.find(contoured.triangles[3 * t])])
+      out.triangles.insert(out.triangles.end(), &contoured.triangles[3 * t], &contoured.triangles[3 * t] + 3);
+  for (std::size_t t = 0; t < live.size(); ++t) {
+    if (!live[t]) continue;
+    const std::uint32_t* x = &done.triangles[3 * t];
+    const std::uint32_t* old = std::find_if(x, x + 3, [&](std::uint32_t v) { return v < nv; });
+    if (old == x + 3) return std::nullopt;
+    if (!again[sets.find(*old)]) out.triangles.insert(out.triangles.end(), x, x + 3);
+  }
+  return out;
+}
+
 }  // namespace
 
 SliverStats remove_slivers(SurfaceMesh& mesh, const SliverOptions& options) {
@@ -957,20 +1000,29 @@ SliverStats remove_slivers(SurfaceMesh& mesh, const SliverOptions& options) {
   };
   passes();
   // These edits are not checked against crossing (each check costs tens of microseconds; after the
-  // cuts below every edit is): where they made close sheets cross or folded the surface, they start
-  // again from the contoured mesh with the edits within kCheckedReach cells of there checked, until
-  // no new place appears.
+  // cuts below every edit is): where they made close sheets cross or folded the surface, the
+  // components there start again as contoured with the edits within kCheckedReach cells of there
+  // checked.
   if (checks) {
     std::vector<std::uint8_t> checked(mesh.vertex_count(), 0);
     const double cell = options.tunnel_perimeter / kContourTunnelPerimeter;
     for (int again = 0; again < kMostChecked; ++again) {
       const std::vector<std::uint32_t> where = remover->places(options.close_sheets, options.threads);
       if (where.empty() || !mark_checked(contoured, where, cell, checked)) break;
-      remover.reset();
-      mesh = contoured;
+      const std::vector<std::uint8_t> live = remover->live();
+      remover.reset();  // its lists freed before the mesh is rebuilt
+      std::optional<SurfaceMesh> restored = restore_components(contoured, mesh, live, where);
+      if (restored)
+        mesh = std::move(*restored);
+      else if (again + 1 < kMostChecked)
+        mesh = contoured;
+      else
+        mesh = std::move(contoured);  // the last start: no copy
+      if (again + 1 == kMostChecked) contoured = SurfaceMesh();
+      checked.resize(mesh.vertex_count(), 0);
       run.close_sheets = checked;
       remover.emplace(mesh, run, true);
-      stats = {.checked = true};
+      stats.checked = true;
       passes();
     }
   }

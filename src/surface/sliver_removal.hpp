@@ -41,9 +41,9 @@ constexpr double kContourBlock = 32.0;
 // Where the unchecked edits made sheets cross or folded the surface, the edits within this many cells
 // of the place are checked when the removal starts again (a collapse's star spans about a cell; the
 // places found on Enright's film and the splash lay within a cell or two of the edit that made them),
-// at most kMostChecked times.
+// at most kMostChecked times (once was enough on every frame tried: the second look found nothing).
 constexpr double kCheckedReach = 3.0;
-constexpr int kMostChecked = 3;
+constexpr int kMostChecked = 1;
 
 // In the mesh's units.
 struct SliverOptions {
