@@ -123,15 +123,23 @@ double PointSetField<D, Fit>::Local::operator()(const Vec<D>& x) const {
     }
     r2[j] = s;
   }
+  // The band (<= the reach) decides on the nearest point, before the points within reach are kept:
+  // most positions asked lie beyond it (57 % on the 113K bunny). A minimum in four lanes, which is
+  // the same minimum in any order.
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  double lane[4] = {inf, inf, inf, inf};
+  std::size_t j = 0;
+  for (; j + 4 <= n; j += 4)
+    for (int l = 0; l < 4; ++l) lane[l] = std::min(lane[l], r2[j + l]);
+  for (; j < n; ++j) lane[0] = std::min(lane[0], r2[j]);
+  if (std::min(std::min(lane[0], lane[1]), std::min(lane[2], lane[3])) > f.band2_)
+    return std::numeric_limits<double>::quiet_NaN();
   std::pair<std::uint32_t, double>* within = within_.data();
-  double nearest = std::numeric_limits<double>::infinity();
   std::size_t count = 0;
   for (std::size_t j = 0; j < n; ++j) {
     within[count] = {static_cast<std::uint32_t>(j), r2[j]};
     count += r2[j] <= r2max;
-    nearest = std::min(nearest, r2[j]);  // the band (<= the reach) decides on the nearest within reach
   }
-  if (nearest > f.band2_) return std::numeric_limits<double>::quiet_NaN();
   const std::uint32_t* index = members_.data() + first;
   Fit fit;
   for (std::size_t j = 0; j < count; ++j) {

@@ -65,8 +65,11 @@ std::vector<std::uint8_t> sheet_particles(const SparseGrid<3>& grid,
     int count = 0;
     bool all_boundary = true;  // the detector flags every particle of a one-particle-thick sheet
     grid.for_each_within(x, rho, [&](std::uint32_t t, double) {
-      if (t == s) return;
-      all_boundary = all_boundary && is_boundary[grid.input_index(t)];
+      // After an interior neighbour nothing below is read: most boundary particles (a volume's
+      // surface) have one within rho.
+      if (t == s || !all_boundary) return;
+      all_boundary = is_boundary[grid.input_index(t)];
+      if (!all_boundary) return;
       const Vec<3> d = grid.local_point(t) - x;
       for (int a = 0; a < 3; ++a)
         for (int b = a; b < 3; ++b) m[a][b] += d[a] * d[b];
