@@ -54,12 +54,16 @@ std::vector<std::uint8_t> sheet_particles(const SparseGrid<3>& grid,
   std::vector<std::uint8_t> sheet(grid.point_count(), 0);
   // By grid slot: at least 3 neighbours within rho, all boundary particles (the thin parts' test below).
   std::vector<std::uint8_t> may_be_thin(grid.point_count(), 0);
+  // The flags in slot order, read next to the positions (by input index each neighbour's was a cache
+  // miss: the first loop below took 3 % of the 113K bunny's reconstruct).
+  std::vector<std::uint8_t> boundary(grid.point_count());
+  for (std::uint32_t s = 0; s < boundary.size(); ++s) boundary[s] = is_boundary[grid.input_index(s)];
   constexpr double kThickness = 0.25, kSpan = 0.25, kBalance = 0.25;
   InterruptCheck stop;  // Ctrl-C from Python: the rest of the particles are skipped
   sph::parallel_for(static_cast<std::uint32_t>(grid.point_count()), threads, [&](std::uint32_t s) {
     if (stop.requested()) return;
+    if (!boundary[s]) return;
     const std::uint32_t i = grid.input_index(s);
-    if (!is_boundary[i]) return;
     const Vec<3>& x = grid.local_point(s);
     double m[3][3] = {};
     int count = 0;
@@ -68,7 +72,7 @@ std::vector<std::uint8_t> sheet_particles(const SparseGrid<3>& grid,
       // After an interior neighbour nothing below is read: most boundary particles (a volume's
       // surface) have one within rho.
       if (t == s || !all_boundary) return;
-      all_boundary = is_boundary[grid.input_index(t)];
+      all_boundary = boundary[t];
       if (!all_boundary) return;
       const Vec<3> d = grid.local_point(t) - x;
       for (int a = 0; a < 3; ++a)
@@ -132,7 +136,7 @@ std::vector<std::uint8_t> sheet_particles(const SparseGrid<3>& grid,
     int count = 0;
     double sum[3] = {}, m[3][3] = {};
     grid.for_each_within(x, 1.5 * rho, [&](std::uint32_t t, double) {
-      interior = interior || !is_boundary[grid.input_index(t)];
+      interior = interior || !boundary[t];
       const Vec<3> d = grid.local_point(t) - x;
       for (int a = 0; a < 3; ++a) {
         sum[a] += d[a];
@@ -154,7 +158,7 @@ std::vector<std::uint8_t> sheet_particles(const SparseGrid<3>& grid,
     if (sheet[grid.input_index(s)] != kSheet) continue;
     grid.for_each_within(grid.local_point(s), rho, [&](std::uint32_t t, double) {
       std::uint8_t& f = sheet[grid.input_index(t)];
-      if (is_boundary[grid.input_index(t)] && f == 0) f = kSheetRim;
+      if (boundary[t] && f == 0) f = kSheetRim;
     });
   }
   return sheet;
