@@ -103,6 +103,31 @@ class ParticlesNear {
   bool operator()(const Vec<3>& x) const {
     if (ids_.empty()) look_up_cells();
     const CellCoord<3> c = grid_.cell_of_local(x);
+    // The box holds x's cell and its neighbours (x lies in the block's box, as it should): each row of
+    // three cells on axis 0 is three entries of the array, and its particles the slots from its first
+    // full cell to its last (the full cells of a row are consecutive in the grid's order). Whether
+    // one lies within reach does not depend on the order they are read in.
+    std::int64_t at[3];
+    bool inside = true;
+    for (int k = 0; k < 3; ++k) {
+      at[k] = c[k] - first_[k];
+      inside = inside && at[k] >= 1 && at[k] + 1 < extent_[k];
+    }
+    if (inside) {
+      const std::int64_t row_step = extent_[0], layer_step = extent_[0] * extent_[1];
+      const std::int64_t centre = (at[2] * extent_[1] + at[1]) * extent_[0] + at[0];
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy) {
+          const std::int32_t* row =
+              &ids_[static_cast<std::size_t>(centre + dz * layer_step + dy * row_step - 1)];
+          const std::int32_t first = row[0] >= 0 ? row[0] : row[1] >= 0 ? row[1] : row[2];
+          if (first < 0) continue;
+          const std::int32_t last = row[2] >= 0 ? row[2] : row[1] >= 0 ? row[1] : row[0];
+          for (std::uint32_t s = grid_.cell_begin(first); s < grid_.cell_end(last); ++s)
+            if (squared_distance<3>(grid_.local_point(s), x) <= r2_) return true;
+        }
+      return false;
+    }
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
