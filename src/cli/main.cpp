@@ -133,6 +133,7 @@ int run(int argc, char** argv) {
 int main(int argc, char** argv) {
   // libgomp and malloc read their settings before main: a run without them set starts again with them.
   brink::cli::reexec_with_runtime_settings(argv);
+  brink::cli::limit_malloc_arenas();
   brink::cli::report_runtime_settings();
   // Under mpirun every rank runs the same command; the session prints one error message for all.
   brink::cli::MpiSession mpi(argc, argv);

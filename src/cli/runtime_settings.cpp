@@ -1,11 +1,15 @@
 #include "cli/runtime_settings.hpp"
 
 #include <fmt/format.h>
+#include <malloc.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <optional>
 #include <string>
+#include <thread>
 
 namespace brink::cli {
 
@@ -69,11 +73,45 @@ void reexec_with_runtime_settings(char** argv) {
   ::unsetenv(kReexecGuard);
 }
 
+void limit_malloc_arenas() {
+#if defined(M_ARENA_MAX)
+  const std::optional<std::string> tunables = variable("GLIBC_TUNABLES");
+  if (std::getenv("MALLOC_ARENA_MAX") != nullptr ||
+      (tunables && tunables->find("glibc.malloc.arena_max") != std::string::npos))
+    return;
+  ::mallopt(M_ARENA_MAX, 1);
+#endif
+}
+
+namespace {
+
+// The arenas malloc_info() lists (one <heap> each) once a second thread has allocated; 0 where it
+// cannot tell.
+int arenas_after_a_thread_allocates() {
+  std::thread([] {
+    void* volatile p = std::malloc(4096);
+    std::free(p);
+  }).join();
+  char* text = nullptr;
+  std::size_t size = 0;
+  FILE* out = ::open_memstream(&text, &size);
+  if (out == nullptr) return 0;
+  const bool listed = ::malloc_info(0, out) == 0;
+  std::fclose(out);
+  int heaps = 0;
+  for (const char* at = text; listed && (at = std::strstr(at, "<heap nr=")) != nullptr; ++at) ++heaps;
+  std::free(text);
+  return heaps;
+}
+
+}  // namespace
+
 void report_runtime_settings() {
   if (std::getenv("BRINK_TEST_RUNTIME_SETTINGS") == nullptr) return;
   const auto shown = [](const char* name) { return variable(name).value_or("(unset)"); };
-  fmt::print(stderr, "brink: test: OMP_WAIT_POLICY={} GLIBC_TUNABLES={} re-executed={}\n",
-             shown("OMP_WAIT_POLICY"), shown("GLIBC_TUNABLES"), std::getenv(kReexecGuard) ? "yes" : "no");
+  fmt::print(stderr, "brink: test: OMP_WAIT_POLICY={} GLIBC_TUNABLES={} re-executed={} malloc-arenas={}\n",
+             shown("OMP_WAIT_POLICY"), shown("GLIBC_TUNABLES"), std::getenv(kReexecGuard) ? "yes" : "no",
+             arenas_after_a_thread_allocates());
 }
 
 }  // namespace brink::cli

@@ -16,8 +16,17 @@ inline constexpr const char* kReexecGuard = "BRINK_REEXECUTED";
 // failed (the environment is then restored and the run goes on with the settings it has).
 void reexec_with_runtime_settings(char** argv);
 
+// Where neither MALLOC_ARENA_MAX nor GLIBC_TUNABLES' glibc.malloc.arena_max is set, has every thread
+// allocate from malloc's main arena (mallopt, which, unlike the tunables above, takes effect at run
+// time): a thread's own arena is a fresh mapping, faulted in 4 KiB pages that no freed memory of the
+// main arena's can serve (2-thread reconstruct of the 113K bunny: 2,100 to 3,070 page faults against
+// 1,800 with one arena, and about 3 % of its CPU). The stages allocate little inside their parallel
+// loops, so the arena's lock is seldom contended. Call in main before any thread starts.
+void limit_malloc_arenas();
+
 // A test hook (tests/cli/environment_cli_test.cpp): with BRINK_TEST_RUNTIME_SETTINGS set, prints the
-// two variables as this process started with them, and whether it is the re-executed one.
+// two variables as this process started with them, whether it is the re-executed one, and how many
+// malloc arenas exist after a second thread has allocated.
 void report_runtime_settings();
 
 }  // namespace brink::cli

@@ -89,6 +89,25 @@ TEST(EnvironmentCli, UnsetWaitPolicyReexecutesOncePassive) {
   EXPECT_EQ(last_spin_count(r.err), "300000") << r.err;
 }
 
+// Every thread allocates from one malloc arena unless the user set their count: malloc_info's heaps
+// once a second thread has allocated (glibc's default gives that thread an arena of its own).
+TEST(EnvironmentCli, MallocArenasAreOneUnlessTheUserSetsTheirCount) {
+  test::Scratch dir;
+  const std::string clean = "env -u MALLOC_ARENA_MAX -u GLIBC_TUNABLES -u BRINK_REEXECUTED ";
+  auto r = dir.brink("--version", clean + "BRINK_TEST_RUNTIME_SETTINGS=1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("re-executed=yes malloc-arenas=1"), std::string::npos) << r.err;
+  r = dir.brink("--version", clean + "MALLOC_ARENA_MAX=4 BRINK_TEST_RUNTIME_SETTINGS=1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("malloc-arenas=2"), std::string::npos) << r.err;
+  r = dir.brink("--version", clean + "GLIBC_TUNABLES=glibc.malloc.arena_max=3 BRINK_TEST_RUNTIME_SETTINGS=1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("GLIBC_TUNABLES=glibc.malloc.arena_max=3:glibc.malloc.hugetlb=1 re-executed=yes "
+                       "malloc-arenas=2"),
+            std::string::npos)
+      << r.err;
+}
+
 // An exec that fails (here a path that does not exist) leaves the run going on, its environment as
 // the user gave it and libgomp's default spin count.
 TEST(EnvironmentCli, FailedReexecRunsOnWithTheDefaults) {
