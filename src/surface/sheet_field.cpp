@@ -54,6 +54,18 @@ SheetField::Local SheetField::local(const Vec<3>& lo, const Vec<3>& hi) const {
   Local l;
   l.field_ = this;
   if (empty()) return l;
+  // Most blocks lie far from every sheet particle (on a volume's surface the sheets are a thin part
+  // here and there): the box of the grid's full cells settles them without a search.
+  const double cell = grid_.cell_size();
+  double apart2 = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const double first = static_cast<double>(grid_.cells_lo()[k]) * cell,
+                 last = static_cast<double>(grid_.cells_hi()[k] + 1) * cell;
+    const double margin = rounding_margin(cell, std::max({std::abs(lo[k]), std::abs(hi[k]), std::abs(last)}));
+    const double g = std::max(0.0, std::max(first - hi[k], lo[k] - last) - margin);
+    apart2 += g * g;
+  }
+  if (apart2 > radius_ * radius_) return l;
   const Vec<3> centre = 0.5 * (lo + hi);
   const double reach = radius_ + 0.5 * std::sqrt(squared_distance<3>(lo, hi));
   grid_.for_each_within(centre, reach, [&](std::uint32_t s, double) {
