@@ -103,21 +103,13 @@ std::vector<double> compute(std::span<const double> coordinates, const Vec<D>& l
     const std::uint32_t s = slots[b];
     const Vec<D>& xs = grid.local_point(s);
     // The neighbours within the radius, in slot order, gathered without a branch (whether a particle
-    // of a row lies within is a coin flip for the branch predictor), each with its offset xs - xt
-    // (whose squared length is squared_distance()'s, to the bit), so that the sum below reads no
-    // position again; then summed.
-    struct Near {
-      Vec<D> offset;
-      double r2;
-    };
-    static thread_local std::vector<Near> near;
+    // of a row lies within is a coin flip for the branch predictor), then summed.
+    static thread_local std::vector<std::pair<std::uint32_t, double>> near;
     std::size_t count = 0;
     auto add = [&](std::uint32_t t) {
-      Near& e = near[count];
-      const Vec<D>& xt = grid.local_point(t);
-      for (int k = 0; k < D; ++k) e.offset[k] = xs[k] - xt[k];
-      e.r2 = squared_norm<D>(e.offset);
-      count += e.r2 <= radius2;
+      const double d2 = squared_distance<D>(grid.local_point(t), xs);
+      near[count] = {t, d2};
+      count += d2 <= radius2;
     };
     auto row = [&](std::uint32_t begin, std::uint32_t end) {
       if (near.size() < count + (end - begin)) near.resize(2 * (count + (end - begin)));
@@ -137,11 +129,12 @@ std::vector<double> compute(std::span<const double> coordinates, const Vec<D>& l
     Vec<D> n{};
     double total = 0.0;
     for (std::size_t j = 0; j < count; ++j) {
-      const Near& e = near[j];
+      const auto [t, r2] = near[j];
       // Single precision is ample for a weight (1e-7 of it turns a normal by 1e-7 rad) and its exp
       // takes half the time.
-      const double w = std::exp(static_cast<float>(-e.r2 * inv_h2));
-      for (int k = 0; k < D; ++k) n[k] += w * e.offset[k];
+      const double w = std::exp(static_cast<float>(-r2 * inv_h2));
+      const Vec<D>& xt = grid.local_point(t);
+      for (int k = 0; k < D; ++k) n[k] += w * (xs[k] - xt[k]);
       total += w;
     }
     // Balanced: the sum is below rounding of its terms (each at most w * support * h long).
