@@ -6,12 +6,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "brink/error.hpp"
 #include "brink/surface.hpp"
 #include "implicit/point_set_field.hpp"
 #include "mesh_distance.hpp"
 #include "sampled_solids.hpp"
+#include "spatial/grid.hpp"
 #include "surface/implicit_surface.hpp"
 
 namespace brink {
@@ -193,6 +195,61 @@ TEST(BandSurface, CoarseSkipChangesNoTriangle) {
   EXPECT_EQ(fast.triangles, full.triangles);
   std::printf("coarse skip: %zu of %zu values computed\n", skipping, every);
   EXPECT_LT(skipping, every * 3 / 4);  // the skip saves work
+}
+
+// Beyond the band (no point within it) a vertex's value is a sign: 2 band inside, where a particle
+// lies within rho of it, -2 band outside. Every vertex of every block against a brute-force search
+// (the coarse skip off, so that each vertex has its own value).
+TEST(BandSurface, SignsBeyondTheBandAreWhetherAParticleLiesWithinRho) {
+  const test::Solid ball = test::sampled_ball(6.0, 2.5);
+  std::vector<Vec<3>> points, normals, particles;
+  const std::vector<double> n = boundary_normals(ball.coordinates, 3, ball.is_boundary, {.rho = kRho});
+  for (std::size_t i = 0; i < ball.is_boundary.size(); ++i) {
+    const Vec<3> p = {ball.coordinates[3 * i] + 10.0, ball.coordinates[3 * i + 1] + 10.0,
+                      ball.coordinates[3 * i + 2] + 10.0};
+    particles.push_back(p);
+    if (ball.is_boundary[i]) points.push_back(p), normals.push_back({n[3 * i], n[3 * i + 1], n[3 * i + 2]});
+  }
+  // Stray particles outside the ball, none of them a point of the fits: beyond the band their reach
+  // of rho alone decides the sign.
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), shell(7.5, 9.5);
+  for (int k = 0; k < 400; ++k) {
+    Vec<3> d = {unit(random), unit(random), unit(random)};
+    const double r = std::sqrt(squared_norm<3>(d));
+    if (!(r > 0.1 && r <= 1.0)) continue;
+    const double at = shell(random) / r;
+    particles.push_back({10.0 + at * d[0], 10.0 + at * d[1], 10.0 + at * d[2]});
+  }
+  const surface::ImplicitSettings s{
+      .rho = kRho, .h = 0.75, .band = kRho, .cell = 0.75, .threads = 2, .lipschitz = 0.0};
+  SparseGrid<3> grid;
+  grid.build(particles, Vec<3>{}, s.rho, s.threads);
+  const surface::BlockField field =
+      surface::band_field(points, normals, {}, {}, grid, s, surface::band_blocks(points, {}, {}, s));
+  auto nearest = [](const std::vector<Vec<3>>& set, const Vec<3>& x) {
+    double d2 = INFINITY;
+    for (const Vec<3>& q : set) d2 = std::min(d2, squared_distance<3>(q, x));
+    return std::sqrt(d2);
+  };
+  constexpr int E = surface::BlockField::edge;
+  std::size_t inside = 0, outside = 0;
+  for (std::size_t b = 0; b < field.block_count(); ++b)
+    for (int i = 0; i < E * E * E; ++i) {
+      const CellCoord<3> v = {E * field.block(b)[0] + i % E, E * field.block(b)[1] + i / E % E,
+                              E * field.block(b)[2] + i / (E * E)};
+      const Vec<3> x = field.position(v);
+      const double to_points = nearest(points, x), to_particles = nearest(particles, x);
+      // Ties with rounding left out: the band's and rho's edges.
+      if (to_points <= s.band + 1e-9 || std::abs(to_particles - s.rho) < 1e-9) continue;
+      const bool near = to_particles < s.rho;
+      ASSERT_EQ(field.values(b)[i], near ? 2.0 * s.band : -2.0 * s.band)
+          << x[0] << " " << x[1] << " " << x[2];
+      ++(near ? inside : outside);
+    }
+  std::printf("beyond the band: %zu vertices inside, %zu outside\n", inside, outside);
+  EXPECT_GT(inside, 100u);
+  EXPECT_GT(outside, 100u);
 }
 
 TEST(BandSurface, OptionErrors) {
