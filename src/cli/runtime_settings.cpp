@@ -79,6 +79,7 @@ void limit_malloc_arenas() {
   if (std::getenv("MALLOC_ARENA_MAX") != nullptr ||
       (tunables && tunables->find("glibc.malloc.arena_max") != std::string::npos))
     return;
+  if (std::thread::hardware_concurrency() > kOneArenaCores) return;  // the lock could be contended
   ::mallopt(M_ARENA_MAX, 1);
 #endif
 }

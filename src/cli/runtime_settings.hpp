@@ -21,7 +21,10 @@ void reexec_with_runtime_settings(char** argv);
 // time): a thread's own arena is a fresh mapping, faulted in 4 KiB pages that no freed memory of the
 // main arena's can serve (2-thread reconstruct of the 113K bunny: 2,100 to 3,070 page faults against
 // 1,800 with one arena, and about 3 % of its CPU). The stages allocate little inside their parallel
-// loops, so the arena's lock is seldom contended. Call in main before any thread starts.
+// loops, so the arena's lock is seldom contended at 2 threads; only on machines of up to
+// kOneArenaCores hardware threads, as many threads on one lock were not measured. Call in main before
+// any thread starts.
+constexpr unsigned kOneArenaCores = 4;
 void limit_malloc_arenas();
 
 // A test hook (tests/cli/environment_cli_test.cpp): with BRINK_TEST_RUNTIME_SETTINGS set, prints the

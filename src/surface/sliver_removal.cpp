@@ -942,13 +942,13 @@ bool mark_checked(const SurfaceMesh& contoured, const std::vector<std::uint32_t>
   return grew;
 }
 
-// The removal's mesh so far (`done`, its live slots `live`) with the components of the contoured mesh
-// that hold a vertex of `places` as they were contoured: the edits never join components, so the
-// others stay as done and need no edit again. Nothing where a cut's triangle has no vertex of the
-// contoured mesh to place it by.
-std::optional<SurfaceMesh> restore_components(const SurfaceMesh& contoured, const SurfaceMesh& done,
-                                              const std::vector<std::uint8_t>& live,
-                                              const std::vector<std::uint32_t>& places) {
+// Puts the components of the contoured mesh that hold a vertex of `places` back into the removal's
+// mesh so far (`done`, its live slots `live`) as they were contoured: the edits never join components,
+// so the others stay as done and need no edit again. In place, slot by slot (each gives at most one
+// triangle, so none is overwritten before it is read). False, changing nothing, where a cut's
+// triangle has no vertex of the contoured mesh to place it by.
+bool restore_components(const SurfaceMesh& contoured, SurfaceMesh& done,
+                        const std::vector<std::uint8_t>& live, const std::vector<std::uint32_t>& places) {
   const std::size_t nt = contoured.triangle_count(), nv = contoured.vertex_count();
   UnionFind sets(nv);
   for (std::size_t t = 0; t < nt; ++t) {
@@ -959,23 +959,28 @@ std::optional<SurfaceMesh> restore_components(const SurfaceMesh& contoured, cons
   std::vector<std::uint8_t> again(nv, 0);  // per root: its component is contoured again
   for (const std::uint32_t v : places)
     if (v < nv) again[sets.find(v)] = 1;
-  SurfaceMesh out;
-  out.vertices = done.vertices;
+  auto old_corner = [&](std::size_t t) {  // a corner of done's slot t from the contoured mesh
+    const std::uint32_t* x = &done.triangles[3 * t];
+    return std::find_if(x, x + 3, [&](std::uint32_t v) { return v < nv; });
+  };
+  for (std::size_t t = nt; t < live.size(); ++t)
+    if (live[t] && old_corner(t) == &done.triangles[3 * t] + 3) return false;
   for (std::uint32_t v = 0; v < nv; ++v)
     if (again[sets.find(v)])
-      std::copy(&contoured.vertices[3 * v], &contoured.vertices[3 * v] + 3, &out.vertices[3 * v]);
-  out.triangles.reserve(done.triangles.size());
-  for (std::size_t t = 0; t < nt; ++t)
-    if (again[sets.find(contoured.triangles[3 * t])])
-      out.triangles.insert(out.triangles.end(), &contoured.triangles[3 * t], &contoured.triangles[3 * t] + 3);
+      std::copy(&contoured.vertices[3 * v], &contoured.vertices[3 * v] + 3, &done.vertices[3 * v]);
+  std::size_t kept = 0;
   for (std::size_t t = 0; t < live.size(); ++t) {
-    if (!live[t]) continue;
-    const std::uint32_t* x = &done.triangles[3 * t];
-    const std::uint32_t* old = std::find_if(x, x + 3, [&](std::uint32_t v) { return v < nv; });
-    if (old == x + 3) return std::nullopt;
-    if (!again[sets.find(*old)]) out.triangles.insert(out.triangles.end(), x, x + 3);
+    const bool restored =
+        t < nt ? again[sets.find(contoured.triangles[3 * t])] != 0 : again[sets.find(*old_corner(t))] != 0;
+    const std::uint32_t* x = t < nt && restored     ? &contoured.triangles[3 * t]
+                             : live[t] && !restored ? &done.triangles[3 * t]
+                                                    : nullptr;
+    if (x == nullptr) continue;
+    const std::array<std::uint32_t, 3> c = {x[0], x[1], x[2]};
+    std::copy(c.begin(), c.end(), &done.triangles[3 * kept++]);
   }
-  return out;
+  done.triangles.resize(3 * kept);
+  return true;
 }
 
 }  // namespace
@@ -1010,14 +1015,13 @@ SliverStats remove_slivers(SurfaceMesh& mesh, const SliverOptions& options) {
       const std::vector<std::uint32_t> where = remover->places(options.close_sheets, options.threads);
       if (where.empty() || !mark_checked(contoured, where, cell, checked)) break;
       const std::vector<std::uint8_t> live = remover->live();
-      remover.reset();  // its lists freed before the mesh is rebuilt
-      std::optional<SurfaceMesh> restored = restore_components(contoured, mesh, live, where);
-      if (restored)
-        mesh = std::move(*restored);
-      else if (again + 1 < kMostChecked)
-        mesh = contoured;
-      else
-        mesh = std::move(contoured);  // the last start: no copy
+      remover.reset();                                          // its lists freed before the mesh is rebuilt
+      if (!restore_components(contoured, mesh, live, where)) {  // then all of it as contoured
+        if (again + 1 < kMostChecked)
+          mesh = contoured;
+        else
+          mesh = std::move(contoured);  // the last start: no copy
+      }
       if (again + 1 == kMostChecked) contoured = SurfaceMesh();
       checked.resize(mesh.vertex_count(), 0);
       run.close_sheets = checked;

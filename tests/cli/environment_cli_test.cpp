@@ -5,6 +5,9 @@
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
 
+#include <string>
+#include <thread>
+
 #include "cli/cli_support.hpp"
 #include "support/coordinate_rows.hpp"
 #include "support/shapes.hpp"
@@ -89,14 +92,17 @@ TEST(EnvironmentCli, UnsetWaitPolicyReexecutesOncePassive) {
   EXPECT_EQ(last_spin_count(r.err), "300000") << r.err;
 }
 
-// Every thread allocates from one malloc arena unless the user set their count: malloc_info's heaps
-// once a second thread has allocated (glibc's default gives that thread an arena of its own).
+// Every thread allocates from one malloc arena (on machines of up to kOneArenaCores hardware threads)
+// unless the user set their count: malloc_info's heaps once a second thread has allocated (glibc's
+// default gives that thread an arena of its own).
 TEST(EnvironmentCli, MallocArenasAreOneUnlessTheUserSetsTheirCount) {
   test::Scratch dir;
   const std::string clean = "env -u MALLOC_ARENA_MAX -u GLIBC_TUNABLES -u BRINK_REEXECUTED ";
   auto r = dir.brink("--version", clean + "BRINK_TEST_RUNTIME_SETTINGS=1");
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.err.find("re-executed=yes malloc-arenas=1"), std::string::npos) << r.err;
+  const int by_default = std::thread::hardware_concurrency() <= 4 ? 1 : 2;  // kOneArenaCores
+  EXPECT_NE(r.err.find("re-executed=yes malloc-arenas=" + std::to_string(by_default)), std::string::npos)
+      << r.err;
   r = dir.brink("--version", clean + "MALLOC_ARENA_MAX=4 BRINK_TEST_RUNTIME_SETTINGS=1");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("malloc-arenas=2"), std::string::npos) << r.err;
