@@ -456,7 +456,8 @@ SurfaceMesh contour_unrefined(const BlockField& field, double level, int threads
   std::vector<std::uint64_t> unique;
   number_corners(per_block, keys, threads, mesh.triangles, unique);
   mesh.vertices = place(field, keys, unique, level, threads);
-  if (close) *close = close_sheets(keys, unique, mesh.vertices, field.spacing());
+  if (close && mesh.triangle_count() <= kMostRecheckedTriangles)  // the removal reads them up to there
+    *close = close_sheets(keys, unique, mesh.vertices, field.spacing());
   return mesh;
 }
 
@@ -493,7 +494,10 @@ SurfaceMesh join_pieces(std::vector<ContourPiece>& pieces, const BlockBounds& bo
       const auto v = static_cast<std::size_t>(at - unique.begin());
       for (int k = 0; k < 3; ++k) mesh.vertices[3 * v + k] = piece.points[3 * i + k];
     }
-  remove_contour_slivers(mesh, spacing, threads, close_sheets(keys, unique, mesh.vertices, spacing));
+  std::vector<std::uint8_t> close;
+  if (mesh.triangle_count() <= kMostRecheckedTriangles)
+    close = close_sheets(keys, unique, mesh.vertices, spacing);
+  remove_contour_slivers(mesh, spacing, threads, close);
   return mesh;
 }
 

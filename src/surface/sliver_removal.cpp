@@ -988,7 +988,8 @@ bool restore_components(const SurfaceMesh& contoured, SurfaceMesh& done,
 SliverStats remove_slivers(SurfaceMesh& mesh, const SliverOptions& options) {
   SliverStats stats;
   if (mesh.triangles.empty()) return stats;
-  const bool checks = options.recheck && options.tunnel_perimeter > 0.0;  // a cell to measure by
+  const bool checks = options.recheck && options.tunnel_perimeter > 0.0 &&  // a cell to measure by
+                      mesh.triangle_count() <= kMostRecheckedTriangles;
   SurfaceMesh contoured;
   if (checks) contoured = mesh;
   SliverOptions run = options;

@@ -44,6 +44,12 @@ constexpr double kContourBlock = 32.0;
 // at most kMostChecked times (once was enough on every frame tried: the second look found nothing).
 constexpr double kCheckedReach = 3.0;
 constexpr int kMostChecked = 1;
+// Only on contoured meshes of up to this many triangles: on larger ones the look alone cost 2 CPU s
+// and doing a body's component again 10 s of 67 (the 20M block: 78 places in its one large body),
+// and a start again of only the places' surroundings (splicing them into the mesh done) failed where
+// the edits near them chain across any rim. The Enright 1.9M frame (2.6M triangles contoured) and the
+// 20M block are over it.
+constexpr std::size_t kMostRecheckedTriangles = 2'000'000;
 
 // In the mesh's units.
 struct SliverOptions {
@@ -66,11 +72,11 @@ struct SliverOptions {
   // a tenth of a cell, and a check costs tens of microseconds), can push one sheet through the other.
   std::span<const std::uint8_t> close_sheets{};
   // After the collapses and flips that come before the cuts: where a triangle near close_sheets that
-  // an edit moved crosses another such triangle, or two triangles round a vertex cross (a fold), start
-  // again from the mesh given, with every edit within kCheckedReach cells of those places checked
-  // against crossing (and a sliver there kept from turning over), until no new place appears. Only
-  // with a tunnel_perimeter (its cell measures). Meshes without such places come out the same either
-  // way.
+  // an edit moved crosses another such triangle, or two triangles round a vertex cross (a fold), the
+  // components there start again as given, with every edit within kCheckedReach cells of those places checked
+  // against crossing (and a sliver there kept from turning over). Only with a tunnel_perimeter (its
+  // cell measures) and up to kMostRecheckedTriangles. Meshes without such places come out the same
+  // either way.
   bool recheck = true;
 };
 

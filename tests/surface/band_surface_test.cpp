@@ -174,18 +174,28 @@ TEST(BandSurface, ThreadCountChangesNoBit) {
   }
 }
 
-// The coarse-to-fine skip leaves every vertex of a crossed edge computed: the same mesh as computing
-// the field at every vertex of the band.
-TEST(BandSurface, CoarseSkipChangesNoTriangle) {
-  const test::Solid ball = test::sampled_ball(6.0, 2.5);
+// A sampled ball moved by 10 on each axis: its particles, and its boundary particles with their normals.
+struct MovedBall {
   std::vector<Vec<3>> points, normals, particles;
+};
+MovedBall moved_ball() {
+  const test::Solid ball = test::sampled_ball(6.0, 2.5);
+  MovedBall b;
   const std::vector<double> n = boundary_normals(ball.coordinates, 3, ball.is_boundary, {.rho = kRho});
   for (std::size_t i = 0; i < ball.is_boundary.size(); ++i) {
     const Vec<3> p = {ball.coordinates[3 * i] + 10.0, ball.coordinates[3 * i + 1] + 10.0,
                       ball.coordinates[3 * i + 2] + 10.0};
-    particles.push_back(p);
-    if (ball.is_boundary[i]) points.push_back(p), normals.push_back({n[3 * i], n[3 * i + 1], n[3 * i + 2]});
+    b.particles.push_back(p);
+    if (ball.is_boundary[i])
+      b.points.push_back(p), b.normals.push_back({n[3 * i], n[3 * i + 1], n[3 * i + 2]});
   }
+  return b;
+}
+
+// The coarse-to-fine skip leaves every vertex of a crossed edge computed: the same mesh as computing
+// the field at every vertex of the band.
+TEST(BandSurface, CoarseSkipChangesNoTriangle) {
+  auto [points, normals, particles] = moved_ball();
   surface::ImplicitSettings s{.rho = kRho, .h = 0.75, .band = kRho, .cell = 0.75, .threads = 2};
   std::size_t skipping = 0, every = 0;
   const SurfaceMesh fast = surface::implicit_surface(points, normals, {}, {}, particles, s, &skipping);
@@ -201,15 +211,7 @@ TEST(BandSurface, CoarseSkipChangesNoTriangle) {
 // lies within rho of it, -2 band outside. Every vertex of every block against a brute-force search
 // (the coarse skip off, so that each vertex has its own value).
 TEST(BandSurface, SignsBeyondTheBandAreWhetherAParticleLiesWithinRho) {
-  const test::Solid ball = test::sampled_ball(6.0, 2.5);
-  std::vector<Vec<3>> points, normals, particles;
-  const std::vector<double> n = boundary_normals(ball.coordinates, 3, ball.is_boundary, {.rho = kRho});
-  for (std::size_t i = 0; i < ball.is_boundary.size(); ++i) {
-    const Vec<3> p = {ball.coordinates[3 * i] + 10.0, ball.coordinates[3 * i + 1] + 10.0,
-                      ball.coordinates[3 * i + 2] + 10.0};
-    particles.push_back(p);
-    if (ball.is_boundary[i]) points.push_back(p), normals.push_back({n[3 * i], n[3 * i + 1], n[3 * i + 2]});
-  }
+  auto [points, normals, particles] = moved_ball();
   // Stray particles outside the ball, none of them a point of the fits: beyond the band their reach
   // of rho alone decides the sign.
   std::mt19937 random(7);
