@@ -41,7 +41,8 @@ struct ReconstructOptions {
   // Grid spacing (apss, imls, colorfield, curves; Poisson's finest cell when depth is derived):
   // nullopt: rho / 2 in 3D, rho / 4 in 2D.
   std::optional<double> cell_size;
-  std::optional<int> depth;  // poisson: 1-14; nullopt: from cell_size
+  std::optional<int> depth;                      // poisson: 1-14; nullopt: from cell_size
+  std::optional<std::size_t> recheck_triangles;  // apss, imls (SurfaceOptions); nullopt: its default
   // apss, imls, curves: the Gaussian's width h; nullopt: rho / 2 in 3D, rho in 2D.
   std::optional<double> kernel;
   // apss, imls, curves: where the field is computed; nullopt: rho in 3D, 2 rho in 2D.

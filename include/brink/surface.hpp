@@ -94,6 +94,12 @@ struct SurfaceOptions {
   // than 45 degrees or get sharper than 5; not the particles of sheets and droplets, whose envelopes
   // and hulls lie beyond them on purpose. Before particle_vertices.
   bool particle_pull = false;
+  // apss, imls: where the sliver removal's first (unchecked) collapses and flips pushed a film's two
+  // sides through each other or folded the surface, the components there are done again with the
+  // edits near those places checked against crossing (surface/sliver_removal.hpp), on contoured meshes
+  // of up to this many triangles (on the 20M block's 10.8M it cost 16 % more CPU, for 6 -> 0 CGAL
+  // pairs); 0: never.
+  std::size_t recheck_triangles = 2'000'000;
 
   // Unit outward normals at the final vertices (SurfaceMesh::normals), computed after every cleanup:
   // apss and imls, the gradient of the band's field (by finite differences of 1e-3 kernel_radius) at

@@ -320,7 +320,8 @@ SurfaceMesh contour_shared(MPI_Comm comm, int root, const Inputs& in, std::size_
   if (status == 1) throw InputError(failed);
   if (status != 0) throw InternalError(failed);
   if (evaluated) *evaluated = total;
-  return surface::join_pieces(pieces, bounds, in.settings.cell, in.settings.threads);
+  return surface::join_pieces(pieces, bounds, in.settings.cell, in.settings.threads,
+                              in.settings.recheck_triangles);
 }
 
 }  // namespace

@@ -170,6 +170,21 @@ const std::vector<Row>& rows() {
          "over the vertices near it, 3 rounds; a move shortened where a triangle would turn by over 45 "
          "degrees or get sharper than 5): creases the fits round off, thin parts' envelopes"},
         [](ReconstructOptions& o, const ParameterValue& v, double) { o.particle_pull = std::get<bool>(v); });
+    add({"recheck_triangles",
+         "recheck-triangles",
+         Kind::integer,
+         {},
+         Unit::none,
+         "2000000",
+         0,
+         4e9,
+         3,
+         "apss, imls: on meshes of up to this many triangles (contoured; 0: never), the components where "
+         "the sliver removal's unchecked edits pushed a film's sides through each other or folded the "
+         "surface are done again with those edits checked against crossing"},
+        [](ReconstructOptions& o, const ParameterValue&, double n) {
+          o.recheck_triangles = static_cast<std::size_t>(n);
+        });
     add({"normal_h",
          "normal-h",
          Kind::number,

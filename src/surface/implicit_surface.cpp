@@ -248,8 +248,8 @@ SurfaceMesh implicit_surface(const std::vector<Vec<3>>& points, const std::vecto
   std::vector<std::uint8_t> close;
   SurfaceMesh mesh = contour_unrefined(band_field(points, normals, sheets, droplets, particles, s,
                                                   band_blocks(points, sheets, droplets, s), evaluated),
-                                       0.0, s.threads, &close);
-  remove_contour_slivers(mesh, s.cell, s.threads, close);
+                                       0.0, s.threads, &close, s.recheck_triangles);
+  remove_contour_slivers(mesh, s.cell, s.threads, close, s.recheck_triangles);
   return mesh;
 }
 

@@ -25,6 +25,7 @@ struct ImplicitSettings {
   int threads = 1;
   // BlockField::fill_blocks' bound on the field's slope for the coarse-to-fine skip; 0: no skip.
   double lipschitz = 1.0;
+  std::size_t recheck_triangles = 0;  // SurfaceOptions::recheck_triangles
 };
 
 // The surface {f = 0} of the field of `points` (the oriented boundary particles) and `normals`

@@ -417,15 +417,16 @@ std::vector<std::uint8_t> close_sheets(const VertexKeys& keys, const std::vector
 
 }  // namespace
 
-void remove_contour_slivers(SurfaceMesh& mesh, double cell, int threads,
-                            std::span<const std::uint8_t> close) {
+void remove_contour_slivers(SurfaceMesh& mesh, double cell, int threads, std::span<const std::uint8_t> close,
+                            std::size_t recheck_triangles) {
   remove_slivers(mesh, {.short_edge = kContourShortEdge * cell,
                         .needle_edge = kContourNeedleEdge * cell,
                         .max_offset = kContourMaxOffset * cell,
                         .tunnel_perimeter = kContourTunnelPerimeter * cell,
                         .block = kContourBlock * cell,
                         .threads = threads,
-                        .close_sheets = close});
+                        .close_sheets = close,
+                        .recheck_triangles = recheck_triangles});
 }
 
 BlockBounds block_bounds(const BlockField& f) {
@@ -446,7 +447,7 @@ SurfaceMesh contour(const BlockField& field, double level, int threads) {
 }
 
 SurfaceMesh contour_unrefined(const BlockField& field, double level, int threads,
-                              std::vector<std::uint8_t>* close) {
+                              std::vector<std::uint8_t>* close, std::size_t recheck_triangles) {
   SurfaceMesh mesh;
   if (close) close->clear();
   if (field.block_count() == 0) return mesh;
@@ -456,7 +457,7 @@ SurfaceMesh contour_unrefined(const BlockField& field, double level, int threads
   std::vector<std::uint64_t> unique;
   number_corners(per_block, keys, threads, mesh.triangles, unique);
   mesh.vertices = place(field, keys, unique, level, threads);
-  if (close && mesh.triangle_count() <= kMostRecheckedTriangles)  // the removal reads them up to there
+  if (close && mesh.triangle_count() <= recheck_triangles)  // the removal reads them up to there
     *close = close_sheets(keys, unique, mesh.vertices, field.spacing());
   return mesh;
 }
@@ -477,7 +478,7 @@ ContourPiece contour_piece(const BlockField& field, std::size_t first, std::size
 }
 
 SurfaceMesh join_pieces(std::vector<ContourPiece>& pieces, const BlockBounds& bounds, double spacing,
-                        int threads) {
+                        int threads, std::size_t recheck_triangles) {
   SurfaceMesh mesh;
   const VertexKeys keys(bounds);
   std::vector<std::vector<std::uint64_t>> lists(pieces.size());
@@ -495,9 +496,8 @@ SurfaceMesh join_pieces(std::vector<ContourPiece>& pieces, const BlockBounds& bo
       for (int k = 0; k < 3; ++k) mesh.vertices[3 * v + k] = piece.points[3 * i + k];
     }
   std::vector<std::uint8_t> close;
-  if (mesh.triangle_count() <= kMostRecheckedTriangles)
-    close = close_sheets(keys, unique, mesh.vertices, spacing);
-  remove_contour_slivers(mesh, spacing, threads, close);
+  if (mesh.triangle_count() <= recheck_triangles) close = close_sheets(keys, unique, mesh.vertices, spacing);
+  remove_contour_slivers(mesh, spacing, threads, close, recheck_triangles);
   return mesh;
 }
 

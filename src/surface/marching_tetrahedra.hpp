@@ -11,6 +11,7 @@
 
 #include "brink/surface.hpp"
 #include "surface/block_field.hpp"
+#include "surface/sliver_removal.hpp"
 
 namespace brink::surface {
 
@@ -24,10 +25,13 @@ SurfaceMesh contour(const BlockField& field, double level, int threads);
 // its line too, less than kCloseSheets cells away), and the sliver removal with the lengths for a grid
 // of spacing `cell`, which checks the edits near such vertices against crossing.
 constexpr double kCloseSheets = 1.0;
+// `close` only on meshes of up to `recheck_triangles`, which the removal rechecks.
 SurfaceMesh contour_unrefined(const BlockField& field, double level, int threads,
-                              std::vector<std::uint8_t>* close = nullptr);
+                              std::vector<std::uint8_t>* close = nullptr,
+                              std::size_t recheck_triangles = kMostRecheckedTriangles);
 void remove_contour_slivers(SurfaceMesh& mesh, double cell, int threads,
-                            std::span<const std::uint8_t> close = {});
+                            std::span<const std::uint8_t> close = {},
+                            std::size_t recheck_triangles = kMostRecheckedTriangles);
 
 // contour() in two steps, for a grid shared by MPI ranks (mpi/distributed_surface.hpp): the triangles of
 // blocks [first, last) of a field as the keys of the triangulation edges they cross, numbered over the
@@ -47,6 +51,6 @@ ContourPiece contour_piece(const BlockField& field, std::size_t first, std::size
                            const BlockBounds& bounds, double level, int threads);
 // Consumes the pieces' corners.
 SurfaceMesh join_pieces(std::vector<ContourPiece>& pieces, const BlockBounds& bounds, double spacing,
-                        int threads);
+                        int threads, std::size_t recheck_triangles = kMostRecheckedTriangles);
 
 }  // namespace brink::surface

@@ -199,6 +199,7 @@ struct BandFrame {
     s.band = o.band_radius > 0.0 ? o.band_radius : kDefaultBand * o.rho;
     s.cell = o.cell_size * o.rho;
     s.offset = o.offset;
+    s.recheck_triangles = o.recheck_triangles;
     s.threads = team_size(o.threads);
     origin = band::band_origin<3>(points.lower<3>(), s.cell, s.band);
     particles.build_with([&](std::size_t i) { return local(&coordinates[3 * i]); }, coordinates.size() / 3,
@@ -206,6 +207,9 @@ struct BandFrame {
   }
   Vec<3> local(const double* p) const { return {p[0] - origin[0], p[1] - origin[1], p[2] - origin[2]}; }
 };
+
+static_assert(SurfaceOptions{}.recheck_triangles == surface::kMostRecheckedTriangles,
+              "the public default is the removal's");
 
 // The band's implicit surface.
 SurfaceMesh band_surface(const BandFrame& frame, const OrientedPoints& oriented, std::size_t& evaluated,

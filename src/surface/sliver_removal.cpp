@@ -989,7 +989,7 @@ SliverStats remove_slivers(SurfaceMesh& mesh, const SliverOptions& options) {
   SliverStats stats;
   if (mesh.triangles.empty()) return stats;
   const bool checks = options.recheck && options.tunnel_perimeter > 0.0 &&  // a cell to measure by
-                      mesh.triangle_count() <= kMostRecheckedTriangles;
+                      mesh.triangle_count() <= options.recheck_triangles;
   SurfaceMesh contoured;
   if (checks) contoured = mesh;
   SliverOptions run = options;

@@ -44,7 +44,8 @@ constexpr double kContourBlock = 32.0;
 // at most kMostChecked times (once was enough on every frame tried: the second look found nothing).
 constexpr double kCheckedReach = 3.0;
 constexpr int kMostChecked = 1;
-// Only on contoured meshes of up to this many triangles: on larger ones the look alone cost 2 CPU s
+// By default only on contoured meshes of up to this many triangles (SurfaceOptions::recheck_triangles
+// sets it): on larger ones the look alone cost 2 CPU s
 // and doing a body's component again 10 s of 67 (the 20M block: 78 places in its one large body),
 // and a start again of only the places' surroundings (splicing them into the mesh done) failed where
 // the edits near them chain across any rim. The Enright 1.9M frame (2.6M triangles contoured) and the
@@ -75,9 +76,10 @@ struct SliverOptions {
   // an edit moved crosses another such triangle, or two triangles round a vertex cross (a fold), the
   // components there start again as given, with every edit within kCheckedReach cells of those places checked
   // against crossing (and a sliver there kept from turning over). Only with a tunnel_perimeter (its
-  // cell measures) and up to kMostRecheckedTriangles. Meshes without such places come out the same
+  // cell measures) and up to recheck_triangles. Meshes without such places come out the same
   // either way.
   bool recheck = true;
+  std::size_t recheck_triangles = kMostRecheckedTriangles;  // the most triangles a rechecked mesh has
 };
 
 // On a closed, manifold, oriented mesh: collapses the edges that `options` names where that keeps the

@@ -112,6 +112,12 @@ TEST(Reconstruct, OptionsThatDoNotApplyAreRefusedByName) {
   o.band = 2.0;
   refused(ball, 3, o, "band is for the apss and imls surfaces, not poisson");
   o = {.rho = kRho};
+  o.surface = SurfaceKind::colorfield;
+  o.recheck_triangles = 1000;
+  refused(ball, 3, o, "recheck_triangles is for the apss and imls surfaces, not colorfield");
+  o.surface.reset();
+  refused(disk, 2, o, "recheck_triangles is for 3D meshes");
+  o = {.rho = kRho};
   o.iso = 0.3;
   refused(ball, 3, o, "iso is for the colorfield surface");
   o = {.rho = 0.0};

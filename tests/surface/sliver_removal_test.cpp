@@ -254,6 +254,12 @@ TEST(SliverRemoval, FilmsSheetsDoNotCrossOnceRechecked) {
       SurfaceMesh m = raw;
       const surface::SliverStats stats = surface::remove_slivers(m, options);
       EXPECT_EQ(stats.checked, before > 0);
+      // Over its limit of triangles a mesh is not rechecked: the unchecked removal's mesh.
+      options.recheck_triangles = raw.triangle_count() - 1;
+      SurfaceMesh over = raw;
+      EXPECT_FALSE(surface::remove_slivers(over, options).checked);
+      EXPECT_EQ(over.triangles, unchecked.triangles);
+      options.recheck_triangles = surface::kMostRecheckedTriangles;
       EXPECT_EQ(surface::self_intersecting_pairs(m), 0);
       EXPECT_TRUE(surface::closed_manifold(m));
 
