@@ -1012,18 +1012,12 @@ SliverStats remove_slivers(SurfaceMesh& mesh, const SliverOptions& options) {
   if (checks) {
     std::vector<std::uint8_t> checked(mesh.vertex_count(), 0);
     const double cell = options.tunnel_perimeter / kContourTunnelPerimeter;
-    for (int again = 0; again < kMostChecked; ++again) {
-      const std::vector<std::uint32_t> where = remover->places(options.close_sheets, options.threads);
-      if (where.empty() || !mark_checked(contoured, where, cell, checked)) break;
+    const std::vector<std::uint32_t> where = remover->places(options.close_sheets, options.threads);
+    if (!where.empty() && mark_checked(contoured, where, cell, checked)) {
       const std::vector<std::uint8_t> live = remover->live();
-      remover.reset();                                          // its lists freed before the mesh is rebuilt
-      if (!restore_components(contoured, mesh, live, where)) {  // then all of it as contoured
-        if (again + 1 < kMostChecked)
-          mesh = contoured;
-        else
-          mesh = std::move(contoured);  // the last start: no copy
-      }
-      if (again + 1 == kMostChecked) contoured = SurfaceMesh();
+      remover.reset();  // its lists freed before the mesh is rebuilt
+      if (!restore_components(contoured, mesh, live, where)) mesh = std::move(contoured);  // all of it
+      contoured = SurfaceMesh();
       checked.resize(mesh.vertex_count(), 0);
       run.close_sheets = checked;
       remover.emplace(mesh, run, true);

@@ -41,12 +41,11 @@ constexpr double kContourBlock = 32.0;
 // Where the unchecked edits made sheets cross or folded the surface, the edits within this many cells
 // of the place are checked when the removal starts again (a collapse's star spans about a cell; the
 // places found on Enright's film and the splash lay within a cell or two of the edit that made them),
-// at most kMostChecked times (once was enough on every frame tried: the second look found nothing).
+// once (enough on every frame tried: a second look found nothing).
 constexpr double kCheckedReach = 3.0;
-constexpr int kMostChecked = 1;
 // By default only on contoured meshes of up to this many triangles (SurfaceOptions::recheck_triangles
-// sets it): on larger ones the look alone cost 2 CPU s
-// and doing a body's component again 10 s of 67 (the 20M block: 78 places in its one large body),
+// sets it): on larger ones the look alone cost 2 CPU s and doing a body's component again 10 s of 67
+// (the 20M block: 78 places in its one large body),
 // and a start again of only the places' surroundings (splicing them into the mesh done) failed where
 // the edits near them chain across any rim. The Enright 1.9M frame (2.6M triangles contoured) and the
 // 20M block are over it.
