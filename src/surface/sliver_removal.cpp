@@ -106,14 +106,15 @@ struct Work {
 
 class Remover {
  public:
-  Remover(SurfaceMesh& mesh, const SliverOptions& options, bool strict)
+  // `checked`: empty, or per vertex whether the edits round it are checked (remove_slivers' start
+  // again, where a sliver there also keeps its direction).
+  Remover(SurfaceMesh& mesh, const SliverOptions& options, std::span<const std::uint8_t> checked)
       : owner_(owners(mesh, options.block, blocks_)),
         e_(mesh, blocks_),
         guard_(e_, options.tunnel_perimeter / kContourTunnelPerimeter),
         cutter_(e_, owner_, guard_),
         options_(options),
-        close_(options.close_sheets),
-        strict_(strict),
+        checked_(checked),
         edited_(mesh.triangle_count(), 0),
         in_collapse_(mesh.triangle_count(), 0),
         in_flip_(mesh.triangle_count(), 0),
@@ -182,7 +183,7 @@ class Remover {
     const double mean_length = length(mean);
     // Starting again in a checked region, a sliver keeps its direction too: one turned over there
     // stays folded where its own collapse is refused.
-    const bool checked_star = near_sheet(w.tu) || near_sheet(w.tv);
+    const bool checked_star = is_checked(w.tu) || is_checked(w.tv);
     const bool is_needle = squared(pu, pv) >= limit_;
     bool plane_offsets = true;  // false: the turn checks only (a crease's collapse measures otherwise)
     auto acceptable = [&](const P3& p) {
@@ -193,7 +194,7 @@ class Remover {
         // A triangle that is itself a sliver (an edge to collapse next) has no direction to keep.
         const bool sliver =
             std::min({squared(c[0], c[1]), squared(c[1], c[2]), squared(c[2], c[0])}) < limit_;
-        if (sliver && !(strict_ && checked_star)) continue;
+        if (sliver && !checked_star) continue;
         if (!(l > 0.0)) return false;
         // Facing the star's way, or at least not less than before (a crease's steep triangle) and
         // not turned over, or turned little.
@@ -358,7 +359,7 @@ class Remover {
     const double l1 = length(n1), l2 = length(n2);
     if (dot(n1, mean) <= 0.0 || dot(n2, mean) <= 0.0 || dot(n1, n2) < kFlipPlanar * l1 * l2)
       return Edit::refused;
-    const bool checked = guarded_ || near_sheet(u) || near_sheet(v) || near_sheet(a) || near_sheet(b);
+    const bool checked = guarded_ || is_checked(u) || is_checked(v) || is_checked(a) || is_checked(b);
     if (checked && w.block != kSequential) return Edit::deferred;
     std::uint32_t* x = e_.triangle(t1);
     std::uint32_t* y = e_.triangle(t2);
@@ -756,15 +757,15 @@ class Remover {
     in_flip_.resize(e_.triangle_count(), 0);
   }
 
-  // Whether another sheet is near v, or near a corner of `triangles` (options.close_sheets; the
-  // vertices that cuts add are not marked).
-  bool near_sheet(std::uint32_t v) const {
-    return v < close_.size() && close_[v];
+  // Whether the edits round v, or round a corner of `triangles`, are checked (the vertices that cuts
+  // add are not).
+  bool is_checked(std::uint32_t v) const {
+    return v < checked_.size() && checked_[v];
   }
-  bool near_sheet(const std::vector<std::uint32_t>& triangles) const {
+  bool is_checked(const std::vector<std::uint32_t>& triangles) const {
     for (const std::uint32_t t : triangles)
       for (int k = 0; k < 3; ++k)
-        if (near_sheet(e_.triangle(t)[k])) return true;
+        if (is_checked(e_.triangle(t)[k])) return true;
     return false;
   }
 
@@ -888,8 +889,7 @@ class Remover {
   // caps lie in thin parts), so all in the sequential pass.
   bool guarded_ = false;
   SliverOptions options_;
-  std::span<const std::uint8_t> close_;               // options.close_sheets
-  bool strict_ = false;                               // starting again: a checked sliver keeps its direction
+  std::span<const std::uint8_t> checked_;             // the constructor's
   std::vector<std::uint8_t> edited_;                  // per triangle: moved or made by an edit
   std::vector<std::uint32_t> to_collapse_, to_flip_;  // triangles to look at, first all
   std::vector<std::uint8_t> in_collapse_, in_flip_;
@@ -988,13 +988,11 @@ bool restore_components(const SurfaceMesh& contoured, SurfaceMesh& done,
 SliverStats remove_slivers(SurfaceMesh& mesh, const SliverOptions& options) {
   SliverStats stats;
   if (mesh.triangles.empty()) return stats;
-  const bool checks = options.recheck && options.tunnel_perimeter > 0.0 &&  // a cell to measure by
+  const bool checks = options.tunnel_perimeter > 0.0 &&  // a cell to measure by
                       mesh.triangle_count() <= options.recheck_triangles;
   SurfaceMesh contoured;
   if (checks) contoured = mesh;
-  SliverOptions run = options;
-  run.close_sheets = {};
-  std::optional<Remover> remover(std::in_place, mesh, run, false);
+  std::optional<Remover> remover(std::in_place, mesh, options, std::span<const std::uint8_t>());
   // Flips can free a collapse that would have turned a triangle over, and the reverse; the cuts of
   // longer cycles leave caps to clean the same way.
   auto passes = [&] {
@@ -1019,8 +1017,7 @@ SliverStats remove_slivers(SurfaceMesh& mesh, const SliverOptions& options) {
       if (!restore_components(contoured, mesh, live, where)) mesh = std::move(contoured);  // all of it
       contoured = SurfaceMesh();
       checked.resize(mesh.vertex_count(), 0);
-      run.close_sheets = checked;
-      remover.emplace(mesh, run, true);
+      remover.emplace(mesh, options, checked);
       stats.checked = true;
       passes();
     }

@@ -71,14 +71,13 @@ struct SliverOptions {
   // collapses of short edges, which are not checked against crossing (they move the surface less than
   // a tenth of a cell, and a check costs tens of microseconds), can push one sheet through the other.
   std::span<const std::uint8_t> close_sheets{};
-  // After the collapses and flips that come before the cuts: where a triangle near close_sheets that
-  // an edit moved crosses another such triangle, or two triangles round a vertex cross (a fold), the
-  // components there start again as given, with every edit within kCheckedReach cells of those places checked
-  // against crossing (and a sliver there kept from turning over). Only with a tunnel_perimeter (its
-  // cell measures) and up to recheck_triangles. Meshes without such places come out the same
-  // either way.
-  bool recheck = true;
-  std::size_t recheck_triangles = kMostRecheckedTriangles;  // the most triangles a rechecked mesh has
+  // The recheck, on meshes of up to this many triangles (0: never) and only with a tunnel_perimeter
+  // (its cell measures): after the collapses and flips that come before the cuts, where a triangle
+  // near close_sheets that an edit moved crosses another such triangle, or two triangles round a
+  // vertex cross (a fold), the components there start again as given, with every edit within
+  // kCheckedReach cells of those places checked against crossing (and a sliver there kept from
+  // turning over). Meshes without such places come out the same either way.
+  std::size_t recheck_triangles = kMostRecheckedTriangles;
 };
 
 // On a closed, manifold, oriented mesh: collapses the edges that `options` names where that keeps the
@@ -93,7 +92,7 @@ struct SliverOptions {
 // to 16 handles (Euler characteristic 0 to -30), cycles of any length up to 1.6 times tunnel_perimeter that
 // part nothing are searched for, from the vertices near a bend of the surface (handle_sources.hpp), and cut
 // (cycle_cut.hpp), with every later edit checked against crossing the triangles nearby (the earlier
-// ones where `recheck` finds a crossing or a fold, starting again). The mesh stays
+// ones where the recheck finds a crossing or a fold, starting again). The mesh stays
 // closed, manifold and oriented. In cubes of `block` in parallel, then the rest in an order fixed by the
 // mesh: the same result for any thread count.
 SliverStats remove_slivers(SurfaceMesh& mesh, const SliverOptions& options);

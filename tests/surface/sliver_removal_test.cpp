@@ -245,12 +245,12 @@ TEST(SliverRemoval, FilmsSheetsDoNotCrossOnceRechecked) {
       ASSERT_EQ(surface::self_intersecting_pairs(raw), 0);
       surface::SliverOptions options = contour_options(cell, 8.0 * cell, 1);
       options.close_sheets = close;
-      options.recheck = false;
+      options.recheck_triangles = 0;
       SurfaceMesh unchecked = raw;
       surface::remove_slivers(unchecked, options);
       const long long before = surface::self_intersecting_pairs(unchecked);
       unchecked_pairs += before;
-      options.recheck = true;
+      options.recheck_triangles = surface::kMostRecheckedTriangles;
       SurfaceMesh m = raw;
       const surface::SliverStats stats = surface::remove_slivers(m, options);
       EXPECT_EQ(stats.checked, before > 0);
