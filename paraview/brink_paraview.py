@@ -239,6 +239,9 @@ class SurfaceFromParticles(_BrinkFilter):
         "particle_vertices (3-D): " + support.option_help("particle_vertices") + " 0 here: off.")
     SetA17ParticlePull = _setter(17, "intvector", "particle_pull", 0,
                                  "particle_pull (3-D): " + support.option_help("particle_pull"), _BOOLEAN)
+    SetA18RecheckTriangles = _setter(18, "intvector", "recheck_triangles", support.RECHECK_TRIANGLES,
+                                     "recheck_triangles (3-D): " + support.option_help("recheck_triangles") +
+                                     " The default here leaves the option out (poisson and colorfield refuse it).")
 
     def RequestData(self, request, inInfo, outInfo):
         try:
@@ -250,7 +253,8 @@ class SurfaceFromParticles(_BrinkFilter):
                 band=self._band, min_component=self._min_component, smooth=self._smooth,
                 vertex_normals=bool(self._vertex_normals), interpolate=self._interpolate_attributes,
                 offset=self._offset, threads=self._threads, decimate=self._decimate,
-                particle_vertices=self._particle_vertices, particle_pull=bool(self._particle_pull))
+                particle_vertices=self._particle_vertices, particle_pull=bool(self._particle_pull),
+                recheck_triangles=self._recheck_triangles)
         except (ValueError, TypeError, RuntimeError) as error:
             return _report("Surface from Particles", error)
         output = vtkPolyData.GetData(outInfo)

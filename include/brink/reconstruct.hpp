@@ -34,6 +34,12 @@ struct ReconstructOptions {
   std::span<const std::uint8_t> is_boundary;
   std::span<const double> normals;
   std::optional<double> normal_h;  // the normals' Gaussian length; nullopt: rho
+  // Whether Reconstruction::normals holds every boundary particle's colour-field normal when they are
+  // not given. False leaves it empty, and apss and imls then compute them only where their planes'
+  // normals need them (SurfaceStats::colour_field_normals: 165 of the 113K bunny's 24,064 boundary
+  // particles, 0.04 of its 0.59 CPU s); the mesh is the same. The CLI and
+  // brink.reconstruct_surface do so.
+  bool return_normals = true;
 
   std::optional<SurfaceKind> surface;     // 3D; nullopt: apss
   std::optional<CurveField> curve_field;  // 2D; nullopt: apss
@@ -78,7 +84,7 @@ struct ReconstructOptions {
 struct Reconstruction {
   int dim = 3;
   std::optional<MethodResult> detection;  // when reconstruct() ran the detector
-  std::vector<double> normals;            // dim per particle (empty for colorfield)
+  std::vector<double> normals;            // dim per particle (empty for colorfield, or not returned)
   SurfaceMesh mesh;                       // 3D
   SurfaceStats surface_stats;             // 3D
   InterpolationStats interpolation;       // when attributes were interpolated

@@ -126,6 +126,12 @@ struct SurfaceStats {
   std::size_t split_vertices = 0;      // vertex copies made to repair non-manifold edges and vertices
   std::size_t inserted_vertices = 0;   // boundary particles made vertices (particle_vertices)
   std::size_t pulled_vertices = 0;     // vertices moved by particle_pull
+  // reconstruct() without given normals (ReconstructOptions::return_normals false), apss and imls:
+  // the boundary particles whose colour-field normal the surface computed (the planes' normals need it
+  // only where there is no plane or the interior does not decide its side, and the thin parts'
+  // envelope), and the seconds that took.
+  std::size_t colour_field_normals = 0;
+  double colour_field_seconds = 0.0;
   // Screened Poisson, or the colour field, or for apss and imls everything they alone need: the
   // particles' grid, sheets, droplets, planes' normals, the band's field and the contouring.
   double reconstruction_seconds = 0.0;

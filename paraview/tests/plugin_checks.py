@@ -109,6 +109,11 @@ def check_bunny_surface(source):
     same(got.GetPointData().GetNormals(), want.GetPointData().GetNormals(), "surface normals")
     print(f"bunny: surface equals brink reconstruct's vertex for vertex ({got.GetNumberOfPoints()} vertices, "
           f"{got.GetNumberOfCells()} triangles, normals too)")
+    # recheck_triangles reaches brink.reconstruct_surface (0: the sliver removal never starts again).
+    surface.recheck_triangles = 0
+    points, _ = brink.read(os.path.join(SOURCE, "data", "bunny_volume_14k.ply"))
+    want = brink.reconstruct_surface(points, BUNNY_RHO, recheck_triangles=0)
+    assert vtk_to_numpy(output(surface).GetPoints().GetData()).tobytes() == want.vertices.tobytes()
     simple.Delete(surface)
 
 

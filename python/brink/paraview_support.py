@@ -28,6 +28,10 @@ METHODS = tuple(brink.methods())
 SURFACES = _choices("surface")
 CURVE_FIELDS = _choices("curve_field")
 DIMENSIONS = ("auto", "2", "3")
+# The recheck's limit that the table states (brink reconstruct's default); the property at this value
+# leaves the option out, so that poisson and colorfield, which refuse it, run.
+RECHECK_TRIANGLES = int(next(row["default"] for row in brink.reconstruct_parameters()
+                             if row["name"] == "recheck_triangles"))
 
 
 def argument_help(function, name):
@@ -173,7 +177,7 @@ def boundary(points, arrays, method="hpr", rho="auto", dim="auto", parameters=""
 def surface(points, arrays, method="hpr", rho="auto", dim="auto", surface="apss", field="apss",
             cell_size=0.5, kernel=0.0, band=0.0, min_component=3, smooth=0, vertex_normals=False,
             interpolate="", offset="auto", threads=0, decimate=0.0, particle_vertices=0.0,
-            particle_pull=False):
+            particle_pull=False, recheck_triangles=RECHECK_TRIANGLES):
     """The 'Surface from Particles' filter: a brink.Mesh (3-D) or brink.Curves (2-D) with the axis the
     curves lie across (-1 for a mesh) and its constant value, the rho used and its source. The mesh and
     the curves are brink.reconstruct_surface's / colorfield_surface's / reconstruct_curves', which equal
@@ -199,11 +203,13 @@ def surface(points, arrays, method="hpr", rho="auto", dim="auto", surface="apss"
         mesh = brink.colorfield_surface(coordinates, rho, cell_size=cell_size, **common)
     else:
         # 0 in a kernel, band or particle_vertices property: the library's default (the option left out).
+        recheck = None if int(recheck_triangles) == RECHECK_TRIANGLES else int(recheck_triangles)
         mesh = brink.reconstruct_surface(coordinates, rho, method=method, surface=surface,
                                          cell_size=cell_size, kernel=kernel or None, band=band or None,
                                          min_component=int(min_component),
                                          particle_vertices=float(particle_vertices) or None,
-                                         particle_pull=bool(particle_pull), **common)
+                                         particle_pull=bool(particle_pull), recheck_triangles=recheck,
+                                         **common)
     return mesh, -1, 0.0, rho, source
 
 

@@ -55,6 +55,8 @@ void register_reconstruct(py::module_& m) {
                                      : "3D data gives a mesh: brink.reconstruct_surface"));
         refuse_planar(view);
         ReconstructOptions options = options_of(rho, keywords);
+        // brink.reconstruct_surface returns the mesh alone: the surface computes the normals it needs.
+        options.return_normals = caller != "reconstruct_surface";
         if (!method.is_none() || !detector_parameters.empty()) {
           py::dict parameters(detector_parameters);
           if (!parameters.contains("threads")) parameters["threads"] = options.threads;

@@ -231,3 +231,18 @@ def test_particle_pull_reaches_the_surface():
     np.testing.assert_array_equal(mesh.vertices, direct.vertices)
     np.testing.assert_array_equal(mesh.triangles, plain.triangles)
     assert not np.array_equal(mesh.vertices, plain.vertices)
+
+
+def test_recheck_triangles_reaches_the_surface_and_its_default_is_left_out():
+    g = np.mgrid[0:8, 0:8, 0:8].reshape(3, -1).T.astype(float)
+    mesh, _, _, _, _ = support.surface(g, {}, rho="1.5", recheck_triangles=0)
+    direct = brink.reconstruct_surface(g, 1.5, recheck_triangles=0)
+    np.testing.assert_array_equal(mesh.triangles, direct.triangles)
+    np.testing.assert_array_equal(mesh.vertices, direct.vertices)
+    assert support.RECHECK_TRIANGLES == 2_000_000  # brink reconstruct's stated default
+    # A value other than the default reaches the library, which refuses it off the band surfaces
+    # (before it would look for Open3D); the default is left out, so that colorfield runs.
+    with pytest.raises(ValueError, match="recheck_triangles"):
+        support.surface(g, {}, rho="1.5", surface="poisson", recheck_triangles=10)
+    colorfield, _, _, _, _ = support.surface(g, {}, rho="1.5", surface="colorfield")
+    assert colorfield.triangles.shape[0] > 0

@@ -78,6 +78,7 @@ ReconstructOptions reconstruct_options(const ReconstructFlags& flags, double rho
   options.rho = rho;
   options.threads = threads;
   options.detector = detector;
+  options.return_normals = false;  // the CLI writes no particle normals: the surface computes what it needs
   for (const auto& [name, text] : flags.values) set_reconstruct_parameter(options, name, text);
   for (const auto& [name, on] : flags.switches) set_reconstruct_parameter(options, name, on);
   return options;

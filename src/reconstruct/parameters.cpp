@@ -168,7 +168,9 @@ const std::vector<Row>& rows() {
          3,
          "apss, imls: pull the mesh onto the boundary particles (each one's offset from the mesh spread "
          "over the vertices near it, 3 rounds; a move shortened where a triangle would turn by over 45 "
-         "degrees or get sharper than 5): creases the fits round off, thin parts' envelopes"},
+         "degrees or get sharper than 5; a particle inside pulls inward only as far as the median of those "
+         "near it, so that a wrongly flagged one does not dent it): creases the fits round off, thin parts' "
+         "envelopes"},
         [](ReconstructOptions& o, const ParameterValue& v, double) { o.particle_pull = std::get<bool>(v); });
     add({"recheck_triangles",
          "recheck-triangles",

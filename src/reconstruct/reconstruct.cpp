@@ -170,14 +170,17 @@ Reconstruction run_chain(const ValidatedPoints& points, const ReconstructOptions
     }
     for (const std::uint8_t flag : is_boundary) r.boundary_count += flag != 0;
     std::span<const double> normals = options.normals;
-    if (normals.empty()) {
+    // apss and imls compute the colour field's normals themselves, only where their planes need them.
+    const bool own_normals = normals.empty() && dim == 3 && !options.return_normals &&
+                             (kind == SurfaceKind::apss || kind == SurfaceKind::imls);
+    const NormalOptions colour_field{
+        .rho = options.rho, .h = options.normal_h.value_or(0.0), .threads = options.threads};
+    if (normals.empty() && !own_normals) {
       const auto t = std::chrono::steady_clock::now();
-      r.normals = boundary_normals(
-          points, is_boundary,
-          {.rho = options.rho, .h = options.normal_h.value_or(0.0), .threads = options.threads});
+      r.normals = boundary_normals(points, is_boundary, colour_field);
       r.stages.push_back({"normals", seconds_since(t)});
       normals = r.normals;
-    } else {
+    } else if (!own_normals) {
       r.normals.assign(normals.begin(), normals.end());
     }
     if (dim == 2) {
@@ -185,8 +188,10 @@ Reconstruction run_chain(const ValidatedPoints& points, const ReconstructOptions
       r.curves = reconstruct_curves(points, is_boundary, normals, curve_options(options));
       r.stages.push_back({"curves", seconds_since(t)});
     } else {
-      r.mesh = surface::reconstruct_surface_with(points, is_boundary, normals, surface_options(options),
-                                                 &r.surface_stats, contour);
+      r.mesh =
+          surface::reconstruct_surface_with(points, is_boundary, normals, surface_options(options),
+                                            &r.surface_stats, contour, own_normals ? &colour_field : nullptr);
+      if (own_normals) r.stages.push_back({"normals", r.surface_stats.colour_field_seconds});
       add_mesh_stages(r, kind == SurfaceKind::poisson ? "poisson"
                          : kind == SurfaceKind::imls  ? "imls"
                                                       : "apss");

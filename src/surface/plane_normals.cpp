@@ -12,10 +12,11 @@ namespace brink::surface {
 namespace {
 
 // The interior particles within `reach` of `centre` (local positions of `grid`, `interior` by slot):
-// how many, and whether the sum of their offsets along n, taken one by one in slot order, is positive.
+// how many, and the sign of the sum of their offsets along n taken one by one in slot order (0: exactly
+// zero, where plane_normals keeps the side n had).
 struct InteriorSide {
   int count = 0;
-  bool positive = false;
+  int sign = 0;
 };
 
 InteriorSide interior_side(const SparseGrid<3>& grid, const std::vector<std::uint8_t>& interior,
@@ -48,7 +49,7 @@ InteriorSide interior_side(const SparseGrid<3>& grid, const std::vector<std::uin
   const double sum = (lane[0] + lane[1]) + (lane[2] + lane[3]);
   const double magnitude = (size[0] + size[1]) + (size[2] + size[3]);
   if (std::abs(sum) > 1e-15 * (side.count + 4) * magnitude) {
-    side.positive = sum > 0.0;
+    side.sign = sum > 0.0 ? 1 : -1;
     return side;
   }
   double along = 0.0;  // too close to call: the serial sum itself
@@ -57,27 +58,42 @@ InteriorSide interior_side(const SparseGrid<3>& grid, const std::vector<std::uin
     const Vec<3> d = grid.local_point(s) - centre;
     along += d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
   });
-  side.positive = along > 0.0;
+  side.sign = along > 0.0 ? 1 : along < 0.0 ? -1 : 0;
   return side;
 }
+
+constexpr int kMinimum = 5;          // points in a plane
+constexpr int kInteriorMinimum = 3;  // interior particles that decide its side
+// Flatter than a quarter: the points of a gmsh surface give hundredths; an SPH fluid's rough
+// surface (PySPH's dam break at rho = 1.3 spacings) more, and there its planes (kept at up to a
+// half) made a handle at t = 0.6 that the colour field's normals did not.
+constexpr double kFlat = 0.25;
 
 }  // namespace
 
 std::vector<Vec<3>> plane_normals(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,
                                   double radius, int threads, const SparseGrid<3>* particles,
                                   std::span<const std::uint8_t> is_boundary, const Vec<3>& origin) {
-  std::vector<Vec<3>> out = normals;
-  if (points.empty()) return out;
+  return PlaneNormals(points, radius, threads, particles, is_boundary, origin).finish(normals);
+}
+
+PlaneNormals::PlaneNormals(const std::vector<Vec<3>>& points, double radius, int threads,
+                           const SparseGrid<3>* particles, std::span<const std::uint8_t> is_boundary,
+                           const Vec<3>& origin)
+    : points_(points),
+      radius_(radius),
+      threads_(threads),
+      particles_(particles),
+      origin_(origin),
+      planes_(points.size(), Vec<3>{}),
+      decided_(points.size(), Vec<3>{}),
+      need_given_(points.size(), 1) {
+  if (points.empty()) return;
   SparseGrid<3> grid;
   Vec<3> lo = points[0];
   for (const Vec<3>& p : points)
     for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]);
   grid.build(points, lo, radius, threads);
-  constexpr int kMinimum = 5;
-  // Flatter than a quarter: the points of a gmsh surface give hundredths; an SPH fluid's rough
-  // surface (PySPH's dam break at rho = 1.3 spacings) more, and there its planes (kept at up to a
-  // half) made a handle at t = 0.6 that the colour field's normals did not.
-  constexpr double kFlat = 0.25;
   InterruptCheck stop;  // Ctrl-C from Python: the rest keep their normals
   // Both loops take the points in the grid's slot order, so that neighbouring points read the same
   // cells while they are in cache (in the input's order the loads missed it: the second loop took a
@@ -104,29 +120,50 @@ std::vector<Vec<3>> plane_normals(const std::vector<Vec<3>>& points, const std::
     eigen.computeDirect(spread);
     const Eigen::Vector3d& l = eigen.eigenvalues();  // ascending
     if (!(l[0] <= kFlat * l[1])) return;
-    Eigen::Vector3d n = eigen.eigenvectors().col(0).normalized();
-    const Vec<3>& given = normals[i];
-    if (n[0] * given[0] + n[1] * given[1] + n[2] * given[2] < 0.0) n = -n;
-    out[i] = {n[0], n[1], n[2]};
+    const Eigen::Vector3d n = eigen.eigenvectors().col(0).normalized();
+    planes_[i] = {n[0], n[1], n[2]};
   });
   stop.throw_if_requested("surface");  // the signal was taken here: later stages would not see it
-  if (!particles) return out;
-  constexpr int kInteriorMinimum = 3;
+  if (!particles) return;
   // The flags in the grid's slot order, read next to the positions: by input index each was a cache
   // miss.
-  std::vector<std::uint8_t> interior(particles->point_count());
-  for (std::uint32_t s = 0; s < interior.size(); ++s) interior[s] = !is_boundary[particles->input_index(s)];
-  const double reach = 2.0 * radius;
+  interior_.resize(particles->point_count());
+  for (std::uint32_t s = 0; s < interior_.size(); ++s) interior_[s] = !is_boundary[particles->input_index(s)];
   sph::parallel_for(static_cast<std::uint32_t>(points.size()), threads, [&](std::uint32_t slot) {
     if (stop.requested()) return;
     const std::uint32_t i = grid.input_index(slot);
-    const Vec<3> centre = points[i] - origin;
-    Vec<3>& n = out[i];
-    const InteriorSide side = interior_side(*particles, interior, centre, reach, n);
-    if (side.count < kInteriorMinimum)
-      n = normals[i];
-    else if (side.positive)
-      n = -1.0 * n;
+    const Vec<3>& n = planes_[i];
+    if (n[0] == 0.0 && n[1] == 0.0 && n[2] == 0.0) return;  // no plane: the given normal
+    const InteriorSide side = interior_side(*particles, interior_, points[i] - origin, 2.0 * radius, n);
+    if (side.count < kInteriorMinimum || side.sign == 0) return;
+    decided_[i] = side.sign > 0 ? -1.0 * n : n;
+    need_given_[i] = 0;
+  });
+  stop.throw_if_requested("surface");
+}
+
+std::vector<Vec<3>> PlaneNormals::finish(const std::vector<Vec<3>>& given) const {
+  std::vector<Vec<3>> out = decided_;
+  std::vector<std::uint32_t> rest;
+  for (std::uint32_t i = 0; i < need_given_.size(); ++i)
+    if (need_given_[i]) rest.push_back(i);
+  InterruptCheck stop;
+  sph::parallel_for(static_cast<std::uint32_t>(rest.size()), threads_, [&](std::uint32_t r) {
+    if (stop.requested()) return;
+    const std::uint32_t i = rest[r];
+    const Vec<3>& plane = planes_[i];
+    const bool flat = plane[0] != 0.0 || plane[1] != 0.0 || plane[2] != 0.0;
+    // The plane turned to the given normal's side, or the given normal where there is no plane.
+    const bool turned = plane[0] * given[i][0] + plane[1] * given[i][1] + plane[2] * given[i][2] < 0.0;
+    Vec<3> n = !flat ? given[i] : turned ? -1.0 * plane : plane;
+    if (particles_) {
+      const InteriorSide side = interior_side(*particles_, interior_, points_[i] - origin_, 2.0 * radius_, n);
+      if (side.count < kInteriorMinimum)
+        n = given[i];
+      else if (side.sign > 0)
+        n = -1.0 * n;
+    }
+    out[i] = n;
   });
   stop.throw_if_requested("surface");
   return out;

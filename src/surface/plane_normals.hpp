@@ -32,4 +32,31 @@ std::vector<Vec<3>> plane_normals(const std::vector<Vec<3>>& points, const std::
                                   double radius, int threads, const SparseGrid<3>* particles = nullptr,
                                   std::span<const std::uint8_t> is_boundary = {}, const Vec<3>& origin = {});
 
+// plane_normals in two steps, for a caller that computes the given normals only where they are read:
+// the planes and their sides first, then the given normals of the points that need_given() marks.
+// Where a point has a plane and the interior particles decide its side (at least 3, their sum not
+// exactly 0), its normal is the plane's turned away from them whichever way the given one points (the
+// sum along -n is exactly minus the sum along n), so those points read no given normal: on the 113K
+// bunny 165 of 24,064 do; all of them without `particles`.
+class PlaneNormals {
+ public:
+  PlaneNormals(const std::vector<Vec<3>>& points, double radius, int threads, const SparseGrid<3>* particles,
+               std::span<const std::uint8_t> is_boundary, const Vec<3>& origin);
+  // Per point: 1 where finish() reads its given normal.
+  const std::vector<std::uint8_t>& need_given() const { return need_given_; }
+  // plane_normals' result, to the bit: `given` is read only where need_given().
+  std::vector<Vec<3>> finish(const std::vector<Vec<3>>& given) const;
+
+ private:
+  const std::vector<Vec<3>>& points_;
+  double radius_;
+  int threads_;
+  const SparseGrid<3>* particles_;
+  Vec<3> origin_;
+  std::vector<std::uint8_t> interior_;    // per slot of *particles_
+  std::vector<Vec<3>> planes_;            // per point: the plane's unit normal, either sign, or zero
+  std::vector<Vec<3>> decided_;           // per point: its normal where the interior decided it
+  std::vector<std::uint8_t> need_given_;  // per point
+};
+
 }  // namespace brink::surface

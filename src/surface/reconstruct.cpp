@@ -21,9 +21,9 @@
 #include "surface/implicit_surface.hpp"
 #include "surface/mesh_measures.hpp"
 #include "surface/mesh_repair.hpp"
+#include "surface/oriented_points.hpp"
 #include "surface/particle_insertion.hpp"
 #include "surface/particle_pull.hpp"
-#include "surface/plane_normals.hpp"
 #include "surface/poisson.hpp"
 #include "surface/reconstruct_with.hpp"
 #include "surface/sheets.hpp"
@@ -34,6 +34,8 @@
 
 namespace brink {
 namespace {
+
+using surface::OrientedPoints;
 
 // The band methods' defaults, in units of rho. On the 113K bunny (rho = 1.45 surface spacings) a
 // kernel of rho / 2 came closest to the reference mesh (mean 0.020 rho; 0.7 rho: 0.028, rho: 0.038),
@@ -54,14 +56,15 @@ void check_dimension(int dim) {
     throw InputError(fmt::format("surface: a surface mesh needs 3D particles (got dimension {})", dim));
 }
 
+// `own_normals`: the normals are left to the surface (reconstruct_surface_with's colour_field).
 void check(const ValidatedPoints& points, std::span<const std::uint8_t> is_boundary,
-           std::span<const double> normals, const SurfaceOptions& o) {
+           std::span<const double> normals, const SurfaceOptions& o, bool own_normals) {
   const Checks check{"surface"};
   check_dimension(points.dim());
   const std::size_t n = points.size();
   if (is_boundary.size() != n)
     throw InputError(fmt::format("surface: {} boundary flags for {} particles", is_boundary.size(), n));
-  if (normals.size() != 3 * n)
+  if (normals.size() != 3 * n && !(own_normals && normals.empty()))
     throw InputError(
         fmt::format("surface: {} normal components for {} particles (3 each)", normals.size(), n));
   // Given normals (Python, the library) are zero where there is none, never NaN: a NaN one would
@@ -99,87 +102,6 @@ void check(const ValidatedPoints& points, std::span<const std::uint8_t> is_bound
     throw InputError(fmt::format(
         "surface: cell_size must lie between 0.05 and 1 (units of rho) for the band methods (got {})",
         o.cell_size));
-}
-
-// The boundary particles with a normal, as two interleaved arrays, and those in one-particle-thick
-// sheets, which the band methods wrap in an envelope instead (their normals lie in the sheet or
-// vanish).
-struct OrientedPoints {
-  std::vector<double> points, normals, sheets;
-  // In `points` too: boundary particles next to a sheet, and those of thin parts moved inward
-  // (sheets.hpp); both get the envelope.
-  std::vector<double> rims;
-  // Boundary particles without a normal (no neighbour within the normals' reach: a droplet of one
-  // particle), which the band methods wrap in the envelope alone and never drop as too small.
-  std::vector<double> lone;
-  // Droplets (droplets.hpp), each its particles' coordinates: their hulls instead of fits, never
-  // dropped; their particles are in none of the lists above.
-  std::vector<std::vector<double>> droplets;
-  std::size_t droplet_particles() const {
-    std::size_t n = 0;
-    for (const std::vector<double>& d : droplets) n += d.size() / 3;
-    return n;
-  }
-  std::size_t size() const { return points.size() / 3; }
-  std::size_t sheet_count() const { return sheets.size() / 3; }
-};
-
-// The envelope of a thin part is the sheets' (at least a grid cell beyond its points, which a part
-// as sparse as a splash's front needs to come out without holes) around its particles moved half a
-// cell inward along their normals: half a cell beyond them. On the PySPH dam break (rho = 2 cells)
-// moves of 0.1 to 0.6 cells left no hole through the front, 0.7 and 0.8 did; each 0.1 cell more
-// brings the front's surface about 0.01 rho closer at the 95th percentile.
-constexpr double kThinInward = 0.5;
-
-OrientedPoints oriented_points(std::span<const double> coordinates, std::span<const std::uint8_t> is_boundary,
-                               std::span<const double> normals, std::span<const std::uint8_t> sheet,
-                               const std::vector<std::vector<std::uint32_t>>& droplets, double cell) {
-  OrientedPoints o;
-  std::vector<std::uint8_t> in_droplet(is_boundary.size(), 0);
-  for (const std::vector<std::uint32_t>& d : droplets) {
-    std::vector<double>& xyz = o.droplets.emplace_back();
-    for (const std::uint32_t i : d) {
-      in_droplet[i] = 1;
-      xyz.insert(xyz.end(), &coordinates[3 * i], &coordinates[3 * i + 3]);
-    }
-  }
-  for (std::size_t i = 0; i < is_boundary.size(); ++i) {
-    const double* n = &normals[3 * i];
-    if (in_droplet[i]) continue;
-    if (!sheet.empty() && sheet[i] == surface::kSheet) {
-      o.sheets.insert(o.sheets.end(), &coordinates[3 * i], &coordinates[3 * i + 3]);
-      continue;
-    }
-    if (!sheet.empty() && sheet[i] == surface::kSheetRim)
-      o.rims.insert(o.rims.end(), &coordinates[3 * i], &coordinates[3 * i + 3]);
-    if (!sheet.empty() && sheet[i] == surface::kThin)
-      for (int k = 0; k < 3; ++k) o.rims.push_back(coordinates[3 * i + k] - kThinInward * cell * n[k]);
-    if (!is_boundary[i]) continue;
-    if (n[0] == 0.0 && n[1] == 0.0 && n[2] == 0.0) {
-      if (!sheet.empty()) o.lone.insert(o.lone.end(), &coordinates[3 * i], &coordinates[3 * i + 3]);
-      continue;
-    }
-    o.points.insert(o.points.end(), &coordinates[3 * i], &coordinates[3 * i + 3]);
-    o.normals.insert(o.normals.end(), n, n + 3);
-  }
-  return o;
-}
-
-// The band's fits take the normals of the planes through the boundary particles within rho
-// (plane_normals.hpp): on the 113K bunny the mean distance to the reference fell from 0.020 to 0.011 rho
-// (1.5 rho: 0.013; the reference mesh's own normals: 0.0086), and the 14K bunny's two
-// handles went (Euler characteristic -2 -> 2).
-constexpr double kPlaneRadius = 1.0;
-
-void fit_plane_normals(OrientedPoints& o, double rho, int threads, const SparseGrid<3>& particles,
-                       std::span<const std::uint8_t> is_boundary, const Vec<3>& origin) {
-  std::vector<Vec<3>> points(o.size()), normals(o.size());
-  for (std::size_t i = 0; i < o.size(); ++i)
-    for (int k = 0; k < 3; ++k) points[i][k] = o.points[3 * i + k], normals[i][k] = o.normals[3 * i + k];
-  normals =
-      surface::plane_normals(points, normals, kPlaneRadius * rho, threads, &particles, is_boundary, origin);
-  for (std::size_t i = 0; i < o.size(); ++i)
-    for (int k = 0; k < 3; ++k) o.normals[3 * i + k] = normals[i][k];
 }
 
 // The band methods' settings and frame: its origin lies below every particle by more than the band,
@@ -288,17 +210,22 @@ SurfaceMesh reconstruct_surface(const ValidatedPoints& points, std::span<const s
 SurfaceMesh surface::reconstruct_surface_with(const ValidatedPoints& points,
                                               std::span<const std::uint8_t> is_boundary,
                                               std::span<const double> normals, const SurfaceOptions& options,
-                                              SurfaceStats* stats, const ImplicitContour& contour) {
+                                              SurfaceStats* stats, const ImplicitContour& contour,
+                                              const NormalOptions* colour_field) {
   SurfaceStats local;
   SurfaceStats& s = stats ? *stats : local;
   s = {};
-  check(points, is_boundary, normals, options);
+  const bool band = options.method != SurfaceMethod::poisson;
+  // Given no normals, the band methods compute the colour field's only where their planes need them.
+  const bool own_normals = colour_field != nullptr && normals.empty() && band;
+  if (colour_field != nullptr && normals.empty() && !band)
+    throw InputError("surface: poisson needs every boundary particle's normal (none given)");
+  check(points, is_boundary, normals, options, own_normals);
   const std::span<const double> coordinates = points.coordinates();
   // The band methods' stage counts what only they need: the particles' grid, the sheets, the
   // droplets and the planes' normals (a fifth of the stage on the 113K bunny), not only the field.
   const auto begin = std::chrono::steady_clock::now();
   const std::size_t n = is_boundary.size(), boundary = std::count(is_boundary.begin(), is_boundary.end(), 1);
-  const bool band = options.method != SurfaceMethod::poisson;
   std::optional<BandFrame> frame;
   std::vector<std::uint8_t> sheet;
   std::vector<std::vector<std::uint32_t>> droplets;
@@ -316,11 +243,19 @@ SurfaceMesh surface::reconstruct_surface_with(const ValidatedPoints& points,
         fmt::format("surface: all {} particles are boundary particles: at rho = {:.6g} they do not "
                     "sample a volume (is rho smaller than the particle spacing?)",
                     n, options.rho));
-  OrientedPoints oriented =
-      oriented_points(coordinates, is_boundary, normals, sheet, droplets, options.cell_size * options.rho);
-  if (band)
-    fit_plane_normals(oriented, options.rho, frame->settings.threads, frame->particles, is_boundary,
-                      frame->origin);
+  const surface::ParticleRoles roles{is_boundary, sheet, droplets};
+  const double cell = options.cell_size * options.rho;
+  OrientedPoints oriented;
+  if (own_normals) {
+    oriented = surface::planes_oriented_points(points, roles, *colour_field, cell, options.rho,
+                                               frame->settings.threads, frame->particles, frame->origin,
+                                               s.colour_field_normals, s.colour_field_seconds);
+  } else if (band) {
+    oriented = surface::planes_oriented_points(coordinates, roles, normals, cell, options.rho,
+                                               frame->settings.threads, frame->particles, frame->origin);
+  } else {
+    oriented = surface::oriented_points(coordinates, roles, normals, cell);
+  }
   constexpr std::size_t minimum = 8;
   if (oriented.size() + sheets < minimum && droplets.empty())
     throw InputError(
@@ -342,7 +277,8 @@ SurfaceMesh surface::reconstruct_surface_with(const ValidatedPoints& points,
   } else {
     mesh = band_surface(*frame, oriented, s.field_values, contour);
   }
-  s.reconstruction_seconds = seconds_since(band ? begin : start);
+  // The colour field's normals computed here are a stage of their own (reconstruct's "normals").
+  s.reconstruction_seconds = seconds_since(band ? begin : start) - s.colour_field_seconds;
 
   start = std::chrono::steady_clock::now();
   surface::SplitResult split;

@@ -45,15 +45,17 @@ TEST(ShellCompletion, EveryOptionOfEveryHelpIsCompleted) {
     const std::string specs = zsh.out.substr(block, zsh.out.find(";;", block) - block);
     for (const std::string& name : names) {
       EXPECT_NE(line.find(" " + name + " "), std::string::npos) << command << " " << name << " (bash)";
-      if (name != "-h" && name != "--help")
+      if (name != "-h" && name != "--help") {  // braces: EXPECT_* is an if-else of its own
         EXPECT_NE(specs.find("'*" + name + "["), std::string::npos) << command << " " << name << " (zsh)";
+      }
     }
   }
   dir.write("brink.bash", bash.out);
   dir.write("_brink", zsh.out);
   EXPECT_EQ(test::run_in(dir.path(), "bash -n brink.bash").code, 0);
-  if (test::run_in(dir.path(), "command -v zsh").code == 0)
+  if (test::run_in(dir.path(), "command -v zsh").code == 0) {
     EXPECT_EQ(test::run_in(dir.path(), "zsh -n _brink").code, 0);
+  }
 }
 
 TEST(ShellCompletion, BashCompletesOptionsSubcommandsAndMethods) {

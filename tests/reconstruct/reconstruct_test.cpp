@@ -7,6 +7,7 @@
 #include <string>
 
 #include "brink/error.hpp"
+#include "brink/features.hpp"
 #include "support/shapes.hpp"
 
 namespace brink {
@@ -36,6 +37,35 @@ TEST(Reconstruct, BallIsTheStagesByHand) {
   EXPECT_EQ(r.normals, normals);
   EXPECT_EQ(r.boundary_count, found.boundary_count);
   EXPECT_EQ(stage_names(r), (std::vector<std::string>{"detect", "normals", "apss", "cleanup"}));
+}
+
+// return_normals = false: apss and imls compute the colour field's normals only where their planes
+// need them, and the mesh is the one every normal gives, to the bit. With a short normal_h the particle
+// below the ball (linked to it within 2 rho, so no droplet) has no neighbour within the normals' reach:
+// its normal is zero, and it is the lowest point, so finding it moves the planes' grid (fitted again).
+TEST(Reconstruct, NormalsNotReturnedGiveTheSameMesh) {
+  std::vector<double> ball = test::lattice_ball(6.0, 1.0, 0.1);
+  ball.insert(ball.end(), {0.05, -0.03, -7.75});
+  for (const SurfaceKind kind : {SurfaceKind::apss, SurfaceKind::imls}) {
+    ReconstructOptions o{.rho = kRho, .normal_h = 0.3 * kRho};
+    o.surface = kind;
+    const Reconstruction all = reconstruct(ball, 3, o);
+    o.return_normals = false;
+    const Reconstruction own = reconstruct(ball, 3, o);
+    EXPECT_EQ(own.mesh.vertices, all.mesh.vertices);
+    EXPECT_EQ(own.mesh.triangles, all.mesh.triangles);
+    EXPECT_TRUE(own.normals.empty());
+    EXPECT_EQ(all.normals[all.normals.size() - 1], 0.0);  // the lone particle's
+    EXPECT_EQ(stage_names(own), stage_names(all));
+    // The lone one and the few whose planes say nothing, out of every boundary particle.
+    EXPECT_GT(own.surface_stats.colour_field_normals, 0u);
+    EXPECT_LT(own.surface_stats.colour_field_normals, own.boundary_count / 10);
+    EXPECT_EQ(all.surface_stats.colour_field_normals, 0u);
+  }
+  // Poisson reads every normal: computed before the surface either way.
+  ReconstructOptions p{.rho = kRho, .return_normals = false};
+  p.surface = SurfaceKind::poisson;
+  if (has_feature("open3d")) EXPECT_FALSE(reconstruct(ball, 3, p).normals.empty());
 }
 
 TEST(Reconstruct, GivenFlagsAndNormalsSkipTheirStages) {

@@ -31,8 +31,11 @@ inline std::string slurp(const std::filesystem::path& p) {
 inline Run run_in(const std::filesystem::path& dir, const std::string& command) {
   const std::filesystem::path out = dir / ".out";
   const std::filesystem::path err = dir / ".err";
-  const std::string line =
-      "cd '" + dir.string() + "' && { " + command + "; } > '" + out.string() + "' 2> '" + err.string() + "'";
+  // Appended piece by piece: GCC 12's -Wrestrict misreads a chain of operator+ on std::string.
+  std::string line = "cd '";
+  for (const std::string& piece : {dir.string(), std::string("' && { "), command, std::string("; } > '"),
+                                   out.string(), std::string("' 2> '"), err.string(), std::string("'")})
+    line += piece;
   const int status = std::system(line.c_str());
   Run r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -94,5 +94,43 @@ TEST(PlaneNormalsSide, JitteredPointsTakeTheSerialSign) {
   expect_serial_rule(lattice_cube(14, 0.3, 0.3, 2), false);
 }
 
+// PlaneNormals reads a point's given normal only where need_given() says: elsewhere the plane and the
+// interior decide, so any given normal there (NaN, or the opposite one) gives plane_normals' result.
+TEST(PlaneNormalsSide, GivenNormalsAreReadOnlyWhereNeeded) {
+  Frame f;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.2, 0.2);
+  for (int i = -7; i <= 7; ++i)
+    for (int j = -7; j <= 7; ++j)
+      for (int k = -7; k <= 7; ++k) {
+        const Vec<3> p = {0.5 * i + u(rng), 0.5 * j + u(rng), 0.5 * k + u(rng)};
+        const double r = std::sqrt(squared_norm<3>(p));
+        if (r > 3.4) continue;
+        // The shell, and a few lone ones inside it (no plane there: they need the given normal).
+        const bool flagged = r > 3.0 || (i == 0 && j == 0 && k % 5 == 0);
+        f.all.push_back(p);
+        f.boundary.push_back(flagged);
+        if (!flagged) continue;
+        f.points.push_back(p);
+        f.normals.push_back(r > 0.0 ? (1.0 / r) * p : Vec<3>{0, 0, 1});
+      }
+  SparseGrid<3> grid;
+  grid.build(f.all, Vec<3>{}, kRadius, 1);
+  const std::vector<Vec<3>> expected =
+      surface::plane_normals(f.points, f.normals, kRadius, 2, &grid, f.boundary);
+  const surface::PlaneNormals planes(f.points, kRadius, 2, &grid, f.boundary, Vec<3>{});
+  std::size_t needed = 0;
+  std::vector<Vec<3>> poisoned = f.normals, opposite = f.normals;
+  for (std::size_t i = 0; i < f.points.size(); ++i) {
+    needed += planes.need_given()[i];
+    if (!planes.need_given()[i]) poisoned[i] = {NAN, NAN, NAN}, opposite[i] = -1.0 * f.normals[i];
+  }
+  EXPECT_GT(needed, 0u);                    // the lone ones inside
+  EXPECT_LT(needed, f.points.size() / 10);  // the shell's planes and sides decide the rest
+  EXPECT_EQ(planes.finish(f.normals), expected);
+  EXPECT_EQ(planes.finish(poisoned), expected);
+  EXPECT_EQ(planes.finish(opposite), expected);
+}
+
 }  // namespace
 }  // namespace brink
