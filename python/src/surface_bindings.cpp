@@ -84,6 +84,7 @@ py::dict stats_dict(const SurfaceStats& s) {
   d["removed_triangles"] = s.removed_triangles;
   d["split_vertices"] = s.split_vertices;
   d["field_values"] = s.field_values;
+  d["colour_field_normals"] = s.colour_field_normals;
   d["reconstruction_seconds"] = s.reconstruction_seconds;
   d["cleanup_seconds"] = s.cleanup_seconds;
   d["face_normal_vertices"] = s.face_normal_vertices;
@@ -134,7 +135,8 @@ Attributes:
         right-hand normal points out of the fluid, into a cavity for a cavity's surface).
     stats: dict of what the reconstruction did: depth, input_points, sheet_points, removed_components,
         bridged_components (joined to a component they nearly touched), removed_triangles, split_vertices,
-        reconstruction_seconds, cleanup_seconds, face_normal_vertices, normal_seconds, taubin_volume_change,
+        colour_field_normals (boundary particles whose colour-field normal the surface computed itself: the
+        rest took their planes' normals), reconstruction_seconds, cleanup_seconds, face_normal_vertices, normal_seconds, taubin_volume_change,
         smoothed_volume_change (relative), smoothing_largest_move.
     normals: (V, 3) float64 unit outward vertex normals (vertex_normals=True), else None.
     attributes: dict of the particle attributes interpolated onto the vertices (interpolate_attributes=),

@@ -48,6 +48,11 @@ def test_the_wrappers_are_the_pipeline(frames):
                               surface="imls")
     assert given["is_boundary"] is None and [n for n, _ in given["stages"]] == ["imls", "cleanup"]
     assert (given["mesh"].triangles == mesh.triangles).all()
+    # reconstruct returns every boundary particle's normal; reconstruct_surface, which returns the mesh
+    # alone, lets the surface compute them only where its planes need them: the same mesh.
+    assert whole["normals"].shape == bunny.shape and whole["mesh"].stats["colour_field_normals"] == 0
+    assert 0 < mesh.stats["colour_field_normals"] < whole["boundary_count"] // 10
+    assert (mesh.triangles == whole["mesh"].triangles).all()
 
 
 def test_every_option_is_a_flag_and_a_documented_keyword(cli):

@@ -11,6 +11,7 @@
 #include "brink/error.hpp"
 #include "spatial/grid.hpp"
 #include "sph/particles.hpp"
+#include "surface/normals_at.hpp"
 #include "validation/checks.hpp"
 #include "validation/interrupt.hpp"
 #include "validation/team.hpp"
@@ -78,10 +79,13 @@ void for_each_row_within(const SparseGrid<D>& grid, const Vec<D>& centre, double
   }
 }
 
-template <int D>
-std::vector<double> compute(std::span<const double> coordinates, const Vec<D>& lower,
-                            std::span<const std::uint8_t> is_boundary, double h, double support,
-                            int threads) {
+// Calls write(i, n) with the unit normal n of each particle i that `is_boundary` flags (by input
+// index), or not at all where its neighbourhood is balanced (zero normal); from several threads at
+// once, each particle once.
+template <int D, class Write>
+void compute(std::span<const double> coordinates, const Vec<D>& lower,
+             std::span<const std::uint8_t> is_boundary, double h, double support, int threads,
+             Write&& write) {
   const int team = team_size(threads);
   // Cells of half the support: a search spans 5 cells per axis and skips those beyond the ball. With
   // the row-wise search and the branch-free gathering below, the 113K bunny's normals take 0.052 CPU s
@@ -94,7 +98,6 @@ std::vector<double> compute(std::span<const double> coordinates, const Vec<D>& l
   for (std::uint32_t s = 0; s < grid.point_count(); ++s)
     if (is_boundary[grid.input_index(s)]) slots.push_back(s);
 
-  std::vector<double> normals(coordinates.size(), 0.0);
   const double radius = support * h, radius2 = radius * radius;
   const double inv_h2 = 1.0 / (h * h);
   InterruptCheck stop;  // Ctrl-C from Python: the rest of the particles are skipped
@@ -140,11 +143,11 @@ std::vector<double> compute(std::span<const double> coordinates, const Vec<D>& l
     // Balanced: the sum is below rounding of its terms (each at most w * support * h long).
     const double length = std::sqrt(squared_norm<D>(n));
     if (!(length > 1e-9 * h * total)) return;
-    double* out = &normals[std::size_t(grid.input_index(s)) * D];
-    for (int k = 0; k < D; ++k) out[k] = n[k] / length;
+    Vec<D> unit;
+    for (int k = 0; k < D; ++k) unit[k] = n[k] / length;
+    write(grid.input_index(s), unit);
   });
   stop.throw_if_requested("normals");
-  return normals;
 }
 
 }  // namespace
@@ -159,11 +162,33 @@ std::vector<double> boundary_normals(const ValidatedPoints& points, std::span<co
                                      const NormalOptions& options) {
   check(points, is_boundary, options);
   const double h = options.h > 0.0 ? options.h : options.rho;
-  return sph::with_dim(points.dim(), [&](auto d) {
+  std::vector<double> normals(points.coordinates().size(), 0.0);
+  sph::with_dim(points.dim(), [&](auto d) {
     constexpr int D = decltype(d)::value;
-    return compute<D>(points.coordinates(), points.lower<D>(), is_boundary, h, options.support,
-                      options.threads);
+    compute<D>(points.coordinates(), points.lower<D>(), is_boundary, h, options.support, options.threads,
+               [&](std::uint32_t i, const Vec<D>& n) {
+                 std::copy(n.begin(), n.end(), &normals[std::size_t(i) * D]);
+               });
+    return 0;
   });
+  return normals;
+}
+
+std::vector<double> surface::boundary_normals_at(const ValidatedPoints& points,
+                                                 std::span<const std::uint32_t> at,
+                                                 const NormalOptions& options) {
+  if (points.dim() != 3) throw InputError("normals: boundary_normals_at is for 3D particles");
+  std::vector<std::uint8_t> wanted(points.size(), 0);
+  std::vector<std::uint32_t> place(points.size(), 0);  // where particle i's normal goes
+  for (std::uint32_t k = 0; k < at.size(); ++k) wanted[at[k]] = 1, place[at[k]] = k;
+  check(points, wanted, options);
+  const double h = options.h > 0.0 ? options.h : options.rho;
+  std::vector<double> normals(3 * at.size(), 0.0);
+  compute<3>(points.coordinates(), points.lower<3>(), wanted, h, options.support, options.threads,
+             [&](std::uint32_t i, const Vec<3>& n) {
+               std::copy(n.begin(), n.end(), &normals[3 * std::size_t(place[i])]);
+             });
+  return normals;
 }
 
 }  // namespace brink

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "surface/normals_at.hpp"
 #include "surface/plane_normals.hpp"
 #include "surface/sheets.hpp"
 
@@ -105,20 +106,28 @@ OrientedPoints planes_oriented_points(const ValidatedPoints& points, const Parti
   for (std::uint32_t i = 0; i < n; ++i)
     if (roles.is_boundary[i] && !in_droplet[i] && (sheet.empty() || sheet[i] != kSheet))
       candidates.push_back(i);
-  std::vector<double> field(3 * n, 0.0);               // the colour field's normals computed so far
-  std::vector<std::uint8_t> wanted(n, 0), have(n, 0);  // per particle
-  computed = 0;
+  // The colour field's normals computed so far, by particle (kNone: not computed).
+  constexpr std::uint32_t kNone = UINT32_MAX;
+  std::vector<std::uint32_t> computed_at(n, kNone);
+  std::vector<double> field;
+  const double zero[3] = {0.0, 0.0, 0.0};
+  auto field_of = [&](std::uint32_t i) {
+    return computed_at[i] == kNone ? zero : &field[3 * computed_at[i]];
+  };
+  auto is_lone = [&](std::uint32_t i) { return computed_at[i] != kNone && is_zero(field_of(i)); };
+  std::vector<std::uint8_t> wanted(n, 0);
   seconds = 0.0;
   auto compute_wanted = [&] {
-    std::vector<std::uint8_t> fresh(n, 0);
-    bool any = false;
-    for (const std::uint32_t i : candidates) any |= (fresh[i] = wanted[i] && !have[i]) != 0;
-    if (!any) return;
-    const auto start = std::chrono::steady_clock::now();
-    const std::vector<double> got = boundary_normals(points, fresh, colour_field);
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::vector<std::uint32_t> fresh;
     for (const std::uint32_t i : candidates)
-      if (fresh[i]) std::copy(&got[3 * i], &got[3 * i + 3], &field[3 * i]), have[i] = 1, ++computed;
+      if (wanted[i] && computed_at[i] == kNone) fresh.push_back(i);
+    if (fresh.empty()) return;
+    const auto start = std::chrono::steady_clock::now();
+    const std::vector<double> got = boundary_normals_at(points, fresh, colour_field);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (std::size_t k = 0; k < fresh.size(); ++k)
+      computed_at[fresh[k]] = static_cast<std::uint32_t>(field.size() / 3 + k);
+    field.insert(field.end(), got.begin(), got.end());
   };
   for (const std::uint32_t i : candidates) wanted[i] = !sheet.empty() && sheet[i] == kThin;
   compute_wanted();
@@ -130,7 +139,7 @@ OrientedPoints planes_oriented_points(const ValidatedPoints& points, const Parti
   for (bool again = true; again;) {
     fitted.clear(), index.clear();
     for (const std::uint32_t i : candidates)
-      if (!(have[i] && is_zero(&field[3 * i])))
+      if (!is_lone(i))
         fitted.push_back({coordinates[3 * i], coordinates[3 * i + 1], coordinates[3 * i + 2]}),
             index.push_back(i);
     const PlaneNormals planes(fitted, kPlaneRadius * rho, threads, &particles, roles.is_boundary, origin);
@@ -140,19 +149,20 @@ OrientedPoints planes_oriented_points(const ValidatedPoints& points, const Parti
     again = false;
     std::vector<Vec<3>> given(fitted.size(), Vec<3>{});
     for (std::size_t j = 0; j < fitted.size(); ++j) {
-      const double* f = &field[3 * index[j]];
+      const double* f = field_of(index[j]);
       given[j] = {f[0], f[1], f[2]};
-      again |= have[index[j]] && is_zero(f);
+      again |= is_lone(index[j]);
     }
     if (!again) finished = planes.finish(given);
   }
-  // The planes' normals by particle, then the lists as oriented_points makes them.
-  std::vector<double> normal(3 * n, 0.0);
-  for (std::size_t j = 0; j < fitted.size(); ++j)
-    std::copy(finished[j].begin(), finished[j].end(), &normal[3 * index[j]]);
+  computed = field.size() / 3;
+  // Each particle's plane normal (kNone: none), then the lists as oriented_points makes them.
+  std::vector<std::uint32_t> fitted_at(n, kNone);
+  for (std::size_t j = 0; j < fitted.size(); ++j) fitted_at[index[j]] = static_cast<std::uint32_t>(j);
   return assemble(
-      coordinates, roles, cell, [&](std::size_t i) { return &normal[3 * i]; },
-      [&](std::size_t i) { return &field[3 * i]; });
+      coordinates, roles, cell,
+      [&](std::size_t i) { return fitted_at[i] == kNone ? zero : finished[fitted_at[i]].data(); },
+      [&](std::size_t i) { return field_of(static_cast<std::uint32_t>(i)); });
 }
 
 }  // namespace brink::surface
