@@ -9,6 +9,7 @@
 #include "brink/error.hpp"
 #include "normal_stats.hpp"
 #include "spatial/grid.hpp"
+#include "surface/normals_at.hpp"
 #include "support/shapes.hpp"
 
 namespace brink {
@@ -176,6 +177,23 @@ TEST(Normals, ThreadCountChangesNoBit) {
     const std::vector<double> more = boundary_normals(c, 3, flag, {.rho = 2.0, .threads = threads});
     EXPECT_EQ(one, more) << threads << " threads";
   }
+}
+
+// boundary_normals_at gives boundary_normals' values at the particles asked for, in their order, to
+// the bit: flagged or not (an interior particle's is computed too), and zero for the isolated one.
+TEST(Normals, AtAFewParticlesTheSameBits) {
+  std::vector<double> c = test::lattice_ball(8.0, 1.0, 0.4);
+  c.insert(c.end(), {60.0, 0.0, 0.0});  // no neighbour: zero
+  std::vector<std::uint8_t> all(c.size() / 3, 1);
+  const NormalOptions o{.rho = 2.0, .h = 1.5, .threads = 2};
+  const std::vector<double> every = boundary_normals(c, 3, all, o);
+  const std::vector<std::uint32_t> at = {static_cast<std::uint32_t>(all.size() - 1), 7, 1000, 3, 512};
+  const std::vector<double> some = surface::boundary_normals_at(check_points(c, 3, "normals"), at, o);
+  ASSERT_EQ(some.size(), 3 * at.size());
+  for (std::size_t k = 0; k < at.size(); ++k)
+    for (int d = 0; d < 3; ++d) EXPECT_EQ(some[3 * k + d], every[3 * at[k] + d]) << at[k];
+  EXPECT_EQ(test::length(&some[0], 3), 0.0);
+  EXPECT_NEAR(test::length(&some[3], 3), 1.0, 1e-12);
 }
 
 // h is the Gaussian's width: a wider kernel averages over more of the sphere, a narrower one over less;
