@@ -908,7 +908,9 @@ namespace {
 
 // Marks the vertices within kCheckedReach cells of one of `where` in `checked` (at the positions of the
 // contoured mesh: the edits move its vertices by tenths of a cell); returns whether that marked a
-// vertex not marked before.
+// vertex not marked before. The places (a few) are hashed by cube, so that each vertex costs one probe:
+// a SparseGrid over them would probe the 27 cells round every vertex, one over the vertices would sort
+// them all for a few queries.
 bool mark_checked(const SurfaceMesh& contoured, const std::vector<std::uint32_t>& where, double cell,
                   std::vector<std::uint8_t>& checked) {
   const double reach = kCheckedReach * cell;
