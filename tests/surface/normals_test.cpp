@@ -9,8 +9,8 @@
 #include "brink/error.hpp"
 #include "normal_stats.hpp"
 #include "spatial/grid.hpp"
-#include "surface/normals_at.hpp"
 #include "support/shapes.hpp"
+#include "surface/normals_at.hpp"
 
 namespace brink {
 namespace {
