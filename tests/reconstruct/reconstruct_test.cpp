@@ -65,7 +65,9 @@ TEST(Reconstruct, NormalsNotReturnedGiveTheSameMesh) {
   // Poisson reads every normal: computed before the surface either way.
   ReconstructOptions p{.rho = kRho, .return_normals = false};
   p.surface = SurfaceKind::poisson;
-  if (has_feature("open3d")) EXPECT_FALSE(reconstruct(ball, 3, p).normals.empty());
+  if (has_feature("open3d")) {
+    EXPECT_FALSE(reconstruct(ball, 3, p).normals.empty());
+  }
 }
 
 TEST(Reconstruct, GivenFlagsAndNormalsSkipTheirStages) {

@@ -49,7 +49,11 @@ inline Run run_in(const std::filesystem::path& dir, const std::string& command) 
 #ifdef BRINK_BIN
 // The command line `brink ARGS`, the binary quoted.
 inline std::string brink_line(const std::string& args) {
-  return "'" + std::string(BRINK_BIN) + "' " + args;
+  std::string line = "'";  // appended, as in run_in: GCC 12's -Wrestrict misreads "'" + std::string
+  line += BRINK_BIN;
+  line += "' ";
+  line += args;
+  return line;
 }
 #endif
 
