@@ -171,7 +171,9 @@ std::string pysph_pickle(int aliases, int properties) {
   text("properties");
   p += "}(";
   for (int k = 0; k < properties; ++k) {
-    text("p" + std::to_string(k));
+    std::string name = "p";  // appended: GCC 12's -Wrestrict misreads "p" + std::string
+    name += std::to_string(k);
+    text(name);
     p += "}";
     text("stride");
     small(1);

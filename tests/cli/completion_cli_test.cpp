@@ -38,7 +38,9 @@ TEST(ShellCompletion, EveryOptionOfEveryHelpIsCompleted) {
     const std::size_t at = bash.out.find(std::string("    ") + command + ") options=\"");
     ASSERT_NE(at, std::string::npos) << command;
     const std::size_t open = bash.out.find('"', at) + 1;
-    const std::string line = " " + bash.out.substr(open, bash.out.find('"', open) - open) + " ";
+    std::string line = " ";  // appended: GCC 12's -Wrestrict misreads " " + std::string
+    line += bash.out.substr(open, bash.out.find('"', open) - open);
+    line += " ";
     // zsh: the command's block of _arguments specs.
     const std::size_t block = zsh.out.find(std::string("    ") + command + ")\n");
     ASSERT_NE(block, std::string::npos) << command;
@@ -71,7 +73,10 @@ TEST(ShellCompletion, BashCompletesOptionsSubcommandsAndMethods) {
   EXPECT_EQ(complete("brink reconstruct --check-m", 2), "--check-mesh\n");
   EXPECT_EQ(complete("brink rec", 1), "reconstruct\n");
   std::string methods;
-  for (Method m : all_methods()) methods += (methods.empty() ? "" : " ") + std::string(method_name(m));
+  for (Method m : all_methods()) {
+    if (!methods.empty()) methods += " ";
+    methods += method_name(m);
+  }
   EXPECT_EQ(complete("brink eval --method \"\"", 3), methods + "\n");
   // After an option that takes a value: file names, not options.
   dir.write("frame.ply", "ply\n");

@@ -45,7 +45,11 @@ Listed read_series(const fs::path& index) {
 class PvdCommit : public ::testing::Test {
  protected:
   void SetUp() override {
-    for (int f = 0; f < 3; ++f) dir_.write("f" + std::to_string(f) + ".xyz", test::lattice_xyz(125 - 25 * f));
+    for (int f = 0; f < 3; ++f) {
+      std::string name = "f";  // appended: GCC 12's -Wrestrict misreads "f" + std::string
+      name += std::to_string(f);
+      dir_.write(name + ".xyz", test::lattice_xyz(125 - 25 * f));
+    }
     const auto r = dir_.brink(run_line("0,1,2"));
     ASSERT_EQ(r.code, 0) << r.err;
     before_ = bytes_of(index());
