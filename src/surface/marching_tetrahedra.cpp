@@ -392,9 +392,13 @@ std::vector<double> place(const BlockField& field, const VertexKeys& keys,
 
 // Per key: 1 where the level crosses the next edge along the same line too (the two edges meet at a
 // grid vertex), less than kCloseSheets cells away: the two sides of a film or of a gap that near.
-// `unique` ascending, so that for each direction the keys one step on come in order too.
+// `unique` ascending, so that for each direction the keys one step on come in order too. Empty on a
+// mesh of more than `recheck_triangles` triangles: the sliver removal reads them only up to there.
 std::vector<std::uint8_t> close_sheets(const VertexKeys& keys, const std::vector<std::uint64_t>& unique,
-                                       const std::vector<double>& points, double spacing) {
+                                       const SurfaceMesh& mesh, double spacing,
+                                       std::size_t recheck_triangles) {
+  if (mesh.triangle_count() > recheck_triangles) return {};
+  const std::vector<double>& points = mesh.vertices;
   std::vector<std::uint8_t> close(unique.size(), 0);
   const double limit = kCloseSheets * spacing * kCloseSheets * spacing;
   for (int d = 1; d < 8; ++d) {
@@ -457,8 +461,7 @@ SurfaceMesh contour_unrefined(const BlockField& field, double level, int threads
   std::vector<std::uint64_t> unique;
   number_corners(per_block, keys, threads, mesh.triangles, unique);
   mesh.vertices = place(field, keys, unique, level, threads);
-  if (close && mesh.triangle_count() <= recheck_triangles)  // the removal reads them up to there
-    *close = close_sheets(keys, unique, mesh.vertices, field.spacing());
+  if (close) *close = close_sheets(keys, unique, mesh, field.spacing(), recheck_triangles);
   return mesh;
 }
 
@@ -495,8 +498,7 @@ SurfaceMesh join_pieces(std::vector<ContourPiece>& pieces, const BlockBounds& bo
       const auto v = static_cast<std::size_t>(at - unique.begin());
       for (int k = 0; k < 3; ++k) mesh.vertices[3 * v + k] = piece.points[3 * i + k];
     }
-  std::vector<std::uint8_t> close;
-  if (mesh.triangle_count() <= recheck_triangles) close = close_sheets(keys, unique, mesh.vertices, spacing);
+  const std::vector<std::uint8_t> close = close_sheets(keys, unique, mesh, spacing, recheck_triangles);
   remove_contour_slivers(mesh, spacing, threads, close, recheck_triangles);
   return mesh;
 }

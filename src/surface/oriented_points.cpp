@@ -38,14 +38,14 @@ std::vector<std::uint8_t> droplet_marks(std::size_t n,
 // The lists by role, in the particles' order: `normal(i)` is particle i's normal (zero: none) and
 // `inward(i)` the one a thin part's particle moves inward along.
 template <class Normal, class Inward>
-OrientedPoints assemble(std::span<const double> coordinates, const ParticleRoles& roles, double cell,
-                        Normal&& normal, Inward&& inward) {
+OrientedPoints assemble(std::span<const double> coordinates, const ParticleRoles& roles,
+                        const std::vector<std::uint8_t>& in_droplet, double cell, Normal&& normal,
+                        Inward&& inward) {
   OrientedPoints o;
   for (const std::vector<std::uint32_t>& d : roles.droplets) {
     std::vector<double>& xyz = o.droplets.emplace_back();
     for (const std::uint32_t i : d) xyz.insert(xyz.end(), &coordinates[3 * i], &coordinates[3 * i + 3]);
   }
-  const std::vector<std::uint8_t> in_droplet = droplet_marks(roles.is_boundary.size(), roles.droplets);
   const std::span<const std::uint8_t> sheet = roles.sheet;
   for (std::size_t i = 0; i < roles.is_boundary.size(); ++i) {
     if (in_droplet[i]) continue;
@@ -76,7 +76,7 @@ OrientedPoints assemble(std::span<const double> coordinates, const ParticleRoles
 OrientedPoints oriented_points(std::span<const double> coordinates, const ParticleRoles& roles,
                                std::span<const double> normals, double cell) {
   const auto of = [&](std::size_t i) { return &normals[3 * i]; };
-  return assemble(coordinates, roles, cell, of, of);
+  return assemble(coordinates, roles, droplet_marks(roles.is_boundary.size(), roles.droplets), cell, of, of);
 }
 
 OrientedPoints planes_oriented_points(std::span<const double> coordinates, const ParticleRoles& roles,
@@ -160,7 +160,7 @@ OrientedPoints planes_oriented_points(const ValidatedPoints& points, const Parti
   std::vector<std::uint32_t> fitted_at(n, kNone);
   for (std::size_t j = 0; j < fitted.size(); ++j) fitted_at[index[j]] = static_cast<std::uint32_t>(j);
   return assemble(
-      coordinates, roles, cell,
+      coordinates, roles, in_droplet, cell,
       [&](std::size_t i) { return fitted_at[i] == kNone ? zero : finished[fitted_at[i]].data(); },
       [&](std::size_t i) { return field_of(static_cast<std::uint32_t>(i)); });
 }

@@ -132,8 +132,8 @@ PlaneNormals::PlaneNormals(const std::vector<Vec<3>>& points, double radius, int
   sph::parallel_for(static_cast<std::uint32_t>(points.size()), threads, [&](std::uint32_t slot) {
     if (stop.requested()) return;
     const std::uint32_t i = grid.input_index(slot);
+    if (!has_plane(i)) return;  // the given normal
     const Vec<3>& n = planes_[i];
-    if (n[0] == 0.0 && n[1] == 0.0 && n[2] == 0.0) return;  // no plane: the given normal
     const InteriorSide side = interior_side(*particles, interior_, points[i] - origin, 2.0 * radius, n);
     if (side.count < kInteriorMinimum || side.sign == 0) return;
     decided_[i] = side.sign > 0 ? -1.0 * n : n;
@@ -152,10 +152,9 @@ std::vector<Vec<3>> PlaneNormals::finish(const std::vector<Vec<3>>& given) const
     if (stop.requested()) return;
     const std::uint32_t i = rest[r];
     const Vec<3>& plane = planes_[i];
-    const bool flat = plane[0] != 0.0 || plane[1] != 0.0 || plane[2] != 0.0;
     // The plane turned to the given normal's side, or the given normal where there is no plane.
     const bool turned = plane[0] * given[i][0] + plane[1] * given[i][1] + plane[2] * given[i][2] < 0.0;
-    Vec<3> n = !flat ? given[i] : turned ? -1.0 * plane : plane;
+    Vec<3> n = !has_plane(i) ? given[i] : turned ? -1.0 * plane : plane;
     if (particles_) {
       const InteriorSide side = interior_side(*particles_, interior_, points_[i] - origin_, 2.0 * radius_, n);
       if (side.count < kInteriorMinimum)

@@ -48,6 +48,10 @@ class PlaneNormals {
   std::vector<Vec<3>> finish(const std::vector<Vec<3>>& given) const;
 
  private:
+  bool has_plane(std::uint32_t i) const {  // planes_[i] is a unit vector, or zero where there is none
+    return planes_[i][0] != 0.0 || planes_[i][1] != 0.0 || planes_[i][2] != 0.0;
+  }
+
   const std::vector<Vec<3>>& points_;
   double radius_;
   int threads_;

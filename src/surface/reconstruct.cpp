@@ -218,8 +218,6 @@ SurfaceMesh surface::reconstruct_surface_with(const ValidatedPoints& points,
   const bool band = options.method != SurfaceMethod::poisson;
   // Given no normals, the band methods compute the colour field's only where their planes need them.
   const bool own_normals = colour_field != nullptr && normals.empty() && band;
-  if (colour_field != nullptr && normals.empty() && !band)
-    throw InputError("surface: poisson needs every boundary particle's normal (none given)");
   check(points, is_boundary, normals, options, own_normals);
   const std::span<const double> coordinates = points.coordinates();
   // The band methods' stage counts what only they need: the particles' grid, the sheets, the
