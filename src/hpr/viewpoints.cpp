@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 
+#include "hpr/cavity_cover.hpp"
 #include "spatial/binned_block.hpp"
 #include "spatial/neighbour_cells.hpp"
 #include "validation/interrupt.hpp"
@@ -133,19 +134,33 @@ void place_viewpoints(const SparseGrid<D>& grid, std::span<const std::uint8_t> d
   std::vector<std::pair<std::uint32_t, Vec<D>>> found;
   HalfCells<D> halves;
   halves.build(grid, threads);
+  std::vector<std::uint8_t> candidate(grid.cell_count());
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::int64_t c = 0; c < cell_count; ++c)
+    candidate[c] = std::all_of(neighbours.begin() + c * per_cell, neighbours.begin() + (c + 1) * per_cell,
+                               [](std::int32_t n) { return n >= 0; });
+  const CavityCover<D> cover(grid, halves, neighbours, offsets, candidate, options.rho,
+                             options.cavity_clearance, threads);
+  std::size_t free_cells = 0;
   InterruptCheck stop;
-#pragma omp parallel num_threads(threads)
+#pragma omp parallel num_threads(threads) reduction(+ : free_cells)
   {
     BinnedBlock<D> block;
     std::vector<std::pair<std::uint32_t, Vec<D>>> mine;
 #pragma omp for schedule(dynamic, 64) nowait
     for (std::int64_t c = 0; c < cell_count; ++c) {
-      if (stop.requested()) continue;
+      if (!candidate[c] || stop.requested()) continue;
       const std::span<const std::int32_t> around(neighbours.data() + c * per_cell, per_cell);
-      if (std::any_of(around.begin(), around.end(), [](std::int32_t n) { return n < 0; })) continue;
       block.build(grid, halves, static_cast<std::int32_t>(c), around, offsets);
+      const unsigned free = cover.free_halves(c, block);
+      if (free == (1u << HalfCells<D>::per_cell) - 1) {
+        ++free_cells;
+        continue;
+      }
+      const auto& cell = grid.cell(static_cast<std::size_t>(c));
       for (std::uint32_t s = grid.cell_begin(c); s < grid.cell_end(c); ++s)
-        if (!duplicate_of_previous[s])
+        if (!duplicate_of_previous[s] &&
+            !((free >> HalfCells<D>::half_of(grid.local_point(s), cell, grid.cell_size())) & 1))
           if (const auto v =
                   cavity_viewpoint<D>(grid.local_point(s), block, options.rho, options.cavity_clearance))
             mine.emplace_back(s, *v);
@@ -154,6 +169,7 @@ void place_viewpoints(const SparseGrid<D>& grid, std::span<const std::uint8_t> d
     found.insert(found.end(), mine.begin(), mine.end());
   }
   stop.throw_if_requested("hpr");
+  out.cavity_free_cell_count = free_cells;
   std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& [slot, v] : found) {
     out.local_positions.push_back(v);

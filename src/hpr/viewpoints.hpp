@@ -16,11 +16,12 @@ struct ViewpointSet {
   std::vector<ViewpointKind> kinds;
   std::size_t empty_cell_count = 0;
   std::size_t cavity_count = 0;
+  std::size_t cavity_free_cell_count = 0;  // candidate cells skipped by cavity_free_cells()
 
   void clear() {
     local_positions.clear();
     kinds.clear();
-    empty_cell_count = cavity_count = 0;
+    empty_cell_count = cavity_count = cavity_free_cell_count = 0;
   }
 };
 

@@ -26,6 +26,17 @@ class HalfCells {
   static constexpr std::size_t per_cell = std::size_t{1} << D;
 
   void build(const SparseGrid<D>& grid, int threads, bool keep_slots = false);
+  // The half of `cell` (of edge `edge`) that holds the local position x: bit k set in the upper half
+  // along axis k.
+  static std::size_t half_of(const Vec<D>& x, const CellCoord<D>& cell, double edge) {
+    std::size_t h = 0;
+    for (int k = D - 1; k >= 0; --k) {
+      // Clamped: a particle on the cell's upper face may round to the next half.
+      const double t = (x[k] - static_cast<double>(cell[k]) * edge) * (2.0 / edge);
+      h = 2 * h + (t >= 1.0 ? 1 : 0);
+    }
+    return h;
+  }
   std::uint32_t begin(std::size_t cell, std::size_t half) const { return start_[cell * per_cell + half]; }
   std::uint32_t end(std::size_t cell, std::size_t half) const { return start_[cell * per_cell + half + 1]; }
   const double* axis(int k) const { return axis_[k].data(); }
@@ -41,7 +52,7 @@ class HalfCells {
 template <int D>
 void HalfCells<D>::build(const SparseGrid<D>& grid, int threads, bool keep_slots) {
   const std::int64_t cells = static_cast<std::int64_t>(grid.cell_count());
-  const double edge = grid.cell_size(), inverse_half = 2.0 / edge;
+  const double edge = grid.cell_size();
   for (auto& a : axis_) a.resize(grid.point_count());
   slots_.resize(keep_slots && grid.point_count() > 0 ? grid.point_count() : 0);
   start_.resize(grid.cell_count() * per_cell + 1);
@@ -56,12 +67,7 @@ void HalfCells<D>::build(const SparseGrid<D>& grid, int threads, bool keep_slots
       std::uint32_t count[per_cell + 1] = {};
       half_of.resize(last - first);
       for (std::uint32_t s = first; s < last; ++s) {
-        std::size_t h = 0;
-        for (int k = D - 1; k >= 0; --k) {
-          // Clamped: a particle on the cell's upper face may round to the next half.
-          const double t = (grid.local_point(s)[k] - static_cast<double>(cell[k]) * edge) * inverse_half;
-          h = 2 * h + (t >= 1.0 ? 1 : 0);
-        }
+        const std::size_t h = HalfCells<D>::half_of(grid.local_point(s), cell, edge);
         half_of[s - first] = static_cast<std::uint8_t>(h);
         ++count[h + 1];
       }

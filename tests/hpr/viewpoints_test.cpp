@@ -130,9 +130,12 @@ std::vector<Vec<D>> cavity_viewpoints_by_brute_force(const Placed<D>& p, double 
   return out;
 }
 
+// `free_cells`, where given, receives the cells the cover proved free of cavity viewpoints.
 template <int D>
-void expect_cavities_match_brute_force(const std::vector<double>& coords, double rho) {
+void expect_cavities_match_brute_force(const std::vector<double>& coords, double rho,
+                                       std::size_t* free_cells = nullptr) {
   const auto p = place<D>(coords, rho);
+  if (free_cells) *free_cells = p.viewpoints.cavity_free_cell_count;
   const auto expected = cavity_viewpoints_by_brute_force<D>(p, rho);
   ASSERT_GT(expected.size(), 0u) << "the case must have cavities";
   ASSERT_EQ(p.viewpoints.cavity_count, expected.size());
@@ -155,6 +158,31 @@ TEST(Viewpoints, CavityViewpointsMatchABruteForceEq3) {
   };
   expect_cavities_match_brute_force<2>(holed_disk(0.3, 4.0), 1.0);
   expect_cavities_match_brute_force<2>(holed_disk(0.45, 2.5), 0.9);
+}
+
+TEST(Viewpoints, CellsProvenFreeOfCavitiesLeaveEq3Unchanged) {
+  // Dense particles (a spacing of rho / 2: 64 a cell in 3D, as the Enright frames): most cells are
+  // proven free without their neighbour means (cavity_cover.hpp), and the viewpoints round a hole,
+  // and the near misses, are still Eq. 3's.
+  const auto ball = test::lattice_ball(8.0, 0.5, 0.3, 2.6);
+  std::size_t free = 0;
+  expect_cavities_match_brute_force<3>(ball, 1.0, &free);
+  EXPECT_GT(free, 10u);
+  // With a second hole, small enough to give near misses only.
+  std::vector<double> two_holes;
+  for (std::size_t i = 0; i + 2 < ball.size(); i += 3)
+    if (std::hypot(ball[i] + 5.0, ball[i + 1], ball[i + 2]) >= 1.5)
+      two_holes.insert(two_holes.end(), {ball[i], ball[i + 1], ball[i + 2]});
+  expect_cavities_match_brute_force<3>(two_holes, 1.0, &free);
+  EXPECT_GT(free, 0u);
+  std::vector<double> disk;
+  const auto all = test::lattice_disk(24.0, 0.45, 0.3);
+  for (std::size_t i = 0; i + 1 < all.size(); i += 2)
+    if (std::hypot(all[i] - 5.0, all[i + 1]) >= 4.0) disk.insert(disk.end(), {all[i], all[i + 1]});
+  expect_cavities_match_brute_force<2>(disk, 1.0, &free);
+  EXPECT_GT(free, 20u);
+  // Sparse particles (a spacing of rho: 8 a cell) are not tried: the nodes would not be covered.
+  EXPECT_EQ(place<3>(test::lattice_ball(9.0, 1.0, 0.3, 3.2), 1.0).viewpoints.cavity_free_cell_count, 0u);
 }
 
 }  // namespace
