@@ -9,6 +9,9 @@ namespace brink::surface {
 namespace {
 
 constexpr double kCover = 0.1;  // of the perimeter, the spacing of the disk searches' sources
+// A disk that grew without meeting itself is grown on by this share of its radius, to clear the
+// sources that far from its own (see cut_tunnels).
+constexpr double kClearedReach = 0.5;
 
 using P3 = EditMesh::P3;
 
@@ -110,15 +113,15 @@ bool CycleCutter::small_side(const Fans& fans, const Fans& other, std::span<cons
 // each side's fans, never crossing a loop edge, a step each in turn; they meet (false) or one runs out
 // (true), so a small side costs little.
 bool CycleCutter::separating(std::span<const std::uint32_t> loop) {
-  side_of_.resize(e_.triangle_count(), 0);
-  side_stamp_.resize(e_.triangle_count(), 0);
-  ++stamp_;
+  side_.resize(e_.triangle_count(), 0);
+  if (++stamp_ == UINT32_MAX / 2) std::fill(side_.begin(), side_.end(), 0), stamp_ = 1;
+  const std::uint32_t mine[2] = {2 * stamp_, 2 * stamp_ + 1};
   std::size_t head[2] = {0, 0};
   for (int s = 0; s < 2; ++s) {
     queue_[s].clear();
     for (const auto& f : s == 0 ? left_ : right_)
       for (const std::uint32_t t : f)
-        if (side_stamp_[t] != stamp_) side_stamp_[t] = stamp_, side_of_[t] = s, queue_[s].push_back(t);
+        if (side_[t] / 2 != stamp_) side_[t] = mine[s], queue_[s].push_back(t);
   }
   for (;;) {
     for (std::uint32_t s = 0; s < 2; ++s) {
@@ -127,14 +130,15 @@ bool CycleCutter::separating(std::span<const std::uint32_t> loop) {
       for (int k = 0; k < 3; ++k) {
         const std::uint32_t a = e_.triangle(t)[k], b = e_.triangle(t)[(k + 1) % 3];
         if (loop_edge(loop, a, b)) continue;
-        e_.triangles_of(a, scratch_);
-        for (const std::uint32_t n : scratch_) {
-          if (n == t || !e_.has(n, b)) continue;
-          if (side_stamp_[n] != stamp_)
-            side_stamp_[n] = stamp_, side_of_[n] = s, queue_[s].push_back(n);
-          else if (side_of_[n] != s)
-            return false;
-        }
+        bool met = false;
+        e_.for_each_triangle(a, [&](std::uint32_t n) {
+          if (met || n == t || !e_.has(n, b)) return;
+          if (side_[n] / 2 != stamp_)
+            side_[n] = mine[s], queue_[s].push_back(n);
+          else
+            met = side_[n] != mine[s];
+        });
+        if (met) return false;
       }
     }
   }
@@ -364,7 +368,16 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
   // itself round every loop that passes within kCover of it and is shorter than the perimeter less
   // 2 kCover (its paths to the source lengthen it by up to that).
   const double cover = kCover * max_perimeter, radius = max_perimeter / 2.0 + cover;
+  // Most disks never meet themselves (29K of 30K on the 1.9M Enright frame): each vertex they add joins
+  // the disk along one arc of its ring, so the disk stays a topological disk, and every cycle in it
+  // separates (cut() refuses those). Grown on to radius + reach, such a disk holds the whole disk of
+  // every source within `reach` of its own, whose search could only find such cycles: those sources
+  // are cleared (until a cut changes the mesh) and search only as far as they cover, for the marks
+  // their whole search would have left.
+  const double reach = kClearedReach * radius, grown = radius + reach;
   covered_.resize(e_.vertex_count(), 0);
+  cleared_.assign(e_.vertex_count(), 0);
+  std::uint32_t clearing = 1;  // the cleared_ mark of the mesh since the last cut
   ring_vertex_.clear();
   ring_length_.clear();
   ring_known_.assign(e_.vertex_count(), 0);
@@ -405,6 +418,9 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
   for (std::size_t i = 0; i < sources.size(); ++i) {
     const std::uint32_t s = sources[i];
     if (euler[component[i]] >= 2 || covered_[s] || (s < tried_.size() && tried_[s])) continue;
+    // A cleared source's disk only marks what it covers, as its whole search would have.
+    const bool cleared = cleared_[s] == clearing;
+    const double looked = cleared ? cover : radius, farthest = cleared ? cover : grown;
     const std::size_t nv = e_.vertex_count();
     node_.resize(nv);
     ancestor_.resize(nv, 0);
@@ -413,13 +429,16 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
     heap.clear();
     node_[s].dist = 0.0, node_[s].parent = s, node_[s].reached = search_;
     heap.push_back({0.0, s}), node_[s].slot = 0;
-    bool done = false;
+    bool done = false, met = false;  // met: the front met itself (within radius, or beyond)
+    near_.clear();
     while (!heap.empty() && !done) {
+      if (met && heap[0].dist > looked) break;  // as far as the search looks for cycles
       const std::uint32_t d = pop();
       Node& dn = node_[d];
       const double d_dist = dn.dist;
       dn.added = search_;
       if (d_dist < cover && d < covered_.size()) covered_[d] = 1;
+      if (d_dist <= reach) near_.push_back(d);
       if (!ring_known_[d]) {  // appended: a ring made again after a cut leaves its old one unused
         ordered_ring(d, fresh);
         dn.ring_first = static_cast<std::uint32_t>(ring_vertex_.size());
@@ -432,7 +451,10 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
       const std::uint32_t* ring = ring_vertex_.data() + dn.ring_first;
       const double* length = ring_length_.data() + dn.ring_first;
       const std::size_t m = dn.ring_count;
-      if (m == 0) continue;
+      if (m == 0) {
+        met = true;  // no fan: nothing is known beyond it
+        continue;
+      }
       // The runs of ring vertices already in the disk: two or more, and the front has met itself.
       std::uint32_t arcs = 0;
       bool before = node_[ring[m - 1]].added == search_;
@@ -441,7 +463,10 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
         arcs += in && !before;
         before = in;
       }
-      if (d != s && arcs >= 2) {
+      if (d != s && arcs >= 2) met = true;
+      if (d_dist > looked) {  // beyond the cycles' reach: only whether the disk stays one
+        if (met) break;
+      } else if (!cleared && d != s && arcs >= 2) {
         auto in_disk = [&](std::size_t j) { return node_[ring[j % m]].added == search_; };
         // The vertex of each run nearest the source.
         nearest.clear();
@@ -483,6 +508,7 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
               ++cuts;
               euler[component[i]] += 2;
               done = true;
+              ++clearing;
             } else if (tested_) {
               tried_.resize(e_.vertex_count(), 0);
               for (const std::uint32_t x : loop) tried_[x] = 1;
@@ -495,7 +521,7 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
         Node& ny = node_[y];
         if (ny.added == search_) continue;
         const double nd = d_dist + length[j];  // distance(d, y), kept with the ring
-        if (nd > radius) continue;
+        if (nd > farthest) continue;
         if (ny.reached != search_) {
           ny.reached = search_, ny.dist = nd, ny.parent = d;
           heap.push_back({nd, y});
@@ -507,6 +533,9 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
         }
       }
     }
+    if (!met && !done && !cleared)
+      for (const std::uint32_t v : near_)
+        if (v < cleared_.size()) cleared_[v] = clearing;  // (a cut's new vertices are no sources)
   }
   return cuts;
 }

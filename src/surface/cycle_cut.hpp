@@ -81,7 +81,7 @@ class CycleCutter {
   std::vector<std::uint32_t> fan_, scratch_, region_, queue_[2], edited_;
   Fans saved_fans_;  // per loop vertex before the cut: its triangles and position, to undo it
   std::vector<EditMesh::P3> saved_positions_;
-  std::vector<std::uint32_t> side_of_, side_stamp_;  // per triangle: which search reached it, and when
+  std::vector<std::uint32_t> side_;  // per triangle: 2 * the stamp_ of the search that reached it + its side
   std::uint32_t stamp_ = 0;
   std::vector<std::uint32_t> killed_, copy_;  // the cut being made: the side it removed, or the copies
   // The disk searches: per vertex its distance, parent and the search that reached / added it, and
@@ -106,6 +106,7 @@ class CycleCutter {
   // whether the last cut() got as far as the separation test: a loop found again from another
   // source is not tried again.
   std::vector<std::uint8_t> tried_, covered_;  // covered: within kCover of a source searched
+  std::vector<std::uint32_t> cleared_, near_;  // cut_tunnels' cleared sources; a search's nearest
   // The vertices' ordered rings and the lengths of the edges to them, in flat arrays (Node::ring_first);
   // two arrays, not one of pairs: 12 bytes an entry instead of 16 (most of a 20M frame's vertices).
   std::vector<std::uint32_t> ring_vertex_;

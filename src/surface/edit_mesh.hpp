@@ -67,6 +67,13 @@ class EditMesh {
     }
     out.resize(kept);
   }
+  // Calls f(t) for the live triangles on v, in triangles_of's order, without a copy of the list.
+  template <class F>
+  void for_each_triangle(std::uint32_t v, F&& f) const {
+    const std::uint32_t* slots = arenas_[arena_[v]].data() + start_[v];
+    for (std::uint32_t i = 0, n = size_[v]; i < n; ++i)
+      if (alive_[slots[i]] != 0) f(slots[i]);
+  }
   void set_triangles(std::uint32_t v, const std::vector<std::uint32_t>& list, std::uint32_t arena) {
     const auto n = static_cast<std::uint32_t>(list.size());
     if (n > room_[v]) {

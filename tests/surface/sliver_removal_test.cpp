@@ -12,6 +12,9 @@
 
 #include "brink/surface.hpp"
 #include "surface/block_field.hpp"
+#include "surface/crossing_guard.hpp"
+#include "surface/cycle_cut.hpp"
+#include "surface/edit_mesh.hpp"
 #include "surface/marching_tetrahedra.hpp"
 #include "surface/mesh_repair.hpp"
 #include "surface/triangle_quality.hpp"
@@ -184,6 +187,65 @@ TEST(SliverRemoval, TunnelOfSeveralEdgesCloses) {
       EXPECT_EQ(stats.cut, 0u);
       EXPECT_EQ(t.euler_characteristic, 0);
     }
+  }
+}
+
+// Three such tunnels far apart (along z, x and a diagonal): the disk searches that never meet
+// themselves clear the sources near theirs (cycle_cut.cpp), and every tunnel is still found and
+// closed (Euler -4 -> 2).
+TEST(SliverRemoval, TunnelsFarApartAllClose) {
+  const double cell = 1.0;
+  const auto off_axis = [](const Vec<3>& p, const Vec<3>& at, const Vec<3>& axis) {
+    const Vec<3> d = p - at;
+    const Vec<3> across = d - dot(d, axis) * axis;
+    return length(across);
+  };
+  const Vec<3> diagonal = (1.0 / std::sqrt(3.0)) * Vec<3>{1.0, 1.0, 1.0};
+  const auto f = [&](const Vec<3>& p) {
+    return std::max({length(p) - 12.0, 0.7 - off_axis(p, {-6.37, 0.21, 0.0}, {0.0, 0.0, 1.0}),
+                     0.65 - off_axis(p, {0.0, 6.43, 0.17}, {1.0, 0.0, 0.0}),
+                     0.7 - off_axis(p, {4.11, -4.83, 0.73}, diagonal)});
+  };
+  const SurfaceMesh raw = raw_contour(f, cell);
+  ASSERT_EQ(inspect_mesh(raw, {.self_intersections = false}).euler_characteristic, -4);
+  SurfaceMesh cut = raw;
+  const surface::SliverStats stats = surface::remove_slivers(cut, contour_options(cell, 0.0, 1));
+  EXPECT_GE(stats.cut, 3u);
+  const MeshTopology t = inspect_mesh(cut);
+  EXPECT_TRUE(t.watertight());
+  EXPECT_EQ(t.components, 1u);
+  EXPECT_EQ(t.euler_characteristic, 2);
+  expect_same_mesh_for_any_thread_count(raw, cell);
+}
+
+// The disk search itself, from every vertex of a drilled ball (not only near its bends, so that the
+// disks that never meet themselves, far from the tunnel, clear the most sources): the tunnel is still
+// found and cut once (Euler 0 -> 2).
+TEST(SliverRemoval, DiskSearchesFromEverySourceFindTheTunnel) {
+  const double cell = 1.0;
+  for (const double hole : {0.6, 0.75}) {
+    SCOPED_TRACE(hole);
+    const auto f = [&](const Vec<3>& p) { return drilled_ball({p[0] - 0.37, p[1] - 0.21, p[2]}, hole); };
+    SurfaceMesh mesh = raw_contour(f, cell);
+    surface::SliverOptions no_cut = contour_options(cell, 0.0, 1);
+    no_cut.tunnel_perimeter = 0.0;
+    surface::remove_slivers(mesh, no_cut);  // the slivers gone, the tunnel kept
+    ASSERT_EQ(inspect_mesh(mesh, {.self_intersections = false}).euler_characteristic, 0);
+    surface::EditMesh edit(mesh, 1);
+    std::vector<std::uint32_t> owner(mesh.vertex_count(), 0), sources(mesh.vertex_count()),
+        component(mesh.vertex_count(), 0), caps;
+    for (std::uint32_t v = 0; v < sources.size(); ++v) sources[v] = v;
+    surface::CrossingGuard guard(edit, cell);
+    surface::CycleCutter cutter(edit, owner, guard);
+    std::vector<long long> euler = {0};
+    const double perimeter = 1.6 * surface::kContourTunnelPerimeter * cell;
+    EXPECT_EQ(cutter.cut_tunnels(sources, component, euler, perimeter, caps), 1u);
+    EXPECT_EQ(euler[0], 2);
+    edit.compact();
+    surface::remove_unused_vertices(mesh);
+    const MeshTopology t = inspect_mesh(mesh);
+    EXPECT_TRUE(t.watertight());
+    EXPECT_EQ(t.euler_characteristic, 2);
   }
 }
 
