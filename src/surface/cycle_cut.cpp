@@ -377,7 +377,7 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
   const double reach = kClearedReach * radius, grown = radius + reach;
   covered_.resize(e_.vertex_count(), 0);
   cleared_.assign(e_.vertex_count(), 0);
-  std::uint32_t clearing = 1;  // the cleared_ mark of the mesh since the last cut
+  std::uint8_t clearing = 1;  // the cleared_ mark of the mesh since the last cut
   ring_vertex_.clear();
   ring_length_.clear();
   ring_known_.assign(e_.vertex_count(), 0);
@@ -508,7 +508,7 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
               ++cuts;
               euler[component[i]] += 2;
               done = true;
-              ++clearing;
+              if (++clearing == 0) std::fill(cleared_.begin(), cleared_.end(), 0), clearing = 1;
             } else if (tested_) {
               tried_.resize(e_.vertex_count(), 0);
               for (const std::uint32_t x : loop) tried_[x] = 1;

@@ -106,7 +106,8 @@ class CycleCutter {
   // whether the last cut() got as far as the separation test: a loop found again from another
   // source is not tried again.
   std::vector<std::uint8_t> tried_, covered_;  // covered: within kCover of a source searched
-  std::vector<std::uint32_t> cleared_, near_;  // cut_tunnels' cleared sources; a search's nearest
+  std::vector<std::uint8_t> cleared_;          // per vertex: cleared as a source (cut_tunnels' mark)
+  std::vector<std::uint32_t> near_;            // a disk search's vertices within its clearing reach
   // The vertices' ordered rings and the lengths of the edges to them, in flat arrays (Node::ring_first);
   // two arrays, not one of pairs: 12 bytes an entry instead of 16 (most of a 20M frame's vertices).
   std::vector<std::uint32_t> ring_vertex_;
