@@ -46,6 +46,13 @@ surface::SliverOptions contour_options(double cell, double block, int threads) {
           .threads = threads};
 }
 
+// Closed, manifold, one component of genus 0.
+void expect_one_closed_ball(const MeshTopology& t) {
+  EXPECT_TRUE(t.watertight());
+  EXPECT_EQ(t.components, 1u);
+  EXPECT_EQ(t.euler_characteristic, 2);
+}
+
 double length(const Vec<3>& p) {
   return std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
 }
@@ -122,9 +129,7 @@ TEST(SliverRemoval, TunnelThinnerThanTheGridCloses) {
     const surface::SliverStats stats = surface::remove_slivers(cut, contour_options(cell, 0.0, 1));
     EXPECT_GT(stats.cut, 0u);
     const MeshTopology t = inspect_mesh(cut);
-    EXPECT_TRUE(t.watertight());
-    EXPECT_EQ(t.components, 1u);
-    EXPECT_EQ(t.euler_characteristic, 2);
+    expect_one_closed_ball(t);
     EXPECT_GE(t.min_angle_degrees, 5.0);
     EXPECT_NEAR(t.volume, 4.0 / 3.0 * M_PI * 12.0 * 12.0 * 12.0, 0.02 * 7238.0);
   }
@@ -211,10 +216,7 @@ TEST(SliverRemoval, TunnelsFarApartAllClose) {
   SurfaceMesh cut = raw;
   const surface::SliverStats stats = surface::remove_slivers(cut, contour_options(cell, 0.0, 1));
   EXPECT_GE(stats.cut, 3u);
-  const MeshTopology t = inspect_mesh(cut);
-  EXPECT_TRUE(t.watertight());
-  EXPECT_EQ(t.components, 1u);
-  EXPECT_EQ(t.euler_characteristic, 2);
+  expect_one_closed_ball(inspect_mesh(cut));
   expect_same_mesh_for_any_thread_count(raw, cell);
 }
 
@@ -243,9 +245,7 @@ TEST(SliverRemoval, DiskSearchesFromEverySourceFindTheTunnel) {
     EXPECT_EQ(euler[0], 2);
     edit.compact();
     surface::remove_unused_vertices(mesh);
-    const MeshTopology t = inspect_mesh(mesh);
-    EXPECT_TRUE(t.watertight());
-    EXPECT_EQ(t.euler_characteristic, 2);
+    expect_one_closed_ball(inspect_mesh(mesh));
   }
 }
 
