@@ -11,8 +11,8 @@ namespace brink {
 namespace {
 
 constexpr int kNodes = CavityCover<3>::nodes_per_edge;
-constexpr int kHalf = kNodes / 2;     // nodes per half cell and axis
-constexpr int kMostLookedAt = 64;     // nodes per half cell looked at in the block
+constexpr int kHalf = kNodes / 2;  // nodes per half cell and axis
+constexpr int kMostLookedAt = 64;  // nodes per half cell looked at in the block
 // The median candidate cell may leave at most 1 in this many of its nodes to its neighbours or the block.
 constexpr int kMostLeftPerCell = 64;
 // The particles' mean spacing (cell edge / (particles per candidate cell)^(1/D)) above which the
@@ -35,7 +35,7 @@ CavityCover<D>::CavityCover(const SparseGrid<D>& grid, const HalfCells<D>& halve
                             std::span<const std::int32_t> neighbours, std::span<const CellCoord<D>> offsets,
                             const std::vector<std::uint8_t>& candidate, double rho, double clearance,
                             int threads)
-    : grid_(grid), neighbours_(neighbours), offsets_(offsets), candidate_(candidate) {
+    : grid_(grid), neighbours_(neighbours), offsets_(offsets) {
   const double edge = grid.cell_size();
   spacing_ = edge / kNodes;
   // A viewpoint lies rho from its particle up to rounding (the 1e-6); the 1e-3 rho keeps the proof

@@ -1,10 +1,10 @@
-// Cells whose particles cannot have a cavity viewpoint (Eq. 3), found without their neighbour means.
-// A viewpoint lies rho from its particle and needs an empty ball of radius clearance * rho round it.
-// Nodes on a lattice of an eighth of the cell edge stand for every point of space: a point is within
-// half a lattice diagonal of the node at the centre of its lattice box, so where a particle lies
-// within (clearance * rho - that) of every node whose box a cell's viewpoints could lie in, every
-// such ball holds a particle and the cell's test would find none. On the 1.9M Enright frame the
-// means took half of detection's time for 7 viewpoints.
+// Half cells whose particles cannot have a cavity viewpoint (Eq. 3), found without their neighbour
+// means. A viewpoint lies rho from its particle and needs an empty ball of radius clearance * rho
+// round it. Nodes on a lattice of an eighth of the cell edge stand for every point of space: a point
+// is within half a lattice diagonal of the node at the centre of its lattice box, so where a particle
+// lies within (clearance * rho - that) of every node whose box a half cell's viewpoints could lie in,
+// every such ball holds a particle and the cavity test would find none there. On the 1.9M Enright
+// frame the means took half of detection's time for 7 viewpoints.
 #pragma once
 
 #include <array>
@@ -46,7 +46,6 @@ class CavityCover {
   const SparseGrid<D>& grid_;
   std::span<const std::int32_t> neighbours_;
   std::span<const CellCoord<D>> offsets_;
-  const std::vector<std::uint8_t>& candidate_;
   double spacing_ = 0.0, reach_ = 0.0;
   int below_ = 0, above_ = 0;  // the nodes a half cell's viewpoints reach, from its first node
   bool usable_ = false;
