@@ -34,6 +34,9 @@ class EditMesh {
     for (std::size_t v = 0; v < nv; ++v) size_[v] = room_[v] = start_[v + 1] - start_[v];
     start_.pop_back();
     std::vector<std::uint32_t>& slots = arenas_[0];
+    // Room for the lists that outgrow theirs in the sequential pass (a quarter more on the 1.9M Enright
+    // frame), left untouched until used: growing past the end copied the arena into a fresh one.
+    slots.reserve(mesh.triangles.size() + mesh.triangles.size() / 3);
     slots.resize(mesh.triangles.size());
     std::vector<std::uint32_t> next(start_);
     for (std::uint32_t c = 0; c < mesh.triangles.size(); ++c) slots[next[mesh.triangles[c]]++] = c / 3;

@@ -20,6 +20,11 @@ namespace brink::surface {
 namespace {
 
 constexpr int E = BlockField::edge;
+// The mesh's vertex and triangle arrays are made with room for 1 in this many more, left untouched
+// (no memory of its own until used): the sliver removal's cuts append to them, and an append past the
+// end copied the whole array into a fresh one of twice the size, touched anew (with the arena's room in
+// EditMesh, the 20M block's peak 3,916 -> 3,746 MiB).
+constexpr std::size_t kEditRoom = 64;
 
 // The six tetrahedra of a cube, corners as bit sets (bit k: +1 along axis k), each listed with a
 // positive orientation: corner 0, then the path along axes a, b, c to corner 7 (odd permutations of
@@ -351,6 +356,7 @@ void number_corners_as(std::vector<std::vector<std::uint64_t>>& lists, const Ver
     }
   }
   for (std::size_t z = 0; z < layers; ++z) distinct[z + 1] += distinct[z];
+  triangles.reserve(corners + corners / kEditRoom);  // untouched until the sliver removal's cuts
   triangles.resize(corners);
   unique.resize(distinct[layers]);
 #pragma omp parallel for num_threads(team) schedule(dynamic, 4)
@@ -380,7 +386,9 @@ void number_corners(std::vector<std::vector<std::uint64_t>>& lists, const Vertex
 // The crossing point of each key's edge, 3 values each.
 std::vector<double> place(const BlockField& field, const VertexKeys& keys,
                           const std::vector<std::uint64_t>& unique, double level, int threads) {
-  std::vector<double> points(3 * unique.size());
+  std::vector<double> points;
+  points.reserve(3 * unique.size() + 3 * unique.size() / kEditRoom);
+  points.resize(3 * unique.size());
   const auto vertices = static_cast<std::int64_t>(unique.size());
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::int64_t v = 0; v < vertices; ++v) {
