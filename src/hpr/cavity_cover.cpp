@@ -136,24 +136,6 @@ Vec<D> CavityCover<D>::lower_corner(std::int64_t c) const {
 }
 
 template <int D>
-bool CavityCover<D>::node_covered(const BinnedBlock<D>& block, const Vec<D>& node) const {
-  const double reach2 = reach_ * reach_;
-  bool found = false;
-  const auto scan = [&](std::uint32_t begin, std::uint32_t end) {
-    for (std::uint32_t j = begin; j < end && !found; ++j) {
-      double d2 = 0.0;
-      for (int k = 0; k < D; ++k) d2 += (block.axis(k)[j] - node[k]) * (block.axis(k)[j] - node[k]);
-      found = d2 <= reach2;
-    }
-  };
-  // The node's own bin first: in a fluid's bulk it nearly always holds such a particle.
-  const auto [first, last] = block.bin_around(node);
-  scan(first, last);
-  if (!found) block.for_each_row(node, reach_, scan);
-  return found;
-}
-
-template <int D>
 unsigned CavityCover<D>::free_halves(std::int64_t c, const BinnedBlock<D>& block) const {
   if (!usable_) return 0;
   const std::size_t per_cell = offsets_.size(), around = per_cell + 1;  // the last: c itself
@@ -203,7 +185,7 @@ unsigned CavityCover<D>::free_halves(std::int64_t c, const BinnedBlock<D>& block
           Vec<D> node;
           for (int k = 0; k < D; ++k) node[k] = lower[k] + (index[k] + 0.5) * spacing_;
           const std::uint64_t one = std::uint64_t{1} << bit;
-          if (node_covered(block, node))
+          if (block.any_closer_than(node, reach_))
             covered[o][z] |= one;
           else
             bare[o][z] |= one, failed = true;

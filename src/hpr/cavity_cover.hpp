@@ -40,7 +40,6 @@ class CavityCover {
  private:
   // The nodes of cell c that a particle of the same half cell covers.
   NodeBits covered_by_own_half(const HalfCells<D>& halves, std::int64_t c) const;
-  bool node_covered(const BinnedBlock<D>& block, const Vec<D>& node) const;
   Vec<D> lower_corner(std::int64_t c) const;
 
   const SparseGrid<D>& grid_;

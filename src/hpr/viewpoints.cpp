@@ -92,21 +92,7 @@ std::optional<Vec<D>> cavity_viewpoint(const Vec<D>& p, const BinnedBlock<D>& bl
   const double noise = 64.0 * std::numeric_limits<double>::epsilon() * magnitude;
   if (!(length > std::max(cavity_delta_tolerance * rho, noise))) return std::nullopt;
   const Vec<D> v = p + (rho / length) * delta;
-  const double clear = clearance * rho;
-  const double clear2 = clear * clear;
-  bool empty = true;
-  const auto scan = [&](std::uint32_t begin, std::uint32_t end) {
-    for (std::uint32_t j = begin; j < end && empty; ++j) {
-      double d2 = 0.0;
-      for (int k = 0; k < D; ++k) d2 += (block.axis(k)[j] - v[k]) * (block.axis(k)[j] - v[k]);
-      empty = !(d2 < clear2);
-    }
-  };
-  // The bin of V_i first: when the ball is not empty, the culprit is usually there.
-  const auto [first, last] = block.bin_around(v);
-  scan(first, last);
-  if (empty) block.for_each_row(v, clear, scan);
-  if (!empty) return std::nullopt;
+  if (block.any_closer_than(v, clearance * rho)) return std::nullopt;
   return v;
 }
 

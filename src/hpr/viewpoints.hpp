@@ -16,7 +16,7 @@ struct ViewpointSet {
   std::vector<ViewpointKind> kinds;
   std::size_t empty_cell_count = 0;
   std::size_t cavity_count = 0;
-  std::size_t cavity_free_cell_count = 0;  // candidate cells skipped by cavity_free_cells()
+  std::size_t cavity_free_cell_count = 0;  // candidate cells all of whose halves CavityCover proved free
 
   void clear() {
     local_positions.clear();

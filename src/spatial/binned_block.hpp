@@ -110,6 +110,24 @@ class BinnedBlock {
     return {bin_start_[i], bin_start_[i + 1]};
   }
 
+  // Whether some gathered particle lies closer than `radius` to x (computed squared distances): x's
+  // own bin first, where such a particle usually is, then the rows within reach.
+  bool any_closer_than(const Vec<D>& x, double radius) const {
+    const double r2 = radius * radius;
+    bool found = false;
+    const auto scan = [&](std::uint32_t begin, std::uint32_t end) {
+      for (std::uint32_t j = begin; j < end && !found; ++j) {
+        double d2 = 0.0;
+        for (int k = 0; k < D; ++k) d2 += (axis_[k][j] - x[k]) * (axis_[k][j] - x[k]);
+        found = d2 < r2;
+      }
+    };
+    const auto [first, last] = bin_around(x);
+    scan(first, last);
+    if (!found) for_each_row(x, radius, scan);
+    return found;
+  }
+
   // Calls row(begin, end) for index ranges that together hold every gathered particle whose computed
   // distance to `centre` is at most `radius` (they may hold others: callers test each one).
   template <class Row>

@@ -463,10 +463,11 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
         arcs += in && !before;
         before = in;
       }
-      if (d != s && arcs >= 2) met = true;
+      const bool meets = d != s && arcs >= 2;
+      met = met || meets;
       if (d_dist > looked) {  // beyond the cycles' reach: only whether the disk stays one
         if (met) break;
-      } else if (!cleared && d != s && arcs >= 2) {
+      } else if (!cleared && meets) {
         auto in_disk = [&](std::size_t j) { return node_[ring[j % m]].added == search_; };
         // The vertex of each run nearest the source.
         nearest.clear();

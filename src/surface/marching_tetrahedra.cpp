@@ -497,6 +497,7 @@ SurfaceMesh join_pieces(std::vector<ContourPiece>& pieces, const BlockBounds& bo
   std::vector<std::uint64_t> unique;
   number_corners(lists, keys, threads, mesh.triangles, unique);
   // A key on the edge between two pieces has the same crossing in both (from the same two values).
+  mesh.vertices.reserve(3 * unique.size() + 3 * unique.size() / kEditRoom);  // as place() leaves it
   mesh.vertices.assign(3 * unique.size(), 0.0);
   for (const ContourPiece& piece : pieces)
     for (std::size_t i = 0; i < piece.keys.size(); ++i) {
