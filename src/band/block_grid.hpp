@@ -82,8 +82,6 @@ class BlockGrid {
  private:
   // What an interrupted fill says: the stage of each dimension's stack.
   static constexpr const char* kStage = D == 2 ? "curves" : "surface";
-  // Blocks per OpenMP chunk, as each stack had it: a 2D block is a quarter of a 3D one's work.
-  static constexpr int kChunk = D == 2 ? 4 : 2;
 
   Vec<D> origin_;
   double spacing_;
@@ -135,9 +133,11 @@ std::size_t BlockGrid<D, Edge>::fill_blocks(int threads, Make&& make, double lip
   // values those blocks (earlier in this order) have usually written by then; such a value is read,
   // not computed again (the same position, the same bits: every field here gives a position the same
   // value from any block around it). Counted as computed, so the count does not depend on the
-  // schedule. `done[b]`: block b's values are all written.
+  // schedule. `done[b]`: block b's values are all written. Each thread takes one run of neighbouring
+  // blocks (a static schedule): then a block's upper neighbours are nearly always its own thread's and
+  // done, and the threads write apart (dynamic chunks cost the 113K bunny 4 % more CPU at 2 threads).
   std::vector<std::atomic<std::uint8_t>> done(lipschitz > 0.0 ? blocks_.size() : 0);
-#pragma omp parallel for num_threads(threads) schedule(dynamic, kChunk) reduction(+ : computed)
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(+ : computed)
   for (std::int64_t i = 0; i < n; ++i) {
     const std::int64_t b = n - 1 - i;
     if (stop.requested()) continue;

@@ -227,7 +227,9 @@ std::vector<std::vector<std::uint64_t>> block_corners(const BlockField& field, s
 #pragma omp parallel num_threads(threads)
   {
     std::vector<double> window;
-#pragma omp for schedule(dynamic, 4)
+    // One run of neighbouring blocks per thread, here and for the layers below: the threads then read
+    // and write apart (dynamic chunks of 4 cost the 113K bunny's contour 7 % more CPU at 2 threads).
+#pragma omp for schedule(static)
     for (std::int64_t b = 0; b < blocks; ++b)
       if (!stop.requested())
         contour_block(field, first + static_cast<std::size_t>(b), level, keys, window, per_block[b]);
@@ -344,7 +346,7 @@ void number_corners_as(std::vector<std::vector<std::uint64_t>>& lists, const Ver
   {
     std::vector<Corner> scratch;
     std::vector<std::uint32_t> count;
-#pragma omp for schedule(dynamic, 4)
+#pragma omp for schedule(static)
     for (std::int64_t z = 0; z < layer_count; ++z) {
       Corner* begin = order.get() + layer_first[z];
       Corner* end = order.get() + layer_first[z + 1];
@@ -359,7 +361,7 @@ void number_corners_as(std::vector<std::vector<std::uint64_t>>& lists, const Ver
   triangles.reserve(corners + corners / kEditRoom);  // untouched until the sliver removal's cuts
   triangles.resize(corners);
   unique.resize(distinct[layers]);
-#pragma omp parallel for num_threads(team) schedule(dynamic, 4)
+#pragma omp parallel for num_threads(team) schedule(static)
   for (std::int64_t z = 0; z < layer_count; ++z) {
     std::size_t v = distinct[z];
     const std::uint64_t layer_bits = static_cast<std::uint64_t>(z) << shift;

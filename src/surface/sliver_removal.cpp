@@ -660,7 +660,9 @@ class Remover {
 #pragma omp parallel num_threads(threads)
     {
       Work& w = work_[static_cast<std::size_t>(omp_get_thread_num())];
-#pragma omp for schedule(dynamic, 1)
+      // One run of neighbouring blocks per thread: the threads' edits then touch cache lines apart
+      // (block by block, dynamically, the 113K bunny's first passes took 12 % more CPU at 2 threads).
+#pragma omp for schedule(static)
       for (std::int64_t b = 0; b < blocks; ++b) {
         for (std::size_t i = first[b]; i < first[b + 1]; ++i) {
           w.block = blocks_ > 1 ? candidates[i].block : kSequential;
