@@ -380,6 +380,10 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
   std::uint8_t clearing = 1;  // the cleared_ mark of the mesh since the last cut
   ring_vertex_.clear();
   ring_length_.clear();
+  // Room for every vertex's ring at once (a closed mesh's rings hold 3 entries a triangle), touched
+  // only as it is used: grown by doubling, the arrays were copied into fresh memory up to twice.
+  ring_vertex_.reserve(3 * e_.triangle_count());
+  ring_length_.reserve(3 * e_.triangle_count());
   ring_known_.assign(e_.vertex_count(), 0);
   std::size_t cuts = 0;
   // The disk's front: a binary min-heap of vertices by (distance, index), each once, its place kept in
