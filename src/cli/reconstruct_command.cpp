@@ -224,12 +224,17 @@ FrameTally reconstruct_particles(const ReconstructArgs& args, const std::string&
         curves_summary(args, r) + fmt::format("; {:.3f} s -> {}", seconds_since(start), written.string());
   } else {
     io::write_mesh(output, r.mesh);
-    const MeshTopology t = inspect_mesh(r.mesh, {.self_intersections = args.check_mesh});
-    made = mesh_json(t);
-    detail = fmt::format(
-        "{}; {} triangles, {}, {} component{}, volume {:.6g}; {}; {:.3f} s -> {}", mesh_summary(args, r),
-        t.triangles, t.manifold() ? "closed manifold" : (t.closed() ? "closed" : "NOT closed"), t.components,
-        t.components == 1 ? "" : "s", t.volume, triangle_quality(t), seconds_since(start), output.string());
+    // The mesh's check, only where a summary line or the JSON shows it: on the 113K bunny it cost 5 % of
+    // the reconstruct (its edge table, components, volume and triangle measures).
+    if (!args.quiet || args.json || args.check_mesh) {
+      const MeshTopology t = inspect_mesh(r.mesh, {.self_intersections = args.check_mesh});
+      made = mesh_json(t);
+      detail = fmt::format("{}; {} triangles, {}, {} component{}, volume {:.6g}; {}; {:.3f} s -> {}",
+                           mesh_summary(args, r), t.triangles,
+                           t.manifold() ? "closed manifold" : (t.closed() ? "closed" : "NOT closed"),
+                           t.components, t.components == 1 ? "" : "s", t.volume, triangle_quality(t),
+                           seconds_since(start), output.string());
+    }
   }
   if (args.json) {
     const bool colorfield = args.word("surface", "") == "colorfield";
