@@ -251,9 +251,11 @@ FrameTally reconstruct_particles(const ReconstructArgs& args, const std::string&
   return {data.size(), r.boundary_count};
 }
 
-// One frame of a serial run (or of a farm's rank): read, then reconstruct_particles.
+// One frame of a serial run (or of a farm's rank): read, then reconstruct_particles. `finder` keeps the
+// detector's buffers for the next frame; null for the last, whose detector is freed before the surface
+// stages (its grid alone was 46 MB of the 1.9M Enright frame's peak).
 FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& input, const fs::path& output,
-                             Method method, BoundaryFinder& finder,
+                             Method method, BoundaryFinder* finder,
                              const std::function<void(const std::string&)>& show,
                              std::optional<double>& time) {
   const io::ParticleData data = read_input(input, args.common);
@@ -262,7 +264,7 @@ FrameTally reconstruct_frame(const ReconstructArgs& args, const std::string& inp
   return reconstruct_particles(
       args, input, data, rho, output, method,
       [&](std::span<const double> coordinates, int dim, const ReconstructOptions& options) {
-        return reconstruct(coordinates, dim, options, &finder);
+        return reconstruct(coordinates, dim, options, finder);
       },
       show);
 }
@@ -357,7 +359,7 @@ void run_reconstruct(const ReconstructArgs& args) {
         [&](std::size_t f) {
           FarmedFrame farmed;
           farmed.tally = reconstruct_frame(
-              args, labels[f], outputs[f], method, finder,
+              args, labels[f], outputs[f], method, &finder,
               [&](const std::string& line) { farmed.summary = line; }, farmed.time);
           return farmed;
         },
@@ -381,7 +383,8 @@ void run_reconstruct(const ReconstructArgs& args) {
     progress.update(f, input);
     batch.run(input, [&] {
       std::optional<double> time;
-      const FrameTally tally = reconstruct_frame(args, input, outputs[f], method, finder, show, time);
+      const FrameTally tally = reconstruct_frame(args, input, outputs[f], method,
+                                                 f + 1 < frames.size() ? &finder : nullptr, show, time);
       if (to_stdout) to_stdout.send();
       collection->commit(f, outputs[f], time);
       return tally;
