@@ -239,18 +239,40 @@ BlockField band_field(const std::vector<Vec<3>>& points, const std::vector<Vec<3
                     droplets, particles, s, std::move(blocks), evaluated);
 }
 
+namespace {
+
+// contour() in its two steps, so that the field's values are freed before the sliver removal builds
+// its own copy of the mesh, which can then reuse them (1.9M Enright frame: peak 795 -> 779 MB).
+SurfaceMesh contour_band(BlockField&& field, const ImplicitSettings& s) {
+  std::vector<std::uint8_t> close;
+  SurfaceMesh mesh;
+  {
+    const BlockField values = std::move(field);
+    mesh = contour_unrefined(values, 0.0, s.threads, &close, s.recheck_triangles);
+  }
+  remove_contour_slivers(mesh, s.cell, s.threads, close, s.recheck_triangles);
+  return mesh;
+}
+
+}  // namespace
+
 SurfaceMesh implicit_surface(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,
                              const std::vector<Vec<3>>& sheets,
                              const std::vector<std::vector<Vec<3>>>& droplets, const SparseGrid<3>& particles,
                              const ImplicitSettings& s, std::size_t* evaluated) {
-  // contour() in its two steps, so that the field's values are freed before the sliver removal builds
-  // its own copy of the mesh, which can then reuse them (1.9M Enright frame: peak 795 -> 779 MB).
-  std::vector<std::uint8_t> close;
-  SurfaceMesh mesh = contour_unrefined(band_field(points, normals, sheets, droplets, particles, s,
-                                                  band_blocks(points, sheets, droplets, s), evaluated),
-                                       0.0, s.threads, &close, s.recheck_triangles);
-  remove_contour_slivers(mesh, s.cell, s.threads, close, s.recheck_triangles);
-  return mesh;
+  return contour_band(band_field(points, normals, sheets, droplets, particles, s,
+                                 band_blocks(points, sheets, droplets, s), evaluated),
+                      s);
+}
+
+SurfaceMesh implicit_surface(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,
+                             const std::vector<Vec<3>>& sheets,
+                             const std::vector<std::vector<Vec<3>>>& droplets, SparseGrid<3>&& particles,
+                             const ImplicitSettings& s, std::size_t* evaluated) {
+  BlockField field = band_field(points, normals, sheets, droplets, particles, s,
+                                band_blocks(points, sheets, droplets, s), evaluated);
+  particles = SparseGrid<3>();
+  return contour_band(std::move(field), s);
 }
 
 SurfaceMesh implicit_surface(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,

@@ -45,6 +45,12 @@ SurfaceMesh implicit_surface(const std::vector<Vec<3>>& points, const std::vecto
                              const std::vector<Vec<3>>& sheets,
                              const std::vector<std::vector<Vec<3>>>& droplets, const SparseGrid<3>& particles,
                              const ImplicitSettings& settings, std::size_t* evaluated = nullptr);
+// The same, the grid freed once the field is computed (the contour and the sliver removal do not read
+// it): reconstruct's, whose grid was 53 MB of the 1.9M Enright frame's peak.
+SurfaceMesh implicit_surface(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,
+                             const std::vector<Vec<3>>& sheets,
+                             const std::vector<std::vector<Vec<3>>>& droplets, SparseGrid<3>&& particles,
+                             const ImplicitSettings& settings, std::size_t* evaluated = nullptr);
 
 // implicit_surface in its two parts, for a grid shared by MPI ranks (mpi/distributed_surface.hpp): the
 // blocks it samples (sorted, unique), and its field on any sorted, unique list of blocks, each value

@@ -133,8 +133,9 @@ struct BandFrame {
 static_assert(SurfaceOptions{}.recheck_triangles == surface::kMostRecheckedTriangles,
               "the public default is the removal's");
 
-// The band's implicit surface.
-SurfaceMesh band_surface(const BandFrame& frame, const OrientedPoints& oriented, std::size_t& evaluated,
+// The band's implicit surface. Without a `contour`, the frame's particle grid is freed once the field
+// is computed.
+SurfaceMesh band_surface(BandFrame& frame, const OrientedPoints& oriented, std::size_t& evaluated,
                          const surface::ImplicitContour& contour) {
   std::vector<Vec<3>> points(oriented.size()), normals(oriented.size()), sheets;
   for (std::size_t i = 0; i < oriented.size(); ++i) {
@@ -150,8 +151,8 @@ SurfaceMesh band_surface(const BandFrame& frame, const OrientedPoints& oriented,
   }
   SurfaceMesh mesh =
       contour ? contour(points, normals, sheets, droplets, frame.particles, frame.settings, &evaluated)
-              : surface::implicit_surface(points, normals, sheets, droplets, frame.particles, frame.settings,
-                                          &evaluated);
+              : surface::implicit_surface(points, normals, sheets, droplets, std::move(frame.particles),
+                                          frame.settings, &evaluated);
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
     for (int k = 0; k < 3; ++k) mesh.vertices[3 * v + k] += frame.origin[k];
   return mesh;
