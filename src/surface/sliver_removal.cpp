@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <initializer_list>
@@ -99,8 +100,8 @@ struct Work {
   std::vector<std::uint32_t> tu, tv, ta, nu, nv, na, merged, around, ring, list;
   std::vector<std::array<P3, 3>> star;        // a crease's collapse: the star's triangles before it
   std::vector<std::pair<P3, double>> before;  // a collapse: each merged triangle's normal and its length
-  std::vector<std::uint32_t> changed;   // in a block's pass: the vertices round whose edits to mark after
-  std::vector<std::uint32_t> expanded;  // and then their triangles
+  std::vector<std::uint32_t> changed;  // in a block's pass: the vertices round whose edits to mark after
+  std::vector<std::uint32_t> to_collapse, to_flip;  // and then their triangles it marked first
   std::uint32_t arena() const { return block == kSequential ? 0 : block + 1; }
 };
 
@@ -671,21 +672,31 @@ class Remover {
           if (e == Edit::deferred) deferred[b].push_back(static_cast<std::uint32_t>(i));
         }
       }
-      // Once every block is done (the barrier above), each thread lists the triangles round the
-      // vertices its blocks' edits noted: only those blocks change them.
-      w.expanded.clear();
+      // Once every block is done (the barrier above), each thread marks the triangles round the
+      // vertices its blocks' edits noted (only those blocks change them) and lists those it marked
+      // first; the lists are joined after (the order does not matter: sets). Marked here, in
+      // parallel, rather than one by one after: a list of every vertex's triangles took 30 MB on the
+      // 1.9M Enright frame.
+      auto mark = [](std::uint8_t& in, std::uint32_t t, std::vector<std::uint32_t>& list) {
+        std::atomic_ref<std::uint8_t> flag(in);
+        if (flag.load(std::memory_order_relaxed) == 0 && flag.exchange(1, std::memory_order_relaxed) == 0)
+          list.push_back(t);
+      };
       for (const std::uint32_t v : w.changed) {
         dirty_[v] = 0;
         e_.triangles_of(v, w.ring);
-        w.expanded.insert(w.expanded.end(), w.ring.begin(), w.ring.end());
+        for (const std::uint32_t t : w.ring)
+          mark(in_collapse_[t], t, w.to_collapse), mark(in_flip_[t], t, w.to_flip);
       }
       w.changed.clear();
     }
     std::size_t total = 0;
     for (const std::size_t d : done) total += d;
-    for (Work& w : work_) {  // the marks of the blocks' edits (the order does not matter: sets)
-      for (const std::uint32_t t : w.expanded) changed(t);
-      w.expanded.clear();
+    for (Work& w : work_) {
+      to_collapse_.insert(to_collapse_.end(), w.to_collapse.begin(), w.to_collapse.end());
+      to_flip_.insert(to_flip_.end(), w.to_flip.begin(), w.to_flip.end());
+      w.to_collapse.clear();
+      w.to_flip.clear();
     }
     Work& w = work_[0];
     w.block = kSequential;
