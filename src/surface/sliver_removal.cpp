@@ -117,12 +117,10 @@ class Remover {
         options_(options),
         checked_(checked),
         edited_(mesh.triangle_count(), 0),
-        in_collapse_(mesh.triangle_count(), 0),
-        in_flip_(mesh.triangle_count(), 0),
+        in_collapse_(mesh.triangle_count(), 1),  // every triangle, by its mark alone (unlisted)
+        in_flip_(mesh.triangle_count(), 1),
         work_(static_cast<std::size_t>(std::max(1, options.threads))),
-        dirty_(mesh.vertex_count(), 0) {
-    for (std::uint32_t t = 0; t < mesh.triangle_count(); ++t) changed(t);
-  }
+        dirty_(mesh.vertex_count(), 0) {}
 
   // Collapses edge uv at one end (else its midpoint) when that keeps the surface a closed manifold
   // facing the same way.
@@ -402,8 +400,8 @@ class Remover {
     std::vector<Candidate> candidates;
     std::vector<std::uint32_t> look;
     std::size_t total = 0;
-    for (int round = 0; round < kRounds && !to_collapse_.empty(); ++round) {
-      take(to_collapse_, in_collapse_, look);
+    for (int round = 0; round < kRounds && (!to_collapse_.empty() || unlisted_collapse_); ++round) {
+      take(to_collapse_, in_collapse_, unlisted_collapse_, look);
       gather(look, candidates, [&](std::uint32_t t, std::vector<Candidate>& out) {
         if (!e_.alive(t)) return;
         const std::uint32_t* x = e_.triangle(t);
@@ -440,8 +438,8 @@ class Remover {
     std::vector<Candidate> candidates;
     std::vector<std::uint32_t> look;
     std::size_t total = 0;
-    for (int round = 0; round < kRounds && !to_flip_.empty(); ++round) {
-      take(to_flip_, in_flip_, look);
+    for (int round = 0; round < kRounds && (!to_flip_.empty() || unlisted_flip_); ++round) {
+      take(to_flip_, in_flip_, unlisted_flip_, look);
       gather(look, candidates, [&](std::uint32_t t, std::vector<Candidate>& out) {
         if (!e_.alive(t) || !maybe_flip(t, below_sine)) return;
         const Shape sh = shape(t);
@@ -522,7 +520,9 @@ class Remover {
     return cuts;
   }
 
-  bool idle() const { return to_collapse_.empty() && to_flip_.empty(); }
+  bool idle() const {
+    return to_collapse_.empty() && to_flip_.empty() && !unlisted_collapse_ && !unlisted_flip_;
+  }
   std::size_t cuts() const { return cuts_; }
   std::size_t widened() const { return widened_; }
   std::size_t creased() const { return creased_; }
@@ -876,16 +876,17 @@ class Remover {
       for (const std::uint32_t t : w.ring) changed(t);
     }
   }
-  // The marked triangles, unmarked. A long list comes in triangle order (a scan of the marks), so that
-  // the gather reads the mesh in its order; the order does not matter otherwise (the candidates are
-  // sorted by a total order).
-  static void take(std::vector<std::uint32_t>& list, std::vector<std::uint8_t>& in,
+  // The marked triangles, unmarked. A long list (or marks not listed) comes in triangle order (a scan
+  // of the marks), so that the gather reads the mesh in its order; the order does not matter otherwise
+  // (the candidates are sorted by a total order).
+  static void take(std::vector<std::uint32_t>& list, std::vector<std::uint8_t>& in, bool& unlisted,
                    std::vector<std::uint32_t>& out) {
-    if (list.size() > in.size() / 32) {
+    if (unlisted || list.size() > in.size() / 32) {
       out.clear();
       for (std::uint32_t t = 0; t < in.size(); ++t)
         if (in[t]) out.push_back(t), in[t] = 0;
       list.clear();
+      unlisted = false;
       return;
     }
     out.swap(list);
@@ -904,8 +905,11 @@ class Remover {
   SliverOptions options_;
   std::span<const std::uint8_t> checked_;             // the constructor's
   std::vector<std::uint8_t> edited_;                  // per triangle: moved or made by an edit
-  std::vector<std::uint32_t> to_collapse_, to_flip_;  // triangles to look at, first all
+  std::vector<std::uint32_t> to_collapse_, to_flip_;  // triangles to look at
   std::vector<std::uint8_t> in_collapse_, in_flip_;
+  // Marks that their list does not hold: at first every triangle's (listing them took 24 MB on the
+  // 1.9M Enright frame, and the first look scans the marks anyway).
+  bool unlisted_collapse_ = true, unlisted_flip_ = true;
   double limit_ = 0.0;  // squared length of the edges to collapse
   const double cos_flip_above_ = std::cos(kFlipAbove);
   const double needle_sine_ = std::sin(kNeedle);
