@@ -207,6 +207,20 @@ TEST(BandSurface, CoarseSkipChangesNoTriangle) {
   EXPECT_LT(skipping, every * 3 / 4);  // the skip saves work
 }
 
+// The form that takes the particles' grid frees it once the field is computed, and gives the same mesh.
+TEST(BandSurface, GridFreedAfterTheFieldGivesTheSameMesh) {
+  auto [points, normals, particles] = moved_ball();
+  const surface::ImplicitSettings s{.rho = kRho, .h = 0.75, .band = kRho, .cell = 0.75, .threads = 2};
+  SparseGrid<3> grid;
+  grid.build(particles, Vec<3>{}, s.rho, s.threads);
+  const SurfaceMesh kept = surface::implicit_surface(points, normals, {}, {}, grid, s);
+  const SurfaceMesh freed = surface::implicit_surface(points, normals, {}, {}, std::move(grid), s);
+  EXPECT_GT(kept.triangle_count(), 1000u);
+  EXPECT_EQ(freed.vertices, kept.vertices);
+  EXPECT_EQ(freed.triangles, kept.triangles);
+  EXPECT_EQ(grid.point_count(), 0u);  // NOLINT(bugprone-use-after-move): what the move left is the point
+}
+
 // Beyond the band (no point within it) a vertex's value is a sign: 2 band inside, where a particle
 // lies within rho of it, -2 band outside. Every vertex of every block against a brute-force search
 // (the coarse skip off, so that each vertex has its own value).
