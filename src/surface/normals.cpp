@@ -4,12 +4,14 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 #include <vector>
 
 #include "brink/error.hpp"
 #include "spatial/grid.hpp"
+#include "spatial/grid_build.hpp"
 #include "sph/particles.hpp"
 #include "surface/normals_at.hpp"
 #include "validation/checks.hpp"
@@ -79,24 +81,22 @@ void for_each_row_within(const SparseGrid<D>& grid, const Vec<D>& centre, double
   }
 }
 
-// Calls write(i, n) with the unit normal n of each particle i that `is_boundary` flags (by input
-// index), or not at all where its neighbourhood is balanced (zero normal); from several threads at
-// once, each particle once.
-template <int D, class Write>
-void compute(std::span<const double> coordinates, const Vec<D>& lower,
-             std::span<const std::uint8_t> is_boundary, double h, double support, int threads,
-             Write&& write) {
-  const int team = team_size(threads);
-  // Cells of half the support: a search spans 5 cells per axis and skips those beyond the ball. With
-  // the row-wise search and the branch-free gathering below, the 113K bunny's normals take 0.052 CPU s
-  // (0.093 s cell by cell, the same bits); cells of 0.6 or 1 times the support: 0.049 s, 0.4: 0.062 s.
-  // The grid reads the coordinates in place.
-  SparseGrid<D> grid;
-  grid.build(coordinates, lower, 0.5 * support * h, team);
+// Cells of half the support: a search spans 5 cells per axis and skips those beyond the ball. With
+// the row-wise search and the branch-free gathering below, the 113K bunny's normals take 0.052 CPU s
+// (0.093 s cell by cell, the same bits); cells of 0.6 or 1 times the support: 0.049 s, 0.4: 0.062 s.
+constexpr double kCellOverSupport = 0.5;
 
+// compute() on a grid already built (cells of kCellOverSupport * support * h, origin the particles'
+// lower corner) over every particle, or over a subset that holds every particle within support * h
+// of each flagged one: `particle` gives a grid index's particle index. The grid's order (by cell, then
+// position, then index) is total, so a subset listed in index order holds the same neighbours in the
+// same order, and each sum is the same.
+template <int D, class Particle, class Write>
+void compute_in(const SparseGrid<D>& grid, Particle&& particle, std::span<const std::uint8_t> is_boundary,
+                double h, double support, int team, Write&& write) {
   std::vector<std::uint32_t> slots;  // boundary particles in slot order, which keeps neighbours close
   for (std::uint32_t s = 0; s < grid.point_count(); ++s)
-    if (is_boundary[grid.input_index(s)]) slots.push_back(s);
+    if (is_boundary[particle(grid.input_index(s))]) slots.push_back(s);
 
   const double radius = support * h, radius2 = radius * radius;
   const double inv_h2 = 1.0 / (h * h);
@@ -145,10 +145,36 @@ void compute(std::span<const double> coordinates, const Vec<D>& lower,
     if (!(length > 1e-9 * h * total)) return;
     Vec<D> unit;
     for (int k = 0; k < D; ++k) unit[k] = n[k] / length;
-    write(grid.input_index(s), unit);
+    write(particle(grid.input_index(s)), unit);
   });
   stop.throw_if_requested("normals");
 }
+
+// Calls write(i, n) with the unit normal n of each particle i that `is_boundary` flags (by input
+// index), or not at all where its neighbourhood is balanced (zero normal); from several threads at
+// once, each particle once. The grid reads the coordinates in place.
+template <int D, class Write>
+void compute(std::span<const double> coordinates, const Vec<D>& lower,
+             std::span<const std::uint8_t> is_boundary, double h, double support, int threads,
+             Write&& write) {
+  const int team = team_size(threads);
+  SparseGrid<D> grid;
+  grid.build(coordinates, lower, kCellOverSupport * support * h, team);
+  compute_in<D>(
+      grid, [](std::uint32_t i) { return i; }, is_boundary, h, support, team, write);
+}
+
+// The particles boundary_normals_at asks for, checked: flagged, and where each one's normal goes.
+struct Asked {
+  std::vector<std::uint8_t> wanted;
+  std::vector<std::uint32_t> place;
+  Asked(const ValidatedPoints& points, std::span<const std::uint32_t> at, const NormalOptions& options)
+      : wanted(points.size(), 0), place(points.size(), 0) {
+    if (points.dim() != 3) throw InputError("normals: boundary_normals_at is for 3D particles");
+    for (std::uint32_t k = 0; k < at.size(); ++k) wanted[at[k]] = 1, place[at[k]] = k;
+    check(points, wanted, options);
+  }
+};
 
 }  // namespace
 
@@ -176,12 +202,47 @@ std::vector<double> boundary_normals(const ValidatedPoints& points, std::span<co
 
 std::vector<double> surface::boundary_normals_at(const ValidatedPoints& points,
                                                  std::span<const std::uint32_t> at,
+                                                 const NormalOptions& options, const SparseGrid<3>& particles,
+                                                 const Vec<3>& origin) {
+  const Asked asked(points, at, options);
+  const std::vector<std::uint8_t>& wanted = asked.wanted;
+  const std::vector<std::uint32_t>& place = asked.place;
+  const double h = options.h > 0.0 ? options.h : options.rho;
+  const std::span<const double> xyz = points.coordinates();
+  // The particles within the support of one of `at`, found in `particles` a millionth farther (the
+  // two frames' positions round differently), in index order.
+  const double reach = options.support * h * (1.0 + 1e-6);
+  std::vector<std::uint8_t> near(points.size(), 0);
+  for (const std::uint32_t i : at) {
+    const Vec<3> x = {xyz[3 * i] - origin[0], xyz[3 * i + 1] - origin[1], xyz[3 * i + 2] - origin[2]};
+    particles.for_each_within(x, reach, [&](std::uint32_t s, double) { near[particles.input_index(s)] = 1; });
+  }
+  std::vector<std::uint32_t> subset;
+  for (std::uint32_t i = 0; i < near.size(); ++i)
+    if (near[i]) subset.push_back(i);
+  const int team = team_size(options.threads);
+  SparseGrid<3> grid;
+  grid.build_with(
+      [&](std::size_t j) {
+        const std::size_t i = subset[j];
+        return Vec<3>{xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
+      },
+      subset.size(), points.lower<3>(), kCellOverSupport * options.support * h, team);
+  std::vector<double> normals(3 * at.size(), 0.0);
+  compute_in<3>(
+      grid, [&](std::uint32_t j) { return subset[j]; }, wanted, h, options.support, team,
+      [&](std::uint32_t i, const Vec<3>& n) {
+        std::copy(n.begin(), n.end(), &normals[3 * std::size_t(place[i])]);
+      });
+  return normals;
+}
+
+std::vector<double> surface::boundary_normals_at(const ValidatedPoints& points,
+                                                 std::span<const std::uint32_t> at,
                                                  const NormalOptions& options) {
-  if (points.dim() != 3) throw InputError("normals: boundary_normals_at is for 3D particles");
-  std::vector<std::uint8_t> wanted(points.size(), 0);
-  std::vector<std::uint32_t> place(points.size(), 0);  // where particle i's normal goes
-  for (std::uint32_t k = 0; k < at.size(); ++k) wanted[at[k]] = 1, place[at[k]] = k;
-  check(points, wanted, options);
+  const Asked asked(points, at, options);
+  const std::vector<std::uint8_t>& wanted = asked.wanted;
+  const std::vector<std::uint32_t>& place = asked.place;
   const double h = options.h > 0.0 ? options.h : options.rho;
   std::vector<double> normals(3 * at.size(), 0.0);
   compute<3>(points.coordinates(), points.lower<3>(), wanted, h, options.support, options.threads,

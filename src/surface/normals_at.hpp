@@ -8,6 +8,8 @@
 
 #include "brink/normals.hpp"
 #include "brink/points.hpp"
+#include "spatial/grid.hpp"
+#include "spatial/vec.hpp"
 
 namespace brink::surface {
 
@@ -16,5 +18,11 @@ namespace brink::surface {
 // for all of them.
 std::vector<double> boundary_normals_at(const ValidatedPoints& points, std::span<const std::uint32_t> at,
                                         const NormalOptions& options);
+// The same bits, that grid built over only the particles within the support of one of `at`, which
+// `particles` (every particle, local positions: the coordinates minus `origin`) finds: on the 1.9M
+// Enright frame 761K particles for 6,964 normals.
+std::vector<double> boundary_normals_at(const ValidatedPoints& points, std::span<const std::uint32_t> at,
+                                        const NormalOptions& options, const SparseGrid<3>& particles,
+                                        const Vec<3>& origin);
 
 }  // namespace brink::surface

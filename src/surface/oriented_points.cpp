@@ -123,7 +123,7 @@ OrientedPoints planes_oriented_points(const ValidatedPoints& points, const Parti
       if (wanted[i] && computed_at[i] == kNone) fresh.push_back(i);
     if (fresh.empty()) return;
     const auto start = std::chrono::steady_clock::now();
-    const std::vector<double> got = boundary_normals_at(points, fresh, colour_field);
+    const std::vector<double> got = boundary_normals_at(points, fresh, colour_field, particles, origin);
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     for (std::size_t k = 0; k < fresh.size(); ++k)
       computed_at[fresh[k]] = static_cast<std::uint32_t>(field.size() / 3 + k);
