@@ -135,7 +135,8 @@ std::size_t BlockGrid<D, Edge>::fill_blocks(int threads, Make&& make, double lip
   // value from any block around it). Counted as computed, so the count does not depend on the
   // schedule. `done[b]`: block b's values are all written. Each thread takes one run of neighbouring
   // blocks (a static schedule): then a block's upper neighbours are nearly always its own thread's and
-  // done, and the threads write apart (dynamic chunks cost the 113K bunny 4 % more CPU at 2 threads).
+  // done, and the threads write apart (dynamic chunks cost the 113K bunny's fill 4 % more CPU at 2
+  // threads).
   std::vector<std::atomic<std::uint8_t>> done(lipschitz > 0.0 ? blocks_.size() : 0);
 #pragma omp parallel for num_threads(threads) schedule(static) reduction(+ : computed)
   for (std::int64_t i = 0; i < n; ++i) {
