@@ -164,18 +164,6 @@ void compute(std::span<const double> coordinates, const Vec<D>& lower,
       grid, [](std::uint32_t i) { return i; }, is_boundary, h, support, team, write);
 }
 
-// The particles boundary_normals_at asks for, checked: flagged, and where each one's normal goes.
-struct Asked {
-  std::vector<std::uint8_t> wanted;
-  std::vector<std::uint32_t> place;
-  Asked(const ValidatedPoints& points, std::span<const std::uint32_t> at, const NormalOptions& options)
-      : wanted(points.size(), 0), place(points.size(), 0) {
-    if (points.dim() != 3) throw InputError("normals: boundary_normals_at is for 3D particles");
-    for (std::uint32_t k = 0; k < at.size(); ++k) wanted[at[k]] = 1, place[at[k]] = k;
-    check(points, wanted, options);
-  }
-};
-
 }  // namespace
 
 std::vector<double> boundary_normals(std::span<const double> coordinates, int dim,
@@ -204,9 +192,11 @@ std::vector<double> surface::boundary_normals_at(const ValidatedPoints& points,
                                                  std::span<const std::uint32_t> at,
                                                  const NormalOptions& options, const SparseGrid<3>& particles,
                                                  const Vec<3>& origin) {
-  const Asked asked(points, at, options);
-  const std::vector<std::uint8_t>& wanted = asked.wanted;
-  const std::vector<std::uint32_t>& place = asked.place;
+  if (points.dim() != 3) throw InputError("normals: boundary_normals_at is for 3D particles");
+  std::vector<std::uint8_t> wanted(points.size(), 0);
+  std::vector<std::uint32_t> place(points.size(), 0);  // where particle i's normal goes
+  for (std::uint32_t k = 0; k < at.size(); ++k) wanted[at[k]] = 1, place[at[k]] = k;
+  check(points, wanted, options);
   const double h = options.h > 0.0 ? options.h : options.rho;
   const std::span<const double> xyz = points.coordinates();
   // The particles within the support of one of `at`, found in `particles` a millionth farther (the
@@ -234,21 +224,6 @@ std::vector<double> surface::boundary_normals_at(const ValidatedPoints& points,
       [&](std::uint32_t i, const Vec<3>& n) {
         std::copy(n.begin(), n.end(), &normals[3 * std::size_t(place[i])]);
       });
-  return normals;
-}
-
-std::vector<double> surface::boundary_normals_at(const ValidatedPoints& points,
-                                                 std::span<const std::uint32_t> at,
-                                                 const NormalOptions& options) {
-  const Asked asked(points, at, options);
-  const std::vector<std::uint8_t>& wanted = asked.wanted;
-  const std::vector<std::uint32_t>& place = asked.place;
-  const double h = options.h > 0.0 ? options.h : options.rho;
-  std::vector<double> normals(3 * at.size(), 0.0);
-  compute<3>(points.coordinates(), points.lower<3>(), wanted, h, options.support, options.threads,
-             [&](std::uint32_t i, const Vec<3>& n) {
-               std::copy(n.begin(), n.end(), &normals[3 * std::size_t(place[i])]);
-             });
   return normals;
 }
 

@@ -14,13 +14,10 @@
 namespace brink::surface {
 
 // boundary_normals' values at the 3D particles `at` (input indices, each once), 3 per particle in
-// that order, to the bit (zero where theirs is): the same grid over every particle, without an array
-// for all of them.
-std::vector<double> boundary_normals_at(const ValidatedPoints& points, std::span<const std::uint32_t> at,
-                                        const NormalOptions& options);
-// The same bits, that grid built over only the particles within the support of one of `at`, which
-// `particles` (every particle, local positions: the coordinates minus `origin`) finds: on the 1.9M
-// Enright frame 761K particles for 6,964 normals.
+// that order, to the bit (zero where theirs is), without an array for all of them: its grid built
+// over only the particles within the support of one of `at`, which `particles` (every particle, local
+// positions: the coordinates minus `origin`) finds (on the 1.9M Enright frame 761K particles for 6,964
+// normals).
 std::vector<double> boundary_normals_at(const ValidatedPoints& points, std::span<const std::uint32_t> at,
                                         const NormalOptions& options, const SparseGrid<3>& particles,
                                         const Vec<3>& origin);

@@ -189,10 +189,8 @@ TEST(Normals, AtAFewParticlesTheSameBits) {
   const NormalOptions o{.rho = 2.0, .h = 1.5, .threads = 2};
   const std::vector<double> every = boundary_normals(c, 3, all, o);
   const std::vector<std::uint32_t> at = {static_cast<std::uint32_t>(all.size() - 1), 7, 1000, 3, 512};
-  const ValidatedPoints points = check_points(c, 3, "normals");
-  const std::vector<double> some = surface::boundary_normals_at(points, at, o);
-  // The same with the grid built over only their neighbours, found in a grid of another frame and
-  // cell (as reconstruct's band grid: cells of rho, its origin below the particles).
+  // Their neighbours found in a grid of another frame and cell (as reconstruct's band grid: cells of
+  // rho, its origin below the particles).
   SparseGrid<3> particles;
   const Vec<3> origin = {-13.0, -11.5, -12.25};
   particles.build_with(
@@ -200,9 +198,9 @@ TEST(Normals, AtAFewParticlesTheSameBits) {
         return Vec<3>{c[3 * i] - origin[0], c[3 * i + 1] - origin[1], c[3 * i + 2] - origin[2]};
       },
       c.size() / 3, Vec<3>{}, o.rho, 2);
-  const std::vector<double> near = surface::boundary_normals_at(points, at, o, particles, origin);
+  const std::vector<double> some =
+      surface::boundary_normals_at(check_points(c, 3, "normals"), at, o, particles, origin);
   ASSERT_EQ(some.size(), 3 * at.size());
-  EXPECT_EQ(near, some);
   for (std::size_t k = 0; k < at.size(); ++k)
     for (int d = 0; d < 3; ++d) EXPECT_EQ(some[3 * k + d], every[3 * at[k] + d]) << at[k];
   EXPECT_EQ(test::length(&some[0], 3), 0.0);
