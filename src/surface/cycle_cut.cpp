@@ -25,7 +25,7 @@ double distance(const P3& a, const P3& b) {
 void CycleCutter::mark_loop(std::span<const std::uint32_t> loop) {
   marked_ = loop.size() < kLoopPlaces;  // else loop_edge() scans the loop
   if (!marked_) return;
-  if (loop_place_.size() < e_.vertex_count()) loop_place_.resize(e_.vertex_count(), 0);
+  if (loop_place_.size() < e_.vertex_count()) resize_with_room<std::uint32_t>(loop_place_, e_.vertex_count(), 0);
   if (++loop_stamp_ == UINT32_MAX / kLoopPlaces)
     std::fill(loop_place_.begin(), loop_place_.end(), 0), loop_stamp_ = 1;
   const std::uint32_t base = loop_stamp_ * kLoopPlaces;
@@ -113,7 +113,7 @@ bool CycleCutter::small_side(const Fans& fans, const Fans& other, std::span<cons
 // each side's fans, never crossing a loop edge, a step each in turn; they meet (false) or one runs out
 // (true), so a small side costs little.
 bool CycleCutter::separating(std::span<const std::uint32_t> loop) {
-  side_.resize(e_.triangle_count(), 0);
+  resize_with_room<std::uint32_t>(side_, e_.triangle_count(), 0);
   if (++stamp_ == UINT32_MAX / 2) std::fill(side_.begin(), side_.end(), 0), stamp_ = 1;
   const std::uint32_t mine[2] = {2 * stamp_, 2 * stamp_ + 1};
   std::size_t head[2] = {0, 0};
@@ -375,7 +375,7 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
   // are cleared (until a cut changes the mesh) and search only as far as they cover, for the marks
   // their whole search would have left.
   const double reach = kClearedReach * radius, grown = radius + reach;
-  covered_.resize(e_.vertex_count(), 0);
+  resize_with_room<std::uint8_t>(covered_, e_.vertex_count(), 0);
   cleared_.assign(e_.vertex_count(), 0);
   std::uint8_t clearing = 1;  // the cleared_ mark of the mesh since the last cut
   ring_vertex_.clear();
@@ -384,7 +384,8 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
   // only as it is used: grown by doubling, the arrays were copied into fresh memory up to twice.
   ring_vertex_.reserve(3 * e_.triangle_count());
   ring_length_.reserve(3 * e_.triangle_count());
-  ring_known_.assign(e_.vertex_count(), 0);
+  ring_known_.clear();
+  resize_with_room<std::uint8_t>(ring_known_, e_.vertex_count(), 0);
   std::size_t cuts = 0;
   // The disk's front: a binary min-heap of vertices by (distance, index), each once, its place kept in
   // its record, so that a shorter path moves it up instead of adding an entry. (dist, index) is a total
@@ -426,8 +427,8 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
     const bool cleared = cleared_[s] == clearing;
     const double looked = cleared ? cover : radius, farthest = cleared ? cover : grown;
     const std::size_t nv = e_.vertex_count();
-    node_.resize(nv);
-    ancestor_.resize(nv, 0);
+    resize_with_room<Node>(node_, nv);
+    resize_with_room<std::uint32_t>(ancestor_, nv, 0);
     if (ring_known_.size() < nv) ring_known_.resize(nv, 0);  // the new vertices of a cut
     ++search_;
     heap.clear();
@@ -515,7 +516,7 @@ std::size_t CycleCutter::cut_tunnels(std::span<const std::uint32_t> sources,
               done = true;
               if (++clearing == 0) std::fill(cleared_.begin(), cleared_.end(), 0), clearing = 1;
             } else if (tested_) {
-              tried_.resize(e_.vertex_count(), 0);
+              resize_with_room<std::uint8_t>(tried_, e_.vertex_count(), 0);
               for (const std::uint32_t x : loop) tried_[x] = 1;
             }
           }

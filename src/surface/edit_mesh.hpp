@@ -14,6 +14,23 @@
 
 namespace brink::surface {
 
+// Room for the vertices and triangles that the handle search's cuts add (a few hundred on the 1.9M
+// Enright frame's 1.5M vertices), kept in every array held per vertex or per triangle: one sized
+// exactly moved at the first cut, copied into fresh memory that the kernel then zeroes (150 MB of that
+// frame's peak, and its time). Untouched room costs address space only.
+inline std::size_t with_room(std::size_t n) { return n + n / 32 + 1024; }
+template <class T>
+void resize_with_room(std::vector<T>& v, std::size_t n, const T& value = T()) {
+  if (n > v.capacity()) v.reserve(with_room(n));
+  v.resize(n, value);
+}
+template <class T>
+std::vector<T> sized_with_room(std::size_t n, const T& value) {
+  std::vector<T> v;
+  resize_with_room(v, n, value);
+  return v;
+}
+
 // A triangle mesh being edited: triangles die or change their vertices, and each vertex's list of
 // live triangles is exact up to dead ones (filtered when read). The lists are at first the mesh's,
 // one after another in arena 0; a list that outgrows its room moves to the end of the arena of the
@@ -23,14 +40,16 @@ class EditMesh {
   using P3 = std::array<double, 3>;
 
   EditMesh(SurfaceMesh& mesh, std::size_t blocks)
-      : m_(mesh), alive_(mesh.triangle_count(), 1), arenas_(blocks + 1) {
+      : m_(mesh), alive_(sized_with_room<std::uint8_t>(mesh.triangle_count(), 1)), arenas_(blocks + 1) {
     const std::size_t nv = mesh.vertex_count();
-    start_.assign(nv + 1, 0);
+    m_.vertices.reserve(3 * with_room(nv));
+    m_.triangles.reserve(3 * with_room(mesh.triangle_count()));
+    resize_with_room<std::uint32_t>(start_, nv + 1, 0);
     for (const std::uint32_t v : mesh.triangles) ++start_[v + 1];
     std::partial_sum(start_.begin(), start_.end(), start_.begin());
-    size_.resize(nv);
-    room_.resize(nv);
-    arena_.assign(nv, 0);
+    resize_with_room<std::uint32_t>(size_, nv);
+    resize_with_room<std::uint32_t>(room_, nv);
+    resize_with_room<std::uint32_t>(arena_, nv, 0);
     for (std::size_t v = 0; v < nv; ++v) size_[v] = room_[v] = start_[v + 1] - start_[v];
     start_.pop_back();
     std::vector<std::uint32_t>& slots = arenas_[0];
@@ -156,13 +175,12 @@ class EditMesh {
     return UINT32_MAX;
   }
 
-  // Drops the dead triangles.
+  // Drops the dead triangles, in place: a fresh array (36 MB at 1.9M particles) was the peak's last rise.
   void compact() {
-    std::vector<std::uint32_t> out;
-    out.reserve(m_.triangles.size());
+    std::size_t kept = 0;
     for (std::uint32_t t = 0; t < alive_.size(); ++t)
-      if (alive_[t]) out.insert(out.end(), triangle(t), triangle(t) + 3);
-    m_.triangles.swap(out);
+      if (alive_[t]) std::copy_n(triangle(t), 3, &m_.triangles[3 * kept++]);
+    m_.triangles.resize(3 * kept);
   }
 
  private:

@@ -116,11 +116,12 @@ class Remover {
         cutter_(e_, owner_, guard_),
         options_(options),
         checked_(checked),
-        edited_(mesh.triangle_count(), 0),
-        in_collapse_(mesh.triangle_count(), 1),  // every triangle, by its mark alone (unlisted)
-        in_flip_(mesh.triangle_count(), 1),
+        edited_(sized_with_room<std::uint8_t>(mesh.triangle_count(), 0)),
+        // every triangle, by its mark alone (unlisted)
+        in_collapse_(sized_with_room<std::uint8_t>(mesh.triangle_count(), 1)),
+        in_flip_(sized_with_room<std::uint8_t>(mesh.triangle_count(), 1)),
         work_(static_cast<std::size_t>(std::max(1, options.threads))),
-        dirty_(mesh.vertex_count(), 0) {}
+        dirty_(sized_with_room<std::uint8_t>(mesh.vertex_count(), 0)) {}
 
   // Collapses edge uv at one end (else its midpoint) when that keeps the surface a closed manifold
   // facing the same way.
@@ -294,7 +295,7 @@ class Remover {
     std::size_t common = 0, degrees = 0;  // degrees: u's neighbours and v's, both counted
   };
   Link link_of(Work& w, std::uint32_t u, std::uint32_t v) {
-    if (mark_.size() < e_.vertex_count()) mark_.resize(e_.vertex_count(), 0);  // a cut's new vertices
+    if (mark_.size() < e_.vertex_count()) resize_with_room<std::uint8_t>(mark_, e_.vertex_count(), 0);  // a cut's new vertices
     Link link;
     w.nu.clear();
     for (const std::uint32_t t : w.tu)
@@ -657,7 +658,7 @@ class Remover {
     const int threads =
         blocks_ > 1 && candidates.size() >= kParallelEdits ? static_cast<int>(work_.size()) : 1;
     dirty_.resize(e_.vertex_count(), 0);  // the cuts of the sequential passes add vertices
-    mark_.resize(e_.vertex_count(), 0);
+    resize_with_room<std::uint8_t>(mark_, e_.vertex_count(), 0);
 #pragma omp parallel num_threads(threads)
     {
       Work& w = work_[static_cast<std::size_t>(omp_get_thread_num())];
@@ -711,7 +712,7 @@ class Remover {
   // the mesh's cubes (0 for all when side is 0); `count` receives the number of numbers.
   static std::vector<std::uint32_t> owners(const SurfaceMesh& mesh, double side, std::size_t& count) {
     const std::size_t nv = mesh.vertex_count();
-    std::vector<std::uint32_t> owner(nv, 0);
+    std::vector<std::uint32_t> owner = sized_with_room<std::uint32_t>(nv, 0);
     count = 1;
     if (!(side > 0.0) || nv == 0) return owner;
     std::array<double, 3> lo, hi;
