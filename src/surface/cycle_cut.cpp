@@ -25,7 +25,8 @@ double distance(const P3& a, const P3& b) {
 void CycleCutter::mark_loop(std::span<const std::uint32_t> loop) {
   marked_ = loop.size() < kLoopPlaces;  // else loop_edge() scans the loop
   if (!marked_) return;
-  if (loop_place_.size() < e_.vertex_count()) resize_with_room<std::uint32_t>(loop_place_, e_.vertex_count(), 0);
+  if (loop_place_.size() < e_.vertex_count())
+    resize_with_room<std::uint32_t>(loop_place_, e_.vertex_count(), 0);
   if (++loop_stamp_ == UINT32_MAX / kLoopPlaces)
     std::fill(loop_place_.begin(), loop_place_.end(), 0), loop_stamp_ = 1;
   const std::uint32_t base = loop_stamp_ * kLoopPlaces;

@@ -18,7 +18,9 @@ namespace brink::surface {
 // Enright frame's 1.5M vertices), kept in every array held per vertex or per triangle: one sized
 // exactly moved at the first cut, copied into fresh memory that the kernel then zeroes (150 MB of that
 // frame's peak, and its time). Untouched room costs address space only.
-inline std::size_t with_room(std::size_t n) { return n + n / 32 + 1024; }
+inline std::size_t with_room(std::size_t n) {
+  return n + n / 32 + 1024;
+}
 template <class T>
 void resize_with_room(std::vector<T>& v, std::size_t n, const T& value = T()) {
   if (n > v.capacity()) v.reserve(with_room(n));

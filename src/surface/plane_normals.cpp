@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstdint>
 
 #include "spatial/grid.hpp"
 #include "sph/particles.hpp"
@@ -19,33 +20,83 @@ struct InteriorSide {
   int sign = 0;
 };
 
+// Four lanes of vector arithmetic (two SSE2 or NEON registers, or one AVX one), written with the
+// compilers' vector extensions so that the same code serves every target.
+using V4 = double __attribute__((vector_size(32)));
+using M4 = std::int64_t __attribute__((vector_size(32)));
+
+// On x86-64 the run's sum is also compiled for AVX2, taken where the processor has it (the 1.9M Enright
+// frame: 0.35 -> 0.11 s). Neither build fuses a multiply and an add, so both compute each term to the
+// bit; only the lanes' sums differ, and they decide a sign only where it is certain.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(BRINK_PORTABLE_VECTORS)
+#define BRINK_AVX2_CLONE __attribute__((target_clones("avx2", "default")))
+#else
+#define BRINK_AVX2_CLONE
+#endif
+
+struct Lanes {
+  double sum[4] = {}, size[4] = {};
+  std::int64_t count = 0;
+};
+
+// Adds to `lanes` the terms (offset from centre along n) of the slots [first, end) that are interior
+// and within reach (reach2 its square), their magnitudes, and how many there are.
+BRINK_AVX2_CLONE void add_run(const Vec<3>* points, const std::uint8_t* interior, std::uint32_t first,
+                              std::uint32_t end, const Vec<3>& centre, double reach2, const Vec<3>& n,
+                              Lanes& lanes) {
+  const V4 cx = {centre[0], centre[0], centre[0], centre[0]},
+           cy = {centre[1], centre[1], centre[1], centre[1]},
+           cz = {centre[2], centre[2], centre[2], centre[2]};
+  const V4 nx = {n[0], n[0], n[0], n[0]}, ny = {n[1], n[1], n[1], n[1]}, nz = {n[2], n[2], n[2], n[2]};
+  const V4 r2 = {reach2, reach2, reach2, reach2};
+  const M4 magnitude = {INT64_MAX, INT64_MAX, INT64_MAX, INT64_MAX};  // all bits but the sign's
+  V4 sum = {}, size = {};
+  M4 count = {};
+  std::uint32_t s = first;
+  auto add = [&](const V4& x, const V4& y, const V4& z, const M4& flagged) {
+    const V4 dx = x - cx, dy = y - cy, dz = z - cz;
+    const M4 counted = flagged & (dx * dx + dy * dy + dz * dz <= r2);
+    const M4 term = __builtin_bit_cast(M4, V4(dx * nx + dy * ny + dz * nz)) & counted;  // 0.0 where not
+    sum += __builtin_bit_cast(V4, term);
+    size += __builtin_bit_cast(V4, term & magnitude);
+    count -= counted;  // each counted lane is -1
+  };
+  for (; s + 4 <= end; s += 4) {
+    const Vec<3>* p = points + s;
+    const std::uint8_t* f = interior + s;
+    add(V4{p[0][0], p[1][0], p[2][0], p[3][0]}, V4{p[0][1], p[1][1], p[2][1], p[3][1]},
+        V4{p[0][2], p[1][2], p[2][2], p[3][2]}, M4{-(f[0] != 0), -(f[1] != 0), -(f[2] != 0), -(f[3] != 0)});
+  }
+  if (s < end) {  // the rest in the first lanes, the others not counted
+    V4 x = {}, y = {}, z = {};
+    M4 f = {};
+    for (int l = 0; s < end; ++s, ++l)
+      x[l] = points[s][0], y[l] = points[s][1], z[l] = points[s][2], f[l] = -(interior[s] != 0);
+    add(x, y, z, f);
+  }
+  for (int l = 0; l < 4; ++l) lanes.sum[l] += sum[l], lanes.size[l] += size[l], lanes.count += count[l];
+}
+
 InteriorSide interior_side(const SparseGrid<3>& grid, const std::vector<std::uint8_t>& interior,
                            const Vec<3>& centre, double reach, const Vec<3>& n) {
   const double reach2 = reach * reach;
   InteriorSide side;
-  // Whether a particle counts, without a branch (inside the ball or not is a coin flip), and its term.
-  auto term = [&](std::uint32_t s) {
-    const Vec<3> d = grid.local_point(s) - centre;
-    const bool counted = (interior[s] != 0) & (squared_norm<3>(d) <= reach2);
-    side.count += counted;
-    return counted ? d[0] * n[0] + d[1] * n[1] + d[2] * n[2] : 0.0;
-  };
   // Summed in four lanes, with the terms' magnitudes: one serial chain of additions was most of the
   // time this took (5.5 % of the 113K bunny's reconstruct). Both that serial sum and the lanes' lie
   // within (count + 2) u |terms| of the exact one (Higham, Sec. 4.2), so where the lanes' sum is
   // farther from 0 than twice that (with room) the serial sum has its sign; otherwise it is taken.
-  double lane[4] = {}, size[4] = {};
+  // Four particles at a time in vectors (each term's operations those of the serial sum, so the same
+  // bits), the lanes kept in registers through a run and added up at its end (kept in memory that the
+  // run's callback reached by reference, every term waited on the last one's store).
+  Lanes lanes;
+  const Vec<3>* points = grid.point_count() > 0 ? &grid.local_point(0) : nullptr;  // no run when empty
+  const std::uint8_t* inside = interior.data();
   grid.for_each_run_within(centre, reach, [&](std::uint32_t first, std::uint32_t end) {
-    std::uint32_t s = first;
-    for (; s + 4 <= end; s += 4) {
-      const double t[4] = {term(s), term(s + 1), term(s + 2), term(s + 3)};
-      for (int l = 0; l < 4; ++l) lane[l] += t[l], size[l] += std::abs(t[l]);
-    }
-    for (; s < end; ++s) {
-      const double t = term(s);
-      lane[0] += t, size[0] += std::abs(t);
-    }
+    add_run(points, inside, first, end, centre, reach2, n, lanes);
   });
+  side.count = static_cast<int>(lanes.count);
+  const double* lane = lanes.sum;
+  const double* size = lanes.size;
   const double sum = (lane[0] + lane[1]) + (lane[2] + lane[3]);
   const double magnitude = (size[0] + size[1]) + (size[2] + size[3]);
   if (std::abs(sum) > 1e-15 * (side.count + 4) * magnitude) {

@@ -295,7 +295,8 @@ class Remover {
     std::size_t common = 0, degrees = 0;  // degrees: u's neighbours and v's, both counted
   };
   Link link_of(Work& w, std::uint32_t u, std::uint32_t v) {
-    if (mark_.size() < e_.vertex_count()) resize_with_room<std::uint8_t>(mark_, e_.vertex_count(), 0);  // a cut's new vertices
+    if (mark_.size() < e_.vertex_count())
+      resize_with_room<std::uint8_t>(mark_, e_.vertex_count(), 0);  // a cut's new vertices
     Link link;
     w.nu.clear();
     for (const std::uint32_t t : w.tu)
