@@ -98,7 +98,7 @@ bool CrossingGuard::crossing(std::uint32_t t, std::uint32_t u) const {
 
 bool CrossingGuard::crosses(std::span<const std::uint32_t> edited) {
   if (!built_) build();
-  seen_.resize(e_.triangle_count(), 0);
+  resize_with_room<std::uint32_t>(seen_, e_.triangle_count(), 0);  // a cut's caps add triangles
   ++stamp_;
   candidates_.clear();
   boxes_.clear();

@@ -498,6 +498,12 @@ class Remover {
   // Cuts the short cycles of more than three edges round the tunnels and handles of the components
   // whose Euler characteristic is below 2 (cycle_cut.hpp), in vertex order; returns the cuts.
   std::size_t cut_tunnels() {
+    // The passes' lists give their memory back for the searches' arrays, which would otherwise take
+    // fresh memory (36 MB at 1.9M particles; each list is empty, or about as long as what it holds).
+    for (Work& w : work_)
+      for (std::vector<std::uint32_t>* list : {&w.changed, &w.to_collapse, &w.to_flip}) list->shrink_to_fit();
+    to_collapse_.shrink_to_fit();
+    to_flip_.shrink_to_fit();
     Components c = components();
     std::vector<long long>& euler = c.euler;
     std::vector<std::uint32_t> sources, component;
