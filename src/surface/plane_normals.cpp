@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 
 #include "spatial/grid.hpp"
 #include "sph/particles.hpp"
@@ -25,25 +26,18 @@ struct InteriorSide {
 using V4 = double __attribute__((vector_size(32)));
 using M4 = std::int64_t __attribute__((vector_size(32)));
 
-// On x86-64 the run's sum is also compiled for AVX2, taken where the processor has it (the 1.9M Enright
-// frame: 0.35 -> 0.11 s). Neither build fuses a multiply and an add, so both compute each term to the
-// bit; only the lanes' sums differ, and they decide a sign only where it is certain.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(BRINK_PORTABLE_VECTORS)
-#define BRINK_AVX2_CLONE __attribute__((target_clones("avx2", "default")))
-#else
-#define BRINK_AVX2_CLONE
-#endif
-
 struct Lanes {
   double sum[4] = {}, size[4] = {};
   std::int64_t count = 0;
 };
 
 // Adds to `lanes` the terms (offset from centre along n) of the slots [first, end) that are interior
-// and within reach (reach2 its square), their magnitudes, and how many there are.
-BRINK_AVX2_CLONE void add_run(const Vec<3>* points, const std::uint8_t* interior, std::uint32_t first,
-                              std::uint32_t end, const Vec<3>& centre, double reach2, const Vec<3>& n,
-                              Lanes& lanes) {
+// and within reach (reach2 its square), their magnitudes, and how many there are. Inlined into each
+// build of it below.
+__attribute__((always_inline)) inline void add_run_body(const Vec<3>* points, const std::uint8_t* interior,
+                                                        std::uint32_t first, std::uint32_t end,
+                                                        const Vec<3>& centre, double reach2, const Vec<3>& n,
+                                                        Lanes& lanes) {
   const V4 cx = {centre[0], centre[0], centre[0], centre[0]},
            cy = {centre[1], centre[1], centre[1], centre[1]},
            cz = {centre[2], centre[2], centre[2], centre[2]};
@@ -77,6 +71,38 @@ BRINK_AVX2_CLONE void add_run(const Vec<3>* points, const std::uint8_t* interior
   for (int l = 0; l < 4; ++l) lanes.sum[l] += sum[l], lanes.size[l] += size[l], lanes.count += count[l];
 }
 
+// The run's sum built for the baseline and, on x86-64, for AVX2, taken where the processor has it and
+// BRINK_PORTABLE_VECTORS is not set (the tests run both; the 1.9M Enright frame: 0.35 -> 0.11 s).
+// Neither build fuses a multiply and an add, so both compute each term to the bit; only the lanes'
+// sums differ, and they decide a sign only where it is certain.
+void add_run_baseline(const Vec<3>* points, const std::uint8_t* interior, std::uint32_t first,
+                      std::uint32_t end, const Vec<3>& centre, double reach2, const Vec<3>& n, Lanes& lanes) {
+  add_run_body(points, interior, first, end, centre, reach2, n, lanes);
+}
+#if defined(__x86_64__) && defined(__GNUC__)
+#define BRINK_AVX2_RUN 1
+__attribute__((target("avx2"))) void add_run_avx2(const Vec<3>* points, const std::uint8_t* interior,
+                                                  std::uint32_t first, std::uint32_t end,
+                                                  const Vec<3>& centre, double reach2, const Vec<3>& n,
+                                                  Lanes& lanes) {
+  add_run_body(points, interior, first, end, centre, reach2, n, lanes);
+}
+#endif
+
+using AddRun = void (*)(const Vec<3>*, const std::uint8_t*, std::uint32_t, std::uint32_t, const Vec<3>&,
+                        double, const Vec<3>&, Lanes&);
+
+AddRun chosen_add_run() {
+  static const AddRun chosen = [] {
+#ifdef BRINK_AVX2_RUN
+    if (std::getenv("BRINK_PORTABLE_VECTORS") == nullptr && __builtin_cpu_supports("avx2"))
+      return &add_run_avx2;
+#endif
+    return &add_run_baseline;
+  }();
+  return chosen;
+}
+
 InteriorSide interior_side(const SparseGrid<3>& grid, const std::vector<std::uint8_t>& interior,
                            const Vec<3>& centre, double reach, const Vec<3>& n) {
   const double reach2 = reach * reach;
@@ -91,6 +117,7 @@ InteriorSide interior_side(const SparseGrid<3>& grid, const std::vector<std::uin
   Lanes lanes;
   const Vec<3>* points = grid.point_count() > 0 ? &grid.local_point(0) : nullptr;  // no run when empty
   const std::uint8_t* inside = interior.data();
+  const AddRun add_run = chosen_add_run();
   grid.for_each_run_within(centre, reach, [&](std::uint32_t first, std::uint32_t end) {
     add_run(points, inside, first, end, centre, reach2, n, lanes);
   });
@@ -121,6 +148,10 @@ constexpr int kInteriorMinimum = 3;  // interior particles that decide its side
 constexpr double kFlat = 0.25;
 
 }  // namespace
+
+const char* interior_side_build() {
+  return chosen_add_run() == &add_run_baseline ? "baseline" : "avx2";
+}
 
 std::vector<Vec<3>> plane_normals(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,
                                   double radius, int threads, const SparseGrid<3>* particles,

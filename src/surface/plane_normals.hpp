@@ -32,6 +32,10 @@ std::vector<Vec<3>> plane_normals(const std::vector<Vec<3>>& points, const std::
                                   double radius, int threads, const SparseGrid<3>* particles = nullptr,
                                   std::span<const std::uint8_t> is_boundary = {}, const Vec<3>& origin = {});
 
+// Which build sums the interior sides: "avx2" (x86-64 processors that have it) or "baseline" (the
+// rest, or where BRINK_PORTABLE_VECTORS is set). Both give the same normals to the bit.
+const char* interior_side_build();
+
 // plane_normals in two steps, for a caller that computes the given normals only where they are read:
 // the planes and their sides first, then the given normals of the points that need_given() marks.
 // Where a point has a plane and the interior particles decide its side (at least 3, their sum not

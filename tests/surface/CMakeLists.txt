@@ -7,6 +7,11 @@ brink_add_test(surface_tests LINKS brink_surface brink_registry brink_reconstruc
                surface_errors_test.cpp colorfield_test.cpp cgal_crosscheck_test.cpp
                ${PROJECT_SOURCE_DIR}/tests/support/mesh_distance.cpp)
 target_include_directories(surface_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+# The interior sides' baseline build, which a processor with AVX2 would not take otherwise.
+add_test(NAME surface_tests.PlaneNormalsSide.baseline COMMAND surface_tests --gtest_filter=PlaneNormalsSide.*
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(surface_tests.PlaneNormalsSide.baseline PROPERTIES ENVIRONMENT
+                     "BRINK_PORTABLE_VECTORS=1;BRINK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 # Screened Poisson with the Open3D part; without it, the message that says so.
 if(BRINK_WITH_OPEN3D)
   target_sources(surface_tests PRIVATE reconstruct_test.cpp)

@@ -2,12 +2,15 @@
 // particles within twice the radius, by the sign of their offsets' sum along it. The pass sums in
 // lanes and falls back to the serial sum when the sign is not sure; here its normals must be those
 // of the rule itself, summed one by one in the grid's slot order, to the bit, on a lattice where many
-// sums are rounding noise around zero (the fallback's case) and on jittered points.
+// sums are rounding noise around zero (the fallback's case) and on jittered points, with each build
+// of the sums.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "spatial/grid.hpp"
@@ -96,6 +99,22 @@ TEST(PlaneNormalsSide, JitteredPointsTakeTheSerialSign) {
 
 // PlaneNormals reads a point's given normal only where need_given() says: elsewhere the plane and the
 // interior decide, so any given normal there (NaN, or the opposite one) gives plane_normals' result.
+// The sums run in the build asked for: CTest runs this suite again with BRINK_PORTABLE_VECTORS set
+// (surface_tests.PlaneNormalsSide.baseline), so that the baseline build meets the serial rule too on a
+// processor that would take the AVX2 one.
+TEST(PlaneNormalsSide, SumsInTheBuildAskedFor) {
+  const std::string build = surface::interior_side_build();
+  if (std::getenv("BRINK_PORTABLE_VECTORS") != nullptr) {
+    EXPECT_EQ(build, "baseline");
+  } else {
+#if defined(__x86_64__) && defined(__GNUC__)
+    EXPECT_EQ(build, __builtin_cpu_supports("avx2") ? "avx2" : "baseline");
+#else
+    EXPECT_EQ(build, "baseline");
+#endif
+  }
+}
+
 TEST(PlaneNormalsSide, GivenNormalsAreReadOnlyWhereNeeded) {
   Frame f;
   std::mt19937 rng(3);
