@@ -180,8 +180,12 @@ class EditMesh {
   // Drops the dead triangles, in place: a fresh array (36 MB at 1.9M particles) was the peak's last rise.
   void compact() {
     std::size_t kept = 0;
-    for (std::uint32_t t = 0; t < alive_.size(); ++t)
-      if (alive_[t]) std::copy_n(triangle(t), 3, &m_.triangles[3 * kept++]);
+    for (std::uint32_t t = 0; t < alive_.size(); ++t) {
+      if (!alive_[t]) continue;
+      const std::uint32_t* x = triangle(t);  // at or after the place it moves to: never overlapping it
+      std::uint32_t* to = &m_.triangles[3 * kept++];
+      to[0] = x[0], to[1] = x[1], to[2] = x[2];
+    }
     m_.triangles.resize(3 * kept);
   }
 
