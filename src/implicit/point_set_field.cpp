@@ -43,9 +43,58 @@ double PointSetField<D, Fit>::operator()(const Vec<D>& x) const {
   });
 }
 
+namespace {
+
+// A Local's arrays, kept by each thread between its blocks.
+template <int D>
+struct LocalArrays {
+  std::vector<Vec<D>> points, normals;
+  std::vector<std::uint32_t> members;
+  std::array<std::vector<double>, D> axis;
+  std::vector<double> r2;
+  std::vector<std::pair<std::uint32_t, double>> within;
+};
+
+constexpr std::size_t kSpares = 4;  // a thread holds one Local at a time; a few more are not worth keeping
+
+// Reserved at once, so that a destructor's push_back never allocates (nor throws).
+template <int D>
+std::vector<LocalArrays<D>>& spare_arrays() {
+  static thread_local std::vector<LocalArrays<D>> spares = [] {
+    std::vector<LocalArrays<D>> v;
+    v.reserve(kSpares);
+    return v;
+  }();
+  return spares;
+}
+
+}  // namespace
+
+template <int D, class Fit>
+PointSetField<D, Fit>::Local::~Local() {
+  if (near_.points.capacity() == 0) return;  // moved from, or never gathered: nothing to keep
+  std::vector<LocalArrays<D>>& spares = spare_arrays<D>();
+  if (spares.size() >= kSpares) return;
+  spares.push_back({std::move(near_.points), std::move(near_.normals), std::move(members_),
+                    std::move(member_axis_), std::move(r2_), std::move(within_)});
+}
+
+template <int D, class Fit>
+void PointSetField<D, Fit>::Local::take_spares() {
+  std::vector<LocalArrays<D>>& spares = spare_arrays<D>();
+  if (spares.empty()) return;
+  LocalArrays<D>& a = spares.back();
+  near_.points = std::move(a.points), near_.normals = std::move(a.normals), members_ = std::move(a.members);
+  member_axis_ = std::move(a.axis), r2_ = std::move(a.r2), within_ = std::move(a.within);
+  spares.pop_back();
+  near_.points.clear(), near_.normals.clear(), members_.clear(), r2_.clear(), within_.clear();
+  for (auto& axis : member_axis_) axis.clear();
+}
+
 template <int D, class Fit>
 typename PointSetField<D, Fit>::Local PointSetField<D, Fit>::local(const Vec<D>& lo, const Vec<D>& hi) const {
   Local l;
+  l.take_spares();
   l.field_ = this;
   l.near_.gather(grid_, normals_, lo, hi, radius_);
   l.lo_ = lo;

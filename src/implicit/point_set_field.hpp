@@ -34,8 +34,17 @@ class PointSetField {
    public:
     double operator()(const Vec<D>& x) const;
 
+    // Its arrays go back to its thread's spares, for the next block's Local there: a fill of the
+    // 1.9M Enright frame made 500K allocations of them, and at 2 threads the two waited on malloc's
+    // one lock (0.1 CPU s). Their contents are cleared before reuse, so the values are the same.
+    Local() = default;
+    Local(Local&&) noexcept = default;
+    Local& operator=(Local&&) noexcept = default;
+    ~Local();
+
    private:
     friend class PointSetField;
+    void take_spares();
     static constexpr int kSplit = 2;
     static constexpr int kParts = D == 2 ? kSplit * kSplit : kSplit * kSplit * kSplit;
     static constexpr std::uint32_t kNotMade = UINT32_MAX;

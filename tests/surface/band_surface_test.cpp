@@ -295,7 +295,8 @@ namespace {
 
 // A field's value near a box (Local, which scans the points near the part of the box holding x)
 // against its value searched in the whole grid: the same points in the same order, so the same bits,
-// inside the box and on its faces (where a block's grid vertices lie).
+// inside the box and on its faces (where a block's grid vertices lie). Each block's Local takes the
+// arrays that the one before gave back, so anything left in them would show here.
 template <class Field>
 void expect_local_values_match(const Field& field, double spacing) {
   std::size_t compared = 0;
