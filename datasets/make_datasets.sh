@@ -54,6 +54,10 @@ if [ $small = 0 ]; then
   # --- The paper's Table 1 sizes ------------------------------------------------------------
   run $PY datasets/mesh_volume.py "$BUNNY" --size 0.1154 --remesh --name bunny_114k
   run $PY datasets/lattice_volume.py "$BUNNY" --count 114000 --name bunny_lattice_114k
+  # The bunny without the npm mesh's creases (Loop-subdivided), at two resolutions: a reference
+  # that lies on its particles' hull, for the surfaces' max (docs/surfaces.md).
+  run $PY datasets/mesh_volume.py "$BUNNY" --subdivide 2 --size 0.1231 --remesh --name bunny_smooth_100k
+  run $PY datasets/mesh_volume.py "$BUNNY" --subdivide 2 --size 0.1154 --remesh --name bunny_smooth_113k
   run $PY datasets/torus_knot_surface.py --edge 0.0126 -o "$OUT/surfaces/torus_knot_0.0126.stl"
   run $PY datasets/mesh_volume.py "$OUT/surfaces/torus_knot_0.0126.stl" --name torus_knot_797k
   run $PY datasets/enright3d.py --count 1904000 --times 1.5 --name enright3d_1904k

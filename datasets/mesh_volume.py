@@ -74,6 +74,10 @@ def main(argv=None):
     p.add_argument("--feature-angle", type=float, default=40.0,
                    help="with --remesh: dihedral angle in degrees above which an edge is kept "
                         "as a crease (default: %(default)s)")
+    p.add_argument("--subdivide", type=int, default=0, metavar="N",
+                   help="Loop-subdivide the surface N times first (Open3D): a smooth surface without "
+                        "the input's creases, written next to the particles as NAME_surface.obj, "
+                        "the reference of the accuracy scripts (default: 0, the surface as given)")
     p.add_argument("--fast", action="store_true",
                    help="gmsh's HXT algorithm: about 7x faster, but not deterministic (the count "
                         "varies by ~0.1%% between runs)")
@@ -87,6 +91,8 @@ def main(argv=None):
     if not tetmesh.gmsh_available():
         p.error("the gmsh Python module is missing (Debian: apt-get install python3-gmsh); "
                 "lattice_volume.py samples a surface without gmsh")
+    if args.subdivide < 0:
+        p.error("--subdivide must be 0 or more")
     if args.name is None:
         args.name = os.path.splitext(os.path.basename(args.surface))[0] + "_volume"
     if args.fast:
@@ -98,6 +104,14 @@ def main(argv=None):
         p.error("%s is not a closed, consistently oriented surface" % args.surface)
     if surfaces.enclosed_volume(vertices, triangles) < 0:
         triangles = triangles[:, ::-1]  # inward normals: flip so gmsh sees a positive volume
+    if args.subdivide > 0:
+        vertices, triangles = surfaces.loop_subdivide(vertices, triangles, args.subdivide)
+        reference = os.path.join(args.out_dir, args.name + "_surface.obj")
+        os.makedirs(args.out_dir, exist_ok=True)
+        surfaces.write_obj(reference, vertices, triangles, "%s, Loop-subdivided %d times"
+                           % (surfaces.surface_label(args.surface), args.subdivide))
+        print("%s: %d triangles, largest dihedral %.1f degrees" % (
+            reference, len(triangles), surfaces.largest_dihedral_degrees(vertices, triangles)))
     input_edge = surfaces.mean_edge_length(vertices, triangles)
     start = time.time()
     if args.target_count:
@@ -114,14 +128,16 @@ def main(argv=None):
           "(ratio %.3f)" % (len(tets), time.time() - start, tet_edge, surface_edge,
                             tet_edge / surface_edge))
     write_dataset(output_path(args), nodes, rho,
-                  source="gmsh tetrahedra vertices of %s (%s, element size %.6g)"
+                  source="gmsh tetrahedra vertices of %s%s (%s, element size %.6g)"
                          % (surfaces.surface_label(args.surface),
+                            ", Loop-subdivided %d times" % args.subdivide if args.subdivide else "",
                             "remeshed surface" if args.remesh else "input surface kept",
                             args.size),
                   comments=["surface_mean_edge %.17g" % surface_edge],
                   rho_from=("tet_mean_edge" if args.rho_from == "tetrahedra"
                             else "surface_mean_edge"),
                   element_size=args.size, remesh=bool(args.remesh), tetrahedra=len(tets),
+                  **({"subdivide": args.subdivide} if args.subdivide else {}),
                   input_mean_edge=input_edge, surface_mean_edge=surface_edge,
                   tet_mean_edge=tet_edge)
     return 0

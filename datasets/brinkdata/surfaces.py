@@ -220,6 +220,16 @@ def write_stl(path, vertices, triangles):
         f.write(rec.tobytes())
 
 
+def write_obj(path, vertices, triangles, comment):
+    """Wavefront OBJ, coordinates to the bit (%.17g): the reference meshes the accuracy scripts read."""
+    with open(path, "w") as out:
+        out.write("# %s\n" % comment)
+        for v in vertices:
+            out.write("v %.17g %.17g %.17g\n" % tuple(v))
+        for t in triangles:
+            out.write("f %d %d %d\n" % tuple(int(i) + 1 for i in t))
+
+
 def unique_edges(triangles):
     e = np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]])
     return np.unique(np.sort(e, axis=1), axis=0)
@@ -258,3 +268,29 @@ def midpoint_subdivide(vertices, triangles):
     new = np.concatenate([np.stack([t0, m01, m20], 1), np.stack([t1, m12, m01], 1),
                           np.stack([t2, m20, m12], 1), np.stack([m01, m12, m20], 1)])
     return np.concatenate([vertices, mids]), new
+
+
+def loop_subdivide(vertices, triangles, levels):
+    """Loop's subdivision, `levels` times (Open3D's subdivide_loop): each level splits every
+    triangle into four and moves every vertex towards the smooth limit surface, so the input's
+    creases round off (the npm bunny's ear rims and base rim are 100-130 degree edges between
+    2.5 rho faces). A reference that creased lies beyond its own particles there."""
+    import open3d as o3d  # only this generator option needs it
+    mesh = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(np.asarray(vertices, dtype=np.float64)),
+                                     o3d.utility.Vector3iVector(np.asarray(triangles, dtype=np.int32)))
+    mesh = mesh.subdivide_loop(number_of_iterations=int(levels))
+    return np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.triangles, dtype=np.int64)
+
+
+def largest_dihedral_degrees(vertices, triangles):
+    """The largest angle between the normals of two triangles sharing an edge (0: flat)."""
+    a, b, c = (vertices[triangles[:, k]] for k in range(3))
+    n = np.cross(b - a, c - a)
+    n /= np.linalg.norm(n, axis=1, keepdims=True)
+    directed = np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]])
+    owner = np.tile(np.arange(len(triangles)), 3)
+    key = np.sort(directed, axis=1)
+    order = np.lexsort((key[:, 1], key[:, 0]))
+    pairs = owner[order].reshape(-1, 2)  # a closed manifold: each edge twice, side by side
+    cosines = np.einsum("ij,ij->i", n[pairs[:, 0]], n[pairs[:, 1]])
+    return float(np.degrees(np.arccos(np.clip(cosines.min(), -1.0, 1.0))))

@@ -111,3 +111,28 @@ def test_npm_bunny_is_watertight():
     assert surfaces.is_closed_manifold(t)
     assert surfaces.enclosed_volume(v, t) > 0  # outward normals
     assert np.isclose(surfaces.mean_edge_length(v, t), 0.38270744826, rtol=1e-9)
+
+
+def test_largest_dihedral_of_an_octahedron_and_a_flat_pair():
+    # The octahedron's faces meet at 180 - 109.47 = 70.53 degrees between normals.
+    assert np.isclose(surfaces.largest_dihedral_degrees(OCTAHEDRON_VERTICES, OCTAHEDRON_TRIANGLES),
+                      180.0 - np.degrees(np.arccos(-1.0 / 3.0)))
+    v, t = icosphere(4)
+    assert surfaces.largest_dihedral_degrees(v, t) < 10.0
+
+
+def test_loop_subdivision_rounds_the_creases_off():
+    v, t = OCTAHEDRON_VERTICES, OCTAHEDRON_TRIANGLES
+    crease = [surfaces.largest_dihedral_degrees(v, t)]
+    volume = [surfaces.enclosed_volume(v, t)]
+    for levels in (1, 2, 3):
+        sv, st = surfaces.loop_subdivide(v, t, levels)
+        assert len(st) == len(t) * 4 ** levels and surfaces.is_closed_manifold(st)
+        crease.append(surfaces.largest_dihedral_degrees(sv, st))
+        volume.append(surfaces.enclosed_volume(sv, st))
+        # Loop's masks are convex combinations: the surface stays inside the octahedron's hull.
+        assert np.abs(sv).sum(axis=1).max() <= 1.0 + 1e-12
+    assert all(a > b for a, b in zip(crease, crease[1:])), crease
+    # The octahedron's 4-valent corners converge slowly: 70.5 -> 31.7 degrees after 3 levels.
+    assert crease[-1] < 0.5 * crease[0]
+    assert all(a > b > 0 for a, b in zip(volume, volume[1:])), volume  # it shrinks, never inverts

@@ -83,3 +83,28 @@ def test_target_count_is_met(tmp_path):
     meta = read_sidecar(tmp_path / "ball_volume.ply")
     assert abs(meta["count"] / 4000 - 1) <= 0.02
     assert meta["remesh"] is True
+
+
+def test_cli_subdivide_writes_its_reference(tmp_path):
+    from shapes import OCTAHEDRON_TRIANGLES, OCTAHEDRON_VERTICES
+    surfaces.write_stl(tmp_path / "octahedron.stl", OCTAHEDRON_VERTICES, OCTAHEDRON_TRIANGLES)
+    assert mesh_volume.main([str(tmp_path / "octahedron.stl"), "--subdivide", "2", "--size", "0.2",
+                             "--remesh", "--out-dir", str(tmp_path)]) == 0
+    meta = read_sidecar(tmp_path / "octahedron_volume.ply")
+    assert meta["subdivide"] == 2 and "Loop-subdivided 2 times" in meta["source"]
+    # The reference written is the subdivided surface (its points to the bit), closed, outward.
+    rv, rt = surfaces.read_surface(str(tmp_path / "octahedron_volume_surface.obj"))
+    sv, st = surfaces.loop_subdivide(*surfaces.read_surface(str(tmp_path / "octahedron.stl")), 2)
+    assert np.array_equal(np.unique(rv, axis=0), np.unique(sv, axis=0)) and len(rt) == len(st)
+    assert surfaces.is_closed_manifold(rt)
+    assert np.isclose(surfaces.enclosed_volume(rv, rt), abs(surfaces.enclosed_volume(sv, st)))
+    points = read_particles(tmp_path / "octahedron_volume.ply")
+    assert np.abs(points).sum(axis=1).max() < 1.0  # inside the octahedron, which the surface rounds
+    assert np.isclose(len(points), meta["count"])
+
+
+def test_cli_refuses_negative_subdivide(tmp_path):
+    surfaces.write_stl(tmp_path / "ball.stl", *icosphere(2))
+    with pytest.raises(SystemExit) as e:
+        mesh_volume.main([str(tmp_path / "ball.stl"), "--subdivide", "-1", "--out-dir", str(tmp_path)])
+    assert e.value.code == 2

@@ -15,12 +15,7 @@ from brinkdata import surfaces  # noqa: E402
 def write_obj(source, target):
     vertices, triangles = surfaces.read_surface(source)
     vertices, triangles = surfaces.merge_duplicate_vertices(vertices, triangles)
-    with open(target, "w") as out:
-        out.write("# reference surface from %s\n" % os.path.basename(source))
-        for v in vertices:
-            out.write("v %.17g %.17g %.17g\n" % tuple(v))
-        for t in triangles:
-            out.write("f %d %d %d\n" % tuple(int(i) + 1 for i in t))
+    surfaces.write_obj(target, vertices, triangles, "reference surface from %s" % os.path.basename(source))
     print("%s: %d vertices, %d triangles, volume %.6g" % (target, len(vertices), len(triangles),
                                                          surfaces.enclosed_volume(vertices, triangles)))
 
