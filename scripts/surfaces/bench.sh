@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Surface benchmark for `make bench`: detect -> normals -> surface (the band's APSS, the default, and
-# Screened Poisson) -> cleanup on the bundled 14K bunny, and on the 114K bunny against the npm bunny's
-# mesh when datasets/make_datasets.sh made them. Medians of 3 runs, OpenMP's passive wait policy (the
-# machine may be shared). Prints figures; asserts nothing.
+# Screened Poisson) -> cleanup on the bundled 14K bunny, and, when datasets/make_datasets.sh made them,
+# on the 114K bunny against the npm bunny's mesh and on the two smooth bunnies against their own
+# surfaces. Medians of 3 runs, OpenMP's passive wait policy (the machine may be shared). Prints
+# figures; asserts nothing.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 bench=${1:-build/bin/surface_bench}
@@ -23,3 +24,15 @@ if [[ -f "$file" && -f "$js" ]]; then
 else
   echo "skipping bunny_114k (run make datasets)"
 fi
+# The bunnies without the npm mesh's creases, each against its own subdivided surface (docs/surfaces.md,
+# "A bunny without creases"): where the max measures the surface rather than the data.
+for name in bunny_smooth_100k bunny_smooth_113k; do
+  row=$(awk -F'\t' -v n=$name '$1 == n {print $2 "\t" $4}' datasets/manifest.tsv)
+  file=${row%%$'\t'*}
+  rho=${row##*$'\t'}
+  if [[ -f "$file" && -f "${file%.ply}_surface.obj" ]]; then
+    "$bench" "$file" "$rho" --reference "${file%.ply}_surface.obj" --repeat 3 --surface apss
+  else
+    echo "skipping $name (run make datasets)"
+  fi
+done
