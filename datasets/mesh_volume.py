@@ -106,12 +106,8 @@ def main(argv=None):
         triangles = triangles[:, ::-1]  # inward normals: flip so gmsh sees a positive volume
     if args.subdivide > 0:
         vertices, triangles = surfaces.loop_subdivide(vertices, triangles, args.subdivide)
-        reference = os.path.join(args.out_dir, args.name + "_surface.obj")
-        os.makedirs(args.out_dir, exist_ok=True)
-        surfaces.write_obj(reference, vertices, triangles, "%s, Loop-subdivided %d times"
-                           % (surfaces.surface_label(args.surface), args.subdivide))
-        print("%s: %d triangles, largest dihedral %.1f degrees" % (
-            reference, len(triangles), surfaces.largest_dihedral_degrees(vertices, triangles)))
+        print("Loop-subdivided %d times: %d triangles, largest dihedral %.1f degrees" % (
+            args.subdivide, len(triangles), surfaces.largest_dihedral_degrees(vertices, triangles)))
     input_edge = surfaces.mean_edge_length(vertices, triangles)
     start = time.time()
     if args.target_count:
@@ -140,6 +136,11 @@ def main(argv=None):
                   **({"subdivide": args.subdivide} if args.subdivide else {}),
                   input_mean_edge=input_edge, surface_mean_edge=surface_edge,
                   tet_mean_edge=tet_edge)
+    if args.subdivide > 0:  # the reference, once the particles are written
+        reference = os.path.join(args.out_dir, args.name + "_surface.obj")
+        surfaces.write_obj(reference, vertices, triangles, "%s, Loop-subdivided %d times"
+                           % (surfaces.surface_label(args.surface), args.subdivide))
+        print("%s: the reference surface" % reference)
     return 0
 
 

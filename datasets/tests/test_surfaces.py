@@ -113,7 +113,7 @@ def test_npm_bunny_is_watertight():
     assert np.isclose(surfaces.mean_edge_length(v, t), 0.38270744826, rtol=1e-9)
 
 
-def test_largest_dihedral_of_an_octahedron_and_a_flat_pair():
+def test_largest_dihedral_of_an_octahedron_and_a_fine_sphere():
     # The octahedron's faces meet at 180 - 109.47 = 70.53 degrees between normals.
     assert np.isclose(surfaces.largest_dihedral_degrees(OCTAHEDRON_VERTICES, OCTAHEDRON_TRIANGLES),
                       180.0 - np.degrees(np.arccos(-1.0 / 3.0)))

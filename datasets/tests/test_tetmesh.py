@@ -100,7 +100,7 @@ def test_cli_subdivide_writes_its_reference(tmp_path):
     assert np.isclose(surfaces.enclosed_volume(rv, rt), abs(surfaces.enclosed_volume(sv, st)))
     points = read_particles(tmp_path / "octahedron_volume.ply")
     assert np.abs(points).sum(axis=1).max() < 1.0  # inside the octahedron, which the surface rounds
-    assert np.isclose(len(points), meta["count"])
+    assert len(points) == meta["count"]
 
 
 def test_cli_refuses_negative_subdivide(tmp_path):
