@@ -7,8 +7,12 @@ boundary particles with Open3D's PCA normals. Prints a markdown table: mean / p9
 (mesh_accuracy.py, the max bounded within 0.005 rho), the volume change, and the CPU seconds of each
 brink run (user + system, the whole process).
 
+With --rotations N instead: the max both ways of the default, the pull and the pull on finer grids,
+for each frame turned N times about a random axis by 2 to 10 degrees (a fixed seed), particles and
+reference alike: how much of the max is where the grid happens to fall on the ears' rims.
+
     cmake --build build -j2 --target brink_cli _brink
-    PYTHONPATH=build/python /usr/bin/python3 scripts/surfaces/smooth_bunny.py [--threads 2]
+    PYTHONPATH=build/python /usr/bin/python3 scripts/surfaces/smooth_bunny.py [--threads 2] [--rotations N]
 """
 
 import argparse
@@ -25,6 +29,9 @@ import brink  # noqa: E402
 from mesh_accuracy import accuracy, load  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "datasets"))
+from brinkdata.particle_io import write_particles  # noqa: E402
+
 GEN = os.path.join(ROOT, "datasets", "generated")
 OUT = os.path.join(ROOT, "build", "surfaces")
 FRAMES = ("bunny_smooth_100k", "bunny_smooth_113k")
@@ -66,12 +73,54 @@ def cell(result):
     return "%.4f / %.4f / %.3f, %.4f / %.4f / %.3f (%+.3f%%)" % (m[0], m[1], m[2], r[0], r[1], r[2], volume)
 
 
+ROTATED = (("default", []), ("pull", ["--pull-to-particles"]),
+           ("pull, cell 0.45", ["--pull-to-particles", "--cell-size", "0.45"]),
+           ("pull, cell 0.4", ["--pull-to-particles", "--cell-size", "0.4"]))
+
+
+def rotation(rng):
+    """A rotation about a random axis by 2 to 10 degrees (Rodrigues)."""
+    axis = rng.normal(size=3)
+    axis /= np.linalg.norm(axis)
+    angle = np.radians(rng.uniform(2.0, 10.0))
+    k = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
+    return np.eye(3) + np.sin(angle) * k + (1.0 - np.cos(angle)) * k @ k, np.degrees(angle)
+
+
+def rotated(args):
+    rng = np.random.default_rng(7)
+    print("| frame | turned by | %s |" % " | ".join(name for name, _ in ROTATED))
+    print("|---|---|" + "---|" * len(ROTATED))
+    for frame in FRAMES:
+        path = os.path.join(GEN, frame + ".ply")
+        with open(path + ".json") as f:
+            rho = float(json.load(f)["rho"])
+        points = brink.read(path).points
+        _, RV, RT = load(os.path.join(GEN, frame + "_surface.obj"))
+        for _ in range(args.rotations):
+            turn, degrees = rotation(rng)
+            turned = os.path.join(OUT, frame + "_turned.ply")
+            write_particles(turned, points @ turn.T)
+            cells = []
+            for name, options in ROTATED:
+                out = os.path.join(OUT, frame + "_turned_mesh.ply")
+                cpu_seconds([args.brink, "reconstruct", turned, "--rho", repr(rho), "-o", out, "-q",
+                             "--threads", str(args.threads)] + options)
+                _, V, T = load(out)
+                (m, r), _ = accuracy(V, T, RV @ turn.T, RT, rho)
+                cells.append("%.3f / %.3f" % (m[2], r[2]))
+            print("| %s | %.1f deg | %s |" % (frame, degrees, " | ".join(cells)), flush=True)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--brink", default=os.path.join(ROOT, "build", "bin", "brink"))
     parser.add_argument("--threads", type=int, default=2)
+    parser.add_argument("--rotations", type=int, default=0)
     args = parser.parse_args()
     os.makedirs(OUT, exist_ok=True)
+    if args.rotations > 0:
+        return rotated(args)
     rows = {name: [] for name, _ in RUNS}
     rows[ANCHOR] = []
     for frame in FRAMES:
