@@ -15,7 +15,6 @@ docs/surfaces.md's "Where the largest distances are".
 
 import argparse
 import os
-import sys
 
 os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 import numpy as np  # noqa: E402
@@ -30,6 +29,17 @@ o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
 
 def tensor(points):
     return o3d.core.Tensor(np.atleast_2d(points).astype(np.float32))
+
+
+def outside(scene_, mesh, points):
+    """Whether each point lies outside the closed mesh: on the outer side of its nearest triangle
+    (Debian's Open3D 0.16.1 answers compute_occupancy and count_intersections with 0 everywhere, even
+    at a sphere's centre, so its ray parity cannot be used)."""
+    nearest = scene_.compute_closest_points(tensor(points))
+    foot = nearest["points"].numpy().astype(np.float64)
+    corners = np.asarray(mesh.vertices)[np.asarray(mesh.triangles)[nearest["primitive_ids"].numpy()]]
+    normal = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+    return np.einsum("ij,ij->i", points - foot, normal) > 0.0
 
 
 def crease_angle(ref, ref_scene, centres, radius):
@@ -85,7 +95,7 @@ def main():
     for name, source, other in (("mesh -> reference", mesh, ref_scene), ("reference -> mesh", ref, mesh_scene)):
         pts = np.vstack([np.asarray(source.vertices), np.asarray(source.sample_points_uniformly(400000).points)])
         d = other.compute_distance(tensor(pts)).numpy() / a.rho
-        inside = other.compute_occupancy(tensor(pts)).numpy() > 0.5
+        inside = ~outside(other, ref if other is ref_scene else mesh, pts)
         places = []
         for i in np.argsort(-d):
             if len(places) == a.top:
