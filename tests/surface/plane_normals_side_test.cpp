@@ -97,8 +97,6 @@ TEST(PlaneNormalsSide, JitteredPointsTakeTheSerialSign) {
   expect_serial_rule(lattice_cube(14, 0.3, 0.3, 2), false);
 }
 
-// PlaneNormals reads a point's given normal only where need_given() says: elsewhere the plane and the
-// interior decide, so any given normal there (NaN, or the opposite one) gives plane_normals' result.
 // The sums run in the build asked for: CTest runs this suite again with BRINK_PORTABLE_VECTORS set
 // (surface_tests.PlaneNormalsSide.baseline), so that the baseline build meets the serial rule too on a
 // processor that would take the AVX2 one.
@@ -115,6 +113,8 @@ TEST(PlaneNormalsSide, SumsInTheBuildAskedFor) {
   }
 }
 
+// PlaneNormals reads a point's given normal only where need_given() says: elsewhere the plane and the
+// interior decide, so any given normal there (NaN, or the opposite one) gives plane_normals' result.
 TEST(PlaneNormalsSide, GivenNormalsAreReadOnlyWhereNeeded) {
   Frame f;
   std::mt19937 rng(3);
