@@ -23,23 +23,13 @@ from scipy.spatial import ConvexHull, QhullError, cKDTree  # noqa: E402
 
 import brink  # noqa: E402
 from mesh_accuracy import load, scene  # noqa: E402  (the same mesh loading and distance scene)
+from surface_census import enclosed  # noqa: E402  (VTK's inside test: Open3D 0.16.1's answers 0 everywhere)
 
 o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
 
 
 def tensor(points):
     return o3d.core.Tensor(np.atleast_2d(points).astype(np.float32))
-
-
-def outside(scene_, mesh, points):
-    """Whether each point lies outside the closed mesh: on the outer side of its nearest triangle
-    (Debian's Open3D 0.16.1 answers compute_occupancy and count_intersections with 0 everywhere, even
-    at a sphere's centre, so its ray parity cannot be used)."""
-    nearest = scene_.compute_closest_points(tensor(points))
-    foot = nearest["points"].numpy().astype(np.float64)
-    corners = np.asarray(mesh.vertices)[np.asarray(mesh.triangles)[nearest["primitive_ids"].numpy()]]
-    normal = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
-    return np.einsum("ij,ij->i", points - foot, normal) > 0.0
 
 
 def crease_angle(ref, ref_scene, centres, radius):
@@ -95,7 +85,8 @@ def main():
     for name, source, other in (("mesh -> reference", mesh, ref_scene), ("reference -> mesh", ref, mesh_scene)):
         pts = np.vstack([np.asarray(source.vertices), np.asarray(source.sample_points_uniformly(400000).points)])
         d = other.compute_distance(tensor(pts)).numpy() / a.rho
-        inside = ~outside(other, ref if other is ref_scene else mesh, pts)
+        target = ref if other is ref_scene else mesh
+        inside = enclosed(np.asarray(target.vertices), np.asarray(target.triangles), pts)
         places = []
         for i in np.argsort(-d):
             if len(places) == a.top:
