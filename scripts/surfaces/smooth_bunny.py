@@ -18,7 +18,6 @@ reference alike: how much of the max is where the grid happens to fall on the ea
 import argparse
 import json
 import os
-import subprocess
 import sys
 
 os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
@@ -30,7 +29,9 @@ from mesh_accuracy import accuracy, load  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(ROOT, "datasets"))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
 from brinkdata.particle_io import write_particles  # noqa: E402
+from memory_bench import run_measured  # noqa: E402  ((wall, CPU, peak) of one run; exits on failure)
 
 GEN = os.path.join(ROOT, "datasets", "generated")
 OUT = os.path.join(ROOT, "build", "surfaces")
@@ -40,14 +41,6 @@ RUNS = (("brink, default", []), ("brink, `--pull-to-particles`", ["--pull-to-par
         ("brink `--surface colorfield` (all particles)", ["--surface", "colorfield"]))
 ANCHOR = ("Open3D Screened Poisson depth 8, brink's boundary particles with Open3D's PCA normals "
           "(30 neighbours, turned away from the particles within 2 rho)")
-
-
-def cpu_seconds(command):
-    child = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    _, status, usage = os.wait4(child.pid, 0)
-    if status != 0:
-        sys.exit("%s failed: %s" % (" ".join(command), child.stderr.read().decode()[-500:]))
-    return usage.ru_utime + usage.ru_stime
 
 
 def pca_poisson(particles, rho, out):
@@ -104,8 +97,8 @@ def rotated(args):
             cells = []
             for name, options in ROTATED:
                 out = os.path.join(OUT, frame + "_turned_mesh.ply")
-                cpu_seconds([args.brink, "reconstruct", turned, "--rho", repr(rho), "-o", out, "-q",
-                             "--threads", str(args.threads)] + options)
+                run_measured([args.brink, "reconstruct", turned, "--rho", repr(rho), "-o", out, "-q",
+                              "--threads", str(args.threads)] + options, None)
                 _, V, T = load(out)
                 (m, r), _ = accuracy(V, T, RV @ turn.T, RT, rho)
                 cells.append("%.3f / %.3f" % (m[2], r[2]))
@@ -132,8 +125,9 @@ def main():
         _, RV, RT = load(os.path.join(GEN, frame + "_surface.obj"))
         for k, (name, options) in enumerate(RUNS):
             out = os.path.join(OUT, "%s_%d.ply" % (frame, k))
-            seconds = cpu_seconds([args.brink, "reconstruct", particles_path, "--rho", repr(rho), "-o", out,
-                                   "-q", "--threads", str(args.threads)] + options)
+            command = [args.brink, "reconstruct", particles_path, "--rho", repr(rho), "-o", out, "-q",
+                       "--threads", str(args.threads)] + options
+            _, seconds, _ = run_measured(command, None)
             _, V, T = load(out)
             rows[name].append("%s, %.2f CPU s" % (cell(accuracy(V, T, RV, RT, rho)), seconds))
         out = os.path.join(OUT, frame + "_pca_poisson.ply")
