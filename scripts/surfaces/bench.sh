@@ -11,9 +11,14 @@ export OMP_WAIT_POLICY=passive
 for surface in apss poisson; do
   "$bench" data/bunny_volume_14k.ply 0.30269443325815193 --repeat 3 --surface $surface
 done
-row=$(awk -F'\t' '$1 == "bunny_114k" {print $2 "\t" $4}' datasets/manifest.tsv)
-file=${row%%$'\t'*}
-rho=${row##*$'\t'}
+# Sets file and rho to the manifest's row for the dataset named $1.
+manifest_row() {
+  local row
+  row=$(awk -F'\t' -v n="$1" '$1 == n {print $2 "\t" $4}' datasets/manifest.tsv)
+  file=${row%%$'\t'*}
+  rho=${row##*$'\t'}
+}
+manifest_row bunny_114k
 js=datasets/generated/npm/node_modules/bunny/index.js
 if [[ -f "$file" && -f "$js" ]]; then
   mkdir -p build/surfaces
@@ -27,9 +32,7 @@ fi
 # The bunnies without the npm mesh's creases, each against its own subdivided surface (docs/surfaces.md,
 # "A bunny without creases"): where the max measures the surface rather than the data.
 for name in bunny_smooth_100k bunny_smooth_113k; do
-  row=$(awk -F'\t' -v n=$name '$1 == n {print $2 "\t" $4}' datasets/manifest.tsv)
-  file=${row%%$'\t'*}
-  rho=${row##*$'\t'}
+  manifest_row "$name"
   if [[ -f "$file" && -f "${file%.ply}_surface.obj" ]]; then
     "$bench" "$file" "$rho" --reference "${file%.ply}_surface.obj" --repeat 3 --surface apss
   else
