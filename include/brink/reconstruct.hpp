@@ -59,6 +59,7 @@ struct ReconstructOptions {
   std::optional<std::size_t> min_component;  // 3D: SurfaceOptions::min_component; nullopt: 3
   double particle_vertices = 0.0;  // apss, imls: SurfaceOptions::particle_vertices (units of rho); 0: off
   bool particle_pull = false;      // apss, imls: SurfaceOptions::particle_pull
+  bool refine_rims = false;        // apss, imls: SurfaceOptions::refine_rims
 
   // colorfield: the cubic spline's smoothing length (nullopt: rho) and the level (nullopt: 0.5).
   std::optional<double> colorfield_h;

@@ -94,6 +94,11 @@ struct SurfaceOptions {
   // than 45 degrees or get sharper than 5; not the particles of sheets and droplets, whose envelopes
   // and hulls lie beyond them on purpose. Before particle_vertices.
   bool particle_pull = false;
+  // apss, imls: where the grid's cell chamfers a rim that turns faster than it resolves (an ear thinner
+  // than a cell) or the thin parts' envelope lies beyond the fit, the triangles there are split
+  // (longest-edge bisection, no crack) and their vertices moved onto the fit's zero set, under the
+  // pull's guards (surface/rim_refinement.hpp). Before particle_pull.
+  bool refine_rims = false;
   // apss, imls: where the sliver removal's first (unchecked) collapses and flips pushed a film's two
   // sides through each other or folded the surface, the components there are done again with the
   // edits near those places checked against crossing (surface/sliver_removal.hpp), on contoured meshes
@@ -126,6 +131,7 @@ struct SurfaceStats {
   std::size_t split_vertices = 0;      // vertex copies made to repair non-manifold edges and vertices
   std::size_t inserted_vertices = 0;   // boundary particles made vertices (particle_vertices)
   std::size_t pulled_vertices = 0;     // vertices moved by particle_pull
+  std::size_t refined_edges = 0;       // edges split by refine_rims
   // reconstruct() without given normals (ReconstructOptions::return_normals false), apss and imls:
   // the boundary particles whose colour-field normal the surface computed (the planes' normals need it
   // only where there is no plane or the interior does not decide its side, and the thin parts'

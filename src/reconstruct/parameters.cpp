@@ -172,6 +172,21 @@ const std::vector<Row>& rows() {
          "near it, so that a wrongly flagged one does not dent it): creases the fits round off, thin parts' "
          "envelopes"},
         [](ReconstructOptions& o, const ParameterValue& v, double) { o.particle_pull = std::get<bool>(v); });
+    add({"refine_rims",
+         "refine-rims",
+         Kind::flag,
+         {},
+         Unit::none,
+         "false",
+         0,
+         0,
+         3,
+         "apss, imls: where the mesh bends by over 20 degrees between neighbours and the fit lies over "
+         "0.06 rho from it (rims thinner than a grid cell, thin parts' envelopes), split its triangles "
+         "(longest-edge bisection: no crack) and move their vertices onto the fit's zero set (0.1 to 1 "
+         "cell; a move dropped where a triangle would turn by over 90 degrees, fold, get sharper than 5 "
+         "or cross another); before --pull-to-particles"},
+        [](ReconstructOptions& o, const ParameterValue& v, double) { o.refine_rims = std::get<bool>(v); });
     add({"recheck_triangles",
          "recheck-triangles",
          Kind::integer,

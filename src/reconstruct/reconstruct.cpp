@@ -38,6 +38,7 @@ void refuse_what_does_not_apply(int dim, const ReconstructOptions& o) {
     if (o.smoothing != 0) refuse("smooth", why);
     if (o.particle_vertices > 0.0) refuse("particle_vertices", why);
     if (o.particle_pull) refuse("particle_pull", why);
+    if (o.refine_rims) refuse("refine_rims", why);
     if (o.recheck_triangles) refuse("recheck_triangles", why);
     if (!o.attributes.empty()) refuse("interpolate_attributes", why);
     if (o.attribute_h) refuse("attribute_h", why);
@@ -58,6 +59,8 @@ void refuse_what_does_not_apply(int dim, const ReconstructOptions& o) {
       refuse("particle_vertices", fmt::format("is for the apss and imls surfaces, not {}", surface));
     if (o.particle_pull)
       refuse("particle_pull", fmt::format("is for the apss and imls surfaces, not {}", surface));
+    if (o.refine_rims)
+      refuse("refine_rims", fmt::format("is for the apss and imls surfaces, not {}", surface));
     if (o.recheck_triangles)
       refuse("recheck_triangles", fmt::format("is for the apss and imls surfaces, not {}", surface));
   }
@@ -101,6 +104,7 @@ SurfaceOptions surface_options(const ReconstructOptions& o) {
   s.smoothing = o.smoothing;
   s.particle_vertices = o.particle_vertices;
   s.particle_pull = o.particle_pull;
+  s.refine_rims = o.refine_rims;
   if (o.recheck_triangles) s.recheck_triangles = *o.recheck_triangles;
   s.threads = o.threads;
   return s;

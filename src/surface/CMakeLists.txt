@@ -8,7 +8,7 @@ target_sources(brink_surface_objects PRIVATE reconstruct.cpp component_support.c
                              mesh_topology.cpp colorfield.cpp implicit_surface.cpp
                              sheets.cpp sheet_field.cpp plane_normals.cpp oriented_points.cpp droplets.cpp marching_tetrahedra.cpp sliver_removal.cpp cycle_cut.cpp handle_sources.cpp crossing_guard.cpp
                              particle_insertion.cpp particle_pull.cpp pull_points.cpp crossing_triangles.cpp
-                             triangle_quality.cpp self_intersections.cpp)
+                             triangle_quality.cpp self_intersections.cpp rim_refinement.cpp)
 # Per-vertex data on the finished mesh: normals from the fields, particle attributes interpolated.
 target_sources(brink_surface_objects PRIVATE vertex_normals.cpp mesh_attributes.cpp mesh_attribute_input.cpp
                                              mesh_smoothing.cpp decimate.cpp)

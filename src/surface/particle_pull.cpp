@@ -14,6 +14,7 @@
 #include "spatial/vec.hpp"
 #include "surface/crossing_triangles.hpp"
 #include "surface/mesh_measures.hpp"
+#include "surface/occupancy.hpp"
 #include "surface/sheets.hpp"
 
 namespace brink::surface {
@@ -177,6 +178,15 @@ class Puller {
     return origin_;
   }
 
+  // The moves given (by vertex), under the guards of apply(), in one go.
+  bool move(const std::vector<std::uint32_t>& moving, const std::vector<P3>& move, ParticlePullStats& stats) {
+    std::vector<P3> start_normals(m_.triangle_count());
+    std::vector<double> start_sines(m_.triangle_count());
+    for (std::size_t t = 0; t < m_.triangle_count(); ++t)
+      start_normals[t] = unit(face_normal(t)), start_sines[t] = sine_of(t);
+    return apply(moving, move, stats, start_normals, start_sines);
+  }
+
  private:
   P3 position(std::uint32_t v) const {
     const double* p = &m_.vertices[3 * std::size_t(v)];
@@ -186,6 +196,19 @@ class Puller {
     const std::uint32_t* c = &m_.triangles[3 * t];
     const P3 a = position(c[0]);
     return cross(position(c[1]) - a, position(c[2]) - a);
+  }
+  // The triangle across edge e (corners e, e + 1) of t: the other one round corner e holding corner
+  // e + 1 (t itself on an open edge).
+  std::uint32_t across(std::uint32_t t, int e) const {
+    const std::uint32_t a = m_.triangles[3 * std::size_t(t) + e],
+                        b = m_.triangles[3 * std::size_t(t) + (e + 1) % 3];
+    for (std::uint32_t r = first_[a]; r < first_[a + 1]; ++r) {
+      const std::uint32_t u = ring_[r];
+      if (u == t) continue;
+      for (int k = 0; k < 3; ++k)
+        if (m_.triangles[3 * std::size_t(u) + k] == b) return u;
+    }
+    return t;
   }
   double sine_of(std::size_t t) const {
     const std::uint32_t* c = &m_.triangles[3 * t];
@@ -235,6 +258,7 @@ class Puller {
     std::vector<double> tested(moving.size(), 0.0);  // each vertex's share at the last crossing test
     const double turn = std::cos(o_.max_turn_degrees * M_PI / 180.0);
     const double sine = std::sin(o_.min_angle_degrees * M_PI / 180.0);
+    const double fold = o_.max_fold_degrees > 0.0 ? std::cos(o_.max_fold_degrees * M_PI / 180.0) : -2.0;
     // Halved 8 times, then dropped; dropping one vertex's move can bend a triangle next to it, so the
     // drops go on until none is refused (each pass drops at least one more: at the end, none moves).
     for (int attempt = 0;; ++attempt) {
@@ -246,7 +270,16 @@ class Puller {
       for (std::size_t i = 0; i < live.size(); ++i) {
         const std::uint32_t t = live[i];
         const double s = sine_of(t);
-        bad[i] = dot(unit(face_normal(t)), start_normals[t]) < turn || (s < sine && s < start_sines[t]);
+        const P3 n = unit(face_normal(t));
+        bad[i] = dot(n, start_normals[t]) < turn || (s < sine && s < start_sines[t]);
+        // A fold with a neighbour sharper than max_fold_degrees (and than it was): two triangles
+        // that nearly fold onto each other overlap for Open3D's test. Off for the pull.
+        for (int e = 0; e < 3 && fold > -1.0 && !bad[i]; ++e) {
+          const std::uint32_t u = across(t, e);
+          if (u == t) continue;
+          const double now = dot(n, unit(face_normal(u)));
+          bad[i] = now < fold && now < dot(start_normals[t], start_normals[u]);
+        }
       }
       // Crossings once the shapes pass: a crossing drops its triangles' moves at once.
       // After the first, only the triangles whose corners moved since the last test are tested.
@@ -353,6 +386,76 @@ ParticlePullStats pull_to_particles(SurfaceMesh& mesh, const PullPoints& pulling
     for (int k = 0; k < 3; ++k)
       d2 += (mesh.vertices[3 * v + k] - start[3 * v + k]) * (mesh.vertices[3 * v + k] - start[3 * v + k]);
     if (d2 > 0.0) ++stats.moved, stats.largest_move = std::max(stats.largest_move, std::sqrt(d2));
+  }
+  return stats;
+}
+
+ParticlePullStats move_vertices(SurfaceMesh& mesh, const std::vector<std::uint32_t>& moving,
+                                const std::vector<std::array<double, 3>>& move,
+                                std::span<const double> inside, const ParticlePullOptions& options,
+                                int threads) {
+  ParticlePullStats stats;
+  if (moving.empty()) return stats;
+  const int team = threads > 0 ? threads : omp_get_max_threads();
+  // The guards run on the triangles that a moved one can reach (a corner within the largest move, two
+  // of the longest edge and the inside points' reach of a moving vertex), not the whole mesh: the
+  // crossing test's grid and the triangles' start shapes then cost what the moves touch.
+  double longest2 = 0.0, farthest2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : longest2) num_threads(team)
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const double* a = &mesh.vertices[3 * std::size_t(mesh.triangles[3 * t + k])];
+      const double* b = &mesh.vertices[3 * std::size_t(mesh.triangles[3 * t + (k + 1) % 3])];
+      longest2 = std::max(longest2, (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                                        (a[2] - b[2]) * (a[2] - b[2]));
+    }
+  for (const std::uint32_t v : moving) farthest2 = std::max(farthest2, dot(move[v], move[v]));
+  // A triangle that a moved one crosses has its corners within the move and two edges of a moving
+  // vertex; an inside point's nearest vertex, within inside_reach of it, within twice that and an edge.
+  const double longest = std::sqrt(longest2);
+  const double reach = std::max(std::sqrt(farthest2) + 2.0 * longest, 2.0 * options.inside_reach + longest);
+  const Occupancy movers(mesh.vertices, moving, reach);
+  const std::size_t nv = mesh.vertex_count();
+  std::vector<std::uint8_t> near(nv, 0);
+#pragma omp parallel for schedule(static) num_threads(team)
+  for (std::size_t v = 0; v < nv; ++v) near[v] = movers.near(&mesh.vertices[3 * v]);
+  // The part: those triangles, in order, and their vertices, renumbered in order.
+  std::vector<std::uint32_t> triangles, global;
+  for (std::uint32_t t = 0; t < mesh.triangle_count(); ++t) {
+    const std::uint32_t* c = &mesh.triangles[3 * std::size_t(t)];
+    if (!near[c[0]] && !near[c[1]] && !near[c[2]]) continue;
+    triangles.push_back(t);
+    for (int k = 0; k < 3; ++k) global.push_back(c[k]);
+  }
+  std::sort(global.begin(), global.end());
+  global.erase(std::unique(global.begin(), global.end()), global.end());
+  std::vector<std::uint32_t> local(nv, kNone);
+  SurfaceMesh part;
+  for (std::size_t i = 0; i < global.size(); ++i) {
+    local[global[i]] = static_cast<std::uint32_t>(i);
+    part.vertices.insert(part.vertices.end(), &mesh.vertices[3 * std::size_t(global[i])],
+                         &mesh.vertices[3 * std::size_t(global[i]) + 3]);
+  }
+  for (const std::uint32_t t : triangles)
+    for (int k = 0; k < 3; ++k) part.triangles.push_back(local[mesh.triangles[3 * std::size_t(t) + k]]);
+  std::vector<std::uint32_t> part_moving;
+  std::vector<P3> part_move(global.size(), P3{0.0, 0.0, 0.0});
+  for (const std::uint32_t v : moving) part_moving.push_back(local[v]), part_move[local[v]] = move[v];
+  // The inside points that can matter: within the reach of a moving vertex.
+  std::vector<double> watched;
+  if (options.inside_reach > 0.0)
+    for (std::size_t i = 0; i < inside.size() / 3; ++i) {
+      if (movers.near(&inside[3 * i])) watched.insert(watched.end(), &inside[3 * i], &inside[3 * i + 3]);
+    }
+  Puller puller(part, options, team);
+  if (options.inside_reach > 0.0) puller.watch(watched, options.inside_reach);
+  puller.move(part_moving, part_move, stats);
+  for (const std::uint32_t v : moving) {
+    const double* p = &part.vertices[3 * std::size_t(local[v])];
+    double d2 = 0.0;
+    for (int k = 0; k < 3; ++k) d2 += (p[k] - mesh.vertices[3 * v + k]) * (p[k] - mesh.vertices[3 * v + k]);
+    if (d2 > 0.0) ++stats.moved, stats.largest_move = std::max(stats.largest_move, std::sqrt(d2));
+    for (int k = 0; k < 3; ++k) mesh.vertices[3 * v + k] = p[k];
   }
   return stats;
 }

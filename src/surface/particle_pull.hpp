@@ -5,6 +5,7 @@
 // rounds, each from the feet the last one left.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -42,6 +43,9 @@ struct ParticlePullOptions {
   // under its own, where it was sharper already).
   double max_turn_degrees = 45.0;
   double min_angle_degrees = 5.0;
+  // ... or fold against a neighbour by more than this (the angle between their normals), where it
+  // folded less before. 0: not tested.
+  double max_fold_degrees = 0.0;
 };
 
 struct ParticlePullStats {
@@ -56,6 +60,16 @@ struct ParticlePullStats {
 // triangles stay; only vertex positions change.
 ParticlePullStats pull_to_particles(SurfaceMesh& mesh, const PullPoints& points,
                                     const ParticlePullOptions& options, int threads);
+
+// Moves each vertex of `moving` by its `move` (indexed by vertex), under the pull's guards: a
+// vertex's move is halved (8 times, then dropped) while a triangle on it would turn by more than
+// max_turn_degrees or get sharper than min_angle_degrees, and dropped where a triangle on it would
+// cross another or a point of `inside` (x y z each) within inside_reach of a vertex, inside the mesh
+// before, would be left outside. The other options are not read.
+ParticlePullStats move_vertices(SurfaceMesh& mesh, const std::vector<std::uint32_t>& moving,
+                                const std::vector<std::array<double, 3>>& move,
+                                std::span<const double> inside, const ParticlePullOptions& options,
+                                int threads);
 
 // The pass as reconstruct_surface() runs it when options.particle_pull is set (sheet: the labels of
 // sheets.hpp, or empty): width 0.35 rho, reach 0.6 rho, near ones within 0.5 rho of the mesh and

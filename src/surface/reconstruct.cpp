@@ -26,6 +26,7 @@
 #include "surface/particle_pull.hpp"
 #include "surface/poisson.hpp"
 #include "surface/reconstruct_with.hpp"
+#include "surface/rim_refinement.hpp"
 #include "surface/sheets.hpp"
 #include "surface/sliver_removal.hpp"
 #include "surface/vertex_normals.hpp"
@@ -319,6 +320,10 @@ SurfaceMesh surface::reconstruct_surface_with(const ValidatedPoints& points,
                                                                kBridgeGap * options.rho, 5.5)
                                .bridges;
   surface::remove_unused_vertices(mesh);
+  if (band && options.refine_rims)
+    s.refined_edges =
+        surface::refine_rims(mesh, oriented, coordinates, is_boundary, options, frame->settings.h)
+            .split_edges;
   if (band)
     s.pulled_vertices =
         surface::pull_to_particles(mesh, coordinates, is_boundary, sheet, droplets, options).moved;
