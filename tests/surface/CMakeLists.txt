@@ -3,7 +3,7 @@ brink_add_test(surface_tests LINKS brink_surface brink_registry brink_reconstruc
                cluster_topology_test.cpp contour_numbering_test.cpp
                mesh_topology_test.cpp mesh_quality_test.cpp component_support_test.cpp sliver_removal_test.cpp handle_sources_test.cpp component_bridge_test.cpp loop_tube_test.cpp vertex_normals_test.cpp mesh_attributes_test.cpp
                mesh_smoothing_test.cpp accuracy_test.cpp particle_insertion_test.cpp crossing_guard_test.cpp
-               particle_pull_test.cpp pull_parts_test.cpp plane_normals_side_test.cpp edges_test.cpp
+               particle_pull_test.cpp pull_parts_test.cpp rim_refinement_test.cpp plane_normals_side_test.cpp edges_test.cpp
                surface_errors_test.cpp colorfield_test.cpp cgal_crosscheck_test.cpp
                ${PROJECT_SOURCE_DIR}/tests/support/mesh_distance.cpp)
 target_include_directories(surface_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
