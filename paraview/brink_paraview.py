@@ -242,6 +242,8 @@ class SurfaceFromParticles(_BrinkFilter):
     SetA18RecheckTriangles = _setter(18, "intvector", "recheck_triangles", support.RECHECK_TRIANGLES,
                                      "recheck_triangles (3-D): " + support.option_help("recheck_triangles") +
                                      " The default here leaves the option out (poisson and colorfield refuse it).")
+    SetA19RefineRims = _setter(19, "intvector", "refine_rims", 0,
+                               "refine_rims (3-D): " + support.option_help("refine_rims"), _BOOLEAN)
 
     def RequestData(self, request, inInfo, outInfo):
         try:
@@ -254,7 +256,7 @@ class SurfaceFromParticles(_BrinkFilter):
                 vertex_normals=bool(self._vertex_normals), interpolate=self._interpolate_attributes,
                 offset=self._offset, threads=self._threads, decimate=self._decimate,
                 particle_vertices=self._particle_vertices, particle_pull=bool(self._particle_pull),
-                recheck_triangles=self._recheck_triangles)
+                recheck_triangles=self._recheck_triangles, refine_rims=bool(self._refine_rims))
         except (ValueError, TypeError, RuntimeError) as error:
             return _report("Surface from Particles", error)
         output = vtkPolyData.GetData(outInfo)

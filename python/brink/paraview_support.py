@@ -177,7 +177,7 @@ def boundary(points, arrays, method="hpr", rho="auto", dim="auto", parameters=""
 def surface(points, arrays, method="hpr", rho="auto", dim="auto", surface="apss", field="apss",
             cell_size=0.5, kernel=0.0, band=0.0, min_component=3, smooth=0, vertex_normals=False,
             interpolate="", offset="auto", threads=0, decimate=0.0, particle_vertices=0.0,
-            particle_pull=False, recheck_triangles=RECHECK_TRIANGLES):
+            particle_pull=False, recheck_triangles=RECHECK_TRIANGLES, refine_rims=False):
     """The 'Surface from Particles' filter: a brink.Mesh (3-D) or brink.Curves (2-D) with the axis the
     curves lie across (-1 for a mesh) and its constant value, the rho used and its source. The mesh and
     the curves are brink.reconstruct_surface's / colorfield_surface's / reconstruct_curves', which equal
@@ -209,7 +209,7 @@ def surface(points, arrays, method="hpr", rho="auto", dim="auto", surface="apss"
                                          min_component=int(min_component),
                                          particle_vertices=float(particle_vertices) or None,
                                          particle_pull=bool(particle_pull), recheck_triangles=recheck,
-                                         **common)
+                                         refine_rims=bool(refine_rims), **common)
     return mesh, -1, 0.0, rho, source
 
 

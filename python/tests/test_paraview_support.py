@@ -233,6 +233,17 @@ def test_particle_pull_reaches_the_surface():
     assert not np.array_equal(mesh.vertices, plain.vertices)
 
 
+def test_refine_rims_reaches_the_surface():
+    # A thin lattice slab's rims: the refinement splits triangles there, as the library's does.
+    g = np.mgrid[0:10, 0:10, 0:3].reshape(3, -1).T.astype(float)
+    mesh, _, _, _, _ = support.surface(g, {}, rho="1.5", refine_rims=True)
+    plain, _, _, _, _ = support.surface(g, {}, rho="1.5")
+    direct = brink.reconstruct_surface(g, 1.5, refine_rims=True)
+    np.testing.assert_array_equal(mesh.triangles, direct.triangles)
+    np.testing.assert_array_equal(mesh.vertices, direct.vertices)
+    assert len(mesh.triangles) > len(plain.triangles)
+
+
 def test_recheck_triangles_reaches_the_surface_and_its_default_is_left_out():
     g = np.mgrid[0:8, 0:8, 0:8].reshape(3, -1).T.astype(float)
     mesh, _, _, _, _ = support.surface(g, {}, rho="1.5", recheck_triangles=0)

@@ -1,14 +1,14 @@
 #!/usr/bin/python3
 """The table of docs/surfaces.md's "A bunny without creases": on the Loop-subdivided bunnies
 (datasets/make_datasets.sh: bunny_smooth_100k and bunny_smooth_113k, each with its reference
-NAME_surface.obj), brink's default surface, `--pull-to-particles`, `--surface poisson` and
-`--surface colorfield`, and the anchor of issue 26: Open3D's Screened Poisson (depth 8) on brink's
+NAME_surface.obj), brink's default surface, `--refine-rims`, `--pull-to-particles`, both,
+`--surface poisson` and `--surface colorfield`, and the anchor of issue 26: Open3D's Screened Poisson (depth 8) on brink's
 boundary particles with Open3D's PCA normals. Prints a markdown table: mean / p95 / max both ways
 (mesh_accuracy.py, the max bounded within 0.005 rho), the volume change, and the CPU seconds of each
 brink run (user + system, the whole process).
 
-With --rotations N instead: the max both ways of the default, the pull and the pull on finer grids,
-for each frame turned N times about a random axis by 2 to 10 degrees (a fixed seed), particles and
+With --rotations N instead: the max both ways of the default, the refinement, the pull and the pull on
+finer grids, for each frame turned N times about a random axis by 2 to 10 degrees (a fixed seed), particles and
 reference alike: how much of the max is where the grid happens to fall on the ears' rims.
 
     cmake --build build -j2 --target brink_cli _brink
@@ -36,7 +36,9 @@ from memory_bench import run_measured  # noqa: E402  ((wall, CPU, peak) of one r
 GEN = os.path.join(ROOT, "datasets", "generated")
 OUT = os.path.join(ROOT, "build", "surfaces")
 FRAMES = ("bunny_smooth_100k", "bunny_smooth_113k")
-RUNS = (("brink, default", []), ("brink, `--pull-to-particles`", ["--pull-to-particles"]),
+RUNS = (("brink, default", []), ("brink, `--refine-rims`", ["--refine-rims"]),
+        ("brink, `--pull-to-particles`", ["--pull-to-particles"]),
+        ("brink, `--refine-rims --pull-to-particles`", ["--refine-rims", "--pull-to-particles"]),
         ("brink `--surface poisson` (depth 8, brink's normals)", ["--surface", "poisson"]),
         ("brink `--surface colorfield` (all particles)", ["--surface", "colorfield"]))
 ANCHOR = ("Open3D Screened Poisson depth 8, brink's boundary particles with Open3D's PCA normals "
@@ -66,7 +68,7 @@ def cell(result):
     return "%.4f / %.4f / %.3f, %.4f / %.4f / %.3f (%+.3f%%)" % (m[0], m[1], m[2], r[0], r[1], r[2], volume)
 
 
-ROTATED = (("default", []), ("pull", ["--pull-to-particles"]),
+ROTATED = (("default", []), ("refine", ["--refine-rims"]), ("pull", ["--pull-to-particles"]),
            ("pull, cell 0.45", ["--pull-to-particles", "--cell-size", "0.45"]),
            ("pull, cell 0.4", ["--pull-to-particles", "--cell-size", "0.4"]))
 
