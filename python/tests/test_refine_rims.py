@@ -1,7 +1,6 @@
 """refine_rims (--refine-rims): the same mesh from Python and the CLI, closed with the same genus and
 accepted by CGAL, and closer to the bundled bunny's boundary particles where it splits; refused where
 it has no meaning."""
-import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
