@@ -11,6 +11,7 @@
 #include "spatial/grid.hpp"
 #include "spatial/point_copy.hpp"
 #include "sph/particles.hpp"
+#include "surface/fit_steps.hpp"
 #include "surface/occupancy.hpp"
 #include "surface/particle_pull.hpp"
 #include "validation/team.hpp"
@@ -24,29 +25,6 @@ using Key = std::uint64_t;
 Key edge_key(std::uint32_t a, std::uint32_t b) {
   if (a > b) std::swap(a, b);
   return (Key(a) << 32) | b;
-}
-
-// The fit at x and at x + step along each axis, in one pass over the points.
-std::array<double, 4> fit_and_steps(const SparseGrid<3>& grid, std::span<const double> normals,
-                                    const Vec<3>& x, double h, double step) {
-  const double inv_h2 = 1.0 / (h * h), cutoff2 = 9.0 * h * h;
-  std::array<implicit::ApssFit<3>, 4> fits;
-  grid.for_each_within(x, 3.0 * h + step, [&](std::uint32_t s, double r2) {
-    const double* m = &normals[3 * std::size_t(grid.input_index(s))];
-    const Vec<3> n = {m[0], m[1], m[2]}, p = grid.local_point(s) - x;
-    const double w = std::exp(-r2 * inv_h2);
-    if (r2 <= cutoff2) fits[0].add(w, p, n, r2);
-    for (int k = 0; k < 3; ++k) {
-      Vec<3> q = p;
-      q[k] -= step;
-      const double r2k = r2 - 2.0 * step * p[k] + step * step;
-      if (r2k > cutoff2) continue;
-      // exp(-r2k / h^2) = w exp(e), |e| < 1e-2: a cubic Taylor polynomial (relative error < 1e-9).
-      const double e = (2.0 * step * p[k] - step * step) * inv_h2;
-      fits[k + 1].add(w * (1.0 + e * (1.0 + e * (0.5 + e / 6.0))), q, n, r2k);
-    }
-  });
-  return {fits[0].distance(), fits[1].distance(), fits[2].distance(), fits[3].distance()};
 }
 
 // The fit's signed distance at x.
@@ -367,7 +345,8 @@ RimRefinementStats refine_rims(SurfaceMesh& mesh, std::span<const double> points
     // split triangles' old corners), and the gradient's three fits are not needed.
     if (std::abs(fit_at(grid, normals, x, o.h) - o.offset) < 0.5 * o.smallest_move) return;
     for (int it = 0; it < 4; ++it) {
-      const std::array<double, 4> f = fit_and_steps(grid, normals, x, o.h, step);
+      const std::array<double, 4> f =
+          field_and_steps<implicit::ApssFit<3>>(grid, normals, x, o.h, 3.0 * o.h, step);
       const Vec<3> g = {(f[1] - f[0]) / step, (f[2] - f[0]) / step, (f[3] - f[0]) / step};
       const double g2 = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
       if (!std::isfinite(f[0]) || !std::isfinite(g2) || !(g2 > 0.25)) return;  // a distance: |g| ~ 1
