@@ -38,9 +38,9 @@ double fit_at(const SparseGrid<3>& grid, std::span<const double> normals, const 
   return fit.distance();
 }
 
-class Splitter {
+class Adjacency {
  public:
-  explicit Splitter(SurfaceMesh& mesh) : m_(mesh) {
+  explicit Adjacency(SurfaceMesh& mesh) : m_(mesh) {
     const std::size_t nv = mesh.vertex_count();
     first_.assign(nv + 1, 0);
     for (const std::uint32_t v : mesh.triangles) ++first_[v + 1];
@@ -122,7 +122,7 @@ RimRefinementStats refine_rims(SurfaceMesh& mesh, std::span<const double> points
   const std::size_t nt = mesh.triangle_count();
   if (nt == 0 || points.empty()) return stats;
   const int team = team_size(o.threads);
-  const Splitter split(mesh);
+  const Adjacency adj(mesh);  // the contoured mesh's rings, read until the new triangles replace it
   const Vec<3> lo = lower_corner<3>(points, team);
   SparseGrid<3> grid;
   grid.build(points, lo, 3.0 * o.h, team);
@@ -173,10 +173,10 @@ RimRefinementStats refine_rims(SurfaceMesh& mesh, std::span<const double> points
   }
   std::vector<std::uint8_t> bent(nt, 0);
   sph::parallel_for(static_cast<std::uint32_t>(nt), team, [&](std::uint32_t t) {
-    if (!near[split.corner(t, 0)] && !near[split.corner(t, 1)] && !near[split.corner(t, 2)]) return;
-    const P3 a = split.unit_normal(t);
+    if (!near[adj.corner(t, 0)] && !near[adj.corner(t, 1)] && !near[adj.corner(t, 2)]) return;
+    const P3 a = adj.unit_normal(t);
     for (int e = 0; e < 3 && !bent[t]; ++e) {
-      const P3 b = split.unit_normal(split.across(t, e));
+      const P3 b = adj.unit_normal(adj.across(t, e));
       bent[t] = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] < cos_bend;
     }
   });
@@ -191,7 +191,7 @@ RimRefinementStats refine_rims(SurfaceMesh& mesh, std::span<const double> points
     std::vector<std::uint32_t> corners;
     for (std::uint32_t t = 0; t < nt; ++t)
       if (bent[t])
-        for (int k = 0; k < 3; ++k) near[split.corner(t, k)] = 2;
+        for (int k = 0; k < 3; ++k) near[adj.corner(t, k)] = 2;
     for (std::uint32_t v = 0; v < nv; ++v)
       if (near[v] == 2) corners.push_back(v);
     std::vector<std::uint8_t> far(nv, 0);
@@ -200,10 +200,10 @@ RimRefinementStats refine_rims(SurfaceMesh& mesh, std::span<const double> points
     });
     sph::parallel_for(static_cast<std::uint32_t>(nt), team, [&](std::uint32_t t) {
       if (!bent[t]) return;
-      bool departing = far[split.corner(t, 0)] || far[split.corner(t, 1)] || far[split.corner(t, 2)];
+      bool departing = far[adj.corner(t, 0)] || far[adj.corner(t, 1)] || far[adj.corner(t, 2)];
       for (int e = 0; e < 3 && !departing; ++e) {
-        const double* a = &mesh.vertices[3 * std::size_t(split.corner(t, e))];
-        const double* b = &mesh.vertices[3 * std::size_t(split.corner(t, (e + 1) % 3))];
+        const double* a = &mesh.vertices[3 * std::size_t(adj.corner(t, e))];
+        const double* b = &mesh.vertices[3 * std::size_t(adj.corner(t, (e + 1) % 3))];
         const double m[3] = {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])};
         departing = departs(m);
       }
@@ -218,12 +218,12 @@ RimRefinementStats refine_rims(SurfaceMesh& mesh, std::span<const double> points
   // A cut edge's ends are marked: only a triangle with two marked corners asks the set.
   std::vector<std::uint8_t> cut_end(mesh.vertex_count(), 0);
   auto insert = [&](std::uint32_t t, int e) {
-    const std::uint32_t a = split.corner(t, e), b = split.corner(t, (e + 1) % 3);
+    const std::uint32_t a = adj.corner(t, e), b = adj.corner(t, (e + 1) % 3);
     cut_end[a] = cut_end[b] = 1;
     return cut.insert(edge_key(a, b)).second;
   };
   auto is_cut = [&](std::uint32_t t, int e) {
-    const std::uint32_t a = split.corner(t, e), b = split.corner(t, (e + 1) % 3);
+    const std::uint32_t a = adj.corner(t, e), b = adj.corner(t, (e + 1) % 3);
     return cut_end[a] && cut_end[b] && cut.count(edge_key(a, b)) > 0;
   };
   auto close = [&] {
@@ -234,15 +234,15 @@ RimRefinementStats refine_rims(SurfaceMesh& mesh, std::span<const double> points
       if (!bent[t]) continue;
       ++stats.bent_triangles;
       for (int e = 0; e < 3; ++e) insert(t, e);
-      for (int e = 0; e < 3; ++e) work.push_back(split.across(t, e));
+      for (int e = 0; e < 3; ++e) work.push_back(adj.across(t, e));
     }
     while (!work.empty()) {
       const std::uint32_t t = work.back();
       work.pop_back();
-      const int l = split.longest(t);
+      const int l = adj.longest(t);
       if (is_cut(t, l) || !(is_cut(t, 0) || is_cut(t, 1) || is_cut(t, 2))) continue;
       insert(t, l);
-      work.push_back(split.across(t, l));
+      work.push_back(adj.across(t, l));
     }
   };
   // A triangle folded nearly onto a neighbour (their normals over 150 degrees apart) is not split:
@@ -250,9 +250,9 @@ RimRefinementStats refine_rims(SurfaceMesh& mesh, std::span<const double> points
   // the closure reached one, the bent triangles near it are left out and the closure runs again.
   const double cos_fold = std::cos(150.0 * M_PI / 180.0);
   auto folded = [&](std::uint32_t t) {
-    const P3 a = split.unit_normal(t);
+    const P3 a = adj.unit_normal(t);
     for (int e = 0; e < 3; ++e) {
-      const P3 b = split.unit_normal(split.across(t, e));
+      const P3 b = adj.unit_normal(adj.across(t, e));
       if (a[0] * b[0] + a[1] * b[1] + a[2] * b[2] < cos_fold) return true;
     }
     return false;
@@ -263,12 +263,11 @@ RimRefinementStats refine_rims(SurfaceMesh& mesh, std::span<const double> points
     double reach = 0.0;
     for (const Key k : cut) {
       const auto a = static_cast<std::uint32_t>(k >> 32), b = static_cast<std::uint32_t>(k & 0xffffffffu);
-      for (const std::uint32_t t : split.on_edge(a, b))
+      for (const std::uint32_t t : adj.on_edge(a, b))
         if (folded(t)) {
-          for (int c = 0; c < 3; ++c) bad.push_back(split.corner(t, c));
+          for (int c = 0; c < 3; ++c) bad.push_back(adj.corner(t, c));
           for (int c = 0; c < 3; ++c)
-            reach =
-                std::max(reach, std::sqrt(split.length2(split.corner(t, c), split.corner(t, (c + 1) % 3))));
+            reach = std::max(reach, std::sqrt(adj.length2(adj.corner(t, c), adj.corner(t, (c + 1) % 3))));
         }
     }
     if (bad.empty()) break;
@@ -277,7 +276,7 @@ RimRefinementStats refine_rims(SurfaceMesh& mesh, std::span<const double> points
     for (std::uint32_t t = 0; t < nt; ++t)
       if (bent[t])
         for (int c = 0; c < 3 && bent[t]; ++c)
-          if (near_fold.near(&mesh.vertices[3 * std::size_t(split.corner(t, c))])) bent[t] = 0;
+          if (near_fold.near(&mesh.vertices[3 * std::size_t(adj.corner(t, c))])) bent[t] = 0;
   }
   if (cut.empty()) return stats;
   std::vector<Key> edges(cut.begin(), cut.end());
@@ -298,7 +297,7 @@ RimRefinementStats refine_rims(SurfaceMesh& mesh, std::span<const double> points
   std::vector<std::uint32_t> triangles;
   triangles.reserve(mesh.triangles.size() + 9 * edges.size());
   for (std::uint32_t t = 0; t < nt; ++t) {
-    const std::uint32_t v[3] = {split.corner(t, 0), split.corner(t, 1), split.corner(t, 2)};
+    const std::uint32_t v[3] = {adj.corner(t, 0), adj.corner(t, 1), adj.corner(t, 2)};
     const bool c[3] = {is_cut(t, 0), is_cut(t, 1), is_cut(t, 2)};
     if (!c[0] && !c[1] && !c[2]) {
       triangles.insert(triangles.end(), v, v + 3);
@@ -311,7 +310,7 @@ RimRefinementStats refine_rims(SurfaceMesh& mesh, std::span<const double> points
       continue;
     }
     // Bisected through the longest edge (a b, d opposite), then each half through its other split edge.
-    const int e = split.longest(t);
+    const int e = adj.longest(t);
     const std::uint32_t a = v[e], b = v[(e + 1) % 3], d = v[(e + 2) % 3], ab = middle(a, b);
     if (c[(e + 1) % 3])
       triangles.insert(triangles.end(), {ab, b, middle(b, d), ab, middle(b, d), d});
