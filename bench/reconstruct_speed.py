@@ -7,6 +7,7 @@ program's own 20 to 30 MB, which dominate small frames); with 1 and 2 threads.
 
     bench/reconstruct_speed.py [--brink build/bin/brink] [--threads 1 2] [--repeats 3]
                                [--frame FILE RHO]... [--block-frame COUNT]... [--no-colorfield]
+                               [--option=ARG]...  # e.g. --option=--refine-rims: reconstruct's options
 
 Frames: the bundled 14K bunny, and the 113K bunny and the 1.9M Enright frame of datasets/manifest.tsv
 when `make datasets` made them (or --frame FILE RHO, any format brink reads). CPU seconds are user +
@@ -75,6 +76,8 @@ def main(argv=None):
     p.add_argument("--frame", nargs=2, action="append", default=[], metavar=("FILE", "RHO"))
     p.add_argument("--block-frame", type=int, action="append", default=[], metavar="COUNT")
     p.add_argument("--no-colorfield", action="store_true", help="leave out the colour-field baseline")
+    p.add_argument("--option", action="append", default=[], metavar="ARG",
+                   help="one more argument for brink reconstruct (repeat it; e.g. --option=--refine-rims)")
     args = p.parse_args(argv)
     frames = [(os.path.join(ROOT, BUNDLED[0]), BUNDLED[1])] + manifest_frames() + [tuple(f) for f in args.frame]
     env = dict(os.environ, OMP_WAIT_POLICY="passive")
@@ -97,7 +100,8 @@ def main(argv=None):
                 common = ["--rho", rho, "--threads", str(threads), "--json"]
                 rec, det = [], []
                 for _ in range(args.repeats):  # interleaved, so both see the same load
-                    rec.append(run_measured([args.brink, "reconstruct", frame, "-o", mesh] + common, env))
+                    rec.append(run_measured([args.brink, "reconstruct", frame, "-o", mesh] + common + args.option,
+                                            env))
                     det.append(run_measured([args.brink, "detect", frame, "-o", flags] + common, env))
                 colorfield = "" if args.no_colorfield else "%.3f" % statistics.median(
                     run_measured([args.brink, "reconstruct", frame, "-o", mesh, "--surface", "colorfield"] + common,
