@@ -16,6 +16,7 @@
 #include "surface/mesh_measures.hpp"
 #include "surface/occupancy.hpp"
 #include "surface/sheets.hpp"
+#include "surface/vertex_rings.hpp"
 
 namespace brink::surface {
 namespace {
@@ -31,17 +32,10 @@ constexpr double kFacing = 0.5;
 
 class Puller {
  public:
-  Puller(SurfaceMesh& mesh, const ParticlePullOptions& o, int threads) : m_(mesh), o_(o), threads_(threads) {
+  Puller(SurfaceMesh& mesh, const ParticlePullOptions& o, int threads)
+      : m_(mesh), o_(o), threads_(threads), rings_(mesh) {
     const std::size_t nv = mesh.vertex_count();
-    // Each vertex's triangles (CSR, by counting sort): a foot is the nearest point on the triangles
-    // of the particle's nearest vertex.
-    first_.assign(nv + 1, 0);
-    for (const std::uint32_t v : mesh.triangles) ++first_[v + 1];
-    for (std::size_t v = 0; v < nv; ++v) first_[v + 1] += first_[v];
-    ring_.resize(mesh.triangles.size());
-    std::vector<std::uint32_t> at(first_.begin(), first_.end() - 1);
-    for (std::uint32_t t = 0; t < mesh.triangle_count(); ++t)
-      for (int k = 0; k < 3; ++k) ring_[at[mesh.triangles[3 * t + k]]++] = t;
+    // A foot is the nearest point on the triangles of the particle's nearest vertex (rings_).
     origin_ = position(0);
     for (std::size_t v = 0; v < nv; ++v)
       for (int k = 0; k < 3; ++k) origin_[k] = std::min(origin_[k], mesh.vertices[3 * v + k]);
@@ -74,8 +68,8 @@ class Puller {
       });
       if (nearest == std::numeric_limits<std::uint32_t>::max()) continue;
       double d2 = std::numeric_limits<double>::infinity();
-      for (std::uint32_t r = first_[nearest]; r < first_[nearest + 1]; ++r) {
-        const std::uint32_t t = ring_[r];
+      for (std::uint32_t r = rings_.first[nearest]; r < rings_.first[nearest + 1]; ++r) {
+        const std::uint32_t t = rings_.ring[r];
         const std::uint32_t* c = &m_.triangles[3 * std::size_t(t)];
         const P3 q = nearest_on_triangle(p, position(c[0]), position(c[1]), position(c[2])).point;
         const double e2 = dot(p - q, p - q);
@@ -197,19 +191,6 @@ class Puller {
     const P3 a = position(c[0]);
     return cross(position(c[1]) - a, position(c[2]) - a);
   }
-  // The triangle across edge e (corners e, e + 1) of t: the other one round corner e holding corner
-  // e + 1 (t itself on an open edge).
-  std::uint32_t across(std::uint32_t t, int e) const {
-    const std::uint32_t a = m_.triangles[3 * std::size_t(t) + e],
-                        b = m_.triangles[3 * std::size_t(t) + (e + 1) % 3];
-    for (std::uint32_t r = first_[a]; r < first_[a + 1]; ++r) {
-      const std::uint32_t u = ring_[r];
-      if (u == t) continue;
-      for (int k = 0; k < 3; ++k)
-        if (m_.triangles[3 * std::size_t(u) + k] == b) return u;
-    }
-    return t;
-  }
   double sine_of(std::size_t t) const {
     const std::uint32_t* c = &m_.triangles[3 * t];
     return smallest_sine(position(c[0]), position(c[1]), position(c[2]));
@@ -218,11 +199,11 @@ class Puller {
   // triangle's normal): negative inside.
   double side(const P3& p, std::uint32_t v) const {
     double d2 = std::numeric_limits<double>::infinity(), height = 0.0;
-    for (std::uint32_t r = first_[v]; r < first_[v + 1]; ++r) {
-      const std::uint32_t* c = &m_.triangles[3 * std::size_t(ring_[r])];
+    for (std::uint32_t r = rings_.first[v]; r < rings_.first[v + 1]; ++r) {
+      const std::uint32_t* c = &m_.triangles[3 * std::size_t(rings_.ring[r])];
       const P3 q = nearest_on_triangle(p, position(c[0]), position(c[1]), position(c[2])).point;
       const double e2 = dot(p - q, p - q);
-      if (e2 < d2) d2 = e2, height = dot(p - q, unit(face_normal(ring_[r])));
+      if (e2 < d2) d2 = e2, height = dot(p - q, unit(face_normal(rings_.ring[r])));
     }
     return height;
   }
@@ -250,7 +231,7 @@ class Puller {
     {
       std::vector<std::uint8_t> on(m_.triangle_count(), 0);
       for (const std::uint32_t v : moving)
-        for (std::uint32_t r = first_[v]; r < first_[v + 1]; ++r) on[ring_[r]] = 1;
+        for (std::uint32_t r = rings_.first[v]; r < rings_.first[v + 1]; ++r) on[rings_.ring[r]] = 1;
       for (std::uint32_t t = 0; t < m_.triangle_count(); ++t)
         if (on[t]) live.push_back(t);
     }
@@ -275,7 +256,7 @@ class Puller {
         // A fold with a neighbour sharper than max_fold_degrees (and than it was): two triangles
         // that nearly fold onto each other overlap for Open3D's test. Off for the pull.
         for (int e = 0; e < 3 && fold > -1.0 && !bad[i]; ++e) {
-          const std::uint32_t u = across(t, e);
+          const std::uint32_t u = rings_.across(m_, t, e);
           if (u == t) continue;
           const double now = dot(n, unit(face_normal(u)));
           bad[i] = now < fold && now < dot(start_normals[t], start_normals[u]);
@@ -312,17 +293,18 @@ class Puller {
         for (std::size_t w = 0; w < watched_.size(); ++w) {
           const std::uint32_t v = watched_vertex_[w];
           bool touched = false;
-          for (std::uint32_t r = first_[v]; r < first_[v + 1] && !touched; ++r)
+          for (std::uint32_t r = rings_.first[v]; r < rings_.first[v + 1] && !touched; ++r)
             for (int k = 0; k < 3; ++k)
-              touched = touched || index[m_.triangles[3 * std::size_t(ring_[r]) + k]] != kNone;
+              touched = touched || index[m_.triangles[3 * std::size_t(rings_.ring[r]) + k]] != kNone;
           out[w] = touched && side(watched_[w], v) > 0.0;
         }
         for (std::size_t w = 0; w < watched_.size(); ++w) {
           if (!out[w]) continue;
           const std::uint32_t v = watched_vertex_[w];
-          for (std::uint32_t r = first_[v]; r < first_[v + 1]; ++r) {
-            const auto it = std::lower_bound(live.begin(), live.end(), ring_[r]);
-            if (it != live.end() && *it == ring_[r]) bad[static_cast<std::size_t>(it - live.begin())] = 1;
+          for (std::uint32_t r = rings_.first[v]; r < rings_.first[v + 1]; ++r) {
+            const auto it = std::lower_bound(live.begin(), live.end(), rings_.ring[r]);
+            if (it != live.end() && *it == rings_.ring[r])
+              bad[static_cast<std::size_t>(it - live.begin())] = 1;
           }
           ++stats.kept_inside;
         }
@@ -351,7 +333,7 @@ class Puller {
   SurfaceMesh& m_;
   const ParticlePullOptions& o_;
   int threads_;
-  std::vector<std::uint32_t> first_, ring_;
+  VertexRings rings_;        // each vertex's triangles
   std::vector<P3> watched_;  // inside particles that must stay inside (watch()), and their nearest vertices
   std::vector<std::uint32_t> watched_vertex_;
   P3 origin_{};

@@ -10,10 +10,12 @@
 #include "implicit/fits.hpp"
 #include "spatial/grid.hpp"
 #include "spatial/point_copy.hpp"
+#include "spatial/vec.hpp"
 #include "sph/particles.hpp"
 #include "surface/fit_steps.hpp"
 #include "surface/occupancy.hpp"
 #include "surface/particle_pull.hpp"
+#include "surface/vertex_rings.hpp"
 #include "validation/team.hpp"
 
 namespace brink::surface {
@@ -38,57 +40,37 @@ double fit_at(const SparseGrid<3>& grid, std::span<const double> normals, const 
   return fit.distance();
 }
 
+// The contoured mesh's rings and the shapes of its triangles, read until the new triangles replace it.
 class Adjacency {
  public:
-  explicit Adjacency(SurfaceMesh& mesh) : m_(mesh) {
-    const std::size_t nv = mesh.vertex_count();
-    first_.assign(nv + 1, 0);
-    for (const std::uint32_t v : mesh.triangles) ++first_[v + 1];
-    for (std::size_t v = 0; v < nv; ++v) first_[v + 1] += first_[v];
-    ring_.resize(mesh.triangles.size());
-    before_.resize(mesh.triangles.size());
-    std::vector<std::uint32_t> at(first_.begin(), first_.end() - 1);
-    for (std::uint32_t t = 0; t < mesh.triangle_count(); ++t)
-      for (int k = 0; k < 3; ++k) {
-        const std::uint32_t r = at[mesh.triangles[3 * t + k]]++;
-        ring_[r] = t, before_[r] = mesh.triangles[3 * t + (k + 2) % 3];
-      }
-  }
+  explicit Adjacency(const SurfaceMesh& mesh) : m_(mesh), rings_(mesh) {}
 
-  // The triangle across edge e (corners e, e + 1) of t, or t itself on an open edge: on an oriented
-  // mesh the one round corner e where corner e + 1 comes before it.
-  std::uint32_t across(std::uint32_t t, int e) const {
-    const std::uint32_t a = corner(t, e), b = corner(t, (e + 1) % 3);
-    for (std::uint32_t r = first_[a]; r < first_[a + 1]; ++r)
-      if (before_[r] == b) return ring_[r];
-    return t;
-  }
-
+  std::uint32_t across(std::uint32_t t, int e) const { return rings_.across(m_, t, e); }
   std::uint32_t corner(std::uint32_t t, int k) const { return m_.triangles[3 * std::size_t(t) + k]; }
 
   // The triangles holding edge a b (two on a closed manifold mesh).
   std::vector<std::uint32_t> on_edge(std::uint32_t a, std::uint32_t b) const {
     std::vector<std::uint32_t> out;
-    for (std::uint32_t r = first_[a]; r < first_[a + 1]; ++r)
+    for (std::uint32_t r = rings_.first[a]; r < rings_.first[a + 1]; ++r)
       for (int k = 0; k < 3; ++k)
-        if (corner(ring_[r], k) == b) out.push_back(ring_[r]);
+        if (corner(rings_.ring[r], k) == b) out.push_back(rings_.ring[r]);
     return out;
   }
 
   P3 unit_normal(std::uint32_t t) const {
-    const P3 a = at(corner(t, 0)), b = at(corner(t, 1)), c = at(corner(t, 2));
-    const P3 u = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-    P3 n = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-    const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    if (l > 0.0)
-      for (double& x : n) x /= l;
-    return n;
+    const P3 a = at(corner(t, 0));
+    return unit(cross(at(corner(t, 1)) - a, at(corner(t, 2)) - a));
   }
 
-  double length2(std::uint32_t a, std::uint32_t b) const {
-    const P3 p = at(a), q = at(b);
-    return (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]);
+  // The smallest cosine between t's normal and a neighbour's: how sharply it bends or folds.
+  double least_agreement(std::uint32_t t) const {
+    const P3 n = unit_normal(t);
+    double least = 1.0;
+    for (int e = 0; e < 3; ++e) least = std::min(least, dot(n, unit_normal(across(t, e))));
+    return least;
   }
+
+  double length2(std::uint32_t a, std::uint32_t b) const { return squared_distance<3>(at(a), at(b)); }
 
   // The longest edge of t (ties by key, so that the choice does not depend on the corners' order).
   int longest(std::uint32_t t) const {
@@ -109,8 +91,8 @@ class Adjacency {
   }
 
  private:
-  SurfaceMesh& m_;
-  std::vector<std::uint32_t> first_, ring_, before_;  // before_: the corner before the ring's vertex
+  const SurfaceMesh& m_;
+  VertexRings rings_;
 };
 
 }  // namespace
@@ -122,7 +104,7 @@ RimRefinementStats refine_rims(SurfaceMesh& mesh, std::span<const double> points
   const std::size_t nt = mesh.triangle_count();
   if (nt == 0 || points.empty()) return stats;
   const int team = team_size(o.threads);
-  const Adjacency adj(mesh);  // the contoured mesh's rings, read until the new triangles replace it
+  const Adjacency adj(mesh);
   const Vec<3> lo = lower_corner<3>(points, team);
   SparseGrid<3> grid;
   grid.build(points, lo, 3.0 * o.h, team);
@@ -174,11 +156,7 @@ RimRefinementStats refine_rims(SurfaceMesh& mesh, std::span<const double> points
   std::vector<std::uint8_t> bent(nt, 0);
   sph::parallel_for(static_cast<std::uint32_t>(nt), team, [&](std::uint32_t t) {
     if (!near[adj.corner(t, 0)] && !near[adj.corner(t, 1)] && !near[adj.corner(t, 2)]) return;
-    const P3 a = adj.unit_normal(t);
-    for (int e = 0; e < 3 && !bent[t]; ++e) {
-      const P3 b = adj.unit_normal(adj.across(t, e));
-      bent[t] = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] < cos_bend;
-    }
+    bent[t] = adj.least_agreement(t) < cos_bend;
   });
   // Only where the fit departs from the triangle by more than `deviation` (at a corner or an edge's
   // midpoint): elsewhere a split gains less than that. Beyond the fit's reach (NaN) it cannot move.
@@ -249,14 +227,6 @@ RimRefinementStats refine_rims(SurfaceMesh& mesh, std::span<const double> points
   // the rounded midpoints of two sheets that close can put their halves through each other. Where
   // the closure reached one, the bent triangles near it are left out and the closure runs again.
   const double cos_fold = std::cos(150.0 * M_PI / 180.0);
-  auto folded = [&](std::uint32_t t) {
-    const P3 a = adj.unit_normal(t);
-    for (int e = 0; e < 3; ++e) {
-      const P3 b = adj.unit_normal(adj.across(t, e));
-      if (a[0] * b[0] + a[1] * b[1] + a[2] * b[2] < cos_fold) return true;
-    }
-    return false;
-  };
   for (int attempt = 0;; ++attempt) {
     close();
     std::vector<std::uint32_t> bad;  // corners of the folded triangles with a cut edge
@@ -264,7 +234,7 @@ RimRefinementStats refine_rims(SurfaceMesh& mesh, std::span<const double> points
     for (const Key k : cut) {
       const auto a = static_cast<std::uint32_t>(k >> 32), b = static_cast<std::uint32_t>(k & 0xffffffffu);
       for (const std::uint32_t t : adj.on_edge(a, b))
-        if (folded(t)) {
+        if (adj.least_agreement(t) < cos_fold) {
           for (int c = 0; c < 3; ++c) bad.push_back(adj.corner(t, c));
           for (int c = 0; c < 3; ++c)
             reach = std::max(reach, std::sqrt(adj.length2(adj.corner(t, c), adj.corner(t, (c + 1) % 3))));

@@ -1,8 +1,8 @@
 // Where the grid's cell is too coarse for the fitted surface (an ear's rim thinner than a cell, which
 // turns by over 90 degrees within rho), the contoured triangles chamfer it, and the thin parts'
 // envelope lies half a cell beyond its particles. There the triangles are split (each edge at its
-// midpoint, red-green: neighbours split the same edges, so no crack opens) and their vertices moved
-// onto the fit's zero set, under the pull's guards (particle_pull.hpp's move_vertices).
+// midpoint, longest-edge bisection: neighbours split the same edges, so no crack opens) and their
+// vertices moved onto the fit's zero set, under the pull's guards (particle_pull.hpp's move_vertices).
 #pragma once
 
 #include <cstddef>
@@ -41,10 +41,9 @@ RimRefinementStats refine_rims(SurfaceMesh& mesh, std::span<const double> points
                                std::span<const double> inside, const RimRefinementOptions& options);
 
 // The pass as reconstruct_surface() runs it (SurfaceOptions::refine_rims): the band's oriented points
-// and fit width h,
-// bends over 20 degrees, a deviation over 0.06 rho, moves of 0.1 to 1 grid cell, no vertex within
-// 1.5 rho of a sheet, a droplet or a lone particle moved, the unflagged particles within 0.6 rho of a
-// vertex kept inside.
+// and fit width h, bends over 20 degrees, a deviation over 0.06 rho, moves of 0.1 to 1 grid cell, no
+// vertex within 1.5 rho of a sheet, a droplet or a lone particle moved, the unflagged particles within
+// 0.6 rho of a vertex kept inside.
 RimRefinementStats refine_rims(SurfaceMesh& mesh, const OrientedPoints& oriented,
                                std::span<const double> coordinates, std::span<const std::uint8_t> is_boundary,
                                const SurfaceOptions& options, double h);
