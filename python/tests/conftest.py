@@ -8,6 +8,7 @@ import subprocess
 
 import numpy as np
 import pytest
+from scipy.spatial import cKDTree
 
 import brink
 
@@ -74,3 +75,10 @@ def cli_flags(cli, tmp_path, file, rho, *options):
     code, _, err = run_cli(cli, "detect", file, "-o", out, "--rho", repr(rho), "-q", *options)
     assert code == 0, err
     return np.loadtxt(out, dtype=np.uint8) == 1
+
+
+def boundary_to_vertices(points, rho, mesh):
+    """The mean distance from the boundary particles to the mesh's nearest vertex: an upper bound of
+    their distance to the mesh (a lower bound would need the triangles), for comparing two meshes."""
+    boundary = points[brink.detect(points, rho)]
+    return cKDTree(mesh.vertices).query(boundary)[0].mean()

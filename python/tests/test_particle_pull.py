@@ -2,10 +2,9 @@
 without it, the vertices moved onto the boundary particles; refused where it has no meaning."""
 import numpy as np
 import pytest
-from scipy.spatial import cKDTree
 
 import brink
-from conftest import run_cli
+from conftest import boundary_to_vertices, run_cli
 
 
 def test_pull_equals_the_clis_mesh_and_moves_only_vertices(frames, cli, tmp_path):
@@ -23,10 +22,7 @@ def test_pull_equals_the_clis_mesh_and_moves_only_vertices(frames, cli, tmp_path
     assert topology["closed"] and topology["components"] == 1 and topology["self_intersecting_pairs"] == 0
     # The boundary particles closer to the mesh (by its vertices, within a spacing: a lower bound of
     # the distance's improvement would need the triangles; the vertices' nearest is an upper bound).
-    boundary = points[brink.detect(points, rho)]
-    before = cKDTree(plain.vertices).query(boundary)[0]
-    after = cKDTree(pulled.vertices).query(boundary)[0]
-    assert after.mean() < before.mean()
+    assert boundary_to_vertices(points, rho, pulled) < boundary_to_vertices(points, rho, plain)
 
 
 @pytest.mark.parametrize("surface", ["poisson", "colorfield"])

@@ -2,10 +2,9 @@
 accepted by CGAL, and closer to the bundled bunny's boundary particles where it splits; refused where
 it has no meaning."""
 import pytest
-from scipy.spatial import cKDTree
 
 import brink
-from conftest import run_cli
+from conftest import boundary_to_vertices, run_cli
 
 
 def test_refined_equals_the_clis_mesh_and_stays_closed(frames, cli, tmp_path):
@@ -23,10 +22,7 @@ def test_refined_equals_the_clis_mesh_and_stays_closed(frames, cli, tmp_path):
     assert topology["euler_characteristic"] == brink.inspect_mesh(plain)["euler_characteristic"]
     assert topology["min_angle_degrees"] >= 5.0
     # The boundary particles lie on the surface: the refined vertices come closer to them on average.
-    boundary = points[brink.detect(points, rho)]
-    before = cKDTree(plain.vertices).query(boundary)[0]
-    after = cKDTree(refined.vertices).query(boundary)[0]
-    assert after.mean() < before.mean()
+    assert boundary_to_vertices(points, rho, refined) < boundary_to_vertices(points, rho, plain)
 
 
 @pytest.mark.parametrize("surface", ["poisson", "colorfield"])
