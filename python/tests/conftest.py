@@ -77,6 +77,16 @@ def cli_flags(cli, tmp_path, file, rho, *options):
     return np.loadtxt(out, dtype=np.uint8) == 1
 
 
+def assert_cli_mesh(cli, tmp_path, path, rho, mesh, *options):
+    """`brink reconstruct PATH --rho RHO OPTIONS...` writes the very OBJ bytes that brink.write_mesh
+    writes for `mesh`."""
+    code, _, err = run_cli(cli, "reconstruct", path, "-o", tmp_path / "cli.obj", "--rho", repr(rho), "-q",
+                           *options)
+    assert code == 0, err
+    brink.write_mesh(tmp_path / "py.obj", mesh)
+    assert (tmp_path / "py.obj").read_bytes() == (tmp_path / "cli.obj").read_bytes()
+
+
 def boundary_to_vertices(points, rho, mesh):
     """The mean distance from the boundary particles to the mesh's nearest vertex: an upper bound of
     their distance to the mesh (a lower bound would need the triangles), for comparing two meshes."""

@@ -4,17 +4,13 @@ import numpy as np
 import pytest
 
 import brink
-from conftest import boundary_to_vertices, run_cli
+from conftest import assert_cli_mesh, boundary_to_vertices
 
 
 def test_pull_equals_the_clis_mesh_and_moves_only_vertices(frames, cli, tmp_path):
     path, points, rho = frames["bunny_3d"]
-    code, _, err = run_cli(cli, "reconstruct", path, "-o", tmp_path / "cli.obj", "--rho", repr(rho), "-q",
-                           "--pull-to-particles")
-    assert code == 0, err
     pulled = brink.reconstruct_surface(points, rho, particle_pull=True)
-    brink.write_mesh(tmp_path / "py.obj", pulled)
-    assert (tmp_path / "py.obj").read_bytes() == (tmp_path / "cli.obj").read_bytes()
+    assert_cli_mesh(cli, tmp_path, path, rho, pulled, "--pull-to-particles")
     plain = brink.reconstruct_surface(points, rho)
     np.testing.assert_array_equal(pulled.triangles, plain.triangles)
     assert not np.array_equal(pulled.vertices, plain.vertices)

@@ -4,17 +4,13 @@ it has no meaning."""
 import pytest
 
 import brink
-from conftest import boundary_to_vertices, run_cli
+from conftest import assert_cli_mesh, boundary_to_vertices
 
 
 def test_refined_equals_the_clis_mesh_and_stays_closed(frames, cli, tmp_path):
     path, points, rho = frames["bunny_3d"]
-    code, _, err = run_cli(cli, "reconstruct", path, "-o", tmp_path / "cli.obj", "--rho", repr(rho), "-q",
-                           "--refine-rims")
-    assert code == 0, err
     refined = brink.reconstruct_surface(points, rho, refine_rims=True)
-    brink.write_mesh(tmp_path / "py.obj", refined)
-    assert (tmp_path / "py.obj").read_bytes() == (tmp_path / "cli.obj").read_bytes()
+    assert_cli_mesh(cli, tmp_path, path, rho, refined, "--refine-rims")
     plain = brink.reconstruct_surface(points, rho)
     assert len(refined.triangles) > len(plain.triangles)  # some rims were split
     topology = brink.inspect_mesh(refined)
