@@ -3,6 +3,7 @@
 // surface particles are known.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -50,17 +51,34 @@ TEST(PullParts, CrossingTrianglesAgreeWithEveryPair) {
       if (rng() % 3 == 0)
         for (int k = 0; k < 3; ++k) m.vertices[3 * v + k] += jitter(rng);
     const std::vector<std::uint8_t> expected = brute_force_crossings(m);
-    std::vector<std::uint32_t> all(m.triangle_count()), odd;
+    // All, half, and few enough (under a quarter) that only the triangles near them are searched.
+    std::vector<std::uint32_t> all(m.triangle_count()), odd, few;
     for (std::uint32_t t = 0; t < m.triangle_count(); ++t) {
       all[t] = t;
       if (t % 2 == 1) odd.push_back(t);
+      if (t % 7 == 3) few.push_back(t);
     }
+    const auto position = [&](std::uint32_t v) {
+      return std::array<double, 3>{m.vertices[3 * v], m.vertices[3 * v + 1], m.vertices[3 * v + 2]};
+    };
     for (const int threads : {1, 3}) {
-      std::vector<std::uint8_t> found(all.size(), 0), some(odd.size(), 0);
-      surface::mark_crossing_triangles(m, all, found, threads);
+      std::vector<std::uint8_t> found(all.size(), 0), some(odd.size(), 0), near(few.size(), 0);
+      std::vector<std::uint32_t> partner(all.size(), UINT32_MAX), near_partner(few.size(), UINT32_MAX);
+      surface::mark_crossing_triangles(m, all, found, threads, partner);
       EXPECT_EQ(found, expected) << "trial " << trial << ", " << threads << " threads";
       surface::mark_crossing_triangles(m, odd, some, threads);
       for (std::size_t k = 0; k < odd.size(); ++k) EXPECT_EQ(some[k], expected[odd[k]]) << "trial " << trial;
+      surface::mark_crossing_triangles(m, few, near, threads, near_partner);
+      for (std::size_t k = 0; k < few.size(); ++k) {
+        EXPECT_EQ(near[k], expected[few[k]]) << "trial " << trial;
+        // The partner is one that crosses it, and the same one whatever else is tested.
+        EXPECT_EQ(near_partner[k], partner[few[k]]) << "trial " << trial;
+      }
+      for (std::uint32_t t = 0; t < all.size(); ++t)
+        if (found[t])
+          EXPECT_TRUE(surface::triangles_cross(&m.triangles[3 * t], &m.triangles[3 * partner[t]], position));
+        else
+          EXPECT_EQ(partner[t], UINT32_MAX);
     }
     for (const std::uint8_t c : expected) crossing += c, ++total;
   }
