@@ -261,7 +261,8 @@ SurfaceMesh surface::reconstruct_surface_with(const ValidatedPoints& points,
     throw InputError(
         fmt::format("surface: too few boundary particles with a normal for a surface: {} of {} (at least {})",
                     oriented.size() + sheets, boundary, minimum));
-  if (oriented.size() + sheets > 0) check_spread(oriented, options.rho);
+  // The sheets inside droplets are the droplets' (their hulls): a frame of droplets alone has no spread.
+  if (oriented.size() + oriented.sheet_count() > 0) check_spread(oriented, options.rho);
   s.input_points = oriented.size() + sheets + oriented.lone.size() / 3 + oriented.droplet_particles();
   s.sheet_points = sheets;
 

@@ -104,5 +104,26 @@ TEST(DropletSurface, EachDropletIsAClosedSphereOfItsOwn) {
     }
 }
 
+// A frame that is one small cluster at a rho wide enough for the sheet test to take every particle
+// too (a 2 x 2 x 3 lattice, all flagged): its particles are the droplet's, whose hull they get, not a
+// sheet without spread ("the 0 boundary particles lie on one plane" before).
+TEST(DropletSurface, AFrameThatIsOneDropletGetsItsHull) {
+  for (const double rho : {2.5, 3.0, 4.0}) {
+    SCOPED_TRACE(testing::Message() << "rho " << rho);
+    test::Solid s;
+    for (int z = 0; z < 3; ++z)
+      for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 2; ++x) s.add(x, y, z, true);
+    SurfaceStats stats;
+    const SurfaceMesh mesh = test::solid_surface(s, {.rho = rho}, &stats);
+    const MeshTopology t = inspect_mesh(mesh);
+    EXPECT_TRUE(t.closed() && t.manifold());
+    EXPECT_EQ(t.components, 1u);
+    EXPECT_EQ(t.euler_characteristic, 2);
+    for (std::size_t i = 0; i < s.is_boundary.size(); ++i)
+      EXPECT_GT(test::winding_number(mesh, &s.coordinates[3 * i]), 0.5) << "particle " << i << " outside";
+  }
+}
+
 }  // namespace
 }  // namespace brink
