@@ -183,7 +183,9 @@ surface::ContourPiece run(Package& p, std::uint64_t& evaluated) {
   const surface::BlockField field = surface::band_field(p.points, p.normals, p.sheets, p.droplets, particles,
                                                         p.settings, std::move(p.blocks), &count);
   evaluated = count;
-  return surface::contour_piece(field, 0, p.own, p.bounds, 0.0, p.settings.threads);
+  surface::ContourPiece piece = surface::contour_piece(field, 0, p.own, p.bounds, 0.0, p.settings.threads);
+  surface::check_closed_contour(piece.openings, p.settings.rho);
+  return piece;
 }
 
 // A reply: 0 and the piece, or 1 (bad input), 2 (internal) and the message, or 3 (no package came).

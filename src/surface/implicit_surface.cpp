@@ -1,5 +1,7 @@
 #include "surface/implicit_surface.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -248,13 +250,24 @@ SurfaceMesh contour_band(BlockField&& field, const ImplicitSettings& s) {
   SurfaceMesh mesh;
   {
     const BlockField values = std::move(field);
-    mesh = contour_unrefined(values, 0.0, s.threads, &close, s.recheck_triangles);
+    std::size_t openings = 0;
+    mesh = contour_unrefined(values, 0.0, s.threads, &close, s.recheck_triangles, &openings);
+    check_closed_contour(openings, s.rho);
   }
   remove_contour_slivers(mesh, s.cell, s.threads, close, s.recheck_triangles);
   return mesh;
 }
 
 }  // namespace
+
+void check_closed_contour(std::size_t openings, double rho) {
+  if (openings == 0) return;
+  throw InputError(
+      fmt::format("surface: the mesh would be open: {} grid cubes where the level meets the grid no boundary "
+                  "particle's band reaches, as unflagged particles lie more than rho = {:.6g} apart (is rho "
+                  "smaller than the particle spacing? --rho auto estimates it)",
+                  openings, rho));
+}
 
 SurfaceMesh implicit_surface(const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals,
                              const std::vector<Vec<3>>& sheets,

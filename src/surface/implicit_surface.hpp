@@ -69,6 +69,11 @@ inline double implicit_reach(const ImplicitSettings& s) {
   return std::max(3.0 * s.h, s.band) + 3.0 * s.h + s.band + s.rho;
 }
 
+// Throws InputError where the contour left `openings` cubes out (contour_unrefined's): the grid's
+// signs have gaps inside the fluid, where its particles lie farther apart than rho, so the mesh would
+// be open. Never on a frame whose rho is at least the particle spacing.
+void check_closed_contour(std::size_t openings, double rho);
+
 // What may stand in for implicit_surface (its second form) inside reconstruct_surface.
 using ImplicitContour = std::function<SurfaceMesh(
     const std::vector<Vec<3>>& points, const std::vector<Vec<3>>& normals, const std::vector<Vec<3>>& sheets,

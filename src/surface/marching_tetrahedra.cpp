@@ -120,8 +120,10 @@ void gather(const BlockField& f, std::size_t b, std::vector<double>& out) {
 
 // The triangles of block b's cubes, three corners each, every corner the key of the triangulation's
 // edge it lies on (its position comes later, once per edge).
+// `openings` counts the cubes the level crosses that have an unsampled corner (left out, so the mesh
+// is open there).
 void contour_block(const BlockField& f, std::size_t b, double level, const VertexKeys& keys,
-                   std::vector<double>& window, std::vector<std::uint64_t>& out) {
+                   std::vector<double>& window, std::vector<std::uint64_t>& out, std::size_t& openings) {
   constexpr int W = E + 1;
   gather(f, b, window);
   const CellCoord<3>& c = f.block(b);
@@ -130,7 +132,7 @@ void contour_block(const BlockField& f, std::size_t b, double level, const Verte
   // the level crosses (corners on both sides, none unknown), and only those are read: most cubes of
   // a block are on one side.
   static_assert(W <= 32, "a row's vertices are the bits of a word");
-  std::uint32_t above_row[W * W], nan_row[W * W];
+  std::uint32_t above_row[W * W], nan_row[W * W], below_row[W * W];
   for (int r = 0; r < W * W; ++r) {
     std::uint32_t a = 0, n = 0;
     for (int x = 0; x < W; ++x) {
@@ -138,7 +140,7 @@ void contour_block(const BlockField& f, std::size_t b, double level, const Verte
       a |= static_cast<std::uint32_t>(v > level) << x;
       n |= static_cast<std::uint32_t>(std::isnan(v)) << x;
     }
-    above_row[r] = a, nan_row[r] = n;
+    above_row[r] = a, nan_row[r] = n, below_row[r] = ~(a | n) & ((std::uint32_t{1} << W) - 1);
   }
   for (int z = 0; z < E; ++z)
     for (int y = 0; y < E; ++y) {
@@ -149,6 +151,11 @@ void contour_block(const BlockField& f, std::size_t b, double level, const Verte
       // Bit x: cube x has a corner above, has all above, has a NaN corner.
       std::uint32_t crossed =
           (any | any >> 1) & ~(all & all >> 1) & ~(unknown | unknown >> 1) & ((std::uint32_t{1} << E) - 1);
+      // The cubes with corners known on both sides and an unknown one: the level runs out of the
+      // sampled blocks there (never where the blocks hold the band).
+      const std::uint32_t below = below_row[r[0]] | below_row[r[1]] | below_row[r[2]] | below_row[r[3]];
+      openings += static_cast<std::size_t>(std::popcount((any | any >> 1) & (below | below >> 1) &
+                                                         (unknown | unknown >> 1) & ((std::uint32_t{1} << E) - 1)));
       for (; crossed != 0; crossed &= crossed - 1) {
         const int x = std::countr_zero(crossed);
         double v[8];
@@ -220,11 +227,12 @@ Vec<3> crossing_point(const BlockField& f, const VertexKeys& keys, std::uint64_t
 // The triangles of blocks [first, last) as corner keys, one list per block.
 std::vector<std::vector<std::uint64_t>> block_corners(const BlockField& field, std::size_t first,
                                                       std::size_t last, double level, const VertexKeys& keys,
-                                                      int threads) {
+                                                      int threads, std::size_t& openings) {
   std::vector<std::vector<std::uint64_t>> per_block(last - first);
   const auto blocks = static_cast<std::int64_t>(last - first);
   InterruptCheck stop;  // Ctrl-C from Python: the rest of the blocks are skipped
-#pragma omp parallel num_threads(threads)
+  std::size_t open = 0;
+#pragma omp parallel num_threads(threads) reduction(+ : open)
   {
     std::vector<double> window;
     // One run of neighbouring blocks per thread, here and for the layers below: the threads then read
@@ -232,9 +240,10 @@ std::vector<std::vector<std::uint64_t>> block_corners(const BlockField& field, s
 #pragma omp for schedule(static)
     for (std::int64_t b = 0; b < blocks; ++b)
       if (!stop.requested())
-        contour_block(field, first + static_cast<std::size_t>(b), level, keys, window, per_block[b]);
+        contour_block(field, first + static_cast<std::size_t>(b), level, keys, window, per_block[b], open);
   }
   stop.throw_if_requested("surface");
+  openings = open;
   return per_block;
 }
 
@@ -461,13 +470,17 @@ SurfaceMesh contour(const BlockField& field, double level, int threads) {
 }
 
 SurfaceMesh contour_unrefined(const BlockField& field, double level, int threads,
-                              std::vector<std::uint8_t>* close, std::size_t recheck_triangles) {
+                              std::vector<std::uint8_t>* close, std::size_t recheck_triangles,
+                              std::size_t* openings) {
   SurfaceMesh mesh;
   if (close) close->clear();
+  if (openings) *openings = 0;
   if (field.block_count() == 0) return mesh;
   const VertexKeys keys(block_bounds(field));
+  std::size_t open = 0;
   std::vector<std::vector<std::uint64_t>> per_block =
-      block_corners(field, 0, field.block_count(), level, keys, threads);
+      block_corners(field, 0, field.block_count(), level, keys, threads, open);
+  if (openings) *openings = open;
   std::vector<std::uint64_t> unique;
   number_corners(per_block, keys, threads, mesh.triangles, unique);
   mesh.vertices = place(field, keys, unique, level, threads);
@@ -479,7 +492,8 @@ ContourPiece contour_piece(const BlockField& field, std::size_t first, std::size
                            const BlockBounds& bounds, double level, int threads) {
   ContourPiece piece;
   const VertexKeys keys(bounds);
-  std::vector<std::vector<std::uint64_t>> per_block = block_corners(field, first, last, level, keys, threads);
+  std::vector<std::vector<std::uint64_t>> per_block =
+      block_corners(field, first, last, level, keys, threads, piece.openings);
   std::size_t corners = 0;
   for (const auto& b : per_block) corners += b.size();
   piece.corners.reserve(corners);

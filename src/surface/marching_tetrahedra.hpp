@@ -25,10 +25,13 @@ SurfaceMesh contour(const BlockField& field, double level, int threads);
 // its line too, less than kCloseSheets cells away), and the sliver removal with the lengths for a grid
 // of spacing `cell`, which checks the edits near such vertices against crossing.
 constexpr double kCloseSheets = 1.0;
-// `close` only on meshes of up to `recheck_triangles`, which the removal rechecks.
+// `close` only on meshes of up to `recheck_triangles`, which the removal rechecks. `openings`, where
+// given, receives the number of cubes the level crosses that have an unsampled (NaN) corner: the
+// mesh is open there (0 wherever the blocks hold the whole band round the level).
 SurfaceMesh contour_unrefined(const BlockField& field, double level, int threads,
                               std::vector<std::uint8_t>* close = nullptr,
-                              std::size_t recheck_triangles = kMostRecheckedTriangles);
+                              std::size_t recheck_triangles = kMostRecheckedTriangles,
+                              std::size_t* openings = nullptr);
 void remove_contour_slivers(SurfaceMesh& mesh, double cell, int threads,
                             std::span<const std::uint8_t> close = {},
                             std::size_t recheck_triangles = kMostRecheckedTriangles);
@@ -46,6 +49,7 @@ struct ContourPiece {
   std::vector<std::uint64_t> corners;  // 3 per triangle, in block order
   std::vector<std::uint64_t> keys;     // the distinct corners, ascending
   std::vector<double> points;          // 3 per key: where the level crosses its edge
+  std::size_t openings = 0;            // as contour_unrefined()'s, over the piece's blocks
 };
 ContourPiece contour_piece(const BlockField& field, std::size_t first, std::size_t last,
                            const BlockBounds& bounds, double level, int threads);

@@ -1,6 +1,6 @@
 brink_add_test(surface_tests LINKS brink_surface brink_registry brink_reconstruct SOURCES decimate_test.cpp normals_test.cpp band_surface_test.cpp sheet_surface_test.cpp droplet_surface_test.cpp
                droplets_test.cpp
-               cluster_topology_test.cpp contour_numbering_test.cpp
+               cluster_topology_test.cpp contour_numbering_test.cpp contour_openings_test.cpp
                mesh_topology_test.cpp mesh_quality_test.cpp component_support_test.cpp sliver_removal_test.cpp handle_sources_test.cpp component_bridge_test.cpp loop_tube_test.cpp vertex_normals_test.cpp mesh_attributes_test.cpp
                mesh_smoothing_test.cpp accuracy_test.cpp particle_insertion_test.cpp crossing_guard_test.cpp
                particle_pull_test.cpp pull_parts_test.cpp rim_refinement_test.cpp plane_normals_side_test.cpp edges_test.cpp
