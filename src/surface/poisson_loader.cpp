@@ -6,6 +6,8 @@
 #include <dlfcn.h>
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
 #include <condition_variable>
 #include <filesystem>
 #include <memory>
@@ -179,11 +181,24 @@ SurfaceMesh screened_poisson(const std::vector<double>& points, const std::vecto
         "(lib/brink/) and the Python module: reinstall brink with it, or set BRINK_POISSON_MODULE to "
         "its path",
         BRINK_POISSON_MODULE_NAME, m.error));
-  const std::shared_ptr<Solve> s = solve(m, points, normals, settings);
+  // The solver works in single precision: far from the origin (coordinates of 1e7 with a spacing of
+  // 1) its octree could not tell the points apart and gave an open mesh. It gets them about the centre
+  // of their box, and the mesh is moved back.
+  std::array<double, 3> lo = {0.0, 0.0, 0.0}, hi = lo, centre = lo;
+  for (std::size_t i = 0; i + 2 < points.size(); i += 3)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = i == 0 ? points[k] : std::min(lo[k], points[i + k]);
+      hi[k] = i == 0 ? points[k] : std::max(hi[k], points[i + k]);
+    }
+  for (int k = 0; k < 3; ++k) centre[k] = 0.5 * (lo[k] + hi[k]);
+  std::vector<double> centred(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) centred[i] = points[i] - centre[i % 3];
+  const std::shared_ptr<Solve> s = solve(m, centred, normals, settings);
   SurfaceMesh mesh;
   if (!s->failed) {
     mesh.vertices.assign(s->out.vertices, s->out.vertices + 3 * s->out.vertex_count);
     mesh.triangles.assign(s->out.triangles, s->out.triangles + 3 * s->out.triangle_count);
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) mesh.vertices[i] += centre[i % 3];
   }
   m.release(&s->out);
   if (s->failed)

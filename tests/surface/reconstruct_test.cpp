@@ -132,5 +132,31 @@ TEST(Reconstruct, BoxFacesAndRoundedCorners) {
   EXPECT_LT(std::abs(volume), 0.02);
 }
 
+// The same ball 1e7 spacings from the origin (world coordinates of a large scene): the solver works in
+// single precision, and was given the points as they are, which it could not tell apart there (an
+// open mesh of the wrong volume); about their centre it gives the ball's mesh, moved.
+TEST(Reconstruct, FarFromTheOriginTheSameBall) {
+  const double r = 8.0, far = 1e7;
+  test::Solid s = test::sampled_ball(r);
+  const SurfaceMesh near = reconstruct(s);
+  for (std::size_t i = 0; i < s.coordinates.size(); ++i) s.coordinates[i] += far;
+  const SurfaceMesh moved = reconstruct(s);
+  const MeshTopology a = inspect_mesh(near), b = inspect_mesh(moved);
+  EXPECT_TRUE(b.closed() && b.manifold());
+  EXPECT_EQ(b.euler_characteristic, 2);
+  EXPECT_NEAR(b.volume, a.volume, 1e-6 * a.volume);
+  // Moved back, each mesh's vertices lie on the other, within the solver's single precision (the
+  // inputs differ by the rounding of x + 1e7; measured 0.0017 and 0.0029 spacings).
+  SurfaceMesh back = moved;
+  for (double& c : back.vertices) c -= far;
+  const auto vertices = [](const SurfaceMesh& m) {
+    std::vector<std::array<double, 3>> v(m.vertex_count());
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = {m.vertices[3 * i], m.vertices[3 * i + 1], m.vertices[3 * i + 2]};
+    return v;
+  };
+  EXPECT_LT(test::distances(vertices(back), near).max, 0.01);
+  EXPECT_LT(test::distances(vertices(near), back).max, 0.01);
+}
+
 }  // namespace
 }  // namespace brink
