@@ -153,7 +153,8 @@ void mark_crossing_triangles(const SurfaceMesh& mesh, std::span<const std::uint3
     std::vector<std::uint32_t> members;
     std::vector<Vec<3>> centres;
     for (std::uint32_t t = 0; t < nt; ++t)
-      if (member[t] && (radius[t] > cut) == (k == 1)) members.push_back(t), centres.push_back(centre_of(box_of(t)));
+      if (member[t] && (radius[t] > cut) == (k == 1))
+        members.push_back(t), centres.push_back(centre_of(box_of(t)));
     if (members.empty()) continue;
     tier.largest = tier_largest[k];
     // Cells of the mean reach: a query looks up 2 to 3 cells a side.

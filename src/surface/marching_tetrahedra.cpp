@@ -154,8 +154,9 @@ void contour_block(const BlockField& f, std::size_t b, double level, const Verte
       // The cubes with corners known on both sides and an unknown one: the level runs out of the
       // sampled blocks there (never where the blocks hold the band).
       const std::uint32_t below = below_row[r[0]] | below_row[r[1]] | below_row[r[2]] | below_row[r[3]];
-      openings += static_cast<std::size_t>(std::popcount((any | any >> 1) & (below | below >> 1) &
-                                                         (unknown | unknown >> 1) & ((std::uint32_t{1} << E) - 1)));
+      openings +=
+          static_cast<std::size_t>(std::popcount((any | any >> 1) & (below | below >> 1) &
+                                                 (unknown | unknown >> 1) & ((std::uint32_t{1} << E) - 1)));
       for (; crossed != 0; crossed &= crossed - 1) {
         const int x = std::countr_zero(crossed);
         double v[8];

@@ -44,8 +44,8 @@ TEST(ContourOpenings, CountedWhereTheLevelLeavesTheBlocks) {
     const MeshTopology t = inspect_mesh(mesh, {.self_intersections = false});
     // Within the blocks (the last cube row reads the blocks' own upper layer) the ball is closed;
     // past them its caps are cut off, each cut cube open.
-    EXPECT_EQ(openings == 0, t.boundary_edges == 0) << openings << " openings, " << t.boundary_edges
-                                                     << " boundary edges";
+    EXPECT_EQ(openings == 0, t.boundary_edges == 0)
+        << openings << " openings, " << t.boundary_edges << " boundary edges";
     EXPECT_EQ(openings == 0, radius < 15.0);
   }
 }

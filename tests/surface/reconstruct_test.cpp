@@ -151,7 +151,8 @@ TEST(Reconstruct, FarFromTheOriginTheSameBall) {
   for (double& c : back.vertices) c -= far;
   const auto vertices = [](const SurfaceMesh& m) {
     std::vector<std::array<double, 3>> v(m.vertex_count());
-    for (std::size_t i = 0; i < v.size(); ++i) v[i] = {m.vertices[3 * i], m.vertices[3 * i + 1], m.vertices[3 * i + 2]};
+    for (std::size_t i = 0; i < v.size(); ++i)
+      v[i] = {m.vertices[3 * i], m.vertices[3 * i + 1], m.vertices[3 * i + 2]};
     return v;
   };
   EXPECT_LT(test::distances(vertices(back), near).max, 0.01);
