@@ -80,7 +80,8 @@ OrientedPoints gather_oriented_points(const ValidatedPoints& particles,
   check_not_collinear(out.points);
   if (boundary == n)
     throw InputError(fmt::format(
-        "curves: all {} particles are boundary particles: rho is too small for the sampling (no interior)",
+        "curves: all {} particles are boundary particles: they sample no area (rho below the particle "
+        "spacing, or a strip at most two particles across, which the curves do not wrap)",
         n));
   return out;
 }

@@ -47,7 +47,7 @@ TEST(CurveInput, AllParticlesBoundary) {
     d.normals[2 * i] = r > 0 ? d.xy[2 * i] / r : 1.0;
     d.normals[2 * i + 1] = r > 0 ? d.xy[2 * i + 1] / r : 0.0;
   }
-  expect_input_error(d, rho(0.2), "rho is too small");
+  expect_input_error(d, rho(0.2), "rho below the particle spacing");
 }
 
 TEST(CurveInput, CollinearBoundaryParticles) {
