@@ -20,6 +20,11 @@ namespace {
 constexpr std::size_t kMeasured = 20000;  // particles whose distances are measured
 constexpr std::size_t kFirstPass = 1000;
 constexpr double kFactor = 2.0;
+// The most the median k-th neighbour distance may be over the median nearest one: 1 to 1.5 on lattices
+// and SPH frames, 2 to 3 on random or anisotropic samplings; clusters of fewer than k + 1 particles
+// far apart (droplets alone) give more (a frame of 4-particle drops 6 spacings apart: 6), and there
+// the k-th neighbour is in another cluster.
+constexpr double kMostClustered = 4.0;
 constexpr std::int64_t kMaxCells = std::int64_t{1} << 20;  // per axis: 3 x 21 bits fit a key
 // A particle with fewer than k others within this many cells counts as far (infinitely): a lone
 // droplet must not cost a search through the whole box.
@@ -160,7 +165,8 @@ double estimate_rho(std::span<const double> coordinates, int dim) {
       break;
     }
   }
-  const double median = median_kth_distance(CellGrid(coordinates, dim, cell), n, k, kMeasured);
+  const CellGrid grid(coordinates, dim, cell);
+  const double median = median_kth_distance(grid, n, k, kMeasured);
   if (!(median > 0))
     throw InputError(
         "estimate_rho: the median distance to the nearest particles is 0 (duplicates?); give `rho`");
@@ -168,6 +174,15 @@ double estimate_rho(std::span<const double> coordinates, int dim) {
     throw InputError(
         "estimate_rho: most particles have no near neighbours (or their distances overflow): the sampling is "
         "too sparse or uneven to estimate rho; give `rho`");
+  if (const double nearest = median_kth_distance(grid, n, 1, kMeasured);
+      nearest > 0 && median > kMostClustered * nearest)
+    throw InputError(
+        fmt::format("estimate_rho: the particles are clustered: the median distance to the {}th nearest "
+                    "particle ({:.6g}) is "
+                    "{:.1f} times that to the nearest ({:.6g}), so clusters of fewer than {} particles lie "
+                    "apart (droplets?) "
+                    "and no one rho fits both; give `rho`",
+                    k, median, median / nearest, nearest, k + 1));
   return kFactor * median;
 }
 

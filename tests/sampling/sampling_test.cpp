@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <string>
 
 #include "brink/error.hpp"
 
@@ -62,6 +63,33 @@ TEST(EstimateRho, EqualsTheBruteForceMedianOnJitteredAndClusteredSets) {
       for (int a = 0; a < dim; ++a) c.push_back(0.5 + 0.001 * u(rng));
     for (int a = 0; a < dim; ++a) c.push_back(1e4);
     EXPECT_EQ(estimate_rho(c, dim), brute_force_rho(c, dim)) << dim;
+  }
+}
+
+// Drops of 2 x 2 particles 6 spacings apart: the (2 dim)-th neighbour lies in another drop, and its
+// distance would make a rho that merges them; uniform random points pass.
+TEST(EstimateRho, RefusesClustersSmallerThanItsNeighbourhood) {
+  for (int dim : {2, 3}) {
+    std::vector<double> c;
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j)
+        for (int k = 0; k < (dim == 3 ? 6 : 1); ++k)
+          for (int corner = 0; corner < 4; ++corner) {
+            c.push_back(7.0 * i + (corner & 1));
+            c.push_back(7.0 * j + ((corner >> 1) & 1));
+            if (dim == 3) c.push_back(7.0 * k);
+          }
+    try {
+      estimate_rho(c, dim);
+      ADD_FAILURE() << "no error in " << dim << "D";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("clustered"), std::string::npos) << e.what();
+    }
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(0.0, 10.0);
+    std::vector<double> random(static_cast<std::size_t>(dim) * 3000);
+    for (double& v : random) v = u(rng);
+    EXPECT_NO_THROW(estimate_rho(random, dim)) << dim;
   }
 }
 
