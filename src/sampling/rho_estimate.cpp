@@ -178,10 +178,8 @@ double estimate_rho(std::span<const double> coordinates, int dim) {
       nearest > 0 && median > kMostClustered * nearest)
     throw InputError(
         fmt::format("estimate_rho: the particles are clustered: the median distance to the {}th nearest "
-                    "particle ({:.6g}) is "
-                    "{:.1f} times that to the nearest ({:.6g}), so clusters of fewer than {} particles lie "
-                    "apart (droplets?) "
-                    "and no one rho fits both; give `rho`",
+                    "particle ({:.6g}) is {:.1f} times that to the nearest ({:.6g}), so clusters of fewer "
+                    "than {} particles lie apart (droplets?) and no one rho fits both; give `rho`",
                     k, median, median / nearest, nearest, k + 1));
   return kFactor * median;
 }

@@ -172,14 +172,11 @@ void mark_crossing_triangles(const SurfaceMesh& mesh, std::span<const std::uint3
   const auto place = [&](std::uint32_t t) { return (std::uint64_t(radius[t] > cut) << 32) | slot_of[t]; };
   // The tested triangles in the grid's order too, neighbouring queries looking up the same cells
   // (by a pass over the slots: a sort of them cost as much as the queries); the large ones last.
-  std::vector<std::uint32_t> order;
+  std::vector<std::uint32_t> order;  // each tested triangle once, though `tested` may repeat one
   order.reserve(tested.size());
-  {
-    std::vector<std::uint8_t> seen(nt, 0);
-    for (const Tier& tier : tiers)
-      for (const std::uint32_t t : tier.triangle)
-        if (is_tested[t] && !seen[t]) seen[t] = 1, order.push_back(t);
-  }
+  for (const Tier& tier : tiers)
+    for (const std::uint32_t t : tier.triangle)
+      if (is_tested[t]) order.push_back(t);
   // Each pair is tested once: two tested triangles by the query of the lower-numbered one. Every
   // crossing pair is kept (no early stop), so that both get their answer and the first partner.
   std::vector<std::vector<std::array<std::uint32_t, 2>>> found(static_cast<std::size_t>(team));
