@@ -198,37 +198,35 @@ def test_point_arrays_keep_numbers_and_skip_bit_arrays():
     assert support.choose_rho("auto", support.point_coordinates(grid), arrays)[0] == np.float32(0.2)
 
 
+def _surface_with(points, **option):
+    """The plugin's surface at rho 1.5 with `option` and without it, the first checked to be the library's
+    mesh with that option to the bit."""
+    mesh, _, _, _, _ = support.surface(points, {}, rho="1.5", **option)
+    plain, _, _, _, _ = support.surface(points, {}, rho="1.5")
+    direct = brink.reconstruct_surface(points, 1.5, **option)
+    np.testing.assert_array_equal(mesh.triangles, direct.triangles)
+    np.testing.assert_array_equal(mesh.vertices, direct.vertices)
+    return mesh, plain
+
+
 def test_decimate_reaches_the_surface():
     # A small lattice ball, so the decimation (about 2 ms a collapse) stays short.
     g = np.mgrid[-4:5, -4:5, -4:5].reshape(3, -1).T.astype(float)
-    points = g[np.linalg.norm(g, axis=1) <= 4.0]
-    mesh, _, _, _, _ = support.surface(points, {}, rho="1.5", decimate=0.2)
-    whole, _, _, _, _ = support.surface(points, {}, rho="1.5")
-    direct = brink.reconstruct_surface(points, 1.5, decimate=0.2)
-    np.testing.assert_array_equal(mesh.triangles, direct.triangles)
-    np.testing.assert_array_equal(mesh.vertices, direct.vertices)
+    mesh, whole = _surface_with(g[np.linalg.norm(g, axis=1) <= 4.0], decimate=0.2)
     assert len(mesh.triangles) < len(whole.triangles)
 
 
 def test_particle_vertices_reach_the_surface():
     # A lattice cube: its edges are creases the grid chamfers, so some boundary particles get inserted.
     g = np.mgrid[0:8, 0:8, 0:8].reshape(3, -1).T.astype(float)
-    mesh, _, _, _, _ = support.surface(g, {}, rho="1.5", particle_vertices=0.05)
-    plain, _, _, _, _ = support.surface(g, {}, rho="1.5")
-    direct = brink.reconstruct_surface(g, 1.5, particle_vertices=0.05)
-    np.testing.assert_array_equal(mesh.triangles, direct.triangles)
-    np.testing.assert_array_equal(mesh.vertices, direct.vertices)
+    mesh, plain = _surface_with(g, particle_vertices=0.05)
     assert len(mesh.vertices) > len(plain.vertices)
 
 
 def test_particle_pull_reaches_the_surface():
     # The lattice cube's chamfered edges: the pull moves vertices onto the boundary particles, no more.
     g = np.mgrid[0:8, 0:8, 0:8].reshape(3, -1).T.astype(float)
-    mesh, _, _, _, _ = support.surface(g, {}, rho="1.5", particle_pull=True)
-    plain, _, _, _, _ = support.surface(g, {}, rho="1.5")
-    direct = brink.reconstruct_surface(g, 1.5, particle_pull=True)
-    np.testing.assert_array_equal(mesh.triangles, direct.triangles)
-    np.testing.assert_array_equal(mesh.vertices, direct.vertices)
+    mesh, plain = _surface_with(g, particle_pull=True)
     np.testing.assert_array_equal(mesh.triangles, plain.triangles)
     assert not np.array_equal(mesh.vertices, plain.vertices)
 
@@ -236,11 +234,7 @@ def test_particle_pull_reaches_the_surface():
 def test_refine_rims_reaches_the_surface():
     # A thin lattice slab's rims: the refinement splits triangles there, as the library's does.
     g = np.mgrid[0:10, 0:10, 0:3].reshape(3, -1).T.astype(float)
-    mesh, _, _, _, _ = support.surface(g, {}, rho="1.5", refine_rims=True)
-    plain, _, _, _, _ = support.surface(g, {}, rho="1.5")
-    direct = brink.reconstruct_surface(g, 1.5, refine_rims=True)
-    np.testing.assert_array_equal(mesh.triangles, direct.triangles)
-    np.testing.assert_array_equal(mesh.vertices, direct.vertices)
+    mesh, plain = _surface_with(g, refine_rims=True)
     assert len(mesh.triangles) > len(plain.triangles)
 
 
