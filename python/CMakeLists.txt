@@ -29,7 +29,7 @@ target_link_options(_brink PRIVATE -Wl,--exclude-libs,ALL)
 
 set(BRINK_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/brink)
 set_target_properties(_brink PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${BRINK_PYTHON_PACKAGE_DIR})
-set(brink_python_files __init__.py __init__.pyi _guards.py paraview_support.py py.typed)
+set(brink_python_files __init__.py __init__.pyi _guards.py blender_support.py paraview_support.py py.typed)
 foreach(file IN LISTS brink_python_files)
   configure_file(brink/${file} ${BRINK_PYTHON_PACKAGE_DIR}/${file} COPYONLY)
 endforeach()
@@ -57,6 +57,17 @@ configure_file(${PROJECT_SOURCE_DIR}/paraview/brink_paraview.py ${CMAKE_BINARY_D
                COPYONLY)
 install(FILES ${PROJECT_SOURCE_DIR}/paraview/brink_paraview.py DESTINATION share/brink/paraview
         COMPONENT python)
+
+# The Blender add-on (a package, docs/blender.md): beside the module in the build tree
+# (<build>/blender/brink_blender, which finds <build>/python), in share/brink/blender when installed.
+file(GLOB brink_blender_files RELATIVE ${PROJECT_SOURCE_DIR}/blender/brink_blender
+     ${PROJECT_SOURCE_DIR}/blender/brink_blender/*.py)
+foreach(file IN LISTS brink_blender_files)
+  configure_file(${PROJECT_SOURCE_DIR}/blender/brink_blender/${file}
+                 ${CMAKE_BINARY_DIR}/blender/brink_blender/${file} COPYONLY)
+endforeach()
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/blender/brink_blender DESTINATION share/brink/blender COMPONENT python
+        FILES_MATCHING PATTERN "*.py")
 
 if(BUILD_TESTING)
   add_subdirectory(tests)

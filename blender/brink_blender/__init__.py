@@ -1,0 +1,43 @@
+"""brink's Blender add-on: a mesh object that shows the surface of a particle sequence, reconstructed
+by brink for the frame on screen (and for each frame a render draws). docs/blender.md tells how to
+install it; the work is brink.blender_support's (tested without Blender), this package only declares
+the settings and the panel and hands the arrays to Blender's mesh."""
+
+bl_info = {
+    "name": "brink: surfaces from particles",
+    "author": "the brink developers",
+    "version": (1, 0, 0),
+    "blender": (3, 4, 0),
+    "location": "File > Import > brink surface from particles; Properties > Object > brink surface",
+    "description": "The closed surface of particle frames (SPH, MPS, FLIP, PBF), by brink, frame by frame",
+    "doc_url": "https://github.com/brink-surfaces/brink/blob/main/docs/blender.md",
+    "category": "Import-Export",
+}
+
+if "bpy" in locals():  # a reload from Blender's add-on list: the submodules again too
+    import importlib
+
+    for _module in (module_path, settings, mesh_update, frames, ui):  # noqa: F821
+        importlib.reload(_module)
+
+import bpy  # noqa: E402
+
+from . import frames, mesh_update, module_path, settings, ui  # noqa: E402,F401
+
+_classes = settings.classes + ui.classes
+
+
+def register():
+    for cls in _classes:
+        bpy.utils.register_class(cls)
+    settings.attach()
+    ui.attach()
+    frames.attach()
+
+
+def unregister():
+    frames.detach()
+    ui.detach()
+    settings.detach()
+    for cls in reversed(_classes):
+        bpy.utils.unregister_class(cls)

@@ -1,0 +1,79 @@
+"""The frame handler: after every frame change (on screen, and for each frame a render draws), each
+object with its brink surface on shows the surface of the particle file of that frame."""
+import os
+import time
+
+import bpy
+from bpy.app.handlers import persistent
+
+from . import mesh_update, module_path, settings
+
+_cache = None      # brink.blender_support.SurfaceCache, once brink imports
+_sequences = {}    # particle path -> its files (sequence_files), listed once per path
+
+
+def _support():
+    global _cache
+    support = module_path.support(settings.preferred_module_path())
+    if support is not None and _cache is None:
+        _cache = support.SurfaceCache()
+    return support
+
+
+def forget_files():
+    """Lists every sequence's files again at the next update (files added since), and drops the surfaces
+    kept."""
+    _sequences.clear()
+    if _cache is not None:
+        _cache.clear()
+
+
+def refresh(obj, scene):
+    """Shows in `obj`'s mesh the surface of the scene's current frame (or nothing, saying why)."""
+    if obj is None or obj.type != "MESH" or not obj.brink_surface.enabled:
+        return
+    s = obj.brink_surface
+    support = _support()
+    if support is None:
+        s.status = module_path.error()
+        return
+    brink = support.brink
+    frame = scene.frame_current
+    try:
+        path = bpy.path.abspath(s.particles)
+        if not s.particles:
+            raise brink.InputError("no particle file chosen")
+        if path not in _sequences:
+            _sequences[path] = support.sequence_files(path)
+        file = support.file_for_frame(_sequences[path], frame, s.frame_mode, s.first_frame, s.offset)
+        if file is None:
+            mesh_update.clear(obj.data)
+            s.status = f"frame {frame}: no particle file ({len(_sequences[path])} in the sequence)"
+            return
+        start = time.perf_counter()
+        arrays, _ = _cache.surface(file, support.parse_rho(s.rho), support.surface_options(s.as_settings()),
+                                   support.attribute_names(s.attributes))
+        mesh_update.fill(obj.data, arrays, smooth=s.vertex_normals)
+        s.status = (f"frame {frame}: {os.path.basename(file)}, {len(arrays['vertices']) // 3} vertices, "
+                    f"{len(arrays['loop_starts'])} triangles, {time.perf_counter() - start:.2f} s")
+    except (brink.InputError, OSError) as error:
+        mesh_update.clear(obj.data)
+        s.status = f"frame {frame}: {error}"
+        print(f"brink surface {obj.name}: {s.status}")
+
+
+@persistent
+def _on_frame_change(scene, depsgraph=None):
+    for obj in scene.objects:
+        if obj.type == "MESH" and obj.brink_surface.enabled:
+            refresh(obj, scene)
+
+
+def attach():
+    if _on_frame_change not in bpy.app.handlers.frame_change_post:
+        bpy.app.handlers.frame_change_post.append(_on_frame_change)
+
+
+def detach():
+    if _on_frame_change in bpy.app.handlers.frame_change_post:
+        bpy.app.handlers.frame_change_post.remove(_on_frame_change)

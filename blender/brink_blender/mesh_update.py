@@ -1,0 +1,57 @@
+"""Replacing a Blender mesh's geometry with brink's arrays (brink.blender_support.blender_arrays), in
+bulk (foreach_set): triangles, smooth shading with brink's vertex normals as custom normals, and the
+interpolated particle attributes as point attributes. Works with Blender 3.4 to 4.x, whose mesh API
+moved (auto smooth and writable loop totals went in 4.1)."""
+import numpy as np
+
+# The names of the attributes the last update made, kept on the mesh, so the next one removes them.
+_MADE = "brink_attributes"
+
+
+def clear(mesh):
+    """Leaves the mesh empty (a frame without particles, or one whose surface failed)."""
+    _remove_made(mesh)
+    mesh.clear_geometry()
+    mesh.update()
+
+
+def _remove_made(mesh):
+    for name in mesh.get(_MADE, []):
+        attribute = mesh.attributes.get(name)
+        if attribute is not None:
+            mesh.attributes.remove(attribute)
+    mesh[_MADE] = []
+
+
+def fill(mesh, arrays, smooth=True):
+    """Puts the arrays into `mesh`, which keeps its name, materials and users."""
+    _remove_made(mesh)
+    mesh.clear_geometry()
+    vertices, loops, starts = arrays["vertices"], arrays["loops"], arrays["loop_starts"]
+    mesh.vertices.add(len(vertices) // 3)
+    mesh.vertices.foreach_set("co", vertices)
+    mesh.loops.add(len(loops))
+    mesh.loops.foreach_set("vertex_index", loops)
+    mesh.polygons.add(len(starts))
+    mesh.polygons.foreach_set("loop_start", starts)
+    try:  # Blender 4.1 and later derive it from the starts
+        mesh.polygons.foreach_set("loop_total", np.full(len(starts), 3, dtype=np.int32))
+    except (AttributeError, TypeError, RuntimeError):
+        pass
+    mesh.update(calc_edges=True)
+    normals = arrays["normals"]
+    if smooth:
+        mesh.polygons.foreach_set("use_smooth", np.ones(len(starts), dtype=bool))
+        if normals is not None:
+            if hasattr(mesh, "use_auto_smooth"):  # up to Blender 4.0, custom normals need it on
+                mesh.use_auto_smooth = True
+            mesh.normals_split_custom_set_from_vertices(normals.reshape(-1, 3))
+    made = []
+    for name, (data_type, key, values) in arrays["attributes"].items():
+        if mesh.attributes.get(name) is not None:  # a name Blender uses (position, ...): left alone
+            continue
+        attribute = mesh.attributes.new(name=name, type=data_type, domain="POINT")
+        attribute.data.foreach_set(key, values)
+        made.append(name)
+    mesh[_MADE] = made
+    mesh.update()
