@@ -30,6 +30,7 @@ packages=(
   python3-matplotlib                                # python/tests/test_curves.py's point-in-polygon
   python3-venv python3-setuptools python3-wheel     # pip install . into a venv (python/tests/test_wheel.py)
   python3-mypy                                      # a type checker reads the stubs (test_stubs.py)
+  blender                                           # the Blender add-on's checks (ctest blender_addon)
   libopen3d-dev                                     # BRINK_WITH_OPEN3D: --surface poisson
   libopenmpi-dev openmpi-bin                        # BRINK_WITH_MPI: mpirun -np P brink ... (ctest -L mpi)
   zlib1g-dev libzip-dev                             # .bgeo.gz (gzip); BRINK_WITH_NPZ: .npz (zip archives) input

@@ -19,3 +19,14 @@ add_test(NAME python_pytest
                  OMP_WAIT_POLICY=PASSIVE
                  ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_pytest.py ${CMAKE_CURRENT_SOURCE_DIR}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# The Blender add-on in a headless Blender (blender/tests/run_checks.sh), where one is installed
+# (scripts/install-deps.sh installs Debian's).
+find_program(BRINK_BLENDER blender)
+if(BRINK_BLENDER)
+  add_test(NAME blender_addon
+           COMMAND ${PROJECT_SOURCE_DIR}/blender/tests/run_checks.sh ${CMAKE_BINARY_DIR} ${BRINK_BLENDER})
+  set_tests_properties(blender_addon PROPERTIES ENVIRONMENT "BRINK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+else()
+  message(STATUS "blender not found: ctest blender_addon left out (scripts/install-deps.sh installs it)")
+endif()
