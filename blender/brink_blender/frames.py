@@ -51,11 +51,12 @@ def refresh(obj, scene):
             s.status = f"frame {frame}: no particle file ({len(_sequences[path])} in the sequence)"
             return
         start = time.perf_counter()
-        arrays, _ = _cache.surface(file, support.parse_rho(s.rho), support.surface_options(s.as_settings()),
-                                   support.attribute_names(s.attributes))
+        arrays, stats = _cache.surface(file, support.parse_rho(s.rho), support.surface_options(s.as_settings()),
+                                       support.attribute_names(s.attributes))
         mesh_update.fill(obj.data, arrays, smooth=s.vertex_normals)
         s.status = (f"frame {frame}: {os.path.basename(file)}, {len(arrays['vertices']) // 3} vertices, "
-                    f"{len(arrays['loop_starts'])} triangles, {time.perf_counter() - start:.2f} s")
+                    f"{len(arrays['loop_starts'])} triangles, rho {stats['rho']:.6g} ({stats['rho_source']}), "
+                    f"{time.perf_counter() - start:.2f} s")
     except (brink.InputError, OSError) as error:
         mesh_update.clear(obj.data)
         s.status = f"frame {frame}: {error}"
