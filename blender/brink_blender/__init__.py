@@ -10,19 +10,12 @@ bl_info = {
     "blender": (3, 4, 0),
     "location": "File > Import > brink surface from particles; Properties > Object > brink surface",
     "description": "The closed surface of particle frames (SPH, MPS, FLIP, PBF), by brink, frame by frame",
-    "doc_url": "https://github.com/brink-surfaces/brink/blob/main/docs/blender.md",
     "category": "Import-Export",
 }
 
-if "bpy" in locals():  # a reload from Blender's add-on list: the submodules again too
-    import importlib
+import bpy
 
-    for _module in (module_path, settings, mesh_update, frames, ui):  # noqa: F821
-        importlib.reload(_module)
-
-import bpy  # noqa: E402
-
-from . import frames, mesh_update, module_path, settings, ui  # noqa: E402,F401
+from . import frames, settings, ui
 
 _classes = settings.classes + ui.classes
 

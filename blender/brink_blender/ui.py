@@ -26,7 +26,8 @@ class BRINK_OT_add_surface(bpy.types.Operator, ImportHelper):
         obj = bpy.data.objects.new(name, mesh)
         context.collection.objects.link(obj)
         s = obj.brink_surface
-        s.particles, s.rho, s.first_frame = self.filepath, self.rho, context.scene.frame_start
+        s.particles, s.rho = self.filepath, self.rho
+        s.first_frame = context.scene.frame_current - _place_in_sequence(self.filepath)
         s.enabled = True  # the update shows the current frame
         # A render changes frames while it draws: the handler's mesh edits need the interface locked.
         context.scene.render.use_lock_interface = True
@@ -37,6 +38,20 @@ class BRINK_OT_add_surface(bpy.types.Operator, ImportHelper):
         if len(mesh.polygons) == 0:  # nothing to show at this frame, or the surface failed: say why
             self.report({"WARNING"}, s.status)
         return {"FINISHED"}
+
+
+def _place_in_sequence(path):
+    """The place of `path` among its sequence's files (0 where that cannot be told), so that the file
+    picked is the one shown at the current frame, the others in order around it."""
+    support = module_path.support(settings.preferred_module_path())
+    if support is None:
+        return 0
+    try:
+        files = [file for _, file in support.sequence_files(path)]
+    except (support.brink.InputError, OSError):
+        return 0
+    same = [k for k, file in enumerate(files) if os.path.exists(file) and os.path.samefile(file, path)]
+    return same[0] if same else 0
 
 
 class BRINK_OT_update_surface(bpy.types.Operator):

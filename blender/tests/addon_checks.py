@@ -123,6 +123,17 @@ check(len(obj.data.vertices) == len(expected(paths[1]).vertices), f"by number, o
       f"({s.status})")
 s.frame_mode, s.offset = "index", 0
 
+# Another file picked: it shows at the current frame, the next one at the next frame.
+bpy.ops.brink.add_surface(filepath=paths[1], rho=str(RHO))
+picked = bpy.context.object
+check(picked.brink_surface.first_frame == 1 and "bunny_001.ply" in picked.brink_surface.status,
+      f"the second file picked at frame 2 shows there ({picked.brink_surface.status})")
+scene.frame_set(3)
+check("bunny_002.ply" in picked.brink_surface.status, f"and the third at frame 3 ({picked.brink_surface.status})")
+bpy.data.objects.remove(picked)
+bpy.context.view_layer.objects.active = obj
+scene.frame_set(2)
+
 # Refusals: the panel's status says why, the mesh is empty, nothing raises.
 s.rho = "0,3"
 check(len(obj.data.polygons) == 0 and "rho: expected a number" in s.status, f"a bad rho: {s.status}")

@@ -104,9 +104,11 @@ def surface_options(settings):
 
 
 def reconstruct_file(path, rho, options, attributes=()):
-    """The surface of the particle file `path` (any format brink reads) as brink.Mesh, with the named
-    particle attributes interpolated onto its vertices. Raises brink.InputError naming the file: for a
-    2-D frame (curves, not a surface), a missing attribute (with the ones the file has), and for what
+    """The surface of the particle file `path` (any format brink reads) as (brink.Mesh, the rho it used,
+    where that came from), with the named particle attributes interpolated onto its vertices. rho
+    "auto" is the CLI's: the file's smoothing length or particle radius where it has one, else
+    estimated from the sampling (brink.Frame.rho). Raises brink.InputError naming the file: for a 2-D
+    frame (curves, not a surface), a missing attribute (with the ones the file has), and for what
     brink.read and brink.reconstruct_surface refuse."""
     frame = brink.read(path)
     points = frame.points
@@ -119,9 +121,13 @@ def reconstruct_file(path, rho, options, attributes=()):
         raise brink.InputError(f"{path}: no particle attribute {', '.join(missing)} (the file has: {has})")
     carried = {name: frame.attributes[name] for name in attributes}
     try:
-        return brink.reconstruct_surface(points, rho, interpolate_attributes=carried or None, **options)
+        source = "given"
+        if rho == "auto":
+            rho, source = frame.rho, frame.rho_source
+        mesh = brink.reconstruct_surface(points, rho, interpolate_attributes=carried or None, **options)
     except brink.InputError as error:
         raise brink.InputError(f"{path}: {error}") from error
+    return mesh, rho, source
 
 
 def blender_arrays(mesh):
@@ -165,13 +171,14 @@ class SurfaceCache:
                 tuple(attributes))
 
     def surface(self, path, rho, options, attributes=()):
-        """blender_arrays of reconstruct_file's mesh and its stats, from the cache where it holds them."""
+        """blender_arrays of reconstruct_file's mesh, and its stats with the rho used ("rho") and where
+        it came from ("rho_source"), from the cache where it holds them."""
         key = self.key(path, rho, options, attributes)
         if key in self._entries:
             self._entries.move_to_end(key)
             return self._entries[key]
-        mesh = reconstruct_file(path, rho, options, attributes)
-        entry = (blender_arrays(mesh), dict(mesh.stats))
+        mesh, used, source = reconstruct_file(path, rho, options, attributes)
+        entry = (blender_arrays(mesh), {**mesh.stats, "rho": used, "rho_source": source})
         self._entries[key] = entry
         while len(self._entries) > self.size:
             self._entries.popitem(last=False)

@@ -118,7 +118,9 @@ def test_the_arrays_are_brinks_surface_in_single_precision(run):
     options = support.surface_options({"threads": 2})
     mesh = brink.reconstruct_surface(points, RHO, interpolate_attributes={
         "speed": points[:, 0], "velocity": points}, **options)
-    arrays = support.blender_arrays(support.reconstruct_file(paths[0], RHO, options, ["speed", "velocity"]))
+    got, rho, source = support.reconstruct_file(paths[0], RHO, options, ["speed", "velocity"])
+    assert (rho, source) == (RHO, "given")
+    arrays = support.blender_arrays(got)
     np.testing.assert_array_equal(arrays["vertices"], mesh.vertices.astype(np.float32).reshape(-1))
     np.testing.assert_array_equal(arrays["loops"], mesh.triangles.reshape(-1))
     np.testing.assert_array_equal(arrays["loop_starts"], 3 * np.arange(len(mesh.triangles)))
@@ -133,9 +135,22 @@ def test_the_arrays_are_brinks_surface_in_single_precision(run):
     assert arrays["loops"].dtype == arrays["loop_starts"].dtype == np.int32
 
 
+def test_auto_is_the_clis_rho(run, tmp_path):
+    _, paths = run
+    frame = brink.read(paths[0])
+    mesh, rho, source = support.reconstruct_file(paths[0], "auto", support.surface_options({}))
+    assert (rho, source) == (frame.rho, frame.rho_source) and source.startswith("estimated")
+    expected = brink.reconstruct_surface(frame.points, frame.rho, **support.surface_options({}))
+    np.testing.assert_array_equal(mesh.vertices, expected.vertices)
+    with_h = tmp_path / "with_h.ply"  # a smoothing length in the file wins, as in brink reconstruct
+    brink.write(with_h, frame.points, attributes={"h": np.full(len(frame.points), 0.31)})
+    _, rho, source = support.reconstruct_file(str(with_h), "auto", support.surface_options({}))
+    assert rho == pytest.approx(0.31) and "'h'" in source
+
+
 def test_components_other_than_one_or_three_are_split(run):
     _, paths = run
-    mesh = support.reconstruct_file(paths[0], RHO, support.surface_options({}), ["speed"])
+    mesh, _, _ = support.reconstruct_file(paths[0], RHO, support.surface_options({}), ["speed"])
     mesh.attributes["pair"] = np.stack([mesh.attributes["speed"], -mesh.attributes["speed"]], axis=1)
     attributes = support.blender_arrays(mesh)["attributes"]
     assert attributes["pair[0]"][0] == "FLOAT"
