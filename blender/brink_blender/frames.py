@@ -53,7 +53,7 @@ def refresh(obj, scene):
         start = time.perf_counter()
         arrays, stats = _cache.surface(file, support.parse_rho(s.rho), support.surface_options(s.as_settings()),
                                        support.attribute_names(s.attributes))
-        mesh_update.fill(obj.data, arrays, smooth=s.vertex_normals)
+        mesh_update.fill(obj.data, arrays, smooth=s.shading != "flat")
         s.status = (f"frame {frame}: {os.path.basename(file)}, {len(arrays['vertices']) // 3} vertices, "
                     f"{len(arrays['loop_starts'])} triangles, rho {stats['rho']:.6g} ({stats['rho_source']}), "
                     f"{time.perf_counter() - start:.2f} s")

@@ -24,7 +24,8 @@ def _remove_made(mesh):
 
 
 def fill(mesh, arrays, smooth=True):
-    """Puts the arrays into `mesh`, which keeps its name, materials and users."""
+    """Puts the arrays into `mesh`, which keeps its name, materials and users: shaded smooth (with the
+    arrays' normals as custom normals where they have them) or flat."""
     _remove_made(mesh)
     mesh.clear_geometry()
     vertices, loops, starts = arrays["vertices"], arrays["loops"], arrays["loop_starts"]
@@ -40,8 +41,8 @@ def fill(mesh, arrays, smooth=True):
         pass
     mesh.update(calc_edges=True)
     normals = arrays["normals"]
+    mesh.polygons.foreach_set("use_smooth", np.full(len(starts), smooth, dtype=bool))
     if smooth:
-        mesh.polygons.foreach_set("use_smooth", np.ones(len(starts), dtype=bool))
         if normals is not None:
             if hasattr(mesh, "use_auto_smooth"):  # up to Blender 4.0, custom normals need it on
                 mesh.use_auto_smooth = True

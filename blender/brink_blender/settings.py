@@ -35,8 +35,13 @@ class BrinkSurfaceSettings(bpy.types.PropertyGroup):
                               description="Follow rims and edges finer than the grid")
     particle_pull: BoolProperty(name="Pull to particles", default=False, update=_changed,
                                 description="Pull the mesh onto the boundary particles")
-    vertex_normals: BoolProperty(name="Smooth shading", default=True, update=_changed,
-                                 description="Shade smooth with brink's vertex normals (the field's gradient)")
+    shading: EnumProperty(
+        name="Shading", default="brink", update=_changed,
+        items=[("brink", "brink's normals", "Smooth, with brink's vertex normals (the field's gradient) as custom "
+                "normals; setting them takes Blender about 3.5 us a vertex"),
+               ("blender", "Blender's normals", "Smooth, with Blender's own vertex normals (faster; on the 113K bunny "
+                "1.2 degrees from brink's on average, up to 59)"),
+               ("flat", "Flat", "Each triangle flat")])
     decimate: FloatProperty(name="Decimate", default=0.0, min=0.0, update=_changed,
                             description="Decimate so that the mesh stays within this distance, in the particles' "
                                         "units (0: no decimation)")
@@ -50,7 +55,7 @@ class BrinkSurfaceSettings(bpy.types.PropertyGroup):
     def as_settings(self):
         """The settings brink.blender_support.surface_options takes."""
         return {"cell_size": self.cell_size, "smooth": self.smooth, "refine_rims": self.refine_rims,
-                "particle_pull": self.particle_pull, "vertex_normals": self.vertex_normals,
+                "particle_pull": self.particle_pull, "vertex_normals": self.shading == "brink",
                 "decimate": self.decimate, "threads": self.threads}
 
 

@@ -97,7 +97,7 @@ class BRINK_PT_surface(bpy.types.Panel):
         layout.prop(s, "rho")
         layout.prop(s, "cell_size")
         layout.prop(s, "smooth")
-        layout.prop(s, "vertex_normals")
+        layout.prop(s, "shading")
         layout.prop(s, "refine_rims")
         layout.prop(s, "particle_pull")
         layout.prop(s, "decimate")

@@ -88,7 +88,15 @@ wanted = first.normals[loops].reshape(-1, 3)
 cosines = np.sum(corner_normals.reshape(-1, 3) * wanted, axis=1)
 check(np.min(cosines) > math.cos(math.radians(1.0)), f"corner normals within 1 degree of brink's (min cos "
       f"{np.min(cosines):.6f})")
-check(all(p.use_smooth for p in obj.data.polygons), "shaded smooth")
+check(all(p.use_smooth for p in obj.data.polygons) and obj.data.has_custom_normals, "shaded smooth, custom normals")
+s.shading = "blender"
+check(all(p.use_smooth for p in obj.data.polygons) and not obj.data.has_custom_normals,
+      "Blender's normals: smooth, no custom normals")
+check(np.array_equal(mesh_arrays(obj)[0], first.vertices.astype(np.float32).reshape(-1)),
+      "Blender's normals: the same mesh")
+s.shading = "flat"
+check(not any(p.use_smooth for p in obj.data.polygons) and not obj.data.has_custom_normals, "flat")
+s.shading = "brink"
 
 # Attributes, for shaders.
 s.attributes = "speed, velocity"
