@@ -10,6 +10,9 @@ from . import mesh_update, module_path, settings
 
 _cache = None      # brink.blender_support.SurfaceCache, once brink imports
 _sequences = {}    # particle path -> its files (sequence_files), listed once per path
+# Per mesh: the arrays it holds (kept alive, so compared by identity), so that a frame showing the same surface (a still, a setting that
+# changes nothing) does not fill the mesh again (filling 2.5M triangles takes seconds).
+_shown = {}
 
 
 def _support():
@@ -24,6 +27,7 @@ def forget_files():
     """Lists every sequence's files again at the next update (files added since), and drops the surfaces
     kept."""
     _sequences.clear()
+    _shown.clear()
     if _cache is not None:
         _cache.clear()
 
@@ -47,17 +51,23 @@ def refresh(obj, scene):
             _sequences[path] = support.sequence_files(path)
         file = support.file_for_frame(_sequences[path], frame, s.frame_mode, s.first_frame, s.offset)
         if file is None:
+            _shown.pop(obj.data.as_pointer(), None)
             mesh_update.clear(obj.data)
             s.status = f"frame {frame}: no particle file ({len(_sequences[path])} in the sequence)"
             return
         start = time.perf_counter()
         arrays, stats = _cache.surface(file, support.parse_rho(s.rho), support.surface_options(s.as_settings()),
                                        support.attribute_names(s.attributes))
-        mesh_update.fill(obj.data, arrays, smooth=s.shading != "flat")
+        smooth = s.shading != "flat"
+        shown = _shown.get(obj.data.as_pointer())
+        if shown is None or shown[0] is not arrays or shown[1:] != (smooth, len(obj.data.vertices)):
+            mesh_update.fill(obj.data, arrays, smooth=smooth)
+            _shown[obj.data.as_pointer()] = (arrays, smooth, len(obj.data.vertices))
         s.status = (f"frame {frame}: {os.path.basename(file)}, {len(arrays['vertices']) // 3} vertices, "
                     f"{len(arrays['loop_starts'])} triangles, rho {stats['rho']:.6g} ({stats['rho_source']}), "
                     f"{time.perf_counter() - start:.2f} s")
     except (brink.InputError, OSError) as error:
+        _shown.pop(obj.data.as_pointer(), None)
         mesh_update.clear(obj.data)
         s.status = f"frame {frame}: {error}"
         print(f"brink surface {obj.name}: {s.status}")

@@ -166,6 +166,21 @@ scene.frame_set(1)
 check(len(obj.data.vertices) == len(third.vertices), f"a .pvd: frame 1 shows its first file ({s.status})")
 s.particles = paths[0]
 
+# A still frame (a name without digits) shows at every frame, its mesh filled once.
+still = os.path.join(work, "still.ply")
+brink.write(still, points)
+from brink_blender import mesh_update  # noqa: E402
+
+fills, fill = [], mesh_update.fill
+mesh_update.fill = lambda *a, **k: (fills.append(1), fill(*a, **k))
+s.particles, s.attributes = still, ""
+for f in (1, 2, 3):
+    scene.frame_set(f)
+mesh_update.fill = fill
+check(len(fills) == 1 and len(obj.data.vertices) == len(first.vertices), f"a still: filled once for 3 frames "
+      f"({len(fills)})")
+s.particles, s.attributes = paths[0], "speed"
+
 # Saved and opened again: the settings and the handler are there.
 blend, name = os.path.join(work, "scene.blend"), obj.name
 bpy.ops.wm.save_as_mainfile(filepath=blend)
