@@ -27,7 +27,7 @@ def sequence_files(path):
     is no file, the frames brink.frames matches. Raises brink.InputError naming the path where nothing
     is there, and where two files give one number (frame_7 and frame_07)."""
     path = os.fspath(path)
-    if path.lower().endswith(".pvd"):
+    if _is_collection(path):
         return [(k, file) for k, (_, file) in enumerate(brink.read_collection(path))]
     folder, name = os.path.split(path)
     if not os.path.isfile(path):
@@ -49,6 +49,16 @@ def sequence_files(path):
             raise brink.InputError(f"{path}: {numbered[number]} and {other} are both frame {number}")
         numbered[number] = other
     return [(number, os.path.join(folder, numbered[number])) for number in sorted(numbered)]
+
+
+def _is_collection(path):
+    """Whether the file is a ParaView collection, by its start (a VTKFile of type Collection)."""
+    try:
+        with open(path, "rb") as file:
+            start = file.read(4096)
+    except OSError:
+        return False
+    return re.search(rb"<VTKFile[^>]*type\s*=\s*[\"']Collection[\"']", start) is not None
 
 
 def file_for_frame(files, frame, mode="index", first_frame=1, offset=0):

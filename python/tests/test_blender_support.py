@@ -68,6 +68,8 @@ def test_a_collection_plays_its_files_in_order(run):
     brink.write_collection(folder / "run.pvd", [(0.0, paths[2]), (0.5, paths[0])])
     files = support.sequence_files(folder / "run.pvd")
     assert files == [(0, paths[2]), (1, paths[0])]
+    os.rename(folder / "run.pvd", folder / "run.xml")  # told by its content, not its name
+    assert support.sequence_files(folder / "run.xml") == files
 
 
 def test_a_missing_file_is_named(tmp_path):
