@@ -38,7 +38,7 @@ class BrinkSurfaceSettings(bpy.types.PropertyGroup):
     shading: EnumProperty(
         name="Shading", default="brink", update=_changed,
         items=[("brink", "brink's normals", "Smooth, with brink's vertex normals (the field's gradient) as custom "
-                "normals; setting them takes Blender about 3.5 us a vertex"),
+                "normals; Blender 3.4 takes about 2 us a vertex to set them"),
                ("blender", "Blender's normals", "Smooth, with Blender's own vertex normals (faster; on the 113K bunny "
                 "1.2 degrees from brink's on average, up to 59)"),
                ("flat", "Flat", "Each triangle flat")])
