@@ -2,6 +2,7 @@
 object with its brink surface on shows the surface of the particle file of that frame."""
 import os
 import time
+import traceback
 
 import bpy
 from bpy.app.handlers import persistent
@@ -66,11 +67,14 @@ def refresh(obj, scene):
         s.status = (f"frame {frame}: {os.path.basename(file)}, {len(arrays['vertices']) // 3} vertices, "
                     f"{len(arrays['loop_starts'])} triangles, rho {stats['rho']:.6g} ({stats['rho_source']}), "
                     f"{time.perf_counter() - start:.2f} s")
-    except (brink.InputError, OSError) as error:
+    except Exception as error:  # noqa: BLE001 (brink's refusals and anything else: no half-filled mesh)
         _shown.pop(obj.data.as_pointer(), None)
         mesh_update.clear(obj.data)
-        s.status = f"frame {frame}: {error}"
+        known = isinstance(error, (brink.InputError, OSError))
+        s.status = f"frame {frame}: {error}" if known else f"frame {frame}: {type(error).__name__}: {error}"
         print(f"brink surface {obj.name}: {s.status}")
+        if not known:
+            traceback.print_exc()
 
 
 @persistent

@@ -23,6 +23,16 @@ def _remove_made(mesh):
     mesh[_MADE] = []
 
 
+def _new_attribute(mesh, name, data_type):
+    """A new point attribute, or None where Blender has or keeps the name itself (position, ...)."""
+    if mesh.attributes.get(name) is not None:
+        return None
+    try:
+        return mesh.attributes.new(name=name, type=data_type, domain="POINT")
+    except (RuntimeError, TypeError):
+        return None
+
+
 def fill(mesh, arrays, smooth=True):
     """Puts the arrays into `mesh`, which keeps its name, materials and users: shaded smooth (with the
     arrays' normals as custom normals where they have them) or flat."""
@@ -49,10 +59,10 @@ def fill(mesh, arrays, smooth=True):
             mesh.normals_split_custom_set_from_vertices(normals.reshape(-1, 3))
     made = []
     for name, (data_type, key, values) in arrays["attributes"].items():
-        if mesh.attributes.get(name) is not None:  # a name Blender uses (position, ...): left alone
+        attribute = _new_attribute(mesh, name, data_type) or _new_attribute(mesh, f"{name}_particles", data_type)
+        if attribute is None:
             continue
-        attribute = mesh.attributes.new(name=name, type=data_type, domain="POINT")
         attribute.data.foreach_set(key, values)
-        made.append(name)
+        made.append(attribute.name)
     mesh[_MADE] = made
     mesh.update()

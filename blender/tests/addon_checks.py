@@ -179,6 +179,11 @@ for f in (1, 2, 3):
 mesh_update.fill = fill
 check(len(fills) == 1 and len(obj.data.vertices) == len(first.vertices), f"a still: filled once for 3 frames "
       f"({len(fills)})")
+# An attribute named like one of Blender's own keeps its values under another name.
+brink.write(still, points, attributes={"position": points})
+s.attributes = "position"
+mine = obj.data.attributes.get("position_particles")
+check(mine is not None and mine.data_type == "FLOAT_VECTOR", "'position' becomes 'position_particles'")
 s.particles, s.attributes = paths[0], "speed"
 
 # Saved and opened again: the settings and the handler are there.
