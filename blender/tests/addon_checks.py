@@ -179,6 +179,17 @@ for f in (1, 2, 3):
 mesh_update.fill = fill
 check(len(fills) == 1 and len(obj.data.vertices) == len(first.vertices), f"a still: filled once for 3 frames "
       f"({len(fills)})")
+# A failure inside the update (here a fill that raises) leaves the mesh empty, the error in the status.
+def failing_fill(*a, **k):
+    raise RuntimeError("no room")
+
+
+mesh_update.fill = failing_fill
+s.smooth = 1  # another surface, so the mesh is filled again
+mesh_update.fill = fill
+check(len(obj.data.polygons) == 0 and "RuntimeError: no room" in s.status, f"a failing fill: {s.status}")
+s.smooth = 0
+
 # An attribute named like one of Blender's own keeps its values under another name.
 brink.write(still, points, attributes={"position": points})
 s.attributes = "position"
