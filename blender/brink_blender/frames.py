@@ -33,6 +33,12 @@ def forget_files():
         _cache.clear()
 
 
+def wait_for_prefetch():
+    """Waits for the background reconstruction under way, if any (tests; Blender's exit does not)."""
+    if _cache is not None:
+        _cache.wait()
+
+
 def refresh(obj, scene):
     """Shows in `obj`'s mesh the surface of the scene's current frame (or nothing, saying why)."""
     if obj is None or obj.type != "MESH" or not obj.brink_surface.enabled:
@@ -57,8 +63,14 @@ def refresh(obj, scene):
             s.status = f"frame {frame}: no particle file ({len(_sequences[path])} in the sequence)"
             return
         start = time.perf_counter()
-        arrays, stats = _cache.surface(file, support.parse_rho(s.rho), support.surface_options(s.as_settings()),
-                                       support.attribute_names(s.attributes))
+        rho, options = support.parse_rho(s.rho), support.surface_options(s.as_settings())
+        attributes = support.attribute_names(s.attributes)
+        arrays, stats = _cache.surface(file, rho, options, attributes)
+        if s.prefetch:  # the frame a playback or a render shows next, while this one fills the mesh
+            following = support.file_for_frame(_sequences[path], frame + scene.frame_step, s.frame_mode,
+                                               s.first_frame, s.offset)
+            if following is not None and following != file:
+                _cache.prefetch(following, rho, options, attributes)
         smooth = s.shading != "flat"
         shown = _shown.get(obj.data.as_pointer())
         if shown is None or shown[0] is not arrays or shown[1:] != (smooth, len(obj.data.vertices)):

@@ -48,6 +48,9 @@ class BrinkSurfaceSettings(bpy.types.PropertyGroup):
     attributes: StringProperty(name="Attributes", default="", update=_changed,
                                description="Particle attributes to carry onto the mesh vertices (names separated "
                                            "by commas), for shaders: the Attribute node reads them")
+    prefetch: BoolProperty(name="Prefetch", default=True,
+                           description="After each frame, reconstruct the next one in the background, so that "
+                                       "playback and renders wait less")
     threads: IntProperty(name="Threads", default=0, min=0, update=_changed,
                          description="Worker threads (0: all cores); the mesh does not depend on it")
     status: StringProperty(name="Status", default="", description="What the last update did")

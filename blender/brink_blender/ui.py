@@ -103,6 +103,7 @@ class BRINK_PT_surface(bpy.types.Panel):
         layout.prop(s, "decimate")
         layout.prop(s, "attributes")
         layout.prop(s, "threads")
+        layout.prop(s, "prefetch")
         layout.operator(BRINK_OT_update_surface.bl_idname, icon="FILE_REFRESH")
         if s.status:
             layout.label(text=s.status, icon="INFO")

@@ -115,6 +115,24 @@ if speed is not None and velocity is not None:
     check(np.array_equal(got, carried.attributes["velocity"].astype(np.float32).reshape(-1)),
           "velocity: brink's interpolation")
 
+# Prefetch: after frame 1 the next frame's surface is computed in the background, and frame 2 takes it.
+from brink_blender import frames  # noqa: E402
+
+frames.forget_files()
+scene.frame_set(1)
+frames.wait_for_prefetch()
+options = support.surface_options(s.as_settings())
+key = frames._cache.key(paths[1], RHO, options, ["speed", "velocity"])
+check(key in frames._cache._entries, "after frame 1, frame 2's surface is prefetched")
+computed, real = [], support.reconstruct_file
+support.reconstruct_file = lambda *a: (computed.append(a[0]), real(*a))[1]
+scene.frame_set(2)
+support.reconstruct_file = real
+second = expected(paths[1])
+check(paths[1] not in computed and mesh_arrays(obj)[0].size == 3 * len(second.vertices),
+      f"frame 2 takes the prefetched surface (computed again: {computed})")
+frames.wait_for_prefetch()
+
 # Frame changes: the k-th file at frame k + 1; none past the end; the bad file named.
 scene.frame_set(3)
 third = expected(paths[2])

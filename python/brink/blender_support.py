@@ -8,6 +8,7 @@ Blender keeps positions and normals in single precision, so the arrays are float
 import collections
 import os
 import re
+import threading
 
 import numpy as np
 
@@ -22,10 +23,10 @@ FRAME_MODES = ("index", "number")
 def sequence_files(path):
     """The particle files that `path` names, as a list of (number, path) in playing order: a ParaView
     collection (.pvd) gives its files in order, numbered from 0; a file, the files of its folder that
-    differ from it only in the last run of digits of the name (fluid_0100.hdf5 names fluid_0000.hdf5,
-    fluid_0100.hdf5 ...), or only itself where the name has no digits; a name with `{}` or `{:04}` that
-    is no file, the frames brink.frames matches. Raises brink.InputError naming the path where nothing
-    is there, and where two files give one number (frame_7 and frame_07)."""
+    differ from it only in the last run of digits before the extension (fluid_0100.hdf5 names
+    fluid_0000.hdf5, fluid_0100.hdf5 ...), or only itself where there is none; a name with `{}` or
+    `{:04}` that is no file, the frames brink.frames matches. Raises brink.InputError naming the path
+    where nothing is there, and where two files give one number (frame_7 and frame_07)."""
     path = os.fspath(path)
     if _is_collection(path):
         return [(k, file) for k, (_, file) in enumerate(brink.read_collection(path))]
@@ -34,7 +35,8 @@ def sequence_files(path):
         if re.search(r"\{(:0\d+)?\}", name):
             return brink.frames(path)
         raise brink.InputError(f"{path}: no such particle file")
-    digits = list(re.finditer(r"\d+", name))
+    stem = os.path.splitext(name)[0]  # the digits of an extension (.hdf5, .h5) are no frame number
+    digits = list(re.finditer(r"\d+", stem))
     if not digits:
         return [(0, path)]
     prefix, suffix = name[:digits[-1].start()], name[digits[-1].end():]
@@ -168,11 +170,15 @@ def blender_arrays(mesh):
 
 class SurfaceCache:
     """The last `size` surfaces, by file (its path, size and modification time, so that a file written
-    again is read again) and settings: scrubbing back over frames already seen costs no reconstruction."""
+    again is read again) and settings: scrubbing back over frames already seen costs no reconstruction.
+    prefetch() computes one more in a background thread (brink's calls release the GIL), so that the
+    next frame of a playback is ready or under way when it is asked for; surface() waits for it then."""
 
     def __init__(self, size=8):
         self.size = size
         self._entries = collections.OrderedDict()
+        self._lock = threading.Lock()
+        self._pending = {}  # key -> the thread of the prefetch under way (one at a time)
 
     @staticmethod
     def key(path, rho, options, attributes):
@@ -180,19 +186,70 @@ class SurfaceCache:
         return (os.path.abspath(path), stat.st_size, stat.st_mtime_ns, rho, tuple(sorted(options.items())),
                 tuple(attributes))
 
-    def surface(self, path, rho, options, attributes=()):
-        """blender_arrays of reconstruct_file's mesh, and its stats with the rho used ("rho") and where
-        it came from ("rho_source"), from the cache where it holds them."""
-        key = self.key(path, rho, options, attributes)
-        if key in self._entries:
-            self._entries.move_to_end(key)
-            return self._entries[key]
-        mesh, used, source = reconstruct_file(path, rho, options, attributes)
-        entry = (blender_arrays(mesh), {**mesh.stats, "rho": used, "rho_source": source})
+    def _keep(self, key, entry):  # under the lock
         self._entries[key] = entry
+        self._entries.move_to_end(key)
         while len(self._entries) > self.size:
             self._entries.popitem(last=False)
+
+    @staticmethod
+    def _compute(path, rho, options, attributes):
+        mesh, used, source = reconstruct_file(path, rho, options, attributes)
+        return blender_arrays(mesh), {**mesh.stats, "rho": used, "rho_source": source}
+
+    def surface(self, path, rho, options, attributes=()):
+        """blender_arrays of reconstruct_file's mesh, and its stats with the rho used ("rho") and where
+        it came from ("rho_source"), from the cache where it holds them (a prefetch of the same under
+        way is waited for)."""
+        key = self.key(path, rho, options, attributes)
+        with self._lock:
+            thread = self._pending.get(key)
+        if thread is not None:
+            thread.join()
+        with self._lock:
+            if key in self._entries:
+                self._entries.move_to_end(key)
+                return self._entries[key]
+        # Not cached (or the prefetch failed: the refusal is raised here, as the call's own).
+        entry = self._compute(path, rho, options, attributes)
+        with self._lock:
+            self._keep(key, entry)
         return entry
 
+    def prefetch(self, path, rho, options, attributes=()):
+        """Starts computing surface()'s entry in a background thread, unless it is cached or another
+        prefetch is under way. Returns whether it started one."""
+        try:
+            key = self.key(path, rho, options, attributes)
+        except OSError:
+            return False  # surface() will say so at that frame
+
+        def run():
+            try:
+                entry = self._compute(path, rho, options, attributes)
+            except Exception:  # noqa: BLE001 (surface() computes it again and raises the refusal itself)
+                entry = None
+            with self._lock:
+                if entry is not None:
+                    self._keep(key, entry)
+                del self._pending[key]
+
+        with self._lock:
+            if key in self._entries or self._pending:
+                return False
+            thread = threading.Thread(target=run, name="brink prefetch", daemon=True)
+            self._pending[key] = thread
+            thread.start()
+        return True
+
+    def wait(self):
+        """Waits for the prefetch under way, if any."""
+        with self._lock:
+            threads = list(self._pending.values())
+        for thread in threads:
+            thread.join()
+
     def clear(self):
-        self._entries.clear()
+        self.wait()
+        with self._lock:
+            self._entries.clear()

@@ -2,6 +2,7 @@
 -> file rules, the settings' parsing, and the arrays against brink.reconstruct_surface itself. The add-on
 in Blender is checked by blender/tests/addon_checks.py (ctest blender_addon)."""
 import os
+import threading
 
 import numpy as np
 import pytest
@@ -36,6 +37,17 @@ def test_a_file_names_its_sequence_by_its_last_digits(run):
     files = support.sequence_files(paths[1])
     assert files == [(0, paths[0]), (100, paths[1]), (200, paths[2])]
     assert support.sequence_files(folder / "fluid_{}.ply") == files
+
+
+@pytest.mark.parametrize("extension", [".hdf5", ".h5", ".bgeo.gz", ".raw3f"])
+def test_digits_in_the_extension_are_no_frame_number(tmp_path, extension):
+    names = [f"dam_break_3d_{k:05d}{extension}" for k in (0, 100, 200)]
+    for name in names:
+        (tmp_path / name).write_bytes(b"")  # listed only
+    files = support.sequence_files(tmp_path / names[1])
+    assert files == [(k, str(tmp_path / name)) for k, name in zip((0, 100, 200), names)]
+    (tmp_path / f"still{extension}").write_bytes(b"")
+    assert support.sequence_files(tmp_path / f"still{extension}") == [(0, str(tmp_path / f"still{extension}"))]
 
 
 def test_a_name_without_digits_is_a_still_frame(run, tmp_path):
@@ -190,3 +202,48 @@ def test_the_cache_keeps_surfaces_until_the_file_changes(run):
     cache.surface(paths[1], RHO, options)
     cache.surface(paths[2], RHO, options)
     assert len(cache._entries) == 2
+
+
+def test_a_prefetch_is_the_surface_computed_once(run, monkeypatch):
+    _, paths = run
+    options = support.surface_options({})
+    expected, _ = support.SurfaceCache().surface(paths[1], RHO, options, ["speed"])
+    calls = []
+    real = support.reconstruct_file
+    monkeypatch.setattr(support, "reconstruct_file", lambda *a: (calls.append(a[0]), real(*a))[1])
+    cache = support.SurfaceCache()
+    assert cache.prefetch(paths[1], RHO, options, ["speed"])
+    got, stats = cache.surface(paths[1], RHO, options, ["speed"])  # waits for the prefetch
+    assert calls == [paths[1]] and stats["rho"] == RHO
+    for name in ("vertices", "loops", "normals"):
+        np.testing.assert_array_equal(got[name], expected[name])
+    np.testing.assert_array_equal(got["attributes"]["speed"][2], expected["attributes"]["speed"][2])
+    assert not cache.prefetch(paths[1], RHO, options, ["speed"])  # cached: nothing to do
+    cache.surface(paths[1], RHO, options, ["speed"])
+    assert calls == [paths[1]]
+
+
+def test_one_prefetch_at_a_time_and_a_failed_one_raises_at_its_frame(run, monkeypatch, tmp_path):
+    _, paths = run
+    options = support.surface_options({})
+    release = threading.Event()
+    real = support.reconstruct_file
+
+    def slow(*args):
+        release.wait(10)
+        return real(*args)
+
+    monkeypatch.setattr(support, "reconstruct_file", slow)
+    cache = support.SurfaceCache()
+    assert cache.prefetch(paths[0], RHO, options)
+    assert not cache.prefetch(paths[2], RHO, options)  # the first is under way
+    release.set()
+    cache.wait()
+    assert cache.surface(paths[0], RHO, options)[0] is cache.surface(paths[0], RHO, options)[0]
+    bad = tmp_path / "bad_0001.xyz"
+    bad.write_text("1 2 3\n4 five 6\n")
+    assert cache.prefetch(str(bad), RHO, options)
+    cache.wait()
+    with pytest.raises(brink.InputError, match=r"bad_0001\.xyz"):
+        cache.surface(str(bad), RHO, options)
+    assert not cache.prefetch(str(tmp_path / "gone.xyz"), RHO, options)  # no file: nothing started
