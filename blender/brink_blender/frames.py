@@ -11,8 +11,8 @@ from . import mesh_update, module_path, settings
 
 _cache = None      # brink.blender_support.SurfaceCache, once brink imports
 _sequences = {}    # particle path -> its files (sequence_files), listed once per path
-# Per mesh: the arrays it holds (kept alive, so compared by identity), so that a frame showing the same surface (a still, a setting that
-# changes nothing) does not fill the mesh again (filling 2.5M triangles takes seconds).
+# Per mesh: the arrays it holds (kept alive, so compared by identity), so that a frame showing the same
+# surface (a still, a setting that changes nothing) does not fill the mesh again (2.5M triangles: seconds).
 _shown = {}
 
 

@@ -1,7 +1,7 @@
 """Replacing a Blender mesh's geometry with brink's arrays (brink.blender_support.blender_arrays), in
 bulk (foreach_set): triangles, smooth shading with brink's vertex normals as custom normals, and the
-interpolated particle attributes as point attributes. Works with Blender 3.4 to 4.x, whose mesh API
-moved (auto smooth and writable loop totals went in 4.1)."""
+interpolated particle attributes as point attributes. Written for Blender 3.4 (tested) and the API
+changes of 4.1 (auto smooth and writable polygon sizes gone; untested)."""
 import numpy as np
 
 # The names of the attributes the last update made, kept on the mesh, so the next one removes them.
