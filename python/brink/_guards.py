@@ -33,6 +33,22 @@ def rho_number(rho):
     raise TypeError(_expected("None" if rho is None else type(rho).__name__))
 
 
+def rho_from_text(text, positive=False):
+    """A rho typed as text (ParaView's property, Blender's setting): "auto" (any case, spaces around) or
+    the number it spells, with `positive` only a finite one > 0; brink's InputError naming rho
+    otherwise."""
+    value = str(text).strip()
+    if value.lower() == "auto":
+        return "auto"
+    try:
+        rho = float(value)
+    except ValueError:
+        rho = None
+    if rho is None or (positive and not 0.0 < rho < float("inf")):
+        raise _brink.InputError(_expected(f"'{value}'"))
+    return rho
+
+
 def resolve_rho(points, rho):
     """The rho to run at: the number, or for "auto" brink's estimate from the sampling, the value
     ``brink detect --rho auto`` takes for a file without a smoothing length (brink.estimate_rho)."""

@@ -13,6 +13,7 @@ import threading
 import numpy as np
 
 import brink
+from brink._guards import rho_from_text
 
 # How a scene frame picks its particle file: "index" counts the files in their order from the first
 # frame (a run written every 100 steps plays one file per frame), "number" takes the file whose number
@@ -79,17 +80,9 @@ def file_for_frame(files, frame, mode="index", first_frame=1, offset=0):
 
 
 def parse_rho(text):
-    """The add-on's rho field: "auto" or a number > 0, as brink.reconstruct_surface takes it."""
-    value = text.strip()
-    if value.lower() == "auto":
-        return "auto"
-    try:
-        rho = float(value)
-    except ValueError:
-        rho = float("nan")
-    if not rho > 0.0 or rho == float("inf"):
-        raise brink.InputError(f"rho: expected a number (the sampling radius, > 0) or 'auto', got '{text}'")
-    return rho
+    """The add-on's rho field: "auto" or a finite number > 0, as brink.reconstruct_surface takes it
+    (refused here, before a frame's file is read, with the words of any other rho)."""
+    return rho_from_text(text, positive=True)
 
 
 def attribute_names(text):

@@ -14,6 +14,7 @@ import re
 import numpy as np
 
 import brink
+from brink._guards import rho_from_text
 
 
 
@@ -149,12 +150,9 @@ def choose_rho(text, coordinates, arrays):
     """(rho, where it came from) for the 'rho' property: a number, or "auto" as ``--rho auto`` takes
     it (brink::choose_rho, the library's rule): a point array named h or smoothing_length (any case),
     its median; else one named radius, 2 x its median; else brink's estimate from the sampling."""
-    text = str(text).strip()
-    if text.lower() != "auto":
-        try:
-            return float(text), "given"
-        except ValueError:
-            raise brink.InputError(f"rho: expected a number (the sampling radius, > 0) or 'auto', got '{text}'")
+    rho = rho_from_text(text)
+    if rho != "auto":
+        return rho, "given"
     from_arrays = brink._brink.rho_from_attributes(coordinates, arrays)
     return tuple(from_arrays) if from_arrays is not None else tuple(brink._brink.rho_from_sampling(coordinates))
 
