@@ -5,7 +5,8 @@ import importlib
 import os
 import sys
 
-_error = None  # why the last import failed, for the panel
+_error = None   # why the last import failed, for the panel
+_module = None  # brink.blender_support once imported: Python keeps the first import anyway
 
 
 def candidates(preferred=""):
@@ -20,8 +21,11 @@ def candidates(preferred=""):
 
 
 def support(preferred=""):
-    """brink.blender_support, or None (error() says why)."""
-    global _error
+    """brink.blender_support, or None (error() says why). Looked for until found (every frame change
+    and panel redraw asks), then kept."""
+    global _error, _module
+    if _module is not None:
+        return _module
     for path in candidates(preferred):
         package = os.path.join(path, "brink")
         if os.path.isfile(os.path.join(package, "blender_support.py")) and glob.glob(os.path.join(package, "_brink*")):
@@ -35,7 +39,7 @@ def support(preferred=""):
                   f"({exception}): set the folder that holds it in the add-on's preferences (the build "
                   "tree's build/python, or where cmake --install put it)")
         return None
-    _error = None
+    _error, _module = None, module
     return module
 
 
