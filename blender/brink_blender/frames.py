@@ -33,6 +33,14 @@ def forget_files():
         _cache.clear()
 
 
+def files_of(support, path):
+    """The particle files of the sequence `path` names (support.sequence_files), listed once per path
+    until forget_files()."""
+    if path not in _sequences:
+        _sequences[path] = support.sequence_files(path)
+    return _sequences[path]
+
+
 def wait_for_prefetch():
     """Waits for the background reconstruction under way, if any (tests; Blender's exit does not)."""
     if _cache is not None:
@@ -54,20 +62,19 @@ def refresh(obj, scene):
         path = bpy.path.abspath(s.particles)
         if not s.particles:
             raise brink.InputError("no particle file chosen")
-        if path not in _sequences:
-            _sequences[path] = support.sequence_files(path)
-        file = support.file_for_frame(_sequences[path], frame, s.frame_mode, s.first_frame, s.offset)
+        files = files_of(support, path)
+        file = support.file_for_frame(files, frame, s.frame_mode, s.first_frame, s.offset)
         if file is None:
             _shown.pop(obj.data.as_pointer(), None)
             mesh_update.clear(obj.data)
-            s.status = f"frame {frame}: no particle file ({len(_sequences[path])} in the sequence)"
+            s.status = f"frame {frame}: no particle file ({len(files)} in the sequence)"
             return
         start = time.perf_counter()
         rho, options = support.parse_rho(s.rho), support.surface_options(s.as_settings())
         attributes = support.attribute_names(s.attributes)
         arrays, stats = _cache.surface(file, rho, options, attributes)
         if s.prefetch:  # the frame a playback or a render shows next, while this one fills the mesh
-            following = support.file_for_frame(_sequences[path], frame + scene.frame_step, s.frame_mode,
+            following = support.file_for_frame(files, frame + scene.frame_step, s.frame_mode,
                                                s.first_frame, s.offset)
             if following is not None and following != file:
                 _cache.prefetch(following, rho, options, attributes)

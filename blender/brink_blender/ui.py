@@ -47,7 +47,7 @@ def _place_in_sequence(path):
     if support is None:
         return 0
     try:
-        files = [file for _, file in support.sequence_files(path)]
+        files = [file for _, file in frames.files_of(support, bpy.path.abspath(path))]
     except (support.brink.InputError, OSError):
         return 0
     same = [k for k, file in enumerate(files) if os.path.exists(file) and os.path.samefile(file, path)]
